@@ -1,0 +1,43 @@
+# @brief Root build of wifixr: one target per module, dependency graph in docs/ARCHITECTURE.md.
+cmake_minimum_required(VERSION 3.25)
+project(wifixr VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(WIFIXR_WERROR "Treat warnings in project code as errors (on in CI)" OFF)
+option(WIFIXR_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(WIFIXR_TESTS "Build tests and benchmarks" ON)
+
+include(cmake/ProjectOptions.cmake)
+include(cmake/Shaders.cmake)
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 QUIET NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+add_subdirectory(common)
+add_subdirectory(ptf)
+add_subdirectory(assets)
+add_subdirectory(render)
+add_subdirectory(simulator)
+add_subdirectory(xr_app)
+
+if(WIFIXR_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

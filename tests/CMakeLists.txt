@@ -1,0 +1,28 @@
+# @brief Tests: unit (label `unit`, also run under ASan/UBSan), gpu image tests (`gpu`), runtime
+# tests through the Khronos loader (`xr`), and benchmarks (built, never run by ctest).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(WIFIXR_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+file(MAKE_DIRECTORY ${WIFIXR_TEST_OUTPUT_DIR})
+
+# wifixr_test(NAME SOURCES ... LIBS ... LABELS ...)
+function(wifixr_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE wifixr_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE
+    WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    WIFIXR_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(area assets survey render simulator xr_app bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
