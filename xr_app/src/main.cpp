@@ -1,3 +1,52 @@
-// @brief wifixr command line entry point.
+// @brief wifixr command line: dispatches to the registered subcommands.
+#include <algorithm>
 #include <cstdio>
-int main() { std::puts("wifixr"); return 0; }
+#include <exception>
+#include <iostream>
+
+#include "command.hpp"
+
+namespace wifixr::app {
+
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+
+int report_failure(const std::string& message) {
+  std::cerr << "wifixr: " << message << "\n";
+  return kExitFailure;
+}
+
+}  // namespace wifixr::app
+
+int main(int argc, char** argv) {
+  using namespace wifixr::app;
+  CLI::App app{"wifixr: see a campus's WiFi as PTF-shaded isosurfaces, in VR or on the desktop"};
+  app.require_subcommand(1);
+  auto& registry = command_registry();
+  std::sort(registry.begin(), registry.end(), [](auto& a, auto& b) { return a.name < b.name; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
+  for (auto& spec : registry) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.description);
+    actions.emplace_back(sub, spec.add(*sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  }
+  try {
+    for (auto& [sub, action] : actions) {
+      if (sub->parsed()) return action();
+    }
+  } catch (const std::exception& e) {
+    return report_failure(e.what());
+  }
+  return kExitUsage;
+}
