@@ -1,0 +1,84 @@
+/// @brief The paper's scene passes (Fig. 1 a–d): sky, buildings, map quad, instanced trees.
+///
+/// Owns the GPU copies of one assets::Scene and the pipelines that draw it. `record` draws one
+/// view into a RenderTargetRef: colour cleared, depth cleared to 0 (reversed Z), then the passes
+/// in the paper's order. The depth image is left holding the scene depth for the volume pass.
+#pragma once
+
+#include <map>
+#include <memory>
+
+#include <vulkan/vulkan.h>
+
+#include "assets/scene/scene.hpp"
+#include "render/frame_ring.hpp"
+#include "render/gpu_resources.hpp"
+#include "render/render_target.hpp"
+#include "render/view.hpp"
+#include "render/vk_context.hpp"
+
+namespace wifixr::render {
+
+/// Which passes to draw (the golden tests render each alone).
+struct ScenePasses {
+  bool sky = true;
+  bool buildings = true;
+  bool map = true;
+  bool trees = true;
+};
+
+/// Draw-call statistics of the last `record`, for tests and benchmarks.
+struct SceneStats {
+  std::uint32_t draws = 0;
+  std::uint64_t triangles = 0;
+  std::uint32_t tree_instances = 0;
+};
+
+class SceneRenderer {
+ public:
+  /// Uploads `scene` (blocking) and builds pipelines for the given attachment formats.
+  /// `ctx` is observed and must outlive the renderer; `scene` is not referenced afterwards.
+  SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB,
+                VkFormat depth_format = VK_FORMAT_D32_SFLOAT);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Records the passes into `frames.current().cmd` (between FrameRing::begin and submit).
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ScenePasses& passes = {});
+
+  [[nodiscard]] const SceneStats& last_stats() const { return stats_; }
+
+ private:
+  struct Pipelines;
+  VkDescriptorSet descriptor_set_for(VkBuffer uniforms);
+
+  VulkanContext& ctx_;
+  VkFormat color_format_;
+  VkFormat depth_format_;
+  glm::vec3 sun_dir_enu_{0.0f, 0.0f, 1.0f};
+  bool has_cubemap_ = false;
+
+  Buffer building_vertices_, building_indices_;
+  std::uint32_t building_index_count_ = 0;
+  Buffer map_vertices_;
+  Image map_texture_;
+  Buffer tree_vertices_, tree_indices_, tree_instances_;
+  std::uint32_t tree_index_count_ = 0;
+  std::uint32_t tree_instance_count_ = 0;
+  Image sky_cube_;
+  DeviceHandle<VkSampler> sampler_;
+
+  DeviceHandle<VkDescriptorSetLayout> set_layout_;
+  DeviceHandle<VkDescriptorPool> descriptor_pool_;
+  DeviceHandle<VkPipelineLayout> pipeline_layout_;
+  std::map<VkBuffer, VkDescriptorSet> descriptor_sets_;
+  std::unique_ptr<Pipelines> pipelines_;
+  SceneStats stats_;
+};
+
+/// Convenience for one-off headless frames: begin a frame, record, submit, wait.
+void render_once(FrameRing& frames, SceneRenderer& renderer, const View& view, const RenderTargetRef& target,
+                 const ScenePasses& passes = {});
+
+}  // namespace wifixr::render

@@ -1,0 +1,78 @@
+// @brief OffscreenTarget allocation and image readback.
+#include "render/render_target.hpp"
+
+#include <cstring>
+
+namespace wifixr::render {
+
+OffscreenTarget::OffscreenTarget(VulkanContext& ctx, VkExtent2D extent) : ctx_(ctx), extent_(extent) {
+  ImageDesc c;
+  c.extent = extent;
+  c.format = VK_FORMAT_R8G8B8A8_SRGB;
+  c.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  color_ = Image(ctx, c);
+  ImageDesc d;
+  d.extent = extent;
+  d.format = VK_FORMAT_D32_SFLOAT;
+  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  depth_ = Image(ctx, d);
+}
+
+RenderTargetRef OffscreenTarget::ref() const {
+  return RenderTargetRef{color_.get(), color_.view(), color_.desc().format,
+                         depth_.get(), depth_.view(), depth_.desc().format, extent_};
+}
+
+namespace {
+
+// Copies a whole single-mip image in `layout` to a host buffer and back to `layout`.
+Buffer read_image(VulkanContext& ctx, const Image& image, VkImageLayout layout, VkDeviceSize bytes,
+                  VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+  Buffer buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    transition_image(cmd, image.get(), image.aspect(), layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy copy{};
+    copy.imageSubresource = {image.aspect(), 0, 0, 1};
+    copy.imageExtent = {image.desc().extent.width, image.desc().extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.get(), 1, &copy);
+    transition_image(cmd, image.get(), image.aspect(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access);
+    VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    host.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &host;
+    vkCmdPipelineBarrier2(cmd, &dep);
+  });
+  return buffer;
+}
+
+}  // namespace
+
+assets::Rgba8Image OffscreenTarget::read_color() {
+  const VkDeviceSize bytes = VkDeviceSize{extent_.width} * extent_.height * 4;
+  Buffer buffer = read_image(ctx_, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, bytes,
+                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  assets::Rgba8Image out;
+  out.width = extent_.width;
+  out.height = extent_.height;
+  out.pixels.resize(bytes);
+  std::memcpy(out.pixels.data(), buffer.mapped(), bytes);
+  return out;
+}
+
+std::vector<float> OffscreenTarget::read_depth() {
+  const VkDeviceSize count = VkDeviceSize{extent_.width} * extent_.height;
+  Buffer buffer = read_image(ctx_, depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, count * sizeof(float),
+                             VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  std::vector<float> out(count);
+  std::memcpy(out.data(), buffer.mapped(), count * sizeof(float));
+  return out;
+}
+
+}  // namespace wifixr::render

@@ -1,0 +1,316 @@
+// @brief SceneRenderer: uploads a campus and draws sky, buildings, map and trees per view.
+#include "render/scene_renderer.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "frame_uniforms.hpp"
+#include "map_frag.spv.h"
+#include "map_vert.spv.h"
+#include "mesh_frag.spv.h"
+#include "mesh_vert.spv.h"
+#include "render/pipeline_builder.hpp"
+#include "render/vk_check.hpp"
+#include "sky_frag.spv.h"
+#include "sky_vert.spv.h"
+#include "tree_vert.spv.h"
+
+namespace wifixr::render {
+
+struct SceneRenderer::Pipelines {
+  DeviceHandle<VkPipeline> sky, buildings, map, trees;
+};
+
+namespace {
+
+struct MapVertex {
+  glm::vec3 position;
+  glm::vec2 uv;
+};
+
+struct TreeInstanceGpu {
+  glm::vec4 base_height;
+  glm::vec2 crown_yaw;
+};
+
+template <typename T>
+std::span<const std::byte> bytes_of(const std::vector<T>& v) {
+  return std::as_bytes(std::span(v.data(), v.size()));
+}
+
+glm::vec3 sun_direction(double azimuth_deg, double elevation_deg) {
+  const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
+  return glm::normalize(glm::vec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)));
+}
+
+std::vector<VkVertexInputAttributeDescription> mesh_attributes() {
+  return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(assets::MeshVertex, position)},
+          {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(assets::MeshVertex, normal)},
+          {2, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(assets::MeshVertex, color)}};
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkFormat color_format,
+                             VkFormat depth_format)
+    : ctx_(ctx), color_format_(color_format), depth_format_(depth_format) {
+  VkDevice dev = ctx.device();
+  sun_dir_enu_ = sun_direction(scene.manifest.sky.sun_azimuth_deg, scene.manifest.sky.sun_elevation_deg);
+
+  // Geometry.
+  const VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, ib = VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
+  if (!scene.buildings.indices.empty()) {
+    building_vertices_ = make_device_buffer(ctx, bytes_of(scene.buildings.vertices), vb);
+    building_indices_ = make_device_buffer(ctx, bytes_of(scene.buildings.indices), ib);
+    building_index_count_ = static_cast<std::uint32_t>(scene.buildings.indices.size());
+  }
+  const auto& c = scene.map.corners_enu_m;  // SW, SE, NE, NW; image row 0 is north
+  const std::vector<MapVertex> quad = {{c[0], {0, 1}}, {c[1], {1, 1}}, {c[2], {1, 0}},
+                                       {c[0], {0, 1}}, {c[2], {1, 0}}, {c[3], {0, 0}}};
+  map_vertices_ = make_device_buffer(ctx, bytes_of(quad), vb);
+  std::array<std::span<const std::uint8_t>, 1> map_layers = {std::span(scene.map.image.pixels)};
+  map_texture_ = make_texture_rgba8(ctx, scene.map.image.width, scene.map.image.height, map_layers, false);
+
+  if (!scene.tree_model.indices.empty() && !scene.trees.empty()) {
+    tree_vertices_ = make_device_buffer(ctx, bytes_of(scene.tree_model.vertices), vb);
+    tree_indices_ = make_device_buffer(ctx, bytes_of(scene.tree_model.indices), ib);
+    tree_index_count_ = static_cast<std::uint32_t>(scene.tree_model.indices.size());
+    std::vector<TreeInstanceGpu> instances;
+    instances.reserve(scene.trees.size());
+    for (const auto& t : scene.trees)
+      instances.push_back({glm::vec4(t.base_enu_m, t.height_m), glm::vec2(t.crown_m, t.yaw_rad)});
+    tree_instances_ = make_device_buffer(ctx, bytes_of(instances), vb);
+    tree_instance_count_ = static_cast<std::uint32_t>(instances.size());
+  }
+
+  // Sky cubemap (a 1×1 placeholder keeps the descriptor set complete when none is named).
+  if (scene.sky_cubemap) {
+    const auto& faces = *scene.sky_cubemap;
+    std::array<std::span<const std::uint8_t>, 6> layers;
+    for (int i = 0; i < 6; ++i) layers[i] = std::span(faces[i].pixels);
+    sky_cube_ = make_texture_rgba8(ctx, faces[0].width, faces[0].height, layers, true);
+    has_cubemap_ = true;
+  } else {
+    const std::vector<std::uint8_t> texel = {0, 0, 0, 255};
+    std::array<std::span<const std::uint8_t>, 6> layers;
+    layers.fill(std::span(texel));
+    sky_cube_ = make_texture_rgba8(ctx, 1, 1, layers, true);
+  }
+
+  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sci.magFilter = VK_FILTER_LINEAR;
+  sci.minFilter = VK_FILTER_LINEAR;
+  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  sci.maxLod = VK_LOD_CLAMP_NONE;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(dev, &sci, nullptr, &sampler));
+  sampler_ = DeviceHandle<VkSampler>(dev, sampler, vkDestroySampler);
+
+  // Descriptors: 0 = per-view uniforms (dynamic offset), 1 = map, 2 = sky cube.
+  const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkDescriptorSetLayoutBinding bindings[] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  lci.bindingCount = 3;
+  lci.pBindings = bindings;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
+  set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
+
+  constexpr std::uint32_t kMaxSets = 16;
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSets},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kMaxSets}};
+  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pci.maxSets = kMaxSets;
+  pci.poolSizeCount = 2;
+  pci.pPoolSizes = sizes;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
+  descriptor_pool_ = DeviceHandle<VkDescriptorPool>(dev, pool, vkDestroyDescriptorPool);
+
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  plci.setLayoutCount = 1;
+  plci.pSetLayouts = &set_layout;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout));
+  pipeline_layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
+
+  pipelines_ = std::make_unique<Pipelines>();
+  PipelineDesc sky;
+  sky.vertex = WIFIXR_SHADER(spv_sky_vert);
+  sky.fragment = WIFIXR_SHADER(spv_sky_frag);
+  sky.layout = layout;
+  sky.color_format = color_format;
+  sky.depth_format = depth_format;
+  sky.cull = VK_CULL_MODE_NONE;
+  sky.depth_test = false;
+  sky.depth_write = false;
+  pipelines_->sky = build_graphics_pipeline(dev, sky);
+
+  PipelineDesc mesh = sky;
+  mesh.vertex = WIFIXR_SHADER(spv_mesh_vert);
+  mesh.fragment = WIFIXR_SHADER(spv_mesh_frag);
+  mesh.cull = VK_CULL_MODE_BACK_BIT;
+  mesh.depth_test = true;
+  mesh.depth_write = true;
+  mesh.bindings = {{0, sizeof(assets::MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  mesh.attributes = mesh_attributes();
+  pipelines_->buildings = build_graphics_pipeline(dev, mesh);
+
+  PipelineDesc trees = mesh;
+  trees.vertex = WIFIXR_SHADER(spv_tree_vert);
+  trees.bindings.push_back({1, sizeof(TreeInstanceGpu), VK_VERTEX_INPUT_RATE_INSTANCE});
+  trees.attributes.push_back({3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(TreeInstanceGpu, base_height)});
+  trees.attributes.push_back({4, 1, VK_FORMAT_R32G32_SFLOAT, offsetof(TreeInstanceGpu, crown_yaw)});
+  pipelines_->trees = build_graphics_pipeline(dev, trees);
+
+  PipelineDesc map = mesh;
+  map.vertex = WIFIXR_SHADER(spv_map_vert);
+  map.fragment = WIFIXR_SHADER(spv_map_frag);
+  map.cull = VK_CULL_MODE_NONE;  // visible from below too (a planner flying under ground level)
+  map.bindings = {{0, sizeof(MapVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  map.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MapVertex, position)},
+                    {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MapVertex, uv)}};
+  pipelines_->map = build_graphics_pipeline(dev, map);
+}
+
+SceneRenderer::~SceneRenderer() { vkDeviceWaitIdle(ctx_.device()); }
+
+VkDescriptorSet SceneRenderer::descriptor_set_for(VkBuffer uniforms) {
+  if (auto it = descriptor_sets_.find(uniforms); it != descriptor_sets_.end()) return it->second;
+  VkDescriptorSetLayout layout = set_layout_.get();
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = descriptor_pool_.get();
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
+  VkDescriptorBufferInfo ubo{uniforms, 0, sizeof(FrameUniforms)};
+  VkDescriptorImageInfo map{sampler_.get(), map_texture_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo cube{sampler_.get(), sky_cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet writes[3]{};
+  for (auto& w : writes) {
+    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w.dstSet = set;
+    w.descriptorCount = 1;
+  }
+  writes[0].dstBinding = 0;
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+  writes[0].pBufferInfo = &ubo;
+  writes[1].dstBinding = 1;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[1].pImageInfo = &map;
+  writes[2].dstBinding = 2;
+  writes[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[2].pImageInfo = &cube;
+  vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
+  descriptor_sets_[uniforms] = set;
+  return set;
+}
+
+void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTargetRef& target,
+                           const ScenePasses& passes) {
+  VkCommandBuffer cmd = frames.current().cmd;
+  stats_ = {};
+
+  FrameUniforms u{};
+  u.view_proj = view.proj * view.T_view_enu;
+  u.inv_view_proj = glm::inverse(u.view_proj);
+  u.eye_enu = glm::vec4(view.eye_enu_m, view.near_m);
+  u.sun_dir = glm::vec4(sun_dir_enu_, 1.0f);
+  u.sun_color = glm::vec4(1.0f, 0.93f, 0.82f, 1.0f);
+  u.sky_zenith = glm::vec4(0.16f, 0.33f, 0.72f, 1.0f);
+  u.sky_horizon = glm::vec4(0.66f, 0.76f, 0.90f, 1.0f);
+  u.ground_color = glm::vec4(0.28f, 0.26f, 0.22f, 1.0f);
+  u.params = glm::vec4(has_cubemap_ ? 1.0f : 0.0f, 4000.0f, 0.0f, 0.0f);
+  const std::uint32_t offset = frames.push_uniforms(std::as_bytes(std::span(&u, 1)));
+  VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot));
+
+  transition_image(cmd, target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
+                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = target.color_view;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = target.depth_view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, target.extent};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachments = &color;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &ri);
+
+  const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, target.extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 1, &offset);
+
+  const VkDeviceSize zero = 0;
+  if (passes.sky) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->sky.get());
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    stats_.draws++;
+    stats_.triangles += 1;
+  }
+  if (passes.buildings && building_index_count_ > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->buildings.get());
+    VkBuffer vbuf = building_vertices_.get();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vbuf, &zero);
+    vkCmdBindIndexBuffer(cmd, building_indices_.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, building_index_count_, 1, 0, 0, 0);
+    stats_.draws++;
+    stats_.triangles += building_index_count_ / 3;
+  }
+  if (passes.map) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->map.get());
+    VkBuffer vbuf = map_vertices_.get();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vbuf, &zero);
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+    stats_.draws++;
+    stats_.triangles += 2;
+  }
+  if (passes.trees && tree_instance_count_ > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->trees.get());
+    VkBuffer vbufs[] = {tree_vertices_.get(), tree_instances_.get()};
+    const VkDeviceSize offsets[] = {0, 0};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vbufs, offsets);
+    vkCmdBindIndexBuffer(cmd, tree_indices_.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, tree_index_count_, tree_instance_count_, 0, 0, 0);
+    stats_.draws++;
+    stats_.triangles += std::uint64_t{tree_index_count_ / 3} * tree_instance_count_;
+    stats_.tree_instances = tree_instance_count_;
+  }
+  vkCmdEndRendering(cmd);
+}
+
+void render_once(FrameRing& frames, SceneRenderer& renderer, const View& view, const RenderTargetRef& target,
+                 const ScenePasses& passes) {
+  frames.begin();
+  renderer.record(frames, view, target, passes);
+  frames.submit();
+  frames.wait_all();
+}
+
+}  // namespace wifixr::render

@@ -1,0 +1,14 @@
+# @brief Render tests on lavapipe with validation on (label gpu).
+add_library(wifixr_test_support STATIC
+  ${CMAKE_SOURCE_DIR}/tests/support/golden_image.cpp
+  ${CMAKE_SOURCE_DIR}/tests/support/vulkan_fixture.cpp
+  ${CMAKE_SOURCE_DIR}/tests/support/test_scenes.cpp)
+target_link_libraries(wifixr_test_support PUBLIC wifixr_render wifixr_assets GTest::gtest PRIVATE wifixr_options)
+target_include_directories(wifixr_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+target_compile_definitions(wifixr_test_support PRIVATE
+  WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
+
+wifixr_test(render_core_tests
+  SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp
+  LIBS wifixr_test_support
+  LABELS gpu)
