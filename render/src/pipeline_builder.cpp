@@ -38,7 +38,9 @@ DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const Pipeline
   VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   rs.polygonMode = VK_POLYGON_MODE_FILL;
   rs.cullMode = desc.cull;
-  rs.frontFace = VK_FRONT_FACE_CLOCKWISE;  // CCW in view space becomes CW after the projection's y flip
+  // The projection flips y and Vulkan counts winding in framebuffer space (y down), so CCW faces
+  // seen from outside stay CCW: the two flips cancel.
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;

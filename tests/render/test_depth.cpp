@@ -41,7 +41,7 @@ TEST_F(VulkanTest, DepthAtBuildingPixelIsTheBuildingsDistance) {
   const std::size_t centre = (kSize / 2) * kSize + kSize / 2;
   EXPECT_NEAR(render::linear_depth_m(depth[centre], w.view.near_m), 45.0f, 0.01f);
   // The wall is lit red, not sky blue.
-  EXPECT_GT(color.pixels[centre * 4 + 0], 2 * color.pixels[centre * 4 + 2]);
+  EXPECT_GT(color.pixels[centre * 4 + 0], color.pixels[centre * 4 + 2] + 60);
   // Top-left pixel looks above the 20 m wall (its ray climbs ~26 m at 45 m): sky, depth 0.
   EXPECT_EQ(depth[0], 0.0f);
   // Bottom-centre pixel sees the ground (map) in front of the wall: nearer than 45 m.
