@@ -9,6 +9,6 @@ target_compile_definitions(wifixr_test_support PRIVATE
   WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
 
 wifixr_test(render_core_tests
-  SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp
+  SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp test_scene_goldens.cpp
   LIBS wifixr_test_support
   LABELS gpu)

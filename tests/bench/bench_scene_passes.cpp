@@ -1,0 +1,120 @@
+// @brief Benchmark: time per frame of the four scene passes on the default campus, mono and stereo.
+//
+// Usage: bench_scene_passes [--frames N] [--json OUT.json]
+// Prints, for 1024x1024 and 2x(1440x1600), the median and mean wall time per frame (recording,
+// submission and GPU completion), each pass alone and all four together; the stereo/mono ratio
+// is the cost of the second eye. Wall time includes the driver: on lavapipe that is CPU work.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "assets/generate/campus_generator.hpp"
+#include "assets/scene/scene.hpp"
+#include "common/atomic_file.hpp"
+#include "render/frame_ring.hpp"
+#include "render/render_target.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/vk_context.hpp"
+
+using namespace wifixr;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Case {
+  std::string name;
+  std::uint32_t width, height, views;
+  render::ScenePasses passes;
+  std::string passes_name;
+};
+
+struct Figure {
+  double median_ms, mean_ms;
+};
+
+Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, const assets::Scene& scene,
+                const Case& c, int frames) {
+  std::vector<render::OffscreenTarget> targets;
+  for (std::uint32_t v = 0; v < c.views; ++v) targets.emplace_back(ctx, VkExtent2D{c.width, c.height});
+  render::FrameRing ring(ctx, 2, 256 * 1024);
+  const auto& mv = scene.manifest.view;
+  const float aspect = float(c.width) / float(c.height);
+  std::vector<double> times;
+  for (int f = -2; f < frames; ++f) {  // two warm-up frames
+    const auto t0 = Clock::now();
+    ring.begin();
+    for (std::uint32_t v = 0; v < c.views; ++v) {
+      const glm::vec3 eye = glm::vec3(mv.eye_enu_m) + glm::vec3((float(v) - 0.5f) * 0.064f, 0.0f, 0.0f);
+      auto view = render::look_at_view(eye, glm::vec3(mv.look_at_enu_m), render::symmetric_fov(90.0f, aspect));
+      renderer.record(ring, view, targets[v].ref(), c.passes);
+    }
+    ring.submit();
+    ring.wait_all();
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (f >= 0) times.push_back(ms);
+  }
+  std::sort(times.begin(), times.end());
+  return {times[times.size() / 2], std::accumulate(times.begin(), times.end(), 0.0) / double(times.size())};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 20;
+  std::string json_path = "bench_scene_passes.json";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: bench_scene_passes [--frames N] [--json OUT.json]\n");
+      return 2;
+    }
+  }
+  auto manifest = assets::ensure_default_campus();
+  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
+  auto scene = assets::load_scene(*manifest);
+  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
+  auto ctx = render::VulkanContext::create_standalone({});
+  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
+  render::SceneRenderer renderer(**ctx, *scene);
+
+  const std::vector<std::pair<std::string, render::ScenePasses>> pass_sets = {
+      {"sky", {true, false, false, false}},   {"buildings", {false, true, false, false}},
+      {"map", {false, false, true, false}},   {"trees", {false, false, false, true}},
+      {"all", {true, true, true, true}}};
+  std::vector<Case> cases;
+  for (auto& [name, passes] : pass_sets) {
+    cases.push_back({"mono_1024x1024", 1024, 1024, 1, passes, name});
+    cases.push_back({"stereo_2x1440x1600", 1440, 1600, 2, passes, name});
+  }
+
+  std::printf("scene passes on %s, %zu buildings triangles, %zu trees, %d frames per case\n",
+              (*ctx)->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
+  std::printf("%-22s %-10s %12s %12s\n", "target", "passes", "median ms", "mean ms");
+  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"frames\": " +
+                     std::to_string(frames) + ",\n  \"results\": [\n";
+  double mono_all = 0, stereo_all = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    const Figure fig = run_case(**ctx, renderer, *scene, c, frames);
+    std::printf("%-22s %-10s %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms);
+    if (c.passes_name == "all") (c.views == 1 ? mono_all : stereo_all) = fig.median_ms;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "    {\"target\": \"%s\", \"passes\": \"%s\", \"median_ms\": %.3f, \"mean_ms\": %.3f}%s\n",
+                  c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms, i + 1 < cases.size() ? "," : "");
+    json += line;
+  }
+  const double ratio = stereo_all / mono_all;
+  std::printf("stereo 2x(1440x1600) / mono 1024x1024, all passes: %.2fx (pixel ratio %.2fx)\n", ratio,
+              2.0 * 1440 * 1600 / (1024.0 * 1024.0));
+  json += "  ],\n  \"stereo_over_mono_all\": " + std::to_string(ratio) + "\n}\n";
+  auto written = write_file_atomic(json_path, json);
+  if (!written.ok()) return std::fprintf(stderr, "%s\n", written.error().message().c_str()), 1;
+  std::printf("wrote %s\n", json_path.c_str());
+  return 0;
+}

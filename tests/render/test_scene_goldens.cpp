@@ -1,0 +1,64 @@
+// @brief Golden images of the scene passes (paper Fig. 1 a–d) on the generated default campus.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "assets/generate/campus_generator.hpp"
+#include "assets/scene/scene.hpp"
+#include "golden_image.hpp"
+#include "render/frame_ring.hpp"
+#include "render/render_target.hpp"
+#include "render/scene_renderer.hpp"
+#include "vulkan_fixture.hpp"
+
+using namespace wifixr;
+
+namespace {
+
+class SceneGoldens : public test::VulkanTest {
+ protected:
+  static void SetUpTestSuite() {
+    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "golden-campus";
+    std::filesystem::remove_all(dir);
+    auto generated = assets::generate_campus(dir, assets::CampusOptions{});
+    ASSERT_TRUE(generated.ok()) << generated.error().message();
+    auto loaded = assets::load_scene(generated->manifest);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    scene_ = new assets::Scene(std::move(loaded).value());
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    scene_ = nullptr;
+  }
+
+  // A fixed oblique overview from the south-west, 300 m up, over the campus centre.
+  assets::Rgba8Image render(const render::ScenePasses& passes) {
+    render::SceneRenderer renderer(ctx(), *scene_);
+    render::OffscreenTarget target(ctx(), {kWidth, kHeight});
+    render::FrameRing frames(ctx());
+    const auto view = render::look_at_view({-420, -520, 300}, {0, 0, 0},
+                                           render::symmetric_fov(55.0f, float(kWidth) / float(kHeight)));
+    render::render_once(frames, renderer, view, target.ref(), passes);
+    return target.read_color();
+  }
+
+  static constexpr std::uint32_t kWidth = 384, kHeight = 288;
+  static assets::Scene* scene_;
+};
+assets::Scene* SceneGoldens::scene_ = nullptr;
+
+// Lavapipe is deterministic for a given build; the tolerance absorbs LLVM codegen differences
+// between Mesa point releases (rounding of the last bit in lighting, mip selection).
+const test::ImageTolerance kTolerance{4, 0.003};
+
+}  // namespace
+
+TEST_F(SceneGoldens, SkyOnly) { EXPECT_TRUE(test::matches_golden(render({true, false, false, false}), "scene_sky", kTolerance)); }
+TEST_F(SceneGoldens, BuildingsOnly) {
+  EXPECT_TRUE(test::matches_golden(render({false, true, false, false}), "scene_buildings", kTolerance));
+}
+TEST_F(SceneGoldens, MapOnly) { EXPECT_TRUE(test::matches_golden(render({false, false, true, false}), "scene_map", kTolerance)); }
+TEST_F(SceneGoldens, TreesOnly) {
+  EXPECT_TRUE(test::matches_golden(render({false, false, false, true}), "scene_trees", kTolerance));
+}
+TEST_F(SceneGoldens, AllFourPasses) { EXPECT_TRUE(test::matches_golden(render({}), "scene_all", kTolerance)); }

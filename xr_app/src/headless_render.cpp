@@ -1,0 +1,47 @@
+// @brief render_shots: standalone context, one offscreen target per size, PNG out.
+#include "headless_render.hpp"
+
+#include <iostream>
+
+#include "assets/generate/campus_generator.hpp"
+#include "assets/scene/map_image.hpp"
+#include "render/frame_ring.hpp"
+#include "render/render_target.hpp"
+#include "render/vk_check.hpp"
+#include "render/vk_context.hpp"
+
+namespace wifixr::app {
+
+Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>& shots, bool validation) {
+  try {
+    render::ContextOptions options;
+    options.validation = validation;
+    auto ctx = render::VulkanContext::create_standalone(options);
+    if (!ctx.ok()) return ctx.error();
+    render::SceneRenderer renderer(**ctx, scene);
+    render::FrameRing frames(**ctx);
+    for (const auto& shot : shots) {
+      render::OffscreenTarget target(**ctx, {shot.width, shot.height});
+      const float aspect = float(shot.width) / float(shot.height);
+      const auto view = render::look_at_view(shot.eye_enu_m, shot.look_at_enu_m,
+                                             render::symmetric_fov(shot.fov_y_deg, aspect));
+      render::render_once(frames, renderer, view, target.ref(), shot.passes);
+      auto written = assets::write_png(shot.out_png, target.read_color());
+      if (!written.ok()) return written.error();
+    }
+    if (validation && (*ctx)->validation().errors > 0)
+      return fail("vulkan", std::to_string((*ctx)->validation().errors) + " validation errors (see above)");
+  } catch (const render::VulkanError& e) {
+    return fail("vulkan", e.what());
+  }
+  return Ok{};
+}
+
+Result<std::filesystem::path> scene_or_default(const std::optional<std::filesystem::path>& requested) {
+  if (requested) return *requested;
+  auto manifest = assets::ensure_default_campus();
+  if (!manifest.ok()) return manifest.error();
+  return manifest.value();
+}
+
+}  // namespace wifixr::app
