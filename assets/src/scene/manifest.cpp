@@ -297,7 +297,8 @@ std::string relative_to(const fs::path& p, const fs::path& dir) {
 
 Status write_manifest(const std::filesystem::path& path, const SceneManifest& m) {
   const fs::path dir = path.parent_path();
-  json j;
+  using ojson = nlohmann::ordered_json;
+  ojson j;
   j["format"] = kFormat;
   j["version"] = kVersion;
   j["name"] = m.name;
@@ -309,7 +310,7 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
                 {"west_deg", m.map_bounds.west_deg},
                 {"north_deg", m.map_bounds.north_deg},
                 {"east_deg", m.map_bounds.east_deg}}}};
-  auto column = [](const std::string& c) { return c.empty() ? json(nullptr) : json(c); };
+  auto column = [](const std::string& c) { return c.empty() ? ojson(nullptr) : ojson(c); };
   j["trees"] = {{"csv", relative_to(m.trees_csv, dir)},
                 {"model", relative_to(m.tree_model, dir)},
                 {"columns",
@@ -318,9 +319,9 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
                   {"height_m", m.tree_columns.height_m},
                   {"crown_m", column(m.tree_columns.crown_m)},
                   {"rotation_deg", column(m.tree_columns.rotation_deg)}}}};
-  json sky = {{"sun_azimuth_deg", m.sky.sun_azimuth_deg}, {"sun_elevation_deg", m.sky.sun_elevation_deg}};
+  ojson sky = {{"sun_azimuth_deg", m.sky.sun_azimuth_deg}, {"sun_elevation_deg", m.sky.sun_elevation_deg}};
   if (m.sky.cubemap) {
-    json faces = json::array();
+    ojson faces = ojson::array();
     for (const auto& f : *m.sky.cubemap) faces.push_back(relative_to(f, dir));
     sky["cubemap"] = faces;
   } else {
@@ -331,7 +332,7 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
   j["view"] = {{"eye_enu_m", {m.view.eye_enu_m.x, m.view.eye_enu_m.y, m.view.eye_enu_m.z}},
                {"look_at_enu_m", {m.view.look_at_enu_m.x, m.view.look_at_enu_m.y, m.view.look_at_enu_m.z}},
                {"fov_y_deg", m.view.fov_y_deg}};
-  json ptf = json::parse(m.ptf_json.empty() ? std::string("{}") : m.ptf_json, nullptr, false);
+  ojson ptf = ojson::parse(m.ptf_json.empty() ? std::string("{}") : m.ptf_json, nullptr, false);
   if (ptf.is_discarded() || !ptf.is_object()) return fail(path.string(), "ptf settings are not a JSON object");
   j["ptf"] = ptf;
   return write_file_atomic(path, j.dump(2) + "\n");
