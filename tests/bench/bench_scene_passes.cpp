@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "assets/generate/campus_generator.hpp"
+#include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
 #include "render/frame_ring.hpp"

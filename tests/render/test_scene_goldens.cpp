@@ -1,5 +1,8 @@
 // @brief Golden images of the scene passes (paper Fig. 1 a–d) on the generated default campus.
+#include <cmath>
 #include <filesystem>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +21,8 @@ namespace {
 class SceneGoldens : public test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "golden-campus";
+    // ctest runs each test in its own process, possibly in parallel: one folder per process.
+    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("golden-campus-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     auto generated = assets::generate_campus(dir, assets::CampusOptions{});
     ASSERT_TRUE(generated.ok()) << generated.error().message();
@@ -27,17 +31,19 @@ class SceneGoldens : public test::VulkanTest {
     scene_ = new assets::Scene(std::move(loaded).value());
   }
   static void TearDownTestSuite() {
+    std::filesystem::remove_all(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("golden-campus-" + std::to_string(::getpid())));
     delete scene_;
     scene_ = nullptr;
   }
 
   // A fixed oblique overview from the south-west, 300 m up, over the campus centre.
-  assets::Rgba8Image render(const render::ScenePasses& passes) {
+  assets::Rgba8Image render(const render::ScenePasses& passes, glm::vec3 eye = {-420, -520, 300},
+                            glm::vec3 target_enu = {0, 0, 0}) {
     render::SceneRenderer renderer(ctx(), *scene_);
     render::OffscreenTarget target(ctx(), {kWidth, kHeight});
     render::FrameRing frames(ctx());
-    const auto view = render::look_at_view({-420, -520, 300}, {0, 0, 0},
-                                           render::symmetric_fov(55.0f, float(kWidth) / float(kHeight)));
+    const auto view =
+        render::look_at_view(eye, target_enu, render::symmetric_fov(55.0f, float(kWidth) / float(kHeight)));
     render::render_once(frames, renderer, view, target.ref(), passes);
     return target.read_color();
   }
@@ -53,7 +59,15 @@ const test::ImageTolerance kTolerance{4, 0.003};
 
 }  // namespace
 
-TEST_F(SceneGoldens, SkyOnly) { EXPECT_TRUE(test::matches_golden(render({true, false, false, false}), "scene_sky", kTolerance)); }
+// The sky from the ground, facing the sun (azimuth and elevation from the manifest) with the
+// horizon in view: gradient, sun disc and glow.
+TEST_F(SceneGoldens, SkyOnly) {
+  const double az = glm::radians(scene_->manifest.sky.sun_azimuth_deg);
+  const double el = glm::radians(scene_->manifest.sky.sun_elevation_deg - 15.0);
+  const glm::vec3 eye(0, 0, 2);
+  const glm::vec3 ahead = eye + 100.0f * glm::vec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+  EXPECT_TRUE(test::matches_golden(render({true, false, false, false}, eye, ahead), "scene_sky", kTolerance));
+}
 TEST_F(SceneGoldens, BuildingsOnly) {
   EXPECT_TRUE(test::matches_golden(render({false, true, false, false}), "scene_buildings", kTolerance));
 }

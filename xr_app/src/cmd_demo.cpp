@@ -35,8 +35,8 @@ int run_demo(const DemoArgs& a) {
   overview.out_png = out / "campus_overview.png";
   shots.push_back(overview);
   HeadlessShot walk = overview;  // a planner standing on the campus, eye height 1.7 m
-  walk.eye_enu_m = {-60.0f, -260.0f, 1.7f};
-  walk.look_at_enu_m = {0.0f, 0.0f, 12.0f};
+  walk.eye_enu_m = {8.0f, -300.0f, 1.7f};  // on the campus's north-south avenue
+  walk.look_at_enu_m = {8.0f, 100.0f, 8.0f};
   walk.fov_y_deg = 70.0f;
   walk.out_png = out / "campus_walk.png";
   shots.push_back(walk);

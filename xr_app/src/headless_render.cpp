@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "assets/generate/campus_generator.hpp"
+#include "assets/generate/default_campus.hpp"
 #include "assets/scene/map_image.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
