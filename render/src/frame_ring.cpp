@@ -1,6 +1,8 @@
 // @brief FrameRing: fences, per-frame uniform arenas and deferred deletion.
 #include "render/frame_ring.hpp"
 
+#include <iterator>
+
 #include "common/panic.hpp"
 #include "render/vk_check.hpp"
 
@@ -24,6 +26,18 @@ FrameRing::FrameRing(VulkanContext& ctx, std::uint32_t frames_in_flight, VkDevic
     slot.fence = DeviceHandle<VkFence>(ctx.device(), fence, vkDestroyFence);
     slot.uniforms = Buffer(ctx, uniform_bytes_per_frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 64},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 64},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 256},
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 64}};
+    VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pci.maxSets = 64;
+    pci.poolSizeCount = static_cast<std::uint32_t>(std::size(sizes));
+    pci.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(ctx.device(), &pci, nullptr, &pool));
+    slot.descriptors = DeviceHandle<VkDescriptorPool>(ctx.device(), pool, vkDestroyDescriptorPool);
   }
 }
 
@@ -46,6 +60,7 @@ FrameRing::Frame& FrameRing::begin() {
   for (auto& d : slot.deletions) d();
   slot.deletions.clear();
   slot.uniform_used = 0;
+  VK_CHECK(vkResetDescriptorPool(ctx_.device(), slot.descriptors.get(), 0));
   VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -65,6 +80,17 @@ std::uint32_t FrameRing::push_uniforms(std::span<const std::byte> bytes) {
   slot.uniforms.write(bytes, offset);
   slot.uniform_used = offset + bytes.size();
   return static_cast<std::uint32_t>(offset);
+}
+
+VkDescriptorSet FrameRing::allocate_descriptor_set(VkDescriptorSetLayout layout) {
+  WIFIXR_ASSERT(recording_);
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = slots_[current_.slot].descriptors.get();
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
+  return set;
 }
 
 void FrameRing::submit(std::span<const VkSemaphoreSubmitInfo> waits, std::span<const VkSemaphoreSubmitInfo> signals) {

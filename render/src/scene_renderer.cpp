@@ -123,17 +123,6 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
   set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
 
-  constexpr std::uint32_t kMaxSets = 16;
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSets},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kMaxSets}};
-  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = kMaxSets;
-  pci.poolSizeCount = 2;
-  pci.pPoolSizes = sizes;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
-  descriptor_pool_ = DeviceHandle<VkDescriptorPool>(dev, pool, vkDestroyDescriptorPool);
-
   VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   plci.setLayoutCount = 1;
   plci.pSetLayouts = &set_layout;
@@ -182,16 +171,9 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
 
 SceneRenderer::~SceneRenderer() { vkDeviceWaitIdle(ctx_.device()); }
 
-VkDescriptorSet SceneRenderer::descriptor_set_for(VkBuffer uniforms) {
-  if (auto it = descriptor_sets_.find(uniforms); it != descriptor_sets_.end()) return it->second;
-  VkDescriptorSetLayout layout = set_layout_.get();
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = descriptor_pool_.get();
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &layout;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
-  VkDescriptorBufferInfo ubo{uniforms, 0, sizeof(FrameUniforms)};
+VkDescriptorSet SceneRenderer::write_descriptor_set(FrameRing& frames) {
+  VkDescriptorSet set = frames.allocate_descriptor_set(set_layout_.get());
+  VkDescriptorBufferInfo ubo{frames.uniform_buffer(frames.current().slot), 0, sizeof(FrameUniforms)};
   VkDescriptorImageInfo map{sampler_.get(), map_texture_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo cube{sampler_.get(), sky_cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet writes[3]{};
@@ -210,7 +192,6 @@ VkDescriptorSet SceneRenderer::descriptor_set_for(VkBuffer uniforms) {
   writes[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   writes[2].pImageInfo = &cube;
   vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
-  descriptor_sets_[uniforms] = set;
   return set;
 }
 
@@ -230,7 +211,7 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
   u.ground_color = glm::vec4(0.28f, 0.26f, 0.22f, 1.0f);
   u.params = glm::vec4(has_cubemap_ ? 1.0f : 0.0f, 4000.0f, 0.0f, 0.0f);
   const std::uint32_t offset = frames.push_uniforms(std::as_bytes(std::span(&u, 1)));
-  VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot));
+  VkDescriptorSet set = write_descriptor_set(frames);
 
   transition_image(cmd, target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,

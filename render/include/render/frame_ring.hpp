@@ -1,7 +1,7 @@
 /// @brief Frames in flight: per-frame command buffer, fence, transient uniforms and deletion queue.
 ///
 /// `begin()` waits until the slot's previous submission has finished, then runs the deletions
-/// deferred in that slot and rewinds its uniform allocator. Anything an in-flight frame may still
+/// deferred in that slot and rewinds its uniform arena and descriptor pool. Anything an in-flight frame may still
 /// read (a replaced pipeline, a resized target) goes to `defer()` rather than being destroyed.
 #pragma once
 
@@ -42,6 +42,10 @@ class FrameRing {
   [[nodiscard]] VkBuffer uniform_buffer(std::uint32_t slot) const { return slots_[slot].uniforms.get(); }
   [[nodiscard]] VkDeviceSize uniform_capacity() const { return uniform_capacity_; }
 
+  /// A descriptor set from the current frame's transient pool (reset when the slot comes round
+  /// again), so per-frame descriptors never outlive the buffers and images they name.
+  [[nodiscard]] VkDescriptorSet allocate_descriptor_set(VkDescriptorSetLayout layout);
+
   /// Ends and submits the current frame's command buffer with its fence.
   void submit(std::span<const VkSemaphoreSubmitInfo> waits = {}, std::span<const VkSemaphoreSubmitInfo> signals = {});
 
@@ -59,6 +63,7 @@ class FrameRing {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     DeviceHandle<VkFence> fence;
     Buffer uniforms;
+    DeviceHandle<VkDescriptorPool> descriptors;
     VkDeviceSize uniform_used = 0;
     std::vector<std::function<void()>> deletions;
   };

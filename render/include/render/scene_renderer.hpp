@@ -5,7 +5,6 @@
 /// in the paper's order. The depth image is left holding the scene depth for the volume pass.
 #pragma once
 
-#include <map>
 #include <memory>
 
 #include <vulkan/vulkan.h>
@@ -51,7 +50,7 @@ class SceneRenderer {
 
  private:
   struct Pipelines;
-  VkDescriptorSet descriptor_set_for(VkBuffer uniforms);
+  VkDescriptorSet write_descriptor_set(FrameRing& frames);
 
   VulkanContext& ctx_;
   VkFormat color_format_;
@@ -70,9 +69,7 @@ class SceneRenderer {
   DeviceHandle<VkSampler> sampler_;
 
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
-  DeviceHandle<VkDescriptorPool> descriptor_pool_;
   DeviceHandle<VkPipelineLayout> pipeline_layout_;
-  std::map<VkBuffer, VkDescriptorSet> descriptor_sets_;
   std::unique_ptr<Pipelines> pipelines_;
   SceneStats stats_;
 };
