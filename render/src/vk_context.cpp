@@ -65,6 +65,14 @@ constexpr VkDebugUtilsMessageTypeFlagsEXT kTypes = VK_DEBUG_UTILS_MESSAGE_TYPE_G
 
 }  // namespace
 
+RendererDeviceFeatures::RendererDeviceFeatures() {
+  vulkan13.dynamicRendering = VK_TRUE;
+  vulkan13.synchronization2 = VK_TRUE;
+  vulkan11.multiview = VK_TRUE;
+  vulkan11.pNext = &vulkan13;
+  features2.pNext = &vulkan11;
+}
+
 Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const ContextOptions& in_options) {
   ContextOptions options = in_options;
   if (const char* env = std::getenv("WIFIXR_VALIDATION"); env && std::strcmp(env, "1") == 0) options.validation = true;
@@ -86,7 +94,7 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "wifixr";
   app.pEngineName = "wifixr";
-  app.apiVersion = VK_API_VERSION_1_3;
+  app.apiVersion = kRendererApiVersion;
 
   VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger_info.messageSeverity = kSeverities;
@@ -119,7 +127,7 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
     for (VkPhysicalDevice pd : devices) {
       VkPhysicalDeviceProperties props;
       vkGetPhysicalDeviceProperties(pd, &props);
-      if (props.apiVersion < VK_API_VERSION_1_3 || graphics_queue_family(pd) < 0) continue;
+      if (props.apiVersion < kRendererApiVersion || graphics_queue_family(pd) < 0) continue;
       const bool name_ok = options.device_name_hint.empty() ||
                            std::strstr(props.deviceName, options.device_name_hint.c_str()) != nullptr;
       if (pass == 0 && !name_ok) continue;
@@ -136,16 +144,9 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   qci.queueFamilyIndex = ctx->queue_family_;
   qci.queueCount = 1;
   qci.pQueuePriorities = &priority;
-  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  f13.dynamicRendering = VK_TRUE;
-  f13.synchronization2 = VK_TRUE;
-  VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
-  f11.multiview = VK_TRUE;
-  f11.pNext = &f13;
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  features.pNext = &f11;
+  RendererDeviceFeatures features;
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-  dci.pNext = &features;
+  dci.pNext = &features.features2;
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
   if (VkResult r = vkCreateDevice(chosen, &dci, nullptr, &ctx->device_); r != VK_SUCCESS)
@@ -167,6 +168,17 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::adopt(const AdoptedDevice&
   ctx->queue_family_ = handles.queue_family;
   vkGetDeviceQueue(ctx->device_, handles.queue_family, handles.queue_index, &ctx->queue_);
   if (!ctx->queue_) return fail("vulkan", "adopt: the device has no queue at the given family/index");
+  if (options.validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) return fail("vulkan", "adopt: validation requested but the instance lacks VK_EXT_debug_utils");
+    VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    info.messageSeverity = kSeverities;
+    info.messageType = kTypes;
+    info.pfnUserCallback = validation_callback;
+    info.pUserData = ctx.get();
+    VK_CHECK(create(ctx->instance_, &info, nullptr, &ctx->messenger_));
+  }
   ctx->init_common(options);
   return ctx;
 }
@@ -183,14 +195,13 @@ void VulkanContext::init_common(const ContextOptions&) {
 VulkanContext::~VulkanContext() {
   if (device_) vkDeviceWaitIdle(device_);
   if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
-  if (!owns_device_) return;
-  if (device_) vkDestroyDevice(device_, nullptr);
+  if (owns_device_ && device_) vkDestroyDevice(device_, nullptr);
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
     if (destroy) destroy(instance_, messenger_, nullptr);
   }
-  if (instance_) vkDestroyInstance(instance_, nullptr);
+  if (owns_device_ && instance_) vkDestroyInstance(instance_, nullptr);
 }
 
 std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {

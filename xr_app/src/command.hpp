@@ -22,8 +22,15 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
+/// The action when no subcommand is given (the walkthrough); its options sit on the top level.
+CommandSpec*& default_command();
+
 struct CommandRegistrar {
   explicit CommandRegistrar(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
+};
+
+struct DefaultCommandRegistrar {
+  explicit DefaultCommandRegistrar(CommandSpec& spec) { default_command() = &spec; }
 };
 
 /// Print "wifixr: <message>" to stderr and return kExitFailure.

@@ -13,6 +13,11 @@ std::vector<CommandSpec>& command_registry() {
   return registry;
 }
 
+CommandSpec*& default_command() {
+  static CommandSpec* spec = nullptr;
+  return spec;
+}
+
 int report_failure(const std::string& message) {
   std::cerr << "wifixr: " << message << "\n";
   return kExitFailure;
@@ -23,7 +28,9 @@ int report_failure(const std::string& message) {
 int main(int argc, char** argv) {
   using namespace wifixr::app;
   CLI::App app{"wifixr: see a campus's WiFi as PTF-shaded isosurfaces, in VR or on the desktop"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  std::function<int()> default_action;
+  if (default_command()) default_action = default_command()->add(app);
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(), [](auto& a, auto& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions) {
       if (sub->parsed()) return action();
     }
+    if (default_action) return default_action();
   } catch (const std::exception& e) {
     return report_failure(e.what());
   }

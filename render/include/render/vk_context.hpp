@@ -30,14 +30,31 @@ struct ValidationLog {
 };
 
 struct ContextOptions {
-  /// Enable VK_LAYER_KHRONOS_validation (standalone only) and count what it reports. Tests set
-  /// this; it is also on when the environment has WIFIXR_VALIDATION=1.
+  /// Standalone: enable VK_LAYER_KHRONOS_validation and count what it reports (also on when the
+  /// environment has WIFIXR_VALIDATION=1). Adopted: install a debug messenger that counts, which
+  /// needs the instance to have been created with the layer and VK_EXT_debug_utils.
   bool validation = false;
   /// Prefer a physical device whose name contains this (empty: first suitable).
   std::string device_name_hint;
   /// Print validation messages to stderr as they arrive.
   bool print_validation = true;
 };
+
+/// The device features every wifixr renderer relies on (Vulkan 1.3 dynamic rendering and
+/// synchronization2, 1.1 multiview), as a pNext chain for VkDeviceCreateInfo. Whoever creates
+/// the device (us standalone, or an OpenXR runtime through XR_KHR_vulkan_enable2) must enable
+/// them. Not copyable: the chain points into itself.
+struct RendererDeviceFeatures {
+  RendererDeviceFeatures();
+  RendererDeviceFeatures(const RendererDeviceFeatures&) = delete;
+  RendererDeviceFeatures& operator=(const RendererDeviceFeatures&) = delete;
+  VkPhysicalDeviceVulkan13Features vulkan13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan11Features vulkan11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+};
+
+/// Vulkan API version the renderer needs from instance and device.
+inline constexpr std::uint32_t kRendererApiVersion = VK_API_VERSION_1_3;
 
 /// Handles created elsewhere. None is destroyed by the context.
 struct AdoptedDevice {

@@ -1,0 +1,98 @@
+// @brief `wifixr [--simulator ...]`: the stereo walkthrough through OpenXR (the default action).
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "assets/scene/scene.hpp"
+#include "command.hpp"
+#include "headless_render.hpp"
+#include "xr/xr_program.hpp"
+
+namespace wifixr::app {
+namespace {
+
+struct WalkArgs {
+  std::string scene;
+  bool simulator = false;
+  bool headless = false;
+  bool window = false;
+  std::string path;
+  std::uint64_t frames = 0;
+  std::string capture;
+  bool validation = false;
+};
+
+// The simulator's manifest: $WIFIXR_SIMULATOR_MANIFEST, else next to this executable's build
+// folder (build/xr_app/wifixr → build/simulator/wifixr_simulator.json).
+std::filesystem::path simulator_manifest() {
+  if (const char* env = std::getenv("WIFIXR_SIMULATOR_MANIFEST"); env && *env) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return exe.parent_path().parent_path() / "simulator" / "wifixr_simulator.json";
+}
+
+int run_walkthrough(const WalkArgs& a) {
+  if (a.headless && a.window) {
+    std::cerr << "wifixr: --headless and --window exclude each other\n";
+    return kExitUsage;
+  }
+  if (!a.simulator && (a.headless || a.window || !a.path.empty() || !a.capture.empty())) {
+    std::cerr << "wifixr: --headless, --window, --path and --capture need --simulator\n";
+    return kExitUsage;
+  }
+  if (a.simulator) {
+    const auto manifest = simulator_manifest();
+    if (!std::filesystem::exists(manifest))
+      return report_failure(manifest.string() + ": simulator runtime manifest not found (build the simulator target)");
+    // The loader reads XR_RUNTIME_JSON when the instance is created; the simulator reads its
+    // WIFIXR_SIM_* settings then too. An explicit environment setting of the user's wins.
+    ::setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
+    const bool windowed = a.window || (!a.headless && std::getenv("DISPLAY") != nullptr);
+    ::setenv("WIFIXR_SIM_MODE", windowed ? "window" : "headless", 0);
+    if (!a.path.empty()) ::setenv("WIFIXR_SIM_PATH_FILE", std::filesystem::absolute(a.path).c_str(), 1);
+    if (a.frames) ::setenv("WIFIXR_SIM_EXIT_AFTER_FRAMES", std::to_string(a.frames).c_str(), 1);
+    if (!a.capture.empty()) {
+      ::setenv("WIFIXR_SIM_CAPTURE_DIR", std::filesystem::absolute(a.capture).c_str(), 1);
+      ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "1", 0);
+    }
+  }
+  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
+  if (!manifest.ok()) return report_failure(manifest.error().message());
+  auto scene = assets::load_scene(*manifest);
+  if (!scene.ok()) return report_failure(scene.error().message());
+
+  XrRunOptions options;
+  options.validation = a.validation;
+  options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
+  auto report = run_xr_walkthrough(*scene, options);
+  if (!report.ok()) return report_failure(report.error().message());
+  std::cout << "session ended after " << report->frames_rendered << " rendered frames (" << report->frames_total
+            << " in all) on " << report->runtime_name << "\n";
+  if (report->validation_errors > 0)
+    return report_failure(std::to_string(report->validation_errors) + " Vulkan validation errors (see above)");
+  return kExitOk;
+}
+
+CommandSpec kWalkthrough{
+    "", "",
+    [](CLI::App& app) -> std::function<int()> {
+      auto args = std::make_shared<WalkArgs>();
+      app.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
+      app.add_flag("--simulator", args->simulator,
+                   "Use the bundled OpenXR simulator instead of the system's active runtime");
+      app.add_flag("--headless", args->headless, "Simulator without a window (CI captures)");
+      app.add_flag("--window", args->window, "Simulator in a desktop window (keyboard and mouse)");
+      app.add_option("--path", args->path, "Simulator: scripted path file replayed frame by frame");
+      app.add_option("--frames", args->frames, "End the session after N frames");
+      app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
+      app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
+      app.footer(
+          "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
+          "with --simulator on the bundled simulator. Subcommands render images and prepare data.");
+      return [args] { return run_walkthrough(*args); };
+    }};
+const DefaultCommandRegistrar kDefault{kWalkthrough};
+
+}  // namespace
+}  // namespace wifixr::app

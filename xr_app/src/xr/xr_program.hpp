@@ -1,0 +1,41 @@
+// @brief The OpenXR side of wifixr: instance, Vulkan through the runtime, session, swapchains,
+// frame loop; renders the campus per eye with render::SceneRenderer.
+//
+// Works with any conformant runtime (nothing here knows which one): XR_KHR_vulkan_enable2 is
+// used when offered, else XR_KHR_vulkan_enable; XR_KHR_composition_layer_depth is submitted when
+// offered; STAGE space when offered, else LOCAL. Session states are handled as the spec says:
+// READY → begin, STOPPING → end, EXITING → clean exit, LOSS_PENDING → the session is recreated.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assets/scene/scene.hpp"
+#include "common/result.hpp"
+#include "xr_includes.hpp"
+
+namespace wifixr::app {
+
+struct XrRunOptions {
+  std::uint64_t max_frames = 0;  ///< stop (xrRequestExitSession) after this many frames; 0: never
+  bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
+  bool print_progress = true;
+};
+
+/// What a finished run did (for tests and the CLI's summary).
+struct XrRunReport {
+  std::uint64_t frames_rendered = 0;  ///< frames with shouldRender true
+  std::uint64_t frames_total = 0;     ///< xrWaitFrame calls
+  std::uint32_t validation_errors = 0;
+  std::string runtime_name;
+  std::vector<XrSessionState> states;  ///< every state change, in order
+};
+
+/// Runs the walkthrough until the runtime ends the session. Errors (no runtime, no Vulkan
+/// support, a runtime that goes away) come back as an Error with a clear message; never throws.
+Result<XrRunReport> run_xr_walkthrough(const assets::Scene& scene, const XrRunOptions& options);
+
+}  // namespace wifixr::app
