@@ -100,7 +100,7 @@ Mesh tree_model_mesh() {
     m.indices.insert(m.indices.end(), {a, b, b + 1, a, b + 1, a + 1});
   }
   // Crown: an ellipsoid, horizontal radius 0.5 (unit diameter), from z = 0.24 to z = 1.
-  constexpr int kSeg = 12, kRings = 7;
+  constexpr int kSeg = 12, kRings = 8;  // even, so a ring lies on the equator
   constexpr float kR = 0.5f, kCz = 0.62f, kRz = 0.38f;
   const auto first = std::uint32_t(m.vertices.size());
   for (int r = 0; r <= kRings; ++r) {
