@@ -3,12 +3,11 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <map>
 #include <numeric>
 #include <unordered_map>
-
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
@@ -29,7 +28,9 @@ struct Component {
   [[nodiscard]] bool covers(glm::vec2 p) const {
     if (p.x < bounds.min.x || p.x > bounds.max.x || p.y < bounds.min.y || p.y > bounds.max.y) return false;
     for (const auto& t : roof) {
-      auto side = [](glm::vec2 a, glm::vec2 b, glm::vec2 q) { return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x); };
+      auto side = [](glm::vec2 a, glm::vec2 b, glm::vec2 q) {
+        return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
+      };
       const float d0 = side(t[0], t[1], p), d1 = side(t[1], t[2], p), d2 = side(t[2], t[0], p);
       if (d0 >= 0 && d1 >= 0 && d2 >= 0) return true;
     }
@@ -63,7 +64,8 @@ std::vector<Component> components(const Mesh& mesh) {
     auto [it, fresh] = slot.emplace(root, out.size());
     if (fresh) out.emplace_back();
     Component& c = out[it->second];
-    const glm::vec3 a = mesh.vertices[mesh.indices[t]].position, b = mesh.vertices[mesh.indices[t + 1]].position,
+    const glm::vec3 a = mesh.vertices[mesh.indices[t]].position,
+                    b = mesh.vertices[mesh.indices[t + 1]].position,
                     d = mesh.vertices[mesh.indices[t + 2]].position;
     c.bounds.extend(a);
     c.bounds.extend(b);
@@ -112,7 +114,8 @@ TEST(CampusGenerator, DifferentSeedGivesDifferentCampus) {
   ASSERT_TRUE(s.ok()) << s.error().message();
   EXPECT_FALSE(test::read_file(dir / "buildings.glb") ==
                test::read_file(test::seed1_campus().parent_path() / "buildings.glb"));
-  EXPECT_FALSE(test::read_file(dir / "trees.csv") == test::read_file(test::seed1_campus().parent_path() / "trees.csv"));
+  EXPECT_FALSE(test::read_file(dir / "trees.csv") ==
+               test::read_file(test::seed1_campus().parent_path() / "trees.csv"));
   EXPECT_TRUE(load_scene(s->manifest).ok());
 }
 
@@ -144,7 +147,8 @@ TEST(CampusGenerator, BadOptionsAreRefused) {
   o.building_count = 900;  // cannot fit in 1 km²
   auto crowded = generate_campus(dir / "crowded", o);
   ASSERT_FALSE(crowded.ok());
-  EXPECT_NE(crowded.error().message().find("could place only"), std::string::npos) << crowded.error().message();
+  EXPECT_NE(crowded.error().message().find("could place only"), std::string::npos)
+      << crowded.error().message();
   EXPECT_FALSE(fs::exists(dir / "crowded" / "scene.json"));
 }
 
@@ -180,7 +184,8 @@ TEST_F(Campus, FootprintsAreVaried) {
           ++enclosed;
           break;
         }
-        if (p.x < b.bounds.min.x || p.x > b.bounds.max.x || p.y < b.bounds.min.y || p.y > b.bounds.max.y) break;
+        if (p.x < b.bounds.min.x || p.x > b.bounds.max.x || p.y < b.bounds.min.y || p.y > b.bounds.max.y)
+          break;
       }
     }
     if (enclosed == 4) ++courtyards;
@@ -204,7 +209,8 @@ TEST_F(Campus, MeshHasFlatOutwardNormalsAndRoofWallColours) {
   const Mesh& m = scene_->buildings;
   std::size_t roof_wall_differ = 0, roofs = 0;
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const auto &a = m.vertices[m.indices[t]], &b = m.vertices[m.indices[t + 1]], &c = m.vertices[m.indices[t + 2]];
+    const auto &a = m.vertices[m.indices[t]], &b = m.vertices[m.indices[t + 1]],
+               &c = m.vertices[m.indices[t + 2]];
     const glm::vec3 n = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
     ASSERT_GT(glm::dot(n, a.normal), 0.999f) << "triangle " << t / 3;
     ASSERT_EQ(a.normal, b.normal);
@@ -269,7 +275,8 @@ TEST_F(Campus, AboutTwoThousandTreesOnLawnNeverInsideBuildings) {
   std::size_t on_lawn = 0;
   for (const auto& t : trees) {
     const glm::vec2 p(t.base_enu_m);
-    for (const auto& b : buildings_) ASSERT_FALSE(b.covers(p)) << "tree at " << p.x << "," << p.y << " inside a building";
+    for (const auto& b : buildings_)
+      ASSERT_FALSE(b.covers(p)) << "tree at " << p.x << "," << p.y << " inside a building";
     EXPECT_GE(t.height_m, 3.0f);
     EXPECT_LE(t.height_m, 40.0f);
     EXPECT_GT(t.crown_m, 1.0f);
@@ -299,7 +306,8 @@ TEST_F(Campus, TreeModelIsUnitSizedTrunkAndCrown) {
     }
   }
   for (std::size_t k = 0; k < t.indices.size(); k += 3) {
-    const auto &a = t.vertices[t.indices[k]], &b = t.vertices[t.indices[k + 1]], &c = t.vertices[t.indices[k + 2]];
+    const auto &a = t.vertices[t.indices[k]], &b = t.vertices[t.indices[k + 1]],
+               &c = t.vertices[t.indices[k + 2]];
     const glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);
     EXPECT_GT(glm::dot(n, a.normal + b.normal + c.normal), 0.0f) << "triangle " << k / 3 << " faces inward";
   }

@@ -9,9 +9,9 @@
 namespace wifixr::assets {
 namespace {
 
-constexpr double kA = 6378137.0;                 // WGS84 semi-major axis, m
-constexpr double kF = 1.0 / 298.257223563;       // WGS84 flattening
-constexpr double kE2 = kF * (2.0 - kF);          // first eccentricity squared
+constexpr double kA = 6378137.0;            // WGS84 semi-major axis, m
+constexpr double kF = 1.0 / 298.257223563;  // WGS84 flattening
+constexpr double kE2 = kF * (2.0 - kF);     // first eccentricity squared
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 const GeoPoint kCollegePark{38.9869, -76.9426, 0.0};
@@ -63,7 +63,8 @@ TEST(Geodesy, MatchesHandWrittenEcefToEnuAtHalfAKilometre) {
   auto ecef = [](const GeoPoint& g) {
     const double lat = g.lat_deg * kDeg, lon = g.lon_deg * kDeg;
     const double N = kA / std::sqrt(1.0 - kE2 * std::sin(lat) * std::sin(lat));
-    return glm::dvec3((N + g.height_m) * std::cos(lat) * std::cos(lon), (N + g.height_m) * std::cos(lat) * std::sin(lon),
+    return glm::dvec3((N + g.height_m) * std::cos(lat) * std::cos(lon),
+                      (N + g.height_m) * std::cos(lat) * std::sin(lon),
                       (N * (1.0 - kE2) + g.height_m) * std::sin(lat));
   };
   const GeoPoint origin{38.9869, -76.9426, 12.0};
@@ -71,8 +72,10 @@ TEST(Geodesy, MatchesHandWrittenEcefToEnuAtHalfAKilometre) {
   const glm::dvec3 d = ecef(target) - ecef(origin);
   const double lat = origin.lat_deg * kDeg, lon = origin.lon_deg * kDeg;
   const double e = -std::sin(lon) * d.x + std::cos(lon) * d.y;
-  const double n = -std::sin(lat) * std::cos(lon) * d.x - std::sin(lat) * std::sin(lon) * d.y + std::cos(lat) * d.z;
-  const double u = std::cos(lat) * std::cos(lon) * d.x + std::cos(lat) * std::sin(lon) * d.y + std::sin(lat) * d.z;
+  const double n =
+      -std::sin(lat) * std::cos(lon) * d.x - std::sin(lat) * std::sin(lon) * d.y + std::cos(lat) * d.z;
+  const double u =
+      std::cos(lat) * std::cos(lon) * d.x + std::cos(lat) * std::sin(lon) * d.y + std::sin(lat) * d.z;
   const glm::dvec3 p = EnuFrame(origin).to_enu(target);
   EXPECT_NEAR(p.x, e, 0.01);
   EXPECT_NEAR(p.y, n, 0.01);
@@ -106,7 +109,8 @@ TEST(Geodesy, RoundTripGeoEnuGeo) {
 
 TEST(Geodesy, RoundTripEnuGeoEnu) {
   const EnuFrame frame(kCollegePark);
-  for (const glm::dvec3 p : {glm::dvec3(0, 0, 0), glm::dvec3(500, -500, 0), glm::dvec3(-320.5, 211.25, 37.5)}) {
+  for (const glm::dvec3 p :
+       {glm::dvec3(0, 0, 0), glm::dvec3(500, -500, 0), glm::dvec3(-320.5, 211.25, 37.5)}) {
     const glm::dvec3 back = frame.to_enu(frame.to_geo(p));
     EXPECT_NEAR(back.x, p.x, 1e-3);
     EXPECT_NEAR(back.y, p.y, 1e-3);

@@ -1,4 +1,5 @@
-// @brief glTF loading: the hand-made two-box .glb (counts, bounds, axes, winding, colours), bad files, write_glb.
+// @brief glTF loading: the hand-made two-box .glb (counts, bounds, axes, winding, colours), bad files,
+// write_glb.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -61,7 +62,8 @@ TEST(Gltf, NormalsAreUnitOutwardAndAgreeWithWinding) {
     const auto& b = mesh->vertices[mesh->indices[t + 1]];
     const auto& c = mesh->vertices[mesh->indices[t + 2]];
     const glm::vec3 geometric = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
-    EXPECT_GT(glm::dot(geometric, a.normal), 0.999f) << "triangle " << t / 3 << " is wound against its normal";
+    EXPECT_GT(glm::dot(geometric, a.normal), 0.999f)
+        << "triangle " << t / 3 << " is wound against its normal";
     // Outward: the normal points away from its box's centre.
     const glm::vec3 centre = a.color.x > 0.5f ? glm::vec3(10, 0, 1) : glm::vec3(0, 20, 2.5f);
     EXPECT_GT(glm::dot(a.normal, (a.position + b.position + c.position) / 3.0f - centre), 0.0f);
@@ -99,7 +101,8 @@ TEST(Gltf, TruncatedGlbIsAnErrorAtEveryLength) {
   const fs::path dir = test::scratch_dir();
   const std::string full = test::read_file(kTwoBoxes);
   ASSERT_GT(full.size(), 100u);
-  for (std::size_t len : {std::size_t(4), std::size_t(12), std::size_t(30), full.size() / 2, full.size() - 4}) {
+  for (std::size_t len :
+       {std::size_t(4), std::size_t(12), std::size_t(30), full.size() / 2, full.size() - 4}) {
     const fs::path p = dir / ("cut_" + std::to_string(len) + ".glb");
     test::write_file(p, full.substr(0, len));
     auto mesh = load_gltf_mesh(p);
@@ -116,6 +119,30 @@ TEST(Gltf, CorruptJsonChunkIsAnError) {
   auto mesh = load_gltf_mesh(p);
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message().find(p.string()), std::string::npos);
+}
+
+TEST(Gltf, FlippedBytesNeverCrash) {
+  // Every outcome is fine except a crash (or, under the sanitizers, a bad read).
+  const fs::path dir = test::scratch_dir();
+  const std::string full = test::read_file(kTwoBoxes);
+  std::uint64_t state = 12345;
+  int rejected = 0;
+  for (int k = 0; k < 300; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    std::string bytes = full;
+    const std::size_t at = std::size_t(state >> 33) % bytes.size();
+    bytes[at] = char(bytes[at] ^ char(1 + (state >> 20) % 255));
+    const fs::path p = dir / "flipped.glb";
+    test::write_file(p, bytes);
+    auto mesh = load_gltf_mesh(p);
+    if (!mesh.ok()) {
+      ++rejected;
+      EXPECT_NE(mesh.error().message().find(p.string()), std::string::npos);
+    } else {
+      for (std::uint32_t i : mesh->indices) ASSERT_LT(i, mesh->vertices.size());
+    }
+  }
+  EXPECT_GT(rejected, 0);
 }
 
 TEST(Gltf, OutOfRangeIndexIsNamed) {

@@ -1,9 +1,10 @@
 // @brief Scene manifest: every required field missing in turn, wrong types, ranges, paths, round trip.
+#include "assets/scene/manifest.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "assets/scene/manifest.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {
@@ -36,10 +37,24 @@ fs::path write_manifest_json(const fs::path& dir, const json& j, const std::stri
 }
 
 const char* kRequired[] = {
-    "/format",           "/version",           "/origin",         "/origin/lat_deg",  "/origin/lon_deg",
-    "/origin/height_m",  "/buildings",         "/buildings/gltf", "/map",             "/map/image",
-    "/map/bounds",       "/map/bounds/south_deg", "/map/bounds/west_deg", "/map/bounds/north_deg",
-    "/map/bounds/east_deg", "/trees",          "/trees/csv",      "/trees/model",
+    "/format",
+    "/version",
+    "/origin",
+    "/origin/lat_deg",
+    "/origin/lon_deg",
+    "/origin/height_m",
+    "/buildings",
+    "/buildings/gltf",
+    "/map",
+    "/map/image",
+    "/map/bounds",
+    "/map/bounds/south_deg",
+    "/map/bounds/west_deg",
+    "/map/bounds/north_deg",
+    "/map/bounds/east_deg",
+    "/trees",
+    "/trees/csv",
+    "/trees/model",
 };
 
 std::string dotted(std::string pointer) {
@@ -114,7 +129,8 @@ TEST(Manifest, NullRequiredFieldCountsAsMissing) {
   j["map"]["image"] = nullptr;
   auto m = load_manifest(write_manifest_json(dir, j));
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message().find("map.image: required field missing"), std::string::npos) << m.error().message();
+  EXPECT_NE(m.error().message().find("map.image: required field missing"), std::string::npos)
+      << m.error().message();
 }
 
 struct WrongType {
@@ -184,7 +200,8 @@ TEST(Manifest, InvalidJsonGivesLineAndColumn) {
   test::write_file(p, "{\n  \"format\": \"wifixr-scene\",\n  \"version\": 1,,\n}\n");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos) << m.error().message();
+  EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos)
+      << m.error().message();
   EXPECT_NE(m.error().message().find("line 3"), std::string::npos) << m.error().message();
 }
 
@@ -194,7 +211,8 @@ TEST(Manifest, TopLevelNotAnObject) {
   test::write_file(p, "[1, 2, 3]");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message().find("expected a JSON object at the top level, got array"), std::string::npos);
+  EXPECT_NE(m.error().message().find("expected a JSON object at the top level, got array"),
+            std::string::npos);
 }
 
 TEST(Manifest, MissingFileIsNamed) {

@@ -1,10 +1,11 @@
 // @brief Trees CSV: good rows kept with the right ENU placement, bad rows rejected with their line numbers.
+#include "assets/scene/trees.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "assets/scene/trees.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {
@@ -17,27 +18,27 @@ TEST(Trees, GoodRowsKeptBadRowsRejectedWithLineNumbers) {
   const fs::path p = test::scratch_dir() / "trees.csv";
   test::write_file(p,
                    "id,species,lat,lon,height_m,crown_m,rotation_deg\r\n"  // 1
-                   "1,red maple,38.9869,-76.9426,12.5,8,90\r\n"             // 2 good, at the origin
-                   "2,oak,abc,-76.9426,10,6,0\r\n"                          // 3 lat not a number
-                   "\r\n"                                                   // 4 blank, skipped
-                   "3,\"elm, american\",38.9879,-76.9426,+14,7.5,0\r\n"     // 5 good, quoted comma, '+'
-                   "4,oak,38.9869,-76.9426,,6,0\r\n"                        // 6 height empty
-                   "5,oak,95.0,-76.9426,10,6,0\r\n"                         // 7 lat out of range
-                   "6,\"ginkgo\nbiloba\",38.9869,-76.9416,9,5,45\r\n"       // 8–9 good, newline in quotes
-                   "7,oak,38.9869,-76.9426,-3,6,0\r\n"                      // 10 negative height
-                   "8,oak,38.9869,-76.9426,10,6\r\n"                        // 11 too few fields
-                   "9,oak,38.9869,-76.9426,10m,6,0\r\n"                     // 12 trailing garbage
-                   "10,oak,38.9869,-76.9426,10,0,0\r\n"                     // 13 zero crown
-                   "11,oak,38.9869,-76.9426,10,6,north\r\n");               // 14 rotation not a number
+                   "1,red maple,38.9869,-76.9426,12.5,8,90\r\n"            // 2 good, at the origin
+                   "2,oak,abc,-76.9426,10,6,0\r\n"                         // 3 lat not a number
+                   "\r\n"                                                  // 4 blank, skipped
+                   "3,\"elm, american\",38.9879,-76.9426,+14,7.5,0\r\n"    // 5 good, quoted comma, '+'
+                   "4,oak,38.9869,-76.9426,,6,0\r\n"                       // 6 height empty
+                   "5,oak,95.0,-76.9426,10,6,0\r\n"                        // 7 lat out of range
+                   "6,\"ginkgo\nbiloba\",38.9869,-76.9416,9,5,45\r\n"      // 8–9 good, newline in quotes
+                   "7,oak,38.9869,-76.9426,-3,6,0\r\n"                     // 10 negative height
+                   "8,oak,38.9869,-76.9426,10,6\r\n"                       // 11 too few fields
+                   "9,oak,38.9869,-76.9426,10m,6,0\r\n"                    // 12 trailing garbage
+                   "10,oak,38.9869,-76.9426,10,0,0\r\n"                    // 13 zero crown
+                   "11,oak,38.9869,-76.9426,10,6,north\r\n");              // 14 rotation not a number
   auto inv = load_trees_csv(p, TreeColumns{}, EnuFrame(kOrigin));
   ASSERT_TRUE(inv.ok()) << inv.error().message();
   EXPECT_EQ(inv->rows_read, 11u);  // the header and the blank line are not rows
   ASSERT_EQ(inv->trees.size(), 3u);
   const std::vector<std::size_t> lines = {3, 6, 7, 10, 11, 12, 13, 14};
-  const char* reasons[] = {"lat: not a number: 'abc'",  "height_m: empty",
-                           "lat: 95.0 out of range",    "height_m: -3 out of range",
+  const char* reasons[] = {"lat: not a number: 'abc'",       "height_m: empty",
+                           "lat: 95.0 out of range",         "height_m: -3 out of range",
                            "has 6 fields, the header has 7", "height_m: not a number: '10m'",
-                           "crown_m: 0 out of range",   "rotation_deg: not a number: 'north'"};
+                           "crown_m: 0 out of range",        "rotation_deg: not a number: 'north'"};
   std::vector<std::size_t> got_lines;
   for (const auto& r : inv->rejected) got_lines.push_back(r.line);
   ASSERT_EQ(got_lines, lines);

@@ -16,13 +16,16 @@ namespace wifixr::assets {
 namespace {
 
 Status check_options(const CampusOptions& o) {
-  auto bad = [](const std::string& field, const std::string& why) { return fail("generate-campus: " + field, why); };
+  auto bad = [](const std::string& field, const std::string& why) {
+    return fail("generate-campus: " + field, why);
+  };
   if (!(std::abs(o.origin.lat_deg) <= 80.0)) return bad("origin latitude", "must lie within ±80°");
   if (!(std::abs(o.origin.lon_deg) <= 180.0)) return bad("origin longitude", "must lie within ±180°");
   if (!std::isfinite(o.origin.height_m)) return bad("origin height", "must be finite");
   if (!(o.size_m >= 300.0 && o.size_m <= 4000.0)) return bad("size", "must lie within [300, 4000] m");
   if (o.map_pixels < 256 || o.map_pixels > 8192) return bad("map size", "must lie within [256, 8192] pixels");
-  if (o.building_count < 1 || o.building_count > 1000) return bad("building count", "must lie within [1, 1000]");
+  if (o.building_count < 1 || o.building_count > 1000)
+    return bad("building count", "must lie within [1, 1000]");
   if (o.tree_count < 0 || o.tree_count > 100000) return bad("tree count", "must lie within [0, 100000]");
   return Ok{};
 }
@@ -33,8 +36,8 @@ std::string trees_csv(const campus::Layout& layout, const EnuFrame& frame) {
   int id = 1;
   for (const auto& t : layout.trees) {
     const GeoPoint g = frame.to_geo({t.pos.x, t.pos.y, 0.0});
-    std::snprintf(line, sizeof line, "%d,%s,%.8f,%.8f,%.1f,%.1f,%.0f\n", id++, t.species.c_str(), g.lat_deg, g.lon_deg,
-                  t.height_m, t.crown_m, t.rotation_deg);
+    std::snprintf(line, sizeof line, "%d,%s,%.8f,%.8f,%.1f,%.1f,%.0f\n", id++, t.species.c_str(), g.lat_deg,
+                  g.lon_deg, t.height_m, t.crown_m, t.rotation_deg);
     out += line;
   }
   return out;

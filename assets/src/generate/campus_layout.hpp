@@ -2,11 +2,10 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 #include "assets/scene/map_image.hpp"
 #include "assets/scene/mesh.hpp"
@@ -41,8 +40,12 @@ struct Rect {
   [[nodiscard]] double width() const { return x1 - x0; }
   [[nodiscard]] double depth() const { return y1 - y0; }
   [[nodiscard]] Rect grown(double m) const { return {x0 - m, y0 - m, x1 + m, y1 + m}; }
-  [[nodiscard]] bool overlaps(const Rect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  [[nodiscard]] bool contains(const Rect& o) const { return o.x0 >= x0 && o.x1 <= x1 && o.y0 >= y0 && o.y1 <= y1; }
+  [[nodiscard]] bool overlaps(const Rect& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  [[nodiscard]] bool contains(const Rect& o) const {
+    return o.x0 >= x0 && o.x1 <= x1 && o.y0 >= y0 && o.y1 <= y1;
+  }
   [[nodiscard]] bool contains(glm::dvec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
   /// Distance from p to the rectangle (0 inside).
   [[nodiscard]] double distance(glm::dvec2 p) const;

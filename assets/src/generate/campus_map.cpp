@@ -1,7 +1,6 @@
 // @brief Campus plan → ground-class raster → coloured map image (row 0 = north).
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "generate/campus_layout.hpp"
@@ -39,8 +38,8 @@ double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
 }
 
 Rect strip_bounds(const Strip& s, double width) {
-  return {std::min(s.a.x, s.b.x) - width / 2, std::min(s.a.y, s.b.y) - width / 2, std::max(s.a.x, s.b.x) + width / 2,
-          std::max(s.a.y, s.b.y) + width / 2};
+  return {std::min(s.a.x, s.b.x) - width / 2, std::min(s.a.y, s.b.y) - width / 2,
+          std::max(s.a.x, s.b.x) + width / 2, std::max(s.a.y, s.b.y) + width / 2};
 }
 
 /// Calls f(i, j) for every pixel whose centre is in the rectangle / within the strip / disc.
@@ -61,7 +60,8 @@ void for_strip(const Strip& st, double width, int n, double half, double mpp, F&
 
 template <typename F>
 void for_disc(const Plaza& p, int n, double half, double mpp, F&& f) {
-  const Rect r{p.centre.x - p.radius_m, p.centre.y - p.radius_m, p.centre.x + p.radius_m, p.centre.y + p.radius_m};
+  const Rect r{p.centre.x - p.radius_m, p.centre.y - p.radius_m, p.centre.x + p.radius_m,
+               p.centre.y + p.radius_m};
   for_rect(r, n, half, mpp, [&](int i, int j) {
     if (glm::length(centre_of(i, j, half, mpp) - p.centre) <= p.radius_m) f(i, j);
   });
@@ -116,18 +116,32 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
   };
   auto paint = [&](Rgb c) { return [&put, c](int i, int j) { put(i, j, c); }; };
 
-  const Rgb lawn{106, 148, 76}, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102}, pitch{88, 156, 72},
-      track{168, 84, 62}, building{120, 120, 120};
+  const Rgb lawn{106, 148, 76}, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102},
+      pitch{88, 156, 72}, track{168, 84, 62}, building{120, 120, 120};
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       switch (g.cells[std::size_t(j) * std::size_t(n) + std::size_t(i)]) {
-        case Ground::kLawn: put(i, j, lawn); break;
-        case Ground::kRoad: put(i, j, road); break;
-        case Ground::kPath: put(i, j, path); break;
-        case Ground::kParking: put(i, j, parking); break;
-        case Ground::kField: put(i, j, pitch); break;
-        case Ground::kTrack: put(i, j, track); break;
-        case Ground::kBuilding: put(i, j, building); break;
+        case Ground::kLawn:
+          put(i, j, lawn);
+          break;
+        case Ground::kRoad:
+          put(i, j, road);
+          break;
+        case Ground::kPath:
+          put(i, j, path);
+          break;
+        case Ground::kParking:
+          put(i, j, parking);
+          break;
+        case Ground::kField:
+          put(i, j, pitch);
+          break;
+        case Ground::kTrack:
+          put(i, j, track);
+          break;
+        case Ground::kBuilding:
+          put(i, j, building);
+          break;
       }
     }
   }
@@ -139,7 +153,8 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
     for_rect(pr, n, half, mpp, [&](int i, int j) {
       const glm::dvec2 c = centre_of(i, j, half, mpp);
       if (int(std::floor((c.x - pr.x0) / 10.0)) % 2 == 1) put(i, j, pitch_dark);
-      const double edge = std::min({c.x - pr.x0 - 3.0, pr.x1 - 3.0 - c.x, c.y - pr.y0 - 3.0, pr.y1 - 3.0 - c.y});
+      const double edge =
+          std::min({c.x - pr.x0 - 3.0, pr.x1 - 3.0 - c.x, c.y - pr.y0 - 3.0, pr.y1 - 3.0 - c.y});
       const bool halfway = std::abs(c.x - (pr.x0 + pr.x1) / 2) < 0.3;
       if ((edge >= -0.3 && edge < 0.3) || (halfway && edge > 0)) put(i, j, white);
     });
@@ -188,7 +203,8 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
       bool crossing = false;
       for (const auto& other : L.roads) {
         if (&other == &rd) continue;
-        crossing = crossing || segment_distance((a + b) * 0.5, other.a, other.b) < other.width_m / 2 + L.sidewalk_m + 3.0;
+        crossing = crossing ||
+                   segment_distance((a + b) * 0.5, other.a, other.b) < other.width_m / 2 + L.sidewalk_m + 3.0;
       }
       if (!crossing) for_strip(Strip{a, b, 0.3}, std::max(0.3, mpp * 1.01), n, half, mpp, paint(dash));
     }

@@ -1,9 +1,8 @@
 // @brief Building and tree meshes for the synthetic campus.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "generate/campus_layout.hpp"
 
@@ -12,7 +11,8 @@ namespace {
 
 /// Appends a planar quad with its own four vertices (flat normal), wound so that its front face
 /// (counter-clockwise) looks along `outward`.
-void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, glm::vec3 outward, glm::vec3 color) {
+void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, glm::vec3 outward,
+              glm::vec3 color) {
   if (glm::dot(glm::cross(p1 - p0, p2 - p0), outward) < 0.0f) std::swap(p1, p3);
   const auto base = std::uint32_t(mesh.vertices.size());
   for (const glm::vec3& p : {p0, p1, p2, p3}) {
@@ -39,13 +39,16 @@ void add_building(Mesh& mesh, const Building& b) {
   std::vector<double> h(std::size_t(nx * ny), 0.0);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      const glm::dvec2 c{(xs[std::size_t(i)] + xs[std::size_t(i + 1)]) / 2, (ys[std::size_t(j)] + ys[std::size_t(j + 1)]) / 2};
+      const glm::dvec2 c{(xs[std::size_t(i)] + xs[std::size_t(i + 1)]) / 2,
+                         (ys[std::size_t(j)] + ys[std::size_t(j + 1)]) / 2};
       for (const auto& p : b.parts) {
         if (p.rect.contains(c)) h[std::size_t(j * nx + i)] = std::max(h[std::size_t(j * nx + i)], p.height_m);
       }
     }
   }
-  auto height = [&](int i, int j) { return (i < 0 || j < 0 || i >= nx || j >= ny) ? 0.0 : h[std::size_t(j * nx + i)]; };
+  auto height = [&](int i, int j) {
+    return (i < 0 || j < 0 || i >= nx || j >= ny) ? 0.0 : h[std::size_t(j * nx + i)];
+  };
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const float z = float(height(i, j));

@@ -35,8 +35,8 @@ double Building::distance(glm::dvec2 p) const {
 namespace {
 
 constexpr double kRoadWidth = 14.0;
-constexpr double kBuildingGap = 14.0;   // clear ground between two buildings
-constexpr double kSetback = 9.0;        // from the sidewalk
+constexpr double kBuildingGap = 14.0;  // clear ground between two buildings
+constexpr double kSetback = 9.0;       // from the sidewalk
 constexpr double kPathWidth = 4.0;
 
 double storey_height(Rng& rng, int lo_floors, int hi_floors) {
@@ -107,8 +107,8 @@ glm::vec3 pick_wall(Rng& rng) {
 }
 
 glm::vec3 pick_roof(Rng& rng) {
-  static const glm::vec3 palette[] = {{0.18f, 0.18f, 0.19f}, {0.30f, 0.30f, 0.31f}, {0.48f, 0.48f, 0.47f},
-                                      {0.22f, 0.26f, 0.24f}};
+  static const glm::vec3 palette[] = {
+      {0.18f, 0.18f, 0.19f}, {0.30f, 0.30f, 0.31f}, {0.48f, 0.48f, 0.47f}, {0.22f, 0.26f, 0.24f}};
   return palette[rng.range(0, 3)] * float(rng.uniform(0.92, 1.08));
 }
 
@@ -297,7 +297,8 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
   }
   if (int(L.buildings.size()) < building_count) {
     return fail("generate-campus", "could place only " + std::to_string(L.buildings.size()) + " of " +
-                                       std::to_string(building_count) + " buildings; use a larger --size-m or fewer buildings");
+                                       std::to_string(building_count) +
+                                       " buildings; use a larger --size-m or fewer buildings");
   }
 
   // A short walk from each building's longest side to the nearest sidewalk, where it is clear.

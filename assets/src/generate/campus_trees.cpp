@@ -1,9 +1,8 @@
 // @brief Tree planting: rows along roads and paths, then clusters on open lawn; never on hard ground.
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
-
 #include <glm/geometric.hpp>
+#include <unordered_map>
 
 #include "generate/campus_layout.hpp"
 
@@ -18,8 +17,9 @@ struct Species {
 
 // Common street and campus trees of the Maryland Piedmont.
 constexpr Species kSpecies[] = {
-    {"red maple", 9, 18, 0.55, 0.8},     {"willow oak", 12, 22, 0.6, 0.85}, {"tulip poplar", 15, 26, 0.4, 0.55},
-    {"white oak", 12, 22, 0.7, 0.95},    {"american elm", 12, 22, 0.6, 0.85}, {"eastern redbud", 5, 9, 0.8, 1.1},
+    {"red maple", 9, 18, 0.55, 0.8},      {"willow oak", 12, 22, 0.6, 0.85},
+    {"tulip poplar", 15, 26, 0.4, 0.55},  {"white oak", 12, 22, 0.7, 0.95},
+    {"american elm", 12, 22, 0.6, 0.85},  {"eastern redbud", 5, 9, 0.8, 1.1},
     {"loblolly pine", 12, 24, 0.3, 0.45}, {"ginkgo", 9, 16, 0.45, 0.65},
 };
 
@@ -96,7 +96,8 @@ Status plant_trees(std::uint64_t seed, Layout& L, const GroundRaster& ground, in
     const glm::dvec2 u = (s.b - s.a) / len, nrm{-u.y, u.x};
     for (int side = -1; side <= 1; side += 2) {
       for (double t = rng.uniform(2.0, 8.0); t < len; t += rng.uniform(10.0, 16.0)) {
-        candidates.push_back(s.a + u * t + nrm * (side * offset) + glm::dvec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)));
+        candidates.push_back(s.a + u * t + nrm * (side * offset) +
+                             glm::dvec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)));
       }
     }
   };
@@ -127,7 +128,8 @@ Status plant_trees(std::uint64_t seed, Layout& L, const GroundRaster& ground, in
   }
   if (int(L.trees.size()) < count) {
     return fail("generate-campus", "could plant only " + std::to_string(L.trees.size()) + " of " +
-                                       std::to_string(count) + " trees on the open lawn; ask for fewer trees");
+                                       std::to_string(count) +
+                                       " trees on the open lawn; ask for fewer trees");
   }
   return Ok{};
 }

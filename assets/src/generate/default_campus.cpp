@@ -34,7 +34,8 @@ Result<fs::path> ensure_default_campus() {
   std::error_code ec;
   if (fs::is_regular_file(manifest, ec)) return manifest;
   if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
-    return fail(dir.string(), "exists but holds no scene.json; remove it so the default campus can be generated");
+    return fail(dir.string(),
+                "exists but holds no scene.json; remove it so the default campus can be generated");
   }
   if (dir.has_parent_path()) {
     fs::create_directories(dir.parent_path(), ec);

@@ -6,20 +6,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
-#include <iterator>
-#include <limits>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
+#include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "common/atomic_file.hpp"
 
@@ -162,15 +162,16 @@ class Flattener {
   }
   Result<AccessorView> view(int accessor_index, const std::string& where, std::vector<int> allowed_types,
                             std::vector<int> allowed_counts) const;
-  Status add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& T_gltf_node, const std::string& where);
+  Status add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& T_gltf_node,
+                       const std::string& where);
 
   fs::path path_;
   const tinygltf::Model& model_;
   Mesh mesh_;
 };
 
-Result<AccessorView> Flattener::view(int accessor_index, const std::string& where, std::vector<int> allowed_types,
-                                     std::vector<int> allowed_counts) const {
+Result<AccessorView> Flattener::view(int accessor_index, const std::string& where,
+                                     std::vector<int> allowed_types, std::vector<int> allowed_counts) const {
   if (accessor_index < 0 || std::size_t(accessor_index) >= model_.accessors.size()) {
     return err(where, "accessor index " + std::to_string(accessor_index) + " out of range");
   }
@@ -188,7 +189,8 @@ Result<AccessorView> Flattener::view(int accessor_index, const std::string& wher
     return err(aw, "has no valid bufferView");
   }
   const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(acc.bufferView)];
-  if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size()) return err(aw, "bufferView names no buffer");
+  if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size())
+    return err(aw, "bufferView names no buffer");
   const tinygltf::Buffer& buf = model_.buffers[std::size_t(bv.buffer)];
   const std::size_t elem = std::size_t(component_size(acc.componentType)) * std::size_t(comps);
   const std::size_t stride = bv.byteStride ? bv.byteStride : elem;
@@ -239,7 +241,8 @@ constexpr int kMaxDepth = 64;
 
 Status Flattener::visit(int node_index, const glm::dmat4& parent, int depth) {
   const std::string where = "nodes[" + std::to_string(node_index) + "]";
-  if (node_index < 0 || std::size_t(node_index) >= model_.nodes.size()) return err(where, "node index out of range");
+  if (node_index < 0 || std::size_t(node_index) >= model_.nodes.size())
+    return err(where, "node index out of range");
   if (depth > kMaxDepth) return err(where, "node hierarchy deeper than 64 levels (a cycle?)");
   const tinygltf::Node& node = model_.nodes[std::size_t(node_index)];
   const glm::dmat4 T = parent * local_transform(node);
@@ -252,7 +255,8 @@ Status Flattener::visit(int node_index, const glm::dmat4& parent, int depth) {
     if (std::size_t(node.mesh) >= model_.meshes.size()) return err(where, "mesh index out of range");
     const tinygltf::Mesh& m = model_.meshes[std::size_t(node.mesh)];
     for (std::size_t p = 0; p < m.primitives.size(); ++p) {
-      const std::string pw = "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
+      const std::string pw =
+          "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
       if (Status s = add_primitive(m.primitives[p], T, pw); !s) return s;
     }
   }
@@ -265,7 +269,8 @@ Status Flattener::visit(int node_index, const glm::dmat4& parent, int depth) {
 Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& T_gltf_node,
                                 const std::string& where) {
   const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-  if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+  if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+      mode != TINYGLTF_MODE_TRIANGLE_FAN) {
     return Ok{};  // points and lines carry no surface
   }
   const auto pos_it = prim.attributes.find("POSITION");
@@ -294,7 +299,8 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   }
   glm::vec3 base_color(0.8f);
   if (prim.material >= 0) {
-    if (std::size_t(prim.material) >= model_.materials.size()) return err(where, "material index out of range");
+    if (std::size_t(prim.material) >= model_.materials.size())
+      return err(where, "material index out of range");
     const auto& f = model_.materials[std::size_t(prim.material)].pbrMetallicRoughness.baseColorFactor;
     if (f.size() >= 3) base_color = glm::vec3(float(f[0]), float(f[1]), float(f[2]));
   }
@@ -311,8 +317,8 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
     for (std::size_t i = 0; i < iv->count; ++i) {
       seq[i] = iv->index(i);
       if (seq[i] >= n) {
-        return err(where + ".indices", "index " + std::to_string(seq[i]) + " at position " + std::to_string(i) +
-                                           " exceeds vertex count " + std::to_string(n));
+        return err(where + ".indices", "index " + std::to_string(seq[i]) + " at position " +
+                                           std::to_string(i) + " exceeds vertex count " + std::to_string(n));
       }
     }
   } else {
@@ -415,7 +421,8 @@ Result<Mesh> load_gltf_mesh(const std::filesystem::path& path) {
   if (!bytes) return bytes.error();
   const std::string& data = bytes.value();
   if (data.empty()) return fail(path.string(), "file is empty");
-  if (data.size() > std::numeric_limits<unsigned int>::max()) return fail(path.string(), "file larger than 4 GiB");
+  if (data.size() > std::numeric_limits<unsigned int>::max())
+    return fail(path.string(), "file larger than 4 GiB");
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image, nullptr);
@@ -423,19 +430,26 @@ Result<Mesh> load_gltf_mesh(const std::filesystem::path& path) {
   std::string error, warning;
   const std::string base_dir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
   bool ok = false;
-  if (data.size() >= 4 && data.compare(0, 4, "glTF") == 0) {
-    ok = loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(data.data()),
-                                     static_cast<unsigned int>(data.size()), base_dir);
-  } else {
-    const auto first = data.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-    if (first == std::string::npos || data[first] != '{') {
-      return fail(path.string(), "not a glTF file (neither the binary 'glTF' header nor a JSON object)");
+  try {
+    if (data.size() >= 4 && data.compare(0, 4, "glTF") == 0) {
+      ok = loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                       reinterpret_cast<const unsigned char*>(data.data()),
+                                       static_cast<unsigned int>(data.size()), base_dir);
+    } else {
+      const auto first = data.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+      if (first == std::string::npos || data[first] != '{') {
+        return fail(path.string(), "not a glTF file (neither the binary 'glTF' header nor a JSON object)");
+      }
+      ok = loader.LoadASCIIFromString(&model, &error, &warning, data.data(),
+                                      static_cast<unsigned int>(data.size()), base_dir);
     }
-    ok = loader.LoadASCIIFromString(&model, &error, &warning, data.data(), static_cast<unsigned int>(data.size()),
-                                    base_dir);
+  } catch (const std::exception& e) {
+    // tinygltf's JSON layer may throw on malformed input; that is a bad file, not a crash.
+    return fail(path.string(), std::string("not a valid glTF file: ") + e.what());
   }
   if (!ok) {
-    return fail(path.string(), "not a valid glTF file: " + (error.empty() ? std::string("parse failed") : trim_message(error)));
+    return fail(path.string(), "not a valid glTF file: " +
+                                   (error.empty() ? std::string("parse failed") : trim_message(error)));
   }
 
   Flattener flat(path, model);
@@ -443,7 +457,8 @@ Result<Mesh> load_gltf_mesh(const std::filesystem::path& path) {
   int scene = model.defaultScene;
   if (scene < 0 && !model.scenes.empty()) scene = 0;
   if (scene >= 0) {
-    if (std::size_t(scene) >= model.scenes.size()) return fail(path.string(), "default scene index out of range");
+    if (std::size_t(scene) >= model.scenes.size())
+      return fail(path.string(), "default scene index out of range");
     roots = model.scenes[std::size_t(scene)].nodes;
   } else {
     std::vector<bool> is_child(model.nodes.size(), false);
@@ -479,7 +494,8 @@ void append_u32(std::string& s, std::uint32_t v) {
 }  // namespace
 
 Status write_glb(const std::filesystem::path& path, const Mesh& mesh) {
-  if (mesh.vertices.empty() || mesh.indices.empty()) return fail(path.string(), "refusing to write an empty mesh");
+  if (mesh.vertices.empty() || mesh.indices.empty())
+    return fail(path.string(), "refusing to write an empty mesh");
   if (mesh.indices.size() % 3 != 0) return fail(path.string(), "index count is not a multiple of 3");
   for (std::uint32_t i : mesh.indices) {
     if (i >= mesh.vertices.size()) return fail(path.string(), "mesh index out of range (bug in the caller)");
@@ -517,14 +533,18 @@ Status write_glb(const std::filesystem::path& path, const Mesh& mesh) {
   j["nodes"] = json::array({{{"mesh", 0}}});
   j["meshes"] = json::array(
       {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"COLOR_0", 2}}},
-                                      {"indices", 3},
-                                      {"mode", 4}}})}}});
+                                     {"indices", 3},
+                                     {"mode", 4}}})}}});
   j["buffers"] = json::array({{{"byteLength", bin.size()}}});
   json views = json::array();
   for (int k = 0; k < 3; ++k) {
-    views.push_back({{"buffer", 0}, {"byteOffset", std::size_t(k) * vec_bytes}, {"byteLength", vec_bytes}, {"target", 34962}});
+    views.push_back({{"buffer", 0},
+                     {"byteOffset", std::size_t(k) * vec_bytes},
+                     {"byteLength", vec_bytes},
+                     {"target", 34962}});
   }
-  views.push_back({{"buffer", 0}, {"byteOffset", idx_at}, {"byteLength", mesh.indices.size() * 4}, {"target", 34963}});
+  views.push_back(
+      {{"buffer", 0}, {"byteOffset", idx_at}, {"byteLength", mesh.indices.size() * 4}, {"target", 34963}});
   j["bufferViews"] = views;
   json accessors = json::array();
   accessors.push_back({{"bufferView", 0},
@@ -535,14 +555,16 @@ Status write_glb(const std::filesystem::path& path, const Mesh& mesh) {
                        {"max", {hi.x, hi.y, hi.z}}});
   accessors.push_back({{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}});
   accessors.push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}});
-  accessors.push_back({{"bufferView", 3}, {"componentType", 5125}, {"count", mesh.indices.size()}, {"type", "SCALAR"}});
+  accessors.push_back(
+      {{"bufferView", 3}, {"componentType", 5125}, {"count", mesh.indices.size()}, {"type", "SCALAR"}});
   j["accessors"] = accessors;
 
   std::string json_chunk = j.dump();
   while (json_chunk.size() % 4 != 0) json_chunk.push_back(' ');
   while (bin.size() % 4 != 0) bin.push_back(0);
   const std::size_t total = 12 + 8 + json_chunk.size() + 8 + bin.size();
-  if (total > std::numeric_limits<std::uint32_t>::max()) return fail(path.string(), "mesh too large for one .glb");
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    return fail(path.string(), "mesh too large for one .glb");
 
   std::string out;
   out.reserve(total);

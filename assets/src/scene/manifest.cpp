@@ -5,11 +5,10 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
-
-#include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
 
@@ -80,8 +79,8 @@ class FieldReader {
     }
   }
 
-  std::optional<double> number(const json& obj, const std::string& parent, const std::string& key, bool required,
-                               double lo, double hi) {
+  std::optional<double> number(const json& obj, const std::string& parent, const std::string& key,
+                               bool required, double lo, double hi) {
     const json* j = member(obj, parent, key, required);
     if (!j) return std::nullopt;
     const std::string path = join(parent, key);
@@ -91,14 +90,15 @@ class FieldReader {
     }
     const double v = j->get<double>();
     if (!std::isfinite(v) || v < lo || v > hi) {
-      fail_at(path, "value " + j->dump() + " out of range [" + short_number(lo) + ", " + short_number(hi) + "]");
+      fail_at(path,
+              "value " + j->dump() + " out of range [" + short_number(lo) + ", " + short_number(hi) + "]");
       return std::nullopt;
     }
     return v;
   }
 
-  std::optional<std::string> string(const json& obj, const std::string& parent, const std::string& key, bool required,
-                                    bool allow_empty = false) {
+  std::optional<std::string> string(const json& obj, const std::string& parent, const std::string& key,
+                                    bool required, bool allow_empty = false) {
     const json* j = member(obj, parent, key, required);
     if (!j) return std::nullopt;
     const std::string path = join(parent, key);
@@ -115,7 +115,8 @@ class FieldReader {
   }
 
   /// A file path relative to the manifest's folder (absolute paths are kept as they are).
-  std::optional<fs::path> file(const json& obj, const std::string& parent, const std::string& key, bool required) {
+  std::optional<fs::path> file(const json& obj, const std::string& parent, const std::string& key,
+                               bool required) {
     auto s = string(obj, parent, key, required);
     if (!s) return std::nullopt;
     return resolve(*s);
@@ -123,12 +124,14 @@ class FieldReader {
 
   fs::path resolve(const std::string& s) const { return (dir_ / fs::path(s)).lexically_normal(); }
 
-  std::optional<glm::dvec3> vec3(const json& obj, const std::string& parent, const std::string& key, bool required) {
+  std::optional<glm::dvec3> vec3(const json& obj, const std::string& parent, const std::string& key,
+                                 bool required) {
     const json* j = member(obj, parent, key, required);
     if (!j) return std::nullopt;
     const std::string path = join(parent, key);
     if (!j->is_array() || j->size() != 3) {
-      fail_at(path, "expected an array of 3 numbers, got " + (j->is_array() ? "an array of " + std::to_string(j->size()) : type_name(*j)));
+      fail_at(path, "expected an array of 3 numbers, got " +
+                        (j->is_array() ? "an array of " + std::to_string(j->size()) : type_name(*j)));
       return std::nullopt;
     }
     glm::dvec3 v;
@@ -177,9 +180,11 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     return fail(path.string(), "not valid JSON: " + what);
   }
   FieldReader r(path);
-  if (!root.is_object()) return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
-  r.check_keys(root, "",
-               {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "view", "ptf"});
+  if (!root.is_object())
+    return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
+  r.check_keys(
+      root, "",
+      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "view", "ptf"});
 
   SceneManifest m;
   m.file = path;
@@ -209,7 +214,8 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   }
   if (const json* mp = r.object(root, "", "map", true, {"image", "bounds"})) {
     if (auto f = r.file(*mp, "map", "image", true)) m.map_image = *f;
-    if (const json* bd = r.object(*mp, "map", "bounds", true, {"south_deg", "west_deg", "north_deg", "east_deg"})) {
+    if (const json* bd =
+            r.object(*mp, "map", "bounds", true, {"south_deg", "west_deg", "north_deg", "east_deg"})) {
       const std::string p = "map.bounds";
       if (auto v = r.number(*bd, p, "south_deg", true, -90.0, 90.0)) m.map_bounds.south_deg = *v;
       if (auto v = r.number(*bd, p, "west_deg", true, -180.0, 180.0)) m.map_bounds.west_deg = *v;
@@ -219,14 +225,16 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
         r.fail_at("map.bounds.north_deg", "must be greater than south_deg");
       }
       if (!r.failed() && m.map_bounds.east_deg <= m.map_bounds.west_deg) {
-        r.fail_at("map.bounds.east_deg", "must be greater than west_deg (maps across the antimeridian are not supported)");
+        r.fail_at("map.bounds.east_deg",
+                  "must be greater than west_deg (maps across the antimeridian are not supported)");
       }
     }
   }
   if (const json* t = r.object(root, "", "trees", true, {"csv", "model", "columns"})) {
     if (auto f = r.file(*t, "trees", "csv", true)) m.trees_csv = *f;
     if (auto f = r.file(*t, "trees", "model", true)) m.tree_model = *f;
-    if (const json* c = r.object(*t, "trees", "columns", false, {"lat", "lon", "height_m", "crown_m", "rotation_deg"})) {
+    if (const json* c =
+            r.object(*t, "trees", "columns", false, {"lat", "lon", "height_m", "crown_m", "rotation_deg"})) {
       const std::string p = "trees.columns";
       if (auto s = r.string(*c, p, "lat", false)) m.tree_columns.lat = *s;
       if (auto s = r.string(*c, p, "lon", false)) m.tree_columns.lon = *s;
@@ -247,14 +255,16 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     if (auto v = r.number(*s, "sky", "sun_elevation_deg", false, -90.0, 90.0)) m.sky.sun_elevation_deg = *v;
     if (const json* cm = r.member(*s, "sky", "cubemap", false)) {
       if (!cm->is_array() || cm->size() != 6) {
-        r.fail_at("sky.cubemap", "expected null or an array of 6 image paths (+x, -x, +y, -y, +z, -z), got " +
-                                     (cm->is_array() ? "an array of " + std::to_string(cm->size()) : type_name(*cm)));
+        r.fail_at("sky.cubemap",
+                  "expected null or an array of 6 image paths (+x, -x, +y, -y, +z, -z), got " +
+                      (cm->is_array() ? "an array of " + std::to_string(cm->size()) : type_name(*cm)));
       } else {
         std::array<fs::path, 6> faces;
         for (std::size_t i = 0; i < 6; ++i) {
           const json& e = (*cm)[i];
           if (!e.is_string() || e.get<std::string>().empty()) {
-            r.fail_at("sky.cubemap[" + std::to_string(i) + "]", "expected a non-empty path string, got " + type_name(e));
+            r.fail_at("sky.cubemap[" + std::to_string(i) + "]",
+                      "expected a non-empty path string, got " + type_name(e));
             break;
           }
           faces[i] = r.resolve(e.get<std::string>());
@@ -302,7 +312,8 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
   j["format"] = kFormat;
   j["version"] = kVersion;
   j["name"] = m.name;
-  j["origin"] = {{"lat_deg", m.origin.lat_deg}, {"lon_deg", m.origin.lon_deg}, {"height_m", m.origin.height_m}};
+  j["origin"] = {
+      {"lat_deg", m.origin.lat_deg}, {"lon_deg", m.origin.lon_deg}, {"height_m", m.origin.height_m}};
   j["buildings"] = {{"gltf", relative_to(m.buildings_gltf, dir)}};
   j["map"] = {{"image", relative_to(m.map_image, dir)},
               {"bounds",
@@ -333,7 +344,8 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
                {"look_at_enu_m", {m.view.look_at_enu_m.x, m.view.look_at_enu_m.y, m.view.look_at_enu_m.z}},
                {"fov_y_deg", m.view.fov_y_deg}};
   ojson ptf = ojson::parse(m.ptf_json.empty() ? std::string("{}") : m.ptf_json, nullptr, false);
-  if (ptf.is_discarded() || !ptf.is_object()) return fail(path.string(), "ptf settings are not a JSON object");
+  if (ptf.is_discarded() || !ptf.is_object())
+    return fail(path.string(), "ptf settings are not a JSON object");
   j["ptf"] = ptf;
   return write_file_atomic(path, j.dump(2) + "\n");
 }

@@ -5,13 +5,13 @@
 #include <stb_image_write.h>
 
 #include <cstdlib>
-#include <span>
-#include <vector>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "common/atomic_file.hpp"
 
@@ -25,7 +25,8 @@ Result<Rgba8Image> load_image(const std::filesystem::path& path) {
   if (!in) return fail(path.string(), "cannot open image file");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (data.empty()) return fail(path.string(), "image file is empty");
-  if (data.size() > std::size_t(std::numeric_limits<int>::max())) return fail(path.string(), "image file too large");
+  if (data.size() > std::size_t(std::numeric_limits<int>::max()))
+    return fail(path.string(), "image file too large");
 
   int w = 0, h = 0, channels = 0;
   const auto* bytes = reinterpret_cast<const stbi_uc*>(data.data());
@@ -46,7 +47,8 @@ Result<Rgba8Image> load_image(const std::filesystem::path& path) {
 
 Status write_png(const std::filesystem::path& path, const Rgba8Image& image) {
   if (image.width == 0 || image.height == 0) return fail(path.string(), "refusing to write a 0-sized image");
-  if (image.width > 65535 || image.height > 65535) return fail(path.string(), "image too large for PNG writer");
+  if (image.width > 65535 || image.height > 65535)
+    return fail(path.string(), "image too large for PNG writer");
   if (image.pixels.size() != std::size_t(image.width) * image.height * 4) {
     return fail(path.string(), "pixel buffer size does not match width × height × 4");
   }

@@ -46,8 +46,8 @@ Result<Scene> load_scene(const std::filesystem::path& manifest_path) {
   auto inventory = load_trees_csv(m.trees_csv, m.tree_columns, scene.frame);
   if (!inventory) return inventory.error();
   if (!inventory->rejected.empty()) {
-    std::string reason = std::to_string(inventory->rejected.size()) + " of " + std::to_string(inventory->rows_read) +
-                         " tree rows rejected: ";
+    std::string reason = std::to_string(inventory->rejected.size()) + " of " +
+                         std::to_string(inventory->rows_read) + " tree rows rejected: ";
     for (std::size_t i = 0; i < inventory->rejected.size() && i < kListedRejects; ++i) {
       if (i) reason += "; ";
       reason += "line " + std::to_string(inventory->rejected[i].line) + ": " + inventory->rejected[i].reason;

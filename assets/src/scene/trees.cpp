@@ -59,8 +59,8 @@ Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const Tr
   for (int k = 0; k < 3; ++k) {
     if (names[std::size_t(k)].empty() || col[std::size_t(k)] < 0) {
       return fail(path.string() + ":" + std::to_string(head.line),
-                  "header has no '" + std::string(names[std::size_t(k)]) + "' column (the manifest's trees.columns." +
-                      required_keys[k] + ")");
+                  "header has no '" + std::string(names[std::size_t(k)]) +
+                      "' column (the manifest's trees.columns." + required_keys[k] + ")");
     }
   }
   // Empty optional column names never match, so they read as absent.
@@ -75,12 +75,13 @@ Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const Tr
     const CsvRecord& row = **rec;
     ++inv.rows_read;
     if (row.fields.size() != head.fields.size()) {
-      inv.rejected.push_back({row.line, "has " + std::to_string(row.fields.size()) + " fields, the header has " +
-                                            std::to_string(head.fields.size())});
+      inv.rejected.push_back({row.line, "has " + std::to_string(row.fields.size()) +
+                                            " fields, the header has " + std::to_string(head.fields.size())});
       continue;
     }
     std::string why;
-    auto field = [&](int c, const std::string& name, double lo, double hi, bool lo_open) -> std::optional<double> {
+    auto field = [&](int c, const std::string& name, double lo, double hi,
+                     bool lo_open) -> std::optional<double> {
       auto v = parse_number(row.fields[std::size_t(c)], why);
       if (!v) {
         why = name + ": " + why;
