@@ -49,13 +49,22 @@ Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, cons
   if (Status s = check_options(options); !s) return s.error();
   auto layout = campus::plan_campus(options.seed, options.size_m, options.building_count);
   if (!layout) return layout.error();
+  if (Status s = campus::plant_trees(options.seed, *layout, options.tree_count); !s) return s.error();
   const campus::GroundRaster ground = campus::rasterize(*layout, options.map_pixels);
-  if (Status s = campus::plant_trees(options.seed, *layout, ground, options.tree_count); !s) return s.error();
 
   const EnuFrame frame(options.origin);
   const double half = layout->half_m;
   SceneManifest m;
-  m.name = "College Park campus (generated, seed " + std::to_string(options.seed) + ")";
+  const CampusOptions defaults;
+  if (options.origin.lat_deg == defaults.origin.lat_deg &&
+      options.origin.lon_deg == defaults.origin.lon_deg) {
+    m.name = "College Park campus (generated, seed " + std::to_string(options.seed) + ")";
+  } else {
+    char where[64];
+    std::snprintf(where, sizeof where, "%.4f, %.4f", options.origin.lat_deg, options.origin.lon_deg);
+    m.name = std::string("Synthetic campus at ") + where + " (generated, seed " +
+             std::to_string(options.seed) + ")";
+  }
   m.origin = options.origin;
   m.buildings_gltf = out_dir / "buildings.glb";
   m.map_image = out_dir / "map.png";

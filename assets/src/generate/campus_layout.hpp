@@ -97,7 +97,7 @@ struct Tree {
   std::string species;
 };
 
-/// Ground classes of the plan (the map's legend). Trees grow on kLawn only.
+/// Ground classes of the plan (the map's legend).
 enum class Ground : std::uint8_t { kLawn, kRoad, kPath, kParking, kField, kTrack, kBuilding };
 
 struct Layout {
@@ -110,7 +110,14 @@ struct Layout {
   std::vector<Rect> fields;  ///< sports fields (a track around a pitch)
   std::vector<Building> buildings;
   std::vector<Tree> trees;
+
+  /// True when every point within `clearance_m` of p is open lawn: off roads and sidewalks,
+  /// paths, plazas, parking, sports fields and buildings. Exact geometry, no raster.
+  [[nodiscard]] bool open_lawn(glm::dvec2 p, double clearance_m) const;
 };
+
+/// Distance from p to the segment a–b.
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b);
 
 /// Ground-class raster over the campus square; row 0 is the north edge, pixel centres at
 /// x = −half + (i + ½)·m_per_px, y = half − (j + ½)·m_per_px.
@@ -119,15 +126,15 @@ struct GroundRaster {
   double half_m = 500.0;
   double m_per_px = 1.0;
   std::vector<Ground> cells;
-  [[nodiscard]] Ground at(glm::dvec2 p) const;
 };
 
 /// Roads, blocks, parking, fields, paths and buildings. Fails when the buildings do not fit.
 Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count);
 /// Rasterises the ground classes at `pixels` × `pixels`.
 GroundRaster rasterize(const Layout& layout, int pixels);
-/// Places exactly `count` trees on lawn along paths and in clusters, clear of buildings.
-Status plant_trees(std::uint64_t seed, Layout& layout, const GroundRaster& ground, int count);
+/// Places exactly `count` trees on open lawn along roads and paths and in groves, each trunk
+/// 1.5 m clear of hard ground and each crown clear of buildings.
+Status plant_trees(std::uint64_t seed, Layout& layout, int count);
 /// The map image: the raster coloured, plus lane marks, parking stalls and roof shades.
 Rgba8Image paint_map(const Layout& layout, const GroundRaster& ground);
 /// All buildings as one mesh (flat normals, wall and roof colours), ENU metres.

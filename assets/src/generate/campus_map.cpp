@@ -30,13 +30,6 @@ glm::dvec2 centre_of(int i, int j, double half, double mpp) {
   return {-half + (i + 0.5) * mpp, half - (j + 0.5) * mpp};
 }
 
-double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-  const glm::dvec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * ab));
-}
-
 Rect strip_bounds(const Strip& s, double width) {
   return {std::min(s.a.x, s.b.x) - width / 2, std::min(s.a.y, s.b.y) - width / 2,
           std::max(s.a.x, s.b.x) + width / 2, std::max(s.a.y, s.b.y) + width / 2};

@@ -1,6 +1,7 @@
 // @brief Campus plan: a road grid, a central mall, parking, a sports field and non-overlapping buildings.
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <string>
 
 #include "generate/campus_layout.hpp"
@@ -30,6 +31,37 @@ double Building::distance(glm::dvec2 p) const {
   double d = 1e30;
   for (const auto& part : parts) d = std::min(d, part.rect.distance(p));
   return d;
+}
+
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+bool Layout::open_lawn(glm::dvec2 p, double clearance_m) const {
+  if (std::abs(p.x) > half_m - clearance_m || std::abs(p.y) > half_m - clearance_m) return false;
+  for (const auto& r : roads) {
+    if (segment_distance(p, r.a, r.b) < r.width_m / 2 + sidewalk_m + clearance_m) return false;
+  }
+  for (const auto& s : paths) {
+    if (segment_distance(p, s.a, s.b) < s.width_m / 2 + clearance_m) return false;
+  }
+  for (const auto& z : plazas) {
+    if (glm::length(p - z.centre) < z.radius_m + clearance_m) return false;
+  }
+  for (const auto& lot : lots) {
+    if (lot.rect.distance(p) < clearance_m || lot.rect.contains(p)) return false;
+  }
+  for (const auto& f : fields) {
+    if (f.distance(p) < clearance_m || f.contains(p)) return false;
+  }
+  for (const auto& b : buildings) {
+    if (b.bbox.distance(p) < clearance_m && b.distance(p) < clearance_m) return false;
+    if (b.covers(p)) return false;
+  }
+  return true;
 }
 
 namespace {
@@ -350,13 +382,6 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
     if (clear) L.paths.push_back(s);
   }
   return L;
-}
-
-Ground GroundRaster::at(glm::dvec2 p) const {
-  const int i = int(std::floor((p.x + half_m) / m_per_px));
-  const int j = int(std::floor((half_m - p.y) / m_per_px));
-  if (i < 0 || j < 0 || i >= size || j >= size) return Ground::kRoad;  // off the map: treat as not lawn
-  return cells[std::size_t(j) * std::size_t(size) + std::size_t(i)];
 }
 
 }  // namespace wifixr::assets::campus

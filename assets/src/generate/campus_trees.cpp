@@ -25,7 +25,7 @@ constexpr Species kSpecies[] = {
 
 class Planter {
  public:
-  Planter(Layout& layout, const GroundRaster& ground) : L_(layout), g_(ground) {}
+  explicit Planter(Layout& layout) : L_(layout) {}
 
   Tree make(Rng& rng, glm::dvec2 p) const {
     const Species& s = kSpecies[rng.range(0, int(std::size(kSpecies)) - 1)];
@@ -42,13 +42,9 @@ class Planter {
   /// its distance from trees already planted.
   bool try_plant(const Tree& t) {
     const double r = t.crown_m / 2;
-    if (std::abs(t.pos.x) > L_.half_m - r || std::abs(t.pos.y) > L_.half_m - r) return false;
-    if (g_.at(t.pos) != Ground::kLawn) return false;
     constexpr double kTrunkClear = 1.5;
-    const glm::dvec2 probes[] = {{kTrunkClear, 0}, {-kTrunkClear, 0}, {0, kTrunkClear}, {0, -kTrunkClear}};
-    for (auto d : probes) {
-      if (g_.at(t.pos + d) != Ground::kLawn) return false;
-    }
+    if (!L_.open_lawn(t.pos, kTrunkClear)) return false;
+    if (std::abs(t.pos.x) > L_.half_m - r || std::abs(t.pos.y) > L_.half_m - r) return false;
     for (const auto& b : L_.buildings) {
       if (b.bbox.distance(t.pos) < r + 1.0 && b.distance(t.pos) < r + 1.0) return false;
     }
@@ -76,15 +72,14 @@ class Planter {
   static std::int64_t key(int x, int y) { return (std::int64_t(x) << 32) ^ std::int64_t(std::uint32_t(y)); }
 
   Layout& L_;
-  const GroundRaster& g_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> grid_;
 };
 
 }  // namespace
 
-Status plant_trees(std::uint64_t seed, Layout& L, const GroundRaster& ground, int count) {
+Status plant_trees(std::uint64_t seed, Layout& L, int count) {
   Rng rng(seed ^ 0x7265657453ull);
-  Planter planter(L, ground);
+  Planter planter(L);
   L.trees.clear();
   if (count <= 0) return Ok{};
 
@@ -118,7 +113,7 @@ Status plant_trees(std::uint64_t seed, Layout& L, const GroundRaster& ground, in
   while (int(L.trees.size()) < count && attempts < max_attempts) {
     const glm::dvec2 centre{rng.uniform(-L.half_m, L.half_m), rng.uniform(-L.half_m, L.half_m)};
     ++attempts;
-    if (ground.at(centre) != Ground::kLawn) continue;
+    if (!L.open_lawn(centre, 1.5)) continue;
     const int group = rng.chance(0.3) ? 1 : rng.range(3, 10);
     for (int k = 0; k < group && int(L.trees.size()) < count; ++k, ++attempts) {
       const glm::dvec2 off{(rng.uniform(0, 1) + rng.uniform(0, 1) - 1.0) * 22.0,
