@@ -357,12 +357,19 @@ TEST(DefaultCampus, FolderWithOtherContentIsNotOverwritten) {
 }
 
 TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {
+  const char* home = std::getenv("HOME");
+  const std::string saved_home = home ? home : "";
   ::unsetenv("WIFIXR_CAMPUS_DIR");
   ASSERT_EQ(::setenv("XDG_CACHE_HOME", "/tmp/xdg-test", 1), 0);
   EXPECT_EQ(default_campus_dir(), fs::path("/tmp/xdg-test/wifixr/default-campus-v1"));
   ::unsetenv("XDG_CACHE_HOME");
   ASSERT_EQ(::setenv("HOME", "/home/someone", 1), 0);
   EXPECT_EQ(default_campus_dir(), fs::path("/home/someone/.cache/wifixr/default-campus-v1"));
+  if (home) {
+    ::setenv("HOME", saved_home.c_str(), 1);
+  } else {
+    ::unsetenv("HOME");
+  }
 }
 
 }  // namespace
