@@ -1,6 +1,7 @@
 // @brief Campus plan: a road grid, a central mall, parking, a sports field and non-overlapping buildings.
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <string>
 
 #include "generate/campus_layout.hpp"
@@ -32,11 +33,42 @@ double Building::distance(glm::dvec2 p) const {
   return d;
 }
 
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+bool Layout::open_lawn(glm::dvec2 p, double clearance_m) const {
+  if (std::abs(p.x) > half_m - clearance_m || std::abs(p.y) > half_m - clearance_m) return false;
+  for (const auto& r : roads) {
+    if (segment_distance(p, r.a, r.b) < r.width_m / 2 + sidewalk_m + clearance_m) return false;
+  }
+  for (const auto& s : paths) {
+    if (segment_distance(p, s.a, s.b) < s.width_m / 2 + clearance_m) return false;
+  }
+  for (const auto& z : plazas) {
+    if (glm::length(p - z.centre) < z.radius_m + clearance_m) return false;
+  }
+  for (const auto& lot : lots) {
+    if (lot.rect.distance(p) < clearance_m || lot.rect.contains(p)) return false;
+  }
+  for (const auto& f : fields) {
+    if (f.distance(p) < clearance_m || f.contains(p)) return false;
+  }
+  for (const auto& b : buildings) {
+    if (b.bbox.distance(p) < clearance_m && b.distance(p) < clearance_m) return false;
+    if (b.covers(p)) return false;
+  }
+  return true;
+}
+
 namespace {
 
 constexpr double kRoadWidth = 14.0;
-constexpr double kBuildingGap = 14.0;   // clear ground between two buildings
-constexpr double kSetback = 9.0;        // from the sidewalk
+constexpr double kBuildingGap = 14.0;  // clear ground between two buildings
+constexpr double kSetback = 9.0;       // from the sidewalk
 constexpr double kPathWidth = 4.0;
 
 double storey_height(Rng& rng, int lo_floors, int hi_floors) {
@@ -107,8 +139,8 @@ glm::vec3 pick_wall(Rng& rng) {
 }
 
 glm::vec3 pick_roof(Rng& rng) {
-  static const glm::vec3 palette[] = {{0.18f, 0.18f, 0.19f}, {0.30f, 0.30f, 0.31f}, {0.48f, 0.48f, 0.47f},
-                                      {0.22f, 0.26f, 0.24f}};
+  static const glm::vec3 palette[] = {
+      {0.18f, 0.18f, 0.19f}, {0.30f, 0.30f, 0.31f}, {0.48f, 0.48f, 0.47f}, {0.22f, 0.26f, 0.24f}};
   return palette[rng.range(0, 3)] * float(rng.uniform(0.92, 1.08));
 }
 
@@ -297,7 +329,8 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
   }
   if (int(L.buildings.size()) < building_count) {
     return fail("generate-campus", "could place only " + std::to_string(L.buildings.size()) + " of " +
-                                       std::to_string(building_count) + " buildings; use a larger --size-m or fewer buildings");
+                                       std::to_string(building_count) +
+                                       " buildings; use a larger --size-m or fewer buildings");
   }
 
   // A short walk from each building's longest side to the nearest sidewalk, where it is clear.
@@ -349,13 +382,6 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
     if (clear) L.paths.push_back(s);
   }
   return L;
-}
-
-Ground GroundRaster::at(glm::dvec2 p) const {
-  const int i = int(std::floor((p.x + half_m) / m_per_px));
-  const int j = int(std::floor((half_m - p.y) / m_per_px));
-  if (i < 0 || j < 0 || i >= size || j >= size) return Ground::kRoad;  // off the map: treat as not lawn
-  return cells[std::size_t(j) * std::size_t(size) + std::size_t(i)];
 }
 
 }  // namespace wifixr::assets::campus
