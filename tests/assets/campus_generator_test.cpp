@@ -1,7 +1,10 @@
 // @brief Synthetic campus: determinism, plausibility read back from the files, and the default-campus cache.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <fstream>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -9,6 +12,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "assets/generate/campus_generator.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "test_util.hpp"
@@ -370,6 +374,24 @@ TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {
   } else {
     ::unsetenv("HOME");
   }
+}
+
+// Guards the default-campus cache: the same version must always mean the same files.
+TEST(DefaultCampus, FingerprintMatchesVersion) {
+  const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("fingerprint-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  auto generated = generate_campus(dir, CampusOptions{});
+  ASSERT_TRUE(generated.ok()) << generated.error().message();
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char* name : {"scene.json", "buildings.glb", "tree.glb", "map.png", "trees.csv"}) {
+    std::ifstream in(dir / name, std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  }
+  fs::remove_all(dir);
+  EXPECT_EQ(h, kDefaultCampusFingerprint)
+      << "the generator's output changed: bump kCampusGeneratorVersion and set kDefaultCampusFingerprint to " << h
+      << "ull in assets/include/assets/generate/campus_generator.hpp (and re-approve the scene goldens)";
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace wifixr::assets {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr const char* kFolder = "default-campus-v1";
+const std::string kFolder = "default-campus-v" + std::to_string(kCampusGeneratorVersion);
 
 const char* env(const char* name) {
   const char* v = std::getenv(name);

@@ -9,6 +9,14 @@
 
 namespace wifixr::assets {
 
+/// Version of the generator's output. The default campus is cached under a folder named with it,
+/// so bump it whenever the output for the same options changes; the test
+/// DefaultCampus.FingerprintMatchesVersion fails until kDefaultCampusFingerprint is updated with it.
+inline constexpr int kCampusGeneratorVersion = 2;
+/// FNV-1a 64 of the default campus's files (scene.json, buildings.glb, tree.glb, map.png,
+/// trees.csv, concatenated in that order) for kCampusGeneratorVersion.
+inline constexpr std::uint64_t kDefaultCampusFingerprint = 6459429814175468608ull;
+
 struct CampusOptions {
   std::uint64_t seed = 1;
   GeoPoint origin{38.9869, -76.9426, 0.0};  ///< College Park, MD

@@ -2,7 +2,8 @@
 ///
 /// The default campus is `generate_campus` with seed 1 and default options. It is generated, not
 /// shipped, so the repository carries no binary assets; the cache folder's name carries a version
-/// (`default-campus-v1`) that changes whenever the generator's output changes.
+/// (`default-campus-v<kCampusGeneratorVersion>`) that changes whenever the generator's output
+/// changes, so a stale cached campus is never shown.
 #pragma once
 
 #include <filesystem>
@@ -11,8 +12,8 @@
 
 namespace wifixr::assets {
 
-/// `$WIFIXR_CAMPUS_DIR` when set and non-empty, else `$XDG_CACHE_HOME/wifixr/default-campus-v1`,
-/// else `$HOME/.cache/wifixr/default-campus-v1`, else `./.wifixr-cache/default-campus-v1`.
+/// `$WIFIXR_CAMPUS_DIR` when set and non-empty, else `$XDG_CACHE_HOME/wifixr/default-campus-vN`,
+/// else `$HOME/.cache/wifixr/default-campus-vN`, else `./.wifixr-cache/default-campus-vN`.
 std::filesystem::path default_campus_dir();
 
 /// Returns the default campus's `scene.json`, generating the campus first when that file is
