@@ -365,10 +365,10 @@ TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {
   const std::string saved_home = home ? home : "";
   ::unsetenv("WIFIXR_CAMPUS_DIR");
   ASSERT_EQ(::setenv("XDG_CACHE_HOME", "/tmp/xdg-test", 1), 0);
-  EXPECT_EQ(default_campus_dir(), fs::path("/tmp/xdg-test/wifixr/default-campus-v1"));
+  EXPECT_EQ(default_campus_dir(), fs::path("/tmp/xdg-test/wifixr/default-campus-v" + std::to_string(kCampusGeneratorVersion)));
   ::unsetenv("XDG_CACHE_HOME");
   ASSERT_EQ(::setenv("HOME", "/home/someone", 1), 0);
-  EXPECT_EQ(default_campus_dir(), fs::path("/home/someone/.cache/wifixr/default-campus-v1"));
+  EXPECT_EQ(default_campus_dir(), fs::path("/home/someone/.cache/wifixr/default-campus-v" + std::to_string(kCampusGeneratorVersion)));
   if (home) {
     ::setenv("HOME", saved_home.c_str(), 1);
   } else {

@@ -1,6 +1,8 @@
 // @brief Helpers for the assets tests: a fresh scratch folder per test, whole-file read/write.
 #pragma once
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,10 +38,12 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
 
 namespace wifixr::test {
 
-/// The default campus (seed 1), generated once per test process into the test output folder.
+/// The default campus (seed 1), generated once per test process into the test output folder
+/// (one folder per process: ctest runs test cases as parallel processes).
 inline const std::filesystem::path& seed1_campus() {
   static const std::filesystem::path manifest = [] {
-    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "assets" / "campus-seed1";
+    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "assets" /
+                     ("campus-seed1-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     auto summary = assets::generate_campus(dir, assets::CampusOptions{});
     if (!summary.ok()) {
