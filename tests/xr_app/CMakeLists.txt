@@ -5,3 +5,14 @@ wifixr_test(cli_tests
   LABELS e2e)
 add_dependencies(cli_tests wifixr)
 target_compile_definitions(cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
+
+# CI stereo frame checks: the walkthrough on the simulator, headless, scripted; captures checked.
+if(TARGET wifixr_simulator)
+  wifixr_test(stereo_walk_tests
+    SOURCES test_stereo_walk.cpp
+    LIBS PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(stereo_walk_tests wifixr wifixr_simulator)
+  target_compile_definitions(stereo_walk_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()

@@ -7,6 +7,7 @@
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
 #include "headless_render.hpp"
+#include "xr/xr_check.hpp"
 #include "xr/xr_program.hpp"
 
 namespace wifixr::app {
@@ -68,7 +69,9 @@ int run_walkthrough(const WalkArgs& a) {
   auto report = run_xr_walkthrough(*scene, options);
   if (!report.ok()) return report_failure(report.error().message());
   std::cout << "session ended after " << report->frames_rendered << " rendered frames (" << report->frames_total
-            << " in all) on " << report->runtime_name << "\n";
+            << " in all) on " << report->runtime_name << "\nsession states:";
+  for (XrSessionState s : report->states) std::cout << " " << xr_session_state_name(s);
+  std::cout << "\n";
   if (report->validation_errors > 0)
     return report_failure(std::to_string(report->validation_errors) + " Vulkan validation errors (see above)");
   return kExitOk;

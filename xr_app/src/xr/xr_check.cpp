@@ -15,6 +15,18 @@ const char* xr_result_name(XrResult result) {
   }
 }
 
+const char* xr_session_state_name(XrSessionState state) {
+  switch (state) {
+#define WIFIXR_XR_STATE_CASE(name, value) \
+  case name:                              \
+    return #name;
+    XR_LIST_ENUM_XrSessionState(WIFIXR_XR_STATE_CASE)
+#undef WIFIXR_XR_STATE_CASE
+    default:
+      return "XR_SESSION_STATE_UNKNOWN";
+  }
+}
+
 void throw_xr_error(XrResult result, const char* call, const char* file, int line) {
   throw XrError(result, std::string(call) + " failed: " + xr_result_name(result) + " at " + file + ":" +
                             std::to_string(line));

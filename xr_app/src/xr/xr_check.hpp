@@ -19,6 +19,8 @@ class XrError : public std::runtime_error {
 
 /// "XR_ERROR_SESSION_LOST" etc. (from the header's reflection list; no instance needed).
 const char* xr_result_name(XrResult result);
+/// "XR_SESSION_STATE_FOCUSED" etc.
+const char* xr_session_state_name(XrSessionState state);
 
 [[noreturn]] void throw_xr_error(XrResult result, const char* call, const char* file, int line);
 

@@ -1,0 +1,224 @@
+// @brief CI stereo frame checks: wifixr on the simulator, headless, scripted walk; captures checked.
+//
+// Runs the real executable through the real Khronos loader with the OpenXR core validation
+// layer and the Vulkan validation layer on, then reads the simulator's per-frame captures.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kEye = 192;      // small eyes: lavapipe renders 2 × 192² quickly
+constexpr int kFrames = 40;    // the walk's length in frames
+
+struct Image {
+  int w = 0, h = 0, channels = 0;
+  std::vector<std::uint16_t> px;  // 8-bit images widened, 16-bit kept
+  [[nodiscard]] std::uint16_t at(int x, int y, int c = 0) const { return px[(std::size_t(y) * w + x) * channels + c]; }
+};
+
+Image load(const fs::path& p) {
+  Image img;
+  if (stbi_is_16_bit(p.c_str())) {
+    std::uint16_t* data = stbi_load_16(p.c_str(), &img.w, &img.h, &img.channels, 0);
+    if (!data) return img;
+    img.px.assign(data, data + std::size_t(img.w) * img.h * img.channels);
+    stbi_image_free(data);
+  } else {
+    unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &img.channels, 0);
+    if (!data) return img;
+    img.px.assign(data, data + std::size_t(img.w) * img.h * img.channels);
+    stbi_image_free(data);
+  }
+  return img;
+}
+
+struct EyeView {
+  glm::vec3 pos;
+  glm::quat rot;  // view → stage
+  float l, r, u, d;  // tangents of the FOV angles
+  float near_m;
+};
+
+EyeView eye_view(const json& v) {
+  EyeView e;
+  const auto& p = v["pose"]["position_m"];
+  const auto& q = v["pose"]["orientation_xyzw"];
+  e.pos = {p[0].get<float>(), p[1].get<float>(), p[2].get<float>()};
+  e.rot = glm::quat(q[3].get<float>(), q[0].get<float>(), q[1].get<float>(), q[2].get<float>());
+  const auto& f = v["fov_rad"];
+  e.l = std::tan(f["left"].get<float>());
+  e.r = std::tan(f["right"].get<float>());
+  e.u = std::tan(f["up"].get<float>());
+  e.d = std::tan(f["down"].get<float>());
+  e.near_m = v["depth"]["far_z"].get<float>();  // reversed Z: the near plane is farZ
+  return e;
+}
+
+class StereoWalk : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("stereo-walk-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // Walk 12 m forward (north) in 30 frames, then turn 60° left in 10 frames; one sample per frame.
+    std::ofstream path(dir_ / "walk.txt");
+    path << "# t_s fields (one sample per frame)\n";
+    for (int f = 0; f < kFrames; ++f) {
+      const double z = -12.0 * std::min(f, 30) / 30.0;
+      const double yaw = f <= 30 ? 0.0 : 60.0 * (f - 30) / 10.0;
+      path << f / 90.0 << " head.pos=0,1.65," << z << " head.yaw_deg=" << yaw << "\n";
+    }
+    path.close();
+    const std::string env = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
+                            " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) +
+                            " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
+                            " WIFIXR_SIM_PACING=fast XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation"
+                            " XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME=" +
+                            (dir_ / "core_validation.txt").string() + " WIFIXR_CAMPUS_DIR=" + (dir_ / "campus").string();
+    const std::string cmd = env + " " + WIFIXR_EXE + " --simulator --headless --validation --frames " +
+                            std::to_string(kFrames) + " --path " + (dir_ / "walk.txt").string() + " --capture " +
+                            (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::stringstream log;
+    log << std::ifstream(dir_ / "run.log").rdbuf();
+    log_ = log.str();
+  }
+
+  static std::vector<int> captured_frames() {
+    std::vector<int> frames;
+    for (int f = 0; f < kFrames + 2; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.json", f);
+      if (fs::exists(dir_ / "captures" / name)) frames.push_back(f);
+    }
+    return frames;
+  }
+  static json frame_json(int f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.json", f);
+    return json::parse(std::ifstream(dir_ / "captures" / name));
+  }
+
+  static fs::path dir_;
+  static int exit_code_;
+  static std::string log_;
+};
+fs::path StereoWalk::dir_;
+int StereoWalk::exit_code_ = -1;
+std::string StereoWalk::log_;
+
+}  // namespace
+
+TEST_F(StereoWalk, RunEndsCleanlyWithNoValidationReports) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  EXPECT_EQ(log_.find("Validation Error"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
+  std::stringstream reports;
+  reports << std::ifstream(dir_ / "core_validation.txt").rdbuf();
+  EXPECT_EQ(reports.str().find("[VALID_"), std::string::npos) << reports.str();
+}
+
+TEST_F(StereoWalk, FramesAndSessionStatesMatchTheScript) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  // The simulator ends the session after kFrames frames; the app renders every frame it may.
+  EXPECT_NE(log_.find("(" + std::to_string(kFrames) + " in all)"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("session states: XR_SESSION_STATE_IDLE XR_SESSION_STATE_READY XR_SESSION_STATE_SYNCHRONIZED "
+                      "XR_SESSION_STATE_VISIBLE XR_SESSION_STATE_FOCUSED XR_SESSION_STATE_VISIBLE "
+                      "XR_SESSION_STATE_SYNCHRONIZED XR_SESSION_STATE_STOPPING XR_SESSION_STATE_IDLE "
+                      "XR_SESSION_STATE_EXITING"),
+            std::string::npos)
+      << log_;
+  const auto frames = captured_frames();
+  ASSERT_GE(frames.size(), std::size_t(kFrames - 2));
+  for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i], frames[i - 1] + 1) << "frames are contiguous";
+}
+
+TEST_F(StereoWalk, BothEyesRenderedEveryCapturedFrameNotBlankNotIdentical) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  int with_layers = 0;
+  for (int f : captured_frames()) {
+    const json j = frame_json(f);
+    if (j["layers"].empty()) continue;  // the first frame may not be rendered (shouldRender)
+    ++with_layers;
+    const auto& views = j["layers"][0]["views"];
+    ASSERT_EQ(views.size(), 2u);
+    const Image left = load(dir_ / "captures" / views[0]["png"].get<std::string>());
+    const Image right = load(dir_ / "captures" / views[1]["png"].get<std::string>());
+    ASSERT_EQ(left.w, kEye);
+    ASSERT_EQ(right.w, kEye);
+    std::set<std::uint32_t> colours;
+    std::size_t differing = 0;
+    for (int y = 0; y < kEye; ++y)
+      for (int x = 0; x < kEye; ++x) {
+        colours.insert(left.at(x, y, 0) << 16 | left.at(x, y, 1) << 8 | left.at(x, y, 2));
+        if (left.at(x, y, 0) != right.at(x, y, 0) || left.at(x, y, 1) != right.at(x, y, 1)) ++differing;
+      }
+    EXPECT_GT(colours.size(), 40u) << "frame " << f << ": the left eye looks blank";
+    EXPECT_GT(differing, std::size_t(kEye * kEye / 100)) << "frame " << f << ": both eyes show the same image";
+  }
+  EXPECT_GE(with_layers, kFrames - 2);
+}
+
+// Every left-eye pixel with depth is reprojected into the right eye with the submitted poses and
+// FOVs; there the right eye's own depth must agree, at the same image row (no vertical disparity).
+TEST_F(StereoWalk, StereoGeometryReprojectsLeftDepthIntoTheRightEye) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  int checked_frames = 0;
+  for (int f : {10, 25, 35}) {
+    const json j = frame_json(f);
+    ASSERT_FALSE(j["layers"].empty());
+    const auto& views = j["layers"][0]["views"];
+    const EyeView L = eye_view(views[0]), R = eye_view(views[1]);
+    // The eyes are IPD apart along the head's x axis.
+    const glm::vec3 head_x = glm::mat3_cast(L.rot) * glm::vec3(1, 0, 0);
+    EXPECT_NEAR(glm::dot(R.pos - L.pos, head_x), 0.063f, 1e-4f);
+    const Image ld = load(dir_ / "captures" / views[0]["depth"]["png"].get<std::string>());
+    const Image rd = load(dir_ / "captures" / views[1]["depth"]["png"].get<std::string>());
+    ASSERT_EQ(ld.w, kEye);
+    int samples = 0, agree = 0;
+    double worst_row_error = 0.0;
+    for (int y = 4; y < kEye; y += 6)
+      for (int x = 4; x < kEye; x += 6) {
+        const float depth = ld.at(x, y) / 65535.0f;
+        if (depth < 0.002f) continue;  // sky, or farther than ~25 m where 16 bits get coarse
+        const float dist = L.near_m / depth;
+        const float tx = L.l + (x + 0.5f) / kEye * (L.r - L.l);
+        const float ty = L.u - (y + 0.5f) / kEye * (L.u - L.d);
+        const glm::vec3 p_stage = L.pos + L.rot * glm::vec3(tx * dist, ty * dist, -dist);
+        const glm::vec3 p_r = glm::inverse(R.rot) * (p_stage - R.pos);
+        const float rx = ((-p_r.x / p_r.z) - R.l) / (R.r - R.l) * kEye - 0.5f;
+        const float ry = (R.u - (-p_r.y / p_r.z)) / (R.u - R.d) * kEye - 0.5f;
+        const int ix = int(std::lround(rx)), iy = int(std::lround(ry));
+        if (ix < 0 || iy < 0 || ix >= kEye || iy >= kEye) continue;
+        ++samples;
+        worst_row_error = std::max(worst_row_error, std::abs(double(ry) - y));
+        const float expected = R.near_m / -p_r.z;  // reversed-Z depth the right eye should hold
+        const float got = rd.at(ix, iy) / 65535.0f;
+        if (std::abs(got - expected) <= 0.03f * expected + 2.0f / 65535.0f) ++agree;
+      }
+    ASSERT_GT(samples, 100) << "frame " << f << ": too few depth samples";
+    // Silhouette edges and disocclusions disagree legitimately; the bulk must match.
+    EXPECT_GT(agree, samples * 9 / 10) << "frame " << f << ": " << agree << " of " << samples << " agree";
+    EXPECT_LT(worst_row_error, 0.01) << "frame " << f << ": vertical disparity";
+    ++checked_frames;
+  }
+  EXPECT_EQ(checked_frames, 3);
+}
