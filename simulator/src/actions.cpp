@@ -1,0 +1,691 @@
+// @brief Actions: action sets, suggested bindings for five interaction profiles, sync, state, haptics.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "api.hpp"
+#include "api_util.hpp"
+#include "pose_math.hpp"
+
+namespace wifixr::sim {
+namespace {
+
+struct ProfileDef {
+  const char* path;
+  const char* display_name;
+  std::vector<std::string> both, left_only, right_only;  // component paths after /user/hand/<side>/
+};
+
+std::vector<std::string> stick(const char* name, bool click, bool touch, bool force = false) {
+  std::string b = std::string("input/") + name;
+  std::vector<std::string> v{b, b + "/x", b + "/y"};
+  if (click) v.push_back(b + "/click");
+  if (touch) v.push_back(b + "/touch");
+  if (force) v.push_back(b + "/force");
+  return v;
+}
+
+std::vector<std::string> cat(std::initializer_list<std::vector<std::string>> parts) {
+  std::vector<std::string> out;
+  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+const std::vector<std::string> kPoses = {"input/grip/pose", "input/aim/pose", "output/haptic"};
+
+const std::vector<ProfileDef>& profiles() {
+  static const std::vector<ProfileDef> list = {
+      {"/interaction_profiles/khr/simple_controller", "Simple Controller",
+       cat({{"input/select/click", "input/menu/click"}, kPoses}), {}, {}},
+      {"/interaction_profiles/oculus/touch_controller", "Oculus Touch Controller",
+       cat({{"input/squeeze/value", "input/trigger/value", "input/trigger/touch", "input/thumbrest/touch"},
+            stick("thumbstick", true, true), kPoses}),
+       {"input/x/click", "input/x/touch", "input/y/click", "input/y/touch", "input/menu/click"},
+       {"input/a/click", "input/a/touch", "input/b/click", "input/b/touch", "input/system/click"}},
+      {"/interaction_profiles/valve/index_controller", "Valve Index Controller",
+       cat({{"input/system/click", "input/system/touch", "input/a/click", "input/a/touch", "input/b/click",
+             "input/b/touch", "input/squeeze/value", "input/squeeze/force", "input/trigger/click",
+             "input/trigger/value", "input/trigger/touch"},
+            stick("thumbstick", true, true), stick("trackpad", false, true, true), kPoses}),
+       {}, {}},
+      {"/interaction_profiles/htc/vive_controller", "HTC Vive Controller",
+       cat({{"input/system/click", "input/squeeze/click", "input/menu/click", "input/trigger/click",
+             "input/trigger/value"},
+            stick("trackpad", true, true), kPoses}),
+       {}, {}},
+      {"/interaction_profiles/microsoft/motion_controller", "Microsoft Motion Controller",
+       cat({{"input/menu/click", "input/squeeze/click", "input/trigger/value"}, stick("thumbstick", true, false),
+            stick("trackpad", true, true), kPoses}),
+       {}, {}},
+  };
+  return list;
+}
+
+const ProfileDef* find_profile(const std::string& path) {
+  for (const auto& p : profiles())
+    if (path == p.path) return &p;
+  return nullptr;
+}
+
+const char* kLeft = "/user/hand/left";
+const char* kRight = "/user/hand/right";
+
+// Splits "/user/hand/left/input/trigger/value" into hand index and component path.
+bool split_binding(const std::string& path, int& hand, std::string& component) {
+  for (int h = 0; h < 2; ++h) {
+    std::string prefix = std::string(h == 0 ? kLeft : kRight) + "/";
+    if (path.compare(0, prefix.size(), prefix) == 0) {
+      hand = h;
+      component = path.substr(prefix.size());
+      return true;
+    }
+  }
+  return false;
+}
+
+bool profile_has(const ProfileDef& p, int hand, const std::string& component) {
+  auto has = [&](const std::vector<std::string>& v) {
+    for (const auto& c : v) {
+      if (c == component) return true;
+      // A component's parent (e.g. input/trigger) is also a valid binding: the runtime picks the feature.
+      if (component.size() > 6 && component.rfind("input/", 0) == 0 && c.size() > component.size() &&
+          c.compare(0, component.size(), component) == 0 && c[component.size()] == '/')
+        return true;
+    }
+    return false;
+  };
+  return has(p.both) || has(hand == 0 ? p.left_only : p.right_only);
+}
+
+enum class SourceKind { boolean, floating, vector2, pose, haptic };
+
+struct SourceValue {
+  SourceKind kind = SourceKind::boolean;
+  bool b = false;
+  float f = 0.0f;
+  XrVector2f v{0, 0};
+};
+
+// Reads a component ("input/trigger/value") from one hand's inputs.
+bool read_source(const HandInput& in, const std::string& component, XrActionType want, SourceValue& out) {
+  std::string rest = component;
+  if (rest.rfind("output/haptic", 0) == 0) {
+    out.kind = SourceKind::haptic;
+    return true;
+  }
+  if (rest.rfind("input/", 0) != 0) return false;
+  rest = rest.substr(6);
+  std::string name = rest.substr(0, rest.find('/'));
+  std::string feature = rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
+  if (feature.empty()) {
+    // Parent path: choose the feature that fits the action type.
+    if (name == "grip" || name == "aim") feature = "pose";
+    else if (name == "thumbstick" || name == "trackpad") feature = want == XR_ACTION_TYPE_VECTOR2F_INPUT ? "" : "click";
+    else if (want == XR_ACTION_TYPE_FLOAT_INPUT && (name == "trigger" || name == "squeeze")) feature = "value";
+    else feature = "click";
+  }
+  auto set_b = [&](bool v) {
+    out.kind = SourceKind::boolean;
+    out.b = v;
+    return true;
+  };
+  auto set_f = [&](float v) {
+    out.kind = SourceKind::floating;
+    out.f = v;
+    return true;
+  };
+  if (feature == "pose") {
+    out.kind = SourceKind::pose;
+    return name == "grip" || name == "aim";
+  }
+  if (name == "select") return set_b(in.select || in.trigger >= 0.5f);
+  if (name == "trigger") {
+    if (feature == "value") return set_f(in.trigger);
+    if (feature == "touch") return set_b(in.trigger_touch || in.trigger > 0.0f);
+    return set_b(in.trigger >= 0.5f || in.select);
+  }
+  if (name == "squeeze") {
+    if (feature == "value" || feature == "force") return set_f(in.squeeze);
+    return set_b(in.squeeze >= 0.5f);
+  }
+  if (name == "thumbstick" || name == "trackpad") {
+    if (feature.empty()) {
+      out.kind = SourceKind::vector2;
+      out.v = in.stick;
+      return true;
+    }
+    if (feature == "x") return set_f(in.stick.x);
+    if (feature == "y") return set_f(in.stick.y);
+    if (feature == "click") return set_b(in.stick_click);
+    if (feature == "force") return set_f(in.stick_click ? 1.0f : 0.0f);
+    return set_b(in.stick_touch || in.stick.x != 0.0f || in.stick.y != 0.0f);
+  }
+  if (name == "thumbrest") return set_b(false);
+  const bool* button = nullptr;
+  if (name == "menu") button = &in.menu;
+  else if (name == "system") button = &in.system;
+  else if (name == "a") button = &in.a;
+  else if (name == "b") button = &in.b;
+  else if (name == "x") button = &in.x;
+  else if (name == "y") button = &in.y;
+  if (!button) return false;
+  return set_b(*button);
+}
+
+XrPath hand_path(int h) { return intern_path(h == 0 ? kLeft : kRight); }
+
+bool valid_top_level(const std::string& p) {
+  return p == kLeft || p == kRight || p == "/user/head" || p == "/user/gamepad";
+}
+
+bool name_ok(const char* s) {
+  if (!s || !*s) return false;
+  for (const char* c = s; *c; ++c)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_' || *c == '.')) return false;
+  return true;
+}
+
+bool set_attached_to(const Session& s, const ActionSet* set) {
+  return std::find(s.attached_sets.begin(), s.attached_sets.end(), set) != s.attached_sets.end();
+}
+
+// Each binding of `a` in the hands' current profiles that matches `subaction` (NULL: any hand).
+template <class F>
+void for_each_bound(const Session& s, const Action& a, XrPath subaction, F&& f) {
+  for (int h = 0; h < 2; ++h) {
+    if (subaction != XR_NULL_PATH && subaction != hand_path(h)) continue;
+    auto it = a.bindings.find(s.current_profile[h]);
+    if (it == a.bindings.end()) continue;
+    for (XrPath bp : it->second) {
+      std::string path, component;
+      int hand = 0;
+      if (!path_string(bp, path) || !split_binding(path, hand, component) || hand != h) continue;
+      f(h, bp, component);
+    }
+  }
+}
+
+XrResult check_state_query(Session& s, const XrActionStateGetInfo* info, XrActionType expect, Action*& a) {
+  if (bad_struct(info, XR_TYPE_ACTION_STATE_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
+  a = lookup<Action>(raw(info->action), ObjType::action);
+  if (!a) return XR_ERROR_HANDLE_INVALID;
+  if (a->xr_type != expect) return XR_ERROR_ACTION_TYPE_MISMATCH;
+  if (!set_attached_to(s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+  if (info->subactionPath != XR_NULL_PATH) {
+    std::string tmp;
+    if (!path_string(info->subactionPath, tmp)) return XR_ERROR_PATH_INVALID;
+    if (std::find(a->subaction_paths.begin(), a->subaction_paths.end(), info->subactionPath) == a->subaction_paths.end())
+      return XR_ERROR_PATH_UNSUPPORTED;
+  }
+  return XR_SUCCESS;
+}
+
+const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) { return s.action_states[{a, sub}]; }
+
+}  // namespace
+
+void select_interaction_profiles(Session& s) {
+  const std::string preferred = s.instance->config.interaction_profile;
+  for (int h = 0; h < 2; ++h) {
+    XrPath chosen = XR_NULL_PATH;
+    auto suggested_for_hand = [&](const ProfileDef& p) {
+      XrPath pp = intern_path(p.path);
+      for (ActionSet* set : s.attached_sets)
+        for (Action* a : set->actions) {
+          auto it = a->bindings.find(pp);
+          if (it == a->bindings.end()) continue;
+          for (XrPath bp : it->second) {
+            std::string path, component;
+            int hand = 0;
+            if (path_string(bp, path) && split_binding(path, hand, component) && hand == h) return true;
+          }
+        }
+      return false;
+    };
+    if (const ProfileDef* p = find_profile(preferred); p && suggested_for_hand(*p)) chosen = intern_path(p->path);
+    for (const auto& p : profiles())
+      if (chosen == XR_NULL_PATH && suggested_for_hand(p)) chosen = intern_path(p.path);
+    s.current_profile[h] = chosen;
+  }
+  if (s.current_profile[0] != XR_NULL_PATH || s.current_profile[1] != XR_NULL_PATH) {
+    XrEventDataBuffer buf{XR_TYPE_EVENT_DATA_BUFFER};
+    auto* ev = reinterpret_cast<XrEventDataInteractionProfileChanged*>(&buf);
+    ev->type = XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED;
+    ev->next = nullptr;
+    ev->session = reinterpret_cast<XrSession>(&s);
+    push_event(*s.instance, buf);
+  }
+}
+
+void sync_session_actions(Session& s, const std::vector<XrActiveActionSet>& active, XrTime t) {
+  const bool focused = s.state == XR_SESSION_STATE_FOCUSED;
+  for (ActionSet* set : s.attached_sets) {
+    std::vector<XrPath> filters;
+    bool set_active = false;
+    for (const auto& as : active)
+      if (raw(as.actionSet) == raw(set)) {
+        set_active = true;
+        filters.push_back(as.subactionPath);
+      }
+    bool all_hands = std::find(filters.begin(), filters.end(), XR_NULL_PATH) != filters.end();
+    for (Action* a : set->actions) {
+      std::vector<XrPath> keys{XR_NULL_PATH};
+      keys.insert(keys.end(), a->subaction_paths.begin(), a->subaction_paths.end());
+      for (XrPath key : keys) {
+        ActionStateRecord next{};
+        bool any = false;
+        float best_f = 0.0f;
+        XrVector2f best_v{0, 0};
+        bool b = false;
+        if (focused && set_active) {
+          for_each_bound(s, *a, key, [&](int h, XrPath, const std::string& component) {
+            if (!all_hands && std::find(filters.begin(), filters.end(), hand_path(h)) == filters.end()) return;
+            SourceValue v;
+            if (!read_source(s.tracked.hands[h], component, a->xr_type, v)) return;
+            switch (a->xr_type) {
+              case XR_ACTION_TYPE_BOOLEAN_INPUT:
+                if (v.kind == SourceKind::boolean) b = b || v.b;
+                else if (v.kind == SourceKind::floating) b = b || v.f > 0.5f;
+                else return;
+                break;
+              case XR_ACTION_TYPE_FLOAT_INPUT: {
+                float f = v.kind == SourceKind::floating ? v.f : v.kind == SourceKind::boolean ? (v.b ? 1.0f : 0.0f) : NAN;
+                if (std::isnan(f)) return;
+                if (!any || std::abs(f) > std::abs(best_f)) best_f = f;
+                break;
+              }
+              case XR_ACTION_TYPE_VECTOR2F_INPUT:
+                if (v.kind != SourceKind::vector2) return;
+                if (!any || std::hypot(v.v.x, v.v.y) > std::hypot(best_v.x, best_v.y)) best_v = v.v;
+                break;
+              case XR_ACTION_TYPE_POSE_INPUT:
+                if (v.kind != SourceKind::pose) return;
+                break;
+              default:
+                if (v.kind != SourceKind::haptic) return;
+                break;
+            }
+            any = true;
+          });
+        }
+        ActionStateRecord& prev = s.action_states[{a, key}];
+        next.active = any;
+        next.b = b;
+        next.f = best_f;
+        next.v = best_v;
+        bool differs = next.b != prev.b || next.f != prev.f || next.v.x != prev.v.x || next.v.y != prev.v.y;
+        next.changed = next.active && prev.active && differs;
+        next.last_change = (next.changed || (next.active && !prev.active)) ? t : prev.last_change;
+        prev = next;
+      }
+    }
+  }
+}
+
+bool action_pose(const Session& s, const Action& a, XrPath subaction, XrPosef& pose_stage) {
+  auto it = s.action_states.find({const_cast<Action*>(&a), subaction});
+  if (it == s.action_states.end() || !it->second.active) return false;
+  bool found = false;
+  for_each_bound(s, a, subaction, [&](int h, XrPath, const std::string& component) {
+    if (found) return;
+    const XrPosef& grip = s.tracked.hands[h].grip_pose_stage;
+    if (component.rfind("input/grip", 0) == 0) {
+      pose_stage = grip;
+      found = true;
+    } else if (component.rfind("input/aim", 0) == 0) {
+      // Aim: a little ahead of the grip and pitched down 30 degrees, as handheld controllers are held.
+      XrPosef aim_in_grip = pose_identity();
+      aim_in_grip.position = {0.0f, 0.0f, -0.05f};
+      aim_in_grip.orientation = quat_axis_angle({1, 0, 0}, -0.5235988f);
+      pose_stage = pose_mul(grip, aim_in_grip);
+      found = true;
+    }
+  });
+  return found;
+}
+
+XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info, XrActionSet* out) {
+  return SIM_GUARD("xrCreateActionSet") {
+    (void)lock;
+    Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
+    if (!inst) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
+    if (!name_ok(info->actionSetName)) return XR_ERROR_PATH_FORMAT_INVALID;
+    if (info->localizedActionSetName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
+    for (ActionSet* s : inst->action_sets) {
+      if (s->name == info->actionSetName) return XR_ERROR_NAME_DUPLICATED;
+      if (s->localized_name == info->localizedActionSetName) return XR_ERROR_LOCALIZED_NAME_DUPLICATED;
+    }
+    auto* set = new ActionSet();
+    set->instance = inst;
+    set->name = info->actionSetName;
+    set->localized_name = info->localizedActionSetName;
+    set->priority = info->priority;
+    register_handle(set);
+    inst->action_sets.insert(set);
+    *out = reinterpret_cast<XrActionSet>(set);
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrDestroyActionSet(XrActionSet action_set) {
+  return SIM_GUARD("xrDestroyActionSet") {
+    (void)lock;
+    ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::action_set);
+    if (!set) return XR_ERROR_HANDLE_INVALID;
+    destroy_action_set(set);
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* out) {
+  return SIM_GUARD("xrCreateAction") {
+    (void)lock;
+    ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::action_set);
+    if (!set) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_ACTION_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
+    if (set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
+    if (!name_ok(info->actionName)) return XR_ERROR_PATH_FORMAT_INVALID;
+    if (info->localizedActionName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
+    switch (info->actionType) {
+      case XR_ACTION_TYPE_BOOLEAN_INPUT:
+      case XR_ACTION_TYPE_FLOAT_INPUT:
+      case XR_ACTION_TYPE_VECTOR2F_INPUT:
+      case XR_ACTION_TYPE_POSE_INPUT:
+      case XR_ACTION_TYPE_VIBRATION_OUTPUT:
+        break;
+      default:
+        return XR_ERROR_VALIDATION_FAILURE;
+    }
+    if (info->countSubactionPaths > 0 && !info->subactionPaths) return XR_ERROR_VALIDATION_FAILURE;
+    for (Action* a : set->actions) {
+      if (a->name == info->actionName) return XR_ERROR_NAME_DUPLICATED;
+      if (a->localized_name == info->localizedActionName) return XR_ERROR_LOCALIZED_NAME_DUPLICATED;
+    }
+    std::vector<XrPath> subs;
+    for (uint32_t i = 0; i < info->countSubactionPaths; ++i) {
+      std::string p;
+      if (!path_string(info->subactionPaths[i], p)) return XR_ERROR_PATH_INVALID;
+      if (!valid_top_level(p)) return XR_ERROR_PATH_UNSUPPORTED;
+      if (std::find(subs.begin(), subs.end(), info->subactionPaths[i]) != subs.end()) return XR_ERROR_PATH_UNSUPPORTED;
+      subs.push_back(info->subactionPaths[i]);
+    }
+    auto* a = new Action();
+    a->set = set;
+    a->name = info->actionName;
+    a->localized_name = info->localizedActionName;
+    a->xr_type = info->actionType;
+    a->subaction_paths = subs;
+    register_handle(a);
+    set->actions.push_back(a);
+    *out = reinterpret_cast<XrAction>(a);
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrDestroyAction(XrAction action) {
+  return SIM_GUARD("xrDestroyAction") {
+    (void)lock;
+    Action* a = lookup<Action>(raw(action), ObjType::action);
+    if (!a) return XR_ERROR_HANDLE_INVALID;
+    destroy_action(a);
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrSuggestInteractionProfileBindings(XrInstance instance, const XrInteractionProfileSuggestedBinding* info) {
+  return SIM_GUARD("xrSuggestInteractionProfileBindings") {
+    (void)lock;
+    Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
+    if (!inst) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) || info->countSuggestedBindings == 0 ||
+        !info->suggestedBindings)
+      return XR_ERROR_VALIDATION_FAILURE;
+    std::string profile_path;
+    if (!path_string(info->interactionProfile, profile_path)) return XR_ERROR_PATH_INVALID;
+    const ProfileDef* prof = find_profile(profile_path);
+    if (!prof) return XR_ERROR_PATH_UNSUPPORTED;
+    for (uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
+      const XrActionSuggestedBinding& b = info->suggestedBindings[i];
+      Action* a = lookup<Action>(raw(b.action), ObjType::action);
+      if (!a || a->set->instance != inst) return XR_ERROR_HANDLE_INVALID;
+      if (a->set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
+      std::string path, component;
+      int hand = 0;
+      if (!path_string(b.binding, path)) return XR_ERROR_PATH_INVALID;
+      if (!split_binding(path, hand, component) || !profile_has(*prof, hand, component)) return XR_ERROR_PATH_UNSUPPORTED;
+    }
+    // A new suggestion for a profile replaces the previous one.
+    for (ActionSet* set : inst->action_sets)
+      for (Action* a : set->actions) a->bindings.erase(info->interactionProfile);
+    for (uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
+      const XrActionSuggestedBinding& b = info->suggestedBindings[i];
+      lookup<Action>(raw(b.action), ObjType::action)->bindings[info->interactionProfile].push_back(b.binding);
+    }
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
+  return SIM_GUARD("xrAttachSessionActionSets") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 || !info->actionSets)
+      return XR_ERROR_VALIDATION_FAILURE;
+    if (!s->attached_sets.empty()) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
+    std::vector<ActionSet*> sets;
+    for (uint32_t i = 0; i < info->countActionSets; ++i) {
+      ActionSet* set = lookup<ActionSet>(raw(info->actionSets[i]), ObjType::action_set);
+      if (!set) return XR_ERROR_HANDLE_INVALID;
+      sets.push_back(set);
+    }
+    for (ActionSet* set : sets) set->attached = true;
+    s->attached_sets = sets;
+    select_interaction_profiles(*s);
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level, XrInteractionProfileState* state) {
+  return SIM_GUARD("xrGetCurrentInteractionProfile") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(state, XR_TYPE_INTERACTION_PROFILE_STATE)) return XR_ERROR_VALIDATION_FAILURE;
+    std::string p;
+    if (!path_string(top_level, p)) return XR_ERROR_PATH_INVALID;
+    if (!valid_top_level(p)) return XR_ERROR_PATH_UNSUPPORTED;
+    if (s->attached_sets.empty()) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    state->interactionProfile = p == kLeft ? s->current_profile[0] : p == kRight ? s->current_profile[1] : XR_NULL_PATH;
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
+  return SIM_GUARD("xrSyncActions") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) || (info->countActiveActionSets > 0 && !info->activeActionSets))
+      return XR_ERROR_VALIDATION_FAILURE;
+    if (s->lost) return XR_ERROR_SESSION_LOST;
+    std::vector<XrActiveActionSet> active;
+    for (uint32_t i = 0; i < info->countActiveActionSets; ++i) {
+      const XrActiveActionSet& as = info->activeActionSets[i];
+      ActionSet* set = lookup<ActionSet>(raw(as.actionSet), ObjType::action_set);
+      if (!set) return XR_ERROR_HANDLE_INVALID;
+      if (!set_attached_to(*s, set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+      if (as.subactionPath != XR_NULL_PATH) {
+        std::string p;
+        if (!path_string(as.subactionPath, p)) return XR_ERROR_PATH_INVALID;
+        if (!valid_top_level(p)) return XR_ERROR_PATH_UNSUPPORTED;
+      }
+      active.push_back(as);
+    }
+    sync_session_actions(*s, active, s->last_display_time ? s->last_display_time : now_ns());
+    return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
+  } SIM_END;
+}
+
+XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+  return SIM_GUARD("xrGetActionStateBoolean") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(state, XR_TYPE_ACTION_STATE_BOOLEAN)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = nullptr;
+    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_BOOLEAN_INPUT, a); r != XR_SUCCESS) return r;
+    const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
+    state->currentState = rec.active && rec.b;
+    state->changedSinceLastSync = rec.changed;
+    state->lastChangeTime = rec.last_change;
+    state->isActive = rec.active;
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info, XrActionStateFloat* state) {
+  return SIM_GUARD("xrGetActionStateFloat") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(state, XR_TYPE_ACTION_STATE_FLOAT)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = nullptr;
+    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_FLOAT_INPUT, a); r != XR_SUCCESS) return r;
+    const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
+    state->currentState = rec.active ? rec.f : 0.0f;
+    state->changedSinceLastSync = rec.changed;
+    state->lastChangeTime = rec.last_change;
+    state->isActive = rec.active;
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info, XrActionStateVector2f* state) {
+  return SIM_GUARD("xrGetActionStateVector2f") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(state, XR_TYPE_ACTION_STATE_VECTOR2F)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = nullptr;
+    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_VECTOR2F_INPUT, a); r != XR_SUCCESS) return r;
+    const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
+    state->currentState = rec.active ? rec.v : XrVector2f{0, 0};
+    state->changedSinceLastSync = rec.changed;
+    state->lastChangeTime = rec.last_change;
+    state->isActive = rec.active;
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
+  return SIM_GUARD("xrGetActionStatePose") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(state, XR_TYPE_ACTION_STATE_POSE)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = nullptr;
+    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_POSE_INPUT, a); r != XR_SUCCESS) return r;
+    state->isActive = record_of(*s, a, info->subactionPath).active;
+    return XR_SUCCESS;
+  } SIM_END;
+}
+
+XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSourcesForActionEnumerateInfo* info,
+                                          uint32_t capacity, uint32_t* count, XrPath* sources) {
+  return SIM_GUARD("xrEnumerateBoundSourcesForAction") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    if (!a) return XR_ERROR_HANDLE_INVALID;
+    if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    std::vector<XrPath> out;
+    for_each_bound(*s, *a, XR_NULL_PATH, [&](int h, XrPath bp, const std::string& component) {
+      SourceValue v;
+      if (read_source(s->tracked.hands[h], component, a->xr_type, v) &&
+          std::find(out.begin(), out.end(), bp) == out.end())
+        out.push_back(bp);
+    });
+    return two_call(capacity, count, sources, out);
+  } SIM_END;
+}
+
+XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
+                                       uint32_t capacity, uint32_t* count, char* buffer) {
+  return SIM_GUARD("xrGetInputSourceLocalizedName") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
+    const XrInputSourceLocalizedNameFlags known = XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT |
+                                                  XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT |
+                                                  XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT;
+    if (info->whichComponents == 0 || (info->whichComponents & ~known)) return XR_ERROR_VALIDATION_FAILURE;
+    if (s->attached_sets.empty()) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    std::string path, component;
+    int hand = 0;
+    if (!path_string(info->sourcePath, path)) return XR_ERROR_PATH_INVALID;
+    if (!split_binding(path, hand, component)) return XR_ERROR_PATH_UNSUPPORTED;
+    std::string name;
+    auto add = [&](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
+    if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT) add(hand == 0 ? "Left Hand" : "Right Hand");
+    if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT) {
+      std::string prof;
+      const ProfileDef* p = path_string(s->current_profile[hand], prof) ? find_profile(prof) : nullptr;
+      add(p ? p->display_name : "Controller");
+    }
+    if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT) {
+      // "input/trigger/value" -> "Trigger Value"
+      std::string words = component.rfind("input/", 0) == 0 ? component.substr(6) : component;
+      bool up = true;
+      for (char& c : words) {
+        if (c == '/' || c == '_') {
+          c = ' ';
+          up = true;
+        } else if (up) {
+          c = char(std::toupper(static_cast<unsigned char>(c)));
+          up = false;
+        }
+      }
+      add(words);
+    }
+    return two_call_string(capacity, count, buffer, name);
+  } SIM_END;
+}
+
+XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info, const XrHapticBaseHeader* haptic) {
+  return SIM_GUARD("xrApplyHapticFeedback") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO) || bad_struct(haptic, XR_TYPE_HAPTIC_VIBRATION))
+      return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    if (!a) return XR_ERROR_HANDLE_INVALID;
+    if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
+    if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    if (info->subactionPath != XR_NULL_PATH &&
+        std::find(a->subaction_paths.begin(), a->subaction_paths.end(), info->subactionPath) == a->subaction_paths.end())
+      return XR_ERROR_PATH_UNSUPPORTED;
+    return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
+  } SIM_END;
+}
+
+XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
+  return SIM_GUARD("xrStopHapticFeedback") {
+    (void)lock;
+    Session* s = lookup<Session>(raw(session), ObjType::session);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO)) return XR_ERROR_VALIDATION_FAILURE;
+    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    if (!a) return XR_ERROR_HANDLE_INVALID;
+    if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
+    if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
+  } SIM_END;
+}
+
+}  // namespace wifixr::sim
