@@ -1,0 +1,183 @@
+// @brief Desktop-window mode under a private Xvfb: two eyes shown, keys move the head, quit key.
+// gtest before Xlib: Xlib's macros (None, Bool, ...) break gtest's headers.
+#include "sim_test_support.hpp"
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/keysym.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <functional>
+
+extern char** environ;
+
+namespace wifixr::test {
+namespace {
+
+// Starts `Xvfb -displayfd` (it picks a free display) for each test process and stops it after.
+class XvfbEnvironment : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    int fds[2];
+    ASSERT_EQ(pipe(fds), 0);
+    std::string fd = std::to_string(fds[1]);
+    const char* argv[] = {"Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1024x768x24", "-nolisten", "tcp",
+                          nullptr};
+    ASSERT_EQ(posix_spawnp(&pid_, "Xvfb", nullptr, nullptr, const_cast<char**>(argv), environ), 0)
+        << "Xvfb not found (package xvfb)";
+    close(fds[1]);
+    std::string number;
+    char ch = 0;
+    while (read(fds[0], &ch, 1) == 1 && ch != '\n') number += ch;
+    close(fds[0]);
+    ASSERT_FALSE(number.empty()) << "Xvfb did not report a display";
+    set_env("DISPLAY", ":" + number);
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+[[maybe_unused]] ::testing::Environment* const xvfb = ::testing::AddGlobalTestEnvironment(new XvfbEnvironment);
+
+Window find_window(Display* d, Window w, const char* title) {
+  char* name = nullptr;
+  if (XFetchName(d, w, &name) && name) {
+    bool match = std::strcmp(name, title) == 0;
+    XFree(name);
+    if (match) return w;
+  }
+  Window root = 0, parent = 0, *children = nullptr;
+  unsigned n = 0;
+  Window found = 0;
+  if (XQueryTree(d, w, &root, &parent, &children, &n)) {
+    for (unsigned i = 0; i < n && !found; ++i) found = find_window(d, children[i], title);
+    if (children) XFree(children);
+  }
+  return found;
+}
+
+class WindowTest : public SimTest {
+ protected:
+  void SetUp() override {
+    SimTest::SetUp();
+    set_env("WIFIXR_SIM_MODE", "window");
+    set_env("WIFIXR_SIM_EYE_WIDTH_PX", "160");
+    set_env("WIFIXR_SIM_EYE_HEIGHT_PX", "120");
+    set_env("WIFIXR_SIM_WINDOW_WIDTH_PX", "320");
+    set_env("WIFIXR_SIM_WINDOW_HEIGHT_PX", "120");
+    display_ = XOpenDisplay(nullptr);
+    ASSERT_NE(display_, nullptr);
+  }
+  void TearDown() override {
+    if (display_) XCloseDisplay(display_);
+    SimTest::TearDown();
+  }
+
+  void send_key(Window w, KeySym sym, bool press) {
+    XEvent ev{};
+    ev.xkey.type = press ? KeyPress : KeyRelease;
+    ev.xkey.display = display_;
+    ev.xkey.window = w;
+    ev.xkey.root = DefaultRootWindow(display_);
+    ev.xkey.keycode = XKeysymToKeycode(display_, sym);
+    ev.xkey.same_screen = 1;
+    XSendEvent(display_, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
+    XFlush(display_);
+  }
+
+  /// Mean RGB of a window region from an X screenshot.
+  std::array<double, 3> mean_rgb(Window w, int x0, int x1, int h) {
+    XImage* img = XGetImage(display_, w, x0, 0, unsigned(x1 - x0), unsigned(h), AllPlanes, ZPixmap);
+    std::array<double, 3> m{0, 0, 0};
+    if (!img) return {-1, -1, -1};
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < x1 - x0; ++x) {
+        unsigned long p = XGetPixel(img, x, y);
+        m[0] += double((p >> 16) & 0xff);
+        m[1] += double((p >> 8) & 0xff);
+        m[2] += double(p & 0xff);
+      }
+    XDestroyImage(img);
+    for (double& v : m) v /= double((x1 - x0) * h);
+    return m;
+  }
+
+  Display* display_ = nullptr;
+};
+
+const std::array<std::array<float, 4>, 2> kColours{{{0.9f, 0.2f, 0.1f, 1.0f}, {0.1f, 0.3f, 0.8f, 1.0f}}};
+
+TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  std::array<XrView, 2> before{};
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(c->frame(kColours, nullptr, &before), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u) << "the simulator window is not on the display";
+  XWindowAttributes attrs{};
+  ASSERT_TRUE(XGetWindowAttributes(display_, w, &attrs));
+  EXPECT_EQ(attrs.map_state, IsViewable);
+  // The screenshot shows what was submitted: left eye in the left half, right eye in the right.
+  for (int e = 0; e < 2; ++e) {
+    auto m = mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m[k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
+  }
+  // A synthetic W press moves the head forward (-z in LOCAL) in the following frames.
+  send_key(w, XK_w, true);
+  std::array<XrView, 2> after{};
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(c->frame(kColours, nullptr, &after), XR_SUCCESS) << c->failure;
+  send_key(w, XK_w, false);
+  EXPECT_LT(after[0].pose.position.z, before[0].pose.position.z - 0.01);
+  EXPECT_NEAR(after[0].pose.position.x, before[0].pose.position.x, 1e-4);
+  // Escape: the session goes to STOPPING, then EXITING after xrEndSession.
+  send_key(w, XK_Escape, true);
+  for (int i = 0; i < 5 && c->state != XR_SESSION_STATE_STOPPING; ++i) {
+    ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+    c->poll_events();
+  }
+  ASSERT_EQ(c->state, XR_SESSION_STATE_STOPPING);
+  ASSERT_EQ(xrEndSession(c->session), XR_SUCCESS);
+  c->poll_events();
+  EXPECT_EQ(c->state, XR_SESSION_STATE_EXITING);
+}
+
+TEST_F(WindowTest, VulkanEnableV1AppGetsTheWsiExtensionsItNeeds) {
+  set_env("WIFIXR_SIM_WINDOW_EYES", "left");
+  XrClient::Options o;
+  o.use_vulkan_enable2 = false;
+  ASSERT_EQ(c->create_instance(o), XR_SUCCESS) << c->failure;
+  uint32_t n = 0;
+  ASSERT_EQ(c->get_instance_exts1(c->instance, c->system, 0, &n, nullptr), XR_SUCCESS);
+  std::string s(n, '\0');
+  ASSERT_EQ(c->get_instance_exts1(c->instance, c->system, n, &n, s.data()), XR_SUCCESS);
+  EXPECT_STREQ(s.c_str(), "VK_KHR_surface VK_KHR_xlib_surface");
+  ASSERT_EQ(c->get_device_exts1(c->instance, c->system, 0, &n, nullptr), XR_SUCCESS);
+  s.assign(n, '\0');
+  ASSERT_EQ(c->get_device_exts1(c->instance, c->system, n, &n, s.data()), XR_SUCCESS);
+  EXPECT_STREQ(s.c_str(), "VK_KHR_swapchain");
+  ASSERT_EQ(c->create_vulkan(), XR_SUCCESS) << c->failure;
+  ASSERT_EQ(c->create_session(), XR_SUCCESS) << c->failure;
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u);
+  XWindowAttributes attrs{};
+  ASSERT_TRUE(XGetWindowAttributes(display_, w, &attrs));
+  // One eye (left) fills the whole window.
+  auto m = mean_rgb(w, 0, attrs.width, attrs.height);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(m[k], srgb8(kColours[0][k]), 2.0) << "channel " << k;
+}
+
+}  // namespace
+}  // namespace wifixr::test
