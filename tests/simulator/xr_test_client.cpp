@@ -131,8 +131,24 @@ std::string fresh_output_dir(const std::string& name) {
   return dir;
 }
 
+void XrClient::retire(bool all) {
+  for (auto it = in_flight_.begin(); it != in_flight_.end();) {
+    if (all) vkWaitForFences(vk_device, 1, &it->second, VK_TRUE, UINT64_MAX);
+    if (vkGetFenceStatus(vk_device, it->second) != VK_SUCCESS) {
+      ++it;
+      continue;
+    }
+    vkDestroyFence(vk_device, it->second, nullptr);
+    vkFreeCommandBuffers(vk_device, vk_pool, 1, &it->first);
+    it = in_flight_.erase(it);
+  }
+}
+
 XrClient::~XrClient() {
-  if (vk_device) vkDeviceWaitIdle(vk_device);
+  if (vk_device) {
+    vkDeviceWaitIdle(vk_device);
+    retire(true);
+  }
   for (XrSpace s : extra_spaces) xrDestroySpace(s);
   for (XrSwapchain s : extra_swapchains) xrDestroySwapchain(s);
   for (auto& e : eyes)
@@ -216,7 +232,7 @@ XrResult XrClient::create_vulkan() {
   app.pApplicationName = "wifixr simulator test";
   app.apiVersion = VK_API_VERSION_1_3;
   const char* layers[] = {"VK_LAYER_KHRONOS_validation"};
-  std::vector<std::string> ext_names = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
+  std::vector<std::string> ext_names = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
   std::vector<std::string> dev_ext_names;
   if (!options.use_vulkan_enable2) {
     XrGraphicsRequirementsVulkanKHR req{XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR};
@@ -242,8 +258,14 @@ XrResult XrClient::create_vulkan() {
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   dmi.pfnUserCallback = vk_debug_cb;
   dmi.pUserData = nullptr;
+  // Synchronisation validation too: the runtime's copies and presents share the app's queue.
+  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.pNext = &dmi;
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = enables;
   VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-  ici.pNext = &dmi;
+  ici.pNext = &features;
   ici.pApplicationInfo = &app;
   ici.enabledLayerCount = 1;
   ici.ppEnabledLayerNames = layers;
@@ -434,20 +456,29 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
     for (int i = 0; i < 4; ++i) v.float32[i] = rgba[i];
     vkCmdClearColorImage(cmd, b.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &v, 1, &range);
   }
+  // Back to the attachment layout with the narrow scope a renderer would use, so the runtime's
+  // own barriers must make these writes visible to its copies (sync validation checks that).
   b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  b.dstAccessMask = sc.depth ? VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT
+                             : VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   b.newLayout = attach;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &b);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       sc.depth ? VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT
+                                : VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       0, 0, nullptr, 0, nullptr, 1, &b);
   vkEndCommandBuffer(cmd);
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cmd;
-  vkResetFences(vk_device, 1, &vk_fence);
-  vkQueueSubmit(vk_queue, 1, &si, vk_fence);
-  vkWaitForFences(vk_device, 1, &vk_fence, VK_TRUE, UINT64_MAX);
-  vkFreeCommandBuffers(vk_device, vk_pool, 1, &cmd);
+  // No host wait: like a real application, the GPU work stays in flight while the runtime's own
+  // copies/presents are queued behind it, so synchronisation validation sees the real ordering.
+  VkFence fence = VK_NULL_HANDLE;
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  vkCreateFence(vk_device, &fci, nullptr, &fence);
+  vkQueueSubmit(vk_queue, 1, &si, fence);
+  in_flight_.push_back({cmd, fence});
+  retire(false);
   TRY(xrReleaseSwapchainImage(sc.handle, nullptr));
   return XR_SUCCESS;
 }

@@ -109,6 +109,8 @@ class XrClient {
   std::vector<XrSpace> extra_spaces;
 
  private:
+  void retire(bool all);  ///< frees finished (or, with `all`, every) in-flight command buffer
+  std::vector<std::pair<VkCommandBuffer, VkFence>> in_flight_;
   VkDebugUtilsMessengerEXT vk_messenger_ = VK_NULL_HANDLE;
   XrDebugUtilsMessengerEXT xr_messenger_ = XR_NULL_HANDLE;
 };
