@@ -45,6 +45,9 @@ bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, ui
   }
   png_set_write_fn(png, out, png_write_to_vector, png_flush_noop);
   png_set_compression_level(png, level);
+  // libpng's default adaptive filtering tries every filter per row and dominates the time; the
+  // cheap SUB filter keeps most of the gain for flat renders (none at all when not compressing).
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_SUB);
   png_set_IHDR(png, info, w, h, grey16 ? 16 : 8, grey16 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (srgb) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
@@ -303,8 +306,9 @@ void CaptureWriter::write_slot(Slot& s) {
     fail("waiting for the copy failed");
     return;
   }
-  bool ok = true;
-  for (size_t i = 0; i < s.copies.size(); ++i) {
+  // Each image is converted, encoded and written on its own thread (two eyes: two cores).
+  std::vector<char> ok_each(s.copies.size(), 0);
+  auto write_one = [&](size_t i) {
     const CaptureCopy& c = s.copies[i];
     const Buffer& b = s.buffers[i];
     if (!b.coherent) {
@@ -354,14 +358,19 @@ void CaptureWriter::write_slot(Slot& s) {
     std::vector<unsigned char> encoded;
     if (!encode_png(&encoded, rows.data(), w, h, depth, srgb, png_level_)) {
       fail("PNG encoding failed for " + c.file);
-      ok = false;
-      continue;
+      return;
     }
     if (!write_file_atomically(c.file, encoded.data(), encoded.size())) {
       fail("cannot write " + c.file);
-      ok = false;
+      return;
     }
-  }
+    ok_each[i] = 1;
+    };
+  std::vector<std::thread> helpers;
+  for (size_t i = 1; i < s.copies.size(); ++i) helpers.emplace_back(write_one, i);
+  if (!s.copies.empty()) write_one(0);
+  for (auto& t : helpers) t.join();
+  const bool ok = std::all_of(ok_each.begin(), ok_each.end(), [](char v) { return v != 0; });
   if (ok && !write_file_atomically(s.json_path, s.json_text.data(), s.json_text.size()))
     fail("cannot write " + s.json_path);
 }

@@ -267,8 +267,14 @@ XrResult XrClient::create_vulkan() {
   VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   ici.pNext = &features;
   ici.pApplicationInfo = &app;
-  ici.enabledLayerCount = 1;
+  ici.enabledLayerCount = options.vulkan_validation ? 1 : 0;
   ici.ppEnabledLayerNames = layers;
+  if (!options.vulkan_validation) {
+    ici.pNext = nullptr;
+    exts.erase(exts.begin(), exts.begin() + 2);  // the two debug/validation extensions
+    ici.enabledExtensionCount = uint32_t(exts.size());
+    ici.ppEnabledExtensionNames = exts.data();
+  }
   ici.enabledExtensionCount = uint32_t(exts.size());
   ici.ppEnabledExtensionNames = exts.data();
   if (options.use_vulkan_enable2) {
@@ -295,7 +301,7 @@ XrResult XrClient::create_vulkan() {
   }
   auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
       vkGetInstanceProcAddr(vk_instance, "vkCreateDebugUtilsMessengerEXT"));
-  if (!create_messenger || create_messenger(vk_instance, &dmi, nullptr, &vk_messenger_) != VK_SUCCESS) {
+  if (options.vulkan_validation && (!create_messenger || create_messenger(vk_instance, &dmi, nullptr, &vk_messenger_) != VK_SUCCESS)) {
     failure = "vkCreateDebugUtilsMessengerEXT";
     return XR_ERROR_RUNTIME_FAILURE;
   }

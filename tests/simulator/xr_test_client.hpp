@@ -43,6 +43,7 @@ class XrClient {
   struct Options {
     bool use_vulkan_enable2 = true;   ///< false: XR_KHR_vulkan_enable (v1)
     bool depth_extension = false;     ///< enable XR_KHR_composition_layer_depth
+    bool vulkan_validation = true;    ///< VK_LAYER_KHRONOS_validation (off only for benchmarks)
   };
 
   XrClient() = default;

@@ -1,0 +1,6 @@
+# @brief Benchmarks: executables that print figures and write JSON; never run by ctest.
+if(TARGET wifixr_sim_client)
+  add_executable(bench_sim_frame_overhead sim_frame_overhead.cpp)
+  target_link_libraries(bench_sim_frame_overhead PRIVATE wifixr_options wifixr_sim_client)
+  target_compile_definitions(bench_sim_frame_overhead PRIVATE WIFIXR_BENCH_OUTPUT_DIR="${CMAKE_BINARY_DIR}/bench-output")
+endif()
