@@ -119,6 +119,10 @@ class WindowTest : public SimTest {
 const std::array<std::array<float, 4>, 2> kColours{{{0.9f, 0.2f, 0.1f, 1.0f}, {0.1f, 0.3f, 0.8f, 1.0f}}};
 
 TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
+  // Capture frame 3 too, to compare the window with the runtime's own record of the submission.
+  std::string dir = fresh_output_dir("window");
+  set_env("WIFIXR_SIM_CAPTURE_DIR", dir);
+  set_env("WIFIXR_SIM_CAPTURE_FRAMES", "3");
   make_session();
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
   std::array<XrView, 2> before{};
@@ -129,9 +133,10 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   ASSERT_TRUE(XGetWindowAttributes(display_, w, &attrs));
   EXPECT_EQ(attrs.map_state, IsViewable);
   // The screenshot shows what was submitted: left eye in the left half, right eye in the right.
+  std::array<std::array<double, 3>, 2> shown{};
   for (int e = 0; e < 2; ++e) {
-    auto m = mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m[k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
+    shown[e] = mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(shown[e][k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
   }
   // A synthetic W press moves the head forward (-z in LOCAL) in the following frames.
   send_key(w, XK_w, true);
@@ -150,6 +155,17 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   ASSERT_EQ(xrEndSession(c->session), XR_SUCCESS);
   c->poll_events();
   EXPECT_EQ(c->state, XR_SESSION_STATE_EXITING);
+  // Window halves against the captured submission of the frame on screen.
+  for (int e = 0; e < 2; ++e) {
+    PngImage img;
+    std::string err;
+    ASSERT_TRUE(read_png(dir + (e == 0 ? "/frame_000003_left.png" : "/frame_000003_right.png"), img, err)) << err;
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      for (size_t p = 0; p < size_t(img.width) * img.height; ++p) sum += img.data8[p * 3 + size_t(k)];
+      EXPECT_NEAR(shown[e][k], sum / double(size_t(img.width) * img.height), 2.0) << "eye " << e << " channel " << k;
+    }
+  }
 }
 
 TEST_F(WindowTest, VulkanEnableV1AppGetsTheWsiExtensionsItNeeds) {
