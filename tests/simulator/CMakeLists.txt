@@ -29,6 +29,14 @@ wifixr_test(test_simulator_window
 gtest_discover_tests(test_simulator_window TEST_PREFIX "corevalidation."
   PROPERTIES LABELS xr ENVIRONMENT "${_core_validation}" DISCOVERY_TIMEOUT 60)
 
+# An unmodified third-party app: Khronos hello_xr (Debian libopenxr-utils).
+wifixr_test(test_simulator_hello_xr
+  SOURCES test_hello_xr.cpp
+  LIBS wifixr_sim_client
+  LABELS xr)
+gtest_discover_tests(test_simulator_hello_xr TEST_PREFIX "corevalidation."
+  PROPERTIES LABELS xr ENVIRONMENT "${_core_validation}" DISCOVERY_TIMEOUT 60)
+
 wifixr_test(test_simulator_parsers
   SOURCES test_sim_parsers.cpp ${CMAKE_SOURCE_DIR}/simulator/src/config.cpp ${CMAKE_SOURCE_DIR}/simulator/src/path_script.cpp
   LIBS nlohmann_json::nlohmann_json PkgConfig::OPENXR

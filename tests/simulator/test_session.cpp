@@ -29,6 +29,23 @@ TEST_F(SimTest, SessionStateSequenceIsTheSpecs) {
       XR_SESSION_STATE_FOCUSED, XR_SESSION_STATE_VISIBLE,      XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING,
       XR_SESSION_STATE_IDLE,    XR_SESSION_STATE_EXITING};
   EXPECT_EQ(c->states, expected);
+  XrSessionBeginInfo bi{XR_TYPE_SESSION_BEGIN_INFO};
+  bi.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+  EXPECT_EQ(xrBeginSession(c->session, &bi), XR_ERROR_SESSION_NOT_READY);  // EXITING is not READY
+}
+
+TEST_F(SimTest, ExitAfterSecondsCountsPredictedDisplayTime) {
+  set_env("WIFIXR_SIM_REFRESH_HZ", "100");
+  set_env("WIFIXR_SIM_EXIT_AFTER_S", "0.05");
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  int frames = 1;
+  while (c->state != XR_SESSION_STATE_STOPPING && frames < 50) {
+    ASSERT_EQ(c->frame(kGrey), XR_SUCCESS) << c->failure;
+    ++frames;
+    c->poll_events();
+  }
+  EXPECT_EQ(frames, 6);  // display times 0, 10, ..., 50 ms after the first frame's
 }
 
 TEST_F(SimTest, ExitAfterFramesSettingEndsTheSessionByItself) {
