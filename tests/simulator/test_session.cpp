@@ -1,6 +1,9 @@
 // @brief Session state machine, error codes, swapchains, view location and frame timing.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "sim_test_support.hpp"
 
@@ -372,6 +375,35 @@ TEST_F(SimTest, ClockPacedTimesStayOnThePeriodGrid) {
     EXPECT_EQ(dt % fs.predictedDisplayPeriod, 0);  // late frames skip whole periods
     prev = fs;
   }
+}
+
+TEST_F(SimTest, SecondWaitFrameBlocksUntilTheWaitedFrameBegins) {
+  // The spec's frame-loop threading: xrWaitFrame on one thread, xrBeginFrame/xrEndFrame on another.
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  std::atomic<bool> begun{false}, first_wait_done{false}, begun_when_second_returned{false};
+  std::atomic<XrTime> t1{0}, t2{0};
+  XrSession session = c->session;
+  std::thread waiter([&] {
+    XrFrameState fs{XR_TYPE_FRAME_STATE};
+    if (xrWaitFrame(session, nullptr, &fs) != XR_SUCCESS) return;
+    t1 = fs.predictedDisplayTime;
+    first_wait_done = true;
+    XrFrameState fs2{XR_TYPE_FRAME_STATE};
+    if (xrWaitFrame(session, nullptr, &fs2) != XR_SUCCESS) return;  // must block until xrBeginFrame
+    begun_when_second_returned = begun.load();
+    t2 = fs2.predictedDisplayTime;
+  });
+  while (!first_wait_done) std::this_thread::yield();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // give a wrong runtime time to return early
+  begun = true;
+  ASSERT_EQ(xrBeginFrame(session, nullptr), XR_SUCCESS);
+  ASSERT_EQ(end_empty_frame(session, t1), XR_SUCCESS);
+  waiter.join();
+  EXPECT_TRUE(begun_when_second_returned);
+  ASSERT_GT(t2.load(), t1.load());
+  ASSERT_EQ(xrBeginFrame(session, nullptr), XR_SUCCESS);
+  ASSERT_EQ(end_empty_frame(session, t2), XR_SUCCESS);
 }
 
 }  // namespace
