@@ -377,6 +377,30 @@ TEST_F(SimTest, ClockPacedTimesStayOnThePeriodGrid) {
   }
 }
 
+TEST_F(SimTest, ByTimeScriptsInterpolateAtThePredictedDisplayTime) {
+  std::string dir = fresh_output_dir("by_time");
+  set_env("WIFIXR_SIM_PATH_FILE", write_text(dir + "/path.txt", "0 head.pos=0,1.6,0\n1 head.pos=1,1.6,0\n"));
+  set_env("WIFIXR_SIM_SCRIPT_TIMING", "by_time");
+  set_env("WIFIXR_SIM_REFRESH_HZ", "10");
+  make_session();
+  XrSpace stage = XR_NULL_HANDLE;
+  ASSERT_EQ(c->create_reference_space(XR_REFERENCE_SPACE_TYPE_STAGE, &stage), XR_SUCCESS);
+  c->extra_spaces.push_back(stage);
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;  // frame 0 at t = 0 s
+  for (int k = 1; k <= 3; ++k) {
+    ASSERT_EQ(c->frame(kGrey), XR_SUCCESS) << c->failure;  // frame k at t = 0.1 k s
+    XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
+    li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+    li.displayTime = 1;
+    li.space = stage;
+    XrViewState vs{XR_TYPE_VIEW_STATE};
+    XrView v[2] = {{XR_TYPE_VIEW}, {XR_TYPE_VIEW}};
+    uint32_t n = 0;
+    ASSERT_EQ(xrLocateViews(c->session, &li, &vs, 2, &n, v), XR_SUCCESS);
+    EXPECT_NEAR((v[0].pose.position.x + v[1].pose.position.x) / 2, 0.1 * k, 1e-4) << "frame " << k;
+  }
+}
+
 TEST_F(SimTest, SecondWaitFrameBlocksUntilTheWaitedFrameBegins) {
   // The spec's frame-loop threading: xrWaitFrame on one thread, xrBeginFrame/xrEndFrame on another.
   make_session();

@@ -168,6 +168,40 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   }
 }
 
+TEST_F(WindowTest, DraggingTheMouseTurnsTheHead) {
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  std::array<XrView, 2> before{}, after{};
+  ASSERT_EQ(c->frame(kColours, nullptr, &before), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u);
+  XEvent ev{};
+  ev.xbutton.type = ButtonPress;
+  ev.xbutton.display = display_;
+  ev.xbutton.window = w;
+  ev.xbutton.button = Button1;
+  ev.xbutton.x = 100;
+  ev.xbutton.y = 60;
+  XSendEvent(display_, w, 1, ButtonPressMask, &ev);
+  XEvent mv{};
+  mv.xmotion.type = MotionNotify;
+  mv.xmotion.display = display_;
+  mv.xmotion.window = w;
+  mv.xmotion.x = 150;  // 50 px to the right: turn right (yaw decreases)
+  mv.xmotion.y = 60;
+  XSendEvent(display_, w, 1, PointerMotionMask, &mv);
+  XFlush(display_);
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(c->frame(kColours, nullptr, &after), XR_SUCCESS) << c->failure;
+  // Yaw about +y: q = (0, sin(a/2), 0, cos(a/2)).
+  const double yaw_before = 2 * std::atan2(before[0].pose.orientation.y, before[0].pose.orientation.w);
+  const double yaw_after = 2 * std::atan2(after[0].pose.orientation.y, after[0].pose.orientation.w);
+  EXPECT_LT(yaw_after, yaw_before - 0.05);
+  // Turning in place moves the eyes around the head centre, not the head.
+  const double cx_before = (before[0].pose.position.x + before[1].pose.position.x) / 2;
+  const double cx_after = (after[0].pose.position.x + after[1].pose.position.x) / 2;
+  EXPECT_NEAR(cx_after, cx_before, 1e-4);
+}
+
 TEST_F(WindowTest, VulkanEnableV1AppGetsTheWsiExtensionsItNeeds) {
   set_env("WIFIXR_SIM_WINDOW_EYES", "left");
   XrClient::Options o;
