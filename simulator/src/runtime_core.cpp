@@ -197,6 +197,7 @@ void destroy_swapchain(Swapchain* sc) {
   Session& s = *sc->session;
   // Our own copies/presents may still read the images; the application's work is its own concern.
   if (s.capture) s.capture->drain();
+  if (s.window) s.window->wait_idle();
   for (auto& o : s.one_shots) s.vk.vkWaitForFences(s.vk.device, 1, &o.fence, VK_TRUE, UINT64_MAX);
   for (auto& img : sc->images) {
     s.vk.vkDestroyImage(s.vk.device, img.image, nullptr);

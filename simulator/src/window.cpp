@@ -278,6 +278,11 @@ WindowInput DesktopWindow::poll() {
   return in;
 }
 
+void DesktopWindow::wait_idle() {
+  Impl& w = *impl_;
+  w.vk->vkWaitForFences(w.vk->device, Impl::kFrames, w.fence, VK_TRUE, UINT64_MAX);
+}
+
 bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& error) {
   Impl& w = *impl_;
   const VkFns& vk = *w.vk;

@@ -54,6 +54,10 @@ class DesktopWindow {
   /// Blits the eye images side by side (or one eye) into the window and presents it.
   bool present(const std::array<EyeImage, 2>& eyes, std::string& error);
 
+  /// Waits until the window's blits of earlier frames have finished (before their source
+  /// swapchain images may be destroyed).
+  void wait_idle();
+
  private:
   struct Impl;
   explicit DesktopWindow(std::unique_ptr<Impl> impl);

@@ -10,14 +10,16 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "sim_test_support.hpp"
 
 namespace wifixr::test {
 namespace {
 
-// Runs hello_xr with `graphics`; its stdin stays open (it quits on a key press) until it exits.
-int run_hello_xr(const std::string& graphics, const std::string& log_path) {
+// Runs hello_xr with `graphics` (under xvfb-run when `xvfb`); its stdin stays open until it
+// exits, because hello_xr quits on a key press or end of input.
+int run_hello_xr(const std::string& graphics, bool xvfb, const std::string& log_path) {
   int in[2];
   if (pipe(in) != 0) return -1;
   pid_t pid = fork();
@@ -27,7 +29,12 @@ int run_hello_xr(const std::string& graphics, const std::string& log_path) {
     dup2(log, 1);
     dup2(log, 2);
     close(in[1]);
-    execlp("hello_xr", "hello_xr", "-g", graphics.c_str(), static_cast<char*>(nullptr));
+    if (xvfb) {
+      execlp("xvfb-run", "xvfb-run", "-a", "-s", "-screen 0 1024x768x24 -nolisten tcp", "hello_xr", "-g",
+             graphics.c_str(), static_cast<char*>(nullptr));
+    } else {
+      execlp("hello_xr", "hello_xr", "-g", graphics.c_str(), static_cast<char*>(nullptr));
+    }
     _exit(127);
   }
   close(in[0]);
@@ -45,11 +52,13 @@ int run_hello_xr(const std::string& graphics, const std::string& log_path) {
   return -2;
 }
 
-class HelloXr : public SimTest, public ::testing::WithParamInterface<const char*> {};
+class HelloXr : public SimTest, public ::testing::WithParamInterface<std::tuple<const char*, bool>> {};
 
 TEST_P(HelloXr, RunsToExitAndRendersItsScene) {
-  const std::string graphics = GetParam();
-  std::string dir = fresh_output_dir(std::string("hello_xr_") + graphics);
+  const std::string graphics = std::get<0>(GetParam());
+  const bool window = std::get<1>(GetParam());
+  std::string dir = fresh_output_dir(std::string("hello_xr_") + graphics + (window ? "_window" : ""));
+  if (window) set_env("WIFIXR_SIM_MODE", "window");
   set_env("WIFIXR_SIM_EYE_WIDTH_PX", "320");
   set_env("WIFIXR_SIM_EYE_HEIGHT_PX", "240");
   set_env("WIFIXR_SIM_EXIT_AFTER_FRAMES", "20");
@@ -61,7 +70,7 @@ TEST_P(HelloXr, RunsToExitAndRendersItsScene) {
     set_env("XR_CORE_VALIDATION_FILE_NAME", dir + "/core_validation.txt");
   }
   const std::string log = dir + "/hello_xr.log";
-  ASSERT_EQ(run_hello_xr(graphics, log), 0) << "see " << log;
+  ASSERT_EQ(run_hello_xr(graphics, window, log), 0) << "see " << log;
   std::stringstream text;
   text << std::ifstream(log).rdbuf();
   EXPECT_NE(text.str().find("XR_SESSION_STATE_EXITING"), std::string::npos) << "see " << log;
@@ -85,7 +94,11 @@ TEST_P(HelloXr, RunsToExitAndRendersItsScene) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Bindings, HelloXr, ::testing::Values("Vulkan2", "Vulkan"));
+INSTANTIATE_TEST_SUITE_P(Bindings, HelloXr,
+                         ::testing::Combine(::testing::Values("Vulkan2", "Vulkan"), ::testing::Bool()),
+                         [](const auto& param_info) {
+                           return std::string(std::get<0>(param_info.param)) + (std::get<1>(param_info.param) ? "_window" : "_headless");
+                         });
 
 }  // namespace
 }  // namespace wifixr::test

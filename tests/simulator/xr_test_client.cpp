@@ -145,16 +145,16 @@ void XrClient::retire(bool all) {
 }
 
 XrClient::~XrClient() {
-  if (vk_device) {
-    vkDeviceWaitIdle(vk_device);
-    retire(true);
-  }
+  // Like a real app: wait only for our own GPU work, not the whole device, before handing the
+  // swapchains back; the runtime must itself wait for whatever of its work still uses them.
+  if (vk_device) retire(true);
   for (XrSpace s : extra_spaces) xrDestroySpace(s);
   for (XrSwapchain s : extra_swapchains) xrDestroySwapchain(s);
   for (auto& e : eyes)
     if (e.handle) xrDestroySwapchain(e.handle);
   if (local_space) xrDestroySpace(local_space);
   if (session) xrDestroySession(session);
+  if (vk_device) vkDeviceWaitIdle(vk_device);
   if (vk_fence) vkDestroyFence(vk_device, vk_fence, nullptr);
   if (vk_pool) vkDestroyCommandPool(vk_device, vk_pool, nullptr);
   if (vk_device) vkDestroyDevice(vk_device, nullptr);
