@@ -207,6 +207,9 @@ std::unique_ptr<DesktopWindow> DesktopWindow::create(const VkFns& vk, VkQueue qu
 
 WindowInput DesktopWindow::poll() {
   Impl& w = *impl_;
+  // A round trip first: every event the server queued for us before now is then in our queue,
+  // so input sent just before a frame is applied in that frame (deterministic scripted tests).
+  XSync(w.display, 0);
   while (XPending(w.display)) {
     XEvent ev;
     XNextEvent(w.display, &ev);

@@ -93,7 +93,7 @@ class WindowTest : public SimTest {
     ev.xkey.keycode = XKeysymToKeycode(display_, sym);
     ev.xkey.same_screen = 1;
     XSendEvent(display_, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
-    XFlush(display_);
+    XSync(display_, 0);  // processed by the server before the next frame's poll
   }
 
   /// Mean RGB of a window region from an X screenshot.
@@ -190,7 +190,7 @@ TEST_F(WindowTest, DraggingTheMouseTurnsTheHead) {
   mv.xmotion.x = 150;  // 50 px to the right: turn right (yaw decreases)
   mv.xmotion.y = 60;
   XSendEvent(display_, w, 1, PointerMotionMask, &mv);
-  XFlush(display_);
+  XSync(display_, 0);
   for (int i = 0; i < 2; ++i) ASSERT_EQ(c->frame(kColours, nullptr, &after), XR_SUCCESS) << c->failure;
   // Yaw about +y: q = (0, sin(a/2), 0, cos(a/2)).
   const double yaw_before = 2 * std::atan2(before[0].pose.orientation.y, before[0].pose.orientation.w);
@@ -200,6 +200,104 @@ TEST_F(WindowTest, DraggingTheMouseTurnsTheHead) {
   const double cx_before = (before[0].pose.position.x + before[1].pose.position.x) / 2;
   const double cx_after = (after[0].pose.position.x + after[1].pose.position.x) / 2;
   EXPECT_NEAR(cx_after, cx_before, 1e-4);
+}
+
+TEST_F(WindowTest, KeysDriveControllerInputsAndTabSwitchesTheMouseToAController) {
+  make_session();
+  auto path = [&](const char* p) {
+    XrPath x = XR_NULL_PATH;
+    EXPECT_EQ(xrStringToPath(c->instance, p, &x), XR_SUCCESS);
+    return x;
+  };
+  XrActionSetCreateInfo sci{XR_TYPE_ACTION_SET_CREATE_INFO};
+  std::snprintf(sci.actionSetName, sizeof sci.actionSetName, "play");
+  std::snprintf(sci.localizedActionSetName, sizeof sci.localizedActionSetName, "Play");
+  XrActionSet set = XR_NULL_HANDLE;
+  ASSERT_EQ(xrCreateActionSet(c->instance, &sci, &set), XR_SUCCESS);
+  auto action = [&](const char* name, XrActionType type) {
+    XrActionCreateInfo ci{XR_TYPE_ACTION_CREATE_INFO};
+    std::snprintf(ci.actionName, sizeof ci.actionName, "%s", name);
+    std::snprintf(ci.localizedActionName, sizeof ci.localizedActionName, "%s", name);
+    ci.actionType = type;
+    XrAction a = XR_NULL_HANDLE;
+    EXPECT_EQ(xrCreateAction(set, &ci, &a), XR_SUCCESS);
+    return a;
+  };
+  XrAction trigger = action("trigger", XR_ACTION_TYPE_FLOAT_INPUT);
+  XrAction aim = action("aim", XR_ACTION_TYPE_POSE_INPUT);
+  std::vector<XrActionSuggestedBinding> b = {{trigger, path("/user/hand/right/input/trigger/value")},
+                                             {aim, path("/user/hand/left/input/aim/pose")}};
+  XrInteractionProfileSuggestedBinding sb{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
+  sb.interactionProfile = path("/interaction_profiles/oculus/touch_controller");
+  sb.countSuggestedBindings = uint32_t(b.size());
+  sb.suggestedBindings = b.data();
+  ASSERT_EQ(xrSuggestInteractionProfileBindings(c->instance, &sb), XR_SUCCESS);
+  XrSessionActionSetsAttachInfo ai{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
+  ai.countActionSets = 1;
+  ai.actionSets = &set;
+  ASSERT_EQ(xrAttachSessionActionSets(c->session, &ai), XR_SUCCESS);
+  XrActionSpaceCreateInfo asi{XR_TYPE_ACTION_SPACE_CREATE_INFO};
+  asi.action = aim;
+  asi.poseInActionSpace.orientation.w = 1;
+  XrSpace aim_space = XR_NULL_HANDLE;
+  ASSERT_EQ(xrCreateActionSpace(c->session, &asi, &aim_space), XR_SUCCESS);
+  c->extra_spaces.push_back(aim_space);
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u);
+  auto sync_frame = [&] {
+    ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+    XrActiveActionSet active{set, XR_NULL_PATH};
+    XrActionsSyncInfo si{XR_TYPE_ACTIONS_SYNC_INFO};
+    si.countActiveActionSets = 1;
+    si.activeActionSets = &active;
+    ASSERT_EQ(xrSyncActions(c->session, &si), XR_SUCCESS);
+  };
+  auto trigger_value = [&] {
+    XrActionStateGetInfo gi{XR_TYPE_ACTION_STATE_GET_INFO};
+    gi.action = trigger;
+    XrActionStateFloat st{XR_TYPE_ACTION_STATE_FLOAT};
+    EXPECT_EQ(xrGetActionStateFloat(c->session, &gi, &st), XR_SUCCESS);
+    return st.currentState;
+  };
+  auto aim_yaw = [&] {
+    XrSpaceLocation loc{XR_TYPE_SPACE_LOCATION};
+    EXPECT_EQ(xrLocateSpace(aim_space, c->local_space, 1, &loc), XR_SUCCESS);
+    EXPECT_TRUE(loc.locationFlags & XR_SPACE_LOCATION_ORIENTATION_VALID_BIT);
+    XrQuaternionf q = loc.pose.orientation;  // forward (-z) direction's heading
+    float fx = -2 * (q.x * q.z + q.w * q.y), fz = -(1 - 2 * (q.x * q.x + q.y * q.y));
+    return std::atan2(-fx, -fz);
+  };
+  sync_frame();
+  EXPECT_FLOAT_EQ(trigger_value(), 0.0f);
+  const float yaw0 = aim_yaw();
+  send_key(w, XK_space, true);  // right trigger
+  sync_frame();
+  EXPECT_FLOAT_EQ(trigger_value(), 1.0f);
+  send_key(w, XK_space, false);
+  sync_frame();
+  EXPECT_FLOAT_EQ(trigger_value(), 0.0f);
+  // Tab: the mouse now points the left controller; a drag turns its aim, not the head.
+  std::array<XrView, 2> head_before{}, head_after{};
+  ASSERT_EQ(c->frame(kColours, nullptr, &head_before), XR_SUCCESS);
+  send_key(w, XK_Tab, true);
+  send_key(w, XK_Tab, false);
+  XEvent ev{};
+  ev.xbutton.type = ButtonPress;
+  ev.xbutton.window = w;
+  ev.xbutton.button = Button1;
+  ev.xbutton.x = 100;
+  XSendEvent(display_, w, 1, ButtonPressMask, &ev);
+  XEvent mv{};
+  mv.xmotion.type = MotionNotify;
+  mv.xmotion.window = w;
+  mv.xmotion.x = 40;  // 60 px left: the controller turns left
+  XSendEvent(display_, w, 1, PointerMotionMask, &mv);
+  XSync(display_, 0);
+  sync_frame();
+  ASSERT_EQ(c->frame(kColours, nullptr, &head_after), XR_SUCCESS);
+  EXPECT_GT(aim_yaw(), yaw0 + 0.1f);
+  EXPECT_NEAR(head_after[0].pose.orientation.y, head_before[0].pose.orientation.y, 1e-5);
 }
 
 TEST_F(WindowTest, VulkanEnableV1AppGetsTheWsiExtensionsItNeeds) {
