@@ -14,6 +14,17 @@
 namespace wifixr::sim {
 namespace {
 
+// nearZ/farZ may be +infinity (reversed, infinite-far depth); JSON has no infinity, so it is
+// written as the string "inf" ("-inf", "nan").
+std::string json_depth_z(float z) {
+  if (std::isfinite(z)) {
+    std::ostringstream o;
+    o << z;
+    return o.str();
+  }
+  return std::isnan(z) ? "\"nan\"" : (z > 0 ? "\"inf\"" : "\"-inf\"");
+}
+
 Session* get_session(XrSession h) { return lookup<Session>(raw(h), ObjType::session); }
 
 XrDuration period_ns(const Session& s) {
@@ -282,7 +293,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
             auto* d = reinterpret_cast<const XrCompositionLayerDepthInfoKHR*>(n);
             Swapchain* dsc = lookup<Swapchain>(raw(d->subImage.swapchain), ObjType::swapchain);
             js << ",\"depth\":{\"min_depth\":" << d->minDepth << ",\"max_depth\":" << d->maxDepth
-               << ",\"near_z\":" << d->nearZ << ",\"far_z\":" << d->farZ << ",\"format\":" << dsc->info.format
+               << ",\"near_z\":" << json_depth_z(d->nearZ) << ",\"far_z\":" << json_depth_z(d->farZ)
+               << ",\"format\":" << dsc->info.format
                << ",\"image_rect\":";
             json_rect(js, d->subImage.imageRect);
             if (capture && first_projection && CaptureWriter::supports(dsc->format)) {

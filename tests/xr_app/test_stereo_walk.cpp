@@ -19,6 +19,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "assets/scene/gltf_mesh.hpp"
+#include "test_scenes.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -26,6 +29,9 @@ namespace {
 
 constexpr int kEye = 192;      // small eyes: lavapipe renders 2 × 192² quickly
 constexpr int kFrames = 40;    // the walk's length in frames
+// A thin red pole placed for the test, 0.1 m square, 3 m tall, at ENU (0.6, 4.0): the stage
+// origin is the manifest's look-at point (0, 0), so in stage space it stands at x = 0.6, z = −4.
+constexpr float kPoleEast = 0.6f, kPoleNorth = 4.0f, kPoleHalf = 0.05f, kPoleTop = 3.0f;
 
 struct Image {
   int w = 0, h = 0, channels = 0;
@@ -77,6 +83,15 @@ class StereoWalk : public ::testing::Test {
     dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("stereo-walk-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
+    const fs::path campus = dir_ / "campus";
+    const std::string gen = std::string(WIFIXR_EXE) + " generate-campus --seed 5 --trees 400 --map-px 1024 --out " +
+                            campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1";
+    ASSERT_EQ(std::system(gen.c_str()), 0);
+    auto buildings = wifixr::assets::load_gltf_mesh(campus / "buildings.glb");
+    ASSERT_TRUE(buildings.ok()) << buildings.error().message();
+    wifixr::test::append_box(*buildings, {kPoleEast - kPoleHalf, kPoleNorth - kPoleHalf, 0.0f},
+                             {kPoleEast + kPoleHalf, kPoleNorth + kPoleHalf, kPoleTop}, {0.9f, 0.02f, 0.02f});
+    ASSERT_TRUE(wifixr::assets::write_glb(campus / "buildings.glb", *buildings).ok());
     // Walk 12 m forward (north) in 30 frames, then turn 60° left in 10 frames; one sample per frame.
     std::ofstream path(dir_ / "walk.txt");
     path << "# t_s fields (one sample per frame)\n";
@@ -91,8 +106,9 @@ class StereoWalk : public ::testing::Test {
                             " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
                             " WIFIXR_SIM_PACING=fast XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation"
                             " XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME=" +
-                            (dir_ / "core_validation.txt").string() + " WIFIXR_CAMPUS_DIR=" + (dir_ / "campus").string();
-    const std::string cmd = env + " " + WIFIXR_EXE + " --simulator --headless --validation --frames " +
+                            (dir_ / "core_validation.txt").string();
+    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene.json").string() +
+                            " --simulator --headless --validation --frames " +
                             std::to_string(kFrames) + " --path " + (dir_ / "walk.txt").string() + " --capture " +
                             (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
@@ -100,6 +116,10 @@ class StereoWalk : public ::testing::Test {
     std::stringstream log;
     log << std::ifstream(dir_ / "run.log").rdbuf();
     log_ = log.str();
+  }
+
+  static void TearDownTestSuite() {
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);  // keep evidence of failures
   }
 
   static std::vector<int> captured_frames() {
@@ -177,9 +197,72 @@ TEST_F(StereoWalk, BothEyesRenderedEveryCapturedFrameNotBlankNotIdentical) {
   EXPECT_GE(with_layers, kFrames - 2);
 }
 
+namespace {
+// Projects a stage-space point into an eye's image: pixel coordinates (x right, y down, pixel
+// centres at +0.5) and the distance along the view axis.
+glm::vec3 project(const EyeView& e, glm::vec3 p_stage) {
+  const glm::vec3 p = glm::inverse(e.rot) * (p_stage - e.pos);
+  const float tx = p.x / -p.z, ty = p.y / -p.z;
+  return {(tx - e.l) / (e.r - e.l) * kEye, (e.u - ty) / (e.u - e.d) * kEye, -p.z};
+}
+bool is_pole_red(const Image& img, int x, int y) {
+  return img.at(x, y, 0) > 90 && img.at(x, y, 1) < img.at(x, y, 0) / 3 && img.at(x, y, 2) < img.at(x, y, 0) / 3;
+}
+}  // namespace
+
+// The test's pole, seen by each eye: its centre column where the submitted pose and FOV put it
+// (horizontal disparity = IPD / distance), its top at the same row in both eyes (no vertical
+// disparity), and the depth buffer holding its distance.
+TEST_F(StereoWalk, LandmarkDisparityMatchesIpdAndDepth) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  for (int f : {3, 5, 7}) {
+    const json j = frame_json(f);
+    ASSERT_FALSE(j["layers"].empty());
+    const auto& views = j["layers"][0]["views"];
+    float top_row[2] = {0, 0};
+    float measured_x[2] = {0, 0};
+    for (int eye = 0; eye < 2; ++eye) {
+      const EyeView e = eye_view(views[eye]);
+      const Image color = load(dir_ / "captures" / views[eye]["png"].get<std::string>());
+      const Image depth = load(dir_ / "captures" / views[eye]["depth"]["png"].get<std::string>());
+      const glm::vec3 axis = project(e, {kPoleEast, 1.65f, -kPoleNorth});  // at eye height
+      const int row = int(axis.y);
+      ASSERT_TRUE(row >= 0 && row < kEye && axis.x > 0 && axis.x < kEye) << "frame " << f << ": pole out of view";
+      // The red run on that row nearest the predicted column.
+      int best_first = -1, best_last = -1;
+      for (int x = 0; x < kEye; ++x) {
+        if (!is_pole_red(color, x, row)) continue;
+        int last = x;
+        while (last + 1 < kEye && is_pole_red(color, last + 1, row)) ++last;
+        if (best_first < 0 || std::abs((x + last) / 2.0 - axis.x) < std::abs((best_first + best_last) / 2.0 - axis.x)) {
+          best_first = x;
+          best_last = last;
+        }
+        x = last;
+      }
+      ASSERT_GE(best_first, 0) << "frame " << f << " eye " << eye << ": no pole on row " << row;
+      measured_x[eye] = (best_first + best_last + 1) / 2.0f;
+      // Seen obliquely, a square pole shows one side face too: allow a pixel.
+      EXPECT_NEAR(measured_x[eye], axis.x, 1.0f) << "frame " << f << " eye " << eye;
+      const int cx = int(measured_x[eye]);
+      const float dist = e.near_m / (depth.at(cx, row) / 65535.0f);
+      EXPECT_NEAR(dist, axis.z, 0.03f * axis.z + 0.05f) << "frame " << f << " eye " << eye << ": depth";
+      int top = row;
+      while (top > 0 && is_pole_red(color, cx, top - 1)) --top;
+      top_row[eye] = float(top);
+      const glm::vec3 tip = project(e, {kPoleEast, kPoleTop, -kPoleNorth + kPoleHalf});
+      if (tip.y >= 1.0f) {
+        EXPECT_NEAR(top_row[eye], tip.y, 1.5f) << "frame " << f << " eye " << eye << ": pole top";
+      }
+    }
+    EXPECT_LE(std::abs(top_row[0] - top_row[1]), 1.0f) << "frame " << f << ": vertical disparity (or both out of view)";
+    EXPECT_GT(measured_x[0] - measured_x[1], 1.0f) << "frame " << f << ": a near pole sits further right in the left eye";
+  }
+}
+
 // Every left-eye pixel with depth is reprojected into the right eye with the submitted poses and
 // FOVs; there the right eye's own depth must agree, at the same image row (no vertical disparity).
-TEST_F(StereoWalk, StereoGeometryReprojectsLeftDepthIntoTheRightEye) {
+TEST_F(StereoWalk, DepthOfTheLeftEyeAgreesInTheRightEye) {
   ASSERT_EQ(exit_code_, 0) << log_;
   int checked_frames = 0;
   for (int f : {10, 25, 35}) {
