@@ -1,6 +1,14 @@
-# @brief xr_app: the `wifixr` executable (CLI subcommands; OpenXR lifecycle in a later issue).
-file(GLOB_RECURSE XR_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_executable(wifixr ${XR_APP_SOURCES})
-target_link_libraries(wifixr PRIVATE wifixr_options wifixr_render wifixr_assets wifixr_ptf CLI11::CLI11)
-target_link_libraries(wifixr PRIVATE PkgConfig::OPENXR)
-target_include_directories(wifixr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# @brief xr_app: the `wifixr` executable. Command files (main.cpp, cmd_*.cpp) form the executable;
+# the rest (OpenXR program, locomotion, headless rendering) is a library the tests link too.
+file(GLOB_RECURSE XR_APP_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(XR_APP_COMMANDS ${XR_APP_ALL})
+list(FILTER XR_APP_COMMANDS INCLUDE REGEX "/(main|cmd_[^/]*)\\.cpp$")
+set(XR_APP_LOGIC ${XR_APP_ALL})
+list(FILTER XR_APP_LOGIC EXCLUDE REGEX "/(main|cmd_[^/]*)\\.cpp$")
+
+add_library(wifixr_app STATIC ${XR_APP_LOGIC})
+target_link_libraries(wifixr_app PUBLIC wifixr_render wifixr_assets wifixr_ptf PkgConfig::OPENXR PRIVATE wifixr_options)
+target_include_directories(wifixr_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+add_executable(wifixr ${XR_APP_COMMANDS})
+target_link_libraries(wifixr PRIVATE wifixr_options wifixr_app CLI11::CLI11)

@@ -16,3 +16,8 @@ if(TARGET wifixr_simulator)
   target_compile_definitions(stereo_walk_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
+
+wifixr_test(locomotion_tests
+  SOURCES test_locomotion.cpp
+  LIBS wifixr_app wifixr_test_support
+  LABELS unit)
