@@ -21,3 +21,13 @@ wifixr_test(locomotion_tests
   SOURCES test_locomotion.cpp
   LIBS wifixr_app wifixr_test_support
   LABELS unit)
+
+if(TARGET wifixr_simulator)
+  wifixr_test(xr_locomotion_tests
+    SOURCES test_xr_locomotion.cpp
+    LIBS wifixr_assets nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(xr_locomotion_tests wifixr wifixr_simulator)
+  target_compile_definitions(xr_locomotion_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()

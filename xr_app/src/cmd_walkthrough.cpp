@@ -22,6 +22,7 @@ struct WalkArgs {
   std::uint64_t frames = 0;
   std::string capture;
   bool validation = false;
+  std::string trace;
 };
 
 // The simulator's manifest: $WIFIXR_SIMULATOR_MANIFEST, else next to this executable's build
@@ -65,6 +66,7 @@ int run_walkthrough(const WalkArgs& a) {
 
   XrRunOptions options;
   options.validation = a.validation;
+  options.trace_path = a.trace;
   options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
   auto report = run_xr_walkthrough(*scene, options);
   if (!report.ok()) return report_failure(report.error().message());
@@ -90,6 +92,7 @@ CommandSpec kWalkthrough{
       app.add_option("--frames", args->frames, "End the session after N frames");
       app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
       app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
+      app.add_option("--trace", args->trace, "Write one JSON line per frame (user position on the campus) here");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
           "with --simulator on the bundled simulator. Subcommands render images and prepare data.");

@@ -15,8 +15,11 @@
 #include "render/scene_renderer.hpp"
 #include "render/vk_check.hpp"
 #include "render/vk_context.hpp"
+#include "common/atomic_file.hpp"
+#include "locomotion.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
+#include "xr_input.hpp"
 
 namespace wifixr::app {
 namespace {
@@ -70,7 +73,8 @@ struct Swapchain {
 
 class Walkthrough {
  public:
-  Walkthrough(const assets::Scene& scene, const XrRunOptions& options) : scene_(scene), options_(options) {}
+  Walkthrough(const assets::Scene& scene, const XrRunOptions& options)
+      : scene_(scene), options_(options), buildings_(scene.buildings) {}
   ~Walkthrough() { destroy_all(); }
 
   XrRunReport run() {
@@ -79,6 +83,10 @@ class Walkthrough {
     create_session();
     frame_loop();
     if (ctx_) report_.validation_errors = ctx_->validation().errors;
+    if (!options_.trace_path.empty()) {
+      auto written = write_file_atomic(options_.trace_path, trace_);
+      if (!written.ok()) throw std::runtime_error(written.error().message());
+    }
     return report_;
   }
 
@@ -265,9 +273,18 @@ class Walkthrough {
     rci.referenceSpaceType = type;
     rci.poseInReferenceSpace.orientation.w = 1.0f;
     XR_CHECK(xrCreateReferenceSpace(session_, &rci, &app_space_));
-    // LOCAL's origin is at the head, STAGE's on the floor: lift LOCAL to a standing eye height.
-    stage_.origin_enu_m = start_position_enu();
-    if (type == XR_REFERENCE_SPACE_TYPE_LOCAL) stage_.origin_enu_m.z += 1.7f;
+    rci.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
+    XR_CHECK(xrCreateReferenceSpace(session_, &rci, &view_space_));
+    if (!locomotion_) {
+      // LOCAL's origin is at the head, STAGE's on the floor: lift LOCAL to a standing eye height.
+      StageFrame start;
+      start.origin_enu_m = start_position_enu();
+      if (type == XR_REFERENCE_SPACE_TYPE_LOCAL) start.origin_enu_m.z += 1.7f;
+      const glm::vec3 centre = 0.5f * (scene_.buildings.bounds.min + scene_.buildings.bounds.max);
+      locomotion_ = std::make_unique<Locomotion>(start, &buildings_, glm::vec3(centre.x, centre.y, 0.0f));
+    }
+    stage_ = locomotion_->stage();
+    input_ = std::make_unique<XrInput>(instance_, session_);
 
     create_swapchains();
     renderer_ = std::make_unique<render::SceneRenderer>(*ctx_, scene_, color_format_, VK_FORMAT_D32_SFLOAT);
@@ -401,6 +418,7 @@ class Walkthrough {
     XrFrameBeginInfo bi{XR_TYPE_FRAME_BEGIN_INFO};
     XR_CHECK(xrBeginFrame(session_, &bi));
     ++report_.frames_total;
+    move_user(fs);
 
     std::vector<XrCompositionLayerProjectionView> proj_views;
     std::vector<XrCompositionLayerDepthInfoKHR> depth_infos;
@@ -435,6 +453,37 @@ class Walkthrough {
     XR_CHECK(xrEndFrame(session_, &ei));
     if (options_.print_progress && report_.frames_rendered && report_.frames_rendered % 100 == 0 && fs.shouldRender)
       std::cout << "frame " << report_.frames_rendered << "\n";
+  }
+
+  void move_user(const XrFrameState& fs) {
+    const InputFrame in = input_->poll(app_space_, view_space_, fs.predictedDisplayTime);
+    LocomotionInput li;
+    li.dt_s = std::min(0.1f, float(fs.predictedDisplayPeriod) * 1e-9f);
+    li.move = in.move;
+    li.turn = in.turn;
+    li.teleport_aiming = in.teleport && in.aim_valid[1];
+    li.aim_origin_stage = in.aim_position[1];
+    li.aim_direction_stage = in.aim_orientation[1] * glm::vec3(0.0f, 0.0f, -1.0f);
+    li.tabletop_pressed = in.tabletop_pressed;
+    li.reset_pressed = in.reset_pressed;
+    if (in.head_valid) {
+      li.head_stage = in.head_position;
+      const glm::vec3 fwd = in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
+      li.head_yaw_stage_rad = std::atan2(-fwd.x, -fwd.z);
+    }
+    locomotion_->update(li);
+    stage_ = locomotion_->stage();
+    if (!options_.trace_path.empty()) {
+      const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "{\"frame\":%llu,\"head_enu_m\":[%.4f,%.4f,%.4f],\"origin_enu_m\":[%.4f,%.4f,%.4f],"
+                    "\"yaw_deg\":%.3f,\"scale\":%.3f,\"tabletop\":%s}\n",
+                    static_cast<unsigned long long>(report_.frames_total - 1), head.x, head.y, head.z,
+                    stage_.origin_enu_m.x, stage_.origin_enu_m.y, stage_.origin_enu_m.z, glm::degrees(stage_.yaw_rad),
+                    stage_.scale, locomotion_->tabletop() ? "true" : "false");
+      trace_ += line;
+    }
   }
 
   void render_views(const std::vector<XrView>& views, std::vector<XrCompositionLayerProjectionView>& proj_views,
@@ -513,6 +562,7 @@ class Walkthrough {
     if (ctx_) vkDeviceWaitIdle(ctx_->device());
     frames_.reset();
     renderer_.reset();
+    input_.reset();
     own_depth_.clear();
     for (auto* list : {&color_, &depth_})
       for (auto& sc : *list) {
@@ -522,7 +572,8 @@ class Walkthrough {
     color_.clear();
     depth_.clear();
     if (app_space_) xrDestroySpace(app_space_);
-    app_space_ = XR_NULL_HANDLE;
+    if (view_space_) xrDestroySpace(view_space_);
+    app_space_ = view_space_ = XR_NULL_HANDLE;
     if (session_) xrDestroySession(session_);
     session_ = XR_NULL_HANDLE;
   }
@@ -546,6 +597,11 @@ class Walkthrough {
   std::unique_ptr<render::VulkanContext> ctx_;
   XrSession session_ = XR_NULL_HANDLE;
   XrSpace app_space_ = XR_NULL_HANDLE;
+  XrSpace view_space_ = XR_NULL_HANDLE;
+  assets::HeightField buildings_;
+  std::unique_ptr<Locomotion> locomotion_;
+  std::unique_ptr<XrInput> input_;
+  std::string trace_;
   XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
   bool running_ = false;
   VkFormat color_format_ = VK_FORMAT_UNDEFINED;

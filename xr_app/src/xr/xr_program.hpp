@@ -23,6 +23,9 @@ struct XrRunOptions {
   std::uint64_t max_frames = 0;  ///< stop (xrRequestExitSession) after this many frames; 0: never
   bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
   bool print_progress = true;
+  /// When set, one JSON line per frame (head, stage origin, yaw, scale in ENU) is written here
+  /// at the end of the run, atomically; tests read it to check locomotion.
+  std::string trace_path;
 };
 
 /// What a finished run did (for tests and the CLI's summary).

@@ -1,0 +1,56 @@
+// @brief OpenXR actions for the walkthrough: one action set, bindings for the common controllers.
+//
+// Actions (suggested for khr/simple_controller, oculus/touch_controller, valve/index_controller,
+// htc/vive_controller, microsoft/motion_controller):
+//   move      vector2f  left thumbstick (trackpad on Vive/WMR)       walk
+//   turn      vector2f  right thumbstick                              snap turn (x), fly (y)
+//   teleport  boolean   right A (Vive: right trackpad click; simple: right select)
+//   tabletop  boolean   left X (Index: left A; Vive/simple/WMR: left menu)
+//   reset     boolean   left Y (Index: left B)
+//   aim       pose      both hands' aim poses (teleport arc, later the panel pointer)
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "xr_includes.hpp"
+
+namespace wifixr::app {
+
+/// The state of every action for one frame (stage space for poses).
+struct InputFrame {
+  glm::vec2 move{0.0f}, turn{0.0f};
+  bool teleport = false, tabletop_pressed = false, reset_pressed = false;
+  bool aim_valid[2] = {false, false};
+  glm::vec3 aim_position[2]{};
+  glm::quat aim_orientation[2]{glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f)};
+  bool head_valid = false;
+  glm::vec3 head_position{0.0f, 1.65f, 0.0f};
+  glm::quat head_orientation{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+/// Owns the action set, actions and action spaces of one session (destroyed with it).
+class XrInput {
+ public:
+  XrInput(XrInstance instance, XrSession session);
+  ~XrInput();
+  XrInput(const XrInput&) = delete;
+  XrInput& operator=(const XrInput&) = delete;
+
+  /// Syncs actions (harmless when not focused: states read as inactive) and reads everything.
+  InputFrame poll(XrSpace app_space, XrSpace view_space, XrTime time);
+
+ private:
+  XrPath path(const char* p) const;
+  XrInstance instance_;
+  XrSession session_;
+  XrActionSet set_ = XR_NULL_HANDLE;
+  XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE, tabletop_ = XR_NULL_HANDLE,
+           reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE;
+  XrPath hands_[2]{};
+  XrSpace aim_space_[2]{XR_NULL_HANDLE, XR_NULL_HANDLE};
+  bool tabletop_was_ = false, reset_was_ = false;
+};
+
+}  // namespace wifixr::app
