@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
+#include <system_error>
 
 namespace wifixr::sim {
 namespace {
@@ -287,7 +289,13 @@ void CaptureWriter::worker_main() {
       index = pending_.front();
       pending_.pop_front();
     }
-    write_slot(slots_[index]);
+    try {
+      write_slot(slots_[index]);
+    } catch (const std::exception& e) {  // never let a write failure end the process
+      std::fprintf(stderr, "wifixr_simulator: capture: %s\n", e.what());
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++failures_;
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       slots_[index].busy = false;
@@ -308,71 +316,80 @@ void CaptureWriter::write_slot(Slot& s) {
   }
   // Each image is converted, encoded and written on its own thread (two eyes: two cores).
   std::vector<char> ok_each(s.copies.size(), 0);
-  auto write_one = [&](size_t i) {
-    const CaptureCopy& c = s.copies[i];
-    const Buffer& b = s.buffers[i];
-    if (!b.coherent) {
-      VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-      range.memory = b.memory;
-      range.size = VK_WHOLE_SIZE;
-      vk_.vkInvalidateMappedMemoryRanges(vk_.device, 1, &range);
+  auto write_one = [&](size_t i) noexcept {
+    try {
+      write_image(s, i);
+      ok_each[i] = 1;
+    } catch (const std::exception& e) {  // no exception may end the process
+      fail(e.what());
     }
-    const uint32_t w = uint32_t(c.rect.extent.width), h = uint32_t(c.rect.extent.height);
-    const bool depth = is_depth(c.format);
-    const auto* src = static_cast<const unsigned char*>(b.mapped);
-    std::vector<unsigned char> pixels(size_t(w) * h * (depth ? 2 : 3));
-    const size_t n = size_t(w) * h;
-    if (!depth) {
-      const bool bgra = c.format == VK_FORMAT_B8G8R8A8_SRGB || c.format == VK_FORMAT_B8G8R8A8_UNORM;
-      for (size_t p = 0; p < n; ++p) {
-        pixels[p * 3 + 0] = src[p * 4 + (bgra ? 2 : 0)];
-        pixels[p * 3 + 1] = src[p * 4 + 1];
-        pixels[p * 3 + 2] = src[p * 4 + (bgra ? 0 : 2)];
-      }
-    } else {
-      auto* out16 = reinterpret_cast<uint16_t*>(pixels.data());
-      for (size_t p = 0; p < n; ++p) {
-        double d = 0.0;
-        if (c.format == VK_FORMAT_D16_UNORM) {
-          uint16_t v;
-          std::memcpy(&v, src + p * 2, 2);
-          out16[p] = v;
-          continue;
-        }
-        if (c.format == VK_FORMAT_D24_UNORM_S8_UINT) {
-          uint32_t v;
-          std::memcpy(&v, src + p * 4, 4);
-          d = double(v & 0xFFFFFFu) / 16777215.0;
-        } else {
-          float v;
-          std::memcpy(&v, src + p * 4, 4);
-          d = std::isfinite(v) ? v : 0.0;
-        }
-        out16[p] = uint16_t(std::lround(std::clamp(d, 0.0, 1.0) * 65535.0));
-      }
-    }
-    std::vector<png_bytep> rows(h);
-    const size_t stride = size_t(w) * (depth ? 2 : 3);
-    for (uint32_t y = 0; y < h; ++y) rows[y] = pixels.data() + y * stride;
-    const bool srgb = c.format == VK_FORMAT_R8G8B8A8_SRGB || c.format == VK_FORMAT_B8G8R8A8_SRGB;
-    std::vector<unsigned char> encoded;
-    if (!encode_png(&encoded, rows.data(), w, h, depth, srgb, png_level_)) {
-      fail("PNG encoding failed for " + c.file);
-      return;
-    }
-    if (!write_file_atomically(c.file, encoded.data(), encoded.size())) {
-      fail("cannot write " + c.file);
-      return;
-    }
-    ok_each[i] = 1;
-    };
+  };
   std::vector<std::thread> helpers;
-  for (size_t i = 1; i < s.copies.size(); ++i) helpers.emplace_back(write_one, i);
+  try {
+    for (size_t i = 1; i < s.copies.size(); ++i) helpers.emplace_back(write_one, i);
+  } catch (const std::system_error&) {
+    // No thread to spare: the remaining images are written on this one below.
+  }
+  for (size_t i = helpers.size() + 1; i < s.copies.size(); ++i) write_one(i);
   if (!s.copies.empty()) write_one(0);
   for (auto& t : helpers) t.join();
   const bool ok = std::all_of(ok_each.begin(), ok_each.end(), [](char v) { return v != 0; });
   if (ok && !write_file_atomically(s.json_path, s.json_text.data(), s.json_text.size()))
     fail("cannot write " + s.json_path);
+}
+
+void CaptureWriter::write_image(const Slot& s, size_t i) const {
+  const CaptureCopy& c = s.copies[i];
+  const Buffer& b = s.buffers[i];
+  if (!b.coherent) {
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    range.memory = b.memory;
+    range.size = VK_WHOLE_SIZE;
+    vk_.vkInvalidateMappedMemoryRanges(vk_.device, 1, &range);
+  }
+  const uint32_t w = uint32_t(c.rect.extent.width), h = uint32_t(c.rect.extent.height);
+  const bool depth = is_depth(c.format);
+  const auto* src = static_cast<const unsigned char*>(b.mapped);
+  std::vector<unsigned char> pixels(size_t(w) * h * (depth ? 2 : 3));
+  const size_t n = size_t(w) * h;
+  if (!depth) {
+    const bool bgra = c.format == VK_FORMAT_B8G8R8A8_SRGB || c.format == VK_FORMAT_B8G8R8A8_UNORM;
+    for (size_t p = 0; p < n; ++p) {
+      pixels[p * 3 + 0] = src[p * 4 + (bgra ? 2 : 0)];
+      pixels[p * 3 + 1] = src[p * 4 + 1];
+      pixels[p * 3 + 2] = src[p * 4 + (bgra ? 0 : 2)];
+    }
+  } else {
+    auto* out16 = reinterpret_cast<uint16_t*>(pixels.data());
+    for (size_t p = 0; p < n; ++p) {
+      double d = 0.0;
+      if (c.format == VK_FORMAT_D16_UNORM) {
+        uint16_t v;
+        std::memcpy(&v, src + p * 2, 2);
+        out16[p] = v;
+        continue;
+      }
+      if (c.format == VK_FORMAT_D24_UNORM_S8_UINT) {
+        uint32_t v;
+        std::memcpy(&v, src + p * 4, 4);
+        d = double(v & 0xFFFFFFu) / 16777215.0;
+      } else {
+        float v;
+        std::memcpy(&v, src + p * 4, 4);
+        d = std::isfinite(v) ? v : 0.0;
+      }
+      out16[p] = uint16_t(std::lround(std::clamp(d, 0.0, 1.0) * 65535.0));
+    }
+  }
+  std::vector<png_bytep> rows(h);
+  const size_t stride = size_t(w) * (depth ? 2 : 3);
+  for (uint32_t y = 0; y < h; ++y) rows[y] = pixels.data() + y * stride;
+  const bool srgb = c.format == VK_FORMAT_R8G8B8A8_SRGB || c.format == VK_FORMAT_B8G8R8A8_SRGB;
+  std::vector<unsigned char> encoded;
+  if (!encode_png(&encoded, rows.data(), w, h, depth, srgb, png_level_))
+    throw std::runtime_error("PNG encoding failed for " + c.file);
+  if (!write_file_atomically(c.file, encoded.data(), encoded.size()))
+    throw std::runtime_error("cannot write " + c.file);
 }
 
 }  // namespace wifixr::sim

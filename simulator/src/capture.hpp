@@ -74,6 +74,8 @@ class CaptureWriter {
   void destroy_buffer(Buffer& b);
   void worker_main();
   void write_slot(Slot& s);
+  /// Converts, encodes and writes image `i` of `s`; throws std::runtime_error on failure.
+  void write_image(const Slot& s, size_t i) const;
 
   const VkFns& vk_;
   VkQueue queue_;
