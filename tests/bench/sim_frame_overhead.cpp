@@ -1,5 +1,6 @@
 // @brief Benchmark: the simulator runtime's per-frame overhead (wait/begin/acquire/release/end),
-// with capture off, every 10th frame and every frame, at 2 x (2064 x 2208). Prints and writes JSON.
+// with capture off, every 10th frame and every frame at 2 x (2064 x 2208) (fast pacing), and paced
+// at 90 Hz with a capture every 30th frame (excluding the pacing sleep). Prints and writes JSON.
 //
 // Usage: bench_sim_frame_overhead [output.json] [frames]
 // The client renders nothing (the figures are the runtime's cost, not lavapipe's), runs with
@@ -40,12 +41,15 @@ Stats summarise(const std::string& name, std::vector<double> ms) {
   return s;
 }
 
-// One frame's runtime calls; returns wall milliseconds spent inside them.
-double frame(XrClient& c) {
+// One frame's runtime calls; returns wall milliseconds spent inside them, and in `wait_ms` the
+// part spent in xrWaitFrame (which sleeps when paced by the clock).
+double frame(XrClient& c, double& wait_ms) {
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
   XrFrameState fs{XR_TYPE_FRAME_STATE};
-  if (xrWaitFrame(c.session, nullptr, &fs) != XR_SUCCESS || xrBeginFrame(c.session, nullptr) != XR_SUCCESS) return -1;
+  if (xrWaitFrame(c.session, nullptr, &fs) != XR_SUCCESS) return -1;
+  wait_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  if (xrBeginFrame(c.session, nullptr) != XR_SUCCESS) return -1;
   XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
   li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
   li.displayTime = fs.predictedDisplayTime;
@@ -82,8 +86,10 @@ double frame(XrClient& c) {
   return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
 }
 
-bool run(const std::string& name, const std::string& capture_every, int frames, std::vector<Stats>& out) {
-  wifixr::test::set_env("WIFIXR_SIM_PACING", "fast");
+// `paced`: clock pacing at 90 Hz, and the figures exclude xrWaitFrame (its sleep is the pacing).
+bool run(const std::string& name, const std::string& capture_every, int frames, bool paced, std::vector<Stats>& out) {
+  wifixr::test::set_env("WIFIXR_SIM_PACING", paced ? "clock" : "fast");
+  wifixr::test::set_env("WIFIXR_SIM_REFRESH_HZ", "90");
   wifixr::test::set_env("WIFIXR_SIM_EYE_WIDTH_PX", "2064");
   wifixr::test::set_env("WIFIXR_SIM_EYE_HEIGHT_PX", "2208");
   std::string dir = std::string(WIFIXR_BENCH_OUTPUT_DIR) + "/sim_capture_" + name;
@@ -103,19 +109,20 @@ bool run(const std::string& name, const std::string& capture_every, int frames, 
     std::fprintf(stderr, "setup failed at %s\n", c.failure.c_str());
     return false;
   }
-  for (int i = 0; i < 10; ++i) frame(c);  // warm-up (first acquires transition the images)
+  double wait_ms = 0;
+  for (int i = 0; i < 10; ++i) frame(c, wait_ms);  // warm-up (first acquires transition the images)
   std::vector<double> ms;
   for (int i = 0; i < frames; ++i) {
-    double t = frame(c);
+    double t = frame(c, wait_ms);
     if (t < 0) {
       std::fprintf(stderr, "frame failed\n");
       return false;
     }
-    ms.push_back(t);
+    ms.push_back(paced ? t - wait_ms : t);
   }
   out.push_back(summarise(name, ms));
   const Stats& s = out.back();
-  std::printf("%-22s frames %4d  mean %8.3f ms  median %8.3f ms  p95 %8.3f ms  max %8.3f ms\n", s.name.c_str(),
+  std::printf("%-36s frames %4d  mean %8.3f ms  median %8.3f ms  p95 %8.3f ms  max %8.3f ms\n", s.name.c_str(),
               s.frames, s.mean_ms, s.median_ms, s.p95_ms, s.max_ms);
   return true;
 }
@@ -128,8 +135,14 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(WIFIXR_BENCH_OUTPUT_DIR);
   std::printf("simulator per-frame overhead, 2 x (2064 x 2208) R8G8B8A8_SRGB, pacing fast\n");
   std::vector<Stats> stats;
-  bool ok = run("capture_off", "", frames, stats) && run("capture_every_10", "10", std::max(20, frames / 3), stats) &&
-            run("capture_every_frame", "1", std::max(10, frames / 10), stats);
+  // Fast pacing: the runtime's whole cost per frame. With capture every frame (or every 10th, at
+  // thousands of frames per second) the PNG writer is the bottleneck and xrEndFrame waits for a
+  // free slot. Paced at 90 Hz with a capture every 30th frame the writer keeps up, and the
+  // figures (excluding xrWaitFrame's sleep) show what a capture costs the app's frame: the copy.
+  bool ok = run("capture_off", "", frames, false, stats) &&
+            run("capture_every_10", "10", std::max(20, frames / 3), false, stats) &&
+            run("capture_every_frame", "1", std::max(10, frames / 10), false, stats) &&
+            run("paced90_capture_every_30_excl_wait", "30", std::max(60, frames / 2), true, stats);
   std::ostringstream js;
   js << "{\n  \"benchmark\": \"sim_frame_overhead\",\n  \"eye_width_px\": 2064,\n  \"eye_height_px\": 2208,\n"
      << "  \"target_capture_off_mean_ms\": 1.0,\n  \"runs\": [\n";
