@@ -35,28 +35,44 @@ const std::vector<std::string> kPoses = {"input/grip/pose", "input/aim/pose", "o
 
 const std::vector<ProfileDef>& profiles() {
   static const std::vector<ProfileDef> list = {
-      {"/interaction_profiles/khr/simple_controller", "Simple Controller",
-       cat({{"input/select/click", "input/menu/click"}, kPoses}), {}, {}},
-      {"/interaction_profiles/oculus/touch_controller", "Oculus Touch Controller",
+      {"/interaction_profiles/khr/simple_controller",
+       "Simple Controller",
+       cat({{"input/select/click", "input/menu/click"}, kPoses}),
+       {},
+       {}},
+      {"/interaction_profiles/oculus/touch_controller",
+       "Oculus Touch Controller",
        cat({{"input/squeeze/value", "input/trigger/value", "input/trigger/touch", "input/thumbrest/touch"},
-            stick("thumbstick", true, true), kPoses}),
+            stick("thumbstick", true, true),
+            kPoses}),
        {"input/x/click", "input/x/touch", "input/y/click", "input/y/touch", "input/menu/click"},
        {"input/a/click", "input/a/touch", "input/b/click", "input/b/touch", "input/system/click"}},
-      {"/interaction_profiles/valve/index_controller", "Valve Index Controller",
+      {"/interaction_profiles/valve/index_controller",
+       "Valve Index Controller",
        cat({{"input/system/click", "input/system/touch", "input/a/click", "input/a/touch", "input/b/click",
              "input/b/touch", "input/squeeze/value", "input/squeeze/force", "input/trigger/click",
              "input/trigger/value", "input/trigger/touch"},
-            stick("thumbstick", true, true), stick("trackpad", false, true, true), kPoses}),
-       {}, {}},
-      {"/interaction_profiles/htc/vive_controller", "HTC Vive Controller",
+            stick("thumbstick", true, true),
+            stick("trackpad", false, true, true),
+            kPoses}),
+       {},
+       {}},
+      {"/interaction_profiles/htc/vive_controller",
+       "HTC Vive Controller",
        cat({{"input/system/click", "input/squeeze/click", "input/menu/click", "input/trigger/click",
              "input/trigger/value"},
-            stick("trackpad", true, true), kPoses}),
-       {}, {}},
-      {"/interaction_profiles/microsoft/motion_controller", "Microsoft Motion Controller",
-       cat({{"input/menu/click", "input/squeeze/click", "input/trigger/value"}, stick("thumbstick", true, false),
-            stick("trackpad", true, true), kPoses}),
-       {}, {}},
+            stick("trackpad", true, true),
+            kPoses}),
+       {},
+       {}},
+      {"/interaction_profiles/microsoft/motion_controller",
+       "Microsoft Motion Controller",
+       cat({{"input/menu/click", "input/squeeze/click", "input/trigger/value"},
+            stick("thumbstick", true, false),
+            stick("trackpad", true, true),
+            kPoses}),
+       {},
+       {}},
   };
   return list;
 }
@@ -119,10 +135,14 @@ bool read_source(const HandInput& in, const std::string& component, XrActionType
   std::string feature = rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
   if (feature.empty()) {
     // Parent path: choose the feature that fits the action type.
-    if (name == "grip" || name == "aim") feature = "pose";
-    else if (name == "thumbstick" || name == "trackpad") feature = want == XR_ACTION_TYPE_VECTOR2F_INPUT ? "" : "click";
-    else if (want == XR_ACTION_TYPE_FLOAT_INPUT && (name == "trigger" || name == "squeeze")) feature = "value";
-    else feature = "click";
+    if (name == "grip" || name == "aim")
+      feature = "pose";
+    else if (name == "thumbstick" || name == "trackpad")
+      feature = want == XR_ACTION_TYPE_VECTOR2F_INPUT ? "" : "click";
+    else if (want == XR_ACTION_TYPE_FLOAT_INPUT && (name == "trigger" || name == "squeeze"))
+      feature = "value";
+    else
+      feature = "click";
   }
   auto set_b = [&](bool v) {
     out.kind = SourceKind::boolean;
@@ -162,17 +182,25 @@ bool read_source(const HandInput& in, const std::string& component, XrActionType
   }
   if (name == "thumbrest") return set_b(false);
   const bool* button = nullptr;
-  if (name == "menu") button = &in.menu;
-  else if (name == "system") button = &in.system;
-  else if (name == "a") button = &in.a;
-  else if (name == "b") button = &in.b;
-  else if (name == "x") button = &in.x;
-  else if (name == "y") button = &in.y;
+  if (name == "menu")
+    button = &in.menu;
+  else if (name == "system")
+    button = &in.system;
+  else if (name == "a")
+    button = &in.a;
+  else if (name == "b")
+    button = &in.b;
+  else if (name == "x")
+    button = &in.x;
+  else if (name == "y")
+    button = &in.y;
   if (!button) return false;
   return set_b(*button);
 }
 
-XrPath hand_path(int h) { return intern_path(h == 0 ? kLeft : kRight); }
+XrPath hand_path(int h) {
+  return intern_path(h == 0 ? kLeft : kRight);
+}
 
 bool valid_top_level(const std::string& p) {
   return p == kLeft || p == kRight || p == "/user/head" || p == "/user/gamepad";
@@ -181,7 +209,8 @@ bool valid_top_level(const std::string& p) {
 bool name_ok(const char* s) {
   if (!s || !*s) return false;
   for (const char* c = s; *c; ++c)
-    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_' || *c == '.')) return false;
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_' || *c == '.'))
+      return false;
   return true;
 }
 
@@ -214,13 +243,16 @@ XrResult check_state_query(Session& s, const XrActionStateGetInfo* info, XrActio
   if (info->subactionPath != XR_NULL_PATH) {
     std::string tmp;
     if (!path_string(info->subactionPath, tmp)) return XR_ERROR_PATH_INVALID;
-    if (std::find(a->subaction_paths.begin(), a->subaction_paths.end(), info->subactionPath) == a->subaction_paths.end())
+    if (std::find(a->subaction_paths.begin(), a->subaction_paths.end(), info->subactionPath) ==
+        a->subaction_paths.end())
       return XR_ERROR_PATH_UNSUPPORTED;
   }
   return XR_SUCCESS;
 }
 
-const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) { return s.action_states[{a, sub}]; }
+const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) {
+  return s.action_states[{a, sub}];
+}
 
 }  // namespace
 
@@ -242,7 +274,8 @@ void select_interaction_profiles(Session& s) {
         }
       return false;
     };
-    if (const ProfileDef* p = find_profile(preferred); p && suggested_for_hand(*p)) chosen = intern_path(p->path);
+    if (const ProfileDef* p = find_profile(preferred); p && suggested_for_hand(*p))
+      chosen = intern_path(p->path);
     for (const auto& p : profiles())
       if (chosen == XR_NULL_PATH && suggested_for_hand(p)) chosen = intern_path(p.path);
     s.current_profile[h] = chosen;
@@ -279,17 +312,23 @@ void sync_session_actions(Session& s, const std::vector<XrActiveActionSet>& acti
         bool b = false;
         if (focused && set_active) {
           for_each_bound(s, *a, key, [&](int h, XrPath, const std::string& component) {
-            if (!all_hands && std::find(filters.begin(), filters.end(), hand_path(h)) == filters.end()) return;
+            if (!all_hands && std::find(filters.begin(), filters.end(), hand_path(h)) == filters.end())
+              return;
             SourceValue v;
             if (!read_source(s.tracked.hands[h], component, a->xr_type, v)) return;
             switch (a->xr_type) {
               case XR_ACTION_TYPE_BOOLEAN_INPUT:
-                if (v.kind == SourceKind::boolean) b = b || v.b;
-                else if (v.kind == SourceKind::floating) b = b || v.f > 0.5f;
-                else return;
+                if (v.kind == SourceKind::boolean)
+                  b = b || v.b;
+                else if (v.kind == SourceKind::floating)
+                  b = b || v.f > 0.5f;
+                else
+                  return;
                 break;
               case XR_ACTION_TYPE_FLOAT_INPUT: {
-                float f = v.kind == SourceKind::floating ? v.f : v.kind == SourceKind::boolean ? (v.b ? 1.0f : 0.0f) : NAN;
+                float f = v.kind == SourceKind::floating  ? v.f
+                          : v.kind == SourceKind::boolean ? (v.b ? 1.0f : 0.0f)
+                                                          : NAN;
                 if (std::isnan(f)) return;
                 if (!any || std::abs(f) > std::abs(best_f)) best_f = f;
                 break;
@@ -365,7 +404,8 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
     inst->action_sets.insert(set);
     *out = reinterpret_cast<XrActionSet>(set);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroyActionSet(XrActionSet action_set) {
@@ -375,7 +415,8 @@ XrResult xrDestroyActionSet(XrActionSet action_set) {
     if (!set) return XR_ERROR_HANDLE_INVALID;
     destroy_action_set(set);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* out) {
@@ -407,7 +448,8 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
       std::string p;
       if (!path_string(info->subactionPaths[i], p)) return XR_ERROR_PATH_INVALID;
       if (!valid_top_level(p)) return XR_ERROR_PATH_UNSUPPORTED;
-      if (std::find(subs.begin(), subs.end(), info->subactionPaths[i]) != subs.end()) return XR_ERROR_PATH_UNSUPPORTED;
+      if (std::find(subs.begin(), subs.end(), info->subactionPaths[i]) != subs.end())
+        return XR_ERROR_PATH_UNSUPPORTED;
       subs.push_back(info->subactionPaths[i]);
     }
     auto* a = new Action();
@@ -420,7 +462,8 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
     set->actions.push_back(a);
     *out = reinterpret_cast<XrAction>(a);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroyAction(XrAction action) {
@@ -430,16 +473,18 @@ XrResult xrDestroyAction(XrAction action) {
     if (!a) return XR_ERROR_HANDLE_INVALID;
     destroy_action(a);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrSuggestInteractionProfileBindings(XrInstance instance, const XrInteractionProfileSuggestedBinding* info) {
+XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
+                                             const XrInteractionProfileSuggestedBinding* info) {
   return SIM_GUARD("xrSuggestInteractionProfileBindings") {
     (void)lock;
     Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) || info->countSuggestedBindings == 0 ||
-        !info->suggestedBindings)
+    if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) ||
+        info->countSuggestedBindings == 0 || !info->suggestedBindings)
       return XR_ERROR_VALIDATION_FAILURE;
     std::string profile_path;
     if (!path_string(info->interactionProfile, profile_path)) return XR_ERROR_PATH_INVALID;
@@ -453,7 +498,8 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance, const XrIntera
       std::string path, component;
       int hand = 0;
       if (!path_string(b.binding, path)) return XR_ERROR_PATH_INVALID;
-      if (!split_binding(path, hand, component) || !profile_has(*prof, hand, component)) return XR_ERROR_PATH_UNSUPPORTED;
+      if (!split_binding(path, hand, component) || !profile_has(*prof, hand, component))
+        return XR_ERROR_PATH_UNSUPPORTED;
     }
     // A new suggestion for a profile replaces the previous one.
     for (ActionSet* set : inst->action_sets)
@@ -463,7 +509,8 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance, const XrIntera
       lookup<Action>(raw(b.action), ObjType::action)->bindings[info->interactionProfile].push_back(b.binding);
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
@@ -471,7 +518,8 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 || !info->actionSets)
+    if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
+        !info->actionSets)
       return XR_ERROR_VALIDATION_FAILURE;
     if (!s->attached_sets.empty()) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
     std::vector<ActionSet*> sets;
@@ -484,10 +532,12 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
     s->attached_sets = sets;
     select_interaction_profiles(*s);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level, XrInteractionProfileState* state) {
+XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
+                                        XrInteractionProfileState* state) {
   return SIM_GUARD("xrGetCurrentInteractionProfile") {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
@@ -497,9 +547,12 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level, XrI
     if (!path_string(top_level, p)) return XR_ERROR_PATH_INVALID;
     if (!valid_top_level(p)) return XR_ERROR_PATH_UNSUPPORTED;
     if (s->attached_sets.empty()) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
-    state->interactionProfile = p == kLeft ? s->current_profile[0] : p == kRight ? s->current_profile[1] : XR_NULL_PATH;
+    state->interactionProfile = p == kLeft    ? s->current_profile[0]
+                                : p == kRight ? s->current_profile[1]
+                                              : XR_NULL_PATH;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
@@ -507,7 +560,8 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) || (info->countActiveActionSets > 0 && !info->activeActionSets))
+    if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
+        (info->countActiveActionSets > 0 && !info->activeActionSets))
       return XR_ERROR_VALIDATION_FAILURE;
     if (s->lost) return XR_ERROR_SESSION_LOST;
     std::vector<XrActiveActionSet> active;
@@ -525,10 +579,12 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
     }
     sync_session_actions(*s, active, s->last_display_time ? s->last_display_time : now_ns());
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
+                                 XrActionStateBoolean* state) {
   return SIM_GUARD("xrGetActionStateBoolean") {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
@@ -542,10 +598,12 @@ XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* 
     state->lastChangeTime = rec.last_change;
     state->isActive = rec.active;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info, XrActionStateFloat* state) {
+XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info,
+                               XrActionStateFloat* state) {
   return SIM_GUARD("xrGetActionStateFloat") {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
@@ -559,10 +617,12 @@ XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* in
     state->lastChangeTime = rec.last_change;
     state->isActive = rec.active;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info, XrActionStateVector2f* state) {
+XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info,
+                                  XrActionStateVector2f* state) {
   return SIM_GUARD("xrGetActionStateVector2f") {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
@@ -576,7 +636,8 @@ XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo*
     state->lastChangeTime = rec.last_change;
     state->isActive = rec.active;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
@@ -589,7 +650,8 @@ XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* inf
     if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_POSE_INPUT, a); r != XR_SUCCESS) return r;
     state->isActive = record_of(*s, a, info->subactionPath).active;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSourcesForActionEnumerateInfo* info,
@@ -610,7 +672,8 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSource
         out.push_back(bp);
     });
     return two_call(capacity, count, sources, out);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
@@ -631,7 +694,8 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
     if (!split_binding(path, hand, component)) return XR_ERROR_PATH_UNSUPPORTED;
     std::string name;
     auto add = [&](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
-    if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT) add(hand == 0 ? "Left Hand" : "Right Hand");
+    if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT)
+      add(hand == 0 ? "Left Hand" : "Right Hand");
     if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT) {
       std::string prof;
       const ProfileDef* p = path_string(s->current_profile[hand], prof) ? find_profile(prof) : nullptr;
@@ -653,10 +717,12 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
       add(words);
     }
     return two_call_string(capacity, count, buffer, name);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info, const XrHapticBaseHeader* haptic) {
+XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
+                               const XrHapticBaseHeader* haptic) {
   return SIM_GUARD("xrApplyHapticFeedback") {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
@@ -667,11 +733,12 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
-    if (info->subactionPath != XR_NULL_PATH &&
-        std::find(a->subaction_paths.begin(), a->subaction_paths.end(), info->subactionPath) == a->subaction_paths.end())
+    if (info->subactionPath != XR_NULL_PATH && std::find(a->subaction_paths.begin(), a->subaction_paths.end(),
+                                                         info->subactionPath) == a->subaction_paths.end())
       return XR_ERROR_PATH_UNSUPPORTED;
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
@@ -685,7 +752,8 @@ XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info)
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 }  // namespace wifixr::sim

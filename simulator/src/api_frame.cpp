@@ -14,7 +14,9 @@
 namespace wifixr::sim {
 namespace {
 
-Session* get_session(XrSession h) { return lookup<Session>(raw(h), ObjType::session); }
+Session* get_session(XrSession h) {
+  return lookup<Session>(raw(h), ObjType::session);
+}
 
 XrDuration period_ns(const Session& s) {
   return XrDuration(std::llround(1e9 / s.instance->config.refresh_hz));
@@ -34,8 +36,8 @@ void apply_window_input(Session& s, double dt_s) {
     s.hand_yaw_rad[h] -= in.mouse_dx * look;
     s.hand_pitch_rad[h] = std::clamp(s.hand_pitch_rad[h] - in.mouse_dy * look, -1.5f, 1.5f);
   }
-  s.window_offset.orientation = quat_mul(quat_axis_angle({0, 1, 0}, s.window_yaw_rad),
-                                         quat_axis_angle({1, 0, 0}, s.window_pitch_rad));
+  s.window_offset.orientation =
+      quat_mul(quat_axis_angle({0, 1, 0}, s.window_yaw_rad), quat_axis_angle({1, 0, 0}, s.window_pitch_rad));
   // Move in the head's yaw frame (forward is -z).
   const float speed = 1.5f * float(dt_s);
   XrQuaternionf yaw = quat_axis_angle({0, 1, 0}, s.window_yaw_rad);
@@ -56,15 +58,16 @@ void apply_window_input(Session& s, double dt_s) {
     // Controllers follow the head's window offset, then their own mouse pointing.
     XrPosef& grip = dst.grip_pose_stage;
     grip.position = vec_add(quat_rotate(yaw, grip.position), s.window_offset.position);
-    grip.orientation = quat_normalized(quat_mul(
-        quat_mul(yaw, grip.orientation),
-        quat_mul(quat_axis_angle({0, 1, 0}, s.hand_yaw_rad[h]), quat_axis_angle({1, 0, 0}, s.hand_pitch_rad[h]))));
+    grip.orientation = quat_normalized(
+        quat_mul(quat_mul(yaw, grip.orientation), quat_mul(quat_axis_angle({0, 1, 0}, s.hand_yaw_rad[h]),
+                                                           quat_axis_angle({1, 0, 0}, s.hand_pitch_rad[h]))));
   }
 }
 
 void json_pose(std::ostringstream& os, const XrPosef& p) {
-  os << "{\"position_m\":[" << p.position.x << "," << p.position.y << "," << p.position.z << "],\"orientation_xyzw\":["
-     << p.orientation.x << "," << p.orientation.y << "," << p.orientation.z << "," << p.orientation.w << "]}";
+  os << "{\"position_m\":[" << p.position.x << "," << p.position.y << "," << p.position.z
+     << "],\"orientation_xyzw\":[" << p.orientation.x << "," << p.orientation.y << "," << p.orientation.z
+     << "," << p.orientation.w << "]}";
 }
 
 void json_fov(std::ostringstream& os, const XrFovf& f) {
@@ -157,7 +160,8 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
     s->frames_waited++;
     s->waits_pending = 1;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
@@ -174,7 +178,8 @@ XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
     if (s->frame_begun) return XR_FRAME_DISCARDED;  // the previous begun frame is dropped
     s->frame_begun = true;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
@@ -214,7 +219,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
             Swapchain* dsc = nullptr;
             if (XrResult r = check_sub_image(d->subImage, dsc); r != XR_SUCCESS) return r;
             if (!dsc->depth) return XR_ERROR_VALIDATION_FAILURE;
-            if (d->minDepth < 0 || d->maxDepth > 1 || d->minDepth > d->maxDepth) return XR_ERROR_VALIDATION_FAILURE;
+            if (d->minDepth < 0 || d->maxDepth > 1 || d->minDepth > d->maxDepth)
+              return XR_ERROR_VALIDATION_FAILURE;
           }
         }
       } else if (l->type == XR_TYPE_COMPOSITION_LAYER_QUAD) {
@@ -236,7 +242,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
     std::ostringstream js;
     js.precision(9);
     js << "{\"frame\":" << frame << ",\"display_time_ns\":" << info->displayTime
-       << ",\"display_period_ns\":" << period_ns(*s) << ",\"environment_blend_mode\":\"opaque\",\"head_pose_stage\":";
+       << ",\"display_period_ns\":" << period_ns(*s)
+       << ",\"environment_blend_mode\":\"opaque\",\"head_pose_stage\":";
     json_pose(js, head_pose_stage(*s));
     js << ",\"runtime_eye_poses_stage\":[";
     for (int e = 0; e < 2; ++e) {
@@ -263,18 +270,20 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
           json_fov(js, pv.fov);
           js << ",\"swapchain\":{\"format\":" << sc->info.format << ",\"width\":" << sc->info.width
              << ",\"height\":" << sc->info.height << ",\"array_size\":" << sc->info.arraySize
-             << "},\"image_index\":" << image_index << ",\"image_array_index\":" << pv.subImage.imageArrayIndex
-             << ",\"image_rect\":";
+             << "},\"image_index\":" << image_index
+             << ",\"image_array_index\":" << pv.subImage.imageArrayIndex << ",\"image_rect\":";
           json_rect(js, pv.subImage.imageRect);
           if (first_projection) {
-            eyes[v] = {sc->images[image_index].image, sc->format, pv.subImage.imageArrayIndex,
-                       pv.subImage.imageRect.offset.x, pv.subImage.imageRect.offset.y,
-                       pv.subImage.imageRect.extent.width, pv.subImage.imageRect.extent.height};
+            eyes[v] = {sc->images[image_index].image,      sc->format,
+                       pv.subImage.imageArrayIndex,        pv.subImage.imageRect.offset.x,
+                       pv.subImage.imageRect.offset.y,     pv.subImage.imageRect.extent.width,
+                       pv.subImage.imageRect.extent.height};
           }
           if (capture && first_projection) {
             std::string png = frame_file(cfg.capture_dir, frame, v == 0 ? "_left.png" : "_right.png");
-            copies.push_back({sc->images[image_index].image, sc->format, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                              pv.subImage.imageArrayIndex, pv.subImage.imageRect, png});
+            copies.push_back({sc->images[image_index].image, sc->format,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, pv.subImage.imageArrayIndex,
+                              pv.subImage.imageRect, png});
             js << ",\"png\":\"" << png.substr(cfg.capture_dir.size() + 1) << "\"";
           }
           for (auto* n = static_cast<const XrBaseInStructure*>(pv.next); n; n = n->next) {
@@ -286,7 +295,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
                << ",\"image_rect\":";
             json_rect(js, d->subImage.imageRect);
             if (capture && first_projection && CaptureWriter::supports(dsc->format)) {
-              std::string png = frame_file(cfg.capture_dir, frame, v == 0 ? "_left_depth.png" : "_right_depth.png");
+              std::string png =
+                  frame_file(cfg.capture_dir, frame, v == 0 ? "_left_depth.png" : "_right_depth.png");
               copies.push_back({dsc->images[size_t(dsc->last_released)].image, dsc->format,
                                 VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, d->subImage.imageArrayIndex,
                                 d->subImage.imageRect, png});
@@ -303,8 +313,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
         static const char* vis[] = {"both", "left", "right"};
         js << ",\"type\":\"quad\",\"eye_visibility\":\"" << vis[q->eyeVisibility] << "\",\"pose\":";
         json_pose(js, q->pose);
-        js << ",\"size_m\":[" << q->size.width << "," << q->size.height << "],\"image_array_index\":"
-           << q->subImage.imageArrayIndex << ",\"image_rect\":";
+        js << ",\"size_m\":[" << q->size.width << "," << q->size.height
+           << "],\"image_array_index\":" << q->subImage.imageArrayIndex << ",\"image_rect\":";
         json_rect(js, q->subImage.imageRect);
         js << "}";
         continue;
@@ -315,7 +325,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
 
     if (capture) {
       std::string error;
-      if (!s->capture->submit(std::move(copies), frame_file(cfg.capture_dir, frame, ".json"), js.str(), error))
+      if (!s->capture->submit(std::move(copies), frame_file(cfg.capture_dir, frame, ".json"), js.str(),
+                              error))
         print_error("xrEndFrame", "capture: " + error);
     }
     if (s->window) {
@@ -341,7 +352,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
         cfg.exit_after_s > 0 && double(info->displayTime - s->first_display_time) * 1e-9 >= cfg.exit_after_s;
     if ((frames_done || time_done) && !s->exit_requested) begin_exit(*s);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 }  // namespace wifixr::sim

@@ -14,7 +14,9 @@ constexpr XrSystemId kSystemId = 1;
 constexpr const char* kVkInstanceExtsWindow[] = {"VK_KHR_surface", "VK_KHR_xlib_surface"};
 constexpr const char* kVkDeviceExtsWindow[] = {"VK_KHR_swapchain"};
 
-Instance* get_instance(XrInstance h) { return lookup<Instance>(raw(h), ObjType::instance); }
+Instance* get_instance(XrInstance h) {
+  return lookup<Instance>(raw(h), ObjType::instance);
+}
 
 XrResult check_system(const Instance& inst, XrSystemId id) {
   (void)inst;
@@ -28,8 +30,10 @@ std::string join(const char* const* names, size_t n) {
 }
 
 // Picks the first physical device with a graphics queue, through `gipa` on `vk_instance`.
-XrResult choose_physical_device(PFN_vkGetInstanceProcAddr gipa, VkInstance vk_instance, VkPhysicalDevice* out) {
-  auto enumerate = reinterpret_cast<PFN_vkEnumeratePhysicalDevices>(gipa(vk_instance, "vkEnumeratePhysicalDevices"));
+XrResult choose_physical_device(PFN_vkGetInstanceProcAddr gipa, VkInstance vk_instance,
+                                VkPhysicalDevice* out) {
+  auto enumerate =
+      reinterpret_cast<PFN_vkEnumeratePhysicalDevices>(gipa(vk_instance, "vkEnumeratePhysicalDevices"));
   auto families = reinterpret_cast<PFN_vkGetPhysicalDeviceQueueFamilyProperties>(
       gipa(vk_instance, "vkGetPhysicalDeviceQueueFamilyProperties"));
   if (!enumerate || !families) return XR_ERROR_RUNTIME_FAILURE;
@@ -76,7 +80,8 @@ XrResult xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count, XrApi
     (void)capacity;
     *count = 0;  // layers are the loader's business
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrEnumerateInstanceExtensionProperties(const char* layer, uint32_t capacity, uint32_t* count,
@@ -98,7 +103,8 @@ XrResult xrEnumerateInstanceExtensionProperties(const char* layer, uint32_t capa
       props[i].extensionVersion = exts[i].version;
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
@@ -116,7 +122,8 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
       bool known = false;
       for (const auto& s : supported_extensions()) known = known || std::strcmp(s.name, e) == 0;
       // The loader implements XR_EXT_debug_utils itself; accept it if it is passed through.
-      if (!known && std::strcmp(e, XR_EXT_DEBUG_UTILS_EXTENSION_NAME) != 0) return XR_ERROR_EXTENSION_NOT_PRESENT;
+      if (!known && std::strcmp(e, XR_EXT_DEBUG_UTILS_EXTENSION_NAME) != 0)
+        return XR_ERROR_EXTENSION_NOT_PRESENT;
       inst->extensions.insert(e);
     }
     std::string error;
@@ -135,7 +142,8 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
     register_handle(p);
     *out = reinterpret_cast<XrInstance>(p);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroyInstance(XrInstance instance) {
@@ -148,7 +156,8 @@ XrResult xrDestroyInstance(XrInstance instance) {
     unregister_handle(inst);
     delete inst;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* props) {
@@ -159,7 +168,8 @@ XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* prop
     props->runtimeVersion = XR_MAKE_VERSION(0, 1, 0);
     std::strncpy(props->runtimeName, "wifixr simulator", XR_MAX_RUNTIME_NAME_SIZE - 1);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
@@ -172,7 +182,8 @@ XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
     *event = inst->events.front();
     inst->events.pop_front();
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
@@ -188,8 +199,7 @@ XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MA
     break;
       XR_LIST_ENUM_XrResult(SIM_RESULT_CASE)
 #undef SIM_RESULT_CASE
-      default:
-        break;
+          default : break;
     }
     if (name) {
       std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
@@ -198,10 +208,12 @@ XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MA
                     int(value));
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value, char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
+XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,
+                                 char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
   return SIM_GUARD("xrStructureTypeToString") {
     (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
@@ -214,8 +226,7 @@ XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value, cha
     break;
       XR_LIST_ENUM_XrStructureType(SIM_STRUCT_CASE)
 #undef SIM_STRUCT_CASE
-      default:
-        break;
+          default : break;
     }
     if (name) {
       std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
@@ -223,7 +234,8 @@ XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value, cha
       std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", int(value));
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemId* id) {
@@ -237,7 +249,8 @@ XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemI
     }
     if (info->formFactor == XR_FORM_FACTOR_HANDHELD_DISPLAY) return XR_ERROR_FORM_FACTOR_UNSUPPORTED;
     return XR_ERROR_VALIDATION_FAILURE;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemProperties* props) {
@@ -256,21 +269,25 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemP
     props->trackingProperties.orientationTracking = XR_TRUE;
     props->trackingProperties.positionTracking = XR_TRUE;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, uint32_t capacity, uint32_t* count,
-                                       XrViewConfigurationType* types) {
+XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, uint32_t capacity,
+                                       uint32_t* count, XrViewConfigurationType* types) {
   return SIM_GUARD("xrEnumerateViewConfigurations") {
     (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    return two_call(capacity, count, types, std::vector<XrViewConfigurationType>{XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO});
-  } SIM_END;
+    return two_call(capacity, count, types,
+                    std::vector<XrViewConfigurationType>{XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO});
+  }
+  SIM_END;
 }
 
-XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system, XrViewConfigurationType type,
+XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system,
+                                          XrViewConfigurationType type,
                                           XrViewConfigurationProperties* props) {
   return SIM_GUARD("xrGetViewConfigurationProperties") {
     (void)lock;
@@ -278,26 +295,31 @@ XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(props, XR_TYPE_VIEW_CONFIGURATION_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
+      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
     props->viewConfigurationType = type;
     props->fovMutable = XR_FALSE;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId system, XrViewConfigurationType type,
-                                           uint32_t capacity, uint32_t* count, XrViewConfigurationView* views) {
+XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId system,
+                                           XrViewConfigurationType type, uint32_t capacity, uint32_t* count,
+                                           XrViewConfigurationView* views) {
   return SIM_GUARD("xrEnumerateViewConfigurationViews") {
     (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
+      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
     *count = 2;
     if (capacity == 0) return XR_SUCCESS;
     if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
-    if (!views || views[0].type != XR_TYPE_VIEW_CONFIGURATION_VIEW || views[1].type != XR_TYPE_VIEW_CONFIGURATION_VIEW)
+    if (!views || views[0].type != XR_TYPE_VIEW_CONFIGURATION_VIEW ||
+        views[1].type != XR_TYPE_VIEW_CONFIGURATION_VIEW)
       return XR_ERROR_VALIDATION_FAILURE;
     const SimConfig& c = inst->config;
     for (int i = 0; i < 2; ++i) {
@@ -309,19 +331,24 @@ XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId syste
       views[i].maxSwapchainSampleCount = c.max_samples;
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system, XrViewConfigurationType type,
-                                          uint32_t capacity, uint32_t* count, XrEnvironmentBlendMode* modes) {
+XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system,
+                                          XrViewConfigurationType type, uint32_t capacity, uint32_t* count,
+                                          XrEnvironmentBlendMode* modes) {
   return SIM_GUARD("xrEnumerateEnvironmentBlendModes") {
     (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
-    return two_call(capacity, count, modes, std::vector<XrEnvironmentBlendMode>{XR_ENVIRONMENT_BLEND_MODE_OPAQUE});
-  } SIM_END;
+    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
+      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+    return two_call(capacity, count, modes,
+                    std::vector<XrEnvironmentBlendMode>{XR_ENVIRONMENT_BLEND_MODE_OPAQUE});
+  }
+  SIM_END;
 }
 
 XrResult xrStringToPath(XrInstance instance, const char* str, XrPath* path) {
@@ -332,7 +359,8 @@ XrResult xrStringToPath(XrInstance instance, const char* str, XrPath* path) {
     if (!path_syntax_ok(str)) return XR_ERROR_PATH_FORMAT_INVALID;
     *path = intern_path(str);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uint32_t* count, char* buffer) {
@@ -342,7 +370,8 @@ XrResult xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uin
     std::string s;
     if (!path_string(path, s)) return XR_ERROR_PATH_INVALID;
     return two_call_string(capacity, count, buffer, s);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 // --- XR_KHR_vulkan_enable ---
@@ -358,24 +387,27 @@ XrResult xrGetVulkanGraphicsRequirementsKHR(XrInstance instance, XrSystemId syst
     fill_requirements(req);
     inst->requirements_queried = true;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity, uint32_t* count,
-                                          char* buffer) {
+XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity,
+                                          uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanInstanceExtensionsKHR") {
     (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
     // Only what the runtime itself uses: WSI for the desktop window, nothing headless.
-    std::string list = inst->config.mode == DriveMode::window ? join(kVkInstanceExtsWindow, 2) : std::string();
+    std::string list =
+        inst->config.mode == DriveMode::window ? join(kVkInstanceExtsWindow, 2) : std::string();
     return two_call_string(capacity, count, buffer, list);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity, uint32_t* count,
-                                        char* buffer) {
+XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity,
+                                        uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanDeviceExtensionsKHR") {
     (void)lock;
     Instance* inst = get_instance(instance);
@@ -383,7 +415,8 @@ XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, 
     if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
     std::string list = inst->config.mode == DriveMode::window ? join(kVkDeviceExtsWindow, 1) : std::string();
     return two_call_string(capacity, count, buffer, list);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetVulkanGraphicsDeviceKHR(XrInstance instance, XrSystemId system, VkInstance vk_instance,
@@ -400,7 +433,8 @@ XrResult xrGetVulkanGraphicsDeviceKHR(XrInstance instance, XrSystemId system, Vk
       inst->vk_instance_for_device = vk_instance;
     }
     return r;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 // --- XR_KHR_vulkan_enable2 ---
@@ -421,7 +455,8 @@ XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCr
       return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
     VkInstanceCreateInfo ci = *info->vulkanCreateInfo;
-    std::vector<const char*> exts(ci.ppEnabledExtensionNames, ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
+    std::vector<const char*> exts(ci.ppEnabledExtensionNames,
+                                  ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
     if (inst->config.mode == DriveMode::window) {
       for (const char* e : kVkInstanceExtsWindow) {
         bool present = false;
@@ -431,12 +466,14 @@ XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCr
     }
     ci.enabledExtensionCount = uint32_t(exts.size());
     ci.ppEnabledExtensionNames = exts.data();
-    auto create = reinterpret_cast<PFN_vkCreateInstance>(info->pfnGetInstanceProcAddr(VK_NULL_HANDLE, "vkCreateInstance"));
+    auto create = reinterpret_cast<PFN_vkCreateInstance>(
+        info->pfnGetInstanceProcAddr(VK_NULL_HANDLE, "vkCreateInstance"));
     if (!create) return XR_ERROR_RUNTIME_FAILURE;
     *vk_result = create(&ci, info->vulkanAllocator, vk_instance);
     if (*vk_result == VK_SUCCESS) inst->app_gipa = info->pfnGetInstanceProcAddr;
     return *vk_result == VK_SUCCESS ? XR_SUCCESS : XR_ERROR_RUNTIME_FAILURE;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphicsDeviceGetInfoKHR* info,
@@ -445,7 +482,8 @@ XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphi
     (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(info, XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR) || !device || info->vulkanInstance == VK_NULL_HANDLE)
+    if (bad_struct(info, XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR) || !device ||
+        info->vulkanInstance == VK_NULL_HANDLE)
       return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
     PFN_vkGetInstanceProcAddr gipa = inst->app_gipa ? inst->app_gipa : vkGetInstanceProcAddr;
@@ -455,11 +493,12 @@ XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphi
       inst->vk_instance_for_device = info->vulkanInstance;
     }
     return r;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info, VkDevice* vk_device,
-                                 VkResult* vk_result) {
+XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info,
+                                 VkDevice* vk_device, VkResult* vk_result) {
   return SIM_GUARD("xrCreateVulkanDeviceKHR") {
     (void)lock;
     Instance* inst = get_instance(instance);
@@ -469,10 +508,12 @@ XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreate
         info->vulkanPhysicalDevice == VK_NULL_HANDLE)
       return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
-    if (inst->chosen_physical_device != VK_NULL_HANDLE && info->vulkanPhysicalDevice != inst->chosen_physical_device)
+    if (inst->chosen_physical_device != VK_NULL_HANDLE &&
+        info->vulkanPhysicalDevice != inst->chosen_physical_device)
       return XR_ERROR_GRAPHICS_DEVICE_INVALID;
     VkDeviceCreateInfo ci = *info->vulkanCreateInfo;
-    std::vector<const char*> exts(ci.ppEnabledExtensionNames, ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
+    std::vector<const char*> exts(ci.ppEnabledExtensionNames,
+                                  ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
     if (inst->config.mode == DriveMode::window) {
       bool present = false;
       for (const char* x : exts) present = present || std::strcmp(x, kVkDeviceExtsWindow[0]) == 0;
@@ -485,7 +526,8 @@ XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreate
     if (!create) return XR_ERROR_RUNTIME_FAILURE;
     *vk_result = create(info->vulkanPhysicalDevice, &ci, info->vulkanAllocator, vk_device);
     return *vk_result == VK_SUCCESS ? XR_SUCCESS : XR_ERROR_RUNTIME_FAILURE;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 // --- XR_KHR_convert_timespec_time ---
@@ -497,7 +539,8 @@ XrResult xrConvertTimespecTimeToTimeKHR(XrInstance instance, const struct timesp
     if (!ts || !time) return XR_ERROR_VALIDATION_FAILURE;
     *time = XrTime(ts->tv_sec) * 1000000000 + ts->tv_nsec;  // XrTime is CLOCK_MONOTONIC nanoseconds
     return *time > 0 ? XR_SUCCESS : XR_ERROR_TIME_INVALID;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrConvertTimeToTimespecTimeKHR(XrInstance instance, XrTime time, struct timespec* ts) {
@@ -509,7 +552,8 @@ XrResult xrConvertTimeToTimespecTimeKHR(XrInstance instance, XrTime time, struct
     ts->tv_sec = time / 1000000000;
     ts->tv_nsec = time % 1000000000;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 }  // namespace wifixr::sim

@@ -11,9 +11,15 @@
 namespace wifixr::sim {
 namespace {
 
-Session* get_session(XrSession h) { return lookup<Session>(raw(h), ObjType::session); }
-Swapchain* get_swapchain(XrSwapchain h) { return lookup<Swapchain>(raw(h), ObjType::swapchain); }
-Space* get_space(XrSpace h) { return lookup<Space>(raw(h), ObjType::space); }
+Session* get_session(XrSession h) {
+  return lookup<Session>(raw(h), ObjType::session);
+}
+Swapchain* get_swapchain(XrSwapchain h) {
+  return lookup<Swapchain>(raw(h), ObjType::swapchain);
+}
+Space* get_space(XrSpace h) {
+  return lookup<Space>(raw(h), ObjType::space);
+}
 
 const VkFormat kColorFormats[] = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM,
                                   VK_FORMAT_B8G8R8A8_UNORM};
@@ -38,7 +44,8 @@ std::vector<VkFormat> supported_formats(const VkFns& vk, bool window) {
   for (VkFormat f : kDepthFormats) {
     VkFormatProperties p{};
     vk.vkGetPhysicalDeviceFormatProperties(vk.physical_device, f, &p);
-    VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+    VkFormatFeatureFlags need =
+        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
     if ((p.optimalTilingFeatures & need) == need) out.push_back(f);
   }
   return out;
@@ -50,7 +57,8 @@ float yaw_of(const XrQuaternionf& q) {
 }
 
 bool valid_reference_type(XrReferenceSpaceType t) {
-  return t == XR_REFERENCE_SPACE_TYPE_VIEW || t == XR_REFERENCE_SPACE_TYPE_LOCAL || t == XR_REFERENCE_SPACE_TYPE_STAGE;
+  return t == XR_REFERENCE_SPACE_TYPE_VIEW || t == XR_REFERENCE_SPACE_TYPE_LOCAL ||
+         t == XR_REFERENCE_SPACE_TYPE_STAGE;
 }
 
 // Submits a one-time command buffer on the application's queue (allowed in xrAcquireSwapchainImage).
@@ -101,14 +109,17 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     if (info->systemId != 1) return XR_ERROR_SYSTEM_INVALID;
     const XrGraphicsBindingVulkanKHR* binding = nullptr;
     for (auto* n = static_cast<const XrBaseInStructure*>(info->next); n; n = n->next)
-      if (n->type == XR_TYPE_GRAPHICS_BINDING_VULKAN_KHR) binding = reinterpret_cast<const XrGraphicsBindingVulkanKHR*>(n);
-    bool vulkan = inst->has(XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) || inst->has(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME);
+      if (n->type == XR_TYPE_GRAPHICS_BINDING_VULKAN_KHR)
+        binding = reinterpret_cast<const XrGraphicsBindingVulkanKHR*>(n);
+    bool vulkan =
+        inst->has(XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) || inst->has(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME);
     if (!vulkan) return XR_ERROR_GRAPHICS_DEVICE_INVALID;  // headless sessions (XR_MND_headless) unsupported
     if (!inst->requirements_queried) return XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING;
     if (!binding || binding->instance == VK_NULL_HANDLE || binding->physicalDevice == VK_NULL_HANDLE ||
         binding->device == VK_NULL_HANDLE)
       return XR_ERROR_GRAPHICS_DEVICE_INVALID;
-    if (inst->chosen_physical_device != VK_NULL_HANDLE && binding->physicalDevice != inst->chosen_physical_device)
+    if (inst->chosen_physical_device != VK_NULL_HANDLE &&
+        binding->physicalDevice != inst->chosen_physical_device)
       return XR_ERROR_GRAPHICS_DEVICE_INVALID;
 
     auto s = std::make_unique<Session>();
@@ -131,7 +142,8 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     if (s->vk.vkCreateCommandPool(binding->device, &pi, nullptr, &s->pool) != VK_SUCCESS)
       return XR_ERROR_RUNTIME_FAILURE;
     if (!inst->config.capture_dir.empty())
-      s->capture = std::make_unique<CaptureWriter>(s->vk, s->queue, s->queue_family, inst->config.png_compression);
+      s->capture =
+          std::make_unique<CaptureWriter>(s->vk, s->queue, s->queue_family, inst->config.png_compression);
     if (window) {
       std::string error;
       if (!s->vk.load_window()) {
@@ -150,7 +162,8 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     s->tracked = inst->script.empty() ? s->rest : inst->script.front().state;
     s->local_in_stage = pose_identity();
     s->local_in_stage.position = s->tracked.head_pose_stage.position;
-    s->local_in_stage.orientation = quat_axis_angle({0, 1, 0}, yaw_of(s->tracked.head_pose_stage.orientation));
+    s->local_in_stage.orientation =
+        quat_axis_angle({0, 1, 0}, yaw_of(s->tracked.head_pose_stage.orientation));
     s->window_offset = pose_identity();
     Session* p = s.release();
     register_handle(p);
@@ -159,7 +172,8 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     set_session_state(*p, XR_SESSION_STATE_READY);
     *out = reinterpret_cast<XrSession>(p);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroySession(XrSession session) {
@@ -169,7 +183,8 @@ XrResult xrDestroySession(XrSession session) {
     if (!s) return XR_ERROR_HANDLE_INVALID;
     destroy_session(s);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
@@ -190,7 +205,8 @@ XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
     s->waits_pending = 0;
     s->frame_begun = false;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrEndSession(XrSession session) {
@@ -213,7 +229,8 @@ XrResult xrEndSession(XrSession session) {
       set_session_state(*s, XR_SESSION_STATE_READY);
     }
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrRequestExitSession(XrSession session) {
@@ -225,19 +242,23 @@ XrResult xrRequestExitSession(XrSession session) {
     if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
     begin_exit(*s);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 // --- spaces ---
 
-XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count, XrReferenceSpaceType* out) {
+XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,
+                                    XrReferenceSpaceType* out) {
   return SIM_GUARD("xrEnumerateReferenceSpaces") {
     (void)lock;
     if (!get_session(session)) return XR_ERROR_HANDLE_INVALID;
-    return two_call(capacity, count, out,
-                    std::vector<XrReferenceSpaceType>{XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL,
-                                                      XR_REFERENCE_SPACE_TYPE_STAGE});
-  } SIM_END;
+    return two_call(
+        capacity, count, out,
+        std::vector<XrReferenceSpaceType>{XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL,
+                                          XR_REFERENCE_SPACE_TYPE_STAGE});
+  }
+  SIM_END;
 }
 
 XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateInfo* info, XrSpace* out) {
@@ -257,7 +278,8 @@ XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateI
     s->spaces.insert(sp);
     *out = reinterpret_cast<XrSpace>(sp);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType type, XrExtent2Df* bounds) {
@@ -273,7 +295,8 @@ XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType t
     }
     *bounds = {float(s->instance->config.stage_width_m), float(s->instance->config.stage_depth_m)};
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* out) {
@@ -304,7 +327,8 @@ XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* i
     s->spaces.insert(sp);
     *out = reinterpret_cast<XrSpace>(sp);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation* location) {
@@ -334,9 +358,11 @@ XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation
     }
     location->pose = pose_mul(pose_inverse(stage_base), stage_space);
     location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
-                              XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
+                              XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT |
+                              XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroySpace(XrSpace space) {
@@ -346,7 +372,8 @@ XrResult xrDestroySpace(XrSpace space) {
     if (!sp) return XR_ERROR_HANDLE_INVALID;
     destroy_space(sp);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
@@ -365,7 +392,8 @@ XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewSt
     *count = 2;
     if (capacity == 0) return XR_SUCCESS;
     if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
-    if (!views || views[0].type != XR_TYPE_VIEW || views[1].type != XR_TYPE_VIEW) return XR_ERROR_VALIDATION_FAILURE;
+    if (!views || views[0].type != XR_TYPE_VIEW || views[1].type != XR_TYPE_VIEW)
+      return XR_ERROR_VALIDATION_FAILURE;
     bool valid = true;
     XrPosef stage_base = space_in_stage(*s, *sp, valid);
     const SimConfig& c = s->instance->config;
@@ -376,16 +404,19 @@ XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewSt
                         float(f.down_deg * d2r)};
       views[eye].pose = valid ? pose_mul(pose_inverse(stage_base), eye_pose_stage(*s, eye)) : pose_identity();
     }
-    state->viewStateFlags = valid ? (XR_VIEW_STATE_ORIENTATION_VALID_BIT | XR_VIEW_STATE_POSITION_VALID_BIT |
-                                     XR_VIEW_STATE_ORIENTATION_TRACKED_BIT | XR_VIEW_STATE_POSITION_TRACKED_BIT)
-                                  : 0;
+    state->viewStateFlags = valid
+                                ? (XR_VIEW_STATE_ORIENTATION_VALID_BIT | XR_VIEW_STATE_POSITION_VALID_BIT |
+                                   XR_VIEW_STATE_ORIENTATION_TRACKED_BIT | XR_VIEW_STATE_POSITION_TRACKED_BIT)
+                                : 0;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 // --- swapchains ---
 
-XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint32_t* count, int64_t* formats) {
+XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint32_t* count,
+                                     int64_t* formats) {
   return SIM_GUARD("xrEnumerateSwapchainFormats") {
     (void)lock;
     Session* s = get_session(session);
@@ -393,7 +424,8 @@ XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint3
     std::vector<int64_t> v;
     for (VkFormat f : s->formats) v.push_back(int64_t(f));
     return two_call(capacity, count, formats, v);
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info, XrSwapchain* out) {
@@ -408,19 +440,23 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     const XrSwapchainUsageFlags known_usage =
         XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
         XR_SWAPCHAIN_USAGE_UNORDERED_ACCESS_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT |
-        XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT | XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT;
-    if ((info->createFlags & ~known_flags) || (info->usageFlags & ~known_usage)) return XR_ERROR_VALIDATION_FAILURE;
+        XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT |
+        XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT;
+    if ((info->createFlags & ~known_flags) || (info->usageFlags & ~known_usage))
+      return XR_ERROR_VALIDATION_FAILURE;
     if (info->createFlags & XR_SWAPCHAIN_CREATE_PROTECTED_CONTENT_BIT) return XR_ERROR_FEATURE_UNSUPPORTED;
     VkFormat fmt = VkFormat(info->format);
     bool listed = false;
     for (VkFormat f : s->formats) listed = listed || f == fmt;
     if (!listed) return XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
     const SimConfig& c = s->instance->config;
-    if (info->width == 0 || info->height == 0 || info->width > c.max_eye_width_px || info->height > c.max_eye_height_px ||
-        info->arraySize == 0 || info->mipCount == 0 || info->sampleCount == 0 || info->sampleCount > c.max_samples ||
+    if (info->width == 0 || info->height == 0 || info->width > c.max_eye_width_px ||
+        info->height > c.max_eye_height_px || info->arraySize == 0 || info->mipCount == 0 ||
+        info->sampleCount == 0 || info->sampleCount > c.max_samples ||
         (info->sampleCount & (info->sampleCount - 1)) != 0)
       return XR_ERROR_VALIDATION_FAILURE;
-    if (info->faceCount != 1) return info->faceCount == 6 ? XR_ERROR_FEATURE_UNSUPPORTED : XR_ERROR_VALIDATION_FAILURE;
+    if (info->faceCount != 1)
+      return info->faceCount == 6 ? XR_ERROR_FEATURE_UNSUPPORTED : XR_ERROR_VALIDATION_FAILURE;
     const bool depth = is_depth_format(fmt);
     if ((depth && (info->usageFlags & XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT)) ||
         (!depth && (info->usageFlags & XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)))
@@ -428,14 +464,16 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
 
     // Usage: what the application asked for, plus transfer-source for capture and the window.
     VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    if (info->usageFlags & XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT) usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    if (info->usageFlags & XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT)
+      usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     if (info->usageFlags & XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)
       usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
     if (info->usageFlags & XR_SWAPCHAIN_USAGE_UNORDERED_ACCESS_BIT) usage |= VK_IMAGE_USAGE_STORAGE_BIT;
     if (info->usageFlags & XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT) usage |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     if (info->usageFlags & XR_SWAPCHAIN_USAGE_SAMPLED_BIT) usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    if (info->usageFlags & XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT) ici.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+    if (info->usageFlags & XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT)
+      ici.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
     ici.imageType = VK_IMAGE_TYPE_2D;
     ici.format = fmt;
     ici.extent = {info->width, info->height, 1};
@@ -448,8 +486,10 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageFormatProperties ifp{};
     if (s->vk.vkGetPhysicalDeviceImageFormatProperties(s->vk.physical_device, fmt, VK_IMAGE_TYPE_2D,
-                                                        VK_IMAGE_TILING_OPTIMAL, usage, ici.flags, &ifp) != VK_SUCCESS ||
-        !(ifp.sampleCounts & ici.samples) || ifp.maxArrayLayers < info->arraySize || ifp.maxMipLevels < info->mipCount)
+                                                       VK_IMAGE_TILING_OPTIMAL, usage, ici.flags,
+                                                       &ifp) != VK_SUCCESS ||
+        !(ifp.sampleCounts & ici.samples) || ifp.maxArrayLayers < info->arraySize ||
+        ifp.maxMipLevels < info->mipCount)
       return XR_ERROR_FEATURE_UNSUPPORTED;
 
     auto sc = std::make_unique<Swapchain>();
@@ -468,7 +508,8 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = req.size;
         ai.memoryTypeIndex = find_memory_type(s->vk, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = find_memory_type(s->vk, req.memoryTypeBits, 0);
+        if (ai.memoryTypeIndex == UINT32_MAX)
+          ai.memoryTypeIndex = find_memory_type(s->vk, req.memoryTypeBits, 0);
         ok = s->vk.vkAllocateMemory(s->vk.device, &ai, nullptr, &img.memory) == VK_SUCCESS &&
              s->vk.vkBindImageMemory(s->vk.device, img.image, img.memory, 0) == VK_SUCCESS;
       }
@@ -486,7 +527,8 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     s->swapchains.insert(p);
     *out = reinterpret_cast<XrSwapchain>(p);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrDestroySwapchain(XrSwapchain swapchain) {
@@ -496,7 +538,8 @@ XrResult xrDestroySwapchain(XrSwapchain swapchain) {
     if (!sc) return XR_ERROR_HANDLE_INVALID;
     destroy_swapchain(sc);
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,
@@ -515,15 +558,18 @@ XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, ui
       if (vk_images[i].type != XR_TYPE_SWAPCHAIN_IMAGE_VULKAN_KHR) return XR_ERROR_VALIDATION_FAILURE;
     for (size_t i = 0; i < sc->images.size(); ++i) vk_images[i].image = sc->images[i].image;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
-XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAcquireInfo* info, uint32_t* index) {
+XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAcquireInfo* info,
+                                 uint32_t* index) {
   return SIM_GUARD("xrAcquireSwapchainImage") {
     (void)lock;
     Swapchain* sc = get_swapchain(swapchain);
     if (!sc) return XR_ERROR_HANDLE_INVALID;
-    if ((info && info->type != XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO) || !index) return XR_ERROR_VALIDATION_FAILURE;
+    if ((info && info->type != XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO) || !index)
+      return XR_ERROR_VALIDATION_FAILURE;
     Session& s = *sc->session;
     if (s.lost) return XR_ERROR_SESSION_LOST;
     const bool is_static = (sc->info.createFlags & XR_SWAPCHAIN_CREATE_STATIC_IMAGE_BIT) != 0;
@@ -544,14 +590,14 @@ XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAc
         b.srcAccessMask = 0;
         b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
         b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        b.newLayout =
-            depth ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        b.newLayout = depth ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+                            : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         b.image = image;
         b.subresourceRange = {aspect, 0, mips, 0, layers};
-        s.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0,
-                                  nullptr, 0, nullptr, 1, &b);
+        s.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                                  0, 0, nullptr, 0, nullptr, 1, &b);
       });
       if (!ok) return XR_ERROR_RUNTIME_FAILURE;
       img.initialised = true;
@@ -561,7 +607,8 @@ XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAc
     sc->next_index = (i + 1) % uint32_t(sc->images.size());
     *index = i;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitInfo* info) {
@@ -577,7 +624,8 @@ XrResult xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitI
     // is writable as soon as it is handed out; nothing to block on (and no queue access here).
     sc->waited = true;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 XrResult xrReleaseSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageReleaseInfo* info) {
@@ -592,7 +640,8 @@ XrResult xrReleaseSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageRe
     sc->acquired.pop_front();
     sc->waited = false;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 }  // namespace wifixr::sim

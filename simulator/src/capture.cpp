@@ -22,7 +22,9 @@ bool is_depth(VkFormat f) {
          f == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
-uint32_t texel_bytes(VkFormat f) { return f == VK_FORMAT_D16_UNORM ? 2u : 4u; }
+uint32_t texel_bytes(VkFormat f) {
+  return f == VK_FORMAT_D16_UNORM ? 2u : 4u;
+}
 
 void png_write_to_vector(png_structp png, png_bytep data, png_size_t length) {
   auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
@@ -32,8 +34,8 @@ void png_write_to_vector(png_structp png, png_bytep data, png_size_t length) {
 void png_flush_noop(png_structp) {}
 
 // Kept free of C++ objects with destructors: libpng reports errors by longjmp.
-bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, uint32_t h, bool grey16, bool srgb,
-                int level) {
+bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, uint32_t h, bool grey16,
+                bool srgb, int level) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -50,8 +52,8 @@ bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, ui
   // libpng's default adaptive filtering tries every filter per row and dominates the time; the
   // cheap SUB filter keeps most of the gain for flat renders (none at all when not compressing).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_SUB);
-  png_set_IHDR(png, info, w, h, grey16 ? 16 : 8, grey16 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, w, h, grey16 ? 16 : 8, grey16 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (srgb) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   if (grey16) png_set_swap(png);  // our 16-bit samples are little-endian; PNG stores big-endian
@@ -136,7 +138,8 @@ bool CaptureWriter::ensure_buffer(Buffer& b, VkDeviceSize size, std::string& err
   vk_.vkGetBufferMemoryRequirements(vk_.device, b.buffer, &req);
   const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
   uint32_t type = find_memory_type(vk_, req.memoryTypeBits, want);
-  if (type == UINT32_MAX) type = find_memory_type(vk_, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+  if (type == UINT32_MAX)
+    type = find_memory_type(vk_, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
   VkPhysicalDeviceMemoryProperties mp{};
   vk_.vkGetPhysicalDeviceMemoryProperties(vk_.physical_device, &mp);
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -203,8 +206,8 @@ bool CaptureWriter::submit(std::vector<CaptureCopy> copies, std::string json_pat
   };
   if (s.buffers.size() < copies.size()) s.buffers.resize(copies.size());
   for (size_t i = 0; i < copies.size(); ++i) {
-    VkDeviceSize bytes = VkDeviceSize(copies[i].rect.extent.width) * VkDeviceSize(copies[i].rect.extent.height) *
-                         texel_bytes(copies[i].format);
+    VkDeviceSize bytes = VkDeviceSize(copies[i].rect.extent.width) *
+                         VkDeviceSize(copies[i].rect.extent.height) * texel_bytes(copies[i].format);
     if (!ensure_buffer(s.buffers[i], bytes, error)) return give_up(error.c_str());
   }
   if (vk_.vkResetFences(vk_.device, 1, &s.fence) != VK_SUCCESS ||
@@ -221,9 +224,9 @@ bool CaptureWriter::submit(std::vector<CaptureCopy> copies, std::string json_pat
     VkImageAspectFlags barrier_aspect = aspect;
     if (c.format == VK_FORMAT_D24_UNORM_S8_UINT || c.format == VK_FORMAT_D32_SFLOAT_S8_UINT)
       barrier_aspect |= VK_IMAGE_ASPECT_STENCIL_BIT;
-    VkPipelineStageFlags writer_stages = depth ? (VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
-                                                  VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT)
-                                               : VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkPipelineStageFlags writer_stages =
+        depth ? (VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT)
+              : VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkAccessFlags writer_access =
         depth ? VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT : VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     VkImageMemoryBarrier to_src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
@@ -236,31 +239,34 @@ bool CaptureWriter::submit(std::vector<CaptureCopy> copies, std::string json_pat
     to_src.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     to_src.image = c.image;
     to_src.subresourceRange = {barrier_aspect, 0, 1, c.array_layer, 1};
-    vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                             nullptr, 1, &to_src);
+    vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
+                             nullptr, 0, nullptr, 1, &to_src);
     VkBufferImageCopy region{};
     region.imageSubresource = {aspect, 0, c.array_layer, 1};
     region.imageOffset = {c.rect.offset.x, c.rect.offset.y, 0};
     region.imageExtent = {uint32_t(c.rect.extent.width), uint32_t(c.rect.extent.height), 1};
-    vk_.vkCmdCopyImageToBuffer(s.cmd, c.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.buffers[i].buffer, 1, &region);
+    vk_.vkCmdCopyImageToBuffer(s.cmd, c.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.buffers[i].buffer, 1,
+                               &region);
     VkImageMemoryBarrier back = to_src;
     back.srcAccessMask = 0;  // a read needs no availability, only ordering before later writes
     back.dstAccessMask = writer_access | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
     back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     back.newLayout = c.layout;
-    vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT | writer_stages, 0,
-                             0, nullptr, 0, nullptr, 1, &back);
+    vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             VK_PIPELINE_STAGE_ALL_COMMANDS_BIT | writer_stages, 0, 0, nullptr, 0, nullptr, 1,
+                             &back);
   }
   VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0,
-                           nullptr);
+  vk_.vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0,
+                           nullptr, 0, nullptr);
   if (vk_.vkEndCommandBuffer(s.cmd) != VK_SUCCESS) return give_up("vkEndCommandBuffer failed");
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &s.cmd;
-  if (vk_.vkQueueSubmit(queue_, 1, &si, s.fence) != VK_SUCCESS) return give_up("vkQueueSubmit failed for capture");
+  if (vk_.vkQueueSubmit(queue_, 1, &si, s.fence) != VK_SUCCESS)
+    return give_up("vkQueueSubmit failed for capture");
   {
     std::lock_guard<std::mutex> lock(mutex_);
     s.copies = std::move(copies);
@@ -275,7 +281,8 @@ bool CaptureWriter::submit(std::vector<CaptureCopy> copies, std::string json_pat
 void CaptureWriter::drain() {
   std::unique_lock<std::mutex> lock(mutex_);
   cv_.wait(lock, [&] {
-    return pending_.empty() && std::none_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.busy; });
+    return pending_.empty() &&
+           std::none_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.busy; });
   });
 }
 

@@ -42,7 +42,8 @@ class CaptureWriter {
 
   /// Records and submits the copies; the worker writes the PNGs, then `json_text` to `json_path`.
   /// Returns false (with `error`) if a Vulkan call failed; nothing is written for that frame.
-  bool submit(std::vector<CaptureCopy> copies, std::string json_path, std::string json_text, std::string& error);
+  bool submit(std::vector<CaptureCopy> copies, std::string json_path, std::string json_text,
+              std::string& error);
 
   /// Blocks until every submitted frame is written (or failed). Safe to call repeatedly.
   void drain();

@@ -1,8 +1,6 @@
 // @brief Configuration loading: one table of options read from JSON and from WIFIXR_SIM_* variables.
 #include "config.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -10,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wifixr::sim {
@@ -31,7 +30,8 @@ bool parse_double(const std::string& s, double& out) {
 }
 
 bool parse_u64(const std::string& s, uint64_t& out) {
-  if (s.empty() || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); })) return false;
+  if (s.empty() || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return false;
   errno = 0;
   out = std::strtoull(s.c_str(), nullptr, 10);
   return errno == 0;
@@ -56,7 +56,8 @@ Setter u32_opt(uint32_t SimConfig::*field, uint64_t lo, uint64_t hi) {
   return [=](SimConfig& c, const std::string& v, std::string& err) {
     uint64_t x = 0;
     if (!parse_u64(v, x) || x < lo || x > hi) {
-      err = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'";
+      err =
+          "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'";
       return false;
     }
     c.*field = static_cast<uint32_t>(x);
@@ -98,7 +99,8 @@ Setter fov_opt(FovDeg SimConfig::*field) {
     for (size_t i = 0; ok && i < 4; ++i) ok = parse_double(parts[i], a[i]) && std::abs(a[i]) < 89.0;
     // left < right and down < up, or the frustum is empty.
     if (!ok || !(a[0] < a[1]) || !(a[3] < a[2])) {
-      err = "expected 'left,right,up,down' degrees with left<right, down<up, each within +-89, got '" + v + "'";
+      err =
+          "expected 'left,right,up,down' degrees with left<right, down<up, each within +-89, got '" + v + "'";
       return false;
     }
     c.*field = FovDeg{a[0], a[1], a[2], a[3]};
@@ -144,13 +146,16 @@ const std::vector<Option>& options() {
       {"stage_width_m", double_opt(&SimConfig::stage_width_m, 0.1, 1000.0)},
       {"stage_depth_m", double_opt(&SimConfig::stage_depth_m, 0.1, 1000.0)},
       {"interaction_profile", string_opt(&SimConfig::interaction_profile)},
-      {"mode", enum_opt<DriveMode>(&SimConfig::mode, {{"headless", DriveMode::headless}, {"window", DriveMode::window}})},
+      {"mode", enum_opt<DriveMode>(&SimConfig::mode,
+                                   {{"headless", DriveMode::headless}, {"window", DriveMode::window}})},
       {"pacing", enum_opt<Pacing>(&SimConfig::pacing, {{"clock", Pacing::clock}, {"fast", Pacing::fast}})},
       {"path_file", string_opt(&SimConfig::path_file)},
-      {"script_timing", enum_opt<ScriptTiming>(&SimConfig::script_timing,
-                                               {{"per_frame", ScriptTiming::per_frame}, {"by_time", ScriptTiming::by_time}})},
-      {"window_eyes", enum_opt<WindowEyes>(&SimConfig::window_eyes,
-                                           {{"both", WindowEyes::both}, {"left", WindowEyes::left}, {"right", WindowEyes::right}})},
+      {"script_timing",
+       enum_opt<ScriptTiming>(&SimConfig::script_timing,
+                              {{"per_frame", ScriptTiming::per_frame}, {"by_time", ScriptTiming::by_time}})},
+      {"window_eyes", enum_opt<WindowEyes>(&SimConfig::window_eyes, {{"both", WindowEyes::both},
+                                                                     {"left", WindowEyes::left},
+                                                                     {"right", WindowEyes::right}})},
       {"window_width_px", u32_opt(&SimConfig::window_width_px, 64, 8192)},
       {"window_height_px", u32_opt(&SimConfig::window_height_px, 64, 8192)},
       {"capture_dir", string_opt(&SimConfig::capture_dir)},
@@ -169,7 +174,8 @@ const std::vector<Option>& options() {
          }
          return true;
        }},
-      {"png_compression", [](SimConfig& c, const std::string& v, std::string& err) {
+      {"png_compression",
+       [](SimConfig& c, const std::string& v, std::string& err) {
          uint64_t x = 0;
          if (!parse_u64(v, x) || x > 9) {
            err = "expected an integer in [0, 9], got '" + v + "'";

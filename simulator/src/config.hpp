@@ -19,7 +19,7 @@ struct FovDeg {
 };
 
 enum class DriveMode { headless, window };
-enum class Pacing { clock, fast };           ///< clock: sleep to the refresh rate; fast: never sleep
+enum class Pacing { clock, fast };               ///< clock: sleep to the refresh rate; fast: never sleep
 enum class ScriptTiming { per_frame, by_time };  ///< path file: sample i at frame i, or by seconds
 enum class WindowEyes { both, left, right };
 
@@ -29,14 +29,14 @@ struct SimConfig {
   uint32_t eye_height_px = 2208;  ///< recommended per-eye image height
   uint32_t max_eye_width_px = 4128;
   uint32_t max_eye_height_px = 4416;
-  uint32_t max_samples = 4;       ///< recommended sample count is always 1
+  uint32_t max_samples = 4;  ///< recommended sample count is always 1
   double refresh_hz = 90.0;
-  FovDeg left_fov_deg{-49.0, 43.0, 45.0, -52.0};   ///< outer side wider, as on real optics
+  FovDeg left_fov_deg{-49.0, 43.0, 45.0, -52.0};  ///< outer side wider, as on real optics
   FovDeg right_fov_deg{-43.0, 49.0, 45.0, -52.0};
   double ipd_m = 0.063;
-  double eye_height_m = 1.65;   ///< head height above the STAGE floor at start
-  double stage_width_m = 4.0;   ///< STAGE bounds along x
-  double stage_depth_m = 3.0;   ///< STAGE bounds along z
+  double eye_height_m = 1.65;  ///< head height above the STAGE floor at start
+  double stage_width_m = 4.0;  ///< STAGE bounds along x
+  double stage_depth_m = 3.0;  ///< STAGE bounds along z
   std::string interaction_profile = "/interaction_profiles/oculus/touch_controller";  ///< preferred
 
   // Driving.
@@ -49,10 +49,10 @@ struct SimConfig {
   uint32_t window_height_px = 680;
 
   // Capture.
-  std::string capture_dir;                ///< empty: capture off
-  uint32_t capture_every = 0;             ///< capture frames with index % N == 0 (0: off)
-  std::vector<uint64_t> capture_frames;   ///< and these frame indices (0-based xrEndFrame count)
-  int png_compression = 1;                ///< zlib level 0..9 (1: fast)
+  std::string capture_dir;               ///< empty: capture off
+  uint32_t capture_every = 0;            ///< capture frames with index % N == 0 (0: off)
+  std::vector<uint64_t> capture_frames;  ///< and these frame indices (0-based xrEndFrame count)
+  int png_compression = 1;               ///< zlib level 0..9 (1: fast)
 
   // Ending.
   uint64_t exit_after_frames = 0;  ///< 0: never; else STOPPING -> EXITING after N ended frames

@@ -40,8 +40,8 @@ XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoid
     if (!name || !function) return XR_ERROR_VALIDATION_FAILURE;
     *function = nullptr;
     std::string_view n(name);
-    const bool pre_instance =
-        n == "xrEnumerateInstanceExtensionProperties" || n == "xrEnumerateApiLayerProperties" || n == "xrCreateInstance";
+    const bool pre_instance = n == "xrEnumerateInstanceExtensionProperties" ||
+                              n == "xrEnumerateApiLayerProperties" || n == "xrCreateInstance";
     Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
     if (instance == XR_NULL_HANDLE) {
       if (!pre_instance && n != "xrGetInstanceProcAddr") return XR_ERROR_HANDLE_INVALID;
@@ -50,10 +50,12 @@ XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoid
     }
     auto it = proc_table().find(n);
     if (it == proc_table().end()) return XR_ERROR_FUNCTION_UNSUPPORTED;
-    if (it->second.extension && (!inst || !inst->has(it->second.extension))) return XR_ERROR_FUNCTION_UNSUPPORTED;
+    if (it->second.extension && (!inst || !inst->has(it->second.extension)))
+      return XR_ERROR_FUNCTION_UNSUPPORTED;
     *function = it->second.fn;
     return XR_SUCCESS;
-  } SIM_END;
+  }
+  SIM_END;
 }
 
 }  // namespace wifixr::sim
@@ -62,9 +64,11 @@ extern "C" __attribute__((visibility("default"))) XrResult xrNegotiateLoaderRunt
     const wifixr::sim::XrNegotiateLoaderInfo* loader_info, wifixr::sim::XrNegotiateRuntimeRequest* request) {
   using namespace wifixr::sim;
   if (!loader_info || !request || loader_info->structType != XR_LOADER_INTERFACE_STRUCT_LOADER_INFO ||
-      loader_info->structVersion != kLoaderInfoStructVersion || loader_info->structSize != sizeof(XrNegotiateLoaderInfo) ||
+      loader_info->structVersion != kLoaderInfoStructVersion ||
+      loader_info->structSize != sizeof(XrNegotiateLoaderInfo) ||
       request->structType != XR_LOADER_INTERFACE_STRUCT_RUNTIME_REQUEST ||
-      request->structVersion != kRuntimeInfoStructVersion || request->structSize != sizeof(XrNegotiateRuntimeRequest))
+      request->structVersion != kRuntimeInfoStructVersion ||
+      request->structSize != sizeof(XrNegotiateRuntimeRequest))
     return XR_ERROR_INITIALIZATION_FAILED;
   if (loader_info->minInterfaceVersion > kLoaderRuntimeInterfaceVersion ||
       loader_info->maxInterfaceVersion < kLoaderRuntimeInterfaceVersion)

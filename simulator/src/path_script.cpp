@@ -77,16 +77,26 @@ std::string apply(TrackedState& st, const std::string& key, const std::string& v
     return {};
   }
   bool* button = nullptr;
-  if (field == "select") button = &hand->select;
-  else if (field == "menu") button = &hand->menu;
-  else if (field == "system") button = &hand->system;
-  else if (field == "a") button = &hand->a;
-  else if (field == "b") button = &hand->b;
-  else if (field == "x") button = &hand->x;
-  else if (field == "y") button = &hand->y;
-  else if (field == "stick_click") button = &hand->stick_click;
-  else if (field == "trigger_touch") button = &hand->trigger_touch;
-  else if (field == "stick_touch") button = &hand->stick_touch;
+  if (field == "select")
+    button = &hand->select;
+  else if (field == "menu")
+    button = &hand->menu;
+  else if (field == "system")
+    button = &hand->system;
+  else if (field == "a")
+    button = &hand->a;
+  else if (field == "b")
+    button = &hand->b;
+  else if (field == "x")
+    button = &hand->x;
+  else if (field == "y")
+    button = &hand->y;
+  else if (field == "stick_click")
+    button = &hand->stick_click;
+  else if (field == "trigger_touch")
+    button = &hand->trigger_touch;
+  else if (field == "stick_touch")
+    button = &hand->stick_touch;
   if (!button) return "unknown controller field '" + field + "'";
   if (value != "0" && value != "1") return "'" + key + "' needs 0 or 1, got '" + value + "'";
   *button = value == "1";
@@ -165,7 +175,8 @@ TrackedState sample_by_time(const std::vector<PathSample>& samples, double t_s) 
     s.hands[h].grip_pose_stage = pose_lerp(ha.grip_pose_stage, hb.grip_pose_stage, f);
     s.hands[h].trigger = ha.trigger + (hb.trigger - ha.trigger) * f;
     s.hands[h].squeeze = ha.squeeze + (hb.squeeze - ha.squeeze) * f;
-    s.hands[h].stick = {ha.stick.x + (hb.stick.x - ha.stick.x) * f, ha.stick.y + (hb.stick.y - ha.stick.y) * f};
+    s.hands[h].stick = {ha.stick.x + (hb.stick.x - ha.stick.x) * f,
+                        ha.stick.y + (hb.stick.y - ha.stick.y) * f};
   }
   return s;
 }

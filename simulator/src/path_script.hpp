@@ -30,8 +30,8 @@ struct HandInput {
 
 /// Full tracked state at one instant.
 struct TrackedState {
-  XrPosef head_pose_stage{};                 ///< head (centre between the eyes) in STAGE
-  std::array<HandInput, 2> hands{};          ///< [0] left, [1] right
+  XrPosef head_pose_stage{};         ///< head (centre between the eyes) in STAGE
+  std::array<HandInput, 2> hands{};  ///< [0] left, [1] right
 };
 
 struct PathSample {

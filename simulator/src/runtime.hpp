@@ -6,13 +6,14 @@
 /// can call in (the spec allows xrBeginFrame/xrEndFrame on another thread than xrWaitFrame).
 #pragma once
 
+// clang-format off
 #include <openxr/openxr.h>
-
 #include <time.h>  // before openxr_platform.h (XR_USE_TIMESPEC)
 
 #include "vk_fns.hpp"  // before openxr_platform.h: defines the Vulkan types
 // XR_USE_GRAPHICS_API_VULKAN and XR_USE_TIMESPEC come from the build (simulator/CMakeLists.txt).
 #include <openxr/openxr_platform.h>
+// clang-format on
 
 #include <array>
 #include <condition_variable>
@@ -32,8 +33,6 @@
 #include "window.hpp"
 
 namespace wifixr::sim {
-
-
 
 enum class ObjType { instance, session, space, swapchain, action_set, action };
 
@@ -84,9 +83,9 @@ struct Space : Object {
   Session* session = nullptr;  ///< parent, observed
   bool is_action = false;
   XrReferenceSpaceType ref_type = XR_REFERENCE_SPACE_TYPE_STAGE;
-  Action* action = nullptr;    ///< action spaces
+  Action* action = nullptr;  ///< action spaces
   XrPath subaction = XR_NULL_PATH;
-  XrPosef offset{};            ///< pose of this space in its base (reference space or action pose)
+  XrPosef offset{};  ///< pose of this space in its base (reference space or action pose)
 };
 
 struct SwapchainImage {
@@ -117,7 +116,7 @@ struct FrameTimes {
 
 struct Session : Object {
   Session() : Object(ObjType::session) {}
-  ~Session() override;  // defined where DesktopWindow is complete
+  ~Session() override;           // defined where DesktopWindow is complete
   Instance* instance = nullptr;  ///< parent, observed
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
   bool running = false;
@@ -154,12 +153,12 @@ struct Session : Object {
   std::condition_variable_any frame_cv;
 
   // Tracking.
-  TrackedState rest;             ///< still pose/inputs when no path file is given
-  TrackedState tracked;          ///< state of the current frame
-  XrPosef local_in_stage{};      ///< T_stage_local, fixed at creation
-  XrPosef window_offset{};       ///< head offset the desktop window's keys/mouse applied
+  TrackedState rest;                               ///< still pose/inputs when no path file is given
+  TrackedState tracked;                            ///< state of the current frame
+  XrPosef local_in_stage{};                        ///< T_stage_local, fixed at creation
+  XrPosef window_offset{};                         ///< head offset the desktop window's keys/mouse applied
   float window_yaw_rad = 0, window_pitch_rad = 0;  ///< mouse look (head)
-  int mouse_target = 0;          ///< 0 head, 1 left controller, 2 right controller
+  int mouse_target = 0;                            ///< 0 head, 1 left controller, 2 right controller
   std::array<float, 2> hand_yaw_rad{}, hand_pitch_rad{};  ///< mouse pointing of each controller
 
   // Actions.

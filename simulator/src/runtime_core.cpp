@@ -40,8 +40,12 @@ std::recursive_mutex& big_lock() {
   return m;
 }
 
-void register_handle(Object* o) { handles()[raw(o)] = o; }
-void unregister_handle(Object* o) { handles().erase(raw(o)); }
+void register_handle(Object* o) {
+  handles()[raw(o)] = o;
+}
+void unregister_handle(Object* o) {
+  handles().erase(raw(o));
+}
 
 Object* find_handle(uint64_t h, ObjType t) {
   auto it = handles().find(h);
@@ -104,7 +108,9 @@ XrTime now_ns() {
   return XrTime(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
-void push_event(Instance& inst, const XrEventDataBuffer& ev) { inst.events.push_back(ev); }
+void push_event(Instance& inst, const XrEventDataBuffer& ev) {
+  inst.events.push_back(ev);
+}
 
 void set_session_state(Session& s, XrSessionState st) {
   s.state = st;
@@ -223,7 +229,8 @@ void destroy_session(Session* s) {
   auto& evs = s->instance->events;
   for (auto it = evs.begin(); it != evs.end();) {
     auto* st = reinterpret_cast<const XrEventDataSessionStateChanged*>(&*it);
-    if (st->type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED && st->session == reinterpret_cast<XrSession>(s)) {
+    if (st->type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED &&
+        st->session == reinterpret_cast<XrSession>(s)) {
       it = evs.erase(it);
     } else if (it->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED &&
                reinterpret_cast<const XrEventDataInteractionProfileChanged*>(&*it)->session ==

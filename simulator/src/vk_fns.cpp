@@ -11,12 +11,12 @@ bool VkFns::load(PFN_vkGetInstanceProcAddr gipa, VkInstance inst, VkPhysicalDevi
   physical_device = phys;
   device = dev;
   bool ok = gipa != nullptr;
-#define WIFIXR_VK_LOAD_I(name)                                                   \
-  name = ok ? reinterpret_cast<PFN_##name>(gipa(inst, #name)) : nullptr;         \
+#define WIFIXR_VK_LOAD_I(name)                                           \
+  name = ok ? reinterpret_cast<PFN_##name>(gipa(inst, #name)) : nullptr; \
   ok = ok && name != nullptr;
   WIFIXR_VK_INSTANCE_FNS(WIFIXR_VK_LOAD_I)
   if (!ok || dev == VK_NULL_HANDLE) return ok;
-#define WIFIXR_VK_LOAD_D(name)                                                   \
+#define WIFIXR_VK_LOAD_D(name)                                                         \
   name = ok ? reinterpret_cast<PFN_##name>(vkGetDeviceProcAddr(dev, #name)) : nullptr; \
   ok = ok && name != nullptr;
   WIFIXR_VK_DEVICE_FNS(WIFIXR_VK_LOAD_D)

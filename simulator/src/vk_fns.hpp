@@ -5,6 +5,7 @@
 /// (validation included) as the application's.
 #pragma once
 
+// clang-format off
 #define VK_USE_PLATFORM_XLIB_KHR
 #include <X11/Xlib.h>
 #include <vulkan/vulkan.h>
@@ -16,24 +17,25 @@
 #undef True
 #undef False
 #undef Always
+// clang-format on
 
 namespace wifixr::sim {
 
-#define WIFIXR_VK_INSTANCE_FNS(X)            \
-  X(vkEnumeratePhysicalDevices)              \
-  X(vkGetPhysicalDeviceProperties)           \
-  X(vkGetPhysicalDeviceMemoryProperties)     \
-  X(vkGetPhysicalDeviceFormatProperties)     \
+#define WIFIXR_VK_INSTANCE_FNS(X)             \
+  X(vkEnumeratePhysicalDevices)               \
+  X(vkGetPhysicalDeviceProperties)            \
+  X(vkGetPhysicalDeviceMemoryProperties)      \
+  X(vkGetPhysicalDeviceFormatProperties)      \
   X(vkGetPhysicalDeviceQueueFamilyProperties) \
   X(vkGetPhysicalDeviceImageFormatProperties) \
   X(vkGetDeviceProcAddr)
 
-#define WIFIXR_VK_SURFACE_FNS(X)                 \
-  X(vkCreateXlibSurfaceKHR)                      \
-  X(vkDestroySurfaceKHR)                         \
-  X(vkGetPhysicalDeviceSurfaceSupportKHR)        \
-  X(vkGetPhysicalDeviceSurfaceCapabilitiesKHR)   \
-  X(vkGetPhysicalDeviceSurfaceFormatsKHR)        \
+#define WIFIXR_VK_SURFACE_FNS(X)               \
+  X(vkCreateXlibSurfaceKHR)                    \
+  X(vkDestroySurfaceKHR)                       \
+  X(vkGetPhysicalDeviceSurfaceSupportKHR)      \
+  X(vkGetPhysicalDeviceSurfaceCapabilitiesKHR) \
+  X(vkGetPhysicalDeviceSurfaceFormatsKHR)      \
   X(vkGetPhysicalDeviceSurfacePresentModesKHR)
 
 #define WIFIXR_VK_DEVICE_FNS(X)     \

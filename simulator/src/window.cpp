@@ -1,10 +1,12 @@
 // @brief Desktop window: X11 window + Vulkan swapchain on the application's device, keyboard/mouse.
 // X11 headers first: vk_fns.hpp (through window.hpp) undefines Xlib's macro names afterwards.
+// clang-format off
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
 
 #include "window.hpp"
+// clang-format on
 
 #include <algorithm>
 #include <set>
@@ -103,7 +105,8 @@ bool DesktopWindow::Impl::create_swapchain(std::string& error) {
   // The runtime paces frames itself; don't let presentation add its own wait.
   VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR;
   for (VkPresentModeKHR m : modes)
-    if (m == VK_PRESENT_MODE_MAILBOX_KHR || (m == VK_PRESENT_MODE_IMMEDIATE_KHR && mode == VK_PRESENT_MODE_FIFO_KHR))
+    if (m == VK_PRESENT_MODE_MAILBOX_KHR ||
+        (m == VK_PRESENT_MODE_IMMEDIATE_KHR && mode == VK_PRESENT_MODE_FIFO_KHR))
       mode = m;
   extent = caps.currentExtent;
   if (extent.width == UINT32_MAX) {
@@ -123,9 +126,10 @@ bool DesktopWindow::Impl::create_swapchain(std::string& error) {
   ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
-  ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
-                          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
-                          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+  ci.compositeAlpha =
+      (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
   ci.presentMode = mode;
   ci.clipped = VK_TRUE;
   if (vk->vkCreateSwapchainKHR(vk->device, &ci, nullptr, &swapchain) != VK_SUCCESS) {
@@ -157,8 +161,9 @@ std::unique_ptr<DesktopWindow> DesktopWindow::create(const VkFns& vk, VkQueue qu
   }
   Display* d = impl->display;
   int screen = DefaultScreen(d);
-  impl->window = XCreateSimpleWindow(d, RootWindow(d, screen), 0, 0, config.window_width_px, config.window_height_px,
-                                     0, BlackPixel(d, screen), BlackPixel(d, screen));
+  impl->window =
+      XCreateSimpleWindow(d, RootWindow(d, screen), 0, 0, config.window_width_px, config.window_height_px, 0,
+                          BlackPixel(d, screen), BlackPixel(d, screen));
   XStoreName(d, impl->window, "wifixr simulator");
   XSelectInput(d, impl->window,
                KeyPressMask | KeyReleaseMask | ButtonPressMask | ButtonReleaseMask | PointerMotionMask |
@@ -167,7 +172,8 @@ std::unique_ptr<DesktopWindow> DesktopWindow::create(const VkFns& vk, VkQueue qu
   XSetWMProtocols(d, impl->window, &impl->wm_delete, 1);
   XMapWindow(d, impl->window);
   XEvent ev;
-  XIfEvent(d, &ev, [](Display*, XEvent* e, XPointer) -> int { return e->type == MapNotify; }, nullptr);
+  XIfEvent(
+      d, &ev, [](Display*, XEvent* e, XPointer) -> int { return e->type == MapNotify; }, nullptr);
 
   VkXlibSurfaceCreateInfoKHR sci{VK_STRUCTURE_TYPE_XLIB_SURFACE_CREATE_INFO_KHR};
   sci.dpy = d;
@@ -293,7 +299,8 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
   w.frame = (w.frame + 1) % Impl::kFrames;
   vk.vkWaitForFences(vk.device, 1, &w.fence[f], VK_TRUE, UINT64_MAX);
   uint32_t index = 0;
-  VkResult r = vk.vkAcquireNextImageKHR(vk.device, w.swapchain, UINT64_MAX, w.acquired[f], VK_NULL_HANDLE, &index);
+  VkResult r =
+      vk.vkAcquireNextImageKHR(vk.device, w.swapchain, UINT64_MAX, w.acquired[f], VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     vk.vkQueueWaitIdle(w.queue);
     w.destroy_swapchain();
@@ -318,8 +325,8 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
   b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr,
-                          1, &b);
+  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr,
+                          0, nullptr, 1, &b);
   VkClearColorValue black{};
   black.float32[3] = 1.0f;
   VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
@@ -327,8 +334,8 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
   VkMemoryBarrier clear_done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   clear_done.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   clear_done.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &clear_done, 0,
-                          nullptr, 0, nullptr);
+  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1,
+                          &clear_done, 0, nullptr, 0, nullptr);
   const int32_t W = int32_t(w.extent.width), H = int32_t(w.extent.height);
   for (int e = 0; e < 2; ++e) {
     const EyeImage& eye = eyes[e];
@@ -344,12 +351,13 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
     src.srcQueueFamilyIndex = src.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     src.image = eye.image;
     src.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, eye.array_layer, 1};
-    src.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    src.srcAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
     src.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
     src.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     src.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                            nullptr, 1, &src);
+    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
+                            nullptr, 0, nullptr, 1, &src);
     VkImageBlit blit{};
     blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, eye.array_layer, 1};
     blit.srcOffsets[0] = {eye.x, eye.y, 0};
@@ -359,24 +367,26 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
     blit.dstOffsets[1] = {x1, H, 1};
     VkFormatProperties fp{};
     vk.vkGetPhysicalDeviceFormatProperties(vk.physical_device, eye.format, &fp);
-    VkFilter filter = (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) ? VK_FILTER_LINEAR
-                                                                                                    : VK_FILTER_NEAREST;
-    vk.vkCmdBlitImage(cmd, eye.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                      &blit, filter);
+    VkFilter filter = (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT)
+                          ? VK_FILTER_LINEAR
+                          : VK_FILTER_NEAREST;
+    vk.vkCmdBlitImage(cmd, eye.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, filter);
     VkImageMemoryBarrier back = src;
     back.srcAccessMask = 0;
-    back.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    back.dstAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
     back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     back.newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
-                            nullptr, 1, &back);
+    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0,
+                            nullptr, 0, nullptr, 1, &back);
   }
   b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   b.dstAccessMask = 0;
   b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0,
-                          nullptr, 1, &b);
+  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
+                          nullptr, 0, nullptr, 1, &b);
   vk.vkEndCommandBuffer(cmd);
   VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};

@@ -32,7 +32,7 @@ struct EyeImage {
 /// Input gathered since the last poll.
 struct WindowInput {
   float move_right = 0, move_up = 0, move_back = 0;  ///< each -1, 0 or 1 (keys held)
-  float mouse_dx = 0, mouse_dy = 0;                   ///< pixels moved with the left button held
+  float mouse_dx = 0, mouse_dy = 0;                  ///< pixels moved with the left button held
   bool cycle_mouse_target = false;
   bool quit = false;
   std::array<HandInput, 2> hands{};  ///< button/trigger/stick state from keys (poses unused)

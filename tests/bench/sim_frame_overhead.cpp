@@ -87,7 +87,8 @@ double frame(XrClient& c, double& wait_ms) {
 }
 
 // `paced`: clock pacing at 90 Hz, and the figures exclude xrWaitFrame (its sleep is the pacing).
-bool run(const std::string& name, const std::string& capture_every, int frames, bool paced, std::vector<Stats>& out) {
+bool run(const std::string& name, const std::string& capture_every, int frames, bool paced,
+         std::vector<Stats>& out) {
   wifixr::test::set_env("WIFIXR_SIM_PACING", paced ? "clock" : "fast");
   wifixr::test::set_env("WIFIXR_SIM_REFRESH_HZ", "90");
   wifixr::test::set_env("WIFIXR_SIM_EYE_WIDTH_PX", "2064");
@@ -104,8 +105,8 @@ bool run(const std::string& name, const std::string& capture_every, int frames, 
   XrClient c;
   XrClient::Options o;
   o.vulkan_validation = false;
-  if (c.create_instance(o) != XR_SUCCESS || c.create_vulkan() != XR_SUCCESS || c.create_session() != XR_SUCCESS ||
-      c.run_until_focused() != XR_SUCCESS) {
+  if (c.create_instance(o) != XR_SUCCESS || c.create_vulkan() != XR_SUCCESS ||
+      c.create_session() != XR_SUCCESS || c.run_until_focused() != XR_SUCCESS) {
     std::fprintf(stderr, "setup failed at %s\n", c.failure.c_str());
     return false;
   }
@@ -122,15 +123,16 @@ bool run(const std::string& name, const std::string& capture_every, int frames, 
   }
   out.push_back(summarise(name, ms));
   const Stats& s = out.back();
-  std::printf("%-36s frames %4d  mean %8.3f ms  median %8.3f ms  p95 %8.3f ms  max %8.3f ms\n", s.name.c_str(),
-              s.frames, s.mean_ms, s.median_ms, s.p95_ms, s.max_ms);
+  std::printf("%-36s frames %4d  mean %8.3f ms  median %8.3f ms  p95 %8.3f ms  max %8.3f ms\n",
+              s.name.c_str(), s.frames, s.mean_ms, s.median_ms, s.p95_ms, s.max_ms);
   return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string json_path = argc > 1 ? argv[1] : std::string(WIFIXR_BENCH_OUTPUT_DIR) + "/sim_frame_overhead.json";
+  std::string json_path =
+      argc > 1 ? argv[1] : std::string(WIFIXR_BENCH_OUTPUT_DIR) + "/sim_frame_overhead.json";
   int frames = argc > 2 ? std::max(10, std::atoi(argv[2])) : 300;
   std::filesystem::create_directories(WIFIXR_BENCH_OUTPUT_DIR);
   std::printf("simulator per-frame overhead, 2 x (2064 x 2208) R8G8B8A8_SRGB, pacing fast\n");
@@ -149,8 +151,8 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < stats.size(); ++i) {
     const Stats& s = stats[i];
     js << "    {\"name\": \"" << s.name << "\", \"frames\": " << s.frames << ", \"mean_ms\": " << s.mean_ms
-       << ", \"median_ms\": " << s.median_ms << ", \"p95_ms\": " << s.p95_ms << ", \"max_ms\": " << s.max_ms << "}"
-       << (i + 1 < stats.size() ? "," : "") << "\n";
+       << ", \"median_ms\": " << s.median_ms << ", \"p95_ms\": " << s.p95_ms << ", \"max_ms\": " << s.max_ms
+       << "}" << (i + 1 < stats.size() ? "," : "") << "\n";
   }
   js << "  ]\n}\n";
   // Atomic: a reader never sees half a file.

@@ -13,21 +13,22 @@
 
 namespace wifixr::test {
 
-#define XR_OK(expr)                                                                        \
-  do {                                                                                     \
-    XrResult r__ = (expr);                                                                 \
-    ASSERT_EQ(r__, XR_SUCCESS) << #expr << " -> " << xr_result_name(c->instance, r__)      \
-                               << (c->failure.empty() ? "" : " at " + c->failure);         \
+#define XR_OK(expr)                                                                   \
+  do {                                                                                \
+    XrResult r__ = (expr);                                                            \
+    ASSERT_EQ(r__, XR_SUCCESS) << #expr << " -> " << xr_result_name(c->instance, r__) \
+                               << (c->failure.empty() ? "" : " at " + c->failure);    \
   } while (0)
 
 class SimTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (const char* v : {"WIFIXR_SIM_CONFIG", "WIFIXR_SIM_CAPTURE_DIR", "WIFIXR_SIM_CAPTURE_EVERY",
-                          "WIFIXR_SIM_CAPTURE_FRAMES", "WIFIXR_SIM_PATH_FILE", "WIFIXR_SIM_EXIT_AFTER_FRAMES",
-                          "WIFIXR_SIM_EXIT_AFTER_S", "WIFIXR_SIM_LOSE_AFTER_FRAMES", "WIFIXR_SIM_SCRIPT_TIMING",
-                          "WIFIXR_SIM_IPD_M", "WIFIXR_SIM_LEFT_FOV_DEG", "WIFIXR_SIM_RIGHT_FOV_DEG",
-                          "WIFIXR_SIM_REFRESH_HZ", "WIFIXR_SIM_INTERACTION_PROFILE", "WIFIXR_SIM_MODE"})
+    for (const char* v :
+         {"WIFIXR_SIM_CONFIG", "WIFIXR_SIM_CAPTURE_DIR", "WIFIXR_SIM_CAPTURE_EVERY",
+          "WIFIXR_SIM_CAPTURE_FRAMES", "WIFIXR_SIM_PATH_FILE", "WIFIXR_SIM_EXIT_AFTER_FRAMES",
+          "WIFIXR_SIM_EXIT_AFTER_S", "WIFIXR_SIM_LOSE_AFTER_FRAMES", "WIFIXR_SIM_SCRIPT_TIMING",
+          "WIFIXR_SIM_IPD_M", "WIFIXR_SIM_LEFT_FOV_DEG", "WIFIXR_SIM_RIGHT_FOV_DEG", "WIFIXR_SIM_REFRESH_HZ",
+          "WIFIXR_SIM_INTERACTION_PROFILE", "WIFIXR_SIM_MODE"})
       ::unsetenv(v);
     // Small eyes keep lavapipe fast; frames as fast as possible (no sleeping in tests).
     set_env("WIFIXR_SIM_EYE_WIDTH_PX", "64");
@@ -42,8 +43,9 @@ class SimTest : public ::testing::Test {
   void TearDown() override {
     c.reset();  // destruction is validated too
     collect_layer_reports();
-    EXPECT_TRUE(vk_validation_log().empty()) << vk_validation_log().size() << " Vulkan validation message(s), first: "
-                                             << (vk_validation_log().empty() ? "" : vk_validation_log().front());
+    EXPECT_TRUE(vk_validation_log().empty())
+        << vk_validation_log().size() << " Vulkan validation message(s), first: "
+        << (vk_validation_log().empty() ? "" : vk_validation_log().front());
     if (!misuse_expected_) {
       EXPECT_TRUE(xr_validation_log().empty())
           << xr_validation_log().size() << " OpenXR core validation report(s), first: "

@@ -197,18 +197,22 @@ TEST_F(SimTest, TouchControllerAnalogueInputsAndProfilePreference) {
             XR_SUCCESS);
   // The other profiles the issue names accept their own paths and refuse foreign ones.
   EXPECT_EQ(suggest(*c, "/interaction_profiles/valve/index_controller",
-                    {{trigger, "/user/hand/right/input/trigger/value"}, {stick, "/user/hand/right/input/thumbstick"}}),
+                    {{trigger, "/user/hand/right/input/trigger/value"},
+                     {stick, "/user/hand/right/input/thumbstick"}}),
             XR_SUCCESS);
   EXPECT_EQ(suggest(*c, "/interaction_profiles/htc/vive_controller",
-                    {{trigger, "/user/hand/right/input/trigger/value"}, {stick, "/user/hand/right/input/trackpad"}}),
+                    {{trigger, "/user/hand/right/input/trigger/value"},
+                     {stick, "/user/hand/right/input/trackpad"}}),
             XR_SUCCESS);
   EXPECT_EQ(suggest(*c, "/interaction_profiles/microsoft/motion_controller",
-                    {{trigger, "/user/hand/right/input/trigger/value"}, {stick, "/user/hand/right/input/thumbstick"}}),
+                    {{trigger, "/user/hand/right/input/trigger/value"},
+                     {stick, "/user/hand/right/input/thumbstick"}}),
             XR_SUCCESS);
   ASSERT_EQ(attach(*c, set), XR_SUCCESS);
   XrInteractionProfileState ps{XR_TYPE_INTERACTION_PROFILE_STATE};
   ASSERT_EQ(xrGetCurrentInteractionProfile(c->session, right, &ps), XR_SUCCESS);
-  EXPECT_EQ(ps.interactionProfile, path(*c, "/interaction_profiles/oculus/touch_controller"));  // the default device
+  EXPECT_EQ(ps.interactionProfile,
+            path(*c, "/interaction_profiles/oculus/touch_controller"));  // the default device
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
   ASSERT_EQ(frame_and_sync(*c, set), XR_SUCCESS);
   EXPECT_FLOAT_EQ(get_float(*c, trigger, right), 0.75f);
@@ -232,8 +236,9 @@ TEST_F(SimTest, ActionErrorsFollowTheSpec) {
             XR_ERROR_PATH_UNSUPPORTED);
   EXPECT_EQ(suggest(*c, "/interaction_profiles/nobody/controller", {{a, "/user/hand/left/input/a/click"}}),
             XR_ERROR_PATH_UNSUPPORTED);
-  ASSERT_EQ(suggest(*c, "/interaction_profiles/khr/simple_controller", {{a, "/user/hand/left/input/select/click"}}),
-            XR_SUCCESS);
+  ASSERT_EQ(
+      suggest(*c, "/interaction_profiles/khr/simple_controller", {{a, "/user/hand/left/input/select/click"}}),
+      XR_SUCCESS);
   XrActionStateGetInfo gi{XR_TYPE_ACTION_STATE_GET_INFO};
   gi.action = a;
   XrActionStateBoolean st{XR_TYPE_ACTION_STATE_BOOLEAN};

@@ -1,9 +1,8 @@
 // @brief Headless capture: per-eye PNGs of what the client rendered, depth PNGs, JSON frame records.
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "sim_test_support.hpp"
 
@@ -58,8 +57,8 @@ void run_capture_test(SimTest& t, std::unique_ptr<XrClient>& c, bool enable2, co
   // Per-frame script: the head moves 10 cm and turns each frame, so each record has its own poses.
   std::string path;
   for (int i = 0; i < 8; ++i)
-    path += std::to_string(i * 0.1) + " head.pos=" + std::to_string(0.1 * i) + ",1.6,0 head.yaw_deg=" +
-            std::to_string(5 * i) + "\n";
+    path += std::to_string(i * 0.1) + " head.pos=" + std::to_string(0.1 * i) +
+            ",1.6,0 head.yaw_deg=" + std::to_string(5 * i) + "\n";
   std::ofstream(dir + "/path.txt") << path;
   set_env("WIFIXR_SIM_PATH_FILE", dir + "/path.txt");
   XrClient::Options o;
@@ -109,7 +108,9 @@ void run_capture_test(SimTest& t, std::unique_ptr<XrClient>& c, bool enable2, co
   EXPECT_FALSE(fs::exists(dir + "/frame_000004.json"));
 }
 
-TEST_F(SimTest, CaptureWritesEachEyesClearedColourAndMatchingJson) { run_capture_test(*this, c, true, "capture2"); }
+TEST_F(SimTest, CaptureWritesEachEyesClearedColourAndMatchingJson) {
+  run_capture_test(*this, c, true, "capture2");
+}
 
 TEST_F(SimTest, VulkanEnableV1AppsRunAndCapture) {
   // Headless, the runtime needs no Vulkan extensions at all (lavapipe lacks external fd ones).
@@ -136,10 +137,11 @@ TEST_F(SimTest, DepthLayersAreCapturedAs16BitPng) {
   std::array<TestSwapchain, 2> depth;
   const int64_t fmt[2] = {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM};
   for (int e = 0; e < 2; ++e) {
-    ASSERT_EQ(c->create_swapchain(fmt[e], 64, 48,
-                                  XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT,
-                                  depth[e]),
-              XR_SUCCESS)
+    ASSERT_EQ(
+        c->create_swapchain(
+            fmt[e], 64, 48,
+            XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT, depth[e]),
+        XR_SUCCESS)
         << c->failure;
     c->extra_swapchains.push_back(depth[e].handle);
   }
@@ -182,7 +184,8 @@ TEST_F(SimTest, DepthLayersAreCapturedAs16BitPng) {
   for (int e = 0; e < 2; ++e) {
     PngImage img;
     std::string err;
-    ASSERT_TRUE(read_png(dir + (e == 0 ? "/frame_000001_left_depth.png" : "/frame_000001_right_depth.png"), img, err))
+    ASSERT_TRUE(
+        read_png(dir + (e == 0 ? "/frame_000001_left_depth.png" : "/frame_000001_right_depth.png"), img, err))
         << err;
     ASSERT_EQ(img.bit_depth, 16);
     ASSERT_EQ(img.channels, 1);
@@ -200,7 +203,8 @@ TEST_F(SimTest, QuadLayersAreAcceptedAndRecorded) {
   make_session();
   TestSwapchain panel;
   ASSERT_EQ(c->create_swapchain(VK_FORMAT_R8G8B8A8_SRGB, 32, 16,
-                                XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT, panel),
+                                XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT,
+                                panel),
             XR_SUCCESS);
   c->extra_swapchains.push_back(panel.handle);
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;

@@ -89,7 +89,8 @@ TEST_P(HelloXr, RunsToExitAndRendersItsScene) {
     EXPECT_EQ(img.width, 320u);
     std::set<uint32_t> colours;
     for (size_t p = 0; p < size_t(img.width) * img.height; ++p)
-      colours.insert(uint32_t(img.data8[p * 3]) << 16 | uint32_t(img.data8[p * 3 + 1]) << 8 | img.data8[p * 3 + 2]);
+      colours.insert(uint32_t(img.data8[p * 3]) << 16 | uint32_t(img.data8[p * 3 + 1]) << 8 |
+                     img.data8[p * 3 + 2]);
     EXPECT_GE(colours.size(), 4u) << eye;
   }
 }
@@ -97,7 +98,8 @@ TEST_P(HelloXr, RunsToExitAndRendersItsScene) {
 INSTANTIATE_TEST_SUITE_P(Bindings, HelloXr,
                          ::testing::Combine(::testing::Values("Vulkan2", "Vulkan"), ::testing::Bool()),
                          [](const auto& param_info) {
-                           return std::string(std::get<0>(param_info.param)) + (std::get<1>(param_info.param) ? "_window" : "_headless");
+                           return std::string(std::get<0>(param_info.param)) +
+                                  (std::get<1>(param_info.param) ? "_window" : "_headless");
                          });
 
 }  // namespace

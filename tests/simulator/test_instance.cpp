@@ -31,15 +31,16 @@ TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
       "xrStructureTypeToString", "xrGetSystem", "xrGetSystemProperties", "xrEnumerateEnvironmentBlendModes",
       "xrCreateSession", "xrDestroySession", "xrEnumerateReferenceSpaces", "xrCreateReferenceSpace",
       "xrGetReferenceSpaceBoundsRect", "xrCreateActionSpace", "xrLocateSpace", "xrDestroySpace",
-      "xrEnumerateViewConfigurations", "xrGetViewConfigurationProperties", "xrEnumerateViewConfigurationViews",
-      "xrEnumerateSwapchainFormats", "xrCreateSwapchain", "xrDestroySwapchain", "xrEnumerateSwapchainImages",
-      "xrAcquireSwapchainImage", "xrWaitSwapchainImage", "xrReleaseSwapchainImage", "xrBeginSession",
-      "xrEndSession", "xrRequestExitSession", "xrWaitFrame", "xrBeginFrame", "xrEndFrame", "xrLocateViews",
-      "xrStringToPath", "xrPathToString", "xrCreateActionSet", "xrDestroyActionSet", "xrCreateAction",
-      "xrDestroyAction", "xrSuggestInteractionProfileBindings", "xrAttachSessionActionSets",
-      "xrGetCurrentInteractionProfile", "xrGetActionStateBoolean", "xrGetActionStateFloat",
-      "xrGetActionStateVector2f", "xrGetActionStatePose", "xrSyncActions", "xrEnumerateBoundSourcesForAction",
-      "xrGetInputSourceLocalizedName", "xrApplyHapticFeedback", "xrStopHapticFeedback",
+      "xrEnumerateViewConfigurations", "xrGetViewConfigurationProperties",
+      "xrEnumerateViewConfigurationViews", "xrEnumerateSwapchainFormats", "xrCreateSwapchain",
+      "xrDestroySwapchain", "xrEnumerateSwapchainImages", "xrAcquireSwapchainImage", "xrWaitSwapchainImage",
+      "xrReleaseSwapchainImage", "xrBeginSession", "xrEndSession", "xrRequestExitSession", "xrWaitFrame",
+      "xrBeginFrame", "xrEndFrame", "xrLocateViews", "xrStringToPath", "xrPathToString", "xrCreateActionSet",
+      "xrDestroyActionSet", "xrCreateAction", "xrDestroyAction", "xrSuggestInteractionProfileBindings",
+      "xrAttachSessionActionSets", "xrGetCurrentInteractionProfile", "xrGetActionStateBoolean",
+      "xrGetActionStateFloat", "xrGetActionStateVector2f", "xrGetActionStatePose", "xrSyncActions",
+      "xrEnumerateBoundSourcesForAction", "xrGetInputSourceLocalizedName", "xrApplyHapticFeedback",
+      "xrStopHapticFeedback",
       // XR_KHR_vulkan_enable2 (enabled by the client)
       "xrCreateVulkanInstanceKHR", "xrCreateVulkanDeviceKHR", "xrGetVulkanGraphicsDevice2KHR",
       "xrGetVulkanGraphicsRequirements2KHR"};
@@ -53,7 +54,8 @@ TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
   // XR_KHR_vulkan_enable was not enabled, so its functions must not be handed out. (The 1.0.20
   // core validation layer answers this name itself, so only the plain run can check the runtime.)
   if (!c->xr_validation_layer) {
-    EXPECT_EQ(xrGetInstanceProcAddr(c->instance, "xrGetVulkanInstanceExtensionsKHR", &f), XR_ERROR_FUNCTION_UNSUPPORTED);
+    EXPECT_EQ(xrGetInstanceProcAddr(c->instance, "xrGetVulkanInstanceExtensionsKHR", &f),
+              XR_ERROR_FUNCTION_UNSUPPORTED);
   }
 }
 
@@ -74,7 +76,8 @@ TEST_F(SimTest, ResultAndStructureNamesAndPaths) {
   std::string s(n, '\0');
   ASSERT_EQ(xrPathToString(c->instance, p, n, &n, s.data()), XR_SUCCESS);
   EXPECT_STREQ(s.c_str(), "/user/hand/left/input/select/click");
-  for (const char* bad : {"user/hand", "/user//hand", "/user/Hand", "/user/hand/", "/user/../x", "/with space"})
+  for (const char* bad :
+       {"user/hand", "/user//hand", "/user/Hand", "/user/hand/", "/user/../x", "/with space"})
     EXPECT_EQ(xrStringToPath(c->instance, bad, &p), XR_ERROR_PATH_FORMAT_INVALID) << bad;
 }
 
@@ -96,8 +99,8 @@ TEST_F(SimTest, SystemIsAStereoHmdWithTheConfiguredViews) {
   ASSERT_EQ(n, 1u);
   EXPECT_EQ(types[0], XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO);
   XrViewConfigurationView v[2] = {{XR_TYPE_VIEW_CONFIGURATION_VIEW}, {XR_TYPE_VIEW_CONFIGURATION_VIEW}};
-  ASSERT_EQ(xrEnumerateViewConfigurationViews(c->instance, c->system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n,
-                                              v),
+  ASSERT_EQ(xrEnumerateViewConfigurationViews(c->instance, c->system,
+                                              XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n, v),
             XR_SUCCESS);
   ASSERT_EQ(n, 2u);
   for (auto& view : v) {
@@ -108,8 +111,8 @@ TEST_F(SimTest, SystemIsAStereoHmdWithTheConfiguredViews) {
     EXPECT_GE(view.maxSwapchainSampleCount, 1u);
   }
   XrEnvironmentBlendMode modes[4];
-  ASSERT_EQ(xrEnumerateEnvironmentBlendModes(c->instance, c->system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 4, &n,
-                                             modes),
+  ASSERT_EQ(xrEnumerateEnvironmentBlendModes(c->instance, c->system,
+                                             XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 4, &n, modes),
             XR_SUCCESS);
   ASSERT_EQ(n, 1u);
   EXPECT_EQ(modes[0], XR_ENVIRONMENT_BLEND_MODE_OPAQUE);
@@ -123,7 +126,8 @@ TEST_F(SimTest, BadConfigurationFailsInstanceCreationWithTheReason) {
 
 TEST_F(SimTest, BadPathFileFailsInstanceCreation) {
   std::string dir = fresh_output_dir("bad_path_file");
-  set_env("WIFIXR_SIM_PATH_FILE", write_text(dir + "/path.txt", "0 head.pos=0,1.6,0\n0.1 head.pos=0,oops,0\n"));
+  set_env("WIFIXR_SIM_PATH_FILE",
+          write_text(dir + "/path.txt", "0 head.pos=0,1.6,0\n0.1 head.pos=0,oops,0\n"));
   EXPECT_EQ(c->create_instance({}), XR_ERROR_INITIALIZATION_FAILED);
 }
 

@@ -27,10 +27,11 @@ TEST_F(SimTest, SessionStateSequenceIsTheSpecs) {
   ASSERT_EQ(c->state, XR_SESSION_STATE_STOPPING);
   ASSERT_EQ(xrEndSession(c->session), XR_SUCCESS);
   c->poll_events();
-  const std::vector<XrSessionState> expected = {
-      XR_SESSION_STATE_IDLE,    XR_SESSION_STATE_READY,        XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_VISIBLE,
-      XR_SESSION_STATE_FOCUSED, XR_SESSION_STATE_VISIBLE,      XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING,
-      XR_SESSION_STATE_IDLE,    XR_SESSION_STATE_EXITING};
+  const std::vector<XrSessionState> expected = {XR_SESSION_STATE_IDLE,         XR_SESSION_STATE_READY,
+                                                XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_VISIBLE,
+                                                XR_SESSION_STATE_FOCUSED,      XR_SESSION_STATE_VISIBLE,
+                                                XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING,
+                                                XR_SESSION_STATE_IDLE,         XR_SESSION_STATE_EXITING};
   EXPECT_EQ(c->states, expected);
   XrSessionBeginInfo bi{XR_TYPE_SESSION_BEGIN_INFO};
   bi.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
@@ -112,7 +113,7 @@ TEST_F(SimTest, WrongCallOrderGivesTheSpecsCodes) {
   EXPECT_EQ(xrBeginSession(c->session, &bi), XR_ERROR_SESSION_RUNNING);
   EXPECT_EQ(xrEndSession(c->session), XR_ERROR_SESSION_NOT_STOPPING);
   EXPECT_EQ(xrBeginFrame(c->session, nullptr), XR_ERROR_CALL_ORDER_INVALID);  // no xrWaitFrame
-  EXPECT_EQ(end_empty_frame(c->session, 1), XR_ERROR_CALL_ORDER_INVALID);   // no xrBeginFrame
+  EXPECT_EQ(end_empty_frame(c->session, 1), XR_ERROR_CALL_ORDER_INVALID);     // no xrBeginFrame
   ASSERT_EQ(xrWaitFrame(c->session, nullptr, &fs), XR_SUCCESS);
   EXPECT_EQ(end_empty_frame(c->session, fs.predictedDisplayTime), XR_ERROR_CALL_ORDER_INVALID);
   ASSERT_EQ(xrBeginFrame(c->session, nullptr), XR_SUCCESS);
@@ -124,7 +125,8 @@ TEST_F(SimTest, WrongCallOrderGivesTheSpecsCodes) {
   EXPECT_EQ(xrWaitSwapchainImage(sc, &wi), XR_ERROR_CALL_ORDER_INVALID);
   EXPECT_EQ(xrReleaseSwapchainImage(sc, nullptr), XR_ERROR_CALL_ORDER_INVALID);
   uint32_t idx = 0;
-  for (size_t i = 0; i < c->eyes[0].images.size(); ++i) ASSERT_EQ(xrAcquireSwapchainImage(sc, nullptr, &idx), XR_SUCCESS);
+  for (size_t i = 0; i < c->eyes[0].images.size(); ++i)
+    ASSERT_EQ(xrAcquireSwapchainImage(sc, nullptr, &idx), XR_SUCCESS);
   EXPECT_EQ(xrAcquireSwapchainImage(sc, nullptr, &idx), XR_ERROR_CALL_ORDER_INVALID);
   EXPECT_EQ(xrReleaseSwapchainImage(sc, nullptr), XR_ERROR_CALL_ORDER_INVALID);  // not waited
   ASSERT_EQ(xrWaitSwapchainImage(sc, &wi), XR_SUCCESS);
@@ -222,13 +224,14 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
   ASSERT_EQ(xrEnumerateSwapchainFormats(c->session, n, &n, formats.data()), XR_SUCCESS);
   ASSERT_FALSE(formats.empty());
   EXPECT_EQ(formats[0], VK_FORMAT_R8G8B8A8_SRGB);  // preferred first
-  for (int64_t f : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_D32_SFLOAT,
-                    VK_FORMAT_D16_UNORM})
+  for (int64_t f : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_UNORM,
+                    VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM})
     EXPECT_NE(std::find(formats.begin(), formats.end(), f), formats.end()) << "format " << f;
   EXPECT_EQ(c->eyes[0].images.size(), 3u);
 
   TestSwapchain bad;
-  EXPECT_EQ(c->create_swapchain(VK_FORMAT_R5G6B5_UNORM_PACK16, 16, 16, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, bad),
+  EXPECT_EQ(c->create_swapchain(VK_FORMAT_R5G6B5_UNORM_PACK16, 16, 16,
+                                XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, bad),
             XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED);
   EXPECT_EQ(c->create_swapchain(VK_FORMAT_D32_SFLOAT, 16, 16, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, bad),
             XR_ERROR_FEATURE_UNSUPPORTED);
@@ -249,13 +252,15 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
   // Usage: views and operations that need each requested usage bit; the Vulkan validation layer
   // reports any the runtime left out (TearDown fails on it).
   TestSwapchain sc;
-  const XrSwapchainUsageFlags usage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT |
-                                      XR_SWAPCHAIN_USAGE_UNORDERED_ACCESS_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT |
-                                      XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT;
+  const XrSwapchainUsageFlags usage =
+      XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT |
+      XR_SWAPCHAIN_USAGE_UNORDERED_ACCESS_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT |
+      XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT;
   ASSERT_EQ(c->create_swapchain(VK_FORMAT_R8G8B8A8_UNORM, 32, 32, usage, sc), XR_SUCCESS) << c->failure;
   c->extra_swapchains.push_back(sc.handle);
   EXPECT_EQ(sc.images.size(), 3u);
-  for (VkImageUsageFlags u : {VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_USAGE_STORAGE_BIT}) {
+  for (VkImageUsageFlags u :
+       {VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_USAGE_STORAGE_BIT}) {
     VkImageViewUsageCreateInfo uci{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
     uci.usage = u;
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -272,8 +277,9 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
   EXPECT_TRUE(vk_validation_log().empty()) << vk_validation_log().front();
   // Control: a view usage the image was not asked for is reported, so the check above can fail.
   TestSwapchain plain;
-  ASSERT_EQ(c->create_swapchain(VK_FORMAT_R8G8B8A8_UNORM, 32, 32, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, plain),
-            XR_SUCCESS);
+  ASSERT_EQ(
+      c->create_swapchain(VK_FORMAT_R8G8B8A8_UNORM, 32, 32, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, plain),
+      XR_SUCCESS);
   c->extra_swapchains.push_back(plain.handle);
   VkImageViewUsageCreateInfo uci{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
   uci.usage = VK_IMAGE_USAGE_STORAGE_BIT;
@@ -284,7 +290,8 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
   vci.format = VK_FORMAT_R8G8B8A8_UNORM;
   vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
-  if (vkCreateImageView(c->vk_device, &vci, nullptr, &view) == VK_SUCCESS) vkDestroyImageView(c->vk_device, view, nullptr);
+  if (vkCreateImageView(c->vk_device, &vci, nullptr, &view) == VK_SUCCESS)
+    vkDestroyImageView(c->vk_device, view, nullptr);
   EXPECT_FALSE(vk_validation_log().empty());
   vk_validation_log().clear();
 }

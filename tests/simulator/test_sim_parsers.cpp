@@ -74,7 +74,8 @@ TEST(SimConfig, DefaultsEnvironmentAndFile) {
   ASSERT_TRUE(load_config(c, err)) << err;
   EXPECT_EQ(c.eye_width_px, 2064u);
   EXPECT_DOUBLE_EQ(c.refresh_hz, 90.0);
-  std::string f = write("cfg.json", R"({"ipd_m": 0.07, "mode": "window", "left_fov_deg": [-40, 40, 40, -40]})");
+  std::string f =
+      write("cfg.json", R"({"ipd_m": 0.07, "mode": "window", "left_fov_deg": [-40, 40, 40, -40]})");
   ::setenv("WIFIXR_SIM_CONFIG", f.c_str(), 1);
   ::setenv("WIFIXR_SIM_REFRESH_HZ", "120", 1);
   ASSERT_TRUE(load_config(c, err)) << err;

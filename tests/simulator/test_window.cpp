@@ -1,10 +1,12 @@
 // @brief Desktop-window mode under a private Xvfb: two eyes shown, keys move the head, quit key.
 // gtest before Xlib: Xlib's macros (None, Bool, ...) break gtest's headers.
+// clang-format off
 #include "sim_test_support.hpp"
 
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
+// clang-format on
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -25,8 +27,8 @@ class XvfbEnvironment : public ::testing::Environment {
     int fds[2];
     ASSERT_EQ(pipe(fds), 0);
     std::string fd = std::to_string(fds[1]);
-    const char* argv[] = {"Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1024x768x24", "-nolisten", "tcp",
-                          nullptr};
+    const char* argv[] = {"Xvfb",        "-displayfd", fd.c_str(), "-screen", "0",
+                          "1024x768x24", "-nolisten",  "tcp",      nullptr};
     ASSERT_EQ(posix_spawnp(&pid_, "Xvfb", nullptr, nullptr, const_cast<char**>(argv), environ), 0)
         << "Xvfb not found (package xvfb)";
     close(fds[1]);
@@ -48,7 +50,8 @@ class XvfbEnvironment : public ::testing::Environment {
   pid_t pid_ = -1;
 };
 
-[[maybe_unused]] ::testing::Environment* const xvfb = ::testing::AddGlobalTestEnvironment(new XvfbEnvironment);
+[[maybe_unused]] ::testing::Environment* const xvfb =
+    ::testing::AddGlobalTestEnvironment(new XvfbEnvironment);
 
 Window find_window(Display* d, Window w, const char* title) {
   char* name = nullptr;
@@ -135,8 +138,10 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   // The screenshot shows what was submitted: left eye in the left half, right eye in the right.
   std::array<std::array<double, 3>, 2> shown{};
   for (int e = 0; e < 2; ++e) {
-    shown[e] = mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(shown[e][k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
+    shown[e] =
+        mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(shown[e][k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
   }
   // A synthetic W press moves the head forward (-z in LOCAL) in the following frames.
   send_key(w, XK_w, true);
@@ -159,11 +164,13 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   for (int e = 0; e < 2; ++e) {
     PngImage img;
     std::string err;
-    ASSERT_TRUE(read_png(dir + (e == 0 ? "/frame_000003_left.png" : "/frame_000003_right.png"), img, err)) << err;
+    ASSERT_TRUE(read_png(dir + (e == 0 ? "/frame_000003_left.png" : "/frame_000003_right.png"), img, err))
+        << err;
     for (int k = 0; k < 3; ++k) {
       double sum = 0;
       for (size_t p = 0; p < size_t(img.width) * img.height; ++p) sum += img.data8[p * 3 + size_t(k)];
-      EXPECT_NEAR(shown[e][k], sum / double(size_t(img.width) * img.height), 2.0) << "eye " << e << " channel " << k;
+      EXPECT_NEAR(shown[e][k], sum / double(size_t(img.width) * img.height), 2.0)
+          << "eye " << e << " channel " << k;
     }
   }
 }

@@ -2,13 +2,13 @@
 #include "xr_test_client.hpp"
 
 #include <png.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace wifixr::test {
 
@@ -35,7 +35,8 @@ std::string& layer_report_file() {
 [[maybe_unused]] const bool runtime_selected = [] {
   ::setenv("XR_RUNTIME_JSON", WIFIXR_SIMULATOR_MANIFEST, 0);
   const char* layers = std::getenv("XR_ENABLE_API_LAYERS");
-  if (layers && std::strstr(layers, "XR_APILAYER_LUNARG_core_validation") && !std::getenv("XR_CORE_VALIDATION_FILE_NAME")) {
+  if (layers && std::strstr(layers, "XR_APILAYER_LUNARG_core_validation") &&
+      !std::getenv("XR_CORE_VALIDATION_FILE_NAME")) {
     std::filesystem::create_directories(WIFIXR_TEST_OUTPUT_DIR);
     layer_report_file() =
         std::string(WIFIXR_TEST_OUTPUT_DIR) + "/xr_core_validation_" + std::to_string(::getpid()) + ".txt";
@@ -46,7 +47,8 @@ std::string& layer_report_file() {
   return true;
 }();
 
-VKAPI_ATTR VkBool32 VKAPI_CALL vk_debug_cb(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+VKAPI_ATTR VkBool32 VKAPI_CALL vk_debug_cb(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                           VkDebugUtilsMessageTypeFlagsEXT,
                                            const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
   auto* log = &vk_validation_log();
   log->push_back(data && data->pMessage ? data->pMessage : "(no message)");
@@ -54,7 +56,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL vk_debug_cb(VkDebugUtilsMessageSeverityFlagBitsEX
   return VK_FALSE;
 }
 
-XRAPI_ATTR XrBool32 XRAPI_CALL xr_debug_cb(XrDebugUtilsMessageSeverityFlagsEXT, XrDebugUtilsMessageTypeFlagsEXT,
+XRAPI_ATTR XrBool32 XRAPI_CALL xr_debug_cb(XrDebugUtilsMessageSeverityFlagsEXT,
+                                           XrDebugUtilsMessageTypeFlagsEXT,
                                            const XrDebugUtilsMessengerCallbackDataEXT* data, void*) {
   auto* log = &xr_validation_log();
   std::string m = data ? std::string(data->functionName ? data->functionName : "") + ": " +
@@ -87,13 +90,13 @@ std::vector<std::string> split_spaces(const std::string& s) {
   return out;
 }
 
-#define TRY(call)                   \
-  do {                              \
-    XrResult r_ = (call);           \
-    if (XR_FAILED(r_)) {            \
-      failure = #call;              \
-      return r_;                    \
-    }                               \
+#define TRY(call)         \
+  do {                    \
+    XrResult r_ = (call); \
+    if (XR_FAILED(r_)) {  \
+      failure = #call;    \
+      return r_;          \
+    }                     \
   } while (0)
 
 }  // namespace
@@ -120,11 +123,14 @@ std::string xr_result_name(XrInstance instance, XrResult r) {
   return std::to_string(int(r));
 }
 
-void set_env(const char* name, const std::string& value) { ::setenv(name, value.c_str(), 1); }
+void set_env(const char* name, const std::string& value) {
+  ::setenv(name, value.c_str(), 1);
+}
 
 std::string fresh_output_dir(const std::string& name) {
   const char* layers = std::getenv("XR_ENABLE_API_LAYERS");
-  std::string dir = std::string(WIFIXR_TEST_OUTPUT_DIR) + "/simulator/" + name + (layers && *layers ? "_layers" : "");
+  std::string dir =
+      std::string(WIFIXR_TEST_OUTPUT_DIR) + "/simulator/" + name + (layers && *layers ? "_layers" : "");
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   std::filesystem::create_directories(dir, ec);
@@ -187,9 +193,11 @@ XrResult XrClient::create_instance(const Options& opts) {
   ci.enabledExtensionNames = exts.data();
   // Reports from the core validation layer during xrCreateInstance come through this chained messenger.
   XrDebugUtilsMessengerCreateInfoEXT mi{XR_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  mi.messageSeverities = XR_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  mi.messageTypes = XR_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                    XR_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_TYPE_CONFORMANCE_BIT_EXT;
+  mi.messageSeverities =
+      XR_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  mi.messageTypes =
+      XR_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+      XR_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT | XR_DEBUG_UTILS_MESSAGE_TYPE_CONFORMANCE_BIT_EXT;
   mi.userCallback = xr_debug_cb;
   mi.userData = nullptr;
   if (xr_validation_layer) ci.next = &mi;
@@ -206,7 +214,8 @@ XrResult XrClient::create_instance(const Options& opts) {
   gi.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
   TRY(xrGetSystem(instance, &gi, &system));
   if (opts.use_vulkan_enable2) {
-    get_requirements2 = xr_fn<PFN_xrGetVulkanGraphicsRequirements2KHR>(instance, "xrGetVulkanGraphicsRequirements2KHR");
+    get_requirements2 =
+        xr_fn<PFN_xrGetVulkanGraphicsRequirements2KHR>(instance, "xrGetVulkanGraphicsRequirements2KHR");
     create_vk_instance = xr_fn<PFN_xrCreateVulkanInstanceKHR>(instance, "xrCreateVulkanInstanceKHR");
     create_vk_device = xr_fn<PFN_xrCreateVulkanDeviceKHR>(instance, "xrCreateVulkanDeviceKHR");
     get_vk_device2 = xr_fn<PFN_xrGetVulkanGraphicsDevice2KHR>(instance, "xrGetVulkanGraphicsDevice2KHR");
@@ -215,8 +224,10 @@ XrResult XrClient::create_instance(const Options& opts) {
       return XR_ERROR_FUNCTION_UNSUPPORTED;
     }
   } else {
-    get_requirements1 = xr_fn<PFN_xrGetVulkanGraphicsRequirementsKHR>(instance, "xrGetVulkanGraphicsRequirementsKHR");
-    get_instance_exts1 = xr_fn<PFN_xrGetVulkanInstanceExtensionsKHR>(instance, "xrGetVulkanInstanceExtensionsKHR");
+    get_requirements1 =
+        xr_fn<PFN_xrGetVulkanGraphicsRequirementsKHR>(instance, "xrGetVulkanGraphicsRequirementsKHR");
+    get_instance_exts1 =
+        xr_fn<PFN_xrGetVulkanInstanceExtensionsKHR>(instance, "xrGetVulkanInstanceExtensionsKHR");
     get_device_exts1 = xr_fn<PFN_xrGetVulkanDeviceExtensionsKHR>(instance, "xrGetVulkanDeviceExtensionsKHR");
     get_vk_device1 = xr_fn<PFN_xrGetVulkanGraphicsDeviceKHR>(instance, "xrGetVulkanGraphicsDeviceKHR");
     if (!get_requirements1 || !get_instance_exts1 || !get_device_exts1 || !get_vk_device1) {
@@ -232,7 +243,8 @@ XrResult XrClient::create_vulkan() {
   app.pApplicationName = "wifixr simulator test";
   app.apiVersion = VK_API_VERSION_1_3;
   const char* layers[] = {"VK_LAYER_KHRONOS_validation"};
-  std::vector<std::string> ext_names = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
+  std::vector<std::string> ext_names = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME,
+                                        VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
   std::vector<std::string> dev_ext_names;
   if (!options.use_vulkan_enable2) {
     XrGraphicsRequirementsVulkanKHR req{XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR};
@@ -253,8 +265,10 @@ XrResult XrClient::create_vulkan() {
   std::vector<const char*> exts;
   for (auto& e : ext_names) exts.push_back(e.c_str());
   VkDebugUtilsMessengerCreateInfoEXT dmi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  dmi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  dmi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+  dmi.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  dmi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   dmi.pfnUserCallback = vk_debug_cb;
   dmi.pUserData = nullptr;
@@ -301,7 +315,8 @@ XrResult XrClient::create_vulkan() {
   }
   auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
       vkGetInstanceProcAddr(vk_instance, "vkCreateDebugUtilsMessengerEXT"));
-  if (options.vulkan_validation && (!create_messenger || create_messenger(vk_instance, &dmi, nullptr, &vk_messenger_) != VK_SUCCESS)) {
+  if (options.vulkan_validation &&
+      (!create_messenger || create_messenger(vk_instance, &dmi, nullptr, &vk_messenger_) != VK_SUCCESS)) {
     failure = "vkCreateDebugUtilsMessengerEXT";
     return XR_ERROR_RUNTIME_FAILURE;
   }
@@ -366,10 +381,12 @@ XrResult XrClient::create_session() {
   TRY(create_reference_space(XR_REFERENCE_SPACE_TYPE_LOCAL, &local_space));
   XrViewConfigurationView views[2] = {{XR_TYPE_VIEW_CONFIGURATION_VIEW}, {XR_TYPE_VIEW_CONFIGURATION_VIEW}};
   uint32_t n = 0;
-  TRY(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n, views));
+  TRY(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n,
+                                        views));
   for (int e = 0; e < 2; ++e)
-    TRY(create_swapchain(VK_FORMAT_R8G8B8A8_SRGB, views[e].recommendedImageRectWidth, views[e].recommendedImageRectHeight,
-                         XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT, eyes[e]));
+    TRY(create_swapchain(
+        VK_FORMAT_R8G8B8A8_SRGB, views[e].recommendedImageRectWidth, views[e].recommendedImageRectHeight,
+        XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT, eyes[e]));
   return XR_SUCCESS;
 }
 
@@ -400,7 +417,8 @@ XrResult XrClient::create_swapchain(int64_t format, uint32_t w, uint32_t h, XrSw
   uint32_t n = 0;
   TRY(xrEnumerateSwapchainImages(out.handle, 0, &n, nullptr));
   std::vector<XrSwapchainImageVulkanKHR> imgs(n, {XR_TYPE_SWAPCHAIN_IMAGE_VULKAN_KHR});
-  TRY(xrEnumerateSwapchainImages(out.handle, n, &n, reinterpret_cast<XrSwapchainImageBaseHeader*>(imgs.data())));
+  TRY(xrEnumerateSwapchainImages(out.handle, n, &n,
+                                 reinterpret_cast<XrSwapchainImageBaseHeader*>(imgs.data())));
   out.images.clear();
   for (auto& i : imgs) out.images.push_back(i.image);
   return XR_SUCCESS;
@@ -425,7 +443,8 @@ int XrClient::poll_events() {
   return count;
 }
 
-XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& rgba, float depth, uint32_t layer) {
+XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& rgba, float depth,
+                                uint32_t layer) {
   uint32_t index = 0;
   TRY(xrAcquireSwapchainImage(sc.handle, nullptr, &index));
   XrSwapchainImageWaitInfo wi{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
@@ -451,8 +470,8 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = sc.images[index];
   b.subresourceRange = {aspect, 0, 1, layer, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &b);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr,
+                       0, nullptr, 1, &b);
   VkImageSubresourceRange range{aspect, 0, 1, layer, 1};
   if (sc.depth) {
     VkClearDepthStencilValue v{depth, 0};
@@ -465,14 +484,16 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
   // Back to the attachment layout with the narrow scope a renderer would use, so the runtime's
   // own barriers must make these writes visible to its copies (sync validation checks that).
   b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  b.dstAccessMask = sc.depth ? VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT
-                             : VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  b.dstAccessMask =
+      sc.depth ? VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT
+               : VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   b.newLayout = attach;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       sc.depth ? VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT
-                                : VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       0, 0, nullptr, 0, nullptr, 1, &b);
+  vkCmdPipelineBarrier(
+      cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+      sc.depth ? VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT
+               : VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+      0, 0, nullptr, 0, nullptr, 1, &b);
   vkEndCommandBuffer(cmd);
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
@@ -574,7 +595,8 @@ bool read_png_raw(FILE* f, PngImage* out, const char** why) {
       std::memcpy(out->data16.data() + y * row_samples, rows[y], row_samples * 2);
   } else {
     out->data8.resize(row_samples * out->height);
-    for (uint32_t y = 0; y < out->height; ++y) std::memcpy(out->data8.data() + y * row_samples, rows[y], row_samples);
+    for (uint32_t y = 0; y < out->height; ++y)
+      std::memcpy(out->data8.data() + y * row_samples, rows[y], row_samples);
   }
   png_destroy_read_struct(&png, &info, nullptr);
   return true;

@@ -7,10 +7,12 @@
 /// logs are empty. Handles are owned and destroyed in reverse creation order by the destructor.
 #pragma once
 
+// clang-format off
 #define XR_USE_GRAPHICS_API_VULKAN
 #include <vulkan/vulkan.h>
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
+// clang-format on
 
 #include <array>
 #include <cstdint>
@@ -41,9 +43,9 @@ struct TestSwapchain {
 class XrClient {
  public:
   struct Options {
-    bool use_vulkan_enable2 = true;   ///< false: XR_KHR_vulkan_enable (v1)
-    bool depth_extension = false;     ///< enable XR_KHR_composition_layer_depth
-    bool vulkan_validation = true;    ///< VK_LAYER_KHRONOS_validation (off only for benchmarks)
+    bool use_vulkan_enable2 = true;  ///< false: XR_KHR_vulkan_enable (v1)
+    bool depth_extension = false;    ///< enable XR_KHR_composition_layer_depth
+    bool vulkan_validation = true;   ///< VK_LAYER_KHRONOS_validation (off only for benchmarks)
   };
 
   XrClient() = default;
@@ -53,19 +55,20 @@ class XrClient {
 
   // Each step returns the first failing XrResult (or XR_SUCCESS); `failure` says which call.
   XrResult create_instance(const Options& options);
-  XrResult create_vulkan();           ///< graphics requirements, VkInstance, physical device, VkDevice
+  XrResult create_vulkan();  ///< graphics requirements, VkInstance, physical device, VkDevice
   XrResult create_session();
   XrResult create_reference_space(XrReferenceSpaceType type, XrSpace* out);
   /// Swapchain with 1 mip, 1 sample, 1 face.
-  XrResult create_swapchain(int64_t format, uint32_t w, uint32_t h, XrSwapchainUsageFlags usage, TestSwapchain& out,
-                            uint32_t array_size = 1);
+  XrResult create_swapchain(int64_t format, uint32_t w, uint32_t h, XrSwapchainUsageFlags usage,
+                            TestSwapchain& out, uint32_t array_size = 1);
 
   /// Polls all events; appends session states to `states` and returns how many events came.
   int poll_events();
 
   /// Acquire + wait, clear to `rgba` (values 0..1, written with vkCmdClearColorImage) or depth to
   /// `depth`, release. Waits for the GPU so the caller may inspect results right after.
-  XrResult render_clear(TestSwapchain& sc, const std::array<float, 4>& rgba, float depth = 1.0f, uint32_t layer = 0);
+  XrResult render_clear(TestSwapchain& sc, const std::array<float, 4>& rgba, float depth = 1.0f,
+                        uint32_t layer = 0);
 
   /// Begins the session once READY, then runs frames with `clear` colours per eye until FOCUSED
   /// (or `max_frames`). Returns XR_SUCCESS when FOCUSED was reached.
@@ -92,7 +95,7 @@ class XrClient {
   XrSpace local_space = XR_NULL_HANDLE;  ///< created by create_session, used by frame()
   std::array<TestSwapchain, 2> eyes{};   ///< created by create_session (recommended size, sRGB)
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
-  std::vector<XrSessionState> states;          ///< every state event seen, in order
+  std::vector<XrSessionState> states;  ///< every state event seen, in order
   int profile_changed_events = 0;
   bool exiting = false;
 
@@ -104,8 +107,8 @@ class XrClient {
   VkCommandPool vk_pool = VK_NULL_HANDLE;
   VkFence vk_fence = VK_NULL_HANDLE;
 
-  std::string failure;                    ///< the call that failed last
-  bool xr_validation_layer = false;       ///< the core validation layer is enabled (environment)
+  std::string failure;               ///< the call that failed last
+  bool xr_validation_layer = false;  ///< the core validation layer is enabled (environment)
   std::vector<XrSwapchain> extra_swapchains;
   std::vector<XrSpace> extra_spaces;
 
