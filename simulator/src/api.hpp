@@ -9,37 +9,80 @@
 
 #include "runtime.hpp"
 
-#define SIM_CORE_FUNCTIONS(X)                                                                                \
-  X(xrGetInstanceProcAddr)                                                                                   \
-  X(xrEnumerateApiLayerProperties)                                                                           \
-  X(xrEnumerateInstanceExtensionProperties) X(xrCreateInstance) X(xrDestroyInstance) X(                      \
-      xrGetInstanceProperties) X(xrPollEvent) X(xrResultToString) X(xrStructureTypeToString) X(xrGetSystem)  \
-      X(xrGetSystemProperties) X(xrEnumerateEnvironmentBlendModes) X(xrCreateSession) X(xrDestroySession)    \
-          X(xrEnumerateReferenceSpaces) X(xrCreateReferenceSpace) X(xrGetReferenceSpaceBoundsRect)           \
-              X(xrCreateActionSpace) X(xrLocateSpace) X(xrDestroySpace) X(xrEnumerateViewConfigurations)     \
-                  X(xrGetViewConfigurationProperties) X(xrEnumerateViewConfigurationViews) X(                \
-                      xrEnumerateSwapchainFormats) X(xrCreateSwapchain) X(xrDestroySwapchain)                \
-                      X(xrEnumerateSwapchainImages) X(xrAcquireSwapchainImage) X(xrWaitSwapchainImage) X(    \
-                          xrReleaseSwapchainImage) X(xrBeginSession) X(xrEndSession) X(xrRequestExitSession) \
-                          X(xrWaitFrame) X(xrBeginFrame) X(xrEndFrame) X(xrLocateViews) X(xrStringToPath)    \
-                              X(xrPathToString) X(xrCreateActionSet) X(xrDestroyActionSet) X(xrCreateAction) \
-                                  X(xrDestroyAction) X(xrSuggestInteractionProfileBindings)                  \
-                                      X(xrAttachSessionActionSets) X(xrGetCurrentInteractionProfile)         \
-                                          X(xrGetActionStateBoolean) X(xrGetActionStateFloat)                \
-                                              X(xrGetActionStateVector2f) X(xrGetActionStatePose)            \
-                                                  X(xrSyncActions) X(xrEnumerateBoundSourcesForAction)       \
-                                                      X(xrGetInputSourceLocalizedName)                       \
-                                                          X(xrApplyHapticFeedback) X(xrStopHapticFeedback)
+// clang-format off
+#define SIM_CORE_FUNCTIONS(X)               \
+  X(xrGetInstanceProcAddr)                  \
+  X(xrEnumerateApiLayerProperties)          \
+  X(xrEnumerateInstanceExtensionProperties) \
+  X(xrCreateInstance)                       \
+  X(xrDestroyInstance)                      \
+  X(xrGetInstanceProperties)                \
+  X(xrPollEvent)                            \
+  X(xrResultToString)                       \
+  X(xrStructureTypeToString)                \
+  X(xrGetSystem)                            \
+  X(xrGetSystemProperties)                  \
+  X(xrEnumerateEnvironmentBlendModes)       \
+  X(xrCreateSession)                        \
+  X(xrDestroySession)                       \
+  X(xrEnumerateReferenceSpaces)             \
+  X(xrCreateReferenceSpace)                 \
+  X(xrGetReferenceSpaceBoundsRect)          \
+  X(xrCreateActionSpace)                    \
+  X(xrLocateSpace)                          \
+  X(xrDestroySpace)                         \
+  X(xrEnumerateViewConfigurations)          \
+  X(xrGetViewConfigurationProperties)       \
+  X(xrEnumerateViewConfigurationViews)      \
+  X(xrEnumerateSwapchainFormats)            \
+  X(xrCreateSwapchain)                      \
+  X(xrDestroySwapchain)                     \
+  X(xrEnumerateSwapchainImages)             \
+  X(xrAcquireSwapchainImage)                \
+  X(xrWaitSwapchainImage)                   \
+  X(xrReleaseSwapchainImage)                \
+  X(xrBeginSession)                         \
+  X(xrEndSession)                           \
+  X(xrRequestExitSession)                   \
+  X(xrWaitFrame)                            \
+  X(xrBeginFrame)                           \
+  X(xrEndFrame)                             \
+  X(xrLocateViews)                          \
+  X(xrStringToPath)                         \
+  X(xrPathToString)                         \
+  X(xrCreateActionSet)                      \
+  X(xrDestroyActionSet)                     \
+  X(xrCreateAction)                         \
+  X(xrDestroyAction)                        \
+  X(xrSuggestInteractionProfileBindings)    \
+  X(xrAttachSessionActionSets)              \
+  X(xrGetCurrentInteractionProfile)         \
+  X(xrGetActionStateBoolean)                \
+  X(xrGetActionStateFloat)                  \
+  X(xrGetActionStateVector2f)               \
+  X(xrGetActionStatePose)                   \
+  X(xrSyncActions)                          \
+  X(xrEnumerateBoundSourcesForAction)       \
+  X(xrGetInputSourceLocalizedName)          \
+  X(xrApplyHapticFeedback)                  \
+  X(xrStopHapticFeedback)
 
-#define SIM_VULKAN_ENABLE_FUNCTIONS(X) \
-  X(xrGetVulkanInstanceExtensionsKHR)  \
-  X(xrGetVulkanDeviceExtensionsKHR) X(xrGetVulkanGraphicsDeviceKHR) X(xrGetVulkanGraphicsRequirementsKHR)
+#define SIM_VULKAN_ENABLE_FUNCTIONS(X)  \
+  X(xrGetVulkanInstanceExtensionsKHR)   \
+  X(xrGetVulkanDeviceExtensionsKHR)     \
+  X(xrGetVulkanGraphicsDeviceKHR)       \
+  X(xrGetVulkanGraphicsRequirementsKHR)
 
-#define SIM_VULKAN_ENABLE2_FUNCTIONS(X) \
-  X(xrCreateVulkanInstanceKHR)          \
-  X(xrCreateVulkanDeviceKHR) X(xrGetVulkanGraphicsDevice2KHR) X(xrGetVulkanGraphicsRequirements2KHR)
+#define SIM_VULKAN_ENABLE2_FUNCTIONS(X)  \
+  X(xrCreateVulkanInstanceKHR)           \
+  X(xrCreateVulkanDeviceKHR)             \
+  X(xrGetVulkanGraphicsDevice2KHR)       \
+  X(xrGetVulkanGraphicsRequirements2KHR)
 
-#define SIM_TIMESPEC_FUNCTIONS(X) X(xrConvertTimespecTimeToTimeKHR) X(xrConvertTimeToTimespecTimeKHR)
+#define SIM_TIMESPEC_FUNCTIONS(X)   \
+  X(xrConvertTimespecTimeToTimeKHR) \
+  X(xrConvertTimeToTimespecTimeKHR)
+// clang-format on
 
 namespace wifixr::sim {
 
