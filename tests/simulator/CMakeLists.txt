@@ -18,6 +18,9 @@ wifixr_test(test_simulator
   SOURCES test_instance.cpp test_session.cpp test_capture.cpp test_actions.cpp
   LIBS wifixr_sim_client nlohmann_json::nlohmann_json
   LABELS xr)
+target_include_directories(test_simulator PRIVATE ${CMAKE_SOURCE_DIR}/simulator/src)  # negotiation structs
+target_compile_definitions(test_simulator PRIVATE WIFIXR_SIMULATOR_LIBRARY="$<TARGET_FILE:wifixr_simulator>")
+target_link_libraries(test_simulator PRIVATE ${CMAKE_DL_LIBS})
 # The same tests again with the OpenXR core validation layer; the client fails on any report.
 gtest_discover_tests(test_simulator TEST_PREFIX "corevalidation."
   PROPERTIES LABELS xr ENVIRONMENT "${_core_validation}" DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,10 @@
 // @brief Loader negotiation, instance, proc addresses, strings, paths, system, configuration errors.
+#include <dlfcn.h>
+
 #include <cstring>
 #include <set>
 
+#include "loader_negotiation.hpp"
 #include "sim_test_support.hpp"
 
 namespace wifixr::test {
@@ -21,6 +24,45 @@ TEST_F(SimTest, LoaderFindsRuntimeAndListsItsExtensions) {
   XrInstanceProperties ip{XR_TYPE_INSTANCE_PROPERTIES};
   ASSERT_EQ(xrGetInstanceProperties(c->instance, &ip), XR_SUCCESS);
   EXPECT_STREQ(ip.runtimeName, "wifixr simulator");
+}
+
+TEST_F(SimTest, RuntimeExportsOnlyTheNegotiationFunctionAndChecksItsStructs) {
+  void* lib = dlopen(WIFIXR_SIMULATOR_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(lib, nullptr) << dlerror();
+  using Negotiate = XrResult (*)(const sim::XrNegotiateLoaderInfo*, sim::XrNegotiateRuntimeRequest*);
+  auto negotiate = reinterpret_cast<Negotiate>(dlsym(lib, "xrNegotiateLoaderRuntimeInterface"));
+  ASSERT_NE(negotiate, nullptr);
+  for (const char* hidden : {"xrGetInstanceProcAddr", "xrCreateInstance", "xrEndFrame"})
+    EXPECT_EQ(dlsym(lib, hidden), nullptr) << hidden << " must not be exported";
+  sim::XrNegotiateLoaderInfo info{sim::XR_LOADER_INTERFACE_STRUCT_LOADER_INFO,
+                                  1,
+                                  sizeof(sim::XrNegotiateLoaderInfo),
+                                  1,
+                                  1,
+                                  XR_MAKE_VERSION(1, 0, 0),
+                                  XR_MAKE_VERSION(1, 0, 0xfff)};
+  sim::XrNegotiateRuntimeRequest req{sim::XR_LOADER_INTERFACE_STRUCT_RUNTIME_REQUEST,
+                                     1,
+                                     sizeof(sim::XrNegotiateRuntimeRequest),
+                                     0,
+                                     0,
+                                     nullptr};
+  ASSERT_EQ(negotiate(&info, &req), XR_SUCCESS);
+  EXPECT_EQ(req.runtimeInterfaceVersion, 1u);
+  EXPECT_EQ(XR_VERSION_MAJOR(req.runtimeApiVersion), 1u);
+  EXPECT_EQ(XR_VERSION_MINOR(req.runtimeApiVersion), 0u);
+  EXPECT_NE(req.getInstanceProcAddr, nullptr);
+  sim::XrNegotiateLoaderInfo bad = info;
+  bad.structSize = 8;
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  bad = info;
+  bad.minInterfaceVersion = bad.maxInterfaceVersion = 2;  // an interface we do not speak
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  bad = info;
+  bad.minApiVersion = bad.maxApiVersion = XR_MAKE_VERSION(2, 0, 0);
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  EXPECT_EQ(negotiate(&info, nullptr), XR_ERROR_INITIALIZATION_FAILED);
+  dlclose(lib);
 }
 
 TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
