@@ -42,7 +42,8 @@ class CaptureWriter {
 
   /// Records and submits the copies; the worker writes the PNGs, then `json_text` to `json_path`.
   /// Returns false (with `error`) if a Vulkan call failed; nothing is written for that frame.
-  bool submit(std::vector<CaptureCopy> copies, std::string json_path, std::string json_text, std::string& error);
+  bool submit(std::vector<CaptureCopy> copies, std::string json_path, std::string json_text,
+              std::string& error);
 
   /// Blocks until every submitted frame is written (or failed). Safe to call repeatedly.
   void drain();
@@ -74,6 +75,8 @@ class CaptureWriter {
   void destroy_buffer(Buffer& b);
   void worker_main();
   void write_slot(Slot& s);
+  /// Converts, encodes and writes image `i` of `s`; throws std::runtime_error on failure.
+  void write_image(const Slot& s, size_t i) const;
 
   const VkFns& vk_;
   VkQueue queue_;

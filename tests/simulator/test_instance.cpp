@@ -1,7 +1,10 @@
 // @brief Loader negotiation, instance, proc addresses, strings, paths, system, configuration errors.
+#include <dlfcn.h>
+
 #include <cstring>
 #include <set>
 
+#include "loader_negotiation.hpp"
 #include "sim_test_support.hpp"
 
 namespace wifixr::test {
@@ -23,6 +26,45 @@ TEST_F(SimTest, LoaderFindsRuntimeAndListsItsExtensions) {
   EXPECT_STREQ(ip.runtimeName, "wifixr simulator");
 }
 
+TEST_F(SimTest, RuntimeExportsOnlyTheNegotiationFunctionAndChecksItsStructs) {
+  void* lib = dlopen(WIFIXR_SIMULATOR_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(lib, nullptr) << dlerror();
+  using Negotiate = XrResult (*)(const sim::XrNegotiateLoaderInfo*, sim::XrNegotiateRuntimeRequest*);
+  auto negotiate = reinterpret_cast<Negotiate>(dlsym(lib, "xrNegotiateLoaderRuntimeInterface"));
+  ASSERT_NE(negotiate, nullptr);
+  for (const char* hidden : {"xrGetInstanceProcAddr", "xrCreateInstance", "xrEndFrame"})
+    EXPECT_EQ(dlsym(lib, hidden), nullptr) << hidden << " must not be exported";
+  sim::XrNegotiateLoaderInfo info{sim::XR_LOADER_INTERFACE_STRUCT_LOADER_INFO,
+                                  1,
+                                  sizeof(sim::XrNegotiateLoaderInfo),
+                                  1,
+                                  1,
+                                  XR_MAKE_VERSION(1, 0, 0),
+                                  XR_MAKE_VERSION(1, 0, 0xfff)};
+  sim::XrNegotiateRuntimeRequest req{sim::XR_LOADER_INTERFACE_STRUCT_RUNTIME_REQUEST,
+                                     1,
+                                     sizeof(sim::XrNegotiateRuntimeRequest),
+                                     0,
+                                     0,
+                                     nullptr};
+  ASSERT_EQ(negotiate(&info, &req), XR_SUCCESS);
+  EXPECT_EQ(req.runtimeInterfaceVersion, 1u);
+  EXPECT_EQ(XR_VERSION_MAJOR(req.runtimeApiVersion), 1u);
+  EXPECT_EQ(XR_VERSION_MINOR(req.runtimeApiVersion), 0u);
+  EXPECT_NE(req.getInstanceProcAddr, nullptr);
+  sim::XrNegotiateLoaderInfo bad = info;
+  bad.structSize = 8;
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  bad = info;
+  bad.minInterfaceVersion = bad.maxInterfaceVersion = 2;  // an interface we do not speak
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  bad = info;
+  bad.minApiVersion = bad.maxApiVersion = XR_MAKE_VERSION(2, 0, 0);
+  EXPECT_EQ(negotiate(&bad, &req), XR_ERROR_INITIALIZATION_FAILED);
+  EXPECT_EQ(negotiate(&info, nullptr), XR_ERROR_INITIALIZATION_FAILED);
+  dlclose(lib);
+}
+
 TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
   ASSERT_EQ(c->create_instance({}), XR_SUCCESS) << c->failure;
   const char* names[] = {
@@ -31,15 +73,16 @@ TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
       "xrStructureTypeToString", "xrGetSystem", "xrGetSystemProperties", "xrEnumerateEnvironmentBlendModes",
       "xrCreateSession", "xrDestroySession", "xrEnumerateReferenceSpaces", "xrCreateReferenceSpace",
       "xrGetReferenceSpaceBoundsRect", "xrCreateActionSpace", "xrLocateSpace", "xrDestroySpace",
-      "xrEnumerateViewConfigurations", "xrGetViewConfigurationProperties", "xrEnumerateViewConfigurationViews",
-      "xrEnumerateSwapchainFormats", "xrCreateSwapchain", "xrDestroySwapchain", "xrEnumerateSwapchainImages",
-      "xrAcquireSwapchainImage", "xrWaitSwapchainImage", "xrReleaseSwapchainImage", "xrBeginSession",
-      "xrEndSession", "xrRequestExitSession", "xrWaitFrame", "xrBeginFrame", "xrEndFrame", "xrLocateViews",
-      "xrStringToPath", "xrPathToString", "xrCreateActionSet", "xrDestroyActionSet", "xrCreateAction",
-      "xrDestroyAction", "xrSuggestInteractionProfileBindings", "xrAttachSessionActionSets",
-      "xrGetCurrentInteractionProfile", "xrGetActionStateBoolean", "xrGetActionStateFloat",
-      "xrGetActionStateVector2f", "xrGetActionStatePose", "xrSyncActions", "xrEnumerateBoundSourcesForAction",
-      "xrGetInputSourceLocalizedName", "xrApplyHapticFeedback", "xrStopHapticFeedback",
+      "xrEnumerateViewConfigurations", "xrGetViewConfigurationProperties",
+      "xrEnumerateViewConfigurationViews", "xrEnumerateSwapchainFormats", "xrCreateSwapchain",
+      "xrDestroySwapchain", "xrEnumerateSwapchainImages", "xrAcquireSwapchainImage", "xrWaitSwapchainImage",
+      "xrReleaseSwapchainImage", "xrBeginSession", "xrEndSession", "xrRequestExitSession", "xrWaitFrame",
+      "xrBeginFrame", "xrEndFrame", "xrLocateViews", "xrStringToPath", "xrPathToString", "xrCreateActionSet",
+      "xrDestroyActionSet", "xrCreateAction", "xrDestroyAction", "xrSuggestInteractionProfileBindings",
+      "xrAttachSessionActionSets", "xrGetCurrentInteractionProfile", "xrGetActionStateBoolean",
+      "xrGetActionStateFloat", "xrGetActionStateVector2f", "xrGetActionStatePose", "xrSyncActions",
+      "xrEnumerateBoundSourcesForAction", "xrGetInputSourceLocalizedName", "xrApplyHapticFeedback",
+      "xrStopHapticFeedback",
       // XR_KHR_vulkan_enable2 (enabled by the client)
       "xrCreateVulkanInstanceKHR", "xrCreateVulkanDeviceKHR", "xrGetVulkanGraphicsDevice2KHR",
       "xrGetVulkanGraphicsRequirements2KHR"};
@@ -53,7 +96,8 @@ TEST_F(SimTest, EveryCoreAndEnabledExtensionFunctionIsFound) {
   // XR_KHR_vulkan_enable was not enabled, so its functions must not be handed out. (The 1.0.20
   // core validation layer answers this name itself, so only the plain run can check the runtime.)
   if (!c->xr_validation_layer) {
-    EXPECT_EQ(xrGetInstanceProcAddr(c->instance, "xrGetVulkanInstanceExtensionsKHR", &f), XR_ERROR_FUNCTION_UNSUPPORTED);
+    EXPECT_EQ(xrGetInstanceProcAddr(c->instance, "xrGetVulkanInstanceExtensionsKHR", &f),
+              XR_ERROR_FUNCTION_UNSUPPORTED);
   }
 }
 
@@ -74,7 +118,8 @@ TEST_F(SimTest, ResultAndStructureNamesAndPaths) {
   std::string s(n, '\0');
   ASSERT_EQ(xrPathToString(c->instance, p, n, &n, s.data()), XR_SUCCESS);
   EXPECT_STREQ(s.c_str(), "/user/hand/left/input/select/click");
-  for (const char* bad : {"user/hand", "/user//hand", "/user/Hand", "/user/hand/", "/user/../x", "/with space"})
+  for (const char* bad :
+       {"user/hand", "/user//hand", "/user/Hand", "/user/hand/", "/user/../x", "/with space"})
     EXPECT_EQ(xrStringToPath(c->instance, bad, &p), XR_ERROR_PATH_FORMAT_INVALID) << bad;
 }
 
@@ -96,8 +141,8 @@ TEST_F(SimTest, SystemIsAStereoHmdWithTheConfiguredViews) {
   ASSERT_EQ(n, 1u);
   EXPECT_EQ(types[0], XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO);
   XrViewConfigurationView v[2] = {{XR_TYPE_VIEW_CONFIGURATION_VIEW}, {XR_TYPE_VIEW_CONFIGURATION_VIEW}};
-  ASSERT_EQ(xrEnumerateViewConfigurationViews(c->instance, c->system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n,
-                                              v),
+  ASSERT_EQ(xrEnumerateViewConfigurationViews(c->instance, c->system,
+                                              XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &n, v),
             XR_SUCCESS);
   ASSERT_EQ(n, 2u);
   for (auto& view : v) {
@@ -108,8 +153,8 @@ TEST_F(SimTest, SystemIsAStereoHmdWithTheConfiguredViews) {
     EXPECT_GE(view.maxSwapchainSampleCount, 1u);
   }
   XrEnvironmentBlendMode modes[4];
-  ASSERT_EQ(xrEnumerateEnvironmentBlendModes(c->instance, c->system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 4, &n,
-                                             modes),
+  ASSERT_EQ(xrEnumerateEnvironmentBlendModes(c->instance, c->system,
+                                             XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 4, &n, modes),
             XR_SUCCESS);
   ASSERT_EQ(n, 1u);
   EXPECT_EQ(modes[0], XR_ENVIRONMENT_BLEND_MODE_OPAQUE);
@@ -123,7 +168,8 @@ TEST_F(SimTest, BadConfigurationFailsInstanceCreationWithTheReason) {
 
 TEST_F(SimTest, BadPathFileFailsInstanceCreation) {
   std::string dir = fresh_output_dir("bad_path_file");
-  set_env("WIFIXR_SIM_PATH_FILE", write_text(dir + "/path.txt", "0 head.pos=0,1.6,0\n0.1 head.pos=0,oops,0\n"));
+  set_env("WIFIXR_SIM_PATH_FILE",
+          write_text(dir + "/path.txt", "0 head.pos=0,1.6,0\n0.1 head.pos=0,oops,0\n"));
   EXPECT_EQ(c->create_instance({}), XR_ERROR_INITIALIZATION_FAILED);
 }
 
