@@ -1,67 +1,181 @@
-// @brief CsvReader: RFC 4180 state machine over std::getline.
+// @brief CsvReader: RFC 4180 state machine over fixed-size blocks.
 #include "assets/csv/csv_reader.hpp"
+
+#include <cstring>
 
 namespace wifixr::assets {
 
-Result<CsvReader> CsvReader::open(const std::filesystem::path& path) {
+namespace {
+constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+}
+
+Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions options) {
   CsvReader reader;
   reader.path_ = path;
-  reader.in_.open(path, std::ios::binary);
-  if (!reader.in_) return fail(path.string(), "cannot open file");
+  reader.options_ = options;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return fail(path.string(), "cannot open file: it is a directory");
+  reader.file_.reset(std::fopen(path.c_str(), "rb"));
+  if (!reader.file_) return fail(path.string(), std::string("cannot open file: ") + std::strerror(errno));
+  reader.buffer_.resize(kBlockBytes);
   return reader;
 }
 
-Result<std::optional<CsvRecord>> CsvReader::next() {
-  std::string physical;
-  while (std::getline(in_, physical)) {
-    ++line_;
-    if (line_ == 1 && physical.rfind("\xEF\xBB\xBF", 0) == 0) physical.erase(0, 3);
-    if (!physical.empty() && physical.back() == '\r') physical.pop_back();
-    if (physical.empty()) continue;
+CsvReader CsvReader::from_memory(std::string name, std::string_view bytes, CsvOptions options) {
+  CsvReader reader;
+  reader.path_ = std::move(name);
+  reader.options_ = options;
+  reader.memory_ = true;
+  reader.buffer_.assign(bytes.begin(), bytes.end());
+  reader.end_ = reader.buffer_.size();
+  return reader;
+}
 
-    CsvRecord record;
-    record.line = line_;
-    std::string field;
-    bool in_quotes = false;
-    bool field_was_quoted = false;
-    for (;;) {
-      for (std::size_t i = 0; i < physical.size(); ++i) {
-        const char c = physical[i];
-        if (in_quotes) {
-          if (c == '"') {
-            if (i + 1 < physical.size() && physical[i + 1] == '"') {
-              field += '"';
-              ++i;
-            } else {
-              in_quotes = false;
-            }
-          } else {
-            field += c;
-          }
-        } else if (c == '"' && (field.empty() && !field_was_quoted)) {
-          in_quotes = true;
-          field_was_quoted = true;
-        } else if (c == ',') {
-          record.fields.push_back(std::move(field));
-          field.clear();
-          field_was_quoted = false;
-        } else {
-          field += c;
-        }
-      }
-      if (!in_quotes) break;
-      // A quoted field continues on the next physical line.
-      if (!std::getline(in_, physical)) {
-        return fail(path_.string() + ":" + std::to_string(record.line), "quoted field is never closed");
-      }
-      ++line_;
-      if (!physical.empty() && physical.back() == '\r') physical.pop_back();
-      field += '\n';
-    }
-    record.fields.push_back(std::move(field));
-    return std::optional<CsvRecord>(std::move(record));
+bool CsvReader::refill() {
+  if (memory_ || !file_) return false;
+  consumed_ += end_;
+  pos_ = 0;
+  end_ = std::fread(buffer_.data(), 1, buffer_.size(), file_.get());
+  if (end_ == 0) {
+    if (std::ferror(file_.get())) read_error_ = true;
+    return false;
   }
-  return std::optional<CsvRecord>();
+  return true;
+}
+
+Result<std::optional<CsvRecord>> CsvReader::next() {
+  CsvRecord record;
+  auto got = next(record);
+  if (!got.ok()) return got.error();
+  if (!got.value()) return std::optional<CsvRecord>();
+  return std::optional<CsvRecord>(std::move(record));
+}
+
+Result<bool> CsvReader::next(CsvRecord& record) {
+  enum class State { kFieldStart, kUnquoted, kQuoted, kQuoteInQuoted };
+  if (!started_) {
+    started_ = true;
+    if (pos_ == end_) refill();
+    // A BOM split across blocks cannot happen: blocks are 1 MiB and the BOM is at offset 0.
+    if (end_ - pos_ >= 3 && std::memcmp(buffer_.data() + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
+  }
+
+  std::size_t nfields = 0;
+  auto field = [&]() -> std::string& {
+    if (record.fields.size() <= nfields) record.fields.emplace_back();
+    return record.fields[nfields];
+  };
+  field().clear();
+  State state = State::kFieldStart;
+  bool quoted_any = false;     // the current record has a quoted field
+  bool line_has_bytes = false;  // a partial physical line is pending
+  std::size_t record_bytes = 0;
+  record.line = line_ + 1;
+
+  auto too_long = [&]() {
+    return fail(path_.string() + ":" + std::to_string(record.line),
+                "record longer than " + std::to_string(options_.max_record_bytes) +
+                    " bytes (binary data, a missing line end or an unclosed quote?)");
+  };
+
+  for (;;) {
+    if (pos_ == end_ && !refill()) break;
+    const char* data = buffer_.data();
+    while (pos_ < end_) {
+      const char c = data[pos_];
+      switch (state) {
+        case State::kFieldStart:
+          if (c == '"') {
+            state = State::kQuoted;
+            quoted_any = true;
+            ++pos_;
+            ++record_bytes;
+            line_has_bytes = true;
+            continue;
+          }
+          state = State::kUnquoted;
+          [[fallthrough]];
+        case State::kUnquoted: {
+          std::size_t start = pos_;
+          while (pos_ < end_ && data[pos_] != ',' && data[pos_] != '\n') ++pos_;
+          if (pos_ > start) {
+            field().append(data + start, pos_ - start);
+            record_bytes += pos_ - start;
+            line_has_bytes = true;
+          }
+          if (record_bytes > options_.max_record_bytes) return too_long();
+          if (pos_ == end_) continue;
+          if (data[pos_] == ',') {
+            ++pos_;
+            ++record_bytes;
+            line_has_bytes = true;
+            ++nfields;
+            field().clear();
+            state = State::kFieldStart;
+            continue;
+          }
+          // End of the physical line and of the record.
+          ++pos_;
+          ++line_;
+          line_has_bytes = false;
+          std::string& last = field();
+          if (!last.empty() && last.back() == '\r') last.pop_back();
+          if (nfields == 0 && last.empty() && !quoted_any) {  // blank line
+            record.line = line_ + 1;
+            record_bytes = 0;
+            state = State::kFieldStart;
+            continue;
+          }
+          record.fields.resize(nfields + 1);
+          return true;
+        }
+        case State::kQuoted: {
+          std::size_t start = pos_;
+          while (pos_ < end_ && data[pos_] != '"' && data[pos_] != '\n') ++pos_;
+          if (pos_ > start) {
+            field().append(data + start, pos_ - start);
+            record_bytes += pos_ - start;
+            line_has_bytes = true;
+          }
+          if (record_bytes > options_.max_record_bytes) return too_long();
+          if (pos_ == end_) continue;
+          if (data[pos_] == '\n') {  // a quoted field continues on the next physical line
+            std::string& f = field();
+            if (!f.empty() && f.back() == '\r') f.pop_back();
+            f += '\n';
+            ++line_;
+            line_has_bytes = false;
+          } else {
+            state = State::kQuoteInQuoted;
+            line_has_bytes = true;
+          }
+          ++pos_;
+          ++record_bytes;
+          continue;
+        }
+        case State::kQuoteInQuoted:
+          if (c == '"') {
+            field() += '"';
+            ++pos_;
+            ++record_bytes;
+            state = State::kQuoted;
+          } else {
+            state = State::kUnquoted;  // text after a closing quote is kept literally
+          }
+          continue;
+      }
+    }
+  }
+  if (read_error_) return fail(path_.string() + ":" + std::to_string(record.line), "read error");
+  if (line_has_bytes) ++line_;
+  if (state == State::kQuoted) {
+    return fail(path_.string() + ":" + std::to_string(record.line), "quoted field is never closed");
+  }
+  std::string& last = field();
+  if (!last.empty() && last.back() == '\r') last.pop_back();
+  if (nfields == 0 && last.empty() && !quoted_any) return false;
+  record.fields.resize(nfields + 1);
+  return true;
 }
 
 std::vector<int> find_columns(const CsvRecord& header, const std::vector<std::string_view>& names) {

@@ -1,0 +1,491 @@
+// @brief WiGLE 1.4/1.6 and Kismet-export CSV → samples, with per-reason rejection accounting.
+#include "assets/survey/wigle_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "assets/csv/csv_reader.hpp"
+
+namespace wifixr::assets {
+
+namespace {
+
+constexpr std::int64_t kYear2000UnixS = 946684800;
+constexpr std::size_t kMaxSurveyRecordBytes = 64 * 1024;  // WiGLE rows are ~150 bytes
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  }
+  return true;
+}
+
+bool icontains(std::string_view hay, std::string_view needle) {
+  if (needle.size() > hay.size()) return false;
+  for (std::size_t i = 0; i + needle.size() <= hay.size(); ++i) {
+    if (iequals(hay.substr(i, needle.size()), needle)) return true;
+  }
+  return false;
+}
+
+// Whole-field number parses; from_chars accepts "nan"/"inf", callers check finiteness.
+std::optional<double> parse_double(std::string_view s) {
+  s = trim(s);
+  if (s.empty()) return std::nullopt;
+  if (s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<long long> parse_int(std::string_view s) {
+  s = trim(s);
+  if (s.empty()) return std::nullopt;
+  if (s.front() == '+') s.remove_prefix(1);
+  long long v = 0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec == std::errc() && p == s.data() + s.size()) return v;
+  // "6.0" style integers
+  auto d = parse_double(s);
+  if (d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 1e9) return static_cast<long long>(*d);
+  return std::nullopt;
+}
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+std::string printable_excerpt(std::string_view s, std::size_t max_chars = 60) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size() && out.size() < max_chars; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    }
+  }
+  if (s.size() > max_chars) out += "...";
+  return out;
+}
+
+enum Col { kMac, kSsid, kAuth, kFirstSeen, kChannel, kFrequency, kRssi, kLat, kLon, kAlt, kAcc, kType, kColCount };
+const std::vector<std::string_view> kColumnNames = {"MAC",           "SSID",      "AuthMode",       "FirstSeen",
+                                                    "Channel",       "Frequency", "RSSI",           "CurrentLatitude",
+                                                    "CurrentLongitude", "AltitudeMeters", "AccuracyMeters", "Type"};
+
+struct Parser {
+  const SurveyReadOptions& options;
+  Survey& survey;
+  std::uint32_t file_index = 0;
+  std::string file_name;
+
+  void reject(std::size_t line, const char* key, std::string_view detail) {
+    ++survey.stats.rejected[key];
+    if (survey.stats.examples.size() < options.max_examples) {
+      std::string reason = key;
+      if (!detail.empty()) reason += ": " + printable_excerpt(detail);
+      survey.stats.examples.push_back({file_name + ":" + std::to_string(line), std::move(reason)});
+    }
+  }
+
+  Status run(CsvReader& reader) {
+    SurveyFile info;
+    info.path = reader.path();
+    file_name = reader.path().filename().string();
+    if (file_name.empty()) file_name = reader.path().string();
+    const std::string where = reader.path().string();
+
+    CsvRecord record;
+    auto first = reader.next(record);
+    if (!first.ok()) return fail(first.error().where, "not a WiGLE survey CSV: " + first.error().reason);
+    if (!first.value()) return fail(where, "empty file (not a WiGLE survey CSV)");
+
+    const std::string_view f0 = trim(record.fields[0]);
+    const bool has_version_line = f0.rfind("WigleWifi-", 0) == 0;
+    if (has_version_line) {
+      info.version = std::string(f0.substr(10));
+      for (std::size_t i = 1; i < record.fields.size(); ++i) {
+        std::string_view kv = record.fields[i];
+        auto eq = kv.find('=');
+        if (eq == std::string_view::npos) continue;
+        auto key = kv.substr(0, eq);
+        auto value = kv.substr(eq + 1);
+        if (key == "appRelease") info.app_release = std::string(value);
+        if (key == "model") info.model = std::string(value);
+        if (icontains(value, "kismet")) info.kismet = true;
+      }
+      auto header = reader.next(record);
+      if (!header.ok()) return fail(header.error().where, "not a WiGLE survey CSV: " + header.error().reason);
+      if (!header.value()) return fail(where, "WiGLE version line but no column line (header only, no data)");
+    }
+    const std::vector<int> col = find_columns(record, kColumnNames);
+    std::string missing;
+    for (int c : {kMac, kRssi, kLat, kLon}) {
+      if (col[static_cast<std::size_t>(c)] < 0) missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[static_cast<std::size_t>(c)]);
+    }
+    if (!missing.empty()) {
+      if (!has_version_line) {
+        return fail(where + ":" + std::to_string(record.line),
+                    "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
+                    "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
+                        printable_excerpt(record.fields[0]) + "'");
+      }
+      return fail(where + ":" + std::to_string(record.line), "WiGLE column line lacks required column(s): " + missing);
+    }
+    const std::size_t header_fields = record.fields.size();
+    const bool has_frequency_col = col[kFrequency] >= 0;
+    const bool decode = options.octal_escapes == OctalEscapes::kAlways ||
+                        (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
+    survey.files.push_back(info);
+
+    auto field = [&](int c) -> std::string_view {
+      const int i = col[static_cast<std::size_t>(c)];
+      return i < 0 ? std::string_view() : std::string_view(record.fields[static_cast<std::size_t>(i)]);
+    };
+
+    for (;;) {
+      auto got = reader.next(record);
+      if (!got.ok()) {
+        // The rest of the file cannot be framed into rows: count it and stop this file.
+        ++survey.stats.rows;
+        reject(reader.line(), "csv_error", got.error().reason);
+        break;
+      }
+      if (!got.value()) break;
+      ++survey.stats.rows;
+      const std::size_t line = record.line;
+      if (record.fields.size() != header_fields) {
+        reject(line, "field_count",
+               std::to_string(record.fields.size()) + " fields, column line has " + std::to_string(header_fields));
+        continue;
+      }
+      const std::string_view type = trim(field(kType));
+      if (!type.empty() && !iequals(type, "WIFI")) {
+        ++survey.stats.skipped_non_wifi;
+        std::string t(type.substr(0, 16));
+        for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        ++survey.stats.non_wifi_by_type[t];
+        continue;
+      }
+      Sample s;
+      auto bssid = parse_bssid(trim(field(kMac)));
+      if (!bssid) {
+        reject(line, "bad_bssid", field(kMac));
+        continue;
+      }
+      s.bssid = *bssid;
+      auto rssi = parse_double(field(kRssi));
+      if (!rssi || !std::isfinite(*rssi)) {
+        reject(line, "bad_rssi", field(kRssi));
+        continue;
+      }
+      if (*rssi < -130.0 || *rssi > 0.0) {
+        reject(line, "rssi_out_of_range", field(kRssi));
+        continue;
+      }
+      s.rssi_dbm = *rssi;
+      auto lat = parse_double(field(kLat));
+      auto lon = parse_double(field(kLon));
+      if (!lat || !lon || !std::isfinite(*lat) || !std::isfinite(*lon) || std::fabs(*lat) > 90.0 ||
+          std::fabs(*lon) > 180.0) {
+        reject(line, "bad_position", std::string(field(kLat)) + "," + std::string(field(kLon)));
+        continue;
+      }
+      if (*lat == 0.0 && *lon == 0.0) {
+        reject(line, "no_gps_fix", "0,0");
+        continue;
+      }
+      s.lat_deg = *lat;
+      s.lon_deg = *lon;
+      if (!trim(field(kAlt)).empty()) {
+        auto alt = parse_double(field(kAlt));
+        if (!alt || !std::isfinite(*alt)) {
+          reject(line, "bad_altitude", field(kAlt));
+          continue;
+        }
+        s.altitude_m = *alt;
+      }
+      if (!trim(field(kAcc)).empty()) {
+        auto acc = parse_double(field(kAcc));
+        if (!acc || !std::isfinite(*acc)) {
+          reject(line, "bad_accuracy", field(kAcc));
+          continue;
+        }
+        if (*acc > options.max_accuracy_m) {
+          reject(line, "poor_accuracy", field(kAcc));
+          continue;
+        }
+        s.accuracy_m = *acc >= 0.0 ? *acc : -1.0;
+      }
+      const std::string_view when = trim(field(kFirstSeen));
+      if (!when.empty()) {
+        auto t = parse_utc_timestamp(when);
+        if (!t) {
+          reject(line, "bad_time", when);
+          continue;
+        }
+        if (*t >= kYear2000UnixS) {
+          s.time_unix_s = *t;
+          s.time_known = true;
+        }
+      }
+      if (!s.time_known) ++survey.stats.time_unknown;
+
+      // Channel and band: a valid frequency wins over the channel column.
+      const std::string_view chan_text = trim(field(kChannel));
+      bool chan_garbage = false;
+      int channel = 0;
+      if (!chan_text.empty()) {
+        auto c = parse_int(chan_text);
+        if (!c) {
+          chan_garbage = true;
+        } else if (*c > 0 && *c < 1000) {
+          channel = static_cast<int>(*c);
+        } else if (*c >= 1000 && !has_frequency_col && *c < 100000) {
+          s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
+        }
+      }
+      if (has_frequency_col) {
+        auto f = parse_int(field(kFrequency));
+        if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
+      }
+      std::optional<ChannelInfo> from_freq;
+      if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
+      if (from_freq) {
+        if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++survey.stats.channel_corrected;
+        s.channel = from_freq->channel;
+        s.band = from_freq->band;
+      } else if (chan_garbage) {
+        reject(line, "bad_channel", chan_text);
+        continue;
+      } else {
+        s.channel = channel;
+        s.band = band_from_channel(channel);
+        if (s.band == Band::k2g4) s.frequency_mhz = channel == 14 ? 2484 : 2407 + 5 * channel;
+        if (s.band == Band::k5g) s.frequency_mhz = 5000 + 5 * channel;
+      }
+
+      const std::string_view ssid = field(kSsid);
+      s.ssid = decode ? decode_octal_escapes(ssid) : std::string(ssid);
+      s.security = security_from_authmode(trim(field(kAuth)));
+      s.file_index = file_index;
+      s.line = static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      survey.samples.push_back(std::move(s));
+      ++survey.stats.kept;
+    }
+    survey.stats.bytes += reader.bytes_read();
+    return Ok{};
+  }
+};
+
+}  // namespace
+
+std::uint64_t SurveyStats::rejected_total() const {
+  std::uint64_t n = 0;
+  for (const auto& [k, v] : rejected) n += v;
+  return n;
+}
+
+std::optional<Bssid> parse_bssid(std::string_view t) {
+  if (t.size() != 17) return std::nullopt;
+  const char sep = t[2];
+  if (sep != ':' && sep != '-') return std::nullopt;
+  Bssid out = 0;
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t p = static_cast<std::size_t>(3 * i);
+    if (i > 0 && t[p - 1] != sep) return std::nullopt;
+    const int hi = hex_digit(t[p]);
+    const int lo = hex_digit(t[p + 1]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    out = (out << 8) | static_cast<Bssid>(hi * 16 + lo);
+  }
+  return out;
+}
+
+std::string decode_octal_escapes(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  auto is_oct = [](char c) { return c >= '0' && c <= '7'; };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' &&
+        i + 3 < text.size() && is_oct(text[i + 1]) && is_oct(text[i + 2]) && is_oct(text[i + 3])) {
+      const int v = (text[i + 1] - '0') * 64 + (text[i + 2] - '0') * 8 + (text[i + 3] - '0');
+      if (v <= 0xFF) {
+        out += static_cast<char>(v);
+        i += 3;
+        continue;
+      }
+    }
+    if (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == '\\') {
+      out += '\\';
+      ++i;
+      continue;
+    }
+    out += text[i];
+  }
+  return out;
+}
+
+std::optional<std::int64_t> parse_utc_timestamp(std::string_view t) {
+  // yyyy-MM-dd HH:mm:ss, optionally with fractional seconds which are dropped.
+  if (t.size() < 19) return std::nullopt;
+  auto digits = [&](std::size_t pos, std::size_t n) -> int {
+    int v = 0;
+    for (std::size_t i = pos; i < pos + n; ++i) {
+      if (t[i] < '0' || t[i] > '9') return -1;
+      v = v * 10 + (t[i] - '0');
+    }
+    return v;
+  };
+  if (t[4] != '-' || t[7] != '-' || (t[10] != ' ' && t[10] != 'T') || t[13] != ':' || t[16] != ':') return std::nullopt;
+  if (t.size() > 19) {
+    if (t[19] != '.') return std::nullopt;
+    for (std::size_t i = 20; i < t.size(); ++i) {
+      if (t[i] < '0' || t[i] > '9') return std::nullopt;
+    }
+  }
+  const int y = digits(0, 4), mo = digits(5, 2), d = digits(8, 2), h = digits(11, 2), mi = digits(14, 2),
+            s = digits(17, 2);
+  if (y < 0 || mo < 1 || mo > 12 || d < 1 || h < 0 || h > 23 || mi < 0 || mi > 59 || s < 0 || s > 60) return std::nullopt;
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+  const int dim = kDays[mo - 1] + (mo == 2 && leap ? 1 : 0);
+  if (d > dim) return std::nullopt;
+  // Days from civil (H. Hinnant's algorithm).
+  const int yy = y - (mo <= 2 ? 1 : 0);
+  const int era = (yy >= 0 ? yy : yy - 399) / 400;
+  const int yoe = yy - era * 400;
+  const int doy = (153 * (mo + (mo > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const int doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  const std::int64_t days = static_cast<std::int64_t>(era) * 146097 + doe - 719468;
+  return days * 86400 + h * 3600 + mi * 60 + s;
+}
+
+Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths, const SurveyReadOptions& options) {
+  Survey survey;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    auto reader = CsvReader::open(paths[i], CsvOptions{kMaxSurveyRecordBytes});
+    if (!reader.ok()) return reader.error();
+    Parser parser{options, survey, static_cast<std::uint32_t>(i), {}};
+    auto st = parser.run(reader.value());
+    if (!st.ok()) return st.error();
+  }
+  return survey;
+}
+
+Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes, const SurveyReadOptions& options) {
+  Survey survey;
+  auto reader = CsvReader::from_memory(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
+  Parser parser{options, survey, 0, {}};
+  auto st = parser.run(reader);
+  if (!st.ok()) return st.error();
+  return survey;
+}
+
+std::string format_summary(const Survey& survey) {
+  const SurveyStats& st = survey.stats;
+  std::ostringstream o;
+  o << "files: " << survey.files.size() << " (";
+  for (std::size_t i = 0; i < survey.files.size(); ++i) {
+    const auto& f = survey.files[i];
+    o << (i ? ", " : "") << f.path.filename().string() << " WiGLE " << (f.version.empty() ? "(no version line)" : f.version)
+      << (f.kismet ? " Kismet" : "");
+  }
+  o << ")\n";
+  o << "rows read: " << st.rows << "\n";
+  o << "kept: " << st.kept << "\n";
+  o << "skipped (not WiFi): " << st.skipped_non_wifi;
+  if (!st.non_wifi_by_type.empty()) {
+    o << " (";
+    bool first = true;
+    for (const auto& [t, n] : st.non_wifi_by_type) {
+      o << (first ? "" : ", ") << t << " " << n;
+      first = false;
+    }
+    o << ")";
+  }
+  o << "\n";
+  o << "rejected: " << st.rejected_total() << "\n";
+  for (const auto& [reason, n] : st.rejected) o << "  " << reason << ": " << n << "\n";
+  if (!st.examples.empty()) {
+    o << "first rejected rows:\n";
+    for (const auto& e : st.examples) o << "  " << e.where << ": " << e.reason << "\n";
+  }
+  o << "channel corrected from frequency: " << st.channel_corrected << "\n";
+  o << "samples without a usable time: " << st.time_unknown << "\n";
+  std::set<Bssid> bssids;
+  std::set<std::string> ssids;
+  std::set<std::pair<std::string, int>> ssid_channel;
+  double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
+  std::int64_t t0 = std::numeric_limits<std::int64_t>::max(), t1 = std::numeric_limits<std::int64_t>::min();
+  for (const auto& s : survey.samples) {
+    bssids.insert(s.bssid);
+    ssids.insert(s.ssid);
+    ssid_channel.emplace(s.ssid, s.channel);
+    lat0 = std::min(lat0, s.lat_deg);
+    lat1 = std::max(lat1, s.lat_deg);
+    lon0 = std::min(lon0, s.lon_deg);
+    lon1 = std::max(lon1, s.lon_deg);
+    if (s.time_known) {
+      t0 = std::min(t0, s.time_unix_s);
+      t1 = std::max(t1, s.time_unix_s);
+    }
+  }
+  o << "BSSIDs: " << bssids.size() << "\n";
+  o << "SSIDs: " << ssids.size() << "\n";
+  o << "networks (ssid+channel): " << ssid_channel.size() << "\n";
+  char buf[160];
+  if (!survey.samples.empty()) {
+    std::snprintf(buf, sizeof buf, "bounding box: lat [%.6f, %.6f] lon [%.6f, %.6f] deg\n", lat0, lat1, lon0, lon1);
+    o << buf;
+  } else {
+    o << "bounding box: none (no samples kept)\n";
+  }
+  if (t0 <= t1) {
+    auto fmt = [](std::int64_t t) {
+      const std::int64_t days = t >= 0 ? t / 86400 : (t - 86399) / 86400;
+      const std::int64_t secs = t - days * 86400;
+      // civil from days (H. Hinnant)
+      const std::int64_t z = days + 719468;
+      const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
+      const std::int64_t doe = z - era * 146097;
+      const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+      const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+      const std::int64_t mp = (5 * doy + 2) / 153;
+      const std::int64_t d = doy - (153 * mp + 2) / 5 + 1;
+      const std::int64_t m = mp < 10 ? mp + 3 : mp - 9;
+      const std::int64_t y = yoe + era * 400 + (m <= 2 ? 1 : 0);
+      char b[128];
+      std::snprintf(b, sizeof b, "%04lld-%02lld-%02lld %02lld:%02lld:%02lld", static_cast<long long>(y),
+                    static_cast<long long>(m), static_cast<long long>(d), static_cast<long long>(secs / 3600),
+                    static_cast<long long>(secs / 60 % 60), static_cast<long long>(secs % 60));
+      return std::string(b);
+    };
+    o << "time span: " << fmt(t0) << " to " << fmt(t1) << " UTC (" << (t1 - t0) << " s)\n";
+  } else {
+    o << "time span: unknown\n";
+  }
+  return o.str();
+}
+
+}  // namespace wifixr::assets

@@ -1,0 +1,311 @@
+// @brief WiGLE/Kismet reader: every quirk of real files, exact counts, exact parsed values.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "assets/survey/wigle_reader.hpp"
+
+namespace fs = std::filesystem;
+using namespace wifixr::assets;
+
+namespace {
+
+fs::path data(const char* name) { return fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name; }
+
+const Sample* find(const Survey& s, const char* bssid) {
+  const Bssid b = *parse_bssid(bssid);
+  for (const auto& x : s.samples) {
+    if (x.bssid == b) return &x;
+  }
+  return nullptr;
+}
+
+std::uint64_t rejected(const Survey& s, const char* key) {
+  auto it = s.stats.rejected.find(key);
+  return it == s.stats.rejected.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+TEST(WigleReader, QuirksFileCountsEveryRow) {
+  auto r = read_surveys({data("wigle16_quirks.csv")});
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Survey& s = r.value();
+  ASSERT_EQ(s.files.size(), 1u);
+  EXPECT_EQ(s.files[0].version, "1.6");
+  EXPECT_FALSE(s.files[0].kismet);
+  EXPECT_EQ(s.stats.rows, 24u);
+  EXPECT_EQ(s.stats.kept, 9u);
+  EXPECT_EQ(s.samples.size(), 9u);
+  EXPECT_EQ(s.stats.skipped_non_wifi, 4u);
+  EXPECT_EQ(s.stats.non_wifi_by_type.at("BLE"), 1u);
+  EXPECT_EQ(s.stats.non_wifi_by_type.at("BT"), 1u);
+  EXPECT_EQ(s.stats.non_wifi_by_type.at("GSM"), 1u);
+  EXPECT_EQ(s.stats.non_wifi_by_type.at("LTE"), 1u);
+  EXPECT_EQ(s.stats.rejected_total(), 11u);
+  EXPECT_EQ(rejected(s, "rssi_out_of_range"), 2u);
+  EXPECT_EQ(rejected(s, "bad_position"), 2u);
+  EXPECT_EQ(rejected(s, "no_gps_fix"), 1u);
+  EXPECT_EQ(rejected(s, "poor_accuracy"), 1u);
+  EXPECT_EQ(rejected(s, "bad_time"), 1u);
+  EXPECT_EQ(rejected(s, "bad_bssid"), 1u);
+  EXPECT_EQ(rejected(s, "field_count"), 1u);
+  EXPECT_EQ(rejected(s, "bad_rssi"), 1u);
+  EXPECT_EQ(rejected(s, "bad_channel"), 1u);
+  EXPECT_EQ(s.stats.channel_corrected, 2u);
+  EXPECT_EQ(s.stats.time_unknown, 1u);
+  // First examples carry file:line and the reason.
+  ASSERT_GE(s.stats.examples.size(), 2u);
+  EXPECT_EQ(s.stats.examples[0].where, "wigle16_quirks.csv:14");
+  EXPECT_EQ(s.stats.examples[0].reason, "rssi_out_of_range: 12");
+  EXPECT_EQ(s.stats.examples[1].where, "wigle16_quirks.csv:15");
+}
+
+TEST(WigleReader, QuirksFileParsedValues) {
+  auto r = read_surveys({data("wigle16_quirks.csv")});
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Survey& s = r.value();
+
+  const Sample* a = find(s, "aa:bb:cc:00:00:01");
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->ssid, "CampusNet");
+  EXPECT_EQ(a->channel, 6);
+  EXPECT_EQ(a->frequency_mhz, 2437);
+  EXPECT_EQ(a->band, Band::k2g4);
+  EXPECT_EQ(a->security, Security::kWpa2);
+  EXPECT_DOUBLE_EQ(a->rssi_dbm, -61.0);
+  EXPECT_DOUBLE_EQ(a->lat_deg, 38.987);
+  EXPECT_DOUBLE_EQ(a->lon_deg, -76.942);
+  EXPECT_DOUBLE_EQ(a->altitude_m, 30.5);
+  EXPECT_DOUBLE_EQ(a->accuracy_m, 5.0);
+  EXPECT_TRUE(a->time_known);
+  EXPECT_EQ(a->time_unix_s, 1647270566);  // 2022-03-14 15:09:26 UTC
+  EXPECT_EQ(a->line, 3u);
+
+  const Sample* b = find(s, "aa:bb:cc:00:00:02");  // upper-case MAC, quoted SSID, decimal RSSI
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(format_bssid(b->bssid), "aa:bb:cc:00:00:02");
+  EXPECT_EQ(b->ssid, "Cafe, \"Best\" WiFi");
+  EXPECT_DOUBLE_EQ(b->rssi_dbm, -73.0);
+  EXPECT_EQ(b->channel, 1);
+
+  const Sample* hidden = find(s, "aa:bb:cc:00:00:03");  // empty SSID, Channel -1
+  ASSERT_NE(hidden, nullptr);
+  EXPECT_EQ(hidden->ssid, "");
+  EXPECT_EQ(hidden->channel, 6);
+
+  const Sample* corrected = find(s, "aa:bb:cc:00:00:04");  // Channel 3 vs 2462 MHz, AuthMode []
+  ASSERT_NE(corrected, nullptr);
+  EXPECT_EQ(corrected->channel, 11);
+  EXPECT_EQ(corrected->security, Security::kOpen);
+
+  const Sample* five = find(s, "aa:bb:cc:00:00:05");  // no Channel, 5180 MHz
+  ASSERT_NE(five, nullptr);
+  EXPECT_EQ(five->channel, 36);
+  EXPECT_EQ(five->band, Band::k5g);
+  EXPECT_EQ(five->security, Security::kWpa3);
+  EXPECT_DOUBLE_EQ(five->rssi_dbm, -67.5);
+
+  const Sample* six = find(s, "aa:bb:cc:00:00:06");
+  ASSERT_NE(six, nullptr);
+  EXPECT_EQ(six->channel, 5);
+  EXPECT_EQ(six->band, Band::k6g);
+
+  const Sample* old = find(s, "aa:bb:cc:00:00:07");  // 1970 timestamp
+  ASSERT_NE(old, nullptr);
+  EXPECT_FALSE(old->time_known);
+  EXPECT_EQ(old->security, Security::kWep);
+
+  const Sample* multi = find(s, "aa:bb:cc:00:00:11");  // quoted newline in SSID
+  ASSERT_NE(multi, nullptr);
+  EXPECT_EQ(multi->ssid, "Multi\nline");
+  EXPECT_EQ(multi->line, 24u);
+
+  const Sample* garbage_channel = find(s, "aa:bb:cc:00:00:12");
+  ASSERT_NE(garbage_channel, nullptr);
+  EXPECT_EQ(garbage_channel->channel, 1);
+
+  EXPECT_EQ(find(s, "aa:bb:cc:00:00:08"), nullptr);
+  EXPECT_EQ(find(s, "aa:bb:cc:00:00:13"), nullptr);
+}
+
+TEST(WigleReader, AccuracyThresholdIsAnOption) {
+  SurveyReadOptions opt;
+  opt.max_accuracy_m = 4.0;
+  auto r = read_surveys({data("wigle16_quirks.csv")}, opt);
+  ASSERT_TRUE(r.ok());
+  // Kept rows with accuracy 5, 4.5, 6, 6, 8, 5, 5 now fail; 3, 3 remain. The accuracy check
+  // comes before the time and channel checks, so rows 20 and 27 (accuracy 5) move too.
+  EXPECT_EQ(r->stats.kept, 2u);
+  EXPECT_EQ(rejected(r.value(), "poor_accuracy"), 10u);
+  EXPECT_EQ(rejected(r.value(), "bad_time"), 0u);
+}
+
+TEST(WigleReader, Version14And16AndShuffledColumnsGiveTheSameSamples) {
+  auto v14 = read_surveys({data("same_data_v14.csv")});
+  auto v16 = read_surveys({data("same_data_v16.csv")});
+  auto shuffled = read_surveys({data("same_data_shuffled.csv")});
+  ASSERT_TRUE(v14.ok() && v16.ok() && shuffled.ok());
+  ASSERT_EQ(v14->samples.size(), 4u);
+  EXPECT_EQ(v14->stats.skipped_non_wifi, 1u);
+  for (const Survey* other : {&v16.value(), &shuffled.value()}) {
+    ASSERT_EQ(other->samples.size(), v14->samples.size());
+    for (std::size_t i = 0; i < v14->samples.size(); ++i) {
+      const Sample& x = v14->samples[i];
+      const Sample& y = other->samples[i];
+      EXPECT_EQ(x.bssid, y.bssid);
+      EXPECT_EQ(x.ssid, y.ssid);
+      EXPECT_EQ(x.security, y.security);
+      EXPECT_EQ(x.time_unix_s, y.time_unix_s);
+      EXPECT_EQ(x.channel, y.channel);
+      EXPECT_EQ(x.frequency_mhz, y.frequency_mhz);
+      EXPECT_EQ(x.band, y.band);
+      EXPECT_EQ(x.rssi_dbm, y.rssi_dbm);
+      EXPECT_EQ(x.lat_deg, y.lat_deg);
+      EXPECT_EQ(x.lon_deg, y.lon_deg);
+      EXPECT_EQ(x.altitude_m, y.altitude_m);
+      EXPECT_EQ(x.accuracy_m, y.accuracy_m);
+    }
+  }
+  EXPECT_EQ(v14->samples[2].ssid, "Lab, 2nd floor");
+  EXPECT_EQ(v14->samples[3].band, Band::k5g);
+  EXPECT_EQ(v14->samples[3].frequency_mhz, 5180);
+}
+
+TEST(WigleReader, KismetOctalEscapesAndFrequencyInChannelColumn) {
+  auto r = read_surveys({data("kismet_export.csv")});
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_TRUE(r->files[0].kismet);
+  ASSERT_EQ(r->samples.size(), 3u);
+  EXPECT_EQ(r->samples[0].ssid, "Caf\xC3\xA9 Libre");
+  EXPECT_EQ(r->samples[1].ssid, "Joe\xE2\x80\x99s Lab");
+  EXPECT_EQ(r->samples[1].channel, 6);
+  EXPECT_EQ(r->samples[1].frequency_mhz, 2437);
+  EXPECT_EQ(r->samples[2].ssid, "back\\slash \\q");
+  EXPECT_EQ(r->samples[2].channel, 149);
+  EXPECT_EQ(r->samples[2].band, Band::k5g);
+  // Escapes are left alone when asked to.
+  SurveyReadOptions never;
+  never.octal_escapes = OctalEscapes::kNever;
+  auto raw = read_surveys({data("kismet_export.csv")}, never);
+  ASSERT_TRUE(raw.ok());
+  EXPECT_EQ(raw->samples[0].ssid, "Caf\\303\\251 Libre");
+}
+
+TEST(WigleReader, CrlfLineEndsAndBlankLines) {
+  auto r = read_surveys({data("crlf.csv")});
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(r->samples.size(), 2u);
+  EXPECT_EQ(r->samples[0].ssid, "CRLF net");
+  EXPECT_EQ(r->samples[1].ssid, "CR\nLF");
+  EXPECT_EQ(r->samples[1].line, 5u);
+  EXPECT_EQ(r->samples[1].channel, 11);
+}
+
+TEST(WigleReader, SeveralFilesAtOnce) {
+  auto r = read_surveys({data("same_data_v14.csv"), data("wigle16_quirks.csv")});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->files.size(), 2u);
+  EXPECT_EQ(r->stats.kept, 13u);
+  EXPECT_EQ(r->samples.front().file_index, 0u);
+  EXPECT_EQ(r->samples.back().file_index, 1u);
+  const std::string summary = format_summary(r.value());
+  EXPECT_NE(summary.find("rows read: 29"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("kept: 13"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("rejected: 11"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("wigle16_quirks.csv:14: rssi_out_of_range: 12"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("BSSIDs: 13"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("time span: 2019-05-02 14:00:01 to 2022-03-14 15:09:37 UTC"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("bounding box: lat [38.986901, 38.987900]"), std::string::npos) << summary;
+}
+
+TEST(WigleReader, NotASurveyGivesOneClearError) {
+  struct Case {
+    const char* file;
+    const char* needle;
+  };
+  for (const Case& c : {Case{"wrong_header.csv", "not a WiGLE survey CSV"},
+                        Case{"binary_garbage.bin", "not a WiGLE survey CSV"},
+                        Case{"version_only.csv", "no column line"},
+                        Case{"missing_column.csv", "lacks required column(s): RSSI"}}) {
+    auto r = read_surveys({data(c.file)});
+    ASSERT_FALSE(r.ok()) << c.file;
+    EXPECT_NE(r.error().message().find(c.needle), std::string::npos) << r.error().message();
+    EXPECT_NE(r.error().message().find(c.file), std::string::npos) << r.error().message();
+  }
+  auto missing = read_surveys({data("does_not_exist.csv")});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().reason.find("cannot open"), std::string::npos);
+  // One bad file among good ones fails the read: nothing partial comes back.
+  auto mixed = read_surveys({data("same_data_v14.csv"), data("wrong_header.csv")});
+  EXPECT_FALSE(mixed.ok());
+}
+
+TEST(WigleReader, EmptyHeaderOnlyAndAllRejected) {
+  const fs::path empty = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "survey_empty.csv";
+  { std::ofstream(empty).flush(); }
+  auto e = read_surveys({empty});
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().reason.find("empty file"), std::string::npos);
+
+  auto h = read_surveys({data("header_only.csv")});
+  ASSERT_TRUE(h.ok());
+  EXPECT_EQ(h->stats.rows, 0u);
+  EXPECT_TRUE(h->samples.empty());
+
+  auto a = read_surveys({data("all_rejected.csv")});
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->stats.rows, 3u);
+  EXPECT_EQ(a->stats.kept, 0u);
+  EXPECT_EQ(rejected(a.value(), "no_gps_fix"), 1u);
+  EXPECT_EQ(rejected(a.value(), "rssi_out_of_range"), 1u);
+  EXPECT_EQ(rejected(a.value(), "poor_accuracy"), 1u);
+  EXPECT_NE(format_summary(a.value()).find("bounding box: none"), std::string::npos);
+}
+
+TEST(WigleReader, TenGigabyteLineWithoutNewlineIsRejectedQuickly) {
+  // A sparse 10 GB file of NUL bytes: the reader must stop at its record limit, not allocate.
+  const fs::path big = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "survey_10gb_line.csv";
+  {
+    std::ofstream out(big, std::ios::binary | std::ios::trunc);
+    out << "WigleWifi-1.6,appRelease=2.70\n";
+  }
+  ASSERT_EQ(::truncate(big.c_str(), 10LL * 1024 * 1024 * 1024), 0);
+  auto r = read_surveys({big});
+  fs::remove(big);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message().find("record longer than"), std::string::npos) << r.error().message();
+  EXPECT_NE(r.error().message().find(":2"), std::string::npos) << r.error().message();
+}
+
+TEST(WigleReader, TruncatedQuoteMidFileIsCountedNotSilentlyDropped) {
+  const std::string text =
+      "WigleWifi-1.4,appRelease=2.26\n"
+      "MAC,SSID,AuthMode,FirstSeen,Channel,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,AccuracyMeters,Type\n"
+      "10:20:30:40:50:01,ok,[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n"
+      "10:20:30:40:50:02,\"never closed,[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n";
+  auto r = read_survey_bytes("mem.csv", text);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->stats.kept, 1u);
+  EXPECT_EQ(rejected(r.value(), "csv_error"), 1u);
+  ASSERT_EQ(r->stats.examples.size(), 1u);
+  EXPECT_NE(r->stats.examples[0].reason.find("never closed"), std::string::npos);
+}
+
+TEST(WigleReader, Helpers) {
+  EXPECT_EQ(parse_utc_timestamp("1970-01-01 00:00:00"), 0);
+  EXPECT_EQ(parse_utc_timestamp("2000-02-29 12:00:00"), 951825600);
+  EXPECT_FALSE(parse_utc_timestamp("2001-02-29 12:00:00"));
+  EXPECT_FALSE(parse_utc_timestamp("2022-03-14T15:09"));
+  EXPECT_EQ(channel_from_frequency(2484)->channel, 14);
+  EXPECT_EQ(channel_from_frequency(5825)->channel, 165);
+  EXPECT_EQ(channel_from_frequency(6115)->channel, 33);
+  EXPECT_FALSE(channel_from_frequency(2450));
+  EXPECT_FALSE(parse_bssid("310410_5b2_27a1"));
+  EXPECT_EQ(format_bssid(*parse_bssid("AA-BB-CC-DD-EE-0F")), "aa:bb:cc:dd:ee:0f");
+  EXPECT_EQ(decode_octal_escapes("a\\101b\\\\c\\9"), "aAb\\c\\9");
+  EXPECT_EQ(decode_octal_escapes("end\\10"), "end\\10");
+}
