@@ -260,44 +260,6 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-// Jacobi-preconditioned CG from the initial guess in u. Returns (iterations, relative residual).
-std::pair<int, double> pcg(Level& L, std::vector<double>& u, const GridSolveOptions& opt) {
-  const std::size_t n = u.size();
-  std::vector<double> r(n), z(n), p(n), q(n);
-  apply(L, u, q, opt.threads);
-  for (std::size_t i = 0; i < n; ++i) r[i] = L.rhs[i] - q[i];
-  const double bnorm = std::sqrt(dot(L.rhs, L.rhs));
-  if (bnorm == 0.0) {
-    std::fill(u.begin(), u.end(), 0.0);
-    return {0, 0.0};
-  }
-  for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / L.diag[i];
-  p = z;
-  double rz = dot(r, z);
-  double rel = std::sqrt(dot(r, r)) / bnorm;
-  int it = 0;
-  while (it < opt.max_iterations && rel > opt.tolerance) {
-    apply(L, p, q, opt.threads);
-    const double pq = dot(p, q);
-    if (!(pq > 0.0)) break;
-    const double alpha = rz / pq;
-    double rr = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      u[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-      rr += r[i] * r[i];
-      z[i] = r[i] / L.diag[i];
-    }
-    const double rz_new = dot(r, z);
-    const double beta = rz_new / rz;
-    rz = rz_new;
-    for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
-    rel = std::sqrt(rr) / bnorm;
-    ++it;
-  }
-  return {it, rel};
-}
-
 std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& uc, const GridSpec& fine) {
   std::vector<double> uf(fine.count());
   for (int j = 0; j < fine.ny; ++j) {
@@ -315,6 +277,128 @@ std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& u
   return uf;
 }
 
+// Transpose of prolong(): the restriction that keeps the V-cycle symmetric.
+std::vector<double> restrict_to(const GridSpec& coarse, const std::vector<double>& rf, const GridSpec& fine) {
+  std::vector<double> rc(coarse.count(), 0.0);
+  for (int j = 0; j < fine.ny; ++j) {
+    const double fy = std::min(0.5 * j, coarse.ny - 1.0);
+    const int cj = std::min(static_cast<int>(fy), coarse.ny - 2);
+    const double ty = fy - cj;
+    for (int i = 0; i < fine.nx; ++i) {
+      const double fx = std::min(0.5 * i, coarse.nx - 1.0);
+      const int ci = std::min(static_cast<int>(fx), coarse.nx - 2);
+      const double tx = fx - ci;
+      const double v = rf[fine.index(i, j)];
+      rc[coarse.index(ci, cj)] += (1 - tx) * (1 - ty) * v;
+      rc[coarse.index(ci + 1, cj)] += tx * (1 - ty) * v;
+      rc[coarse.index(ci, cj + 1)] += (1 - tx) * ty * v;
+      rc[coarse.index(ci + 1, cj + 1)] += tx * ty * v;
+    }
+  }
+  return rc;
+}
+
+// Multigrid V-cycle preconditioner over levels[k..]: damped Jacobi smoothing, rediscretised
+// coarse operators (exact Galerkin for the data term, because bilinear∘bilinear is bilinear),
+// dense Cholesky on the coarsest level.
+struct Multigrid {
+  std::vector<Level>& levels;
+  int threads;
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> coarsest;  // per possible coarsest level index
+  static constexpr int kSweeps = 2;
+  static constexpr double kOmega = 0.6;
+
+  static constexpr std::size_t kDenseMax = 3000;
+
+  void factor_coarsest() {
+    Level& L = levels.back();
+    const std::size_t n = L.g.count();
+    coarsest.clear();
+    if (n > kDenseMax) return;  // elongated grid: coarsest level is smoothed, not solved
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    std::vector<double> e(n, 0.0), col(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      e[c] = 1.0;
+      apply(L, e, col, 1);
+      e[c] = 0.0;
+      for (std::size_t r = 0; r < n; ++r) a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = col[r];
+    }
+    coarsest.emplace_back(a);
+  }
+
+  void smooth(Level& L, const std::vector<double>& b, std::vector<double>& x, std::vector<double>& tmp) {
+    for (int s = 0; s < kSweeps; ++s) {
+      apply(L, x, tmp, threads);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += kOmega * (b[i] - tmp[i]) / L.diag[i];
+    }
+  }
+
+  std::vector<double> vcycle(std::size_t k, const std::vector<double>& b) {
+    Level& L = levels[k];
+    if (k + 1 == levels.size()) {
+      if (coarsest.empty()) {
+        std::vector<double> x(b.size(), 0.0), tmp(b.size());
+        for (int s = 0; s < 20; ++s) smooth(L, b, x, tmp);
+        return x;
+      }
+      Eigen::Map<const Eigen::VectorXd> bb(b.data(), static_cast<Eigen::Index>(b.size()));
+      Eigen::VectorXd x = coarsest.front().solve(bb);
+      return std::vector<double>(x.data(), x.data() + x.size());
+    }
+    std::vector<double> x(b.size(), 0.0), tmp(b.size());
+    smooth(L, b, x, tmp);
+    apply(L, x, tmp, threads);
+    for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = b[i] - tmp[i];
+    const Level& C = levels[k + 1];
+    auto xc = vcycle(k + 1, restrict_to(C.g, tmp, L.g));
+    auto corr = prolong(C.g, xc, L.g);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += corr[i];
+    smooth(L, b, x, tmp);
+    return x;
+  }
+};
+
+// Multigrid-preconditioned CG on level k from the initial guess in u.
+std::pair<int, double> pcg(Multigrid& mg, std::size_t k, std::vector<double>& u, const GridSolveOptions& opt) {
+  Level& L = mg.levels[k];
+  const std::size_t n = u.size();
+  std::vector<double> r(n), p(n), q(n);
+  apply(L, u, q, opt.threads);
+  for (std::size_t i = 0; i < n; ++i) r[i] = L.rhs[i] - q[i];
+  const double bnorm = std::sqrt(dot(L.rhs, L.rhs));
+  if (bnorm == 0.0) {
+    std::fill(u.begin(), u.end(), 0.0);
+    return {0, 0.0};
+  }
+  double rel = std::sqrt(dot(r, r)) / bnorm;
+  if (rel <= opt.tolerance) return {0, rel};
+  std::vector<double> z = mg.vcycle(k, r);
+  p = z;
+  double rz = dot(r, z);
+  int it = 0;
+  while (it < opt.max_iterations && rel > opt.tolerance) {
+    apply(L, p, q, opt.threads);
+    const double pq = dot(p, q);
+    if (!(pq > 0.0)) break;
+    const double alpha = rz / pq;
+    double rr = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      u[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      rr += r[i] * r[i];
+    }
+    rel = std::sqrt(rr) / bnorm;
+    ++it;
+    if (rel <= opt.tolerance) break;
+    z = mg.vcycle(k, r);
+    const double rz_new = dot(r, z);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+  }
+  return {it, rel};
+}
+
 }  // namespace
 
 Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint> points, const GridSpec& grid,
@@ -328,11 +412,11 @@ Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint>
     Level L;
     L.g = g;
     levels.push_back(std::move(L));
-    if (g.nx <= 9 || g.ny <= 9) break;
+    if (g.nx <= 12 || g.ny <= 12 || g.count() <= 400) break;
     GridSpec c = g;
     c.cell_m = 2.0 * g.cell_m;
-    c.nx = (g.nx - 1 + 1) / 2 + 1;
-    c.ny = (g.ny - 1 + 1) / 2 + 1;
+    c.nx = g.nx / 2 + 1;
+    c.ny = g.ny / 2 + 1;
     g = c;
   }
   double mean = 0.0;
@@ -349,31 +433,39 @@ Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint>
   if (inside == 0) return fail("grid solve", "no data point lies inside the grid");
   mean /= static_cast<double>(inside);
 
-  GridSolveStats st;
-  st.levels = static_cast<int>(levels.size());
-  std::vector<double> u;
-  for (std::size_t k = levels.size(); k-- > 0;) {
-    Level& L = levels[k];
+  for (auto& L : levels) {
     // λ = 0 (interpolation) has no grid analogue: the floor keeps the energy term alive where
     // there are no data; at 1 m cells it changes the result by < 0.1 dB RMS (tests).
-    const double lambda = std::max(options.smoothing_m2, kLambdaFloorPerCell2 * L.g.cell_m * L.g.cell_m);
+    const double lambda = std::max(options.smoothing_m2, kLambdaFloorPerCell2 * grid.cell_m * grid.cell_m);
     L.penalty = lambda / (L.g.cell_m * L.g.cell_m);
     accumulate(L, points, mean);
     build_diag(L);
-    if (k + 1 == levels.size()) {
-      u.assign(L.g.count(), 0.0);
-    } else {
-      u = prolong(levels[k + 1].g, u, L.g);
-      levels[k + 1] = Level{};  // free the coarser level
+  }
+  Multigrid mg{levels, options.threads, {}};
+  mg.factor_coarsest();
+
+  GridSolveStats st;
+  st.levels = static_cast<int>(levels.size());
+  // Nested iteration: solve each level from the prolonged coarser solution.
+  std::vector<double> u(levels.back().g.count(), 0.0);
+  {
+    auto [it, rel] = pcg(mg, levels.size() - 1, u, options);
+    st.total_iterations += it;
+    if (levels.size() == 1) {
+      st.fine_iterations = it;
+      st.fine_relative_residual = rel;
     }
-    auto [it, rel] = pcg(L, u, options);
+  }
+  for (std::size_t k = levels.size() - 1; k-- > 0;) {
+    u = prolong(levels[k + 1].g, u, levels[k].g);
+    auto [it, rel] = pcg(mg, k, u, options);
     st.total_iterations += it;
     if (k == 0) {
       st.fine_iterations = it;
       st.fine_relative_residual = rel;
-      st.points_used = L.used;
     }
   }
+  st.points_used = levels.front().used;
   std::vector<float> out(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) out[i] = static_cast<float>(u[i] + mean);
   if (stats) *stats = st;
