@@ -1,0 +1,119 @@
+/// @brief Survey simulator: access points in campus buildings, a ground-truth RSSI field per
+/// network, and receivers walking the campus paths, written as real WiGLE 1.6 CSV files.
+///
+/// Radio model (per access point, receiver at `receiver_height_m`, all ENU metres):
+///   RSSI = P_tx − FSPL(1 m, f) − 10·n·log10(d / 1 m) − L_wall·(walls crossed)
+///          − L_in·(metres inside buildings) − S(x, y)      [dBm]
+/// with d the 3D distance, walls counted as footprint-edge crossings of the 2D ray, and S a
+/// spatially correlated Gaussian shadowing field (random Fourier features of a Gaussian
+/// covariance, σ = shadowing_sigma_db, correlation length shadowing_corr_m). A network's truth is
+/// its strongest AP (as the bake). Logged samples add independent fading (σ = fading_sigma_db)
+/// and a per-receiver gain offset, are rounded to whole dBm like WiGLE, and are only logged
+/// above the sensitivity. Logged positions carry GPS error: a 2D Gaussian random walk (AR(1),
+/// 30 s memory) whose 68 % radius equals the AccuracyMeters the receiver reports.
+///
+/// The campus comes in as plain geometry (SurveyCampus) so that the simulator does not depend
+/// on how the campus was made: the synthetic campus generator, a real campus import, or a test.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "assets/bake/layers.hpp"
+#include "assets/geo/enu_frame.hpp"
+#include "common/result.hpp"
+
+namespace wifixr::assets {
+
+/// One building footprint: a simple polygon (either winding) in ENU metres, and its height.
+struct CampusFootprint {
+  std::vector<glm::dvec2> ring_m;
+  double height_m = 10.0;
+};
+
+struct SurveyCampus {
+  GeoPoint origin;                              ///< ENU origin (the scene manifest's origin)
+  double min_x_m = -300, min_y_m = -300, max_x_m = 300, max_y_m = 300;  ///< area to survey and to grid
+  std::vector<CampusFootprint> buildings;
+  /// Walkable polylines (ENU metres). Walkers move along them and turn at shared vertices.
+  std::vector<std::vector<glm::dvec2>> paths;
+};
+
+/// A small deterministic campus for tests and the default survey until the campus generator's
+/// buildings are fed in: a `blocks`×`blocks` grid of rectangular buildings separated by streets
+/// (the paths), centred on `origin`, `size_m` across.
+SurveyCampus default_survey_campus(GeoPoint origin = {38.9869, -76.9426, 0.0}, double size_m = 600.0, int blocks = 4);
+
+struct SimulatedAp {
+  Bssid bssid = 0;
+  std::string ssid;
+  std::string auth_mode;
+  int channel = 0;
+  int frequency_mhz = 0;
+  glm::dvec3 position_m{0.0};  ///< ENU
+  double tx_power_dbm = 20.0;
+};
+
+struct SimulationOptions {
+  std::uint64_t seed = 1;
+  int receivers = 2;
+  int sessions = 6;                 ///< sessions are shared out round-robin between receivers
+  double session_s = 900.0;
+  double sample_period_s = 1.0;
+  double walk_speed_m_s = 1.4;
+  double path_loss_exponent = 2.5;
+  double wall_loss_2g4_db = 5.0;
+  double wall_loss_5g_db = 8.0;
+  double indoor_loss_db_per_m = 0.15;
+  double shadowing_sigma_db = 4.0;
+  double shadowing_corr_m = 20.0;
+  double fading_sigma_db = 2.5;
+  double receiver_height_m = 1.2;
+  double sensitivity_dbm = -95.0;
+  double truth_cell_m = 2.0;
+  std::int64_t start_unix_s = 1776160800;  ///< 2026-04-14 10:00:00 UTC
+  int ble_rows_per_minute = 2;      ///< non-WiFi rows mixed in, as in real WiGLE files
+};
+
+/// The radio environment: APs and their shadowing fields. Deterministic for a seed.
+class RadioModel {
+ public:
+  RadioModel(const SurveyCampus& campus, const SimulationOptions& options);
+  [[nodiscard]] const std::vector<SimulatedAp>& access_points() const { return aps_; }
+  /// Noise-free RSSI (dBm) of AP `ap` at ENU (x, y) and receiver height.
+  [[nodiscard]] double rssi_dbm(std::size_t ap, double x_m, double y_m) const;
+  /// Network key "ssid/chN" of an AP (the bake's default ssid+channel key).
+  [[nodiscard]] std::string network_key(std::size_t ap) const;
+
+ private:
+  struct Wave {
+    double kx, ky, phase;
+  };
+  const SurveyCampus* campus_;
+  SimulationOptions options_;
+  std::vector<SimulatedAp> aps_;
+  std::vector<std::vector<Wave>> shadow_;
+};
+
+struct SimulatedSurvey {
+  std::vector<SimulatedAp> access_points;
+  std::vector<std::filesystem::path> csv_files;  ///< one per session
+  std::filesystem::path truth_file;              ///< truth.wfl: one ground-truth layer per network
+  std::uint64_t wifi_rows = 0;
+};
+
+/// Writes `out_dir/session<k>_receiver<A|B>.csv` (WiGLE 1.6) and `out_dir/truth.wfl`, all
+/// atomically. The same campus, options and seed give byte-identical files.
+Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const SimulationOptions& options,
+                                        const std::filesystem::path& out_dir);
+
+/// Ground-truth layers (one per network, strongest AP) on a grid over the campus area.
+BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m, int threads);
+
+}  // namespace wifixr::assets

@@ -1,0 +1,373 @@
+// @brief Survey simulator: radio model, walkers on campus paths, WiGLE 1.6 writer, truth grids.
+#include "assets/survey/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "assets/bake/grid.hpp"
+#include "common/atomic_file.hpp"
+
+namespace wifixr::assets {
+
+namespace {
+
+bool inside_polygon(const std::vector<glm::dvec2>& ring, glm::dvec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const auto& a = ring[i];
+    const auto& b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+// Walls crossed by segment p→q and the length of the segment inside the polygon.
+void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls, double& inside_m) {
+  std::vector<double> ts;
+  const glm::dvec2 d = q - p;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const glm::dvec2 a = ring[j], e = ring[i] - ring[j];
+    const double den = d.x * e.y - d.y * e.x;
+    if (std::fabs(den) < 1e-12) continue;
+    const glm::dvec2 ap = a - p;
+    const double t = (ap.x * e.y - ap.y * e.x) / den;
+    const double u = (ap.x * d.y - ap.y * d.x) / den;
+    if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0) ts.push_back(t);
+  }
+  if (ts.empty()) {
+    if (inside_polygon(ring, p)) inside_m += std::hypot(d.x, d.y);
+    return;
+  }
+  std::sort(ts.begin(), ts.end());
+  walls += static_cast<int>(ts.size());
+  bool in = inside_polygon(ring, p);
+  double last = 0.0;
+  for (double t : ts) {
+    if (in) inside_m += (t - last) * std::hypot(d.x, d.y);
+    in = !in;
+    last = t;
+  }
+  if (in) inside_m += (1.0 - last) * std::hypot(d.x, d.y);
+}
+
+std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string format_time(std::int64_t t) {
+  const std::int64_t days = t / 86400, secs = t % 86400;
+  const std::int64_t z = days + 719468, era = z / 146097, doe = z - era * 146097;
+  const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100), mp = (5 * doy + 2) / 153;
+  const std::int64_t d = doy - (153 * mp + 2) / 5 + 1, m = mp < 10 ? mp + 3 : mp - 9, y = yoe + era * 400 + (m <= 2);
+  char b[64];
+  std::snprintf(b, sizeof b, "%04lld-%02lld-%02lld %02lld:%02lld:%02lld", static_cast<long long>(y), static_cast<long long>(m),
+                static_cast<long long>(d), static_cast<long long>(secs / 3600), static_cast<long long>(secs / 60 % 60),
+                static_cast<long long>(secs % 60));
+  return b;
+}
+
+struct NetSpec {
+  const char* ssid;
+  const char* auth;
+  int channel;
+  int frequency_mhz;
+  int bssids;
+};
+
+// Five 2.4 GHz networks on channels 1, 4, 6, 9, 11 as on the paper's campus, plus 5 GHz ones;
+// several SSIDs have more than one BSSID.
+constexpr NetSpec kNetworks[] = {
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 1, 2412, 3},
+    {"UMD-Guest", "[ESS]", 4, 2427, 2},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 6, 2437, 3},
+    {"Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, 1},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 11, 2462, 2},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 36, 5180, 2},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 149, 5745, 2},
+    {"LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, 1},
+};
+
+}  // namespace
+
+SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
+  SurveyCampus c;
+  c.origin = origin;
+  const double half = 0.5 * size_m;
+  c.min_x_m = c.min_y_m = -half;
+  c.max_x_m = c.max_y_m = half;
+  const double pitch = size_m / blocks, street = 0.25 * pitch;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> h(8.0, 40.0), shrink(0.0, 0.15);
+  for (int bj = 0; bj < blocks; ++bj) {
+    for (int bi = 0; bi < blocks; ++bi) {
+      const double x0 = -half + bi * pitch + 0.5 * street, y0 = -half + bj * pitch + 0.5 * street;
+      const double w = (pitch - street) * (1.0 - shrink(rng)), d = (pitch - street) * (1.0 - shrink(rng));
+      c.buildings.push_back({{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + d}, {x0, y0 + d}}, h(rng)});
+    }
+  }
+  // Streets: the lines between blocks (and the campus edge ring), as polylines with shared vertices.
+  for (int k = 0; k <= blocks; ++k) {
+    const double s = -half + k * pitch;
+    const double sc = std::clamp(s, -half + 2.0, half - 2.0);
+    std::vector<glm::dvec2> ew, ns;
+    for (int m = 0; m <= blocks; ++m) {
+      const double t = std::clamp(-half + m * pitch, -half + 2.0, half - 2.0);
+      ew.push_back({t, sc});
+      ns.push_back({sc, t});
+    }
+    c.paths.push_back(ew);
+    c.paths.push_back(ns);
+  }
+  return c;
+}
+
+RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& options) : campus_(&campus), options_(options) {
+  std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 1);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uint64_t next_bssid = 0x02A1B2000000ull;  // locally administered prefix
+  for (const NetSpec& n : kNetworks) {
+    for (int b = 0; b < n.bssids; ++b) {
+      SimulatedAp ap;
+      ap.bssid = next_bssid++;
+      ap.ssid = n.ssid;
+      ap.auth_mode = n.auth;
+      ap.channel = n.channel;
+      ap.frequency_mhz = n.frequency_mhz;
+      ap.tx_power_dbm = n.frequency_mhz > 5000 ? 23.0 : 20.0;
+      if (campus.buildings.empty()) {
+        ap.position_m = {campus.min_x_m + uni(rng) * (campus.max_x_m - campus.min_x_m),
+                         campus.min_y_m + uni(rng) * (campus.max_y_m - campus.min_y_m), 3.0};
+      } else {
+        const auto& bld = campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
+                                           campus.buildings.size()];
+        glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
+        for (const auto& p : bld.ring_m) {
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+        glm::dvec2 p = 0.5 * (lo + hi);
+        for (int tries = 0; tries < 100; ++tries) {
+          const glm::dvec2 q{lo.x + uni(rng) * (hi.x - lo.x), lo.y + uni(rng) * (hi.y - lo.y)};
+          if (inside_polygon(bld.ring_m, q)) {
+            p = q;
+            break;
+          }
+        }
+        const int floors = std::max(1, static_cast<int>(bld.height_m / 3.5));
+        ap.position_m = {p.x, p.y, 2.5 + 3.5 * static_cast<int>(uni(rng) * floors)};
+      }
+      aps_.push_back(ap);
+      std::vector<Wave> waves(64);
+      for (auto& w : waves) {
+        w.kx = gauss(rng) / options.shadowing_corr_m;
+        w.ky = gauss(rng) / options.shadowing_corr_m;
+        w.phase = 2.0 * std::numbers::pi * uni(rng);
+      }
+      shadow_.push_back(std::move(waves));
+    }
+  }
+}
+
+std::string RadioModel::network_key(std::size_t ap) const {
+  return aps_[ap].ssid + "/ch" + std::to_string(aps_[ap].channel);
+}
+
+double RadioModel::rssi_dbm(std::size_t a, double x, double y) const {
+  const SimulatedAp& ap = aps_[a];
+  const double dz = ap.position_m.z - options_.receiver_height_m;
+  const double d = std::max(1.0, std::sqrt((x - ap.position_m.x) * (x - ap.position_m.x) +
+                                           (y - ap.position_m.y) * (y - ap.position_m.y) + dz * dz));
+  const double fspl_1m = 20.0 * std::log10(ap.frequency_mhz) - 27.55;
+  double rssi = ap.tx_power_dbm - fspl_1m - 10.0 * options_.path_loss_exponent * std::log10(d);
+  int walls = 0;
+  double inside = 0.0;
+  const glm::dvec2 p{ap.position_m.x, ap.position_m.y}, q{x, y};
+  for (const auto& b : campus_->buildings) ray_through(b.ring_m, p, q, walls, inside);
+  rssi -= walls * (ap.frequency_mhz > 5000 ? options_.wall_loss_5g_db : options_.wall_loss_2g4_db);
+  rssi -= inside * options_.indoor_loss_db_per_m;
+  double s = 0.0;
+  for (const Wave& w : shadow_[a]) s += std::cos(w.kx * x + w.ky * y + w.phase);
+  rssi -= options_.shadowing_sigma_db * std::sqrt(2.0 / static_cast<double>(shadow_[a].size())) * s;
+  return rssi;
+}
+
+BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m, int threads) {
+  BakedLayers L;
+  L.origin = campus.origin;
+  L.grid = grid_covering(campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m, cell_m);
+  L.mask_distance_m = 0.0;
+  L.clamp_min_dbm = -130.0f;
+  L.clamp_max_dbm = 0.0f;
+  set_geographic_bounds(L);
+  std::map<std::string, std::vector<std::size_t>> nets;
+  std::vector<std::string> order;
+  for (std::size_t a = 0; a < model.access_points().size(); ++a) {
+    auto [it, inserted] = nets.try_emplace(model.network_key(a));
+    if (inserted) order.push_back(it->first);
+    it->second.push_back(a);
+  }
+  const GridSpec& g = L.grid;
+  for (const auto& key : order) {
+    const auto& aps = nets[key];
+    const SimulatedAp& first = model.access_points()[aps[0]];
+    LayerInfo li;
+    li.key = key;
+    li.ssid = first.ssid;
+    li.channel = first.channel;
+    auto ch = channel_from_frequency(first.frequency_mhz);
+    li.band = ch ? ch->band : Band::kUnknown;
+    li.security = security_from_authmode(first.auth_mode);
+    li.method = "ground-truth";
+    for (std::size_t a : aps) li.bssids.push_back(model.access_points()[a].bssid);
+    const std::size_t base = L.values_dbm.size();
+    L.values_dbm.resize(base + g.count());
+    L.distance_m.resize(base + g.count(), 0.0f);
+    parallel_for(static_cast<std::size_t>(g.ny), threads, [&](std::size_t j0, std::size_t j1) {
+      for (std::size_t j = j0; j < j1; ++j) {
+        for (int i = 0; i < g.nx; ++i) {
+          double best = -1e9;
+          for (std::size_t a : aps) best = std::max(best, model.rssi_dbm(a, g.x_m(i), g.y_m(static_cast<int>(j))));
+          L.values_dbm[base + g.index(i, static_cast<int>(j))] = static_cast<float>(std::clamp(best, -130.0, 0.0));
+        }
+      }
+    });
+    const auto [lo, hi] = std::minmax_element(L.values_dbm.begin() + static_cast<std::ptrdiff_t>(base), L.values_dbm.end());
+    li.min_dbm = *lo;
+    li.max_dbm = *hi;
+    L.layers.push_back(std::move(li));
+  }
+  return L;
+}
+
+Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const SimulationOptions& opt,
+                                        const std::filesystem::path& out_dir) {
+  if (campus.paths.empty()) return fail("simulate-survey", "the campus has no paths to walk");
+  if (opt.receivers < 1 || opt.sessions < 1 || !(opt.sample_period_s > 0) || !(opt.session_s > 0)) {
+    return fail("simulate-survey", "receivers, sessions, session length and sample period must be positive");
+  }
+  const RadioModel model(campus, opt);
+  const EnuFrame frame(campus.origin);
+  SimulatedSurvey result;
+  result.access_points = model.access_points();
+
+  // Path graph: vertices shared between polylines (within 0.5 m) are junctions.
+  std::vector<glm::dvec2> verts;
+  std::vector<std::set<std::size_t>> adj;
+  auto vid = [&](glm::dvec2 p) {
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      if (std::hypot(verts[i].x - p.x, verts[i].y - p.y) < 0.5) return i;
+    }
+    verts.push_back(p);
+    adj.emplace_back();
+    return verts.size() - 1;
+  };
+  for (const auto& line : campus.paths) {
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const std::size_t a = vid(line[k - 1]), b = vid(line[k]);
+      if (a == b) continue;
+      adj[a].insert(b);
+      adj[b].insert(a);
+    }
+  }
+  if (verts.size() < 2) return fail("simulate-survey", "the campus paths have no segments");
+
+  std::vector<std::string> files;
+  std::vector<std::string> names;
+  for (int s = 0; s < opt.sessions; ++s) {
+    const int receiver = s % opt.receivers;
+    const char rname = static_cast<char>('A' + receiver % 26);
+    std::mt19937_64 rng(opt.seed * 1000003ull + static_cast<std::uint64_t>(s) * 7919ull + 17);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const double gain_db = opt.receivers == 1 ? 0.0 : (receiver % 2 == 0 ? 1.0 : -1.0);
+    std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
+    text += rname;
+    text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
+    text += "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+            "AccuracyMeters,RCOIs,MfgrId,Type\n";
+    // Walk: random junction to junction, never straight back unless at a dead end.
+    std::size_t from = static_cast<std::size_t>(uni(rng) * static_cast<double>(verts.size())) % verts.size();
+    if (adj[from].empty()) from = 0;
+    std::size_t to = *adj[from].begin(), prev = from;
+    double along = 0.0;
+    double ex = 0.0, ey = 0.0, acc = 5.0;
+    const double rho = std::exp(-opt.sample_period_s / 30.0);
+    const std::int64_t t0 = opt.start_unix_s + static_cast<std::int64_t>(s) * 86400 / 2;
+    const int steps = static_cast<int>(opt.session_s / opt.sample_period_s);
+    for (int step = 0; step < steps; ++step) {
+      // advance along the path graph
+      double move = opt.walk_speed_m_s * opt.sample_period_s * (0.8 + 0.4 * uni(rng));
+      for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
+        const double seg = std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y);
+        if (along + move < seg) {
+          along += move;
+          move = 0.0;
+        } else {
+          move -= seg - along;
+          along = 0.0;
+          prev = from;
+          from = to;
+          std::vector<std::size_t> options(adj[from].begin(), adj[from].end());
+          if (options.size() > 1) options.erase(std::remove(options.begin(), options.end(), prev), options.end());
+          if (adj[from].empty()) break;
+          to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) % options.size()];
+        }
+      }
+      const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
+      const double x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
+      const double y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
+      // GPS: accuracy drifts in [3, 15] m with rare bad fixes; error is AR(1) with matching spread.
+      acc = std::clamp(acc + 0.4 * gauss(rng), 3.0, 15.0);
+      const double reported = uni(rng) < 0.01 ? 30.0 + 20.0 * uni(rng) : acc;
+      const double sigma = reported / 1.51;  // 68 % of a 2D Gaussian lies within 1.51 σ
+      ex = rho * ex + std::sqrt(1 - rho * rho) * sigma * gauss(rng);
+      ey = rho * ey + std::sqrt(1 - rho * rho) * sigma * gauss(rng);
+      const GeoPoint fix = frame.to_geo({x + ex, y + ey, 0.0});
+      const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt.sample_period_s));
+      char pos[128];
+      std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg, 12.0 + 0.5 * gauss(rng), reported);
+      for (std::size_t a = 0; a < model.access_points().size(); ++a) {
+        const SimulatedAp& ap = model.access_points()[a];
+        const double rssi = std::round(model.rssi_dbm(a, x, y) + gain_db + opt.fading_sigma_db * gauss(rng));
+        if (rssi < opt.sensitivity_dbm || rssi > 0.0) continue;
+        text += format_bssid(ap.bssid) + "," + csv_quote(ap.ssid) + "," + ap.auth_mode + "," + when + "," +
+                std::to_string(ap.channel) + "," + std::to_string(ap.frequency_mhz) + "," +
+                std::to_string(static_cast<int>(rssi)) + "," + pos + ",,,WIFI\n";
+        ++result.wifi_rows;
+      }
+      if (opt.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt.ble_rows_per_minute) == 0) {
+        text += "f0:99:b6:" + std::string(receiver ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when + ",0,0," +
+                std::to_string(-70 - static_cast<int>(20 * uni(rng))) + "," + pos + ",,,BLE\n";
+      }
+    }
+    files.push_back(std::move(text));
+    names.push_back("session" + std::to_string(s + 1) + "_receiver" + rname + ".csv");
+  }
+  BakedLayers truth = ground_truth_layers(campus, model, opt.truth_cell_m, 2);
+  // Write everything only once all of it exists, each file atomically.
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const auto path = out_dir / names[k];
+    auto st = write_file_atomic(path, files[k]);
+    if (!st.ok()) return st.error();
+    result.csv_files.push_back(path);
+  }
+  result.truth_file = out_dir / "truth.wfl";
+  auto st = write_layers(result.truth_file, truth);
+  if (!st.ok()) return st.error();
+  return result;
+}
+
+}  // namespace wifixr::assets
