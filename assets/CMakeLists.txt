@@ -6,6 +6,12 @@ target_include_directories(wifixr_assets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
 target_link_libraries(wifixr_assets
   PUBLIC wifixr_common glm::glm
   PRIVATE PkgConfig::GEOGRAPHICLIB PkgConfig::STB TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+# GeoTIFF export (assets/export): libtiff + libgeotiff from Debian.
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
+find_library(GEOTIFF_LIBRARY geotiff REQUIRED)
+find_path(GEOTIFF_INCLUDE_DIR geotiff/geotiff.h REQUIRED)
+target_include_directories(wifixr_assets SYSTEM PRIVATE ${GEOTIFF_INCLUDE_DIR}/geotiff)
+target_link_libraries(wifixr_assets PRIVATE PkgConfig::TIFF ${GEOTIFF_LIBRARY})
 if(TARGET Eigen3::Eigen)
   target_link_libraries(wifixr_assets PRIVATE Eigen3::Eigen)
 endif()
