@@ -134,8 +134,8 @@ struct Level {
   double penalty = 0.0;        // λ / h²
   double ridge = 0.0;
   std::size_t used = 0;
-  // scratch for the penalty operator
-  std::vector<double> dxx, dyy, dxy;
+  std::vector<double> coef;    // 13-point stencil per node (see assemble())
+  std::vector<double> padded;  // scratch: input with a 2-node halo
 };
 
 // Index of entry (a, b), a ≤ b, in the 10-entry packed 4×4 block.
@@ -167,88 +167,92 @@ void accumulate(Level& L, std::span<const ScatteredPoint> pts, double mean) {
   }
 }
 
-// Cells around node (i, j) and the node's local index (0..3) in each.
-template <typename Fn>
-void for_cells_of_node(const GridSpec& g, int i, int j, Fn&& fn) {
-  for (int dj = -1; dj <= 0; ++dj) {
-    for (int di = -1; di <= 0; ++di) {
-      const int ci = i + di, cj = j + dj;
-      if (ci < 0 || cj < 0 || ci >= g.nx - 1 || cj >= g.ny - 1) continue;
-      fn(ci, cj, (-di) + 2 * (-dj));
-    }
+// The operator couples a node with 13 neighbours: |di|,|dj| ≤ 1 and (±2, 0), (0, ±2).
+constexpr int kOffsets = 13;
+constexpr int kOffDi[kOffsets] = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
+constexpr int kOffDj[kOffsets] = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
+int offset_index(int di, int dj) {
+  for (int k = 0; k < kOffsets; ++k) {
+    if (kOffDi[k] == di && kOffDj[k] == dj) return k;
   }
+  return -1;
 }
 
-void build_diag(Level& L) {
+// Assembles the normal-equation operator (data blocks + λ/h² thin-plate penalty + ridge) as a
+// 13-point stencil per node, so that apply() is one tight loop.
+void assemble(Level& L) {
   const GridSpec& g = L.g;
-  L.diag.assign(g.count(), 0.0);
+  const int nx = g.nx, ny = g.ny;
+  L.coef.assign(g.count() * kOffsets, 0.0);
+  auto add = [&](int i, int j, int i2, int j2, double v) {
+    L.coef[g.index(i, j) * kOffsets + static_cast<std::size_t>(offset_index(i2 - i, j2 - j))] += v;
+  };
   double data_sum = 0.0;
-  for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      double d = 0.0;
-      for_cells_of_node(g, i, j, [&](int ci, int cj, int k) {
-        d += L.blocks[(static_cast<std::size_t>(cj) * static_cast<std::size_t>(g.nx - 1) + static_cast<std::size_t>(ci)) * 10 + static_cast<std::size_t>(kPacked[k][k])];
-      });
-      data_sum += d;
-      // Penalty diagonal: Σ c² over the second-difference stencils that touch the node.
-      double p = 0.0;
-      for (int q = i - 1; q <= i + 1; ++q) {
-        if (q >= 1 && q <= g.nx - 2) p += (q == i) ? 4.0 : 1.0;
+  for (int cj = 0; cj < ny - 1; ++cj) {
+    for (int ci = 0; ci < nx - 1; ++ci) {
+      const double* blk = &L.blocks[(static_cast<std::size_t>(cj) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(ci)) * 10];
+      const int ni[4] = {ci, ci + 1, ci, ci + 1}, nj[4] = {cj, cj, cj + 1, cj + 1};
+      for (int a = 0; a < 4; ++a) {
+        data_sum += blk[kPacked[a][a]];
+        for (int b = 0; b < 4; ++b) add(ni[a], nj[a], ni[b], nj[b], blk[kPacked[a][b]]);
       }
-      for (int q = j - 1; q <= j + 1; ++q) {
-        if (q >= 1 && q <= g.ny - 2) p += (q == j) ? 4.0 : 1.0;
+    }
+  }
+  const double s = L.penalty;
+  static constexpr double kSecond[3] = {1.0, -2.0, 1.0};
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (i >= 1 && i <= nx - 2) {
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) add(i - 1 + a, j, i - 1 + b, j, s * kSecond[a] * kSecond[b]);
+        }
       }
-      int cells = 0;
-      for_cells_of_node(g, i, j, [&](int, int, int) { ++cells; });
-      p += 2.0 * cells;
-      L.diag[g.index(i, j)] = d + L.penalty * p;
+      if (j >= 1 && j <= ny - 2) {
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) add(i, j - 1 + a, i, j - 1 + b, s * kSecond[a] * kSecond[b]);
+        }
+      }
+      if (i < nx - 1 && j < ny - 1) {
+        static constexpr double kCross[4] = {1.0, -1.0, -1.0, 1.0};
+        const int ni[4] = {i, i + 1, i, i + 1}, nj[4] = {j, j, j + 1, j + 1};
+        for (int a = 0; a < 4; ++a) {
+          for (int b = 0; b < 4; ++b) add(ni[a], nj[a], ni[b], nj[b], 2.0 * s * kCross[a] * kCross[b]);
+        }
+      }
     }
   }
   L.ridge = 1e-7 * (L.penalty + data_sum / static_cast<double>(g.count())) + 1e-12;
-  for (auto& d : L.diag) d += L.ridge;
+  L.diag.resize(g.count());
+  for (std::size_t p = 0; p < g.count(); ++p) {
+    L.coef[p * kOffsets] += L.ridge;
+    L.diag[p] = L.coef[p * kOffsets];
+  }
+  L.blocks.clear();
+  L.blocks.shrink_to_fit();
 }
 
 void apply(Level& L, const std::vector<double>& u, std::vector<double>& y, int threads) {
   const GridSpec& g = L.g;
-  const int nx = g.nx, ny = g.ny;
-  L.dxx.resize(g.count());
-  L.dyy.resize(g.count());
-  L.dxy.resize(static_cast<std::size_t>(nx - 1) * static_cast<std::size_t>(ny - 1));
-  auto at = [&](int i, int j) { return u[g.index(i, j)]; };
+  const int nx = g.nx, ny = g.ny, px = nx + 4;
+  // Copy into a 2-node halo of zeros so the stencil loop needs no bounds checks (coefficients
+  // towards missing neighbours are zero).
+  L.padded.assign(static_cast<std::size_t>(px) * static_cast<std::size_t>(ny + 4), 0.0);
+  for (int j = 0; j < ny; ++j) {
+    std::copy(u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)), u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)) + nx,
+              L.padded.begin() + static_cast<std::ptrdiff_t>((j + 2) * px + 2));
+  }
+  std::ptrdiff_t off[kOffsets];
+  for (int k = 0; k < kOffsets; ++k) off[k] = kOffDj[k] * px + kOffDi[k];
   parallel_for(static_cast<std::size_t>(ny), threads, [&](std::size_t j0, std::size_t j1) {
-    for (int j = static_cast<int>(j0); j < static_cast<int>(j1); ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t p = g.index(i, j);
-        L.dxx[p] = (i >= 1 && i <= nx - 2) ? at(i - 1, j) - 2 * at(i, j) + at(i + 1, j) : 0.0;
-        L.dyy[p] = (j >= 1 && j <= ny - 2) ? at(i, j - 1) - 2 * at(i, j) + at(i, j + 1) : 0.0;
-        if (i < nx - 1 && j < ny - 1) {
-          L.dxy[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(i)] =
-              at(i + 1, j + 1) - at(i + 1, j) - at(i, j + 1) + at(i, j);
-        }
-      }
-    }
-  });
-  static constexpr double kCross[4] = {1.0, -1.0, -1.0, 1.0};
-  parallel_for(static_cast<std::size_t>(ny), threads, [&](std::size_t j0, std::size_t j1) {
-    for (int j = static_cast<int>(j0); j < static_cast<int>(j1); ++j) {
-      for (int i = 0; i < nx; ++i) {
-        double data = 0.0, cross = 0.0;
-        for_cells_of_node(g, i, j, [&](int ci, int cj, int k) {
-          const std::size_t c = static_cast<std::size_t>(cj) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(ci);
-          const double* blk = &L.blocks[c * 10];
-          data += blk[kPacked[k][0]] * at(ci, cj) + blk[kPacked[k][1]] * at(ci + 1, cj) +
-                  blk[kPacked[k][2]] * at(ci, cj + 1) + blk[kPacked[k][3]] * at(ci + 1, cj + 1);
-          cross += kCross[k] * L.dxy[c];
-        });
-        double pen = 2.0 * cross;
-        for (int q = i - 1; q <= i + 1; ++q) {
-          if (q >= 1 && q <= nx - 2) pen += (q == i ? -2.0 : 1.0) * L.dxx[g.index(q, j)];
-        }
-        for (int q = j - 1; q <= j + 1; ++q) {
-          if (q >= 1 && q <= ny - 2) pen += (q == j ? -2.0 : 1.0) * L.dyy[g.index(i, q)];
-        }
-        const std::size_t p = g.index(i, j);
-        y[p] = data + L.penalty * pen + L.ridge * u[p];
+    for (std::size_t j = j0; j < j1; ++j) {
+      const double* up = L.padded.data() + (static_cast<std::ptrdiff_t>(j) + 2) * px + 2;
+      const double* c = L.coef.data() + g.index(0, static_cast<int>(j)) * kOffsets;
+      double* yp = y.data() + g.index(0, static_cast<int>(j));
+      for (int i = 0; i < nx; ++i, c += kOffsets) {
+        const double* q = up + i;
+        double acc = 0.0;
+        for (int k = 0; k < kOffsets; ++k) acc += c[k] * q[off[k]];
+        yp[i] = acc;
       }
     }
   });
@@ -439,7 +443,7 @@ Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint>
     const double lambda = std::max(options.smoothing_m2, kLambdaFloorPerCell2 * grid.cell_m * grid.cell_m);
     L.penalty = lambda / (L.g.cell_m * L.g.cell_m);
     accumulate(L, points, mean);
-    build_diag(L);
+    assemble(L);
   }
   Multigrid mg{levels, options.threads, {}};
   mg.factor_coarsest();

@@ -1,0 +1,43 @@
+// @brief run_bake_pipeline: read, merge duplicates, group, filter, bake, write.
+#include "assets/bake/pipeline.hpp"
+
+#include "assets/export/geotiff.hpp"
+
+namespace wifixr::assets {
+
+Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files, const PipelineOptions& opt,
+                                      PipelineReport* report) {
+  PipelineReport local;
+  PipelineReport& rep = report ? *report : local;
+  if (files.empty()) return fail("bake", "no survey files given");
+  auto survey = read_surveys(files, opt.read);
+  if (!survey.ok()) return survey.error();
+  rep.survey = std::move(survey.value());
+  if (rep.survey.samples.empty()) {
+    return fail("bake", "no usable WiFi samples in " + std::to_string(files.size()) + " file(s): " +
+                            std::to_string(rep.survey.stats.rows) + " rows read, all skipped or rejected");
+  }
+  rep.duplicates_merged = merge_duplicate_samples(rep.survey.samples);
+  const NetworkSet nets = group_networks(rep.survey.samples, opt.key, opt.filter);
+  rep.networks_total = nets.networks_before_filters;
+  if (nets.networks.empty()) {
+    return fail("bake", "no networks left after the filters (" + std::to_string(nets.networks_before_filters) +
+                            " networks before filtering)");
+  }
+  const BakeArea area = opt.area ? *opt.area : area_around_samples(rep.survey.samples, opt.margin_m);
+  auto baked = bake_layers(rep.survey.samples, nets, area, opt.bake, &rep.notes);
+  if (!baked.ok()) return baked.error();
+  rep.networks_baked = baked->layers.size();
+  if (!opt.out.empty()) {
+    auto st = write_layers(opt.out, baked.value());
+    if (!st.ok()) return st.error();
+  }
+  if (opt.geotiff_dir) {
+    auto tifs = write_geotiffs(*opt.geotiff_dir, baked.value());
+    if (!tifs.ok()) return tifs.error();
+    rep.geotiffs = std::move(tifs.value());
+  }
+  return baked;
+}
+
+}  // namespace wifixr::assets

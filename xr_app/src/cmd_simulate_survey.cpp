@@ -1,0 +1,84 @@
+// @brief `wifixr simulate-survey --out DIR`: synthetic WiGLE 1.6 survey of a campus (+ truth, + bake).
+#include <cstdio>
+#include <iostream>
+
+#include "assets/survey/simulate.hpp"
+#include "command.hpp"
+#include "survey_cli.hpp"
+
+namespace wifixr::app {
+namespace {
+
+struct Args {
+  std::string out;
+  std::uint64_t seed = 1;
+  int sessions = 6;
+  int receivers = 2;
+  double session_s = 900.0;
+  double size_m = 600.0;
+  int blocks = 4;
+  std::vector<double> origin;
+  std::string bake_out;
+  std::string geotiff;
+  BakeArgs bake;
+};
+
+int run(const Args& a) {
+  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || !(a.size_m > 10) || a.blocks < 1 || a.blocks > 50) {
+    std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks (1..50) must "
+                 "be positive\n";
+    return kExitUsage;
+  }
+  assets::GeoPoint origin{38.9869, -76.9426, 0.0};
+  if (!a.origin.empty()) {
+    if (a.origin.size() != 2 || std::fabs(a.origin[0]) > 90 || std::fabs(a.origin[1]) > 180) {
+      std::cerr << "wifixr simulate-survey: --origin expects LAT,LON in degrees\n";
+      return kExitUsage;
+    }
+    origin = {a.origin[0], a.origin[1], 0.0};
+  }
+  auto bake_opt = to_pipeline_options(a.bake);
+  if (!bake_opt.ok()) {
+    std::cerr << "wifixr simulate-survey: " << bake_opt.error().message() << "\n";
+    return kExitUsage;
+  }
+  // TODO(lead): feed the generated campus's footprints and paths here once scene loading lands.
+  const assets::SurveyCampus campus = assets::default_survey_campus(origin, a.size_m, a.blocks);
+  assets::SimulationOptions so;
+  so.seed = a.seed;
+  so.sessions = a.sessions;
+  so.receivers = a.receivers;
+  so.session_s = a.session_s;
+  auto sim = assets::simulate_survey(campus, so, a.out);
+  if (!sim.ok()) return report_failure(sim.error().message());
+  std::printf("simulated %zu access points, %llu WiFi rows in %zu sessions\n", sim->access_points.size(),
+              static_cast<unsigned long long>(sim->wifi_rows), sim->csv_files.size());
+  for (const auto& f : sim->csv_files) std::printf("wrote %s\n", f.string().c_str());
+  std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
+  if (a.bake_out.empty()) return kExitOk;
+  bake_opt->out = a.bake_out;
+  bake_opt->area = assets::BakeArea{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
+  if (!a.geotiff.empty()) bake_opt->geotiff_dir = a.geotiff;
+  return run_and_report_bake(sim->csv_files, std::move(bake_opt.value()));
+}
+
+const CommandRegistrar kRegistrar{CommandSpec{
+    "simulate-survey", "Simulate a WiFi survey of the campus: WiGLE 1.6 files, ground truth, optional bake",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("--out", args->out, "Folder for the CSV files and truth.wfl")->required();
+      sub.add_option("--seed", args->seed, "Random seed (same seed, same files)")->capture_default_str();
+      sub.add_option("--sessions", args->sessions, "Walking sessions (one file each)")->capture_default_str();
+      sub.add_option("--receivers", args->receivers, "Receivers sharing the sessions")->capture_default_str();
+      sub.add_option("--session-s", args->session_s, "Length of each session, seconds")->capture_default_str();
+      sub.add_option("--size", args->size_m, "Campus side, metres")->capture_default_str();
+      sub.add_option("--blocks", args->blocks, "Building blocks per side")->capture_default_str();
+      sub.add_option("--origin", args->origin, "Campus origin LAT,LON (degrees)")->delimiter(',')->expected(2);
+      sub.add_option("--bake", args->bake_out, "Also bake the simulated files into this layers file");
+      sub.add_option("--geotiff", args->geotiff, "With --bake: also write GeoTIFFs into this folder");
+      add_bake_options(sub, args->bake);
+      return [args] { return run(*args); };
+    }}};
+
+}  // namespace
+}  // namespace wifixr::app
