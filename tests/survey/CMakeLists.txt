@@ -4,3 +4,22 @@ wifixr_test(survey_tests
   SOURCES ${SURVEY_TEST_SOURCES}
   LIBS wifixr_assets nlohmann_json::nlohmann_json
   LABELS unit)
+
+# libFuzzer target for the CSV + WiGLE readers: clang only (configure with CXX=clang++ and
+# -DWIFIXR_SANITIZE=ON; scripts/fuzz.sh does it). Label `fuzz`: runs a bounded 60 s campaign.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_executable(fuzz_wigle_reader fuzz_wigle_reader.cpp)
+  target_link_libraries(fuzz_wigle_reader PRIVATE wifixr_options wifixr_assets)
+  target_compile_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
+  set(WIFIXR_FUZZ_SECONDS 60 CACHE STRING "Seconds the fuzz test runs")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-corpus)
+  add_test(NAME fuzz_wigle_reader
+    COMMAND fuzz_wigle_reader -max_total_time=${WIFIXR_FUZZ_SECONDS} -max_len=8192 -timeout=10
+            ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_SOURCE_DIR}/tests/data/survey)
+  set_tests_properties(fuzz_wigle_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
+# CLI tests run the real `wifixr` executable.
+target_compile_definitions(survey_tests PRIVATE WIFIXR_CLI="$<TARGET_FILE:wifixr>")
+add_dependencies(survey_tests wifixr)

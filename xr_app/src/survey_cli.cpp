@@ -69,7 +69,7 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
     o.filter.band = *b;
   }
   o.filter.channels = a.channels;
-  o.filter.min_samples = a.min_samples;
+  // Networks below --min-samples are skipped by the bake, which says which ones and why.
   o.bake.min_samples = std::max<std::size_t>(1, a.min_samples);
   o.filter.top_n = a.top;
   if (!(a.max_accuracy_m > 0)) return fail("--max-accuracy", "must be > 0");

@@ -1,0 +1,119 @@
+// @brief The survey/bake subcommands end to end: messages, exit codes 0/1/2, nothing half-written.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "assets/bake/layers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int rc = -1;
+  std::string out;
+};
+
+Run run_cli(const std::string& args) {
+  Run r;
+  const std::string cmd = std::string(WIFIXR_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string data(const char* name) { return (fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name).string(); }
+fs::path out(const char* name) { return fs::path(WIFIXR_TEST_OUTPUT_DIR) / "cli" / name; }
+
+}  // namespace
+
+TEST(SurveyCli, SurveyInfoSummarises) {
+  auto r = run_cli("survey-info " + data("wigle16_quirks.csv") + " " + data("kismet_export.csv"));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("rows read: 27"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("kept: 12"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wigle16_quirks.csv:14: rssi_out_of_range: 12"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("networks by ssid+channel"), std::string::npos) << r.out;
+}
+
+TEST(SurveyCli, BadInputsGiveClearMessagesAndExitCodes) {
+  struct Case {
+    std::string args;
+    int rc;
+    const char* needle;
+  };
+  const Case cases[] = {
+      {"survey-info " + data("wrong_header.csv"), 1, "not a WiGLE survey CSV"},
+      {"survey-info " + data("binary_garbage.bin"), 1, "not a WiGLE survey CSV"},
+      {"survey-info " + data("all_rejected.csv"), 1, "no usable WiFi samples"},
+      {"survey-info " + data("header_only.csv"), 1, "no usable WiFi samples"},
+      {"survey-info missing_file.csv", 1, "cannot open"},
+      {"survey-info --key colour " + data("wigle16_quirks.csv"), 2, "--key"},
+      {"survey-info", 2, "files"},
+      {"bake " + data("wigle16_quirks.csv") + " --cell abc --out x.wfl", 2, "--cell"},
+      {"bake " + data("wigle16_quirks.csv") + " --method magic --out x.wfl", 2, "--method"},
+      {"bake " + data("wigle16_quirks.csv"), 2, "--out is required"},
+  };
+  for (const auto& c : cases) {
+    auto r = run_cli(c.args);
+    EXPECT_EQ(r.rc, c.rc) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.needle), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+TEST(SurveyCli, BakeThatCannotMakeAnythingWritesNothing) {
+  fs::create_directories(out(""));
+  const fs::path layers = out("nothing.wfl");
+  fs::remove(layers);
+  struct Case {
+    std::string files;
+    std::string extra;
+    const char* needle;
+  };
+  const Case cases[] = {
+      {data("header_only.csv"), "", "no usable WiFi samples"},
+      {data("all_rejected.csv"), "", "no usable WiFi samples"},
+      {data("wigle16_quirks.csv"), "--ssid 'nothing*'", "no networks left after the filters"},
+      {data("wigle16_quirks.csv"), "", "1 sample(s)"},  // every network has one sample
+      {data("wrong_header.csv"), "", "not a WiGLE survey CSV"},
+  };
+  for (const auto& c : cases) {
+    auto r = run_cli("bake " + c.files + " " + c.extra + " --out " + layers.string() + " --geotiff " + out("tif").string());
+    EXPECT_EQ(r.rc, 1) << r.out;
+    EXPECT_NE(r.out.find(c.needle), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(layers)) << c.files;
+    EXPECT_FALSE(fs::exists(out("tif"))) << c.files;
+  }
+}
+
+TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
+  const fs::path dir = out("sim");
+  fs::remove_all(dir);
+  auto r = run_cli("simulate-survey --out " + dir.string() + " --sessions 2 --session-s 120 --bake " +
+                  (dir / "layers.wfl").string() + " --cell 4m --geotiff " + (dir / "tif").string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "session1_receiverA.csv"));
+  EXPECT_TRUE(fs::exists(dir / "session2_receiverB.csv"));
+  auto layers = wifixr::assets::read_layers(dir / "layers.wfl");
+  ASSERT_TRUE(layers.ok()) << layers.error().message();
+  EXPECT_GE(layers->layers.size(), 5u);
+  EXPECT_DOUBLE_EQ(layers->grid.cell_m, 4.0);
+  EXPECT_TRUE(fs::exists(dir / "tif" / "00_eduroam_ch6.tif") || fs::exists(dir / "tif" / "00_eduroam_ch11.tif"));
+  // Baking the written files again through `wifixr bake` gives the same layers file.
+  auto again = run_cli("bake " + (dir / "session1_receiverA.csv").string() + " " + (dir / "session2_receiverB.csv").string() +
+                      " --cell 4m --margin 0 --out " + (dir / "again.wfl").string());
+  EXPECT_EQ(again.rc, 0) << again.out;
+  EXPECT_NE(again.out.find("baked"), std::string::npos);
+  auto help = run_cli("bake --help");
+  EXPECT_EQ(help.rc, 0);
+  EXPECT_NE(help.out.find("--smoothing"), std::string::npos);
+}
