@@ -47,6 +47,23 @@ struct Config {
 
 std::ostringstream json_out;
 
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      out += b;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // 1. Exact vs scalable at growing N, one network (one AP of the simulated campus), 512×512 grid.
 void bench_scaling(const Config& cfg) {
@@ -189,8 +206,9 @@ void bench_cv(const Config& cfg) {
     }
     seconds[lambda] = seconds_since(t0);
   }
-  // RMSE vs truth for a bake on all the data with each λ, over nodes within 30 m of data.
-  std::map<double, std::map<std::string, double>> vs_truth;
+  // RMSE vs truth for a bake on all the data with each λ, over nodes within 10 m (the walked
+  // paths) and within 30 m (the default mask, reaching into unobserved building interiors).
+  std::map<double, std::map<std::string, double>> vs_truth, vs_truth10;
   for (double lambda : cfg.lambdas) {
     BakeOptions bo;
     bo.smoothing_m2 = lambda;
@@ -202,8 +220,8 @@ void bench_cv(const Config& cfg) {
         if (truth->layers[k].key == baked->layers[l].key) tl = k;
       }
       if (tl == truth->layers.size()) continue;
-      double sum = 0.0;
-      std::size_t n = 0;
+      double sum = 0.0, sum10 = 0.0;
+      std::size_t n = 0, n10 = 0;
       for (int j = 0; j < baked->grid.ny; ++j) {
         for (int i = 0; i < baked->grid.nx; ++i) {
           const std::size_t c = baked->grid.index(i, j);
@@ -213,49 +231,59 @@ void bench_cv(const Config& cfg) {
           const double d = baked->values(l)[c] - t;
           sum += d * d;
           ++n;
+          if (baked->distances(l)[c] <= 10.0f) {
+            sum10 += d * d;
+            ++n10;
+          }
         }
       }
       vs_truth[lambda][baked->layers[l].key] = n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
+      vs_truth10[lambda][baked->layers[l].key] = n10 ? std::sqrt(sum10 / static_cast<double>(n10)) : NAN;
     }
   }
   std::printf("%-22s", "network");
-  for (double lambda : cfg.lambdas) std::printf(" | l=%-5g hold truth", lambda);
+  for (double lambda : cfg.lambdas) std::printf(" | l=%-5g hold  t10  t30", lambda);
   std::printf("\n");
-  std::map<double, double> mean_hold, mean_truth;
+  std::map<double, double> mean_hold, mean_truth, mean_truth10;
   for (const auto& n : all.networks) {
     std::printf("%-22.22s", n.key.c_str());
     for (double lambda : cfg.lambdas) {
       const auto& acc = holdout[lambda][n.key];
       const double h = acc.second ? std::sqrt(acc.first / static_cast<double>(acc.second)) : NAN;
       const double t = vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : NAN;
-      std::printf(" | %10.2f %5.2f", h, t);
+      const double t10 = vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : NAN;
+      std::printf(" | %10.2f %4.2f %4.2f", h, t10, t);
       if (!std::isnan(h)) mean_hold[lambda] += h / static_cast<double>(all.networks.size());
       if (!std::isnan(t)) mean_truth[lambda] += t / static_cast<double>(all.networks.size());
+      if (!std::isnan(t10)) mean_truth10[lambda] += t10 / static_cast<double>(all.networks.size());
     }
     std::printf("\n");
   }
   double best = cfg.lambdas.front();
   std::printf("%-22s", "mean");
   for (double lambda : cfg.lambdas) {
-    std::printf(" | %10.2f %5.2f", mean_hold[lambda], mean_truth[lambda]);
+    std::printf(" | %10.2f %4.2f %4.2f", mean_hold[lambda], mean_truth10[lambda], mean_truth[lambda]);
     if (mean_hold[lambda] < mean_hold[best]) best = lambda;
   }
   std::printf("\n%-22s", "seconds (all folds)");
-  for (double lambda : cfg.lambdas) std::printf(" | %16.1f", seconds[lambda]);
-  std::printf("\nbest smoothing by hold-out RMSE: lambda = %g m^2 (mean hold-out %.2f dB, vs truth %.2f dB)\n", best,
-              mean_hold[best], mean_truth[best]);
+  for (double lambda : cfg.lambdas) std::printf(" | %21.1f", seconds[lambda]);
+  std::printf("\n(hold = blocked hold-out RMSE vs logged samples; t10/t30 = RMSE vs ground truth within 10/30 m of "
+              "samples; dB)\nbest smoothing by hold-out RMSE: lambda = %g m^2 (mean hold-out %.2f dB, vs truth %.2f dB "
+              "within 10 m, %.2f dB within 30 m)\n", best, mean_hold[best], mean_truth10[best], mean_truth[best]);
   json_out << "\"smoothing_cv\": {\"folds\": " << cfg.folds << ", \"samples\": " << samples.size() << ", \"best_lambda_m2\": " << best
            << ", \"per_lambda\": [";
   bool first = true;
   for (double lambda : cfg.lambdas) {
     json_out << (first ? "" : ",") << "{\"lambda_m2\": " << lambda << ", \"mean_holdout_rmse_db\": " << mean_hold[lambda]
-             << ", \"mean_truth_rmse_db\": " << mean_truth[lambda] << ", \"networks\": {";
+             << ", \"mean_truth_rmse_db\": " << mean_truth[lambda] << ", \"mean_truth10_rmse_db\": " << mean_truth10[lambda]
+             << ", \"networks\": {";
     bool f2 = true;
     for (const auto& n : all.networks) {
       const auto& acc = holdout[lambda][n.key];
-      json_out << (f2 ? "" : ",") << "\"" << n.key << "\": {\"holdout_rmse_db\": "
+      json_out << (f2 ? "" : ",") << "\"" << json_escape(n.key) << "\": {\"holdout_rmse_db\": "
                << (acc.second ? std::sqrt(acc.first / static_cast<double>(acc.second)) : 0.0)
-               << ", \"truth_rmse_db\": " << (vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : 0.0) << "}";
+               << ", \"truth_rmse_db\": " << (vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : 0.0)
+               << ", \"truth10_rmse_db\": " << (vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : 0.0) << "}";
       f2 = false;
     }
     json_out << "}}";

@@ -17,6 +17,21 @@ struct Args {
   std::size_t list = 20;
 };
 
+// Network keys are raw SSID bytes: show control characters escaped so the table stays aligned.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c < 0x20 || c == 0x7F) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      out += b;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 int run(const Args& a) {
   assets::SurveyReadOptions opt;
   if (!(a.max_accuracy_m > 0)) {
@@ -49,7 +64,7 @@ int run(const Args& a) {
               nets.networks.size());
   for (std::size_t i = 0; i < nets.networks.size() && i < a.list; ++i) {
     const auto& n = nets.networks[i];
-    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %-7s %8zu samples\n", n.key.c_str(), n.access_points.size(),
+    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %-7s %8zu samples\n", printable(n.key).c_str(), n.access_points.size(),
                 std::string(assets::band_name(n.band)).c_str(), n.channel,
                 std::string(assets::security_name(n.security)).c_str(), n.sample_count);
   }

@@ -61,7 +61,9 @@ struct GridSolveOptions {
   /// λ, m², ≥ 0 (same meaning as for BiharmonicSpline). Values below 0.01·cell² are raised to
   /// that floor: exact interpolation has no grid analogue (the grid is a least-squares fit).
   double smoothing_m2 = 0.0;
-  double tolerance = 1e-5;     ///< relative residual ‖r‖/‖Aᵀz‖ at which CG stops, per level
+  /// Relative residual ‖r‖/‖Aᵀz‖ at which CG stops, per level. 1e-4 changes results by < 0.001 dB
+  /// against 1e-6 on the tests' cases (the discretisation error is far larger).
+  double tolerance = 1e-4;
   int max_iterations = 4000;   ///< per level
   int threads = 2;
 };
