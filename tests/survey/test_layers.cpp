@@ -90,6 +90,29 @@ TEST(LayersFile, RoundTripKeepsEverything) {
   }
 }
 
+TEST(LayersFile, MemoryMappedReadSeesTheSameData) {
+  const BakedLayers a = example();
+  const fs::path p = out("mapped.wfl");
+  ASSERT_TRUE(write_layers(p, a).ok());
+  auto m = map_layers(p);
+  ASSERT_TRUE(m.ok()) << m.error().message();
+  MappedLayers moved = std::move(m.value());
+  EXPECT_EQ(moved.info().layers.size(), 2u);
+  EXPECT_EQ(moved.info().layers[1].key, a.layers[1].key);
+  EXPECT_TRUE(moved.info().values_dbm.empty());
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(moved.values()) % 64, 0u);
+  for (std::size_t c = 0; c < a.values_dbm.size(); ++c) {
+    ASSERT_EQ(moved.values()[c], a.values_dbm[c]);
+    ASSERT_EQ(moved.distances()[c], a.distance_m[c]);
+  }
+  auto v = slurp(p);
+  v.resize(v.size() - 1);
+  spit(p, v);
+  auto bad = map_layers(p);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message().find("truncated"), std::string::npos);
+}
+
 TEST(LayersFile, TruncatedCorruptedAndForeignFilesAreRejected) {
   const fs::path p = out("damaged.wfl");
   ASSERT_TRUE(write_layers(p, example()).ok());

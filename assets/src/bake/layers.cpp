@@ -6,6 +6,11 @@
 #include <cstring>
 #include <fstream>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "assets/survey/wigle_reader.hpp"
@@ -178,7 +183,14 @@ Status write_layers(const std::filesystem::path& path, const BakedLayers& L) {
   return write_file_atomic(path, b);
 }
 
-Result<BakedLayers> parse_layers(const std::string& where, std::span<const std::byte> b) {
+namespace {
+
+struct ParsedHeader {
+  BakedLayers layers;  // everything but the arrays
+  std::size_t values_off = 0, dist_off = 0, array_bytes = 0;
+};
+
+Result<ParsedHeader> parse_header(const std::string& where, std::span<const std::byte> b) {
   if (b.size() < 8 || std::memcmp(b.data(), kMagic, 8) != 0) {
     return fail(where, "not a wifixr layers file (magic 'WIFIXRLY' missing)");
   }
@@ -264,11 +276,77 @@ Result<BakedLayers> parse_layers(const std::string& where, std::span<const std::
   } catch (const std::exception& e) {
     return fail(where, std::string("metadata: ") + e.what());
   }
-  L.values_dbm.resize(cells * count);
-  L.distance_m.resize(cells * count);
-  std::memcpy(L.values_dbm.data(), b.data() + values_off, layer_bytes * count);
-  std::memcpy(L.distance_m.data(), b.data() + dist_off, layer_bytes * count);
+  ParsedHeader h;
+  h.layers = std::move(L);
+  h.values_off = values_off;
+  h.dist_off = dist_off;
+  h.array_bytes = layer_bytes * count;
+  return h;
+}
+
+}  // namespace
+
+Result<BakedLayers> parse_layers(const std::string& where, std::span<const std::byte> b) {
+  auto h = parse_header(where, b);
+  if (!h.ok()) return h.error();
+  BakedLayers L = std::move(h->layers);
+  L.values_dbm.resize(h->array_bytes / 4);
+  L.distance_m.resize(h->array_bytes / 4);
+  std::memcpy(L.values_dbm.data(), b.data() + h->values_off, h->array_bytes);
+  std::memcpy(L.distance_m.data(), b.data() + h->dist_off, h->array_bytes);
   return L;
+}
+
+MappedLayers::~MappedLayers() {
+  if (base_) ::munmap(base_, size_);
+}
+
+MappedLayers::MappedLayers(MappedLayers&& o) noexcept
+    : info_(std::move(o.info_)), base_(o.base_), size_(o.size_), values_(o.values_), distances_(o.distances_) {
+  o.base_ = nullptr;
+  o.size_ = 0;
+}
+
+MappedLayers& MappedLayers::operator=(MappedLayers&& o) noexcept {
+  if (this != &o) {
+    if (base_) ::munmap(base_, size_);
+    info_ = std::move(o.info_);
+    base_ = o.base_;
+    size_ = o.size_;
+    values_ = o.values_;
+    distances_ = o.distances_;
+    o.base_ = nullptr;
+    o.size_ = 0;
+  }
+  return *this;
+}
+
+Result<MappedLayers> map_layers(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return fail(where, std::string("cannot open layers file: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return fail(where, "not a regular file");
+  }
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size == 0) {
+    ::close(fd);
+    return fail(where, "not a wifixr layers file (empty)");
+  }
+  void* base = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (base == MAP_FAILED) return fail(where, std::string("cannot map layers file: ") + std::strerror(errno));
+  MappedLayers m;
+  m.base_ = base;
+  m.size_ = size;
+  auto h = parse_header(where, std::span(static_cast<const std::byte*>(base), size));
+  if (!h.ok()) return h.error();  // m unmaps
+  m.info_ = std::move(h->layers);
+  m.values_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h->values_off);
+  m.distances_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h->dist_off);
+  return m;
 }
 
 Result<BakedLayers> read_layers(const std::filesystem::path& path) {

@@ -68,6 +68,37 @@ Result<BakedLayers> read_layers(const std::filesystem::path& path);
 /// The same, from bytes already in memory (e.g. a memory-mapped file).
 Result<BakedLayers> parse_layers(const std::string& name, std::span<const std::byte> bytes);
 
+/// A read-only memory mapping of a layers file: validated like read_layers (the CRC pass reads
+/// every page once) but the float blocks are not copied. Move-only; unmaps on destruction.
+/// `info()` holds the header and metadata with empty arrays; values()/distances() point into
+/// the mapping (64-byte aligned, layout as BakedLayers::values_dbm / distance_m).
+class MappedLayers {
+ public:
+  MappedLayers() = default;
+  ~MappedLayers();
+  MappedLayers(MappedLayers&&) noexcept;
+  MappedLayers& operator=(MappedLayers&&) noexcept;
+  MappedLayers(const MappedLayers&) = delete;
+  MappedLayers& operator=(const MappedLayers&) = delete;
+
+  [[nodiscard]] const BakedLayers& info() const { return info_; }
+  /// All layers' values: layer_count × ny × nx floats, dBm.
+  [[nodiscard]] const float* values() const { return values_; }
+  /// All layers' distances to the nearest sample, metres (same shape).
+  [[nodiscard]] const float* distances() const { return distances_; }
+
+ private:
+  friend Result<MappedLayers> map_layers(const std::filesystem::path& path);
+  BakedLayers info_;
+  void* base_ = nullptr;
+  std::size_t size_ = 0;
+  const float* values_ = nullptr;
+  const float* distances_ = nullptr;
+};
+
+/// Maps and validates `path` (same checks and messages as read_layers).
+Result<MappedLayers> map_layers(const std::filesystem::path& path);
+
 /// CRC-32 (IEEE 802.3, reflected, as zlib's crc32) of `bytes`, continuing from `crc`.
 std::uint32_t crc32(std::span<const std::byte> bytes, std::uint32_t crc = 0);
 
