@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "assets/bake/layers.hpp"
@@ -113,6 +114,30 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
                       " --cell 4m --margin 0 --out " + (dir / "again.wfl").string());
   EXPECT_EQ(again.rc, 0) << again.out;
   EXPECT_NE(again.out.find("baked"), std::string::npos);
+  // A scene manifest can name the survey files, the bake settings and the output.
+  {
+    std::ofstream scene(dir / "scene.json");
+    scene << R"({"format": "wifixr-scene", "version": 1,
+                 "origin": {"lat_deg": 38.9869, "lon_deg": -76.9426, "height_m": 0},
+                 "map": {"image": "map.png", "bounds": {"south_deg": 38.9842, "west_deg": -76.9461,
+                                                        "north_deg": 38.9896, "east_deg": -76.9391}},
+                 "layers": "wifi.layers",
+                 "survey": {"files": ["session1_receiverA.csv", "session2_receiverB.csv"],
+                            "cell_m": 5.0, "smoothing_m2": 100.0}})";
+  }
+  auto from_scene = run_cli("bake --scene " + (dir / "scene.json").string());
+  ASSERT_EQ(from_scene.rc, 0) << from_scene.out;
+  auto scene_layers = wifixr::assets::read_layers(dir / "wifi.layers");
+  ASSERT_TRUE(scene_layers.ok()) << scene_layers.error().message();
+  EXPECT_DOUBLE_EQ(scene_layers->grid.cell_m, 5.0);
+  EXPECT_DOUBLE_EQ(scene_layers->layers[0].smoothing_m2, 100.0);
+  EXPECT_DOUBLE_EQ(scene_layers->origin.lat_deg, 38.9869);
+  EXPECT_NEAR(scene_layers->south_deg, 38.9842, 5.0 / 111000.0);
+  EXPECT_NEAR(scene_layers->north_deg, 38.9896, 5.0 / 111000.0);
+  auto bad_scene = run_cli("bake --scene " + data("wrong_header.csv") + " --out x.wfl");
+  EXPECT_EQ(bad_scene.rc, 1);
+  EXPECT_NE(bad_scene.out.find("not a JSON object"), std::string::npos) << bad_scene.out;
+
   auto help = run_cli("bake --help");
   EXPECT_EQ(help.rc, 0);
   EXPECT_NE(help.out.find("--smoothing"), std::string::npos);
