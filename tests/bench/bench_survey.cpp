@@ -5,6 +5,8 @@
 //
 // usage: bench_survey [--json FILE] [--exact-max N] [--max-n N] [--parse-mb MB] [--folds K]
 //                     [--lambdas a,b,c] [--skip-parse] [--skip-cv] [--skip-scaling] [--tmp DIR]
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +18,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "assets/bake/bake.hpp"
@@ -31,7 +32,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 struct Config {
   std::string json = "bench_survey.json";
@@ -73,17 +76,21 @@ void bench_scaling(const Config& cfg) {
   const std::size_t ap = 2;  // an eduroam AP
   const double cell = (campus.max_x_m - campus.min_x_m) / 511.0;
   const GridSpec grid = grid_covering(campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m, cell);
-  std::printf("\n== exact biharmonic vs scalable grid solver: one network, %d x %d grid (%.2f m cells), lambda %.1f m^2, "
-              "2 threads ==\n", grid.nx, grid.ny, cell, cfg.scaling_lambda);
-  std::printf("%9s | %10s %12s | %10s %12s %6s | %s\n", "N", "exact s", "holdout dB", "grid s", "holdout dB", "its",
-              "|diff| dB");
+  std::printf(
+      "\n== exact biharmonic vs scalable grid solver: one network, %d x %d grid (%.2f m cells), lambda %.1f "
+      "m^2, "
+      "2 threads ==\n",
+      grid.nx, grid.ny, cell, cfg.scaling_lambda);
+  std::printf("%9s | %10s %12s | %10s %12s %6s | %s\n", "N", "exact s", "holdout dB", "grid s", "holdout dB",
+              "its", "|diff| dB");
   json_out << "\"scaling\": {\"grid\": [" << grid.nx << "," << grid.ny << "], \"cell_m\": " << cell
            << ", \"lambda_m2\": " << cfg.scaling_lambda << ", \"rows\": [";
   bool first = true;
   for (std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (n > cfg.max_n) break;
     std::mt19937_64 rng(n);
-    std::uniform_real_distribution<double> ux(campus.min_x_m, campus.max_x_m), uy(campus.min_y_m, campus.max_y_m);
+    std::uniform_real_distribution<double> ux(campus.min_x_m, campus.max_x_m),
+        uy(campus.min_y_m, campus.max_y_m);
     std::normal_distribution<double> fade(0.0, so.fading_sigma_db);
     std::vector<ScatteredPoint> train, test;
     for (std::size_t k = 0; k < n + n / 10; ++k) {
@@ -123,12 +130,15 @@ void bench_scaling(const Config& cfg) {
       std::snprintf(exact_col, sizeof exact_col, "%10.3f %12.3f", exact_s, exact_rmse);
       std::snprintf(diff_col, sizeof diff_col, "%.3f", std::fabs(grid_rmse - exact_rmse));
     }
-    std::printf("%9zu | %s | %10.3f %12.3f %6d | %s%s\n", n, exact_col, grid_s, grid_rmse, st.total_iterations, diff_col,
+    std::printf("%9zu | %s | %10.3f %12.3f %6d | %s%s\n", n, exact_col, grid_s, grid_rmse,
+                st.total_iterations, diff_col,
                 n > cfg.exact_max ? "  (exact: needs 8(N+3)^2 bytes, skipped)" : "");
     std::fflush(stdout);
-    json_out << (first ? "" : ",") << "{\"n\": " << n << ", \"exact_s\": " << (std::isnan(exact_s) ? "null" : std::to_string(exact_s))
-             << ", \"exact_holdout_rmse_db\": " << (std::isnan(exact_rmse) ? "null" : std::to_string(exact_rmse))
-             << ", \"grid_s\": " << grid_s << ", \"grid_holdout_rmse_db\": " << grid_rmse
+    json_out << (first ? "" : ",") << "{\"n\": " << n
+             << ", \"exact_s\": " << (std::isnan(exact_s) ? "null" : std::to_string(exact_s))
+             << ", \"exact_holdout_rmse_db\": "
+             << (std::isnan(exact_rmse) ? "null" : std::to_string(exact_rmse)) << ", \"grid_s\": " << grid_s
+             << ", \"grid_holdout_rmse_db\": " << grid_rmse
              << ", \"grid_iterations\": " << st.total_iterations << "}";
     first = false;
   }
@@ -158,12 +168,15 @@ void bench_cv(const Config& cfg) {
   const BakeArea area{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
   const EnuFrame frame(campus.origin);
   const auto enu = samples_to_enu(samples, frame, 2);
-  std::printf("\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey: %zu samples, %zu "
-              "networks, 2 m cells ==\n", cfg.folds, samples.size(), all.networks.size());
+  std::printf(
+      "\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey: %zu samples, %zu "
+      "networks, 2 m cells ==\n",
+      cfg.folds, samples.size(), all.networks.size());
   // fold of each sample: 60 s blocks of each session, round robin
   std::vector<int> fold(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    fold[i] = static_cast<int>((samples[i].time_unix_s / 60 + samples[i].file_index) % static_cast<std::uint64_t>(cfg.folds));
+    fold[i] = static_cast<int>((samples[i].time_unix_s / 60 + samples[i].file_index) %
+                               static_cast<std::uint64_t>(cfg.folds));
   }
   // Hold-out scores each access point's own interpolated field (a sample measures one AP; the
   // network layer is the max over APs), pooled per ssid+channel network.
@@ -196,7 +209,8 @@ void bench_cv(const Config& cfg) {
           if (n.access_points[0].bssid != b) continue;
           for (auto i : n.access_points[0].samples) {
             if (fold[i] != f) continue;
-            const double d = sample_grid(baked->grid, baked->values(l), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
+            const double d =
+                sample_grid(baked->grid, baked->values(l), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
             auto& acc = holdout[lambda][network_of[b]];
             acc.first += d * d;
             ++acc.second;
@@ -226,7 +240,8 @@ void bench_cv(const Config& cfg) {
         for (int i = 0; i < baked->grid.nx; ++i) {
           const std::size_t c = baked->grid.index(i, j);
           if (baked->distances(l)[c] > 30.0f) continue;
-          const double t = sample_grid(truth->grid, truth->values(tl), baked->grid.x_m(i), baked->grid.y_m(j));
+          const double t =
+              sample_grid(truth->grid, truth->values(tl), baked->grid.x_m(i), baked->grid.y_m(j));
           if (t < so.sensitivity_dbm) continue;  // below sensitivity the truth is unobservable
           const double d = baked->values(l)[c] - t;
           sum += d * d;
@@ -267,23 +282,28 @@ void bench_cv(const Config& cfg) {
   }
   std::printf("\n%-22s", "seconds (all folds)");
   for (double lambda : cfg.lambdas) std::printf(" | %21.1f", seconds[lambda]);
-  std::printf("\n(hold = blocked hold-out RMSE vs logged samples; t10/t30 = RMSE vs ground truth within 10/30 m of "
-              "samples; dB)\nbest smoothing by hold-out RMSE: lambda = %g m^2 (mean hold-out %.2f dB, vs truth %.2f dB "
-              "within 10 m, %.2f dB within 30 m)\n", best, mean_hold[best], mean_truth10[best], mean_truth[best]);
-  json_out << "\"smoothing_cv\": {\"folds\": " << cfg.folds << ", \"samples\": " << samples.size() << ", \"best_lambda_m2\": " << best
-           << ", \"per_lambda\": [";
+  std::printf(
+      "\n(hold = blocked hold-out RMSE vs logged samples; t10/t30 = RMSE vs ground truth within 10/30 m of "
+      "samples; dB)\nbest smoothing by hold-out RMSE: lambda = %g m^2 (mean hold-out %.2f dB, vs truth %.2f "
+      "dB "
+      "within 10 m, %.2f dB within 30 m)\n",
+      best, mean_hold[best], mean_truth10[best], mean_truth[best]);
+  json_out << "\"smoothing_cv\": {\"folds\": " << cfg.folds << ", \"samples\": " << samples.size()
+           << ", \"best_lambda_m2\": " << best << ", \"per_lambda\": [";
   bool first = true;
   for (double lambda : cfg.lambdas) {
-    json_out << (first ? "" : ",") << "{\"lambda_m2\": " << lambda << ", \"mean_holdout_rmse_db\": " << mean_hold[lambda]
-             << ", \"mean_truth_rmse_db\": " << mean_truth[lambda] << ", \"mean_truth10_rmse_db\": " << mean_truth10[lambda]
-             << ", \"networks\": {";
+    json_out << (first ? "" : ",") << "{\"lambda_m2\": " << lambda
+             << ", \"mean_holdout_rmse_db\": " << mean_hold[lambda]
+             << ", \"mean_truth_rmse_db\": " << mean_truth[lambda]
+             << ", \"mean_truth10_rmse_db\": " << mean_truth10[lambda] << ", \"networks\": {";
     bool f2 = true;
     for (const auto& n : all.networks) {
       const auto& acc = holdout[lambda][n.key];
       json_out << (f2 ? "" : ",") << "\"" << json_escape(n.key) << "\": {\"holdout_rmse_db\": "
                << (acc.second ? std::sqrt(acc.first / static_cast<double>(acc.second)) : 0.0)
                << ", \"truth_rmse_db\": " << (vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : 0.0)
-               << ", \"truth10_rmse_db\": " << (vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : 0.0) << "}";
+               << ", \"truth10_rmse_db\": "
+               << (vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : 0.0) << "}";
       f2 = false;
     }
     json_out << "}}";
@@ -300,9 +320,11 @@ void bench_parse(const Config& cfg) {
   const std::uint64_t target = static_cast<std::uint64_t>(cfg.parse_mb) * 1024 * 1024;
   {
     std::ofstream out(path, std::ios::binary);
-    out << "WigleWifi-1.6,appRelease=2.70,model=Pixel 6,release=13,device=oriole,display=TQ2A,board=oriole,brand=google,"
+    out << "WigleWifi-1.6,appRelease=2.70,model=Pixel "
+           "6,release=13,device=oriole,display=TQ2A,board=oriole,brand=google,"
            "star=Sol,body=3,subBody=0\n"
-           "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+           "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,"
+           "AltitudeMeters,"
            "AccuracyMeters,RCOIs,MfgrId,Type\n";
     std::mt19937_64 rng(5);
     std::string block;
@@ -315,15 +337,17 @@ void bench_parse(const Config& cfg) {
       for (int r = 0; r < 4096; ++r, ++k) {
         const auto v = rng();
         const int ch = 1 + static_cast<int>(v % 11);
-        std::snprintf(line, sizeof line,
-                      "02:a1:b2:%02x:%02x:%02x,%s,[WPA2-EAP-CCMP][ESS],2026-04-14 1%d:%02d:%02d,%d,%d,%d,38.98%05u,-76.94%05u,"
-                      "%.1f,%.1f,,,WIFI\n",
-                      static_cast<unsigned>(v & 0xff), static_cast<unsigned>((v >> 8) & 0xff),
-                      static_cast<unsigned>((v >> 16) & 0xff), ssids[(v >> 24) % 6], static_cast<int>((v >> 27) % 10),
-                      static_cast<int>((v >> 31) % 60), static_cast<int>((v >> 37) % 60), ch, 2407 + 5 * ch,
-                      -40 - static_cast<int>((v >> 43) % 55), static_cast<unsigned>((v >> 20) % 100000),
-                      static_cast<unsigned>((v >> 40) % 100000), 10.0 + static_cast<double>((v >> 50) % 100) / 10.0,
-                      3.0 + static_cast<double>((v >> 56) % 120) / 10.0);
+        std::snprintf(
+            line, sizeof line,
+            "02:a1:b2:%02x:%02x:%02x,%s,[WPA2-EAP-CCMP][ESS],2026-04-14 "
+            "1%d:%02d:%02d,%d,%d,%d,38.98%05u,-76.94%05u,"
+            "%.1f,%.1f,,,WIFI\n",
+            static_cast<unsigned>(v & 0xff), static_cast<unsigned>((v >> 8) & 0xff),
+            static_cast<unsigned>((v >> 16) & 0xff), ssids[(v >> 24) % 6], static_cast<int>((v >> 27) % 10),
+            static_cast<int>((v >> 31) % 60), static_cast<int>((v >> 37) % 60), ch, 2407 + 5 * ch,
+            -40 - static_cast<int>((v >> 43) % 55), static_cast<unsigned>((v >> 20) % 100000),
+            static_cast<unsigned>((v >> 40) % 100000), 10.0 + static_cast<double>((v >> 50) % 100) / 10.0,
+            3.0 + static_cast<double>((v >> 56) % 120) / 10.0);
         block += line;
       }
       out << block;
@@ -350,12 +374,12 @@ void bench_parse(const Config& cfg) {
   const double survey_s = seconds_since(t0);
   std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu records ==\n", mb, records);
   std::printf("CSV records only      : %.2f s, %.0f MB/s\n", csv_s, mb / csv_s);
-  std::printf("full survey read      : %.2f s, %.0f MB/s (%llu samples kept, %llu rejected)\n", survey_s, mb / survey_s,
-              survey.ok() ? static_cast<unsigned long long>(survey->stats.kept) : 0ull,
+  std::printf("full survey read      : %.2f s, %.0f MB/s (%llu samples kept, %llu rejected)\n", survey_s,
+              mb / survey_s, survey.ok() ? static_cast<unsigned long long>(survey->stats.kept) : 0ull,
               survey.ok() ? static_cast<unsigned long long>(survey->stats.rejected_total()) : 0ull);
   json_out << "\"parse\": {\"megabytes\": " << mb << ", \"records\": " << records << ", \"csv_s\": " << csv_s
-           << ", \"csv_mb_per_s\": " << mb / csv_s << ", \"survey_s\": " << survey_s << ", \"survey_mb_per_s\": " << mb / survey_s
-           << "},\n";
+           << ", \"csv_mb_per_s\": " << mb / csv_s << ", \"survey_s\": " << survey_s
+           << ", \"survey_mb_per_s\": " << mb / survey_s << "},\n";
   fs::remove(path);
 }
 
@@ -373,17 +397,28 @@ int main(int argc, char** argv) {
   Config cfg;
   for (int i = 1; i < argc; ++i) {
     auto arg = [&](const char* name) { return std::strcmp(argv[i], name) == 0 && i + 1 < argc; };
-    if (arg("--json")) cfg.json = argv[++i];
-    else if (arg("--exact-max")) cfg.exact_max = std::strtoull(argv[++i], nullptr, 10);
-    else if (arg("--max-n")) cfg.max_n = std::strtoull(argv[++i], nullptr, 10);
-    else if (arg("--parse-mb")) cfg.parse_mb = std::strtoull(argv[++i], nullptr, 10);
-    else if (arg("--folds")) cfg.folds = std::atoi(argv[++i]);
-    else if (arg("--lambdas")) cfg.lambdas = parse_list(argv[++i]);
-    else if (arg("--lambda")) cfg.scaling_lambda = std::atof(argv[++i]);
-    else if (arg("--tmp")) cfg.tmp = argv[++i];
-    else if (std::strcmp(argv[i], "--skip-parse") == 0) cfg.parse = false;
-    else if (std::strcmp(argv[i], "--skip-cv") == 0) cfg.cv = false;
-    else if (std::strcmp(argv[i], "--skip-scaling") == 0) cfg.scaling = false;
+    if (arg("--json"))
+      cfg.json = argv[++i];
+    else if (arg("--exact-max"))
+      cfg.exact_max = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg("--max-n"))
+      cfg.max_n = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg("--parse-mb"))
+      cfg.parse_mb = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg("--folds"))
+      cfg.folds = std::atoi(argv[++i]);
+    else if (arg("--lambdas"))
+      cfg.lambdas = parse_list(argv[++i]);
+    else if (arg("--lambda"))
+      cfg.scaling_lambda = std::atof(argv[++i]);
+    else if (arg("--tmp"))
+      cfg.tmp = argv[++i];
+    else if (std::strcmp(argv[i], "--skip-parse") == 0)
+      cfg.parse = false;
+    else if (std::strcmp(argv[i], "--skip-cv") == 0)
+      cfg.cv = false;
+    else if (std::strcmp(argv[i], "--skip-scaling") == 0)
+      cfg.scaling = false;
     else {
       std::fprintf(stderr, "bench_survey: unknown argument %s\n", argv[i]);
       return 2;

@@ -13,7 +13,9 @@ namespace {
 const GeoPoint kOrigin{38.9869, -76.9426, 0.0};
 
 // Two APs of one SSID, 100 m apart, each with a smooth log-distance field.
-double ap_field(double x, double y, double ax) { return -40.0 - 25.0 * std::log10(1.0 + std::hypot(x - ax, y) / 2.0); }
+double ap_field(double x, double y, double ax) {
+  return -40.0 - 25.0 * std::log10(1.0 + std::hypot(x - ax, y) / 2.0);
+}
 
 std::vector<Sample> two_ap_survey(std::size_t per_ap) {
   const EnuFrame f(kOrigin);
@@ -40,7 +42,9 @@ std::vector<Sample> two_ap_survey(std::size_t per_ap) {
   return v;
 }
 
-BakeArea square(double half) { return BakeArea{kOrigin, -half, -half, half, half}; }
+BakeArea square(double half) {
+  return BakeArea{kOrigin, -half, -half, half, half};
+}
 
 }  // namespace
 

@@ -10,7 +10,9 @@ using namespace wifixr::assets;
 
 namespace {
 
-double smooth_field(double x, double y) { return -65.0 + 12.0 * std::sin(x / 35.0) * std::cos(y / 45.0) + 0.02 * x; }
+double smooth_field(double x, double y) {
+  return -65.0 + 12.0 * std::sin(x / 35.0) * std::cos(y / 45.0) + 0.02 * x;
+}
 
 std::vector<ScatteredPoint> scatter(std::size_t n, double half_m, unsigned seed, double noise_db = 0.0) {
   std::mt19937 rng(seed);
@@ -88,7 +90,8 @@ TEST(Biharmonic, ExactSplineReproducesASmoothFunction) {
   const GridSpec g = grid_covering(-90, -90, 90, 90, 2.0);
   const auto v = s->evaluate_grid(g, 2);
   const auto dist = distance_to_nearest(pts, g);
-  const Stats st = compare(g, dist, 1e9, [&](int i, int j) { return v[g.index(i, j)] - smooth_field(g.x_m(i), g.y_m(j)); });
+  const Stats st = compare(g, dist, 1e9,
+                           [&](int i, int j) { return v[g.index(i, j)] - smooth_field(g.x_m(i), g.y_m(j)); });
   std::printf("exact vs analytic: rms %.4f dB, max %.4f dB over %zu nodes\n", st.rms, st.max, st.n);
   EXPECT_LT(st.rms, 0.05);  // stated bound: 0.05 dB RMS, 0.5 dB max for this sampling density
   EXPECT_LT(st.max, 0.5);
@@ -113,7 +116,8 @@ TEST(Biharmonic, GridSolverReproducesLinearFieldsExactly) {
     double worst = 0.0;
     for (int j = 0; j < g.ny; ++j) {
       for (int i = 0; i < g.nx; ++i) {
-        worst = std::max(worst, std::fabs(v.value()[g.index(i, j)] - (-70.0 + 0.1 * g.x_m(i) - 0.2 * g.y_m(j))));
+        worst =
+            std::max(worst, std::fabs(v.value()[g.index(i, j)] - (-70.0 + 0.1 * g.x_m(i) - 0.2 * g.y_m(j))));
       }
     }
     EXPECT_LT(worst, 2e-3) << "lambda " << lambda;
@@ -133,9 +137,11 @@ TEST(Biharmonic, GridSolverAgreesWithTheExactSpline) {
     GridSolveStats stats;
     auto vg = solve_thin_plate_grid(pts, g, opt, &stats);
     ASSERT_TRUE(vg.ok());
-    const Stats near = compare(g, dist, 15.0, [&](int i, int j) { return vg.value()[g.index(i, j)] - ve[g.index(i, j)]; });
-    std::printf("grid vs exact (lambda %.1f): rms %.4f dB, max %.4f dB within 15 m of data; %d levels, %d fine its\n",
-                lambda, near.rms, near.max, stats.levels, stats.fine_iterations);
+    const Stats near =
+        compare(g, dist, 15.0, [&](int i, int j) { return vg.value()[g.index(i, j)] - ve[g.index(i, j)]; });
+    std::printf(
+        "grid vs exact (lambda %.1f): rms %.4f dB, max %.4f dB within 15 m of data; %d levels, %d fine its\n",
+        lambda, near.rms, near.max, stats.levels, stats.fine_iterations);
     EXPECT_LT(near.rms, 0.1);  // stated bound: 0.1 dB RMS and 1 dB max within 15 m of a sample
     EXPECT_LT(near.max, 1.0);
     EXPECT_EQ(stats.points_used, pts.size());

@@ -1,6 +1,5 @@
 // @brief The survey/bake subcommands end to end: messages, exit codes 0/1/2, nothing half-written.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -32,8 +31,12 @@ Run run_cli(const std::string& args) {
   return r;
 }
 
-std::string data(const char* name) { return (fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name).string(); }
-fs::path out(const char* name) { return fs::path(WIFIXR_TEST_OUTPUT_DIR) / "cli" / name; }
+std::string data(const char* name) {
+  return (fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name).string();
+}
+fs::path out(const char* name) {
+  return fs::path(WIFIXR_TEST_OUTPUT_DIR) / "cli" / name;
+}
 
 }  // namespace
 
@@ -88,7 +91,8 @@ TEST(SurveyCli, BakeThatCannotMakeAnythingWritesNothing) {
       {data("wrong_header.csv"), "", "not a WiGLE survey CSV"},
   };
   for (const auto& c : cases) {
-    auto r = run_cli("bake " + c.files + " " + c.extra + " --out " + layers.string() + " --geotiff " + out("tif").string());
+    auto r = run_cli("bake " + c.files + " " + c.extra + " --out " + layers.string() + " --geotiff " +
+                     out("tif").string());
     EXPECT_EQ(r.rc, 1) << r.out;
     EXPECT_NE(r.out.find(c.needle), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(layers)) << c.files;
@@ -100,7 +104,7 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   const fs::path dir = out("sim");
   fs::remove_all(dir);
   auto r = run_cli("simulate-survey --out " + dir.string() + " --sessions 2 --session-s 120 --bake " +
-                  (dir / "layers.wfl").string() + " --cell 4m --geotiff " + (dir / "tif").string());
+                   (dir / "layers.wfl").string() + " --cell 4m --geotiff " + (dir / "tif").string());
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "session1_receiverA.csv"));
   EXPECT_TRUE(fs::exists(dir / "session2_receiverB.csv"));
@@ -108,10 +112,12 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   ASSERT_TRUE(layers.ok()) << layers.error().message();
   EXPECT_GE(layers->layers.size(), 5u);
   EXPECT_DOUBLE_EQ(layers->grid.cell_m, 4.0);
-  EXPECT_TRUE(fs::exists(dir / "tif" / "00_eduroam_ch6.tif") || fs::exists(dir / "tif" / "00_eduroam_ch11.tif"));
+  EXPECT_TRUE(fs::exists(dir / "tif" / "00_eduroam_ch6.tif") ||
+              fs::exists(dir / "tif" / "00_eduroam_ch11.tif"));
   // Baking the written files again through `wifixr bake` gives the same layers file.
-  auto again = run_cli("bake " + (dir / "session1_receiverA.csv").string() + " " + (dir / "session2_receiverB.csv").string() +
-                      " --cell 4m --margin 0 --out " + (dir / "again.wfl").string());
+  auto again = run_cli("bake " + (dir / "session1_receiverA.csv").string() + " " +
+                       (dir / "session2_receiverB.csv").string() + " --cell 4m --margin 0 --out " +
+                       (dir / "again.wfl").string());
   EXPECT_EQ(again.rc, 0) << again.out;
   EXPECT_NE(again.out.find("baked"), std::string::npos);
   // A scene manifest can name the survey files, the bake settings and the output.

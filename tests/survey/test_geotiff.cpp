@@ -3,9 +3,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "assets/export/geotiff.hpp"
 
@@ -55,7 +54,8 @@ TEST(GeoTiff, GdalinfoReadsSizeCrsBoundsAndNodata) {
   ASSERT_EQ(files->size(), 1u);
   EXPECT_EQ(files->front().filename(), "00_eduroam_ch6.tif");
 
-  const std::string text = run("GDAL_PAM_ENABLED=NO gdalinfo -json -stats '" + files->front().string() + "' 2>&1");
+  const std::string text =
+      run("GDAL_PAM_ENABLED=NO gdalinfo -json -stats '" + files->front().string() + "' 2>&1");
   auto info = nlohmann::json::parse(text, nullptr, false);
   ASSERT_FALSE(info.is_discarded()) << "gdalinfo output is not JSON (is gdal-bin installed?):\n" << text;
   // Size: about 200 m / 2 m by 120 m / 2 m pixels.

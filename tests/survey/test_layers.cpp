@@ -39,7 +39,9 @@ BakedLayers example() {
   return L;
 }
 
-fs::path out(const char* name) { return fs::path(WIFIXR_TEST_OUTPUT_DIR) / name; }
+fs::path out(const char* name) {
+  return fs::path(WIFIXR_TEST_OUTPUT_DIR) / name;
+}
 
 std::vector<char> slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -125,7 +127,8 @@ TEST(LayersFile, TruncatedCorruptedAndForeignFilesAreRejected) {
     EXPECT_NE(r.error().message().find(needle), std::string::npos) << r.error().message();
     EXPECT_NE(r.error().message().find("damaged.wfl"), std::string::npos);
   };
-  expect_error(std::vector<char>(good.begin(), good.begin() + static_cast<long>(good.size() / 2)), "truncated");
+  expect_error(std::vector<char>(good.begin(), good.begin() + static_cast<long>(good.size() / 2)),
+               "truncated");
   expect_error(std::vector<char>(good.begin(), good.begin() + 100), "truncated");
   expect_error({}, "not a wifixr layers file");
   auto flipped = good;

@@ -7,7 +7,8 @@ using namespace wifixr::assets;
 
 namespace {
 
-Sample make(const char* ssid, Bssid bssid, int channel, double rssi, std::int64_t t = 1600000000, double lat = 38.98) {
+Sample make(const char* ssid, Bssid bssid, int channel, double rssi, std::int64_t t = 1600000000,
+            double lat = 38.98) {
   Sample s;
   s.ssid = ssid;
   s.bssid = bssid;

@@ -43,8 +43,9 @@ TEST(SurveySimulator, WritesSixSessionsOfTwoReceiversThatTheReaderAccepts) {
   ASSERT_TRUE(survey.ok()) << survey.error().message();
   const Survey& s = survey.value();
   for (const auto& f : s.files) EXPECT_EQ(f.version, "1.6");
-  EXPECT_GT(s.stats.skipped_non_wifi, 0u);                   // BLE rows mixed in
-  EXPECT_EQ(s.stats.rejected_total(), s.stats.rejected.count("poor_accuracy") ? s.stats.rejected.at("poor_accuracy") : 0u);
+  EXPECT_GT(s.stats.skipped_non_wifi, 0u);  // BLE rows mixed in
+  EXPECT_EQ(s.stats.rejected_total(),
+            s.stats.rejected.count("poor_accuracy") ? s.stats.rejected.at("poor_accuracy") : 0u);
   EXPECT_EQ(s.stats.rows, sim->wifi_rows + s.stats.skipped_non_wifi);
   EXPECT_GT(s.stats.kept, 900u);  // 900 scans: on average more than one AP heard per scan
 
@@ -76,7 +77,8 @@ TEST(SurveySimulator, SameSeedGivesIdenticalFilesAndAnotherSeedDoesNot) {
   const SurveyCampus campus = default_survey_campus();
   SimulationOptions o = quick();
   o.sessions = 2;
-  const fs::path a = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_b1", b = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_b2",
+  const fs::path a = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_b1",
+                 b = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_b2",
                  c = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_b3";
   ASSERT_TRUE(simulate_survey(campus, o, a).ok());
   ASSERT_TRUE(simulate_survey(campus, o, b).ok());

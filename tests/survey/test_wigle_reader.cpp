@@ -1,10 +1,10 @@
 // @brief WiGLE/Kismet reader: every quirk of real files, exact counts, exact parsed values.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "assets/survey/wigle_reader.hpp"
 
@@ -13,7 +13,9 @@ using namespace wifixr::assets;
 
 namespace {
 
-fs::path data(const char* name) { return fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name; }
+fs::path data(const char* name) {
+  return fs::path(WIFIXR_TEST_DATA_DIR) / "survey" / name;
+}
 
 const Sample* find(const Survey& s, const char* bssid) {
   const Bssid b = *parse_bssid(bssid);
@@ -218,7 +220,8 @@ TEST(WigleReader, SeveralFilesAtOnce) {
   EXPECT_NE(summary.find("rejected: 11"), std::string::npos) << summary;
   EXPECT_NE(summary.find("wigle16_quirks.csv:14: rssi_out_of_range: 12"), std::string::npos) << summary;
   EXPECT_NE(summary.find("BSSIDs: 13"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("time span: 2019-05-02 14:00:01 to 2022-03-14 15:09:37 UTC"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("time span: 2019-05-02 14:00:01 to 2022-03-14 15:09:37 UTC"), std::string::npos)
+      << summary;
   EXPECT_NE(summary.find("bounding box: lat [38.986901, 38.987900]"), std::string::npos) << summary;
 }
 
@@ -227,10 +230,10 @@ TEST(WigleReader, NotASurveyGivesOneClearError) {
     const char* file;
     const char* needle;
   };
-  for (const Case& c : {Case{"wrong_header.csv", "not a WiGLE survey CSV"},
-                        Case{"binary_garbage.bin", "not a WiGLE survey CSV"},
-                        Case{"version_only.csv", "no column line"},
-                        Case{"missing_column.csv", "lacks required column(s): RSSI"}}) {
+  for (const Case& c :
+       {Case{"wrong_header.csv", "not a WiGLE survey CSV"},
+        Case{"binary_garbage.bin", "not a WiGLE survey CSV"}, Case{"version_only.csv", "no column line"},
+        Case{"missing_column.csv", "lacks required column(s): RSSI"}}) {
     auto r = read_surveys({data(c.file)});
     ASSERT_FALSE(r.ok()) << c.file;
     EXPECT_NE(r.error().message().find(c.needle), std::string::npos) << r.error().message();
@@ -284,7 +287,8 @@ TEST(WigleReader, TenGigabyteLineWithoutNewlineIsRejectedQuickly) {
 TEST(WigleReader, TruncatedQuoteMidFileIsCountedNotSilentlyDropped) {
   const std::string text =
       "WigleWifi-1.4,appRelease=2.26\n"
-      "MAC,SSID,AuthMode,FirstSeen,Channel,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,AccuracyMeters,Type\n"
+      "MAC,SSID,AuthMode,FirstSeen,Channel,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+      "AccuracyMeters,Type\n"
       "10:20:30:40:50:01,ok,[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n"
       "10:20:30:40:50:02,\"never closed,[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n";
   auto r = read_survey_bytes("mem.csv", text);

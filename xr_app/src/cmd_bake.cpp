@@ -60,7 +60,8 @@ const CommandRegistrar kRegistrar{CommandSpec{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("files", args->files, "Survey CSV files (WiGLE 1.4/1.6, Kismet export)");
-      sub.add_option("--scene", args->scene, "Scene manifest: origin and campus bounds (and optional survey block)");
+      sub.add_option("--scene", args->scene,
+                     "Scene manifest: origin and campus bounds (and optional survey block)");
       sub.add_option("--out", args->out, "Layers file to write (.wfl)");
       sub.add_option("--geotiff", args->geotiff, "Also write one GeoTIFF per network into this folder");
       add_bake_options(sub, args->bake);

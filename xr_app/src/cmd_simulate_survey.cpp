@@ -24,8 +24,10 @@ struct Args {
 };
 
 int run(const Args& a) {
-  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || !(a.size_m > 10) || a.blocks < 1 || a.blocks > 50) {
-    std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks (1..50) must "
+  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || !(a.size_m > 10) || a.blocks < 1 ||
+      a.blocks > 50) {
+    std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks "
+                 "(1..50) must "
                  "be positive\n";
     return kExitUsage;
   }
@@ -57,7 +59,8 @@ int run(const Args& a) {
   std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
   if (a.bake_out.empty()) return kExitOk;
   bake_opt->out = a.bake_out;
-  bake_opt->area = assets::BakeArea{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
+  bake_opt->area =
+      assets::BakeArea{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
   if (!a.geotiff.empty()) bake_opt->geotiff_dir = a.geotiff;
   return run_and_report_bake(sim->csv_files, std::move(bake_opt.value()));
 }
@@ -70,10 +73,13 @@ const CommandRegistrar kRegistrar{CommandSpec{
       sub.add_option("--seed", args->seed, "Random seed (same seed, same files)")->capture_default_str();
       sub.add_option("--sessions", args->sessions, "Walking sessions (one file each)")->capture_default_str();
       sub.add_option("--receivers", args->receivers, "Receivers sharing the sessions")->capture_default_str();
-      sub.add_option("--session-s", args->session_s, "Length of each session, seconds")->capture_default_str();
+      sub.add_option("--session-s", args->session_s, "Length of each session, seconds")
+          ->capture_default_str();
       sub.add_option("--size", args->size_m, "Campus side, metres")->capture_default_str();
       sub.add_option("--blocks", args->blocks, "Building blocks per side")->capture_default_str();
-      sub.add_option("--origin", args->origin, "Campus origin LAT,LON (degrees)")->delimiter(',')->expected(2);
+      sub.add_option("--origin", args->origin, "Campus origin LAT,LON (degrees)")
+          ->delimiter(',')
+          ->expected(2);
       sub.add_option("--bake", args->bake_out, "Also bake the simulated files into this layers file");
       sub.add_option("--geotiff", args->geotiff, "With --bake: also write GeoTIFFs into this folder");
       add_bake_options(sub, args->bake);

@@ -64,8 +64,8 @@ int run(const Args& a) {
               nets.networks.size());
   for (std::size_t i = 0; i < nets.networks.size() && i < a.list; ++i) {
     const auto& n = nets.networks[i];
-    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %-7s %8zu samples\n", printable(n.key).c_str(), n.access_points.size(),
-                std::string(assets::band_name(n.band)).c_str(), n.channel,
+    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %-7s %8zu samples\n", printable(n.key).c_str(),
+                n.access_points.size(), std::string(assets::band_name(n.band)).c_str(), n.channel,
                 std::string(assets::security_name(n.security)).c_str(), n.sample_count);
   }
   if (nets.networks.size() > a.list) std::printf("  ... %zu more\n", nets.networks.size() - a.list);
@@ -77,11 +77,14 @@ const CommandRegistrar kRegistrar{CommandSpec{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("files", args->files, "Survey CSV files")->required();
-      sub.add_option("--max-accuracy", args->max_accuracy_m, "Drop samples with GPS accuracy worse than this, metres")
+      sub.add_option("--max-accuracy", args->max_accuracy_m,
+                     "Drop samples with GPS accuracy worse than this, metres")
           ->capture_default_str();
-      sub.add_option("--octal", args->octal, "Decode backslash-octal SSID escapes: auto (Kismet files), always, never")
+      sub.add_option("--octal", args->octal,
+                     "Decode backslash-octal SSID escapes: auto (Kismet files), always, never")
           ->capture_default_str();
-      sub.add_option("--key", args->key, "Network grouping: ssid, ssid+channel, bssid")->capture_default_str();
+      sub.add_option("--key", args->key, "Network grouping: ssid, ssid+channel, bssid")
+          ->capture_default_str();
       sub.add_option("--list", args->list, "How many networks to list")->capture_default_str();
       return [args] { return run(*args); };
     }}};

@@ -23,17 +23,21 @@ std::optional<double> parse_length_m(const std::string& text) {
 }
 
 void add_bake_options(CLI::App& sub, BakeArgs& a) {
-  sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")->capture_default_str();
+  sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")
+      ->capture_default_str();
   sub.add_option("--cell", a.cell, "Grid cell size, metres (e.g. 2m)")->capture_default_str();
   sub.add_option("--method", a.method, "grid (scalable thin-plate solver) or exact (paper's biharmonic 'v4')")
       ->capture_default_str();
-  sub.add_option("--smoothing", a.smoothing_m2, "Smoothing lambda, m^2 (0 = interpolate exactly)")->capture_default_str();
-  sub.add_flag("--trend", a.trend, "Exact method: add a linear trend (thin-plate spline) instead of pure 'v4'");
+  sub.add_option("--smoothing", a.smoothing_m2, "Smoothing lambda, m^2 (0 = interpolate exactly)")
+      ->capture_default_str();
+  sub.add_flag("--trend", a.trend,
+               "Exact method: add a linear trend (thin-plate spline) instead of pure 'v4'");
   sub.add_option("--ssid", a.ssid_globs, "Keep networks whose SSID matches this glob (repeatable)");
   sub.add_option("--band", a.band, "Keep one band: 2.4, 5 or 6");
   sub.add_option("--channel", a.channels, "Keep these channels (repeatable)");
   sub.add_option("--min-samples", a.min_samples, "Skip networks with fewer samples")->capture_default_str();
-  sub.add_option("--top", a.top, "Keep only the N networks with most samples (0 = all)")->capture_default_str();
+  sub.add_option("--top", a.top, "Keep only the N networks with most samples (0 = all)")
+      ->capture_default_str();
   sub.add_option("--max-accuracy", a.max_accuracy_m, "Drop samples with GPS accuracy worse than this, metres")
       ->capture_default_str();
   sub.add_option("--mask", a.mask_m, "Confidence mask distance, metres")->capture_default_str();
@@ -87,7 +91,9 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
 }
 
 ProgressBar::ProgressBar(std::string label)
-    : label_(std::move(label)), tty_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+    : label_(std::move(label)),
+      tty_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()) {}
 
 void ProgressBar::update(std::size_t done, std::size_t total) {
   if (!tty_ || total == 0) return;
@@ -121,12 +127,13 @@ int run_and_report_bake(const std::vector<std::filesystem::path>& files, assets:
   for (const auto& n : report.notes) std::cerr << "wifixr: note: " << n << "\n";
   if (!baked.ok()) return report_failure(baked.error().message() + " (nothing written)");
   const auto& L = baked.value();
-  std::printf("baked %zu of %zu networks onto %d x %d nodes (%.2f m cells) in %.2f s\n", report.networks_baked,
-              report.networks_total, L.grid.nx, L.grid.ny, L.grid.cell_m, secs);
+  std::printf("baked %zu of %zu networks onto %d x %d nodes (%.2f m cells) in %.2f s\n",
+              report.networks_baked, report.networks_total, L.grid.nx, L.grid.ny, L.grid.cell_m, secs);
   for (const auto& l : L.layers) {
-    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %6llu samples  %7.1f .. %6.1f dBm\n", l.key.c_str(), l.bssids.size(),
-                std::string(assets::band_name(l.band)).c_str(), l.channel, static_cast<unsigned long long>(l.sample_count),
-                static_cast<double>(l.min_dbm), static_cast<double>(l.max_dbm));
+    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %6llu samples  %7.1f .. %6.1f dBm\n", l.key.c_str(),
+                l.bssids.size(), std::string(assets::band_name(l.band)).c_str(), l.channel,
+                static_cast<unsigned long long>(l.sample_count), static_cast<double>(l.min_dbm),
+                static_cast<double>(l.max_dbm));
   }
   if (!options.out.empty()) std::printf("wrote %s\n", options.out.string().c_str());
   for (const auto& t : report.geotiffs) std::printf("wrote %s\n", t.string().c_str());

@@ -2,12 +2,11 @@
 // terminal progress bar, and length parsing ("2m").
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "assets/bake/pipeline.hpp"
 

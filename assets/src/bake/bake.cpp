@@ -30,7 +30,8 @@ BakeArea area_around_samples(const std::vector<Sample>& samples, double margin_m
   return a;
 }
 
-std::vector<std::array<double, 2>> samples_to_enu(const std::vector<Sample>& samples, const EnuFrame& frame, int threads) {
+std::vector<std::array<double, 2>> samples_to_enu(const std::vector<Sample>& samples, const EnuFrame& frame,
+                                                  int threads) {
   std::vector<std::array<double, 2>> out(samples.size());
   parallel_for(samples.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
@@ -50,14 +51,18 @@ double sample_grid(const GridSpec& g, const float* v, double x_m, double y_m) {
          (1 - tx) * ty * v[g.index(i, j + 1)] + tx * ty * v[g.index(i + 1, j + 1)];
 }
 
-Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const NetworkSet& networks, const BakeArea& area,
-                                const BakeOptions& opt, std::vector<std::string>* notes) {
+Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const NetworkSet& networks,
+                                const BakeArea& area, const BakeOptions& opt,
+                                std::vector<std::string>* notes) {
   auto note = [&](std::string s) {
     if (notes) notes->push_back(std::move(s));
   };
-  if (!(opt.cell_m > 0.0) || !std::isfinite(opt.cell_m)) return fail("bake", "cell size must be a positive number of metres");
-  if (!(area.max_x_m > area.min_x_m) || !(area.max_y_m > area.min_y_m)) return fail("bake", "bake area is empty");
-  const double cells_est = (area.max_x_m - area.min_x_m) / opt.cell_m * (area.max_y_m - area.min_y_m) / opt.cell_m;
+  if (!(opt.cell_m > 0.0) || !std::isfinite(opt.cell_m))
+    return fail("bake", "cell size must be a positive number of metres");
+  if (!(area.max_x_m > area.min_x_m) || !(area.max_y_m > area.min_y_m))
+    return fail("bake", "bake area is empty");
+  const double cells_est =
+      (area.max_x_m - area.min_x_m) / opt.cell_m * (area.max_y_m - area.min_y_m) / opt.cell_m;
   if (cells_est > 64.0 * 1024 * 1024) {
     return fail("bake", "grid would have " + std::to_string(static_cast<long long>(cells_est)) +
                             " cells (more than 64 Mi): use a larger --cell");
@@ -88,7 +93,8 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
     }
     if (net.sample_count < opt.min_samples || in_area < opt.min_samples) {
       note("skipped network '" + net.key + "': " + std::to_string(net.sample_count) + " sample(s), " +
-           std::to_string(in_area) + " inside the area (needs at least " + std::to_string(opt.min_samples) + ")");
+           std::to_string(in_area) + " inside the area (needs at least " + std::to_string(opt.min_samples) +
+           ")");
       if (opt.progress) opt.progress(++done, total);
       continue;
     }
@@ -103,7 +109,8 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
     info.security = net.security;
     info.sample_count = net.sample_count;
     info.smoothing_m2 = opt.smoothing_m2;
-    info.method = opt.method == BakeMethod::kGrid ? "grid-thin-plate" : (opt.exact_linear_trend ? "exact-v4-trend" : "exact-v4");
+    info.method = opt.method == BakeMethod::kGrid ? "grid-thin-plate"
+                                                  : (opt.exact_linear_trend ? "exact-v4-trend" : "exact-v4");
     bool failed = false;
     for (const auto& ap : net.access_points) {
       std::vector<ScatteredPoint> pts;
@@ -170,7 +177,8 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
     if (opt.progress) opt.progress(++done, total);
   }
   if (out.layers.empty()) {
-    return fail("bake", "no network could be baked (" + std::to_string(total) + " considered; see the notes above)");
+    return fail("bake",
+                "no network could be baked (" + std::to_string(total) + " considered; see the notes above)");
   }
   return out;
 }

@@ -2,7 +2,6 @@
 #include "assets/bake/biharmonic.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +11,9 @@
 
 namespace wifixr::assets {
 
-double biharmonic_green(double r) { return r > 0.0 ? r * r * (std::log(r) - 1.0) : 0.0; }
+double biharmonic_green(double r) {
+  return r > 0.0 ? r * r * (std::log(r) - 1.0) : 0.0;
+}
 
 Result<BiharmonicSpline> BiharmonicSpline::fit(std::span<const ScatteredPoint> points, double smoothing_m2,
                                                bool linear_trend) {
@@ -114,7 +115,8 @@ std::vector<float> BiharmonicSpline::evaluate_grid(const GridSpec& grid, int thr
   parallel_for(static_cast<std::size_t>(grid.ny), threads, [&](std::size_t j0, std::size_t j1) {
     for (std::size_t j = j0; j < j1; ++j) {
       for (int i = 0; i < grid.nx; ++i) {
-        out[grid.index(i, static_cast<int>(j))] = static_cast<float>(evaluate(grid.x_m(i), grid.y_m(static_cast<int>(j))));
+        out[grid.index(i, static_cast<int>(j))] =
+            static_cast<float>(evaluate(grid.x_m(i), grid.y_m(static_cast<int>(j))));
       }
     }
   });
@@ -154,7 +156,9 @@ void accumulate(Level& L, std::span<const ScatteredPoint> pts, double mean) {
     const int i = std::min(static_cast<int>(fx), g.nx - 2), j = std::min(static_cast<int>(fy), g.ny - 2);
     const double tx = fx - i, ty = fy - j;
     const double w[4] = {(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty};
-    double* blk = &L.blocks[(static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx - 1) + static_cast<std::size_t>(i)) * 10];
+    double* blk = &L.blocks[(static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx - 1) +
+                             static_cast<std::size_t>(i)) *
+                            10];
     for (int a = 0; a < 4; ++a) {
       for (int b = a; b < 4; ++b) blk[kPacked[a][b]] += w[a] * w[b];
     }
@@ -190,7 +194,9 @@ void assemble(Level& L) {
   double data_sum = 0.0;
   for (int cj = 0; cj < ny - 1; ++cj) {
     for (int ci = 0; ci < nx - 1; ++ci) {
-      const double* blk = &L.blocks[(static_cast<std::size_t>(cj) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(ci)) * 10];
+      const double* blk = &L.blocks[(static_cast<std::size_t>(cj) * static_cast<std::size_t>(nx - 1) +
+                                     static_cast<std::size_t>(ci)) *
+                                    10];
       const int ni[4] = {ci, ci + 1, ci, ci + 1}, nj[4] = {cj, cj, cj + 1, cj + 1};
       for (int a = 0; a < 4; ++a) {
         data_sum += blk[kPacked[a][a]];
@@ -238,7 +244,8 @@ void apply(Level& L, const std::vector<double>& u, std::vector<double>& y, int t
   // towards missing neighbours are zero).
   L.padded.assign(static_cast<std::size_t>(px) * static_cast<std::size_t>(ny + 4), 0.0);
   for (int j = 0; j < ny; ++j) {
-    std::copy(u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)), u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)) + nx,
+    std::copy(u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)),
+              u.begin() + static_cast<std::ptrdiff_t>(g.index(0, j)) + nx,
               L.padded.begin() + static_cast<std::ptrdiff_t>((j + 2) * px + 2));
   }
   std::ptrdiff_t off[kOffsets];
@@ -274,8 +281,9 @@ std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& u
       const double fx = std::min(0.5 * i, coarse.nx - 1.0);
       const int ci = std::min(static_cast<int>(fx), coarse.nx - 2);
       const double tx = fx - ci;
-      uf[fine.index(i, j)] = (1 - tx) * (1 - ty) * uc[coarse.index(ci, cj)] + tx * (1 - ty) * uc[coarse.index(ci + 1, cj)] +
-                             (1 - tx) * ty * uc[coarse.index(ci, cj + 1)] + tx * ty * uc[coarse.index(ci + 1, cj + 1)];
+      uf[fine.index(i, j)] =
+          (1 - tx) * (1 - ty) * uc[coarse.index(ci, cj)] + tx * (1 - ty) * uc[coarse.index(ci + 1, cj)] +
+          (1 - tx) * ty * uc[coarse.index(ci, cj + 1)] + tx * ty * uc[coarse.index(ci + 1, cj + 1)];
     }
   }
   return uf;
@@ -325,7 +333,8 @@ struct Multigrid {
       e[c] = 1.0;
       apply(L, e, col, 1);
       e[c] = 0.0;
-      for (std::size_t r = 0; r < n; ++r) a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = col[r];
+      for (std::size_t r = 0; r < n; ++r)
+        a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = col[r];
     }
     coarsest.emplace_back(a);
   }
@@ -363,7 +372,8 @@ struct Multigrid {
 };
 
 // Multigrid-preconditioned CG on level k from the initial guess in u.
-std::pair<int, double> pcg(Multigrid& mg, std::size_t k, std::vector<double>& u, const GridSolveOptions& opt) {
+std::pair<int, double> pcg(Multigrid& mg, std::size_t k, std::vector<double>& u,
+                           const GridSolveOptions& opt) {
   Level& L = mg.levels[k];
   const std::size_t n = u.size();
   std::vector<double> r(n), p(n), q(n);
@@ -407,8 +417,10 @@ std::pair<int, double> pcg(Multigrid& mg, std::size_t k, std::vector<double>& u,
 
 Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint> points, const GridSpec& grid,
                                                  const GridSolveOptions& options, GridSolveStats* stats) {
-  if (grid.nx < 2 || grid.ny < 2 || !(grid.cell_m > 0.0)) return fail("grid solve", "grid must be at least 2×2 with cell > 0");
-  if (options.smoothing_m2 < 0.0 || !std::isfinite(options.smoothing_m2)) return fail("grid solve", "smoothing must be ≥ 0");
+  if (grid.nx < 2 || grid.ny < 2 || !(grid.cell_m > 0.0))
+    return fail("grid solve", "grid must be at least 2×2 with cell > 0");
+  if (options.smoothing_m2 < 0.0 || !std::isfinite(options.smoothing_m2))
+    return fail("grid solve", "smoothing must be ≥ 0");
   // Levels from fine (0) to coarse: each halves the node count per axis.
   std::vector<Level> levels;
   GridSpec g = grid;

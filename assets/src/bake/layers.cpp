@@ -1,16 +1,15 @@
 // @brief Baked layers file (.wfl) writer and validating reader; format in docs/LAYERS_FORMAT.md.
 #include "assets/bake/layers.hpp"
 
-#include <array>
-#include <cmath>
-#include <cstring>
-#include <fstream>
-
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "assets/survey/wigle_reader.hpp"
@@ -28,11 +27,32 @@ constexpr std::size_t kCrcOffset = 184;
 
 // Fixed header field offsets (docs/LAYERS_FORMAT.md, "Header").
 enum : std::size_t {
-  kOffVersion = 8, kOffHeaderBytes = 12, kOffNx = 16, kOffNy = 20, kOffLayers = 24, kOffFlags = 28,
-  kOffOriginLat = 32, kOffOriginLon = 40, kOffOriginH = 48, kOffX0 = 56, kOffY0 = 64, kOffCell = 72,
-  kOffSouth = 80, kOffWest = 88, kOffNorth = 96, kOffEast = 104, kOffMask = 112, kOffClampMin = 120,
-  kOffClampMax = 124, kOffMetaOffset = 128, kOffMetaBytes = 136, kOffValuesOffset = 144,
-  kOffDistOffset = 152, kOffLayerBytes = 160, kOffFileBytes = 168, kOffReserved = 176
+  kOffVersion = 8,
+  kOffHeaderBytes = 12,
+  kOffNx = 16,
+  kOffNy = 20,
+  kOffLayers = 24,
+  kOffFlags = 28,
+  kOffOriginLat = 32,
+  kOffOriginLon = 40,
+  kOffOriginH = 48,
+  kOffX0 = 56,
+  kOffY0 = 64,
+  kOffCell = 72,
+  kOffSouth = 80,
+  kOffWest = 88,
+  kOffNorth = 96,
+  kOffEast = 104,
+  kOffMask = 112,
+  kOffClampMin = 120,
+  kOffClampMax = 124,
+  kOffMetaOffset = 128,
+  kOffMetaBytes = 136,
+  kOffValuesOffset = 144,
+  kOffDistOffset = 152,
+  kOffLayerBytes = 160,
+  kOffFileBytes = 168,
+  kOffReserved = 176
 };
 
 template <typename T>
@@ -46,7 +66,9 @@ T get(std::span<const std::byte> b, std::size_t off) {
   return v;
 }
 
-std::size_t align_up(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
+std::size_t align_up(std::size_t n) {
+  return (n + kAlign - 1) / kAlign * kAlign;
+}
 
 std::string to_hex(const std::string& s) {
   static constexpr char kHex[] = "0123456789abcdef";
@@ -118,7 +140,8 @@ void set_geographic_bounds(BakedLayers& L) {
 Status write_layers(const std::filesystem::path& path, const BakedLayers& L) {
   const std::string where = path.string();
   const std::size_t cells = L.grid.count();
-  if (L.grid.nx < 2 || L.grid.ny < 2 || !(L.grid.cell_m > 0)) return fail(where, "grid must be at least 2×2 with a positive cell size");
+  if (L.grid.nx < 2 || L.grid.ny < 2 || !(L.grid.cell_m > 0))
+    return fail(where, "grid must be at least 2×2 with a positive cell size");
   if (L.layers.empty()) return fail(where, "no layers to write");
   if (L.values_dbm.size() != cells * L.layers.size() || L.distance_m.size() != cells * L.layers.size()) {
     return fail(where, "layer arrays do not match grid size × layer count (internal error)");
@@ -200,13 +223,13 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
   }
   const auto version = get<std::uint32_t>(b, kOffVersion);
   if (version != kVersion) {
-    return fail(where, "unsupported layers file version " + std::to_string(version) + " (this build reads version " +
-                           std::to_string(kVersion) + ")");
+    return fail(where, "unsupported layers file version " + std::to_string(version) +
+                           " (this build reads version " + std::to_string(kVersion) + ")");
   }
   const auto file_bytes = get<std::uint64_t>(b, kOffFileBytes);
   if (file_bytes != b.size()) {
-    return fail(where, (b.size() < file_bytes ? "truncated: " : "trailing data: ") + std::to_string(b.size()) +
-                           " bytes, header says " + std::to_string(file_bytes));
+    return fail(where, (b.size() < file_bytes ? "truncated: " : "trailing data: ") +
+                           std::to_string(b.size()) + " bytes, header says " + std::to_string(file_bytes));
   }
   const auto stored_crc = get<std::uint32_t>(b, kCrcOffset);
   std::vector<std::byte> zero(4, std::byte{0});
@@ -230,22 +253,26 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
   L.mask_distance_m = get<double>(b, kOffMask);
   L.clamp_min_dbm = get<float>(b, kOffClampMin);
   L.clamp_max_dbm = get<float>(b, kOffClampMax);
-  const auto meta_off = get<std::uint64_t>(b, kOffMetaOffset), meta_bytes = get<std::uint64_t>(b, kOffMetaBytes);
-  const auto values_off = get<std::uint64_t>(b, kOffValuesOffset), dist_off = get<std::uint64_t>(b, kOffDistOffset);
+  const auto meta_off = get<std::uint64_t>(b, kOffMetaOffset),
+             meta_bytes = get<std::uint64_t>(b, kOffMetaBytes);
+  const auto values_off = get<std::uint64_t>(b, kOffValuesOffset),
+             dist_off = get<std::uint64_t>(b, kOffDistOffset);
   const auto layer_bytes = get<std::uint64_t>(b, kOffLayerBytes);
   // A CRC only proves the bytes are as written; still check the layout is self-consistent.
   const std::uint64_t cells = static_cast<std::uint64_t>(L.grid.nx) * static_cast<std::uint64_t>(L.grid.ny);
   if (L.grid.nx < 2 || L.grid.ny < 2 || count == 0 || !(L.grid.cell_m > 0) || layer_bytes != cells * 4 ||
-      meta_off < kHeaderBytes || meta_off + meta_bytes > values_off || values_off % kAlign || dist_off % kAlign ||
-      values_off + layer_bytes * count > dist_off || dist_off + layer_bytes * count > file_bytes) {
+      meta_off < kHeaderBytes || meta_off + meta_bytes > values_off || values_off % kAlign ||
+      dist_off % kAlign || values_off + layer_bytes * count > dist_off ||
+      dist_off + layer_bytes * count > file_bytes) {
     return fail(where, "inconsistent header (sizes or offsets do not fit the file)");
   }
-  nlohmann::json meta = nlohmann::json::parse(
-      reinterpret_cast<const char*>(b.data() + meta_off), reinterpret_cast<const char*>(b.data() + meta_off + meta_bytes),
-      nullptr, false);
+  nlohmann::json meta =
+      nlohmann::json::parse(reinterpret_cast<const char*>(b.data() + meta_off),
+                            reinterpret_cast<const char*>(b.data() + meta_off + meta_bytes), nullptr, false);
   if (meta.is_discarded() || !meta.is_object() || !meta.contains("layers") || !meta["layers"].is_array() ||
       meta["layers"].size() != count) {
-    return fail(where, "metadata block is not the expected JSON (layers array of " + std::to_string(count) + ")");
+    return fail(where,
+                "metadata block is not the expected JSON (layers array of " + std::to_string(count) + ")");
   }
   try {
     for (const auto& m : meta["layers"]) {
@@ -302,7 +329,11 @@ MappedLayers::~MappedLayers() {
 }
 
 MappedLayers::MappedLayers(MappedLayers&& o) noexcept
-    : info_(std::move(o.info_)), base_(o.base_), size_(o.size_), values_(o.values_), distances_(o.distances_) {
+    : info_(std::move(o.info_)),
+      base_(o.base_),
+      size_(o.size_),
+      values_(o.values_),
+      distances_(o.distances_) {
   o.base_ = nullptr;
   o.size_ = 0;
 }

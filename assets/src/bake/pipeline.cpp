@@ -5,8 +5,8 @@
 
 namespace wifixr::assets {
 
-Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files, const PipelineOptions& opt,
-                                      PipelineReport* report) {
+Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files,
+                                      const PipelineOptions& opt, PipelineReport* report) {
   PipelineReport local;
   PipelineReport& rep = report ? *report : local;
   if (files.empty()) return fail("bake", "no survey files given");
@@ -21,8 +21,8 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
   const NetworkSet nets = group_networks(rep.survey.samples, opt.key, opt.filter);
   rep.networks_total = nets.networks_before_filters;
   if (nets.networks.empty()) {
-    return fail("bake", "no networks left after the filters (" + std::to_string(nets.networks_before_filters) +
-                            " networks before filtering)");
+    return fail("bake", "no networks left after the filters (" +
+                            std::to_string(nets.networks_before_filters) + " networks before filtering)");
   }
   const BakeArea area = opt.area ? *opt.area : area_around_samples(rep.survey.samples, opt.margin_m);
   auto baked = bake_layers(rep.survey.samples, nets, area, opt.bake, &rep.notes);

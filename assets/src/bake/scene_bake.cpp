@@ -2,7 +2,6 @@
 #include "assets/bake/scene_bake.hpp"
 
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 namespace wifixr::assets {
@@ -13,19 +12,22 @@ Result<SceneBakeSettings> read_scene_bake_settings(const std::filesystem::path& 
   if (!in) return fail(where, "cannot open scene manifest");
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail(where, "not a JSON object");
-  auto number = [&](const nlohmann::json& obj, const char* field, const std::string& prefix) -> Result<double> {
+  auto number = [&](const nlohmann::json& obj, const char* field,
+                    const std::string& prefix) -> Result<double> {
     if (!obj.contains(field)) return fail(where, prefix + field + ": required field missing");
     if (!obj[field].is_number()) return fail(where, prefix + field + ": expected a number");
     return obj[field].get<double>();
   };
   SceneBakeSettings s;
-  if (!j.contains("origin") || !j["origin"].is_object()) return fail(where, "origin: required object missing");
+  if (!j.contains("origin") || !j["origin"].is_object())
+    return fail(where, "origin: required object missing");
   auto lat = number(j["origin"], "lat_deg", "origin.");
   auto lon = number(j["origin"], "lon_deg", "origin.");
   if (!lat.ok()) return lat.error();
   if (!lon.ok()) return lon.error();
   s.area.origin = {lat.value(), lon.value(), j["origin"].value("height_m", 0.0)};
-  if (!j.contains("map") || !j["map"].is_object() || !j["map"].contains("bounds") || !j["map"]["bounds"].is_object()) {
+  if (!j.contains("map") || !j["map"].is_object() || !j["map"].contains("bounds") ||
+      !j["map"]["bounds"].is_object()) {
     return fail(where, "map.bounds: required object missing");
   }
   const auto& b = j["map"]["bounds"];
@@ -36,7 +38,8 @@ Result<SceneBakeSettings> read_scene_bake_settings(const std::filesystem::path& 
     if (!r.ok()) return r.error();
     v[k] = r.value();
   }
-  if (!(v[2] > v[0]) || !(v[3] > v[1])) return fail(where, "map.bounds: north must exceed south and east exceed west");
+  if (!(v[2] > v[0]) || !(v[3] > v[1]))
+    return fail(where, "map.bounds: north must exceed south and east exceed west");
   const EnuFrame frame(s.area.origin);
   const auto sw = frame.to_enu({v[0], v[1], 0.0}), ne = frame.to_enu({v[2], v[3], 0.0});
   const auto nw = frame.to_enu({v[2], v[1], 0.0}), se = frame.to_enu({v[0], v[3], 0.0});

@@ -14,7 +14,8 @@ Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions 
   reader.path_ = path;
   reader.options_ = options;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail(path.string(), "cannot open file: it is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    return fail(path.string(), "cannot open file: it is a directory");
   reader.file_.reset(std::fopen(path.c_str(), "rb"));
   if (!reader.file_) return fail(path.string(), std::string("cannot open file: ") + std::strerror(errno));
   reader.buffer_.resize(kBlockBytes);
@@ -67,7 +68,7 @@ Result<bool> CsvReader::next(CsvRecord& record) {
   };
   field().clear();
   State state = State::kFieldStart;
-  bool quoted_any = false;     // the current record has a quoted field
+  bool quoted_any = false;      // the current record has a quoted field
   bool line_has_bytes = false;  // a partial physical line is pending
   std::size_t record_bytes = 0;
   record.line = line_ + 1;

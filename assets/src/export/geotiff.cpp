@@ -20,7 +20,8 @@ namespace wifixr::assets {
 std::string sanitise_file_name(const std::string& key) {
   std::string out;
   for (unsigned char c : key) {
-    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '-';
     out += ok ? static_cast<char>(c) : '_';
   }
   return out.empty() ? "layer" : out;
@@ -32,7 +33,8 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
   if (layer >= L.layers.size()) return fail(where, "no such layer");
   const EnuFrame frame(L.origin);
   // Degrees per metre at the origin, from the ENU frame itself.
-  const GeoPoint east = frame.to_geo({L.grid.cell_m, 0.0, 0.0}), north = frame.to_geo({0.0, L.grid.cell_m, 0.0});
+  const GeoPoint east = frame.to_geo({L.grid.cell_m, 0.0, 0.0}),
+                 north = frame.to_geo({0.0, L.grid.cell_m, 0.0});
   const double dlon = east.lon_deg - L.origin.lon_deg, dlat = north.lat_deg - L.origin.lat_deg;
   if (!(dlon > 0) || !(dlat > 0)) return fail(where, "degenerate grid");
   const int width = std::max(1, static_cast<int>(std::ceil((L.east_deg - L.west_deg) / dlon)));
@@ -101,7 +103,8 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
       }
       row[static_cast<std::size_t>(c)] = v;
     }
-    if (TIFFWriteScanline(tif, row.data(), static_cast<std::uint32_t>(r), 0) < 0) return abandon("write failed");
+    if (TIFFWriteScanline(tif, row.data(), static_cast<std::uint32_t>(r), 0) < 0)
+      return abandon("write failed");
   }
   XTIFFClose(tif);
   std::filesystem::rename(tmp, path, ec);
@@ -112,8 +115,8 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
   return Ok{};
 }
 
-Result<std::vector<std::filesystem::path>> write_geotiffs(const std::filesystem::path& dir, const BakedLayers& L,
-                                                          const GeoTiffOptions& opt) {
+Result<std::vector<std::filesystem::path>> write_geotiffs(const std::filesystem::path& dir,
+                                                          const BakedLayers& L, const GeoTiffOptions& opt) {
   std::vector<std::filesystem::path> out;
   for (std::size_t l = 0; l < L.layers.size(); ++l) {
     char prefix[32];

@@ -19,9 +19,12 @@ std::optional<NetworkKey> parse_network_key(std::string_view t) {
 
 std::string_view network_key_name(NetworkKey key) {
   switch (key) {
-    case NetworkKey::kSsid: return "ssid";
-    case NetworkKey::kSsidChannel: return "ssid+channel";
-    case NetworkKey::kBssid: break;
+    case NetworkKey::kSsid:
+      return "ssid";
+    case NetworkKey::kSsidChannel:
+      return "ssid+channel";
+    case NetworkKey::kBssid:
+      break;
   }
   return "bssid";
 }
@@ -39,7 +42,8 @@ std::size_t merge_duplicate_samples(std::vector<Sample>& samples) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& s = samples[i];
     if (!s.time_known) continue;  // without a time, equal positions are not evidence of a repeat
-    auto [it, inserted] = groups.try_emplace(Key{s.bssid, s.time_unix_s, s.lat_deg, s.lon_deg}, Acc{i, s.rssi_dbm, 1});
+    auto [it, inserted] =
+        groups.try_emplace(Key{s.bssid, s.time_unix_s, s.lat_deg, s.lon_deg}, Acc{i, s.rssi_dbm, 1});
     if (!inserted) {
       it->second.sum += s.rssi_dbm;
       ++it->second.n;
@@ -100,7 +104,9 @@ NetworkSet group_networks(const std::vector<Sample>& samples, NetworkKey key, co
   for (std::size_t ni = 0; ni < nets.size(); ++ni) {
     for (auto& [b, idx] : aps[ni]) nets[ni].access_points.push_back({b, std::move(idx)});
     auto best = [](const auto& votes) {
-      return std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+      return std::max_element(votes.begin(), votes.end(),
+                              [](auto& a, auto& b) { return a.second < b.second; })
+          ->first;
     };
     nets[ni].channel = best(channel_votes[ni]);
     nets[ni].band = best(band_votes[ni]);

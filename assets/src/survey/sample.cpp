@@ -9,10 +9,14 @@ namespace wifixr::assets {
 
 std::string_view band_name(Band band) {
   switch (band) {
-    case Band::k2g4: return "2.4GHz";
-    case Band::k5g: return "5GHz";
-    case Band::k6g: return "6GHz";
-    case Band::kUnknown: break;
+    case Band::k2g4:
+      return "2.4GHz";
+    case Band::k5g:
+      return "5GHz";
+    case Band::k6g:
+      return "6GHz";
+    case Band::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -57,13 +61,20 @@ Security security_from_authmode(std::string_view auth) {
 
 std::string_view security_name(Security s) {
   switch (s) {
-    case Security::kOpen: return "open";
-    case Security::kOwe: return "OWE";
-    case Security::kWep: return "WEP";
-    case Security::kWpa: return "WPA";
-    case Security::kWpa2: return "WPA2";
-    case Security::kWpa3: return "WPA3";
-    case Security::kUnknown: break;
+    case Security::kOpen:
+      return "open";
+    case Security::kOwe:
+      return "OWE";
+    case Security::kWep:
+      return "WEP";
+    case Security::kWpa:
+      return "WPA";
+    case Security::kWpa2:
+      return "WPA2";
+    case Security::kWpa3:
+      return "WPA3";
+    case Security::kUnknown:
+      break;
   }
   return "unknown";
 }

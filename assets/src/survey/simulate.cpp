@@ -27,7 +27,8 @@ bool inside_polygon(const std::vector<glm::dvec2>& ring, glm::dvec2 p) {
 }
 
 // Walls crossed by segment p→q and the length of the segment inside the polygon.
-void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls, double& inside_m) {
+void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls,
+                 double& inside_m) {
   std::vector<double> ts;
   const glm::dvec2 d = q - p;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
@@ -70,11 +71,12 @@ std::string format_time(std::int64_t t) {
   const std::int64_t z = days + 719468, era = z / 146097, doe = z - era * 146097;
   const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
   const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100), mp = (5 * doy + 2) / 153;
-  const std::int64_t d = doy - (153 * mp + 2) / 5 + 1, m = mp < 10 ? mp + 3 : mp - 9, y = yoe + era * 400 + (m <= 2);
+  const std::int64_t d = doy - (153 * mp + 2) / 5 + 1, m = mp < 10 ? mp + 3 : mp - 9,
+                     y = yoe + era * 400 + (m <= 2);
   char b[64];
-  std::snprintf(b, sizeof b, "%04lld-%02lld-%02lld %02lld:%02lld:%02lld", static_cast<long long>(y), static_cast<long long>(m),
-                static_cast<long long>(d), static_cast<long long>(secs / 3600), static_cast<long long>(secs / 60 % 60),
-                static_cast<long long>(secs % 60));
+  std::snprintf(b, sizeof b, "%04lld-%02lld-%02lld %02lld:%02lld:%02lld", static_cast<long long>(y),
+                static_cast<long long>(m), static_cast<long long>(d), static_cast<long long>(secs / 3600),
+                static_cast<long long>(secs / 60 % 60), static_cast<long long>(secs % 60));
   return b;
 }
 
@@ -89,14 +91,10 @@ struct NetSpec {
 // Five 2.4 GHz networks on channels 1, 4, 6, 9, 11 as on the paper's campus, plus 5 GHz ones;
 // several SSIDs have more than one BSSID.
 constexpr NetSpec kNetworks[] = {
-    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 1, 2412, 3},
-    {"UMD-Guest", "[ESS]", 4, 2427, 2},
-    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 6, 2437, 3},
-    {"Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, 1},
-    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 11, 2462, 2},
-    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 36, 5180, 2},
-    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 149, 5745, 2},
-    {"LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, 1},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 1, 2412, 3},   {"UMD-Guest", "[ESS]", 4, 2427, 2},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 6, 2437, 3},   {"Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, 1},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 11, 2462, 2},  {"eduroam", "[WPA2-EAP-CCMP][ESS]", 36, 5180, 2},
+    {"eduroam", "[WPA2-EAP-CCMP][ESS]", 149, 5745, 2}, {"LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, 1},
 };
 
 }  // namespace
@@ -133,7 +131,8 @@ SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
   return c;
 }
 
-RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& options) : campus_(&campus), options_(options) {
+RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& options)
+    : campus_(&campus), options_(options) {
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 1);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -151,8 +150,10 @@ RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& opti
         ap.position_m = {campus.min_x_m + uni(rng) * (campus.max_x_m - campus.min_x_m),
                          campus.min_y_m + uni(rng) * (campus.max_y_m - campus.min_y_m), 3.0};
       } else {
-        const auto& bld = campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
-                                           campus.buildings.size()];
+        const auto& bld =
+            campus
+                .buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
+                           campus.buildings.size()];
         glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
         for (const auto& p : bld.ring_m) {
           lo = glm::min(lo, p);
@@ -204,7 +205,8 @@ double RadioModel::rssi_dbm(std::size_t a, double x, double y) const {
   return rssi;
 }
 
-BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m, int threads) {
+BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m,
+                                int threads) {
   BakedLayers L;
   L.origin = campus.origin;
   L.grid = grid_covering(campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m, cell_m);
@@ -239,12 +241,15 @@ BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& mo
       for (std::size_t j = j0; j < j1; ++j) {
         for (int i = 0; i < g.nx; ++i) {
           double best = -1e9;
-          for (std::size_t a : aps) best = std::max(best, model.rssi_dbm(a, g.x_m(i), g.y_m(static_cast<int>(j))));
-          L.values_dbm[base + g.index(i, static_cast<int>(j))] = static_cast<float>(std::clamp(best, -130.0, 0.0));
+          for (std::size_t a : aps)
+            best = std::max(best, model.rssi_dbm(a, g.x_m(i), g.y_m(static_cast<int>(j))));
+          L.values_dbm[base + g.index(i, static_cast<int>(j))] =
+              static_cast<float>(std::clamp(best, -130.0, 0.0));
         }
       }
     });
-    const auto [lo, hi] = std::minmax_element(L.values_dbm.begin() + static_cast<std::ptrdiff_t>(base), L.values_dbm.end());
+    const auto [lo, hi] =
+        std::minmax_element(L.values_dbm.begin() + static_cast<std::ptrdiff_t>(base), L.values_dbm.end());
     li.min_dbm = *lo;
     li.max_dbm = *hi;
     L.layers.push_back(std::move(li));
@@ -296,8 +301,9 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
     text += rname;
     text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
-    text += "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
-            "AccuracyMeters,RCOIs,MfgrId,Type\n";
+    text +=
+        "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+        "AccuracyMeters,RCOIs,MfgrId,Type\n";
     // Walk: random junction to junction, never straight back unless at a dead end.
     std::size_t from = static_cast<std::size_t>(uni(rng) * static_cast<double>(verts.size())) % verts.size();
     if (adj[from].empty()) from = 0;
@@ -321,9 +327,11 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
           prev = from;
           from = to;
           std::vector<std::size_t> options(adj[from].begin(), adj[from].end());
-          if (options.size() > 1) options.erase(std::remove(options.begin(), options.end(), prev), options.end());
+          if (options.size() > 1)
+            options.erase(std::remove(options.begin(), options.end(), prev), options.end());
           if (adj[from].empty()) break;
-          to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) % options.size()];
+          to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) %
+                       options.size()];
         }
       }
       const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
@@ -338,7 +346,8 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
       const GeoPoint fix = frame.to_geo({x + ex, y + ey, 0.0});
       const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt.sample_period_s));
       char pos[128];
-      std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg, 12.0 + 0.5 * gauss(rng), reported);
+      std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg, 12.0 + 0.5 * gauss(rng),
+                    reported);
       for (std::size_t a = 0; a < model.access_points().size(); ++a) {
         const SimulatedAp& ap = model.access_points()[a];
         const double rssi = std::round(model.rssi_dbm(a, x, y) + gain_db + opt.fading_sigma_db * gauss(rng));
@@ -349,8 +358,8 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
         ++result.wifi_rows;
       }
       if (opt.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt.ble_rows_per_minute) == 0) {
-        text += "f0:99:b6:" + std::string(receiver ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when + ",0,0," +
-                std::to_string(-70 - static_cast<int>(20 * uni(rng))) + "," + pos + ",,,BLE\n";
+        text += "f0:99:b6:" + std::string(receiver ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when +
+                ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(rng))) + "," + pos + ",,,BLE\n";
       }
     }
     files.push_back(std::move(text));

@@ -28,7 +28,8 @@ std::string_view trim(std::string_view s) {
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
   }
   return true;
 }
@@ -61,7 +62,8 @@ std::optional<long long> parse_int(std::string_view s) {
   if (ec == std::errc() && p == s.data() + s.size()) return v;
   // "6.0" style integers
   auto d = parse_double(s);
-  if (d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 1e9) return static_cast<long long>(*d);
+  if (d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 1e9)
+    return static_cast<long long>(*d);
   return std::nullopt;
 }
 
@@ -88,10 +90,33 @@ std::string printable_excerpt(std::string_view s, std::size_t max_chars = 60) {
   return out;
 }
 
-enum Col { kMac, kSsid, kAuth, kFirstSeen, kChannel, kFrequency, kRssi, kLat, kLon, kAlt, kAcc, kType, kColCount };
-const std::vector<std::string_view> kColumnNames = {"MAC",           "SSID",      "AuthMode",       "FirstSeen",
-                                                    "Channel",       "Frequency", "RSSI",           "CurrentLatitude",
-                                                    "CurrentLongitude", "AltitudeMeters", "AccuracyMeters", "Type"};
+enum Col {
+  kMac,
+  kSsid,
+  kAuth,
+  kFirstSeen,
+  kChannel,
+  kFrequency,
+  kRssi,
+  kLat,
+  kLon,
+  kAlt,
+  kAcc,
+  kType,
+  kColCount
+};
+const std::vector<std::string_view> kColumnNames = {"MAC",
+                                                    "SSID",
+                                                    "AuthMode",
+                                                    "FirstSeen",
+                                                    "Channel",
+                                                    "Frequency",
+                                                    "RSSI",
+                                                    "CurrentLatitude",
+                                                    "CurrentLongitude",
+                                                    "AltitudeMeters",
+                                                    "AccuracyMeters",
+                                                    "Type"};
 
 struct Parser {
   const SurveyReadOptions& options;
@@ -141,16 +166,19 @@ struct Parser {
     const std::vector<int> col = find_columns(record, kColumnNames);
     std::string missing;
     for (int c : {kMac, kRssi, kLat, kLon}) {
-      if (col[static_cast<std::size_t>(c)] < 0) missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[static_cast<std::size_t>(c)]);
+      if (col[static_cast<std::size_t>(c)] < 0)
+        missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[static_cast<std::size_t>(c)]);
     }
     if (!missing.empty()) {
       if (!has_version_line) {
-        return fail(where + ":" + std::to_string(record.line),
-                    "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
-                    "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
-                        printable_excerpt(record.fields[0]) + "'");
+        return fail(
+            where + ":" + std::to_string(record.line),
+            "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
+            "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
+                printable_excerpt(record.fields[0]) + "'");
       }
-      return fail(where + ":" + std::to_string(record.line), "WiGLE column line lacks required column(s): " + missing);
+      return fail(where + ":" + std::to_string(record.line),
+                  "WiGLE column line lacks required column(s): " + missing);
     }
     const std::size_t header_fields = record.fields.size();
     const bool has_frequency_col = col[kFrequency] >= 0;
@@ -176,7 +204,8 @@ struct Parser {
       const std::size_t line = record.line;
       if (record.fields.size() != header_fields) {
         reject(line, "field_count",
-               std::to_string(record.fields.size()) + " fields, column line has " + std::to_string(header_fields));
+               std::to_string(record.fields.size()) + " fields, column line has " +
+                   std::to_string(header_fields));
         continue;
       }
       const std::string_view type = trim(field(kType));
@@ -289,7 +318,8 @@ struct Parser {
       s.ssid = decode ? decode_octal_escapes(ssid) : std::string(ssid);
       s.security = security_from_authmode(trim(field(kAuth)));
       s.file_index = file_index;
-      s.line = static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      s.line =
+          static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
       survey.samples.push_back(std::move(s));
       ++survey.stats.kept;
     }
@@ -327,8 +357,8 @@ std::string decode_octal_escapes(std::string_view text) {
   out.reserve(text.size());
   auto is_oct = [](char c) { return c >= '0' && c <= '7'; };
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\\' &&
-        i + 3 < text.size() && is_oct(text[i + 1]) && is_oct(text[i + 2]) && is_oct(text[i + 3])) {
+    if (text[i] == '\\' && i + 3 < text.size() && is_oct(text[i + 1]) && is_oct(text[i + 2]) &&
+        is_oct(text[i + 3])) {
       const int v = (text[i + 1] - '0') * 64 + (text[i + 2] - '0') * 8 + (text[i + 3] - '0');
       if (v <= 0xFF) {
         out += static_cast<char>(v);
@@ -357,7 +387,8 @@ std::optional<std::int64_t> parse_utc_timestamp(std::string_view t) {
     }
     return v;
   };
-  if (t[4] != '-' || t[7] != '-' || (t[10] != ' ' && t[10] != 'T') || t[13] != ':' || t[16] != ':') return std::nullopt;
+  if (t[4] != '-' || t[7] != '-' || (t[10] != ' ' && t[10] != 'T') || t[13] != ':' || t[16] != ':')
+    return std::nullopt;
   if (t.size() > 19) {
     if (t[19] != '.') return std::nullopt;
     for (std::size_t i = 20; i < t.size(); ++i) {
@@ -366,7 +397,8 @@ std::optional<std::int64_t> parse_utc_timestamp(std::string_view t) {
   }
   const int y = digits(0, 4), mo = digits(5, 2), d = digits(8, 2), h = digits(11, 2), mi = digits(14, 2),
             s = digits(17, 2);
-  if (y < 0 || mo < 1 || mo > 12 || d < 1 || h < 0 || h > 23 || mi < 0 || mi > 59 || s < 0 || s > 60) return std::nullopt;
+  if (y < 0 || mo < 1 || mo > 12 || d < 1 || h < 0 || h > 23 || mi < 0 || mi > 59 || s < 0 || s > 60)
+    return std::nullopt;
   static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
   const int dim = kDays[mo - 1] + (mo == 2 && leap ? 1 : 0);
@@ -381,7 +413,8 @@ std::optional<std::int64_t> parse_utc_timestamp(std::string_view t) {
   return days * 86400 + h * 3600 + mi * 60 + s;
 }
 
-Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths, const SurveyReadOptions& options) {
+Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
+                            const SurveyReadOptions& options) {
   Survey survey;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     auto reader = CsvReader::open(paths[i], CsvOptions{kMaxSurveyRecordBytes});
@@ -393,7 +426,8 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths, con
   return survey;
 }
 
-Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes, const SurveyReadOptions& options) {
+Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes,
+                                 const SurveyReadOptions& options) {
   Survey survey;
   auto reader = CsvReader::from_memory(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
   Parser parser{options, survey, 0, {}};
@@ -408,8 +442,8 @@ std::string format_summary(const Survey& survey) {
   o << "files: " << survey.files.size() << " (";
   for (std::size_t i = 0; i < survey.files.size(); ++i) {
     const auto& f = survey.files[i];
-    o << (i ? ", " : "") << f.path.filename().string() << " WiGLE " << (f.version.empty() ? "(no version line)" : f.version)
-      << (f.kismet ? " Kismet" : "");
+    o << (i ? ", " : "") << f.path.filename().string() << " WiGLE "
+      << (f.version.empty() ? "(no version line)" : f.version) << (f.kismet ? " Kismet" : "");
   }
   o << ")\n";
   o << "rows read: " << st.rows << "\n";
@@ -456,7 +490,8 @@ std::string format_summary(const Survey& survey) {
   o << "networks (ssid+channel): " << ssid_channel.size() << "\n";
   char buf[160];
   if (!survey.samples.empty()) {
-    std::snprintf(buf, sizeof buf, "bounding box: lat [%.6f, %.6f] lon [%.6f, %.6f] deg\n", lat0, lat1, lon0, lon1);
+    std::snprintf(buf, sizeof buf, "bounding box: lat [%.6f, %.6f] lon [%.6f, %.6f] deg\n", lat0, lat1, lon0,
+                  lon1);
     o << buf;
   } else {
     o << "bounding box: none (no samples kept)\n";

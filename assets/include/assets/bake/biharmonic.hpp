@@ -44,7 +44,8 @@ class BiharmonicSpline {
   /// Fits the spline. `smoothing_m2` is λ (m², ≥ 0). Points at identical positions are
   /// averaged first; with fewer than 3 non-collinear points the linear trend is dropped. Fails
   /// when the system is still singular. Memory: 8·(N+3)² bytes.
-  static Result<BiharmonicSpline> fit(std::span<const ScatteredPoint> points, double smoothing_m2, bool linear_trend);
+  static Result<BiharmonicSpline> fit(std::span<const ScatteredPoint> points, double smoothing_m2,
+                                      bool linear_trend);
 
   [[nodiscard]] double evaluate(double x_m, double y_m) const;
   /// Values at every node of `grid`, row-major, using `threads` threads.
@@ -64,7 +65,7 @@ struct GridSolveOptions {
   /// Relative residual ‖r‖/‖Aᵀz‖ at which CG stops, per level. 1e-4 changes results by < 0.001 dB
   /// against 1e-6 on the tests' cases (the discretisation error is far larger).
   double tolerance = 1e-4;
-  int max_iterations = 4000;   ///< per level
+  int max_iterations = 4000;  ///< per level
   int threads = 2;
 };
 
@@ -79,7 +80,8 @@ struct GridSolveStats {
 /// Solves the thin-plate smoothing problem on `grid`. Points outside the grid's node rectangle
 /// are ignored. Fails when no point lies inside. Returned values are row-major over `grid`.
 Result<std::vector<float>> solve_thin_plate_grid(std::span<const ScatteredPoint> points, const GridSpec& grid,
-                                                 const GridSolveOptions& options, GridSolveStats* stats = nullptr);
+                                                 const GridSolveOptions& options,
+                                                 GridSolveStats* stats = nullptr);
 
 /// Distance (metres) from each node of `grid` to the nearest point, by an exact Euclidean
 /// distance transform seeded with each point's offset from its nearest node (the result is

@@ -19,7 +19,9 @@ struct GridSpec {
 
   [[nodiscard]] double x_m(int i) const { return x0_m + cell_m * i; }
   [[nodiscard]] double y_m(int j) const { return y0_m + cell_m * j; }
-  [[nodiscard]] std::size_t count() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+  [[nodiscard]] std::size_t count() const {
+    return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  }
   [[nodiscard]] std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   }
@@ -41,7 +43,8 @@ void parallel_for(std::size_t n, int threads, Fn&& fn);
 
 template <typename Fn>
 void wifixr::assets::parallel_for(std::size_t n, int threads, Fn&& fn) {
-  const std::size_t t = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n));
+  const std::size_t t =
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n));
   if (t <= 1) {
     fn(std::size_t{0}, n);
     return;

@@ -23,35 +23,39 @@ namespace wifixr::assets {
 
 /// What one layer shows and how it was made.
 struct LayerInfo {
-  std::string key;               ///< network key, unique in the file ("eduroam/ch6")
-  std::string ssid;              ///< raw bytes (may be empty: hidden network)
-  std::vector<Bssid> bssids;     ///< access points whose fields were combined (max per cell)
+  std::string key;            ///< network key, unique in the file ("eduroam/ch6")
+  std::string ssid;           ///< raw bytes (may be empty: hidden network)
+  std::vector<Bssid> bssids;  ///< access points whose fields were combined (max per cell)
   Band band = Band::kUnknown;
   int channel = 0;
   Security security = Security::kUnknown;
   std::uint64_t sample_count = 0;
-  float min_dbm = 0.0f;          ///< smallest value over nodes within mask_distance_m of data
-  float max_dbm = 0.0f;          ///< largest value over those nodes
-  std::string method;            ///< "grid-thin-plate", "exact-v4", "exact-v4-trend", "ground-truth"
-  double smoothing_m2 = 0.0;     ///< λ used (m²)
+  float min_dbm = 0.0f;       ///< smallest value over nodes within mask_distance_m of data
+  float max_dbm = 0.0f;       ///< largest value over those nodes
+  std::string method;         ///< "grid-thin-plate", "exact-v4", "exact-v4-trend", "ground-truth"
+  double smoothing_m2 = 0.0;  ///< λ used (m²)
 };
 
 struct BakedLayers {
-  GeoPoint origin;               ///< ENU frame origin (the scene manifest's origin)
-  GridSpec grid;                 ///< node positions in that ENU frame
+  GeoPoint origin;  ///< ENU frame origin (the scene manifest's origin)
+  GridSpec grid;    ///< node positions in that ENU frame
   /// Geographic bounds of the node rectangle's corners (WGS84 degrees; informational, the
   /// ENU grid is authoritative: a uniform ENU grid is not exactly uniform in lat/lon).
   double south_deg = 0.0, west_deg = 0.0, north_deg = 0.0, east_deg = 0.0;
-  double mask_distance_m = 0.0;  ///< suggested mask: nodes farther than this from data are uncertain
-  float clamp_min_dbm = -120.0f; ///< every value lies in [clamp_min_dbm, clamp_max_dbm]
+  double mask_distance_m = 0.0;   ///< suggested mask: nodes farther than this from data are uncertain
+  float clamp_min_dbm = -120.0f;  ///< every value lies in [clamp_min_dbm, clamp_max_dbm]
   float clamp_max_dbm = 0.0f;
   std::vector<LayerInfo> layers;
   std::vector<float> values_dbm;  ///< layers × ny × nx
   std::vector<float> distance_m;  ///< same shape: distance to the nearest sample (confidence)
 
   [[nodiscard]] std::size_t layer_size() const { return grid.count(); }
-  [[nodiscard]] const float* values(std::size_t layer) const { return values_dbm.data() + layer * layer_size(); }
-  [[nodiscard]] const float* distances(std::size_t layer) const { return distance_m.data() + layer * layer_size(); }
+  [[nodiscard]] const float* values(std::size_t layer) const {
+    return values_dbm.data() + layer * layer_size();
+  }
+  [[nodiscard]] const float* distances(std::size_t layer) const {
+    return distance_m.data() + layer * layer_size();
+  }
 };
 
 /// Fills south/west/north/east from origin and grid.

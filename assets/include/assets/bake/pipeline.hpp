@@ -23,12 +23,12 @@ struct PipelineOptions {
   /// Area to grid. Absent: the samples' bounding box plus `margin_m`, origin at its centre.
   std::optional<BakeArea> area;
   double margin_m = 20.0;
-  std::filesystem::path out;                      ///< layers file (.wfl)
+  std::filesystem::path out;  ///< layers file (.wfl)
   std::optional<std::filesystem::path> geotiff_dir;
 };
 
 struct PipelineReport {
-  Survey survey;                  ///< what was read (summary via format_summary)
+  Survey survey;  ///< what was read (summary via format_summary)
   std::size_t duplicates_merged = 0;
   std::size_t networks_total = 0;  ///< before filters
   std::size_t networks_baked = 0;
@@ -39,7 +39,7 @@ struct PipelineReport {
 /// Runs the pipeline. Nothing is written unless the bake produced at least one layer; the
 /// layers file and each GeoTIFF are written atomically. On failure `report` (if given) still
 /// holds what was learnt so far (e.g. the survey summary) for the caller to print.
-Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files, const PipelineOptions& options,
-                                      PipelineReport* report = nullptr);
+Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files,
+                                      const PipelineOptions& options, PipelineReport* report = nullptr);
 
 }  // namespace wifixr::assets

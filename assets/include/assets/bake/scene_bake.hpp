@@ -21,12 +21,12 @@
 namespace wifixr::assets {
 
 struct SceneBakeSettings {
-  BakeArea area;                                 ///< origin + ENU rectangle of map.bounds
+  BakeArea area;                                    ///< origin + ENU rectangle of map.bounds
   std::vector<std::filesystem::path> survey_files;  ///< resolved against the manifest's folder
   std::optional<std::string> key;
   std::optional<double> cell_m, smoothing_m2, max_accuracy_m, mask_distance_m;
   std::optional<std::size_t> min_samples;
-  std::optional<std::filesystem::path> layers;   ///< the manifest's "layers" (output default)
+  std::optional<std::filesystem::path> layers;  ///< the manifest's "layers" (output default)
 };
 
 /// Errors name the file and the JSON field (e.g. "scene.json: origin.lat_deg: expected a number").

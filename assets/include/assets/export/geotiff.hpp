@@ -18,7 +18,7 @@
 namespace wifixr::assets {
 
 struct GeoTiffOptions {
-  bool mask = true;             ///< nodata beyond the layers' mask distance
+  bool mask = true;  ///< nodata beyond the layers' mask distance
   float nodata = -9999.0f;
 };
 
@@ -27,7 +27,8 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
                            const GeoTiffOptions& options = {});
 
 /// Writes every layer into `dir` as `<index>_<sanitised key>.tif`; returns the paths written.
-Result<std::vector<std::filesystem::path>> write_geotiffs(const std::filesystem::path& dir, const BakedLayers& layers,
+Result<std::vector<std::filesystem::path>> write_geotiffs(const std::filesystem::path& dir,
+                                                          const BakedLayers& layers,
                                                           const GeoTiffOptions& options = {});
 
 /// A file-name-safe form of a network key: [A-Za-z0-9._-] kept, everything else '_'.

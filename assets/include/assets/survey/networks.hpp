@@ -30,9 +30,9 @@ std::string_view network_key_name(NetworkKey key);
 struct NetworkFilter {
   std::vector<std::string> ssid_globs;  ///< fnmatch(3) patterns; empty = all. Hidden SSIDs match "".
   std::optional<Band> band;
-  std::vector<int> channels;            ///< empty = all
+  std::vector<int> channels;  ///< empty = all
   std::size_t min_samples = 1;
-  std::size_t top_n = 0;                ///< 0 = no limit
+  std::size_t top_n = 0;  ///< 0 = no limit
 };
 
 /// One access point (BSSID) of a network and its samples (indices into the sample vector).
@@ -42,10 +42,10 @@ struct AccessPointSamples {
 };
 
 struct Network {
-  std::string key;      ///< unique: "CampusNet/ch6", "CampusNet", "aa:bb:cc:dd:ee:ff", "<hidden> aa:..."
+  std::string key;  ///< unique: "CampusNet/ch6", "CampusNet", "aa:bb:cc:dd:ee:ff", "<hidden> aa:..."
   std::string ssid;
-  Band band = Band::kUnknown;  ///< most common band among the samples
-  int channel = 0;             ///< most common channel (0 unknown)
+  Band band = Band::kUnknown;              ///< most common band among the samples
+  int channel = 0;                         ///< most common channel (0 unknown)
   Security security = Security::kUnknown;  ///< strongest seen
   std::size_t sample_count = 0;
   std::vector<AccessPointSamples> access_points;  ///< sorted by BSSID

@@ -50,7 +50,7 @@ std::string format_bssid(Bssid bssid);
 /// One kept WiFi sample (about 80 bytes: the SSID is usually short enough to need no heap).
 struct Sample {
   Bssid bssid = 0;
-  std::string ssid;        ///< decoded bytes (Kismet octal escapes resolved); empty = hidden
+  std::string ssid;  ///< decoded bytes (Kismet octal escapes resolved); empty = hidden
   Security security = Security::kUnknown;
   std::int64_t time_unix_s = 0;  ///< FirstSeen as Unix seconds UTC; 0 when unknown (see time_known)
   bool time_known = false;       ///< false for empty or pre-2000 (e.g. 1970) timestamps

@@ -18,12 +18,11 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <string>
-#include <vector>
-
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 #include "assets/bake/layers.hpp"
 #include "assets/geo/enu_frame.hpp"
@@ -38,7 +37,7 @@ struct CampusFootprint {
 };
 
 struct SurveyCampus {
-  GeoPoint origin;                              ///< ENU origin (the scene manifest's origin)
+  GeoPoint origin;  ///< ENU origin (the scene manifest's origin)
   double min_x_m = -300, min_y_m = -300, max_x_m = 300, max_y_m = 300;  ///< area to survey and to grid
   std::vector<CampusFootprint> buildings;
   /// Walkable polylines (ENU metres). Walkers move along them and turn at shared vertices.
@@ -48,7 +47,8 @@ struct SurveyCampus {
 /// A small deterministic campus for tests and the default survey until the campus generator's
 /// buildings are fed in: a `blocks`×`blocks` grid of rectangular buildings separated by streets
 /// (the paths), centred on `origin`, `size_m` across.
-SurveyCampus default_survey_campus(GeoPoint origin = {38.9869, -76.9426, 0.0}, double size_m = 600.0, int blocks = 4);
+SurveyCampus default_survey_campus(GeoPoint origin = {38.9869, -76.9426, 0.0}, double size_m = 600.0,
+                                   int blocks = 4);
 
 struct SimulatedAp {
   Bssid bssid = 0;
@@ -63,7 +63,7 @@ struct SimulatedAp {
 struct SimulationOptions {
   std::uint64_t seed = 1;
   int receivers = 2;
-  int sessions = 6;                 ///< sessions are shared out round-robin between receivers
+  int sessions = 6;  ///< sessions are shared out round-robin between receivers
   double session_s = 900.0;
   double sample_period_s = 1.0;
   double walk_speed_m_s = 1.4;
@@ -78,7 +78,7 @@ struct SimulationOptions {
   double sensitivity_dbm = -95.0;
   double truth_cell_m = 2.0;
   std::int64_t start_unix_s = 1776160800;  ///< 2026-04-14 10:00:00 UTC
-  int ble_rows_per_minute = 2;      ///< non-WiFi rows mixed in, as in real WiGLE files
+  int ble_rows_per_minute = 2;             ///< non-WiFi rows mixed in, as in real WiGLE files
 };
 
 /// The radio environment: APs and their shadowing fields. Deterministic for a seed.
@@ -114,6 +114,7 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
                                         const std::filesystem::path& out_dir);
 
 /// Ground-truth layers (one per network, strongest AP) on a grid over the campus area.
-BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m, int threads);
+BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& model, double cell_m,
+                                int threads);
 
 }  // namespace wifixr::assets

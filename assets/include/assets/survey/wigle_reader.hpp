@@ -40,9 +40,9 @@ namespace wifixr::assets {
 enum class OctalEscapes { kAuto, kAlways, kNever };
 
 struct SurveyReadOptions {
-  double max_accuracy_m = 25.0;    ///< drop samples with a worse (larger) GPS accuracy
+  double max_accuracy_m = 25.0;  ///< drop samples with a worse (larger) GPS accuracy
   OctalEscapes octal_escapes = OctalEscapes::kAuto;
-  std::size_t max_examples = 8;    ///< rejected rows remembered with file:line and reason
+  std::size_t max_examples = 8;  ///< rejected rows remembered with file:line and reason
 };
 
 /// One rejected row, for the summary ("file:line: reason").
@@ -84,10 +84,12 @@ struct Survey {
 /// not a WiGLE version/column line fails the whole read with one clear Error naming the file
 /// (nothing partial is returned). A file with no usable rows is not an error here: callers check
 /// `samples.empty()` and print the summary.
-Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths, const SurveyReadOptions& options = {});
+Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
+                            const SurveyReadOptions& options = {});
 
 /// Same for in-memory bytes (tests, fuzzing); `name` is used as the file name in messages.
-Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes, const SurveyReadOptions& options = {});
+Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes,
+                                 const SurveyReadOptions& options = {});
 
 /// Human-readable summary: rows read, kept, skipped, rejected by reason with the first
 /// examples, BSSIDs, SSIDs, bounding box and time span of the kept samples.
