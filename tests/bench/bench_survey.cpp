@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -356,22 +357,27 @@ void bench_parse(const Config& cfg) {
   }
   const double mb = static_cast<double>(fs::file_size(path)) / (1024.0 * 1024.0);
   // CSV layer alone
-  double csv_s = 0;
+  // Wall and process CPU time: on a shared machine the CPU figure is the parser's own cost.
+  double csv_s = 0, csv_cpu = 0;
   std::size_t records = 0;
   {
     auto reader = CsvReader::open(path);
     CsvRecord rec;
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     for (;;) {
       auto got = reader->next(rec);
       if (!got.ok() || !got.value()) break;
       ++records;
     }
     csv_s = seconds_since(t0);
+    csv_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   }
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   auto survey = read_surveys({path});
   const double survey_s = seconds_since(t0);
+  const double survey_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu records ==\n", mb, records);
   std::printf("CSV records only      : %.2f s, %.0f MB/s\n", csv_s, mb / csv_s);
   std::printf("full survey read      : %.2f s, %.0f MB/s (%llu samples kept, %llu rejected)\n", survey_s,

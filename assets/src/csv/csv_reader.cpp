@@ -7,7 +7,26 @@ namespace wifixr::assets {
 
 namespace {
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+
+// Index of the first `a` or `b` in p[0, n), or n. Eight bytes at a time (SWAR zero-byte test:
+// the lowest flagged byte is always a true match, so ctz gives the right index).
+std::size_t find_either(const char* p, std::size_t n, char a, char b) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
+  const std::uint64_t ma = kOnes * static_cast<std::uint8_t>(a), mb = kOnes * static_cast<std::uint8_t>(b);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    const std::uint64_t x = w ^ ma, y = w ^ mb;
+    const std::uint64_t t = (((x - kOnes) & ~x) | ((y - kOnes) & ~y)) & kHigh;
+    if (t) return i + static_cast<std::size_t>(__builtin_ctzll(t) >> 3);
+  }
+  for (; i < n; ++i) {
+    if (p[i] == a || p[i] == b) return i;
+  }
+  return n;
 }
+}  // namespace
 
 Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions options) {
   CsvReader reader;
@@ -62,11 +81,13 @@ Result<bool> CsvReader::next(CsvRecord& record) {
   }
 
   std::size_t nfields = 0;
-  auto field = [&]() -> std::string& {
-    if (record.fields.size() <= nfields) record.fields.emplace_back();
-    return record.fields[nfields];
+  // The field being filled; slots beyond the previous record's count are added on demand.
+  auto slot = [&](std::size_t k) -> std::string* {
+    if (record.fields.size() <= k) record.fields.emplace_back();
+    return &record.fields[k];
   };
-  field().clear();
+  std::string* cur = slot(0);
+  cur->clear();
   State state = State::kFieldStart;
   bool quoted_any = false;      // the current record has a quoted field
   bool line_has_bytes = false;  // a partial physical line is pending
@@ -98,9 +119,9 @@ Result<bool> CsvReader::next(CsvRecord& record) {
           [[fallthrough]];
         case State::kUnquoted: {
           std::size_t start = pos_;
-          while (pos_ < end_ && data[pos_] != ',' && data[pos_] != '\n') ++pos_;
+          pos_ += find_either(data + pos_, end_ - pos_, ',', '\n');
           if (pos_ > start) {
-            field().append(data + start, pos_ - start);
+            cur->append(data + start, pos_ - start);
             record_bytes += pos_ - start;
             line_has_bytes = true;
           }
@@ -111,7 +132,8 @@ Result<bool> CsvReader::next(CsvRecord& record) {
             ++record_bytes;
             line_has_bytes = true;
             ++nfields;
-            field().clear();
+            cur = slot(nfields);
+            cur->clear();
             state = State::kFieldStart;
             continue;
           }
@@ -119,9 +141,8 @@ Result<bool> CsvReader::next(CsvRecord& record) {
           ++pos_;
           ++line_;
           line_has_bytes = false;
-          std::string& last = field();
-          if (!last.empty() && last.back() == '\r') last.pop_back();
-          if (nfields == 0 && last.empty() && !quoted_any) {  // blank line
+          if (!cur->empty() && cur->back() == '\r') cur->pop_back();
+          if (nfields == 0 && cur->empty() && !quoted_any) {  // blank line
             record.line = line_ + 1;
             record_bytes = 0;
             state = State::kFieldStart;
@@ -132,18 +153,17 @@ Result<bool> CsvReader::next(CsvRecord& record) {
         }
         case State::kQuoted: {
           std::size_t start = pos_;
-          while (pos_ < end_ && data[pos_] != '"' && data[pos_] != '\n') ++pos_;
+          pos_ += find_either(data + pos_, end_ - pos_, '"', '\n');
           if (pos_ > start) {
-            field().append(data + start, pos_ - start);
+            cur->append(data + start, pos_ - start);
             record_bytes += pos_ - start;
             line_has_bytes = true;
           }
           if (record_bytes > options_.max_record_bytes) return too_long();
           if (pos_ == end_) continue;
           if (data[pos_] == '\n') {  // a quoted field continues on the next physical line
-            std::string& f = field();
-            if (!f.empty() && f.back() == '\r') f.pop_back();
-            f += '\n';
+            if (!cur->empty() && cur->back() == '\r') cur->pop_back();
+            *cur += '\n';
             ++line_;
             line_has_bytes = false;
           } else {
@@ -156,7 +176,7 @@ Result<bool> CsvReader::next(CsvRecord& record) {
         }
         case State::kQuoteInQuoted:
           if (c == '"') {
-            field() += '"';
+            *cur += '"';
             ++pos_;
             ++record_bytes;
             state = State::kQuoted;
@@ -172,9 +192,8 @@ Result<bool> CsvReader::next(CsvRecord& record) {
   if (state == State::kQuoted) {
     return fail(path_.string() + ":" + std::to_string(record.line), "quoted field is never closed");
   }
-  std::string& last = field();
-  if (!last.empty() && last.back() == '\r') last.pop_back();
-  if (nfields == 0 && last.empty() && !quoted_any) return false;
+  if (!cur->empty() && cur->back() == '\r') cur->pop_back();
+  if (nfields == 0 && cur->empty() && !quoted_any) return false;
   record.fields.resize(nfields + 1);
   return true;
 }

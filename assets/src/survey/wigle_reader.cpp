@@ -47,6 +47,34 @@ std::optional<double> parse_double(std::string_view s) {
   s = trim(s);
   if (s.empty()) return std::nullopt;
   if (s.front() == '+') s.remove_prefix(1);
+  // Fast path for plain decimals (Clinger): with ≤ 15 digits the mantissa and 10^k are exact
+  // doubles and one IEEE division rounds correctly, so the result equals from_chars's.
+  {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8,
+                                        1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    std::size_t i = 0;
+    const bool neg = !s.empty() && s[0] == '-';
+    if (neg) i = 1;
+    std::uint64_t m = 0;
+    int digits = 0, frac = -1;
+    for (; i < s.size(); ++i) {
+      const char c = s[i];
+      if (c >= '0' && c <= '9') {
+        m = m * 10 + static_cast<std::uint64_t>(c - '0');
+        ++digits;
+        if (frac >= 0) ++frac;
+      } else if (c == '.' && frac < 0) {
+        frac = 0;
+      } else {
+        break;
+      }
+    }
+    if (i == s.size() && digits > 0 && digits <= 15 && frac != 0) {
+      double v = static_cast<double>(m);
+      if (frac > 0) v /= kPow10[frac];
+      return neg ? -v : v;
+    }
+  }
   double v = 0.0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
@@ -123,6 +151,8 @@ struct Parser {
   Survey& survey;
   std::uint32_t file_index = 0;
   std::string file_name;
+  std::string last_auth = "\x01";  // never a real AuthMode
+  Security last_security = Security::kUnknown;
 
   void reject(std::size_t line, const char* key, std::string_view detail) {
     ++survey.stats.rejected[key];
@@ -185,6 +215,9 @@ struct Parser {
     const bool decode = options.octal_escapes == OctalEscapes::kAlways ||
                         (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
     survey.files.push_back(info);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(reader.path(), ec);
+    if (!ec) survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(size / 160));
 
     auto field = [&](int c) -> std::string_view {
       const int i = col[static_cast<std::size_t>(c)];
@@ -316,7 +349,12 @@ struct Parser {
 
       const std::string_view ssid = field(kSsid);
       s.ssid = decode ? decode_octal_escapes(ssid) : std::string(ssid);
-      s.security = security_from_authmode(trim(field(kAuth)));
+      const std::string_view auth = trim(field(kAuth));
+      if (auth != last_auth) {  // AuthMode repeats row after row: classify each text once
+        last_auth.assign(auth);
+        last_security = security_from_authmode(auth);
+      }
+      s.security = last_security;
       s.file_index = file_index;
       s.line =
           static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
