@@ -379,13 +379,16 @@ void bench_parse(const Config& cfg) {
   const double survey_s = seconds_since(t0);
   const double survey_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu records ==\n", mb, records);
-  std::printf("CSV records only      : %.2f s, %.0f MB/s\n", csv_s, mb / csv_s);
-  std::printf("full survey read      : %.2f s, %.0f MB/s (%llu samples kept, %llu rejected)\n", survey_s,
-              mb / survey_s, survey.ok() ? static_cast<unsigned long long>(survey->stats.kept) : 0ull,
+  std::printf("CSV records only      : %.2f s wall, %.0f MB/s; %.2f s CPU, %.0f MB/s\n", csv_s, mb / csv_s, csv_cpu,
+              mb / csv_cpu);
+  std::printf("full survey read      : %.2f s wall, %.0f MB/s; %.2f s CPU, %.0f MB/s (%llu samples kept, %llu rejected)\n",
+              survey_s, mb / survey_s, survey_cpu, mb / survey_cpu,
+              survey.ok() ? static_cast<unsigned long long>(survey->stats.kept) : 0ull,
               survey.ok() ? static_cast<unsigned long long>(survey->stats.rejected_total()) : 0ull);
   json_out << "\"parse\": {\"megabytes\": " << mb << ", \"records\": " << records << ", \"csv_s\": " << csv_s
-           << ", \"csv_mb_per_s\": " << mb / csv_s << ", \"survey_s\": " << survey_s
-           << ", \"survey_mb_per_s\": " << mb / survey_s << "},\n";
+           << ", \"csv_cpu_s\": " << csv_cpu << ", \"csv_mb_per_s\": " << mb / csv_s << ", \"survey_s\": " << survey_s
+           << ", \"survey_cpu_s\": " << survey_cpu << ", \"survey_mb_per_s\": " << mb / survey_s
+           << ", \"survey_cpu_mb_per_s\": " << mb / survey_cpu << "},\n";
   fs::remove(path);
 }
 
