@@ -7,3 +7,6 @@ if(TARGET wifixr_sim_client)
   target_link_libraries(bench_sim_frame_overhead PRIVATE wifixr_options wifixr_sim_client)
   target_compile_definitions(bench_sim_frame_overhead PRIVATE WIFIXR_BENCH_OUTPUT_DIR="${CMAKE_BINARY_DIR}/bench-output")
 endif()
+
+add_executable(bench_survey bench_survey.cpp)
+target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)
