@@ -6,25 +6,6 @@
 
 #include "command.hpp"
 
-namespace wifixr::app {
-
-std::vector<CommandSpec>& command_registry() {
-  static std::vector<CommandSpec> registry;
-  return registry;
-}
-
-CommandSpec*& default_command() {
-  static CommandSpec* spec = nullptr;
-  return spec;
-}
-
-int report_failure(const std::string& message) {
-  std::cerr << "wifixr: " << message << "\n";
-  return kExitFailure;
-}
-
-}  // namespace wifixr::app
-
 int main(int argc, char** argv) {
   using namespace wifixr::app;
   CLI::App app{"wifixr: see a campus's WiFi as PTF-shaded isosurfaces, in VR or on the desktop"};
