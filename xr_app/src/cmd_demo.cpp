@@ -1,9 +1,14 @@
 // @brief `wifixr demo`: the README's main job — the bundled default campus, rendered headless.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
+#include "common/atomic_file.hpp"
 #include "headless_render.hpp"
+#include "walkthrough.hpp"
 
 namespace wifixr::app {
 namespace {
@@ -11,7 +16,23 @@ namespace {
 struct DemoArgs {
   std::string scene;
   std::string out = "out";
+  bool no_walk = false;
 };
+
+// A scripted 6 s walk for the headless demo: up the avenue, a look around, then up to 40 m.
+std::string demo_walk() {
+  std::string text = "# wifixr demo walk: t_s head.pos (STAGE, y up) head.yaw_deg\n";
+  for (int f = 0; f <= 540; f += 6) {
+    const double t = f / 90.0;
+    const double z = -std::min(t, 3.0) * 4.0;                          // 12 m north in 3 s
+    const double yaw = t < 3.0 ? 0.0 : std::min(t - 3.0, 1.5) * 40.0;  // turn 60° left
+    const double y = 1.65 + std::max(0.0, t - 4.5) * 26.0;              // rise to ~40 m
+    char line[128];
+    std::snprintf(line, sizeof line, "%.4f head.pos=0,%.3f,%.3f head.yaw_deg=%.2f\n", t, y, z, yaw);
+    text += line;
+  }
+  return text;
+}
 
 int run_demo(const DemoArgs& a) {
   auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
@@ -51,15 +72,40 @@ int run_demo(const DemoArgs& a) {
   auto status = render_shots(*scene, shots, false);
   if (!status.ok()) return report_failure(status.error().message());
   for (const auto& s : shots) std::cout << "wrote " << s.out_png.string() << "\n";
-  return kExitOk;
+  if (a.no_walk) return kExitOk;
+
+  // The walkthrough on the bundled simulator: a window when there is a display, else a
+  // headless scripted walk whose stereo captures land in OUT/walk.
+  WalkArgs xr;
+  xr.scene = manifest->string();
+  xr.simulator = true;
+  if (std::getenv("DISPLAY")) {
+    std::cout << "opening the simulator window (WASD/QE move, mouse looks, Escape quits)\n";
+    xr.window = true;
+    return run_walkthrough(xr);
+  }
+  xr.headless = true;
+  xr.frames = 540;
+  xr.capture = (out / "walk").string();
+  xr.path = (out / "walk" / "path.txt").string();
+  auto written = write_file_atomic(xr.path, demo_walk());
+  if (!written.ok()) return report_failure(written.error().message());
+  ::setenv("WIFIXR_SIM_PACING", "fast", 0);
+  ::setenv("WIFIXR_SIM_EYE_WIDTH_PX", "720", 0);
+  ::setenv("WIFIXR_SIM_EYE_HEIGHT_PX", "768", 0);
+  ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "90", 0);
+  std::cout << "no display: headless scripted walk on the simulator, stereo captures in " << xr.capture << "\n";
+  return run_walkthrough(xr);
 }
 
 const CommandRegistrar kDemo{CommandSpec{
-    "demo", "The main job: render the bundled default campus (or --scene) from three viewpoints into --out",
+    "demo",
+    "The main job: the default campus (or --scene) as three images, then the stereo walkthrough on the simulator",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<DemoArgs>();
       sub.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
       sub.add_option("--out", args->out, "Output folder for the images")->capture_default_str();
+      sub.add_flag("--no-walk", args->no_walk, "Only the three images, no simulator walkthrough");
       return [args] { return run_demo(*args); };
     }}};
 

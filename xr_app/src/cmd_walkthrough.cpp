@@ -7,23 +7,12 @@
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
 #include "headless_render.hpp"
+#include "walkthrough.hpp"
 #include "xr/xr_check.hpp"
 #include "xr/xr_program.hpp"
 
 namespace wifixr::app {
 namespace {
-
-struct WalkArgs {
-  std::string scene;
-  bool simulator = false;
-  bool headless = false;
-  bool window = false;
-  std::string path;
-  std::uint64_t frames = 0;
-  std::string capture;
-  bool validation = false;
-  std::string trace;
-};
 
 // The simulator's manifest: $WIFIXR_SIMULATOR_MANIFEST, else next to this executable's build
 // folder (build/xr_app/wifixr → build/simulator/wifixr_simulator.json).
@@ -33,6 +22,8 @@ std::filesystem::path simulator_manifest() {
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   return exe.parent_path().parent_path() / "simulator" / "wifixr_simulator.json";
 }
+
+}  // namespace
 
 int run_walkthrough(const WalkArgs& a) {
   if (a.headless && a.window) {
@@ -78,6 +69,8 @@ int run_walkthrough(const WalkArgs& a) {
     return report_failure(std::to_string(report->validation_errors) + " Vulkan validation errors (see above)");
   return kExitOk;
 }
+
+namespace {
 
 CommandSpec kWalkthrough{
     "", "",

@@ -1,0 +1,24 @@
+// @brief The walkthrough's options and entry point, shared by the default command and `demo`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace wifixr::app {
+
+struct WalkArgs {
+  std::string scene;         ///< manifest; empty: the default campus
+  bool simulator = false;    ///< point the Khronos loader at the bundled simulator
+  bool headless = false;     ///< simulator without a window
+  bool window = false;       ///< simulator in a desktop window
+  std::string path;          ///< simulator path file (scripted head/controllers)
+  std::uint64_t frames = 0;  ///< end after N frames (0: when the user or runtime ends it)
+  std::string capture;       ///< simulator capture folder
+  bool validation = false;
+  std::string trace;         ///< per-frame JSON lines of the user's position
+};
+
+/// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.
+int run_walkthrough(const WalkArgs& args);
+
+}  // namespace wifixr::app
