@@ -40,22 +40,23 @@ install_packages() {
   $sudo apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
+# configure_and_build DIR [TARGET] -- CMAKE_ARGS...
 configure_and_build() {
-  local dir=$1; shift
+  local dir=$1 target=$2; shift 2
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     log "configuring $dir"
     cmake -S "$root" -B "$dir" -G Ninja -DWIFIXR_WERROR=ON "$@"
   fi
-  log "building $dir"
-  cmake --build "$dir" -j "$jobs"
+  log "building $dir${target:+ (target $target)}"
+  cmake --build "$dir" -j "$jobs" ${target:+--target "$target"}
 }
 
 run_tests() {
-  configure_and_build "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  configure_and_build "$build_dir" "" -DCMAKE_BUILD_TYPE=RelWithDebInfo
   log "running the test suite (build: $build_dir)"
   local status=0
   (cd "$build_dir" && ctest --output-on-failure -j "$jobs" --timeout 900) || status=1
-  configure_and_build "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DWIFIXR_SANITIZE=ON
+  configure_and_build "$asan_dir" wifixr_unit_tests -DCMAKE_BUILD_TYPE=Debug -DWIFIXR_SANITIZE=ON
   log "running unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (leaks fail)"
   (cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j "$jobs" -L unit --timeout 900) || status=1
@@ -66,7 +67,7 @@ run_tests() {
 }
 
 run_demo() {
-  configure_and_build "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  configure_and_build "$build_dir" "" -DCMAKE_BUILD_TYPE=RelWithDebInfo
   log "running the main job on the bundled default campus"
   "$build_dir/xr_app/wifixr" demo --out "$root/out"
 }
@@ -75,6 +76,6 @@ mode=${1:-}
 case "$mode" in
   demo) install_packages; run_demo ;;
   test) install_packages; run_tests ;;
-  build) install_packages; configure_and_build "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo ;;
+  build) install_packages; configure_and_build "$build_dir" "" -DCMAKE_BUILD_TYPE=RelWithDebInfo ;;
   *) echo "usage: scripts/setup.sh demo|test|build" >&2; exit 2 ;;
 esac

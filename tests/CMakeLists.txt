@@ -6,6 +6,9 @@ include(GoogleTest)
 set(WIFIXR_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 file(MAKE_DIRECTORY ${WIFIXR_TEST_OUTPUT_DIR})
 
+# Every test executable labelled `unit`: the sanitizer build compiles only these.
+add_custom_target(wifixr_unit_tests)
+
 # wifixr_test(NAME SOURCES ... LIBS ... LABELS ...)
 function(wifixr_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
@@ -19,6 +22,9 @@ function(wifixr_test name)
   gtest_discover_tests(${name}
     PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
     DISCOVERY_TIMEOUT 60)
+  if("unit" IN_LIST ARG_LABELS)
+    add_dependencies(wifixr_unit_tests ${name})
+  endif()
 endfunction()
 
 foreach(area assets survey render simulator xr_app bench)
