@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -25,6 +27,16 @@ namespace wifixr::app {
 namespace {
 
 constexpr float kNearM = 0.05f;
+
+// Resident set size of this process (for the soak run's memory-growth check).
+long resident_kib() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
 
 template <typename T>
 T xr_proc(XrInstance instance, const char* name) {
@@ -452,7 +464,7 @@ class Walkthrough {
     ei.layers = layers.data();
     XR_CHECK(xrEndFrame(session_, &ei));
     if (options_.print_progress && report_.frames_rendered && report_.frames_rendered % 100 == 0 && fs.shouldRender)
-      std::cout << "frame " << report_.frames_rendered << "\n";
+      std::cout << "frame " << report_.frames_rendered << " rss_kib " << resident_kib() << std::endl;
   }
 
   void move_user(const XrFrameState& fs) {
