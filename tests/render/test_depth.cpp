@@ -1,4 +1,6 @@
 // @brief The scene depth buffer the volume pass relies on: building pixels hold their distance.
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "render/frame_ring.hpp"
@@ -64,4 +66,34 @@ TEST_F(VulkanTest, BuildingsOccludeTheMapAndBackFacesAreCulled) {
   EXPECT_NEAR(render::linear_depth_m(depth[centre], w.view.near_m), 45.0f, 0.01f);
   EXPECT_EQ(renderer.last_stats().draws, 1u);
   EXPECT_EQ(renderer.last_stats().triangles, 12u);
+}
+
+// A scene that names a cubemap shows it as the sky: faces in Vulkan order (+x, −x, +y, −y, +z,
+// −z) of the ENU frame, so looking east shows face 0, north face 2, straight up face 4.
+TEST_F(VulkanTest, SkyCubemapFacesFollowTheEnuAxes) {
+  assets::Scene scene = test::make_test_scene({});
+  std::array<assets::Rgba8Image, 6> faces;
+  const std::uint8_t colours[6][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}, {255, 0, 255}, {0, 255, 255}};
+  for (int f = 0; f < 6; ++f) {
+    faces[f].width = faces[f].height = 4;
+    for (int p = 0; p < 16; ++p)
+      faces[f].pixels.insert(faces[f].pixels.end(), {colours[f][0], colours[f][1], colours[f][2], 255});
+  }
+  scene.sky_cubemap = faces;
+  render::SceneRenderer renderer(ctx(), scene);
+  render::OffscreenTarget target(ctx(), {16, 16});
+  render::FrameRing frames(ctx());
+  const render::ScenePasses sky_only{true, false, false, false};
+  auto centre_colour = [&](glm::vec3 look) {
+    render::render_once(frames, renderer, render::look_at_view({0, 0, 10}, glm::vec3(0, 0, 10) + look,
+                                                               render::symmetric_fov(30, 1.0f)),
+                        target.ref(), sky_only);
+    const auto img = target.read_color();
+    const std::size_t c = (8 * 16 + 8) * 4;
+    return std::array<int, 3>{img.pixels[c], img.pixels[c + 1], img.pixels[c + 2]};
+  };
+  EXPECT_EQ(centre_colour({1, 0, 0}), (std::array<int, 3>{255, 0, 0}));    // east: +x
+  EXPECT_EQ(centre_colour({0, 1, 0}), (std::array<int, 3>{0, 0, 255}));    // north: +y
+  EXPECT_EQ(centre_colour({0, 0, 1}), (std::array<int, 3>{255, 0, 255}));  // up: +z
+  EXPECT_EQ(centre_colour({-1, 0, 0}), (std::array<int, 3>{0, 255, 0}));   // west: −x
 }
