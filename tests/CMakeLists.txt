@@ -21,7 +21,7 @@ function(wifixr_test name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area assets survey render simulator xr_app bench)
+foreach(area assets survey render volume simulator xr_app bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

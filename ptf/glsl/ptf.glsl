@@ -1,0 +1,161 @@
+// @brief The GLSL PTF library: the interface every PTF is written against and the built-in PTFs.
+// CPU mirror: ptf/src/ptf_reference.cpp (same maths, same order). Requires ptf_params.glsl.
+#ifndef PTF_GLSL
+#define PTF_GLSL
+#include "ptf_params.glsl"
+
+// Inputs of one sample. view_dir runs from *this view's* eye to the sample (per-view uniform).
+struct PtfSample {
+  vec3 position_enu_m;
+  vec3 view_dir;
+  vec3 light_dir;
+  float value_dbm[PTF_MAX_NETWORKS];   // field F_i - k (z - ground)
+  float ground_dbm[PTF_MAX_NETWORKS];  // layer F_i beneath the sample
+  vec3 gradient[PTF_MAX_NETWORKS];     // dB per metre, z = -k
+  float confidence[PTF_MAX_NETWORKS];
+  float mask;                          // 1 inside the mask polygon (or none), 0 outside
+};
+
+// Colour linear RGB (straight), opacity per metre of ray.
+struct PtfOutput {
+  vec3 color;
+  float opacity;
+};
+
+bool ptf_network_shown(int i) {
+  if (i < 0 || i >= ptf.network_count || ptf.networks[i].enabled == 0) return false;
+  int c = ptf.networks[i].channel;
+  return c < 0 || c >= 32 || ((ptf.channel_enable_mask >> uint(c)) & 1u) != 0u;
+}
+
+bool ptf_value_in_band(float v) { return abs(v - ptf.iso_dbm) < ptf.iso_width_db; }
+
+bool ptf_in_band(PtfSample s, int i) { return ptf_network_shown(i) && ptf_value_in_band(s.value_dbm[i]); }
+
+float ptf_band_weight(float v) { return max(1.0 - abs(v - ptf.iso_dbm) / ptf.iso_width_db, 0.0); }
+
+vec3 ptf_network_color(int i) {
+  int c = ptf.networks[i].channel;
+  if (ptf.color_by_channel != 0 && c >= 0 && c < PTF_MAX_CHANNELS) return ptf.channel_color[c].rgb;
+  return ptf.networks[i].color.rgb;
+}
+
+// Unit normal facing the eye (surfaces are two-sided: the planner may be on either side).
+vec3 ptf_facing_normal(vec3 gradient, vec3 view_dir) {
+  vec3 n = normalize(gradient);
+  return dot(n, view_dir) > 0.0 ? -n : n;
+}
+
+// Alg. 1: mu = 1 - |v.n| clamped to the band and mapped to [alpha_min, alpha_max];
+// returns (opacity added, grey colour added).
+vec2 ptf_silhouette_terms(vec3 view_dir, vec3 n) {
+  float mu = 1.0 - abs(dot(view_dir, n));
+  float lo = ptf.silhouette_band_bottom, hi = ptf.silhouette_band_top;
+  float m = clamp(mu, lo, hi);
+  float t = hi > lo ? (m - lo) / (hi - lo) : (mu >= hi ? 1.0 : 0.0);
+  return vec2(mix(ptf.silhouette_alpha_min, ptf.silhouette_alpha_max, t), ptf.silhouette_term * t);
+}
+
+// Alg. 2 (before the mu_spec gain).
+float ptf_specular(vec3 light_dir, vec3 n) { return pow(max(dot(light_dir, n), 0.0), ptf.specular_shininess); }
+
+// Alg. 3: inside the bands of two or more shown networks (optionally on one channel).
+bool ptf_intersection(PtfSample s, out float weight) {
+  weight = 0.0;
+  bool hit = false;
+  for (int i = 0; i < ptf.network_count; ++i) {
+    if (!ptf_in_band(s, i)) continue;
+    for (int j = i + 1; j < ptf.network_count; ++j) {
+      if (!ptf_in_band(s, j)) continue;
+      if (ptf.intersection_same_channel != 0 && ptf.networks[i].channel != ptf.networks[j].channel) continue;
+      hit = true;
+      weight = max(weight, min(ptf_band_weight(s.value_dbm[i]), ptf_band_weight(s.value_dbm[j])));
+    }
+  }
+  return hit;
+}
+
+// Even-odd rule against the mask polygon (ENU metres).
+bool ptf_inside_polygon(vec2 p) {
+  bool inside = false;
+  int n = ptf.mask_vertex_count;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    vec4 ei = ptf.mask_polygon_enu_m[i / 2], ej = ptf.mask_polygon_enu_m[j / 2];
+    vec2 a = (i % 2 == 0) ? ei.xy : ei.zw;
+    vec2 b = (j % 2 == 0) ? ej.xy : ej.zw;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside;
+}
+
+PtfOutput ptf_evaluate(PtfSample s) {
+  float best = -1e30;
+  int best_i = -1;
+  for (int i = 0; i < ptf.network_count; ++i) {
+    if (ptf_network_shown(i) && s.ground_dbm[i] > best) {
+      best = s.ground_dbm[i];
+      best_i = i;
+    }
+  }
+  vec3 sum_c = vec3(0.0);
+  float sum_a = 0.0, keep = 1.0;
+  float ambient = ptf.light_dir_enu.w;
+  for (int i = 0; i < ptf.network_count; ++i) {
+    if (!ptf_in_band(s, i)) continue;
+    if (ptf.analytic_mode == PTF_ANALYTIC_DIFFERENCE && i != ptf.network_a) continue;
+    float bw = ptf_band_weight(s.value_dbm[i]);
+    vec3 n = ptf_facing_normal(s.gradient[i], s.view_dir);
+    float diffuse = ambient + (1.0 - ambient) * max(dot(n, s.light_dir), 0.0);
+    vec3 albedo = ptf_network_color(i);
+    if (ptf.analytic_mode == PTF_ANALYTIC_THRESHOLD) {
+      albedo = s.ground_dbm[i] >= ptf.threshold_dbm ? ptf.color_above.rgb : ptf.color_below.rgb;
+    } else if (ptf.analytic_mode == PTF_ANALYTIC_STRONGEST) {
+      albedo = ptf_network_color(best_i);
+    } else if (ptf.analytic_mode == PTF_ANALYTIC_NOT_STRONGEST) {
+      if (s.ground_dbm[i] < best) albedo = ptf.color_above.rgb;
+    } else if (ptf.analytic_mode == PTF_ANALYTIC_DIFFERENCE) {
+      int b = clamp(ptf.network_b, 0, PTF_MAX_NETWORKS - 1);
+      float d = clamp((s.ground_dbm[i] - s.ground_dbm[b]) / ptf.difference_range_db, -1.0, 1.0);
+      albedo = d >= 0.0 ? mix(vec3(1.0), ptf.color_above.rgb, d) : mix(vec3(1.0), ptf.color_below.rgb, -d);
+    }
+    vec3 c = albedo * diffuse;
+    float a = ptf.base_opacity * bw;
+    if (ptf.silhouette_on != 0) {
+      vec2 st = ptf_silhouette_terms(s.view_dir, n);
+      a += st.x * bw;
+      c += vec3(st.y);
+    }
+    if (ptf.specular_on != 0) {
+      float sp = ptf_specular(s.light_dir, n) * ptf.specular_term;
+      a += sp * bw;
+      c += vec3(sp);
+    }
+    bool visible = true;
+    if (ptf.mask_mode == PTF_MASK_POLYGON) visible = s.mask > 0.5;
+    else if (ptf.mask_mode == PTF_MASK_CONFIDENCE) visible = s.confidence[i] >= ptf.mask_confidence_min;
+    if (!visible) {
+      if (ptf.mask_action == PTF_MASK_HIDE) {
+        a = 0.0;
+      } else {
+        c = vec3(dot(c, vec3(0.299, 0.587, 0.114)) * 0.6);
+        a *= 0.5;
+      }
+    }
+    a = clamp(a, 0.0, 1.0);
+    sum_c += a * c;
+    sum_a += a;
+    keep *= 1.0 - a;
+  }
+  PtfOutput o;
+  o.opacity = 1.0 - keep;
+  o.color = sum_a > 0.0 ? sum_c / sum_a : vec3(0.0);
+  float w;
+  if (ptf.intersection_on != 0 && ptf_intersection(s, w)) {
+    bool hidden = ptf.mask_mode == PTF_MASK_POLYGON && ptf.mask_action == PTF_MASK_HIDE && s.mask <= 0.5;
+    o.color = ptf.intersection_color.rgb;
+    o.opacity = hidden ? 0.0 : clamp(ptf.intersection_opacity * w, 0.0, 1.0);
+  }
+  return o;
+}
+
+#endif

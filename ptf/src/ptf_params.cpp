@@ -1,0 +1,42 @@
+// @brief Table-1 PTF mixes and default channel colours.
+#include "ptf/ptf_params.hpp"
+
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+namespace wifixr::ptf {
+
+const char* mix_name(PtfMix mix) {
+  switch (mix) {
+    case PtfMix::base: return "base";
+    case PtfMix::specular: return "specular";
+    case PtfMix::silhouette: return "silhouette";
+    case PtfMix::specular_silhouette: return "specular+silhouette";
+    case PtfMix::intersection: return "intersection";
+    case PtfMix::all: return "all";
+  }
+  return "?";
+}
+
+void apply_mix(PtfParams& p, PtfMix mix) {
+  const bool spec = mix == PtfMix::specular || mix == PtfMix::specular_silhouette || mix == PtfMix::all;
+  const bool silh = mix == PtfMix::silhouette || mix == PtfMix::specular_silhouette || mix == PtfMix::all;
+  const bool inter = mix == PtfMix::intersection || mix == PtfMix::all;
+  p.specular_on = spec ? 1 : 0;
+  p.silhouette_on = silh ? 1 : 0;
+  p.intersection_on = inter ? 1 : 0;
+}
+
+void set_default_channel_colors(PtfParams& p) {
+  for (int c = 0; c < kMaxChannels; ++c) {
+    // Hue round the circle over channels 1..14; a simple HSV→RGB at full saturation/value.
+    const float h = std::fmod(float(c - 1) / 14.0f + 1.0f, 1.0f) * 6.0f;
+    const float x = 1.0f - std::fabs(std::fmod(h, 2.0f) - 1.0f);
+    glm::vec3 rgb = h < 1 ? glm::vec3(1, x, 0) : h < 2 ? glm::vec3(x, 1, 0) : h < 3 ? glm::vec3(0, 1, x)
+                  : h < 4 ? glm::vec3(0, x, 1) : h < 5 ? glm::vec3(x, 0, 1) : glm::vec3(1, 0, x);
+    p.channel_color[c] = glm::vec4(rgb, 1.0f);
+  }
+}
+
+}  // namespace wifixr::ptf

@@ -1,0 +1,89 @@
+/// @brief The volume pass: ray-marched WiFi isosurfaces shaded by PTFs, after the scene passes.
+///
+/// Owns the GPU copies of one ptf::WifiLayers (an RGBA32F texture array packing four networks
+/// per layer, plus a per-tile min/max table for empty-space skipping) and a full-screen
+/// fragment pipeline that blends (premultiplied "over") into the scene's colour target while
+/// sampling the scene depth: buildings occlude the volume.
+///
+/// Per pixel, the ray starts at the view's own eye (near plane; a camera inside the box is the
+/// normal case) and is clipped to the volume box (grid rectangle × [box bottom, box top]), the
+/// front clip distance and the scene depth. Three march modes:
+///  - `reference`: uniform steps of `step_m` through the whole clipped ray (the paper's method);
+///  - `accelerated`: walks the tile grid, skips every tile segment whose height range cannot
+///    contain a band crossing of any shown network (from the tile's [min, max] of F, the iso
+///    band and the fall-off k), marches what is left at `step_m`, and where a step brackets a
+///    band it locates the crossing (linear in the step) and integrates across it in sub-steps
+///    of at most `refine_step_m` (4 at most per step);
+///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
+///    at every pixel and network; for benchmarks).
+///
+/// Layout contract: on entry the target's colour is COLOR_ATTACHMENT_OPTIMAL and depth
+/// DEPTH_ATTACHMENT_OPTIMAL (as SceneRenderer::record leaves them); on exit the same.
+/// The depth image must have SAMPLED usage.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+#include "common/result.hpp"
+#include "ptf/ptf_params.hpp"
+#include "ptf/wifi_layers.hpp"
+#include "render/frame_ring.hpp"
+#include "render/gpu_resources.hpp"
+#include "render/render_target.hpp"
+#include "render/view.hpp"
+#include "render/vk_context.hpp"
+
+namespace wifixr::render {
+
+enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 };
+const char* march_mode_name(MarchMode mode);
+
+struct VolumeOptions {
+  std::uint32_t tile_cells = 8;  ///< grid cells per skip tile side
+  VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
+};
+
+class VolumeRenderer {
+ public:
+  /// Validates and uploads `layers` (blocking). `ctx` is observed and must outlive the renderer.
+  static Result<std::unique_ptr<VolumeRenderer>> create(VulkanContext& ctx, const ptf::WifiLayers& layers,
+                                                        const VolumeOptions& options = {});
+  ~VolumeRenderer();
+  VolumeRenderer(const VolumeRenderer&) = delete;
+  VolumeRenderer& operator=(const VolumeRenderer&) = delete;
+
+  /// Records the volume pass into `frames.current().cmd` after the scene passes. `params` is
+  /// copied into this frame's uniform arena (no upload, no rebuild). Params must have passed
+  /// ptf::validate_params for these layers (a contract; checked by `check`).
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ptf::PtfParams& params,
+              MarchMode mode = MarchMode::accelerated);
+
+  /// ptf::validate_params against the uploaded layers.
+  [[nodiscard]] Status check(const ptf::PtfParams& params) const;
+
+  [[nodiscard]] const ptf::WifiLayers& layers() const { return layers_; }
+
+ private:
+  VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
+  VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
+
+  VulkanContext& ctx_;
+  ptf::WifiLayers layers_;
+  VolumeOptions options_;
+  std::uint32_t packed_layers_ = 1;
+  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;
+  Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
+  Image tiles_;   ///< RGBA32F array: [0, packed) tile minima, [packed, 2·packed) maxima
+  DeviceHandle<VkSampler> linear_, nearest_;
+  DeviceHandle<VkDescriptorSetLayout> set_layout_;
+  DeviceHandle<VkDescriptorPool> pool_;
+  DeviceHandle<VkPipelineLayout> layout_;
+  DeviceHandle<VkPipeline> pipeline_;
+  std::map<std::pair<VkBuffer, VkImageView>, VkDescriptorSet> sets_;
+};
+
+}  // namespace wifixr::render

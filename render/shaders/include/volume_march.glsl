@@ -1,0 +1,267 @@
+// @brief Volume ray march (reference / accelerated / floor) calling the PTF library.
+// CPU mirror of the reference mode: ptf/src/ptf_reference.cpp (cpu_reference_march).
+#ifndef VOLUME_MARCH_GLSL
+#define VOLUME_MARCH_GLSL
+#define PTF_SET 0
+#define PTF_BINDING 1
+#include "ptf.glsl"
+
+// Per-view uniforms of the volume pass; mirrors VolumeViewGpu in render/src/volume_renderer.cpp.
+layout(set = 0, binding = 0, std140) uniform VolumeView {
+  mat4 inv_view_proj;  // Vulkan clip -> ENU metres (this view's)
+  vec4 eye_enu;        // xyz: this view's eye (ENU m), w: near plane (m)
+  vec4 forward_enu;    // xyz: unit forward axis of this view
+  vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: tile side (m)
+  ivec4 grid_size;     // nodes x, y; tiles x, y
+  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap
+  vec4 extent;         // target width, height (pixels)
+} vv;
+layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
+layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;   // texelFetch: tile minima, then maxima
+layout(set = 0, binding = 4) uniform sampler2D scene_depth;     // reversed-Z scene depth
+
+vec3 g_eye;
+vec3 g_dir;
+vec3 g_light;
+int g_iterations;
+
+vec2 field_uv(vec2 xy) {
+  return ((xy - vv.grid.xy) / vv.grid.z + 0.5) / vec2(vv.grid_size.xy);
+}
+
+// F_i at xy for all slots (two RGBA fetches cover eight networks).
+void fetch_ground(vec2 xy, out float f[PTF_MAX_NETWORKS]) {
+  vec2 uv = field_uv(xy);
+  vec4 a = texture(field_tex, vec3(uv, 0.0));
+  vec4 b = vv.mode.y > 1 ? texture(field_tex, vec3(uv, 1.0)) : vec4(0.0);
+  f[0] = a.x; f[1] = a.y; f[2] = a.z; f[3] = a.w;
+  f[4] = b.x; f[5] = b.y; f[6] = b.z; f[7] = b.w;
+}
+
+bool any_value_in_band(float f[PTF_MAX_NETWORKS], float z) {
+  float drop = ptf.falloff_db_per_m * (z - ptf.ground_z_m);
+  for (int i = 0; i < ptf.network_count; ++i)
+    if (ptf_network_shown(i) && ptf_value_in_band(f[i] - drop)) return true;
+  return false;
+}
+
+// Fills the PTF inputs at pos from already fetched F; gradients by central differences.
+PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
+  PtfSample s;
+  s.position_enu_m = pos;
+  s.view_dir = normalize(pos - g_eye);
+  s.light_dir = g_light;
+  float h = 0.5 * vv.grid.z;
+  float fxp[PTF_MAX_NETWORKS], fxm[PTF_MAX_NETWORKS], fyp[PTF_MAX_NETWORKS], fym[PTF_MAX_NETWORKS];
+  fetch_ground(pos.xy + vec2(h, 0.0), fxp);
+  fetch_ground(pos.xy - vec2(h, 0.0), fxm);
+  fetch_ground(pos.xy + vec2(0.0, h), fyp);
+  fetch_ground(pos.xy - vec2(0.0, h), fym);
+  vec2 uv = field_uv(pos.xy);
+  vec4 ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
+  vec4 cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
+  float conf[PTF_MAX_NETWORKS] = float[](ca.x, ca.y, ca.z, ca.w, cb.x, cb.y, cb.z, cb.w);
+  float drop = ptf.falloff_db_per_m * (pos.z - ptf.ground_z_m);
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+    s.ground_dbm[i] = f[i];
+    s.value_dbm[i] = f[i] - drop;
+    s.gradient[i] = vec3((fxp[i] - fxm[i]) / (2.0 * h), (fyp[i] - fym[i]) / (2.0 * h), -ptf.falloff_db_per_m);
+    s.confidence[i] = conf[i];
+  }
+  s.mask = ptf.mask_mode == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
+  return s;
+}
+
+void composite(inout vec4 acc, PtfOutput o, float len) {
+  float a = 1.0 - pow(1.0 - clamp(o.opacity, 0.0, 1.0), len);
+  acc.rgb += (1.0 - acc.a) * a * o.color;
+  acc.a += (1.0 - acc.a) * a;
+}
+
+// One uniform-march sample at t covering `len` metres.
+void shade_at(inout vec4 acc, float t, float len) {
+  vec3 pos = g_eye + g_dir * t;
+  float f[PTF_MAX_NETWORKS];
+  fetch_ground(pos.xy, f);
+  if (!any_value_in_band(f, pos.z)) return;
+  composite(acc, ptf_evaluate(build_sample(pos, f)), len);
+}
+
+vec4 march_reference(float t0, float t1) {
+  vec4 acc = vec4(0.0);
+  int n = min(int(ceil((t1 - t0) / ptf.step_m)), vv.mode.z);
+  for (int j = 0; j < n && acc.a < ptf.opacity_stop; ++j) {
+    float ta = t0 + float(j) * ptf.step_m, tb = min(ta + ptf.step_m, t1);
+    shade_at(acc, 0.5 * (ta + tb), tb - ta);
+  }
+  return acc;
+}
+
+// Heights [lo, hi] (ENU z) where a shown network's band can lie inside this tile.
+vec2 tile_active_heights(ivec2 tile) {
+  float mn[PTF_MAX_NETWORKS], mx[PTF_MAX_NETWORKS];
+  vec4 a0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
+  vec4 a1 = texelFetch(tile_tex, ivec3(tile, vv.mode.y), 0);
+  mn[0] = a0.x; mn[1] = a0.y; mn[2] = a0.z; mn[3] = a0.w;
+  mx[0] = a1.x; mx[1] = a1.y; mx[2] = a1.z; mx[3] = a1.w;
+  if (vv.mode.y > 1) {
+    vec4 b0 = texelFetch(tile_tex, ivec3(tile, 1), 0);
+    vec4 b1 = texelFetch(tile_tex, ivec3(tile, vv.mode.y + 1), 0);
+    mn[4] = b0.x; mn[5] = b0.y; mn[6] = b0.z; mn[7] = b0.w;
+    mx[4] = b1.x; mx[5] = b1.y; mx[6] = b1.z; mx[7] = b1.w;
+  } else {
+    for (int i = 4; i < PTF_MAX_NETWORKS; ++i) { mn[i] = 0.0; mx[i] = 0.0; }
+  }
+  float k = ptf.falloff_db_per_m, iso = ptf.iso_dbm, w = ptf.iso_width_db;
+  vec2 r = vec2(1e30, -1e30);
+  for (int i = 0; i < ptf.network_count; ++i) {
+    if (!ptf_network_shown(i)) continue;
+    r.x = min(r.x, ptf.ground_z_m + (mn[i] - iso - w) / k);
+    r.y = max(r.y, ptf.ground_z_m + (mx[i] - iso + w) / k);
+  }
+  return r;
+}
+
+// Part u in [0, 1] of a step where |v(u) - iso| < width, v linear from vs to ve; x > y if none.
+vec2 band_span(float vs, float ve) {
+  float lo = ptf.iso_dbm - ptf.iso_width_db, hi = ptf.iso_dbm + ptf.iso_width_db;
+  float d = ve - vs;
+  if (abs(d) < 1e-6) return (vs > lo && vs < hi) ? vec2(0.0, 1.0) : vec2(1.0, 0.0);
+  float u0 = (lo - vs) / d, u1 = (hi - vs) / d;
+  return vec2(max(min(u0, u1), 0.0), min(max(u0, u1), 1.0));
+}
+
+// Marches [ca, cb] at step_m; a step bracketing a band is integrated across the located crossing.
+void march_span(inout vec4 acc, float ca, float cb) {
+  float f0[PTF_MAX_NETWORKS], f1[PTF_MAX_NETWORKS];
+  float s = ca;
+  vec3 p0 = g_eye + g_dir * s;
+  fetch_ground(p0.xy, f0);
+  float k = ptf.falloff_db_per_m;
+  while (s < cb && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+    ++g_iterations;
+    float e = min(s + ptf.step_m, cb);
+    vec3 p1 = g_eye + g_dir * e;
+    fetch_ground(p1.xy, f1);
+    vec2 span = vec2(1.0, 0.0);
+    float z0 = p0.z - ptf.ground_z_m, z1 = p1.z - ptf.ground_z_m;
+    for (int i = 0; i < ptf.network_count; ++i) {
+      if (!ptf_network_shown(i)) continue;
+      vec2 b = band_span(f0[i] - k * z0, f1[i] - k * z1);
+      if (b.x < b.y) span = vec2(min(span.x, b.x), max(span.y, b.y));
+    }
+    if (span.x < span.y) {
+      float len = e - s;
+      float a = s + span.x * len, b = s + span.y * len;
+      int m = clamp(int(ceil((b - a) / ptf.refine_step_m)), 1, 4);
+      float sub = (b - a) / float(m);
+      // Gradients and confidence once per crossing, at its middle; values interpolated per sub-step.
+      float fm[PTF_MAX_NETWORKS];
+      vec3 pm = g_eye + g_dir * (0.5 * (a + b));
+      float um = (0.5 * (a + b) - s) / max(len, 1e-6);
+      for (int i = 0; i < PTF_MAX_NETWORKS; ++i) fm[i] = mix(f0[i], f1[i], um);
+      PtfSample smp = build_sample(pm, fm);
+      for (int q = 0; q < m && acc.a < ptf.opacity_stop; ++q) {
+        float t = a + (float(q) + 0.5) * sub;
+        float u = (t - s) / max(len, 1e-6);
+        vec3 pos = g_eye + g_dir * t;
+        float drop = k * (pos.z - ptf.ground_z_m);
+        smp.position_enu_m = pos;
+        smp.view_dir = normalize(pos - g_eye);
+        for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+          smp.ground_dbm[i] = mix(f0[i], f1[i], u);
+          smp.value_dbm[i] = smp.ground_dbm[i] - drop;
+        }
+        composite(acc, ptf_evaluate(smp), sub);
+      }
+    }
+    s = e;
+    p0 = p1;
+    f0 = f1;
+  }
+}
+
+vec4 march_accelerated(float t0, float t1) {
+  vec4 acc = vec4(0.0);
+  float ts = vv.grid.w;
+  ivec2 ntiles = vv.grid_size.zw;
+  vec3 p = g_eye + g_dir * t0;
+  vec2 g = (p.xy - vv.grid.xy) / ts;
+  ivec2 tile = clamp(ivec2(floor(g)), ivec2(0), ntiles - 1);
+  ivec2 stp = ivec2(g_dir.x > 0.0 ? 1 : -1, g_dir.y > 0.0 ? 1 : -1);
+  vec2 t_max, t_delta;
+  for (int a = 0; a < 2; ++a) {
+    if (abs(g_dir[a]) < 1e-9) {
+      t_max[a] = 1e30;
+      t_delta[a] = 1e30;
+    } else {
+      float edge = vv.grid[a] + float(tile[a] + (stp[a] > 0 ? 1 : 0)) * ts;
+      t_max[a] = (edge - g_eye[a]) / g_dir[a];
+      t_delta[a] = ts / abs(g_dir[a]);
+    }
+  }
+  float t = t0;
+  while (t < t1 && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+    ++g_iterations;
+    float te = min(min(t_max.x, t_max.y), t1);
+    vec2 zr = tile_active_heights(tile);
+    float ca = t, cb = te;
+    if (abs(g_dir.z) < 1e-9) {
+      if (g_eye.z < zr.x || g_eye.z > zr.y) cb = ca;
+    } else {
+      float za = (zr.x - g_eye.z) / g_dir.z, zb = (zr.y - g_eye.z) / g_dir.z;
+      ca = max(ca, min(za, zb));
+      cb = min(cb, max(za, zb));
+    }
+    if (ca < cb) march_span(acc, ca, cb);
+    t = te;
+    if (t_max.x < t_max.y) {
+      t_max.x += t_delta.x;
+      tile.x += stp.x;
+    } else {
+      t_max.y += t_delta.y;
+      tile.y += stp.y;
+    }
+    if (any(lessThan(tile, ivec2(0))) || any(greaterThanEqual(tile, ntiles))) break;
+  }
+  return acc;
+}
+
+vec4 march_floor(float t0) {
+  vec3 p = g_eye + g_dir * t0;
+  float f[PTF_MAX_NETWORKS];
+  fetch_ground(p.xy, f);
+  vec3 c = vec3(0.0);
+  for (int i = 0; i < ptf.network_count; ++i)
+    if (ptf_network_shown(i)) c += ptf_network_color(i) * clamp((f[i] - ptf.iso_dbm) / 40.0 + 0.5, 0.0, 1.0);
+  return vec4(c * 0.05, 0.05);
+}
+
+// Premultiplied volume colour for one pixel centre (pixel coordinates, row 0 at the top).
+vec4 march_pixel(vec2 frag) {
+  vec2 ndc = frag / vv.extent.xy * 2.0 - 1.0;
+  vec4 pn = vv.inv_view_proj * vec4(ndc, 1.0, 1.0);
+  vec3 near_point = pn.xyz / pn.w;
+  g_eye = vv.eye_enu.xyz;
+  g_dir = normalize(near_point - g_eye);
+  g_light = normalize(ptf.light_dir_enu.xyz);
+  g_iterations = 0;
+  float t0 = max(length(near_point - g_eye), ptf.front_clip_m);
+  float t1 = 1e30;
+  float d = texelFetch(scene_depth, ivec2(frag), 0).r;
+  if (d > 0.0) t1 = vv.eye_enu.w / (d * dot(g_dir, vv.forward_enu.xyz));
+  vec3 bmin = vec3(vv.grid.xy, ptf.box_bottom_m);
+  vec3 bmax = vec3(vv.grid.xy + vec2(vv.grid_size.xy - 1) * vv.grid.z, ptf.box_top_m);
+  for (int a = 0; a < 3; ++a) {
+    float inv = 1.0 / g_dir[a];
+    float ta = (bmin[a] - g_eye[a]) * inv, tb = (bmax[a] - g_eye[a]) * inv;
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
+  }
+  if (!(t0 < t1)) return vec4(0.0);
+  if (vv.mode.x == 2) return march_floor(t0);
+  if (vv.mode.x == 1) return march_accelerated(t0, t1);
+  return march_reference(t0, t1);
+}
+
+#endif

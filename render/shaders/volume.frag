@@ -1,0 +1,7 @@
+#version 450
+// Volume pass as a full-screen fragment shader, blended premultiplied over the scene colour.
+#extension GL_GOOGLE_include_directive : require
+#include "volume_march.glsl"
+layout(location = 0) in vec2 v_ndc;  // from the shared full-screen triangle (unused: gl_FragCoord is exact)
+layout(location = 0) out vec4 out_color;
+void main() { out_color = march_pixel(gl_FragCoord.xy); }

@@ -1,0 +1,85 @@
+// @brief Analytic layers: log-distance fields of a few access points per network.
+#include "analytic_layers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace wifixr::test {
+
+ptf::WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, glm::vec2 lo, glm::vec2 hi,
+                                     float cell_m) {
+  ptf::WifiLayers l;
+  l.origin_enu_m = lo;
+  l.cell_m = cell_m;
+  l.nx = std::uint32_t(std::lround((hi.x - lo.x) / cell_m)) + 1;
+  l.ny = std::uint32_t(std::lround((hi.y - lo.y) / cell_m)) + 1;
+  for (const auto& n : networks) {
+    ptf::NetworkLayer layer;
+    layer.name = n.name;
+    layer.channel = n.channel;
+    layer.color = n.color;
+    layer.values_dbm.resize(std::size_t(l.nx) * l.ny);
+    for (std::uint32_t j = 0; j < l.ny; ++j)
+      for (std::uint32_t i = 0; i < l.nx; ++i) {
+        const glm::vec2 p = lo + glm::vec2(float(i), float(j)) * cell_m;
+        float best = -std::numeric_limits<float>::infinity();
+        for (const auto& ap : n.aps) {
+          const float d = std::max(glm::length(p - ap.pos_enu_m), 1.0f);
+          best = std::max(best, ap.p1m_dbm - 10.0f * ap.exponent * std::log10(d));
+        }
+        layer.values_dbm[std::size_t(j) * l.nx + i] = best;
+      }
+    l.networks.push_back(std::move(layer));
+  }
+  return l;
+}
+
+ptf::WifiLayers default_campus_networks() {
+  const int channels[5] = {1, 4, 6, 9, 11};
+  const glm::vec3 colors[5] = {{0.95f, 0.35f, 0.1f}, {0.2f, 0.8f, 0.25f}, {0.15f, 0.45f, 0.95f},
+                               {0.9f, 0.8f, 0.1f},   {0.75f, 0.25f, 0.9f}};
+  std::uint32_t state = 12345u;
+  const auto next = [&] {  // deterministic LCG in [0, 1)
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / float(1u << 24);
+  };
+  std::vector<AnalyticNetwork> nets;
+  for (int n = 0; n < 5; ++n) {
+    AnalyticNetwork net;
+    net.name = "campus-ch" + std::to_string(channels[n]);
+    net.channel = channels[n];
+    net.color = colors[n];
+    for (int a = 0; a < 5; ++a)
+      net.aps.push_back({{-420.0f + 840.0f * next(), -420.0f + 840.0f * next()}, -22.0f - 6.0f * next(), 2.6f});
+    nets.push_back(net);
+  }
+  return make_analytic_layers(nets, {-500.0f, -500.0f}, {500.0f, 500.0f}, 4.0f);
+}
+
+ptf::PtfParams default_params(const ptf::WifiLayers& layers) {
+  ptf::PtfParams p;
+  ptf::bind_networks(p, layers);
+  ptf::set_default_channel_colors(p);
+  const float az = glm::radians(135.0f), el = glm::radians(45.0f);
+  p.light_dir_enu = glm::vec4(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el), 0.35f);
+  return p;
+}
+
+double psnr_rgb(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  double se = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a[i + c]) - double(b[i + c]);
+      se += d * d;
+      ++n;
+    }
+  if (se == 0.0 || n == 0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 / (se / double(n)));
+}
+
+}  // namespace wifixr::test

@@ -1,0 +1,78 @@
+// @brief GPU volume pass on lavapipe: matches the CPU reference march, occlusion by buildings, accelerated ≈ reference.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "analytic_layers.hpp"
+#include "assets/scene/map_image.hpp"
+#include "test_scenes.hpp"
+#include "volume_fixture.hpp"
+#include "vulkan_fixture.hpp"
+
+using namespace wifixr;
+
+namespace {
+
+// Two networks, one AP each, on a 100 m square: two domes that overlap in the middle.
+ptf::WifiLayers two_domes() {
+  std::vector<test::AnalyticNetwork> nets = {
+      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
+      {"east", 6, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
+  return test::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+}
+
+ptf::PtfParams dome_params(const ptf::WifiLayers& l) {
+  ptf::PtfParams p = test::default_params(l);
+  p.iso_dbm = -60.0f;
+  p.iso_width_db = 2.0f;
+  p.box_top_m = 40.0f;
+  p.step_m = 0.5f;
+  return p;
+}
+
+void write_debug(const assets::Rgba8Image& img, const std::string& name) {
+  const auto path = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / (name + ".png");
+  (void)assets::write_png(path, img);
+}
+
+class VolumeGpu : public test::VulkanTest {};
+
+}  // namespace
+
+TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
+  const auto layers = two_domes();
+  auto vol = render::VolumeRenderer::create(ctx(), layers);
+  ASSERT_TRUE(vol.ok()) << vol.error().message();
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  constexpr std::uint32_t W = 64, H = 64;
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+    ptf::PtfParams p = dome_params(layers);
+    ptf::apply_mix(p, mix);
+    ASSERT_TRUE((*vol)->check(p).ok()) << (*vol)->check(p).error().message();
+    const auto gpu = test::render_volume_frame(ctx(), scene, vol->get(), view, {W, H}, p, render::MarchMode::reference,
+                                               {false, false, false, false});
+    const auto cpu = ptf::cpu_reference_march(p, layers, test::cpu_view(view), W, H);
+    write_debug(gpu, std::string("volume_vs_cpu_gpu_") + ptf::mix_name(mix));
+    int worst = 0, beyond = 0, lit = 0;
+    assets::Rgba8Image cpu_img{W, H, std::vector<std::uint8_t>(W * H * 4, 255)};
+    for (std::uint32_t i = 0; i < W * H; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const int expect = test::to_srgb8(cpu[i][c]);
+        cpu_img.pixels[i * 4 + c] = std::uint8_t(expect);
+        const int d = std::abs(int(gpu.pixels[i * 4 + c]) - expect);
+        worst = std::max(worst, d);
+        if (d > 4) ++beyond;
+      }
+      if (cpu[i].a > 0.05f) ++lit;
+    }
+    write_debug(cpu_img, std::string("volume_vs_cpu_cpu_") + ptf::mix_name(mix));
+    // The surfaces must actually be in the picture, or the comparison proves nothing.
+    EXPECT_GT(lit, int(W * H / 10)) << ptf::mix_name(mix);
+    // Tolerance: lavapipe filters with 8-bit sub-texel weights, so a sample right at a band
+    // edge can fall on the other side; allow 4 levels everywhere but 1% of channel values.
+    EXPECT_LE(beyond, int(W * H * 3 / 100)) << ptf::mix_name(mix) << " worst difference " << worst;
+    EXPECT_GT(test::psnr_rgb(gpu.pixels, cpu_img.pixels), 38.0) << ptf::mix_name(mix);
+  }
+}
