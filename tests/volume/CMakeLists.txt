@@ -12,3 +12,8 @@ wifixr_test(volume_gpu_tests
   SOURCES test_volume_gpu.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
+
+wifixr_test(volume_golden_tests
+  SOURCES test_volume_goldens.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)

@@ -53,7 +53,7 @@ ptf::WifiLayers default_campus_networks() {
     net.name = "campus-ch" + std::to_string(channels[n]);
     net.channel = channels[n];
     net.color = colors[n];
-    for (int a = 0; a < 5; ++a)
+    for (int a = 0; a < 7; ++a)
       net.aps.push_back({{-420.0f + 840.0f * next(), -420.0f + 840.0f * next()}, -22.0f - 6.0f * next(), 2.6f});
     nets.push_back(net);
   }
@@ -64,6 +64,9 @@ ptf::PtfParams default_params(const ptf::WifiLayers& layers) {
   ptf::PtfParams p;
   ptf::bind_networks(p, layers);
   ptf::set_default_channel_colors(p);
+  p.iso_dbm = -78.0f;
+  p.falloff_db_per_m = 0.8f;
+  p.box_top_m = 80.0f;
   const float az = glm::radians(135.0f), el = glm::radians(45.0f);
   p.light_dir_enu = glm::vec4(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el), 0.35f);
   return p;

@@ -33,12 +33,12 @@ struct AnalyticNetwork {
 ptf::WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, glm::vec2 min_enu_m,
                                      glm::vec2 max_enu_m, float cell_m);
 
-/// Five 2.4 GHz networks (channels 1, 4, 6, 9, 11), five APs each, placed deterministically
+/// Five 2.4 GHz networks (channels 1, 4, 6, 9, 11), seven APs each, placed deterministically
 /// over the default 1 km campus (grid [−500, 500]² m, 4 m cells).
 ptf::WifiLayers default_campus_networks();
 
-/// Default PTF settings for the goldens and benchmark (iso −70 dBm, width 1 dB, k 1 dB/m,
-/// box 0–60 m), networks bound from `layers`, sun from the south-east at 45°.
+/// Default PTF settings for the goldens and benchmark (iso −78 dBm, width 1 dB, k 0.8 dB/m,
+/// box 0–80 m), networks bound from `layers`, sun from the south-east at 45°.
 ptf::PtfParams default_params(const ptf::WifiLayers& layers);
 
 /// PSNR (dB) between two RGBA8 images over RGB; +inf when identical.

@@ -76,3 +76,43 @@ TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
     EXPECT_GT(test::psnr_rgb(gpu.pixels, cpu_img.pixels), 38.0) << ptf::mix_name(mix);
   }
 }
+
+// A tall building in front of the domes: wherever it is in the picture the volume behind it
+// must not show, while the same pixels without the building do show the volume.
+TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
+  const auto layers = two_domes();
+  auto vol = render::VolumeRenderer::create(ctx(), layers);
+  ASSERT_TRUE(vol.ok()) << vol.error().message();
+  assets::Mesh building;
+  test::append_box(building, {-8, -48, 0}, {8, -44, 45}, {0.8f, 0.8f, 0.75f});
+  render::SceneRenderer with_building(ctx(), test::make_test_scene(building, 60.0f));
+  render::SceneRenderer without_building(ctx(), test::make_test_scene({}, 60.0f));
+  constexpr VkExtent2D kSize{128, 128};
+  const auto view = render::look_at_view({0, -90, 25}, {0, 0, 12}, render::symmetric_fov(50.0f, 1.0f));
+  const auto p = dome_params(layers);
+  using render::MarchMode;
+  const auto scene_a = test::render_volume_frame(ctx(), with_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_a = test::render_volume_frame(ctx(), with_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto scene_b = test::render_volume_frame(ctx(), without_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_b = test::render_volume_frame(ctx(), without_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto vol_ref = test::render_volume_frame(ctx(), with_building, vol->get(), view, kSize, p, MarchMode::reference);
+  write_debug(vol_a, "volume_occlusion_with_building");
+  write_debug(vol_b, "volume_occlusion_without_building");
+  const auto diff = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y, std::size_t i) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(x.pixels[i * 4 + c]) - int(y.pixels[i * 4 + c])));
+    return d;
+  };
+  int behind = 0, leaked = 0, leaked_ref = 0;
+  for (std::size_t i = 0; i < std::size_t(kSize.width) * kSize.height; ++i) {
+    const bool building_pixel = diff(scene_a, scene_b, i) > 8;
+    const bool volume_there = diff(vol_b, scene_b, i) > 8;
+    if (!building_pixel || !volume_there) continue;
+    ++behind;
+    if (diff(vol_a, scene_a, i) > 2) ++leaked;
+    if (diff(vol_ref, scene_a, i) > 2) ++leaked_ref;
+  }
+  EXPECT_GT(behind, 300) << "the building must hide a good part of the volume for this test to mean anything";
+  EXPECT_EQ(leaked, 0) << "volume drawn over the building (accelerated)";
+  EXPECT_EQ(leaked_ref, 0) << "volume drawn over the building (reference)";
+}

@@ -54,7 +54,7 @@ static_assert(offsetof(PtfNetwork, enabled) == 16);
 static_assert(offsetof(PtfNetwork, channel) == 20);
 
 /// The std140 block. Offsets are asserted below; ptf_params.glsl declares the same members in
-/// the same order. Defaults are the paper-like settings used by the goldens.
+/// the same order. Defaults are generic starting values (scenes override them).
 struct PtfParams {
   // Isosurface (Fig. 9 "iso value", "width", "opacity").
   float iso_dbm = -70.0f;           ///< band centre

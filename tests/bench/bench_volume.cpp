@@ -1,0 +1,185 @@
+// @brief Benchmark: the paper's Table 1 on this machine — volume pass ms/frame per PTF mix, march mode,
+// network count and camera, with PSNR of the 1 m reference and the accelerated march against a
+// ground truth at 1/8 of the step.
+//
+// Usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick]
+// Times are wall time of submit + completion of a command buffer holding only the volume pass
+// (the scene passes are drawn once beforehand into the same target), after a warm-up frame
+// (lavapipe compiles the shader at the first draw). Fast modes: median of up to 5 frames or 1 s;
+// slow modes: one frame. PSNR is measured at --psnr-size only (the ground truth costs ~8 reference
+// frames). --quick: 512 only, 5-network cases only.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analytic_layers.hpp"
+#include "assets/generate/default_campus.hpp"
+#include "assets/scene/scene.hpp"
+#include "common/atomic_file.hpp"
+#include "render/frame_ring.hpp"
+#include "render/render_target.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/volume_renderer.hpp"
+#include "render/vk_context.hpp"
+
+using namespace wifixr;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Camera {
+  const char* name;
+  glm::vec3 eye, target;
+};
+const Camera kCameras[] = {{"exterior", {-420, -520, 300}, {0, 0, 0}}, {"interior", {8, -200, 1.7f}, {-30, -87, 12}}};
+
+struct Bench {
+  render::VulkanContext& ctx;
+  render::SceneRenderer& scene;
+  render::VolumeRenderer& volume;
+};
+
+render::View make_view(const Camera& c, std::uint32_t size) {
+  (void)size;
+  return render::look_at_view(c.eye, c.target, render::symmetric_fov(55.0f, 1.0f));
+}
+
+// ms per volume pass; `slow` modes time one frame.
+double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p, render::MarchMode mode,
+                   bool slow) {
+  render::OffscreenTarget target(b.ctx, {size, size});
+  render::FrameRing ring(b.ctx, 2, 256 * 1024);
+  const auto view = make_view(cam, size);
+  ring.begin();
+  b.scene.record(ring, view, target.ref());
+  ring.submit();
+  ring.wait_all();
+  std::vector<double> times;
+  const auto start = Clock::now();
+  const int max_frames = slow ? 1 : 5;
+  for (int f = 0; f < max_frames; ++f) {
+    const auto t0 = Clock::now();
+    ring.begin();
+    b.volume.record(ring, view, target.ref(), p, mode);
+    ring.submit();
+    ring.wait_all();
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+std::vector<std::uint8_t> image(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p,
+                                render::MarchMode mode) {
+  render::OffscreenTarget target(b.ctx, {size, size});
+  render::FrameRing ring(b.ctx, 2, 256 * 1024);
+  const auto view = make_view(cam, size);
+  ring.begin();
+  b.scene.record(ring, view, target.ref());
+  b.volume.record(ring, view, target.ref(), p, mode);
+  ring.submit();
+  ring.wait_all();
+  return target.read_color().pixels;
+}
+
+// JSON has no infinity: identical images are written as 999 dB.
+double finite_db(double db) { return std::isfinite(db) ? db : 999.0; }
+
+std::vector<std::uint32_t> parse_sizes(const std::string& s) {
+  std::vector<std::uint32_t> out;
+  std::stringstream in(s);
+  std::string part;
+  while (std::getline(in, part, ',')) out.push_back(std::uint32_t(std::max(16, std::atoi(part.c_str()))));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::uint32_t> sizes = {1024, 512};
+  std::uint32_t psnr_size = 512;
+  bool quick = false;
+  std::string json_path = "bench_volume.json";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parse_sizes(argv[++i]);
+    else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc) psnr_size = std::uint32_t(std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else {
+      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick]\n");
+      return 2;
+    }
+  }
+  if (quick) sizes = {512};
+  auto manifest = assets::ensure_default_campus();
+  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
+  auto scene = assets::load_scene(*manifest);
+  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
+  auto ctx = render::VulkanContext::create_standalone({});
+  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
+  const auto layers = test::default_campus_networks();
+  render::SceneRenderer scene_renderer(**ctx, *scene);
+  auto volume = render::VolumeRenderer::create(**ctx, layers);
+  if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
+  Bench b{**ctx, scene_renderer, **volume};
+
+  {  // warm-up: the shader is compiled at the first draw
+    auto p = test::default_params(layers);
+    (void)time_volume(b, kCameras[0], 64, p, render::MarchMode::accelerated, true);
+  }
+  std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
+              (*ctx)->properties().deviceName, double(test::default_params(layers).iso_dbm));
+  std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %8s %8s %8s\n", "size", "net", "camera", "mix", "floor ms",
+              "ref ms", "accel ms", "ref/acc", "acc/flr", "gt ms", "ref dB", "acc dB");
+  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"results\": [\n";
+  bool first = true;
+  for (std::uint32_t size : sizes)
+    for (int networks : {1, 5}) {
+      if (quick && networks == 1) continue;
+      for (const Camera& cam : kCameras)
+        for (const auto mix : ptf::kAllMixes) {
+          auto p = test::default_params(layers);
+          for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
+          ptf::apply_mix(p, mix);
+          const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
+          const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
+          const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);
+          double gt_ms = -1, ref_db = -1, acc_db = -1;
+          if (size == psnr_size) {
+            auto gt = p;
+            gt.step_m = p.step_m / 8.0f;
+            gt.refine_step_m = std::min(p.refine_step_m, gt.step_m);
+            const auto t0 = Clock::now();
+            const auto truth = image(b, cam, size, gt, render::MarchMode::reference);
+            gt_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            ref_db = test::psnr_rgb(image(b, cam, size, p, render::MarchMode::reference), truth);
+            acc_db = test::psnr_rgb(image(b, cam, size, p, render::MarchMode::accelerated), truth);
+          }
+          std::printf("%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %8.0f %8.1f %8.1f\n", size, networks,
+                      cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms, acc_ms / floor_ms, gt_ms,
+                      ref_db, acc_db);
+          std::fflush(stdout);
+          char line[512];
+          std::snprintf(line, sizeof line,
+                        "%s    {\"size\": %u, \"networks\": %d, \"camera\": \"%s\", \"mix\": \"%s\", \"floor_ms\": %.2f, "
+                        "\"reference_ms\": %.2f, \"accelerated_ms\": %.2f, \"ground_truth_ms\": %.1f, "
+                        "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f}",
+                        first ? "" : ",\n", size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms,
+                        gt_ms, finite_db(ref_db), finite_db(acc_db));
+          json += line;
+          first = false;
+        }
+    }
+  json += "\n  ],\n  \"notes\": \"ms: wall time of submit+completion of the volume pass alone; PSNR (RGB, dB) against "
+          "the uniform march at 1/8 step, -1 where not measured, 999 for identical images\"\n}\n";
+  auto written = write_file_atomic(json_path, json);
+  if (!written.ok()) return std::fprintf(stderr, "%s\n", written.error().message().c_str()), 1;
+  std::printf("wrote %s\n", json_path.c_str());
+  return 0;
+}

@@ -1,0 +1,149 @@
+// @brief Golden images of the PTF mixes (paper Table 1 columns, Figs. 5–7 pairs) on the default campus,
+// and the accelerated march against the fine reference march on the same configurations.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "analytic_layers.hpp"
+#include "assets/generate/campus_generator.hpp"
+#include "assets/scene/scene.hpp"
+#include "golden_image.hpp"
+#include "volume_fixture.hpp"
+#include "vulkan_fixture.hpp"
+
+using namespace wifixr;
+
+namespace {
+
+constexpr std::uint32_t kWidth = 384, kHeight = 288;
+
+struct Camera {
+  const char* name;
+  glm::vec3 eye, target;
+};
+// Exterior: the scene goldens' oblique overview. Interior: a planner standing on the avenue
+// (eye height 1.7 m, inside the volume box).
+const Camera kExterior{"ext", {-420, -520, 300}, {0, 0, 0}};
+const Camera kInterior{"int", {8, -200, 1.7f}, {-30, -87, 12}};
+// Closer exterior view for the with/without pairs.
+const Camera kClose{"close", {-150, -330, 110}, {-20, -120, 10}};
+
+class VolumeGoldens : public test::VulkanTest {
+ protected:
+  static void SetUpTestSuite() {
+    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("volume-campus-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    auto generated = assets::generate_campus(dir, assets::CampusOptions{});
+    ASSERT_TRUE(generated.ok()) << generated.error().message();
+    auto loaded = assets::load_scene(generated->manifest);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    scene_ = new assets::Scene(std::move(loaded).value());
+    layers5_ = new ptf::WifiLayers(test::default_campus_networks());
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("volume-campus-" + std::to_string(::getpid())));
+    delete scene_;
+    delete layers5_;
+    scene_ = nullptr;
+    layers5_ = nullptr;
+  }
+
+  void SetUp() override {
+    test::VulkanTest::SetUp();
+    scene_renderer_ = std::make_unique<render::SceneRenderer>(ctx(), *scene_);
+    auto v = render::VolumeRenderer::create(ctx(), *layers5_);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    volume_ = std::move(v).value();
+  }
+  void TearDown() override {
+    volume_.reset();
+    scene_renderer_.reset();
+    test::VulkanTest::TearDown();
+  }
+
+  // Params for `networks` networks (1: only the first is enabled) and a mix.
+  static ptf::PtfParams params(int networks, ptf::PtfMix mix) {
+    ptf::PtfParams p = test::default_params(*layers5_);
+    for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
+    ptf::apply_mix(p, mix);
+    return p;
+  }
+
+  assets::Rgba8Image render(const Camera& cam, const ptf::PtfParams& p, render::MarchMode mode,
+                            VkExtent2D size = {kWidth, kHeight}) {
+    EXPECT_TRUE(volume_->check(p).ok());
+    const auto view = render::look_at_view(cam.eye, cam.target, render::symmetric_fov(55.0f, float(size.width) / float(size.height)));
+    return test::render_volume_frame(ctx(), *scene_renderer_, volume_.get(), view, size, p, mode);
+  }
+
+  static assets::Scene* scene_;
+  static ptf::WifiLayers* layers5_;
+  std::unique_ptr<render::SceneRenderer> scene_renderer_;
+  std::unique_ptr<render::VolumeRenderer> volume_;
+};
+assets::Scene* VolumeGoldens::scene_ = nullptr;
+ptf::WifiLayers* VolumeGoldens::layers5_ = nullptr;
+
+const test::ImageTolerance kTolerance{4, 0.003};
+
+std::string mix_id(ptf::PtfMix mix) {
+  std::string s = ptf::mix_name(mix);
+  for (char& c : s)
+    if (c == '+') c = '_';
+  return s;
+}
+
+}  // namespace
+
+// Table 1: {1, 5} networks × {exterior, interior} × six mixes, accelerated mode.
+TEST_F(VolumeGoldens, Table1Mixes) {
+  for (const Camera* cam : {&kExterior, &kInterior})
+    for (int networks : {5, 1})
+      for (const auto mix : ptf::kAllMixes) {
+        const std::string name = "volume_" + std::string(cam->name) + std::to_string(networks) + "_" + mix_id(mix);
+        EXPECT_TRUE(test::matches_golden(render(*cam, params(networks, mix), render::MarchMode::accelerated), name,
+                                         kTolerance));
+      }
+}
+
+// With/without pairs at a closer camera: silhouette (Fig. 5), specular (Fig. 6) and
+// intersection of any two networks' bands (Fig. 7).
+TEST_F(VolumeGoldens, FigurePairs) {
+  struct Pair {
+    const char* name;
+    ptf::PtfMix with;
+  };
+  for (const Pair& pr : {Pair{"fig5_silhouette", ptf::PtfMix::silhouette}, Pair{"fig6_specular", ptf::PtfMix::specular},
+                         Pair{"fig7_intersection", ptf::PtfMix::intersection}}) {
+    const auto without = render(kClose, params(5, ptf::PtfMix::base), render::MarchMode::accelerated);
+    const auto with = render(kClose, params(5, pr.with), render::MarchMode::accelerated);
+    EXPECT_TRUE(test::matches_golden(without, std::string("volume_") + pr.name + "_without", kTolerance));
+    EXPECT_TRUE(test::matches_golden(with, std::string("volume_") + pr.name + "_with", kTolerance));
+    EXPECT_LT(test::psnr_rgb(with.pixels, without.pixels), 40.0) << pr.name << ": the PTF must change the picture";
+  }
+}
+
+// The accelerated march against the reference (uniform) march at 1/8 of the step, which is the
+// converged image; the 1 m reference is printed for comparison (it misses thin bands). The golden
+// cameras and settings at half the goldens' size: the fine reference costs ~8 uniform marches.
+TEST_F(VolumeGoldens, AcceleratedMatchesReferenceWithin40dB) {
+  for (const Camera* cam : {&kExterior, &kInterior})
+    for (int networks : {5, 1})
+      for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+        auto p = params(networks, mix);
+        const VkExtent2D half{kWidth / 2, kHeight / 2};
+        const auto fast = render(*cam, p, render::MarchMode::accelerated, half);
+        const auto coarse = render(*cam, p, render::MarchMode::reference, half);
+        p.step_m /= 8.0f;
+        p.refine_step_m = std::min(p.refine_step_m, p.step_m);
+        const auto fine = render(*cam, p, render::MarchMode::reference, half);
+        const double psnr = test::psnr_rgb(fast.pixels, fine.pixels);
+        std::printf("%s %d networks %-20s accelerated %.1f dB, 1 m reference %.1f dB (vs 1/8 m reference)\n", cam->name,
+                    networks, ptf::mix_name(mix), psnr, test::psnr_rgb(coarse.pixels, fine.pixels));
+        EXPECT_GE(psnr, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix);
+      }
+}
