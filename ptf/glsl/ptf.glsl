@@ -63,9 +63,9 @@ float ptf_specular(vec3 light_dir, vec3 n) { return pow(max(dot(light_dir, n), 0
 bool ptf_intersection(PtfSample s, out float weight) {
   weight = 0.0;
   bool hit = false;
-  for (int i = 0; i < ptf.network_count; ++i) {
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
     if (!ptf_in_band(s, i)) continue;
-    for (int j = i + 1; j < ptf.network_count; ++j) {
+    for (int j = i + 1; j < PTF_MAX_NETWORKS; ++j) {
       if (!ptf_in_band(s, j)) continue;
       if (ptf.intersection_same_channel != 0 && ptf.networks[i].channel != ptf.networks[j].channel) continue;
       hit = true;
@@ -91,7 +91,7 @@ bool ptf_inside_polygon(vec2 p) {
 PtfOutput ptf_evaluate(PtfSample s) {
   float best = -1e30;
   int best_i = -1;
-  for (int i = 0; i < ptf.network_count; ++i) {
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
     if (ptf_network_shown(i) && s.ground_dbm[i] > best) {
       best = s.ground_dbm[i];
       best_i = i;
@@ -100,7 +100,7 @@ PtfOutput ptf_evaluate(PtfSample s) {
   vec3 sum_c = vec3(0.0);
   float sum_a = 0.0, keep = 1.0;
   float ambient = ptf.light_dir_enu.w;
-  for (int i = 0; i < ptf.network_count; ++i) {
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
     if (!ptf_in_band(s, i)) continue;
     if (ptf.analytic_mode == PTF_ANALYTIC_DIFFERENCE && i != ptf.network_a) continue;
     float bw = ptf_band_weight(s.value_dbm[i]);

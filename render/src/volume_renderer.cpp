@@ -24,11 +24,12 @@ struct VolumeViewGpu {
   glm::ivec4 grid_size;
   glm::ivec4 mode;
   glm::vec4 extent;
+  glm::ivec4 tiles_coarse;
 };
 static_assert(offsetof(VolumeViewGpu, eye_enu) == 64);
 static_assert(offsetof(VolumeViewGpu, grid_size) == 112);
 static_assert(offsetof(VolumeViewGpu, extent) == 144);
-static_assert(sizeof(VolumeViewGpu) == 160);
+static_assert(sizeof(VolumeViewGpu) == 176);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -85,7 +86,8 @@ const char* march_mode_name(MarchMode mode) {
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                                 const VolumeOptions& options) {
   if (auto s = ptf::validate_layers(layers); !s.ok()) return s.error();
-  if (options.tile_cells == 0) return fail("volume", "tile size must be at least one cell");
+  if (options.tile_cells == 0 || options.coarse_factor == 0)
+    return fail("volume", "tile sizes must be at least one cell");
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
@@ -117,31 +119,41 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   }
   field_ = upload_rgba32f_array(ctx, nx, ny, packed_layers_ * 2, field);
 
-  // Tiles: min/max over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive).
-  const std::uint32_t T = options.tile_cells;
+  // Two-level tiles: min/max over the nodes a bilinear lookup inside the tile can touch (its
+  // corner nodes inclusive). One array of the fine size; coarse levels use its top-left part.
+  const std::uint32_t T = options.tile_cells, C = options.tile_cells * options.coarse_factor;
   tiles_x_ = std::max(1u, (nx - 1 + T - 1) / T);
   tiles_y_ = std::max(1u, (ny - 1 + T - 1) / T);
+  coarse_x_ = std::max(1u, (nx - 1 + C - 1) / C);
+  coarse_y_ = std::max(1u, (ny - 1 + C - 1) / C);
   const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * packed_layers_ * 2, 0.0f);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& v = layers.networks[i].values_dbm;
-    float* mins = tiles.data() + tplane * 4 * (i / 4);
-    float* maxs = tiles.data() + tplane * 4 * (packed_layers_ + i / 4);
-    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty) {
-      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
-        float lo = 1e30f, hi = -1e30f;
-        for (std::uint32_t j = ty * T; j <= std::min((ty + 1) * T, ny - 1); ++j)
-          for (std::uint32_t k = tx * T; k <= std::min((tx + 1) * T, nx - 1); ++k) {
-            lo = std::min(lo, v[std::size_t(j) * nx + k]);
-            hi = std::max(hi, v[std::size_t(j) * nx + k]);
-          }
+  std::vector<float> tiles(tplane * 4 * 2, 0.0f);
+  const auto fill_level = [&](std::uint32_t cells, std::uint32_t cx, std::uint32_t cy, std::uint32_t layer) {
+    float* out = tiles.data() + tplane * 4 * layer;
+    for (std::uint32_t ty = 0; ty < cy; ++ty)
+      for (std::uint32_t tx = 0; tx < cx; ++tx) {
+        float lo = 1e30f, hi = -1e30f, gx = 0.0f, gy = 0.0f;
+        const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
+        for (const auto& net : layers.networks)
+          for (std::uint32_t j = ty * cells; j <= j1; ++j)
+            for (std::uint32_t k = tx * cells; k <= k1; ++k) {
+              const float v = net.values_dbm[std::size_t(j) * nx + k];
+              lo = std::min(lo, v);
+              hi = std::max(hi, v);
+              // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
+              if (k < k1) gx = std::max(gx, std::fabs(net.values_dbm[std::size_t(j) * nx + k + 1] - v));
+              if (j < j1) gy = std::max(gy, std::fabs(net.values_dbm[std::size_t(j + 1) * nx + k] - v));
+            }
         const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
-        mins[t * 4 + i % 4] = lo;
-        maxs[t * 4 + i % 4] = hi;
+        out[t * 4 + 0] = lo;
+        out[t * 4 + 1] = hi;
+        out[t * 4 + 2] = gx / layers.cell_m;
+        out[t * 4 + 3] = gy / layers.cell_m;
       }
-    }
-  }
-  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, packed_layers_ * 2, tiles);
+  };
+  fill_level(T, tiles_x_, tiles_y_, 0);
+  fill_level(C, coarse_x_, coarse_y_, 1);
+  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, 2, tiles);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -160,7 +172,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
   set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
 
-  constexpr std::uint32_t kMaxSets = 64;
+  constexpr std::uint32_t kMaxSets = 256;  // sets alive at once: views × frames in flight
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * kMaxSets},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3 * kMaxSets}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -170,7 +182,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
-  pool_ = DeviceHandle<VkDescriptorPool>(dev, pool, vkDestroyDescriptorPool);
+  pool_ = std::make_shared<DeviceHandle<VkDescriptorPool>>(dev, pool, vkDestroyDescriptorPool);
 
   VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   plci.setLayoutCount = 1;
@@ -197,16 +209,11 @@ VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
 Status VolumeRenderer::check(const ptf::PtfParams& params) const { return ptf::validate_params(params, layers_); }
 
 VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageView depth_view) {
-  const auto key = std::make_pair(uniforms, depth_view);
-  if (auto it = sets_.find(key); it != sets_.end()) return it->second;
-  if (sets_.size() >= 64) {  // targets come and go (resizes): start over rather than run the pool dry
-    vkDeviceWaitIdle(ctx_.device());
-    for (auto& [k, set] : sets_) vkFreeDescriptorSets(ctx_.device(), pool_.get(), 1, &set);
-    sets_.clear();
-  }
+  // A fresh set per record, freed once its frame completes: caching by handle is unsafe because a
+  // destroyed target's (or ring's) handle value can be reused by the next one.
   VkDescriptorSetLayout layout = set_layout_.get();
   VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool_.get();
+  ai.descriptorPool = pool_->get();
   ai.descriptorSetCount = 1;
   ai.pSetLayouts = &layout;
   VkDescriptorSet set = VK_NULL_HANDLE;
@@ -230,7 +237,6 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
   w[3].pImageInfo = &tiles;
   w[4].pImageInfo = &depth;
   vkUpdateDescriptorSets(ctx_.device(), 5, w, 0, nullptr);
-  sets_[key] = set;
   return set;
 }
 
@@ -245,11 +251,13 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   v.forward_enu = glm::vec4(-glm::vec3(R[0][2], R[1][2], R[2][2]), 0.0f);
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
-  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, 0);
+  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, int(options_.coarse_factor));
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
+  v.tiles_coarse = glm::ivec4(int(coarse_x_), int(coarse_y_), 0, 0);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view);
+  frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable { vkFreeDescriptorSets(dev, pool->get(), 1, &set); });
 
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,

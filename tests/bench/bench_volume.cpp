@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,10 +41,19 @@ struct Camera {
 };
 const Camera kCameras[] = {{"exterior", {-420, -520, 300}, {0, 0, 0}}, {"interior", {8, -200, 1.7f}, {-30, -87, 12}}};
 
+// One ring and one target per size for the whole run: SceneRenderer caches descriptor sets by
+// the ring's uniform buffer handle, so rings must not come and go under it.
 struct Bench {
   render::VulkanContext& ctx;
   render::SceneRenderer& scene;
   render::VolumeRenderer& volume;
+  render::FrameRing& ring;
+  std::map<std::uint32_t, std::unique_ptr<render::OffscreenTarget>> targets;
+  render::OffscreenTarget& target(std::uint32_t size) {
+    auto& t = targets[size];
+    if (!t) t = std::make_unique<render::OffscreenTarget>(ctx, VkExtent2D{size, size});
+    return *t;
+  }
 };
 
 render::View make_view(const Camera& c, std::uint32_t size) {
@@ -49,11 +61,18 @@ render::View make_view(const Camera& c, std::uint32_t size) {
   return render::look_at_view(c.eye, c.target, render::symmetric_fov(55.0f, 1.0f));
 }
 
-// ms per volume pass; `slow` modes time one frame.
+double cpu_ms_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+// Process CPU ms per volume pass (all lavapipe threads: the work done, stable when other jobs
+// share the cores; wall time is printed at the end for the last case); `slow` modes time one frame.
 double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p, render::MarchMode mode,
                    bool slow) {
-  render::OffscreenTarget target(b.ctx, {size, size});
-  render::FrameRing ring(b.ctx, 2, 256 * 1024);
+  auto& target = b.target(size);
+  auto& ring = b.ring;
   const auto view = make_view(cam, size);
   ring.begin();
   b.scene.record(ring, view, target.ref());
@@ -63,12 +82,12 @@ double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::P
   const auto start = Clock::now();
   const int max_frames = slow ? 1 : 5;
   for (int f = 0; f < max_frames; ++f) {
-    const auto t0 = Clock::now();
+    const double c0 = cpu_ms_now();
     ring.begin();
     b.volume.record(ring, view, target.ref(), p, mode);
     ring.submit();
     ring.wait_all();
-    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    times.push_back(cpu_ms_now() - c0);
     if (std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
   }
   std::sort(times.begin(), times.end());
@@ -77,8 +96,8 @@ double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::P
 
 std::vector<std::uint8_t> image(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p,
                                 render::MarchMode mode) {
-  render::OffscreenTarget target(b.ctx, {size, size});
-  render::FrameRing ring(b.ctx, 2, 256 * 1024);
+  auto& target = b.target(size);
+  auto& ring = b.ring;
   const auto view = make_view(cam, size);
   ring.begin();
   b.scene.record(ring, view, target.ref());
@@ -105,14 +124,16 @@ int main(int argc, char** argv) {
   std::vector<std::uint32_t> sizes = {1024, 512};
   std::uint32_t psnr_size = 512;
   bool quick = false;
+  std::string filter;  // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
   std::string json_path = "bench_volume.json";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parse_sizes(argv[++i]);
     else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc) psnr_size = std::uint32_t(std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick]\n");
+      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick] [--filter S]\n");
       return 2;
     }
   }
@@ -127,7 +148,8 @@ int main(int argc, char** argv) {
   render::SceneRenderer scene_renderer(**ctx, *scene);
   auto volume = render::VolumeRenderer::create(**ctx, layers);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
-  Bench b{**ctx, scene_renderer, **volume};
+  render::FrameRing ring(**ctx, 2, 256 * 1024);
+  Bench b{**ctx, scene_renderer, **volume, ring, {}};
 
   {  // warm-up: the shader is compiled at the first draw
     auto p = test::default_params(layers);
@@ -144,9 +166,14 @@ int main(int argc, char** argv) {
       if (quick && networks == 1) continue;
       for (const Camera& cam : kCameras)
         for (const auto mix : ptf::kAllMixes) {
+          const std::string id = std::to_string(size) + "/" + std::to_string(networks) + "/" + cam.name + "/" +
+                                 ptf::mix_name(mix);
+          if (!filter.empty() && id.find(filter) == std::string::npos) continue;
           auto p = test::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
+          if (getenv("U0")) p.user[0].x = 1;
+          if (getenv("U1")) p.user[0].y = 1;
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);

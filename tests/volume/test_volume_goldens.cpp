@@ -55,11 +55,13 @@ class VolumeGoldens : public test::VulkanTest {
   void SetUp() override {
     test::VulkanTest::SetUp();
     scene_renderer_ = std::make_unique<render::SceneRenderer>(ctx(), *scene_);
+    frames_ = std::make_unique<render::FrameRing>(ctx());
     auto v = render::VolumeRenderer::create(ctx(), *layers5_);
     ASSERT_TRUE(v.ok()) << v.error().message();
     volume_ = std::move(v).value();
   }
   void TearDown() override {
+    frames_.reset();
     volume_.reset();
     scene_renderer_.reset();
     test::VulkanTest::TearDown();
@@ -77,12 +79,13 @@ class VolumeGoldens : public test::VulkanTest {
                             VkExtent2D size = {kWidth, kHeight}) {
     EXPECT_TRUE(volume_->check(p).ok());
     const auto view = render::look_at_view(cam.eye, cam.target, render::symmetric_fov(55.0f, float(size.width) / float(size.height)));
-    return test::render_volume_frame(ctx(), *scene_renderer_, volume_.get(), view, size, p, mode);
+    return test::render_volume_frame(ctx(), *frames_, *scene_renderer_, volume_.get(), view, size, p, mode);
   }
 
   static assets::Scene* scene_;
   static ptf::WifiLayers* layers5_;
   std::unique_ptr<render::SceneRenderer> scene_renderer_;
+  std::unique_ptr<render::FrameRing> frames_;
   std::unique_ptr<render::VolumeRenderer> volume_;
 };
 assets::Scene* VolumeGoldens::scene_ = nullptr;

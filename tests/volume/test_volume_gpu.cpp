@@ -45,13 +45,14 @@ TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
   auto vol = render::VolumeRenderer::create(ctx(), layers);
   ASSERT_TRUE(vol.ok()) << vol.error().message();
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
   constexpr std::uint32_t W = 64, H = 64;
   const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
   for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
     ptf::PtfParams p = dome_params(layers);
     ptf::apply_mix(p, mix);
     ASSERT_TRUE((*vol)->check(p).ok()) << (*vol)->check(p).error().message();
-    const auto gpu = test::render_volume_frame(ctx(), scene, vol->get(), view, {W, H}, p, render::MarchMode::reference,
+    const auto gpu = test::render_volume_frame(ctx(), frames, scene, vol->get(), view, {W, H}, p, render::MarchMode::reference,
                                                {false, false, false, false});
     const auto cpu = ptf::cpu_reference_march(p, layers, test::cpu_view(view), W, H);
     write_debug(gpu, std::string("volume_vs_cpu_gpu_") + ptf::mix_name(mix));
@@ -87,15 +88,16 @@ TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
   test::append_box(building, {-8, -48, 0}, {8, -44, 45}, {0.8f, 0.8f, 0.75f});
   render::SceneRenderer with_building(ctx(), test::make_test_scene(building, 60.0f));
   render::SceneRenderer without_building(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
   constexpr VkExtent2D kSize{128, 128};
   const auto view = render::look_at_view({0, -90, 25}, {0, 0, 12}, render::symmetric_fov(50.0f, 1.0f));
   const auto p = dome_params(layers);
   using render::MarchMode;
-  const auto scene_a = test::render_volume_frame(ctx(), with_building, nullptr, view, kSize, p, MarchMode::accelerated);
-  const auto vol_a = test::render_volume_frame(ctx(), with_building, vol->get(), view, kSize, p, MarchMode::accelerated);
-  const auto scene_b = test::render_volume_frame(ctx(), without_building, nullptr, view, kSize, p, MarchMode::accelerated);
-  const auto vol_b = test::render_volume_frame(ctx(), without_building, vol->get(), view, kSize, p, MarchMode::accelerated);
-  const auto vol_ref = test::render_volume_frame(ctx(), with_building, vol->get(), view, kSize, p, MarchMode::reference);
+  const auto scene_a = test::render_volume_frame(ctx(), frames, with_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_a = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto scene_b = test::render_volume_frame(ctx(), frames, without_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_b = test::render_volume_frame(ctx(), frames, without_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto vol_ref = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::reference);
   write_debug(vol_a, "volume_occlusion_with_building");
   write_debug(vol_b, "volume_occlusion_without_building");
   const auto diff = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y, std::size_t i) {

@@ -12,13 +12,15 @@
 
 namespace wifixr::test {
 
-/// Scene passes (`passes`) then the volume pass (unless `volume` is false); returns colour (sRGB RGBA8).
-inline assets::Rgba8Image render_volume_frame(render::VulkanContext& ctx, render::SceneRenderer& scene,
+/// Scene passes (`passes`) then the volume pass (unless `volume` is null); returns colour (sRGB RGBA8).
+/// Use one FrameRing for the whole life of `scene`: SceneRenderer caches descriptor sets by the
+/// ring's uniform buffer handle, which a new ring could reuse.
+inline assets::Rgba8Image render_volume_frame(render::VulkanContext& ctx, render::FrameRing& frames,
+                                              render::SceneRenderer& scene,
                                               render::VolumeRenderer* volume, const render::View& view,
                                               VkExtent2D extent, const ptf::PtfParams& params,
                                               render::MarchMode mode, const render::ScenePasses& passes = {}) {
   render::OffscreenTarget target(ctx, extent);
-  render::FrameRing frames(ctx);
   frames.begin();
   scene.record(frames, view, target.ref(), passes);
   if (volume) volume->record(frames, view, target.ref(), params, mode);

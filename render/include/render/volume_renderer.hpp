@@ -9,9 +9,10 @@
 /// normal case) and is clipped to the volume box (grid rectangle × [box bottom, box top]), the
 /// front clip distance and the scene depth. Three march modes:
 ///  - `reference`: uniform steps of `step_m` through the whole clipped ray (the paper's method);
-///  - `accelerated`: walks the tile grid, skips every tile segment whose height range cannot
-///    contain a band crossing of any shown network (from the tile's [min, max] of F, the iso
-///    band and the fall-off k), marches what is left at `step_m`, and where a step brackets a
+///  - `accelerated`: walks a two-level tile grid (coarse, then fine inside active coarse
+///    tiles) and keeps, per tile, only the part of the ray whose height lies in some shown
+///    network's possible band heights there (from the tile's [min, max] of F over all networks, the iso band and
+///    the fall-off k: `[min F − iso − w, max F − iso + w] / k` above ground); marches that at `step_m`, and where a step brackets a
 ///    band it locates the crossing (linear in the step) and integrates across it in sub-steps
 ///    of at most `refine_step_m` (4 at most per step);
 ///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
@@ -22,7 +23,6 @@
 /// The depth image must have SAMPLED usage.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <utility>
 
@@ -43,7 +43,8 @@ enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 
 const char* march_mode_name(MarchMode mode);
 
 struct VolumeOptions {
-  std::uint32_t tile_cells = 8;  ///< grid cells per skip tile side
+  std::uint32_t tile_cells = 2;     ///< grid cells per fine skip tile side
+  std::uint32_t coarse_factor = 4;  ///< fine tiles per coarse tile side
   VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
 };
 
@@ -75,15 +76,20 @@ class VolumeRenderer {
   ptf::WifiLayers layers_;
   VolumeOptions options_;
   std::uint32_t packed_layers_ = 1;
-  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;
+  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;    ///< fine tiles
+  std::uint32_t coarse_x_ = 1, coarse_y_ = 1;  ///< coarse tiles
   Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
-  Image tiles_;   ///< RGBA32F array: [0, packed) tile minima, [packed, 2·packed) maxima
+  /// RGBA32F array at the fine tile count, xy = (min, max) of F over all networks: layer 0 fine
+  /// tiles, layer 1 coarse tiles (top-left part). Over all networks, so enabling or disabling a
+  /// network needs no upload.
+  Image tiles_;
   DeviceHandle<VkSampler> linear_, nearest_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
-  DeviceHandle<VkDescriptorPool> pool_;
+  /// Shared with the FrameRing deletions that free this renderer's per-frame sets, so a ring
+  /// that finishes after the renderer is gone still frees into a live pool.
+  std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;
-  std::map<std::pair<VkBuffer, VkImageView>, VkDescriptorSet> sets_;
 };
 
 }  // namespace wifixr::render

@@ -11,14 +11,21 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   mat4 inv_view_proj;  // Vulkan clip -> ENU metres (this view's)
   vec4 eye_enu;        // xyz: this view's eye (ENU m), w: near plane (m)
   vec4 forward_enu;    // xyz: unit forward axis of this view
-  vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: tile side (m)
-  ivec4 grid_size;     // nodes x, y; tiles x, y
-  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap
+  vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: fine tile side (m)
+  ivec4 grid_size;     // nodes x, y; fine tiles x, y
+  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap;
+                       // w: fine tiles per coarse tile side
   vec4 extent;         // target width, height (pixels)
+  ivec4 tiles_coarse;  // xy: coarse tile counts
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
-layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;   // texelFetch: tile minima, then maxima
+// texelFetch, xy = (min, max) of F over all networks per tile; layer 0 fine tiles, layer 1 coarse
+// tiles (in the top-left part, the array is sized for the fine count).
+layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2D scene_depth;     // reversed-Z scene depth
+
+// Most sub-steps per located crossing (per step_m step).
+const int SUBSTEPS_MAX = 2;
 
 vec3 g_eye;
 vec3 g_dir;
@@ -40,7 +47,7 @@ void fetch_ground(vec2 xy, out float f[PTF_MAX_NETWORKS]) {
 
 bool any_value_in_band(float f[PTF_MAX_NETWORKS], float z) {
   float drop = ptf.falloff_db_per_m * (z - ptf.ground_z_m);
-  for (int i = 0; i < ptf.network_count; ++i)
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
     if (ptf_network_shown(i) && ptf_value_in_band(f[i] - drop)) return true;
   return false;
 }
@@ -57,9 +64,12 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   fetch_ground(pos.xy - vec2(h, 0.0), fxm);
   fetch_ground(pos.xy + vec2(0.0, h), fyp);
   fetch_ground(pos.xy - vec2(0.0, h), fym);
-  vec2 uv = field_uv(pos.xy);
-  vec4 ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
-  vec4 cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
+  vec4 ca = vec4(1.0), cb = vec4(1.0);
+  if (ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
+    vec2 uv = field_uv(pos.xy);
+    ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
+    cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
+  }
   float conf[PTF_MAX_NETWORKS] = float[](ca.x, ca.y, ca.z, ca.w, cb.x, cb.y, cb.z, cb.w);
   float drop = ptf.falloff_db_per_m * (pos.z - ptf.ground_z_m);
   for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
@@ -97,29 +107,59 @@ vec4 march_reference(float t0, float t1) {
   return acc;
 }
 
-// Heights [lo, hi] (ENU z) where a shown network's band can lie inside this tile.
-vec2 tile_active_heights(ivec2 tile) {
-  float mn[PTF_MAX_NETWORKS], mx[PTF_MAX_NETWORKS];
-  vec4 a0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
-  vec4 a1 = texelFetch(tile_tex, ivec3(tile, vv.mode.y), 0);
-  mn[0] = a0.x; mn[1] = a0.y; mn[2] = a0.z; mn[3] = a0.w;
-  mx[0] = a1.x; mx[1] = a1.y; mx[2] = a1.z; mx[3] = a1.w;
-  if (vv.mode.y > 1) {
-    vec4 b0 = texelFetch(tile_tex, ivec3(tile, 1), 0);
-    vec4 b1 = texelFetch(tile_tex, ivec3(tile, vv.mode.y + 1), 0);
-    mn[4] = b0.x; mn[5] = b0.y; mn[6] = b0.z; mn[7] = b0.w;
-    mx[4] = b1.x; mx[5] = b1.y; mx[6] = b1.z; mx[7] = b1.w;
+// The part of [ta, tb] where the ray's height lies in the band heights any network can reach over
+// this tile: [min F - iso - w, max F - iso + w] / k above ground, with min/max over *all* the
+// layer's networks (conservative for any enabled set, so toggling networks needs no upload).
+// x >= y when none. `level`: 0 fine tiles, 1 coarse tiles.
+vec2 active_interval(int level, ivec2 tile, float ta, float tb, out float slope) {
+  vec4 texel = texelFetch(tile_tex, ivec3(tile, level), 0);
+  vec2 range = texel.xy;
+  // |d field / dt| <= |dF/dx| |dx| + |dF/dy| |dy| + k |dz| (zw: bounds on |dF/dx|, |dF/dy| in the tile).
+  slope = texel.z * abs(g_dir.x) + texel.w * abs(g_dir.y) + ptf.falloff_db_per_m * abs(g_dir.z) + 1e-4;
+  float k = ptf.falloff_db_per_m;
+  float lo = ptf.ground_z_m + (range.x - ptf.iso_dbm - ptf.iso_width_db) / k;
+  float hi = ptf.ground_z_m + (range.y - ptf.iso_dbm + ptf.iso_width_db) / k;
+  if (abs(g_dir.z) < 1e-9) return (g_eye.z < lo || g_eye.z > hi) ? vec2(1.0, 0.0) : vec2(ta, tb);
+  float za = (lo - g_eye.z) / g_dir.z, zb = (hi - g_eye.z) / g_dir.z;
+  return vec2(max(ta, min(za, zb)), min(tb, max(za, zb)));
+}
+
+// 2D grid walk (Amanatides-Woo) over tiles of side tile_m, starting at ray parameter t.
+struct TileWalk {
+  ivec2 tile;
+  ivec2 stp;
+  vec2 t_max;
+  vec2 t_delta;
+};
+
+TileWalk walk_start(float t, float tile_m, ivec2 ntiles) {
+  TileWalk wk;
+  vec3 p = g_eye + g_dir * t;
+  wk.tile = clamp(ivec2(floor((p.xy - vv.grid.xy) / tile_m)), ivec2(0), ntiles - 1);
+  wk.stp = ivec2(g_dir.x > 0.0 ? 1 : -1, g_dir.y > 0.0 ? 1 : -1);
+  for (int a = 0; a < 2; ++a) {
+    if (abs(g_dir[a]) < 1e-9) {
+      wk.t_max[a] = 1e30;
+      wk.t_delta[a] = 1e30;
+    } else {
+      float edge = vv.grid[a] + float(wk.tile[a] + (wk.stp[a] > 0 ? 1 : 0)) * tile_m;
+      wk.t_max[a] = (edge - g_eye[a]) / g_dir[a];
+      wk.t_delta[a] = tile_m / abs(g_dir[a]);
+    }
+  }
+  return wk;
+}
+
+// Steps to the next tile; false when the walk left the grid.
+bool walk_next(inout TileWalk wk, ivec2 ntiles) {
+  if (wk.t_max.x < wk.t_max.y) {
+    wk.t_max.x += wk.t_delta.x;
+    wk.tile.x += wk.stp.x;
   } else {
-    for (int i = 4; i < PTF_MAX_NETWORKS; ++i) { mn[i] = 0.0; mx[i] = 0.0; }
+    wk.t_max.y += wk.t_delta.y;
+    wk.tile.y += wk.stp.y;
   }
-  float k = ptf.falloff_db_per_m, iso = ptf.iso_dbm, w = ptf.iso_width_db;
-  vec2 r = vec2(1e30, -1e30);
-  for (int i = 0; i < ptf.network_count; ++i) {
-    if (!ptf_network_shown(i)) continue;
-    r.x = min(r.x, ptf.ground_z_m + (mn[i] - iso - w) / k);
-    r.y = max(r.y, ptf.ground_z_m + (mx[i] - iso + w) / k);
-  }
-  return r;
+  return all(greaterThanEqual(wk.tile, ivec2(0))) && all(lessThan(wk.tile, ntiles));
 }
 
 // Part u in [0, 1] of a step where |v(u) - iso| < width, v linear from vs to ve; x > y if none.
@@ -131,8 +171,11 @@ vec2 band_span(float vs, float ve) {
   return vec2(max(min(u0, u1), 0.0), min(max(u0, u1), 1.0));
 }
 
-// Marches [ca, cb] at step_m; a step bracketing a band is integrated across the located crossing.
-void march_span(inout vec4 acc, float ca, float cb) {
+// Marches [ca, cb] (inside one fine tile) at step_m; a step bracketing a band is integrated across
+// the located crossing. Where every shown network is farther from its band than the tile's bound
+// on the field's rate of change along the ray allows it to close within a step, it jumps ahead by
+// the distance that bound proves empty (`slope` in dB per metre of ray).
+void march_span(inout vec4 acc, float ca, float cb, float slope) {
   float f0[PTF_MAX_NETWORKS], f1[PTF_MAX_NETWORKS];
   float s = ca;
   vec3 p0 = g_eye + g_dir * s;
@@ -140,20 +183,32 @@ void march_span(inout vec4 acc, float ca, float cb) {
   float k = ptf.falloff_db_per_m;
   while (s < cb && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
     ++g_iterations;
+    float gap = 1e30;
+    float z0 = p0.z - ptf.ground_z_m;
+    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+      if (ptf_network_shown(i)) gap = min(gap, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
+    float jump = gap / slope;
+    if (jump > ptf.step_m) {
+      s += jump;
+      if (s >= cb) break;
+      p0 = g_eye + g_dir * s;
+      fetch_ground(p0.xy, f0);
+      continue;
+    }
     float e = min(s + ptf.step_m, cb);
     vec3 p1 = g_eye + g_dir * e;
     fetch_ground(p1.xy, f1);
     vec2 span = vec2(1.0, 0.0);
-    float z0 = p0.z - ptf.ground_z_m, z1 = p1.z - ptf.ground_z_m;
-    for (int i = 0; i < ptf.network_count; ++i) {
+    float z1 = p1.z - ptf.ground_z_m;
+    for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
       if (!ptf_network_shown(i)) continue;
       vec2 b = band_span(f0[i] - k * z0, f1[i] - k * z1);
       if (b.x < b.y) span = vec2(min(span.x, b.x), max(span.y, b.y));
     }
-    if (span.x < span.y) {
+    if (span.x < span.y && ptf.user[0].x == 0.0) {
       float len = e - s;
       float a = s + span.x * len, b = s + span.y * len;
-      int m = clamp(int(ceil((b - a) / ptf.refine_step_m)), 1, 4);
+      int m = clamp(int(ceil((b - a) / ptf.refine_step_m)), 1, SUBSTEPS_MAX);
       float sub = (b - a) / float(m);
       // Gradients and confidence once per crossing, at its middle; values interpolated per sub-step.
       float fm[PTF_MAX_NETWORKS];
@@ -181,48 +236,33 @@ void march_span(inout vec4 acc, float ca, float cb) {
   }
 }
 
+// Coarse tiles first; inside an active coarse segment, fine tiles; march only what is left.
 vec4 march_accelerated(float t0, float t1) {
   vec4 acc = vec4(0.0);
-  float ts = vv.grid.w;
-  ivec2 ntiles = vv.grid_size.zw;
-  vec3 p = g_eye + g_dir * t0;
-  vec2 g = (p.xy - vv.grid.xy) / ts;
-  ivec2 tile = clamp(ivec2(floor(g)), ivec2(0), ntiles - 1);
-  ivec2 stp = ivec2(g_dir.x > 0.0 ? 1 : -1, g_dir.y > 0.0 ? 1 : -1);
-  vec2 t_max, t_delta;
-  for (int a = 0; a < 2; ++a) {
-    if (abs(g_dir[a]) < 1e-9) {
-      t_max[a] = 1e30;
-      t_delta[a] = 1e30;
-    } else {
-      float edge = vv.grid[a] + float(tile[a] + (stp[a] > 0 ? 1 : 0)) * ts;
-      t_max[a] = (edge - g_eye[a]) / g_dir[a];
-      t_delta[a] = ts / abs(g_dir[a]);
-    }
-  }
+  float fine_m = vv.grid.w, coarse_m = vv.grid.w * float(vv.mode.w);
+  ivec2 nfine = vv.grid_size.zw, ncoarse = vv.tiles_coarse.xy;
+  TileWalk c = walk_start(t0, coarse_m, ncoarse);
   float t = t0;
   while (t < t1 && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
     ++g_iterations;
-    float te = min(min(t_max.x, t_max.y), t1);
-    vec2 zr = tile_active_heights(tile);
-    float ca = t, cb = te;
-    if (abs(g_dir.z) < 1e-9) {
-      if (g_eye.z < zr.x || g_eye.z > zr.y) cb = ca;
-    } else {
-      float za = (zr.x - g_eye.z) / g_dir.z, zb = (zr.y - g_eye.z) / g_dir.z;
-      ca = max(ca, min(za, zb));
-      cb = min(cb, max(za, zb));
+    float te = min(min(c.t_max.x, c.t_max.y), t1);
+    float coarse_slope;
+    vec2 act = active_interval(1, c.tile, t, te, coarse_slope);
+    if (act.x < act.y) {
+      TileWalk f = walk_start(act.x, fine_m, nfine);
+      float tf = act.x;
+      while (tf < act.y && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+        ++g_iterations;
+        float tfe = min(min(f.t_max.x, f.t_max.y), act.y);
+        float slope;
+        vec2 span = active_interval(0, f.tile, tf, tfe, slope);
+        if (span.x < span.y && ptf.user[0].y == 0.0) march_span(acc, span.x, span.y, slope);
+        tf = tfe;
+        if (!walk_next(f, nfine)) break;
+      }
     }
-    if (ca < cb) march_span(acc, ca, cb);
     t = te;
-    if (t_max.x < t_max.y) {
-      t_max.x += t_delta.x;
-      tile.x += stp.x;
-    } else {
-      t_max.y += t_delta.y;
-      tile.y += stp.y;
-    }
-    if (any(lessThan(tile, ivec2(0))) || any(greaterThanEqual(tile, ntiles))) break;
+    if (!walk_next(c, ncoarse)) break;
   }
   return acc;
 }
@@ -232,7 +272,7 @@ vec4 march_floor(float t0) {
   float f[PTF_MAX_NETWORKS];
   fetch_ground(p.xy, f);
   vec3 c = vec3(0.0);
-  for (int i = 0; i < ptf.network_count; ++i)
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
     if (ptf_network_shown(i)) c += ptf_network_color(i) * clamp((f[i] - ptf.iso_dbm) / 40.0 + 0.5, 0.0, 1.0);
   return vec4(c * 0.05, 0.05);
 }
