@@ -2,12 +2,14 @@
 // network count and camera, with PSNR of the 1 m reference and the accelerated march against a
 // ground truth at 1/8 of the step.
 //
-// Usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick]
-// Times are wall time of submit + completion of a command buffer holding only the volume pass
+// Usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S]
+// Times are process CPU time (all lavapipe threads) of submit + completion of a command buffer holding only the volume pass
 // (the scene passes are drawn once beforehand into the same target), after a warm-up frame
 // (lavapipe compiles the shader at the first draw). Fast modes: median of up to 5 frames or 1 s;
-// slow modes: one frame. PSNR is measured at --psnr-size only (the ground truth costs ~8 reference
-// frames). --quick: 512 only, 5-network cases only.
+// slow modes: one frame. PSNR is measured once per case (with the last size's row) on images
+// of --psnr-size (0: skip), because the ground truth costs ~8 reference frames.
+// --quick: 512 only, 5-network cases only. CPU time is used because the cores are shared: wall
+// time then depends on other jobs, the work done does not (much).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,7 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "analytic_layers.hpp"
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
@@ -122,7 +125,7 @@ std::vector<std::uint32_t> parse_sizes(const std::string& s) {
 
 int main(int argc, char** argv) {
   std::vector<std::uint32_t> sizes = {1024, 512};
-  std::uint32_t psnr_size = 512;
+  std::uint32_t psnr_size = 256;
   bool quick = false;
   std::string filter;  // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
   std::string json_path = "bench_volume.json";
@@ -133,7 +136,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 512] [--json OUT.json] [--quick] [--filter S]\n");
+      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S]\n");
       return 2;
     }
   }
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
   if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
   auto ctx = render::VulkanContext::create_standalone({});
   if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
-  const auto layers = test::default_campus_networks();
+  const auto layers = ptf::default_campus_networks();
   render::SceneRenderer scene_renderer(**ctx, *scene);
   auto volume = render::VolumeRenderer::create(**ctx, layers);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
@@ -152,14 +155,15 @@ int main(int argc, char** argv) {
   Bench b{**ctx, scene_renderer, **volume, ring, {}};
 
   {  // warm-up: the shader is compiled at the first draw
-    auto p = test::default_params(layers);
+    auto p = ptf::default_params(layers);
     (void)time_volume(b, kCameras[0], 64, p, render::MarchMode::accelerated, true);
   }
   std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
-              (*ctx)->properties().deviceName, double(test::default_params(layers).iso_dbm));
+              (*ctx)->properties().deviceName, double(ptf::default_params(layers).iso_dbm));
   std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %8s %8s %8s\n", "size", "net", "camera", "mix", "floor ms",
               "ref ms", "accel ms", "ref/acc", "acc/flr", "gt ms", "ref dB", "acc dB");
-  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"results\": [\n";
+  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) +
+                     "\",\n  \"psnr_size\": " + std::to_string(psnr_size) + ",\n  \"results\": [\n";
   bool first = true;
   for (std::uint32_t size : sizes)
     for (int networks : {1, 5}) {
@@ -169,24 +173,22 @@ int main(int argc, char** argv) {
           const std::string id = std::to_string(size) + "/" + std::to_string(networks) + "/" + cam.name + "/" +
                                  ptf::mix_name(mix);
           if (!filter.empty() && id.find(filter) == std::string::npos) continue;
-          auto p = test::default_params(layers);
+          auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
-          if (getenv("U0")) p.user[0].x = 1;
-          if (getenv("U1")) p.user[0].y = 1;
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);
           double gt_ms = -1, ref_db = -1, acc_db = -1;
-          if (size == psnr_size) {
+          if (size == sizes.back() && psnr_size > 0) {
             auto gt = p;
             gt.step_m = p.step_m / 8.0f;
             gt.refine_step_m = std::min(p.refine_step_m, gt.step_m);
             const auto t0 = Clock::now();
-            const auto truth = image(b, cam, size, gt, render::MarchMode::reference);
+            const auto truth = image(b, cam, psnr_size, gt, render::MarchMode::reference);
             gt_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            ref_db = test::psnr_rgb(image(b, cam, size, p, render::MarchMode::reference), truth);
-            acc_db = test::psnr_rgb(image(b, cam, size, p, render::MarchMode::accelerated), truth);
+            ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::reference), truth);
+            acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::accelerated), truth);
           }
           std::printf("%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %8.0f %8.1f %8.1f\n", size, networks,
                       cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms, acc_ms / floor_ms, gt_ms,
@@ -203,7 +205,7 @@ int main(int argc, char** argv) {
           first = false;
         }
     }
-  json += "\n  ],\n  \"notes\": \"ms: wall time of submit+completion of the volume pass alone; PSNR (RGB, dB) against "
+  json += "\n  ],\n  \"notes\": \"ms: process CPU time of submit+completion of the volume pass alone; PSNR (RGB, dB) at psnr_size against "
           "the uniform march at 1/8 step, -1 where not measured, 999 for identical images\"\n}\n";
   auto written = write_file_atomic(json_path, json);
   if (!written.ok()) return std::fprintf(stderr, "%s\n", written.error().message().c_str()), 1;

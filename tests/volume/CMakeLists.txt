@@ -1,10 +1,10 @@
 # @brief Volume renderer + PTF tests: CPU reference unit tests (unit) and GPU image tests on lavapipe (gpu).
-add_library(wifixr_volume_support STATIC analytic_layers.cpp)
-target_link_libraries(wifixr_volume_support PUBLIC wifixr_ptf PRIVATE wifixr_options)
-target_include_directories(wifixr_volume_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(wifixr_volume_support INTERFACE)
+target_link_libraries(wifixr_volume_support INTERFACE wifixr_ptf)
+target_include_directories(wifixr_volume_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 wifixr_test(ptf_unit_tests
-  SOURCES test_ptf_reference.cpp test_ptf_validation.cpp
+  SOURCES test_ptf_reference.cpp test_ptf_validation.cpp test_ptf_settings.cpp
   LIBS wifixr_volume_support wifixr_ptf
   LABELS unit)
 

@@ -4,17 +4,18 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_layers.hpp"
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "ptf/wifi_layers.hpp"
 
 using namespace wifixr;
 
 namespace {
 ptf::WifiLayers small_layers(int networks) {
-  std::vector<test::AnalyticNetwork> nets;
+  std::vector<ptf::AnalyticNetwork> nets;
   for (int i = 0; i < networks; ++i)
     nets.push_back({"net" + std::to_string(i), 1 + i, {1, 1, 1}, {{{float(i) * 5.0f, 0.0f}, -25.0f, 2.5f}}});
-  return test::make_analytic_layers(nets, {-50, -50}, {50, 50}, 5.0f);
+  return ptf::make_analytic_layers(nets, {-50, -50}, {50, 50}, 5.0f);
 }
 bool mentions(const Status& s, const std::string& what) {
   return !s.ok() && s.error().message().find(what) != std::string::npos;
@@ -24,14 +25,14 @@ bool mentions(const Status& s, const std::string& what) {
 TEST(PtfValidation, GoodSettingsPass) {
   const auto l = small_layers(2);
   EXPECT_TRUE(ptf::validate_layers(l).ok());
-  const auto p = test::default_params(l);
+  const auto p = ptf::default_params(l);
   const auto s = ptf::validate_params(p, l);
   EXPECT_TRUE(s.ok()) << s.error().message();
 }
 
 TEST(PtfValidation, IsoOutsideTheDataRange) {
   const auto l = small_layers(2);
-  auto p = test::default_params(l);
+  auto p = ptf::default_params(l);
   p.iso_dbm = -10.0f;  // stronger than any network anywhere in the box
   const auto s = ptf::validate_params(p, l);
   EXPECT_TRUE(mentions(s, "outside the data range")) << (s.ok() ? "ok" : s.error().message());
@@ -42,7 +43,7 @@ TEST(PtfValidation, IsoOutsideTheDataRange) {
 
 TEST(PtfValidation, ZeroOrTinyStep) {
   const auto l = small_layers(1);
-  auto p = test::default_params(l);
+  auto p = ptf::default_params(l);
   p.step_m = 0.0f;
   EXPECT_TRUE(mentions(ptf::validate_params(p, l), "step must be > 0"));
   p.step_m = std::numeric_limits<float>::quiet_NaN();
@@ -59,7 +60,7 @@ TEST(PtfValidation, MoreNetworksThanSupported) {
   const auto l = small_layers(9);
   EXPECT_TRUE(mentions(ptf::validate_layers(l), "at most 8"));
   auto ok = small_layers(2);
-  auto p = test::default_params(ok);
+  auto p = ptf::default_params(ok);
   p.network_count = 3;
   EXPECT_TRUE(mentions(ptf::validate_params(p, ok), "networks requested"));
 }
@@ -88,13 +89,13 @@ TEST(PtfValidation, NonFiniteValuesAndBadGrids) {
 
 TEST(PtfValidation, BoxFalloffWidth) {
   const auto l = small_layers(1);
-  auto p = test::default_params(l);
+  auto p = ptf::default_params(l);
   p.box_top_m = p.box_bottom_m;
   EXPECT_TRUE(mentions(ptf::validate_params(p, l), "box top"));
-  p = test::default_params(l);
+  p = ptf::default_params(l);
   p.falloff_db_per_m = 0.0f;
   EXPECT_TRUE(mentions(ptf::validate_params(p, l), "fall-off"));
-  p = test::default_params(l);
+  p = ptf::default_params(l);
   p.iso_width_db = -1.0f;
   EXPECT_TRUE(mentions(ptf::validate_params(p, l), "half-width"));
 }

@@ -8,7 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_layers.hpp"
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "assets/generate/campus_generator.hpp"
 #include "assets/scene/scene.hpp"
 #include "golden_image.hpp"
@@ -42,7 +43,7 @@ class VolumeGoldens : public test::VulkanTest {
     auto loaded = assets::load_scene(generated->manifest);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message();
     scene_ = new assets::Scene(std::move(loaded).value());
-    layers5_ = new ptf::WifiLayers(test::default_campus_networks());
+    layers5_ = new ptf::WifiLayers(ptf::default_campus_networks());
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("volume-campus-" + std::to_string(::getpid())));
@@ -69,7 +70,7 @@ class VolumeGoldens : public test::VulkanTest {
 
   // Params for `networks` networks (1: only the first is enabled) and a mix.
   static ptf::PtfParams params(int networks, ptf::PtfMix mix) {
-    ptf::PtfParams p = test::default_params(*layers5_);
+    ptf::PtfParams p = ptf::default_params(*layers5_);
     for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
     ptf::apply_mix(p, mix);
     return p;

@@ -4,7 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_layers.hpp"
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "assets/scene/map_image.hpp"
 #include "test_scenes.hpp"
 #include "volume_fixture.hpp"
@@ -16,14 +17,14 @@ namespace {
 
 // Two networks, one AP each, on a 100 m square: two domes that overlap in the middle.
 ptf::WifiLayers two_domes() {
-  std::vector<test::AnalyticNetwork> nets = {
+  std::vector<ptf::AnalyticNetwork> nets = {
       {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
       {"east", 6, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
-  return test::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+  return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
 }
 
 ptf::PtfParams dome_params(const ptf::WifiLayers& l) {
-  ptf::PtfParams p = test::default_params(l);
+  ptf::PtfParams p = ptf::default_params(l);
   p.iso_dbm = -60.0f;
   p.iso_width_db = 2.0f;
   p.box_top_m = 40.0f;

@@ -4,8 +4,13 @@
 #include <optional>
 #include <sstream>
 
+#include <cmath>
+#include <limits>
+
 #include "command.hpp"
 #include "headless_render.hpp"
+#include "ptf/analytic_layers.hpp"
+#include "ptf/ptf_settings.hpp"
 
 namespace wifixr::app {
 namespace {
@@ -56,11 +61,111 @@ Result<render::ScenePasses> parse_passes(const std::string& text) {
   return p;
 }
 
+// WiFi volume options (issue 4). NaN: not given (the scene's or the default value applies).
+struct VolumeArgs {
+  std::string volume = "auto";  // auto, none, accelerated, reference, floor
+  bool synthetic = false;
+  std::string networks, ptf_list, analytic, difference;
+  float iso = std::numeric_limits<float>::quiet_NaN(), width = std::numeric_limits<float>::quiet_NaN();
+  float falloff = std::numeric_limits<float>::quiet_NaN(), step = std::numeric_limits<float>::quiet_NaN();
+  float box_top = std::numeric_limits<float>::quiet_NaN(), box_bottom = std::numeric_limits<float>::quiet_NaN();
+  float front_clip = std::numeric_limits<float>::quiet_NaN(), threshold = std::numeric_limits<float>::quiet_NaN();
+  bool same_channel = false;
+};
+
 struct RenderArgs {
   std::string scene, eye, look_at, size = "1024x1024", out, passes = "all";
   float fov_deg = 0.0f;
   bool validation = false;
+  VolumeArgs vol;
 };
+
+// Enables only the listed networks (0-based indices or names); empty list keeps all enabled.
+Status enable_networks(ptf::PtfParams& p, const ptf::WifiLayers& layers, const std::string& list) {
+  if (list.empty()) return Ok{};
+  for (int i = 0; i < p.network_count; ++i) p.networks[i].enabled = 0;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    int index = -1;
+    for (std::size_t i = 0; i < layers.networks.size(); ++i)
+      if (layers.networks[i].name == item) index = int(i);
+    if (index < 0) {
+      auto r = std::from_chars(item.data(), item.data() + item.size(), index);
+      if (r.ec != std::errc() || r.ptr != item.data() + item.size()) index = -1;
+    }
+    if (index < 0 || index >= p.network_count) {
+      std::string names;
+      for (std::size_t i = 0; i < layers.networks.size(); ++i)
+        names += (i ? ", " : "") + std::to_string(i) + "=" + layers.networks[i].name;
+      return fail("--networks", "no network '" + item + "' (have " + names + ")");
+    }
+    p.networks[index].enabled = 1;
+  }
+  return Ok{};
+}
+
+// Builds the volume part of a shot: layers, PTF settings (scene's "ptf" object, then options).
+Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers, HeadlessShot& shot) {
+  if (v.volume == "none") return Ok{};
+  if (v.volume != "auto" && v.volume != "accelerated" && v.volume != "reference" && v.volume != "floor")
+    return fail("--volume", "unknown mode '" + v.volume + "' (expected auto, none, accelerated, reference, floor)");
+  if (v.synthetic) {
+    layers = ptf::default_campus_networks();
+  } else if (scene.manifest.layers) {
+    return fail(scene.manifest.layers->string(),
+                "reading baked layers files is not available in this build yet (the bake's reader is not merged); "
+                "use --synthetic-networks or --volume none");
+  } else {
+    if (v.volume == "auto") return Ok{};
+    return fail("--volume", "the scene names no baked layers; use --synthetic-networks for the analytic demo networks");
+  }
+  shot.ptf = ptf::default_params(layers);
+  if (auto s = ptf::apply_settings_json(shot.ptf, scene.manifest.ptf_json, scene.manifest.file.filename().string() + ": ptf");
+      !s.ok())
+    return s;
+  const auto set = [](float& field, float value) {
+    if (!std::isnan(value)) field = value;
+  };
+  set(shot.ptf.iso_dbm, v.iso);
+  set(shot.ptf.iso_width_db, v.width);
+  set(shot.ptf.falloff_db_per_m, v.falloff);
+  set(shot.ptf.step_m, v.step);
+  if (!std::isnan(v.step)) shot.ptf.refine_step_m = std::min(shot.ptf.refine_step_m, v.step);
+  set(shot.ptf.box_top_m, v.box_top);
+  set(shot.ptf.box_bottom_m, v.box_bottom);
+  set(shot.ptf.front_clip_m, v.front_clip);
+  set(shot.ptf.threshold_dbm, v.threshold);
+  if (v.same_channel) shot.ptf.intersection_same_channel = 1;
+  if (!v.ptf_list.empty())
+    if (auto s = ptf::apply_ptf_list(shot.ptf, v.ptf_list); !s.ok()) return s;
+  if (!v.analytic.empty()) {
+    auto mode = ptf::parse_analytic_mode(v.analytic);
+    if (!mode.ok()) return fail("--analytic", mode.error().reason);
+    shot.ptf.analytic_mode = std::int32_t(*mode);
+  }
+  if (!v.difference.empty()) {
+    int a = -1, b = -1;
+    char comma = 0;
+    std::stringstream in(v.difference);
+    if (!(in >> a >> comma >> b) || comma != ',' || !in.eof())
+      return fail("--difference", "expected A,B (network indices), got '" + v.difference + "'");
+    shot.ptf.analytic_mode = std::int32_t(ptf::AnalyticMode::difference);
+    shot.ptf.network_a = a;
+    shot.ptf.network_b = b;
+  }
+  if (auto s = enable_networks(shot.ptf, layers, v.networks); !s.ok()) return s;
+  if (auto s = ptf::check_covers(layers, glm::vec2(scene.map.corners_enu_m[0]), glm::vec2(scene.map.corners_enu_m[2]),
+                                 layers.cell_m);
+      !s.ok())
+    return s;
+  if (auto s = ptf::validate_params(shot.ptf, layers); !s.ok()) return s;
+  shot.layers = &layers;
+  shot.march = v.volume == "reference" ? render::MarchMode::reference
+               : v.volume == "floor"   ? render::MarchMode::floor
+                                       : render::MarchMode::accelerated;
+  return Ok{};
+}
 
 int run_render(const RenderArgs& a) {
   HeadlessShot shot;
@@ -99,6 +204,11 @@ int run_render(const RenderArgs& a) {
     std::cerr << "wifixr render: --look-at must differ from --eye-pos\n";
     return kExitUsage;
   }
+  ptf::WifiLayers layers;
+  if (auto s = setup_volume(a.vol, *scene, layers, shot); !s.ok()) {
+    std::cerr << "wifixr render: " << s.error().message() << "\n";
+    return kExitUsage;
+  }
   auto status = render_shots(*scene, {shot}, a.validation);
   if (!status.ok()) return report_failure(status.error().message());
   std::cout << "wrote " << shot.out_png.string() << " (" << shot.width << "x" << shot.height << ")\n";
@@ -119,6 +229,24 @@ const CommandRegistrar kRender{CommandSpec{
           ->capture_default_str();
       sub.add_option("--out", args->out, "Output PNG path (written atomically)")->required();
       sub.add_flag("--validation", args->validation, "Enable Vulkan validation; any error fails the command");
+      auto& v = args->vol;
+      sub.add_option("--volume", v.volume, "WiFi volume: auto (when the scene has layers), none, accelerated, reference, floor")
+          ->capture_default_str();
+      sub.add_flag("--synthetic-networks", v.synthetic,
+                   "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");
+      sub.add_option("--networks", v.networks, "Networks to show: comma list of indices or names (default all)");
+      sub.add_option("--ptf", v.ptf_list, "PTF mix: comma list of base, specular, silhouette, intersection, all");
+      sub.add_option("--iso", v.iso, "Isosurface value, dBm");
+      sub.add_option("--iso-width", v.width, "Band half-width, dB");
+      sub.add_option("--falloff", v.falloff, "Field fall-off with height, dB per metre");
+      sub.add_option("--step", v.step, "Ray-march step, metres");
+      sub.add_option("--box-top", v.box_top, "Volume box top, metres (ENU z)");
+      sub.add_option("--box-bottom", v.box_bottom, "Volume box bottom, metres (ENU z)");
+      sub.add_option("--front-clip", v.front_clip, "Front clip distance from the eye, metres");
+      sub.add_flag("--same-channel", v.same_channel, "Intersection counts only networks on the same channel");
+      sub.add_option("--analytic", v.analytic, "Analytic PTF: none, threshold, strongest, not-strongest, difference");
+      sub.add_option("--threshold", v.threshold, "Threshold highlight level, dBm");
+      sub.add_option("--difference", v.difference, "Difference of two networks A,B (indices)");
       return [args] { return run_render(*args); };
     }}};
 

@@ -20,12 +20,25 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
     if (!ctx.ok()) return ctx.error();
     render::SceneRenderer renderer(**ctx, scene);
     render::FrameRing frames(**ctx);
+    std::unique_ptr<render::VolumeRenderer> volume;
+    const ptf::WifiLayers* volume_layers = nullptr;
     for (const auto& shot : shots) {
+      if (shot.layers && shot.layers != volume_layers) {
+        volume.reset();
+        auto created = render::VolumeRenderer::create(**ctx, *shot.layers);
+        if (!created.ok()) return created.error();
+        volume = std::move(created).value();
+        volume_layers = shot.layers;
+      }
       render::OffscreenTarget target(**ctx, {shot.width, shot.height});
       const float aspect = float(shot.width) / float(shot.height);
       const auto view = render::look_at_view(shot.eye_enu_m, shot.look_at_enu_m,
                                              render::symmetric_fov(shot.fov_y_deg, aspect));
-      render::render_once(frames, renderer, view, target.ref(), shot.passes);
+      frames.begin();
+      renderer.record(frames, view, target.ref(), shot.passes);
+      if (shot.layers) volume->record(frames, view, target.ref(), shot.ptf, shot.march);
+      frames.submit();
+      frames.wait_all();
       auto written = assets::write_png(shot.out_png, target.read_color());
       if (!written.ok()) return written.error();
     }

@@ -8,7 +8,10 @@
 
 #include "assets/scene/scene.hpp"
 #include "common/result.hpp"
+#include "ptf/ptf_params.hpp"
+#include "ptf/wifi_layers.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/volume_renderer.hpp"
 
 namespace wifixr::app {
 
@@ -20,6 +23,10 @@ struct HeadlessShot {
   std::uint32_t height = 1024;
   render::ScenePasses passes;
   std::filesystem::path out_png;
+  /// WiFi volume drawn after the scene passes when set (observing; must outlive render_shots).
+  const ptf::WifiLayers* layers = nullptr;
+  ptf::PtfParams ptf;  ///< validated against `layers` by the caller
+  render::MarchMode march = render::MarchMode::accelerated;
 };
 
 /// Renders each shot of `scene` on a standalone (headless) Vulkan device and writes PNGs

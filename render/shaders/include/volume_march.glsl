@@ -205,7 +205,7 @@ void march_span(inout vec4 acc, float ca, float cb, float slope) {
       vec2 b = band_span(f0[i] - k * z0, f1[i] - k * z1);
       if (b.x < b.y) span = vec2(min(span.x, b.x), max(span.y, b.y));
     }
-    if (span.x < span.y && ptf.user[0].x == 0.0) {
+    if (span.x < span.y) {
       float len = e - s;
       float a = s + span.x * len, b = s + span.y * len;
       int m = clamp(int(ceil((b - a) / ptf.refine_step_m)), 1, SUBSTEPS_MAX);
@@ -256,7 +256,7 @@ vec4 march_accelerated(float t0, float t1) {
         float tfe = min(min(f.t_max.x, f.t_max.y), act.y);
         float slope;
         vec2 span = active_interval(0, f.tile, tf, tfe, slope);
-        if (span.x < span.y && ptf.user[0].y == 0.0) march_span(acc, span.x, span.y, slope);
+        if (span.x < span.y) march_span(acc, span.x, span.y, slope);
         tf = tfe;
         if (!walk_next(f, nfine)) break;
       }

@@ -1,5 +1,5 @@
 // @brief Analytic layers: log-distance fields of a few access points per network.
-#include "analytic_layers.hpp"
+#include "ptf/analytic_layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,17 +8,17 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-namespace wifixr::test {
+namespace wifixr::ptf {
 
-ptf::WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, glm::vec2 lo, glm::vec2 hi,
+WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, glm::vec2 lo, glm::vec2 hi,
                                      float cell_m) {
-  ptf::WifiLayers l;
+  WifiLayers l;
   l.origin_enu_m = lo;
   l.cell_m = cell_m;
   l.nx = std::uint32_t(std::lround((hi.x - lo.x) / cell_m)) + 1;
   l.ny = std::uint32_t(std::lround((hi.y - lo.y) / cell_m)) + 1;
   for (const auto& n : networks) {
-    ptf::NetworkLayer layer;
+    NetworkLayer layer;
     layer.name = n.name;
     layer.channel = n.channel;
     layer.color = n.color;
@@ -38,7 +38,7 @@ ptf::WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& network
   return l;
 }
 
-ptf::WifiLayers default_campus_networks() {
+WifiLayers default_campus_networks() {
   const int channels[5] = {1, 4, 6, 9, 11};
   const glm::vec3 colors[5] = {{0.95f, 0.35f, 0.1f}, {0.2f, 0.8f, 0.25f}, {0.15f, 0.45f, 0.95f},
                                {0.9f, 0.8f, 0.1f},   {0.75f, 0.25f, 0.9f}};
@@ -60,10 +60,10 @@ ptf::WifiLayers default_campus_networks() {
   return make_analytic_layers(nets, {-500.0f, -500.0f}, {500.0f, 500.0f}, 4.0f);
 }
 
-ptf::PtfParams default_params(const ptf::WifiLayers& layers) {
-  ptf::PtfParams p;
-  ptf::bind_networks(p, layers);
-  ptf::set_default_channel_colors(p);
+PtfParams default_params(const WifiLayers& layers) {
+  PtfParams p;
+  bind_networks(p, layers);
+  set_default_channel_colors(p);
   p.iso_dbm = -78.0f;
   p.falloff_db_per_m = 0.8f;
   p.box_top_m = 80.0f;
@@ -72,17 +72,4 @@ ptf::PtfParams default_params(const ptf::WifiLayers& layers) {
   return p;
 }
 
-double psnr_rgb(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  double se = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)
-    for (int c = 0; c < 3; ++c) {
-      const double d = double(a[i + c]) - double(b[i + c]);
-      se += d * d;
-      ++n;
-    }
-  if (se == 0.0 || n == 0) return std::numeric_limits<double>::infinity();
-  return 10.0 * std::log10(255.0 * 255.0 / (se / double(n)));
-}
-
-}  // namespace wifixr::test
+}  // namespace wifixr::ptf

@@ -1,4 +1,7 @@
-/// @brief Synthetic WiFi layers from analytic fields (log-distance path loss) for volume tests and benchmarks.
+/// @brief Synthetic WiFi layers from analytic fields (log-distance path loss): tests, benchmarks, demos.
+///
+/// Stand-ins for baked survey layers where none exist (no survey yet, or a test that needs a
+/// field whose answer is known). ENU metres, dBm.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +14,7 @@
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
 
-namespace wifixr::test {
+namespace wifixr::ptf {
 
 /// One access point: ENU position (m), transmit level at 1 m (dBm), path-loss exponent.
 struct AccessPoint {
@@ -41,7 +44,4 @@ ptf::WifiLayers default_campus_networks();
 /// box 0–80 m), networks bound from `layers`, sun from the south-east at 45°.
 ptf::PtfParams default_params(const ptf::WifiLayers& layers);
 
-/// PSNR (dB) between two RGBA8 images over RGB; +inf when identical.
-double psnr_rgb(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
-
-}  // namespace wifixr::test
+}  // namespace wifixr::ptf
