@@ -10,6 +10,8 @@
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_vert.spv.h"
+#include "volume_comp.spv.h"
+#include "volume_composite_frag.spv.h"
 #include "volume_frag.spv.h"
 
 namespace wifixr::render {
@@ -158,15 +160,16 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
 
-  const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, frag, nullptr},
       {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, frag, nullptr},
       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
-      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr}};
+      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
+      {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  lci.bindingCount = 5;
+  lci.bindingCount = options.compute ? 6 : 5;
   lci.pBindings = bindings;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
@@ -174,11 +177,12 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
 
   constexpr std::uint32_t kMaxSets = 256;  // sets alive at once: views × frames in flight
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * kMaxSets},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3 * kMaxSets}};
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * kMaxSets},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSets}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  pci.maxSets = kMaxSets;
-  pci.poolSizeCount = 2;
+  pci.maxSets = 2 * kMaxSets;
+  pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
@@ -201,7 +205,41 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pd.depth_test = false;
   pd.depth_write = false;
   pd.alpha_blend = true;
-  pipeline_ = build_graphics_pipeline(dev, pd);
+  if (!options.compute) {
+    pipeline_ = build_graphics_pipeline(dev, pd);
+    return;
+  }
+  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  smci.codeSize = sizeof(spv_volume_comp);
+  smci.pCode = spv_volume_comp;
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module));
+  DeviceHandle<VkShaderModule> module_owner(dev, module, vkDestroyShaderModule);
+  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
+                "main", nullptr};
+  cpci.layout = layout;
+  VkPipeline compute = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &compute));
+  pipeline_ = DeviceHandle<VkPipeline>(dev, compute, vkDestroyPipeline);
+
+  const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                        nullptr};
+  VkDescriptorSetLayoutCreateInfo clci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  clci.bindingCount = 1;
+  clci.pBindings = &cb;
+  VkDescriptorSetLayout composite_set = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &clci, nullptr, &composite_set));
+  composite_set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, composite_set, vkDestroyDescriptorSetLayout);
+  VkPipelineLayoutCreateInfo cplci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  cplci.setLayoutCount = 1;
+  cplci.pSetLayouts = &composite_set;
+  VkPipelineLayout composite_layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(dev, &cplci, nullptr, &composite_layout));
+  composite_layout_ = DeviceHandle<VkPipelineLayout>(dev, composite_layout, vkDestroyPipelineLayout);
+  pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
+  pd.layout = composite_layout;
+  composite_ = build_graphics_pipeline(dev, pd);
 }
 
 VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
@@ -259,10 +297,11 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view);
   frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable { vkFreeDescriptorSets(dev, pool->get(), 1, &set); });
 
+  const VkPipelineStageFlags2 march_stage =
+      options_.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   // The scene passes' colour writes must land before we blend over them.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -273,6 +312,54 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &mb;
   vkCmdPipelineBarrier2(cmd, &dep);
+  const std::uint32_t offsets[] = {view_offset, ptf_offset};
+
+  VkDescriptorSet composite_set = VK_NULL_HANDLE;
+  if (options_.compute) {
+    if (!scratch_ || scratch_->desc().extent.width != target.extent.width ||
+        scratch_->desc().extent.height != target.extent.height) {
+      frames.defer([old = std::move(scratch_)] {});  // an in-flight frame may still write it
+      ImageDesc d;
+      d.extent = target.extent;
+      d.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+      d.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+      scratch_ = std::make_shared<Image>(ctx_, d);
+    }
+    frames.defer([keep = scratch_] {});
+    const VkDescriptorImageInfo storage{VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.dstBinding = 5;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    w.pImageInfo = &storage;
+    vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+    VkDescriptorSetLayout cl = composite_set_layout_.get();
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_->get();
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &cl;
+    VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &composite_set));
+    frames.defer([pool = pool_, dev = ctx_.device(), composite_set]() mutable {
+      vkFreeDescriptorSets(dev, pool->get(), 1, &composite_set);
+    });
+    const VkDescriptorImageInfo sampled{nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL};
+    w.dstSet = composite_set;
+    w.dstBinding = 0;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &sampled;
+    vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+
+    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 2, offsets);
+    vkCmdDispatch(cmd, (target.extent.width + 7) / 8, (target.extent.height + 7) / 8, 1);
+    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  }
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target.color_view;
@@ -289,14 +376,19 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   const VkRect2D scissor{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  const std::uint32_t offsets[] = {view_offset, ptf_offset};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+  if (options_.compute) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_layout_.get(), 0, 1, &composite_set, 0,
+                            nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_.get());
+  } else {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+  }
   vkCmdDraw(cmd, 3, 1, 0, 0);
   vkCmdEndRendering(cmd);
 
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);

@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint32_t> sizes = {1024, 512};
   std::uint32_t psnr_size = 256;
   bool quick = false;
+  bool compare = false;  // only the fragment-vs-compute table
   std::string filter;  // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
   std::string json_path = "bench_volume.json";
   for (int i = 1; i < argc; ++i) {
@@ -134,9 +135,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc) psnr_size = std::uint32_t(std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--compute-compare")) compare = true;
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S]\n");
+      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S] [--compute-compare]\n");
       return 2;
     }
   }
@@ -157,6 +159,42 @@ int main(int argc, char** argv) {
   {  // warm-up: the shader is compiled at the first draw
     auto p = ptf::default_params(layers);
     (void)time_volume(b, kCameras[0], 64, p, render::MarchMode::accelerated, true);
+  }
+  if (compare) {
+    // Fragment pass vs compute pass (8x8 workgroups + blend) for the same march, 5 networks, base mix.
+    render::VolumeOptions copt;
+    copt.compute = true;
+    auto compute = render::VolumeRenderer::create(**ctx, layers, copt);
+    if (!compute.ok()) return std::fprintf(stderr, "%s\n", compute.error().message().c_str()), 1;
+    Bench bc{**ctx, scene_renderer, **compute, ring, {}};
+    auto p = ptf::default_params(layers);
+    (void)time_volume(bc, kCameras[0], 64, p, render::MarchMode::accelerated, true);  // compile
+    std::printf("fragment vs compute pass on %s (process CPU ms per frame, 5 networks, base)\n",
+                (*ctx)->properties().deviceName);
+    std::printf("%-5s %-9s %-12s %12s %12s %8s\n", "size", "camera", "mode", "fragment ms", "compute ms", "c/f");
+    std::string cj = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"compare\": [\n";
+    bool first_row = true;
+    for (std::uint32_t size : sizes)
+      for (const Camera& cam : kCameras)
+        for (const auto mode : {render::MarchMode::floor, render::MarchMode::accelerated, render::MarchMode::reference}) {
+          if (mode == render::MarchMode::reference && size > 512) continue;
+          const bool slow = mode == render::MarchMode::reference;
+          const double f = time_volume(b, cam, size, p, mode, slow);
+          const double c = time_volume(bc, cam, size, p, mode, slow);
+          std::printf("%-5u %-9s %-12s %12.1f %12.1f %7.2fx\n", size, cam.name, render::march_mode_name(mode), f, c, c / f);
+          std::fflush(stdout);
+          char line[256];
+          std::snprintf(line, sizeof line,
+                        "%s    {\"size\": %u, \"camera\": \"%s\", \"mode\": \"%s\", \"fragment_ms\": %.2f, \"compute_ms\": %.2f}",
+                        first_row ? "" : ",\n", size, cam.name, render::march_mode_name(mode), f, c);
+          cj += line;
+          first_row = false;
+        }
+    cj += "\n  ]\n}\n";
+    auto w = write_file_atomic(json_path, cj);
+    if (!w.ok()) return std::fprintf(stderr, "%s\n", w.error().message().c_str()), 1;
+    std::printf("wrote %s\n", json_path.c_str());
+    return 0;
   }
   std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
               (*ctx)->properties().deviceName, double(ptf::default_params(layers).iso_dbm));

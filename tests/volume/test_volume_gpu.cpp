@@ -119,3 +119,26 @@ TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
   EXPECT_EQ(leaked, 0) << "volume drawn over the building (accelerated)";
   EXPECT_EQ(leaked_ref, 0) << "volume drawn over the building (reference)";
 }
+
+// The compute variant (kept for the fragment-vs-compute measurement) draws the same picture.
+TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
+  const auto layers = two_domes();
+  auto frag = render::VolumeRenderer::create(ctx(), layers);
+  render::VolumeOptions copt;
+  copt.compute = true;
+  auto comp = render::VolumeRenderer::create(ctx(), layers, copt);
+  ASSERT_TRUE(frag.ok() && comp.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  auto p = dome_params(layers);
+  ptf::apply_mix(p, ptf::PtfMix::all);
+  for (const auto mode : {render::MarchMode::accelerated, render::MarchMode::reference}) {
+    const auto a = test::render_volume_frame(ctx(), frames, scene, frag->get(), view, {96, 80}, p, mode);
+    const auto b = test::render_volume_frame(ctx(), frames, scene, comp->get(), view, {96, 80}, p, mode);
+    // RGBA16F keeps the volume colour to ~11 bits before the blend: allow one level.
+    int worst = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    EXPECT_LE(worst, 1) << render::march_mode_name(mode);
+  }
+}

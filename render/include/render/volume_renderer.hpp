@@ -46,6 +46,10 @@ struct VolumeOptions {
   std::uint32_t tile_cells = 2;     ///< grid cells per fine skip tile side
   std::uint32_t coarse_factor = 4;  ///< fine tiles per coarse tile side
   VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
+  /// Run the march as a compute pass (8×8 workgroups into an RGBA16F image, then a full-screen
+  /// blend) instead of the full-screen fragment pass. Same pixels; kept to measure which is
+  /// faster on a driver (on lavapipe the fragment pass is, see docs/VOLUME.md).
+  bool compute = false;
 };
 
 class VolumeRenderer {
@@ -89,7 +93,12 @@ class VolumeRenderer {
   /// that finishes after the renderer is gone still frees into a live pool.
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
-  DeviceHandle<VkPipeline> pipeline_;
+  DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
+  // Compute variant only: the blend of its image over the scene, and that image.
+  DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
+  DeviceHandle<VkPipelineLayout> composite_layout_;
+  DeviceHandle<VkPipeline> composite_;
+  std::shared_ptr<Image> scratch_;
 };
 
 }  // namespace wifixr::render
