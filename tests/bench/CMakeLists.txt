@@ -1,5 +1,15 @@
-# @brief Benchmarks: built with the tests, never run by ctest. Each prints figures and writes JSON.
+# @brief Benchmarks: executables that print figures and write JSON; never run by ctest.
 add_executable(bench_scene_passes bench_scene_passes.cpp)
 target_link_libraries(bench_scene_passes PRIVATE wifixr_options wifixr_render wifixr_assets)
 add_executable(bench_volume bench_volume.cpp)
 target_link_libraries(bench_volume PRIVATE wifixr_options wifixr_render wifixr_assets wifixr_volume_support)
+
+
+if(TARGET wifixr_sim_client)
+  add_executable(bench_sim_frame_overhead sim_frame_overhead.cpp)
+  target_link_libraries(bench_sim_frame_overhead PRIVATE wifixr_options wifixr_sim_client)
+  target_compile_definitions(bench_sim_frame_overhead PRIVATE WIFIXR_BENCH_OUTPUT_DIR="${CMAKE_BINARY_DIR}/bench-output")
+endif()
+
+add_executable(bench_survey bench_survey.cpp)
+target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)

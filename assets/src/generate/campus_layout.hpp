@@ -2,11 +2,10 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 #include "assets/scene/map_image.hpp"
 #include "assets/scene/mesh.hpp"
@@ -41,8 +40,12 @@ struct Rect {
   [[nodiscard]] double width() const { return x1 - x0; }
   [[nodiscard]] double depth() const { return y1 - y0; }
   [[nodiscard]] Rect grown(double m) const { return {x0 - m, y0 - m, x1 + m, y1 + m}; }
-  [[nodiscard]] bool overlaps(const Rect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  [[nodiscard]] bool contains(const Rect& o) const { return o.x0 >= x0 && o.x1 <= x1 && o.y0 >= y0 && o.y1 <= y1; }
+  [[nodiscard]] bool overlaps(const Rect& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  [[nodiscard]] bool contains(const Rect& o) const {
+    return o.x0 >= x0 && o.x1 <= x1 && o.y0 >= y0 && o.y1 <= y1;
+  }
   [[nodiscard]] bool contains(glm::dvec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
   /// Distance from p to the rectangle (0 inside).
   [[nodiscard]] double distance(glm::dvec2 p) const;
@@ -94,7 +97,7 @@ struct Tree {
   std::string species;
 };
 
-/// Ground classes of the plan (the map's legend). Trees grow on kLawn only.
+/// Ground classes of the plan (the map's legend).
 enum class Ground : std::uint8_t { kLawn, kRoad, kPath, kParking, kField, kTrack, kBuilding };
 
 struct Layout {
@@ -107,7 +110,14 @@ struct Layout {
   std::vector<Rect> fields;  ///< sports fields (a track around a pitch)
   std::vector<Building> buildings;
   std::vector<Tree> trees;
+
+  /// True when every point within `clearance_m` of p is open lawn: off roads and sidewalks,
+  /// paths, plazas, parking, sports fields and buildings. Exact geometry, no raster.
+  [[nodiscard]] bool open_lawn(glm::dvec2 p, double clearance_m) const;
 };
+
+/// Distance from p to the segment a–b.
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b);
 
 /// Ground-class raster over the campus square; row 0 is the north edge, pixel centres at
 /// x = −half + (i + ½)·m_per_px, y = half − (j + ½)·m_per_px.
@@ -116,15 +126,15 @@ struct GroundRaster {
   double half_m = 500.0;
   double m_per_px = 1.0;
   std::vector<Ground> cells;
-  [[nodiscard]] Ground at(glm::dvec2 p) const;
 };
 
 /// Roads, blocks, parking, fields, paths and buildings. Fails when the buildings do not fit.
 Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count);
 /// Rasterises the ground classes at `pixels` × `pixels`.
 GroundRaster rasterize(const Layout& layout, int pixels);
-/// Places exactly `count` trees on lawn along paths and in clusters, clear of buildings.
-Status plant_trees(std::uint64_t seed, Layout& layout, const GroundRaster& ground, int count);
+/// Places exactly `count` trees on open lawn along roads and paths and in groves, each trunk
+/// 1.5 m clear of hard ground and each crown clear of buildings.
+Status plant_trees(std::uint64_t seed, Layout& layout, int count);
 /// The map image: the raster coloured, plus lane marks, parking stalls and roof shades.
 Rgba8Image paint_map(const Layout& layout, const GroundRaster& ground);
 /// All buildings as one mesh (flat normals, wall and roof colours), ENU metres.

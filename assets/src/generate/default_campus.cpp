@@ -13,7 +13,7 @@ namespace wifixr::assets {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr const char* kFolder = "default-campus-v1";
+const std::string kFolder = "default-campus-v" + std::to_string(kCampusGeneratorVersion);
 
 const char* env(const char* name) {
   const char* v = std::getenv(name);
@@ -34,7 +34,8 @@ Result<fs::path> ensure_default_campus() {
   std::error_code ec;
   if (fs::is_regular_file(manifest, ec)) return manifest;
   if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
-    return fail(dir.string(), "exists but holds no scene.json; remove it so the default campus can be generated");
+    return fail(dir.string(),
+                "exists but holds no scene.json; remove it so the default campus can be generated");
   }
   if (dir.has_parent_path()) {
     fs::create_directories(dir.parent_path(), ec);
