@@ -17,3 +17,8 @@ wifixr_test(volume_golden_tests
   SOURCES test_volume_goldens.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
+
+wifixr_test(volume_input_tests
+  SOURCES test_baked_layers_input.cpp
+  LIBS wifixr_render wifixr_assets
+  LABELS unit)

@@ -9,7 +9,9 @@
 
 #include "command.hpp"
 #include "headless_render.hpp"
+#include "assets/bake/layers.hpp"
 #include "ptf/analytic_layers.hpp"
+#include "render/baked_layers_input.hpp"
 #include "ptf/ptf_settings.hpp"
 
 namespace wifixr::app {
@@ -105,7 +107,10 @@ Status enable_networks(ptf::PtfParams& p, const ptf::WifiLayers& layers, const s
   return Ok{};
 }
 
-// Builds the volume part of a shot: layers, PTF settings (scene's "ptf" object, then options).
+Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
+                           HeadlessShot& shot);
+
+// Builds the volume part of a shot: layers (baked file or analytic), then PTF settings.
 Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers, HeadlessShot& shot) {
   if (v.volume == "none") return Ok{};
   if (v.volume != "auto" && v.volume != "accelerated" && v.volume != "reference" && v.volume != "floor")
@@ -113,13 +118,32 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
   if (v.synthetic) {
     layers = ptf::default_campus_networks();
   } else if (scene.manifest.layers) {
-    return fail(scene.manifest.layers->string(),
-                "reading baked layers files is not available in this build yet (the bake's reader is not merged); "
-                "use --synthetic-networks or --volume none");
+    auto baked = assets::read_layers(*scene.manifest.layers);
+    if (!baked.ok()) return baked.error();
+    // More networks than can be drawn at once: --networks chooses which to load.
+    std::vector<std::string> select;
+    if (baked->layers.size() > std::size_t(ptf::kMaxNetworks)) {
+      std::stringstream in(v.networks);
+      for (std::string item; std::getline(in, item, ',');) select.push_back(item);
+    }
+    auto converted = render::layers_from_bake(*baked, select, scene.manifest.layers->string());
+    if (!converted.ok()) return converted.error();
+    layers = std::move(converted).value();
+    if (!select.empty()) {
+      VolumeArgs all = v;
+      all.networks.clear();
+      return setup_volume_params(all, scene, layers, shot);
+    }
   } else {
     if (v.volume == "auto") return Ok{};
     return fail("--volume", "the scene names no baked layers; use --synthetic-networks for the analytic demo networks");
   }
+  return setup_volume_params(v, scene, layers, shot);
+}
+
+// PTF settings for loaded layers: defaults, the scene's "ptf" object, then the options; validated.
+Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
+                           HeadlessShot& shot) {
   shot.ptf = ptf::default_params(layers);
   if (auto s = ptf::apply_settings_json(shot.ptf, scene.manifest.ptf_json, scene.manifest.file.filename().string() + ": ptf");
       !s.ok())
@@ -234,7 +258,8 @@ const CommandRegistrar kRender{CommandSpec{
           ->capture_default_str();
       sub.add_flag("--synthetic-networks", v.synthetic,
                    "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");
-      sub.add_option("--networks", v.networks, "Networks to show: comma list of indices or names (default all)");
+      sub.add_option("--networks", v.networks,
+                     "Networks to show: comma list of indices or names/keys (default all; at most 8 at once)");
       sub.add_option("--ptf", v.ptf_list, "PTF mix: comma list of base, specular, silhouette, intersection, all");
       sub.add_option("--iso", v.iso, "Isosurface value, dBm");
       sub.add_option("--iso-width", v.width, "Band half-width, dB");
