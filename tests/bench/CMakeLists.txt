@@ -1,6 +1,9 @@
 # @brief Benchmarks: executables that print figures and write JSON; never run by ctest.
 add_executable(bench_scene_passes bench_scene_passes.cpp)
 target_link_libraries(bench_scene_passes PRIVATE wifixr_options wifixr_render wifixr_assets)
+add_executable(bench_volume bench_volume.cpp)
+target_link_libraries(bench_volume PRIVATE wifixr_options wifixr_render wifixr_assets wifixr_volume_support)
+
 
 if(TARGET wifixr_sim_client)
   add_executable(bench_sim_frame_overhead sim_frame_overhead.cpp)

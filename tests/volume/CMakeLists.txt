@@ -1,0 +1,24 @@
+# @brief Volume renderer + PTF tests: CPU reference unit tests (unit) and GPU image tests on lavapipe (gpu).
+add_library(wifixr_volume_support INTERFACE)
+target_link_libraries(wifixr_volume_support INTERFACE wifixr_ptf)
+target_include_directories(wifixr_volume_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+wifixr_test(ptf_unit_tests
+  SOURCES test_ptf_reference.cpp test_ptf_validation.cpp test_ptf_settings.cpp
+  LIBS wifixr_volume_support wifixr_ptf
+  LABELS unit)
+
+wifixr_test(volume_gpu_tests
+  SOURCES test_volume_gpu.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)
+
+wifixr_test(volume_golden_tests
+  SOURCES test_volume_goldens.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)
+
+wifixr_test(volume_input_tests
+  SOURCES test_baked_layers_input.cpp
+  LIBS wifixr_render wifixr_assets
+  LABELS unit)

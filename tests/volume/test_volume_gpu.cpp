@@ -1,0 +1,144 @@
+// @brief GPU volume pass on lavapipe: matches the CPU reference march, occlusion by buildings, accelerated ≈ reference.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
+#include "assets/scene/map_image.hpp"
+#include "test_scenes.hpp"
+#include "volume_fixture.hpp"
+#include "vulkan_fixture.hpp"
+
+using namespace wifixr;
+
+namespace {
+
+// Two networks, one AP each, on a 100 m square: two domes that overlap in the middle.
+ptf::WifiLayers two_domes() {
+  std::vector<ptf::AnalyticNetwork> nets = {
+      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
+      {"east", 6, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
+  return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+}
+
+ptf::PtfParams dome_params(const ptf::WifiLayers& l) {
+  ptf::PtfParams p = ptf::default_params(l);
+  p.iso_dbm = -60.0f;
+  p.iso_width_db = 2.0f;
+  p.box_top_m = 40.0f;
+  p.step_m = 0.5f;
+  return p;
+}
+
+void write_debug(const assets::Rgba8Image& img, const std::string& name) {
+  const auto path = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / (name + ".png");
+  (void)assets::write_png(path, img);
+}
+
+class VolumeGpu : public test::VulkanTest {};
+
+}  // namespace
+
+TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
+  const auto layers = two_domes();
+  auto vol = render::VolumeRenderer::create(ctx(), layers);
+  ASSERT_TRUE(vol.ok()) << vol.error().message();
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  constexpr std::uint32_t W = 64, H = 64;
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+    ptf::PtfParams p = dome_params(layers);
+    ptf::apply_mix(p, mix);
+    ASSERT_TRUE((*vol)->check(p).ok()) << (*vol)->check(p).error().message();
+    const auto gpu = test::render_volume_frame(ctx(), frames, scene, vol->get(), view, {W, H}, p, render::MarchMode::reference,
+                                               {false, false, false, false});
+    const auto cpu = ptf::cpu_reference_march(p, layers, test::cpu_view(view), W, H);
+    write_debug(gpu, std::string("volume_vs_cpu_gpu_") + ptf::mix_name(mix));
+    int worst = 0, beyond = 0, lit = 0;
+    assets::Rgba8Image cpu_img{W, H, std::vector<std::uint8_t>(W * H * 4, 255)};
+    for (std::uint32_t i = 0; i < W * H; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const int expect = test::to_srgb8(cpu[i][c]);
+        cpu_img.pixels[i * 4 + c] = std::uint8_t(expect);
+        const int d = std::abs(int(gpu.pixels[i * 4 + c]) - expect);
+        worst = std::max(worst, d);
+        if (d > 4) ++beyond;
+      }
+      if (cpu[i].a > 0.05f) ++lit;
+    }
+    write_debug(cpu_img, std::string("volume_vs_cpu_cpu_") + ptf::mix_name(mix));
+    // The surfaces must actually be in the picture, or the comparison proves nothing.
+    EXPECT_GT(lit, int(W * H / 10)) << ptf::mix_name(mix);
+    // Tolerance: lavapipe filters with 8-bit sub-texel weights, so a sample right at a band
+    // edge can fall on the other side; allow 4 levels everywhere but 1% of channel values.
+    EXPECT_LE(beyond, int(W * H * 3 / 100)) << ptf::mix_name(mix) << " worst difference " << worst;
+    EXPECT_GT(test::psnr_rgb(gpu.pixels, cpu_img.pixels), 38.0) << ptf::mix_name(mix);
+  }
+}
+
+// A tall building in front of the domes: wherever it is in the picture the volume behind it
+// must not show, while the same pixels without the building do show the volume.
+TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
+  const auto layers = two_domes();
+  auto vol = render::VolumeRenderer::create(ctx(), layers);
+  ASSERT_TRUE(vol.ok()) << vol.error().message();
+  assets::Mesh building;
+  test::append_box(building, {-8, -48, 0}, {8, -44, 45}, {0.8f, 0.8f, 0.75f});
+  render::SceneRenderer with_building(ctx(), test::make_test_scene(building, 60.0f));
+  render::SceneRenderer without_building(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  constexpr VkExtent2D kSize{128, 128};
+  const auto view = render::look_at_view({0, -90, 25}, {0, 0, 12}, render::symmetric_fov(50.0f, 1.0f));
+  const auto p = dome_params(layers);
+  using render::MarchMode;
+  const auto scene_a = test::render_volume_frame(ctx(), frames, with_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_a = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto scene_b = test::render_volume_frame(ctx(), frames, without_building, nullptr, view, kSize, p, MarchMode::accelerated);
+  const auto vol_b = test::render_volume_frame(ctx(), frames, without_building, vol->get(), view, kSize, p, MarchMode::accelerated);
+  const auto vol_ref = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::reference);
+  write_debug(vol_a, "volume_occlusion_with_building");
+  write_debug(vol_b, "volume_occlusion_without_building");
+  const auto diff = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y, std::size_t i) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(x.pixels[i * 4 + c]) - int(y.pixels[i * 4 + c])));
+    return d;
+  };
+  int behind = 0, leaked = 0, leaked_ref = 0;
+  for (std::size_t i = 0; i < std::size_t(kSize.width) * kSize.height; ++i) {
+    const bool building_pixel = diff(scene_a, scene_b, i) > 8;
+    const bool volume_there = diff(vol_b, scene_b, i) > 8;
+    if (!building_pixel || !volume_there) continue;
+    ++behind;
+    if (diff(vol_a, scene_a, i) > 2) ++leaked;
+    if (diff(vol_ref, scene_a, i) > 2) ++leaked_ref;
+  }
+  EXPECT_GT(behind, 300) << "the building must hide a good part of the volume for this test to mean anything";
+  EXPECT_EQ(leaked, 0) << "volume drawn over the building (accelerated)";
+  EXPECT_EQ(leaked_ref, 0) << "volume drawn over the building (reference)";
+}
+
+// The compute variant (kept for the fragment-vs-compute measurement) draws the same picture.
+TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
+  const auto layers = two_domes();
+  auto frag = render::VolumeRenderer::create(ctx(), layers);
+  render::VolumeOptions copt;
+  copt.compute = true;
+  auto comp = render::VolumeRenderer::create(ctx(), layers, copt);
+  ASSERT_TRUE(frag.ok() && comp.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  auto p = dome_params(layers);
+  ptf::apply_mix(p, ptf::PtfMix::all);
+  for (const auto mode : {render::MarchMode::accelerated, render::MarchMode::reference}) {
+    const auto a = test::render_volume_frame(ctx(), frames, scene, frag->get(), view, {96, 80}, p, mode);
+    const auto b = test::render_volume_frame(ctx(), frames, scene, comp->get(), view, {96, 80}, p, mode);
+    // RGBA16F keeps the volume colour to ~11 bits before the blend: allow one level.
+    int worst = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    EXPECT_LE(worst, 1) << render::march_mode_name(mode);
+  }
+}
