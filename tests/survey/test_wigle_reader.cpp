@@ -313,3 +313,96 @@ TEST(WigleReader, Helpers) {
   EXPECT_EQ(decode_octal_escapes("a\\101b\\\\c\\9"), "aAb\\c\\9");
   EXPECT_EQ(decode_octal_escapes("end\\10"), "end\\10");
 }
+
+namespace {
+
+// A few MB of WiGLE 1.6 rows with kept, rejected and non-WiFi rows; `middle` goes in the middle.
+fs::path write_big(const char* name, const std::string& middle) {
+  const fs::path p = fs::path(WIFIXR_TEST_OUTPUT_DIR) / name;
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << "WigleWifi-1.6,appRelease=2.70,model=Pixel 6\n"
+         "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+         "AccuracyMeters,RCOIs,MfgrId,Type\n";
+  auto rows = [&](int from, int to) {
+    for (int k = from; k < to; ++k) {
+      char line[256];
+      const int kind = k % 50;
+      std::snprintf(line, sizeof line,
+                    "aa:bb:cc:%02x:%02x:%02x,%s,[WPA2-PSK-CCMP][ESS],2022-03-14 "
+                    "15:%02d:%02d,6,2437,%s,38.98%04d,-76.94%04d,30,%s,,,%s\n",
+                    (k >> 16) & 0xff, (k >> 8) & 0xff, k & 0xff,
+                    kind == 7 ? "\"a, \"\"quoted\"\" one\"" : "net", (k / 60) % 60, k % 60,
+                    kind == 3 ? "12" : "-61", k % 10000, (k * 7) % 10000, kind == 5 ? "40" : "5",
+                    kind == 9 ? "BLE" : "WIFI");
+      out << line;
+    }
+  };
+  rows(0, 30000);
+  out << middle;
+  rows(30000, 60000);
+  return p;
+}
+
+void expect_same(const Survey& a, const Survey& b) {
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].bssid, b.samples[i].bssid) << i;
+    ASSERT_EQ(a.samples[i].line, b.samples[i].line) << i;
+    ASSERT_EQ(a.samples[i].ssid, b.samples[i].ssid) << i;
+    ASSERT_EQ(a.samples[i].rssi_dbm, b.samples[i].rssi_dbm) << i;
+    ASSERT_EQ(a.samples[i].lat_deg, b.samples[i].lat_deg) << i;
+    ASSERT_EQ(a.samples[i].time_unix_s, b.samples[i].time_unix_s) << i;
+  }
+  EXPECT_EQ(a.stats.rows, b.stats.rows);
+  EXPECT_EQ(a.stats.kept, b.stats.kept);
+  EXPECT_EQ(a.stats.rejected, b.stats.rejected);
+  EXPECT_EQ(a.stats.non_wifi_by_type, b.stats.non_wifi_by_type);
+  EXPECT_EQ(a.stats.bytes, b.stats.bytes);
+  ASSERT_EQ(a.stats.examples.size(), b.stats.examples.size());
+  for (std::size_t i = 0; i < a.stats.examples.size(); ++i) {
+    EXPECT_EQ(a.stats.examples[i].where, b.stats.examples[i].where);
+    EXPECT_EQ(a.stats.examples[i].reason, b.stats.examples[i].reason);
+  }
+}
+
+}  // namespace
+
+TEST(WigleReader, TwoThreadParseEqualsOneThread) {
+  const fs::path p = write_big("survey_big.csv", "");
+  SurveyReadOptions one, two;
+  one.threads = 1;
+  two.parallel_min_bytes = 1;
+  one.max_examples = two.max_examples = 100000;
+  auto a = read_surveys({p}, one);
+  auto b = read_surveys({p}, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stats.rows, 60000u);
+  EXPECT_EQ(a->stats.kept, 60000u - 3 * 1200u);
+  EXPECT_EQ(a->stats.rejected.at("rssi_out_of_range"), 1200u);
+  EXPECT_EQ(a->samples.back().line, 60002u);
+  expect_same(a.value(), b.value());
+  fs::remove(p);
+}
+
+TEST(WigleReader, SplitInsideAQuotedFieldFallsBackToOneThread) {
+  std::string ssid = "\"";
+  for (int k = 0; k < 1000; ++k) ssid += "line " + std::to_string(k) + " of a long quoted SSID\n";
+  ssid += "\"";
+  const std::string middle =
+      "aa:bb:cc:dd:ee:ff," + ssid + ",[ESS],2022-03-14 15:00:00,6,2437,-50,38.98,-76.94,30,5,,,WIFI\n";
+  const fs::path p = write_big("survey_big_quote.csv", middle);
+  SurveyReadOptions one, two;
+  one.threads = 1;
+  two.parallel_min_bytes = 1;
+  one.max_examples = two.max_examples = 100000;
+  auto a = read_surveys({p}, one);
+  auto b = read_surveys({p}, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stats.rows, 60001u);
+  EXPECT_EQ(a->stats.rejected.count("csv_error"), 0u);
+  bool found = false;
+  for (const auto& s : b->samples) found = found || (s.bssid == 0xaabbccddeeffull && s.ssid.size() > 30000);
+  EXPECT_TRUE(found);
+  expect_same(a.value(), b.value());
+  fs::remove(p);
+}

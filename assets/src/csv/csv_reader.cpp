@@ -1,6 +1,7 @@
 // @brief CsvReader: RFC 4180 state machine over fixed-size blocks.
 #include "assets/csv/csv_reader.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace wifixr::assets {
@@ -41,6 +42,22 @@ Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions 
   return reader;
 }
 
+Result<CsvReader> CsvReader::open_at(const std::filesystem::path& path, std::uint64_t offset,
+                                     CsvOptions options) {
+  auto r = open(path, options);
+  if (!r.ok()) return r;
+  if (std::fseek(r->file_.get(), static_cast<long>(offset), SEEK_SET) != 0)
+    return fail(path.string(), "cannot seek");
+  r->consumed_ = offset;
+  r->started_ = true;
+  return r;
+}
+
+void CsvReader::limit_to(std::uint64_t end_offset) {
+  limit_ = end_offset;
+  if (consumed_ + end_ > limit_) end_ = static_cast<std::size_t>(limit_ - consumed_);
+}
+
 CsvReader CsvReader::from_memory(std::string name, std::string_view bytes, CsvOptions options) {
   CsvReader reader;
   reader.path_ = std::move(name);
@@ -55,7 +72,10 @@ bool CsvReader::refill() {
   if (memory_ || !file_) return false;
   consumed_ += end_;
   pos_ = 0;
-  end_ = std::fread(buffer_.data(), 1, buffer_.size(), file_.get());
+  std::size_t want = buffer_.size();
+  if (limit_ != 0)
+    want = static_cast<std::size_t>(std::min<std::uint64_t>(want, limit_ - std::min(limit_, consumed_)));
+  end_ = want == 0 ? 0 : std::fread(buffer_.data(), 1, want, file_.get());
   if (end_ == 0) {
     if (std::ferror(file_.get())) read_error_ = true;
     return false;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #include "assets/csv/csv_reader.hpp"
@@ -50,8 +51,8 @@ std::optional<double> parse_double(std::string_view s) {
   // Fast path for plain decimals (Clinger): with ≤ 15 digits the mantissa and 10^k are exact
   // doubles and one IEEE division rounds correctly, so the result equals from_chars's.
   {
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8,
-                                        1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
     std::size_t i = 0;
     const bool neg = !s.empty() && s[0] == '-';
     if (neg) i = 1;
@@ -148,23 +149,30 @@ const std::vector<std::string_view> kColumnNames = {"MAC",
 
 struct Parser {
   const SurveyReadOptions& options;
-  Survey& survey;
+  Survey& survey;  // where rows go (a partial survey when a file is split between threads)
   std::uint32_t file_index = 0;
   std::string file_name;
   std::string last_auth = "\x01";  // never a real AuthMode
   Security last_security = Security::kUnknown;
+  // From the column line:
+  SurveyFile info;
+  std::vector<int> col;
+  std::size_t header_fields = 0;
+  bool has_frequency_col = false;
+  bool decode = false;
 
   void reject(std::size_t line, const char* key, std::string_view detail) {
     ++survey.stats.rejected[key];
     if (survey.stats.examples.size() < options.max_examples) {
       std::string reason = key;
       if (!detail.empty()) reason += ": " + printable_excerpt(detail);
-      survey.stats.examples.push_back({file_name + ":" + std::to_string(line), std::move(reason)});
+      survey.stats.examples.push_back({file_name + ":" + std::to_string(line), line, std::move(reason)});
     }
   }
 
-  Status run(CsvReader& reader) {
-    SurveyFile info;
+  // Version and column lines. On success `info` and the column map are set.
+  Status header(CsvReader& reader) {
+    info = SurveyFile{};
     info.path = reader.path();
     file_name = reader.path().filename().string();
     if (file_name.empty()) file_name = reader.path().string();
@@ -193,7 +201,7 @@ struct Parser {
       if (!header.ok()) return fail(header.error().where, "not a WiGLE survey CSV: " + header.error().reason);
       if (!header.value()) return fail(where, "WiGLE version line but no column line (header only, no data)");
     }
-    const std::vector<int> col = find_columns(record, kColumnNames);
+    col = find_columns(record, kColumnNames);
     std::string missing;
     for (int c : {kMac, kRssi, kLat, kLon}) {
       if (col[static_cast<std::size_t>(c)] < 0)
@@ -210,15 +218,16 @@ struct Parser {
       return fail(where + ":" + std::to_string(record.line),
                   "WiGLE column line lacks required column(s): " + missing);
     }
-    const std::size_t header_fields = record.fields.size();
-    const bool has_frequency_col = col[kFrequency] >= 0;
-    const bool decode = options.octal_escapes == OctalEscapes::kAlways ||
-                        (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
-    survey.files.push_back(info);
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(reader.path(), ec);
-    if (!ec) survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(size / 160));
+    header_fields = record.fields.size();
+    has_frequency_col = col[kFrequency] >= 0;
+    decode = options.octal_escapes == OctalEscapes::kAlways ||
+             (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
+    return Ok{};
+  }
 
+  // Data rows until the reader's end.
+  void rows(CsvReader& reader) {
+    CsvRecord record;
     auto field = [&](int c) -> std::string_view {
       const int i = col[static_cast<std::size_t>(c)];
       return i < 0 ? std::string_view() : std::string_view(record.fields[static_cast<std::size_t>(i)]);
@@ -361,10 +370,110 @@ struct Parser {
       survey.samples.push_back(std::move(s));
       ++survey.stats.kept;
     }
-    survey.stats.bytes += reader.bytes_read();
-    return Ok{};
   }
 };
+
+bool has_csv_error(const Survey& s) {
+  return s.stats.rejected.count("csv_error") > 0;
+}
+
+// Appends `part` (rows whose line numbers are relative to `line_offset`) to `into`.
+void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std::string& file_name,
+                std::size_t max_examples) {
+  SurveyStats& a = into.stats;
+  const SurveyStats& b = part.stats;
+  a.rows += b.rows;
+  a.kept += b.kept;
+  a.skipped_non_wifi += b.skipped_non_wifi;
+  for (const auto& [k, v] : b.non_wifi_by_type) a.non_wifi_by_type[k] += v;
+  for (const auto& [k, v] : b.rejected) a.rejected[k] += v;
+  a.channel_corrected += b.channel_corrected;
+  a.time_unknown += b.time_unknown;
+  for (const auto& e : b.examples) {
+    if (a.examples.size() >= max_examples) break;
+    const std::size_t line = e.line + line_offset;
+    a.examples.push_back({file_name + ":" + std::to_string(line), line, e.reason});
+  }
+  into.samples.reserve(into.samples.size() + part.samples.size());
+  for (auto& smp : part.samples) {
+    smp.line += static_cast<std::uint32_t>(line_offset);
+    into.samples.push_back(std::move(smp));
+  }
+}
+
+// Offset just after the first line end at or after `from`, or 0 when none is found nearby.
+std::uint64_t line_start_after(const std::filesystem::path& path, std::uint64_t from) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return 0;
+  std::uint64_t result = 0;
+  if (std::fseek(f, static_cast<long>(from), SEEK_SET) == 0) {
+    std::vector<char> buf(1 << 16);
+    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (buf[i] == '\n') {
+        result = from + i + 1;
+        break;
+      }
+    }
+  }
+  std::fclose(f);
+  return result;
+}
+
+// One file: header, then rows by one thread, or by two with the halves merged.
+Status read_file(const std::filesystem::path& path, std::uint32_t index, const SurveyReadOptions& options,
+                 Survey& survey) {
+  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});
+  if (!reader.ok()) return reader.error();
+  Parser parser{options, survey, index, {}};
+  if (auto st = parser.header(reader.value()); !st.ok()) return st;
+  survey.files.push_back(parser.info);
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  const std::uint64_t data_start = reader->bytes_read();
+  if (!ec && options.threads >= 2 && size > data_start && size - data_start >= options.parallel_min_bytes) {
+    const std::uint64_t split = line_start_after(path, data_start + (size - data_start) / 2);
+    auto second = CsvReader::open_at(path, split, CsvOptions{kMaxSurveyRecordBytes});
+    // The first reader has buffered at most one block past the header; split must lie beyond it.
+    if (split > data_start + (std::uint64_t{1} << 20) && split < size && second.ok()) {
+      Survey part_a, part_b;
+      Parser a{options, part_a, index, parser.file_name};
+      Parser b{options, part_b, index, parser.file_name};
+      for (Parser* p : {&a, &b}) {
+        p->info = parser.info;
+        p->col = parser.col;
+        p->header_fields = parser.header_fields;
+        p->has_frequency_col = parser.has_frequency_col;
+        p->decode = parser.decode;
+      }
+      part_a.samples.reserve(static_cast<std::size_t>((split - data_start) / 160));
+      part_b.samples.reserve(static_cast<std::size_t>((size - split) / 160));
+      reader->limit_to(split);
+      std::thread worker([&] { b.rows(second.value()); });
+      a.rows(reader.value());
+      worker.join();
+      // A split inside a quoted field shows as an unterminated record at the end of the first
+      // half (or garbage at the start of the second): fall back to one thread.
+      if (!has_csv_error(part_a) && !has_csv_error(part_b)) {
+        const std::size_t lines_a = reader->line();
+        merge_part(survey, std::move(part_a), 0, parser.file_name, options.max_examples);
+        merge_part(survey, std::move(part_b), lines_a, parser.file_name, options.max_examples);
+        survey.stats.bytes += size;
+        return Ok{};
+      }
+      auto again = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});
+      if (!again.ok()) return again.error();
+      if (auto st = parser.header(again.value()); !st.ok()) return st;
+      parser.rows(again.value());
+      survey.stats.bytes += again->bytes_read();
+      return Ok{};
+    }
+  }
+  survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(ec ? 0 : size / 160));
+  parser.rows(reader.value());
+  survey.stats.bytes += reader->bytes_read();
+  return Ok{};
+}
 
 }  // namespace
 
@@ -455,10 +564,7 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
                             const SurveyReadOptions& options) {
   Survey survey;
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    auto reader = CsvReader::open(paths[i], CsvOptions{kMaxSurveyRecordBytes});
-    if (!reader.ok()) return reader.error();
-    Parser parser{options, survey, static_cast<std::uint32_t>(i), {}};
-    auto st = parser.run(reader.value());
+    auto st = read_file(paths[i], static_cast<std::uint32_t>(i), options, survey);
     if (!st.ok()) return st.error();
   }
   return survey;
@@ -469,8 +575,11 @@ Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes
   Survey survey;
   auto reader = CsvReader::from_memory(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
   Parser parser{options, survey, 0, {}};
-  auto st = parser.run(reader);
+  auto st = parser.header(reader);
   if (!st.ok()) return st.error();
+  survey.files.push_back(parser.info);
+  parser.rows(reader);
+  survey.stats.bytes += reader.bytes_read();
   return survey;
 }
 

@@ -37,6 +37,10 @@ class CsvReader {
  public:
   /// Opens `path`; fails with "cannot open" when it does not exist or is unreadable.
   static Result<CsvReader> open(const std::filesystem::path& path, CsvOptions options = {});
+  /// Opens `path` and starts reading at byte `offset`, which must be the start of a line
+  /// (line numbers then count from that line as 1; no BOM check).
+  static Result<CsvReader> open_at(const std::filesystem::path& path, std::uint64_t offset,
+                                   CsvOptions options = {});
   /// Reads from a copy of `bytes`; `name` stands in for the path in error messages.
   static CsvReader from_memory(std::string name, std::string_view bytes, CsvOptions options = {});
 
@@ -51,6 +55,10 @@ class CsvReader {
   /// Same as next() but fills `record` in place, reusing its strings' storage (the fast path
   /// for large files). Returns false at end of file; `record` is then unspecified.
   Result<bool> next(CsvRecord& record);
+
+  /// Treat byte `end_offset` of the input as its end (for splitting a file between threads).
+  /// Must not be before bytes_read().
+  void limit_to(std::uint64_t end_offset);
 
   /// Line number of the last physical line read (1-based).
   [[nodiscard]] std::size_t line() const { return line_; }
@@ -71,6 +79,7 @@ class CsvReader {
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   std::uint64_t consumed_ = 0;  // bytes before buffer_[0]
+  std::uint64_t limit_ = 0;     // 0: read to the end of the input
   bool memory_ = false;
   bool read_error_ = false;
   bool started_ = false;  // BOM check done

@@ -43,11 +43,17 @@ struct SurveyReadOptions {
   double max_accuracy_m = 25.0;  ///< drop samples with a worse (larger) GPS accuracy
   OctalEscapes octal_escapes = OctalEscapes::kAuto;
   std::size_t max_examples = 8;  ///< rejected rows remembered with file:line and reason
+  /// Files of at least `parallel_min_bytes` are parsed by two threads (split at a line end;
+  /// if the split falls inside a quoted field the file is re-read by one thread). Results are
+  /// identical either way.
+  int threads = 2;
+  std::uint64_t parallel_min_bytes = std::uint64_t{16} << 20;
 };
 
 /// One rejected row, for the summary ("file:line: reason").
 struct RejectedRow {
-  std::string where;   ///< "file:line"
+  std::string where;  ///< "file:line"
+  std::size_t line = 0;
   std::string reason;  ///< reason key plus detail, e.g. "rssi_out_of_range: 12"
 };
 
