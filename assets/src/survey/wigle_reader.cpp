@@ -394,10 +394,12 @@ void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std:
     const std::size_t line = e.line + line_offset;
     a.examples.push_back({file_name + ":" + std::to_string(line), line, e.reason});
   }
-  into.samples.reserve(into.samples.size() + part.samples.size());
-  for (auto& smp : part.samples) {
-    smp.line += static_cast<std::uint32_t>(line_offset);
-    into.samples.push_back(std::move(smp));
+  for (auto& smp : part.samples) smp.line += static_cast<std::uint32_t>(line_offset);
+  if (into.samples.empty()) {
+    into.samples = std::move(part.samples);  // no copy for the first half of the first file
+  } else {
+    into.samples.insert(into.samples.end(), std::make_move_iterator(part.samples.begin()),
+                        std::make_move_iterator(part.samples.end()));
   }
 }
 
@@ -446,8 +448,8 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
         p->has_frequency_col = parser.has_frequency_col;
         p->decode = parser.decode;
       }
-      part_a.samples.reserve(static_cast<std::size_t>((split - data_start) / 160));
-      part_b.samples.reserve(static_cast<std::size_t>((size - split) / 160));
+      part_a.samples.reserve(static_cast<std::size_t>((split - data_start) / 90));
+      part_b.samples.reserve(static_cast<std::size_t>((size - split) / 90));
       reader->limit_to(split);
       std::thread worker([&] { b.rows(second.value()); });
       a.rows(reader.value());
@@ -469,7 +471,7 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
       return Ok{};
     }
   }
-  survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(ec ? 0 : size / 160));
+  survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(ec ? 0 : size / 90));
   parser.rows(reader.value());
   survey.stats.bytes += reader->bytes_read();
   return Ok{};

@@ -47,23 +47,23 @@ using Bssid = std::uint64_t;
 /// "aa:bb:cc:dd:ee:ff" (lower case).
 std::string format_bssid(Bssid bssid);
 
-/// One kept WiFi sample (about 80 bytes: the SSID is usually short enough to need no heap).
+/// One kept WiFi sample (112 bytes; SSIDs up to 15 bytes need no heap).
 struct Sample {
   Bssid bssid = 0;
-  std::string ssid;  ///< decoded bytes (Kismet octal escapes resolved); empty = hidden
-  Security security = Security::kUnknown;
+  std::string ssid;              ///< decoded bytes (Kismet octal escapes resolved); empty = hidden
   std::int64_t time_unix_s = 0;  ///< FirstSeen as Unix seconds UTC; 0 when unknown (see time_known)
-  bool time_known = false;       ///< false for empty or pre-2000 (e.g. 1970) timestamps
-  int channel = 0;               ///< 0 when unknown
-  int frequency_mhz = 0;         ///< 0 when unknown
-  Band band = Band::kUnknown;
   double rssi_dbm = 0.0;
   double lat_deg = 0.0;
   double lon_deg = 0.0;
   double altitude_m = 0.0;       ///< as logged (usually above sea level); 0 when absent
   double accuracy_m = -1.0;      ///< GPS accuracy radius as logged; < 0 when absent
+  int channel = 0;               ///< 0 when unknown
+  int frequency_mhz = 0;         ///< 0 when unknown
   std::uint32_t file_index = 0;  ///< which input file (index into the reader's file list)
   std::uint32_t line = 0;        ///< 1-based line in that file
+  Security security = Security::kUnknown;
+  Band band = Band::kUnknown;
+  bool time_known = false;       ///< false for empty or pre-2000 (e.g. 1970) timestamps
 };
 
 }  // namespace wifixr::assets
