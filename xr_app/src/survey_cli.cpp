@@ -85,6 +85,7 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
   o.bake.clamp_max_dbm = a.clamp_max_dbm;
   if (a.threads < 1 || a.threads > 256) return fail("--threads", "must be 1..256");
   o.bake.threads = a.threads;
+  o.read.threads = a.threads;
   if (!(a.margin_m >= 0)) return fail("--margin", "must be ≥ 0");
   o.margin_m = a.margin_m;
   return o;
