@@ -134,6 +134,28 @@ TEST(SurveySimulator, RadioModelFallsWithDistanceAndWalls) {
   EXPECT_NEAR(sd, 4.0, 1.0);
 }
 
+TEST(SurveySimulator, GpsErrorMatchesTheReportedAccuracy) {
+  GpsErrorModel gps(42, 1.0);
+  int within = 0, n = 0, bad = 0;
+  double min_acc = 1e9, max_acc = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const auto f = gps.next();
+    min_acc = std::min(min_acc, f.accuracy_m);
+    max_acc = std::max(max_acc, f.accuracy_m);
+    if (f.accuracy_m > 25.0) {
+      ++bad;
+      continue;
+    }
+    within += std::hypot(f.east_m, f.north_m) <= f.accuracy_m ? 1 : 0;
+    ++n;
+  }
+  // WiGLE/Android accuracy is the 68 % radius; the error process must agree with the report.
+  EXPECT_NEAR(static_cast<double>(within) / n, 0.68, 0.03);
+  EXPECT_GE(min_acc, 3.0);
+  EXPECT_LE(max_acc, 50.0);
+  EXPECT_NEAR(bad / 200000.0, 0.01, 0.003);
+}
+
 TEST(SurveySimulator, CampusWithoutPathsIsAnError) {
   SurveyCampus c;
   auto r = simulate_survey(c, quick(), fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_none");

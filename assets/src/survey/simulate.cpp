@@ -99,6 +99,54 @@ constexpr NetSpec kNetworks[] = {
 
 }  // namespace
 
+GpsErrorModel::GpsErrorModel(std::uint64_t seed, double period_s) : rho_(std::exp(-period_s / 30.0)) {
+  // xoshiro256** seeded by splitmix64: a small, fully specified generator (no library variance).
+  for (auto& w : state_) {
+    seed += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = seed;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    w = z ^ (z >> 31);
+  }
+}
+
+double GpsErrorModel::uniform() {
+  auto rotl = [](std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); };
+  const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
+  const std::uint64_t t = state_[1] << 17;
+  state_[2] ^= state_[0];
+  state_[3] ^= state_[1];
+  state_[1] ^= state_[2];
+  state_[0] ^= state_[3];
+  state_[2] ^= t;
+  state_[3] = rotl(state_[3], 45);
+  return static_cast<double>(result >> 11) * 0x1.0p-53;
+}
+
+double GpsErrorModel::gauss() {
+  // Box–Muller; the second value is dropped to keep the state machine trivial.
+  const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+GpsErrorModel::Fix GpsErrorModel::next() {
+  accuracy_m_ = std::clamp(accuracy_m_ + 0.4 * gauss(), 3.0, 15.0);
+  const double reported = uniform() < 0.01 ? 30.0 + 20.0 * uniform() : accuracy_m_;
+  // A unit-variance AR(1) pair scaled by this fix's σ: correlated in time, and each fix's error
+  // has exactly the spread its report claims (a scaled process would lag behind the report).
+  if (!started_) {  // start in the stationary distribution
+    east_m_ = gauss();
+    north_m_ = gauss();
+    started_ = true;
+  } else {
+    const double k = std::sqrt(1.0 - rho_ * rho_);
+    east_m_ = rho_ * east_m_ + k * gauss();
+    north_m_ = rho_ * north_m_ + k * gauss();
+  }
+  const double sigma = reported / 1.51;
+  return {reported, sigma * east_m_, sigma * north_m_};
+}
+
 SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
   SurveyCampus c;
   c.origin = origin;
@@ -309,8 +357,8 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     if (adj[from].empty()) from = 0;
     std::size_t to = *adj[from].begin(), prev = from;
     double along = 0.0;
-    double ex = 0.0, ey = 0.0, acc = 5.0;
-    const double rho = std::exp(-opt.sample_period_s / 30.0);
+    GpsErrorModel gps(opt.seed * 0x2545F4914F6CDD1Dull + static_cast<std::uint64_t>(s) + 1,
+                      opt.sample_period_s);
     const std::int64_t t0 = opt.start_unix_s + static_cast<std::int64_t>(s) * 86400 / 2;
     const int steps = static_cast<int>(opt.session_s / opt.sample_period_s);
     for (int step = 0; step < steps; ++step) {
@@ -337,13 +385,9 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
       const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
       const double x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
       const double y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
-      // GPS: accuracy drifts in [3, 15] m with rare bad fixes; error is AR(1) with matching spread.
-      acc = std::clamp(acc + 0.4 * gauss(rng), 3.0, 15.0);
-      const double reported = uni(rng) < 0.01 ? 30.0 + 20.0 * uni(rng) : acc;
-      const double sigma = reported / 1.51;  // 68 % of a 2D Gaussian lies within 1.51 σ
-      ex = rho * ex + std::sqrt(1 - rho * rho) * sigma * gauss(rng);
-      ey = rho * ey + std::sqrt(1 - rho * rho) * sigma * gauss(rng);
-      const GeoPoint fix = frame.to_geo({x + ex, y + ey, 0.0});
+      const GpsErrorModel::Fix g = gps.next();
+      const double reported = g.accuracy_m;
+      const GeoPoint fix = frame.to_geo({x + g.east_m, y + g.north_m, 0.0});
       const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt.sample_period_s));
       char pos[128];
       std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg, 12.0 + 0.5 * gauss(rng),

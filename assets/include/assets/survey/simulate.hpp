@@ -81,6 +81,29 @@ struct SimulationOptions {
   int ble_rows_per_minute = 2;             ///< non-WiFi rows mixed in, as in real WiGLE files
 };
 
+/// A receiver's GPS: the AccuracyMeters it reports drifts in [3, 15] m (1 % of fixes are bad
+/// ones reporting 30–50 m), and the position error is a unit 2D Gaussian AR(1) process (30 s
+/// memory) scaled by each fix's σ, so every fix's spread matches its report: 68 % of a 2D
+/// Gaussian lies within 1.51 σ, so σ = accuracy/1.51 per axis. Deterministic for a seed.
+class GpsErrorModel {
+ public:
+  GpsErrorModel(std::uint64_t seed, double period_s);
+  struct Fix {
+    double accuracy_m;  ///< what the receiver reports
+    double east_m;      ///< error added to the true position (ENU)
+    double north_m;
+  };
+  Fix next();
+
+ private:
+  std::uint64_t state_[4];
+  double rho_;
+  double accuracy_m_ = 5.0, east_m_ = 0.0, north_m_ = 0.0;  // east/north: unit-variance state
+  bool started_ = false;
+  double uniform();
+  double gauss();
+};
+
 /// The radio environment: APs and their shadowing fields. Deterministic for a seed.
 class RadioModel {
  public:
