@@ -29,7 +29,7 @@ struct BakeOptions {
   double cell_m = 2.0;  ///< grid spacing, metres
   /// λ in m² (see bake/biharmonic.hpp). Default chosen by k-fold hold-out RMSE on the simulated
   /// campus survey (tests/bench/bench_survey.cpp; figures in docs/LAYERS_FORMAT.md).
-  double smoothing_m2 = 300.0;
+  double smoothing_m2 = 100.0;
   bool exact_linear_trend = false;  ///< exact method: add the plane (thin-plate) or not ('v4')
   float clamp_min_dbm = -120.0f;
   float clamp_max_dbm = 0.0f;

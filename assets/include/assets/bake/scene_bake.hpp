@@ -5,7 +5,7 @@
 /// them; scene/manifest.hpp remains the full parser. The `survey` block (all fields optional):
 /// ```json
 /// "survey": { "files": ["survey/session1_receiverA.csv", ...],   // relative to the manifest
-///             "key": "ssid+channel", "cell_m": 2.0, "smoothing_m2": 300.0,
+///             "key": "ssid+channel", "cell_m": 2.0, "smoothing_m2": 100.0,
 ///             "max_accuracy_m": 25.0, "mask_distance_m": 30.0, "min_samples": 3 }
 /// ```
 #pragma once
