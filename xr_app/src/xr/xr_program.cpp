@@ -15,6 +15,8 @@
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/volume_renderer.hpp"
+#include "scene_volume.hpp"
 #include "render/vk_check.hpp"
 #include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
@@ -90,6 +92,11 @@ class Walkthrough {
   ~Walkthrough() { destroy_all(); }
 
   XrRunReport run() {
+    auto volume = default_scene_volume(scene_);
+    if (!volume.ok()) throw std::runtime_error(volume.error().message());
+    volume_ = std::move(volume).value();
+    if (options_.print_progress) std::cout << "WiFi volume: " << volume_.layers.networks.size() << " networks, "
+                                           << volume_.source << "\n";
     create_instance();
     create_vulkan();
     create_session();
@@ -300,6 +307,11 @@ class Walkthrough {
 
     create_swapchains();
     renderer_ = std::make_unique<render::SceneRenderer>(*ctx_, scene_, color_format_, VK_FORMAT_D32_SFLOAT);
+    render::VolumeOptions vo;
+    vo.color_format = color_format_;
+    auto vr = render::VolumeRenderer::create(*ctx_, volume_.layers, vo);
+    if (!vr.ok()) throw std::runtime_error(vr.error().message());
+    volume_renderer_ = std::move(vr).value();
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
   }
 
@@ -325,7 +337,8 @@ class Walkthrough {
       color_.push_back(make_swapchain(color_format_, extent,
                                       XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT));
       if (depth_swapchain) {
-        depth_.push_back(make_swapchain(VK_FORMAT_D32_SFLOAT, extent, XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT));
+        depth_.push_back(make_swapchain(VK_FORMAT_D32_SFLOAT, extent,
+                                        XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT));
       } else {
         render::ImageDesc d;
         d.extent = extent;
@@ -532,6 +545,9 @@ class Walkthrough {
       }
       target.extent = color_[i].extent;
       renderer_->record(*frames_, view, target);
+      // The volume reads this eye's depth and takes every view-dependent PTF term (silhouette,
+      // specular) from this eye's own position: `view` carries it.
+      volume_renderer_->record(*frames_, view, target, volume_.params);
       if (!depth_.empty()) {
         // OpenXR hands depth swapchain images back in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
         render::transition_image(frame.cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT,
@@ -573,6 +589,7 @@ class Walkthrough {
   void destroy_session() {
     if (ctx_) vkDeviceWaitIdle(ctx_->device());
     frames_.reset();
+    volume_renderer_.reset();
     renderer_.reset();
     input_.reset();
     own_depth_.clear();
@@ -620,6 +637,8 @@ class Walkthrough {
   std::vector<Swapchain> color_, depth_;
   std::vector<render::Image> own_depth_;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  SceneVolume volume_;
+  std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
   StageFrame stage_;
 };
