@@ -10,7 +10,7 @@ target_compile_definitions(cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 if(TARGET wifixr_simulator)
   wifixr_test(stereo_walk_tests
     SOURCES test_stereo_walk.cpp
-    LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
     LABELS xr)
   add_dependencies(stereo_walk_tests wifixr wifixr_simulator)
   target_compile_definitions(stereo_walk_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
