@@ -22,3 +22,9 @@ wifixr_test(volume_input_tests
   SOURCES test_baked_layers_input.cpp
   LIBS wifixr_render wifixr_assets
   LABELS unit)
+
+wifixr_test(volume_cli_tests
+  SOURCES test_cli_volume.cpp
+  LABELS e2e)
+add_dependencies(volume_cli_tests wifixr)
+target_compile_definitions(volume_cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")

@@ -1,0 +1,63 @@
+// @brief `wifixr render` with the volume: a scripted PTF image is written; bad settings exit 2 with a clear message.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(WIFIXR_EXE) + " render " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const fs::path kOut = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "cli_volume.png";
+
+void expect_refused(const std::string& args, const std::string& message) {
+  fs::remove(kOut);
+  const auto r = run("--synthetic-networks --size 64x48 " + args + " --out " + kOut.string());
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(kOut)) << "no image for refused settings";
+}
+
+}  // namespace
+
+TEST(CliVolume, ScriptedPtfImage) {
+  fs::remove(kOut);
+  const auto r = run("--synthetic-networks --size 96x72 --networks 0,campus-ch6 --ptf specular,silhouette --iso -75 "
+                     "--validation --out " + kOut.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(kOut));
+  EXPECT_GT(fs::file_size(kOut), 1000u);
+}
+
+TEST(CliVolume, BadSettingsAreRefusedWithReasons) {
+  expect_refused("--iso -5", "outside the data range");
+  expect_refused("--step 0", "step must be > 0");
+  expect_refused("--step 0.000001", "too small");
+  expect_refused("--networks 0,7", "no network '7'");
+  expect_refused("--ptf glow", "unknown PTF 'glow'");
+  expect_refused("--analytic rainbow", "unknown analytic PTF");
+  expect_refused("--box-top -5", "box top");
+  expect_refused("--volume sideways", "unknown mode");
+  expect_refused("--difference 0", "expected A,B");
+}
