@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -29,7 +30,8 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-const fs::path kOut = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "cli_volume.png";
+// One file per process: ctest runs these cases in parallel processes.
+const fs::path kOut = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_volume_" + std::to_string(::getpid()) + ".png");
 
 void expect_refused(const std::string& args, const std::string& message) {
   fs::remove(kOut);
