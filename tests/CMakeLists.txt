@@ -9,9 +9,11 @@ file(MAKE_DIRECTORY ${WIFIXR_TEST_OUTPUT_DIR})
 # Every test executable labelled `unit`: the sanitizer build compiles only these.
 add_custom_target(wifixr_unit_tests)
 
-# wifixr_test(NAME SOURCES ... LIBS ... LABELS ...)
+# wifixr_test(NAME [ONE_PROCESS] SOURCES ... LIBS ... LABELS ...)
+# Each gtest case becomes its own ctest entry (its own process), except with ONE_PROCESS: for
+# suites whose SetUpTestSuite does expensive shared work (a whole simulator run) once.
 function(wifixr_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE wifixr_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
@@ -19,9 +21,14 @@ function(wifixr_test name)
     WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     WIFIXR_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
-    DISCOVERY_TIMEOUT 60)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name}
+      PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
+      DISCOVERY_TIMEOUT 60)
+  endif()
   if("unit" IN_LIST ARG_LABELS)
     add_dependencies(wifixr_unit_tests ${name})
   endif()

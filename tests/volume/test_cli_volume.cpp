@@ -1,34 +1,19 @@
 // @brief `wifixr render` with the volume: a scripted PTF image is written; bad settings exit 2 with a clear message.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include "run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
+using CliRun = wifixr::test::CommandRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(WIFIXR_EXE) + " render " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return wifixr::test::run_command(std::string(WIFIXR_EXE) + " render " + args); }
 
 // One file per process: ctest runs these cases in parallel processes.
 const fs::path kOut = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_volume_" + std::to_string(::getpid()) + ".png");

@@ -8,7 +8,7 @@ target_compile_definitions(cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 
 # CI stereo frame checks: the walkthrough on the simulator, headless, scripted; captures checked.
 if(TARGET wifixr_simulator)
-  wifixr_test(stereo_walk_tests
+  wifixr_test(stereo_walk_tests ONE_PROCESS
     SOURCES test_stereo_walk.cpp
     LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
     LABELS xr)
@@ -23,7 +23,7 @@ wifixr_test(locomotion_tests
   LABELS unit)
 
 if(TARGET wifixr_simulator)
-  wifixr_test(xr_locomotion_tests
+  wifixr_test(xr_locomotion_tests ONE_PROCESS
     SOURCES test_xr_locomotion.cpp
     LIBS wifixr_assets nlohmann_json::nlohmann_json glm::glm
     LABELS xr)

@@ -1,37 +1,22 @@
 // @brief `wifixr render` / `generate-campus` as a user runs them: success, usage errors, bad files.
-#include <array>
 #include <set>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "assets/scene/map_image.hpp"
+#include "run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using CliRun = wifixr::test::CommandRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(WIFIXR_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return wifixr::test::run_command(std::string(WIFIXR_EXE) + " " + args); }
 
 void overwrite(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
