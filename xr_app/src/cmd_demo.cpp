@@ -19,16 +19,18 @@ struct DemoArgs {
   bool no_walk = false;
 };
 
-// A scripted 6 s walk for the headless demo: up the avenue, a look around, then up to 40 m.
+// A scripted walk for the headless demo, one sample per frame (the simulator's default timing):
+// up the avenue into the volume, a look around, then up to ~40 m to see the surfaces from above.
+constexpr int kDemoFrames = 120;
 std::string demo_walk() {
-  std::string text = "# wifixr demo walk: t_s head.pos (STAGE, y up) head.yaw_deg\n";
-  for (int f = 0; f <= 540; f += 6) {
-    const double t = f / 90.0;
-    const double z = -std::min(t, 3.0) * 4.0;                          // 12 m north in 3 s
-    const double yaw = t < 3.0 ? 0.0 : std::min(t - 3.0, 1.5) * 40.0;  // turn 60° left
-    const double y = 1.65 + std::max(0.0, t - 4.5) * 26.0;              // rise to ~40 m
+  std::string text = "# wifixr demo walk: t_s head.pos (STAGE, y up) head.yaw_deg, one line per frame\n";
+  for (int f = 0; f < kDemoFrames; ++f) {
+    const double u = double(f) / (kDemoFrames - 1);            // 0 → 1 over the walk
+    const double z = -std::min(u / 0.5, 1.0) * 12.0;          // 12 m north in the first half
+    const double yaw = std::clamp((u - 0.5) / 0.25, 0.0, 1.0) * 60.0;  // then turn 60° left
+    const double y = 1.65 + std::max(0.0, u - 0.75) / 0.25 * 38.0;     // then rise to ~40 m
     char line[128];
-    std::snprintf(line, sizeof line, "%.4f head.pos=0,%.3f,%.3f head.yaw_deg=%.2f\n", t, y, z, yaw);
+    std::snprintf(line, sizeof line, "%.4f head.pos=0,%.3f,%.3f head.yaw_deg=%.2f\n", f / 90.0, y, z, yaw);
     text += line;
   }
   return text;
@@ -71,7 +73,7 @@ int run_demo(const DemoArgs& a) {
 
   auto status = render_shots(*scene, shots, false);
   if (!status.ok()) return report_failure(status.error().message());
-  for (const auto& s : shots) std::cout << "wrote " << s.out_png.string() << "\n";
+  for (const auto& s : shots) std::cout << "wrote " << s.out_png.string() << std::endl;
   if (a.no_walk) return kExitOk;
 
   // The walkthrough on the bundled simulator: a window when there is a display, else a
@@ -85,16 +87,17 @@ int run_demo(const DemoArgs& a) {
     return run_walkthrough(xr);
   }
   xr.headless = true;
-  xr.frames = 540;
+  xr.frames = kDemoFrames;
   xr.capture = (out / "walk").string();
   xr.path = (out / "walk" / "path.txt").string();
   auto written = write_file_atomic(xr.path, demo_walk());
   if (!written.ok()) return report_failure(written.error().message());
   ::setenv("WIFIXR_SIM_PACING", "fast", 0);
-  ::setenv("WIFIXR_SIM_EYE_WIDTH_PX", "720", 0);
-  ::setenv("WIFIXR_SIM_EYE_HEIGHT_PX", "768", 0);
-  ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "90", 0);
-  std::cout << "no display: headless scripted walk on the simulator, stereo captures in " << xr.capture << "\n";
+  // Small eyes keep the software-rendered demo to about a minute on two cores.
+  ::setenv("WIFIXR_SIM_EYE_WIDTH_PX", "480", 0);
+  ::setenv("WIFIXR_SIM_EYE_HEIGHT_PX", "512", 0);
+  ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "30", 0);
+  std::cout << "no display: headless scripted walk on the simulator, stereo captures in " << xr.capture << std::endl;
   return run_walkthrough(xr);
 }
 
