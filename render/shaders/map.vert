@@ -8,5 +8,5 @@ layout(location = 1) out vec2 v_uv;
 void main() {
   v_world = in_pos;
   v_uv = in_uv;
-  gl_Position = frame.view_proj * vec4(in_pos, 1.0);
+  gl_Position = VIEW.view_proj * vec4(in_pos, 1.0);
 }

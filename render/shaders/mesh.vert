@@ -11,5 +11,5 @@ void main() {
   v_world = in_pos;
   v_normal = in_normal;
   v_color = in_color;
-  gl_Position = frame.view_proj * vec4(in_pos, 1.0);
+  gl_Position = VIEW.view_proj * vec4(in_pos, 1.0);
 }

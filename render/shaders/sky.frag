@@ -7,8 +7,8 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
   // Reversed Z: depth 1 is the near plane; any point on the ray gives its direction.
-  vec4 p = frame.inv_view_proj * vec4(v_ndc, 1.0, 1.0);
-  vec3 dir = normalize(p.xyz / p.w - frame.eye_enu.xyz);
+  vec4 p = VIEW.inv_view_proj * vec4(v_ndc, 1.0, 1.0);
+  vec3 dir = normalize(p.xyz / p.w - VIEW.eye_enu.xyz);
   if (frame.params.x > 0.5) {
     out_color = vec4(texture(sky_cube, dir).rgb, 1.0);
     return;

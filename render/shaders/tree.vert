@@ -19,5 +19,5 @@ void main() {
   v_world = p + inst_base_height.xyz;
   v_normal = n;
   v_color = in_color;
-  gl_Position = frame.view_proj * vec4(v_world, 1.0);
+  gl_Position = VIEW.view_proj * vec4(v_world, 1.0);
 }

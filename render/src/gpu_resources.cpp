@@ -97,7 +97,7 @@ Image::Image(VulkanContext& ctx, const ImageDesc& desc) : ctx_(&ctx), desc_(desc
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = image_;
     vci.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE
-                             : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
+                             : (desc.layers > 1 || desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
     vci.format = desc.format;
     vci.subresourceRange = {aspect(), 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(ctx.device(), &vci, nullptr, &view_));

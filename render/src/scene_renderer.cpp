@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "common/panic.hpp"
 #include "frame_uniforms.hpp"
 #include "map_frag.spv.h"
 #include "map_vert.spv.h"
@@ -130,17 +131,23 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
   VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout));
   pipeline_layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
 
-  pipelines_ = std::make_unique<Pipelines>();
+  pipelines_ = build_pipelines(0);
+}
+
+std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::uint32_t view_mask) const {
+  VkDevice dev = ctx_.device();
+  auto p = std::make_unique<Pipelines>();
   PipelineDesc sky;
   sky.vertex = WIFIXR_SHADER(spv_sky_vert);
   sky.fragment = WIFIXR_SHADER(spv_sky_frag);
-  sky.layout = layout;
-  sky.color_format = color_format;
-  sky.depth_format = depth_format;
+  sky.layout = pipeline_layout_.get();
+  sky.color_format = color_format_;
+  sky.depth_format = depth_format_;
+  sky.view_mask = view_mask;
   sky.cull = VK_CULL_MODE_NONE;
   sky.depth_test = false;
   sky.depth_write = false;
-  pipelines_->sky = build_graphics_pipeline(dev, sky);
+  p->sky = build_graphics_pipeline(dev, sky);
 
   PipelineDesc mesh = sky;
   mesh.vertex = WIFIXR_SHADER(spv_mesh_vert);
@@ -150,14 +157,14 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
   mesh.depth_write = true;
   mesh.bindings = {{0, sizeof(assets::MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   mesh.attributes = mesh_attributes();
-  pipelines_->buildings = build_graphics_pipeline(dev, mesh);
+  p->buildings = build_graphics_pipeline(dev, mesh);
 
   PipelineDesc trees = mesh;
   trees.vertex = WIFIXR_SHADER(spv_tree_vert);
   trees.bindings.push_back({1, sizeof(TreeInstanceGpu), VK_VERTEX_INPUT_RATE_INSTANCE});
   trees.attributes.push_back({3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(TreeInstanceGpu, base_height)});
   trees.attributes.push_back({4, 1, VK_FORMAT_R32G32_SFLOAT, offsetof(TreeInstanceGpu, crown_yaw)});
-  pipelines_->trees = build_graphics_pipeline(dev, trees);
+  p->trees = build_graphics_pipeline(dev, trees);
 
   PipelineDesc map = mesh;
   map.vertex = WIFIXR_SHADER(spv_map_vert);
@@ -166,7 +173,8 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
   map.bindings = {{0, sizeof(MapVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   map.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MapVertex, position)},
                     {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MapVertex, uv)}};
-  pipelines_->map = build_graphics_pipeline(dev, map);
+  p->map = build_graphics_pipeline(dev, map);
+  return p;
 }
 
 SceneRenderer::~SceneRenderer() { vkDeviceWaitIdle(ctx_.device()); }
@@ -197,13 +205,24 @@ VkDescriptorSet SceneRenderer::write_descriptor_set(FrameRing& frames) {
 
 void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTargetRef& target,
                            const ScenePasses& passes) {
+  record(frames, std::span(&view, 1), target, passes);
+}
+
+void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+                           const ScenePasses& passes) {
+  WIFIXR_ASSERT(!views.empty() && views.size() <= kMaxPassViews && views.size() == target.layers);
   VkCommandBuffer cmd = frames.current().cmd;
   stats_ = {};
+  const bool multiview = views.size() > 1;
+  if (multiview && !multiview_pipelines_) multiview_pipelines_ = build_pipelines((1u << views.size()) - 1);
+  const Pipelines& pipes = multiview ? *multiview_pipelines_ : *pipelines_;
 
   FrameUniforms u{};
-  u.view_proj = view.proj * view.T_view_enu;
-  u.inv_view_proj = glm::inverse(u.view_proj);
-  u.eye_enu = glm::vec4(view.eye_enu_m, view.near_m);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    u.views[i].view_proj = views[i].proj * views[i].T_view_enu;
+    u.views[i].inv_view_proj = glm::inverse(u.views[i].view_proj);
+    u.views[i].eye_enu = glm::vec4(views[i].eye_enu_m, views[i].near_m);
+  }
   u.sun_dir = glm::vec4(sun_dir_enu_, 1.0f);
   u.sun_color = glm::vec4(1.0f, 0.93f, 0.82f, 1.0f);
   u.sky_zenith = glm::vec4(0.16f, 0.33f, 0.72f, 1.0f);
@@ -215,12 +234,14 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
 
   transition_image(cmd, target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
-                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, 1,
+                   target.layers);
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
+                   target.layers);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target.color_view;
@@ -236,7 +257,8 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
   depth.clearValue.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, target.extent};
-  ri.layerCount = 1;
+  ri.layerCount = 1;  // with multiview the view mask picks the layers
+  ri.viewMask = multiview ? (1u << views.size()) - 1 : 0;
   ri.colorAttachmentCount = 1;
   ri.pColorAttachments = &color;
   ri.pDepthAttachment = &depth;
@@ -250,13 +272,13 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
 
   const VkDeviceSize zero = 0;
   if (passes.sky) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->sky.get());
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.sky.get());
+    vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
     stats_.draws++;
     stats_.triangles += 1;
   }
   if (passes.buildings && building_index_count_ > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->buildings.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.buildings.get());
     VkBuffer vbuf = building_vertices_.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vbuf, &zero);
     vkCmdBindIndexBuffer(cmd, building_indices_.get(), 0, VK_INDEX_TYPE_UINT32);
@@ -265,7 +287,7 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
     stats_.triangles += building_index_count_ / 3;
   }
   if (passes.map) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->map.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.map.get());
     VkBuffer vbuf = map_vertices_.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vbuf, &zero);
     vkCmdDraw(cmd, 6, 1, 0, 0);
@@ -273,7 +295,7 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
     stats_.triangles += 2;
   }
   if (passes.trees && tree_instance_count_ > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->trees.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.trees.get());
     VkBuffer vbufs[] = {tree_vertices_.get(), tree_instances_.get()};
     const VkDeviceSize offsets[] = {0, 0};
     vkCmdBindVertexBuffers(cmd, 0, 2, vbufs, offsets);

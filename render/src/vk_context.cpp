@@ -242,4 +242,12 @@ void VulkanContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& 
 
 void VulkanContext::wait_idle() const { VK_CHECK(vkDeviceWaitIdle(device_)); }
 
+bool multiview_reliable(const VulkanContext& ctx) {
+  VkPhysicalDeviceVulkan12Properties v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &v12;
+  vkGetPhysicalDeviceProperties2(ctx.physical_device(), &props);
+  return v12.driverID != VK_DRIVER_ID_MESA_LLVMPIPE;
+}
+
 }  // namespace wifixr::render

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "common/panic.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_vert.spv.h"
@@ -17,21 +18,27 @@
 namespace wifixr::render {
 namespace {
 
-// Mirrors `VolumeView` in shaders/include/volume_march.glsl (std140).
-struct VolumeViewGpu {
+constexpr std::uint32_t kMaxPassViews = 2;
+
+// Mirrors `VolumeEye` and `VolumeView` in shaders/include/volume_march.glsl (std140).
+struct VolumeEyeGpu {
   glm::mat4 inv_view_proj;
   glm::vec4 eye_enu;
   glm::vec4 forward_enu;
+};
+struct VolumeViewGpu {
+  VolumeEyeGpu eyes[kMaxPassViews];
   glm::vec4 grid;
   glm::ivec4 grid_size;
   glm::ivec4 mode;
   glm::vec4 extent;
   glm::ivec4 tiles_coarse;
 };
-static_assert(offsetof(VolumeViewGpu, eye_enu) == 64);
-static_assert(offsetof(VolumeViewGpu, grid_size) == 112);
-static_assert(offsetof(VolumeViewGpu, extent) == 144);
-static_assert(sizeof(VolumeViewGpu) == 176);
+static_assert(sizeof(VolumeEyeGpu) == 96);
+static_assert(offsetof(VolumeViewGpu, grid) == 192);
+static_assert(offsetof(VolumeViewGpu, grid_size) == 208);
+static_assert(offsetof(VolumeViewGpu, extent) == 240);
+static_assert(sizeof(VolumeViewGpu) == 272);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -207,6 +214,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pd.alpha_blend = true;
   if (!options.compute) {
     pipeline_ = build_graphics_pipeline(dev, pd);
+    blend_pass_ = pd;
     return;
   }
   VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -240,6 +248,17 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
   pd.layout = composite_layout;
   composite_ = build_graphics_pipeline(dev, pd);
+  blend_pass_ = pd;
+}
+
+VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
+  if (views == 1) return options_.compute ? composite_.get() : pipeline_.get();
+  if (!multiview_blend_) {
+    PipelineDesc pd = blend_pass_;
+    pd.view_mask = (1u << views) - 1;
+    multiview_blend_ = build_graphics_pipeline(ctx_.device(), pd);
+  }
+  return multiview_blend_.get();
 }
 
 VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
@@ -280,13 +299,23 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
 
 void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTargetRef& target,
                             const ptf::PtfParams& params, MarchMode mode) {
+  record(frames, std::span(&view, 1), target, params, mode);
+}
+
+void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+                            const ptf::PtfParams& params, MarchMode mode) {
+  WIFIXR_ASSERT(!views.empty() && views.size() <= kMaxPassViews && views.size() == target.layers);
+  const auto nviews = static_cast<std::uint32_t>(views.size());
   VkCommandBuffer cmd = frames.current().cmd;
   VolumeViewGpu v{};
-  v.inv_view_proj = glm::inverse(view.proj * view.T_view_enu);
-  v.eye_enu = glm::vec4(view.eye_enu_m, view.near_m);
-  // Forward (−z of view space) in ENU: the third row of the rotation, negated.
-  const glm::mat3 R(view.T_view_enu);
-  v.forward_enu = glm::vec4(-glm::vec3(R[0][2], R[1][2], R[2][2]), 0.0f);
+  for (std::uint32_t i = 0; i < nviews; ++i) {
+    const View& view = views[i];
+    v.eyes[i].inv_view_proj = glm::inverse(view.proj * view.T_view_enu);
+    v.eyes[i].eye_enu = glm::vec4(view.eye_enu_m, view.near_m);
+    // Forward (−z of view space) in ENU: the third row of the rotation, negated.
+    const glm::mat3 R(view.T_view_enu);
+    v.eyes[i].forward_enu = glm::vec4(-glm::vec3(R[0][2], R[1][2], R[2][2]), 0.0f);
+  }
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, int(options_.coarse_factor));
@@ -301,7 +330,8 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
       options_.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1,
+                   nviews);
   // The scene passes' colour writes must land before we blend over them.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -317,10 +347,12 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   VkDescriptorSet composite_set = VK_NULL_HANDLE;
   if (options_.compute) {
     if (!scratch_ || scratch_->desc().extent.width != target.extent.width ||
-        scratch_->desc().extent.height != target.extent.height) {
+        scratch_->desc().extent.height != target.extent.height || scratch_->desc().layers != nviews) {
       frames.defer([old = std::move(scratch_)] {});  // an in-flight frame may still write it
       ImageDesc d;
       d.extent = target.extent;
+      d.layers = nviews;
+      d.array_view = true;
       d.format = VK_FORMAT_R16G16B16A16_SFLOAT;
       d.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
       scratch_ = std::make_shared<Image>(ctx_, d);
@@ -352,13 +384,13 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
 
     transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, 1, nviews);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 2, offsets);
-    vkCmdDispatch(cmd, (target.extent.width + 7) / 8, (target.extent.height + 7) / 8, 1);
+    vkCmdDispatch(cmd, (target.extent.width + 7) / 8, (target.extent.height + 7) / 8, nviews);
     transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
   }
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -369,6 +401,7 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, target.extent};
   ri.layerCount = 1;
+  ri.viewMask = nviews > 1 ? (1u << nviews) - 1 : 0;
   ri.colorAttachmentCount = 1;
   ri.pColorAttachments = &color;
   vkCmdBeginRendering(cmd, &ri);
@@ -379,19 +412,19 @@ void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTar
   if (options_.compute) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_layout_.get(), 0, 1, &composite_set, 0,
                             nullptr);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_.get());
   } else {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   }
-  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(nviews));
+  vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
 
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
+                   nviews);
 }
 
 }  // namespace wifixr::render

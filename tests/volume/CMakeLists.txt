@@ -13,6 +13,11 @@ wifixr_test(volume_gpu_tests
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
 
+wifixr_test(multiview_tests
+  SOURCES test_multiview.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)
+
 wifixr_test(volume_golden_tests
   SOURCES test_volume_goldens.cpp
   LIBS wifixr_volume_support wifixr_test_support

@@ -56,13 +56,19 @@ int run_walkthrough(const WalkArgs& a) {
   if (!scene.ok()) return report_failure(scene.error().message());
 
   XrRunOptions options;
+  if (a.stereo == "multiview") options.stereo = StereoPath::multiview;
+  else if (a.stereo == "per-view") options.stereo = StereoPath::per_view;
+  else if (a.stereo != "auto") {
+    std::cerr << "wifixr: --stereo must be auto, multiview or per-view, got '" << a.stereo << "'\n";
+    return kExitUsage;
+  }
   options.validation = a.validation;
   options.trace_path = a.trace;
   options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
   auto report = run_xr_walkthrough(*scene, options);
   if (!report.ok()) return report_failure(report.error().message());
   std::cout << "session ended after " << report->frames_rendered << " rendered frames (" << report->frames_total
-            << " in all) on " << report->runtime_name << "\nsession states:";
+            << " in all) on " << report->runtime_name << " (" << report->stereo_path << " stereo)\nsession states:";
   for (XrSessionState s : report->states) std::cout << " " << xr_session_state_name(s);
   std::cout << "\n";
   if (report->validation_errors > 0)
@@ -86,6 +92,9 @@ CommandSpec kWalkthrough{
       app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
       app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
       app.add_option("--trace", args->trace, "Write one JSON line per frame (user position on the campus) here");
+      app.add_option("--stereo", args->stereo,
+                     "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "
+                     "per-view (one pass per eye)");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
           "with --simulator on the bundled simulator. Subcommands render images and prepare data.");

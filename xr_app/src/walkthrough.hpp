@@ -16,6 +16,7 @@ struct WalkArgs {
   std::string capture;       ///< simulator capture folder
   bool validation = false;
   std::string trace;         ///< per-frame JSON lines of the user's position
+  std::string stereo = "auto";  ///< "auto", "multiview" or "per-view" (see StereoPath)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

@@ -87,6 +87,8 @@ struct ImageDesc {
   std::uint32_t mip_levels = 1;
   std::uint32_t layers = 1;
   bool cube = false;
+  /// View type 2D_ARRAY even for one layer (render targets: shaders sample them as arrays).
+  bool array_view = false;
 };
 
 /// A 2D (array / cube) image with dedicated device-local memory and a view of all mips/layers.

@@ -12,9 +12,12 @@
 
 namespace wifixr::render {
 
-/// Observing references to the images one view renders into (an offscreen target's, or a
+/// Observing references to the images a pass renders into (an offscreen target's, or a
 /// swapchain's). Layouts on entry are UNDEFINED (contents are cleared); on exit colour is
 /// COLOR_ATTACHMENT_OPTIMAL and depth DEPTH_ATTACHMENT_OPTIMAL.
+///
+/// Both views are VK_IMAGE_VIEW_TYPE_2D_ARRAY views of all `layers` layers of their images: one
+/// layer for one view, two for both eyes drawn at once with multiview (layer i is view i). The volume pass samples the depth view as a sampler2DArray.
 struct RenderTargetRef {
   VkImage color = VK_NULL_HANDLE;
   VkImageView color_view = VK_NULL_HANDLE;
@@ -23,24 +26,29 @@ struct RenderTargetRef {
   VkImageView depth_view = VK_NULL_HANDLE;
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
   VkExtent2D extent{0, 0};
+  std::uint32_t layers = 1;  ///< views in this target (1, or 2 for multiview)
 };
 
-/// An owned colour (RGBA8 sRGB) + depth (D32 float, reversed Z) pair of any size, with readback.
+/// An owned colour (RGBA8 sRGB) + depth (D32 float, reversed Z) pair of any size and layer count
+/// (2 layers: a stereo target for multiview), with readback of one layer.
 class OffscreenTarget {
  public:
-  OffscreenTarget(VulkanContext& ctx, VkExtent2D extent);
+  OffscreenTarget(VulkanContext& ctx, VkExtent2D extent, std::uint32_t layers = 1);
 
   [[nodiscard]] RenderTargetRef ref() const;
   [[nodiscard]] VkExtent2D extent() const { return extent_; }
 
-  /// Reads the colour image (after a render has completed) as sRGB-encoded RGBA8, row 0 at top.
-  assets::Rgba8Image read_color();
-  /// Reads the depth image as reversed-Z depth values, row-major, row 0 at top.
-  std::vector<float> read_depth();
+  [[nodiscard]] std::uint32_t layers() const { return layers_; }
+
+  /// Reads one colour layer (after a render has completed) as sRGB-encoded RGBA8, row 0 at top.
+  assets::Rgba8Image read_color(std::uint32_t layer = 0);
+  /// Reads one depth layer as reversed-Z depth values, row-major, row 0 at top.
+  std::vector<float> read_depth(std::uint32_t layer = 0);
 
  private:
   VulkanContext& ctx_;
   VkExtent2D extent_;
+  std::uint32_t layers_;
   Image color_;
   Image depth_;
 };

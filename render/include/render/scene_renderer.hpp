@@ -1,11 +1,15 @@
 /// @brief The paper's scene passes (Fig. 1 a–d): sky, buildings, map quad, instanced trees.
 ///
 /// Owns the GPU copies of one assets::Scene and the pipelines that draw it. `record` draws one
-/// view into a RenderTargetRef: colour cleared, depth cleared to 0 (reversed Z), then the passes
-/// in the paper's order. The depth image is left holding the scene depth for the volume pass.
+/// view, or both eyes in one pass with VK_KHR_multiview (a 2-layer target, layer i = view i),
+/// into a RenderTargetRef: colour cleared, depth cleared to 0 (reversed Z), then the passes in
+/// the paper's order. The depth image is left holding the scene depth for the volume pass.
+/// Single-view and multiview passes run the same shaders (each view's matrices indexed by
+/// gl_ViewIndex), so they give the same pixels.
 #pragma once
 
 #include <memory>
+#include <span>
 
 #include <vulkan/vulkan.h>
 
@@ -45,11 +49,15 @@ class SceneRenderer {
 
   /// Records the passes into `frames.current().cmd` (between FrameRing::begin and submit).
   void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ScenePasses& passes = {});
+  /// Multiview: `views.size()` (1 or 2) views into a target with as many layers, in one pass.
+  void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+              const ScenePasses& passes = {});
 
   [[nodiscard]] const SceneStats& last_stats() const { return stats_; }
 
  private:
   struct Pipelines;
+  std::unique_ptr<Pipelines> build_pipelines(std::uint32_t view_mask) const;
   VkDescriptorSet write_descriptor_set(FrameRing& frames);
 
   VulkanContext& ctx_;
@@ -70,7 +78,8 @@ class SceneRenderer {
 
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
   DeviceHandle<VkPipelineLayout> pipeline_layout_;
-  std::unique_ptr<Pipelines> pipelines_;
+  std::unique_ptr<Pipelines> pipelines_;            ///< single view
+  std::unique_ptr<Pipelines> multiview_pipelines_;  ///< both eyes (view mask 0b11), built on first use
   SceneStats stats_;
 };
 

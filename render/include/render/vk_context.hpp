@@ -115,4 +115,10 @@ class VulkanContext {
                                       const VkDebugUtilsMessengerCallbackDataEXT*, void*);
 };
 
+/// False on drivers known to mis-render multiview passes: Mesa's lavapipe (22.3, Debian 12)
+/// draws a whole draw call of view 1 into layer 0 as soon as one of its primitives must be
+/// clipped, so any geometry crossing a screen edge or the near plane is lost in the right eye
+/// (docs/STEREO.md). The walkthrough's automatic stereo path renders per view there.
+bool multiview_reliable(const VulkanContext& ctx);
+
 }  // namespace wifixr::render

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <utility>
 
 #include <vulkan/vulkan.h>
@@ -33,6 +34,7 @@
 #include "ptf/wifi_layers.hpp"
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
+#include "render/pipeline_builder.hpp"
 #include "render/render_target.hpp"
 #include "render/view.hpp"
 #include "render/vk_context.hpp"
@@ -66,6 +68,10 @@ class VolumeRenderer {
   /// ptf::validate_params for these layers (a contract; checked by `check`).
   void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ptf::PtfParams& params,
               MarchMode mode = MarchMode::accelerated);
+  /// Multiview: both eyes (`views.size()` = `target.layers`, 1 or 2) in one pass; view i reads
+  /// depth layer i and takes its rays and view-dependent PTF terms from `views[i]`'s own eye.
+  void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::accelerated);
 
   /// ptf::validate_params against the uploaded layers.
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
@@ -75,6 +81,8 @@ class VolumeRenderer {
  private:
   VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
+  /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.
+  VkPipeline blend_pipeline(std::uint32_t views);
 
   VulkanContext& ctx_;
   ptf::WifiLayers layers_;
@@ -99,6 +107,8 @@ class VolumeRenderer {
   DeviceHandle<VkPipelineLayout> composite_layout_;
   DeviceHandle<VkPipeline> composite_;
   std::shared_ptr<Image> scratch_;
+  PipelineDesc blend_pass_;                ///< how the blending pipeline was built, for the multiview copy
+  DeviceHandle<VkPipeline> multiview_blend_;  ///< view mask 0b11, built on first use
 };
 
 }  // namespace wifixr::render

@@ -6,11 +6,15 @@
 #define PTF_BINDING 1
 #include "ptf.glsl"
 
-// Per-view uniforms of the volume pass; mirrors VolumeViewGpu in render/src/volume_renderer.cpp.
-layout(set = 0, binding = 0, std140) uniform VolumeView {
+// One eye of the pass (both eyes with multiview, indexed by gl_ViewIndex).
+struct VolumeEye {
   mat4 inv_view_proj;  // Vulkan clip -> ENU metres (this view's)
   vec4 eye_enu;        // xyz: this view's eye (ENU m), w: near plane (m)
   vec4 forward_enu;    // xyz: unit forward axis of this view
+};
+// Uniforms of the volume pass; mirrors VolumeViewGpu in render/src/volume_renderer.cpp.
+layout(set = 0, binding = 0, std140) uniform VolumeView {
+  VolumeEye eyes[2];
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: fine tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
   ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap;
@@ -22,7 +26,7 @@ layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: value
 // texelFetch, xy = (min, max) of F over all networks per tile; layer 0 fine tiles, layer 1 coarse
 // tiles (in the top-left part, the array is sized for the fine count).
 layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;
-layout(set = 0, binding = 4) uniform sampler2D scene_depth;     // reversed-Z scene depth
+layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
 
 // Most sub-steps per located crossing (per step_m step).
 const int SUBSTEPS_MAX = 2;
@@ -277,19 +281,21 @@ vec4 march_floor(float t0) {
   return vec4(c * 0.05, 0.05);
 }
 
-// Premultiplied volume colour for one pixel centre (pixel coordinates, row 0 at the top).
-vec4 march_pixel(vec2 frag) {
+// Premultiplied volume colour for one pixel centre (pixel coordinates, row 0 at the top) of
+// view `view`: the ray, and with it every view-dependent PTF term, starts at that eye.
+vec4 march_pixel(vec2 frag, int view) {
+  VolumeEye eye = vv.eyes[view];
   vec2 ndc = frag / vv.extent.xy * 2.0 - 1.0;
-  vec4 pn = vv.inv_view_proj * vec4(ndc, 1.0, 1.0);
+  vec4 pn = eye.inv_view_proj * vec4(ndc, 1.0, 1.0);
   vec3 near_point = pn.xyz / pn.w;
-  g_eye = vv.eye_enu.xyz;
+  g_eye = eye.eye_enu.xyz;
   g_dir = normalize(near_point - g_eye);
   g_light = normalize(ptf.light_dir_enu.xyz);
   g_iterations = 0;
   float t0 = max(length(near_point - g_eye), ptf.front_clip_m);
   float t1 = 1e30;
-  float d = texelFetch(scene_depth, ivec2(frag), 0).r;
-  if (d > 0.0) t1 = vv.eye_enu.w / (d * dot(g_dir, vv.forward_enu.xyz));
+  float d = texelFetch(scene_depth, ivec3(frag, view), 0).r;
+  if (d > 0.0) t1 = eye.eye_enu.w / (d * dot(g_dir, eye.forward_enu.xyz));
   vec3 bmin = vec3(vv.grid.xy, ptf.box_bottom_m);
   vec3 bmax = vec3(vv.grid.xy + vec2(vv.grid_size.xy - 1) * vv.grid.z, ptf.box_top_m);
   for (int a = 0; a < 3; ++a) {

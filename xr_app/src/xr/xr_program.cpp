@@ -10,6 +10,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <span>
 #include <thread>
 
 #include "render/frame_ring.hpp"
@@ -81,6 +82,7 @@ struct Swapchain {
   XrSwapchain handle = XR_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
+  std::uint32_t layers = 1;  ///< 2: a multiview swapchain, layer i = view i
   std::vector<VkImage> images;
   std::vector<render::DeviceHandle<VkImageView>> views;
 };
@@ -332,27 +334,49 @@ class Walkthrough {
     if (color_format_ == VK_FORMAT_UNDEFINED) throw std::runtime_error("the runtime offers no sRGB RGBA/BGRA swapchain format");
     const bool depth_swapchain = offered(VK_FORMAT_D32_SFLOAT);
 
-    for (const auto& cv : config_views_) {
+    const bool same_size = config_views_.size() == 2 &&
+                           config_views_[0].recommendedImageRectWidth == config_views_[1].recommendedImageRectWidth &&
+                           config_views_[0].recommendedImageRectHeight == config_views_[1].recommendedImageRectHeight;
+    if (options_.stereo == StereoPath::multiview && !same_size)
+      throw std::runtime_error("multiview stereo needs two views of one size; this runtime's views differ");
+    const bool reliable = render::multiview_reliable(*ctx_);
+    multiview_ = options_.stereo == StereoPath::multiview || (options_.stereo == StereoPath::automatic && same_size && reliable);
+    report_.stereo_path = multiview_ ? "multiview" : "per-view";
+    if (options_.print_progress) {
+      std::cout << "Stereo: " << report_.stereo_path;
+      if (!reliable) std::cout << (multiview_ ? " (this driver mis-renders clipped primitives in multiview passes)" : " (this driver's multiview is unreliable)");
+      std::cout << "\n";
+    }
+
+    // Multiview: one swapchain whose layer i is view i. Per view: one swapchain per view.
+    const std::uint32_t swapchains = multiview_ ? 1 : static_cast<std::uint32_t>(config_views_.size());
+    const std::uint32_t layers = multiview_ ? 2 : 1;
+    for (std::uint32_t i = 0; i < swapchains; ++i) {
+      const auto& cv = config_views_[i];
       const VkExtent2D extent{cv.recommendedImageRectWidth, cv.recommendedImageRectHeight};
       color_.push_back(make_swapchain(color_format_, extent,
-                                      XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT));
+                                      XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT, layers));
       if (depth_swapchain) {
         depth_.push_back(make_swapchain(VK_FORMAT_D32_SFLOAT, extent,
-                                        XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT));
+                                        XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT,
+                                        layers));
       } else {
         render::ImageDesc d;
         d.extent = extent;
         d.format = VK_FORMAT_D32_SFLOAT;
         d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+        d.layers = layers;
+        d.array_view = true;
         own_depth_.emplace_back(*ctx_, d);
       }
     }
   }
 
-  Swapchain make_swapchain(VkFormat format, VkExtent2D extent, XrSwapchainUsageFlags usage) {
+  Swapchain make_swapchain(VkFormat format, VkExtent2D extent, XrSwapchainUsageFlags usage, std::uint32_t layers) {
     Swapchain sc;
     sc.format = format;
     sc.extent = extent;
+    sc.layers = layers;
     XrSwapchainCreateInfo ci{XR_TYPE_SWAPCHAIN_CREATE_INFO};
     ci.usageFlags = usage;
     ci.format = format;
@@ -360,7 +384,7 @@ class Walkthrough {
     ci.width = extent.width;
     ci.height = extent.height;
     ci.faceCount = 1;
-    ci.arraySize = 1;
+    ci.arraySize = layers;
     ci.mipCount = 1;
     XR_CHECK(xrCreateSwapchain(session_, &ci, &sc.handle));
     std::uint32_t n = 0;
@@ -372,10 +396,10 @@ class Walkthrough {
       sc.images.push_back(img.image);
       VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
       vci.image = img.image;
-      vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+      vci.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;  // what render::RenderTargetRef expects
       vci.format = format;
       vci.subresourceRange = {VkImageAspectFlags(is_depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0, 1,
-                              0, 1};
+                              0, layers};
       VkImageView view = VK_NULL_HANDLE;
       VK_CHECK(vkCreateImageView(ctx_->device(), &vci, nullptr, &view));
       sc.views.emplace_back(ctx_->device(), view, vkDestroyImageView);
@@ -514,67 +538,77 @@ class Walkthrough {
   void render_views(const std::vector<XrView>& views, std::vector<XrCompositionLayerProjectionView>& proj_views,
                     std::vector<XrCompositionLayerDepthInfoKHR>& depth_infos) {
     const std::size_t n = views.size();
-    std::vector<std::uint32_t> color_index(n), depth_index(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t swapchains = color_.size();
+    std::vector<std::uint32_t> color_index(swapchains), depth_index(swapchains);
+    for (std::size_t s = 0; s < swapchains; ++s) {
       XrSwapchainImageWaitInfo wait{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
       wait.timeout = XR_INFINITE_DURATION;
-      XR_CHECK(xrAcquireSwapchainImage(color_[i].handle, nullptr, &color_index[i]));
-      XR_CHECK(xrWaitSwapchainImage(color_[i].handle, &wait));
+      XR_CHECK(xrAcquireSwapchainImage(color_[s].handle, nullptr, &color_index[s]));
+      XR_CHECK(xrWaitSwapchainImage(color_[s].handle, &wait));
       if (!depth_.empty()) {
-        XR_CHECK(xrAcquireSwapchainImage(depth_[i].handle, nullptr, &depth_index[i]));
-        XR_CHECK(xrWaitSwapchainImage(depth_[i].handle, &wait));
+        XR_CHECK(xrAcquireSwapchainImage(depth_[s].handle, nullptr, &depth_index[s]));
+        XR_CHECK(xrWaitSwapchainImage(depth_[s].handle, &wait));
       }
     }
 
-    auto& frame = frames_->begin();
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& v = views[i];
+    std::vector<render::View> eye_views;
+    for (const auto& v : views) {
       const render::Fov fov{v.fov.angleLeft, v.fov.angleRight, v.fov.angleUp, v.fov.angleDown};
-      const render::View view = render::make_view(stage_.to_enu(v.pose.position), stage_.to_enu(v.pose.orientation), fov,
-                                                  kNearM * stage_.scale);
+      eye_views.push_back(render::make_view(stage_.to_enu(v.pose.position), stage_.to_enu(v.pose.orientation), fov,
+                                            kNearM * stage_.scale));
+    }
+    auto& frame = frames_->begin();
+    for (std::size_t s = 0; s < swapchains; ++s) {
       render::RenderTargetRef target;
-      target.color = color_[i].images[color_index[i]];
-      target.color_view = color_[i].views[color_index[i]].get();
+      target.color = color_[s].images[color_index[s]];
+      target.color_view = color_[s].views[color_index[s]].get();
       target.color_format = color_format_;
       if (!depth_.empty()) {
-        target.depth = depth_[i].images[depth_index[i]];
-        target.depth_view = depth_[i].views[depth_index[i]].get();
+        target.depth = depth_[s].images[depth_index[s]];
+        target.depth_view = depth_[s].views[depth_index[s]].get();
       } else {
-        target.depth = own_depth_[i].get();
-        target.depth_view = own_depth_[i].view();
+        target.depth = own_depth_[s].get();
+        target.depth_view = own_depth_[s].view();
       }
-      target.extent = color_[i].extent;
-      renderer_->record(*frames_, view, target);
-      // The volume reads this eye's depth and takes every view-dependent PTF term (silhouette,
-      // specular) from this eye's own position: `view` carries it.
-      volume_renderer_->record(*frames_, view, target, volume_.params);
+      target.extent = color_[s].extent;
+      target.layers = color_[s].layers;
+      // Multiview: both eyes in one pass; per view: this swapchain's eye. Either way each eye's
+      // volume rays and view-dependent PTF terms (silhouette, specular) start at its own eye.
+      const std::span<const render::View> pass_views =
+          multiview_ ? std::span<const render::View>(eye_views) : std::span<const render::View>(&eye_views[s], 1);
+      renderer_->record(*frames_, pass_views, target);
+      volume_renderer_->record(*frames_, pass_views, target, volume_.params);
       if (!depth_.empty()) {
         // OpenXR hands depth swapchain images back in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
         render::transition_image(frame.cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT,
                                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
                                  VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                                 VK_ACCESS_2_MEMORY_READ_BIT);
+                                 VK_ACCESS_2_MEMORY_READ_BIT, 1, target.layers);
       }
     }
     frames_->submit();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t s = 0; s < swapchains; ++s) {
       XrSwapchainImageReleaseInfo ri{XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO};
-      XR_CHECK(xrReleaseSwapchainImage(color_[i].handle, &ri));
-      if (!depth_.empty()) XR_CHECK(xrReleaseSwapchainImage(depth_[i].handle, &ri));
+      XR_CHECK(xrReleaseSwapchainImage(color_[s].handle, &ri));
+      if (!depth_.empty()) XR_CHECK(xrReleaseSwapchainImage(depth_[s].handle, &ri));
     }
 
     proj_views.assign(n, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW});
     depth_infos.assign(n, {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR});
     for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t s = multiview_ ? 0 : i;
+      const auto layer = static_cast<std::uint32_t>(multiview_ ? i : 0);
       auto& pv = proj_views[i];
       pv.pose = views[i].pose;
       pv.fov = views[i].fov;
-      pv.subImage.swapchain = color_[i].handle;
-      pv.subImage.imageRect = {{0, 0}, {std::int32_t(color_[i].extent.width), std::int32_t(color_[i].extent.height)}};
+      pv.subImage.swapchain = color_[s].handle;
+      pv.subImage.imageArrayIndex = layer;
+      pv.subImage.imageRect = {{0, 0}, {std::int32_t(color_[s].extent.width), std::int32_t(color_[s].extent.height)}};
       if (depth_layer_ && !depth_.empty()) {
         auto& di = depth_infos[i];
-        di.subImage.swapchain = depth_[i].handle;
+        di.subImage.swapchain = depth_[s].handle;
+        di.subImage.imageArrayIndex = layer;
         di.subImage.imageRect = pv.subImage.imageRect;
         di.minDepth = 0.0f;
         di.maxDepth = 1.0f;
@@ -633,6 +667,7 @@ class Walkthrough {
   std::string trace_;
   XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
   bool running_ = false;
+  bool multiview_ = false;
   VkFormat color_format_ = VK_FORMAT_UNDEFINED;
   std::vector<Swapchain> color_, depth_;
   std::vector<render::Image> own_depth_;

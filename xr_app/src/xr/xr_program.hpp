@@ -19,7 +19,14 @@
 
 namespace wifixr::app {
 
+/// How the two eyes are drawn. `multiview`: one 2-layer array swapchain, both eyes in one pass
+/// per scene/volume pipeline (VK_KHR_multiview); `per_view`: one swapchain and one pass per eye.
+/// `automatic` takes multiview when the runtime's views share one size, else per view. Both
+/// paths run the same shaders and give the same pixels.
+enum class StereoPath { automatic, multiview, per_view };
+
 struct XrRunOptions {
+  StereoPath stereo = StereoPath::automatic;
   std::uint64_t max_frames = 0;  ///< stop (xrRequestExitSession) after this many frames; 0: never
   bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
   bool print_progress = true;
@@ -34,6 +41,7 @@ struct XrRunReport {
   std::uint64_t frames_total = 0;     ///< xrWaitFrame calls
   std::uint32_t validation_errors = 0;
   std::string runtime_name;
+  std::string stereo_path;  ///< "multiview" or "per-view": what the run used
   std::vector<XrSessionState> states;  ///< every state change, in order
 };
 
