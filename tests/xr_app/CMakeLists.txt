@@ -15,6 +15,14 @@ if(TARGET wifixr_simulator)
   add_dependencies(stereo_walk_tests wifixr wifixr_simulator)
   target_compile_definitions(stereo_walk_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+
+  wifixr_test(stereo_path_tests ONE_PROCESS
+    SOURCES test_stereo_paths.cpp
+    LIBS PkgConfig::STB nlohmann_json::nlohmann_json
+    LABELS xr)
+  add_dependencies(stereo_path_tests wifixr wifixr_simulator)
+  target_compile_definitions(stereo_path_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
 
 wifixr_test(locomotion_tests

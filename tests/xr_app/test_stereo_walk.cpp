@@ -27,6 +27,7 @@
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "test_scenes.hpp"
+#include "golden_image.hpp"
 #include "vulkan_fixture.hpp"
 #include "xr/stage_frame.hpp"
 
@@ -392,5 +393,26 @@ TEST_F(StereoWalk, EachEyeUsesItsOwnViewForThePtf) {
     EXPECT_LT(vs_own, pixels / 500) << "eye " << eye << " vs its own view";
     EXPECT_GT(vs_centre, 2 * vs_own + pixels / 400) << "eye " << eye << " vs the centre eye (own: " << vs_own << ")";
     EXPECT_GT(vs_other, 2 * vs_own + pixels / 200) << "eye " << eye << " vs the other eye (own: " << vs_own << ")";
+  }
+}
+
+// Golden per-eye images at the start of the walk, inside the campus after 12 m, and after the turn.
+TEST_F(StereoWalk, PerEyeCapturesMatchGoldens) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  for (int f : {10, 30, 39}) {
+    const json views = frame_json(f)["layers"][0]["views"];
+    for (int eye = 0; eye < 2; ++eye) {
+      const Image capture = load(dir_ / "captures" / views[eye]["png"].get<std::string>());
+      ASSERT_EQ(capture.w, kEye);
+      wifixr::assets::Rgba8Image actual{std::uint32_t(capture.w), std::uint32_t(capture.h),
+                                        std::vector<std::uint8_t>(std::size_t(capture.w) * capture.h * 4, 255)};
+      for (std::size_t i = 0; i < std::size_t(capture.w) * capture.h; ++i)
+        for (int c = 0; c < 3; ++c) actual.pixels[i * 4 + c] = std::uint8_t(capture.px[i * capture.channels + c]);
+      char name[64];
+      std::snprintf(name, sizeof name, "stereo_walk_f%02d_%s", f, eye == 0 ? "left" : "right");
+      // Same tolerance as the scene goldens: lavapipe is deterministic, but leave room for
+      // sub-texel filtering differences across Mesa builds.
+      EXPECT_TRUE(wifixr::test::matches_golden(actual, name, {3, 0.003}));
+    }
   }
 }
