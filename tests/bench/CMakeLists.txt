@@ -13,3 +13,8 @@ endif()
 
 add_executable(bench_survey bench_survey.cpp)
 target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)
+
+add_executable(bench_stereo bench_stereo.cpp)
+target_link_libraries(bench_stereo PRIVATE wifixr_options wifixr_app)
+target_compile_definitions(bench_stereo PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
+add_dependencies(bench_stereo wifixr)

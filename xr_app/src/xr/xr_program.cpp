@@ -3,15 +3,19 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <unistd.h>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <span>
 #include <thread>
+
+#include <unistd.h>
 
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
@@ -39,6 +43,23 @@ long resident_kib() {
     std::fclose(f);
   }
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Milliseconds since this process started (the kernel's start time, 10 ms resolution), or −1.
+double ms_since_process_start() {
+  std::ifstream stat("/proc/self/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto paren = text.rfind(')');  // the command name may hold spaces
+  if (paren == std::string::npos) return -1.0;
+  std::istringstream fields(text.substr(paren + 2));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i) {
+  }
+  if (field.empty() || field.find_first_not_of("0123456789") != std::string::npos) return -1.0;
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double start_s = std::stod(field) / double(sysconf(_SC_CLK_TCK));
+  return (double(now.tv_sec) + now.tv_nsec * 1e-9 - start_s) * 1e3;
 }
 
 template <typename T>
@@ -500,6 +521,13 @@ class Walkthrough {
     ei.layerCount = static_cast<std::uint32_t>(layers.size());
     ei.layers = layers.data();
     XR_CHECK(xrEndFrame(session_, &ei));
+    if (report_.frames_rendered == 1 && report_.first_frame_ms < 0.0) {
+      frames_->wait_all();  // once: the first frame's rendering has completed
+      report_.first_frame_ms = ms_since_process_start();
+      if (options_.print_progress)
+        std::cout << "first frame rendered " << std::lround(report_.first_frame_ms) << " ms after process start"
+                  << std::endl;
+    }
     if (options_.print_progress && report_.frames_rendered && report_.frames_rendered % 100 == 0 && fs.shouldRender)
       std::cout << "frame " << report_.frames_rendered << " rss_kib " << resident_kib() << std::endl;
   }

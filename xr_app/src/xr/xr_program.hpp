@@ -42,6 +42,7 @@ struct XrRunReport {
   std::uint32_t validation_errors = 0;
   std::string runtime_name;
   std::string stereo_path;  ///< "multiview" or "per-view": what the run used
+  double first_frame_ms = -1.0;  ///< process start → first frame recorded and submitted (ms)
   std::vector<XrSessionState> states;  ///< every state change, in order
 };
 
