@@ -4,13 +4,10 @@
 #include <glm/geometric.hpp>
 
 #include "generate/campus_layout.hpp"
+#include "generate/map_palette.hpp"
 
 namespace wifixr::assets::campus {
 namespace {
-
-struct Rgb {
-  std::uint8_t r, g, b;
-};
 
 /// Pixel index ranges whose centres fall inside a rectangle, clamped to the raster.
 struct PixelSpan {
@@ -60,12 +57,6 @@ void for_disc(const Plaza& p, int n, double half, double mpp, F&& f) {
   });
 }
 
-std::uint8_t to_srgb8(float linear) {
-  const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-  return std::uint8_t(std::lround(s * 255.0f));
-}
-
 }  // namespace
 
 GroundRaster rasterize(const Layout& L, int n) {
@@ -109,7 +100,7 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
   };
   auto paint = [&](Rgb c) { return [&put, c](int i, int j) { put(i, j, c); }; };
 
-  const Rgb lawn{106, 148, 76}, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102},
+  const Rgb lawn = kMapLawn, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102},
       pitch{88, 156, 72}, track{168, 84, 62}, building{120, 120, 120};
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
@@ -204,7 +195,7 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
   }
 
   // Roofs: a dark outline, then each part shaded by its height so steps read on the map.
-  const Rgb outline{52, 52, 54};
+  const Rgb outline = kMapBuildingOutline;
   for (const auto& b : L.buildings) {
     for (const auto& part : b.parts) for_rect(part.rect.grown(0.8), n, half, mpp, paint(outline));
   }
@@ -213,7 +204,7 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
     for (const auto& p : b.parts) parts.push_back(&p);
     std::stable_sort(parts.begin(), parts.end(), [](auto* x, auto* y) { return x->height_m < y->height_m; });
     for (const BuildingPart* p : parts) {
-      const float shade = 1.1f + 0.4f * float(p->height_m / 40.0);
+      const float shade = roof_map_shade(p->height_m);
       const glm::vec3 c = b.roof_rgb * shade;
       for_rect(p->rect, n, half, mpp, paint(Rgb{to_srgb8(c.x), to_srgb8(c.y), to_srgb8(c.z)}));
     }

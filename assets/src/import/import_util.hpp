@@ -37,3 +37,31 @@ inline Result<nlohmann::json> parse_json(const std::string& name, const std::str
 inline std::string json_type(const nlohmann::json& j) { return j.type_name(); }
 
 }  // namespace wifixr::assets::import_detail
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+namespace wifixr::assets::import_detail {
+
+/// The whole field (spaces trimmed, a leading '+' allowed) as a finite number; `why` says why not.
+inline std::optional<double> parse_number(std::string_view s, std::string& why) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  if (s.empty()) {
+    why = "empty";
+    return std::nullopt;
+  }
+  const char* first = s.data();
+  if (*first == '+') ++first;
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) {
+    why = "not a number: '" + std::string(s.substr(0, 40)) + "'";
+    return std::nullopt;
+  }
+  return v;
+}
+
+}  // namespace wifixr::assets::import_detail

@@ -1,0 +1,272 @@
+// @brief import_campus: read every source → origin → ENU meshes, trees, map → scene folder.
+#include "assets/import/campus_import.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "assets/import/cityjson.hpp"
+#include "assets/import/polygon.hpp"
+#include "assets/scene/gltf_mesh.hpp"
+#include "common/atomic_file.hpp"
+#include "generate/campus_layout.hpp"
+#include "import/import_util.hpp"
+
+namespace wifixr::assets {
+namespace {
+
+/// Growing lat/lon box.
+struct GeoBox {
+  double lat0 = std::numeric_limits<double>::infinity(), lat1 = -std::numeric_limits<double>::infinity();
+  double lon0 = std::numeric_limits<double>::infinity(), lon1 = -std::numeric_limits<double>::infinity();
+  void add(double lat, double lon) {
+    lat0 = std::min(lat0, lat);
+    lat1 = std::max(lat1, lat);
+    lon0 = std::min(lon0, lon);
+    lon1 = std::max(lon1, lon);
+  }
+  [[nodiscard]] bool empty() const { return !(lat0 <= lat1); }
+};
+
+std::string skip_category(const std::string& reason) {
+  if (reason.rfind("degenerate", 0) == 0) return "degenerate";
+  if (reason.rfind("self-intersecting", 0) == 0) return "self-intersecting";
+  return "invalid geometry";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+struct Source {
+  std::string name;
+  FootprintSource data;
+};
+
+}  // namespace
+
+Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, const CampusImportOptions& o) {
+  CampusImportSummary sum;
+  // 1. Read everything (a file that cannot be read at all stops the import).
+  std::vector<Source> sources;
+  for (const auto& p : o.geojson) {
+    auto s = read_geojson(p);
+    if (!s) return s.error();
+    sources.push_back({p.string(), std::move(*s)});
+  }
+  for (const auto& p : o.osm) {
+    auto s = read_osm_xml(p);
+    if (!s) return s.error();
+    sources.push_back({p.string(), std::move(*s)});
+  }
+  std::vector<std::pair<std::string, CityJsonModel>> cities;
+  for (const auto& p : o.cityjson) {
+    auto m = read_cityjson(p, o.cityjson_crs);
+    if (!m) return m.error();
+    cities.emplace_back(p.string(), std::move(*m));
+  }
+  std::optional<TreeInventoryImport> trees;
+  if (o.trees) {
+    auto t = read_tree_inventory(*o.trees, o.tree_options);
+    if (!t) return t.error();
+    trees = std::move(*t);
+    sum.trees_file = *o.trees;
+  }
+  std::optional<GeoBounds> map_bounds = o.map_bounds;
+  std::optional<Rgba8Image> map_image;
+  if (o.map_image) {
+    auto img = load_image(*o.map_image);
+    if (!img) return img.error();
+    if (!map_bounds && o.world_file) {
+      auto placed = read_world_file(*o.world_file, img->width, img->height, o.world_file_crs);
+      if (!placed) return placed.error();
+      map_bounds = placed->bounds;
+      if (placed->corner_error_m > 1.0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "map corners are up to %.1f m off the north-up lat/lon box (grid convergence of %s)",
+                      placed->corner_error_m, o.world_file_crs.name().c_str());
+        sum.notes.push_back(buf);
+      }
+    }
+    if (!map_bounds) return fail(o.map_image->string(), "a map image needs its bounds (lat/lon corners) or a world file");
+    if (!(map_bounds->north_deg > map_bounds->south_deg) || !(map_bounds->east_deg > map_bounds->west_deg)) {
+      return fail(o.map_image->string(), "map bounds must have north > south and east > west");
+    }
+    map_image = std::move(*img);
+  }
+
+  // 2. The origin: given, else the centre of what was read.
+  GeoBox box;
+  for (const auto& s : sources) {
+    for (const auto& f : s.data.features) {
+      if (building_role(f.tags) == BuildingRole::kNone) continue;
+      for (const auto& poly : f.polygons) {
+        for (const glm::dvec2& p : poly.rings[0]) box.add(p.y, p.x);
+      }
+    }
+  }
+  for (auto& [name, city] : cities) {
+    for (const auto& b : city.buildings) {
+      for (const auto& surface : b.surfaces) {
+        for (std::uint32_t i : surface[0]) {
+          const glm::dvec3 v = city.vertices[i];
+          if (auto g = city.crs.to_geodetic(v.x, v.y, 0.0)) box.add(g->lat_deg, g->lon_deg);
+        }
+      }
+    }
+  }
+  if (box.empty() && map_bounds) {
+    box.add(map_bounds->south_deg, map_bounds->west_deg);
+    box.add(map_bounds->north_deg, map_bounds->east_deg);
+  }
+  if (box.empty() && trees) {
+    for (const auto& t : trees->trees) box.add(t.position.lat_deg, t.position.lon_deg);
+  }
+  if (o.origin) {
+    sum.origin = *o.origin;
+  } else if (!box.empty()) {
+    sum.origin = GeoPoint{(box.lat0 + box.lat1) / 2, (box.lon0 + box.lon1) / 2, 0.0};
+  } else {
+    return fail("import-campus", "nothing to place: no buildings, map bounds or trees, and no origin given");
+  }
+  const EnuFrame frame(sum.origin);
+
+  // 3. Footprints → extruded prisms.
+  Mesh mesh;
+  for (auto& s : sources) {
+    for (auto& sk : s.data.skipped) sum.skipped.push_back(std::move(sk));
+    for (const auto& f : s.data.features) {
+      const std::string who = s.name + ": feature '" + f.id + "'";
+      const BuildingRole role = building_role(f.tags);
+      if (role == BuildingRole::kNone) {
+        sum.skipped.push_back({"not a building", who + ": no building or building:part tag"});
+        continue;
+      }
+      auto heights = building_heights(f.tags, o.heights);
+      if (!heights) {
+        sum.skipped.push_back({"invalid height", who + ": " + heights.error().reason});
+        continue;
+      }
+      if (!heights->note.empty()) sum.notes.push_back(who + ": " + heights->note);
+      std::size_t done = 0;
+      for (std::size_t k = 0; k < f.polygons.size(); ++k) {
+        Polygon2 poly;
+        for (std::size_t r = 0; r < f.polygons[k].rings.size(); ++r) {
+          Ring2 ring;
+          for (const glm::dvec2& p : f.polygons[k].rings[r]) {
+            const glm::dvec3 e = frame.to_enu({p.y, p.x, sum.origin.height_m});
+            ring.emplace_back(e.x, e.y);
+          }
+          (r == 0 ? poly.outer : poly.holes.emplace_back()) = std::move(ring);
+        }
+        const std::string which = f.polygons.size() > 1 ? ": polygon " + std::to_string(k + 1) : "";
+        auto clean = clean_polygon(std::move(poly));
+        Status st = clean ? extrude_polygon(mesh, *clean, heights->base_m, heights->top_m) : Status(clean.error());
+        if (!st) {
+          sum.skipped.push_back({skip_category(st.error().reason), who + which + ": " + st.error().reason});
+          continue;
+        }
+        ++done;
+      }
+      sum.polygons += done;
+      if (done > 0) ++(role == BuildingRole::kPart ? sum.parts : sum.buildings);
+    }
+  }
+  // 4. CityJSON models.
+  for (auto& [name, city] : cities) {
+    for (auto& sk : city.skipped) sum.skipped.push_back(std::move(sk));
+    const double ground = o.cityjson_ground_z ? *o.cityjson_ground_z : lowest_building_z(city);
+    if (std::isnan(ground)) continue;
+    const CityMeshStats st = append_cityjson_mesh(city, frame, ground, name, mesh, sum.skipped);
+    sum.city_buildings += st.buildings;
+    sum.city_parts += st.parts;
+  }
+  sum.triangles = mesh.triangle_count();
+  if (mesh.indices.empty()) {
+    return fail("import-campus", "no building was imported (" + std::to_string(sum.skipped.size()) +
+                                     " features skipped" +
+                                     (sum.skipped.empty() ? std::string() : "; first: " + sum.skipped[0].message) + ")");
+  }
+
+  // 5. The ground: the map image's bounds, else the buildings grown by the margin.
+  if (map_bounds) {
+    const glm::dvec3 sw = frame.to_enu({map_bounds->south_deg, map_bounds->west_deg, sum.origin.height_m});
+    const glm::dvec3 ne = frame.to_enu({map_bounds->north_deg, map_bounds->east_deg, sum.origin.height_m});
+    sum.ground = {{sw.x, sw.y}, {ne.x, ne.y}};
+    sum.bounds = *map_bounds;
+  } else {
+    sum.ground = {glm::dvec2(mesh.bounds.min.x, mesh.bounds.min.y) - o.margin_m,
+                  glm::dvec2(mesh.bounds.max.x, mesh.bounds.max.y) + o.margin_m};
+    sum.bounds = geo_bounds_of(sum.ground, frame);
+  }
+
+  // 6. Trees inside the ground.
+  std::string trees_csv = "id,species,lat,lon,height_m,crown_m,rotation_deg\n";
+  if (trees) {
+    sum.tree_rows_rejected = trees->rejected;
+    char line[200];
+    for (const auto& t : trees->trees) {
+      const glm::dvec3 e = frame.to_enu(t.position);
+      if (e.x < sum.ground.min.x || e.x > sum.ground.max.x || e.y < sum.ground.min.y || e.y > sum.ground.max.y) {
+        ++sum.trees_outside;
+        continue;
+      }
+      ++sum.trees;
+      sum.trees_estimated += t.height_from_dbh;
+      // Yaw from the line number (golden-angle steps) so neighbouring trees do not look cloned.
+      const double yaw = std::fmod(double(t.line) * 137.50776, 360.0);
+      std::snprintf(line, sizeof line, ",%.8f,%.8f,%.2f,%.2f,%.0f\n", t.position.lat_deg, t.position.lon_deg,
+                    t.height_m, t.crown_m, yaw);
+      trees_csv += std::to_string(sum.trees) + "," + csv_field(t.species) + line;
+    }
+  }
+
+  // 7. Write the folder, manifest last.
+  SceneManifest m;
+  m.name = !o.name.empty() ? o.name
+                           : "Imported campus (" + std::to_string(sum.buildings + sum.city_buildings) + " buildings)";
+  m.origin = sum.origin;
+  m.buildings_gltf = out_dir / "buildings.glb";
+  m.trees_csv = out_dir / "trees.csv";
+  m.tree_model = out_dir / "tree.glb";
+  m.map_bounds = sum.bounds;
+  m.sky.sun_azimuth_deg = 200.0;
+  m.sky.sun_elevation_deg = 40.0;
+  const glm::dvec2 centre = (sum.ground.min + sum.ground.max) * 0.5;
+  const double half = std::max(sum.ground.max.x - sum.ground.min.x, sum.ground.max.y - sum.ground.min.y) / 2;
+  m.view.eye_enu_m = {centre.x - 0.5 * half, centre.y - 1.7 * half, 0.95 * half};
+  m.view.look_at_enu_m = {centre.x, centre.y, 0.0};
+  m.view.fov_y_deg = 55.0;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return fail(out_dir.string(), "cannot create output folder: " + ec.message());
+  if (map_image) {
+    std::string ext = o.map_image->extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    m.map_image = out_dir / (ext == ".jpg" || ext == ".jpeg" ? "map.jpg" : "map.png");
+    auto bytes = import_detail::read_text_file(*o.map_image);
+    if (!bytes) return bytes.error();
+    if (ext == ".jpg" || ext == ".jpeg" || ext == ".png") {
+      if (Status s = write_file_atomic(m.map_image, *bytes); !s) return s.error();
+    } else if (Status s = write_png(m.map_image, *map_image); !s) {
+      return s.error();
+    }
+    sum.map_source = o.map_image->string();
+  } else {
+    m.map_image = out_dir / "map.png";
+    if (Status s = write_png(m.map_image, render_roof_map(mesh, sum.ground, o.map_pixels)); !s) return s.error();
+    sum.map_source = "rendered from the buildings";
+  }
+  if (Status s = write_glb(m.buildings_gltf, mesh); !s) return s.error();
+  if (Status s = write_glb(m.tree_model, campus::tree_model_mesh()); !s) return s.error();
+  if (Status s = write_file_atomic(m.trees_csv, trees_csv); !s) return s.error();
+  sum.manifest = out_dir / "scene.json";
+  if (Status s = write_manifest(sum.manifest, m); !s) return s.error();
+  return sum;
+}
+
+}  // namespace wifixr::assets
