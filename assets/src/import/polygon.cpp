@@ -58,25 +58,31 @@ double line_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   return std::abs(d.x * (p.y - a.y) - d.y * (p.x - a.x)) / len;
 }
 
-/// Drops the closing duplicate, near-duplicates and straight-through vertices.
+/// Drops the closing duplicate, near-duplicates, straight-through or doubling-back vertices and
+/// needle spikes (a vertex whose neighbours coincide).
 void simplify_ring(Ring2& r) {
-  Ring2 out;
-  for (const glm::dvec2& p : r) {
-    if (out.empty() || glm::length(p - out.back()) >= kMergeM) out.push_back(p);
-  }
-  while (out.size() > 1 && glm::length(out.front() - out.back()) < kMergeM) out.pop_back();
-  for (bool changed = true; changed && out.size() >= 3;) {
+  auto dedupe = [](Ring2& ring) {
+    Ring2 out;
+    for (const glm::dvec2& p : ring) {
+      if (out.empty() || glm::length(p - out.back()) >= kMergeM) out.push_back(p);
+    }
+    while (out.size() > 1 && glm::length(out.front() - out.back()) < kMergeM) out.pop_back();
+    ring = std::move(out);
+  };
+  dedupe(r);
+  for (bool changed = true; changed && r.size() >= 3;) {
     changed = false;
-    for (std::size_t i = 0; i < out.size() && out.size() >= 3; ++i) {
-      const glm::dvec2 a = out[(i + out.size() - 1) % out.size()], b = out[i], c = out[(i + 1) % out.size()];
-      const bool between = glm::dot(b - a, c - b) > 0.0;
-      if (between && line_distance(b, a, c) < kMergeM) {
-        out.erase(out.begin() + std::ptrdiff_t(i));
+    for (std::size_t i = 0; i < r.size() && r.size() >= 3; ++i) {
+      const glm::dvec2 a = r[(i + r.size() - 1) % r.size()], b = r[i], c = r[(i + 1) % r.size()];
+      const bool spike = glm::length(c - a) < kMergeM;
+      if (spike || line_distance(b, a, c) < kMergeM) {
+        r.erase(r.begin() + std::ptrdiff_t(i));
+        dedupe(r);
         changed = true;
+        break;
       }
     }
   }
-  r = std::move(out);
 }
 
 std::string ring_name(std::size_t k) { return k == 0 ? "outer ring" : "hole " + std::to_string(k); }
@@ -312,6 +318,12 @@ Result<Polygon2> clean_polygon(Polygon2 poly, double min_area_m2) {
     }
     simplify_ring(r);
     if (r.size() < 3) return fail("", "degenerate: " + ring_name(k) + " has fewer than 3 distinct vertices");
+  }
+  // Crossings first: a bow tie has no net area but is self-intersecting, not degenerate.
+  std::vector<const Ring2*> all(rings.begin(), rings.end());
+  if (Status s = check_crossings(all); !s) return s.error();
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    Ring2& r = *rings[k];
     const double area = signed_area(r);
     if (std::abs(area) < min_area_m2) {
       char buf[96];
@@ -320,8 +332,6 @@ Result<Polygon2> clean_polygon(Polygon2 poly, double min_area_m2) {
     }
     if ((k == 0) != (area > 0)) std::reverse(r.begin(), r.end());
   }
-  std::vector<const Ring2*> all(rings.begin(), rings.end());
-  if (Status s = check_crossings(all); !s) return s.error();
   for (std::size_t k = 0; k < poly.holes.size(); ++k) {
     if (!point_in_ring(poly.holes[k][0], poly.outer)) {
       return fail("", ring_name(k + 1) + " lies outside the outer ring");
