@@ -4,3 +4,14 @@ wifixr_test(import_unit_tests
   SOURCES polygon_test.cpp footprints_test.cpp cityjson_test.cpp trees_test.cpp map_test.cpp
   LIBS wifixr_assets
   LABELS unit)
+
+wifixr_test(import_gpu_tests
+  SOURCES import_golden_test.cpp
+  LIBS wifixr_test_support
+  LABELS gpu)
+
+# The import-campus command's exit codes, summary and scene folder.
+add_test(NAME cli.import_campus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_import_campus_test.sh $<TARGET_FILE:wifixr> ${CMAKE_CURRENT_SOURCE_DIR}/data
+          ${WIFIXR_TEST_OUTPUT_DIR}/cli_import_campus)
+set_tests_properties(cli.import_campus PROPERTIES LABELS "cli")

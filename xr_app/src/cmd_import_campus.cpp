@@ -96,8 +96,9 @@ int run_import(ImportArgs& a) {
     for (std::size_t i = 0; i < list.size() && int(i) < a.show; ++i) std::printf("    %s\n", list[i]->message.c_str());
     if (int(list.size()) > a.show) std::printf("    ... %zu more\n", list.size() - std::size_t(a.show));
   }
+  if (!s.tree_rows_rejected.empty()) std::printf("tree rows rejected: %zu\n", s.tree_rows_rejected.size());
   for (std::size_t i = 0; i < s.tree_rows_rejected.size() && int(i) < a.show; ++i) {
-    std::printf("    tree row rejected: %s:%zu: %s\n", s.trees_file.string().c_str(), s.tree_rows_rejected[i].line,
+    std::printf("    %s:%zu: %s\n", s.trees_file.string().c_str(), s.tree_rows_rejected[i].line,
                 s.tree_rows_rejected[i].reason.c_str());
   }
   for (std::size_t i = 0; i < s.notes.size() && int(i) < a.show; ++i) std::printf("note: %s\n", s.notes[i].c_str());
