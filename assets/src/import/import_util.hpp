@@ -26,7 +26,7 @@ inline Result<std::string> read_text_file(const std::filesystem::path& path) {
 inline Result<nlohmann::json> parse_json(const std::string& name, const std::string& text) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     std::string what = e.what();
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
     return fail(name, "not valid JSON: " + what);
