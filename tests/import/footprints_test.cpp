@@ -271,3 +271,32 @@ TEST(OsmImport, MalformedXmlNamesTheLine) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("no <osm> element"), std::string::npos) << r.error().message();
 }
+
+TEST(GeoJsonImport, OlderGeoJsonWithAUtmCrsIsConverted) {
+  const auto dir = test::scratch_dir();
+  // A 10 m square in UTM 18N with a corner at (332012.345, 4317020.5); PROJ puts that corner at
+  // 38.98607496433 N, −76.9395378187062 E (see cityjson_test.cpp), the origin here.
+  const std::string text = R"({"type": "FeatureCollection",
+    "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32618"}},
+    "features": [{"type": "Feature", "id": "utm", "properties": {"building": "yes"}, "geometry": {"type": "Polygon",
+      "coordinates": [[[332012.345, 4317020.5], [332022.345, 4317020.5], [332022.345, 4317030.5],
+                       [332012.345, 4317030.5], [332012.345, 4317020.5]]]}}]})";
+  CampusImportOptions o;
+  o.origin = GeoPoint{38.98607496433, -76.9395378187062, 0.0};
+  o.map_pixels = 128;
+  o.geojson = {test::write_text(dir / "utm.geojson", text)};
+  auto r = import_campus(dir / "scene", o);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  auto mesh = load_gltf_mesh(dir / "scene" / "buildings.glb");
+  ASSERT_TRUE(mesh.ok());
+  float nearest = 1e9f;
+  for (const auto& v : mesh->vertices) nearest = std::min(nearest, glm::length(glm::vec2(v.position)));
+  EXPECT_LT(nearest, 0.05f);
+
+  o.geojson = {test::write_text(dir / "merc.geojson", R"({"type": "FeatureCollection",
+    "crs": {"type": "name", "properties": {"name": "EPSG:3857"}}, "features": []})")};
+  auto merc = import_campus(dir / "scene2", o);
+  ASSERT_FALSE(merc.ok());
+  EXPECT_NE(merc.error().message().find("merc.geojson: crs"), std::string::npos) << merc.error().message();
+  EXPECT_NE(merc.error().message().find("EPSG:3857 is not supported"), std::string::npos);
+}

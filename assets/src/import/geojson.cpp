@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "assets/import/crs.hpp"
 #include "assets/import/footprints.hpp"
 #include "import/import_util.hpp"
 
@@ -11,8 +12,9 @@ namespace {
 using nlohmann::json;
 using import_detail::json_type;
 
-/// Coordinates of one ring: an array of at least 4 [lon, lat(, h)] positions in range.
-Result<GeoRing> read_ring(const json& j) {
+/// Coordinates of one ring: an array of at least 4 [x, y(, z)] positions, converted from `crs`
+/// (WGS84 unless the file names an older-GeoJSON "crs") to (lon, lat) degrees.
+Result<GeoRing> read_ring(const json& j, const Crs& crs) {
   if (!j.is_array()) return fail("", "a ring is " + json_type(j) + ", expected an array of positions");
   GeoRing ring;
   for (std::size_t i = 0; i < j.size(); ++i) {
@@ -21,22 +23,21 @@ Result<GeoRing> read_ring(const json& j) {
       return fail("", "position " + std::to_string(i) + " is not [longitude, latitude] numbers: " +
                           p.dump().substr(0, 60));
     }
-    const double lon = p[0].get<double>(), lat = p[1].get<double>();
-    if (!(std::abs(lon) <= 180.0) || !(std::abs(lat) <= 90.0)) {
-      return fail("", "position " + std::to_string(i) + " [" + p[0].dump() + ", " + p[1].dump() +
-                          "] is outside longitude ±180 / latitude ±90");
+    auto g = crs.to_geodetic(p[0].get<double>(), p[1].get<double>(), 0.0);
+    if (!g) {
+      return fail("", "position " + std::to_string(i) + " [" + p[0].dump() + ", " + p[1].dump() + "]: " + g.error().reason);
     }
-    ring.emplace_back(lon, lat);
+    ring.emplace_back(g->lon_deg, g->lat_deg);
   }
   if (ring.size() < 4) return fail("", "degenerate: a ring has " + std::to_string(ring.size()) + " positions (at least 4)");
   return ring;
 }
 
-Result<GeoPolygon> read_polygon(const json& j) {
+Result<GeoPolygon> read_polygon(const json& j, const Crs& crs) {
   if (!j.is_array() || j.empty()) return fail("", "polygon coordinates must be a non-empty array of rings");
   GeoPolygon poly;
   for (const json& r : j) {
-    auto ring = read_ring(r);
+    auto ring = read_ring(r, crs);
     if (!ring) return ring.error();
     poly.rings.push_back(std::move(*ring));
   }
@@ -55,7 +56,7 @@ std::string feature_id(const json& f, std::size_t ordinal) {
   return "#" + std::to_string(ordinal);
 }
 
-void read_feature(const std::string& name, const json& f, std::size_t ordinal, FootprintSource& out) {
+void read_feature(const std::string& name, const json& f, std::size_t ordinal, const Crs& crs, FootprintSource& out) {
   ++out.features_read;
   const std::string id = f.is_object() ? feature_id(f, ordinal) : "#" + std::to_string(ordinal);
   auto skip = [&](const std::string& category, const std::string& reason) {
@@ -88,13 +89,13 @@ void read_feature(const std::string& name, const json& f, std::size_t ordinal, F
     return;
   }
   if (type == "Polygon") {
-    auto poly = read_polygon(*coords);
+    auto poly = read_polygon(*coords, crs);
     if (!poly) return skip("invalid geometry", poly.error().reason);
     feature.polygons.push_back(std::move(*poly));
   } else {
     if (!coords->is_array() || coords->empty()) return skip("invalid geometry", "MultiPolygon coordinates must be a non-empty array");
     for (std::size_t k = 0; k < coords->size(); ++k) {
-      auto poly = read_polygon((*coords)[k]);
+      auto poly = read_polygon((*coords)[k], crs);
       if (!poly) return skip("invalid geometry", "polygon " + std::to_string(k) + ": " + poly.error().reason);
       feature.polygons.push_back(std::move(*poly));
     }
@@ -111,17 +112,30 @@ Result<FootprintSource> parse_geojson(const std::string& name, const std::string
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) {
     return fail(name, "not GeoJSON: expected an object with a \"type\" member");
   }
+  // RFC 7946 GeoJSON is WGS84 lon/lat; files in the older 2008 format may name a projected "crs".
+  Crs crs = Crs::wgs84();
+  if (auto c = j.find("crs"); c != j.end() && !c->is_null()) {
+    const json* n = c->is_object() && c->contains("properties") && (*c)["properties"].is_object()
+                        ? &(*c)["properties"]
+                        : nullptr;
+    const std::string crs_name = n && n->contains("name") && (*n)["name"].is_string() ? (*n)["name"].get<std::string>() : "";
+    if (crs_name.find("CRS84") == std::string::npos) {
+      auto parsed = Crs::parse(crs_name);
+      if (!parsed) return fail(name + ": crs", parsed.error().message());
+      crs = *parsed;
+    }
+  }
   FootprintSource out;
   const std::string type = j["type"];
   if (type == "FeatureCollection") {
     const auto fs = j.find("features");
     if (fs == j.end() || !fs->is_array()) return fail(name, "FeatureCollection has no \"features\" array");
-    for (std::size_t i = 0; i < fs->size(); ++i) read_feature(name, (*fs)[i], i + 1, out);
+    for (std::size_t i = 0; i < fs->size(); ++i) read_feature(name, (*fs)[i], i + 1, crs, out);
   } else if (type == "Feature") {
-    read_feature(name, j, 1, out);
+    read_feature(name, j, 1, crs, out);
   } else if (type == "Polygon" || type == "MultiPolygon") {
     // A bare geometry has no properties to say what it is; a footprint file of one is a building.
-    read_feature(name, json{{"type", "Feature"}, {"properties", {{"building", "yes"}}}, {"geometry", j}}, 1, out);
+    read_feature(name, json{{"type", "Feature"}, {"properties", {{"building", "yes"}}}, {"geometry", j}}, 1, crs, out);
   } else {
     return fail(name, "GeoJSON type '" + type + "' holds no polygons (expected FeatureCollection, Feature, Polygon or MultiPolygon)");
   }

@@ -51,8 +51,9 @@ struct FootprintSource {
 /// RFC 7946 GeoJSON: a FeatureCollection, a single Feature or a bare Polygon/MultiPolygon.
 /// Polygon and MultiPolygon geometries become features; other geometry types are skipped
 /// ("not a polygon"), as are features whose coordinates are not [lon, lat] numbers in range
-/// ("invalid geometry"). A file that is not JSON, or not GeoJSON at all, is an Error naming the
-/// file and the line/column.
+/// ("invalid geometry"). Files in the older 2008 format may name a "crs" member: CRS84 or any
+/// CRS of crs.hpp is converted, another one is an Error. A file that is not JSON, or not GeoJSON
+/// at all, is an Error naming the file and the line/column.
 Result<FootprintSource> read_geojson(const std::filesystem::path& path);
 /// The same from text already in memory (`name` stands in for the path in messages).
 Result<FootprintSource> parse_geojson(const std::string& name, const std::string& text);
