@@ -3,6 +3,8 @@ add_executable(bench_scene_passes bench_scene_passes.cpp)
 target_link_libraries(bench_scene_passes PRIVATE wifixr_options wifixr_render wifixr_assets)
 add_executable(bench_volume bench_volume.cpp)
 target_link_libraries(bench_volume PRIVATE wifixr_options wifixr_render wifixr_assets wifixr_volume_support)
+add_executable(bench_import bench_import.cpp)
+target_link_libraries(bench_import PRIVATE wifixr_options wifixr_assets nlohmann_json::nlohmann_json)
 
 
 if(TARGET wifixr_sim_client)
@@ -13,6 +15,3 @@ endif()
 
 add_executable(bench_survey bench_survey.cpp)
 target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)
-
-add_executable(bench_import bench_import.cpp)
-target_link_libraries(bench_import PRIVATE wifixr_options wifixr_assets nlohmann_json::nlohmann_json)
