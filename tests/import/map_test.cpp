@@ -64,7 +64,7 @@ TEST(RoofMap, RoofsAreDrawnWhereTheBuildingsAre) {
   EXPECT_EQ(edge, (std::array<int, 3>{52, 52, 54}));
 }
 
-TEST(MapImage, UserImageAndBoundsBecomeTheSceneMap) {
+TEST(ImportMapImage, UserImageAndBoundsBecomeTheSceneMap) {
   const auto dir = test::scratch_dir();
   Rgba8Image img;
   img.width = 8;
