@@ -173,8 +173,8 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line L, column C: ...".
+  } catch (const json::exception& e) {
+    // nlohmann says "[json.exception.parse_error.101] parse error at line L, column C: ..." (or out_of_range for 1e999).
     std::string what = e.what();
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
     return fail(path.string(), "not valid JSON: " + what);
