@@ -205,6 +205,15 @@ TEST(Manifest, InvalidJsonGivesLineAndColumn) {
   EXPECT_NE(m.error().message().find("line 3"), std::string::npos) << m.error().message();
 }
 
+TEST(Manifest, NumberOutOfRangeIsAnErrorNamingTheFile) {
+  const fs::path dir = test::scratch_dir();
+  const fs::path p = dir / "scene.json";
+  test::write_file(p, "{\"format\": \"wifixr-scene\", \"version\": 1e999}\n");
+  auto m = load_manifest(p);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos) << m.error().message();
+}
+
 TEST(Manifest, TopLevelNotAnObject) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
