@@ -28,6 +28,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
+# Dear ImGui 1.86 (Debian libimgui-dev): a static core that also holds the compiled Vulkan backend.
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY NAMES libimgui.a imgui REQUIRED)
+add_library(wifixr_imgui INTERFACE)
+target_include_directories(wifixr_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(wifixr_imgui INTERFACE ${IMGUI_LIBRARY})
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 add_subdirectory(common)

@@ -2,7 +2,7 @@
 file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(wifixr_render STATIC ${RENDER_SOURCES})
 wifixr_module(wifixr_render)
-target_link_libraries(wifixr_render PUBLIC wifixr_common wifixr_ptf wifixr_assets Vulkan::Vulkan glm::glm)
+target_link_libraries(wifixr_render PUBLIC wifixr_common wifixr_ptf wifixr_assets Vulkan::Vulkan glm::glm wifixr_imgui)
 file(GLOB RENDER_SHADERS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)

@@ -42,6 +42,8 @@ XrInput::XrInput(XrInstance instance, XrSession session) : instance_(instance), 
   teleport_ = make_action(set_, "teleport", "Teleport", XR_ACTION_TYPE_BOOLEAN_INPUT);
   tabletop_ = make_action(set_, "tabletop", "Tabletop view", XR_ACTION_TYPE_BOOLEAN_INPUT);
   reset_ = make_action(set_, "reset", "Reset view", XR_ACTION_TYPE_BOOLEAN_INPUT);
+  panel_ = make_action(set_, "panel", "Show or hide the panel", XR_ACTION_TYPE_BOOLEAN_INPUT);
+  point_ = make_action(set_, "point", "Pointer click", XR_ACTION_TYPE_BOOLEAN_INPUT);
   aim_ = make_action(set_, "aim", "Aim", XR_ACTION_TYPE_POSE_INPUT, hands_, 2);
 
   struct Binding {
@@ -60,21 +62,26 @@ XrInput::XrInput(XrInstance instance, XrSession session) : instance_(instance), 
   const Binding aims[] = {{aim_, "/user/hand/left/input/aim/pose"}, {aim_, "/user/hand/right/input/aim/pose"}};
   suggest("/interaction_profiles/khr/simple_controller",
           {aims[0], aims[1], {teleport_, "/user/hand/right/input/select/click"},
-           {tabletop_, "/user/hand/left/input/menu/click"}});
+           {tabletop_, "/user/hand/left/input/menu/click"}, {panel_, "/user/hand/left/input/select/click"},
+           {point_, "/user/hand/right/input/select/click"}});
   suggest("/interaction_profiles/oculus/touch_controller",
           {aims[0], aims[1], {move_, "/user/hand/left/input/thumbstick"}, {turn_, "/user/hand/right/input/thumbstick"},
            {teleport_, "/user/hand/right/input/a/click"}, {tabletop_, "/user/hand/left/input/x/click"},
-           {reset_, "/user/hand/left/input/y/click"}});
+           {reset_, "/user/hand/left/input/y/click"}, {panel_, "/user/hand/left/input/menu/click"},
+           {point_, "/user/hand/right/input/trigger/value"}});
   suggest("/interaction_profiles/valve/index_controller",
           {aims[0], aims[1], {move_, "/user/hand/left/input/thumbstick"}, {turn_, "/user/hand/right/input/thumbstick"},
            {teleport_, "/user/hand/right/input/a/click"}, {tabletop_, "/user/hand/left/input/a/click"},
-           {reset_, "/user/hand/left/input/b/click"}});
+           {reset_, "/user/hand/left/input/b/click"}, {panel_, "/user/hand/left/input/thumbstick/click"},
+           {point_, "/user/hand/right/input/trigger/click"}});
   suggest("/interaction_profiles/htc/vive_controller",
           {aims[0], aims[1], {move_, "/user/hand/left/input/trackpad"}, {turn_, "/user/hand/right/input/trackpad"},
-           {teleport_, "/user/hand/right/input/trackpad/click"}, {tabletop_, "/user/hand/left/input/menu/click"}});
+           {teleport_, "/user/hand/right/input/trackpad/click"}, {tabletop_, "/user/hand/left/input/menu/click"},
+           {panel_, "/user/hand/left/input/squeeze/click"}, {point_, "/user/hand/right/input/trigger/click"}});
   suggest("/interaction_profiles/microsoft/motion_controller",
           {aims[0], aims[1], {move_, "/user/hand/left/input/thumbstick"}, {turn_, "/user/hand/right/input/thumbstick"},
-           {teleport_, "/user/hand/right/input/trackpad/click"}, {tabletop_, "/user/hand/left/input/menu/click"}});
+           {teleport_, "/user/hand/right/input/trackpad/click"}, {tabletop_, "/user/hand/left/input/menu/click"},
+           {panel_, "/user/hand/left/input/squeeze/click"}, {point_, "/user/hand/right/input/trigger/value"}});
 
   XrSessionActionSetsAttachInfo ai{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
   ai.countActionSets = 1;
@@ -125,6 +132,10 @@ InputFrame XrInput::poll(XrSpace app_space, XrSpace view_space, XrTime time) {
   f.reset_pressed = reset && !reset_was_;
   tabletop_was_ = tabletop;
   reset_was_ = reset;
+  const bool panel = boolean(panel_);
+  f.panel_pressed = panel && !panel_was_;
+  panel_was_ = panel;
+  f.point = boolean(point_);
 
   auto locate = [&](XrSpace space, bool& valid, glm::vec3& pos, glm::quat& rot) {
     XrSpaceLocation loc{XR_TYPE_SPACE_LOCATION};

@@ -7,7 +7,13 @@
 //   teleport  boolean   right A (Vive: right trackpad click; simple: right select)
 //   tabletop  boolean   left X (Index: left A; Vive/simple/WMR: left menu)
 //   reset     boolean   left Y (Index: left B)
-//   aim       pose      both hands' aim poses (teleport arc, later the panel pointer)
+//   aim       pose      both hands' aim poses (teleport arc, the panel's laser pointer)
+//   panel     boolean   show/hide the panel, pointer and probe: left menu (Touch), left thumbstick
+//                       click (Index), left grip (Vive, WMR), left select (simple)
+//   point     boolean   the pointer's "click": right trigger (Touch, Index, Vive, WMR), right
+//                       select (simple, where it is also teleport: the panel takes it while the
+//                       ray is on the panel)
+// docs/PANEL.md lists the panel's controls per profile.
 #pragma once
 
 #include <glm/gtc/quaternion.hpp>
@@ -22,6 +28,8 @@ namespace wifixr::app {
 struct InputFrame {
   glm::vec2 move{0.0f}, turn{0.0f};
   bool teleport = false, tabletop_pressed = false, reset_pressed = false;
+  bool panel_pressed = false;  ///< the panel button went down this frame
+  bool point = false;          ///< the pointer's click (trigger) is held
   bool aim_valid[2] = {false, false};
   glm::vec3 aim_position[2]{};
   glm::quat aim_orientation[2]{glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f)};
@@ -47,10 +55,10 @@ class XrInput {
   XrSession session_;
   XrActionSet set_ = XR_NULL_HANDLE;
   XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE, tabletop_ = XR_NULL_HANDLE,
-           reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE;
+           reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE, panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE;
   XrPath hands_[2]{};
   XrSpace aim_space_[2]{XR_NULL_HANDLE, XR_NULL_HANDLE};
-  bool tabletop_was_ = false, reset_was_ = false;
+  bool tabletop_was_ = false, reset_was_ = false, panel_was_ = false;
 };
 
 }  // namespace wifixr::app

@@ -21,6 +21,7 @@
 #include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
 #include "locomotion.hpp"
+#include "panel/panel_controller.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
@@ -313,6 +314,8 @@ class Walkthrough {
     if (!vr.ok()) throw std::runtime_error(vr.error().message());
     volume_renderer_ = std::move(vr).value();
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
+    panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
+                                               volume_.layers, buildings_, scene_.frame);
   }
 
   glm::vec3 start_position_enu() const {
@@ -481,7 +484,8 @@ class Walkthrough {
   }
 
   void move_user(const XrFrameState& fs) {
-    const InputFrame in = input_->poll(app_space_, view_space_, fs.predictedDisplayTime);
+    InputFrame in = input_->poll(app_space_, view_space_, fs.predictedDisplayTime);
+    panel_->filter_input(in);
     LocomotionInput li;
     li.dt_s = std::min(0.1f, float(fs.predictedDisplayPeriod) * 1e-9f);
     li.move = in.move;
@@ -498,6 +502,7 @@ class Walkthrough {
     }
     locomotion_->update(li);
     stage_ = locomotion_->stage();
+    panel_->update(in, stage_, li.dt_s, volume_.params);
     if (!options_.trace_path.empty()) {
       const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
       char line[256];
@@ -527,6 +532,7 @@ class Walkthrough {
     }
 
     auto& frame = frames_->begin();
+    panel_->record_atlas(*frames_);
     for (std::size_t i = 0; i < n; ++i) {
       const auto& v = views[i];
       const render::Fov fov{v.fov.angleLeft, v.fov.angleRight, v.fov.angleUp, v.fov.angleDown};
@@ -548,6 +554,7 @@ class Walkthrough {
       // The volume reads this eye's depth and takes every view-dependent PTF term (silhouette,
       // specular) from this eye's own position: `view` carries it.
       volume_renderer_->record(*frames_, view, target, volume_.params);
+      panel_->record(*frames_, view, target);  // panel, pointer beam, probe label
       if (!depth_.empty()) {
         // OpenXR hands depth swapchain images back in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
         render::transition_image(frame.cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT,
@@ -588,6 +595,7 @@ class Walkthrough {
 
   void destroy_session() {
     if (ctx_) vkDeviceWaitIdle(ctx_->device());
+    panel_.reset();
     frames_.reset();
     volume_renderer_.reset();
     renderer_.reset();
@@ -640,6 +648,7 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
+  std::unique_ptr<PanelController> panel_;
   StageFrame stage_;
 };
 

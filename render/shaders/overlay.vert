@@ -1,0 +1,16 @@
+#version 450
+// One overlay quad from push constants: corner + s*right + t*down, two triangles, no vertex buffer.
+layout(push_constant) uniform Quad {
+  mat4 view_proj;  // ENU -> clip
+  vec4 corner;     // xyz: ENU corner; w: colour r
+  vec4 right;      // xyz: edge; w: colour g
+  vec4 down;       // xyz: edge; w: colour b
+  vec4 uv;         // atlas rect (u0, v0, u1, v1); u0 < 0: solid colour
+} q;
+layout(location = 0) out vec2 v_uv;
+const vec2 kCorners[6] = vec2[](vec2(0, 0), vec2(0, 1), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(1, 0));
+void main() {
+  vec2 st = kCorners[gl_VertexIndex];
+  v_uv = mix(q.uv.xy, q.uv.zw, st);
+  gl_Position = q.view_proj * vec4(q.corner.xyz + st.x * q.right.xyz + st.y * q.down.xyz, 1.0);
+}

@@ -1,0 +1,108 @@
+// @brief PanelController: input → pointer/probe → ImGui → overlay quads.
+#include "panel/panel_controller.hpp"
+
+#include <glm/geometric.hpp>
+
+namespace wifixr::app {
+
+namespace {
+constexpr float kBeamLengthM = 40.0f;  ///< stage metres drawn when the ray meets nothing
+constexpr float kBeamWidthM = 0.004f;
+const glm::vec3 kBeamColor{1.0f, 0.25f, 0.1f};
+const glm::vec3 kMarkerColor{1.0f, 0.95f, 0.2f};
+
+glm::vec3 enu(const StageFrame& stage, glm::vec3 p) { return stage.to_enu(XrVector3f{p.x, p.y, p.z}); }
+}  // namespace
+
+PanelController::PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
+                                 std::uint32_t frames_in_flight, const ptf::WifiLayers& layers,
+                                 const assets::HeightField& buildings, const assets::EnuFrame& frame)
+    : layers_(layers),
+      buildings_(buildings),
+      frame_(frame),
+      overlay_(ctx, ui_.context(), {std::uint32_t(kAtlasPx.x), std::uint32_t(kAtlasPx.y)}, color_format, depth_format,
+               frames_in_flight) {}
+
+void PanelController::filter_input(InputFrame& in) const {
+  if (shown_ && on_panel_) in.teleport = false;
+}
+
+void PanelController::update(const InputFrame& in, const StageFrame& stage, float dt_s, ptf::PtfParams& params) {
+  if (in.panel_pressed) {
+    shown_ = !shown_;
+    if (shown_) placement_ = place_in_front(in.head_position, in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f));
+  }
+  quad_count_ = 0;
+  draw_ = nullptr;
+  probe_.reset();
+  on_panel_ = false;
+  if (!shown_) return;
+
+  const bool aim = in.aim_valid[1];
+  const glm::vec3 origin = in.aim_position[1];
+  const glm::vec3 dir = glm::normalize(in.aim_orientation[1] * glm::vec3(0.0f, 0.0f, -1.0f));
+  const auto hit = aim ? hit_panel(placement_, glm::vec2(kPanelPx), origin, dir) : std::nullopt;
+  const PointerState pointer = pointer_state(hit, aim && in.point, pointer_memory_);
+  on_panel_ = pointer.on_panel;
+
+  const glm::vec3 head_enu = enu(stage, in.head_position);
+  std::optional<glm::vec3> end_enu;
+  if (hit) {
+    end_enu = enu(stage, origin + hit->distance_m * dir);
+  } else if (aim) {
+    const glm::vec3 o = enu(stage, origin);
+    const glm::vec3 d = glm::normalize(enu(stage, origin + dir) - o);
+    if (auto ground = ray_hit_ground(o, d, buildings_, params.ground_z_m)) {
+      end_enu = *ground;
+      probe_ = probe_at(*ground, layers_, params, frame_, buildings_.height_at(ground->x, ground->y) > params.ground_z_m);
+    }
+  }
+  draw_ = ui_.frame(dt_s, pointer, true, params, layers_, probe_ ? &*probe_ : nullptr);
+
+  // Panel quad (textured from the atlas's panel rectangle).
+  const glm::vec3 tl = placement_.top_left();
+  render::OverlayQuad& panel = quads_[quad_count_++];
+  panel = {};
+  panel.corner_enu_m = enu(stage, tl);
+  panel.right_enu_m = enu(stage, tl + placement_.size_m.x * placement_.right) - panel.corner_enu_m;
+  panel.down_enu_m = enu(stage, tl - placement_.size_m.y * placement_.up) - panel.corner_enu_m;
+  panel.textured = true;
+  panel.uv = {0.0f, 0.0f, float(kPanelPx.x) / float(kAtlasPx.x), float(kPanelPx.y) / float(kAtlasPx.y)};
+
+  if (probe_) {
+    // The label stands over the hit point, facing the head, a constant ~20° wide.
+    const float distance = glm::length(probe_->point_enu_m - head_enu);
+    const float width = 0.35f * distance, height = width * float(kLabelPx.y) / float(kLabelPx.x);
+    const glm::vec3 centre = probe_->point_enu_m + glm::vec3(0.0f, 0.0f, 0.6f * height + 0.02f * distance);
+    render::OverlayQuad& label = quads_[quad_count_++];
+    label = render::facing_square(centre, 1.0f, head_enu, glm::vec3(1.0f));
+    label.corner_enu_m = centre - 0.5f * width * glm::normalize(label.right_enu_m) -
+                         0.5f * height * glm::normalize(label.down_enu_m);
+    label.right_enu_m = width * glm::normalize(label.right_enu_m);
+    label.down_enu_m = height * glm::normalize(label.down_enu_m);
+    label.textured = true;
+    label.uv = {float(kLabelOriginPx.x) / float(kAtlasPx.x), float(kLabelOriginPx.y) / float(kAtlasPx.y),
+                float(kLabelOriginPx.x + kLabelPx.x) / float(kAtlasPx.x),
+                float(kLabelOriginPx.y + kLabelPx.y) / float(kAtlasPx.y)};
+  }
+  if (aim) {
+    const glm::vec3 from = enu(stage, origin);
+    const glm::vec3 to = end_enu ? *end_enu : enu(stage, origin + kBeamLengthM * dir);
+    quads_[quad_count_++] = render::facing_ribbon(from, to, kBeamWidthM * stage.scale, head_enu, kBeamColor);
+    if (end_enu) {
+      const float size = std::max(0.01f * stage.scale, 0.012f * glm::length(*end_enu - head_enu));
+      quads_[quad_count_++] = render::facing_square(*end_enu, size, head_enu, kMarkerColor);
+    }
+  }
+}
+
+void PanelController::record_atlas(render::FrameRing& frames) {
+  if (draw_) overlay_.record_atlas(frames, draw_);
+}
+
+void PanelController::record(render::FrameRing& frames, const render::View& view,
+                             const render::RenderTargetRef& target) {
+  if (draw_) overlay_.record(frames, view, target, std::span(quads_.data(), quad_count_));
+}
+
+}  // namespace wifixr::app

@@ -1,0 +1,65 @@
+// @brief PanelController: the walkthrough's panel, laser pointer and probe behind three hooks.
+//
+// Per frame: filter_input() before locomotion (the trigger belongs to the panel while the ray
+// is on it), update() after it (toggle, pointer, probe, one ImGui frame editing the PtfParams),
+// record_atlas() once after FrameRing::begin(), record() per eye after the volume pass.
+//
+// While the UI is off nothing is drawn and no ImGui frame runs. When toggled on, the panel is
+// placed 0.8 m in front of the head (STAGE space) and stays there, moving with the stage when
+// the user walks or teleports. The right aim ray shows as a beam; on the panel it is ImGui's
+// mouse (trigger = left button), elsewhere it probes the ground/roofs and a label stands over
+// the hit point. Geometry is kept in STAGE space and converted to ENU with the current
+// StageFrame, so the panel keeps its size in tabletop mode.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "assets/geo/enu_frame.hpp"
+#include "assets/scene/height_field.hpp"
+#include "panel/panel_ui.hpp"
+#include "panel/pointer.hpp"
+#include "panel/probe.hpp"
+#include "ptf/ptf_params.hpp"
+#include "ptf/wifi_layers.hpp"
+#include "render/overlay_renderer.hpp"
+#include "xr/stage_frame.hpp"
+#include "xr/xr_input.hpp"
+
+namespace wifixr::app {
+
+class PanelController {
+ public:
+  /// Observes `layers`, `buildings` and `frame` (they must outlive this).
+  PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
+                  std::uint32_t frames_in_flight, const ptf::WifiLayers& layers, const assets::HeightField& buildings,
+                  const assets::EnuFrame& frame);
+
+  /// Drops the teleport button while last frame's ray was on the panel.
+  void filter_input(InputFrame& in) const;
+  /// Toggle, pointer, probe and the ImGui frame; edits `params` (they apply from this frame on).
+  void update(const InputFrame& in, const StageFrame& stage, float dt_s, ptf::PtfParams& params);
+  void record_atlas(render::FrameRing& frames);
+  void record(render::FrameRing& frames, const render::View& view, const render::RenderTargetRef& target);
+
+  [[nodiscard]] bool shown() const { return shown_; }
+  [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
+
+ private:
+  const ptf::WifiLayers& layers_;
+  const assets::HeightField& buildings_;
+  const assets::EnuFrame& frame_;
+  PanelUi ui_;
+  render::OverlayRenderer overlay_;
+  bool shown_ = false;
+  bool on_panel_ = false;
+  PanelPlacement placement_;
+  PointerMemory pointer_memory_;
+  std::optional<ProbeReading> probe_;
+  ImDrawData* draw_ = nullptr;
+  std::array<render::OverlayQuad, 4> quads_{};
+  std::size_t quad_count_ = 0;
+};
+
+}  // namespace wifixr::app

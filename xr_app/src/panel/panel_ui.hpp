@@ -1,0 +1,73 @@
+// @brief PanelUi: the paper's Fig. 9 panel as Dear ImGui widgets over the walkthrough's PtfParams,
+// plus the probe's label, laid out in one ImGui display (the overlay's atlas).
+//
+// The ImGui display is kAtlasPx: the panel window fills kPanelPx at the top-left, the probe
+// label fills kLabelPx below it. Pointer pixels are panel pixels (= display pixels). Each call to
+// frame() is one ImGui frame: the pointer becomes ImGui's mouse, widgets write straight into
+// `params`, and the caller's next volume pass uses them. Widget ranges keep params valid
+// (box top above bottom, refinement step within the march step).
+//
+// Owns its ImGuiContext (no ini file). Not thread-safe; one PanelUi per context.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "panel/pointer.hpp"
+#include "panel/probe.hpp"
+#include "ptf/ptf_params.hpp"
+#include "ptf/wifi_layers.hpp"
+
+struct ImGuiContext;
+struct ImDrawData;
+
+namespace wifixr::app {
+
+inline constexpr glm::ivec2 kPanelPx{512, 512};
+inline constexpr glm::ivec2 kLabelPx{512, 192};
+inline constexpr glm::ivec2 kLabelOriginPx{0, 512};
+inline constexpr glm::ivec2 kAtlasPx{512, 704};
+
+/// A widget's rectangle in panel pixels (after the frame that drew it).
+struct WidgetRect {
+  glm::vec2 min{0.0f}, max{0.0f};
+  [[nodiscard]] glm::vec2 centre() const { return 0.5f * (min + max); }
+};
+
+class PanelUi {
+ public:
+  PanelUi();
+  ~PanelUi();
+  PanelUi(const PanelUi&) = delete;
+  PanelUi& operator=(const PanelUi&) = delete;
+
+  [[nodiscard]] ImGuiContext* context() const { return ctx_; }
+
+  /// One ImGui frame. `show_panel`: draw the panel window; `probe`: draw its label (or not).
+  /// Returns the frame's draw data (owned by ImGui, valid until the next frame()).
+  ImDrawData* frame(float dt_s, const PointerState& pointer, bool show_panel, ptf::PtfParams& params,
+                    const ptf::WifiLayers& layers, const ProbeReading* probe);
+
+  /// The last frame's rectangle of widget `id`: "net_enable_<i>", "net_color_<i>", "tab_<name>"
+  /// (networks, surface, shading, analytic), or a parameter name ("iso_dbm", "iso_width_db",
+  /// "base_opacity", "step_m", "box_bottom_m", "box_top_m", "front_clip_m", "silhouette_on",
+  /// "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on", "specular_term",
+  /// "specular_shininess", "intersection_on", "intersection_same_channel", "intersection_opacity",
+  /// "intersection_color", "analytic_mode", "threshold_dbm", "network_a", "network_b").
+  [[nodiscard]] std::optional<WidgetRect> widget_rect(const std::string& id) const;
+
+  /// Whether the pointer is over an ImGui window this frame (the panel consumes the trigger).
+  [[nodiscard]] bool wants_pointer() const;
+
+ private:
+  void panel(ptf::PtfParams& params, const ptf::WifiLayers& layers);
+  void label(const ProbeReading& probe, const ptf::PtfParams& params, const ptf::WifiLayers& layers);
+  void track(const char* id);
+  ImGuiContext* ctx_ = nullptr;
+  std::map<std::string, WidgetRect> rects_;
+};
+
+}  // namespace wifixr::app
