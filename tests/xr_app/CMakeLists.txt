@@ -31,3 +31,25 @@ if(TARGET wifixr_simulator)
   target_compile_definitions(xr_locomotion_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
+
+# The in-VR panel: pointer geometry, PanelUi through synthetic ImGui input, probe values.
+wifixr_test(panel_tests
+  SOURCES test_panel.cpp
+  LIBS wifixr_app wifixr_test_support
+  LABELS unit)
+
+wifixr_test(panel_gpu_tests
+  SOURCES test_panel_gpu.cpp
+  LIBS wifixr_app wifixr_test_support
+  LABELS gpu)
+
+# Panel end to end on the simulator (core validation + Vulkan validation on).
+if(TARGET wifixr_simulator)
+  wifixr_test(xr_panel_tests ONE_PROCESS
+    SOURCES test_xr_panel.cpp
+    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(xr_panel_tests wifixr wifixr_simulator)
+  target_compile_definitions(xr_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()

@@ -1,0 +1,281 @@
+// @brief The panel end to end: on the simulator, a scripted left-menu press shows the panel, the
+// right controller points at one network's checkbox and pulls the trigger, and the next captures
+// show that network gone (they match an offline render without it, and differ from one with it).
+// Runs with the OpenXR core validation layer and the Vulkan validation layer on.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "assets/scene/scene.hpp"
+#include "panel/panel_ui.hpp"
+#include "panel/pointer.hpp"
+#include "render/frame_ring.hpp"
+#include "render/render_target.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/volume_renderer.hpp"
+#include "scene_volume.hpp"
+#include "vulkan_fixture.hpp"
+#include "xr/stage_frame.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace wifixr;
+
+namespace {
+
+constexpr int kEye = 192;
+constexpr int kFrames = 44;
+// The script (one sample per frame): menu at 10 shows the panel, trigger held 20–24 (released
+// at 25: ImGui's checkbox toggles on release), menu at 32 hides it again.
+constexpr int kShowFrame = 10, kPullFrame = 20, kReleaseFrame = 25, kHideFrame = 32;
+constexpr int kBefore = 5, kPanelBefore = 16, kPanelAfter = 28, kAfter = 38;
+const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
+const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
+
+struct Rgb {
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> px;
+};
+Rgb load_rgb(const fs::path& p) {
+  Rgb img;
+  int n = 0;
+  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
+  if (!data) return img;
+  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+// One eye rendered offline with the app's renderers (scene + volume, no overlay).
+std::vector<std::uint8_t> render_eye(render::VulkanContext& ctx, const assets::Scene& scene, const app::SceneVolume& volume,
+                                     const ptf::PtfParams& params, const app::StageFrame& stage, glm::vec3 eye_stage,
+                                     glm::quat rot_stage, const render::Fov& fov) {
+  render::SceneRenderer scene_renderer(ctx, scene);
+  auto vr = render::VolumeRenderer::create(ctx, volume.layers);
+  EXPECT_TRUE(vr.ok());
+  render::OffscreenTarget target(ctx, {kEye, kEye});
+  render::FrameRing frames(ctx);
+  const auto v = render::make_view(stage.to_enu(XrVector3f{eye_stage.x, eye_stage.y, eye_stage.z}),
+                                   stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}), fov,
+                                   0.05f * stage.scale);
+  frames.begin();
+  scene_renderer.record(frames, v, target.ref());
+  (*vr)->record(frames, v, target.ref(), params);
+  frames.submit();
+  frames.wait_all();
+  return target.read_color().pixels;
+}
+
+std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba, int tolerance) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < std::size_t(kEye) * kEye; ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a_rgb[i * 3 + c]) - int(b_rgba[i * 4 + c])) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+std::vector<std::uint8_t> rgba_to_rgb(const std::vector<std::uint8_t>& rgba) {
+  std::vector<std::uint8_t> out;
+  for (std::size_t i = 0; i < rgba.size(); i += 4) out.insert(out.end(), {rgba[i], rgba[i + 1], rgba[i + 2]});
+  return out;
+}
+
+render::Fov deg_fov(float l, float r, float u, float d) {
+  return {glm::radians(l), glm::radians(r), glm::radians(u), glm::radians(d)};
+}
+
+class XrPanel : public test::VulkanTest {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-panel-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path campus = dir_ / "campus";
+    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                           campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
+                              .c_str()),
+              0);
+    auto scene = assets::load_scene(campus / "scene.json");
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    scene_ = std::make_unique<assets::Scene>(std::move(scene).value());
+    auto volume = app::default_scene_volume(*scene_);
+    ASSERT_TRUE(volume.ok()) << volume.error().message();
+    volume_ = std::make_unique<app::SceneVolume>(std::move(volume).value());
+
+    // The network whose surfaces fill most of the left eye's resting view.
+    app::StageFrame start;
+    start.origin_enu_m = {scene_->manifest.view.look_at_enu_m.x, scene_->manifest.view.look_at_enu_m.y, 0.0f};
+    const glm::vec3 left_eye = kHead - glm::vec3(0.0315f, 0.0f, 0.0f);
+    const auto fov = deg_fov(-49, 43, 45, -52);
+    const glm::quat level(1.0f, 0.0f, 0.0f, 0.0f);
+    const auto all = render_eye(ctx(), *scene_, *volume_, volume_->params, start, left_eye, level, fov);
+    std::size_t best = 0;
+    for (int k = 0; k < volume_->params.network_count; ++k) {
+      ptf::PtfParams without = volume_->params;
+      without.networks[k].enabled = 0;
+      const std::size_t d =
+          differing(rgba_to_rgb(all), render_eye(ctx(), *scene_, *volume_, without, start, left_eye, level, fov), 2);
+      if (d > best) best = d, network_ = k;
+    }
+    ASSERT_GT(best, std::size_t(kEye) * kEye / 50) << "no network is visible enough from the resting pose";
+
+    // Where the app's panel will stand and where network_'s checkbox is on it (same layout code).
+    app::PanelUi ui;
+    ptf::PtfParams params = volume_->params;
+    ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);
+    const auto rect = ui.widget_rect("net_enable_" + std::to_string(network_));
+    ASSERT_TRUE(rect);
+    const app::PanelPlacement panel = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
+    const glm::vec3 target = panel.point_at_pixel(rect->centre(), glm::vec2(app::kPanelPx));
+    // The simulator's aim pose is the grip's, 5 cm ahead and pitched 30° down: solve for the
+    // grip orientation whose aim ray passes through the checkbox (a few fixed-point rounds).
+    const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
+    glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 aim_origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
+      const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
+      grip = aim * glm::inverse(aim_in_grip);
+    }
+    {
+      const glm::vec3 o = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
+      const auto hit = app::hit_panel(panel, glm::vec2(app::kPanelPx), o, grip * aim_in_grip * glm::vec3(0, 0, -1));
+      ASSERT_TRUE(hit);
+      ASSERT_LT(glm::length(hit->pixel - rect->centre()), 0.5f) << "the scripted ray meets the checkbox";
+    }
+
+    std::ofstream path(dir_ / "panel.txt");
+    char rot[128];
+    std::snprintf(rot, sizeof rot, "%.7f,%.7f,%.7f,%.7f", grip.x, grip.y, grip.z, grip.w);
+    for (int f = 0; f < kFrames; ++f)
+      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot
+           << " left.menu=" << (f == kShowFrame || f == kHideFrame ? 1 : 0)
+           << " right.trigger=" << (f >= kPullFrame && f < kReleaseFrame ? 1 : 0) << "\n";
+    path.close();
+    const std::string env =
+        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
+        " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) + " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
+        " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + std::to_string(kBefore) + "," +
+        std::to_string(kPanelBefore) + "," + std::to_string(kPanelAfter) + "," + std::to_string(kAfter) +
+        " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller"
+        " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
+        " XR_CORE_VALIDATION_FILE_NAME=" +
+        (dir_ / "core_validation.txt").string();
+    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene.json").string() +
+                            " --simulator --headless --validation --frames " + std::to_string(kFrames) + " --path " +
+                            (dir_ / "panel.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
+                            " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::stringstream log;
+    log << std::ifstream(dir_ / "run.log").rdbuf();
+    log_ = log.str();
+  }
+  static void TearDownTestSuite() {
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);
+    scene_.reset();
+    volume_.reset();
+  }
+
+  static json frame_json(int f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.json", f);
+    return json::parse(std::ifstream(dir_ / "captures" / name));
+  }
+  static Rgb capture(int f, int eye) {
+    return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
+  }
+  // The offline render of frame f's eye with `params`.
+  std::vector<std::uint8_t> offline(int f, int eye, const ptf::PtfParams& params) {
+    const json v = frame_json(f)["layers"][0]["views"][eye];
+    const auto& p = v["pose"]["position_m"];
+    const auto& q = v["pose"]["orientation_xyzw"];
+    const glm::vec3 pos(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
+    const glm::quat rot(q[3].get<float>(), q[0].get<float>(), q[1].get<float>(), q[2].get<float>());
+    const render::Fov fov{v["fov_rad"]["left"].get<float>(), v["fov_rad"]["right"].get<float>(),
+                          v["fov_rad"]["up"].get<float>(), v["fov_rad"]["down"].get<float>()};
+    app::StageFrame stage;
+    std::ifstream trace(dir_ / "trace.jsonl");
+    for (std::string line; std::getline(trace, line);) {
+      const json t = json::parse(line);
+      if (t["frame"].get<int>() != f) continue;
+      stage.origin_enu_m = {t["origin_enu_m"][0].get<float>(), t["origin_enu_m"][1].get<float>(),
+                            t["origin_enu_m"][2].get<float>()};
+      stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
+      stage.scale = t["scale"].get<float>();
+    }
+    return render_eye(ctx(), *scene_, *volume_, params, stage, pos, rot, fov);
+  }
+
+  static fs::path dir_;
+  static int exit_code_, network_;
+  static std::string log_;
+  static std::unique_ptr<assets::Scene> scene_;
+  static std::unique_ptr<app::SceneVolume> volume_;
+};
+fs::path XrPanel::dir_;
+int XrPanel::exit_code_ = -1, XrPanel::network_ = 0;
+std::string XrPanel::log_;
+std::unique_ptr<assets::Scene> XrPanel::scene_;
+std::unique_ptr<app::SceneVolume> XrPanel::volume_;
+
+}  // namespace
+
+TEST_F(XrPanel, RunEndsCleanlyWithNoValidationReports) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  EXPECT_EQ(log_.find("Validation Error"), std::string::npos) << log_;
+  EXPECT_EQ(log_.find("Validation Warning"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
+  std::stringstream reports;
+  reports << std::ifstream(dir_ / "core_validation.txt").rdbuf();
+  EXPECT_EQ(reports.str().find("[VALID_"), std::string::npos) << reports.str();
+}
+
+TEST_F(XrPanel, BeforeThePanelEveryNetworkIsDrawn) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  const std::size_t pixels = std::size_t(kEye) * kEye;
+  for (int eye = 0; eye < 2; ++eye) {
+    EXPECT_LT(differing(capture(kBefore, eye).px, offline(kBefore, eye, volume_->params), 2), pixels / 500) << eye;
+  }
+}
+
+TEST_F(XrPanel, ThePanelAndBeamShowInTheWorldWhileToggledOn) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  const std::size_t pixels = std::size_t(kEye) * kEye;
+  for (int eye = 0; eye < 2; ++eye) {
+    const Rgb shown = capture(kPanelBefore, eye);
+    // Same pose and parameters as frame kBefore: only the overlay differs, and it covers a lot.
+    EXPECT_GT(differing(shown.px, offline(kPanelBefore, eye, volume_->params), 8), pixels / 10) << eye;
+  }
+}
+
+TEST_F(XrPanel, ClickingTheCheckboxRemovesThatNetworkFromTheNextCaptures) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  ptf::PtfParams without = volume_->params;
+  without.networks[network_].enabled = 0;
+  const std::size_t pixels = std::size_t(kEye) * kEye;
+  for (int eye = 0; eye < 2; ++eye) {
+    const Rgb after = capture(kAfter, eye);
+    const std::size_t vs_without = differing(after.px, offline(kAfter, eye, without), 2);
+    const std::size_t vs_with = differing(after.px, offline(kAfter, eye, volume_->params), 2);
+    EXPECT_LT(vs_without, pixels / 500) << "eye " << eye << ": network " << network_ << " should be gone";
+    EXPECT_GT(vs_with, pixels / 50) << "eye " << eye << ": the capture still shows network " << network_;
+  }
+  // The panel's own capture after the click differs from before it (the checkbox and the volume behind).
+  EXPECT_GT(differing(capture(kPanelAfter, 0).px, offline(kPanelAfter, 0, without), 2), pixels / 10)
+      << "the panel is still shown at frame " << kPanelAfter;
+}
