@@ -93,6 +93,7 @@ class PanelUiTest : public ::testing::Test {
   PanelUiTest() : layers_(ptf::default_campus_networks()), params_(ptf::default_params(layers_)) {}
   void frame(const PointerState& p) { ui_.frame(1.0f / 90.0f, p, true, params_, layers_, nullptr); }
   WidgetRect rect(const std::string& id) {
+    frame({});  // twice: ImGui lays tab bars out a frame late
     frame({});
     auto r = ui_.widget_rect(id);
     EXPECT_TRUE(r) << id;
@@ -120,7 +121,9 @@ TEST_F(PanelUiTest, ClickingANetworksCheckboxDisablesItAndOnlyIt) {
   click(r.centre());
   EXPECT_EQ(params_.networks[2].enabled, 0);
   for (int i = 0; i < params_.network_count; ++i)
-    if (i != 2) EXPECT_EQ(params_.networks[i].enabled, 1) << i;
+    if (i != 2) {
+      EXPECT_EQ(params_.networks[i].enabled, 1) << i;
+    }
   EXPECT_FALSE(params_.network_shown(2));
   click(rect("net_enable_2").centre());
   EXPECT_EQ(params_.networks[2].enabled, 1) << "a second click enables it again";
