@@ -35,12 +35,13 @@ using namespace wifixr;
 
 namespace {
 
-constexpr int kEye = 192;
-constexpr int kFrames = 44;
-// The script (one sample per frame): menu at 10 shows the panel, trigger held 20–24 (released
-// at 25: ImGui's checkbox toggles on release), menu at 32 hides it again.
-constexpr int kShowFrame = 10, kPullFrame = 20, kReleaseFrame = 25, kHideFrame = 32;
-constexpr int kBefore = 5, kPanelBefore = 16, kPanelAfter = 28, kAfter = 38;
+constexpr int kEye = 128;
+constexpr int kFrames = 20;
+// The script (one sample per frame): menu at 4 shows the panel (the ray already on the
+// checkbox), trigger held 8–10 (released at 11: ImGui's checkbox toggles on release), menu at
+// 15 hides it again.
+constexpr int kShowFrame = 4, kPullFrame = 8, kReleaseFrame = 11, kHideFrame = 15;
+constexpr int kBefore = 2, kPanelBefore = 6, kPanelAfter = 13, kAfter = 17;
 const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
 const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
 
@@ -58,25 +59,29 @@ Rgb load_rgb(const fs::path& p) {
   return img;
 }
 
-// One eye rendered offline with the app's renderers (scene + volume, no overlay).
-std::vector<std::uint8_t> render_eye(render::VulkanContext& ctx, const assets::Scene& scene, const app::SceneVolume& volume,
-                                     const ptf::PtfParams& params, const app::StageFrame& stage, glm::vec3 eye_stage,
-                                     glm::quat rot_stage, const render::Fov& fov) {
-  render::SceneRenderer scene_renderer(ctx, scene);
-  auto vr = render::VolumeRenderer::create(ctx, volume.layers);
-  EXPECT_TRUE(vr.ok());
-  render::OffscreenTarget target(ctx, {kEye, kEye});
-  render::FrameRing frames(ctx);
-  const auto v = render::make_view(stage.to_enu(XrVector3f{eye_stage.x, eye_stage.y, eye_stage.z}),
-                                   stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}), fov,
-                                   0.05f * stage.scale);
-  frames.begin();
-  scene_renderer.record(frames, v, target.ref());
-  (*vr)->record(frames, v, target.ref(), params);
-  frames.submit();
-  frames.wait_all();
-  return target.read_color().pixels;
-}
+// Eyes rendered offline with the app's renderers (scene + volume, no overlay); built once.
+struct Offline {
+  Offline(render::VulkanContext& ctx, const assets::Scene& scene, const ptf::WifiLayers& layers)
+      : scene_renderer(ctx, scene), volume(render::VolumeRenderer::create(ctx, layers)), target(ctx, {kEye, kEye}),
+        frames(ctx) {}
+  std::vector<std::uint8_t> render(const ptf::PtfParams& params, const app::StageFrame& stage, glm::vec3 eye_stage,
+                                   glm::quat rot_stage, const render::Fov& fov) {
+    EXPECT_TRUE(volume.ok());
+    const auto v = render::make_view(stage.to_enu(XrVector3f{eye_stage.x, eye_stage.y, eye_stage.z}),
+                                     stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}),
+                                     fov, 0.05f * stage.scale);
+    frames.begin();
+    scene_renderer.record(frames, v, target.ref());
+    (*volume)->record(frames, v, target.ref(), params);
+    frames.submit();
+    frames.wait_all();
+    return target.read_color().pixels;
+  }
+  render::SceneRenderer scene_renderer;
+  Result<std::unique_ptr<render::VolumeRenderer>> volume;
+  render::OffscreenTarget target;
+  render::FrameRing frames;
+};
 
 std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba, int tolerance) {
   std::size_t n = 0;
@@ -123,13 +128,14 @@ class XrPanel : public test::VulkanTest {
     const glm::vec3 left_eye = kHead - glm::vec3(0.0315f, 0.0f, 0.0f);
     const auto fov = deg_fov(-49, 43, 45, -52);
     const glm::quat level(1.0f, 0.0f, 0.0f, 0.0f);
-    const auto all = render_eye(ctx(), *scene_, *volume_, volume_->params, start, left_eye, level, fov);
+    offline_ = std::make_unique<Offline>(ctx(), *scene_, volume_->layers);
+    const auto all = offline_->render(volume_->params, start, left_eye, level, fov);
     std::size_t best = 0;
     for (int k = 0; k < volume_->params.network_count; ++k) {
       ptf::PtfParams without = volume_->params;
       without.networks[k].enabled = 0;
       const std::size_t d =
-          differing(rgba_to_rgb(all), render_eye(ctx(), *scene_, *volume_, without, start, left_eye, level, fov), 2);
+          differing(rgba_to_rgb(all), offline_->render(without, start, left_eye, level, fov), 2);
       if (d > best) best = d, network_ = k;
     }
     ASSERT_GT(best, std::size_t(kEye) * kEye / 50) << "no network is visible enough from the resting pose";
@@ -186,7 +192,9 @@ class XrPanel : public test::VulkanTest {
     log_ = log.str();
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+      fs::remove_all(dir_);
+    offline_.reset();
     scene_.reset();
     volume_.reset();
   }
@@ -218,7 +226,7 @@ class XrPanel : public test::VulkanTest {
       stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
       stage.scale = t["scale"].get<float>();
     }
-    return render_eye(ctx(), *scene_, *volume_, params, stage, pos, rot, fov);
+    return offline_->render(params, stage, pos, rot, fov);
   }
 
   static fs::path dir_;
@@ -226,12 +234,14 @@ class XrPanel : public test::VulkanTest {
   static std::string log_;
   static std::unique_ptr<assets::Scene> scene_;
   static std::unique_ptr<app::SceneVolume> volume_;
+  static std::unique_ptr<Offline> offline_;
 };
 fs::path XrPanel::dir_;
 int XrPanel::exit_code_ = -1, XrPanel::network_ = 0;
 std::string XrPanel::log_;
 std::unique_ptr<assets::Scene> XrPanel::scene_;
 std::unique_ptr<app::SceneVolume> XrPanel::volume_;
+std::unique_ptr<Offline> XrPanel::offline_;
 
 }  // namespace
 
