@@ -2,13 +2,12 @@
 // Textured quads: the atlas holds premultiplied sRGB-encoded ImGui colours; decode to linear
 // (the target is sRGB). Solid quads: the push-constant colour, opaque.
 layout(push_constant) uniform Quad {
-  mat4 view_proj;
   vec4 corner;
   vec4 right;
   vec4 down;
   vec4 uv;
 } q;
-layout(set = 0, binding = 0) uniform sampler2D atlas;
+layout(set = 0, binding = 1) uniform sampler2D atlas;
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 out_color;
 vec3 srgb_to_linear(vec3 c) {

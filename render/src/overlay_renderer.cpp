@@ -12,6 +12,7 @@
 #include "overlay_frag.spv.h"
 #include "overlay_vert.spv.h"
 #include "render/pipeline_builder.hpp"
+#include "common/panic.hpp"
 #include "render/vk_check.hpp"
 
 namespace wifixr::render {
@@ -19,10 +20,11 @@ namespace wifixr::render {
 namespace {
 
 struct QuadPush {
-  glm::mat4 view_proj;
   glm::vec4 corner, right, down, uv;
 };
-static_assert(sizeof(QuadPush) == 128, "the guaranteed push-constant size");
+struct OverlayViews {
+  glm::mat4 view_proj[2];  ///< per view of the pass (std140: two mat4)
+};
 
 glm::vec3 any_perpendicular(glm::vec3 v) {
   const glm::vec3 a = std::abs(v.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
@@ -77,7 +79,7 @@ OverlayQuad facing_square(glm::vec3 centre, float size_m, glm::vec3 eye, glm::ve
 
 OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExtent2D atlas_extent,
                                  VkFormat color_format, VkFormat depth_format, std::uint32_t frames_in_flight)
-    : ctx_(ctx), imgui_(imgui), extent_(atlas_extent) {
+    : ctx_(ctx), imgui_(imgui), extent_(atlas_extent), color_format_(color_format), depth_format_(depth_format) {
   const VkDevice dev = ctx.device();
   ImageDesc d;
   d.extent = atlas_extent;
@@ -136,11 +138,11 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
   VK_CHECK(vkCreateFramebuffer(dev, &fbi, nullptr, &fb));
   framebuffer_ = DeviceHandle<VkFramebuffer>(dev, fb, vkDestroyFramebuffer);
 
-  // Two sets: ImGui's font texture and our atlas.
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2};
+  // ImGui's font texture set (ours come from the frame ring's transient pool).
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  dpi.maxSets = 2;
+  dpi.maxSets = 1;
   dpi.poolSizeCount = 1;
   dpi.pPoolSizes = &size;
   VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -155,10 +157,12 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
   VK_CHECK(vkCreateSampler(dev, &si, nullptr, &sampler));
   sampler_ = DeviceHandle<VkSampler>(dev, sampler, vkDestroySampler);
 
-  VkDescriptorSetLayoutBinding b{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  const VkDescriptorSetLayoutBinding b[2] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  li.bindingCount = 1;
-  li.pBindings = &b;
+  li.bindingCount = 2;
+  li.pBindings = b;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &set_layout));
   set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
@@ -172,29 +176,7 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
   VK_CHECK(vkCreatePipelineLayout(dev, &pli, nullptr, &layout));
   layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
 
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool;
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &set_layout;
-  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set_));
-  const VkDescriptorImageInfo img{sampler, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set_;
-  w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  w.pImageInfo = &img;
-  vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
-
-  PipelineDesc pd;
-  pd.vertex = WIFIXR_SHADER(spv_overlay_vert);
-  pd.fragment = WIFIXR_SHADER(spv_overlay_frag);
-  pd.layout = layout;
-  pd.color_format = color_format;
-  pd.depth_format = depth_format;
-  pd.cull = VK_CULL_MODE_NONE;  // the panel reads mirrored from behind rather than vanishing
-  pd.depth_write = false;
-  pd.alpha_blend = true;
-  pipeline_ = build_graphics_pipeline(dev, pd);
+  pipeline_ = build_pipeline(0);
 
   CurrentImGui current(imgui_);
   ImGui_ImplVulkan_InitInfo init{};
@@ -215,6 +197,20 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
     if (!ImGui_ImplVulkan_CreateFontsTexture(cmd)) throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_CreateFontsTexture failed");
   });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
+}
+
+DeviceHandle<VkPipeline> OverlayRenderer::build_pipeline(std::uint32_t view_mask) const {
+  PipelineDesc pd;
+  pd.vertex = WIFIXR_SHADER(spv_overlay_vert);
+  pd.fragment = WIFIXR_SHADER(spv_overlay_frag);
+  pd.layout = layout_.get();
+  pd.color_format = color_format_;
+  pd.depth_format = depth_format_;
+  pd.cull = VK_CULL_MODE_NONE;  // the panel reads mirrored from behind rather than vanishing
+  pd.depth_write = false;
+  pd.alpha_blend = true;
+  pd.view_mask = view_mask;
+  return build_graphics_pipeline(ctx_.device(), pd);
 }
 
 OverlayRenderer::~OverlayRenderer() {
@@ -242,10 +238,34 @@ void OverlayRenderer::record_atlas(FrameRing& frames, ImDrawData* draw_data) {
   vkCmdEndRenderPass(cmd);
 }
 
-void OverlayRenderer::record(FrameRing& frames, const View& view, const RenderTargetRef& target,
+void OverlayRenderer::record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
                              std::span<const OverlayQuad> quads) {
+  WIFIXR_ASSERT(!views.empty() && views.size() <= 2 && views.size() == target.layers);
   if (quads.empty()) return;
+  const bool multiview = views.size() > 1;
+  if (multiview && !multiview_pipeline_) multiview_pipeline_ = build_pipeline(0b11u);
   VkCommandBuffer cmd = frames.current().cmd;
+
+  OverlayViews u{};
+  for (std::size_t i = 0; i < views.size(); ++i) u.view_proj[i] = views[i].proj * views[i].T_view_enu;
+  const std::uint32_t offset = frames.push_uniforms(std::as_bytes(std::span(&u, 1)));
+  VkDescriptorSet set = frames.allocate_descriptor_set(set_layout_.get());
+  const VkDescriptorBufferInfo ubo{frames.uniform_buffer(frames.current().slot), 0, sizeof(OverlayViews)};
+  const VkDescriptorImageInfo img{sampler_.get(), atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet w[2]{};
+  for (auto& x : w) {
+    x.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    x.dstSet = set;
+    x.descriptorCount = 1;
+  }
+  w[0].dstBinding = 0;
+  w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+  w[0].pBufferInfo = &ubo;
+  w[1].dstBinding = 1;
+  w[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  w[1].pImageInfo = &img;
+  vkUpdateDescriptorSets(ctx_.device(), 2, w, 0, nullptr);
+
   // The volume pass's colour writes (and the scene's depth) must land before we test and blend.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
@@ -271,7 +291,8 @@ void OverlayRenderer::record(FrameRing& frames, const View& view, const RenderTa
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, target.extent};
-  ri.layerCount = 1;
+  ri.layerCount = 1;  // with multiview the view mask picks the layers
+  ri.viewMask = multiview ? 0b11u : 0u;
   ri.colorAttachmentCount = 1;
   ri.pColorAttachments = &color;
   ri.pDepthAttachment = &depth;
@@ -280,15 +301,11 @@ void OverlayRenderer::record(FrameRing& frames, const View& view, const RenderTa
   const VkRect2D scissor{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
-  const glm::mat4 view_proj = view.proj * view.T_view_enu;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, multiview ? multiview_pipeline_.get() : pipeline_.get());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 1, &offset);
   for (const OverlayQuad& q : quads) {
-    QuadPush p{view_proj,
-               glm::vec4(q.corner_enu_m, q.color.r),
-               glm::vec4(q.right_enu_m, q.color.g),
-               glm::vec4(q.down_enu_m, q.color.b),
-               q.textured ? q.uv : glm::vec4(-1.0f)};
+    const QuadPush p{glm::vec4(q.corner_enu_m, q.color.r), glm::vec4(q.right_enu_m, q.color.g),
+                     glm::vec4(q.down_enu_m, q.color.b), q.textured ? q.uv : glm::vec4(-1.0f)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof p, &p);
     vkCmdDraw(cmd, 6, 1, 0, 0);
   }

@@ -11,9 +11,11 @@
 ///     (1.86, which needs a VkRenderPass) draws into the atlas through our own render pass; the
 ///     atlas ends SHADER_READ_ONLY_OPTIMAL. Call it at most once per frame: the backend rotates
 ///     its vertex buffers over `frames_in_flight` calls.
-///  2. `record(frames, view, target, quads)` per eye, after the volume pass: one pipeline, push
-///     constants only (no per-frame allocation), reversed-Z depth test against the eye's depth,
-///     premultiplied-alpha blending, no depth write.
+///  2. `record(frames, views, target, quads)` per pass after the volume pass: one view, or both
+///     eyes of a 2-layer target in one VK_KHR_multiview pass (each eye's matrix indexed by
+///     gl_ViewIndex). Eye matrices go to the frame ring's uniform arena, quads are push
+///     constants; reversed-Z depth test against the eye's depth, premultiplied-alpha blending,
+///     no depth write.
 ///
 /// Atlas: RGBA8 UNORM holding ImGui's sRGB-encoded colours, premultiplied (cleared to transparent);
 /// the shader decodes to linear before writing to the sRGB target. Coordinates: ENU metres.
@@ -21,6 +23,8 @@
 
 #include <cstdint>
 #include <span>
+
+#include <glm/mat4x4.hpp>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -69,8 +73,13 @@ class OverlayRenderer {
   void record_atlas(FrameRing& frames, ImDrawData* draw_data);
 
   /// Draws `quads` into `target` (colour COLOR_ATTACHMENT_OPTIMAL, depth DEPTH_ATTACHMENT_OPTIMAL
-  /// on entry and exit). Textured quads need a record_atlas() earlier in the same frame.
-  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, std::span<const OverlayQuad> quads);
+  /// on entry and exit), one view per target layer (views.size() == target.layers, 1 or 2).
+  /// Textured quads need a record_atlas() earlier in the same frame.
+  void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+              std::span<const OverlayQuad> quads);
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, std::span<const OverlayQuad> quads) {
+    record(frames, std::span(&view, 1), target, quads);
+  }
 
   [[nodiscard]] VkExtent2D atlas_extent() const { return extent_; }
   /// The atlas image (SHADER_READ_ONLY_OPTIMAL after record_atlas), for tests.
@@ -87,9 +96,12 @@ class OverlayRenderer {
   DeviceHandle<VkSampler> sampler_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
   DeviceHandle<VkPipelineLayout> layout_;
-  DeviceHandle<VkPipeline> pipeline_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  DeviceHandle<VkPipeline> pipeline_;            ///< single view
+  DeviceHandle<VkPipeline> multiview_pipeline_;  ///< view mask 0b11, built on first use
+  VkFormat color_format_, depth_format_;
   bool backend_ready_ = false;
+
+  [[nodiscard]] DeviceHandle<VkPipeline> build_pipeline(std::uint32_t view_mask) const;
 };
 
 }  // namespace wifixr::render

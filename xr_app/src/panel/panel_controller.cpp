@@ -100,9 +100,9 @@ void PanelController::record_atlas(render::FrameRing& frames) {
   if (draw_) overlay_.record_atlas(frames, draw_);
 }
 
-void PanelController::record(render::FrameRing& frames, const render::View& view,
+void PanelController::record(render::FrameRing& frames, std::span<const render::View> views,
                              const render::RenderTargetRef& target) {
-  if (draw_) overlay_.record(frames, view, target, std::span(quads_.data(), quad_count_));
+  if (draw_) overlay_.record(frames, views, target, std::span(quads_.data(), quad_count_));
 }
 
 }  // namespace wifixr::app

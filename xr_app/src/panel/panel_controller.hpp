@@ -2,7 +2,8 @@
 //
 // Per frame: filter_input() before locomotion (the trigger belongs to the panel while the ray
 // is on it), update() after it (toggle, pointer, probe, one ImGui frame editing the PtfParams),
-// record_atlas() once after FrameRing::begin(), record() per eye after the volume pass.
+// record_atlas() once after FrameRing::begin(), record() per pass (per eye, or once for both
+// eyes with multiview) after the volume pass.
 //
 // While the UI is off nothing is drawn and no ImGui frame runs. When toggled on, the panel is
 // placed 0.8 m in front of the head (STAGE space) and stays there, moving with the stage when
@@ -15,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
@@ -41,7 +43,8 @@ class PanelController {
   /// Toggle, pointer, probe and the ImGui frame; edits `params` (they apply from this frame on).
   void update(const InputFrame& in, const StageFrame& stage, float dt_s, ptf::PtfParams& params);
   void record_atlas(render::FrameRing& frames);
-  void record(render::FrameRing& frames, const render::View& view, const render::RenderTargetRef& target);
+  /// One pass: one view, or both eyes of a multiview target (views.size() == target.layers).
+  void record(render::FrameRing& frames, std::span<const render::View> views, const render::RenderTargetRef& target);
 
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
