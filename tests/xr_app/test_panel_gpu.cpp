@@ -25,15 +25,16 @@ constexpr std::uint32_t kSize = 256;
 class PanelOverlay : public test::VulkanTest {};
 
 // Clears colour to a grey-blue and depth to 0 (infinitely far), except the lower-left quarter
-// where depth is 1 (the near plane): anything drawn there must be hidden.
+// where depth is 1 (the near plane): anything drawn there must be hidden. Every layer.
 void clear_with_occluder(VkCommandBuffer cmd, const render::RenderTargetRef& t) {
   render::transition_image(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, 1,
+                           t.layers);
   render::transition_image(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                            VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, 0,
                            VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1, t.layers);
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = t.color_view;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -48,14 +49,14 @@ void clear_with_occluder(VkCommandBuffer cmd, const render::RenderTargetRef& t) 
   depth.clearValue.depthStencil = {0.0f, 0};
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, t.extent};
-  ri.layerCount = 1;
+  ri.layerCount = t.layers;
   ri.colorAttachmentCount = 1;
   ri.pColorAttachments = &color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
   VkClearAttachment near{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
   near.clearValue.depthStencil = {1.0f, 0};
-  const VkClearRect rect{{{0, std::int32_t(kSize / 2)}, {kSize / 2, kSize / 2}}, 0, 1};
+  const VkClearRect rect{{{0, std::int32_t(kSize / 2)}, {kSize / 2, kSize / 2}}, 0, t.layers};
   vkCmdClearAttachments(cmd, 1, &near, 1, &rect);
   vkCmdEndRendering(cmd);
 }
@@ -118,4 +119,28 @@ TEST_F(PanelOverlay, DrawsThePanelAndProbeLabelInTheWorldBehindNearerDepth) {
   EXPECT_EQ(occluded_changed, 0u) << "the overlay must be hidden behind nearer depth";
   EXPECT_GT(panel_changed, 4000u) << "the panel shows above the occluder";
   EXPECT_TRUE(test::matches_golden(image, "panel_overlay", {3, 0.002}));
+
+  // Multiview: both eyes in one pass into a 2-layer target give each eye's single-view pixels.
+  // Only quads inside both frusta: lavapipe mis-renders primitives clipped in multiview passes
+  // (render::multiview_reliable), which is why the walkthrough uses per-view there.
+  const render::View right_eye =
+      render::look_at_view({0.06f, 0.0f, 1.5f}, {0.06f, 10.0f, 1.5f}, render::symmetric_fov(60.0f, 1.0f), 0.05f);
+  const render::OverlayQuad inside[3] = {quads[0], quads[1], quads[3]};
+  render::OffscreenTarget left_target(ctx(), {kSize, kSize}), right_target(ctx(), {kSize, kSize});
+  render::OffscreenTarget stereo(ctx(), {kSize, kSize}, 2);
+  const render::View eyes[2] = {view, right_eye};
+  frames.begin();
+  clear_with_occluder(frames.current().cmd, left_target.ref());
+  clear_with_occluder(frames.current().cmd, right_target.ref());
+  clear_with_occluder(frames.current().cmd, stereo.ref());
+  overlay.record_atlas(frames, draw);
+  overlay.record(frames, view, left_target.ref(), inside);
+  overlay.record(frames, right_eye, right_target.ref(), inside);
+  overlay.record(frames, eyes, stereo.ref(), inside);
+  frames.submit();
+  frames.wait_all();
+  const auto left = left_target.read_color(), right = right_target.read_color();
+  EXPECT_EQ(stereo.read_color(0).pixels, left.pixels) << "left layer";
+  EXPECT_EQ(stereo.read_color(1).pixels, right.pixels) << "right layer";
+  EXPECT_NE(right.pixels, left.pixels) << "the eyes see the quads from different places";
 }
