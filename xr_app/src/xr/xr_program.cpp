@@ -26,6 +26,7 @@
 #include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
 #include "locomotion.hpp"
+#include "panel/panel_controller.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
@@ -336,6 +337,8 @@ class Walkthrough {
     if (!vr.ok()) throw std::runtime_error(vr.error().message());
     volume_renderer_ = std::move(vr).value();
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
+    panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
+                                               volume_.layers, buildings_, scene_.frame);
   }
 
   glm::vec3 start_position_enu() const {
@@ -533,7 +536,8 @@ class Walkthrough {
   }
 
   void move_user(const XrFrameState& fs) {
-    const InputFrame in = input_->poll(app_space_, view_space_, fs.predictedDisplayTime);
+    InputFrame in = input_->poll(app_space_, view_space_, fs.predictedDisplayTime);
+    panel_->filter_input(in);
     LocomotionInput li;
     li.dt_s = std::min(0.1f, float(fs.predictedDisplayPeriod) * 1e-9f);
     li.move = in.move;
@@ -550,6 +554,7 @@ class Walkthrough {
     }
     locomotion_->update(li);
     stage_ = locomotion_->stage();
+    panel_->update(in, stage_, li.dt_s, volume_.params);
     if (!options_.trace_path.empty()) {
       const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
       char line[256];
@@ -586,6 +591,7 @@ class Walkthrough {
                                             kNearM * stage_.scale));
     }
     auto& frame = frames_->begin();
+    panel_->record_atlas(*frames_);
     for (std::size_t s = 0; s < swapchains; ++s) {
       render::RenderTargetRef target;
       target.color = color_[s].images[color_index[s]];
@@ -606,6 +612,7 @@ class Walkthrough {
           multiview_ ? std::span<const render::View>(eye_views) : std::span<const render::View>(&eye_views[s], 1);
       renderer_->record(*frames_, pass_views, target);
       volume_renderer_->record(*frames_, pass_views, target, volume_.params);
+      panel_->record(*frames_, pass_views, target);  // panel, pointer beam, probe label
       if (!depth_.empty()) {
         // OpenXR hands depth swapchain images back in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
         render::transition_image(frame.cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT,
@@ -650,6 +657,7 @@ class Walkthrough {
 
   void destroy_session() {
     if (ctx_) vkDeviceWaitIdle(ctx_->device());
+    panel_.reset();
     frames_.reset();
     volume_renderer_.reset();
     renderer_.reset();
@@ -703,6 +711,7 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
+  std::unique_ptr<PanelController> panel_;
   StageFrame stage_;
 };
 
