@@ -17,6 +17,7 @@ option(WIFIXR_TESTS "Build tests and benchmarks" ON)
 
 include(cmake/ProjectOptions.cmake)
 include(cmake/Shaders.cmake)
+include(cmake/EmbedText.cmake)
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -29,6 +30,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_package(glslang CONFIG REQUIRED)  # the library, for run-time PTF compiles
 
 add_subdirectory(common)
 add_subdirectory(ptf)

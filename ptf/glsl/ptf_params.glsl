@@ -6,6 +6,7 @@
 const int PTF_MAX_NETWORKS = 8;
 const int PTF_MAX_CHANNELS = 16;
 const int PTF_MAX_MASK_VERTICES = 16;
+const int PTF_USER_VEC4S = 16;
 
 const int PTF_ANALYTIC_NONE = 0;
 const int PTF_ANALYTIC_THRESHOLD = 1;
@@ -69,7 +70,7 @@ layout(set = PTF_SET, binding = PTF_BINDING, std140) uniform PtfBlock {
   vec4 mask_polygon_enu_m[PTF_MAX_MASK_VERTICES / 2];
   vec4 channel_color[PTF_MAX_CHANNELS];
   PtfNetwork networks[PTF_MAX_NETWORKS];
-  vec4 user[4];
+  vec4 user[PTF_USER_VEC4S];  // user PTF parameters (macros named after them, see ptf_source.hpp)
 } ptf;
 
 #endif

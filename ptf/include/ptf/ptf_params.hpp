@@ -23,6 +23,7 @@ namespace wifixr::ptf {
 inline constexpr int kMaxNetworks = 8;      ///< networks drawn at once (the paper showed up to 6)
 inline constexpr int kMaxChannels = 16;     ///< channel colours/enables indexed by channel number 0..15
 inline constexpr int kMaxMaskVertices = 16; ///< mask polygon vertices (ENU metres, two per vec4)
+inline constexpr int kUserVec4s = 16;       ///< user-PTF parameter slots (vec4s; see ptf_source.hpp)
 
 /// Section 5 analytic PTFs (one at a time, on top of base/silhouette/specular/intersection).
 enum class AnalyticMode : std::int32_t {
@@ -107,7 +108,7 @@ struct PtfParams {
   glm::vec4 mask_polygon_enu_m[kMaxMaskVertices / 2]{};  ///< (x0, y0, x1, y1) per element, ENU metres
   glm::vec4 channel_color[kMaxChannels]{};
   PtfNetwork networks[kMaxNetworks]{};
-  glm::vec4 user[4]{};  ///< free parameters for user PTFs (a later issue)
+  glm::vec4 user[kUserVec4s]{};  ///< user PTF parameters (ptf_source.hpp: slots, macros)
 
   [[nodiscard]] bool network_shown(int i) const {
     if (i < 0 || i >= network_count || networks[i].enabled == 0) return false;
@@ -142,7 +143,7 @@ static_assert(offsetof(PtfParams, mask_polygon_enu_m) == 208);
 static_assert(offsetof(PtfParams, channel_color) == 336);
 static_assert(offsetof(PtfParams, networks) == 592);
 static_assert(offsetof(PtfParams, user) == 848);
-static_assert(sizeof(PtfParams) == 912);
+static_assert(sizeof(PtfParams) == 1104);
 
 /// The paper's Table 1 columns.
 enum class PtfMix { base, specular, silhouette, specular_silhouette, intersection, all };

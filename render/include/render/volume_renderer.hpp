@@ -24,11 +24,13 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <utility>
 
 #include <vulkan/vulkan.h>
 
 #include "common/result.hpp"
+#include "ptf/ptf_compiler.hpp"
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
 #include "render/frame_ring.hpp"
@@ -52,6 +54,10 @@ struct VolumeOptions {
   bool compute = false;
 };
 
+/// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
+/// the ptf GLSL library, embedded at build time). Give it to a ptf::PtfCompiler.
+ptf::HostShader volume_ptf_host();
+
 class VolumeRenderer {
  public:
   /// Validates and uploads `layers` (blocking). `ctx` is observed and must outlive the renderer.
@@ -66,6 +72,18 @@ class VolumeRenderer {
   /// ptf::validate_params for these layers (a contract; checked by `check`).
   void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ptf::PtfParams& params,
               MarchMode mode = MarchMode::accelerated);
+
+  /// Swaps the march's PTF for a user PTF compiled against volume_ptf_host(), from the next
+  /// record() on. Builds the pipeline now; the old pipeline is handed to `frames.defer`, so
+  /// frames in flight finish with it and it is destroyed once they have completed (no frame is
+  /// dropped, nothing leaks). A PTF declaring `@march every_sample` makes record() use the
+  /// reference march whatever mode it is asked for. On failure the current PTF stays.
+  /// Fragment pass only: refused when VolumeOptions::compute is set.
+  Status set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled);
+  /// Back to the built-in PTF (same deferred destruction).
+  void use_builtin_ptf(FrameRing& frames);
+  /// Content key of the user PTF in use; empty for the built-in.
+  [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
   /// ptf::validate_params against the uploaded layers.
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
@@ -94,6 +112,9 @@ class VolumeRenderer {
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
+  void swap_pipeline(FrameRing& frames, DeviceHandle<VkPipeline> next);
+  std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
+  bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
   // Compute variant only: the blend of its image over the scene, and that image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;

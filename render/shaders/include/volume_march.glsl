@@ -93,7 +93,7 @@ void shade_at(inout vec4 acc, float t, float len) {
   vec3 pos = g_eye + g_dir * t;
   float f[PTF_MAX_NETWORKS];
   fetch_ground(pos.xy, f);
-  if (!any_value_in_band(f, pos.z)) return;
+  if (!PTF_EVERY_SAMPLE && !any_value_in_band(f, pos.z)) return;  // ptf.glsl: user PTF hook
   composite(acc, ptf_evaluate(build_sample(pos, f)), len);
 }
 

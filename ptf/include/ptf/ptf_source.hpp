@@ -1,0 +1,83 @@
+/// @brief A user PTF file: GLSL defining `PtfOutput ptf_user(PtfSample s)` plus comment declarations.
+///
+/// Declarations (one per comment line, anywhere in the file; see docs/PTF_GUIDE.md):
+///   `// @param float threshold_dbm = -67 [-100, -30]`   float with default and [min, max]
+///   `// @param int min_count = 2 [1, 8]`                  int (stored exactly as a float slot)
+///   `// @param bool fade = true`                          bool
+///   `// @param color highlight = (1, 0.2, 0.1)`           linear RGB in [0, 1] (a vec3)
+///   `// @march every_sample`   the PTF shows things away from the iso band: the renderer uses the
+///                              uniform reference march and evaluates the PTF at *every* step
+///                              (no band test, no space skipping). Default: `@march band`.
+/// The file's leading comment lines (before any code or declaration) are its one-comment doc.
+///
+/// Parameters live in PtfParams::user (kUserScalars floats, std140 vec4s): float/int/bool take one
+/// scalar, a colour takes one whole vec4. In GLSL each parameter is a macro over that slot, so a
+/// value change is a uniform write (no recompile, no pipeline rebuild).
+///
+/// Termination guard: `while` and `do` loops are rejected; a `for` loop must read
+/// `for (int i = A; i < N; ++i)` (or `<=`, `i++`, `i += 1`) with N an integer literal ≤ 1024 or
+/// PTF_MAX_NETWORKS / PTF_MAX_CHANNELS, and the loop variable may not be assigned in its body.
+/// (The march also caps samples per ray.) GLSL itself forbids recursion.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "common/result.hpp"
+#include "ptf/ptf_params.hpp"
+
+namespace wifixr::ptf {
+
+inline constexpr int kUserScalars = kUserVec4s * 4;  ///< float slots in PtfParams::user
+inline constexpr int kMaxForBound = 1024;            ///< largest literal `for` bound accepted
+
+enum class ParamType { float_, int_, bool_, color };
+const char* param_type_name(ParamType type);
+
+/// A parameter value; `v.x` carries float/int/bool (int exact, bool 0/1), colours use xyz.
+struct ParamValue {
+  glm::vec3 v{0.0f};
+};
+
+struct ParamDecl {
+  std::string name;
+  ParamType type = ParamType::float_;
+  ParamValue default_value;
+  float min = 0.0f, max = 1.0f;  ///< float/int range (inclusive); colours: components in [0, 1]
+  int slot = 0;                  ///< first scalar in PtfParams::user (colours: a multiple of 4)
+  int line = 0;                  ///< declaring line of the user's file (1-based)
+};
+
+enum class MarchHint { band, every_sample };
+
+/// A parsed (not yet compiled) PTF file.
+struct PtfSource {
+  std::string file_name;  ///< as shown in messages (path or name)
+  std::string text;       ///< the user's GLSL, unchanged
+  std::string doc;        ///< leading comment, without the `//`
+  std::vector<ParamDecl> params;
+  MarchHint march = MarchHint::band;
+};
+
+/// Parses declarations and applies the termination guard. Errors read "file:line: reason".
+Result<PtfSource> parse_ptf_source(std::string file_name, std::string text);
+
+/// Reads and parses a file; errors name the path.
+Result<PtfSource> load_ptf_source(const std::string& path);
+
+/// `value` as text a user would type ("-67", "true", "(1, 0.2, 0.1)").
+std::string format_param_value(const ParamDecl& decl, const ParamValue& value);
+/// Parses `text` for `decl` (same syntax as a declaration's default) and checks its range.
+Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& text);
+/// Range check for a value set by a panel or a saved file.
+Status check_param_value(const ParamDecl& decl, const ParamValue& value);
+
+/// Writes `values` (one per decl, same order) into params.user.
+void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values);
+
+/// The GLSL macro lines that name each parameter's slot (spliced before the user's text).
+std::string param_macros(const std::vector<ParamDecl>& decls);
+
+}  // namespace wifixr::ptf
