@@ -30,6 +30,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)  # the library, for run-time PTF compiles
 
 add_subdirectory(common)

@@ -158,6 +158,44 @@ PtfOutput ptf_evaluate(PtfSample s) {
   return o;
 }
 
+// ---- Helpers for user PTFs (docs/PTF_GUIDE.md); the built-in above composites the same way ----
+// Diffuse term with the block's ambient share (light_dir_enu.w).
+float ptf_diffuse(vec3 n, vec3 light_dir) {
+  float ambient = ptf.light_dir_enu.w;
+  return ambient + (1.0 - ambient) * max(dot(n, light_dir), 0.0);
+}
+// Networks combine as A = 1 - prod(1 - a_i), colour = opacity-weighted mean.
+struct PtfAccum {
+  vec3 sum_c;
+  float sum_a;
+  float keep;
+};
+PtfAccum ptf_accum_begin() { return PtfAccum(vec3(0.0), 0.0, 1.0); }
+void ptf_accum_add(inout PtfAccum acc, vec3 c, float a) {
+  a = clamp(a, 0.0, 1.0);
+  acc.sum_c += a * c;
+  acc.sum_a += a;
+  acc.keep *= 1.0 - a;
+}
+PtfOutput ptf_accum_end(PtfAccum acc) {
+  PtfOutput o;
+  o.opacity = 1.0 - acc.keep;
+  o.color = acc.sum_a > 0.0 ? acc.sum_c / acc.sum_a : vec3(0.0);
+  return o;
+}
+// The shown network with the largest layer value beneath the sample (-1 if none).
+int ptf_strongest(PtfSample s) {
+  float best = -1e30;
+  int best_i = -1;
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+    if (ptf_network_shown(i) && s.ground_dbm[i] > best) {
+      best = s.ground_dbm[i];
+      best_i = i;
+    }
+  }
+  return best_i;
+}
+
 // ---- User PTF hook (ptf/include/ptf/ptf_compiler.hpp) ----
 // A run-time user PTF is spliced with PTF_USER defined: the march's calls of ptf_evaluate then go
 // to the user's `PtfOutput ptf_user(PtfSample s)` (defined after the march), and the built-in
@@ -165,6 +203,10 @@ PtfOutput ptf_evaluate(PtfSample s) {
 // uniform march evaluate the PTF at every step instead of only where some band is crossed.
 #ifndef PTF_EVERY_SAMPLE
 #define PTF_EVERY_SAMPLE false
+#endif
+// Set when a user PTF reads s.confidence: the march then fetches confidence whatever the mask mode.
+#ifndef PTF_NEEDS_CONFIDENCE
+#define PTF_NEEDS_CONFIDENCE false
 #endif
 #ifdef PTF_USER
 PtfOutput ptf_user(PtfSample s);

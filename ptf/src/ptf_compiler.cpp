@@ -34,7 +34,7 @@ std::string line_name(const std::string& file_name) {
 std::string expand_includes(const std::string& name, const std::string& text, const std::vector<EmbeddedText>& files,
                             int first_line, int depth) {
   WIFIXR_ASSERT(depth < 16);
-  static const std::regex inc(R"(^\s*#\s*include\s+"([^"]+)"\s*$)");
+  static const std::regex inc(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
   std::istringstream in(text);
   std::string line, out;
   int n = first_line - 1;
@@ -144,6 +144,8 @@ std::string PtfCompiler::splice(const PtfSource& source) const {
   s += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
   s += "#define PTF_USER 1\n";
   if (source.march == MarchHint::every_sample) s += "#define PTF_EVERY_SAMPLE true\n";
+  static const std::regex reads_confidence(R"(\.\s*confidence\b)");
+  if (std::regex_search(source.text, reads_confidence)) s += "#define PTF_NEEDS_CONFIDENCE true\n";
   s += host_body_;
   s += "#line 1 \"wifixr_ptf_parameters\"\n";
   s += param_macros(source.params);

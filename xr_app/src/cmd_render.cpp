@@ -1,5 +1,7 @@
 // @brief `wifixr render`: one headless frame of a scene to PNG.
 #include <charconv>
+#include <filesystem>
+#include <vector>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -9,6 +11,7 @@
 
 #include "command.hpp"
 #include "headless_render.hpp"
+#include "user_ptf.hpp"
 #include "assets/bake/layers.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "render/baked_layers_input.hpp"
@@ -73,7 +76,14 @@ struct VolumeArgs {
   float box_top = std::numeric_limits<float>::quiet_NaN(), box_bottom = std::numeric_limits<float>::quiet_NaN();
   float front_clip = std::numeric_limits<float>::quiet_NaN(), threshold = std::numeric_limits<float>::quiet_NaN();
   bool same_channel = false;
+  std::vector<std::string> ptf_params;  // --ptf-param NAME=VALUE for a user PTF
 };
+
+// `--ptf` names a user PTF file (docs/PTF_GUIDE.md) when it looks like a path; otherwise it is the mix list.
+bool is_ptf_file(const std::string& text) {
+  return text.find(".glsl") != std::string::npos || text.find('/') != std::string::npos ||
+         std::filesystem::is_regular_file(text);
+}
 
 struct RenderArgs {
   std::string scene, eye, look_at, size = "1024x1024", out, passes = "all";
@@ -161,8 +171,20 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
   set(shot.ptf.front_clip_m, v.front_clip);
   set(shot.ptf.threshold_dbm, v.threshold);
   if (v.same_channel) shot.ptf.intersection_same_channel = 1;
-  if (!v.ptf_list.empty())
+  std::optional<std::filesystem::path> user_file = scene.manifest.user_ptf.file;
+  if (!v.ptf_list.empty() && is_ptf_file(v.ptf_list)) {
+    user_file = std::filesystem::path(v.ptf_list);
+  } else if (!v.ptf_list.empty()) {
+    user_file.reset();
     if (auto s = ptf::apply_ptf_list(shot.ptf, v.ptf_list); !s.ok()) return s;
+  }
+  if (!v.ptf_params.empty() && !user_file)
+    return fail("--ptf-param", "needs a user PTF (--ptf FILE, or a scene whose user_ptf names a file)");
+  if (user_file) {
+    auto compiled = compile_for_render(*user_file, scene.manifest.user_ptf.params_json, v.ptf_params, shot.ptf);
+    if (!compiled.ok()) return compiled.error();
+    shot.user_ptf = std::move(compiled).value();
+  }
   if (!v.analytic.empty()) {
     auto mode = ptf::parse_analytic_mode(v.analytic);
     if (!mode.ok()) return fail("--analytic", mode.error().reason);
@@ -260,7 +282,10 @@ const CommandRegistrar kRender{CommandSpec{
                    "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");
       sub.add_option("--networks", v.networks,
                      "Networks to show: comma list of indices or names/keys (default all; at most 8 at once)");
-      sub.add_option("--ptf", v.ptf_list, "PTF mix: comma list of base, specular, silhouette, intersection, all");
+      sub.add_option("--ptf", v.ptf_list,
+                     "PTF mix: comma list of base, specular, silhouette, intersection, all; or a user PTF file "
+                     "(*.ptf.glsl, docs/PTF_GUIDE.md)");
+      sub.add_option("--ptf-param", v.ptf_params, "User PTF parameter NAME=VALUE (repeatable)");
       sub.add_option("--iso", v.iso, "Isosurface value, dBm");
       sub.add_option("--iso-width", v.width, "Band half-width, dB");
       sub.add_option("--falloff", v.falloff, "Field fall-off with height, dB per metre");

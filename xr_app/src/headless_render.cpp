@@ -35,6 +35,11 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
       const auto view = render::look_at_view(shot.eye_enu_m, shot.look_at_enu_m,
                                              render::symmetric_fov(shot.fov_y_deg, aspect));
       frames.begin();
+      if (shot.layers && shot.user_ptf) {
+        if (auto s = volume->set_user_ptf(frames, *shot.user_ptf); !s.ok()) return s.error();
+      } else if (shot.layers) {
+        volume->use_builtin_ptf(frames);
+      }
       renderer.record(frames, view, target.ref(), shot.passes);
       if (shot.layers) volume->record(frames, view, target.ref(), shot.ptf, shot.march);
       frames.submit();

@@ -27,6 +27,8 @@ struct HeadlessShot {
   const ptf::WifiLayers* layers = nullptr;
   ptf::PtfParams ptf;  ///< validated against `layers` by the caller
   render::MarchMode march = render::MarchMode::accelerated;
+  /// User PTF drawn instead of the built-in (its parameter values already in `ptf.user`).
+  std::optional<ptf::CompiledPtf> user_ptf;
 };
 
 /// Renders each shot of `scene` on a standalone (headless) Vulkan device and writes PNGs

@@ -184,7 +184,7 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
   r.check_keys(
       root, "",
-      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "view", "ptf"});
+      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "view", "ptf", "user_ptf"});
 
   SceneManifest m;
   m.file = path;
@@ -289,6 +289,15 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
       m.ptf_json = p->dump();
     }
   }
+  if (const json* u = r.object(root, "", "user_ptf", false, {"file", "folder", "params"})) {
+    if (auto f = r.file(*u, "user_ptf", "file", false)) m.user_ptf.file = *f;
+    if (auto f = r.file(*u, "user_ptf", "folder", false)) m.user_ptf.folder = *f;
+    if (const json* p = r.member(*u, "user_ptf", "params", false)) {
+      if (!p->is_object()) r.fail_at("user_ptf.params", "expected an object of parameter values, got " + type_name(*p));
+      else m.user_ptf.params_json = p->dump();
+    }
+    if (!r.failed() && !m.user_ptf.file && !m.user_ptf.folder) r.fail_at("user_ptf", "needs a file or a folder");
+  }
   if (r.failed()) return r.error();
   return m;
 }
@@ -347,6 +356,14 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
   if (ptf.is_discarded() || !ptf.is_object())
     return fail(path.string(), "ptf settings are not a JSON object");
   j["ptf"] = ptf;
+  if (m.user_ptf.file || m.user_ptf.folder) {
+    ojson u = ojson::object();
+    if (m.user_ptf.file) u["file"] = relative_to(*m.user_ptf.file, dir);
+    if (m.user_ptf.folder) u["folder"] = relative_to(*m.user_ptf.folder, dir);
+    ojson params = ojson::parse(m.user_ptf.params_json, nullptr, false);
+    if (params.is_object() && !params.empty()) u["params"] = params;
+    j["user_ptf"] = u;
+  }
   return write_file_atomic(path, j.dump(2) + "\n");
 }
 

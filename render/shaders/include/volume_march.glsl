@@ -65,7 +65,7 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   fetch_ground(pos.xy + vec2(0.0, h), fyp);
   fetch_ground(pos.xy - vec2(0.0, h), fym);
   vec4 ca = vec4(1.0), cb = vec4(1.0);
-  if (ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
+  if (PTF_NEEDS_CONFIDENCE || ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
     vec2 uv = field_uv(pos.xy);
     ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
     cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);

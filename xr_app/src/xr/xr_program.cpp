@@ -17,6 +17,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
+#include "user_ptf.hpp"
 #include "render/vk_check.hpp"
 #include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
@@ -313,6 +314,7 @@ class Walkthrough {
     if (!vr.ok()) throw std::runtime_error(vr.error().message());
     volume_renderer_ = std::move(vr).value();
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
+    user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf);  // user PTF hook (issue 7)
   }
 
   glm::vec3 start_position_enu() const {
@@ -527,6 +529,7 @@ class Walkthrough {
     }
 
     auto& frame = frames_->begin();
+    if (user_ptf_) user_ptf_->before_frame(*frames_, *volume_renderer_, volume_.params);  // user PTF hook (issue 7)
     for (std::size_t i = 0; i < n; ++i) {
       const auto& v = views[i];
       const render::Fov fov{v.fov.angleLeft, v.fov.angleRight, v.fov.angleUp, v.fov.angleDown};
@@ -640,6 +643,7 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
+  std::unique_ptr<SceneUserPtf> user_ptf_;  ///< user PTF hook (issue 7): null unless the scene names one
   StageFrame stage_;
 };
 

@@ -62,6 +62,14 @@ struct ViewDefaults {
   double fov_y_deg = 60.0;
 };
 
+/// The scene's user PTF (docs/PTF_GUIDE.md): a PTF file and/or a folder of *.ptf.glsl files,
+/// watched for changes; `params_json` sets starting values ({"threshold_dbm": -67}).
+struct UserPtfSettings {
+  std::optional<std::filesystem::path> file;    ///< drawn first
+  std::optional<std::filesystem::path> folder;  ///< listed in the panel
+  std::string params_json = "{}";
+};
+
 /// A parsed manifest. Paths are already resolved against the manifest's folder.
 struct SceneManifest {
   std::filesystem::path file;  ///< the manifest itself
@@ -77,6 +85,7 @@ struct SceneManifest {
   std::optional<std::filesystem::path> layers;
   ViewDefaults view;
   std::string ptf_json = "{}";  ///< raw JSON object of default PTF settings (ptf/ parses it)
+  UserPtfSettings user_ptf;
 };
 
 /// Parses and validates a manifest. Every error names the file and the JSON field path

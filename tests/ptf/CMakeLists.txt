@@ -1,0 +1,16 @@
+# @brief User PTF tests: parser/guard (unit), glslang compiles, cache and library (unit, CPU only),
+# and GPU renders of the shipped examples on lavapipe (gpu).
+wifixr_test(ptf_source_tests
+  SOURCES test_ptf_source.cpp
+  LIBS wifixr_ptf
+  LABELS unit)
+
+wifixr_test(ptf_compiler_tests
+  SOURCES test_ptf_compiler.cpp test_ptf_library.cpp
+  LIBS wifixr_render
+  LABELS unit)
+
+wifixr_test(ptf_gpu_tests
+  SOURCES test_ptf_gpu.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)
