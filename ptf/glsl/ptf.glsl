@@ -198,8 +198,8 @@ int ptf_strongest(PtfSample s) {
 
 // ---- User PTF hook (ptf/include/ptf/ptf_compiler.hpp) ----
 // A run-time user PTF is spliced with PTF_USER defined: the march's calls of ptf_evaluate then go
-// to the user's `PtfOutput ptf_user(PtfSample s)` (defined after the march), and the built-in
-// PTF above stays callable as ptf_builtin. PTF_EVERY_SAMPLE (`@march every_sample`) makes the
+// to ptf_user_entry (generated after the user's file: loads the user's parameters, then calls the
+// user's `PtfOutput ptf_user(PtfSample s)`), and the built-in PTF above stays callable as ptf_builtin. PTF_EVERY_SAMPLE (`@march every_sample`) makes the
 // uniform march evaluate the PTF at every step instead of only where some band is crossed.
 #ifndef PTF_EVERY_SAMPLE
 #define PTF_EVERY_SAMPLE false
@@ -209,9 +209,9 @@ int ptf_strongest(PtfSample s) {
 #define PTF_NEEDS_CONFIDENCE false
 #endif
 #ifdef PTF_USER
-PtfOutput ptf_user(PtfSample s);
+PtfOutput ptf_user_entry(PtfSample s);
 PtfOutput ptf_builtin(PtfSample s) { return ptf_evaluate(s); }
-#define ptf_evaluate ptf_user
+#define ptf_evaluate ptf_user_entry
 #endif
 
 #endif

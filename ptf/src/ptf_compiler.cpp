@@ -148,10 +148,12 @@ std::string PtfCompiler::splice(const PtfSource& source) const {
   if (std::regex_search(source.text, reads_confidence)) s += "#define PTF_NEEDS_CONFIDENCE true\n";
   s += host_body_;
   s += "#line 1 \"wifixr_ptf_parameters\"\n";
-  s += param_macros(source.params);
+  s += param_prelude(source.params);
   s += "#line 1 \"" + line_name(source.file_name) + "\"\n";
   s += source.text;
   if (s.empty() || s.back() != '\n') s += "\n";
+  s += "#line 1 \"wifixr_ptf_entry\"\n";
+  s += "PtfOutput ptf_user_entry(PtfSample s) {\n  ptf_load_user_params();\n  return ptf_user(s);\n}\n";
   return s;
 }
 

@@ -107,7 +107,7 @@ const std::set<std::string>& reserved_names() {
   static const std::set<std::string> names = {
       "s", "ptf", "vv", "main", "true", "false", "float", "int", "bool", "uint", "vec2", "vec3", "vec4",
       "ivec2", "ivec3", "ivec4", "mat3", "mat4", "if", "else", "for", "return", "in", "out", "inout", "const",
-      "uniform", "struct", "discard", "break", "continue", "color", "opacity", "mix", "clamp", "min", "max",
+      "uniform", "struct", "discard", "break", "continue", "mix", "clamp", "min", "max",
       "abs", "dot", "normalize", "length", "pow", "exp", "sqrt", "step", "smoothstep", "sin", "cos"};
   return names;
 }
@@ -130,7 +130,7 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
   static const std::regex ident(R"(^[A-Za-z][A-Za-z0-9_]*$)");
   if (!std::regex_match(d.name, ident) || d.name.rfind("gl_", 0) == 0 || d.name.find("__") != std::string::npos ||
       d.name.rfind("ptf_", 0) == 0 || d.name.rfind("PTF_", 0) == 0 || reserved_names().count(d.name))
-    return fail(w, "`" + d.name + "` cannot name a parameter (a GLSL identifier, not a keyword, built-in or ptf_ name)");
+    return fail(w, "`" + d.name + "` cannot name a parameter (use a GLSL identifier that is not a keyword, built-in or ptf_ name)");
   if (d.type == ParamType::float_ || d.type == ParamType::int_) {
     static const std::regex ranged(R"(^(\S+)\s*\[\s*([^,\]]+?)\s*,\s*([^\]]+?)\s*\]$)");
     std::smatch r;
@@ -309,22 +309,32 @@ void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, c
   }
 }
 
-std::string param_macros(const std::vector<ParamDecl>& decls) {
+std::string param_prelude(const std::vector<ParamDecl>& decls) {
   static const char* comp = "xyzw";
-  std::string out;
+  std::string globals, loads;
   for (const auto& d : decls) {
     const std::string at = "ptf.user[" + std::to_string(d.slot / 4) + "]";
-    const std::string c(1, comp[d.slot % 4]);
-    out += "#define " + d.name + " ";
+    const std::string c = at + "." + std::string(1, comp[d.slot % 4]);
     switch (d.type) {
-      case ParamType::float_: out += "(" + at + "." + c + ")"; break;
-      case ParamType::int_: out += "int(" + at + "." + c + ")"; break;
-      case ParamType::bool_: out += "(" + at + "." + c + " != 0.0)"; break;
-      case ParamType::color: out += "(" + at + ".xyz)"; break;
+      case ParamType::float_:
+        globals += "float " + d.name + ";\n";
+        loads += "  " + d.name + " = " + c + ";\n";
+        break;
+      case ParamType::int_:
+        globals += "int " + d.name + ";\n";
+        loads += "  " + d.name + " = int(" + c + ");\n";
+        break;
+      case ParamType::bool_:
+        globals += "bool " + d.name + ";\n";
+        loads += "  " + d.name + " = " + c + " != 0.0;\n";
+        break;
+      case ParamType::color:
+        globals += "vec3 " + d.name + ";\n";
+        loads += "  " + d.name + " = " + at + ".xyz;\n";
+        break;
     }
-    out += "\n";
   }
-  return out;
+  return globals + "void ptf_load_user_params() {\n" + loads + "}\n";
 }
 
 }  // namespace wifixr::ptf

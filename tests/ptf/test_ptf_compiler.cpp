@@ -72,12 +72,23 @@ TEST(PtfCompiler, UndeclaredNameAndBadHelperCallReportTheirLines) {
   EXPECT_EQ(h.error().where, "h.ptf.glsl:6") << h.error().message();
 }
 
+TEST(PtfCompiler, ParameterNamedLikeABlockMemberKeepsTheMemberUsable) {
+  ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+  const std::string text =
+      "// @param float threshold_dbm = -67 [-100, -30]\n"
+      "PtfOutput ptf_user(PtfSample s) {\n"
+      "  return PtfOutput(vec3(1.0), s.value_dbm[0] > threshold_dbm && s.value_dbm[0] > ptf.threshold_dbm ? 0.5 : 0.0);\n"
+      "}\n";
+  auto c = compiler.compile(source("m.ptf.glsl", text));
+  EXPECT_TRUE(c.ok()) << c.error().message();
+}
+
 TEST(PtfCompiler, ParametersAreUsableByName) {
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
   auto c = compiler.compile(source("p.ptf.glsl", with_line6("  o.opacity = gain * 0.5;")));
   ASSERT_TRUE(c.ok()) << c.error().message();
   const std::string spliced = compiler.splice(source("p.ptf.glsl", with_line6("  o.opacity = gain * 0.5;")));
-  EXPECT_NE(spliced.find("#define gain (ptf.user[0].x)"), std::string::npos);
+  EXPECT_NE(spliced.find("gain = ptf.user[0].x;"), std::string::npos);
   EXPECT_NE(spliced.find("#line 1 \"p.ptf.glsl\""), std::string::npos);
 }
 

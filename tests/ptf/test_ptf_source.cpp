@@ -46,11 +46,13 @@ TEST(PtfSource, ParsesEveryParameterTypeWithSlotsAndDoc) {
   EXPECT_EQ(p[3].slot, 4);
   EXPECT_EQ(p[4].slot, 8);
 
-  const std::string macros = ptf::param_macros(src->params);
-  EXPECT_NE(macros.find("#define threshold_dbm (ptf.user[0].x)"), std::string::npos) << macros;
-  EXPECT_NE(macros.find("#define count int(ptf.user[0].y)"), std::string::npos) << macros;
-  EXPECT_NE(macros.find("#define fade (ptf.user[0].z != 0.0)"), std::string::npos) << macros;
-  EXPECT_NE(macros.find("#define tint (ptf.user[1].xyz)"), std::string::npos) << macros;
+  const std::string prelude = ptf::param_prelude(src->params);
+  EXPECT_NE(prelude.find("float threshold_dbm;"), std::string::npos) << prelude;
+  EXPECT_NE(prelude.find("threshold_dbm = ptf.user[0].x;"), std::string::npos) << prelude;
+  EXPECT_NE(prelude.find("count = int(ptf.user[0].y);"), std::string::npos) << prelude;
+  EXPECT_NE(prelude.find("fade = ptf.user[0].z != 0.0;"), std::string::npos) << prelude;
+  EXPECT_NE(prelude.find("vec3 tint;"), std::string::npos) << prelude;
+  EXPECT_NE(prelude.find("tint = ptf.user[1].xyz;"), std::string::npos) << prelude;
 
   ptf::PtfParams params;
   std::vector<ptf::ParamValue> values;

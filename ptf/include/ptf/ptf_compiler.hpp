@@ -2,11 +2,12 @@
 /// SPIR-V with the glslang library; caches the result by content hash in memory and on disk.
 ///
 /// Splice (fragment stage): the host's `#version` line, `#define PTF_USER 1` (ptf.glsl then routes
-/// the march's `ptf_evaluate` calls to the user's `ptf_user`; the built-in stays callable as
+/// the march's `ptf_evaluate` calls to `ptf_user_entry`; the built-in stays callable as
 /// `ptf_builtin`), `#define PTF_EVERY_SAMPLE true` for `@march every_sample`, the rest of the host
-/// with its `#include "..."` expanded from the embedded sources, the parameter macros, then
-/// `#line 1 "<file>"` and the user's text unchanged — so glslang reports the user's own line
-/// numbers, and messages are mapped back to the user's file name.
+/// with its `#include "..."` expanded from the embedded sources, the parameter globals and their
+/// loader, then `#line 1 "<file>"` and the user's text unchanged — so glslang reports the user's
+/// own line numbers, and messages are mapped back to the user's file name — and last
+/// `ptf_user_entry` (load the parameters, call ptf_user), which the march's calls reach.
 ///
 /// Cache: key = FNV-1a 64 of the spliced text and the compiler/target identity. Memory first, then
 /// `<cache_dir>/<key>.spv` (written atomically; a corrupt or truncated file is ignored and

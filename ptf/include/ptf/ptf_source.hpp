@@ -11,8 +11,9 @@
 /// The file's leading comment lines (before any code or declaration) are its one-comment doc.
 ///
 /// Parameters live in PtfParams::user (kUserScalars floats, std140 vec4s): float/int/bool take one
-/// scalar, a colour takes one whole vec4. In GLSL each parameter is a macro over that slot, so a
-/// value change is a uniform write (no recompile, no pipeline rebuild).
+/// scalar, a colour takes one whole vec4. In GLSL each parameter is a global of its type loaded
+/// from its slot before every ptf_user call, so a value change is a uniform write (no recompile,
+/// no pipeline rebuild).
 ///
 /// Termination guard: `while` and `do` loops are rejected; a `for` loop must read
 /// `for (int i = A; i < N; ++i)` (or `<=`, `i++`, `i += 1`) with N an integer literal ≤ 1024 or
@@ -77,7 +78,8 @@ Status check_param_value(const ParamDecl& decl, const ParamValue& value);
 /// Writes `values` (one per decl, same order) into params.user.
 void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values);
 
-/// The GLSL macro lines that name each parameter's slot (spliced before the user's text).
-std::string param_macros(const std::vector<ParamDecl>& decls);
+/// GLSL spliced before the user's text: one global per parameter (`float threshold_dbm;`) and
+/// `void ptf_load_user_params()` that loads them from their slots (run before each ptf_user call).
+std::string param_prelude(const std::vector<ParamDecl>& decls);
 
 }  // namespace wifixr::ptf
