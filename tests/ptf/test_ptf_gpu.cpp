@@ -121,8 +121,9 @@ TEST_F(PtfGpu, EveryExampleRendersAndThreeMatchGoldens) {
     const auto img = frame(p);
     const int drawn = differing_pixels(img, empty, 8);
     EXPECT_GT(drawn, int(kSize.width * kSize.height / 50)) << name << " draws almost nothing";
-    if (name == "threshold" || name == "cochannel" || name == "difference")
+    if (name == "threshold" || name == "cochannel" || name == "difference") {
       EXPECT_TRUE(test::matches_golden(img, "ptf_example_" + name, kGoldenTolerance)) << name;
+    }
   }
 }
 
