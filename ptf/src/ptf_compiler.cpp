@@ -84,14 +84,18 @@ Error map_messages(const std::string& log, const PtfSource& src, const std::stri
   while (std::getline(in, line)) {
     std::smatch m;
     if (!std::regex_match(line, m, msg) || m.str(1) != "ERROR") continue;
+    std::string text = m.str(4);
+    if (text.rfind("'' :", 0) == 0) text = text.substr(4);  // glslang's empty token
+    text = std::regex_replace(text, std::regex(R"(^\s+|\s+$)"), "");
+    if (text == "compilation terminated") continue;
     const std::string file = m.str(2) == user_line_name ? src.file_name : m.str(2) + " (spliced host shader)";
     const std::string at = file + ":" + m.str(3);
     if (first) {
       err.where = at;
-      err.reason = m.str(4);
+      err.reason = text;
       first = false;
     } else {
-      err.reason += "\n" + at + ": " + m.str(4);
+      err.reason += "\n" + at + ": " + text;
     }
   }
   if (first) {

@@ -14,3 +14,10 @@ wifixr_test(ptf_gpu_tests
   SOURCES test_ptf_gpu.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
+
+wifixr_test(ptf_cli_tests
+  SOURCES test_cli_ptf.cpp
+  LIBS wifixr_assets nlohmann_json::nlohmann_json
+  LABELS cli)
+add_dependencies(ptf_cli_tests wifixr)
+target_compile_definitions(ptf_cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
