@@ -13,3 +13,7 @@ endif()
 
 add_executable(bench_survey bench_survey.cpp)
 target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)
+
+add_executable(bench_ptf bench_ptf.cpp)
+target_link_libraries(bench_ptf PRIVATE wifixr_options wifixr_render wifixr_assets)
+target_compile_definitions(bench_ptf PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
