@@ -21,3 +21,14 @@ wifixr_test(ptf_cli_tests
   LABELS cli)
 add_dependencies(ptf_cli_tests wifixr)
 target_compile_definitions(ptf_cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
+
+# The walkthrough's user PTF hook through the simulator (headless, six frames).
+if(TARGET wifixr_simulator)
+  wifixr_test(ptf_walkthrough_tests
+    SOURCES test_walkthrough_ptf.cpp
+    LIBS wifixr_assets nlohmann_json::nlohmann_json
+    LABELS xr)
+  add_dependencies(ptf_walkthrough_tests wifixr wifixr_simulator)
+  target_compile_definitions(ptf_walkthrough_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()
