@@ -71,6 +71,7 @@ const Example kExamples[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured
   std::uint32_t size = 256;
   int frames = 3;
   std::string json_path = "bench_ptf.json";

@@ -244,3 +244,32 @@ TEST_F(PtfGpu, ParameterChangeReachesTheNextFrameWithoutASwap) {
   EXPECT_FALSE(second_swap);
   EXPECT_GT(differing_pixels(a, b, 8), 100);
 }
+
+// `@march every_sample`: a PTF drawing the −67 dBm surface (away from the −72 dBm iso band) is
+// only fully seen when it declares it; with the default band march, space skipping hides much of it.
+TEST_F(PtfGpu, EverySampleDeclarationLetsAPtfDrawAwayFromTheBand) {
+  const std::string text = test::read_text(test::examples_dir() / "threshold.ptf.glsl");
+  std::string band_only = text;
+  band_only.replace(band_only.find("// @march every_sample"), 22, "// @march band");
+  ptf::PtfParams p = base_params(layers_);
+  ptf::PtfParams none = p;
+  for (auto& n : none.networks) n.enabled = 0;
+  volume_->use_builtin_ptf(*frames_);
+  const auto empty = frame(none, {128, 96});
+  int drawn[2] = {0, 0};
+  const std::string variants[2] = {text, band_only};
+  for (int v = 0; v < 2; ++v) {
+    auto src = ptf::parse_ptf_source("threshold.ptf.glsl", variants[v]);
+    ASSERT_TRUE(src.ok()) << src.error().message();
+    auto c = compiler_->compile(*src);
+    ASSERT_TRUE(c.ok()) << c.error().message();
+    std::vector<ptf::ParamValue> values;
+    for (const auto& d : c->source.params) values.push_back(d.default_value);
+    ptf::write_user_params(p, c->source.params, values);
+    ASSERT_TRUE(volume_->set_user_ptf(*frames_, *c).ok());
+    drawn[v] = differing_pixels(frame(p, {128, 96}), empty, 8);
+  }
+  EXPECT_GT(drawn[0], 128 * 96 / 20) << "every_sample must draw the threshold surfaces";
+  EXPECT_LT(drawn[1] * 2, drawn[0]) << "without the declaration the band march skips much of them (" << drawn[1] << " vs "
+                                     << drawn[0] << " pixels)";
+}
