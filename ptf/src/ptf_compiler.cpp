@@ -71,7 +71,10 @@ std::string fnv1a_hex(const std::string& a, const std::string& b) {
 
 void init_glslang() {
   static std::once_flag once;
-  std::call_once(once, [] { glslang::InitializeProcess(); });
+  std::call_once(once, [] {
+    glslang::InitializeProcess();
+    std::atexit([] { glslang::FinalizeProcess(); });  // frees glslang's symbol tables (no leak reports)
+  });
 }
 
 // glslang's log ("ERROR: name:line: text") as our messages; the user's file shown by its path.

@@ -127,7 +127,7 @@ void PtfLibrary::adopt_values(PtfEntry& e) {
   e.values = std::move(values);
 }
 
-void PtfLibrary::save() const {
+void PtfLibrary::save() {
   if (values_file_.empty()) return;
   nlohmann::json j = saved_json_.empty() ? nlohmann::json::object() : nlohmann::json::parse(saved_json_);
   for (const auto& e : entries_) {
@@ -146,7 +146,7 @@ void PtfLibrary::save() const {
     j[e.name] = mine;
   }
   if (auto s = write_file_atomic(values_file_, j.dump(2) + "\n"); !s.ok())
-    const_cast<PtfLibrary*>(this)->messages_.push_back(s.error().message());
+    messages_.push_back(s.error().message());
 }
 
 void PtfLibrary::reload(const fs::path& file) {

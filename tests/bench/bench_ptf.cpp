@@ -6,7 +6,8 @@
 // fresh compiler on the filled folder, as the next run; memory: the same compiler again).
 // Frames: default campus scene and its five analytic networks, exterior camera, accelerated march;
 // process CPU ms (all lavapipe threads) of one volume pass, median of --frames after a warm-up
-// frame per pipeline (lavapipe compiles at first draw); built-in and user timed alternately.
+// frame per pipeline (lavapipe compiles at first draw); built-in and user timed alternately, each
+// on its own VolumeRenderer so no timed frame includes a pipeline build.
 // Ratio = user / built-in (target <= 1.10). `@march every_sample` PTFs use the reference march.
 #include <algorithm>
 #include <cstdio>
@@ -128,8 +129,12 @@ int main(int argc, char** argv) {
   if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
   const auto layers = ptf::default_campus_networks();
   render::SceneRenderer scene_renderer(**ctx, *scene);
-  auto volume = render::VolumeRenderer::create(**ctx, layers);
-  if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
+  // Two renderers: one keeps the built-in pipeline, the other takes each user PTF once, so no
+  // timed frame includes a pipeline build (lavapipe compiles at the first draw).
+  auto builtin_volume = render::VolumeRenderer::create(**ctx, layers);
+  auto user_volume = render::VolumeRenderer::create(**ctx, layers);
+  if (!builtin_volume.ok()) return std::fprintf(stderr, "%s\n", builtin_volume.error().message().c_str()), 1;
+  if (!user_volume.ok()) return std::fprintf(stderr, "%s\n", user_volume.error().message().c_str()), 1;
   render::FrameRing ring(**ctx);
   render::OffscreenTarget target(**ctx, {size, size});
   const auto view = render::look_at_view({-420, -520, 300}, {0, 0, 0}, render::symmetric_fov(55.0f, 1.0f));
@@ -137,10 +142,10 @@ int main(int argc, char** argv) {
   scene_renderer.record(ring, view, target.ref());
   ring.submit();
   ring.wait_all();
-  const auto pass_ms = [&](const ptf::PtfParams& p) {
+  const auto pass_ms = [&](render::VolumeRenderer& volume, const ptf::PtfParams& p) {
     const double c0 = cpu_ms_now();
     ring.begin();
-    (*volume)->record(ring, view, target.ref(), p, render::MarchMode::accelerated);
+    volume.record(ring, view, target.ref(), p, render::MarchMode::accelerated);
     ring.submit();
     ring.wait_all();
     return cpu_ms_now() - c0;
@@ -154,12 +159,11 @@ int main(int argc, char** argv) {
     for (const auto& d : compiled[i].source.params) values.push_back(d.default_value);
     ptf::write_user_params(p, compiled[i].source.params, values);
     std::vector<double> builtin, user;
+    if (auto s = (*user_volume)->set_user_ptf(ring, compiled[i]); !s.ok())
+      return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
     for (int f = -1; f < frames; ++f) {  // f = -1: warm-up of both pipelines
-      (*volume)->use_builtin_ptf(ring);
-      const double tb = pass_ms(p);
-      if (auto s = (*volume)->set_user_ptf(ring, compiled[i]); !s.ok())
-        return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
-      const double tu = pass_ms(p);
+      const double tb = pass_ms(**builtin_volume, p);
+      const double tu = pass_ms(**user_volume, p);
       if (f >= 0) {
         builtin.push_back(tb);
         user.push_back(tu);

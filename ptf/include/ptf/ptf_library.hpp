@@ -107,7 +107,7 @@ class PtfLibrary {
  private:
   void reload(const std::filesystem::path& file);
   void load_saved();
-  void save() const;
+  void save();
   void adopt_values(PtfEntry& e);
 
   PtfCompiler& compiler_;
