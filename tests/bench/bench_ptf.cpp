@@ -1,7 +1,7 @@
 // @brief Benchmark: user PTFs — compile time (cold, disk cache, memory cache) of every shipped
 // example, and volume-pass time of each example against its built-in equivalent in one process.
 //
-// Usage: bench_ptf [--size 256] [--frames 3] [--json bench_ptf.json]
+// Usage: bench_ptf [--size 256] [--frames 3] [--json bench_ptf.json] [--filter NAME]
 // Compile: wall ms of PtfCompiler::compile (cold: fresh compiler and empty cache folder; disk: a
 // fresh compiler on the filled folder, as the next run; memory: the same compiler again).
 // Frames: default campus scene and its five analytic networks, exterior camera, accelerated march;
@@ -67,7 +67,9 @@ const Example kExamples[] = {
        p.mask_action = int(ptf::MaskAction::grey);
      }},
     {"difference", "analytic difference", [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::difference); }},
+    {"builtin_spliced", "mix base (control)", [](ptf::PtfParams&) {}},
 };
+constexpr std::size_t kShipped = std::size(kExamples) - 1;  // the control is not a file
 
 }  // namespace
 
@@ -76,12 +78,14 @@ int main(int argc, char** argv) {
   std::uint32_t size = 256;
   int frames = 3;
   std::string json_path = "bench_ptf.json";
+  std::string filter;  // substring of an example name: time only those frames
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_ptf [--size N] [--frames N] [--json OUT]\n");
+      std::fprintf(stderr, "usage: bench_ptf [--size N] [--frames N] [--json OUT] [--filter NAME]\n");
       return 2;
     }
   }
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
   std::string json = "{\n  \"compile_ms\": [\n";
   std::printf("compile ms (wall)\n%-14s %8s %8s %8s\n", "example", "cold", "disk", "memory");
   std::vector<ptf::CompiledPtf> compiled;
-  for (std::size_t i = 0; i < std::size(kExamples); ++i) {
+  for (std::size_t i = 0; i < kShipped; ++i) {
     auto src = ptf::load_ptf_source((examples / (std::string(kExamples[i].name) + ".ptf.glsl")).string());
     if (!src.ok()) {
       std::fprintf(stderr, "%s\n", src.error().message().c_str());
@@ -113,9 +117,20 @@ int main(int argc, char** argv) {
     char row[200];
     std::snprintf(row, sizeof row, "    {\"example\": \"%s\", \"cold\": %.2f, \"disk\": %.3f, \"memory\": %.4f}%s\n",
                   kExamples[i].name, a->milliseconds, b->milliseconds, c->milliseconds,
-                  i + 1 < std::size(kExamples) ? "," : "");
+                  i + 1 < kShipped ? "," : "");
     json += row;
     compiled.push_back(std::move(a).value());
+  }
+  // Control: the built-in PTF itself through the run-time path (`return ptf_builtin(s);`), so the
+  // table separates what the compile path costs from what a PTF's code costs.
+  {
+    auto src = ptf::parse_ptf_source("builtin_spliced.ptf.glsl",
+                                     "// The built-in PTF through the run-time compiler.\n"
+                                     "PtfOutput ptf_user(PtfSample s) { return ptf_builtin(s); }\n");
+    ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+    auto c = src.ok() ? compiler.compile(*src) : Result<ptf::CompiledPtf>(src.error());
+    if (!c.ok()) return std::fprintf(stderr, "%s\n", c.error().message().c_str()), 1;
+    compiled.push_back(std::move(c).value());
   }
   fs::remove_all(cache);
   json += "  ],\n  \"frames\": [\n";
@@ -152,7 +167,9 @@ int main(int argc, char** argv) {
   };
   std::printf("\nvolume pass CPU ms, %ux%u, 5 networks, exterior\n%-14s %-26s %9s %9s %7s\n", size, size, "example",
               "built-in equivalent", "built-in", "user", "ratio");
+  bool first_row = true;
   for (std::size_t i = 0; i < std::size(kExamples); ++i) {
+    if (std::string(kExamples[i].name).find(filter) == std::string::npos) continue;
     ptf::PtfParams p = ptf::default_params(layers);
     kExamples[i].setup(p);
     std::vector<ptf::ParamValue> values;
@@ -176,11 +193,12 @@ int main(int argc, char** argv) {
                 compiled[i].source.march == ptf::MarchHint::every_sample ? "  (every_sample: reference march)" : "");
     char row[300];
     std::snprintf(row, sizeof row,
-                  "    {\"example\": \"%s\", \"builtin\": \"%s\", \"builtin_ms\": %.2f, \"user_ms\": %.2f, \"ratio\": %.4f}%s\n",
-                  kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb, i + 1 < std::size(kExamples) ? "," : "");
+                  "%s    {\"example\": \"%s\", \"builtin\": \"%s\", \"builtin_ms\": %.2f, \"user_ms\": %.2f, \"ratio\": %.4f}",
+                  first_row ? "" : ",\n", kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb);
+    first_row = false;
     json += row;
   }
-  json += "  ],\n  \"size\": " + std::to_string(size) + ",\n  \"frames_per_case\": " + std::to_string(frames) + "\n}\n";
+  json += "\n  ],\n  \"size\": " + std::to_string(size) + ",\n  \"frames_per_case\": " + std::to_string(frames) + "\n}\n";
   if (auto s = write_file_atomic(json_path, json); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
