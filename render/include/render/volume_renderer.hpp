@@ -24,7 +24,9 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include <vulkan/vulkan.h>
@@ -35,6 +37,7 @@
 #include "ptf/wifi_layers.hpp"
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
+#include "render/pipeline_builder.hpp"
 #include "render/render_target.hpp"
 #include "render/view.hpp"
 #include "render/vk_context.hpp"
@@ -72,6 +75,10 @@ class VolumeRenderer {
   /// ptf::validate_params for these layers (a contract; checked by `check`).
   void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ptf::PtfParams& params,
               MarchMode mode = MarchMode::accelerated);
+  /// Multiview: both eyes (`views.size()` = `target.layers`, 1 or 2) in one pass; view i reads
+  /// depth layer i and takes its rays and view-dependent PTF terms from `views[i]`'s own eye.
+  void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::accelerated);
 
   /// Swaps the march's PTF for a user PTF compiled against volume_ptf_host(), from the next
   /// record() on. Builds the pipeline now; the old pipeline is handed to `frames.defer`, so
@@ -93,6 +100,8 @@ class VolumeRenderer {
  private:
   VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
+  /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.
+  VkPipeline blend_pipeline(std::uint32_t views);
 
   VulkanContext& ctx_;
   ptf::WifiLayers layers_;
@@ -112,7 +121,10 @@ class VolumeRenderer {
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
-  void swap_pipeline(FrameRing& frames, DeviceHandle<VkPipeline> next);
+  /// Builds `desc` as the fragment march (and the base of the multiview copy); the old pipelines
+  /// go to frames.defer. `spirv`: the user module `desc` points into (kept alive), or null.
+  void swap_pipeline(FrameRing& frames, const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv);
+  std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
   std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
   bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
   // Compute variant only: the blend of its image over the scene, and that image.
@@ -120,6 +132,8 @@ class VolumeRenderer {
   DeviceHandle<VkPipelineLayout> composite_layout_;
   DeviceHandle<VkPipeline> composite_;
   std::shared_ptr<Image> scratch_;
+  PipelineDesc blend_pass_;                ///< how the blending pipeline was built, for the multiview copy
+  DeviceHandle<VkPipeline> multiview_blend_;  ///< view mask 0b11, built on first use
 };
 
 }  // namespace wifixr::render
