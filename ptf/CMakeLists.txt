@@ -10,3 +10,7 @@ set(WIFIXR_PTF_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/glsl CACHE INTERNAL "ptf GLS
 # The same GLSL as strings, for splicing user PTFs at run time.
 wifixr_embed_text(TARGET wifixr_ptf SYMBOL ptf_glsl
   FILES ${CMAKE_CURRENT_SOURCE_DIR}/glsl/ptf.glsl ${CMAKE_CURRENT_SOURCE_DIR}/glsl/ptf_params.glsl)
+# Debian's glslang is built without RTTI: UBSan's vptr check would need its typeinfo.
+if(WIFIXR_SANITIZE)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/ptf_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

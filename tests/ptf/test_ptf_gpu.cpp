@@ -273,3 +273,33 @@ TEST_F(PtfGpu, EverySampleDeclarationLetsAPtfDrawAwayFromTheBand) {
   EXPECT_LT(drawn[1] * 2, drawn[0]) << "without the declaration the band march skips much of them (" << drawn[1] << " vs "
                                      << drawn[0] << " pixels)";
 }
+
+// A user PTF under multiview stereo (both eyes in one pass) gives each eye the pixels of a
+// per-eye pass: the swap also replaces the multiview copy of the pipeline.
+TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
+  constexpr VkExtent2D kEye{96, 80};
+  ptf::PtfParams p = base_params(layers_);
+  ptf::apply_mix(p, ptf::PtfMix::silhouette);
+  const auto fov = render::symmetric_fov(50.0f, 96.0f / 80.0f);
+  const std::array<render::View, 2> views = {render::look_at_view({-150.032f, -210, 120}, {0, 0, 10}, fov),
+                                             render::look_at_view({-149.968f, -210, 120}, {0, 0, 10}, fov)};
+  const auto stereo_frame = [&] {
+    render::OffscreenTarget stereo(ctx(), kEye, 2);
+    frames_->begin();
+    scene_->record(*frames_, std::span<const render::View>(views), stereo.ref());
+    volume_->record(*frames_, std::span<const render::View>(views), stereo.ref(), p);
+    frames_->submit();
+    frames_->wait_all();
+    return std::array<assets::Rgba8Image, 2>{stereo.read_color(0), stereo.read_color(1)};
+  };
+  const auto builtin_stereo = stereo_frame();  // builds the built-in multiview copy first
+  use_example("silhouette", p);
+  const auto user_stereo = stereo_frame();
+  for (int eye = 0; eye < 2; ++eye) {
+    const auto per_eye = test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), views[std::size_t(eye)],
+                                                   kEye, p, render::MarchMode::accelerated);
+    EXPECT_EQ(differing_pixels(user_stereo[std::size_t(eye)], per_eye, 0), 0) << "eye " << eye;
+    EXPECT_LE(differing_pixels(user_stereo[std::size_t(eye)], builtin_stereo[std::size_t(eye)], 2), int(96 * 80 / 500))
+        << "eye " << eye << ": the user silhouette matches the built-in one";
+  }
+}
