@@ -275,9 +275,11 @@ TEST_F(PtfGpu, EverySampleDeclarationLetsAPtfDrawAwayFromTheBand) {
 }
 
 // A user PTF under multiview stereo (both eyes in one pass) gives each eye the pixels of a
-// per-eye pass: the swap also replaces the multiview copy of the pipeline.
+// per-eye pass: the swap also replaces the multiview copy of the pipeline. Volume only (no scene
+// passes): lavapipe mis-renders clipped scene primitives in multiview passes (docs/STEREO.md).
 TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   constexpr VkExtent2D kEye{96, 80};
+  const render::ScenePasses kNoScene{false, false, false, false};
   ptf::PtfParams p = base_params(layers_);
   ptf::apply_mix(p, ptf::PtfMix::silhouette);
   const auto fov = render::symmetric_fov(50.0f, 96.0f / 80.0f);
@@ -286,7 +288,7 @@ TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   const auto stereo_frame = [&] {
     render::OffscreenTarget stereo(ctx(), kEye, 2);
     frames_->begin();
-    scene_->record(*frames_, std::span<const render::View>(views), stereo.ref());
+    scene_->record(*frames_, std::span<const render::View>(views), stereo.ref(), kNoScene);
     volume_->record(*frames_, std::span<const render::View>(views), stereo.ref(), p);
     frames_->submit();
     frames_->wait_all();
@@ -297,7 +299,7 @@ TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   const auto user_stereo = stereo_frame();
   for (int eye = 0; eye < 2; ++eye) {
     const auto per_eye = test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), views[std::size_t(eye)],
-                                                   kEye, p, render::MarchMode::accelerated);
+                                                   kEye, p, render::MarchMode::accelerated, kNoScene);
     EXPECT_EQ(differing_pixels(user_stereo[std::size_t(eye)], per_eye, 0), 0) << "eye " << eye;
     EXPECT_LE(differing_pixels(user_stereo[std::size_t(eye)], builtin_stereo[std::size_t(eye)], 2), int(96 * 80 / 500))
         << "eye " << eye << ": the user silhouette matches the built-in one";
