@@ -17,6 +17,7 @@ option(WIFIXR_TESTS "Build tests and benchmarks" ON)
 
 include(cmake/ProjectOptions.cmake)
 include(cmake/Shaders.cmake)
+include(cmake/EmbedText.cmake)
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -35,6 +36,8 @@ add_library(wifixr_imgui INTERFACE)
 target_include_directories(wifixr_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(wifixr_imgui INTERFACE ${IMGUI_LIBRARY})
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)  # the library, for run-time PTF compiles
 
 add_subdirectory(common)
 add_subdirectory(ptf)

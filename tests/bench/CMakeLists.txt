@@ -20,3 +20,7 @@ add_executable(bench_stereo bench_stereo.cpp)
 target_link_libraries(bench_stereo PRIVATE wifixr_options wifixr_app)
 target_compile_definitions(bench_stereo PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 add_dependencies(bench_stereo wifixr)
+
+add_executable(bench_ptf bench_ptf.cpp)
+target_link_libraries(bench_ptf PRIVATE wifixr_options wifixr_render wifixr_assets)
+target_compile_definitions(bench_ptf PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

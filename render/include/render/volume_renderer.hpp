@@ -25,11 +25,14 @@
 
 #include <memory>
 #include <span>
+#include <string>
+#include <vector>
 #include <utility>
 
 #include <vulkan/vulkan.h>
 
 #include "common/result.hpp"
+#include "ptf/ptf_compiler.hpp"
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
 #include "render/frame_ring.hpp"
@@ -54,6 +57,10 @@ struct VolumeOptions {
   bool compute = false;
 };
 
+/// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
+/// the ptf GLSL library, embedded at build time). Give it to a ptf::PtfCompiler.
+ptf::HostShader volume_ptf_host();
+
 class VolumeRenderer {
  public:
   /// Validates and uploads `layers` (blocking). `ctx` is observed and must outlive the renderer.
@@ -72,6 +79,18 @@ class VolumeRenderer {
   /// depth layer i and takes its rays and view-dependent PTF terms from `views[i]`'s own eye.
   void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
               const ptf::PtfParams& params, MarchMode mode = MarchMode::accelerated);
+
+  /// Swaps the march's PTF for a user PTF compiled against volume_ptf_host(), from the next
+  /// record() on. Builds the pipeline now; the old pipeline is handed to `frames.defer`, so
+  /// frames in flight finish with it and it is destroyed once they have completed (no frame is
+  /// dropped, nothing leaks). A PTF declaring `@march every_sample` makes record() use the
+  /// reference march whatever mode it is asked for. On failure the current PTF stays.
+  /// Fragment pass only: refused when VolumeOptions::compute is set.
+  Status set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled);
+  /// Back to the built-in PTF (same deferred destruction).
+  void use_builtin_ptf(FrameRing& frames);
+  /// Content key of the user PTF in use; empty for the built-in.
+  [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
   /// ptf::validate_params against the uploaded layers.
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
@@ -102,6 +121,12 @@ class VolumeRenderer {
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
+  /// Builds `desc` as the fragment march (and the base of the multiview copy); the old pipelines
+  /// go to frames.defer. `spirv`: the user module `desc` points into (kept alive), or null.
+  void swap_pipeline(FrameRing& frames, const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv);
+  std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
+  std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
+  bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
   // Compute variant only: the blend of its image over the scene, and that image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;

@@ -69,7 +69,7 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   fetch_ground(pos.xy + vec2(0.0, h), fyp);
   fetch_ground(pos.xy - vec2(0.0, h), fym);
   vec4 ca = vec4(1.0), cb = vec4(1.0);
-  if (ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
+  if (PTF_NEEDS_CONFIDENCE || ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
     vec2 uv = field_uv(pos.xy);
     ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
     cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
@@ -97,7 +97,7 @@ void shade_at(inout vec4 acc, float t, float len) {
   vec3 pos = g_eye + g_dir * t;
   float f[PTF_MAX_NETWORKS];
   fetch_ground(pos.xy, f);
-  if (!any_value_in_band(f, pos.z)) return;
+  if (!PTF_EVERY_SAMPLE && !any_value_in_band(f, pos.z)) return;  // ptf.glsl: user PTF hook
   composite(acc, ptf_evaluate(build_sample(pos, f)), len);
 }
 

@@ -22,6 +22,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
+#include "user_ptf.hpp"
 #include "render/vk_check.hpp"
 #include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
@@ -339,6 +340,7 @@ class Walkthrough {
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
     panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
                                                volume_.layers, buildings_, scene_.frame);
+    user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf);  // user PTF hook (issue 7)
   }
 
   glm::vec3 start_position_enu() const {
@@ -592,6 +594,7 @@ class Walkthrough {
     }
     auto& frame = frames_->begin();
     panel_->record_atlas(*frames_);
+    if (user_ptf_) user_ptf_->before_frame(*frames_, *volume_renderer_, volume_.params);  // user PTF hook (issue 7)
     for (std::size_t s = 0; s < swapchains; ++s) {
       render::RenderTargetRef target;
       target.color = color_[s].images[color_index[s]];
@@ -658,6 +661,7 @@ class Walkthrough {
   void destroy_session() {
     if (ctx_) vkDeviceWaitIdle(ctx_->device());
     panel_.reset();
+    user_ptf_.reset();
     frames_.reset();
     volume_renderer_.reset();
     renderer_.reset();
@@ -712,6 +716,7 @@ class Walkthrough {
   std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
   std::unique_ptr<PanelController> panel_;
+  std::unique_ptr<SceneUserPtf> user_ptf_;  ///< user PTF hook (issue 7): null unless the scene names one
   StageFrame stage_;
 };
 
