@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <cstring>
@@ -380,10 +381,18 @@ TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {
 TEST(DefaultCampus, FingerprintMatchesVersion) {
   const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("fingerprint-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  auto generated = generate_campus(dir, CampusOptions{});
+  auto generated = generate_campus(dir, default_campus_options());
   ASSERT_TRUE(generated.ok()) << generated.error().message();
   std::uint64_t h = 1469598103934665603ull;
-  for (const char* name : {"scene.json", "buildings.glb", "tree.glb", "map.png", "trees.csv"}) {
+  std::vector<std::string> names = {"scene.json", "buildings.glb", "tree.glb", "map.png", "trees.csv"};
+  std::vector<std::string> sessions;
+  for (const auto& e : fs::directory_iterator(dir / "survey")) {
+    if (e.path().extension() == ".csv") sessions.push_back("survey/" + e.path().filename().string());
+  }
+  std::sort(sessions.begin(), sessions.end());
+  EXPECT_EQ(sessions.size(), 6u) << "six survey sessions";
+  names.insert(names.end(), sessions.begin(), sessions.end());
+  for (const auto& name : names) {
     std::ifstream in(dir / name, std::ios::binary);
     ASSERT_TRUE(in) << name;
     for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "assets/generate/campus_generator.hpp"
 #include "assets/survey/simulate.hpp"
 #include "command.hpp"
 #include "survey_cli.hpp"
@@ -15,7 +16,9 @@ struct Args {
   int sessions = 6;
   int receivers = 2;
   double session_s = 900.0;
-  double size_m = 600.0;
+  std::string campus = "generated";
+  std::uint64_t campus_seed = 1;
+  double size_m = 0.0;  // 0: the campus's default side
   int blocks = 4;
   std::vector<double> origin;
   std::string bake_out;
@@ -24,11 +27,14 @@ struct Args {
 };
 
 int run(const Args& a) {
-  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || !(a.size_m > 10) || a.blocks < 1 ||
-      a.blocks > 50) {
+  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || (a.size_m != 0.0 && !(a.size_m > 10)) ||
+      a.blocks < 1 || a.blocks > 50) {
     std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks "
-                 "(1..50) must "
-                 "be positive\n";
+                 "(1..50) must be positive\n";
+    return kExitUsage;
+  }
+  if (a.campus != "generated" && a.campus != "blocks") {
+    std::cerr << "wifixr simulate-survey: --campus expects generated or blocks, got '" << a.campus << "'\n";
     return kExitUsage;
   }
   assets::GeoPoint origin{38.9869, -76.9426, 0.0};
@@ -44,8 +50,18 @@ int run(const Args& a) {
     std::cerr << "wifixr simulate-survey: " << bake_opt.error().message() << "\n";
     return kExitUsage;
   }
-  // TODO(lead): feed the generated campus's footprints and paths here once scene loading lands.
-  const assets::SurveyCampus campus = assets::default_survey_campus(origin, a.size_m, a.blocks);
+  assets::SurveyCampus campus;
+  if (a.campus == "generated") {  // the synthetic campus generate-campus writes (same seed, same buildings)
+    assets::CampusOptions co;
+    co.seed = a.campus_seed;
+    co.origin = origin;
+    if (a.size_m != 0.0) co.size_m = a.size_m;
+    auto generated = assets::generated_survey_campus(co);
+    if (!generated.ok()) return report_failure(generated.error().message());
+    campus = std::move(generated.value());
+  } else {
+    campus = assets::default_survey_campus(origin, a.size_m != 0.0 ? a.size_m : 600.0, a.blocks);
+  }
   assets::SimulationOptions so;
   so.seed = a.seed;
   so.sessions = a.sessions;
@@ -75,8 +91,12 @@ const CommandRegistrar kRegistrar{CommandSpec{
       sub.add_option("--receivers", args->receivers, "Receivers sharing the sessions")->capture_default_str();
       sub.add_option("--session-s", args->session_s, "Length of each session, seconds")
           ->capture_default_str();
-      sub.add_option("--size", args->size_m, "Campus side, metres")->capture_default_str();
-      sub.add_option("--blocks", args->blocks, "Building blocks per side")->capture_default_str();
+      sub.add_option("--campus", args->campus,
+                     "generated: the generate-campus campus (its buildings and paths); blocks: a simple grid")
+          ->capture_default_str();
+      sub.add_option("--campus-seed", args->campus_seed, "Seed of the generated campus")->capture_default_str();
+      sub.add_option("--size", args->size_m, "Campus side, metres (default: 1000 generated, 600 blocks)");
+      sub.add_option("--blocks", args->blocks, "--campus blocks: building blocks per side")->capture_default_str();
       sub.add_option("--origin", args->origin, "Campus origin LAT,LON (degrees)")
           ->delimiter(',')
           ->expected(2);

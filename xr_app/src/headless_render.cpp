@@ -3,6 +3,10 @@
 
 #include <iostream>
 
+#include "assets/bake/scene_bake.hpp"
+
+#include <iostream>
+
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/map_image.hpp"
 #include "render/frame_ring.hpp"
@@ -51,10 +55,24 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
 }
 
 Result<std::filesystem::path> scene_or_default(const std::optional<std::filesystem::path>& requested) {
-  if (requested) return *requested;
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest.ok()) return manifest.error();
-  return manifest.value();
+  std::filesystem::path path;
+  if (requested) {
+    path = *requested;
+  } else {
+    auto manifest = assets::ensure_default_campus();
+    if (!manifest.ok()) return manifest.error();
+    path = manifest.value();
+  }
+  // A manifest with a survey block gets its layers baked once, by the user pipeline, and cached.
+  auto m = assets::load_manifest(path);
+  if (!m.ok() || !m->survey) return path;  // load_scene reports manifest errors in full
+  auto options = assets::scene_pipeline_options(*m);
+  if (options.ok() && !std::filesystem::exists(options->out))
+    std::cout << "baking " << options->out.string() << " from the scene's survey (first run; cached after)"
+              << std::endl;
+  auto state = assets::ensure_scene_layers(*m);
+  if (!state.ok()) return state.error();
+  return path;
 }
 
 }  // namespace wifixr::app

@@ -1,72 +1,87 @@
-// @brief Minimal, tolerant reader of the bake-related scene manifest fields.
+// @brief Scene bake settings from the manifest, and the bake-once cache of a scene's layers.
 #include "assets/bake/scene_bake.hpp"
 
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <algorithm>
+#include <system_error>
 
 namespace wifixr::assets {
 
-Result<SceneBakeSettings> read_scene_bake_settings(const std::filesystem::path& path) {
-  const std::string where = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(where, "cannot open scene manifest");
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return fail(where, "not a JSON object");
-  auto number = [&](const nlohmann::json& obj, const char* field,
-                    const std::string& prefix) -> Result<double> {
-    if (!obj.contains(field)) return fail(where, prefix + field + ": required field missing");
-    if (!obj[field].is_number()) return fail(where, prefix + field + ": expected a number");
-    return obj[field].get<double>();
-  };
+namespace fs = std::filesystem;
+
+BakeArea scene_bake_area(const SceneManifest& m) {
+  BakeArea a;
+  a.origin = m.origin;
+  const EnuFrame frame(m.origin);
+  const GeoBounds& b = m.map_bounds;
+  const auto sw = frame.to_enu({b.south_deg, b.west_deg, 0.0}), ne = frame.to_enu({b.north_deg, b.east_deg, 0.0});
+  const auto nw = frame.to_enu({b.north_deg, b.west_deg, 0.0}), se = frame.to_enu({b.south_deg, b.east_deg, 0.0});
+  a.min_x_m = std::min(sw.x, nw.x);
+  a.max_x_m = std::max(ne.x, se.x);
+  a.min_y_m = std::min(sw.y, se.y);
+  a.max_y_m = std::max(ne.y, nw.y);
+  return a;
+}
+
+Result<SceneBakeSettings> read_scene_bake_settings(const fs::path& path) {
+  auto m = load_manifest(path);
+  if (!m) return m.error();
   SceneBakeSettings s;
-  if (!j.contains("origin") || !j["origin"].is_object())
-    return fail(where, "origin: required object missing");
-  auto lat = number(j["origin"], "lat_deg", "origin.");
-  auto lon = number(j["origin"], "lon_deg", "origin.");
-  if (!lat.ok()) return lat.error();
-  if (!lon.ok()) return lon.error();
-  s.area.origin = {lat.value(), lon.value(), j["origin"].value("height_m", 0.0)};
-  if (!j.contains("map") || !j["map"].is_object() || !j["map"].contains("bounds") ||
-      !j["map"]["bounds"].is_object()) {
-    return fail(where, "map.bounds: required object missing");
-  }
-  const auto& b = j["map"]["bounds"];
-  double v[4];
-  const char* names[4] = {"south_deg", "west_deg", "north_deg", "east_deg"};
-  for (int k = 0; k < 4; ++k) {
-    auto r = number(b, names[k], "map.bounds.");
-    if (!r.ok()) return r.error();
-    v[k] = r.value();
-  }
-  if (!(v[2] > v[0]) || !(v[3] > v[1]))
-    return fail(where, "map.bounds: north must exceed south and east exceed west");
-  const EnuFrame frame(s.area.origin);
-  const auto sw = frame.to_enu({v[0], v[1], 0.0}), ne = frame.to_enu({v[2], v[3], 0.0});
-  const auto nw = frame.to_enu({v[2], v[1], 0.0}), se = frame.to_enu({v[0], v[3], 0.0});
-  s.area.min_x_m = std::min(sw.x, nw.x);
-  s.area.max_x_m = std::max(ne.x, se.x);
-  s.area.min_y_m = std::min(sw.y, se.y);
-  s.area.max_y_m = std::max(ne.y, nw.y);
-  const auto dir = path.parent_path();
-  if (j.contains("layers") && j["layers"].is_string()) s.layers = dir / j["layers"].get<std::string>();
-  if (j.contains("survey")) {
-    const auto& sv = j["survey"];
-    if (!sv.is_object()) return fail(where, "survey: expected an object");
-    try {
-      if (sv.contains("files")) {
-        for (const auto& f : sv.at("files")) s.survey_files.push_back(dir / f.get<std::string>());
-      }
-      if (sv.contains("key")) s.key = sv["key"].get<std::string>();
-      if (sv.contains("cell_m")) s.cell_m = sv["cell_m"].get<double>();
-      if (sv.contains("smoothing_m2")) s.smoothing_m2 = sv["smoothing_m2"].get<double>();
-      if (sv.contains("max_accuracy_m")) s.max_accuracy_m = sv["max_accuracy_m"].get<double>();
-      if (sv.contains("mask_distance_m")) s.mask_distance_m = sv["mask_distance_m"].get<double>();
-      if (sv.contains("min_samples")) s.min_samples = sv["min_samples"].get<std::size_t>();
-    } catch (const nlohmann::json::exception& e) {
-      return fail(where, std::string("survey: ") + e.what());
-    }
+  s.area = scene_bake_area(*m);
+  s.layers = m->layers;
+  if (m->survey) {
+    s.survey_files = m->survey->files;
+    s.key = m->survey->key;
+    s.cell_m = m->survey->cell_m;
+    s.smoothing_m2 = m->survey->smoothing_m2;
+    s.max_accuracy_m = m->survey->max_accuracy_m;
+    s.mask_distance_m = m->survey->mask_distance_m;
+    if (m->survey->min_samples) s.min_samples = static_cast<std::size_t>(*m->survey->min_samples);
   }
   return s;
+}
+
+Result<PipelineOptions> scene_pipeline_options(const SceneManifest& m) {
+  const std::string where = m.file.string();
+  if (!m.survey) return fail(where, "survey: the manifest names no survey files to bake");
+  if (!m.layers) return fail(where, "layers: required when the manifest has a survey block (the bake's output)");
+  PipelineOptions o;
+  const SurveyBakeSettings& s = *m.survey;
+  if (s.key) {
+    auto key = parse_network_key(*s.key);
+    if (!key) return fail(where + ": survey.key", "unknown network key '" + *s.key + "'");
+    o.key = *key;
+  }
+  if (s.cell_m) o.bake.cell_m = *s.cell_m;
+  if (s.smoothing_m2) o.bake.smoothing_m2 = *s.smoothing_m2;
+  if (s.max_accuracy_m) o.read.max_accuracy_m = *s.max_accuracy_m;
+  if (s.mask_distance_m) o.bake.mask_distance_m = *s.mask_distance_m;
+  if (s.min_samples) o.bake.min_samples = static_cast<std::size_t>(*s.min_samples);
+  o.area = scene_bake_area(m);
+  o.out = *m.layers;
+  return o;
+}
+
+Result<SceneLayersState> ensure_scene_layers(const SceneManifest& m, PipelineReport* report) {
+  if (!m.survey) return SceneLayersState::kNoSurvey;
+  auto options = scene_pipeline_options(m);
+  if (!options) return options.error();
+  std::error_code ec;
+  const fs::path& out = options->out;
+  if (fs::is_regular_file(out, ec)) {
+    const auto baked_at = fs::last_write_time(out, ec);
+    bool fresh = !ec;
+    std::vector<fs::path> inputs = m.survey->files;
+    inputs.push_back(m.file);
+    for (const auto& f : inputs) {
+      std::error_code fe;
+      const auto t = fs::last_write_time(f, fe);
+      if (!fe && t > baked_at) fresh = false;
+    }
+    if (fresh) return SceneLayersState::kCached;
+  }
+  auto baked = run_bake_pipeline(m.survey->files, *options, report);
+  if (!baked) return baked.error();
+  return SceneLayersState::kBaked;
 }
 
 }  // namespace wifixr::assets

@@ -45,6 +45,12 @@ std::string trees_csv(const campus::Layout& layout, const EnuFrame& frame) {
 
 }  // namespace
 
+CampusOptions default_campus_options() {
+  CampusOptions o;
+  o.survey = true;
+  return o;
+}
+
 Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, const CampusOptions& options) {
   if (Status s = check_options(options); !s) return s.error();
   auto layout = campus::plan_campus(options.seed, options.size_m, options.building_count);
@@ -88,6 +94,18 @@ Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, cons
   if (Status s = write_glb(m.tree_model, campus::tree_model_mesh()); !s) return s.error();
   if (Status s = write_png(m.map_image, campus::paint_map(*layout, ground)); !s) return s.error();
   if (Status s = write_file_atomic(m.trees_csv, trees_csv(*layout, frame)); !s) return s.error();
+  if (options.survey) {
+    auto geometry = generated_survey_campus(options);
+    if (!geometry) return geometry.error();
+    SimulationOptions so;
+    so.seed = options.seed;
+    auto sim = simulate_survey(*geometry, so, out_dir / "survey");
+    if (!sim) return sim.error();
+    SurveyBakeSettings survey;
+    survey.files = sim->csv_files;
+    m.survey = survey;
+    m.layers = out_dir / "wifi.layers";
+  }
   const auto manifest_path = out_dir / "scene.json";
   if (Status s = write_manifest(manifest_path, m); !s) return s.error();
 

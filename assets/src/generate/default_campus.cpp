@@ -44,7 +44,7 @@ Result<fs::path> ensure_default_campus() {
   fs::path tmp = dir;
   tmp += ".tmp." + std::to_string(::getpid());
   fs::remove_all(tmp, ec);
-  auto generated = generate_campus(tmp, CampusOptions{});
+  auto generated = generate_campus(tmp, default_campus_options());
   if (!generated) {
     fs::remove_all(tmp, ec);
     return generated.error();

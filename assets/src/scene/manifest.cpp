@@ -184,7 +184,7 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
   r.check_keys(
       root, "",
-      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "view", "ptf"});
+      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "survey", "view", "ptf"});
 
   SceneManifest m;
   m.file = path;
@@ -274,6 +274,44 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     }
   }
   if (auto f = r.file(root, "", "layers", false)) m.layers = *f;
+  if (const json* sv = r.object(root, "", "survey", false,
+                                {"files", "key", "cell_m", "smoothing_m2", "max_accuracy_m", "mask_distance_m",
+                                 "min_samples"})) {
+    SurveyBakeSettings s;
+    const json* files = r.member(*sv, "survey", "files", true);
+    if (files && (!files->is_array() || files->empty())) {
+      r.fail_at("survey.files", "expected a non-empty array of survey file paths, got " +
+                                    (files->is_array() ? std::string("an empty array") : type_name(*files)));
+    } else if (files) {
+      for (std::size_t i = 0; i < files->size() && !r.failed(); ++i) {
+        const json& e = (*files)[i];
+        if (!e.is_string() || e.get<std::string>().empty()) {
+          r.fail_at("survey.files[" + std::to_string(i) + "]", "expected a non-empty path string, got " +
+                                                                   type_name(e));
+        } else {
+          s.files.push_back(r.resolve(e.get<std::string>()));
+        }
+      }
+    }
+    if (auto k = r.string(*sv, "survey", "key", false)) {
+      if (*k != "ssid" && *k != "ssid+channel" && *k != "bssid") {
+        r.fail_at("survey.key", "expected \"ssid\", \"ssid+channel\" or \"bssid\", got \"" + *k + "\"");
+      }
+      s.key = *k;
+    }
+    s.cell_m = r.number(*sv, "survey", "cell_m", false, 0.05, 100.0);
+    s.smoothing_m2 = r.number(*sv, "survey", "smoothing_m2", false, 0.0, 1e9);
+    s.max_accuracy_m = r.number(*sv, "survey", "max_accuracy_m", false, 0.0, 1e6);
+    s.mask_distance_m = r.number(*sv, "survey", "mask_distance_m", false, 0.0, 1e6);
+    if (const json* ms = r.member(*sv, "survey", "min_samples", false)) {
+      if (!ms->is_number_integer() || ms->get<long long>() < 1 || ms->get<long long>() > 1000000000) {
+        r.fail_at("survey.min_samples", "expected a positive integer, got " + ms->dump());
+      } else {
+        s.min_samples = static_cast<int>(ms->get<long long>());
+      }
+    }
+    if (!r.failed()) m.survey = std::move(s);
+  }
   if (const json* v = r.object(root, "", "view", false, {"eye_enu_m", "look_at_enu_m", "fov_y_deg"})) {
     if (auto e = r.vec3(*v, "view", "eye_enu_m", false)) m.view.eye_enu_m = *e;
     if (auto e = r.vec3(*v, "view", "look_at_enu_m", false)) m.view.look_at_enu_m = *e;
@@ -340,6 +378,19 @@ Status write_manifest(const std::filesystem::path& path, const SceneManifest& m)
   }
   j["sky"] = sky;
   if (m.layers) j["layers"] = relative_to(*m.layers, dir);
+  if (m.survey) {
+    ojson sv;
+    ojson files = ojson::array();
+    for (const auto& f : m.survey->files) files.push_back(relative_to(f, dir));
+    sv["files"] = files;
+    if (m.survey->key) sv["key"] = *m.survey->key;
+    if (m.survey->cell_m) sv["cell_m"] = *m.survey->cell_m;
+    if (m.survey->smoothing_m2) sv["smoothing_m2"] = *m.survey->smoothing_m2;
+    if (m.survey->max_accuracy_m) sv["max_accuracy_m"] = *m.survey->max_accuracy_m;
+    if (m.survey->mask_distance_m) sv["mask_distance_m"] = *m.survey->mask_distance_m;
+    if (m.survey->min_samples) sv["min_samples"] = *m.survey->min_samples;
+    j["survey"] = sv;
+  }
   j["view"] = {{"eye_enu_m", {m.view.eye_enu_m.x, m.view.eye_enu_m.y, m.view.eye_enu_m.z}},
                {"look_at_enu_m", {m.view.look_at_enu_m.x, m.view.look_at_enu_m.y, m.view.look_at_enu_m.z}},
                {"fov_y_deg", m.view.fov_y_deg}};

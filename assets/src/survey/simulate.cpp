@@ -16,46 +16,6 @@ namespace wifixr::assets {
 
 namespace {
 
-bool inside_polygon(const std::vector<glm::dvec2>& ring, glm::dvec2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const auto& a = ring[i];
-    const auto& b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
-  }
-  return in;
-}
-
-// Walls crossed by segment p→q and the length of the segment inside the polygon.
-void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls,
-                 double& inside_m) {
-  std::vector<double> ts;
-  const glm::dvec2 d = q - p;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const glm::dvec2 a = ring[j], e = ring[i] - ring[j];
-    const double den = d.x * e.y - d.y * e.x;
-    if (std::fabs(den) < 1e-12) continue;
-    const glm::dvec2 ap = a - p;
-    const double t = (ap.x * e.y - ap.y * e.x) / den;
-    const double u = (ap.x * d.y - ap.y * d.x) / den;
-    if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0) ts.push_back(t);
-  }
-  if (ts.empty()) {
-    if (inside_polygon(ring, p)) inside_m += std::hypot(d.x, d.y);
-    return;
-  }
-  std::sort(ts.begin(), ts.end());
-  walls += static_cast<int>(ts.size());
-  bool in = inside_polygon(ring, p);
-  double last = 0.0;
-  for (double t : ts) {
-    if (in) inside_m += (t - last) * std::hypot(d.x, d.y);
-    in = !in;
-    last = t;
-  }
-  if (in) inside_m += (1.0 - last) * std::hypot(d.x, d.y);
-}
-
 std::string csv_quote(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
@@ -179,8 +139,18 @@ SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
   return c;
 }
 
+PropagationParams propagation_params(const SimulationOptions& o) {
+  PropagationParams p;
+  p.path_loss_exponent = o.path_loss_exponent;
+  p.wall_loss_2g4_db = o.wall_loss_2g4_db;
+  p.wall_loss_5g_db = o.wall_loss_5g_db;
+  p.indoor_loss_db_per_m = o.indoor_loss_db_per_m;
+  p.receiver_height_m = o.receiver_height_m;
+  return p;
+}
+
 RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& options)
-    : campus_(&campus), options_(options) {
+    : options_(options), propagation_(campus.buildings, propagation_params(options)) {
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 1);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -236,17 +206,7 @@ std::string RadioModel::network_key(std::size_t ap) const {
 
 double RadioModel::rssi_dbm(std::size_t a, double x, double y) const {
   const SimulatedAp& ap = aps_[a];
-  const double dz = ap.position_m.z - options_.receiver_height_m;
-  const double d = std::max(1.0, std::sqrt((x - ap.position_m.x) * (x - ap.position_m.x) +
-                                           (y - ap.position_m.y) * (y - ap.position_m.y) + dz * dz));
-  const double fspl_1m = 20.0 * std::log10(ap.frequency_mhz) - 27.55;
-  double rssi = ap.tx_power_dbm - fspl_1m - 10.0 * options_.path_loss_exponent * std::log10(d);
-  int walls = 0;
-  double inside = 0.0;
-  const glm::dvec2 p{ap.position_m.x, ap.position_m.y}, q{x, y};
-  for (const auto& b : campus_->buildings) ray_through(b.ring_m, p, q, walls, inside);
-  rssi -= walls * (ap.frequency_mhz > 5000 ? options_.wall_loss_5g_db : options_.wall_loss_2g4_db);
-  rssi -= inside * options_.indoor_loss_db_per_m;
+  double rssi = propagation_.rssi_dbm({ap.position_m, ap.tx_power_dbm, ap.frequency_mhz}, x, y);
   double s = 0.0;
   for (const Wave& w : shadow_[a]) s += std::cos(w.kx * x + w.ky * y + w.phase);
   rssi -= options_.shadowing_sigma_db * std::sqrt(2.0 / static_cast<double>(shadow_[a].size())) * s;

@@ -1,13 +1,6 @@
-/// @brief The few scene-manifest fields the bake needs: origin, campus bounds, and the optional
-/// `survey` block naming survey files and bake settings (so the app can bake on first run).
-///
-/// Reads only these fields and ignores the rest, so it works on any manifest version that has
-/// them; scene/manifest.hpp remains the full parser. The `survey` block (all fields optional):
-/// ```json
-/// "survey": { "files": ["survey/session1_receiverA.csv", ...],   // relative to the manifest
-///             "key": "ssid+channel", "cell_m": 2.0, "smoothing_m2": 100.0,
-///             "max_accuracy_m": 25.0, "mask_distance_m": 30.0, "min_samples": 3 }
-/// ```
+/// @brief Baking a scene's layers from its manifest: the bake area (origin + map bounds in ENU)
+/// and the manifest's optional `survey` block (survey files + bake settings, parsed by
+/// scene/manifest.hpp), so an app can bake the scene's `layers` on first run and reuse them after.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +9,8 @@
 #include <vector>
 
 #include "assets/bake/bake.hpp"
+#include "assets/bake/pipeline.hpp"
+#include "assets/scene/manifest.hpp"
 #include "common/result.hpp"
 
 namespace wifixr::assets {
@@ -29,7 +24,28 @@ struct SceneBakeSettings {
   std::optional<std::filesystem::path> layers;  ///< the manifest's "layers" (output default)
 };
 
-/// Errors name the file and the JSON field (e.g. "scene.json: origin.lat_deg: expected a number").
+/// The ENU rectangle (in the manifest's origin frame) that covers the map bounds.
+BakeArea scene_bake_area(const SceneManifest& manifest);
+
+/// The bake settings of a manifest (load_manifest's errors: file and JSON field).
 Result<SceneBakeSettings> read_scene_bake_settings(const std::filesystem::path& manifest);
+
+/// Pipeline options for the manifest's survey block: defaults, then the block's settings, the
+/// scene's area, and `layers` as the output. Fails when the manifest has no survey block or no
+/// `layers` path.
+Result<PipelineOptions> scene_pipeline_options(const SceneManifest& manifest);
+
+/// What ensure_scene_layers did.
+enum class SceneLayersState {
+  kNoSurvey,  ///< the manifest names no survey: nothing to bake (layers may still be named)
+  kCached,    ///< `layers` exists and is newer than every survey file and the manifest
+  kBaked,     ///< baked now (atomically written)
+};
+
+/// Bakes the manifest's `layers` from its `survey` block when the layers file is missing or
+/// older than a survey file or the manifest; otherwise leaves it alone. The layers file is
+/// written atomically, so a concurrent or interrupted first run never leaves half a file.
+/// `report`, when given, receives the pipeline's report of a bake.
+Result<SceneLayersState> ensure_scene_layers(const SceneManifest& manifest, PipelineReport* report = nullptr);
 
 }  // namespace wifixr::assets

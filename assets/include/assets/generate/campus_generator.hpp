@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "assets/geo/enu_frame.hpp"
+#include "assets/survey/simulate.hpp"
 #include "common/result.hpp"
 
 namespace wifixr::assets {
@@ -14,7 +15,8 @@ namespace wifixr::assets {
 /// DefaultCampus.FingerprintMatchesVersion fails until kDefaultCampusFingerprint is updated with it.
 inline constexpr int kCampusGeneratorVersion = 2;
 /// FNV-1a 64 of the default campus's files (scene.json, buildings.glb, tree.glb, map.png,
-/// trees.csv, concatenated in that order) for kCampusGeneratorVersion.
+/// trees.csv, then the survey's session CSV files in name order) for default_campus_options() and
+/// kCampusGeneratorVersion.
 inline constexpr std::uint64_t kDefaultCampusFingerprint = 6459429814175468608ull;
 
 struct CampusOptions {
@@ -24,7 +26,14 @@ struct CampusOptions {
   int map_pixels = 2048;                     ///< map image side in pixels
   int building_count = 60;                   ///< 40–80 is plausible
   int tree_count = 2000;
+  /// Also simulate a survey of the campus (survey/: six WiGLE 1.6 sessions, two receivers, seed
+  /// `seed`, see survey/simulate.hpp) and name it in the manifest's `survey` block with
+  /// `layers: wifi.layers`, so the app bakes the layers with the user pipeline on first run.
+  bool survey = false;
 };
+
+/// The options of the bundled default campus: defaults, with the simulated survey.
+CampusOptions default_campus_options();
 
 /// Summary of what was generated (for the CLI and tests).
 struct CampusSummary {
@@ -37,6 +46,12 @@ struct CampusSummary {
 /// options give byte-identical files. Footprints: rectangles, L, U and courtyard blocks that do
 /// not overlap each other or the roads; heights 8–40 m; trees along paths and on lawns, never
 /// inside buildings. Every file is written atomically.
+/// The campus of `options` as survey geometry: every building part's rectangle as a footprint
+/// (so walls between parts count as interior walls), the roads' and paths' centre lines split at
+/// every crossing and T junction as the walk graph, and the campus square as the survey area.
+/// Deterministic for the options; matches the buildings generate_campus writes.
+Result<SurveyCampus> generated_survey_campus(const CampusOptions& options);
+
 Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, const CampusOptions& options);
 
 }  // namespace wifixr::assets

@@ -13,6 +13,9 @@
 ///                           "crown_m": "crown_m", "rotation_deg": "rotation_deg" } },
 ///   "sky": { "sun_azimuth_deg": 135, "sun_elevation_deg": 45, "cubemap": null },
 ///   "layers": "wifi.layers",            // optional: baked WiFi layers (survey/bake issue)
+///   "survey": { "files": ["survey/session1_receiverA.csv", ...],  // optional: what to bake
+///               "key": "ssid+channel", "cell_m": 2.0, "smoothing_m2": 100.0,
+///               "max_accuracy_m": 25.0, "mask_distance_m": 30.0, "min_samples": 3 },
 ///   "view": { "eye_enu_m": [x, y, z], "look_at_enu_m": [x, y, z], "fov_y_deg": 60 },
 ///   "ptf": { ... }                      // optional: default PTF settings, kept as raw JSON
 /// }
@@ -23,6 +26,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -62,6 +66,19 @@ struct ViewDefaults {
   double fov_y_deg = 60.0;
 };
 
+/// The optional `survey` block: survey files (WiGLE/Kismet CSV) and bake settings, so an app can
+/// bake the scene's `layers` on first run (assets/bake/scene_bake.hpp). Absent settings take the
+/// bake's defaults.
+struct SurveyBakeSettings {
+  std::vector<std::filesystem::path> files;  ///< resolved against the manifest's folder; at least one
+  std::optional<std::string> key;            ///< "ssid", "ssid+channel" or "bssid"
+  std::optional<double> cell_m;              ///< grid cell side, metres, (0, 100]
+  std::optional<double> smoothing_m2;        ///< spline smoothing, m², >= 0
+  std::optional<double> max_accuracy_m;      ///< drop samples with worse GPS accuracy, metres
+  std::optional<double> mask_distance_m;     ///< confidence mask distance, metres
+  std::optional<int> min_samples;            ///< networks with fewer samples are skipped
+};
+
 /// A parsed manifest. Paths are already resolved against the manifest's folder.
 struct SceneManifest {
   std::filesystem::path file;  ///< the manifest itself
@@ -75,6 +92,7 @@ struct SceneManifest {
   TreeColumns tree_columns;
   SkySettings sky;
   std::optional<std::filesystem::path> layers;
+  std::optional<SurveyBakeSettings> survey;
   ViewDefaults view;
   std::string ptf_json = "{}";  ///< raw JSON object of default PTF settings (ptf/ parses it)
 };

@@ -26,15 +26,10 @@
 
 #include "assets/bake/layers.hpp"
 #include "assets/geo/enu_frame.hpp"
+#include "assets/survey/propagation.hpp"
 #include "common/result.hpp"
 
 namespace wifixr::assets {
-
-/// One building footprint: a simple polygon (either winding) in ENU metres, and its height.
-struct CampusFootprint {
-  std::vector<glm::dvec2> ring_m;
-  double height_m = 10.0;
-};
 
 struct SurveyCampus {
   GeoPoint origin;  ///< ENU origin (the scene manifest's origin)
@@ -104,6 +99,9 @@ class GpsErrorModel {
   double gauss();
 };
 
+/// The survey simulator's propagation parameters (its options), for PropagationModel.
+PropagationParams propagation_params(const SimulationOptions& options);
+
 /// The radio environment: APs and their shadowing fields. Deterministic for a seed.
 class RadioModel {
  public:
@@ -113,13 +111,15 @@ class RadioModel {
   [[nodiscard]] double rssi_dbm(std::size_t ap, double x_m, double y_m) const;
   /// Network key "ssid/chN" of an AP (the bake's default ssid+channel key).
   [[nodiscard]] std::string network_key(std::size_t ap) const;
+  /// The deterministic part of the model (path loss + walls), shared with the planner's what-if.
+  [[nodiscard]] const PropagationModel& propagation() const { return propagation_; }
 
  private:
   struct Wave {
     double kx, ky, phase;
   };
-  const SurveyCampus* campus_;
   SimulationOptions options_;
+  PropagationModel propagation_;
   std::vector<SimulatedAp> aps_;
   std::vector<std::vector<Wave>> shadow_;
 };
