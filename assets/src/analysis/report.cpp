@@ -1,0 +1,198 @@
+// @brief Metric maps and the self-contained HTML report page.
+#include "assets/analysis/report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+namespace wifixr::assets {
+
+namespace {
+
+std::string dbm(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f dBm", v);
+  return b;
+}
+
+MapPlot empty_plot(const BakedLayers& L, std::string title, std::string subtitle) {
+  MapPlot p;
+  p.title = std::move(title);
+  p.subtitle = std::move(subtitle);
+  p.cells.assign(L.grid.count(), Rgba{0, 0, 0, 0});
+  return p;
+}
+
+}  // namespace
+
+MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements& r, std::size_t l) {
+  const auto& nm = m.networks[l];
+  char sub[160];
+  std::snprintf(sub, sizeof sub, "covered (>= %.0f dBm): %.0f m2, %.1f %% of the region; largest hole %.0f m2",
+                r.covered_dbm(), nm.covered_area_m2, 100.0 * nm.covered_share, nm.largest_hole_area_m2);
+  MapPlot p = empty_plot(L, "Coverage: " + nm.key, sub);
+  const float t = static_cast<float>(r.covered_dbm());
+  const float* v = L.values(l);
+  for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if (m.strongest[c] < 0) continue;  // outside the region
+    p.cells[c] = v[c] >= t ? Rgba{40, 170, 70, 150} : Rgba{220, 60, 60, 90};
+  }
+  p.legend = {{"covered >= " + dbm(t), {40, 170, 70, 150}}, {"not covered", {220, 60, 60, 90}}};
+  return p;
+}
+
+MapPlot dead_zone_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
+  char sub[160];
+  std::snprintf(sub, sizeof sub, "no network >= %.0f dBm: %.0f m2 (%.1f %%), largest %.0f m2; %.0f m2 of it untrusted",
+                r.covered_dbm(), m.dead_zone_area_m2, 100.0 * m.dead_zone_share, m.largest_dead_zone_area_m2,
+                m.dead_zone_untrusted_area_m2);
+  MapPlot p = empty_plot(L, "Dead zones", sub);
+  const GridSpec& g = L.grid;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = g.index(i, j);
+      if (!m.dead[c]) continue;
+      p.cells[c] = m.trusted[c] ? Rgba{200, 0, 0, 170} : ((i + j) % 4 < 2 ? Rgba{120, 120, 120, 170} : Rgba{200, 0, 0, 120});
+    }
+  }
+  p.legend = {{"dead zone", {200, 0, 0, 170}}, {"dead zone, far from samples", {120, 120, 120, 170}}};
+  return p;
+}
+
+MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
+  double area = 0;
+  int worst = 0;
+  for (const auto& c : m.channels) area += c.overlap_area_m2, worst = std::max(worst, c.worst_count);
+  char sub[160];
+  std::snprintf(sub, sizeof sub, "networks above %.0f dBm on contending channels; worst %d in one cell", r.contention_dbm,
+                worst);
+  MapPlot p = empty_plot(L, "Co-channel overlap", sub);
+  const Rgba k[4] = {{255, 200, 0, 140}, {255, 120, 0, 160}, {220, 40, 0, 180}, {120, 0, 80, 200}};
+  for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if (m.overlap[c] >= 2) p.cells[c] = k[std::min(3, m.overlap[c] - 2)];
+  }
+  p.legend = {{"2 networks", k[0]}, {"3 networks", k[1]}, {"4 networks", k[2]}, {"5 or more", k[3]}};
+  return p;
+}
+
+MapPlot strongest_plot(const BakedLayers& L, const Metrics& m, const std::vector<ApEstimate>& aps) {
+  MapPlot p = empty_plot(L, "Strongest network", aps.empty() ? "" : "markers: estimated access points (circle: 1 sigma)");
+  for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if (m.strongest[c] >= 0) p.cells[c] = category_colour(static_cast<std::size_t>(m.strongest[c]), 150);
+  }
+  for (std::size_t l = 0; l < L.layers.size(); ++l) p.legend.push_back({L.layers[l].key, category_colour(l, 150)});
+  for (const auto& a : aps) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%s ch%d", a.ssid.substr(0, 10).c_str(), a.channel);
+    p.markers.push_back({a.position_m, a.uncertainty_m, label});
+  }
+  return p;
+}
+
+MapPlot best_rssi_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
+  MapPlot p = empty_plot(L, "Strongest signal", "RSSI of the strongest network per cell");
+  const double lo = -100.0, hi = -30.0;
+  for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if (m.strongest[c] >= 0) p.cells[c] = scale_colour((m.best_dbm[c] - lo) / (hi - lo), 170);
+  }
+  p.colour_bar = ColourBar{lo, hi, "dBm", r.covered_dbm(), "coverage"};
+  return p;
+}
+
+MapPlot confidence_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
+  char sub[160];
+  std::snprintf(sub, sizeof sub, "distance to the nearest sample; %.0f m2 beyond %.0f m is untrusted", m.untrusted_area_m2,
+                r.max_confidence_distance_m);
+  MapPlot p = empty_plot(L, "Confidence", sub);
+  const double hi = std::max(10.0, 2.0 * r.max_confidence_distance_m);
+  const std::size_t n = L.grid.count();
+  for (std::size_t c = 0; c < n; ++c) {
+    if (m.strongest[c] < 0) continue;
+    float d = 1e30f;
+    for (std::size_t l = 0; l < L.layers.size(); ++l) d = std::min(d, L.distance_m.empty() ? 0.0f : L.distance_m[l * n + c]);
+    p.cells[c] = scale_colour(1.0 - std::min<double>(d, hi) / hi, 160);
+  }
+  // The bar runs far (dark) → near (bright); label it by distance.
+  p.colour_bar = ColourBar{hi, 0.0, "m", r.max_confidence_distance_m, "limit"};
+  return p;
+}
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    out += k[v >> 18], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += k[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    out += k[v >> 18], out += k[(v >> 12) & 63], out += "==";
+  } else if (i + 2 == in.size()) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
+    out += k[v >> 18], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += '=';
+  }
+  return out;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+Result<std::string> report_html(const std::string& title, const std::vector<ReportSection>& sections) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + html_escape(title) +
+      "</title>\n<style>\nbody{font-family:sans-serif;margin:24px;max-width:1400px;color:#222;background:#fafaf8}\n"
+      "h1{font-size:26px}h2{font-size:20px;border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:32px}\n"
+      "table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
+      "th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
+      ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(480px,1fr));gap:12px}\n"
+      ".pair{display:grid;grid-template-columns:1fr 1fr;gap:12px}\n"
+      "figure{margin:0;background:#fff;border:1px solid #ddd;padding:6px}figure img{width:100%;height:auto;display:block}\n"
+      "figcaption{font-size:13px;color:#555;margin-top:4px}.bad{color:#b00}.ok{color:#070}\n"
+      "</style></head><body>\n<h1>" +
+      html_escape(title) + "</h1>\n";
+  std::size_t images = 0;
+  for (const auto& s : sections) {
+    h += "<section><h2>" + html_escape(s.heading) + "</h2>\n" + s.html + "\n";
+    if (!s.images.empty()) h += s.side_by_side ? "<div class=\"pair\">\n" : "<div class=\"grid\">\n";
+    for (const auto& im : s.images) {
+      std::ifstream in(im.png, std::ios::binary);
+      if (!in) return fail(im.png.string(), "cannot read report image");
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (bytes.size() < 8) return fail(im.png.string(), "report image is empty");
+      h += "<figure><img alt=\"" + html_escape(im.caption) + "\" src=\"data:image/png;base64," + base64(bytes) +
+           "\"><figcaption>" + html_escape(im.caption) + "</figcaption></figure>\n";
+      ++images;
+    }
+    if (!s.images.empty()) h += "</div>\n";
+    h += "</section>\n";
+  }
+  h += "<footer><p id=\"image-check\" data-ok=\"pending\" data-expected=\"" + std::to_string(images) +
+       "\">Made by wifixr report. Checking images&hellip;</p></footer>\n"
+       "<script>\nwindow.addEventListener('load', function () {\n"
+       "  var imgs = Array.prototype.slice.call(document.images);\n"
+       "  var ok = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;\n"
+       "  var p = document.getElementById('image-check');\n"
+       "  p.setAttribute('data-ok', String(ok));\n"
+       "  p.className = ok === imgs.length ? 'ok' : 'bad';\n"
+       "  p.textContent = 'Made by wifixr report. ' + ok + ' of ' + imgs.length + ' images decoded.';\n"
+       "});\n</script>\n</body></html>\n";
+  return h;
+}
+
+}  // namespace wifixr::assets

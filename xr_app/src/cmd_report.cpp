@@ -1,0 +1,284 @@
+// @brief `wifixr report --scene S --out DIR`: the planner's answers as JSON, CSV, PNG maps,
+// volume snapshots and one self-contained HTML page.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "assets/analysis/planner.hpp"
+#include "assets/analysis/report.hpp"
+#include "assets/bake/scene_bake.hpp"
+#include "assets/survey/wigle_reader.hpp"
+#include "command.hpp"
+#include "common/atomic_file.hpp"
+#include "headless_render.hpp"
+#include "ptf/analytic_layers.hpp"
+#include "render/baked_layers_input.hpp"
+#include "scene_volume.hpp"
+
+namespace wifixr::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Args {
+  std::string scene;
+  std::string out;
+  std::string requirements;
+  std::vector<std::string> what_if;
+  bool no_suggestion = false;
+  bool no_snapshots = false;
+  std::uint32_t snapshot_width = 640, snapshot_height = 400;
+};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string metrics_table(const assets::Metrics& m, const assets::Metrics* after) {
+  using assets::html_escape;
+  std::string h = "<table><tr><th>network</th><th>covered m²</th><th>covered %</th><th>largest hole m²</th>";
+  if (after) h += "<th>after: covered %</th>";
+  h += "</tr>\n";
+  for (std::size_t i = 0; i < m.networks.size(); ++i) {
+    const auto& n = m.networks[i];
+    h += "<tr><td>" + html_escape(n.key) + "</td><td>" + fmt("%.0f", n.covered_area_m2) + "</td><td>" +
+         fmt("%.1f", 100 * n.covered_share) + "</td><td>" + fmt("%.0f", n.largest_hole_area_m2) + "</td>";
+    if (after) {
+      std::string v = "(removed)";
+      for (const auto& a : after->networks)
+        if (a.key == n.key) v = fmt("%.1f", 100 * a.covered_share);
+      h += "<td>" + v + "</td>";
+    }
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+std::string channel_table(const assets::Metrics& m) {
+  std::string h = "<table><tr><th>channel</th><th>networks</th><th>overlap m²</th><th>worst count</th><th>over target m²</th></tr>\n";
+  for (const auto& c : m.channels) {
+    std::string nets;
+    for (const auto& n : c.networks) nets += (nets.empty() ? "" : ", ") + n;
+    h += "<tr><td>" + std::string(assets::band_name(c.band)) + " ch" + std::to_string(c.channel) + "</td><td>" +
+         assets::html_escape(nets) + "</td><td>" + fmt("%.0f", c.overlap_area_m2) + "</td><td>" +
+         std::to_string(c.worst_count) + "</td><td>" + fmt("%.0f", c.over_target_area_m2) + "</td></tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+int run(const Args& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  assets::Requirements req;
+  if (!a.requirements.empty()) {
+    auto r = assets::load_requirements(a.requirements);
+    if (!r.ok()) return report_failure(r.error().message());
+    req = std::move(r.value());
+  }
+  std::vector<assets::WhatIf> changes;
+  for (const auto& text : a.what_if) {
+    auto w = assets::parse_what_if(text);
+    if (!w.ok()) {
+      std::cerr << "wifixr report: " << w.error().message() << "\n";
+      return kExitUsage;
+    }
+    changes.push_back(*w);
+  }
+  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<fs::path>(a.scene));
+  if (!manifest.ok()) return report_failure(manifest.error().message());
+  auto scene = assets::load_scene(*manifest);
+  if (!scene.ok()) return report_failure(scene.error().message());
+  if (!scene->manifest.layers)
+    return report_failure(manifest->string() +
+                          ": layers: the scene names no baked layers (add a survey block or run wifixr bake --scene)");
+  auto layers = assets::read_layers(*scene->manifest.layers);
+  if (!layers.ok()) return report_failure(layers.error().message());
+
+  std::optional<assets::Survey> survey;
+  if (scene->manifest.survey) {
+    auto s = assets::read_surveys(scene->manifest.survey->files, {});
+    if (!s.ok()) return report_failure(s.error().message());
+    survey = std::move(s.value());
+  }
+  auto planner = assets::Planner::create(*scene, *layers, req, survey ? &survey->samples : nullptr);
+  if (!planner.ok()) return report_failure(planner.error().message());
+  const assets::Metrics before = planner->metrics(planner->layers());
+  if (changes.empty() && !a.no_suggestion) {
+    if (auto s = planner->suggest_channel_change()) changes.push_back(*s);
+  }
+  std::optional<assets::BakedLayers> after_layers;
+  std::optional<assets::Metrics> after;
+  if (!changes.empty()) {
+    auto changed = planner->apply(changes);
+    if (!changed.ok()) return report_failure(changed.error().message());
+    after_layers = std::move(changed.value());
+    after = planner->metrics(*after_layers);
+  }
+
+  const fs::path out = a.out;
+  const assets::EnuFrame frame(planner->layers().origin);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) return report_failure(out.string() + ": cannot create folder: " + ec.message());
+
+  // Machine-readable metrics.
+  nlohmann::ordered_json j;
+  j["scene"] = manifest->string();
+  j["requirements"] = nlohmann::ordered_json::parse(assets::requirements_json(req));
+  j["metrics"] = nlohmann::ordered_json::parse(assets::metrics_json(before));
+  j["access_points"] = nlohmann::ordered_json::parse(assets::ap_estimates_json(planner->access_points(), frame));
+  if (after) {
+    auto w = nlohmann::ordered_json::array();
+    for (const auto& c : changes) w.push_back(assets::describe(c));
+    j["what_if"] = {{"changes", w}, {"metrics", nlohmann::ordered_json::parse(assets::metrics_json(*after))}};
+  }
+  for (auto [name, text] : {std::pair{"metrics.json", j.dump(2) + "\n"}, std::pair{"metrics.csv", assets::metrics_csv(before)},
+                            std::pair{"access_points.csv", assets::ap_estimates_csv(planner->access_points(), frame)}}) {
+    if (auto s = write_file_atomic(out / name, text); !s.ok()) return report_failure(s.error().message());
+  }
+  if (after) {
+    if (auto s = write_file_atomic(out / "metrics_after.csv", assets::metrics_csv(*after)); !s.ok())
+      return report_failure(s.error().message());
+  }
+
+  // Maps.
+  assets::MapBackground bg{&scene->map.image, scene->manifest.map_bounds};
+  std::vector<assets::ReportImage> maps, coverage, compare;
+  auto plot = [&](const assets::MapPlot& p, const assets::BakedLayers& L, const std::string& file,
+                  std::vector<assets::ReportImage>& into) -> Status {
+    const fs::path path = out / file;
+    if (auto s = assets::write_png(path, assets::render_map_plot(p, L, bg)); !s.ok()) return s;
+    into.push_back({p.title, path});
+    return Ok{};
+  };
+  const auto& L = planner->layers();
+  std::vector<std::pair<assets::MapPlot, std::string>> main_maps = {
+      {assets::best_rssi_plot(L, before, req), "map_strongest_rssi.png"},
+      {assets::strongest_plot(L, before, planner->access_points()), "map_strongest_network.png"},
+      {assets::dead_zone_plot(L, before, req), "map_dead_zones.png"},
+      {assets::overlap_plot(L, before, req), "map_cochannel_overlap.png"},
+      {assets::confidence_plot(L, before, req), "map_confidence.png"}};
+  for (const auto& [p, file] : main_maps)
+    if (auto s = plot(p, L, file, maps); !s.ok()) return report_failure(s.error().message());
+  for (std::size_t l = 0; l < L.layers.size(); ++l)
+    if (auto s = plot(assets::coverage_plot(L, before, req, l), L, "map_coverage_" + std::to_string(l + 1) + ".png", coverage); !s.ok())
+      return report_failure(s.error().message());
+  if (after) {
+    auto b = assets::overlap_plot(L, before, req);
+    b.title = "Before: co-channel overlap";
+    auto c = assets::overlap_plot(*after_layers, *after, req);
+    c.title = "After: co-channel overlap";
+    auto d = assets::dead_zone_plot(L, before, req);
+    d.title = "Before: dead zones";
+    auto e = assets::dead_zone_plot(*after_layers, *after, req);
+    e.title = "After: dead zones";
+    for (auto [p, Lp, file] : {std::tuple{&b, &L, "compare_overlap_before.png"}, std::tuple{&c, &*after_layers, "compare_overlap_after.png"},
+                               std::tuple{&d, &L, "compare_dead_before.png"}, std::tuple{&e, &*after_layers, "compare_dead_after.png"}})
+      if (auto s = plot(*p, *Lp, file, compare); !s.ok()) return report_failure(s.error().message());
+  }
+
+  // Volume snapshots (the same renderer as the walkthrough), before and after.
+  std::vector<assets::ReportImage> snaps;
+  if (!a.no_snapshots) {
+    auto volume = default_scene_volume(*scene);
+    if (!volume.ok()) return report_failure(volume.error().message());
+    std::optional<ptf::WifiLayers> after_volume;
+    if (after_layers) {
+      std::vector<std::string> select;
+      for (std::size_t i = 0; i < after_layers->layers.size() && i < std::size_t(ptf::kMaxNetworks); ++i) select.push_back(std::to_string(i));
+      auto v = render::layers_from_bake(*after_layers, select, "what-if");
+      if (!v.ok()) return report_failure(v.error().message());
+      after_volume = std::move(v.value());
+    }
+    const auto& view = scene->manifest.view;
+    std::vector<HeadlessShot> shots;
+    auto shot = [&](glm::vec3 eye, glm::vec3 at, const ptf::WifiLayers* lay, const fs::path& png) {
+      HeadlessShot s;
+      s.eye_enu_m = eye;
+      s.look_at_enu_m = at;
+      s.fov_y_deg = float(view.fov_y_deg);
+      s.width = a.snapshot_width;
+      s.height = a.snapshot_height;
+      s.out_png = png;
+      s.layers = lay;
+      s.ptf = lay == &volume->layers ? volume->params : ptf::default_params(*lay);
+      shots.push_back(s);
+    };
+    shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &volume->layers, out / "snapshot_overview.png");
+    shot({0.0f, -420.0f, 120.0f}, {0.0f, 0.0f, 0.0f}, &volume->layers, out / "snapshot_low.png");
+    if (after_volume) shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &*after_volume, out / "snapshot_overview_after.png");
+    std::cout << "rendering " << shots.size() << " volume snapshots (" << a.snapshot_width << "x" << a.snapshot_height << ")" << std::endl;
+    if (auto s = render_shots(*scene, shots, false); !s.ok()) return report_failure(s.error().message());
+    snaps.push_back({"Overview: the survey's networks as PTF isosurfaces (before)", out / "snapshot_overview.png"});
+    snaps.push_back({"Low oblique view from the south", out / "snapshot_low.png"});
+    if (after_volume) snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
+  }
+
+  // The page.
+  using assets::html_escape;
+  std::vector<assets::ReportSection> sections;
+  std::string summary = "<p>Scene <b>" + html_escape(scene->manifest.name) + "</b>; " +
+                        std::to_string(L.layers.size()) + " networks on a " + std::to_string(L.grid.nx) + " × " +
+                        std::to_string(L.grid.ny) + " grid of " + fmt("%.1f", L.grid.cell_m) + " m cells.</p>\n"
+                        "<p>Requirements: covered at ≥ " + fmt("%.0f", req.covered_dbm()) + " dBm (coverage " +
+                        fmt("%.0f", req.coverage_dbm) + " dBm, SNR ≥ " + fmt("%.0f", req.min_snr_db) + " dB over a " +
+                        fmt("%.0f", req.noise_floor_dbm) + " dBm noise floor); contention above " +
+                        fmt("%.0f", req.contention_dbm) + " dBm, at most " + std::to_string(req.max_aps_per_channel) +
+                        " access points per channel; region area " + fmt("%.0f", before.region_area_m2) + " m².</p>\n"
+                        "<p><b>Dead zones:</b> " + fmt("%.0f", before.dead_zone_area_m2) + " m² (" +
+                        fmt("%.1f", 100 * before.dead_zone_share) + " %), largest " + fmt("%.0f", before.largest_dead_zone_area_m2) +
+                        " m²; " + fmt("%.0f", before.dead_zone_untrusted_area_m2) + " m² of it is far from any sample. "
+                        "<b>Co-channel overlap:</b> " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m².</p>\n";
+  sections.push_back({"Summary", summary + metrics_table(before, nullptr) + channel_table(before), maps, false});
+  sections.push_back({"Coverage per network", "", coverage, false});
+  std::string ap_html = "<p>" + std::to_string(planner->access_points().size()) +
+                        " access points estimated from the survey (robust log-distance fit; ± is 1σ).</p><table><tr><th>BSSID</th><th>SSID</th><th>channel</th><th>east m</th><th>north m</th><th>± m</th><th>P(1 m) dBm</th><th>exponent</th><th>samples</th></tr>\n";
+  for (const auto& ap : planner->access_points())
+    ap_html += "<tr><td>" + assets::format_bssid(ap.bssid) + "</td><td>" + html_escape(ap.ssid) + "</td><td>" +
+               std::to_string(ap.channel) + "</td><td>" + fmt("%.1f", ap.position_m.x) + "</td><td>" + fmt("%.1f", ap.position_m.y) +
+               "</td><td>" + fmt("%.1f", ap.uncertainty_m) + "</td><td>" + fmt("%.1f", ap.p1m_dbm) + "</td><td>" +
+               fmt("%.2f", ap.exponent) + "</td><td>" + std::to_string(ap.samples) + "</td></tr>\n";
+  sections.push_back({"Access-point estimates", ap_html + "</table>\n", {}, false});
+  if (after) {
+    std::string w = "<p>Changes: ";
+    for (const auto& c : changes) w += html_escape(assets::describe(c)) + "; ";
+    w += "</p><p>Co-channel overlap " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m² → " +
+         fmt("%.0f", assets::total_overlap_area_m2(*after)) + " m²; dead zones " + fmt("%.0f", before.dead_zone_area_m2) +
+         " m² → " + fmt("%.0f", after->dead_zone_area_m2) + " m².</p>\n" + channel_table(*after);
+    sections.push_back({"What-if: before and after", w, compare, true});
+  }
+  if (!snaps.empty()) sections.push_back({"Volume snapshots", "", snaps, false});
+  auto page = assets::report_html("WiFi planning report: " + scene->manifest.name, sections);
+  if (!page.ok()) return report_failure(page.error().message());
+  if (auto s = write_file_atomic(out / "report.html", *page); !s.ok()) return report_failure(s.error().message());
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("networks %zu, access points %zu, dead zones %.0f m2, co-channel overlap %.0f m2\n", L.layers.size(),
+              planner->access_points().size(), before.dead_zone_area_m2, assets::total_overlap_area_m2(before));
+  if (after)
+    std::printf("what-if (%zu change%s): co-channel overlap %.0f m2, dead zones %.0f m2\n", changes.size(),
+                changes.size() == 1 ? "" : "s", assets::total_overlap_area_m2(*after), after->dead_zone_area_m2);
+  std::printf("wrote %s (%.1f s)\n", (out / "report.html").string().c_str(), secs);
+  return kExitOk;
+}
+
+const CommandRegistrar kRegistrar{CommandSpec{
+    "report", "Planner report: coverage, dead zones, co-channel overlap, AP estimates, what-if; JSON, CSV, PNG maps, HTML",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
+      sub.add_option("--out", args->out, "Folder for report.html, metrics.json/.csv, maps and snapshots")->required();
+      sub.add_option("--requirements", args->requirements, "Requirements JSON (docs/PLANNER.md); default: -67 dBm, SNR 25 dB");
+      sub.add_option("--what-if", args->what_if,
+                     "A change to try (repeatable): 'channel KEY N', 'disable KEY', 'move BSSID E,N', 'add SSID CH E,N [DBM]'");
+      sub.add_flag("--no-suggestion", args->no_suggestion, "Without --what-if, do not try the suggested channel change");
+      sub.add_flag("--no-snapshots", args->no_snapshots, "Skip the volume snapshots (no Vulkan needed)");
+      sub.add_option("--snapshot-width", args->snapshot_width, "Snapshot width, pixels")->capture_default_str();
+      sub.add_option("--snapshot-height", args->snapshot_height, "Snapshot height, pixels")->capture_default_str();
+      return [args] { return run(*args); };
+    }}};
+
+}  // namespace
+}  // namespace wifixr::app
