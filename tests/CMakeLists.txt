@@ -34,7 +34,7 @@ function(wifixr_test name)
   endif()
 endfunction()
 
-foreach(area assets survey render volume simulator xr_app bench)
+foreach(area assets survey analysis render volume simulator xr_app bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -175,8 +175,10 @@ int run(const Args& a) {
     d.title = "Before: dead zones";
     auto e = assets::dead_zone_plot(*after_layers, *after, req);
     e.title = "After: dead zones";
-    for (auto [p, Lp, file] : {std::tuple{&b, &L, "compare_overlap_before.png"}, std::tuple{&c, &*after_layers, "compare_overlap_after.png"},
-                               std::tuple{&d, &L, "compare_dead_before.png"}, std::tuple{&e, &*after_layers, "compare_dead_after.png"}})
+    const assets::BakedLayers* A = &*after_layers;
+    using Item = std::tuple<const assets::MapPlot*, const assets::BakedLayers*, const char*>;
+    for (auto [p, Lp, file] : {Item{&b, &L, "compare_overlap_before.png"}, Item{&c, A, "compare_overlap_after.png"},
+                               Item{&d, &L, "compare_dead_before.png"}, Item{&e, A, "compare_dead_after.png"}})
       if (auto s = plot(*p, *Lp, file, compare); !s.ok()) return report_failure(s.error().message());
   }
 

@@ -30,8 +30,23 @@ double median(std::vector<double> v) {
 
 class Problem {
  public:
-  Problem(const std::vector<glm::dvec2>& p, const std::vector<double>& r, double h) : p_(p), r_(r), h2_(h * h) {
+  Problem(const std::vector<glm::dvec2>& p, const std::vector<double>& r, double h, double prior_weight, double prior_n,
+          const PropagationModel* walls, int frequency_mhz)
+      : p_(p), r_(r), h2_(h * h), prior_weight_(prior_weight), prior_n_(prior_n), walls_(walls) {
     w_.assign(p.size(), 1.0);
+    if (walls) {
+      wall_db_ = frequency_mhz > 5000 ? walls->params().wall_loss_5g_db : walls->params().wall_loss_2g4_db;
+      indoor_db_per_m_ = walls->params().indoor_loss_db_per_m;
+    }
+  }
+
+  // The sample's RSSI with the wall and indoor losses from `at` added back (0 without walls).
+  double observed(std::size_t k, glm::dvec2 at) const {
+    if (!walls_) return r_[k];
+    int n = 0;
+    double inside = 0.0;
+    walls_->walls_between(at, p_[k], n, inside);
+    return r_[k] + n * wall_db_ + inside * indoor_db_per_m_;
   }
 
   double log_d(std::size_t k, glm::dvec2 at) const {
@@ -43,17 +58,19 @@ class Problem {
   Fit solve(glm::dvec2 at, std::size_t stride = 1) const {
     double sw = 0, sl = 0, sr = 0, sll = 0, slr = 0;
     for (std::size_t k = 0; k < p_.size(); k += stride) {
-      const double w = w_[k], L = log_d(k, at), x = -10.0 * L;
-      sw += w, sl += w * x, sr += w * r_[k], sll += w * x * x, slr += w * x * r_[k];
+      const double w = w_[k], L = log_d(k, at), x = -10.0 * L, r = observed(k, at);
+      sw += w, sl += w * x, sr += w * r, sll += w * x * x, slr += w * x * r;
     }
     Fit f;
-    const double den = sw * sll - sl * sl;
-    f.n = den > 1e-12 ? (sw * slr - sl * sr) / den : 2.0;
+    // Prior λ(n − n0)² with λ = weight × (the data's curvature in n once P1 is profiled out).
+    const double lambda = prior_weight_ * std::max(0.0, sll - sl * sl / std::max(sw, 1e-12));
+    const double den = sw * (sll + lambda) - sl * sl;
+    f.n = den > 1e-12 ? (sw * (slr + lambda * prior_n_) - sl * sr) / den : prior_n_;
     f.n = std::clamp(f.n, kMinExponent, kMaxExponent);
     f.p1 = (sr - f.n * sl) / std::max(sw, 1e-12);
-    double cost = 0;
+    double cost = lambda * (f.n - prior_n_) * (f.n - prior_n_);
     for (std::size_t k = 0; k < p_.size(); k += stride) {
-      const double e = r_[k] - (f.p1 - 10.0 * f.n * log_d(k, at));
+      const double e = observed(k, at) - (f.p1 - 10.0 * f.n * log_d(k, at));
       cost += w_[k] * e * e;
     }
     f.cost = cost;
@@ -63,7 +80,7 @@ class Problem {
   // Huber weights from the residuals at `at`; returns the robust σ.
   double reweight(glm::dvec2 at, const Fit& f) {
     std::vector<double> abs_e(p_.size());
-    for (std::size_t k = 0; k < p_.size(); ++k) abs_e[k] = std::fabs(r_[k] - (f.p1 - 10.0 * f.n * log_d(k, at)));
+    for (std::size_t k = 0; k < p_.size(); ++k) abs_e[k] = std::fabs(observed(k, at) - (f.p1 - 10.0 * f.n * log_d(k, at)));
     const double sigma = std::max(0.5, 1.4826 * median(abs_e));
     const double delta = 1.345 * sigma;
     for (std::size_t k = 0; k < p_.size(); ++k) w_[k] = abs_e[k] <= delta ? 1.0 : delta / abs_e[k];
@@ -91,22 +108,35 @@ class Problem {
   const std::vector<glm::dvec2>& p_;
   const std::vector<double>& r_;
   double h2_;
+  double prior_weight_, prior_n_;
+  const PropagationModel* walls_;
+  double wall_db_ = 0.0, indoor_db_per_m_ = 0.0;
   std::vector<double> w_;
 };
 
 }  // namespace
 
 Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& pts, const std::vector<double>& rssi,
-                                    const ApFitOptions& o) {
+                                    const ApFitOptions& o, int frequency_mhz) {
   if (pts.size() != rssi.size()) return fail("ap-fit", "points and RSSI values differ in count");
   if (pts.size() < 4) return fail("ap-fit", "needs at least 4 samples, got " + std::to_string(pts.size()));
-  Problem prob(pts, rssi, o.ap_height_above_receiver_m);
+  Problem prob(pts, rssi, o.ap_height_above_receiver_m, o.exponent_prior_weight, o.prior_exponent, o.walls,
+               frequency_mhz);
+  // Search near where the AP is heard best: the box of the strongest 5 % of samples (at least
+  // 5) plus the margin. Elsewhere the data (taken along paths) cannot pin the position down
+  // and an unconstrained fit drifts outwards.
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const std::size_t top = std::min(order.size(), std::max<std::size_t>(5, order.size() / 20));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(top), order.end(),
+                    [&](std::size_t a, std::size_t b) { return rssi[a] > rssi[b]; });
   glm::dvec2 lo(1e300), hi(-1e300);
-  for (const auto& p : pts) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (std::size_t k = 0; k < top; ++k) lo = glm::min(lo, pts[order[k]]), hi = glm::max(hi, pts[order[k]]);
   lo -= o.search_margin_m;
   hi += o.search_margin_m;
   const std::size_t stride = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.coarse_max_samples));
-  // Coarse grid (~40 × 40), strongest-first tie breaking by scan order.
+  const std::size_t fine = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.max_samples));
+  // Coarse grid (~40 × 40, at least 2 m apart), then a pattern search.
   const double step = std::max({(hi.x - lo.x) / 40.0, (hi.y - lo.y) / 40.0, 2.0});
   glm::dvec2 best_at = 0.5 * (lo + hi);
   Fit best;
@@ -119,13 +149,15 @@ Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& pts, const st
   // Pattern search on all samples, re-weighting between rounds.
   double sigma = 1.0;
   for (int round = 0; round < 4; ++round) {
-    best = prob.solve(best_at);
-    for (double s = step; s > 0.05; s *= 0.5) {
+    best = prob.solve(best_at, fine);
+    for (double s = step; s > 0.1; s *= 0.5) {
       bool moved = true;
       while (moved) {
         moved = false;
         for (glm::dvec2 d : {glm::dvec2(s, 0), glm::dvec2(-s, 0), glm::dvec2(0, s), glm::dvec2(0, -s)}) {
-          const Fit f = prob.solve(best_at + d);
+          const glm::dvec2 at = best_at + d;
+          if (at.x < lo.x || at.y < lo.y || at.x > hi.x || at.y > hi.y) continue;
+          const Fit f = prob.solve(at, fine);
           if (f.cost < best.cost - 1e-9) best = f, best_at += d, moved = true;
         }
       }
@@ -162,9 +194,9 @@ std::vector<ApEstimate> estimate_access_points(const std::vector<Sample>& sample
         pts.push_back({e.x, e.y});
         r.push_back(samples[k].rssi_dbm);
       }
-      auto fit = fit_access_point(pts, r, o);
-      if (!fit) continue;
       const Sample& s = samples[groups[g]->front()];
+      auto fit = fit_access_point(pts, r, o, s.frequency_mhz);
+      if (!fit) continue;
       fit->bssid = s.bssid;
       fit->ssid = s.ssid;
       fit->band = s.band;

@@ -17,6 +17,7 @@ Result<Planner> Planner::create(const Scene& scene, BakedLayers layers, const Re
   if (samples) {
     ApFitOptions o;
     o.threads = threads;
+    o.walls = &p.model_;
     p.aps_ = estimate_access_points(*samples, EnuFrame(p.layers_.origin), o);
   }
   return p;

@@ -66,8 +66,12 @@ void predict_into(BakedLayers& L, std::size_t l, const std::vector<Transmitter>&
 int channel_frequency_mhz(Band band, int c) {
   switch (band) {
     case Band::k2g4: return c == 14 ? 2484 : (c >= 1 && c <= 13 ? 2407 + 5 * c : 0);
-    case Band::k5g: return c >= 32 && c <= 177 ? 5000 + 5 * c : 0;
-    case Band::k6g: return c >= 1 && c <= 233 ? 5950 + 5 * c : 0;
+    case Band::k5g:  // 20 MHz primary channels: 36–64 and 100–144 by 4, 149–177 by 4
+      return ((c >= 36 && c <= 64 && c % 4 == 0) || (c >= 100 && c <= 144 && c % 4 == 0) ||
+              (c >= 149 && c <= 177 && c % 4 == 1))
+                 ? 5000 + 5 * c
+                 : 0;
+    case Band::k6g: return c >= 1 && c <= 233 && c % 4 == 1 ? 5950 + 5 * c : 0;
     default: return 0;
   }
 }

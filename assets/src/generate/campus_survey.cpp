@@ -9,7 +9,8 @@ namespace wifixr::assets {
 
 namespace {
 
-// Splits every strip where another crosses it or ends on it (within `snap_m`), so the walk
+// Splits every strip where another crosses it or ends on it (within `snap_m`, the end extended
+// to it), so the walk
 // graph's junctions are shared vertices, as the simulator expects.
 std::vector<std::vector<glm::dvec2>> walk_graph(const std::vector<campus::Strip>& strips, double snap_m) {
   const std::size_t n = strips.size();
@@ -84,7 +85,8 @@ Result<SurveyCampus> generated_survey_campus(const CampusOptions& options) {
     s.a = glm::clamp(s.a, glm::dvec2(-edge), glm::dvec2(edge));
     s.b = glm::clamp(s.b, glm::dvec2(-edge), glm::dvec2(edge));
   }
-  c.paths = walk_graph(strips, 1.0);
+  // Footpaths end at their block's edge, a sidewalk and half a road short of the road centre line.
+  c.paths = walk_graph(strips, 12.0);
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <random>
@@ -297,6 +298,8 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
   }
   if (verts.size() < 2) return fail("simulate-survey", "the campus paths have no segments");
 
+  std::map<std::pair<std::size_t, std::size_t>, int> walked;  // times each segment was taken
+  auto edge = [](std::size_t a, std::size_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
   std::vector<std::string> files;
   std::vector<std::string> names;
   for (int s = 0; s < opt.sessions; ++s) {
@@ -312,7 +315,9 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     text +=
         "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
         "AccuracyMeters,RCOIs,MfgrId,Type\n";
-    // Walk: random junction to junction, never straight back unless at a dead end.
+    // Walk junction to junction like a surveyor covering the campus: at each junction take the
+    // least-walked street segment (counts shared by all sessions; ties at random), never
+    // straight back unless at a dead end.
     std::size_t from = static_cast<std::size_t>(uni(rng) * static_cast<double>(verts.size())) % verts.size();
     if (adj[from].empty()) from = 0;
     std::size_t to = *adj[from].begin(), prev = from;
@@ -338,8 +343,12 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
           if (options.size() > 1)
             options.erase(std::remove(options.begin(), options.end(), prev), options.end());
           if (adj[from].empty()) break;
+          int fewest = std::numeric_limits<int>::max();
+          for (std::size_t o : options) fewest = std::min(fewest, walked[edge(from, o)]);
+          std::erase_if(options, [&](std::size_t o) { return walked[edge(from, o)] != fewest; });
           to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) %
                        options.size()];
+          ++walked[edge(from, to)];
         }
       }
       const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));

@@ -3,7 +3,10 @@
 /// Model per BSSID (ENU metres, receiver plane z = 0, the AP `ap_height_above_receiver_m` above):
 ///   RSSI_k = P1 − 10·n·log10(d_k),  d_k = max(1, √((x_k−x)² + (y_k−y)² + h²))
 /// with unknowns position (x, y), P1 = RSSI at 1 m (dBm) and path-loss exponent n ∈ [1.5, 6].
-/// Walls are not modelled: their loss shows up as a larger n / lower P1. The fit is robust:
+/// With `walls` given (the planner's building footprints and loss parameters) the wall and
+/// indoor losses of the AP→sample ray (survey/propagation.hpp) are added to the model, so a
+/// wall-shadowed sample is not mistaken for a far one; without, walls show up as a larger n /
+/// lower P1. The fit is robust:
 /// iteratively reweighted least squares with Huber weights (δ = 1.345 σ, σ = 1.4826 · MAD of the
 /// residuals), a coarse grid search for the position followed by a shrinking pattern search,
 /// and (P1, n) solved in closed form for each candidate position.
@@ -18,6 +21,7 @@
 #include <glm/vec2.hpp>
 
 #include "assets/geo/enu_frame.hpp"
+#include "assets/survey/propagation.hpp"
 #include "assets/survey/sample.hpp"
 #include "common/result.hpp"
 
@@ -26,9 +30,16 @@ namespace wifixr::assets {
 struct ApFitOptions {
   std::size_t min_samples = 30;             ///< BSSIDs with fewer samples are not fitted
   double ap_height_above_receiver_m = 2.0;  ///< h above
-  double search_margin_m = 60.0;            ///< the AP may lie this far outside the samples' box
+  double search_margin_m = 50.0;  ///< the AP lies within this of the strongest 5 % of samples' box
   std::size_t coarse_max_samples = 600;     ///< the coarse grid search uses a strided subset
+  std::size_t max_samples = 5000;           ///< the refinement too, beyond this many
+  /// Weight of the prior n ≈ prior_exponent, as a multiple of the data's own weight on n
+  /// (0: n free in [1.5, 6]). Position and n trade off on real campuses (walls flatten the
+  /// falloff near a building), so a moderate prior keeps the position honest.
+  double exponent_prior_weight = 0.0;
+  double prior_exponent = 2.5;
   int threads = 2;
+  const PropagationModel* walls = nullptr;  ///< optional; observed, must outlive the call
 };
 
 struct ApEstimate {
@@ -51,8 +62,9 @@ std::vector<ApEstimate> estimate_access_points(const std::vector<Sample>& sample
                                                const ApFitOptions& options = {});
 
 /// One BSSID's fit from ENU points (x, y) and RSSI (dBm); fails with fewer than 4 points.
+/// `frequency_mhz` picks the wall loss (2.4 vs 5 GHz) when options.walls is set.
 Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& points_m, const std::vector<double>& rssi_dbm,
-                                    const ApFitOptions& options = {});
+                                    const ApFitOptions& options = {}, int frequency_mhz = 2437);
 
 /// Estimates as JSON (position also as lat/lon in `frame`) and CSV.
 std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame& frame);

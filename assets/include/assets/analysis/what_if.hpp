@@ -42,7 +42,7 @@ Result<WhatIf> parse_what_if(const std::string& text);
 /// A short human description ("eduroam/ch6 → channel 11").
 std::string describe(const WhatIf& change);
 
-/// Centre frequency (MHz) of a channel in a band; 0 when the channel does not exist there.
+/// Centre frequency (MHz) of a 20 MHz channel in a band; 0 when the channel does not exist there.
 int channel_frequency_mhz(Band band, int channel);
 
 /// Applies `changes` in order to a copy of `base`. Fails, naming the change, on an unknown

@@ -1,0 +1,17 @@
+# @brief Planner analysis: metrics on analytic layers, AP fit, what-if, maps, report page, bad input.
+file(GLOB ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+wifixr_test(analysis_tests
+  SOURCES ${ANALYSIS_TEST_SOURCES}
+  LIBS wifixr_assets
+  LABELS unit)
+
+# The report as a user runs it, opened in headless Chromium (Debian `chromium`, in
+# scripts/packages.txt; the test fails with a clear message when it is missing).
+find_program(CHROMIUM_EXE NAMES chromium chromium-browser)
+if(NOT CHROMIUM_EXE)
+  set(CHROMIUM_EXE chromium)
+endif()
+add_test(NAME cli.report_in_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_chromium_test.sh $<TARGET_FILE:wifixr> ${CHROMIUM_EXE}
+          ${CMAKE_BINARY_DIR}/test-output/report)
+set_tests_properties(cli.report_in_chromium PROPERTIES LABELS "e2e" TIMEOUT 900)
