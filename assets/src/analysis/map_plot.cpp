@@ -90,7 +90,7 @@ Rgba scale_colour(double t, std::uint8_t alpha) {
 
 Rgba category_colour(std::size_t k, std::uint8_t alpha) {
   static constexpr std::uint8_t kPalette[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+                                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {23, 60, 140},
                                                     {188, 189, 34},  {23, 190, 207}};
   const auto* p = kPalette[k % 10];
   return {p[0], p[1], p[2], alpha};
