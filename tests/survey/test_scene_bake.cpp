@@ -190,6 +190,8 @@ TEST(EnsureSceneLayers, MissingSurveyFileFailsAndWritesNothing) {
   write(dir / "plain.json", manifest_text(""));
   auto plain = load_manifest(dir / "plain.json");
   ASSERT_TRUE(plain.ok());
-  EXPECT_EQ(*ensure_scene_layers(*plain), SceneLayersState::kNoSurvey);
+  auto state = ensure_scene_layers(*plain);
+  ASSERT_TRUE(state.ok());
+  EXPECT_EQ(*state, SceneLayersState::kNoSurvey);
   fs::remove_all(dir);
 }
