@@ -24,6 +24,7 @@
 #include "assets/bake/bake.hpp"
 #include "assets/bake/biharmonic.hpp"
 #include "assets/csv/csv_reader.hpp"
+#include "assets/generate/campus_generator.hpp"
 #include "assets/survey/simulate.hpp"
 #include "assets/survey/wigle_reader.hpp"
 
@@ -150,7 +151,13 @@ void bench_scaling(const Config& cfg) {
 // 2. Smoothing choice: blocked k-fold hold-out on the simulated survey, and RMSE vs truth.
 void bench_cv(const Config& cfg) {
   const fs::path dir = cfg.tmp / ("wifixr_bench_sim_" + std::to_string(::getpid()));
-  const SurveyCampus campus = default_survey_campus();
+  // The default campus's own survey: its generated buildings and paths (as the app ships it).
+  auto generated = generated_survey_campus(CampusOptions{});
+  if (!generated.ok()) {
+    std::printf("campus failed: %s\n", generated.error().message().c_str());
+    return;
+  }
+  const SurveyCampus campus = std::move(generated.value());
   SimulationOptions so;
   auto sim = simulate_survey(campus, so, dir);
   if (!sim.ok()) {

@@ -395,7 +395,7 @@ void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std:
     a.examples.push_back({file_name + ":" + std::to_string(line), line, e.reason});
   }
   for (auto& smp : part.samples) smp.line += static_cast<std::uint32_t>(line_offset);
-  if (into.samples.empty()) {
+  if (into.samples.empty() && into.samples.capacity() <= part.samples.capacity()) {
     into.samples = std::move(part.samples);  // no copy for the first half of the first file
   } else {
     into.samples.insert(into.samples.end(), std::make_move_iterator(part.samples.begin()),
@@ -448,7 +448,10 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
         p->has_frequency_col = parser.has_frequency_col;
         p->decode = parser.decode;
       }
-      part_a.samples.reserve(static_cast<std::size_t>((split - data_start) / 90));
+      // The first half reserves room for both: it becomes the file's sample vector when this is
+      // the first file, and the second half is then appended without a reallocation (whose copy
+      // and fresh page faults cost more than parsing the half did).
+      part_a.samples.reserve(static_cast<std::size_t>((size - data_start) / 90 + 1024));
       part_b.samples.reserve(static_cast<std::size_t>((size - split) / 90));
       reader->limit_to(split);
       std::thread worker([&] { b.rows(second.value()); });
