@@ -13,3 +13,6 @@ endif()
 
 add_executable(bench_survey bench_survey.cpp)
 target_link_libraries(bench_survey PRIVATE wifixr_options wifixr_assets)
+
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets)
