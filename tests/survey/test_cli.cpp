@@ -112,8 +112,9 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   ASSERT_TRUE(layers.ok()) << layers.error().message();
   EXPECT_GE(layers->layers.size(), 5u);
   EXPECT_DOUBLE_EQ(layers->grid.cell_m, 4.0);
-  EXPECT_TRUE(fs::exists(dir / "tif" / "00_eduroam_ch6.tif") ||
-              fs::exists(dir / "tif" / "00_eduroam_ch11.tif"));
+  std::size_t tifs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "tif")) tifs += e.path().extension() == ".tif" ? 1 : 0;
+  EXPECT_EQ(tifs, layers->layers.size()) << "one GeoTIFF per network";
   // Baking the written files again through `wifixr bake` gives the same layers file.
   auto again = run_cli("bake " + (dir / "session1_receiverA.csv").string() + " " +
                        (dir / "session2_receiverB.csv").string() + " --cell 4m --margin 0 --out " +
@@ -125,6 +126,7 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
     std::ofstream scene(dir / "scene.json");
     scene << R"({"format": "wifixr-scene", "version": 1,
                  "origin": {"lat_deg": 38.9869, "lon_deg": -76.9426, "height_m": 0},
+                 "buildings": {"gltf": "buildings.glb"}, "trees": {"csv": "trees.csv", "model": "tree.glb"},
                  "map": {"image": "map.png", "bounds": {"south_deg": 38.9842, "west_deg": -76.9461,
                                                         "north_deg": 38.9896, "east_deg": -76.9391}},
                  "layers": "wifi.layers",
@@ -142,7 +144,7 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   EXPECT_NEAR(scene_layers->north_deg, 38.9896, 5.0 / 111000.0);
   auto bad_scene = run_cli("bake --scene " + data("wrong_header.csv") + " --out x.wfl");
   EXPECT_EQ(bad_scene.rc, 1);
-  EXPECT_NE(bad_scene.out.find("not a JSON object"), std::string::npos) << bad_scene.out;
+  EXPECT_NE(bad_scene.out.find("not valid JSON"), std::string::npos) << bad_scene.out;
 
   auto help = run_cli("bake --help");
   EXPECT_EQ(help.rc, 0);
