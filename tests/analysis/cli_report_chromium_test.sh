@@ -40,4 +40,16 @@ if grep -E 'CONSOLE|Uncaught|ERR_FILE_NOT_FOUND|Failed to load' "$out/chromium-d
   fail "console errors: $(grep -E 'CONSOLE|Uncaught|Failed to load' "$out/chromium-dom.log" | head -5)"
 fi
 [ -s "$out/screenshot.png" ] || fail "no screenshot (see $out/chromium-shot.log)"
+# Bad input: clear messages, non-zero exits, nothing written.
+printf '{"coverage_dbm": "-67 dBm"}' >"$out/bad.json"
+set +e
+msg=$("$wifixr" report --out "$out/bad1" --requirements "$out/bad.json" --no-snapshots 2>&1); rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q 'coverage_dbm: expected a number of dBm' <<<"$msg" || fail "bad requirements: rc $rc, '$msg'"
+[ ! -e "$out/bad1/report.html" ] || fail "a report was written despite bad requirements"
+set +e
+msg=$("$wifixr" report --out "$out/bad2" --what-if "channel nosuch/ch1 6" --no-snapshots 2>&1); rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "unknown network 'nosuch/ch1'" <<<"$msg" || fail "unknown network: rc $rc, '$msg'"
+[ ! -e "$out/bad2/report.html" ] || fail "a report was written despite a bad what-if"
 echo "report page: $ok of $expected images decoded, no console errors; screenshot $out/screenshot.png"
