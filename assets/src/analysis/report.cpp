@@ -65,8 +65,8 @@ MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements&
   int worst = 0;
   for (const auto& c : m.channels) area += c.overlap_area_m2, worst = std::max(worst, c.worst_count);
   char sub[160];
-  std::snprintf(sub, sizeof sub, "networks above %.0f dBm on contending channels; worst %d in one cell", r.contention_dbm,
-                worst);
+  std::snprintf(sub, sizeof sub, "networks above %.0f dBm on contending channels: %.0f m2 (summed over channels); worst %d",
+                r.contention_dbm, area, worst);
   MapPlot p = empty_plot(L, "Co-channel overlap", sub);
   const Rgba k[4] = {{255, 200, 0, 140}, {255, 120, 0, 160}, {220, 40, 0, 180}, {120, 0, 80, 200}};
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
