@@ -24,3 +24,6 @@ add_dependencies(bench_stereo wifixr)
 add_executable(bench_ptf bench_ptf.cpp)
 target_link_libraries(bench_ptf PRIVATE wifixr_options wifixr_render wifixr_assets)
 target_compile_definitions(bench_ptf PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets)
