@@ -107,21 +107,70 @@ vec4 march_reference(float t0, float t1) {
   return acc;
 }
 
-// The part of [ta, tb] where the ray's height lies in the band heights any network can reach over
-// this tile: [min F - iso - w, max F - iso + w] / k above ground, with min/max over *all* the
-// layer's networks (conservative for any enabled set, so toggling networks needs no upload).
-// x >= y when none. `level`: 0 fine tiles, 1 coarse tiles.
-vec2 active_interval(int level, ivec2 tile, float ta, float tb, out float slope) {
-  vec4 texel = texelFetch(tile_tex, ivec3(tile, level), 0);
-  vec2 range = texel.xy;
-  // |d field / dt| <= |dF/dx| |dx| + |dF/dy| |dy| + k |dz| (zw: bounds on |dF/dx|, |dF/dy| in the tile).
-  slope = texel.z * abs(g_dir.x) + texel.w * abs(g_dir.y) + ptf.falloff_db_per_m * abs(g_dir.z) + 1e-4;
+// Tile table layers per level (see VolumeRenderer): min F nets 0-3, max F 0-3, min F 4-7, max F 4-7,
+// then (max |dF/dx|, max |dF/dy|) over all networks.
+const int TILE_LAYERS = 5;
+
+// For each shown network i, the window [wa[i], wb[i]] of [ta, tb] where the ray's height lies in
+// the band heights network i can reach over this tile: [min F_i - iso - w, max F_i - iso + w] / k
+// above ground (exact for the bilinear field, whose values over the tile lie in [min, max] of the
+// corner nodes). Empty windows have wa >= wb. Returns whether any window is non-empty.
+bool tile_windows(int level, ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS],
+                  out float wb[PTF_MAX_NETWORKS]) {
+  int base = level * TILE_LAYERS;
+  vec4 lo0 = texelFetch(tile_tex, ivec3(tile, base), 0);
+  vec4 hi0 = texelFetch(tile_tex, ivec3(tile, base + 1), 0);
+  vec4 lo1 = vec4(0.0), hi1 = vec4(0.0);
+  if (vv.mode.y > 1) {
+    lo1 = texelFetch(tile_tex, ivec3(tile, base + 2), 0);
+    hi1 = texelFetch(tile_tex, ivec3(tile, base + 3), 0);
+  }
+  float fmin[PTF_MAX_NETWORKS] = float[](lo0.x, lo0.y, lo0.z, lo0.w, lo1.x, lo1.y, lo1.z, lo1.w);
+  float fmax[PTF_MAX_NETWORKS] = float[](hi0.x, hi0.y, hi0.z, hi0.w, hi1.x, hi1.y, hi1.z, hi1.w);
   float k = ptf.falloff_db_per_m;
-  float lo = ptf.ground_z_m + (range.x - ptf.iso_dbm - ptf.iso_width_db) / k;
-  float hi = ptf.ground_z_m + (range.y - ptf.iso_dbm + ptf.iso_width_db) / k;
-  if (abs(g_dir.z) < 1e-9) return (g_eye.z < lo || g_eye.z > hi) ? vec2(1.0, 0.0) : vec2(ta, tb);
-  float za = (lo - g_eye.z) / g_dir.z, zb = (hi - g_eye.z) / g_dir.z;
-  return vec2(max(ta, min(za, zb)), min(tb, max(za, zb)));
+  float inv_dz = abs(g_dir.z) < 1e-9 ? 0.0 : 1.0 / g_dir.z;
+  bool any_window = false;
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+    wa[i] = 1.0;
+    wb[i] = 0.0;
+    if (!ptf_network_shown(i)) continue;
+    float zlo = ptf.ground_z_m + (fmin[i] - ptf.iso_dbm - ptf.iso_width_db) / k;
+    float zhi = ptf.ground_z_m + (fmax[i] - ptf.iso_dbm + ptf.iso_width_db) / k;
+    if (inv_dz == 0.0) {
+      if (g_eye.z > zlo && g_eye.z < zhi) { wa[i] = ta; wb[i] = tb; }
+    } else {
+      float za = (zlo - g_eye.z) * inv_dz, zb = (zhi - g_eye.z) * inv_dz;
+      wa[i] = max(ta, min(za, zb));
+      wb[i] = min(tb, max(za, zb));
+    }
+    any_window = any_window || wa[i] < wb[i];
+  }
+  return any_window;
+}
+
+// The first stretch at or after t where windows overlap (their union's next connected piece),
+// clipped to tb; x >= y when none.
+vec2 next_window(float wa[PTF_MAX_NETWORKS], float wb[PTF_MAX_NETWORKS], float t, float tb) {
+  float a = tb, b = tb;
+  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+    if (wa[i] < wb[i] && wb[i] > t) {
+      float s = max(wa[i], t);
+      if (s < a) { a = s; b = wb[i]; }
+    }
+  }
+  for (int r = 0; r < PTF_MAX_NETWORKS; ++r) {
+    bool grown = false;
+    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+      if (wa[i] < wb[i] && wa[i] <= b && wb[i] > b) { b = wb[i]; grown = true; }
+    if (!grown) break;
+  }
+  return vec2(a, min(b, tb));
+}
+
+// Bound on |d field / dt| over a fine tile: |dF/dx| |dx| + |dF/dy| |dy| + k |dz|.
+float tile_slope(ivec2 tile) {
+  vec4 g = texelFetch(tile_tex, ivec3(tile, TILE_LAYERS - 1), 0);
+  return g.x * abs(g_dir.x) + g.y * abs(g_dir.y) + ptf.falloff_db_per_m * abs(g_dir.z) + 1e-4;
 }
 
 // 2D grid walk (Amanatides-Woo) over tiles of side tile_m, starting at ray parameter t.
@@ -171,98 +220,136 @@ vec2 band_span(float vs, float ve) {
   return vec2(max(min(u0, u1), 0.0), min(max(u0, u1), 1.0));
 }
 
-// Marches [ca, cb] (inside one fine tile) at step_m; a step bracketing a band is integrated across
-// the located crossing. Where every shown network is farther from its band than the tile's bound
-// on the field's rate of change along the ray allows it to close within a step, it jumps ahead by
-// the distance that bound proves empty (`slope` in dB per metre of ray).
-void march_span(inout vec4 acc, float ca, float cb, float slope) {
+// Band crossings found by one walk, shaded after it. lavapipe runs both sides of every `if`
+// (masked), so shading inside the stepping loop would cost a full PTF call per step; shading in
+// its own loop costs one call per sub-sample of a real crossing.
+const int CROSSINGS_MAX = 4;
+struct Crossings {
+  float a[CROSSINGS_MAX];  // ray parameters of band entry ...
+  float b[CROSSINGS_MAX];  // ... and exit
+  int n;
+};
+
+// Adds the band stretch [a, b], merged into the last crossing when it continues it; false when the
+// list is full (nothing added).
+bool add_crossing(inout Crossings cr, float a, float b) {
+  if (cr.n > 0 && a <= cr.b[cr.n - 1] + 1e-3) {
+    cr.b[cr.n - 1] = max(cr.b[cr.n - 1], b);
+    return true;
+  }
+  if (cr.n == CROSSINGS_MAX) return false;
+  cr.a[cr.n] = a;
+  cr.b[cr.n] = b;
+  ++cr.n;
+  return true;
+}
+
+// Steps [ca, cb] (inside one fine tile) at step_m and records where the ray is inside a shown
+// network's band: within a step the field is taken linear, so the band entry and exit are located
+// in the step. Where every shown network is farther from its band than the tile's bound on the
+// field's rate of change along the ray allows it to close within a step, it jumps ahead by the
+// distance that bound proves empty (`slope` in dB per metre of ray). False when the list filled;
+// the walk then resumes at `resume`.
+bool scan_span(inout Crossings cr, float ca, float cb, float slope, out float resume) {
+  resume = cb;
   float f0[PTF_MAX_NETWORKS], f1[PTF_MAX_NETWORKS];
   float s = ca;
   vec3 p0 = g_eye + g_dir * s;
   fetch_ground(p0.xy, f0);
   float k = ptf.falloff_db_per_m;
-  while (s < cb && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+  while (s < cb && g_iterations < vv.mode.z) {
     ++g_iterations;
     float gap = 1e30;
     float z0 = p0.z - ptf.ground_z_m;
     for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
       if (ptf_network_shown(i)) gap = min(gap, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
     float jump = gap / slope;
-    if (jump > ptf.step_m) {
-      s += jump;
-      if (s >= cb) break;
-      p0 = g_eye + g_dir * s;
-      fetch_ground(p0.xy, f0);
-      continue;
-    }
-    float e = min(s + ptf.step_m, cb);
+    float e = jump > ptf.step_m ? min(s + jump, cb) : min(s + ptf.step_m, cb);
     vec3 p1 = g_eye + g_dir * e;
     fetch_ground(p1.xy, f1);
-    vec2 span = vec2(1.0, 0.0);
-    float z1 = p1.z - ptf.ground_z_m;
-    for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
-      if (!ptf_network_shown(i)) continue;
-      vec2 b = band_span(f0[i] - k * z0, f1[i] - k * z1);
-      if (b.x < b.y) span = vec2(min(span.x, b.x), max(span.y, b.y));
-    }
-    if (span.x < span.y) {
-      float len = e - s;
-      float a = s + span.x * len, b = s + span.y * len;
-      int m = clamp(int(ceil((b - a) / ptf.refine_step_m)), 1, SUBSTEPS_MAX);
-      float sub = (b - a) / float(m);
-      // Gradients and confidence once per crossing, at its middle; values interpolated per sub-step.
-      float fm[PTF_MAX_NETWORKS];
-      vec3 pm = g_eye + g_dir * (0.5 * (a + b));
-      float um = (0.5 * (a + b) - s) / max(len, 1e-6);
-      for (int i = 0; i < PTF_MAX_NETWORKS; ++i) fm[i] = mix(f0[i], f1[i], um);
-      PtfSample smp = build_sample(pm, fm);
-      for (int q = 0; q < m && acc.a < ptf.opacity_stop; ++q) {
-        float t = a + (float(q) + 0.5) * sub;
-        float u = (t - s) / max(len, 1e-6);
-        vec3 pos = g_eye + g_dir * t;
-        float drop = k * (pos.z - ptf.ground_z_m);
-        smp.position_enu_m = pos;
-        smp.view_dir = normalize(pos - g_eye);
-        for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
-          smp.ground_dbm[i] = mix(f0[i], f1[i], u);
-          smp.value_dbm[i] = smp.ground_dbm[i] - drop;
-        }
-        composite(acc, ptf_evaluate(smp), sub);
+    if (jump <= ptf.step_m) {
+      vec2 span = vec2(1.0, 0.0);
+      float z1 = p1.z - ptf.ground_z_m;
+      for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+        if (!ptf_network_shown(i)) continue;
+        vec2 bs = band_span(f0[i] - k * z0, f1[i] - k * z1);
+        if (bs.x < bs.y) span = vec2(min(span.x, bs.x), max(span.y, bs.y));
+      }
+      if (span.x < span.y && !add_crossing(cr, s + span.x * (e - s), s + span.y * (e - s))) {
+        resume = s;
+        return false;
       }
     }
     s = e;
     p0 = p1;
     f0 = f1;
   }
+  return true;
 }
 
-// Coarse tiles first; inside an active coarse segment, fine tiles; march only what is left.
-vec4 march_accelerated(float t0, float t1) {
-  vec4 acc = vec4(0.0);
+// Walks from t to t1 collecting crossings: coarse tiles, then, inside each stretch of a coarse
+// tile where some shown network's band heights meet the ray, fine tiles, then scan_span on the
+// stretches of the fine tile. Returns where the next walk starts (t1 when the ray is done).
+float collect_crossings(inout Crossings cr, float t, float t1) {
   float fine_m = vv.grid.w, coarse_m = vv.grid.w * float(vv.mode.w);
   ivec2 nfine = vv.grid_size.zw, ncoarse = vv.tiles_coarse.xy;
-  TileWalk c = walk_start(t0, coarse_m, ncoarse);
-  float t = t0;
-  while (t < t1 && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+  TileWalk c = walk_start(t, coarse_m, ncoarse);
+  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS], fa[PTF_MAX_NETWORKS], fb[PTF_MAX_NETWORKS];
+  float resume = t1;
+  bool full = false;
+  while (t < t1 && !full && g_iterations < vv.mode.z) {
     ++g_iterations;
     float te = min(min(c.t_max.x, c.t_max.y), t1);
-    float coarse_slope;
-    vec2 act = active_interval(1, c.tile, t, te, coarse_slope);
-    if (act.x < act.y) {
-      TileWalk f = walk_start(act.x, fine_m, nfine);
-      float tf = act.x;
-      while (tf < act.y && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+    bool any_coarse = tile_windows(1, c.tile, t, te, wa, wb);
+    vec2 cw = any_coarse ? next_window(wa, wb, t, te) : vec2(1.0, 0.0);
+    while (cw.x < cw.y && !full && g_iterations < vv.mode.z) {
+      ++g_iterations;
+      TileWalk f = walk_start(cw.x, fine_m, nfine);
+      float tf = cw.x;
+      while (tf < cw.y && !full && g_iterations < vv.mode.z) {
         ++g_iterations;
-        float tfe = min(min(f.t_max.x, f.t_max.y), act.y);
-        float slope;
-        vec2 span = active_interval(0, f.tile, tf, tfe, slope);
-        if (span.x < span.y) march_span(acc, span.x, span.y, slope);
+        float tfe = min(min(f.t_max.x, f.t_max.y), cw.y);
+        bool any_fine = tile_windows(0, f.tile, tf, tfe, fa, fb);
+        float slope = tile_slope(f.tile);
+        vec2 fw = any_fine ? next_window(fa, fb, tf, tfe) : vec2(1.0, 0.0);
+        while (fw.x < fw.y && !full) {
+          full = !scan_span(cr, fw.x, fw.y, slope, resume);
+          fw = next_window(fa, fb, fw.y, tfe);
+        }
         tf = tfe;
         if (!walk_next(f, nfine)) break;
       }
+      cw = next_window(wa, wb, cw.y, te);
     }
     t = te;
     if (!walk_next(c, ncoarse)) break;
+  }
+  return full ? resume : t1;
+}
+
+// Composites the crossing [a, b] with an even number of PTF samples (midpoints of equal parts):
+// two for a stretch up to 3 steps long, up to eight for long grazing ones.
+void shade_crossing(inout vec4 acc, float a, float b) {
+  int m = 2 * clamp(int(ceil((b - a) / (3.0 * ptf.step_m))), 1, 4);
+  float sub = (b - a) / float(m);
+  for (int q = 0; q < m && acc.a < ptf.opacity_stop; ++q) {
+    vec3 pos = g_eye + g_dir * (a + (float(q) + 0.5) * sub);
+    float f[PTF_MAX_NETWORKS];
+    fetch_ground(pos.xy, f);
+    composite(acc, ptf_evaluate(build_sample(pos, f)), sub);
+  }
+}
+
+// Alternates walks that collect up to CROSSINGS_MAX crossings with shading them, until the ray
+// leaves the box or is opaque.
+vec4 march_accelerated(float t0, float t1) {
+  vec4 acc = vec4(0.0);
+  float t = t0;
+  while (t < t1 && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+    Crossings cr;
+    cr.n = 0;
+    t = collect_crossings(cr, t, t1);
+    for (int q = 0; q < cr.n && acc.a < ptf.opacity_stop; ++q) shade_crossing(acc, cr.a[q], cr.b[q]);
   }
   return acc;
 }
