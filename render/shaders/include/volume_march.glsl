@@ -224,6 +224,7 @@ vec2 band_span(float vs, float ve) {
 // (masked), so shading inside the stepping loop would cost a full PTF call per step; shading in
 // its own loop costs one call per sub-sample of a real crossing.
 const int CROSSINGS_MAX = 4;
+const float SCAN_STEP = 1.0;  // scan step in units of step_m (2 measured no faster, see docs/VOLUME.md)
 struct Crossings {
   float a[CROSSINGS_MAX];  // ray parameters of band entry ...
   float b[CROSSINGS_MAX];  // ... and exit
@@ -264,10 +265,10 @@ bool scan_span(inout Crossings cr, float ca, float cb, float slope, out float re
     for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
       if (ptf_network_shown(i)) gap = min(gap, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
     float jump = gap / slope;
-    float e = jump > ptf.step_m ? min(s + jump, cb) : min(s + ptf.step_m, cb);
+    float e = jump > SCAN_STEP * ptf.step_m ? min(s + jump, cb) : min(s + SCAN_STEP * ptf.step_m, cb);
     vec3 p1 = g_eye + g_dir * e;
     fetch_ground(p1.xy, f1);
-    if (jump <= ptf.step_m) {
+    if (jump <= SCAN_STEP * ptf.step_m) {
       vec2 span = vec2(1.0, 0.0);
       float z1 = p1.z - ptf.ground_z_m;
       for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
