@@ -331,7 +331,7 @@ float collect_crossings(inout Crossings cr, float t, float t1) {
 // Composites the crossing [a, b] with an even number of PTF samples (midpoints of equal parts):
 // two for a stretch up to 3 steps long, up to eight for long grazing ones.
 void shade_crossing(inout vec4 acc, float a, float b) {
-  int m = 2 * clamp(int(ceil((b - a) / (1.0 * ptf.step_m))), 1, 12);
+  int m = 2 * clamp(int(ceil((b - a) / ptf.step_m)), 1, 24);
   float sub = (b - a) / float(m);
   for (int q = 0; q < m && acc.a < ptf.opacity_stop; ++q) {
     vec3 pos = g_eye + g_dir * (a + (float(q) + 0.5) * sub);
