@@ -9,6 +9,7 @@
 #include <imgui.h>
 #include <imgui_impl_vulkan.h>
 
+#include "frame_uniforms.hpp"
 #include "overlay_frag.spv.h"
 #include "overlay_vert.spv.h"
 #include "render/pipeline_builder.hpp"
@@ -23,7 +24,7 @@ struct QuadPush {
   glm::vec4 corner, right, down, uv;
 };
 struct OverlayViews {
-  glm::mat4 view_proj[2];  ///< per view of the pass (std140: two mat4)
+  glm::mat4 view_proj[kMaxPassViews];  ///< per view of the pass (std140)
 };
 
 glm::vec3 any_perpendicular(glm::vec3 v) {

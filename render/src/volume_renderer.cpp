@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "common/panic.hpp"
+#include "frame_uniforms.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_vert.spv.h"
@@ -22,8 +23,6 @@ extern const std::size_t volume_glsl_count;
 
 namespace wifixr::render {
 namespace {
-
-constexpr std::uint32_t kMaxPassViews = 2;
 
 // Mirrors `VolumeEye` and `VolumeView` in shaders/include/volume_march.glsl (std140).
 struct VolumeEyeGpu {
