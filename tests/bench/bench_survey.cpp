@@ -363,39 +363,87 @@ void bench_parse(const Config& cfg) {
     }
   }
   const double mb = static_cast<double>(fs::file_size(path)) / (1024.0 * 1024.0);
-  // CSV layer alone
-  // Wall and process CPU time: on a shared machine the CPU figure is the parser's own cost.
-  double csv_s = 0, csv_cpu = 0;
-  std::size_t records = 0;
-  {
-    auto reader = CsvReader::open(path);
-    CsvRecord rec;
+  // Wall and process CPU time (all threads). The machine may be shared, so every reader is
+  // timed next to two baselines on the same file in the same run, and the ratio is reported.
+  struct Timing {
+    double wall = 0, cpu = 0;
+  };
+  auto timed = [](auto&& body) {
     const auto t0 = Clock::now();
     const std::clock_t c0 = std::clock();
+    body();
+    return Timing{seconds_since(t0), static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
+  };
+  std::size_t newlines = 0, records = 0;
+  std::uint64_t kept = 0, rejected = 0;
+  // Baseline: read(2) in 1 MiB blocks + memchr line count, one thread (the I/O and scan floor).
+  const Timing raw = timed([&] {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    std::vector<char> buf(1 << 20);
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) {
+      for (const char* p = buf.data(); (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p)));
+           ++p)
+        ++newlines;
+    }
+    std::fclose(f);
+  });
+  // CSV records only (zero-copy rows from the block reader), one thread.
+  const Timing csv = timed([&] {
+    auto reader = CsvReader::open(path);
+    CsvRowView rec;
     for (;;) {
       auto got = reader->next(rec);
       if (!got.ok() || !got.value()) break;
       ++records;
     }
-    csv_s = seconds_since(t0);
-    csv_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  }
-  const auto t0 = Clock::now();
-  const std::clock_t c0 = std::clock();
-  auto survey = read_surveys({path});
-  const double survey_s = seconds_since(t0);
-  const double survey_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu records ==\n", mb, records);
-  std::printf("CSV records only      : %.2f s wall, %.0f MB/s; %.2f s CPU, %.0f MB/s\n", csv_s, mb / csv_s, csv_cpu,
-              mb / csv_cpu);
-  std::printf("full survey read      : %.2f s wall, %.0f MB/s; %.2f s CPU, %.0f MB/s (%llu samples kept, %llu rejected)\n",
-              survey_s, mb / survey_s, survey_cpu, mb / survey_cpu,
-              survey.ok() ? static_cast<unsigned long long>(survey->stats.kept) : 0ull,
-              survey.ok() ? static_cast<unsigned long long>(survey->stats.rejected_total()) : 0ull);
-  json_out << "\"parse\": {\"megabytes\": " << mb << ", \"records\": " << records << ", \"csv_s\": " << csv_s
-           << ", \"csv_cpu_s\": " << csv_cpu << ", \"csv_mb_per_s\": " << mb / csv_s << ", \"survey_s\": " << survey_s
-           << ", \"survey_cpu_s\": " << survey_cpu << ", \"survey_mb_per_s\": " << mb / survey_s
-           << ", \"survey_cpu_mb_per_s\": " << mb / survey_cpu << "},\n";
+  });
+  auto survey_read = [&](int threads) {
+    SurveyReadOptions o;
+    o.threads = threads;
+    return timed([&] {
+      auto survey = read_surveys({path}, o);
+      kept = survey.ok() ? survey->stats.kept : 0;
+      rejected = survey.ok() ? survey->stats.rejected_total() : 0;
+    });
+  };
+  const Timing one = survey_read(1);
+  const Timing two = survey_read(2);
+  const Timing raw2 = timed([&] {  // the baseline again, after: the load may have changed
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    std::vector<char> buf(1 << 20);
+    std::size_t nl = 0;
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) {
+      for (const char* p = buf.data(); (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p)));
+           ++p)
+        ++nl;
+    }
+    std::fclose(f);
+    if (nl != newlines) std::printf("(line count changed?)\n");
+  });
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 1) load[0] = NAN;
+  std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu lines, %zu records, load average %.1f ==\n",
+              mb, newlines, records, load[0]);
+  std::printf("%-40s %8s %8s %8s %9s %s\n", "", "wall s", "MB/s", "CPU s", "MB/CPU-s", "wall vs raw read");
+  auto row = [&](const char* name, const Timing& t) {
+    std::printf("%-40s %8.2f %8.0f %8.2f %9.0f %.2fx\n", name, t.wall, mb / t.wall, t.cpu, mb / t.cpu,
+                raw.wall / t.wall);
+  };
+  row("baseline: read + memchr line count", raw);
+  row("baseline again (after the reads)", raw2);
+  row("CSV rows only, 1 thread", csv);
+  row("survey read, 1 thread", one);
+  row("survey read, 2 threads (default)", two);
+  std::printf("(%llu samples kept, %llu rejected)\n", static_cast<unsigned long long>(kept),
+              static_cast<unsigned long long>(rejected));
+  json_out << "\"parse\": {\"megabytes\": " << mb << ", \"lines\": " << newlines << ", \"records\": " << records
+           << ", \"load_average\": " << load[0] << ", \"raw_read_s\": " << raw.wall
+           << ", \"raw_read_again_s\": " << raw2.wall << ", \"csv_s\": " << csv.wall
+           << ", \"csv_cpu_s\": " << csv.cpu << ", \"survey_1thread_s\": " << one.wall
+           << ", \"survey_1thread_cpu_s\": " << one.cpu << ", \"survey_s\": " << two.wall
+           << ", \"survey_cpu_s\": " << two.cpu << ", \"survey_mb_per_s\": " << mb / two.wall
+           << ", \"survey_cpu_mb_per_s\": " << mb / two.cpu << ", \"survey_vs_raw_read\": " << raw.wall / two.wall
+           << ", \"kept\": " << kept << "},\n";
   fs::remove(path);
 }
 
@@ -410,6 +458,7 @@ std::vector<double> parse_list(const char* s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress shows as it happens, also through a pipe
   Config cfg;
   for (int i = 1; i < argc; ++i) {
     auto arg = [&](const char* name) { return std::strcmp(argv[i], name) == 0 && i + 1 < argc; };

@@ -1,10 +1,14 @@
 // @brief WiGLE/Kismet reader: every quirk of real files, exact counts, exact parsed values.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
 
 #include "assets/survey/wigle_reader.hpp"
 
@@ -405,4 +409,134 @@ TEST(WigleReader, SplitInsideAQuotedFieldFallsBackToOneThread) {
   EXPECT_TRUE(found);
   expect_same(a.value(), b.value());
   fs::remove(p);
+}
+
+namespace {
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Every field of every sample, every count and every example (with its file:line) equal.
+void expect_identical(const Survey& a, const Survey& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    const Sample& x = a.samples[i];
+    const Sample& y = b.samples[i];
+    ASSERT_TRUE(x.bssid == y.bssid && x.ssid == y.ssid && x.time_unix_s == y.time_unix_s &&
+                x.rssi_dbm == y.rssi_dbm && x.lat_deg == y.lat_deg && x.lon_deg == y.lon_deg &&
+                x.altitude_m == y.altitude_m && x.accuracy_m == y.accuracy_m && x.channel == y.channel &&
+                x.frequency_mhz == y.frequency_mhz && x.file_index == y.file_index && x.line == y.line &&
+                x.security == y.security && x.band == y.band && x.time_known == y.time_known)
+        << "sample " << i << " (line " << x.line << " vs " << y.line << ")";
+  }
+  EXPECT_EQ(a.stats.rows, b.stats.rows);
+  EXPECT_EQ(a.stats.kept, b.stats.kept);
+  EXPECT_EQ(a.stats.skipped_non_wifi, b.stats.skipped_non_wifi);
+  EXPECT_EQ(a.stats.non_wifi_by_type, b.stats.non_wifi_by_type);
+  EXPECT_EQ(a.stats.rejected, b.stats.rejected);
+  EXPECT_EQ(a.stats.channel_corrected, b.stats.channel_corrected);
+  EXPECT_EQ(a.stats.time_unknown, b.stats.time_unknown);
+  EXPECT_EQ(a.stats.bytes, b.stats.bytes);
+  ASSERT_EQ(a.stats.examples.size(), b.stats.examples.size());
+  for (std::size_t i = 0; i < a.stats.examples.size(); ++i) {
+    EXPECT_EQ(a.stats.examples[i].where, b.stats.examples[i].where);
+    EXPECT_EQ(a.stats.examples[i].reason, b.stats.examples[i].reason);
+  }
+  EXPECT_EQ(format_summary(a), format_summary(b));
+}
+
+}  // namespace
+
+// The chunked parallel parse against one pass, on the quirks file repeated with quoted
+// newlines (one longer than a chunk), CRLF and blank lines, for chunk sizes that cut records
+// everywhere, including inside quoted fields; and with an unclosed quote near the end.
+TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
+  const std::string quirks = file_text(data("wigle16_quirks.csv"));
+  const std::size_t header_end = quirks.find('\n', quirks.find('\n') + 1) + 1;
+  const std::string rows = quirks.substr(header_end);
+  std::string long_ssid = "\"";
+  for (int k = 0; k < 40; ++k) long_ssid += "part " + std::to_string(k) + ", \"\"quoted\"\"\r\n";
+  long_ssid += "\"";
+  std::string text = quirks.substr(0, header_end);
+  for (int r = 0; r < 6; ++r) {
+    text += rows;
+    text += "\r\n\n";
+    text += "aa:bb:cc:00:01:0" + std::to_string(r) + "," + long_ssid +
+            ",[WPA2-PSK-CCMP][ESS],2022-03-14 15:10:00,6,2437,-58,38.9880,-76.9430,31,5,,,WIFI\r\n";
+  }
+  const std::string first_row = rows.substr(0, rows.find('\n') + 1);  // has no quote
+  const std::string unclosed =
+      text + "aa:bb:cc:00:02:00,\"never closed,[ESS],2022-03-14 15:11:00,6,2437,-50,38.98,-76.94,31,5,,,WIFI\n" +
+      first_row + first_row + first_row;
+
+  SurveyReadOptions one;
+  one.threads = 1;
+  one.max_examples = 1000;
+  for (const std::string* input : std::initializer_list<const std::string*>{&text, &unclosed}) {
+    auto serial = read_survey_bytes("quirks_x6.csv", *input, one);
+    ASSERT_TRUE(serial.ok()) << serial.error().message();
+    for (int threads : {2, 3}) {
+      for (std::uint64_t chunk : {1u, 7u, 64u, 333u, 1000u, 4096u}) {
+        SurveyReadOptions many = one;
+        many.threads = threads;
+        many.parallel_min_bytes = 1;
+        many.chunk_bytes = chunk;
+        auto parallel = read_survey_bytes("quirks_x6.csv", *input, many);
+        ASSERT_TRUE(parallel.ok());
+        expect_identical(serial.value(), parallel.value(),
+                         (input == &text ? "complete" : "unclosed") + std::string(", threads ") +
+                             std::to_string(threads) + ", chunk " + std::to_string(chunk));
+      }
+    }
+  }
+
+  // The one-pass figures themselves: 6 × the quirks file's counts plus the 6 long quoted rows.
+  auto serial = read_survey_bytes("quirks_x6.csv", text, one);
+  auto quirks_only = read_surveys({data("wigle16_quirks.csv")}, one);
+  ASSERT_TRUE(serial.ok() && quirks_only.ok());
+  EXPECT_EQ(serial->stats.rows, 6 * quirks_only->stats.rows + 6);
+  EXPECT_EQ(serial->stats.kept, 6 * quirks_only->stats.kept + 6);
+  const Sample* longest = find(serial.value(), "aa:bb:cc:00:01:05");
+  ASSERT_NE(longest, nullptr);
+  EXPECT_EQ(longest->ssid.substr(0, 23), "part 0, \"quoted\"\npart 1");  // CRLF inside quotes → LF
+  EXPECT_EQ(std::count(longest->ssid.begin(), longest->ssid.end(), '\n'), 40);
+  // Its line: 2 header lines, then per repeat the quirks rows (+1 for the quoted newline in
+  // them), 2 blank lines and the 41-line record.
+  const std::size_t per_repeat = static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) + 2 + 41;
+  EXPECT_EQ(longest->line, 2 + 5 * per_repeat + per_repeat - 41 + 1);
+  auto stopped = read_survey_bytes("quirks_x6.csv", unclosed, one);
+  ASSERT_TRUE(stopped.ok());
+  EXPECT_EQ(rejected(stopped.value(), "csv_error"), 1u);
+  EXPECT_EQ(stopped->stats.kept, serial->stats.kept);  // rows after the open quote are not guessed at
+  const std::string where = stopped->stats.examples.back().where;
+  EXPECT_EQ(where, "quirks_x6.csv:" + std::to_string(2 + 6 * per_repeat + 1));
+  EXPECT_NE(stopped->stats.examples.back().reason.find("never closed"), std::string::npos);
+}
+
+// A mapped file and the same bytes in memory, split or not, read alike (file path and
+// memory path share the chunked parser; a pipe goes through the block reader).
+TEST(WigleReader, MappedFileMemoryAndPipeReadAlike) {
+  const fs::path p = data("wigle16_quirks.csv");
+  const std::string text = file_text(p);
+  SurveyReadOptions split;
+  split.parallel_min_bytes = 1;
+  split.chunk_bytes = 100;
+  auto mapped = read_surveys({p}, split);
+  auto memory = read_survey_bytes("wigle16_quirks.csv", text);
+  ASSERT_TRUE(mapped.ok() && memory.ok());
+  expect_identical(mapped.value(), memory.value(), "mapped vs memory");
+  const fs::path fifo = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "survey_fifo.csv";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << text; });
+  auto piped = read_surveys({fifo});
+  writer.join();
+  fs::remove(fifo);
+  ASSERT_TRUE(piped.ok()) << piped.error().message();
+  auto memory_named = read_survey_bytes("survey_fifo.csv", text);
+  ASSERT_TRUE(memory_named.ok());
+  expect_identical(piped.value(), memory_named.value(), "pipe vs memory");
 }

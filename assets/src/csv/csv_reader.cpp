@@ -1,32 +1,19 @@
-// @brief CsvReader: RFC 4180 state machine over fixed-size blocks.
+// @brief CsvReader: one RFC 4180 record scanner over a contiguous byte range (a file block kept
+// whole across refills, or memory). Unquoted lines take a 16-bytes-at-a-time path.
 #include "assets/csv/csv_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace wifixr::assets {
 
 namespace {
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
-
-// Index of the first `a` or `b` in p[0, n), or n. Eight bytes at a time (SWAR zero-byte test:
-// the lowest flagged byte is always a true match, so ctz gives the right index).
-std::size_t find_either(const char* p, std::size_t n, char a, char b) {
-  constexpr std::uint64_t kOnes = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
-  const std::uint64_t ma = kOnes * static_cast<std::uint8_t>(a), mb = kOnes * static_cast<std::uint8_t>(b);
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    const std::uint64_t x = w ^ ma, y = w ^ mb;
-    const std::uint64_t t = (((x - kOnes) & ~x) | ((y - kOnes) & ~y)) & kHigh;
-    if (t) return i + static_cast<std::size_t>(__builtin_ctzll(t) >> 3);
-  }
-  for (; i < n; ++i) {
-    if (p[i] == a || p[i] == b) return i;
-  }
-  return n;
-}
 }  // namespace
 
 Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions options) {
@@ -39,47 +26,239 @@ Result<CsvReader> CsvReader::open(const std::filesystem::path& path, CsvOptions 
   reader.file_.reset(std::fopen(path.c_str(), "rb"));
   if (!reader.file_) return fail(path.string(), std::string("cannot open file: ") + std::strerror(errno));
   reader.buffer_.resize(kBlockBytes);
+  reader.data_ = reader.buffer_.data();
   return reader;
-}
-
-Result<CsvReader> CsvReader::open_at(const std::filesystem::path& path, std::uint64_t offset,
-                                     CsvOptions options) {
-  auto r = open(path, options);
-  if (!r.ok()) return r;
-  if (std::fseek(r->file_.get(), static_cast<long>(offset), SEEK_SET) != 0)
-    return fail(path.string(), "cannot seek");
-  r->consumed_ = offset;
-  r->started_ = true;
-  return r;
-}
-
-void CsvReader::limit_to(std::uint64_t end_offset) {
-  limit_ = end_offset;
-  if (consumed_ + end_ > limit_) end_ = static_cast<std::size_t>(limit_ - consumed_);
 }
 
 CsvReader CsvReader::from_memory(std::string name, std::string_view bytes, CsvOptions options) {
   CsvReader reader;
   reader.path_ = std::move(name);
   reader.options_ = options;
-  reader.memory_ = true;
   reader.buffer_.assign(bytes.begin(), bytes.end());
+  reader.data_ = reader.buffer_.data();
   reader.end_ = reader.buffer_.size();
+  reader.eof_ = true;
+  return reader;
+}
+
+CsvReader CsvReader::over(std::filesystem::path name, std::string_view bytes, CsvOptions options,
+                          bool at_file_start) {
+  CsvReader reader;
+  reader.path_ = std::move(name);
+  reader.options_ = options;
+  reader.data_ = bytes.data();
+  reader.end_ = bytes.size();
+  reader.eof_ = true;
+  reader.started_ = !at_file_start;
   return reader;
 }
 
 bool CsvReader::refill() {
-  if (memory_ || !file_) return false;
-  consumed_ += end_;
-  pos_ = 0;
-  std::size_t want = buffer_.size();
-  if (limit_ != 0)
-    want = static_cast<std::size_t>(std::min<std::uint64_t>(want, limit_ - std::min(limit_, consumed_)));
-  end_ = want == 0 ? 0 : std::fread(buffer_.data(), 1, want, file_.get());
-  if (end_ == 0) {
+  if (!file_ || eof_) return false;
+  if (pos_ > 0) {  // keep the unfinished record at the front
+    std::memmove(buffer_.data(), buffer_.data() + pos_, end_ - pos_);
+    consumed_ += pos_;
+    end_ -= pos_;
+    pos_ = 0;
+  }
+  if (buffer_.size() - end_ < kBlockBytes) buffer_.resize(end_ + kBlockBytes);
+  data_ = buffer_.data();
+  const std::size_t n = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_.get());
+  if (n == 0) {
+    eof_ = true;
     if (std::ferror(file_.get())) read_error_ = true;
     return false;
   }
+  end_ += n;
+  return true;
+}
+
+// One record starting at pos_ (blank lines before it are skipped). The record must end within
+// max_record_bytes of its start; kNeedMore means more input is needed to tell (block mode).
+CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
+  const char* d = data_;
+  const std::size_t max = options_.max_record_bytes;
+  std::size_t pos = pos_;
+  std::size_t blank = 0;  // blank lines skipped
+  auto commit = [&](std::size_t new_pos, std::size_t lines) {
+    pos_ = new_pos;
+    line_ += lines;
+  };
+  auto too_long = [&](std::size_t line) {
+    error = fail(path_.string() + ":" + std::to_string(line),
+                 "record longer than " + std::to_string(max) +
+                     " bytes (binary data, a missing line end or an unclosed quote?)");
+    return Scan::kError;
+  };
+  for (;;) {
+    if (pos == end_) {
+      commit(pos, blank);
+      return eof_ ? Scan::kEnd : Scan::kNeedMore;
+    }
+    const std::size_t limit = pos + std::min(end_ - pos, max + 1);  // never look further
+    row.fields.clear();
+    std::size_t start = pos, i = pos;
+    bool stopped = false;
+    auto emit = [&](std::size_t comma) {
+      row.fields.emplace_back(d + start, comma - start);
+      start = comma + 1;
+    };
+#if defined(__SSE2__)
+    const __m128i comma = _mm_set1_epi8(','), newline = _mm_set1_epi8('\n'), quote = _mm_set1_epi8('"');
+    for (; i + 16 <= limit; i += 16) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i));
+      auto stops = static_cast<unsigned>(
+          _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, newline), _mm_cmpeq_epi8(v, quote))));
+      auto commas = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, comma)));
+      if (stops) {
+        const auto b = static_cast<unsigned>(__builtin_ctz(stops));
+        commas &= (1u << b) - 1u;
+        for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
+        i += b;
+        stopped = true;
+        break;
+      }
+      for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
+    }
+#endif
+    if (!stopped) {
+      for (; i < limit; ++i) {
+        const char c = d[i];
+        if (c == ',') {
+          emit(i);
+        } else if (c == '\n' || c == '"') {
+          stopped = true;
+          break;
+        }
+      }
+    }
+    if (stopped && d[i] == '"') break;  // a quote in this line: the general machine below
+    if (!stopped && (limit - pos > max || !eof_)) {  // else: the last line, without a line end
+      commit(pos, blank);
+      return limit - pos > max ? too_long(line_ + 1) : Scan::kNeedMore;
+    }
+    std::size_t last_end = i;
+    if (last_end > start && d[last_end - 1] == '\r') --last_end;
+    const std::size_t next = i < end_ ? i + 1 : i;
+    if (row.fields.empty() && last_end == start) {  // blank line
+      pos = next;
+      ++blank;
+      continue;
+    }
+    row.fields.emplace_back(d + start, last_end - start);
+    row.line = line_ + blank + 1;
+    commit(next, blank + 1);
+    return Scan::kRecord;
+  }
+
+  // A record with a quote: the RFC 4180 state machine, fields unquoted into row.unquoted.
+  enum class State { kFieldStart, kUnquoted, kQuoted, kQuoteInQuoted };
+  const std::size_t first_line = line_ + blank + 1;
+  const std::size_t limit = pos + std::min(end_ - pos, max + 1);
+  std::string& out = row.unquoted;
+  out.clear();
+  std::vector<std::size_t>& cuts = cuts_;  // end of each field in `out`
+  cuts.clear();
+  State state = State::kFieldStart;
+  std::size_t lines = 0;
+  std::size_t i = pos;
+  bool ended = false;
+  auto field_begin = [&] { return cuts.empty() ? std::size_t{0} : cuts.back(); };
+  for (; i < limit && !ended; ++i) {
+    const char c = d[i];
+    switch (state) {
+      case State::kFieldStart:
+        if (c == '"') {
+          state = State::kQuoted;
+          break;
+        }
+        state = State::kUnquoted;
+        [[fallthrough]];
+      case State::kUnquoted:
+        if (c == ',') {
+          cuts.push_back(out.size());
+          state = State::kFieldStart;
+        } else if (c == '\n') {
+          ended = true;
+        } else {
+          out += c;
+        }
+        break;
+      case State::kQuoted:
+        if (c == '"') {
+          state = State::kQuoteInQuoted;
+        } else if (c == '\n') {  // the field continues on the next physical line
+          if (out.size() > field_begin() && out.back() == '\r') out.pop_back();
+          out += '\n';
+          ++lines;
+        } else {
+          out += c;
+        }
+        break;
+      case State::kQuoteInQuoted:
+        if (c == '"') {
+          out += '"';
+          state = State::kQuoted;
+        } else {
+          state = State::kUnquoted;  // text after a closing quote is kept literally
+          --i;
+        }
+        break;
+    }
+  }
+  if (!ended && (limit - pos > max || !eof_ || state == State::kQuoted)) {
+    commit(pos, blank);
+    if (limit - pos > max) return too_long(first_line);
+    if (!eof_) return Scan::kNeedMore;
+    stopped_in_quotes_ = true;
+    error = fail(path_.string() + ":" + std::to_string(first_line), "quoted field is never closed");
+    return Scan::kError;
+  }
+  ++lines;  // the record's last physical line
+  if (out.size() > field_begin() && out.back() == '\r') out.pop_back();
+  cuts.push_back(out.size());
+  row.fields.clear();
+  std::size_t from = 0;
+  for (std::size_t cut : cuts) {
+    row.fields.emplace_back(out.data() + from, cut - from);
+    from = cut;
+  }
+  row.line = first_line;
+  commit(i, blank + lines);
+  return Scan::kRecord;
+}
+
+Result<bool> CsvReader::next(CsvRowView& row) {
+  if (!started_) {
+    started_ = true;
+    while (end_ - pos_ < 3 && refill()) {
+    }
+    if (end_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
+  }
+  stopped_in_quotes_ = false;
+  for (;;) {
+    Error error;
+    switch (scan(row, error)) {
+      case Scan::kRecord:
+        return true;
+      case Scan::kEnd:
+        if (read_error_) return fail(path_.string() + ":" + std::to_string(line_ + 1), "read error");
+        return false;
+      case Scan::kNeedMore:
+        refill();  // at end of file sets eof_, and the next scan finishes the record
+        continue;
+      case Scan::kError:
+        return error;
+    }
+  }
+}
+
+Result<bool> CsvReader::next(CsvRecord& record) {
+  auto got = next(scratch_);
+  if (!got.ok() || !got.value()) return got;
+  record.line = scratch_.line;
+  record.fields.resize(scratch_.fields.size());
+  for (std::size_t k = 0; k < scratch_.fields.size(); ++k) record.fields[k].assign(scratch_.fields[k]);
   return true;
 }
 
@@ -89,133 +268,6 @@ Result<std::optional<CsvRecord>> CsvReader::next() {
   if (!got.ok()) return got.error();
   if (!got.value()) return std::optional<CsvRecord>();
   return std::optional<CsvRecord>(std::move(record));
-}
-
-Result<bool> CsvReader::next(CsvRecord& record) {
-  enum class State { kFieldStart, kUnquoted, kQuoted, kQuoteInQuoted };
-  if (!started_) {
-    started_ = true;
-    if (pos_ == end_) refill();
-    // A BOM split across blocks cannot happen: blocks are 1 MiB and the BOM is at offset 0.
-    if (end_ - pos_ >= 3 && std::memcmp(buffer_.data() + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
-  }
-
-  std::size_t nfields = 0;
-  // The field being filled; slots beyond the previous record's count are added on demand.
-  auto slot = [&](std::size_t k) -> std::string* {
-    if (record.fields.size() <= k) record.fields.emplace_back();
-    return &record.fields[k];
-  };
-  std::string* cur = slot(0);
-  cur->clear();
-  State state = State::kFieldStart;
-  bool quoted_any = false;      // the current record has a quoted field
-  bool line_has_bytes = false;  // a partial physical line is pending
-  std::size_t record_bytes = 0;
-  record.line = line_ + 1;
-
-  auto too_long = [&]() {
-    return fail(path_.string() + ":" + std::to_string(record.line),
-                "record longer than " + std::to_string(options_.max_record_bytes) +
-                    " bytes (binary data, a missing line end or an unclosed quote?)");
-  };
-
-  for (;;) {
-    if (pos_ == end_ && !refill()) break;
-    const char* data = buffer_.data();
-    while (pos_ < end_) {
-      const char c = data[pos_];
-      switch (state) {
-        case State::kFieldStart:
-          if (c == '"') {
-            state = State::kQuoted;
-            quoted_any = true;
-            ++pos_;
-            ++record_bytes;
-            line_has_bytes = true;
-            continue;
-          }
-          state = State::kUnquoted;
-          [[fallthrough]];
-        case State::kUnquoted: {
-          std::size_t start = pos_;
-          pos_ += find_either(data + pos_, end_ - pos_, ',', '\n');
-          if (pos_ > start) {
-            cur->append(data + start, pos_ - start);
-            record_bytes += pos_ - start;
-            line_has_bytes = true;
-          }
-          if (record_bytes > options_.max_record_bytes) return too_long();
-          if (pos_ == end_) continue;
-          if (data[pos_] == ',') {
-            ++pos_;
-            ++record_bytes;
-            line_has_bytes = true;
-            ++nfields;
-            cur = slot(nfields);
-            cur->clear();
-            state = State::kFieldStart;
-            continue;
-          }
-          // End of the physical line and of the record.
-          ++pos_;
-          ++line_;
-          line_has_bytes = false;
-          if (!cur->empty() && cur->back() == '\r') cur->pop_back();
-          if (nfields == 0 && cur->empty() && !quoted_any) {  // blank line
-            record.line = line_ + 1;
-            record_bytes = 0;
-            state = State::kFieldStart;
-            continue;
-          }
-          record.fields.resize(nfields + 1);
-          return true;
-        }
-        case State::kQuoted: {
-          std::size_t start = pos_;
-          pos_ += find_either(data + pos_, end_ - pos_, '"', '\n');
-          if (pos_ > start) {
-            cur->append(data + start, pos_ - start);
-            record_bytes += pos_ - start;
-            line_has_bytes = true;
-          }
-          if (record_bytes > options_.max_record_bytes) return too_long();
-          if (pos_ == end_) continue;
-          if (data[pos_] == '\n') {  // a quoted field continues on the next physical line
-            if (!cur->empty() && cur->back() == '\r') cur->pop_back();
-            *cur += '\n';
-            ++line_;
-            line_has_bytes = false;
-          } else {
-            state = State::kQuoteInQuoted;
-            line_has_bytes = true;
-          }
-          ++pos_;
-          ++record_bytes;
-          continue;
-        }
-        case State::kQuoteInQuoted:
-          if (c == '"') {
-            *cur += '"';
-            ++pos_;
-            ++record_bytes;
-            state = State::kQuoted;
-          } else {
-            state = State::kUnquoted;  // text after a closing quote is kept literally
-          }
-          continue;
-      }
-    }
-  }
-  if (read_error_) return fail(path_.string() + ":" + std::to_string(record.line), "read error");
-  if (line_has_bytes) ++line_;
-  if (state == State::kQuoted) {
-    return fail(path_.string() + ":" + std::to_string(record.line), "quoted field is never closed");
-  }
-  if (!cur->empty() && cur->back() == '\r') cur->pop_back();
-  if (nfields == 0 && cur->empty() && !quoted_any) return false;
-  record.fields.resize(nfields + 1);
-  return true;
 }
 
 std::vector<int> find_columns(const CsvRecord& header, const std::vector<std::string_view>& names) {

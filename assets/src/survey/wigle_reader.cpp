@@ -1,10 +1,17 @@
 // @brief WiGLE 1.4/1.6 and Kismet-export CSV → samples, with per-reason rejection accounting.
 #include "assets/survey/wigle_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -147,115 +154,125 @@ const std::vector<std::string_view> kColumnNames = {"MAC",
                                                     "AccuracyMeters",
                                                     "Type"};
 
-struct Parser {
-  const SurveyReadOptions& options;
-  Survey& survey;  // where rows go (a partial survey when a file is split between threads)
-  std::uint32_t file_index = 0;
-  std::string file_name;
-  std::string last_auth = "\x01";  // never a real AuthMode
-  Security last_security = Security::kUnknown;
-  // From the column line:
+// Facts from a file's version and column lines, shared by every chunk of its rows.
+struct Layout {
   SurveyFile info;
+  std::string file_name;  // for "file:line" messages
   std::vector<int> col;
   std::size_t header_fields = 0;
   bool has_frequency_col = false;
   bool decode = false;
+};
 
-  void reject(std::size_t line, const char* key, std::string_view detail) {
-    ++survey.stats.rejected[key];
-    if (survey.stats.examples.size() < options.max_examples) {
-      std::string reason = key;
-      if (!detail.empty()) reason += ": " + printable_excerpt(detail);
-      survey.stats.examples.push_back({file_name + ":" + std::to_string(line), line, std::move(reason)});
+// Version and column lines.
+Result<Layout> read_header(CsvReader& reader, const SurveyReadOptions& options) {
+  Layout layout;
+  SurveyFile& info = layout.info;
+  info.path = reader.path();
+  layout.file_name = reader.path().filename().string();
+  if (layout.file_name.empty()) layout.file_name = reader.path().string();
+  const std::string where = reader.path().string();
+
+  CsvRecord record;
+  auto first = reader.next(record);
+  if (!first.ok()) return fail(first.error().where, "not a WiGLE survey CSV: " + first.error().reason);
+  if (!first.value()) return fail(where, "empty file (not a WiGLE survey CSV)");
+
+  const std::string_view f0 = trim(record.fields[0]);
+  const bool has_version_line = f0.rfind("WigleWifi-", 0) == 0;
+  if (has_version_line) {
+    info.version = std::string(f0.substr(10));
+    for (std::size_t i = 1; i < record.fields.size(); ++i) {
+      std::string_view kv = record.fields[i];
+      auto eq = kv.find('=');
+      if (eq == std::string_view::npos) continue;
+      auto key = kv.substr(0, eq);
+      auto value = kv.substr(eq + 1);
+      if (key == "appRelease") info.app_release = std::string(value);
+      if (key == "model") info.model = std::string(value);
+      if (icontains(value, "kismet")) info.kismet = true;
     }
+    auto header = reader.next(record);
+    if (!header.ok()) return fail(header.error().where, "not a WiGLE survey CSV: " + header.error().reason);
+    if (!header.value()) return fail(where, "WiGLE version line but no column line (header only, no data)");
   }
-
-  // Version and column lines. On success `info` and the column map are set.
-  Status header(CsvReader& reader) {
-    info = SurveyFile{};
-    info.path = reader.path();
-    file_name = reader.path().filename().string();
-    if (file_name.empty()) file_name = reader.path().string();
-    const std::string where = reader.path().string();
-
-    CsvRecord record;
-    auto first = reader.next(record);
-    if (!first.ok()) return fail(first.error().where, "not a WiGLE survey CSV: " + first.error().reason);
-    if (!first.value()) return fail(where, "empty file (not a WiGLE survey CSV)");
-
-    const std::string_view f0 = trim(record.fields[0]);
-    const bool has_version_line = f0.rfind("WigleWifi-", 0) == 0;
-    if (has_version_line) {
-      info.version = std::string(f0.substr(10));
-      for (std::size_t i = 1; i < record.fields.size(); ++i) {
-        std::string_view kv = record.fields[i];
-        auto eq = kv.find('=');
-        if (eq == std::string_view::npos) continue;
-        auto key = kv.substr(0, eq);
-        auto value = kv.substr(eq + 1);
-        if (key == "appRelease") info.app_release = std::string(value);
-        if (key == "model") info.model = std::string(value);
-        if (icontains(value, "kismet")) info.kismet = true;
-      }
-      auto header = reader.next(record);
-      if (!header.ok()) return fail(header.error().where, "not a WiGLE survey CSV: " + header.error().reason);
-      if (!header.value()) return fail(where, "WiGLE version line but no column line (header only, no data)");
-    }
-    col = find_columns(record, kColumnNames);
-    std::string missing;
-    for (int c : {kMac, kRssi, kLat, kLon}) {
-      if (col[static_cast<std::size_t>(c)] < 0)
-        missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[static_cast<std::size_t>(c)]);
-    }
-    if (!missing.empty()) {
-      if (!has_version_line) {
-        return fail(
-            where + ":" + std::to_string(record.line),
-            "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
-            "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
-                printable_excerpt(record.fields[0]) + "'");
-      }
+  layout.col = find_columns(record, kColumnNames);
+  std::string missing;
+  for (int c : {kMac, kRssi, kLat, kLon}) {
+    if (layout.col[static_cast<std::size_t>(c)] < 0)
+      missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[static_cast<std::size_t>(c)]);
+  }
+  if (!missing.empty()) {
+    if (!has_version_line) {
       return fail(where + ":" + std::to_string(record.line),
-                  "WiGLE column line lacks required column(s): " + missing);
+                  "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
+                  "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
+                      printable_excerpt(record.fields[0]) + "'");
     }
-    header_fields = record.fields.size();
-    has_frequency_col = col[kFrequency] >= 0;
-    decode = options.octal_escapes == OctalEscapes::kAlways ||
-             (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
-    return Ok{};
+    return fail(where + ":" + std::to_string(record.line), "WiGLE column line lacks required column(s): " + missing);
   }
+  layout.header_fields = record.fields.size();
+  layout.has_frequency_col = layout.col[kFrequency] >= 0;
+  layout.decode = options.octal_escapes == OctalEscapes::kAlways ||
+                  (options.octal_escapes == OctalEscapes::kAuto && info.kismet);
+  return layout;
+}
 
-  // Data rows until the reader's end.
-  void rows(CsvReader& reader) {
-    CsvRecord record;
+// A byte range of one file's data rows (starting at a line start), parsed on its own. Line
+// numbers inside `part` count from the range's first line.
+struct Chunk {
+  std::size_t begin = 0, end = 0;  // offsets in the file
+  Survey part;
+  std::size_t lines = 0;  // physical lines read (when stopped: before the failing record)
+  std::size_t bytes = 0;  // bytes read from `begin` (when stopped: to the failing record)
+  bool cut = false;       // stopped in a quoted field that may run on past `end`
+  bool failed = false;    // a CSV framing error stopped it: the file's rows end there
+};
+
+// Data rows of one chunk into chunk.part.
+class RowParser {
+ public:
+  RowParser(const Layout& layout, const SurveyReadOptions& options, std::uint32_t file_index, Chunk& chunk)
+      : layout_(layout), options_(options), file_index_(file_index), chunk_(chunk), stats_(chunk.part.stats) {}
+
+  void rows(CsvReader& reader, bool at_file_end) {
+    CsvRowView record;
     auto field = [&](int c) -> std::string_view {
-      const int i = col[static_cast<std::size_t>(c)];
-      return i < 0 ? std::string_view() : std::string_view(record.fields[static_cast<std::size_t>(i)]);
+      const int i = layout_.col[static_cast<std::size_t>(c)];
+      return i < 0 ? std::string_view() : record.fields[static_cast<std::size_t>(i)];
     };
+    std::vector<Sample>& samples = chunk_.part.samples;
 
     for (;;) {
       auto got = reader.next(record);
       if (!got.ok()) {
+        chunk_.lines = reader.line();
+        chunk_.bytes = reader.bytes_read();
+        if (!at_file_end && reader.stopped_in_quotes()) {  // the caller parses it again, longer
+          chunk_.cut = true;
+          return;
+        }
         // The rest of the file cannot be framed into rows: count it and stop this file.
-        ++survey.stats.rows;
-        reject(reader.line(), "csv_error", got.error().reason);
-        break;
+        chunk_.failed = true;
+        ++stats_.rows;
+        reject(reader.line() + 1, "csv_error", got.error().reason);
+        return;
       }
       if (!got.value()) break;
-      ++survey.stats.rows;
+      ++stats_.rows;
       const std::size_t line = record.line;
-      if (record.fields.size() != header_fields) {
+      if (record.fields.size() != layout_.header_fields) {
         reject(line, "field_count",
                std::to_string(record.fields.size()) + " fields, column line has " +
-                   std::to_string(header_fields));
+                   std::to_string(layout_.header_fields));
         continue;
       }
       const std::string_view type = trim(field(kType));
-      if (!type.empty() && !iequals(type, "WIFI")) {
-        ++survey.stats.skipped_non_wifi;
+      if (!type.empty() && type != "WIFI" && !iequals(type, "WIFI")) {
+        ++stats_.skipped_non_wifi;
         std::string t(type.substr(0, 16));
         for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        ++survey.stats.non_wifi_by_type[t];
+        ++stats_.non_wifi_by_type[t];
         continue;
       }
       Sample s;
@@ -302,7 +319,7 @@ struct Parser {
           reject(line, "bad_accuracy", field(kAcc));
           continue;
         }
-        if (*acc > options.max_accuracy_m) {
+        if (*acc > options_.max_accuracy_m) {
           reject(line, "poor_accuracy", field(kAcc));
           continue;
         }
@@ -320,7 +337,7 @@ struct Parser {
           s.time_known = true;
         }
       }
-      if (!s.time_known) ++survey.stats.time_unknown;
+      if (!s.time_known) ++stats_.time_unknown;
 
       // Channel and band: a valid frequency wins over the channel column.
       const std::string_view chan_text = trim(field(kChannel));
@@ -332,18 +349,18 @@ struct Parser {
           chan_garbage = true;
         } else if (*c > 0 && *c < 1000) {
           channel = static_cast<int>(*c);
-        } else if (*c >= 1000 && !has_frequency_col && *c < 100000) {
+        } else if (*c >= 1000 && !layout_.has_frequency_col && *c < 100000) {
           s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
         }
       }
-      if (has_frequency_col) {
+      if (layout_.has_frequency_col) {
         auto f = parse_int(field(kFrequency));
         if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
       }
       std::optional<ChannelInfo> from_freq;
       if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
       if (from_freq) {
-        if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++survey.stats.channel_corrected;
+        if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++stats_.channel_corrected;
         s.channel = from_freq->channel;
         s.band = from_freq->band;
       } else if (chan_garbage) {
@@ -357,25 +374,44 @@ struct Parser {
       }
 
       const std::string_view ssid = field(kSsid);
-      s.ssid = decode ? decode_octal_escapes(ssid) : std::string(ssid);
-      const std::string_view auth = trim(field(kAuth));
-      if (auth != last_auth) {  // AuthMode repeats row after row: classify each text once
-        last_auth.assign(auth);
-        last_security = security_from_authmode(auth);
+      if (layout_.decode) {
+        s.ssid = decode_octal_escapes(ssid);
+      } else {
+        s.ssid.assign(ssid);
       }
-      s.security = last_security;
-      s.file_index = file_index;
-      s.line =
-          static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
-      survey.samples.push_back(std::move(s));
-      ++survey.stats.kept;
+      const std::string_view auth = trim(field(kAuth));
+      if (auth != last_auth_) {  // AuthMode repeats row after row: classify each text once
+        last_auth_.assign(auth);
+        last_security_ = security_from_authmode(auth);
+      }
+      s.security = last_security_;
+      s.file_index = file_index_;
+      s.line = static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      samples.push_back(std::move(s));
+      ++stats_.kept;
+    }
+    chunk_.lines = reader.line();
+    chunk_.bytes = reader.bytes_read();
+  }
+
+ private:
+  void reject(std::size_t line, const char* key, std::string_view detail) {
+    ++stats_.rejected[key];
+    if (stats_.examples.size() < options_.max_examples) {
+      std::string reason = key;
+      if (!detail.empty()) reason += ": " + printable_excerpt(detail);
+      stats_.examples.push_back({layout_.file_name + ":" + std::to_string(line), line, std::move(reason)});
     }
   }
-};
 
-bool has_csv_error(const Survey& s) {
-  return s.stats.rejected.count("csv_error") > 0;
-}
+  const Layout& layout_;
+  const SurveyReadOptions& options_;
+  std::uint32_t file_index_;
+  Chunk& chunk_;
+  SurveyStats& stats_;
+  std::string last_auth_ = "\x01";  // never a real AuthMode
+  Security last_security_ = Security::kUnknown;
+};
 
 // Appends `part` (rows whose line numbers are relative to `line_offset`) to `into`.
 void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std::string& file_name,
@@ -394,88 +430,150 @@ void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std:
     const std::size_t line = e.line + line_offset;
     a.examples.push_back({file_name + ":" + std::to_string(line), line, e.reason});
   }
-  for (auto& smp : part.samples) smp.line += static_cast<std::uint32_t>(line_offset);
+  const auto offset = static_cast<std::uint32_t>(line_offset);
   if (into.samples.empty() && into.samples.capacity() <= part.samples.capacity()) {
-    into.samples = std::move(part.samples);  // no copy for the first half of the first file
+    into.samples = std::move(part.samples);
+    if (offset != 0) {
+      for (auto& s : into.samples) s.line += offset;
+    }
   } else {
-    into.samples.insert(into.samples.end(), std::make_move_iterator(part.samples.begin()),
-                        std::make_move_iterator(part.samples.end()));
-  }
-}
-
-// Offset just after the first line end at or after `from`, or 0 when none is found nearby.
-std::uint64_t line_start_after(const std::filesystem::path& path, std::uint64_t from) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return 0;
-  std::uint64_t result = 0;
-  if (std::fseek(f, static_cast<long>(from), SEEK_SET) == 0) {
-    std::vector<char> buf(1 << 16);
-    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (buf[i] == '\n') {
-        result = from + i + 1;
-        break;
-      }
+    for (auto& s : part.samples) {
+      s.line += offset;
+      into.samples.push_back(std::move(s));
     }
   }
-  std::fclose(f);
-  return result;
+  part.samples = {};
 }
 
-// One file: header, then rows by one thread, or by two with the halves merged.
+// Read-only memory map of a regular file; empty when it cannot be mapped.
+class FileMap {
+ public:
+  explicit FileMap(const std::filesystem::path& path) {
+    struct stat by_name {};
+    if (::stat(path.c_str(), &by_name) != 0 || !S_ISREG(by_name.st_mode)) return;  // never open a FIFO here
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+      regular_ = true;
+      size_ = static_cast<std::size_t>(st.st_size);
+      if (size_ > 0) {
+        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (p == MAP_FAILED) {
+          regular_ = false;
+        } else {
+          base_ = p;
+        }
+      }
+    }
+    ::close(fd);
+  }
+  ~FileMap() {
+    if (base_) ::munmap(base_, size_);
+  }
+  FileMap(const FileMap&) = delete;
+  FileMap& operator=(const FileMap&) = delete;
+  [[nodiscard]] bool ok() const { return regular_; }
+  [[nodiscard]] std::string_view bytes() const {
+    return base_ ? std::string_view(static_cast<const char*>(base_), size_) : std::string_view();
+  }
+
+ private:
+  void* base_ = nullptr;
+  std::size_t size_ = 0;
+  bool regular_ = false;
+};
+
+// One file's rows in `bytes` after the header, in chunks parsed by up to options.threads
+// threads and merged in file order; the same samples, counts and messages as one pass.
+void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_start, std::size_t header_lines,
+               std::uint32_t index, const SurveyReadOptions& options, Survey& survey) {
+  const std::size_t size = bytes.size();
+  std::vector<Chunk> chunks;
+  {
+    const std::size_t n = size - data_start;
+    std::size_t count = 1;
+    if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
+      count = static_cast<std::size_t>(std::max<std::uint64_t>(1, (n + options.chunk_bytes - 1) /
+                                                                      std::max<std::uint64_t>(1, options.chunk_bytes)));
+    std::size_t begin = data_start;
+    for (std::size_t k = 1; k < count; ++k) {
+      // Split just after a line end found near the even split point (a split inside a quoted
+      // field is repaired below). No line end within a record's length: no split there.
+      const std::size_t at = data_start + n / count * k + n % count * k / count;
+      if (at <= begin) continue;
+      const void* nl = std::memchr(bytes.data() + at, '\n', std::min(size - at, kMaxSurveyRecordBytes + 1));
+      if (!nl) continue;
+      const std::size_t split = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
+      if (split >= size) break;
+      chunks.emplace_back().begin = begin;
+      chunks.back().end = split;
+      begin = split;
+    }
+    chunks.emplace_back().begin = begin;
+    chunks.back().end = size;
+  }
+  auto parse = [&](Chunk& c) {
+    auto reader = CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
+                                  CsvOptions{kMaxSurveyRecordBytes}, false);
+    c.part.samples.reserve((c.end - c.begin) / 100 + 16);
+    RowParser(layout, options, index, c).rows(reader, c.end == size);
+  };
+  {
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) parse(chunks[k]);
+    };
+    const std::size_t helpers =
+        std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(std::max(1, options.threads))) - 1;
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < helpers; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  std::size_t total = 0;
+  for (const auto& c : chunks) total += c.part.samples.size();
+  survey.samples.reserve(survey.samples.size() + total);
+  std::size_t line_offset = header_lines;
+  std::size_t bytes_end = data_start;
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    Chunk& c = chunks[k];
+    merge_part(survey, std::move(c.part), line_offset, layout.file_name, options.max_examples);
+    line_offset += c.lines;
+    bytes_end = c.begin + c.bytes;
+    if (c.failed) break;
+    if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
+      Chunk& d = chunks[k + 1];
+      const std::size_t end = d.end;
+      d = Chunk{};
+      d.begin = c.begin + c.bytes;
+      d.end = end;
+      parse(d);
+    }
+  }
+  survey.stats.bytes += bytes_end;
+}
+
+// One file: header, then its rows (memory-mapped; read in blocks when it cannot be mapped).
 Status read_file(const std::filesystem::path& path, std::uint32_t index, const SurveyReadOptions& options,
                  Survey& survey) {
-  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});
-  if (!reader.ok()) return reader.error();
-  Parser parser{options, survey, index, {}};
-  if (auto st = parser.header(reader.value()); !st.ok()) return st;
-  survey.files.push_back(parser.info);
-  std::error_code ec;
-  const std::uint64_t size = std::filesystem::file_size(path, ec);
-  const std::uint64_t data_start = reader->bytes_read();
-  if (!ec && options.threads >= 2 && size > data_start && size - data_start >= options.parallel_min_bytes) {
-    const std::uint64_t split = line_start_after(path, data_start + (size - data_start) / 2);
-    auto second = CsvReader::open_at(path, split, CsvOptions{kMaxSurveyRecordBytes});
-    // The first reader has buffered at most one block past the header; split must lie beyond it.
-    if (split > data_start + (std::uint64_t{1} << 20) && split < size && second.ok()) {
-      Survey part_a, part_b;
-      Parser a{options, part_a, index, parser.file_name};
-      Parser b{options, part_b, index, parser.file_name};
-      for (Parser* p : {&a, &b}) {
-        p->info = parser.info;
-        p->col = parser.col;
-        p->header_fields = parser.header_fields;
-        p->has_frequency_col = parser.has_frequency_col;
-        p->decode = parser.decode;
-      }
-      // The first half reserves room for both: it becomes the file's sample vector when this is
-      // the first file, and the second half is then appended without a reallocation (whose copy
-      // and fresh page faults cost more than parsing the half did).
-      part_a.samples.reserve(static_cast<std::size_t>((size - data_start) / 90 + 1024));
-      part_b.samples.reserve(static_cast<std::size_t>((size - split) / 90));
-      reader->limit_to(split);
-      std::thread worker([&] { b.rows(second.value()); });
-      a.rows(reader.value());
-      worker.join();
-      // A split inside a quoted field shows as an unterminated record at the end of the first
-      // half (or garbage at the start of the second): fall back to one thread.
-      if (!has_csv_error(part_a) && !has_csv_error(part_b)) {
-        const std::size_t lines_a = reader->line();
-        merge_part(survey, std::move(part_a), 0, parser.file_name, options.max_examples);
-        merge_part(survey, std::move(part_b), lines_a, parser.file_name, options.max_examples);
-        survey.stats.bytes += size;
-        return Ok{};
-      }
-      auto again = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});
-      if (!again.ok()) return again.error();
-      if (auto st = parser.header(again.value()); !st.ok()) return st;
-      parser.rows(again.value());
-      survey.stats.bytes += again->bytes_read();
-      return Ok{};
-    }
+  const FileMap map(path);
+  if (map.ok()) {
+    auto reader = CsvReader::over(path, map.bytes(), CsvOptions{kMaxSurveyRecordBytes});
+    auto layout = read_header(reader, options);
+    if (!layout.ok()) return layout.error();
+    survey.files.push_back(layout->info);
+    read_rows(layout.value(), map.bytes(), reader.bytes_read(), reader.line(), index, options, survey);
+    return Ok{};
   }
-  survey.samples.reserve(survey.samples.size() + static_cast<std::size_t>(ec ? 0 : size / 90));
-  parser.rows(reader.value());
+  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});  // a pipe, a device, ...
+  if (!reader.ok()) return reader.error();
+  auto layout = read_header(reader.value(), options);
+  if (!layout.ok()) return layout.error();
+  survey.files.push_back(layout->info);
+  Chunk all;
+  RowParser(layout.value(), options, index, all).rows(reader.value(), true);
+  merge_part(survey, std::move(all.part), 0, layout->file_name, options.max_examples);
   survey.stats.bytes += reader->bytes_read();
   return Ok{};
 }
@@ -578,13 +676,11 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
 Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes,
                                  const SurveyReadOptions& options) {
   Survey survey;
-  auto reader = CsvReader::from_memory(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
-  Parser parser{options, survey, 0, {}};
-  auto st = parser.header(reader);
-  if (!st.ok()) return st.error();
-  survey.files.push_back(parser.info);
-  parser.rows(reader);
-  survey.stats.bytes += reader.bytes_read();
+  auto reader = CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
+  auto layout = read_header(reader, options);
+  if (!layout.ok()) return layout.error();
+  survey.files.push_back(layout->info);
+  read_rows(layout.value(), bytes, reader.bytes_read(), reader.line(), 0, options, survey);
   return survey;
 }
 

@@ -3,9 +3,14 @@
 /// Handles quoted fields with commas, doubled quotes and embedded newlines, CRLF or LF endings,
 /// a UTF-8 BOM, and blank lines (skipped). It does not interpret values.
 ///
-/// Input is read in 1 MiB blocks (never a whole line at once), so a file with no line end does
-/// not make the reader allocate without bound: a record longer than `max_record_bytes` is an
-/// Error naming the line where it starts. Not thread-safe; one reader per thread.
+/// Two sources, one parser: a file read in 1 MiB blocks (never a whole line at once), or bytes
+/// in memory (a copy, or a caller-owned view such as a memory-mapped file). A record longer
+/// than `max_record_bytes` is an Error naming the line where it starts, found after looking at
+/// no more than that many bytes, so a file with no line end costs neither memory nor time.
+///
+/// Records come either as owned strings (`CsvRecord`) or zero-copy (`CsvRowView`: fields point
+/// into the input, or into the view's own storage for quoted fields). Not thread-safe; one
+/// reader per thread (several readers may share one caller-owned view).
 #pragma once
 
 #include <cstddef>
@@ -28,8 +33,17 @@ struct CsvRecord {
   std::vector<std::string> fields;
 };
 
+/// One parsed record without copies. `fields` point into the reader's input or into
+/// `unquoted` (quoted fields, with their quotes and doubled quotes resolved); they stay valid
+/// until the next call on the same reader with the same view.
+struct CsvRowView {
+  std::size_t line = 0;
+  std::vector<std::string_view> fields;
+  std::string unquoted;
+};
+
 struct CsvOptions {
-  /// Longest record accepted, in bytes (quotes and separators included).
+  /// Longest record accepted, in bytes (quotes and separators included, line end excluded).
   std::size_t max_record_bytes = std::size_t{1} << 20;
 };
 
@@ -37,54 +51,63 @@ class CsvReader {
  public:
   /// Opens `path`; fails with "cannot open" when it does not exist or is unreadable.
   static Result<CsvReader> open(const std::filesystem::path& path, CsvOptions options = {});
-  /// Opens `path` and starts reading at byte `offset`, which must be the start of a line
-  /// (line numbers then count from that line as 1; no BOM check).
-  static Result<CsvReader> open_at(const std::filesystem::path& path, std::uint64_t offset,
-                                   CsvOptions options = {});
   /// Reads from a copy of `bytes`; `name` stands in for the path in error messages.
   static CsvReader from_memory(std::string name, std::string_view bytes, CsvOptions options = {});
+  /// Reads `bytes` in place; they must outlive the reader. `at_file_start` = false for a slice
+  /// that starts at a line start inside a file: no BOM check, lines count from that slice.
+  static CsvReader over(std::filesystem::path name, std::string_view bytes, CsvOptions options = {},
+                        bool at_file_start = true);
 
   CsvReader(CsvReader&&) noexcept = default;
   CsvReader& operator=(CsvReader&&) noexcept = default;
   ~CsvReader() = default;
 
-  /// The next non-blank record, std::nullopt at end of file. A quote left open at end of
-  /// file, a read error or an over-long record yields an Error naming the record's first line.
+  /// The next non-blank record, std::nullopt at end of input. A quote left open at end of
+  /// input, a read error or an over-long record yields an Error naming the record's first line;
+  /// the reader then stays at the start of that record (see line(), bytes_read()).
   Result<std::optional<CsvRecord>> next();
 
-  /// Same as next() but fills `record` in place, reusing its strings' storage (the fast path
-  /// for large files). Returns false at end of file; `record` is then unspecified.
+  /// Same as next() but fills `record` in place, reusing its strings' storage. Returns false at
+  /// end of input; `record` is then unspecified.
   Result<bool> next(CsvRecord& record);
 
-  /// Treat byte `end_offset` of the input as its end (for splitting a file between threads).
-  /// Must not be before bytes_read().
-  void limit_to(std::uint64_t end_offset);
+  /// Same, zero-copy (the fast path for large files).
+  Result<bool> next(CsvRowView& row);
 
-  /// Line number of the last physical line read (1-based).
+  /// Lines fully read so far: after a record, its last line; after an Error, the line before
+  /// the failing record.
   [[nodiscard]] std::size_t line() const { return line_; }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-  /// Bytes consumed from the input so far (for progress and throughput figures).
+  /// Bytes consumed from the input so far (after an Error: up to the failing record's start).
   [[nodiscard]] std::uint64_t bytes_read() const { return consumed_ + pos_; }
+  /// True when the last Error was a quoted field still open at the end of the input (for a
+  /// slice of a file: the slice may have been cut inside that field).
+  [[nodiscard]] bool stopped_in_quotes() const { return stopped_in_quotes_; }
 
  private:
   CsvReader() = default;
-  bool refill();  // false at end of input or on read error (sets read_error_)
+  enum class Scan { kRecord, kEnd, kNeedMore, kError };
+  Scan scan(CsvRowView& row, Error& error);
+  bool refill();  // block mode: keep [pos_, end_), append the next block; false at end of file
 
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
   std::filesystem::path path_;
   std::unique_ptr<std::FILE, FileCloser> file_;
-  std::vector<char> buffer_;  // file data block, or the whole in-memory input
+  std::vector<char> buffer_;     // block-mode data, or the copied in-memory input
+  const char* data_ = nullptr;   // current bytes: buffer_ or the caller's view
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
-  std::uint64_t consumed_ = 0;  // bytes before buffer_[0]
-  std::uint64_t limit_ = 0;     // 0: read to the end of the input
-  bool memory_ = false;
+  std::uint64_t consumed_ = 0;  // bytes before data_[0]
+  bool eof_ = false;            // no bytes beyond end_
   bool read_error_ = false;
   bool started_ = false;  // BOM check done
+  bool stopped_in_quotes_ = false;
   std::size_t line_ = 0;
   CsvOptions options_;
+  CsvRowView scratch_;             // for next(CsvRecord&)
+  std::vector<std::size_t> cuts_;  // field ends while unquoting a record
 };
 
 /// Index of each wanted column name in a header record (exact match after trimming spaces);

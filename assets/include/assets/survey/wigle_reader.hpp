@@ -43,11 +43,15 @@ struct SurveyReadOptions {
   double max_accuracy_m = 25.0;  ///< drop samples with a worse (larger) GPS accuracy
   OctalEscapes octal_escapes = OctalEscapes::kAuto;
   std::size_t max_examples = 8;  ///< rejected rows remembered with file:line and reason
-  /// Files of at least `parallel_min_bytes` are parsed by two threads (split at a line end;
-  /// if the split falls inside a quoted field the file is re-read by one thread). Results are
-  /// identical either way.
+  /// Files are memory-mapped. The data rows of a file of at least `parallel_min_bytes` are cut
+  /// into chunks of about `chunk_bytes` (each starting after a line end) that `threads`
+  /// threads parse, merged in file order. A chunk whose last record is a quoted field running
+  /// on past its end (a quoted newline at the cut) is finished by parsing the next chunk again
+  /// from that record. Samples, counts, examples and their file:line are identical for any
+  /// thread count and chunk size (tested).
   int threads = 2;
   std::uint64_t parallel_min_bytes = std::uint64_t{16} << 20;
+  std::uint64_t chunk_bytes = std::uint64_t{8} << 20;
 };
 
 /// One rejected row, for the summary ("file:line: reason").
