@@ -99,7 +99,7 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
     row.fields.clear();
     std::size_t start = pos, i = pos;
     bool stopped = false;
-    auto emit = [&](std::size_t comma) {
+    auto emit = [&](std::size_t comma) __attribute__((always_inline)) {
       row.fields.emplace_back(d + start, comma - start);
       start = comma + 1;
     };
@@ -164,44 +164,51 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
   std::size_t i = pos;
   bool ended = false;
   auto field_begin = [&] { return cuts.empty() ? std::size_t{0} : cuts.back(); };
-  for (; i < limit && !ended; ++i) {
-    const char c = d[i];
+  auto run_until = [&](char x, char y) {  // append input up to the next x or y (or the limit)
+    std::size_t j = i;
+    while (j < limit && d[j] != x && d[j] != y) ++j;
+    out.append(d + i, j - i);
+    i = j;
+    return i < limit;
+  };
+  while (i < limit && !ended) {
     switch (state) {
       case State::kFieldStart:
-        if (c == '"') {
+        if (d[i] == '"') {
           state = State::kQuoted;
+          ++i;
           break;
         }
         state = State::kUnquoted;
         [[fallthrough]];
       case State::kUnquoted:
-        if (c == ',') {
+        if (!run_until(',', '\n')) break;
+        if (d[i] == ',') {
           cuts.push_back(out.size());
           state = State::kFieldStart;
-        } else if (c == '\n') {
-          ended = true;
         } else {
-          out += c;
+          ended = true;
         }
+        ++i;
         break;
       case State::kQuoted:
-        if (c == '"') {
+        if (!run_until('"', '\n')) break;
+        if (d[i] == '"') {
           state = State::kQuoteInQuoted;
-        } else if (c == '\n') {  // the field continues on the next physical line
+        } else {  // the field continues on the next physical line
           if (out.size() > field_begin() && out.back() == '\r') out.pop_back();
           out += '\n';
           ++lines;
-        } else {
-          out += c;
         }
+        ++i;
         break;
       case State::kQuoteInQuoted:
-        if (c == '"') {
+        if (d[i] == '"') {
           out += '"';
           state = State::kQuoted;
+          ++i;
         } else {
           state = State::kUnquoted;  // text after a closing quote is kept literally
-          --i;
         }
         break;
     }

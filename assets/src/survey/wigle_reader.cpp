@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -27,7 +29,7 @@ namespace {
 constexpr std::int64_t kYear2000UnixS = 946684800;
 constexpr std::size_t kMaxSurveyRecordBytes = 64 * 1024;  // WiGLE rows are ~150 bytes
 
-std::string_view trim(std::string_view s) {
+[[gnu::always_inline]] inline std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return s;
@@ -237,7 +239,7 @@ class RowParser {
 
   void rows(CsvReader& reader, bool at_file_end) {
     CsvRowView record;
-    auto field = [&](int c) -> std::string_view {
+    auto field = [&](int c) __attribute__((always_inline)) -> std::string_view {
       const int i = layout_.col[static_cast<std::size_t>(c)];
       return i < 0 ? std::string_view() : record.fields[static_cast<std::size_t>(i)];
     };
@@ -413,8 +415,10 @@ class RowParser {
   Security last_security_ = Security::kUnknown;
 };
 
-// Appends `part` (rows whose line numbers are relative to `line_offset`) to `into`.
-void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std::string& file_name,
+// Adds `part`'s counts and examples (line numbers relative to `line_offset`) to `into`, and
+// moves its samples to the end of `into.samples` (leaving part.samples empty, its capacity kept
+// for reuse unless it became into.samples).
+void merge_part(Survey& into, Survey& part, std::size_t line_offset, const std::string& file_name,
                 std::size_t max_examples) {
   SurveyStats& a = into.stats;
   const SurveyStats& b = part.stats;
@@ -431,7 +435,7 @@ void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std:
     a.examples.push_back({file_name + ":" + std::to_string(line), line, e.reason});
   }
   const auto offset = static_cast<std::uint32_t>(line_offset);
-  if (into.samples.empty() && into.samples.capacity() <= part.samples.capacity()) {
+  if (into.samples.empty() && into.samples.capacity() < part.samples.size()) {
     into.samples = std::move(part.samples);
     if (offset != 0) {
       for (auto& s : into.samples) s.line += offset;
@@ -442,7 +446,7 @@ void merge_part(Survey& into, Survey&& part, std::size_t line_offset, const std:
       into.samples.push_back(std::move(s));
     }
   }
-  part.samples = {};
+  part.samples.clear();
 }
 
 // Read-only memory map of a regular file; empty when it cannot be mapped.
@@ -519,38 +523,91 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     c.part.samples.reserve((c.end - c.begin) / 100 + 16);
     RowParser(layout, options, index, c).rows(reader, c.end == size);
   };
-  {
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) parse(chunks[k]);
-    };
-    const std::size_t helpers =
-        std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(std::max(1, options.threads))) - 1;
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < helpers; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-  }
-  std::size_t total = 0;
-  for (const auto& c : chunks) total += c.part.samples.size();
-  survey.samples.reserve(survey.samples.size() + total);
   std::size_t line_offset = header_lines;
+  if (chunks.size() == 1) {
+    parse(chunks[0]);
+    merge_part(survey, chunks[0].part, line_offset, layout.file_name, options.max_examples);
+    survey.stats.bytes += chunks[0].begin + chunks[0].bytes;
+    return;
+  }
+  // Helper threads parse chunks ahead (at most `window` beyond the merged ones, reusing the
+  // merged chunks' sample buffers); this thread merges them in order, so each sample is
+  // copied once, into memory this thread touches while the helpers parse.
+  const std::size_t helpers = std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(options.threads));
+  const std::size_t window = 2 * helpers + 2;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<char> done(chunks.size(), 0);
+  std::size_t merged = 0;
+  bool stop = false;
+  std::vector<std::vector<Sample>> spare;
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) {
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return stop || k < merged + window; });
+        if (stop) return;
+        if (!spare.empty()) {
+          chunks[k].part.samples = std::move(spare.back());
+          spare.pop_back();
+        }
+      }
+      parse(chunks[k]);
+      {
+        std::lock_guard lock(mutex);
+        done[k] = 1;
+      }
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < helpers; ++t) pool.emplace_back(work);
   std::size_t bytes_end = data_start;
   for (std::size_t k = 0; k < chunks.size(); ++k) {
     Chunk& c = chunks[k];
-    merge_part(survey, std::move(c.part), line_offset, layout.file_name, options.max_examples);
+    {
+      std::unique_lock lock(mutex);
+      changed.wait(lock, [&] { return done[k] != 0; });
+    }
+    if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
+      const double per_byte = static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
+      survey.samples.reserve(survey.samples.size() +
+                             static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
+    }
+    merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
     line_offset += c.lines;
     bytes_end = c.begin + c.bytes;
+    {
+      std::lock_guard lock(mutex);
+      merged = k + 1;
+      spare.push_back(std::move(c.part.samples));
+      stop = c.failed;
+    }
+    changed.notify_all();
     if (c.failed) break;
     if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return done[k + 1] != 0; });
+      }
       Chunk& d = chunks[k + 1];
+      std::vector<Sample> buffer = std::move(d.part.samples);
+      buffer.clear();
       const std::size_t end = d.end;
       d = Chunk{};
       d.begin = c.begin + c.bytes;
       d.end = end;
+      d.part.samples = std::move(buffer);
       parse(d);
     }
   }
+  {
+    std::lock_guard lock(mutex);
+    stop = true;
+  }
+  changed.notify_all();
+  for (auto& t : pool) t.join();
   survey.stats.bytes += bytes_end;
 }
 
@@ -573,7 +630,7 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
   survey.files.push_back(layout->info);
   Chunk all;
   RowParser(layout.value(), options, index, all).rows(reader.value(), true);
-  merge_part(survey, std::move(all.part), 0, layout->file_name, options.max_examples);
+  merge_part(survey, all.part, 0, layout->file_name, options.max_examples);
   survey.stats.bytes += reader->bytes_read();
   return Ok{};
 }
