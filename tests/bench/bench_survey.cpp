@@ -4,7 +4,10 @@
 // Prints a table and writes JSON. Never run by ctest (figures, not assertions).
 //
 // usage: bench_survey [--json FILE] [--exact-max N] [--max-n N] [--parse-mb MB] [--folds K]
-//                     [--lambdas a,b,c] [--skip-parse] [--skip-cv] [--skip-scaling] [--tmp DIR]
+//                     [--lambdas a,b,c] [--networks N] [--window-margin M | --whole-grid] [--check-window]
+//                     [--skip-parse] [--skip-cv] [--skip-scaling] [--tmp DIR]
+// The smoothing part takes a few minutes with the defaults (5 folds, 5 lambdas, all networks);
+// --folds 3 --networks 4 --lambdas 30,100,300 makes it about five times shorter.
 #include <unistd.h>
 
 #include <chrono>
@@ -15,6 +18,8 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -44,7 +49,10 @@ struct Config {
   std::size_t max_n = 1000000;
   std::size_t parse_mb = 1024;
   int folds = 5;
-  std::vector<double> lambdas = {1, 3, 10, 30, 100, 300};
+  std::vector<double> lambdas = {10, 30, 100, 300, 1000};
+  std::size_t networks = 0;  // 0: all
+  double window_margin_m = 60.0;
+  bool check_window = false;
   bool parse = true, cv = true, scaling = true;
   fs::path tmp = fs::temp_directory_path();
   double scaling_lambda = BakeOptions{}.smoothing_m2;
@@ -149,8 +157,35 @@ void bench_scaling(const Config& cfg) {
 
 // ---------------------------------------------------------------------------------------------
 // 2. Smoothing choice: blocked k-fold hold-out on the simulated survey, and RMSE vs truth.
+//
+// Each access point is solved exactly as the bake does (solve_thin_plate_grid, the same 2 m
+// node positions) but on the part of the campus grid around its own samples (their bounding box
+// plus `window_margin_m`, at least twice the mask distance) instead of the whole campus: every
+// node within the mask distance of the AP's data lies inside its window, so hold-out values and
+// the network layer near data (max over APs whose data are within the mask, as in bake.cpp)
+// are those of a whole-grid bake, up to the window's edge effect, which --check-window measures
+// against bake_layers itself.
+
+// The nodes of `g` covering [x0, x1] × [y0, y1] grown by `margin` (clipped to `g`).
+struct Window {
+  GridSpec grid;
+  int i0 = 0, j0 = 0;
+};
+Window window_of(const GridSpec& g, double x0, double y0, double x1, double y1, double margin) {
+  const int i0 = std::max(0, static_cast<int>(std::floor((x0 - margin - g.x0_m) / g.cell_m)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((y0 - margin - g.y0_m) / g.cell_m)));
+  const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil((x1 + margin - g.x0_m) / g.cell_m)));
+  const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil((y1 + margin - g.y0_m) / g.cell_m)));
+  Window w;
+  w.grid = GridSpec{g.x_m(i0), g.y_m(j0), g.cell_m, std::max(2, i1 - i0 + 1), std::max(2, j1 - j0 + 1)};
+  w.i0 = i0;
+  w.j0 = j0;
+  return w;
+}
+
 void bench_cv(const Config& cfg) {
   const fs::path dir = cfg.tmp / ("wifixr_bench_sim_" + std::to_string(::getpid()));
+  const auto t_start = Clock::now();
   // The default campus's own survey: its generated buildings and paths (as the app ships it).
   auto generated = generated_survey_campus(CampusOptions{});
   if (!generated.ok()) {
@@ -172,147 +207,225 @@ void bench_cv(const Config& cfg) {
   }
   std::vector<Sample>& samples = survey->samples;
   merge_duplicate_samples(samples);
-  const NetworkSet all = group_networks(samples, NetworkKey::kSsidChannel, {});
+  const BakeOptions defaults;
   const BakeArea area{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
+  const GridSpec grid = grid_covering(area.min_x_m, area.min_y_m, area.max_x_m, area.max_y_m, defaults.cell_m);
   const EnuFrame frame(campus.origin);
   const auto enu = samples_to_enu(samples, frame, 2);
+  NetworkSet all = group_networks(samples, NetworkKey::kSsidChannel, {});
+  if (cfg.networks > 0 && all.networks.size() > cfg.networks) all.networks.resize(cfg.networks);  // the largest
+  auto inside = [&](std::uint32_t i) {
+    return enu[i][0] >= grid.x0_m && enu[i][0] <= grid.x_m(grid.nx - 1) && enu[i][1] >= grid.y0_m &&
+           enu[i][1] <= grid.y_m(grid.ny - 1);
+  };
+  struct Ap {
+    std::size_t network = 0;
+    Bssid bssid = 0;
+    std::vector<std::uint32_t> samples;  // inside the campus grid
+    Window window;
+  };
+  std::vector<Ap> aps;
+  for (std::size_t n = 0; n < all.networks.size(); ++n) {
+    for (const auto& a : all.networks[n].access_points) {
+      Ap ap{n, a.bssid, {}, {}};
+      double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+      for (auto i : a.samples) {
+        if (!inside(i)) continue;
+        ap.samples.push_back(i);
+        x0 = std::min(x0, enu[i][0]);
+        x1 = std::max(x1, enu[i][0]);
+        y0 = std::min(y0, enu[i][1]);
+        y1 = std::max(y1, enu[i][1]);
+      }
+      if (ap.samples.size() < defaults.min_samples) continue;
+      ap.window = window_of(grid, x0, y0, x1, y1, cfg.window_margin_m);
+      aps.push_back(std::move(ap));
+    }
+  }
+  std::size_t window_nodes = 0;
+  for (const auto& ap : aps) window_nodes += ap.window.grid.count();
   std::printf(
-      "\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey: %zu samples, %zu "
-      "networks, 2 m cells ==\n",
-      cfg.folds, samples.size(), all.networks.size());
+      "\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey of the default campus: "
+      "%zu samples, %zu networks, %zu APs, %d x %d grid of %.0f m cells; AP windows %.0f%% of the campus "
+      "(margin %.0f m); simulated in %.0f s ==\n",
+      cfg.folds, samples.size(), all.networks.size(), aps.size(), grid.nx, grid.ny, grid.cell_m,
+      100.0 * static_cast<double>(window_nodes) / static_cast<double>(aps.size() * grid.count()),
+      cfg.window_margin_m, seconds_since(t_start));
+  std::printf("%10s | %12s %10s %10s | %8s\n", "lambda m2", "hold-out dB", "truth10 dB", "truth30 dB", "seconds");
   // fold of each sample: 60 s blocks of each session, round robin
   std::vector<int> fold(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     fold[i] = static_cast<int>((samples[i].time_unix_s / 60 + samples[i].file_index) %
                                static_cast<std::uint64_t>(cfg.folds));
   }
-  // Hold-out scores each access point's own interpolated field (a sample measures one AP; the
-  // network layer is the max over APs), pooled per ssid+channel network.
-  const NetworkSet per_ap = group_networks(samples, NetworkKey::kBssid, {});
-  std::map<Bssid, std::string> network_of;
-  for (const auto& n : all.networks) {
-    for (const auto& ap : n.access_points) network_of[ap.bssid] = n.key;
-  }
-  std::map<double, std::map<std::string, std::pair<double, std::size_t>>> holdout;  // λ → key → (sum sq, n)
+  auto points = [&](const Ap& ap, int skip_fold) {
+    std::vector<ScatteredPoint> pts;
+    for (auto i : ap.samples) {
+      if (fold[i] != skip_fold) pts.push_back({enu[i][0], enu[i][1], samples[i].rssi_dbm});
+    }
+    return pts;
+  };
+  auto truth_layer = [&](const std::string& key) {
+    for (std::size_t k = 0; k < truth->layers.size(); ++k) {
+      if (truth->layers[k].key == key) return k;
+    }
+    return truth->layers.size();
+  };
+  struct Score {
+    double hold = NAN, t10 = NAN, t30 = NAN;
+  };
+  std::map<double, std::vector<Score>> scores;  // λ → per network
   std::map<double, double> seconds;
+  // RMSE of a network layer (full grid) vs truth over nodes within 10 / 30 m of its samples.
+  auto vs_truth = [&](std::size_t n, const std::vector<float>& value, const std::vector<float>& nearest,
+                      const GridSpec& g, Score& score) {
+    const std::size_t tl = truth_layer(all.networks[n].key);
+    if (tl == truth->layers.size()) return;
+    double sum = 0.0, sum10 = 0.0;
+    std::size_t cnt = 0, cnt10 = 0;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t c = g.index(i, j);
+        if (!(nearest[c] <= 30.0f)) continue;
+        const double t = sample_grid(truth->grid, truth->values(tl), g.x_m(i), g.y_m(j));
+        if (t < so.sensitivity_dbm) continue;  // below sensitivity the truth is unobservable
+        const double d = value[c] - t;
+        sum += d * d;
+        ++cnt;
+        if (nearest[c] <= 10.0f) {
+          sum10 += d * d;
+          ++cnt10;
+        }
+      }
+    }
+    score.t30 = cnt ? std::sqrt(sum / static_cast<double>(cnt)) : NAN;
+    score.t10 = cnt10 ? std::sqrt(sum10 / static_cast<double>(cnt10)) : NAN;
+  };
   for (double lambda : cfg.lambdas) {
     const auto t0 = Clock::now();
-    for (int f = 0; f < cfg.folds; ++f) {
-      NetworkSet train = per_ap;
-      for (auto& n : train.networks) {
-        std::vector<std::uint32_t> keep;
-        for (auto i : n.access_points[0].samples) {
-          if (fold[i] != f) keep.push_back(i);
-        }
-        n.access_points[0].samples = std::move(keep);
-        n.sample_count = n.access_points[0].samples.size();
-      }
-      BakeOptions bo;
-      bo.smoothing_m2 = lambda;
-      auto baked = bake_layers(samples, train, area, bo);
-      if (!baked.ok()) continue;
-      for (std::size_t l = 0; l < baked->layers.size(); ++l) {
-        const Bssid b = baked->layers[l].bssids[0];
-        for (const auto& n : per_ap.networks) {
-          if (n.access_points[0].bssid != b) continue;
-          for (auto i : n.access_points[0].samples) {
-            if (fold[i] != f) continue;
-            const double d =
-                sample_grid(baked->grid, baked->values(l), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
-            auto& acc = holdout[lambda][network_of[b]];
-            acc.first += d * d;
-            ++acc.second;
-          }
+    GridSolveOptions go;
+    go.smoothing_m2 = lambda;
+    go.threads = 2;
+    std::vector<std::pair<double, std::size_t>> held(all.networks.size());  // sum sq, count
+    for (const auto& ap : aps) {
+      for (int f = 0; f < cfg.folds; ++f) {
+        const auto train = points(ap, f);
+        if (train.size() < defaults.min_samples) continue;
+        auto field = solve_thin_plate_grid(train, ap.window.grid, go);
+        if (!field.ok()) continue;
+        for (auto i : ap.samples) {
+          if (fold[i] != f) continue;
+          const double d = sample_grid(ap.window.grid, field->data(), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
+          held[ap.network].first += d * d;
+          ++held[ap.network].second;
         }
       }
+    }
+    // All samples: each network's layer near its data, as bake.cpp makes it.
+    std::vector<std::vector<float>> best(all.networks.size()), nearest(all.networks.size());
+    for (std::size_t n = 0; n < all.networks.size(); ++n) {
+      best[n].assign(grid.count(), -std::numeric_limits<float>::infinity());
+      nearest[n].assign(grid.count(), std::numeric_limits<float>::infinity());
+    }
+    for (const auto& ap : aps) {
+      const auto pts = points(ap, -1);
+      auto field = solve_thin_plate_grid(pts, ap.window.grid, go);
+      if (!field.ok()) continue;
+      const auto dist = distance_to_nearest(pts, ap.window.grid);
+      const GridSpec& w = ap.window.grid;
+      for (int j = 0; j < w.ny; ++j) {
+        for (int i = 0; i < w.nx; ++i) {
+          const std::size_t c = grid.index(ap.window.i0 + i, ap.window.j0 + j), k = w.index(i, j);
+          if (dist[k] <= defaults.mask_distance_m) best[ap.network][c] = std::max(best[ap.network][c], field.value()[k]);
+          nearest[ap.network][c] = std::min(nearest[ap.network][c], dist[k]);
+        }
+      }
+    }
+    auto& sc = scores[lambda];
+    sc.assign(all.networks.size(), Score{});
+    for (std::size_t n = 0; n < all.networks.size(); ++n) {
+      if (held[n].second) sc[n].hold = std::sqrt(held[n].first / static_cast<double>(held[n].second));
+      for (auto& v : best[n]) v = std::clamp(v, defaults.clamp_min_dbm, defaults.clamp_max_dbm);
+      vs_truth(n, best[n], nearest[n], grid, sc[n]);
     }
     seconds[lambda] = seconds_since(t0);
-  }
-  // RMSE vs truth for a bake on all the data with each λ, over nodes within 10 m (the walked
-  // paths) and within 30 m (the default mask, reaching into unobserved building interiors).
-  std::map<double, std::map<std::string, double>> vs_truth, vs_truth10;
-  for (double lambda : cfg.lambdas) {
-    BakeOptions bo;
-    bo.smoothing_m2 = lambda;
-    auto baked = bake_layers(samples, all, area, bo);
-    if (!baked.ok()) continue;
-    for (std::size_t l = 0; l < baked->layers.size(); ++l) {
-      std::size_t tl = truth->layers.size();
-      for (std::size_t k = 0; k < truth->layers.size(); ++k) {
-        if (truth->layers[k].key == baked->layers[l].key) tl = k;
-      }
-      if (tl == truth->layers.size()) continue;
-      double sum = 0.0, sum10 = 0.0;
-      std::size_t n = 0, n10 = 0;
-      for (int j = 0; j < baked->grid.ny; ++j) {
-        for (int i = 0; i < baked->grid.nx; ++i) {
-          const std::size_t c = baked->grid.index(i, j);
-          if (baked->distances(l)[c] > 30.0f) continue;
-          const double t =
-              sample_grid(truth->grid, truth->values(tl), baked->grid.x_m(i), baked->grid.y_m(j));
-          if (t < so.sensitivity_dbm) continue;  // below sensitivity the truth is unobservable
-          const double d = baked->values(l)[c] - t;
-          sum += d * d;
-          ++n;
-          if (baked->distances(l)[c] <= 10.0f) {
-            sum10 += d * d;
-            ++n10;
-          }
-        }
-      }
-      vs_truth[lambda][baked->layers[l].key] = n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
-      vs_truth10[lambda][baked->layers[l].key] = n10 ? std::sqrt(sum10 / static_cast<double>(n10)) : NAN;
+    Score mean{0, 0, 0};
+    for (const auto& s : sc) {
+      mean.hold += s.hold / static_cast<double>(sc.size());
+      mean.t10 += s.t10 / static_cast<double>(sc.size());
+      mean.t30 += s.t30 / static_cast<double>(sc.size());
     }
+    std::printf("%10g | %12.3f %10.3f %10.3f | %8.1f\n", lambda, mean.hold, mean.t10, mean.t30, seconds[lambda]);
   }
-  std::printf("%-22s", "network");
-  for (double lambda : cfg.lambdas) std::printf(" | l=%-5g hold  t10  t30", lambda);
+  auto mean_of = [&](double lambda, double Score::*m) {
+    double s = 0.0;
+    for (const auto& x : scores[lambda]) s += x.*m / static_cast<double>(scores[lambda].size());
+    return s;
+  };
+  double best_lambda = cfg.lambdas.front();
+  for (double lambda : cfg.lambdas) {
+    if (mean_of(lambda, &Score::hold) < mean_of(best_lambda, &Score::hold)) best_lambda = lambda;
+  }
+  std::printf("\nper network (hold-out / truth within 10 m / truth within 30 m, dB):\n%-22s %8s", "network", "samples");
+  for (double lambda : cfg.lambdas) std::printf(" | l=%-16g", lambda);
   std::printf("\n");
-  std::map<double, double> mean_hold, mean_truth, mean_truth10;
-  for (const auto& n : all.networks) {
-    std::printf("%-22.22s", n.key.c_str());
+  for (std::size_t n = 0; n < all.networks.size(); ++n) {
+    std::printf("%-22.22s %8zu", all.networks[n].key.c_str(), all.networks[n].sample_count);
     for (double lambda : cfg.lambdas) {
-      const auto& acc = holdout[lambda][n.key];
-      const double h = acc.second ? std::sqrt(acc.first / static_cast<double>(acc.second)) : NAN;
-      const double t = vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : NAN;
-      const double t10 = vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : NAN;
-      std::printf(" | %10.2f %4.2f %4.2f", h, t10, t);
-      if (!std::isnan(h)) mean_hold[lambda] += h / static_cast<double>(all.networks.size());
-      if (!std::isnan(t)) mean_truth[lambda] += t / static_cast<double>(all.networks.size());
-      if (!std::isnan(t10)) mean_truth10[lambda] += t10 / static_cast<double>(all.networks.size());
+      const Score& s = scores[lambda][n];
+      std::printf(" | %5.2f %5.2f %5.2f", s.hold, s.t10, s.t30);
     }
     std::printf("\n");
   }
-  double best = cfg.lambdas.front();
-  std::printf("%-22s", "mean");
-  for (double lambda : cfg.lambdas) {
-    std::printf(" | %10.2f %4.2f %4.2f", mean_hold[lambda], mean_truth10[lambda], mean_truth[lambda]);
-    if (mean_hold[lambda] < mean_hold[best]) best = lambda;
-  }
-  std::printf("\n%-22s", "seconds (all folds)");
-  for (double lambda : cfg.lambdas) std::printf(" | %21.1f", seconds[lambda]);
   std::printf(
-      "\n(hold = blocked hold-out RMSE vs logged samples; t10/t30 = RMSE vs ground truth within 10/30 m of "
-      "samples; dB)\nbest smoothing by hold-out RMSE: lambda = %g m^2 (mean hold-out %.2f dB, vs truth %.2f "
-      "dB "
-      "within 10 m, %.2f dB within 30 m)\n",
-      best, mean_hold[best], mean_truth10[best], mean_truth[best]);
+      "best smoothing by mean hold-out RMSE: lambda = %g m^2 (hold-out %.2f dB, vs truth %.2f dB within 10 m, "
+      "%.2f dB within 30 m)\n",
+      best_lambda, mean_of(best_lambda, &Score::hold), mean_of(best_lambda, &Score::t10),
+      mean_of(best_lambda, &Score::t30));
+
+  // The windows against the product bake on the whole grid (bake_layers), at the default λ.
+  double window_check_db = NAN;
+  if (cfg.check_window) {
+    const auto t0 = Clock::now();
+    BakeOptions bo;
+    auto baked = bake_layers(samples, all, area, bo);
+    if (baked.ok()) {
+      window_check_db = 0.0;
+      const double lambda = bo.smoothing_m2;
+      if (!scores.count(lambda)) std::printf("(--check-window: default lambda %g not in --lambdas)\n", lambda);
+      for (std::size_t l = 0; l < baked->layers.size() && scores.count(lambda); ++l) {
+        std::size_t n = 0;
+        while (n < all.networks.size() && all.networks[n].key != baked->layers[l].key) ++n;
+        if (n == all.networks.size()) continue;
+        Score whole;
+        const std::vector<float> v(baked->values(l), baked->values(l) + grid.count());
+        const std::vector<float> d(baked->distances(l), baked->distances(l) + grid.count());
+        vs_truth(n, v, d, baked->grid, whole);
+        window_check_db = std::max({window_check_db, std::fabs(whole.t10 - scores[lambda][n].t10),
+                                    std::fabs(whole.t30 - scores[lambda][n].t30)});
+      }
+      std::printf("window check at lambda %g: whole-grid bake_layers vs AP windows, max |truth RMSE difference| = "
+                  "%.4f dB (%.1f s)\n",
+                  lambda, window_check_db, seconds_since(t0));
+    }
+  }
+
   json_out << "\"smoothing_cv\": {\"folds\": " << cfg.folds << ", \"samples\": " << samples.size()
-           << ", \"best_lambda_m2\": " << best << ", \"per_lambda\": [";
+           << ", \"networks\": " << all.networks.size() << ", \"access_points\": " << aps.size()
+           << ", \"cell_m\": " << grid.cell_m << ", \"window_margin_m\": " << cfg.window_margin_m
+           << ", \"window_check_db\": " << (std::isnan(window_check_db) ? std::string("null") : std::to_string(window_check_db))
+           << ", \"best_lambda_m2\": " << best_lambda << ", \"per_lambda\": [";
   bool first = true;
   for (double lambda : cfg.lambdas) {
-    json_out << (first ? "" : ",") << "{\"lambda_m2\": " << lambda
-             << ", \"mean_holdout_rmse_db\": " << mean_hold[lambda]
-             << ", \"mean_truth_rmse_db\": " << mean_truth[lambda]
-             << ", \"mean_truth10_rmse_db\": " << mean_truth10[lambda] << ", \"networks\": {";
-    bool f2 = true;
-    for (const auto& n : all.networks) {
-      const auto& acc = holdout[lambda][n.key];
-      json_out << (f2 ? "" : ",") << "\"" << json_escape(n.key) << "\": {\"holdout_rmse_db\": "
-               << (acc.second ? std::sqrt(acc.first / static_cast<double>(acc.second)) : 0.0)
-               << ", \"truth_rmse_db\": " << (vs_truth[lambda].count(n.key) ? vs_truth[lambda][n.key] : 0.0)
-               << ", \"truth10_rmse_db\": "
-               << (vs_truth10[lambda].count(n.key) ? vs_truth10[lambda][n.key] : 0.0) << "}";
-      f2 = false;
+    json_out << (first ? "" : ",") << "\n  {\"lambda_m2\": " << lambda << ", \"seconds\": " << seconds[lambda]
+             << ", \"mean_holdout_rmse_db\": " << mean_of(lambda, &Score::hold)
+             << ", \"mean_truth10_rmse_db\": " << mean_of(lambda, &Score::t10)
+             << ", \"mean_truth30_rmse_db\": " << mean_of(lambda, &Score::t30) << ", \"networks\": {";
+    for (std::size_t n = 0; n < all.networks.size(); ++n) {
+      const Score& s = scores[lambda][n];
+      json_out << (n ? ", " : "") << "\"" << json_escape(all.networks[n].key) << "\": {\"samples\": "
+               << all.networks[n].sample_count << ", \"holdout_rmse_db\": " << s.hold
+               << ", \"truth10_rmse_db\": " << s.t10 << ", \"truth30_rmse_db\": " << s.t30 << "}";
     }
     json_out << "}}";
     first = false;
@@ -476,6 +589,14 @@ int main(int argc, char** argv) {
       cfg.lambdas = parse_list(argv[++i]);
     else if (arg("--lambda"))
       cfg.scaling_lambda = std::atof(argv[++i]);
+    else if (arg("--networks"))
+      cfg.networks = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg("--window-margin"))
+      cfg.window_margin_m = std::atof(argv[++i]);
+    else if (std::strcmp(argv[i], "--whole-grid") == 0)
+      cfg.window_margin_m = 1e9;  // every window is the whole campus grid
+    else if (std::strcmp(argv[i], "--check-window") == 0)
+      cfg.check_window = true;
     else if (arg("--tmp"))
       cfg.tmp = argv[++i];
     else if (std::strcmp(argv[i], "--skip-parse") == 0)
@@ -489,8 +610,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (cfg.folds < 2 || cfg.lambdas.empty()) {
-    std::fprintf(stderr, "bench_survey: --folds must be ≥ 2 and --lambdas non-empty\n");
+  if (cfg.folds < 2 || cfg.lambdas.empty() || cfg.window_margin_m < BakeOptions{}.mask_distance_m) {
+    std::fprintf(stderr,
+                 "bench_survey: --folds must be ≥ 2, --lambdas non-empty, --window-margin ≥ the mask distance\n");
     return 2;
   }
   json_out << "{\n\"benchmark\": \"survey\", \"threads\": 2,\n";

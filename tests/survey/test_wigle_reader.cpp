@@ -388,7 +388,7 @@ TEST(WigleReader, TwoThreadParseEqualsOneThread) {
   fs::remove(p);
 }
 
-TEST(WigleReader, SplitInsideAQuotedFieldFallsBackToOneThread) {
+TEST(WigleReader, SplitInsideAQuotedFieldIsFinishedByTheNextChunk) {
   std::string ssid = "\"";
   for (int k = 0; k < 1000; ++k) ssid += "line " + std::to_string(k) + " of a long quoted SSID\n";
   ssid += "\"";

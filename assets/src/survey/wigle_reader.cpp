@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <charconv>
 #include <condition_variable>
@@ -105,12 +106,17 @@ std::optional<long long> parse_int(std::string_view s) {
   return std::nullopt;
 }
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
+// Value of each byte as a hex digit, 0xFF for a non-digit.
+constexpr std::array<std::uint8_t, 256> kHexValue = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (auto& v : t) v = 0xFF;
+  for (int c = 0; c < 10; ++c) t[static_cast<std::size_t>('0' + c)] = static_cast<std::uint8_t>(c);
+  for (int c = 0; c < 6; ++c) {
+    t[static_cast<std::size_t>('a' + c)] = static_cast<std::uint8_t>(10 + c);
+    t[static_cast<std::size_t>('A' + c)] = static_cast<std::uint8_t>(10 + c);
+  }
+  return t;
+}();
 
 std::string printable_excerpt(std::string_view s, std::size_t max_chars = 60) {
   std::string out;
@@ -648,14 +654,15 @@ std::optional<Bssid> parse_bssid(std::string_view t) {
   const char sep = t[2];
   if (sep != ':' && sep != '-') return std::nullopt;
   Bssid out = 0;
-  for (int i = 0; i < 6; ++i) {
-    const std::size_t p = static_cast<std::size_t>(3 * i);
-    if (i > 0 && t[p - 1] != sep) return std::nullopt;
-    const int hi = hex_digit(t[p]);
-    const int lo = hex_digit(t[p + 1]);
-    if (hi < 0 || lo < 0) return std::nullopt;
+  unsigned bad = 0;  // any non-digit or wrong separator, checked once at the end
+  for (std::size_t p = 0; p < 18; p += 3) {
+    const unsigned hi = kHexValue[static_cast<unsigned char>(t[p])];
+    const unsigned lo = kHexValue[static_cast<unsigned char>(t[p + 1])];
+    bad |= (hi | lo) & 0xF0u;
+    if (p > 0) bad |= static_cast<unsigned>(t[p - 1] != sep);
     out = (out << 8) | static_cast<Bssid>(hi * 16 + lo);
   }
+  if (bad) return std::nullopt;
   return out;
 }
 
