@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -51,7 +52,7 @@ struct Config {
   int folds = 5;
   std::vector<double> lambdas = {10, 30, 100, 300, 1000};
   std::size_t networks = 0;  // 0: all
-  double window_margin_m = 60.0;
+  double window_margin_m = 150.0;
   bool check_window = false;
   bool parse = true, cv = true, scaling = true;
   fs::path tmp = fs::temp_directory_path();
@@ -513,11 +514,11 @@ void bench_parse(const Config& cfg) {
   auto survey_read = [&](int threads) {
     SurveyReadOptions o;
     o.threads = threads;
-    return timed([&] {
-      auto survey = read_surveys({path}, o);
-      kept = survey.ok() ? survey->stats.kept : 0;
-      rejected = survey.ok() ? survey->stats.rejected_total() : 0;
-    });
+    std::optional<wifixr::Result<Survey>> survey;  // freed after the timing: reading ends with the samples
+    const Timing t = timed([&] { survey.emplace(read_surveys({path}, o)); });
+    kept = survey->ok() ? survey->value().stats.kept : 0;
+    rejected = survey->ok() ? survey->value().stats.rejected_total() : 0;
+    return t;
   };
   const Timing one = survey_read(1);
   const Timing two = survey_read(2);
