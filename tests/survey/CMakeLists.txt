@@ -7,9 +7,19 @@ wifixr_test(survey_tests
 
 # libFuzzer target for the CSV + WiGLE readers: clang only (configure with CXX=clang++ and
 # -DWIFIXR_SANITIZE=ON; scripts/fuzz.sh does it). Label `fuzz`: runs a bounded 60 s campaign.
+# The reader sources are compiled into the target itself (not linked from wifixr_assets) so that
+# libFuzzer's coverage instrumentation sees inside them, and so CI builds a handful of files
+# instead of the whole assets library.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  add_executable(fuzz_wigle_reader fuzz_wigle_reader.cpp)
-  target_link_libraries(fuzz_wigle_reader PRIVATE wifixr_options wifixr_assets)
+  file(GLOB FUZZ_READER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/src/csv/*.cpp)
+  list(APPEND FUZZ_READER_SOURCES
+    ${PROJECT_SOURCE_DIR}/assets/src/survey/wigle_reader.cpp
+    ${PROJECT_SOURCE_DIR}/assets/src/survey/networks.cpp
+    ${PROJECT_SOURCE_DIR}/assets/src/survey/sample.cpp)
+  add_executable(fuzz_wigle_reader fuzz_wigle_reader.cpp ${FUZZ_READER_SOURCES})
+  target_include_directories(fuzz_wigle_reader PRIVATE ${PROJECT_SOURCE_DIR}/assets/include
+                                                       ${PROJECT_SOURCE_DIR}/assets/src)
+  target_link_libraries(fuzz_wigle_reader PRIVATE wifixr_options wifixr_common glm::glm)
   target_compile_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
   set(WIFIXR_FUZZ_SECONDS 60 CACHE STRING "Seconds the fuzz test runs")
