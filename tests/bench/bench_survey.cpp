@@ -252,7 +252,8 @@ void bench_cv(const Config& cfg) {
       cfg.folds, samples.size(), all.networks.size(), aps.size(), grid.nx, grid.ny, grid.cell_m,
       100.0 * static_cast<double>(window_nodes) / static_cast<double>(aps.size() * grid.count()),
       cfg.window_margin_m, seconds_since(t_start));
-  std::printf("%10s | %12s %10s %10s | %8s\n", "lambda m2", "hold-out dB", "truth10 dB", "truth30 dB", "seconds");
+  std::printf("%10s | %12s %12s %10s %10s | %8s   (pooled: all held-out samples; others: mean over networks)\n",
+              "lambda m2", "pooled hold", "mean hold", "truth10 dB", "truth30 dB", "seconds");
   // fold of each sample: 60 s blocks of each session, round robin
   std::vector<int> fold(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -276,7 +277,7 @@ void bench_cv(const Config& cfg) {
     double hold = NAN, t10 = NAN, t30 = NAN;
   };
   std::map<double, std::vector<Score>> scores;  // λ → per network
-  std::map<double, double> seconds;
+  std::map<double, double> seconds, pooled;    // pooled: RMSE over every held-out sample
   // RMSE of a network layer (full grid) vs truth over nodes within 10 / 30 m of its samples.
   auto vs_truth = [&](std::size_t n, const std::vector<float>& value, const std::vector<float>& nearest,
                       const GridSpec& g, Score& score) {
@@ -344,6 +345,12 @@ void bench_cv(const Config& cfg) {
     }
     auto& sc = scores[lambda];
     sc.assign(all.networks.size(), Score{});
+    double pooled_sum = 0.0, pooled_n = 0.0;
+    for (const auto& [sum, count] : held) {
+      pooled_sum += sum;
+      pooled_n += static_cast<double>(count);
+    }
+    pooled[lambda] = std::sqrt(pooled_sum / std::max(1.0, pooled_n));
     for (std::size_t n = 0; n < all.networks.size(); ++n) {
       if (held[n].second) sc[n].hold = std::sqrt(held[n].first / static_cast<double>(held[n].second));
       for (auto& v : best[n]) v = std::clamp(v, defaults.clamp_min_dbm, defaults.clamp_max_dbm);
@@ -356,7 +363,8 @@ void bench_cv(const Config& cfg) {
       mean.t10 += s.t10 / static_cast<double>(sc.size());
       mean.t30 += s.t30 / static_cast<double>(sc.size());
     }
-    std::printf("%10g | %12.3f %10.3f %10.3f | %8.1f\n", lambda, mean.hold, mean.t10, mean.t30, seconds[lambda]);
+    std::printf("%10g | %12.3f %12.3f %10.3f %10.3f | %8.1f\n", lambda, pooled[lambda], mean.hold, mean.t10, mean.t30,
+                seconds[lambda]);
   }
   auto mean_of = [&](double lambda, double Score::*m) {
     double s = 0.0;
@@ -364,8 +372,8 @@ void bench_cv(const Config& cfg) {
     return s;
   };
   double best_lambda = cfg.lambdas.front();
-  for (double lambda : cfg.lambdas) {
-    if (mean_of(lambda, &Score::hold) < mean_of(best_lambda, &Score::hold)) best_lambda = lambda;
+  for (double lambda : cfg.lambdas) {  // every held-out sample counts once (a network with few
+    if (pooled[lambda] < pooled[best_lambda]) best_lambda = lambda;  // samples does not decide)
   }
   std::printf("\nper network (hold-out / truth within 10 m / truth within 30 m, dB):\n%-22s %8s", "network", "samples");
   for (double lambda : cfg.lambdas) std::printf(" | l=%-16g", lambda);
@@ -379,9 +387,9 @@ void bench_cv(const Config& cfg) {
     std::printf("\n");
   }
   std::printf(
-      "best smoothing by mean hold-out RMSE: lambda = %g m^2 (hold-out %.2f dB, vs truth %.2f dB within 10 m, "
-      "%.2f dB within 30 m)\n",
-      best_lambda, mean_of(best_lambda, &Score::hold), mean_of(best_lambda, &Score::t10),
+      "best smoothing by pooled hold-out RMSE: lambda = %g m^2 (pooled hold-out %.2f dB, mean over networks: "
+      "hold-out %.2f dB, vs truth %.2f dB within 10 m, %.2f dB within 30 m)\n",
+      best_lambda, pooled[best_lambda], mean_of(best_lambda, &Score::hold), mean_of(best_lambda, &Score::t10),
       mean_of(best_lambda, &Score::t30));
 
   // The windows against the product bake on the whole grid (bake_layers), at the default λ.
@@ -419,6 +427,7 @@ void bench_cv(const Config& cfg) {
   bool first = true;
   for (double lambda : cfg.lambdas) {
     json_out << (first ? "" : ",") << "\n  {\"lambda_m2\": " << lambda << ", \"seconds\": " << seconds[lambda]
+             << ", \"pooled_holdout_rmse_db\": " << pooled[lambda]
              << ", \"mean_holdout_rmse_db\": " << mean_of(lambda, &Score::hold)
              << ", \"mean_truth10_rmse_db\": " << mean_of(lambda, &Score::t10)
              << ", \"mean_truth30_rmse_db\": " << mean_of(lambda, &Score::t30) << ", \"networks\": {";
