@@ -536,11 +536,12 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     survey.stats.bytes += chunks[0].begin + chunks[0].bytes;
     return;
   }
-  // Helper threads parse chunks ahead (at most `window` beyond the merged ones, reusing the
-  // merged chunks' sample buffers); this thread merges them in order, so each sample is
-  // copied once, into memory this thread touches while the helpers parse.
-  const std::size_t helpers = std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(options.threads));
-  const std::size_t window = 2 * helpers + 2;
+  // threads − 1 helpers parse chunks ahead (at most `window` beyond the merged ones, reusing
+  // the merged chunks' sample buffers); this thread merges them in order, so each sample is
+  // copied once, and parses a chunk itself whenever the next one to merge is not ready.
+  const std::size_t helpers =
+      std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(options.threads)) - 1;
+  const std::size_t window = 2 * helpers + 4;
   std::mutex mutex;
   std::condition_variable changed;
   std::vector<char> done(chunks.size(), 0);
@@ -548,23 +549,57 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
   bool stop = false;
   std::vector<std::vector<Sample>> spare;
   std::atomic<std::size_t> next{0};
+  auto run = [&](std::size_t k) {  // chunk k, claimed by this thread
+    {
+      std::lock_guard lock(mutex);
+      if (!spare.empty()) {
+        chunks[k].part.samples = std::move(spare.back());
+        spare.pop_back();
+      }
+    }
+    parse(chunks[k]);
+    {
+      std::lock_guard lock(mutex);
+      done[k] = 1;
+    }
+    changed.notify_all();
+  };
   auto work = [&] {
     for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) {
       {
         std::unique_lock lock(mutex);
         changed.wait(lock, [&] { return stop || k < merged + window; });
         if (stop) return;
-        if (!spare.empty()) {
-          chunks[k].part.samples = std::move(spare.back());
-          spare.pop_back();
-        }
       }
-      parse(chunks[k]);
+      run(k);
+    }
+  };
+  // This thread claims the next unclaimed chunk if it lies within the window.
+  auto help = [&] {
+    std::size_t k = next.load();
+    while (k < chunks.size()) {
       {
         std::lock_guard lock(mutex);
-        done[k] = 1;
+        if (stop || k >= merged + window) return false;
       }
-      changed.notify_all();
+      if (next.compare_exchange_weak(k, k + 1)) {
+        run(k);
+        return true;
+      }
+    }
+    return false;
+  };
+  auto await = [&](std::size_t k) {  // until chunk k is parsed, helping meanwhile
+    for (;;) {
+      {
+        std::lock_guard lock(mutex);
+        if (done[k]) return;
+      }
+      if (!help()) {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return done[k] != 0; });
+        return;
+      }
     }
   };
   std::vector<std::thread> pool;
@@ -572,10 +607,7 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
   std::size_t bytes_end = data_start;
   for (std::size_t k = 0; k < chunks.size(); ++k) {
     Chunk& c = chunks[k];
-    {
-      std::unique_lock lock(mutex);
-      changed.wait(lock, [&] { return done[k] != 0; });
-    }
+    await(k);
     if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
       const double per_byte = static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
       survey.samples.reserve(survey.samples.size() +
@@ -593,10 +625,7 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     changed.notify_all();
     if (c.failed) break;
     if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
-      {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return done[k + 1] != 0; });
-      }
+      await(k + 1);
       Chunk& d = chunks[k + 1];
       std::vector<Sample> buffer = std::move(d.part.samples);
       buffer.clear();
