@@ -36,13 +36,12 @@ struct VolumeViewGpu {
   glm::ivec4 grid_size;
   glm::ivec4 mode;
   glm::vec4 extent;
-  glm::ivec4 tiles_coarse;
 };
 static_assert(sizeof(VolumeEyeGpu) == 96);
 static_assert(offsetof(VolumeViewGpu, grid) == 192);
 static_assert(offsetof(VolumeViewGpu, grid_size) == 208);
 static_assert(offsetof(VolumeViewGpu, extent) == 240);
-static_assert(sizeof(VolumeViewGpu) == 272);
+static_assert(sizeof(VolumeViewGpu) == 256);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -128,8 +127,7 @@ const char* march_mode_name(MarchMode mode) {
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                                 const VolumeOptions& options) {
   if (auto s = ptf::validate_layers(layers); !s.ok()) return s.error();
-  if (options.tile_cells == 0 || options.coarse_factor == 0)
-    return fail("volume", "tile sizes must be at least one cell");
+  if (options.tile_cells == 0) return fail("volume", "tile sizes must be at least one cell");
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
@@ -161,23 +159,20 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   }
   field_ = upload_rgba32f_array(ctx, nx, ny, packed_layers_ * 2, field);
 
-  // Two-level tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes
-  // inclusive). One array of the fine size; coarse levels use its top-left part. Per level
-  // (kTileLayersPerLevel layers): min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7
-  // (per network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
+  // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
+  // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
+  // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
   // max |dF/dy|) over all networks (dB per metre).
-  const std::uint32_t T = options.tile_cells, C = options.tile_cells * options.coarse_factor;
-  tiles_x_ = std::max(1u, (nx - 1 + T - 1) / T);
-  tiles_y_ = std::max(1u, (ny - 1 + T - 1) / T);
-  coarse_x_ = std::max(1u, (nx - 1 + C - 1) / C);
-  coarse_y_ = std::max(1u, (ny - 1 + C - 1) / C);
-  constexpr std::uint32_t kTileLayersPerLevel = 5;
+  const std::uint32_t cells = options.tile_cells;
+  tiles_x_ = std::max(1u, (nx - 1 + cells - 1) / cells);
+  tiles_y_ = std::max(1u, (ny - 1 + cells - 1) / cells);
+  constexpr std::uint32_t kTileLayers = 5;
   const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * kTileLayersPerLevel * 2, 0.0f);
-  const auto fill_level = [&](std::uint32_t cells, std::uint32_t cx, std::uint32_t cy, std::uint32_t level) {
-    float* out = tiles.data() + tplane * 4 * kTileLayersPerLevel * level;
-    for (std::uint32_t ty = 0; ty < cy; ++ty)
-      for (std::uint32_t tx = 0; tx < cx; ++tx) {
+  std::vector<float> tiles(tplane * 4 * kTileLayers, 0.0f);
+  {
+    float* out = tiles.data();
+    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
+      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
         const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
         float gx = 0.0f, gy = 0.0f;
         const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
@@ -204,10 +199,8 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
         out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
         out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
       }
-  };
-  fill_level(T, tiles_x_, tiles_y_, 0);
-  fill_level(C, coarse_x_, coarse_y_, 1);
-  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles);
+  }
+  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayers, tiles);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -391,9 +384,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   if (every_sample_ && mode != MarchMode::floor) mode = MarchMode::reference;  // `@march every_sample`
-  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, int(options_.coarse_factor));
+  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
-  v.tiles_coarse = glm::ivec4(int(coarse_x_), int(coarse_y_), 0, 0);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view);

@@ -141,13 +141,13 @@ TEST_F(VolumeGoldens, AcceleratedMatchesReferenceWithin40dB) {
         auto p = params(networks, mix);
         const VkExtent2D half{kWidth / 2, kHeight / 2};
         const auto fast = render(*cam, p, render::MarchMode::accelerated, half);
-        const auto coarse = render(*cam, p, render::MarchMode::reference, half);
         p.step_m /= 8.0f;
         p.refine_step_m = std::min(p.refine_step_m, p.step_m);
         const auto fine = render(*cam, p, render::MarchMode::reference, half);
         const double psnr = test::psnr_rgb(fast.pixels, fine.pixels);
-        std::printf("%s %d networks %-20s accelerated %.1f dB, 1 m reference %.1f dB (vs 1/8 m reference)\n", cam->name,
-                    networks, ptf::mix_name(mix), psnr, test::psnr_rgb(coarse.pixels, fine.pixels));
+        // The 1 m reference's own PSNR is printed by bench_volume; here only the accelerated mode is held.
+        std::printf("%s %d networks %-20s accelerated %.1f dB (vs 1/8 m reference)\n", cam->name, networks,
+                    ptf::mix_name(mix), psnr);
         EXPECT_GE(psnr, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix);
       }
 }

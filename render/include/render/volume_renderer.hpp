@@ -9,12 +9,13 @@
 /// normal case) and is clipped to the volume box (grid rectangle × [box bottom, box top]), the
 /// front clip distance and the scene depth. Three march modes:
 ///  - `reference`: uniform steps of `step_m` through the whole clipped ray (the paper's method);
-///  - `accelerated`: walks a two-level tile grid (coarse, then fine inside active coarse
-///    tiles) and keeps, per tile, only the part of the ray whose height lies in some shown
-///    network's possible band heights there (from the tile's [min, max] of F over all networks, the iso band and
-///    the fall-off k: `[min F − iso − w, max F − iso + w] / k` above ground); marches that at `step_m`, and where a step brackets a
-///    band it locates the crossing (linear in the step) and integrates across it in sub-steps
-///    of at most `refine_step_m` (4 at most per step);
+///  - `accelerated`: walks a grid of skip tiles and keeps, per tile, only the part of the ray
+///    whose height lies in some shown network's possible band heights there (from the tile's
+///    per-network [min, max] of F, the iso band and the fall-off k: `[min F − iso − w,
+///    max F − iso + w] / k` above ground); scans that at `step_m`, jumping where the tile's slope
+///    bound proves no band can be reached, locates each band crossing inside its step (field
+///    linear in the step) and integrates across it with an even number of PTF samples
+///    (docs/VOLUME.md, "The accelerated march");
 ///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
 ///    at every pixel and network; for benchmarks).
 ///
@@ -48,8 +49,7 @@ enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 
 const char* march_mode_name(MarchMode mode);
 
 struct VolumeOptions {
-  std::uint32_t tile_cells = 2;     ///< grid cells per fine skip tile side
-  std::uint32_t coarse_factor = 4;  ///< fine tiles per coarse tile side
+  std::uint32_t tile_cells = 2;  ///< grid cells per skip tile side
   VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
   /// Run the march as a compute pass (8×8 workgroups into an RGBA16F image, then a full-screen
   /// blend) instead of the full-screen fragment pass. Same pixels; kept to measure which is
@@ -107,12 +107,10 @@ class VolumeRenderer {
   ptf::WifiLayers layers_;
   VolumeOptions options_;
   std::uint32_t packed_layers_ = 1;
-  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;    ///< fine tiles
-  std::uint32_t coarse_x_ = 1, coarse_y_ = 1;  ///< coarse tiles
+  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;  ///< skip tiles
   Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
-  /// RGBA32F array at the fine tile count, xy = (min, max) of F over all networks: layer 0 fine
-  /// tiles, layer 1 coarse tiles (top-left part). Over all networks, so enabling or disabling a
-  /// network needs no upload.
+  /// RGBA32F array, one texel per skip tile: per-network min and max of F (layers 0–3) and the
+  /// slope bound (layer 4); for all networks, so enabling or disabling one needs no upload.
   Image tiles_;
   DeviceHandle<VkSampler> linear_, nearest_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;

@@ -17,14 +17,11 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   VolumeEye eyes[2];
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: fine tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
-  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap;
-                       // w: fine tiles per coarse tile side
+  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap
   vec4 extent;         // target width, height (pixels)
-  ivec4 tiles_coarse;  // xy: coarse tile counts
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
-// texelFetch, xy = (min, max) of F over all networks per tile; layer 0 fine tiles, layer 1 coarse
-// tiles (in the top-left part, the array is sized for the fine count).
+// texelFetch per tile: see TILE_LAYERS below.
 layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
 
@@ -56,6 +53,11 @@ bool any_value_in_band(float f[PTF_MAX_NETWORKS], float z) {
   return false;
 }
 
+// 1 inside the mask polygon (or when no polygon mask is set), 0 outside.
+float sample_mask(vec3 pos) {
+  return ptf.mask_mode == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
+}
+
 // Fills the PTF inputs at pos from already fetched F; gradients by central differences.
 PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   PtfSample s;
@@ -82,7 +84,7 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
     s.gradient[i] = vec3((fxp[i] - fxm[i]) / (2.0 * h), (fyp[i] - fym[i]) / (2.0 * h), -ptf.falloff_db_per_m);
     s.confidence[i] = conf[i];
   }
-  s.mask = ptf.mask_mode == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
+  s.mask = sample_mask(pos);
   return s;
 }
 
@@ -111,23 +113,21 @@ vec4 march_reference(float t0, float t1) {
   return acc;
 }
 
-// Tile table layers per level (see VolumeRenderer): min F nets 0-3, max F 0-3, min F 4-7, max F 4-7,
-// then (max |dF/dx|, max |dF/dy|) over all networks.
+// Tile table layers (see VolumeRenderer): min F nets 0-3, max F 0-3, min F 4-7, max F 4-7, then
+// (max |dF/dx|, max |dF/dy|) over all networks.
 const int TILE_LAYERS = 5;
 
 // For each shown network i, the window [wa[i], wb[i]] of [ta, tb] where the ray's height lies in
 // the band heights network i can reach over this tile: [min F_i - iso - w, max F_i - iso + w] / k
 // above ground (exact for the bilinear field, whose values over the tile lie in [min, max] of the
 // corner nodes). Empty windows have wa >= wb. Returns whether any window is non-empty.
-bool tile_windows(int level, ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS],
-                  out float wb[PTF_MAX_NETWORKS]) {
-  int base = level * TILE_LAYERS;
-  vec4 lo0 = texelFetch(tile_tex, ivec3(tile, base), 0);
-  vec4 hi0 = texelFetch(tile_tex, ivec3(tile, base + 1), 0);
+bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS], out float wb[PTF_MAX_NETWORKS]) {
+  vec4 lo0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
+  vec4 hi0 = texelFetch(tile_tex, ivec3(tile, 1), 0);
   vec4 lo1 = vec4(0.0), hi1 = vec4(0.0);
   if (vv.mode.y > 1) {
-    lo1 = texelFetch(tile_tex, ivec3(tile, base + 2), 0);
-    hi1 = texelFetch(tile_tex, ivec3(tile, base + 3), 0);
+    lo1 = texelFetch(tile_tex, ivec3(tile, 2), 0);
+    hi1 = texelFetch(tile_tex, ivec3(tile, 3), 0);
   }
   float fmin[PTF_MAX_NETWORKS] = float[](lo0.x, lo0.y, lo0.z, lo0.w, lo1.x, lo1.y, lo1.z, lo1.w);
   float fmax[PTF_MAX_NETWORKS] = float[](hi0.x, hi0.y, hi0.z, hi0.w, hi1.x, hi1.y, hi1.z, hi1.w);
@@ -292,48 +292,37 @@ bool scan_span(inout Crossings cr, float ca, float cb, float slope, out float re
   return true;
 }
 
-// Walks from t to t1 collecting crossings: coarse tiles, then, inside each stretch of a coarse
-// tile where some shown network's band heights meet the ray, fine tiles, then scan_span on the
-// stretches of the fine tile. Returns where the next walk starts (t1 when the ray is done).
+// Walks the fine tiles from t to t1 collecting crossings: in each tile, scan_span on the stretches
+// where some shown network's band heights meet the ray. Returns where the next walk starts (t1 when
+// the ray is done). (A coarse level above the fine tiles measured no faster: on 8-wide SIMD a
+// nested loop costs, per outer iteration, the slowest lane's inner count.)
 float collect_crossings(inout Crossings cr, float t, float t1) {
-  float fine_m = vv.grid.w, coarse_m = vv.grid.w * float(vv.mode.w);
-  ivec2 nfine = vv.grid_size.zw, ncoarse = vv.tiles_coarse.xy;
-  TileWalk c = walk_start(t, coarse_m, ncoarse);
-  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS], fa[PTF_MAX_NETWORKS], fb[PTF_MAX_NETWORKS];
+  ivec2 ntiles = vv.grid_size.zw;
+  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS];
   float resume = t1;
   bool full = false;
+  TileWalk wk = walk_start(t, vv.grid.w, ntiles);
   while (t < t1 && !full && g_iterations < vv.mode.z) {
     ++g_iterations;
-    float te = min(min(c.t_max.x, c.t_max.y), t1);
-    bool any_coarse = tile_windows(1, c.tile, t, te, wa, wb);
-    vec2 cw = any_coarse ? next_window(wa, wb, t, te) : vec2(1.0, 0.0);
-    while (cw.x < cw.y && !full && g_iterations < vv.mode.z) {
-      ++g_iterations;
-      TileWalk f = walk_start(cw.x, fine_m, nfine);
-      float tf = cw.x;
-      while (tf < cw.y && !full && g_iterations < vv.mode.z) {
-        ++g_iterations;
-        float tfe = min(min(f.t_max.x, f.t_max.y), cw.y);
-        bool any_fine = tile_windows(0, f.tile, tf, tfe, fa, fb);
-        float slope = tile_slope(f.tile);
-        vec2 fw = any_fine ? next_window(fa, fb, tf, tfe) : vec2(1.0, 0.0);
-        while (fw.x < fw.y && !full) {
-          full = !scan_span(cr, fw.x, fw.y, slope, resume);
-          fw = next_window(fa, fb, fw.y, tfe);
-        }
-        tf = tfe;
-        if (!walk_next(f, nfine)) break;
-      }
-      cw = next_window(wa, wb, cw.y, te);
+    float te = min(min(wk.t_max.x, wk.t_max.y), t1);
+    bool any = tile_windows(wk.tile, t, te, wa, wb);
+    float slope = tile_slope(wk.tile);
+    vec2 w = any ? next_window(wa, wb, t, te) : vec2(1.0, 0.0);
+    while (w.x < w.y && !full) {
+      full = !scan_span(cr, w.x, w.y, slope, resume);
+      w = next_window(wa, wb, w.y, te);
     }
     t = te;
-    if (!walk_next(c, ncoarse)) break;
+    if (!walk_next(wk, ntiles)) break;
   }
   return full ? resume : t1;
 }
 
-// Composites the crossing [a, b] with an even number of PTF samples (midpoints of equal parts):
-// two for a stretch up to 3 steps long, up to eight for long grazing ones.
+// Composites the crossing [a, b] with an even number of PTF samples at the midpoints of equal
+// parts (2 per metre of band, 2 ... 48), which integrates the band's tent weight without
+// over-weighting its peak. (Taking the gradient once per crossing was 15-25% faster but moved
+// the dome peaks' shading by up to 90/255, where grazing crossings are long; once per pair of
+// samples, in a nested loop, was no faster than per sample.)
 void shade_crossing(inout vec4 acc, float a, float b) {
   int m = 2 * clamp(int(ceil((b - a) / ptf.step_m)), 1, 24);
   float sub = (b - a) / float(m);
