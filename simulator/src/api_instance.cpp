@@ -186,56 +186,58 @@ XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
   SIM_END;
 }
 
-XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
-  return SIM_GUARD("xrResultToString") {
+namespace {
+
+const char* result_name(XrResult value) {
+  switch (value) {
+#define SIM_RESULT_CASE(n, v) \
+  case n:                     \
+    return #n;
+    XR_LIST_ENUM_XrResult(SIM_RESULT_CASE)
+#undef SIM_RESULT_CASE
+    default: return nullptr;
+  }
+}
+
+const char* structure_type_name(XrStructureType value) {
+  switch (value) {
+#define SIM_STRUCT_CASE(n, v) \
+  case n:                     \
+    return #n;
+    XR_LIST_ENUM_XrStructureType(SIM_STRUCT_CASE)
+#undef SIM_STRUCT_CASE
+    default: return nullptr;
+  }
+}
+
+// The shared body of the xr*ToString calls: the enum's name, or `unknown_prefix` and its value.
+template <class Enum>
+XrResult enum_to_string(const char* call, XrInstance instance, Enum value, const char* (*name_of)(Enum),
+                        const char* unknown_prefix, char* buffer, std::size_t size) {
+  return SIM_GUARD(call) {
     (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (!buffer) return XR_ERROR_VALIDATION_FAILURE;
-    const char* name = nullptr;
-    switch (value) {
-#define SIM_RESULT_CASE(n, v) \
-  case n:                     \
-    name = #n;                \
-    break;
-      XR_LIST_ENUM_XrResult(SIM_RESULT_CASE)
-#undef SIM_RESULT_CASE
-          default : break;
-    }
-    if (name) {
-      std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
-    } else {
-      std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_UNKNOWN_%s_%d", value >= 0 ? "SUCCESS" : "FAILURE",
-                    int(value));
-    }
+    if (const char* name = name_of(value))
+      std::snprintf(buffer, size, "%s", name);
+    else
+      std::snprintf(buffer, size, "%s%d", unknown_prefix, int(value));
     return XR_SUCCESS;
   }
   SIM_END;
 }
 
+}  // namespace
+
+XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
+  return enum_to_string("xrResultToString", instance, value, &result_name,
+                        value >= 0 ? "XR_UNKNOWN_SUCCESS_" : "XR_UNKNOWN_FAILURE_", buffer, XR_MAX_RESULT_STRING_SIZE);
+}
+
 XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,
                                  char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
-  return SIM_GUARD("xrStructureTypeToString") {
-    (void)lock;
-    if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
-    if (!buffer) return XR_ERROR_VALIDATION_FAILURE;
-    const char* name = nullptr;
-    switch (value) {
-#define SIM_STRUCT_CASE(n, v) \
-  case n:                     \
-    name = #n;                \
-    break;
-      XR_LIST_ENUM_XrStructureType(SIM_STRUCT_CASE)
-#undef SIM_STRUCT_CASE
-          default : break;
-    }
-    if (name) {
-      std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
-    } else {
-      std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", int(value));
-    }
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return enum_to_string("xrStructureTypeToString", instance, value, &structure_type_name,
+                        "XR_UNKNOWN_STRUCTURE_TYPE_", buffer, XR_MAX_STRUCTURE_NAME_SIZE);
 }
 
 XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemId* id) {
