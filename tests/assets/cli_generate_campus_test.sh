@@ -5,17 +5,7 @@ exe=$1
 out=$2
 rm -rf "$out"
 mkdir -p "$out"
-fails=0
-expect() {  # expect CODE DESCRIPTION -- command...
-  want=$1; what=$2; shift 3
-  "$@" >"$out/stdout" 2>"$out/stderr"
-  got=$?
-  if [ "$got" -ne "$want" ]; then
-    echo "FAIL: $what: exit $got, wanted $want"; cat "$out/stdout" "$out/stderr"; fails=$((fails + 1))
-  else
-    echo "ok: $what (exit $got)"
-  fi
-}
+. "$(dirname "$0")/../support/cli_expect.sh"
 expect 0 "help" -- "$exe" generate-campus --help
 grep -q -- "--seed" "$out/stdout" || { echo "FAIL: --help does not mention --seed"; fails=$((fails + 1)); }
 expect 2 "missing --out" -- "$exe" generate-campus --seed 3
@@ -34,5 +24,4 @@ touch "$out/plainfile"
 expect 1 "output folder is a file" -- "$exe" generate-campus --out "$out/plainfile"
 grep -q "plainfile" "$out/stderr" || { echo "FAIL: failure message does not name the folder"; fails=$((fails + 1)); }
 expect 1 "too many buildings for the area" -- "$exe" generate-campus --buildings 900 --out "$out/c"
-[ "$fails" -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
-echo "all passed"
+finish

@@ -7,20 +7,7 @@ data=$2
 out=$3
 rm -rf "$out"
 mkdir -p "$out"
-fails=0
-expect() {  # expect CODE DESCRIPTION -- command...
-  want=$1; what=$2; shift 3
-  "$@" >"$out/stdout" 2>"$out/stderr"
-  got=$?
-  if [ "$got" -ne "$want" ]; then
-    echo "FAIL: $what: exit $got, wanted $want"; cat "$out/stdout" "$out/stderr"; fails=$((fails + 1))
-  else
-    echo "ok: $what (exit $got)"
-  fi
-}
-has() {  # has FILE TEXT
-  grep -qF -- "$2" "$1" || { echo "FAIL: $1 lacks: $2"; cat "$1"; fails=$((fails + 1)); }
-}
+. "$(dirname "$0")/../support/cli_expect.sh"
 before=$(cat "$data"/* | cksum)
 expect 0 "help" -- "$exe" import-campus --help
 has "$out/stdout" "--geojson"
@@ -65,5 +52,4 @@ expect 1 "bad CRS option" -- "$exe" import-campus --out "$out/e" --cityjson "$da
 has "$out/stderr" "EPSG:3857 is not supported"
 after=$(cat "$data"/* | cksum)
 [ "$before" = "$after" ] || { echo "FAIL: inputs changed"; fails=$((fails + 1)); }
-[ "$fails" -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
-echo "all passed"
+finish
