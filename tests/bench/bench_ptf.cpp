@@ -29,17 +29,12 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "volume_pass_timing.hpp"
 
 using namespace wifixr;
 namespace fs = std::filesystem;
 
 namespace {
-
-double cpu_ms_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
-}
 
 struct Example {
   const char* name;
@@ -158,12 +153,7 @@ int main(int argc, char** argv) {
   ring.submit();
   ring.wait_all();
   const auto pass_ms = [&](render::VolumeRenderer& volume, const ptf::PtfParams& p) {
-    const double c0 = cpu_ms_now();
-    ring.begin();
-    volume.record(ring, view, target.ref(), p, render::MarchMode::accelerated);
-    ring.submit();
-    ring.wait_all();
-    return cpu_ms_now() - c0;
+    return bench::volume_pass_cpu_ms(ring, volume, view, target.ref(), p, render::MarchMode::accelerated);
   };
   std::printf("\nvolume pass CPU ms, %ux%u, 5 networks, exterior\n%-14s %-26s %9s %9s %7s\n", size, size, "example",
               "built-in equivalent", "built-in", "user", "ratio");

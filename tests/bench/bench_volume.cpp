@@ -32,6 +32,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "volume_pass_timing.hpp"
 
 using namespace wifixr;
 using Clock = std::chrono::steady_clock;
@@ -64,12 +65,6 @@ render::View make_view(const Camera& c, std::uint32_t size) {
   return render::look_at_view(c.eye, c.target, render::symmetric_fov(55.0f, 1.0f));
 }
 
-double cpu_ms_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
-}
-
 // Process CPU ms per volume pass (all lavapipe threads: the work done, stable when other jobs
 // share the cores; wall time is printed at the end for the last case); `slow` modes time one frame.
 double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p, render::MarchMode mode,
@@ -85,12 +80,7 @@ double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::P
   const auto start = Clock::now();
   const int max_frames = slow ? 1 : 5;
   for (int f = 0; f < max_frames; ++f) {
-    const double c0 = cpu_ms_now();
-    ring.begin();
-    b.volume.record(ring, view, target.ref(), p, mode);
-    ring.submit();
-    ring.wait_all();
-    times.push_back(cpu_ms_now() - c0);
+    times.push_back(bench::volume_pass_cpu_ms(ring, b.volume, view, target.ref(), p, mode));
     if (std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
   }
   std::sort(times.begin(), times.end());
