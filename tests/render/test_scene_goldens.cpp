@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/generate/campus_generator.hpp"
 #include "assets/scene/scene.hpp"
 #include "golden_image.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
+#include "generated_campus.hpp"
 #include "vulkan_fixture.hpp"
 
 using namespace wifixr;
@@ -21,19 +21,17 @@ namespace {
 class SceneGoldens : public test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    // ctest runs each test in its own process, possibly in parallel: one folder per process.
-    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("golden-campus-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    auto generated = assets::generate_campus(dir, assets::CampusOptions{});
-    ASSERT_TRUE(generated.ok()) << generated.error().message();
-    auto loaded = assets::load_scene(generated->manifest);
-    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
-    scene_ = new assets::Scene(std::move(loaded).value());
+    campus_ = new test::GeneratedCampus("golden-campus");
+    scene_ = campus_->scene();
   }
   static void TearDownTestSuite() {
-    std::filesystem::remove_all(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("golden-campus-" + std::to_string(::getpid())));
-    delete scene_;
+    delete campus_;
+    campus_ = nullptr;
     scene_ = nullptr;
+  }
+  void SetUp() override {
+    test::VulkanTest::SetUp();
+    ASSERT_NE(scene_, nullptr) << "the default campus did not generate or load";
   }
 
   // A fixed oblique overview from the south-west, 300 m up, over the campus centre.
@@ -49,9 +47,11 @@ class SceneGoldens : public test::VulkanTest {
   }
 
   static constexpr std::uint32_t kWidth = 384, kHeight = 288;
-  static assets::Scene* scene_;
+  static test::GeneratedCampus* campus_;
+  static const assets::Scene* scene_;
 };
-assets::Scene* SceneGoldens::scene_ = nullptr;
+test::GeneratedCampus* SceneGoldens::campus_ = nullptr;
+const assets::Scene* SceneGoldens::scene_ = nullptr;
 
 // Lavapipe is deterministic for a given build; the tolerance absorbs LLVM codegen differences
 // between Mesa point releases (rounding of the last bit in lighting, mip selection).

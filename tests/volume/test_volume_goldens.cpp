@@ -10,10 +10,10 @@
 
 #include "image_metrics.hpp"
 #include "ptf/analytic_layers.hpp"
-#include "assets/generate/campus_generator.hpp"
 #include "assets/scene/scene.hpp"
 #include "golden_image.hpp"
 #include "volume_fixture.hpp"
+#include "generated_campus.hpp"
 #include "vulkan_fixture.hpp"
 
 using namespace wifixr;
@@ -36,25 +36,20 @@ const Camera kClose{"close", {-150, -330, 110}, {-20, -120, 10}};
 class VolumeGoldens : public test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("volume-campus-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    auto generated = assets::generate_campus(dir, assets::CampusOptions{});
-    ASSERT_TRUE(generated.ok()) << generated.error().message();
-    auto loaded = assets::load_scene(generated->manifest);
-    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
-    scene_ = new assets::Scene(std::move(loaded).value());
+    campus_ = new test::GeneratedCampus("volume-campus");
+    scene_ = campus_->scene();
     layers5_ = new ptf::WifiLayers(ptf::default_campus_networks());
   }
   static void TearDownTestSuite() {
-    std::filesystem::remove_all(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("volume-campus-" + std::to_string(::getpid())));
-    delete scene_;
-    delete layers5_;
+    delete campus_;
+    campus_ = nullptr;
     scene_ = nullptr;
+    delete layers5_;
     layers5_ = nullptr;
   }
-
   void SetUp() override {
     test::VulkanTest::SetUp();
+    ASSERT_NE(scene_, nullptr) << "the default campus did not generate or load";
     scene_renderer_ = std::make_unique<render::SceneRenderer>(ctx(), *scene_);
     frames_ = std::make_unique<render::FrameRing>(ctx());
     auto v = render::VolumeRenderer::create(ctx(), *layers5_);
@@ -83,13 +78,15 @@ class VolumeGoldens : public test::VulkanTest {
     return test::render_volume_frame(ctx(), *frames_, *scene_renderer_, volume_.get(), view, size, p, mode);
   }
 
-  static assets::Scene* scene_;
+  static test::GeneratedCampus* campus_;
+  static const assets::Scene* scene_;
   static ptf::WifiLayers* layers5_;
   std::unique_ptr<render::SceneRenderer> scene_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
   std::unique_ptr<render::VolumeRenderer> volume_;
 };
-assets::Scene* VolumeGoldens::scene_ = nullptr;
+test::GeneratedCampus* VolumeGoldens::campus_ = nullptr;
+const assets::Scene* VolumeGoldens::scene_ = nullptr;
 ptf::WifiLayers* VolumeGoldens::layers5_ = nullptr;
 
 const test::ImageTolerance kTolerance{4, 0.003};
