@@ -57,7 +57,8 @@ run_tests() {
   log "running the test suite (build: $build_dir)"
   local status=0
   (cd "$build_dir" && ctest --output-on-failure -j "$jobs" --timeout 900) || status=1
-  configure_and_build "$asan_dir" wifixr_unit_tests -DCMAKE_BUILD_TYPE=Debug -DWIFIXR_SANITIZE=ON
+  configure_and_build "$asan_dir" wifixr_unit_tests -DCMAKE_BUILD_TYPE=Debug -DWIFIXR_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1  # line tables are all the reports need
   log "running unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (leaks fail)"
   (cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j "$jobs" -L unit --timeout 900) || status=1

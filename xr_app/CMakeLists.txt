@@ -12,3 +12,6 @@ target_include_directories(wifixr_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_executable(wifixr ${XR_APP_COMMANDS})
 target_link_libraries(wifixr PRIVATE wifixr_options wifixr_app CLI11::CLI11)
+# Every command file includes CLI11 (through command.hpp) and most nlohmann::json: both
+# header-only and slow to parse (~10 s and ~5 s of CPU per file), so they are precompiled once.
+target_precompile_headers(wifixr PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
