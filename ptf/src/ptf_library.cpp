@@ -1,4 +1,5 @@
-// @brief FileWatcher (mtime + size polling) and PtfLibrary (compile on change, last good, values, persistence).
+// @brief FileWatcher (mtime + size polling) and PtfLibrary (compile on change, in the background or
+// not; last good; values with debounced persistence).
 #include "ptf/ptf_library.hpp"
 
 #include <algorithm>
@@ -65,9 +66,18 @@ const std::vector<ParamDecl>& PtfEntry::params() const {
   return good ? good->source.params : none;
 }
 
-PtfLibrary::PtfLibrary(PtfCompiler& compiler, fs::path values_file)
-    : compiler_(compiler), values_file_(std::move(values_file)) {
+PtfLibrary::PtfLibrary(PtfCompiler& compiler, fs::path values_file, PtfLibraryOptions options)
+    : compiler_(compiler), values_file_(std::move(values_file)), options_(std::move(options)) {
   load_saved();
+  if (options_.background) worker_ = std::jthread([this](std::stop_token stop) { work(stop); });
+}
+
+PtfLibrary::~PtfLibrary() {
+  if (worker_.joinable()) {
+    worker_.request_stop();
+    worker_.join();
+  }
+  flush_values();
 }
 
 void PtfLibrary::add_file(const fs::path& file) {
@@ -145,38 +155,94 @@ void PtfLibrary::save() {
     }
     j[e.name] = mine;
   }
+  values_dirty_ = false;
+  last_save_ = now();
+  ++values_writes_;
   if (auto s = write_file_atomic(values_file_, j.dump(2) + "\n"); !s.ok())
     messages_.push_back(s.error().message());
 }
 
-void PtfLibrary::reload(const fs::path& file) {
-  const std::string name = ptf_name_of(file);
+std::chrono::steady_clock::time_point PtfLibrary::now() const {
+  return options_.clock ? options_.clock() : std::chrono::steady_clock::now();
+}
+
+void PtfLibrary::save_if_due() {
+  if (values_dirty_ && (!last_save_ || now() - *last_save_ >= options_.save_interval)) save();
+}
+
+void PtfLibrary::flush_values() {
+  if (values_dirty_) save();
+}
+
+PtfEntry& PtfLibrary::entry_for(const fs::path& file) {
   auto it = std::find_if(entries_.begin(), entries_.end(), [&](const PtfEntry& e) { return e.path == file; });
-  if (it == entries_.end()) {
-    PtfEntry e;
-    e.name = name;
-    e.path = file;
-    entries_.push_back(std::move(e));
-    it = entries_.end() - 1;
-  }
-  PtfEntry& e = *it;
+  if (it != entries_.end()) return *it;
+  PtfEntry e;
+  e.name = ptf_name_of(file);
+  e.path = file;
+  entries_.push_back(std::move(e));
+  return entries_.back();
+}
+
+Result<CompiledPtf> PtfLibrary::compile_file(const fs::path& file) {
+  if (options_.before_compile) options_.before_compile(file);
+  auto src = load_ptf_source(file.string());
+  return src.ok() ? compiler_.compile(*src) : Result<CompiledPtf>(src.error());
+}
+
+void PtfLibrary::submit(const fs::path& file) {
+  PtfEntry& e = entry_for(file);
+  const std::uint64_t seq = ++next_seq_;
+  latest_seq_[file] = seq;
   std::error_code ec;
   if (!fs::exists(file, ec)) {
+    e.compiling = false;
     e.error = file.string() + ": file removed (the last good version stays in use)";
     messages_.push_back(e.error);
     return;
   }
-  auto src = load_ptf_source(file.string());
-  Result<CompiledPtf> compiled = src.ok() ? compiler_.compile(*src) : Result<CompiledPtf>(src.error());
-  if (!compiled.ok()) {
-    e.error = compiled.error().message();
+  if (!options_.background) {
+    apply({file, seq, compile_file(file)});
+    return;
+  }
+  e.compiling = true;
+  {
+    std::lock_guard lock(mutex_);
+    std::erase_if(jobs_, [&](const Job& j) { return j.path == file; });  // superseded
+    jobs_.push_back({file, seq});
+  }
+  work_cv_.notify_one();
+}
+
+void PtfLibrary::work(std::stop_token stop) {
+  std::unique_lock lock(mutex_);
+  while (work_cv_.wait(lock, stop, [&] { return !jobs_.empty(); }) && !stop.stop_requested()) {
+    Job job = std::move(jobs_.front());
+    jobs_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    Done done{job.path, job.seq, compile_file(job.path)};
+    lock.lock();
+    done_.push_back(std::move(done));
+    busy_ = false;
+    idle_cv_.notify_all();
+  }
+}
+
+void PtfLibrary::apply(Done done) {
+  const auto latest = latest_seq_.find(done.path);
+  if (latest == latest_seq_.end() || latest->second != done.seq) return;  // a newer version was queued
+  PtfEntry& e = entry_for(done.path);
+  e.compiling = false;
+  if (!done.result.ok()) {
+    e.error = done.result.error().message();
     messages_.push_back(e.error + (e.good ? "\n(" + e.name + ": the last good version stays in use)" : ""));
     return;
   }
   // Keep the user's values across a reload where the parameter still exists with the same type.
   std::vector<std::pair<ParamDecl, ParamValue>> before;
   for (std::size_t i = 0; i < e.params().size() && i < e.values.size(); ++i) before.emplace_back(e.params()[i], e.values[i]);
-  e.good = std::move(compiled).value();
+  e.good = std::move(done.result).value();
   e.error.clear();
   ++e.generation;
   adopt_values(e);
@@ -190,9 +256,16 @@ void PtfLibrary::reload(const fs::path& file) {
   messages_.push_back(msg.str());
 }
 
-bool PtfLibrary::poll() {
+bool PtfLibrary::update(bool check_files) {
   const fs::path selected = current() ? current()->path : fs::path{};
-  for (const auto& f : watcher_.poll()) reload(f);
+  if (check_files)
+    for (const auto& f : watcher_.poll()) submit(f);
+  std::vector<Done> finished;
+  if (options_.background) {
+    std::lock_guard lock(mutex_);
+    finished.swap(done_);
+  }
+  for (auto& d : finished) apply(std::move(d));
   std::sort(entries_.begin(), entries_.end(), [](const PtfEntry& a, const PtfEntry& b) { return a.name < b.name; });
   for (std::size_t i = 0; i < entries_.size() && !selected.empty(); ++i)
     if (entries_[i].path == selected) current_ = int(i);
@@ -201,12 +274,26 @@ bool PtfLibrary::poll() {
     const std::string pick = first_name_.empty() ? entries_.front().name : first_name_;
     (void)select(pick);
   }
+  save_if_due();
   const std::uint64_t gen = current() && current()->good ? current()->generation : 0;
-  const fs::path now = current() ? current()->path : fs::path{};
-  const bool changed = now != reported_path_ || gen != reported_generation_;
-  reported_path_ = now;
+  const fs::path now_path = current() ? current()->path : fs::path{};
+  const bool changed = now_path != reported_path_ || gen != reported_generation_;
+  reported_path_ = now_path;
   reported_generation_ = gen;
   return changed;
+}
+
+bool PtfLibrary::wait_for_compiles() {
+  if (options_.background) {
+    std::unique_lock lock(mutex_);
+    idle_cv_.wait(lock, [&] { return jobs_.empty() && !busy_; });
+  }
+  return update(false);
+}
+
+bool PtfLibrary::compiling() const {
+  std::lock_guard lock(mutex_);
+  return !jobs_.empty() || busy_ || !done_.empty();
 }
 
 const PtfEntry* PtfLibrary::current() const {
@@ -248,7 +335,8 @@ Status PtfLibrary::set_value(const std::string& name, const ParamValue& value) {
     if (e.params()[i].name != name) continue;
     if (auto s = check_param_value(e.params()[i], value); !s.ok()) return s.error();
     e.values[i] = value;
-    save();
+    values_dirty_ = true;
+    save_if_due();
     return Ok{};
   }
   return fail(e.name, "no parameter `" + name + "`");

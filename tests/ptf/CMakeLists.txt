@@ -7,7 +7,7 @@ wifixr_test(ptf_source_tests
 
 wifixr_test(ptf_compiler_tests
   SOURCES test_ptf_compiler.cpp test_ptf_library.cpp
-  LIBS wifixr_render
+  LIBS wifixr_render nlohmann_json::nlohmann_json
   LABELS unit)
 
 wifixr_test(ptf_gpu_tests

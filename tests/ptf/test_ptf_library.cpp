@@ -1,7 +1,12 @@
-// @brief PtfLibrary: folder listing, last good PTF after a failed reload, values persisted across runs.
+// @brief PtfLibrary: folder listing, last good PTF after a failed reload, values persisted across
+// runs (debounced), background compiles.
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ptf/ptf_library.hpp"
 #include "ptf_test_files.hpp"
@@ -121,4 +126,126 @@ TEST(PtfLibrary, SavedValueOutsideTheNewRangeFallsBackToTheDefault) {
   bool logged = false;
   for (const auto& m : lib.messages()) logged = logged || m.find("does not fit its declaration") != std::string::npos;
   EXPECT_TRUE(logged);
+}
+
+namespace {
+// Holds the library's compiling thread inside before_compile until opened.
+struct Gate {
+  std::mutex m;
+  std::condition_variable cv;
+  bool open = true;
+  int entered = 0;
+  void pass() {
+    std::unique_lock lock(m);
+    ++entered;
+    cv.notify_all();
+    cv.wait(lock, [&] { return open; });
+  }
+  void set_open(bool o) {
+    std::lock_guard lock(m);
+    open = o;
+    cv.notify_all();
+  }
+  void wait_entered(int n) {
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return entered >= n; });
+  }
+};
+}  // namespace
+
+// In the background, update() returns while glslang works: the worker is held inside a compile,
+// and meanwhile update() keeps answering with the last good module; once the compile finishes,
+// the next update() reports the new module.
+TEST(PtfLibrary, BackgroundCompileNeverHoldsUpUpdateAndKeepsTheLastGood) {
+  test::TempFolder dir("ptf-lib-background");
+  const auto file = dir.path / "bg.ptf.glsl";
+  test::write_text(file, ptf_text("", "  o.opacity = gain;"));
+  ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+  Gate gate;
+  ptf::PtfLibraryOptions options;
+  options.background = true;
+  options.before_compile = [&](const std::filesystem::path&) { gate.pass(); };
+  ptf::PtfLibrary lib(compiler, {}, options);
+  lib.add_file(file);
+  lib.poll();
+  EXPECT_TRUE(lib.wait_for_compiles());
+  ASSERT_TRUE(lib.current() && lib.current()->good);
+  const std::string first = lib.current()->good->key;
+
+  gate.set_open(false);
+  test::write_text(file, ptf_text("\n", "  o.opacity = 0.5 * gain;"));
+  EXPECT_FALSE(lib.poll()) << "the new version is still compiling";
+  gate.wait_entered(2);  // the worker is inside the second compile now
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(lib.update(true));
+  EXPECT_TRUE(lib.compiling());
+  EXPECT_TRUE(lib.current()->compiling);
+  EXPECT_EQ(lib.current()->good->key, first) << "the last good module stays current";
+
+  gate.set_open(true);
+  EXPECT_TRUE(lib.wait_for_compiles());
+  EXPECT_FALSE(lib.compiling());
+  EXPECT_FALSE(lib.current()->compiling);
+  EXPECT_NE(lib.current()->good->key, first);
+}
+
+// A library destroyed while its worker is inside a compile (two more queued) waits for it and
+// stops: no hang, and nothing touched after destruction (ASan/UBSan build).
+TEST(PtfLibrary, BackgroundLibraryDestroyedMidCompileStopsCleanly) {
+  test::TempFolder dir("ptf-lib-stop");
+  for (const char* n : {"a", "b", "c"}) test::write_text(dir.path / (std::string(n) + ".ptf.glsl"), ptf_text("", "  o.opacity = gain;"));
+  ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+  Gate gate;
+  gate.open = false;
+  ptf::PtfLibraryOptions options;
+  options.background = true;
+  options.before_compile = [&](const std::filesystem::path&) { gate.pass(); };
+  std::thread opener;
+  {
+    ptf::PtfLibrary lib(compiler, {}, options);
+    lib.add_folder(dir.path);
+    lib.poll();
+    gate.wait_entered(1);
+    EXPECT_EQ(lib.entries().size(), 3u) << "entries are listed before they compile";
+    opener = std::thread([&] { gate.set_open(true); });
+  }
+  opener.join();
+  EXPECT_GE(gate.entered, 1);
+}
+
+// Saves are debounced: the first change is written at once, later ones at most every
+// save_interval (by update()), and the last one by the destructor.
+TEST(PtfLibrary, ValueSavesAreDebouncedAndFlushedAtTheEnd) {
+  test::TempFolder dir("ptf-lib-debounce");
+  const auto file = dir.path / "d.ptf.glsl";
+  const auto values = dir.path / "values.json";
+  test::write_text(file, ptf_text("", "  o.opacity = gain;"));
+  ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+  auto t = std::chrono::steady_clock::time_point{} + std::chrono::hours(1);
+  ptf::PtfLibraryOptions options;
+  options.clock = [&] { return t; };
+  const auto saved_gain = [&] {
+    const auto j = nlohmann::json::parse(test::read_text(values));
+    return j["d"]["gain"].get<float>();
+  };
+  {
+    ptf::PtfLibrary lib(compiler, values, options);
+    lib.add_file(file);
+    lib.poll();
+    ASSERT_TRUE(lib.set_value_text("gain", "1.25").ok());
+    EXPECT_EQ(lib.values_writes(), 1u);
+    EXPECT_FLOAT_EQ(saved_gain(), 1.25f);
+    for (int i = 0; i < 40; ++i) {  // a slider dragged over 0.4 s, one change per 10 ms
+      t += std::chrono::milliseconds(10);
+      ASSERT_TRUE(lib.set_value("gain", {glm::vec3(1.0f + 0.02f * float(i), 0, 0)}).ok());
+      lib.update(false);
+    }
+    EXPECT_EQ(lib.values_writes(), 1u) << "no write within 0.5 s of the previous one";
+    t += std::chrono::milliseconds(100);
+    lib.update(false);
+    EXPECT_EQ(lib.values_writes(), 2u) << "written once due";
+    EXPECT_FLOAT_EQ(saved_gain(), 1.78f);
+    ASSERT_TRUE(lib.set_value_text("gain", "0.5").ok());
+    EXPECT_EQ(lib.values_writes(), 2u);
+  }
+  EXPECT_FLOAT_EQ(saved_gain(), 0.5f) << "the destructor writes the unsaved value";
 }

@@ -42,8 +42,8 @@ endif()
 
 # The in-VR panel: pointer geometry, PanelUi through synthetic ImGui input, probe values.
 wifixr_test(panel_tests
-  SOURCES test_panel.cpp
-  LIBS wifixr_app wifixr_test_support
+  SOURCES test_panel.cpp test_panel_ptf.cpp
+  LIBS wifixr_app wifixr_test_support nlohmann_json::nlohmann_json
   LABELS unit)
 
 wifixr_test(panel_gpu_tests

@@ -39,6 +39,12 @@ Result<std::string> json_value_text(const ptf::ParamDecl& decl, const nlohmann::
   return fail(decl.name, "expected a number, true/false or [r, g, b], got " + j.dump());
 }
 
+ptf::PtfLibraryOptions background_compiles() {
+  ptf::PtfLibraryOptions o;
+  o.background = true;
+  return o;
+}
+
 }  // namespace
 
 Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source, const std::string& params_json,
@@ -90,11 +96,15 @@ std::unique_ptr<SceneUserPtf> SceneUserPtf::create(const assets::UserPtfSettings
 
 SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file)
     : compiler_(render::volume_ptf_host()),
-      library_(compiler_, std::move(values_file)),
+      library_(compiler_, std::move(values_file), background_compiles()),
       live_(library_),
       start_json_(settings.params_json) {
   if (settings.file) library_.add_file(*settings.file);
   if (settings.folder) library_.add_folder(*settings.folder);
+  // Before the first frame nothing is drawn yet, so the session's start waits for the first
+  // compiles (milliseconds from the disk cache); later edits compile while frames go on.
+  library_.poll();
+  library_.wait_for_compiles();
 }
 
 void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params) {

@@ -28,8 +28,11 @@ Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& 
 Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, const std::string& params_json,
                                             const std::vector<std::string>& assignments, ptf::PtfParams& params);
 
-/// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Call
-/// before_frame() once per frame before recording the volume (see render::LivePtf).
+/// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Its library
+/// compiles in the background (PtfLibraryOptions::background) except for the first compiles,
+/// which create() waits for (nothing is drawn before them). Call before_frame() once per frame
+/// before recording the volume (see render::LivePtf); the panel edits library() between frames
+/// on the same thread.
 class SceneUserPtf {
  public:
   /// Null when the scene names no user PTF.

@@ -2,12 +2,14 @@
 /// a VolumeRenderer at a frame boundary.
 ///
 /// Call before_frame() once per frame, after FrameRing::begin() and before recording the volume
-/// pass. Every `poll_every_frames` frames it polls the library (stat of the watched files; a
-/// changed file is recompiled synchronously in that frame). When the current PTF's module
-/// changed it hands it to VolumeRenderer::set_user_ptf (the old pipeline is destroyed through
-/// the ring's deferred deletion); a PTF that failed keeps the last good module drawing. Every
-/// frame it writes the current parameter values into `params.user` (a uniform write: no rebuild).
-/// So a saved file is drawn at most `poll_every_frames` frames later.
+/// pass. Every frame it updates the library (applies finished background compiles, a new
+/// selection, due value saves); every `poll_every_frames` frames it also checks the watched files.
+/// When the current PTF's module changed it hands it to VolumeRenderer::set_user_ptf (the old
+/// pipeline is destroyed through the ring's deferred deletion); a PTF that failed keeps the last
+/// good module drawing. Every frame it writes the current parameter values into `params.user` (a
+/// uniform write: no rebuild). So a saved file is drawn at most `poll_every_frames` frames after
+/// the save plus the compile's time (with a background library the frames go on meanwhile; with a
+/// synchronous one the compile happens inside that frame), and a selection the frame after.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +38,7 @@ class LivePtf {
   std::uint32_t every_;
   std::uint64_t frames_ = 0;
   std::string swap_error_;
+  std::string failed_key_;  ///< a module whose pipeline failed: not retried every frame
 };
 
 }  // namespace wifixr::render

@@ -46,6 +46,9 @@ class PanelController {
   /// One pass: one view, or both eyes of a multiview target (views.size() == target.layers).
   void record(render::FrameRing& frames, std::span<const render::View> views, const render::RenderTargetRef& target);
 
+  /// The scene's user PTF library for the panel's "PTF files" tab (observed; null: no tab).
+  void set_ptf_library(ptf::PtfLibrary* library) { ui_.set_ptf_library(library); }
+
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
 

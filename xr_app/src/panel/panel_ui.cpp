@@ -72,6 +72,12 @@ std::optional<WidgetRect> PanelUi::widget_rect(const std::string& id) const {
   return it->second;
 }
 
+std::optional<std::string> PanelUi::widget_text(const std::string& id) const {
+  auto it = texts_.find(id);
+  if (it == texts_.end()) return std::nullopt;
+  return it->second;
+}
+
 bool PanelUi::wants_pointer() const {
   CurrentContext current(ctx_);
   return ImGui::GetIO().WantCaptureMouse;
@@ -85,6 +91,7 @@ ImDrawData* PanelUi::frame(float dt_s, const PointerState& pointer, bool show_pa
   io.MousePos = pointer.on_panel ? ImVec2(pointer.pixel.x, pointer.pixel.y) : ImVec2(-FLT_MAX, -FLT_MAX);
   io.MouseDown[0] = pointer.button_down;
   rects_.clear();
+  texts_.clear();
   ImGui::NewFrame();
   if (show_panel) panel(params, layers);
   if (probe) label(*probe, params, layers);
@@ -188,6 +195,7 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       ImGui::ColorEdit3("below / B stronger", &p.color_below.x, ImGuiColorEditFlags_Float);
       ImGui::EndTabItem();
     }
+    if (ptf_library_) ptf_files_tab();
     ImGui::EndTabBar();
   }
   ImGui::End();

@@ -24,6 +24,10 @@
 struct ImGuiContext;
 struct ImDrawData;
 
+namespace wifixr::ptf {
+class PtfLibrary;
+}
+
 namespace wifixr::app {
 
 inline constexpr glm::ivec2 kPanelPx{512, 512};
@@ -62,12 +66,25 @@ class PanelUi {
   /// Whether the pointer is over an ImGui window this frame (the panel consumes the trigger).
   [[nodiscard]] bool wants_pointer() const;
 
+  /// Adds the "PTF files" tab (panel_ptf_tab.cpp) over the scene's user PTF library: observed,
+  /// must outlive this (or be reset to null); edited from frame() on the caller's thread. Its
+  /// widget ids: "tab_ptf_files", "ptf_file_builtin", "ptf_file_<name>" (one per library entry),
+  /// "ptf_param_<name>" (the current PTF's parameters; a slider's rectangle is its
+  /// frame, from minimum to maximum, without the label), "ptf_reset", "ptf_current", "ptf_error".
+  void set_ptf_library(ptf::PtfLibrary* library) { ptf_library_ = library; }
+  /// The text the last frame drew for "ptf_current" or "ptf_error" (nullopt: not drawn).
+  [[nodiscard]] std::optional<std::string> widget_text(const std::string& id) const;
+
  private:
   void panel(ptf::PtfParams& params, const ptf::WifiLayers& layers);
   void label(const ProbeReading& probe, const ptf::PtfParams& params, const ptf::WifiLayers& layers);
+  void ptf_files_tab();
   void track(const char* id);
   ImGuiContext* ctx_ = nullptr;
   std::map<std::string, WidgetRect> rects_;
+  ptf::PtfLibrary* ptf_library_ = nullptr;
+  std::map<std::string, std::string> texts_;  ///< widget_text()
+  std::string ptf_value_error_;               ///< the last refused parameter value
 };
 
 }  // namespace wifixr::app

@@ -341,6 +341,7 @@ class Walkthrough {
     panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
                                                volume_.layers, buildings_, scene_.frame);
     user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf);  // user PTF hook (issue 7)
+    if (user_ptf_) panel_->set_ptf_library(&user_ptf_->library());  // its "PTF files" tab
   }
 
   glm::vec3 start_position_enu() const {

@@ -1,0 +1,121 @@
+// @brief PanelUi's "PTF files" tab: the scene's user PTF library as a list to switch by clicking,
+// the current PTF's @param declarations as widgets with their ranges, and its compile error.
+#include <algorithm>
+#include <string>
+
+#include <imgui.h>
+
+#include "panel/panel_ui.hpp"
+#include "ptf/ptf_library.hpp"
+
+namespace wifixr::app {
+
+namespace {
+
+const ImVec4 kErrorColor{1.0f, 0.25f, 0.2f, 1.0f};
+const ImVec4 kNoteColor{0.65f, 0.65f, 0.65f, 1.0f};
+
+void wrapped(const ImVec4& color, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, color);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
+// One widget for one declaration; true (and `v` set) when the user changed it this frame.
+bool param_widget(const ptf::ParamDecl& d, ptf::ParamValue& v) {
+  switch (d.type) {
+    case ptf::ParamType::float_:
+      return ImGui::SliderFloat(d.name.c_str(), &v.v.x, d.min, d.max, "%.2f");
+    case ptf::ParamType::int_: {
+      int i = int(v.v.x);
+      if (!ImGui::SliderInt(d.name.c_str(), &i, int(d.min), int(d.max))) return false;
+      v.v.x = float(i);
+      return true;
+    }
+    case ptf::ParamType::bool_: {
+      bool b = v.v.x != 0.0f;
+      if (!ImGui::Checkbox(d.name.c_str(), &b)) return false;
+      v.v.x = b ? 1.0f : 0.0f;
+      return true;
+    }
+    case ptf::ParamType::color:
+      return ImGui::ColorEdit3(d.name.c_str(), &v.v.x, ImGuiColorEditFlags_Float);
+  }
+  return false;
+}
+
+}  // namespace
+
+void PanelUi::ptf_files_tab() {
+  const bool open = ImGui::BeginTabItem("PTF files");
+  track("tab_ptf_files");
+  if (!open) return;
+  ptf::PtfLibrary& lib = *ptf_library_;
+
+  // The list: the built-in PTF, then every file of the library (sorted by name).
+  if (ImGui::Selectable("built-in PTF (the other tabs)", lib.current() == nullptr)) (void)lib.select("");
+  track("ptf_file_builtin");
+  const std::vector<ptf::PtfEntry>& entries = lib.entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const ptf::PtfEntry& e = entries[i];
+    std::string label = e.path.filename().string();
+    if (e.compiling) {
+      label += "  (compiling...)";
+    } else if (!e.error.empty()) {
+      label += e.good ? "  (error; last good version drawn)" : "  (error)";
+    }
+    ImGui::PushID(int(i));
+    if (ImGui::Selectable(label.c_str(), lib.current_index() == int(i))) (void)lib.select(e.name);
+    ImGui::PopID();
+    track(("ptf_file_" + e.name).c_str());
+  }
+  ImGui::Separator();
+
+  const ptf::PtfEntry* cur = lib.current();
+  if (!cur) {
+    texts_["ptf_current"] = "current: built-in PTF";
+    ImGui::TextUnformatted(texts_["ptf_current"].c_str());
+    ImGui::EndTabItem();
+    return;
+  }
+  texts_["ptf_current"] = "current: " + cur->path.filename().string();
+  ImGui::TextUnformatted(texts_["ptf_current"].c_str());
+  track("ptf_current");
+  if (cur->good && !cur->good->source.doc.empty()) wrapped(kNoteColor, cur->good->source.doc);
+  if (!cur->error.empty()) {
+    texts_["ptf_error"] = cur->error;
+    wrapped(kErrorColor, cur->error);
+    track("ptf_error");
+  }
+  if (!ptf_value_error_.empty()) wrapped(kErrorColor, ptf_value_error_);
+
+  const std::vector<ptf::ParamDecl>& decls = lib.params();
+  if (!decls.empty()) {
+    ImGui::Separator();
+    ImGui::PushItemWidth(0.55f * ImGui::GetContentRegionAvail().x);
+    for (const ptf::ParamDecl& d : decls) {
+      ptf::ParamValue v = lib.value(d.name).value_or(d.default_value);
+      if (param_widget(d, v)) {
+        // set_value checks the range again (ImGui's ctrl-click input can go past a slider's ends).
+        Status s = lib.set_value(d.name, v);
+        ptf_value_error_ = s.ok() ? std::string() : s.error().message();
+      }
+      track(("ptf_param_" + d.name).c_str());
+      if (d.type == ptf::ParamType::float_ || d.type == ptf::ParamType::int_) {
+        WidgetRect& r = rects_["ptf_param_" + d.name];  // the slider's frame, without its label
+        r.max.x = r.min.x + ImGui::CalcItemWidth();
+      }
+    }
+    ImGui::PopItemWidth();
+    if (ImGui::Button("defaults")) {
+      for (const ptf::ParamDecl& d : decls) (void)lib.set_value(d.name, d.default_value);
+      ptf_value_error_.clear();
+    }
+    track("ptf_reset");
+  } else if (cur->good) {
+    ImGui::TextUnformatted("(this PTF declares no @param)");
+  }
+  ImGui::EndTabItem();
+}
+
+}  // namespace wifixr::app
