@@ -61,3 +61,14 @@ if(TARGET wifixr_simulator)
   target_compile_definitions(xr_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
+
+# The panel's "PTF files" tab end to end on the simulator: slider, PTF switch, error text.
+if(TARGET wifixr_simulator)
+  wifixr_test(xr_ptf_panel_tests ONE_PROCESS
+    SOURCES test_xr_ptf_panel.cpp
+    LIBS wifixr_app PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(xr_ptf_panel_tests wifixr wifixr_simulator)
+  target_compile_definitions(xr_ptf_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()

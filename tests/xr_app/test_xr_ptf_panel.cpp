@@ -1,0 +1,309 @@
+// @brief The panel's "PTF files" tab end to end: the walkthrough on the simulator (core validation
+// and Vulkan validation on) with a scene whose user_ptf names a folder of PTFs. The scripted right
+// controller opens the tab, clicks the threshold PTF's slider, switches to another PTF and then to
+// a broken one; the captures between show each change (and nothing changes when nothing is
+// changed), the clicked value is in the values file after the run, and the broken PTF's error is
+// drawn in red where the tab puts it.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "../ptf/ptf_test_files.hpp"
+#include "panel/panel_ui.hpp"
+#include "panel/pointer.hpp"
+#include "ptf/analytic_layers.hpp"
+#include "ptf/ptf_library.hpp"
+#include "render/view.hpp"
+#include "render/volume_renderer.hpp"
+#include "xr/stage_frame.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace wifixr;
+
+namespace {
+
+constexpr int kEye = 128;
+// The script, one sample per frame. Captures with the panel hidden: kC0/kC1 (nothing changed in
+// between: the control), kC2 (after the slider click), kC3 (after switching to `strongest`).
+// Captures with the panel shown and the ray pointing away from it: kP0 (threshold current, no
+// error) and kP1 (the broken PTF selected: its error in the tab).
+constexpr int kC0 = 2, kC1 = 3;
+constexpr int kShowTab = 4, kPullTab = 6, kReleaseTab = 8;
+constexpr int kAimSlider = 9, kPullSlider = 10, kReleaseSlider = 12, kHide1 = 13;
+constexpr int kC2 = 15;
+constexpr int kShow2 = 16, kP0 = 17, kAimStrongest = 18, kPullStrongest = 19, kReleaseStrongest = 21, kHide2 = 22;
+constexpr int kC3 = 24;
+constexpr int kShow3 = 25, kPullBroken = 26, kReleaseBroken = 28, kAimAway = 29;
+constexpr int kP1 = 31, kFrames = 32;
+constexpr float kSliderShare = 0.2f;  ///< where on the threshold slider the click lands
+const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
+const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
+
+struct Rgb {
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> px;
+};
+Rgb load_rgb(const fs::path& p) {
+  Rgb img;
+  int n = 0;
+  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
+  if (!data) return img;
+  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+std::size_t differing(const Rgb& a, const Rgb& b, int tolerance) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < a.px.size() && i + 2 < b.px.size(); i += 3)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a.px[i + c]) - int(b.px[i + c])) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+// The grip orientation whose aim ray (the simulator's: 5 cm ahead of the grip, pitched 30° down)
+// passes through `target` (stage metres): a few fixed-point rounds.
+glm::quat grip_aiming_at(glm::vec3 target) {
+  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
+  glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 aim_origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
+    const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
+    grip = aim * glm::inverse(aim_in_grip);
+  }
+  return grip;
+}
+
+std::string rot_text(const glm::quat& q) {
+  char s[128];
+  std::snprintf(s, sizeof s, "%.7f,%.7f,%.7f,%.7f", q.x, q.y, q.z, q.w);
+  return s;
+}
+
+class XrPtfPanel : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-ptf-panel-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "ptfs");
+    const fs::path campus = dir_ / "campus";
+    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                           campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
+                              .c_str()),
+              0);
+    const fs::path ptfs = dir_ / "ptfs";
+    test::write_text(ptfs / "threshold.ptf.glsl", test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
+    test::write_text(ptfs / "strongest.ptf.glsl", test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
+    std::string broken = test::read_text(test::examples_dir() / "strongest.ptf.glsl");
+    broken.replace(broken.find("int best = ptf_strongest(s);"), 28, "int best = ptf_strongest(s)");  // line 5
+    test::write_text(ptfs / "broken.ptf.glsl", broken);
+    json m = json::parse(test::read_text(campus / "scene.json"));
+    m["user_ptf"] = {{"file", (ptfs / "threshold.ptf.glsl").string()}, {"folder", ptfs.string()}};
+    test::write_text(campus / "scene-ptf.json", m.dump(2));
+
+    // The tab's layout from the same code over the same files: where the tab, the slider, the
+    // two entries and the broken PTF's error text are, and the value the slider click gives.
+    ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+    ptf::PtfLibrary lib(compiler, {});
+    lib.add_file(ptfs / "threshold.ptf.glsl");
+    lib.add_folder(ptfs);
+    lib.poll();
+    const ptf::WifiLayers layers = ptf::default_campus_networks();
+    ptf::PtfParams params = ptf::default_params(layers);
+    app::PanelUi ui;
+    ui.set_ptf_library(&lib);
+    const auto frame = [&](app::PointerState p) { ui.frame(1.0f / 90.0f, p, true, params, layers, nullptr); };
+    const auto rect = [&](const std::string& id) {
+      frame({});
+      frame({});
+      auto r = ui.widget_rect(id);
+      EXPECT_TRUE(r) << id;
+      return r.value_or(app::WidgetRect{});
+    };
+    const auto click = [&](glm::vec2 px) {
+      for (bool down : {false, true, true, false}) frame({true, px, down});
+      frame({});
+    };
+    tab_px_ = rect("tab_ptf_files").centre();
+    click(tab_px_);
+    const app::WidgetRect slider = rect("ptf_param_threshold_dbm");
+    slider_px_ = {slider.min.x + kSliderShare * (slider.max.x - slider.min.x), slider.centre().y};
+    strongest_px_ = rect("ptf_file_strongest").centre();
+    broken_px_ = rect("ptf_file_broken").centre();
+    click(slider_px_);
+    expected_threshold_dbm_ = lib.value("threshold_dbm")->v.x;
+    click(broken_px_);
+    error_rect_ = rect("ptf_error");
+    EXPECT_NE(ui.widget_text("ptf_error").value_or("").find("broken.ptf.glsl:6:"), std::string::npos);
+
+    panel_ = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
+    const auto aim_at = [&](glm::vec2 px) { return rot_text(grip_aiming_at(panel_.point_at_pixel(px, glm::vec2(app::kPanelPx)))); };
+    const std::string at_tab = aim_at(tab_px_), at_slider = aim_at(slider_px_), at_strongest = aim_at(strongest_px_),
+                      at_broken = aim_at(broken_px_);
+    // Away: up and to the right, meeting neither the panel nor the ground (no beam over the panel).
+    const std::string away = rot_text(grip_aiming_at(kGrip + glm::vec3(5.0f, 5.0f, 0.0f)));
+    std::ofstream path(dir_ / "path.txt");
+    for (int f = 0; f < kFrames; ++f) {
+      const std::string& rot = f < kAimSlider           ? at_tab
+                               : f < kShow2             ? at_slider
+                               : f < kAimStrongest      ? away
+                               : f < kShow3             ? at_strongest
+                               : f < kAimAway           ? at_broken
+                                                        : away;
+      const bool menu = f == kShowTab || f == kHide1 || f == kShow2 || f == kHide2 || f == kShow3;
+      const bool trigger = (f >= kPullTab && f < kReleaseTab) || (f >= kPullSlider && f < kReleaseSlider) ||
+                           (f >= kPullStrongest && f < kReleaseStrongest) || (f >= kPullBroken && f < kReleaseBroken);
+      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot << " left.menu=" << menu
+           << " right.trigger=" << trigger << "\n";
+    }
+    path.close();
+    const std::string env =
+        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
+        " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) + " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
+        " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + std::to_string(kC0) + "," +
+        std::to_string(kC1) + "," + std::to_string(kC2) + "," + std::to_string(kC3) + "," + std::to_string(kP0) + "," +
+        std::to_string(kP1) +
+        " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller"
+        " WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() + " WIFIXR_PTF_VALUES=" + values_file().string() +
+        " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
+        " XR_CORE_VALIDATION_FILE_NAME=" +
+        (dir_ / "core_validation.txt").string();
+    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene-ptf.json").string() +
+                            " --simulator --headless --validation --frames " + std::to_string(kFrames) + " --path " +
+                            (dir_ / "path.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
+                            " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    log_ = test::read_text(dir_ / "run.log");
+  }
+  static void TearDownTestSuite() {
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+      fs::remove_all(dir_);
+  }
+
+  static fs::path values_file() { return dir_ / "values.json"; }
+  static json frame_json(int f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.json", f);
+    return json::parse(std::ifstream(dir_ / "captures" / name));
+  }
+  static Rgb capture(int f, int eye) {
+    return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
+  }
+  // Eye pixel of a panel pixel in frame f's capture.
+  static glm::vec2 eye_pixel(int f, int eye, glm::vec2 panel_px) {
+    const json v = frame_json(f)["layers"][0]["views"][eye];
+    const auto& p = v["pose"]["position_m"];
+    const auto& q = v["pose"]["orientation_xyzw"];
+    app::StageFrame stage;
+    for (std::istringstream trace(test::read_text(dir_ / "trace.jsonl")); ;) {
+      std::string line;
+      if (!std::getline(trace, line)) break;
+      const json t = json::parse(line);
+      if (t["frame"].get<int>() != f) continue;
+      stage.origin_enu_m = {t["origin_enu_m"][0].get<float>(), t["origin_enu_m"][1].get<float>(),
+                            t["origin_enu_m"][2].get<float>()};
+      stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
+      stage.scale = t["scale"].get<float>();
+    }
+    const render::Fov fov{v["fov_rad"]["left"].get<float>(), v["fov_rad"]["right"].get<float>(),
+                          v["fov_rad"]["up"].get<float>(), v["fov_rad"]["down"].get<float>()};
+    const auto view = render::make_view(
+        stage.to_enu(XrVector3f{p[0].get<float>(), p[1].get<float>(), p[2].get<float>()}),
+        stage.to_enu(XrQuaternionf{q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>()}), fov,
+        0.05f);
+    const glm::vec3 s = panel_.point_at_pixel(panel_px, glm::vec2(app::kPanelPx));
+    const glm::vec4 clip = view.proj * view.T_view_enu * glm::vec4(stage.to_enu(XrVector3f{s.x, s.y, s.z}), 1.0f);
+    return {(clip.x / clip.w * 0.5f + 0.5f) * float(kEye), (clip.y / clip.w * 0.5f + 0.5f) * float(kEye)};
+  }
+  // Pixels of `img` inside the eye-space box of panel rectangle `r` that are distinctly red.
+  static int red_pixels(const Rgb& img, int f, int eye, const app::WidgetRect& r) {
+    const glm::vec2 a = eye_pixel(f, eye, r.min), b = eye_pixel(f, eye, r.max);
+    int n = 0;
+    for (int y = int(std::floor(std::min(a.y, b.y))); y <= int(std::ceil(std::max(a.y, b.y))); ++y)
+      for (int x = int(std::floor(std::min(a.x, b.x))); x <= int(std::ceil(std::max(a.x, b.x))); ++x) {
+        if (x < 0 || y < 0 || x >= img.w || y >= img.h) continue;
+        const std::uint8_t* px = &img.px[(std::size_t(y) * img.w + x) * 3];
+        if (px[0] > px[1] + 40 && px[0] > px[2] + 40) ++n;
+      }
+    return n;
+  }
+
+  static fs::path dir_;
+  static int exit_code_;
+  static std::string log_;
+  static glm::vec2 tab_px_, slider_px_, strongest_px_, broken_px_;
+  static app::WidgetRect error_rect_;
+  static float expected_threshold_dbm_;
+  static app::PanelPlacement panel_;
+};
+fs::path XrPtfPanel::dir_;
+int XrPtfPanel::exit_code_ = -1;
+std::string XrPtfPanel::log_;
+glm::vec2 XrPtfPanel::tab_px_, XrPtfPanel::slider_px_, XrPtfPanel::strongest_px_, XrPtfPanel::broken_px_;
+app::WidgetRect XrPtfPanel::error_rect_;
+float XrPtfPanel::expected_threshold_dbm_ = 0.0f;
+app::PanelPlacement XrPtfPanel::panel_;
+
+}  // namespace
+
+TEST_F(XrPtfPanel, RunEndsCleanlyWithNoValidationReports) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  EXPECT_EQ(log_.find("validation error"), std::string::npos) << log_;
+  EXPECT_EQ(log_.find("validation warning"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
+  EXPECT_EQ(test::read_text(dir_ / "core_validation.txt").find("[VALID_"), std::string::npos);
+  EXPECT_NE(log_.find("PTF threshold: compiled"), std::string::npos) << log_;
+}
+
+TEST_F(XrPtfPanel, NothingChangedNothingDrawnDifferently) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  for (int eye = 0; eye < 2; ++eye) EXPECT_EQ(differing(capture(kC0, eye), capture(kC1, eye), 0), 0u) << eye;
+}
+
+TEST_F(XrPtfPanel, SliderClickChangesTheNextCaptureAndPersists) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  const std::size_t pixels = std::size_t(kEye) * kEye;
+  for (int eye = 0; eye < 2; ++eye)
+    EXPECT_GT(differing(capture(kC1, eye), capture(kC2, eye), 8), pixels / 100) << "eye " << eye;
+  const json values = json::parse(test::read_text(values_file()));
+  ASSERT_TRUE(values.contains("threshold")) << values.dump();
+  const float saved = values["threshold"]["threshold_dbm"].get<float>();
+  EXPECT_NEAR(saved, expected_threshold_dbm_, 1.0f) << "the value where the slider was clicked";
+  EXPECT_LT(saved, -75.0f) << "moved well away from the -67 dBm default";
+}
+
+TEST_F(XrPtfPanel, SwitchingPtfFromThePanelChangesTheCapture) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  const std::size_t pixels = std::size_t(kEye) * kEye;
+  for (int eye = 0; eye < 2; ++eye)
+    EXPECT_GT(differing(capture(kC2, eye), capture(kC3, eye), 8), pixels / 100) << "eye " << eye;
+  EXPECT_NE(log_.find("PTF strongest: compiled"), std::string::npos) << "the folder's PTFs are compiled too";
+}
+
+TEST_F(XrPtfPanel, BrokenPtfShowsItsErrorInTheTab) {
+  ASSERT_EQ(exit_code_, 0) << log_;
+  EXPECT_NE(log_.find("broken.ptf.glsl:6: "), std::string::npos) << log_;
+  for (int eye = 0; eye < 2; ++eye) {
+    const int before = red_pixels(capture(kP0, eye), kP0, eye, error_rect_);
+    const int after = red_pixels(capture(kP1, eye), kP1, eye, error_rect_);
+    EXPECT_EQ(before, 0) << "eye " << eye << ": no red text before the broken PTF is selected";
+    EXPECT_GT(after, 10) << "eye " << eye << ": the error text is drawn in red where the tab shows it";
+  }
+}
