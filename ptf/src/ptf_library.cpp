@@ -69,14 +69,11 @@ const std::vector<ParamDecl>& PtfEntry::params() const {
 PtfLibrary::PtfLibrary(PtfCompiler& compiler, fs::path values_file, PtfLibraryOptions options)
     : compiler_(compiler), values_file_(std::move(values_file)), options_(std::move(options)) {
   load_saved();
-  if (options_.background) worker_ = std::jthread([this](std::stop_token stop) { work(stop); });
+  if (options_.background) worker_ = std::make_unique<BackgroundWorker>();
 }
 
 PtfLibrary::~PtfLibrary() {
-  if (worker_.joinable()) {
-    worker_.request_stop();
-    worker_.join();
-  }
+  worker_.reset();
   flush_values();
 }
 
@@ -206,27 +203,11 @@ void PtfLibrary::submit(const fs::path& file) {
     return;
   }
   e.compiling = true;
-  {
-    std::lock_guard lock(mutex_);
-    std::erase_if(jobs_, [&](const Job& j) { return j.path == file; });  // superseded
-    jobs_.push_back({file, seq});
-  }
-  work_cv_.notify_one();
-}
-
-void PtfLibrary::work(std::stop_token stop) {
-  std::unique_lock lock(mutex_);
-  while (work_cv_.wait(lock, stop, [&] { return !jobs_.empty(); }) && !stop.stop_requested()) {
-    Job job = std::move(jobs_.front());
-    jobs_.pop_front();
-    busy_ = true;
-    lock.unlock();
-    Done done{job.path, job.seq, compile_file(job.path)};
-    lock.lock();
+  worker_->post(file.string(), [this, file, seq] {  // replaces a queued older version of the file
+    Done done{file, seq, compile_file(file)};
+    std::lock_guard lock(done_mutex_);
     done_.push_back(std::move(done));
-    busy_ = false;
-    idle_cv_.notify_all();
-  }
+  });
 }
 
 void PtfLibrary::apply(Done done) {
@@ -262,7 +243,7 @@ bool PtfLibrary::update(bool check_files) {
     for (const auto& f : watcher_.poll()) submit(f);
   std::vector<Done> finished;
   if (options_.background) {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(done_mutex_);
     finished.swap(done_);
   }
   for (auto& d : finished) apply(std::move(d));
@@ -284,16 +265,14 @@ bool PtfLibrary::update(bool check_files) {
 }
 
 bool PtfLibrary::wait_for_compiles() {
-  if (options_.background) {
-    std::unique_lock lock(mutex_);
-    idle_cv_.wait(lock, [&] { return jobs_.empty() && !busy_; });
-  }
+  if (worker_) worker_->wait_idle();
   return update(false);
 }
 
 bool PtfLibrary::compiling() const {
-  std::lock_guard lock(mutex_);
-  return !jobs_.empty() || busy_ || !done_.empty();
+  if (!worker_) return false;
+  std::lock_guard lock(done_mutex_);
+  return worker_->busy() || !done_.empty();
 }
 
 const PtfEntry* PtfLibrary::current() const {

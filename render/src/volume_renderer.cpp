@@ -289,6 +289,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
 
 VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
   if (views == 1) return options_.compute ? composite_.get() : pipeline_.get();
+  multiview_used_.store(true);
   if (!multiview_blend_) {
     PipelineDesc pd = blend_pass_;
     pd.view_mask = (1u << views) - 1;
@@ -299,40 +300,67 @@ VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
 
 VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
 
-void VolumeRenderer::swap_pipeline(FrameRing& frames, const PipelineDesc& desc,
-                                   std::shared_ptr<const std::vector<std::uint32_t>> spirv) {
-  DeviceHandle<VkPipeline> next = build_graphics_pipeline(ctx_.device(), desc);  // throws: nothing changed
-  // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
-  // into): they die once those frames have completed. The multiview copy is rebuilt on demand.
-  frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(pipeline_)),
-                old_mv = std::make_shared<DeviceHandle<VkPipeline>>(std::move(multiview_blend_)),
-                old_spirv = std::move(user_spirv_)] {});
-  pipeline_ = std::move(next);
-  multiview_blend_ = {};
-  blend_pass_ = desc;
-  user_spirv_ = std::move(spirv);
+Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
+                                            std::shared_ptr<const std::vector<std::uint32_t>> spirv, std::string key,
+                                            bool every_sample, const std::string& where) const {
+  PreparedPtf p;
+  try {
+    p.pipeline_ = build_graphics_pipeline(ctx_.device(), desc);
+    if (multiview_used_.load()) {
+      PipelineDesc mv = desc;
+      mv.view_mask = 0b11;
+      p.multiview_ = build_graphics_pipeline(ctx_.device(), mv);
+    }
+  } catch (const VulkanError& e) {
+    return fail(where, std::string("pipeline creation failed: ") + e.what());
+  }
+  p.desc_ = desc;
+  p.spirv_ = std::move(spirv);
+  p.key_ = std::move(key);
+  p.every_sample_ = every_sample;
+  return p;
 }
 
-Status VolumeRenderer::set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled) {
+Result<PreparedPtf> VolumeRenderer::prepare_user_ptf(const ptf::CompiledPtf& compiled) const {
   if (options_.compute) return fail("volume", "user PTFs run in the fragment pass; VolumeOptions::compute is set");
   if (!compiled.spirv || compiled.spirv->empty()) return fail(compiled.source.file_name, "no SPIR-V");
   PipelineDesc pd = volume_pipeline_desc(layout_.get(), options_.color_format);
   pd.fragment = ShaderCode{compiled.spirv->data(), compiled.spirv->size() * sizeof(std::uint32_t)};
-  try {
-    swap_pipeline(frames, pd, compiled.spirv);
-  } catch (const VulkanError& e) {
-    return fail(compiled.source.file_name, std::string("pipeline creation failed: ") + e.what());
-  }
-  user_key_ = compiled.key;
-  every_sample_ = compiled.source.march == ptf::MarchHint::every_sample;
+  return prepare(pd, compiled.spirv, compiled.key, compiled.source.march == ptf::MarchHint::every_sample,
+                 compiled.source.file_name);
+}
+
+Result<PreparedPtf> VolumeRenderer::prepare_builtin_ptf() const {
+  if (options_.compute) return fail("volume", "the compute variant has no swappable PTF");
+  return prepare(volume_pipeline_desc(layout_.get(), options_.color_format), nullptr, {}, false, "volume");
+}
+
+void VolumeRenderer::install_ptf(FrameRing& frames, PreparedPtf prepared) {
+  // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
+  // into): they die once those frames have completed. A missing multiview copy is built on demand.
+  frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(pipeline_)),
+                old_mv = std::make_shared<DeviceHandle<VkPipeline>>(std::move(multiview_blend_)),
+                old_spirv = std::move(user_spirv_)] {});
+  pipeline_ = std::move(prepared.pipeline_);
+  multiview_blend_ = std::move(prepared.multiview_);
+  blend_pass_ = prepared.desc_;
+  user_spirv_ = std::move(prepared.spirv_);
+  user_key_ = std::move(prepared.key_);
+  every_sample_ = prepared.every_sample_;
+}
+
+Status VolumeRenderer::set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled) {
+  auto p = prepare_user_ptf(compiled);
+  if (!p.ok()) return p.error();
+  install_ptf(frames, std::move(p).value());
   return Ok{};
 }
 
 void VolumeRenderer::use_builtin_ptf(FrameRing& frames) {
   if (user_key_.empty()) return;
-  swap_pipeline(frames, volume_pipeline_desc(layout_.get(), options_.color_format), nullptr);
-  user_key_.clear();
-  every_sample_ = false;
+  auto p = prepare_builtin_ptf();
+  WIFIXR_ASSERT(p.ok());  // the built-in pipeline was built once already: a failure now is a bug
+  install_ptf(frames, std::move(p).value());
 }
 
 Status VolumeRenderer::check(const ptf::PtfParams& params) const { return ptf::validate_params(params, layers_); }

@@ -221,6 +221,59 @@ TEST_F(PtfGpu, FileChangeSwapsThePtfWithinBoundedFrames) {
   EXPECT_GT(differing_pixels(target.read_color(), old_image, 8), 20) << "the swapped PTF must be what is drawn";
 }
 
+// Background compile and background pipeline build (the walkthrough's setting): while the new
+// version compiles and its pipeline builds, frames go on drawing the old PTF pixel for pixel; the
+// first frame after the build is ready swaps. Frames are recorded while the worker builds, with
+// the validation layer watching.
+TEST_F(PtfGpu, BackgroundReloadKeepsDrawingTheOldPtfUntilTheNewOneIsReady) {
+  constexpr VkExtent2D kSmall{96, 72};
+  test::TempFolder dir("ptf-gpu-background");
+  const auto file = dir.path / "bg.ptf.glsl";
+  test::write_text(file, test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
+  ptf::PtfLibraryOptions options;
+  options.background = true;
+  ptf::PtfLibrary lib(*compiler_, {}, options);
+  lib.add_file(file);
+  render::LivePtf live(lib, 1, /*background_pipelines=*/true);
+  ptf::PtfParams p = base_params(layers_);
+  const auto view = render::look_at_view({-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, 96.0f / 72.0f));
+  render::OffscreenTarget target(ctx(), kSmall);
+  const auto one_frame = [&] {
+    frames_->begin();
+    const bool swapped = live.before_frame(*frames_, *volume_, p);
+    scene_->record(*frames_, view, target.ref());
+    volume_->record(*frames_, view, target.ref(), p);
+    frames_->submit();
+    return swapped;
+  };
+  lib.poll();
+  lib.wait_for_compiles();
+  EXPECT_FALSE(one_frame()) << "the pipeline is built in the background";
+  live.wait_for_pipeline();
+  ASSERT_TRUE(one_frame());
+  const std::string old_key = volume_->user_ptf_key();
+  ASSERT_EQ(old_key, lib.current()->good->key);
+  frames_->wait_all();
+  const auto old_image = target.read_color();
+
+  test::write_text(file, test::read_text(test::examples_dir() / "not_strongest.ptf.glsl"));
+  EXPECT_FALSE(one_frame()) << "the save is seen, the compile queued";
+  lib.wait_for_compiles();
+  EXPECT_FALSE(one_frame()) << "compiled: the pipeline build starts";
+  EXPECT_EQ(volume_->user_ptf_key(), old_key);
+  frames_->wait_all();
+  EXPECT_EQ(differing_pixels(target.read_color(), old_image, 0), 0) << "the old PTF draws until the swap";
+  bool swapped = false;
+  for (int i = 0; i < 3 && live.building(); ++i) swapped = one_frame() || swapped;  // frames while it builds
+  live.wait_for_pipeline();
+  swapped = swapped || one_frame();
+  EXPECT_TRUE(swapped) << "the first frame after the build swaps";
+  EXPECT_EQ(volume_->user_ptf_key(), lib.current()->good->key);
+  EXPECT_NE(volume_->user_ptf_key(), old_key);
+  frames_->wait_all();
+  EXPECT_GT(differing_pixels(target.read_color(), old_image, 8), 20) << "the new PTF is what is drawn";
+}
+
 // A parameter value change is a uniform write: the next frame shows it, no swap happens.
 TEST_F(PtfGpu, ParameterChangeReachesTheNextFrameWithoutASwap) {
   test::TempFolder dir("ptf-gpu-param");

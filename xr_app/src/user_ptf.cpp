@@ -97,7 +97,7 @@ std::unique_ptr<SceneUserPtf> SceneUserPtf::create(const assets::UserPtfSettings
 SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file)
     : compiler_(render::volume_ptf_host()),
       library_(compiler_, std::move(values_file), background_compiles()),
-      live_(library_),
+      live_(library_, 15, /*background_pipelines=*/true),
       start_json_(settings.params_json) {
   if (settings.file) library_.add_file(*settings.file);
   if (settings.folder) library_.add_folder(*settings.folder);
@@ -108,6 +108,11 @@ SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesys
 }
 
 void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params) {
+  if (!started_) {  // the first frame draws the scene's PTF: wait for its pipeline once
+    started_ = true;
+    live_.before_frame(frames, volume, params);
+    live_.wait_for_pipeline();
+  }
   live_.before_frame(frames, volume, params);
   const auto* e = library_.current();
   if (!start_json_.empty() && e && e->good) {

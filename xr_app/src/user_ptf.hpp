@@ -29,8 +29,10 @@ Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, c
                                             const std::vector<std::string>& assignments, ptf::PtfParams& params);
 
 /// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Its library
-/// compiles in the background (PtfLibraryOptions::background) except for the first compiles,
-/// which create() waits for (nothing is drawn before them). Call before_frame() once per frame
+/// compiles in the background (PtfLibraryOptions::background) and its pipelines are built in the
+/// background too (LivePtf's background_pipelines), so no frame waits for glslang or for a
+/// pipeline build — except at the start: create() waits for the first compiles and the first
+/// before_frame() for the first pipeline (nothing is drawn before them). Call before_frame() once per frame
 /// before recording the volume (see render::LivePtf); the panel edits library() between frames
 /// on the same thread.
 class SceneUserPtf {
@@ -49,6 +51,7 @@ class SceneUserPtf {
   render::LivePtf live_;
   std::string start_json_;  ///< the scene's starting values, applied once the PTF first compiles
   std::size_t logged_ = 0;  ///< library messages already printed
+  bool started_ = false;    ///< the first before_frame() has run
   std::string printed_swap_error_;
 };
 

@@ -13,25 +13,24 @@
 ///
 /// Threads: every public member is called from one thread (the render loop). With
 /// `PtfLibraryOptions::background`, files are read, parsed and compiled on the library's own worker
-/// thread (a std::jthread, the only user of the compiler then); update() only stats files, queues
+/// thread (a BackgroundWorker, the only user of the compiler then); update() only stats files, queues
 /// changed ones and applies finished compiles, so a frame never waits for glslang. Until a new
 /// compile is applied the entry's last good module stays what is drawn. Without `background`
 /// (the default: CLI, tests) update() compiles changed files synchronously.
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "common/background_worker.hpp"
 #include "common/result.hpp"
 #include "ptf/ptf_compiler.hpp"
 #include "ptf/ptf_params.hpp"
@@ -150,10 +149,6 @@ class PtfLibrary {
   [[nodiscard]] std::uint64_t values_writes() const { return values_writes_; }
 
  private:
-  struct Job {
-    std::filesystem::path path;
-    std::uint64_t seq = 0;
-  };
   struct Done {
     std::filesystem::path path;
     std::uint64_t seq = 0;
@@ -163,7 +158,6 @@ class PtfLibrary {
   void submit(const std::filesystem::path& file);
   Result<CompiledPtf> compile_file(const std::filesystem::path& file);  ///< any thread
   void apply(Done done);
-  void work(std::stop_token stop);  ///< the worker thread's loop
   void load_saved();
   void save();
   void save_if_due();
@@ -188,14 +182,9 @@ class PtfLibrary {
   std::uint64_t next_seq_ = 0;
   std::map<std::filesystem::path, std::uint64_t> latest_seq_;  ///< newest submission per file
 
-  // Shared with the worker (under mutex_).
-  mutable std::mutex mutex_;
-  std::condition_variable_any work_cv_;  ///< jobs queued or stop requested
-  std::condition_variable idle_cv_;      ///< a job finished
-  std::deque<Job> jobs_;
-  std::vector<Done> done_;
-  bool busy_ = false;
-  std::jthread worker_;  ///< last member: joined before the rest is destroyed
+  mutable std::mutex done_mutex_;
+  std::vector<Done> done_;  ///< finished background compiles, applied by update()
+  std::unique_ptr<BackgroundWorker> worker_;  ///< background only; last: stopped before the rest goes
 };
 
 }  // namespace wifixr::ptf

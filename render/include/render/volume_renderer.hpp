@@ -23,6 +23,7 @@
 /// The depth image must have SAMPLED usage.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <span>
 #include <string>
@@ -61,6 +62,24 @@ struct VolumeOptions {
 /// the ptf GLSL library, embedded at build time). Give it to a ptf::PtfCompiler.
 ptf::HostShader volume_ptf_host();
 
+/// A PTF's march pipeline built ahead of its swap (VolumeRenderer::prepare_user_ptf /
+/// prepare_builtin_ptf); handed to VolumeRenderer::install_ptf at a frame boundary. Move-only;
+/// destroying one that was never installed destroys its pipeline (no frame used it).
+class PreparedPtf {
+ public:
+  /// The user PTF's content key; empty for the built-in PTF.
+  [[nodiscard]] const std::string& key() const { return key_; }
+
+ private:
+  friend class VolumeRenderer;
+  DeviceHandle<VkPipeline> pipeline_;
+  DeviceHandle<VkPipeline> multiview_;  ///< built when the renderer had drawn both eyes in one pass
+  PipelineDesc desc_;
+  std::shared_ptr<const std::vector<std::uint32_t>> spirv_;  ///< what desc_ points into (null: built-in)
+  std::string key_;
+  bool every_sample_ = false;
+};
+
 class VolumeRenderer {
  public:
   /// Validates and uploads `layers` (blocking). `ctx` is observed and must outlive the renderer.
@@ -89,6 +108,16 @@ class VolumeRenderer {
   Status set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled);
   /// Back to the built-in PTF (same deferred destruction).
   void use_builtin_ptf(FrameRing& frames);
+
+  /// The two halves of set_user_ptf / use_builtin_ptf, so the pipeline build (hundreds of ms on
+  /// lavapipe) can run on a worker thread while frames go on. prepare_* only builds (Vulkan
+  /// pipeline creation needs no external synchronisation here: no pipeline cache) and reads
+  /// nothing record() changes, so it may run on any thread concurrently with record(); the
+  /// renderer must outlive the call. install_ptf (render thread, between frames) swaps it in,
+  /// the old pipelines through `frames.defer`.
+  [[nodiscard]] Result<PreparedPtf> prepare_user_ptf(const ptf::CompiledPtf& compiled) const;
+  [[nodiscard]] Result<PreparedPtf> prepare_builtin_ptf() const;
+  void install_ptf(FrameRing& frames, PreparedPtf prepared);
   /// Content key of the user PTF in use; empty for the built-in.
   [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
@@ -121,9 +150,10 @@ class VolumeRenderer {
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
-  /// Builds `desc` as the fragment march (and the base of the multiview copy); the old pipelines
-  /// go to frames.defer. `spirv`: the user module `desc` points into (kept alive), or null.
-  void swap_pipeline(FrameRing& frames, const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv);
+  /// Builds `desc` (and its multiview copy when multiview has been used) into a PreparedPtf.
+  Result<PreparedPtf> prepare(const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv,
+                              std::string key, bool every_sample, const std::string& where) const;
+  std::atomic<bool> multiview_used_{false};  ///< a multiview pass was recorded (prepare builds that copy too)
   std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
   std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
   bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
