@@ -132,10 +132,22 @@ TEST_F(PanelPtfTab, EveryParameterTypeHasItsWidget) {
   EXPECT_EQ(lib_->value("count")->v.x, 8.0f) << "the int slider's right end is its maximum";
   click_slider("ptf_param_gain", 0.5f);
   EXPECT_NEAR(lib_->value("gain")->v.x, 1.0f, 0.05f);
-  // The colour edit's first field (red) is a drag: a click does not change it; its swatch opens a picker.
+  // The colour edit's first field is red: held and dragged left, red goes down, green and blue stay.
   const WidgetRect tint = rect("ptf_param_tint");
-  EXPECT_GT(tint.max.x - tint.min.x, 100.0f) << "three channel fields and a swatch";
+  glm::vec2 px{tint.min.x + 10.0f, tint.centre().y};
+  frame({true, px, false});
+  frame({true, px, true});
+  for (int i = 0; i < 8; ++i) {
+    px.x -= 8.0f;
+    frame({true, px, true});
+  }
+  frame({true, px, false});
+  EXPECT_LT(lib_->value("tint")->v.x, 0.95f);
+  EXPECT_GT(lib_->value("tint")->v.x, 0.0f);
+  EXPECT_FLOAT_EQ(lib_->value("tint")->v.y, 0.5f);
+  EXPECT_FLOAT_EQ(lib_->value("tint")->v.z, 0.25f);
   click(rect("ptf_reset").centre());
+  EXPECT_FLOAT_EQ(lib_->value("tint")->v.x, 1.0f);
   EXPECT_EQ(lib_->value("fade")->v.x, 1.0f);
   EXPECT_EQ(lib_->value("count")->v.x, 2.0f);
 }
