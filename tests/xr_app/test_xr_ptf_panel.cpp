@@ -3,7 +3,9 @@
 // controller opens the tab, clicks the threshold PTF's slider, switches to another PTF and then to
 // a broken one; the captures between show each change (and nothing changes when nothing is
 // changed), the clicked value is in the values file after the run, and the broken PTF's error is
-// drawn in red where the tab puts it.
+// drawn in red where the tab puts it. The run uses --ptf-in-frame, so a switch is drawn at a known
+// frame (in the background mode the frame it appears in depends on the machine's speed; the GPU
+// test PtfGpu.BackgroundReloadKeepsDrawingTheOldPtfUntilTheNewOneIsReady covers that mode).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -185,7 +187,7 @@ class XrPtfPanel : public ::testing::Test {
         " XR_CORE_VALIDATION_FILE_NAME=" +
         (dir_ / "core_validation.txt").string();
     const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene-ptf.json").string() +
-                            " --simulator --headless --validation --frames " + std::to_string(kFrames) + " --path " +
+                            " --simulator --headless --validation --ptf-in-frame --frames " + std::to_string(kFrames) + " --path " +
                             (dir_ / "path.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
                             " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());

@@ -63,6 +63,7 @@ int run_walkthrough(const WalkArgs& a) {
     return kExitUsage;
   }
   options.validation = a.validation;
+  options.ptf_in_frame = a.ptf_in_frame;
   options.trace_path = a.trace;
   options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
   auto report = run_xr_walkthrough(*scene, options);
@@ -91,6 +92,9 @@ CommandSpec kWalkthrough{
       app.add_option("--frames", args->frames, "End the session after N frames");
       app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
       app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
+      app.add_flag("--ptf-in-frame", args->ptf_in_frame,
+                   "User PTFs: compile and build pipelines inside the frame instead of in the background "
+                   "(frames wait; scripted runs then change PTF at a known frame)");
       app.add_option("--trace", args->trace, "Write one JSON line per frame (user position on the campus) here");
       app.add_option("--stereo", args->stereo,
                      "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "

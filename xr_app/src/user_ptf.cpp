@@ -39,9 +39,9 @@ Result<std::string> json_value_text(const ptf::ParamDecl& decl, const nlohmann::
   return fail(decl.name, "expected a number, true/false or [r, g, b], got " + j.dump());
 }
 
-ptf::PtfLibraryOptions background_compiles() {
+ptf::PtfLibraryOptions library_options(bool background) {
   ptf::PtfLibraryOptions o;
-  o.background = true;
+  o.background = background;
   return o;
 }
 
@@ -89,15 +89,15 @@ Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, c
 }
 
 std::unique_ptr<SceneUserPtf> SceneUserPtf::create(const assets::UserPtfSettings& settings,
-                                                   std::filesystem::path values_file) {
+                                                   std::filesystem::path values_file, bool background) {
   if (!settings.file && !settings.folder) return nullptr;
-  return std::unique_ptr<SceneUserPtf>(new SceneUserPtf(settings, std::move(values_file)));
+  return std::unique_ptr<SceneUserPtf>(new SceneUserPtf(settings, std::move(values_file), background));
 }
 
-SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file)
+SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file, bool background)
     : compiler_(render::volume_ptf_host()),
-      library_(compiler_, std::move(values_file), background_compiles()),
-      live_(library_, 15, /*background_pipelines=*/true),
+      library_(compiler_, std::move(values_file), library_options(background)),
+      live_(library_, 15, /*background_pipelines=*/background),
       start_json_(settings.params_json) {
   if (settings.file) library_.add_file(*settings.file);
   if (settings.folder) library_.add_folder(*settings.folder);

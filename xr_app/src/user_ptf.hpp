@@ -38,14 +38,16 @@ Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, c
 class SceneUserPtf {
  public:
   /// Null when the scene names no user PTF.
+  /// `background` false: compiles and pipeline builds happen inside before_frame() (frames wait).
   static std::unique_ptr<SceneUserPtf> create(const assets::UserPtfSettings& settings,
-                                              std::filesystem::path values_file = default_ptf_values_file());
+                                              std::filesystem::path values_file = default_ptf_values_file(),
+                                              bool background = true);
   void before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params);
   /// The library the panel lists, selects and edits.
   [[nodiscard]] ptf::PtfLibrary& library() { return library_; }
 
  private:
-  SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file);
+  SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file, bool background);
   ptf::PtfCompiler compiler_;
   ptf::PtfLibrary library_;
   render::LivePtf live_;

@@ -17,6 +17,7 @@ struct WalkArgs {
   bool validation = false;
   std::string trace;         ///< per-frame JSON lines of the user's position
   std::string stereo = "auto";  ///< "auto", "multiview" or "per-view" (see StereoPath)
+  bool ptf_in_frame = false;    ///< user PTFs compiled and built inside the frame (XrRunOptions)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

@@ -340,7 +340,8 @@ class Walkthrough {
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
     panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
                                                volume_.layers, buildings_, scene_.frame);
-    user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf);  // user PTF hook (issue 7)
+    user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf, default_ptf_values_file(),  // user PTF hook (issue 7)
+                                     !options_.ptf_in_frame);
     if (user_ptf_) panel_->set_ptf_library(&user_ptf_->library());  // its "PTF files" tab
   }
 

@@ -33,6 +33,10 @@ struct XrRunOptions {
   /// When set, one JSON line per frame (head, stage origin, yaw, scale in ENU) is written here
   /// at the end of the run, atomically; tests read it to check locomotion.
   std::string trace_path;
+  /// The scene's user PTFs compile and build their pipelines inside the frame that needs them
+  /// (as the CLI does) instead of on worker threads: frames wait, but a scripted run sees a PTF
+  /// switch or reload at a known frame (tests compare captures by frame number).
+  bool ptf_in_frame = false;
 };
 
 /// What a finished run did (for tests and the CLI's summary).
