@@ -39,6 +39,12 @@ Result<std::string> json_value_text(const ptf::ParamDecl& decl, const nlohmann::
   return fail(decl.name, "expected a number, true/false or [r, g, b], got " + j.dump());
 }
 
+ptf::PtfLibraryOptions library_options(bool background) {
+  ptf::PtfLibraryOptions o;
+  o.background = background;
+  return o;
+}
+
 }  // namespace
 
 Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source, const std::string& params_json,
@@ -83,21 +89,30 @@ Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, c
 }
 
 std::unique_ptr<SceneUserPtf> SceneUserPtf::create(const assets::UserPtfSettings& settings,
-                                                   std::filesystem::path values_file) {
+                                                   std::filesystem::path values_file, bool background) {
   if (!settings.file && !settings.folder) return nullptr;
-  return std::unique_ptr<SceneUserPtf>(new SceneUserPtf(settings, std::move(values_file)));
+  return std::unique_ptr<SceneUserPtf>(new SceneUserPtf(settings, std::move(values_file), background));
 }
 
-SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file)
+SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file, bool background)
     : compiler_(render::volume_ptf_host()),
-      library_(compiler_, std::move(values_file)),
-      live_(library_),
+      library_(compiler_, std::move(values_file), library_options(background)),
+      live_(library_, 15, /*background_pipelines=*/background),
       start_json_(settings.params_json) {
   if (settings.file) library_.add_file(*settings.file);
   if (settings.folder) library_.add_folder(*settings.folder);
+  // Before the first frame nothing is drawn yet, so the session's start waits for the first
+  // compiles (milliseconds from the disk cache); later edits compile while frames go on.
+  library_.poll();
+  library_.wait_for_compiles();
 }
 
 void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params) {
+  if (!started_) {  // the first frame draws the scene's PTF: wait for its pipeline once
+    started_ = true;
+    live_.before_frame(frames, volume, params);
+    live_.wait_for_pipeline();
+  }
   live_.before_frame(frames, volume, params);
   const auto* e = library_.current();
   if (!start_json_.empty() && e && e->good) {
