@@ -36,13 +36,12 @@ struct VolumeViewGpu {
   glm::ivec4 grid_size;
   glm::ivec4 mode;
   glm::vec4 extent;
-  glm::ivec4 tiles_coarse;
 };
 static_assert(sizeof(VolumeEyeGpu) == 96);
 static_assert(offsetof(VolumeViewGpu, grid) == 192);
 static_assert(offsetof(VolumeViewGpu, grid_size) == 208);
 static_assert(offsetof(VolumeViewGpu, extent) == 240);
-static_assert(sizeof(VolumeViewGpu) == 272);
+static_assert(sizeof(VolumeViewGpu) == 256);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -128,8 +127,7 @@ const char* march_mode_name(MarchMode mode) {
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                                 const VolumeOptions& options) {
   if (auto s = ptf::validate_layers(layers); !s.ok()) return s.error();
-  if (options.tile_cells == 0 || options.coarse_factor == 0)
-    return fail("volume", "tile sizes must be at least one cell");
+  if (options.tile_cells == 0) return fail("volume", "tile sizes must be at least one cell");
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
@@ -161,23 +159,20 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   }
   field_ = upload_rgba32f_array(ctx, nx, ny, packed_layers_ * 2, field);
 
-  // Two-level tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes
-  // inclusive). One array of the fine size; coarse levels use its top-left part. Per level
-  // (kTileLayersPerLevel layers): min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7
-  // (per network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
+  // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
+  // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
+  // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
   // max |dF/dy|) over all networks (dB per metre).
-  const std::uint32_t T = options.tile_cells, C = options.tile_cells * options.coarse_factor;
-  tiles_x_ = std::max(1u, (nx - 1 + T - 1) / T);
-  tiles_y_ = std::max(1u, (ny - 1 + T - 1) / T);
-  coarse_x_ = std::max(1u, (nx - 1 + C - 1) / C);
-  coarse_y_ = std::max(1u, (ny - 1 + C - 1) / C);
-  constexpr std::uint32_t kTileLayersPerLevel = 5;
+  const std::uint32_t cells = options.tile_cells;
+  tiles_x_ = std::max(1u, (nx - 1 + cells - 1) / cells);
+  tiles_y_ = std::max(1u, (ny - 1 + cells - 1) / cells);
+  constexpr std::uint32_t kTileLayers = 5;
   const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * kTileLayersPerLevel * 2, 0.0f);
-  const auto fill_level = [&](std::uint32_t cells, std::uint32_t cx, std::uint32_t cy, std::uint32_t level) {
-    float* out = tiles.data() + tplane * 4 * kTileLayersPerLevel * level;
-    for (std::uint32_t ty = 0; ty < cy; ++ty)
-      for (std::uint32_t tx = 0; tx < cx; ++tx) {
+  std::vector<float> tiles(tplane * 4 * kTileLayers, 0.0f);
+  {
+    float* out = tiles.data();
+    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
+      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
         const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
         float gx = 0.0f, gy = 0.0f;
         const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
@@ -204,10 +199,8 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
         out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
         out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
       }
-  };
-  fill_level(T, tiles_x_, tiles_y_, 0);
-  fill_level(C, coarse_x_, coarse_y_, 1);
-  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles);
+  }
+  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayers, tiles);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -289,6 +282,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
 
 VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
   if (views == 1) return options_.compute ? composite_.get() : pipeline_.get();
+  multiview_used_.store(true);
   if (!multiview_blend_) {
     PipelineDesc pd = blend_pass_;
     pd.view_mask = (1u << views) - 1;
@@ -299,40 +293,67 @@ VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
 
 VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
 
-void VolumeRenderer::swap_pipeline(FrameRing& frames, const PipelineDesc& desc,
-                                   std::shared_ptr<const std::vector<std::uint32_t>> spirv) {
-  DeviceHandle<VkPipeline> next = build_graphics_pipeline(ctx_.device(), desc);  // throws: nothing changed
-  // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
-  // into): they die once those frames have completed. The multiview copy is rebuilt on demand.
-  frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(pipeline_)),
-                old_mv = std::make_shared<DeviceHandle<VkPipeline>>(std::move(multiview_blend_)),
-                old_spirv = std::move(user_spirv_)] {});
-  pipeline_ = std::move(next);
-  multiview_blend_ = {};
-  blend_pass_ = desc;
-  user_spirv_ = std::move(spirv);
+Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
+                                            std::shared_ptr<const std::vector<std::uint32_t>> spirv, std::string key,
+                                            bool every_sample, const std::string& where) const {
+  PreparedPtf p;
+  try {
+    p.pipeline_ = build_graphics_pipeline(ctx_.device(), desc);
+    if (multiview_used_.load()) {
+      PipelineDesc mv = desc;
+      mv.view_mask = 0b11;
+      p.multiview_ = build_graphics_pipeline(ctx_.device(), mv);
+    }
+  } catch (const VulkanError& e) {
+    return fail(where, std::string("pipeline creation failed: ") + e.what());
+  }
+  p.desc_ = desc;
+  p.spirv_ = std::move(spirv);
+  p.key_ = std::move(key);
+  p.every_sample_ = every_sample;
+  return p;
 }
 
-Status VolumeRenderer::set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled) {
+Result<PreparedPtf> VolumeRenderer::prepare_user_ptf(const ptf::CompiledPtf& compiled) const {
   if (options_.compute) return fail("volume", "user PTFs run in the fragment pass; VolumeOptions::compute is set");
   if (!compiled.spirv || compiled.spirv->empty()) return fail(compiled.source.file_name, "no SPIR-V");
   PipelineDesc pd = volume_pipeline_desc(layout_.get(), options_.color_format);
   pd.fragment = ShaderCode{compiled.spirv->data(), compiled.spirv->size() * sizeof(std::uint32_t)};
-  try {
-    swap_pipeline(frames, pd, compiled.spirv);
-  } catch (const VulkanError& e) {
-    return fail(compiled.source.file_name, std::string("pipeline creation failed: ") + e.what());
-  }
-  user_key_ = compiled.key;
-  every_sample_ = compiled.source.march == ptf::MarchHint::every_sample;
+  return prepare(pd, compiled.spirv, compiled.key, compiled.source.march == ptf::MarchHint::every_sample,
+                 compiled.source.file_name);
+}
+
+Result<PreparedPtf> VolumeRenderer::prepare_builtin_ptf() const {
+  if (options_.compute) return fail("volume", "the compute variant has no swappable PTF");
+  return prepare(volume_pipeline_desc(layout_.get(), options_.color_format), nullptr, {}, false, "volume");
+}
+
+void VolumeRenderer::install_ptf(FrameRing& frames, PreparedPtf prepared) {
+  // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
+  // into): they die once those frames have completed. A missing multiview copy is built on demand.
+  frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(pipeline_)),
+                old_mv = std::make_shared<DeviceHandle<VkPipeline>>(std::move(multiview_blend_)),
+                old_spirv = std::move(user_spirv_)] {});
+  pipeline_ = std::move(prepared.pipeline_);
+  multiview_blend_ = std::move(prepared.multiview_);
+  blend_pass_ = prepared.desc_;
+  user_spirv_ = std::move(prepared.spirv_);
+  user_key_ = std::move(prepared.key_);
+  every_sample_ = prepared.every_sample_;
+}
+
+Status VolumeRenderer::set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled) {
+  auto p = prepare_user_ptf(compiled);
+  if (!p.ok()) return p.error();
+  install_ptf(frames, std::move(p).value());
   return Ok{};
 }
 
 void VolumeRenderer::use_builtin_ptf(FrameRing& frames) {
   if (user_key_.empty()) return;
-  swap_pipeline(frames, volume_pipeline_desc(layout_.get(), options_.color_format), nullptr);
-  user_key_.clear();
-  every_sample_ = false;
+  auto p = prepare_builtin_ptf();
+  WIFIXR_ASSERT(p.ok());  // the built-in pipeline was built once already: a failure now is a bug
+  install_ptf(frames, std::move(p).value());
 }
 
 Status VolumeRenderer::check(const ptf::PtfParams& params) const { return ptf::validate_params(params, layers_); }
@@ -391,9 +412,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   if (every_sample_ && mode != MarchMode::floor) mode = MarchMode::reference;  // `@march every_sample`
-  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, int(options_.coarse_factor));
+  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
-  v.tiles_coarse = glm::ivec4(int(coarse_x_), int(coarse_y_), 0, 0);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view);

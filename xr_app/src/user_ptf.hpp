@@ -28,24 +28,32 @@ Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& 
 Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, const std::string& params_json,
                                             const std::vector<std::string>& assignments, ptf::PtfParams& params);
 
-/// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Call
-/// before_frame() once per frame before recording the volume (see render::LivePtf).
+/// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Its library
+/// compiles in the background (PtfLibraryOptions::background) and its pipelines are built in the
+/// background too (LivePtf's background_pipelines), so no frame waits for glslang or for a
+/// pipeline build — except at the start: create() waits for the first compiles and the first
+/// before_frame() for the first pipeline (nothing is drawn before them). Call before_frame() once per frame
+/// before recording the volume (see render::LivePtf); the panel edits library() between frames
+/// on the same thread.
 class SceneUserPtf {
  public:
   /// Null when the scene names no user PTF.
+  /// `background` false: compiles and pipeline builds happen inside before_frame() (frames wait).
   static std::unique_ptr<SceneUserPtf> create(const assets::UserPtfSettings& settings,
-                                              std::filesystem::path values_file = default_ptf_values_file());
+                                              std::filesystem::path values_file = default_ptf_values_file(),
+                                              bool background = true);
   void before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params);
   /// The library the panel lists, selects and edits.
   [[nodiscard]] ptf::PtfLibrary& library() { return library_; }
 
  private:
-  SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file);
+  SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file, bool background);
   ptf::PtfCompiler compiler_;
   ptf::PtfLibrary library_;
   render::LivePtf live_;
   std::string start_json_;  ///< the scene's starting values, applied once the PTF first compiles
   std::size_t logged_ = 0;  ///< library messages already printed
+  bool started_ = false;    ///< the first before_frame() has run
   std::string printed_swap_error_;
 };
 

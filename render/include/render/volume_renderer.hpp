@@ -9,12 +9,13 @@
 /// normal case) and is clipped to the volume box (grid rectangle × [box bottom, box top]), the
 /// front clip distance and the scene depth. Three march modes:
 ///  - `reference`: uniform steps of `step_m` through the whole clipped ray (the paper's method);
-///  - `accelerated`: walks a two-level tile grid (coarse, then fine inside active coarse
-///    tiles) and keeps, per tile, only the part of the ray whose height lies in some shown
-///    network's possible band heights there (from the tile's [min, max] of F over all networks, the iso band and
-///    the fall-off k: `[min F − iso − w, max F − iso + w] / k` above ground); marches that at `step_m`, and where a step brackets a
-///    band it locates the crossing (linear in the step) and integrates across it in sub-steps
-///    of at most `refine_step_m` (4 at most per step);
+///  - `accelerated`: walks a grid of skip tiles and keeps, per tile, only the part of the ray
+///    whose height lies in some shown network's possible band heights there (from the tile's
+///    per-network [min, max] of F, the iso band and the fall-off k: `[min F − iso − w,
+///    max F − iso + w] / k` above ground); scans that at `step_m`, jumping where the tile's slope
+///    bound proves no band can be reached, locates each band crossing inside its step (field
+///    linear in the step) and integrates across it with an even number of PTF samples
+///    (docs/VOLUME.md, "The accelerated march");
 ///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
 ///    at every pixel and network; for benchmarks).
 ///
@@ -23,6 +24,7 @@
 /// The depth image must have SAMPLED usage.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <span>
 #include <string>
@@ -48,8 +50,7 @@ enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 
 const char* march_mode_name(MarchMode mode);
 
 struct VolumeOptions {
-  std::uint32_t tile_cells = 2;     ///< grid cells per fine skip tile side
-  std::uint32_t coarse_factor = 4;  ///< fine tiles per coarse tile side
+  std::uint32_t tile_cells = 2;  ///< grid cells per skip tile side
   VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
   /// Run the march as a compute pass (8×8 workgroups into an RGBA16F image, then a full-screen
   /// blend) instead of the full-screen fragment pass. Same pixels; kept to measure which is
@@ -60,6 +61,24 @@ struct VolumeOptions {
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
 /// the ptf GLSL library, embedded at build time). Give it to a ptf::PtfCompiler.
 ptf::HostShader volume_ptf_host();
+
+/// A PTF's march pipeline built ahead of its swap (VolumeRenderer::prepare_user_ptf /
+/// prepare_builtin_ptf); handed to VolumeRenderer::install_ptf at a frame boundary. Move-only;
+/// destroying one that was never installed destroys its pipeline (no frame used it).
+class PreparedPtf {
+ public:
+  /// The user PTF's content key; empty for the built-in PTF.
+  [[nodiscard]] const std::string& key() const { return key_; }
+
+ private:
+  friend class VolumeRenderer;
+  DeviceHandle<VkPipeline> pipeline_;
+  DeviceHandle<VkPipeline> multiview_;  ///< built when the renderer had drawn both eyes in one pass
+  PipelineDesc desc_;
+  std::shared_ptr<const std::vector<std::uint32_t>> spirv_;  ///< what desc_ points into (null: built-in)
+  std::string key_;
+  bool every_sample_ = false;
+};
 
 class VolumeRenderer {
  public:
@@ -89,6 +108,16 @@ class VolumeRenderer {
   Status set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled);
   /// Back to the built-in PTF (same deferred destruction).
   void use_builtin_ptf(FrameRing& frames);
+
+  /// The two halves of set_user_ptf / use_builtin_ptf, so the pipeline build (hundreds of ms on
+  /// lavapipe) can run on a worker thread while frames go on. prepare_* only builds (Vulkan
+  /// pipeline creation needs no external synchronisation here: no pipeline cache) and reads
+  /// nothing record() changes, so it may run on any thread concurrently with record(); the
+  /// renderer must outlive the call. install_ptf (render thread, between frames) swaps it in,
+  /// the old pipelines through `frames.defer`.
+  [[nodiscard]] Result<PreparedPtf> prepare_user_ptf(const ptf::CompiledPtf& compiled) const;
+  [[nodiscard]] Result<PreparedPtf> prepare_builtin_ptf() const;
+  void install_ptf(FrameRing& frames, PreparedPtf prepared);
   /// Content key of the user PTF in use; empty for the built-in.
   [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
@@ -107,12 +136,10 @@ class VolumeRenderer {
   ptf::WifiLayers layers_;
   VolumeOptions options_;
   std::uint32_t packed_layers_ = 1;
-  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;    ///< fine tiles
-  std::uint32_t coarse_x_ = 1, coarse_y_ = 1;  ///< coarse tiles
+  std::uint32_t tiles_x_ = 1, tiles_y_ = 1;  ///< skip tiles
   Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
-  /// RGBA32F array at the fine tile count, xy = (min, max) of F over all networks: layer 0 fine
-  /// tiles, layer 1 coarse tiles (top-left part). Over all networks, so enabling or disabling a
-  /// network needs no upload.
+  /// RGBA32F array, one texel per skip tile: per-network min and max of F (layers 0–3) and the
+  /// slope bound (layer 4); for all networks, so enabling or disabling one needs no upload.
   Image tiles_;
   DeviceHandle<VkSampler> linear_, nearest_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
@@ -121,9 +148,10 @@ class VolumeRenderer {
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
   DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
-  /// Builds `desc` as the fragment march (and the base of the multiview copy); the old pipelines
-  /// go to frames.defer. `spirv`: the user module `desc` points into (kept alive), or null.
-  void swap_pipeline(FrameRing& frames, const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv);
+  /// Builds `desc` (and its multiview copy when multiview has been used) into a PreparedPtf.
+  Result<PreparedPtf> prepare(const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv,
+                              std::string key, bool every_sample, const std::string& where) const;
+  std::atomic<bool> multiview_used_{false};  ///< a multiview pass was recorded (prepare builds that copy too)
   std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
   std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
   bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
