@@ -306,7 +306,7 @@ void OverlayRenderer::record(FrameRing& frames, std::span<const View> views, con
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 1, &offset);
   for (const OverlayQuad& q : quads) {
     const QuadPush p{glm::vec4(q.corner_enu_m, q.color.r), glm::vec4(q.right_enu_m, q.color.g),
-                     glm::vec4(q.down_enu_m, q.color.b), q.textured ? q.uv : glm::vec4(-1.0f)};
+                     glm::vec4(q.down_enu_m, q.color.b), q.textured ? q.uv : glm::vec4(-1.0f, q.alpha, q.disc ? 1.0f : 0.0f, 0.0f)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof p, &p);
     vkCmdDraw(cmd, 6, 1, 0, 0);
   }

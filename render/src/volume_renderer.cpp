@@ -144,70 +144,7 @@ Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ct
 VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options)
     : ctx_(ctx), layers_(layers), options_(options) {
   VkDevice dev = ctx.device();
-  const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
-  packed_layers_ = (n + 3) / 4;
-  const std::size_t plane = std::size_t(nx) * ny;
-
-  // Field: network i in layer i / 4, component i % 4; confidence after the values.
-  std::vector<float> field(plane * 4 * packed_layers_ * 2, 0.0f);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& net = layers.networks[i];
-    float* values = field.data() + plane * 4 * (i / 4);
-    float* conf = field.data() + plane * 4 * (packed_layers_ + i / 4);
-    for (std::size_t k = 0; k < plane; ++k) {
-      values[k * 4 + i % 4] = net.values_dbm[k];
-      conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
-    }
-  }
-  field_ = upload_rgba32f_array(ctx, nx, ny, packed_layers_ * 2, field);
-
-  // Two-level tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes
-  // inclusive). One array of the fine size; coarse levels use its top-left part. Per level
-  // (kTileLayersPerLevel layers): min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7
-  // (per network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
-  // max |dF/dy|) over all networks (dB per metre).
-  const std::uint32_t T = options.tile_cells, C = options.tile_cells * options.coarse_factor;
-  tiles_x_ = std::max(1u, (nx - 1 + T - 1) / T);
-  tiles_y_ = std::max(1u, (ny - 1 + T - 1) / T);
-  coarse_x_ = std::max(1u, (nx - 1 + C - 1) / C);
-  coarse_y_ = std::max(1u, (ny - 1 + C - 1) / C);
-  constexpr std::uint32_t kTileLayersPerLevel = 5;
-  const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * kTileLayersPerLevel * 2, 0.0f);
-  const auto fill_level = [&](std::uint32_t cells, std::uint32_t cx, std::uint32_t cy, std::uint32_t level) {
-    float* out = tiles.data() + tplane * 4 * kTileLayersPerLevel * level;
-    for (std::uint32_t ty = 0; ty < cy; ++ty)
-      for (std::uint32_t tx = 0; tx < cx; ++tx) {
-        const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
-        float gx = 0.0f, gy = 0.0f;
-        const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
-        for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
-          float lo = 0.0f, hi = 0.0f;  // unused slots: never shown
-          if (i < n) {
-            const auto& v = layers.networks[i].values_dbm;
-            lo = 1e30f;
-            hi = -1e30f;
-            for (std::uint32_t j = ty * cells; j <= j1; ++j)
-              for (std::uint32_t k = tx * cells; k <= k1; ++k) {
-                const float f = v[std::size_t(j) * nx + k];
-                lo = std::min(lo, f);
-                hi = std::max(hi, f);
-                // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
-                if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
-                if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
-              }
-          }
-          const std::uint32_t pair = i / 4;  // layers 2·pair (min) and 2·pair + 1 (max)
-          out[tplane * 4 * (2 * pair) + t * 4 + i % 4] = lo;
-          out[tplane * 4 * (2 * pair + 1) + t * 4 + i % 4] = hi;
-        }
-        out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
-        out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
-      }
-  };
-  fill_level(T, tiles_x_, tiles_y_, 0);
-  fill_level(C, coarse_x_, coarse_y_, 1);
-  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles);
+  upload(layers);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -285,6 +222,93 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pd.layout = composite_layout;
   composite_ = build_graphics_pipeline(dev, pd);
   blend_pass_ = pd;
+}
+
+void VolumeRenderer::upload(const ptf::WifiLayers& layers) {
+  const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
+  packed_layers_ = (n + 3) / 4;
+  const std::size_t plane = std::size_t(nx) * ny;
+
+  // Field: network i in layer i / 4, component i % 4; confidence after the values.
+  std::vector<float> field(plane * 4 * packed_layers_ * 2, 0.0f);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto& net = layers.networks[i];
+    float* values = field.data() + plane * 4 * (i / 4);
+    float* conf = field.data() + plane * 4 * (packed_layers_ + i / 4);
+    for (std::size_t k = 0; k < plane; ++k) {
+      values[k * 4 + i % 4] = net.values_dbm[k];
+      conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
+    }
+  }
+  field_ = upload_rgba32f_array(ctx_, nx, ny, packed_layers_ * 2, field);
+
+  // Two-level tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes
+  // inclusive). One array of the fine size; coarse levels use its top-left part. Per level
+  // (kTileLayersPerLevel layers): min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7
+  // (per network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
+  // max |dF/dy|) over all networks (dB per metre).
+  const std::uint32_t T = options_.tile_cells, C = options_.tile_cells * options_.coarse_factor;
+  tiles_x_ = std::max(1u, (nx - 1 + T - 1) / T);
+  tiles_y_ = std::max(1u, (ny - 1 + T - 1) / T);
+  coarse_x_ = std::max(1u, (nx - 1 + C - 1) / C);
+  coarse_y_ = std::max(1u, (ny - 1 + C - 1) / C);
+  constexpr std::uint32_t kTileLayersPerLevel = 5;
+  const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
+  std::vector<float> tiles(tplane * 4 * kTileLayersPerLevel * 2, 0.0f);
+  const auto fill_level = [&](std::uint32_t cells, std::uint32_t cx, std::uint32_t cy, std::uint32_t level) {
+    float* out = tiles.data() + tplane * 4 * kTileLayersPerLevel * level;
+    for (std::uint32_t ty = 0; ty < cy; ++ty)
+      for (std::uint32_t tx = 0; tx < cx; ++tx) {
+        const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
+        float gx = 0.0f, gy = 0.0f;
+        const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
+        for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
+          float lo = 0.0f, hi = 0.0f;  // unused slots: never shown
+          if (i < n) {
+            const auto& v = layers.networks[i].values_dbm;
+            lo = 1e30f;
+            hi = -1e30f;
+            for (std::uint32_t j = ty * cells; j <= j1; ++j)
+              for (std::uint32_t k = tx * cells; k <= k1; ++k) {
+                const float f = v[std::size_t(j) * nx + k];
+                lo = std::min(lo, f);
+                hi = std::max(hi, f);
+                // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
+                if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
+                if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
+              }
+          }
+          const std::uint32_t pair = i / 4;  // layers 2·pair (min) and 2·pair + 1 (max)
+          out[tplane * 4 * (2 * pair) + t * 4 + i % 4] = lo;
+          out[tplane * 4 * (2 * pair + 1) + t * 4 + i % 4] = hi;
+        }
+        out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
+        out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
+      }
+  };
+  fill_level(T, tiles_x_, tiles_y_, 0);
+  fill_level(C, coarse_x_, coarse_y_, 1);
+  tiles_ = upload_rgba32f_array(ctx_, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles);
+
+}
+
+Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& layers) {
+  if (auto s = ptf::validate_layers(layers); !s.ok()) return s;
+  // Frames already recorded sample the old images: they die once those frames have completed.
+  auto old_field = std::make_shared<Image>(std::move(field_));
+  auto old_tiles = std::make_shared<Image>(std::move(tiles_));
+  const std::uint32_t counts[] = {packed_layers_, tiles_x_, tiles_y_, coarse_x_, coarse_y_};
+  try {
+    upload(layers);
+  } catch (const VulkanError& e) {
+    field_ = std::move(*old_field);
+    tiles_ = std::move(*old_tiles);
+    packed_layers_ = counts[0], tiles_x_ = counts[1], tiles_y_ = counts[2], coarse_x_ = counts[3], coarse_y_ = counts[4];
+    return fail("volume", std::string("layer upload failed: ") + e.what());
+  }
+  frames.defer([old_field, old_tiles] {});
+  layers_ = layers;
+  return Ok{};
 }
 
 VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {

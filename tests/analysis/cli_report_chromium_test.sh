@@ -14,7 +14,8 @@ export WIFIXR_CAMPUS_DIR="$out/campus"
 page="$out/report/report.html"
 [ -s "$page" ] || fail "no report.html"
 for f in metrics.json metrics.csv access_points.csv map_dead_zones.png map_cochannel_overlap.png \
-         map_strongest_network.png map_confidence.png snapshot_overview.png compare_overlap_after.png; do
+         map_strongest_network.png map_confidence.png snapshot_overview.png compare_overlap_after.png \
+         compare_cochannel_before.png compare_cochannel_after.png; do
   [ -s "$out/report/$f" ] || fail "missing $f"
 done
 if grep -Eo '(src|href)="[a-z]+://[^"]*' "$page" | grep -v '^src="data:' | grep -q .; then

@@ -26,4 +26,4 @@ target_link_libraries(bench_ptf PRIVATE wifixr_options wifixr_render wifixr_asse
 target_compile_definitions(bench_ptf PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(bench_analysis bench_analysis.cpp)
-target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets)
+target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets wifixr_app)

@@ -1,6 +1,9 @@
 // @brief Planner benchmark on the default campus (generated, surveyed and baked on first use):
 // all-network metrics, the AP fit, and what-if updates (apply + metrics), in ms, on 1 and 2
 // threads side by side. The target: a what-if update within a second on 2 cores.
+// Then the walkthrough's whole update as the Planner tab runs it (2 threads): the session's
+// apply (what-if + metrics + the volume's layers) and the volume's re-upload on a headless
+// Vulkan device (lavapipe here), each against the plain metrics as the baseline ratio.
 // usage: bench_analysis [--json FILE] [--reps N]
 #include <algorithm>
 #include <chrono>
@@ -14,6 +17,11 @@
 #include "assets/bake/scene_bake.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/survey/wigle_reader.hpp"
+#include "panel/planner_session.hpp"
+#include "render/frame_ring.hpp"
+#include "render/vk_context.hpp"
+#include "render/volume_renderer.hpp"
+#include "scene_volume.hpp"
 
 using namespace wifixr::assets;
 using Clock = std::chrono::steady_clock;
@@ -100,6 +108,51 @@ int main(int argc, char** argv) {
     }
     rows.push_back(r);
   }
+  // The walkthrough's update path (Planner tab → volume), 2 threads.
+  struct Walk {
+    const char* what;
+    double ms;
+  };
+  std::vector<Walk> walk;
+  {
+    auto volume = wifixr::app::default_scene_volume(*scene);
+    if (!volume) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
+    wifixr::app::PlannerSession session(*scene, volume->layers);
+    if (!session.ensure()) return std::fprintf(stderr, "%s\n", session.message().c_str()), 1;
+    const glm::dvec2 at = p2.access_points().front().position_m + glm::dvec2(60.0, 30.0);
+    char add[96];
+    std::snprintf(add, sizeof add, "add Planned 6 %.1f,%.1f 20", at.x, at.y);
+    const std::string disable = "disable " + p2.layers().layers.front().key;
+    std::optional<wifixr::ptf::WifiLayers> next;
+    for (const std::string& text : {std::string(add), disable}) {
+      std::vector<double> t;
+      for (int r = 0; r < reps; ++r) {
+        session.reset();  // not timed: back to the base layers
+        const auto t0 = Clock::now();
+        if (!session.apply_text(text)) return std::fprintf(stderr, "%s\n", session.message().c_str()), 1;
+        t.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      }
+      std::sort(t.begin(), t.end());
+      const double ms = t[t.size() / 2];
+      next = session.take_volume_layers();
+      walk.push_back({text.rfind("add", 0) == 0 ? "session: add a virtual AP (what-if+metrics+layers)"
+                                                : "session: disable a network (what-if+metrics+layers)",
+                      ms});
+    }
+    auto ctx = wifixr::render::VulkanContext::create_standalone({});
+    if (!ctx) {
+      std::fprintf(stderr, "no Vulkan device (%s): volume upload not measured\n", ctx.error().message().c_str());
+    } else {
+      auto renderer = wifixr::render::VolumeRenderer::create(**ctx, volume->layers);
+      if (!renderer) return std::fprintf(stderr, "%s\n", renderer.error().message().c_str()), 1;
+      wifixr::render::FrameRing frames(**ctx, 2);
+      walk.push_back({"volume set_layers (tiles + upload)", median_ms(reps, [&] {
+                        if (auto st = (*renderer)->set_layers(frames, *next); !st)
+                          std::fprintf(stderr, "%s\n", st.error().message().c_str()), std::exit(1);
+                      })});
+    }
+  }
+
   std::printf("\n%-40s %12s %12s %8s\n", "step (median of reps)", "1 thread ms", "2 threads ms", "ratio");
   std::ofstream json(json_path);
   json << "{\"networks\": " << layers->layers.size() << ", \"cells\": " << layers->grid.count()
@@ -108,6 +161,12 @@ int main(int argc, char** argv) {
     std::printf("%-40s %12.1f %12.1f %8.2f\n", rows[i].what, rows[i].ms[0], rows[i].ms[1], rows[i].ms[0] / rows[i].ms[1]);
     json << "  {\"what\": \"" << rows[i].what << "\", \"ms_1_thread\": " << rows[i].ms[0]
          << ", \"ms_2_threads\": " << rows[i].ms[1] << "}" << (i + 1 < rows.size() ? ",\n" : "\n");
+  }
+  json << "], \"walkthrough_update_2_threads\": [\n";
+  std::printf("\n%-52s %10s %14s\n", "walkthrough update (2 threads, median)", "ms", "/ metrics");
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    std::printf("%-52s %10.1f %14.2f\n", walk[i].what, walk[i].ms, walk[i].ms / metrics.ms[1]);
+    json << "  {\"what\": \"" << walk[i].what << "\", \"ms\": " << walk[i].ms << "}" << (i + 1 < walk.size() ? ",\n" : "\n");
   }
   json << "]}\n";
   std::printf("\nwrote %s\n", json_path.c_str());

@@ -60,4 +60,13 @@ if(TARGET wifixr_simulator)
   add_dependencies(xr_panel_tests wifixr wifixr_simulator)
   target_compile_definitions(xr_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+
+  # The Planner tab on the simulator: AP markers, what-ifs into the volume, metrics, refusals.
+  wifixr_test(xr_planner_tests ONE_PROCESS
+    SOURCES test_xr_planner.cpp
+    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(xr_planner_tests wifixr wifixr_simulator)
+  target_compile_definitions(xr_planner_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()

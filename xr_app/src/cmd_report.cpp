@@ -212,11 +212,33 @@ int run(const Args& a) {
     shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &volume->layers, out / "snapshot_overview.png");
     shot({0.0f, -420.0f, 120.0f}, {0.0f, 0.0f, 0.0f}, &volume->layers, out / "snapshot_low.png");
     if (after_volume) shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &*after_volume, out / "snapshot_overview_after.png");
+    // A channel change keeps every field, so plain before/after snapshots look alike: the
+    // comparison pair colours by channel and marks same-channel surface intersections (the
+    // co-channel contention the change removes or adds) in red.
+    if (after_volume) {
+      auto cochannel = [&](const ptf::WifiLayers* lay, const fs::path& png) {
+        shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), lay, png);
+        ptf::PtfParams& p = shots.back().ptf;
+        p.color_by_channel = 1;
+        p.intersection_on = 1;
+        p.intersection_same_channel = 1;
+        p.intersection_opacity = 1.0f;
+        p.intersection_color = {1.0f, 0.0f, 0.0f, 1.0f};
+      };
+      cochannel(&volume->layers, out / "compare_cochannel_before.png");
+      cochannel(&*after_volume, out / "compare_cochannel_after.png");
+    }
     std::cout << "rendering " << shots.size() << " volume snapshots (" << a.snapshot_width << "x" << a.snapshot_height << ")" << std::endl;
     if (auto s = render_shots(*scene, shots, false); !s.ok()) return report_failure(s.error().message());
     snaps.push_back({"Overview: the survey's networks as PTF isosurfaces (before)", out / "snapshot_overview.png"});
     snaps.push_back({"Low oblique view from the south", out / "snapshot_low.png"});
-    if (after_volume) snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
+    if (after_volume) {
+      snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
+      compare.push_back({"Before: networks coloured by channel, same-channel intersections red",
+                         out / "compare_cochannel_before.png"});
+      compare.push_back({"After: networks coloured by channel, same-channel intersections red",
+                         out / "compare_cochannel_after.png"});
+    }
   }
 
   // The page.

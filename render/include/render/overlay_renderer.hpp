@@ -43,7 +43,8 @@ namespace wifixr::render {
 
 /// A parallelogram in the world: corner + s·right + t·down for s, t in [0, 1] (ENU metres).
 /// Textured quads map (s, t) to the atlas rectangle uv_min..uv_max (0..1, v down); solid
-/// quads are `color` (linear RGB, opaque).
+/// quads are `color` (linear RGB) at `alpha` (1: opaque), optionally cut to the ellipse
+/// inscribed in the parallelogram (`disc`: a flat quad on the ground becomes a disc).
 struct OverlayQuad {
   glm::vec3 corner_enu_m{0.0f};
   glm::vec3 right_enu_m{1.0f, 0.0f, 0.0f};
@@ -51,6 +52,8 @@ struct OverlayQuad {
   bool textured = false;
   glm::vec4 uv{0.0f, 0.0f, 1.0f, 1.0f};  ///< (u_min, v_min, u_max, v_max)
   glm::vec3 color{1.0f};                 ///< solid quads' colour; multiplies textured ones
+  float alpha = 1.0f;                    ///< solid quads only
+  bool disc = false;                     ///< solid quads only
 };
 
 /// A ribbon `width_m` wide from `from` to `to`, turned to face `eye` (a laser beam).

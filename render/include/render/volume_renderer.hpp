@@ -92,6 +92,13 @@ class VolumeRenderer {
   /// Content key of the user PTF in use; empty for the built-in.
   [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
+  /// Replaces the uploaded layers (a what-if result, say; any grid, 1..kMaxNetworks networks)
+  /// from the next record() on. Uploads now (blocking); the old images go to `frames.defer`, so
+  /// frames in flight finish with them. Call between frames (not while recording). Params
+  /// recorded afterwards must be valid for the new layers (ptf::bind_networks). On failure the
+  /// old layers stay.
+  Status set_layers(FrameRing& frames, const ptf::WifiLayers& layers);
+
   /// ptf::validate_params against the uploaded layers.
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
 
@@ -99,6 +106,8 @@ class VolumeRenderer {
 
  private:
   VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
+  /// Builds field_ and tiles_ (and their counts) from `layers` (blocking upload).
+  void upload(const ptf::WifiLayers& layers);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
   /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.
   VkPipeline blend_pipeline(std::uint32_t views);

@@ -1,6 +1,8 @@
 // @brief PanelController: input → pointer/probe → ImGui → overlay quads.
 #include "panel/panel_controller.hpp"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 namespace wifixr::app {
@@ -10,18 +12,47 @@ constexpr float kBeamLengthM = 40.0f;  ///< stage metres drawn when the ray meet
 constexpr float kBeamWidthM = 0.004f;
 const glm::vec3 kBeamColor{1.0f, 0.25f, 0.1f};
 const glm::vec3 kMarkerColor{1.0f, 0.95f, 0.2f};
+// AP markers, per metre from the head: pillar width, head square size, least pillar height.
+constexpr float kMarkerWidth = 0.004f, kMarkerHead = 0.03f, kMarkerRise = 0.06f;
 
 glm::vec3 enu(const StageFrame& stage, glm::vec3 p) { return stage.to_enu(XrVector3f{p.x, p.y, p.z}); }
 }  // namespace
 
 PanelController::PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
                                  std::uint32_t frames_in_flight, const ptf::WifiLayers& layers,
-                                 const assets::HeightField& buildings, const assets::EnuFrame& frame)
+                                 const assets::HeightField& buildings, const assets::EnuFrame& frame,
+                                 PlannerSession* planner)
     : layers_(layers),
       buildings_(buildings),
       frame_(frame),
+      planner_(planner),
+      planner_tab_(planner),
       overlay_(ctx, ui_.context(), {std::uint32_t(kAtlasPx.x), std::uint32_t(kAtlasPx.y)}, color_format, depth_format,
-               frames_in_flight) {}
+               frames_in_flight) {
+  if (planner_) ui_.set_planner_tab(&planner_tab_);
+}
+
+void PanelController::add_markers(glm::vec3 head_enu, float ground_z_m, const ptf::PtfParams& params) {
+  for (const ApMarker& m : planner_->markers()) {
+    glm::vec3 color(0.8f);
+    for (std::size_t i = 0; i < layers_.networks.size() && int(i) < params.network_count; ++i)
+      if (layers_.networks[i].name == m.network) color = glm::vec3(params.networks[i].color);
+    const glm::vec3 base(m.position_enu_m.x, m.position_enu_m.y, ground_z_m);
+    const float distance = std::max(1.0f, glm::length(m.position_enu_m - head_enu));
+    const glm::vec3 top(base.x, base.y, std::max(m.position_enu_m.z, ground_z_m + kMarkerRise * distance));
+    quads_.push_back(render::facing_ribbon(base, top, std::max(0.15f, kMarkerWidth * distance), head_enu, color));
+    quads_.push_back(render::facing_square(top, std::max(0.5f, kMarkerHead * distance), head_enu, color));
+    const float r = std::max(1.0f, m.uncertainty_m);
+    render::OverlayQuad disc;
+    disc.corner_enu_m = base + glm::vec3(-r, r, 0.05f);
+    disc.right_enu_m = {2.0f * r, 0.0f, 0.0f};
+    disc.down_enu_m = {0.0f, -2.0f * r, 0.0f};
+    disc.color = color;
+    disc.alpha = 0.35f;
+    disc.disc = true;
+    quads_.push_back(disc);
+  }
+}
 
 void PanelController::filter_input(InputFrame& in) const {
   if (shown_ && on_panel_) in.teleport = false;
@@ -32,10 +63,12 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
     shown_ = !shown_;
     if (shown_) placement_ = place_in_front(in.head_position, in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f));
   }
-  quad_count_ = 0;
+  quads_.clear();
   draw_ = nullptr;
   probe_.reset();
   on_panel_ = false;
+  const glm::vec3 head_enu = enu(stage, in.head_position);
+  if (planner_ && planner_tab_.markers_shown() && planner_->ready()) add_markers(head_enu, params.ground_z_m, params);
   if (!shown_) return;
 
   const bool aim = in.aim_valid[1];
@@ -45,7 +78,6 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
   const PointerState pointer = pointer_state(hit, aim && in.point, pointer_memory_);
   on_panel_ = pointer.on_panel;
 
-  const glm::vec3 head_enu = enu(stage, in.head_position);
   std::optional<glm::vec3> end_enu;
   if (hit) {
     end_enu = enu(stage, origin + hit->distance_m * dir);
@@ -57,12 +89,12 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
       probe_ = probe_at(*ground, layers_, params, frame_, buildings_.height_at(ground->x, ground->y) > params.ground_z_m);
     }
   }
+  if (probe_) planner_tab_.set_probe_point(probe_->point_enu_m);
   draw_ = ui_.frame(dt_s, pointer, true, params, layers_, probe_ ? &*probe_ : nullptr);
 
   // Panel quad (textured from the atlas's panel rectangle).
   const glm::vec3 tl = placement_.top_left();
-  render::OverlayQuad& panel = quads_[quad_count_++];
-  panel = {};
+  render::OverlayQuad& panel = quads_.emplace_back();
   panel.corner_enu_m = enu(stage, tl);
   panel.right_enu_m = enu(stage, tl + placement_.size_m.x * placement_.right) - panel.corner_enu_m;
   panel.down_enu_m = enu(stage, tl - placement_.size_m.y * placement_.up) - panel.corner_enu_m;
@@ -74,7 +106,7 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
     const float distance = glm::length(probe_->point_enu_m - head_enu);
     const float width = 0.35f * distance, height = width * float(kLabelPx.y) / float(kLabelPx.x);
     const glm::vec3 centre = probe_->point_enu_m + glm::vec3(0.0f, 0.0f, 0.6f * height + 0.02f * distance);
-    render::OverlayQuad& label = quads_[quad_count_++];
+    render::OverlayQuad& label = quads_.emplace_back();
     label = render::facing_square(centre, 1.0f, head_enu, glm::vec3(1.0f));
     label.corner_enu_m = centre - 0.5f * width * glm::normalize(label.right_enu_m) -
                          0.5f * height * glm::normalize(label.down_enu_m);
@@ -88,21 +120,22 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
   if (aim) {
     const glm::vec3 from = enu(stage, origin);
     const glm::vec3 to = end_enu ? *end_enu : enu(stage, origin + kBeamLengthM * dir);
-    quads_[quad_count_++] = render::facing_ribbon(from, to, kBeamWidthM * stage.scale, head_enu, kBeamColor);
+    quads_.push_back(render::facing_ribbon(from, to, kBeamWidthM * stage.scale, head_enu, kBeamColor));
     if (end_enu) {
       const float size = std::max(0.01f * stage.scale, 0.012f * glm::length(*end_enu - head_enu));
-      quads_[quad_count_++] = render::facing_square(*end_enu, size, head_enu, kMarkerColor);
+      quads_.push_back(render::facing_square(*end_enu, size, head_enu, kMarkerColor));
     }
   }
 }
 
 void PanelController::record_atlas(render::FrameRing& frames) {
-  if (draw_) overlay_.record_atlas(frames, draw_);
+  // Markers alone (UI hidden) still need the atlas in its sampled layout: record a cleared one.
+  if (draw_ || !quads_.empty()) overlay_.record_atlas(frames, draw_);
 }
 
 void PanelController::record(render::FrameRing& frames, std::span<const render::View> views,
                              const render::RenderTargetRef& target) {
-  if (draw_) overlay_.record(frames, views, target, std::span(quads_.data(), quad_count_));
+  if (!quads_.empty()) overlay_.record(frames, views, target, quads_);
 }
 
 }  // namespace wifixr::app

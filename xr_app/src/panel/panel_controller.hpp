@@ -11,16 +11,24 @@
 // mouse (trigger = left button), elsewhere it probes the ground/roofs and a label stands over
 // the hit point. Geometry is kept in STAGE space and converted to ENU with the current
 // StageFrame, so the panel keeps its size in tabletop mode.
+//
+// With a PlannerSession the panel has a Planner tab (panel_planner_tab.hpp), and while its "show
+// access points" box is ticked every AP marker is drawn, UI shown or not: a pillar from the
+// ground with a square head in the network's colour (at least the AP's height, and kept a few
+// degrees tall at any distance) and a translucent ground disc of the position's 1σ radius
+// (at least 1 m).
 #pragma once
 
-#include <array>
+#include <vector>
 #include <cstdint>
 #include <optional>
 #include <span>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
+#include "panel/panel_planner_tab.hpp"
 #include "panel/panel_ui.hpp"
+#include "panel/planner_session.hpp"
 #include "panel/pointer.hpp"
 #include "panel/probe.hpp"
 #include "ptf/ptf_params.hpp"
@@ -33,10 +41,11 @@ namespace wifixr::app {
 
 class PanelController {
  public:
-  /// Observes `layers`, `buildings` and `frame` (they must outlive this).
+  /// Observes `layers`, `buildings`, `frame` and `planner` (they must outlive this; `planner`
+  /// may be null: no Planner tab, no markers).
   PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
                   std::uint32_t frames_in_flight, const ptf::WifiLayers& layers, const assets::HeightField& buildings,
-                  const assets::EnuFrame& frame);
+                  const assets::EnuFrame& frame, PlannerSession* planner = nullptr);
 
   /// Drops the teleport button while last frame's ray was on the panel.
   void filter_input(InputFrame& in) const;
@@ -48,12 +57,15 @@ class PanelController {
 
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
+  [[nodiscard]] PlannerTab& planner_tab() { return planner_tab_; }
 
  private:
   const ptf::WifiLayers& layers_;
   const assets::HeightField& buildings_;
   const assets::EnuFrame& frame_;
   PanelUi ui_;
+  PlannerSession* planner_;
+  PlannerTab planner_tab_;
   render::OverlayRenderer overlay_;
   bool shown_ = false;
   bool on_panel_ = false;
@@ -61,8 +73,9 @@ class PanelController {
   PointerMemory pointer_memory_;
   std::optional<ProbeReading> probe_;
   ImDrawData* draw_ = nullptr;
-  std::array<render::OverlayQuad, 4> quads_{};
-  std::size_t quad_count_ = 0;
+  std::vector<render::OverlayQuad> quads_;
+
+  void add_markers(glm::vec3 head_enu, float ground_z_m, const ptf::PtfParams& params);
 };
 
 }  // namespace wifixr::app

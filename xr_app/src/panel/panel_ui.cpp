@@ -1,6 +1,8 @@
 // @brief PanelUi widgets: networks, surface, shading, analytic PTFs; the probe label.
 #include "panel/panel_ui.hpp"
 
+#include "panel/panel_planner_tab.hpp"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -187,6 +189,14 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       ImGui::ColorEdit3("above / A stronger", &p.color_above.x, ImGuiColorEditFlags_Float);
       ImGui::ColorEdit3("below / B stronger", &p.color_below.x, ImGuiColorEditFlags_Float);
       ImGui::EndTabItem();
+    }
+    if (planner_tab_) {
+      const bool planner = ImGui::BeginTabItem("Planner");
+      track("tab_planner");
+      if (planner) {
+        planner_tab_->draw([this](const char* id) { track(id); });
+        ImGui::EndTabItem();
+      }
     }
     ImGui::EndTabBar();
   }

@@ -26,6 +26,8 @@ struct ImDrawData;
 
 namespace wifixr::app {
 
+class PlannerTab;
+
 inline constexpr glm::ivec2 kPanelPx{512, 512};
 inline constexpr glm::ivec2 kLabelPx{512, 192};
 inline constexpr glm::ivec2 kLabelOriginPx{0, 512};
@@ -46,6 +48,10 @@ class PanelUi {
 
   [[nodiscard]] ImGuiContext* context() const { return ctx_; }
 
+  /// Adds the "Planner" tab (panel_planner_tab.hpp; its widget ids join widget_rect's); observed,
+  /// must outlive this; null removes it.
+  void set_planner_tab(PlannerTab* tab) { planner_tab_ = tab; }
+
   /// One ImGui frame. `show_panel`: draw the panel window; `probe`: draw its label (or not).
   /// Returns the frame's draw data (owned by ImGui, valid until the next frame()).
   ImDrawData* frame(float dt_s, const PointerState& pointer, bool show_panel, ptf::PtfParams& params,
@@ -56,7 +62,8 @@ class PanelUi {
   /// "base_opacity", "step_m", "box_bottom_m", "box_top_m", "front_clip_m", "silhouette_on",
   /// "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on", "specular_term",
   /// "specular_shininess", "intersection_on", "intersection_same_channel", "intersection_opacity",
-  /// "intersection_color", "analytic_mode", "threshold_dbm", "network_a", "network_b").
+  /// "intersection_color", "analytic_mode", "threshold_dbm", "network_a", "network_b"), and with a
+  /// Planner tab "tab_planner" and its widgets ("planner_*", panel_planner_tab.hpp).
   [[nodiscard]] std::optional<WidgetRect> widget_rect(const std::string& id) const;
 
   /// Whether the pointer is over an ImGui window this frame (the panel consumes the trigger).
@@ -67,6 +74,7 @@ class PanelUi {
   void label(const ProbeReading& probe, const ptf::PtfParams& params, const ptf::WifiLayers& layers);
   void track(const char* id);
   ImGuiContext* ctx_ = nullptr;
+  PlannerTab* planner_tab_ = nullptr;
   std::map<std::string, WidgetRect> rects_;
 };
 

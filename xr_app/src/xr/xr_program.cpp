@@ -28,6 +28,7 @@
 #include "common/atomic_file.hpp"
 #include "locomotion.hpp"
 #include "panel/panel_controller.hpp"
+#include "panel/planner_session.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
@@ -120,6 +121,7 @@ class Walkthrough {
     auto volume = default_scene_volume(scene_);
     if (!volume.ok()) throw std::runtime_error(volume.error().message());
     volume_ = std::move(volume).value();
+    planner_ = std::make_unique<PlannerSession>(scene_, volume_.layers);
     if (options_.print_progress) std::cout << "WiFi volume: " << volume_.layers.networks.size() << " networks, "
                                            << volume_.source << "\n";
     create_instance();
@@ -339,7 +341,7 @@ class Walkthrough {
     volume_renderer_ = std::move(vr).value();
     frames_ = std::make_unique<render::FrameRing>(*ctx_, 2);
     panel_ = std::make_unique<PanelController>(*ctx_, color_format_, VK_FORMAT_D32_SFLOAT, frames_->frames_in_flight(),
-                                               volume_.layers, buildings_, scene_.frame);
+                                               volume_.layers, buildings_, scene_.frame, planner_.get());
     user_ptf_ = SceneUserPtf::create(scene_.manifest.user_ptf);  // user PTF hook (issue 7)
   }
 
@@ -557,6 +559,7 @@ class Walkthrough {
     locomotion_->update(li);
     stage_ = locomotion_->stage();
     panel_->update(in, stage_, li.dt_s, volume_.params);
+    take_planner_layers();
     if (!options_.trace_path.empty()) {
       const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
       char line[256];
@@ -568,6 +571,35 @@ class Walkthrough {
                     stage_.scale, locomotion_->tabletop() ? "true" : "false");
       trace_ += line;
     }
+  }
+
+  // A what-if accepted in the Planner tab this frame: the volume shows its layers from this
+  // frame's passes on (uploaded now, between frames).
+  void take_planner_layers() {
+    auto next = planner_->take_volume_layers();
+    double upload_ms = 0.0;
+    if (next) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ptf::PtfParams params = volume_.params;
+      rebind_networks(params, volume_.layers, *next);
+      if (auto v = ptf::validate_params(params, *next); !v.ok()) {
+        planner_->refuse("volume: " + v.error().message());
+      } else if (auto s = volume_renderer_->set_layers(*frames_, *next); !s.ok()) {
+        planner_->refuse("volume: " + s.error().message());
+      } else {
+        volume_.layers = std::move(*next);
+        volume_.params = params;
+      }
+      upload_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (planner_->outcomes() == planner_outcomes_) return;
+    planner_outcomes_ = planner_->outcomes();
+    if (!options_.print_progress) return;
+    if (planner_->last_failed())
+      std::cout << "planner refused: " << planner_->message() << std::endl;
+    else
+      std::cout << "planner: " << planner_->message() << " (what-if " << std::lround(planner_->last_update_ms())
+                << " ms, volume upload " << std::lround(upload_ms) << " ms)" << std::endl;
   }
 
   void render_views(const std::vector<XrView>& views, std::vector<XrCompositionLayerProjectionView>& proj_views,
@@ -715,6 +747,8 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<render::VolumeRenderer> volume_renderer_;
   std::unique_ptr<render::FrameRing> frames_;
+  std::unique_ptr<PlannerSession> planner_;  ///< lives across session re-creation
+  std::uint64_t planner_outcomes_ = 0;
   std::unique_ptr<PanelController> panel_;
   std::unique_ptr<SceneUserPtf> user_ptf_;  ///< user PTF hook (issue 7): null unless the scene names one
   StageFrame stage_;
