@@ -18,6 +18,10 @@ for f in metrics.json metrics.csv access_points.csv map_dead_zones.png map_cocha
          compare_cochannel_before.png compare_cochannel_after.png; do
   [ -s "$out/report/$f" ] || fail "missing $f"
 done
+# The what-if pair must show the change (a channel change keeps every field; the pair shows the
+# contention volume): identical PNG bytes would mean identical pictures.
+cmp -s "$out/report/compare_cochannel_before.png" "$out/report/compare_cochannel_after.png" &&
+  fail "the co-channel before/after snapshots are identical"
 if grep -Eo '(src|href)="[a-z]+://[^"]*' "$page" | grep -v '^src="data:' | grep -q .; then
   fail "the page references the network: $(grep -Eo '(src|href)="[a-z]+://[^"]*' "$page" | head -3)"
 fi

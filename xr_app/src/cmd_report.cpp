@@ -1,5 +1,6 @@
 // @brief `wifixr report --scene S --out DIR`: the planner's answers as JSON, CSV, PNG maps,
 // volume snapshots and one self-contained HTML page.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -68,6 +69,36 @@ std::string channel_table(const assets::Metrics& m) {
          std::to_string(c.worst_count) + "</td><td>" + fmt("%.0f", c.over_target_area_m2) + "</td></tr>\n";
   }
   return h + "</table>\n";
+}
+
+// The overlap map as one volume layer: −100 dBm where fewer than two contending networks are
+// audible, −100 + 15·count where `count` ≥ 2 are (so with iso −78 dBm and 1 dB/m the surface
+// stands 8 m high over two, 23 m over three).
+ptf::WifiLayers contention_layers(const assets::BakedLayers& L, const assets::Metrics& m) {
+  ptf::WifiLayers w;
+  w.origin_enu_m = {float(L.grid.x0_m), float(L.grid.y0_m)};
+  w.cell_m = float(L.grid.cell_m);
+  w.nx = std::uint32_t(L.grid.nx);
+  w.ny = std::uint32_t(L.grid.ny);
+  ptf::NetworkLayer n;
+  n.name = "co-channel contention";
+  n.color = {1.0f, 0.08f, 0.05f};
+  n.values_dbm.resize(L.grid.count(), -100.0f);
+  for (std::size_t k = 0; k < n.values_dbm.size() && k < m.overlap.size(); ++k)
+    if (m.overlap[k] >= 2) n.values_dbm[k] = std::min(-10.0f, -100.0f + 15.0f * float(m.overlap[k]));
+  w.networks.push_back(std::move(n));
+  return w;
+}
+
+ptf::PtfParams contention_params(const ptf::WifiLayers& w) {
+  ptf::PtfParams p = ptf::default_params(w);
+  p.iso_dbm = -78.0f;
+  p.falloff_db_per_m = 1.0f;
+  p.box_bottom_m = 0.0f;
+  p.box_top_m = 80.0f;
+  const auto& v = w.networks[0].values_dbm;
+  p.networks[0].enabled = *std::max_element(v.begin(), v.end()) > -100.0f ? 1 : 0;  // none: an empty volume
+  return p;
 }
 
 int run(const Args& a) {
@@ -197,6 +228,7 @@ int run(const Args& a) {
     }
     const auto& view = scene->manifest.view;
     std::vector<HeadlessShot> shots;
+    std::vector<ptf::WifiLayers> contention;  // observed by shots: reserved, never reallocated
     auto shot = [&](glm::vec3 eye, glm::vec3 at, const ptf::WifiLayers* lay, const fs::path& png) {
       HeadlessShot s;
       s.eye_enu_m = eye;
@@ -212,21 +244,26 @@ int run(const Args& a) {
     shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &volume->layers, out / "snapshot_overview.png");
     shot({0.0f, -420.0f, 120.0f}, {0.0f, 0.0f, 0.0f}, &volume->layers, out / "snapshot_low.png");
     if (after_volume) shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &*after_volume, out / "snapshot_overview_after.png");
-    // A channel change keeps every field, so plain before/after snapshots look alike: the
-    // comparison pair colours by channel and marks same-channel surface intersections (the
-    // co-channel contention the change removes or adds) in red.
+    // A channel change keeps every field, so plain before/after snapshots look alike. The
+    // comparison pair shows co-channel contention itself as a volume: one red layer, raised
+    // where two or more contending networks are audible (the overlap map), higher for more.
     if (after_volume) {
-      auto cochannel = [&](const ptf::WifiLayers* lay, const fs::path& png) {
-        shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), lay, png);
-        ptf::PtfParams& p = shots.back().ptf;
-        p.color_by_channel = 1;
-        p.intersection_on = 1;
-        p.intersection_same_channel = 1;
-        p.intersection_opacity = 1.0f;
-        p.intersection_color = {1.0f, 0.0f, 0.0f, 1.0f};
+      auto cochannel = [&](const assets::BakedLayers& lay, const assets::Metrics& m, const fs::path& png) {
+        contention.push_back(contention_layers(lay, m));
+        HeadlessShot s;
+        s.eye_enu_m = glm::vec3(view.eye_enu_m);
+        s.look_at_enu_m = glm::vec3(view.look_at_enu_m);
+        s.fov_y_deg = float(view.fov_y_deg);
+        s.width = a.snapshot_width;
+        s.height = a.snapshot_height;
+        s.out_png = png;
+        s.layers = &contention.back();
+        s.ptf = contention_params(contention.back());
+        shots.push_back(s);
       };
-      cochannel(&volume->layers, out / "compare_cochannel_before.png");
-      cochannel(&*after_volume, out / "compare_cochannel_after.png");
+      contention.reserve(2);
+      cochannel(L, before, out / "compare_cochannel_before.png");
+      cochannel(*after_layers, *after, out / "compare_cochannel_after.png");
     }
     std::cout << "rendering " << shots.size() << " volume snapshots (" << a.snapshot_width << "x" << a.snapshot_height << ")" << std::endl;
     if (auto s = render_shots(*scene, shots, false); !s.ok()) return report_failure(s.error().message());
@@ -234,10 +271,10 @@ int run(const Args& a) {
     snaps.push_back({"Low oblique view from the south", out / "snapshot_low.png"});
     if (after_volume) {
       snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
-      compare.push_back({"Before: networks coloured by channel, same-channel intersections red",
+      compare.push_back({"Before: co-channel contention as a volume (red: two or more contending networks audible; "
+                         "higher: more of them)",
                          out / "compare_cochannel_before.png"});
-      compare.push_back({"After: networks coloured by channel, same-channel intersections red",
-                         out / "compare_cochannel_after.png"});
+      compare.push_back({"After: co-channel contention as a volume", out / "compare_cochannel_after.png"});
     }
   }
 
