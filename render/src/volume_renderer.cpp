@@ -46,9 +46,12 @@ static_assert(sizeof(VolumeViewGpu) == 272);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
-// Uploads tightly packed RGBA32F layers into a sampled 2D array image (blocking).
+// Uploads tightly packed RGBA32F layers into a sampled 2D array image: blocking when `cmd` is
+// null, else recorded into `cmd` (ending SHADER_READ_ONLY for fragment and compute shaders) with
+// the staging buffer handed to `staging_out` to outlive that command buffer's execution.
 Image upload_rgba32f_array(VulkanContext& ctx, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
-                           const std::vector<float>& texels) {
+                           const std::vector<float>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
+                           std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
   ImageDesc d;
   d.extent = {w, h};
   d.format = kFieldFormat;
@@ -56,22 +59,29 @@ Image upload_rgba32f_array(VulkanContext& ctx, std::uint32_t w, std::uint32_t h,
   d.layers = layers;
   Image image(ctx, d);
   const auto bytes = std::as_bytes(std::span(texels));
-  Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  staging.write(bytes);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  auto staging = std::make_shared<Buffer>(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  staging->write(bytes);
+  const auto record = [&](VkCommandBuffer c) {
+    transition_image(c, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT, 1, layers);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
     copy.imageExtent = {w, h, 1};
-    vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    vkCmdCopyBufferToImage(c, staging->get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    transition_image(c, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, layers);
-  });
+  };
+  if (cmd == VK_NULL_HANDLE) {
+    ctx.submit_and_wait(record);
+  } else {
+    record(cmd);
+    staging_out->push_back(std::move(staging));
+  }
   return image;
 }
 
@@ -224,7 +234,8 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   blend_pass_ = pd;
 }
 
-void VolumeRenderer::upload(const ptf::WifiLayers& layers) {
+void VolumeRenderer::upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd,
+                            std::vector<std::shared_ptr<Buffer>>* staging) {
   const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
   packed_layers_ = (n + 3) / 4;
   const std::size_t plane = std::size_t(nx) * ny;
@@ -240,7 +251,7 @@ void VolumeRenderer::upload(const ptf::WifiLayers& layers) {
       conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
     }
   }
-  field_ = upload_rgba32f_array(ctx_, nx, ny, packed_layers_ * 2, field);
+  field_ = upload_rgba32f_array(ctx_, nx, ny, packed_layers_ * 2, field, cmd, staging);
 
   // Two-level tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes
   // inclusive). One array of the fine size; coarse levels use its top-left part. Per level
@@ -288,7 +299,7 @@ void VolumeRenderer::upload(const ptf::WifiLayers& layers) {
   };
   fill_level(T, tiles_x_, tiles_y_, 0);
   fill_level(C, coarse_x_, coarse_y_, 1);
-  tiles_ = upload_rgba32f_array(ctx_, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles);
+  tiles_ = upload_rgba32f_array(ctx_, tiles_x_, tiles_y_, kTileLayersPerLevel * 2, tiles, cmd, staging);
 
 }
 
@@ -298,15 +309,16 @@ Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& laye
   auto old_field = std::make_shared<Image>(std::move(field_));
   auto old_tiles = std::make_shared<Image>(std::move(tiles_));
   const std::uint32_t counts[] = {packed_layers_, tiles_x_, tiles_y_, coarse_x_, coarse_y_};
+  std::vector<std::shared_ptr<Buffer>> staging;
   try {
-    upload(layers);
+    upload(layers, frames.current().cmd, &staging);
   } catch (const VulkanError& e) {
     field_ = std::move(*old_field);
     tiles_ = std::move(*old_tiles);
     packed_layers_ = counts[0], tiles_x_ = counts[1], tiles_y_ = counts[2], coarse_x_ = counts[3], coarse_y_ = counts[4];
     return fail("volume", std::string("layer upload failed: ") + e.what());
   }
-  frames.defer([old_field, old_tiles] {});
+  frames.defer([old_field, old_tiles, staging] {});
   layers_ = layers;
   return Ok{};
 }

@@ -146,9 +146,12 @@ int main(int argc, char** argv) {
       auto renderer = wifixr::render::VolumeRenderer::create(**ctx, volume->layers);
       if (!renderer) return std::fprintf(stderr, "%s\n", renderer.error().message().c_str()), 1;
       wifixr::render::FrameRing frames(**ctx, 2);
-      walk.push_back({"volume set_layers (tiles + upload)", median_ms(reps, [&] {
+      walk.push_back({"volume set_layers (tiles + upload, GPU done)", median_ms(reps, [&] {
+                        frames.begin();
                         if (auto st = (*renderer)->set_layers(frames, *next); !st)
                           std::fprintf(stderr, "%s\n", st.error().message().c_str()), std::exit(1);
+                        frames.submit();
+                        frames.wait_all();
                       })});
     }
   }

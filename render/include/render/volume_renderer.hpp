@@ -93,10 +93,10 @@ class VolumeRenderer {
   [[nodiscard]] const std::string& user_ptf_key() const { return user_key_; }
 
   /// Replaces the uploaded layers (a what-if result, say; any grid, 1..kMaxNetworks networks)
-  /// from the next record() on. Uploads now (blocking); the old images go to `frames.defer`, so
-  /// frames in flight finish with them. Call between frames (not while recording). Params
-  /// recorded afterwards must be valid for the new layers (ptf::bind_networks). On failure the
-  /// old layers stay.
+  /// from the next record() on. Call after frames.begin(), before this frame's record(): the
+  /// copies are recorded into the frame's command buffer (no wait on frames in flight); the old
+  /// images and the staging buffers go to `frames.defer`. Params recorded afterwards must be
+  /// valid for the new layers (ptf::bind_networks). On failure the old layers stay.
   Status set_layers(FrameRing& frames, const ptf::WifiLayers& layers);
 
   /// ptf::validate_params against the uploaded layers.
@@ -106,8 +106,10 @@ class VolumeRenderer {
 
  private:
   VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
-  /// Builds field_ and tiles_ (and their counts) from `layers` (blocking upload).
-  void upload(const ptf::WifiLayers& layers);
+  /// Builds field_ and tiles_ (and their counts) from `layers`: a blocking upload when `cmd` is
+  /// null, else recorded into `cmd` with the staging buffers appended to `staging`.
+  void upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd = VK_NULL_HANDLE,
+              std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
   /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.
   VkPipeline blend_pipeline(std::uint32_t views);

@@ -8,9 +8,10 @@
 // so a walkthrough that never opens the Planner tab pays nothing.
 //
 // Every accepted change is appended to the list of changes, and the base layers with all of
-// them applied become the current layer set: its metrics, and its first ptf::kMaxNetworks
-// networks as the volume's next layers (take_volume_layers(), once per accepted change). A
-// refused change leaves everything as it was and says why in message().
+// them applied become the current layer set: its metrics, and up to ptf::kMaxNetworks of its
+// networks (every virtual AP's, then the first others, in layer order) as the volume's next
+// layers (take_volume_layers(), once per accepted change). A refused change leaves everything
+// as it was and says why in message().
 //
 // Frames: ENU metres of the scene (+z up). Not thread-safe; runs on the frame thread.
 #pragma once

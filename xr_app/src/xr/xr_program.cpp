@@ -559,7 +559,6 @@ class Walkthrough {
     locomotion_->update(li);
     stage_ = locomotion_->stage();
     panel_->update(in, stage_, li.dt_s, volume_.params);
-    take_planner_layers();
     if (!options_.trace_path.empty()) {
       const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
       char line[256];
@@ -573,8 +572,8 @@ class Walkthrough {
     }
   }
 
-  // A what-if accepted in the Planner tab this frame: the volume shows its layers from this
-  // frame's passes on (uploaded now, between frames).
+  // A what-if accepted in the Planner tab: the volume shows its layers from this frame's passes
+  // on (the upload is recorded into this frame, after FrameRing::begin).
   void take_planner_layers() {
     auto next = planner_->take_volume_layers();
     double upload_ms = 0.0;
@@ -599,7 +598,7 @@ class Walkthrough {
       std::cout << "planner refused: " << planner_->message() << std::endl;
     else
       std::cout << "planner: " << planner_->message() << " (what-if " << std::lround(planner_->last_update_ms())
-                << " ms, volume upload " << std::lround(upload_ms) << " ms)" << std::endl;
+                << " ms, volume layers recorded in " << std::lround(upload_ms) << " ms)" << std::endl;
   }
 
   void render_views(const std::vector<XrView>& views, std::vector<XrCompositionLayerProjectionView>& proj_views,
@@ -625,6 +624,7 @@ class Walkthrough {
                                             kNearM * stage_.scale));
     }
     auto& frame = frames_->begin();
+    take_planner_layers();
     panel_->record_atlas(*frames_);
     if (user_ptf_) user_ptf_->before_frame(*frames_, *volume_renderer_, volume_.params);  // user PTF hook (issue 7)
     for (std::size_t s = 0; s < swapchains; ++s) {
