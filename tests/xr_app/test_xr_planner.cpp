@@ -69,30 +69,30 @@ struct Step {
   bool menu = false, trigger = false;
 };
 // Frames to capture.
-constexpr int kBase = 2, kMarkersOn = 19, kMarkersOff = 26, kAfter = 41;
+constexpr int kBase = 2, kMarkersOn = 14, kMarkersOff = 19, kAfter = 29;
 
 std::vector<Step> script() {
-  std::vector<Step> s(44, Step{Aim::tab});
-  auto click = [&](int first, Aim aim) {  // aim from `first`, trigger held 2 frames, released
-    for (int f = first; f < first + 4; ++f) s[f].aim = aim;
-    s[first + 1].trigger = s[first + 2].trigger = true;
+  std::vector<Step> s(30, Step{Aim::tab});
+  auto click = [&](int first, Aim aim) {  // on the widget at `first`, pressed at +1, released at +2
+    for (int f = first; f < first + 3; ++f) s[f].aim = aim;
+    s[first + 1].trigger = true;
   };
   s[4].menu = true;  // show the UI
   click(4, Aim::tab);
-  click(8, Aim::add);  // before any probe point: refused
-  click(12, Aim::markers);
-  for (int f = 16; f < 20; ++f) s[f].aim = Aim::markers;
-  s[16].menu = true;  // hide: markers alone
-  s[20].menu = true;  // show again (same place: the head has not moved)
-  click(20, Aim::markers);
-  for (int f = 24; f < 27; ++f) s[f].aim = Aim::markers;
-  s[24].menu = true;  // hide
-  s[27].menu = true;  // show, and point at the ground
-  for (int f = 27; f < 30; ++f) s[f].aim = Aim::ground;
-  click(30, Aim::add);
-  click(34, Aim::disable);
-  for (int f = 38; f < 44; ++f) s[f].aim = Aim::disable;
-  s[38].menu = true;  // hide
+  click(7, Aim::add);  // before any probe point: refused
+  click(10, Aim::markers);
+  for (int f = 13; f < 15; ++f) s[f].aim = Aim::markers;
+  s[13].menu = true;  // hide: markers alone
+  s[15].menu = true;  // show again (same place: the head has not moved)
+  click(15, Aim::markers);
+  for (int f = 18; f < 20; ++f) s[f].aim = Aim::markers;
+  s[18].menu = true;  // hide
+  s[20].menu = true;  // show, and point at the ground
+  for (int f = 20; f < 22; ++f) s[f].aim = Aim::ground;
+  click(22, Aim::add);
+  click(25, Aim::disable);
+  for (int f = 28; f < 30; ++f) s[f].aim = Aim::disable;
+  s[28].menu = true;  // hide
   return s;
 }
 
@@ -141,25 +141,31 @@ void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
   dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
 }
 
-// Eyes rendered offline with the app's renderers (scene + volume, no overlay).
+// Eyes rendered offline with the app's renderers (scene + volume, no overlay); one volume
+// renderer, its layers swapped as the app swaps them (VolumeRenderer::set_layers).
 struct Offline {
-  Offline(render::VulkanContext& context, const assets::Scene& scene)
-      : ctx(context), scene_renderer(context, scene), target(context, {kEye, kEye}), frames(context) {}
+  Offline(render::VulkanContext& context, const assets::Scene& scene, const ptf::WifiLayers& layers)
+      : scene_renderer(context, scene), volume(render::VolumeRenderer::create(context, layers)),
+        target(context, {kEye, kEye}), frames(context), shown(&layers) {}
   std::vector<std::uint8_t> render(const ptf::WifiLayers& layers, const ptf::PtfParams& params, const render::View& v) {
-    auto volume = render::VolumeRenderer::create(ctx, layers);
     EXPECT_TRUE(volume.ok());
     if (!volume.ok()) return {};
     frames.begin();
+    if (&layers != shown) {
+      EXPECT_TRUE((*volume)->set_layers(frames, layers).ok());
+      shown = &layers;
+    }
     scene_renderer.record(frames, v, target.ref());
     (*volume)->record(frames, v, target.ref(), params);
     frames.submit();
     frames.wait_all();
     return target.read_color().pixels;
   }
-  render::VulkanContext& ctx;
   render::SceneRenderer scene_renderer;
+  Result<std::unique_ptr<render::VolumeRenderer>> volume;
   render::OffscreenTarget target;
   render::FrameRing frames;
+  const ptf::WifiLayers* shown;
 };
 
 double field_dbm(glm::dvec2 p, glm::dvec2 centre) { return std::max(-100.0, -40.0 - 0.45 * glm::length(p - centre)); }
@@ -364,7 +370,7 @@ class XrPlanner : public test::VulkanTest {
     return render::make_view(start_.to_enu(pos), start_.to_enu(rot), fov, 0.05f);
   }
   std::vector<std::uint8_t> offline(int f, int eye, const ptf::WifiLayers& layers, const ptf::PtfParams& params) {
-    if (!offline_) offline_ = std::make_unique<Offline>(ctx(), *scene_);
+    if (!offline_) offline_ = std::make_unique<Offline>(ctx(), *scene_, volume_->layers);
     return offline_->render(layers, params, eye_view(f, eye));
   }
   // Pixel of an ENU point in frame f's eye (x right, y down), or nothing when behind.
