@@ -197,7 +197,8 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       ImGui::ColorEdit3("below / B stronger", &p.color_below.x, ImGuiColorEditFlags_Float);
       ImGui::EndTabItem();
     }
-    if (planner_tab_) {
+    if (ptf_library_) ptf_files_tab();
+    if (planner_tab_) {  // last: the other tabs keep their places
       const bool planner = ImGui::BeginTabItem("Planner");
       track("tab_planner");
       if (planner) {
@@ -205,7 +206,6 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
         ImGui::EndTabItem();
       }
     }
-    if (ptf_library_) ptf_files_tab();
     ImGui::EndTabBar();
   }
   ImGui::End();
