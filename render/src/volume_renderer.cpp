@@ -45,9 +45,12 @@ static_assert(sizeof(VolumeViewGpu) == 256);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
-// Uploads tightly packed RGBA32F layers into a sampled 2D array image (blocking).
+// Uploads tightly packed RGBA32F layers into a sampled 2D array image: blocking when `cmd` is
+// null, else recorded into `cmd` (ending SHADER_READ_ONLY for fragment and compute shaders) with
+// the staging buffer handed to `staging_out` to outlive that command buffer's execution.
 Image upload_rgba32f_array(VulkanContext& ctx, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
-                           const std::vector<float>& texels) {
+                           const std::vector<float>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
+                           std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
   ImageDesc d;
   d.extent = {w, h};
   d.format = kFieldFormat;
@@ -55,22 +58,29 @@ Image upload_rgba32f_array(VulkanContext& ctx, std::uint32_t w, std::uint32_t h,
   d.layers = layers;
   Image image(ctx, d);
   const auto bytes = std::as_bytes(std::span(texels));
-  Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  staging.write(bytes);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  auto staging = std::make_shared<Buffer>(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  staging->write(bytes);
+  const auto record = [&](VkCommandBuffer c) {
+    transition_image(c, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT, 1, layers);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
     copy.imageExtent = {w, h, 1};
-    vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    vkCmdCopyBufferToImage(c, staging->get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    transition_image(c, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, layers);
-  });
+  };
+  if (cmd == VK_NULL_HANDLE) {
+    ctx.submit_and_wait(record);
+  } else {
+    record(cmd);
+    staging_out->push_back(std::move(staging));
+  }
   return image;
 }
 
@@ -142,65 +152,7 @@ Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ct
 VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options)
     : ctx_(ctx), layers_(layers), options_(options) {
   VkDevice dev = ctx.device();
-  const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
-  packed_layers_ = (n + 3) / 4;
-  const std::size_t plane = std::size_t(nx) * ny;
-
-  // Field: network i in layer i / 4, component i % 4; confidence after the values.
-  std::vector<float> field(plane * 4 * packed_layers_ * 2, 0.0f);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& net = layers.networks[i];
-    float* values = field.data() + plane * 4 * (i / 4);
-    float* conf = field.data() + plane * 4 * (packed_layers_ + i / 4);
-    for (std::size_t k = 0; k < plane; ++k) {
-      values[k * 4 + i % 4] = net.values_dbm[k];
-      conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
-    }
-  }
-  field_ = upload_rgba32f_array(ctx, nx, ny, packed_layers_ * 2, field);
-
-  // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
-  // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
-  // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
-  // max |dF/dy|) over all networks (dB per metre).
-  const std::uint32_t cells = options.tile_cells;
-  tiles_x_ = std::max(1u, (nx - 1 + cells - 1) / cells);
-  tiles_y_ = std::max(1u, (ny - 1 + cells - 1) / cells);
-  constexpr std::uint32_t kTileLayers = 5;
-  const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * kTileLayers, 0.0f);
-  {
-    float* out = tiles.data();
-    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
-      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
-        const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
-        float gx = 0.0f, gy = 0.0f;
-        const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
-        for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
-          float lo = 0.0f, hi = 0.0f;  // unused slots: never shown
-          if (i < n) {
-            const auto& v = layers.networks[i].values_dbm;
-            lo = 1e30f;
-            hi = -1e30f;
-            for (std::uint32_t j = ty * cells; j <= j1; ++j)
-              for (std::uint32_t k = tx * cells; k <= k1; ++k) {
-                const float f = v[std::size_t(j) * nx + k];
-                lo = std::min(lo, f);
-                hi = std::max(hi, f);
-                // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
-                if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
-                if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
-              }
-          }
-          const std::uint32_t pair = i / 4;  // layers 2·pair (min) and 2·pair + 1 (max)
-          out[tplane * 4 * (2 * pair) + t * 4 + i % 4] = lo;
-          out[tplane * 4 * (2 * pair + 1) + t * 4 + i % 4] = hi;
-        }
-        out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
-        out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
-      }
-  }
-  tiles_ = upload_rgba32f_array(ctx, tiles_x_, tiles_y_, kTileLayers, tiles);
+  upload(layers);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -278,6 +230,89 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   pd.layout = composite_layout;
   composite_ = build_graphics_pipeline(dev, pd);
   blend_pass_ = pd;
+}
+
+void VolumeRenderer::upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd,
+                            std::vector<std::shared_ptr<Buffer>>* staging) {
+  const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
+  packed_layers_ = (n + 3) / 4;
+  const std::size_t plane = std::size_t(nx) * ny;
+
+  // Field: network i in layer i / 4, component i % 4; confidence after the values.
+  std::vector<float> field(plane * 4 * packed_layers_ * 2, 0.0f);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto& net = layers.networks[i];
+    float* values = field.data() + plane * 4 * (i / 4);
+    float* conf = field.data() + plane * 4 * (packed_layers_ + i / 4);
+    for (std::size_t k = 0; k < plane; ++k) {
+      values[k * 4 + i % 4] = net.values_dbm[k];
+      conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
+    }
+  }
+  field_ = upload_rgba32f_array(ctx_, nx, ny, packed_layers_ * 2, field, cmd, staging);
+
+  // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
+  // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
+  // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
+  // max |dF/dy|) over all networks (dB per metre).
+  const std::uint32_t cells = options_.tile_cells;
+  tiles_x_ = std::max(1u, (nx - 1 + cells - 1) / cells);
+  tiles_y_ = std::max(1u, (ny - 1 + cells - 1) / cells);
+  constexpr std::uint32_t kTileLayers = 5;
+  const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
+  std::vector<float> tiles(tplane * 4 * kTileLayers, 0.0f);
+  {
+    float* out = tiles.data();
+    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
+      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
+        const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
+        float gx = 0.0f, gy = 0.0f;
+        const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
+        for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
+          float lo = 0.0f, hi = 0.0f;  // unused slots: never shown
+          if (i < n) {
+            const auto& v = layers.networks[i].values_dbm;
+            lo = 1e30f;
+            hi = -1e30f;
+            for (std::uint32_t j = ty * cells; j <= j1; ++j)
+              for (std::uint32_t k = tx * cells; k <= k1; ++k) {
+                const float f = v[std::size_t(j) * nx + k];
+                lo = std::min(lo, f);
+                hi = std::max(hi, f);
+                // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
+                if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
+                if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
+              }
+          }
+          const std::uint32_t pair = i / 4;  // layers 2·pair (min) and 2·pair + 1 (max)
+          out[tplane * 4 * (2 * pair) + t * 4 + i % 4] = lo;
+          out[tplane * 4 * (2 * pair + 1) + t * 4 + i % 4] = hi;
+        }
+        out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
+        out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
+      }
+  }
+  tiles_ = upload_rgba32f_array(ctx_, tiles_x_, tiles_y_, kTileLayers, tiles, cmd, staging);
+}
+
+Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& layers) {
+  if (auto s = ptf::validate_layers(layers); !s.ok()) return s;
+  // Frames already recorded sample the old images: they die once those frames have completed.
+  auto old_field = std::make_shared<Image>(std::move(field_));
+  auto old_tiles = std::make_shared<Image>(std::move(tiles_));
+  const std::uint32_t counts[] = {packed_layers_, tiles_x_, tiles_y_};
+  std::vector<std::shared_ptr<Buffer>> staging;
+  try {
+    upload(layers, frames.current().cmd, &staging);
+  } catch (const VulkanError& e) {
+    field_ = std::move(*old_field);
+    tiles_ = std::move(*old_tiles);
+    packed_layers_ = counts[0], tiles_x_ = counts[1], tiles_y_ = counts[2];
+    return fail("volume", std::string("layer upload failed: ") + e.what());
+  }
+  frames.defer([old_field, old_tiles, staging] {});
+  layers_ = layers;
+  return Ok{};
 }
 
 VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {

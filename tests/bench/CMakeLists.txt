@@ -29,4 +29,4 @@ target_link_libraries(bench_ptf_reload PRIVATE wifixr_options wifixr_render)
 target_compile_definitions(bench_ptf_reload PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(bench_analysis bench_analysis.cpp)
-target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets)
+target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets wifixr_app)

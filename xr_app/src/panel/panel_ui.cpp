@@ -1,6 +1,8 @@
 // @brief PanelUi widgets: networks, surface, shading, analytic PTFs; the probe label.
 #include "panel/panel_ui.hpp"
 
+#include "panel/panel_planner_tab.hpp"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -196,6 +198,14 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       ImGui::EndTabItem();
     }
     if (ptf_library_) ptf_files_tab();
+    if (planner_tab_) {  // last: the other tabs keep their places
+      const bool planner = ImGui::BeginTabItem("Planner");
+      track("tab_planner");
+      if (planner) {
+        planner_tab_->draw([this](const char* id) { track(id); });
+        ImGui::EndTabItem();
+      }
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();
