@@ -28,12 +28,16 @@
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
 #include "xr/stage_frame.hpp"
+#include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace wifixr;
 
 namespace {
+
+using test::load_rgb;
+using test::RgbImage;
 
 constexpr int kEye = 128;
 constexpr int kFrames = 20;
@@ -44,20 +48,6 @@ constexpr int kShowFrame = 4, kPullFrame = 8, kReleaseFrame = 11, kHideFrame = 1
 constexpr int kBefore = 2, kPanelBefore = 6, kPanelAfter = 13, kAfter = 17;
 const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
 const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
-
-struct Rgb {
-  int w = 0, h = 0;
-  std::vector<std::uint8_t> px;
-};
-Rgb load_rgb(const fs::path& p) {
-  Rgb img;
-  int n = 0;
-  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
-  if (!data) return img;
-  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
-  stbi_image_free(data);
-  return img;
-}
 
 // Eyes rendered offline with the app's renderers (scene + volume, no overlay); built once.
 struct Offline {
@@ -84,14 +74,7 @@ struct Offline {
 };
 
 std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba, int tolerance) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < std::size_t(kEye) * kEye; ++i)
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(int(a_rgb[i * 3 + c]) - int(b_rgba[i * 4 + c])) > tolerance) {
-        ++n;
-        break;
-      }
-  return n;
+  return test::pixels_differing(a_rgb, 3, b_rgba, 4, std::size_t(kEye) * kEye, tolerance);
 }
 
 std::vector<std::uint8_t> rgba_to_rgb(const std::vector<std::uint8_t>& rgba) {
@@ -148,15 +131,8 @@ class XrPanel : public test::VulkanTest {
     ASSERT_TRUE(rect);
     const app::PanelPlacement panel = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
     const glm::vec3 target = panel.point_at_pixel(rect->centre(), glm::vec2(app::kPanelPx));
-    // The simulator's aim pose is the grip's, 5 cm ahead and pitched 30° down: solve for the
-    // grip orientation whose aim ray passes through the checkbox (a few fixed-point rounds).
+    const glm::quat grip = test::grip_aiming_at(kGrip, target);
     const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
-    glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
-    for (int i = 0; i < 8; ++i) {
-      const glm::vec3 aim_origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-      const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
-      grip = aim * glm::inverse(aim_in_grip);
-    }
     {
       const glm::vec3 o = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
       const auto hit = app::hit_panel(panel, glm::vec2(app::kPanelPx), o, grip * aim_in_grip * glm::vec3(0, 0, -1));
@@ -165,8 +141,7 @@ class XrPanel : public test::VulkanTest {
     }
 
     std::ofstream path(dir_ / "panel.txt");
-    char rot[128];
-    std::snprintf(rot, sizeof rot, "%.7f,%.7f,%.7f,%.7f", grip.x, grip.y, grip.z, grip.w);
+    const std::string rot = test::quat_text(grip);
     for (int f = 0; f < kFrames; ++f)
       path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot
            << " left.menu=" << (f == kShowFrame || f == kHideFrame ? 1 : 0)
@@ -204,7 +179,7 @@ class XrPanel : public test::VulkanTest {
     std::snprintf(name, sizeof name, "frame_%06d.json", f);
     return json::parse(std::ifstream(dir_ / "captures" / name));
   }
-  static Rgb capture(int f, int eye) {
+  static RgbImage capture(int f, int eye) {
     return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
   }
   // The offline render of frame f's eye with `params`.
@@ -267,7 +242,7 @@ TEST_F(XrPanel, ThePanelAndBeamShowInTheWorldWhileToggledOn) {
   ASSERT_EQ(exit_code_, 0) << log_;
   const std::size_t pixels = std::size_t(kEye) * kEye;
   for (int eye = 0; eye < 2; ++eye) {
-    const Rgb shown = capture(kPanelBefore, eye);
+    const RgbImage shown = capture(kPanelBefore, eye);
     // Same pose and parameters as frame kBefore: only the overlay differs, and it covers a lot.
     EXPECT_GT(differing(shown.px, offline(kPanelBefore, eye, volume_->params), 8), pixels / 10) << eye;
   }
@@ -279,7 +254,7 @@ TEST_F(XrPanel, ClickingTheCheckboxRemovesThatNetworkFromTheNextCaptures) {
   without.networks[network_].enabled = 0;
   const std::size_t pixels = std::size_t(kEye) * kEye;
   for (int eye = 0; eye < 2; ++eye) {
-    const Rgb after = capture(kAfter, eye);
+    const RgbImage after = capture(kAfter, eye);
     const std::size_t vs_without = differing(after.px, offline(kAfter, eye, without), 2);
     const std::size_t vs_with = differing(after.px, offline(kAfter, eye, volume_->params), 2);
     EXPECT_LT(vs_without, pixels / 500) << "eye " << eye << ": network " << network_ << " should be gone";

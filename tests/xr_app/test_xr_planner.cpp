@@ -49,12 +49,16 @@
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
 #include "xr/stage_frame.hpp"
+#include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace wifixr;
 
 namespace {
+
+using test::load_rgb;
+using test::RgbImage;
 
 constexpr int kEye = 256;
 constexpr double kCell = 5.0, kCoverR = 60.0;
@@ -96,20 +100,6 @@ std::vector<Step> script() {
   return s;
 }
 
-struct Rgb {
-  int w = 0, h = 0;
-  std::vector<std::uint8_t> px;
-};
-Rgb load_rgb(const fs::path& p) {
-  Rgb img;
-  int n = 0;
-  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
-  if (!data) return img;
-  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
-  stbi_image_free(data);
-  return img;
-}
-
 bool pixel_differs(const std::vector<std::uint8_t>& rgb, const std::vector<std::uint8_t>& rgba, std::size_t i,
                    int tolerance) {
   for (int c = 0; c < 3; ++c)
@@ -118,23 +108,9 @@ bool pixel_differs(const std::vector<std::uint8_t>& rgb, const std::vector<std::
 }
 
 std::size_t differing(const std::vector<std::uint8_t>& rgb, const std::vector<std::uint8_t>& rgba, int tolerance) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < std::size_t(kEye) * kEye; ++i) n += pixel_differs(rgb, rgba, i, tolerance);
-  return n;
+  return test::pixels_differing(rgb, 3, rgba, 4, std::size_t(kEye) * kEye, tolerance);
 }
 
-// The simulator's aim pose is the grip's, 5 cm ahead and pitched 30° down: the grip orientation
-// whose aim ray passes through `target` (stage metres).
-glm::quat grip_towards(glm::vec3 target) {
-  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
-  glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 aim_origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-    const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
-    grip = aim * glm::inverse(aim_in_grip);
-  }
-  return grip;
-}
 void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
   const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
   origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
@@ -296,11 +272,11 @@ class XrPlanner : public test::VulkanTest {
     const glm::vec3 ground_stage{-2.0f, 0.0f, -3.5f};
     const glm::vec3 ground_enu = start_.to_enu(XrVector3f{ground_stage.x, ground_stage.y, ground_stage.z});
     ASSERT_LE(heights.height_at(ground_enu.x, ground_enu.y), 0.0f) << "P lies in a building";
-    std::map<Aim, glm::quat> grips = {{Aim::tab, grip_towards(on_panel("tab_planner"))},
-                                      {Aim::add, grip_towards(on_panel("planner_add_ap"))},
-                                      {Aim::markers, grip_towards(on_panel("planner_markers"))},
-                                      {Aim::disable, grip_towards(on_panel("planner_disable"))},
-                                      {Aim::ground, grip_towards(ground_stage)}};
+    std::map<Aim, glm::quat> grips = {{Aim::tab, test::grip_aiming_at(kGrip, on_panel("tab_planner"))},
+                                      {Aim::add, test::grip_aiming_at(kGrip, on_panel("planner_add_ap"))},
+                                      {Aim::markers, test::grip_aiming_at(kGrip, on_panel("planner_markers"))},
+                                      {Aim::disable, test::grip_aiming_at(kGrip, on_panel("planner_disable"))},
+                                      {Aim::ground, test::grip_aiming_at(kGrip, ground_stage)}};
     {
       glm::vec3 o, d;
       aim_ray(grips[Aim::ground], o, d);
@@ -320,9 +296,7 @@ class XrPlanner : public test::VulkanTest {
     const auto steps = script();
     for (std::size_t f = 0; f < steps.size(); ++f) {
       const glm::quat g = grips[steps[f].aim];
-      char rot[128];
-      std::snprintf(rot, sizeof rot, "%.7f,%.7f,%.7f,%.7f", g.x, g.y, g.z, g.w);
-      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot
+      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << test::quat_text(g)
            << " left.menu=" << (steps[f].menu ? 1 : 0) << " right.trigger=" << (steps[f].trigger ? 1 : 0) << "\n";
     }
     path.close();
@@ -358,7 +332,7 @@ class XrPlanner : public test::VulkanTest {
     std::snprintf(name, sizeof name, "frame_%06d.json", f);
     return json::parse(std::ifstream(dir_ / "captures" / name))["layers"][0]["views"][eye];
   }
-  static Rgb capture(int f, int eye) { return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>()); }
+  static RgbImage capture(int f, int eye) { return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>()); }
   static render::View eye_view(int f, int eye) {
     const json v = view_json(f, eye);
     const auto& p = v["pose"]["position_m"];
@@ -445,7 +419,7 @@ TEST_F(XrPlanner, AMarkerStandsAtTheEstimatedAccessPointAndGoesWhenSwitchedOff) 
     const auto base = project(kMarkersOn, eye, {m.position_enu_m.x, m.position_enu_m.y, 0.0f});
     const auto top = project(kMarkersOn, eye, m.position_enu_m);
     ASSERT_TRUE(base && top);
-    const Rgb on = capture(kMarkersOn, eye);
+    const RgbImage on = capture(kMarkersOn, eye);
     const auto plain = offline(kMarkersOn, eye, volume_->layers, volume_->params);
     // Differences near the marker (its pillar from the ground to the AP), none elsewhere.
     const glm::vec2 lo = glm::min(*base, *top) - 10.0f, hi = glm::max(*base, *top) + 10.0f;
@@ -487,7 +461,7 @@ TEST_F(XrPlanner, AVirtualApAndADisabledNetworkChangeTheNextCapturesAsThePlanner
   app::rebind_networks(after_params, volume_->layers, *after_layers);
   const std::size_t pixels = std::size_t(kEye) * kEye;
   for (int eye = 0; eye < 2; ++eye) {
-    const Rgb after = capture(kAfter, eye);
+    const RgbImage after = capture(kAfter, eye);
     EXPECT_LT(differing(after.px, offline(kAfter, eye, *after_layers, after_params), 2), pixels / 500) << "eye " << eye;
     EXPECT_GT(differing(after.px, offline(kAfter, eye, volume_->layers, volume_->params), 2), pixels / 50)
         << "eye " << eye << ": the capture still shows the base layers";

@@ -30,6 +30,7 @@
 #include "render/view.hpp"
 #include "render/volume_renderer.hpp"
 #include "xr/stage_frame.hpp"
+#include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -54,48 +55,11 @@ constexpr float kSliderShare = 0.2f;  ///< where on the threshold slider the cli
 const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
 const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
 
-struct Rgb {
-  int w = 0, h = 0;
-  std::vector<std::uint8_t> px;
-};
-Rgb load_rgb(const fs::path& p) {
-  Rgb img;
-  int n = 0;
-  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
-  if (!data) return img;
-  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
-  stbi_image_free(data);
-  return img;
-}
+using test::load_rgb;
+using test::RgbImage;
 
-std::size_t differing(const Rgb& a, const Rgb& b, int tolerance) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 2 < a.px.size() && i + 2 < b.px.size(); i += 3)
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(int(a.px[i + c]) - int(b.px[i + c])) > tolerance) {
-        ++n;
-        break;
-      }
-  return n;
-}
-
-// The grip orientation whose aim ray (the simulator's: 5 cm ahead of the grip, pitched 30° down)
-// passes through `target` (stage metres): a few fixed-point rounds.
-glm::quat grip_aiming_at(glm::vec3 target) {
-  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
-  glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 aim_origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-    const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
-    grip = aim * glm::inverse(aim_in_grip);
-  }
-  return grip;
-}
-
-std::string rot_text(const glm::quat& q) {
-  char s[128];
-  std::snprintf(s, sizeof s, "%.7f,%.7f,%.7f,%.7f", q.x, q.y, q.z, q.w);
-  return s;
+std::size_t differing(const RgbImage& a, const RgbImage& b, int tolerance) {
+  return test::pixels_differing(a.px, 3, b.px, 3, a.px.size() / 3, tolerance);
 }
 
 class XrPtfPanel : public ::testing::Test {
@@ -155,11 +119,11 @@ class XrPtfPanel : public ::testing::Test {
     EXPECT_NE(ui.widget_text("ptf_error").value_or("").find("broken.ptf.glsl:6:"), std::string::npos);
 
     panel_ = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
-    const auto aim_at = [&](glm::vec2 px) { return rot_text(grip_aiming_at(panel_.point_at_pixel(px, glm::vec2(app::kPanelPx)))); };
+    const auto aim_at = [&](glm::vec2 px) { return test::quat_text(test::grip_aiming_at(kGrip, panel_.point_at_pixel(px, glm::vec2(app::kPanelPx)))); };
     const std::string at_tab = aim_at(tab_px_), at_slider = aim_at(slider_px_), at_strongest = aim_at(strongest_px_),
                       at_broken = aim_at(broken_px_);
     // Away: up and to the right, meeting neither the panel nor the ground (no beam over the panel).
-    const std::string away = rot_text(grip_aiming_at(kGrip + glm::vec3(5.0f, 5.0f, 0.0f)));
+    const std::string away = test::quat_text(test::grip_aiming_at(kGrip, kGrip + glm::vec3(5.0f, 5.0f, 0.0f)));
     std::ofstream path(dir_ / "path.txt");
     for (int f = 0; f < kFrames; ++f) {
       const std::string& rot = f < kAimSlider           ? at_tab
@@ -205,7 +169,7 @@ class XrPtfPanel : public ::testing::Test {
     std::snprintf(name, sizeof name, "frame_%06d.json", f);
     return json::parse(std::ifstream(dir_ / "captures" / name));
   }
-  static Rgb capture(int f, int eye) {
+  static RgbImage capture(int f, int eye) {
     return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
   }
   // Eye pixel of a panel pixel in frame f's capture.
@@ -235,7 +199,7 @@ class XrPtfPanel : public ::testing::Test {
     return {(clip.x / clip.w * 0.5f + 0.5f) * float(kEye), (clip.y / clip.w * 0.5f + 0.5f) * float(kEye)};
   }
   // Pixels of `img` inside the eye-space box of panel rectangle `r` that are distinctly red.
-  static int red_pixels(const Rgb& img, int f, int eye, const app::WidgetRect& r) {
+  static int red_pixels(const RgbImage& img, int f, int eye, const app::WidgetRect& r) {
     const glm::vec2 a = eye_pixel(f, eye, r.min), b = eye_pixel(f, eye, r.max);
     int n = 0;
     for (int y = int(std::floor(std::min(a.y, b.y))); y <= int(std::ceil(std::max(a.y, b.y))); ++y)

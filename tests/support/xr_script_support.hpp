@@ -1,0 +1,72 @@
+/// @brief Helpers shared by the simulator-scripted walkthrough tests (panel, PTF files, planner):
+/// captured eye images, pixel differences, and aiming the simulated right controller.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <stb/stb_image.h>
+
+namespace wifixr::test {
+
+/// An 8-bit RGB image read from a capture PNG (empty when it could not be read).
+struct RgbImage {
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> px;  ///< row-major, 3 bytes per pixel
+};
+
+inline RgbImage load_rgb(const std::filesystem::path& png) {
+  RgbImage img;
+  int n = 0;
+  unsigned char* data = stbi_load(png.c_str(), &img.w, &img.h, &n, 3);
+  if (!data) return img;
+  img.px.assign(data, data + std::size_t(img.w) * img.h * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+/// Pixels (of the first `count`) where some RGB channel of `a` and `b` differs by more than
+/// `tolerance`; `a_channels`/`b_channels` are 3 (RGB) or 4 (RGBA, alpha ignored).
+inline std::size_t pixels_differing(std::span<const std::uint8_t> a, int a_channels, std::span<const std::uint8_t> b,
+                                    int b_channels, std::size_t count, int tolerance) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if ((i + 1) * a_channels > a.size() || (i + 1) * b_channels > b.size()) break;
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a[i * a_channels + c]) - int(b[i * b_channels + c])) > tolerance) {
+        ++n;
+        break;
+      }
+  }
+  return n;
+}
+
+/// The simulator's aim pose is the grip's, 5 cm ahead and pitched 30° down. The grip orientation
+/// (stage frame) at `grip_pos` whose aim ray passes through `target` (stage metres), by a few
+/// fixed-point rounds.
+inline glm::quat grip_aiming_at(glm::vec3 grip_pos, glm::vec3 target) {
+  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
+  glm::quat grip(1.0f, 0.0f, 0.0f, 0.0f);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 aim_origin = grip_pos + grip * glm::vec3(0.0f, 0.0f, -0.05f);
+    const glm::quat aim = glm::quatLookAt(glm::normalize(target - aim_origin), glm::vec3(0, 1, 0));
+    grip = aim * glm::inverse(aim_in_grip);
+  }
+  return grip;
+}
+
+/// "x,y,z,w" as the simulator's script files take an orientation.
+inline std::string quat_text(const glm::quat& q) {
+  char s[128];
+  std::snprintf(s, sizeof s, "%.7f,%.7f,%.7f,%.7f", q.x, q.y, q.z, q.w);
+  return s;
+}
+
+}  // namespace wifixr::test
