@@ -15,7 +15,7 @@ struct VolumeEye {
 // Uniforms of the volume pass; mirrors VolumeViewGpu in render/src/volume_renderer.cpp.
 layout(set = 0, binding = 0, std140) uniform VolumeView {
   VolumeEye eyes[2];
-  vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: fine tile side (m)
+  vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: skip tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
   ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap
   vec4 extent;         // target width, height (pixels)
