@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <span>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <stb/stb_image.h>
+#include <sys/wait.h>
 
 namespace wifixr::test {
 
@@ -67,6 +70,49 @@ inline std::string quat_text(const glm::quat& q) {
   char s[128];
   std::snprintf(s, sizeof s, "%.7f,%.7f,%.7f,%.7f", q.x, q.y, q.z, q.w);
   return s;
+}
+
+/// One headless walkthrough on the simulator (Oculus Touch profile, OpenXR core validation and
+/// the app's Vulkan validation on, fast pacing), driven by a path script.
+struct ScriptedRun {
+  std::string exe;                  ///< the wifixr executable
+  std::string simulator_manifest;   ///< the simulator runtime's JSON manifest
+  std::filesystem::path dir;        ///< run.log, trace.jsonl, captures/, core_validation.txt go here
+  std::filesystem::path scene;      ///< scene.json
+  std::filesystem::path path_file;  ///< the simulator's path script
+  int eye_px = 128;                 ///< square eye size
+  int frames = 0;
+  std::vector<int> capture_frames;  ///< frames whose eyes are captured
+  std::string extra_env;            ///< more VAR=value words, space-separated
+  std::string extra_args;           ///< more app options, space-separated
+};
+struct ScriptedResult {
+  int exit_code = -1;
+  std::string log;  ///< the app's stdout and stderr
+};
+
+inline ScriptedResult run_scripted_walkthrough(const ScriptedRun& r) {
+  std::string captures;
+  for (int f : r.capture_frames) captures += (captures.empty() ? "" : ",") + std::to_string(f);
+  const std::string env =
+      "WIFIXR_SIMULATOR_MANIFEST=" + r.simulator_manifest + " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(r.eye_px) +
+      " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(r.eye_px) +
+      " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + captures +
+      " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " + r.extra_env +
+      " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
+      " XR_CORE_VALIDATION_FILE_NAME=" +
+      (r.dir / "core_validation.txt").string();
+  const std::string cmd = env + " " + r.exe + " --scene " + r.scene.string() + " --simulator --headless --validation " +
+                          r.extra_args + " --frames " + std::to_string(r.frames) + " --path " + r.path_file.string() +
+                          " --trace " + (r.dir / "trace.jsonl").string() + " --capture " +
+                          (r.dir / "captures").string() + " > " + (r.dir / "run.log").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ScriptedResult out;
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::stringstream log;
+  log << std::ifstream(r.dir / "run.log").rdbuf();
+  out.log = log.str();
+  return out;
 }
 
 }  // namespace wifixr::test

@@ -147,24 +147,11 @@ class XrPanel : public test::VulkanTest {
            << " left.menu=" << (f == kShowFrame || f == kHideFrame ? 1 : 0)
            << " right.trigger=" << (f >= kPullFrame && f < kReleaseFrame ? 1 : 0) << "\n";
     path.close();
-    const std::string env =
-        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
-        " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) + " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
-        " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + std::to_string(kBefore) + "," +
-        std::to_string(kPanelBefore) + "," + std::to_string(kPanelAfter) + "," + std::to_string(kAfter) +
-        " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller"
-        " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
-        " XR_CORE_VALIDATION_FILE_NAME=" +
-        (dir_ / "core_validation.txt").string();
-    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene.json").string() +
-                            " --simulator --headless --validation --frames " + std::to_string(kFrames) + " --path " +
-                            (dir_ / "panel.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
-                            " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::stringstream log;
-    log << std::ifstream(dir_ / "run.log").rdbuf();
-    log_ = log.str();
+    const auto run = test::run_scripted_walkthrough(
+        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus / "scene.json", dir_ / "panel.txt", kEye, kFrames,
+         {kBefore, kPanelBefore, kPanelAfter, kAfter}, "", ""});
+    exit_code_ = run.exit_code;
+    log_ = run.log;
   }
   static void TearDownTestSuite() {
     if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))

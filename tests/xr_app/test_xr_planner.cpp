@@ -300,24 +300,11 @@ class XrPlanner : public test::VulkanTest {
            << " left.menu=" << (steps[f].menu ? 1 : 0) << " right.trigger=" << (steps[f].trigger ? 1 : 0) << "\n";
     }
     path.close();
-    const std::string env =
-        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
-        " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) + " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
-        " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + std::to_string(kBase) + "," +
-        std::to_string(kMarkersOn) + "," + std::to_string(kMarkersOff) + "," + std::to_string(kAfter) +
-        " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller"
-        " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
-        " XR_CORE_VALIDATION_FILE_NAME=" +
-        (dir_ / "core_validation.txt").string();
-    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus_ / "scene.json").string() +
-                            " --simulator --headless --validation --frames " + std::to_string(steps.size()) +
-                            " --path " + (dir_ / "planner.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
-                            " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::stringstream log;
-    log << std::ifstream(dir_ / "run.log").rdbuf();
-    log_ = log.str();
+    const auto run = test::run_scripted_walkthrough(
+        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus_ / "scene.json", dir_ / "planner.txt", kEye,
+         int(steps.size()), {kBase, kMarkersOn, kMarkersOff, kAfter}, "", ""});
+    exit_code_ = run.exit_code;
+    log_ = run.log;
   }
   static void TearDownTestSuite() {
     if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))

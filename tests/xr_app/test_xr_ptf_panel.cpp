@@ -139,24 +139,13 @@ class XrPtfPanel : public ::testing::Test {
            << " right.trigger=" << trigger << "\n";
     }
     path.close();
-    const std::string env =
-        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
-        " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(kEye) + " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(kEye) +
-        " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + std::to_string(kC0) + "," +
-        std::to_string(kC1) + "," + std::to_string(kC2) + "," + std::to_string(kC3) + "," + std::to_string(kP0) + "," +
-        std::to_string(kP1) +
-        " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller"
-        " WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() + " WIFIXR_PTF_VALUES=" + values_file().string() +
-        " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
-        " XR_CORE_VALIDATION_FILE_NAME=" +
-        (dir_ / "core_validation.txt").string();
-    const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene-ptf.json").string() +
-                            " --simulator --headless --validation --ptf-in-frame --frames " + std::to_string(kFrames) + " --path " +
-                            (dir_ / "path.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() +
-                            " --capture " + (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    log_ = test::read_text(dir_ / "run.log");
+    const auto run = test::run_scripted_walkthrough(
+        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus / "scene-ptf.json", dir_ / "path.txt", kEye, kFrames,
+         {kC0, kC1, kC2, kC3, kP0, kP1},
+         "WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() + " WIFIXR_PTF_VALUES=" + values_file().string(),
+         "--ptf-in-frame"});
+    exit_code_ = run.exit_code;
+    log_ = run.log;
   }
   static void TearDownTestSuite() {
     if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
