@@ -42,12 +42,12 @@ endif()
 
 # The in-VR panel: pointer geometry, PanelUi through synthetic ImGui input, probe values.
 wifixr_test(panel_tests
-  SOURCES test_panel.cpp test_panel_ptf.cpp
+  SOURCES test_panel.cpp test_panel_ptf.cpp test_planner_session.cpp
   LIBS wifixr_app wifixr_test_support nlohmann_json::nlohmann_json
   LABELS unit)
 
 wifixr_test(panel_gpu_tests
-  SOURCES test_panel_gpu.cpp
+  SOURCES test_panel_gpu.cpp test_planner_background_gpu.cpp
   LIBS wifixr_app wifixr_test_support
   LABELS gpu)
 

@@ -11,6 +11,8 @@
 //   3. the laser meets the ground at P, "add virtual AP" (channel 6, 20 dBm) and "disable
 //      network" (alpha) are clicked: the next captures match an offline render of the planner's
 //      result (and not the base), and the metrics shown change as the fields say.
+// The run passes --planner-in-frame: the fit and each what-if finish inside the frame that asks,
+// so captures by frame number are deterministic (the background path: test_planner_background).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -302,7 +304,7 @@ class XrPlanner : public test::VulkanTest {
     path.close();
     const auto run = test::run_scripted_walkthrough(
         {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus_ / "scene.json", dir_ / "planner.txt", kEye,
-         int(steps.size()), {kBase, kMarkersOn, kMarkersOff, kAfter}, "", ""});
+         int(steps.size()), {kBase, kMarkersOn, kMarkersOff, kAfter}, "", "--planner-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }

@@ -64,6 +64,7 @@ int run_walkthrough(const WalkArgs& a) {
   }
   options.validation = a.validation;
   options.ptf_in_frame = a.ptf_in_frame;
+  options.planner_in_frame = a.planner_in_frame;
   options.trace_path = a.trace;
   options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
   auto report = run_xr_walkthrough(*scene, options);
@@ -95,6 +96,9 @@ CommandSpec kWalkthrough{
       app.add_flag("--ptf-in-frame", args->ptf_in_frame,
                    "User PTFs: compile and build pipelines inside the frame instead of in the background "
                    "(frames wait; scripted runs then change PTF at a known frame)");
+      app.add_flag("--planner-in-frame", args->planner_in_frame,
+                   "Planner tab: fit access points and compute what-ifs inside the frame instead of in the "
+                   "background (frames wait; scripted runs then see a what-if at a known frame)");
       app.add_option("--trace", args->trace, "Write one JSON line per frame (user position on the campus) here");
       app.add_option("--stereo", args->stereo,
                      "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "

@@ -18,6 +18,7 @@ struct WalkArgs {
   std::string trace;         ///< per-frame JSON lines of the user's position
   std::string stereo = "auto";  ///< "auto", "multiview" or "per-view" (see StereoPath)
   bool ptf_in_frame = false;    ///< user PTFs compiled and built inside the frame (XrRunOptions)
+  bool planner_in_frame = false;  ///< the planner's fit and what-ifs inside the frame (XrRunOptions)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

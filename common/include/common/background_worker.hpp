@@ -5,7 +5,9 @@
 /// newest version of a file or pipeline is worth building). Jobs report their results themselves
 /// (typically into a mutex-protected list the owner drains once per frame). The destructor drops
 /// the queued jobs, waits for the running one and joins the thread, so whatever the jobs
-/// reference must outlive the worker: declare it after those members.
+/// reference must outlive the worker: declare it after those members. A long job can take the
+/// worker's stop token (the second post()): the destructor requests stop before it waits, so the
+/// job may cut itself short and drop its result.
 #pragma once
 
 #include <condition_variable>
@@ -31,6 +33,10 @@ class BackgroundWorker {
 
   /// Queues `job` (run on the worker thread); replaces a queued job posted under `key`.
   void post(std::string key, std::function<void()> job) {
+    post(std::move(key), [job = std::move(job)](std::stop_token) { job(); });
+  }
+  /// The same for a job that watches the worker's stop token (requested by the destructor).
+  void post(std::string key, std::function<void(std::stop_token)> job) {
     {
       std::lock_guard lock(mutex_);
       std::erase_if(queue_, [&](const Item& i) { return i.key == key; });
@@ -52,7 +58,7 @@ class BackgroundWorker {
  private:
   struct Item {
     std::string key;
-    std::function<void()> job;
+    std::function<void(std::stop_token)> job;
   };
   void run(std::stop_token stop) {
     std::unique_lock lock(mutex_);
@@ -61,7 +67,7 @@ class BackgroundWorker {
       queue_.pop_front();
       running_ = true;
       lock.unlock();
-      item.job();
+      item.job(stop);
       lock.lock();
       running_ = false;
       idle_cv_.notify_all();

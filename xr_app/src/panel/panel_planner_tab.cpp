@@ -12,6 +12,14 @@ namespace wifixr::app {
 
 namespace {
 const ImVec4 kError{1.0f, 0.45f, 0.35f, 1.0f};
+const ImVec4 kBusy{1.0f, 0.85f, 0.3f, 1.0f};
+
+void computing_line(const PlannerSession& s, const std::function<void(const char*)>& track) {
+  ImGui::PushStyleColor(ImGuiCol_Text, kBusy);
+  ImGui::TextWrapped("computing: %s ... (the last result stays shown)", s.computing_what().c_str());
+  ImGui::PopStyleColor();
+  track("planner_computing");
+}
 }  // namespace
 
 void PlannerTab::draw(const std::function<void(const char*)>& track) {
@@ -22,6 +30,10 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
     return;
   }
   if (!session_->ensure() || !session_->layers()) {
+    if (session_->computing()) {
+      computing_line(*session_, track);
+      return;
+    }
     ImGui::PushStyleColor(ImGuiCol_Text, kError);
     ImGui::TextWrapped("%s", session_->message().c_str());
     ImGui::PopStyleColor();
@@ -30,6 +42,7 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
   }
   const assets::BakedLayers& L = *session_->layers();
   const auto& aps = session_->access_points();
+  const bool busy = session_->computing();  // what-if buttons wait for the running job
   ImGui::PushItemWidth(220.0f);
   ImGui::Separator();
   const int last = std::max(0, int(L.layers.size()) - 1);
@@ -44,6 +57,7 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
   ImGui::SameLine();
   std::optional<assets::WhatIf> change;
   std::string refused;
+  ImGui::BeginDisabled(busy);
   if (ImGui::Button("set channel")) {
     assets::WhatIf w;
     w.kind = assets::WhatIf::Kind::kSetChannel;
@@ -59,6 +73,7 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
     change = w;
   }
   track("planner_disable");
+  ImGui::EndDisabled();
 
   ImGui::Separator();
   if (probe_)
@@ -73,6 +88,7 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
     ImGui::SameLine();
     ImGui::Text("%s", assets::format_bssid(aps[std::size_t(ap_)].bssid).c_str());
   }
+  ImGui::BeginDisabled(busy);
   if (ImGui::Button("move access point to probe")) {
     if (aps.empty()) {
       refused = "no access-point estimates: the scene names no survey";
@@ -87,17 +103,22 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
     }
   }
   track("planner_move_ap");
+  ImGui::EndDisabled();
   ImGui::SliderInt("virtual AP channel", &add_channel_, 1, 165);
   track("planner_add_channel");
   ImGui::SliderFloat("power (dBm)", &add_power_dbm_, 0.0f, 30.0f, "%.0f");
   track("planner_add_power");
+  ImGui::BeginDisabled(busy);
   if (ImGui::Button("add virtual access point at probe")) {
     if (!probe_) {
       refused = "point the laser at the ground first (the virtual AP stands at the probe point)";
     } else {
       assets::WhatIf w;
       w.kind = assets::WhatIf::Kind::kAddAp;
-      w.ssid = "planned" + std::to_string(added_ + 1);
+      const auto& now = session_->changes();
+      const auto added = std::count_if(now.begin(), now.end(),
+                                       [](const assets::WhatIf& c) { return c.kind == assets::WhatIf::Kind::kAddAp; });
+      w.ssid = "planned" + std::to_string(added + 1);
       w.channel = add_channel_;
       w.position_m = {probe_->x, probe_->y};
       w.tx_power_dbm = add_power_dbm_;
@@ -108,11 +129,11 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
   ImGui::SameLine();
   if (ImGui::Button("undo all")) session_->reset();
   track("planner_reset");
+  ImGui::EndDisabled();
   ImGui::PopItemWidth();
 
   if (change) {
-    const bool ok = session_->apply(*change);
-    if (ok && change->kind == assets::WhatIf::Kind::kAddAp) ++added_;
+    session_->apply(*change);
   } else if (!refused.empty()) {
     session_->refuse(refused);
   }
@@ -125,6 +146,7 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
     ImGui::Text("co-channel overlap: %.0f m2", assets::total_overlap_area_m2(*m));
   }
   ImGui::Text("%zu change(s); last update %.0f ms", session_->changes().size(), session_->last_update_ms());
+  if (session_->computing()) computing_line(*session_, track);
   if (session_->last_failed()) ImGui::PushStyleColor(ImGuiCol_Text, kError);
   ImGui::TextWrapped("%s", session_->message().c_str());
   if (session_->last_failed()) ImGui::PopStyleColor();

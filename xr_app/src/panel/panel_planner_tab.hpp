@@ -6,11 +6,15 @@
 // "planner_set_channel", "planner_disable", "planner_ap" (which estimated AP), "planner_move_ap"
 // (move it to the probe point), "planner_add_channel", "planner_add_power" (virtual AP's channel
 // and power, dBm), "planner_add_ap" (add one at the probe point), "planner_reset" (undo all),
-// "planner_message" (the last outcome). The probe point is the last place the laser met the
+// "planner_message" (the last outcome), "planner_computing" (drawn while a job runs). The probe point is the last place the laser met the
 // ground or a roof before it came onto the panel (set_probe_point each frame).
 //
-// Changes run synchronously inside the ImGui frame that clicks them (PlannerSession::apply);
-// the volume picks the new layers up before that frame's passes (PanelController).
+// A click starts a job (PlannerSession::apply); in the walkthrough it runs on the session's
+// worker. While a job computes (the AP fit on first opening, or a what-if) the tab shows
+// "computing: ..." in yellow above the last message, the metrics and markers stay the last
+// accepted ones, and the what-if buttons are disabled (greyed, clicks do nothing: a change is
+// always made on top of the state the user sees). The frame that polls the job's end shows its
+// metrics, and the volume takes its layers before that frame's passes (apply_planner_frame).
 #pragma once
 
 #include <functional>
@@ -46,7 +50,6 @@ class PlannerTab {
   int ap_ = 0;
   int add_channel_ = 6;
   float add_power_dbm_ = 20.0f;
-  int added_ = 0;
 };
 
 }  // namespace wifixr::app

@@ -65,21 +65,93 @@ void rebind_networks(ptf::PtfParams& params, const ptf::WifiLayers& previous, co
   params.network_b = std::clamp(params.network_b, 0, last);
 }
 
-PlannerSession::PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown)
-    : scene_(scene), shown_(shown) {}
+// A job's result, made on the worker (or inline) and applied by accept() on the frame thread.
+struct PlannerSession::Outcome {
+  bool fit = false;     ///< the planner's creation (else a what-if or reset)
+  bool ok = false;      ///< false: refused or failed, `message` says why
+  std::string message;  ///< why it failed, or (fit) what was found
+  std::string what;     ///< the change's description (what-if)
+  std::optional<assets::Planner> planner;
+  std::vector<assets::WhatIf> changes;
+  std::optional<assets::BakedLayers> layers;
+  std::optional<assets::Metrics> metrics;
+  std::optional<ptf::WifiLayers> volume;
+  double ms = 0.0;
+};
 
-bool PlannerSession::ensure() {
-  if (planner_) return true;
-  if (tried_) return false;
-  tried_ = true;
-  auto fail_start = [&](const std::string& why) {
-    refuse("planner: " + why);
-    return false;
+PlannerSession::PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown, PlannerSessionOptions options)
+    : scene_(scene), shown_(shown), options_(std::move(options)) {
+  if (options_.background) worker_ = std::make_unique<BackgroundWorker>();
+}
+
+PlannerSession::~PlannerSession() { worker_.reset(); }
+
+void PlannerSession::start(std::string what, std::function<Outcome(std::stop_token)> job) {
+  computing_ = true;
+  computing_what_ = std::move(what);
+  auto run = [this, job = std::move(job)](std::stop_token stop) {
+    if (options_.before_job) options_.before_job(stop);
+    if (stop.stop_requested()) return;  // the session is going: nobody will read the outcome
+    auto outcome = std::make_unique<Outcome>(job(stop));
+    std::lock_guard lock(done_mutex_);
+    done_ = std::move(outcome);
+  };
+  if (!worker_) {
+    run(std::stop_token{});
+    poll();
+    return;
+  }
+  worker_->post("planner", std::move(run));
+}
+
+bool PlannerSession::poll() {
+  std::unique_ptr<Outcome> outcome;
+  {
+    std::lock_guard lock(done_mutex_);
+    outcome = std::move(done_);
+  }
+  if (!outcome) return false;
+  accept(std::move(*outcome));
+  return true;
+}
+
+void PlannerSession::wait_for_job() {
+  if (worker_) worker_->wait_idle();
+}
+
+void PlannerSession::accept(Outcome o) {
+  computing_ = false;
+  computing_what_.clear();
+  if (!o.ok) {
+    refuse(o.message);
+    return;
+  }
+  metrics_ = std::move(o.metrics);
+  failed_ = false;
+  if (o.fit) {
+    planner_ = std::move(o.planner);
+    message_ = std::move(o.message);
+    return;
+  }
+  current_ = std::move(o.layers);
+  changes_ = std::move(o.changes);
+  pending_ = std::move(o.volume);
+  update_ms_ = o.ms;
+  message_ = o.what + ": " + summary();
+  ++outcomes_;
+}
+
+PlannerSession::Outcome PlannerSession::fit() const {
+  Outcome o;
+  o.fit = true;
+  auto fail = [&](const std::string& why) {
+    o.message = "planner: " + why;
+    return std::move(o);
   };
   assets::BakedLayers base;
   if (scene_.manifest.layers) {
     auto read = assets::read_layers(*scene_.manifest.layers);
-    if (!read.ok()) return fail_start(read.error().message());
+    if (!read.ok()) return fail(read.error().message());
     base = std::move(read).value();
   } else {
     base = baked_from_volume_layers(shown_, scene_.manifest.origin);
@@ -87,17 +159,25 @@ bool PlannerSession::ensure() {
   std::optional<assets::Survey> survey;
   if (scene_.manifest.survey) {
     auto s = assets::read_surveys(scene_.manifest.survey->files, {});
-    if (!s.ok()) return fail_start(s.error().message());
+    if (!s.ok()) return fail(s.error().message());
     survey = std::move(s).value();
   }
   auto p = assets::Planner::create(scene_, std::move(base), assets::Requirements{}, survey ? &survey->samples : nullptr);
-  if (!p.ok()) return fail_start(p.error().message());
-  planner_ = std::move(p).value();
-  metrics_ = planner_->metrics(planner_->layers());
-  failed_ = false;
-  message_ = std::to_string(planner_->layers().layers.size()) + " networks, " +
-             std::to_string(planner_->access_points().size()) + " estimated access points";
-  return true;
+  if (!p.ok()) return fail(p.error().message());
+  o.metrics = p->metrics(p->layers());
+  o.message = std::to_string(p->layers().layers.size()) + " networks, " + std::to_string(p->access_points().size()) +
+              " estimated access points";
+  o.planner = std::move(p).value();
+  o.ok = true;
+  return o;
+}
+
+bool PlannerSession::ensure() {
+  if (planner_) return true;
+  if (tried_) return false;
+  tried_ = true;
+  start("fitting access points", [this](std::stop_token) { return fit(); });
+  return planner_.has_value();
 }
 
 const assets::BakedLayers* PlannerSession::layers() const {
@@ -109,11 +189,13 @@ const std::vector<assets::ApEstimate>& PlannerSession::access_points() const {
   return planner_ ? planner_->access_points() : kNoAps;
 }
 
-bool PlannerSession::rebuild(std::vector<assets::WhatIf> changes, const std::string& what) {
+PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> changes, const std::string& what) const {
   const auto t0 = std::chrono::steady_clock::now();
+  Outcome o;
+  o.what = what;
   auto refuse = [&](const std::string& why) {
-    this->refuse(why);
-    return false;
+    o.message = why;
+    return std::move(o);
   };
   auto applied = planner_->apply(changes);
   if (!applied.ok()) return refuse(applied.error().message());
@@ -130,30 +212,38 @@ bool PlannerSession::rebuild(std::vector<assets::WhatIf> changes, const std::str
   std::sort(keep.begin(), keep.end());
   std::vector<std::string> select;
   for (std::size_t i : keep) select.push_back(std::to_string(i));
-  std::optional<ptf::WifiLayers> volume;
   if (changes.empty() && !scene_.manifest.layers) {
-    volume = shown_;  // the analytic networks exactly as the walkthrough started with them
+    o.volume = shown_;  // the analytic networks exactly as the walkthrough started with them
   } else {
     auto v = render::layers_from_bake(*applied, select, "what-if");
     if (!v.ok()) return refuse(v.error().message());
-    volume = std::move(v).value();
+    o.volume = std::move(v).value();
   }
-  metrics_ = planner_->metrics(*applied);
-  current_ = std::move(applied).value();
-  changes_ = std::move(changes);
-  pending_ = std::move(volume);
-  update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  failed_ = false;
-  message_ = what + ": " + summary();
-  ++outcomes_;
-  return true;
+  o.metrics = planner_->metrics(*applied);
+  o.layers = std::move(applied).value();
+  o.changes = std::move(changes);
+  o.ok = true;
+  o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return o;
+}
+
+bool PlannerSession::ask(std::vector<assets::WhatIf> changes, const std::string& what) {
+  if (!ensure()) {
+    if (computing_) refuse("what-if (" + what + "): still " + computing_what_ + "; try again when it is done");
+    return false;
+  }
+  if (computing_) {
+    refuse("what-if (" + what + "): still computing '" + computing_what_ + "'; try again when it is done");
+    return false;
+  }
+  start(what, [this, changes = std::move(changes), what](std::stop_token) { return rebuild(changes, what); });
+  return worker_ || !failed_;
 }
 
 bool PlannerSession::apply(const assets::WhatIf& change) {
-  if (!ensure()) return false;
   std::vector<assets::WhatIf> next = changes_;
   next.push_back(change);
-  return rebuild(std::move(next), assets::describe(change));
+  return ask(std::move(next), assets::describe(change));
 }
 
 bool PlannerSession::apply_text(const std::string& text) {
@@ -165,10 +255,7 @@ bool PlannerSession::apply_text(const std::string& text) {
   return apply(*w);
 }
 
-void PlannerSession::reset() {
-  if (!ensure()) return;
-  rebuild({}, "all changes undone");
-}
+void PlannerSession::reset() { ask({}, "all changes undone"); }
 
 std::optional<ptf::WifiLayers> PlannerSession::take_volume_layers() {
   std::optional<ptf::WifiLayers> out = std::move(pending_);

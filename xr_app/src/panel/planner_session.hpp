@@ -4,7 +4,7 @@
 // The planner works on the scene's baked layers and survey samples (AP estimates) when the
 // manifest names them, else on the layers the volume shows (the analytic demo networks: no
 // estimates, so only channel changes, disabling and virtual APs). It is created on first use
-// (ensure(): reads the files and fits the APs, which can take a second or more), not at start,
+// (ensure(): reads the files and fits the APs, seconds on the default campus), not at start,
 // so a walkthrough that never opens the Planner tab pays nothing.
 //
 // Every accepted change is appended to the list of changes, and the base layers with all of
@@ -13,11 +13,30 @@
 // layers (take_volume_layers(), once per accepted change). A refused change leaves everything
 // as it was and says why in message().
 //
-// Frames: ENU metres of the scene (+z up). Not thread-safe; runs on the frame thread.
+// Jobs. The fit (ensure()) and every what-if (apply(), reset()) are jobs. With
+// PlannerSessionOptions::background (the walkthrough) a job runs on the session's own
+// BackgroundWorker: the call returns at once, computing() is true, and everything the getters
+// show (layers, metrics, markers, message) stays the last accepted state until the frame thread
+// calls poll() after the job ended, which applies its outcome in one step. One job at a time: a
+// change asked for while one computes is refused ("still computing ...") and changes nothing (the
+// Planner tab disables its buttons meanwhile). Without `background` (tests, scripted captures,
+// benchmarks) a job runs inside the call and its outcome is applied before the call returns.
+//
+// Exit: the destructor drops nothing that was accepted (there is nothing to save) and joins the
+// worker: it waits for a running job (the fit can take seconds; a what-if under a second), then
+// discards its outcome. Jobs read only the scene, the planner made by an earlier job (const, and
+// thread-safe for const calls) and copies of their inputs.
+//
+// Frames: ENU metres of the scene (+z up). Apart from the worker, everything runs on one thread
+// (the frame thread).
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -26,6 +45,7 @@
 
 #include "assets/analysis/planner.hpp"
 #include "assets/scene/scene.hpp"
+#include "common/background_worker.hpp"
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
 
@@ -39,18 +59,34 @@ struct ApMarker {
   std::string network;             ///< the layer key of its network ("" when it belongs to none)
 };
 
+struct PlannerSessionOptions {
+  /// Run the fit and the what-ifs on a worker thread (see the file comment); false: inside the
+  /// call that asks for them.
+  bool background = false;
+  /// Test hook, run on the thread that runs each job, before the job's work; it gets the
+  /// worker's stop token (requested when the session is destroyed; never, without `background`).
+  std::function<void(std::stop_token)> before_job;
+};
+
 class PlannerSession {
  public:
   /// Observes `scene` (must outlive this); copies `shown`, the volume's layers at start.
-  PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown);
+  PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown, PlannerSessionOptions options = {});
+  ~PlannerSession();
+  PlannerSession(const PlannerSession&) = delete;
+  PlannerSession& operator=(const PlannerSession&) = delete;
 
-  /// Creates the planner on the first call; false (and message()) when it cannot be made.
+  /// Starts creating the planner on the first call (a job). True once it is ready; false while
+  /// the fit computes (computing()) or when it could not be made (message() says why).
   bool ensure();
   [[nodiscard]] bool ready() const { return planner_.has_value(); }
 
-  /// Tries `change` on top of the accepted ones (see the file comment). False: refused, and
-  /// message() says why (unknown network, channel not in the band, more networks than the
-  /// volume draws, the last network disabled, ...).
+  /// Tries `change` on top of the accepted ones (see the file comment), as a job. Without
+  /// `background`: true when accepted; false when refused, and message() says why (unknown
+  /// network, channel not in the band, more networks than the volume draws, the last network
+  /// disabled, ...). In the background: true when the job started (its outcome, accepted or
+  /// refused, comes with a later poll()); false when refused at once (no planner yet, or a job
+  /// still computing).
   bool apply(const assets::WhatIf& change);
   /// The same from text as `wifixr report --what-if` takes it ("disable KEY", ...).
   bool apply_text(const std::string& text);
@@ -61,8 +97,19 @@ class PlannerSession {
     message_ = why;
     ++outcomes_;
   }
-  /// Drops every change: back to the base layers.
+  /// Drops every change: back to the base layers (a job, like apply()).
   void reset();
+
+  /// Whether a job was started and its outcome is not applied yet.
+  [[nodiscard]] bool computing() const { return computing_; }
+  /// What the running job does ("fitting access points", "disable alpha/ch6", ...); "" when idle.
+  [[nodiscard]] const std::string& computing_what() const { return computing_what_; }
+  /// Frame thread, once per frame (a frame boundary): applies the outcome of a job that has
+  /// ended, if any. True when it applied one. Never waits.
+  bool poll();
+  /// Blocks until the running job has ended (its outcome still waits for poll()). For tests and
+  /// benchmarks; returns at once without `background`.
+  void wait_for_job();
 
   /// The current layer set (base + changes) and its metrics; null before ensure() succeeded.
   [[nodiscard]] const assets::BakedLayers* layers() const;
@@ -76,24 +123,33 @@ class PlannerSession {
   /// "covered 63.2 % | dead zones 1234 m2 (36.8 %) | co-channel 567 m2" for the current
   /// metrics (coverage: cells some network covers; co-channel: overlap area over all channels).
   [[nodiscard]] std::string summary() const;
-  /// The last outcome: what was applied (with the summary), or why it was refused.
+  /// The last outcome: what was applied (with the summary), or why it was refused; while the fit
+  /// computes, what it does.
   [[nodiscard]] const std::string& message() const { return message_; }
   [[nodiscard]] bool last_failed() const { return failed_; }
   /// Counts outcomes (accepted, refused, failed to start): a new value means a new message().
   [[nodiscard]] std::uint64_t outcomes() const { return outcomes_; }
-  /// CPU time of the last accepted change (apply + metrics + volume layers), ms.
+  /// Wall time of the last accepted change's job (apply + metrics + volume layers), ms.
   [[nodiscard]] double last_update_ms() const { return update_ms_; }
 
   /// The volume's layers after the last accepted change or reset, once (then nothing).
   std::optional<ptf::WifiLayers> take_volume_layers();
 
  private:
-  bool rebuild(std::vector<assets::WhatIf> changes, const std::string& what);
+  struct Outcome;
+  void start(std::string what, std::function<Outcome(std::stop_token)> job);
+  void accept(Outcome outcome);
+  Outcome fit() const;
+  Outcome rebuild(std::vector<assets::WhatIf> changes, const std::string& what) const;
+  bool ask(std::vector<assets::WhatIf> changes, const std::string& what);
 
   const assets::Scene& scene_;
-  ptf::WifiLayers shown_;
-  std::optional<assets::Planner> planner_;
+  const ptf::WifiLayers shown_;
+  PlannerSessionOptions options_;
+  std::optional<assets::Planner> planner_;  ///< set once, by the fit's outcome; const for jobs after
   bool tried_ = false;
+  bool computing_ = false;
+  std::string computing_what_;
   std::vector<assets::WhatIf> changes_;
   std::optional<assets::BakedLayers> current_;  ///< base + changes (empty: the base itself)
   std::optional<assets::Metrics> metrics_;
@@ -102,6 +158,9 @@ class PlannerSession {
   bool failed_ = false;
   std::uint64_t outcomes_ = 0;
   double update_ms_ = 0.0;
+  std::mutex done_mutex_;
+  std::unique_ptr<Outcome> done_;             ///< a finished job's outcome, applied by poll()
+  std::unique_ptr<BackgroundWorker> worker_;  ///< background only; last: joined before the rest goes
 };
 
 /// The analytic (or any) volume layers as a layer set the planner takes: key and SSID = the

@@ -29,6 +29,7 @@
 #include "locomotion.hpp"
 #include "panel/panel_controller.hpp"
 #include "panel/planner_session.hpp"
+#include "panel/planner_volume.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
@@ -121,7 +122,9 @@ class Walkthrough {
     auto volume = default_scene_volume(scene_);
     if (!volume.ok()) throw std::runtime_error(volume.error().message());
     volume_ = std::move(volume).value();
-    planner_ = std::make_unique<PlannerSession>(scene_, volume_.layers);
+    PlannerSessionOptions po;
+    po.background = !options_.planner_in_frame;
+    planner_ = std::make_unique<PlannerSession>(scene_, volume_.layers, std::move(po));
     if (options_.print_progress) std::cout << "WiFi volume: " << volume_.layers.networks.size() << " networks, "
                                            << volume_.source << "\n";
     create_instance();
@@ -574,25 +577,11 @@ class Walkthrough {
     }
   }
 
-  // A what-if accepted in the Planner tab: the volume shows its layers from this frame's passes
-  // on (the upload is recorded into this frame, after FrameRing::begin).
+  // The planner's frame boundary (after FrameRing::begin): a finished job's outcome is applied,
+  // and an accepted what-if's layers are drawn from this frame's passes on.
   void take_planner_layers() {
-    auto next = planner_->take_volume_layers();
-    double upload_ms = 0.0;
-    if (next) {
-      const auto t0 = std::chrono::steady_clock::now();
-      ptf::PtfParams params = volume_.params;
-      rebind_networks(params, volume_.layers, *next);
-      if (auto v = ptf::validate_params(params, *next); !v.ok()) {
-        planner_->refuse("volume: " + v.error().message());
-      } else if (auto s = volume_renderer_->set_layers(*frames_, *next); !s.ok()) {
-        planner_->refuse("volume: " + s.error().message());
-      } else {
-        volume_.layers = std::move(*next);
-        volume_.params = params;
-      }
-      upload_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    }
+    const double upload_ms =
+        apply_planner_frame(*planner_, *frames_, *volume_renderer_, volume_.layers, volume_.params).upload_ms;
     if (planner_->outcomes() == planner_outcomes_) return;
     planner_outcomes_ = planner_->outcomes();
     if (!options_.print_progress) return;

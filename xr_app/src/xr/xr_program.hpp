@@ -37,6 +37,10 @@ struct XrRunOptions {
   /// (as the CLI does) instead of on worker threads: frames wait, but a scripted run sees a PTF
   /// switch or reload at a known frame (tests compare captures by frame number).
   bool ptf_in_frame = false;
+  /// The Planner tab's AP fit and what-ifs run inside the frame that asks for them instead of
+  /// on the planner's worker thread: frames wait (seconds for the fit), but a scripted run sees
+  /// a what-if's result at a known frame.
+  bool planner_in_frame = false;
 };
 
 /// What a finished run did (for tests and the CLI's summary).
