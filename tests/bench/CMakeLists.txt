@@ -30,3 +30,6 @@ target_compile_definitions(bench_ptf_reload PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_S
 
 add_executable(bench_analysis bench_analysis.cpp)
 target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets wifixr_app)
+
+add_executable(bench_planner_stall bench_planner_stall.cpp)
+target_link_libraries(bench_planner_stall PRIVATE wifixr_options wifixr_assets wifixr_app)
