@@ -7,8 +7,10 @@
 // A frame is: the tab's call (ensure / apply / reset) on the frame that "clicks", the frame
 // boundary (apply_planner_frame: poll, and set_layers when a change was accepted), one volume
 // pass of --size², submit, wait. Per job (the fit, then five what-ifs) and mode it reports the
-// worst whole frame from the click until the result is drawn and the frames that took; the
-// two modes alternate per job so both see the same machine load.
+// worst whole frame from the click until the result is drawn and the frames that took; in the
+// background also the worst frame while the job computes (the worker competes for the cores)
+// and the frame that swaps the result in (set_layers). The two modes alternate per job so both
+// see the same machine load.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -120,6 +122,8 @@ int main(int argc, char** argv) {
   struct Row {
     std::string job;
     double worst_ms[2] = {0, 0};
+    double waiting_ms = 0.0;  ///< background: worst frame before the one that swaps the result in
+    double swap_ms = 0.0;     ///< background: the frame that applies the result (set_layers)
     int frames[2] = {0, 0};
   };
   std::vector<Row> rows;
@@ -129,14 +133,19 @@ int main(int argc, char** argv) {
       Mode& m = modes[i];
       const auto before = m.session->outcomes();
       int n = 0;
-      double worst = 0.0;
+      double worst = 0.0, last = 0.0, waiting = 0.0;
       bool first = true;
       do {
-        worst = std::max(worst, frame(m, first ? std::function<void()>([&] { jobs[j].click(*m.session); })
-                                               : std::function<void()>()));
+        waiting = std::max(waiting, last);
+        last = frame(m, first ? std::function<void()>([&] { jobs[j].click(*m.session); }) : std::function<void()>());
+        worst = std::max(worst, last);
         first = false;
         ++n;
       } while (m.session->computing() && n < 100000);
+      if (i == 1) {
+        row.waiting_ms = waiting;
+        row.swap_ms = last;
+      }
       if (m.session->last_failed() && m.session->outcomes() != before)
         return std::fprintf(stderr, "%s: %s: %s\n", m.name, jobs[j].name.c_str(), m.session->message().c_str()), 1;
       row.worst_ms[i] = worst;
@@ -154,28 +163,33 @@ int main(int argc, char** argv) {
       std::snprintf(add, sizeof add, "add Planned 6 %.1f,%.1f 20", ap.position_m.x + 60.0, ap.position_m.y + 30.0);
       std::snprintf(move, sizeof move, "move %s %.1f,%.1f", assets::format_bssid(ap.bssid).c_str(),
                     ap.position_m.x + 40.0, ap.position_m.y);
-      const std::string channel = "channel " + key + (s.layers()->layers.front().band == assets::Band::k2g4 ? " 11" : " 149");
-      for (const std::string& text : {std::string(add), std::string(move), channel, "disable " + key})
+      const std::string channel = "channel " + key + (s.layers()->layers.front().band == assets::Band::k2g4 ? " 3" : " 149");
+      const std::string other = s.layers()->layers.size() > 1 ? s.layers()->layers[1].key : key;
+      for (const std::string& text : {std::string(add), std::string(move), channel, "disable " + other})
         jobs.push_back({"what-if: " + text, [text](app::PlannerSession& x) { x.apply_text(text); }});
       jobs.push_back({"undo all", [](app::PlannerSession& x) { x.reset(); }});
     }
   }
 
   std::printf("Planner jobs vs the frame loop, default campus, volume pass %ux%u\n"
-              "steady frame: synchronous %.1f ms, background %.1f ms\n%-52s %14s %14s %10s %10s\n",
-              size, size, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "sync frms", "bg frames");
+              "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %9s %9s\n",
+              size, size, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms", "bg swap ms",
+              "sync frms", "bg frms");
   std::string json = "{\n  \"size\": " + std::to_string(size) + ",\n  \"steady_frame_ms\": {\"synchronous\": " +
                      std::to_string(steady[0]) + ", \"background\": " + std::to_string(steady[1]) + "},\n  \"jobs\": [\n";
   double worst[2] = {0, 0};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& x = rows[r];
-    std::printf("%-52.52s %14.1f %14.1f %10d %10d\n", x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.frames[0], x.frames[1]);
+    std::printf("%-44.44s %13.1f %11.1f %14.1f %12.1f %9d %9d\n", x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms,
+                x.swap_ms, x.frames[0], x.frames[1]);
     for (int i = 0; i < 2; ++i) worst[i] = std::max(worst[i], x.worst_ms[i]);
-    char line[400];
+    char line[600];
     std::snprintf(line, sizeof line,
                   "    {\"job\": \"%s\", \"synchronous_worst_frame_ms\": %.2f, \"background_worst_frame_ms\": %.2f, "
+                  "\"background_worst_waiting_frame_ms\": %.2f, \"background_swap_frame_ms\": %.2f, "
                   "\"synchronous_frames\": %d, \"background_frames\": %d}%s\n",
-                  x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.frames[0], x.frames[1], r + 1 < rows.size() ? "," : "");
+                  x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms, x.swap_ms, x.frames[0], x.frames[1],
+                  r + 1 < rows.size() ? "," : "");
     json += line;
   }
   char tail[200];
