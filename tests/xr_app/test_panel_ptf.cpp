@@ -171,3 +171,36 @@ TEST_F(PanelPtfTab, BadParameterDeclarationShowsItsMessage) {
   EXPECT_NE(shown.find("bad_param.ptf.glsl:2: "), std::string::npos) << shown;
   EXPECT_NE(shown.find("`gain`: 3 is outside its range [0, 2]"), std::string::npos) << shown;
 }
+
+// A library of more files than the list box shows: the box keeps its height, files below it have
+// no rectangle (they are not where a click would land), and clicking down the scrollbar with the
+// laser brings the last file into the box, where a click selects it.
+TEST_F(PanelPtfTab, ALongFileListScrollsAndItsLastFileCanBeClicked) {
+  const std::string text = test::read_text(test::examples_dir() / "threshold.ptf.glsl");
+  for (int i = 0; i < 30; ++i) {  // one content: one compile (the compiler's memory cache)
+    char name[32];
+    std::snprintf(name, sizeof name, "z%02d.ptf.glsl", i);
+    test::write_text(dir_.path / name, text);
+  }
+  lib_->poll();
+  ASSERT_EQ(lib_->entries().size(), 35u);
+  const WidgetRect box = rect("ptf_file_list");
+  EXPECT_TRUE(inside_panel(box));
+  EXPECT_LT(box.max.y - box.min.y, 0.5f * float(kPanelPx.y)) << "the box does not grow with the library";
+  EXPECT_TRUE(inside_panel(rect("ptf_param_threshold_dbm"))) << "the current PTF's parameters stay on the panel";
+  EXPECT_FALSE(ui_.widget_rect("ptf_file_z29")) << "the last file is below the box";
+  const WidgetRect bar = rect("ptf_file_scrollbar");
+  EXPECT_GE(bar.max.x - bar.min.x, 20.0f) << "a scrollbar wide enough for the laser";
+  for (int i = 0; i < 12 && !ui_.widget_rect("ptf_file_z29"); ++i) {
+    click({bar.centre().x, bar.max.y - 4.0f});  // the track's bottom: a page down
+    frame({});
+  }
+  const auto last = ui_.widget_rect("ptf_file_z29");
+  ASSERT_TRUE(last) << "the last file never scrolled into the box";
+  EXPECT_GE(last->min.y, box.min.y);
+  EXPECT_LE(last->max.y, box.max.y);
+  EXPECT_FALSE(ui_.widget_rect("ptf_file_builtin")) << "the top of the list scrolled out";
+  click(last->centre());
+  ASSERT_NE(lib_->current(), nullptr);
+  EXPECT_EQ(lib_->current()->name, "z29");
+}

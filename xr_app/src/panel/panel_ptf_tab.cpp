@@ -14,6 +14,8 @@ namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.25f, 0.2f, 1.0f};
 const ImVec4 kNoteColor{0.65f, 0.65f, 0.65f, 1.0f};
+constexpr std::size_t kListRows = 8;      ///< file list rows shown at once (built-in included)
+constexpr float kListScrollbarPx = 26.0f;  ///< wide enough to hit with the laser
 
 void wrapped(const ImVec4& color, const std::string& text) {
   ImGui::PushStyleColor(ImGuiCol_Text, color);
@@ -52,10 +54,25 @@ void PanelUi::ptf_files_tab() {
   if (!open) return;
   ptf::PtfLibrary& lib = *ptf_library_;
 
-  // The list: the built-in PTF, then every file of the library (sorted by name).
-  if (ImGui::Selectable("built-in PTF (the other tabs)", lib.current() == nullptr)) (void)lib.select("");
-  track("ptf_file_builtin");
+  // The list: the built-in PTF, then every file of the library (sorted by name), in a box of at
+  // most kListRows rows that scrolls (its wide scrollbar is dragged or clicked with the laser).
   const std::vector<ptf::PtfEntry>& entries = lib.entries();
+  const float row = ImGui::GetTextLineHeightWithSpacing();
+  const float rows = float(std::min<std::size_t>(entries.size() + 1, kListRows));
+  ImGui::PushStyleVar(ImGuiStyleVar_ScrollbarSize, kListScrollbarPx);
+  ImGui::BeginChild("ptf_file_list", ImVec2(0.0f, rows * row + 2.0f * ImGui::GetStyle().WindowPadding.y), true);
+  // An entry's rectangle is cut to the box; scrolled out of it, it has none (a click at its
+  // place would land on whatever is drawn there).
+  const float box_top = ImGui::GetWindowPos().y, box_bottom = box_top + ImGui::GetWindowSize().y;
+  auto track_visible = [&](const std::string& id) {
+    if (!ImGui::IsItemVisible()) return;
+    track(id.c_str());
+    WidgetRect& r = rects_[id];
+    r.min.y = std::max(r.min.y, box_top);
+    r.max.y = std::min(r.max.y, box_bottom);
+  };
+  if (ImGui::Selectable("built-in PTF (the other tabs)", lib.current() == nullptr)) (void)lib.select("");
+  track_visible("ptf_file_builtin");
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const ptf::PtfEntry& e = entries[i];
     std::string label = e.path.filename().string();
@@ -67,7 +84,16 @@ void PanelUi::ptf_files_tab() {
     ImGui::PushID(int(i));
     if (ImGui::Selectable(label.c_str(), lib.current_index() == int(i))) (void)lib.select(e.name);
     ImGui::PopID();
-    track(("ptf_file_" + e.name).c_str());
+    track_visible("ptf_file_" + e.name);
+  }
+  const float scroll_max = ImGui::GetScrollMaxY();
+  ImGui::EndChild();
+  ImGui::PopStyleVar();
+  track("ptf_file_list");
+  if (scroll_max > 0.0f) {  // the scrollbar: the box's right edge
+    WidgetRect bar = rects_["ptf_file_list"];
+    bar.min.x = bar.max.x - kListScrollbarPx;
+    rects_["ptf_file_scrollbar"] = bar;
   }
   ImGui::Separator();
 

@@ -75,7 +75,9 @@ class PanelUi {
 
   /// Adds the "PTF files" tab (panel_ptf_tab.cpp) over the scene's user PTF library: observed,
   /// must outlive this (or be reset to null); edited from frame() on the caller's thread. Its
-  /// widget ids: "tab_ptf_files", "ptf_file_builtin", "ptf_file_<name>" (one per library entry),
+  /// widget ids: "tab_ptf_files", "ptf_file_list" (the file list's box: at most 8 rows, it
+  /// scrolls), "ptf_file_scrollbar" (its scrollbar, only when the files do not fit),
+  /// "ptf_file_builtin", "ptf_file_<name>" (one per library entry, only while scrolled into view),
   /// "ptf_param_<name>" (the current PTF's parameters; a slider's rectangle is its
   /// frame, from minimum to maximum, without the label), "ptf_reset", "ptf_current", "ptf_error".
   void set_ptf_library(ptf::PtfLibrary* library) { ptf_library_ = library; }
