@@ -136,23 +136,23 @@ const char* march_mode_name(MarchMode mode) {
 
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                                 const VolumeOptions& options) {
-  if (auto s = ptf::validate_layers(layers); !s.ok()) return s.error();
-  if (options.tile_cells == 0) return fail("volume", "tile sizes must be at least one cell");
+  auto packed = pack_layers(layers, options.tile_cells);
+  if (!packed.ok()) return packed.error();
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
     return fail("volume", "the device cannot filter RGBA32F textures linearly");
   try {
-    return std::unique_ptr<VolumeRenderer>(new VolumeRenderer(ctx, layers, options));
+    return std::unique_ptr<VolumeRenderer>(new VolumeRenderer(ctx, *packed, options));
   } catch (const VulkanError& e) {
     return fail("volume", e.what());
   }
 }
 
-VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options)
-    : ctx_(ctx), layers_(layers), options_(options) {
+VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options)
+    : ctx_(ctx), layers_(packed.layers), options_(options) {
   VkDevice dev = ctx.device();
-  upload(layers);
+  upload(packed);
 
   linear_ = make_sampler(dev, VK_FILTER_LINEAR);
   nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
@@ -232,40 +232,46 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   blend_pass_ = pd;
 }
 
-void VolumeRenderer::upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd,
-                            std::vector<std::shared_ptr<Buffer>>* staging) {
+Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32_t tile_cells) {
+  if (auto s = ptf::validate_layers(in); !s.ok()) return s.error();
+  if (tile_cells == 0) return fail("volume", "tile sizes must be at least one cell");
+  PackedLayers p;
+  p.layers = std::move(in);
+  p.tile_cells = tile_cells;
+  const ptf::WifiLayers& layers = p.layers;
   const std::uint32_t nx = layers.nx, ny = layers.ny, n = std::uint32_t(layers.networks.size());
-  packed_layers_ = (n + 3) / 4;
+  const std::uint32_t packed_layers = p.packed_layers = (n + 3) / 4;
   const std::size_t plane = std::size_t(nx) * ny;
 
   // Field: network i in layer i / 4, component i % 4; confidence after the values.
-  std::vector<float> field(plane * 4 * packed_layers_ * 2, 0.0f);
+  std::vector<float>& field = p.field;
+  field.assign(plane * 4 * packed_layers * 2, 0.0f);
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto& net = layers.networks[i];
     float* values = field.data() + plane * 4 * (i / 4);
-    float* conf = field.data() + plane * 4 * (packed_layers_ + i / 4);
+    float* conf = field.data() + plane * 4 * (packed_layers + i / 4);
     for (std::size_t k = 0; k < plane; ++k) {
       values[k * 4 + i % 4] = net.values_dbm[k];
       conf[k * 4 + i % 4] = net.confidence.empty() ? 1.0f : net.confidence[k];
     }
   }
-  field_ = upload_rgba32f_array(ctx_, nx, ny, packed_layers_ * 2, field, cmd, staging);
 
   // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
   // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
   // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
   // max |dF/dy|) over all networks (dB per metre).
-  const std::uint32_t cells = options_.tile_cells;
-  tiles_x_ = std::max(1u, (nx - 1 + cells - 1) / cells);
-  tiles_y_ = std::max(1u, (ny - 1 + cells - 1) / cells);
+  const std::uint32_t cells = tile_cells;
+  const std::uint32_t tiles_x = p.tiles_x = std::max(1u, (nx - 1 + cells - 1) / cells);
+  const std::uint32_t tiles_y = p.tiles_y = std::max(1u, (ny - 1 + cells - 1) / cells);
   constexpr std::uint32_t kTileLayers = 5;
-  const std::size_t tplane = std::size_t(tiles_x_) * tiles_y_;
-  std::vector<float> tiles(tplane * 4 * kTileLayers, 0.0f);
+  const std::size_t tplane = std::size_t(tiles_x) * tiles_y;
+  std::vector<float>& tiles = p.tiles;
+  tiles.assign(tplane * 4 * kTileLayers, 0.0f);
   {
     float* out = tiles.data();
-    for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
-      for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
-        const std::size_t t = std::size_t(ty) * tiles_x_ + tx;
+    for (std::uint32_t ty = 0; ty < tiles_y; ++ty)
+      for (std::uint32_t tx = 0; tx < tiles_x; ++tx) {
+        const std::size_t t = std::size_t(ty) * tiles_x + tx;
         float gx = 0.0f, gy = 0.0f;
         const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
         for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
@@ -292,18 +298,37 @@ void VolumeRenderer::upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd,
         out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
       }
   }
-  tiles_ = upload_rgba32f_array(ctx_, tiles_x_, tiles_y_, kTileLayers, tiles, cmd, staging);
+  return p;
+}
+
+void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd, std::vector<std::shared_ptr<Buffer>>* staging) {
+  constexpr std::uint32_t kTileLayers = 5;
+  field_ = upload_rgba32f_array(ctx_, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
+  tiles_ = upload_rgba32f_array(ctx_, p.tiles_x, p.tiles_y, kTileLayers, p.tiles, cmd, staging);
+  packed_layers_ = p.packed_layers;
+  tiles_x_ = p.tiles_x;
+  tiles_y_ = p.tiles_y;
 }
 
 Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& layers) {
-  if (auto s = ptf::validate_layers(layers); !s.ok()) return s;
+  auto packed = pack_layers(layers, options_.tile_cells);
+  if (!packed.ok()) return packed.error();
+  return set_layers(frames, std::move(packed).value());
+}
+
+Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
+  if (packed.tile_cells != options_.tile_cells) {
+    auto again = pack_layers(std::move(packed.layers), options_.tile_cells);
+    if (!again.ok()) return again.error();
+    packed = std::move(again).value();
+  }
   // Frames already recorded sample the old images: they die once those frames have completed.
   auto old_field = std::make_shared<Image>(std::move(field_));
   auto old_tiles = std::make_shared<Image>(std::move(tiles_));
   const std::uint32_t counts[] = {packed_layers_, tiles_x_, tiles_y_};
   std::vector<std::shared_ptr<Buffer>> staging;
   try {
-    upload(layers, frames.current().cmd, &staging);
+    upload(packed, frames.current().cmd, &staging);
   } catch (const VulkanError& e) {
     field_ = std::move(*old_field);
     tiles_ = std::move(*old_tiles);
@@ -311,7 +336,7 @@ Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& laye
     return fail("volume", std::string("layer upload failed: ") + e.what());
   }
   frames.defer([old_field, old_tiles, staging] {});
-  layers_ = layers;
+  layers_ = std::move(packed.layers);
   return Ok{};
 }
 

@@ -95,12 +95,13 @@ int main(int argc, char** argv) {
     m.params = volume->params;
     modes.push_back(std::move(m));
   }
+  double upload_ms = 0.0;  // the last frame's apply_planner_frame re-bind + set_layers recording
   // One frame; `click` runs first (the tab's call inside the ImGui frame). Returns its wall ms.
   const auto frame = [&](Mode& m, const std::function<void()>& click) {
     const auto t0 = std::chrono::steady_clock::now();
     if (click) click();
     ring.begin();
-    app::apply_planner_frame(*m.session, ring, *m.renderer, m.layers, m.params);
+    upload_ms = app::apply_planner_frame(*m.session, ring, *m.renderer, m.layers, m.params).upload_ms;
     m.renderer->record(ring, view, target.ref(), m.params, render::MarchMode::accelerated);
     ring.submit();
     ring.wait_all();
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
     double worst_ms[2] = {0, 0};
     double waiting_ms = 0.0;  ///< background: worst frame before the one that swaps the result in
     double swap_ms = 0.0;     ///< background: the frame that applies the result (set_layers)
+    double upload_ms = 0.0;   ///< background: of which re-binding and recording set_layers (CPU)
     int frames[2] = {0, 0};
   };
   std::vector<Row> rows;
@@ -145,6 +147,7 @@ int main(int argc, char** argv) {
       if (i == 1) {
         row.waiting_ms = waiting;
         row.swap_ms = last;
+        row.upload_ms = upload_ms;
       }
       if (m.session->last_failed() && m.session->outcomes() != before)
         return std::fprintf(stderr, "%s: %s: %s\n", m.name, jobs[j].name.c_str(), m.session->message().c_str()), 1;
@@ -172,24 +175,25 @@ int main(int argc, char** argv) {
   }
 
   std::printf("Planner jobs vs the frame loop, default campus, volume pass %ux%u\n"
-              "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %9s %9s\n",
+              "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %14s %9s %9s\n",
               size, size, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms", "bg swap ms",
-              "sync frms", "bg frms");
+              "of which set_l", "sync frms", "bg frms");
   std::string json = "{\n  \"size\": " + std::to_string(size) + ",\n  \"steady_frame_ms\": {\"synchronous\": " +
                      std::to_string(steady[0]) + ", \"background\": " + std::to_string(steady[1]) + "},\n  \"jobs\": [\n";
   double worst[2] = {0, 0};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& x = rows[r];
-    std::printf("%-44.44s %13.1f %11.1f %14.1f %12.1f %9d %9d\n", x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms,
-                x.swap_ms, x.frames[0], x.frames[1]);
+    std::printf("%-44.44s %13.1f %11.1f %14.1f %12.1f %14.1f %9d %9d\n", x.job.c_str(), x.worst_ms[0], x.worst_ms[1],
+                x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0], x.frames[1]);
     for (int i = 0; i < 2; ++i) worst[i] = std::max(worst[i], x.worst_ms[i]);
     char line[600];
     std::snprintf(line, sizeof line,
                   "    {\"job\": \"%s\", \"synchronous_worst_frame_ms\": %.2f, \"background_worst_frame_ms\": %.2f, "
                   "\"background_worst_waiting_frame_ms\": %.2f, \"background_swap_frame_ms\": %.2f, "
+                  "\"background_swap_set_layers_ms\": %.2f, "
                   "\"synchronous_frames\": %d, \"background_frames\": %d}%s\n",
-                  x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms, x.swap_ms, x.frames[0], x.frames[1],
-                  r + 1 < rows.size() ? "," : "");
+                  x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0],
+                  x.frames[1], r + 1 < rows.size() ? "," : "");
     json += line;
   }
   char tail[200];

@@ -80,8 +80,24 @@ class PreparedPtf {
   bool every_sample_ = false;
 };
 
+/// Layers packed for the volume's images, CPU only (VolumeRenderer::pack_layers, any thread):
+/// the field (4 networks per RGBA32F layer: values, then confidence) and the skip-tile table of
+/// `tile_cells`-cell tiles. set_layers(frames, PackedLayers) only copies them to the device.
+struct PackedLayers {
+  ptf::WifiLayers layers;
+  std::uint32_t tile_cells = 0;
+  std::uint32_t packed_layers = 0;       ///< RGBA layers of values (as many of confidence)
+  std::uint32_t tiles_x = 0, tiles_y = 0;
+  std::vector<float> field;              ///< nx · ny · 4 texels per layer, 2 · packed_layers layers
+  std::vector<float> tiles;              ///< tiles_x · tiles_y · 4 texels per layer, 5 layers
+};
+
 class VolumeRenderer {
  public:
+  /// Validates `layers` and packs them for a renderer whose VolumeOptions::tile_cells is
+  /// `tile_cells` (the CPU half of set_layers: the tile table is most of its time). Thread-safe.
+  static Result<PackedLayers> pack_layers(ptf::WifiLayers layers, std::uint32_t tile_cells);
+
   /// Validates and uploads `layers` (blocking). `ctx` is observed and must outlive the renderer.
   static Result<std::unique_ptr<VolumeRenderer>> create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                         const VolumeOptions& options = {});
@@ -127,6 +143,10 @@ class VolumeRenderer {
   /// images and the staging buffers go to `frames.defer`. Params recorded afterwards must be
   /// valid for the new layers (ptf::bind_networks). On failure the old layers stay.
   Status set_layers(FrameRing& frames, const ptf::WifiLayers& layers);
+  /// The same for layers packed ahead (pack_layers, e.g. on a worker): only the device copies
+  /// remain. Packed for another tile size, they are packed again here.
+  Status set_layers(FrameRing& frames, PackedLayers packed);
+  [[nodiscard]] const VolumeOptions& options() const { return options_; }
 
   /// ptf::validate_params against the uploaded layers.
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
@@ -134,10 +154,10 @@ class VolumeRenderer {
   [[nodiscard]] const ptf::WifiLayers& layers() const { return layers_; }
 
  private:
-  VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers, const VolumeOptions& options);
-  /// Builds field_ and tiles_ (and their counts) from `layers`: a blocking upload when `cmd` is
+  VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options);
+  /// Builds field_ and tiles_ (and their counts) from `packed`: a blocking upload when `cmd` is
   /// null, else recorded into `cmd` with the staging buffers appended to `staging`.
-  void upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd = VK_NULL_HANDLE,
+  void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
   /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.

@@ -75,7 +75,7 @@ struct PlannerSession::Outcome {
   std::vector<assets::WhatIf> changes;
   std::optional<assets::BakedLayers> layers;
   std::optional<assets::Metrics> metrics;
-  std::optional<ptf::WifiLayers> volume;
+  std::optional<VolumeUpdate> volume;
   double ms = 0.0;
 };
 
@@ -212,13 +212,18 @@ PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> chan
   std::sort(keep.begin(), keep.end());
   std::vector<std::string> select;
   for (std::size_t i : keep) select.push_back(std::to_string(i));
+  VolumeUpdate update;
   if (changes.empty() && !scene_.manifest.layers) {
-    o.volume = shown_;  // the analytic networks exactly as the walkthrough started with them
+    update.layers = shown_;  // the analytic networks exactly as the walkthrough started with them
   } else {
     auto v = render::layers_from_bake(*applied, select, "what-if");
     if (!v.ok()) return refuse(v.error().message());
-    o.volume = std::move(v).value();
+    update.layers = std::move(v).value();
   }
+  auto packed = render::VolumeRenderer::pack_layers(update.layers, options_.volume_tile_cells);
+  if (!packed.ok()) return refuse("volume: " + packed.error().message());
+  update.packed = std::move(packed).value();
+  o.volume = std::move(update);
   o.metrics = planner_->metrics(*applied);
   o.layers = std::move(applied).value();
   o.changes = std::move(changes);
@@ -257,10 +262,16 @@ bool PlannerSession::apply_text(const std::string& text) {
 
 void PlannerSession::reset() { ask({}, "all changes undone"); }
 
-std::optional<ptf::WifiLayers> PlannerSession::take_volume_layers() {
-  std::optional<ptf::WifiLayers> out = std::move(pending_);
+std::optional<VolumeUpdate> PlannerSession::take_volume_update() {
+  std::optional<VolumeUpdate> out = std::move(pending_);
   pending_.reset();
   return out;
+}
+
+std::optional<ptf::WifiLayers> PlannerSession::take_volume_layers() {
+  auto update = take_volume_update();
+  if (!update) return std::nullopt;
+  return std::move(update->layers);
 }
 
 std::vector<ApMarker> PlannerSession::markers() const {

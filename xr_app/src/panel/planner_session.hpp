@@ -48,6 +48,7 @@
 #include "common/background_worker.hpp"
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
+#include "render/volume_renderer.hpp"
 
 namespace wifixr::app {
 
@@ -66,6 +67,15 @@ struct PlannerSessionOptions {
   /// Test hook, run on the thread that runs each job, before the job's work; it gets the
   /// worker's stop token (requested when the session is destroyed; never, without `background`).
   std::function<void(std::stop_token)> before_job;
+  /// The volume renderer's VolumeOptions::tile_cells: jobs pack the volume's next layers for it
+  /// (VolumeRenderer::pack_layers), so the frame that swaps them in only copies.
+  std::uint32_t volume_tile_cells = render::VolumeOptions{}.tile_cells;
+};
+
+/// The volume's next layers, and the same packed for the renderer (VolumeRenderer::set_layers).
+struct VolumeUpdate {
+  ptf::WifiLayers layers;
+  render::PackedLayers packed;
 };
 
 class PlannerSession {
@@ -133,6 +143,8 @@ class PlannerSession {
   [[nodiscard]] double last_update_ms() const { return update_ms_; }
 
   /// The volume's layers after the last accepted change or reset, once (then nothing).
+  std::optional<VolumeUpdate> take_volume_update();
+  /// The same, the layers alone.
   std::optional<ptf::WifiLayers> take_volume_layers();
 
  private:
@@ -153,7 +165,7 @@ class PlannerSession {
   std::vector<assets::WhatIf> changes_;
   std::optional<assets::BakedLayers> current_;  ///< base + changes (empty: the base itself)
   std::optional<assets::Metrics> metrics_;
-  std::optional<ptf::WifiLayers> pending_;
+  std::optional<VolumeUpdate> pending_;
   std::string message_;
   bool failed_ = false;
   std::uint64_t outcomes_ = 0;

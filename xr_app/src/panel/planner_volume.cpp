@@ -9,17 +9,17 @@ PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& fra
                                  ptf::WifiLayers& layers, ptf::PtfParams& params) {
   PlannerFrame out;
   out.outcome = planner.poll();
-  auto next = planner.take_volume_layers();
+  auto next = planner.take_volume_update();
   if (!next) return out;
   const auto t0 = std::chrono::steady_clock::now();
   ptf::PtfParams bound = params;
-  rebind_networks(bound, layers, *next);
-  if (auto v = ptf::validate_params(bound, *next); !v.ok()) {
+  rebind_networks(bound, layers, next->layers);
+  if (auto v = ptf::validate_params(bound, next->layers); !v.ok()) {
     planner.refuse("volume: " + v.error().message());
-  } else if (auto s = volume.set_layers(frames, *next); !s.ok()) {
+  } else if (auto s = volume.set_layers(frames, std::move(next->packed)); !s.ok()) {
     planner.refuse("volume: " + s.error().message());
   } else {
-    layers = std::move(*next);
+    layers = std::move(next->layers);
     params = bound;
     out.swapped = true;
   }

@@ -19,7 +19,8 @@ struct PlannerFrame {
 /// Render thread, after FrameRing::begin() and before the volume's passes: PlannerSession::poll()
 /// (never waits for a running job), then, when an accepted change left new volume layers, binds
 /// `params` to them by network name (rebind_networks), validates, and records their upload into
-/// this frame (VolumeRenderer::set_layers); `layers` and `params` become the new ones. A failure
+/// this frame (VolumeRenderer::set_layers of the layers the job packed: copies only); `layers`
+/// and `params` become the new ones. A failure
 /// there is reported as the planner's last outcome (refuse()) and leaves all three as they were.
 PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& frames, render::VolumeRenderer& volume,
                                  ptf::WifiLayers& layers, ptf::PtfParams& params);
