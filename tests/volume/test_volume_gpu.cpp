@@ -142,3 +142,42 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
     EXPECT_LE(worst, 1) << render::march_mode_name(mode);
   }
 }
+
+// Layers packed ahead (VolumeRenderer::pack_layers, as the planner's worker does), or packed for
+// another tile size, draw after set_layers exactly what a renderer created with them draws; bad
+// layers are refused by pack_layers with the reason.
+TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
+  const auto first = two_domes();
+  std::vector<ptf::AnalyticNetwork> nets = {{"north", 11, {0.2f, 0.9f, 0.3f}, {{{0.0f, 12.0f}, -24.0f, 2.4f}}}};
+  const auto next = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.5f);
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  const auto p = dome_params(next);
+  auto fresh = render::VolumeRenderer::create(ctx(), next);
+  ASSERT_TRUE(fresh.ok());
+  const auto want = test::render_volume_frame(ctx(), frames, scene, fresh->get(), view, {96, 80}, p, render::MarchMode::accelerated);
+  for (std::uint32_t cells : {render::VolumeOptions{}.tile_cells, render::VolumeOptions{}.tile_cells + 3}) {
+    auto swapped = render::VolumeRenderer::create(ctx(), first);
+    ASSERT_TRUE(swapped.ok());
+    auto packed = render::VolumeRenderer::pack_layers(next, cells);
+    ASSERT_TRUE(packed.ok()) << packed.error().message();
+    EXPECT_EQ(packed->tile_cells, cells);
+    frames.begin();
+    ASSERT_TRUE((*swapped)->set_layers(frames, std::move(packed).value()).ok());
+    frames.submit();
+    frames.wait_all();
+    EXPECT_EQ((*swapped)->layers().networks.at(0).name, "north");
+    const auto got = test::render_volume_frame(ctx(), frames, scene, swapped->get(), view, {96, 80}, p, render::MarchMode::accelerated);
+    ASSERT_EQ(got.pixels.size(), want.pixels.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < got.pixels.size(); ++i) differing += got.pixels[i] != want.pixels[i];
+    EXPECT_EQ(differing, 0u) << "bytes differing, packed with " << cells << "-cell tiles";
+  }
+  auto zero = render::VolumeRenderer::pack_layers(next, 0);
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.error().message().find("at least one cell"), std::string::npos) << zero.error().message();
+  ptf::WifiLayers broken = next;
+  broken.networks[0].values_dbm.pop_back();
+  EXPECT_FALSE(render::VolumeRenderer::pack_layers(broken, 2).ok());
+}
