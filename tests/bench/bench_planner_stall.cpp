@@ -3,7 +3,8 @@
 // background one (the walkthrough's: jobs on the session's worker), side by side in one process
 // on the default campus (generated, surveyed and baked on first use).
 //
-// Usage: bench_planner_stall [--size 64] [--json bench_planner_stall.json]
+// Usage: bench_planner_stall [--size 64] [--bg-threads 2] [--json bench_planner_stall.json]
+// (--bg-threads: the background session's planner threads; the synchronous one uses 2.)
 // A frame is: the tab's call (ensure / apply / reset) on the frame that "clicks", the frame
 // boundary (apply_planner_frame: poll, and set_layers when a change was accepted), one volume
 // pass of --size², submit, wait. Per job (the fit, then five what-ifs) and mode it reports the
@@ -51,11 +52,13 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::uint32_t size = 64;
   std::string json_path = "bench_planner_stall.json";
+  int bg_threads = 2;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
+    else if (!std::strcmp(argv[i], "--bg-threads") && i + 1 < argc) bg_threads = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_planner_stall [--size N] [--json OUT]\n");
+      std::fprintf(stderr, "usage: bench_planner_stall [--size N] [--bg-threads N] [--json OUT]\n");
       return 2;
     }
   }
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
     m.name = background ? "background" : "synchronous";
     app::PlannerSessionOptions o;
     o.background = background;
+    if (background) o.threads = bg_threads;
     m.session = std::make_unique<app::PlannerSession>(*scene, volume->layers, o);
     auto r = render::VolumeRenderer::create(**ctx, volume->layers);
     if (!r.ok()) return std::fprintf(stderr, "%s\n", r.error().message().c_str()), 1;
@@ -174,11 +178,12 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("Planner jobs vs the frame loop, default campus, volume pass %ux%u\n"
+  std::printf("Planner jobs vs the frame loop, default campus, volume pass %ux%u, background planner threads %d\n"
               "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %14s %9s %9s\n",
-              size, size, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms", "bg swap ms",
+              size, size, bg_threads, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms", "bg swap ms",
               "of which set_l", "sync frms", "bg frms");
-  std::string json = "{\n  \"size\": " + std::to_string(size) + ",\n  \"steady_frame_ms\": {\"synchronous\": " +
+  std::string json = "{\n  \"size\": " + std::to_string(size) + ",\n  \"background_threads\": " +
+                     std::to_string(bg_threads) + ",\n  \"steady_frame_ms\": {\"synchronous\": " +
                      std::to_string(steady[0]) + ", \"background\": " + std::to_string(steady[1]) + "},\n  \"jobs\": [\n";
   double worst[2] = {0, 0};
   for (std::size_t r = 0; r < rows.size(); ++r) {

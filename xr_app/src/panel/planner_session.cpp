@@ -162,7 +162,8 @@ PlannerSession::Outcome PlannerSession::fit() const {
     if (!s.ok()) return fail(s.error().message());
     survey = std::move(s).value();
   }
-  auto p = assets::Planner::create(scene_, std::move(base), assets::Requirements{}, survey ? &survey->samples : nullptr);
+  auto p = assets::Planner::create(scene_, std::move(base), assets::Requirements{}, survey ? &survey->samples : nullptr,
+                                   options_.threads);
   if (!p.ok()) return fail(p.error().message());
   o.metrics = p->metrics(p->layers());
   o.message = std::to_string(p->layers().layers.size()) + " networks, " + std::to_string(p->access_points().size()) +

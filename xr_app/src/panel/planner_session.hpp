@@ -70,6 +70,8 @@ struct PlannerSessionOptions {
   /// The volume renderer's VolumeOptions::tile_cells: jobs pack the volume's next layers for it
   /// (VolumeRenderer::pack_layers), so the frame that swaps them in only copies.
   std::uint32_t volume_tile_cells = render::VolumeOptions{}.tile_cells;
+  /// Threads of the planner's own fit, metrics and predictions (assets::Planner::create).
+  int threads = 2;
 };
 
 /// The volume's next layers, and the same packed for the renderer (VolumeRenderer::set_layers).
