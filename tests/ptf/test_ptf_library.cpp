@@ -1,13 +1,12 @@
 // @brief PtfLibrary: folder listing, last good PTF after a failed reload, values persisted across
 // runs (debounced), background compiles.
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "job_gate.hpp"
 #include "ptf/ptf_library.hpp"
 #include "ptf_test_files.hpp"
 #include "render/volume_renderer.hpp"
@@ -128,30 +127,6 @@ TEST(PtfLibrary, SavedValueOutsideTheNewRangeFallsBackToTheDefault) {
   EXPECT_TRUE(logged);
 }
 
-namespace {
-// Holds the library's compiling thread inside before_compile until opened.
-struct Gate {
-  std::mutex m;
-  std::condition_variable cv;
-  bool open = true;
-  int entered = 0;
-  void pass() {
-    std::unique_lock lock(m);
-    ++entered;
-    cv.notify_all();
-    cv.wait(lock, [&] { return open; });
-  }
-  void set_open(bool o) {
-    std::lock_guard lock(m);
-    open = o;
-    cv.notify_all();
-  }
-  void wait_entered(int n) {
-    std::unique_lock lock(m);
-    cv.wait(lock, [&] { return entered >= n; });
-  }
-};
-}  // namespace
 
 // In the background, update() returns while glslang works: the worker is held inside a compile,
 // and meanwhile update() keeps answering with the last good module; once the compile finishes,
@@ -161,7 +136,7 @@ TEST(PtfLibrary, BackgroundCompileNeverHoldsUpUpdateAndKeepsTheLastGood) {
   const auto file = dir.path / "bg.ptf.glsl";
   test::write_text(file, ptf_text("", "  o.opacity = gain;"));
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
-  Gate gate;
+  test::JobGate gate;
   ptf::PtfLibraryOptions options;
   options.background = true;
   options.before_compile = [&](const std::filesystem::path&) { gate.pass(); };
@@ -194,7 +169,7 @@ TEST(PtfLibrary, BackgroundLibraryDestroyedMidCompileStopsCleanly) {
   test::TempFolder dir("ptf-lib-stop");
   for (const char* n : {"a", "b", "c"}) test::write_text(dir.path / (std::string(n) + ".ptf.glsl"), ptf_text("", "  o.opacity = gain;"));
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
-  Gate gate;
+  test::JobGate gate;
   gate.open = false;
   ptf::PtfLibraryOptions options;
   options.background = true;
