@@ -16,14 +16,29 @@ DeviceHandle<VkShaderModule> make_module(VkDevice device, ShaderCode code) {
 }
 }  // namespace
 
+VkSpecializationInfo specialization_info(std::span<const std::int32_t> values,
+                                         std::vector<VkSpecializationMapEntry>& entries) {
+  entries.clear();
+  for (std::uint32_t i = 0; i < values.size(); ++i)
+    entries.push_back({i, std::uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)});
+  VkSpecializationInfo info{};
+  info.mapEntryCount = std::uint32_t(entries.size());
+  info.pMapEntries = entries.data();
+  info.dataSize = values.size_bytes();
+  info.pData = values.data();
+  return info;
+}
+
 DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const PipelineDesc& desc) {
   auto vs = make_module(device, desc.vertex);
   auto fs = make_module(device, desc.fragment);
+  std::vector<VkSpecializationMapEntry> entries;
+  const VkSpecializationInfo spec = specialization_info(desc.fragment_constants, entries);
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs.get(),
                "main", nullptr};
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-               fs.get(), "main", nullptr};
+               fs.get(), "main", desc.fragment_constants.empty() ? nullptr : &spec};
 
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vi.vertexBindingDescriptionCount = static_cast<std::uint32_t>(desc.bindings.size());

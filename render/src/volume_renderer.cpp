@@ -108,6 +108,13 @@ PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format
   return pd;
 }
 
+// `base` specialised to `mode` for `views` views (1: no multiview).
+DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views) {
+  desc.fragment_constants = {std::int32_t(mode)};
+  desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
+  return build_graphics_pipeline(dev, desc);
+}
+
 }  // namespace
 
 ptf::HostShader volume_ptf_host() {
@@ -194,23 +201,11 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
 
   PipelineDesc pd = volume_pipeline_desc(layout, options.color_format);
   if (!options.compute) {
-    pipeline_ = build_graphics_pipeline(dev, pd);
     blend_pass_ = pd;
+    march_[std::size_t(MarchMode::accelerated)][0] = build_march(dev, pd, MarchMode::accelerated, 1);
     return;
   }
-  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  smci.codeSize = sizeof(spv_volume_comp);
-  smci.pCode = spv_volume_comp;
-  VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module));
-  DeviceHandle<VkShaderModule> module_owner(dev, module, vkDestroyShaderModule);
-  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                "main", nullptr};
-  cpci.layout = layout;
-  VkPipeline compute = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &compute));
-  pipeline_ = DeviceHandle<VkPipeline>(dev, compute, vkDestroyPipeline);
+  compute_pipeline(MarchMode::accelerated);
 
   const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                                         nullptr};
@@ -228,8 +223,31 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const ptf::WifiLayers& layers
   composite_layout_ = DeviceHandle<VkPipelineLayout>(dev, composite_layout, vkDestroyPipelineLayout);
   pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
   pd.layout = composite_layout;
-  composite_ = build_graphics_pipeline(dev, pd);
   blend_pass_ = pd;
+  composite_[0] = build_graphics_pipeline(dev, pd);
+}
+
+VkPipeline VolumeRenderer::compute_pipeline(MarchMode mode) {
+  auto& slot = compute_march_[std::size_t(mode)];
+  if (slot) return slot.get();
+  const VkDevice dev = ctx_.device();
+  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  smci.codeSize = sizeof(spv_volume_comp);
+  smci.pCode = spv_volume_comp;
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module));
+  DeviceHandle<VkShaderModule> module_owner(dev, module, vkDestroyShaderModule);
+  const std::int32_t constants[] = {std::int32_t(mode)};
+  std::vector<VkSpecializationMapEntry> entries;
+  const VkSpecializationInfo spec = specialization_info(constants, entries);
+  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
+                "main", &spec};
+  cpci.layout = layout_.get();
+  VkPipeline compute = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &compute));
+  slot = DeviceHandle<VkPipeline>(dev, compute, vkDestroyPipeline);
+  return slot.get();
 }
 
 void VolumeRenderer::upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd,
@@ -315,15 +333,20 @@ Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& laye
   return Ok{};
 }
 
-VkPipeline VolumeRenderer::blend_pipeline(std::uint32_t views) {
-  if (views == 1) return options_.compute ? composite_.get() : pipeline_.get();
-  multiview_used_.store(true);
-  if (!multiview_blend_) {
-    PipelineDesc pd = blend_pass_;
-    pd.view_mask = (1u << views) - 1;
-    multiview_blend_ = build_graphics_pipeline(ctx_.device(), pd);
+VkPipeline VolumeRenderer::blend_pipeline(MarchMode mode, std::uint32_t views) {
+  if (views > 1) multiview_used_.store(true);
+  if (options_.compute) {
+    auto& slot = composite_[views - 1];
+    if (!slot) {
+      PipelineDesc pd = blend_pass_;
+      pd.view_mask = views > 1 ? (1u << views) - 1 : 0;
+      slot = build_graphics_pipeline(ctx_.device(), pd);
+    }
+    return slot.get();
   }
-  return multiview_blend_.get();
+  auto& slot = march_[std::size_t(mode)][views - 1];
+  if (!slot) slot = build_march(ctx_.device(), blend_pass_, mode, views);
+  return slot.get();
 }
 
 VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
@@ -332,13 +355,11 @@ Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
                                             std::shared_ptr<const std::vector<std::uint32_t>> spirv, std::string key,
                                             bool every_sample, const std::string& where) const {
   PreparedPtf p;
+  const MarchMode mode = every_sample ? MarchMode::reference : MarchMode::accelerated;
   try {
-    p.pipeline_ = build_graphics_pipeline(ctx_.device(), desc);
-    if (multiview_used_.load()) {
-      PipelineDesc mv = desc;
-      mv.view_mask = 0b11;
-      p.multiview_ = build_graphics_pipeline(ctx_.device(), mv);
-    }
+    auto& slots = p.pipelines_[std::size_t(mode)];
+    slots[0] = build_march(ctx_.device(), desc, mode, 1);
+    if (multiview_used_.load()) slots[1] = build_march(ctx_.device(), desc, mode, 2);
   } catch (const VulkanError& e) {
     return fail(where, std::string("pipeline creation failed: ") + e.what());
   }
@@ -365,12 +386,10 @@ Result<PreparedPtf> VolumeRenderer::prepare_builtin_ptf() const {
 
 void VolumeRenderer::install_ptf(FrameRing& frames, PreparedPtf prepared) {
   // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
-  // into): they die once those frames have completed. A missing multiview copy is built on demand.
-  frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(pipeline_)),
-                old_mv = std::make_shared<DeviceHandle<VkPipeline>>(std::move(multiview_blend_)),
-                old_spirv = std::move(user_spirv_)] {});
-  pipeline_ = std::move(prepared.pipeline_);
-  multiview_blend_ = std::move(prepared.multiview_);
+  // into): they die once those frames have completed. Missing modes and view counts are built on
+  // first use.
+  frames.defer([old = std::make_shared<MarchPipelines>(std::move(march_)), old_spirv = std::move(user_spirv_)] {});
+  march_ = std::move(prepared.pipelines_);
   blend_pass_ = prepared.desc_;
   user_spirv_ = std::move(prepared.spirv_);
   user_key_ = std::move(prepared.key_);
@@ -447,7 +466,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   if (every_sample_ && mode != MarchMode::floor) mode = MarchMode::reference;  // `@march every_sample`
-  v.mode = glm::ivec4(int(mode), int(packed_layers_), 400000, 0);
+  v.mode = glm::ivec4(0, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
@@ -513,7 +532,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
     transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, 1, nviews);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, compute_pipeline(mode));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 2, offsets);
     vkCmdDispatch(cmd, (target.extent.width + 7) / 8, (target.extent.height + 7) / 8, nviews);
     transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
@@ -543,7 +562,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   } else {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
   }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(nviews));
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(mode, nviews));
   vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
 

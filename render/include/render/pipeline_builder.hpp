@@ -35,7 +35,15 @@ struct PipelineDesc {
   bool depth_write = true;
   bool alpha_blend = false;       ///< premultiplied "over" blending
   std::uint32_t view_mask = 0;    ///< VK_KHR_multiview mask (0: single view)
+  /// Fragment-stage specialization constants: entry i sets `constant_id = i` (32-bit ints).
+  /// The driver folds them before code generation, so branches on them cost nothing.
+  std::vector<std::int32_t> fragment_constants;
 };
+
+/// VkSpecializationInfo over `values` (entry i: constant_id i); `entries` is filled and must
+/// outlive the returned struct's use, as must `values`.
+VkSpecializationInfo specialization_info(std::span<const std::int32_t> values,
+                                         std::vector<VkSpecializationMapEntry>& entries);
 
 DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
 

@@ -24,6 +24,7 @@
 /// The depth image must have SAMPLED usage.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <span>
@@ -46,8 +47,14 @@
 
 namespace wifixr::render {
 
+/// The shader's MARCH_MODE specialization constant: each mode is its own pipeline, so no mode
+/// pays for another's code (lavapipe executes both sides of every branch).
 enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 };
+inline constexpr std::size_t kMarchModes = 3;
 const char* march_mode_name(MarchMode mode);
+
+/// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
+using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, 2>, kMarchModes>;
 
 struct VolumeOptions {
   std::uint32_t tile_cells = 2;  ///< grid cells per skip tile side
@@ -72,8 +79,9 @@ class PreparedPtf {
 
  private:
   friend class VolumeRenderer;
-  DeviceHandle<VkPipeline> pipeline_;
-  DeviceHandle<VkPipeline> multiview_;  ///< built when the renderer had drawn both eyes in one pass
+  /// The mode record() will use (accelerated, or reference for `@march every_sample`) for one
+  /// view, and for two when the renderer had drawn both eyes in one pass.
+  MarchPipelines pipelines_;
   PipelineDesc desc_;
   std::shared_ptr<const std::vector<std::uint32_t>> spirv_;  ///< what desc_ points into (null: built-in)
   std::string key_;
@@ -140,8 +148,11 @@ class VolumeRenderer {
   void upload(const ptf::WifiLayers& layers, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
-  /// The full-screen blending pipeline (march, or the compute variant's composite) for 1 or 2 views.
-  VkPipeline blend_pipeline(std::uint32_t views);
+  /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use),
+  /// or the compute variant's composite.
+  VkPipeline blend_pipeline(MarchMode mode, std::uint32_t views);
+  /// The compute variant's march in `mode` (built on first use).
+  VkPipeline compute_pipeline(MarchMode mode);
 
   VulkanContext& ctx_;
   ptf::WifiLayers layers_;
@@ -158,7 +169,7 @@ class VolumeRenderer {
   /// that finishes after the renderer is gone still frees into a live pool.
   std::shared_ptr<DeviceHandle<VkDescriptorPool>> pool_;
   DeviceHandle<VkPipelineLayout> layout_;
-  DeviceHandle<VkPipeline> pipeline_;  ///< fragment march, or compute march when options_.compute
+  MarchPipelines march_;  ///< fragment march of the PTF in use (unused when options_.compute)
   /// Builds `desc` (and its multiview copy when multiview has been used) into a PreparedPtf.
   Result<PreparedPtf> prepare(const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv,
                               std::string key, bool every_sample, const std::string& where) const;
@@ -169,10 +180,12 @@ class VolumeRenderer {
   // Compute variant only: the blend of its image over the scene, and that image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;
-  DeviceHandle<VkPipeline> composite_;
+  std::array<DeviceHandle<VkPipeline>, kMarchModes> compute_march_;
+  std::array<DeviceHandle<VkPipeline>, 2> composite_;  ///< by view count − 1
   std::shared_ptr<Image> scratch_;
-  PipelineDesc blend_pass_;                ///< how the blending pipeline was built, for the multiview copy
-  DeviceHandle<VkPipeline> multiview_blend_;  ///< view mask 0b11, built on first use
+  /// The blending pipeline's description without mode and view mask (the march's, or the
+  /// composite's), from which the missing variants are built.
+  PipelineDesc blend_pass_;
 };
 
 }  // namespace wifixr::render

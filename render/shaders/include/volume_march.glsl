@@ -17,13 +17,18 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   VolumeEye eyes[2];
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: skip tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
-  ivec4 mode;          // x: 0 reference, 1 accelerated, 2 floor; y: packed layers; z: iteration cap
+  ivec4 mode;          // x: unused; y: packed layers; z: iteration cap
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
 // texelFetch per tile: see TILE_LAYERS below.
 layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
+
+// The march mode (0 reference, 1 accelerated, 2 floor) is a specialization constant, one pipeline
+// per mode: lavapipe runs both sides of every `if` (masked), so a mode chosen by a uniform paid
+// for the other modes' code (measured: the floor pass took 10x its own cost).
+layout(constant_id = 0) const int MARCH_MODE = 1;
 
 // Most sub-steps per located crossing (per step_m step).
 const int SUBSTEPS_MAX = 2;
@@ -382,8 +387,8 @@ vec4 march_pixel(vec2 frag, int view) {
     t1 = min(t1, max(ta, tb));
   }
   if (!(t0 < t1)) return vec4(0.0);
-  if (vv.mode.x == 2) return march_floor(t0);
-  if (vv.mode.x == 1) return march_accelerated(t0, t1);
+  if (MARCH_MODE == 2) return march_floor(t0);
+  if (MARCH_MODE == 1) return march_accelerated(t0, t1);
   return march_reference(t0, t1);
 }
 
