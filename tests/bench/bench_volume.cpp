@@ -146,9 +146,10 @@ int main(int argc, char** argv) {
   render::FrameRing ring(**ctx, 2, 256 * 1024);
   Bench b{**ctx, scene_renderer, **volume, ring, {}};
 
-  {  // warm-up: the shader is compiled at the first draw
+  {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
-    (void)time_volume(b, kCameras[0], 64, p, render::MarchMode::accelerated, true);
+    for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference, render::MarchMode::floor})
+      (void)time_volume(b, kCameras[0], 64, p, mode, true);
   }
   if (compare) {
     // Fragment pass vs compute pass (8x8 workgroups + blend) for the same march, 5 networks, base mix.

@@ -157,25 +157,6 @@ bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS]
   return any_window;
 }
 
-// The first stretch at or after t where windows overlap (their union's next connected piece),
-// clipped to tb; x >= y when none.
-vec2 next_window(float wa[PTF_MAX_NETWORKS], float wb[PTF_MAX_NETWORKS], float t, float tb) {
-  float a = tb, b = tb;
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
-    if (wa[i] < wb[i] && wb[i] > t) {
-      float s = max(wa[i], t);
-      if (s < a) { a = s; b = wb[i]; }
-    }
-  }
-  for (int r = 0; r < PTF_MAX_NETWORKS; ++r) {
-    bool grown = false;
-    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
-      if (wa[i] < wb[i] && wa[i] <= b && wb[i] > b) { b = wb[i]; grown = true; }
-    if (!grown) break;
-  }
-  return vec2(a, min(b, tb));
-}
-
 // Bound on |d field / dt| over a fine tile: |dF/dx| |dx| + |dF/dy| |dy| + k |dz|.
 float tile_slope(ivec2 tile) {
   vec4 g = texelFetch(tile_tex, ivec3(tile, TILE_LAYERS - 1), 0);
@@ -254,30 +235,80 @@ bool add_crossing(inout Crossings cr, float a, float b) {
   return true;
 }
 
-// Steps [ca, cb] (inside one fine tile) at step_m and records where the ray is inside a shown
-// network's band: within a step the field is taken linear, so the band entry and exit are located
-// in the step. Where every shown network is farther from its band than the tile's bound on the
-// field's rate of change along the ray allows it to close within a step, it jumps ahead by the
-// distance that bound proves empty (`slope` in dB per metre of ray). False when the list filled;
-// the walk then resumes at `resume`.
-bool scan_span(inout Crossings cr, float ca, float cb, float slope, out float resume) {
-  resume = cb;
+// Stretches of the ray the walk found worth scanning (each a merged run of tiles' window hulls),
+// with the largest tile slope bound over each (dB per metre of ray).
+const int SEGMENTS_MAX = 8;
+struct Segments {
+  float a[SEGMENTS_MAX];
+  float b[SEGMENTS_MAX];
+  float slope[SEGMENTS_MAX];
+  int n;
+};
+
+// Walks the fine tiles from t to t1 and lists, per tile, the hull of the shown networks' windows,
+// merging stretches that touch. Returns where the next walk starts (t1 when the ray is done, else
+// the start of the first stretch that did not fit). No scanning happens in this loop: lavapipe runs
+// a loop body at least once per entry, so a scan loop nested here cost one scan step per tile.
+float collect_segments(inout Segments sg, float t, float t1) {
+  ivec2 ntiles = vv.grid_size.zw;
+  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS];
+  TileWalk wk = walk_start(t, vv.grid.w, ntiles);
+  while (t < t1 && g_iterations < vv.mode.z) {
+    ++g_iterations;
+    float te = min(min(wk.t_max.x, wk.t_max.y), t1);
+    tile_windows(wk.tile, t, te, wa, wb);
+    float ha = te, hb = t;
+    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+      if (wa[i] < wb[i]) { ha = min(ha, wa[i]); hb = max(hb, wb[i]); }
+    if (ha < hb) {
+      float slope = tile_slope(wk.tile);
+      if (sg.n > 0 && ha <= sg.b[sg.n - 1] + 1e-3) {
+        sg.b[sg.n - 1] = hb;
+        sg.slope[sg.n - 1] = max(sg.slope[sg.n - 1], slope);
+      } else if (sg.n == SEGMENTS_MAX) {
+        return ha;
+      } else {
+        sg.a[sg.n] = ha;
+        sg.b[sg.n] = hb;
+        sg.slope[sg.n] = slope;
+        ++sg.n;
+      }
+    }
+    t = te;
+    if (!walk_next(wk, ntiles)) break;
+  }
+  return t1;
+}
+
+// Steps through the segments at step_m in one flat loop and records where the ray is inside a
+// shown network's band: within a step the field is taken linear, so the band entry and exit are
+// located in the step. Where every shown network is farther from its band than the segment's
+// slope bound allows it to close within a step, it jumps ahead by the distance that bound proves
+// empty. Moving to the next segment takes one step without a band test. False when the crossing
+// list filled; the march then resumes at `resume`.
+bool scan_segments(inout Crossings cr, Segments sg, out float resume) {
+  resume = 0.0;
+  if (sg.n == 0) return true;
   float f0[PTF_MAX_NETWORKS], f1[PTF_MAX_NETWORKS];
-  float s = ca;
+  int c = 0;
+  float s = sg.a[0];
   vec3 p0 = g_eye + g_dir * s;
   fetch_ground(p0.xy, f0);
+  bool gap = false;  // this step moves to segment c's start
   float k = ptf.falloff_db_per_m;
-  while (s < cb && g_iterations < vv.mode.z) {
+  while (c < sg.n && g_iterations < vv.mode.z) {
     ++g_iterations;
-    float gap = 1e30;
+    float cb = sg.b[c];
+    float dist = 1e30;
     float z0 = p0.z - ptf.ground_z_m;
     for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
-      if (ptf_network_shown(i)) gap = min(gap, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
-    float jump = gap / slope;
-    float e = jump > SCAN_STEP * ptf.step_m ? min(s + jump, cb) : min(s + SCAN_STEP * ptf.step_m, cb);
+      if (ptf_network_shown(i)) dist = min(dist, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
+    float jump = dist / sg.slope[c];
+    float step = SCAN_STEP * ptf.step_m;
+    float e = gap ? sg.a[c] : min(s + max(jump, step), cb);
     vec3 p1 = g_eye + g_dir * e;
     fetch_ground(p1.xy, f1);
-    if (jump <= SCAN_STEP * ptf.step_m) {
+    if (!gap && jump <= step) {
       vec2 span = vec2(1.0, 0.0);
       float z1 = p1.z - ptf.ground_z_m;
       for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
@@ -290,65 +321,58 @@ bool scan_span(inout Crossings cr, float ca, float cb, float slope, out float re
         return false;
       }
     }
+    bool ended = !gap && e >= cb;
     s = e;
     p0 = p1;
     f0 = f1;
+    gap = false;
+    if (ended) {
+      ++c;
+      gap = true;
+    }
   }
   return true;
 }
 
-// Walks the fine tiles from t to t1 collecting crossings: in each tile, scan_span on the stretches
-// where some shown network's band heights meet the ray. Returns where the next walk starts (t1 when
-// the ray is done). (A coarse level above the fine tiles measured no faster: on 8-wide SIMD a
-// nested loop costs, per outer iteration, the slowest lane's inner count.)
-float collect_crossings(inout Crossings cr, float t, float t1) {
-  ivec2 ntiles = vv.grid_size.zw;
-  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS];
-  float resume = t1;
-  bool full = false;
-  TileWalk wk = walk_start(t, vv.grid.w, ntiles);
-  while (t < t1 && !full && g_iterations < vv.mode.z) {
-    ++g_iterations;
-    float te = min(min(wk.t_max.x, wk.t_max.y), t1);
-    bool any = tile_windows(wk.tile, t, te, wa, wb);
-    float slope = tile_slope(wk.tile);
-    vec2 w = any ? next_window(wa, wb, t, te) : vec2(1.0, 0.0);
-    while (w.x < w.y && !full) {
-      full = !scan_span(cr, w.x, w.y, slope, resume);
-      w = next_window(wa, wb, w.y, te);
-    }
-    t = te;
-    if (!walk_next(wk, ntiles)) break;
-  }
-  return full ? resume : t1;
-}
+// PTF samples of the crossing [a, b]: an even number at the midpoints of equal parts (2 per metre
+// of band, 2 ... 48), which integrates the band's tent weight without over-weighting its peak.
+int crossing_samples(float a, float b) { return 2 * clamp(int(ceil((b - a) / ptf.step_m)), 1, 24); }
 
-// Composites the crossing [a, b] with an even number of PTF samples at the midpoints of equal
-// parts (2 per metre of band, 2 ... 48), which integrates the band's tent weight without
-// over-weighting its peak. (Taking the gradient once per crossing was 15-25% faster but moved
-// the dome peaks' shading by up to 90/255, where grazing crossings are long; once per pair of
-// samples, in a nested loop, was no faster than per sample.)
-void shade_crossing(inout vec4 acc, float a, float b) {
-  int m = 2 * clamp(int(ceil((b - a) / ptf.step_m)), 1, 24);
-  float sub = (b - a) / float(m);
-  for (int q = 0; q < m && acc.a < ptf.opacity_stop; ++q) {
-    vec3 pos = g_eye + g_dir * (a + (float(q) + 0.5) * sub);
+// Composites every crossing's samples in one flat loop (a loop per crossing would cost, per
+// crossing, the slowest lane's count and at least one PTF call). (Taking the gradient once per
+// crossing was 15-25% faster but moved the dome peaks' shading by up to 90/255, where grazing
+// crossings are long.)
+void shade_crossings(inout vec4 acc, Crossings cr) {
+  int q = 0, j = 0;
+  int m = cr.n > 0 ? crossing_samples(cr.a[0], cr.b[0]) : 0;
+  while (q < cr.n && acc.a < ptf.opacity_stop) {
+    float a = cr.a[q], sub = (cr.b[q] - a) / float(m);
+    vec3 pos = g_eye + g_dir * (a + (float(j) + 0.5) * sub);
     float f[PTF_MAX_NETWORKS];
     fetch_ground(pos.xy, f);
     composite(acc, ptf_evaluate(build_sample(pos, f)), sub);
+    if (++j == m) {
+      j = 0;
+      ++q;
+      m = q < cr.n ? crossing_samples(cr.a[q], cr.b[q]) : 0;
+    }
   }
 }
 
-// Alternates walks that collect up to CROSSINGS_MAX crossings with shading them, until the ray
-// leaves the box or is opaque.
+// Alternates walks (listing stretches to scan), scans (locating up to CROSSINGS_MAX crossings) and
+// shading them, until the ray leaves the box or is opaque.
 vec4 march_accelerated(float t0, float t1) {
   vec4 acc = vec4(0.0);
   float t = t0;
   while (t < t1 && acc.a < ptf.opacity_stop && g_iterations < vv.mode.z) {
+    Segments sg;
+    sg.n = 0;
+    float walked = collect_segments(sg, t, t1);
     Crossings cr;
     cr.n = 0;
-    t = collect_crossings(cr, t, t1);
-    for (int q = 0; q < cr.n && acc.a < ptf.opacity_stop; ++q) shade_crossing(acc, cr.a[q], cr.b[q]);
+    float resume;
+    t = scan_segments(cr, sg, resume) ? walked : resume;
+    shade_crossings(acc, cr);
   }
   return acc;
 }
