@@ -178,8 +178,9 @@ TEST_F(PanelUiTest, EveryParameterHasAWidget) {
     frame({});
   }
   click(rect("tab_surface").centre());
-  for (const char* id : {"iso_dbm", "iso_width_db", "base_opacity", "step_m", "box_bottom_m", "box_top_m", "front_clip_m"})
-    EXPECT_TRUE(rect(id).max.x > 0.0f) << id;
+  for (const char* id : {"iso_dbm", "iso_width_db", "base_opacity", "step_m", "refine_step_m", "box_bottom_m",
+                         "box_top_m", "front_clip_m"})
+    EXPECT_TRUE(rect(id).max.x > 0.0f && rect(id).max.y <= float(kPanelPx.y)) << id << " is drawn inside the panel";
   click(rect("tab_shading").centre());
   for (const char* id : {"silhouette_on", "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on",
                          "specular_term", "specular_shininess", "intersection_on", "intersection_same_channel",

@@ -80,7 +80,9 @@ struct PtfParams {
   glm::vec4 intersection_color{1.0f, 0.05f, 0.05f, 1.0f};  ///< linear RGB
   // March.
   float step_m = 1.0f;          ///< uniform step (the reference mode's and the accelerated mode's coarse step)
-  float refine_step_m = 0.125f; ///< sub-step used to integrate across a located band crossing
+  /// Accelerated march: spacing of the PTF samples across a located band crossing (an even
+  /// count, 2 … 48 per crossing). Smaller is closer to the converged image and slower.
+  float refine_step_m = 0.5f;
   float opacity_stop = 0.98f;   ///< early termination when accumulated opacity reaches this
   float front_clip_m = 0.0f;    ///< nothing nearer than this distance from the eye is drawn
   float box_bottom_m = 0.0f;    ///< volume box heights (ENU z)

@@ -334,9 +334,11 @@ bool scan_segments(inout Crossings cr, Segments sg, out float resume) {
   return true;
 }
 
-// PTF samples of the crossing [a, b]: an even number at the midpoints of equal parts (2 per metre
-// of band, 2 ... 48), which integrates the band's tent weight without over-weighting its peak.
-int crossing_samples(float a, float b) { return 2 * clamp(int(ceil((b - a) / ptf.step_m)), 1, 24); }
+// PTF samples of the crossing [a, b]: an even number, about one per refine_step_m of crossing
+// (2 ... 48), at the midpoints of equal parts, which integrates the band's tent weight without
+// over-weighting its peak. refine_step_m 1 m instead of the default 0.5 m measured 20-30% faster
+// for ~4 dB less PSNR against the converged march (45 dB at worst on the golden cameras).
+int crossing_samples(float a, float b) { return 2 * clamp(int(ceil((b - a) / (2.0 * ptf.refine_step_m))), 1, 24); }
 
 // Composites every crossing's samples in one flat loop (a loop per crossing would cost, per
 // crossing, the slowest lane's count and at least one PTF call). (Taking the gradient once per

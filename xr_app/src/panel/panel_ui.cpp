@@ -139,6 +139,8 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       track("base_opacity");
       ImGui::SliderFloat("step (m)", &p.step_m, 0.25f, 4.0f, "%.2f");
       track("step_m");
+      ImGui::SliderFloat("step refinement (m)", &p.refine_step_m, 0.125f, 2.0f, "%.3f");
+      track("refine_step_m");
       p.refine_step_m = std::min(p.refine_step_m, p.step_m);
       ImGui::SliderFloat("box bottom (m)", &p.box_bottom_m, 0.0f, 100.0f, "%.1f");
       track("box_bottom_m");

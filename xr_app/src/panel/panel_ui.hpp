@@ -63,7 +63,7 @@ class PanelUi {
 
   /// The last frame's rectangle of widget `id`: "net_enable_<i>", "net_color_<i>", "tab_<name>"
   /// (networks, surface, shading, analytic), or a parameter name ("iso_dbm", "iso_width_db",
-  /// "base_opacity", "step_m", "box_bottom_m", "box_top_m", "front_clip_m", "silhouette_on",
+  /// "base_opacity", "step_m", "refine_step_m", "box_bottom_m", "box_top_m", "front_clip_m", "silhouette_on",
   /// "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on", "specular_term",
   /// "specular_shininess", "intersection_on", "intersection_same_channel", "intersection_opacity",
   /// "intersection_color", "analytic_mode", "threshold_dbm", "network_a", "network_b"), and with a
