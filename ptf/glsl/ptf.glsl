@@ -4,6 +4,17 @@
 #define PTF_GLSL
 #include "ptf_params.glsl"
 
+// Feature switches of the built-in PTF. A pipeline may fix them as specialization constant 1
+// (ptf::feature_key; VolumeRenderer builds such variants in the background) so the driver drops
+// the code of the features that are off: lavapipe runs both sides of every branch. -1 (the
+// default, and always for user PTFs) reads the uniforms, valid for every setting.
+layout(constant_id = 1) const int PTF_FEATURES = -1;
+bool ptf_silhouette_enabled() { return PTF_FEATURES < 0 ? ptf.silhouette_on != 0 : (PTF_FEATURES & 1) != 0; }
+bool ptf_specular_enabled() { return PTF_FEATURES < 0 ? ptf.specular_on != 0 : (PTF_FEATURES & 2) != 0; }
+bool ptf_intersection_enabled() { return PTF_FEATURES < 0 ? ptf.intersection_on != 0 : (PTF_FEATURES & 4) != 0; }
+int ptf_analytic_mode() { return PTF_FEATURES < 0 ? ptf.analytic_mode : (PTF_FEATURES >> 3) & 7; }
+int ptf_mask_mode() { return PTF_FEATURES < 0 ? ptf.mask_mode : (PTF_FEATURES >> 6) & 3; }
+
 // Inputs of one sample. view_dir runs from *this view's* eye to the sample (per-view uniform).
 struct PtfSample {
   vec3 position_enu_m;
@@ -102,37 +113,37 @@ PtfOutput ptf_evaluate(PtfSample s) {
   float ambient = ptf.light_dir_enu.w;
   for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
     if (!ptf_in_band(s, i)) continue;
-    if (ptf.analytic_mode == PTF_ANALYTIC_DIFFERENCE && i != ptf.network_a) continue;
+    if (ptf_analytic_mode() == PTF_ANALYTIC_DIFFERENCE && i != ptf.network_a) continue;
     float bw = ptf_band_weight(s.value_dbm[i]);
     vec3 n = ptf_facing_normal(s.gradient[i], s.view_dir);
     float diffuse = ambient + (1.0 - ambient) * max(dot(n, s.light_dir), 0.0);
     vec3 albedo = ptf_network_color(i);
-    if (ptf.analytic_mode == PTF_ANALYTIC_THRESHOLD) {
+    if (ptf_analytic_mode() == PTF_ANALYTIC_THRESHOLD) {
       albedo = s.ground_dbm[i] >= ptf.threshold_dbm ? ptf.color_above.rgb : ptf.color_below.rgb;
-    } else if (ptf.analytic_mode == PTF_ANALYTIC_STRONGEST) {
+    } else if (ptf_analytic_mode() == PTF_ANALYTIC_STRONGEST) {
       albedo = ptf_network_color(best_i);
-    } else if (ptf.analytic_mode == PTF_ANALYTIC_NOT_STRONGEST) {
+    } else if (ptf_analytic_mode() == PTF_ANALYTIC_NOT_STRONGEST) {
       if (s.ground_dbm[i] < best) albedo = ptf.color_above.rgb;
-    } else if (ptf.analytic_mode == PTF_ANALYTIC_DIFFERENCE) {
+    } else if (ptf_analytic_mode() == PTF_ANALYTIC_DIFFERENCE) {
       int b = clamp(ptf.network_b, 0, PTF_MAX_NETWORKS - 1);
       float d = clamp((s.ground_dbm[i] - s.ground_dbm[b]) / ptf.difference_range_db, -1.0, 1.0);
       albedo = d >= 0.0 ? mix(vec3(1.0), ptf.color_above.rgb, d) : mix(vec3(1.0), ptf.color_below.rgb, -d);
     }
     vec3 c = albedo * diffuse;
     float a = ptf.base_opacity * bw;
-    if (ptf.silhouette_on != 0) {
+    if (ptf_silhouette_enabled()) {
       vec2 st = ptf_silhouette_terms(s.view_dir, n);
       a += st.x * bw;
       c += vec3(st.y);
     }
-    if (ptf.specular_on != 0) {
+    if (ptf_specular_enabled()) {
       float sp = ptf_specular(s.light_dir, n) * ptf.specular_term;
       a += sp * bw;
       c += vec3(sp);
     }
     bool visible = true;
-    if (ptf.mask_mode == PTF_MASK_POLYGON) visible = s.mask > 0.5;
-    else if (ptf.mask_mode == PTF_MASK_CONFIDENCE) visible = s.confidence[i] >= ptf.mask_confidence_min;
+    if (ptf_mask_mode() == PTF_MASK_POLYGON) visible = s.mask > 0.5;
+    else if (ptf_mask_mode() == PTF_MASK_CONFIDENCE) visible = s.confidence[i] >= ptf.mask_confidence_min;
     if (!visible) {
       if (ptf.mask_action == PTF_MASK_HIDE) {
         a = 0.0;
@@ -150,8 +161,8 @@ PtfOutput ptf_evaluate(PtfSample s) {
   o.opacity = 1.0 - keep;
   o.color = sum_a > 0.0 ? sum_c / sum_a : vec3(0.0);
   float w;
-  if (ptf.intersection_on != 0 && ptf_intersection(s, w)) {
-    bool hidden = ptf.mask_mode == PTF_MASK_POLYGON && ptf.mask_action == PTF_MASK_HIDE && s.mask <= 0.5;
+  if (ptf_intersection_enabled() && ptf_intersection(s, w)) {
+    bool hidden = ptf_mask_mode() == PTF_MASK_POLYGON && ptf.mask_action == PTF_MASK_HIDE && s.mask <= 0.5;
     o.color = ptf.intersection_color.rgb;
     o.opacity = hidden ? 0.0 : clamp(ptf.intersection_opacity * w, 0.0, 1.0);
   }

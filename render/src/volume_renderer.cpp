@@ -108,9 +108,11 @@ PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format
   return pd;
 }
 
-// `base` specialised to `mode` for `views` views (1: no multiview).
-DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views) {
-  desc.fragment_constants = {std::int32_t(mode)};
+// `desc` specialised to `mode` and the PTF feature switches `features` (ptf::feature_key; −1:
+// read from the uniforms) for `views` views (1: no multiview).
+DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views,
+                                     std::int32_t features = -1) {
+  desc.fragment_constants = {std::int32_t(mode), features};
   desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
   return build_graphics_pipeline(dev, desc);
 }
@@ -358,8 +360,47 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   return Ok{};
 }
 
-VkPipeline VolumeRenderer::blend_pipeline(MarchMode mode, std::uint32_t views) {
+VkPipeline VolumeRenderer::feature_variant(std::int32_t key, MarchMode mode, std::uint32_t views) {
+  const auto id = std::make_tuple(key, mode, views);
+  std::unique_lock lock(variants_mutex_);
+  if (auto it = variants_.find(id); it != variants_.end()) return it->second.get();  // null: building
+  if (options_.variants == VolumeOptions::Variants::in_frame) {
+    auto& slot = variants_[id];
+    slot = build_march(ctx_.device(), blend_pass_, mode, views, key);
+    return slot.get();
+  }
+  variants_[id];  // in progress
+  if (!variant_worker_) variant_worker_ = std::make_unique<BackgroundWorker>();
+  variant_worker_->post("variant " + std::to_string(key) + "/" + std::to_string(int(mode)) + "/" + std::to_string(views),
+                        [this, id, desc = blend_pass_, mode, views, key] {
+                          DeviceHandle<VkPipeline> built;
+                          try {
+                            built = build_march(ctx_.device(), desc, mode, views, key);
+                          } catch (const VulkanError&) {
+                            return;  // stays null: the generic pipeline keeps drawing these params
+                          }
+                          std::lock_guard done(variants_mutex_);
+                          variants_[id] = std::move(built);
+                        });
+  return VK_NULL_HANDLE;
+}
+
+bool VolumeRenderer::feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views) {
+  std::lock_guard lock(variants_mutex_);
+  const auto it = variants_.find(std::make_tuple(ptf::feature_key(params), mode, views));
+  return it != variants_.end() && it->second;
+}
+
+void VolumeRenderer::wait_for_variants() {
+  if (variant_worker_) variant_worker_->wait_idle();
+}
+
+VkPipeline VolumeRenderer::blend_pipeline(MarchMode mode, std::uint32_t views, const ptf::PtfParams& params) {
   if (views > 1) multiview_used_.store(true);
+  if (!options_.compute && user_key_.empty() && options_.variants != VolumeOptions::Variants::off) {
+    if (const std::int32_t key = ptf::feature_key(params); key >= 0)
+      if (VkPipeline variant = feature_variant(key, mode, views)) return variant;
+  }
   if (options_.compute) {
     auto& slot = composite_[views - 1];
     if (!slot) {
@@ -587,7 +628,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   } else {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
   }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(mode, nviews));
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(mode, nviews, params));
   vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
 

@@ -140,9 +140,12 @@ int main(int argc, char** argv) {
   const auto layers = ptf::default_campus_networks();
   render::SceneRenderer scene_renderer(**ctx, *scene);
   // Two renderers: one keeps the built-in pipeline, the other takes each user PTF once, so no
-  // timed frame includes a pipeline build (lavapipe compiles at the first draw).
-  auto builtin_volume = render::VolumeRenderer::create(**ctx, layers);
-  auto user_volume = render::VolumeRenderer::create(**ctx, layers);
+  // timed frame includes a pipeline build (lavapipe compiles at the first draw). The built-in
+  // keeps its generic pipeline (no feature variants), as user PTFs have no variants either.
+  render::VolumeOptions generic;
+  generic.variants = render::VolumeOptions::Variants::off;
+  auto builtin_volume = render::VolumeRenderer::create(**ctx, layers, generic);
+  auto user_volume = render::VolumeRenderer::create(**ctx, layers, generic);
   if (!builtin_volume.ok()) return std::fprintf(stderr, "%s\n", builtin_volume.error().message().c_str()), 1;
   if (!user_volume.ok()) return std::fprintf(stderr, "%s\n", user_volume.error().message().c_str()), 1;
   render::FrameRing ring(**ctx);

@@ -3,6 +3,9 @@
 // ground truth at 1/8 of the step.
 //
 // Usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S]
+//                     [--alt-refine M]
+// --alt-refine M: also time the accelerated march with refine_step_m = M (and its PSNR), side by
+// side with the default refinement, as extra columns.
 // Times are process CPU time (all lavapipe threads) of submit + completion of a command buffer holding only the volume pass
 // (the scene passes are drawn once beforehand into the same target), after a warm-up frame
 // (lavapipe compiles the shader at the first draw). Fast modes: median of up to 5 frames or 1 s;
@@ -14,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <map>
@@ -120,6 +124,7 @@ int main(int argc, char** argv) {
   bool compare = false;  // only the fragment-vs-compute table
   std::string filter;  // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
   std::string json_path = "bench_volume.json";
+  float alt_refine = 0.0f;  // 0: no alternative refinement column
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parse_sizes(argv[++i]);
     else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc) psnr_size = std::uint32_t(std::atoi(argv[++i]));
@@ -127,8 +132,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--compute-compare")) compare = true;
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
+    else if (!std::strcmp(argv[i], "--alt-refine") && i + 1 < argc) alt_refine = std::strtof(argv[++i], nullptr);
     else {
-      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S] [--compute-compare]\n");
+      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S] [--compute-compare] [--alt-refine M]\n");
       return 2;
     }
   }
@@ -141,10 +147,19 @@ int main(int argc, char** argv) {
   if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
   const auto layers = ptf::default_campus_networks();
   render::SceneRenderer scene_renderer(**ctx, *scene);
-  auto volume = render::VolumeRenderer::create(**ctx, layers);
+  // Feature variants built in the frame that first needs them (the warm-up frames below), so no
+  // timed frame builds one; `generic` (no variants) is the baseline of that specialisation.
+  render::VolumeOptions vopt;
+  vopt.variants = render::VolumeOptions::Variants::in_frame;
+  auto volume = render::VolumeRenderer::create(**ctx, layers, vopt);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
+  render::VolumeOptions gopt;
+  gopt.variants = render::VolumeOptions::Variants::off;
+  auto generic = render::VolumeRenderer::create(**ctx, layers, gopt);
+  if (!generic.ok()) return std::fprintf(stderr, "%s\n", generic.error().message().c_str()), 1;
   render::FrameRing ring(**ctx, 2, 256 * 1024);
   Bench b{**ctx, scene_renderer, **volume, ring, {}};
+  Bench bg{**ctx, scene_renderer, **generic, ring, {}};
 
   {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
@@ -189,8 +204,10 @@ int main(int argc, char** argv) {
   }
   std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
               (*ctx)->properties().deviceName, double(ptf::default_params(layers).iso_dbm));
-  std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %8s %8s %8s\n", "size", "net", "camera", "mix", "floor ms",
-              "ref ms", "accel ms", "ref/acc", "acc/flr", "gt ms", "ref dB", "acc dB");
+  std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %9s %8s %8s %8s", "size", "net", "camera", "mix", "floor ms",
+              "ref ms", "accel ms", "ref/acc", "acc/flr", "generic", "gt ms", "ref dB", "acc dB");
+  if (alt_refine > 0.0f) std::printf("  refine %.3g m: %9s %8s", double(alt_refine), "accel ms", "acc dB");
+  std::printf("\n");
   std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) +
                      "\",\n  \"psnr_size\": " + std::to_string(psnr_size) + ",\n  \"results\": [\n";
   bool first = true;
@@ -205,10 +222,18 @@ int main(int argc, char** argv) {
           auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
+          for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference, render::MarchMode::floor})
+            (void)time_volume(b, cam, 64, p, mode, true);  // builds this mix's variants, compiles them
+          (void)time_volume(bg, cam, 64, p, render::MarchMode::accelerated, true);
+          const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::accelerated, false);
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);
-          double gt_ms = -1, ref_db = -1, acc_db = -1;
+          auto alt = p;
+          alt.refine_step_m = std::min(alt_refine, p.step_m);
+          const double alt_ms =
+              alt_refine > 0.0f ? time_volume(b, cam, size, alt, render::MarchMode::accelerated, false) : -1.0;
+          double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1;
           if (size == sizes.back() && psnr_size > 0) {
             auto gt = p;
             gt.step_m = p.step_m / 8.0f;
@@ -218,18 +243,24 @@ int main(int argc, char** argv) {
             gt_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
             ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::reference), truth);
             acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::accelerated), truth);
+            if (alt_refine > 0.0f)
+              alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::accelerated), truth);
           }
-          std::printf("%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %8.0f %8.1f %8.1f\n", size, networks,
-                      cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms, acc_ms / floor_ms, gt_ms,
-                      ref_db, acc_db);
+          std::printf("%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %9.1f %8.0f %8.1f %8.1f", size, networks,
+                      cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms, acc_ms / floor_ms,
+                      generic_ms, gt_ms, ref_db, acc_db);
+          if (alt_refine > 0.0f) std::printf("  %*s %9.1f %8.1f", 15, "", alt_ms, alt_db);
+          std::printf("\n");
           std::fflush(stdout);
           char line[512];
           std::snprintf(line, sizeof line,
                         "%s    {\"size\": %u, \"networks\": %d, \"camera\": \"%s\", \"mix\": \"%s\", \"floor_ms\": %.2f, "
-                        "\"reference_ms\": %.2f, \"accelerated_ms\": %.2f, \"ground_truth_ms\": %.1f, "
-                        "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f}",
+                        "\"reference_ms\": %.2f, \"accelerated_ms\": %.2f, \"accelerated_generic_ms\": %.2f, \"ground_truth_ms\": %.1f, "
+                        "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f, \"refine_step_m\": %.3f, "
+                        "\"alt_refine_step_m\": %.3f, \"alt_accelerated_ms\": %.2f, \"alt_accelerated_psnr_db\": %.2f}",
                         first ? "" : ",\n", size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms,
-                        gt_ms, finite_db(ref_db), finite_db(acc_db));
+                        generic_ms, gt_ms, finite_db(ref_db), finite_db(acc_db), double(p.refine_step_m),
+                        double(alt_refine > 0.0f ? alt.refine_step_m : 0.0f), alt_ms, finite_db(alt_db));
           json += line;
           first = false;
         }

@@ -143,6 +143,78 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
   }
 }
 
+// The built-in PTF's feature variants (switches fixed as a specialization constant) draw the
+// generic pipeline's pixels for every mix, analytic PTF and mask; built in the background, the
+// variant appears without a frame waiting for it and then draws the same picture.
+TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
+  const auto layers = two_domes();
+  render::VolumeOptions generic_opt, variant_opt, background_opt;
+  generic_opt.variants = render::VolumeOptions::Variants::off;
+  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
+  background_opt.variants = render::VolumeOptions::Variants::background;
+  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
+  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
+  auto background = render::VolumeRenderer::create(ctx(), layers, background_opt);
+  ASSERT_TRUE(generic.ok() && variant.ok() && background.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  std::vector<std::pair<std::string, ptf::PtfParams>> cases;
+  for (const auto mix : ptf::kAllMixes) {
+    auto p = dome_params(layers);
+    ptf::apply_mix(p, mix);
+    cases.emplace_back(ptf::mix_name(mix), p);
+  }
+  for (const auto mode : {ptf::AnalyticMode::threshold, ptf::AnalyticMode::strongest, ptf::AnalyticMode::not_strongest,
+                          ptf::AnalyticMode::difference}) {
+    auto p = dome_params(layers);
+    p.analytic_mode = std::int32_t(mode);
+    p.threshold_dbm = -60.0f;
+    cases.emplace_back("analytic " + std::to_string(int(mode)), p);
+  }
+  {
+    auto p = dome_params(layers);
+    p.mask_mode = std::int32_t(ptf::MaskMode::polygon);
+    p.mask_vertex_count = 3;
+    p.mask_polygon_enu_m[0] = {-40.0f, -40.0f, 40.0f, -40.0f};
+    p.mask_polygon_enu_m[1] = {0.0f, 40.0f, 0.0f, 0.0f};
+    cases.emplace_back("polygon mask", p);
+  }
+  const auto differing_pixels = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 3 < x.pixels.size(); i += 4)
+      n += x.pixels[i] != y.pixels[i] || x.pixels[i + 1] != y.pixels[i + 1] || x.pixels[i + 2] != y.pixels[i + 2];
+    return n;
+  };
+  int differing = 0;
+  for (const auto& [name, p] : cases) {
+    ASSERT_TRUE((*generic)->check(p).ok()) << name;
+    const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
+                                                render::MarchMode::accelerated);
+    const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
+                                               render::MarchMode::accelerated);
+    EXPECT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+    EXPECT_EQ(differing_pixels(want, got), 0u) << name;
+    if (name != "base" && name != "all") continue;  // the background path for two of them (builds cost ~0.5 s)
+    const auto early = test::render_volume_frame(ctx(), frames, scene, background->get(), view, {96, 80}, p,
+                                                 render::MarchMode::accelerated);
+    (*background)->wait_for_variants();
+    EXPECT_TRUE((*background)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+    const auto late = test::render_volume_frame(ctx(), frames, scene, background->get(), view, {96, 80}, p,
+                                                render::MarchMode::accelerated);
+    EXPECT_EQ(differing_pixels(want, early), 0u) << name;
+    EXPECT_EQ(differing_pixels(want, late), 0u) << name;
+  }
+  for (const auto& [name, p] : cases) {
+    const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
+                                                render::MarchMode::accelerated);
+    differing += differing_pixels(want, test::render_volume_frame(ctx(), frames, scene, generic->get(), view,
+                                                                        {96, 80}, cases.front().second,
+                                                                        render::MarchMode::accelerated)) > 0;
+  }
+  EXPECT_GE(differing, int(cases.size()) - 1) << "the cases must draw different pictures to test anything";
+}
+
 // Layers packed ahead (VolumeRenderer::pack_layers, as the planner's worker does), or packed for
 // another tile size, draw after set_layers exactly what a renderer created with them draws; bad
 // layers are refused by pack_layers with the reason.

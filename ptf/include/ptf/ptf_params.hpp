@@ -152,6 +152,12 @@ enum class PtfMix { base, specular, silhouette, specular_silhouette, intersectio
 inline constexpr PtfMix kAllMixes[] = {PtfMix::base,         PtfMix::specular,     PtfMix::silhouette,
                                        PtfMix::specular_silhouette, PtfMix::intersection, PtfMix::all};
 const char* mix_name(PtfMix mix);
+
+/// The built-in PTF's feature switches packed as the shader's PTF_FEATURES specialization
+/// constant (ptf.glsl): bit 0 silhouette, 1 specular, 2 intersection, bits 3–5 analytic mode,
+/// 6–7 mask mode. −1 when a value is out of range: only the generic pipeline (which reads the
+/// uniforms) may draw those params.
+std::int32_t feature_key(const PtfParams& params);
 /// Sets the silhouette/specular/intersection toggles for `mix` (other fields untouched).
 void apply_mix(PtfParams& params, PtfMix mix);
 

@@ -26,14 +26,18 @@
 
 #include <array>
 #include <atomic>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
+#include <tuple>
 #include <utility>
 
 #include <vulkan/vulkan.h>
 
+#include "common/background_worker.hpp"
 #include "common/result.hpp"
 #include "ptf/ptf_compiler.hpp"
 #include "ptf/ptf_params.hpp"
@@ -63,6 +67,16 @@ struct VolumeOptions {
   /// blend) instead of the full-screen fragment pass. Same pixels; kept to measure which is
   /// faster on a driver (on lavapipe the fragment pass is, see docs/VOLUME.md).
   bool compute = false;
+  /// Variants of the built-in PTF's pipelines with its feature switches fixed (ptf::feature_key:
+  /// silhouette, specular, intersection, analytic and mask mode), so the driver drops the code of
+  /// the features that are off. The generic pipeline (reads the switches from the uniforms, draws
+  /// any setting, same pixels) draws until the variant for the current switches exists.
+  enum class Variants {
+    off,         ///< the generic pipeline only
+    background,  ///< built on a worker thread when first needed (no frame waits)
+    in_frame,    ///< built inside the record() that first needs one (deterministic; benchmarks)
+  };
+  Variants variants = Variants::background;
 };
 
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
@@ -161,6 +175,12 @@ class VolumeRenderer {
 
   [[nodiscard]] const ptf::WifiLayers& layers() const { return layers_; }
 
+  /// Whether the built-in PTF's feature variant for `params` in `mode` for `views` views is built
+  /// (record() then draws with it).
+  [[nodiscard]] bool feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views = 1);
+  /// Blocks until the variant builds started so far are done (tests, benchmarks).
+  void wait_for_variants();
+
  private:
   VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options);
   /// Builds field_ and tiles_ (and their counts) from `packed`: a blocking upload when `cmd` is
@@ -168,9 +188,12 @@ class VolumeRenderer {
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
-  /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use),
-  /// or the compute variant's composite.
-  VkPipeline blend_pipeline(MarchMode mode, std::uint32_t views);
+  /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
+  /// the feature variant for `params` when there is one), or the compute variant's composite.
+  VkPipeline blend_pipeline(MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
+  /// The built-in PTF's feature variant for (key, mode, views), or null while it is not built
+  /// (starting its build: on the worker, or now with Variants::in_frame).
+  VkPipeline feature_variant(std::int32_t key, MarchMode mode, std::uint32_t views);
   /// The compute variant's march in `mode` (built on first use).
   VkPipeline compute_pipeline(MarchMode mode);
 
@@ -206,6 +229,11 @@ class VolumeRenderer {
   /// The blending pipeline's description without mode and view mask (the march's, or the
   /// composite's), from which the missing variants are built.
   PipelineDesc blend_pass_;
+  /// Feature variants of the built-in PTF by (feature key, mode, views); a null handle is a build
+  /// in progress. Entries stay valid for the built-in PTF across PTF swaps; guarded by the mutex.
+  std::mutex variants_mutex_;
+  std::map<std::tuple<std::int32_t, MarchMode, std::uint32_t>, DeviceHandle<VkPipeline>> variants_;
+  std::unique_ptr<BackgroundWorker> variant_worker_;  ///< last: joined before the rest goes
 };
 
 }  // namespace wifixr::render

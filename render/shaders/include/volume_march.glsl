@@ -60,7 +60,7 @@ bool any_value_in_band(float f[PTF_MAX_NETWORKS], float z) {
 
 // 1 inside the mask polygon (or when no polygon mask is set), 0 outside.
 float sample_mask(vec3 pos) {
-  return ptf.mask_mode == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
+  return ptf_mask_mode() == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
 }
 
 // Fills the PTF inputs at pos from already fetched F; gradients by central differences.
@@ -76,7 +76,7 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   fetch_ground(pos.xy + vec2(0.0, h), fyp);
   fetch_ground(pos.xy - vec2(0.0, h), fym);
   vec4 ca = vec4(1.0), cb = vec4(1.0);
-  if (PTF_NEEDS_CONFIDENCE || ptf.mask_mode == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
+  if (PTF_NEEDS_CONFIDENCE || ptf_mask_mode() == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
     vec2 uv = field_uv(pos.xy);
     ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
     cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
