@@ -366,7 +366,11 @@ VkPipeline VolumeRenderer::feature_variant(std::int32_t key, MarchMode mode, std
   if (auto it = variants_.find(id); it != variants_.end()) return it->second.get();  // null: building
   if (options_.variants == VolumeOptions::Variants::in_frame) {
     auto& slot = variants_[id];
-    slot = build_march(ctx_.device(), blend_pass_, mode, views, key);
+    try {
+      slot = build_march(ctx_.device(), blend_pass_, mode, views, key);
+    } catch (const VulkanError&) {
+      // stays null: the generic pipeline keeps drawing these params
+    }
     return slot.get();
   }
   variants_[id];  // in progress

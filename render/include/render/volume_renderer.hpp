@@ -14,8 +14,8 @@
 ///    per-network [min, max] of F, the iso band and the fall-off k: `[min F − iso − w,
 ///    max F − iso + w] / k` above ground); scans that at `step_m`, jumping where the tile's slope
 ///    bound proves no band can be reached, locates each band crossing inside its step (field
-///    linear in the step) and integrates across it with an even number of PTF samples
-///    (docs/VOLUME.md, "The accelerated march");
+///    linear in the step) and integrates across it with an even number of PTF samples about
+///    `refine_step_m` apart (docs/VOLUME.md, "The accelerated march");
 ///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
 ///    at every pixel and network; for benchmarks).
 ///

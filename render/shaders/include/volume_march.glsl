@@ -30,9 +30,6 @@ layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z 
 // for the other modes' code (measured: the floor pass took 10x its own cost).
 layout(constant_id = 0) const int MARCH_MODE = 1;
 
-// Most sub-steps per located crossing (per step_m step).
-const int SUBSTEPS_MAX = 2;
-
 vec3 g_eye;
 vec3 g_dir;
 vec3 g_light;
