@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_stats.hpp"
 #include "assets/bake/scene_bake.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/survey/wigle_reader.hpp"
@@ -33,18 +34,10 @@
 #include "scene_volume.hpp"
 
 using namespace wifixr;
+using bench::median;
+using bench::wall_ms_since;
 
 namespace {
-
-double wall_ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 

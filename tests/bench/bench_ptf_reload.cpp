@@ -21,6 +21,7 @@
 
 #include <unistd.h>
 
+#include "frame_stats.hpp"
 #include "common/atomic_file.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_library.hpp"
@@ -31,13 +32,11 @@
 #include "render/volume_renderer.hpp"
 
 using namespace wifixr;
+using bench::median;
+using bench::wall_ms_since;
 namespace fs = std::filesystem;
 
 namespace {
-
-double wall_ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct Stats {
   std::vector<double> before_frame_ms;  ///< every frame of every reload
@@ -46,12 +45,6 @@ struct Stats {
   double worst_swap_frame_ms = 0.0;     ///< the frame that swaps (its first draw of the new pipeline)
   std::vector<int> frames_to_swap;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 

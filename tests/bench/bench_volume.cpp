@@ -132,7 +132,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--compute-compare")) compare = true;
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
-    else if (!std::strcmp(argv[i], "--alt-refine") && i + 1 < argc) alt_refine = std::strtof(argv[++i], nullptr);
+    else if (!std::strcmp(argv[i], "--alt-refine") && i + 1 < argc) {
+      const char* text = argv[++i];
+      char* end = nullptr;
+      alt_refine = std::strtof(text, &end);
+      if (end == text || *end != '\0' || !(alt_refine > 0.0f))
+        return std::fprintf(stderr, "--alt-refine: expected a refinement step in metres > 0, got '%s'\n", text), 2;
+    }
     else {
       std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S] [--compute-compare] [--alt-refine M]\n");
       return 2;
