@@ -215,6 +215,36 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   EXPECT_GE(differing, int(cases.size()) - 1) << "the cases must draw different pictures to test anything";
 }
 
+// refine_step_m (the panel's step refinement) spaces the PTF samples across a crossing: a finer
+// spacing draws a different picture, closer to the converged (1/8-step uniform) march.
+TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {
+  const auto layers = two_domes();
+  auto volume = render::VolumeRenderer::create(ctx(), layers);
+  ASSERT_TRUE(volume.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  auto p = dome_params(layers);
+  p.step_m = 2.0f;
+  ptf::apply_mix(p, ptf::PtfMix::all);
+  auto converged = p;
+  converged.step_m = p.step_m / 8.0f;
+  converged.refine_step_m = converged.step_m;
+  const auto truth = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, converged,
+                                               render::MarchMode::reference);
+  auto coarse = p, fine = p;
+  coarse.refine_step_m = 2.0f;
+  fine.refine_step_m = 0.25f;
+  const auto a = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, coarse,
+                                           render::MarchMode::accelerated);
+  const auto b = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, fine,
+                                           render::MarchMode::accelerated);
+  const double coarse_db = test::psnr_rgb(a.pixels, truth.pixels), fine_db = test::psnr_rgb(b.pixels, truth.pixels);
+  std::printf("refine 2 m: %.1f dB, 0.25 m: %.1f dB against the converged march\n", coarse_db, fine_db);
+  EXPECT_NE(a.pixels, b.pixels) << "the refinement must change the picture";
+  EXPECT_GT(fine_db, coarse_db);
+}
+
 // Layers packed ahead (VolumeRenderer::pack_layers, as the planner's worker does), or packed for
 // another tile size, draw after set_layers exactly what a renderer created with them draws; bad
 // layers are refused by pack_layers with the reason.
