@@ -7,13 +7,18 @@
 // Feature switches of the built-in PTF. A pipeline may fix them as specialization constant 1
 // (ptf::feature_key; VolumeRenderer builds such variants in the background) so the driver drops
 // the code of the features that are off: lavapipe runs both sides of every branch. -1 (the
-// default, and always for user PTFs) reads the uniforms, valid for every setting.
+// default, and always for user PTFs) reads the uniforms, valid for every setting. A variant also
+// fixes the intersection's same-channel option and the number of network slots the built-in loops
+// run over (ptf.network_count): 5 networks then cost 5 iterations, not 8 masked ones.
 layout(constant_id = 1) const int PTF_FEATURES = -1;
 bool ptf_silhouette_enabled() { return PTF_FEATURES < 0 ? ptf.silhouette_on != 0 : (PTF_FEATURES & 1) != 0; }
 bool ptf_specular_enabled() { return PTF_FEATURES < 0 ? ptf.specular_on != 0 : (PTF_FEATURES & 2) != 0; }
 bool ptf_intersection_enabled() { return PTF_FEATURES < 0 ? ptf.intersection_on != 0 : (PTF_FEATURES & 4) != 0; }
 int ptf_analytic_mode() { return PTF_FEATURES < 0 ? ptf.analytic_mode : (PTF_FEATURES >> 3) & 7; }
 int ptf_mask_mode() { return PTF_FEATURES < 0 ? ptf.mask_mode : (PTF_FEATURES >> 6) & 3; }
+bool ptf_same_channel_only() { return PTF_FEATURES < 0 ? ptf.intersection_same_channel != 0 : (PTF_FEATURES & 256) != 0; }
+// Slots 0 .. ptf_slots() - 1 can hold a shown network (ptf_network_shown is false beyond).
+int ptf_slots() { return PTF_FEATURES < 0 ? PTF_MAX_NETWORKS : (PTF_FEATURES >> 9) & 15; }
 
 // Inputs of one sample. view_dir runs from *this view's* eye to the sample (per-view uniform).
 struct PtfSample {
@@ -70,15 +75,29 @@ vec2 ptf_silhouette_terms(vec3 view_dir, vec3 n) {
 // Alg. 2 (before the mu_spec gain).
 float ptf_specular(vec3 light_dir, vec3 n) { return pow(max(dot(light_dir, n), 0.0), ptf.specular_shininess); }
 
-// Alg. 3: inside the bands of two or more shown networks (optionally on one channel).
+// Alg. 3: inside the bands of two or more shown networks (optionally on one channel); weight =
+// the smaller band weight of the best pair.
 bool ptf_intersection(PtfSample s, out float weight) {
   weight = 0.0;
+  if (PTF_FEATURES >= 0 && !ptf_same_channel_only()) {
+    // Any pair counts: the best pair's smaller weight is the second largest weight (one pass,
+    // where the pair loop below costs lavapipe all 28 masked pairs).
+    float first = -1.0, second = -1.0;
+    for (int i = 0; i < ptf_slots(); ++i) {
+      if (!ptf_in_band(s, i)) continue;
+      float bw = ptf_band_weight(s.value_dbm[i]);
+      second = max(second, min(first, bw));
+      first = max(first, bw);
+    }
+    weight = max(second, 0.0);
+    return second >= 0.0;
+  }
   bool hit = false;
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+  for (int i = 0; i < ptf_slots(); ++i) {
     if (!ptf_in_band(s, i)) continue;
-    for (int j = i + 1; j < PTF_MAX_NETWORKS; ++j) {
+    for (int j = i + 1; j < ptf_slots(); ++j) {
       if (!ptf_in_band(s, j)) continue;
-      if (ptf.intersection_same_channel != 0 && ptf.networks[i].channel != ptf.networks[j].channel) continue;
+      if (ptf_same_channel_only() && ptf.networks[i].channel != ptf.networks[j].channel) continue;
       hit = true;
       weight = max(weight, min(ptf_band_weight(s.value_dbm[i]), ptf_band_weight(s.value_dbm[j])));
     }
@@ -102,7 +121,7 @@ bool ptf_inside_polygon(vec2 p) {
 PtfOutput ptf_evaluate(PtfSample s) {
   float best = -1e30;
   int best_i = -1;
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+  for (int i = 0; i < ptf_slots(); ++i) {
     if (ptf_network_shown(i) && s.ground_dbm[i] > best) {
       best = s.ground_dbm[i];
       best_i = i;
@@ -111,7 +130,7 @@ PtfOutput ptf_evaluate(PtfSample s) {
   vec3 sum_c = vec3(0.0);
   float sum_a = 0.0, keep = 1.0;
   float ambient = ptf.light_dir_enu.w;
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+  for (int i = 0; i < ptf_slots(); ++i) {
     if (!ptf_in_band(s, i)) continue;
     if (ptf_analytic_mode() == PTF_ANALYTIC_DIFFERENCE && i != ptf.network_a) continue;
     float bw = ptf_band_weight(s.value_dbm[i]);

@@ -41,8 +41,11 @@ void set_default_channel_colors(PtfParams& p) {
 
 std::int32_t feature_key(const PtfParams& p) {
   if (p.analytic_mode < 0 || p.analytic_mode > 7 || p.mask_mode < 0 || p.mask_mode > 3) return -1;
-  return (p.silhouette_on != 0 ? 1 : 0) | (p.specular_on != 0 ? 2 : 0) | (p.intersection_on != 0 ? 4 : 0) |
-         (p.analytic_mode << 3) | (p.mask_mode << 6);
+  if (p.network_count < 0 || p.network_count > kMaxNetworks) return -1;
+  const bool intersection = p.intersection_on != 0;
+  return (p.silhouette_on != 0 ? 1 : 0) | (p.specular_on != 0 ? 2 : 0) | (intersection ? 4 : 0) |
+         (p.analytic_mode << 3) | (p.mask_mode << 6) | (intersection && p.intersection_same_channel != 0 ? 256 : 0) |
+         (p.network_count << 9);
 }
 
 }  // namespace wifixr::ptf

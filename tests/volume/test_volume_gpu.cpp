@@ -215,6 +215,43 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   EXPECT_GE(differing, int(cases.size()) - 1) << "the cases must draw different pictures to test anything";
 }
 
+// With three overlapping networks (two on channel 1), a variant's intersection (one pass for
+// the best pair, or the same-channel pair loop; loops over the 3 slots only) draws the generic
+// pipeline's pixels, and the two options draw different pictures.
+TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels) {
+  std::vector<ptf::AnalyticNetwork> nets = {
+      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-10.0f, 0.0f}, -25.0f, 2.5f}}},
+      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{10.0f, 5.0f}, -26.0f, 2.5f}}},
+      {"north", 6, {0.2f, 0.8f, 0.3f}, {{{0.0f, 15.0f}, -25.0f, 2.5f}}}};
+  const auto layers = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+  render::VolumeOptions generic_opt, variant_opt;
+  generic_opt.variants = render::VolumeOptions::Variants::off;
+  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
+  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
+  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
+  ASSERT_TRUE(generic.ok() && variant.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  std::vector<assets::Rgba8Image> intersections;
+  for (const bool same_channel : {false, true}) {
+    for (const auto mix : {ptf::PtfMix::intersection, ptf::PtfMix::all}) {
+      auto p = dome_params(layers);
+      ptf::apply_mix(p, mix);
+      p.intersection_same_channel = same_channel ? 1 : 0;
+      const std::string name = std::string(ptf::mix_name(mix)) + (same_channel ? " same-channel" : "");
+      const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
+                                                  render::MarchMode::accelerated);
+      const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
+                                                 render::MarchMode::accelerated);
+      ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+      EXPECT_EQ(want.pixels, got.pixels) << name;
+      if (mix == ptf::PtfMix::intersection) intersections.push_back(got);
+    }
+  }
+  EXPECT_NE(intersections[0].pixels, intersections[1].pixels) << "any pair vs same-channel pairs only";
+}
+
 // refine_step_m (the panel's step refinement) spaces the PTF samples across a crossing: a finer
 // spacing draws a different picture, closer to the converged (1/8-step uniform) march.
 TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {

@@ -43,14 +43,14 @@ vec2 field_uv(vec2 xy) {
 void fetch_ground(vec2 xy, out float f[PTF_MAX_NETWORKS]) {
   vec2 uv = field_uv(xy);
   vec4 a = texture(field_tex, vec3(uv, 0.0));
-  vec4 b = vv.mode.y > 1 ? texture(field_tex, vec3(uv, 1.0)) : vec4(0.0);
+  vec4 b = ptf_slots() > 4 && vv.mode.y > 1 ? texture(field_tex, vec3(uv, 1.0)) : vec4(0.0);
   f[0] = a.x; f[1] = a.y; f[2] = a.z; f[3] = a.w;
   f[4] = b.x; f[5] = b.y; f[6] = b.z; f[7] = b.w;
 }
 
 bool any_value_in_band(float f[PTF_MAX_NETWORKS], float z) {
   float drop = ptf.falloff_db_per_m * (z - ptf.ground_z_m);
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+  for (int i = 0; i < ptf_slots(); ++i)
     if (ptf_network_shown(i) && ptf_value_in_band(f[i] - drop)) return true;
   return false;
 }
@@ -76,11 +76,11 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   if (PTF_NEEDS_CONFIDENCE || ptf_mask_mode() == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
     vec2 uv = field_uv(pos.xy);
     ca = texture(field_tex, vec3(uv, float(vv.mode.y)));
-    cb = vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
+    cb = ptf_slots() > 4 && vv.mode.y > 1 ? texture(field_tex, vec3(uv, float(vv.mode.y + 1))) : vec4(1.0);
   }
   float conf[PTF_MAX_NETWORKS] = float[](ca.x, ca.y, ca.z, ca.w, cb.x, cb.y, cb.z, cb.w);
   float drop = ptf.falloff_db_per_m * (pos.z - ptf.ground_z_m);
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+  for (int i = 0; i < ptf_slots(); ++i) {
     s.ground_dbm[i] = f[i];
     s.value_dbm[i] = f[i] - drop;
     s.gradient[i] = vec3((fxp[i] - fxm[i]) / (2.0 * h), (fyp[i] - fym[i]) / (2.0 * h), -ptf.falloff_db_per_m);
@@ -127,7 +127,7 @@ bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS]
   vec4 lo0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
   vec4 hi0 = texelFetch(tile_tex, ivec3(tile, 1), 0);
   vec4 lo1 = vec4(0.0), hi1 = vec4(0.0);
-  if (vv.mode.y > 1) {
+  if (ptf_slots() > 4 && vv.mode.y > 1) {
     lo1 = texelFetch(tile_tex, ivec3(tile, 2), 0);
     hi1 = texelFetch(tile_tex, ivec3(tile, 3), 0);
   }
@@ -136,7 +136,7 @@ bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS]
   float k = ptf.falloff_db_per_m;
   float inv_dz = abs(g_dir.z) < 1e-9 ? 0.0 : 1.0 / g_dir.z;
   bool any_window = false;
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+  for (int i = 0; i < ptf_slots(); ++i) {
     wa[i] = 1.0;
     wb[i] = 0.0;
     if (!ptf_network_shown(i)) continue;
@@ -255,7 +255,7 @@ float collect_segments(inout Segments sg, float t, float t1) {
     float te = min(min(wk.t_max.x, wk.t_max.y), t1);
     tile_windows(wk.tile, t, te, wa, wb);
     float ha = te, hb = t;
-    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+    for (int i = 0; i < ptf_slots(); ++i)
       if (wa[i] < wb[i]) { ha = min(ha, wa[i]); hb = max(hb, wb[i]); }
     if (ha < hb) {
       float slope = tile_slope(wk.tile);
@@ -298,7 +298,7 @@ bool scan_segments(inout Crossings cr, Segments sg, out float resume) {
     float cb = sg.b[c];
     float dist = 1e30;
     float z0 = p0.z - ptf.ground_z_m;
-    for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+    for (int i = 0; i < ptf_slots(); ++i)
       if (ptf_network_shown(i)) dist = min(dist, abs(f0[i] - k * z0 - ptf.iso_dbm) - ptf.iso_width_db);
     float jump = dist / sg.slope[c];
     float step = SCAN_STEP * ptf.step_m;
@@ -308,7 +308,7 @@ bool scan_segments(inout Crossings cr, Segments sg, out float resume) {
     if (!gap && jump <= step) {
       vec2 span = vec2(1.0, 0.0);
       float z1 = p1.z - ptf.ground_z_m;
-      for (int i = 0; i < PTF_MAX_NETWORKS; ++i) {
+      for (int i = 0; i < ptf_slots(); ++i) {
         if (!ptf_network_shown(i)) continue;
         vec2 bs = band_span(f0[i] - k * z0, f1[i] - k * z1);
         if (bs.x < bs.y) span = vec2(min(span.x, bs.x), max(span.y, bs.y));
@@ -381,7 +381,7 @@ vec4 march_floor(float t0) {
   float f[PTF_MAX_NETWORKS];
   fetch_ground(p.xy, f);
   vec3 c = vec3(0.0);
-  for (int i = 0; i < PTF_MAX_NETWORKS; ++i)
+  for (int i = 0; i < ptf_slots(); ++i)
     if (ptf_network_shown(i)) c += ptf_network_color(i) * clamp((f[i] - ptf.iso_dbm) / 40.0 + 0.5, 0.0, 1.0);
   return vec4(c * 0.05, 0.05);
 }
