@@ -2,10 +2,12 @@
 #include "render/volume_renderer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include "common/panic.hpp"
 #include "frame_uniforms.hpp"
@@ -44,16 +46,33 @@ static_assert(offsetof(VolumeViewGpu, extent) == 240);
 static_assert(sizeof(VolumeViewGpu) == 256);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kTileFormat = VK_FORMAT_R32G32B32A32_UINT;
+constexpr std::uint32_t kTileLayers = 3;
 
-// Uploads tightly packed RGBA32F layers into a sampled 2D array image: blocking when `cmd` is
+// IEEE half bits of `v` rounded toward −∞ (`up` false) or +∞ (`up` true), for conservative bounds.
+std::uint32_t half_bits_rounded(float v, bool up) {
+  std::uint32_t h = glm::packHalf1x16(v);
+  const auto value = [](std::uint32_t bits) { return glm::unpackHalf1x16(std::uint16_t(bits)); };
+  const auto step = [](std::uint32_t bits, bool toward_plus) -> std::uint32_t {
+    const bool negative = (bits & 0x8000u) != 0;
+    if ((bits & 0x7fffu) == 0) return toward_plus ? 0x0001u : 0x8001u;  // ±0 → smallest subnormal
+    return negative == toward_plus ? bits - 1 : bits + 1;
+  };
+  while (up ? value(h) < v : value(h) > v) h = step(h, up);
+  return h;
+}
+
+// Uploads tightly packed 16-byte texels (RGBA32F or RGBA32UI `format`) into a sampled 2D array image: blocking when `cmd` is
 // null, else recorded into `cmd` (ending SHADER_READ_ONLY for fragment and compute shaders) with
 // the staging buffer handed to `staging_out` to outlive that command buffer's execution.
-Image upload_rgba32f_array(VulkanContext& ctx, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
-                           const std::vector<float>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
-                           std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
+template <typename Texel>
+Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
+                   const std::vector<Texel>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
+                   std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
+  static_assert(sizeof(Texel) == 4);
   ImageDesc d;
   d.extent = {w, h};
-  d.format = kFieldFormat;
+  d.format = format;
   d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   d.layers = layers;
   Image image(ctx, d);
@@ -277,54 +296,47 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
   }
 
   // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
-  // kTileLayers layers: min F of networks 0–3, max F of 0–3, min F of 4–7, max F of 4–7 (per
-  // network, so any enabled set gets tight bounds without an upload), then (max |dF/dx|,
-  // max |dF/dy|) over all networks (dB per metre).
+  // kTileLayers RGBA32UI layers: networks 0–3, then 4–7, each component packHalf2x16(min F, max F)
+  // (halves rounded outwards, so the bounds stay conservative; per network, so any enabled set gets
+  // tight bounds without an upload), then the float bits of (max |dF/dx|, max |dF/dy|) over all
+  // networks (dB per metre).
   const std::uint32_t cells = tile_cells;
   const std::uint32_t tiles_x = p.tiles_x = std::max(1u, (nx - 1 + cells - 1) / cells);
   const std::uint32_t tiles_y = p.tiles_y = std::max(1u, (ny - 1 + cells - 1) / cells);
-  constexpr std::uint32_t kTileLayers = 5;
   const std::size_t tplane = std::size_t(tiles_x) * tiles_y;
-  std::vector<float>& tiles = p.tiles;
-  tiles.assign(tplane * 4 * kTileLayers, 0.0f);
+  std::vector<std::uint32_t>& tiles = p.tiles;
+  tiles.assign(tplane * 4 * kTileLayers, 0u);
   {
-    float* out = tiles.data();
+    std::uint32_t* out = tiles.data();
     for (std::uint32_t ty = 0; ty < tiles_y; ++ty)
       for (std::uint32_t tx = 0; tx < tiles_x; ++tx) {
         const std::size_t t = std::size_t(ty) * tiles_x + tx;
         float gx = 0.0f, gy = 0.0f;
         const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
-        for (std::uint32_t i = 0; i < ptf::kMaxNetworks; ++i) {
-          float lo = 0.0f, hi = 0.0f;  // unused slots: never shown
-          if (i < n) {
-            const auto& v = layers.networks[i].values_dbm;
-            lo = 1e30f;
-            hi = -1e30f;
-            for (std::uint32_t j = ty * cells; j <= j1; ++j)
-              for (std::uint32_t k = tx * cells; k <= k1; ++k) {
-                const float f = v[std::size_t(j) * nx + k];
-                lo = std::min(lo, f);
-                hi = std::max(hi, f);
-                // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
-                if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
-                if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
-              }
-          }
-          const std::uint32_t pair = i / 4;  // layers 2·pair (min) and 2·pair + 1 (max)
-          out[tplane * 4 * (2 * pair) + t * 4 + i % 4] = lo;
-          out[tplane * 4 * (2 * pair + 1) + t * 4 + i % 4] = hi;
+        for (std::uint32_t i = 0; i < n; ++i) {  // unused slots stay 0: never shown
+          const auto& v = layers.networks[i].values_dbm;
+          float lo = 1e30f, hi = -1e30f;
+          for (std::uint32_t j = ty * cells; j <= j1; ++j)
+            for (std::uint32_t k = tx * cells; k <= k1; ++k) {
+              const float f = v[std::size_t(j) * nx + k];
+              lo = std::min(lo, f);
+              hi = std::max(hi, f);
+              // Bilinear cells: |dF/dx| is at most the largest x-edge difference / cell (likewise y).
+              if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
+              if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
+            }
+          out[tplane * 4 * (i / 4) + t * 4 + i % 4] = half_bits_rounded(lo, false) | (half_bits_rounded(hi, true) << 16);
         }
-        out[tplane * 4 * 4 + t * 4 + 0] = gx / layers.cell_m;
-        out[tplane * 4 * 4 + t * 4 + 1] = gy / layers.cell_m;
+        out[tplane * 4 * 2 + t * 4 + 0] = std::bit_cast<std::uint32_t>(gx / layers.cell_m);
+        out[tplane * 4 * 2 + t * 4 + 1] = std::bit_cast<std::uint32_t>(gy / layers.cell_m);
       }
   }
   return p;
 }
 
 void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd, std::vector<std::shared_ptr<Buffer>>* staging) {
-  constexpr std::uint32_t kTileLayers = 5;
-  field_ = upload_rgba32f_array(ctx_, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
-  tiles_ = upload_rgba32f_array(ctx_, p.tiles_x, p.tiles_y, kTileLayers, p.tiles, cmd, staging);
+  field_ = upload_array(ctx_, kFieldFormat, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
+  tiles_ = upload_array(ctx_, kTileFormat, p.tiles_x, p.tiles_y, kTileLayers, p.tiles, cmd, staging);
   packed_layers_ = p.packed_layers;
   tiles_x_ = p.tiles_x;
   tiles_y_ = p.tiles_y;

@@ -24,7 +24,7 @@ wifixr_test(volume_golden_tests
   LABELS gpu)
 
 wifixr_test(volume_input_tests
-  SOURCES test_baked_layers_input.cpp
+  SOURCES test_baked_layers_input.cpp test_tile_table.cpp
   LIBS wifixr_render wifixr_assets
   LABELS unit)
 

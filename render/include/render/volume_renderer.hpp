@@ -111,7 +111,7 @@ struct PackedLayers {
   std::uint32_t packed_layers = 0;       ///< RGBA layers of values (as many of confidence)
   std::uint32_t tiles_x = 0, tiles_y = 0;
   std::vector<float> field;              ///< nx · ny · 4 texels per layer, 2 · packed_layers layers
-  std::vector<float> tiles;              ///< tiles_x · tiles_y · 4 texels per layer, 5 layers
+  std::vector<std::uint32_t> tiles;      ///< tiles_x · tiles_y · 4 texels per layer, 3 layers (RGBA32UI)
 };
 
 class VolumeRenderer {

@@ -21,8 +21,8 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
-// texelFetch per tile: see TILE_LAYERS below.
-layout(set = 0, binding = 3) uniform sampler2DArray tile_tex;
+// texelFetch per tile: see tile_windows below.
+layout(set = 0, binding = 3) uniform usampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
 
 // The march mode (0 reference, 1 accelerated, 2 floor) is a specialization constant, one pipeline
@@ -115,24 +115,19 @@ vec4 march_reference(float t0, float t1) {
   return acc;
 }
 
-// Tile table layers (see VolumeRenderer): min F nets 0-3, max F 0-3, min F 4-7, max F 4-7, then
-// (max |dF/dx|, max |dF/dy|) over all networks.
-const int TILE_LAYERS = 5;
+// Tile table layers (see VolumeRenderer::pack_layers): networks 0-3, then 4-7, each component
+// packHalf2x16(min F, max F) rounded outwards; then the float bits of (max |dF/dx|, max |dF/dy|)
+// over all networks. Half bounds halve the walk's fetches per tile (they cost more than its maths).
 
 // For each shown network i, the window [wa[i], wb[i]] of [ta, tb] where the ray's height lies in
 // the band heights network i can reach over this tile: [min F_i - iso - w, max F_i - iso + w] / k
 // above ground (exact for the bilinear field, whose values over the tile lie in [min, max] of the
 // corner nodes). Empty windows have wa >= wb. Returns whether any window is non-empty.
 bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS], out float wb[PTF_MAX_NETWORKS]) {
-  vec4 lo0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
-  vec4 hi0 = texelFetch(tile_tex, ivec3(tile, 1), 0);
-  vec4 lo1 = vec4(0.0), hi1 = vec4(0.0);
-  if (ptf_slots() > 4 && vv.mode.y > 1) {
-    lo1 = texelFetch(tile_tex, ivec3(tile, 2), 0);
-    hi1 = texelFetch(tile_tex, ivec3(tile, 3), 0);
-  }
-  float fmin[PTF_MAX_NETWORKS] = float[](lo0.x, lo0.y, lo0.z, lo0.w, lo1.x, lo1.y, lo1.z, lo1.w);
-  float fmax[PTF_MAX_NETWORKS] = float[](hi0.x, hi0.y, hi0.z, hi0.w, hi1.x, hi1.y, hi1.z, hi1.w);
+  uvec4 b0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
+  uvec4 b1 = ptf_slots() > 4 && vv.mode.y > 1 ? texelFetch(tile_tex, ivec3(tile, 1), 0) : uvec4(0u);
+  vec2 r[PTF_MAX_NETWORKS] = vec2[](unpackHalf2x16(b0.x), unpackHalf2x16(b0.y), unpackHalf2x16(b0.z), unpackHalf2x16(b0.w),
+                                    unpackHalf2x16(b1.x), unpackHalf2x16(b1.y), unpackHalf2x16(b1.z), unpackHalf2x16(b1.w));
   float k = ptf.falloff_db_per_m;
   float inv_dz = abs(g_dir.z) < 1e-9 ? 0.0 : 1.0 / g_dir.z;
   bool any_window = false;
@@ -140,8 +135,8 @@ bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS]
     wa[i] = 1.0;
     wb[i] = 0.0;
     if (!ptf_network_shown(i)) continue;
-    float zlo = ptf.ground_z_m + (fmin[i] - ptf.iso_dbm - ptf.iso_width_db) / k;
-    float zhi = ptf.ground_z_m + (fmax[i] - ptf.iso_dbm + ptf.iso_width_db) / k;
+    float zlo = ptf.ground_z_m + (r[i].x - ptf.iso_dbm - ptf.iso_width_db) / k;
+    float zhi = ptf.ground_z_m + (r[i].y - ptf.iso_dbm + ptf.iso_width_db) / k;
     if (inv_dz == 0.0) {
       if (g_eye.z > zlo && g_eye.z < zhi) { wa[i] = ta; wb[i] = tb; }
     } else {
@@ -156,7 +151,7 @@ bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS]
 
 // Bound on |d field / dt| over a fine tile: |dF/dx| |dx| + |dF/dy| |dy| + k |dz|.
 float tile_slope(ivec2 tile) {
-  vec4 g = texelFetch(tile_tex, ivec3(tile, TILE_LAYERS - 1), 0);
+  vec2 g = uintBitsToFloat(texelFetch(tile_tex, ivec3(tile, 2), 0).xy);
   return g.x * abs(g_dir.x) + g.y * abs(g_dir.y) + ptf.falloff_db_per_m * abs(g_dir.z) + 1e-4;
 }
 
