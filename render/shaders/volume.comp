@@ -5,7 +5,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "volume_march.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2DArray volume_out;
+layout(set = 0, binding = 6, rgba16f) uniform writeonly image2DArray volume_out;
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (pixel.x >= int(vv.extent.x) || pixel.y >= int(vv.extent.y)) return;

@@ -47,6 +47,7 @@ static_assert(sizeof(VolumeViewGpu) == 256);
 
 constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kTileFormat = VK_FORMAT_R32G32B32A32_UINT;
+constexpr VkFormat kGradientFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr std::uint32_t kTileLayers = 3;
 
 // IEEE half bits of `v` rounded toward −∞ (`up` false) or +∞ (`up` true), for conservative bounds.
@@ -62,19 +63,19 @@ std::uint32_t half_bits_rounded(float v, bool up) {
   return h;
 }
 
-// Uploads tightly packed 16-byte texels (RGBA32F or RGBA32UI `format`) into a sampled 2D array image: blocking when `cmd` is
+// Uploads tightly packed RGBA texels of `format` (components of type Texel) into a sampled 2D array image: blocking when `cmd` is
 // null, else recorded into `cmd` (ending SHADER_READ_ONLY for fragment and compute shaders) with
 // the staging buffer handed to `staging_out` to outlive that command buffer's execution.
 template <typename Texel>
 Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
                    const std::vector<Texel>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
                    std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
-  static_assert(sizeof(Texel) == 4);
   ImageDesc d;
   d.extent = {w, h};
   d.format = format;
   d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   d.layers = layers;
+  d.array_view = true;  // the shaders read 2D arrays, even of one layer
   Image image(ctx, d);
   const auto bytes = std::as_bytes(std::span(texels));
   auto staging = std::make_shared<Buffer>(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -192,9 +193,10 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
-      {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
+      {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  lci.bindingCount = options.compute ? 6 : 5;
+  lci.bindingCount = options.compute ? 7 : 6;
   lci.pBindings = bindings;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
@@ -202,7 +204,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
 
   constexpr std::uint32_t kMaxSets = 256;  // sets alive at once: views × frames in flight
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * kMaxSets},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * kMaxSets},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5 * kMaxSets},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSets}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
@@ -295,6 +297,40 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
     }
   }
 
+  // Gradient: (dF/dx, dF/dy) in dB per metre of networks 2L and 2L + 1 in layer L, on the
+  // half-cell grid ((2 nx - 1) x (2 ny - 1) nodes, node (a, b) at origin + (a, b) * cell / 2):
+  // the central difference at +-half a cell of the bilinear field, edge-clamped like the
+  // sampler. That gradient is itself bilinear between half-cell nodes, so one linear fetch of
+  // this table returns the four-lookup difference the shader used to take per sample.
+  {
+    const std::uint32_t gx_n = 2 * nx - 1, gy_n = 2 * ny - 1;
+    const std::uint32_t glayers = p.gradient_layers = std::max(1u, (n + 1) / 2);
+    const std::size_t gplane = std::size_t(gx_n) * gy_n;
+    p.gradient.assign(gplane * 4 * glayers, glm::packHalf1x16(0.0f));
+    const auto bilinear = [&](const std::vector<float>& v, float x, float y) {  // node units, clamped
+      x = std::clamp(x, 0.0f, float(nx - 1));
+      y = std::clamp(y, 0.0f, float(ny - 1));
+      const std::uint32_t i0 = std::min(std::uint32_t(x), nx - 1), j0 = std::min(std::uint32_t(y), ny - 1);
+      const std::uint32_t i1 = std::min(i0 + 1, nx - 1), j1 = std::min(j0 + 1, ny - 1);
+      const float fx = x - float(i0), fy = y - float(j0);
+      const auto at = [&](std::uint32_t i, std::uint32_t j) { return v[std::size_t(j) * nx + i]; };
+      return (1 - fy) * ((1 - fx) * at(i0, j0) + fx * at(i1, j0)) + fy * ((1 - fx) * at(i0, j1) + fx * at(i1, j1));
+    };
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& v = layers.networks[i].values_dbm;
+      std::uint16_t* out = p.gradient.data() + gplane * 4 * (i / 2) + 2 * (i % 2);
+      for (std::uint32_t b = 0; b < gy_n; ++b)
+        for (std::uint32_t a = 0; a < gx_n; ++a) {
+          const float x = 0.5f * float(a), y = 0.5f * float(b);
+          const float gx = (bilinear(v, x + 0.5f, y) - bilinear(v, x - 0.5f, y)) / layers.cell_m;
+          const float gy = (bilinear(v, x, y + 0.5f) - bilinear(v, x, y - 0.5f)) / layers.cell_m;
+          std::uint16_t* texel = out + (std::size_t(b) * gx_n + a) * 4;
+          texel[0] = glm::packHalf1x16(gx);
+          texel[1] = glm::packHalf1x16(gy);
+        }
+    }
+  }
+
   // Tiles over the nodes a bilinear lookup inside the tile can touch (its corner nodes inclusive),
   // kTileLayers RGBA32UI layers: networks 0–3, then 4–7, each component packHalf2x16(min F, max F)
   // (halves rounded outwards, so the bounds stay conservative; per network, so any enabled set gets
@@ -337,6 +373,8 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
 void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd, std::vector<std::shared_ptr<Buffer>>* staging) {
   field_ = upload_array(ctx_, kFieldFormat, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
   tiles_ = upload_array(ctx_, kTileFormat, p.tiles_x, p.tiles_y, kTileLayers, p.tiles, cmd, staging);
+  gradient_ = upload_array(ctx_, kGradientFormat, 2 * p.layers.nx - 1, 2 * p.layers.ny - 1, p.gradient_layers, p.gradient,
+                           cmd, staging);
   packed_layers_ = p.packed_layers;
   tiles_x_ = p.tiles_x;
   tiles_y_ = p.tiles_y;
@@ -357,6 +395,7 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   // Frames already recorded sample the old images: they die once those frames have completed.
   auto old_field = std::make_shared<Image>(std::move(field_));
   auto old_tiles = std::make_shared<Image>(std::move(tiles_));
+  auto old_gradient = std::make_shared<Image>(std::move(gradient_));
   const std::uint32_t counts[] = {packed_layers_, tiles_x_, tiles_y_};
   std::vector<std::shared_ptr<Buffer>> staging;
   try {
@@ -364,10 +403,11 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   } catch (const VulkanError& e) {
     field_ = std::move(*old_field);
     tiles_ = std::move(*old_tiles);
+    gradient_ = std::move(*old_gradient);
     packed_layers_ = counts[0], tiles_x_ = counts[1], tiles_y_ = counts[2];
     return fail("volume", std::string("layer upload failed: ") + e.what());
   }
-  frames.defer([old_field, old_tiles, staging] {});
+  frames.defer([old_field, old_tiles, old_gradient, staging] {});
   layers_ = std::move(packed.layers);
   return Ok{};
 }
@@ -509,8 +549,9 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
   const VkDescriptorImageInfo field{linear_.get(), field_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   const VkDescriptorImageInfo tiles{nearest_.get(), tiles_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   const VkDescriptorImageInfo depth{nearest_.get(), depth_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w[5]{};
-  for (std::uint32_t i = 0; i < 5; ++i) {
+  const VkDescriptorImageInfo gradient{linear_.get(), gradient_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet w[6]{};
+  for (std::uint32_t i = 0; i < 6; ++i) {
     w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     w[i].dstSet = set;
     w[i].dstBinding = i;
@@ -522,7 +563,8 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
   w[2].pImageInfo = &field;
   w[3].pImageInfo = &tiles;
   w[4].pImageInfo = &depth;
-  vkUpdateDescriptorSets(ctx_.device(), 5, w, 0, nullptr);
+  w[5].pImageInfo = &gradient;
+  vkUpdateDescriptorSets(ctx_.device(), 6, w, 0, nullptr);
   return set;
 }
 
@@ -590,7 +632,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
     const VkDescriptorImageInfo storage{VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
-    w.dstBinding = 5;
+    w.dstBinding = 6;
     w.descriptorCount = 1;
     w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     w.pImageInfo = &storage;

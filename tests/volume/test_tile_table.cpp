@@ -1,6 +1,7 @@
-// @brief The volume's tile table (VolumeRenderer::pack_layers): half-precision bounds that still
-// contain every node a bilinear lookup in the tile can touch, so the accelerated walk never skips
-// a band crossing, and no looser than half rounding requires.
+// @brief The volume's lookup tables (VolumeRenderer::pack_layers): the tile table's half-precision
+// bounds still contain every node a bilinear lookup in the tile can touch (so the accelerated walk
+// never skips a band crossing) and are no looser than half rounding requires; the gradient table
+// returns the shader's former four-lookup gradient.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -56,4 +57,57 @@ TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
       EXPECT_GE(bound_y * layers.cell_m, gy * 0.9999f);
     }
   EXPECT_GT(checked, 1000);
+}
+
+// The gradient table (one linear fetch per two networks in the shader) returns, anywhere in the
+// grid, the central difference at ±half a cell of the bilinear field that it replaces — exact
+// because that difference is bilinear between half-cell nodes — up to its half precision.
+TEST(GradientTable, BilinearLookupEqualsTheHalfCellCentralDifferenceEverywhere) {
+  std::vector<ptf::AnalyticNetwork> nets = {{"a", 1, {1, 1, 1}, {{{-12.0f, 4.0f}, -24.0f, 2.6f}}},
+                                            {"b", 6, {1, 1, 1}, {{{18.0f, -9.0f}, -27.0f, 2.9f}}},
+                                            {"c", 11, {1, 1, 1}, {{{3.0f, 20.0f}, -22.0f, 2.4f}}}};
+  const auto layers = ptf::make_analytic_layers(nets, {-40.0f, -30.0f}, {40.0f, 35.0f}, 2.0f);
+  auto packed = render::VolumeRenderer::pack_layers(layers, 2);
+  ASSERT_TRUE(packed.ok()) << packed.error().message();
+  const auto& p = *packed;
+  const std::uint32_t nx = layers.nx, ny = layers.ny, gx_n = 2 * nx - 1, gy_n = 2 * ny - 1;
+  ASSERT_EQ(p.gradient_layers, 2u);
+  ASSERT_EQ(p.gradient.size(), std::size_t(gx_n) * gy_n * 4 * 2);
+  const auto field = [&](std::size_t i, float x, float y) {  // node units, edge-clamped like the sampler
+    x = std::clamp(x, 0.0f, float(nx - 1));
+    y = std::clamp(y, 0.0f, float(ny - 1));
+    const auto i0 = std::min(std::uint32_t(x), nx - 2), j0 = std::min(std::uint32_t(y), ny - 2);
+    const float fx = x - float(i0), fy = y - float(j0);
+    const auto& v = layers.networks[i].values_dbm;
+    const auto at = [&](std::uint32_t a, std::uint32_t b) { return double(v[std::size_t(b) * nx + a]); };
+    return (1 - fy) * ((1 - fx) * at(i0, j0) + fx * at(i0 + 1, j0)) + fy * ((1 - fx) * at(i0, j0 + 1) + fx * at(i0 + 1, j0 + 1));
+  };
+  const auto table = [&](std::size_t i, int c, float x, float y) {  // bilinear on the half-cell grid
+    const float u = 2.0f * x, w = 2.0f * y;
+    const auto a0 = std::min(std::uint32_t(u), gx_n - 2), b0 = std::min(std::uint32_t(w), gy_n - 2);
+    const float fu = u - float(a0), fw = w - float(b0);
+    const std::size_t plane = std::size_t(gx_n) * gy_n * 4 * (i / 2);
+    const auto at = [&](std::uint32_t a, std::uint32_t b) {
+      return double(glm::unpackHalf1x16(p.gradient[plane + (std::size_t(b) * gx_n + a) * 4 + 2 * (i % 2) + c]));
+    };
+    return (1 - fw) * ((1 - fu) * at(a0, b0) + fu * at(a0 + 1, b0)) + fw * ((1 - fu) * at(a0, b0 + 1) + fu * at(a0 + 1, b0 + 1));
+  };
+  std::uint32_t state = 7u;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / float(1u << 24);
+  };
+  double worst = 0.0, largest = 0.0;
+  for (int s = 0; s < 4000; ++s) {
+    const float x = next() * float(nx - 1), y = next() * float(ny - 1);
+    for (std::size_t i = 0; i < nets.size(); ++i) {
+      const double gx = (field(i, x + 0.5f, y) - field(i, x - 0.5f, y)) / layers.cell_m;
+      const double gy = (field(i, x, y + 0.5f) - field(i, x, y - 0.5f)) / layers.cell_m;
+      largest = std::max({largest, std::fabs(gx), std::fabs(gy)});
+      const double err = std::max(std::fabs(table(i, 0, x, y) - gx), std::fabs(table(i, 1, x, y) - gy));
+      worst = std::max(worst, err / std::max(1.0, std::max(std::fabs(gx), std::fabs(gy))));
+    }
+  }
+  EXPECT_GT(largest, 1.0) << "the fields must be steep enough somewhere to test anything";
+  EXPECT_LT(worst, 2e-3) << "relative to max(1 dB/m, |gradient|)";
 }

@@ -112,6 +112,8 @@ struct PackedLayers {
   std::uint32_t tiles_x = 0, tiles_y = 0;
   std::vector<float> field;              ///< nx · ny · 4 texels per layer, 2 · packed_layers layers
   std::vector<std::uint32_t> tiles;      ///< tiles_x · tiles_y · 4 texels per layer, 3 layers (RGBA32UI)
+  std::uint32_t gradient_layers = 0;     ///< RGBA16F layers of (dF/dx, dF/dy) pairs: networks 2L, 2L + 1
+  std::vector<std::uint16_t> gradient;   ///< (2 nx − 1) · (2 ny − 1) · 4 halves per layer (half-cell grid)
 };
 
 class VolumeRenderer {
@@ -183,7 +185,7 @@ class VolumeRenderer {
 
  private:
   VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options);
-  /// Builds field_ and tiles_ (and their counts) from `packed`: a blocking upload when `cmd` is
+  /// Builds field_, tiles_ and gradient_ (and their counts) from `packed`: a blocking upload when `cmd` is
   /// null, else recorded into `cmd` with the staging buffers appended to `staging`.
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
@@ -203,9 +205,12 @@ class VolumeRenderer {
   std::uint32_t packed_layers_ = 1;
   std::uint32_t tiles_x_ = 1, tiles_y_ = 1;  ///< skip tiles
   Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
-  /// RGBA32F array, one texel per skip tile: per-network min and max of F (layers 0–3) and the
-  /// slope bound (layer 4); for all networks, so enabling or disabling one needs no upload.
+  /// RGBA32UI array, one texel per skip tile: per-network half (min, max) of F (layers 0–1) and
+  /// the slope bound (layer 2); for all networks, so enabling or disabling one needs no upload.
   Image tiles_;
+  /// RGBA16F array on the half-cell grid: per network (dF/dx, dF/dy), dB per metre, two networks
+  /// a layer (PackedLayers::gradient).
+  Image gradient_;
   DeviceHandle<VkSampler> linear_, nearest_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
   /// Shared with the FrameRing deletions that free this renderer's per-frame sets, so a ring

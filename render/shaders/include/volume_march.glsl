@@ -24,6 +24,8 @@ layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: value
 // texelFetch per tile: see tile_windows below.
 layout(set = 0, binding = 3) uniform usampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
+// linear: (dF/dx, dF/dy) of networks 2L, 2L + 1 in layer L, on the half-cell grid (pack_layers)
+layout(set = 0, binding = 5) uniform sampler2DArray gradient_tex;
 
 // The march mode (0 reference, 1 accelerated, 2 floor) is a specialization constant, one pipeline
 // per mode: lavapipe runs both sides of every `if` (masked), so a mode chosen by a uniform paid
@@ -60,18 +62,20 @@ float sample_mask(vec3 pos) {
   return ptf_mask_mode() == PTF_MASK_POLYGON ? (ptf_inside_polygon(pos.xy) ? 1.0 : 0.0) : 1.0;
 }
 
-// Fills the PTF inputs at pos from already fetched F; gradients by central differences.
+// Fills the PTF inputs at pos from already fetched F; gradients (central differences at half a
+// cell) from the gradient table.
 PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   PtfSample s;
   s.position_enu_m = pos;
   s.view_dir = normalize(pos - g_eye);
   s.light_dir = g_light;
-  float h = 0.5 * vv.grid.z;
-  float fxp[PTF_MAX_NETWORKS], fxm[PTF_MAX_NETWORKS], fyp[PTF_MAX_NETWORKS], fym[PTF_MAX_NETWORKS];
-  fetch_ground(pos.xy + vec2(h, 0.0), fxp);
-  fetch_ground(pos.xy - vec2(h, 0.0), fxm);
-  fetch_ground(pos.xy + vec2(0.0, h), fyp);
-  fetch_ground(pos.xy - vec2(0.0, h), fym);
+  vec2 guv = ((pos.xy - vv.grid.xy) / (0.5 * vv.grid.z) + 0.5) / vec2(2 * vv.grid_size.xy - 1);
+  vec2 g[PTF_MAX_NETWORKS];
+  for (int l = 0; l < (ptf_slots() + 1) / 2; ++l) {
+    vec4 t = texture(gradient_tex, vec3(guv, float(l)));
+    g[2 * l] = t.xy;
+    g[2 * l + 1] = t.zw;
+  }
   vec4 ca = vec4(1.0), cb = vec4(1.0);
   if (PTF_NEEDS_CONFIDENCE || ptf_mask_mode() == PTF_MASK_CONFIDENCE) {  // the only PTF input that reads confidence
     vec2 uv = field_uv(pos.xy);
@@ -83,7 +87,7 @@ PtfSample build_sample(vec3 pos, float f[PTF_MAX_NETWORKS]) {
   for (int i = 0; i < ptf_slots(); ++i) {
     s.ground_dbm[i] = f[i];
     s.value_dbm[i] = f[i] - drop;
-    s.gradient[i] = vec3((fxp[i] - fxm[i]) / (2.0 * h), (fyp[i] - fym[i]) / (2.0 * h), -ptf.falloff_db_per_m);
+    s.gradient[i] = vec3(g[i], -ptf.falloff_db_per_m);
     s.confidence[i] = conf[i];
   }
   s.mask = sample_mask(pos);
