@@ -63,9 +63,10 @@ std::uint32_t half_bits_rounded(float v, bool up) {
   return h;
 }
 
-// Uploads tightly packed RGBA texels of `format` (components of type Texel) into a sampled 2D array image: blocking when `cmd` is
-// null, else recorded into `cmd` (ending SHADER_READ_ONLY for fragment and compute shaders) with
-// the staging buffer handed to `staging_out` to outlive that command buffer's execution.
+// Uploads tightly packed RGBA texels of `format` (components of type Texel) into a sampled 2D
+// array image: blocking when `cmd` is null, else recorded into `cmd` (ending SHADER_READ_ONLY for
+// fragment and compute shaders) with the staging buffer handed to `staging_out` to outlive that
+// command buffer's execution.
 template <typename Texel>
 Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
                    const std::vector<Texel>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,

@@ -185,8 +185,8 @@ class VolumeRenderer {
 
  private:
   VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options);
-  /// Builds field_, tiles_ and gradient_ (and their counts) from `packed`: a blocking upload when `cmd` is
-  /// null, else recorded into `cmd` with the staging buffers appended to `staging`.
+  /// Builds field_, tiles_ and gradient_ (and their counts) from `packed`: a blocking upload when
+  /// `cmd` is null, else recorded into `cmd` with the staging buffers appended to `staging`.
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
