@@ -70,7 +70,8 @@ render::View make_view(const Camera& c, std::uint32_t size) {
 }
 
 // Process CPU ms per volume pass (all lavapipe threads: the work done, stable when other jobs
-// share the cores; wall time is printed at the end for the last case); `slow` modes time one frame.
+// share the cores; wall time is printed at the end for the last case): the median of 3 to 5 frames
+// (more only while under a second), or one frame for `slow` modes.
 double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p, render::MarchMode mode,
                    bool slow) {
   auto& target = b.target(size);
@@ -85,7 +86,7 @@ double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::P
   const int max_frames = slow ? 1 : 5;
   for (int f = 0; f < max_frames; ++f) {
     times.push_back(bench::volume_pass_cpu_ms(ring, b.volume, view, target.ref(), p, mode));
-    if (std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
+    if (f >= 2 && std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
