@@ -300,31 +300,22 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
 
   // Gradient: (dF/dx, dF/dy) in dB per metre of networks 2L and 2L + 1 in layer L, on the
   // half-cell grid ((2 nx - 1) x (2 ny - 1) nodes, node (a, b) at origin + (a, b) * cell / 2):
-  // the central difference at +-half a cell of the bilinear field, edge-clamped like the
-  // sampler. That gradient is itself bilinear between half-cell nodes, so one linear fetch of
+  // the central difference at +-half a cell of the bilinear field (WifiLayers::sample,
+  // edge-clamped like the sampler). That gradient is itself bilinear between half-cell nodes, so one linear fetch of
   // this table returns the four-lookup difference the shader used to take per sample.
   {
     const std::uint32_t gx_n = 2 * nx - 1, gy_n = 2 * ny - 1;
     const std::uint32_t glayers = p.gradient_layers = std::max(1u, (n + 1) / 2);
     const std::size_t gplane = std::size_t(gx_n) * gy_n;
     p.gradient.assign(gplane * 4 * glayers, glm::packHalf1x16(0.0f));
-    const auto bilinear = [&](const std::vector<float>& v, float x, float y) {  // node units, clamped
-      x = std::clamp(x, 0.0f, float(nx - 1));
-      y = std::clamp(y, 0.0f, float(ny - 1));
-      const std::uint32_t i0 = std::min(std::uint32_t(x), nx - 1), j0 = std::min(std::uint32_t(y), ny - 1);
-      const std::uint32_t i1 = std::min(i0 + 1, nx - 1), j1 = std::min(j0 + 1, ny - 1);
-      const float fx = x - float(i0), fy = y - float(j0);
-      const auto at = [&](std::uint32_t i, std::uint32_t j) { return v[std::size_t(j) * nx + i]; };
-      return (1 - fy) * ((1 - fx) * at(i0, j0) + fx * at(i1, j0)) + fy * ((1 - fx) * at(i0, j1) + fx * at(i1, j1));
-    };
+    const glm::vec2 dx(0.5f * layers.cell_m, 0.0f), dy(0.0f, 0.5f * layers.cell_m);
     for (std::uint32_t i = 0; i < n; ++i) {
-      const auto& v = layers.networks[i].values_dbm;
       std::uint16_t* out = p.gradient.data() + gplane * 4 * (i / 2) + 2 * (i % 2);
       for (std::uint32_t b = 0; b < gy_n; ++b)
         for (std::uint32_t a = 0; a < gx_n; ++a) {
-          const float x = 0.5f * float(a), y = 0.5f * float(b);
-          const float gx = (bilinear(v, x + 0.5f, y) - bilinear(v, x - 0.5f, y)) / layers.cell_m;
-          const float gy = (bilinear(v, x, y + 0.5f) - bilinear(v, x, y - 0.5f)) / layers.cell_m;
+          const glm::vec2 xy = layers.origin_enu_m + 0.5f * layers.cell_m * glm::vec2(float(a), float(b));
+          const float gx = (layers.sample(i, xy + dx) - layers.sample(i, xy - dx)) / layers.cell_m;
+          const float gy = (layers.sample(i, xy + dy) - layers.sample(i, xy - dy)) / layers.cell_m;
           std::uint16_t* texel = out + (std::size_t(b) * gx_n + a) * 4;
           texel[0] = glm::packHalf1x16(gx);
           texel[1] = glm::packHalf1x16(gy);

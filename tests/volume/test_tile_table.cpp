@@ -73,14 +73,8 @@ TEST(GradientTable, BilinearLookupEqualsTheHalfCellCentralDifferenceEverywhere) 
   const std::uint32_t nx = layers.nx, ny = layers.ny, gx_n = 2 * nx - 1, gy_n = 2 * ny - 1;
   ASSERT_EQ(p.gradient_layers, 2u);
   ASSERT_EQ(p.gradient.size(), std::size_t(gx_n) * gy_n * 4 * 2);
-  const auto field = [&](std::size_t i, float x, float y) {  // node units, edge-clamped like the sampler
-    x = std::clamp(x, 0.0f, float(nx - 1));
-    y = std::clamp(y, 0.0f, float(ny - 1));
-    const auto i0 = std::min(std::uint32_t(x), nx - 2), j0 = std::min(std::uint32_t(y), ny - 2);
-    const float fx = x - float(i0), fy = y - float(j0);
-    const auto& v = layers.networks[i].values_dbm;
-    const auto at = [&](std::uint32_t a, std::uint32_t b) { return double(v[std::size_t(b) * nx + a]); };
-    return (1 - fy) * ((1 - fx) * at(i0, j0) + fx * at(i0 + 1, j0)) + fy * ((1 - fx) * at(i0, j0 + 1) + fx * at(i0 + 1, j0 + 1));
+  const auto field = [&](std::size_t i, float x, float y) {  // node units
+    return double(layers.sample(i, layers.origin_enu_m + layers.cell_m * glm::vec2(x, y)));
   };
   const auto table = [&](std::size_t i, int c, float x, float y) {  // bilinear on the half-cell grid
     const float u = 2.0f * x, w = 2.0f * y;
