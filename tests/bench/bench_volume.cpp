@@ -36,6 +36,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "frame_stats.hpp"
 #include "volume_pass_timing.hpp"
 
 using namespace wifixr;
@@ -88,8 +89,7 @@ double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::P
     times.push_back(bench::volume_pass_cpu_ms(ring, b.volume, view, target.ref(), p, mode));
     if (f >= 2 && std::chrono::duration<double>(Clock::now() - start).count() > 1.0) break;
   }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  return bench::median(std::move(times));
 }
 
 std::vector<std::uint8_t> image(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p,
