@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "common/panic.hpp"
+#include "render/descriptors.hpp"
 #include "render/vk_check.hpp"
 
 namespace wifixr::render {
@@ -84,13 +85,7 @@ std::uint32_t FrameRing::push_uniforms(std::span<const std::byte> bytes) {
 
 VkDescriptorSet FrameRing::allocate_descriptor_set(VkDescriptorSetLayout layout) {
   WIFIXR_ASSERT(recording_);
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = slots_[current_.slot].descriptors.get();
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &layout;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
-  return set;
+  return render::allocate_descriptor_set(ctx_.device(), slots_[current_.slot].descriptors.get(), layout);
 }
 
 void FrameRing::submit(std::span<const VkSemaphoreSubmitInfo> waits, std::span<const VkSemaphoreSubmitInfo> signals) {

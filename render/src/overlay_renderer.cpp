@@ -12,6 +12,7 @@
 #include "frame_uniforms.hpp"
 #include "overlay_frag.spv.h"
 #include "overlay_vert.spv.h"
+#include "render/descriptors.hpp"
 #include "render/pipeline_builder.hpp"
 #include "common/panic.hpp"
 #include "render/vk_check.hpp"
@@ -150,32 +151,14 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
   VK_CHECK(vkCreateDescriptorPool(dev, &dpi, nullptr, &pool));
   pool_ = DeviceHandle<VkDescriptorPool>(dev, pool, vkDestroyDescriptorPool);
 
-  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
-  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  si.maxLod = 0.0f;
-  VkSampler sampler = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(dev, &si, nullptr, &sampler));
-  sampler_ = DeviceHandle<VkSampler>(dev, sampler, vkDestroySampler);
+  sampler_ = make_clamped_sampler(dev, VK_FILTER_LINEAR);
 
   const VkDescriptorSetLayoutBinding b[2] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  li.bindingCount = 2;
-  li.pBindings = b;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &set_layout));
-  set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
+  set_layout_ = make_set_layout(dev, b);
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(QuadPush)};
-  VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  pli.setLayoutCount = 1;
-  pli.pSetLayouts = &set_layout;
-  pli.pushConstantRangeCount = 1;
-  pli.pPushConstantRanges = &push;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(dev, &pli, nullptr, &layout));
-  layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
+  layout_ = make_pipeline_layout(dev, set_layout_.get(), std::span(&push, 1));
 
   pipeline_ = build_pipeline(0);
 
@@ -251,21 +234,12 @@ void OverlayRenderer::record(FrameRing& frames, std::span<const View> views, con
   for (std::size_t i = 0; i < views.size(); ++i) u.view_proj[i] = views[i].proj * views[i].T_view_enu;
   const std::uint32_t offset = frames.push_uniforms(std::as_bytes(std::span(&u, 1)));
   VkDescriptorSet set = frames.allocate_descriptor_set(set_layout_.get());
-  const VkDescriptorBufferInfo ubo{frames.uniform_buffer(frames.current().slot), 0, sizeof(OverlayViews)};
-  const VkDescriptorImageInfo img{sampler_.get(), atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w[2]{};
-  for (auto& x : w) {
-    x.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    x.dstSet = set;
-    x.descriptorCount = 1;
-  }
-  w[0].dstBinding = 0;
-  w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-  w[0].pBufferInfo = &ubo;
-  w[1].dstBinding = 1;
-  w[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  w[1].pImageInfo = &img;
-  vkUpdateDescriptorSets(ctx_.device(), 2, w, 0, nullptr);
+  DescriptorWrites(set)
+      .buffer(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+              {frames.uniform_buffer(frames.current().slot), 0, sizeof(OverlayViews)})
+      .image(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             {sampler_.get(), atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL})
+      .update(ctx_.device());
 
   // The volume pass's colour writes (and the scene's depth) must land before we test and blend.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};

@@ -13,6 +13,7 @@
 #include "map_vert.spv.h"
 #include "mesh_frag.spv.h"
 #include "mesh_vert.spv.h"
+#include "render/descriptors.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_frag.spv.h"
@@ -101,15 +102,7 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
     sky_cube_ = make_texture_rgba8(ctx, 1, 1, layers, true);
   }
 
-  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sci.magFilter = VK_FILTER_LINEAR;
-  sci.minFilter = VK_FILTER_LINEAR;
-  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  sci.maxLod = VK_LOD_CLAMP_NONE;
-  VkSampler sampler = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(dev, &sci, nullptr, &sampler));
-  sampler_ = DeviceHandle<VkSampler>(dev, sampler, vkDestroySampler);
+  sampler_ = make_clamped_sampler(dev, VK_FILTER_LINEAR, /*mipmapped=*/true);
 
   // Descriptors: 0 = per-view uniforms (dynamic offset), 1 = map, 2 = sky cube.
   const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -117,19 +110,8 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  lci.bindingCount = 3;
-  lci.pBindings = bindings;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
-  set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
-
-  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  plci.setLayoutCount = 1;
-  plci.pSetLayouts = &set_layout;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout));
-  pipeline_layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
+  set_layout_ = make_set_layout(dev, bindings);
+  pipeline_layout_ = make_pipeline_layout(dev, set_layout_.get());
 
   pipelines_ = build_pipelines(0);
 }
@@ -181,25 +163,14 @@ SceneRenderer::~SceneRenderer() { vkDeviceWaitIdle(ctx_.device()); }
 
 VkDescriptorSet SceneRenderer::write_descriptor_set(FrameRing& frames) {
   VkDescriptorSet set = frames.allocate_descriptor_set(set_layout_.get());
-  VkDescriptorBufferInfo ubo{frames.uniform_buffer(frames.current().slot), 0, sizeof(FrameUniforms)};
-  VkDescriptorImageInfo map{sampler_.get(), map_texture_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorImageInfo cube{sampler_.get(), sky_cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet writes[3]{};
-  for (auto& w : writes) {
-    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w.dstSet = set;
-    w.descriptorCount = 1;
-  }
-  writes[0].dstBinding = 0;
-  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-  writes[0].pBufferInfo = &ubo;
-  writes[1].dstBinding = 1;
-  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  writes[1].pImageInfo = &map;
-  writes[2].dstBinding = 2;
-  writes[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  writes[2].pImageInfo = &cube;
-  vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
+  DescriptorWrites(set)
+      .buffer(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+              {frames.uniform_buffer(frames.current().slot), 0, sizeof(FrameUniforms)})
+      .image(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             {sampler_.get(), map_texture_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL})
+      .image(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             {sampler_.get(), sky_cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL})
+      .update(ctx_.device());
   return set;
 }
 

@@ -11,6 +11,7 @@
 
 #include "common/panic.hpp"
 #include "frame_uniforms.hpp"
+#include "render/descriptors.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_vert.spv.h"
@@ -105,16 +106,6 @@ Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::ui
   return image;
 }
 
-DeviceHandle<VkSampler> make_sampler(VkDevice dev, VkFilter filter) {
-  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sci.magFilter = sci.minFilter = filter;
-  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  VkSampler s = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(dev, &sci, nullptr, &s));
-  return DeviceHandle<VkSampler>(dev, s, vkDestroySampler);
-}
-
 PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format) {
   PipelineDesc pd;
   pd.vertex = WIFIXR_SHADER(spv_sky_vert);
@@ -184,8 +175,8 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
   VkDevice dev = ctx.device();
   upload(packed);
 
-  linear_ = make_sampler(dev, VK_FILTER_LINEAR);
-  nearest_ = make_sampler(dev, VK_FILTER_NEAREST);
+  linear_ = make_clamped_sampler(dev, VK_FILTER_LINEAR);
+  nearest_ = make_clamped_sampler(dev, VK_FILTER_NEAREST);
 
   const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
@@ -196,12 +187,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, frag, nullptr},
       {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  lci.bindingCount = options.compute ? 7 : 6;
-  lci.pBindings = bindings;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &set_layout));
-  set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, set_layout, vkDestroyDescriptorSetLayout);
+  set_layout_ = make_set_layout(dev, std::span(bindings, options.compute ? 7 : 6));
 
   constexpr std::uint32_t kMaxSets = 256;  // sets alive at once: views × frames in flight
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * kMaxSets},
@@ -216,14 +202,9 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
   pool_ = std::make_shared<DeviceHandle<VkDescriptorPool>>(dev, pool, vkDestroyDescriptorPool);
 
-  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  plci.setLayoutCount = 1;
-  plci.pSetLayouts = &set_layout;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout));
-  layout_ = DeviceHandle<VkPipelineLayout>(dev, layout, vkDestroyPipelineLayout);
+  layout_ = make_pipeline_layout(dev, set_layout_.get());
 
-  PipelineDesc pd = volume_pipeline_desc(layout, options.color_format);
+  PipelineDesc pd = volume_pipeline_desc(layout_.get(), options.color_format);
   if (!options.compute) {
     blend_pass_ = pd;
     march_[std::size_t(MarchMode::accelerated)][0] = build_march(dev, pd, MarchMode::accelerated, 1);
@@ -233,20 +214,10 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
 
   const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                                         nullptr};
-  VkDescriptorSetLayoutCreateInfo clci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  clci.bindingCount = 1;
-  clci.pBindings = &cb;
-  VkDescriptorSetLayout composite_set = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &clci, nullptr, &composite_set));
-  composite_set_layout_ = DeviceHandle<VkDescriptorSetLayout>(dev, composite_set, vkDestroyDescriptorSetLayout);
-  VkPipelineLayoutCreateInfo cplci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  cplci.setLayoutCount = 1;
-  cplci.pSetLayouts = &composite_set;
-  VkPipelineLayout composite_layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(dev, &cplci, nullptr, &composite_layout));
-  composite_layout_ = DeviceHandle<VkPipelineLayout>(dev, composite_layout, vkDestroyPipelineLayout);
+  composite_set_layout_ = make_set_layout(dev, std::span(&cb, 1));
+  composite_layout_ = make_pipeline_layout(dev, composite_set_layout_.get());
   pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
-  pd.layout = composite_layout;
+  pd.layout = composite_layout_.get();
   blend_pass_ = pd;
   composite_[0] = build_graphics_pipeline(dev, pd);
 }
@@ -529,34 +500,17 @@ Status VolumeRenderer::check(const ptf::PtfParams& params) const { return ptf::v
 VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageView depth_view) {
   // A fresh set per record, freed once its frame completes: caching by handle is unsafe because a
   // destroyed target's (or ring's) handle value can be reused by the next one.
-  VkDescriptorSetLayout layout = set_layout_.get();
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool_->get();
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &layout;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
-  const VkDescriptorBufferInfo view_ubo{uniforms, 0, sizeof(VolumeViewGpu)};
-  const VkDescriptorBufferInfo ptf_ubo{uniforms, 0, sizeof(ptf::PtfParams)};
-  const VkDescriptorImageInfo field{linear_.get(), field_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  const VkDescriptorImageInfo tiles{nearest_.get(), tiles_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  const VkDescriptorImageInfo depth{nearest_.get(), depth_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  const VkDescriptorImageInfo gradient{linear_.get(), gradient_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w[6]{};
-  for (std::uint32_t i = 0; i < 6; ++i) {
-    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w[i].dstSet = set;
-    w[i].dstBinding = i;
-    w[i].descriptorCount = 1;
-    w[i].descriptorType = i < 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  }
-  w[0].pBufferInfo = &view_ubo;
-  w[1].pBufferInfo = &ptf_ubo;
-  w[2].pImageInfo = &field;
-  w[3].pImageInfo = &tiles;
-  w[4].pImageInfo = &depth;
-  w[5].pImageInfo = &gradient;
-  vkUpdateDescriptorSets(ctx_.device(), 6, w, 0, nullptr);
+  VkDescriptorSet set = allocate_descriptor_set(ctx_.device(), pool_->get(), set_layout_.get());
+  const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  DescriptorWrites(set)
+      .buffer(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, {uniforms, 0, sizeof(VolumeViewGpu)})
+      .buffer(1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, {uniforms, 0, sizeof(ptf::PtfParams)})
+      .image(2, sampled, {linear_.get(), field_.view(), read})
+      .image(3, sampled, {nearest_.get(), tiles_.view(), read})
+      .image(4, sampled, {nearest_.get(), depth_view, read})
+      .image(5, sampled, {linear_.get(), gradient_.view(), read})
+      .update(ctx_.device());
   return set;
 }
 
@@ -621,29 +575,16 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
       scratch_ = std::make_shared<Image>(ctx_, d);
     }
     frames.defer([keep = scratch_] {});
-    const VkDescriptorImageInfo storage{VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set;
-    w.dstBinding = 6;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    w.pImageInfo = &storage;
-    vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
-    VkDescriptorSetLayout cl = composite_set_layout_.get();
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_->get();
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &cl;
-    VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &composite_set));
+    DescriptorWrites(set)
+        .image(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, {VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
+        .update(ctx_.device());
+    composite_set = allocate_descriptor_set(ctx_.device(), pool_->get(), composite_set_layout_.get());
     frames.defer([pool = pool_, dev = ctx_.device(), composite_set]() mutable {
       vkFreeDescriptorSets(dev, pool->get(), 1, &composite_set);
     });
-    const VkDescriptorImageInfo sampled{nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL};
-    w.dstSet = composite_set;
-    w.dstBinding = 0;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    w.pImageInfo = &sampled;
-    vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+    DescriptorWrites(composite_set)
+        .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, {nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
+        .update(ctx_.device());
 
     transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
