@@ -21,14 +21,11 @@
 
 #include "assets/scene/gltf_mesh.hpp"
 #include "assets/scene/scene.hpp"
-#include "render/frame_ring.hpp"
-#include "render/render_target.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "test_scenes.hpp"
 #include "golden_image.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 
 namespace fs = std::filesystem;
@@ -316,31 +313,6 @@ TEST_F(StereoWalk, DepthOfTheLeftEyeAgreesInTheRightEye) {
 }
 
 namespace {
-// Left and right eye images of one frame rendered offline with the app's renderers, from a given
-// eye position (the eye's own, or another), with the pose's orientation and FOV.
-std::vector<std::uint8_t> render_eye(wifixr::render::VulkanContext& ctx, const wifixr::assets::Scene& scene,
-                                     const wifixr::app::SceneVolume& volume, const wifixr::app::StageFrame& stage,
-                                     const json& view, glm::vec3 eye_stage) {
-  using namespace wifixr;
-  render::SceneRenderer scene_renderer(ctx, scene);
-  auto vr = render::VolumeRenderer::create(ctx, volume.layers);
-  EXPECT_TRUE(vr.ok());
-  render::OffscreenTarget target(ctx, {kEye, kEye});
-  render::FrameRing frames(ctx);
-  const EyeView e = eye_view(view);
-  const render::Fov fov{view["fov_rad"]["left"].get<float>(), view["fov_rad"]["right"].get<float>(),
-                        view["fov_rad"]["up"].get<float>(), view["fov_rad"]["down"].get<float>()};
-  const auto v = render::make_view(stage.to_enu(XrVector3f{eye_stage.x, eye_stage.y, eye_stage.z}),
-                                   stage.to_enu(XrQuaternionf{e.rot.x, e.rot.y, e.rot.z, e.rot.w}), fov,
-                                   0.05f * stage.scale);
-  frames.begin();
-  scene_renderer.record(frames, v, target.ref());
-  (*vr)->record(frames, v, target.ref(), volume.params);
-  frames.submit();
-  frames.wait_all();
-  return target.read_color().pixels;
-}
-
 std::size_t differing_pixels(const Image& capture, const std::vector<std::uint8_t>& rgba, int tolerance) {
   std::size_t n = 0;
   for (int y = 0; y < kEye; ++y)
@@ -364,19 +336,9 @@ TEST_F(StereoWalk, EachEyeUsesItsOwnViewForThePtf) {
   auto volume = wifixr::app::default_scene_volume(*scene);
   ASSERT_TRUE(volume.ok()) << volume.error().message();
   const int f = 20;
-  std::ifstream trace(dir_ / "trace.jsonl");
-  wifixr::app::StageFrame stage;
-  bool found = false;
-  for (std::string line; std::getline(trace, line);) {
-    const json t = json::parse(line);
-    if (t["frame"].get<int>() != f) continue;
-    stage.origin_enu_m = {t["origin_enu_m"][0].get<float>(), t["origin_enu_m"][1].get<float>(),
-                          t["origin_enu_m"][2].get<float>()};
-    stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
-    stage.scale = t["scale"].get<float>();
-    found = true;
-  }
-  ASSERT_TRUE(found) << "no trace line for frame " << f;
+  const auto stage = wifixr::test::traced_stage(dir_ / "trace.jsonl", f);
+  ASSERT_TRUE(stage) << "no trace line for frame " << f;
+  wifixr::test::OfflineEyes offline(ctx(), *scene, volume->layers, kEye);
   const json views = frame_json(f)["layers"][0]["views"];
   const EyeView L = eye_view(views[0]), R = eye_view(views[1]);
   const glm::vec3 centre = 0.5f * (L.pos + R.pos);
@@ -384,10 +346,14 @@ TEST_F(StereoWalk, EachEyeUsesItsOwnViewForThePtf) {
   for (int eye = 0; eye < 2; ++eye) {
     const Image capture = load(dir_ / "captures" / views[eye]["png"].get<std::string>());
     const glm::vec3 own = eye == 0 ? L.pos : R.pos, other = eye == 0 ? R.pos : L.pos;
-    const std::size_t vs_own = differing_pixels(capture, render_eye(ctx(), *scene, *volume, stage, views[eye], own), 2);
-    const std::size_t vs_centre =
-        differing_pixels(capture, render_eye(ctx(), *scene, *volume, stage, views[eye], centre), 2);
-    const std::size_t vs_other = differing_pixels(capture, render_eye(ctx(), *scene, *volume, stage, views[eye], other), 2);
+    // From a given eye position (its own, or another), with this eye's orientation and FOV.
+    const wifixr::test::CapturedEye e = wifixr::test::captured_eye(views[eye]);
+    const auto from = [&](glm::vec3 pos) {
+      return offline.render(wifixr::test::stage_eye_view(*stage, pos, e.rot_stage, e.fov), volume->params);
+    };
+    const std::size_t vs_own = differing_pixels(capture, from(own), 2);
+    const std::size_t vs_centre = differing_pixels(capture, from(centre), 2);
+    const std::size_t vs_other = differing_pixels(capture, from(other), 2);
     // 3 cm of eye offset moves silhouette rims and highlights by a pixel or so on a 192² eye:
     // a few hundred pixels, against (almost) none for the eye's own view.
     EXPECT_LT(vs_own, pixels / 500) << "eye " << eye << " vs its own view";

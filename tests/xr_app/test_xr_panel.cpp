@@ -21,12 +21,9 @@
 #include "assets/scene/scene.hpp"
 #include "panel/panel_ui.hpp"
 #include "panel/pointer.hpp"
-#include "render/frame_ring.hpp"
-#include "render/render_target.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
 
@@ -48,30 +45,6 @@ constexpr int kShowFrame = 4, kPullFrame = 8, kReleaseFrame = 11, kHideFrame = 1
 constexpr int kBefore = 2, kPanelBefore = 6, kPanelAfter = 13, kAfter = 17;
 const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
 const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
-
-// Eyes rendered offline with the app's renderers (scene + volume, no overlay); built once.
-struct Offline {
-  Offline(render::VulkanContext& ctx, const assets::Scene& scene, const ptf::WifiLayers& layers)
-      : scene_renderer(ctx, scene), volume(render::VolumeRenderer::create(ctx, layers)), target(ctx, {kEye, kEye}),
-        frames(ctx) {}
-  std::vector<std::uint8_t> render(const ptf::PtfParams& params, const app::StageFrame& stage, glm::vec3 eye_stage,
-                                   glm::quat rot_stage, const render::Fov& fov) {
-    EXPECT_TRUE(volume.ok());
-    const auto v = render::make_view(stage.to_enu(XrVector3f{eye_stage.x, eye_stage.y, eye_stage.z}),
-                                     stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}),
-                                     fov, 0.05f * stage.scale);
-    frames.begin();
-    scene_renderer.record(frames, v, target.ref());
-    (*volume)->record(frames, v, target.ref(), params);
-    frames.submit();
-    frames.wait_all();
-    return target.read_color().pixels;
-  }
-  render::SceneRenderer scene_renderer;
-  Result<std::unique_ptr<render::VolumeRenderer>> volume;
-  render::OffscreenTarget target;
-  render::FrameRing frames;
-};
 
 std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba, int tolerance) {
   return test::pixels_differing(a_rgb, 3, b_rgba, 4, std::size_t(kEye) * kEye, tolerance);
@@ -111,14 +84,14 @@ class XrPanel : public test::VulkanTest {
     const glm::vec3 left_eye = kHead - glm::vec3(0.0315f, 0.0f, 0.0f);
     const auto fov = deg_fov(-49, 43, 45, -52);
     const glm::quat level(1.0f, 0.0f, 0.0f, 0.0f);
-    offline_ = std::make_unique<Offline>(ctx(), *scene_, volume_->layers);
-    const auto all = offline_->render(volume_->params, start, left_eye, level, fov);
+    offline_ = std::make_unique<test::OfflineEyes>(ctx(), *scene_, volume_->layers, kEye);
+    const render::View resting = test::stage_eye_view(start, left_eye, level, fov);
+    const auto all = offline_->render(resting, volume_->params);
     std::size_t best = 0;
     for (int k = 0; k < volume_->params.network_count; ++k) {
       ptf::PtfParams without = volume_->params;
       without.networks[k].enabled = 0;
-      const std::size_t d =
-          differing(rgba_to_rgb(all), offline_->render(without, start, left_eye, level, fov), 2);
+      const std::size_t d = differing(rgba_to_rgb(all), offline_->render(resting, without), 2);
       if (d > best) best = d, network_ = k;
     }
     ASSERT_GT(best, std::size_t(kEye) * kEye / 50) << "no network is visible enough from the resting pose";
@@ -172,23 +145,11 @@ class XrPanel : public test::VulkanTest {
   // The offline render of frame f's eye with `params`.
   std::vector<std::uint8_t> offline(int f, int eye, const ptf::PtfParams& params) {
     const json v = frame_json(f)["layers"][0]["views"][eye];
-    const auto& p = v["pose"]["position_m"];
-    const auto& q = v["pose"]["orientation_xyzw"];
-    const glm::vec3 pos(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
-    const glm::quat rot(q[3].get<float>(), q[0].get<float>(), q[1].get<float>(), q[2].get<float>());
-    const render::Fov fov{v["fov_rad"]["left"].get<float>(), v["fov_rad"]["right"].get<float>(),
-                          v["fov_rad"]["up"].get<float>(), v["fov_rad"]["down"].get<float>()};
-    app::StageFrame stage;
-    std::ifstream trace(dir_ / "trace.jsonl");
-    for (std::string line; std::getline(trace, line);) {
-      const json t = json::parse(line);
-      if (t["frame"].get<int>() != f) continue;
-      stage.origin_enu_m = {t["origin_enu_m"][0].get<float>(), t["origin_enu_m"][1].get<float>(),
-                            t["origin_enu_m"][2].get<float>()};
-      stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
-      stage.scale = t["scale"].get<float>();
-    }
-    return offline_->render(params, stage, pos, rot, fov);
+    const test::CapturedEye e = test::captured_eye(v);
+    const auto stage = test::traced_stage(dir_ / "trace.jsonl", f);
+    EXPECT_TRUE(stage) << "no trace line for frame " << f;
+    return offline_->render(test::stage_eye_view(stage.value_or(app::StageFrame{}), e.pos_stage, e.rot_stage, e.fov),
+                            params);
   }
 
   static fs::path dir_;
@@ -196,14 +157,14 @@ class XrPanel : public test::VulkanTest {
   static std::string log_;
   static std::unique_ptr<assets::Scene> scene_;
   static std::unique_ptr<app::SceneVolume> volume_;
-  static std::unique_ptr<Offline> offline_;
+  static std::unique_ptr<test::OfflineEyes> offline_;
 };
 fs::path XrPanel::dir_;
 int XrPanel::exit_code_ = -1, XrPanel::network_ = 0;
 std::string XrPanel::log_;
 std::unique_ptr<assets::Scene> XrPanel::scene_;
 std::unique_ptr<app::SceneVolume> XrPanel::volume_;
-std::unique_ptr<Offline> XrPanel::offline_;
+std::unique_ptr<test::OfflineEyes> XrPanel::offline_;
 
 }  // namespace
 

@@ -44,12 +44,9 @@
 #include "panel/planner_session.hpp"
 #include "panel/pointer.hpp"
 #include "panel/probe.hpp"
-#include "render/frame_ring.hpp"
-#include "render/render_target.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
 
@@ -118,33 +115,6 @@ void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
   origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
   dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
 }
-
-// Eyes rendered offline with the app's renderers (scene + volume, no overlay); one volume
-// renderer, its layers swapped as the app swaps them (VolumeRenderer::set_layers).
-struct Offline {
-  Offline(render::VulkanContext& context, const assets::Scene& scene, const ptf::WifiLayers& layers)
-      : scene_renderer(context, scene), volume(render::VolumeRenderer::create(context, layers)),
-        target(context, {kEye, kEye}), frames(context), shown(&layers) {}
-  std::vector<std::uint8_t> render(const ptf::WifiLayers& layers, const ptf::PtfParams& params, const render::View& v) {
-    EXPECT_TRUE(volume.ok());
-    if (!volume.ok()) return {};
-    frames.begin();
-    if (&layers != shown) {
-      EXPECT_TRUE((*volume)->set_layers(frames, layers).ok());
-      shown = &layers;
-    }
-    scene_renderer.record(frames, v, target.ref());
-    (*volume)->record(frames, v, target.ref(), params);
-    frames.submit();
-    frames.wait_all();
-    return target.read_color().pixels;
-  }
-  render::SceneRenderer scene_renderer;
-  Result<std::unique_ptr<render::VolumeRenderer>> volume;
-  render::OffscreenTarget target;
-  render::FrameRing frames;
-  const ptf::WifiLayers* shown;
-};
 
 double field_dbm(glm::dvec2 p, glm::dvec2 centre) { return std::max(-100.0, -40.0 - 0.45 * glm::length(p - centre)); }
 
@@ -323,18 +293,12 @@ class XrPlanner : public test::VulkanTest {
   }
   static RgbImage capture(int f, int eye) { return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>()); }
   static render::View eye_view(int f, int eye) {
-    const json v = view_json(f, eye);
-    const auto& p = v["pose"]["position_m"];
-    const auto& q = v["pose"]["orientation_xyzw"];
-    const XrVector3f pos{p[0].get<float>(), p[1].get<float>(), p[2].get<float>()};
-    const XrQuaternionf rot{q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>()};
-    const render::Fov fov{v["fov_rad"]["left"].get<float>(), v["fov_rad"]["right"].get<float>(),
-                          v["fov_rad"]["up"].get<float>(), v["fov_rad"]["down"].get<float>()};
-    return render::make_view(start_.to_enu(pos), start_.to_enu(rot), fov, 0.05f);
+    const test::CapturedEye e = test::captured_eye(view_json(f, eye));
+    return test::stage_eye_view(start_, e.pos_stage, e.rot_stage, e.fov);
   }
   std::vector<std::uint8_t> offline(int f, int eye, const ptf::WifiLayers& layers, const ptf::PtfParams& params) {
-    if (!offline_) offline_ = std::make_unique<Offline>(ctx(), *scene_, volume_->layers);
-    return offline_->render(layers, params, eye_view(f, eye));
+    if (!offline_) offline_ = std::make_unique<test::OfflineEyes>(ctx(), *scene_, volume_->layers, kEye);
+    return offline_->render(eye_view(f, eye), params, &layers);
   }
   // Pixel of an ENU point in frame f's eye (x right, y down), or nothing when behind.
   static std::optional<glm::vec2> project(int f, int eye, glm::vec3 p) {
@@ -368,7 +332,7 @@ class XrPlanner : public test::VulkanTest {
   static std::unique_ptr<assets::Scene> scene_;
   static std::unique_ptr<app::SceneVolume> volume_;
   static std::unique_ptr<app::PlannerSession> session_;
-  std::unique_ptr<Offline> offline_;
+  std::unique_ptr<test::OfflineEyes> offline_;
 };
 fs::path XrPlanner::dir_, XrPlanner::campus_;
 int XrPlanner::exit_code_ = -1;

@@ -30,6 +30,7 @@
 #include "render/view.hpp"
 #include "render/volume_renderer.hpp"
 #include "xr/stage_frame.hpp"
+#include "walkthrough_views.hpp"
 #include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
@@ -163,26 +164,9 @@ class XrPtfPanel : public ::testing::Test {
   }
   // Eye pixel of a panel pixel in frame f's capture.
   static glm::vec2 eye_pixel(int f, int eye, glm::vec2 panel_px) {
-    const json v = frame_json(f)["layers"][0]["views"][eye];
-    const auto& p = v["pose"]["position_m"];
-    const auto& q = v["pose"]["orientation_xyzw"];
-    app::StageFrame stage;
-    for (std::istringstream trace(test::read_text(dir_ / "trace.jsonl")); ;) {
-      std::string line;
-      if (!std::getline(trace, line)) break;
-      const json t = json::parse(line);
-      if (t["frame"].get<int>() != f) continue;
-      stage.origin_enu_m = {t["origin_enu_m"][0].get<float>(), t["origin_enu_m"][1].get<float>(),
-                            t["origin_enu_m"][2].get<float>()};
-      stage.yaw_rad = glm::radians(t["yaw_deg"].get<float>());
-      stage.scale = t["scale"].get<float>();
-    }
-    const render::Fov fov{v["fov_rad"]["left"].get<float>(), v["fov_rad"]["right"].get<float>(),
-                          v["fov_rad"]["up"].get<float>(), v["fov_rad"]["down"].get<float>()};
-    const auto view = render::make_view(
-        stage.to_enu(XrVector3f{p[0].get<float>(), p[1].get<float>(), p[2].get<float>()}),
-        stage.to_enu(XrQuaternionf{q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>()}), fov,
-        0.05f);
+    const test::CapturedEye e = test::captured_eye(frame_json(f)["layers"][0]["views"][eye]);
+    const app::StageFrame stage = test::traced_stage(dir_ / "trace.jsonl", f).value_or(app::StageFrame{});
+    const render::View view = test::stage_eye_view(stage, e.pos_stage, e.rot_stage, e.fov);
     const glm::vec3 s = panel_.point_at_pixel(panel_px, glm::vec2(app::kPanelPx));
     const glm::vec4 clip = view.proj * view.T_view_enu * glm::vec4(stage.to_enu(XrVector3f{s.x, s.y, s.z}), 1.0f);
     return {(clip.x / clip.w * 0.5f + 0.5f) * float(kEye), (clip.y / clip.w * 0.5f + 0.5f) * float(kEye)};
