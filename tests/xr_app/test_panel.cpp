@@ -11,6 +11,7 @@
 #include "panel/pointer.hpp"
 #include "panel/probe.hpp"
 #include "ptf/analytic_layers.hpp"
+#include "panel_ui_driver.hpp"
 #include "test_scenes.hpp"
 
 using namespace wifixr;
@@ -87,29 +88,7 @@ TEST(PanelPointer, TriggerIsTheButtonOnlyWhenPulledOnThePanel) {
 }
 
 namespace {
-// Drives PanelUi like the walkthrough does: hover, press, release at a widget's centre.
-class PanelUiTest : public ::testing::Test {
- protected:
-  PanelUiTest() : layers_(ptf::default_campus_networks()), params_(ptf::default_params(layers_)) {}
-  void frame(const PointerState& p) { ui_.frame(1.0f / 90.0f, p, true, params_, layers_, nullptr); }
-  WidgetRect rect(const std::string& id) {
-    frame({});  // twice: ImGui lays tab bars out a frame late
-    frame({});
-    auto r = ui_.widget_rect(id);
-    EXPECT_TRUE(r) << id;
-    return r.value_or(WidgetRect{});
-  }
-  void click(glm::vec2 px) {
-    frame({true, px, false});
-    frame({true, px, true});
-    frame({true, px, true});
-    frame({true, px, false});
-    frame({false, {}, false});
-  }
-  ptf::WifiLayers layers_;
-  ptf::PtfParams params_;
-  PanelUi ui_;
-};
+class PanelUiTest : public ::testing::Test, protected test::PanelUiDriver {};
 }  // namespace
 
 TEST_F(PanelUiTest, ClickingANetworksCheckboxDisablesItAndOnlyIt) {

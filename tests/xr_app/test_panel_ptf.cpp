@@ -10,6 +10,7 @@
 #include "panel/panel_ui.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_library.hpp"
+#include "panel_ui_driver.hpp"
 #include "render/volume_renderer.hpp"
 
 using namespace wifixr;
@@ -29,13 +30,9 @@ const char* kAllTypes =
     "  return PtfOutput(tint, fade ? gain * 0.1 * float(n) : 0.0);\n"
     "}\n";
 
-class PanelPtfTab : public ::testing::Test {
+class PanelPtfTab : public ::testing::Test, protected test::PanelUiDriver {
  protected:
-  PanelPtfTab()
-      : dir_("panel-ptf-tab"),
-        layers_(ptf::default_campus_networks()),
-        params_(ptf::default_params(layers_)),
-        compiler_(render::volume_ptf_host(), {}) {
+  PanelPtfTab() : dir_("panel-ptf-tab"), compiler_(render::volume_ptf_host(), {}) {
     test::write_text(dir_.path / "threshold.ptf.glsl", test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
     test::write_text(dir_.path / "strongest.ptf.glsl", test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
     test::write_text(dir_.path / "all_types.ptf.glsl", kAllTypes);
@@ -53,33 +50,17 @@ class PanelPtfTab : public ::testing::Test {
     click(rect("tab_ptf_files").centre());
   }
   std::filesystem::path values_file() const { return dir_.path / "values.json"; }
-  void frame(const PointerState& p) { ui_.frame(1.0f / 90.0f, p, true, params_, layers_, nullptr); }
-  WidgetRect rect(const std::string& id) {
-    frame({});  // twice: ImGui lays tab bars out a frame late
-    frame({});
-    auto r = ui_.widget_rect(id);
-    EXPECT_TRUE(r) << id;
-    return r.value_or(WidgetRect{});
-  }
-  void click(glm::vec2 px) {
-    frame({true, px, false});
-    frame({true, px, true});
-    frame({true, px, true});
-    frame({true, px, false});
-    frame({false, {}, false});
-  }
   // Clicks the slider `id` at `share` of its width from the left (the value jumps there).
   void click_slider(const std::string& id, float share) {
     const WidgetRect r = rect(id);  // the slider's frame
     click({r.min.x + share * (r.max.x - r.min.x), r.centre().y});
   }
 
+  ~PanelPtfTab() override { ui_.set_ptf_library(nullptr); }  // the UI (a base) outlives lib_
+
   test::TempFolder dir_;
-  ptf::WifiLayers layers_;
-  ptf::PtfParams params_;
   ptf::PtfCompiler compiler_;
   std::unique_ptr<ptf::PtfLibrary> lib_;
-  PanelUi ui_;
 };
 
 bool inside_panel(const WidgetRect& r) {

@@ -26,6 +26,7 @@
 #include "golden_image.hpp"
 #include "vulkan_fixture.hpp"
 #include "walkthrough_views.hpp"
+#include "xr_script_support.hpp"
 #include "xr/stage_frame.hpp"
 
 namespace fs = std::filesystem;
@@ -155,11 +156,7 @@ std::string StereoWalk::log_;
 
 TEST_F(StereoWalk, RunEndsCleanlyWithNoValidationReports) {
   ASSERT_EQ(exit_code_, 0) << log_;
-  EXPECT_EQ(log_.find("Validation Error"), std::string::npos) << log_;
-  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
-  std::stringstream reports;
-  reports << std::ifstream(dir_ / "core_validation.txt").rdbuf();
-  EXPECT_EQ(reports.str().find("[VALID_"), std::string::npos) << reports.str();
+  EXPECT_EQ(wifixr::test::validation_reports(dir_, log_), "");
 }
 
 TEST_F(StereoWalk, FramesAndSessionStatesMatchTheScript) {

@@ -170,12 +170,7 @@ std::unique_ptr<test::OfflineEyes> XrPanel::offline_;
 
 TEST_F(XrPanel, RunEndsCleanlyWithNoValidationReports) {
   ASSERT_EQ(exit_code_, 0) << log_;
-  EXPECT_EQ(log_.find("validation error"), std::string::npos) << log_;
-  EXPECT_EQ(log_.find("validation warning"), std::string::npos) << log_;
-  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
-  std::stringstream reports;
-  reports << std::ifstream(dir_ / "core_validation.txt").rdbuf();
-  EXPECT_EQ(reports.str().find("[VALID_"), std::string::npos) << reports.str();
+  EXPECT_EQ(test::validation_reports(dir_, log_), "");
 }
 
 TEST_F(XrPanel, BeforeThePanelEveryNetworkIsDrawn) {

@@ -351,11 +351,7 @@ std::unique_ptr<app::PlannerSession> XrPlanner::session_;
 TEST_F(XrPlanner, RunEndsCleanlyWithNoValidationReports) {
   ASSERT_EQ(exit_code_, 0) << log_;
   EXPECT_NE(log_.find("WiFi volume: 2 networks, baked layers"), std::string::npos) << log_;
-  EXPECT_EQ(log_.find("validation error"), std::string::npos) << log_;
-  EXPECT_EQ(log_.find("validation warning"), std::string::npos) << log_;
-  std::stringstream reports;
-  reports << std::ifstream(dir_ / "core_validation.txt").rdbuf();
-  EXPECT_EQ(reports.str().find("[VALID_"), std::string::npos) << reports.str();
+  EXPECT_EQ(test::validation_reports(dir_, log_), "");
 }
 
 TEST_F(XrPlanner, TheEstimatedAccessPointIsNearTheSurveyedOne) {

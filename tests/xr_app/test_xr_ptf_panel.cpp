@@ -204,10 +204,7 @@ app::PanelPlacement XrPtfPanel::panel_;
 
 TEST_F(XrPtfPanel, RunEndsCleanlyWithNoValidationReports) {
   ASSERT_EQ(exit_code_, 0) << log_;
-  EXPECT_EQ(log_.find("validation error"), std::string::npos) << log_;
-  EXPECT_EQ(log_.find("validation warning"), std::string::npos) << log_;
-  EXPECT_NE(log_.find("Core Validation output type"), std::string::npos) << "the core validation layer did not run";
-  EXPECT_EQ(test::read_text(dir_ / "core_validation.txt").find("[VALID_"), std::string::npos);
+  EXPECT_EQ(test::validation_reports(dir_, log_), "");
   EXPECT_NE(log_.find("PTF threshold: compiled"), std::string::npos) << log_;
 }
 
