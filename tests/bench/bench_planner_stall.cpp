@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_campus.hpp"
 #include "frame_stats.hpp"
 #include "assets/bake/scene_bake.hpp"
 #include "assets/generate/default_campus.hpp"
@@ -55,18 +56,16 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
-  auto scene = assets::load_scene(*manifest);
-  if (!scene) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
+  auto campus = bench::open_default_campus();
+  if (!campus.ok()) return std::fprintf(stderr, "%s\n", campus.error().message().c_str()), 1;
+  assets::Scene* scene = &campus->scene;
+  render::VulkanContext* ctx = campus->ctx.get();
   if (auto s = assets::ensure_scene_layers(scene->manifest); !s)
     return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   auto volume = app::default_scene_volume(*scene);
   if (!volume) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
-  auto ctx = render::VulkanContext::create_standalone({});
-  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
-  render::FrameRing ring(**ctx);
-  render::OffscreenTarget target(**ctx, {size, size});
+  render::FrameRing ring(*ctx);
+  render::OffscreenTarget target(*ctx, {size, size});
   const glm::vec3 centre = 0.5f * (scene->buildings.bounds.min + scene->buildings.bounds.max);
   const auto view = render::look_at_view(centre + glm::vec3(-420, -520, 300), centre, render::symmetric_fov(55.0f, 1.0f));
 
@@ -85,7 +84,7 @@ int main(int argc, char** argv) {
     o.background = background;
     if (background) o.threads = bg_threads;
     m.session = std::make_unique<app::PlannerSession>(*scene, volume->layers, o);
-    auto r = render::VolumeRenderer::create(**ctx, volume->layers);
+    auto r = render::VolumeRenderer::create(*ctx, volume->layers);
     if (!r.ok()) return std::fprintf(stderr, "%s\n", r.error().message().c_str()), 1;
     m.renderer = std::move(r).value();
     m.layers = volume->layers;

@@ -19,6 +19,7 @@
 
 #include <unistd.h>
 
+#include "bench_campus.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
@@ -131,25 +132,23 @@ int main(int argc, char** argv) {
   json += "  ],\n  \"frames\": [\n";
 
   // Frame times.
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
-  auto scene = assets::load_scene(*manifest);
-  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
-  auto ctx = render::VulkanContext::create_standalone({});
-  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
+  auto campus = bench::open_default_campus();
+  if (!campus.ok()) return std::fprintf(stderr, "%s\n", campus.error().message().c_str()), 1;
+  assets::Scene* scene = &campus->scene;
+  render::VulkanContext* ctx = campus->ctx.get();
   const auto layers = ptf::default_campus_networks();
-  render::SceneRenderer scene_renderer(**ctx, *scene);
+  render::SceneRenderer scene_renderer(*ctx, *scene);
   // Two renderers: one keeps the built-in pipeline, the other takes each user PTF once, so no
   // timed frame includes a pipeline build (lavapipe compiles at the first draw). The built-in
   // keeps its generic pipeline (no feature variants), as user PTFs have no variants either.
   render::VolumeOptions generic;
   generic.variants = render::VolumeOptions::Variants::off;
-  auto builtin_volume = render::VolumeRenderer::create(**ctx, layers, generic);
-  auto user_volume = render::VolumeRenderer::create(**ctx, layers, generic);
+  auto builtin_volume = render::VolumeRenderer::create(*ctx, layers, generic);
+  auto user_volume = render::VolumeRenderer::create(*ctx, layers, generic);
   if (!builtin_volume.ok()) return std::fprintf(stderr, "%s\n", builtin_volume.error().message().c_str()), 1;
   if (!user_volume.ok()) return std::fprintf(stderr, "%s\n", user_volume.error().message().c_str()), 1;
-  render::FrameRing ring(**ctx);
-  render::OffscreenTarget target(**ctx, {size, size});
+  render::FrameRing ring(*ctx);
+  render::OffscreenTarget target(*ctx, {size, size});
   const auto view = render::look_at_view({-420, -520, 300}, {0, 0, 0}, render::symmetric_fov(55.0f, 1.0f));
   ring.begin();
   scene_renderer.record(ring, view, target.ref());

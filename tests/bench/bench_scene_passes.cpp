@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_campus.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
@@ -74,13 +75,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
-  auto scene = assets::load_scene(*manifest);
-  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
-  auto ctx = render::VulkanContext::create_standalone({});
-  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
-  render::SceneRenderer renderer(**ctx, *scene);
+  auto campus = bench::open_default_campus();
+  if (!campus.ok()) return std::fprintf(stderr, "%s\n", campus.error().message().c_str()), 1;
+  assets::Scene* scene = &campus->scene;
+  render::VulkanContext* ctx = campus->ctx.get();
+  render::SceneRenderer renderer(*ctx, *scene);
 
   const std::vector<std::pair<std::string, render::ScenePasses>> pass_sets = {
       {"sky", {true, false, false, false}},   {"buildings", {false, true, false, false}},
@@ -93,14 +92,14 @@ int main(int argc, char** argv) {
   }
 
   std::printf("scene passes on %s, %zu buildings triangles, %zu trees, %d frames per case\n",
-              (*ctx)->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
+              ctx->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
   std::printf("%-22s %-10s %12s %12s\n", "target", "passes", "median ms", "mean ms");
-  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"frames\": " +
+  std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"frames\": " +
                      std::to_string(frames) + ",\n  \"results\": [\n";
   double mono_all = 0, stereo_all = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
-    const Figure fig = run_case(**ctx, renderer, *scene, c, frames);
+    const Figure fig = run_case(*ctx, renderer, *scene, c, frames);
     std::printf("%-22s %-10s %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms);
     if (c.passes_name == "all") (c.views == 1 ? mono_all : stereo_all) = fig.median_ms;
     char line[256];

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_campus.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
@@ -121,20 +122,18 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
-  auto scene = assets::load_scene(*manifest);
-  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
+  auto campus = bench::open_default_campus();
+  if (!campus.ok()) return std::fprintf(stderr, "%s\n", campus.error().message().c_str()), 1;
+  assets::Scene* scene = &campus->scene;
+  render::VulkanContext* ctx = campus->ctx.get();
   auto volume_data = app::default_scene_volume(*scene);
   if (!volume_data.ok()) return std::fprintf(stderr, "%s\n", volume_data.error().message().c_str()), 1;
-  auto ctx = render::VulkanContext::create_standalone({});
-  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
-  render::SceneRenderer scene_renderer(**ctx, *scene);
-  auto volume = render::VolumeRenderer::create(**ctx, volume_data->layers);
+  render::SceneRenderer scene_renderer(*ctx, *scene);
+  auto volume = render::VolumeRenderer::create(*ctx, volume_data->layers);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
   ptf::PtfParams params = volume_data->params;
   ptf::apply_mix(params, ptf::PtfMix::all);
-  render::FrameRing ring(**ctx, 2, 256 * 1024);
+  render::FrameRing ring(*ctx, 2, 256 * 1024);
 
   const auto& mv = scene->manifest.view;
   const glm::vec3 look(mv.look_at_enu_m);
@@ -149,17 +148,17 @@ int main(int argc, char** argv) {
                                         : std::vector<VkExtent2D>{{1024, 1024}, {2064, 2208}};
 
   std::printf("stereo frame (scene + volume, %zu networks, all PTFs) on %s, median of %d frames\n",
-              volume_data->layers.networks.size(), (*ctx)->properties().deviceName, frames);
+              volume_data->layers.networks.size(), ctx->properties().deviceName, frames);
   std::printf("%-14s %-9s %14s %14s %10s\n", "eyes", "camera", "per-view ms", "multiview ms", "mv/pv");
   std::ostringstream json;
-  json << "{\n  \"device\": \"" << (*ctx)->properties().deviceName << "\",\n  \"networks\": "
+  json << "{\n  \"device\": \"" << ctx->properties().deviceName << "\",\n  \"networks\": "
        << volume_data->layers.networks.size() << ",\n  \"frames\": " << frames << ",\n  \"results\": [\n";
   bool first = true;
   for (const VkExtent2D size : sizes) {
     Targets t;
-    t.stereo = std::make_unique<render::OffscreenTarget>(**ctx, size, 2);
-    t.left = std::make_unique<render::OffscreenTarget>(**ctx, size);
-    t.right = std::make_unique<render::OffscreenTarget>(**ctx, size);
+    t.stereo = std::make_unique<render::OffscreenTarget>(*ctx, size, 2);
+    t.left = std::make_unique<render::OffscreenTarget>(*ctx, size);
+    t.right = std::make_unique<render::OffscreenTarget>(*ctx, size);
     for (const Camera& cam : cameras) {
       const auto views = eye_views(cam.eye, cam.target);
       const double pv = time_frames(ring, scene_renderer, **volume, params, views, t, false, frames);

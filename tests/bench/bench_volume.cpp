@@ -36,6 +36,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "bench_campus.hpp"
 #include "frame_stats.hpp"
 #include "volume_pass_timing.hpp"
 
@@ -146,27 +147,25 @@ int main(int argc, char** argv) {
     }
   }
   if (quick) sizes = {512};
-  auto manifest = assets::ensure_default_campus();
-  if (!manifest.ok()) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
-  auto scene = assets::load_scene(*manifest);
-  if (!scene.ok()) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
-  auto ctx = render::VulkanContext::create_standalone({});
-  if (!ctx.ok()) return std::fprintf(stderr, "%s\n", ctx.error().message().c_str()), 1;
+  auto campus = bench::open_default_campus();
+  if (!campus.ok()) return std::fprintf(stderr, "%s\n", campus.error().message().c_str()), 1;
+  assets::Scene* scene = &campus->scene;
+  render::VulkanContext* ctx = campus->ctx.get();
   const auto layers = ptf::default_campus_networks();
-  render::SceneRenderer scene_renderer(**ctx, *scene);
+  render::SceneRenderer scene_renderer(*ctx, *scene);
   // Feature variants built in the frame that first needs them (the warm-up frames below), so no
   // timed frame builds one; `generic` (no variants) is the baseline of that specialisation.
   render::VolumeOptions vopt;
   vopt.variants = render::VolumeOptions::Variants::in_frame;
-  auto volume = render::VolumeRenderer::create(**ctx, layers, vopt);
+  auto volume = render::VolumeRenderer::create(*ctx, layers, vopt);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
   render::VolumeOptions gopt;
   gopt.variants = render::VolumeOptions::Variants::off;
-  auto generic = render::VolumeRenderer::create(**ctx, layers, gopt);
+  auto generic = render::VolumeRenderer::create(*ctx, layers, gopt);
   if (!generic.ok()) return std::fprintf(stderr, "%s\n", generic.error().message().c_str()), 1;
-  render::FrameRing ring(**ctx, 2, 256 * 1024);
-  Bench b{**ctx, scene_renderer, **volume, ring, {}};
-  Bench bg{**ctx, scene_renderer, **generic, ring, {}};
+  render::FrameRing ring(*ctx, 2, 256 * 1024);
+  Bench b{*ctx, scene_renderer, **volume, ring, {}};
+  Bench bg{*ctx, scene_renderer, **generic, ring, {}};
 
   {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
@@ -177,15 +176,15 @@ int main(int argc, char** argv) {
     // Fragment pass vs compute pass (8x8 workgroups + blend) for the same march, 5 networks, base mix.
     render::VolumeOptions copt;
     copt.compute = true;
-    auto compute = render::VolumeRenderer::create(**ctx, layers, copt);
+    auto compute = render::VolumeRenderer::create(*ctx, layers, copt);
     if (!compute.ok()) return std::fprintf(stderr, "%s\n", compute.error().message().c_str()), 1;
-    Bench bc{**ctx, scene_renderer, **compute, ring, {}};
+    Bench bc{*ctx, scene_renderer, **compute, ring, {}};
     auto p = ptf::default_params(layers);
     (void)time_volume(bc, kCameras[0], 64, p, render::MarchMode::accelerated, true);  // compile
     std::printf("fragment vs compute pass on %s (process CPU ms per frame, 5 networks, base)\n",
-                (*ctx)->properties().deviceName);
+                ctx->properties().deviceName);
     std::printf("%-5s %-9s %-12s %12s %12s %8s\n", "size", "camera", "mode", "fragment ms", "compute ms", "c/f");
-    std::string cj = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) + "\",\n  \"compare\": [\n";
+    std::string cj = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"compare\": [\n";
     bool first_row = true;
     for (std::uint32_t size : sizes)
       for (const Camera& cam : kCameras)
@@ -210,12 +209,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
-              (*ctx)->properties().deviceName, double(ptf::default_params(layers).iso_dbm));
+              ctx->properties().deviceName, double(ptf::default_params(layers).iso_dbm));
   std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %9s %8s %8s %8s", "size", "net", "camera", "mix", "floor ms",
               "ref ms", "accel ms", "ref/acc", "acc/flr", "generic", "gt ms", "ref dB", "acc dB");
   if (alt_refine > 0.0f) std::printf("  refine %.3g m: %9s %8s", double(alt_refine), "accel ms", "acc dB");
   std::printf("\n");
-  std::string json = "{\n  \"device\": \"" + std::string((*ctx)->properties().deviceName) +
+  std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) +
                      "\",\n  \"psnr_size\": " + std::to_string(psnr_size) + ",\n  \"results\": [\n";
   bool first = true;
   for (std::uint32_t size : sizes)
