@@ -18,9 +18,27 @@ Instance* get_instance(XrInstance h) {
   return lookup<Instance>(raw(h), ObjType::instance);
 }
 
-XrResult check_system(const Instance& inst, XrSystemId id) {
-  (void)inst;
-  return id == kSystemId ? XR_SUCCESS : XR_ERROR_SYSTEM_INVALID;
+XrResult check_system(XrSystemId id) { return id == kSystemId ? XR_SUCCESS : XR_ERROR_SYSTEM_INVALID; }
+
+// `inst` := the instance behind `h`, when `system` is the simulated HMD (else null, and the error).
+XrResult open_system(XrInstance h, XrSystemId system, Instance*& inst) {
+  inst = get_instance(h);
+  if (!inst) return XR_ERROR_HANDLE_INVALID;
+  if (XrResult r = check_system(system); r != XR_SUCCESS) {
+    inst = nullptr;
+    return r;
+  }
+  return XR_SUCCESS;
+}
+
+// open_system, and `type` must be the one view configuration the HMD has (primary stereo).
+XrResult open_stereo_system(XrInstance h, XrSystemId system, XrViewConfigurationType type, Instance*& inst) {
+  if (XrResult r = open_system(h, system, inst); r != XR_SUCCESS) return r;
+  if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) {
+    inst = nullptr;
+    return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+  }
+  return XR_SUCCESS;
 }
 
 std::string join(const char* const* names, size_t n) {
@@ -258,10 +276,9 @@ XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemI
 XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemProperties* props) {
   return SIM_GUARD("xrGetSystemProperties") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (bad_struct(props, XR_TYPE_SYSTEM_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
     props->systemId = kSystemId;
     props->vendorId = 0x5746;  // "WF"
     std::snprintf(props->systemName, XR_MAX_SYSTEM_NAME_SIZE, "wifixr simulated HMD");
@@ -279,9 +296,8 @@ XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, u
                                        uint32_t* count, XrViewConfigurationType* types) {
   return SIM_GUARD("xrEnumerateViewConfigurations") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     return two_call(capacity, count, types,
                     std::vector<XrViewConfigurationType>{XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO});
   }
@@ -293,12 +309,9 @@ XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system
                                           XrViewConfigurationProperties* props) {
   return SIM_GUARD("xrGetViewConfigurationProperties") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
+    Instance* inst = nullptr;
+    if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     if (bad_struct(props, XR_TYPE_VIEW_CONFIGURATION_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
-      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
     props->viewConfigurationType = type;
     props->fovMutable = XR_FALSE;
     return XR_SUCCESS;
@@ -311,11 +324,8 @@ XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId syste
                                            XrViewConfigurationView* views) {
   return SIM_GUARD("xrEnumerateViewConfigurationViews") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
-      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+    Instance* inst = nullptr;
+    if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
     *count = 2;
     if (capacity == 0) return XR_SUCCESS;
@@ -342,11 +352,8 @@ XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system
                                           XrEnvironmentBlendMode* modes) {
   return SIM_GUARD("xrEnumerateEnvironmentBlendModes") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
-    if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
-      return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+    Instance* inst = nullptr;
+    if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     return two_call(capacity, count, modes,
                     std::vector<XrEnvironmentBlendMode>{XR_ENVIRONMENT_BLEND_MODE_OPAQUE});
   }
@@ -382,10 +389,9 @@ XrResult xrGetVulkanGraphicsRequirementsKHR(XrInstance instance, XrSystemId syst
                                             XrGraphicsRequirementsVulkanKHR* req) {
   return SIM_GUARD("xrGetVulkanGraphicsRequirementsKHR") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (bad_struct(req, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR)) return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
     fill_requirements(req);
     inst->requirements_queried = true;
     return XR_SUCCESS;
@@ -397,9 +403,8 @@ XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system
                                           uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanInstanceExtensionsKHR") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     // Only what the runtime itself uses: WSI for the desktop window, nothing headless.
     std::string list =
         inst->config.mode == DriveMode::window ? join(kVkInstanceExtsWindow, 2) : std::string();
@@ -412,9 +417,8 @@ XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, 
                                         uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanDeviceExtensionsKHR") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     std::string list = inst->config.mode == DriveMode::window ? join(kVkDeviceExtsWindow, 1) : std::string();
     return two_call_string(capacity, count, buffer, list);
   }
@@ -425,9 +429,8 @@ XrResult xrGetVulkanGraphicsDeviceKHR(XrInstance instance, XrSystemId system, Vk
                                       VkPhysicalDevice* device) {
   return SIM_GUARD("xrGetVulkanGraphicsDeviceKHR") {
     (void)lock;
-    Instance* inst = get_instance(instance);
-    if (!inst) return XR_ERROR_HANDLE_INVALID;
-    if (XrResult r = check_system(*inst, system); r != XR_SUCCESS) return r;
+    Instance* inst = nullptr;
+    if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (vk_instance == VK_NULL_HANDLE || !device) return XR_ERROR_VALIDATION_FAILURE;
     XrResult r = choose_physical_device(vkGetInstanceProcAddr, vk_instance, device);
     if (r == XR_SUCCESS) {
@@ -455,7 +458,7 @@ XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCr
     if (bad_struct(info, XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR) || !vk_instance || !vk_result ||
         !info->pfnGetInstanceProcAddr || !info->vulkanCreateInfo || info->createFlags != 0)
       return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
+    if (XrResult r = check_system(info->systemId); r != XR_SUCCESS) return r;
     VkInstanceCreateInfo ci = *info->vulkanCreateInfo;
     std::vector<const char*> exts(ci.ppEnabledExtensionNames,
                                   ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
@@ -487,7 +490,7 @@ XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphi
     if (bad_struct(info, XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR) || !device ||
         info->vulkanInstance == VK_NULL_HANDLE)
       return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
+    if (XrResult r = check_system(info->systemId); r != XR_SUCCESS) return r;
     PFN_vkGetInstanceProcAddr gipa = inst->app_gipa ? inst->app_gipa : vkGetInstanceProcAddr;
     XrResult r = choose_physical_device(gipa, info->vulkanInstance, device);
     if (r == XR_SUCCESS) {
@@ -509,7 +512,7 @@ XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreate
         !info->pfnGetInstanceProcAddr || !info->vulkanCreateInfo || info->createFlags != 0 ||
         info->vulkanPhysicalDevice == VK_NULL_HANDLE)
       return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = check_system(*inst, info->systemId); r != XR_SUCCESS) return r;
+    if (XrResult r = check_system(info->systemId); r != XR_SUCCESS) return r;
     if (inst->chosen_physical_device != VK_NULL_HANDLE &&
         info->vulkanPhysicalDevice != inst->chosen_physical_device)
       return XR_ERROR_GRAPHICS_DEVICE_INVALID;
