@@ -19,6 +19,12 @@ int ptf_mask_mode() { return PTF_FEATURES < 0 ? ptf.mask_mode : (PTF_FEATURES >>
 bool ptf_same_channel_only() { return PTF_FEATURES < 0 ? ptf.intersection_same_channel != 0 : (PTF_FEATURES & 256) != 0; }
 // Slots 0 .. ptf_slots() - 1 can hold a shown network (ptf_network_shown is false beyond).
 int ptf_slots() { return PTF_FEATURES < 0 ? PTF_MAX_NETWORKS : (PTF_FEATURES >> 9) & 15; }
+// A variant also fixes which networks are shown (bit i: slot i), so per-network loops drop the rest.
+int ptf_shown_mask() { return (PTF_FEATURES >> 13) & 255; }
+// Every network in slots 0 .. ptf_slots() - 1 is shown (false when not fixed by a variant).
+bool ptf_all_shown() { return PTF_FEATURES >= 0 && ptf_slots() > 0 && ptf_shown_mask() == (1 << ptf_slots()) - 1; }
+// Some network in slots 4-7 may be shown (those slots fill the second texel of the packed tables).
+bool ptf_upper_slots_shown() { return PTF_FEATURES < 0 || (ptf_shown_mask() >> 4) != 0; }
 
 // Inputs of one sample. view_dir runs from *this view's* eye to the sample (per-view uniform).
 struct PtfSample {
@@ -39,6 +45,7 @@ struct PtfOutput {
 };
 
 bool ptf_network_shown(int i) {
+  if (PTF_FEATURES >= 0) return i >= 0 && i < PTF_MAX_NETWORKS && ((ptf_shown_mask() >> i) & 1) != 0;
   if (i < 0 || i >= ptf.network_count || ptf.networks[i].enabled == 0) return false;
   int c = ptf.networks[i].channel;
   return c < 0 || c >= 32 || ((ptf.channel_enable_mask >> uint(c)) & 1u) != 0u;

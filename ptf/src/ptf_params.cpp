@@ -43,9 +43,11 @@ std::int32_t feature_key(const PtfParams& p) {
   if (p.analytic_mode < 0 || p.analytic_mode > 7 || p.mask_mode < 0 || p.mask_mode > 3) return -1;
   if (p.network_count < 0 || p.network_count > kMaxNetworks) return -1;
   const bool intersection = p.intersection_on != 0;
+  std::int32_t shown = 0;
+  for (int i = 0; i < p.network_count; ++i) shown |= p.network_shown(i) ? 1 << i : 0;
   return (p.silhouette_on != 0 ? 1 : 0) | (p.specular_on != 0 ? 2 : 0) | (intersection ? 4 : 0) |
          (p.analytic_mode << 3) | (p.mask_mode << 6) | (intersection && p.intersection_same_channel != 0 ? 256 : 0) |
-         (p.network_count << 9);
+         (p.network_count << 9) | (shown << 13);
 }
 
 }  // namespace wifixr::ptf

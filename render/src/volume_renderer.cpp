@@ -298,7 +298,8 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
   // kTileLayers RGBA32UI layers: networks 0–3, then 4–7, each component packHalf2x16(min F, max F)
   // (halves rounded outwards, so the bounds stay conservative; per network, so any enabled set gets
   // tight bounds without an upload), then the float bits of (max |dF/dx|, max |dF/dy|) over all
-  // networks (dB per metre).
+  // networks (dB per metre) and packHalf2x16 of (min F, max F) over all networks (rounded alike, so
+  // equal to the min/max of the per-network halves).
   const std::uint32_t cells = tile_cells;
   const std::uint32_t tiles_x = p.tiles_x = std::max(1u, (nx - 1 + cells - 1) / cells);
   const std::uint32_t tiles_y = p.tiles_y = std::max(1u, (ny - 1 + cells - 1) / cells);
@@ -310,7 +311,7 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
     for (std::uint32_t ty = 0; ty < tiles_y; ++ty)
       for (std::uint32_t tx = 0; tx < tiles_x; ++tx) {
         const std::size_t t = std::size_t(ty) * tiles_x + tx;
-        float gx = 0.0f, gy = 0.0f;
+        float gx = 0.0f, gy = 0.0f, all_lo = 1e30f, all_hi = -1e30f;
         const std::uint32_t j1 = std::min((ty + 1) * cells, ny - 1), k1 = std::min((tx + 1) * cells, nx - 1);
         for (std::uint32_t i = 0; i < n; ++i) {  // unused slots stay 0: never shown
           const auto& v = layers.networks[i].values_dbm;
@@ -325,9 +326,12 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
               if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
             }
           out[tplane * 4 * (i / 4) + t * 4 + i % 4] = half_bits_rounded(lo, false) | (half_bits_rounded(hi, true) << 16);
+          all_lo = std::min(all_lo, lo);
+          all_hi = std::max(all_hi, hi);
         }
         out[tplane * 4 * 2 + t * 4 + 0] = std::bit_cast<std::uint32_t>(gx / layers.cell_m);
         out[tplane * 4 * 2 + t * 4 + 1] = std::bit_cast<std::uint32_t>(gy / layers.cell_m);
+        if (n > 0) out[tplane * 4 * 2 + t * 4 + 2] = half_bits_rounded(all_lo, false) | (half_bits_rounded(all_hi, true) << 16);
       }
   }
   return p;

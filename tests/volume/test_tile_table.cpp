@@ -1,6 +1,7 @@
 // @brief The volume's lookup tables (VolumeRenderer::pack_layers): the tile table's half-precision
 // bounds still contain every node a bilinear lookup in the tile can touch (so the accelerated walk
-// never skips a band crossing) and are no looser than half rounding requires; the gradient table
+// never skips a band crossing) and are no looser than half rounding requires, and its all-network
+// bounds are the extremes of the per-network ones; the gradient table
 // returns the shader's former four-lookup gradient.
 #include <algorithm>
 #include <bit>
@@ -30,6 +31,7 @@ TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
     for (std::uint32_t tx = 0; tx < p.tiles_x; ++tx) {
       const std::size_t t = std::size_t(ty) * p.tiles_x + tx;
       float gx = 0.0f, gy = 0.0f;
+      float min_lo = 1e30f, max_hi = -1e30f;  // extremes of the per-network half bounds
       for (std::size_t i = 0; i < nets.size(); ++i) {
         const auto& v = layers.networks[i].values_dbm;
         float lo = 1e30f, hi = -1e30f;
@@ -50,7 +52,14 @@ TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
         EXPECT_LE(lo - plo, 0.0625f) << "tile " << tx << "," << ty << " network " << i;
         EXPECT_LE(phi - hi, 0.0625f) << "tile " << tx << "," << ty << " network " << i;
         ++checked;
+        min_lo = std::min(min_lo, plo);
+        max_hi = std::max(max_hi, phi);
       }
+      // The all-network bounds a variant with every network shown walks with: exactly the extremes
+      // of the per-network halves, so it walks like the generic pipeline.
+      const std::uint32_t all = p.tiles[tplane * 4 * 2 + t * 4 + 2];
+      EXPECT_EQ(glm::unpackHalf1x16(std::uint16_t(all & 0xffffu)), min_lo) << "tile " << tx << "," << ty;
+      EXPECT_EQ(glm::unpackHalf1x16(std::uint16_t(all >> 16)), max_hi) << "tile " << tx << "," << ty;
       const float bound_x = std::bit_cast<float>(p.tiles[tplane * 4 * 2 + t * 4 + 0]);
       const float bound_y = std::bit_cast<float>(p.tiles[tplane * 4 * 2 + t * 4 + 1]);
       EXPECT_GE(bound_x * layers.cell_m, gx * 0.9999f);

@@ -1,4 +1,5 @@
 // @brief GPU volume pass on lavapipe: matches the CPU reference march, occlusion by buildings, accelerated ≈ reference.
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -250,6 +251,52 @@ TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels
     }
   }
   EXPECT_NE(intersections[0].pixels, intersections[1].pixels) << "any pair vs same-channel pairs only";
+}
+
+// Variants fix which networks are shown (ptf::feature_key bits 13-20): with every network shown the
+// walk reads the tile table's all-network bounds, otherwise only the shown networks' bounds. Each
+// shown set, by the enable flags or by a channel switched off, draws exactly the generic pixels,
+// and hiding a network changes the picture.
+TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
+  std::vector<ptf::AnalyticNetwork> nets = {
+      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-10.0f, 0.0f}, -25.0f, 2.5f}}},
+      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{10.0f, 5.0f}, -26.0f, 2.5f}}},
+      {"north", 6, {0.2f, 0.8f, 0.3f}, {{{0.0f, 15.0f}, -25.0f, 2.5f}}}};
+  const auto layers = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+  render::VolumeOptions generic_opt, variant_opt;
+  generic_opt.variants = render::VolumeOptions::Variants::off;
+  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
+  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
+  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
+  ASSERT_TRUE(generic.ok() && variant.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  struct Shown {
+    const char* name;
+    std::array<int, 3> enabled;
+    std::uint32_t channel_mask;
+  };
+  const Shown sets[] = {{"all", {1, 1, 1}, ~0u},
+                        {"west", {1, 0, 0}, ~0u},
+                        {"east+north", {0, 1, 1}, ~0u},
+                        {"west+north", {1, 0, 1}, ~0u},
+                        {"channel 6 off", {1, 1, 1}, ~(1u << 6)}};
+  std::vector<std::vector<std::uint8_t>> pictures;
+  for (const Shown& set : sets) {
+    auto p = dome_params(layers);
+    ptf::apply_mix(p, ptf::PtfMix::all);
+    for (int i = 0; i < 3; ++i) p.networks[i].enabled = set.enabled[i];
+    p.channel_enable_mask = set.channel_mask;
+    const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
+                                                render::MarchMode::accelerated);
+    const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
+                                               render::MarchMode::accelerated);
+    ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << set.name;
+    EXPECT_EQ(want.pixels, got.pixels) << set.name;
+    pictures.push_back(got.pixels);
+  }
+  for (std::size_t i = 1; i < pictures.size(); ++i) EXPECT_NE(pictures[0], pictures[i]) << sets[i].name;
 }
 
 // refine_step_m (the panel's step refinement) spaces the PTF samples across a crossing: a finer

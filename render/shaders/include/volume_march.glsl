@@ -21,7 +21,7 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
-// texelFetch per tile: see tile_windows below.
+// texelFetch per tile: see tile_window below.
 layout(set = 0, binding = 3) uniform usampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
 // linear: (dF/dx, dF/dy) of networks 2L, 2L + 1 in layer L, on the half-cell grid (pack_layers)
@@ -121,41 +121,49 @@ vec4 march_reference(float t0, float t1) {
 
 // Tile table layers (see VolumeRenderer::pack_layers): networks 0-3, then 4-7, each component
 // packHalf2x16(min F, max F) rounded outwards; then the float bits of (max |dF/dx|, max |dF/dy|)
-// over all networks. Half bounds halve the walk's fetches per tile (they cost more than its maths).
+// over all networks and packHalf2x16 of (min, max) of F over all networks. Half bounds halve the
+// walk's fetches per tile (they cost more than its maths).
 
-// For each shown network i, the window [wa[i], wb[i]] of [ta, tb] where the ray's height lies in
-// the band heights network i can reach over this tile: [min F_i - iso - w, max F_i - iso + w] / k
-// above ground (exact for the bilinear field, whose values over the tile lie in [min, max] of the
-// corner nodes). Empty windows have wa >= wb. Returns whether any window is non-empty.
-bool tile_windows(ivec2 tile, float ta, float tb, out float wa[PTF_MAX_NETWORKS], out float wb[PTF_MAX_NETWORKS]) {
-  uvec4 b0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
-  uvec4 b1 = ptf_slots() > 4 && vv.mode.y > 1 ? texelFetch(tile_tex, ivec3(tile, 1), 0) : uvec4(0u);
-  vec2 r[PTF_MAX_NETWORKS] = vec2[](unpackHalf2x16(b0.x), unpackHalf2x16(b0.y), unpackHalf2x16(b0.z), unpackHalf2x16(b0.w),
-                                    unpackHalf2x16(b1.x), unpackHalf2x16(b1.y), unpackHalf2x16(b1.z), unpackHalf2x16(b1.w));
-  float k = ptf.falloff_db_per_m;
-  float inv_dz = abs(g_dir.z) < 1e-9 ? 0.0 : 1.0 / g_dir.z;
-  bool any_window = false;
-  for (int i = 0; i < ptf_slots(); ++i) {
-    wa[i] = 1.0;
-    wb[i] = 0.0;
-    if (!ptf_network_shown(i)) continue;
-    float zlo = ptf.ground_z_m + (r[i].x - ptf.iso_dbm - ptf.iso_width_db) / k;
-    float zhi = ptf.ground_z_m + (r[i].y - ptf.iso_dbm + ptf.iso_width_db) / k;
-    if (inv_dz == 0.0) {
-      if (g_eye.z > zlo && g_eye.z < zhi) { wa[i] = ta; wb[i] = tb; }
-    } else {
-      float za = (zlo - g_eye.z) * inv_dz, zb = (zhi - g_eye.z) * inv_dz;
-      wa[i] = max(ta, min(za, zb));
-      wb[i] = min(tb, max(za, zb));
+// The part [ha, hb] of [ta, tb] (ha >= hb: none) where the ray's height lies within the heights
+// any shown network's band can reach over this tile: [min F - iso - w, max F - iso + w] / k above
+// ground, F over the shown networks (exact for the bilinear field, whose values over the tile lie
+// within those of its corner nodes). A variant with every network shown reads the all-network
+// bounds, one fetch (left in `all_nets` for tile_slope): the same values as the per-network bounds
+// give then (halves are rounded monotonically), so variants and the generic pipeline walk alike.
+vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
+  all_nets = uvec4(0u);
+  vec2 r = vec2(1e30, -1e30);
+  if (ptf_all_shown()) {
+    all_nets = texelFetch(tile_tex, ivec3(tile, 2), 0);
+    r = unpackHalf2x16(all_nets.z);
+  } else {
+    uvec4 b0 = texelFetch(tile_tex, ivec3(tile, 0), 0);
+    uvec4 b1 = ptf_upper_slots_shown() && vv.mode.y > 1 ? texelFetch(tile_tex, ivec3(tile, 1), 0) : uvec4(0u);
+    uint bits[PTF_MAX_NETWORKS] = uint[](b0.x, b0.y, b0.z, b0.w, b1.x, b1.y, b1.z, b1.w);
+    for (int i = 0; i < ptf_slots(); ++i) {
+      if (!ptf_network_shown(i)) continue;
+      vec2 ri = unpackHalf2x16(bits[i]);
+      r = vec2(min(r.x, ri.x), max(r.y, ri.y));
     }
-    any_window = any_window || wa[i] < wb[i];
   }
-  return any_window;
+  float k = ptf.falloff_db_per_m;
+  float zlo = ptf.ground_z_m + (r.x - ptf.iso_dbm - ptf.iso_width_db) / k;
+  float zhi = ptf.ground_z_m + (r.y - ptf.iso_dbm + ptf.iso_width_db) / k;
+  vec2 w;
+  if (abs(g_dir.z) < 1e-9) {
+    w = g_eye.z > zlo && g_eye.z < zhi ? vec2(ta, tb) : vec2(tb, ta);
+  } else {
+    float za = (zlo - g_eye.z) / g_dir.z, zb = (zhi - g_eye.z) / g_dir.z;
+    w = vec2(max(ta, min(za, zb)), min(tb, max(za, zb)));
+  }
+  return r.x <= r.y ? w : vec2(tb, ta);
 }
 
-// Bound on |d field / dt| over a fine tile: |dF/dx| |dx| + |dF/dy| |dy| + k |dz|.
-float tile_slope(ivec2 tile) {
-  vec2 g = uintBitsToFloat(texelFetch(tile_tex, ivec3(tile, 2), 0).xy);
+// Bound on |d field / dt| over a fine tile (dB per metre of ray): |dF/dx| |dx| + |dF/dy| |dy| +
+// k |dz|. `all_nets`: tile layer 2 when tile_window fetched it (else it is fetched here).
+float tile_slope(ivec2 tile, uvec4 all_nets) {
+  if (!ptf_all_shown()) all_nets = texelFetch(tile_tex, ivec3(tile, 2), 0);
+  vec2 g = uintBitsToFloat(all_nets.xy);
   return g.x * abs(g_dir.x) + g.y * abs(g_dir.y) + ptf.falloff_db_per_m * abs(g_dir.z) + 1e-4;
 }
 
@@ -231,7 +239,7 @@ bool add_crossing(inout Crossings cr, float a, float b) {
   return true;
 }
 
-// Stretches of the ray the walk found worth scanning (each a merged run of tiles' window hulls),
+// Stretches of the ray the walk found worth scanning (each a merged run of tiles' windows),
 // with the largest tile slope bound over each (dB per metre of ray).
 const int SEGMENTS_MAX = 8;
 struct Segments {
@@ -241,23 +249,22 @@ struct Segments {
   int n;
 };
 
-// Walks the fine tiles from t to t1 and lists, per tile, the hull of the shown networks' windows,
-// merging stretches that touch. Returns where the next walk starts (t1 when the ray is done, else
-// the start of the first stretch that did not fit). No scanning happens in this loop: lavapipe runs
-// a loop body at least once per entry, so a scan loop nested here cost one scan step per tile.
+// Walks the fine tiles from t to t1 and lists, per tile, where the ray can meet a shown network's
+// band (tile_window), merging stretches that touch. Returns where the next walk starts (t1 when
+// the ray is done, else the start of the first stretch that did not fit). No scanning happens in
+// this loop: lavapipe runs a loop body at least once per entry, so a scan loop nested here cost
+// one scan step per tile.
 float collect_segments(inout Segments sg, float t, float t1) {
   ivec2 ntiles = vv.grid_size.zw;
-  float wa[PTF_MAX_NETWORKS], wb[PTF_MAX_NETWORKS];
   TileWalk wk = walk_start(t, vv.grid.w, ntiles);
   while (t < t1 && g_iterations < vv.mode.z) {
     ++g_iterations;
     float te = min(min(wk.t_max.x, wk.t_max.y), t1);
-    tile_windows(wk.tile, t, te, wa, wb);
-    float ha = te, hb = t;
-    for (int i = 0; i < ptf_slots(); ++i)
-      if (wa[i] < wb[i]) { ha = min(ha, wa[i]); hb = max(hb, wb[i]); }
+    uvec4 all_nets;
+    vec2 h = tile_window(wk.tile, t, te, all_nets);
+    float ha = h.x, hb = h.y;
     if (ha < hb) {
-      float slope = tile_slope(wk.tile);
+      float slope = tile_slope(wk.tile, all_nets);
       if (sg.n > 0 && ha <= sg.b[sg.n - 1] + 1e-3) {
         sg.b[sg.n - 1] = hb;
         sg.slope[sg.n - 1] = max(sg.slope[sg.n - 1], slope);
