@@ -50,6 +50,7 @@ constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kTileFormat = VK_FORMAT_R32G32B32A32_UINT;
 constexpr VkFormat kGradientFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr std::uint32_t kTileLayers = 3;
+constexpr std::uint32_t kBlockTiles = 4;  // tiles per block side (the walk's coarse skip; volume_march.glsl BLOCK_TILES)
 
 // IEEE half bits of `v` rounded toward −∞ (`up` false) or +∞ (`up` true), for conservative bounds.
 std::uint32_t half_bits_rounded(float v, bool up) {
@@ -298,8 +299,8 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
   // kTileLayers RGBA32UI layers: networks 0–3, then 4–7, each component packHalf2x16(min F, max F)
   // (halves rounded outwards, so the bounds stay conservative; per network, so any enabled set gets
   // tight bounds without an upload), then the float bits of (max |dF/dx|, max |dF/dy|) over all
-  // networks (dB per metre) and packHalf2x16 of (min F, max F) over all networks (rounded alike, so
-  // equal to the min/max of the per-network halves).
+  // networks (dB per metre), packHalf2x16 of (min F, max F) over all networks (rounded alike, so
+  // equal to the min/max of the per-network halves) and the same over the tile's block (below).
   const std::uint32_t cells = tile_cells;
   const std::uint32_t tiles_x = p.tiles_x = std::max(1u, (nx - 1 + cells - 1) / cells);
   const std::uint32_t tiles_y = p.tiles_y = std::max(1u, (ny - 1 + cells - 1) / cells);
@@ -332,6 +333,25 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
         out[tplane * 4 * 2 + t * 4 + 0] = std::bit_cast<std::uint32_t>(gx / layers.cell_m);
         out[tplane * 4 * 2 + t * 4 + 1] = std::bit_cast<std::uint32_t>(gy / layers.cell_m);
         if (n > 0) out[tplane * 4 * 2 + t * 4 + 2] = half_bits_rounded(all_lo, false) | (half_bits_rounded(all_hi, true) << 16);
+      }
+    // Component w: the all-network bounds of the kBlockTiles² block of tiles this tile lies in
+    // (the extremes of its tiles' halves in z), repeated in each of its tiles.
+    const auto half = [](std::uint32_t bits) { return glm::unpackHalf1x16(std::uint16_t(bits)); };
+    for (std::uint32_t by = 0; by < tiles_y; by += kBlockTiles)
+      for (std::uint32_t bx = 0; bx < tiles_x; bx += kBlockTiles) {
+        std::uint32_t lo = 0, hi = 0;
+        bool first = true;
+        const std::uint32_t y1 = std::min(by + kBlockTiles, tiles_y), x1 = std::min(bx + kBlockTiles, tiles_x);
+        for (std::uint32_t ty = by; ty < y1; ++ty)
+          for (std::uint32_t tx = bx; tx < x1; ++tx) {
+            const std::uint32_t all = out[tplane * 4 * 2 + (std::size_t(ty) * tiles_x + tx) * 4 + 2];
+            if (first || half(all & 0xffffu) < half(lo)) lo = all & 0xffffu;
+            if (first || half(all >> 16) > half(hi)) hi = all >> 16;
+            first = false;
+          }
+        for (std::uint32_t ty = by; ty < y1; ++ty)
+          for (std::uint32_t tx = bx; tx < x1; ++tx)
+            out[tplane * 4 * 2 + (std::size_t(ty) * tiles_x + tx) * 4 + 3] = lo | (hi << 16);
       }
   }
   return p;

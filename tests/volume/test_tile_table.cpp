@@ -1,8 +1,8 @@
 // @brief The volume's lookup tables (VolumeRenderer::pack_layers): the tile table's half-precision
 // bounds still contain every node a bilinear lookup in the tile can touch (so the accelerated walk
 // never skips a band crossing) and are no looser than half rounding requires, and its all-network
-// bounds are the extremes of the per-network ones; the gradient table
-// returns the shader's former four-lookup gradient.
+// bounds (per tile and per 4x4-tile block) are the extremes of the per-network ones; the gradient
+// table returns the shader's former four-lookup gradient.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -66,6 +66,28 @@ TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
       EXPECT_GE(bound_y * layers.cell_m, gy * 0.9999f);
     }
   EXPECT_GT(checked, 1000);
+  // Component w: the bounds of the 4x4-tile block, the extremes of its tiles' all-network bounds,
+  // which the walk's block skip relies on.
+  const auto half = [](std::uint32_t bits) { return glm::unpackHalf1x16(std::uint16_t(bits)); };
+  int blocks = 0;
+  for (std::uint32_t by = 0; by < p.tiles_y; by += 4)
+    for (std::uint32_t bx = 0; bx < p.tiles_x; bx += 4) {
+      float lo = 1e30f, hi = -1e30f;
+      for (std::uint32_t ty = by; ty < std::min(by + 4, p.tiles_y); ++ty)
+        for (std::uint32_t tx = bx; tx < std::min(bx + 4, p.tiles_x); ++tx) {
+          const std::uint32_t all = p.tiles[tplane * 4 * 2 + (std::size_t(ty) * p.tiles_x + tx) * 4 + 2];
+          lo = std::min(lo, half(all & 0xffffu));
+          hi = std::max(hi, half(all >> 16));
+        }
+      for (std::uint32_t ty = by; ty < std::min(by + 4, p.tiles_y); ++ty)
+        for (std::uint32_t tx = bx; tx < std::min(bx + 4, p.tiles_x); ++tx) {
+          const std::uint32_t block = p.tiles[tplane * 4 * 2 + (std::size_t(ty) * p.tiles_x + tx) * 4 + 3];
+          ASSERT_EQ(half(block & 0xffffu), lo) << "tile " << tx << "," << ty;
+          ASSERT_EQ(half(block >> 16), hi) << "tile " << tx << "," << ty;
+        }
+      ++blocks;
+    }
+  EXPECT_GT(blocks, 4);
 }
 
 // The gradient table (one linear fetch per two networks in the shader) returns, anywhere in the

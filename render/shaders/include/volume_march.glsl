@@ -121,13 +121,29 @@ vec4 march_reference(float t0, float t1) {
 
 // Tile table layers (see VolumeRenderer::pack_layers): networks 0-3, then 4-7, each component
 // packHalf2x16(min F, max F) rounded outwards; then the float bits of (max |dF/dx|, max |dF/dy|)
-// over all networks and packHalf2x16 of (min, max) of F over all networks. Half bounds halve the
-// walk's fetches per tile (they cost more than its maths).
+// over all networks, packHalf2x16 of (min, max) of F over all networks, and the same over the
+// BLOCK_TILES x BLOCK_TILES block the tile lies in. Half bounds halve the walk's fetches per tile
+// (they cost more than its maths).
+const int BLOCK_TILES = 4;  // VolumeRenderer kBlockTiles
 
-// The part [ha, hb] of [ta, tb] (ha >= hb: none) where the ray's height lies within the heights
-// any shown network's band can reach over this tile: [min F - iso - w, max F - iso + w] / k above
-// ground, F over the shown networks (exact for the bilinear field, whose values over the tile lie
-// within those of its corner nodes). A variant with every network shown reads the all-network
+// The part [ha, hb] of [ta, tb] (ha >= hb: none) where the ray's height lies within the heights a
+// band can reach where F lies in [r.x, r.y]: [r.x - iso - w, r.y - iso + w] / k above ground.
+vec2 band_height_window(vec2 r, float ta, float tb) {
+  float k = ptf.falloff_db_per_m;
+  float zlo = ptf.ground_z_m + (r.x - ptf.iso_dbm - ptf.iso_width_db) / k;
+  float zhi = ptf.ground_z_m + (r.y - ptf.iso_dbm + ptf.iso_width_db) / k;
+  vec2 w;
+  if (abs(g_dir.z) < 1e-9) {
+    w = g_eye.z > zlo && g_eye.z < zhi ? vec2(ta, tb) : vec2(tb, ta);
+  } else {
+    float za = (zlo - g_eye.z) / g_dir.z, zb = (zhi - g_eye.z) / g_dir.z;
+    w = vec2(max(ta, min(za, zb)), min(tb, max(za, zb)));
+  }
+  return r.x <= r.y ? w : vec2(tb, ta);
+}
+
+// band_height_window over this tile, F over the shown networks (exact for the bilinear field, whose
+// values over the tile lie within those of its corner nodes). A variant with every network shown reads the all-network
 // bounds, one fetch (left in `all_nets` for tile_slope): the same values as the per-network bounds
 // give then (halves are rounded monotonically), so variants and the generic pipeline walk alike.
 vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
@@ -146,17 +162,7 @@ vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
       r = vec2(min(r.x, ri.x), max(r.y, ri.y));
     }
   }
-  float k = ptf.falloff_db_per_m;
-  float zlo = ptf.ground_z_m + (r.x - ptf.iso_dbm - ptf.iso_width_db) / k;
-  float zhi = ptf.ground_z_m + (r.y - ptf.iso_dbm + ptf.iso_width_db) / k;
-  vec2 w;
-  if (abs(g_dir.z) < 1e-9) {
-    w = g_eye.z > zlo && g_eye.z < zhi ? vec2(ta, tb) : vec2(tb, ta);
-  } else {
-    float za = (zlo - g_eye.z) / g_dir.z, zb = (zhi - g_eye.z) / g_dir.z;
-    w = vec2(max(ta, min(za, zb)), min(tb, max(za, zb)));
-  }
-  return r.x <= r.y ? w : vec2(tb, ta);
+  return band_height_window(r, ta, tb);
 }
 
 // Bound on |d field / dt| over a fine tile (dB per metre of ray): |dF/dx| |dx| + |dF/dy| |dy| +
@@ -249,6 +255,26 @@ struct Segments {
   int n;
 };
 
+// Where the first block (of BLOCK_TILES x BLOCK_TILES tiles) from t on whose all-network bounds the
+// ray's height can meet lets a band begin (t1 if none): the tiles before it cannot hold a crossing
+// for any shown set, so the tile walk starts there and lists the same stretches. A flat loop of one
+// fetch a block: exterior rays cross most of the box's height above every band.
+float skip_empty_blocks(float t, float t1) {
+  ivec2 ntiles = vv.grid_size.zw;
+  ivec2 nblocks = (ntiles + BLOCK_TILES - 1) / BLOCK_TILES;
+  TileWalk bw = walk_start(t, float(BLOCK_TILES) * vv.grid.w, nblocks);
+  while (t < t1 && g_iterations < vv.mode.z) {
+    ++g_iterations;
+    float te = min(min(bw.t_max.x, bw.t_max.y), t1);
+    uint bounds = texelFetch(tile_tex, ivec3(min(bw.tile * BLOCK_TILES, ntiles - 1), 2), 0).w;
+    vec2 w = band_height_window(unpackHalf2x16(bounds), t, te);
+    if (w.x < w.y) return w.x;
+    t = te;
+    if (!walk_next(bw, nblocks)) break;
+  }
+  return t1;
+}
+
 // Walks the fine tiles from t to t1 and lists, per tile, where the ray can meet a shown network's
 // band (tile_window), merging stretches that touch. Returns where the next walk starts (t1 when
 // the ray is done, else the start of the first stretch that did not fit). No scanning happens in
@@ -256,6 +282,7 @@ struct Segments {
 // one scan step per tile.
 float collect_segments(inout Segments sg, float t, float t1) {
   ivec2 ntiles = vv.grid_size.zw;
+  t = skip_empty_blocks(t, t1);
   TileWalk wk = walk_start(t, vv.grid.w, ntiles);
   while (t < t1 && g_iterations < vv.mode.z) {
     ++g_iterations;
