@@ -399,20 +399,35 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   return Ok{};
 }
 
-VkPipeline VolumeRenderer::feature_variant(std::int32_t key, MarchMode mode, std::uint32_t views) {
+VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode, std::uint32_t views) {
   const auto id = std::make_tuple(key, mode, views);
   std::unique_lock lock(variants_mutex_);
-  if (auto it = variants_.find(id); it != variants_.end()) return it->second.get();  // null: building
+  if (auto it = variants_.find(id); it != variants_.end()) {
+    it->second.last_use = ++variant_clock_;
+    return it->second.pipeline.get();  // null: building
+  }
+  std::size_t kept = 0;
+  auto oldest = variants_.end();
+  for (auto it = variants_.begin(); it != variants_.end(); ++it) {
+    if (!it->second.pipeline) continue;
+    ++kept;
+    if (oldest == variants_.end() || it->second.last_use < oldest->second.last_use) oldest = it;
+  }
+  if (kept >= std::max<std::size_t>(options_.max_variants, 1)) {
+    frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(oldest->second.pipeline))] {});
+    variants_.erase(oldest);
+  }
   if (options_.variants == VolumeOptions::Variants::in_frame) {
     auto& slot = variants_[id];
+    slot.last_use = ++variant_clock_;
     try {
-      slot = build_march(ctx_.device(), blend_pass_, mode, views, key);
+      slot.pipeline = build_march(ctx_.device(), blend_pass_, mode, views, key);
     } catch (const VulkanError&) {
       // stays null: the generic pipeline keeps drawing these params
     }
-    return slot.get();
+    return slot.pipeline.get();
   }
-  variants_[id];  // in progress
+  variants_[id].last_use = ++variant_clock_;  // in progress
   if (!variant_worker_) variant_worker_ = std::make_unique<BackgroundWorker>();
   variant_worker_->post("variant " + std::to_string(key) + "/" + std::to_string(int(mode)) + "/" + std::to_string(views),
                         [this, id, desc = blend_pass_, mode, views, key] {
@@ -423,7 +438,7 @@ VkPipeline VolumeRenderer::feature_variant(std::int32_t key, MarchMode mode, std
                             return;  // stays null: the generic pipeline keeps drawing these params
                           }
                           std::lock_guard done(variants_mutex_);
-                          variants_[id] = std::move(built);
+                          variants_[id].pipeline = std::move(built);
                         });
   return VK_NULL_HANDLE;
 }
@@ -431,18 +446,26 @@ VkPipeline VolumeRenderer::feature_variant(std::int32_t key, MarchMode mode, std
 bool VolumeRenderer::feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views) {
   std::lock_guard lock(variants_mutex_);
   const auto it = variants_.find(std::make_tuple(ptf::feature_key(params), mode, views));
-  return it != variants_.end() && it->second;
+  return it != variants_.end() && it->second.pipeline;
+}
+
+std::size_t VolumeRenderer::variant_count() {
+  std::lock_guard lock(variants_mutex_);
+  std::size_t n = 0;
+  for (const auto& [id, v] : variants_) n += v.pipeline ? 1 : 0;
+  return n;
 }
 
 void VolumeRenderer::wait_for_variants() {
   if (variant_worker_) variant_worker_->wait_idle();
 }
 
-VkPipeline VolumeRenderer::blend_pipeline(MarchMode mode, std::uint32_t views, const ptf::PtfParams& params) {
+VkPipeline VolumeRenderer::blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
+                                          const ptf::PtfParams& params) {
   if (views > 1) multiview_used_.store(true);
   if (!options_.compute && user_key_.empty() && options_.variants != VolumeOptions::Variants::off) {
     if (const std::int32_t key = ptf::feature_key(params); key >= 0)
-      if (VkPipeline variant = feature_variant(key, mode, views)) return variant;
+      if (VkPipeline variant = feature_variant(frames, key, mode, views)) return variant;
   }
   if (options_.compute) {
     auto& slot = composite_[views - 1];
@@ -643,7 +666,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   } else {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
   }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(mode, nviews, params));
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(frames, mode, nviews, params));
   vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
 

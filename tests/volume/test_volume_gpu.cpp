@@ -299,6 +299,44 @@ TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
   for (std::size_t i = 1; i < pictures.size(); ++i) EXPECT_NE(pictures[0], pictures[i]) << sets[i].name;
 }
 
+// The variant cache keeps at most VolumeOptions::max_variants built pipelines: drawing a fourth
+// switch setting with room for two drops the least recently drawn, and a dropped setting is built
+// again when drawn again, with the same pixels.
+TEST_F(VolumeGpu, VariantCacheKeepsAtMostMaxVariantsAndRebuildsDroppedOnes) {
+  const auto layers = two_domes();
+  render::VolumeOptions opt;
+  opt.variants = render::VolumeOptions::Variants::in_frame;
+  opt.max_variants = 2;
+  auto volume = render::VolumeRenderer::create(ctx(), layers, opt);
+  ASSERT_TRUE(volume.ok());
+  render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
+  const auto params_for = [&](ptf::PtfMix mix) {
+    auto p = dome_params(layers);
+    ptf::apply_mix(p, mix);
+    return p;
+  };
+  const auto draw = [&](ptf::PtfMix mix) {
+    return test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {64, 48}, params_for(mix),
+                                     render::MarchMode::accelerated);
+  };
+  const auto base = draw(ptf::PtfMix::base);
+  draw(ptf::PtfMix::specular);
+  EXPECT_EQ((*volume)->variant_count(), 2u);
+  draw(ptf::PtfMix::base);  // most recent: specular goes next
+  draw(ptf::PtfMix::silhouette);
+  EXPECT_EQ((*volume)->variant_count(), 2u);
+  EXPECT_TRUE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  EXPECT_FALSE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::specular), render::MarchMode::accelerated));
+  draw(ptf::PtfMix::intersection);
+  EXPECT_FALSE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  const auto again = draw(ptf::PtfMix::base);
+  EXPECT_TRUE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  EXPECT_EQ((*volume)->variant_count(), 2u);
+  EXPECT_EQ(base.pixels, again.pixels);
+}
+
 // refine_step_m (the panel's step refinement) spaces the PTF samples across a crossing: a finer
 // spacing draws a different picture, closer to the converged (1/8-step uniform) march.
 TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {

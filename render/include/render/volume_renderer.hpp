@@ -68,8 +68,8 @@ struct VolumeOptions {
   /// faster on a driver (on lavapipe the fragment pass is, see docs/VOLUME.md).
   bool compute = false;
   /// Variants of the built-in PTF's pipelines with its feature switches fixed (ptf::feature_key:
-  /// silhouette, specular, intersection, analytic and mask mode), so the driver drops the code of
-  /// the features that are off. The generic pipeline (reads the switches from the uniforms, draws
+  /// silhouette, specular, intersection, analytic and mask mode, the networks shown), so the driver
+  /// drops the code of the features that are off. The generic pipeline (reads the switches from the uniforms, draws
   /// any setting, same pixels) draws until the variant for the current switches exists.
   enum class Variants {
     off,         ///< the generic pipeline only
@@ -77,6 +77,8 @@ struct VolumeOptions {
     in_frame,    ///< built inside the record() that first needs one (deterministic; benchmarks)
   };
   Variants variants = Variants::background;
+  /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
+  std::size_t max_variants = 48;
 };
 
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
@@ -182,6 +184,8 @@ class VolumeRenderer {
   [[nodiscard]] bool feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views = 1);
   /// Blocks until the variant builds started so far are done (tests, benchmarks).
   void wait_for_variants();
+  /// Feature variants built and kept now (at most VolumeOptions::max_variants).
+  [[nodiscard]] std::size_t variant_count();
 
  private:
   VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options);
@@ -192,10 +196,11 @@ class VolumeRenderer {
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
-  VkPipeline blend_pipeline(MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
+  VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
   /// The built-in PTF's feature variant for (key, mode, views), or null while it is not built
-  /// (starting its build: on the worker, or now with Variants::in_frame).
-  VkPipeline feature_variant(std::int32_t key, MarchMode mode, std::uint32_t views);
+  /// (starting its build: on the worker, or now with Variants::in_frame). Starting one when
+  /// max_variants are kept hands the least recently drawn to `frames` to destroy.
+  VkPipeline feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode, std::uint32_t views);
   /// The compute variant's march in `mode` (built on first use).
   VkPipeline compute_pipeline(MarchMode mode);
 
@@ -236,8 +241,13 @@ class VolumeRenderer {
   PipelineDesc blend_pass_;
   /// Feature variants of the built-in PTF by (feature key, mode, views); a null handle is a build
   /// in progress. Entries stay valid for the built-in PTF across PTF swaps; guarded by the mutex.
+  struct Variant {
+    DeviceHandle<VkPipeline> pipeline;
+    std::uint64_t last_use = 0;  ///< variant_clock_ when last drawn
+  };
   std::mutex variants_mutex_;
-  std::map<std::tuple<std::int32_t, MarchMode, std::uint32_t>, DeviceHandle<VkPipeline>> variants_;
+  std::map<std::tuple<std::int32_t, MarchMode, std::uint32_t>, Variant> variants_;
+  std::uint64_t variant_clock_ = 0;
   std::unique_ptr<BackgroundWorker> variant_worker_;  ///< last: joined before the rest goes
 };
 
