@@ -24,6 +24,24 @@ ptf::WifiLayers two_domes() {
   return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
 }
 
+// Three overlapping domes, two of them on channel 1.
+ptf::WifiLayers three_domes() {
+  std::vector<ptf::AnalyticNetwork> nets = {
+      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-10.0f, 0.0f}, -25.0f, 2.5f}}},
+      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{10.0f, 5.0f}, -26.0f, 2.5f}}},
+      {"north", 6, {0.2f, 0.8f, 0.3f}, {{{0.0f, 15.0f}, -25.0f, 2.5f}}}};
+  return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
+}
+
+// A renderer of `layers` whose feature variants are built `when` (off: the generic pipeline only).
+Result<std::unique_ptr<render::VolumeRenderer>> volume_with_variants(render::VulkanContext& ctx,
+                                                                    const ptf::WifiLayers& layers,
+                                                                    render::VolumeOptions::Variants when) {
+  render::VolumeOptions opt;
+  opt.variants = when;
+  return render::VolumeRenderer::create(ctx, layers, opt);
+}
+
 ptf::PtfParams dome_params(const ptf::WifiLayers& l) {
   ptf::PtfParams p = ptf::default_params(l);
   p.iso_dbm = -60.0f;
@@ -149,13 +167,9 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
 // variant appears without a frame waiting for it and then draws the same picture.
 TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   const auto layers = two_domes();
-  render::VolumeOptions generic_opt, variant_opt, background_opt;
-  generic_opt.variants = render::VolumeOptions::Variants::off;
-  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
-  background_opt.variants = render::VolumeOptions::Variants::background;
-  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
-  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
-  auto background = render::VolumeRenderer::create(ctx(), layers, background_opt);
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
+  auto background = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::background);
   ASSERT_TRUE(generic.ok() && variant.ok() && background.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
@@ -220,16 +234,9 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
 // the best pair, or the same-channel pair loop; loops over the 3 slots only) draws the generic
 // pipeline's pixels, and the two options draw different pictures.
 TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels) {
-  std::vector<ptf::AnalyticNetwork> nets = {
-      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-10.0f, 0.0f}, -25.0f, 2.5f}}},
-      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{10.0f, 5.0f}, -26.0f, 2.5f}}},
-      {"north", 6, {0.2f, 0.8f, 0.3f}, {{{0.0f, 15.0f}, -25.0f, 2.5f}}}};
-  const auto layers = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
-  render::VolumeOptions generic_opt, variant_opt;
-  generic_opt.variants = render::VolumeOptions::Variants::off;
-  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
-  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
-  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
+  const auto layers = three_domes();
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
   ASSERT_TRUE(generic.ok() && variant.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
@@ -258,16 +265,9 @@ TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels
 // shown set, by the enable flags or by a channel switched off, draws exactly the generic pixels,
 // and hiding a network changes the picture.
 TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
-  std::vector<ptf::AnalyticNetwork> nets = {
-      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-10.0f, 0.0f}, -25.0f, 2.5f}}},
-      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{10.0f, 5.0f}, -26.0f, 2.5f}}},
-      {"north", 6, {0.2f, 0.8f, 0.3f}, {{{0.0f, 15.0f}, -25.0f, 2.5f}}}};
-  const auto layers = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
-  render::VolumeOptions generic_opt, variant_opt;
-  generic_opt.variants = render::VolumeOptions::Variants::off;
-  variant_opt.variants = render::VolumeOptions::Variants::in_frame;
-  auto generic = render::VolumeRenderer::create(ctx(), layers, generic_opt);
-  auto variant = render::VolumeRenderer::create(ctx(), layers, variant_opt);
+  const auto layers = three_domes();
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
   ASSERT_TRUE(generic.ok() && variant.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
