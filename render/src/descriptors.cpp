@@ -39,7 +39,8 @@ DeviceHandle<VkPipelineLayout> make_pipeline_layout(VkDevice device, VkDescripto
   return DeviceHandle<VkPipelineLayout>(device, layout, vkDestroyPipelineLayout);
 }
 
-VkDescriptorSet allocate_descriptor_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+VkDescriptorSet allocate_descriptor_set(VkDevice device, VkDescriptorPool pool,
+                                        VkDescriptorSetLayout layout) {
   VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   ai.descriptorPool = pool;
   ai.descriptorSetCount = 1;

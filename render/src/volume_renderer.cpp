@@ -50,7 +50,7 @@ constexpr VkFormat kFieldFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kTileFormat = VK_FORMAT_R32G32B32A32_UINT;
 constexpr VkFormat kGradientFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr std::uint32_t kTileLayers = 3;
-constexpr std::uint32_t kBlockTiles = 4;  // tiles per block side (the walk's coarse skip; volume_march.glsl BLOCK_TILES)
+constexpr std::uint32_t kBlockTiles = 4;  // tiles per block side: the walk's block skip (BLOCK_TILES)
 
 // IEEE half bits of `v` rounded toward −∞ (`up` false) or +∞ (`up` true), for conservative bounds.
 std::uint32_t half_bits_rounded(float v, bool up) {

@@ -31,9 +31,9 @@ namespace wifixr::test {
 
 /// One captured eye: pose in the stage frame and FOV.
 struct CapturedEye {
-  glm::vec3 pos_stage{0.0f};  ///< metres
+  glm::vec3 pos_stage{0.0f};                    ///< metres
   glm::quat rot_stage{1.0f, 0.0f, 0.0f, 0.0f};  ///< view → stage
-  render::Fov fov;  ///< radians
+  render::Fov fov;                              ///< radians
 };
 
 inline CapturedEye captured_eye(const nlohmann::json& view) {
@@ -69,8 +69,8 @@ inline std::optional<app::StageFrame> traced_stage(const std::filesystem::path& 
 inline render::View stage_eye_view(const app::StageFrame& stage, glm::vec3 pos_stage, glm::quat rot_stage,
                                    const render::Fov& fov) {
   return render::make_view(stage.to_enu(XrVector3f{pos_stage.x, pos_stage.y, pos_stage.z}),
-                           stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}), fov,
-                           0.05f * stage.scale);
+                           stage.to_enu(XrQuaternionf{rot_stage.x, rot_stage.y, rot_stage.z, rot_stage.w}),
+                           fov, 0.05f * stage.scale);
 }
 
 /// Square eyes of `eye_px` rendered offline with the app's passes (scene, then volume; no
@@ -78,9 +78,13 @@ inline render::View stage_eye_view(const app::StageFrame& stage, glm::vec3 pos_s
 /// (VolumeRenderer::set_layers). Holds `ctx`; the scene and layers must outlive it.
 class OfflineEyes {
  public:
-  OfflineEyes(render::VulkanContext& ctx, const assets::Scene& scene, const ptf::WifiLayers& layers, int eye_px)
-      : scene_pass_(ctx, scene), volume_(render::VolumeRenderer::create(ctx, layers)),
-        target_(ctx, {std::uint32_t(eye_px), std::uint32_t(eye_px)}), frames_(ctx), shown_(&layers) {}
+  OfflineEyes(render::VulkanContext& ctx, const assets::Scene& scene, const ptf::WifiLayers& layers,
+              int eye_px)
+      : scene_pass_(ctx, scene),
+        volume_(render::VolumeRenderer::create(ctx, layers)),
+        target_(ctx, {std::uint32_t(eye_px), std::uint32_t(eye_px)}),
+        frames_(ctx),
+        shown_(&layers) {}
 
   /// RGBA8 pixels of `view` with `params`, drawing `layers` (default: those shown last); empty
   /// (and a test failure) when the volume renderer could not be made.

@@ -122,8 +122,10 @@ inline ScriptedResult run_scripted_walkthrough(const ScriptedRun& r) {
 inline std::string validation_reports(const std::filesystem::path& dir, const std::string& log) {
   std::string out;
   for (const char* what : {"validation error", "validation warning"})
-    if (const auto at = log.find(what); at != std::string::npos) out += log.substr(at, log.find('\n', at) - at) + "\n";
-  if (log.find("Core Validation output type") == std::string::npos) out += "the OpenXR core validation layer did not run\n";
+    if (const auto at = log.find(what); at != std::string::npos)
+      out += log.substr(at, log.find('\n', at) - at) + "\n";
+  if (log.find("Core Validation output type") == std::string::npos)
+    out += "the OpenXR core validation layer did not run\n";
   std::stringstream reports;
   reports << std::ifstream(dir / "core_validation.txt").rdbuf();
   if (reports.str().find("[VALID_") != std::string::npos) out += reports.str();

@@ -157,8 +157,8 @@ const char* mix_name(PtfMix mix);
 /// constant (ptf.glsl): bit 0 silhouette, 1 specular, 2 intersection, bits 3–5 analytic mode,
 /// 6–7 mask mode, bit 8 same-channel intersections only (0 while intersection is off), bits 9–12
 /// network_count (the slots the shader's per-network loops run over), bits 13–20 which of those
-/// networks are shown (bit 13 + i: network_shown(i)). −1 when a value is out of
-/// range: only the generic pipeline (which reads the uniforms) may draw those params.
+/// networks are shown (bit 13 + i: network_shown(i)). −1 when a value is out of range: only the
+/// generic pipeline (which reads the uniforms) may draw those params.
 std::int32_t feature_key(const PtfParams& params);
 /// Sets the silhouette/specular/intersection toggles for `mix` (other fields untouched).
 void apply_mix(PtfParams& params, PtfMix mix);

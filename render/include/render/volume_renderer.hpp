@@ -68,9 +68,10 @@ struct VolumeOptions {
   /// faster on a driver (on lavapipe the fragment pass is, see docs/VOLUME.md).
   bool compute = false;
   /// Variants of the built-in PTF's pipelines with its feature switches fixed (ptf::feature_key:
-  /// silhouette, specular, intersection, analytic and mask mode, the networks shown), so the driver
-  /// drops the code of the features that are off. The generic pipeline (reads the switches from the uniforms, draws
-  /// any setting, same pixels) draws until the variant for the current switches exists.
+  /// silhouette, specular, intersection, analytic and mask mode, the networks shown), so the
+  /// driver drops the code of the features that are off. The generic pipeline (reads the switches
+  /// from the uniforms, draws any setting, same pixels) draws until the variant for the current
+  /// switches exists.
   enum class Variants {
     off,         ///< the generic pipeline only
     background,  ///< built on a worker thread when first needed (no frame waits)

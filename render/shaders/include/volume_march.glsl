@@ -142,10 +142,11 @@ vec2 band_height_window(vec2 r, float ta, float tb) {
   return r.x <= r.y ? w : vec2(tb, ta);
 }
 
-// band_height_window over this tile, F over the shown networks (exact for the bilinear field, whose
-// values over the tile lie within those of its corner nodes). A variant with every network shown reads the all-network
-// bounds, one fetch (left in `all_nets` for tile_slope): the same values as the per-network bounds
-// give then (halves are rounded monotonically), so variants and the generic pipeline walk alike.
+// band_height_window over this tile, F over the shown networks (exact for the bilinear field,
+// whose values over the tile lie within those of its corner nodes). A variant with every network
+// shown reads the all-network bounds, one fetch (left in `all_nets` for tile_slope): the same
+// values as the per-network bounds give then (halves are rounded monotonically), so variants and
+// the generic pipeline walk alike.
 vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
   all_nets = uvec4(0u);
   vec2 r = vec2(1e30, -1e30);
