@@ -1,4 +1,5 @@
 // @brief `wifixr render` / `generate-campus` as a user runs them: success, usage errors, bad files.
+#include <cstdlib>
 #include <set>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +79,32 @@ TEST_F(CliRender, RendersACampusImageThatIsNotBlank) {
   for (std::size_t i = 0; i < img->pixels.size(); i += 4)
     colours.insert(img->pixels[i] | img->pixels[i + 1] << 8 | img->pixels[i + 2] << 16);
   EXPECT_GT(colours.size(), 50u);
+}
+
+// The README's main job: `wifixr demo`'s overview and top images show the WiFi volume the
+// walkthrough shows (over the same scene), and only that differs from `--no-volume`.
+TEST_F(CliRender, DemoImagesShowTheWifiVolumeUnlessNoVolume) {
+  const std::string common = " --no-walk --scene " + (dir_ / "scene.json").string() + " --out ";
+  const CliRun with = run("demo" + common + (dir_ / "with").string());
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  EXPECT_NE(with.output.find("WiFi volume: "), std::string::npos) << with.output;
+  const CliRun without = run("demo --no-volume" + common + (dir_ / "without").string());
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  for (const char* name : {"campus_overview.png", "campus_top.png"}) {
+    auto a = wifixr::assets::load_image(dir_ / "with" / name);
+    auto b = wifixr::assets::load_image(dir_ / "without" / name);
+    ASSERT_TRUE(a.ok() && b.ok()) << name;
+    ASSERT_EQ(a->pixels.size(), b->pixels.size()) << name;
+    std::size_t tinted = 0;
+    for (std::size_t i = 0; i < a->pixels.size(); i += 4)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(a->pixels[i + c]) - int(b->pixels[i + c])) > 24) {
+          ++tinted;
+          break;
+        }
+    EXPECT_GT(tinted, a->pixels.size() / 4 / 100) << name << ": the volume should cover over 1% of the image";
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "with" / "walk")) << "--no-walk runs no walkthrough";
 }
 
 TEST_F(CliRender, UsageErrorsExitWithTwo) {

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "common/atomic_file.hpp"
 #include "headless_render.hpp"
+#include "scene_volume.hpp"
 #include "walkthrough.hpp"
 
 namespace wifixr::app {
@@ -17,11 +18,12 @@ struct DemoArgs {
   std::string scene;
   std::string out = "out";
   bool no_walk = false;
+  bool no_volume = false;
 };
 
 // A scripted walk for the headless demo, one sample per frame (the simulator's default timing):
 // up the avenue into the volume, a look around, then up to ~40 m to see the surfaces from above.
-constexpr int kDemoFrames = 120;
+constexpr int kDemoFrames = 121;  // captured every 30: the last capture is from ~40 m up
 std::string demo_walk() {
   std::string text = "# wifixr demo walk: t_s head.pos (STAGE, y up) head.yaw_deg, one line per frame\n";
   for (int f = 0; f < kDemoFrames; ++f) {
@@ -71,6 +73,18 @@ int run_demo(const DemoArgs& a) {
   top.out_png = out / "campus_top.png";
   shots.push_back(top);
 
+  // The three images show the WiFi volume the walkthrough shows (the scene's baked layers and PTF
+  // settings), unless --no-volume.
+  Result<SceneVolume> volume = SceneVolume{};
+  if (!a.no_volume) {
+    volume = default_scene_volume(*scene);
+    if (!volume.ok()) return report_failure(volume.error().message());
+    std::cout << "WiFi volume: " << volume->layers.networks.size() << " networks, " << volume->source << "\n";
+    for (auto& s : shots) {
+      s.layers = &volume->layers;
+      s.ptf = volume->params;
+    }
+  }
   auto status = render_shots(*scene, shots, false);
   if (!status.ok()) return report_failure(status.error().message());
   for (const auto& s : shots) std::cout << "wrote " << s.out_png.string() << std::endl;
@@ -109,6 +123,7 @@ const CommandRegistrar kDemo{CommandSpec{
       sub.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
       sub.add_option("--out", args->out, "Output folder for the images")->capture_default_str();
       sub.add_flag("--no-walk", args->no_walk, "Only the three images, no simulator walkthrough");
+      sub.add_flag("--no-volume", args->no_volume, "The three images without the WiFi volume");
       return [args] { return run_demo(*args); };
     }}};
 
