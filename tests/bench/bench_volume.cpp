@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
   // timed frame builds one; `generic` (no variants) is the baseline of that specialisation.
   render::VolumeOptions vopt;
   vopt.variants = render::VolumeOptions::Variants::in_frame;
+  // Every (mix, shown set, mode) of a run stays built: a dropped variant would be rebuilt inside a
+  // timed frame (a full run uses ~36, near the default cap of 48).
+  vopt.max_variants = 1024;
   auto volume = render::VolumeRenderer::create(*ctx, layers, vopt);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
   render::VolumeOptions gopt;
