@@ -15,7 +15,7 @@ add_dependencies(wifixr_sim_client wifixr_simulator)
 set(_core_validation XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation)
 
 wifixr_test(test_simulator
-  SOURCES test_instance.cpp test_session.cpp test_capture.cpp test_actions.cpp
+  SOURCES test_instance.cpp test_session.cpp test_capture.cpp test_actions.cpp test_conformance.cpp
   LIBS wifixr_sim_client nlohmann_json::nlohmann_json
   LABELS xr)
 target_include_directories(test_simulator PRIVATE ${CMAKE_SOURCE_DIR}/simulator/src)  # negotiation structs

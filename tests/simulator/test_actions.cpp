@@ -1,70 +1,9 @@
 // @brief Actions: suggested bindings per interaction profile, scripted input read through actions.
+#include "action_helpers.hpp"
 #include "sim_test_support.hpp"
 
 namespace wifixr::test {
 namespace {
-
-XrPath path(XrClient& c, const char* s) {
-  XrPath p = XR_NULL_PATH;
-  EXPECT_EQ(xrStringToPath(c.instance, s, &p), XR_SUCCESS) << s;
-  return p;
-}
-
-XrAction make_action(XrActionSet set, const char* name, XrActionType type, const std::vector<XrPath>& subs) {
-  XrActionCreateInfo ci{XR_TYPE_ACTION_CREATE_INFO};
-  std::snprintf(ci.actionName, sizeof ci.actionName, "%s", name);
-  std::snprintf(ci.localizedActionName, sizeof ci.localizedActionName, "%s", name);
-  ci.actionType = type;
-  ci.countSubactionPaths = uint32_t(subs.size());
-  ci.subactionPaths = subs.data();
-  XrAction a = XR_NULL_HANDLE;
-  EXPECT_EQ(xrCreateAction(set, &ci, &a), XR_SUCCESS) << name;
-  return a;
-}
-
-XrActionSet make_set(XrClient& c) {
-  XrActionSetCreateInfo ci{XR_TYPE_ACTION_SET_CREATE_INFO};
-  std::snprintf(ci.actionSetName, sizeof ci.actionSetName, "gameplay");
-  std::snprintf(ci.localizedActionSetName, sizeof ci.localizedActionSetName, "Gameplay");
-  XrActionSet s = XR_NULL_HANDLE;
-  EXPECT_EQ(xrCreateActionSet(c.instance, &ci, &s), XR_SUCCESS);
-  return s;
-}
-
-XrResult suggest(XrClient& c, const char* profile, const std::vector<std::pair<XrAction, const char*>>& b) {
-  std::vector<XrActionSuggestedBinding> v;
-  for (auto& [a, p] : b) v.push_back({a, path(c, p)});
-  XrInteractionProfileSuggestedBinding s{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
-  s.interactionProfile = path(c, profile);
-  s.countSuggestedBindings = uint32_t(v.size());
-  s.suggestedBindings = v.data();
-  return xrSuggestInteractionProfileBindings(c.instance, &s);
-}
-
-XrResult attach(XrClient& c, XrActionSet set) {
-  XrSessionActionSetsAttachInfo ai{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
-  ai.countActionSets = 1;
-  ai.actionSets = &set;
-  return xrAttachSessionActionSets(c.session, &ai);
-}
-
-// Waits a frame, syncs the set, and ends the frame; returns the sync result.
-XrResult frame_and_sync(XrClient& c, XrActionSet set) {
-  XrFrameState fs{XR_TYPE_FRAME_STATE};
-  XrResult r = xrWaitFrame(c.session, nullptr, &fs);
-  if (r != XR_SUCCESS) return r;
-  if ((r = xrBeginFrame(c.session, nullptr)) != XR_SUCCESS) return r;
-  XrActiveActionSet active{set, XR_NULL_PATH};
-  XrActionsSyncInfo si{XR_TYPE_ACTIONS_SYNC_INFO};
-  si.countActiveActionSets = 1;
-  si.activeActionSets = &active;
-  XrResult sync = xrSyncActions(c.session, &si);
-  XrFrameEndInfo ei{XR_TYPE_FRAME_END_INFO};
-  ei.displayTime = fs.predictedDisplayTime;
-  ei.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
-  if ((r = xrEndFrame(c.session, &ei)) != XR_SUCCESS) return r;
-  return sync;
-}
 
 bool get_bool(XrClient& c, XrAction a, XrPath sub, XrBool32* active = nullptr) {
   XrActionStateGetInfo gi{XR_TYPE_ACTION_STATE_GET_INFO};
