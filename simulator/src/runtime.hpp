@@ -209,7 +209,8 @@ bool path_syntax_ok(const char* s);
 XrTime now_ns();
 void push_event(Instance& inst, const XrEventDataBuffer& ev);
 void set_session_state(Session& s, XrSessionState st);
-/// Sequence of state events down to STOPPING, as after xrRequestExitSession.
+/// Sequence of state events down to STOPPING, as after xrRequestExitSession: only along the spec's
+/// edges (FOCUSED → VISIBLE → SYNCHRONIZED → STOPPING; a running READY session goes via SYNCHRONIZED).
 void begin_exit(Session& s);
 
 /// Device model at rest: head at eye height above the STAGE origin, controllers in front.

@@ -128,8 +128,13 @@ void begin_exit(Session& s) {
   s.exit_requested = true;
   if (s.state == XR_SESSION_STATE_FOCUSED) set_session_state(s, XR_SESSION_STATE_VISIBLE);
   if (s.state == XR_SESSION_STATE_VISIBLE) set_session_state(s, XR_SESSION_STATE_SYNCHRONIZED);
-  if (s.state == XR_SESSION_STATE_SYNCHRONIZED || s.state == XR_SESSION_STATE_READY)
-    set_session_state(s, XR_SESSION_STATE_STOPPING);
+  // STOPPING only follows SYNCHRONIZED: a begun session still READY (no frame waited yet) passes
+  // through SYNCHRONIZED first.
+  if (s.state == XR_SESSION_STATE_READY && s.running) {
+    set_session_state(s, XR_SESSION_STATE_SYNCHRONIZED);
+    s.sync_sent = true;
+  }
+  if (s.state == XR_SESSION_STATE_SYNCHRONIZED) set_session_state(s, XR_SESSION_STATE_STOPPING);
 }
 
 XrPosef head_pose_stage(const Session& s) {
