@@ -250,6 +250,17 @@ XrResult check_state_query(Session& s, const XrActionStateGetInfo* info, XrActio
   return XR_SUCCESS;
 }
 
+// XrHapticActionInfo::subactionPath: NULL (all), or one the action was created with (else
+// PATH_UNSUPPORTED); a value xrStringToPath never returned is PATH_INVALID.
+XrResult check_haptic_subaction(const Action& a, XrPath sub) {
+  if (sub == XR_NULL_PATH) return XR_SUCCESS;
+  std::string tmp;
+  if (!path_string(sub, tmp)) return XR_ERROR_PATH_INVALID;
+  if (std::find(a.subaction_paths.begin(), a.subaction_paths.end(), sub) == a.subaction_paths.end())
+    return XR_ERROR_PATH_UNSUPPORTED;
+  return XR_SUCCESS;
+}
+
 const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) {
   return s.action_states[{a, sub}];
 }
@@ -389,6 +400,7 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
     Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
+    if (info->actionSetName[0] == '\0') return XR_ERROR_NAME_INVALID;
     if (!name_ok(info->actionSetName)) return XR_ERROR_PATH_FORMAT_INVALID;
     if (info->localizedActionSetName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
     for (ActionSet* s : inst->action_sets) {
@@ -426,6 +438,7 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
     if (!set) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
     if (set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
+    if (info->actionName[0] == '\0') return XR_ERROR_NAME_INVALID;
     if (!name_ok(info->actionName)) return XR_ERROR_PATH_FORMAT_INVALID;
     if (info->localizedActionName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
     switch (info->actionType) {
@@ -733,9 +746,7 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
-    if (info->subactionPath != XR_NULL_PATH && std::find(a->subaction_paths.begin(), a->subaction_paths.end(),
-                                                         info->subactionPath) == a->subaction_paths.end())
-      return XR_ERROR_PATH_UNSUPPORTED;
+    if (XrResult r = check_haptic_subaction(*a, info->subactionPath); r != XR_SUCCESS) return r;
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
   }
   SIM_END;
@@ -751,6 +762,7 @@ XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info)
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
+    if (XrResult r = check_haptic_subaction(*a, info->subactionPath); r != XR_SUCCESS) return r;
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
   }
   SIM_END;
