@@ -267,8 +267,8 @@ XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemI
       *id = kSystemId;
       return XR_SUCCESS;
     }
-    if (info->formFactor == XR_FORM_FACTOR_HANDHELD_DISPLAY) return XR_ERROR_FORM_FACTOR_UNSUPPORTED;
-    return XR_ERROR_VALIDATION_FAILURE;
+    // Handheld, and any value no specification defines: the spec's code for both is this one.
+    return XR_ERROR_FORM_FACTOR_UNSUPPORTED;
   }
   SIM_END;
 }
