@@ -22,6 +22,16 @@ set_target_properties(wifixr_simulator PROPERTIES
 target_link_options(wifixr_simulator PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
 
+# The interaction profile table: one data file, embedded as a generated header (re-run on change).
+set(SIM_PROFILES_JSON ${CMAKE_CURRENT_SOURCE_DIR}/data/interaction_profiles.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SIM_PROFILES_JSON})
+file(READ ${SIM_PROFILES_JSON} SIM_PROFILES_JSON_TEXT)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/interaction_profiles_data.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/interaction_profiles_data.hpp @ONLY)
+set(WIFIXR_SIMULATOR_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL
+    "generated headers of the simulator (interaction profile table)")
+target_include_directories(wifixr_simulator PRIVATE ${WIFIXR_SIMULATOR_GENERATED_DIR})
+
 # The manifest sits next to the library; library_path is relative to the manifest's folder.
 set(SIM_LIBRARY_NAME "$<TARGET_FILE_NAME:wifixr_simulator>")
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/wifixr_simulator.json.in _manifest)

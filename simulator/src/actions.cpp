@@ -1,116 +1,26 @@
-// @brief Actions: action sets, suggested bindings for five interaction profiles, sync, state, haptics.
+// @brief Actions: action sets, suggested bindings checked against the profile table, sync, state, haptics.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "api.hpp"
 #include "api_util.hpp"
+#include "interaction_profiles.hpp"
 #include "pose_math.hpp"
 
 namespace wifixr::sim {
 namespace {
-
-struct ProfileDef {
-  const char* path;
-  const char* display_name;
-  std::vector<std::string> both, left_only, right_only;  // component paths after /user/hand/<side>/
-};
-
-std::vector<std::string> stick(const char* name, bool click, bool touch, bool force = false) {
-  std::string b = std::string("input/") + name;
-  std::vector<std::string> v{b, b + "/x", b + "/y"};
-  if (click) v.push_back(b + "/click");
-  if (touch) v.push_back(b + "/touch");
-  if (force) v.push_back(b + "/force");
-  return v;
-}
-
-std::vector<std::string> cat(std::initializer_list<std::vector<std::string>> parts) {
-  std::vector<std::string> out;
-  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
-  return out;
-}
-
-const std::vector<std::string> kPoses = {"input/grip/pose", "input/aim/pose", "output/haptic"};
-
-const std::vector<ProfileDef>& profiles() {
-  static const std::vector<ProfileDef> list = {
-      {"/interaction_profiles/khr/simple_controller",
-       "Simple Controller",
-       cat({{"input/select/click", "input/menu/click"}, kPoses}),
-       {},
-       {}},
-      {"/interaction_profiles/oculus/touch_controller",
-       "Oculus Touch Controller",
-       cat({{"input/squeeze/value", "input/trigger/value", "input/trigger/touch", "input/thumbrest/touch"},
-            stick("thumbstick", true, true),
-            kPoses}),
-       {"input/x/click", "input/x/touch", "input/y/click", "input/y/touch", "input/menu/click"},
-       {"input/a/click", "input/a/touch", "input/b/click", "input/b/touch", "input/system/click"}},
-      {"/interaction_profiles/valve/index_controller",
-       "Valve Index Controller",
-       cat({{"input/system/click", "input/system/touch", "input/a/click", "input/a/touch", "input/b/click",
-             "input/b/touch", "input/squeeze/value", "input/squeeze/force", "input/trigger/click",
-             "input/trigger/value", "input/trigger/touch"},
-            stick("thumbstick", true, true),
-            stick("trackpad", false, true, true),
-            kPoses}),
-       {},
-       {}},
-      {"/interaction_profiles/htc/vive_controller",
-       "HTC Vive Controller",
-       cat({{"input/system/click", "input/squeeze/click", "input/menu/click", "input/trigger/click",
-             "input/trigger/value"},
-            stick("trackpad", true, true),
-            kPoses}),
-       {},
-       {}},
-      {"/interaction_profiles/microsoft/motion_controller",
-       "Microsoft Motion Controller",
-       cat({{"input/menu/click", "input/squeeze/click", "input/trigger/value"},
-            stick("thumbstick", true, false),
-            stick("trackpad", true, true),
-            kPoses}),
-       {},
-       {}},
-  };
-  return list;
-}
-
-const ProfileDef* find_profile(const std::string& path) {
-  for (const auto& p : profiles())
-    if (path == p.path) return &p;
-  return nullptr;
-}
 
 const char* kLeft = "/user/hand/left";
 const char* kRight = "/user/hand/right";
 
 // Splits "/user/hand/left/input/trigger/value" into hand index and component path.
 bool split_binding(const std::string& path, int& hand, std::string& component) {
-  for (int h = 0; h < 2; ++h) {
-    std::string prefix = std::string(h == 0 ? kLeft : kRight) + "/";
-    if (path.compare(0, prefix.size(), prefix) == 0) {
-      hand = h;
-      component = path.substr(prefix.size());
-      return true;
-    }
-  }
-  return false;
-}
-
-bool profile_has(const ProfileDef& p, int hand, const std::string& component) {
-  auto has = [&](const std::vector<std::string>& v) {
-    for (const auto& c : v) {
-      if (c == component) return true;
-      // A component's parent (e.g. input/trigger) is also a valid binding: the runtime picks the feature.
-      if (component.size() > 6 && component.rfind("input/", 0) == 0 && c.size() > component.size() &&
-          c.compare(0, component.size(), component) == 0 && c[component.size()] == '/')
-        return true;
-    }
-    return false;
-  };
-  return has(p.both) || has(hand == 0 ? p.left_only : p.right_only);
+  std::string user;
+  if (!split_user_path(path, user, component)) return false;
+  if (user != kLeft && user != kRight) return false;
+  hand = user == kLeft ? 0 : 1;
+  return true;
 }
 
 enum class SourceKind { boolean, floating, vector2, pose, haptic };
@@ -182,7 +92,7 @@ bool read_source(const HandInput& in, const std::string& component, XrActionType
   }
   if (name == "thumbrest") return set_b(false);
   const bool* button = nullptr;
-  if (name == "menu")
+  if (name == "menu" || name == "back")  // back (Go): the simulated hands' menu button
     button = &in.menu;
   else if (name == "system")
     button = &in.system;
@@ -203,7 +113,12 @@ XrPath hand_path(int h) {
 }
 
 bool valid_top_level(const std::string& p) {
-  return p == kLeft || p == kRight || p == "/user/head" || p == "/user/gamepad";
+  return is_top_level_user_path(p);
+}
+
+const InteractionProfile* profile_of(XrPath p) {
+  std::string s;
+  return path_string(p, s) ? find_profile(s) : nullptr;
 }
 
 bool name_ok(const char* s) {
@@ -218,18 +133,22 @@ bool set_attached_to(const Session& s, const ActionSet* set) {
   return std::find(s.attached_sets.begin(), s.attached_sets.end(), set) != s.attached_sets.end();
 }
 
-// Each binding of `a` in the hands' current profiles that matches `subaction` (NULL: any hand).
+// Each binding of `a` in the hands' current profiles that matches `subaction` (NULL: any hand),
+// with the component it reads (a parent path resolved by the table); bindings of a type the action
+// cannot read are skipped.
 template <class F>
 void for_each_bound(const Session& s, const Action& a, XrPath subaction, F&& f) {
   for (int h = 0; h < 2; ++h) {
     if (subaction != XR_NULL_PATH && subaction != hand_path(h)) continue;
     auto it = a.bindings.find(s.current_profile[h]);
-    if (it == a.bindings.end()) continue;
+    const InteractionProfile* prof = profile_of(s.current_profile[h]);
+    if (it == a.bindings.end() || !prof) continue;
     for (XrPath bp : it->second) {
       std::string path, component;
       int hand = 0;
       if (!path_string(bp, path) || !split_binding(path, hand, component) || hand != h) continue;
-      f(h, bp, component);
+      const ProfileComponent* c = prof->resolve(h == 0 ? kLeft : kRight, component, a.xr_type);
+      if (c) f(h, bp, c->path);
     }
   }
 }
@@ -269,9 +188,12 @@ const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) {
 
 void select_interaction_profiles(Session& s) {
   const std::string preferred = s.instance->config.interaction_profile;
+  bool changed = false;
   for (int h = 0; h < 2; ++h) {
+    const std::string hand = h == 0 ? kLeft : kRight;
     XrPath chosen = XR_NULL_PATH;
-    auto suggested_for_hand = [&](const ProfileDef& p) {
+    auto suggested_for_hand = [&](const InteractionProfile& p) {
+      if (!p.allows(hand)) return false;
       XrPath pp = intern_path(p.path);
       for (ActionSet* set : s.attached_sets)
         for (Action* a : set->actions) {
@@ -279,19 +201,21 @@ void select_interaction_profiles(Session& s) {
           if (it == a->bindings.end()) continue;
           for (XrPath bp : it->second) {
             std::string path, component;
-            int hand = 0;
-            if (path_string(bp, path) && split_binding(path, hand, component) && hand == h) return true;
+            int hand_index = 0;
+            if (path_string(bp, path) && split_binding(path, hand_index, component) && hand_index == h)
+              return true;
           }
         }
       return false;
     };
-    if (const ProfileDef* p = find_profile(preferred); p && suggested_for_hand(*p))
+    if (const InteractionProfile* p = find_profile(preferred); p && suggested_for_hand(*p))
       chosen = intern_path(p->path);
-    for (const auto& p : profiles())
+    for (const auto& p : profile_table().profiles)
       if (chosen == XR_NULL_PATH && suggested_for_hand(p)) chosen = intern_path(p.path);
+    changed = changed || s.current_profile[h] != chosen;
     s.current_profile[h] = chosen;
   }
-  if (s.current_profile[0] != XR_NULL_PATH || s.current_profile[1] != XR_NULL_PATH) {
+  if (changed) {
     XrEventDataBuffer buf{XR_TYPE_EVENT_DATA_BUFFER};
     auto* ev = reinterpret_cast<XrEventDataInteractionProfileChanged*>(&buf);
     ev->type = XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED;
@@ -501,17 +425,16 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
       return XR_ERROR_VALIDATION_FAILURE;
     std::string profile_path;
     if (!path_string(info->interactionProfile, profile_path)) return XR_ERROR_PATH_INVALID;
-    const ProfileDef* prof = find_profile(profile_path);
+    const InteractionProfile* prof = find_profile(profile_path);
     if (!prof) return XR_ERROR_PATH_UNSUPPORTED;
     for (uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
       const XrActionSuggestedBinding& b = info->suggestedBindings[i];
       Action* a = lookup<Action>(raw(b.action), ObjType::action);
       if (!a || a->set->instance != inst) return XR_ERROR_HANDLE_INVALID;
       if (a->set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
-      std::string path, component;
-      int hand = 0;
+      std::string path, user, component;
       if (!path_string(b.binding, path)) return XR_ERROR_PATH_INVALID;
-      if (!split_binding(path, hand, component) || !profile_has(*prof, hand, component))
+      if (!split_user_path(path, user, component) || !prof->allows(user) || !prof->accepts(user, component))
         return XR_ERROR_PATH_UNSUPPORTED;
     }
     // A new suggestion for a profile replaces the previous one.
@@ -543,7 +466,7 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
     }
     for (ActionSet* set : sets) set->attached = true;
     s->attached_sets = sets;
-    select_interaction_profiles(*s);
+    // Current profiles stay XR_NULL_PATH until xrSyncActions picks them (and queues the event).
     return XR_SUCCESS;
   }
   SIM_END;
@@ -590,6 +513,8 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
       }
       active.push_back(as);
     }
+    // The only place the current interaction profiles change, and only for a running session.
+    if (s->running) select_interaction_profiles(*s);
     sync_session_actions(*s, active, s->last_display_time ? s->last_display_time : now_ns());
     return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
   }
@@ -710,9 +635,8 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
     if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT)
       add(hand == 0 ? "Left Hand" : "Right Hand");
     if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT) {
-      std::string prof;
-      const ProfileDef* p = path_string(s->current_profile[hand], prof) ? find_profile(prof) : nullptr;
-      add(p ? p->display_name : "Controller");
+      const InteractionProfile* p = profile_of(s->current_profile[hand]);
+      add(p ? p->name : "Controller");
     }
     if (info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT) {
       // "input/trigger/value" -> "Trigger Value"

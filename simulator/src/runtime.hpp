@@ -163,9 +163,9 @@ struct Session : Object {
 
   // Actions.
   std::vector<ActionSet*> attached_sets;
-  std::array<XrPath, 2> current_profile{XR_NULL_PATH, XR_NULL_PATH};  ///< left, right
+  /// Left, right; XR_NULL_PATH until the first xrSyncActions of a running session picks them.
+  std::array<XrPath, 2> current_profile{XR_NULL_PATH, XR_NULL_PATH};
   std::map<std::pair<Action*, XrPath>, ActionStateRecord> action_states;
-  bool profile_event_sent = false;
 };
 
 struct Instance : Object {
@@ -233,6 +233,8 @@ void destroy_action(Action* a);
 // Actions (actions.cpp).
 void sync_session_actions(Session& s, const std::vector<XrActiveActionSet>& active, XrTime t);
 bool action_pose(const Session& s, const Action& a, XrPath subaction, XrPosef& pose_stage);
+/// Picks each hand's current profile from the attached sets' suggestions (called by xrSyncActions
+/// only); queues XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED when either hand's changed.
 void select_interaction_profiles(Session& s);
 
 /// Writes the two-call idiom for a POD array. Returns the result to hand back.

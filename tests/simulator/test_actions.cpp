@@ -52,9 +52,6 @@ TEST_F(SimTest, SimpleControllerActionsReadTheScriptedValues) {
                      {haptic, "/user/hand/left/output/haptic"}}),
             XR_SUCCESS);
   ASSERT_EQ(attach(*c, set), XR_SUCCESS);
-  XrInteractionProfileState ps{XR_TYPE_INTERACTION_PROFILE_STATE};
-  ASSERT_EQ(xrGetCurrentInteractionProfile(c->session, left, &ps), XR_SUCCESS);
-  EXPECT_EQ(ps.interactionProfile, path(*c, "/interaction_profiles/khr/simple_controller"));
   XrActionSpaceCreateInfo asi{XR_TYPE_ACTION_SPACE_CREATE_INFO};
   asi.action = grip;
   asi.subactionPath = left;
@@ -66,9 +63,13 @@ TEST_F(SimTest, SimpleControllerActionsReadTheScriptedValues) {
   c->extra_spaces.push_back(stage);
 
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;  // frame 0
-  EXPECT_GE(c->profile_changed_events, 1);
-  // Frame 1: left select pressed.
+  // Frame 1: left select pressed; the first sync picks the profile (and queues its event).
   ASSERT_EQ(frame_and_sync(*c, set), XR_SUCCESS);
+  c->poll_events();
+  EXPECT_EQ(c->profile_changed_events, 1);
+  XrInteractionProfileState ps{XR_TYPE_INTERACTION_PROFILE_STATE};
+  ASSERT_EQ(xrGetCurrentInteractionProfile(c->session, left, &ps), XR_SUCCESS);
+  EXPECT_EQ(ps.interactionProfile, path(*c, "/interaction_profiles/khr/simple_controller"));
   EXPECT_TRUE(get_bool(*c, select, left));
   EXPECT_FALSE(get_bool(*c, select, right));
   EXPECT_TRUE(get_bool(*c, select, XR_NULL_PATH));
@@ -148,12 +149,12 @@ TEST_F(SimTest, TouchControllerAnalogueInputsAndProfilePreference) {
                      {stick, "/user/hand/right/input/thumbstick"}}),
             XR_SUCCESS);
   ASSERT_EQ(attach(*c, set), XR_SUCCESS);
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  ASSERT_EQ(frame_and_sync(*c, set), XR_SUCCESS);
   XrInteractionProfileState ps{XR_TYPE_INTERACTION_PROFILE_STATE};
   ASSERT_EQ(xrGetCurrentInteractionProfile(c->session, right, &ps), XR_SUCCESS);
   EXPECT_EQ(ps.interactionProfile,
             path(*c, "/interaction_profiles/oculus/touch_controller"));  // the default device
-  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
-  ASSERT_EQ(frame_and_sync(*c, set), XR_SUCCESS);
   EXPECT_FLOAT_EQ(get_float(*c, trigger, right), 0.75f);
   EXPECT_TRUE(get_bool(*c, button, right));
   XrActionStateGetInfo gi{XR_TYPE_ACTION_STATE_GET_INFO};

@@ -1,4 +1,5 @@
-// @brief Unit tests of the simulator's path-file and configuration parsers (compiled from its sources).
+// @brief Unit tests of the simulator's path-file, configuration and interaction profile table parsers
+// (compiled from its sources).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -6,6 +7,7 @@
 #include <fstream>
 
 #include "config.hpp"
+#include "interaction_profiles.hpp"
 #include "path_script.hpp"
 
 namespace wifixr::sim {
@@ -108,6 +110,66 @@ TEST(SimConfig, BadValuesAreReportedWithTheirSource) {
   EXPECT_FALSE(load_config(c, err));
   EXPECT_NE(err.find("line 3"), std::string::npos) << err;
   ::unsetenv("WIFIXR_SIM_CONFIG");
+}
+
+TEST(SimProfiles, TheEmbeddedTableHasTheNineCoreProfiles) {
+  const ProfileTable& t = profile_table();
+  ASSERT_EQ(t.profiles.size(), 9u);
+  const InteractionProfile* xbox = find_profile("/interaction_profiles/microsoft/xbox_controller");
+  ASSERT_NE(xbox, nullptr);
+  EXPECT_EQ(xbox->user_paths, std::vector<std::string>{"/user/gamepad"});
+  EXPECT_TRUE(xbox->accepts("/user/gamepad", "output/haptic_left_trigger"));
+  EXPECT_FALSE(xbox->accepts("/user/hand/left", "input/a/click"));
+  const InteractionProfile* touch = find_profile("/interaction_profiles/oculus/touch_controller");
+  ASSERT_NE(touch, nullptr);
+  EXPECT_TRUE(touch->accepts("/user/hand/left", "input/x/click"));
+  EXPECT_FALSE(touch->accepts("/user/hand/right", "input/x/click"));
+  EXPECT_TRUE(touch->accepts("/user/hand/right", "input/trigger"));  // parent: runtime picks
+  EXPECT_FALSE(touch->accepts("/user/hand/right", "input/trig"));
+  const ProfileComponent* c =
+      touch->resolve("/user/hand/right", "input/trigger", XR_ACTION_TYPE_BOOLEAN_INPUT);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->path, "input/trigger/value");  // no click on Touch: the value, thresholded
+  c = touch->resolve("/user/hand/right", "input/grip", XR_ACTION_TYPE_POSE_INPUT);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->path, "input/grip/pose");
+  EXPECT_EQ(touch->resolve("/user/hand/right", "input/a/click", XR_ACTION_TYPE_POSE_INPUT), nullptr);
+  const InteractionProfile* daydream = find_profile("/interaction_profiles/google/daydream_controller");
+  ASSERT_NE(daydream, nullptr);
+  EXPECT_FALSE(daydream->accepts("/user/hand/left", "output/haptic"));  // no haptics on Daydream
+  std::string user, comp;
+  ASSERT_TRUE(split_user_path("/user/head/input/volume_up/click", user, comp));
+  EXPECT_EQ(user, "/user/head");
+  EXPECT_EQ(comp, "input/volume_up/click");
+  EXPECT_FALSE(split_user_path("/user/handy/input/a/click", user, comp));
+  EXPECT_TRUE(is_top_level_user_path("/user/treadmill"));
+}
+
+TEST(SimProfiles, TableErrorsNameTheProblem) {
+  auto error_of = [](const std::string& json) {
+    try {
+      parse_profile_table(json);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string head = R"({"top_level_user_paths": ["/user/hand/left"], "profiles": [)";
+  EXPECT_NE(
+      error_of(head + R"({"path": "/interaction_profiles/x/y", "name": "X", "user_paths": ["/user/hand/left"],
+      "components": {"/input/a/click": "bool"}}]})")
+          .find("unknown component type 'bool'"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(head + R"({"path": "/interaction_profiles/x/y", "name": "X", "user_paths": ["/user/feet"],
+      "components": {}}]})")
+          .find("'/user/feet' is not a top-level user path"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(head + R"({"path": "/interaction_profiles/x/y", "name": "X", "user_paths": ["/user/hand/left"],
+      "components": {"/a/click": "boolean"}}]})")
+          .find("not under /input or /output"),
+      std::string::npos);
 }
 
 }  // namespace
