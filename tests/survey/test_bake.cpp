@@ -131,8 +131,12 @@ TEST(Bake, OneSampleNetworkIsSkippedAndNoNetworksIsAnError) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->layers.size(), 1u);
   EXPECT_EQ(calls, 2u);
-  ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("'lonely/ch6': 1 sample(s)"), std::string::npos) << notes[0];
+  std::vector<std::string> skipped;
+  for (const auto& n : notes) {
+    if (n.rfind("skipped", 0) == 0) skipped.push_back(n);
+  }
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_NE(skipped[0].find("'lonely/ch6': 1 sample(s)"), std::string::npos) << skipped[0];
 
   NetworkFilter none;
   none.ssid_globs = {"nope"};

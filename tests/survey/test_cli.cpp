@@ -133,7 +133,8 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
                  "survey": {"files": ["session1_receiverA.csv", "session2_receiverB.csv"],
                             "cell_m": 5.0, "smoothing_m2": 100.0}})";
   }
-  auto from_scene = run_cli("bake --scene " + (dir / "scene.json").string());
+  // (smoothing is the per-AP thin-plate bake's setting; the scan-kriging default has none)
+  auto from_scene = run_cli("bake --method grid --scene " + (dir / "scene.json").string());
   ASSERT_EQ(from_scene.rc, 0) << from_scene.out;
   auto scene_layers = wifixr::assets::read_layers(dir / "wifi.layers");
   ASSERT_TRUE(scene_layers.ok()) << scene_layers.error().message();

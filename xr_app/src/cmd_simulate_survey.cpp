@@ -23,10 +23,11 @@ struct Args {
   std::vector<double> origin;
   std::string bake_out;
   std::string geotiff;
+  bool realistic = false;
   BakeArgs bake;
 };
 
-int run(const Args& a) {
+int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s_given) {
   if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || (a.size_m != 0.0 && !(a.size_m > 10)) ||
       a.blocks < 1 || a.blocks > 50) {
     std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks "
@@ -62,14 +63,15 @@ int run(const Args& a) {
   } else {
     campus = assets::default_survey_campus(origin, a.size_m != 0.0 ? a.size_m : 600.0, a.blocks);
   }
-  assets::SimulationOptions so;
+  assets::SimulationOptions so = a.realistic ? assets::SimulationOptions::realistic() : assets::SimulationOptions{};
   so.seed = a.seed;
-  so.sessions = a.sessions;
-  so.receivers = a.receivers;
-  so.session_s = a.session_s;
+  // The realistic preset has its own walk shape unless the options were given.
+  if (!a.realistic || sessions_given) so.sessions = a.sessions;
+  if (!a.realistic || receivers_given) so.receivers = a.receivers;
+  if (!a.realistic || session_s_given) so.session_s = a.session_s;
   auto sim = assets::simulate_survey(campus, so, a.out);
   if (!sim.ok()) return report_failure(sim.error().message());
-  std::printf("simulated %zu access points, %llu WiFi rows in %zu sessions\n", sim->access_points.size(),
+  std::printf("simulated %zu access points (BSSIDs), %llu WiFi rows in %zu files\n", sim->access_points.size(),
               static_cast<unsigned long long>(sim->wifi_rows), sim->csv_files.size());
   for (const auto& f : sim->csv_files) std::printf("wrote %s\n", f.string().c_str());
   std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
@@ -102,8 +104,15 @@ const CommandRegistrar kRegistrar{CommandSpec{
           ->expected(2);
       sub.add_option("--bake", args->bake_out, "Also bake the simulated files into this layers file");
       sub.add_option("--geotiff", args->geotiff, "With --bake: also write GeoTIFFs into this folder");
+      sub.add_flag("--realistic", args->realistic,
+                   "Scanners like a real walk: a campus deployment (hundreds of APs, 3 radios each), two phones "
+                   "a few dB apart walking together (4 routes x 8 min, 8 files), scans every 3 s that miss weak "
+                   "APs");
       add_bake_options(sub, args->bake);
-      return [args] { return run(*args); };
+      return [args, &sub] {
+        auto given = [&](const char* name) { return sub.get_option(name)->count() > 0; };
+        return run(*args, given("--sessions"), given("--receivers"), given("--session-s"));
+      };
     }}};
 
 }  // namespace

@@ -26,8 +26,13 @@ void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")
       ->capture_default_str();
   sub.add_option("--cell", a.cell, "Grid cell size, metres (e.g. 2m)")->capture_default_str();
-  sub.add_option("--method", a.method, "grid (scalable thin-plate solver) or exact (paper's biharmonic 'v4')")
+  sub.add_option("--method", a.method,
+                 "scan-kriging (per-scan values, device offsets, non-detections, local kriging), grid (per-AP "
+                 "thin-plate solver, max over APs) or exact (per-AP biharmonic 'v4', the paper's)")
       ->capture_default_str();
+  sub.add_flag("--no-device-offsets", a.no_device_offsets, "scan-kriging: do not correct each phone's gain");
+  sub.add_flag("--no-non-detections", a.no_non_detections,
+               "scan-kriging: ignore the scans that did not hear a network");
   sub.add_option("--smoothing", a.smoothing_m2, "Smoothing lambda, m^2 (0 = interpolate exactly)")
       ->capture_default_str();
   sub.add_flag("--trend", a.trend,
@@ -56,13 +61,11 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
   auto cell = parse_length_m(a.cell);
   if (!cell) return fail("--cell", "expected a positive length in metres such as 2m, got '" + a.cell + "'");
   o.bake.cell_m = *cell;
-  if (a.method == "grid") {
-    o.bake.method = assets::BakeMethod::kGrid;
-  } else if (a.method == "exact") {
-    o.bake.method = assets::BakeMethod::kExact;
-  } else {
-    return fail("--method", "expected grid or exact, got '" + a.method + "'");
-  }
+  auto method = assets::parse_bake_method(a.method);
+  if (!method) return fail("--method", "expected scan-kriging, grid or exact, got '" + a.method + "'");
+  o.bake.method = *method;
+  o.bake.scan.device_offsets = !a.no_device_offsets;
+  o.bake.scan.non_detections = !a.no_non_detections;
   if (!(a.smoothing_m2 >= 0) || !std::isfinite(a.smoothing_m2)) return fail("--smoothing", "must be ≥ 0");
   o.bake.smoothing_m2 = a.smoothing_m2;
   o.bake.exact_linear_trend = a.trend;

@@ -19,7 +19,9 @@ std::optional<double> parse_length_m(const std::string& text);
 struct BakeArgs {
   std::string key = "ssid+channel";
   std::string cell = "2m";
-  std::string method = "grid";
+  std::string method = "scan-kriging";
+  bool no_device_offsets = false;
+  bool no_non_detections = false;
   double smoothing_m2 = assets::BakeOptions{}.smoothing_m2;
   bool trend = false;
   std::vector<std::string> ssid_globs;

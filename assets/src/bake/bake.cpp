@@ -1,4 +1,4 @@
-// @brief Bake pipeline: ENU conversion, per-AP interpolation, max over APs, clamp, confidence.
+// @brief Bake: checks, grid, ENU conversion, then scan kriging or per-AP interpolation (max over APs).
 #include "assets/bake/bake.hpp"
 
 #include <algorithm>
@@ -7,8 +7,25 @@
 #include <limits>
 
 #include "assets/bake/biharmonic.hpp"
+#include "assets/bake/scan_bake.hpp"
 
 namespace wifixr::assets {
+
+std::optional<BakeMethod> parse_bake_method(std::string_view t) {
+  if (t == "scan-kriging") return BakeMethod::kScanKriging;
+  if (t == "grid") return BakeMethod::kGrid;
+  if (t == "exact") return BakeMethod::kExact;
+  return std::nullopt;
+}
+
+std::string_view bake_method_name(BakeMethod m) {
+  switch (m) {
+    case BakeMethod::kScanKriging: return "scan-kriging";
+    case BakeMethod::kGrid: return "grid";
+    case BakeMethod::kExact: return "exact";
+  }
+  return "?";
+}
 
 BakeArea area_around_samples(const std::vector<Sample>& samples, double margin_m) {
   double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
@@ -80,6 +97,14 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
   const EnuFrame frame(area.origin);
   const auto enu = samples_to_enu(samples, frame, opt.threads);
   const double x1 = g.x_m(g.nx - 1), y1 = g.y_m(g.ny - 1);
+  if (opt.method == BakeMethod::kScanKriging) {
+    bake_scan_kriging(samples, enu, networks, opt, out, notes);
+    if (out.layers.empty()) {
+      return fail("bake", "no network could be baked (" + std::to_string(networks.networks.size()) +
+                              " considered; see the notes above)");
+    }
+    return out;
+  }
   auto inside = [&](std::uint32_t i) {
     return enu[i][0] >= g.x0_m && enu[i][0] <= x1 && enu[i][1] >= g.y0_m && enu[i][1] <= y1;
   };

@@ -1,9 +1,19 @@
 // @brief run_bake_pipeline: read, merge duplicates, group, filter, bake, write.
 #include "assets/bake/pipeline.hpp"
 
+#include "assets/bake/scans.hpp"
 #include "assets/export/geotiff.hpp"
 
 namespace wifixr::assets {
+
+std::vector<std::string> survey_devices(const Survey& survey) {
+  std::vector<std::string> models, names;
+  for (const auto& f : survey.files) {
+    models.push_back(f.model);
+    names.push_back(f.path.filename().string());
+  }
+  return device_names(models, names);
+}
 
 Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& files,
                                       const PipelineOptions& opt, PipelineReport* report) {
@@ -25,7 +35,9 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
                             std::to_string(nets.networks_before_filters) + " networks before filtering)");
   }
   const BakeArea area = opt.area ? *opt.area : area_around_samples(rep.survey.samples, opt.margin_m);
-  auto baked = bake_layers(rep.survey.samples, nets, area, opt.bake, &rep.notes);
+  BakeOptions bake = opt.bake;
+  if (bake.file_devices.empty()) bake.file_devices = survey_devices(rep.survey);
+  auto baked = bake_layers(rep.survey.samples, nets, area, bake, &rep.notes);
   if (!baked.ok()) return baked.error();
   rep.networks_baked = baked->layers.size();
   if (!opt.out.empty()) {

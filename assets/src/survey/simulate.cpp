@@ -156,6 +156,20 @@ RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& opti
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uint64_t next_bssid = 0x02A1B2000000ull;  // locally administered prefix
+  auto add_shadow = [&] {
+    std::vector<Wave> waves(64);
+    for (auto& w : waves) {
+      w.kx = gauss(rng) / options.shadowing_corr_m;
+      w.ky = gauss(rng) / options.shadowing_corr_m;
+      w.phase = 2.0 * std::numbers::pi * uni(rng);
+    }
+    shadow_.push_back(std::move(waves));
+  };
+  if (options.deployment == ApDeployment::kCampus) {
+    place_campus_aps(campus, options, rng, next_bssid);
+    for (std::size_t a = 0; a < aps_.size(); ++a) add_shadow();
+    return;
+  }
   for (const NetSpec& n : kNetworks) {
     for (int b = 0; b < n.bssids; ++b) {
       SimulatedAp ap;
@@ -190,15 +204,91 @@ RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& opti
         ap.position_m = {p.x, p.y, 2.5 + 3.5 * static_cast<int>(uni(rng) * floors)};
       }
       aps_.push_back(ap);
-      std::vector<Wave> waves(64);
-      for (auto& w : waves) {
-        w.kx = gauss(rng) / options.shadowing_corr_m;
-        w.ky = gauss(rng) / options.shadowing_corr_m;
-        w.phase = 2.0 * std::numbers::pi * uni(rng);
-      }
-      shadow_.push_back(std::move(waves));
+      add_shadow();
     }
   }
+}
+
+void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOptions& options,
+                                  std::mt19937_64& rng, std::uint64_t& next_bssid) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  constexpr int k24[] = {1, 6, 11};
+  constexpr int k5[] = {36, 40, 44, 48, 149, 153, 157, 161};
+  // One physical AP: three radios (BSSIDs one apart, as vendors number them).
+  auto add_radios = [&](glm::dvec3 pos) {
+    const int c24 = k24[static_cast<std::size_t>(uni(rng) * 3) % 3];
+    const int c5 = k5[static_cast<std::size_t>(uni(rng) * 8) % 8];
+    const std::uint64_t base = next_bssid;
+    next_bssid += 16;
+    const SimulatedAp radios[] = {
+        {base, "eduroam", "[WPA2-EAP-CCMP][ESS]", c24, 2407 + 5 * c24, pos, 17.0},
+        {base + 1, "eduroam", "[WPA2-EAP-CCMP][ESS]", c5, 5000 + 5 * c5, pos, 20.0},
+        {base + 2, "UMD-Guest", "[ESS]", c24, 2407 + 5 * c24, pos, 17.0},
+    };
+    for (const auto& r : radios) aps_.push_back(r);
+  };
+  auto point_in = [&](const CampusFootprint& bld) {
+    glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
+    for (const auto& p : bld.ring_m) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    for (int tries = 0; tries < 100; ++tries) {
+      const glm::dvec2 q{lo.x + uni(rng) * (hi.x - lo.x), lo.y + uni(rng) * (hi.y - lo.y)};
+      if (inside_polygon(bld.ring_m, q)) return q;
+    }
+    return 0.5 * (lo + hi);
+  };
+  std::size_t indoor = 0;
+  for (const auto& bld : campus.buildings) {
+    double area = 0;
+    for (std::size_t i = 0, j = bld.ring_m.size() - 1; i < bld.ring_m.size(); j = i++) {
+      area += (bld.ring_m[j].x - bld.ring_m[i].x) * (bld.ring_m[j].y + bld.ring_m[i].y);
+    }
+    const int floors = std::max(1, static_cast<int>(bld.height_m / 3.5));
+    const double floor_m2 = 0.5 * std::abs(area) * floors;
+    const int count = std::max(1, static_cast<int>(std::lround(floor_m2 / options.indoor_ap_floor_m2)));
+    for (int k = 0; k < count; ++k) {
+      const glm::dvec2 p = point_in(bld);
+      add_radios({p.x, p.y, 2.5 + 3.5 * static_cast<int>(uni(rng) * floors)});
+      ++indoor;
+    }
+  }
+  // Outdoor APs on lamp posts at path vertices (junctions and bends).
+  std::vector<glm::dvec2> spots;
+  for (const auto& line : campus.paths) spots.insert(spots.end(), line.begin(), line.end());
+  const auto outdoor = static_cast<std::size_t>(std::lround(options.outdoor_ap_share * static_cast<double>(indoor)));
+  for (std::size_t k = 0; k < outdoor && !spots.empty(); ++k) {
+    const glm::dvec2 p = spots[static_cast<std::size_t>(uni(rng) * static_cast<double>(spots.size())) % spots.size()];
+    add_radios({p.x, p.y, 4.0});
+  }
+  // Two lab networks with one AP each (one SSID needs CSV quoting).
+  if (!campus.buildings.empty()) {
+    const auto& b0 = campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
+                                      campus.buildings.size()];
+    const glm::dvec2 p = point_in(b0);
+    aps_.push_back({next_bssid++, "Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, {p.x, p.y, 2.5}, 20.0});
+    aps_.push_back({next_bssid++, "LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, {p.x, p.y, 2.5}, 23.0});
+  }
+}
+
+SimulationOptions SimulationOptions::realistic() {
+  SimulationOptions o;
+  o.deployment = ApDeployment::kCampus;
+  o.receivers = 2;
+  o.walk_together = true;
+  o.sessions = 8;  // four routes, each walked by both phones: eight files
+  o.session_s = 480.0;
+  o.sample_period_s = 3.0;
+  o.fading_sigma_db = 4.0;
+  o.receiver_gain_sigma_db = 2.5;
+  o.detect_p_max = 0.6;
+  o.detect_mid_db = 6.0;
+  o.detect_scale_db = 3.0;
+  o.truth_cell_m = 8.0;
+  o.ble_rows_per_minute = 2;
+  o.log_changes_only = true;
+  return o;
 }
 
 std::string RadioModel::network_key(std::size_t ap) const {
@@ -302,13 +392,27 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
   auto edge = [](std::size_t a, std::size_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
   std::vector<std::string> files;
   std::vector<std::string> names;
+  // Walking together: session s is receiver s % receivers on route s / receivers; the first
+  // receiver of a route walks it and the others replay its true positions.
+  std::vector<glm::dvec2> route;
+  const bool detect_all = opt.detect_scale_db <= 0.0 && opt.detect_p_max >= 1.0;
   for (int s = 0; s < opt.sessions; ++s) {
     const int receiver = s % opt.receivers;
     const char rname = static_cast<char>('A' + receiver % 26);
-    std::mt19937_64 rng(opt.seed * 1000003ull + static_cast<std::uint64_t>(s) * 7919ull + 17);
+    const int walk = opt.walk_together ? s / opt.receivers : s;
+    const bool replay = opt.walk_together && receiver != 0;
+    if (!replay) route.clear();
+    std::mt19937_64 rng(opt.seed * 1000003ull + static_cast<std::uint64_t>(walk) * 7919ull + 17);
+    // Radio draws come from the walk's generator on the ideal path (as before), else per session.
+    std::mt19937_64 radio_rng(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull + 3);
+    std::mt19937_64& rr = opt.walk_together ? radio_rng : rng;
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
-    const double gain_db = opt.receivers == 1 ? 0.0 : (receiver % 2 == 0 ? 1.0 : -1.0);
+    double gain_db = opt.receivers == 1 ? 0.0 : (receiver % 2 == 0 ? 1.0 : -1.0);
+    if (opt.receiver_gain_sigma_db > 0.0) {
+      std::mt19937_64 g(opt.seed * 0x94D049BB133111EBull + static_cast<std::uint64_t>(receiver) + 11);
+      gain_db = opt.receiver_gain_sigma_db * gauss(g);
+    }
     std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
     text += rname;
     text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
@@ -324,9 +428,19 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     double along = 0.0;
     GpsErrorModel gps(opt.seed * 0x2545F4914F6CDD1Dull + static_cast<std::uint64_t>(s) + 1,
                       opt.sample_period_s);
-    const std::int64_t t0 = opt.start_unix_s + static_cast<std::int64_t>(s) * 86400 / 2;
+    struct LastRow {
+      bool logged = false;
+      double rssi_dbm = 0, x_m = 0, y_m = 0;
+    };
+    std::vector<LastRow> last_rows(model.access_points().size());
+    const std::int64_t t0 = opt.start_unix_s + static_cast<std::int64_t>(walk) * 86400 / 2;
     const int steps = static_cast<int>(opt.session_s / opt.sample_period_s);
     for (int step = 0; step < steps; ++step) {
+      double x = 0, y = 0;
+      if (replay) {
+        x = route[static_cast<std::size_t>(step)].x;
+        y = route[static_cast<std::size_t>(step)].y;
+      } else {
       // advance along the path graph
       double move = opt.walk_speed_m_s * opt.sample_period_s * (0.8 + 0.4 * uni(rng));
       for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
@@ -352,8 +466,10 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
         }
       }
       const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
-      const double x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
-      const double y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
+      x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
+      y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
+      route.push_back({x, y});
+      }
       const GpsErrorModel::Fix g = gps.next();
       const double reported = g.accuracy_m;
       const GeoPoint fix = frame.to_geo({x + g.east_m, y + g.north_m, 0.0});
@@ -363,8 +479,21 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
                     reported);
       for (std::size_t a = 0; a < model.access_points().size(); ++a) {
         const SimulatedAp& ap = model.access_points()[a];
-        const double rssi = std::round(model.rssi_dbm(a, x, y) + gain_db + opt.fading_sigma_db * gauss(rng));
+        const double rssi = std::round(model.rssi_dbm(a, x, y) + gain_db + opt.fading_sigma_db * gauss(rr));
         if (rssi < opt.sensitivity_dbm || rssi > 0.0) continue;
+        if (!detect_all) {
+          const double z = opt.detect_scale_db > 0.0
+                               ? (rssi - opt.sensitivity_dbm - opt.detect_mid_db) / opt.detect_scale_db
+                               : 50.0;
+          if (uni(rr) >= opt.detect_p_max / (1.0 + std::exp(-z))) continue;
+        }
+        if (opt.log_changes_only) {
+          LastRow& last = last_rows[a];
+          if (last.logged && std::abs(rssi - last.rssi_dbm) < opt.log_change_db &&
+              std::hypot(x - last.x_m, y - last.y_m) < opt.log_move_m)
+            continue;
+          last = {true, rssi, x, y};
+        }
         text += format_bssid(ap.bssid) + "," + csv_quote(ap.ssid) + "," + ap.auth_mode + "," + when + "," +
                 std::to_string(ap.channel) + "," + std::to_string(ap.frequency_mhz) + "," +
                 std::to_string(static_cast<int>(rssi)) + "," + pos + ",,,WIFI\n";
@@ -372,7 +501,7 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
       }
       if (opt.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt.ble_rows_per_minute) == 0) {
         text += "f0:99:b6:" + std::string(receiver ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when +
-                ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(rng))) + "," + pos + ",,,BLE\n";
+                ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(rr))) + "," + pos + ",,,BLE\n";
       }
     }
     files.push_back(std::move(text));

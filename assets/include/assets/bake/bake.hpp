@@ -1,17 +1,30 @@
 /// @brief The bake: survey samples → per-network dBm grids (BakedLayers) in the local ENU frame.
 ///
-/// For each network, each access point (BSSID) is interpolated on its own, then the network's
-/// value per node is the strongest access point whose own data lie within mask_distance_m
-/// (design decision: a client hears its best AP; averaging different APs draws false dead
-/// zones). Where no AP's data are that close, the strongest extrapolated value is kept and the
-/// distance layer says how far the data are. Values are clamped to [clamp_min, clamp_max] dBm.
+/// A network's value at a place is that of its strongest access point there (design decision:
+/// a client hears its best AP). Two ways to estimate it:
+///  - **scan kriging** (default, bake/scan_bake.hpp): the per-scan strongest value of the
+///    network (bake/scans.hpp), corrected for each phone's gain offset, interpolated by local
+///    kriging whose covariance is fitted to the survey, with the scans that did not hear the
+///    network as censored observations (bake/kriging.hpp). Chosen by hold-out error against
+///    IDW, nearest neighbour, the mean and plain kriging (`wifixr eval-bake`, docs/SURVEY.md).
+///    The distance layer holds the *equivalent distance* of the estimate's variance (how far
+///    from one reading a place effectively is), so the renderer's mask hides what is a guess.
+///  - **per-AP maximum** (`kGrid`, `kExact`): each access point (BSSID) interpolated on its own
+///    by a thin-plate/biharmonic spline, the value per node the strongest AP whose own data lie
+///    within mask_distance_m (else the strongest extrapolation); the distance layer is the
+///    distance to the nearest sample. `kExact` is the paper's MATLAB 'v4' method, kept for the
+///    paper's comparison; both are biased high on real walks (the maximum of extrapolations).
+/// Values are clamped to [clamp_min, clamp_max] dBm.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "assets/bake/kriging.hpp"
 #include "assets/bake/layers.hpp"
 #include "assets/geo/enu_frame.hpp"
 #include "assets/survey/networks.hpp"
@@ -20,12 +33,32 @@
 namespace wifixr::assets {
 
 enum class BakeMethod {
-  kGrid,   ///< scalable thin-plate grid solver (default; any N)
-  kExact,  ///< the paper's biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
+  kScanKriging,  ///< per-scan network values, device offsets, non-detections, local kriging (default)
+  kGrid,         ///< per-AP thin-plate grid solver, maximum over APs (any N)
+  kExact,  ///< per-AP biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
+};
+
+/// "scan-kriging", "grid", "exact" → method; nullopt otherwise.
+std::optional<BakeMethod> parse_bake_method(std::string_view text);
+std::string_view bake_method_name(BakeMethod method);
+
+/// Settings of the scan-kriging bake (ignored by the per-AP methods).
+struct ScanKrigingOptions {
+  bool device_offsets = true;  ///< estimate and remove each device's gain offset
+  bool non_detections = true;  ///< use scans that did not hear a network as censored readings
+  int neighbours = 16;         ///< observations per local kriging solve
+  /// Estimate the detection model's p_max from the survey (estimate_detection_rate) instead of
+  /// taking detection.p_max.
+  bool estimate_p_max = true;
+  /// Detection model of the scanners; its sensitivity is replaced per device by the 1st
+  /// percentile of what that device logged (with at least 20 readings).
+  DetectionModel detection;
+  /// Covariance; absent: fitted to the survey's pooled semivariogram (fit_covariance).
+  std::optional<CovarianceModel> covariance;
 };
 
 struct BakeOptions {
-  BakeMethod method = BakeMethod::kGrid;
+  BakeMethod method = BakeMethod::kScanKriging;
   double cell_m = 2.0;  ///< grid spacing, metres
   /// λ in m² (see bake/biharmonic.hpp). Default chosen by k-fold hold-out RMSE on the simulated
   /// campus survey (tests/bench/bench_survey.cpp; figures in docs/LAYERS_FORMAT.md).
@@ -37,6 +70,10 @@ struct BakeOptions {
   std::size_t min_samples = 3;  ///< networks with fewer samples are skipped (with a note)
   std::size_t exact_max_samples = 5000;
   int threads = 2;
+  ScanKrigingOptions scan;
+  /// Device (receiver) name of each input file, by file index (bake/scans.hpp device_names);
+  /// files beyond it are each their own device. Used by the scan-kriging bake.
+  std::vector<std::string> file_devices;
   /// Called after each network with (done, total); may be empty. Runs on the calling thread.
   std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -36,6 +36,9 @@ struct PipelineReport {
   std::vector<std::filesystem::path> geotiffs;
 };
 
+/// The device name of each file of `survey` (its model, else its file name): bake/scans.hpp.
+std::vector<std::string> survey_devices(const Survey& survey);
+
 /// Runs the pipeline. Nothing is written unless the bake produced at least one layer; the
 /// layers file and each GeoTIFF are written atomically. On failure `report` (if given) still
 /// holds what was learnt so far (e.g. the survey summary) for the caller to print.

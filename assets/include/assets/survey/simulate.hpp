@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/common.hpp>
+#include <random>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
@@ -55,7 +56,41 @@ struct SimulatedAp {
   double tx_power_dbm = 20.0;
 };
 
+/// Where the simulated access points stand.
+enum class ApDeployment {
+  kFixed,   ///< the 16 BSSIDs of a fixed table (8 networks), each in a random building
+  kCampus,  ///< like a real campus: indoor APs by floor area, outdoor APs at path junctions, each
+            ///< radio serving "eduroam" on 2.4 (ch 1/6/11) and 5 GHz and "UMD-Guest" on 2.4 GHz
+};
+
+/// The defaults are an ideal scanner (hears every AP above the sensitivity, phones within ±1 dB,
+/// a reading a second) over the fixed table. `realistic()` behaves like the real campus walk in
+/// ../shared/survey-facts.md: many APs per SSID and channel, phones a few dB apart that walk
+/// together, scans every 3 s that miss APs more often the nearer they are to the sensitivity.
 struct SimulationOptions {
+  ApDeployment deployment = ApDeployment::kFixed;
+  double indoor_ap_floor_m2 = 3000.0;  ///< kCampus: one AP per this much floor (3.5 m a floor)
+  double outdoor_ap_share = 0.1;       ///< kCampus: outdoor APs, as a share of the indoor ones
+  /// Receivers' gain offsets, dB, drawn N(0, σ) per receiver; 0 keeps the ideal ±1 dB.
+  double receiver_gain_sigma_db = 0.0;
+  /// Chance a scan logs an AP of RSSI y: p_max / (1 + exp(−(y − sensitivity − mid) / scale));
+  /// scale 0 is a hard cut at the sensitivity with p_max 1 (the ideal scanner).
+  double detect_p_max = 1.0;
+  double detect_mid_db = 0.0;
+  double detect_scale_db = 0.0;
+  /// Receivers walk each route side by side (one file per receiver and route, as two phones
+  /// carried together), instead of sessions shared out between them.
+  bool walk_together = false;
+  /// Log a heard AP only as WiGLE does: the first time a file sees it, then again when its RSSI
+  /// moved by `log_change_db` or the receiver by `log_move_m` since its last row (so a real file
+  /// holds a few rows per BSSID, and an AP missing from a scan may well have been heard).
+  bool log_changes_only = false;
+  double log_change_db = 10.0;
+  double log_move_m = 150.0;
+
+  /// The preset that behaves like a real walk (see above).
+  static SimulationOptions realistic();
+
   std::uint64_t seed = 1;
   int receivers = 2;
   int sessions = 6;  ///< sessions are shared out round-robin between receivers
@@ -118,6 +153,8 @@ class RadioModel {
   struct Wave {
     double kx, ky, phase;
   };
+  void place_campus_aps(const SurveyCampus& campus, const SimulationOptions& options, std::mt19937_64& rng,
+                        std::uint64_t& next_bssid);
   SimulationOptions options_;
   PropagationModel propagation_;
   std::vector<SimulatedAp> aps_;

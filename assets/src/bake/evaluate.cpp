@@ -1,0 +1,325 @@
+// @brief Hold-out evaluation of the bake against IDW, nearest neighbour, the mean and plain kriging.
+#include "assets/bake/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <set>
+
+#include "assets/bake/scan_bake.hpp"
+
+namespace wifixr::assets {
+namespace {
+
+const std::set<std::string> kPredictors = {"bake", "ap-max", "idw", "nearest", "mean", "kriging"};
+
+struct Accumulator {
+  std::size_t n = 0;
+  double se = 0, ae = 0, e = 0;
+  void add(double err) {
+    ++n;
+    se += err * err;
+    ae += std::abs(err);
+    e += err;
+  }
+  [[nodiscard]] ErrorStats stats() const {
+    if (n == 0) return {};
+    const double k = static_cast<double>(n);
+    return {n, std::sqrt(se / k), ae / k, e / k};
+  }
+};
+
+struct Fold {
+  std::string name;
+  std::vector<bool> held_out;  // per sample
+};
+
+struct Split {
+  std::vector<Sample> samples;
+  std::vector<std::array<double, 2>> enu;
+};
+
+Result<std::vector<Fold>> make_folds(const Survey& survey, const std::vector<Sample>& samples,
+                                     const EvalOptions& opt) {
+  std::vector<Fold> folds;
+  if (opt.folds == FoldKind::kFile) {
+    if (survey.files.size() < 2) {
+      return fail("eval-bake", "leaving one file out needs at least two survey files (got " +
+                                   std::to_string(survey.files.size()) + "); add files or use --folds time:N");
+    }
+    for (std::size_t f = 0; f < survey.files.size(); ++f) {
+      Fold fold{survey.files[f].path.filename().string(), std::vector<bool>(samples.size())};
+      for (std::size_t i = 0; i < samples.size(); ++i) fold.held_out[i] = samples[i].file_index == f;
+      folds.push_back(std::move(fold));
+    }
+    return folds;
+  }
+  const int n = opt.time_blocks;
+  if (n < 2) return fail("eval-bake", "time folds need at least 2 blocks (time:N with N >= 2)");
+  std::set<std::int64_t> times;
+  for (const Sample& s : samples) {
+    if (s.time_known) times.insert(s.time_unix_s);
+  }
+  if (times.size() < static_cast<std::size_t>(n)) {
+    return fail("eval-bake", "time:" + std::to_string(n) + " folds need at least " + std::to_string(n) +
+                                 " distinct scan times, the survey has " + std::to_string(times.size()));
+  }
+  const double t0 = static_cast<double>(*times.begin()), t1 = static_cast<double>(*times.rbegin()) + 1.0;
+  for (int k = 0; k < n; ++k) {
+    Fold fold{"time block " + std::to_string(k + 1) + "/" + std::to_string(n), std::vector<bool>(samples.size())};
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!samples[i].time_known) continue;  // rows without a time always train
+      const int b = std::min(n - 1, static_cast<int>((static_cast<double>(samples[i].time_unix_s) - t0) /
+                                                     (t1 - t0) * n));
+      fold.held_out[i] = b == k;
+    }
+    folds.push_back(std::move(fold));
+  }
+  return folds;
+}
+
+double idw(const std::vector<KrigingPoint>& pts, double x, double y, std::size_t k, double power) {
+  std::vector<std::pair<double, double>> d;  // (distance², value)
+  d.reserve(pts.size());
+  for (const auto& p : pts) d.emplace_back((p.x_m - x) * (p.x_m - x) + (p.y_m - y) * (p.y_m - y), p.value_dbm);
+  k = std::min(k, d.size());
+  std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+  double sw = 0, sv = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double w = 1.0 / std::pow(std::max(std::sqrt(d[i].first), 1.0), power);
+    sw += w;
+    sv += w * d[i].second;
+  }
+  return sv / sw;
+}
+
+}  // namespace
+
+Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& opt) {
+  for (const auto& p : opt.predictors) {
+    if (!kPredictors.count(p)) {
+      return fail("eval-bake", "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging)");
+    }
+  }
+  if (opt.predictors.empty()) return fail("eval-bake", "no predictors to compare");
+  if (files.empty()) return fail("eval-bake", "no survey files given");
+  auto survey = read_surveys(files, opt.pipeline.read);
+  if (!survey.ok()) return survey.error();
+  std::vector<Sample> samples = survey->samples;
+  merge_duplicate_samples(samples);
+  if (samples.empty()) return fail("eval-bake", "no usable WiFi samples in the survey files");
+  auto folds = make_folds(survey.value(), samples, opt);
+  if (!folds.ok()) return folds.error();
+
+  const BakeArea area = opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
+  const EnuFrame frame(area.origin);
+  const auto enu = samples_to_enu(samples, frame, opt.pipeline.bake.threads);
+  BakeOptions bake = opt.pipeline.bake;
+  bake.progress = nullptr;
+  if (bake.file_devices.empty()) bake.file_devices = survey_devices(survey.value());
+  BakeOptions plain = bake;
+  plain.scan.device_offsets = false;
+  plain.scan.non_detections = false;
+  BakeOptions ap_max = bake;
+  ap_max.method = BakeMethod::kGrid;
+  auto wants = [&](const char* p) { return std::find(opt.predictors.begin(), opt.predictors.end(), p) != opt.predictors.end(); };
+
+  EvalReport report;
+  report.folds = opt.folds == FoldKind::kFile ? "file" : "time:" + std::to_string(opt.time_blocks);
+  const std::size_t np = opt.predictors.size();
+  std::vector<Accumulator> pooled(np);
+  std::vector<std::array<Accumulator, 3>> banded(np);
+  std::vector<std::map<std::string, Accumulator>> per_net(np);
+
+  for (const Fold& fold : folds.value()) {
+    Split train, test;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      Split& s = fold.held_out[i] ? test : train;
+      s.samples.push_back(samples[i]);
+      s.enu.push_back(enu[i]);
+    }
+    FoldSummary fs{fold.name, train.samples.size(), 0, 0};
+    if (train.samples.empty() || test.samples.empty()) {
+      report.notes.push_back(fold.name + ": nothing to " + (train.samples.empty() ? "train on" : "predict"));
+      report.fold_summaries.push_back(fs);
+      continue;
+    }
+    const NetworkSet train_nets = group_networks(train.samples, opt.pipeline.key, opt.pipeline.filter);
+    const NetworkSet test_nets = group_networks(test.samples, opt.pipeline.key, NetworkFilter{});
+    const ScanTable test_scans = build_scans(test.samples, test.enu, test_nets, bake.file_devices);
+    fs.held_out_scans = test_scans.scans.size();
+    if (train_nets.networks.empty()) {
+      report.notes.push_back(fold.name + ": no network left in the training files after the filters");
+      report.fold_summaries.push_back(fs);
+      continue;
+    }
+    std::optional<BakedLayers> baked, baked_ap;
+    if (wants("bake")) {
+      auto b = bake_layers(train.samples, train_nets, area, bake);
+      if (!b.ok()) return fail("eval-bake", fold.name + ": " + b.error().message());
+      baked = std::move(b.value());
+    }
+    if (wants("ap-max")) {
+      auto b = bake_layers(train.samples, train_nets, area, ap_max);
+      if (!b.ok()) return fail("eval-bake", fold.name + ": " + b.error().message());
+      baked_ap = std::move(b.value());
+    }
+    const ScanModel corrected = fit_scan_model(train.samples, train.enu, train_nets, bake);
+    const ScanModel raw = fit_scan_model(train.samples, train.enu, train_nets, plain);
+    auto layer_of = [](const std::optional<BakedLayers>& L, const std::string& key) -> const float* {
+      if (!L) return nullptr;
+      for (std::size_t l = 0; l < L->layers.size(); ++l) {
+        if (L->layers[l].key == key) return L->values(l);
+      }
+      return nullptr;
+    };
+    for (std::size_t tn = 0; tn < test_nets.networks.size(); ++tn) {
+      const std::string& key = test_nets.networks[tn].key;
+      std::size_t n = train_nets.networks.size();
+      for (std::size_t k = 0; k < train_nets.networks.size(); ++k) {
+        if (train_nets.networks[k].key == key) n = k;
+      }
+      if (n == train_nets.networks.size()) continue;
+      const auto& det = raw.detections[n];
+      if (det.size() < bake.min_samples) continue;
+      const float* lb = layer_of(baked, key);
+      const float* la = layer_of(baked_ap, key);
+      if ((wants("bake") && !lb) || (wants("ap-max") && !la)) continue;
+      const double mean = std::accumulate(det.begin(), det.end(), 0.0,
+                                          [](double a, const KrigingPoint& p) { return a + p.value_dbm; }) /
+                          static_cast<double>(det.size());
+      std::optional<LocalKriging> kr;
+      if (wants("kriging")) kr.emplace(network_field(raw, n, plain));
+      for (const ScanValue& v : test_scans.heard[tn]) {
+        const Scan& sc = test_scans.scans[v.scan];
+        double near2 = std::numeric_limits<double>::infinity(), near_v = 0;
+        for (const auto& p : det) {
+          const double d2 = (p.x_m - sc.x_m) * (p.x_m - sc.x_m) + (p.y_m - sc.y_m) * (p.y_m - sc.y_m);
+          if (d2 < near2) {
+            near2 = d2;
+            near_v = p.value_dbm;
+          }
+        }
+        // The held-out phone's gain, where the training data measured it (same device name).
+        double offset = 0;
+        const std::string& dev = test_scans.devices[sc.device];
+        for (std::size_t d = 0; d < corrected.table.devices.size(); ++d) {
+          if (corrected.table.devices[d] == dev) offset = corrected.device_offset_db[d];
+        }
+        const double dist = std::sqrt(near2);
+        const std::size_t band = dist < kEvalBandUpper_m[0] ? 0 : dist < kEvalBandUpper_m[1] ? 1 : 2;
+        for (std::size_t p = 0; p < np; ++p) {
+          const std::string& name = opt.predictors[p];
+          double pred = 0;
+          if (name == "bake") {
+            pred = sample_grid(baked->grid, lb, sc.x_m, sc.y_m) + offset;
+          } else if (name == "ap-max") {
+            pred = sample_grid(baked_ap->grid, la, sc.x_m, sc.y_m);
+          } else if (name == "idw") {
+            pred = idw(det, sc.x_m, sc.y_m, 8, 2.0);
+          } else if (name == "nearest") {
+            pred = near_v;
+          } else if (name == "mean") {
+            pred = mean;
+          } else {
+            pred = kr->at(sc.x_m, sc.y_m).mean_dbm;
+          }
+          const double err = pred - v.dbm;
+          pooled[p].add(err);
+          banded[p][band].add(err);
+          per_net[p][key].add(err);
+        }
+        ++fs.scored;
+      }
+    }
+    report.fold_summaries.push_back(fs);
+  }
+  if (pooled[0].n == 0) {
+    return fail("eval-bake",
+                "nothing to score: no held-out scan heard a network that the training files also heard (with at "
+                "least " + std::to_string(bake.min_samples) + " training scans); the files share no network?");
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    PredictorScore s;
+    s.name = opt.predictors[p];
+    s.pooled = pooled[p].stats();
+    for (std::size_t b = 0; b < 3; ++b) s.by_distance[b] = banded[p][b].stats();
+    for (const auto& [k, a] : per_net[p]) s.by_network[k] = a.stats();
+    report.scores.push_back(std::move(s));
+  }
+  return report;
+}
+
+std::string format_eval(const EvalReport& r) {
+  std::string out;
+  char buf[256];
+  std::size_t scored = 0;
+  for (const auto& f : r.fold_summaries) scored += f.scored;
+  std::snprintf(buf, sizeof buf, "hold-out evaluation, folds by %s: %zu folds, %zu held-out network scans scored\n",
+                r.folds.c_str(), r.fold_summaries.size(), scored);
+  out += buf;
+  for (const auto& f : r.fold_summaries) {
+    std::snprintf(buf, sizeof buf, "  held out %-28s %7zu training rows, %5zu scans, %6zu scored\n", f.held_out.c_str(),
+                  f.training_rows, f.held_out_scans, f.scored);
+    out += buf;
+  }
+  for (const auto& n : r.notes) out += "  note: " + n + "\n";
+  out += "predictor      n      RMSE dB  MAE dB  bias dB | RMSE by distance to training data: 0-10 m  10-30 m  >30 m\n";
+  for (const auto& s : r.scores) {
+    std::snprintf(buf, sizeof buf, "%-10s %7zu %9.2f %7.2f %+8.2f |", s.name.c_str(), s.pooled.n, s.pooled.rmse_db,
+                  s.pooled.mae_db, s.pooled.bias_db);
+    out += buf;
+    for (const auto& b : s.by_distance) {
+      std::snprintf(buf, sizeof buf, "  %6.2f (%zu)", b.rmse_db, b.n);
+      out += buf;
+    }
+    out += "\n";
+  }
+  if (!r.scores.empty()) {
+    out += "per network (" + r.scores[0].name + "): n, RMSE dB, bias dB";
+    for (std::size_t p = 1; p < r.scores.size(); ++p) out += "; " + r.scores[p].name + " RMSE";
+    out += "\n";
+    for (const auto& [key, st] : r.scores[0].by_network) {
+      std::snprintf(buf, sizeof buf, "  %-32s %6zu %7.2f %+7.2f", key.c_str(), st.n, st.rmse_db, st.bias_db);
+      out += buf;
+      for (std::size_t p = 1; p < r.scores.size(); ++p) {
+        std::snprintf(buf, sizeof buf, "  %6.2f", r.scores[p].by_network.at(key).rmse_db);
+        out += buf;
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+std::string eval_json(const EvalReport& r) {
+  auto stats = [](const ErrorStats& s) {
+    return nlohmann::json{{"n", s.n}, {"rmse_db", s.rmse_db}, {"mae_db", s.mae_db}, {"bias_db", s.bias_db}};
+  };
+  nlohmann::json j;
+  j["folds"] = r.folds;
+  j["fold_summaries"] = nlohmann::json::array();
+  for (const auto& f : r.fold_summaries) {
+    j["fold_summaries"].push_back(
+        {{"held_out", f.held_out}, {"training_rows", f.training_rows}, {"held_out_scans", f.held_out_scans},
+         {"scored", f.scored}});
+  }
+  j["predictors"] = nlohmann::json::array();
+  for (const auto& s : r.scores) {
+    nlohmann::json p{{"name", s.name}, {"pooled", stats(s.pooled)}};
+    p["by_distance"] = {{"0-10m", stats(s.by_distance[0])},
+                        {"10-30m", stats(s.by_distance[1])},
+                        {">30m", stats(s.by_distance[2])}};
+    p["by_network"] = nlohmann::json::object();
+    for (const auto& [k, st] : s.by_network) p["by_network"][k] = stats(st);
+    j["predictors"].push_back(std::move(p));
+  }
+  j["notes"] = r.notes;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace wifixr::assets
