@@ -166,3 +166,41 @@ TEST(CityJson, ImportCampusWithCityJsonAndDerivedOrigin) {
   EXPECT_NEAR(mesh->bounds.min.z, 0.0f, 0.01f);  // the lowest vertex is on the ground
   EXPECT_NEAR(mesh->bounds.max.z, 6.0f, 0.01f);
 }
+
+// Seen in a real campus model: `metadata` written as an array holding the one metadata object.
+// The CRS inside it is used; an array of several entries or of something else is refused with a
+// message that says what was found.
+TEST(CityJson, MetadataAsAOneObjectArrayGivesItsCrs) {
+  const std::string plain = box_cityjson("EPSG:32618", false);
+  const std::string object = R"("metadata": {"referenceSystem": "EPSG:32618"})";
+  ASSERT_NE(plain.find(object), std::string::npos);
+  auto with_metadata = [&](const std::string& metadata) {
+    std::string text = plain;
+    text.replace(text.find(object), object.size(), "\"metadata\": " + metadata);
+    return text;
+  };
+
+  auto one = parse_cityjson("campus.city.json", with_metadata(R"([{"referenceSystem": "EPSG:32618"}])"));
+  ASSERT_TRUE(one.ok()) << one.error().message();
+  EXPECT_EQ(one->crs.epsg(), 32618);
+  EXPECT_EQ(one->buildings.size(), 2u);
+
+  auto two = parse_cityjson("two.city.json", with_metadata(R"([{"referenceSystem": "EPSG:32618"}, {}])"));
+  ASSERT_FALSE(two.ok());
+  EXPECT_NE(two.error().message().find("two.city.json: metadata"), std::string::npos) << two.error().message();
+  EXPECT_NE(two.error().message().find("array of 2"), std::string::npos) << two.error().message();
+
+  auto strings = parse_cityjson("str.city.json", with_metadata(R"(["EPSG:32618"])"));
+  ASSERT_FALSE(strings.ok());
+  EXPECT_NE(strings.error().message().find("str.city.json: metadata[0]"), std::string::npos)
+      << strings.error().message();
+  EXPECT_NE(strings.error().message().find("not an object"), std::string::npos) << strings.error().message();
+
+  auto empty = parse_cityjson("empty.city.json", with_metadata("[]"));
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message().find("empty.city.json: metadata"), std::string::npos) << empty.error().message();
+
+  // With the CRS given on the command line the metadata is not needed, whatever its shape.
+  auto overridden = parse_cityjson("two.city.json", with_metadata(R"([{}, {}])"), Crs::parse("EPSG:32618").value());
+  EXPECT_TRUE(overridden.ok());
+}

@@ -3,9 +3,11 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "assets/bake/layers.hpp"
 
@@ -150,4 +152,95 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   auto help = run_cli("bake --help");
   EXPECT_EQ(help.rc, 0);
   EXPECT_NE(help.out.find("--smoothing"), std::string::npos);
+}
+
+// Helpers for the real-file findings below.
+namespace {
+
+// The number after `label` on the first line that holds it; -1 when absent.
+long number_after(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return -1;
+  return std::strtol(text.c_str() + at + label.size(), nullptr, 10);
+}
+
+// Lines of `text` that contain `needle`.
+std::vector<std::string> lines_with(const std::string& text, const std::string& needle) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    if (line.find(needle) != std::string::npos) out.push_back(line);
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+// A WiGLE server export (one row per network, its best fix, Channel −1) is read but named as such.
+TEST(SurveyCli, SurveyInfoSaysWhenAFileIsAWigleServerExport) {
+  auto r = run_cli("survey-info " + data("wigle_server_export.csv"));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("wigle_server_export.csv looks like a WiGLE server export"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not a walk"), std::string::npos) << r.out;
+  // A walk (BSSIDs seen again and again, channels known) is not flagged.
+  auto walk = run_cli("survey-info " + data("same_data_v14.csv") + " " + data("walk_unknown_channel.csv"));
+  EXPECT_EQ(walk.rc, 0) << walk.out;
+  EXPECT_EQ(walk.out.find("server export"), std::string::npos) << walk.out;
+}
+
+TEST(SurveyCli, BakeWarnsAboutAWigleServerExportButUsesIt) {
+  fs::create_directories(out(""));
+  const fs::path layers = out("server_export.wfl");
+  fs::remove(layers);
+  auto r = run_cli("bake " + data("walk_unknown_channel.csv") + " " + data("wigle_server_export.csv") +
+                   " --cell 4m --out " + layers.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("wifixr: warning: " + data("wigle_server_export.csv") + " looks like a WiGLE server export"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("not their coverage"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("warning: " + data("walk_unknown_channel.csv")), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(layers));
+}
+
+// survey-info's summary and its network listing count networks the same way (each hidden BSSID
+// is its own network under ssid+channel), so one file gives one number.
+TEST(SurveyCli, SurveyInfoPrintsOneNetworkCount) {
+  for (const char* file : {"wigle_server_export.csv", "wigle16_quirks.csv", "same_data_v16.csv"}) {
+    auto r = run_cli("survey-info " + data(file));
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const long summary = number_after(r.out, "networks (ssid+channel): ");
+    const long listing = number_after(r.out, "networks by ssid+channel: ");
+    EXPECT_GT(summary, 0) << file << "\n" << r.out;
+    EXPECT_EQ(summary, listing) << file << "\n" << r.out;
+  }
+  // The server export: 6 named SSIDs (all on an unknown channel) and 3 hidden BSSIDs.
+  auto r = run_cli("survey-info " + data("wigle_server_export.csv"));
+  EXPECT_EQ(number_after(r.out, "networks (ssid+channel): "), 8) << r.out;
+}
+
+// Channel −1/0 (unknown) is never printed as channel 0.
+TEST(SurveyCli, UnknownChannelIsPrintedAsUnknown) {
+  auto info = run_cli("survey-info " + data("walk_unknown_channel.csv"));
+  ASSERT_EQ(info.rc, 0) << info.out;
+  const auto listed = lines_with(info.out, "NoChannelNet");
+  ASSERT_EQ(listed.size(), 1u) << info.out;
+  EXPECT_NE(listed[0].find("ch ?"), std::string::npos) << listed[0];
+  EXPECT_EQ(listed[0].find("ch 0"), std::string::npos) << listed[0];
+  const auto six = lines_with(info.out, "ChannelSix");
+  ASSERT_EQ(six.size(), 1u) << info.out;
+  EXPECT_NE(six[0].find("ch 6"), std::string::npos) << six[0];
+
+  fs::create_directories(out(""));
+  const fs::path layers = out("unknown_channel.wfl");
+  auto bake = run_cli("bake " + data("walk_unknown_channel.csv") + " --cell 4m --out " + layers.string());
+  ASSERT_EQ(bake.rc, 0) << bake.out;
+  const auto baked = lines_with(bake.out, "NoChannelNet");
+  ASSERT_EQ(baked.size(), 1u) << bake.out;
+  EXPECT_NE(baked[0].find("ch ?"), std::string::npos) << baked[0];
+  EXPECT_EQ(baked[0].find("ch 0"), std::string::npos) << baked[0];
 }
