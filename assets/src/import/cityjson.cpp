@@ -81,9 +81,29 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
     model.crs = *crs_override;
   } else {
     const json* rs = nullptr;
-    if (auto m = j.find("metadata"); m != j.end() && m->is_object()) {
-      if (auto it = m->find("referenceSystem"); it != m->end()) rs = &*it;
-      else if (auto it2 = m->find("crs"); it2 != m->end() && it2->is_object() && it2->contains("epsg")) rs = &(*it2)["epsg"];
+    const json* meta = nullptr;
+    if (auto m = j.find("metadata"); m != j.end()) {
+      // Some exporters write the metadata object inside a one-element array.
+      if (m->is_array()) {
+        if (m->size() != 1) {
+          return fail(name + ": metadata",
+                      "expected an object or an array of one object, found an array of " +
+                          std::to_string(m->size()) + " elements");
+        }
+        if (!(*m)[0].is_object())
+          return fail(name + ": metadata[0]", "not an object (" + std::string((*m)[0].type_name()) + ")");
+        meta = &(*m)[0];
+      } else if (m->is_object()) {
+        meta = &*m;
+      } else if (!m->is_null()) {
+        return fail(name + ": metadata", "not an object (" + std::string(m->type_name()) + ")");
+      }
+    }
+    if (meta) {
+      if (auto it = meta->find("referenceSystem"); it != meta->end())
+        rs = &*it;
+      else if (auto it2 = meta->find("crs"); it2 != meta->end() && it2->is_object() && it2->contains("epsg"))
+        rs = &(*it2)["epsg"];
     }
     if (!rs) return fail(name, "metadata.referenceSystem is missing; give the CRS explicitly (--cityjson-crs EPSG:N)");
     auto crs = rs->is_number_integer() ? Crs::parse("EPSG:" + std::to_string(rs->get<int>()))
