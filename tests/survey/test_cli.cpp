@@ -218,7 +218,7 @@ TEST(SurveyCli, SurveyInfoPrintsOneNetworkCount) {
     EXPECT_GT(summary, 0) << file << "\n" << r.out;
     EXPECT_EQ(summary, listing) << file << "\n" << r.out;
   }
-  // The server export: 6 named SSIDs (all on an unknown channel) and 3 hidden BSSIDs.
+  // The server export: 5 named SSIDs (all on an unknown channel) and 3 hidden BSSIDs.
   auto r = run_cli("survey-info " + data("wigle_server_export.csv"));
   EXPECT_EQ(number_after(r.out, "networks (ssid+channel): "), 8) << r.out;
 }

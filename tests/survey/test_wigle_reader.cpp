@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -539,4 +540,76 @@ TEST(WigleReader, MappedFileMemoryAndPipeReadAlike) {
   auto memory_named = read_survey_bytes("survey_fifo.csv", text);
   ASSERT_TRUE(memory_named.ok());
   expect_identical(piped.value(), memory_named.value(), "pipe vs memory");
+}
+
+// The server-export rule, file by file: the flag goes to the file that looks like one, each
+// condition is needed, and a walk (or a file too small to tell) is never flagged.
+TEST(WigleReader, ServerExportIsFlaggedPerFile) {
+  auto r = read_surveys({data("same_data_v14.csv"), data("wigle_server_export.csv"),
+                         data("wigle16_quirks.csv"), data("walk_unknown_channel.csv")});
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(r->files.size(), 4u);
+  EXPECT_FALSE(r->files[0].server_export);
+  EXPECT_TRUE(r->files[1].server_export);
+  EXPECT_NE(r->files[1].server_export_reason.find("12 rows, each BSSID once, 100% with an unknown channel"),
+            std::string::npos)
+      << r->files[1].server_export_reason;
+  EXPECT_NE(r->files[1].server_export_reason.find("FirstSeen over"), std::string::npos);
+  EXPECT_FALSE(r->files[2].server_export);  // every BSSID once too, but only 6 WiFi rows kept
+  EXPECT_FALSE(r->files[3].server_export);  // channel unknown on half the rows, but BSSIDs repeat
+  EXPECT_TRUE(r->files[3].server_export_reason.empty());
+  // The rows are read all the same: a flagged file is not refused.
+  EXPECT_EQ(
+      std::count_if(r->samples.begin(), r->samples.end(), [](const Sample& s) { return s.file_index == 1; }),
+      12);
+
+  const std::string header =
+      "WigleWifi-1.6,appRelease=2.70\n"
+      "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+      "AccuracyMeters,Type\n";
+  // n rows, each BSSID once; FirstSeen on one day, or one a month when `months`.
+  auto rows = [&](int n, const char* channel, const char* frequency, bool months) {
+    std::string text = header;
+    for (int i = 0; i < n; ++i) {
+      char line[200];
+      std::snprintf(
+          line, sizeof line,
+          "40:00:00:00:00:%02x,Net%d,[ESS],2023-%02d-01 10:00:%02d,%s,%s,-60,38.98%02d,-76.94,0,4,WIFI\n", i,
+          i, months ? 1 + i % 12 : 1, i, channel, frequency, i);
+      text += line;
+    }
+    return text;
+  };
+  // Channels known and times within a day: each BSSID once is not enough on its own.
+  auto known = read_survey_bytes("known.csv", rows(12, "6", "2437", false));
+  ASSERT_TRUE(known.ok());
+  EXPECT_FALSE(known->files[0].server_export);
+  // Unknown channels alone (times within a day) are enough once every BSSID appears once.
+  auto unknown = read_survey_bytes("unknown.csv", rows(12, "-1", "", false));
+  ASSERT_TRUE(unknown.ok());
+  EXPECT_TRUE(unknown->files[0].server_export);
+  EXPECT_EQ(unknown->files[0].server_export_reason.find("FirstSeen"), std::string::npos);
+  // Known channels but FirstSeen over eleven months is enough too.
+  auto spread = read_survey_bytes("spread.csv", rows(12, "6", "2437", true));
+  ASSERT_TRUE(spread.ok());
+  EXPECT_TRUE(spread->files[0].server_export);
+  EXPECT_NE(spread->files[0].server_export_reason.find("FirstSeen over 334 days"), std::string::npos)
+      << spread->files[0].server_export_reason;
+  // Nine rows are too few to tell.
+  auto small = read_survey_bytes("small.csv", rows(9, "-1", "", false));
+  ASSERT_TRUE(small.ok());
+  EXPECT_FALSE(small->files[0].server_export);
+  // format_summary names the file and says it is not a walk.
+  const std::string summary = format_summary(unknown.value());
+  EXPECT_NE(summary.find("unknown.csv looks like a WiGLE server export"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("not a walk"), std::string::npos) << summary;
+  EXPECT_EQ(format_summary(known.value()).find("server export"), std::string::npos);
+}
+
+// A hidden SSID counts as one network per BSSID in the summary, as group_networks counts it.
+TEST(WigleReader, SummaryCountsHiddenNetworksPerBssid) {
+  auto r = read_surveys({data("wigle_server_export.csv")});
+  ASSERT_TRUE(r.ok());
+  const std::string summary = format_summary(r.value());
+  EXPECT_NE(summary.find("networks (ssid+channel): 8 (3 of them hidden SSIDs"), std::string::npos) << summary;
 }

@@ -5,6 +5,7 @@
 #include "assets/survey/networks.hpp"
 #include "assets/survey/wigle_reader.hpp"
 #include "command.hpp"
+#include "survey_cli.hpp"
 
 namespace wifixr::app {
 namespace {
@@ -60,13 +61,15 @@ int run(const Args& a) {
   std::cout << assets::format_summary(survey.value());
   if (survey->samples.empty()) return report_failure("no usable WiFi samples in these files");
   const auto nets = assets::group_networks(survey->samples, *key, {});
+  // Same count as the summary's "networks (ssid+channel)" line under the default key.
   std::printf("networks by %s: %zu (largest first)\n", std::string(assets::network_key_name(*key)).c_str(),
               nets.networks.size());
   for (std::size_t i = 0; i < nets.networks.size() && i < a.list; ++i) {
     const auto& n = nets.networks[i];
-    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %-7s %8zu samples\n", printable(n.key).c_str(),
-                n.access_points.size(), std::string(assets::band_name(n.band)).c_str(), n.channel,
-                std::string(assets::security_name(n.security)).c_str(), n.sample_count);
+    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3s %-7s %8zu samples\n", printable(n.key).c_str(),
+                n.access_points.size(), std::string(assets::band_name(n.band)).c_str(),
+                channel_label(n.channel).c_str(), std::string(assets::security_name(n.security)).c_str(),
+                n.sample_count);
   }
   if (nets.networks.size() > a.list) std::printf("  ... %zu more\n", nets.networks.size() - a.list);
   return kExitOk;

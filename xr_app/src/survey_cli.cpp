@@ -22,6 +22,10 @@ std::optional<double> parse_length_m(const std::string& text) {
   return v;
 }
 
+std::string channel_label(int channel) {
+  return channel > 0 ? std::to_string(channel) : "?";
+}
+
 void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")
       ->capture_default_str();
@@ -128,16 +132,19 @@ int run_and_report_bake(const std::vector<std::filesystem::path>& files, assets:
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!report.survey.files.empty()) std::cout << assets::format_summary(report.survey);
   if (report.duplicates_merged) std::cout << "duplicate samples merged: " << report.duplicates_merged << "\n";
+  for (const auto& f : report.survey.files) {
+    if (f.server_export) std::cerr << "wifixr: warning: " << assets::server_export_message(f) << "\n";
+  }
   for (const auto& n : report.notes) std::cerr << "wifixr: note: " << n << "\n";
   if (!baked.ok()) return report_failure(baked.error().message() + " (nothing written)");
   const auto& L = baked.value();
   std::printf("baked %zu of %zu networks onto %d x %d nodes (%.2f m cells) in %.2f s\n",
               report.networks_baked, report.networks_total, L.grid.nx, L.grid.ny, L.grid.cell_m, secs);
   for (const auto& l : L.layers) {
-    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3d %6llu samples  %7.1f .. %6.1f dBm\n", l.key.c_str(),
-                l.bssids.size(), std::string(assets::band_name(l.band)).c_str(), l.channel,
-                static_cast<unsigned long long>(l.sample_count), static_cast<double>(l.min_dbm),
-                static_cast<double>(l.max_dbm));
+    std::printf("  %-32s %2zu BSSID(s) %-7s ch %-3s %6llu samples  %7.1f .. %6.1f dBm\n", l.key.c_str(),
+                l.bssids.size(), std::string(assets::band_name(l.band)).c_str(),
+                channel_label(l.channel).c_str(), static_cast<unsigned long long>(l.sample_count),
+                static_cast<double>(l.min_dbm), static_cast<double>(l.max_dbm));
   }
   if (!options.out.empty()) std::printf("wrote %s\n", options.out.string().c_str());
   for (const auto& t : report.geotiffs) std::printf("wrote %s\n", t.string().c_str());

@@ -37,6 +37,10 @@ struct BakeArgs {
   double margin_m = 20.0;
 };
 
+/// A channel for listings: "6", or "?" when unknown (a sample's channel 0, from WiGLE's −1, 0 or
+/// an empty Channel without a Frequency).
+std::string channel_label(int channel);
+
 /// Declares the bake options on `sub`, bound to `args`.
 void add_bake_options(CLI::App& sub, BakeArgs& args);
 

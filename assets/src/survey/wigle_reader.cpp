@@ -646,6 +646,39 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
   survey.stats.bytes += bytes_end;
 }
 
+// Flags `file` as a WiGLE server export when its samples (samples[first..]) look like one: enough
+// of them, every BSSID once, and mostly unknown channels or FirstSeen times over months.
+void classify_file(SurveyFile& file, const std::vector<Sample>& samples, std::size_t first) {
+  const std::size_t n = samples.size() - first;
+  if (n < kServerExportMinSamples) return;
+  std::vector<Bssid> bssids;
+  bssids.reserve(n);
+  std::size_t unknown_channel = 0;
+  std::int64_t t0 = std::numeric_limits<std::int64_t>::max(), t1 = std::numeric_limits<std::int64_t>::min();
+  for (std::size_t i = first; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    bssids.push_back(s.bssid);
+    if (s.channel <= 0) ++unknown_channel;
+    if (s.time_known) {
+      t0 = std::min(t0, s.time_unix_s);
+      t1 = std::max(t1, s.time_unix_s);
+    }
+  }
+  std::sort(bssids.begin(), bssids.end());
+  if (std::adjacent_find(bssids.begin(), bssids.end()) != bssids.end()) return;  // a walk repeats APs
+  constexpr std::int64_t kMonthS = 30 * 86400;
+  const bool mostly_unknown = unknown_channel * 10 >= n * 9;
+  const bool spread = t0 <= t1 && t1 - t0 > kMonthS;
+  if (!mostly_unknown && !spread) return;
+  file.server_export = true;
+  file.server_export_reason = std::to_string(n) + " rows, each BSSID once";
+  if (mostly_unknown) {
+    file.server_export_reason +=
+        ", " + std::to_string(unknown_channel * 100 / n) + "% with an unknown channel (Channel -1)";
+  }
+  if (spread) file.server_export_reason += ", FirstSeen over " + std::to_string((t1 - t0) / 86400) + " days";
+}
+
 // One file: header, then its rows (memory-mapped; read in blocks when it cannot be mapped).
 Status read_file(const std::filesystem::path& path, std::uint32_t index, const SurveyReadOptions& options,
                  Survey& survey) {
@@ -655,7 +688,9 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
     auto layout = read_header(reader, options);
     if (!layout.ok()) return layout.error();
     survey.files.push_back(layout->info);
+    const std::size_t first = survey.samples.size();
     read_rows(layout.value(), map.bytes(), reader.bytes_read(), reader.line(), index, options, survey);
+    classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
   auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});  // a pipe, a device, ...
@@ -663,9 +698,11 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
   auto layout = read_header(reader.value(), options);
   if (!layout.ok()) return layout.error();
   survey.files.push_back(layout->info);
+  const std::size_t first = survey.samples.size();
   Chunk all;
   RowParser(layout.value(), options, index, all).rows(reader.value(), true);
   merge_part(survey, all.part, 0, layout->file_name, options.max_examples);
+  classify_file(survey.files.back(), survey.samples, first);
   survey.stats.bytes += reader->bytes_read();
   return Ok{};
 }
@@ -774,7 +811,14 @@ Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes
   if (!layout.ok()) return layout.error();
   survey.files.push_back(layout->info);
   read_rows(layout.value(), bytes, reader.bytes_read(), reader.line(), 0, options, survey);
+  classify_file(survey.files.back(), survey.samples, 0);
   return survey;
+}
+
+std::string server_export_message(const SurveyFile& file) {
+  return file.path.string() + " looks like a WiGLE server export (" + file.server_export_reason +
+         "): one row per network, its best fix; it is not a walk, a bake from it shows where networks were "
+         "best heard, not their coverage";
 }
 
 std::string format_summary(const Survey& survey) {
@@ -787,6 +831,9 @@ std::string format_summary(const Survey& survey) {
       << (f.version.empty() ? "(no version line)" : f.version) << (f.kismet ? " Kismet" : "");
   }
   o << ")\n";
+  for (const auto& f : survey.files) {
+    if (f.server_export) o << "note: " << server_export_message(f) << "\n";
+  }
   o << "rows read: " << st.rows << "\n";
   o << "kept: " << st.kept << "\n";
   o << "skipped (not WiFi): " << st.skipped_non_wifi;
@@ -810,13 +857,19 @@ std::string format_summary(const Survey& survey) {
   o << "samples without a usable time: " << st.time_unknown << "\n";
   std::set<Bssid> bssids;
   std::set<std::string> ssids;
+  // Keyed as group_networks keys ssid+channel: a hidden SSID is one network per BSSID.
   std::set<std::pair<std::string, int>> ssid_channel;
+  std::size_t hidden = 0;
   double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
   std::int64_t t0 = std::numeric_limits<std::int64_t>::max(), t1 = std::numeric_limits<std::int64_t>::min();
   for (const auto& s : survey.samples) {
     bssids.insert(s.bssid);
     ssids.insert(s.ssid);
-    ssid_channel.emplace(s.ssid, s.channel);
+    if (s.ssid.empty()) {
+      hidden += ssid_channel.emplace("<hidden> " + format_bssid(s.bssid), s.channel).second ? 1 : 0;
+    } else {
+      ssid_channel.emplace(s.ssid, s.channel);
+    }
     lat0 = std::min(lat0, s.lat_deg);
     lat1 = std::max(lat1, s.lat_deg);
     lon0 = std::min(lon0, s.lon_deg);
@@ -828,7 +881,9 @@ std::string format_summary(const Survey& survey) {
   }
   o << "BSSIDs: " << bssids.size() << "\n";
   o << "SSIDs: " << ssids.size() << "\n";
-  o << "networks (ssid+channel): " << ssid_channel.size() << "\n";
+  o << "networks (ssid+channel): " << ssid_channel.size();
+  if (hidden > 0) o << " (" << hidden << " of them hidden SSIDs, one network per BSSID and channel)";
+  o << "\n";
   char buf[160];
   if (!survey.samples.empty()) {
     std::snprintf(buf, sizeof buf, "bounding box: lat [%.6f, %.6f] lon [%.6f, %.6f] deg\n", lat0, lat1, lon0,

@@ -120,7 +120,11 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
         track(("net_color_" + std::to_string(i)).c_str());
         ImGui::SameLine(120.0f);
         const std::string name = std::size_t(i) < layers.networks.size() ? layers.networks[std::size_t(i)].name : "?";
-        ImGui::Text("%s (ch %d)", name.c_str(), int(n.channel));
+        if (n.channel > 0) {
+          ImGui::Text("%s (ch %d)", name.c_str(), int(n.channel));
+        } else {
+          ImGui::Text("%s (ch ?)", name.c_str());  // unknown channel (WiGLE's -1)
+        }
         ImGui::PopID();
       }
       ImGui::Separator();
@@ -224,8 +228,9 @@ void PanelUi::label(const ProbeReading& r, const ptf::PtfParams& p, const ptf::W
   for (int k = 0; k < r.count; ++k) {
     const ProbeNetwork& n = r.networks[std::size_t(k)];
     const std::string& name = layers.networks[std::size_t(n.index)].name;
-    ImGui::TextColored(display_color(p.networks[n.index].color), "%-20.20s ch %2d  %6.1f dBm%s", name.c_str(),
-                       int(n.channel), n.dbm, k == r.strongest ? "  strongest" : "");
+    const std::string ch = n.channel > 0 ? std::to_string(n.channel) : "?";  // "?": unknown channel
+    ImGui::TextColored(display_color(p.networks[n.index].color), "%-20.20s ch %2s  %6.1f dBm%s", name.c_str(),
+                       ch.c_str(), n.dbm, k == r.strongest ? "  strongest" : "");
   }
   ImGui::End();
 }

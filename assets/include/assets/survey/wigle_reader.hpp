@@ -24,6 +24,17 @@
 ///  - Kismet's backslash-octal escapes in SSIDs (`\342\200\231`) are decoded when the version
 ///    line names Kismet (or always/never, by option).
 ///  - FirstSeen before 2000-01-01 (e.g. 1970) keeps the row with `time_known = false`.
+///
+/// WiGLE server exports. A file downloaded from WiGLE's web site (search results, "my
+/// uploads") holds one row per network, at the place its best reading was logged, usually with
+/// `Channel` −1, under a version line like the app's, so the data must tell. It is read like any
+/// other file (not refused), but `SurveyFile::server_export` says it looks like one: the file's kept WiFi
+/// samples number at least `kServerExportMinSamples`, no BSSID appears in two of them, and either at least
+/// 90% of them have an unknown channel or their known FirstSeen times span more than 30 days. A walk
+/// logs each access point again and again as the phone moves, so it fails the first test after
+/// a few scans, and its channels are known and its times lie within hours. Callers say so:
+/// `format_summary` prints a line, `wifixr bake` a warning (layers baked from such a file show
+/// where networks were best heard, not their coverage).
 #pragma once
 
 #include <cstdint>
@@ -75,13 +86,20 @@ struct SurveyStats {
   [[nodiscard]] std::uint64_t rejected_total() const;
 };
 
-/// Per-file facts from the version line.
+/// A file needs at least this many kept WiFi samples before it can look like a server export.
+inline constexpr std::size_t kServerExportMinSamples = 10;
+
+/// Per-file facts from the version line, and what the file's rows look like.
 struct SurveyFile {
   std::filesystem::path path;
   std::string version;      ///< "1.4", "1.6", or "" without a version line
   std::string app_release;  ///< e.g. "2.70" or "Kismet2023..."
   std::string model;
   bool kismet = false;
+  /// Looks like a WiGLE server export, not a walk (rule in the comment at the top of this file).
+  bool server_export = false;
+  /// Why, for messages: "12 rows, each BSSID once, 100% with an unknown channel"; "" otherwise.
+  std::string server_export_reason;
 };
 
 struct Survey {
@@ -102,8 +120,14 @@ Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes
                                  const SurveyReadOptions& options = {});
 
 /// Human-readable summary: rows read, kept, skipped, rejected by reason with the first
-/// examples, BSSIDs, SSIDs, bounding box and time span of the kept samples.
+/// examples, a line per file that looks like a WiGLE server export, BSSIDs, SSIDs, networks by
+/// ssid+channel (counted as `group_networks` counts them: each hidden BSSID is its own network,
+/// so the number equals `survey-info`'s listing), bounding box and time span of the kept samples.
 std::string format_summary(const Survey& survey);
+
+/// "FILE looks like a WiGLE server export (REASON): ..." for a file flagged `server_export`, the
+/// text that `format_summary` and `wifixr bake` print.
+std::string server_export_message(const SurveyFile& file);
 
 /// Decodes backslash-octal escapes (`\ooo`, exactly three octal digits) and `\\`; anything else
 /// is kept as written.
