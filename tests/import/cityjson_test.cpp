@@ -187,7 +187,8 @@ TEST(CityJson, MetadataAsAOneObjectArrayGivesItsCrs) {
 
   auto two = parse_cityjson("two.city.json", with_metadata(R"([{"referenceSystem": "EPSG:32618"}, {}])"));
   ASSERT_FALSE(two.ok());
-  EXPECT_NE(two.error().message().find("two.city.json: metadata"), std::string::npos) << two.error().message();
+  EXPECT_NE(two.error().message().find("two.city.json: metadata"), std::string::npos)
+      << two.error().message();
   EXPECT_NE(two.error().message().find("array of 2"), std::string::npos) << two.error().message();
 
   auto strings = parse_cityjson("str.city.json", with_metadata(R"(["EPSG:32618"])"));
@@ -198,9 +199,11 @@ TEST(CityJson, MetadataAsAOneObjectArrayGivesItsCrs) {
 
   auto empty = parse_cityjson("empty.city.json", with_metadata("[]"));
   ASSERT_FALSE(empty.ok());
-  EXPECT_NE(empty.error().message().find("empty.city.json: metadata"), std::string::npos) << empty.error().message();
+  EXPECT_NE(empty.error().message().find("empty.city.json: metadata"), std::string::npos)
+      << empty.error().message();
 
   // With the CRS given on the command line the metadata is not needed, whatever its shape.
-  auto overridden = parse_cityjson("two.city.json", with_metadata(R"([{}, {}])"), Crs::parse("EPSG:32618").value());
+  auto overridden =
+      parse_cityjson("two.city.json", with_metadata(R"([{}, {}])"), Crs::parse("EPSG:32618").value());
   EXPECT_TRUE(overridden.ok());
 }

@@ -184,7 +184,8 @@ std::vector<std::string> lines_with(const std::string& text, const std::string& 
 TEST(SurveyCli, SurveyInfoSaysWhenAFileIsAWigleServerExport) {
   auto r = run_cli("survey-info " + data("wigle_server_export.csv"));
   EXPECT_EQ(r.rc, 0) << r.out;
-  EXPECT_NE(r.out.find("wigle_server_export.csv looks like a WiGLE server export"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wigle_server_export.csv looks like a WiGLE server export"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("not a walk"), std::string::npos) << r.out;
   // A walk (BSSIDs seen again and again, channels known) is not flagged.
   auto walk = run_cli("survey-info " + data("same_data_v14.csv") + " " + data("walk_unknown_channel.csv"));
@@ -199,8 +200,9 @@ TEST(SurveyCli, BakeWarnsAboutAWigleServerExportButUsesIt) {
   auto r = run_cli("bake " + data("walk_unknown_channel.csv") + " " + data("wigle_server_export.csv") +
                    " --cell 4m --out " + layers.string());
   ASSERT_EQ(r.rc, 0) << r.out;
-  EXPECT_NE(r.out.find("wifixr: warning: " + data("wigle_server_export.csv") + " looks like a WiGLE server export"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("wifixr: warning: " + data("wigle_server_export.csv") + " looks like a WiGLE server export"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("not their coverage"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("warning: " + data("walk_unknown_channel.csv")), std::string::npos) << r.out;

@@ -25,16 +25,16 @@
 ///    line names Kismet (or always/never, by option).
 ///  - FirstSeen before 2000-01-01 (e.g. 1970) keeps the row with `time_known = false`.
 ///
-/// WiGLE server exports. A file downloaded from WiGLE's web site (search results, "my
-/// uploads") holds one row per network, at the place its best reading was logged, usually with
-/// `Channel` −1, under a version line like the app's, so the data must tell. It is read like any
-/// other file (not refused), but `SurveyFile::server_export` says it looks like one: the file's kept WiFi
-/// samples number at least `kServerExportMinSamples`, no BSSID appears in two of them, and either at least
-/// 90% of them have an unknown channel or their known FirstSeen times span more than 30 days. A walk
-/// logs each access point again and again as the phone moves, so it fails the first test after
-/// a few scans, and its channels are known and its times lie within hours. Callers say so:
-/// `format_summary` prints a line, `wifixr bake` a warning (layers baked from such a file show
-/// where networks were best heard, not their coverage).
+/// WiGLE server exports. A file downloaded from WiGLE's web site (search results, "my uploads")
+/// holds one row per network, at the place its best reading was logged, usually with `Channel`
+/// −1, and no header field is known to mark it, so its rows must tell. It is read like any other
+/// file (not refused), but `SurveyFile::server_export` says it looks like one when the file's
+/// kept WiFi samples number at least `kServerExportMinSamples`, no BSSID appears in two of them,
+/// and either at least 90% of them have an unknown channel or their known FirstSeen times span
+/// more than 30 days. A walk logs each access point again and again as the phone moves, so it
+/// repeats BSSIDs within a few scans; its channels are known and its times lie within hours.
+/// Callers say so: `format_summary` prints a line, `wifixr bake` a warning (layers baked from
+/// such a file show where networks were best heard, not their coverage).
 #pragma once
 
 #include <cstdint>
