@@ -674,7 +674,7 @@ void classify_file(SurveyFile& file, const std::vector<Sample>& samples, std::si
   file.server_export_reason = std::to_string(n) + " rows, each BSSID once";
   if (mostly_unknown) {
     file.server_export_reason +=
-        ", " + std::to_string(unknown_channel * 100 / n) + "% with an unknown channel (Channel -1)";
+        ", " + std::to_string(unknown_channel * 100 / n) + "% with an unknown channel";
   }
   if (spread) file.server_export_reason += ", FirstSeen over " + std::to_string((t1 - t0) / 86400) + " days";
 }
