@@ -1,11 +1,13 @@
 // @brief Survey/bake benchmark: exact vs scalable interpolation (time, hold-out RMSE) at
 // N = 1k…1M, smoothing choice by blocked k-fold hold-out on the simulated campus survey (and
-// RMSE against its ground truth), and WiGLE parsing throughput on a 1 GB generated file.
+// RMSE against its ground truth), WiGLE parsing throughput on a 1 GB generated file, and the
+// scan-kriging bake at campus scale (the generated campus's realistic survey, 1M samples) against
+// the per-AP bake's cost per AP in the same run.
 // Prints a table and writes JSON. Never run by ctest (figures, not assertions).
 //
 // usage: bench_survey [--json FILE] [--exact-max N] [--max-n N] [--parse-mb MB] [--folds K]
 //                     [--lambdas a,b,c] [--networks N] [--window-margin M | --whole-grid] [--check-window]
-//                     [--skip-parse] [--skip-cv] [--skip-scaling] [--tmp DIR]
+//                     [--skip-parse] [--skip-cv] [--skip-scaling] [--skip-campus] [--tmp DIR]
 // The smoothing part takes a few minutes with the defaults (5 folds, 5 lambdas, all networks);
 // --folds 3 --networks 4 --lambdas 30,100,300 makes it about five times shorter.
 #include <unistd.h>
@@ -29,6 +31,7 @@
 
 #include "assets/bake/bake.hpp"
 #include "assets/bake/biharmonic.hpp"
+#include "assets/bake/pipeline.hpp"
 #include "assets/csv/csv_reader.hpp"
 #include "assets/generate/campus_generator.hpp"
 #include "assets/survey/simulate.hpp"
@@ -54,7 +57,7 @@ struct Config {
   std::size_t networks = 0;  // 0: all
   double window_margin_m = 150.0;
   bool check_window = false;
-  bool parse = true, cv = true, scaling = true;
+  bool parse = true, cv = true, scaling = true, campus = true;
   fs::path tmp = fs::temp_directory_path();
   double scaling_lambda = BakeOptions{}.smoothing_m2;
 };
@@ -580,6 +583,103 @@ std::vector<double> parse_list(const char* s) {
 
 }  // namespace
 
+// ---------------------------------------------------------------------------------------------
+// 4. The scan-kriging bake at campus scale, and the per-AP grid bake's cost per AP beside it.
+
+// Seconds per AP of the per-AP grid bake: the first `aps` APs of the busiest network.
+double per_ap_grid_seconds(const std::vector<Sample>& samples, const NetworkSet& nets, const BakeArea& area,
+                           std::size_t aps) {
+  NetworkSet one;
+  one.networks.push_back(nets.networks[0]);
+  auto& list = one.networks[0].access_points;
+  list.resize(std::min(aps, list.size()));
+  BakeOptions bo;
+  bo.method = BakeMethod::kGrid;
+  const auto t0 = Clock::now();
+  auto r = bake_layers(samples, one, area, bo);
+  return r.ok() ? seconds_since(t0) / static_cast<double>(list.size()) : NAN;
+}
+
+void bench_campus_bake(const Config& cfg) {
+  std::printf("\n== scan-kriging bake at campus scale (2 threads) vs the per-AP grid bake's cost per AP ==\n");
+  const fs::path dir = cfg.tmp / ("wifixr_bench_campus_" + std::to_string(::getpid()));
+  auto generated = generated_survey_campus(CampusOptions{});
+  if (!generated.ok()) return;
+  const SurveyCampus campus = std::move(generated.value());
+  // The generated campus surveyed by realistic scanners: six 15-minute routes, two phones.
+  SimulationOptions so = SimulationOptions::realistic();
+  so.sessions = 12;
+  so.session_s = 900.0;
+  auto sim = simulate_survey(campus, so, dir);
+  if (!sim.ok()) {
+    std::printf("simulate failed: %s\n", sim.error().message().c_str());
+    return;
+  }
+  PipelineOptions po;
+  po.area = BakeArea{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
+  PipelineReport rep;
+  auto t0 = Clock::now();
+  auto baked = run_bake_pipeline(sim->csv_files, po, &rep);
+  const double scan_s = seconds_since(t0);
+  fs::remove_all(dir);
+  if (!baked.ok()) {
+    std::printf("bake failed: %s\n", baked.error().message().c_str());
+    return;
+  }
+  std::vector<Bssid> heard;
+  for (const auto& s : rep.survey.samples) heard.push_back(s.bssid);
+  std::sort(heard.begin(), heard.end());
+  heard.erase(std::unique(heard.begin(), heard.end()), heard.end());
+  const auto nets = group_networks(rep.survey.samples, NetworkKey::kSsidChannel, {});
+  const double per_ap = per_ap_grid_seconds(rep.survey.samples, nets, *po.area, 8);
+  std::printf("generated campus, realistic survey: %zu BSSIDs heard, %zu rows, %zu networks, %d x %d nodes: scan-kriging %.2f s; "
+              "per-AP grid %.2f s per AP -> %.0f s for all (estimate), ratio %.3f\n",
+              heard.size(), rep.survey.samples.size(), baked->layers.size(), baked->grid.nx, baked->grid.ny, scan_s,
+              per_ap, per_ap * static_cast<double>(heard.size()), scan_s / (per_ap * static_cast<double>(heard.size())));
+
+  // 1M synthetic samples: 100k scans of 10 rows each over the campus, 400 BSSIDs in 16 networks.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(campus.min_x_m, campus.max_x_m), uy(campus.min_y_m, campus.max_y_m);
+  std::normal_distribution<double> fade(0.0, 4.0);
+  std::vector<std::array<double, 2>> ap_xy(400);
+  for (auto& a : ap_xy) a = {ux(rng), uy(rng)};
+  const EnuFrame frame(campus.origin);
+  std::vector<Sample> big;
+  big.reserve(1000000);
+  for (int scan = 0; scan < 100000; ++scan) {
+    const double x = ux(rng), y = uy(rng);
+    const GeoPoint g = frame.to_geo({x, y, 0.0});
+    for (int r = 0; r < 10; ++r) {
+      const std::size_t a = static_cast<std::size_t>(rng() % ap_xy.size());
+      const double d = std::max(1.0, std::hypot(x - ap_xy[a][0], y - ap_xy[a][1]));
+      Sample s;
+      s.bssid = 0x020000000000ull + a;
+      s.ssid = "net" + std::to_string(a % 16);
+      s.channel = 1 + static_cast<int>(a % 16);
+      s.band = Band::k2g4;
+      s.rssi_dbm = std::round(-40.0 - 25.0 * std::log10(d) + fade(rng));
+      s.lat_deg = g.lat_deg;
+      s.lon_deg = g.lon_deg;
+      s.file_index = static_cast<std::uint32_t>(scan % 8);
+      s.time_unix_s = 1776160800 + scan;
+      s.time_known = true;
+      big.push_back(std::move(s));
+    }
+  }
+  const auto big_nets = group_networks(big, NetworkKey::kSsidChannel, {});
+  BakeOptions bo;
+  t0 = Clock::now();
+  auto big_baked = bake_layers(big, big_nets, *po.area, bo);
+  const double big_s = seconds_since(t0);
+  std::printf("1M synthetic samples (100k scans, 400 BSSIDs, 16 networks): scan-kriging %.2f s%s\n", big_s,
+              big_baked.ok() ? "" : " (failed)");
+  json_out << "\"campus_bake\": {\"bssids_heard\": " << heard.size() << ", \"rows\": " << rep.survey.samples.size()
+           << ", \"networks\": " << baked->layers.size() << ", \"scan_kriging_s\": " << scan_s
+           << ", \"per_ap_grid_s_per_ap\": " << per_ap
+           << ", \"per_ap_grid_estimate_s\": " << per_ap * static_cast<double>(heard.size())
+           << ", \"one_million_samples_scan_kriging_s\": " << big_s << "},\n";
+}
+
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress shows as it happens, also through a pipe
   Config cfg;
@@ -613,6 +713,8 @@ int main(int argc, char** argv) {
       cfg.parse = false;
     else if (std::strcmp(argv[i], "--skip-cv") == 0)
       cfg.cv = false;
+    else if (std::strcmp(argv[i], "--skip-campus") == 0)
+      cfg.campus = false;
     else if (std::strcmp(argv[i], "--skip-scaling") == 0)
       cfg.scaling = false;
     else {
@@ -629,6 +731,7 @@ int main(int argc, char** argv) {
   if (cfg.scaling) bench_scaling(cfg);
   if (cfg.cv) bench_cv(cfg);
   if (cfg.parse) bench_parse(cfg);
+  if (cfg.campus) bench_campus_bake(cfg);
   json_out << "\"done\": true\n}\n";
   std::ofstream(cfg.json) << json_out.str();
   std::printf("\nwrote %s\n", cfg.json.c_str());

@@ -1,9 +1,15 @@
 # @brief Survey ingest, networks, bake, layers file, GeoTIFF export and survey simulator tests.
 file(GLOB SURVEY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(FILTER SURVEY_TEST_SOURCES EXCLUDE REGEX "/test_bake_evaluation\\.cpp$")
 wifixr_test(survey_tests
   SOURCES ${SURVEY_TEST_SOURCES}
   LIBS wifixr_assets nlohmann_json::nlohmann_json
   LABELS unit)
+# The hold-out evaluation on a realistic simulated survey: optimised builds only (label eval).
+wifixr_test(survey_eval_tests
+  SOURCES test_bake_evaluation.cpp
+  LIBS wifixr_assets
+  LABELS eval)
 
 # libFuzzer target for the CSV + WiGLE readers: clang only (configure with CXX=clang++ and
 # -DWIFIXR_SANITIZE=ON; scripts/fuzz.sh does it). Label `fuzz`: runs a bounded 60 s campaign.

@@ -18,13 +18,16 @@ std::optional<BakeMethod> parse_bake_method(std::string_view t) {
   return std::nullopt;
 }
 
-std::string_view bake_method_name(BakeMethod m) {
-  switch (m) {
-    case BakeMethod::kScanKriging: return "scan-kriging";
-    case BakeMethod::kGrid: return "grid";
-    case BakeMethod::kExact: return "exact";
-  }
-  return "?";
+LayerInfo layer_info_of(const Network& net, std::string method) {
+  LayerInfo info;
+  info.key = net.key;
+  info.ssid = net.ssid;
+  info.band = net.band;
+  info.channel = net.channel;
+  info.security = net.security;
+  info.sample_count = net.sample_count;
+  info.method = std::move(method);
+  return info;
 }
 
 BakeArea area_around_samples(const std::vector<Sample>& samples, double margin_m) {
@@ -126,16 +129,10 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
     std::vector<float> best(g.count(), -std::numeric_limits<float>::infinity());
     std::vector<float> best_any(g.count(), -std::numeric_limits<float>::infinity());
     std::vector<float> nearest(g.count(), std::numeric_limits<float>::infinity());
-    LayerInfo info;
-    info.key = net.key;
-    info.ssid = net.ssid;
-    info.band = net.band;
-    info.channel = net.channel;
-    info.security = net.security;
-    info.sample_count = net.sample_count;
+    LayerInfo info = layer_info_of(net, opt.method == BakeMethod::kGrid
+                                            ? "grid-thin-plate"
+                                            : (opt.exact_linear_trend ? "exact-v4-trend" : "exact-v4"));
     info.smoothing_m2 = opt.smoothing_m2;
-    info.method = opt.method == BakeMethod::kGrid ? "grid-thin-plate"
-                                                  : (opt.exact_linear_trend ? "exact-v4-trend" : "exact-v4");
     bool failed = false;
     for (const auto& ap : net.access_points) {
       std::vector<ScatteredPoint> pts;

@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
+
+namespace wifixr::assets {
+std::atomic<std::uint64_t> LocalKriging::next_id_{0};
+}
 
 namespace wifixr::assets {
 
@@ -126,7 +131,8 @@ LocalKriging::LocalKriging(std::vector<KrigingPoint> points, CovarianceModel mod
       model_(model),
       mean_(mean_dbm),
       k_(std::clamp(neighbours, 1, 48)),
-      max_r_(max_radius_m.value_or(6.0 * model.range_m)) {
+      max_r_(max_radius_m.value_or(6.0 * model.range_m)),
+      id_(next_id_.fetch_add(1) + 1) {
   if (points_.empty()) return;
   double x0 = points_[0].x_m, x1 = x0, y0 = points_[0].y_m, y1 = y0;
   for (const auto& p : points_) {
@@ -199,36 +205,52 @@ void LocalKriging::nearest(double x, double y, std::vector<std::pair<double, std
 }
 
 LocalKriging::Estimate LocalKriging::at(double x, double y) const {
+  // Neighbouring places often share their neighbours (a grid row over sparse walks): the last
+  // factorisation is kept per thread and reused when the set is the same.
+  struct Factor {
+    std::uint64_t owner = 0;  // LocalKriging::id_ (addresses are reused, ids never)
+    std::vector<std::uint32_t> ids;
+    std::array<double, 48 * 48> L;
+  };
   thread_local std::vector<std::pair<double, std::uint32_t>> nb;
+  thread_local Factor f;
   nearest(x, y, nb);
   const std::size_t n = nb.size();
   if (n == 0) return {mean_, model_.sill_db2};
-  // K = C(p_i − p_j) + diag(noise), Cholesky in place (n ≤ 48).
-  std::array<double, 48 * 48> K;
-  std::array<double, 48> c, w;
-  for (std::size_t i = 0; i < n; ++i) {
-    const KrigingPoint& pi = points_[nb[i].second];
-    c[i] = model_.covariance(std::sqrt(nb[i].first));
-    for (std::size_t j = 0; j < i; ++j) {
-      const KrigingPoint& pj = points_[nb[j].second];
-      K[i * 48 + j] = model_.covariance(std::hypot(pi.x_m - pj.x_m, pi.y_m - pj.y_m));
+  std::sort(nb.begin(), nb.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  bool same = f.owner == id_ && f.ids.size() == n;
+  for (std::size_t i = 0; same && i < n; ++i) same = f.ids[i] == nb[i].second;
+  auto& K = f.L;
+  if (!same) {
+    f.owner = id_;
+    f.ids.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      f.ids[i] = nb[i].second;
+      const KrigingPoint& pi = points_[nb[i].second];
+      for (std::size_t j = 0; j < i; ++j) {
+        const KrigingPoint& pj = points_[nb[j].second];
+        const double dx = pi.x_m - pj.x_m, dy = pi.y_m - pj.y_m;
+        K[i * 48 + j] = model_.covariance(std::sqrt(dx * dx + dy * dy));
+      }
+      K[i * 48 + i] = model_.sill_db2 + pi.noise_db2;
     }
-    K[i * 48 + i] = model_.sill_db2 + pi.noise_db2;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j <= i; ++j) {
-      double s = K[i * 48 + j];
-      for (std::size_t m = 0; m < j; ++m) s -= K[i * 48 + m] * K[j * 48 + m];
-      if (i == j) {
-        K[i * 48 + i] = std::sqrt(std::max(s, 1e-9));
-      } else {
-        K[i * 48 + j] = s / K[j * 48 + j];
+    // Cholesky in place (lower triangle).
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j <= i; ++j) {
+        double s = K[i * 48 + j];
+        for (std::size_t m = 0; m < j; ++m) s -= K[i * 48 + m] * K[j * 48 + m];
+        if (i == j) {
+          K[i * 48 + i] = std::sqrt(std::max(s, 1e-9));
+        } else {
+          K[i * 48 + j] = s / K[j * 48 + j];
+        }
       }
     }
   }
   // w = K⁻¹ c by forward then backward substitution.
+  std::array<double, 48> w;
   for (std::size_t i = 0; i < n; ++i) {
-    double s = c[i];
+    double s = model_.covariance(std::sqrt(nb[i].first));
     for (std::size_t m = 0; m < i; ++m) s -= K[i * 48 + m] * w[m];
     w[i] = s / K[i * 48 + i];
   }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <unordered_set>
 
 namespace wifixr::assets {
 
@@ -99,9 +100,17 @@ LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOpti
   for (const ScanValue& v : model.table.heard[n]) heard[v.scan] = true;
   std::vector<KrigingPoint> pts = det;
   const double nugget = model.covariance.nugget_db2;
+  // One miss per cell of a quarter range is enough to hold the field down, and bounds the cost
+  // on dense surveys (every scan is a miss of most networks).
+  const double thin_m = std::max(2.0, 0.25 * model.covariance.range_m);
+  std::unordered_set<std::uint64_t> used;
   for (std::size_t s = 0; s < model.table.scans.size(); ++s) {
     if (heard[s]) continue;
     const Scan& sc = model.table.scans[s];
+    const auto cx = static_cast<std::int64_t>(std::floor(sc.x_m / thin_m));
+    const auto cy = static_cast<std::int64_t>(std::floor(sc.y_m / thin_m));
+    if (!used.insert(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(cy)).second)
+      continue;
     const auto e = first.at(sc.x_m, sc.y_m);
     DetectionModel d = opt.scan.detection;
     d.p_max = model.detection_p_max;
@@ -168,14 +177,7 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
         }
       }
     });
-    LayerInfo info;
-    info.key = net.key;
-    info.ssid = net.ssid;
-    info.band = net.band;
-    info.channel = net.channel;
-    info.security = net.security;
-    info.sample_count = net.sample_count;
-    info.method = "scan-kriging";
+    LayerInfo info = layer_info_of(net, "scan-kriging");
     for (const auto& ap : net.access_points) info.bssids.push_back(ap.bssid);
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (std::size_t c = 0; c < g.count(); ++c) {

@@ -40,7 +40,6 @@ enum class BakeMethod {
 
 /// "scan-kriging", "grid", "exact" → method; nullopt otherwise.
 std::optional<BakeMethod> parse_bake_method(std::string_view text);
-std::string_view bake_method_name(BakeMethod method);
 
 /// Settings of the scan-kriging bake (ignored by the per-AP methods).
 struct ScanKrigingOptions {
@@ -98,6 +97,10 @@ std::vector<std::array<double, 2>> samples_to_enu(const std::vector<Sample>& sam
 Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const NetworkSet& networks,
                                 const BakeArea& area, const BakeOptions& options,
                                 std::vector<std::string>* notes = nullptr);
+
+/// A layer's description from its network (key, SSID, band, channel, security, sample count)
+/// and the method's name; BSSIDs, value range and smoothing are the caller's to fill.
+LayerInfo layer_info_of(const Network& net, std::string method);
 
 /// Bilinear value of a row-major grid at ENU (x, y); clamps to the edge outside.
 double sample_grid(const GridSpec& grid, const float* values, double x_m, double y_m);

@@ -17,6 +17,7 @@
 /// is ignored where a miss is no surprise. Units: metres, dBm, dB² for variances.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -89,6 +90,8 @@ class LocalKriging {
   double mean_ = 0.0;
   int k_ = 16;
   double max_r_ = 180.0;
+  std::uint64_t id_ = 0;  // identifies this field to the per-thread factor cache in at()
+  static std::atomic<std::uint64_t> next_id_;
   // Bucket grid over the points.
   double bx0_ = 0, by0_ = 0, bcell_ = 10;
   int bnx_ = 0, bny_ = 0;

@@ -25,14 +25,14 @@ namespace wifixr::assets {
 struct LayerInfo {
   std::string key;            ///< network key, unique in the file ("eduroam/ch6")
   std::string ssid;           ///< raw bytes (may be empty: hidden network)
-  std::vector<Bssid> bssids;  ///< access points whose fields were combined (max per cell)
+  std::vector<Bssid> bssids;  ///< access points whose readings made the layer
   Band band = Band::kUnknown;
   int channel = 0;
   Security security = Security::kUnknown;
   std::uint64_t sample_count = 0;
   float min_dbm = 0.0f;       ///< smallest value over nodes within mask_distance_m of data
   float max_dbm = 0.0f;       ///< largest value over those nodes
-  std::string method;         ///< "grid-thin-plate", "exact-v4", "exact-v4-trend", "ground-truth"
+  std::string method;  ///< "scan-kriging", "grid-thin-plate", "exact-v4", "exact-v4-trend", "ground-truth"
   double smoothing_m2 = 0.0;  ///< λ used (m²)
 };
 
@@ -47,7 +47,9 @@ struct BakedLayers {
   float clamp_max_dbm = 0.0f;
   std::vector<LayerInfo> layers;
   std::vector<float> values_dbm;  ///< layers × ny × nx
-  std::vector<float> distance_m;  ///< same shape: distance to the nearest sample (confidence)
+  /// Same shape: distance to the nearest sample, or (scan-kriging) the equivalent distance of the
+  /// estimate's variance (docs/LAYERS_FORMAT.md); the confidence layer either way.
+  std::vector<float> distance_m;
 
   [[nodiscard]] std::size_t layer_size() const { return grid.count(); }
   [[nodiscard]] const float* values(std::size_t layer) const {

@@ -39,9 +39,9 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
 /// DetectionModel default.
 double estimate_detection_rate(const ScanModel& model);
 
-/// Network `n`'s field: its detections, plus (opt.scan.non_detections) one censored site for
-/// each scan that heard other networks but not this one, placed by a first detections-only
-/// fit. The mean m is the detections' mean. Requires at least one detection.
+/// Network `n`'s field: its detections, plus (opt.scan.non_detections) a censored site for the
+/// scans that heard other networks but not this one (the first such scan in each square of a
+/// quarter of the covariance range), placed by a first detections-only fit. The mean m is the detections' mean. Requires at least one detection.
 LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOptions& opt);
 
 /// Fills `out` (origin, grid, clamps already set) with one layer per network that has at least
