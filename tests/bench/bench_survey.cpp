@@ -601,7 +601,8 @@ double per_ap_grid_seconds(const std::vector<Sample>& samples, const NetworkSet&
 }
 
 void bench_campus_bake(const Config& cfg) {
-  std::printf("\n== scan-kriging bake at campus scale (2 threads) vs the per-AP grid bake's cost per AP ==\n");
+  std::printf(
+      "\n== scan-kriging bake at campus scale (2 threads) vs the per-AP grid bake's cost per AP ==\n");
   const fs::path dir = cfg.tmp / ("wifixr_bench_campus_" + std::to_string(::getpid()));
   auto generated = generated_survey_campus(CampusOptions{});
   if (!generated.ok()) return;
@@ -632,14 +633,18 @@ void bench_campus_bake(const Config& cfg) {
   heard.erase(std::unique(heard.begin(), heard.end()), heard.end());
   const auto nets = group_networks(rep.survey.samples, NetworkKey::kSsidChannel, {});
   const double per_ap = per_ap_grid_seconds(rep.survey.samples, nets, *po.area, 8);
-  std::printf("generated campus, realistic survey: %zu BSSIDs heard, %zu rows, %zu networks, %d x %d nodes: scan-kriging %.2f s; "
-              "per-AP grid %.2f s per AP -> %.0f s for all (estimate), ratio %.3f\n",
-              heard.size(), rep.survey.samples.size(), baked->layers.size(), baked->grid.nx, baked->grid.ny, scan_s,
-              per_ap, per_ap * static_cast<double>(heard.size()), scan_s / (per_ap * static_cast<double>(heard.size())));
+  std::printf(
+      "generated campus, realistic survey: %zu BSSIDs heard, %zu rows, %zu networks, %d x %d nodes: "
+      "scan-kriging %.2f s; "
+      "per-AP grid %.2f s per AP -> %.0f s for all (estimate), ratio %.3f\n",
+      heard.size(), rep.survey.samples.size(), baked->layers.size(), baked->grid.nx, baked->grid.ny, scan_s,
+      per_ap, per_ap * static_cast<double>(heard.size()),
+      scan_s / (per_ap * static_cast<double>(heard.size())));
 
   // 1M synthetic samples: 100k scans of 10 rows each over the campus, 400 BSSIDs in 16 networks.
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> ux(campus.min_x_m, campus.max_x_m), uy(campus.min_y_m, campus.max_y_m);
+  std::uniform_real_distribution<double> ux(campus.min_x_m, campus.max_x_m),
+      uy(campus.min_y_m, campus.max_y_m);
   std::normal_distribution<double> fade(0.0, 4.0);
   std::vector<std::array<double, 2>> ap_xy(400);
   for (auto& a : ap_xy) a = {ux(rng), uy(rng)};
@@ -673,9 +678,9 @@ void bench_campus_bake(const Config& cfg) {
   const double big_s = seconds_since(t0);
   std::printf("1M synthetic samples (100k scans, 400 BSSIDs, 16 networks): scan-kriging %.2f s%s\n", big_s,
               big_baked.ok() ? "" : " (failed)");
-  json_out << "\"campus_bake\": {\"bssids_heard\": " << heard.size() << ", \"rows\": " << rep.survey.samples.size()
-           << ", \"networks\": " << baked->layers.size() << ", \"scan_kriging_s\": " << scan_s
-           << ", \"per_ap_grid_s_per_ap\": " << per_ap
+  json_out << "\"campus_bake\": {\"bssids_heard\": " << heard.size()
+           << ", \"rows\": " << rep.survey.samples.size() << ", \"networks\": " << baked->layers.size()
+           << ", \"scan_kriging_s\": " << scan_s << ", \"per_ap_grid_s_per_ap\": " << per_ap
            << ", \"per_ap_grid_estimate_s\": " << per_ap * static_cast<double>(heard.size())
            << ", \"one_million_samples_scan_kriging_s\": " << big_s << "},\n";
 }

@@ -46,4 +46,3 @@ TEST(ScanBake, OnARealisticSurveyTheBakeBeatsIdwAndThePerApMaximumDoesNot) {
   EXPECT_LT(bake.rmse_db, idw.rmse_db);
   EXPECT_LT(std::abs(bake.bias_db), 1.0);
 }
-

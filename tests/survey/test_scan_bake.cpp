@@ -181,7 +181,8 @@ TEST(EvalBake, NeedsTwoFilesForFileFoldsAndSharedNetworks) {
     std::string text = header;
     for (int k = 0; k < 10; ++k) {
       char line[256];
-      std::snprintf(line, sizeof line, "aa:bb:cc:00:00:0%d,%s,[ESS],2026-04-14 10:00:%02d,6,-70,%.6f,-76.9426,10,5,WIFI\n",
+      std::snprintf(line, sizeof line,
+                    "aa:bb:cc:00:00:0%d,%s,[ESS],2026-04-14 10:00:%02d,6,-70,%.6f,-76.9426,10,5,WIFI\n",
                     k % 3, ssid, k, lat0 + 0.0001 * k);
       text += line;
     }
@@ -194,10 +195,12 @@ TEST(EvalBake, NeedsTwoFilesForFileFoldsAndSharedNetworks) {
   EvalOptions e;
   auto one = evaluate_bake({a}, e);
   ASSERT_FALSE(one.ok());
-  EXPECT_NE(one.error().message().find("at least two survey files"), std::string::npos) << one.error().message();
+  EXPECT_NE(one.error().message().find("at least two survey files"), std::string::npos)
+      << one.error().message();
   auto disjoint = evaluate_bake({a, b}, e);
   ASSERT_FALSE(disjoint.ok());
-  EXPECT_NE(disjoint.error().message().find("nothing to score"), std::string::npos) << disjoint.error().message();
+  EXPECT_NE(disjoint.error().message().find("nothing to score"), std::string::npos)
+      << disjoint.error().message();
   e.predictors = {"bake", "magic"};
   auto unknown = evaluate_bake({a, b}, e);
   ASSERT_FALSE(unknown.ok());

@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "assets/bake/evaluate.hpp"
-#include "common/atomic_file.hpp"
 #include "command.hpp"
+#include "common/atomic_file.hpp"
 #include "survey_cli.hpp"
 
 namespace wifixr::app {
@@ -79,8 +79,9 @@ const CommandRegistrar kRegistrar{CommandSpec{
       sub.add_option("files", args->files, "Survey CSV files (WiGLE 1.4/1.6, Kismet export)");
       sub.add_option("--folds", args->folds, "file (leave one file out) or time:N (N time blocks)")
           ->capture_default_str();
-      sub.add_option("--predictors", args->predictors,
-                     "Comma-separated: bake, ap-max (the per-AP thin-plate bake; slow), idw, nearest, mean, kriging")
+      sub.add_option(
+             "--predictors", args->predictors,
+             "Comma-separated: bake, ap-max (the per-AP thin-plate bake; slow), idw, nearest, mean, kriging")
           ->capture_default_str();
       sub.add_option("--json", args->json, "Also write the figures as JSON to this file");
       add_bake_options(sub, args->bake);

@@ -49,7 +49,8 @@ Result<std::vector<Fold>> make_folds(const Survey& survey, const std::vector<Sam
   if (opt.folds == FoldKind::kFile) {
     if (survey.files.size() < 2) {
       return fail("eval-bake", "leaving one file out needs at least two survey files (got " +
-                                   std::to_string(survey.files.size()) + "); add files or use --folds time:N");
+                                   std::to_string(survey.files.size()) +
+                                   "); add files or use --folds time:N");
     }
     for (std::size_t f = 0; f < survey.files.size(); ++f) {
       Fold fold{survey.files[f].path.filename().string(), std::vector<bool>(samples.size())};
@@ -70,11 +71,12 @@ Result<std::vector<Fold>> make_folds(const Survey& survey, const std::vector<Sam
   }
   const double t0 = static_cast<double>(*times.begin()), t1 = static_cast<double>(*times.rbegin()) + 1.0;
   for (int k = 0; k < n; ++k) {
-    Fold fold{"time block " + std::to_string(k + 1) + "/" + std::to_string(n), std::vector<bool>(samples.size())};
+    Fold fold{"time block " + std::to_string(k + 1) + "/" + std::to_string(n),
+              std::vector<bool>(samples.size())};
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!samples[i].time_known) continue;  // rows without a time always train
-      const int b = std::min(n - 1, static_cast<int>((static_cast<double>(samples[i].time_unix_s) - t0) /
-                                                     (t1 - t0) * n));
+      const int b = std::min(
+          n - 1, static_cast<int>((static_cast<double>(samples[i].time_unix_s) - t0) / (t1 - t0) * n));
       fold.held_out[i] = b == k;
     }
     folds.push_back(std::move(fold));
@@ -85,7 +87,8 @@ Result<std::vector<Fold>> make_folds(const Survey& survey, const std::vector<Sam
 double idw(const std::vector<KrigingPoint>& pts, double x, double y, std::size_t k, double power) {
   std::vector<std::pair<double, double>> d;  // (distance², value)
   d.reserve(pts.size());
-  for (const auto& p : pts) d.emplace_back((p.x_m - x) * (p.x_m - x) + (p.y_m - y) * (p.y_m - y), p.value_dbm);
+  for (const auto& p : pts)
+    d.emplace_back((p.x_m - x) * (p.x_m - x) + (p.y_m - y) * (p.y_m - y), p.value_dbm);
   k = std::min(k, d.size());
   std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
   double sw = 0, sv = 0;
@@ -102,7 +105,8 @@ double idw(const std::vector<KrigingPoint>& pts, double x, double y, std::size_t
 Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& opt) {
   for (const auto& p : opt.predictors) {
     if (!kPredictors.count(p)) {
-      return fail("eval-bake", "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging)");
+      return fail("eval-bake",
+                  "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging)");
     }
   }
   if (opt.predictors.empty()) return fail("eval-bake", "no predictors to compare");
@@ -115,7 +119,8 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   auto folds = make_folds(survey.value(), samples, opt);
   if (!folds.ok()) return folds.error();
 
-  const BakeArea area = opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
+  const BakeArea area =
+      opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
   const EnuFrame frame(area.origin);
   const auto enu = samples_to_enu(samples, frame, opt.pipeline.bake.threads);
   BakeOptions bake = opt.pipeline.bake;
@@ -126,7 +131,9 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   plain.scan.non_detections = false;
   BakeOptions ap_max = bake;
   ap_max.method = BakeMethod::kGrid;
-  auto wants = [&](const char* p) { return std::find(opt.predictors.begin(), opt.predictors.end(), p) != opt.predictors.end(); };
+  auto wants = [&](const char* p) {
+    return std::find(opt.predictors.begin(), opt.predictors.end(), p) != opt.predictors.end();
+  };
 
   EvalReport report;
   report.folds = opt.folds == FoldKind::kFile ? "file" : "time:" + std::to_string(opt.time_blocks);
@@ -239,9 +246,11 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
     report.fold_summaries.push_back(fs);
   }
   if (pooled[0].n == 0) {
-    return fail("eval-bake",
-                "nothing to score: no held-out scan heard a network that the training files also heard (with at "
-                "least " + std::to_string(bake.min_samples) + " training scans); the files share no network?");
+    return fail(
+        "eval-bake",
+        "nothing to score: no held-out scan heard a network that the training files also heard (with at "
+        "least " +
+            std::to_string(bake.min_samples) + " training scans); the files share no network?");
   }
   for (std::size_t p = 0; p < np; ++p) {
     PredictorScore s;
@@ -259,19 +268,22 @@ std::string format_eval(const EvalReport& r) {
   char buf[256];
   std::size_t scored = 0;
   for (const auto& f : r.fold_summaries) scored += f.scored;
-  std::snprintf(buf, sizeof buf, "hold-out evaluation, folds by %s: %zu folds, %zu held-out network scans scored\n",
+  std::snprintf(buf, sizeof buf,
+                "hold-out evaluation, folds by %s: %zu folds, %zu held-out network scans scored\n",
                 r.folds.c_str(), r.fold_summaries.size(), scored);
   out += buf;
   for (const auto& f : r.fold_summaries) {
-    std::snprintf(buf, sizeof buf, "  held out %-28s %7zu training rows, %5zu scans, %6zu scored\n", f.held_out.c_str(),
-                  f.training_rows, f.held_out_scans, f.scored);
+    std::snprintf(buf, sizeof buf, "  held out %-28s %7zu training rows, %5zu scans, %6zu scored\n",
+                  f.held_out.c_str(), f.training_rows, f.held_out_scans, f.scored);
     out += buf;
   }
   for (const auto& n : r.notes) out += "  note: " + n + "\n";
-  out += "predictor      n      RMSE dB  MAE dB  bias dB | RMSE by distance to training data: 0-10 m  10-30 m  >30 m\n";
+  out +=
+      "predictor      n      RMSE dB  MAE dB  bias dB | RMSE by distance to training data: 0-10 m  10-30 m  "
+      ">30 m\n";
   for (const auto& s : r.scores) {
-    std::snprintf(buf, sizeof buf, "%-10s %7zu %9.2f %7.2f %+8.2f |", s.name.c_str(), s.pooled.n, s.pooled.rmse_db,
-                  s.pooled.mae_db, s.pooled.bias_db);
+    std::snprintf(buf, sizeof buf, "%-10s %7zu %9.2f %7.2f %+8.2f |", s.name.c_str(), s.pooled.n,
+                  s.pooled.rmse_db, s.pooled.mae_db, s.pooled.bias_db);
     out += buf;
     for (const auto& b : s.by_distance) {
       std::snprintf(buf, sizeof buf, "  %6.2f (%zu)", b.rmse_db, b.n);
@@ -304,9 +316,10 @@ std::string eval_json(const EvalReport& r) {
   j["folds"] = r.folds;
   j["fold_summaries"] = nlohmann::json::array();
   for (const auto& f : r.fold_summaries) {
-    j["fold_summaries"].push_back(
-        {{"held_out", f.held_out}, {"training_rows", f.training_rows}, {"held_out_scans", f.held_out_scans},
-         {"scored", f.scored}});
+    j["fold_summaries"].push_back({{"held_out", f.held_out},
+                                   {"training_rows", f.training_rows},
+                                   {"held_out_scans", f.held_out_scans},
+                                   {"scored", f.scored}});
   }
   j["predictors"] = nlohmann::json::array();
   for (const auto& s : r.scores) {

@@ -160,7 +160,8 @@ LocalKriging::LocalKriging(std::vector<KrigingPoint> points, CovarianceModel mod
   for (std::size_t c = 1; c < bucket_start_.size(); ++c) bucket_start_[c] += bucket_start_[c - 1];
   bucket_items_.resize(points_.size());
   std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (std::size_t i = 0; i < points_.size(); ++i) bucket_items_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    bucket_items_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 void LocalKriging::nearest(double x, double y, std::vector<std::pair<double, std::uint32_t>>& out) const {

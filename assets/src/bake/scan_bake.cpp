@@ -55,12 +55,12 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
   ScanModel m;
   m.table = build_scans(samples, enu, networks, opt.file_devices);
   const std::size_t devices = m.table.devices.size();
-  m.device_offset_db = opt.scan.device_offsets
-                           ? estimate_device_offsets(samples, enu, m.table, networks)
-                           : std::vector<double>(devices, 0.0);
+  m.device_offset_db = opt.scan.device_offsets ? estimate_device_offsets(samples, enu, m.table, networks)
+                                               : std::vector<double>(devices, 0.0);
   // Sensitivity per device: the 1st percentile of what it logged (offset-corrected).
   std::vector<std::vector<float>> logged(devices);
-  for (const Sample& s : samples) logged[m.table.file_device[s.file_index]].push_back(static_cast<float>(s.rssi_dbm));
+  for (const Sample& s : samples)
+    logged[m.table.file_device[s.file_index]].push_back(static_cast<float>(s.rssi_dbm));
   std::vector<float> all;
   for (const auto& v : logged) all.insert(all.end(), v.begin(), v.end());
   auto percentile1 = [](std::vector<float> v) {
@@ -91,9 +91,9 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
 
 LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOptions& opt) {
   const auto& det = model.detections[n];
-  const double mean =
-      std::accumulate(det.begin(), det.end(), 0.0, [](double a, const KrigingPoint& p) { return a + p.value_dbm; }) /
-      static_cast<double>(std::max<std::size_t>(det.size(), 1));
+  const double mean = std::accumulate(det.begin(), det.end(), 0.0,
+                                      [](double a, const KrigingPoint& p) { return a + p.value_dbm; }) /
+                      static_cast<double>(std::max<std::size_t>(det.size(), 1));
   LocalKriging first(det, model.covariance, mean, opt.scan.neighbours);
   if (!opt.scan.non_detections) return first;
   std::vector<bool> heard(model.table.scans.size(), false);
@@ -109,7 +109,8 @@ LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOpti
     const Scan& sc = model.table.scans[s];
     const auto cx = static_cast<std::int64_t>(std::floor(sc.x_m / thin_m));
     const auto cy = static_cast<std::int64_t>(std::floor(sc.y_m / thin_m));
-    if (!used.insert(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(cy)).second)
+    if (!used.insert(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(cy))
+             .second)
       continue;
     const auto e = first.at(sc.x_m, sc.y_m);
     DetectionModel d = opt.scan.detection;
@@ -133,11 +134,12 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
   const GridSpec& g = out.grid;
   {
     char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "scan kriging: %zu scans, %zu device(s); covariance sill %.1f dB², range %.0f m, nugget %.1f dB²; "
-                  "a strong AP is logged by %.0f%% of scans",
-                  model.table.scans.size(), model.table.devices.size(), model.covariance.sill_db2,
-                  model.covariance.range_m, model.covariance.nugget_db2, 100.0 * model.detection_p_max);
+    std::snprintf(
+        buf, sizeof buf,
+        "scan kriging: %zu scans, %zu device(s); covariance sill %.1f dB², range %.0f m, nugget %.1f dB²; "
+        "a strong AP is logged by %.0f%% of scans",
+        model.table.scans.size(), model.table.devices.size(), model.covariance.sill_db2,
+        model.covariance.range_m, model.covariance.nugget_db2, 100.0 * model.detection_p_max);
     note(buf);
     for (std::size_t d = 0; d < model.table.devices.size() && model.table.devices.size() > 1; ++d) {
       std::snprintf(buf, sizeof buf, "device '%s': gain offset %+.1f dB, sensitivity %.0f dBm",

@@ -257,15 +257,18 @@ void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOp
   // Outdoor APs on lamp posts at path vertices (junctions and bends).
   std::vector<glm::dvec2> spots;
   for (const auto& line : campus.paths) spots.insert(spots.end(), line.begin(), line.end());
-  const auto outdoor = static_cast<std::size_t>(std::lround(options.outdoor_ap_share * static_cast<double>(indoor)));
+  const auto outdoor =
+      static_cast<std::size_t>(std::lround(options.outdoor_ap_share * static_cast<double>(indoor)));
   for (std::size_t k = 0; k < outdoor && !spots.empty(); ++k) {
-    const glm::dvec2 p = spots[static_cast<std::size_t>(uni(rng) * static_cast<double>(spots.size())) % spots.size()];
+    const glm::dvec2 p =
+        spots[static_cast<std::size_t>(uni(rng) * static_cast<double>(spots.size())) % spots.size()];
     add_radios({p.x, p.y, 4.0});
   }
   // Two lab networks with one AP each (one SSID needs CSV quoting).
   if (!campus.buildings.empty()) {
-    const auto& b0 = campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
-                                      campus.buildings.size()];
+    const auto& b0 =
+        campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
+                         campus.buildings.size()];
     const glm::dvec2 p = point_in(b0);
     aps_.push_back({next_bssid++, "Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, {p.x, p.y, 2.5}, 20.0});
     aps_.push_back({next_bssid++, "LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, {p.x, p.y, 2.5}, 23.0});
@@ -404,7 +407,8 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     if (!replay) route.clear();
     std::mt19937_64 rng(opt.seed * 1000003ull + static_cast<std::uint64_t>(walk) * 7919ull + 17);
     // Radio draws come from the walk's generator on the ideal path (as before), else per session.
-    std::mt19937_64 radio_rng(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull + 3);
+    std::mt19937_64 radio_rng(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull +
+                              3);
     std::mt19937_64& rr = opt.walk_together ? radio_rng : rng;
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
@@ -441,34 +445,35 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
         x = route[static_cast<std::size_t>(step)].x;
         y = route[static_cast<std::size_t>(step)].y;
       } else {
-      // advance along the path graph
-      double move = opt.walk_speed_m_s * opt.sample_period_s * (0.8 + 0.4 * uni(rng));
-      for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
-        const double seg = std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y);
-        if (along + move < seg) {
-          along += move;
-          move = 0.0;
-        } else {
-          move -= seg - along;
-          along = 0.0;
-          prev = from;
-          from = to;
-          std::vector<std::size_t> options(adj[from].begin(), adj[from].end());
-          if (options.size() > 1)
-            options.erase(std::remove(options.begin(), options.end(), prev), options.end());
-          if (adj[from].empty()) break;
-          int fewest = std::numeric_limits<int>::max();
-          for (std::size_t o : options) fewest = std::min(fewest, walked[edge(from, o)]);
-          std::erase_if(options, [&](std::size_t o) { return walked[edge(from, o)] != fewest; });
-          to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) %
-                       options.size()];
-          ++walked[edge(from, to)];
+        // advance along the path graph
+        double move = opt.walk_speed_m_s * opt.sample_period_s * (0.8 + 0.4 * uni(rng));
+        for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
+          const double seg = std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y);
+          if (along + move < seg) {
+            along += move;
+            move = 0.0;
+          } else {
+            move -= seg - along;
+            along = 0.0;
+            prev = from;
+            from = to;
+            std::vector<std::size_t> options(adj[from].begin(), adj[from].end());
+            if (options.size() > 1)
+              options.erase(std::remove(options.begin(), options.end(), prev), options.end());
+            if (adj[from].empty()) break;
+            int fewest = std::numeric_limits<int>::max();
+            for (std::size_t o : options) fewest = std::min(fewest, walked[edge(from, o)]);
+            std::erase_if(options, [&](std::size_t o) { return walked[edge(from, o)] != fewest; });
+            to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) %
+                         options.size()];
+            ++walked[edge(from, to)];
+          }
         }
-      }
-      const double seg = std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
-      x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
-      y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
-      route.push_back({x, y});
+        const double seg =
+            std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
+        x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
+        y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
+        route.push_back({x, y});
       }
       const GpsErrorModel::Fix g = gps.next();
       const double reported = g.accuracy_m;

@@ -52,7 +52,7 @@ struct ErrorStats {
 struct PredictorScore {
   std::string name;
   ErrorStats pooled;
-  std::array<ErrorStats, 3> by_distance;       ///< kEvalBandUpper_m bands
+  std::array<ErrorStats, 3> by_distance;         ///< kEvalBandUpper_m bands
   std::map<std::string, ErrorStats> by_network;  ///< network key → stats
 };
 

@@ -17,7 +17,7 @@ namespace wifixr::assets {
 
 struct ScanModel {
   ScanTable table;
-  std::vector<double> device_offset_db;       ///< per device (0 when not estimated)
+  std::vector<double> device_offset_db;        ///< per device (0 when not estimated)
   std::vector<double> device_sensitivity_dbm;  ///< per device, offset-corrected units
   CovarianceModel covariance;
   /// Chance that a scan logs a network heard well above the sensitivity (DetectionModel::p_max):
@@ -41,7 +41,8 @@ double estimate_detection_rate(const ScanModel& model);
 
 /// Network `n`'s field: its detections, plus (opt.scan.non_detections) a censored site for the
 /// scans that heard other networks but not this one (the first such scan in each square of a
-/// quarter of the covariance range), placed by a first detections-only fit. The mean m is the detections' mean. Requires at least one detection.
+/// quarter of the covariance range), placed by a first detections-only fit. The mean m is the detections'
+/// mean. Requires at least one detection.
 LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOptions& opt);
 
 /// Fills `out` (origin, grid, clamps already set) with one layer per network that has at least

@@ -41,7 +41,7 @@ struct ScanValue {
 
 struct ScanTable {
   std::vector<Scan> scans;
-  std::vector<std::string> devices;  ///< device names ("SM-G960U", "file survey3.csv")
+  std::vector<std::string> devices;        ///< device names ("SM-G960U", "file survey3.csv")
   std::vector<std::uint32_t> file_device;  ///< file index → device index
   /// heard[n]: the scans in which network n (NetworkSet order) was heard, by scan index.
   std::vector<std::vector<ScanValue>> heard;
