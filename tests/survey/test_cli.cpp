@@ -246,3 +246,47 @@ TEST(SurveyCli, UnknownChannelIsPrintedAsUnknown) {
   EXPECT_NE(baked[0].find("ch ?"), std::string::npos) << baked[0];
   EXPECT_EQ(baked[0].find("ch 0"), std::string::npos) << baked[0];
 }
+
+TEST(SurveyCli, EvalBakeComparesTheBakeWithBaselinesAndWritesJson) {
+  const fs::path dir = out("eval");
+  fs::remove_all(dir);
+  auto sim = run_cli(
+      "simulate-survey --realistic --campus blocks --size 240 --blocks 2 --sessions 4 --session-s 240 "
+      "--out " +
+      dir.string());
+  ASSERT_EQ(sim.rc, 0) << sim.out;
+  const fs::path json = dir / "eval.json";
+  auto r =
+      run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " " +
+              (dir / "session2_receiverB.csv").string() + " " + (dir / "session3_receiverA.csv").string() +
+              " " + (dir / "session4_receiverB.csv").string() + " --cell 8m --json " + json.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("folds by file: 4 folds"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* p :
+       {"\"bake\"", "\"idw\"", "\"nearest\"", "\"mean\"", "\"kriging\"", "\"0-10m\"", "\"rmse_db\""})
+    EXPECT_NE(text.find(p), std::string::npos) << p;
+  // Time folds, and the usage errors.
+  auto t = run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:3 --cell 8m");
+  EXPECT_EQ(t.rc, 0) << t.out;
+  EXPECT_NE(t.out.find("time block 3/3"), std::string::npos) << t.out;
+  const struct {
+    std::string args;
+    int rc;
+    const char* needle;
+  } bad[] = {
+      {"eval-bake " + (dir / "session1_receiverA.csv").string(), 1, "at least two survey files"},
+      {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:1", 2, "--folds"},
+      {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds rows", 2,
+       "expected file or time:N"},
+      {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:2 --predictors bake,guess",
+       1, "unknown predictor 'guess'"},
+      {"eval-bake", 2, "give the survey files"},
+  };
+  for (const auto& c : bad) {
+    auto b = run_cli(c.args);
+    EXPECT_EQ(b.rc, c.rc) << c.args << "\n" << b.out;
+    EXPECT_NE(b.out.find(c.needle), std::string::npos) << c.args << "\n" << b.out;
+  }
+}
