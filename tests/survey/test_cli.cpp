@@ -267,6 +267,10 @@ TEST(SurveyCli, EvalBakeComparesTheBakeWithBaselinesAndWritesJson) {
   for (const char* p :
        {"\"bake\"", "\"idw\"", "\"nearest\"", "\"mean\"", "\"kriging\"", "\"0-10m\"", "\"rmse_db\""})
     EXPECT_NE(text.find(p), std::string::npos) << p;
+  auto in_sample =
+      run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds in-sample --cell 8m");
+  EXPECT_EQ(in_sample.rc, 0) << in_sample.out;
+  EXPECT_NE(in_sample.out.find("folds by in-sample: 1 folds"), std::string::npos) << in_sample.out;
   // Time folds, and the usage errors.
   auto t = run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:3 --cell 8m");
   EXPECT_EQ(t.rc, 0) << t.out;
@@ -279,7 +283,7 @@ TEST(SurveyCli, EvalBakeComparesTheBakeWithBaselinesAndWritesJson) {
       {"eval-bake " + (dir / "session1_receiverA.csv").string(), 1, "at least two survey files"},
       {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:1", 2, "--folds"},
       {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds rows", 2,
-       "expected file or time:N"},
+       "expected file, time:N or in-sample"},
       {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:2 --predictors bake,guess",
        1, "unknown predictor 'guess'"},
       {"eval-bake", 2, "give the survey files"},

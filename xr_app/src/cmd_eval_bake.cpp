@@ -25,6 +25,8 @@ Result<assets::EvalOptions> to_eval_options(const Args& a) {
   o.pipeline = std::move(pipeline.value());
   if (a.folds == "file") {
     o.folds = assets::FoldKind::kFile;
+  } else if (a.folds == "in-sample") {
+    o.folds = assets::FoldKind::kInSample;
   } else if (a.folds.rfind("time:", 0) == 0) {
     const std::string n = a.folds.substr(5);
     int blocks = 0;
@@ -35,7 +37,7 @@ Result<assets::EvalOptions> to_eval_options(const Args& a) {
     o.folds = assets::FoldKind::kTime;
     o.time_blocks = blocks;
   } else {
-    return fail("--folds", "expected file or time:N, got '" + a.folds + "'");
+    return fail("--folds", "expected file, time:N or in-sample, got '" + a.folds + "'");
   }
   o.predictors.clear();
   std::size_t start = 0;
@@ -77,7 +79,9 @@ const CommandRegistrar kRegistrar{CommandSpec{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("files", args->files, "Survey CSV files (WiGLE 1.4/1.6, Kismet export)");
-      sub.add_option("--folds", args->folds, "file (leave one file out) or time:N (N time blocks)")
+      sub.add_option("--folds", args->folds,
+                     "file (leave one file out), time:N (N time blocks) or in-sample (train and predict on "
+                     "everything: the layers against their own data)")
           ->capture_default_str();
       sub.add_option(
              "--predictors", args->predictors,

@@ -59,6 +59,10 @@ Result<std::vector<Fold>> make_folds(const Survey& survey, const std::vector<Sam
     }
     return folds;
   }
+  if (opt.folds == FoldKind::kInSample) {
+    folds.push_back({"nothing (in-sample)", std::vector<bool>(samples.size(), true)});
+    return folds;
+  }
   const int n = opt.time_blocks;
   if (n < 2) return fail("eval-bake", "time folds need at least 2 blocks (time:N with N >= 2)");
   std::set<std::int64_t> times;
@@ -136,7 +140,9 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   };
 
   EvalReport report;
-  report.folds = opt.folds == FoldKind::kFile ? "file" : "time:" + std::to_string(opt.time_blocks);
+  report.folds = opt.folds == FoldKind::kFile        ? "file"
+                 : opt.folds == FoldKind::kInSample ? "in-sample"
+                                                    : "time:" + std::to_string(opt.time_blocks);
   const std::size_t np = opt.predictors.size();
   std::vector<Accumulator> pooled(np);
   std::vector<std::array<Accumulator, 3>> banded(np);
@@ -145,9 +151,14 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   for (const Fold& fold : folds.value()) {
     Split train, test;
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      Split& s = fold.held_out[i] ? test : train;
-      s.samples.push_back(samples[i]);
-      s.enu.push_back(enu[i]);
+      if (opt.folds == FoldKind::kInSample || !fold.held_out[i]) {
+        train.samples.push_back(samples[i]);
+        train.enu.push_back(enu[i]);
+      }
+      if (fold.held_out[i]) {
+        test.samples.push_back(samples[i]);
+        test.enu.push_back(enu[i]);
+      }
     }
     FoldSummary fs{fold.name, train.samples.size(), 0, 0};
     if (train.samples.empty() || test.samples.empty()) {

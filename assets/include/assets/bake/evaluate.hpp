@@ -31,7 +31,9 @@
 
 namespace wifixr::assets {
 
-enum class FoldKind { kFile, kTime };
+/// kInSample trains on everything and predicts the same scans: how far the layers are from the
+/// data they were made from (compare with the readings' own noise), not a hold-out error.
+enum class FoldKind { kFile, kTime, kInSample };
 
 struct EvalOptions {
   FoldKind folds = FoldKind::kFile;
@@ -62,7 +64,7 @@ struct FoldSummary {
 };
 
 struct EvalReport {
-  std::string folds;  ///< "file" or "time:N"
+  std::string folds;  ///< "file", "time:N" or "in-sample"
   std::vector<FoldSummary> fold_summaries;
   std::vector<PredictorScore> scores;  ///< in EvalOptions::predictors order
   std::vector<std::string> notes;
