@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(wifixr_simulator SHARED ${SIM_SOURCES})
-target_link_libraries(wifixr_simulator PRIVATE wifixr_options Vulkan::Vulkan X11::X11 PNG::PNG nlohmann_json::nlohmann_json
+target_link_libraries(wifixr_simulator PRIVATE wifixr_options wifixr_common Vulkan::Vulkan X11::X11 PNG::PNG nlohmann_json::nlohmann_json
                       Threads::Threads)
 # OpenXR headers only: the runtime must not link the loader.
 target_include_directories(wifixr_simulator PRIVATE ${OPENXR_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "common/atomic_file.hpp"
+#include "common/json_guard.hpp"
 
 namespace wifixr::ptf {
 namespace fs = std::filesystem;
@@ -91,7 +91,8 @@ void PtfLibrary::load_saved() {
   if (!in) return;
   std::ostringstream text;
   text << in.rdbuf();
-  const auto j = nlohmann::json::parse(text.str(), nullptr, false);
+  const bool shallow = json_nesting_ok(values_file_.string(), text.str()).ok();
+  const auto j = shallow ? nlohmann::json::parse(text.str(), nullptr, false) : nlohmann::json(nullptr);
   if (j.is_discarded() || !j.is_object()) {
     messages_.push_back(values_file_.string() + ": not a JSON object; saved PTF values ignored (kept on disk until a value is set)");
     return;

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/text_file.hpp"
+
 namespace wifixr::ptf {
 namespace {
 
@@ -290,11 +292,9 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
 }
 
 Result<PtfSource> load_ptf_source(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path, "cannot open PTF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_ptf_source(path, text.str());
+  auto text = read_text_file(path, "PTF file");
+  if (!text.ok()) return text.error();
+  return parse_ptf_source(path, std::move(*text));
 }
 
 void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values) {

@@ -11,6 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/json_guard.hpp"
+#include "common/text_file.hpp"
+
 namespace wifixr::sim {
 namespace {
 
@@ -216,16 +219,18 @@ std::string json_to_text(const nlohmann::json& v) {
 }
 
 bool load_file(SimConfig& out, const std::string& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open the configuration file";
+  auto text = wifixr::read_text_file(path, "configuration file");
+  if (!text.ok()) {
+    error = text.error().message();
     return false;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
+  if (auto deep = wifixr::json_nesting_ok(path, *text); !deep.ok()) {
+    error = deep.error().message();
+    return false;
+  }
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(ss.str());
+    doc = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::parse_error& e) {
     // The library's message names line and column.
     error = path + ": " + e.what();

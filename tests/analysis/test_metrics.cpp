@@ -280,7 +280,7 @@ TEST(Requirements, ParsedWithUnitsCheckedAndClearErrors) {
   }
   auto missing = load_requirements("/nonexistent/r.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message().find("cannot open"), std::string::npos);
+  EXPECT_NE(missing.error().message().find("requirements file does not exist"), std::string::npos);
 }
 
 TEST(MetricsOutput, JsonAndCsvCarryEveryMetric) {

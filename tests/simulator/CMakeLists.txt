@@ -43,7 +43,7 @@ gtest_discover_tests(test_simulator_hello_xr TEST_PREFIX "corevalidation."
 wifixr_test(test_simulator_parsers
   SOURCES test_sim_parsers.cpp ${CMAKE_SOURCE_DIR}/simulator/src/config.cpp ${CMAKE_SOURCE_DIR}/simulator/src/path_script.cpp
           ${CMAKE_SOURCE_DIR}/simulator/src/interaction_profiles.cpp
-  LIBS nlohmann_json::nlohmann_json PkgConfig::OPENXR
+  LIBS wifixr_common nlohmann_json::nlohmann_json PkgConfig::OPENXR
   LABELS unit)
 target_include_directories(test_simulator_parsers PRIVATE ${CMAKE_SOURCE_DIR}/simulator/src
                            ${WIFIXR_SIMULATOR_GENERATED_DIR})

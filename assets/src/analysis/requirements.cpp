@@ -6,6 +6,9 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "common/json_guard.hpp"
+#include "common/text_file.hpp"
+
 namespace wifixr::assets {
 
 namespace {
@@ -28,13 +31,14 @@ constexpr Field kFields[] = {
 };
 
 std::string shown(const json& j) {
-  std::string s = j.dump();
+  std::string s = excerpt(j.dump());
   return j.is_string() ? "string " + s : std::string(j.type_name()) + " " + s;
 }
 
 }  // namespace
 
 Result<Requirements> parse_requirements(const std::string& name, const std::string& text) {
+  if (auto deep = json_nesting_ok(name, text); !deep.ok()) return deep.error();
   json root = json::parse(text, nullptr, false);
   if (root.is_discarded()) return fail(name, "not valid JSON");
   if (!root.is_object()) return fail(name, "expected a JSON object of requirements");
@@ -83,7 +87,7 @@ Result<Requirements> parse_requirements(const std::string& name, const std::stri
           const json& p = poly[i];
           const std::string pw = where + ".polygon[" + std::to_string(i) + "]";
           if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-            return fail(pw, "expected [lat_deg, lon_deg], got " + p.dump());
+            return fail(pw, "expected [lat_deg, lon_deg], got " + excerpt(p.dump()));
           const double lat = p[0].get<double>(), lon = p[1].get<double>();
           if (!(std::fabs(lat) <= 90.0) || !(std::fabs(lon) <= 180.0))
             return fail(pw, "latitude must lie in [-90, 90] and longitude in [-180, 180] degrees");
@@ -103,10 +107,9 @@ Result<Requirements> parse_requirements(const std::string& name, const std::stri
 }
 
 Result<Requirements> load_requirements(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open requirements file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_requirements(path.string(), text);
+  auto text = read_text_file(path, "requirements file");
+  if (!text.ok()) return text.error();
+  return parse_requirements(path.string(), *text);
 }
 
 std::string requirements_json(const Requirements& r) {

@@ -14,6 +14,7 @@
 
 #include "assets/survey/wigle_reader.hpp"
 #include "common/atomic_file.hpp"
+#include "common/json_guard.hpp"
 
 namespace wifixr::assets {
 
@@ -266,6 +267,8 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
       dist_off + layer_bytes * count > file_bytes) {
     return fail(where, "inconsistent header (sizes or offsets do not fit the file)");
   }
+  const std::string_view meta_text(reinterpret_cast<const char*>(b.data() + meta_off), meta_bytes);
+  if (auto deep = json_nesting_ok(where, meta_text); !deep.ok()) return deep.error();
   nlohmann::json meta =
       nlohmann::json::parse(reinterpret_cast<const char*>(b.data() + meta_off),
                             reinterpret_cast<const char*>(b.data() + meta_off + meta_bytes), nullptr, false);

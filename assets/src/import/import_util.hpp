@@ -4,26 +4,23 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "common/json_guard.hpp"
 #include "common/result.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets::import_detail {
 
+/// Import inputs (a city's OSM extract, a map image) may be large: capped at 1 GiB, not 16 MiB.
 inline Result<std::string> read_text_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return fail(path.string(), "file does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open for reading");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return fail(path.string(), "read error");
-  return text;
+  return wifixr::read_text_file(path, "file", std::size_t{1} << 30);
 }
 
 /// Parses JSON; a syntax error names the line and column (nlohmann's own wording).
 inline Result<nlohmann::json> parse_json(const std::string& name, const std::string& text) {
+  if (auto deep = json_nesting_ok(name, text); !deep.ok()) return deep.error();
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999

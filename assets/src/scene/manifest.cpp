@@ -11,6 +11,8 @@
 #include <utility>
 
 #include "common/atomic_file.hpp"
+#include "common/json_guard.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -165,11 +167,10 @@ class FieldReader {
 }  // namespace
 
 Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return fail(path.string(), "scene manifest does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open scene manifest");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto read = read_text_file(path, "scene manifest");
+  if (!read.ok()) return read.error();
+  const std::string& text = *read;
+  if (auto deep = json_nesting_ok(path.string(), text); !deep.ok()) return deep.error();
   json root;
   try {
     root = json::parse(text);
