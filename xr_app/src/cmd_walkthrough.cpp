@@ -66,7 +66,9 @@ int run_walkthrough(const WalkArgs& a) {
   options.ptf_in_frame = a.ptf_in_frame;
   options.planner_in_frame = a.planner_in_frame;
   options.trace_path = a.trace;
-  options.max_frames = a.simulator ? 0 : a.frames;  // the simulator ends the session itself
+  // The simulator also ends each session after --frames; the app's own count spans sessions
+  // recreated after a loss, so --frames holds then too.
+  options.max_frames = a.frames;
   auto report = run_xr_walkthrough(*scene, options);
   if (!report.ok()) return report_failure(report.error().message());
   std::cout << "session ended after " << report->frames_rendered << " rendered frames (" << report->frames_total
@@ -90,7 +92,10 @@ CommandSpec kWalkthrough{
       app.add_flag("--headless", args->headless, "Simulator without a window (CI captures)");
       app.add_flag("--window", args->window, "Simulator in a desktop window (keyboard and mouse)");
       app.add_option("--path", args->path, "Simulator: scripted path file replayed frame by frame");
-      app.add_option("--frames", args->frames, "End the session after N frames");
+      app.add_option("--frames", args->frames,
+                     "End the session after N frames (N >= 1); without it the session runs until the user or "
+                     "the runtime ends it")
+          ->check(CLI::PositiveNumber);
       app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
       app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
       app.add_flag("--ptf-in-frame", args->ptf_in_frame,
