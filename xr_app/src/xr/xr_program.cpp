@@ -455,12 +455,28 @@ class Walkthrough {
             XR_CHECK(xrBeginSession(session_, &bi));
             running_ = true;
           } else if (e.state == XR_SESSION_STATE_STOPPING) {
-            XR_CHECK(xrEndSession(session_));
+            // A session lost while stopping ends with LOSS_PENDING, the next event: not an error.
+            if (const XrResult r = xrEndSession(session_); XR_FAILED(r) && r != XR_ERROR_SESSION_LOST)
+              throw_xr_error(r, "xrEndSession(session_)", __FILE__, __LINE__);
             running_ = false;
           } else if (e.state == XR_SESSION_STATE_EXITING) {
             return false;
           } else if (e.state == XR_SESSION_STATE_LOSS_PENDING) {
-            // The runtime lost the device (headset unplugged): rebuild the session from scratch.
+            // The runtime lost the device (headset unplugged): rebuild the session from scratch,
+            // a bounded number of times, so a runtime that keeps losing it cannot loop forever.
+            // Lost once --frames were rendered: the run is done.
+            if (options_.max_frames && report_.frames_rendered >= options_.max_frames) {
+              destroy_session();
+              running_ = false;
+              return false;
+            }
+            if (report_.sessions_recreated >= options_.max_session_recreations)
+              throw std::runtime_error("the OpenXR session was lost " +
+                                       std::to_string(report_.sessions_recreated + 1) + " times (after " +
+                                       std::to_string(report_.frames_rendered) +
+                                       " rendered frames); giving up after " +
+                                       std::to_string(options_.max_session_recreations) + " recreations");
+            ++report_.sessions_recreated;
             if (options_.print_progress) std::cout << "OpenXR session lost; recreating it\n";
             destroy_session();
             running_ = false;

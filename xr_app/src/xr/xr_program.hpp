@@ -27,7 +27,12 @@ enum class StereoPath { automatic, multiview, per_view };
 
 struct XrRunOptions {
   StereoPath stereo = StereoPath::automatic;
-  std::uint64_t max_frames = 0;  ///< stop (xrRequestExitSession) after this many frames; 0: never
+  /// Stop (xrRequestExitSession) after this many rendered frames, counted across sessions
+  /// recreated after a loss; 0: never.
+  std::uint64_t max_frames = 0;
+  /// A lost session (LOSS_PENDING) is recreated at most this many times in a run; the next loss
+  /// ends the run with an Error ("session lost N times ... giving up").
+  std::uint32_t max_session_recreations = 3;
   bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
   bool print_progress = true;
   /// When set, one JSON line per frame (head, stage origin, yaw, scale in ENU) is written here
@@ -48,6 +53,7 @@ struct XrRunReport {
   std::uint64_t frames_rendered = 0;  ///< frames with shouldRender true
   std::uint64_t frames_total = 0;     ///< xrWaitFrame calls
   std::uint32_t validation_errors = 0;
+  std::uint32_t sessions_recreated = 0;  ///< sessions rebuilt after LOSS_PENDING
   std::string runtime_name;
   std::string stereo_path;  ///< "multiview" or "per-view": what the run used
   double first_frame_ms = -1.0;  ///< process start → first frame recorded and submitted (ms)
