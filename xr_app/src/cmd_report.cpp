@@ -1,5 +1,7 @@
 // @brief `wifixr report --scene S --out DIR`: the planner's answers as JSON, CSV, PNG maps,
 // volume snapshots and one self-contained HTML page.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -101,6 +103,30 @@ ptf::PtfParams contention_params(const ptf::WifiLayers& w) {
   return p;
 }
 
+// --out as a folder path without a trailing slash, so its parent and name are both known.
+fs::path output_folder(const std::string& out) {
+  fs::path p = fs::absolute(fs::path(out)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// Moves every file of `from` into `to` (created when missing), each by rename(), replacing
+// files of the same name; `to`'s other files stay. The renames cannot fail half way for want of
+// space, since `from` is a sibling on the same file system.
+Status move_files_into(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to, ec);
+  if (ec) return fail(to.string(), "cannot create folder: " + ec.message());
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(from, ec)) files.push_back(e.path());
+  if (ec) return fail(from.string(), "cannot list the new report: " + ec.message());
+  for (const auto& f : files) {
+    fs::rename(f, to / f.filename(), ec);
+    if (ec) return fail((to / f.filename()).string(), "cannot move the new file into place: " + ec.message());
+  }
+  return Ok{};
+}
+
 int run(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   assets::Requirements req;
@@ -149,11 +175,25 @@ int run(const Args& a) {
     after = planner->metrics(*after_layers);
   }
 
-  const fs::path out = a.out;
+  // Everything is written into a temporary sibling folder first and moved into --out only when
+  // all of it succeeded, so a failure half way leaves an earlier report untouched.
+  const fs::path final_out = output_folder(a.out);
+  const fs::path out =
+      final_out.parent_path() / ("." + final_out.filename().string() + ".tmp-" + std::to_string(::getpid()));
   const assets::EnuFrame frame(planner->layers().origin);
   std::error_code ec;
+  if (fs::exists(final_out, ec) && !fs::is_directory(final_out, ec))
+    return report_failure(final_out.string() + ": --out exists and is not a folder");
+  fs::remove_all(out, ec);
   fs::create_directories(out, ec);
   if (ec) return report_failure(out.string() + ": cannot create folder: " + ec.message());
+  struct RemoveOnExit {
+    fs::path dir;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } staging{out};
 
   // Machine-readable metrics.
   nlohmann::ordered_json j;
@@ -315,13 +355,14 @@ int run(const Args& a) {
   auto page = assets::report_html("WiFi planning report: " + scene->manifest.name, sections);
   if (!page.ok()) return report_failure(page.error().message());
   if (auto s = write_file_atomic(out / "report.html", *page); !s.ok()) return report_failure(s.error().message());
+  if (auto s = move_files_into(out, final_out); !s.ok()) return report_failure(s.error().message());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("networks %zu, access points %zu, dead zones %.0f m2, co-channel overlap %.0f m2\n", L.layers.size(),
               planner->access_points().size(), before.dead_zone_area_m2, assets::total_overlap_area_m2(before));
   if (after)
     std::printf("what-if (%zu change%s): co-channel overlap %.0f m2, dead zones %.0f m2\n", changes.size(),
                 changes.size() == 1 ? "" : "s", assets::total_overlap_area_m2(*after), after->dead_zone_area_m2);
-  std::printf("wrote %s (%.1f s)\n", (out / "report.html").string().c_str(), secs);
+  std::printf("wrote %s (%.1f s)\n", (final_out / "report.html").string().c_str(), secs);
   return kExitOk;
 }
 
@@ -336,8 +377,12 @@ const CommandRegistrar kRegistrar{CommandSpec{
                      "A change to try (repeatable): 'channel KEY N', 'disable KEY', 'move BSSID E,N', 'add SSID CH E,N [DBM]'");
       sub.add_flag("--no-suggestion", args->no_suggestion, "Without --what-if, do not try the suggested channel change");
       sub.add_flag("--no-snapshots", args->no_snapshots, "Skip the volume snapshots (no Vulkan needed)");
-      sub.add_option("--snapshot-width", args->snapshot_width, "Snapshot width, pixels")->capture_default_str();
-      sub.add_option("--snapshot-height", args->snapshot_height, "Snapshot height, pixels")->capture_default_str();
+      sub.add_option("--snapshot-width", args->snapshot_width, "Snapshot width, pixels (1 to 8192)")
+          ->capture_default_str()
+          ->check(CLI::Range(1, 8192));
+      sub.add_option("--snapshot-height", args->snapshot_height, "Snapshot height, pixels (1 to 8192)")
+          ->capture_default_str()
+          ->check(CLI::Range(1, 8192));
       return [args] { return run(*args); };
     }}};
 
