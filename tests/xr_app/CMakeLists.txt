@@ -81,3 +81,14 @@ if(TARGET wifixr_simulator)
   target_compile_definitions(xr_ptf_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
+
+# Bad input (issue 22): special, oversized and deeply nested files, --frames 0, report snapshot
+# sizes; each run under a timeout so a hang fails instead of blocking.
+set(_bad_input_sim "")
+if(TARGET wifixr_simulator)
+  set(_bad_input_sim ${WIFIXR_SIMULATOR_MANIFEST})  # the runtime-loss cases need the simulator
+endif()
+add_test(NAME cli.bad_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/cli_bad_input
+          ${_bad_input_sim})
+set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
