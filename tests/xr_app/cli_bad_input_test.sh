@@ -79,6 +79,8 @@ for size in "--snapshot-width 0" "--snapshot-height 0" "--snapshot-width 100000"
   expect 2 "report $size" -- $t "$exe" report --out "$out/old_report" $size
   has "$out/stderr" "${size%% *}"
 done
+expect 2 "report --out ''" -- $t "$exe" report --out ""
+has "$out/stderr" "--out: empty folder name"
 after=$(cd "$out/old_report" && ls -la --time-style=full-iso . && cat ./* | cksum)
 [ "$before" = "$after" ] || { echo "FAIL: the earlier report folder changed"; fails=$((fails + 1)); }
 

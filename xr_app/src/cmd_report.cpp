@@ -129,6 +129,10 @@ Status move_files_into(const fs::path& from, const fs::path& to) {
 
 int run(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (a.out.empty()) {
+    std::cerr << "wifixr report: --out: empty folder name\n";
+    return kExitUsage;
+  }
   assets::Requirements req;
   if (!a.requirements.empty()) {
     auto r = assets::load_requirements(a.requirements);
