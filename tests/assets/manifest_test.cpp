@@ -205,6 +205,29 @@ TEST(Manifest, InvalidJsonGivesLineAndColumn) {
   EXPECT_NE(m.error().message().find("line 3"), std::string::npos) << m.error().message();
 }
 
+TEST(Manifest, DeepNestingAndSpecialFilesAreRefusedBeforeParsing) {
+  const fs::path dir = test::scratch_dir();
+  const fs::path p = dir / "scene.json";
+  test::write_file(
+      p, "{\"format\": \"wifixr-scene\", \"x\": " + std::string(300, '[') + std::string(300, ']') + "}");
+  auto deep = load_manifest(p);
+  ASSERT_FALSE(deep.ok());
+  EXPECT_EQ(deep.error().message(), p.string() + ": JSON nested deeper than 256 levels");
+  // Brackets inside a string are text, not nesting: the parser then sees valid JSON.
+  test::write_file(p, "{\"format\": \"wifixr-scene\", \"x\": \"" + std::string(300, '[') + "\\\"\"}");
+  auto shallow = load_manifest(p);
+  ASSERT_FALSE(shallow.ok());
+  EXPECT_EQ(shallow.error().message().find("nested"), std::string::npos) << shallow.error().message();
+  auto folder = load_manifest(dir);
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.error().message(),
+            dir.string() + ": not a regular file (a directory); expected a scene manifest");
+  auto zero = load_manifest("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_EQ(zero.error().message(),
+            "/dev/zero: not a regular file (a character device); expected a scene manifest");
+}
+
 TEST(Manifest, NumberOutOfRangeIsAnErrorNamingTheFile) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
