@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <optional>
 #include <set>
 
@@ -140,7 +139,7 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   };
 
   EvalReport report;
-  report.folds = opt.folds == FoldKind::kFile        ? "file"
+  report.folds = opt.folds == FoldKind::kFile       ? "file"
                  : opt.folds == FoldKind::kInSample ? "in-sample"
                                                     : "time:" + std::to_string(opt.time_blocks);
   const std::size_t np = opt.predictors.size();
@@ -186,7 +185,9 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       if (!b.ok()) return fail("eval-bake", fold.name + ": " + b.error().message());
       baked_ap = std::move(b.value());
     }
-    const ScanModel corrected = fit_scan_model(train.samples, train.enu, train_nets, bake);
+    // The bake's device offsets, to add the held-out phone's back onto the layers.
+    std::optional<ScanModel> corrected;
+    if (wants("bake")) corrected.emplace(fit_scan_model(train.samples, train.enu, train_nets, bake));
     const ScanModel raw = fit_scan_model(train.samples, train.enu, train_nets, plain);
     auto layer_of = [](const std::optional<BakedLayers>& L, const std::string& key) -> const float* {
       if (!L) return nullptr;
@@ -207,9 +208,7 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       const float* lb = layer_of(baked, key);
       const float* la = layer_of(baked_ap, key);
       if ((wants("bake") && !lb) || (wants("ap-max") && !la)) continue;
-      const double mean = std::accumulate(det.begin(), det.end(), 0.0,
-                                          [](double a, const KrigingPoint& p) { return a + p.value_dbm; }) /
-                          static_cast<double>(det.size());
+      const double mean = mean_value_dbm(det);
       std::optional<LocalKriging> kr;
       if (wants("kriging")) kr.emplace(network_field(raw, n, plain));
       for (const ScanValue& v : test_scans.heard[tn]) {
@@ -225,8 +224,8 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
         // The held-out phone's gain, where the training data measured it (same device name).
         double offset = 0;
         const std::string& dev = test_scans.devices[sc.device];
-        for (std::size_t d = 0; d < corrected.table.devices.size(); ++d) {
-          if (corrected.table.devices[d] == dev) offset = corrected.device_offset_db[d];
+        for (std::size_t d = 0; corrected && d < corrected->table.devices.size(); ++d) {
+          if (corrected->table.devices[d] == dev) offset = corrected->device_offset_db[d];
         }
         const double dist = std::sqrt(near2);
         const std::size_t band = dist < kEvalBandUpper_m[0] ? 0 : dist < kEvalBandUpper_m[1] ? 1 : 2;

@@ -18,6 +18,12 @@ double CovarianceModel::covariance(double r_m) const {
   return sill_db2 * std::exp(-r_m / range_m);
 }
 
+double mean_value_dbm(std::span<const KrigingPoint> points) {
+  double sum = 0;
+  for (const auto& p : points) sum += p.value_dbm;
+  return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
+}
+
 double DetectionModel::p_detect(double y) const {
   return p_max / (1.0 + std::exp(-(y - sensitivity_dbm - mid_db) / scale_db));
 }

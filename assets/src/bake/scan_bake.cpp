@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 #include <unordered_set>
 
 namespace wifixr::assets {
@@ -91,9 +90,7 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
 
 LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOptions& opt) {
   const auto& det = model.detections[n];
-  const double mean = std::accumulate(det.begin(), det.end(), 0.0,
-                                      [](double a, const KrigingPoint& p) { return a + p.value_dbm; }) /
-                      static_cast<double>(std::max<std::size_t>(det.size(), 1));
+  const double mean = mean_value_dbm(det);
   LocalKriging first(det, model.covariance, mean, opt.scan.neighbours);
   if (!opt.scan.non_detections) return first;
   std::vector<bool> heard(model.table.scans.size(), false);

@@ -41,6 +41,9 @@ struct KrigingPoint {
   double noise_db2 = 0.0;
 };
 
+/// Mean value (dBm) of `points`; 0 when there are none.
+double mean_value_dbm(std::span<const KrigingPoint> points);
+
 /// Fits sill, range and nugget to the pooled empirical semivariogram of several networks' values
 /// (pairs within one network only; lags up to `max_lag_m` in 5 m bins, each at its pairs' mean
 /// distance, weighted by pair count over lag so that the short lags a kriging estimate
