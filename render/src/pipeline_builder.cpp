@@ -62,7 +62,7 @@ DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const Pipeline
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = desc.depth_test;
   ds.depthWriteEnable = desc.depth_write;
-  ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;
+  ds.depthCompareOp = desc.depth_compare;
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = 0xF;
   if (desc.alpha_blend) {
@@ -73,6 +73,11 @@ DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const Pipeline
     blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  } else if (desc.min_blend) {
+    blend.blendEnable = VK_TRUE;  // MIN ignores the factors
+    blend.srcColorBlendFactor = blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.srcAlphaBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_MIN;
   }
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;

@@ -49,7 +49,10 @@ struct Camera {
   const char* name;
   glm::vec3 eye, target;
 };
-const Camera kCameras[] = {{"exterior", {-420, -520, 300}, {0, 0, 0}}, {"interior", {8, -200, 1.7f}, {-30, -87, 12}}};
+// Exterior overview, a planner on the avenue (inside the volume), and rays grazing the bands at 6 m.
+const Camera kCameras[] = {{"exterior", {-420, -520, 300}, {0, 0, 0}},
+                           {"interior", {8, -200, 1.7f}, {-30, -87, 12}},
+                           {"grazing", {-300, -420, 6}, {300, 200, 4}}};
 
 // One ring and one target per size for the whole run: SceneRenderer caches descriptor sets by
 // the ring's uniform buffer handle, so rings must not come and go under it.
@@ -213,8 +216,10 @@ int main(int argc, char** argv) {
   }
   std::printf("volume pass on %s; default campus, analytic 2.4 GHz networks (ch 1,4,6,9,11), iso %.0f dBm\n",
               ctx->properties().deviceName, double(ptf::default_params(layers).iso_dbm));
-  std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %9s %8s %8s %8s", "size", "net", "camera", "mix", "floor ms",
-              "ref ms", "accel ms", "ref/acc", "acc/flr", "generic", "gt ms", "ref dB", "acc dB");
+  std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %9s %9s %8s %8s %8s %8s", "size", "net", "camera",
+              "mix", "floor ms", "ref ms", "accel ms", "ref/acc", "acc/flr", "generic", "shells ms",
+              "shl/flr", "gt ms", "ref dB", "acc dB");
+  std::printf(" %8s", "shl dB");
   if (alt_refine > 0.0f) std::printf("  refine %.3g m: %9s %8s", double(alt_refine), "accel ms", "acc dB");
   std::printf("\n");
   std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) +
@@ -231,18 +236,21 @@ int main(int argc, char** argv) {
           auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
-          for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference, render::MarchMode::floor})
+          for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference,
+                            render::MarchMode::floor, render::MarchMode::shells})
             (void)time_volume(b, cam, 64, p, mode, true);  // builds this mix's variants, compiles them
           (void)time_volume(bg, cam, 64, p, render::MarchMode::accelerated, true);
           const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::accelerated, false);
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
+          const double shells_ms = time_volume(b, cam, size, p, render::MarchMode::shells, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);
           auto alt = p;
           alt.refine_step_m = std::min(alt_refine, p.step_m);
-          const double alt_ms =
-              alt_refine > 0.0f ? time_volume(b, cam, size, alt, render::MarchMode::accelerated, false) : -1.0;
-          double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1;
+          const double alt_ms = alt_refine > 0.0f
+                                    ? time_volume(b, cam, size, alt, render::MarchMode::accelerated, false)
+                                    : -1.0;
+          double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1, shells_db = -1;
           if (size == sizes.back() && psnr_size > 0) {
             auto gt = p;
             gt.step_m = p.step_m / 8.0f;
@@ -252,24 +260,33 @@ int main(int argc, char** argv) {
             gt_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
             ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::reference), truth);
             acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::accelerated), truth);
+            shells_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::shells), truth);
             if (alt_refine > 0.0f)
               alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::accelerated), truth);
           }
-          std::printf("%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %9.1f %8.0f %8.1f %8.1f", size, networks,
-                      cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms, acc_ms / floor_ms,
-                      generic_ms, gt_ms, ref_db, acc_db);
+          std::printf(
+              "%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %9.1f %9.1f %7.2fx %8.0f %8.1f %8.1f "
+              "%8.1f",
+              size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms,
+              acc_ms / floor_ms, generic_ms, shells_ms, shells_ms / floor_ms, gt_ms, ref_db, acc_db,
+              shells_db);
           if (alt_refine > 0.0f) std::printf("  %*s %9.1f %8.1f", 15, "", alt_ms, alt_db);
           std::printf("\n");
           std::fflush(stdout);
-          char line[512];
-          std::snprintf(line, sizeof line,
-                        "%s    {\"size\": %u, \"networks\": %d, \"camera\": \"%s\", \"mix\": \"%s\", \"floor_ms\": %.2f, "
-                        "\"reference_ms\": %.2f, \"accelerated_ms\": %.2f, \"accelerated_generic_ms\": %.2f, \"ground_truth_ms\": %.1f, "
-                        "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f, \"refine_step_m\": %.3f, "
-                        "\"alt_refine_step_m\": %.3f, \"alt_accelerated_ms\": %.2f, \"alt_accelerated_psnr_db\": %.2f}",
-                        first ? "" : ",\n", size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms,
-                        generic_ms, gt_ms, finite_db(ref_db), finite_db(acc_db), double(p.refine_step_m),
-                        double(alt_refine > 0.0f ? alt.refine_step_m : 0.0f), alt_ms, finite_db(alt_db));
+          char line[768];
+          std::snprintf(
+              line, sizeof line,
+              "%s    {\"size\": %u, \"networks\": %d, \"camera\": \"%s\", \"mix\": \"%s\", \"floor_ms\": "
+              "%.2f, "
+              "\"reference_ms\": %.2f, \"accelerated_ms\": %.2f, \"accelerated_generic_ms\": %.2f, "
+              "\"ground_truth_ms\": %.1f, "
+              "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f, \"refine_step_m\": %.3f, "
+              "\"alt_refine_step_m\": %.3f, \"alt_accelerated_ms\": %.2f, \"alt_accelerated_psnr_db\": %.2f, "
+              "\"shells_ms\": %.2f, \"shells_psnr_db\": %.2f}",
+              first ? "" : ",\n", size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms,
+              generic_ms, gt_ms, finite_db(ref_db), finite_db(acc_db), double(p.refine_step_m),
+              double(alt_refine > 0.0f ? alt.refine_step_m : 0.0f), alt_ms, finite_db(alt_db), shells_ms,
+              finite_db(shells_db));
           json += line;
           first = false;
         }

@@ -32,6 +32,10 @@ const Camera kExterior{"ext", {-420, -520, 300}, {0, 0, 0}};
 const Camera kInterior{"int", {8, -200, 1.7f}, {-30, -87, 12}};
 // Closer exterior view for the with/without pairs.
 const Camera kClose{"close", {-150, -330, 110}, {-20, -120, 10}};
+// Hard views for the band shells: rays that graze the bands for hundreds of metres at 6 m above
+// ground, and a look straight down into the nested domes of neighbouring APs.
+const Camera kGrazing{"graze", {-300, -420, 6}, {300, 200, 4}};
+const Camera kAbove{"above", {-20, -125, 70}, {-20, -120, 0}};
 
 class VolumeGoldens : public test::VulkanTest {
  protected:
@@ -128,23 +132,39 @@ TEST_F(VolumeGoldens, FigurePairs) {
   }
 }
 
-// The accelerated march against the reference (uniform) march at 1/8 of the step, which is the
-// converged image; the 1 m reference is printed for comparison (it misses thin bands). The golden
-// cameras and settings at half the goldens' size: the fine reference costs ~8 uniform marches.
-TEST_F(VolumeGoldens, AcceleratedMatchesReferenceWithin40dB) {
-  for (const Camera* cam : {&kExterior, &kInterior})
+// The accelerated march (tile walk) and the band shells against the reference (uniform) march at
+// 1/8 of the step, which is the converged image; the 1 m reference's own figure is bench_volume's.
+// The golden cameras and the hard views (inside the slabs, grazing, nested domes from above, rays
+// stopped by buildings in the interior view) at half the goldens' size: the fine reference costs
+// ~8 uniform marches.
+TEST_F(VolumeGoldens, AcceleratedAndShellsMatchReferenceWithin40dB) {
+  for (const Camera* cam : {&kExterior, &kInterior, &kGrazing, &kAbove})
     for (int networks : {5, 1})
       for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+        const bool golden_camera = cam == &kExterior || cam == &kInterior;
+        if (!golden_camera && (networks == 5) != (mix == ptf::PtfMix::all))
+          continue;  // 2 cases per hard view
         auto p = params(networks, mix);
         const VkExtent2D half{kWidth / 2, kHeight / 2};
-        const auto fast = render(*cam, p, render::MarchMode::accelerated, half);
+        const auto walked = render(*cam, p, render::MarchMode::accelerated, half);
+        const auto shells = render(*cam, p, render::MarchMode::shells, half);
         p.step_m /= 8.0f;
         p.refine_step_m = std::min(p.refine_step_m, p.step_m);
         const auto fine = render(*cam, p, render::MarchMode::reference, half);
-        const double psnr = test::psnr_rgb(fast.pixels, fine.pixels);
-        // The 1 m reference's own PSNR is printed by bench_volume; here only the accelerated mode is held.
-        std::printf("%s %d networks %-20s accelerated %.1f dB (vs 1/8 m reference)\n", cam->name, networks,
-                    ptf::mix_name(mix), psnr);
-        EXPECT_GE(psnr, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix);
+        const double walked_db = test::psnr_rgb(walked.pixels, fine.pixels);
+        const double shells_db = test::psnr_rgb(shells.pixels, fine.pixels);
+        std::printf("%-5s %d networks %-20s accelerated %.1f dB, shells %.1f dB (vs 1/8 m reference)\n",
+                    cam->name, networks, ptf::mix_name(mix), walked_db, shells_db);
+        EXPECT_GE(walked_db, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix);
+        EXPECT_GE(shells_db, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix)
+                                   << " (shells)";
+        if (shells_db < 40.0) {  // both images, for a look at where they differ
+          const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "images";
+          std::filesystem::create_directories(dir);
+          const std::string stem =
+              std::string("shells_") + cam->name + std::to_string(networks) + "_" + mix_id(mix);
+          (void)assets::write_png(dir / (stem + ".actual.png"), shells);
+          (void)assets::write_png(dir / (stem + ".reference.png"), fine);
+        }
       }
 }

@@ -68,7 +68,7 @@ Result<render::ScenePasses> parse_passes(const std::string& text) {
 
 // WiFi volume options (issue 4). NaN: not given (the scene's or the default value applies).
 struct VolumeArgs {
-  std::string volume = "auto";  // auto, none, accelerated, reference, floor
+  std::string volume = "auto";  // auto, none, shells, accelerated, reference, floor
   bool synthetic = false;
   std::string networks, ptf_list, analytic, difference;
   float iso = std::numeric_limits<float>::quiet_NaN(), width = std::numeric_limits<float>::quiet_NaN();
@@ -123,8 +123,10 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
 // Builds the volume part of a shot: layers (baked file or analytic), then PTF settings.
 Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers, HeadlessShot& shot) {
   if (v.volume == "none") return Ok{};
-  if (v.volume != "auto" && v.volume != "accelerated" && v.volume != "reference" && v.volume != "floor")
-    return fail("--volume", "unknown mode '" + v.volume + "' (expected auto, none, accelerated, reference, floor)");
+  if (v.volume != "auto" && v.volume != "shells" && v.volume != "accelerated" && v.volume != "reference" &&
+      v.volume != "floor")
+    return fail("--volume", "unknown mode '" + v.volume +
+                                "' (expected auto, none, shells, accelerated, reference, floor)");
   if (v.synthetic) {
     layers = ptf::default_campus_networks();
   } else if (scene.manifest.layers) {
@@ -207,9 +209,10 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     return s;
   if (auto s = ptf::validate_params(shot.ptf, layers); !s.ok()) return s;
   shot.layers = &layers;
-  shot.march = v.volume == "reference" ? render::MarchMode::reference
-               : v.volume == "floor"   ? render::MarchMode::floor
-                                       : render::MarchMode::accelerated;
+  shot.march = v.volume == "reference"     ? render::MarchMode::reference
+               : v.volume == "floor"       ? render::MarchMode::floor
+               : v.volume == "accelerated" ? render::MarchMode::accelerated
+                                           : render::MarchMode::shells;
   return Ok{};
 }
 
@@ -276,7 +279,9 @@ const CommandRegistrar kRender{CommandSpec{
       sub.add_option("--out", args->out, "Output PNG path (written atomically)")->required();
       sub.add_flag("--validation", args->validation, "Enable Vulkan validation; any error fails the command");
       auto& v = args->vol;
-      sub.add_option("--volume", v.volume, "WiFi volume: auto (when the scene has layers), none, accelerated, reference, floor")
+      sub.add_option("--volume", v.volume,
+                     "WiFi volume: auto (shells, when the scene has layers), none, shells, accelerated (tile "
+                     "walk only), reference, floor")
           ->capture_default_str();
       sub.add_flag("--synthetic-networks", v.synthetic,
                    "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");

@@ -33,8 +33,10 @@ struct PipelineDesc {
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   bool depth_test = true;
   bool depth_write = true;
-  bool alpha_blend = false;       ///< premultiplied "over" blending
-  std::uint32_t view_mask = 0;    ///< VK_KHR_multiview mask (0: single view)
+  VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  ///< reversed Z: nearer is greater
+  bool alpha_blend = false;                                    ///< premultiplied "over" blending
+  bool min_blend = false;       ///< every channel keeps the minimum of source and destination
+  std::uint32_t view_mask = 0;  ///< VK_KHR_multiview mask (0: single view)
   /// Fragment-stage specialization constants: entry i sets `constant_id = i` (32-bit ints).
   /// The driver folds them before code generation, so branches on them cost nothing.
   std::vector<std::int32_t> fragment_constants;

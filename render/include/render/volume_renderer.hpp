@@ -17,7 +17,14 @@
 ///    linear in the step) and integrates across it with an even number of PTF samples about
 ///    `refine_step_m` apart (docs/VOLUME.md, "The accelerated march");
 ///  - `floor`: one fetch per network per pixel at the box entry (the cheapest pass that looks
-///    at every pixel and network; for benchmarks).
+///    at every pixel and network; for benchmarks);
+///  - `shells`: the accelerated march, only where the rasterizer finds the ray can meet a band:
+///    a pre-pass draws one box per skip tile over the heights a shown network's band can reach
+///    there (the walk's tile windows as geometry) into a per-pixel ray interval (first entry,
+///    last exit) and a coverage mask; the march runs inside that interval, and pixels no box
+///    covers fail the depth test against the mask, so they cost no shading work
+///    (docs/VOLUME.md, "Band shells"). Falls back to `accelerated` on a device without blending
+///    of RG32F attachments and in the compute variant.
 ///
 /// Layout contract: on entry the target's colour is COLOR_ATTACHMENT_OPTIMAL and depth
 /// DEPTH_ATTACHMENT_OPTIMAL (as SceneRenderer::record leaves them); on exit the same.
@@ -53,8 +60,8 @@ namespace wifixr::render {
 
 /// The shader's MARCH_MODE specialization constant: each mode is its own pipeline, so no mode
 /// pays for another's code (lavapipe executes both sides of every branch).
-enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2 };
-inline constexpr std::size_t kMarchModes = 3;
+enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2, shells = 3 };
+inline constexpr std::size_t kMarchModes = 4;
 const char* march_mode_name(MarchMode mode);
 
 /// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
@@ -96,7 +103,7 @@ class PreparedPtf {
 
  private:
   friend class VolumeRenderer;
-  /// The mode record() will use (accelerated, or reference for `@march every_sample`) for one
+  /// The mode record() will use (shells, or reference for `@march every_sample`) for one
   /// view, and for two when the renderer had drawn both eyes in one pass.
   MarchPipelines pipelines_;
   PipelineDesc desc_;
@@ -135,12 +142,12 @@ class VolumeRenderer {
   /// Records the volume pass into `frames.current().cmd` after the scene passes. `params` is
   /// copied into this frame's uniform arena (no upload, no rebuild). Params must have passed
   /// ptf::validate_params for these layers (a contract; checked by `check`).
-  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ptf::PtfParams& params,
-              MarchMode mode = MarchMode::accelerated);
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target,
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::shells);
   /// Multiview: both eyes (`views.size()` = `target.layers`, 1 or 2) in one pass; view i reads
   /// depth layer i and takes its rays and view-dependent PTF terms from `views[i]`'s own eye.
   void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
-              const ptf::PtfParams& params, MarchMode mode = MarchMode::accelerated);
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::shells);
 
   /// Swaps the march's PTF for a user PTF compiled against volume_ptf_host(), from the next
   /// record() on. Builds the pipeline now; the old pipeline is handed to `frames.defer`, so
@@ -194,7 +201,24 @@ class VolumeRenderer {
   /// `cmd` is null, else recorded into `cmd` with the staging buffers appended to `staging`.
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
-  VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view);
+  VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view, VkImageView shell_view);
+  /// The band shells' per-view images at `extent` × `views` layers (made again when either changes).
+  struct ShellTargets;
+  std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views);
+  /// The shell boxes for `params` (one per skip tile where a shown network's band can lie: ENU
+  /// min and max corners, vec4 each), rebuilt on the CPU from the tile bounds when the band, the
+  /// fall-off, the box or the shown set changed; the old buffer goes to `frames.defer`.
+  struct ShellBoxes {
+    std::shared_ptr<Buffer> buffer;  ///< host-visible vertex buffer; null when there are none
+    std::uint32_t count = 0;
+    std::array<float, 6> band{};  ///< iso, width, k, ground, box bottom, box top it was built for
+    std::uint32_t shown = 0;      ///< bit i: network i shown
+    bool valid = false;
+  };
+  const ShellBoxes& shell_boxes(FrameRing& frames, const ptf::PtfParams& params);
+  /// Records the shell pre-pass of every view into the shell targets (left sampled / tested).
+  void record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::uint32_t> offsets,
+                            const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
@@ -229,8 +253,22 @@ class VolumeRenderer {
                               std::string key, bool every_sample, const std::string& where) const;
   std::atomic<bool> multiview_used_{false};  ///< a multiview pass was recorded (prepare builds that copy too)
   std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
-  std::string user_key_;             ///< user PTF in pipeline_ (empty: built-in)
-  bool every_sample_ = false;        ///< user PTF declared `@march every_sample`
+  std::string user_key_;       ///< user PTF in pipeline_ (empty: built-in)
+  bool every_sample_ = false;  ///< user PTF declared `@march every_sample`
+  // Band shells: the pre-pass pipeline (one view per draw), this size's targets, and a 1×1
+  // interval image that keeps binding 7 complete in the other modes.
+  bool shells_supported_ = false;
+  DeviceHandle<VkPipelineLayout>
+      shell_layout_;  ///< set 0 as the march's, plus the view index (push constant)
+  DeviceHandle<VkPipeline> shell_prepass_;
+  Buffer shell_indices_;  ///< the 36 indices of a box's 12 triangles
+  /// Per skip tile and network (tile-major, `tile_networks_` a tile): the tile table's (min, max)
+  /// of F, as the shader unpacks them.
+  std::vector<glm::vec2> tile_bounds_;
+  std::uint32_t tile_networks_ = 0;
+  ShellBoxes shell_boxes_;
+  std::shared_ptr<ShellTargets> shells_;
+  Image shell_placeholder_;
   // Compute variant only: the blend of its image over the scene, and that image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;

@@ -9,6 +9,7 @@
 // One eye of the pass (both eyes with multiview, indexed by gl_ViewIndex).
 struct VolumeEye {
   mat4 inv_view_proj;  // Vulkan clip -> ENU metres (this view's)
+  mat4 view_proj;      // ENU metres -> Vulkan clip (the band shells' proxy geometry)
   vec4 eye_enu;        // xyz: this view's eye (ENU m), w: near plane (m)
   vec4 forward_enu;    // xyz: unit forward axis of this view
 };
@@ -26,10 +27,13 @@ layout(set = 0, binding = 3) uniform usampler2DArray tile_tex;
 layout(set = 0, binding = 4) uniform sampler2DArray scene_depth;  // reversed-Z scene depth, layer = view
 // linear: (dF/dx, dF/dy) of networks 2L, 2L + 1 in layer L, on the half-cell grid (pack_layers)
 layout(set = 0, binding = 5) uniform sampler2DArray gradient_tex;
+// Band shells (MARCH_MODE 3): per pixel (x: first entry into a shell, y: minus the last exit),
+// ray parameters in metres from this view's eye, from the shell pre-pass (volume_shell.frag).
+layout(set = 0, binding = 7) uniform sampler2DArray shell_interval;
 
-// The march mode (0 reference, 1 accelerated, 2 floor) is a specialization constant, one pipeline
-// per mode: lavapipe runs both sides of every `if` (masked), so a mode chosen by a uniform paid
-// for the other modes' code (measured: the floor pass took 10x its own cost).
+// The march mode (0 reference, 1 accelerated, 2 floor, 3 accelerated inside the band shells) is a
+// specialization constant, one pipeline per mode: lavapipe runs both sides of every `if` (masked), so a mode
+// chosen by a uniform paid for the other modes' code (measured: the floor pass took 10x its own cost).
 layout(constant_id = 0) const int MARCH_MODE = 1;
 
 vec3 g_eye;
@@ -142,12 +146,12 @@ vec2 band_height_window(vec2 r, float ta, float tb) {
   return r.x <= r.y ? w : vec2(tb, ta);
 }
 
-// band_height_window over this tile, F over the shown networks (exact for the bilinear field,
-// whose values over the tile lie within those of its corner nodes). A variant with every network
-// shown reads the all-network bounds, one fetch (left in `all_nets` for tile_slope): the same
-// values as the per-network bounds give then (halves are rounded monotonically), so variants and
-// the generic pipeline walk alike.
-vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
+// [min, max] of F over this tile and the shown networks (x > y: none shown), exact for the bilinear
+// field, whose values over the tile lie within those of its corner nodes. A variant with every
+// network shown reads the all-network bounds, one fetch (left in `all_nets` for tile_slope): the
+// same values as the per-network bounds give then (halves are rounded monotonically), so variants
+// and the generic pipeline walk alike.
+vec2 tile_range(ivec2 tile, out uvec4 all_nets) {
   all_nets = uvec4(0u);
   vec2 r = vec2(1e30, -1e30);
   if (ptf_all_shown()) {
@@ -163,7 +167,12 @@ vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
       r = vec2(min(r.x, ri.x), max(r.y, ri.y));
     }
   }
-  return band_height_window(r, ta, tb);
+  return r;
+}
+
+// band_height_window over this tile (tile_range).
+vec2 tile_window(ivec2 tile, float ta, float tb, out uvec4 all_nets) {
+  return band_height_window(tile_range(tile, all_nets), ta, tb);
 }
 
 // Bound on |d field / dt| over a fine tile (dB per metre of ray): |dF/dx| |dx| + |dF/dy| |dy| +
@@ -443,9 +452,14 @@ vec4 march_pixel(vec2 frag, int view) {
     t0 = max(t0, min(ta, tb));
     t1 = min(t1, max(ta, tb));
   }
+  if (MARCH_MODE == 3) {  // only where the band shells' pre-pass saw the ray meet a shell
+    vec2 shell = texelFetch(shell_interval, ivec3(frag, view), 0).xy;
+    t0 = max(t0, shell.x);
+    t1 = min(t1, -shell.y);
+  }
   if (!(t0 < t1)) return vec4(0.0);
   if (MARCH_MODE == 2) return march_floor(t0);
-  if (MARCH_MODE == 1) return march_accelerated(t0, t1);
+  if (MARCH_MODE == 1 || MARCH_MODE == 3) return march_accelerated(t0, t1);
   return march_reference(t0, t1);
 }
 
