@@ -22,6 +22,15 @@
 
 namespace wifixr::render {
 
+struct SceneRenderer::TreeInstanceCpu {
+  struct {
+    glm::vec4 base_height;
+    glm::vec2 crown_yaw;
+  } gpu;
+  glm::vec3 center_enu_m;  ///< bounding sphere
+  float radius_m;
+};
+
 struct SceneRenderer::Pipelines {
   DeviceHandle<VkPipeline> sky, buildings, map, trees;
 };
@@ -77,15 +86,21 @@ SceneRenderer::SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkF
   map_texture_ = make_texture_rgba8(ctx, scene.map.image.width, scene.map.image.height, map_layers, false);
 
   if (!scene.tree_model.indices.empty() && !scene.trees.empty()) {
-    tree_vertices_ = make_device_buffer(ctx, bytes_of(scene.tree_model.vertices), vb);
-    tree_indices_ = make_device_buffer(ctx, bytes_of(scene.tree_model.indices), ib);
-    tree_index_count_ = static_cast<std::uint32_t>(scene.tree_model.indices.size());
-    std::vector<TreeInstanceGpu> instances;
-    instances.reserve(scene.trees.size());
-    for (const auto& t : scene.trees)
-      instances.push_back({glm::vec4(t.base_enu_m, t.height_m), glm::vec2(t.crown_m, t.yaw_rad)});
-    tree_instances_ = make_device_buffer(ctx, bytes_of(instances), vb);
-    tree_instance_count_ = static_cast<std::uint32_t>(instances.size());
+    const assets::Mesh& full = scene.tree_model;
+    tree_vertices_ = make_device_buffer(ctx, bytes_of(full.vertices), vb);
+    tree_indices_ = make_device_buffer(ctx, bytes_of(full.indices), ib);
+    tree_index_count_ = static_cast<std::uint32_t>(full.indices.size());
+    // Bounding sphere of each instance: the model's bounds scaled (crown, crown, height), about
+    // the z axis (the yaw turns the xy part).
+    const glm::vec3 bmin = full.bounds.min, bmax = full.bounds.max;
+    const glm::vec2 xy_reach = glm::max(glm::abs(glm::vec2(bmin)), glm::abs(glm::vec2(bmax)));
+    trees_.reserve(scene.trees.size());
+    for (const auto& t : scene.trees) {
+      const float r_xy = glm::length(xy_reach) * t.crown_m, half_z = 0.5f * (bmax.z - bmin.z) * t.height_m;
+      trees_.push_back({{glm::vec4(t.base_enu_m, t.height_m), glm::vec2(t.crown_m, t.yaw_rad)},
+                        t.base_enu_m + glm::vec3(0.0f, 0.0f, 0.5f * (bmin.z + bmax.z) * t.height_m),
+                        std::sqrt(r_xy * r_xy + half_z * half_z)});
+    }
   }
 
   // Sky cubemap (a 1×1 placeholder keeps the descriptor set complete when none is named).
@@ -127,8 +142,12 @@ std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::ui
   sky.depth_format = depth_format_;
   sky.view_mask = view_mask;
   sky.cull = VK_CULL_MODE_NONE;
-  sky.depth_test = false;
+  // Drawn after the opaque passes, only where their depth is still the clear value (the quad lies at
+  // depth 0, reversed Z's infinity): the early depth test skips every covered pixel, and the pixels
+  // are those of a sky drawn first and painted over.
+  sky.depth_test = true;
   sky.depth_write = false;
+  sky.depth_compare = VK_COMPARE_OP_EQUAL;
   p->sky = build_graphics_pipeline(dev, sky);
 
   PipelineDesc mesh = sky;
@@ -137,6 +156,7 @@ std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::ui
   mesh.cull = VK_CULL_MODE_BACK_BIT;
   mesh.depth_test = true;
   mesh.depth_write = true;
+  mesh.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
   mesh.bindings = {{0, sizeof(assets::MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   mesh.attributes = mesh_attributes();
   p->buildings = build_graphics_pipeline(dev, mesh);
@@ -242,12 +262,6 @@ void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 1, &offset);
 
   const VkDeviceSize zero = 0;
-  if (passes.sky) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.sky.get());
-    vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
-    stats_.draws++;
-    stats_.triangles += 1;
-  }
   if (passes.buildings && building_index_count_ > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.buildings.get());
     VkBuffer vbuf = building_vertices_.get();
@@ -265,18 +279,58 @@ void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const
     stats_.draws++;
     stats_.triangles += 2;
   }
-  if (passes.trees && tree_instance_count_ > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.trees.get());
-    VkBuffer vbufs[] = {tree_vertices_.get(), tree_instances_.get()};
-    const VkDeviceSize offsets[] = {0, 0};
-    vkCmdBindVertexBuffers(cmd, 0, 2, vbufs, offsets);
-    vkCmdBindIndexBuffer(cmd, tree_indices_.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, tree_index_count_, tree_instance_count_, 0, 0, 0);
+  if (passes.trees && !trees_.empty()) record_trees(frames, cmd, views, pipes.trees.get());
+  // The sky last, where nothing else was drawn (its pipeline's depth test); the paper's order, sky
+  // first, gives the same pixels at the cost of shading every pixel once more.
+  if (passes.sky) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.sky.get());
+    vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
     stats_.draws++;
-    stats_.triangles += std::uint64_t{tree_index_count_ / 3} * tree_instance_count_;
-    stats_.tree_instances = tree_instance_count_;
+    stats_.triangles += 1;
   }
   vkCmdEndRendering(cmd);
+}
+
+void SceneRenderer::record_trees(FrameRing& frames, VkCommandBuffer cmd, std::span<const View> views,
+                                 VkPipeline pipeline) {
+  // Frustum planes (Gribb–Hartmann) of each view: left, right, bottom, top and the near plane;
+  // reversed Z with an infinite far plane has no far plane to test.
+  std::vector<std::array<glm::vec4, 5>> frusta;
+  for (const View& v : views) {
+    const glm::mat4 m = glm::transpose(v.proj * v.T_view_enu);  // rows of the view-projection
+    std::array<glm::vec4, 5> planes = {m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] - m[2]};
+    for (auto& p : planes) p /= glm::length(glm::vec3(p));
+    frusta.push_back(planes);
+  }
+  std::vector<TreeInstanceGpu> visible;
+  for (const TreeInstanceCpu& t : trees_) {
+    bool inside_any = !cull_trees_;
+    for (std::size_t v = 0; v < frusta.size() && !inside_any; ++v) {
+      bool inside = true;
+      for (const glm::vec4& p : frusta[v])
+        inside = inside && glm::dot(glm::vec3(p), t.center_enu_m) + p.w >= -t.radius_m;
+      inside_any = inside;
+    }
+    if (inside_any) visible.push_back({t.gpu.base_height, t.gpu.crown_yaw});
+  }
+  stats_.tree_instances = std::uint32_t(visible.size());
+  if (visible.empty()) return;
+  // This record's instances (a per-view path records twice into one frame): its own buffer, kept
+  // until the frame has completed.
+  const auto bytes = bytes_of(visible);
+  auto buffer =
+      std::make_shared<Buffer>(ctx_, bytes.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  buffer->write(bytes);
+  frames.defer([buffer] {});
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  VkBuffer vbufs[] = {tree_vertices_.get(), buffer->get()};
+  const VkDeviceSize offsets[] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, vbufs, offsets);
+  vkCmdBindIndexBuffer(cmd, tree_indices_.get(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, tree_index_count_, stats_.tree_instances, 0, 0, 0);
+  stats_.draws++;
+  stats_.triangles += std::uint64_t{tree_index_count_ / 3} * stats_.tree_instances;
 }
 
 void render_once(FrameRing& frames, SceneRenderer& renderer, const View& view, const RenderTargetRef& target,

@@ -4,6 +4,8 @@
 // Prints, for 1024x1024 and 2x(1440x1600), the median and mean wall time per frame (recording,
 // submission and GPU completion), each pass alone and all four together; the stereo/mono ratio
 // is the cost of the second eye. Wall time includes the driver: on lavapipe that is CPU work.
+// Two cameras (the manifest's overview and a planner's eye on the avenue); the passes with trees
+// also run with tree culling off (`*_unculled`), its baseline.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -31,6 +33,8 @@ struct Case {
   std::uint32_t width, height, views;
   render::ScenePasses passes;
   std::string passes_name;
+  bool cull_trees = true;  ///< false: every tree drawn, the baseline of tree culling
+  bool walk = false;       ///< a planner's eye on the avenue instead of the manifest's overview
 };
 
 struct Figure {
@@ -43,14 +47,17 @@ Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, con
   for (std::uint32_t v = 0; v < c.views; ++v) targets.emplace_back(ctx, VkExtent2D{c.width, c.height});
   render::FrameRing ring(ctx, 2, 256 * 1024);
   const auto& mv = scene.manifest.view;
+  const glm::vec3 eye0 = c.walk ? glm::vec3(8.0f, -200.0f, 1.7f) : glm::vec3(mv.eye_enu_m);
+  const glm::vec3 target = c.walk ? glm::vec3(-30.0f, -87.0f, 12.0f) : glm::vec3(mv.look_at_enu_m);
   const float aspect = float(c.width) / float(c.height);
+  renderer.set_tree_culling(c.cull_trees);
   std::vector<double> times;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames
     const auto t0 = Clock::now();
     ring.begin();
     for (std::uint32_t v = 0; v < c.views; ++v) {
-      const glm::vec3 eye = glm::vec3(mv.eye_enu_m) + glm::vec3((float(v) - 0.5f) * 0.064f, 0.0f, 0.0f);
-      auto view = render::look_at_view(eye, glm::vec3(mv.look_at_enu_m), render::symmetric_fov(90.0f, aspect));
+      const glm::vec3 eye = eye0 + glm::vec3((float(v) - 0.5f) * 0.064f, 0.0f, 0.0f);
+      auto view = render::look_at_view(eye, target, render::symmetric_fov(90.0f, aspect));
       renderer.record(ring, view, targets[v].ref(), c.passes);
     }
     ring.submit();
@@ -86,10 +93,17 @@ int main(int argc, char** argv) {
       {"map", {false, false, true, false}},   {"trees", {false, false, false, true}},
       {"all", {true, true, true, true}}};
   std::vector<Case> cases;
-  for (auto& [name, passes] : pass_sets) {
-    cases.push_back({"mono_1024x1024", 1024, 1024, 1, passes, name});
-    cases.push_back({"stereo_2x1440x1600", 1440, 1600, 2, passes, name});
-  }
+  for (const bool walk : {false, true})
+    for (auto& [name, passes] : pass_sets) {
+      const std::string mono = walk ? "walk_mono_1024x1024" : "mono_1024x1024";
+      const std::string stereo = walk ? "walk_stereo_2x1440x1600" : "stereo_2x1440x1600";
+      cases.push_back({mono, 1024, 1024, 1, passes, name, true, walk});
+      cases.push_back({stereo, 1440, 1600, 2, passes, name, true, walk});
+      if (passes.trees) {  // the same passes drawing every tree: the baseline of tree culling
+        cases.push_back({mono, 1024, 1024, 1, passes, name + "_unculled", false, walk});
+        cases.push_back({stereo, 1440, 1600, 2, passes, name + "_unculled", false, walk});
+      }
+    }
 
   std::printf("scene passes on %s, %zu buildings triangles, %zu trees, %d frames per case\n",
               ctx->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
@@ -100,8 +114,9 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
     const Figure fig = run_case(*ctx, renderer, *scene, c, frames);
-    std::printf("%-22s %-10s %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms);
-    if (c.passes_name == "all") (c.views == 1 ? mono_all : stereo_all) = fig.median_ms;
+    std::printf("%-22s %-10s %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms,
+                fig.mean_ms);
+    if (c.passes_name == "all" && !c.walk) (c.views == 1 ? mono_all : stereo_all) = fig.median_ms;
     char line[256];
     std::snprintf(line, sizeof line,
                   "    {\"target\": \"%s\", \"passes\": \"%s\", \"median_ms\": %.3f, \"mean_ms\": %.3f}%s\n",

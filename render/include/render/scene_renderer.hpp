@@ -2,8 +2,10 @@
 ///
 /// Owns the GPU copies of one assets::Scene and the pipelines that draw it. `record` draws one
 /// view, or both eyes in one pass with VK_KHR_multiview (a 2-layer target, layer i = view i),
-/// into a RenderTargetRef: colour cleared, depth cleared to 0 (reversed Z), then the passes in
-/// the paper's order. The depth image is left holding the scene depth for the volume pass.
+/// into a RenderTargetRef: colour cleared, depth cleared to 0 (reversed Z), then buildings, map
+/// and trees, and the sky last, only where their depth is still 0 (the pixels of the paper's
+/// order, sky first, without shading the covered ones). The depth image is left holding the
+/// scene depth for the volume pass.
 /// Single-view and multiview passes run the same shaders (each view's matrices indexed by
 /// gl_ViewIndex), so they give the same pixels.
 #pragma once
@@ -34,7 +36,7 @@ struct ScenePasses {
 struct SceneStats {
   std::uint32_t draws = 0;
   std::uint64_t triangles = 0;
-  std::uint32_t tree_instances = 0;
+  std::uint32_t tree_instances = 0;  ///< drawn (after culling)
 };
 
 class SceneRenderer {
@@ -54,11 +56,16 @@ class SceneRenderer {
               const ScenePasses& passes = {});
 
   [[nodiscard]] const SceneStats& last_stats() const { return stats_; }
+  /// Trees whose bounding sphere lies outside every view's frustum are not drawn (on by default;
+  /// off draws every tree, the baseline benchmarks compare with). No pixel changes either way.
+  void set_tree_culling(bool on) { cull_trees_ = on; }
 
  private:
   struct Pipelines;
   std::unique_ptr<Pipelines> build_pipelines(std::uint32_t view_mask) const;
   VkDescriptorSet write_descriptor_set(FrameRing& frames);
+  /// Culls the trees against `views` and draws the rest (one instance buffer per call).
+  void record_trees(FrameRing& frames, VkCommandBuffer cmd, std::span<const View> views, VkPipeline pipeline);
 
   VulkanContext& ctx_;
   VkFormat color_format_;
@@ -70,9 +77,11 @@ class SceneRenderer {
   std::uint32_t building_index_count_ = 0;
   Buffer map_vertices_;
   Image map_texture_;
-  Buffer tree_vertices_, tree_indices_, tree_instances_;
+  Buffer tree_vertices_, tree_indices_;
   std::uint32_t tree_index_count_ = 0;
-  std::uint32_t tree_instance_count_ = 0;
+  struct TreeInstanceCpu;
+  std::vector<TreeInstanceCpu> trees_;  ///< every instance with its bounding sphere (ENU m)
+  bool cull_trees_ = true;
   Image sky_cube_;
   DeviceHandle<VkSampler> sampler_;
 
