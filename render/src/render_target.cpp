@@ -27,7 +27,8 @@ OffscreenTarget::OffscreenTarget(VulkanContext& ctx, VkExtent2D extent, std::uin
 
 RenderTargetRef OffscreenTarget::ref() const {
   return RenderTargetRef{color_.get(), color_.view(),         color_.desc().format, depth_.get(),
-                         depth_.view(), depth_.desc().format, extent_,              layers_};
+                         depth_.view(), depth_.desc().format, extent_,              layers_,
+                         extent_};
 }
 
 namespace {

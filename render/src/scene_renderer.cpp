@@ -182,6 +182,7 @@ void SceneRenderer::record(FrameRing& frames, const View& view, const RenderTarg
 void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
                            const ScenePasses& passes) {
   WIFIXR_ASSERT(!views.empty() && views.size() <= kMaxPassViews && views.size() == target.layers);
+  WIFIXR_ASSERT(target.extent.width > 0 && target.extent.height > 0 && target.area_inside_images());
   VkCommandBuffer cmd = frames.current().cmd;
   stats_ = {};
   const bool multiview = views.size() > 1;

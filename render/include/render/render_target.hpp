@@ -18,6 +18,14 @@ namespace wifixr::render {
 ///
 /// Both views are VK_IMAGE_VIEW_TYPE_2D_ARRAY views of all `layers` layers of their images: one
 /// layer for one view, two for both eyes drawn at once with multiview (layer i is view i). The volume pass samples the depth view as a sampler2DArray.
+///
+/// The render area: every pass draws the views' full field of view into the rectangle
+/// [0, extent.width) × [0, extent.height) pixels of each layer (render area, viewport and
+/// scissor, anchored at the images' top-left texel) and leaves the texels outside it undefined.
+/// It is the whole image unless a frame budget renders part of larger images (the walkthrough's
+/// `--render-scale`: swapchains stay allocated at the recommended size and the rendered part is
+/// submitted as the OpenXR view's imageRect). Shaders see pixel coordinates within the area
+/// (gl_FragCoord / extent); the scene depth the volume pass reads is addressed the same way.
 struct RenderTargetRef {
   VkImage color = VK_NULL_HANDLE;
   VkImageView color_view = VK_NULL_HANDLE;
@@ -25,8 +33,16 @@ struct RenderTargetRef {
   VkImage depth = VK_NULL_HANDLE;
   VkImageView depth_view = VK_NULL_HANDLE;
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
-  VkExtent2D extent{0, 0};
-  std::uint32_t layers = 1;  ///< views in this target (1, or 2 for multiview)
+  VkExtent2D extent{0, 0};       ///< the render area's size in pixels (see above), at least 1×1
+  std::uint32_t layers = 1;      ///< views in this target (1, or 2 for multiview)
+  /// The images' allocated size in pixels, ≥ `extent` on both axes; {0, 0}: equal to `extent`.
+  VkExtent2D image_extent{0, 0};
+
+  /// True when the render area lies inside the images.
+  [[nodiscard]] bool area_inside_images() const {
+    return image_extent.width == 0 ||
+           (extent.width <= image_extent.width && extent.height <= image_extent.height);
+  }
 };
 
 /// An owned colour (RGBA8 sRGB) + depth (D32 float, reversed Z) pair of any size and layer count
