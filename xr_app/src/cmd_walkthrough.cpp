@@ -6,7 +6,10 @@
 
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
+#include "frame_budget.hpp"
 #include "headless_render.hpp"
+#include "ptf/ptf_params.hpp"
+#include "ptf/ptf_settings.hpp"
 #include "walkthrough.hpp"
 #include "xr/xr_check.hpp"
 #include "xr/xr_program.hpp"
@@ -33,6 +36,18 @@ int run_walkthrough(const WalkArgs& a) {
   if (!a.simulator && (a.headless || a.window || !a.path.empty() || !a.capture.empty())) {
     std::cerr << "wifixr: --headless, --window, --path and --capture need --simulator\n";
     return kExitUsage;
+  }
+  auto render_scale = parse_render_scale(a.render_scale);
+  if (!render_scale.ok()) {
+    std::cerr << "wifixr: " << render_scale.error().message() << "\n";
+    return kExitUsage;
+  }
+  if (!a.ptf.empty()) {
+    ptf::PtfParams probe{};
+    if (auto mix = ptf::apply_ptf_list(probe, a.ptf); !mix.ok()) {
+      std::cerr << "wifixr: " << mix.error().message() << "\n";
+      return kExitUsage;
+    }
   }
   if (a.simulator) {
     const auto manifest = simulator_manifest();
@@ -66,6 +81,9 @@ int run_walkthrough(const WalkArgs& a) {
   options.ptf_in_frame = a.ptf_in_frame;
   options.planner_in_frame = a.planner_in_frame;
   options.trace_path = a.trace;
+  options.render_scale = *render_scale;
+  options.ptf_mix = a.ptf;
+  options.volume = !a.no_volume;
   // The simulator also ends each session after --frames; the app's own count spans sessions
   // recreated after a loss, so --frames holds then too.
   options.max_frames = a.frames;
@@ -108,6 +126,16 @@ CommandSpec kWalkthrough{
       app.add_option("--stereo", args->stereo,
                      "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "
                      "per-view (one pass per eye)");
+      app.add_option("--render-scale", args->render_scale,
+                     "Render this share (per axis, in (0, 1]) of the runtime's recommended per-eye size, or 'auto': "
+                     "dynamic resolution holding the frame time under the runtime's display period (from 1 down "
+                     "to 0.3). Swapchains keep the recommended size; the rendered part is submitted as each "
+                     "view's image rect. Default 1 (the simulator's window mode recommends the window's eye size)")
+          ->default_str("1");
+      app.add_option("--ptf", args->ptf,
+                     "Built-in PTF switches instead of the scene's: comma-separated base, specular, silhouette, "
+                     "intersection, all");
+      app.add_flag("--no-volume", args->no_volume, "Draw the scene passes only, without the WiFi volume (benchmarks)");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
           "with --simulator on the bundled simulator. Subcommands render images and prepare data.");

@@ -19,6 +19,9 @@ struct WalkArgs {
   std::string stereo = "auto";  ///< "auto", "multiview" or "per-view" (see StereoPath)
   bool ptf_in_frame = false;    ///< user PTFs compiled and built inside the frame (XrRunOptions)
   bool planner_in_frame = false;  ///< the planner's fit and what-ifs inside the frame (XrRunOptions)
+  std::string render_scale = "1";  ///< "auto" or F in (0, 1] (parse_render_scale, XrRunOptions)
+  std::string ptf;                 ///< PTF mix list replacing the scene's switches; empty: the scene's
+  bool no_volume = false;          ///< scene passes only (benchmarks)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

@@ -30,6 +30,7 @@
 #include "panel/panel_controller.hpp"
 #include "panel/planner_session.hpp"
 #include "panel/planner_volume.hpp"
+#include "ptf/ptf_settings.hpp"
 #include "stage_frame.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
@@ -115,13 +116,19 @@ struct Swapchain {
 class Walkthrough {
  public:
   Walkthrough(const assets::Scene& scene, const XrRunOptions& options)
-      : scene_(scene), options_(options), buildings_(scene.buildings) {}
+      : scene_(scene), options_(options), buildings_(scene.buildings) {
+    render_scale_ = options_.render_scale.automatic ? budget_.scale() : options_.render_scale.fixed;
+    printed_scale_ = render_scale_;
+  }
   ~Walkthrough() { destroy_all(); }
 
   XrRunReport run() {
     auto volume = default_scene_volume(scene_);
     if (!volume.ok()) throw std::runtime_error(volume.error().message());
     volume_ = std::move(volume).value();
+    if (!options_.ptf_mix.empty())
+      if (auto mixed = ptf::apply_ptf_list(volume_.params, options_.ptf_mix); !mixed.ok())
+        throw std::runtime_error(mixed.error().message());
     PlannerSessionOptions po;
     po.background = !options_.planner_in_frame;
     planner_ = std::make_unique<PlannerSession>(scene_, volume_.layers, std::move(po));
@@ -132,6 +139,7 @@ class Walkthrough {
     create_session();
     frame_loop();
     if (ctx_) report_.validation_errors = ctx_->validation().errors;
+    report_.render_scale = render_scale_;
     if (!options_.trace_path.empty()) {
       auto written = write_file_atomic(options_.trace_path, trace_);
       if (!written.ok()) throw std::runtime_error(written.error().message());
@@ -290,6 +298,7 @@ class Walkthrough {
         {vk_->instance, vk_->physical, vk_->device, vk_->queue_family, 0, render::kRendererApiVersion}, co);
     if (!adopted.ok()) throw std::runtime_error(adopted.error().message());
     ctx_ = std::move(adopted).value();
+    if (options_.print_progress) std::cout << "Vulkan device: " << ctx_->properties().deviceName << "\n";
   }
 
   static void check_api_version(XrVersion min_supported) {
@@ -381,6 +390,7 @@ class Walkthrough {
       std::cout << "\n";
     }
 
+    // Swapchains at the recommended size; the render scale picks the part drawn and submitted.
     // Multiview: one swapchain whose layer i is view i. Per view: one swapchain per view.
     const std::uint32_t swapchains = multiview_ ? 1 : static_cast<std::uint32_t>(config_views_.size());
     const std::uint32_t layers = multiview_ ? 2 : 1;
@@ -403,6 +413,25 @@ class Walkthrough {
         own_depth_.emplace_back(*ctx_, d);
       }
     }
+    if (options_.print_progress) {
+      std::cout << "Render size: " << render_size_text();
+      if (options_.render_scale.automatic)
+        std::cout << " (render scale auto: from " << budget_.scale() << ", floor " << budget_.options().floor
+                  << ", held under the runtime's predicted display period)";
+      else
+        std::cout << " (render scale " << render_scale_ << ")";
+      std::cout << std::endl;
+    }
+  }
+
+  // "2x640x720 of 2x640x720": the rendered part of each view and its swapchain image.
+  std::string render_size_text() const {
+    std::ostringstream text;
+    const auto full = color_.empty() ? VkExtent2D{0, 0} : color_[0].extent;
+    const VkExtent2D part = scaled_extent(full, render_scale_);
+    text << config_views_.size() << "x" << part.width << "x" << part.height << " of " << config_views_.size() << "x"
+         << full.width << "x" << full.height;
+    return text.str();
   }
 
   Swapchain make_swapchain(VkFormat format, VkExtent2D extent, XrSwapchainUsageFlags usage, std::uint32_t layers) {
@@ -513,6 +542,7 @@ class Walkthrough {
     XrFrameWaitInfo wi{XR_TYPE_FRAME_WAIT_INFO};
     XrFrameState fs{XR_TYPE_FRAME_STATE};
     XR_CHECK(xrWaitFrame(session_, &wi, &fs));
+    const auto frame_start = std::chrono::steady_clock::now();
     XrFrameBeginInfo bi{XR_TYPE_FRAME_BEGIN_INFO};
     XR_CHECK(xrBeginFrame(session_, &bi));
     ++report_.frames_total;
@@ -549,6 +579,9 @@ class Walkthrough {
     ei.layerCount = static_cast<std::uint32_t>(layers.size());
     ei.layers = layers.data();
     XR_CHECK(xrEndFrame(session_, &ei));
+    const double frame_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+    finish_frame_record(frame_ms, double(fs.predictedDisplayPeriod) * 1e-6, fs.shouldRender && !layers.empty());
     if (report_.frames_rendered == 1 && report_.first_frame_ms < 0.0) {
       frames_->wait_all();  // once: the first frame's rendering has completed
       report_.first_frame_ms = ms_since_process_start();
@@ -582,14 +615,43 @@ class Walkthrough {
     panel_->update(in, stage_, li.dt_s, volume_.params);
     if (!options_.trace_path.empty()) {
       const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
-      char line[256];
+      char line[320];
       std::snprintf(line, sizeof line,
                     "{\"frame\":%llu,\"head_enu_m\":[%.4f,%.4f,%.4f],\"origin_enu_m\":[%.4f,%.4f,%.4f],"
-                    "\"yaw_deg\":%.3f,\"scale\":%.3f,\"tabletop\":%s}\n",
+                    "\"yaw_deg\":%.3f,\"scale\":%.3f,\"tabletop\":%s",
                     static_cast<unsigned long long>(report_.frames_total - 1), head.x, head.y, head.z,
                     stage_.origin_enu_m.x, stage_.origin_enu_m.y, stage_.origin_enu_m.z, glm::degrees(stage_.yaw_rad),
                     stage_.scale, locomotion_->tabletop() ? "true" : "false");
-      trace_ += line;
+      trace_ += line;  // finish_frame_record closes the line once the frame has ended
+      trace_open_ = true;
+    }
+  }
+
+  // After xrEndFrame: the frame's time goes to the trace and, with `--render-scale auto`, to the
+  // budget, whose new scale applies from the next frame.
+  void finish_frame_record(double frame_ms, double period_ms, bool submitted) {
+    if (trace_open_) {
+      const VkExtent2D px = color_.empty() ? VkExtent2D{0, 0} : scaled_extent(color_[0].extent, render_scale_);
+      char tail[160];
+      std::snprintf(tail, sizeof tail,
+                    ",\"rendered\":%s,\"frame_ms\":%.3f,\"period_ms\":%.3f,\"render_scale\":%.3f,\"render_px\":[%u,%u]}\n",
+                    submitted ? "true" : "false", frame_ms, period_ms, render_scale_, px.width, px.height);
+      trace_ += tail;
+      trace_open_ = false;
+    }
+    if (!options_.render_scale.automatic || !submitted) return;
+    if (budget_.add_frame(frame_ms, period_ms)) {
+      render_scale_ = budget_.scale();
+      ++report_.render_scale_changes;
+    }
+    // Printed when it changed, at most once a second.
+    const auto now = std::chrono::steady_clock::now();
+    if (options_.print_progress && render_scale_ != printed_scale_ && now - last_scale_print_ >= std::chrono::seconds(1)) {
+      std::cout << "render scale " << render_scale_ << ": " << render_size_text() << " (median frame "
+                << std::lround(budget_.last_decision_ms() * 10.0) / 10.0 << " ms, display period "
+                << std::lround(period_ms * 10.0) / 10.0 << " ms)" << std::endl;
+      printed_scale_ = render_scale_;
+      last_scale_print_ = now;
     }
   }
 
@@ -646,14 +708,15 @@ class Walkthrough {
         target.depth = own_depth_[s].get();
         target.depth_view = own_depth_[s].view();
       }
-      target.extent = color_[s].extent;
+      target.extent = scaled_extent(color_[s].extent, render_scale_);
+      target.image_extent = color_[s].extent;
       target.layers = color_[s].layers;
       // Multiview: both eyes in one pass; per view: this swapchain's eye. Either way each eye's
       // volume rays and view-dependent PTF terms (silhouette, specular) start at its own eye.
       const std::span<const render::View> pass_views =
           multiview_ ? std::span<const render::View>(eye_views) : std::span<const render::View>(&eye_views[s], 1);
       renderer_->record(*frames_, pass_views, target);
-      volume_renderer_->record(*frames_, pass_views, target, volume_.params);
+      if (options_.volume) volume_renderer_->record(*frames_, pass_views, target, volume_.params);
       panel_->record(*frames_, pass_views, target);  // panel, pointer beam, probe label
       if (!depth_.empty()) {
         // OpenXR hands depth swapchain images back in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
@@ -681,7 +744,9 @@ class Walkthrough {
       pv.fov = views[i].fov;
       pv.subImage.swapchain = color_[s].handle;
       pv.subImage.imageArrayIndex = layer;
-      pv.subImage.imageRect = {{0, 0}, {std::int32_t(color_[s].extent.width), std::int32_t(color_[s].extent.height)}};
+      // The part the passes drew (the render area from the top-left corner), not the whole image.
+      const VkExtent2D drawn = scaled_extent(color_[s].extent, render_scale_);
+      pv.subImage.imageRect = {{0, 0}, {std::int32_t(drawn.width), std::int32_t(drawn.height)}};
       if (depth_layer_ && !depth_.empty()) {
         auto& di = depth_infos[i];
         di.subImage.swapchain = depth_[s].handle;
@@ -744,6 +809,11 @@ class Walkthrough {
   std::unique_ptr<Locomotion> locomotion_;
   std::unique_ptr<XrInput> input_;
   std::string trace_;
+  bool trace_open_ = false;  ///< trace_'s last line waits for the frame's time
+  FrameBudget budget_;       ///< `--render-scale auto`
+  float render_scale_ = 1.0f;  ///< the scale frames are drawn at now
+  float printed_scale_ = 1.0f;
+  std::chrono::steady_clock::time_point last_scale_print_{};
   XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
   bool running_ = false;
   bool multiview_ = false;

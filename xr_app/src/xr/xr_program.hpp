@@ -15,6 +15,7 @@
 
 #include "assets/scene/scene.hpp"
 #include "common/result.hpp"
+#include "frame_budget.hpp"
 #include "xr_includes.hpp"
 
 namespace wifixr::app {
@@ -33,10 +34,24 @@ struct XrRunOptions {
   /// A lost session (LOSS_PENDING) is recreated at most this many times in a run; the next loss
   /// ends the run with an Error ("session lost N times ... giving up").
   std::uint32_t max_session_recreations = 3;
+  /// The render size: this share (linear, per axis) of the runtime's recommended per-eye size,
+  /// fixed or automatic (dynamic resolution under the predicted display period, frame_budget.hpp).
+  /// Swapchains are allocated at the recommended size either way; each view submits the rendered
+  /// part from the image's top-left corner as its imageRect.
+  RenderScaleChoice render_scale;
+  /// False: the scene passes (and panel) only, no WiFi volume pass (benchmarks compare the two).
+  bool volume = true;
+  /// When set, a PTF mix list ("base", "specular", "silhouette", "intersection", "all",
+  /// comma-separated) replaces the scene's PTF switches (ptf::apply_ptf_list).
+  std::string ptf_mix;
   bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
   bool print_progress = true;
-  /// When set, one JSON line per frame (head, stage origin, yaw, scale in ENU) is written here
-  /// at the end of the run, atomically; tests read it to check locomotion.
+  /// When set, one JSON line per frame is written here at the end of the run, atomically: head,
+  /// stage origin, yaw and stage scale in ENU (tests read them to check locomotion), `frame_ms`
+  /// (wall ms from xrWaitFrame's return to xrEndFrame's return on the app's thread: the app's own
+  /// frame cost, including waits for earlier frames' GPU work), `period_ms` (the runtime's
+  /// predicted display period), `rendered` (a projection layer was submitted), `render_scale` and
+  /// `render_px` [w, h] (the submitted imageRect).
   std::string trace_path;
   /// The scene's user PTFs compile and build their pipelines inside the frame that needs them
   /// (as the CLI does) instead of on worker threads: frames wait, but a scripted run sees a PTF
@@ -57,6 +72,8 @@ struct XrRunReport {
   std::string runtime_name;
   std::string stereo_path;  ///< "multiview" or "per-view": what the run used
   double first_frame_ms = -1.0;  ///< process start → first frame recorded and submitted (ms)
+  float render_scale = 1.0f;      ///< the render scale of the last frame
+  std::uint32_t render_scale_changes = 0;  ///< times `auto` changed the scale
   std::vector<XrSessionState> states;  ///< every state change, in order
 };
 
