@@ -218,7 +218,11 @@ std::string json_to_text(const nlohmann::json& v) {
   return "<" + std::string(v.type_name()) + ">";
 }
 
-bool load_file(SimConfig& out, const std::string& path, std::string& error) {
+bool is_eye_size_key(const std::string& key) {
+  return key == "eye_width_px" || key == "eye_height_px";
+}
+
+bool load_file(SimConfig& out, const std::string& path, bool& eye_size_set, std::string& error) {
   auto text = wifixr::read_text_file(path, "configuration file");
   if (!text.ok()) {
     error = text.error().message();
@@ -252,6 +256,7 @@ bool load_file(SimConfig& out, const std::string& path, std::string& error) {
       error = path + ": key '" + key + "': " + why;
       return false;
     }
+    eye_size_set |= is_eye_size_key(key);
   }
   return true;
 }
@@ -260,8 +265,9 @@ bool load_file(SimConfig& out, const std::string& path, std::string& error) {
 
 bool load_config(SimConfig& out, std::string& error) {
   out = SimConfig{};
+  bool eye_size_set = false;
   if (const char* file = std::getenv("WIFIXR_SIM_CONFIG"); file && *file) {
-    if (!load_file(out, file, error)) return false;
+    if (!load_file(out, file, eye_size_set, error)) return false;
   }
   for (const auto& o : options()) {
     std::string name = env_name(o.key);
@@ -272,6 +278,13 @@ bool load_config(SimConfig& out, std::string& error) {
       error = name + ": " + why;
       return false;
     }
+    eye_size_set |= is_eye_size_key(o.key);
+  }
+  if (out.mode == DriveMode::window && !eye_size_set) {
+    // The window's per-eye size, within the limits the size options have.
+    const uint32_t w = out.window_eyes == WindowEyes::both ? out.window_width_px / 2 : out.window_width_px;
+    out.eye_width_px = std::clamp<uint32_t>(w, 16, out.max_eye_width_px);
+    out.eye_height_px = std::clamp<uint32_t>(out.window_height_px, 16, out.max_eye_height_px);
   }
   if (out.eye_width_px > out.max_eye_width_px || out.eye_height_px > out.max_eye_height_px) {
     error = "eye_width_px/eye_height_px: the recommended size exceeds max_eye_width_px/max_eye_height_px";

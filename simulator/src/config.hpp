@@ -25,8 +25,12 @@ enum class WindowEyes { both, left, right };
 
 struct SimConfig {
   // Device model.
-  uint32_t eye_width_px = 2064;   ///< recommended per-eye image width
-  uint32_t eye_height_px = 2208;  ///< recommended per-eye image height
+  /// Recommended per-eye image size (pixels). In window mode, unless either was set (file or
+  /// environment), load_config sets them to the window's per-eye size: half the window's width
+  /// (window_eyes both) or all of it (left/right) by its height, so an app that renders the
+  /// recommendation renders what the window shows, 1:1.
+  uint32_t eye_width_px = 2064;
+  uint32_t eye_height_px = 2208;
   uint32_t max_eye_width_px = 4128;
   uint32_t max_eye_height_px = 4416;
   uint32_t max_samples = 4;  ///< recommended sample count is always 1

@@ -89,6 +89,46 @@ TEST(SimConfig, DefaultsEnvironmentAndFile) {
   ::unsetenv("WIFIXR_SIM_CONFIG");
 }
 
+TEST(SimConfig, WindowModeRecommendsTheWindowsPerEyeSizeUnlessAnEyeSizeIsSet) {
+  for (const char* v : {"WIFIXR_SIM_CONFIG", "WIFIXR_SIM_EYE_WIDTH_PX", "WIFIXR_SIM_EYE_HEIGHT_PX",
+                        "WIFIXR_SIM_WINDOW_EYES"})
+    ::unsetenv(v);
+  ::setenv("WIFIXR_SIM_MODE", "window", 1);
+  ::setenv("WIFIXR_SIM_WINDOW_WIDTH_PX", "1000", 1);
+  ::setenv("WIFIXR_SIM_WINDOW_HEIGHT_PX", "560", 1);
+  SimConfig c;
+  std::string err;
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_width_px, 500u);  // both eyes side by side: half the width each
+  EXPECT_EQ(c.eye_height_px, 560u);
+  ::setenv("WIFIXR_SIM_WINDOW_EYES", "left", 1);
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_width_px, 1000u);  // one eye fills the window
+  ::unsetenv("WIFIXR_SIM_WINDOW_EYES");
+  // Within the maximum image size.
+  ::setenv("WIFIXR_SIM_MAX_EYE_HEIGHT_PX", "400", 1);
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_height_px, 400u);
+  ::unsetenv("WIFIXR_SIM_MAX_EYE_HEIGHT_PX");
+  // An explicit eye size wins, from the environment or the file; headless keeps the default.
+  ::setenv("WIFIXR_SIM_EYE_WIDTH_PX", "320", 1);
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_width_px, 320u);
+  EXPECT_EQ(c.eye_height_px, 2208u);
+  ::unsetenv("WIFIXR_SIM_EYE_WIDTH_PX");
+  std::string f = write("eyes.json", R"({"eye_height_px": 300})");
+  ::setenv("WIFIXR_SIM_CONFIG", f.c_str(), 1);
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_width_px, 2064u);
+  EXPECT_EQ(c.eye_height_px, 300u);
+  ::unsetenv("WIFIXR_SIM_CONFIG");
+  ::setenv("WIFIXR_SIM_MODE", "headless", 1);
+  ASSERT_TRUE(load_config(c, err)) << err;
+  EXPECT_EQ(c.eye_width_px, 2064u);
+  EXPECT_EQ(c.eye_height_px, 2208u);
+  for (const char* v : {"WIFIXR_SIM_MODE", "WIFIXR_SIM_WINDOW_WIDTH_PX", "WIFIXR_SIM_WINDOW_HEIGHT_PX"}) ::unsetenv(v);
+}
+
 TEST(SimConfig, BadValuesAreReportedWithTheirSource) {
   ::unsetenv("WIFIXR_SIM_CONFIG");
   SimConfig c;
