@@ -23,4 +23,10 @@ struct ImageTolerance {
 ::testing::AssertionResult matches_golden(const assets::Rgba8Image& actual, const std::string& name,
                                           const ImageTolerance& tolerance = {});
 
+/// The same comparison against an image the test made itself (e.g. a full-size render scaled
+/// down). On failure writes test-output/images/<name>.actual.png, <name>.expected.png and
+/// <name>.diff.png.
+::testing::AssertionResult matches_image(const assets::Rgba8Image& actual, const assets::Rgba8Image& expected,
+                                         const std::string& name, const ImageTolerance& tolerance = {});
+
 }  // namespace wifixr::test

@@ -25,6 +25,23 @@ if(TARGET wifixr_simulator)
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
 endif()
 
+# `--render-scale` and the automatic render scale's decisions, on synthetic frame times.
+wifixr_test(frame_budget_tests
+  SOURCES test_frame_budget.cpp
+  LIBS wifixr_app
+  LABELS unit)
+
+# The frame budget on the simulator: fixed and automatic render scales, submitted rects, captures.
+if(TARGET wifixr_simulator)
+  wifixr_test(render_scale_tests ONE_PROCESS
+    SOURCES test_render_scale.cpp
+    LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
+    LABELS xr)
+  add_dependencies(render_scale_tests wifixr wifixr_simulator)
+  target_compile_definitions(render_scale_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()
+
 wifixr_test(locomotion_tests
   SOURCES test_locomotion.cpp
   LIBS wifixr_app wifixr_test_support
