@@ -1,4 +1,5 @@
-# @brief Benchmarks: executables that print figures and write JSON; never run by ctest.
+# @brief Benchmarks: executables that print figures and write JSON; never run by ctest (one smoke
+# test, bench_walkthrough_smoke, checks only that bench_walkthrough runs and writes its JSON).
 add_executable(bench_scene_passes bench_scene_passes.cpp)
 target_link_libraries(bench_scene_passes PRIVATE wifixr_options wifixr_render wifixr_assets)
 add_executable(bench_volume bench_volume.cpp)
@@ -21,6 +22,13 @@ target_link_libraries(bench_stereo PRIVATE wifixr_options wifixr_app)
 target_compile_definitions(bench_stereo PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 add_dependencies(bench_stereo wifixr)
 
+# The real walkthrough on the simulator along two scripted paths (tests/bench/paths/), volume on/off.
+add_executable(bench_walkthrough bench_walkthrough.cpp)
+target_link_libraries(bench_walkthrough PRIVATE wifixr_options wifixr_app nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_walkthrough PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+  WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(bench_walkthrough wifixr)
+
 add_executable(bench_ptf bench_ptf.cpp)
 target_link_libraries(bench_ptf PRIVATE wifixr_options wifixr_render wifixr_assets)
 target_compile_definitions(bench_ptf PRIVATE WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -33,3 +41,15 @@ target_link_libraries(bench_analysis PRIVATE wifixr_options wifixr_assets wifixr
 
 add_executable(bench_planner_stall bench_planner_stall.cpp)
 target_link_libraries(bench_planner_stall PRIVATE wifixr_options wifixr_assets wifixr_app)
+
+# bench_walkthrough runs and writes JSON of its documented shape (tiny eyes, a few frames; no
+# timing is checked).
+if(TARGET wifixr_simulator)
+  wifixr_test(bench_walkthrough_smoke ONE_PROCESS
+    SOURCES bench_walkthrough_smoke.cpp
+    LIBS nlohmann_json::nlohmann_json
+    LABELS xr)
+  add_dependencies(bench_walkthrough_smoke bench_walkthrough wifixr wifixr_simulator)
+  target_compile_definitions(bench_walkthrough_smoke PRIVATE BENCH_EXE="$<TARGET_FILE:bench_walkthrough>"
+    WIFIXR_EXE="$<TARGET_FILE:wifixr>" WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endif()
