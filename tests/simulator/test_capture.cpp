@@ -127,6 +127,28 @@ TEST_F(SimTest, VulkanEnableV1AppsRunAndCapture) {
   run_capture_test(*this, c, false, "capture1");
 }
 
+TEST_F(SimTest, ACaptureHoldsOnlyTheSubmittedImageRect) {
+  // 64×48 images; each eye's colour only inside {16, 8, 40, 30}, magenta around it.
+  std::string dir = fresh_output_dir("capture_rect");
+  set_env("WIFIXR_SIM_CAPTURE_DIR", dir);
+  set_env("WIFIXR_SIM_CAPTURE_FRAMES", "2");
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  const XrRect2Di rect{{16, 8}, {40, 30}};
+  c->submit_rect = rect;
+  for (int f = 1; f <= 2; ++f) ASSERT_EQ(c->frame(kEyeColours), XR_SUCCESS) << c->failure;
+  finish_session(*c);
+  for (int e = 0; e < 2; ++e)
+    expect_uniform(dir + (e == 0 ? "/frame_000002_left.png" : "/frame_000002_right.png"),
+                   {srgb8(kEyeColours[e][0]), srgb8(kEyeColours[e][1]), srgb8(kEyeColours[e][2])}, 40, 30);
+  nlohmann::json j = read_json(dir + "/frame_000002.json");
+  for (int e = 0; e < 2; ++e) {
+    const auto& r = j["layers"][0]["views"][e]["image_rect"];
+    EXPECT_EQ(r, nlohmann::json({{"x", 16}, {"y", 8}, {"width", 40}, {"height", 30}})) << r.dump();
+    EXPECT_EQ(j["layers"][0]["views"][e]["swapchain"]["width"].get<int>(), 64);
+  }
+}
+
 TEST_F(SimTest, DepthLayersAreCapturedAs16BitPng) {
   std::string dir = fresh_output_dir("capture_depth");
   set_env("WIFIXR_SIM_CAPTURE_DIR", dir);

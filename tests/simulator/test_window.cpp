@@ -175,6 +175,25 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
   }
 }
 
+TEST_F(WindowTest, ShowsOnlyEachEyesSubmittedRectScaledToItsHalf) {
+  // 160×120 images, each eye's colour only inside {40, 30, 80, 60}, magenta around it: the
+  // window's halves (160×120 each) must show the rect's colour alone, stretched 2×.
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  c->submit_rect = XrRect2Di{{40, 30}, {80, 60}};
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u);
+  XWindowAttributes attrs{};
+  ASSERT_TRUE(XGetWindowAttributes(display_, w, &attrs));
+  for (int e = 0; e < 2; ++e) {
+    const auto shown =
+        mean_rgb(w, e == 0 ? 0 : attrs.width / 2, e == 0 ? attrs.width / 2 : attrs.width, attrs.height);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(shown[k], srgb8(kColours[e][k]), 2.0) << "eye " << e << " channel " << k;
+  }
+}
+
 TEST_F(WindowTest, DraggingTheMouseTurnsTheHead) {
   make_session();
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;

@@ -162,6 +162,8 @@ XrClient::~XrClient() {
   if (session) xrDestroySession(session);
   if (vk_device) vkDeviceWaitIdle(vk_device);
   if (vk_fence) vkDestroyFence(vk_device, vk_fence, nullptr);
+  if (outside_buffer_) vkDestroyBuffer(vk_device, outside_buffer_, nullptr);
+  if (outside_memory_) vkFreeMemory(vk_device, outside_memory_, nullptr);
   if (vk_pool) vkDestroyCommandPool(vk_device, vk_pool, nullptr);
   if (vk_device) vkDestroyDevice(vk_device, nullptr);
   if (vk_messenger_) {
@@ -480,6 +482,7 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
     VkClearColorValue v{};
     for (int i = 0; i < 4; ++i) v.float32[i] = rgba[i];
     vkCmdClearColorImage(cmd, b.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &v, 1, &range);
+    if (submit_rect) TRY(paint_outside(cmd, b.image, sc.width, sc.height, *submit_rect, layer));
   }
   // Back to the attachment layout with the narrow scope a renderer would use, so the runtime's
   // own barriers must make these writes visible to its copies (sync validation checks that).
@@ -510,6 +513,68 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
   return XR_SUCCESS;
 }
 
+XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w, uint32_t h, const XrRect2Di& rect,
+                                 uint32_t layer) {
+  const VkDeviceSize bytes = VkDeviceSize(w) * h * 4;
+  if (outside_bytes_ < bytes) {
+    if (outside_buffer_) vkDestroyBuffer(vk_device, outside_buffer_, nullptr);
+    if (outside_memory_) vkFreeMemory(vk_device, outside_memory_, nullptr);
+    outside_buffer_ = VK_NULL_HANDLE;
+    outside_memory_ = VK_NULL_HANDLE;
+    VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bci.size = bytes;
+    bci.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    VkMemoryRequirements req{};
+    VkPhysicalDeviceMemoryProperties mp{};
+    vkGetPhysicalDeviceMemoryProperties(vk_physical, &mp);
+    if (vkCreateBuffer(vk_device, &bci, nullptr, &outside_buffer_) != VK_SUCCESS) {
+      failure = "vkCreateBuffer (outside colour)";
+      return XR_ERROR_RUNTIME_FAILURE;
+    }
+    vkGetBufferMemoryRequirements(vk_device, outside_buffer_, &req);
+    const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = UINT32_MAX;
+    for (uint32_t t = 0; t < mp.memoryTypeCount && ai.memoryTypeIndex == UINT32_MAX; ++t)
+      if ((req.memoryTypeBits & (1u << t)) && (mp.memoryTypes[t].propertyFlags & want) == want) ai.memoryTypeIndex = t;
+    void* mapped = nullptr;
+    if (ai.memoryTypeIndex == UINT32_MAX || vkAllocateMemory(vk_device, &ai, nullptr, &outside_memory_) != VK_SUCCESS ||
+        vkBindBufferMemory(vk_device, outside_buffer_, outside_memory_, 0) != VK_SUCCESS ||
+        vkMapMemory(vk_device, outside_memory_, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS) {
+      failure = "host-visible memory for the outside colour";
+      return XR_ERROR_RUNTIME_FAILURE;
+    }
+    auto* p = static_cast<uint8_t*>(mapped);
+    for (VkDeviceSize i = 0; i < bytes; ++i) p[i] = outside_rgba8[i % 4];
+    vkUnmapMemory(vk_device, outside_memory_);
+    outside_bytes_ = bytes;
+  }
+  // The clear before and these copies both write the image: order them.
+  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  mb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  mb.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0, nullptr, 0,
+                       nullptr);
+  // Four bands around the rect: above, below, left of and right of it.
+  const int32_t x0 = rect.offset.x, y0 = rect.offset.y, x1 = x0 + rect.extent.width, y1 = y0 + rect.extent.height;
+  const int32_t W = int32_t(w), H = int32_t(h);
+  const int32_t bands[4][4] = {{0, 0, W, y0}, {0, y1, W, H}, {0, y0, x0, y1}, {x1, y0, W, y1}};
+  std::vector<VkBufferImageCopy> regions;
+  for (const auto& b : bands) {
+    if (b[2] <= b[0] || b[3] <= b[1]) continue;
+    VkBufferImageCopy r{};
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+    r.imageOffset = {b[0], b[1], 0};
+    r.imageExtent = {uint32_t(b[2] - b[0]), uint32_t(b[3] - b[1]), 1};
+    regions.push_back(r);  // tightly packed from offset 0: every texel of the buffer is the colour
+  }
+  if (!regions.empty())
+    vkCmdCopyBufferToImage(cmd, outside_buffer_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
+                           regions.data());
+  return XR_SUCCESS;
+}
+
 XrResult XrClient::frame(const std::array<std::array<float, 4>, 2>& colours, XrFrameState* state_out,
                          std::array<XrView, 2>* views_out) {
   XrFrameState fs{XR_TYPE_FRAME_STATE};
@@ -536,7 +601,8 @@ XrResult XrClient::frame(const std::array<std::array<float, 4>, 2>& colours, XrF
       pv[e].pose = views[e].pose;
       pv[e].fov = views[e].fov;
       pv[e].subImage.swapchain = eyes[e].handle;
-      pv[e].subImage.imageRect = {{0, 0}, {int32_t(eyes[e].width), int32_t(eyes[e].height)}};
+      pv[e].subImage.imageRect =
+          submit_rect ? *submit_rect : XrRect2Di{{0, 0}, {int32_t(eyes[e].width), int32_t(eyes[e].height)}};
     }
     layer.space = local_space;
     layer.viewCount = 2;

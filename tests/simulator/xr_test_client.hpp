@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,8 @@ class XrClient {
   /// (or `max_frames`). Returns XR_SUCCESS when FOCUSED was reached.
   XrResult run_until_focused(int max_frames = 20);
 
-  /// One frame: wait, begin, locate views in `space`, clear each eye, end with one projection layer.
+  /// One frame: wait, begin, locate views in `space`, clear each eye, end with one projection layer
+  /// (each view's whole image, or `submit_rect` when set).
   XrResult frame(const std::array<std::array<float, 4>, 2>& colours, XrFrameState* state_out = nullptr,
                  std::array<XrView, 2>* views_out = nullptr);
 
@@ -107,6 +109,12 @@ class XrClient {
   VkCommandPool vk_pool = VK_NULL_HANDLE;
   VkFence vk_fence = VK_NULL_HANDLE;
 
+  /// When set, frame() paints each colour image's texels outside this rect with `outside_rgba8`
+  /// (raw bytes, copied from a buffer) after clearing it to the eye's colour, and submits only
+  /// the rect: whatever a runtime shows or captures of `outside_rgba8` came from outside the rect.
+  std::optional<XrRect2Di> submit_rect;
+  std::array<uint8_t, 4> outside_rgba8{255, 0, 255, 255};
+
   std::string failure;               ///< the call that failed last
   bool xr_validation_layer = false;  ///< the core validation layer is enabled (environment)
   std::vector<XrSwapchain> extra_swapchains;
@@ -114,6 +122,12 @@ class XrClient {
 
  private:
   void retire(bool all);  ///< frees finished (or, with `all`, every) in-flight command buffer
+  /// Records the copies of `outside_rgba8` around `rect` into `image` (TRANSFER_DST layout).
+  XrResult paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w, uint32_t h, const XrRect2Di& rect,
+                         uint32_t layer);
+  VkBuffer outside_buffer_ = VK_NULL_HANDLE;  ///< `outside_rgba8` repeated, host-visible
+  VkDeviceMemory outside_memory_ = VK_NULL_HANDLE;
+  VkDeviceSize outside_bytes_ = 0;
   std::vector<std::pair<VkCommandBuffer, VkFence>> in_flight_;
   VkDebugUtilsMessengerEXT vk_messenger_ = VK_NULL_HANDLE;
   XrDebugUtilsMessengerEXT xr_messenger_ = XR_NULL_HANDLE;
