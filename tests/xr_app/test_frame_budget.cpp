@@ -66,11 +66,18 @@ TEST(FrameBudget, ClearlyOverFramesDecideEarlyAndSettleFramesAreIgnored) {
   FrameBudget b(o);
   int changed_at = -1;
   for (int i = 0; i < 20 && changed_at < 0; ++i)
-    if (b.add_frame(100.0, 10.0)) changed_at = i;
-  // settle frames, then quick_frames all over twice the period.
-  EXPECT_EQ(changed_at, int(o.settle_frames + o.quick_frames) - 1);
+    if (b.add_frame(25.0, 10.0)) changed_at = i;
+  // The warm-up frames, then quick_frames all over twice the period.
+  EXPECT_EQ(changed_at, int(o.warmup_frames + o.quick_frames) - 1);
   EXPECT_LT(b.scale(), 1.0f);
-  EXPECT_NEAR(b.last_decision_ms(), 100.0, 1e-9);
+  EXPECT_NEAR(b.last_decision_ms(), 25.0, 1e-9);
+  EXPECT_FLOAT_EQ(b.scale(), 0.5f);  // sqrt(7.5 / 25) = 0.55, down to the step below
+  // After a change only settle_frames are ignored; a window of ordinary times decides on its
+  // median (here: still over, so down again).
+  int next = -1;
+  for (int i = 0; i < 40 && next < 0; ++i)
+    if (b.add_frame(i % 2 ? 14.0 : 12.0, 10.0)) next = i;
+  EXPECT_EQ(next, int(o.settle_frames + o.window_frames) - 1);
 }
 
 TEST(FrameBudget, SettlesInsideTheHysteresisBand) {

@@ -31,7 +31,7 @@ namespace {
 
 constexpr int kEye = 128;          // recommended per-eye size of every run (square)
 constexpr int kFrames = 6;         // fixed-scale runs
-constexpr int kAutoFrames = 20;    // the auto run and its fixed-floor twin
+constexpr int kAutoFrames = 24;    // the auto run and its fixed-floor twin
 constexpr float kFloor = 0.3f;     // FrameBudgetOptions::floor
 constexpr int kFloorPx = 38;       // round(128 × 0.3)
 
@@ -177,7 +177,7 @@ class RenderScale : public ::testing::Test {
         const double mean = mean_abs_difference(h, expected);
         std::printf("%s: mean |difference| %.2f of 255\n", name.c_str(), mean);
         EXPECT_TRUE(wifixr::test::matches_image(h, expected, name, {48, 0.06}));
-        EXPECT_LT(mean, 6.0) << name;
+        EXPECT_LT(mean, 4.5) << name;  // about twice what lavapipe gives
       }
   }
 

@@ -31,7 +31,7 @@ VkExtent2D scaled_extent(VkExtent2D full, float scale) {
 }
 
 FrameBudget::FrameBudget(FrameBudgetOptions options)
-    : options_(options), scale_(options.start), settle_left_(options.settle_frames) {
+    : options_(options), scale_(options.start), settle_left_(options.warmup_frames) {
   WIFIXR_ASSERT(options_.floor > 0.0f && options_.floor <= 1.0f && options_.quantum > 0.0f);
   WIFIXR_ASSERT(options_.low_share < options_.high_share && options_.window_frames >= 1);
   scale_ = std::clamp(scale_, options_.floor, 1.0f);

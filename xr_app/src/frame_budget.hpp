@@ -48,6 +48,9 @@ struct FrameBudgetOptions {
   /// Frames after a change whose times are ignored: with frames in flight, the first frames at a
   /// new size still wait for frames recorded at the old one.
   std::uint32_t settle_frames = 2;
+  /// Frames ignored at the start: the first draws compile shaders (lavapipe compiles at the
+  /// first draw) and the volume's feature pipeline is still being built.
+  std::uint32_t warmup_frames = 6;
   /// Frames measured at one scale before a decision, on their median; a decision to go down is
   /// taken after `quick_frames` already when all of them exceed twice the period.
   std::uint32_t window_frames = 8;
