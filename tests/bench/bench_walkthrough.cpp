@@ -16,21 +16,22 @@
 // Wall time on shared cores depends on other jobs: compare runs of one invocation (the ratios).
 // --dome-map: print which networks' domes cover each 20 m cell at eye height (to place a walk)
 // and exit. --keep DIR: keep each run's log and trace there.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "assets/scene/height_field.hpp"
 #include "assets/scene/scene.hpp"
@@ -75,7 +76,8 @@ std::vector<glm::vec3> path_heads(const fs::path& file) {
     std::string word;
     if (!(words >> word)) continue;  // blank line (the first word is the time)
     while (words >> word)
-      if (word.rfind("head.pos=", 0) == 0) std::sscanf(word.c_str() + 9, "%f,%f,%f", &last.x, &last.y, &last.z);
+      if (word.rfind("head.pos=", 0) == 0)
+        std::sscanf(word.c_str() + 9, "%f,%f,%f", &last.x, &last.y, &last.z);
     out.push_back(last);
   }
   return out;
@@ -84,7 +86,8 @@ std::vector<glm::vec3> path_heads(const fs::path& file) {
 // Networks whose dome (where F_i − k·(z − ground) ≥ iso, the inside of its isosurface) the head
 // enters along the path, in order, "name@sample". STAGE (x, y, z) is ENU (x, −z, y) at the
 // walkthrough's start (the manifest's look-at on the ground, yaw 0).
-std::vector<std::string> domes_entered(const app::SceneVolume& v, glm::vec2 origin_enu, const std::vector<glm::vec3>& heads) {
+std::vector<std::string> domes_entered(const app::SceneVolume& v, glm::vec2 origin_enu,
+                                       const std::vector<glm::vec3>& heads) {
   std::vector<std::string> out;
   const auto& p = v.params;
   std::vector<bool> inside(v.layers.networks.size(), false);
@@ -113,10 +116,12 @@ void print_dome_map(const app::SceneVolume& v, const assets::HeightField& buildi
       const glm::vec2 at = origin_enu + glm::vec2(e, n);
       int count = 0, which = 0;
       for (std::size_t i = 0; i < v.layers.networks.size(); ++i)
-        if (v.layers.sample(i, at) - p.falloff_db_per_m * (1.65f - p.ground_z_m) >= p.iso_dbm) ++count, which = int(i);
-      const char mark = count > 1 ? char('0' + std::min(count, 9))
-                        : count ? char('a' + which)
-                        : buildings.height_at(at.x, at.y) > 0.0f ? '#' : '.';
+        if (v.layers.sample(i, at) - p.falloff_db_per_m * (1.65f - p.ground_z_m) >= p.iso_dbm)
+          ++count, which = int(i);
+      const char mark = count > 1                                ? char('0' + std::min(count, 9))
+                        : count                                  ? char('a' + which)
+                        : buildings.height_at(at.x, at.y) > 0.0f ? '#'
+                                                                 : '.';
       std::printf("%c", mark);
     }
     std::printf("\n");
@@ -135,19 +140,21 @@ struct RunResult {
   bool ok = false;
 };
 
-RunResult run_walk(const std::string& exe, const std::string& scene, const fs::path& path_file, const std::string& name,
-                   bool volume, int frames, int warmup, unsigned eye_w, unsigned eye_h, const fs::path& out_dir) {
+RunResult run_walk(const std::string& exe, const std::string& scene, const fs::path& path_file,
+                   const std::string& name, bool volume, int frames, int warmup, unsigned eye_w,
+                   unsigned eye_h, const fs::path& out_dir) {
   RunResult r;
   r.path = name;
   r.volume = volume;
   const fs::path dir = out_dir / (name + (volume ? "-volume" : "-no-volume"));
   fs::create_directories(dir);
-  const std::string cmd = "WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(eye_w) + " WIFIXR_SIM_EYE_HEIGHT_PX=" +
-                          std::to_string(eye_h) + " WIFIXR_SIM_PACING=fast " + exe +
-                          (scene.empty() ? "" : " --scene " + scene) + " --simulator --headless --frames " +
-                          std::to_string(frames) + " --path " + path_file.string() + " --ptf all --render-scale 1" +
-                          (volume ? "" : " --no-volume") + " --trace " + (dir / "trace.jsonl").string() + " > " +
-                          (dir / "run.log").string() + " 2>&1";
+  const std::string cmd = "WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(eye_w) +
+                          " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(eye_h) + " WIFIXR_SIM_PACING=fast " +
+                          exe + (scene.empty() ? "" : " --scene " + scene) +
+                          " --simulator --headless --frames " + std::to_string(frames) + " --path " +
+                          path_file.string() + " --ptf all --render-scale 1" +
+                          (volume ? "" : " --no-volume") + " --trace " + (dir / "trace.jsonl").string() +
+                          " > " + (dir / "run.log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   const std::string log = read_all(dir / "run.log");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -182,24 +189,36 @@ int main(int argc, char** argv) {
   bool dome_map = false;
   for (int i = 1; i < argc; ++i) {
     const bool more = i + 1 < argc;
-    if (!std::strcmp(argv[i], "--frames") && more) frames = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--warmup") && more) warmup = std::max(0, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--eyes") && more && std::sscanf(argv[i + 1], "%ux%u", &eye_w, &eye_h) == 2) ++i;
-    else if (!std::strcmp(argv[i], "--json") && more) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--exe") && more) exe = argv[++i];
-    else if (!std::strcmp(argv[i], "--paths") && more) paths_dir = argv[++i];
-    else if (!std::strcmp(argv[i], "--scene") && more) scene = fs::absolute(argv[++i]).string();
-    else if (!std::strcmp(argv[i], "--keep") && more) keep = argv[++i];
-    else if (!std::strcmp(argv[i], "--dome-map")) dome_map = true;
+    if (!std::strcmp(argv[i], "--frames") && more)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--warmup") && more)
+      warmup = std::max(0, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--eyes") && more &&
+             std::sscanf(argv[i + 1], "%ux%u", &eye_w, &eye_h) == 2)
+      ++i;
+    else if (!std::strcmp(argv[i], "--json") && more)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--exe") && more)
+      exe = argv[++i];
+    else if (!std::strcmp(argv[i], "--paths") && more)
+      paths_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--scene") && more)
+      scene = fs::absolute(argv[++i]).string();
+    else if (!std::strcmp(argv[i], "--keep") && more)
+      keep = argv[++i];
+    else if (!std::strcmp(argv[i], "--dome-map"))
+      dome_map = true;
     else {
-      std::fprintf(stderr,
-                   "usage: bench_walkthrough [--frames N] [--warmup N] [--eyes WxH] [--json OUT.json] [--exe WIFIXR]\n"
-                   "                         [--paths DIR] [--scene scene.json] [--keep DIR] [--dome-map]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_walkthrough [--frames N] [--warmup N] [--eyes WxH] [--json OUT.json] [--exe WIFIXR]\n"
+          "                         [--paths DIR] [--scene scene.json] [--keep DIR] [--dome-map]\n");
       return 2;
     }
   }
   if (warmup >= frames) {
-    std::fprintf(stderr, "bench_walkthrough: --warmup %d leaves no frame of --frames %d to measure\n", warmup, frames);
+    std::fprintf(stderr, "bench_walkthrough: --warmup %d leaves no frame of --frames %d to measure\n", warmup,
+                 frames);
     return 2;
   }
   const std::string eyes = "2x" + std::to_string(eye_w) + "x" + std::to_string(eye_h);
@@ -230,39 +249,52 @@ int main(int argc, char** argv) {
     int in_buildings = 0;
     for (const glm::vec3& h : heads)
       in_buildings += buildings.height_at(origin.x + h.x, origin.y - h.z) > h.y;
-    std::printf("%s path: %zu samples (%d inside buildings), enters %zu domes%s%s\n", name, heads.size(), in_buildings,
-                domes.size(), domes.empty() ? "" : ": ", list.c_str());
+    std::printf("%s path: %zu samples (%d inside buildings), enters %zu domes%s%s\n", name, heads.size(),
+                in_buildings, domes.size(), domes.empty() ? "" : ": ", list.c_str());
   }
 
-  const fs::path out_dir = keep.empty() ? fs::temp_directory_path() / ("bench-walkthrough-" + std::to_string(::getpid()))
-                                        : keep;
+  // When and under what load: wall times on shared cores depend on the other jobs.
+  char date[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  double load[1] = {-1.0};
+  if (getloadavg(load, 1) != 1) load[0] = -1.0;
+
+  const fs::path out_dir =
+      keep.empty() ? fs::temp_directory_path() / ("bench-walkthrough-" + std::to_string(::getpid())) : keep;
   std::vector<RunResult> results;
   for (const char* name : kPaths)
     for (bool with_volume : {true, false}) {
-      results.push_back(run_walk(exe, scene, paths_dir / (std::string(name) + ".txt"), name, with_volume, frames,
-                                 warmup, eye_w, eye_h, out_dir));
+      results.push_back(run_walk(exe, scene, paths_dir / (std::string(name) + ".txt"), name, with_volume,
+                                 frames, warmup, eye_w, eye_h, out_dir));
       if (!results.back().ok) return 1;
       const auto& s = results.back().stats;
-      std::fprintf(stderr, "  %s %s: median %.1f ms\n", name, with_volume ? "volume" : "no volume", s.median_ms);
+      std::fprintf(stderr, "  %s %s: median %.1f ms\n", name, with_volume ? "volume" : "no volume",
+                   s.median_ms);
     }
   if (keep.empty()) fs::remove_all(out_dir);
 
   const std::string device = results.front().device.empty() ? "unknown" : results.front().device;
-  std::printf("walkthrough on %s, eyes %s, %zu networks, all PTFs, %d frames per run (first %d not counted)\n",
-              device.c_str(), eyes.c_str(), volume->layers.networks.size(), frames, warmup);
+  std::printf(
+      "walkthrough on %s, eyes %s, %zu networks, all PTFs, %d frames per run (first %d not counted)\n",
+      device.c_str(), eyes.c_str(), volume->layers.networks.size(), frames, warmup);
+  std::printf("started %s, 1-minute load average %.2f on %ld cores\n", date, load[0],
+              sysconf(_SC_NPROCESSORS_ONLN));
   std::printf("%-9s %-7s %10s %10s %8s %7s\n", "path", "volume", "median ms", "p95 ms", "fps", "frames");
   std::ostringstream json;
-  json << "{\n  \"device\": \"" << device << "\",\n  \"eyes\": \"" << eyes << "\",\n  \"networks\": "
-       << volume->layers.networks.size() << ",\n  \"ptf\": \"all\",\n  \"frames_per_run\": " << frames
-       << ",\n  \"warmup_frames\": " << warmup << ",\n  \"results\": [\n";
+  json << "{\n  \"device\": \"" << device << "\",\n  \"date_utc\": \"" << date
+       << "\",\n  \"load_average_1m\": " << load[0] << ",\n  \"cores\": " << sysconf(_SC_NPROCESSORS_ONLN)
+       << ",\n  \"eyes\": \"" << eyes << "\",\n  \"networks\": " << volume->layers.networks.size()
+       << ",\n  \"ptf\": \"all\",\n  \"frames_per_run\": " << frames << ",\n  \"warmup_frames\": " << warmup
+       << ",\n  \"results\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    std::printf("%-9s %-7s %10.1f %10.1f %8.2f %7d\n", r.path.c_str(), r.volume ? "on" : "off", r.stats.median_ms,
-                r.stats.p95_ms, 1000.0 / r.stats.median_ms, r.stats.frames);
-    json << "    {\"path\": \"" << r.path << "\", \"eyes\": \"" << eyes << "\", \"volume\": " << (r.volume ? "true" : "false")
-         << ", \"median_ms\": " << r.stats.median_ms << ", \"p95_ms\": " << r.stats.p95_ms
-         << ", \"fps\": " << 1000.0 / r.stats.median_ms << ", \"frames\": " << r.stats.frames << "}"
-         << (i + 1 < results.size() ? ",\n" : "\n");
+    std::printf("%-9s %-7s %10.1f %10.1f %8.2f %7d\n", r.path.c_str(), r.volume ? "on" : "off",
+                r.stats.median_ms, r.stats.p95_ms, 1000.0 / r.stats.median_ms, r.stats.frames);
+    json << "    {\"path\": \"" << r.path << "\", \"eyes\": \"" << eyes
+         << "\", \"volume\": " << (r.volume ? "true" : "false") << ", \"median_ms\": " << r.stats.median_ms
+         << ", \"p95_ms\": " << r.stats.p95_ms << ", \"fps\": " << 1000.0 / r.stats.median_ms
+         << ", \"frames\": " << r.stats.frames << "}" << (i + 1 < results.size() ? ",\n" : "\n");
   }
   json << "  ],\n  \"volume_over_no_volume\": {";
   for (std::size_t p = 0; p < 2; ++p) {

@@ -1,27 +1,30 @@
 // @brief Smoke test of bench_walkthrough: with tiny eyes and a few frames on a generated campus it
 // runs to the end and writes JSON of the documented shape. No timing is checked.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 TEST(BenchWalkthroughSmoke, RunsAndWritesTheResultsJson) {
-  const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("bench-walkthrough-smoke-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("bench-walkthrough-smoke-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string gen = std::string(WIFIXR_EXE) + " generate-campus --seed 5 --trees 100 --map-px 256 --out " +
+  const std::string gen = std::string(WIFIXR_EXE) +
+                          " generate-campus --seed 5 --trees 100 --map-px 256 --out " +
                           (dir / "campus").string() + " > " + (dir / "generate.log").string() + " 2>&1";
   ASSERT_EQ(std::system(gen.c_str()), 0);
-  const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) + " " + BENCH_EXE +
-                          " --frames 4 --warmup 1 --eyes 48x54 --scene " + (dir / "campus" / "scene.json").string() +
-                          " --json " + (dir / "out.json").string() + " > " + (dir / "bench.log").string() + " 2>&1";
+  const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) + " " +
+                          BENCH_EXE + " --frames 4 --warmup 1 --eyes 48x54 --scene " +
+                          (dir / "campus" / "scene.json").string() + " --json " +
+                          (dir / "out.json").string() + " > " + (dir / "bench.log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::stringstream log;
   log << std::ifstream(dir / "bench.log").rdbuf();

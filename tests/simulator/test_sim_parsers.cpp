@@ -90,8 +90,8 @@ TEST(SimConfig, DefaultsEnvironmentAndFile) {
 }
 
 TEST(SimConfig, WindowModeRecommendsTheWindowsPerEyeSizeUnlessAnEyeSizeIsSet) {
-  for (const char* v : {"WIFIXR_SIM_CONFIG", "WIFIXR_SIM_EYE_WIDTH_PX", "WIFIXR_SIM_EYE_HEIGHT_PX",
-                        "WIFIXR_SIM_WINDOW_EYES"})
+  for (const char* v :
+       {"WIFIXR_SIM_CONFIG", "WIFIXR_SIM_EYE_WIDTH_PX", "WIFIXR_SIM_EYE_HEIGHT_PX", "WIFIXR_SIM_WINDOW_EYES"})
     ::unsetenv(v);
   ::setenv("WIFIXR_SIM_MODE", "window", 1);
   ::setenv("WIFIXR_SIM_WINDOW_WIDTH_PX", "1000", 1);
@@ -126,7 +126,8 @@ TEST(SimConfig, WindowModeRecommendsTheWindowsPerEyeSizeUnlessAnEyeSizeIsSet) {
   ASSERT_TRUE(load_config(c, err)) << err;
   EXPECT_EQ(c.eye_width_px, 2064u);
   EXPECT_EQ(c.eye_height_px, 2208u);
-  for (const char* v : {"WIFIXR_SIM_MODE", "WIFIXR_SIM_WINDOW_WIDTH_PX", "WIFIXR_SIM_WINDOW_HEIGHT_PX"}) ::unsetenv(v);
+  for (const char* v : {"WIFIXR_SIM_MODE", "WIFIXR_SIM_WINDOW_WIDTH_PX", "WIFIXR_SIM_WINDOW_HEIGHT_PX"})
+    ::unsetenv(v);
 }
 
 TEST(SimConfig, BadValuesAreReportedWithTheirSource) {

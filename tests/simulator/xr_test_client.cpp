@@ -513,8 +513,8 @@ XrResult XrClient::render_clear(TestSwapchain& sc, const std::array<float, 4>& r
   return XR_SUCCESS;
 }
 
-XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w, uint32_t h, const XrRect2Di& rect,
-                                 uint32_t layer) {
+XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w, uint32_t h,
+                                 const XrRect2Di& rect, uint32_t layer) {
   const VkDeviceSize bytes = VkDeviceSize(w) * h * 4;
   if (outside_bytes_ < bytes) {
     if (outside_buffer_) vkDestroyBuffer(vk_device, outside_buffer_, nullptr);
@@ -532,14 +532,17 @@ XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w,
       return XR_ERROR_RUNTIME_FAILURE;
     }
     vkGetBufferMemoryRequirements(vk_device, outside_buffer_, &req);
-    const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    const VkMemoryPropertyFlags want =
+        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = UINT32_MAX;
     for (uint32_t t = 0; t < mp.memoryTypeCount && ai.memoryTypeIndex == UINT32_MAX; ++t)
-      if ((req.memoryTypeBits & (1u << t)) && (mp.memoryTypes[t].propertyFlags & want) == want) ai.memoryTypeIndex = t;
+      if ((req.memoryTypeBits & (1u << t)) && (mp.memoryTypes[t].propertyFlags & want) == want)
+        ai.memoryTypeIndex = t;
     void* mapped = nullptr;
-    if (ai.memoryTypeIndex == UINT32_MAX || vkAllocateMemory(vk_device, &ai, nullptr, &outside_memory_) != VK_SUCCESS ||
+    if (ai.memoryTypeIndex == UINT32_MAX ||
+        vkAllocateMemory(vk_device, &ai, nullptr, &outside_memory_) != VK_SUCCESS ||
         vkBindBufferMemory(vk_device, outside_buffer_, outside_memory_, 0) != VK_SUCCESS ||
         vkMapMemory(vk_device, outside_memory_, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS) {
       failure = "host-visible memory for the outside colour";
@@ -554,10 +557,11 @@ XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w,
   VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   mb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   mb.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0, nullptr, 0,
-                       nullptr);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0,
+                       nullptr, 0, nullptr);
   // Four bands around the rect: above, below, left of and right of it.
-  const int32_t x0 = rect.offset.x, y0 = rect.offset.y, x1 = x0 + rect.extent.width, y1 = y0 + rect.extent.height;
+  const int32_t x0 = rect.offset.x, y0 = rect.offset.y, x1 = x0 + rect.extent.width,
+                y1 = y0 + rect.extent.height;
   const int32_t W = int32_t(w), H = int32_t(h);
   const int32_t bands[4][4] = {{0, 0, W, y0}, {0, y1, W, H}, {0, y0, x0, y1}, {x1, y0, W, y1}};
   std::vector<VkBufferImageCopy> regions;
@@ -570,8 +574,8 @@ XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w,
     regions.push_back(r);  // tightly packed from offset 0: every texel of the buffer is the colour
   }
   if (!regions.empty())
-    vkCmdCopyBufferToImage(cmd, outside_buffer_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
-                           regions.data());
+    vkCmdCopyBufferToImage(cmd, outside_buffer_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           uint32_t(regions.size()), regions.data());
   return XR_SUCCESS;
 }
 

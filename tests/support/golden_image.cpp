@@ -18,8 +18,8 @@ template <typename Failure>
                                    const std::filesystem::path& diff_path, Failure failure) {
   if (expected.width != actual.width || expected.height != actual.height) {
     std::ostringstream s;
-    s << "size " << actual.width << "x" << actual.height << " differs from " << what << " " << expected.width << "x"
-      << expected.height;
+    s << "size " << actual.width << "x" << actual.height << " differs from " << what << " " << expected.width
+      << "x" << expected.height;
     return failure(s.str());
   }
   assets::Rgba8Image diff = actual;
@@ -28,7 +28,8 @@ template <typename Failure>
   const std::size_t pixels = std::size_t{actual.width} * actual.height;
   for (std::size_t i = 0; i < pixels; ++i) {
     int d = 0;
-    for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(actual.pixels[i * 4 + c]) - int(expected.pixels[i * 4 + c])));
+    for (int c = 0; c < 4; ++c)
+      d = std::max(d, std::abs(int(actual.pixels[i * 4 + c]) - int(expected.pixels[i * 4 + c])));
     worst = std::max(worst, d);
     std::uint8_t* px = &diff.pixels[i * 4];
     if (d > tolerance.max_channel_diff) {

@@ -1,9 +1,9 @@
 // @brief `--render-scale` parsing, the rendered part of an image, and the automatic scale's
 // decisions on synthetic frame times (no clock involved: each test feeds the times it wants).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "frame_budget.hpp"
 
@@ -14,7 +14,8 @@ TEST(RenderScaleParse, ParsesAutoAndScalesInTheUnitInterval) {
   auto a = parse_render_scale("auto");
   ASSERT_TRUE(a.ok());
   EXPECT_TRUE(a->automatic);
-  for (const auto& [text, value] : {std::pair{"1", 1.0f}, {"0.5", 0.5f}, {"7.5e-1", 0.75f}, {"0.01", 0.01f}}) {
+  for (const auto& [text, value] :
+       {std::pair{"1", 1.0f}, {"0.5", 0.5f}, {"7.5e-1", 0.75f}, {"0.01", 0.01f}}) {
     auto f = parse_render_scale(text);
     ASSERT_TRUE(f.ok()) << text;
     EXPECT_FALSE(f->automatic);
@@ -23,8 +24,8 @@ TEST(RenderScaleParse, ParsesAutoAndScalesInTheUnitInterval) {
 }
 
 TEST(RenderScaleParse, RefusesValuesOutsideTheUnitIntervalAndJunk) {
-  for (const char* text : {"", "0", "-0.5", "1.0001", "2", "nan", "NaN", "inf", "-inf", "0.5x", " 0.5", "0.5 ",
-                           "Auto", "1e400", "0x1p-1x"}) {
+  for (const char* text : {"", "0", "-0.5", "1.0001", "2", "nan", "NaN", "inf", "-inf", "0.5x", " 0.5",
+                           "0.5 ", "Auto", "1e400", "0x1p-1x"}) {
     auto r = parse_render_scale(text);
     ASSERT_FALSE(r.ok()) << "'" << text << "' was accepted";
     EXPECT_EQ(r.error().where, "--render-scale");
@@ -36,7 +37,7 @@ TEST(RenderScaleParse, ScaledExtentRoundsEachSideAndKeepsAPixel) {
   EXPECT_EQ(scaled_extent({128, 128}, 0.5f).width, 64u);
   EXPECT_EQ(scaled_extent({128, 128}, 0.5f).height, 64u);
   const VkExtent2D odd = scaled_extent({2064, 2208}, 0.3f);
-  EXPECT_EQ(odd.width, 619u);  // 619.2
+  EXPECT_EQ(odd.width, 619u);   // 619.2
   EXPECT_EQ(odd.height, 662u);  // 662.4
   EXPECT_EQ(scaled_extent({640, 720}, 1.0f).width, 640u);
   EXPECT_EQ(scaled_extent({3, 3}, 0.01f).width, 1u);

@@ -6,18 +6,18 @@
 //
 // Every run is the real `wifixr` through the real Khronos loader with the OpenXR core validation
 // layer and Vulkan validation on (tests/support/xr_script_support.hpp); any report fails.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "assets/scene/map_image.hpp"
 #include "golden_image.hpp"
@@ -29,11 +29,11 @@ using wifixr::assets::Rgba8Image;
 
 namespace {
 
-constexpr int kEye = 128;          // recommended per-eye size of every run (square)
-constexpr int kFrames = 6;         // fixed-scale runs
-constexpr int kAutoFrames = 24;    // the auto run and its fixed-floor twin
-constexpr float kFloor = 0.3f;     // FrameBudgetOptions::floor
-constexpr int kFloorPx = 38;       // round(128 × 0.3)
+constexpr int kEye = 128;        // recommended per-eye size of every run (square)
+constexpr int kFrames = 6;       // fixed-scale runs
+constexpr int kAutoFrames = 24;  // the auto run and its fixed-floor twin
+constexpr float kFloor = 0.3f;   // FrameBudgetOptions::floor
+constexpr int kFloorPx = 38;     // round(128 × 0.3)
 
 struct WalkRun {
   wifixr::test::ScriptedResult result;
@@ -85,7 +85,8 @@ class RenderScale : public ::testing::Test {
     dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("render-scale-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const std::string gen = std::string(WIFIXR_EXE) + " generate-campus --seed 5 --trees 300 --map-px 512 --out " +
+    const std::string gen = std::string(WIFIXR_EXE) +
+                            " generate-campus --seed 5 --trees 300 --map-px 512 --out " +
                             (dir_ / "campus").string() + " > " + (dir_ / "generate.log").string() + " 2>&1";
     ASSERT_EQ(std::system(gen.c_str()), 0);
     // Standing on the campus looking north and a little down (buildings, trees, the volume,
@@ -112,7 +113,7 @@ class RenderScale : public ::testing::Test {
   }
 
   static WalkRun run(const std::string& name, const std::string& path, int frames, std::vector<int> captures,
-                 const std::string& args, const std::string& env = "") {
+                     const std::string& args, const std::string& env = "") {
     wifixr::test::ScriptedRun r;
     r.exe = WIFIXR_EXE;
     r.simulator_manifest = WIFIXR_SIMULATOR_MANIFEST;
@@ -166,14 +167,16 @@ class RenderScale : public ::testing::Test {
   // The half-scale capture against the full-scale capture scaled down 2×2: the same picture.
   // Edges (building outlines, tree cards, band boundaries) land on different pixels at the two
   // resolutions, so single pixels may differ a lot; the share of them and the mean are bounded.
-  static void expect_half_is_full_downscaled(const WalkRun& full, const WalkRun& half, const std::string& tag) {
+  static void expect_half_is_full_downscaled(const WalkRun& full, const WalkRun& half,
+                                             const std::string& tag) {
     for (int frame : {3, 5})
       for (int eye = 0; eye < 2; ++eye) {
         const Rgba8Image f = eye_png(full, frame, eye), h = eye_png(half, frame, eye);
         ASSERT_EQ(f.width, std::uint32_t(kEye));
         ASSERT_EQ(h.width, std::uint32_t(kEye / 2));
         const Rgba8Image expected = half_of(f);
-        const std::string name = "render_scale_" + tag + "_f" + std::to_string(frame) + (eye ? "_right" : "_left");
+        const std::string name =
+            "render_scale_" + tag + "_f" + std::to_string(frame) + (eye ? "_right" : "_left");
         const double mean = mean_abs_difference(h, expected);
         std::printf("%s: mean |difference| %.2f of 255\n", name.c_str(), mean);
         EXPECT_TRUE(wifixr::test::matches_image(h, expected, name, {48, 0.06}));
@@ -185,8 +188,8 @@ class RenderScale : public ::testing::Test {
   static WalkRun full_, half_, full_mv_, half_mv_, auto_, floor_;
 };
 fs::path RenderScale::dir_;
-WalkRun RenderScale::full_, RenderScale::half_, RenderScale::full_mv_, RenderScale::half_mv_, RenderScale::auto_,
-    RenderScale::floor_;
+WalkRun RenderScale::full_, RenderScale::half_, RenderScale::full_mv_, RenderScale::half_mv_,
+    RenderScale::auto_, RenderScale::floor_;
 
 }  // namespace
 
@@ -204,7 +207,8 @@ TEST_F(RenderScale, StartUpPrintsTheRenderSize) {
       << full_.result.log;
   EXPECT_NE(half_.result.log.find("Render size: 2x64x64 of 2x128x128 (render scale 0.5)"), std::string::npos)
       << half_.result.log;
-  EXPECT_NE(auto_.result.log.find("Render size: 2x128x128 of 2x128x128 (render scale auto"), std::string::npos)
+  EXPECT_NE(auto_.result.log.find("Render size: 2x128x128 of 2x128x128 (render scale auto"),
+            std::string::npos)
       << auto_.result.log;
 }
 
@@ -244,13 +248,15 @@ TEST_F(RenderScale, AutoUnderAnImpossibleBudgetLowersTheScaleToItsFloor) {
   float previous = 1.0f;
   for (const json& t : trace) {
     EXPECT_NEAR(t["period_ms"].get<double>(), 1.0, 1e-3) << t.dump();
-    EXPECT_LE(t["render_scale"].get<float>(), previous) << "the scale rose under an impossible budget: " << t.dump();
+    EXPECT_LE(t["render_scale"].get<float>(), previous)
+        << "the scale rose under an impossible budget: " << t.dump();
     previous = t["render_scale"].get<float>();
   }
   // The submitted rects shrink with it: full size at the first rendered frame, the floor's at the end.
   expect_rects(auto_, 1, kEye);
   expect_rects(auto_, kAutoFrames - 1, kFloorPx);
-  EXPECT_NE(auto_.result.log.find("render scale 0.3: 2x38x38 of 2x128x128"), std::string::npos) << auto_.result.log;
+  EXPECT_NE(auto_.result.log.find("render scale 0.3: 2x38x38 of 2x128x128"), std::string::npos)
+      << auto_.result.log;
 }
 
 TEST_F(RenderScale, AutoCapturesAtTheFloorMatchAFixedRenderAtThatScale) {
@@ -259,20 +265,24 @@ TEST_F(RenderScale, AutoCapturesAtTheFloorMatchAFixedRenderAtThatScale) {
   expect_rects(floor_, kAutoFrames - 1, kFloorPx);
   for (int eye = 0; eye < 2; ++eye) {
     const Rgba8Image a = eye_png(auto_, kAutoFrames - 1, eye), f = eye_png(floor_, kAutoFrames - 1, eye);
-    EXPECT_TRUE(wifixr::test::matches_image(a, f, std::string("render_scale_auto_floor") + (eye ? "_right" : "_left"),
-                                            {3, 0.002}));
+    EXPECT_TRUE(wifixr::test::matches_image(
+        a, f, std::string("render_scale_auto_floor") + (eye ? "_right" : "_left"), {3, 0.002}));
   }
 }
 
 TEST(RenderScaleOption, BadValuesAreUsageErrors) {
   for (const char* value : {"nan", "0", "-1", "1.5", "inf", "half", "0.5x", ""}) {
-    const std::string log = (fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("render-scale-usage-" + std::to_string(::getpid()) + ".log")).string();
-    const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) + " " + WIFIXR_EXE +
-                            " --simulator --headless --frames 1 --render-scale '" + value + "' > " + log + " 2>&1";
+    const std::string log =
+        (fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("render-scale-usage-" + std::to_string(::getpid()) + ".log"))
+            .string();
+    const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) + " " +
+                            WIFIXR_EXE + " --simulator --headless --frames 1 --render-scale '" + value +
+                            "' > " + log + " 2>&1";
     const int status = std::system(cmd.c_str());
     std::stringstream out;
     out << std::ifstream(log).rdbuf();
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << "--render-scale '" << value << "': " << out.str();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2)
+        << "--render-scale '" << value << "': " << out.str();
     EXPECT_NE(out.str().find("--render-scale: expected 'auto' or a number in (0, 1]"), std::string::npos)
         << value << ": " << out.str();
     fs::remove(log);

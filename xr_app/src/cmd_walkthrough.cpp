@@ -1,8 +1,9 @@
 // @brief `wifixr [--simulator ...]`: the stereo walkthrough through OpenXR (the default action).
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
@@ -126,16 +127,19 @@ CommandSpec kWalkthrough{
       app.add_option("--stereo", args->stereo,
                      "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "
                      "per-view (one pass per eye)");
-      app.add_option("--render-scale", args->render_scale,
-                     "Render this share (per axis, in (0, 1]) of the runtime's recommended per-eye size, or 'auto': "
-                     "dynamic resolution holding the frame time under the runtime's display period (from 1 down "
-                     "to 0.3). Swapchains keep the recommended size; the rendered part is submitted as each "
-                     "view's image rect. Default 1 (the simulator's window mode recommends the window's eye size)")
+      app.add_option(
+             "--render-scale", args->render_scale,
+             "Render this share (per axis, in (0, 1]) of the runtime's recommended per-eye size, or 'auto': "
+             "dynamic resolution holding the frame time under the runtime's display period (from 1 down "
+             "to 0.3). Swapchains keep the recommended size; the rendered part is submitted as each "
+             "view's image rect. Default 1 (the simulator's window mode recommends the window's eye size)")
           ->default_str("1");
-      app.add_option("--ptf", args->ptf,
-                     "Built-in PTF switches instead of the scene's: comma-separated base, specular, silhouette, "
-                     "intersection, all");
-      app.add_flag("--no-volume", args->no_volume, "Draw the scene passes only, without the WiFi volume (benchmarks)");
+      app.add_option(
+          "--ptf", args->ptf,
+          "Built-in PTF switches instead of the scene's: comma-separated base, specular, silhouette, "
+          "intersection, all");
+      app.add_flag("--no-volume", args->no_volume,
+                   "Draw the scene passes only, without the WiFi volume (benchmarks)");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
           "with --simulator on the bundled simulator. Subcommands render images and prepare data.");

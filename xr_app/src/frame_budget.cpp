@@ -13,12 +13,14 @@ namespace wifixr::app {
 Result<RenderScaleChoice> parse_render_scale(const std::string& text) {
   if (text == "auto") return RenderScaleChoice{true, 1.0f};
   const std::string why = "expected 'auto' or a number in (0, 1], got '" + text.substr(0, 40) + "'";
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return fail("--render-scale", why);
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+    return fail("--render-scale", why);
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   // !(v > 0) also refuses nan.
-  if (errno != 0 || end != text.c_str() + text.size() || !(v > 0.0) || v > 1.0) return fail("--render-scale", why);
+  if (errno != 0 || end != text.c_str() + text.size() || !(v > 0.0) || v > 1.0)
+    return fail("--render-scale", why);
   return RenderScaleChoice{false, float(v)};
 }
 
@@ -52,8 +54,9 @@ bool FrameBudget::add_frame(double frame_ms, double period_ms) {
   }
   samples_.push_back(frame_ms);
   const double high = options_.high_share * period_ms;
-  const bool clearly_over = samples_.size() >= options_.quick_frames &&
-                            std::all_of(samples_.begin(), samples_.end(), [&](double t) { return t > 2.0 * period_ms; });
+  const bool clearly_over =
+      samples_.size() >= options_.quick_frames &&
+      std::all_of(samples_.begin(), samples_.end(), [&](double t) { return t > 2.0 * period_ms; });
   if (samples_.size() < options_.window_frames && !clearly_over) return false;
 
   std::vector<double> sorted = samples_;

@@ -8,11 +8,11 @@
 // each projection view's `subImage.imageRect`; the compositor scales it to the display.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <vulkan/vulkan.h>
 
 #include "common/result.hpp"
 
@@ -35,8 +35,8 @@ VkExtent2D scaled_extent(VkExtent2D full, float scale);
 
 /// Tuning of the automatic scale; the defaults are what the walkthrough uses.
 struct FrameBudgetOptions {
-  float floor = 0.3f;   ///< smallest scale `auto` goes down to
-  float start = 1.0f;   ///< scale of the first frames
+  float floor = 0.3f;  ///< smallest scale `auto` goes down to
+  float start = 1.0f;  ///< scale of the first frames
   /// Hysteresis band, as shares of the predicted display period: the scale goes down when the
   /// measured frame time is above `high_share` of the period, up when below `low_share`, and
   /// stays between. New scales aim at `target_share` (frame cost taken as ∝ scale², i.e. pixels).

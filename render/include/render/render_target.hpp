@@ -33,8 +33,8 @@ struct RenderTargetRef {
   VkImage depth = VK_NULL_HANDLE;
   VkImageView depth_view = VK_NULL_HANDLE;
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
-  VkExtent2D extent{0, 0};       ///< the render area's size in pixels (see above), at least 1×1
-  std::uint32_t layers = 1;      ///< views in this target (1, or 2 for multiview)
+  VkExtent2D extent{0, 0};   ///< the render area's size in pixels (see above), at least 1×1
+  std::uint32_t layers = 1;  ///< views in this target (1, or 2 for multiview)
   /// The images' allocated size in pixels, ≥ `extent` on both axes; {0, 0}: equal to `extent`.
   VkExtent2D image_extent{0, 0};
 

@@ -1,6 +1,8 @@
 // @brief run_xr_walkthrough: the OpenXR lifecycle around the per-eye scene renderer.
 #include "xr_program.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,27 +13,25 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
-#include <sstream>
 #include <span>
+#include <sstream>
 #include <thread>
 
-#include <unistd.h>
-
-#include "render/frame_ring.hpp"
-#include "render/gpu_resources.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
-#include "scene_volume.hpp"
-#include "user_ptf.hpp"
-#include "render/vk_check.hpp"
-#include "render/vk_context.hpp"
 #include "common/atomic_file.hpp"
 #include "locomotion.hpp"
 #include "panel/panel_controller.hpp"
 #include "panel/planner_session.hpp"
 #include "panel/planner_volume.hpp"
 #include "ptf/ptf_settings.hpp"
+#include "render/frame_ring.hpp"
+#include "render/gpu_resources.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/vk_check.hpp"
+#include "render/vk_context.hpp"
+#include "render/volume_renderer.hpp"
+#include "scene_volume.hpp"
 #include "stage_frame.hpp"
+#include "user_ptf.hpp"
 #include "xr_check.hpp"
 #include "xr_input.hpp"
 
@@ -429,8 +429,8 @@ class Walkthrough {
     std::ostringstream text;
     const auto full = color_.empty() ? VkExtent2D{0, 0} : color_[0].extent;
     const VkExtent2D part = scaled_extent(full, render_scale_);
-    text << config_views_.size() << "x" << part.width << "x" << part.height << " of " << config_views_.size() << "x"
-         << full.width << "x" << full.height;
+    text << config_views_.size() << "x" << part.width << "x" << part.height << " of " << config_views_.size()
+         << "x" << full.width << "x" << full.height;
     return text.str();
   }
 
@@ -581,7 +581,8 @@ class Walkthrough {
     XR_CHECK(xrEndFrame(session_, &ei));
     const double frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
-    finish_frame_record(frame_ms, double(fs.predictedDisplayPeriod) * 1e-6, fs.shouldRender && !layers.empty());
+    finish_frame_record(frame_ms, double(fs.predictedDisplayPeriod) * 1e-6,
+                        fs.shouldRender && !layers.empty());
     if (report_.frames_rendered == 1 && report_.first_frame_ms < 0.0) {
       frames_->wait_all();  // once: the first frame's rendering has completed
       report_.first_frame_ms = ms_since_process_start();
@@ -620,8 +621,8 @@ class Walkthrough {
                     "{\"frame\":%llu,\"head_enu_m\":[%.4f,%.4f,%.4f],\"origin_enu_m\":[%.4f,%.4f,%.4f],"
                     "\"yaw_deg\":%.3f,\"scale\":%.3f,\"tabletop\":%s",
                     static_cast<unsigned long long>(report_.frames_total - 1), head.x, head.y, head.z,
-                    stage_.origin_enu_m.x, stage_.origin_enu_m.y, stage_.origin_enu_m.z, glm::degrees(stage_.yaw_rad),
-                    stage_.scale, locomotion_->tabletop() ? "true" : "false");
+                    stage_.origin_enu_m.x, stage_.origin_enu_m.y, stage_.origin_enu_m.z,
+                    glm::degrees(stage_.yaw_rad), stage_.scale, locomotion_->tabletop() ? "true" : "false");
       trace_ += line;  // finish_frame_record closes the line once the frame has ended
       trace_open_ = true;
     }
@@ -631,10 +632,12 @@ class Walkthrough {
   // budget, whose new scale applies from the next frame.
   void finish_frame_record(double frame_ms, double period_ms, bool submitted) {
     if (trace_open_) {
-      const VkExtent2D px = color_.empty() ? VkExtent2D{0, 0} : scaled_extent(color_[0].extent, render_scale_);
+      const VkExtent2D px =
+          color_.empty() ? VkExtent2D{0, 0} : scaled_extent(color_[0].extent, render_scale_);
       char tail[160];
       std::snprintf(tail, sizeof tail,
-                    ",\"rendered\":%s,\"frame_ms\":%.3f,\"period_ms\":%.3f,\"render_scale\":%.3f,\"render_px\":[%u,%u]}\n",
+                    ",\"rendered\":%s,\"frame_ms\":%.3f,\"period_ms\":%.3f,\"render_scale\":%.3f,\"render_"
+                    "px\":[%u,%u]}\n",
                     submitted ? "true" : "false", frame_ms, period_ms, render_scale_, px.width, px.height);
       trace_ += tail;
       trace_open_ = false;
@@ -646,7 +649,8 @@ class Walkthrough {
     }
     // Printed when it changed, at most once a second.
     const auto now = std::chrono::steady_clock::now();
-    if (options_.print_progress && render_scale_ != printed_scale_ && now - last_scale_print_ >= std::chrono::seconds(1)) {
+    if (options_.print_progress && render_scale_ != printed_scale_ &&
+        now - last_scale_print_ >= std::chrono::seconds(1)) {
       std::cout << "render scale " << render_scale_ << ": " << render_size_text() << " (median frame "
                 << std::lround(budget_.last_decision_ms() * 10.0) / 10.0 << " ms, display period "
                 << std::lround(period_ms * 10.0) / 10.0 << " ms)" << std::endl;
@@ -809,8 +813,8 @@ class Walkthrough {
   std::unique_ptr<Locomotion> locomotion_;
   std::unique_ptr<XrInput> input_;
   std::string trace_;
-  bool trace_open_ = false;  ///< trace_'s last line waits for the frame's time
-  FrameBudget budget_;       ///< `--render-scale auto`
+  bool trace_open_ = false;    ///< trace_'s last line waits for the frame's time
+  FrameBudget budget_;         ///< `--render-scale auto`
   float render_scale_ = 1.0f;  ///< the scale frames are drawn at now
   float printed_scale_ = 1.0f;
   std::chrono::steady_clock::time_point last_scale_print_{};

@@ -72,7 +72,7 @@ struct XrRunReport {
   std::string runtime_name;
   std::string stereo_path;  ///< "multiview" or "per-view": what the run used
   double first_frame_ms = -1.0;  ///< process start → first frame recorded and submitted (ms)
-  float render_scale = 1.0f;      ///< the render scale of the last frame
+  float render_scale = 1.0f;     ///< the render scale of the last frame
   std::uint32_t render_scale_changes = 0;  ///< times `auto` changed the scale
   std::vector<XrSessionState> states;  ///< every state change, in order
 };
