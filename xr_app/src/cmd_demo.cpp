@@ -98,6 +98,7 @@ int run_demo(const DemoArgs& a) {
   if (std::getenv("DISPLAY")) {
     std::cout << "opening the simulator window (WASD/QE move, mouse looks, Escape quits)\n";
     xr.window = true;
+    xr.render_scale = "auto";  // interactive: dynamic resolution (on lavapipe it goes to its floor)
     return run_walkthrough(xr);
   }
   xr.headless = true;
