@@ -128,6 +128,15 @@ TEST(FrameBudget, TimesInsideTheBandNeverChangeTheScale) {
   for (int i = 0; i < 500; ++i) changes += b.add_frame(i % 2 ? 7.0 : 8.5, 10.0);  // 70–85 % of the period
   EXPECT_EQ(changes, 0);
   EXPECT_FLOAT_EQ(b.scale(), 1.0f);
+  // At 0.5 (25 ms frames against 10 ms: down to sqrt(7.5 / 25) = 0.55, then the step below), frames
+  // just inside either edge of the band hold it, though the 75 % aim alone would move it: 65 %
+  // of the period (0.5 · sqrt(75 / 65) rounds to 0.55) and 88 % (to 0.45).
+  for (int i = 0; i < 20 && b.scale() == 1.0f; ++i) b.add_frame(25.0, 10.0);
+  ASSERT_FLOAT_EQ(b.scale(), 0.5f);
+  for (double t : {6.5, 8.8})
+    for (int i = 0; i < 200; ++i) changes += b.add_frame(t, 10.0);
+  EXPECT_EQ(changes, 0);
+  EXPECT_FLOAT_EQ(b.scale(), 0.5f);
 }
 
 TEST(FrameBudget, IgnoresNonsensePeriodsAndTimes) {
