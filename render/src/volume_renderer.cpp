@@ -747,8 +747,7 @@ const VolumeRenderer::ShellBoxes& VolumeRenderer::shell_boxes(FrameRing& frames,
 
 void VolumeRenderer::record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set,
                                           std::span<const std::uint32_t> offsets, const ShellTargets& shells,
-                                          const ShellBoxes& boxes, std::uint32_t views) {
-  const VkExtent2D extent = shells.interval.desc().extent;
+                                          const ShellBoxes& boxes, std::uint32_t views, VkExtent2D extent) {
   transition_image(cmd, shells.interval.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -832,7 +831,9 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   std::shared_ptr<ShellTargets> shells;
   if (mode == MarchMode::shells) {
-    shells = shell_targets(frames, target.extent, nviews);
+    // Sized like the target's images, so a frame budget that changes the render area each few
+    // frames (RenderTargetRef::extent) reuses them.
+    shells = shell_targets(frames, target.image_extent.width > 0 ? target.image_extent : target.extent, nviews);
     frames.defer([keep = shells] {});
   }
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view,
@@ -861,7 +862,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   if (shells) {
     const ShellBoxes& boxes = shell_boxes(frames, params);
     frames.defer([keep = boxes.buffer] {});
-    record_shell_prepass(cmd, set, offsets, *shells, boxes, nviews);
+    record_shell_prepass(cmd, set, offsets, *shells, boxes, nviews, target.extent);
   }
 
   VkDescriptorSet composite_set = VK_NULL_HANDLE;

@@ -202,7 +202,8 @@ class VolumeRenderer {
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
   VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view, VkImageView shell_view);
-  /// The band shells' per-view images at `extent` × `views` layers (made again when either changes).
+  /// The band shells' per-view images of `extent` (the target's image size) × `views` layers (made
+  /// again when either changes).
   struct ShellTargets;
   std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views);
   /// The shell boxes for `params` (one per skip tile where a shown network's band can lie: ENU
@@ -216,9 +217,11 @@ class VolumeRenderer {
     bool valid = false;
   };
   const ShellBoxes& shell_boxes(FrameRing& frames, const ptf::PtfParams& params);
-  /// Records the shell pre-pass of every view into the shell targets (left sampled / tested).
+  /// Records the shell pre-pass of every view into the shell targets' [0, extent) pixels (left
+  /// sampled / tested).
   void record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::uint32_t> offsets,
-                            const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views);
+                            const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views,
+                            VkExtent2D extent);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
