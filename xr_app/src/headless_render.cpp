@@ -1,12 +1,11 @@
 // @brief render_shots: standalone context, one offscreen target per size, PNG out.
 #include "headless_render.hpp"
 
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 
 #include "assets/bake/scene_bake.hpp"
-
-#include <iostream>
-
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/map_image.hpp"
 #include "render/frame_ring.hpp"
@@ -59,24 +58,42 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
   return Ok{};
 }
 
+namespace {
+std::string seconds_since(std::chrono::steady_clock::time_point start) {
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", s);
+  return text;
+}
+}  // namespace
+
 Result<std::filesystem::path> scene_or_default(const std::optional<std::filesystem::path>& requested) {
   std::filesystem::path path;
   if (requested) {
     path = *requested;
   } else {
+    const auto dir = assets::default_campus_dir();
+    const bool first_run = !std::filesystem::is_regular_file(dir / "scene.json");
+    const auto start = std::chrono::steady_clock::now();
+    if (first_run)
+      std::cout << "generating the default campus into " << dir.string() << " (first run; cached after)" << std::endl;
     auto manifest = assets::ensure_default_campus();
     if (!manifest.ok()) return manifest.error();
+    if (first_run) std::cout << "  generated in " << seconds_since(start) << " s" << std::endl;
     path = manifest.value();
   }
   // A manifest with a survey block gets its layers baked once, by the user pipeline, and cached.
   auto m = assets::load_manifest(path);
   if (!m.ok() || !m->survey) return path;  // load_scene reports manifest errors in full
   auto options = assets::scene_pipeline_options(*m);
-  if (options.ok() && !std::filesystem::exists(options->out))
+  const bool bake = options.ok() && !std::filesystem::exists(options->out);
+  if (bake)
     std::cout << "baking " << options->out.string() << " from the scene's survey (first run; cached after)"
               << std::endl;
+  const auto start = std::chrono::steady_clock::now();
   auto state = assets::ensure_scene_layers(*m);
   if (!state.ok()) return state.error();
+  if (bake) std::cout << "  baked in " << seconds_since(start) << " s" << std::endl;
   return path;
 }
 
