@@ -1,6 +1,8 @@
 // @brief Capture copies (Vulkan) and PNG/JSON writing on a worker thread.
 #include "capture.hpp"
 
+#include "common/atomic_file.hpp"
+
 #include <png.h>
 #include <unistd.h>
 
@@ -66,17 +68,8 @@ bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, ui
 }  // namespace
 
 bool write_file_atomically(const std::string& path, const void* bytes, size_t size) {
-  std::error_code ec;
-  std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return false;
-  bool ok = std::fwrite(bytes, 1, size, f) == size;
-  ok = (std::fclose(f) == 0) && ok;
-  if (ok) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
-  if (!ok) std::remove(tmp.c_str());
-  return ok;
+  // common's writer: refuses a folder, FIFO or device at the target, follows symlinks on purpose.
+  return wifixr::write_file_atomic(path, std::span(static_cast<const std::byte*>(bytes), size)).ok();
 }
 
 bool CaptureWriter::supports(VkFormat f) {

@@ -8,6 +8,7 @@ wifixr_test(assets_unit_tests
     map_image_test.cpp
     scene_test.cpp
     campus_generator_test.cpp
+    atomic_file_test.cpp
   LIBS wifixr_assets nlohmann_json::nlohmann_json
   LABELS unit)
 

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "assets/bake/bake.hpp"
+#include "common/atomic_file.hpp"
 
 namespace wifixr::assets {
 
@@ -44,15 +45,27 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
   const float* values = L.values(layer);
   const float* dist = L.distances(layer);
 
-  std::filesystem::path tmp = path;
+  // The same target rules as every other output (common/atomic_file.hpp).
+  auto resolved = resolve_output_file(path, "GeoTIFF");
+  if (!resolved.ok()) return resolved.error();
+  const std::filesystem::path target = resolved.value();
+  std::vector<std::filesystem::path> created;
+  if (target.has_parent_path()) {
+    if (Status s = create_output_dirs(target.parent_path(), created); !s.ok()) return s;
+  }
+  std::filesystem::path tmp = target;
   tmp += ".tmp." + std::to_string(::getpid());
   std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  std::filesystem::remove(tmp, ec);  // a stale temp (or a link planted there) is never written through
   TIFF* tif = XTIFFOpen(tmp.c_str(), "w");
-  if (!tif) return fail(where, "cannot create GeoTIFF");
+  if (!tif) {
+    remove_created_dirs(created);
+    return fail(where, "cannot create GeoTIFF");
+  }
   auto abandon = [&](const std::string& why) {
     XTIFFClose(tif);
     std::filesystem::remove(tmp, ec);
+    remove_created_dirs(created);
     return fail(where, why);
   };
   TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, static_cast<std::uint32_t>(width));
@@ -107,10 +120,12 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
       return abandon("write failed");
   }
   XTIFFClose(tif);
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, target, ec);
   if (ec) {
+    const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    return fail(where, "cannot rename temporary file into place");
+    remove_created_dirs(created);
+    return fail(where, "cannot rename the temporary file into place: " + why);
   }
   return Ok{};
 }
