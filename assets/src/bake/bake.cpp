@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "assets/bake/biharmonic.hpp"
@@ -84,8 +85,11 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
   const double cells_est =
       (area.max_x_m - area.min_x_m) / opt.cell_m * (area.max_y_m - area.min_y_m) / opt.cell_m;
   if (cells_est > 64.0 * 1024 * 1024) {
-    return fail("bake", "grid would have " + std::to_string(static_cast<long long>(cells_est)) +
-                            " cells (more than 64 Mi): use a larger --cell");
+    // %.3g, not a cast: 1e-9 m cells once printed a negative count (the cast overflowed).
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "grid of %.4g m cells would have %.3g cells (more than 64 Mi): use a larger --cell",
+                  opt.cell_m, cells_est);
+    return fail("bake", buf);
   }
   if (networks.networks.empty()) return fail("bake", "no networks to bake (all removed by the filters?)");
 

@@ -3,6 +3,7 @@
 
 #include "assets/bake/scans.hpp"
 #include "assets/export/geotiff.hpp"
+#include "common/atomic_file.hpp"
 
 namespace wifixr::assets {
 
@@ -20,6 +21,13 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
   PipelineReport local;
   PipelineReport& rep = report ? *report : local;
   if (files.empty()) return fail("bake", "no survey files given");
+  // Every output is checked before any is written (a bad --geotiff must not leave a new .wfl).
+  if (!opt.out.empty()) {
+    if (Status s = check_output_file(opt.out, "layers file"); !s.ok()) return s.error();
+  }
+  if (opt.geotiff_dir) {
+    if (Status s = check_output_dir(*opt.geotiff_dir, "GeoTIFF folder"); !s.ok()) return s.error();
+  }
   auto survey = read_surveys(files, opt.read);
   if (!survey.ok()) return survey.error();
   rep.survey = std::move(survey.value());
@@ -40,14 +48,15 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
   auto baked = bake_layers(rep.survey.samples, nets, area, bake, &rep.notes);
   if (!baked.ok()) return baked.error();
   rep.networks_baked = baked->layers.size();
-  if (!opt.out.empty()) {
-    auto st = write_layers(opt.out, baked.value());
-    if (!st.ok()) return st.error();
-  }
+  // GeoTIFFs first: the layers file, the main output, is written only when they all were.
   if (opt.geotiff_dir) {
     auto tifs = write_geotiffs(*opt.geotiff_dir, baked.value());
     if (!tifs.ok()) return tifs.error();
     rep.geotiffs = std::move(tifs.value());
+  }
+  if (!opt.out.empty()) {
+    auto st = write_layers(opt.out, baked.value());
+    if (!st.ok()) return st.error();
   }
   return baked;
 }
