@@ -299,9 +299,48 @@ TEST(WigleReader, TruncatedQuoteMidFileIsCountedNotSilentlyDropped) {
   auto r = read_survey_bytes("mem.csv", text);
   ASSERT_TRUE(r.ok()) << r.error().message();
   EXPECT_EQ(r->stats.kept, 1u);
-  EXPECT_EQ(rejected(r.value(), "csv_error"), 1u);
+  EXPECT_EQ(rejected(r.value(), "unclosed_quote"), 1u);
   ASSERT_EQ(r->stats.examples.size(), 1u);
-  EXPECT_NE(r->stats.examples[0].reason.find("never closed"), std::string::npos);
+  EXPECT_EQ(r->stats.examples[0].where, "mem.csv:4");
+  EXPECT_NE(r->stats.examples[0].reason.find("unclosed quote"), std::string::npos);
+  // Without the field limit, the old framing error for the rest of the file.
+  SurveyReadOptions unlimited;
+  unlimited.max_multiline_field_bytes = 0;
+  auto u = read_survey_bytes("mem.csv", text, unlimited);
+  ASSERT_TRUE(u.ok()) << u.error().message();
+  EXPECT_EQ(rejected(u.value(), "csv_error"), 1u);
+}
+
+// Issue 22, item 16: an unclosed quote in the SSID once swallowed the next row silently (the
+// merged record even had the right field count). Now that row is rejected with its line and the
+// next row is read; a real SSID with a newline in it is still one field.
+TEST(WigleReader, UnclosedQuoteRejectsItsRowNotTheNext) {
+  const std::string text =
+      "WigleWifi-1.4,appRelease=2.26\n"
+      "MAC,SSID,AuthMode,FirstSeen,Channel,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+      "AccuracyMeters,Type\n"
+      "10:20:30:40:50:01,\"two\nlines\",[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n"
+      "10:20:30:40:50:02,\"unclosed,[ESS],2019-05-02 14:00:01,1,-52,38.98,-76.94,0,3,WIFI\n"
+      "10:20:30:40:50:03,\"quoted\",[ESS],2019-05-02 14:00:01,1,-53,38.98,-76.94,0,3,WIFI\n"
+      "10:20:30:40:50:04,plain,[ESS],2019-05-02 14:00:01,1,-54,38.98,-76.94,0,3,WIFI\n";
+  for (int threads : {1, 2}) {
+    SurveyReadOptions o;
+    o.threads = threads;
+    o.parallel_min_bytes = threads > 1 ? 1 : o.parallel_min_bytes;
+    o.chunk_bytes = 100;
+    auto r = read_survey_bytes("mem.csv", text, o);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(r->stats.rows, 4u);
+    EXPECT_EQ(r->stats.kept, 3u);
+    EXPECT_EQ(rejected(r.value(), "unclosed_quote"), 1u);
+    ASSERT_EQ(r->stats.examples.size(), 1u);
+    EXPECT_EQ(r->stats.examples[0].where, "mem.csv:5");
+    const Sample* two = find(r.value(), "10:20:30:40:50:01");
+    ASSERT_NE(two, nullptr);
+    EXPECT_EQ(two->ssid, "two\nlines");
+    EXPECT_NE(find(r.value(), "10:20:30:40:50:03"), nullptr);
+    EXPECT_NE(find(r.value(), "10:20:30:40:50:04"), nullptr);
+  }
 }
 
 TEST(WigleReader, Helpers) {
@@ -378,6 +417,7 @@ TEST(WigleReader, TwoThreadParseEqualsOneThread) {
   one.threads = 1;
   two.parallel_min_bytes = 1;
   one.max_examples = two.max_examples = 100000;
+  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
   auto a = read_surveys({p}, one);
   auto b = read_surveys({p}, two);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -400,6 +440,7 @@ TEST(WigleReader, SplitInsideAQuotedFieldIsFinishedByTheNextChunk) {
   one.threads = 1;
   two.parallel_min_bytes = 1;
   one.max_examples = two.max_examples = 100000;
+  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
   auto a = read_surveys({p}, one);
   auto b = read_surveys({p}, two);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -476,6 +517,10 @@ TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
   SurveyReadOptions one;
   one.threads = 1;
   one.max_examples = 1000;
+  // The framing machinery itself, so without the multi-line field limit (the long quoted SSID
+  // is 40 lines on purpose); the identity also holds with the default limit, which rejects it.
+  for (std::size_t limit : {std::size_t{0}, SurveyReadOptions{}.max_multiline_field_bytes}) {
+  one.max_multiline_field_bytes = limit;
   for (const std::string* input : std::initializer_list<const std::string*>{&text, &unclosed}) {
     auto serial = read_survey_bytes("quirks_x6.csv", *input, one);
     ASSERT_TRUE(serial.ok()) << serial.error().message();
@@ -489,10 +534,13 @@ TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
         ASSERT_TRUE(parallel.ok());
         expect_identical(serial.value(), parallel.value(),
                          (input == &text ? "complete" : "unclosed") + std::string(", threads ") +
-                             std::to_string(threads) + ", chunk " + std::to_string(chunk));
+                             std::to_string(threads) + ", chunk " + std::to_string(chunk) + ", limit " +
+                             std::to_string(limit));
       }
     }
   }
+  }
+  one.max_multiline_field_bytes = 0;
 
   // The one-pass figures themselves: 6 × the quirks file's counts plus the 6 long quoted rows.
   auto serial = read_survey_bytes("quirks_x6.csv", text, one);

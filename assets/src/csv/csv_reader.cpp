@@ -163,7 +163,24 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
   std::size_t lines = 0;
   std::size_t i = pos;
   bool ended = false;
+  bool quoted_newline = false;      // the current quoted field has crossed a line end
+  std::size_t open_at = pos, lines_at_open = 0;  // where the current quoted field opened
+  const std::size_t multiline_max = options_.max_multiline_field_bytes;
   auto field_begin = [&] { return cuts.empty() ? std::size_t{0} : cuts.back(); };
+  auto over_multiline = [&] {
+    return multiline_max > 0 && state == State::kQuoted && quoted_newline && out.size() - field_begin() > multiline_max;
+  };
+  // An unclosed quote, not a field: reject this record, go on after the line the quote opened on.
+  auto reject_open_quote = [&] {
+    const void* nl = std::memchr(d + open_at, '\n', end_ - open_at);
+    const std::size_t after = nl ? std::size_t(static_cast<const char*>(nl) - d) + 1 : end_;
+    commit(after, blank + lines_at_open + 1);
+    skipped_open_quote_ = true;
+    error = fail(path_.string() + ":" + std::to_string(first_line + lines_at_open),
+                 "unclosed quote? a quoted field runs over a line end for more than " +
+                     std::to_string(multiline_max) + " bytes; the row is rejected");
+    return Scan::kError;
+  };
   auto run_until = [&](char x, char y) {  // append input up to the next x or y (or the limit)
     std::size_t j = i;
     while (j < limit && d[j] != x && d[j] != y) ++j;
@@ -176,6 +193,9 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
       case State::kFieldStart:
         if (d[i] == '"') {
           state = State::kQuoted;
+          quoted_newline = false;
+          open_at = i;
+          lines_at_open = lines;
           ++i;
           break;
         }
@@ -191,17 +211,21 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
         }
         ++i;
         break;
-      case State::kQuoted:
-        if (!run_until('"', '\n')) break;
+      case State::kQuoted: {
+        const bool found = run_until('"', '\n');
+        if (over_multiline()) return reject_open_quote();
+        if (!found) break;
         if (d[i] == '"') {
           state = State::kQuoteInQuoted;
         } else {  // the field continues on the next physical line
           if (out.size() > field_begin() && out.back() == '\r') out.pop_back();
           out += '\n';
           ++lines;
+          quoted_newline = true;
         }
         ++i;
         break;
+      }
       case State::kQuoteInQuoted:
         if (d[i] == '"') {
           out += '"';
@@ -213,6 +237,7 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
         break;
     }
   }
+  if (!ended && over_multiline()) return reject_open_quote();
   if (!ended && (limit - pos > max || !eof_ || state == State::kQuoted)) {
     commit(pos, blank);
     if (limit - pos > max) return too_long(first_line);
@@ -243,6 +268,7 @@ Result<bool> CsvReader::next(CsvRowView& row) {
     if (end_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
   }
   stopped_in_quotes_ = false;
+  skipped_open_quote_ = false;
   for (;;) {
     Error error;
     switch (scan(row, error)) {

@@ -253,6 +253,11 @@ class RowParser {
 
     for (;;) {
       auto got = reader.next(record);
+      if (!got.ok() && reader.skipped_open_quote()) {  // one row lost, not the rest of the file
+        ++stats_.rows;
+        reject(reader.line(), "unclosed_quote", got.error().reason);
+        continue;
+      }
       if (!got.ok()) {
         chunk_.lines = reader.line();
         chunk_.bytes = reader.bytes_read();
@@ -525,7 +530,7 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
   }
   auto parse = [&](Chunk& c) {
     auto reader = CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
-                                  CsvOptions{kMaxSurveyRecordBytes}, false);
+                                  CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes}, false);
     c.part.samples.reserve((c.end - c.begin) / 100 + 16);
     RowParser(layout, options, index, c).rows(reader, c.end == size);
   };
@@ -684,7 +689,7 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
                  Survey& survey) {
   const FileMap map(path);
   if (map.ok()) {
-    auto reader = CsvReader::over(path, map.bytes(), CsvOptions{kMaxSurveyRecordBytes});
+    auto reader = CsvReader::over(path, map.bytes(), CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
     auto layout = read_header(reader, options);
     if (!layout.ok()) return layout.error();
     survey.files.push_back(layout->info);
@@ -693,7 +698,7 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
     classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
-  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes});  // a pipe, a device, ...
+  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
   if (!reader.ok()) return reader.error();
   auto layout = read_header(reader.value(), options);
   if (!layout.ok()) return layout.error();
@@ -806,7 +811,7 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
 Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes,
                                  const SurveyReadOptions& options) {
   Survey survey;
-  auto reader = CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes});
+  auto reader = CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
   auto layout = read_header(reader, options);
   if (!layout.ok()) return layout.error();
   survey.files.push_back(layout->info);

@@ -45,6 +45,12 @@ struct CsvRowView {
 struct CsvOptions {
   /// Longest record accepted, in bytes (quotes and separators included, line end excluded).
   std::size_t max_record_bytes = std::size_t{1} << 20;
+  /// Longest quoted field, in bytes after unquoting, that may span a line break; 0 = no limit.
+  /// An unclosed quote otherwise swallows the following rows into one field (and the record may
+  /// even have the right field count). A quoted field that crosses a line end and grows past
+  /// this is an Error for that record only: skipped_open_quote() is then true and reading goes
+  /// on at the line after the one where the field opened.
+  std::size_t max_multiline_field_bytes = 0;
 };
 
 class CsvReader {
@@ -83,6 +89,9 @@ class CsvReader {
   /// True when the last Error was a quoted field still open at the end of the input (for a
   /// slice of a file: the slice may have been cut inside that field).
   [[nodiscard]] bool stopped_in_quotes() const { return stopped_in_quotes_; }
+  /// True when the last Error was a record rejected by max_multiline_field_bytes; unlike other
+  /// Errors the reader has moved past it (line() is the line where the open quote was).
+  [[nodiscard]] bool skipped_open_quote() const { return skipped_open_quote_; }
 
  private:
   CsvReader() = default;
@@ -104,6 +113,7 @@ class CsvReader {
   bool read_error_ = false;
   bool started_ = false;  // BOM check done
   bool stopped_in_quotes_ = false;
+  bool skipped_open_quote_ = false;
   std::size_t line_ = 0;
   CsvOptions options_;
   CsvRowView scratch_;             // for next(CsvRecord&)

@@ -63,6 +63,11 @@ struct SurveyReadOptions {
   int threads = 2;
   std::uint64_t parallel_min_bytes = std::uint64_t{16} << 20;
   std::uint64_t chunk_bytes = std::uint64_t{8} << 20;
+  /// A quoted field may hold a line break (an SSID with a newline), but no survey field is
+  /// longer than an SSID's 32 bytes: a quoted "field" that crosses a line end and grows past
+  /// this many bytes is an unclosed quote swallowing the next rows. Its row is rejected
+  /// ("unclosed_quote", with its line) and reading goes on at the next line. 0: no limit.
+  std::size_t max_multiline_field_bytes = 64;
 };
 
 /// One rejected row, for the summary ("file:line: reason").
