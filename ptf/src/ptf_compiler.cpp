@@ -157,7 +157,7 @@ std::string PtfCompiler::splice(const PtfSource& source) const {
   s += "#line 1 \"wifixr_ptf_parameters\"\n";
   s += param_prelude(source.params);
   s += "#line 1 \"" + line_name(source.file_name) + "\"\n";
-  s += source.text;
+  s += guard_loops(source.text);  // every loop also spends the per-fragment budget
   if (s.empty() || s.back() != '\n') s += "\n";
   s += "#line 1 \"wifixr_ptf_entry\"\n";
   s += "PtfOutput ptf_user_entry(PtfSample s) {\n  ptf_load_user_params();\n  return ptf_user(s);\n}\n";

@@ -105,6 +105,33 @@ Status check_loops(const std::string& file, const std::string& text) {
   return Ok{};
 }
 
+}  // namespace
+
+std::string guard_loops(const std::string& text) {
+  const std::string code = strip_comments(text);  // same length and offsets as `text`
+  static const std::regex for_kw(R"(\bfor\s*\()");
+  std::vector<std::pair<std::size_t, std::size_t>> conditions;  // [begin, end) in `text`
+  for (auto it = std::sregex_iterator(code.begin(), code.end(), for_kw); it != std::sregex_iterator(); ++it) {
+    const std::size_t open = std::size_t(it->position(0) + it->length(0) - 1);
+    const std::size_t close = match_bracket(code, open);
+    if (close == std::string::npos) continue;  // parse_ptf_source refuses these
+    const std::size_t first = code.find(';', open);
+    const std::size_t second = first == std::string::npos ? first : code.find(';', first + 1);
+    if (second == std::string::npos || second >= close) continue;
+    std::size_t begin = first + 1;
+    while (begin < second && (code[begin] == ' ' || code[begin] == '\t')) ++begin;
+    conditions.emplace_back(begin, second);
+  }
+  std::string out = text;
+  for (auto it = conditions.rbegin(); it != conditions.rend(); ++it) {
+    out.insert(it->second, ") && ptf_loop_tick_()");
+    out.insert(it->first, "(");
+  }
+  return out;
+}
+
+namespace {
+
 const std::set<std::string>& reserved_names() {
   static const std::set<std::string> names = {
       "s", "ptf", "vv", "main", "true", "false", "float", "int", "bool", "uint", "vec2", "vec3", "vec4",
@@ -284,6 +311,15 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
     }
   }
   if (auto s = check_loops(src.file_name, text); !s.ok()) return s.error();
+  {
+    // The loop budget's own names: a PTF that could reset the counter would bypass it.
+    static const std::regex budget_names(R"(\bptf_loop_\w*)");
+    const std::string code = strip_comments(text);
+    std::smatch m;
+    if (std::regex_search(code, m, budget_names))
+      return fail(where(src.file_name, line_of(code, std::size_t(m.position(0)))),
+                  "`" + m.str(0) + "`: names starting with ptf_loop_ are reserved for the loop budget");
+  }
   static const std::regex entry(R"(\bPtfOutput\s+ptf_user\s*\(\s*PtfSample\s+\w+\s*\))");
   if (!std::regex_search(strip_comments(text), entry))
     return fail(src.file_name, "no `PtfOutput ptf_user(PtfSample s)` function (the PTF's entry point)");
@@ -334,7 +370,10 @@ std::string param_prelude(const std::vector<ParamDecl>& decls) {
         break;
     }
   }
-  return globals + "void ptf_load_user_params() {\n" + loads + "}\n";
+  // The loop budget (guard_loops): a global initialiser runs once per fragment invocation.
+  const std::string budget = "int ptf_loop_budget_ = " + std::to_string(kLoopBudget) +
+                             ";\nbool ptf_loop_tick_() {\n  ptf_loop_budget_ -= 1;\n  return ptf_loop_budget_ >= 0;\n}\n";
+  return budget + globals + "void ptf_load_user_params() {\n" + loads + "}\n";
 }
 
 }  // namespace wifixr::ptf

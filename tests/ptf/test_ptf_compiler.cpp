@@ -137,3 +137,31 @@ TEST(PtfCompiler, CorruptDiskCacheEntryIsRecompiled) {
   EXPECT_EQ(b->cache, ptf::CacheHit::none);
   EXPECT_EQ(test::read_text(cache.path / (key + ".spv")).substr(0, 4), std::string("\x03\x02\x23\x07", 4));
 }
+
+// Issue 22, item 15: the guard's known bypasses compile with the loop budget in place.
+TEST(PtfCompiler, GuardBypassesCompileWithTheLoopBudget) {
+  ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
+  const std::string nested =
+      "PtfOutput ptf_user(PtfSample s) {\n"
+      "  float a = 0.0;\n"
+      "  for (int i = 0; i < 1024; ++i)\n"
+      "    for (int j = 0; j < 1024; ++j)\n"
+      "      for (int k = 0; k < 1024; ++k) a += 1e-9;\n"
+      "  return PtfOutput(vec3(a), 0.5);\n"
+      "}\n";
+  const std::string inout =
+      "void reset(inout int k) { k = 0; }\n"
+      "PtfOutput ptf_user(PtfSample s) {\n"
+      "  float a = 0.0;\n"
+      "  for (int i = 0; i < 4; ++i) { a += 0.1; reset(i); }\n"
+      "  return PtfOutput(vec3(a), 0.5);\n"
+      "}\n";
+  for (const auto& text : {nested, inout}) {
+    auto src = source("bypass.ptf.glsl", text);
+    const std::string spliced = compiler.splice(src);
+    EXPECT_NE(spliced.find("&& ptf_loop_tick_()"), std::string::npos);
+    auto c = compiler.compile(src);
+    ASSERT_TRUE(c.ok()) << c.error().message();
+    EXPECT_EQ((*c->spirv)[0], 0x07230203u);
+  }
+}

@@ -165,3 +165,54 @@ TEST(PtfSource, ValuesParseAndRangeCheck) {
   EXPECT_FLOAT_EQ(c->v.y, 0.25f);
   EXPECT_EQ(ptf::format_param_value(src->params[1], *c), "(0.5, 0.25, 1)");
 }
+
+namespace {
+
+// The two bypasses of the syntactic guard found in issue 22 (item 15): both pass the check, so
+// the compiled text must bound them.
+const char* kInoutReset =
+    "void reset(inout int k) { k = 0; }\n"
+    "PtfOutput ptf_user(PtfSample s) {\n"
+    "  float a = 0.0;\n"
+    "  for (int i = 0; i < 4; ++i) { a += 0.1; reset(i); }\n"
+    "  return PtfOutput(vec3(a), 0.5);\n"
+    "}\n";
+const char* kNested =
+    "PtfOutput ptf_user(PtfSample s) {\n"
+    "  float a = 0.0;\n"
+    "  for (int i = 0; i < 1024; ++i)\n"
+    "    for (int j = 0; j < 1024; j++) {\n"
+    "      for (int k = 0; k <= 1024; k += 1) a += 1e-9; // for (comment) is not a loop\n"
+    "    }\n"
+    "  return PtfOutput(vec3(a), 0.5);\n"
+    "}\n";
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(PtfSource, KnownGuardBypassesPassTheCheckButEveryLoopSpendsTheBudget) {
+  for (auto [text, loops] : {std::pair{kInoutReset, 1}, std::pair{kNested, 3}}) {
+    auto src = ptf::parse_ptf_source("bypass.ptf.glsl", text);
+    ASSERT_TRUE(src.ok()) << src.error().message();
+    const std::string guarded = ptf::guard_loops(src->text);
+    EXPECT_EQ(count(guarded, "ptf_loop_tick_()"), std::size_t(loops)) << guarded;  // not the comment's
+    EXPECT_EQ(count(guarded, "\n"), count(text, "\n")) << "line numbers must stay the user's";
+  }
+  const std::string guarded = ptf::guard_loops(kInoutReset);
+  EXPECT_NE(guarded.find("for (int i = 0; (i < 4) && ptf_loop_tick_(); ++i)"), std::string::npos) << guarded;
+  const std::string prelude = ptf::param_prelude({});
+  EXPECT_NE(prelude.find("int ptf_loop_budget_ = " + std::to_string(ptf::kLoopBudget) + ";"), std::string::npos);
+  EXPECT_NE(prelude.find("bool ptf_loop_tick_()"), std::string::npos);
+}
+
+TEST(PtfSource, TheBudgetsNamesAreReserved) {
+  auto src = parse("", "PtfOutput ptf_user(PtfSample s) {\n  ptf_loop_budget_ = 65536;\n  return PtfOutput(vec3(0.0), 0.0);\n}\n");
+  ASSERT_FALSE(src.ok());
+  EXPECT_EQ(src.error().where, "t.ptf.glsl:2");
+  EXPECT_NE(src.error().reason.find("reserved for the loop budget"), std::string::npos) << src.error().message();
+}

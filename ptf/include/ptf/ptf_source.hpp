@@ -19,6 +19,11 @@
 /// `for (int i = A; i < N; ++i)` (or `<=`, `i++`, `i += 1`) with N an integer literal ≤ 1024 or
 /// PTF_MAX_NETWORKS / PTF_MAX_CHANNELS, and the loop variable may not be assigned in its body.
 /// (The march also caps samples per ray.) GLSL itself forbids recursion.
+/// That check is syntactic and can be bypassed (a loop variable reset through an `inout`
+/// parameter, three nested 1024-iteration loops), so the compiled text also carries a work
+/// budget: guard_loops() makes every loop condition also spend one tick of a per-pixel counter
+/// (kLoopBudget ticks in all, over every ptf_user call of one fragment); once spent, every loop
+/// of the user's code ends at its next test. A PTF that needs more work is cut short, never hangs.
 #pragma once
 
 #include <string>
@@ -33,6 +38,8 @@ namespace wifixr::ptf {
 
 inline constexpr int kUserScalars = kUserVec4s * 4;  ///< float slots in PtfParams::user
 inline constexpr int kMaxForBound = 1024;            ///< largest literal `for` bound accepted
+/// Loop iterations of user code per fragment (all samples of one ray together); see guard_loops().
+inline constexpr int kLoopBudget = 65536;
 
 enum class ParamType { float_, int_, bool_, color };
 const char* param_type_name(ParamType type);
@@ -78,8 +85,15 @@ Status check_param_value(const ParamDecl& decl, const ParamValue& value);
 /// Writes `values` (one per decl, same order) into params.user.
 void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values);
 
+/// `text` (a source that passed parse_ptf_source) with every `for` condition `C` rewritten as
+/// `(C) && ptf_loop_tick_()`, on the same lines (no line breaks added, so compiler messages keep
+/// the user's line numbers). ptf_loop_tick_() and its counter come from param_prelude().
+std::string guard_loops(const std::string& text);
+
 /// GLSL spliced before the user's text: one global per parameter (`float threshold_dbm;`) and
-/// `void ptf_load_user_params()` that loads them from their slots (run before each ptf_user call).
+/// `void ptf_load_user_params()` that loads them from their slots (run before each ptf_user call),
+/// and the loop budget: `int ptf_loop_budget_` (a global initialised to kLoopBudget once per
+/// fragment) and `bool ptf_loop_tick_()`.
 std::string param_prelude(const std::vector<ParamDecl>& decls);
 
 }  // namespace wifixr::ptf
