@@ -157,6 +157,8 @@ int run(const Args& a) {
                           ": layers: the scene names no baked layers (add a survey block or run wifixr bake --scene)");
   auto layers = assets::read_layers(*scene->manifest.layers);
   if (!layers.ok()) return report_failure(layers.error().message());
+  if (Status s = assets::check_layers_origin(*layers, scene->manifest.origin, scene->manifest.layers->string()); !s.ok())
+    return report_failure(s.error().message());
 
   std::optional<assets::Survey> survey;
   if (scene->manifest.survey) {

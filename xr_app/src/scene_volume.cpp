@@ -14,6 +14,7 @@ Result<SceneVolume> default_scene_volume(const assets::Scene& scene) {
     const std::string where = scene.manifest.layers->string();
     auto baked = assets::read_layers(*scene.manifest.layers);
     if (!baked.ok()) return baked.error();
+    if (Status s = assets::check_layers_origin(*baked, scene.manifest.origin, where); !s.ok()) return s.error();
     std::vector<std::string> select;
     for (std::size_t i = 0; i < baked->layers.size() && i < std::size_t(ptf::kMaxNetworks); ++i)
       select.push_back(std::to_string(i));

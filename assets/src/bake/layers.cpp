@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "assets/survey/wigle_reader.hpp"
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets {
 
@@ -384,15 +386,23 @@ Result<MappedLayers> map_layers(const std::filesystem::path& path) {
 }
 
 Result<BakedLayers> read_layers(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open layers file");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(in.tellg());
-  in.seekg(0);
-  std::vector<std::byte> bytes(size);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-  if (!in) return fail(path.string(), "read error");
-  return parse_layers(path.string(), bytes);
+  // Regular files only (a /dev/zero layers path read forever); 4 GiB is far beyond any bake.
+  auto bytes = read_text_file(path, "layers file", std::size_t{4} << 30);
+  if (!bytes.ok()) return bytes.error();
+  return parse_layers(path.string(), std::as_bytes(std::span(bytes->data(), bytes->size())));
+}
+
+Status check_layers_origin(const BakedLayers& L, const GeoPoint& scene_origin, const std::string& where) {
+  const EnuFrame frame(scene_origin);
+  const glm::dvec3 e = frame.to_enu({L.origin.lat_deg, L.origin.lon_deg, scene_origin.height_m});
+  const double d = std::hypot(e.x, e.y);
+  if (std::isfinite(d) && d <= 1.0) return Ok{};
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "layers baked for the origin %.6f, %.6f, %.1f km from the scene's origin %.6f, %.6f; re-bake them "
+                "for this scene (wifixr bake --scene)",
+                L.origin.lat_deg, L.origin.lon_deg, d / 1000.0, scene_origin.lat_deg, scene_origin.lon_deg);
+  return fail(where, buf);
 }
 
 }  // namespace wifixr::assets

@@ -152,6 +152,8 @@ PlannerSession::Outcome PlannerSession::fit() const {
   if (scene_.manifest.layers) {
     auto read = assets::read_layers(*scene_.manifest.layers);
     if (!read.ok()) return fail(read.error().message());
+    if (Status s = assets::check_layers_origin(*read, scene_.manifest.origin, scene_.manifest.layers->string()); !s.ok())
+      return fail(s.error().message());
     base = std::move(read).value();
   } else {
     base = baked_from_volume_layers(shown_, scene_.manifest.origin);

@@ -71,6 +71,13 @@ Status write_layers(const std::filesystem::path& path, const BakedLayers& layers
 /// foreign file gives an Error naming the file and what is wrong.
 Result<BakedLayers> read_layers(const std::filesystem::path& path);
 
+/// Ok when layers baked in the ENU frame at `L.origin` can be drawn in a scene whose frame is at
+/// `scene_origin`: the two origins at most 1 m apart on the ground (a layers file stamped for
+/// another campus once rendered over this one byte for byte). Else "<where>: layers baked for
+/// origin LAT, LON, N km from the scene's origin LAT, LON; re-bake them for this scene".
+/// Heights are not compared (the bake's frame is horizontal: only x, y are used).
+Status check_layers_origin(const BakedLayers& L, const GeoPoint& scene_origin, const std::string& where);
+
 /// The same, from bytes already in memory (e.g. a memory-mapped file).
 Result<BakedLayers> parse_layers(const std::string& name, std::span<const std::byte> bytes);
 
