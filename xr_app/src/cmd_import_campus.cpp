@@ -22,21 +22,12 @@ struct ImportArgs {
   int show = 5;
 };
 
-/// "a,b,c[,d]" → numbers; false when a part is not a number or the count is wrong.
+/// "a,b,c[,d]" → finite numbers; false when a part is not one or the count is wrong.
 bool parse_list(const std::string& text, std::size_t min_n, std::size_t max_n, std::vector<double>& out) {
-  std::stringstream in(text);
-  std::string part;
-  out.clear();
-  while (std::getline(in, part, ',')) {
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(part, &used));
-      if (part.find_first_not_of(" \t", used) != std::string::npos) return false;
-    } catch (...) {
-      return false;
-    }
-  }
-  return out.size() >= min_n && out.size() <= max_n;
+  auto v = parse_number_list(text, min_n, max_n);
+  if (!v) return false;
+  out = std::move(*v);
+  return true;
 }
 
 int run_import(ImportArgs& a) {
@@ -72,6 +63,7 @@ int run_import(ImportArgs& a) {
   }
   if ((o.map_bounds || o.world_file) && !o.map_image) return report_failure("--map-bounds/--map-world need --map");
 
+  if (Status s = assets::check_import_options(o); !s) return report_usage("import-campus", s.error().message());
   const auto t0 = std::chrono::steady_clock::now();
   auto r = assets::import_campus(a.out, o);
   if (!r) return report_failure(r.error().message());

@@ -3,7 +3,9 @@
 
 #include <cctype>
 #include <charconv>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace wifixr::assets {
 namespace {
@@ -91,6 +93,12 @@ Result<HeightRange> building_heights(const std::map<std::string, std::string>& t
     } else {
       note("building:min_level '" + *l + "' is not a number, ignored");
     }
+  }
+  if (r.top_m > kMaxBuildingHeightM || r.base_m > kMaxBuildingHeightM) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "height %.4g m is above the %.0f m limit for a building",
+                  std::max(r.top_m, r.base_m), kMaxBuildingHeightM);
+    return fail("", buf);
   }
   if (r.base_m >= r.top_m) {
     char buf[96];

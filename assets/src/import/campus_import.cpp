@@ -49,7 +49,35 @@ struct Source {
 
 }  // namespace
 
+Status check_import_options(const CampusImportOptions& o) {
+  char buf[160];
+  if (!(o.margin_m >= 0.0 && o.margin_m <= kMaxImportMarginM)) {
+    std::snprintf(buf, sizeof buf, "must be 0..%.0f m, got %g", kMaxImportMarginM, o.margin_m);
+    return fail("--margin-m", buf);
+  }
+  if (!(o.heights.storey_m > 0.0 && o.heights.storey_m <= 100.0)) {
+    std::snprintf(buf, sizeof buf, "must be above 0 and at most 100 m, got %g", o.heights.storey_m);
+    return fail("--storey-m", buf);
+  }
+  if (!(o.heights.default_height_m > 0.0 && o.heights.default_height_m <= kMaxBuildingHeightM)) {
+    std::snprintf(buf, sizeof buf, "must be above 0 and at most %.0f m, got %g", kMaxBuildingHeightM,
+                  o.heights.default_height_m);
+    return fail("--default-height-m", buf);
+  }
+  if (o.origin) {
+    const GeoPoint& g = *o.origin;
+    if (!(g.lat_deg >= -90.0 && g.lat_deg <= 90.0) || !(g.lon_deg >= -180.0 && g.lon_deg <= 180.0) ||
+        !(std::abs(g.height_m) <= 10000.0)) {
+      std::snprintf(buf, sizeof buf, "latitude -90..90, longitude -180..180, height within 10 km; got %g, %g, %g",
+                    g.lat_deg, g.lon_deg, g.height_m);
+      return fail("--origin", buf);
+    }
+  }
+  return Ok{};
+}
+
 Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, const CampusImportOptions& o) {
+  if (Status s = check_import_options(o); !s) return s.error();
   CampusImportSummary sum;
   // 1. Read everything (a file that cannot be read at all stops the import).
   std::vector<Source> sources;
@@ -131,7 +159,23 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
   } else if (!box.empty()) {
     sum.origin = GeoPoint{(box.lat0 + box.lat1) / 2, (box.lon0 + box.lon1) / 2, 0.0};
   } else {
-    return fail("import-campus", "nothing to place: no buildings, map bounds or trees, and no origin given");
+    std::string why = "nothing to place: no buildings, map bounds or trees, and no origin given";
+    std::size_t n = 0;
+    for (const auto& s : sources) n += s.data.skipped.size();
+    for (const auto& [name, city] : cities) n += city.skipped.size();
+    if (n > 0) {
+      // The per-feature reasons are the real answer (2-point rings, string coordinates, lat 999).
+      why += " (" + std::to_string(n) + " feature(s) skipped";
+      int shown = 0;
+      for (const auto& s : sources)
+        for (const auto& sk : s.data.skipped)
+          if (shown++ < 3) why += "; " + sk.message;
+      for (const auto& [name, city] : cities)
+        for (const auto& sk : city.skipped)
+          if (shown++ < 3) why += "; " + sk.message;
+      why += ")";
+    }
+    return fail("import-campus", why);
   }
   const EnuFrame frame(sum.origin);
 
@@ -190,6 +234,21 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
     return fail("import-campus", "no building was imported (" + std::to_string(sum.skipped.size()) +
                                      " features skipped" +
                                      (sum.skipped.empty() ? std::string() : "; first: " + sum.skipped[0].message) + ")");
+  }
+
+  // The scene's ENU frame is a tangent plane: kilometres away from its origin, lat/lon bounds
+  // computed through it are wrong (an --origin of 0,0 for a campus elsewhere).
+  {
+    const double reach = std::max({std::abs(mesh.bounds.min.x), std::abs(mesh.bounds.min.y),
+                                   std::abs(mesh.bounds.max.x), std::abs(mesh.bounds.max.y)});
+    if (!(reach <= kMaxImportReachM)) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "the buildings reach %.0f km from the origin %.6f, %.6f; a scene spans at most %.0f km from its "
+                    "origin (give an --origin on the campus, or none)",
+                    reach / 1000.0, sum.origin.lat_deg, sum.origin.lon_deg, kMaxImportReachM / 1000.0);
+      return fail(o.origin ? "--origin" : "import-campus", buf);
+    }
   }
 
   // 5. The ground: the map image's bounds, else the buildings grown by the margin.

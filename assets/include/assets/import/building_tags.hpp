@@ -16,6 +16,10 @@ struct HeightRules {
   double default_height_m = 10.0;  ///< when no height or levels tag is usable
 };
 
+/// The highest roof or base an import accepts, metres (the tallest building is 828 m): a tag of
+/// 1e30 is a typo or garbage, not a building, and would wreck the scene's bounds and camera.
+inline constexpr double kMaxBuildingHeightM = 1000.0;
+
 enum class BuildingRole { kNone, kBuilding, kPart };
 
 /// kBuilding when `building` is present and not "no"; kPart when `building:part` is (and
@@ -36,7 +40,7 @@ struct HeightRange {
 
 /// top: `height`, else `building:height` (with units), else `building:levels` × storey_m, else
 /// default_height_m. base: `min_height`, else `building:min_level` × storey_m, else 0. Fails
-/// (reason only) when base ≥ top.
+/// (reason only) when base ≥ top or either is above kMaxBuildingHeightM.
 Result<HeightRange> building_heights(const std::map<std::string, std::string>& tags, const HeightRules& rules);
 
 }  // namespace wifixr::assets

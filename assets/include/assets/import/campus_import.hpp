@@ -22,6 +22,13 @@
 
 namespace wifixr::assets {
 
+/// How far from the scene origin an imported building may reach, metres: the ENU frame is a
+/// tangent plane, good for a campus, not for a country.
+inline constexpr double kMaxImportReachM = 20000.0;
+
+/// Largest --margin-m accepted, metres.
+inline constexpr double kMaxImportMarginM = 10000.0;
+
 struct CampusImportOptions {
   std::vector<std::filesystem::path> geojson;   ///< RFC 7946 files
   std::vector<std::filesystem::path> osm;       ///< OpenStreetMap XML files
@@ -41,6 +48,12 @@ struct CampusImportOptions {
   int map_pixels = 2048;    ///< longer side of a rendered map
   std::string name;         ///< manifest name; default "Imported campus (N buildings)"
 };
+
+/// Ok, or the option ("--margin-m", "--origin", "--storey-m", "--default-height-m") and why:
+/// margin 0..kMaxImportMarginM, origin latitude -90..90 / longitude -180..180 / height within
+/// ±10 km, storey 0..100 m, default height 0..kMaxBuildingHeightM (both exclusive of 0).
+/// import_campus() calls it first; the CLI calls it to exit with a usage error.
+Status check_import_options(const CampusImportOptions& o);
 
 struct CampusImportSummary {
   std::size_t buildings = 0;  ///< footprint features tagged building (≥ 1 polygon imported)
