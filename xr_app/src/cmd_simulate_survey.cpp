@@ -5,6 +5,7 @@
 #include "assets/generate/campus_generator.hpp"
 #include "assets/survey/simulate.hpp"
 #include "command.hpp"
+#include "common/atomic_file.hpp"
 #include "survey_cli.hpp"
 
 namespace wifixr::app {
@@ -28,11 +29,23 @@ struct Args {
 };
 
 int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s_given) {
-  if (a.sessions < 1 || a.receivers < 1 || !(a.session_s > 0) || (a.size_m != 0.0 && !(a.size_m > 10)) ||
-      a.blocks < 1 || a.blocks > 50) {
-    std::cerr << "wifixr simulate-survey: sessions, receivers, session length, size (> 10 m) and blocks "
-                 "(1..50) must be positive\n";
-    return kExitUsage;
+  // Each option is range-checked on its own and named: 1e10 s once overflowed to 0 rows (exit 0),
+  // a 1e7 m campus ran out of memory with only "std::bad_alloc".
+  const auto bad = [](const char* option, const std::string& why) { return report_usage("simulate-survey", std::string(option) + ": " + why); };
+  if (a.sessions < 1 || a.sessions > 100) return bad("--sessions", "must be 1..100, got " + std::to_string(a.sessions));
+  if (a.receivers < 1 || a.receivers > 16) return bad("--receivers", "must be 1..16, got " + std::to_string(a.receivers));
+  if (!(a.session_s >= 1.0 && a.session_s <= 86400.0))
+    return bad("--session-s", "must be 1..86400 s (a day), got " + std::to_string(a.session_s));
+  if (a.size_m != 0.0 && !(a.size_m > 10.0 && a.size_m <= 5000.0))
+    return bad("--size", "must be above 10 and at most 5000 m, got " + std::to_string(a.size_m));
+  if (a.blocks < 1 || a.blocks > 50) return bad("--blocks", "must be 1..50, got " + std::to_string(a.blocks));
+  if (Status s = check_output_dir(a.out, "survey folder"); !s.ok()) return report_failure(s.error().message());
+  if (!a.bake_out.empty()) {
+    if (Status s = check_output_file(a.bake_out, "layers file"); !s.ok()) return report_failure(s.error().message());
+  }
+  if (!a.geotiff.empty()) {
+    if (a.bake_out.empty()) return bad("--geotiff", "needs --bake");
+    if (Status s = check_output_dir(a.geotiff, "GeoTIFF folder"); !s.ok()) return report_failure(s.error().message());
   }
   if (a.campus != "generated" && a.campus != "blocks") {
     std::cerr << "wifixr simulate-survey: --campus expects generated or blocks, got '" << a.campus << "'\n";

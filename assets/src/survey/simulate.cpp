@@ -365,6 +365,9 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
   if (opt.receivers < 1 || opt.sessions < 1 || !(opt.sample_period_s > 0) || !(opt.session_s > 0)) {
     return fail("simulate-survey", "receivers, sessions, session length and sample period must be positive");
   }
+  // The walk's step count is an int: a session of 1e10 s once overflowed it to no rows at all.
+  if (!(opt.session_s / opt.sample_period_s <= 1e7))
+    return fail("simulate-survey", "session length / sample period exceeds 10 million steps per session");
   const RadioModel model(campus, opt);
   const EnuFrame frame(campus.origin);
   SimulatedSurvey result;
