@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/text_file.hpp"
 #include "pose_math.hpp"
 
 namespace wifixr::sim {
@@ -108,11 +109,13 @@ std::string apply(TrackedState& st, const std::string& key, const std::string& v
 bool load_path_script(const std::string& path, const TrackedState& rest, std::vector<PathSample>& out,
                       std::string& error) {
   out.clear();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open the path file";
+  // Regular files only, capped (a FIFO or /dev/zero as --path read forever).
+  auto text = wifixr::read_text_file(path, "path file");
+  if (!text.ok()) {
+    error = text.error().message();
     return false;
   }
+  std::istringstream in(std::move(text.value()));
   TrackedState cur = rest;
   std::string line;
   size_t line_no = 0;

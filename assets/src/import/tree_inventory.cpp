@@ -1,6 +1,8 @@
 // @brief Tree inventory CSV → WGS84 trees with heights (given or from DBH) and crowns.
 #include "assets/import/tree_inventory.hpp"
 
+#include "common/text_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,8 +24,10 @@ double height_from_dbh_m(double dbh_cm) { return 1.3 + 25.0 * std::pow(1.0 - std
 double crown_from_dbh_m(double dbh_cm, double height_m) { return std::min(1.5 + 0.2 * dbh_cm, height_m); }
 
 Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path, const TreeInventoryOptions& o) {
-  auto reader = CsvReader::open(path);
-  if (!reader) return reader.error();
+  // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
+  auto text = read_text_file(path, "tree inventory", std::size_t{1} << 30);
+  if (!text) return text.error();
+  Result<CsvReader> reader = CsvReader::from_memory(path.string(), *text);
   auto header = reader->next();
   if (!header) return header.error();
   if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -36,14 +37,8 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 }
 
 Result<std::string> read_all(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return fail(path.string(), "file does not exist");
-  if (fs::is_directory(path, ec)) return fail(path.string(), "is a directory, not a glTF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return fail(path.string(), "read error");
-  return data;
+  // Regular files only, at most 1 GiB (a manifest naming /dev/zero as its glTF read forever).
+  return read_text_file(path, "glTF file", std::size_t{1} << 30);
 }
 
 std::string trim_message(std::string s) {

@@ -14,16 +14,15 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets {
 
 Result<Rgba8Image> load_image(const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return fail(path.string(), "image file does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open image file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Regular files only, at most 1 GiB: a FIFO or /dev/zero as the map once read forever.
+  auto read = read_text_file(path, "image file", std::size_t{1} << 30);
+  if (!read.ok()) return read.error();
+  const std::string& data = read.value();
   if (data.empty()) return fail(path.string(), "image file is empty");
   if (data.size() > std::size_t(std::numeric_limits<int>::max()))
     return fail(path.string(), "image file too large");

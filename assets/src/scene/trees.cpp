@@ -1,6 +1,8 @@
 // @brief Tree inventory CSV → TreeInstance list; each bad row is rejected with its line and reason.
 #include "assets/scene/trees.hpp"
 
+#include "common/text_file.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -45,8 +47,10 @@ std::optional<double> parse_number(std::string_view text, std::string& why) {
 
 Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const TreeColumns& columns,
                                      const EnuFrame& frame) {
-  auto reader = CsvReader::open(path);
-  if (!reader) return reader.error();
+  // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
+  auto text = read_text_file(path, "trees CSV", std::size_t{1} << 30);
+  if (!text) return text.error();
+  Result<CsvReader> reader = CsvReader::from_memory(path.string(), *text);
   auto header = reader->next();
   if (!header) return header.error();
   if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");
