@@ -39,6 +39,10 @@ std::string demo_walk() {
 }
 
 int run_demo(const DemoArgs& a) {
+  // Checked before anything is loaded or rendered: a file named as --out once failed only after
+  // rendering, with no reason.
+  if (a.out.empty()) return report_usage("demo", "--out: no output folder given (empty path)");
+  if (Status s = check_output_dir(a.out, "demo output folder (--out)"); !s.ok()) return report_failure(s.error().message());
   auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
   if (!manifest.ok()) return report_failure(manifest.error().message());
   std::cout << "scene: " << manifest->string() << "\n";

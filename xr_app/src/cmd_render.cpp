@@ -20,23 +20,13 @@
 namespace wifixr::app {
 namespace {
 
-// Parses "x,y,z" (metres) into a vector; nullopt on anything else.
+// Parses "x,y,z" (metres, finite) into a vector; nullopt on anything else.
 std::optional<glm::vec3> parse_vec3(const std::string& text) {
-  glm::vec3 v;
-  std::stringstream in(text);
-  std::string part;
-  for (int i = 0; i < 3; ++i) {
-    if (!std::getline(in, part, ',')) return std::nullopt;
-    try {
-      std::size_t used = 0;
-      v[i] = std::stof(part, &used);
-      if (used != part.size()) return std::nullopt;
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  if (std::getline(in, part, ',')) return std::nullopt;
-  return v;
+  auto v = parse_number_list(text, 3, 3);
+  if (!v) return std::nullopt;
+  const glm::dvec3 d((*v)[0], (*v)[1], (*v)[2]);
+  if (!std::isfinite(float(d.x)) || !std::isfinite(float(d.y)) || !std::isfinite(float(d.z))) return std::nullopt;
+  return glm::vec3(d);
 }
 
 std::optional<std::pair<std::uint32_t, std::uint32_t>> parse_size(const std::string& text) {
@@ -130,6 +120,8 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
   } else if (scene.manifest.layers) {
     auto baked = assets::read_layers(*scene.manifest.layers);
     if (!baked.ok()) return baked.error();
+    if (Status s = assets::check_layers_origin(*baked, scene.manifest.origin, scene.manifest.layers->string()); !s.ok())
+      return s.error();
     // More networks than can be drawn at once: --networks chooses which to load.
     std::vector<std::string> select;
     if (baked->layers.size() > std::size_t(ptf::kMaxNetworks)) {
@@ -145,7 +137,25 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
       return setup_volume_params(all, scene, layers, shot);
     }
   } else {
-    if (v.volume == "auto") return Ok{};
+    if (v.volume == "auto") {
+      // A volume option with no volume to apply it to was once ignored without a word (even
+      // --ptf naming a missing file rendered and exited 0).
+      const char* given = !v.ptf_list.empty()       ? "--ptf"
+                          : !v.ptf_params.empty()   ? "--ptf-param"
+                          : !v.networks.empty()     ? "--networks"
+                          : !v.analytic.empty()     ? "--analytic"
+                          : !v.difference.empty()   ? "--difference"
+                          : !std::isnan(v.iso)      ? "--iso"
+                          : !std::isnan(v.width)    ? "--iso-width"
+                          : !std::isnan(v.falloff)  ? "--falloff"
+                          : !std::isnan(v.step)     ? "--step"
+                          : !std::isnan(v.threshold) ? "--threshold"
+                                                    : nullptr;
+      if (given)
+        return fail(given, "the scene names no baked layers, so there is no WiFi volume to apply it to; add "
+                           "--synthetic-networks for the analytic demo networks");
+      return Ok{};
+    }
     return fail("--volume", "the scene names no baked layers; use --synthetic-networks for the analytic demo networks");
   }
   return setup_volume_params(v, scene, layers, shot);
@@ -214,6 +224,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
 }
 
 int run_render(const RenderArgs& a) {
+  if (a.out.empty()) return report_usage("render", "--out: no output path given (empty file name)");
   HeadlessShot shot;
   shot.out_png = a.out;
   auto size = parse_size(a.size);

@@ -6,6 +6,7 @@
 
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
+#include "common/atomic_file.hpp"
 #include "headless_render.hpp"
 #include "walkthrough.hpp"
 #include "xr/xr_check.hpp"
@@ -46,6 +47,14 @@ int run_walkthrough(const WalkArgs& a) {
     if (!a.path.empty()) ::setenv("WIFIXR_SIM_PATH_FILE", std::filesystem::absolute(a.path).c_str(), 1);
     if (a.frames) ::setenv("WIFIXR_SIM_EXIT_AFTER_FRAMES", std::to_string(a.frames).c_str(), 1);
     if (!a.capture.empty()) {
+      // The simulator writes the captures; a --capture it cannot write into (a file, say) once
+      // failed every write and the run still exited 0. Checked and created here, before the run.
+      std::vector<std::filesystem::path> created;
+      if (Status s = check_output_dir(a.capture, "capture folder (--capture)"); !s.ok())
+        return report_failure(s.error().message());
+      if (Status s = create_output_dirs(a.capture, created); !s.ok()) return report_failure(s.error().message());
+      if (::access(a.capture.c_str(), W_OK) != 0)
+        return report_failure(a.capture + ": capture folder (--capture) is not writable");
       ::setenv("WIFIXR_SIM_CAPTURE_DIR", std::filesystem::absolute(a.capture).c_str(), 1);
       ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "1", 0);
     }

@@ -9,6 +9,7 @@
 
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/map_image.hpp"
+#include "common/atomic_file.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/vk_check.hpp"
@@ -17,6 +18,11 @@
 namespace wifixr::app {
 
 Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>& shots, bool validation) {
+  // Every output is checked before the first frame is rendered (a folder or FIFO named as the
+  // PNG once failed only after rendering, or not at all).
+  for (const auto& shot : shots) {
+    if (Status s = check_output_file(shot.out_png, "PNG"); !s.ok()) return s;
+  }
   try {
     render::ContextOptions options;
     options.validation = validation;

@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "command.hpp"
 
 int main(int argc, char** argv) {
   using namespace wifixr::app;
+  filter_control_characters();
   CLI::App app{"wifixr: see a campus's WiFi as PTF-shaded isosurfaces, in VR or on the desktop"};
   app.require_subcommand(0, 1);
   std::function<int()> default_action;
@@ -19,6 +21,7 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.description);
     actions.emplace_back(sub, spec.add(*sub));
   }
+  require_sane_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +37,8 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return action();
     }
     if (default_action) return default_action();
+  } catch (const std::bad_alloc&) {
+    return report_failure("out of memory: the inputs or options ask for more memory than this machine has");
   } catch (const std::exception& e) {
     return report_failure(e.what());
   }

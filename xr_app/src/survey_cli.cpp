@@ -16,9 +16,8 @@ std::optional<double> parse_length_m(const std::string& text) {
   std::string t = text;
   while (!t.empty() && (t.back() == ' ' || t.back() == 'm')) t.pop_back();
   if (t.empty()) return std::nullopt;
-  double v = 0;
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size() || !(v > 0) || !std::isfinite(v)) return std::nullopt;
+  auto v = parse_finite_number(t);
+  if (!v || !(*v > 0)) return std::nullopt;
   return v;
 }
 
