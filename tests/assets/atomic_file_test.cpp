@@ -54,11 +54,11 @@ TEST(AtomicFile, RefusesAFifoAndLeavesIt) {
   EXPECT_TRUE(fs::is_fifo(f));
 }
 
+// Checked without writing: a broken writer run as root would replace the real /dev/null.
 TEST(AtomicFile, RefusesADeviceNode) {
-  auto s = write_file_atomic("/dev/null", std::string("x"));
+  auto s = check_output_file("/dev/null");
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message().find("a character device"), std::string::npos) << s.error().message();
-  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(AtomicFile, RefusesAFolderNamingIt) {
@@ -98,7 +98,7 @@ TEST(AtomicFile, RefusesDanglingSymlinksAndLinksToSpecialFiles) {
   auto a = write_file_atomic(dir / "dangling", std::string("x"));
   ASSERT_FALSE(a.ok());
   EXPECT_NE(a.error().message().find("symlink to a missing file"), std::string::npos) << a.error().message();
-  auto b = write_file_atomic(dir / "to_device", std::string("x"));
+  auto b = check_output_file(dir / "to_device");  // checked only: see RefusesADeviceNode
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.error().message().find("a character device"), std::string::npos) << b.error().message();
   EXPECT_TRUE(fs::is_symlink(dir / "dangling"));
