@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesh_checks.hpp"
@@ -154,4 +155,37 @@ TEST(PlanarSurface, TriangulatesAWallWithAWindowFacingItsWinding) {
                                          m.vertices[m.indices[t + 2]].position - m.vertices[m.indices[t]].position));
   }
   EXPECT_NEAR(area, 60.0 - 4.0, 1e-4);
+}
+
+// Issue 22, item 13: dense outlines came out coarser (a 20k-vertex ellipse became a 47-vertex
+// roof, 200k vertices a pentagon ~10 m off), because nearly-straight vertices were removed one at
+// a time and the error added up. Now every input vertex stays within kSimplifyToleranceM of the
+// cleaned outline, however dense the input.
+TEST(Polygon, DenseEllipseIsSimplifiedWithinTheStatedTolerance) {
+  for (int n : {20000, 200000}) {
+    Ring2 ellipse;
+    const double a = 40.0, b = 25.0;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * M_PI * i / n;
+      ellipse.emplace_back(a * std::cos(t), b * std::sin(t));
+    }
+    const Polygon2 c = cleaned({ellipse, {}});
+    const Ring2& r = c.outer;
+    ASSERT_GE(r.size(), 100u) << n << " vertices";
+    EXPECT_LT(r.size(), std::size_t(n) / 10) << "straight-enough vertices are still dropped";
+    // Every 97th input vertex against the result (all of them would be n x |r| distance tests).
+    double worst = 0.0;
+    for (int i = 0; i < n; i += 97) {
+      double d = 1e9;
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const glm::dvec2 p = ellipse[std::size_t(i)], s0 = r[k], s1 = r[(k + 1) % r.size()];
+        const glm::dvec2 e = s1 - s0;
+        const double t = std::clamp(glm::dot(p - s0, e) / glm::dot(e, e), 0.0, 1.0);
+        d = std::min(d, glm::length(p - (s0 + t * e)));
+      }
+      worst = std::max(worst, d);
+    }
+    EXPECT_LE(worst, kSimplifyToleranceM + 1e-9) << n << " vertices";
+    EXPECT_NEAR(signed_area(r), M_PI * a * b, 0.01 * M_PI * a * b * 1e-2);
+  }
 }

@@ -2,6 +2,7 @@
 #include "assets/import/polygon.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -58,31 +59,104 @@ double line_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   return std::abs(d.x * (p.y - a.y) - d.y * (p.x - a.x)) / len;
 }
 
-/// Drops the closing duplicate, near-duplicates, straight-through or doubling-back vertices and
-/// needle spikes (a vertex whose neighbours coincide).
-void simplify_ring(Ring2& r) {
-  auto dedupe = [](Ring2& ring) {
-    Ring2 out;
-    for (const glm::dvec2& p : ring) {
-      if (out.empty() || glm::length(p - out.back()) >= kMergeM) out.push_back(p);
-    }
-    while (out.size() > 1 && glm::length(out.front() - out.back()) < kMergeM) out.pop_back();
-    ring = std::move(out);
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 d = b - a;
+  const double len2 = glm::dot(d, d);
+  if (len2 < kMergeM * kMergeM) return glm::length(p - a);
+  const double t = std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0);
+  return glm::length(p - (a + t * d));
+}
+
+/// One linear pass (a stack, then the seam): drops near-duplicates, needle spikes (a vertex whose
+/// neighbours coincide) and vertices where the outline doubles back on itself along a line.
+/// These are exact degeneracies; nothing here can move the outline by more than kMergeM.
+void drop_degeneracies(Ring2& r) {
+  auto bad = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+    if (glm::length(c - a) < kMergeM) return true;                         // spike
+    return line_distance(b, a, c) < kMergeM && glm::dot(b - a, c - b) < 0;  // doubles back
   };
-  dedupe(r);
-  for (bool changed = true; changed && r.size() >= 3;) {
+  std::deque<glm::dvec2> st;
+  auto push = [&](glm::dvec2 p) {
+    if (!st.empty() && glm::length(p - st.back()) < kMergeM) return;
+    st.push_back(p);
+    while (st.size() >= 3 && bad(st[st.size() - 3], st[st.size() - 2], st[st.size() - 1])) {
+      const glm::dvec2 c = st.back();
+      st.pop_back();
+      st.pop_back();
+      if (glm::length(c - st.back()) >= kMergeM) st.push_back(c);
+    }
+  };
+  for (const glm::dvec2& p : r) push(p);
+  // The seam: the ring's last vertices against its first ones.
+  for (bool changed = true; changed && st.size() >= 3;) {
     changed = false;
-    for (std::size_t i = 0; i < r.size() && r.size() >= 3; ++i) {
-      const glm::dvec2 a = r[(i + r.size() - 1) % r.size()], b = r[i], c = r[(i + 1) % r.size()];
-      const bool spike = glm::length(c - a) < kMergeM;
-      if (spike || line_distance(b, a, c) < kMergeM) {
-        r.erase(r.begin() + std::ptrdiff_t(i));
-        dedupe(r);
-        changed = true;
-        break;
-      }
+    const std::size_t n = st.size();
+    if (glm::length(st.front() - st.back()) < kMergeM) {
+      st.pop_back();
+      changed = true;
+    } else if (bad(st[n - 2], st[n - 1], st[0])) {
+      st.pop_back();
+      changed = true;
+    } else if (bad(st[n - 1], st[0], st[1])) {
+      st.pop_front();
+      changed = true;
     }
   }
+  r.assign(st.begin(), st.end());
+}
+
+/// Douglas–Peucker on a closed ring with an explicit stack: every dropped vertex lies within
+/// `tolerance_m` of the simplified outline (the error does not accumulate, as removing one
+/// nearly-straight vertex at a time did: a 20k-vertex ellipse once became a 47-vertex roof).
+/// O(n log n) for typical outlines (O(n²) only for adversarial spirals), no recursion.
+void simplify_by_tolerance(Ring2& r, double tolerance_m) {
+  const std::size_t n = r.size();
+  if (n < 3) return;
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (glm::length(r[i] - r[0]) > glm::length(r[far] - r[0])) far = i;
+  if (far == 0) return;
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[far] = 1;
+  auto at = [&](std::size_t k) { return r[k % n]; };
+  // Largest deviation of the original vertices strictly between a and b (indices may pass n).
+  auto worst = [&](std::size_t a, std::size_t b) {
+    std::pair<double, std::size_t> w{-1.0, a};
+    for (std::size_t k = a + 1; k < b; ++k) w = std::max(w, {segment_distance(at(k), at(a), at(b)), k});
+    return w;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, far}, {far, n}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    if (b - a < 2) continue;
+    const auto [d, k] = worst(a, b);
+    if (d > tolerance_m) {
+      keep[k % n] = 1;
+      todo.push_back({a, k});
+      todo.push_back({k, b});
+    }
+  }
+  // The two anchors were kept unconditionally: drop each if the outline holds without it.
+  for (std::size_t anchor : {std::size_t{0}, far}) {
+    std::size_t p = anchor, q = anchor;
+    do p = (p + n - 1) % n; while (!keep[p]);
+    do q = (q + 1) % n; while (!keep[q]);
+    if (p == q || p == anchor) continue;
+    const std::size_t a = p, b = q > p ? q : q + n;
+    if (worst(a, b).first <= tolerance_m) keep[anchor] = 0;
+  }
+  Ring2 out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(r[i]);
+  r = std::move(out);
+}
+
+/// Degeneracies first, then straight-through vertices by kSimplifyToleranceM (polygon.hpp).
+void simplify_ring(Ring2& r) {
+  drop_degeneracies(r);
+  simplify_by_tolerance(r, kSimplifyToleranceM);
+  drop_degeneracies(r);
 }
 
 std::string ring_name(std::size_t k) { return k == 0 ? "outer ring" : "hole " + std::to_string(k); }

@@ -27,9 +27,14 @@ struct Polygon2 {
 /// Signed area in m² (positive when counter-clockwise).
 double signed_area(const Ring2& ring);
 
+/// Outline simplification tolerance, metres: clean_polygon() drops a vertex only when every
+/// vertex it stands for lies within this distance of the simplified outline (Douglas–Peucker).
+inline constexpr double kSimplifyToleranceM = 1e-3;
+
 /// Makes a polygon ready for triangulate()/extrude_polygon(): drops a repeated closing vertex,
-/// vertices within 1 mm of their predecessor and vertices within 1 mm of the line through their
-/// neighbours; orients the outer ring counter-clockwise and holes clockwise. Errors (reason only,
+/// vertices within 1 mm of their predecessor, needles and lines that double back, then
+/// simplifies each ring by kSimplifyToleranceM (every original vertex within that distance of
+/// the result; O(n log n) typical); orients the outer ring counter-clockwise and holes clockwise. Errors (reason only,
 /// the caller adds the feature id): a ring with fewer than 3 distinct vertices or under
 /// `min_area_m2` ("degenerate"), edges that cross or touch ("self-intersecting", naming the
 /// rings and edges), a hole not inside the outer ring or inside another hole.
