@@ -242,7 +242,8 @@ bool load_file(SimConfig& out, const std::string& path, std::string& error) {
   }
   for (const auto& [key, value] : doc.items()) {
     const auto& opts = options();
-    auto it = std::find_if(opts.begin(), opts.end(), [&](const Option& o) { return key == o.key; });
+    const std::string& name = key;  // clang before 16 cannot capture a structured binding (fuzz build)
+    auto it = std::find_if(opts.begin(), opts.end(), [&](const Option& o) { return name == o.key; });
     if (it == opts.end()) {
       error = path + ": unknown key '" + key + "'";
       return false;

@@ -12,7 +12,8 @@ wifixr_test(survey_eval_tests
   LABELS eval)
 
 # libFuzzer target for the CSV + WiGLE readers: clang only (configure with CXX=clang++ and
-# -DWIFIXR_SANITIZE=ON; scripts/fuzz.sh does it). Label `fuzz`: runs a bounded 60 s campaign.
+# -DWIFIXR_SANITIZE=ON; scripts/fuzz.sh does it). Label `fuzz`: runs WIFIXR_FUZZ_SECONDS (set in
+# tests/fuzz, default 10), like the other parsers' targets there.
 # The reader sources are compiled into the target itself (not linked from wifixr_assets) so that
 # libFuzzer's coverage instrumentation sees inside them, and so CI builds a handful of files
 # instead of the whole assets library.
@@ -28,7 +29,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   target_link_libraries(fuzz_wigle_reader PRIVATE wifixr_options wifixr_common glm::glm)
   target_compile_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_wigle_reader PRIVATE -fsanitize=fuzzer)
-  set(WIFIXR_FUZZ_SECONDS 60 CACHE STRING "Seconds the fuzz test runs")
+  set(WIFIXR_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz test runs")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-corpus)
   add_test(NAME fuzz_wigle_reader
     COMMAND fuzz_wigle_reader -max_total_time=${WIFIXR_FUZZ_SECONDS} -max_len=8192 -timeout=10
