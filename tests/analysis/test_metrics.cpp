@@ -295,3 +295,24 @@ TEST(MetricsOutput, JsonAndCsvCarryEveryMetric) {
   EXPECT_NE(json.find("\"largest_hole_area_m2\""), std::string::npos);
   EXPECT_NE(json.find("\"dead_zones\""), std::string::npos);
 }
+
+// Issue 22 (messages): a network key with blanks or commas was listed by the errors but could not
+// be typed. It can be quoted now, and the errors list it quoted.
+TEST(WhatIf, KeysWithBlanksAndCommasCanBeTypedQuoted) {
+  auto w = parse_what_if(R"(channel "Lab, 2nd floor/ch11" 6)");
+  ASSERT_TRUE(w.ok()) << w.error().message();
+  EXPECT_EQ(w->network, "Lab, 2nd floor/ch11");
+  EXPECT_EQ(w->channel, 6);
+  auto esc = parse_what_if(R"(disable "Cafe, \"Best\" WiFi/ch1")");
+  ASSERT_TRUE(esc.ok()) << esc.error().message();
+  EXPECT_EQ(esc->network, "Cafe, \"Best\" WiFi/ch1");
+  for (const std::string key : {"eduroam/ch6", "Lab, 2nd floor/ch11", "Cafe, \"Best\" WiFi/ch1", "a\\b", ""}) {
+    auto back = parse_what_if("disable " + quote_what_if_word(key));
+    ASSERT_TRUE(back.ok()) << key << ": " << back.error().message();
+    EXPECT_EQ(back->network, key);
+  }
+  EXPECT_EQ(quote_what_if_word("eduroam/ch6"), "eduroam/ch6");
+  auto open = parse_what_if(R"(disable "never closed)");
+  ASSERT_FALSE(open.ok());
+  EXPECT_NE(open.error().reason.find("never closed"), std::string::npos);
+}

@@ -192,7 +192,12 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     return fail("--ptf-param", "needs a user PTF (--ptf FILE, or a scene whose user_ptf names a file)");
   if (user_file) {
     auto compiled = compile_for_render(*user_file, scene.manifest.user_ptf.params_json, v.ptf_params, shot.ptf);
-    if (!compiled.ok()) return compiled.error();
+    if (!compiled.ok()) {
+      Error e = compiled.error();
+      // The manifest's values are named by field only: say which manifest.
+      if (e.where.rfind("user_ptf.params", 0) == 0) e.where = scene.manifest.file.string() + ": " + e.where;
+      return e;
+    }
     shot.user_ptf = std::move(compiled).value();
   }
   if (!v.analytic.empty()) {

@@ -2,6 +2,8 @@
 #include "assets/analysis/what_if.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -25,6 +27,39 @@ bool parse_en(const std::string& s, glm::dvec2& out) {
   } catch (...) {
     return false;
   }
+}
+
+// Words separated by blanks; a word in double quotes may hold blanks, commas and `\"` / `\\`
+// (network keys such as `Lab, 2nd floor/ch11`). nullopt for a quote that never closes.
+std::optional<std::vector<std::string>> split_words(const std::string& text) {
+  std::vector<std::string> w;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+      continue;
+    }
+    std::string word;
+    if (text[i] == '"') {
+      bool closed = false;
+      for (++i; i < text.size(); ++i) {
+        if (text[i] == '\\' && i + 1 < text.size() && (text[i + 1] == '"' || text[i + 1] == '\\')) {
+          word += text[++i];
+        } else if (text[i] == '"') {
+          closed = true;
+          ++i;
+          break;
+        } else {
+          word += text[i];
+        }
+      }
+      if (!closed) return std::nullopt;
+    } else {
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) word += text[i++];
+    }
+    w.push_back(std::move(word));
+  }
+  return w;
 }
 
 bool parse_int(const std::string& s, int& out) {
@@ -63,6 +98,17 @@ void predict_into(BakedLayers& L, std::size_t l, const std::vector<Transmitter>&
 
 }  // namespace
 
+std::string quote_what_if_word(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_of(" \t\n\r\v\f\",\\") == std::string::npos;
+  if (plain) return word;
+  std::string out = "\"";
+  for (char c : word) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 int channel_frequency_mhz(Band band, int c) {
   switch (band) {
     case Band::k2g4: return c == 14 ? 2484 : (c >= 1 && c <= 13 ? 2407 + 5 * c : 0);
@@ -77,10 +123,10 @@ int channel_frequency_mhz(Band band, int c) {
 }
 
 Result<WhatIf> parse_what_if(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> w;
-  for (std::string t; in >> t;) w.push_back(t);
   const std::string where = "what-if '" + text + "'";
+  auto words = split_words(text);
+  if (!words) return fail(where, "a double quote is never closed");
+  const std::vector<std::string>& w = *words;
   const char* usage =
       "expected 'channel KEY N', 'disable KEY', 'move BSSID EAST,NORTH' or 'add SSID CHANNEL EAST,NORTH [POWER_DBM]'";
   if (w.empty()) return fail(where, usage);
@@ -144,7 +190,7 @@ Result<BakedLayers> apply_what_if(const BakedLayers& base, const std::vector<ApE
   };
   auto known = [&] {
     std::string s;
-    for (const auto& li : L.layers) s += (s.empty() ? "" : ", ") + li.key;
+    for (const auto& li : L.layers) s += (s.empty() ? "" : ", ") + quote_what_if_word(li.key);
     return s.empty() ? std::string("none") : s;
   };
   auto has_key = [&](const std::string& key) { return find_layer(key) >= 0; };

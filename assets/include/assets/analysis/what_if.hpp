@@ -37,8 +37,15 @@ struct WhatIf {
 
 /// Parses one change as typed on the command line:
 ///   "channel KEY N" | "disable KEY" | "move BSSID EAST,NORTH" | "add SSID CHANNEL EAST,NORTH [POWER_DBM]"
-/// (EAST, NORTH in ENU metres). Errors quote the text and say what was expected.
+/// (EAST, NORTH in ENU metres). KEY and SSID may be written in double quotes to hold blanks or
+/// commas (`channel "Lab, 2nd floor/ch11" 6`; `\"` and `\\` inside). Errors quote the text and
+/// say what was expected.
 Result<WhatIf> parse_what_if(const std::string& text);
+
+/// `word` as it must be typed in a what-if: as is, or in double quotes (with `"` and `\`
+/// escaped) when it is empty or holds blanks, commas, quotes or backslashes. Error messages
+/// list network keys this way, so every key they list can be typed back.
+std::string quote_what_if_word(const std::string& word);
 /// A short human description ("eduroam/ch6 → channel 11").
 std::string describe(const WhatIf& change);
 
