@@ -1,6 +1,8 @@
 // @brief Baked layers file: round trip, atomic write, and rejection of truncated/corrupt/foreign files.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <filesystem>
 #include <fstream>
 
@@ -146,6 +148,35 @@ TEST(LayersFile, TruncatedCorruptedAndForeignFilesAreRejected) {
   std::vector<char> text = {'W', 'i', 'g', 'l', 'e'};
   expect_error(text, "not a wifixr layers file");
   EXPECT_FALSE(read_layers(out("no_such_file.wfl")).ok());
+}
+
+// Issue 22 (messages): a metadata field of the wrong type surfaced as nlohmann's raw
+// "[json.exception.type_error.302] ..." naming neither the layer nor the field.
+TEST(LayersFile, MetadataTypeErrorNamesTheLayerAndField) {
+  const fs::path p = out("typed.wfl");
+  ASSERT_TRUE(write_layers(p, example()).ok());
+  auto bytes = slurp(p);
+  const std::string text(bytes.begin(), bytes.end());
+  const auto at = text.find("\"method\":\"");
+  ASSERT_NE(at, std::string::npos);
+  // The method string becomes a number of the same length: valid JSON, wrong type.
+  const std::size_t value = at + 9;  // the opening quote of the method string
+  const std::size_t close = text.find('"', value + 1);
+  ASSERT_NE(close, std::string::npos);
+  for (std::size_t k = value; k <= close; ++k) bytes[k] = k == value ? '1' : ' ';
+  // Re-stamp the CRC (computed over the file with the CRC field as four zero bytes).
+  const char zero[4] = {0, 0, 0, 0};
+  std::uint32_t crc = crc32(std::as_bytes(std::span(bytes.data(), 184)));
+  crc = crc32(std::as_bytes(std::span(zero, 4)), crc);
+  crc = crc32(std::as_bytes(std::span(bytes.data() + 188, bytes.size() - 188)), crc);
+  std::memcpy(bytes.data() + 184, &crc, 4);
+  spit(p, bytes);
+  auto r = read_layers(p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message().find("typed.wfl: metadata: layer 0: field 'method' has the wrong type"),
+            std::string::npos)
+      << r.error().message();
+  EXPECT_EQ(r.error().message().find("json.exception"), std::string::npos) << r.error().message();
 }
 
 TEST(LayersFile, InconsistentInputIsNotWrittenAndOldFileSurvives) {

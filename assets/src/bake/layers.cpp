@@ -279,34 +279,45 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
     return fail(where,
                 "metadata block is not the expected JSON (layers array of " + std::to_string(count) + ")");
   }
+  // Which layer and field a type error is about (nlohmann's own text names neither).
+  std::size_t layer_index = 0;
+  const char* field = "";
+  auto at = [&](const nlohmann::json& m, const char* key) -> const nlohmann::json& {
+    field = key;
+    return m.at(key);
+  };
   try {
     for (const auto& m : meta["layers"]) {
       LayerInfo li;
-      auto key = from_hex(m.at("key_hex").get<std::string>());
-      auto ssid = from_hex(m.at("ssid_hex").get<std::string>());
+      auto key = from_hex(at(m, "key_hex").get<std::string>());
+      auto ssid = from_hex(at(m, "ssid_hex").get<std::string>());
       if (!key || !ssid) return fail(where, "metadata: bad hex string");
       li.key = *key;
       li.ssid = *ssid;
-      for (const auto& s : m.at("bssids")) {
+      for (const auto& s : at(m, "bssids")) {
         auto v = parse_bssid(s.get<std::string>());
         if (!v) return fail(where, "metadata: bad BSSID");
         li.bssids.push_back(*v);
       }
-      li.band = parse_band(m.at("band").get<std::string>()).value_or(Band::kUnknown);
-      li.channel = m.at("channel").get<int>();
-      const std::string sec = m.at("security").get<std::string>();
+      li.band = parse_band(at(m, "band").get<std::string>()).value_or(Band::kUnknown);
+      li.channel = at(m, "channel").get<int>();
+      const std::string sec = at(m, "security").get<std::string>();
       for (int s = 0; s <= static_cast<int>(Security::kWpa3); ++s) {
         if (security_name(static_cast<Security>(s)) == sec) li.security = static_cast<Security>(s);
       }
-      li.sample_count = m.at("sample_count").get<std::uint64_t>();
-      li.min_dbm = m.at("min_dbm").get<float>();
-      li.max_dbm = m.at("max_dbm").get<float>();
-      li.method = m.at("method").get<std::string>();
-      li.smoothing_m2 = m.at("smoothing_m2").get<double>();
+      li.sample_count = at(m, "sample_count").get<std::uint64_t>();
+      li.min_dbm = at(m, "min_dbm").get<float>();
+      li.max_dbm = at(m, "max_dbm").get<float>();
+      li.method = at(m, "method").get<std::string>();
+      li.smoothing_m2 = at(m, "smoothing_m2").get<double>();
       L.layers.push_back(std::move(li));
+      ++layer_index;
     }
   } catch (const std::exception& e) {
-    return fail(where, std::string("metadata: ") + e.what());
+    const std::string why = dynamic_cast<const nlohmann::json::type_error*>(&e)     ? "has the wrong type"
+                            : dynamic_cast<const nlohmann::json::out_of_range*>(&e) ? "is missing or out of range"
+                                                                                    : excerpt(e.what());
+    return fail(where, "metadata: layer " + std::to_string(layer_index) + ": field '" + field + "' " + why);
   }
   ParsedHeader h;
   h.layers = std::move(L);
