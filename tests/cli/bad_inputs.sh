@@ -55,6 +55,7 @@ cat >in/bad_features.geojson <<'EOF'
  {"type":"Feature","id":"lat","properties":{"building":"yes"},"geometry":{"type":"Polygon","coordinates":[[[0,999],[0.001,999],[0.001,998],[0,999]]]}}]}
 EOF
 sed 's|"height":"12"|"height":"1e30"|' in/b.geojson >in/tall.geojson
+sed 's/9000\]/9000000000]/g' "$src/tests/import/data/west_hall.city.json" >in/tall.city.json
 # The guard's two known bypasses (issue 22, item 15): both pass `ptf check`.
 cat >in/inout.ptf.glsl <<'EOF'
 // Resets its loop variable through an inout parameter.
@@ -177,6 +178,7 @@ check 2 "--margin-m: must be 0..10000 m" -- import-campus --geojson in/b.geojson
 check 1 "--origin: the buildings reach" -- import-campus --geojson in/b.geojson --out scratch/imp --origin 0,0
 check 2 "--origin: latitude -90..90" -- import-campus --geojson in/b.geojson --out scratch/imp --origin 999,0
 check 1 "above the 1000 m limit for a building" -- import-campus --geojson in/tall.geojson --out scratch/imp
+check 1 "the limit is 1000 m" -- import-campus --cityjson in/tall.city.json --out scratch/imp
 # 15. The PTF loop guard's bypasses: accepted, and bounded when drawn (before: the volume vanished
 # or the render never ended).
 check 0 "ok" -- ptf check in/inout.ptf.glsl

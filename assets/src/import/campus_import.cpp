@@ -249,6 +249,15 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
                     reach / 1000.0, sum.origin.lat_deg, sum.origin.lon_deg, kMaxImportReachM / 1000.0);
       return fail(o.origin ? "--origin" : "import-campus", buf);
     }
+    // Footprint heights are checked per feature (building_heights); CityJSON solids bring their
+    // own z, so the whole mesh is checked too (a z of 1e30 once made a scene with no usable view).
+    const double top = std::max(std::abs(mesh.bounds.max.z), std::abs(mesh.bounds.min.z));
+    if (!(top <= kMaxBuildingHeightM)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "a building reaches %.4g m from the ground; the limit is %.0f m (a height or unit typo?)",
+                    top, kMaxBuildingHeightM);
+      return fail("import-campus", buf);
+    }
   }
 
   // 5. The ground: the map image's bounds, else the buildings grown by the margin.
