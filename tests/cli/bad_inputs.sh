@@ -8,6 +8,7 @@
 # usage: tests/cli/bad_inputs.sh WIFIXR OUT_DIR [SIMULATOR_MANIFEST]
 #   BAD_INPUT_TIMEOUT  seconds per case (default 20)
 #   BAD_INPUT_VERBOSE  1: print every case, not only the failing ones
+#   BAD_INPUT_TIMES    a file: each case's run time in ms is appended to it (to keep the sweep short)
 #
 # Two kinds of case:
 #   check CODE "TEXT" -- ARGS...   a defect fixed in issue 22: exit CODE, and TEXT (a fixed string,
