@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "assets/survey/wigle_reader.hpp"
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
+#include "common/text_file.hpp"
 
 namespace wifixr::assets {
 
@@ -277,34 +279,45 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
     return fail(where,
                 "metadata block is not the expected JSON (layers array of " + std::to_string(count) + ")");
   }
+  // Which layer and field a type error is about (nlohmann's own text names neither).
+  std::size_t layer_index = 0;
+  const char* field = "";
+  auto at = [&](const nlohmann::json& m, const char* key) -> const nlohmann::json& {
+    field = key;
+    return m.at(key);
+  };
   try {
     for (const auto& m : meta["layers"]) {
       LayerInfo li;
-      auto key = from_hex(m.at("key_hex").get<std::string>());
-      auto ssid = from_hex(m.at("ssid_hex").get<std::string>());
+      auto key = from_hex(at(m, "key_hex").get<std::string>());
+      auto ssid = from_hex(at(m, "ssid_hex").get<std::string>());
       if (!key || !ssid) return fail(where, "metadata: bad hex string");
       li.key = *key;
       li.ssid = *ssid;
-      for (const auto& s : m.at("bssids")) {
+      for (const auto& s : at(m, "bssids")) {
         auto v = parse_bssid(s.get<std::string>());
         if (!v) return fail(where, "metadata: bad BSSID");
         li.bssids.push_back(*v);
       }
-      li.band = parse_band(m.at("band").get<std::string>()).value_or(Band::kUnknown);
-      li.channel = m.at("channel").get<int>();
-      const std::string sec = m.at("security").get<std::string>();
+      li.band = parse_band(at(m, "band").get<std::string>()).value_or(Band::kUnknown);
+      li.channel = at(m, "channel").get<int>();
+      const std::string sec = at(m, "security").get<std::string>();
       for (int s = 0; s <= static_cast<int>(Security::kWpa3); ++s) {
         if (security_name(static_cast<Security>(s)) == sec) li.security = static_cast<Security>(s);
       }
-      li.sample_count = m.at("sample_count").get<std::uint64_t>();
-      li.min_dbm = m.at("min_dbm").get<float>();
-      li.max_dbm = m.at("max_dbm").get<float>();
-      li.method = m.at("method").get<std::string>();
-      li.smoothing_m2 = m.at("smoothing_m2").get<double>();
+      li.sample_count = at(m, "sample_count").get<std::uint64_t>();
+      li.min_dbm = at(m, "min_dbm").get<float>();
+      li.max_dbm = at(m, "max_dbm").get<float>();
+      li.method = at(m, "method").get<std::string>();
+      li.smoothing_m2 = at(m, "smoothing_m2").get<double>();
       L.layers.push_back(std::move(li));
+      ++layer_index;
     }
   } catch (const std::exception& e) {
-    return fail(where, std::string("metadata: ") + e.what());
+    const std::string why = dynamic_cast<const nlohmann::json::type_error*>(&e)     ? "has the wrong type"
+                            : dynamic_cast<const nlohmann::json::out_of_range*>(&e) ? "is missing or out of range"
+                                                                                    : excerpt(e.what());
+    return fail(where, "metadata: layer " + std::to_string(layer_index) + ": field '" + field + "' " + why);
   }
   ParsedHeader h;
   h.layers = std::move(L);
@@ -384,15 +397,23 @@ Result<MappedLayers> map_layers(const std::filesystem::path& path) {
 }
 
 Result<BakedLayers> read_layers(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string(), "cannot open layers file");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(in.tellg());
-  in.seekg(0);
-  std::vector<std::byte> bytes(size);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-  if (!in) return fail(path.string(), "read error");
-  return parse_layers(path.string(), bytes);
+  // Regular files only (a /dev/zero layers path read forever); 4 GiB is far beyond any bake.
+  auto bytes = read_text_file(path, "layers file", std::size_t{4} << 30);
+  if (!bytes.ok()) return bytes.error();
+  return parse_layers(path.string(), std::as_bytes(std::span(bytes->data(), bytes->size())));
+}
+
+Status check_layers_origin(const BakedLayers& L, const GeoPoint& scene_origin, const std::string& where) {
+  const EnuFrame frame(scene_origin);
+  const glm::dvec3 e = frame.to_enu({L.origin.lat_deg, L.origin.lon_deg, scene_origin.height_m});
+  const double d = std::hypot(e.x, e.y);
+  if (std::isfinite(d) && d <= 1.0) return Ok{};
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "layers baked for the origin %.6f, %.6f, %.1f km from the scene's origin %.6f, %.6f; re-bake them "
+                "for this scene (wifixr bake --scene)",
+                L.origin.lat_deg, L.origin.lon_deg, d / 1000.0, scene_origin.lat_deg, scene_origin.lon_deg);
+  return fail(where, buf);
 }
 
 }  // namespace wifixr::assets
