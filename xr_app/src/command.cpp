@@ -64,9 +64,12 @@ class PrintableBuf : public std::streambuf {
 }  // namespace
 
 void filter_control_characters() {
-  static PrintableBuf out(std::cout.rdbuf()), err(std::cerr.rdbuf());
-  std::cout.rdbuf(&out);
-  std::cerr.rdbuf(&err);
+  // Never destroyed: the standard streams are flushed at exit after function-local statics are
+  // gone (a static buffer here was used after its destruction, caught by ASan).
+  static auto* out = new PrintableBuf(std::cout.rdbuf());
+  static auto* err = new PrintableBuf(std::cerr.rdbuf());
+  std::cout.rdbuf(out);
+  std::cerr.rdbuf(err);
 }
 
 int report_failure(const std::string& message) {
