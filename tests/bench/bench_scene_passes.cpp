@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench_campus.hpp"
+#include "volume_pass_timing.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
 #include "common/atomic_file.hpp"
@@ -39,6 +40,7 @@ struct Case {
 
 struct Figure {
   double median_ms, mean_ms;
+  double cpu_median_ms;  ///< process CPU time (lavapipe's threads included): steadier than wall on shared cores
 };
 
 Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, const assets::Scene& scene,
@@ -51,9 +53,10 @@ Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, con
   const glm::vec3 target = c.walk ? glm::vec3(-30.0f, -87.0f, 12.0f) : glm::vec3(mv.look_at_enu_m);
   const float aspect = float(c.width) / float(c.height);
   renderer.set_tree_culling(c.cull_trees);
-  std::vector<double> times;
+  std::vector<double> times, cpu;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames
     const auto t0 = Clock::now();
+    const double c0 = bench::cpu_ms_now();
     ring.begin();
     for (std::uint32_t v = 0; v < c.views; ++v) {
       const glm::vec3 eye = eye0 + glm::vec3((float(v) - 0.5f) * 0.064f, 0.0f, 0.0f);
@@ -63,10 +66,12 @@ Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, con
     ring.submit();
     ring.wait_all();
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (f >= 0) times.push_back(ms);
+    if (f >= 0) times.push_back(ms), cpu.push_back(bench::cpu_ms_now() - c0);
   }
   std::sort(times.begin(), times.end());
-  return {times[times.size() / 2], std::accumulate(times.begin(), times.end(), 0.0) / double(times.size())};
+  std::sort(cpu.begin(), cpu.end());
+  return {times[times.size() / 2], std::accumulate(times.begin(), times.end(), 0.0) / double(times.size()),
+          cpu[cpu.size() / 2]};
 }
 
 }  // namespace
@@ -107,20 +112,22 @@ int main(int argc, char** argv) {
 
   std::printf("scene passes on %s, %zu buildings triangles, %zu trees, %d frames per case\n",
               ctx->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
-  std::printf("%-22s %-10s %12s %12s\n", "target", "passes", "median ms", "mean ms");
+  std::printf("%-24s %-16s %12s %12s %12s\n", "target", "passes", "median ms", "mean ms", "cpu ms");
   std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"frames\": " +
                      std::to_string(frames) + ",\n  \"results\": [\n";
   double mono_all = 0, stereo_all = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
     const Figure fig = run_case(*ctx, renderer, *scene, c, frames);
-    std::printf("%-22s %-10s %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms,
-                fig.mean_ms);
+    std::printf("%-24s %-16s %12.2f %12.2f %12.2f\n", c.name.c_str(), c.passes_name.c_str(), fig.median_ms,
+                fig.mean_ms, fig.cpu_median_ms);
     if (c.passes_name == "all" && !c.walk) (c.views == 1 ? mono_all : stereo_all) = fig.median_ms;
     char line[256];
     std::snprintf(line, sizeof line,
-                  "    {\"target\": \"%s\", \"passes\": \"%s\", \"median_ms\": %.3f, \"mean_ms\": %.3f}%s\n",
-                  c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms, i + 1 < cases.size() ? "," : "");
+                  "    {\"target\": \"%s\", \"passes\": \"%s\", \"median_ms\": %.3f, \"mean_ms\": %.3f, "
+                  "\"cpu_median_ms\": %.3f}%s\n",
+                  c.name.c_str(), c.passes_name.c_str(), fig.median_ms, fig.mean_ms, fig.cpu_median_ms,
+                  i + 1 < cases.size() ? "," : "");
     json += line;
   }
   const double ratio = stereo_all / mono_all;
