@@ -22,11 +22,15 @@
 
 namespace wifixr::render {
 
+namespace {
+struct TreeInstanceGpu {
+  glm::vec4 base_height;
+  glm::vec2 crown_yaw;
+};
+}  // namespace
+
 struct SceneRenderer::TreeInstanceCpu {
-  struct {
-    glm::vec4 base_height;
-    glm::vec2 crown_yaw;
-  } gpu;
+  TreeInstanceGpu gpu;
   glm::vec3 center_enu_m;  ///< bounding sphere
   float radius_m;
 };
@@ -42,10 +46,6 @@ struct MapVertex {
   glm::vec2 uv;
 };
 
-struct TreeInstanceGpu {
-  glm::vec4 base_height;
-  glm::vec2 crown_yaw;
-};
 
 template <typename T>
 std::span<const std::byte> bytes_of(const std::vector<T>& v) {
@@ -312,7 +312,7 @@ void SceneRenderer::record_trees(FrameRing& frames, VkCommandBuffer cmd, std::sp
         inside = inside && glm::dot(glm::vec3(p), t.center_enu_m) + p.w >= -t.radius_m;
       inside_any = inside;
     }
-    if (inside_any) visible.push_back({t.gpu.base_height, t.gpu.crown_yaw});
+    if (inside_any) visible.push_back(t.gpu);
   }
   stats_.tree_instances = std::uint32_t(visible.size());
   if (visible.empty()) return;

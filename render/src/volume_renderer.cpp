@@ -258,15 +258,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
     if (shells_supported_) {
       const VkPushConstantRange view_index{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                            sizeof(std::int32_t)};
-      VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-      const VkDescriptorSetLayout sl = set_layout_.get();
-      lci.setLayoutCount = 1;
-      lci.pSetLayouts = &sl;
-      lci.pushConstantRangeCount = 1;
-      lci.pPushConstantRanges = &view_index;
-      VkPipelineLayout shell_layout = VK_NULL_HANDLE;
-      VK_CHECK(vkCreatePipelineLayout(dev, &lci, nullptr, &shell_layout));
-      shell_layout_ = DeviceHandle<VkPipelineLayout>(dev, shell_layout, vkDestroyPipelineLayout);
+      shell_layout_ = make_pipeline_layout(dev, set_layout_.get(), std::span(&view_index, 1));
       shell_indices_ =
           make_device_buffer(ctx, std::as_bytes(std::span(kBoxIndices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
       PipelineDesc shell;
