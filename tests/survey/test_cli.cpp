@@ -275,6 +275,19 @@ TEST(SurveyCli, EvalBakeComparesTheBakeWithBaselinesAndWritesJson) {
   auto t = run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:3 --cell 8m");
   EXPECT_EQ(t.rc, 0) << t.out;
   EXPECT_NE(t.out.find("time block 3/3"), std::string::npos) << t.out;
+  // The simulator's truth as an oracle and as a second reference for every predictor.
+  const fs::path truth_json = dir / "eval_truth.json";
+  auto truth =
+      run_cli("eval-bake " + (dir / "session1_receiverA.csv").string() + " " +
+              (dir / "session2_receiverB.csv").string() + " --cell 8m --predictors bake,idw,truth --truth " +
+              (dir / "truth.wfl").string() + " --json " + truth_json.string());
+  ASSERT_EQ(truth.rc, 0) << truth.out;
+  EXPECT_NE(truth.out.find("against the truth"), std::string::npos) << truth.out;
+  std::ifstream tin(truth_json);
+  const std::string ttext((std::istreambuf_iterator<char>(tin)), std::istreambuf_iterator<char>());
+  EXPECT_NE(ttext.find("\"vs_truth\""), std::string::npos) << ttext;
+  const std::string two =
+      (dir / "session1_receiverA.csv").string() + " " + (dir / "session2_receiverB.csv").string();
   const struct {
     std::string args;
     int rc;
@@ -287,6 +300,10 @@ TEST(SurveyCli, EvalBakeComparesTheBakeWithBaselinesAndWritesJson) {
       {"eval-bake " + (dir / "session1_receiverA.csv").string() + " --folds time:2 --predictors bake,guess",
        1, "unknown predictor 'guess'"},
       {"eval-bake", 2, "give the survey files"},
+      {"eval-bake " + two + " --predictors bake,truth", 1, "needs a ground-truth layers file"},
+      {"eval-bake " + two + " --truth " + (dir / "missing.wfl").string(), 1, "missing.wfl"},
+      {"eval-bake " + two + " --hold 0,50", 2, "--hold"},
+      {"eval-bake " + two + " --hold soon", 2, "expected auto, off or SECONDS,METRES"},
   };
   for (const auto& c : bad) {
     auto b = run_cli(c.args);

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <random>
 
 #include "assets/bake/evaluate.hpp"
+#include "assets/bake/pipeline.hpp"
 #include "assets/bake/scan_bake.hpp"
 #include "assets/survey/simulate.hpp"
 
@@ -54,6 +56,76 @@ TEST(ScanBake, AScanIsOneFileTimeAndFixAndItsValueTheStrongestBssid) {
   ASSERT_EQ(t.heard[net].size(), 3u);
   EXPECT_FLOAT_EQ(t.heard[net][0].dbm, -70.0f);  // strongest of BSSIDs 1 and 2
   EXPECT_EQ(t.heard[1 - net].size(), 1u);
+}
+
+// WiGLE logs a BSSID only when its reading changed: with a hold, its last row counts in the
+// file's later scans, within the time and distance, until its next row; never in another file.
+TEST(ScanBake, AHeldReadingCountsInLaterScansOfItsFileUntilTheNextRowOrTheLimits) {
+  const EnuFrame f(kOrigin);
+  std::vector<Sample> v = {
+      row(f, 0, 0, 1, "net", -60, 0, 100),     // BSSID 1 logged once at t 100
+      row(f, 5, 0, 2, "net", -90, 0, 103),     // scan t 103, 5 m on: 1 is held (-60 > -90)
+      row(f, 50, 0, 3, "other", -70, 0, 106),  // t 106, 50 m away: beyond 30 m, not held
+      row(f, 6, 0, 3, "other", -70, 0, 130),   // t 130: beyond 15 s of both rows, not held
+      row(f, 4, 0, 1, "net", -80, 0, 109),     // 1's next row: the hold of -60 ends here
+      row(f, 4, 0, 3, "other", -70, 0, 112),   // t 112: 1 held at -80
+      row(f, 0, 0, 3, "other", -70, 1, 104),   // another file: nothing held from file 0
+  };
+  const auto nets = group_networks(v, NetworkKey::kSsid, {});
+  const std::size_t net = nets.networks[0].ssid == "net" ? 0 : 1;
+  const auto enu = enu_of(v);
+  auto value_at = [&](const ScanTable& t, std::uint32_t file, std::int64_t time) -> std::optional<float> {
+    for (const ScanValue& h : t.heard[net]) {
+      const Scan& s = t.scans[h.scan];
+      if (s.file_index == file && s.time_unix_s == time) return h.dbm;
+    }
+    return std::nullopt;
+  };
+  const ScanTable logged = build_scans(v, enu, nets, {"p", "p"});
+  EXPECT_EQ(value_at(logged, 0, 103), -90.0f);
+  EXPECT_FALSE(value_at(logged, 0, 112));
+  const ScanTable held = build_scans(v, enu, nets, {"p", "p"}, ReadingHold{15.0, 30.0});
+  EXPECT_EQ(value_at(held, 0, 100), -60.0f);
+  EXPECT_EQ(value_at(held, 0, 103), -60.0f);
+  EXPECT_FALSE(value_at(held, 0, 106));
+  EXPECT_FALSE(value_at(held, 0, 130));
+  EXPECT_EQ(value_at(held, 0, 109), -80.0f);
+  EXPECT_EQ(value_at(held, 0, 112), -80.0f);
+  EXPECT_FALSE(value_at(held, 1, 104));
+}
+
+// The automatic hold is on for files that log a BSSID only when it changed, off for a scanner
+// that logs everything it hears.
+TEST(ScanBake, TheAutomaticHoldFollowsHowTheFilesWereLogged) {
+  SurveyCampus campus = default_survey_campus(kOrigin, 300.0, 2);
+  for (const bool changes_only : {false, true}) {
+    const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / (changes_only ? "hold_changes" : "hold_all");
+    fs::remove_all(dir);
+    SimulationOptions o = SimulationOptions::realistic();
+    o.indoor_ap_floor_m2 = 6000.0;
+    o.sessions = 2;
+    o.session_s = 240.0;
+    o.log_changes_only = changes_only;
+    o.detect_p_max = changes_only ? o.detect_p_max : 1.0;
+    auto sim = simulate_survey(campus, o, dir);
+    ASSERT_TRUE(sim.ok()) << sim.error().message();
+    auto survey = read_surveys(sim->csv_files, {});
+    ASSERT_TRUE(survey.ok()) << survey.error().message();
+    std::vector<Sample> samples = survey->samples;
+    merge_duplicate_samples(samples);
+    const auto nets = group_networks(samples, NetworkKey::kSsidChannel, {});
+    BakeOptions b;
+    b.file_devices = survey_devices(survey.value());
+    const ScanModel m = fit_scan_model(samples, enu_of(samples), nets, b);
+    if (changes_only) {
+      EXPECT_LT(m.detection_p_max, kChangesOnlyLoggingRate);
+      EXPECT_EQ(m.hold.seconds, kAutoReadingHold.seconds);
+      EXPECT_EQ(m.hold.metres, kAutoReadingHold.metres);
+    } else {
+      EXPECT_GT(m.detection_p_max, kChangesOnlyLoggingRate);
+      EXPECT_FALSE(m.hold.on());
+    }
+  }
 }
 
 TEST(ScanBake, DeviceOffsetsAreRecoveredFromColocatedReadings) {

@@ -15,6 +15,7 @@ struct Args {
   std::string folds = "file";
   std::string predictors = "bake,idw,nearest,mean,kriging";
   std::string json;
+  std::string truth;
   BakeArgs bake;
 };
 
@@ -48,6 +49,7 @@ Result<assets::EvalOptions> to_eval_options(const Args& a) {
     start = comma + 1;
   }
   if (o.predictors.empty()) return fail("--predictors", "name at least one predictor");
+  if (!a.truth.empty()) o.truth = a.truth;
   return o;
 }
 
@@ -85,8 +87,12 @@ const CommandRegistrar kRegistrar{CommandSpec{
           ->capture_default_str();
       sub.add_option(
              "--predictors", args->predictors,
-             "Comma-separated: bake, ap-max (the per-AP thin-plate bake; slow), idw, nearest, mean, kriging")
+             "Comma-separated: bake, ap-max (the per-AP thin-plate bake; slow), idw, nearest, mean, kriging, "
+             "truth (the --truth layers as a predictor: the floor the scans' noise sets)")
           ->capture_default_str();
+      sub.add_option(
+          "--truth", args->truth,
+          "Ground-truth layers (simulate-survey's truth.wfl): score every predictor against it too");
       sub.add_option("--json", args->json, "Also write the figures as JSON to this file");
       add_bake_options(sub, args->bake);
       return [args] { return run(*args); };

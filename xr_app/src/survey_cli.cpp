@@ -25,6 +25,22 @@ std::string channel_label(int channel) {
   return channel > 0 ? std::to_string(channel) : "?";
 }
 
+namespace {
+
+// "auto" → nullopt, "off" → no hold, "S,M" → S seconds and M metres.
+Result<std::optional<assets::ReadingHold>> parse_hold(const std::string& text) {
+  if (text == "auto") return std::optional<assets::ReadingHold>{};
+  if (text == "off") return std::optional<assets::ReadingHold>{assets::ReadingHold{}};
+  const auto v = parse_number_list(text, 2, 2);
+  if (!v || !((*v)[0] > 0 && (*v)[0] <= 3600 && (*v)[1] > 0 && (*v)[1] <= 1000)) {
+    return fail("--hold",
+                "expected auto, off or SECONDS,METRES (0 < s ≤ 3600, 0 < m ≤ 1000), got '" + text + "'");
+  }
+  return std::optional<assets::ReadingHold>{assets::ReadingHold{(*v)[0], (*v)[1]}};
+}
+
+}  // namespace
+
 void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")
       ->capture_default_str();
@@ -36,6 +52,11 @@ void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_flag("--no-device-offsets", a.no_device_offsets, "scan-kriging: do not correct each phone's gain");
   sub.add_flag("--no-non-detections", a.no_non_detections,
                "scan-kriging: ignore the scans that did not hear a network");
+  sub.add_option("--hold", a.hold,
+                 "scan-kriging: let a BSSID's last row count in its file's next scans for SECONDS,METRES "
+                 "(WiGLE logs a BSSID only when its reading changed); auto = 60,50 for files logged that "
+                 "way, off otherwise; off = the scans as logged")
+      ->capture_default_str();
   sub.add_option("--smoothing", a.smoothing_m2, "Smoothing lambda, m^2 (0 = interpolate exactly)")
       ->capture_default_str();
   sub.add_flag("--trend", a.trend,
@@ -69,6 +90,9 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
   o.bake.method = *method;
   o.bake.scan.device_offsets = !a.no_device_offsets;
   o.bake.scan.non_detections = !a.no_non_detections;
+  auto hold = parse_hold(a.hold);
+  if (!hold.ok()) return hold.error();
+  o.bake.scan.hold = hold.value();
   if (!(a.smoothing_m2 >= 0) || !std::isfinite(a.smoothing_m2)) return fail("--smoothing", "must be ≥ 0");
   o.bake.smoothing_m2 = a.smoothing_m2;
   o.bake.exact_linear_trend = a.trend;

@@ -22,6 +22,7 @@ struct BakeArgs {
   std::string method = "scan-kriging";
   bool no_device_offsets = false;
   bool no_non_detections = false;
+  std::string hold = "auto";
   double smoothing_m2 = assets::BakeOptions{}.smoothing_m2;
   bool trend = false;
   std::vector<std::string> ssid_globs;

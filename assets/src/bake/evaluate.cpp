@@ -14,7 +14,7 @@
 namespace wifixr::assets {
 namespace {
 
-const std::set<std::string> kPredictors = {"bake", "ap-max", "idw", "nearest", "mean", "kriging"};
+const std::set<std::string> kPredictors = {"bake", "ap-max", "idw", "nearest", "mean", "kriging", "truth"};
 
 struct Accumulator {
   std::size_t n = 0;
@@ -109,8 +109,21 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   for (const auto& p : opt.predictors) {
     if (!kPredictors.count(p)) {
       return fail("eval-bake",
-                  "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging)");
+                  "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging, truth)");
     }
+  }
+  const bool wants_truth =
+      std::find(opt.predictors.begin(), opt.predictors.end(), "truth") != opt.predictors.end();
+  if (wants_truth && !opt.truth) {
+    return fail("eval-bake",
+                "the truth predictor needs a ground-truth layers file (--truth, e.g. a simulated survey's "
+                "truth.wfl)");
+  }
+  std::optional<BakedLayers> truth;
+  if (opt.truth) {
+    auto t = read_layers(*opt.truth);
+    if (!t.ok()) return t.error();
+    truth = std::move(t.value());
   }
   if (opt.predictors.empty()) return fail("eval-bake", "no predictors to compare");
   if (files.empty()) return fail("eval-bake", "no survey files given");
@@ -126,6 +139,8 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
   const EnuFrame frame(area.origin);
   const auto enu = samples_to_enu(samples, frame, opt.pipeline.bake.threads);
+  std::optional<EnuFrame> truth_frame;
+  if (truth) truth_frame.emplace(truth->origin);
   BakeOptions bake = opt.pipeline.bake;
   bake.progress = nullptr;
   if (bake.file_devices.empty()) bake.file_devices = survey_devices(survey.value());
@@ -146,6 +161,8 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   std::vector<Accumulator> pooled(np);
   std::vector<std::array<Accumulator, 3>> banded(np);
   std::vector<std::map<std::string, Accumulator>> per_net(np);
+  std::vector<Accumulator> against_truth(np);
+  bool truth_shares_a_network = false;
 
   for (const Fold& fold : folds.value()) {
     Split train, test;
@@ -207,7 +224,9 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       if (det.size() < bake.min_samples) continue;
       const float* lb = layer_of(baked, key);
       const float* la = layer_of(baked_ap, key);
-      if ((wants("bake") && !lb) || (wants("ap-max") && !la)) continue;
+      const float* lt = layer_of(truth, key);
+      if ((wants("bake") && !lb) || (wants("ap-max") && !la) || (truth && !lt)) continue;
+      truth_shares_a_network = truth_shares_a_network || lt;
       const double mean = mean_value_dbm(det);
       std::optional<LocalKriging> kr;
       if (wants("kriging")) kr.emplace(network_field(raw, n, plain));
@@ -227,13 +246,19 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
         for (std::size_t d = 0; corrected && d < corrected->table.devices.size(); ++d) {
           if (corrected->table.devices[d] == dev) offset = corrected->device_offset_db[d];
         }
+        double truth_dbm = 0;
+        if (truth) {
+          const glm::dvec3 t = truth_frame->to_enu(frame.to_geo({sc.x_m, sc.y_m, 0.0}));
+          truth_dbm = sample_grid(truth->grid, lt, t.x, t.y);
+        }
         const double dist = std::sqrt(near2);
         const std::size_t band = dist < kEvalBandUpper_m[0] ? 0 : dist < kEvalBandUpper_m[1] ? 1 : 2;
         for (std::size_t p = 0; p < np; ++p) {
           const std::string& name = opt.predictors[p];
-          double pred = 0;
+          double pred = 0, held_out_gain = 0;
           if (name == "bake") {
             pred = sample_grid(baked->grid, lb, sc.x_m, sc.y_m) + offset;
+            held_out_gain = offset;
           } else if (name == "ap-max") {
             pred = sample_grid(baked_ap->grid, la, sc.x_m, sc.y_m);
           } else if (name == "idw") {
@@ -242,9 +267,12 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
             pred = near_v;
           } else if (name == "mean") {
             pred = mean;
+          } else if (name == "truth") {
+            pred = truth_dbm;
           } else {
             pred = kr->at(sc.x_m, sc.y_m).mean_dbm;
           }
+          if (truth) against_truth[p].add(pred - held_out_gain - truth_dbm);
           const double err = pred - v.dbm;
           pooled[p].add(err);
           banded[p][band].add(err);
@@ -262,10 +290,16 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
         "least " +
             std::to_string(bake.min_samples) + " training scans); the files share no network?");
   }
+  if (truth && !truth_shares_a_network) {
+    return fail("eval-bake", opt.truth->string() +
+                                 ": no layer of the truth file has the key of a network the "
+                                 "survey heard (keys are ssid/chN with --key ssid+channel)");
+  }
   for (std::size_t p = 0; p < np; ++p) {
     PredictorScore s;
     s.name = opt.predictors[p];
     s.pooled = pooled[p].stats();
+    s.vs_truth = against_truth[p].stats();
     for (std::size_t b = 0; b < 3; ++b) s.by_distance[b] = banded[p][b].stats();
     for (const auto& [k, a] : per_net[p]) s.by_network[k] = a.stats();
     report.scores.push_back(std::move(s));
@@ -288,15 +322,21 @@ std::string format_eval(const EvalReport& r) {
     out += buf;
   }
   for (const auto& n : r.notes) out += "  note: " + n + "\n";
+  const bool with_truth = !r.scores.empty() && r.scores[0].vs_truth.n > 0;
   out +=
       "predictor      n      RMSE dB  MAE dB  bias dB | RMSE by distance to training data: 0-10 m  10-30 m  "
-      ">30 m\n";
+      ">30 m";
+  out += with_truth ? " | against the truth: RMSE dB  bias dB\n" : "\n";
   for (const auto& s : r.scores) {
     std::snprintf(buf, sizeof buf, "%-10s %7zu %9.2f %7.2f %+8.2f |", s.name.c_str(), s.pooled.n,
                   s.pooled.rmse_db, s.pooled.mae_db, s.pooled.bias_db);
     out += buf;
     for (const auto& b : s.by_distance) {
       std::snprintf(buf, sizeof buf, "  %6.2f (%zu)", b.rmse_db, b.n);
+      out += buf;
+    }
+    if (with_truth) {
+      std::snprintf(buf, sizeof buf, " | %8.2f %+8.2f", s.vs_truth.rmse_db, s.vs_truth.bias_db);
       out += buf;
     }
     out += "\n";
@@ -339,6 +379,7 @@ std::string eval_json(const EvalReport& r) {
                         {">30m", stats(s.by_distance[2])}};
     p["by_network"] = nlohmann::json::object();
     for (const auto& [k, st] : s.by_network) p["by_network"][k] = stats(st);
+    if (s.vs_truth.n > 0) p["vs_truth"] = stats(s.vs_truth);
     j["predictors"].push_back(std::move(p));
   }
   j["notes"] = r.notes;

@@ -74,6 +74,13 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
         (logged[d].size() >= 20 ? percentile1(logged[d]) : global) - m.device_offset_db[d];
   }
   m.detection_p_max = opt.scan.estimate_p_max ? estimate_detection_rate(m) : opt.scan.detection.p_max;
+  // The logging rate is measured on the scans as logged; the values then take the held rows.
+  if (opt.scan.hold) {
+    m.hold = *opt.scan.hold;
+  } else if (estimate_detection_rate(m) < kChangesOnlyLoggingRate) {
+    m.hold = kAutoReadingHold;
+  }
+  if (m.hold.on()) m.table = build_scans(samples, enu, networks, opt.file_devices, m.hold);
   m.detections.resize(networks.networks.size());
   for (std::size_t n = 0; n < networks.networks.size(); ++n) {
     for (const ScanValue& v : m.table.heard[n]) {
@@ -138,6 +145,15 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
         model.table.scans.size(), model.table.devices.size(), model.covariance.sill_db2,
         model.covariance.range_m, model.covariance.nugget_db2, 100.0 * model.detection_p_max);
     note(buf);
+    if (model.hold.on()) {
+      std::snprintf(
+          buf, sizeof buf,
+          "held readings: a BSSID's row also counts in its file's scans for %.0f s and %.0f m after "
+          "it (%s)",
+          model.hold.seconds, model.hold.metres,
+          opt.scan.hold ? "as asked" : "the files log a BSSID only when its reading changes");
+      note(buf);
+    }
     for (std::size_t d = 0; d < model.table.devices.size() && model.table.devices.size() > 1; ++d) {
       std::snprintf(buf, sizeof buf, "device '%s': gain offset %+.1f dB, sensitivity %.0f dBm",
                     model.table.devices[d].c_str(), model.device_offset_db[d],

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <tuple>
@@ -22,7 +23,8 @@ std::vector<std::string> device_names(const std::vector<std::string>& file_model
 }
 
 ScanTable build_scans(const std::vector<Sample>& samples, const std::vector<std::array<double, 2>>& enu,
-                      const NetworkSet& networks, const std::vector<std::string>& device_of_file) {
+                      const NetworkSet& networks, const std::vector<std::string>& device_of_file,
+                      ReadingHold hold) {
   ScanTable t;
   std::uint32_t files = 0;
   for (const Sample& s : samples) files = std::max(files, s.file_index + 1);
@@ -53,14 +55,51 @@ ScanTable build_scans(const std::vector<Sample>& samples, const std::vector<std:
     }
     scan_of[i] = it->second;
   }
+  // Each file's timed scans in time order, for the hold.
+  std::vector<std::vector<std::uint32_t>> file_scans(files);
+  std::vector<std::uint32_t> rank(t.scans.size(), 0);
+  if (hold.on()) {
+    for (std::uint32_t s = 0; s < t.scans.size(); ++s) {
+      if (t.scans[s].time_unix_s != 0) file_scans[t.scans[s].file_index].push_back(s);
+    }
+    for (auto& list : file_scans) {
+      std::stable_sort(list.begin(), list.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return t.scans[a].time_unix_s < t.scans[b].time_unix_s;
+      });
+      for (std::uint32_t k = 0; k < list.size(); ++k) rank[list[k]] = k;
+    }
+  }
   t.heard.resize(networks.networks.size());
   for (std::size_t n = 0; n < networks.networks.size(); ++n) {
     std::unordered_map<std::uint32_t, float> best;
+    auto offer = [&](std::uint32_t scan, float v) {
+      auto [it, inserted] = best.try_emplace(scan, v);
+      if (!inserted) it->second = std::max(it->second, v);
+    };
     for (const auto& ap : networks.networks[n].access_points) {
-      for (std::uint32_t i : ap.samples) {
-        const float v = static_cast<float>(samples[i].rssi_dbm);
-        auto [it, inserted] = best.try_emplace(scan_of[i], v);
-        if (!inserted) it->second = std::max(it->second, v);
+      for (std::uint32_t i : ap.samples) offer(scan_of[i], static_cast<float>(samples[i].rssi_dbm));
+      if (!hold.on()) continue;
+      // The BSSID's rows of each file in time order; each row is held until the next one.
+      std::vector<std::uint32_t> rows(ap.samples.begin(), ap.samples.end());
+      std::erase_if(rows, [&](std::uint32_t i) { return !samples[i].time_known; });
+      std::stable_sort(rows.begin(), rows.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return std::pair{samples[a].file_index, samples[a].time_unix_s} <
+               std::pair{samples[b].file_index, samples[b].time_unix_s};
+      });
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const Sample& row = samples[rows[r]];
+        const std::int64_t until = r + 1 < rows.size() && samples[rows[r + 1]].file_index == row.file_index
+                                       ? samples[rows[r + 1]].time_unix_s
+                                       : std::numeric_limits<std::int64_t>::max();
+        const auto& list = file_scans[row.file_index];
+        for (std::size_t k = rank[scan_of[rows[r]]] + 1; k < list.size(); ++k) {
+          const Scan& sc = t.scans[list[k]];
+          if (sc.time_unix_s >= until || static_cast<double>(sc.time_unix_s - row.time_unix_s) > hold.seconds)
+            break;
+          const double dx = sc.x_m - enu[rows[r]][0], dy = sc.y_m - enu[rows[r]][1];
+          if (dx * dx + dy * dy <= hold.metres * hold.metres)
+            offer(list[k], static_cast<float>(row.rssi_dbm));
+        }
       }
     }
     auto& h = t.heard[n];

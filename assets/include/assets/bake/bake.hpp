@@ -26,6 +26,7 @@
 
 #include "assets/bake/kriging.hpp"
 #include "assets/bake/layers.hpp"
+#include "assets/bake/scans.hpp"
 #include "assets/geo/enu_frame.hpp"
 #include "assets/survey/networks.hpp"
 #include "common/result.hpp"
@@ -54,7 +55,18 @@ struct ScanKrigingOptions {
   DetectionModel detection;
   /// Covariance; absent: fitted to the survey's pooled semivariogram (fit_covariance).
   std::optional<CovarianceModel> covariance;
+  /// Held readings (bake/scans.hpp): a BSSID's last row counts in the next scans of its file.
+  /// Absent: automatic — kAutoReadingHold when the survey looks logged by changes only (the
+  /// measured rate at which scans log a strong network, ScanModel::detection_p_max, is below
+  /// kChangesOnlyLoggingRate), none for a scanner that logs what it hears.
+  std::optional<ReadingHold> hold;
 };
+
+/// The automatic hold: 60 s and 50 m. Chosen against the simulator's ground truth on
+/// WiGLE-like surveys (docs/SURVEY.md "Held readings"): shorter holds leave the layers several
+/// dB below the signal there, longer ones gain nothing.
+constexpr ReadingHold kAutoReadingHold{60.0, 50.0};
+constexpr double kChangesOnlyLoggingRate = 0.7;
 
 struct BakeOptions {
   BakeMethod method = BakeMethod::kScanKriging;

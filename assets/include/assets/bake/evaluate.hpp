@@ -14,7 +14,13 @@
 ///  - `nearest`: the nearest training scan's value;
 ///  - `mean`: the network's mean training scan value;
 ///  - `kriging`: local kriging of the raw training scan values with the fitted covariance, no
-///    device offsets, no non-detections.
+///    device offsets, no non-detections;
+///  - `truth` (needs EvalOptions::truth, e.g. a simulated survey's truth.wfl): the simulator's
+///    noiseless field of that network at the scan's place, an oracle: how close a perfect layer
+///    comes to the logged scans, i.e. the floor that the readings' own noise sets.
+/// With a truth file every predictor is also scored against the truth at the held-out scans'
+/// places (its layer as it is, without the held-out phone's offset): what a planner reading the
+/// layers is told against what is there, without the scan noise.
 /// Errors are prediction − observation (dB): bias > 0 means the predictor promises more signal
 /// than a phone measured. Scored only where every predictor has a value.
 #pragma once
@@ -23,6 +29,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +48,8 @@ struct EvalOptions {
   /// Reading, grouping, filtering and the bake under test (its `out` and `geotiff_dir` are ignored).
   PipelineOptions pipeline;
   std::vector<std::string> predictors = {"bake", "idw", "nearest", "mean", "kriging"};
+  /// Ground-truth layers (same network keys; any origin, matched by latitude/longitude).
+  std::optional<std::filesystem::path> truth;
 };
 
 /// Distance from a held-out scan to the nearest training scan of the same network.
@@ -56,6 +65,8 @@ struct PredictorScore {
   ErrorStats pooled;
   std::array<ErrorStats, 3> by_distance;         ///< kEvalBandUpper_m bands
   std::map<std::string, ErrorStats> by_network;  ///< network key → stats
+  /// Prediction − truth at the same held-out scans (EvalOptions::truth only; n = 0 otherwise).
+  ErrorStats vs_truth;
 };
 
 struct FoldSummary {
@@ -71,15 +82,16 @@ struct EvalReport {
 };
 
 /// Runs every fold. Fails with a clear reason on: fewer than two files with `file` folds, fewer
-/// than N distinct times with `time:N`, an unknown predictor, or no held-out scan of a network
-/// that the training data also heard (nothing to score).
+/// than N distinct times with `time:N`, an unknown predictor, `truth` asked for without a truth
+/// file, a truth file that does not read or shares no network key with the survey, or no
+/// held-out scan of a network that the training data also heard (nothing to score).
 Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& options);
 
 /// The report as a table (pooled, by distance band, and per network for the first predictor).
 std::string format_eval(const EvalReport& report);
 /// The report as JSON: {"folds", "fold_summaries": [..], "predictors": [{"name", "pooled":
 /// {n, rmse_db, mae_db, bias_db}, "by_distance": {"0-10m": .., "10-30m": .., ">30m": ..},
-/// "by_network": {key: ..}}]}.
+/// "by_network": {key: ..}, "vs_truth": {..} with a truth file}]}.
 std::string eval_json(const EvalReport& report);
 
 }  // namespace wifixr::assets

@@ -23,6 +23,8 @@ struct ScanModel {
   /// Chance that a scan logs a network heard well above the sensitivity (DetectionModel::p_max):
   /// estimated (estimate_detection_rate) or as configured.
   double detection_p_max = 1.0;
+  /// The hold the scan values were built with (ScanKrigingOptions::hold, or the automatic one).
+  ReadingHold hold;
   /// Detections per network, offset-corrected, noise = the nugget.
   std::vector<std::vector<KrigingPoint>> detections;
 };

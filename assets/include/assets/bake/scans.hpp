@@ -47,14 +47,28 @@ struct ScanTable {
   std::vector<std::vector<ScanValue>> heard;
 };
 
+/// WiGLE's app writes a row for a BSSID when it is first seen and then only when its reading
+/// changed (by several dB, or after a long move): a scan's rows are a small subset of what the
+/// phone heard, and its strongest *logged* value is often well below the strongest signal there.
+/// A hold lets a BSSID's last row count in the later scans of the same file while they are
+/// within `seconds` and `metres` of it (until the BSSID's next row): what the phone was still
+/// hearing. Zero (the default) keeps the scans as logged.
+struct ReadingHold {
+  double seconds = 0.0;
+  double metres = 0.0;
+  [[nodiscard]] bool on() const { return seconds > 0.0 && metres > 0.0; }
+};
+
 /// Device name of each file: its `model` when given, else "file <name>".
 std::vector<std::string> device_names(const std::vector<std::string>& file_models,
                                       const std::vector<std::string>& file_names);
 
 /// Builds the scans of `samples` (ENU positions in `enu`, same order) for `networks`.
 /// `device_of_file[f]` names file f's device (device_names); files beyond it are their own.
+/// With `hold` on, a network's scan value also takes its BSSIDs' held readings (ReadingHold).
 ScanTable build_scans(const std::vector<Sample>& samples, const std::vector<std::array<double, 2>>& enu,
-                      const NetworkSet& networks, const std::vector<std::string>& device_of_file);
+                      const NetworkSet& networks, const std::vector<std::string>& device_of_file,
+                      ReadingHold hold = {});
 
 /// Gain offset (dB) of each device of `table`: a device's readings are its offset above the
 /// devices' mean for the same AP at the same place. Measured from pairs of rows of one BSSID
