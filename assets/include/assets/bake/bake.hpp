@@ -3,10 +3,12 @@
 /// A network's value at a place is that of its strongest access point there (design decision:
 /// a client hears its best AP). Two ways to estimate it:
 ///  - **scan kriging** (default, bake/scan_bake.hpp): the per-scan strongest value of the
-///    network (bake/scans.hpp), corrected for each phone's gain offset, interpolated by local
+///    network (bake/scans.hpp; with held readings on files that log a BSSID only when it
+///    changed), corrected for each phone's gain offset, interpolated by local
 ///    kriging whose covariance is fitted to the survey, with the scans that did not hear the
 ///    network as censored observations (bake/kriging.hpp). Chosen by hold-out error against
-///    IDW, nearest neighbour, the mean and plain kriging (`wifixr eval-bake`, docs/SURVEY.md).
+///    IDW, nearest neighbour, the mean and plain kriging, on held-out scans and against the
+///    simulator's ground truth (`wifixr eval-bake --truth`, docs/SURVEY.md).
 ///    The distance layer holds the *equivalent distance* of the estimate's variance (how far
 ///    from one reading a place effectively is), so the renderer's mask hides what is a guess.
 ///  - **per-AP maximum** (`kGrid`, `kExact`): each access point (BSSID) interpolated on its own
