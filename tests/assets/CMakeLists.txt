@@ -1,14 +1,14 @@
 # @brief assets unit tests: geodesy, manifest, glTF, trees CSV, map image, scene loading, campus generator.
 wifixr_test(assets_unit_tests
   SOURCES
-    geodesy_test.cpp
-    manifest_test.cpp
-    gltf_test.cpp
-    trees_test.cpp
-    map_image_test.cpp
-    scene_test.cpp
-    campus_generator_test.cpp
-    atomic_file_test.cpp
+    test_geodesy.cpp
+    test_manifest.cpp
+    test_gltf.cpp
+    test_trees.cpp
+    test_map_image.cpp
+    test_scene.cpp
+    test_campus_generator.cpp
+    test_atomic_file.cpp
   LIBS wifixr_assets nlohmann_json::nlohmann_json
   LABELS unit)
 

@@ -1,12 +1,12 @@
 # @brief Importer tests: footprints (GeoJSON, .osm), CityJSON, tree inventories, map placement
 # (unit); a golden image of an imported campus (gpu); the import-campus command (cli).
 wifixr_test(import_unit_tests
-  SOURCES polygon_test.cpp footprints_test.cpp cityjson_test.cpp trees_test.cpp map_test.cpp robustness_test.cpp
+  SOURCES test_polygon.cpp test_footprints.cpp test_cityjson.cpp test_trees.cpp test_map.cpp test_robustness.cpp
   LIBS wifixr_assets
   LABELS unit)
 
 wifixr_test(import_gpu_tests
-  SOURCES import_golden_test.cpp
+  SOURCES test_import_golden.cpp
   LIBS wifixr_test_support
   LABELS gpu)
 

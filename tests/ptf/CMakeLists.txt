@@ -1,5 +1,12 @@
-# @brief User PTF tests: parser/guard (unit), glslang compiles, cache and library (unit, CPU only),
+# @brief PTF tests: the analytic PTFs' reference and settings (unit); user PTFs: parser/guard (unit),
+# glslang compiles, cache and library (unit, CPU only),
 # and GPU renders of the shipped examples on lavapipe (gpu).
+# The analytic PTFs' CPU reference, the settings and the validation of layers and settings.
+wifixr_test(ptf_unit_tests
+  SOURCES test_ptf_reference.cpp test_ptf_validation.cpp test_ptf_settings.cpp
+  LIBS wifixr_volume_support wifixr_ptf
+  LABELS unit)
+
 wifixr_test(ptf_source_tests
   SOURCES test_ptf_source.cpp
   LIBS wifixr_ptf

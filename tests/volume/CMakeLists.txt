@@ -1,12 +1,8 @@
-# @brief Volume renderer + PTF tests: CPU reference unit tests (unit) and GPU image tests on lavapipe (gpu).
+# @brief Volume renderer tests: layer input and tile table (unit), GPU image tests on lavapipe (gpu).
+# wifixr_volume_support (image metrics, the volume fixture) serves tests/ptf too.
 add_library(wifixr_volume_support INTERFACE)
 target_link_libraries(wifixr_volume_support INTERFACE wifixr_ptf)
 target_include_directories(wifixr_volume_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-
-wifixr_test(ptf_unit_tests
-  SOURCES test_ptf_reference.cpp test_ptf_validation.cpp test_ptf_settings.cpp
-  LIBS wifixr_volume_support wifixr_ptf
-  LABELS unit)
 
 wifixr_test(volume_gpu_tests
   SOURCES test_volume_gpu.cpp
