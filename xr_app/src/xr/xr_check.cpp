@@ -1,4 +1,4 @@
-// @brief XrResult names and the XR_CHECK failure path.
+// @brief XrResult names and the XR_TRY failure path.
 #include "xr_check.hpp"
 
 namespace wifixr::app {
@@ -27,9 +27,14 @@ const char* xr_session_state_name(XrSessionState state) {
   }
 }
 
-void throw_xr_error(XrResult result, const char* call, const char* file, int line) {
-  throw XrError(result, std::string(call) + " failed: " + xr_result_name(result) + " at " + file + ":" +
-                            std::to_string(line));
+Error xr_call_error(XrResult result, const char* call, const char* file, int line) {
+  std::string reason =
+      std::string(call) + " failed: " + xr_result_name(result) + " at " + file + ":" + std::to_string(line);
+  if (result == XR_ERROR_RUNTIME_UNAVAILABLE || result == XR_ERROR_RUNTIME_FAILURE)
+    reason +=
+        "\n  No OpenXR runtime is active. Run with --simulator to use the bundled simulator, or "
+        "install a headset runtime (e.g. Monado) and make it the active runtime.";
+  return xr_fail(std::move(reason));
 }
 
 }  // namespace wifixr::app

@@ -1,36 +1,43 @@
-// @brief Checked OpenXR calls: failures throw XrError with the call text, result name and file:line.
+// @brief Checked OpenXR calls as Result: a failing call becomes an Error that names the call, its
+// XrResult and file:line; names of XrResult and XrSessionState values.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
+#include "common/result.hpp"
 #include "xr_includes.hpp"
 
 namespace wifixr::app {
-
-class XrError : public std::runtime_error {
- public:
-  XrError(XrResult result, const std::string& message) : std::runtime_error(message), result_(result) {}
-  [[nodiscard]] XrResult result() const { return result_; }
-
- private:
-  XrResult result_;
-};
 
 /// "XR_ERROR_SESSION_LOST" etc. (from the header's reflection list; no instance needed).
 const char* xr_result_name(XrResult result);
 /// "XR_SESSION_STATE_FOCUSED" etc.
 const char* xr_session_state_name(XrSessionState state);
 
-[[noreturn]] void throw_xr_error(XrResult result, const char* call, const char* file, int line);
+/// The Error of a failed OpenXR call: where "openxr", reason "CALL failed: XR_ERROR_X at
+/// FILE:LINE". XR_ERROR_RUNTIME_UNAVAILABLE and XR_ERROR_RUNTIME_FAILURE add how to get a runtime
+/// (--simulator, or a headset runtime such as Monado).
+Error xr_call_error(XrResult result, const char* call, const char* file, int line);
+
+/// An Error of the OpenXR side that is not one call's result (where "openxr").
+inline Error xr_fail(std::string reason) {
+  return fail("openxr", std::move(reason));
+}
 
 }  // namespace wifixr::app
 
-/// Evaluate an OpenXR call; throw XrError naming the call and location on failure. Success codes
-/// such as XR_SESSION_LOSS_PENDING pass through as the expression's value.
-#define XR_CHECK(call)                                                                                  \
-  [&]() -> XrResult {                                                                                   \
-    const XrResult xr_check_result_ = (call);                                                           \
-    if (XR_FAILED(xr_check_result_)) ::wifixr::app::throw_xr_error(xr_check_result_, #call, __FILE__, __LINE__); \
-    return xr_check_result_;                                                                            \
-  }()
+/// Evaluate an OpenXR call inside a function that returns Result<T> or Status; on a failure code
+/// return its xr_call_error. Success codes (XR_SESSION_LOSS_PENDING, XR_EVENT_UNAVAILABLE, ...)
+/// carry on.
+#define XR_TRY(call)                                                                  \
+  do {                                                                                \
+    const XrResult xr_try_result_ = (call);                                           \
+    if (XR_FAILED(xr_try_result_))                                                    \
+      return ::wifixr::app::xr_call_error(xr_try_result_, #call, __FILE__, __LINE__); \
+  } while (0)
+
+/// Pass a failed Result or Status up unchanged from a function that returns Result<T> or Status.
+#define XR_PASS_ERROR(expr)                                                                     \
+  do {                                                                                          \
+    if (auto&& xr_pass_result_ = (expr); !xr_pass_result_.ok()) return xr_pass_result_.error(); \
+  } while (0)

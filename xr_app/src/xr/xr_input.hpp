@@ -19,7 +19,10 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 
+#include "common/result.hpp"
+#include "xr_handles.hpp"
 #include "xr_includes.hpp"
 
 namespace wifixr::app {
@@ -41,23 +44,28 @@ struct InputFrame {
 /// Owns the action set, actions and action spaces of one session (destroyed with it).
 class XrInput {
  public:
-  XrInput(XrInstance instance, XrSession session);
-  ~XrInput();
+  /// Creates the actions, suggests the bindings and attaches the set to `session`.
+  static Result<std::unique_ptr<XrInput>> create(XrInstance instance, XrSession session);
   XrInput(const XrInput&) = delete;
   XrInput& operator=(const XrInput&) = delete;
 
   /// Syncs actions (harmless when not focused: states read as inactive) and reads everything.
-  InputFrame poll(XrSpace app_space, XrSpace view_space, XrTime time);
+  Result<InputFrame> poll(XrSpace app_space, XrSpace view_space, XrTime time);
 
  private:
-  XrPath path(const char* p) const;
+  XrInput(XrInstance instance, XrSession session) : instance_(instance), session_(session) {}
+  Status create_actions();
+  Status suggest_bindings();
+  Status attach();
+  Status path(const char* p, XrPath& out) const;
+  Status read_buttons(InputFrame& f);
   XrInstance instance_;
   XrSession session_;
-  XrActionSet set_ = XR_NULL_HANDLE;
+  ActionSetOwner set_;  ///< its actions die with it
   XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE, tabletop_ = XR_NULL_HANDLE,
            reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE, panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE;
   XrPath hands_[2]{};
-  XrSpace aim_space_[2]{XR_NULL_HANDLE, XR_NULL_HANDLE};
+  SpaceOwner aim_space_[2];
   bool tabletop_was_ = false, reset_was_ = false, panel_was_ = false;
 };
 

@@ -1,0 +1,63 @@
+// @brief The walkthrough's per-frame input: controller actions → panel → locomotion → panel
+// update and trace, and the planner's frame boundary.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "panel/planner_volume.hpp"
+#include "walkthrough.hpp"
+#include "xr_check.hpp"
+
+namespace wifixr::app {
+
+glm::vec3 Walkthrough::start_position_enu() const {
+  const glm::vec3 look(scene_.manifest.view.look_at_enu_m);
+  return {look.x, look.y, 0.0f};
+}
+
+Status Walkthrough::move_user(const XrFrameState& fs) {
+  auto polled = live_->input->poll(live_->app_space.get(), live_->view_space.get(), fs.predictedDisplayTime);
+  XR_PASS_ERROR(polled);
+  InputFrame& in = *polled;
+  live_->panel->filter_input(in);
+  LocomotionInput li;
+  li.dt_s = std::min(0.1f, float(fs.predictedDisplayPeriod) * 1e-9f);
+  li.move = in.move;
+  li.turn = in.turn;
+  li.teleport_aiming = in.teleport && in.aim_valid[1];
+  li.aim_origin_stage = in.aim_position[1];
+  li.aim_direction_stage = in.aim_orientation[1] * glm::vec3(0.0f, 0.0f, -1.0f);
+  li.tabletop_pressed = in.tabletop_pressed;
+  li.reset_pressed = in.reset_pressed;
+  if (in.head_valid) {
+    li.head_stage = in.head_position;
+    const glm::vec3 fwd = in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
+    li.head_yaw_stage_rad = std::atan2(-fwd.x, -fwd.z);
+  }
+  locomotion_->update(li);
+  stage_ = locomotion_->stage();
+  live_->panel->update(in, stage_, li.dt_s, volume_.params);
+  if (trace_.enabled()) {
+    const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
+    trace_.begin_frame(report_.frames_total - 1, head, stage_, locomotion_->tabletop());
+  }
+  return Ok{};
+}
+
+// The planner's frame boundary (after FrameRing::begin): a finished job's outcome is applied,
+// and an accepted what-if's layers are drawn from this frame's passes on.
+void Walkthrough::take_planner_layers() {
+  const double upload_ms =
+      apply_planner_frame(*planner_, *live_->frames, *live_->volume_renderer, volume_.layers, volume_.params)
+          .upload_ms;
+  if (planner_->outcomes() == planner_outcomes_) return;
+  planner_outcomes_ = planner_->outcomes();
+  if (!options_.print_progress) return;
+  if (planner_->last_failed())
+    std::cout << "planner refused: " << planner_->message() << std::endl;
+  else
+    std::cout << "planner: " << planner_->message() << " (what-if " << std::lround(planner_->last_update_ms())
+              << " ms, volume layers recorded in " << std::lround(upload_ms) << " ms)" << std::endl;
+}
+
+}  // namespace wifixr::app
