@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "render/vk_check.hpp"
+#include "render/vk_layers.hpp"
 
 namespace wifixr::render {
 
@@ -26,16 +27,6 @@ VkBool32 validation_callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity, Vk
 }
 
 namespace {
-
-bool has_layer(const char* name) {
-  std::uint32_t count = 0;
-  vkEnumerateInstanceLayerProperties(&count, nullptr);
-  std::vector<VkLayerProperties> layers(count);
-  vkEnumerateInstanceLayerProperties(&count, layers.data());
-  for (auto& l : layers)
-    if (std::strcmp(l.layerName, name) == 0) return true;
-  return false;
-}
 
 bool has_instance_extension(const char* name) {
   std::uint32_t count = 0;
@@ -83,7 +74,7 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   std::vector<const char*> layers;
   std::vector<const char*> extensions;
   if (options.validation) {
-    if (!has_layer("VK_LAYER_KHRONOS_validation"))
+    if (!instance_layer_available("VK_LAYER_KHRONOS_validation"))
       return fail("vulkan", "validation requested but VK_LAYER_KHRONOS_validation is not installed "
                             "(Debian package vulkan-validationlayers)");
     layers.push_back("VK_LAYER_KHRONOS_validation");
@@ -241,6 +232,16 @@ void VulkanContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& 
 }
 
 void VulkanContext::wait_idle() const { VK_CHECK(vkDeviceWaitIdle(device_)); }
+
+bool instance_layer_available(const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateInstanceLayerProperties(&count, nullptr);
+  std::vector<VkLayerProperties> layers(count);
+  vkEnumerateInstanceLayerProperties(&count, layers.data());
+  for (auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
 
 bool multiview_reliable(const VulkanContext& ctx) {
   VkPhysicalDeviceVulkan12Properties v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};

@@ -521,61 +521,52 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
   SIM_END;
 }
 
-XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
-                                 XrActionStateBoolean* state) {
-  return SIM_GUARD("xrGetActionStateBoolean") {
+namespace {
+
+// The shared body of xrGetActionState{Boolean,Float,Vector2f}: `current` reads the state's value
+// from the action's record for the queried subaction path.
+template <class State, class Current>
+XrResult get_action_state(const char* fn, XrSession session, const XrActionStateGetInfo* info, State* state,
+                          XrStructureType state_type, XrActionType action_type, Current current) {
+  return SIM_GUARD(fn) {
     (void)lock;
     Session* s = lookup<Session>(raw(session), ObjType::session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(state, XR_TYPE_ACTION_STATE_BOOLEAN)) return XR_ERROR_VALIDATION_FAILURE;
+    if (bad_struct(state, state_type)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = nullptr;
-    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_BOOLEAN_INPUT, a); r != XR_SUCCESS) return r;
+    if (XrResult r = check_state_query(*s, info, action_type, a); r != XR_SUCCESS) return r;
     const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
-    state->currentState = rec.active && rec.b;
+    state->currentState = current(rec);
     state->changedSinceLastSync = rec.changed;
     state->lastChangeTime = rec.last_change;
     state->isActive = rec.active;
     return XR_SUCCESS;
   }
   SIM_END;
+}
+
+}  // namespace
+
+XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
+                                 XrActionStateBoolean* state) {
+  return get_action_state("xrGetActionStateBoolean", session, info, state, XR_TYPE_ACTION_STATE_BOOLEAN,
+                          XR_ACTION_TYPE_BOOLEAN_INPUT,
+                          [](const ActionStateRecord& rec) -> XrBool32 { return rec.active && rec.b; });
 }
 
 XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info,
                                XrActionStateFloat* state) {
-  return SIM_GUARD("xrGetActionStateFloat") {
-    (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
-    if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(state, XR_TYPE_ACTION_STATE_FLOAT)) return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = nullptr;
-    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_FLOAT_INPUT, a); r != XR_SUCCESS) return r;
-    const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
-    state->currentState = rec.active ? rec.f : 0.0f;
-    state->changedSinceLastSync = rec.changed;
-    state->lastChangeTime = rec.last_change;
-    state->isActive = rec.active;
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return get_action_state("xrGetActionStateFloat", session, info, state, XR_TYPE_ACTION_STATE_FLOAT,
+                          XR_ACTION_TYPE_FLOAT_INPUT,
+                          [](const ActionStateRecord& rec) { return rec.active ? rec.f : 0.0f; });
 }
 
 XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info,
                                   XrActionStateVector2f* state) {
-  return SIM_GUARD("xrGetActionStateVector2f") {
-    (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
-    if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (bad_struct(state, XR_TYPE_ACTION_STATE_VECTOR2F)) return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = nullptr;
-    if (XrResult r = check_state_query(*s, info, XR_ACTION_TYPE_VECTOR2F_INPUT, a); r != XR_SUCCESS) return r;
-    const ActionStateRecord& rec = record_of(*s, a, info->subactionPath);
-    state->currentState = rec.active ? rec.v : XrVector2f{0, 0};
-    state->changedSinceLastSync = rec.changed;
-    state->lastChangeTime = rec.last_change;
-    state->isActive = rec.active;
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return get_action_state("xrGetActionStateVector2f", session, info, state, XR_TYPE_ACTION_STATE_VECTOR2F,
+                          XR_ACTION_TYPE_VECTOR2F_INPUT, [](const ActionStateRecord& rec) {
+                            return rec.active ? rec.v : XrVector2f{0, 0};
+                          });
 }
 
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {

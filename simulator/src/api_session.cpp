@@ -5,6 +5,7 @@
 
 #include "api.hpp"
 #include "api_util.hpp"
+#include "compositor.hpp"
 #include "pose_math.hpp"
 #include "window.hpp"
 
@@ -64,36 +65,36 @@ bool valid_reference_type(XrReferenceSpaceType t) {
 // Submits a one-time command buffer on the application's queue (allowed in xrAcquireSwapchainImage).
 bool submit_one_shot(Session& s, const std::function<void(VkCommandBuffer)>& record) {
   // Retire finished ones first.
-  for (auto it = s.one_shots.begin(); it != s.one_shots.end();) {
-    if (s.vk.vkGetFenceStatus(s.vk.device, it->fence) == VK_SUCCESS) {
-      s.vk.vkDestroyFence(s.vk.device, it->fence, nullptr);
-      s.vk.vkFreeCommandBuffers(s.vk.device, s.pool, 1, &it->cmd);
-      it = s.one_shots.erase(it);
+  for (auto it = s.gpu.one_shots.begin(); it != s.gpu.one_shots.end();) {
+    if (s.gpu.vk.vkGetFenceStatus(s.gpu.vk.device, it->fence) == VK_SUCCESS) {
+      s.gpu.vk.vkDestroyFence(s.gpu.vk.device, it->fence, nullptr);
+      s.gpu.vk.vkFreeCommandBuffers(s.gpu.vk.device, s.gpu.pool, 1, &it->cmd);
+      it = s.gpu.one_shots.erase(it);
     } else {
       ++it;
     }
   }
-  Session::OneShot o{};
+  SessionVulkan::OneShot o{};
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ai.commandPool = s.pool;
+  ai.commandPool = s.gpu.pool;
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
-  if (s.vk.vkAllocateCommandBuffers(s.vk.device, &ai, &o.cmd) != VK_SUCCESS) return false;
+  if (s.gpu.vk.vkAllocateCommandBuffers(s.gpu.vk.device, &ai, &o.cmd) != VK_SUCCESS) return false;
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  if (s.vk.vkCreateFence(s.vk.device, &fi, nullptr, &o.fence) != VK_SUCCESS) {
-    s.vk.vkFreeCommandBuffers(s.vk.device, s.pool, 1, &o.cmd);
+  if (s.gpu.vk.vkCreateFence(s.gpu.vk.device, &fi, nullptr, &o.fence) != VK_SUCCESS) {
+    s.gpu.vk.vkFreeCommandBuffers(s.gpu.vk.device, s.gpu.pool, 1, &o.cmd);
     return false;
   }
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  s.vk.vkBeginCommandBuffer(o.cmd, &bi);
+  s.gpu.vk.vkBeginCommandBuffer(o.cmd, &bi);
   record(o.cmd);
-  s.vk.vkEndCommandBuffer(o.cmd);
+  s.gpu.vk.vkEndCommandBuffer(o.cmd);
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &o.cmd;
-  bool ok = s.vk.vkQueueSubmit(s.queue, 1, &si, o.fence) == VK_SUCCESS;
-  s.one_shots.push_back(o);
+  bool ok = s.gpu.vk.vkQueueSubmit(s.gpu.queue, 1, &si, o.fence) == VK_SUCCESS;
+  s.gpu.one_shots.push_back(o);
   return ok;
 }
 
@@ -125,46 +126,49 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     auto s = std::make_unique<Session>();
     s->instance = inst;
     PFN_vkGetInstanceProcAddr gipa = inst->app_gipa ? inst->app_gipa : vkGetInstanceProcAddr;
-    if (!s->vk.load(gipa, binding->instance, binding->physicalDevice, binding->device)) {
+    if (!s->gpu.vk.load(gipa, binding->instance, binding->physicalDevice, binding->device)) {
       print_error("xrCreateSession", "cannot load the Vulkan functions the runtime needs");
       return XR_ERROR_RUNTIME_FAILURE;
     }
     uint32_t qn = 0;
-    s->vk.vkGetPhysicalDeviceQueueFamilyProperties(binding->physicalDevice, &qn, nullptr);
+    s->gpu.vk.vkGetPhysicalDeviceQueueFamilyProperties(binding->physicalDevice, &qn, nullptr);
     if (binding->queueFamilyIndex >= qn) return XR_ERROR_VALIDATION_FAILURE;
-    s->vk.vkGetDeviceQueue(binding->device, binding->queueFamilyIndex, binding->queueIndex, &s->queue);
-    s->queue_family = binding->queueFamilyIndex;
+    s->gpu.vk.vkGetDeviceQueue(binding->device, binding->queueFamilyIndex, binding->queueIndex,
+                               &s->gpu.queue);
+    s->gpu.queue_family = binding->queueFamilyIndex;
     const bool window = inst->config.mode == DriveMode::window;
-    s->formats = supported_formats(s->vk, window);
+    s->gpu.formats = supported_formats(s->gpu.vk, window);
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pi.queueFamilyIndex = s->queue_family;
-    if (s->vk.vkCreateCommandPool(binding->device, &pi, nullptr, &s->pool) != VK_SUCCESS)
+    pi.queueFamilyIndex = s->gpu.queue_family;
+    if (s->gpu.vk.vkCreateCommandPool(binding->device, &pi, nullptr, &s->gpu.pool) != VK_SUCCESS)
       return XR_ERROR_RUNTIME_FAILURE;
     if (!inst->config.capture_dir.empty())
-      s->capture =
-          std::make_unique<CaptureWriter>(s->vk, s->queue, s->queue_family, inst->config.png_compression);
+      s->capture = std::make_unique<CaptureWriter>(s->gpu.vk, s->gpu.queue, s->gpu.queue_family,
+                                                   inst->config.png_compression);
     if (window) {
       std::string error;
-      if (!s->vk.load_window()) {
+      if (!s->gpu.vk.load_window()) {
         error = "the window needs VK_KHR_surface, VK_KHR_xlib_surface and VK_KHR_swapchain enabled";
       } else {
-        s->window = DesktopWindow::create(s->vk, s->queue, s->queue_family, inst->config, error);
+        s->window = DesktopWindow::create(s->gpu.vk, s->gpu.queue, s->gpu.queue_family, inst->config, error);
       }
       if (!s->window) {
         print_error("xrCreateSession", "desktop window: " + error);
         s->capture.reset();
-        s->vk.vkDestroyCommandPool(binding->device, s->pool, nullptr);
+        s->gpu.vk.vkDestroyCommandPool(binding->device, s->gpu.pool, nullptr);
         return XR_ERROR_INITIALIZATION_FAILED;
       }
     }
+    if (s->capture) s->compositors.push_back(make_capture_compositor(*s->capture, inst->config));
+    if (s->window) s->compositors.push_back(make_window_compositor(*s->window));
     s->rest = rest_state(inst->config);
     s->tracked = inst->script.empty() ? s->rest : inst->script.front().state;
     s->local_in_stage = pose_identity();
     s->local_in_stage.position = s->tracked.head_pose_stage.position;
     s->local_in_stage.orientation =
         quat_axis_angle({0, 1, 0}, yaw_of(s->tracked.head_pose_stage.orientation));
-    s->window_offset = pose_identity();
+    s->window_input.head_offset = pose_identity();
     Session* p = s.release();
     register_handle(p);
     inst->sessions.insert(p);
@@ -422,7 +426,7 @@ XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint3
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     std::vector<int64_t> v;
-    for (VkFormat f : s->formats) v.push_back(int64_t(f));
+    for (VkFormat f : s->gpu.formats) v.push_back(int64_t(f));
     return two_call(capacity, count, formats, v);
   }
   SIM_END;
@@ -447,7 +451,7 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     if (info->createFlags & XR_SWAPCHAIN_CREATE_PROTECTED_CONTENT_BIT) return XR_ERROR_FEATURE_UNSUPPORTED;
     VkFormat fmt = VkFormat(info->format);
     bool listed = false;
-    for (VkFormat f : s->formats) listed = listed || f == fmt;
+    for (VkFormat f : s->gpu.formats) listed = listed || f == fmt;
     if (!listed) return XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
     const SimConfig& c = s->instance->config;
     if (info->width == 0 || info->height == 0 || info->width > c.max_eye_width_px ||
@@ -485,9 +489,9 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     ici.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageFormatProperties ifp{};
-    if (s->vk.vkGetPhysicalDeviceImageFormatProperties(s->vk.physical_device, fmt, VK_IMAGE_TYPE_2D,
-                                                       VK_IMAGE_TILING_OPTIMAL, usage, ici.flags,
-                                                       &ifp) != VK_SUCCESS ||
+    if (s->gpu.vk.vkGetPhysicalDeviceImageFormatProperties(s->gpu.vk.physical_device, fmt, VK_IMAGE_TYPE_2D,
+                                                           VK_IMAGE_TILING_OPTIMAL, usage, ici.flags,
+                                                           &ifp) != VK_SUCCESS ||
         !(ifp.sampleCounts & ici.samples) || ifp.maxArrayLayers < info->arraySize ||
         ifp.maxMipLevels < info->mipCount)
       return XR_ERROR_FEATURE_UNSUPPORTED;
@@ -501,23 +505,24 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     const uint32_t n = (info->createFlags & XR_SWAPCHAIN_CREATE_STATIC_IMAGE_BIT) ? 1 : 3;
     for (uint32_t i = 0; i < n; ++i) {
       SwapchainImage img{};
-      bool ok = s->vk.vkCreateImage(s->vk.device, &ici, nullptr, &img.image) == VK_SUCCESS;
+      bool ok = s->gpu.vk.vkCreateImage(s->gpu.vk.device, &ici, nullptr, &img.image) == VK_SUCCESS;
       if (ok) {
         VkMemoryRequirements req{};
-        s->vk.vkGetImageMemoryRequirements(s->vk.device, img.image, &req);
+        s->gpu.vk.vkGetImageMemoryRequirements(s->gpu.vk.device, img.image, &req);
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = req.size;
-        ai.memoryTypeIndex = find_memory_type(s->vk, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        ai.memoryTypeIndex =
+            find_memory_type(s->gpu.vk, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         if (ai.memoryTypeIndex == UINT32_MAX)
-          ai.memoryTypeIndex = find_memory_type(s->vk, req.memoryTypeBits, 0);
-        ok = s->vk.vkAllocateMemory(s->vk.device, &ai, nullptr, &img.memory) == VK_SUCCESS &&
-             s->vk.vkBindImageMemory(s->vk.device, img.image, img.memory, 0) == VK_SUCCESS;
+          ai.memoryTypeIndex = find_memory_type(s->gpu.vk, req.memoryTypeBits, 0);
+        ok = s->gpu.vk.vkAllocateMemory(s->gpu.vk.device, &ai, nullptr, &img.memory) == VK_SUCCESS &&
+             s->gpu.vk.vkBindImageMemory(s->gpu.vk.device, img.image, img.memory, 0) == VK_SUCCESS;
       }
       sc->images.push_back(img);
       if (!ok) {
         for (auto& m : sc->images) {
-          if (m.image) s->vk.vkDestroyImage(s->vk.device, m.image, nullptr);
-          if (m.memory) s->vk.vkFreeMemory(s->vk.device, m.memory, nullptr);
+          if (m.image) s->gpu.vk.vkDestroyImage(s->gpu.vk.device, m.image, nullptr);
+          if (m.memory) s->gpu.vk.vkFreeMemory(s->gpu.vk.device, m.memory, nullptr);
         }
         return XR_ERROR_OUT_OF_MEMORY;
       }
@@ -596,8 +601,8 @@ XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAc
         b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         b.image = image;
         b.subresourceRange = {aspect, 0, mips, 0, layers};
-        s.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
-                                  0, 0, nullptr, 0, nullptr, 1, &b);
+        s.gpu.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                                      VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
       });
       if (!ok) return XR_ERROR_RUNTIME_FAILURE;
       img.initialised = true;

@@ -29,6 +29,7 @@
 
 #include "capture.hpp"
 #include "config.hpp"
+#include "frame_output.hpp"
 #include "path_script.hpp"
 #include "window.hpp"
 
@@ -114,17 +115,9 @@ struct FrameTimes {
   XrDuration period = 0;
 };
 
-struct Session : Object {
-  Session() : Object(ObjType::session) {}
-  ~Session() override;           // defined where DesktopWindow is complete
-  Instance* instance = nullptr;  ///< parent, observed
-  XrSessionState state = XR_SESSION_STATE_UNKNOWN;
-  bool running = false;
-  bool exit_requested = false;
-  bool lost = false;
-  XrViewConfigurationType view_config = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-
-  // Vulkan binding (observed; the application owns instance, device and queue).
+/// The application's Vulkan objects a session works on (observed: the application owns the
+/// instance, device and queue) and the runtime's own command pool on that queue's family.
+struct SessionVulkan {
   VkFns vk;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
@@ -135,11 +128,35 @@ struct Session : Object {
     VkFence fence;
   };
   std::vector<OneShot> one_shots;  ///< layout transitions in flight
+};
+
+/// What the desktop window's keys and mouse have done to the head and controllers so far.
+struct WindowInputState {
+  XrPosef head_offset{};                                  ///< applied to the head pose in STAGE
+  float head_yaw_rad = 0, head_pitch_rad = 0;             ///< mouse look (head)
+  int mouse_target = 0;                                   ///< 0 head, 1 left controller, 2 right controller
+  std::array<float, 2> hand_yaw_rad{}, hand_pitch_rad{};  ///< mouse pointing of each controller
+};
+
+struct Session : Object {
+  Session() : Object(ObjType::session) {}
+  ~Session() override;           // defined where DesktopWindow is complete
+  Instance* instance = nullptr;  ///< parent, observed
+  XrSessionState state = XR_SESSION_STATE_UNKNOWN;
+  bool running = false;
+  bool exit_requested = false;
+  bool lost = false;
+  XrViewConfigurationType view_config = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+
+  SessionVulkan gpu;  ///< the graphics binding
 
   std::set<Space*> spaces;
   std::set<Swapchain*> swapchains;
+  // Outputs: frame capture and the desktop window, and the compositors that feed them from
+  // xrEndFrame (observing them; see compositor.hpp).
   std::unique_ptr<CaptureWriter> capture;
   std::unique_ptr<DesktopWindow> window;
+  std::vector<std::unique_ptr<Compositor>> compositors;
 
   // Frame loop.
   uint64_t frames_waited = 0;  ///< xrWaitFrame calls returned
@@ -153,13 +170,10 @@ struct Session : Object {
   std::condition_variable_any frame_cv;
 
   // Tracking.
-  TrackedState rest;                               ///< still pose/inputs when no path file is given
-  TrackedState tracked;                            ///< state of the current frame
-  XrPosef local_in_stage{};                        ///< T_stage_local, fixed at creation
-  XrPosef window_offset{};                         ///< head offset the desktop window's keys/mouse applied
-  float window_yaw_rad = 0, window_pitch_rad = 0;  ///< mouse look (head)
-  int mouse_target = 0;                            ///< 0 head, 1 left controller, 2 right controller
-  std::array<float, 2> hand_yaw_rad{}, hand_pitch_rad{};  ///< mouse pointing of each controller
+  TrackedState rest;              ///< still pose/inputs when no path file is given
+  TrackedState tracked;           ///< state of the current frame
+  XrPosef local_in_stage{};       ///< T_stage_local, fixed at creation
+  WindowInputState window_input;  ///< the desktop window's keys and mouse (window mode)
 
   // Actions.
   std::vector<ActionSet*> attached_sets;

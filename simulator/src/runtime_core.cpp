@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "api_util.hpp"
+#include "compositor.hpp"
 #include "pose_math.hpp"
 #include "window.hpp"
 
@@ -139,8 +140,8 @@ void begin_exit(Session& s) {
 
 XrPosef head_pose_stage(const Session& s) {
   XrPosef h = s.tracked.head_pose_stage;
-  h.position = vec_add(h.position, s.window_offset.position);
-  h.orientation = quat_normalized(quat_mul(s.window_offset.orientation, h.orientation));
+  h.position = vec_add(h.position, s.window_input.head_offset.position);
+  h.orientation = quat_normalized(quat_mul(s.window_input.head_offset.orientation, h.orientation));
   return h;
 }
 
@@ -209,10 +210,10 @@ void destroy_swapchain(Swapchain* sc) {
   // Our own copies/presents may still read the images; the application's work is its own concern.
   if (s.capture) s.capture->drain();
   if (s.window) s.window->wait_idle();
-  for (auto& o : s.one_shots) s.vk.vkWaitForFences(s.vk.device, 1, &o.fence, VK_TRUE, UINT64_MAX);
+  for (auto& o : s.gpu.one_shots) s.gpu.vk.vkWaitForFences(s.gpu.vk.device, 1, &o.fence, VK_TRUE, UINT64_MAX);
   for (auto& img : sc->images) {
-    s.vk.vkDestroyImage(s.vk.device, img.image, nullptr);
-    s.vk.vkFreeMemory(s.vk.device, img.memory, nullptr);
+    s.gpu.vk.vkDestroyImage(s.gpu.vk.device, img.image, nullptr);
+    s.gpu.vk.vkFreeMemory(s.gpu.vk.device, img.memory, nullptr);
   }
   s.swapchains.erase(sc);
   unregister_handle(sc);
@@ -220,15 +221,16 @@ void destroy_swapchain(Swapchain* sc) {
 }
 
 void destroy_session(Session* s) {
+  s->compositors.clear();  // they observe the capture writer and the window
   s->capture.reset();  // drains pending writes
   s->window.reset();
   while (!s->swapchains.empty()) destroy_swapchain(*s->swapchains.begin());
   while (!s->spaces.empty()) destroy_space(*s->spaces.begin());
-  for (auto& o : s->one_shots) {
-    s->vk.vkWaitForFences(s->vk.device, 1, &o.fence, VK_TRUE, UINT64_MAX);
-    s->vk.vkDestroyFence(s->vk.device, o.fence, nullptr);
+  for (auto& o : s->gpu.one_shots) {
+    s->gpu.vk.vkWaitForFences(s->gpu.vk.device, 1, &o.fence, VK_TRUE, UINT64_MAX);
+    s->gpu.vk.vkDestroyFence(s->gpu.vk.device, o.fence, nullptr);
   }
-  if (s->pool) s->vk.vkDestroyCommandPool(s->vk.device, s->pool, nullptr);
+  if (s->gpu.pool) s->gpu.vk.vkDestroyCommandPool(s->gpu.vk.device, s->gpu.pool, nullptr);
   s->instance->sessions.erase(s);
   // Drop queued events that name this session: the handle is about to dangle.
   auto& evs = s->instance->events;

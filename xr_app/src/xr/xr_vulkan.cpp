@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/vk_check.hpp"
+#include "render/vk_layers.hpp"
 #include "xr_check.hpp"
 
 namespace wifixr::app {
@@ -28,16 +29,6 @@ XrFunctionSlot xr_function(const char* name, Fn& out) {
 Status load_xr_functions(XrInstance instance, std::initializer_list<XrFunctionSlot> functions) {
   for (const XrFunctionSlot& f : functions) XR_TRY(xrGetInstanceProcAddr(instance, f.name, f.slot));
   return Ok{};
-}
-
-bool has_layer(const char* name) {
-  std::uint32_t n = 0;
-  vkEnumerateInstanceLayerProperties(&n, nullptr);
-  std::vector<VkLayerProperties> layers(n);
-  vkEnumerateInstanceLayerProperties(&n, layers.data());
-  for (auto& l : layers)
-    if (!std::strcmp(l.layerName, name)) return true;
-  return false;
 }
 
 Status check_api_version(XrVersion min_supported) {
@@ -102,30 +93,52 @@ struct VulkanCreateInfos {
   }
 };
 
-// XR_KHR_vulkan_enable2: the runtime creates the instance and device from our create infos.
-Status create_with_enable2(const XrRuntime& rt, VulkanCreateInfos& info, VulkanHandles& vk) {
-  const XrInstance xr = rt.instance.get();
-  PFN_xrGetVulkanGraphicsRequirements2KHR get_reqs = nullptr;
+// The instance functions of both extensions' paths; each path loads its four.
+struct RuntimeVulkanFunctions {
+  PFN_xrGetVulkanGraphicsRequirements2KHR requirements2 = nullptr;  // XR_KHR_vulkan_enable2
   PFN_xrCreateVulkanInstanceKHR create_instance = nullptr;
-  PFN_xrGetVulkanGraphicsDevice2KHR get_device = nullptr;
+  PFN_xrGetVulkanGraphicsDevice2KHR graphics_device2 = nullptr;
   PFN_xrCreateVulkanDeviceKHR create_device = nullptr;
-  XR_PASS_ERROR(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirements2KHR", get_reqs),
-                                       xr_function("xrCreateVulkanInstanceKHR", create_instance),
-                                       xr_function("xrGetVulkanGraphicsDevice2KHR", get_device),
-                                       xr_function("xrCreateVulkanDeviceKHR", create_device)}));
-  XR_PASS_ERROR(check_requirements(rt, get_reqs, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR));
+  PFN_xrGetVulkanGraphicsRequirementsKHR requirements = nullptr;  // XR_KHR_vulkan_enable
+  PFN_xrGetVulkanInstanceExtensionsKHR instance_extensions = nullptr;
+  PFN_xrGetVulkanDeviceExtensionsKHR device_extensions = nullptr;
+  PFN_xrGetVulkanGraphicsDeviceKHR graphics_device = nullptr;
+};
+
+Result<RuntimeVulkanFunctions> load_runtime_vulkan_functions(const XrRuntime& rt) {
+  RuntimeVulkanFunctions fn;
+  const XrInstance xr = rt.instance.get();
+  if (rt.vulkan_enable2)
+    XR_PASS_ERROR(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirements2KHR", fn.requirements2),
+                                         xr_function("xrCreateVulkanInstanceKHR", fn.create_instance),
+                                         xr_function("xrGetVulkanGraphicsDevice2KHR", fn.graphics_device2),
+                                         xr_function("xrCreateVulkanDeviceKHR", fn.create_device)}));
+  else
+    XR_PASS_ERROR(
+        load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirementsKHR", fn.requirements),
+                               xr_function("xrGetVulkanInstanceExtensionsKHR", fn.instance_extensions),
+                               xr_function("xrGetVulkanDeviceExtensionsKHR", fn.device_extensions),
+                               xr_function("xrGetVulkanGraphicsDeviceKHR", fn.graphics_device)}));
+  return fn;
+}
+
+// XR_KHR_vulkan_enable2: the runtime creates the instance and device from our create infos.
+Status create_with_enable2(const XrRuntime& rt, const RuntimeVulkanFunctions& fn, VulkanCreateInfos& info,
+                           VulkanHandles& vk) {
+  const XrInstance xr = rt.instance.get();
+  XR_PASS_ERROR(check_requirements(rt, fn.requirements2, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR));
   info.use_instance_extensions();
   XrVulkanInstanceCreateInfoKHR xci{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
   xci.systemId = rt.system;
   xci.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
   xci.vulkanCreateInfo = &info.instance;
   VkResult vr = VK_SUCCESS;
-  XR_TRY(create_instance(xr, &xci, &vk.instance, &vr));
+  XR_TRY(fn.create_instance(xr, &xci, &vk.instance, &vr));
   if (vr != VK_SUCCESS) return xr_fail("vkCreateInstance through the runtime: " + render::vk_result_name(vr));
   XrVulkanGraphicsDeviceGetInfoKHR gi{XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR};
   gi.systemId = rt.system;
   gi.vulkanInstance = vk.instance;
-  XR_TRY(get_device(xr, &gi, &vk.physical));
+  XR_TRY(fn.graphics_device2(xr, &gi, &vk.physical));
   auto family = graphics_queue_family(vk.physical);
   XR_PASS_ERROR(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
@@ -134,7 +147,7 @@ Status create_with_enable2(const XrRuntime& rt, VulkanCreateInfos& info, VulkanH
   xdi.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
   xdi.vulkanPhysicalDevice = vk.physical;
   xdi.vulkanCreateInfo = &info.device;
-  XR_TRY(create_device(xr, &xdi, &vk.device, &vr));
+  XR_TRY(fn.create_device(xr, &xdi, &vk.device, &vr));
   if (vr != VK_SUCCESS) return xr_fail("vkCreateDevice through the runtime: " + render::vk_result_name(vr));
   return Ok{};
 }
@@ -153,24 +166,17 @@ Result<std::vector<std::string>> runtime_extension_list(const XrRuntime& rt, Get
 }
 
 // XR_KHR_vulkan_enable: we create the instance and device with the extensions the runtime names.
-Status create_with_enable1(const XrRuntime& rt, VulkanCreateInfos& info, VulkanHandles& vk) {
+Status create_with_enable1(const XrRuntime& rt, const RuntimeVulkanFunctions& fn, VulkanCreateInfos& info,
+                           VulkanHandles& vk) {
   const XrInstance xr = rt.instance.get();
-  PFN_xrGetVulkanGraphicsRequirementsKHR get_reqs = nullptr;
-  PFN_xrGetVulkanInstanceExtensionsKHR get_instance_exts = nullptr;
-  PFN_xrGetVulkanDeviceExtensionsKHR get_device_exts = nullptr;
-  PFN_xrGetVulkanGraphicsDeviceKHR get_device = nullptr;
-  XR_PASS_ERROR(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirementsKHR", get_reqs),
-                                       xr_function("xrGetVulkanInstanceExtensionsKHR", get_instance_exts),
-                                       xr_function("xrGetVulkanDeviceExtensionsKHR", get_device_exts),
-                                       xr_function("xrGetVulkanGraphicsDeviceKHR", get_device)}));
-  XR_PASS_ERROR(check_requirements(rt, get_reqs, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR));
-  auto instance_exts = runtime_extension_list(rt, get_instance_exts);
+  XR_PASS_ERROR(check_requirements(rt, fn.requirements, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR));
+  auto instance_exts = runtime_extension_list(rt, fn.instance_extensions);
   XR_PASS_ERROR(instance_exts);
   for (auto& e : *instance_exts) info.instance_extensions.push_back(e.c_str());
   info.use_instance_extensions();
   XR_VK_TRY(vkCreateInstance(&info.instance, nullptr, &vk.instance));
-  XR_TRY(get_device(xr, rt.system, vk.instance, &vk.physical));
-  auto device_exts = runtime_extension_list(rt, get_device_exts);
+  XR_TRY(fn.graphics_device(xr, rt.system, vk.instance, &vk.physical));
+  auto device_exts = runtime_extension_list(rt, fn.device_extensions);
   XR_PASS_ERROR(device_exts);
   std::vector<const char*> device_names;
   for (auto& e : *device_exts) device_names.push_back(e.c_str());
@@ -207,14 +213,16 @@ XrGraphicsBindingVulkan2KHR XrVulkan::session_binding() const {
 
 Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation,
                                                bool print_progress) {
-  if (validation && !has_layer("VK_LAYER_KHRONOS_validation"))
+  if (validation && !render::instance_layer_available("VK_LAYER_KHRONOS_validation"))
     return xr_fail("Vulkan validation requested but VK_LAYER_KHRONOS_validation is not installed");
   XrVulkan vulkan;
   vulkan.handles = std::make_unique<VulkanHandles>();
   VulkanHandles& vk = *vulkan.handles;
   VulkanCreateInfos info(validation);
-  XR_PASS_ERROR(runtime.vulkan_enable2 ? create_with_enable2(runtime, info, vk)
-                                       : create_with_enable1(runtime, info, vk));
+  auto fn = load_runtime_vulkan_functions(runtime);
+  XR_PASS_ERROR(fn);
+  XR_PASS_ERROR(runtime.vulkan_enable2 ? create_with_enable2(runtime, *fn, info, vk)
+                                       : create_with_enable1(runtime, *fn, info, vk));
   render::ContextOptions co;
   co.validation = validation;
   auto adopted = render::VulkanContext::adopt(
