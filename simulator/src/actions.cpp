@@ -184,6 +184,24 @@ const ActionStateRecord& record_of(Session& s, Action* a, XrPath sub) {
   return s.action_states[{a, sub}];
 }
 
+// An action set's or action's names: both non-empty, the name well-formed.
+XrResult check_names(const char* name, const char* localized) {
+  if (name[0] == '\0') return XR_ERROR_NAME_INVALID;
+  if (!name_ok(name)) return XR_ERROR_PATH_FORMAT_INVALID;
+  if (localized[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
+  return XR_SUCCESS;
+}
+
+// Neither name is taken by a sibling (the instance's action sets, or the set's actions).
+template <class Siblings>
+XrResult check_unique(const Siblings& siblings, const char* name, const char* localized) {
+  for (const auto* sibling : siblings) {
+    if (sibling->name == name) return XR_ERROR_NAME_DUPLICATED;
+    if (sibling->localized_name == localized) return XR_ERROR_LOCALIZED_NAME_DUPLICATED;
+  }
+  return XR_SUCCESS;
+}
+
 }  // namespace
 
 void select_interaction_profiles(Session& s) {
@@ -324,13 +342,11 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
     Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
-    if (info->actionSetName[0] == '\0') return XR_ERROR_NAME_INVALID;
-    if (!name_ok(info->actionSetName)) return XR_ERROR_PATH_FORMAT_INVALID;
-    if (info->localizedActionSetName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
-    for (ActionSet* s : inst->action_sets) {
-      if (s->name == info->actionSetName) return XR_ERROR_NAME_DUPLICATED;
-      if (s->localized_name == info->localizedActionSetName) return XR_ERROR_LOCALIZED_NAME_DUPLICATED;
-    }
+    if (XrResult r = check_names(info->actionSetName, info->localizedActionSetName); r != XR_SUCCESS)
+      return r;
+    if (XrResult r = check_unique(inst->action_sets, info->actionSetName, info->localizedActionSetName);
+        r != XR_SUCCESS)
+      return r;
     auto* set = new ActionSet();
     set->instance = inst;
     set->name = info->actionSetName;
@@ -345,14 +361,7 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
 }
 
 XrResult xrDestroyActionSet(XrActionSet action_set) {
-  return SIM_GUARD("xrDestroyActionSet") {
-    (void)lock;
-    ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::action_set);
-    if (!set) return XR_ERROR_HANDLE_INVALID;
-    destroy_action_set(set);
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return destroy_handle<ActionSet>("xrDestroyActionSet", action_set, ObjType::action_set, destroy_action_set);
 }
 
 XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* out) {
@@ -362,9 +371,7 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
     if (!set) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
     if (set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
-    if (info->actionName[0] == '\0') return XR_ERROR_NAME_INVALID;
-    if (!name_ok(info->actionName)) return XR_ERROR_PATH_FORMAT_INVALID;
-    if (info->localizedActionName[0] == '\0') return XR_ERROR_LOCALIZED_NAME_INVALID;
+    if (XrResult r = check_names(info->actionName, info->localizedActionName); r != XR_SUCCESS) return r;
     switch (info->actionType) {
       case XR_ACTION_TYPE_BOOLEAN_INPUT:
       case XR_ACTION_TYPE_FLOAT_INPUT:
@@ -376,10 +383,8 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
         return XR_ERROR_VALIDATION_FAILURE;
     }
     if (info->countSubactionPaths > 0 && !info->subactionPaths) return XR_ERROR_VALIDATION_FAILURE;
-    for (Action* a : set->actions) {
-      if (a->name == info->actionName) return XR_ERROR_NAME_DUPLICATED;
-      if (a->localized_name == info->localizedActionName) return XR_ERROR_LOCALIZED_NAME_DUPLICATED;
-    }
+    if (XrResult r = check_unique(set->actions, info->actionName, info->localizedActionName); r != XR_SUCCESS)
+      return r;
     std::vector<XrPath> subs;
     for (uint32_t i = 0; i < info->countSubactionPaths; ++i) {
       std::string p;
@@ -404,14 +409,7 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
 }
 
 XrResult xrDestroyAction(XrAction action) {
-  return SIM_GUARD("xrDestroyAction") {
-    (void)lock;
-    Action* a = lookup<Action>(raw(action), ObjType::action);
-    if (!a) return XR_ERROR_HANDLE_INVALID;
-    destroy_action(a);
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return destroy_handle<Action>("xrDestroyAction", action, ObjType::action, destroy_action);
 }
 
 XrResult xrSuggestInteractionProfileBindings(XrInstance instance,

@@ -181,14 +181,7 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
 }
 
 XrResult xrDestroySession(XrSession session) {
-  return SIM_GUARD("xrDestroySession") {
-    (void)lock;
-    Session* s = get_session(session);
-    if (!s) return XR_ERROR_HANDLE_INVALID;
-    destroy_session(s);
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return destroy_handle<Session>("xrDestroySession", session, ObjType::session, destroy_session);
 }
 
 XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
@@ -370,14 +363,7 @@ XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation
 }
 
 XrResult xrDestroySpace(XrSpace space) {
-  return SIM_GUARD("xrDestroySpace") {
-    (void)lock;
-    Space* sp = get_space(space);
-    if (!sp) return XR_ERROR_HANDLE_INVALID;
-    destroy_space(sp);
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return destroy_handle<Space>("xrDestroySpace", space, ObjType::space, destroy_space);
 }
 
 XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
@@ -537,14 +523,7 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
 }
 
 XrResult xrDestroySwapchain(XrSwapchain swapchain) {
-  return SIM_GUARD("xrDestroySwapchain") {
-    (void)lock;
-    Swapchain* sc = get_swapchain(swapchain);
-    if (!sc) return XR_ERROR_HANDLE_INVALID;
-    destroy_swapchain(sc);
-    return XR_SUCCESS;
-  }
-  SIM_END;
+  return destroy_handle<Swapchain>("xrDestroySwapchain", swapchain, ObjType::swapchain, destroy_swapchain);
 }
 
 XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,

@@ -37,4 +37,18 @@ bool bad_struct(const T* p, XrStructureType t) {
 
 void print_error(const char* fn, const std::string& what);
 
+/// The body of xrDestroy{Session,Space,Swapchain,ActionSet,Action}: XR_ERROR_HANDLE_INVALID unless
+/// `handle` is a live object of `type`, else `destroy(object)` (which frees it and its children).
+template <class T, class Handle>
+XrResult destroy_handle(const char* fn, Handle handle, ObjType type, void (*destroy)(T*)) {
+  return SIM_GUARD(fn) {
+    (void)lock;
+    T* object = lookup<T>(raw(handle), type);
+    if (!object) return XR_ERROR_HANDLE_INVALID;
+    destroy(object);
+    return XR_SUCCESS;
+  }
+  SIM_END;
+}
+
 }  // namespace wifixr::sim

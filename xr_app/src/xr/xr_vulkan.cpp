@@ -1,6 +1,7 @@
 // @brief create_vulkan_through_runtime: XR_KHR_vulkan_enable2 and XR_KHR_vulkan_enable paths.
 #include "xr_vulkan.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <initializer_list>
 #include <iostream>
@@ -13,6 +14,21 @@
 #include "xr_check.hpp"
 
 namespace wifixr::app {
+
+struct VulkanHandles {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  std::uint32_t queue_family = 0;  // the first graphics family; queue 0 is the one used
+  VulkanHandles() = default;
+  VulkanHandles(const VulkanHandles&) = delete;
+  VulkanHandles& operator=(const VulkanHandles&) = delete;
+  ~VulkanHandles() {
+    if (device) vkDestroyDevice(device, nullptr);
+    if (instance) vkDestroyInstance(instance, nullptr);
+  }
+};
+
 namespace {
 
 /// An instance function to load: its name and where its pointer goes.
@@ -196,10 +212,10 @@ Error vk_call_error(VkResult result, const char* call, const char* file, int lin
                             ":" + std::to_string(line));
 }
 
-VulkanHandles::~VulkanHandles() {
-  if (device) vkDestroyDevice(device, nullptr);
-  if (instance) vkDestroyInstance(instance, nullptr);
-}
+XrVulkan::XrVulkan() = default;
+XrVulkan::~XrVulkan() = default;
+XrVulkan::XrVulkan(XrVulkan&&) noexcept = default;
+XrVulkan& XrVulkan::operator=(XrVulkan&&) noexcept = default;
 
 XrGraphicsBindingVulkan2KHR XrVulkan::session_binding() const {
   XrGraphicsBindingVulkan2KHR binding{XR_TYPE_GRAPHICS_BINDING_VULKAN2_KHR};

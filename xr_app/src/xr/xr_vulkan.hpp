@@ -3,7 +3,6 @@
 // them with the extensions it lists), adopted by the renderer's VulkanContext.
 #pragma once
 
-#include <cstdint>
 #include <memory>
 
 #include "common/result.hpp"
@@ -12,20 +11,18 @@
 
 namespace wifixr::app {
 
-/// The raw Vulkan handles: created for the runtime, owned and destroyed here (device first).
-struct VulkanHandles {
-  VkInstance instance = VK_NULL_HANDLE;
-  VkPhysicalDevice physical = VK_NULL_HANDLE;
-  VkDevice device = VK_NULL_HANDLE;
-  std::uint32_t queue_family = 0;  ///< the first graphics family; queue 0 is the one used
-  VulkanHandles() = default;
-  VulkanHandles(const VulkanHandles&) = delete;
-  VulkanHandles& operator=(const VulkanHandles&) = delete;
-  ~VulkanHandles();
-};
+/// The raw instance, physical device, device and queue family made for the runtime; owned (and
+/// destroyed, device first) by XrVulkan. Defined in xr_vulkan.cpp: the renderer sees them only
+/// through `context`, the session through session_binding().
+struct VulkanHandles;
 
 /// The handles and the context adopted over them; the context goes first on destruction.
 struct XrVulkan {
+  XrVulkan();
+  ~XrVulkan();
+  XrVulkan(XrVulkan&&) noexcept;
+  XrVulkan& operator=(XrVulkan&&) noexcept;
+
   std::unique_ptr<VulkanHandles> handles;
   std::unique_ptr<render::VulkanContext> context;
 
