@@ -105,13 +105,189 @@ double idw(const std::vector<KrigingPoint>& pts, double x, double y, std::size_t
 
 }  // namespace
 
-Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& opt) {
+namespace {
+
+// Everything a fold trains, and the predictions it makes from it.
+struct TrainedFold {
+  NetworkSet nets;
+  std::optional<BakedLayers> baked, baked_ap;
+  std::optional<ScanModel> corrected;  // the bake's model: its device offsets
+  ScanModel raw;                       // scan values without offsets: the baselines' data
+};
+
+const float* layer_values(const std::optional<BakedLayers>& layers, const std::string& key) {
+  if (!layers) return nullptr;
+  for (std::size_t l = 0; l < layers->layers.size(); ++l) {
+    if (layers->layers[l].key == key) return layers->values(l);
+  }
+  return nullptr;
+}
+
+// The per-fold work of evaluate_bake: trains on `train`, scores on `test`, adds to the sums.
+class FoldScorer {
+ public:
+  FoldScorer(const EvalOptions& opt, const BakeArea& area, const EnuFrame& frame,
+             const std::optional<BakedLayers>& truth, const BakeOptions& bake)
+      : opt_(opt),
+        area_(area),
+        frame_(frame),
+        truth_(truth),
+        bake_(bake),
+        np_(opt.predictors.size()),
+        pooled_(np_),
+        banded_(np_),
+        per_net_(np_),
+        against_truth_(np_) {
+    if (truth_) truth_frame_.emplace(truth_->origin);
+    plain_ = bake_;
+    plain_.scan.device_offsets = false;
+    plain_.scan.non_detections = false;
+    ap_max_ = bake_;
+    ap_max_.method = BakeMethod::kGrid;
+  }
+
+  Result<TrainedFold> train(const std::string& fold, const Split& split) const {
+    TrainedFold t;
+    t.nets = group_networks(split.samples, opt_.pipeline.key, opt_.pipeline.filter);
+    if (t.nets.networks.empty()) return t;
+    if (wants("bake")) {
+      auto b = bake_layers(split.samples, t.nets, area_, bake_);
+      if (!b.ok()) return fail("eval-bake", fold + ": " + b.error().message());
+      t.baked = std::move(b.value());
+      t.corrected.emplace(fit_scan_model(split.samples, split.enu, t.nets, bake_));
+    }
+    if (wants("ap-max")) {
+      auto b = bake_layers(split.samples, t.nets, area_, ap_max_);
+      if (!b.ok()) return fail("eval-bake", fold + ": " + b.error().message());
+      t.baked_ap = std::move(b.value());
+    }
+    t.raw = fit_scan_model(split.samples, split.enu, t.nets, plain_);
+    return t;
+  }
+
+  // Scores every held-out scan (`scans` of `test_nets`) of a network the fold trained on;
+  // returns how many.
+  std::size_t score(const TrainedFold& t, const NetworkSet& test_nets, const ScanTable& scans) {
+    std::size_t scored = 0;
+    for (std::size_t tn = 0; tn < test_nets.networks.size(); ++tn) {
+      const std::string& key = test_nets.networks[tn].key;
+      const auto n = std::find_if(t.nets.networks.begin(), t.nets.networks.end(),
+                                  [&](const Network& net) { return net.key == key; }) -
+                     t.nets.networks.begin();
+      if (n == static_cast<std::ptrdiff_t>(t.nets.networks.size())) continue;
+      scored += score_network(t, static_cast<std::size_t>(n), key, scans, scans.heard[tn]);
+    }
+    return scored;
+  }
+
+  [[nodiscard]] std::size_t scored_total() const { return pooled_.empty() ? 0 : pooled_[0].n; }
+  [[nodiscard]] bool truth_shares_a_network() const { return truth_shared_; }
+
+  std::vector<PredictorScore> scores() const {
+    std::vector<PredictorScore> out;
+    for (std::size_t p = 0; p < np_; ++p) {
+      PredictorScore s;
+      s.name = opt_.predictors[p];
+      s.pooled = pooled_[p].stats();
+      s.vs_truth = against_truth_[p].stats();
+      for (std::size_t b = 0; b < 3; ++b) s.by_distance[b] = banded_[p][b].stats();
+      for (const auto& [k, a] : per_net_[p]) s.by_network[k] = a.stats();
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+
+ private:
+  bool wants(const char* p) const {
+    return std::find(opt_.predictors.begin(), opt_.predictors.end(), p) != opt_.predictors.end();
+  }
+
+  std::size_t score_network(const TrainedFold& t, std::size_t n, const std::string& key,
+                            const ScanTable& scans, const std::vector<ScanValue>& heard) {
+    const auto& det = t.raw.detections[n];
+    if (det.size() < bake_.min_samples) return 0;
+    const float* lb = layer_values(t.baked, key);
+    const float* la = layer_values(t.baked_ap, key);
+    const float* lt = layer_values(truth_, key);
+    if ((wants("bake") && !lb) || (wants("ap-max") && !la) || (truth_ && !lt)) return 0;
+    truth_shared_ = truth_shared_ || lt;
+    const double mean = mean_value_dbm(det);
+    std::optional<LocalKriging> kr;
+    if (wants("kriging")) kr.emplace(network_field(t.raw, n, plain_));
+    for (const ScanValue& v : heard) {
+      const Scan& sc = scans.scans[v.scan];
+      double near2 = std::numeric_limits<double>::infinity(), near_v = 0;
+      for (const auto& p : det) {
+        const double d2 = (p.x_m - sc.x_m) * (p.x_m - sc.x_m) + (p.y_m - sc.y_m) * (p.y_m - sc.y_m);
+        if (d2 < near2) {
+          near2 = d2;
+          near_v = p.value_dbm;
+        }
+      }
+      // The held-out phone's gain, where the training data measured it (same device name).
+      double offset = 0;
+      const std::string& dev = scans.devices[sc.device];
+      for (std::size_t d = 0; t.corrected && d < t.corrected->table.devices.size(); ++d) {
+        if (t.corrected->table.devices[d] == dev) offset = t.corrected->device_offset_db[d];
+      }
+      double truth_dbm = 0;
+      if (truth_) {
+        const glm::dvec3 q = truth_frame_->to_enu(frame_.to_geo({sc.x_m, sc.y_m, 0.0}));
+        truth_dbm = sample_grid(truth_->grid, lt, q.x, q.y);
+      }
+      const double dist = std::sqrt(near2);
+      const std::size_t band = dist < kEvalBandUpper_m[0] ? 0 : dist < kEvalBandUpper_m[1] ? 1 : 2;
+      for (std::size_t p = 0; p < np_; ++p) {
+        const std::string& name = opt_.predictors[p];
+        double pred = 0, held_out_gain = 0;
+        if (name == "bake") {
+          pred = sample_grid(t.baked->grid, lb, sc.x_m, sc.y_m) + offset;
+          held_out_gain = offset;
+        } else if (name == "ap-max") {
+          pred = sample_grid(t.baked_ap->grid, la, sc.x_m, sc.y_m);
+        } else if (name == "idw") {
+          pred = idw(det, sc.x_m, sc.y_m, 8, 2.0);
+        } else if (name == "nearest") {
+          pred = near_v;
+        } else if (name == "mean") {
+          pred = mean;
+        } else if (name == "truth") {
+          pred = truth_dbm;
+        } else {
+          pred = kr->at(sc.x_m, sc.y_m).mean_dbm;
+        }
+        if (truth_) against_truth_[p].add(pred - held_out_gain - truth_dbm);
+        const double err = pred - v.dbm;
+        pooled_[p].add(err);
+        banded_[p][band].add(err);
+        per_net_[p][key].add(err);
+      }
+    }
+    return heard.size();
+  }
+
+  const EvalOptions& opt_;
+  const BakeArea& area_;
+  const EnuFrame& frame_;
+  const std::optional<BakedLayers>& truth_;
+  std::optional<EnuFrame> truth_frame_;
+  BakeOptions bake_, plain_, ap_max_;
+  std::size_t np_;
+  std::vector<Accumulator> pooled_;
+  std::vector<std::array<Accumulator, 3>> banded_;
+  std::vector<std::map<std::string, Accumulator>> per_net_;
+  std::vector<Accumulator> against_truth_;
+  bool truth_shared_ = false;
+};
+
+Result<std::optional<BakedLayers>> check_predictors(const EvalOptions& opt) {
   for (const auto& p : opt.predictors) {
     if (!kPredictors.count(p)) {
       return fail("eval-bake",
                   "unknown predictor '" + p + "' (known: bake, ap-max, idw, nearest, mean, kriging, truth)");
     }
   }
+  if (opt.predictors.empty()) return fail("eval-bake", "no predictors to compare");
   const bool wants_truth =
       std::find(opt.predictors.begin(), opt.predictors.end(), "truth") != opt.predictors.end();
   if (wants_truth && !opt.truth) {
@@ -119,13 +295,17 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
                 "the truth predictor needs a ground-truth layers file (--truth, e.g. a simulated survey's "
                 "truth.wfl)");
   }
-  std::optional<BakedLayers> truth;
-  if (opt.truth) {
-    auto t = read_layers(*opt.truth);
-    if (!t.ok()) return t.error();
-    truth = std::move(t.value());
-  }
-  if (opt.predictors.empty()) return fail("eval-bake", "no predictors to compare");
+  if (!opt.truth) return std::optional<BakedLayers>{};
+  auto t = read_layers(*opt.truth);
+  if (!t.ok()) return t.error();
+  return std::optional<BakedLayers>{std::move(t.value())};
+}
+
+}  // namespace
+
+Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& opt) {
+  auto truth = check_predictors(opt);
+  if (!truth.ok()) return truth.error();
   if (files.empty()) return fail("eval-bake", "no survey files given");
   auto survey = read_surveys(files, opt.pipeline.read);
   if (!survey.ok()) return survey.error();
@@ -139,31 +319,15 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
   const EnuFrame frame(area.origin);
   const auto enu = samples_to_enu(samples, frame, opt.pipeline.bake.threads);
-  std::optional<EnuFrame> truth_frame;
-  if (truth) truth_frame.emplace(truth->origin);
   BakeOptions bake = opt.pipeline.bake;
   bake.progress = nullptr;
   if (bake.file_devices.empty()) bake.file_devices = survey_devices(survey.value());
-  BakeOptions plain = bake;
-  plain.scan.device_offsets = false;
-  plain.scan.non_detections = false;
-  BakeOptions ap_max = bake;
-  ap_max.method = BakeMethod::kGrid;
-  auto wants = [&](const char* p) {
-    return std::find(opt.predictors.begin(), opt.predictors.end(), p) != opt.predictors.end();
-  };
+  FoldScorer scorer(opt, area, frame, truth.value(), bake);
 
   EvalReport report;
   report.folds = opt.folds == FoldKind::kFile       ? "file"
                  : opt.folds == FoldKind::kInSample ? "in-sample"
                                                     : "time:" + std::to_string(opt.time_blocks);
-  const std::size_t np = opt.predictors.size();
-  std::vector<Accumulator> pooled(np);
-  std::vector<std::array<Accumulator, 3>> banded(np);
-  std::vector<std::map<std::string, Accumulator>> per_net(np);
-  std::vector<Accumulator> against_truth(np);
-  bool truth_shares_a_network = false;
-
   for (const Fold& fold : folds.value()) {
     Split train, test;
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -182,128 +346,33 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
       report.fold_summaries.push_back(fs);
       continue;
     }
-    const NetworkSet train_nets = group_networks(train.samples, opt.pipeline.key, opt.pipeline.filter);
     const NetworkSet test_nets = group_networks(test.samples, opt.pipeline.key, NetworkFilter{});
     const ScanTable test_scans = build_scans(test.samples, test.enu, test_nets, bake.file_devices);
     fs.held_out_scans = test_scans.scans.size();
-    if (train_nets.networks.empty()) {
+    auto trained = scorer.train(fold.name, train);
+    if (!trained.ok()) return trained.error();
+    if (trained->nets.networks.empty()) {
       report.notes.push_back(fold.name + ": no network left in the training files after the filters");
       report.fold_summaries.push_back(fs);
       continue;
     }
-    std::optional<BakedLayers> baked, baked_ap;
-    if (wants("bake")) {
-      auto b = bake_layers(train.samples, train_nets, area, bake);
-      if (!b.ok()) return fail("eval-bake", fold.name + ": " + b.error().message());
-      baked = std::move(b.value());
-    }
-    if (wants("ap-max")) {
-      auto b = bake_layers(train.samples, train_nets, area, ap_max);
-      if (!b.ok()) return fail("eval-bake", fold.name + ": " + b.error().message());
-      baked_ap = std::move(b.value());
-    }
-    // The bake's device offsets, to add the held-out phone's back onto the layers.
-    std::optional<ScanModel> corrected;
-    if (wants("bake")) corrected.emplace(fit_scan_model(train.samples, train.enu, train_nets, bake));
-    const ScanModel raw = fit_scan_model(train.samples, train.enu, train_nets, plain);
-    auto layer_of = [](const std::optional<BakedLayers>& L, const std::string& key) -> const float* {
-      if (!L) return nullptr;
-      for (std::size_t l = 0; l < L->layers.size(); ++l) {
-        if (L->layers[l].key == key) return L->values(l);
-      }
-      return nullptr;
-    };
-    for (std::size_t tn = 0; tn < test_nets.networks.size(); ++tn) {
-      const std::string& key = test_nets.networks[tn].key;
-      std::size_t n = train_nets.networks.size();
-      for (std::size_t k = 0; k < train_nets.networks.size(); ++k) {
-        if (train_nets.networks[k].key == key) n = k;
-      }
-      if (n == train_nets.networks.size()) continue;
-      const auto& det = raw.detections[n];
-      if (det.size() < bake.min_samples) continue;
-      const float* lb = layer_of(baked, key);
-      const float* la = layer_of(baked_ap, key);
-      const float* lt = layer_of(truth, key);
-      if ((wants("bake") && !lb) || (wants("ap-max") && !la) || (truth && !lt)) continue;
-      truth_shares_a_network = truth_shares_a_network || lt;
-      const double mean = mean_value_dbm(det);
-      std::optional<LocalKriging> kr;
-      if (wants("kriging")) kr.emplace(network_field(raw, n, plain));
-      for (const ScanValue& v : test_scans.heard[tn]) {
-        const Scan& sc = test_scans.scans[v.scan];
-        double near2 = std::numeric_limits<double>::infinity(), near_v = 0;
-        for (const auto& p : det) {
-          const double d2 = (p.x_m - sc.x_m) * (p.x_m - sc.x_m) + (p.y_m - sc.y_m) * (p.y_m - sc.y_m);
-          if (d2 < near2) {
-            near2 = d2;
-            near_v = p.value_dbm;
-          }
-        }
-        // The held-out phone's gain, where the training data measured it (same device name).
-        double offset = 0;
-        const std::string& dev = test_scans.devices[sc.device];
-        for (std::size_t d = 0; corrected && d < corrected->table.devices.size(); ++d) {
-          if (corrected->table.devices[d] == dev) offset = corrected->device_offset_db[d];
-        }
-        double truth_dbm = 0;
-        if (truth) {
-          const glm::dvec3 t = truth_frame->to_enu(frame.to_geo({sc.x_m, sc.y_m, 0.0}));
-          truth_dbm = sample_grid(truth->grid, lt, t.x, t.y);
-        }
-        const double dist = std::sqrt(near2);
-        const std::size_t band = dist < kEvalBandUpper_m[0] ? 0 : dist < kEvalBandUpper_m[1] ? 1 : 2;
-        for (std::size_t p = 0; p < np; ++p) {
-          const std::string& name = opt.predictors[p];
-          double pred = 0, held_out_gain = 0;
-          if (name == "bake") {
-            pred = sample_grid(baked->grid, lb, sc.x_m, sc.y_m) + offset;
-            held_out_gain = offset;
-          } else if (name == "ap-max") {
-            pred = sample_grid(baked_ap->grid, la, sc.x_m, sc.y_m);
-          } else if (name == "idw") {
-            pred = idw(det, sc.x_m, sc.y_m, 8, 2.0);
-          } else if (name == "nearest") {
-            pred = near_v;
-          } else if (name == "mean") {
-            pred = mean;
-          } else if (name == "truth") {
-            pred = truth_dbm;
-          } else {
-            pred = kr->at(sc.x_m, sc.y_m).mean_dbm;
-          }
-          if (truth) against_truth[p].add(pred - held_out_gain - truth_dbm);
-          const double err = pred - v.dbm;
-          pooled[p].add(err);
-          banded[p][band].add(err);
-          per_net[p][key].add(err);
-        }
-        ++fs.scored;
-      }
-    }
+    fs.scored = scorer.score(trained.value(), test_nets, test_scans);
     report.fold_summaries.push_back(fs);
   }
-  if (pooled[0].n == 0) {
+  if (scorer.scored_total() == 0) {
     return fail(
         "eval-bake",
         "nothing to score: no held-out scan heard a network that the training files also heard (with at "
         "least " +
             std::to_string(bake.min_samples) + " training scans); the files share no network?");
   }
-  if (truth && !truth_shares_a_network) {
-    return fail("eval-bake", opt.truth->string() +
-                                 ": no layer of the truth file has the key of a network the "
-                                 "survey heard (keys are ssid/chN with --key ssid+channel)");
+  if (truth.value() && !scorer.truth_shares_a_network()) {
+    return fail("eval-bake",
+                opt.truth->string() +
+                    ": no layer of the truth file has the key of a network the survey heard (keys "
+                    "are ssid/chN with --key ssid+channel)");
   }
-  for (std::size_t p = 0; p < np; ++p) {
-    PredictorScore s;
-    s.name = opt.predictors[p];
-    s.pooled = pooled[p].stats();
-    s.vs_truth = against_truth[p].stats();
-    for (std::size_t b = 0; b < 3; ++b) s.by_distance[b] = banded[p][b].stats();
-    for (const auto& [k, a] : per_net[p]) s.by_network[k] = a.stats();
-    report.scores.push_back(std::move(s));
-  }
+  report.scores = scorer.scores();
   return report;
 }
 
