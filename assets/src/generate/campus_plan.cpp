@@ -161,12 +161,9 @@ struct Block {
   std::vector<Rect> blocked;  // parking, paths: no buildings here
 };
 
-}  // namespace
-
-Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count) {
-  Rng rng(seed);
-  Layout L;
-  L.half_m = size_m / 2.0;
+// Roads on a jittered grid, and the blocks between them (and the campus edge), inside the
+// sidewalks.
+std::vector<Block> plan_roads_and_blocks(Rng& rng, double size_m, Layout& L) {
   const double half = L.half_m;
   const int roads_per_axis = std::max(2, int(std::lround(size_m / 300.0)));
   const auto xs = road_positions(rng, half, roads_per_axis);
@@ -191,7 +188,13 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
   for (const auto& [y0, y1] : yi) {
     for (const auto& [x0, x1] : xi) blocks.push_back({{x0, y0, x1, y1}});
   }
-  // The mall: the block nearest the origin; a sports field in a corner block.
+  return blocks;
+}
+
+// The mall (the block nearest the origin: lawn, paths, a plaza) and a sports field in a corner
+// block; a corner block too small for the field keeps its buildings.
+void plan_mall_and_field(Rng& rng, std::vector<Block>& blocks, Layout& L) {
+  const double half = L.half_m;
   auto nearest = [&](glm::dvec2 p) {
     std::size_t best = 0;
     for (std::size_t i = 1; i < blocks.size(); ++i) {
@@ -228,7 +231,10 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
       b.use = Block::kBuildings;
     }
   }
-  // Parking lots: a few building blocks give a strip along one road to cars.
+}
+
+// Parking lots: a few building blocks give a strip along one road to cars.
+void plan_parking(Rng& rng, std::vector<Block>& blocks, Layout& L) {
   for (auto& b : blocks) {
     if (b.use != Block::kBuildings || !rng.chance(0.35)) continue;
     const Rect& r = b.rect;
@@ -248,7 +254,10 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
     L.lots.push_back({lot, along_x});
     b.blocked.push_back(lot.grown(6.0));
   }
-  // Footpaths across the building blocks.
+}
+
+// Footpaths across the building blocks, where they cross no parking lot.
+void plan_footpaths(Rng& rng, std::vector<Block>& blocks, Layout& L) {
   for (auto& b : blocks) {
     if (b.use != Block::kBuildings || !rng.chance(0.6)) continue;
     const Rect& r = b.rect;
@@ -275,9 +284,11 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
       L.paths.push_back(s);
     }
   }
+}
 
-  // Buildings: random footprints dropped into building blocks until the count is reached. Sizes
-  // shrink a little as attempts fail so a crowded plan still fills.
+// Buildings: random footprints dropped into building blocks until the count is reached. Sizes
+// shrink a little as attempts fail so a crowded plan still fills.
+Status place_buildings(Rng& rng, const std::vector<Block>& blocks, int building_count, Layout& L) {
   std::vector<std::size_t> building_blocks;
   double total_area = 0.0;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -333,7 +344,11 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
                                        " buildings; use a larger --size-m or fewer buildings");
   }
 
-  // A short walk from each building's longest side to the nearest sidewalk, where it is clear.
+  return Ok{};
+}
+
+// A short walk from each building's longest side to the nearest sidewalk, where it is clear.
+void plan_entrance_walks(const std::vector<Block>& blocks, Layout& L) {
   for (std::size_t i = 0; i < L.buildings.size(); ++i) {
     const Rect& bb = L.buildings[i].bbox;
     std::size_t bi = 0;
@@ -381,6 +396,20 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
     for (const auto& lot : L.lots) clear = clear && !sr.overlaps(lot.rect);
     if (clear) L.paths.push_back(s);
   }
+}
+
+}  // namespace
+
+Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count) {
+  Rng rng(seed);
+  Layout L;
+  L.half_m = size_m / 2.0;
+  std::vector<Block> blocks = plan_roads_and_blocks(rng, size_m, L);
+  plan_mall_and_field(rng, blocks, L);
+  plan_parking(rng, blocks, L);
+  plan_footpaths(rng, blocks, L);
+  if (Status s = place_buildings(rng, blocks, building_count, L); !s) return s.error();
+  plan_entrance_walks(blocks, L);
   return L;
 }
 
