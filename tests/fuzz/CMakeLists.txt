@@ -1,7 +1,8 @@
 # @brief libFuzzer targets for every parser of user files (issue 22): clang only (scripts/fuzz.sh
 # configures build-fuzz with clang, ASan and UBSan). Label `fuzz`; each runs for
 # WIFIXR_FUZZ_SECONDS (default 10, so all of them take about two minutes) from its corpus in
-# tests/fuzz/corpus/NAME (new inputs found go to build-fuzz/fuzz-corpus/NAME). Any crash, leak,
+# tests/fuzz/corpus/NAME and the ptf_source target also from ptf/examples (new inputs found go
+# to build-fuzz/fuzz-corpus/NAME). Any crash, leak,
 # timeout (10 s per input), over 2 GiB of memory or sanitizer report fails the test.
 #
 # The parsers' sources are compiled into one static library with coverage instrumentation (not
@@ -43,6 +44,8 @@ target_link_libraries(wifixr_fuzz_parsers PUBLIC wifixr_options wifixr_common gl
 target_compile_options(wifixr_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 
 set(WIFIXR_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz test runs")
+# Seeds kept elsewhere in the tree (not copied into corpus/): the shipped example PTFs.
+set(_more_seeds_ptf_source ${_src}/ptf/examples)
 add_custom_target(wifixr_fuzz_targets)
 foreach(name layers manifest geojson osm cityjson trees requirements what_if ptf_source sim_path sim_config)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
@@ -50,9 +53,13 @@ foreach(name layers manifest geojson osm cityjson trees requirements what_if ptf
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-corpus/${name})
+  set(_seeds ${_more_seeds_${name}})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    list(PREPEND _seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  endif()
   add_test(NAME fuzz_${name}
     COMMAND fuzz_${name} -max_total_time=${WIFIXR_FUZZ_SECONDS} -max_len=16384 -timeout=10 -rss_limit_mb=2048
-            ${CMAKE_BINARY_DIR}/fuzz-corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+            ${CMAKE_BINARY_DIR}/fuzz-corpus/${name} ${_seeds})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 600)
   add_dependencies(wifixr_fuzz_targets fuzz_${name})
 endforeach()
