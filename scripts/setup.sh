@@ -2,8 +2,9 @@
 # @brief One entry point for a fresh Debian 12 machine: install packages, build, then run.
 #
 #   scripts/setup.sh demo   install + build + run the main job on the bundled default campus
-#   scripts/setup.sh test   install + build + run every test (also the ASan/UBSan unit build and a
-#                           bounded libFuzzer run of every parser: WIFIXR_FUZZ_SECONDS each, default 5)
+#   scripts/setup.sh test   install + check the formatting + build + run every test (also the ASan/UBSan
+#                           unit build and a bounded libFuzzer run of every parser: WIFIXR_FUZZ_SECONDS
+#                           each, default 5)
 #   scripts/setup.sh build  install + build only
 #
 # Idempotent: packages already installed are not reinstalled (apt is not even called), an
@@ -53,9 +54,11 @@ configure_and_build() {
 }
 
 run_tests() {
+  local status=0
+  log "checking the C++ formatting (scripts/format.sh --check)"
+  "$root/scripts/format.sh" --check || status=1
   configure_and_build "$build_dir" "" -DCMAKE_BUILD_TYPE=RelWithDebInfo
   log "running the test suite (build: $build_dir)"
-  local status=0
   (cd "$build_dir" && ctest --output-on-failure -j "$jobs" --timeout 900) || status=1
   configure_and_build "$asan_dir" wifixr_unit_tests -DCMAKE_BUILD_TYPE=Debug -DWIFIXR_SANITIZE=ON \
     -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1  # line tables are all the reports need
