@@ -34,7 +34,7 @@ function(wifixr_test name)
   endif()
 endfunction()
 
-foreach(area assets survey analysis render volume ptf simulator xr_app import cli fuzz bench)
+foreach(area common assets survey analysis render volume ptf simulator xr_app import cli fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

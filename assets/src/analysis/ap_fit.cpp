@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assets/bake/grid.hpp"
+#include "common/parallel_for.hpp"
 
 namespace wifixr::assets {
 

@@ -9,6 +9,7 @@
 
 #include "assets/bake/grid.hpp"
 #include "assets/survey/wigle_reader.hpp"
+#include "common/parallel_for.hpp"
 
 namespace wifixr::assets {
 

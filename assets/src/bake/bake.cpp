@@ -9,6 +9,7 @@
 
 #include "assets/bake/biharmonic.hpp"
 #include "assets/bake/scan_bake.hpp"
+#include "common/parallel_for.hpp"
 
 namespace wifixr::assets {
 

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <utility>
 
+#include "common/parallel_for.hpp"
+
 namespace wifixr::assets {
 
 double biharmonic_green(double r) {

@@ -8,6 +8,8 @@
 #include <limits>
 #include <unordered_set>
 
+#include "common/parallel_for.hpp"
+
 namespace wifixr::assets {
 
 double estimate_detection_rate(const ScanModel& m) {

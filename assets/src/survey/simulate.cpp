@@ -12,6 +12,7 @@
 
 #include "assets/bake/grid.hpp"
 #include "common/atomic_file.hpp"
+#include "common/parallel_for.hpp"
 
 namespace wifixr::assets {
 

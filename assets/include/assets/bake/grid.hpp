@@ -31,31 +31,4 @@ struct GridSpec {
 /// ENU), centred on that rectangle; at least 2×2 nodes.
 GridSpec grid_covering(double min_x_m, double min_y_m, double max_x_m, double max_y_m, double cell_m);
 
-/// Runs fn(begin, end) over [0, n) split into `threads` contiguous chunks (threads ≤ 1: inline).
-template <typename Fn>
-void parallel_for(std::size_t n, int threads, Fn&& fn);
-
 }  // namespace wifixr::assets
-
-#include <algorithm>
-#include <thread>
-#include <vector>
-
-template <typename Fn>
-void wifixr::assets::parallel_for(std::size_t n, int threads, Fn&& fn) {
-  const std::size_t t =
-      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n));
-  if (t <= 1) {
-    fn(std::size_t{0}, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(t - 1);
-  const std::size_t chunk = (n + t - 1) / t;
-  for (std::size_t k = 1; k < t; ++k) {
-    const std::size_t b = k * chunk, e = std::min(n, b + chunk);
-    if (b < e) pool.emplace_back([&fn, b, e] { fn(b, e); });
-  }
-  fn(std::size_t{0}, std::min(n, chunk));
-  for (auto& th : pool) th.join();
-}
