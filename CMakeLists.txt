@@ -29,7 +29,12 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Eigen3 QUIET NO_MODULE)
+# The biharmonic bake (assets/src/bake/biharmonic.cpp) solves with Eigen: required, with a clear message.
+find_package(Eigen3 NO_MODULE)
+if(NOT TARGET Eigen3::Eigen)
+  message(FATAL_ERROR "Eigen 3 not found: the biharmonic bake (assets/src/bake/biharmonic.cpp) needs it. "
+                      "Install libeigen3-dev (listed in scripts/packages.txt) or set Eigen3_DIR.")
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

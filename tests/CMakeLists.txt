@@ -34,6 +34,14 @@ function(wifixr_test name)
   endif()
 endfunction()
 
+# Configuring without Eigen stops at once, naming what needs it (it was found QUIET, and the build
+# failed later in biharmonic.cpp).
+add_test(NAME build.eigen_required
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${WIFIXR_TEST_OUTPUT_DIR}/no_eigen -G ${CMAKE_GENERATOR}
+          -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+set_tests_properties(build.eigen_required PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "Eigen 3 not found: the biharmonic bake")
+
 foreach(area common assets survey analysis render volume ptf simulator xr_app import cli fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
