@@ -12,3 +12,8 @@ wifixr_test(render_core_tests
   SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp test_scene_goldens.cpp
   LIBS wifixr_test_support
   LABELS gpu)
+
+# Members named in render's header comments exist (volume_renderer.hpp once documented a `pipeline_`).
+file(GLOB WIFIXR_RENDER_HEADERS ${CMAKE_SOURCE_DIR}/render/include/render/*.hpp)
+add_test(NAME render.doc_members COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_members_test.sh ${WIFIXR_RENDER_HEADERS})
+set_tests_properties(render.doc_members PROPERTIES LABELS "unit")

@@ -256,7 +256,7 @@ class VolumeRenderer {
                               std::string key, bool every_sample, const std::string& where) const;
   std::atomic<bool> multiview_used_{false};  ///< a multiview pass was recorded (prepare builds that copy too)
   std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
-  std::string user_key_;       ///< user PTF in pipeline_ (empty: built-in)
+  std::string user_key_;       ///< user PTF in march_ (empty: built-in)
   bool every_sample_ = false;  ///< user PTF declared `@march every_sample`
   // Band shells: the pre-pass pipeline (one view per draw), this size's targets, and a 1×1
   // interval image that keeps binding 7 complete in the other modes.
