@@ -16,6 +16,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/panic.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::ptf {
 namespace {
@@ -109,9 +110,9 @@ Error map_messages(const std::string& log, const PtfSource& src, const std::stri
 }
 
 std::shared_ptr<const std::vector<std::uint32_t>> read_spirv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return nullptr;
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto read = read_file(path, "SPIR-V cache file", kMaxLargeFileBytes);
+  if (!read) return nullptr;
+  const std::string& bytes = *read;
   if (bytes.size() < 20 || bytes.size() % 4 != 0) return nullptr;
   auto words = std::make_shared<std::vector<std::uint32_t>>(bytes.size() / 4);
   std::memcpy(words->data(), bytes.data(), bytes.size());

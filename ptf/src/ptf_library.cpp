@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::ptf {
 namespace fs = std::filesystem;
@@ -87,17 +88,16 @@ void PtfLibrary::add_folder(const fs::path& folder) { watcher_.watch_folder(fold
 void PtfLibrary::load_saved() {
   saved_json_.clear();
   if (values_file_.empty()) return;
-  std::ifstream in(values_file_);
-  if (!in) return;
-  std::ostringstream text;
-  text << in.rdbuf();
-  const bool shallow = json_nesting_ok(values_file_.string(), text.str()).ok();
-  const auto j = shallow ? nlohmann::json::parse(text.str(), nullptr, false) : nlohmann::json(nullptr);
+  const auto read = read_file(values_file_, "saved PTF values");
+  if (!read) return;
+  const std::string& text = *read;
+  const bool shallow = json_nesting_ok(values_file_.string(), text).ok();
+  const auto j = shallow ? nlohmann::json::parse(text, nullptr, false) : nlohmann::json(nullptr);
   if (j.is_discarded() || !j.is_object()) {
     messages_.push_back(values_file_.string() + ": not a JSON object; saved PTF values ignored (kept on disk until a value is set)");
     return;
   }
-  saved_json_ = text.str();
+  saved_json_ = text;
 }
 
 // Values for a freshly compiled entry: the previous values by name (reload), else saved, else default.
@@ -313,7 +313,7 @@ Status PtfLibrary::set_value(const std::string& name, const ParamValue& value) {
   PtfEntry& e = entries_[std::size_t(current_)];
   for (std::size_t i = 0; i < e.params().size(); ++i) {
     if (e.params()[i].name != name) continue;
-    if (auto s = check_param_value(e.params()[i], value); !s.ok()) return s.error();
+    WIFIXR_TRY(check_param_value(e.params()[i], value));
     e.values[i] = value;
     values_dirty_ = true;
     save_if_due();

@@ -8,7 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "common/text_file.hpp"
+#include "common/parse.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::ptf {
 namespace {
@@ -22,11 +23,9 @@ std::string trim(const std::string& s) {
 }
 
 bool parse_float(const std::string& text, float& out) {
-  const std::string t = trim(text);
-  if (t.empty()) return false;
-  char* end = nullptr;
-  out = std::strtof(t.c_str(), &end);
-  return end == t.c_str() + t.size() && std::isfinite(out);
+  const auto v = parse_number<float>(trim(text));
+  if (v) out = *v;
+  return v.ok();
 }
 
 // Comments replaced by spaces (newlines kept), so the guard sees code with the user's line numbers.
@@ -88,7 +87,7 @@ Status check_loops(const std::string& file, const std::string& text) {
     const std::string bound = h.str(4);
     if (bound != "PTF_MAX_NETWORKS" && bound != "PTF_MAX_CHANNELS") {
       const bool digits = !bound.empty() && std::all_of(bound.begin(), bound.end(), ::isdigit);
-      if (!digits || bound.size() > 5 || std::stoi(bound) > kMaxForBound)
+      if (!digits || bound.size() > 5 || parse_number<int>(bound).value() > kMaxForBound)
         return fail(where(file, line), "loop bound `" + bound + "` is not allowed; " + kLoopRule);
     }
     // The body: a braced block or one statement.
@@ -220,7 +219,7 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
         return fail(decl.name, who + ": expected a whole number, got `" + text + "`");
       break;
   }
-  if (auto s = check_param_value(decl, v); !s.ok()) return s.error();
+  WIFIXR_TRY(check_param_value(decl, v));
   return v;
 }
 
@@ -280,16 +279,15 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
       const std::string kind = m.str(1), rest = m.str(2);
       const std::string w = where(src.file_name, line);
       if (kind == "param") {
-        auto d = parse_param_line(src.file_name, line, rest);
-        if (!d.ok()) return d.error();
-        if (!names.insert(d->name).second) return fail(w, "parameter `" + d->name + "` is declared twice");
-        if (d->type == ParamType::color) next_scalar = (next_scalar + 3) / 4 * 4;
-        d->slot = next_scalar;
-        next_scalar += d->type == ParamType::color ? 4 : 1;
+        WIFIXR_TRY_ASSIGN(auto d, parse_param_line(src.file_name, line, rest));
+        if (!names.insert(d.name).second) return fail(w, "parameter `" + d.name + "` is declared twice");
+        if (d.type == ParamType::color) next_scalar = (next_scalar + 3) / 4 * 4;
+        d.slot = next_scalar;
+        next_scalar += d.type == ParamType::color ? 4 : 1;
         if (next_scalar > kUserScalars)
           return fail(w, "too many parameters (" + std::to_string(kUserScalars) +
                              " slots: one per float/int/bool, four per colour)");
-        src.params.push_back(std::move(d).value());
+        src.params.push_back(std::move(d));
       } else if (kind == "march") {
         const std::string v = trim(rest);
         if (saw_march) return fail(w, "`@march` is declared twice");
@@ -310,7 +308,7 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
       in_doc = false;
     }
   }
-  if (auto s = check_loops(src.file_name, text); !s.ok()) return s.error();
+  WIFIXR_TRY(check_loops(src.file_name, text));
   {
     // The loop budget's own names: a PTF that could reset the counter would bypass it.
     static const std::regex budget_names(R"(\bptf_loop_\w*)");
@@ -328,9 +326,8 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
 }
 
 Result<PtfSource> load_ptf_source(const std::string& path) {
-  auto text = read_text_file(path, "PTF file");
-  if (!text.ok()) return text.error();
-  return parse_ptf_source(path, std::move(*text));
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "PTF file"));
+  return parse_ptf_source(path, std::move(text));
 }
 
 void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values) {

@@ -2,7 +2,8 @@
 #include "render/baked_layers_input.hpp"
 
 #include <algorithm>
-#include <charconv>
+
+#include "common/parse.hpp"
 
 namespace wifixr::render {
 namespace {
@@ -28,9 +29,8 @@ Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked, const
       for (std::size_t i = 0; i < baked.layers.size(); ++i)
         if (baked.layers[i].key == s) found = i;
       if (found == baked.layers.size()) {
-        std::size_t index = 0;
-        auto r = std::from_chars(s.data(), s.data() + s.size(), index);
-        if (r.ec == std::errc() && r.ptr == s.data() + s.size() && index < baked.layers.size()) found = index;
+        const auto index = parse_number<std::size_t>(s, {}, {.trim = false, .plus = false});
+        if (index && *index < baked.layers.size()) found = *index;
       }
       if (found == baked.layers.size()) return fail(where, "no network '" + s + "' in the layers file");
       chosen.push_back(found);

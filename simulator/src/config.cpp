@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -12,7 +11,8 @@
 #include <sstream>
 
 #include "common/json_guard.hpp"
-#include "common/text_file.hpp"
+#include "common/parse.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::sim {
 namespace {
@@ -24,21 +24,15 @@ struct Option {
   Setter set;
 };
 
-bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
+// A finite number (blanks and '+' allowed) or a count of bare digits; false leaves `out` as it was.
+template <typename T>
+bool parse_into(const std::string& s, T& out, const NumberSyntax& syntax) {
+  const auto v = parse_number<T>(s, {}, syntax);
+  if (v) out = *v;
+  return v.ok();
 }
-
-bool parse_u64(const std::string& s, uint64_t& out) {
-  if (s.empty() || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
-    return false;
-  errno = 0;
-  out = std::strtoull(s.c_str(), nullptr, 10);
-  return errno == 0;
-}
+bool parse_double(const std::string& s, double& out) { return parse_into(s, out, {}); }
+bool parse_u64(const std::string& s, uint64_t& out) { return parse_into(s, out, {.trim = false, .plus = false}); }
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> parts;
@@ -223,7 +217,7 @@ bool is_eye_size_key(const std::string& key) {
 }
 
 bool load_file(SimConfig& out, const std::string& path, bool& eye_size_set, std::string& error) {
-  auto text = wifixr::read_text_file(path, "configuration file");
+  auto text = wifixr::read_file(path, "configuration file");
   if (!text.ok()) {
     error = text.error().message();
     return false;

@@ -1,13 +1,12 @@
 // @brief Path file parser and time-based sampling.
 #include "path_script.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
-#include "common/text_file.hpp"
+#include "common/parse.hpp"
+#include "common/read_file.hpp"
 #include "pose_math.hpp"
 
 namespace wifixr::sim {
@@ -20,12 +19,9 @@ bool parse_floats(const std::string& text, float* out, size_t n) {
     bool last = i + 1 == n;
     if (last != (comma == std::string::npos)) return false;
     std::string part = text.substr(start, last ? std::string::npos : comma - start);
-    if (part.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    double v = std::strtod(part.c_str(), &end);
-    if (errno != 0 || end != part.c_str() + part.size() || !std::isfinite(v)) return false;
-    out[i] = static_cast<float>(v);
+    const auto v = parse_number<double>(part);
+    if (!v) return false;
+    out[i] = static_cast<float>(*v);
     start = comma + 1;
   }
   return true;
@@ -110,7 +106,7 @@ bool load_path_script(const std::string& path, const TrackedState& rest, std::ve
                       std::string& error) {
   out.clear();
   // Regular files only, capped (a FIFO or /dev/zero as --path read forever).
-  auto text = wifixr::read_text_file(path, "path file");
+  auto text = wifixr::read_file(path, "path file");
   if (!text.ok()) {
     error = text.error().message();
     return false;
@@ -126,10 +122,8 @@ bool load_path_script(const std::string& path, const TrackedState& rest, std::ve
     std::string tok;
     if (!(tokens >> tok)) continue;
     auto where = path + ":" + std::to_string(line_no) + ": ";
-    char* end = nullptr;
-    errno = 0;
-    double t = std::strtod(tok.c_str(), &end);
-    if (errno != 0 || end != tok.c_str() + tok.size() || !std::isfinite(t) || t < 0) {
+    const double t = parse_number<double>(tok).value_or(-1.0);
+    if (t < 0) {
       error = where + "the line must start with a time in seconds >= 0, got '" + tok + "'";
       return false;
     }

@@ -1,10 +1,10 @@
 // @brief `wifixr eval-bake FILES...`: hold-out error of the bake against simple baselines.
-#include <charconv>
 #include <iostream>
 
 #include "assets/bake/evaluate.hpp"
 #include "command.hpp"
 #include "common/atomic_file.hpp"
+#include "common/parse.hpp"
 #include "survey_cli.hpp"
 
 namespace wifixr::app {
@@ -28,14 +28,12 @@ Result<assets::EvalOptions> to_eval_options(const Args& a) {
   } else if (a.folds == "in-sample") {
     o.folds = assets::FoldKind::kInSample;
   } else if (a.folds.rfind("time:", 0) == 0) {
-    const std::string n = a.folds.substr(5);
-    int blocks = 0;
-    auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), blocks);
-    if (ec != std::errc() || p != n.data() + n.size() || blocks < 2 || blocks > 1000) {
+    const auto blocks = parse_number<int>(a.folds.substr(5), "--folds", {.trim = false, .plus = false});
+    if (!blocks || *blocks < 2 || *blocks > 1000) {
       return fail("--folds", "time:N needs a whole number of blocks N from 2 to 1000, got '" + a.folds + "'");
     }
     o.folds = assets::FoldKind::kTime;
-    o.time_blocks = blocks;
+    o.time_blocks = *blocks;
   } else {
     return fail("--folds", "expected file, time:N or in-sample, got '" + a.folds + "'");
   }

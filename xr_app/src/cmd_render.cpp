@@ -1,5 +1,4 @@
 // @brief `wifixr render`: one headless frame of a scene to PNG.
-#include <charconv>
 #include <filesystem>
 #include <vector>
 #include <iostream>
@@ -10,6 +9,7 @@
 #include <limits>
 
 #include "command.hpp"
+#include "common/parse.hpp"
 #include "headless_render.hpp"
 #include "user_ptf.hpp"
 #include "assets/bake/layers.hpp"
@@ -32,13 +32,11 @@ std::optional<glm::vec3> parse_vec3(const std::string& text) {
 std::optional<std::pair<std::uint32_t, std::uint32_t>> parse_size(const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) return std::nullopt;
-  std::uint32_t w = 0, h = 0;
-  auto r1 = std::from_chars(text.data(), text.data() + x, w);
-  auto r2 = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-  if (r1.ec != std::errc() || r1.ptr != text.data() + x || r2.ec != std::errc() || r2.ptr != text.data() + text.size())
-    return std::nullopt;
-  if (w == 0 || h == 0 || w > 16384 || h > 16384) return std::nullopt;
-  return std::make_pair(w, h);
+  constexpr NumberSyntax kStrict{.trim = false, .plus = false};
+  const auto w = parse_number<std::uint32_t>(std::string_view(text).substr(0, x), {}, kStrict);
+  const auto h = parse_number<std::uint32_t>(std::string_view(text).substr(x + 1), {}, kStrict);
+  if (!w || !h || *w == 0 || *h == 0 || *w > 16384 || *h > 16384) return std::nullopt;
+  return std::make_pair(*w, *h);
 }
 
 Result<render::ScenePasses> parse_passes(const std::string& text) {
@@ -92,10 +90,7 @@ Status enable_networks(ptf::PtfParams& p, const ptf::WifiLayers& layers, const s
     int index = -1;
     for (std::size_t i = 0; i < layers.networks.size(); ++i)
       if (layers.networks[i].name == item) index = int(i);
-    if (index < 0) {
-      auto r = std::from_chars(item.data(), item.data() + item.size(), index);
-      if (r.ec != std::errc() || r.ptr != item.data() + item.size()) index = -1;
-    }
+    if (index < 0) index = parse_number<int>(item, {}, {.trim = false, .plus = false}).value_or(-1);
     if (index < 0 || index >= p.network_count) {
       std::string names;
       for (std::size_t i = 0; i < layers.networks.size(); ++i)
@@ -120,19 +115,17 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
   if (v.synthetic) {
     layers = ptf::default_campus_networks();
   } else if (scene.manifest.layers) {
-    auto baked = assets::read_layers(*scene.manifest.layers);
-    if (!baked.ok()) return baked.error();
-    if (Status s = assets::check_layers_origin(*baked, scene.manifest.origin, scene.manifest.layers->string()); !s.ok())
+    WIFIXR_TRY_ASSIGN(auto baked, assets::read_layers(*scene.manifest.layers));
+    if (Status s = assets::check_layers_origin(baked, scene.manifest.origin, scene.manifest.layers->string()); !s.ok())
       return s.error();
     // More networks than can be drawn at once: --networks chooses which to load.
     std::vector<std::string> select;
-    if (baked->layers.size() > std::size_t(ptf::kMaxNetworks)) {
+    if (baked.layers.size() > std::size_t(ptf::kMaxNetworks)) {
       std::stringstream in(v.networks);
       for (std::string item; std::getline(in, item, ',');) select.push_back(item);
     }
-    auto converted = render::layers_from_bake(*baked, select, scene.manifest.layers->string());
-    if (!converted.ok()) return converted.error();
-    layers = std::move(converted).value();
+    WIFIXR_TRY_ASSIGN(auto converted, render::layers_from_bake(baked, select, scene.manifest.layers->string()));
+    layers = std::move(converted);
     if (!select.empty()) {
       VolumeArgs all = v;
       all.networks.clear();
@@ -188,7 +181,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     user_file = std::filesystem::path(v.ptf_list);
   } else if (!v.ptf_list.empty()) {
     user_file.reset();
-    if (auto s = ptf::apply_ptf_list(shot.ptf, v.ptf_list); !s.ok()) return s;
+    WIFIXR_TRY(ptf::apply_ptf_list(shot.ptf, v.ptf_list));
   }
   if (!v.ptf_params.empty() && !user_file)
     return fail("--ptf-param", "needs a user PTF (--ptf FILE, or a scene whose user_ptf names a file)");
@@ -217,12 +210,12 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     shot.ptf.network_a = a;
     shot.ptf.network_b = b;
   }
-  if (auto s = enable_networks(shot.ptf, layers, v.networks); !s.ok()) return s;
+  WIFIXR_TRY(enable_networks(shot.ptf, layers, v.networks));
   if (auto s = ptf::check_covers(layers, glm::vec2(scene.map.corners_enu_m[0]), glm::vec2(scene.map.corners_enu_m[2]),
                                  layers.cell_m);
       !s.ok())
     return s;
-  if (auto s = ptf::validate_params(shot.ptf, layers); !s.ok()) return s;
+  WIFIXR_TRY(ptf::validate_params(shot.ptf, layers));
   shot.layers = &layers;
   shot.march = v.volume == "reference"     ? render::MarchMode::reference
                : v.volume == "floor"       ? render::MarchMode::floor

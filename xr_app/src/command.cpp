@@ -1,10 +1,11 @@
 // @brief The subcommand registry and the shared failure report.
 #include "command.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <streambuf>
+
+#include "common/parse.hpp"
 
 namespace wifixr::app {
 
@@ -28,12 +29,6 @@ std::string printable(std::string_view s) {
     out += (c < 0x20 && c != '\n' && c != '\t') || c == 0x7f ? '?' : ch;
   }
   return out;
-}
-
-std::string_view trim(std::string_view t) {
-  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
-  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
-  return t;
 }
 
 // Passes text on to `to` with control characters (but newline and tab) replaced by '?'.
@@ -83,13 +78,9 @@ int report_usage(const std::string& command, const std::string& message) {
 }
 
 std::optional<double> parse_finite_number(std::string_view text) {
-  text = trim(text);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return std::nullopt;
-  double v = 0;
-  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+  const auto v = parse_number<double>(text);
+  if (!v) return std::nullopt;
+  return *v;
 }
 
 std::optional<std::vector<double>> parse_number_list(std::string_view text, std::size_t min_n, std::size_t max_n) {
@@ -119,7 +110,7 @@ void require_sane_numbers(CLI::App& app) {
     } else if (type.starts_with("UINT")) {
       opt->check(CLI::Validator(
           [](std::string& v) -> std::string {
-            return trim(v).starts_with("-") ? "must not be negative, got '" + printable(v) + "'" : std::string();
+            return trim_blanks(v).starts_with("-") ? "must not be negative, got '" + printable(v) + "'" : std::string();
           },
           ""));
     }

@@ -2,26 +2,19 @@
 #include "frame_budget.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
 #include "common/panic.hpp"
+#include "common/parse.hpp"
 
 namespace wifixr::app {
 
 Result<RenderScaleChoice> parse_render_scale(const std::string& text) {
   if (text == "auto") return RenderScaleChoice{true, 1.0f};
   const std::string why = "expected 'auto' or a number in (0, 1], got '" + text.substr(0, 40) + "'";
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-    return fail("--render-scale", why);
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  // !(v > 0) also refuses nan.
-  if (errno != 0 || end != text.c_str() + text.size() || !(v > 0.0) || v > 1.0)
-    return fail("--render-scale", why);
-  return RenderScaleChoice{false, float(v)};
+  const auto v = parse_number<double>(text, "--render-scale", {.trim = false});
+  if (!v || !(*v > 0.0) || *v > 1.0) return fail("--render-scale", why);
+  return RenderScaleChoice{false, float(*v)};
 }
 
 VkExtent2D scaled_extent(VkExtent2D full, float scale) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "common/read_file.hpp"
+
 namespace wifixr::assets {
 
 namespace {
@@ -171,9 +173,9 @@ Result<std::string> report_html(const std::string& title, const std::vector<Repo
     h += "<section><h2>" + html_escape(s.heading) + "</h2>\n" + s.html + "\n";
     if (!s.images.empty()) h += s.side_by_side ? "<div class=\"pair\">\n" : "<div class=\"grid\">\n";
     for (const auto& im : s.images) {
-      std::ifstream in(im.png, std::ios::binary);
-      if (!in) return fail(im.png.string(), "cannot read report image");
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const auto read = read_file(im.png, "report image", kMaxLargeFileBytes);
+      if (!read) return fail(im.png.string(), "cannot read report image");
+      const std::string& bytes = *read;
       if (bytes.size() < 8) return fail(im.png.string(), "report image is empty");
       h += "<figure><img alt=\"" + html_escape(im.caption) + "\" src=\"data:image/png;base64," + base64(bytes) +
            "\"><figcaption>" + html_escape(im.caption) + "</figcaption></figure>\n";

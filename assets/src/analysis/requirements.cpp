@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_guard.hpp"
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 
@@ -38,7 +38,7 @@ std::string shown(const json& j) {
 }  // namespace
 
 Result<Requirements> parse_requirements(const std::string& name, const std::string& text) {
-  if (auto deep = json_nesting_ok(name, text); !deep.ok()) return deep.error();
+  WIFIXR_TRY(json_nesting_ok(name, text));
   json root = json::parse(text, nullptr, false);
   if (root.is_discarded()) return fail(name, "not valid JSON");
   if (!root.is_object()) return fail(name, "expected a JSON object of requirements");
@@ -107,9 +107,8 @@ Result<Requirements> parse_requirements(const std::string& name, const std::stri
 }
 
 Result<Requirements> load_requirements(const std::filesystem::path& path) {
-  auto text = read_text_file(path, "requirements file");
-  if (!text.ok()) return text.error();
-  return parse_requirements(path.string(), *text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "requirements file"));
+  return parse_requirements(path.string(), text);
 }
 
 std::string requirements_json(const Requirements& r) {

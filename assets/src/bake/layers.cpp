@@ -16,7 +16,7 @@
 #include "assets/survey/wigle_reader.hpp"
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 
@@ -270,7 +270,7 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
     return fail(where, "inconsistent header (sizes or offsets do not fit the file)");
   }
   const std::string_view meta_text(reinterpret_cast<const char*>(b.data() + meta_off), meta_bytes);
-  if (auto deep = json_nesting_ok(where, meta_text); !deep.ok()) return deep.error();
+  WIFIXR_TRY(json_nesting_ok(where, meta_text));
   nlohmann::json meta =
       nlohmann::json::parse(reinterpret_cast<const char*>(b.data() + meta_off),
                             reinterpret_cast<const char*>(b.data() + meta_off + meta_bytes), nullptr, false);
@@ -330,13 +330,12 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
 }  // namespace
 
 Result<BakedLayers> parse_layers(const std::string& where, std::span<const std::byte> b) {
-  auto h = parse_header(where, b);
-  if (!h.ok()) return h.error();
-  BakedLayers L = std::move(h->layers);
-  L.values_dbm.resize(h->array_bytes / 4);
-  L.distance_m.resize(h->array_bytes / 4);
-  std::memcpy(L.values_dbm.data(), b.data() + h->values_off, h->array_bytes);
-  std::memcpy(L.distance_m.data(), b.data() + h->dist_off, h->array_bytes);
+  WIFIXR_TRY_ASSIGN(auto h, parse_header(where, b));
+  BakedLayers L = std::move(h.layers);
+  L.values_dbm.resize(h.array_bytes / 4);
+  L.distance_m.resize(h.array_bytes / 4);
+  std::memcpy(L.values_dbm.data(), b.data() + h.values_off, h.array_bytes);
+  std::memcpy(L.distance_m.data(), b.data() + h.dist_off, h.array_bytes);
   return L;
 }
 
@@ -398,9 +397,8 @@ Result<MappedLayers> map_layers(const std::filesystem::path& path) {
 
 Result<BakedLayers> read_layers(const std::filesystem::path& path) {
   // Regular files only (a /dev/zero layers path read forever); 4 GiB is far beyond any bake.
-  auto bytes = read_text_file(path, "layers file", std::size_t{4} << 30);
-  if (!bytes.ok()) return bytes.error();
-  return parse_layers(path.string(), std::as_bytes(std::span(bytes->data(), bytes->size())));
+  WIFIXR_TRY_ASSIGN(auto bytes, read_file(path, "layers file", std::size_t{4} << 30));
+  return parse_layers(path.string(), std::as_bytes(std::span(bytes.data(), bytes.size())));
 }
 
 Status check_layers_origin(const BakedLayers& L, const GeoPoint& scene_origin, const std::string& where) {

@@ -2,10 +2,11 @@
 #include "assets/import/building_tags.hpp"
 
 #include <cctype>
-#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "common/parse.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -22,11 +23,9 @@ const std::string* find(const std::map<std::string, std::string>& tags, const ch
 }
 
 std::optional<double> parse_count(std::string_view text) {
-  const std::string_view s = trim(text);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < 0) return std::nullopt;
-  return v;
+  const auto v = parse_number<double>(trim(text), {}, {.plus = false});
+  if (!v || *v < 0) return std::nullopt;
+  return *v;
 }
 
 }  // namespace
@@ -38,12 +37,11 @@ BuildingRole building_role(const std::map<std::string, std::string>& tags) {
 }
 
 std::optional<double> parse_length_m(std::string_view text) {
-  std::string_view s = trim(text);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+  const auto n = parse_leading_number<double>(trim(text), {}, {.plus = false});
+  if (!n) return std::nullopt;
+  const double v = n->value;
   std::string unit;
-  for (char c : trim(std::string_view(ptr, std::size_t(s.data() + s.size() - ptr)))) {
+  for (char c : trim(n->rest)) {
     unit += char(std::tolower(static_cast<unsigned char>(c)));
   }
   if (unit.empty() || unit == "m" || unit == "meter" || unit == "meters" || unit == "metre" || unit == "metres") {

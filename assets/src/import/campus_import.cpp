@@ -77,46 +77,40 @@ Status check_import_options(const CampusImportOptions& o) {
 }
 
 Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, const CampusImportOptions& o) {
-  if (Status s = check_import_options(o); !s) return s.error();
+  WIFIXR_TRY(check_import_options(o));
   CampusImportSummary sum;
   // 1. Read everything (a file that cannot be read at all stops the import).
   std::vector<Source> sources;
   for (const auto& p : o.geojson) {
-    auto s = read_geojson(p);
-    if (!s) return s.error();
-    sources.push_back({p.string(), std::move(*s)});
+    WIFIXR_TRY_ASSIGN(auto s, read_geojson(p));
+    sources.push_back({p.string(), std::move(s)});
   }
   for (const auto& p : o.osm) {
-    auto s = read_osm_xml(p);
-    if (!s) return s.error();
-    sources.push_back({p.string(), std::move(*s)});
+    WIFIXR_TRY_ASSIGN(auto s, read_osm_xml(p));
+    sources.push_back({p.string(), std::move(s)});
   }
   std::vector<std::pair<std::string, CityJsonModel>> cities;
   for (const auto& p : o.cityjson) {
-    auto m = read_cityjson(p, o.cityjson_crs);
-    if (!m) return m.error();
-    cities.emplace_back(p.string(), std::move(*m));
+    WIFIXR_TRY_ASSIGN(auto m, read_cityjson(p, o.cityjson_crs));
+    cities.emplace_back(p.string(), std::move(m));
   }
   std::optional<TreeInventoryImport> trees;
   if (o.trees) {
-    auto t = read_tree_inventory(*o.trees, o.tree_options);
-    if (!t) return t.error();
-    trees = std::move(*t);
+    WIFIXR_TRY_ASSIGN(auto t, read_tree_inventory(*o.trees, o.tree_options));
+    trees = std::move(t);
     sum.trees_file = *o.trees;
   }
   std::optional<GeoBounds> map_bounds = o.map_bounds;
   std::optional<Rgba8Image> map_image;
   if (o.map_image) {
-    auto img = load_image(*o.map_image);
-    if (!img) return img.error();
+    WIFIXR_TRY_ASSIGN(auto img, load_image(*o.map_image));
     if (!map_bounds && o.world_file) {
-      auto placed = read_world_file(*o.world_file, img->width, img->height, o.world_file_crs);
-      if (!placed) return placed.error();
-      map_bounds = placed->bounds;
-      if (placed->corner_error_m > 1.0) {
+      WIFIXR_TRY_ASSIGN(auto placed, read_world_file(*o.world_file, img.width, img.height, o.world_file_crs));
+      map_bounds = placed.bounds;
+      if (placed.corner_error_m > 1.0) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "map corners are up to %.1f m off the north-up lat/lon box (grid convergence of %s)",
-                      placed->corner_error_m, o.world_file_crs.name().c_str());
+                      placed.corner_error_m, o.world_file_crs.name().c_str());
         sum.notes.push_back(buf);
       }
     }
@@ -124,7 +118,7 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
     if (!(map_bounds->north_deg > map_bounds->south_deg) || !(map_bounds->east_deg > map_bounds->west_deg)) {
       return fail(o.map_image->string(), "map bounds must have north > south and east > west");
     }
-    map_image = std::move(*img);
+    map_image = std::move(img);
   }
 
   // 2. The origin: given, else the centre of what was read.
@@ -316,24 +310,23 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
     std::string ext = o.map_image->extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     m.map_image = out_dir / (ext == ".jpg" || ext == ".jpeg" ? "map.jpg" : "map.png");
-    auto bytes = import_detail::read_text_file(*o.map_image);
-    if (!bytes) return bytes.error();
+    WIFIXR_TRY_ASSIGN(auto bytes, read_file(*o.map_image, "file", kMaxLargeFileBytes));
     if (ext == ".jpg" || ext == ".jpeg" || ext == ".png") {
-      if (Status s = write_file_atomic(m.map_image, *bytes); !s) return s.error();
+      WIFIXR_TRY(write_file_atomic(m.map_image, bytes));
     } else if (Status s = write_png(m.map_image, *map_image); !s) {
       return s.error();
     }
     sum.map_source = o.map_image->string();
   } else {
     m.map_image = out_dir / "map.png";
-    if (Status s = write_png(m.map_image, render_roof_map(mesh, sum.ground, o.map_pixels)); !s) return s.error();
+    WIFIXR_TRY(write_png(m.map_image, render_roof_map(mesh, sum.ground, o.map_pixels)));
     sum.map_source = "rendered from the buildings";
   }
-  if (Status s = write_glb(m.buildings_gltf, mesh); !s) return s.error();
-  if (Status s = write_glb(m.tree_model, campus::tree_model_mesh()); !s) return s.error();
-  if (Status s = write_file_atomic(m.trees_csv, trees_csv); !s) return s.error();
+  WIFIXR_TRY(write_glb(m.buildings_gltf, mesh));
+  WIFIXR_TRY(write_glb(m.tree_model, campus::tree_model_mesh()));
+  WIFIXR_TRY(write_file_atomic(m.trees_csv, trees_csv));
   sum.manifest = out_dir / "scene.json";
-  if (Status s = write_manifest(sum.manifest, m); !s) return s.error();
+  WIFIXR_TRY(write_manifest(sum.manifest, m));
   return sum;
 }
 

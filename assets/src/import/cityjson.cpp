@@ -1,13 +1,13 @@
 // @brief CityJSON reading (transform, CRS, highest LoD) and surface triangulation into ENU.
 #include "assets/import/cityjson.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
 #include <glm/geometric.hpp>
 
 #include "assets/import/polygon.hpp"
+#include "common/parse.hpp"
 #include "import/import_util.hpp"
 
 namespace wifixr::assets {
@@ -18,10 +18,8 @@ using nlohmann::json;
 double lod_value(const json& lod) {
   if (lod.is_number()) return lod.get<double>();
   if (lod.is_string()) {
-    const std::string s = lod.get<std::string>();
-    double v = 0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec == std::errc()) return v;
+    const auto v = parse_leading_number<double>(lod.get<std::string>(), {}, {.trim = false, .plus = false, .finite = false});
+    if (v) return v->value;
   }
   return -1.0;
 }
@@ -32,7 +30,7 @@ Status collect_surfaces(const json& j, int depth, const std::vector<bool>& valid
   if (!j.is_array()) return fail("", "boundaries are not nested arrays");
   if (depth > 0) {
     for (const json& sub : j) {
-      if (Status s = collect_surfaces(sub, depth - 1, valid, out); !s) return s;
+      WIFIXR_TRY(collect_surfaces(sub, depth - 1, valid, out));
     }
     return Ok{};
   }
@@ -70,9 +68,8 @@ int surface_depth(const std::string& type) {
 }  // namespace
 
 Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string& text, std::optional<Crs> crs_override) {
-  auto root = import_detail::parse_json(name, text);
-  if (!root) return root.error();
-  const json& j = *root;
+  WIFIXR_TRY_ASSIGN(auto root, import_detail::parse_json(name, text));
+  const json& j = root;
   if (!j.is_object() || j.value("type", json()) != "CityJSON") {
     return fail(name, "not CityJSON: expected an object with \"type\": \"CityJSON\"");
   }
@@ -124,8 +121,8 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
       return Ok{};
     };
     if (!t->is_object()) return fail(name + ": transform", "expected an object");
-    if (Status s = vec3("scale", scale); !s) return s.error();
-    if (Status s = vec3("translate", translate); !s) return s.error();
+    WIFIXR_TRY(vec3("scale", scale));
+    WIFIXR_TRY(vec3("translate", translate));
   }
   const auto verts = j.find("vertices");
   if (verts == j.end() || !verts->is_array()) return fail(name, "no \"vertices\" array");
@@ -182,9 +179,8 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
 }
 
 Result<CityJsonModel> read_cityjson(const std::filesystem::path& path, std::optional<Crs> crs_override) {
-  auto text = import_detail::read_text_file(path);
-  if (!text) return text.error();
-  return parse_cityjson(path.string(), *text, crs_override);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "file", kMaxLargeFileBytes));
+  return parse_cityjson(path.string(), text, crs_override);
 }
 
 double lowest_building_z(const CityJsonModel& model) {
@@ -207,10 +203,9 @@ CityMeshStats append_cityjson_mesh(const CityJsonModel& model, const EnuFrame& f
   auto to_enu = [&](std::uint32_t i) -> Result<glm::dvec3> {
     if (enu[i]) return *enu[i];
     const glm::dvec3 v = model.vertices[i];
-    auto g = model.crs.to_geodetic(v.x, v.y, 0.0);
-    if (!g) return g.error();
-    g->height_m = frame.origin().height_m + (v.z - ground_z);
-    enu[i] = frame.to_enu(*g);
+    WIFIXR_TRY_ASSIGN(auto g, model.crs.to_geodetic(v.x, v.y, 0.0));
+    g.height_m = frame.origin().height_m + (v.z - ground_z);
+    enu[i] = frame.to_enu(g);
     return *enu[i];
   };
   for (const auto& b : model.buildings) {

@@ -1,11 +1,12 @@
 // @brief EPSG codes we support → GeographicLib UTMUPS (UTM) or identity (WGS84 degrees).
 #include "assets/import/crs.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <exception>
 
 #include <GeographicLib/UTMUPS.hpp>
+
+#include "common/parse.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -43,11 +44,9 @@ Result<Crs> Crs::parse(std::string_view text) {
     return fail("CRS '" + original + "'", std::string("cannot read the EPSG code; ") + kSupported);
   }
   const std::string_view digits = text.substr(last_sep + 1);
-  int code = 0;
-  const auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), code);
-  if (digits.empty() || ec != std::errc() || p != digits.data() + digits.size()) {
-    return fail("CRS '" + original + "'", std::string("cannot read the EPSG code; ") + kSupported);
-  }
+  const auto parsed = parse_number<int>(digits, {}, {.trim = false, .plus = false});
+  if (!parsed) return fail("CRS '" + original + "'", std::string("cannot read the EPSG code; ") + kSupported);
+  const int code = *parsed;
   if (!supported(code)) return fail("CRS '" + original + "'", "EPSG:" + std::to_string(code) + " is not supported; " + kSupported);
   return Crs(code);
 }

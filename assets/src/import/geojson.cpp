@@ -37,9 +37,8 @@ Result<GeoPolygon> read_polygon(const json& j, const Crs& crs) {
   if (!j.is_array() || j.empty()) return fail("", "polygon coordinates must be a non-empty array of rings");
   GeoPolygon poly;
   for (const json& r : j) {
-    auto ring = read_ring(r, crs);
-    if (!ring) return ring.error();
-    poly.rings.push_back(std::move(*ring));
+    WIFIXR_TRY_ASSIGN(auto ring, read_ring(r, crs));
+    poly.rings.push_back(std::move(ring));
   }
   return poly;
 }
@@ -106,9 +105,8 @@ void read_feature(const std::string& name, const json& f, std::size_t ordinal, c
 }  // namespace
 
 Result<FootprintSource> parse_geojson(const std::string& name, const std::string& text) {
-  auto root = import_detail::parse_json(name, text);
-  if (!root) return root.error();
-  const json& j = *root;
+  WIFIXR_TRY_ASSIGN(auto root, import_detail::parse_json(name, text));
+  const json& j = root;
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) {
     return fail(name, "not GeoJSON: expected an object with a \"type\" member");
   }
@@ -143,9 +141,8 @@ Result<FootprintSource> parse_geojson(const std::string& name, const std::string
 }
 
 Result<FootprintSource> read_geojson(const std::filesystem::path& path) {
-  auto text = import_detail::read_text_file(path);
-  if (!text) return text.error();
-  return parse_geojson(path.string(), *text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "file", kMaxLargeFileBytes));
+  return parse_geojson(path.string(), text);
 }
 
 }  // namespace wifixr::assets

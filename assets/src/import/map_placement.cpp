@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "assets/import/polygon.hpp"
+#include "common/parse.hpp"
 #include "generate/map_palette.hpp"
 #include "import/import_util.hpp"
 
@@ -18,18 +19,16 @@ namespace wifixr::assets {
 
 Result<WorldFilePlacement> read_world_file(const std::filesystem::path& path, std::uint32_t width,
                                            std::uint32_t height, const Crs& crs) {
-  auto text = import_detail::read_text_file(path);
-  if (!text) return text.error();
-  std::istringstream in(*text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "file", kMaxLargeFileBytes));
+  std::istringstream in(text);
   double v[6];
   std::string line;
   int n = 0;
   for (int lineno = 1; n < 6 && std::getline(in, line); ++lineno) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::string why;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto x = import_detail::parse_number(line, why);
-    if (!x) return fail(path.string() + ":" + std::to_string(lineno), "world file value " + why);
+    const auto x = parse_number<double>(line);
+    if (!x) return fail(path.string() + ":" + std::to_string(lineno), "world file value " + x.error().reason);
     v[n++] = *x;
   }
   if (n < 6) return fail(path.string(), "a world file has 6 numbers, found " + std::to_string(n));

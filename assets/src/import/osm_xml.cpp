@@ -1,7 +1,6 @@
 // @brief OpenStreetMap XML → polygon features: a small XML tokenizer plus way/relation assembly.
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <map>
 #include <optional>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <vector>
 
 #include "assets/import/footprints.hpp"
+#include "common/parse.hpp"
 #include "import/import_util.hpp"
 
 namespace wifixr::assets {
@@ -102,13 +102,11 @@ class XmlTokenizer {
       else if (ent == "quot") out += '"';
       else if (ent == "apos") out += '\'';
       else if (!ent.empty() && ent[0] == '#') {
-        unsigned cp = 0;
         const bool hex = ent.size() > 1 && (ent[1] == 'x' || ent[1] == 'X');
-        const std::string_view digits = ent.substr(hex ? 2 : 1);
-        const auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), cp, hex ? 16 : 10);
-        if (ec != std::errc() || p != digits.data() + digits.size() || cp > 0x10FFFF || digits.empty()) {
-          return error("bad character reference &" + std::string(ent) + ";");
-        }
+        const auto parsed = parse_number<unsigned>(ent.substr(hex ? 2 : 1), {},
+                                                   {.trim = false, .plus = false, .base = hex ? 16 : 10});
+        const unsigned cp = parsed.value_or(0x110000);
+        if (cp > 0x10FFFF) return error("bad character reference &" + std::string(ent) + ";");
         // UTF-8 encode.
         if (cp < 0x80) {
           out += char(cp);
@@ -169,10 +167,9 @@ class XmlTokenizer {
       const char q = s_[pos_++];
       const std::size_t end = s_.find(q, pos_);
       if (end == std::string_view::npos) return error("attribute '" + key + "' value is not closed");
-      auto value = decode(s_.substr(pos_, end - pos_));
-      if (!value) return value.error();
+      WIFIXR_TRY_ASSIGN(auto value, decode(s_.substr(pos_, end - pos_)));
       pos_ = end + 1;
-      tag.attrs.emplace_back(std::move(key), std::move(*value));
+      tag.attrs.emplace_back(std::move(key), std::move(value));
     }
   }
 
@@ -196,20 +193,16 @@ struct OsmRelation {
   std::map<std::string, std::string> tags;
 };
 
-std::optional<long long> to_id(const std::string* s) {
+// An attribute's whole text as a number (no blanks, no '+', finite), nullopt when absent or not one.
+template <typename T>
+std::optional<T> attribute_number(const std::string* s) {
   if (!s) return std::nullopt;
-  long long v = 0;
-  const auto [p, ec] = std::from_chars(s->data(), s->data() + s->size(), v);
-  if (ec != std::errc() || p != s->data() + s->size()) return std::nullopt;
-  return v;
+  const auto v = parse_number<T>(*s, {}, {.trim = false, .plus = false});
+  if (!v) return std::nullopt;
+  return *v;
 }
-std::optional<double> to_double(const std::string* s) {
-  if (!s) return std::nullopt;
-  double v = 0;
-  const auto [p, ec] = std::from_chars(s->data(), s->data() + s->size(), v);
-  if (ec != std::errc() || p != s->data() + s->size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
+std::optional<long long> to_id(const std::string* s) { return attribute_number<long long>(s); }
+std::optional<double> to_double(const std::string* s) { return attribute_number<double>(s); }
 
 /// Joins member ways into closed rings of node ids (end to end, reversing where needed).
 Result<std::vector<std::vector<long long>>> join_rings(std::vector<std::vector<long long>> ways) {
@@ -251,9 +244,8 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
   bool node_tagged = false, saw_osm = false;
   XmlTag tag;
   for (;;) {
-    auto more = xml.next(tag);
-    if (!more) return more.error();
-    if (!*more) break;
+    WIFIXR_TRY_ASSIGN(auto more, xml.next(tag));
+    if (!more) break;
     const std::string where = name + ":" + std::to_string(tag.line);
     if (tag.closing) {
       if ((tag.name == "node" && in == In::kNode) || (tag.name == "way" && in == In::kWay) ||
@@ -421,9 +413,8 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
 }
 
 Result<FootprintSource> read_osm_xml(const std::filesystem::path& path) {
-  auto text = import_detail::read_text_file(path);
-  if (!text) return text.error();
-  return parse_osm_xml(path.string(), *text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "file", kMaxLargeFileBytes));
+  return parse_osm_xml(path.string(), text);
 }
 
 }  // namespace wifixr::assets

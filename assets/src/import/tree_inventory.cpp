@@ -1,12 +1,13 @@
 // @brief Tree inventory CSV → WGS84 trees with heights (given or from DBH) and crowns.
 #include "assets/import/tree_inventory.hpp"
 
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "assets/csv/csv_reader.hpp"
+#include "common/parse.hpp"
 #include "import/import_util.hpp"
 
 namespace wifixr::assets {
@@ -25,9 +26,8 @@ double crown_from_dbh_m(double dbh_cm, double height_m) { return std::min(1.5 + 
 
 Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path, const TreeInventoryOptions& o) {
   // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
-  auto text = read_text_file(path, "tree inventory", std::size_t{1} << 30);
-  if (!text) return text.error();
-  Result<CsvReader> reader = CsvReader::from_memory(path.string(), *text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "tree inventory", kMaxLargeFileBytes));
+  Result<CsvReader> reader = CsvReader::from_memory(path.string(), text);
   auto header = reader->next();
   if (!header) return header.error();
   if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");
@@ -54,9 +54,8 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
   TreeInventoryImport out;
   CsvRecord row;
   for (;;) {
-    auto more = reader->next(row);
-    if (!more) return more.error();
-    if (!*more) break;
+    WIFIXR_TRY_ASSIGN(auto more, reader->next(row));
+    if (!more) break;
     ++out.rows_read;
     auto reject = [&](const std::string& why) { out.rejected.push_back({row.line, why}); };
     if (row.fields.size() != head.fields.size()) {
@@ -65,15 +64,14 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
     }
     auto cell = [&](int c) -> const std::string& { return row.fields[std::size_t(c)]; };
     auto blank = [&](int c) { return c < 0 || cell(c).find_first_not_of(" \t") == std::string::npos; };
-    std::string why;
-    const auto a = import_detail::parse_number(cell(c_a), why);
+    const auto a = parse_number<double>(cell(c_a));
     if (!a) {
-      reject(head.fields[std::size_t(c_a)] + " " + why);
+      reject(head.fields[std::size_t(c_a)] + " " + a.error().reason);
       continue;
     }
-    const auto b = import_detail::parse_number(cell(c_b), why);
+    const auto b = parse_number<double>(cell(c_b));
     if (!b) {
-      reject(head.fields[std::size_t(c_b)] + " " + why);
+      reject(head.fields[std::size_t(c_b)] + " " + b.error().reason);
       continue;
     }
     ImportedTree t;
@@ -94,17 +92,17 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
     }
     std::optional<double> dbh_cm;
     if (!blank(c_dbh)) {
-      const auto d = import_detail::parse_number(cell(c_dbh), why);
+      const auto d = parse_number<double>(cell(c_dbh));
       if (!d || *d <= 0.0) {
-        reject(o.dbh + " " + (d ? "must be positive" : why));
+        reject(o.dbh + " " + (d ? std::string("must be positive") : d.error().reason));
         continue;
       }
       dbh_cm = *d * dbh_to_cm;
     }
     if (!blank(c_h)) {
-      const auto h = import_detail::parse_number(cell(c_h), why);
+      const auto h = parse_number<double>(cell(c_h));
       if (!h || *h <= 0.0) {
-        reject(o.height + " " + (h ? "must be positive" : why));
+        reject(o.height + " " + (h ? std::string("must be positive") : h.error().reason));
         continue;
       }
       t.height_m = *h;
@@ -116,9 +114,9 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
       continue;
     }
     if (!blank(c_crown)) {
-      const auto c = import_detail::parse_number(cell(c_crown), why);
+      const auto c = parse_number<double>(cell(c_crown));
       if (!c || *c <= 0.0) {
-        reject(o.crown + " " + (c ? "must be positive" : why));
+        reject(o.crown + " " + (c ? std::string("must be positive") : c.error().reason));
         continue;
       }
       t.crown_m = *c;

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -38,7 +38,7 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 
 Result<std::string> read_all(const fs::path& path) {
   // Regular files only, at most 1 GiB (a manifest naming /dev/zero as its glTF read forever).
-  return read_text_file(path, "glTF file", std::size_t{1} << 30);
+  return read_file(path, "glTF file", kMaxLargeFileBytes);
 }
 
 std::string trim_message(std::string s) {
@@ -252,11 +252,11 @@ Status Flattener::visit(int node_index, const glm::dmat4& parent, int depth) {
     for (std::size_t p = 0; p < m.primitives.size(); ++p) {
       const std::string pw =
           "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
-      if (Status s = add_primitive(m.primitives[p], T, pw); !s) return s;
+      WIFIXR_TRY(add_primitive(m.primitives[p], T, pw));
     }
   }
   for (int child : node.children) {
-    if (Status s = visit(child, T, depth + 1); !s) return s;
+    WIFIXR_TRY(visit(child, T, depth + 1));
   }
   return Ok{};
 }
@@ -270,16 +270,14 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   }
   const auto pos_it = prim.attributes.find("POSITION");
   if (pos_it == prim.attributes.end()) return err(where, "primitive has no POSITION attribute");
-  auto pos = view(pos_it->second, where + ".POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3});
-  if (!pos) return pos.error();
-  const std::size_t n = pos->count;
+  WIFIXR_TRY_ASSIGN(auto pos, view(pos_it->second, where + ".POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3}));
+  const std::size_t n = pos.count;
 
   std::optional<AccessorView> nrm;
   if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
-    auto v = view(it->second, where + ".NORMAL", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3});
-    if (!v) return v.error();
-    if (v->count != n) return err(where + ".NORMAL", "count differs from POSITION");
-    nrm = *v;
+    WIFIXR_TRY_ASSIGN(auto v, view(it->second, where + ".NORMAL", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3}));
+    if (v.count != n) return err(where + ".NORMAL", "count differs from POSITION");
+    nrm = v;
   }
   std::optional<AccessorView> col;
   if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
@@ -345,7 +343,7 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   const bool mirrored = glm::determinant(glm::dmat3(T)) < 0.0;
 
   auto position = [&](std::uint64_t i) {
-    const glm::dvec4 p(pos->component(i, 0), pos->component(i, 1), pos->component(i, 2), 1.0);
+    const glm::dvec4 p(pos.component(i, 0), pos.component(i, 1), pos.component(i, 2), 1.0);
     return glm::dvec3(T * p);
   };
   auto color = [&](std::uint64_t i) {
@@ -412,9 +410,8 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
 }  // namespace
 
 Result<Mesh> load_gltf_mesh(const std::filesystem::path& path) {
-  auto bytes = read_all(path);
-  if (!bytes) return bytes.error();
-  const std::string& data = bytes.value();
+  WIFIXR_TRY_ASSIGN(auto bytes, read_all(path));
+  const std::string& data = bytes;
   if (data.empty()) return fail(path.string(), "file is empty");
   if (data.size() > std::numeric_limits<unsigned int>::max())
     return fail(path.string(), "file larger than 4 GiB");
@@ -467,7 +464,7 @@ Result<Mesh> load_gltf_mesh(const std::filesystem::path& path) {
     }
   }
   for (int r : roots) {
-    if (Status s = flat.visit(r, glm::dmat4(1.0), 0); !s) return s.error();
+    WIFIXR_TRY(flat.visit(r, glm::dmat4(1.0), 0));
   }
   Mesh mesh = flat.take();
   if (mesh.indices.empty()) return fail(path.string(), "contains no triangles");

@@ -12,7 +12,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -167,10 +167,9 @@ class FieldReader {
 }  // namespace
 
 Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
-  auto read = read_text_file(path, "scene manifest");
-  if (!read.ok()) return read.error();
-  const std::string& text = *read;
-  if (auto deep = json_nesting_ok(path.string(), text); !deep.ok()) return deep.error();
+  WIFIXR_TRY_ASSIGN(auto read, read_file(path, "scene manifest"));
+  const std::string& text = read;
+  WIFIXR_TRY(json_nesting_ok(path.string(), text));
   json root;
   try {
     root = json::parse(text);

@@ -14,15 +14,14 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 
 Result<Rgba8Image> load_image(const std::filesystem::path& path) {
   // Regular files only, at most 1 GiB: a FIFO or /dev/zero as the map once read forever.
-  auto read = read_text_file(path, "image file", std::size_t{1} << 30);
-  if (!read.ok()) return read.error();
-  const std::string& data = read.value();
+  WIFIXR_TRY_ASSIGN(auto read, read_file(path, "image file", kMaxLargeFileBytes));
+  const std::string& data = read;
   if (data.empty()) return fail(path.string(), "image file is empty");
   if (data.size() > std::size_t(std::numeric_limits<int>::max()))
     return fail(path.string(), "image file too large");

@@ -1,9 +1,8 @@
 // @brief Tree inventory CSV → TreeInstance list; each bad row is rejected with its line and reason.
 #include "assets/scene/trees.hpp"
 
-#include "common/text_file.hpp"
+#include "common/read_file.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -11,46 +10,15 @@
 #include <string_view>
 
 #include "assets/csv/csv_reader.hpp"
+#include "common/parse.hpp"
 
 namespace wifixr::assets {
-namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-/// Parses the whole field as a finite decimal number, or says why not.
-std::optional<double> parse_number(std::string_view text, std::string& why) {
-  const std::string_view s = trim(text);
-  if (s.empty()) {
-    why = "empty";
-    return std::nullopt;
-  }
-  double v = 0.0;
-  const char* first = s.data();
-  if (*first == '+') ++first;  // from_chars rejects a leading '+', people write it
-  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) {
-    why = "not a number: '" + std::string(s.substr(0, 40)) + "'";
-    return std::nullopt;
-  }
-  if (!std::isfinite(v)) {
-    why = "not a finite number";
-    return std::nullopt;
-  }
-  return v;
-}
-
-}  // namespace
 
 Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const TreeColumns& columns,
                                      const EnuFrame& frame) {
   // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
-  auto text = read_text_file(path, "trees CSV", std::size_t{1} << 30);
-  if (!text) return text.error();
-  Result<CsvReader> reader = CsvReader::from_memory(path.string(), *text);
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "trees CSV", kMaxLargeFileBytes));
+  Result<CsvReader> reader = CsvReader::from_memory(path.string(), text);
   auto header = reader->next();
   if (!header) return header.error();
   if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");
@@ -86,18 +54,18 @@ Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const Tr
     std::string why;
     auto field = [&](int c, const std::string& name, double lo, double hi,
                      bool lo_open) -> std::optional<double> {
-      auto v = parse_number(row.fields[std::size_t(c)], why);
+      auto v = parse_number<double>(row.fields[std::size_t(c)]);
       if (!v) {
-        why = name + ": " + why;
+        why = name + ": " + v.error().reason;
         return std::nullopt;
       }
       if ((lo_open ? *v <= lo : *v < lo) || *v > hi) {
         char range[64];
         std::snprintf(range, sizeof range, "%s%g, %g]", lo_open ? "(" : "[", lo, hi);
-        why = name + ": " + std::string(trim(row.fields[std::size_t(c)])) + " out of range " + range;
+        why = name + ": " + std::string(trim_blanks(row.fields[std::size_t(c)])) + " out of range " + range;
         return std::nullopt;
       }
-      return v;
+      return *v;
     };
     const auto lat = field(col[0], columns.lat, -90.0, 90.0, false);
     std::optional<double> lon, height, crown, rot;

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <charconv>
 #include <condition_variable>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +21,7 @@
 #include <utility>
 
 #include "assets/csv/csv_reader.hpp"
+#include "common/parse.hpp"
 
 namespace wifixr::assets {
 
@@ -53,52 +53,15 @@ bool icontains(std::string_view hay, std::string_view needle) {
   return false;
 }
 
-// Whole-field number parses; from_chars accepts "nan"/"inf", callers check finiteness.
+// Whole-field number parses; "nan"/"inf" are accepted, callers check finiteness.
 std::optional<double> parse_double(std::string_view s) {
-  s = trim(s);
-  if (s.empty()) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);
-  // Fast path for plain decimals (Clinger): with ≤ 15 digits the mantissa and 10^k are exact
-  // doubles and one IEEE division rounds correctly, so the result equals from_chars's.
-  {
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    std::size_t i = 0;
-    const bool neg = !s.empty() && s[0] == '-';
-    if (neg) i = 1;
-    std::uint64_t m = 0;
-    int digits = 0, frac = -1;
-    for (; i < s.size(); ++i) {
-      const char c = s[i];
-      if (c >= '0' && c <= '9') {
-        m = m * 10 + static_cast<std::uint64_t>(c - '0');
-        ++digits;
-        if (frac >= 0) ++frac;
-      } else if (c == '.' && frac < 0) {
-        frac = 0;
-      } else {
-        break;
-      }
-    }
-    if (i == s.size() && digits > 0 && digits <= 15 && frac != 0) {
-      double v = static_cast<double>(m);
-      if (frac > 0) v /= kPow10[frac];
-      return neg ? -v : v;
-    }
-  }
-  double v = 0.0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
-  return v;
+  const auto v = parse_number<double>(s, {}, {.finite = false});
+  if (!v) return std::nullopt;
+  return *v;
 }
 
 std::optional<long long> parse_int(std::string_view s) {
-  s = trim(s);
-  if (s.empty()) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);
-  long long v = 0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc() && p == s.data() + s.size()) return v;
+  if (const auto v = parse_number<long long>(s)) return *v;
   // "6.0" style integers
   auto d = parse_double(s);
   if (d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 1e9)
@@ -690,23 +653,21 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
   const FileMap map(path);
   if (map.ok()) {
     auto reader = CsvReader::over(path, map.bytes(), CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
-    auto layout = read_header(reader, options);
-    if (!layout.ok()) return layout.error();
-    survey.files.push_back(layout->info);
+    WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
+    survey.files.push_back(layout.info);
     const std::size_t first = survey.samples.size();
-    read_rows(layout.value(), map.bytes(), reader.bytes_read(), reader.line(), index, options, survey);
+    read_rows(layout, map.bytes(), reader.bytes_read(), reader.line(), index, options, survey);
     classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
   auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
   if (!reader.ok()) return reader.error();
-  auto layout = read_header(reader.value(), options);
-  if (!layout.ok()) return layout.error();
-  survey.files.push_back(layout->info);
+  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader.value(), options));
+  survey.files.push_back(layout.info);
   const std::size_t first = survey.samples.size();
   Chunk all;
-  RowParser(layout.value(), options, index, all).rows(reader.value(), true);
-  merge_part(survey, all.part, 0, layout->file_name, options.max_examples);
+  RowParser(layout, options, index, all).rows(reader.value(), true);
+  merge_part(survey, all.part, 0, layout.file_name, options.max_examples);
   classify_file(survey.files.back(), survey.samples, first);
   survey.stats.bytes += reader->bytes_read();
   return Ok{};
@@ -802,8 +763,7 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
                             const SurveyReadOptions& options) {
   Survey survey;
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    auto st = read_file(paths[i], static_cast<std::uint32_t>(i), options, survey);
-    if (!st.ok()) return st.error();
+    WIFIXR_TRY(read_file(paths[i], static_cast<std::uint32_t>(i), options, survey));
   }
   return survey;
 }
@@ -812,10 +772,9 @@ Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes
                                  const SurveyReadOptions& options) {
   Survey survey;
   auto reader = CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
-  auto layout = read_header(reader, options);
-  if (!layout.ok()) return layout.error();
-  survey.files.push_back(layout->info);
-  read_rows(layout.value(), bytes, reader.bytes_read(), reader.line(), 0, options, survey);
+  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
+  survey.files.push_back(layout.info);
+  read_rows(layout, bytes, reader.bytes_read(), reader.line(), 0, options, survey);
   classify_file(survey.files.back(), survey.samples, 0);
   return survey;
 }
