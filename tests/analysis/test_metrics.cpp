@@ -196,6 +196,21 @@ TEST(WhatIf, BadChangesNameWhatIsWrong) {
   expect_error("channel a/ch1 six", "channel must be a whole number");
 }
 
+// Numbers in a change read like every other number of the tools (common/parse.hpp, from_chars):
+// decimal only. The std::stod path (with `throw 0` as its refusal) also took hex floats.
+TEST(WhatIf, PowerAndPositionsAreDecimalNumbers) {
+  auto w = parse_what_if("add X 6 +10,-2.5e1 +20");
+  ASSERT_TRUE(w.ok()) << w.error().message();
+  EXPECT_EQ(w->tx_power_dbm, 20.0);
+  EXPECT_EQ(w->position_m, glm::dvec2(10.0, -25.0));
+  EXPECT_FALSE(parse_what_if("add X 6 10,10 0x10").ok());
+  EXPECT_FALSE(parse_what_if("add X 6 0x1p3,10").ok());
+  EXPECT_FALSE(parse_what_if("channel a/ch1 0x6").ok());
+  auto huge = parse_what_if("add X 6 10,10 1e999");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message().find("power must be a number of dBm in [-10, 40], got '1e999'"), std::string::npos);
+}
+
 TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {
   BakedLayers L = empty_grid(100.0, 1.0);
   add_disc(L, "a", 1, {0.0, 0.0}, 10.0, -67.0);

@@ -10,6 +10,7 @@
 #include "assets/bake/grid.hpp"
 #include "assets/survey/wigle_reader.hpp"
 #include "common/parallel_for.hpp"
+#include "common/parse.hpp"
 
 namespace wifixr::assets {
 
@@ -20,14 +21,11 @@ std::string key_of(const std::string& ssid, int channel) { return ssid + "/ch" +
 bool parse_en(const std::string& s, glm::dvec2& out) {
   const auto comma = s.find(',');
   if (comma == std::string::npos) return false;
-  try {
-    std::size_t a = 0, b = 0;
-    out.x = std::stod(s.substr(0, comma), &a);
-    out.y = std::stod(s.substr(comma + 1), &b);
-    return a == comma && b == s.size() - comma - 1 && std::isfinite(out.x) && std::isfinite(out.y);
-  } catch (...) {
-    return false;
-  }
+  const auto x = parse_number<double>(std::string_view(s).substr(0, comma));
+  const auto y = parse_number<double>(std::string_view(s).substr(comma + 1));
+  if (!x || !y) return false;
+  out = {*x, *y};
+  return true;
 }
 
 // Words separated by blanks; a word in double quotes may hold blanks, commas and `\"` / `\\`
@@ -64,13 +62,9 @@ std::optional<std::vector<std::string>> split_words(const std::string& text) {
 }
 
 bool parse_int(const std::string& s, int& out) {
-  try {
-    std::size_t n = 0;
-    out = std::stoi(s, &n);
-    return n == s.size();
-  } catch (...) {
-    return false;
-  }
+  const auto v = parse_number<int>(s);
+  if (v) out = *v;
+  return v.ok();
 }
 
 // Fills layer `l` of `L` with the strongest prediction of `txs`.
@@ -151,13 +145,11 @@ Result<WhatIf> parse_what_if(const std::string& text) {
     if (!parse_int(w[2], c.channel)) return fail(where, "channel must be a whole number, got '" + w[2] + "'");
     if (!parse_en(w[3], c.position_m)) return fail(where, "expected EAST,NORTH in metres, got '" + w[3] + "'");
     if (w.size() == 5) {
-      try {
-        std::size_t n = 0;
-        c.tx_power_dbm = std::stod(w[4], &n);
-        if (n != w[4].size() || !(c.tx_power_dbm >= -10 && c.tx_power_dbm <= 40)) throw 0;
-      } catch (...) {
+      const auto power = parse_number<double>(w[4]);
+      if (!power || !(*power >= -10 && *power <= 40)) {
         return fail(where, "power must be a number of dBm in [-10, 40], got '" + w[4] + "'");
       }
+      c.tx_power_dbm = *power;
     }
   } else {
     return fail(where, usage);
