@@ -182,21 +182,20 @@ const char* march_mode_name(MarchMode mode) {
 
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
                                                                 const VolumeOptions& options) {
-  auto packed = pack_layers(layers, options.tile_cells);
-  if (!packed.ok()) return packed.error();
+  WIFIXR_TRY_ASSIGN(auto packed, pack_layers(layers, options.tile_cells));
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
     return fail("volume", "the device cannot filter RGBA32F textures linearly");
   try {
-    return std::unique_ptr<VolumeRenderer>(new VolumeRenderer(ctx, *packed, options));
+    return std::unique_ptr<VolumeRenderer>(new VolumeRenderer(ctx, packed, options));
   } catch (const VulkanError& e) {
     return fail("volume", e.what());
   }
 }
 
 VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, const VolumeOptions& options)
-    : ctx_(ctx), layers_(packed.layers), options_(options) {
+    : ctx_(ctx), layers_(packed.layers), options_(options), variants_(options.max_variants) {
   VkDevice dev = ctx.device();
   upload(packed);
 
@@ -316,7 +315,7 @@ VkPipeline VolumeRenderer::compute_pipeline(MarchMode mode) {
 }
 
 Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32_t tile_cells) {
-  if (auto s = ptf::validate_layers(in); !s.ok()) return s.error();
+  WIFIXR_TRY(ptf::validate_layers(in));
   if (tile_cells == 0) return fail("volume", "tile sizes must be at least one cell");
   PackedLayers p;
   p.layers = std::move(in);
@@ -447,16 +446,14 @@ void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd, std::vec
 }
 
 Status VolumeRenderer::set_layers(FrameRing& frames, const ptf::WifiLayers& layers) {
-  auto packed = pack_layers(layers, options_.tile_cells);
-  if (!packed.ok()) return packed.error();
-  return set_layers(frames, std::move(packed).value());
+  WIFIXR_TRY_ASSIGN(auto packed, pack_layers(layers, options_.tile_cells));
+  return set_layers(frames, std::move(packed));
 }
 
 Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   if (packed.tile_cells != options_.tile_cells) {
-    auto again = pack_layers(std::move(packed.layers), options_.tile_cells);
-    if (!again.ok()) return again.error();
-    packed = std::move(again).value();
+    WIFIXR_TRY_ASSIGN(auto again, pack_layers(std::move(packed.layers), options_.tile_cells));
+    packed = std::move(again);
   }
   // Frames already recorded sample the old images: they die once those frames have completed.
   auto old_field = std::make_shared<Image>(std::move(field_));
@@ -479,60 +476,46 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
 }
 
 VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode, std::uint32_t views) {
+  // Null while building or when the build failed: the generic pipeline draws these params.
   const auto id = std::make_tuple(key, mode, views);
   std::unique_lock lock(variants_mutex_);
-  if (auto it = variants_.find(id); it != variants_.end()) {
-    it->second.last_use = ++variant_clock_;
-    return it->second.pipeline.get();  // null: building
+  if (const auto* entry = variants_.use(id)) return entry->value.get();
+  if (auto evicted = variants_.start(id)) {
+    frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(*evicted))] {});
   }
-  std::size_t kept = 0;
-  auto oldest = variants_.end();
-  for (auto it = variants_.begin(); it != variants_.end(); ++it) {
-    if (!it->second.pipeline) continue;
-    ++kept;
-    if (oldest == variants_.end() || it->second.last_use < oldest->second.last_use) oldest = it;
-  }
-  if (kept >= std::max<std::size_t>(options_.max_variants, 1)) {
-    frames.defer([old = std::make_shared<DeviceHandle<VkPipeline>>(std::move(oldest->second.pipeline))] {});
-    variants_.erase(oldest);
-  }
-  if (options_.variants == VolumeOptions::Variants::in_frame) {
-    auto& slot = variants_[id];
-    slot.last_use = ++variant_clock_;
+  // Builds `id` and reports to the cache; in the frame (lock held) or on the worker (takes it).
+  auto build = [this, id, mode, views, key](const PipelineDesc& desc, auto&& report) {
     try {
-      slot.pipeline = build_march(ctx_.device(), blend_pass_, mode, views, key);
-    } catch (const VulkanError&) {
-      // stays null: the generic pipeline keeps drawing these params
+      DeviceHandle<VkPipeline> built = build_march(ctx_.device(), desc, mode, views, key);
+      report([&] { variants_.finish(id, std::move(built)); });
+    } catch (const VulkanError& e) {
+      report([&] { variants_.fail(id, e.what()); });
     }
-    return slot.pipeline.get();
+  };
+  if (options_.variants == VolumeOptions::Variants::in_frame) {
+    build(blend_pass_, [](auto&& record) { record(); });
+    return variants_.use(id)->value.get();
   }
-  variants_[id].last_use = ++variant_clock_;  // in progress
   if (!variant_worker_) variant_worker_ = std::make_unique<BackgroundWorker>();
   variant_worker_->post("variant " + std::to_string(key) + "/" + std::to_string(int(mode)) + "/" + std::to_string(views),
-                        [this, id, desc = blend_pass_, mode, views, key] {
-                          DeviceHandle<VkPipeline> built;
-                          try {
-                            built = build_march(ctx_.device(), desc, mode, views, key);
-                          } catch (const VulkanError&) {
-                            return;  // stays null: the generic pipeline keeps drawing these params
-                          }
-                          std::lock_guard done(variants_mutex_);
-                          variants_[id].pipeline = std::move(built);
+                        [this, build, desc = blend_pass_] {
+                          build(desc, [this](auto&& record) {
+                            std::lock_guard done(variants_mutex_);
+                            record();
+                          });
                         });
   return VK_NULL_HANDLE;
 }
 
 bool VolumeRenderer::feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views) {
   std::lock_guard lock(variants_mutex_);
-  const auto it = variants_.find(std::make_tuple(ptf::feature_key(params), mode, views));
-  return it != variants_.end() && it->second.pipeline;
+  const auto* entry = variants_.find(std::make_tuple(ptf::feature_key(params), mode, views));
+  return entry && entry->state == decltype(variants_)::State::kBuilt;
 }
 
 std::size_t VolumeRenderer::variant_count() {
   std::lock_guard lock(variants_mutex_);
-  std::size_t n = 0;
-  for (const auto& [id, v] : variants_) n += v.pipeline ? 1 : 0;
-  return n;
+  return variants_.count(decltype(variants_)::State::kBuilt);
 }
 
 void VolumeRenderer::wait_for_variants() {
@@ -609,9 +592,8 @@ void VolumeRenderer::install_ptf(FrameRing& frames, PreparedPtf prepared) {
 }
 
 Status VolumeRenderer::set_user_ptf(FrameRing& frames, const ptf::CompiledPtf& compiled) {
-  auto p = prepare_user_ptf(compiled);
-  if (!p.ok()) return p.error();
-  install_ptf(frames, std::move(p).value());
+  WIFIXR_TRY_ASSIGN(auto p, prepare_user_ptf(compiled));
+  install_ptf(frames, std::move(p));
   return Ok{};
 }
 

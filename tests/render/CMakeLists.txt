@@ -17,3 +17,9 @@ wifixr_test(render_core_tests
 file(GLOB WIFIXR_RENDER_HEADERS ${CMAKE_SOURCE_DIR}/render/include/render/*.hpp)
 add_test(NAME render.doc_members COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_members_test.sh ${WIFIXR_RENDER_HEADERS})
 set_tests_properties(render.doc_members PROPERTIES LABELS "unit")
+
+# Header-only render pieces that need no GPU (also built under ASan/UBSan).
+wifixr_test(render_unit_tests
+  SOURCES variant_cache_test.cpp
+  LABELS unit)
+target_include_directories(render_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/render/include)

@@ -52,6 +52,7 @@
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/pipeline_builder.hpp"
+#include "render/variant_cache.hpp"
 #include "render/render_target.hpp"
 #include "render/view.hpp"
 #include "render/vk_context.hpp"
@@ -281,15 +282,12 @@ class VolumeRenderer {
   /// The blending pipeline's description without mode and view mask (the march's, or the
   /// composite's), from which the missing variants are built.
   PipelineDesc blend_pass_;
-  /// Feature variants of the built-in PTF by (feature key, mode, views); a null handle is a build
-  /// in progress. Entries stay valid for the built-in PTF across PTF swaps; guarded by the mutex.
-  struct Variant {
-    DeviceHandle<VkPipeline> pipeline;
-    std::uint64_t last_use = 0;  ///< variant_clock_ when last drawn
-  };
+  /// Feature variants of the built-in PTF by (feature key, mode, views): built, building or
+  /// failed (kept, not retried, until evicted). Entries stay valid for the built-in PTF across
+  /// PTF swaps; guarded by the mutex.
+  using VariantKey = std::tuple<std::int32_t, MarchMode, std::uint32_t>;
   std::mutex variants_mutex_;
-  std::map<std::tuple<std::int32_t, MarchMode, std::uint32_t>, Variant> variants_;
-  std::uint64_t variant_clock_ = 0;
+  VariantCache<VariantKey, DeviceHandle<VkPipeline>> variants_;
   std::unique_ptr<BackgroundWorker> variant_worker_;  ///< last: joined before the rest goes
 };
 
