@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 
 #include "assets/survey/networks.hpp"
@@ -162,4 +163,27 @@ TEST(SurveySimulator, CampusWithoutPathsIsAnError) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().reason.find("no paths"), std::string::npos);
   EXPECT_FALSE(fs::exists(fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_none" / "truth.wfl"));
+}
+
+// The campus's random sizes are drawn from std::mt19937_64 (specified bit for bit by the
+// standard) through the simulator's own uniform draw, the top 53 bits of one output, so the same
+// seed gives the same campus with every standard library. std::uniform_real_distribution, used
+// before, leaves its algorithm to the library (libstdc++ rounds all 64 bits, so values differed).
+TEST(SimulateSurvey, CampusDrawsAreDefinedByTheSimulatorNotTheLibrary) {
+  const SurveyCampus c = default_survey_campus({38.9869, -76.9426, 0.0}, 600.0, 4);
+  ASSERT_EQ(c.buildings.size(), 16u);
+  std::mt19937_64 rng(7);
+  auto uni = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double pitch = 600.0 / 4, street = 0.25 * pitch;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double w = (pitch - street) * (1.0 - 0.15 * uni());
+    const double d = (pitch - street) * (1.0 - 0.15 * uni());
+    const double h = 8.0 + 32.0 * uni();
+    const double x0 = -300.0 + double(k) * pitch + 0.5 * street, y0 = -300.0 + 0.5 * street;
+    const auto& b = c.buildings[k];
+    ASSERT_EQ(b.ring_m.size(), 4u);
+    EXPECT_EQ(b.ring_m[1].x, x0 + w) << k;
+    EXPECT_EQ(b.ring_m[2].y, y0 + d) << k;
+    EXPECT_EQ(b.height_m, h) << k;
+  }
 }

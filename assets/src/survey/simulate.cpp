@@ -59,6 +59,19 @@ constexpr NetSpec kNetworks[] = {
     {"eduroam", "[WPA2-EAP-CCMP][ESS]", 149, 5745, 2}, {"LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, 1},
 };
 
+// The draws are defined here, not by <random>'s distributions, whose algorithms each standard
+// library chooses (std::mt19937_64 itself is specified bit for bit): a uniform double in [0, 1)
+// from the top 53 bits of one output, a normal one by Box–Muller (second value dropped).
+double unit_uniform(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+double box_muller(double u1, double u2) {
+  return std::sqrt(-2.0 * std::log(std::max(u1, 1e-300))) * std::cos(2.0 * std::numbers::pi * u2);
+}
+double uni(std::mt19937_64& rng) { return unit_uniform(rng()); }
+double gauss(std::mt19937_64& rng) {
+  const double u1 = uni(rng);
+  return box_muller(u1, uni(rng));
+}
+
 }  // namespace
 
 GpsErrorModel::GpsErrorModel(std::uint64_t seed, double period_s) : rho_(std::exp(-period_s / 30.0)) {
@@ -82,13 +95,12 @@ double GpsErrorModel::uniform() {
   state_[0] ^= state_[3];
   state_[2] ^= t;
   state_[3] = rotl(state_[3], 45);
-  return static_cast<double>(result >> 11) * 0x1.0p-53;
+  return unit_uniform(result);
 }
 
 double GpsErrorModel::gauss() {
-  // Box–Muller; the second value is dropped to keep the state machine trivial.
-  const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  const double u1 = uniform();
+  return box_muller(u1, uniform());
 }
 
 GpsErrorModel::Fix GpsErrorModel::next() {
@@ -117,12 +129,11 @@ SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
   c.max_x_m = c.max_y_m = half;
   const double pitch = size_m / blocks, street = 0.25 * pitch;
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> h(8.0, 40.0), shrink(0.0, 0.15);
   for (int bj = 0; bj < blocks; ++bj) {
     for (int bi = 0; bi < blocks; ++bi) {
       const double x0 = -half + bi * pitch + 0.5 * street, y0 = -half + bj * pitch + 0.5 * street;
-      const double w = (pitch - street) * (1.0 - shrink(rng)), d = (pitch - street) * (1.0 - shrink(rng));
-      c.buildings.push_back({{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + d}, {x0, y0 + d}}, h(rng)});
+      const double w = (pitch - street) * (1.0 - 0.15 * uni(rng)), d = (pitch - street) * (1.0 - 0.15 * uni(rng));
+      c.buildings.push_back({{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + d}, {x0, y0 + d}}, 8.0 + 32.0 * uni(rng)});
     }
   }
   // Streets: the lines between blocks (and the campus edge ring), as polylines with shared vertices.
@@ -154,8 +165,6 @@ PropagationParams propagation_params(const SimulationOptions& o) {
 RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& options)
     : options_(options), propagation_(campus.buildings, propagation_params(options)) {
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 1);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
   std::uint64_t next_bssid = 0x02A1B2000000ull;  // locally administered prefix
   auto add_shadow = [&] {
     std::vector<Wave> waves(64);
@@ -212,7 +221,6 @@ RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& opti
 
 void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOptions& options,
                                   std::mt19937_64& rng, std::uint64_t& next_bssid) {
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
   constexpr int k24[] = {1, 6, 11};
   constexpr int k5[] = {36, 40, 44, 48, 149, 153, 157, 161};
   // One physical AP: three radios (BSSIDs one apart, as vendors number them).
@@ -414,8 +422,6 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
     std::mt19937_64 radio_rng(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull +
                               3);
     std::mt19937_64& rr = opt.walk_together ? radio_rng : rng;
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
-    std::normal_distribution<double> gauss(0.0, 1.0);
     double gain_db = opt.receivers == 1 ? 0.0 : (receiver % 2 == 0 ? 1.0 : -1.0);
     if (opt.receiver_gain_sigma_db > 0.0) {
       std::mt19937_64 g(opt.seed * 0x94D049BB133111EBull + static_cast<std::uint64_t>(receiver) + 11);
@@ -520,13 +526,11 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
   // Write everything only once all of it exists, each file atomically.
   for (std::size_t k = 0; k < files.size(); ++k) {
     const auto path = out_dir / names[k];
-    auto st = write_file_atomic(path, files[k]);
-    if (!st.ok()) return st.error();
+    WIFIXR_TRY(write_file_atomic(path, files[k]));
     result.csv_files.push_back(path);
   }
   result.truth_file = out_dir / "truth.wfl";
-  auto st = write_layers(result.truth_file, truth);
-  if (!st.ok()) return st.error();
+  WIFIXR_TRY(write_layers(result.truth_file, truth));
   return result;
 }
 
