@@ -13,11 +13,11 @@ namespace wifixr::assets {
 /// Version of the generator's output. The default campus is cached under a folder named with it,
 /// so bump it whenever the output for the same options changes; the test
 /// DefaultCampus.FingerprintMatchesVersion fails until kDefaultCampusFingerprint is updated with it.
-inline constexpr int kCampusGeneratorVersion = 3;
+inline constexpr int kCampusGeneratorVersion = 4;
 /// FNV-1a 64 of the default campus's files (scene.json, buildings.glb, tree.glb, map.png,
 /// trees.csv, then the survey's session CSV files in name order) for default_campus_options() and
 /// kCampusGeneratorVersion.
-inline constexpr std::uint64_t kDefaultCampusFingerprint = 5411260375142617949ull;
+inline constexpr std::uint64_t kDefaultCampusFingerprint = 3637532242344132867ull;
 
 struct CampusOptions {
   std::uint64_t seed = 1;
