@@ -208,7 +208,8 @@ TEST(WhatIf, PowerAndPositionsAreDecimalNumbers) {
   EXPECT_FALSE(parse_what_if("channel a/ch1 0x6").ok());
   auto huge = parse_what_if("add X 6 10,10 1e999");
   ASSERT_FALSE(huge.ok());
-  EXPECT_NE(huge.error().message().find("power must be a number of dBm in [-10, 40], got '1e999'"), std::string::npos);
+  EXPECT_NE(huge.error().message().find("power must be a number of dBm in [-10, 40], got '1e999'"),
+            std::string::npos);
 }
 
 TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {

@@ -116,15 +116,15 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
     layers = ptf::default_campus_networks();
   } else if (scene.manifest.layers) {
     WIFIXR_TRY_ASSIGN(auto baked, assets::read_layers(*scene.manifest.layers));
-    if (Status s = assets::check_layers_origin(baked, scene.manifest.origin, scene.manifest.layers->string()); !s.ok())
-      return s.error();
+    WIFIXR_TRY(assets::check_layers_origin(baked, scene.manifest.origin, scene.manifest.layers->string()));
     // More networks than can be drawn at once: --networks chooses which to load.
     std::vector<std::string> select;
     if (baked.layers.size() > std::size_t(ptf::kMaxNetworks)) {
       std::stringstream in(v.networks);
       for (std::string item; std::getline(in, item, ',');) select.push_back(item);
     }
-    WIFIXR_TRY_ASSIGN(auto converted, render::layers_from_bake(baked, select, scene.manifest.layers->string()));
+    WIFIXR_TRY_ASSIGN(auto converted,
+                      render::layers_from_bake(baked, select, scene.manifest.layers->string()));
     layers = std::move(converted);
     if (!select.empty()) {
       VolumeArgs all = v;

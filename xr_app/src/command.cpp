@@ -110,7 +110,8 @@ void require_sane_numbers(CLI::App& app) {
     } else if (type.starts_with("UINT")) {
       opt->check(CLI::Validator(
           [](std::string& v) -> std::string {
-            return trim_blanks(v).starts_with("-") ? "must not be negative, got '" + printable(v) + "'" : std::string();
+            return trim_blanks(v).starts_with("-") ? "must not be negative, got '" + printable(v) + "'"
+                                                   : std::string();
           },
           ""));
     }

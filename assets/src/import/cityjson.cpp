@@ -18,7 +18,8 @@ using nlohmann::json;
 double lod_value(const json& lod) {
   if (lod.is_number()) return lod.get<double>();
   if (lod.is_string()) {
-    const auto v = parse_leading_number<double>(lod.get<std::string>(), {}, {.trim = false, .plus = false, .finite = false});
+    const auto v = parse_leading_number<double>(lod.get<std::string>(), {},
+                                                {.trim = false, .plus = false, .finite = false});
     if (v) return v->value;
   }
   return -1.0;

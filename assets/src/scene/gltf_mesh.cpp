@@ -270,7 +270,8 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   }
   const auto pos_it = prim.attributes.find("POSITION");
   if (pos_it == prim.attributes.end()) return err(where, "primitive has no POSITION attribute");
-  WIFIXR_TRY_ASSIGN(auto pos, view(pos_it->second, where + ".POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3}));
+  WIFIXR_TRY_ASSIGN(auto pos,
+                    view(pos_it->second, where + ".POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT}, {3}));
   const std::size_t n = pos.count;
 
   std::optional<AccessorView> nrm;

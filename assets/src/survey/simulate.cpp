@@ -132,8 +132,10 @@ SurveyCampus default_survey_campus(GeoPoint origin, double size_m, int blocks) {
   for (int bj = 0; bj < blocks; ++bj) {
     for (int bi = 0; bi < blocks; ++bi) {
       const double x0 = -half + bi * pitch + 0.5 * street, y0 = -half + bj * pitch + 0.5 * street;
-      const double w = (pitch - street) * (1.0 - 0.15 * uni(rng)), d = (pitch - street) * (1.0 - 0.15 * uni(rng));
-      c.buildings.push_back({{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + d}, {x0, y0 + d}}, 8.0 + 32.0 * uni(rng)});
+      const double w = (pitch - street) * (1.0 - 0.15 * uni(rng));
+      const double d = (pitch - street) * (1.0 - 0.15 * uni(rng));
+      const double h = 8.0 + 32.0 * uni(rng);
+      c.buildings.push_back({{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + d}, {x0, y0 + d}}, h});
     }
   }
   // Streets: the lines between blocks (and the campus edge ring), as polylines with shared vertices.
