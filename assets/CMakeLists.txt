@@ -13,3 +13,6 @@ find_path(GEOTIFF_INCLUDE_DIR geotiff/geotiff.h REQUIRED)
 target_include_directories(wifixr_assets SYSTEM PRIVATE ${GEOTIFF_INCLUDE_DIR}/geotiff)
 target_link_libraries(wifixr_assets PRIVATE PkgConfig::TIFF ${GEOTIFF_LIBRARY})
 target_link_libraries(wifixr_assets PRIVATE Eigen3::Eigen)
+# The report page's HTML skeleton, embedded at build time (assets/report_page.hpp).
+wifixr_embed_header(TARGET wifixr_assets FILE ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/report_page.html
+                    HEADER assets/report_page.hpp SYMBOL kReportPageTemplate NAMESPACE wifixr::assets)

@@ -16,3 +16,22 @@ function(wifixr_embed_text)
     VERBATIM)
   target_sources(${ARG_TARGET} PRIVATE ${out})
 endfunction()
+
+# wifixr_embed_header(TARGET t FILE page.html HEADER dir/name.hpp SYMBOL kName NAMESPACE ns)
+# Generates ${CMAKE_CURRENT_BINARY_DIR}/generated/<HEADER> defining
+#   `inline constexpr std::string_view <SYMBOL>` (in namespace ns) with FILE's whole text,
+# rebuilt whenever FILE changes, and puts that generated/ folder on t's private include path.
+set(WIFIXR_EMBED_HEADER_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedHeaderScript.cmake)
+function(wifixr_embed_header)
+  cmake_parse_arguments(ARG "" "TARGET;FILE;HEADER;SYMBOL;NAMESPACE" "" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_HEADER})
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DFILE=${ARG_FILE} -DSYMBOL=${ARG_SYMBOL} -DNAMESPACE=${ARG_NAMESPACE}
+            -P ${WIFIXR_EMBED_HEADER_SCRIPT}
+    DEPENDS ${ARG_FILE} ${WIFIXR_EMBED_HEADER_SCRIPT}
+    COMMENT "embed ${ARG_HEADER}"
+    VERBATIM)
+  target_sources(${ARG_TARGET} PRIVATE ${out})
+  target_include_directories(${ARG_TARGET} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+endfunction()

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "assets/analysis/metrics.hpp"
+#include "assets/analysis/report.hpp"
 #include "assets/analysis/what_if.hpp"
 #include "assets/bake/grid.hpp"
 
@@ -210,6 +211,21 @@ TEST(WhatIf, PowerAndPositionsAreDecimalNumbers) {
   ASSERT_FALSE(huge.ok());
   EXPECT_NE(huge.error().message().find("power must be a number of dBm in [-10, 40], got '1e999'"),
             std::string::npos);
+}
+
+// The page comes from assets/src/analysis/report_page.html (embedded at build time): each field
+// filled once, so a title that spells a field name is shown as it is, escaped.
+TEST(ReportPage, TemplateFieldsAreFilledOnceAndEscaped) {
+  auto page = report_html("A {{sections}} <b>", {{"S", "<p>x</p>", {}, false}});
+  ASSERT_TRUE(page.ok()) << page.error().message();
+  EXPECT_EQ(page->rfind("<!DOCTYPE html>\n", 0), 0u);
+  EXPECT_NE(page->find("<title>A {{sections}} &lt;b&gt;</title>"), std::string::npos);
+  EXPECT_NE(
+      page->find("<h1>A {{sections}} &lt;b&gt;</h1>\n<section><h2>S</h2>\n<p>x</p>\n</section>\n<footer>"),
+      std::string::npos);
+  EXPECT_NE(page->find("data-expected=\"0\""), std::string::npos);
+  EXPECT_EQ(page->find("{{image_count}}"), std::string::npos);
+  EXPECT_TRUE(page->ends_with("</body></html>\n"));
 }
 
 TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {

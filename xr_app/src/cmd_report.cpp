@@ -1,5 +1,6 @@
 // @brief `wifixr report --scene S --out DIR`: the planner's answers as JSON, CSV, PNG maps,
-// volume snapshots and one self-contained HTML page.
+// volume snapshots and one self-contained HTML page, in three stages: compute (planner and
+// metrics), figures (maps and snapshots), page (sections filled into the page template).
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "assets/analysis/planner.hpp"
 #include "assets/analysis/report.hpp"
@@ -127,66 +129,259 @@ Status move_files_into(const fs::path& from, const fs::path& to) {
   return Ok{};
 }
 
+// Stage 1, compute: the scene, its layers and survey, the planner, and the metrics before and
+// after the what-if changes (`req` and `changes` are filled by run() first, from the options).
+// Filled in place: the planner is built from the scene it holds.
+struct Computed {
+  fs::path manifest;
+  std::optional<assets::Scene> scene;
+  assets::Requirements req;
+  std::vector<assets::WhatIf> changes;
+  std::optional<assets::Survey> survey;
+  std::optional<assets::Planner> planner;
+  std::optional<assets::Metrics> before;
+  std::optional<assets::BakedLayers> after_layers;
+  std::optional<assets::Metrics> after;
+};
+
+Status compute(const Args& a, Computed& c) {
+  WIFIXR_TRY_ASSIGN(c.manifest,
+                    scene_or_default(a.scene.empty() ? std::nullopt : std::optional<fs::path>(a.scene)));
+  WIFIXR_TRY_ASSIGN(c.scene, assets::load_scene(c.manifest));
+  const assets::Scene& scene = *c.scene;
+  if (!scene.manifest.layers)
+    return fail(c.manifest.string(),
+                "layers: the scene names no baked layers (add a survey block or run wifixr bake --scene)");
+  WIFIXR_TRY_ASSIGN(auto layers, assets::read_layers(*scene.manifest.layers));
+  WIFIXR_TRY(assets::check_layers_origin(layers, scene.manifest.origin, scene.manifest.layers->string()));
+  if (scene.manifest.survey) {
+    WIFIXR_TRY_ASSIGN(c.survey, assets::read_surveys(scene.manifest.survey->files, {}));
+  }
+  WIFIXR_TRY_ASSIGN(c.planner, assets::Planner::create(scene, std::move(layers), c.req,
+                                                       c.survey ? &c.survey->samples : nullptr));
+  c.before = c.planner->metrics(c.planner->layers());
+  if (c.changes.empty() && !a.no_suggestion) {
+    if (auto s = c.planner->suggest_channel_change()) c.changes.push_back(*s);
+  }
+  if (!c.changes.empty()) {
+    WIFIXR_TRY_ASSIGN(c.after_layers, c.planner->apply(c.changes));
+    c.after = c.planner->metrics(*c.after_layers);
+  }
+  return Ok{};
+}
+
+// The machine-readable files: metrics.json (one JSON document of the planner's objects) and CSVs.
+Status write_data(const Computed& c, const fs::path& out) {
+  const assets::EnuFrame frame(c.planner->layers().origin);
+  nlohmann::ordered_json j;
+  j["scene"] = c.manifest.string();
+  j["requirements"] = assets::requirements_json_object(c.req);
+  j["metrics"] = assets::metrics_json_object(*c.before);
+  j["access_points"] = assets::ap_estimates_json_object(c.planner->access_points(), frame);
+  if (c.after) {
+    auto w = nlohmann::ordered_json::array();
+    for (const auto& change : c.changes) w.push_back(assets::describe(change));
+    j["what_if"] = {{"changes", w}, {"metrics", assets::metrics_json_object(*c.after)}};
+  }
+  for (auto [name, text] :
+       {std::pair{"metrics.json", j.dump(2) + "\n"}, std::pair{"metrics.csv", assets::metrics_csv(*c.before)},
+        std::pair{"access_points.csv", assets::ap_estimates_csv(c.planner->access_points(), frame)}}) {
+    WIFIXR_TRY(write_file_atomic(out / name, text));
+  }
+  if (c.after) WIFIXR_TRY(write_file_atomic(out / "metrics_after.csv", assets::metrics_csv(*c.after)));
+  return Ok{};
+}
+
+// Stage 2, figures: the PNG maps and the volume snapshots, written into `out`.
+struct Figures {
+  std::vector<assets::ReportImage> maps, coverage, compare, snaps;
+};
+
+Status map_figures(const Computed& c, const fs::path& out, Figures& f) {
+  const assets::Scene& scene = *c.scene;
+  const assets::Metrics& before = *c.before;
+  assets::MapBackground bg{&scene.map.image, scene.manifest.map_bounds};
+  auto plot = [&](const assets::MapPlot& p, const assets::BakedLayers& L, const std::string& file,
+                  std::vector<assets::ReportImage>& into) -> Status {
+    const fs::path path = out / file;
+    WIFIXR_TRY(assets::write_png(path, assets::render_map_plot(p, L, bg)));
+    into.push_back({p.title, path});
+    return Ok{};
+  };
+  const auto& L = c.planner->layers();
+  std::vector<std::pair<assets::MapPlot, std::string>> main_maps = {
+      {assets::best_rssi_plot(L, before, c.req), "map_strongest_rssi.png"},
+      {assets::strongest_plot(L, before, c.planner->access_points()), "map_strongest_network.png"},
+      {assets::dead_zone_plot(L, before, c.req), "map_dead_zones.png"},
+      {assets::overlap_plot(L, before, c.req), "map_cochannel_overlap.png"},
+      {assets::confidence_plot(L, before, c.req), "map_confidence.png"}};
+  for (const auto& [p, file] : main_maps) WIFIXR_TRY(plot(p, L, file, f.maps));
+  for (std::size_t l = 0; l < L.layers.size(); ++l) {
+    WIFIXR_TRY(plot(assets::coverage_plot(L, before, c.req, l), L,
+                    "map_coverage_" + std::to_string(l + 1) + ".png", f.coverage));
+  }
+  if (c.after) {
+    auto b = assets::overlap_plot(L, before, c.req);
+    b.title = "Before: co-channel overlap";
+    auto d = assets::overlap_plot(*c.after_layers, *c.after, c.req);
+    d.title = "After: co-channel overlap";
+    auto e = assets::dead_zone_plot(L, before, c.req);
+    e.title = "Before: dead zones";
+    auto g = assets::dead_zone_plot(*c.after_layers, *c.after, c.req);
+    g.title = "After: dead zones";
+    const assets::BakedLayers* A = &*c.after_layers;
+    using Item = std::tuple<const assets::MapPlot*, const assets::BakedLayers*, const char*>;
+    for (auto [p, Lp, file] :
+         {Item{&b, &L, "compare_overlap_before.png"}, Item{&d, A, "compare_overlap_after.png"},
+          Item{&e, &L, "compare_dead_before.png"}, Item{&g, A, "compare_dead_after.png"}})
+      WIFIXR_TRY(plot(*p, *Lp, file, f.compare));
+  }
+  return Ok{};
+}
+
+// The volume snapshots (the same renderer as the walkthrough), before and after.
+Status snapshot_figures(const Args& a, const Computed& c, const fs::path& out, Figures& f) {
+  const assets::Scene& scene = *c.scene;
+  WIFIXR_TRY_ASSIGN(auto volume, default_scene_volume(scene));
+  std::optional<ptf::WifiLayers> after_volume;
+  if (c.after_layers) {
+    std::vector<std::string> select;
+    for (std::size_t i = 0; i < c.after_layers->layers.size() && i < std::size_t(ptf::kMaxNetworks); ++i)
+      select.push_back(std::to_string(i));
+    WIFIXR_TRY_ASSIGN(after_volume, render::layers_from_bake(*c.after_layers, select, "what-if"));
+  }
+  const auto& view = scene.manifest.view;
+  std::vector<HeadlessShot> shots;
+  std::vector<ptf::WifiLayers> contention;  // observed by shots: reserved, never reallocated
+  auto shot = [&](glm::vec3 eye, glm::vec3 at, const ptf::WifiLayers* lay, const ptf::PtfParams& params,
+                  const fs::path& png) {
+    HeadlessShot s;
+    s.eye_enu_m = eye;
+    s.look_at_enu_m = at;
+    s.fov_y_deg = float(view.fov_y_deg);
+    s.width = a.snapshot_width;
+    s.height = a.snapshot_height;
+    s.out_png = png;
+    s.layers = lay;
+    s.ptf = params;
+    shots.push_back(s);
+  };
+  const glm::vec3 eye(view.eye_enu_m), at(view.look_at_enu_m);
+  shot(eye, at, &volume.layers, volume.params, out / "snapshot_overview.png");
+  shot({0.0f, -420.0f, 120.0f}, {0.0f, 0.0f, 0.0f}, &volume.layers, volume.params, out / "snapshot_low.png");
+  if (after_volume) {
+    shot(eye, at, &*after_volume, ptf::default_params(*after_volume), out / "snapshot_overview_after.png");
+    // A channel change keeps every field, so plain before/after snapshots look alike. The
+    // comparison pair shows co-channel contention itself as a volume: one red layer, raised
+    // where two or more contending networks are audible (the overlap map), higher for more.
+    contention.reserve(2);
+    contention.push_back(contention_layers(c.planner->layers(), *c.before));
+    shot(eye, at, &contention.back(), contention_params(contention.back()),
+         out / "compare_cochannel_before.png");
+    contention.push_back(contention_layers(*c.after_layers, *c.after));
+    shot(eye, at, &contention.back(), contention_params(contention.back()),
+         out / "compare_cochannel_after.png");
+  }
+  std::cout << "rendering " << shots.size() << " volume snapshots (" << a.snapshot_width << "x"
+            << a.snapshot_height << ")" << std::endl;
+  WIFIXR_TRY(render_shots(scene, shots, false));
+  f.snaps.push_back(
+      {"Overview: the survey's networks as PTF isosurfaces (before)", out / "snapshot_overview.png"});
+  f.snaps.push_back({"Low oblique view from the south", out / "snapshot_low.png"});
+  if (after_volume) {
+    f.snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
+    f.compare.push_back(
+        {"Before: co-channel contention as a volume (red: two or more contending networks audible; "
+         "higher: more of them)",
+         out / "compare_cochannel_before.png"});
+    f.compare.push_back({"After: co-channel contention as a volume", out / "compare_cochannel_after.png"});
+  }
+  return Ok{};
+}
+
+// Stage 3, page: the sections' HTML and report.html (assets::report_html fills the page template).
+Status write_page(const Computed& c, Figures f, const fs::path& out) {
+  using assets::html_escape;
+  const assets::Scene& scene = *c.scene;
+  const assets::Metrics& before = *c.before;
+  const assets::Requirements& req = c.req;
+  const auto& L = c.planner->layers();
+  std::vector<assets::ReportSection> sections;
+  std::string summary =
+      "<p>Scene <b>" + html_escape(scene.manifest.name) + "</b>; " + std::to_string(L.layers.size()) +
+      " networks on a " + std::to_string(L.grid.nx) + " × " + std::to_string(L.grid.ny) + " grid of " +
+      fmt("%.1f", L.grid.cell_m) +
+      " m cells.</p>\n"
+      "<p>Requirements: covered at ≥ " +
+      fmt("%.0f", req.covered_dbm()) + " dBm (coverage " + fmt("%.0f", req.coverage_dbm) + " dBm, SNR ≥ " +
+      fmt("%.0f", req.min_snr_db) + " dB over a " + fmt("%.0f", req.noise_floor_dbm) +
+      " dBm noise floor); contention above " + fmt("%.0f", req.contention_dbm) + " dBm, at most " +
+      std::to_string(req.max_aps_per_channel) + " access points per channel; region area " +
+      fmt("%.0f", before.region_area_m2) +
+      " m².</p>\n"
+      "<p><b>Dead zones:</b> " +
+      fmt("%.0f", before.dead_zone_area_m2) + " m² (" + fmt("%.1f", 100 * before.dead_zone_share) +
+      " %), largest " + fmt("%.0f", before.largest_dead_zone_area_m2) + " m²; " +
+      fmt("%.0f", before.dead_zone_untrusted_area_m2) +
+      " m² of it is far from any sample. "
+      "<b>Co-channel overlap:</b> " +
+      fmt("%.0f", assets::total_overlap_area_m2(before)) + " m².</p>\n";
+  sections.push_back({"Summary", summary + metrics_table(before, nullptr) + channel_table(before),
+                      std::move(f.maps), false});
+  sections.push_back({"Coverage per network", "", std::move(f.coverage), false});
+  std::string ap_html =
+      "<p>" + std::to_string(c.planner->access_points().size()) +
+      " access points estimated from the survey (robust log-distance fit; ± is "
+      "1σ).</p><table><tr><th>BSSID</th><th>SSID</th><th>channel</th><th>east m</th><th>north m</th><th>± "
+      "m</th><th>P(1 m) dBm</th><th>exponent</th><th>samples</th></tr>\n";
+  for (const auto& ap : c.planner->access_points())
+    ap_html += "<tr><td>" + assets::format_bssid(ap.bssid) + "</td><td>" + html_escape(ap.ssid) +
+               "</td><td>" + std::to_string(ap.channel) + "</td><td>" + fmt("%.1f", ap.position_m.x) +
+               "</td><td>" + fmt("%.1f", ap.position_m.y) + "</td><td>" + fmt("%.1f", ap.uncertainty_m) +
+               "</td><td>" + fmt("%.1f", ap.p1m_dbm) + "</td><td>" + fmt("%.2f", ap.exponent) + "</td><td>" +
+               std::to_string(ap.samples) + "</td></tr>\n";
+  sections.push_back({"Access-point estimates", ap_html + "</table>\n", {}, false});
+  if (c.after) {
+    std::string w = "<p>Changes: ";
+    for (const auto& change : c.changes) w += html_escape(assets::describe(change)) + "; ";
+    w += "</p><p>Co-channel overlap " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m² → " +
+         fmt("%.0f", assets::total_overlap_area_m2(*c.after)) + " m²; dead zones " +
+         fmt("%.0f", before.dead_zone_area_m2) + " m² → " + fmt("%.0f", c.after->dead_zone_area_m2) +
+         " m².</p>\n" + channel_table(*c.after);
+    sections.push_back({"What-if: before and after", w, std::move(f.compare), true});
+  }
+  if (!f.snaps.empty()) sections.push_back({"Volume snapshots", "", std::move(f.snaps), false});
+  WIFIXR_TRY_ASSIGN(auto page, assets::report_html("WiFi planning report: " + scene.manifest.name, sections));
+  return write_file_atomic(out / "report.html", page);
+}
+
 int run(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (a.out.empty()) {
     std::cerr << "wifixr report: --out: empty folder name\n";
     return kExitUsage;
   }
-  assets::Requirements req;
+  Computed c;
   if (!a.requirements.empty()) {
     auto r = assets::load_requirements(a.requirements);
     if (!r.ok()) return report_failure(r.error().message());
-    req = std::move(r.value());
+    c.req = std::move(r.value());
   }
-  std::vector<assets::WhatIf> changes;
   for (const auto& text : a.what_if) {
     auto w = assets::parse_what_if(text);
     if (!w.ok()) {
       std::cerr << "wifixr report: " << w.error().message() << "\n";
       return kExitUsage;
     }
-    changes.push_back(*w);
+    c.changes.push_back(*w);
   }
-  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<fs::path>(a.scene));
-  if (!manifest.ok()) return report_failure(manifest.error().message());
-  auto scene = assets::load_scene(*manifest);
-  if (!scene.ok()) return report_failure(scene.error().message());
-  if (!scene->manifest.layers)
-    return report_failure(manifest->string() +
-                          ": layers: the scene names no baked layers (add a survey block or run wifixr bake --scene)");
-  auto layers = assets::read_layers(*scene->manifest.layers);
-  if (!layers.ok()) return report_failure(layers.error().message());
-  if (Status s = assets::check_layers_origin(*layers, scene->manifest.origin, scene->manifest.layers->string()); !s.ok())
-    return report_failure(s.error().message());
-
-  std::optional<assets::Survey> survey;
-  if (scene->manifest.survey) {
-    auto s = assets::read_surveys(scene->manifest.survey->files, {});
-    if (!s.ok()) return report_failure(s.error().message());
-    survey = std::move(s.value());
-  }
-  auto planner = assets::Planner::create(*scene, *layers, req, survey ? &survey->samples : nullptr);
-  if (!planner.ok()) return report_failure(planner.error().message());
-  const assets::Metrics before = planner->metrics(planner->layers());
-  if (changes.empty() && !a.no_suggestion) {
-    if (auto s = planner->suggest_channel_change()) changes.push_back(*s);
-  }
-  std::optional<assets::BakedLayers> after_layers;
-  std::optional<assets::Metrics> after;
-  if (!changes.empty()) {
-    auto changed = planner->apply(changes);
-    if (!changed.ok()) return report_failure(changed.error().message());
-    after_layers = std::move(changed.value());
-    after = planner->metrics(*after_layers);
-  }
+  if (Status s = compute(a, c); !s.ok()) return report_failure(s.error().message());
 
   // Everything is written into a temporary sibling folder first and moved into --out only when
   // all of it succeeded, so a failure half way leaves an earlier report untouched.
   const fs::path final_out = output_folder(a.out);
   const fs::path out =
       final_out.parent_path() / ("." + final_out.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  const assets::EnuFrame frame(planner->layers().origin);
   std::error_code ec;
   if (fs::exists(final_out, ec) && !fs::is_directory(final_out, ec))
     return report_failure(final_out.string() + ": --out exists and is not a folder");
@@ -201,173 +396,24 @@ int run(const Args& a) {
     }
   } staging{out};
 
-  // Machine-readable metrics.
-  nlohmann::ordered_json j;
-  j["scene"] = manifest->string();
-  j["requirements"] = nlohmann::ordered_json::parse(assets::requirements_json(req));
-  j["metrics"] = nlohmann::ordered_json::parse(assets::metrics_json(before));
-  j["access_points"] = nlohmann::ordered_json::parse(assets::ap_estimates_json(planner->access_points(), frame));
-  if (after) {
-    auto w = nlohmann::ordered_json::array();
-    for (const auto& c : changes) w.push_back(assets::describe(c));
-    j["what_if"] = {{"changes", w}, {"metrics", nlohmann::ordered_json::parse(assets::metrics_json(*after))}};
-  }
-  for (auto [name, text] : {std::pair{"metrics.json", j.dump(2) + "\n"}, std::pair{"metrics.csv", assets::metrics_csv(before)},
-                            std::pair{"access_points.csv", assets::ap_estimates_csv(planner->access_points(), frame)}}) {
-    if (auto s = write_file_atomic(out / name, text); !s.ok()) return report_failure(s.error().message());
-  }
-  if (after) {
-    if (auto s = write_file_atomic(out / "metrics_after.csv", assets::metrics_csv(*after)); !s.ok())
-      return report_failure(s.error().message());
-  }
-
-  // Maps.
-  assets::MapBackground bg{&scene->map.image, scene->manifest.map_bounds};
-  std::vector<assets::ReportImage> maps, coverage, compare;
-  auto plot = [&](const assets::MapPlot& p, const assets::BakedLayers& L, const std::string& file,
-                  std::vector<assets::ReportImage>& into) -> Status {
-    const fs::path path = out / file;
-    if (auto s = assets::write_png(path, assets::render_map_plot(p, L, bg)); !s.ok()) return s;
-    into.push_back({p.title, path});
-    return Ok{};
+  Figures figures;
+  const auto stages = [&]() -> Status {
+    WIFIXR_TRY(write_data(c, out));
+    WIFIXR_TRY(map_figures(c, out, figures));
+    if (!a.no_snapshots) WIFIXR_TRY(snapshot_figures(a, c, out, figures));
+    WIFIXR_TRY(write_page(c, std::move(figures), out));
+    return move_files_into(out, final_out);
   };
-  const auto& L = planner->layers();
-  std::vector<std::pair<assets::MapPlot, std::string>> main_maps = {
-      {assets::best_rssi_plot(L, before, req), "map_strongest_rssi.png"},
-      {assets::strongest_plot(L, before, planner->access_points()), "map_strongest_network.png"},
-      {assets::dead_zone_plot(L, before, req), "map_dead_zones.png"},
-      {assets::overlap_plot(L, before, req), "map_cochannel_overlap.png"},
-      {assets::confidence_plot(L, before, req), "map_confidence.png"}};
-  for (const auto& [p, file] : main_maps)
-    if (auto s = plot(p, L, file, maps); !s.ok()) return report_failure(s.error().message());
-  for (std::size_t l = 0; l < L.layers.size(); ++l)
-    if (auto s = plot(assets::coverage_plot(L, before, req, l), L, "map_coverage_" + std::to_string(l + 1) + ".png", coverage); !s.ok())
-      return report_failure(s.error().message());
-  if (after) {
-    auto b = assets::overlap_plot(L, before, req);
-    b.title = "Before: co-channel overlap";
-    auto c = assets::overlap_plot(*after_layers, *after, req);
-    c.title = "After: co-channel overlap";
-    auto d = assets::dead_zone_plot(L, before, req);
-    d.title = "Before: dead zones";
-    auto e = assets::dead_zone_plot(*after_layers, *after, req);
-    e.title = "After: dead zones";
-    const assets::BakedLayers* A = &*after_layers;
-    using Item = std::tuple<const assets::MapPlot*, const assets::BakedLayers*, const char*>;
-    for (auto [p, Lp, file] : {Item{&b, &L, "compare_overlap_before.png"}, Item{&c, A, "compare_overlap_after.png"},
-                               Item{&d, &L, "compare_dead_before.png"}, Item{&e, A, "compare_dead_after.png"}})
-      if (auto s = plot(*p, *Lp, file, compare); !s.ok()) return report_failure(s.error().message());
-  }
-
-  // Volume snapshots (the same renderer as the walkthrough), before and after.
-  std::vector<assets::ReportImage> snaps;
-  if (!a.no_snapshots) {
-    auto volume = default_scene_volume(*scene);
-    if (!volume.ok()) return report_failure(volume.error().message());
-    std::optional<ptf::WifiLayers> after_volume;
-    if (after_layers) {
-      std::vector<std::string> select;
-      for (std::size_t i = 0; i < after_layers->layers.size() && i < std::size_t(ptf::kMaxNetworks); ++i) select.push_back(std::to_string(i));
-      auto v = render::layers_from_bake(*after_layers, select, "what-if");
-      if (!v.ok()) return report_failure(v.error().message());
-      after_volume = std::move(v.value());
-    }
-    const auto& view = scene->manifest.view;
-    std::vector<HeadlessShot> shots;
-    std::vector<ptf::WifiLayers> contention;  // observed by shots: reserved, never reallocated
-    auto shot = [&](glm::vec3 eye, glm::vec3 at, const ptf::WifiLayers* lay, const fs::path& png) {
-      HeadlessShot s;
-      s.eye_enu_m = eye;
-      s.look_at_enu_m = at;
-      s.fov_y_deg = float(view.fov_y_deg);
-      s.width = a.snapshot_width;
-      s.height = a.snapshot_height;
-      s.out_png = png;
-      s.layers = lay;
-      s.ptf = lay == &volume->layers ? volume->params : ptf::default_params(*lay);
-      shots.push_back(s);
-    };
-    shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &volume->layers, out / "snapshot_overview.png");
-    shot({0.0f, -420.0f, 120.0f}, {0.0f, 0.0f, 0.0f}, &volume->layers, out / "snapshot_low.png");
-    if (after_volume) shot(glm::vec3(view.eye_enu_m), glm::vec3(view.look_at_enu_m), &*after_volume, out / "snapshot_overview_after.png");
-    // A channel change keeps every field, so plain before/after snapshots look alike. The
-    // comparison pair shows co-channel contention itself as a volume: one red layer, raised
-    // where two or more contending networks are audible (the overlap map), higher for more.
-    if (after_volume) {
-      auto cochannel = [&](const assets::BakedLayers& lay, const assets::Metrics& m, const fs::path& png) {
-        contention.push_back(contention_layers(lay, m));
-        HeadlessShot s;
-        s.eye_enu_m = glm::vec3(view.eye_enu_m);
-        s.look_at_enu_m = glm::vec3(view.look_at_enu_m);
-        s.fov_y_deg = float(view.fov_y_deg);
-        s.width = a.snapshot_width;
-        s.height = a.snapshot_height;
-        s.out_png = png;
-        s.layers = &contention.back();
-        s.ptf = contention_params(contention.back());
-        shots.push_back(s);
-      };
-      contention.reserve(2);
-      cochannel(L, before, out / "compare_cochannel_before.png");
-      cochannel(*after_layers, *after, out / "compare_cochannel_after.png");
-    }
-    std::cout << "rendering " << shots.size() << " volume snapshots (" << a.snapshot_width << "x" << a.snapshot_height << ")" << std::endl;
-    if (auto s = render_shots(*scene, shots, false); !s.ok()) return report_failure(s.error().message());
-    snaps.push_back({"Overview: the survey's networks as PTF isosurfaces (before)", out / "snapshot_overview.png"});
-    snaps.push_back({"Low oblique view from the south", out / "snapshot_low.png"});
-    if (after_volume) {
-      snaps.push_back({"Overview after the what-if change", out / "snapshot_overview_after.png"});
-      compare.push_back({"Before: co-channel contention as a volume (red: two or more contending networks audible; "
-                         "higher: more of them)",
-                         out / "compare_cochannel_before.png"});
-      compare.push_back({"After: co-channel contention as a volume", out / "compare_cochannel_after.png"});
-    }
-  }
-
-  // The page.
-  using assets::html_escape;
-  std::vector<assets::ReportSection> sections;
-  std::string summary = "<p>Scene <b>" + html_escape(scene->manifest.name) + "</b>; " +
-                        std::to_string(L.layers.size()) + " networks on a " + std::to_string(L.grid.nx) + " × " +
-                        std::to_string(L.grid.ny) + " grid of " + fmt("%.1f", L.grid.cell_m) + " m cells.</p>\n"
-                        "<p>Requirements: covered at ≥ " + fmt("%.0f", req.covered_dbm()) + " dBm (coverage " +
-                        fmt("%.0f", req.coverage_dbm) + " dBm, SNR ≥ " + fmt("%.0f", req.min_snr_db) + " dB over a " +
-                        fmt("%.0f", req.noise_floor_dbm) + " dBm noise floor); contention above " +
-                        fmt("%.0f", req.contention_dbm) + " dBm, at most " + std::to_string(req.max_aps_per_channel) +
-                        " access points per channel; region area " + fmt("%.0f", before.region_area_m2) + " m².</p>\n"
-                        "<p><b>Dead zones:</b> " + fmt("%.0f", before.dead_zone_area_m2) + " m² (" +
-                        fmt("%.1f", 100 * before.dead_zone_share) + " %), largest " + fmt("%.0f", before.largest_dead_zone_area_m2) +
-                        " m²; " + fmt("%.0f", before.dead_zone_untrusted_area_m2) + " m² of it is far from any sample. "
-                        "<b>Co-channel overlap:</b> " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m².</p>\n";
-  sections.push_back({"Summary", summary + metrics_table(before, nullptr) + channel_table(before), maps, false});
-  sections.push_back({"Coverage per network", "", coverage, false});
-  std::string ap_html = "<p>" + std::to_string(planner->access_points().size()) +
-                        " access points estimated from the survey (robust log-distance fit; ± is 1σ).</p><table><tr><th>BSSID</th><th>SSID</th><th>channel</th><th>east m</th><th>north m</th><th>± m</th><th>P(1 m) dBm</th><th>exponent</th><th>samples</th></tr>\n";
-  for (const auto& ap : planner->access_points())
-    ap_html += "<tr><td>" + assets::format_bssid(ap.bssid) + "</td><td>" + html_escape(ap.ssid) + "</td><td>" +
-               std::to_string(ap.channel) + "</td><td>" + fmt("%.1f", ap.position_m.x) + "</td><td>" + fmt("%.1f", ap.position_m.y) +
-               "</td><td>" + fmt("%.1f", ap.uncertainty_m) + "</td><td>" + fmt("%.1f", ap.p1m_dbm) + "</td><td>" +
-               fmt("%.2f", ap.exponent) + "</td><td>" + std::to_string(ap.samples) + "</td></tr>\n";
-  sections.push_back({"Access-point estimates", ap_html + "</table>\n", {}, false});
-  if (after) {
-    std::string w = "<p>Changes: ";
-    for (const auto& c : changes) w += html_escape(assets::describe(c)) + "; ";
-    w += "</p><p>Co-channel overlap " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m² → " +
-         fmt("%.0f", assets::total_overlap_area_m2(*after)) + " m²; dead zones " + fmt("%.0f", before.dead_zone_area_m2) +
-         " m² → " + fmt("%.0f", after->dead_zone_area_m2) + " m².</p>\n" + channel_table(*after);
-    sections.push_back({"What-if: before and after", w, compare, true});
-  }
-  if (!snaps.empty()) sections.push_back({"Volume snapshots", "", snaps, false});
-  auto page = assets::report_html("WiFi planning report: " + scene->manifest.name, sections);
-  if (!page.ok()) return report_failure(page.error().message());
-  if (auto s = write_file_atomic(out / "report.html", *page); !s.ok()) return report_failure(s.error().message());
-  if (auto s = move_files_into(out, final_out); !s.ok()) return report_failure(s.error().message());
+  if (Status s = stages(); !s.ok()) return report_failure(s.error().message());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("networks %zu, access points %zu, dead zones %.0f m2, co-channel overlap %.0f m2\n", L.layers.size(),
-              planner->access_points().size(), before.dead_zone_area_m2, assets::total_overlap_area_m2(before));
-  if (after)
-    std::printf("what-if (%zu change%s): co-channel overlap %.0f m2, dead zones %.0f m2\n", changes.size(),
-                changes.size() == 1 ? "" : "s", assets::total_overlap_area_m2(*after), after->dead_zone_area_m2);
+  const auto& L = c.planner->layers();
+  std::printf("networks %zu, access points %zu, dead zones %.0f m2, co-channel overlap %.0f m2\n",
+              L.layers.size(), c.planner->access_points().size(), c.before->dead_zone_area_m2,
+              assets::total_overlap_area_m2(*c.before));
+  if (c.after)
+    std::printf("what-if (%zu change%s): co-channel overlap %.0f m2, dead zones %.0f m2\n", c.changes.size(),
+                c.changes.size() == 1 ? "" : "s", assets::total_overlap_area_m2(*c.after),
+                c.after->dead_zone_area_m2);
   std::printf("wrote %s (%.1f s)\n", (final_out / "report.html").string().c_str(), secs);
   return kExitOk;
 }

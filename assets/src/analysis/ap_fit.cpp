@@ -213,7 +213,7 @@ std::vector<ApEstimate> estimate_access_points(const std::vector<Sample>& sample
   return kept;
 }
 
-std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame& frame) {
+nlohmann::ordered_json ap_estimates_json_object(const std::vector<ApEstimate>& aps, const EnuFrame& frame) {
   auto arr = nlohmann::ordered_json::array();
   for (const auto& a : aps) {
     const GeoPoint g = frame.to_geo({a.position_m.x, a.position_m.y, 0.0});
@@ -231,7 +231,11 @@ std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame
                    {"residual_db", a.residual_db},
                    {"samples", a.samples}});
   }
-  return arr.dump(2);
+  return arr;
+}
+
+std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame& frame) {
+  return ap_estimates_json_object(aps, frame).dump(2);
 }
 
 std::string ap_estimates_csv(const std::vector<ApEstimate>& aps, const EnuFrame& frame) {

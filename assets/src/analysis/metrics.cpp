@@ -220,7 +220,7 @@ Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const Reg
   return m;
 }
 
-std::string metrics_json(const Metrics& m) {
+nlohmann::ordered_json metrics_json_object(const Metrics& m) {
   nlohmann::ordered_json j;
   j["cell_area_m2"] = m.cell_area_m2;
   j["region_area_m2"] = m.region_area_m2;
@@ -250,7 +250,11 @@ std::string metrics_json(const Metrics& m) {
                      {"over_target_area_m2", c.over_target_area_m2}});
   }
   j["channels"] = chans;
-  return j.dump(2);
+  return j;
+}
+
+std::string metrics_json(const Metrics& m) {
+  return metrics_json_object(m).dump(2);
 }
 
 std::string metrics_csv(const Metrics& m) {

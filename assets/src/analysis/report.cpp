@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 
+#include "assets/report_page.hpp"  // generated from report_page.html
+#include "common/panic.hpp"
 #include "common/read_file.hpp"
 
 namespace wifixr::assets {
@@ -155,46 +158,46 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
+// Fills each {{name}} of `page` with the value `fill` gives for it, in one pass over the page
+// (so a value that contains "{{...}}" is not filled again).
+template <typename Fill>
+std::string fill_template(std::string_view page, Fill&& fill) {
+  std::string out;
+  for (std::size_t at = 0;;) {
+    const std::size_t open = page.find("{{", at);
+    if (open == std::string_view::npos) return out.append(page.substr(at));
+    const std::size_t close = page.find("}}", open + 2);
+    WIFIXR_ASSERT(close != std::string_view::npos);  // the template is ours, checked by the tests
+    out.append(page.substr(at, open - at));
+    out += fill(page.substr(open + 2, close - open - 2));
+    at = close + 2;
+  }
+}
+
 Result<std::string> report_html(const std::string& title, const std::vector<ReportSection>& sections) {
-  std::string h =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + html_escape(title) +
-      "</title>\n<style>\nbody{font-family:sans-serif;margin:24px;max-width:1400px;color:#222;background:#fafaf8}\n"
-      "h1{font-size:26px}h2{font-size:20px;border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:32px}\n"
-      "table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
-      "th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
-      ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(480px,1fr));gap:12px}\n"
-      ".pair{display:grid;grid-template-columns:1fr 1fr;gap:12px}\n"
-      "figure{margin:0;background:#fff;border:1px solid #ddd;padding:6px}figure img{width:100%;height:auto;display:block}\n"
-      "figcaption{font-size:13px;color:#555;margin-top:4px}.bad{color:#b00}.ok{color:#070}\n"
-      "</style></head><body>\n<h1>" +
-      html_escape(title) + "</h1>\n";
+  std::string body;
   std::size_t images = 0;
   for (const auto& s : sections) {
-    h += "<section><h2>" + html_escape(s.heading) + "</h2>\n" + s.html + "\n";
-    if (!s.images.empty()) h += s.side_by_side ? "<div class=\"pair\">\n" : "<div class=\"grid\">\n";
+    body += "<section><h2>" + html_escape(s.heading) + "</h2>\n" + s.html + "\n";
+    if (!s.images.empty()) body += s.side_by_side ? "<div class=\"pair\">\n" : "<div class=\"grid\">\n";
     for (const auto& im : s.images) {
       const auto read = read_file(im.png, "report image", kMaxLargeFileBytes);
       if (!read) return fail(im.png.string(), "cannot read report image");
       const std::string& bytes = *read;
       if (bytes.size() < 8) return fail(im.png.string(), "report image is empty");
-      h += "<figure><img alt=\"" + html_escape(im.caption) + "\" src=\"data:image/png;base64," + base64(bytes) +
-           "\"><figcaption>" + html_escape(im.caption) + "</figcaption></figure>\n";
+      body += "<figure><img alt=\"" + html_escape(im.caption) + "\" src=\"data:image/png;base64," +
+              base64(bytes) + "\"><figcaption>" + html_escape(im.caption) + "</figcaption></figure>\n";
       ++images;
     }
-    if (!s.images.empty()) h += "</div>\n";
-    h += "</section>\n";
+    if (!s.images.empty()) body += "</div>\n";
+    body += "</section>\n";
   }
-  h += "<footer><p id=\"image-check\" data-ok=\"pending\" data-expected=\"" + std::to_string(images) +
-       "\">Made by wifixr report. Checking images&hellip;</p></footer>\n"
-       "<script>\nwindow.addEventListener('load', function () {\n"
-       "  var imgs = Array.prototype.slice.call(document.images);\n"
-       "  var ok = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;\n"
-       "  var p = document.getElementById('image-check');\n"
-       "  p.setAttribute('data-ok', String(ok));\n"
-       "  p.className = ok === imgs.length ? 'ok' : 'bad';\n"
-       "  p.textContent = 'Made by wifixr report. ' + ok + ' of ' + imgs.length + ' images decoded.';\n"
-       "});\n</script>\n</body></html>\n";
-  return h;
+  return fill_template(kReportPageTemplate, [&](std::string_view name) -> std::string {
+    if (name == "title") return html_escape(title);
+    if (name == "sections") return body;
+    if (name == "image_count") return std::to_string(images);
+    WIFIXR_PANIC("report_page.html names an unknown field");
+  });
 }
 
 }  // namespace wifixr::assets

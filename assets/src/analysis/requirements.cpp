@@ -111,7 +111,7 @@ Result<Requirements> load_requirements(const std::filesystem::path& path) {
   return parse_requirements(path.string(), text);
 }
 
-std::string requirements_json(const Requirements& r) {
+nlohmann::ordered_json requirements_json_object(const Requirements& r) {
   nlohmann::ordered_json j;
   j["coverage_dbm"] = r.coverage_dbm;
   j["noise_floor_dbm"] = r.noise_floor_dbm;
@@ -128,7 +128,11 @@ std::string requirements_json(const Requirements& r) {
   } else {
     j["region"] = names[static_cast<int>(r.region)];
   }
-  return j.dump(2);
+  return j;
+}
+
+std::string requirements_json(const Requirements& r) {
+  return requirements_json_object(r).dump(2);
 }
 
 }  // namespace wifixr::assets

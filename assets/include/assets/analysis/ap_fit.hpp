@@ -15,10 +15,10 @@
 #pragma once
 
 #include <cstddef>
+#include <glm/vec2.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/survey/propagation.hpp"
@@ -66,7 +66,9 @@ std::vector<ApEstimate> estimate_access_points(const std::vector<Sample>& sample
 Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& points_m, const std::vector<double>& rssi_dbm,
                                     const ApFitOptions& options = {}, int frequency_mhz = 2437);
 
-/// Estimates as JSON (position also as lat/lon in `frame`) and CSV.
+/// Estimates as JSON (position also as lat/lon in `frame`; as a value, or its text indented by 2)
+/// and CSV.
+nlohmann::ordered_json ap_estimates_json_object(const std::vector<ApEstimate>& aps, const EnuFrame& frame);
 std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame& frame);
 std::string ap_estimates_csv(const std::vector<ApEstimate>& aps, const EnuFrame& frame);
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ Metrics compute_metrics(const BakedLayers& layers, const Requirements& requireme
                         int threads = 2);
 
 /// Metrics as JSON (areas m², shares 0..1) and as CSV (one row per metric: scope,name,metric,value,unit).
+/// metrics_json_object() is the same document as a JSON value (for callers that embed it);
+/// metrics_json() is its text, indented by 2.
+nlohmann::ordered_json metrics_json_object(const Metrics& m);
 std::string metrics_json(const Metrics& m);
 std::string metrics_csv(const Metrics& m);
 

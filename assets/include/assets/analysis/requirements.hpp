@@ -13,10 +13,10 @@
 #pragma once
 
 #include <filesystem>
+#include <glm/vec2.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "common/result.hpp"
 
@@ -47,7 +47,9 @@ Result<Requirements> load_requirements(const std::filesystem::path& path);
 /// The same from JSON text (`name` stands for the file in messages).
 Result<Requirements> parse_requirements(const std::string& name, const std::string& json_text);
 
-/// Requirements as JSON (the report records what it was judged against).
+/// Requirements as JSON (the report records what it was judged against): as a value, or its
+/// text indented by 2.
+nlohmann::ordered_json requirements_json_object(const Requirements& r);
 std::string requirements_json(const Requirements& r);
 
 }  // namespace wifixr::assets
