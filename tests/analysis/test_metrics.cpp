@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "assets/analysis/metrics.hpp"
+#include "assets/analysis/report.hpp"
 #include "assets/analysis/what_if.hpp"
 #include "assets/bake/grid.hpp"
 
@@ -194,6 +195,37 @@ TEST(WhatIf, BadChangesNameWhatIsWrong) {
   expect_error("add X 6 10,10 90", "power must be a number of dBm");
   expect_error("teleport a/ch1", "expected 'channel KEY N'");
   expect_error("channel a/ch1 six", "channel must be a whole number");
+}
+
+// Numbers in a change read like every other number of the tools (common/parse.hpp, from_chars):
+// decimal only. The std::stod path (with `throw 0` as its refusal) also took hex floats.
+TEST(WhatIf, PowerAndPositionsAreDecimalNumbers) {
+  auto w = parse_what_if("add X 6 +10,-2.5e1 +20");
+  ASSERT_TRUE(w.ok()) << w.error().message();
+  EXPECT_EQ(w->tx_power_dbm, 20.0);
+  EXPECT_EQ(w->position_m, glm::dvec2(10.0, -25.0));
+  EXPECT_FALSE(parse_what_if("add X 6 10,10 0x10").ok());
+  EXPECT_FALSE(parse_what_if("add X 6 0x1p3,10").ok());
+  EXPECT_FALSE(parse_what_if("channel a/ch1 0x6").ok());
+  auto huge = parse_what_if("add X 6 10,10 1e999");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message().find("power must be a number of dBm in [-10, 40], got '1e999'"),
+            std::string::npos);
+}
+
+// The page comes from assets/src/analysis/report_page.html (embedded at build time): each field
+// filled once, so a title that spells a field name is shown as it is, escaped.
+TEST(ReportPage, TemplateFieldsAreFilledOnceAndEscaped) {
+  auto page = report_html("A {{sections}} <b>", {{"S", "<p>x</p>", {}, false}});
+  ASSERT_TRUE(page.ok()) << page.error().message();
+  EXPECT_EQ(page->rfind("<!DOCTYPE html>\n", 0), 0u);
+  EXPECT_NE(page->find("<title>A {{sections}} &lt;b&gt;</title>"), std::string::npos);
+  EXPECT_NE(
+      page->find("<h1>A {{sections}} &lt;b&gt;</h1>\n<section><h2>S</h2>\n<p>x</p>\n</section>\n<footer>"),
+      std::string::npos);
+  EXPECT_NE(page->find("data-expected=\"0\""), std::string::npos);
+  EXPECT_EQ(page->find("{{image_count}}"), std::string::npos);
+  EXPECT_TRUE(page->ends_with("</body></html>\n"));
 }
 
 TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {
