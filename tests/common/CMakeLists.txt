@@ -1,8 +1,8 @@
 # @brief common unit tests: Result and its propagation macros, the number parser, parallel_for.
 wifixr_test(common_unit_tests
   SOURCES
-    result_test.cpp
-    parse_test.cpp
-    parallel_for_test.cpp
+    test_result.cpp
+    test_parse.cpp
+    test_parallel_for.cpp
   LIBS wifixr_common
   LABELS unit)

@@ -20,6 +20,6 @@ set_tests_properties(render.doc_members PROPERTIES LABELS "unit")
 
 # Header-only render pieces that need no GPU (also built under ASan/UBSan).
 wifixr_test(render_unit_tests
-  SOURCES variant_cache_test.cpp
+  SOURCES test_variant_cache.cpp
   LABELS unit)
 target_include_directories(render_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/render/include)

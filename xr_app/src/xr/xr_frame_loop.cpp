@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/parse.hpp"
 #include "walkthrough.hpp"
 #include "xr_check.hpp"
 
@@ -41,10 +42,11 @@ double ms_since_process_start() {
   std::string field;
   for (int i = 3; i <= 22 && fields >> field; ++i) {
   }
-  if (field.empty() || field.find_first_not_of("0123456789") != std::string::npos) return -1.0;
+  const auto ticks = parse_number<std::uint64_t>(field, "/proc/self/stat starttime");
+  if (!ticks.ok()) return -1.0;
   timespec now{};
   clock_gettime(CLOCK_BOOTTIME, &now);
-  const double start_s = std::stod(field) / double(sysconf(_SC_CLK_TCK));
+  const double start_s = double(*ticks) / double(sysconf(_SC_CLK_TCK));
   return (double(now.tv_sec) + now.tv_nsec * 1e-9 - start_s) * 1e3;
 }
 
