@@ -3,15 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <limits>
 
 namespace wifixr::ptf {
 
 WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, glm::vec2 lo, glm::vec2 hi,
-                                     float cell_m) {
+                                float cell_m) {
   WifiLayers l;
   l.origin_enu_m = lo;
   l.cell_m = cell_m;
@@ -40,8 +39,11 @@ WifiLayers make_analytic_layers(const std::vector<AnalyticNetwork>& networks, gl
 
 WifiLayers default_campus_networks() {
   const int channels[5] = {1, 4, 6, 9, 11};
-  const glm::vec3 colors[5] = {{0.95f, 0.35f, 0.1f}, {0.2f, 0.8f, 0.25f}, {0.15f, 0.45f, 0.95f},
-                               {0.9f, 0.8f, 0.1f},   {0.75f, 0.25f, 0.9f}};
+  const glm::vec3 colors[5] = {{0.95f, 0.35f, 0.1f},
+                               {0.2f, 0.8f, 0.25f},
+                               {0.15f, 0.45f, 0.95f},
+                               {0.9f, 0.8f, 0.1f},
+                               {0.75f, 0.25f, 0.9f}};
   std::uint32_t state = 12345u;
   const auto next = [&] {  // deterministic LCG in [0, 1)
     state = state * 1664525u + 1013904223u;
@@ -54,7 +56,8 @@ WifiLayers default_campus_networks() {
     net.channel = channels[n];
     net.color = colors[n];
     for (int a = 0; a < 7; ++a)
-      net.aps.push_back({{-420.0f + 840.0f * next(), -420.0f + 840.0f * next()}, -22.0f - 6.0f * next(), 2.6f});
+      net.aps.push_back(
+          {{-420.0f + 840.0f * next(), -420.0f + 840.0f * next()}, -22.0f - 6.0f * next(), 2.6f});
     nets.push_back(net);
   }
   return make_analytic_layers(nets, {-500.0f, -500.0f}, {500.0f, 500.0f}, 4.0f);

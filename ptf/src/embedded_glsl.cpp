@@ -7,6 +7,8 @@ extern const EmbeddedText ptf_glsl[];
 extern const std::size_t ptf_glsl_count;
 }  // namespace embedded
 
-std::span<const EmbeddedText> builtin_glsl() { return {embedded::ptf_glsl, embedded::ptf_glsl_count}; }
+std::span<const EmbeddedText> builtin_glsl() {
+  return {embedded::ptf_glsl, embedded::ptf_glsl_count};
+}
 
 }  // namespace wifixr::ptf

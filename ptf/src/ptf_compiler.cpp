@@ -1,18 +1,18 @@
 // @brief PtfCompiler: splice, glslang library compile, message mapping, memory + disk SPIR-V cache.
 #include "ptf/ptf_compiler.hpp"
 
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <regex>
 #include <sstream>
-
-#include <glslang/Public/ResourceLimits.h>
-#include <glslang/Public/ShaderLang.h>
-#include <glslang/SPIRV/GlslangToSpv.h>
 
 #include "common/atomic_file.hpp"
 #include "common/panic.hpp"
@@ -32,8 +32,8 @@ std::string line_name(const std::string& file_name) {
 }
 
 // `text` is `name` from its line `first_line` on; includes become #line-bracketed copies.
-std::string expand_includes(const std::string& name, const std::string& text, const std::vector<EmbeddedText>& files,
-                            int first_line, int depth) {
+std::string expand_includes(const std::string& name, const std::string& text,
+                            const std::vector<EmbeddedText>& files, int first_line, int depth) {
   WIFIXR_ASSERT(depth < 16);
   static const std::regex inc(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
   std::istringstream in(text);
@@ -124,17 +124,22 @@ std::shared_ptr<const std::vector<std::uint32_t>> read_spirv(const std::filesyst
 
 const char* cache_hit_name(CacheHit hit) {
   switch (hit) {
-    case CacheHit::none: return "compiled";
-    case CacheHit::memory: return "memory cache";
-    case CacheHit::disk: return "disk cache";
+    case CacheHit::none:
+      return "compiled";
+    case CacheHit::memory:
+      return "memory cache";
+    case CacheHit::disk:
+      return "disk cache";
   }
   return "?";
 }
 
 std::filesystem::path PtfCompiler::default_cache_dir() {
   if (const char* e = std::getenv("WIFIXR_PTF_CACHE"); e && *e) return e;
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "wifixr" / "ptf";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "wifixr" / "ptf";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::filesystem::path(x) / "wifixr" / "ptf";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".cache" / "wifixr" / "ptf";
   return {};
 }
 
@@ -143,7 +148,8 @@ PtfCompiler::PtfCompiler(HostShader host, std::filesystem::path cache_dir)
   const auto nl = host_.main_text.find('\n');
   WIFIXR_ASSERT(host_.main_text.rfind("#version", 0) == 0 && nl != std::string::npos);
   version_line_ = host_.main_text.substr(0, nl + 1);
-  const std::string body = expand_includes(host_.main_name, host_.main_text.substr(nl + 1), host_.includes, 2, 0);
+  const std::string body =
+      expand_includes(host_.main_name, host_.main_text.substr(nl + 1), host_.includes, 2, 0);
   host_body_ = "#line 2 \"" + host_.main_name + "\"\n" + body;
 }
 
@@ -173,14 +179,16 @@ Result<CompiledPtf> PtfCompiler::compile(const PtfSource& source) {
   out.key = fnv1a_hex(text, kCompilerIdentity);
   const auto done = [&](CacheHit hit) {
     out.cache = hit;
-    out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return std::move(out);
   };
   if (auto it = memory_.find(out.key); it != memory_.end()) {
     out.spirv = it->second;
     return done(CacheHit::memory);
   }
-  const std::filesystem::path disk = cache_dir_.empty() ? std::filesystem::path{} : cache_dir_ / (out.key + ".spv");
+  const std::filesystem::path disk =
+      cache_dir_.empty() ? std::filesystem::path{} : cache_dir_ / (out.key + ".spv");
   if (!disk.empty()) {
     if (auto words = read_spirv(disk)) {
       memory_[out.key] = words;

@@ -14,9 +14,13 @@
 namespace wifixr::ptf {
 namespace fs = std::filesystem;
 
-void FileWatcher::watch_file(const fs::path& file) { files_.push_back(file); }
+void FileWatcher::watch_file(const fs::path& file) {
+  files_.push_back(file);
+}
 
-void FileWatcher::watch_folder(const fs::path& folder, std::string suffix) { folders_.emplace_back(folder, std::move(suffix)); }
+void FileWatcher::watch_folder(const fs::path& folder, std::string suffix) {
+  folders_.emplace_back(folder, std::move(suffix));
+}
 
 std::vector<fs::path> FileWatcher::poll() {
   std::vector<fs::path> now = files_;
@@ -40,14 +44,17 @@ std::vector<fs::path> FileWatcher::poll() {
       st.mtime = fs::last_write_time(p, ec);
       st.size = fs::file_size(p, ec);
     }
-    const auto old = std::find_if(known_.begin(), known_.end(), [&](const Watched& w) { return w.path == p; });
-    if (old == known_.end() ? st.exists
-                            : (old->stamp.exists != st.exists || old->stamp.mtime != st.mtime || old->stamp.size != st.size))
+    const auto old =
+        std::find_if(known_.begin(), known_.end(), [&](const Watched& w) { return w.path == p; });
+    if (old == known_.end()
+            ? st.exists
+            : (old->stamp.exists != st.exists || old->stamp.mtime != st.mtime || old->stamp.size != st.size))
       changed.push_back(p);
     next.push_back({p, st});
   }
   for (const auto& w : known_)  // vanished from a folder listing
-    if (w.stamp.exists && std::none_of(next.begin(), next.end(), [&](const Watched& n) { return n.path == w.path; }))
+    if (w.stamp.exists &&
+        std::none_of(next.begin(), next.end(), [&](const Watched& n) { return n.path == w.path; }))
       changed.push_back(w.path);
   known_ = std::move(next);
   std::sort(changed.begin(), changed.end());
@@ -83,7 +90,9 @@ void PtfLibrary::add_file(const fs::path& file) {
   if (first_name_.empty()) first_name_ = ptf_name_of(file);
 }
 
-void PtfLibrary::add_folder(const fs::path& folder) { watcher_.watch_folder(folder, kPtfSuffix); }
+void PtfLibrary::add_folder(const fs::path& folder) {
+  watcher_.watch_folder(folder, kPtfSuffix);
+}
 
 void PtfLibrary::load_saved() {
   saved_json_.clear();
@@ -94,7 +103,8 @@ void PtfLibrary::load_saved() {
   const bool shallow = json_nesting_ok(values_file_.string(), text).ok();
   const auto j = shallow ? nlohmann::json::parse(text, nullptr, false) : nlohmann::json(nullptr);
   if (j.is_discarded() || !j.is_object()) {
-    messages_.push_back(values_file_.string() + ": not a JSON object; saved PTF values ignored (kept on disk until a value is set)");
+    messages_.push_back(values_file_.string() +
+                        ": not a JSON object; saved PTF values ignored (kept on disk until a value is set)");
     return;
   }
   saved_json_ = text;
@@ -104,7 +114,8 @@ void PtfLibrary::load_saved() {
 void PtfLibrary::adopt_values(PtfEntry& e) {
   const auto& decls = e.good->source.params;
   std::vector<ParamValue> values;
-  const nlohmann::json saved = saved_json_.empty() ? nlohmann::json::object() : nlohmann::json::parse(saved_json_);
+  const nlohmann::json saved =
+      saved_json_.empty() ? nlohmann::json::object() : nlohmann::json::parse(saved_json_);
   const nlohmann::json* mine = saved.contains(e.name) && saved[e.name].is_object() ? &saved[e.name] : nullptr;
   for (const auto& d : decls) {
     ParamValue v = d.default_value;
@@ -112,8 +123,8 @@ void PtfLibrary::adopt_values(PtfEntry& e) {
       const auto& j = (*mine)[d.name];
       ParamValue s;
       bool shaped = false;
-      if (d.type == ParamType::color && j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() &&
-          j[2].is_number()) {
+      if (d.type == ParamType::color && j.is_array() && j.size() == 3 && j[0].is_number() &&
+          j[1].is_number() && j[2].is_number()) {
         s.v = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
         shaped = true;
       } else if (d.type == ParamType::bool_ && j.is_boolean()) {
@@ -126,7 +137,8 @@ void PtfLibrary::adopt_values(PtfEntry& e) {
       if (shaped && check_param_value(d, s).ok()) {
         v = s;
       } else {
-        messages_.push_back(e.name + ": saved value of `" + d.name + "` does not fit its declaration; using the default " +
+        messages_.push_back(e.name + ": saved value of `" + d.name +
+                            "` does not fit its declaration; using the default " +
                             format_param_value(d, d.default_value));
       }
     }
@@ -145,10 +157,18 @@ void PtfLibrary::save() {
     for (std::size_t i = 0; i < decls.size() && i < e.values.size(); ++i) {
       const auto& v = e.values[i].v;
       switch (decls[i].type) {
-        case ParamType::bool_: mine[decls[i].name] = v.x != 0.0f; break;
-        case ParamType::int_: mine[decls[i].name] = int(v.x); break;
-        case ParamType::float_: mine[decls[i].name] = v.x; break;
-        case ParamType::color: mine[decls[i].name] = {v.x, v.y, v.z}; break;
+        case ParamType::bool_:
+          mine[decls[i].name] = v.x != 0.0f;
+          break;
+        case ParamType::int_:
+          mine[decls[i].name] = int(v.x);
+          break;
+        case ParamType::float_:
+          mine[decls[i].name] = v.x;
+          break;
+        case ParamType::color:
+          mine[decls[i].name] = {v.x, v.y, v.z};
+          break;
       }
     }
     j[e.name] = mine;
@@ -223,7 +243,8 @@ void PtfLibrary::apply(Done done) {
   }
   // Keep the user's values across a reload where the parameter still exists with the same type.
   std::vector<std::pair<ParamDecl, ParamValue>> before;
-  for (std::size_t i = 0; i < e.params().size() && i < e.values.size(); ++i) before.emplace_back(e.params()[i], e.values[i]);
+  for (std::size_t i = 0; i < e.params().size() && i < e.values.size(); ++i)
+    before.emplace_back(e.params()[i], e.values[i]);
   e.good = std::move(done.result).value();
   e.error.clear();
   ++e.generation;
@@ -248,7 +269,8 @@ bool PtfLibrary::update(bool check_files) {
     finished.swap(done_);
   }
   for (auto& d : finished) apply(std::move(d));
-  std::sort(entries_.begin(), entries_.end(), [](const PtfEntry& a, const PtfEntry& b) { return a.name < b.name; });
+  std::sort(entries_.begin(), entries_.end(),
+            [](const PtfEntry& a, const PtfEntry& b) { return a.name < b.name; });
   for (std::size_t i = 0; i < entries_.size() && !selected.empty(); ++i)
     if (entries_[i].path == selected) current_ = int(i);
   if (want_first_ && current_ < 0 && !entries_.empty()) {
@@ -338,6 +360,8 @@ void PtfLibrary::write_params(PtfParams& params) const {
   if (const auto* e = current(); e && e->good) write_user_params(params, e->params(), e->values);
 }
 
-std::string PtfLibrary::last_error() const { return current() ? current()->error : std::string(); }
+std::string PtfLibrary::last_error() const {
+  return current() ? current()->error : std::string();
+}
 
 }  // namespace wifixr::ptf

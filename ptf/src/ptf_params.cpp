@@ -2,19 +2,24 @@
 #include "ptf/ptf_params.hpp"
 
 #include <cmath>
-
 #include <glm/vec3.hpp>
 
 namespace wifixr::ptf {
 
 const char* mix_name(PtfMix mix) {
   switch (mix) {
-    case PtfMix::base: return "base";
-    case PtfMix::specular: return "specular";
-    case PtfMix::silhouette: return "silhouette";
-    case PtfMix::specular_silhouette: return "specular+silhouette";
-    case PtfMix::intersection: return "intersection";
-    case PtfMix::all: return "all";
+    case PtfMix::base:
+      return "base";
+    case PtfMix::specular:
+      return "specular";
+    case PtfMix::silhouette:
+      return "silhouette";
+    case PtfMix::specular_silhouette:
+      return "specular+silhouette";
+    case PtfMix::intersection:
+      return "intersection";
+    case PtfMix::all:
+      return "all";
   }
   return "?";
 }
@@ -33,8 +38,12 @@ void set_default_channel_colors(PtfParams& p) {
     // Hue round the circle over channels 1..14; a simple HSV→RGB at full saturation/value.
     const float h = std::fmod(float(c - 1) / 14.0f + 1.0f, 1.0f) * 6.0f;
     const float x = 1.0f - std::fabs(std::fmod(h, 2.0f) - 1.0f);
-    glm::vec3 rgb = h < 1 ? glm::vec3(1, x, 0) : h < 2 ? glm::vec3(x, 1, 0) : h < 3 ? glm::vec3(0, 1, x)
-                  : h < 4 ? glm::vec3(0, x, 1) : h < 5 ? glm::vec3(x, 0, 1) : glm::vec3(1, 0, x);
+    glm::vec3 rgb = h < 1   ? glm::vec3(1, x, 0)
+                    : h < 2 ? glm::vec3(x, 1, 0)
+                    : h < 3 ? glm::vec3(0, 1, x)
+                    : h < 4 ? glm::vec3(0, x, 1)
+                    : h < 5 ? glm::vec3(x, 0, 1)
+                            : glm::vec3(1, 0, x);
     p.channel_color[c] = glm::vec4(rgb, 1.0f);
   }
 }
@@ -46,8 +55,9 @@ std::int32_t feature_key(const PtfParams& p) {
   std::int32_t shown = 0;
   for (int i = 0; i < p.network_count; ++i) shown |= p.network_shown(i) ? 1 << i : 0;
   return (p.silhouette_on != 0 ? 1 : 0) | (p.specular_on != 0 ? 2 : 0) | (intersection ? 4 : 0) |
-         (p.analytic_mode << 3) | (p.mask_mode << 6) | (intersection && p.intersection_same_channel != 0 ? 256 : 0) |
-         (p.network_count << 9) | (shown << 13);
+         (p.analytic_mode << 3) | (p.mask_mode << 6) |
+         (intersection && p.intersection_same_channel != 0 ? 256 : 0) | (p.network_count << 9) |
+         (shown << 13);
 }
 
 }  // namespace wifixr::ptf

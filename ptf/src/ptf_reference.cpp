@@ -3,14 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace wifixr::ptf {
 namespace {
 
-bool value_in_band(const PtfParams& p, float v) { return std::fabs(v - p.iso_dbm) < p.iso_width_db; }
-float band_weight(const PtfParams& p, float v) { return std::max(1.0f - std::fabs(v - p.iso_dbm) / p.iso_width_db, 0.0f); }
+bool value_in_band(const PtfParams& p, float v) {
+  return std::fabs(v - p.iso_dbm) < p.iso_width_db;
+}
+float band_weight(const PtfParams& p, float v) {
+  return std::max(1.0f - std::fabs(v - p.iso_dbm) / p.iso_width_db, 0.0f);
+}
 
 glm::vec3 network_color(const PtfParams& p, int i) {
   const int c = p.networks[i].channel;
@@ -25,7 +28,9 @@ glm::vec3 facing_normal(const glm::vec3& gradient, const glm::vec3& view_dir) {
 
 }  // namespace
 
-bool in_band(const PtfParams& p, const PtfSample& s, int i) { return p.network_shown(i) && value_in_band(p, s.value_dbm[i]); }
+bool in_band(const PtfParams& p, const PtfSample& s, int i) {
+  return p.network_shown(i) && value_in_band(p, s.value_dbm[i]);
+}
 
 glm::vec2 silhouette_terms(const PtfParams& p, const glm::vec3& view_dir, const glm::vec3& n, float* mu_out) {
   const float mu = 1.0f - std::fabs(glm::dot(view_dir, n));
@@ -33,7 +38,8 @@ glm::vec2 silhouette_terms(const PtfParams& p, const glm::vec3& view_dir, const 
   const float lo = p.silhouette_band_bottom, hi = p.silhouette_band_top;
   const float m = std::clamp(mu, lo, hi);
   const float t = hi > lo ? (m - lo) / (hi - lo) : (mu >= hi ? 1.0f : 0.0f);
-  return {p.silhouette_alpha_min + (p.silhouette_alpha_max - p.silhouette_alpha_min) * t, p.silhouette_term * t};
+  return {p.silhouette_alpha_min + (p.silhouette_alpha_max - p.silhouette_alpha_min) * t,
+          p.silhouette_term * t};
 }
 
 float specular_term(const PtfParams& p, const glm::vec3& light_dir, const glm::vec3& n) {
@@ -93,7 +99,9 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
       case AnalyticMode::threshold:
         albedo = glm::vec3(s.ground_dbm[i] >= p.threshold_dbm ? p.color_above : p.color_below);
         break;
-      case AnalyticMode::strongest: albedo = network_color(p, best_i); break;
+      case AnalyticMode::strongest:
+        albedo = network_color(p, best_i);
+        break;
       case AnalyticMode::not_strongest:
         if (s.ground_dbm[i] < best) albedo = glm::vec3(p.color_above);
         break;
@@ -104,7 +112,8 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
                            : glm::mix(glm::vec3(1.0f), glm::vec3(p.color_below), -d);
         break;
       }
-      case AnalyticMode::none: break;
+      case AnalyticMode::none:
+        break;
     }
     glm::vec3 c = albedo * diffuse;
     float a = p.base_opacity * bw;
@@ -119,8 +128,10 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
       c += glm::vec3(sp);
     }
     bool visible = true;
-    if (p.mask_mode == int(MaskMode::polygon)) visible = s.mask > 0.5f;
-    else if (p.mask_mode == int(MaskMode::confidence)) visible = s.confidence[i] >= p.mask_confidence_min;
+    if (p.mask_mode == int(MaskMode::polygon))
+      visible = s.mask > 0.5f;
+    else if (p.mask_mode == int(MaskMode::confidence))
+      visible = s.confidence[i] >= p.mask_confidence_min;
     if (!visible) {
       if (p.mask_action == int(MaskAction::hide)) {
         a = 0.0f;
@@ -139,7 +150,8 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
   o.color = sum_a > 0.0f ? sum_c / sum_a : glm::vec3(0.0f);
   float w = 0.0f;
   if (p.intersection_on != 0 && intersection_hit(p, s, &w)) {
-    const bool hidden = p.mask_mode == int(MaskMode::polygon) && p.mask_action == int(MaskAction::hide) && s.mask <= 0.5f;
+    const bool hidden =
+        p.mask_mode == int(MaskMode::polygon) && p.mask_action == int(MaskAction::hide) && s.mask <= 0.5f;
     o.color = glm::vec3(p.intersection_color);
     o.opacity = hidden ? 0.0f : std::clamp(p.intersection_opacity * w, 0.0f, 1.0f);
   }
@@ -158,24 +170,31 @@ PtfSample make_sample(const PtfParams& p, const WifiLayers& l, const glm::vec3& 
     const float f = l.sample(std::size_t(i), xy);
     s.ground_dbm[i] = f;
     s.value_dbm[i] = f - p.falloff_db_per_m * (pos.z - p.ground_z_m);
-    const float gx = (l.sample(std::size_t(i), xy + glm::vec2(h, 0)) - l.sample(std::size_t(i), xy - glm::vec2(h, 0))) / (2 * h);
-    const float gy = (l.sample(std::size_t(i), xy + glm::vec2(0, h)) - l.sample(std::size_t(i), xy - glm::vec2(0, h))) / (2 * h);
+    const float gx =
+        (l.sample(std::size_t(i), xy + glm::vec2(h, 0)) - l.sample(std::size_t(i), xy - glm::vec2(h, 0))) /
+        (2 * h);
+    const float gy =
+        (l.sample(std::size_t(i), xy + glm::vec2(0, h)) - l.sample(std::size_t(i), xy - glm::vec2(0, h))) /
+        (2 * h);
     s.gradient[i] = glm::vec3(gx, gy, -p.falloff_db_per_m);
     s.confidence[i] = l.sample_confidence(std::size_t(i), xy);
   }
-  s.mask = p.mask_mode == int(MaskMode::polygon) ? (inside_mask_polygon(p, pos.x, pos.y) ? 1.0f : 0.0f) : 1.0f;
+  s.mask =
+      p.mask_mode == int(MaskMode::polygon) ? (inside_mask_polygon(p, pos.x, pos.y) ? 1.0f : 0.0f) : 1.0f;
   return s;
 }
 
-std::vector<glm::vec4> cpu_reference_march(const PtfParams& p, const WifiLayers& l, const CpuView& v, std::uint32_t width,
-                                           std::uint32_t height, const std::vector<float>& scene_depth) {
+std::vector<glm::vec4> cpu_reference_march(const PtfParams& p, const WifiLayers& l, const CpuView& v,
+                                           std::uint32_t width, std::uint32_t height,
+                                           const std::vector<float>& scene_depth) {
   std::vector<glm::vec4> out(std::size_t(width) * height, glm::vec4(0.0f));
   const glm::vec3 light = glm::normalize(glm::vec3(p.light_dir_enu));
   const glm::vec2 gmin = l.origin_enu_m, gmax = l.max_enu_m();
   const glm::vec3 bmin(gmin, p.box_bottom_m), bmax(gmax, p.box_top_m);
   for (std::uint32_t row = 0; row < height; ++row) {
     for (std::uint32_t col = 0; col < width; ++col) {
-      const glm::vec2 ndc((float(col) + 0.5f) / float(width) * 2.0f - 1.0f, (float(row) + 0.5f) / float(height) * 2.0f - 1.0f);
+      const glm::vec2 ndc((float(col) + 0.5f) / float(width) * 2.0f - 1.0f,
+                          (float(row) + 0.5f) / float(height) * 2.0f - 1.0f);
       glm::vec4 pn = v.inv_view_proj * glm::vec4(ndc, 1.0f, 1.0f);
       const glm::vec3 near_point = glm::vec3(pn) / pn.w;
       const glm::vec3 dir = glm::normalize(near_point - v.eye_enu_m);

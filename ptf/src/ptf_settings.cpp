@@ -16,7 +16,8 @@ Result<AnalyticMode> parse_analytic_mode(const std::string& name) {
   if (name == "strongest") return AnalyticMode::strongest;
   if (name == "not-strongest") return AnalyticMode::not_strongest;
   if (name == "difference") return AnalyticMode::difference;
-  return fail("analytic", "unknown analytic PTF '" + name + "' (expected none, threshold, strongest, not-strongest, difference)");
+  return fail("analytic", "unknown analytic PTF '" + name +
+                              "' (expected none, threshold, strongest, not-strongest, difference)");
 }
 
 Status apply_settings_json(PtfParams& out, const std::string& text, const std::string& where) {
@@ -25,21 +26,34 @@ Status apply_settings_json(PtfParams& out, const std::string& text, const std::s
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return fail(where, "not valid JSON");
   if (!j.is_object()) return fail(where, "expected an object of PTF settings");
-  const std::map<std::string, float*> floats = {
-      {"iso_dbm", &p.iso_dbm}, {"iso_width_db", &p.iso_width_db}, {"base_opacity", &p.base_opacity},
-      {"falloff_db_per_m", &p.falloff_db_per_m}, {"step_m", &p.step_m}, {"refine_step_m", &p.refine_step_m},
-      {"opacity_stop", &p.opacity_stop}, {"front_clip_m", &p.front_clip_m}, {"box_bottom_m", &p.box_bottom_m},
-      {"box_top_m", &p.box_top_m}, {"ground_z_m", &p.ground_z_m}, {"fov_y_deg", &p.fov_y_deg},
-      {"silhouette_term", &p.silhouette_term}, {"silhouette_band_bottom", &p.silhouette_band_bottom},
-      {"silhouette_band_top", &p.silhouette_band_top}, {"silhouette_alpha_min", &p.silhouette_alpha_min},
-      {"silhouette_alpha_max", &p.silhouette_alpha_max}, {"specular_term", &p.specular_term},
-      {"specular_shininess", &p.specular_shininess}, {"intersection_opacity", &p.intersection_opacity},
-      {"threshold_dbm", &p.threshold_dbm}, {"difference_range_db", &p.difference_range_db}};
+  const std::map<std::string, float*> floats = {{"iso_dbm", &p.iso_dbm},
+                                                {"iso_width_db", &p.iso_width_db},
+                                                {"base_opacity", &p.base_opacity},
+                                                {"falloff_db_per_m", &p.falloff_db_per_m},
+                                                {"step_m", &p.step_m},
+                                                {"refine_step_m", &p.refine_step_m},
+                                                {"opacity_stop", &p.opacity_stop},
+                                                {"front_clip_m", &p.front_clip_m},
+                                                {"box_bottom_m", &p.box_bottom_m},
+                                                {"box_top_m", &p.box_top_m},
+                                                {"ground_z_m", &p.ground_z_m},
+                                                {"fov_y_deg", &p.fov_y_deg},
+                                                {"silhouette_term", &p.silhouette_term},
+                                                {"silhouette_band_bottom", &p.silhouette_band_bottom},
+                                                {"silhouette_band_top", &p.silhouette_band_top},
+                                                {"silhouette_alpha_min", &p.silhouette_alpha_min},
+                                                {"silhouette_alpha_max", &p.silhouette_alpha_max},
+                                                {"specular_term", &p.specular_term},
+                                                {"specular_shininess", &p.specular_shininess},
+                                                {"intersection_opacity", &p.intersection_opacity},
+                                                {"threshold_dbm", &p.threshold_dbm},
+                                                {"difference_range_db", &p.difference_range_db}};
   const std::map<std::string, std::int32_t*> flags = {{"silhouette", &p.silhouette_on},
                                                       {"specular", &p.specular_on},
                                                       {"intersection", &p.intersection_on},
                                                       {"same_channel", &p.intersection_same_channel}};
-  const std::map<std::string, std::int32_t*> ints = {{"network_a", &p.network_a}, {"network_b", &p.network_b}};
+  const std::map<std::string, std::int32_t*> ints = {{"network_a", &p.network_a},
+                                                     {"network_b", &p.network_b}};
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string key = it.key();
     const std::string at = where + "." + key;
@@ -50,7 +64,8 @@ Status apply_settings_json(PtfParams& out, const std::string& text, const std::s
       if (!it->is_boolean()) return fail(at, "expected true or false, got " + std::string(it->type_name()));
       *b->second = it->get<bool>() ? 1 : 0;
     } else if (auto n = ints.find(key); n != ints.end()) {
-      if (!it->is_number_integer()) return fail(at, "expected an integer, got " + std::string(it->type_name()));
+      if (!it->is_number_integer())
+        return fail(at, "expected an integer, got " + std::string(it->type_name()));
       *n->second = it->get<std::int32_t>();
     } else if (key == "analytic") {
       if (!it->is_string()) return fail(at, "expected a string, got " + std::string(it->type_name()));
@@ -73,11 +88,17 @@ Status apply_ptf_list(PtfParams& p, const std::string& list) {
   while (std::getline(in, name, ',')) {
     any = true;
     if (name == "base") continue;
-    if (name == "specular") p.specular_on = 1;
-    else if (name == "silhouette") p.silhouette_on = 1;
-    else if (name == "intersection") p.intersection_on = 1;
-    else if (name == "all") p.specular_on = p.silhouette_on = p.intersection_on = 1;
-    else return fail("--ptf", "unknown PTF '" + name + "' (expected base, specular, silhouette, intersection or all)");
+    if (name == "specular")
+      p.specular_on = 1;
+    else if (name == "silhouette")
+      p.silhouette_on = 1;
+    else if (name == "intersection")
+      p.intersection_on = 1;
+    else if (name == "all")
+      p.specular_on = p.silhouette_on = p.intersection_on = 1;
+    else
+      return fail("--ptf",
+                  "unknown PTF '" + name + "' (expected base, specular, silhouette, intersection or all)");
   }
   if (!any) return fail("--ptf", "empty list (expected base, specular, silhouette, intersection or all)");
   return Ok{};

@@ -14,7 +14,9 @@
 namespace wifixr::ptf {
 namespace {
 
-std::string where(const std::string& file, int line) { return file + ":" + std::to_string(line); }
+std::string where(const std::string& file, int line) {
+  return file + ":" + std::to_string(line);
+}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -59,8 +61,9 @@ std::size_t match_bracket(const std::string& s, std::size_t open) {
   return std::string::npos;
 }
 
-const char* kLoopRule = "loops must read `for (int i = A; i < N; ++i)` with N an integer literal <= 1024 or "
-                        "PTF_MAX_NETWORKS / PTF_MAX_CHANNELS, so every PTF terminates";
+const char* kLoopRule =
+    "loops must read `for (int i = A; i < N; ++i)` with N an integer literal <= 1024 or "
+    "PTF_MAX_NETWORKS / PTF_MAX_CHANNELS, so every PTF terminates";
 
 Status check_loops(const std::string& file, const std::string& text) {
   const std::string code = strip_comments(text);
@@ -79,11 +82,13 @@ Status check_loops(const std::string& file, const std::string& text) {
     if (close == std::string::npos) return fail(where(file, line), "unbalanced `for (`");
     const std::string head = code.substr(open + 1, close - open - 2);
     std::smatch h;
-    if (!std::regex_match(head, h, header)) return fail(where(file, line), std::string("unbounded loop: ") + kLoopRule);
+    if (!std::regex_match(head, h, header))
+      return fail(where(file, line), std::string("unbounded loop: ") + kLoopRule);
     const std::string var = h.str(1);
     const std::string inc = h[5].matched ? h.str(5) : h[6].matched ? h.str(6) : h.str(7);
     if (h.str(2) != var || inc != var)
-      return fail(where(file, line), "the loop condition and increment must use the loop variable `" + var + "`");
+      return fail(where(file, line),
+                  "the loop condition and increment must use the loop variable `" + var + "`");
     const std::string bound = h.str(4);
     if (bound != "PTF_MAX_NETWORKS" && bound != "PTF_MAX_CHANNELS") {
       const bool digits = !bound.empty() && std::all_of(bound.begin(), bound.end(), ::isdigit);
@@ -92,10 +97,13 @@ Status check_loops(const std::string& file, const std::string& text) {
     }
     // The body: a braced block or one statement.
     std::size_t b = code.find_first_not_of(" \t\r\n", close);
-    std::size_t e = b == std::string::npos ? b : (code[b] == '{' ? match_bracket(code, b) : code.find(';', b));
-    if (b == std::string::npos || e == std::string::npos) return fail(where(file, line), "`for` without a body");
+    std::size_t e =
+        b == std::string::npos ? b : (code[b] == '{' ? match_bracket(code, b) : code.find(';', b));
+    if (b == std::string::npos || e == std::string::npos)
+      return fail(where(file, line), "`for` without a body");
     const std::string body = code.substr(b, e - b);
-    const std::regex assign("(\\b" + var + "\\s*(=[^=]|\\+=|-=|\\*=|/=|\\+\\+|--))|((\\+\\+|--)\\s*" + var + "\\b)");
+    const std::regex assign("(\\b" + var + "\\s*(=[^=]|\\+=|-=|\\*=|/=|\\+\\+|--))|((\\+\\+|--)\\s*" + var +
+                            "\\b)");
     std::smatch a;
     if (std::regex_search(body, a, assign))
       return fail(where(file, line_of(code, b + std::size_t(a.position(0)))),
@@ -133,10 +141,12 @@ namespace {
 
 const std::set<std::string>& reserved_names() {
   static const std::set<std::string> names = {
-      "s", "ptf", "vv", "main", "true", "false", "float", "int", "bool", "uint", "vec2", "vec3", "vec4",
-      "ivec2", "ivec3", "ivec4", "mat3", "mat4", "if", "else", "for", "return", "in", "out", "inout", "const",
-      "uniform", "struct", "discard", "break", "continue", "mix", "clamp", "min", "max",
-      "abs", "dot", "normalize", "length", "pow", "exp", "sqrt", "step", "smoothstep", "sin", "cos"};
+      "s",     "ptf",   "vv",      "main",       "true",    "false",     "float",    "int",
+      "bool",  "uint",  "vec2",    "vec3",       "vec4",    "ivec2",     "ivec3",    "ivec4",
+      "mat3",  "mat4",  "if",      "else",       "for",     "return",    "in",       "out",
+      "inout", "const", "uniform", "struct",     "discard", "break",     "continue", "mix",
+      "clamp", "min",   "max",     "abs",        "dot",     "normalize", "length",   "pow",
+      "exp",   "sqrt",  "step",    "smoothstep", "sin",     "cos"};
   return names;
 }
 
@@ -150,15 +160,24 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
   d.line = line;
   d.name = m.str(2);
   const std::string type = m.str(1), value = m.str(3);
-  if (type == "float") d.type = ParamType::float_;
-  else if (type == "int") d.type = ParamType::int_;
-  else if (type == "bool") d.type = ParamType::bool_;
-  else if (type == "color" || type == "colour" || type == "vec3") d.type = ParamType::color;
-  else return fail(w, "unknown parameter type `" + type + "` (use float, int, bool or color)");
+  if (type == "float")
+    d.type = ParamType::float_;
+  else if (type == "int")
+    d.type = ParamType::int_;
+  else if (type == "bool")
+    d.type = ParamType::bool_;
+  else if (type == "color" || type == "colour" || type == "vec3")
+    d.type = ParamType::color;
+  else
+    return fail(w, "unknown parameter type `" + type + "` (use float, int, bool or color)");
   static const std::regex ident(R"(^[A-Za-z][A-Za-z0-9_]*$)");
-  if (!std::regex_match(d.name, ident) || d.name.rfind("gl_", 0) == 0 || d.name.find("__") != std::string::npos ||
-      d.name.rfind("ptf_", 0) == 0 || d.name.rfind("PTF_", 0) == 0 || reserved_names().count(d.name))
-    return fail(w, "`" + d.name + "` cannot name a parameter (use a GLSL identifier that is not a keyword, built-in or ptf_ name)");
+  if (!std::regex_match(d.name, ident) || d.name.rfind("gl_", 0) == 0 ||
+      d.name.find("__") != std::string::npos || d.name.rfind("ptf_", 0) == 0 ||
+      d.name.rfind("PTF_", 0) == 0 || reserved_names().count(d.name))
+    return fail(
+        w,
+        "`" + d.name +
+            "` cannot name a parameter (use a GLSL identifier that is not a keyword, built-in or ptf_ name)");
   if (d.type == ParamType::float_ || d.type == ParamType::int_) {
     static const std::regex ranged(R"(^(\S+)\s*\[\s*([^,\]]+?)\s*,\s*([^\]]+?)\s*\]$)");
     std::smatch r;
@@ -186,10 +205,14 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
 
 const char* param_type_name(ParamType type) {
   switch (type) {
-    case ParamType::float_: return "float";
-    case ParamType::int_: return "int";
-    case ParamType::bool_: return "bool";
-    case ParamType::color: return "color";
+    case ParamType::float_:
+      return "float";
+    case ParamType::int_:
+      return "int";
+    case ParamType::bool_:
+      return "bool";
+    case ParamType::color:
+      return "color";
   }
   return "?";
 }
@@ -200,16 +223,20 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
   const std::string who = "`" + decl.name + "`";
   switch (decl.type) {
     case ParamType::bool_:
-      if (text == "true" || text == "1") v.v.x = 1.0f;
-      else if (text == "false" || text == "0") v.v.x = 0.0f;
-      else return fail(decl.name, who + ": expected true or false, got `" + text + "`");
+      if (text == "true" || text == "1")
+        v.v.x = 1.0f;
+      else if (text == "false" || text == "0")
+        v.v.x = 0.0f;
+      else
+        return fail(decl.name, who + ": expected true or false, got `" + text + "`");
       return v;
     case ParamType::color: {
       static const std::regex rgb(R"(^\(?\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\)?$)");
       std::smatch m;
       if (!std::regex_match(text, m, rgb) || !parse_float(m.str(1), v.v.x) || !parse_float(m.str(2), v.v.y) ||
           !parse_float(m.str(3), v.v.z))
-        return fail(decl.name, who + ": expected a colour `(r, g, b)` with components in [0, 1], got `" + text + "`");
+        return fail(decl.name,
+                    who + ": expected a colour `(r, g, b)` with components in [0, 1], got `" + text + "`");
       break;
     }
     case ParamType::float_:
@@ -236,11 +263,13 @@ Status check_param_value(const ParamDecl& decl, const ParamValue& value) {
         return fail(decl.name, "`" + decl.name + "`: colour components must lie in [0, 1]");
       return Ok{};
     case ParamType::int_:
-      if (value.v.x != std::floor(value.v.x)) return fail(decl.name, "`" + decl.name + "`: not a whole number");
+      if (value.v.x != std::floor(value.v.x))
+        return fail(decl.name, "`" + decl.name + "`: not a whole number");
       [[fallthrough]];
     case ParamType::float_:
       if (bad(value.v.x))
-        return fail(decl.name, "`" + decl.name + "`: " + format_param_value(decl, value) + " is outside its range " + range);
+        return fail(decl.name, "`" + decl.name + "`: " + format_param_value(decl, value) +
+                                   " is outside its range " + range);
       return Ok{};
   }
   return Ok{};
@@ -253,10 +282,14 @@ std::string format_param_value(const ParamDecl& decl, const ParamValue& value) {
     return o.str();
   };
   switch (decl.type) {
-    case ParamType::bool_: return value.v.x != 0.0f ? "true" : "false";
-    case ParamType::int_: return std::to_string(std::lround(value.v.x));
-    case ParamType::color: return "(" + num(value.v.x) + ", " + num(value.v.y) + ", " + num(value.v.z) + ")";
-    case ParamType::float_: return num(value.v.x);
+    case ParamType::bool_:
+      return value.v.x != 0.0f ? "true" : "false";
+    case ParamType::int_:
+      return std::to_string(std::lround(value.v.x));
+    case ParamType::color:
+      return "(" + num(value.v.x) + ", " + num(value.v.y) + ", " + num(value.v.z) + ")";
+    case ParamType::float_:
+      return num(value.v.x);
   }
   return {};
 }
@@ -292,9 +325,12 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
         const std::string v = trim(rest);
         if (saw_march) return fail(w, "`@march` is declared twice");
         saw_march = true;
-        if (v == "band") src.march = MarchHint::band;
-        else if (v == "every_sample") src.march = MarchHint::every_sample;
-        else return fail(w, "`@march` takes `band` or `every_sample`, got `" + v + "`");
+        if (v == "band")
+          src.march = MarchHint::band;
+        else if (v == "every_sample")
+          src.march = MarchHint::every_sample;
+        else
+          return fail(w, "`@march` takes `band` or `every_sample`, got `" + v + "`");
       } else {
         return fail(w, "unknown declaration `@" + kind + "` (known: @param, @march)");
       }
@@ -330,7 +366,8 @@ Result<PtfSource> load_ptf_source(const std::string& path) {
   return parse_ptf_source(path, std::move(text));
 }
 
-void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values) {
+void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls,
+                       const std::vector<ParamValue>& values) {
   float* user = &params.user[0].x;
   for (std::size_t i = 0; i < decls.size() && i < values.size(); ++i) {
     const int slot = decls[i].slot;
@@ -368,8 +405,9 @@ std::string param_prelude(const std::vector<ParamDecl>& decls) {
     }
   }
   // The loop budget (guard_loops): a global initialiser runs once per fragment invocation.
-  const std::string budget = "int ptf_loop_budget_ = " + std::to_string(kLoopBudget) +
-                             ";\nbool ptf_loop_tick_() {\n  ptf_loop_budget_ -= 1;\n  return ptf_loop_budget_ >= 0;\n}\n";
+  const std::string budget =
+      "int ptf_loop_budget_ = " + std::to_string(kLoopBudget) +
+      ";\nbool ptf_loop_tick_() {\n  ptf_loop_budget_ -= 1;\n  return ptf_loop_budget_ >= 0;\n}\n";
   return budget + globals + "void ptf_load_user_params() {\n" + loads + "}\n";
 }
 

@@ -9,7 +9,7 @@ namespace wifixr::render {
 namespace {
 
 glm::vec3 channel_color(int channel, std::size_t index) {
-  static const glm::vec3 palette[] = {{0.95f, 0.35f, 0.1f}, {0.2f, 0.8f, 0.25f}, {0.15f, 0.45f, 0.95f},
+  static const glm::vec3 palette[] = {{0.95f, 0.35f, 0.1f}, {0.2f, 0.8f, 0.25f},  {0.15f, 0.45f, 0.95f},
                                       {0.9f, 0.8f, 0.1f},   {0.75f, 0.25f, 0.9f}, {0.1f, 0.8f, 0.8f},
                                       {0.95f, 0.5f, 0.7f},  {0.6f, 0.6f, 0.6f}};
   const std::size_t k = channel > 0 ? std::size_t(channel) : index;
@@ -18,8 +18,8 @@ glm::vec3 channel_color(int channel, std::size_t index) {
 
 }  // namespace
 
-Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked, const std::vector<std::string>& select,
-                                         const std::string& where) {
+Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked,
+                                         const std::vector<std::string>& select, const std::string& where) {
   std::vector<std::size_t> chosen;
   if (select.empty()) {
     for (std::size_t i = 0; i < baked.layers.size(); ++i) chosen.push_back(i);
@@ -39,7 +39,8 @@ Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked, const
   if (chosen.size() > std::size_t(ptf::kMaxNetworks)) {
     std::string keys;
     for (std::size_t i = 0; i < baked.layers.size(); ++i) keys += (i ? ", " : "") + baked.layers[i].key;
-    return fail(where, std::to_string(chosen.size()) + " networks, but at most " + std::to_string(ptf::kMaxNetworks) +
+    return fail(where, std::to_string(chosen.size()) + " networks, but at most " +
+                           std::to_string(ptf::kMaxNetworks) +
                            " can be drawn at once; choose some of: " + keys);
   }
   ptf::WifiLayers out;

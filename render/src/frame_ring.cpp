@@ -88,7 +88,8 @@ VkDescriptorSet FrameRing::allocate_descriptor_set(VkDescriptorSetLayout layout)
   return render::allocate_descriptor_set(ctx_.device(), slots_[current_.slot].descriptors.get(), layout);
 }
 
-void FrameRing::submit(std::span<const VkSemaphoreSubmitInfo> waits, std::span<const VkSemaphoreSubmitInfo> signals) {
+void FrameRing::submit(std::span<const VkSemaphoreSubmitInfo> waits,
+                       std::span<const VkSemaphoreSubmitInfo> signals) {
   WIFIXR_ASSERT(recording_);
   Slot& slot = slots_[current_.slot];
   VK_CHECK(vkEndCommandBuffer(slot.cmd));
@@ -115,7 +116,8 @@ void FrameRing::defer(std::function<void()> destroy) {
 void FrameRing::wait_all() {
   std::vector<VkFence> fences;
   for (auto& s : slots_) fences.push_back(s.fence.get());
-  VK_CHECK(vkWaitForFences(ctx_.device(), static_cast<std::uint32_t>(fences.size()), fences.data(), VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(ctx_.device(), static_cast<std::uint32_t>(fences.size()), fences.data(), VK_TRUE,
+                           UINT64_MAX));
 }
 
 }  // namespace wifixr::render

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
@@ -27,6 +26,7 @@ struct FrameUniforms {
   glm::vec4 params;
 };
 static_assert(sizeof(ViewUniforms) == 2 * 64 + 16, "must match frame.glsl std140 layout");
-static_assert(sizeof(FrameUniforms) == kMaxPassViews * sizeof(ViewUniforms) + 6 * 16, "must match frame.glsl");
+static_assert(sizeof(FrameUniforms) == kMaxPassViews * sizeof(ViewUniforms) + 6 * 16,
+              "must match frame.glsl");
 
 }  // namespace wifixr::render

@@ -25,15 +25,20 @@ Buffer::Buffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, 
   try {
     VK_CHECK(vkAllocateMemory(ctx.device(), &mai, nullptr, &memory_));
     VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_, memory_, 0));
-    if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+      VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
   } catch (...) {
     release();
     throw;
   }
 }
 
-Buffer::~Buffer() { release(); }
-Buffer::Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+Buffer::~Buffer() {
+  release();
+}
+Buffer::Buffer(Buffer&& o) noexcept {
+  *this = std::move(o);
+}
 Buffer& Buffer::operator=(Buffer&& o) noexcept {
   if (this != &o) {
     release();
@@ -65,7 +70,8 @@ Buffer make_device_buffer(VulkanContext& ctx, std::span<const std::byte> bytes, 
   Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   staging.write(bytes);
-  Buffer out(ctx, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  Buffer out(ctx, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     VkBufferCopy copy{0, 0, bytes.size()};
     vkCmdCopyBuffer(cmd, staging.get(), out.get(), 1, &copy);
@@ -97,7 +103,8 @@ Image::Image(VulkanContext& ctx, const ImageDesc& desc) : ctx_(&ctx), desc_(desc
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = image_;
     vci.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE
-                             : (desc.layers > 1 || desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
+                             : (desc.layers > 1 || desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                                                   : VK_IMAGE_VIEW_TYPE_2D);
     vci.format = desc.format;
     vci.subresourceRange = {aspect(), 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(ctx.device(), &vci, nullptr, &view_));
@@ -120,8 +127,12 @@ VkImageAspectFlags Image::aspect() const {
   }
 }
 
-Image::~Image() { release(); }
-Image::Image(Image&& o) noexcept { *this = std::move(o); }
+Image::~Image() {
+  release();
+}
+Image::Image(Image&& o) noexcept {
+  *this = std::move(o);
+}
 Image& Image::operator=(Image&& o) noexcept {
   if (this != &o) {
     release();
@@ -191,8 +202,8 @@ Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t 
 
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT, mips, layer_count);
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, mips, layer_count);
     std::vector<VkBufferImageCopy> copies(layer_count);
     for (std::uint32_t l = 0; l < layer_count; ++l) {
       copies[l].bufferOffset = layer_bytes * l;
@@ -202,8 +213,8 @@ Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t 
     vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, layer_count,
                            copies.data());
     // Each level: previous level TRANSFER_DST → TRANSFER_SRC, blit down, then to SHADER_READ.
-    auto level_barrier = [&](std::uint32_t level, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 dst_stage,
-                             VkAccessFlags2 dst_access) {
+    auto level_barrier = [&](std::uint32_t level, VkImageLayout from, VkImageLayout to,
+                             VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
       VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
       b.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
       b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;

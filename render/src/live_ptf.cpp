@@ -9,9 +9,13 @@ LivePtf::LivePtf(ptf::PtfLibrary& library, std::uint32_t poll_every_frames, bool
   if (background_pipelines) worker_ = std::make_unique<BackgroundWorker>();
 }
 
-LivePtf::~LivePtf() { worker_.reset(); }
+LivePtf::~LivePtf() {
+  worker_.reset();
+}
 
-bool LivePtf::building() const { return worker_ && worker_->busy(); }
+bool LivePtf::building() const {
+  return worker_ && worker_->busy();
+}
 
 void LivePtf::wait_for_pipeline() {
   if (worker_) worker_->wait_idle();
@@ -53,7 +57,8 @@ bool LivePtf::before_frame(FrameRing& frames, VolumeRenderer& volume, ptf::PtfPa
   const auto write_params = [&] {
     if (!want_key.empty() && want_key == volume.user_ptf_key()) library_.write_params(params);
   };
-  if (want_key == volume.user_ptf_key() || (!want_key.empty() && want_key == failed_key_) || pending_key_ == want_key) {
+  if (want_key == volume.user_ptf_key() || (!want_key.empty() && want_key == failed_key_) ||
+      pending_key_ == want_key) {
     write_params();
     return swapped;
   }

@@ -1,20 +1,20 @@
 // @brief OverlayRenderer: ImGui into an atlas (its own render pass), then world quads per eye.
 #include "render/overlay_renderer.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include <glm/geometric.hpp>
-#include <glm/mat4x4.hpp>
 #include <imgui.h>
 #include <imgui_impl_vulkan.h>
 
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "common/panic.hpp"
 #include "frame_uniforms.hpp"
 #include "overlay_frag.spv.h"
 #include "overlay_vert.spv.h"
 #include "render/descriptors.hpp"
 #include "render/pipeline_builder.hpp"
-#include "common/panic.hpp"
 #include "render/vk_check.hpp"
 
 namespace wifixr::render {
@@ -40,7 +40,9 @@ void check_imgui_vk(VkResult r) {
 // The ImGui backend keeps its state in the current context's io; make `ctx` current for a scope.
 class CurrentImGui {
  public:
-  explicit CurrentImGui(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(ctx); }
+  explicit CurrentImGui(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(ctx);
+  }
   ~CurrentImGui() { ImGui::SetCurrentContext(previous_); }
   CurrentImGui(const CurrentImGui&) = delete;
   CurrentImGui& operator=(const CurrentImGui&) = delete;
@@ -81,12 +83,17 @@ OverlayQuad facing_square(glm::vec3 centre, float size_m, glm::vec3 eye, glm::ve
 
 OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExtent2D atlas_extent,
                                  VkFormat color_format, VkFormat depth_format, std::uint32_t frames_in_flight)
-    : ctx_(ctx), imgui_(imgui), extent_(atlas_extent), color_format_(color_format), depth_format_(depth_format) {
+    : ctx_(ctx),
+      imgui_(imgui),
+      extent_(atlas_extent),
+      color_format_(color_format),
+      depth_format_(depth_format) {
   const VkDevice dev = ctx.device();
   ImageDesc d;
   d.extent = atlas_extent;
   d.format = VK_FORMAT_R8G8B8A8_UNORM;
-  d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  d.usage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   atlas_ = Image(ctx, d);
 
   // The atlas render pass: cleared every frame; waits for the previous frame's sampling (WAR on
@@ -157,7 +164,8 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   set_layout_ = make_set_layout(dev, b);
-  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(QuadPush)};
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                 sizeof(QuadPush)};
   layout_ = make_pipeline_layout(dev, set_layout_.get(), std::span(&push, 1));
 
   pipeline_ = build_pipeline(0);
@@ -175,10 +183,12 @@ OverlayRenderer::OverlayRenderer(VulkanContext& ctx, ImGuiContext* imgui, VkExte
   init.ImageCount = init.MinImageCount;
   init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   init.CheckVkResultFn = check_imgui_vk;
-  if (!ImGui_ImplVulkan_Init(&init, rp)) throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_Init failed");
+  if (!ImGui_ImplVulkan_Init(&init, rp))
+    throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_Init failed");
   backend_ready_ = true;
   ctx.submit_and_wait([](VkCommandBuffer cmd) {
-    if (!ImGui_ImplVulkan_CreateFontsTexture(cmd)) throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_CreateFontsTexture failed");
+    if (!ImGui_ImplVulkan_CreateFontsTexture(cmd))
+      throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_CreateFontsTexture failed");
   });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
@@ -243,9 +253,11 @@ void OverlayRenderer::record(FrameRing& frames, std::span<const View> views, con
 
   // The volume pass's colour writes (and the scene's depth) must land before we test and blend.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  mb.srcStageMask =
+      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   mb.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  mb.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+  mb.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   mb.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
@@ -276,12 +288,15 @@ void OverlayRenderer::record(FrameRing& frames, std::span<const View> views, con
   const VkRect2D scissor{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, multiview ? multiview_pipeline_.get() : pipeline_.get());
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    multiview ? multiview_pipeline_.get() : pipeline_.get());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 1, &offset);
   for (const OverlayQuad& q : quads) {
     const QuadPush p{glm::vec4(q.corner_enu_m, q.color.r), glm::vec4(q.right_enu_m, q.color.g),
-                     glm::vec4(q.down_enu_m, q.color.b), q.textured ? q.uv : glm::vec4(-1.0f, q.alpha, q.disc ? 1.0f : 0.0f, 0.0f)};
-    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof p, &p);
+                     glm::vec4(q.down_enu_m, q.color.b),
+                     q.textured ? q.uv : glm::vec4(-1.0f, q.alpha, q.disc ? 1.0f : 0.0f, 0.0f)};
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof p, &p);
     vkCmdDraw(cmd, 6, 1, 0, 0);
   }
   vkCmdEndRendering(cmd);

@@ -14,21 +14,23 @@ OffscreenTarget::OffscreenTarget(VulkanContext& ctx, VkExtent2D extent, std::uin
   c.layers = layers;
   c.array_view = true;
   c.format = VK_FORMAT_R8G8B8A8_SRGB;
-  c.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  c.usage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
   color_ = Image(ctx, c);
   ImageDesc d;
   d.extent = extent;
   d.layers = layers;
   d.array_view = true;
   d.format = VK_FORMAT_D32_SFLOAT;
-  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+            VK_IMAGE_USAGE_SAMPLED_BIT;
   depth_ = Image(ctx, d);
 }
 
 RenderTargetRef OffscreenTarget::ref() const {
-  return RenderTargetRef{color_.get(), color_.view(),         color_.desc().format, depth_.get(),
-                         depth_.view(), depth_.desc().format, extent_,              layers_,
-                         extent_};
+  return RenderTargetRef{color_.get(), color_.view(), color_.desc().format,
+                         depth_.get(), depth_.view(), depth_.desc().format,
+                         extent_,      layers_,       extent_};
 }
 
 namespace {
@@ -41,14 +43,15 @@ Buffer read_image(VulkanContext& ctx, const Image& image, std::uint32_t layer, V
   Buffer buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    transition_image(cmd, image.get(), image.aspect(), layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
-                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, 1, layers);
+    transition_image(cmd, image.get(), image.aspect(), layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage,
+                     access, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, 1, layers);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {image.aspect(), 0, layer, 1};
     copy.imageExtent = {image.desc().extent.width, image.desc().extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.get(), 1, &copy);
     transition_image(cmd, image.get(), image.aspect(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
-                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access, 1, layers);
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access, 1,
+                     layers);
     VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     host.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
     host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -66,8 +69,9 @@ Buffer read_image(VulkanContext& ctx, const Image& image, std::uint32_t layer, V
 
 assets::Rgba8Image OffscreenTarget::read_color(std::uint32_t layer) {
   const VkDeviceSize bytes = VkDeviceSize{extent_.width} * extent_.height * 4;
-  Buffer buffer = read_image(ctx_, color_, layer, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, bytes,
-                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  Buffer buffer =
+      read_image(ctx_, color_, layer, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, bytes,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   assets::Rgba8Image out;
   out.width = extent_.width;
   out.height = extent_.height;
@@ -78,8 +82,9 @@ assets::Rgba8Image OffscreenTarget::read_color(std::uint32_t layer) {
 
 std::vector<float> OffscreenTarget::read_depth(std::uint32_t layer) {
   const VkDeviceSize count = VkDeviceSize{extent_.width} * extent_.height;
-  Buffer buffer = read_image(ctx_, depth_, layer, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, count * sizeof(float),
-                             VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  Buffer buffer =
+      read_image(ctx_, depth_, layer, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, count * sizeof(float),
+                 VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
   std::vector<float> out(count);
   std::memcpy(out.data(), buffer.mapped(), count * sizeof(float));
   return out;

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "common/panic.hpp"
@@ -45,7 +44,6 @@ struct MapVertex {
   glm::vec3 position;
   glm::vec2 uv;
 };
-
 
 template <typename T>
 std::span<const std::byte> bytes_of(const std::vector<T>& v) {
@@ -179,7 +177,9 @@ std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::ui
   return p;
 }
 
-SceneRenderer::~SceneRenderer() { vkDeviceWaitIdle(ctx_.device()); }
+SceneRenderer::~SceneRenderer() {
+  vkDeviceWaitIdle(ctx_.device());
+}
 
 VkDescriptorSet SceneRenderer::write_descriptor_set(FrameRing& frames) {
   VkDescriptorSet set = frames.allocate_descriptor_set(set_layout_.get());
@@ -225,15 +225,16 @@ void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const
   VkDescriptorSet set = write_descriptor_set(frames);
 
   transition_image(cmd, target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
-                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, 1,
-                   target.layers);
-  transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
-                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
-                   target.layers);
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   1, target.layers);
+  transition_image(
+      cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
+      target.layers);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target.color_view;
@@ -260,7 +261,8 @@ void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const
   const VkRect2D scissor{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 1, &offset);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 1,
+                          &offset);
 
   const VkDeviceSize zero = 0;
   if (passes.buildings && building_index_count_ > 0) {

@@ -2,7 +2,6 @@
 #include "render/view.hpp"
 
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace wifixr::render {
@@ -26,7 +25,8 @@ Fov symmetric_fov(float fov_y_deg, float aspect) {
   return Fov{-half_x, half_x, half_y, -half_y};
 }
 
-View make_view(const glm::vec3& eye_enu_m, const glm::quat& orientation_enu_view, const Fov& fov, float near_m) {
+View make_view(const glm::vec3& eye_enu_m, const glm::quat& orientation_enu_view, const Fov& fov,
+               float near_m) {
   View v;
   glm::mat4 T_enu_view = glm::mat4_cast(orientation_enu_view);
   T_enu_view[3] = glm::vec4(eye_enu_m, 1.0f);

@@ -66,7 +66,8 @@ RendererDeviceFeatures::RendererDeviceFeatures() {
 
 Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const ContextOptions& in_options) {
   ContextOptions options = in_options;
-  if (const char* env = std::getenv("WIFIXR_VALIDATION"); env && std::strcmp(env, "1") == 0) options.validation = true;
+  if (const char* env = std::getenv("WIFIXR_VALIDATION"); env && std::strcmp(env, "1") == 0)
+    options.validation = true;
   std::unique_ptr<VulkanContext> ctx(new VulkanContext());
   ctx->owns_device_ = true;
   ctx->print_validation_ = options.print_validation;
@@ -75,8 +76,9 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   std::vector<const char*> extensions;
   if (options.validation) {
     if (!instance_layer_available("VK_LAYER_KHRONOS_validation"))
-      return fail("vulkan", "validation requested but VK_LAYER_KHRONOS_validation is not installed "
-                            "(Debian package vulkan-validationlayers)");
+      return fail("vulkan",
+                  "validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                  "(Debian package vulkan-validationlayers)");
     layers.push_back("VK_LAYER_KHRONOS_validation");
   }
   const bool debug_utils = has_instance_extension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -101,8 +103,9 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   ici.ppEnabledExtensionNames = extensions.data();
   if (options.validation && debug_utils) ici.pNext = &messenger_info;  // also covers create/destroy
   if (VkResult r = vkCreateInstance(&ici, nullptr, &ctx->instance_); r != VK_SUCCESS)
-    return fail("vulkan", "vkCreateInstance failed: " + vk_result_name(r) + " (is a Vulkan driver installed? "
-                          "Debian package mesa-vulkan-drivers provides lavapipe)");
+    return fail("vulkan", "vkCreateInstance failed: " + vk_result_name(r) +
+                              " (is a Vulkan driver installed? "
+                              "Debian package mesa-vulkan-drivers provides lavapipe)");
   if (options.validation && debug_utils) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
@@ -147,7 +150,8 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create_standalone(const Co
   return ctx;
 }
 
-Result<std::unique_ptr<VulkanContext>> VulkanContext::adopt(const AdoptedDevice& handles, const ContextOptions& options) {
+Result<std::unique_ptr<VulkanContext>> VulkanContext::adopt(const AdoptedDevice& handles,
+                                                            const ContextOptions& options) {
   if (!handles.instance || !handles.physical_device || !handles.device)
     return fail("vulkan", "adopt: instance, physical device and device must all be given");
   std::unique_ptr<VulkanContext> ctx(new VulkanContext());
@@ -162,7 +166,8 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::adopt(const AdoptedDevice&
   if (options.validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-    if (!create) return fail("vulkan", "adopt: validation requested but the instance lacks VK_EXT_debug_utils");
+    if (!create)
+      return fail("vulkan", "adopt: validation requested but the instance lacks VK_EXT_debug_utils");
     VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     info.messageSeverity = kSeverities;
     info.messageType = kTypes;
@@ -231,7 +236,9 @@ void VulkanContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& 
   vkFreeCommandBuffers(device_, pool_, 1, &cmd);
 }
 
-void VulkanContext::wait_idle() const { VK_CHECK(vkDeviceWaitIdle(device_)); }
+void VulkanContext::wait_idle() const {
+  VK_CHECK(vkDeviceWaitIdle(device_));
+}
 
 bool instance_layer_available(const char* name) {
   std::uint32_t count = 0;

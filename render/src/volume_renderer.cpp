@@ -5,7 +5,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/packing.hpp>
 
@@ -83,8 +82,9 @@ std::uint32_t half_bits_rounded(float v, bool up) {
 // fragment and compute shaders) with the staging buffer handed to `staging_out` to outlive that
 // command buffer's execution.
 template <typename Texel>
-Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::uint32_t h, std::uint32_t layers,
-                   const std::vector<Texel>& texels, VkCommandBuffer cmd = VK_NULL_HANDLE,
+Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::uint32_t h,
+                   std::uint32_t layers, const std::vector<Texel>& texels,
+                   VkCommandBuffer cmd = VK_NULL_HANDLE,
                    std::vector<std::shared_ptr<Buffer>>* staging_out = nullptr) {
   ImageDesc d;
   d.extent = {w, h};
@@ -94,13 +94,14 @@ Image upload_array(VulkanContext& ctx, VkFormat format, std::uint32_t w, std::ui
   d.array_view = true;  // the shaders read 2D arrays, even of one layer
   Image image(ctx, d);
   const auto bytes = std::as_bytes(std::span(texels));
-  auto staging = std::make_shared<Buffer>(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  auto staging =
+      std::make_shared<Buffer>(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   staging->write(bytes);
   const auto record = [&](VkCommandBuffer c) {
     transition_image(c, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT, 1, layers);
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 1, layers);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
     copy.imageExtent = {w, h, 1};
@@ -180,8 +181,9 @@ const char* march_mode_name(MarchMode mode) {
   return "?";
 }
 
-Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx, const ptf::WifiLayers& layers,
-                                                                const VolumeOptions& options) {
+Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx,
+                                                               const ptf::WifiLayers& layers,
+                                                               const VolumeOptions& options) {
   WIFIXR_TRY_ASSIGN(auto packed, pack_layers(layers, options.tile_cells));
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kFieldFormat, &fp);
@@ -281,8 +283,8 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
   }
   compute_pipeline(MarchMode::accelerated);
 
-  const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-                                        nullptr};
+  const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   composite_set_layout_ = make_set_layout(dev, std::span(&cb, 1));
   composite_layout_ = make_pipeline_layout(dev, composite_set_layout_.get());
   pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
@@ -305,8 +307,13 @@ VkPipeline VolumeRenderer::compute_pipeline(MarchMode mode) {
   std::vector<VkSpecializationMapEntry> entries;
   const VkSpecializationInfo spec = specialization_info(constants, entries);
   VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                "main", &spec};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                nullptr,
+                0,
+                VK_SHADER_STAGE_COMPUTE_BIT,
+                module,
+                "main",
+                &spec};
   cpci.layout = layout_.get();
   VkPipeline compute = VK_NULL_HANDLE;
   VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &compute));
@@ -341,8 +348,8 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
   // Gradient: (dF/dx, dF/dy) in dB per metre of networks 2L and 2L + 1 in layer L, on the
   // half-cell grid ((2 nx - 1) x (2 ny - 1) nodes, node (a, b) at origin + (a, b) * cell / 2):
   // the central difference at +-half a cell of the bilinear field (WifiLayers::sample,
-  // edge-clamped like the sampler). That gradient is itself bilinear between half-cell nodes, so one linear fetch of
-  // this table returns the four-lookup difference the shader used to take per sample.
+  // edge-clamped like the sampler). That gradient is itself bilinear between half-cell nodes, so one linear
+  // fetch of this table returns the four-lookup difference the shader used to take per sample.
   {
     const std::uint32_t gx_n = 2 * nx - 1, gy_n = 2 * ny - 1;
     const std::uint32_t glayers = p.gradient_layers = std::max(1u, (n + 1) / 2);
@@ -394,13 +401,16 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
               if (k < k1) gx = std::max(gx, std::fabs(v[std::size_t(j) * nx + k + 1] - f));
               if (j < j1) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * nx + k] - f));
             }
-          out[tplane * 4 * (i / 4) + t * 4 + i % 4] = half_bits_rounded(lo, false) | (half_bits_rounded(hi, true) << 16);
+          out[tplane * 4 * (i / 4) + t * 4 + i % 4] =
+              half_bits_rounded(lo, false) | (half_bits_rounded(hi, true) << 16);
           all_lo = std::min(all_lo, lo);
           all_hi = std::max(all_hi, hi);
         }
         out[tplane * 4 * 2 + t * 4 + 0] = std::bit_cast<std::uint32_t>(gx / layers.cell_m);
         out[tplane * 4 * 2 + t * 4 + 1] = std::bit_cast<std::uint32_t>(gy / layers.cell_m);
-        if (n > 0) out[tplane * 4 * 2 + t * 4 + 2] = half_bits_rounded(all_lo, false) | (half_bits_rounded(all_hi, true) << 16);
+        if (n > 0)
+          out[tplane * 4 * 2 + t * 4 + 2] =
+              half_bits_rounded(all_lo, false) | (half_bits_rounded(all_hi, true) << 16);
       }
     // Component w: the all-network bounds of the kBlockTiles² block of tiles this tile lies in
     // (the extremes of its tiles' halves in z), repeated in each of its tiles.
@@ -409,7 +419,8 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
       for (std::uint32_t bx = 0; bx < tiles_x; bx += kBlockTiles) {
         std::uint32_t lo = 0, hi = 0;
         bool first = true;
-        const std::uint32_t y1 = std::min(by + kBlockTiles, tiles_y), x1 = std::min(bx + kBlockTiles, tiles_x);
+        const std::uint32_t y1 = std::min(by + kBlockTiles, tiles_y),
+                            x1 = std::min(bx + kBlockTiles, tiles_x);
         for (std::uint32_t ty = by; ty < y1; ++ty)
           for (std::uint32_t tx = bx; tx < x1; ++tx) {
             const std::uint32_t all = out[tplane * 4 * 2 + (std::size_t(ty) * tiles_x + tx) * 4 + 2];
@@ -425,11 +436,13 @@ Result<PackedLayers> VolumeRenderer::pack_layers(ptf::WifiLayers in, std::uint32
   return p;
 }
 
-void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd, std::vector<std::shared_ptr<Buffer>>* staging) {
-  field_ = upload_array(ctx_, kFieldFormat, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
+void VolumeRenderer::upload(const PackedLayers& p, VkCommandBuffer cmd,
+                            std::vector<std::shared_ptr<Buffer>>* staging) {
+  field_ =
+      upload_array(ctx_, kFieldFormat, p.layers.nx, p.layers.ny, p.packed_layers * 2, p.field, cmd, staging);
   tiles_ = upload_array(ctx_, kTileFormat, p.tiles_x, p.tiles_y, kTileLayers, p.tiles, cmd, staging);
-  gradient_ = upload_array(ctx_, kGradientFormat, 2 * p.layers.nx - 1, 2 * p.layers.ny - 1, p.gradient_layers, p.gradient,
-                           cmd, staging);
+  gradient_ = upload_array(ctx_, kGradientFormat, 2 * p.layers.nx - 1, 2 * p.layers.ny - 1, p.gradient_layers,
+                           p.gradient, cmd, staging);
   packed_layers_ = p.packed_layers;
   tiles_x_ = p.tiles_x;
   tiles_y_ = p.tiles_y;
@@ -475,7 +488,8 @@ Status VolumeRenderer::set_layers(FrameRing& frames, PackedLayers packed) {
   return Ok{};
 }
 
-VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode, std::uint32_t views) {
+VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode,
+                                           std::uint32_t views) {
   // Null while building or when the build failed: the generic pipeline draws these params.
   const auto id = std::make_tuple(key, mode, views);
   std::unique_lock lock(variants_mutex_);
@@ -497,17 +511,19 @@ VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, 
     return variants_.use(id)->value.get();
   }
   if (!variant_worker_) variant_worker_ = std::make_unique<BackgroundWorker>();
-  variant_worker_->post("variant " + std::to_string(key) + "/" + std::to_string(int(mode)) + "/" + std::to_string(views),
-                        [this, build, desc = blend_pass_] {
-                          build(desc, [this](auto&& record) {
-                            std::lock_guard done(variants_mutex_);
-                            record();
-                          });
-                        });
+  variant_worker_->post(
+      "variant " + std::to_string(key) + "/" + std::to_string(int(mode)) + "/" + std::to_string(views),
+      [this, build, desc = blend_pass_] {
+        build(desc, [this](auto&& record) {
+          std::lock_guard done(variants_mutex_);
+          record();
+        });
+      });
   return VK_NULL_HANDLE;
 }
 
-bool VolumeRenderer::feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views) {
+bool VolumeRenderer::feature_variant_ready(const ptf::PtfParams& params, MarchMode mode,
+                                           std::uint32_t views) {
   std::lock_guard lock(variants_mutex_);
   const auto* entry = variants_.find(std::make_tuple(ptf::feature_key(params), mode, views));
   return entry && entry->state == decltype(variants_)::State::kBuilt;
@@ -543,11 +559,14 @@ VkPipeline VolumeRenderer::blend_pipeline(FrameRing& frames, MarchMode mode, std
   return slot.get();
 }
 
-VolumeRenderer::~VolumeRenderer() { vkDeviceWaitIdle(ctx_.device()); }
+VolumeRenderer::~VolumeRenderer() {
+  vkDeviceWaitIdle(ctx_.device());
+}
 
 Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
-                                            std::shared_ptr<const std::vector<std::uint32_t>> spirv, std::string key,
-                                            bool every_sample, const std::string& where) const {
+                                            std::shared_ptr<const std::vector<std::uint32_t>> spirv,
+                                            std::string key, bool every_sample,
+                                            const std::string& where) const {
   PreparedPtf p;
   const MarchMode mode =
       every_sample ? MarchMode::reference : (shells_supported_ ? MarchMode::shells : MarchMode::accelerated);
@@ -566,7 +585,8 @@ Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
 }
 
 Result<PreparedPtf> VolumeRenderer::prepare_user_ptf(const ptf::CompiledPtf& compiled) const {
-  if (options_.compute) return fail("volume", "user PTFs run in the fragment pass; VolumeOptions::compute is set");
+  if (options_.compute)
+    return fail("volume", "user PTFs run in the fragment pass; VolumeOptions::compute is set");
   if (!compiled.spirv || compiled.spirv->empty()) return fail(compiled.source.file_name, "no SPIR-V");
   PipelineDesc pd = volume_pipeline_desc(layout_.get(), options_.color_format);
   pd.fragment = ShaderCode{compiled.spirv->data(), compiled.spirv->size() * sizeof(std::uint32_t)};
@@ -583,7 +603,8 @@ void VolumeRenderer::install_ptf(FrameRing& frames, PreparedPtf prepared) {
   // Frames already recorded still name the old pipelines (and the SPIR-V the old desc points
   // into): they die once those frames have completed. Missing modes and view counts are built on
   // first use.
-  frames.defer([old = std::make_shared<MarchPipelines>(std::move(march_)), old_spirv = std::move(user_spirv_)] {});
+  frames.defer(
+      [old = std::make_shared<MarchPipelines>(std::move(march_)), old_spirv = std::move(user_spirv_)] {});
   march_ = std::move(prepared.pipelines_);
   blend_pass_ = prepared.desc_;
   user_spirv_ = std::move(prepared.spirv_);
@@ -604,7 +625,9 @@ void VolumeRenderer::use_builtin_ptf(FrameRing& frames) {
   install_ptf(frames, std::move(p).value());
 }
 
-Status VolumeRenderer::check(const ptf::PtfParams& params) const { return ptf::validate_params(params, layers_); }
+Status VolumeRenderer::check(const ptf::PtfParams& params) const {
+  return ptf::validate_params(params, layers_);
+}
 
 VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageView depth_view,
                                                    VkImageView shell_view) {
@@ -807,7 +830,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   if (mode == MarchMode::shells) {
     // Sized like the target's images, so a frame budget that changes the render area each few
     // frames (RenderTargetRef::extent) reuses them.
-    shells = shell_targets(frames, target.image_extent.width > 0 ? target.image_extent : target.extent, nviews);
+    shells =
+        shell_targets(frames, target.image_extent.width > 0 ? target.image_extent : target.extent, nviews);
     frames.defer([keep = shells] {});
   }
   VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view,
@@ -820,8 +844,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
       options_.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1,
-                   nviews);
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
   // The scene passes' colour writes must land before we blend over them.
   VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -854,25 +878,28 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
     }
     frames.defer([keep = scratch_] {});
     DescriptorWrites(set)
-        .image(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, {VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
+        .image(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+               {VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
         .update(ctx_.device());
     composite_set = allocate_descriptor_set(ctx_.device(), pool_->get(), composite_set_layout_.get());
     frames.defer([pool = pool_, dev = ctx_.device(), composite_set]() mutable {
       vkFreeDescriptorSets(dev, pool->get(), 1, &composite_set);
     });
     DescriptorWrites(composite_set)
-        .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, {nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
+        .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+               {nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
         .update(ctx_.device());
 
-    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, 1, nviews);
+    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, 1, nviews);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, compute_pipeline(mode));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 2, offsets);
     vkCmdDispatch(cmd, (target.extent.width + 7) / 8, (target.extent.height + 7) / 8, nviews);
-    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
+    transition_image(cmd, scratch_->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
   }
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -900,8 +927,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   if (options_.compute) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_layout_.get(), 0, 1, &composite_set, 0,
-                            nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_layout_.get(), 0, 1,
+                            &composite_set, 0, nullptr);
   } else {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
   }
@@ -909,12 +936,12 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
 
-  transition_image(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage,
-                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
-                   nviews);
+  transition_image(
+      cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
+      nviews);
 }
 
 }  // namespace wifixr::render

@@ -18,7 +18,9 @@ Instance* get_instance(XrInstance h) {
   return lookup<Instance>(raw(h), ObjType::instance);
 }
 
-XrResult check_system(XrSystemId id) { return id == kSystemId ? XR_SUCCESS : XR_ERROR_SYSTEM_INVALID; }
+XrResult check_system(XrSystemId id) {
+  return id == kSystemId ? XR_SUCCESS : XR_ERROR_SYSTEM_INVALID;
+}
 
 // `inst` := the instance behind `h`, when `system` is the simulated HMD (else null, and the error).
 XrResult open_system(XrInstance h, XrSystemId system, Instance*& inst) {
@@ -213,7 +215,7 @@ const char* result_name(XrResult value) {
     return #n;
     XR_LIST_ENUM_XrResult(SIM_RESULT_CASE)
 #undef SIM_RESULT_CASE
-    default: return nullptr;
+        default : return nullptr;
   }
 }
 
@@ -224,7 +226,7 @@ const char* structure_type_name(XrStructureType value) {
     return #n;
     XR_LIST_ENUM_XrStructureType(SIM_STRUCT_CASE)
 #undef SIM_STRUCT_CASE
-    default: return nullptr;
+        default : return nullptr;
   }
 }
 
@@ -249,7 +251,8 @@ XrResult enum_to_string(const char* call, XrInstance instance, Enum value, const
 
 XrResult xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
   return enum_to_string("xrResultToString", instance, value, &result_name,
-                        value >= 0 ? "XR_UNKNOWN_SUCCESS_" : "XR_UNKNOWN_FAILURE_", buffer, XR_MAX_RESULT_STRING_SIZE);
+                        value >= 0 ? "XR_UNKNOWN_SUCCESS_" : "XR_UNKNOWN_FAILURE_", buffer,
+                        XR_MAX_RESULT_STRING_SIZE);
 }
 
 XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,

@@ -1,8 +1,6 @@
 // @brief Capture copies (Vulkan) and PNG/JSON writing on a worker thread.
 #include "capture.hpp"
 
-#include "common/atomic_file.hpp"
-
 #include <png.h>
 #include <unistd.h>
 
@@ -13,6 +11,8 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+
+#include "common/atomic_file.hpp"
 
 namespace wifixr::sim {
 namespace {

@@ -31,7 +31,9 @@ bool parse_into(const std::string& s, T& out, const NumberSyntax& syntax) {
   if (v) out = *v;
   return v.ok();
 }
-bool parse_double(const std::string& s, double& out) { return parse_into(s, out, {}); }
+bool parse_double(const std::string& s, double& out) {
+  return parse_into(s, out, {});
+}
 bool parse_u64(const std::string& s, uint64_t& out) {
   return parse_into(s, out, {.trim = false, .plus = false});
 }

@@ -222,7 +222,7 @@ void destroy_swapchain(Swapchain* sc) {
 
 void destroy_session(Session* s) {
   s->compositors.clear();  // they observe the capture writer and the window
-  s->capture.reset();  // drains pending writes
+  s->capture.reset();      // drains pending writes
   s->window.reset();
   while (!s->swapchains.empty()) destroy_swapchain(*s->swapchains.begin());
   while (!s->spaces.empty()) destroy_space(*s->spaces.begin());

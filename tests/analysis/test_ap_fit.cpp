@@ -1,7 +1,6 @@
 // @brief Access-point estimates: exact recovery on clean log-distance data with outliers, and
 // the median position error on a simulated survey of the generated campus (known APs).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,7 +25,8 @@ TEST(ApFit, RecoversPositionPowerAndExponentDespiteOutliers) {
   std::vector<double> rssi;
   for (int k = 0; k < 600; ++k) {
     const glm::dvec2 p{where(rng), where(rng)};
-    const double d = std::sqrt(std::max(1.0, (p.x - ap.x) * (p.x - ap.x) + (p.y - ap.y) * (p.y - ap.y) + 4.0));
+    const double d =
+        std::sqrt(std::max(1.0, (p.x - ap.x) * (p.x - ap.x) + (p.y - ap.y) * (p.y - ap.y) + 4.0));
     double r = -40.0 - 28.0 * std::log10(d) + noise(rng);
     if (unit(rng) < 0.1) r -= 25.0;  // 10 % of samples behind something: outliers
     pts.push_back(p);
@@ -71,7 +71,8 @@ TEST(ApFit, MedianErrorOnTheSimulatedDefaultCampusSurvey) {
     const auto aps = estimate_access_points(survey->samples, EnuFrame(campus->origin), fit);
     std::vector<double> these;
     for (const auto& truth : sim->access_points) {
-      auto e = std::find_if(aps.begin(), aps.end(), [&](const ApEstimate& a) { return a.bssid == truth.bssid; });
+      auto e =
+          std::find_if(aps.begin(), aps.end(), [&](const ApEstimate& a) { return a.bssid == truth.bssid; });
       if (e == aps.end()) continue;
       these.push_back(std::hypot(e->position_m.x - truth.position_m.x, e->position_m.y - truth.position_m.y));
       EXPECT_EQ(e->ssid, truth.ssid);
@@ -88,8 +89,9 @@ TEST(ApFit, MedianErrorOnTheSimulatedDefaultCampusSurvey) {
   }
   std::sort(errors.begin(), errors.end());
   const double median = errors[errors.size() / 2];
-  std::printf("AP fit on three simulated default-campus surveys: %zu of %zu APs fitted, median position error "
-              "%.1f m\n",
-              errors.size(), aps_total, median);
+  std::printf(
+      "AP fit on three simulated default-campus surveys: %zu of %zu APs fitted, median position error "
+      "%.1f m\n",
+      errors.size(), aps_total, median);
   EXPECT_LT(median, 30.0);  // 22.1 m measured (seeds 1..3: 37.6, 9.4, 26.2 m)
 }

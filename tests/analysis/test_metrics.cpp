@@ -49,7 +49,9 @@ RegionMask everything(const BakedLayers& L) {
   return r;
 }
 
-double lens_area(double r, double d) { return 2 * r * r * std::acos(d / (2 * r)) - 0.5 * d * std::sqrt(4 * r * r - d * d); }
+double lens_area(double r, double d) {
+  return 2 * r * r * std::acos(d / (2 * r)) - 0.5 * d * std::sqrt(4 * r * r - d * d);
+}
 
 const PropagationModel kNoWalls({}, {});
 
@@ -127,7 +129,8 @@ TEST(WhatIf, ChannelChangeRemovesOrKeepsTheOverlapAsThe24GHzPlanSays) {
   {  // channel 4 still overlaps channel 1 (15 MHz apart): the lens shows on both channels
     const Metrics m = channel(4);
     ASSERT_EQ(m.channels.size(), 2u);
-    for (const auto& ch : m.channels) EXPECT_NEAR(ch.overlap_area_m2, lens, 0.015 * lens) << "ch" << ch.channel;
+    for (const auto& ch : m.channels)
+      EXPECT_NEAR(ch.overlap_area_m2, lens, 0.015 * lens) << "ch" << ch.channel;
   }
   // Coverage does not change with the channel.
   const Metrics before = compute_metrics(L, req, everything(L)), after = channel(11);
@@ -146,7 +149,8 @@ TEST(WhatIf, DisablingANetworkLeavesItsCoverageDead) {
   ASSERT_TRUE(changed.ok());
   ASSERT_EQ(changed->layers.size(), 1u);
   const Requirements req;
-  const Metrics before = compute_metrics(L, req, everything(L)), after = compute_metrics(*changed, req, everything(*changed));
+  const Metrics before = compute_metrics(L, req, everything(L)),
+                after = compute_metrics(*changed, req, everything(*changed));
   EXPECT_NEAR(after.dead_zone_area_m2 - before.dead_zone_area_m2, kPi * 900.0, 0.02 * kPi * 900.0);
 }
 
@@ -163,7 +167,8 @@ TEST(WhatIf, VirtualApMatchesThePropagationModelAndWallsCutIt) {
   const GridSpec& g = L.grid;
   const float* v = changed->values(1);
   const Transmitter tx{{0.0, 0.0, w->height_m}, 20.0, 2462};
-  const int i_west = static_cast<int>(std::lround((-40.0 - g.x0_m) / g.cell_m)), j0 = static_cast<int>(std::lround((0.0 - g.y0_m) / g.cell_m));
+  const int i_west = static_cast<int>(std::lround((-40.0 - g.x0_m) / g.cell_m)),
+            j0 = static_cast<int>(std::lround((0.0 - g.y0_m) / g.cell_m));
   const int i_east = static_cast<int>(std::lround((40.0 - g.x0_m) / g.cell_m));
   EXPECT_NEAR(v[g.index(i_west, j0)], walls.rssi_dbm(tx, g.x_m(i_west), g.y_m(j0)), 1e-3);
   // Same distance east and west, but two walls (5 dB each at 2.4 GHz) and 10 m indoors east.
@@ -248,7 +253,8 @@ TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {
   req.polygon_lat_lon_deg = {geo(5000, 5000), geo(5100, 5000), geo(5100, 5100)};
   auto outside = region_mask(L, req, kNoWalls);
   ASSERT_FALSE(outside.ok());
-  EXPECT_NE(outside.error().message().find("outside the campus"), std::string::npos) << outside.error().message();
+  EXPECT_NE(outside.error().message().find("outside the campus"), std::string::npos)
+      << outside.error().message();
 }
 
 TEST(Region, IndoorsAndOutdoorsFollowTheFootprints) {
@@ -275,7 +281,8 @@ TEST(Metrics, CellsFarFromSamplesAreFlaggedUntrusted) {
   add_disc(L, "a", 1, {0.0, 0.0}, 10.0, -67.0);
   const GridSpec& g = L.grid;
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) L.distance_m[g.index(i, j)] = static_cast<float>(std::fabs(g.x_m(i)));  // samples on x = 0
+    for (int i = 0; i < g.nx; ++i)
+      L.distance_m[g.index(i, j)] = static_cast<float>(std::fabs(g.x_m(i)));  // samples on x = 0
   Requirements req;
   req.max_confidence_distance_m = 25.0;
   const Metrics m = compute_metrics(L, req, everything(L));
@@ -292,7 +299,8 @@ TEST(Requirements, ParsedWithUnitsCheckedAndClearErrors) {
   EXPECT_EQ(ok->region, RegionKind::kOutdoors);
   EXPECT_EQ(ok->max_aps_per_channel, 3);
   const std::pair<const char*, const char*> bad[] = {
-      {R"({"coverage_dbm": "-67 dBm"})", "r.json: coverage_dbm: expected a number of dBm, got string \"-67 dBm\""},
+      {R"({"coverage_dbm": "-67 dBm"})",
+       "r.json: coverage_dbm: expected a number of dBm, got string \"-67 dBm\""},
       {R"({"coverage_dbm": 67})", "out of range [-130, 0] dBm (RSSI is negative: wrong units?)"},
       {R"({"coverage_dbm": -6700})", "coverage_dbm: value -6700 out of range"},
       {R"({"min_snr_db": true})", "min_snr_db: expected a number of dB, got boolean"},
@@ -300,8 +308,10 @@ TEST(Requirements, ParsedWithUnitsCheckedAndClearErrors) {
       {R"({"coverage": -67})", "coverage: unknown requirement"},
       {R"({"region": "campus"})", "region: expected \"all\", \"outdoors\""},
       {R"({"region": {"polygon": [[38.98, -76.94], [38.99, -76.94]]}})", "needs at least 3"},
-      {R"({"region": {"polygon": [[38.98, -76.94], [38.99], [1, 2]]}})", "region.polygon[1]: expected [lat_deg, lon_deg]"},
-      {R"({"region": {"polygon": [[98.98, -76.94], [38.99, 1], [1, 2]]}})", "region.polygon[0]: latitude must lie"},
+      {R"({"region": {"polygon": [[38.98, -76.94], [38.99], [1, 2]]}})",
+       "region.polygon[1]: expected [lat_deg, lon_deg]"},
+      {R"({"region": {"polygon": [[98.98, -76.94], [38.99, 1], [1, 2]]}})",
+       "region.polygon[0]: latitude must lie"},
       {R"([1, 2])", "expected a JSON object"},
       {R"({"coverage_dbm": -67,)", "not valid JSON"},
   };
@@ -338,7 +348,8 @@ TEST(WhatIf, KeysWithBlanksAndCommasCanBeTypedQuoted) {
   auto esc = parse_what_if(R"(disable "Cafe, \"Best\" WiFi/ch1")");
   ASSERT_TRUE(esc.ok()) << esc.error().message();
   EXPECT_EQ(esc->network, "Cafe, \"Best\" WiFi/ch1");
-  for (const std::string key : {"eduroam/ch6", "Lab, 2nd floor/ch11", "Cafe, \"Best\" WiFi/ch1", "a\\b", ""}) {
+  for (const std::string key :
+       {"eduroam/ch6", "Lab, 2nd floor/ch11", "Cafe, \"Best\" WiFi/ch1", "a\\b", ""}) {
     auto back = parse_what_if("disable " + quote_what_if_word(key));
     ASSERT_TRUE(back.ok()) << key << ": " << back.error().message();
     EXPECT_EQ(back->network, key);

@@ -50,7 +50,8 @@ TEST(AtomicFile, RefusesAFifoAndLeavesIt) {
   ASSERT_EQ(::mkfifo(f.c_str(), 0600), 0);
   auto s = write_file_atomic(f, std::string("x"));
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error().message().find("not a regular file (a FIFO)"), std::string::npos) << s.error().message();
+  EXPECT_NE(s.error().message().find("not a regular file (a FIFO)"), std::string::npos)
+      << s.error().message();
   EXPECT_TRUE(fs::is_fifo(f));
 }
 
@@ -66,7 +67,8 @@ TEST(AtomicFile, RefusesAFolderNamingIt) {
   fs::create_directory(dir / "sub");
   auto s = write_file_atomic(dir / "sub", std::string("x"));
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error().message().find("sub: exists and is not a regular file (a directory)"), std::string::npos)
+  EXPECT_NE(s.error().message().find("sub: exists and is not a regular file (a directory)"),
+            std::string::npos)
       << s.error().message();
   EXPECT_TRUE(fs::is_directory(dir / "sub"));
 }

@@ -1,12 +1,11 @@
 // @brief Synthetic campus: determinism, plausibility read back from the files, and the default-campus cache.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <cstring>
+#include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <map>
@@ -366,10 +365,12 @@ TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {
   const std::string saved_home = home ? home : "";
   ::unsetenv("WIFIXR_CAMPUS_DIR");
   ASSERT_EQ(::setenv("XDG_CACHE_HOME", "/tmp/xdg-test", 1), 0);
-  EXPECT_EQ(default_campus_dir(), fs::path("/tmp/xdg-test/wifixr/default-campus-v" + std::to_string(kCampusGeneratorVersion)));
+  EXPECT_EQ(default_campus_dir(),
+            fs::path("/tmp/xdg-test/wifixr/default-campus-v" + std::to_string(kCampusGeneratorVersion)));
   ::unsetenv("XDG_CACHE_HOME");
   ASSERT_EQ(::setenv("HOME", "/home/someone", 1), 0);
-  EXPECT_EQ(default_campus_dir(), fs::path("/home/someone/.cache/wifixr/default-campus-v" + std::to_string(kCampusGeneratorVersion)));
+  EXPECT_EQ(default_campus_dir(), fs::path("/home/someone/.cache/wifixr/default-campus-v" +
+                                           std::to_string(kCampusGeneratorVersion)));
   if (home) {
     ::setenv("HOME", saved_home.c_str(), 1);
   } else {
@@ -399,8 +400,8 @@ TEST(DefaultCampus, FingerprintMatchesVersion) {
   }
   fs::remove_all(dir);
   EXPECT_EQ(h, kDefaultCampusFingerprint)
-      << "the generator's output changed: bump kCampusGeneratorVersion and set kDefaultCampusFingerprint to " << h
-      << "ull in assets/include/assets/generate/campus_generator.hpp (and re-approve the scene goldens)";
+      << "the generator's output changed: bump kCampusGeneratorVersion and set kDefaultCampusFingerprint to "
+      << h << "ull in assets/include/assets/generate/campus_generator.hpp (and re-approve the scene goldens)";
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
 // @brief Scene manifest: every required field missing in turn, wrong types, ranges, paths, round trip.
-#include "assets/scene/manifest.hpp"
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include "assets/scene/manifest.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {
@@ -234,7 +233,8 @@ TEST(Manifest, NumberOutOfRangeIsAnErrorNamingTheFile) {
   test::write_file(p, "{\"format\": \"wifixr-scene\", \"version\": 1e999}\n");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos) << m.error().message();
+  EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos)
+      << m.error().message();
 }
 
 TEST(Manifest, TopLevelNotAnObject) {

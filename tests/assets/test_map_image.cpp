@@ -1,8 +1,7 @@
 // @brief Map images: decode errors name the file; PNG write/read round trip is exact.
-#include "assets/scene/map_image.hpp"
-
 #include <gtest/gtest.h>
 
+#include "assets/scene/map_image.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {

@@ -1,11 +1,10 @@
 // @brief load_scene: a whole campus loads; any bad file fails the load with that file and the reason.
-#include "assets/scene/scene.hpp"
-
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "assets/scene/scene.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {

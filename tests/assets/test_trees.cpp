@@ -1,11 +1,10 @@
 // @brief Trees CSV: good rows kept with the right ENU placement, bad rows rejected with their line numbers.
-#include "assets/scene/trees.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "assets/scene/trees.hpp"
 #include "test_util.hpp"
 
 namespace wifixr::assets {

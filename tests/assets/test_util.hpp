@@ -1,9 +1,8 @@
 // @brief Helpers for the assets tests: a fresh scratch folder per test, whole-file read/write.
 #pragma once
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>

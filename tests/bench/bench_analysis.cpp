@@ -45,17 +45,21 @@ int main(int argc, char** argv) {
   std::string json_path = "bench_analysis.json";
   int reps = 5;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
+      reps = std::max(1, std::atoi(argv[++i]));
   }
   auto manifest = ensure_default_campus();
   if (!manifest) return std::fprintf(stderr, "%s\n", manifest.error().message().c_str()), 1;
   auto scene = load_scene(*manifest);
   if (!scene) return std::fprintf(stderr, "%s\n", scene.error().message().c_str()), 1;
-  if (auto s = ensure_scene_layers(scene->manifest); !s) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+  if (auto s = ensure_scene_layers(scene->manifest); !s)
+    return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   auto layers = read_layers(*scene->manifest.layers);
   auto survey = read_surveys(scene->manifest.survey->files, {});
-  if (!layers || !survey) return std::fprintf(stderr, "cannot read the default campus's layers or survey\n"), 1;
+  if (!layers || !survey)
+    return std::fprintf(stderr, "cannot read the default campus's layers or survey\n"), 1;
   std::printf("default campus: %zu networks, %d x %d cells of %.1f m, %zu samples\n", layers->layers.size(),
               layers->grid.nx, layers->grid.ny, layers->grid.cell_m, survey->samples.size());
 
@@ -95,7 +99,8 @@ int main(int argc, char** argv) {
     cases.push_back({"what-if: add a virtual AP + metrics", {v}});
   }
   Row metrics{"metrics, all networks", {0, 0}};
-  for (int t = 0; t < 2; ++t) metrics.ms[t] = median_ms(reps, [&] { (void)planners[t]->metrics(planners[t]->layers()); });
+  for (int t = 0; t < 2; ++t)
+    metrics.ms[t] = median_ms(reps, [&] { (void)planners[t]->metrics(planners[t]->layers()); });
   rows.push_back(metrics);
   for (const auto& [name, change] : cases) {
     Row r{name, {0, 0}};
@@ -141,7 +146,8 @@ int main(int argc, char** argv) {
     }
     auto ctx = wifixr::render::VulkanContext::create_standalone({});
     if (!ctx) {
-      std::fprintf(stderr, "no Vulkan device (%s): volume upload not measured\n", ctx.error().message().c_str());
+      std::fprintf(stderr, "no Vulkan device (%s): volume upload not measured\n",
+                   ctx.error().message().c_str());
     } else {
       auto renderer = wifixr::render::VolumeRenderer::create(**ctx, volume->layers);
       if (!renderer) return std::fprintf(stderr, "%s\n", renderer.error().message().c_str()), 1;
@@ -161,7 +167,8 @@ int main(int argc, char** argv) {
   json << "{\"networks\": " << layers->layers.size() << ", \"cells\": " << layers->grid.count()
        << ", \"access_points\": " << p2.access_points().size() << ", \"rows\": [\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::printf("%-40s %12.1f %12.1f %8.2f\n", rows[i].what, rows[i].ms[0], rows[i].ms[1], rows[i].ms[0] / rows[i].ms[1]);
+    std::printf("%-40s %12.1f %12.1f %8.2f\n", rows[i].what, rows[i].ms[0], rows[i].ms[1],
+                rows[i].ms[0] / rows[i].ms[1]);
     json << "  {\"what\": \"" << rows[i].what << "\", \"ms_1_thread\": " << rows[i].ms[0]
          << ", \"ms_2_threads\": " << rows[i].ms[1] << "}" << (i + 1 < rows.size() ? ",\n" : "\n");
   }
@@ -169,7 +176,8 @@ int main(int argc, char** argv) {
   std::printf("\n%-52s %10s %14s\n", "walkthrough update (2 threads, median)", "ms", "/ metrics");
   for (std::size_t i = 0; i < walk.size(); ++i) {
     std::printf("%-52s %10.1f %14.2f\n", walk[i].what, walk[i].ms, walk[i].ms / metrics.ms[1]);
-    json << "  {\"what\": \"" << walk[i].what << "\", \"ms\": " << walk[i].ms << "}" << (i + 1 < walk.size() ? ",\n" : "\n");
+    json << "  {\"what\": \"" << walk[i].what << "\", \"ms\": " << walk[i].ms << "}"
+         << (i + 1 < walk.size() ? ",\n" : "\n");
   }
   json << "]}\n";
   std::printf("\nwrote %s\n", json_path.c_str());

@@ -14,10 +14,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/import/campus_import.hpp"
@@ -30,7 +29,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// N buildings on a grid of 40 m cells around College Park; shape and height tags cycle.
 std::string generate_geojson(int n, std::size_t& vertices) {
@@ -60,12 +61,15 @@ std::string generate_geojson(int n, std::size_t& vertices) {
         props = "\"building\":\"yes\",\"height\":\"" + std::to_string(8 + k % 30) + " m\"";
         break;
       case 1:
-        geom = "{\"type\":\"Polygon\",\"coordinates\":[" +
-               ring({{x, y}, {x + 30, y}, {x + 30, y + 10}, {x + 12, y + 10}, {x + 12, y + 30}, {x, y + 30}}) + "]}";
+        geom =
+            "{\"type\":\"Polygon\",\"coordinates\":[" +
+            ring({{x, y}, {x + 30, y}, {x + 30, y + 10}, {x + 12, y + 10}, {x + 12, y + 30}, {x, y + 30}}) +
+            "]}";
         props = "\"building\":\"university\",\"building:levels\":" + std::to_string(2 + k % 6);
         break;
       case 2:
-        geom = "{\"type\":\"Polygon\",\"coordinates\":[" + ring(rect(x, y, 32, 32)) + "," + ring(rect(x + 10, y + 10, 12, 12)) + "]}";
+        geom = "{\"type\":\"Polygon\",\"coordinates\":[" + ring(rect(x, y, 32, 32)) + "," +
+               ring(rect(x + 10, y + 10, 12, 12)) + "]}";
         props = "\"building\":\"yes\",\"height\":" + std::to_string(10 + k % 20);
         break;
       default:
@@ -86,13 +90,20 @@ int main(int argc, char** argv) {
   std::string json_path = "bench_import.json";
   fs::path tmp = fs::temp_directory_path();
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--buildings") && i + 1 < argc) buildings = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--map-px") && i + 1 < argc) map_px = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--tmp") && i + 1 < argc) tmp = argv[++i];
+    if (!std::strcmp(argv[i], "--buildings") && i + 1 < argc)
+      buildings = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--map-px") && i + 1 < argc)
+      map_px = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--tmp") && i + 1 < argc)
+      tmp = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_import [--buildings N] [--repeats R] [--map-px P] [--json FILE] [--tmp DIR]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_import [--buildings N] [--repeats R] [--map-px P] [--json FILE] [--tmp DIR]\n");
       return 2;
     }
   }
@@ -139,19 +150,23 @@ int main(int argc, char** argv) {
   std::printf("\n%-44s %10s %10s\n", "step", "seconds", "x parse");
   std::printf("%-44s %10.3f %10.2f\n", "baseline: nlohmann::json parse of the file", parse_s, 1.0);
   std::printf("%-44s %10.3f %10.2f\n", "read_geojson (parse + features)", read_s, read_s / parse_s);
-  std::printf("%-44s %10.3f %10.2f\n", "import_campus (everything, files written)", import_s, import_s / parse_s);
-  std::printf("\nbuildings %zu, polygons %zu, triangles %zu, skipped %zu, buildings.glb %.1f MB\n", summary.buildings,
-              summary.polygons, summary.triangles, summary.skipped.size(), glb_mb);
+  std::printf("%-44s %10.3f %10.2f\n", "import_campus (everything, files written)", import_s,
+              import_s / parse_s);
+  std::printf("\nbuildings %zu, polygons %zu, triangles %zu, skipped %zu, buildings.glb %.1f MB\n",
+              summary.buildings, summary.polygons, summary.triangles, summary.skipped.size(), glb_mb);
   std::printf("target: import under 5 s -> %s (%.2f s)\n", import_s < 5.0 ? "met" : "NOT met", import_s);
 
   char json[1024];
-  std::snprintf(json, sizeof json,
-                "{\n  \"buildings\": %d,\n  \"footprint_vertices\": %zu,\n  \"geojson_bytes\": %zu,\n  \"map_px\": %d,\n"
-                "  \"repeats\": %d,\n  \"parse_baseline_s\": %.4f,\n  \"read_geojson_s\": %.4f,\n  \"import_s\": %.4f,\n"
-                "  \"import_over_parse\": %.3f,\n  \"triangles\": %zu,\n  \"polygons\": %zu,\n  \"skipped\": %zu,\n"
-                "  \"target_s\": 5.0,\n  \"target_met\": %s\n}\n",
-                buildings, vertices, text.size(), map_px, repeats, parse_s, read_s, import_s, import_s / parse_s,
-                summary.triangles, summary.polygons, summary.skipped.size(), import_s < 5.0 ? "true" : "false");
+  std::snprintf(
+      json, sizeof json,
+      "{\n  \"buildings\": %d,\n  \"footprint_vertices\": %zu,\n  \"geojson_bytes\": %zu,\n  \"map_px\": "
+      "%d,\n"
+      "  \"repeats\": %d,\n  \"parse_baseline_s\": %.4f,\n  \"read_geojson_s\": %.4f,\n  \"import_s\": "
+      "%.4f,\n"
+      "  \"import_over_parse\": %.3f,\n  \"triangles\": %zu,\n  \"polygons\": %zu,\n  \"skipped\": %zu,\n"
+      "  \"target_s\": 5.0,\n  \"target_met\": %s\n}\n",
+      buildings, vertices, text.size(), map_px, repeats, parse_s, read_s, import_s, import_s / parse_s,
+      summary.triangles, summary.polygons, summary.skipped.size(), import_s < 5.0 ? "true" : "false");
   fs::remove_all(dir);
   if (auto s = write_file_atomic(json_path, std::string(json)); !s) {
     std::fprintf(stderr, "%s\n", s.error().message().c_str());

@@ -20,12 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "bench_campus.hpp"
-#include "frame_stats.hpp"
 #include "assets/bake/scene_bake.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/survey/wigle_reader.hpp"
+#include "bench_campus.hpp"
 #include "common/atomic_file.hpp"
+#include "frame_stats.hpp"
 #include "panel/planner_session.hpp"
 #include "panel/planner_volume.hpp"
 #include "render/frame_ring.hpp"
@@ -38,9 +38,7 @@ using namespace wifixr;
 using bench::median;
 using bench::wall_ms_since;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -48,9 +46,12 @@ int main(int argc, char** argv) {
   std::string json_path = "bench_planner_stall.json";
   int bg_threads = 2;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
-    else if (!std::strcmp(argv[i], "--bg-threads") && i + 1 < argc) bg_threads = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+      size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
+    else if (!std::strcmp(argv[i], "--bg-threads") && i + 1 < argc)
+      bg_threads = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_planner_stall [--size N] [--bg-threads N] [--json OUT]\n");
       return 2;
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
   render::FrameRing ring(*ctx);
   render::OffscreenTarget target(*ctx, {size, size});
   const glm::vec3 centre = 0.5f * (scene->buildings.bounds.min + scene->buildings.bounds.max);
-  const auto view = render::look_at_view(centre + glm::vec3(-420, -520, 300), centre, render::symmetric_fov(55.0f, 1.0f));
+  const auto view =
+      render::look_at_view(centre + glm::vec3(-420, -520, 300), centre, render::symmetric_fov(55.0f, 1.0f));
 
   struct Mode {
     const char* name;
@@ -135,7 +137,8 @@ int main(int argc, char** argv) {
       bool first = true;
       do {
         waiting = std::max(waiting, last);
-        last = frame(m, first ? std::function<void()>([&] { jobs[j].click(*m.session); }) : std::function<void()>());
+        last = frame(
+            m, first ? std::function<void()>([&] { jobs[j].click(*m.session); }) : std::function<void()>());
         worst = std::max(worst, last);
         first = false;
         ++n;
@@ -146,7 +149,9 @@ int main(int argc, char** argv) {
         row.upload_ms = upload_ms;
       }
       if (m.session->last_failed() && m.session->outcomes() != before)
-        return std::fprintf(stderr, "%s: %s: %s\n", m.name, jobs[j].name.c_str(), m.session->message().c_str()), 1;
+        return std::fprintf(stderr, "%s: %s: %s\n", m.name, jobs[j].name.c_str(),
+                            m.session->message().c_str()),
+               1;
       row.worst_ms[i] = worst;
       row.frames[i] = n;
       for (int k = 0; k < 2; ++k) frame(m, {});
@@ -159,10 +164,12 @@ int main(int argc, char** argv) {
       const auto& ap = s.access_points().front();
       const std::string key = s.layers()->layers.front().key;
       char add[96], move[96];
-      std::snprintf(add, sizeof add, "add Planned 6 %.1f,%.1f 20", ap.position_m.x + 60.0, ap.position_m.y + 30.0);
+      std::snprintf(add, sizeof add, "add Planned 6 %.1f,%.1f 20", ap.position_m.x + 60.0,
+                    ap.position_m.y + 30.0);
       std::snprintf(move, sizeof move, "move %s %.1f,%.1f", assets::format_bssid(ap.bssid).c_str(),
                     ap.position_m.x + 40.0, ap.position_m.y);
-      const std::string channel = "channel " + key + (s.layers()->layers.front().band == assets::Band::k2g4 ? " 3" : " 149");
+      const std::string channel =
+          "channel " + key + (s.layers()->layers.front().band == assets::Band::k2g4 ? " 3" : " 149");
       const std::string other = s.layers()->layers.size() > 1 ? s.layers()->layers[1].key : key;
       for (const std::string& text : {std::string(add), std::string(move), channel, "disable " + other})
         jobs.push_back({"what-if: " + text, [text](app::PlannerSession& x) { x.apply_text(text); }});
@@ -170,37 +177,42 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("Planner jobs vs the frame loop, default campus, volume pass %ux%u, background planner threads %d\n"
-              "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %14s %9s %9s\n",
-              size, size, bg_threads, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms", "bg swap ms",
-              "of which set_l", "sync frms", "bg frms");
-  std::string json = "{\n  \"size\": " + std::to_string(size) + ",\n  \"background_threads\": " +
-                     std::to_string(bg_threads) + ",\n  \"steady_frame_ms\": {\"synchronous\": " +
-                     std::to_string(steady[0]) + ", \"background\": " + std::to_string(steady[1]) + "},\n  \"jobs\": [\n";
+  std::printf(
+      "Planner jobs vs the frame loop, default campus, volume pass %ux%u, background planner threads %d\n"
+      "steady frame: synchronous %.1f ms, background %.1f ms\n%-44s %13s %11s %14s %12s %14s %9s %9s\n",
+      size, size, bg_threads, steady[0], steady[1], "job", "sync worst ms", "bg worst ms", "bg waiting ms",
+      "bg swap ms", "of which set_l", "sync frms", "bg frms");
+  std::string json = "{\n  \"size\": " + std::to_string(size) +
+                     ",\n  \"background_threads\": " + std::to_string(bg_threads) +
+                     ",\n  \"steady_frame_ms\": {\"synchronous\": " + std::to_string(steady[0]) +
+                     ", \"background\": " + std::to_string(steady[1]) + "},\n  \"jobs\": [\n";
   double worst[2] = {0, 0};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& x = rows[r];
-    std::printf("%-44.44s %13.1f %11.1f %14.1f %12.1f %14.1f %9d %9d\n", x.job.c_str(), x.worst_ms[0], x.worst_ms[1],
-                x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0], x.frames[1]);
+    std::printf("%-44.44s %13.1f %11.1f %14.1f %12.1f %14.1f %9d %9d\n", x.job.c_str(), x.worst_ms[0],
+                x.worst_ms[1], x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0], x.frames[1]);
     for (int i = 0; i < 2; ++i) worst[i] = std::max(worst[i], x.worst_ms[i]);
     char line[600];
-    std::snprintf(line, sizeof line,
-                  "    {\"job\": \"%s\", \"synchronous_worst_frame_ms\": %.2f, \"background_worst_frame_ms\": %.2f, "
-                  "\"background_worst_waiting_frame_ms\": %.2f, \"background_swap_frame_ms\": %.2f, "
-                  "\"background_swap_set_layers_ms\": %.2f, "
-                  "\"synchronous_frames\": %d, \"background_frames\": %d}%s\n",
-                  x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0],
-                  x.frames[1], r + 1 < rows.size() ? "," : "");
+    std::snprintf(
+        line, sizeof line,
+        "    {\"job\": \"%s\", \"synchronous_worst_frame_ms\": %.2f, \"background_worst_frame_ms\": %.2f, "
+        "\"background_worst_waiting_frame_ms\": %.2f, \"background_swap_frame_ms\": %.2f, "
+        "\"background_swap_set_layers_ms\": %.2f, "
+        "\"synchronous_frames\": %d, \"background_frames\": %d}%s\n",
+        x.job.c_str(), x.worst_ms[0], x.worst_ms[1], x.waiting_ms, x.swap_ms, x.upload_ms, x.frames[0],
+        x.frames[1], r + 1 < rows.size() ? "," : "");
     json += line;
   }
   char tail[200];
-  std::snprintf(tail, sizeof tail, "  ],\n  \"worst_frame_ms\": {\"synchronous\": %.2f, \"background\": %.2f}\n}\n", worst[0],
+  std::snprintf(tail, sizeof tail,
+                "  ],\n  \"worst_frame_ms\": {\"synchronous\": %.2f, \"background\": %.2f}\n}\n", worst[0],
                 worst[1]);
   json += tail;
-  std::printf("worst frame: synchronous %.1f ms, background %.1f ms (background / synchronous %.3f)\n", worst[0], worst[1],
-              worst[1] / std::max(1e-6, worst[0]));
+  std::printf("worst frame: synchronous %.1f ms, background %.1f ms (background / synchronous %.3f)\n",
+              worst[0], worst[1], worst[1] / std::max(1e-6, worst[0]));
   modes.clear();
-  if (auto s = write_file_atomic(json_path, json); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+  if (auto s = write_file_atomic(json_path, json); !s.ok())
+    return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
 }

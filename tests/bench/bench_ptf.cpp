@@ -9,6 +9,8 @@
 // frame per pipeline (lavapipe compiles at first draw); built-in and user timed alternately, each
 // on its own VolumeRenderer so no timed frame includes a pipeline build.
 // Ratio = user / built-in (target <= 1.10). `@march every_sample` PTFs use the reference march.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -17,19 +19,17 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
-#include "bench_campus.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
+#include "bench_campus.hpp"
 #include "common/atomic_file.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_compiler.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "render/volume_renderer.hpp"
 #include "volume_pass_timing.hpp"
 
 using namespace wifixr;
@@ -46,23 +46,29 @@ struct Example {
 const Example kExamples[] = {
     {"silhouette", "mix silhouette", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::silhouette); }},
     {"specular", "mix specular", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::specular); }},
-    {"intersection", "mix intersection", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::intersection); }},
-    {"threshold", "analytic threshold", [](ptf::PtfParams& p) {
+    {"intersection", "mix intersection",
+     [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::intersection); }},
+    {"threshold", "analytic threshold",
+     [](ptf::PtfParams& p) {
        p.analytic_mode = int(ptf::AnalyticMode::threshold);
        p.threshold_dbm = -67.0f;
      }},
-    {"strongest", "analytic strongest", [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::strongest); }},
+    {"strongest", "analytic strongest",
+     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::strongest); }},
     {"not_strongest", "analytic not-strongest",
      [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::not_strongest); }},
-    {"cochannel", "intersection same-channel", [](ptf::PtfParams& p) {
+    {"cochannel", "intersection same-channel",
+     [](ptf::PtfParams& p) {
        ptf::apply_mix(p, ptf::PtfMix::intersection);
        p.intersection_same_channel = 1;
      }},
-    {"confidence", "mask confidence (grey)", [](ptf::PtfParams& p) {
+    {"confidence", "mask confidence (grey)",
+     [](ptf::PtfParams& p) {
        p.mask_mode = int(ptf::MaskMode::confidence);
        p.mask_action = int(ptf::MaskAction::grey);
      }},
-    {"difference", "analytic difference", [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::difference); }},
+    {"difference", "analytic difference",
+     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::difference); }},
     {"builtin_spliced", "mix base (control)", [](ptf::PtfParams&) {}},
 };
 constexpr std::size_t kShipped = std::size(kExamples) - 1;  // the control is not a file
@@ -76,10 +82,14 @@ int main(int argc, char** argv) {
   std::string json_path = "bench_ptf.json";
   std::string filter;  // substring of an example name: time only those frames
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
-    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+      size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
+    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc)
+      filter = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_ptf [--size N] [--frames N] [--json OUT] [--filter NAME]\n");
       return 2;
@@ -109,11 +119,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: unexpected compile/cache outcome\n", kExamples[i].name);
       return 1;
     }
-    std::printf("%-14s %8.1f %8.2f %8.3f\n", kExamples[i].name, a->milliseconds, b->milliseconds, c->milliseconds);
+    std::printf("%-14s %8.1f %8.2f %8.3f\n", kExamples[i].name, a->milliseconds, b->milliseconds,
+                c->milliseconds);
     char row[200];
-    std::snprintf(row, sizeof row, "    {\"example\": \"%s\", \"cold\": %.2f, \"disk\": %.3f, \"memory\": %.4f}%s\n",
-                  kExamples[i].name, a->milliseconds, b->milliseconds, c->milliseconds,
-                  i + 1 < kShipped ? "," : "");
+    std::snprintf(
+        row, sizeof row, "    {\"example\": \"%s\", \"cold\": %.2f, \"disk\": %.3f, \"memory\": %.4f}%s\n",
+        kExamples[i].name, a->milliseconds, b->milliseconds, c->milliseconds, i + 1 < kShipped ? "," : "");
     json += row;
     compiled.push_back(std::move(a).value());
   }
@@ -157,8 +168,8 @@ int main(int argc, char** argv) {
   const auto pass_ms = [&](render::VolumeRenderer& volume, const ptf::PtfParams& p) {
     return bench::volume_pass_cpu_ms(ring, volume, view, target.ref(), p, render::MarchMode::accelerated);
   };
-  std::printf("\nvolume pass CPU ms, %ux%u, 5 networks, exterior\n%-14s %-26s %9s %9s %7s\n", size, size, "example",
-              "built-in equivalent", "built-in", "user", "ratio");
+  std::printf("\nvolume pass CPU ms, %ux%u, 5 networks, exterior\n%-14s %-26s %9s %9s %7s\n", size, size,
+              "example", "built-in equivalent", "built-in", "user", "ratio");
   bool first_row = true;
   for (std::size_t i = 0; i < std::size(kExamples); ++i) {
     if (std::string(kExamples[i].name).find(filter) == std::string::npos) continue;
@@ -181,17 +192,21 @@ int main(int argc, char** argv) {
     std::sort(builtin.begin(), builtin.end());
     std::sort(user.begin(), user.end());
     const double mb = builtin[builtin.size() / 2], mu = user[user.size() / 2];
-    std::printf("%-14s %-26s %9.1f %9.1f %7.3f%s\n", kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb,
-                compiled[i].source.march == ptf::MarchHint::every_sample ? "  (every_sample: reference march)" : "");
+    std::printf(
+        "%-14s %-26s %9.1f %9.1f %7.3f%s\n", kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb,
+        compiled[i].source.march == ptf::MarchHint::every_sample ? "  (every_sample: reference march)" : "");
     char row[300];
     std::snprintf(row, sizeof row,
-                  "%s    {\"example\": \"%s\", \"builtin\": \"%s\", \"builtin_ms\": %.2f, \"user_ms\": %.2f, \"ratio\": %.4f}",
+                  "%s    {\"example\": \"%s\", \"builtin\": \"%s\", \"builtin_ms\": %.2f, \"user_ms\": %.2f, "
+                  "\"ratio\": %.4f}",
                   first_row ? "" : ",\n", kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb);
     first_row = false;
     json += row;
   }
-  json += "\n  ],\n  \"size\": " + std::to_string(size) + ",\n  \"frames_per_case\": " + std::to_string(frames) + "\n}\n";
-  if (auto s = write_file_atomic(json_path, json); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+  json += "\n  ],\n  \"size\": " + std::to_string(size) +
+          ",\n  \"frames_per_case\": " + std::to_string(frames) + "\n}\n";
+  if (auto s = write_file_atomic(json_path, json); !s.ok())
+    return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
 }

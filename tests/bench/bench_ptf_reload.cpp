@@ -11,6 +11,8 @@
 // frame itself (its first draw of the new pipeline: lavapipe finishes compiling there), and the
 // frames from the save to the swap. Modes alternate per
 // reload so both see the same machine load.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,10 +21,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
-#include "frame_stats.hpp"
 #include "common/atomic_file.hpp"
+#include "frame_stats.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_library.hpp"
 #include "render/frame_ring.hpp"
@@ -54,9 +54,12 @@ int main(int argc, char** argv) {
   std::uint32_t size = 64;
   std::string json_path = "bench_ptf_reload.json";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--reloads") && i + 1 < argc) reloads = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    if (!std::strcmp(argv[i], "--reloads") && i + 1 < argc)
+      reloads = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+      size = std::uint32_t(std::max(16, std::atoi(argv[++i])));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_ptf_reload [--reloads N] [--size N] [--json OUT]\n");
       return 2;
@@ -67,7 +70,8 @@ int main(int argc, char** argv) {
   fs::create_directories(dir);
   std::string base;
   {
-    std::FILE* f = std::fopen((fs::path(WIFIXR_SOURCE_DIR) / "ptf/examples/strongest.ptf.glsl").c_str(), "rb");
+    std::FILE* f =
+        std::fopen((fs::path(WIFIXR_SOURCE_DIR) / "ptf/examples/strongest.ptf.glsl").c_str(), "rb");
     if (!f) return std::fprintf(stderr, "cannot read the strongest example\n"), 1;
     char buf[4096];
     for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) base.append(buf, n);
@@ -97,7 +101,8 @@ int main(int argc, char** argv) {
     m.name = background ? "background" : "synchronous";
     m.background = background;
     m.file = dir / (std::string(m.name) + ".ptf.glsl");
-    if (auto s = write_file_atomic(m.file, base); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+    if (auto s = write_file_atomic(m.file, base); !s.ok())
+      return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
     m.compiler = std::make_unique<ptf::PtfCompiler>(render::volume_ptf_host(), fs::path{});
     ptf::PtfLibraryOptions o;
     o.background = background;
@@ -154,7 +159,8 @@ int main(int argc, char** argv) {
     for (auto& m : modes) {
       // A longer comment each time: new hash (cold compile) and a new size (seen within one mtime tick).
       const std::string text = base + "\n// reload " + std::string(std::size_t(r + 1), 'x') + "\n";
-      if (auto s = write_file_atomic(m.file, text); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+      if (auto s = write_file_atomic(m.file, text); !s.ok())
+        return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
       int n = 0;
       bool swapped = false;
       while (!swapped && n < 10000) {
@@ -167,34 +173,41 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("PTF file save -> swap, %d reloads, volume pass %ux%u; bf = before_frame (render thread)\n"
-              "%-12s %13s %12s %13s %19s %17s %15s\n",
-              reloads, size, size, "mode", "median bf ms", "worst bf ms", "steady frame", "worst frame (wait)",
-              "worst swap frame", "frames to swap");
-  std::string json = "{\n  \"reloads\": " + std::to_string(reloads) + ",\n  \"size\": " + std::to_string(size) +
-                     ",\n  \"modes\": [\n";
+  std::printf(
+      "PTF file save -> swap, %d reloads, volume pass %ux%u; bf = before_frame (render thread)\n"
+      "%-12s %13s %12s %13s %19s %17s %15s\n",
+      reloads, size, size, "mode", "median bf ms", "worst bf ms", "steady frame", "worst frame (wait)",
+      "worst swap frame", "frames to swap");
+  std::string json = "{\n  \"reloads\": " + std::to_string(reloads) +
+                     ",\n  \"size\": " + std::to_string(size) + ",\n  \"modes\": [\n";
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const Stats& s = modes[i].stats;
     std::vector<double> to_swap(s.frames_to_swap.begin(), s.frames_to_swap.end());
     const double med_to_swap = median(to_swap);
     const int max_to_swap = *std::max_element(s.frames_to_swap.begin(), s.frames_to_swap.end());
-    std::printf("%-12s %13.2f %12.1f %13.1f %19.1f %17.1f %9.0f (max %d)\n", modes[i].name, median(s.before_frame_ms),
-                s.worst_before_frame_ms, steady_ms[i], s.worst_waiting_frame_ms, s.worst_swap_frame_ms, med_to_swap, max_to_swap);
+    std::printf("%-12s %13.2f %12.1f %13.1f %19.1f %17.1f %9.0f (max %d)\n", modes[i].name,
+                median(s.before_frame_ms), s.worst_before_frame_ms, steady_ms[i], s.worst_waiting_frame_ms,
+                s.worst_swap_frame_ms, med_to_swap, max_to_swap);
     char row[500];
-    std::snprintf(row, sizeof row,
-                  "    {\"mode\": \"%s\", \"steady_frame_ms\": %.2f, \"median_before_frame_ms\": %.3f, \"worst_before_frame_ms\": %.2f, "
-                  "\"worst_waiting_frame_ms\": %.2f, \"worst_swap_frame_ms\": %.2f, \"median_frames_to_swap\": %.0f, "
-                  "\"max_frames_to_swap\": %d}%s\n",
-                  modes[i].name, steady_ms[i], median(s.before_frame_ms), s.worst_before_frame_ms, s.worst_waiting_frame_ms,
-                  s.worst_swap_frame_ms, med_to_swap, max_to_swap, i + 1 < modes.size() ? "," : "");
+    std::snprintf(
+        row, sizeof row,
+        "    {\"mode\": \"%s\", \"steady_frame_ms\": %.2f, \"median_before_frame_ms\": %.3f, "
+        "\"worst_before_frame_ms\": %.2f, "
+        "\"worst_waiting_frame_ms\": %.2f, \"worst_swap_frame_ms\": %.2f, \"median_frames_to_swap\": %.0f, "
+        "\"max_frames_to_swap\": %d}%s\n",
+        modes[i].name, steady_ms[i], median(s.before_frame_ms), s.worst_before_frame_ms,
+        s.worst_waiting_frame_ms, s.worst_swap_frame_ms, med_to_swap, max_to_swap,
+        i + 1 < modes.size() ? "," : "");
     json += row;
   }
   json += "  ]\n}\n";
-  const double ratio = modes[1].stats.worst_before_frame_ms / std::max(1e-6, modes[0].stats.worst_before_frame_ms);
+  const double ratio =
+      modes[1].stats.worst_before_frame_ms / std::max(1e-6, modes[0].stats.worst_before_frame_ms);
   std::printf("worst before_frame, background / synchronous: %.3f\n", ratio);
   modes.clear();
   fs::remove_all(dir);
-  if (auto s = write_file_atomic(json_path, json); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
+  if (auto s = write_file_atomic(json_path, json); !s.ok())
+    return std::fprintf(stderr, "%s\n", s.error().message().c_str()), 1;
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
 }

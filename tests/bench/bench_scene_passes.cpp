@@ -14,15 +14,15 @@
 #include <string>
 #include <vector>
 
-#include "bench_campus.hpp"
-#include "volume_pass_timing.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
+#include "bench_campus.hpp"
 #include "common/atomic_file.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "volume_pass_timing.hpp"
 
 using namespace wifixr;
 using Clock = std::chrono::steady_clock;
@@ -40,7 +40,8 @@ struct Case {
 
 struct Figure {
   double median_ms, mean_ms;
-  double cpu_median_ms;  ///< process CPU time (lavapipe's threads included): steadier than wall on shared cores
+  double
+      cpu_median_ms;  ///< process CPU time (lavapipe's threads included): steadier than wall on shared cores
 };
 
 Figure run_case(render::VulkanContext& ctx, render::SceneRenderer& renderer, const assets::Scene& scene,
@@ -80,8 +81,10 @@ int main(int argc, char** argv) {
   int frames = 20;
   std::string json_path = "bench_scene_passes.json";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_scene_passes [--frames N] [--json OUT.json]\n");
       return 2;
@@ -94,8 +97,10 @@ int main(int argc, char** argv) {
   render::SceneRenderer renderer(*ctx, *scene);
 
   const std::vector<std::pair<std::string, render::ScenePasses>> pass_sets = {
-      {"sky", {true, false, false, false}},   {"buildings", {false, true, false, false}},
-      {"map", {false, false, true, false}},   {"trees", {false, false, false, true}},
+      {"sky", {true, false, false, false}},
+      {"buildings", {false, true, false, false}},
+      {"map", {false, false, true, false}},
+      {"trees", {false, false, false, true}},
       {"all", {true, true, true, true}}};
   std::vector<Case> cases;
   for (const bool walk : {false, true})
@@ -113,8 +118,8 @@ int main(int argc, char** argv) {
   std::printf("scene passes on %s, %zu buildings triangles, %zu trees, %d frames per case\n",
               ctx->properties().deviceName, scene->buildings.triangle_count(), scene->trees.size(), frames);
   std::printf("%-24s %-16s %12s %12s %12s\n", "target", "passes", "median ms", "mean ms", "cpu ms");
-  std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"frames\": " +
-                     std::to_string(frames) + ",\n  \"results\": [\n";
+  std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) +
+                     "\",\n  \"frames\": " + std::to_string(frames) + ",\n  \"results\": [\n";
   double mono_all = 0, stereo_all = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];

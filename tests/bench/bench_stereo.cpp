@@ -23,17 +23,17 @@
 #include <string>
 #include <vector>
 
-#include "bench_campus.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
+#include "bench_campus.hpp"
 #include "common/atomic_file.hpp"
 #include "ptf/ptf_params.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/view.hpp"
-#include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
+#include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 
 using namespace wifixr;
@@ -90,8 +90,8 @@ double time_frames(render::FrameRing& ring, render::SceneRenderer& scene, render
 
 // Runs the walkthrough for one frame on the simulator and reads its time-to-first-frame line.
 double first_frame_ms(const std::string& exe) {
-  const std::string cmd =
-      "WIFIXR_SIM_EYE_WIDTH_PX=1024 WIFIXR_SIM_EYE_HEIGHT_PX=1024 " + exe + " --simulator --headless --frames 2 2>&1";
+  const std::string cmd = "WIFIXR_SIM_EYE_WIDTH_PX=1024 WIFIXR_SIM_EYE_HEIGHT_PX=1024 " + exe +
+                          " --simulator --headless --frames 2 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return -1.0;
   std::string out;
@@ -113,10 +113,14 @@ int main(int argc, char** argv) {
   std::string json_path = "bench_stereo.json";
   std::string exe = WIFIXR_EXE;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--exe") && i + 1 < argc) exe = argv[++i];
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--exe") && i + 1 < argc)
+      exe = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_stereo [--frames N] [--quick] [--json OUT.json] [--exe WIFIXR]\n");
       return 2;
@@ -142,17 +146,19 @@ int main(int argc, char** argv) {
     glm::vec3 eye, target;
   };
   // Exterior: the manifest's overview camera; interior: standing at eye height inside the volume.
-  const Camera cameras[] = {{"exterior", glm::vec3(mv.eye_enu_m), look},
-                            {"interior", look + glm::vec3(0.0f, 0.0f, 1.65f), look + glm::vec3(0.0f, 60.0f, 6.0f)}};
-  std::vector<VkExtent2D> sizes = quick ? std::vector<VkExtent2D>{{512, 512}}
-                                        : std::vector<VkExtent2D>{{1024, 1024}, {2064, 2208}};
+  const Camera cameras[] = {
+      {"exterior", glm::vec3(mv.eye_enu_m), look},
+      {"interior", look + glm::vec3(0.0f, 0.0f, 1.65f), look + glm::vec3(0.0f, 60.0f, 6.0f)}};
+  std::vector<VkExtent2D> sizes =
+      quick ? std::vector<VkExtent2D>{{512, 512}} : std::vector<VkExtent2D>{{1024, 1024}, {2064, 2208}};
 
   std::printf("stereo frame (scene + volume, %zu networks, all PTFs) on %s, median of %d frames\n",
               volume_data->layers.networks.size(), ctx->properties().deviceName, frames);
   std::printf("%-14s %-9s %14s %14s %10s\n", "eyes", "camera", "per-view ms", "multiview ms", "mv/pv");
   std::ostringstream json;
-  json << "{\n  \"device\": \"" << ctx->properties().deviceName << "\",\n  \"networks\": "
-       << volume_data->layers.networks.size() << ",\n  \"frames\": " << frames << ",\n  \"results\": [\n";
+  json << "{\n  \"device\": \"" << ctx->properties().deviceName
+       << "\",\n  \"networks\": " << volume_data->layers.networks.size() << ",\n  \"frames\": " << frames
+       << ",\n  \"results\": [\n";
   bool first = true;
   for (const VkExtent2D size : sizes) {
     Targets t;
@@ -167,15 +173,16 @@ int main(int argc, char** argv) {
       std::printf("%-14s %-9s %14.1f %14.1f %10.2f\n", eyes.c_str(), cam.name, pv, mvw, mvw / pv);
       std::fflush(stdout);
       json << (first ? "" : ",\n") << "    {\"eyes\": \"" << eyes << "\", \"camera\": \"" << cam.name
-           << "\", \"per_view_ms\": " << pv << ", \"multiview_ms\": " << mvw << ", \"multiview_over_per_view\": "
-           << mvw / pv << "}";
+           << "\", \"per_view_ms\": " << pv << ", \"multiview_ms\": " << mvw
+           << ", \"multiview_over_per_view\": " << mvw / pv << "}";
       first = false;
     }
   }
   std::vector<double> ttff;
   for (int i = 0; i < 3; ++i) ttff.push_back(first_frame_ms(exe));
   const double ttff_ms = median(ttff);
-  std::printf("time to first frame (wifixr --simulator --headless, default campus, 2x1024x1024): %.0f ms\n", ttff_ms);
+  std::printf("time to first frame (wifixr --simulator --headless, default campus, 2x1024x1024): %.0f ms\n",
+              ttff_ms);
   json << "\n  ],\n  \"time_to_first_frame_ms\": " << ttff_ms << "\n}\n";
   auto written = write_file_atomic(json_path, json.str());
   if (!written.ok()) return std::fprintf(stderr, "%s\n", written.error().message().c_str()), 1;

@@ -12,6 +12,7 @@
 // --folds 3 --networks 4 --lambdas 30,100,300 makes it about five times shorter.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +21,6 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <limits>
 #include <map>
 #include <optional>
@@ -213,11 +213,13 @@ void bench_cv(const Config& cfg) {
   merge_duplicate_samples(samples);
   const BakeOptions defaults;
   const BakeArea area{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
-  const GridSpec grid = grid_covering(area.min_x_m, area.min_y_m, area.max_x_m, area.max_y_m, defaults.cell_m);
+  const GridSpec grid =
+      grid_covering(area.min_x_m, area.min_y_m, area.max_x_m, area.max_y_m, defaults.cell_m);
   const EnuFrame frame(campus.origin);
   const auto enu = samples_to_enu(samples, frame, 2);
   NetworkSet all = group_networks(samples, NetworkKey::kSsidChannel, {});
-  if (cfg.networks > 0 && all.networks.size() > cfg.networks) all.networks.resize(cfg.networks);  // the largest
+  if (cfg.networks > 0 && all.networks.size() > cfg.networks)
+    all.networks.resize(cfg.networks);  // the largest
   auto inside = [&](std::uint32_t i) {
     return enu[i][0] >= grid.x0_m && enu[i][0] <= grid.x_m(grid.nx - 1) && enu[i][1] >= grid.y0_m &&
            enu[i][1] <= grid.y_m(grid.ny - 1);
@@ -249,14 +251,16 @@ void bench_cv(const Config& cfg) {
   std::size_t window_nodes = 0;
   for (const auto& ap : aps) window_nodes += ap.window.grid.count();
   std::printf(
-      "\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey of the default campus: "
+      "\n== smoothing by %d-fold hold-out (folds = 60 s blocks) on the simulated survey of the default "
+      "campus: "
       "%zu samples, %zu networks, %zu APs, %d x %d grid of %.0f m cells; AP windows %.0f%% of the campus "
       "(margin %.0f m); simulated in %.0f s ==\n",
       cfg.folds, samples.size(), all.networks.size(), aps.size(), grid.nx, grid.ny, grid.cell_m,
       100.0 * static_cast<double>(window_nodes) / static_cast<double>(aps.size() * grid.count()),
       cfg.window_margin_m, seconds_since(t_start));
-  std::printf("%10s | %12s %12s %10s %10s | %8s   (pooled: all held-out samples; others: mean over networks)\n",
-              "lambda m2", "pooled hold", "mean hold", "truth10 dB", "truth30 dB", "seconds");
+  std::printf(
+      "%10s | %12s %12s %10s %10s | %8s   (pooled: all held-out samples; others: mean over networks)\n",
+      "lambda m2", "pooled hold", "mean hold", "truth10 dB", "truth30 dB", "seconds");
   // fold of each sample: 60 s blocks of each session, round robin
   std::vector<int> fold(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -280,7 +284,7 @@ void bench_cv(const Config& cfg) {
     double hold = NAN, t10 = NAN, t30 = NAN;
   };
   std::map<double, std::vector<Score>> scores;  // λ → per network
-  std::map<double, double> seconds, pooled;    // pooled: RMSE over every held-out sample
+  std::map<double, double> seconds, pooled;     // pooled: RMSE over every held-out sample
   // RMSE of a network layer (full grid) vs truth over nodes within 10 / 30 m of its samples.
   auto vs_truth = [&](std::size_t n, const std::vector<float>& value, const std::vector<float>& nearest,
                       const GridSpec& g, Score& score) {
@@ -320,7 +324,8 @@ void bench_cv(const Config& cfg) {
         if (!field.ok()) continue;
         for (auto i : ap.samples) {
           if (fold[i] != f) continue;
-          const double d = sample_grid(ap.window.grid, field->data(), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
+          const double d =
+              sample_grid(ap.window.grid, field->data(), enu[i][0], enu[i][1]) - samples[i].rssi_dbm;
           held[ap.network].first += d * d;
           ++held[ap.network].second;
         }
@@ -341,7 +346,8 @@ void bench_cv(const Config& cfg) {
       for (int j = 0; j < w.ny; ++j) {
         for (int i = 0; i < w.nx; ++i) {
           const std::size_t c = grid.index(ap.window.i0 + i, ap.window.j0 + j), k = w.index(i, j);
-          if (dist[k] <= defaults.mask_distance_m) best[ap.network][c] = std::max(best[ap.network][c], field.value()[k]);
+          if (dist[k] <= defaults.mask_distance_m)
+            best[ap.network][c] = std::max(best[ap.network][c], field.value()[k]);
           nearest[ap.network][c] = std::min(nearest[ap.network][c], dist[k]);
         }
       }
@@ -366,8 +372,8 @@ void bench_cv(const Config& cfg) {
       mean.t10 += s.t10 / static_cast<double>(sc.size());
       mean.t30 += s.t30 / static_cast<double>(sc.size());
     }
-    std::printf("%10g | %12.3f %12.3f %10.3f %10.3f | %8.1f\n", lambda, pooled[lambda], mean.hold, mean.t10, mean.t30,
-                seconds[lambda]);
+    std::printf("%10g | %12.3f %12.3f %10.3f %10.3f | %8.1f\n", lambda, pooled[lambda], mean.hold, mean.t10,
+                mean.t30, seconds[lambda]);
   }
   auto mean_of = [&](double lambda, double Score::*m) {
     double s = 0.0;
@@ -378,7 +384,8 @@ void bench_cv(const Config& cfg) {
   for (double lambda : cfg.lambdas) {  // every held-out sample counts once (a network with few
     if (pooled[lambda] < pooled[best_lambda]) best_lambda = lambda;  // samples does not decide)
   }
-  std::printf("\nper network (hold-out / truth within 10 m / truth within 30 m, dB):\n%-22s %8s", "network", "samples");
+  std::printf("\nper network (hold-out / truth within 10 m / truth within 30 m, dB):\n%-22s %8s", "network",
+              "samples");
   for (double lambda : cfg.lambdas) std::printf(" | l=%-16g", lambda);
   std::printf("\n");
   for (std::size_t n = 0; n < all.networks.size(); ++n) {
@@ -404,7 +411,8 @@ void bench_cv(const Config& cfg) {
     if (baked.ok()) {
       window_check_db = 0.0;
       const double lambda = bo.smoothing_m2;
-      if (!scores.count(lambda)) std::printf("(--check-window: default lambda %g not in --lambdas)\n", lambda);
+      if (!scores.count(lambda))
+        std::printf("(--check-window: default lambda %g not in --lambdas)\n", lambda);
       for (std::size_t l = 0; l < baked->layers.size() && scores.count(lambda); ++l) {
         std::size_t n = 0;
         while (n < all.networks.size() && all.networks[n].key != baked->layers[l].key) ++n;
@@ -416,16 +424,18 @@ void bench_cv(const Config& cfg) {
         window_check_db = std::max({window_check_db, std::fabs(whole.t10 - scores[lambda][n].t10),
                                     std::fabs(whole.t30 - scores[lambda][n].t30)});
       }
-      std::printf("window check at lambda %g: whole-grid bake_layers vs AP windows, max |truth RMSE difference| = "
-                  "%.4f dB (%.1f s)\n",
-                  lambda, window_check_db, seconds_since(t0));
+      std::printf(
+          "window check at lambda %g: whole-grid bake_layers vs AP windows, max |truth RMSE difference| = "
+          "%.4f dB (%.1f s)\n",
+          lambda, window_check_db, seconds_since(t0));
     }
   }
 
   json_out << "\"smoothing_cv\": {\"folds\": " << cfg.folds << ", \"samples\": " << samples.size()
            << ", \"networks\": " << all.networks.size() << ", \"access_points\": " << aps.size()
            << ", \"cell_m\": " << grid.cell_m << ", \"window_margin_m\": " << cfg.window_margin_m
-           << ", \"window_check_db\": " << (std::isnan(window_check_db) ? std::string("null") : std::to_string(window_check_db))
+           << ", \"window_check_db\": "
+           << (std::isnan(window_check_db) ? std::string("null") : std::to_string(window_check_db))
            << ", \"best_lambda_m2\": " << best_lambda << ", \"per_lambda\": [";
   bool first = true;
   for (double lambda : cfg.lambdas) {
@@ -436,8 +446,8 @@ void bench_cv(const Config& cfg) {
              << ", \"mean_truth30_rmse_db\": " << mean_of(lambda, &Score::t30) << ", \"networks\": {";
     for (std::size_t n = 0; n < all.networks.size(); ++n) {
       const Score& s = scores[lambda][n];
-      json_out << (n ? ", " : "") << "\"" << json_escape(all.networks[n].key) << "\": {\"samples\": "
-               << all.networks[n].sample_count << ", \"holdout_rmse_db\": " << s.hold
+      json_out << (n ? ", " : "") << "\"" << json_escape(all.networks[n].key)
+               << "\": {\"samples\": " << all.networks[n].sample_count << ", \"holdout_rmse_db\": " << s.hold
                << ", \"truth10_rmse_db\": " << s.t10 << ", \"truth30_rmse_db\": " << s.t30 << "}";
     }
     json_out << "}}";
@@ -507,8 +517,8 @@ void bench_parse(const Config& cfg) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     std::vector<char> buf(1 << 20);
     for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) {
-      for (const char* p = buf.data(); (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p)));
-           ++p)
+      for (const char* p = buf.data();
+           (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p))); ++p)
         ++newlines;
     }
     std::fclose(f);
@@ -539,8 +549,8 @@ void bench_parse(const Config& cfg) {
     std::vector<char> buf(1 << 20);
     std::size_t nl = 0;
     for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) {
-      for (const char* p = buf.data(); (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p)));
-           ++p)
+      for (const char* p = buf.data();
+           (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p))); ++p)
         ++nl;
     }
     std::fclose(f);
@@ -548,8 +558,9 @@ void bench_parse(const Config& cfg) {
   });
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) < 1) load[0] = NAN;
-  std::printf("\n== WiGLE parsing throughput: %.0f MB generated file, %zu lines, %zu records, load average %.1f ==\n",
-              mb, newlines, records, load[0]);
+  std::printf(
+      "\n== WiGLE parsing throughput: %.0f MB generated file, %zu lines, %zu records, load average %.1f ==\n",
+      mb, newlines, records, load[0]);
   std::printf("%-40s %8s %8s %8s %9s %s\n", "", "wall s", "MB/s", "CPU s", "MB/CPU-s", "wall vs raw read");
   auto row = [&](const char* name, const Timing& t) {
     std::printf("%-40s %8.2f %8.0f %8.2f %9.0f %.2fx\n", name, t.wall, mb / t.wall, t.cpu, mb / t.cpu,
@@ -562,14 +573,14 @@ void bench_parse(const Config& cfg) {
   row("survey read, 2 threads (default)", two);
   std::printf("(%llu samples kept, %llu rejected)\n", static_cast<unsigned long long>(kept),
               static_cast<unsigned long long>(rejected));
-  json_out << "\"parse\": {\"megabytes\": " << mb << ", \"lines\": " << newlines << ", \"records\": " << records
-           << ", \"load_average\": " << load[0] << ", \"raw_read_s\": " << raw.wall
-           << ", \"raw_read_again_s\": " << raw2.wall << ", \"csv_s\": " << csv.wall
-           << ", \"csv_cpu_s\": " << csv.cpu << ", \"survey_1thread_s\": " << one.wall
-           << ", \"survey_1thread_cpu_s\": " << one.cpu << ", \"survey_s\": " << two.wall
-           << ", \"survey_cpu_s\": " << two.cpu << ", \"survey_mb_per_s\": " << mb / two.wall
-           << ", \"survey_cpu_mb_per_s\": " << mb / two.cpu << ", \"survey_vs_raw_read\": " << raw.wall / two.wall
-           << ", \"kept\": " << kept << "},\n";
+  json_out << "\"parse\": {\"megabytes\": " << mb << ", \"lines\": " << newlines
+           << ", \"records\": " << records << ", \"load_average\": " << load[0]
+           << ", \"raw_read_s\": " << raw.wall << ", \"raw_read_again_s\": " << raw2.wall
+           << ", \"csv_s\": " << csv.wall << ", \"csv_cpu_s\": " << csv.cpu
+           << ", \"survey_1thread_s\": " << one.wall << ", \"survey_1thread_cpu_s\": " << one.cpu
+           << ", \"survey_s\": " << two.wall << ", \"survey_cpu_s\": " << two.cpu
+           << ", \"survey_mb_per_s\": " << mb / two.wall << ", \"survey_cpu_mb_per_s\": " << mb / two.cpu
+           << ", \"survey_vs_raw_read\": " << raw.wall / two.wall << ", \"kept\": " << kept << "},\n";
   fs::remove(path);
 }
 
@@ -728,8 +739,9 @@ int main(int argc, char** argv) {
     }
   }
   if (cfg.folds < 2 || cfg.lambdas.empty() || cfg.window_margin_m < BakeOptions{}.mask_distance_m) {
-    std::fprintf(stderr,
-                 "bench_survey: --folds must be ≥ 2, --lambdas non-empty, --window-margin ≥ the mask distance\n");
+    std::fprintf(
+        stderr,
+        "bench_survey: --folds must be ≥ 2, --lambdas non-empty, --window-margin ≥ the mask distance\n");
     return 2;
   }
   json_out << "{\n\"benchmark\": \"survey\", \"threads\": 2,\n";

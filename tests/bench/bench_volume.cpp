@@ -6,8 +6,8 @@
 //                     [--alt-refine M]
 // --alt-refine M: also time the accelerated march with refine_step_m = M (and its PSNR), side by
 // side with the default refinement, as extra columns.
-// Times are process CPU time (all lavapipe threads) of submit + completion of a command buffer holding only the volume pass
-// (the scene passes are drawn once beforehand into the same target), after a warm-up frame
+// Times are process CPU time (all lavapipe threads) of submit + completion of a command buffer holding only
+// the volume pass (the scene passes are drawn once beforehand into the same target), after a warm-up frame
 // (lavapipe compiles the shader at the first draw). Fast modes: median of up to 5 frames or 1 s;
 // slow modes: one frame. PSNR is measured once per case (with the last size's row) on images
 // of --psnr-size (0: skip), because the ground truth costs ~8 reference frames.
@@ -26,18 +26,18 @@
 #include <string>
 #include <vector>
 
-#include "image_metrics.hpp"
-#include "ptf/analytic_layers.hpp"
 #include "assets/generate/default_campus.hpp"
 #include "assets/scene/scene.hpp"
+#include "bench_campus.hpp"
 #include "common/atomic_file.hpp"
+#include "frame_stats.hpp"
+#include "image_metrics.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
-#include "render/volume_renderer.hpp"
 #include "render/vk_context.hpp"
-#include "bench_campus.hpp"
-#include "frame_stats.hpp"
+#include "render/volume_renderer.hpp"
 #include "volume_pass_timing.hpp"
 
 using namespace wifixr;
@@ -77,8 +77,8 @@ render::View make_view(const Camera& c, std::uint32_t size) {
 // Process CPU ms per volume pass (all lavapipe threads: the work done, stable when other jobs
 // share the cores; wall time is printed at the end for the last case): the median of 3 to 5 frames
 // (more only while under a second), or one frame for `slow` modes.
-double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p, render::MarchMode mode,
-                   bool slow) {
+double time_volume(Bench& b, const Camera& cam, std::uint32_t size, const ptf::PtfParams& p,
+                   render::MarchMode mode, bool slow) {
   auto& target = b.target(size);
   auto& ring = b.ring;
   const auto view = make_view(cam, size);
@@ -110,7 +110,9 @@ std::vector<std::uint8_t> image(Bench& b, const Camera& cam, std::uint32_t size,
 }
 
 // JSON has no infinity: identical images are written as 999 dB.
-double finite_db(double db) { return std::isfinite(db) ? db : 999.0; }
+double finite_db(double db) {
+  return std::isfinite(db) ? db : 999.0;
+}
 
 std::vector<std::uint32_t> parse_sizes(const std::string& s) {
   std::vector<std::uint32_t> out;
@@ -127,25 +129,34 @@ int main(int argc, char** argv) {
   std::uint32_t psnr_size = 256;
   bool quick = false;
   bool compare = false;  // only the fragment-vs-compute table
-  std::string filter;  // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
+  std::string filter;    // substring of "SIZE/NETWORKS/CAMERA/MIX": run only matching cases
   std::string json_path = "bench_volume.json";
   float alt_refine = 0.0f;  // 0: no alternative refinement column
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parse_sizes(argv[++i]);
-    else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc) psnr_size = std::uint32_t(std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--compute-compare")) compare = true;
-    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+      sizes = parse_sizes(argv[++i]);
+    else if (!std::strcmp(argv[i], "--psnr-size") && i + 1 < argc)
+      psnr_size = std::uint32_t(std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--compute-compare"))
+      compare = true;
+    else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc)
+      filter = argv[++i];
     else if (!std::strcmp(argv[i], "--alt-refine") && i + 1 < argc) {
       const char* text = argv[++i];
       char* end = nullptr;
       alt_refine = std::strtof(text, &end);
       if (end == text || *end != '\0' || !(alt_refine > 0.0f))
-        return std::fprintf(stderr, "--alt-refine: expected a refinement step in metres > 0, got '%s'\n", text), 2;
-    }
-    else {
-      std::fprintf(stderr, "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] [--filter S] [--compute-compare] [--alt-refine M]\n");
+        return std::fprintf(stderr, "--alt-refine: expected a refinement step in metres > 0, got '%s'\n",
+                            text),
+               2;
+    } else {
+      std::fprintf(stderr,
+                   "usage: bench_volume [--sizes 1024,512] [--psnr-size 256] [--json OUT.json] [--quick] "
+                   "[--filter S] [--compute-compare] [--alt-refine M]\n");
       return 2;
     }
   }
@@ -189,21 +200,26 @@ int main(int argc, char** argv) {
     (void)time_volume(bc, kCameras[0], 64, p, render::MarchMode::accelerated, true);  // compile
     std::printf("fragment vs compute pass on %s (process CPU ms per frame, 5 networks, base)\n",
                 ctx->properties().deviceName);
-    std::printf("%-5s %-9s %-12s %12s %12s %8s\n", "size", "camera", "mode", "fragment ms", "compute ms", "c/f");
-    std::string cj = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"compare\": [\n";
+    std::printf("%-5s %-9s %-12s %12s %12s %8s\n", "size", "camera", "mode", "fragment ms", "compute ms",
+                "c/f");
+    std::string cj =
+        "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) + "\",\n  \"compare\": [\n";
     bool first_row = true;
     for (std::uint32_t size : sizes)
       for (const Camera& cam : kCameras)
-        for (const auto mode : {render::MarchMode::floor, render::MarchMode::accelerated, render::MarchMode::reference}) {
+        for (const auto mode :
+             {render::MarchMode::floor, render::MarchMode::accelerated, render::MarchMode::reference}) {
           if (mode == render::MarchMode::reference && size > 512) continue;
           const bool slow = mode == render::MarchMode::reference;
           const double f = time_volume(b, cam, size, p, mode, slow);
           const double c = time_volume(bc, cam, size, p, mode, slow);
-          std::printf("%-5u %-9s %-12s %12.1f %12.1f %7.2fx\n", size, cam.name, render::march_mode_name(mode), f, c, c / f);
+          std::printf("%-5u %-9s %-12s %12.1f %12.1f %7.2fx\n", size, cam.name, render::march_mode_name(mode),
+                      f, c, c / f);
           std::fflush(stdout);
           char line[256];
           std::snprintf(line, sizeof line,
-                        "%s    {\"size\": %u, \"camera\": \"%s\", \"mode\": \"%s\", \"fragment_ms\": %.2f, \"compute_ms\": %.2f}",
+                        "%s    {\"size\": %u, \"camera\": \"%s\", \"mode\": \"%s\", \"fragment_ms\": %.2f, "
+                        "\"compute_ms\": %.2f}",
                         first_row ? "" : ",\n", size, cam.name, render::march_mode_name(mode), f, c);
           cj += line;
           first_row = false;
@@ -230,8 +246,8 @@ int main(int argc, char** argv) {
       if (quick && networks == 1) continue;
       for (const Camera& cam : kCameras)
         for (const auto mix : ptf::kAllMixes) {
-          const std::string id = std::to_string(size) + "/" + std::to_string(networks) + "/" + cam.name + "/" +
-                                 ptf::mix_name(mix);
+          const std::string id = std::to_string(size) + "/" + std::to_string(networks) + "/" + cam.name +
+                                 "/" + ptf::mix_name(mix);
           if (!filter.empty() && id.find(filter) == std::string::npos) continue;
           auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
@@ -291,8 +307,10 @@ int main(int argc, char** argv) {
           first = false;
         }
     }
-  json += "\n  ],\n  \"notes\": \"ms: process CPU time of submit+completion of the volume pass alone; PSNR (RGB, dB) at psnr_size against "
-          "the uniform march at 1/8 step, -1 where not measured, 999 for identical images\"\n}\n";
+  json +=
+      "\n  ],\n  \"notes\": \"ms: process CPU time of submit+completion of the volume pass alone; PSNR (RGB, "
+      "dB) at psnr_size against "
+      "the uniform march at 1/8 step, -1 where not measured, 999 for identical images\"\n}\n";
   auto written = write_file_atomic(json_path, json);
   if (!written.ok()) return std::fprintf(stderr, "%s\n", written.error().message().c_str()), 1;
   std::printf("wrote %s\n", json_path.c_str());

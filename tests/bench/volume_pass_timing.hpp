@@ -21,9 +21,9 @@ inline double cpu_ms_now() {
 
 /// Process CPU ms of recording, submitting and completing one command buffer that holds only the
 /// volume pass over `target` (whose colour and depth the caller's scene pass left in place).
-inline double volume_pass_cpu_ms(render::FrameRing& ring, render::VolumeRenderer& volume, const render::View& view,
-                                 const render::RenderTargetRef& target, const ptf::PtfParams& params,
-                                 render::MarchMode mode) {
+inline double volume_pass_cpu_ms(render::FrameRing& ring, render::VolumeRenderer& volume,
+                                 const render::View& view, const render::RenderTargetRef& target,
+                                 const ptf::PtfParams& params, render::MarchMode mode) {
   const double c0 = cpu_ms_now();
   ring.begin();
   volume.record(ring, view, target, params, mode);

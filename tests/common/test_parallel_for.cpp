@@ -1,11 +1,11 @@
 // @brief parallel_for: every index once, chunks contiguous, inline for one thread or tiny loops.
-#include "common/parallel_for.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 #include <vector>
+
+#include "common/parallel_for.hpp"
 
 namespace wifixr {
 namespace {

@@ -1,12 +1,12 @@
 // @brief parse_number: accepted spellings, the reasons of refusals, and agreement with from_chars.
-#include "common/parse.hpp"
-
 #include <gtest/gtest.h>
 
 #include <charconv>
 #include <cstdint>
 #include <random>
 #include <string>
+
+#include "common/parse.hpp"
 
 namespace wifixr {
 namespace {

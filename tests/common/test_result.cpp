@@ -1,10 +1,10 @@
 // @brief Result: values and errors, the error kind, one-line propagation, misuse as a clear abort.
-#include "common/result.hpp"
-
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
+
+#include "common/result.hpp"
 
 namespace wifixr {
 namespace {

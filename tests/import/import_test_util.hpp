@@ -1,14 +1,14 @@
 // @brief Helpers for the import tests: scratch folders and GeoJSON/OSM text built from ENU metres.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <glm/vec2.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <gtest/gtest.h>
 
 #include "assets/geo/enu_frame.hpp"
 

@@ -2,20 +2,22 @@
 // normals that match the faces, enclosed volume.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <map>
 #include <string>
 #include <tuple>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "assets/scene/mesh.hpp"
 
 namespace wifixr::test {
 
 using Key = std::tuple<float, float, float>;
-inline Key key_of(const glm::vec3& p) { return {p.x, p.y, p.z}; }
+inline Key key_of(const glm::vec3& p) {
+  return {p.x, p.y, p.z};
+}
 
 /// Every directed edge (by vertex position) appears exactly once and its reverse exactly once:
 /// the surface is closed and consistently oriented. Zero-area triangles are left out.
@@ -32,10 +34,11 @@ inline ::testing::AssertionResult is_watertight(const assets::Mesh& m) {
   for (const auto& [e, n] : edges) {
     const auto rev = edges.find({e.second, e.first});
     if (n != 1 || rev == edges.end() || rev->second != 1) {
-      return ::testing::AssertionFailure() << "edge (" << std::get<0>(e.first) << ", " << std::get<1>(e.first) << ", "
-                                           << std::get<2>(e.first) << ") → (" << std::get<0>(e.second) << ", "
-                                           << std::get<1>(e.second) << ", " << std::get<2>(e.second) << ") used " << n
-                                           << " times, its reverse " << (rev == edges.end() ? 0 : rev->second);
+      return ::testing::AssertionFailure()
+             << "edge (" << std::get<0>(e.first) << ", " << std::get<1>(e.first) << ", "
+             << std::get<2>(e.first) << ") → (" << std::get<0>(e.second) << ", " << std::get<1>(e.second)
+             << ", " << std::get<2>(e.second) << ") used " << n << " times, its reverse "
+             << (rev == edges.end() ? 0 : rev->second);
     }
   }
   return ::testing::AssertionSuccess();
@@ -59,13 +62,14 @@ inline ::testing::AssertionResult normals_follow_winding(const assets::Mesh& m) 
     const auto& b = m.vertices[m.indices[t + 1]];
     const auto& c = m.vertices[m.indices[t + 2]];
     const glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);
-    if (glm::length(n) < 1e-6f) return ::testing::AssertionFailure() << "triangle " << t / 3 << " has no area";
+    if (glm::length(n) < 1e-6f)
+      return ::testing::AssertionFailure() << "triangle " << t / 3 << " has no area";
     const glm::vec3 u = glm::normalize(n);
     for (const auto* v : {&a, &b, &c}) {
       if (glm::dot(u, v->normal) < 0.99f) {
-        return ::testing::AssertionFailure() << "triangle " << t / 3 << ": stored normal (" << v->normal.x << ", "
-                                             << v->normal.y << ", " << v->normal.z << ") vs winding (" << u.x << ", "
-                                             << u.y << ", " << u.z << ")";
+        return ::testing::AssertionFailure()
+               << "triangle " << t / 3 << ": stored normal (" << v->normal.x << ", " << v->normal.y << ", "
+               << v->normal.z << ") vs winding (" << u.x << ", " << u.y << ", " << u.z << ")";
       }
     }
   }

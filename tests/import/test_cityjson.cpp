@@ -1,11 +1,10 @@
 // @brief CityJSON: transform and UTM coordinates land in the ENU frame; CRS support; bad input.
-#include "assets/import/cityjson.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "assets/import/campus_import.hpp"
+#include "assets/import/cityjson.hpp"
 #include "assets/scene/gltf_mesh.hpp"
 #include "import_test_util.hpp"
 #include "mesh_checks.hpp"
@@ -28,13 +27,15 @@ const GeoPoint kUtmVertex{38.98607496433, -76.9395378187062, 0.0};
 std::string box_cityjson(const std::string& crs, bool break_index) {
   const std::string roof_ring = break_index ? "[4, 5, 6, 77]" : "[4, 5, 6, 7]";
   return R"({"type": "CityJSON", "version": "1.1",
-  "metadata": {"referenceSystem": ")" + crs + R"("},
+  "metadata": {"referenceSystem": ")" +
+         crs + R"("},
   "transform": {"scale": [0.001, 0.001, 0.001], "translate": [332000.0, 4317000.0, 50.0]},
   "CityObjects": {
     "hall": {"type": "Building", "attributes": {"name": "hall"}, "geometry": [
       {"type": "MultiSurface", "lod": "0", "boundaries": [[[0, 3, 2, 1]]]},
       {"type": "Solid", "lod": "1.2", "boundaries": [[
-        [[0, 3, 2, 1]], )" + "[" + roof_ring + R"(],
+        [[0, 3, 2, 1]], )" +
+         "[" + roof_ring + R"(],
         [[0, 1, 5, 4]], [[1, 2, 6, 5]], [[2, 3, 7, 6]], [[3, 0, 4, 7]]]]}]},
     "mast": {"type": "BuildingPart", "geometry": [
       {"type": "MultiSurface", "lod": 2, "boundaries": [[[8, 9, 10]]]}]},
@@ -49,8 +50,9 @@ std::string box_cityjson(const std::string& crs, bool break_index) {
 }  // namespace
 
 TEST(Crs, SupportedSpellingsAndClearRejections) {
-  for (const char* s : {"EPSG:32618", "urn:ogc:def:crs:EPSG::32618", "https://www.opengis.net/def/crs/EPSG/0/32618",
-                        "http://www.opengis.net/def/crs/EPSG/0/32618", "urn:ogc:def:crs:EPSG:4.10:32618"}) {
+  for (const char* s :
+       {"EPSG:32618", "urn:ogc:def:crs:EPSG::32618", "https://www.opengis.net/def/crs/EPSG/0/32618",
+        "http://www.opengis.net/def/crs/EPSG/0/32618", "urn:ogc:def:crs:EPSG:4.10:32618"}) {
     auto c = Crs::parse(s);
     ASSERT_TRUE(c.ok()) << s << ": " << c.error().message();
     EXPECT_EQ(c->epsg(), 32618);
@@ -58,7 +60,8 @@ TEST(Crs, SupportedSpellingsAndClearRejections) {
   EXPECT_EQ(Crs::parse("EPSG:4979")->name(), "EPSG:4979 (WGS 84 3-D)");
   auto rd = Crs::parse("https://www.opengis.net/def/crs/EPSG/0/7415");
   ASSERT_FALSE(rd.ok());
-  EXPECT_NE(rd.error().message().find("EPSG:7415 is not supported"), std::string::npos) << rd.error().message();
+  EXPECT_NE(rd.error().message().find("EPSG:7415 is not supported"), std::string::npos)
+      << rd.error().message();
   EXPECT_NE(rd.error().message().find("32601"), std::string::npos);  // lists what is supported
   EXPECT_FALSE(Crs::parse("+proj=merc").ok());
 
@@ -80,7 +83,8 @@ TEST(Crs, SupportedSpellingsAndClearRejections) {
 }
 
 TEST(CityJson, TransformAndUtmPutAVertexAtItsEnuPositionWithin5cm) {
-  auto model = parse_cityjson("box.city.json", box_cityjson("https://www.opengis.net/def/crs/EPSG/0/32618", false));
+  auto model =
+      parse_cityjson("box.city.json", box_cityjson("https://www.opengis.net/def/crs/EPSG/0/32618", false));
   ASSERT_TRUE(model.ok()) << model.error().message();
   EXPECT_EQ(model->crs.epsg(), 32618);
   EXPECT_EQ(model->buildings.size(), 2u);
@@ -128,21 +132,26 @@ TEST(CityJson, MissingVerticesSkipTheObjectAndUnsupportedCrsIsAnError) {
   const auto it = std::find_if(model->skipped.begin(), model->skipped.end(),
                                [](const Skipped& s) { return s.category == "missing vertices"; });
   ASSERT_NE(it, model->skipped.end());
-  EXPECT_NE(it->message.find("holes.city.json: CityObject 'hall': missing vertex: index 77"), std::string::npos) << it->message;
+  EXPECT_NE(it->message.find("holes.city.json: CityObject 'hall': missing vertex: index 77"),
+            std::string::npos)
+      << it->message;
   EXPECT_NE(it->message.find("11 vertices"), std::string::npos);
 
   auto rd = parse_cityjson("rd.city.json", box_cityjson("urn:ogc:def:crs:EPSG::7415", false));
   ASSERT_FALSE(rd.ok());
-  EXPECT_NE(rd.error().message().find("rd.city.json: metadata.referenceSystem"), std::string::npos) << rd.error().message();
+  EXPECT_NE(rd.error().message().find("rd.city.json: metadata.referenceSystem"), std::string::npos)
+      << rd.error().message();
   EXPECT_NE(rd.error().message().find("not supported"), std::string::npos);
   // The user can say what the CRS is when the file does not.
-  auto overridden = parse_cityjson("rd.city.json", box_cityjson("urn:ogc:def:crs:EPSG::7415", false), Crs::parse("EPSG:32618").value());
+  auto overridden = parse_cityjson("rd.city.json", box_cityjson("urn:ogc:def:crs:EPSG::7415", false),
+                                   Crs::parse("EPSG:32618").value());
   EXPECT_TRUE(overridden.ok());
 
   auto not_city = parse_cityjson("x.json", R"({"type": "FeatureCollection"})");
   ASSERT_FALSE(not_city.ok());
   EXPECT_NE(not_city.error().message().find("not CityJSON"), std::string::npos);
-  auto bad_transform = parse_cityjson("t.json", R"({"type": "CityJSON", "metadata": {"referenceSystem": "EPSG:4979"},
+  auto bad_transform =
+      parse_cityjson("t.json", R"({"type": "CityJSON", "metadata": {"referenceSystem": "EPSG:4979"},
     "transform": {"scale": [1, 1]}, "CityObjects": {}, "vertices": []})");
   ASSERT_FALSE(bad_transform.ok());
   EXPECT_NE(bad_transform.error().message().find("transform.scale"), std::string::npos);

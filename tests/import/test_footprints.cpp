@@ -19,7 +19,8 @@ using test::square_enu;
 namespace {
 
 std::string feature(const std::string& id, const std::string& props, const std::string& geometry) {
-  return R"({"type": "Feature", "id": ")" + id + R"(", "properties": {)" + props + R"(}, "geometry": )" + geometry + "}";
+  return R"({"type": "Feature", "id": ")" + id + R"(", "properties": {)" + props + R"(}, "geometry": )" +
+         geometry + "}";
 }
 std::string polygon(const std::vector<std::vector<glm::dvec2>>& rings) {
   std::string s = R"({"type": "Polygon", "coordinates": [)";
@@ -33,7 +34,8 @@ std::string collection(const std::vector<std::string>& features) {
 }
 
 std::size_t count(const CampusImportSummary& s, const std::string& category) {
-  return std::size_t(std::count_if(s.skipped.begin(), s.skipped.end(), [&](const Skipped& k) { return k.category == category; }));
+  return std::size_t(std::count_if(s.skipped.begin(), s.skipped.end(),
+                                   [&](const Skipped& k) { return k.category == category; }));
 }
 bool mentions(const CampusImportSummary& s, const std::string& category, const std::string& text) {
   return std::any_of(s.skipped.begin(), s.skipped.end(), [&](const Skipped& k) {
@@ -45,7 +47,8 @@ bool mentions(const CampusImportSummary& s, const std::string& category, const s
 float top_over(const Mesh& m, double x0, double y0, double x1, double y1) {
   float z = -1;
   for (const auto& v : m.vertices) {
-    if (v.position.x >= x0 - 0.01 && v.position.x <= x1 + 0.01 && v.position.y >= y0 - 0.01 && v.position.y <= y1 + 0.01) {
+    if (v.position.x >= x0 - 0.01 && v.position.x <= x1 + 0.01 && v.position.y >= y0 - 0.01 &&
+        v.position.y <= y1 + 0.01) {
       z = std::max(z, v.position.z);
     }
   }
@@ -77,10 +80,12 @@ TEST(BuildingTags, LengthsWithUnitsAndTheHeightRules) {
   ASSERT_TRUE(levels.ok());
   EXPECT_DOUBLE_EQ(levels->top_m, 4 * 3.2);
   EXPECT_EQ(levels->source, HeightRange::Source::kLevels);
-  auto raised = building_heights({{"building:part", "yes"}, {"building:levels", "5"}, {"building:min_level", "2"}}, rules);
+  auto raised = building_heights(
+      {{"building:part", "yes"}, {"building:levels", "5"}, {"building:min_level", "2"}}, rules);
   ASSERT_TRUE(raised.ok());
   EXPECT_DOUBLE_EQ(raised->base_m, 6.4);
-  auto fallback = building_heights({{"building", "yes"}, {"height", "tall"}, {"building:levels", "2"}}, rules);
+  auto fallback =
+      building_heights({{"building", "yes"}, {"height", "tall"}, {"building:levels", "2"}}, rules);
   ASSERT_TRUE(fallback.ok());
   EXPECT_DOUBLE_EQ(fallback->top_m, 6.4);
   EXPECT_NE(fallback->note.find("tall"), std::string::npos);
@@ -92,18 +97,22 @@ TEST(BuildingTags, LengthsWithUnitsAndTheHeightRules) {
 
 TEST(GeoJsonImport, HoleMultiPolygonLevelsStringHeightAndNonBuildings) {
   const auto dir = test::scratch_dir();
-  const std::string multi = R"({"type": "MultiPolygon", "coordinates": [[)" + ring_json(square_enu(60, 0, 10)) + "], [" +
-                            ring_json(square_enu(80, 0, 10)) + "]]}";
+  const std::string multi = R"({"type": "MultiPolygon", "coordinates": [[)" +
+                            ring_json(square_enu(60, 0, 10)) + "], [" + ring_json(square_enu(80, 0, 10)) +
+                            "]]}";
   const auto file = test::write_text(
       dir / "campus.geojson",
       collection({
-          feature("courtyard", R"("building": "yes", "height": "12 m")", polygon({square_enu(0, 0, 40), square_enu(10, 10, 20)})),
+          feature("courtyard", R"("building": "yes", "height": "12 m")",
+                  polygon({square_enu(0, 0, 40), square_enu(10, 10, 20)})),
           feature("twin", R"("building": "university", "building:levels": 3)", multi),
           feature("tower", R"("building": "yes", "height": "45 ft")", polygon({square_enu(-40, 0, 10)})),
-          feature("annex", R"("building:part": "yes", "min_height": 4, "height": 8)", polygon({square_enu(0, -30, 10)})),
+          feature("annex", R"("building:part": "yes", "min_height": 4, "height": 8)",
+                  polygon({square_enu(0, -30, 10)})),
           feature("plain", R"("building": "yes")", polygon({square_enu(0, 60, 10)})),
           feature("park", R"("leisure": "park")", polygon({square_enu(-80, -80, 30)})),
-          feature("bench", R"("building": "yes")", R"({"type": "Point", "coordinates": [-76.9426, 38.9869]})"),
+          feature("bench", R"("building": "yes")",
+                  R"({"type": "Point", "coordinates": [-76.9426, 38.9869]})"),
       }));
   auto o = options_with_origin();
   o.geojson = {file};
@@ -127,9 +136,9 @@ TEST(GeoJsonImport, HoleMultiPolygonLevelsStringHeightAndNonBuildings) {
   EXPECT_TRUE(test::normals_follow_winding(*mesh));
   EXPECT_GT(test::signed_volume(*mesh), 0.0);
   EXPECT_NEAR(top_over(*mesh, 0, 0, 40, 40), 12.0f, 1e-3);
-  EXPECT_NEAR(top_over(*mesh, 60, 0, 90, 10), 9.6f, 1e-3);     // 3 levels × 3.2 m
+  EXPECT_NEAR(top_over(*mesh, 60, 0, 90, 10), 9.6f, 1e-3);       // 3 levels × 3.2 m
   EXPECT_NEAR(top_over(*mesh, -40, 0, -30, 10), 13.716f, 1e-3);  // 45 ft
-  EXPECT_NEAR(top_over(*mesh, 0, 60, 10, 70), 10.0f, 1e-3);    // the default height
+  EXPECT_NEAR(top_over(*mesh, 0, 60, 10, 70), 10.0f, 1e-3);      // the default height
   // The courtyard is open: nothing stands at its centre.
   EXPECT_LT(top_over(*mesh, 19, 19, 21, 21), 0.0f);
   // The raised part's floor is at 4 m.
@@ -149,7 +158,8 @@ TEST(GeoJsonImport, HoleMultiPolygonLevelsStringHeightAndNonBuildings) {
 
 TEST(GeoJsonImport, BadFeaturesAreSkippedByIdAndTheRestImported) {
   const auto dir = test::scratch_dir();
-  const std::string bad_multi = R"({"type": "MultiPolygon", "coordinates": [[)" + ring_json(square_enu(0, 50, 10)) + "], [" +
+  const std::string bad_multi = R"({"type": "MultiPolygon", "coordinates": [[)" +
+                                ring_json(square_enu(0, 50, 10)) + "], [" +
                                 ring_json({{30, 50}, {40, 60}, {40, 50}, {30, 60}}) + "]]}";
   const auto file = test::write_text(
       dir / "bad.geojson",
@@ -162,7 +172,8 @@ TEST(GeoJsonImport, BadFeaturesAreSkippedByIdAndTheRestImported) {
           feature("faraway", R"("building": "yes")",
                   R"({"type": "Polygon", "coordinates": [[[0, 95], [1, 95], [1, 96], [0, 95]]]})"),
           feature("partly", R"("building": "yes")", bad_multi),
-          feature("upside", R"("building": "yes", "height": 3, "min_height": 5)", polygon({square_enu(60, 0, 10)})),
+          feature("upside", R"("building": "yes", "height": 3, "min_height": 5)",
+                  polygon({square_enu(60, 0, 10)})),
           R"({"type": "Feature", "properties": {"building": "yes"}})",
       }));
   auto o = options_with_origin();
@@ -186,7 +197,9 @@ TEST(GeoJsonImport, BadFeaturesAreSkippedByIdAndTheRestImported) {
 TEST(GeoJsonImport, InvalidFilesAreErrorsNamingFileAndLine) {
   const auto dir = test::scratch_dir();
   auto o = options_with_origin();
-  o.geojson = {test::write_text(dir / "broken.geojson", "{\"type\": \"FeatureCollection\",\n \"features\": [\n  {\"type\": Feature}\n]}")};
+  o.geojson = {
+      test::write_text(dir / "broken.geojson",
+                       "{\"type\": \"FeatureCollection\",\n \"features\": [\n  {\"type\": Feature}\n]}")};
   auto r = import_campus(dir / "scene", o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("broken.geojson"), std::string::npos) << r.error().message();
@@ -203,8 +216,9 @@ TEST(GeoJsonImport, InvalidFilesAreErrorsNamingFileAndLine) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("missing.geojson: file does not exist"), std::string::npos);
 
-  o.geojson = {test::write_text(dir / "parks.geojson", collection({feature("park", R"("leisure": "park")",
-                                                                           polygon({square_enu(0, 0, 30)}))}))};
+  o.geojson = {test::write_text(
+      dir / "parks.geojson",
+      collection({feature("park", R"("leisure": "park")", polygon({square_enu(0, 0, 30)}))}))};
   r = import_campus(dir / "scene", o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("no building was imported"), std::string::npos);
@@ -217,7 +231,8 @@ TEST(OsmImport, WaysAndMultipolygonRelationsWithTheSameTagRules) {
   auto node = [&](int id, double x, double y) {
     const auto g = frame.to_geo({x, y, 0});
     char buf[128];
-    std::snprintf(buf, sizeof buf, "  <node id=\"%d\" lat=\"%.10f\" lon=\"%.10f\"/>\n", id, g.lat_deg, g.lon_deg);
+    std::snprintf(buf, sizeof buf, "  <node id=\"%d\" lat=\"%.10f\" lon=\"%.10f\"/>\n", id, g.lat_deg,
+                  g.lon_deg);
     nodes += buf;
   };
   // Square way 1–4, relation outer 11–14 with inner 21–24, road 31–32.
@@ -225,8 +240,9 @@ TEST(OsmImport, WaysAndMultipolygonRelationsWithTheSameTagRules) {
   node(11, 30, 0), node(12, 70, 0), node(13, 70, 40), node(14, 30, 40);
   node(21, 40, 10), node(22, 60, 10), node(23, 60, 30), node(24, 40, 30);
   node(31, -20, -20), node(32, 90, -20);
-  const std::string text = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\" generator=\"hand\">\n" + nodes +
-                           R"(  <node id="40" lat="38.9869" lon="-76.9426"><tag k="amenity" v="bench"/></node>
+  const std::string text =
+      "<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\" generator=\"hand\">\n" + nodes +
+      R"(  <node id="40" lat="38.9869" lon="-76.9426"><tag k="amenity" v="bench"/></node>
   <way id="100"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/>
     <tag k="building" v="yes"/><tag k="building:levels" v="2"/><tag k="name" v="Hall &amp; Annex"/></way>
   <way id="101"><nd ref="11"/><nd ref="12"/><nd ref="13"/></way>
@@ -262,7 +278,9 @@ TEST(OsmImport, WaysAndMultipolygonRelationsWithTheSameTagRules) {
 TEST(OsmImport, MalformedXmlNamesTheLine) {
   const auto dir = test::scratch_dir();
   auto o = options_with_origin();
-  o.osm = {test::write_text(dir / "broken.osm", "<?xml version='1.0'?>\n<osm>\n<node id=\"1\" lat=\"1\" lon=\"2\"/>\n<way id=\"5>\n</osm>\n")};
+  o.osm = {test::write_text(
+      dir / "broken.osm",
+      "<?xml version='1.0'?>\n<osm>\n<node id=\"1\" lat=\"1\" lon=\"2\"/>\n<way id=\"5>\n</osm>\n")};
   auto r = import_campus(dir / "scene", o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("broken.osm:4"), std::string::npos) << r.error().message();

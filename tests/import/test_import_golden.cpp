@@ -1,11 +1,10 @@
 // @brief Golden image of an imported campus (tests/import/data: GeoJSON footprints with a
 // courtyard, a two-wing MultiPolygon, a raised tower part; a DBH-only tree inventory) drawn by
 // the same scene passes as any campus.
-#include <filesystem>
-
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
+#include <filesystem>
 
 #include "assets/import/campus_import.hpp"
 #include "assets/scene/scene.hpp"
@@ -25,7 +24,8 @@ class ImportGolden : public test::VulkanTest {};
 
 TEST_F(ImportGolden, SmallImportedCampus) {
   const std::filesystem::path data = std::filesystem::path(WIFIXR_SOURCE_DIR) / "tests/import/data";
-  const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("import-golden-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / ("import-golden-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   assets::CampusImportOptions o;
   o.geojson = {data / "small_campus.geojson"};
@@ -50,6 +50,7 @@ TEST_F(ImportGolden, SmallImportedCampus) {
   const auto view = render::look_at_view({-130, -190, 150}, {-5, -5, 0},
                                          render::symmetric_fov(50.0f, float(kWidth) / float(kHeight)));
   render::render_once(frames, renderer, view, target.ref(), {});
-  EXPECT_TRUE(test::matches_golden(target.read_color(), "import_small_campus", test::ImageTolerance{4, 0.003}));
+  EXPECT_TRUE(
+      test::matches_golden(target.read_color(), "import_small_campus", test::ImageTolerance{4, 0.003}));
   std::filesystem::remove_all(dir);
 }

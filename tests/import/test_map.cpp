@@ -1,10 +1,9 @@
 // @brief Map placement: world files (WGS84 and UTM), rejected rotations, the roof map, and a
 // user's map image carried into the scene.
-#include "assets/import/map_placement.hpp"
-
 #include <gtest/gtest.h>
 
 #include "assets/import/campus_import.hpp"
+#include "assets/import/map_placement.hpp"
 #include "assets/scene/scene.hpp"
 #include "import_test_util.hpp"
 
@@ -46,7 +45,8 @@ TEST(RoofMap, RoofsAreDrawnWhereTheBuildingsAre) {
   Mesh m;
   // One upward quad (two triangles) over x ∈ [10, 30], y ∈ [−10, 10], 20 m up.
   const glm::vec3 up(0, 0, 1), c(0.5f);
-  for (glm::vec3 p : {glm::vec3(10, -10, 20), glm::vec3(30, -10, 20), glm::vec3(30, 10, 20), glm::vec3(10, 10, 20)}) {
+  for (glm::vec3 p :
+       {glm::vec3(10, -10, 20), glm::vec3(30, -10, 20), glm::vec3(30, 10, 20), glm::vec3(10, 10, 20)}) {
     m.vertices.push_back({p, up, c});
   }
   m.indices = {0, 1, 2, 0, 2, 3};
@@ -76,7 +76,7 @@ TEST(ImportMapImage, UserImageAndBoundsBecomeTheSceneMap) {
   CampusImportOptions o;
   o.origin = test::kOrigin;
   o.geojson = {test::write_text(dir / "b.geojson", R"({"type": "Polygon", "coordinates": [)" +
-                                                        test::ring_json(test::square_enu(0, 0, 20)) + "]}")};
+                                                       test::ring_json(test::square_enu(0, 0, 20)) + "]}")};
   o.map_image = dir / "campus-map.png";
   auto no_bounds = import_campus(dir / "scene", o);
   ASSERT_FALSE(no_bounds.ok());

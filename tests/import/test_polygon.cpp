@@ -1,11 +1,10 @@
 // @brief Polygon cleaning, ear clipping with holes, and extrusion to closed, outward prisms.
-#include "assets/import/polygon.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "assets/import/polygon.hpp"
 #include "mesh_checks.hpp"
 
 using namespace wifixr;
@@ -71,7 +70,8 @@ TEST(Polygon, ConcaveAndTwoHoles) {
 
 TEST(Polygon, HoleWhoseBridgeRayHitsAVertex) {
   // The hole's leftmost vertex is level with an outer vertex: the bridge must still be valid.
-  const Polygon2 p = cleaned({{{0, 0}, {20, 0}, {20, 20}, {0, 20}, {-5, 10}}, {{{5, 10}, {10, 6}, {15, 10}, {10, 14}}}});
+  const Polygon2 p =
+      cleaned({{{0, 0}, {20, 0}, {20, 20}, {0, 20}, {-5, 10}}, {{{5, 10}, {10, 6}, {15, 10}, {10, 14}}}});
   auto t = triangulate(p);
   ASSERT_TRUE(t.ok()) << t.error().message();
   EXPECT_EQ(t->size() / 3, 5u + 4u + 2u - 2u);
@@ -142,8 +142,8 @@ TEST(Extrude, RaisedPartAndConcaveOutlineStayClosed) {
 
 TEST(PlanarSurface, TriangulatesAWallWithAWindowFacingItsWinding) {
   // A vertical wall in the plane y = 0, wound counter-clockwise seen from −y (normal −y), with a window.
-  const std::vector<std::vector<glm::dvec3>> rings = {
-      {{0, 0, 0}, {10, 0, 0}, {10, 0, 6}, {0, 0, 6}}, {{2, 0, 2}, {2, 0, 4}, {4, 0, 4}, {4, 0, 2}}};
+  const std::vector<std::vector<glm::dvec3>> rings = {{{0, 0, 0}, {10, 0, 0}, {10, 0, 6}, {0, 0, 6}},
+                                                      {{2, 0, 2}, {2, 0, 4}, {4, 0, 4}, {4, 0, 2}}};
   Mesh m;
   ASSERT_TRUE(append_planar_surface(m, rings, glm::vec3(0.5f)).ok());
   EXPECT_EQ(m.triangle_count(), 8u);
@@ -151,8 +151,9 @@ TEST(PlanarSurface, TriangulatesAWallWithAWindowFacingItsWinding) {
   EXPECT_NEAR(m.vertices[0].normal.y, -1.0f, 1e-6f);
   double area = 0;
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    area += 0.5 * glm::length(glm::cross(m.vertices[m.indices[t + 1]].position - m.vertices[m.indices[t]].position,
-                                         m.vertices[m.indices[t + 2]].position - m.vertices[m.indices[t]].position));
+    area += 0.5 * glm::length(
+                      glm::cross(m.vertices[m.indices[t + 1]].position - m.vertices[m.indices[t]].position,
+                                 m.vertices[m.indices[t + 2]].position - m.vertices[m.indices[t]].position));
   }
   EXPECT_NEAR(area, 60.0 - 4.0, 1e-4);
 }

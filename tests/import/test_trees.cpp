@@ -1,12 +1,11 @@
 // @brief Tree inventories: column mapping, DBH-only heights (allometric rule), projected x/y,
 // bounds filtering, bad rows and files.
-#include "assets/import/tree_inventory.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "assets/import/campus_import.hpp"
+#include "assets/import/tree_inventory.hpp"
 #include "assets/scene/scene.hpp"
 #include "import_test_util.hpp"
 
@@ -53,7 +52,8 @@ TEST(TreeInventory, DbhOnlyInventoryWithCustomColumnsAndUnits) {
   EXPECT_EQ(inv->rejected[0].line, 4u);
   EXPECT_NE(inv->rejected[0].reason.find("neither a height nor a DBH"), std::string::npos);
   EXPECT_EQ(inv->rejected[1].line, 5u);
-  EXPECT_NE(inv->rejected[1].reason.find("Longitude not a number: 'abc'"), std::string::npos) << inv->rejected[1].reason;
+  EXPECT_NE(inv->rejected[1].reason.find("Longitude not a number: 'abc'"), std::string::npos)
+      << inv->rejected[1].reason;
   EXPECT_EQ(inv->rejected[2].line, 6u);
   EXPECT_NE(inv->rejected[2].reason.find("must be positive"), std::string::npos);
 }
@@ -61,7 +61,8 @@ TEST(TreeInventory, DbhOnlyInventoryWithCustomColumnsAndUnits) {
 TEST(TreeInventory, ProjectedXYAndGivenHeights) {
   const auto dir = test::scratch_dir();
   // UTM 18N; the PROJ reference for (332012.345, 4317020.5) is 38.98607496433, -76.9395378187062.
-  const auto csv = test::write_text(dir / "utm.csv", "easting,northing,height_m,crown_m\n332012.345,4317020.5,14.5,9\n");
+  const auto csv =
+      test::write_text(dir / "utm.csv", "easting,northing,height_m,crown_m\n332012.345,4317020.5,14.5,9\n");
   TreeInventoryOptions o;
   o.x = "easting";
   o.y = "northing";
@@ -84,7 +85,8 @@ TEST(TreeInventory, FileWithoutCoordinateColumnsIsAnErrorNamingTheHeaderLine) {
   const auto csv = test::write_text(dir / "nocoords.csv", "id,species,dbh\n1,Oak,30\n");
   auto inv = read_tree_inventory(csv, TreeInventoryOptions{});
   ASSERT_FALSE(inv.ok());
-  EXPECT_NE(inv.error().message().find("nocoords.csv:1: no coordinate columns"), std::string::npos) << inv.error().message();
+  EXPECT_NE(inv.error().message().find("nocoords.csv:1: no coordinate columns"), std::string::npos)
+      << inv.error().message();
   const auto no_size = test::write_text(dir / "nosize.csv", "lat,lon,species\n38.9,-76.9,Oak\n");
   auto inv2 = read_tree_inventory(no_size, TreeInventoryOptions{});
   ASSERT_FALSE(inv2.ok());
@@ -101,8 +103,10 @@ TEST(TreeInventory, ImportDropsTreesOutsideTheCampusAndWritesALoadableCsv) {
   const EnuFrame frame(test::kOrigin);
   const auto inside = frame.to_geo({40, 10, 0}), outside = frame.to_geo({500, 10, 0});
   char rows[512];
-  std::snprintf(rows, sizeof rows, "lat,lon,dbh,species\n%.9f,%.9f,30,\"Oak, red\"\n%.9f,%.9f,20,Maple\n%.9f,%.9f,x,Elm\n",
-                inside.lat_deg, inside.lon_deg, outside.lat_deg, outside.lon_deg, inside.lat_deg, inside.lon_deg);
+  std::snprintf(rows, sizeof rows,
+                "lat,lon,dbh,species\n%.9f,%.9f,30,\"Oak, red\"\n%.9f,%.9f,20,Maple\n%.9f,%.9f,x,Elm\n",
+                inside.lat_deg, inside.lon_deg, outside.lat_deg, outside.lon_deg, inside.lat_deg,
+                inside.lon_deg);
   CampusImportOptions o;
   o.origin = test::kOrigin;
   o.map_pixels = 128;

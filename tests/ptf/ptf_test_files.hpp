@@ -1,12 +1,12 @@
 /// @brief Helpers for user PTF tests: a fresh temporary folder, file writing, the shipped examples.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace wifixr::test {
 
@@ -34,12 +34,14 @@ inline std::string read_text(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline std::filesystem::path examples_dir() { return std::filesystem::path(WIFIXR_SOURCE_DIR) / "ptf" / "examples"; }
+inline std::filesystem::path examples_dir() {
+  return std::filesystem::path(WIFIXR_SOURCE_DIR) / "ptf" / "examples";
+}
 
 /// The shipped example names (file stems without .ptf.glsl), sorted.
 inline std::vector<std::string> example_names() {
-  return {"cochannel", "confidence", "difference", "intersection", "not_strongest",
-          "silhouette", "specular", "strongest", "threshold"};
+  return {"cochannel",  "confidence", "difference", "intersection", "not_strongest",
+          "silhouette", "specular",   "strongest",  "threshold"};
 }
 
 }  // namespace wifixr::test

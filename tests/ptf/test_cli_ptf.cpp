@@ -1,11 +1,10 @@
 // @brief `wifixr ptf check` and `wifixr render --ptf FILE --ptf-param ...` as a user runs them, and a
 // scene manifest's `user_ptf` entry choosing the PTF.
-#include <filesystem>
-#include <fstream>
-
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "assets/generate/default_campus.hpp"
@@ -17,13 +16,17 @@ using namespace wifixr;
 
 namespace {
 
-std::string exe() { return std::string(WIFIXR_EXE); }
+std::string exe() {
+  return std::string(WIFIXR_EXE);
+}
 // Every command gets its own SPIR-V cache under the test output.
 const fs::path kCache = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_ptf_cache_" + std::to_string(::getpid()));
 test::CommandRun run_wifixr(const std::string& args) {
   return test::run_command("WIFIXR_PTF_CACHE=" + kCache.string() + " " + exe() + " " + args);
 }
-std::string example(const std::string& name) { return (test::examples_dir() / (name + ".ptf.glsl")).string(); }
+std::string example(const std::string& name) {
+  return (test::examples_dir() / (name + ".ptf.glsl")).string();
+}
 fs::path out(const std::string& name) {
   return fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_ptf_" + name + "_" + std::to_string(::getpid()) + ".png");
 }
@@ -60,18 +63,18 @@ TEST(CliPtf, CheckReportsTheUserLineOfAnError) {
 TEST(CliPtf, RenderWithParametersAndRefusals) {
   const auto a = out("a"), b = out("b");
   auto r1 = run_wifixr("render --synthetic-networks --size 96x72 --ptf " + example("threshold") +
-                   " --ptf-param threshold_dbm=-60 --validation --out " + a.string());
+                       " --ptf-param threshold_dbm=-60 --validation --out " + a.string());
   ASSERT_EQ(r1.exit_code, 0) << r1.output;
   auto r2 = run_wifixr("render --synthetic-networks --size 96x72 --ptf " + example("threshold") +
-                   " --ptf-param threshold_dbm=-75 --ptf-param 'highlight=(1,0,1)' --out " + b.string());
+                       " --ptf-param threshold_dbm=-75 --ptf-param 'highlight=(1,0,1)' --out " + b.string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   EXPECT_NE(test::read_text(a), test::read_text(b)) << "the parameters must change the image";
   auto bad = run_wifixr("render --synthetic-networks --size 16x16 --ptf " + example("threshold") +
-                    " --ptf-param threshold_dbm=-10 --out " + a.string());
+                        " --ptf-param threshold_dbm=-10 --out " + a.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("-10 is outside its range [-100, -30]"), std::string::npos) << bad.output;
   auto unknown = run_wifixr("render --synthetic-networks --size 16x16 --ptf " + example("threshold") +
-                        " --ptf-param gain=1 --out " + a.string());
+                            " --ptf-param gain=1 --out " + a.string());
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.output.find("no parameter `gain`"), std::string::npos) << unknown.output;
   fs::remove(a);
@@ -88,16 +91,18 @@ TEST(CliPtf, SceneManifestChoosesThePtf) {
   const fs::path scene = campus->parent_path() / ("scene-ptf-test-" + std::to_string(::getpid()) + ".json");
   test::write_text(scene, m.dump(2));
   const auto a = out("scene"), b = out("cli");
-  auto r1 = run_wifixr("render --scene " + scene.string() + " --synthetic-networks --size 96x72 --out " + a.string());
+  auto r1 = run_wifixr("render --scene " + scene.string() + " --synthetic-networks --size 96x72 --out " +
+                       a.string());
   auto r2 = run_wifixr("render --synthetic-networks --size 96x72 --ptf " + example("difference") +
-                   " --ptf-param range_db=6 --out " + b.string());
+                       " --ptf-param range_db=6 --out " + b.string());
   auto r3 = run_wifixr("render --synthetic-networks --size 96x72 --out " + b.string() + ".builtin.png");
   fs::remove(scene);
   ASSERT_EQ(r1.exit_code, 0) << r1.output;
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   ASSERT_EQ(r3.exit_code, 0) << r3.output;
   EXPECT_EQ(test::read_text(a), test::read_text(b));
-  EXPECT_NE(test::read_text(a), test::read_text(b.string() + ".builtin.png")) << "the scene's PTF must be used";
+  EXPECT_NE(test::read_text(a), test::read_text(b.string() + ".builtin.png"))
+      << "the scene's PTF must be used";
   fs::remove(a);
   fs::remove(b);
   fs::remove(b.string() + ".builtin.png");

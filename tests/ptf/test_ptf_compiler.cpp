@@ -17,13 +17,14 @@ ptf::PtfSource source(const std::string& name, const std::string& text) {
 
 // A small valid PTF whose line 6 can be replaced by a broken one.
 std::string with_line6(const std::string& line6) {
-  return "// Test PTF.\n"                                   // 1
-         "// @param float gain = 1 [0, 2]\n"                // 2
-         "\n"                                               // 3
-         "PtfOutput ptf_user(PtfSample s) {\n"              // 4
-         "  PtfOutput o = PtfOutput(vec3(0.0), 0.0);\n"     // 5
-         + line6 + "\n"                                     // 6
-         "  return o;\n"                                    // 7
+  return "// Test PTF.\n"                                // 1
+         "// @param float gain = 1 [0, 2]\n"             // 2
+         "\n"                                            // 3
+         "PtfOutput ptf_user(PtfSample s) {\n"           // 4
+         "  PtfOutput o = PtfOutput(vec3(0.0), 0.0);\n"  // 5
+         + line6 +
+         "\n"             // 6
+         "  return o;\n"  // 7
          "}\n";
 }
 
@@ -77,7 +78,8 @@ TEST(PtfCompiler, ParameterNamedLikeABlockMemberKeepsTheMemberUsable) {
   const std::string text =
       "// @param float threshold_dbm = -67 [-100, -30]\n"
       "PtfOutput ptf_user(PtfSample s) {\n"
-      "  return PtfOutput(vec3(1.0), s.value_dbm[0] > threshold_dbm && s.value_dbm[0] > ptf.threshold_dbm ? 0.5 : 0.0);\n"
+      "  return PtfOutput(vec3(1.0), s.value_dbm[0] > threshold_dbm && s.value_dbm[0] > ptf.threshold_dbm ? "
+      "0.5 : 0.0);\n"
       "}\n";
   auto c = compiler.compile(source("m.ptf.glsl", text));
   EXPECT_TRUE(c.ok()) << c.error().message();

@@ -3,8 +3,8 @@
 // number of frames, a parameter change reaching the next frame.
 #include <gtest/gtest.h>
 
-#include "image_metrics.hpp"
 #include "golden_image.hpp"
+#include "image_metrics.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_library.hpp"
 #include "ptf_test_files.hpp"
@@ -68,8 +68,8 @@ class PtfGpu : public test::VulkanTest {
 
   assets::Rgba8Image frame(const ptf::PtfParams& p, VkExtent2D size = kSize,
                            render::MarchMode mode = render::MarchMode::accelerated) {
-    const auto view = render::look_at_view({-150, -210, 120}, {0, 0, 10},
-                                           render::symmetric_fov(50.0f, float(size.width) / float(size.height)));
+    const auto view = render::look_at_view(
+        {-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, float(size.width) / float(size.height)));
     EXPECT_TRUE(volume_->check(p).ok());
     return test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), view, size, p, mode);
   }
@@ -97,7 +97,8 @@ int differing_pixels(const assets::Rgba8Image& a, const assets::Rgba8Image& b, i
   int n = 0;
   for (std::size_t i = 0; i < a.pixels.size() / 4; ++i) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.pixels[i * 4 + c]) - int(b.pixels[i * 4 + c])));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(a.pixels[i * 4 + c]) - int(b.pixels[i * 4 + c])));
     if (d > threshold) ++n;
   }
   return n;
@@ -146,9 +147,11 @@ TEST_F(PtfGpu, UserSilhouetteSpecularIntersectionMatchBuiltIn) {
     ptf::PtfParams plain = base_params(layers_);
     volume_->use_builtin_ptf(*frames_);
     const auto base = frame(plain);
-    EXPECT_GT(differing_pixels(builtin, base, 8), 200) << c.example << ": the mix must change the picture for this to mean anything";
+    EXPECT_GT(differing_pixels(builtin, base, 8), 200)
+        << c.example << ": the mix must change the picture for this to mean anything";
     const int beyond = differing_pixels(user, builtin, 2);
-    EXPECT_LE(beyond, int(kSize.width * kSize.height / 500)) << c.example << ": " << beyond << " pixels differ by > 2";
+    EXPECT_LE(beyond, int(kSize.width * kSize.height / 500))
+        << c.example << ": " << beyond << " pixels differ by > 2";
     EXPECT_GT(test::psnr_rgb(user.pixels, builtin.pixels), 45.0) << c.example;
   }
 }
@@ -195,7 +198,8 @@ TEST_F(PtfGpu, FileChangeSwapsThePtfWithinBoundedFrames) {
   lib.add_file(file);
   render::LivePtf live(lib, kPollEvery);
   ptf::PtfParams p = base_params(layers_);
-  const auto view = render::look_at_view({-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, 96.0f / 72.0f));
+  const auto view =
+      render::look_at_view({-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, 96.0f / 72.0f));
   render::OffscreenTarget target(ctx(), kSmall);
   const auto one_frame = [&] {
     frames_->begin();
@@ -218,7 +222,8 @@ TEST_F(PtfGpu, FileChangeSwapsThePtfWithinBoundedFrames) {
   EXPECT_LE(frames_until_swap, int(kPollEvery));
   EXPECT_NE(volume_->user_ptf_key(), before);
   frames_->wait_all();
-  EXPECT_GT(differing_pixels(target.read_color(), old_image, 8), 20) << "the swapped PTF must be what is drawn";
+  EXPECT_GT(differing_pixels(target.read_color(), old_image, 8), 20)
+      << "the swapped PTF must be what is drawn";
 }
 
 // Background compile and background pipeline build (the walkthrough's setting): while the new
@@ -236,7 +241,8 @@ TEST_F(PtfGpu, BackgroundReloadKeepsDrawingTheOldPtfUntilTheNewOneIsReady) {
   lib.add_file(file);
   render::LivePtf live(lib, 1, /*background_pipelines=*/true);
   ptf::PtfParams p = base_params(layers_);
-  const auto view = render::look_at_view({-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, 96.0f / 72.0f));
+  const auto view =
+      render::look_at_view({-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, 96.0f / 72.0f));
   render::OffscreenTarget target(ctx(), kSmall);
   const auto one_frame = [&] {
     frames_->begin();
@@ -323,8 +329,8 @@ TEST_F(PtfGpu, EverySampleDeclarationLetsAPtfDrawAwayFromTheBand) {
     drawn[v] = differing_pixels(frame(p, {128, 96}), empty, 8);
   }
   EXPECT_GT(drawn[0], 128 * 96 / 20) << "every_sample must draw the threshold surfaces";
-  EXPECT_LT(drawn[1] * 2, drawn[0]) << "without the declaration the band march skips much of them (" << drawn[1] << " vs "
-                                     << drawn[0] << " pixels)";
+  EXPECT_LT(drawn[1] * 2, drawn[0]) << "without the declaration the band march skips much of them ("
+                                    << drawn[1] << " vs " << drawn[0] << " pixels)";
 }
 
 // A user PTF under multiview stereo (both eyes in one pass) gives each eye the pixels of a
@@ -351,10 +357,12 @@ TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   use_example("silhouette", p);
   const auto user_stereo = stereo_frame();
   for (int eye = 0; eye < 2; ++eye) {
-    const auto per_eye = test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), views[std::size_t(eye)],
-                                                   kEye, p, render::MarchMode::accelerated, kNoScene);
+    const auto per_eye =
+        test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), views[std::size_t(eye)], kEye, p,
+                                  render::MarchMode::accelerated, kNoScene);
     EXPECT_EQ(differing_pixels(user_stereo[std::size_t(eye)], per_eye, 0), 0) << "eye " << eye;
-    EXPECT_LE(differing_pixels(user_stereo[std::size_t(eye)], builtin_stereo[std::size_t(eye)], 2), int(96 * 80 / 500))
+    EXPECT_LE(differing_pixels(user_stereo[std::size_t(eye)], builtin_stereo[std::size_t(eye)], 2),
+              int(96 * 80 / 500))
         << "eye " << eye << ": the user silhouette matches the built-in one";
   }
 }

@@ -1,10 +1,10 @@
 // @brief PtfLibrary: folder listing, last good PTF after a failed reload, values persisted across
 // runs (debounced), background compiles.
-#include <chrono>
-#include <thread>
-
 #include <gtest/gtest.h>
+
+#include <chrono>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "job_gate.hpp"
 #include "ptf/ptf_library.hpp"
@@ -78,7 +78,8 @@ TEST(PtfLibrary, ValuesPersistAcrossRunsAndReloads) {
   test::TempFolder dir("ptf-lib-values");
   const auto file = dir.path / "v.ptf.glsl";
   const auto values = dir.path / "state" / "ptf_values.json";
-  test::write_text(file, ptf_text("// @param color tint = (1, 1, 1)\n// @param bool on = true\n", "  o.opacity = gain;"));
+  test::write_text(
+      file, ptf_text("// @param color tint = (1, 1, 1)\n// @param bool on = true\n", "  o.opacity = gain;"));
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
   {
     ptf::PtfLibrary lib(compiler, values);
@@ -89,10 +90,12 @@ TEST(PtfLibrary, ValuesPersistAcrossRunsAndReloads) {
     ASSERT_TRUE(lib.set_value("on", {glm::vec3(0.0f)}).ok());
     auto bad = lib.set_value_text("gain", "7");
     ASSERT_FALSE(bad.ok());
-    EXPECT_NE(bad.error().reason.find("outside its range [0, 2]"), std::string::npos) << bad.error().message();
+    EXPECT_NE(bad.error().reason.find("outside its range [0, 2]"), std::string::npos)
+        << bad.error().message();
     EXPECT_FALSE(lib.set_value_text("nope", "1").ok());
     // A reload of the edited file keeps the values.
-    test::write_text(file, ptf_text("// @param color tint = (1, 1, 1)\n// @param bool on = true\n", "  o.opacity = 0.5 * gain;"));
+    test::write_text(file, ptf_text("// @param color tint = (1, 1, 1)\n// @param bool on = true\n",
+                                    "  o.opacity = 0.5 * gain;"));
     EXPECT_TRUE(lib.poll());
     EXPECT_FLOAT_EQ(lib.value("gain")->v.x, 1.5f);
   }
@@ -123,10 +126,10 @@ TEST(PtfLibrary, SavedValueOutsideTheNewRangeFallsBackToTheDefault) {
   lib.poll();
   EXPECT_FLOAT_EQ(lib.value("gain")->v.x, 1.0f);
   bool logged = false;
-  for (const auto& m : lib.messages()) logged = logged || m.find("does not fit its declaration") != std::string::npos;
+  for (const auto& m : lib.messages())
+    logged = logged || m.find("does not fit its declaration") != std::string::npos;
   EXPECT_TRUE(logged);
 }
-
 
 // In the background, update() returns while glslang works: the worker is held inside a compile,
 // and meanwhile update() keeps answering with the last good module; once the compile finishes,
@@ -167,7 +170,8 @@ TEST(PtfLibrary, BackgroundCompileNeverHoldsUpUpdateAndKeepsTheLastGood) {
 // stops: no hang, and nothing touched after destruction (ASan/UBSan build).
 TEST(PtfLibrary, BackgroundLibraryDestroyedMidCompileStopsCleanly) {
   test::TempFolder dir("ptf-lib-stop");
-  for (const char* n : {"a", "b", "c"}) test::write_text(dir.path / (std::string(n) + ".ptf.glsl"), ptf_text("", "  o.opacity = gain;"));
+  for (const char* n : {"a", "b", "c"})
+    test::write_text(dir.path / (std::string(n) + ".ptf.glsl"), ptf_text("", "  o.opacity = gain;"));
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
   test::JobGate gate;
   gate.open = false;

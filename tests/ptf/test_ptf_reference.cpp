@@ -1,9 +1,9 @@
 // @brief CPU-reference PTF maths at known inputs: silhouette, specular, intersection, analytic PTFs.
-#include <cmath>
+#include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-#include <gtest/gtest.h>
 
 #include "ptf/ptf_reference.hpp"
 
@@ -103,10 +103,11 @@ TEST(PtfSpecular, KnownLightNormalPairs) {
   PtfParams p;
   p.specular_shininess = 8.0f;
   const glm::vec3 n(0, 0, 1);
-  EXPECT_NEAR(ptf::specular_term(p, n, n), 1.0f, 1e-6f);                                   // light along the normal
-  EXPECT_NEAR(ptf::specular_term(p, dir_at_angle_from_up(60), n), std::pow(0.5f, 8.0f), 1e-6f);  // 60°: cos = 0.5
-  EXPECT_NEAR(ptf::specular_term(p, dir_at_angle_from_up(90), n), 0.0f, 1e-6f);            // grazing light
-  EXPECT_EQ(ptf::specular_term(p, -n, n), 0.0f);                                           // light from behind
+  EXPECT_NEAR(ptf::specular_term(p, n, n), 1.0f, 1e-6f);  // light along the normal
+  EXPECT_NEAR(ptf::specular_term(p, dir_at_angle_from_up(60), n), std::pow(0.5f, 8.0f),
+              1e-6f);                                                            // 60°: cos = 0.5
+  EXPECT_NEAR(ptf::specular_term(p, dir_at_angle_from_up(90), n), 0.0f, 1e-6f);  // grazing light
+  EXPECT_EQ(ptf::specular_term(p, -n, n), 0.0f);                                 // light from behind
   // In the PTF: opacity += spec · mu_spec at the band centre.
   PtfParams q = three_networks();
   q.network_count = 1;
@@ -170,7 +171,7 @@ TEST(PtfAnalytic, StrongestNetworkColoursTheRegion) {
   p.network_count = 2;
   p.analytic_mode = int(ptf::AnalyticMode::strongest);
   auto s = flat_sample(p, {-90.0f, -70.0f});  // only network 1's band here ...
-  s.ground_dbm[0] = -50.0f;                    // ... but network 0 is stronger on the ground
+  s.ground_dbm[0] = -50.0f;                   // ... but network 0 is stronger on the ground
   s.ground_dbm[1] = -60.0f;
   EXPECT_EQ(ptf::evaluate(p, s).color, glm::vec3(1, 0, 0));
   s.ground_dbm[0] = -65.0f;
@@ -245,7 +246,7 @@ TEST(PtfBase, ThinBandOpacityAndDiffuse) {
   p.network_count = 1;
   EXPECT_NEAR(ptf::evaluate(p, flat_sample(p, {-70.0f})).opacity, 0.5f, 1e-6f);   // band centre
   EXPECT_NEAR(ptf::evaluate(p, flat_sample(p, {-71.0f})).opacity, 0.25f, 1e-6f);  // halfway to the edge
-  EXPECT_EQ(ptf::evaluate(p, flat_sample(p, {-72.5f})).opacity, 0.0f);           // outside
+  EXPECT_EQ(ptf::evaluate(p, flat_sample(p, {-72.5f})).opacity, 0.0f);            // outside
   // Light at 60° from the normal: diffuse = ambient + (1 − ambient) · 0.5.
   auto s = flat_sample(p, {-70.0f});
   s.light_dir = dir_at_angle_from_up(60);
@@ -259,7 +260,8 @@ TEST(PtfSample, FieldFallsOffWithHeightAndGradientZIsMinusK) {
   l.origin_enu_m = {0, 0};
   l.networks.push_back({"ramp", 1, {1, 1, 1}, {}, {}});
   for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) l.networks[0].values_dbm.push_back(-80.0f + 2.0f * float(i));  // 0.2 dB/m east
+    for (int i = 0; i < 3; ++i)
+      l.networks[0].values_dbm.push_back(-80.0f + 2.0f * float(i));  // 0.2 dB/m east
   PtfParams p;
   p.network_count = 1;
   p.falloff_db_per_m = 1.5f;

@@ -8,7 +8,8 @@ using namespace wifixr;
 TEST(PtfSettings, JsonSettingsApply) {
   ptf::PtfParams p;
   const auto s = ptf::apply_settings_json(
-      p, R"({"iso_dbm": -65, "iso_width_db": 2.5, "silhouette": true, "same_channel": true, "analytic": "strongest",
+      p,
+      R"({"iso_dbm": -65, "iso_width_db": 2.5, "silhouette": true, "same_channel": true, "analytic": "strongest",
              "network_b": 3, "box_top_m": 90})",
       "scene.json: ptf");
   ASSERT_TRUE(s.ok()) << s.error().message();

@@ -98,7 +98,8 @@ TEST(PtfSource, BadParameterDeclarationsNameTheLineAndReason) {
     ASSERT_FALSE(src.ok()) << c.text;
     EXPECT_EQ(src.error().where.rfind("t.ptf.glsl:", 0), 0u) << src.error().message();
     EXPECT_NE(src.error().where, "t.ptf.glsl:1") << "line 1 is blank: " << src.error().message();
-    EXPECT_NE(src.error().reason.find(c.reason_part), std::string::npos) << c.text << " -> " << src.error().message();
+    EXPECT_NE(src.error().reason.find(c.reason_part), std::string::npos)
+        << c.text << " -> " << src.error().message();
   }
 }
 
@@ -130,7 +131,8 @@ TEST(PtfSource, GuardRejectsUnboundedLoopsAtTheirLine) {
     auto src = ptf::parse_ptf_source("t.ptf.glsl", pre + c.loop + post);
     ASSERT_FALSE(src.ok()) << c.loop;
     EXPECT_EQ(src.error().where, "t.ptf.glsl:3") << c.loop << " -> " << src.error().message();
-    EXPECT_NE(src.error().reason.find(c.reason_part), std::string::npos) << c.loop << " -> " << src.error().message();
+    EXPECT_NE(src.error().reason.find(c.reason_part), std::string::npos)
+        << c.loop << " -> " << src.error().message();
   }
   const std::string good[] = {
       "  for (int i = 0; i < PTF_MAX_NETWORKS; ++i) x += 1.0;\n",
@@ -145,7 +147,8 @@ TEST(PtfSource, GuardRejectsUnboundedLoopsAtTheirLine) {
 }
 
 TEST(PtfSource, MissingEntryPointRefused) {
-  auto src = ptf::parse_ptf_source("t.ptf.glsl", "PtfOutput shade(PtfSample s) { return PtfOutput(vec3(0), 0.0); }\n");
+  auto src = ptf::parse_ptf_source("t.ptf.glsl",
+                                   "PtfOutput shade(PtfSample s) { return PtfOutput(vec3(0), 0.0); }\n");
   ASSERT_FALSE(src.ok());
   EXPECT_NE(src.error().reason.find("ptf_user"), std::string::npos);
 }
@@ -206,13 +209,17 @@ TEST(PtfSource, KnownGuardBypassesPassTheCheckButEveryLoopSpendsTheBudget) {
   const std::string guarded = ptf::guard_loops(kInoutReset);
   EXPECT_NE(guarded.find("for (int i = 0; (i < 4) && ptf_loop_tick_(); ++i)"), std::string::npos) << guarded;
   const std::string prelude = ptf::param_prelude({});
-  EXPECT_NE(prelude.find("int ptf_loop_budget_ = " + std::to_string(ptf::kLoopBudget) + ";"), std::string::npos);
+  EXPECT_NE(prelude.find("int ptf_loop_budget_ = " + std::to_string(ptf::kLoopBudget) + ";"),
+            std::string::npos);
   EXPECT_NE(prelude.find("bool ptf_loop_tick_()"), std::string::npos);
 }
 
 TEST(PtfSource, TheBudgetsNamesAreReserved) {
-  auto src = parse("", "PtfOutput ptf_user(PtfSample s) {\n  ptf_loop_budget_ = 65536;\n  return PtfOutput(vec3(0.0), 0.0);\n}\n");
+  auto src = parse("",
+                   "PtfOutput ptf_user(PtfSample s) {\n  ptf_loop_budget_ = 65536;\n  return "
+                   "PtfOutput(vec3(0.0), 0.0);\n}\n");
   ASSERT_FALSE(src.ok());
   EXPECT_EQ(src.error().where, "t.ptf.glsl:2");
-  EXPECT_NE(src.error().reason.find("reserved for the loop budget"), std::string::npos) << src.error().message();
+  EXPECT_NE(src.error().reason.find("reserved for the loop budget"), std::string::npos)
+      << src.error().message();
 }

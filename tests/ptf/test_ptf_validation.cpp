@@ -1,8 +1,8 @@
 // @brief Bad layers and bad PTF settings give clear messages (never a hang or a crash).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "image_metrics.hpp"
 #include "ptf/analytic_layers.hpp"

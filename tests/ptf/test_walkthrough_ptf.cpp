@@ -1,12 +1,11 @@
 // @brief The walkthrough's user PTF hook through the simulator: a scene whose `user_ptf` names a
 // file draws it (the log reports the compile), and a scene whose file does not compile still
 // runs every frame with the error (user-file line) in the log.
-#include <cstdlib>
-#include <filesystem>
-
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
+#include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "assets/generate/default_campus.hpp"
@@ -36,10 +35,11 @@ Walk walk_with_ptf(const fs::path& ptf_file, const std::string& tag) {
   fs::create_directories(out);
   const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
                           " WIFIXR_SIM_EYE_WIDTH_PX=96 WIFIXR_SIM_EYE_HEIGHT_PX=96 WIFIXR_SIM_PACING=fast"
-                          " WIFIXR_PTF_CACHE=" + (out / "cache").string() +
-                          " WIFIXR_PTF_VALUES=" + (out / "values.json").string() + " " + WIFIXR_EXE +
-                          " --scene " + scene.string() + " --simulator --headless --validation --frames 6 > " +
-                          (out / "run.log").string() + " 2>&1";
+                          " WIFIXR_PTF_CACHE=" +
+                          (out / "cache").string() + " WIFIXR_PTF_VALUES=" + (out / "values.json").string() +
+                          " " + WIFIXR_EXE + " --scene " + scene.string() +
+                          " --simulator --headless --validation --frames 6 > " + (out / "run.log").string() +
+                          " 2>&1";
   const int status = std::system(cmd.c_str());
   Walk w;
   w.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -1,7 +1,7 @@
 // @brief The scene depth buffer the volume pass relies on: building pixels hold their distance.
-#include <array>
-
 #include <gtest/gtest.h>
+
+#include <array>
 
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
@@ -73,7 +73,8 @@ TEST_F(VulkanTest, BuildingsOccludeTheMapAndBackFacesAreCulled) {
 TEST_F(VulkanTest, SkyCubemapFacesFollowTheEnuAxes) {
   assets::Scene scene = test::make_test_scene({});
   std::array<assets::Rgba8Image, 6> faces;
-  const std::uint8_t colours[6][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}, {255, 0, 255}, {0, 255, 255}};
+  const std::uint8_t colours[6][3] = {{255, 0, 0},   {0, 255, 0},   {0, 0, 255},
+                                      {255, 255, 0}, {255, 0, 255}, {0, 255, 255}};
   for (int f = 0; f < 6; ++f) {
     faces[f].width = faces[f].height = 4;
     for (int p = 0; p < 16; ++p)
@@ -85,9 +86,10 @@ TEST_F(VulkanTest, SkyCubemapFacesFollowTheEnuAxes) {
   render::FrameRing frames(ctx());
   const render::ScenePasses sky_only{true, false, false, false};
   auto centre_colour = [&](glm::vec3 look) {
-    render::render_once(frames, renderer, render::look_at_view({0, 0, 10}, glm::vec3(0, 0, 10) + look,
-                                                               render::symmetric_fov(30, 1.0f)),
-                        target.ref(), sky_only);
+    render::render_once(
+        frames, renderer,
+        render::look_at_view({0, 0, 10}, glm::vec3(0, 0, 10) + look, render::symmetric_fov(30, 1.0f)),
+        target.ref(), sky_only);
     const auto img = target.read_color();
     const std::size_t c = (8 * 16 + 8) * 4;
     return std::array<int, 3>{img.pixels[c], img.pixels[c + 1], img.pixels[c + 2]};

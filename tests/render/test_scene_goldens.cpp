@@ -1,17 +1,16 @@
 // @brief Golden images of the scene passes (paper Fig. 1 a–d) on the generated default campus.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-
 #include "assets/scene/scene.hpp"
+#include "generated_campus.hpp"
 #include "golden_image.hpp"
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
-#include "generated_campus.hpp"
 #include "vulkan_fixture.hpp"
 
 using namespace wifixr;
@@ -68,13 +67,16 @@ TEST_F(SceneGoldens, SkyOnly) {
   const double az = glm::radians(scene_->manifest.sky.sun_azimuth_deg);
   const double el = glm::radians(scene_->manifest.sky.sun_elevation_deg - 15.0);
   const glm::vec3 eye(0, 0, 2);
-  const glm::vec3 ahead = eye + 100.0f * glm::vec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+  const glm::vec3 ahead =
+      eye + 100.0f * glm::vec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
   EXPECT_TRUE(test::matches_golden(render({true, false, false, false}, eye, ahead), "scene_sky", kTolerance));
 }
 TEST_F(SceneGoldens, BuildingsOnly) {
   EXPECT_TRUE(test::matches_golden(render({false, true, false, false}), "scene_buildings", kTolerance));
 }
-TEST_F(SceneGoldens, MapOnly) { EXPECT_TRUE(test::matches_golden(render({false, false, true, false}), "scene_map", kTolerance)); }
+TEST_F(SceneGoldens, MapOnly) {
+  EXPECT_TRUE(test::matches_golden(render({false, false, true, false}), "scene_map", kTolerance));
+}
 TEST_F(SceneGoldens, TreesOnly) {
   EXPECT_TRUE(test::matches_golden(render({false, false, false, true}), "scene_trees", kTolerance));
 }

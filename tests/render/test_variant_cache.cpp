@@ -1,10 +1,10 @@
 // @brief VariantCache: failed builds are kept (not retried), bounded and evicted like built ones.
-#include "render/variant_cache.hpp"
-
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
+
+#include "render/variant_cache.hpp"
 
 namespace wifixr::render {
 namespace {

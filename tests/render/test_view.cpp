@@ -1,8 +1,8 @@
 // @brief Projection maths: reversed-Z depth mapping and asymmetric FOV edges.
-#include <cmath>
-
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "render/view.hpp"
 

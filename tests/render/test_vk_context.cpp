@@ -21,20 +21,23 @@ TEST_F(VulkanTest, StandaloneContextHasGraphicsQueueAndValidation) {
 TEST_F(VulkanTest, AdoptedContextUsesButNeverDestroysForeignDevice) {
   auto& owner = ctx();
   {
-    render::AdoptedDevice handles{owner.instance(), owner.physical_device(), owner.device(), owner.queue_family(), 0,
-                                  VK_API_VERSION_1_3};
+    render::AdoptedDevice handles{
+        owner.instance(),  owner.physical_device(), owner.device(), owner.queue_family(), 0,
+        VK_API_VERSION_1_3};
     auto adopted = render::VulkanContext::adopt(handles, {});
     ASSERT_TRUE(adopted.ok()) << adopted.error().message();
     EXPECT_FALSE((*adopted)->owns_device());
     EXPECT_EQ((*adopted)->queue(), owner.queue());
     // Work through the adopted context: a buffer round trip.
     std::vector<std::uint32_t> data = {1, 2, 3, 4};
-    auto buf = render::make_device_buffer(**adopted, std::as_bytes(std::span(data)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    auto buf = render::make_device_buffer(**adopted, std::as_bytes(std::span(data)),
+                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     EXPECT_EQ(buf.size(), 16u);
   }
   // The owner's device must still work after the adopted context is gone.
   std::vector<std::uint32_t> data = {5, 6};
-  auto buf = render::make_device_buffer(owner, std::as_bytes(std::span(data)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  auto buf =
+      render::make_device_buffer(owner, std::as_bytes(std::span(data)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   EXPECT_EQ(buf.size(), 8u);
 }
 

@@ -1,12 +1,12 @@
 /// @brief The default generated campus, written and loaded once per test process.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "assets/generate/campus_generator.hpp"
 #include "assets/scene/scene.hpp"

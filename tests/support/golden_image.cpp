@@ -36,16 +36,17 @@ template <typename Failure>
       ++differing;
       px[0] = 255, px[1] = 0, px[2] = 0, px[3] = 255;
     } else {
-      px[0] = std::uint8_t(px[0] / 4), px[1] = std::uint8_t(px[1] / 4), px[2] = std::uint8_t(px[2] / 4), px[3] = 255;
+      px[0] = std::uint8_t(px[0] / 4), px[1] = std::uint8_t(px[1] / 4), px[2] = std::uint8_t(px[2] / 4),
+      px[3] = 255;
     }
   }
   const double fraction = double(differing) / double(pixels);
   if (fraction > tolerance.max_differing_fraction) {
     (void)assets::write_png(diff_path, diff);
     std::ostringstream s;
-    s << differing << " pixels (" << fraction * 100.0 << "%) differ by more than " << tolerance.max_channel_diff
-      << " (allowed " << tolerance.max_differing_fraction * 100.0 << "%), worst channel difference " << worst
-      << "\n  diff: " << diff_path.string();
+    s << differing << " pixels (" << fraction * 100.0 << "%) differ by more than "
+      << tolerance.max_channel_diff << " (allowed " << tolerance.max_differing_fraction * 100.0
+      << "%), worst channel difference " << worst << "\n  diff: " << diff_path.string();
     return failure(s.str());
   }
   return ::testing::AssertionSuccess();

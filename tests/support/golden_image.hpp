@@ -7,9 +7,9 @@
 /// reviewed actual images over the goldens.
 #pragma once
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "assets/scene/map_image.hpp"
 

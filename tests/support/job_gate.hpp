@@ -13,9 +13,9 @@ struct JobGate {
   std::mutex m;
   std::condition_variable_any cv;
   bool open = true;
-  int entered = 0;           ///< jobs that reached the gate
-  bool saw_stop = false;     ///< a job left the gate because stop was requested
-  bool ran_inline = false;   ///< a job reached the gate on the thread that made the gate
+  int entered = 0;          ///< jobs that reached the gate
+  bool saw_stop = false;    ///< a job left the gate because stop was requested
+  bool ran_inline = false;  ///< a job reached the gate on the thread that made the gate
   std::thread::id test_thread = std::this_thread::get_id();
 
   /// The hook's body. On the test's own thread it never blocks (a job that runs inline would

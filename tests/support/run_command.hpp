@@ -1,11 +1,11 @@
 /// @brief Runs a shell command line for end-to-end tests: exit code and combined stdout+stderr.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
-
-#include <sys/wait.h>
 
 namespace wifixr::test {
 

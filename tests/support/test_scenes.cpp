@@ -34,7 +34,8 @@ assets::Scene make_test_scene(assets::Mesh buildings, float half_size_m) {
   scene.manifest.sky.sun_elevation_deg = 45.0;
   scene.buildings = std::move(buildings);
   const float h = half_size_m;
-  scene.map.corners_enu_m = {glm::vec3(-h, -h, 0), glm::vec3(h, -h, 0), glm::vec3(h, h, 0), glm::vec3(-h, h, 0)};
+  scene.map.corners_enu_m = {glm::vec3(-h, -h, 0), glm::vec3(h, -h, 0), glm::vec3(h, h, 0),
+                             glm::vec3(-h, h, 0)};
   auto& img = scene.map.image;
   img.width = img.height = 64;
   img.pixels.resize(64 * 64 * 4);

@@ -11,7 +11,8 @@ render::VulkanContext& VulkanTest::ctx() {
     options.validation = true;
     auto created = render::VulkanContext::create_standalone(options);
     if (!created.ok()) {
-      std::fprintf(stderr, "cannot create a validated Vulkan context: %s\n", created.error().message().c_str());
+      std::fprintf(stderr, "cannot create a validated Vulkan context: %s\n",
+                   created.error().message().c_str());
       std::abort();
     }
     return std::move(created).value();

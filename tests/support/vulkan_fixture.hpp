@@ -4,9 +4,9 @@
 /// warning while it ran (the messages are printed).
 #pragma once
 
-#include <memory>
-
 #include <gtest/gtest.h>
+
+#include <memory>
 
 #include "render/vk_context.hpp"
 

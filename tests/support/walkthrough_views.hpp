@@ -6,17 +6,17 @@
 /// line a frame) gives where the stage stood on the campus (ENU) at that frame.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/gtc/quaternion.hpp>
-#include <glm/vec3.hpp>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "assets/scene/scene.hpp"
 #include "ptf/wifi_layers.hpp"

@@ -2,20 +2,20 @@
 /// captured eye images, pixel differences, and aiming the simulated right controller.
 #pragma once
 
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <span>
-#include <string>
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace wifixr::test {
 
@@ -37,8 +37,9 @@ inline RgbImage load_rgb(const std::filesystem::path& png) {
 
 /// Pixels (of the first `count`) where some RGB channel of `a` and `b` differs by more than
 /// `tolerance`; `a_channels`/`b_channels` are 3 (RGB) or 4 (RGBA, alpha ignored).
-inline std::size_t pixels_differing(std::span<const std::uint8_t> a, int a_channels, std::span<const std::uint8_t> b,
-                                    int b_channels, std::size_t count, int tolerance) {
+inline std::size_t pixels_differing(std::span<const std::uint8_t> a, int a_channels,
+                                    std::span<const std::uint8_t> b, int b_channels, std::size_t count,
+                                    int tolerance) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < count; ++i) {
     if ((i + 1) * a_channels > a.size() || (i + 1) * b_channels > b.size()) break;
@@ -95,17 +96,19 @@ inline ScriptedResult run_scripted_walkthrough(const ScriptedRun& r) {
   std::string captures;
   for (int f : r.capture_frames) captures += (captures.empty() ? "" : ",") + std::to_string(f);
   const std::string env =
-      "WIFIXR_SIMULATOR_MANIFEST=" + r.simulator_manifest + " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(r.eye_px) +
+      "WIFIXR_SIMULATOR_MANIFEST=" + r.simulator_manifest +
+      " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(r.eye_px) +
       " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(r.eye_px) +
       " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + captures +
       " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " + r.extra_env +
       " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
       " XR_CORE_VALIDATION_FILE_NAME=" +
       (r.dir / "core_validation.txt").string();
-  const std::string cmd = env + " " + r.exe + " --scene " + r.scene.string() + " --simulator --headless --validation " +
-                          r.extra_args + " --frames " + std::to_string(r.frames) + " --path " + r.path_file.string() +
-                          " --trace " + (r.dir / "trace.jsonl").string() + " --capture " +
-                          (r.dir / "captures").string() + " > " + (r.dir / "run.log").string() + " 2>&1";
+  const std::string cmd = env + " " + r.exe + " --scene " + r.scene.string() +
+                          " --simulator --headless --validation " + r.extra_args + " --frames " +
+                          std::to_string(r.frames) + " --path " + r.path_file.string() + " --trace " +
+                          (r.dir / "trace.jsonl").string() + " --capture " + (r.dir / "captures").string() +
+                          " > " + (r.dir / "run.log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   ScriptedResult out;
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

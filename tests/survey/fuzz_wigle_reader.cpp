@@ -35,9 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (survey.ok()) {
     const Survey& a = survey.value();
     const Survey& b = chunked.value();
-    if (a.samples.size() != b.samples.size() || a.stats.rows != b.stats.rows || a.stats.kept != b.stats.kept ||
-        a.stats.rejected != b.stats.rejected || a.stats.bytes != b.stats.bytes ||
-        a.stats.examples.size() != b.stats.examples.size() || format_summary(a) != format_summary(b))
+    if (a.samples.size() != b.samples.size() || a.stats.rows != b.stats.rows ||
+        a.stats.kept != b.stats.kept || a.stats.rejected != b.stats.rejected ||
+        a.stats.bytes != b.stats.bytes || a.stats.examples.size() != b.stats.examples.size() ||
+        format_summary(a) != format_summary(b))
       __builtin_trap();
     for (std::size_t i = 0; i < a.samples.size(); ++i) {
       const Sample& x = a.samples[i];

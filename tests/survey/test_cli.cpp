@@ -105,8 +105,9 @@ TEST(SurveyCli, BakeThatCannotMakeAnythingWritesNothing) {
 TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
   const fs::path dir = out("sim");
   fs::remove_all(dir);
-  auto r = run_cli("simulate-survey --campus blocks --out " + dir.string() + " --sessions 2 --session-s 120 --bake " +
-                   (dir / "layers.wfl").string() + " --cell 4m --geotiff " + (dir / "tif").string());
+  auto r = run_cli("simulate-survey --campus blocks --out " + dir.string() +
+                   " --sessions 2 --session-s 120 --bake " + (dir / "layers.wfl").string() +
+                   " --cell 4m --geotiff " + (dir / "tif").string());
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "session1_receiverA.csv"));
   EXPECT_TRUE(fs::exists(dir / "session2_receiverB.csv"));

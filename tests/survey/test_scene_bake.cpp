@@ -1,7 +1,6 @@
 // @brief The generated campus as survey geometry, the manifest's survey block, and the bake-once
 // cache of a scene's layers (ensure_scene_layers).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <chrono>
@@ -81,9 +80,11 @@ TEST(GeneratedSurveyCampus, ApsStandInsideGeneratedBuildingsAndWalkersUseTheirPa
     if (line.find(",BLE") == std::string::npos) continue;
     std::vector<std::string> f;
     std::size_t p = 0;
-    for (std::size_t q; (q = line.find(',', p)) != std::string::npos; p = q + 1) f.push_back(line.substr(p, q - p));
+    for (std::size_t q; (q = line.find(',', p)) != std::string::npos; p = q + 1)
+      f.push_back(line.substr(p, q - p));
     const auto e = frame.to_enu({std::stod(f[7]), std::stod(f[8]), 0.0});
-    lo_x = std::min(lo_x, e.x), hi_x = std::max(hi_x, e.x), lo_y = std::min(lo_y, e.y), hi_y = std::max(hi_y, e.y);
+    lo_x = std::min(lo_x, e.x), hi_x = std::max(hi_x, e.x), lo_y = std::min(lo_y, e.y),
+    hi_y = std::max(hi_y, e.y);
     indoors += walls.indoors({e.x, e.y}) ? 1 : 0;
     ++rows;
   }
@@ -97,7 +98,8 @@ TEST(GeneratedSurveyCampus, ApsStandInsideGeneratedBuildingsAndWalkersUseTheirPa
 TEST(ManifestSurveyBlock, ParsedResolvedAndWrittenBack) {
   const fs::path dir = scratch("manifest-survey");
   write(dir / "scene.json",
-        manifest_text(R"({"files": ["survey/a.csv", "b.csv"], "key": "bssid", "cell_m": 4, "min_samples": 5})"));
+        manifest_text(
+            R"({"files": ["survey/a.csv", "b.csv"], "key": "bssid", "cell_m": 4, "min_samples": 5})"));
   auto m = load_manifest(dir / "scene.json");
   ASSERT_TRUE(m.ok()) << m.error().message();
   ASSERT_TRUE(m->survey);
@@ -151,7 +153,8 @@ TEST(EnsureSceneLayers, BakesOnceThenUsesTheCacheAndRebakesWhenTheSurveyChanges)
   auto sim = simulate_survey(campus, o, dir / "survey");
   ASSERT_TRUE(sim.ok()) << sim.error().message();
   write(dir / "scene.json",
-        manifest_text(R"({"files": ["survey/session1_receiverA.csv", "survey/session2_receiverB.csv"], "cell_m": 8})"));
+        manifest_text(
+            R"({"files": ["survey/session1_receiverA.csv", "survey/session2_receiverB.csv"], "cell_m": 8})"));
   auto m = load_manifest(dir / "scene.json");
   ASSERT_TRUE(m.ok()) << m.error().message();
 

@@ -511,7 +511,8 @@ TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
   }
   const std::string first_row = rows.substr(0, rows.find('\n') + 1);  // has no quote
   const std::string unclosed =
-      text + "aa:bb:cc:00:02:00,\"never closed,[ESS],2022-03-14 15:11:00,6,2437,-50,38.98,-76.94,31,5,,,WIFI\n" +
+      text +
+      "aa:bb:cc:00:02:00,\"never closed,[ESS],2022-03-14 15:11:00,6,2437,-50,38.98,-76.94,31,5,,,WIFI\n" +
       first_row + first_row + first_row;
 
   SurveyReadOptions one;
@@ -520,25 +521,25 @@ TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
   // The framing machinery itself, so without the multi-line field limit (the long quoted SSID
   // is 40 lines on purpose); the identity also holds with the default limit, which rejects it.
   for (std::size_t limit : {std::size_t{0}, SurveyReadOptions{}.max_multiline_field_bytes}) {
-  one.max_multiline_field_bytes = limit;
-  for (const std::string* input : std::initializer_list<const std::string*>{&text, &unclosed}) {
-    auto serial = read_survey_bytes("quirks_x6.csv", *input, one);
-    ASSERT_TRUE(serial.ok()) << serial.error().message();
-    for (int threads : {2, 3}) {
-      for (std::uint64_t chunk : {1u, 7u, 64u, 333u, 1000u, 4096u}) {
-        SurveyReadOptions many = one;
-        many.threads = threads;
-        many.parallel_min_bytes = 1;
-        many.chunk_bytes = chunk;
-        auto parallel = read_survey_bytes("quirks_x6.csv", *input, many);
-        ASSERT_TRUE(parallel.ok());
-        expect_identical(serial.value(), parallel.value(),
-                         (input == &text ? "complete" : "unclosed") + std::string(", threads ") +
-                             std::to_string(threads) + ", chunk " + std::to_string(chunk) + ", limit " +
-                             std::to_string(limit));
+    one.max_multiline_field_bytes = limit;
+    for (const std::string* input : std::initializer_list<const std::string*>{&text, &unclosed}) {
+      auto serial = read_survey_bytes("quirks_x6.csv", *input, one);
+      ASSERT_TRUE(serial.ok()) << serial.error().message();
+      for (int threads : {2, 3}) {
+        for (std::uint64_t chunk : {1u, 7u, 64u, 333u, 1000u, 4096u}) {
+          SurveyReadOptions many = one;
+          many.threads = threads;
+          many.parallel_min_bytes = 1;
+          many.chunk_bytes = chunk;
+          auto parallel = read_survey_bytes("quirks_x6.csv", *input, many);
+          ASSERT_TRUE(parallel.ok());
+          expect_identical(serial.value(), parallel.value(),
+                           (input == &text ? "complete" : "unclosed") + std::string(", threads ") +
+                               std::to_string(threads) + ", chunk " + std::to_string(chunk) + ", limit " +
+                               std::to_string(limit));
+        }
       }
     }
-  }
   }
   one.max_multiline_field_bytes = 0;
 
@@ -554,7 +555,8 @@ TEST(WigleReader, ChunkedParallelParseEqualsOnePassOnQuirks) {
   EXPECT_EQ(std::count(longest->ssid.begin(), longest->ssid.end(), '\n'), 40);
   // Its line: 2 header lines, then per repeat the quirks rows (+1 for the quoted newline in
   // them), 2 blank lines and the 41-line record.
-  const std::size_t per_repeat = static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) + 2 + 41;
+  const std::size_t per_repeat =
+      static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) + 2 + 41;
   EXPECT_EQ(longest->line, 2 + 5 * per_repeat + per_repeat - 41 + 1);
   auto stopped = read_survey_bytes("quirks_x6.csv", unclosed, one);
   ASSERT_TRUE(stopped.ok());

@@ -1,7 +1,8 @@
-// @brief The bake's layers file → volume input: values, grid and confidence carried over; selection and limits.
-#include <limits>
-
+// @brief The bake's layers file → volume input: values, grid and confidence carried over; selection and
+// limits.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "render/baked_layers_input.hpp"
 

@@ -1,9 +1,10 @@
-// @brief `wifixr render` with the volume: a scripted PTF image is written; bad settings exit 2 with a clear message.
-#include <filesystem>
-#include <string>
-
+// @brief `wifixr render` with the volume: a scripted PTF image is written; bad settings exit 2 with a clear
+// message.
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <filesystem>
+#include <string>
 
 #include "run_command.hpp"
 
@@ -13,10 +14,13 @@ namespace {
 
 using CliRun = wifixr::test::CommandRun;
 
-CliRun run(const std::string& args) { return wifixr::test::run_command(std::string(WIFIXR_EXE) + " render " + args); }
+CliRun run(const std::string& args) {
+  return wifixr::test::run_command(std::string(WIFIXR_EXE) + " render " + args);
+}
 
 // One file per process: ctest runs these cases in parallel processes.
-const fs::path kOut = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_volume_" + std::to_string(::getpid()) + ".png");
+const fs::path kOut =
+    fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli_volume_" + std::to_string(::getpid()) + ".png");
 
 void expect_refused(const std::string& args, const std::string& message) {
   fs::remove(kOut);
@@ -30,8 +34,10 @@ void expect_refused(const std::string& args, const std::string& message) {
 
 TEST(CliVolume, ScriptedPtfImage) {
   fs::remove(kOut);
-  const auto r = run("--synthetic-networks --size 96x72 --networks 0,campus-ch6 --ptf specular,silhouette --iso -75 "
-                     "--validation --out " + kOut.string());
+  const auto r =
+      run("--synthetic-networks --size 96x72 --networks 0,campus-ch6 --ptf specular,silhouette --iso -75 "
+          "--validation --out " +
+          kOut.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(kOut));
   EXPECT_GT(fs::file_size(kOut), 1000u);

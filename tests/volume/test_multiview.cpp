@@ -1,9 +1,9 @@
 // @brief Multiview single-pass stereo gives the same pixels as one pass per eye (scene + volume).
-#include <array>
-#include <span>
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <span>
 
 #include "assets/scene/map_image.hpp"
 #include "ptf/analytic_layers.hpp"
@@ -19,9 +19,8 @@ namespace {
 constexpr VkExtent2D kEye{160, 128};
 
 ptf::WifiLayers two_domes() {
-  std::vector<ptf::AnalyticNetwork> nets = {
-      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
-      {"east", 1, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
+  std::vector<ptf::AnalyticNetwork> nets = {{"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
+                                            {"east", 1, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
   return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
 }
 
@@ -35,7 +34,8 @@ std::array<render::View, 2> eye_views() {
   const glm::vec3 right = glm::transpose(R_view_enu) * glm::vec3(1, 0, 0);
   const glm::quat q = glm::quat_cast(glm::transpose(R_view_enu));
   const render::Fov left{-0.70f, 0.60f, 0.55f, -0.60f}, right_fov{-0.60f, 0.70f, 0.55f, -0.60f};
-  return {render::make_view(centre - 0.032f * right, q, left), render::make_view(centre + 0.032f * right, q, right_fov)};
+  return {render::make_view(centre - 0.032f * right, q, left),
+          render::make_view(centre + 0.032f * right, q, right_fov)};
 }
 
 struct Difference {

@@ -3,12 +3,12 @@
 // never skips a band crossing) and are no looser than half rounding requires, and its all-network
 // bounds (per tile and per 4x4-tile block) are the extremes of the per-network ones; the gradient
 // table returns the shader's former four-lookup gradient.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
-
 #include <glm/gtc/packing.hpp>
-#include <gtest/gtest.h>
 
 #include "ptf/analytic_layers.hpp"
 #include "render/volume_renderer.hpp"
@@ -18,7 +18,10 @@ using namespace wifixr;
 TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
   std::vector<ptf::AnalyticNetwork> nets;
   for (int i = 0; i < 6; ++i)
-    nets.push_back({"n" + std::to_string(i), 1 + i, {1, 1, 1}, {{{-30.0f + 11.0f * float(i), 7.0f * float(i % 3)}, -23.0f - float(i), 2.7f}}});
+    nets.push_back({"n" + std::to_string(i),
+                    1 + i,
+                    {1, 1, 1},
+                    {{{-30.0f + 11.0f * float(i), 7.0f * float(i % 3)}, -23.0f - float(i), 2.7f}}});
   const auto layers = ptf::make_analytic_layers(nets, {-50.0f, -40.0f}, {50.0f, 45.0f}, 2.5f);
   constexpr std::uint32_t cells = 3;
   auto packed = render::VolumeRenderer::pack_layers(layers, cells);
@@ -40,8 +43,10 @@ TEST(TileTable, HalfBoundsContainEveryNodeOfTheTileAndAreTight) {
             const float f = v[std::size_t(j) * layers.nx + k];
             lo = std::min(lo, f);
             hi = std::max(hi, f);
-            if (k + 1 < layers.nx && k < (tx + 1) * cells) gx = std::max(gx, std::fabs(v[std::size_t(j) * layers.nx + k + 1] - f));
-            if (j + 1 < layers.ny && j < (ty + 1) * cells) gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * layers.nx + k] - f));
+            if (k + 1 < layers.nx && k < (tx + 1) * cells)
+              gx = std::max(gx, std::fabs(v[std::size_t(j) * layers.nx + k + 1] - f));
+            if (j + 1 < layers.ny && j < (ty + 1) * cells)
+              gy = std::max(gy, std::fabs(v[std::size_t(j + 1) * layers.nx + k] - f));
           }
         const std::uint32_t bits = p.tiles[tplane * 4 * (i / 4) + t * 4 + i % 4];
         const float plo = glm::unpackHalf1x16(std::uint16_t(bits & 0xffffu));
@@ -113,9 +118,11 @@ TEST(GradientTable, BilinearLookupEqualsTheHalfCellCentralDifferenceEverywhere) 
     const float fu = u - float(a0), fw = w - float(b0);
     const std::size_t plane = std::size_t(gx_n) * gy_n * 4 * (i / 2);
     const auto at = [&](std::uint32_t a, std::uint32_t b) {
-      return double(glm::unpackHalf1x16(p.gradient[plane + (std::size_t(b) * gx_n + a) * 4 + 2 * (i % 2) + c]));
+      return double(
+          glm::unpackHalf1x16(p.gradient[plane + (std::size_t(b) * gx_n + a) * 4 + 2 * (i % 2) + c]));
     };
-    return (1 - fw) * ((1 - fu) * at(a0, b0) + fu * at(a0 + 1, b0)) + fw * ((1 - fu) * at(a0, b0 + 1) + fu * at(a0 + 1, b0 + 1));
+    return (1 - fw) * ((1 - fu) * at(a0, b0) + fu * at(a0 + 1, b0)) +
+           fw * ((1 - fu) * at(a0, b0 + 1) + fu * at(a0 + 1, b0 + 1));
   };
   std::uint32_t state = 7u;
   const auto next = [&] {

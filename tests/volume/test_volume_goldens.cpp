@@ -1,19 +1,18 @@
 // @brief Golden images of the PTF mixes (paper Table 1 columns, Figs. 5–7 pairs) on the default campus,
 // and the accelerated march against the fine reference march on the same configurations.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-
+#include "assets/scene/scene.hpp"
+#include "generated_campus.hpp"
+#include "golden_image.hpp"
 #include "image_metrics.hpp"
 #include "ptf/analytic_layers.hpp"
-#include "assets/scene/scene.hpp"
-#include "golden_image.hpp"
 #include "volume_fixture.hpp"
-#include "generated_campus.hpp"
 #include "vulkan_fixture.hpp"
 
 using namespace wifixr;
@@ -78,7 +77,8 @@ class VolumeGoldens : public test::VulkanTest {
   assets::Rgba8Image render(const Camera& cam, const ptf::PtfParams& p, render::MarchMode mode,
                             VkExtent2D size = {kWidth, kHeight}) {
     EXPECT_TRUE(volume_->check(p).ok());
-    const auto view = render::look_at_view(cam.eye, cam.target, render::symmetric_fov(55.0f, float(size.width) / float(size.height)));
+    const auto view = render::look_at_view(
+        cam.eye, cam.target, render::symmetric_fov(55.0f, float(size.width) / float(size.height)));
     return test::render_volume_frame(ctx(), *frames_, *scene_renderer_, volume_.get(), view, size, p, mode);
   }
 
@@ -109,9 +109,10 @@ TEST_F(VolumeGoldens, Table1Mixes) {
   for (const Camera* cam : {&kExterior, &kInterior})
     for (int networks : {5, 1})
       for (const auto mix : ptf::kAllMixes) {
-        const std::string name = "volume_" + std::string(cam->name) + std::to_string(networks) + "_" + mix_id(mix);
-        EXPECT_TRUE(test::matches_golden(render(*cam, params(networks, mix), render::MarchMode::accelerated), name,
-                                         kTolerance));
+        const std::string name =
+            "volume_" + std::string(cam->name) + std::to_string(networks) + "_" + mix_id(mix);
+        EXPECT_TRUE(test::matches_golden(render(*cam, params(networks, mix), render::MarchMode::accelerated),
+                                         name, kTolerance));
       }
 }
 
@@ -122,13 +123,15 @@ TEST_F(VolumeGoldens, FigurePairs) {
     const char* name;
     ptf::PtfMix with;
   };
-  for (const Pair& pr : {Pair{"fig5_silhouette", ptf::PtfMix::silhouette}, Pair{"fig6_specular", ptf::PtfMix::specular},
-                         Pair{"fig7_intersection", ptf::PtfMix::intersection}}) {
+  for (const Pair& pr :
+       {Pair{"fig5_silhouette", ptf::PtfMix::silhouette}, Pair{"fig6_specular", ptf::PtfMix::specular},
+        Pair{"fig7_intersection", ptf::PtfMix::intersection}}) {
     const auto without = render(kClose, params(5, ptf::PtfMix::base), render::MarchMode::accelerated);
     const auto with = render(kClose, params(5, pr.with), render::MarchMode::accelerated);
     EXPECT_TRUE(test::matches_golden(without, std::string("volume_") + pr.name + "_without", kTolerance));
     EXPECT_TRUE(test::matches_golden(with, std::string("volume_") + pr.name + "_with", kTolerance));
-    EXPECT_LT(test::psnr_rgb(with.pixels, without.pixels), 40.0) << pr.name << ": the PTF must change the picture";
+    EXPECT_LT(test::psnr_rgb(with.pixels, without.pixels), 40.0)
+        << pr.name << ": the PTF must change the picture";
   }
 }
 

@@ -1,13 +1,14 @@
-// @brief GPU volume pass on lavapipe: matches the CPU reference march, occlusion by buildings, accelerated ≈ reference.
+// @brief GPU volume pass on lavapipe: matches the CPU reference march, occlusion by buildings, accelerated ≈
+// reference.
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
 
-#include <gtest/gtest.h>
-
+#include "assets/scene/map_image.hpp"
 #include "image_metrics.hpp"
 #include "ptf/analytic_layers.hpp"
-#include "assets/scene/map_image.hpp"
 #include "test_scenes.hpp"
 #include "volume_fixture.hpp"
 #include "vulkan_fixture.hpp"
@@ -18,9 +19,8 @@ namespace {
 
 // Two networks, one AP each, on a 100 m square: two domes that overlap in the middle.
 ptf::WifiLayers two_domes() {
-  std::vector<ptf::AnalyticNetwork> nets = {
-      {"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
-      {"east", 6, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
+  std::vector<ptf::AnalyticNetwork> nets = {{"west", 1, {0.9f, 0.4f, 0.1f}, {{{-15.0f, 0.0f}, -25.0f, 2.5f}}},
+                                            {"east", 6, {0.1f, 0.5f, 0.9f}, {{{15.0f, 5.0f}, -27.0f, 2.5f}}}};
   return ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.0f);
 }
 
@@ -35,8 +35,8 @@ ptf::WifiLayers three_domes() {
 
 // A renderer of `layers` whose feature variants are built `when` (off: the generic pipeline only).
 Result<std::unique_ptr<render::VolumeRenderer>> volume_with_variants(render::VulkanContext& ctx,
-                                                                    const ptf::WifiLayers& layers,
-                                                                    render::VolumeOptions::Variants when) {
+                                                                     const ptf::WifiLayers& layers,
+                                                                     render::VolumeOptions::Variants when) {
   render::VolumeOptions opt;
   opt.variants = when;
   return render::VolumeRenderer::create(ctx, layers, opt);
@@ -72,8 +72,8 @@ TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
     ptf::PtfParams p = dome_params(layers);
     ptf::apply_mix(p, mix);
     ASSERT_TRUE((*vol)->check(p).ok()) << (*vol)->check(p).error().message();
-    const auto gpu = test::render_volume_frame(ctx(), frames, scene, vol->get(), view, {W, H}, p, render::MarchMode::reference,
-                                               {false, false, false, false});
+    const auto gpu = test::render_volume_frame(ctx(), frames, scene, vol->get(), view, {W, H}, p,
+                                               render::MarchMode::reference, {false, false, false, false});
     const auto cpu = ptf::cpu_reference_march(p, layers, test::cpu_view(view), W, H);
     write_debug(gpu, std::string("volume_vs_cpu_gpu_") + ptf::mix_name(mix));
     int worst = 0, beyond = 0, lit = 0;
@@ -113,16 +113,22 @@ TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
   const auto view = render::look_at_view({0, -90, 25}, {0, 0, 12}, render::symmetric_fov(50.0f, 1.0f));
   const auto p = dome_params(layers);
   using render::MarchMode;
-  const auto scene_a = test::render_volume_frame(ctx(), frames, with_building, nullptr, view, kSize, p, MarchMode::accelerated);
-  const auto vol_a = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::accelerated);
-  const auto scene_b = test::render_volume_frame(ctx(), frames, without_building, nullptr, view, kSize, p, MarchMode::accelerated);
-  const auto vol_b = test::render_volume_frame(ctx(), frames, without_building, vol->get(), view, kSize, p, MarchMode::accelerated);
-  const auto vol_ref = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p, MarchMode::reference);
+  const auto scene_a = test::render_volume_frame(ctx(), frames, with_building, nullptr, view, kSize, p,
+                                                 MarchMode::accelerated);
+  const auto vol_a = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p,
+                                               MarchMode::accelerated);
+  const auto scene_b = test::render_volume_frame(ctx(), frames, without_building, nullptr, view, kSize, p,
+                                                 MarchMode::accelerated);
+  const auto vol_b = test::render_volume_frame(ctx(), frames, without_building, vol->get(), view, kSize, p,
+                                               MarchMode::accelerated);
+  const auto vol_ref = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p,
+                                                 MarchMode::reference);
   write_debug(vol_a, "volume_occlusion_with_building");
   write_debug(vol_b, "volume_occlusion_without_building");
   const auto diff = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y, std::size_t i) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(x.pixels[i * 4 + c]) - int(y.pixels[i * 4 + c])));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(x.pixels[i * 4 + c]) - int(y.pixels[i * 4 + c])));
     return d;
   };
   int behind = 0, leaked = 0, leaked_ref = 0;
@@ -157,7 +163,8 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
     const auto b = test::render_volume_frame(ctx(), frames, scene, comp->get(), view, {96, 80}, p, mode);
     // RGBA16F keeps the volume colour to ~11 bits before the blend: allow one level.
     int worst = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+      worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
     EXPECT_LE(worst, 1) << render::march_mode_name(mode);
   }
 }
@@ -180,8 +187,8 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
     ptf::apply_mix(p, mix);
     cases.emplace_back(ptf::mix_name(mix), p);
   }
-  for (const auto mode : {ptf::AnalyticMode::threshold, ptf::AnalyticMode::strongest, ptf::AnalyticMode::not_strongest,
-                          ptf::AnalyticMode::difference}) {
+  for (const auto mode : {ptf::AnalyticMode::threshold, ptf::AnalyticMode::strongest,
+                          ptf::AnalyticMode::not_strongest, ptf::AnalyticMode::difference}) {
     auto p = dome_params(layers);
     p.analytic_mode = std::int32_t(mode);
     p.threshold_dbm = -60.0f;
@@ -198,7 +205,8 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   const auto differing_pixels = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y) {
     std::size_t n = 0;
     for (std::size_t i = 0; i + 3 < x.pixels.size(); i += 4)
-      n += x.pixels[i] != y.pixels[i] || x.pixels[i + 1] != y.pixels[i + 1] || x.pixels[i + 2] != y.pixels[i + 2];
+      n += x.pixels[i] != y.pixels[i] || x.pixels[i + 1] != y.pixels[i + 1] ||
+           x.pixels[i + 2] != y.pixels[i + 2];
     return n;
   };
   int differing = 0;
@@ -210,7 +218,8 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
                                                render::MarchMode::accelerated);
     EXPECT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
     EXPECT_EQ(differing_pixels(want, got), 0u) << name;
-    if (name != "base" && name != "all") continue;  // the background path for two of them (builds cost ~0.5 s)
+    if (name != "base" && name != "all")
+      continue;  // the background path for two of them (builds cost ~0.5 s)
     const auto early = test::render_volume_frame(ctx(), frames, scene, background->get(), view, {96, 80}, p,
                                                  render::MarchMode::accelerated);
     (*background)->wait_for_variants();
@@ -224,8 +233,8 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
     const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
                                                 render::MarchMode::accelerated);
     differing += differing_pixels(want, test::render_volume_frame(ctx(), frames, scene, generic->get(), view,
-                                                                        {96, 80}, cases.front().second,
-                                                                        render::MarchMode::accelerated)) > 0;
+                                                                  {96, 80}, cases.front().second,
+                                                                  render::MarchMode::accelerated)) > 0;
   }
   EXPECT_GE(differing, int(cases.size()) - 1) << "the cases must draw different pictures to test anything";
 }
@@ -327,12 +336,16 @@ TEST_F(VolumeGpu, VariantCacheKeepsAtMostMaxVariantsAndRebuildsDroppedOnes) {
   draw(ptf::PtfMix::base);  // most recent: specular goes next
   draw(ptf::PtfMix::silhouette);
   EXPECT_EQ((*volume)->variant_count(), 2u);
-  EXPECT_TRUE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
-  EXPECT_FALSE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::specular), render::MarchMode::accelerated));
+  EXPECT_TRUE(
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  EXPECT_FALSE(
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::specular), render::MarchMode::accelerated));
   draw(ptf::PtfMix::intersection);
-  EXPECT_FALSE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  EXPECT_FALSE(
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
   const auto again = draw(ptf::PtfMix::base);
-  EXPECT_TRUE((*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+  EXPECT_TRUE(
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
   EXPECT_EQ((*volume)->variant_count(), 2u);
   EXPECT_EQ(base.pixels, again.pixels);
 }
@@ -361,7 +374,8 @@ TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {
                                            render::MarchMode::accelerated);
   const auto b = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, fine,
                                            render::MarchMode::accelerated);
-  const double coarse_db = test::psnr_rgb(a.pixels, truth.pixels), fine_db = test::psnr_rgb(b.pixels, truth.pixels);
+  const double coarse_db = test::psnr_rgb(a.pixels, truth.pixels),
+               fine_db = test::psnr_rgb(b.pixels, truth.pixels);
   std::printf("refine 2 m: %.1f dB, 0.25 m: %.1f dB against the converged march\n", coarse_db, fine_db);
   EXPECT_NE(a.pixels, b.pixels) << "the refinement must change the picture";
   EXPECT_GT(fine_db, coarse_db);
@@ -372,7 +386,8 @@ TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {
 // layers are refused by pack_layers with the reason.
 TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
   const auto first = two_domes();
-  std::vector<ptf::AnalyticNetwork> nets = {{"north", 11, {0.2f, 0.9f, 0.3f}, {{{0.0f, 12.0f}, -24.0f, 2.4f}}}};
+  std::vector<ptf::AnalyticNetwork> nets = {
+      {"north", 11, {0.2f, 0.9f, 0.3f}, {{{0.0f, 12.0f}, -24.0f, 2.4f}}}};
   const auto next = ptf::make_analytic_layers(nets, {-50.0f, -50.0f}, {50.0f, 50.0f}, 2.5f);
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
@@ -380,7 +395,8 @@ TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
   const auto p = dome_params(next);
   auto fresh = render::VolumeRenderer::create(ctx(), next);
   ASSERT_TRUE(fresh.ok());
-  const auto want = test::render_volume_frame(ctx(), frames, scene, fresh->get(), view, {96, 80}, p, render::MarchMode::accelerated);
+  const auto want = test::render_volume_frame(ctx(), frames, scene, fresh->get(), view, {96, 80}, p,
+                                              render::MarchMode::accelerated);
   for (std::uint32_t cells : {render::VolumeOptions{}.tile_cells, render::VolumeOptions{}.tile_cells + 3}) {
     auto swapped = render::VolumeRenderer::create(ctx(), first);
     ASSERT_TRUE(swapped.ok());
@@ -392,7 +408,8 @@ TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
     frames.submit();
     frames.wait_all();
     EXPECT_EQ((*swapped)->layers().networks.at(0).name, "north");
-    const auto got = test::render_volume_frame(ctx(), frames, scene, swapped->get(), view, {96, 80}, p, render::MarchMode::accelerated);
+    const auto got = test::render_volume_frame(ctx(), frames, scene, swapped->get(), view, {96, 80}, p,
+                                               render::MarchMode::accelerated);
     ASSERT_EQ(got.pixels.size(), want.pixels.size());
     std::size_t differing = 0;
     for (std::size_t i = 0; i < got.pixels.size(); ++i) differing += got.pixels[i] != want.pixels[i];

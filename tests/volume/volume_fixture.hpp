@@ -16,10 +16,10 @@ namespace wifixr::test {
 /// Use one FrameRing for the whole life of `scene`: SceneRenderer caches descriptor sets by the
 /// ring's uniform buffer handle, which a new ring could reuse.
 inline assets::Rgba8Image render_volume_frame(render::VulkanContext& ctx, render::FrameRing& frames,
-                                              render::SceneRenderer& scene,
-                                              render::VolumeRenderer* volume, const render::View& view,
-                                              VkExtent2D extent, const ptf::PtfParams& params,
-                                              render::MarchMode mode, const render::ScenePasses& passes = {}) {
+                                              render::SceneRenderer& scene, render::VolumeRenderer* volume,
+                                              const render::View& view, VkExtent2D extent,
+                                              const ptf::PtfParams& params, render::MarchMode mode,
+                                              const render::ScenePasses& passes = {}) {
   render::OffscreenTarget target(ctx, extent);
   frames.begin();
   scene.record(frames, view, target.ref(), passes);

@@ -2,10 +2,10 @@
 /// press, release at a widget's centre, in panel pixels) over the default campus's networks.
 #pragma once
 
-#include <string>
+#include <gtest/gtest.h>
 
 #include <glm/vec2.hpp>
-#include <gtest/gtest.h>
+#include <string>
 
 #include "panel/panel_ui.hpp"
 #include "panel/pointer.hpp"

@@ -1,12 +1,12 @@
 // @brief `wifixr render` / `generate-campus` as a user runs them: success, usage errors, bad files.
-#include <cstdlib>
-#include <set>
-#include <filesystem>
-#include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
 
 #include "assets/scene/map_image.hpp"
 #include "run_command.hpp"
@@ -17,7 +17,9 @@ namespace {
 
 using CliRun = wifixr::test::CommandRun;
 
-CliRun run(const std::string& args) { return wifixr::test::run_command(std::string(WIFIXR_EXE) + " " + args); }
+CliRun run(const std::string& args) {
+  return wifixr::test::run_command(std::string(WIFIXR_EXE) + " " + args);
+}
 
 void overwrite(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
@@ -34,7 +36,8 @@ class CliRender : public ::testing::Test {
   static void SetUpTestSuite() {
     base_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("cli-campus-" + std::to_string(::getpid()));
     fs::remove_all(base_);
-    const CliRun g = run("generate-campus --seed 3 --buildings 40 --trees 300 --map-px 512 --out " + base_.string());
+    const CliRun g =
+        run("generate-campus --seed 3 --buildings 40 --trees 300 --map-px 512 --out " + base_.string());
     ASSERT_EQ(g.exit_code, 0) << g.output;
   }
   static void TearDownTestSuite() { fs::remove_all(base_); }
@@ -48,15 +51,17 @@ class CliRender : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   CliRun render(const std::string& extra = "") {
-    return run("render --scene " + (dir_ / "scene.json").string() + " --size 96x64 --out " + out_.string() + " " + extra);
+    return run("render --scene " + (dir_ / "scene.json").string() + " --size 96x64 --out " + out_.string() +
+               " " + extra);
   }
 
   // The failure contract: exit 1, one message naming the file and the reason, no image.
   void expect_clear_failure(const CliRun& r, const std::string& file, const std::string& reason_part) {
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(file), std::string::npos) << "message should name " << file << ":\n" << r.output;
-    EXPECT_NE(r.output.find(reason_part), std::string::npos) << "message should say '" << reason_part << "':\n"
-                                                             << r.output;
+    EXPECT_NE(r.output.find(reason_part), std::string::npos)
+        << "message should say '" << reason_part << "':\n"
+        << r.output;
     EXPECT_FALSE(fs::exists(out_)) << "a failed render must not leave an image";
   }
 

@@ -1,8 +1,8 @@
 // @brief Locomotion: walk distance, snap turn about the head, fly, teleport rules, tabletop scale.
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "locomotion.hpp"
 #include "test_scenes.hpp"
@@ -140,7 +140,9 @@ TEST(Locomotion, TabletopScalesTheCampusByTheFactorAndPutsItOnTheTable) {
   in.tabletop_pressed = false;
   in.move = {0, 1};
   loco.update(in);
-  EXPECT_LT(glm::length(loco.stage().to_enu(XrVector3f{table_stage.x, table_stage.y, table_stage.z}) - centre), 1e-2f);
+  EXPECT_LT(
+      glm::length(loco.stage().to_enu(XrVector3f{table_stage.x, table_stage.y, table_stage.z}) - centre),
+      1e-2f);
   in.tabletop_pressed = true;
   in.move = {0, 0};
   loco.update(in);

@@ -1,17 +1,17 @@
 // @brief Panel logic without a GPU: pointer geometry, PanelUi driven by synthetic ImGui mouse
 // events (the PtfParams change), and the probe's values against known layer data.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
-
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "assets/scene/height_field.hpp"
 #include "panel/panel_ui.hpp"
 #include "panel/pointer.hpp"
 #include "panel/probe.hpp"
-#include "ptf/analytic_layers.hpp"
 #include "panel_ui_driver.hpp"
+#include "ptf/analytic_layers.hpp"
 #include "test_scenes.hpp"
 
 using namespace wifixr;
@@ -20,11 +20,14 @@ using namespace wifixr::app;
 namespace {
 const glm::vec2 kPixels(kPanelPx);
 
-PanelPlacement front_panel() { return place_in_front({0.0f, 1.65f, 0.0f}, {0.0f, 0.0f, -1.0f}); }
+PanelPlacement front_panel() {
+  return place_in_front({0.0f, 1.65f, 0.0f}, {0.0f, 0.0f, -1.0f});
+}
 }  // namespace
 
 TEST(PanelPlacement, StandsAheadOfTheHeadUprightAndFacingIt) {
-  const PanelPlacement p = place_in_front({1.0f, 1.6f, 2.0f}, glm::normalize(glm::vec3(1.0f, -0.5f, 0.0f)), 0.8f, 0.15f);
+  const PanelPlacement p =
+      place_in_front({1.0f, 1.6f, 2.0f}, glm::normalize(glm::vec3(1.0f, -0.5f, 0.0f)), 0.8f, 0.15f);
   EXPECT_NEAR(p.centre_m.x, 1.8f, 1e-5f);  // forward flattened: +x
   EXPECT_NEAR(p.centre_m.y, 1.45f, 1e-5f);
   EXPECT_NEAR(p.centre_m.z, 2.0f, 1e-5f);
@@ -78,7 +81,8 @@ TEST(PanelPointer, TriggerIsTheButtonOnlyWhenPulledOnThePanel) {
   EXPECT_TRUE(s.on_panel);
   EXPECT_TRUE(s.button_down);
   EXPECT_EQ(s.pixel, glm::vec2(10.0f, 20.0f));
-  EXPECT_TRUE(pointer_state(std::nullopt, true, m).button_down) << "a drag that leaves the panel keeps the button";
+  EXPECT_TRUE(pointer_state(std::nullopt, true, m).button_down)
+      << "a drag that leaves the panel keeps the button";
   EXPECT_FALSE(pointer_state(on, false, m).button_down);
   PointerMemory off;
   EXPECT_FALSE(pointer_state(std::nullopt, true, off).button_down);
@@ -159,14 +163,16 @@ TEST_F(PanelUiTest, EveryParameterHasAWidget) {
   click(rect("tab_surface").centre());
   for (const char* id : {"iso_dbm", "iso_width_db", "base_opacity", "step_m", "refine_step_m", "box_bottom_m",
                          "box_top_m", "front_clip_m"})
-    EXPECT_TRUE(rect(id).max.x > 0.0f && rect(id).max.y <= float(kPanelPx.y)) << id << " is drawn inside the panel";
+    EXPECT_TRUE(rect(id).max.x > 0.0f && rect(id).max.y <= float(kPanelPx.y))
+        << id << " is drawn inside the panel";
   click(rect("tab_shading").centre());
-  for (const char* id : {"silhouette_on", "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on",
-                         "specular_term", "specular_shininess", "intersection_on", "intersection_same_channel",
-                         "intersection_opacity", "intersection_color"})
+  for (const char* id : {"silhouette_on", "silhouette_band", "silhouette_alpha", "silhouette_term",
+                         "specular_on", "specular_term", "specular_shininess", "intersection_on",
+                         "intersection_same_channel", "intersection_opacity", "intersection_color"})
     EXPECT_TRUE(rect(id).max.y <= float(kPanelPx.y)) << id << " fits the panel";
   click(rect("tab_analytic").centre());
-  for (const char* id : {"analytic_mode", "threshold_dbm", "network_a", "network_b"}) EXPECT_TRUE(rect(id).max.x > 0.0f) << id;
+  for (const char* id : {"analytic_mode", "threshold_dbm", "network_a", "network_b"})
+    EXPECT_TRUE(rect(id).max.x > 0.0f) << id;
 }
 
 // --- Probe ------------------------------------------------------------------------------------

@@ -1,16 +1,16 @@
 // @brief The panel's "PTF files" tab without a GPU: PanelUi driven by synthetic ImGui mouse events
 // over a real PtfLibrary (real files, glslang compiles): the list switches PTFs, the widgets
 // follow the @param declarations and set values (persisted), errors show with the user's line.
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "../ptf/ptf_test_files.hpp"
 #include "panel/panel_ui.hpp"
+#include "panel_ui_driver.hpp"
 #include "ptf/analytic_layers.hpp"
 #include "ptf/ptf_library.hpp"
-#include "panel_ui_driver.hpp"
 #include "render/volume_renderer.hpp"
 
 using namespace wifixr;
@@ -33,8 +33,10 @@ const char* kAllTypes =
 class PanelPtfTab : public ::testing::Test, protected test::PanelUiDriver {
  protected:
   PanelPtfTab() : dir_("panel-ptf-tab"), compiler_(render::volume_ptf_host(), {}) {
-    test::write_text(dir_.path / "threshold.ptf.glsl", test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
-    test::write_text(dir_.path / "strongest.ptf.glsl", test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
+    test::write_text(dir_.path / "threshold.ptf.glsl",
+                     test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
+    test::write_text(dir_.path / "strongest.ptf.glsl",
+                     test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
     test::write_text(dir_.path / "all_types.ptf.glsl", kAllTypes);
     std::string broken = test::read_text(test::examples_dir() / "strongest.ptf.glsl");
     broken.replace(broken.find("int best = ptf_strongest(s);"), 28, "int best = ptf_strongest(s)");  // line 5
@@ -86,7 +88,8 @@ TEST_F(PanelPtfTab, ListsTheLibraryAndSwitchesOnClick) {
 }
 
 TEST_F(PanelPtfTab, ThresholdSliderSetsTheValueWhereClickedAndItPersists) {
-  for (const char* id : {"ptf_param_threshold_dbm", "ptf_param_width_db", "ptf_param_opacity", "ptf_param_highlight"})
+  for (const char* id :
+       {"ptf_param_threshold_dbm", "ptf_param_width_db", "ptf_param_opacity", "ptf_param_highlight"})
     EXPECT_TRUE(inside_panel(rect(id))) << id;
   click_slider("ptf_param_threshold_dbm", 0.0f);
   EXPECT_FLOAT_EQ(lib_->value("threshold_dbm")->v.x, -100.0f) << "the slider's left end is its minimum";
@@ -105,7 +108,8 @@ TEST_F(PanelPtfTab, ThresholdSliderSetsTheValueWhereClickedAndItPersists) {
 TEST_F(PanelPtfTab, EveryParameterTypeHasItsWidget) {
   click(rect("ptf_file_all_types").centre());
   ASSERT_EQ(lib_->current()->name, "all_types");
-  for (const char* id : {"ptf_param_gain", "ptf_param_count", "ptf_param_fade", "ptf_param_tint", "ptf_reset"})
+  for (const char* id :
+       {"ptf_param_gain", "ptf_param_count", "ptf_param_fade", "ptf_param_tint", "ptf_reset"})
     EXPECT_TRUE(inside_panel(rect(id))) << id;
   click(rect("ptf_param_fade").centre());
   EXPECT_EQ(lib_->value("fade")->v.x, 0.0f) << "the checkbox turns the bool off";
@@ -168,7 +172,8 @@ TEST_F(PanelPtfTab, ALongFileListScrollsAndItsLastFileCanBeClicked) {
   const WidgetRect box = rect("ptf_file_list");
   EXPECT_TRUE(inside_panel(box));
   EXPECT_LT(box.max.y - box.min.y, 0.5f * float(kPanelPx.y)) << "the box does not grow with the library";
-  EXPECT_TRUE(inside_panel(rect("ptf_param_threshold_dbm"))) << "the current PTF's parameters stay on the panel";
+  EXPECT_TRUE(inside_panel(rect("ptf_param_threshold_dbm")))
+      << "the current PTF's parameters stay on the panel";
   EXPECT_FALSE(ui_.widget_rect("ptf_file_z29")) << "the last file is below the box";
   const WidgetRect bar = rect("ptf_file_scrollbar");
   EXPECT_GE(bar.max.x - bar.min.x, 20.0f) << "a scrollbar wide enough for the laser";

@@ -27,7 +27,8 @@ constexpr std::uint32_t kPx = 96;
 
 class PlannerBackgroundGpu : public test::VulkanTest {};
 
-std::size_t pixels_differing(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int tolerance) {
+std::size_t pixels_differing(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                             int tolerance) {
   std::size_t n = 0;
   for (std::size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)
     for (int c = 0; c < 3; ++c)
@@ -63,7 +64,8 @@ TEST_F(PlannerBackgroundGpu, FramesKeepTheLastLayersWhileAJobComputesAndTheNextF
   ASSERT_TRUE(volume.ok()) << volume.error().message();
   render::OffscreenTarget target(ctx(), {kPx, kPx});
   render::FrameRing frames(ctx());
-  const render::View view = render::look_at_view({0.0f, -420.0f, 260.0f}, {0.0f, 0.0f, 20.0f}, render::symmetric_fov(60, 1.0f));
+  const render::View view =
+      render::look_at_view({0.0f, -420.0f, 260.0f}, {0.0f, 0.0f, 20.0f}, render::symmetric_fov(60, 1.0f));
   app::PlannerFrame last;
   // One walkthrough frame: the ImGui frame (the tab), the frame boundary, the passes.
   auto frame = [&](app::PointerState pointer = {}) {
@@ -125,7 +127,8 @@ TEST_F(PlannerBackgroundGpu, FramesKeepTheLastLayersWhileAJobComputesAndTheNextF
   const std::vector<std::uint8_t> after = frame();
   EXPECT_TRUE(last.swapped) << session.message();
   EXPECT_EQ(shown.networks.size(), 3u);
-  EXPECT_GT(pixels_differing(after, base, 2), std::size_t(kPx) * kPx / 50) << "the frame still shows the old layers";
+  EXPECT_GT(pixels_differing(after, base, 2), std::size_t(kPx) * kPx / 50)
+      << "the frame still shows the old layers";
   ASSERT_EQ(session.markers().size(), 1u);
   EXPECT_NEAR(session.markers()[0].position_enu_m.x, probe.x, 1e-3);
   EXPECT_EQ(session.changes().size(), 1u) << "the click on the disabled button queued nothing";

@@ -5,18 +5,18 @@
 // The head is 800 m above the campus looking down at it, so the whole campus lies inside both
 // views: lavapipe (CI's driver) mis-renders clipped primitives in multiview passes
 // (render::multiview_reliable, docs/STEREO.md), and this test checks our paths, not its clipper.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -42,8 +42,9 @@ WalkRun run_walk(const fs::path& dir, const std::string& stereo) {
                           (out / "core_validation.txt").string();
   const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (dir / "campus" / "scene.json").string() +
                           " --simulator --headless --validation --stereo " + stereo + " --frames " +
-                          std::to_string(kFrames) + " --path " + (dir / "above.txt").string() + " --capture " +
-                          (out / "captures").string() + " > " + (out / "run.log").string() + " 2>&1";
+                          std::to_string(kFrames) + " --path " + (dir / "above.txt").string() +
+                          " --capture " + (out / "captures").string() + " > " + (out / "run.log").string() +
+                          " 2>&1";
   WalkRun r;
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -68,7 +69,8 @@ class StereoPaths : public ::testing::Test {
     dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("stereo-paths-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const std::string gen = std::string(WIFIXR_EXE) + " generate-campus --seed 5 --trees 300 --map-px 512 --out " +
+    const std::string gen = std::string(WIFIXR_EXE) +
+                            " generate-campus --seed 5 --trees 300 --map-px 512 --out " +
                             (dir_ / "campus").string() + " > " + (dir_ / "generate.log").string() + " 2>&1";
     ASSERT_EQ(std::system(gen.c_str()), 0);
     // 800 m above the stage origin looking straight down: the 1 km campus fits in both eyes.
@@ -134,8 +136,10 @@ TEST_F(StereoPaths, MultiviewAndPerViewGiveTheSamePixels) {
     if (a.is_null() || b.is_null() || a["layers"].empty() || b["layers"].empty()) continue;
     for (int eye = 0; eye < 2; ++eye) {
       int wa = 0, ha = 0, wb = 0, hb = 0;
-      const auto pa = load_rgb(dir_ / "multiview" / "captures" / a["layers"][0]["views"][eye]["png"].get<std::string>(), wa, ha);
-      const auto pb = load_rgb(dir_ / "per-view" / "captures" / b["layers"][0]["views"][eye]["png"].get<std::string>(), wb, hb);
+      const auto pa = load_rgb(
+          dir_ / "multiview" / "captures" / a["layers"][0]["views"][eye]["png"].get<std::string>(), wa, ha);
+      const auto pb = load_rgb(
+          dir_ / "per-view" / "captures" / b["layers"][0]["views"][eye]["png"].get<std::string>(), wb, hb);
       ASSERT_EQ(wa, kEye);
       ASSERT_EQ(wb, kEye);
       std::size_t differing = 0, lit = 0;

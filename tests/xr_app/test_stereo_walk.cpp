@@ -2,40 +2,40 @@
 //
 // Runs the real executable through the real Khronos loader with the OpenXR core validation
 // layer and the Vulkan validation layer on, then reads the simulator's per-frame captures.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 
-#include <glm/gtc/quaternion.hpp>
-#include <glm/vec3.hpp>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "assets/scene/gltf_mesh.hpp"
 #include "assets/scene/scene.hpp"
+#include "golden_image.hpp"
 #include "scene_volume.hpp"
 #include "test_scenes.hpp"
-#include "golden_image.hpp"
 #include "vulkan_fixture.hpp"
 #include "walkthrough_views.hpp"
-#include "xr_script_support.hpp"
 #include "xr/stage_frame.hpp"
+#include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-constexpr int kEye = 192;      // small eyes: lavapipe renders 2 × 192² quickly
-constexpr int kFrames = 40;    // the walk's length in frames
+constexpr int kEye = 192;    // small eyes: lavapipe renders 2 × 192² quickly
+constexpr int kFrames = 40;  // the walk's length in frames
 // A thin red pole placed for the test, 0.1 m square, 3 m tall, at ENU (0.6, 4.0): the stage
 // origin is the manifest's look-at point (0, 0), so in stage space it stands at x = 0.6, z = −4.
 constexpr float kPoleEast = 0.6f, kPoleNorth = 4.0f, kPoleHalf = 0.05f, kPoleTop = 3.0f;
@@ -43,7 +43,9 @@ constexpr float kPoleEast = 0.6f, kPoleNorth = 4.0f, kPoleHalf = 0.05f, kPoleTop
 struct Image {
   int w = 0, h = 0, channels = 0;
   std::vector<std::uint16_t> px;  // 8-bit images widened, 16-bit kept
-  [[nodiscard]] std::uint16_t at(int x, int y, int c = 0) const { return px[(std::size_t(y) * w + x) * channels + c]; }
+  [[nodiscard]] std::uint16_t at(int x, int y, int c = 0) const {
+    return px[(std::size_t(y) * w + x) * channels + c];
+  }
 };
 
 Image load(const fs::path& p) {
@@ -64,7 +66,7 @@ Image load(const fs::path& p) {
 
 struct EyeView {
   glm::vec3 pos;
-  glm::quat rot;  // view → stage
+  glm::quat rot;     // view → stage
   float l, r, u, d;  // tangents of the FOV angles
   float near_m;
 };
@@ -91,8 +93,9 @@ class StereoWalk : public wifixr::test::VulkanTest {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const fs::path campus = dir_ / "campus";
-    const std::string gen = std::string(WIFIXR_EXE) + " generate-campus --seed 5 --trees 400 --map-px 1024 --out " +
-                            campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1";
+    const std::string gen = std::string(WIFIXR_EXE) +
+                            " generate-campus --seed 5 --trees 400 --map-px 1024 --out " + campus.string() +
+                            " > " + (dir_ / "generate.log").string() + " 2>&1";
     ASSERT_EQ(std::system(gen.c_str()), 0);
     auto buildings = wifixr::assets::load_gltf_mesh(campus / "buildings.glb");
     ASSERT_TRUE(buildings.ok()) << buildings.error().message();
@@ -115,9 +118,10 @@ class StereoWalk : public wifixr::test::VulkanTest {
                             " XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME=" +
                             (dir_ / "core_validation.txt").string();
     const std::string cmd = env + " " + WIFIXR_EXE + " --scene " + (campus / "scene.json").string() +
-                            " --simulator --headless --validation --frames " +
-                            std::to_string(kFrames) + " --path " + (dir_ / "walk.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() + " --capture " +
-                            (dir_ / "captures").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
+                            " --simulator --headless --validation --frames " + std::to_string(kFrames) +
+                            " --path " + (dir_ / "walk.txt").string() + " --trace " +
+                            (dir_ / "trace.jsonl").string() + " --capture " + (dir_ / "captures").string() +
+                            " > " + (dir_ / "run.log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::stringstream log;
@@ -126,7 +130,8 @@ class StereoWalk : public wifixr::test::VulkanTest {
   }
 
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);  // keep evidence of failures
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed())
+      fs::remove_all(dir_);  // keep evidence of failures
   }
 
   static std::vector<int> captured_frames() {
@@ -163,15 +168,17 @@ TEST_F(StereoWalk, FramesAndSessionStatesMatchTheScript) {
   ASSERT_EQ(exit_code_, 0) << log_;
   // The simulator ends the session after kFrames frames; the app renders every frame it may.
   EXPECT_NE(log_.find("(" + std::to_string(kFrames) + " in all)"), std::string::npos) << log_;
-  EXPECT_NE(log_.find("session states: XR_SESSION_STATE_IDLE XR_SESSION_STATE_READY XR_SESSION_STATE_SYNCHRONIZED "
-                      "XR_SESSION_STATE_VISIBLE XR_SESSION_STATE_FOCUSED XR_SESSION_STATE_VISIBLE "
-                      "XR_SESSION_STATE_SYNCHRONIZED XR_SESSION_STATE_STOPPING XR_SESSION_STATE_IDLE "
-                      "XR_SESSION_STATE_EXITING"),
-            std::string::npos)
+  EXPECT_NE(
+      log_.find("session states: XR_SESSION_STATE_IDLE XR_SESSION_STATE_READY XR_SESSION_STATE_SYNCHRONIZED "
+                "XR_SESSION_STATE_VISIBLE XR_SESSION_STATE_FOCUSED XR_SESSION_STATE_VISIBLE "
+                "XR_SESSION_STATE_SYNCHRONIZED XR_SESSION_STATE_STOPPING XR_SESSION_STATE_IDLE "
+                "XR_SESSION_STATE_EXITING"),
+      std::string::npos)
       << log_;
   const auto frames = captured_frames();
   ASSERT_GE(frames.size(), std::size_t(kFrames - 2));
-  for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i], frames[i - 1] + 1) << "frames are contiguous";
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    EXPECT_EQ(frames[i], frames[i - 1] + 1) << "frames are contiguous";
 }
 
 TEST_F(StereoWalk, BothEyesRenderedEveryCapturedFrameNotBlankNotIdentical) {
@@ -195,7 +202,8 @@ TEST_F(StereoWalk, BothEyesRenderedEveryCapturedFrameNotBlankNotIdentical) {
         if (left.at(x, y, 0) != right.at(x, y, 0) || left.at(x, y, 1) != right.at(x, y, 1)) ++differing;
       }
     EXPECT_GT(colours.size(), 40u) << "frame " << f << ": the left eye looks blank";
-    EXPECT_GT(differing, std::size_t(kEye * kEye / 100)) << "frame " << f << ": both eyes show the same image";
+    EXPECT_GT(differing, std::size_t(kEye * kEye / 100))
+        << "frame " << f << ": both eyes show the same image";
   }
   EXPECT_GE(with_layers, kFrames - 2);
 }
@@ -209,7 +217,8 @@ glm::vec3 project(const EyeView& e, glm::vec3 p_stage) {
   return {(tx - e.l) / (e.r - e.l) * kEye, (e.u - ty) / (e.u - e.d) * kEye, -p.z};
 }
 bool is_pole_red(const Image& img, int x, int y) {
-  return img.at(x, y, 0) > 90 && img.at(x, y, 1) < img.at(x, y, 0) / 3 && img.at(x, y, 2) < img.at(x, y, 0) / 3;
+  return img.at(x, y, 0) > 90 && img.at(x, y, 1) < img.at(x, y, 0) / 3 &&
+         img.at(x, y, 2) < img.at(x, y, 0) / 3;
 }
 }  // namespace
 
@@ -230,14 +239,16 @@ TEST_F(StereoWalk, LandmarkDisparityMatchesIpdAndDepth) {
       const Image depth = load(dir_ / "captures" / views[eye]["depth"]["png"].get<std::string>());
       const glm::vec3 axis = project(e, {kPoleEast, 1.65f, -kPoleNorth});  // at eye height
       const int row = int(axis.y);
-      ASSERT_TRUE(row >= 0 && row < kEye && axis.x > 0 && axis.x < kEye) << "frame " << f << ": pole out of view";
+      ASSERT_TRUE(row >= 0 && row < kEye && axis.x > 0 && axis.x < kEye)
+          << "frame " << f << ": pole out of view";
       // The red run on that row nearest the predicted column.
       int best_first = -1, best_last = -1;
       for (int x = 0; x < kEye; ++x) {
         if (!is_pole_red(color, x, row)) continue;
         int last = x;
         while (last + 1 < kEye && is_pole_red(color, last + 1, row)) ++last;
-        if (best_first < 0 || std::abs((x + last) / 2.0 - axis.x) < std::abs((best_first + best_last) / 2.0 - axis.x)) {
+        if (best_first < 0 ||
+            std::abs((x + last) / 2.0 - axis.x) < std::abs((best_first + best_last) / 2.0 - axis.x)) {
           best_first = x;
           best_last = last;
         }
@@ -258,8 +269,10 @@ TEST_F(StereoWalk, LandmarkDisparityMatchesIpdAndDepth) {
         EXPECT_NEAR(top_row[eye], tip.y, 1.5f) << "frame " << f << " eye " << eye << ": pole top";
       }
     }
-    EXPECT_LE(std::abs(top_row[0] - top_row[1]), 1.0f) << "frame " << f << ": vertical disparity (or both out of view)";
-    EXPECT_GT(measured_x[0] - measured_x[1], 1.0f) << "frame " << f << ": a near pole sits further right in the left eye";
+    EXPECT_LE(std::abs(top_row[0] - top_row[1]), 1.0f)
+        << "frame " << f << ": vertical disparity (or both out of view)";
+    EXPECT_GT(measured_x[0] - measured_x[1], 1.0f)
+        << "frame " << f << ": a near pole sits further right in the left eye";
   }
 }
 
@@ -354,8 +367,10 @@ TEST_F(StereoWalk, EachEyeUsesItsOwnViewForThePtf) {
     // 3 cm of eye offset moves silhouette rims and highlights by a pixel or so on a 192² eye:
     // a few hundred pixels, against (almost) none for the eye's own view.
     EXPECT_LT(vs_own, pixels / 500) << "eye " << eye << " vs its own view";
-    EXPECT_GT(vs_centre, 2 * vs_own + pixels / 400) << "eye " << eye << " vs the centre eye (own: " << vs_own << ")";
-    EXPECT_GT(vs_other, 2 * vs_own + pixels / 200) << "eye " << eye << " vs the other eye (own: " << vs_own << ")";
+    EXPECT_GT(vs_centre, 2 * vs_own + pixels / 400)
+        << "eye " << eye << " vs the centre eye (own: " << vs_own << ")";
+    EXPECT_GT(vs_other, 2 * vs_own + pixels / 200)
+        << "eye " << eye << " vs the other eye (own: " << vs_own << ")";
   }
 }
 
@@ -367,10 +382,12 @@ TEST_F(StereoWalk, PerEyeCapturesMatchGoldens) {
     for (int eye = 0; eye < 2; ++eye) {
       const Image capture = load(dir_ / "captures" / views[eye]["png"].get<std::string>());
       ASSERT_EQ(capture.w, kEye);
-      wifixr::assets::Rgba8Image actual{std::uint32_t(capture.w), std::uint32_t(capture.h),
-                                        std::vector<std::uint8_t>(std::size_t(capture.w) * capture.h * 4, 255)};
+      wifixr::assets::Rgba8Image actual{
+          std::uint32_t(capture.w), std::uint32_t(capture.h),
+          std::vector<std::uint8_t>(std::size_t(capture.w) * capture.h * 4, 255)};
       for (std::size_t i = 0; i < std::size_t(capture.w) * capture.h; ++i)
-        for (int c = 0; c < 3; ++c) actual.pixels[i * 4 + c] = std::uint8_t(capture.px[i * capture.channels + c]);
+        for (int c = 0; c < 3; ++c)
+          actual.pixels[i * 4 + c] = std::uint8_t(capture.px[i * capture.channels + c]);
       char name[64];
       std::snprintf(name, sizeof name, "stereo_walk_f%02d_%s", f, eye == 0 ? "left" : "right");
       // Same tolerance as the scene goldens: lavapipe is deterministic, but leave room for

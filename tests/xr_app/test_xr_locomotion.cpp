@@ -1,16 +1,16 @@
 // @brief Locomotion through OpenXR: scripted controllers on the simulator move the user as expected.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
-
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <sstream>
 
 #include "assets/scene/gltf_mesh.hpp"
 #include "assets/scene/height_field.hpp"
@@ -32,10 +32,11 @@ class XrLocomotion : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     campus_ = dir_ / "campus";
-    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                           campus_.string() + " > /dev/null")
-                              .c_str()),
-              0);
+    ASSERT_EQ(
+        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                     campus_.string() + " > /dev/null")
+                        .c_str()),
+        0);
     // One sample per frame (the simulator's per-frame timing): still, walk 45 frames, still,
     // tabletop on and off, then aim the right controller level (north) and press/release A.
     std::ofstream path(dir_ / "controls.txt");
@@ -48,12 +49,13 @@ class XrLocomotion : public ::testing::Test {
       path << " right.a=" << (f >= 75 && f < 80 ? 1 : 0) << "\n";
     }
     path.close();
-    const std::string cmd = "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
-                            " WIFIXR_SIM_EYE_WIDTH_PX=64 WIFIXR_SIM_EYE_HEIGHT_PX=64 WIFIXR_SIM_PACING=fast " +
-                            "WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " +
-                            WIFIXR_EXE + " --scene " + (campus_ / "scene.json").string() +
-                            " --simulator --headless --frames 100 --path " + (dir_ / "controls.txt").string() +
-                            " --trace " + (dir_ / "trace.jsonl").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
+    const std::string cmd =
+        "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
+        " WIFIXR_SIM_EYE_WIDTH_PX=64 WIFIXR_SIM_EYE_HEIGHT_PX=64 WIFIXR_SIM_PACING=fast " +
+        "WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " + WIFIXR_EXE +
+        " --scene " + (campus_ / "scene.json").string() + " --simulator --headless --frames 100 --path " +
+        (dir_ / "controls.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() + " > " +
+        (dir_ / "run.log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::ifstream trace(dir_ / "trace.jsonl");
@@ -113,7 +115,8 @@ TEST_F(XrLocomotion, TeleportLandsOnTheGroundOutsideBuildings) {
   ASSERT_EQ(exit_code_, 0) << log();
   const glm::vec3 before = frames_[74].head, after = frames_[90].head;
   const float jump = glm::length(glm::vec2(after - before));
-  EXPECT_GT(jump, 4.0f) << "the user teleported forward (a level 12 m/s arc from 1.3 m lands about 6 m ahead)";
+  EXPECT_GT(jump, 4.0f)
+      << "the user teleported forward (a level 12 m/s arc from 1.3 m lands about 6 m ahead)";
   EXPECT_NEAR(after.z, 1.65f, 1e-3f) << "feet on the ground: head at eye height";
   EXPECT_GT(after.y, before.y) << "the arc points north";
   auto mesh = wifixr::assets::load_gltf_mesh(campus_ / "buildings.glb");

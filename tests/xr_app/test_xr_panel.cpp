@@ -2,21 +2,21 @@
 // right controller points at one network's checkbox and pulls the trigger, and the next captures
 // show that network gone (they match an offline render without it, and differ from one with it).
 // Runs with the OpenXR core validation layer and the Vulkan validation layer on.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <string>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <sstream>
+#include <string>
 
 #include "assets/scene/scene.hpp"
 #include "panel/panel_ui.hpp"
@@ -46,7 +46,8 @@ constexpr int kBefore = 2, kPanelBefore = 6, kPanelAfter = 13, kAfter = 17;
 const glm::vec3 kHead{0.0f, 1.65f, 0.0f};
 const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
 
-std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba, int tolerance) {
+std::size_t differing(const std::vector<std::uint8_t>& a_rgb, const std::vector<std::uint8_t>& b_rgba,
+                      int tolerance) {
   return test::pixels_differing(a_rgb, 3, b_rgba, 4, std::size_t(kEye) * kEye, tolerance);
 }
 
@@ -67,10 +68,11 @@ class XrPanel : public test::VulkanTest {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const fs::path campus = dir_ / "campus";
-    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                           campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                              .c_str()),
-              0);
+    ASSERT_EQ(
+        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                     campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
+                        .c_str()),
+        0);
     auto scene = assets::load_scene(campus / "scene.json");
     ASSERT_TRUE(scene.ok()) << scene.error().message();
     scene_ = std::make_unique<assets::Scene>(std::move(scene).value());
@@ -108,7 +110,8 @@ class XrPanel : public test::VulkanTest {
     const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
     {
       const glm::vec3 o = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-      const auto hit = app::hit_panel(panel, glm::vec2(app::kPanelPx), o, grip * aim_in_grip * glm::vec3(0, 0, -1));
+      const auto hit =
+          app::hit_panel(panel, glm::vec2(app::kPanelPx), o, grip * aim_in_grip * glm::vec3(0, 0, -1));
       ASSERT_TRUE(hit);
       ASSERT_LT(glm::length(hit->pixel - rect->centre()), 0.5f) << "the scripted ray meets the checkbox";
     }
@@ -120,14 +123,22 @@ class XrPanel : public test::VulkanTest {
            << " left.menu=" << (f == kShowFrame || f == kHideFrame ? 1 : 0)
            << " right.trigger=" << (f >= kPullFrame && f < kReleaseFrame ? 1 : 0) << "\n";
     path.close();
-    const auto run = test::run_scripted_walkthrough(
-        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus / "scene.json", dir_ / "panel.txt", kEye, kFrames,
-         {kBefore, kPanelBefore, kPanelAfter, kAfter}, "", ""});
+    const auto run = test::run_scripted_walkthrough({WIFIXR_EXE,
+                                                     WIFIXR_SIMULATOR_MANIFEST,
+                                                     dir_,
+                                                     campus / "scene.json",
+                                                     dir_ / "panel.txt",
+                                                     kEye,
+                                                     kFrames,
+                                                     {kBefore, kPanelBefore, kPanelAfter, kAfter},
+                                                     "",
+                                                     ""});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
+        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
       fs::remove_all(dir_);
     offline_.reset();
     scene_.reset();
@@ -148,8 +159,8 @@ class XrPanel : public test::VulkanTest {
     const test::CapturedEye e = test::captured_eye(v);
     const auto stage = test::traced_stage(dir_ / "trace.jsonl", f);
     EXPECT_TRUE(stage) << "no trace line for frame " << f;
-    return offline_->render(test::stage_eye_view(stage.value_or(app::StageFrame{}), e.pos_stage, e.rot_stage, e.fov),
-                            params);
+    return offline_->render(
+        test::stage_eye_view(stage.value_or(app::StageFrame{}), e.pos_stage, e.rot_stage, e.fov), params);
   }
 
   static fs::path dir_;
@@ -177,7 +188,8 @@ TEST_F(XrPanel, BeforeThePanelEveryNetworkIsDrawn) {
   ASSERT_EQ(exit_code_, 0) << log_;
   const std::size_t pixels = std::size_t(kEye) * kEye;
   for (int eye = 0; eye < 2; ++eye) {
-    EXPECT_LT(differing(capture(kBefore, eye).px, offline(kBefore, eye, volume_->params), 2), pixels / 500) << eye;
+    EXPECT_LT(differing(capture(kBefore, eye).px, offline(kBefore, eye, volume_->params), 2), pixels / 500)
+        << eye;
   }
 }
 

@@ -13,24 +13,24 @@
 //      result (and not the base), and the metrics shown change as the fields say.
 // The run passes --planner-in-frame: the fit and each what-if finish inside the frame that asks,
 // so captures by frame number are deterministic (the background path: test_planner_background).
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
-
-#include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "assets/analysis/footprints.hpp"
 #include "assets/bake/layers.hpp"
@@ -106,7 +106,8 @@ bool pixel_differs(const std::vector<std::uint8_t>& rgb, const std::vector<std::
   return false;
 }
 
-std::size_t differing(const std::vector<std::uint8_t>& rgb, const std::vector<std::uint8_t>& rgba, int tolerance) {
+std::size_t differing(const std::vector<std::uint8_t>& rgb, const std::vector<std::uint8_t>& rgba,
+                      int tolerance) {
   return test::pixels_differing(rgb, 3, rgba, 4, std::size_t(kEye) * kEye, tolerance);
 }
 
@@ -116,7 +117,9 @@ void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
   dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
 }
 
-double field_dbm(glm::dvec2 p, glm::dvec2 centre) { return std::max(-100.0, -40.0 - 0.45 * glm::length(p - centre)); }
+double field_dbm(glm::dvec2 p, glm::dvec2 centre) {
+  return std::max(-100.0, -40.0 - 0.45 * glm::length(p - centre));
+}
 
 class XrPlanner : public test::VulkanTest {
  protected:
@@ -125,10 +128,11 @@ class XrPlanner : public test::VulkanTest {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     campus_ = dir_ / "campus";
-    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                           campus_.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                              .c_str()),
-              0);
+    ASSERT_EQ(
+        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                     campus_.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
+                        .c_str()),
+        0);
     auto plain = assets::load_scene(campus_ / "scene.json");
     ASSERT_TRUE(plain.ok()) << plain.error().message();
     const assets::HeightField heights(plain->buildings);
@@ -151,7 +155,8 @@ class XrPlanner : public test::VulkanTest {
     L.origin = plain->manifest.origin;
     const auto lo = plain->map.corners_enu_m[0], hi = plain->map.corners_enu_m[2];
     L.grid = assets::grid_covering(std::min(double(lo.x), double(hi.x)), std::min(double(lo.y), double(hi.y)),
-                                   std::max(double(lo.x), double(hi.x)), std::max(double(lo.y), double(hi.y)), kCell);
+                                   std::max(double(lo.x), double(hi.x)), std::max(double(lo.y), double(hi.y)),
+                                   kCell);
     assets::set_geographic_bounds(L);
     L.clamp_min_dbm = -120.0f;
     L.clamp_max_dbm = 0.0f;
@@ -181,9 +186,11 @@ class XrPlanner : public test::VulkanTest {
     const assets::Transmitter tx{{a_.x, a_.y, model.params().receiver_height_m + 2.0}, 18.0, 2437};
     fs::create_directories(campus_ / "survey");
     std::ofstream csv(campus_ / "survey" / "alpha.csv");
-    csv << "WigleWifi-1.6,appRelease=test,model=test,release=1,device=test,display=test,board=test,brand=test,star=Sol,"
+    csv << "WigleWifi-1.6,appRelease=test,model=test,release=1,device=test,display=test,board=test,brand="
+           "test,star=Sol,"
            "body=3,subBody=0\n"
-           "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+           "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,"
+           "AltitudeMeters,"
            "AccuracyMeters,RCOIs,MfgrId,Type\n";
     int n = 0;
     for (double r = 8.0; r <= 80.0; r += 8.0)
@@ -192,9 +199,11 @@ class XrPlanner : public test::VulkanTest {
         const glm::dvec2 p = a_ + r * glm::dvec2(std::cos(t), std::sin(t));
         const auto g = plain->frame.to_geo({p.x, p.y, 0.0});
         char line[256];
-        std::snprintf(line, sizeof line, "%s,alpha,[WPA2-PSK-CCMP][ESS],2026-04-14 10:%02d:%02d,6,2437,%d,%.7f,%.7f,10.0,3.0,,,WIFI\n",
-                      kAlphaBssid, (n / 60) % 60, n % 60, int(std::lround(model.rssi_dbm(tx, p.x, p.y))), g.lat_deg,
-                      g.lon_deg);
+        std::snprintf(
+            line, sizeof line,
+            "%s,alpha,[WPA2-PSK-CCMP][ESS],2026-04-14 10:%02d:%02d,6,2437,%d,%.7f,%.7f,10.0,3.0,,,WIFI\n",
+            kAlphaBssid, (n / 60) % 60, n % 60, int(std::lround(model.rssi_dbm(tx, p.x, p.y))), g.lat_deg,
+            g.lon_deg);
         csv << line;
       }
     csv.close();
@@ -222,7 +231,8 @@ class XrPlanner : public test::VulkanTest {
     app::PlannerTab tab(session_.get());
     ui.set_planner_tab(&tab);
     ptf::PtfParams params = volume_->params;
-    for (int i = 0; i < 2; ++i) ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);  // tab bars settle a frame late
+    for (int i = 0; i < 2; ++i)
+      ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);  // tab bars settle a frame late
     const auto tab_rect = ui.widget_rect("tab_planner");
     ASSERT_TRUE(tab_rect);
     for (int down : {0, 1, 1, 0, 0, 0}) {
@@ -231,28 +241,32 @@ class XrPlanner : public test::VulkanTest {
     }
     for (const char* id : {"planner_add_ap", "planner_markers", "planner_disable"}) {
       const auto r = ui.widget_rect(id);
-      ASSERT_TRUE(r) << id << " (planner_markers " << bool(ui.widget_rect("planner_markers")) << ", tab_networks "
-                     << bool(ui.widget_rect("tab_networks")) << ", net_enable_0 " << bool(ui.widget_rect("net_enable_0"))
-                     << "): " << session_->message();
+      ASSERT_TRUE(r) << id << " (planner_markers " << bool(ui.widget_rect("planner_markers"))
+                     << ", tab_networks " << bool(ui.widget_rect("tab_networks")) << ", net_enable_0 "
+                     << bool(ui.widget_rect("net_enable_0")) << "): " << session_->message();
       rects_[id] = *r;
     }
     rects_["tab_planner"] = *tab_rect;
 
     const app::PanelPlacement panel = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
-    auto on_panel = [&](const char* id) { return panel.point_at_pixel(rects_[id].centre(), glm::vec2(app::kPanelPx)); };
+    auto on_panel = [&](const char* id) {
+      return panel.point_at_pixel(rects_[id].centre(), glm::vec2(app::kPanelPx));
+    };
     // The ground point P: 3.5 m ahead, 2 m left (stage frame: y up), a ray below the panel.
     const glm::vec3 ground_stage{-2.0f, 0.0f, -3.5f};
     const glm::vec3 ground_enu = start_.to_enu(XrVector3f{ground_stage.x, ground_stage.y, ground_stage.z});
     ASSERT_LE(heights.height_at(ground_enu.x, ground_enu.y), 0.0f) << "P lies in a building";
-    std::map<Aim, glm::quat> grips = {{Aim::tab, test::grip_aiming_at(kGrip, on_panel("tab_planner"))},
-                                      {Aim::add, test::grip_aiming_at(kGrip, on_panel("planner_add_ap"))},
-                                      {Aim::markers, test::grip_aiming_at(kGrip, on_panel("planner_markers"))},
-                                      {Aim::disable, test::grip_aiming_at(kGrip, on_panel("planner_disable"))},
-                                      {Aim::ground, test::grip_aiming_at(kGrip, ground_stage)}};
+    std::map<Aim, glm::quat> grips = {
+        {Aim::tab, test::grip_aiming_at(kGrip, on_panel("tab_planner"))},
+        {Aim::add, test::grip_aiming_at(kGrip, on_panel("planner_add_ap"))},
+        {Aim::markers, test::grip_aiming_at(kGrip, on_panel("planner_markers"))},
+        {Aim::disable, test::grip_aiming_at(kGrip, on_panel("planner_disable"))},
+        {Aim::ground, test::grip_aiming_at(kGrip, ground_stage)}};
     {
       glm::vec3 o, d;
       aim_ray(grips[Aim::ground], o, d);
-      ASSERT_FALSE(app::hit_panel(panel, glm::vec2(app::kPanelPx), o, d)) << "the ground ray passes the panel";
+      ASSERT_FALSE(app::hit_panel(panel, glm::vec2(app::kPanelPx), o, d))
+          << "the ground ray passes the panel";
       const glm::vec3 oe = start_.to_enu(XrVector3f{o.x, o.y, o.z});
       const glm::vec3 de = glm::normalize(start_.to_enu(XrVector3f{o.x + d.x, o.y + d.y, o.z + d.z}) - oe);
       auto hit = app::ray_hit_ground(oe, de, heights, volume_->params.ground_z_m);
@@ -269,17 +283,26 @@ class XrPlanner : public test::VulkanTest {
     for (std::size_t f = 0; f < steps.size(); ++f) {
       const glm::quat g = grips[steps[f].aim];
       path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << test::quat_text(g)
-           << " left.menu=" << (steps[f].menu ? 1 : 0) << " right.trigger=" << (steps[f].trigger ? 1 : 0) << "\n";
+           << " left.menu=" << (steps[f].menu ? 1 : 0) << " right.trigger=" << (steps[f].trigger ? 1 : 0)
+           << "\n";
     }
     path.close();
-    const auto run = test::run_scripted_walkthrough(
-        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus_ / "scene.json", dir_ / "planner.txt", kEye,
-         int(steps.size()), {kBase, kMarkersOn, kMarkersOff, kAfter}, "", "--planner-in-frame"});
+    const auto run = test::run_scripted_walkthrough({WIFIXR_EXE,
+                                                     WIFIXR_SIMULATOR_MANIFEST,
+                                                     dir_,
+                                                     campus_ / "scene.json",
+                                                     dir_ / "planner.txt",
+                                                     kEye,
+                                                     int(steps.size()),
+                                                     {kBase, kMarkersOn, kMarkersOff, kAfter},
+                                                     "",
+                                                     "--planner-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
+        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
       fs::remove_all(dir_);
     session_.reset();
     volume_.reset();
@@ -291,12 +314,15 @@ class XrPlanner : public test::VulkanTest {
     std::snprintf(name, sizeof name, "frame_%06d.json", f);
     return json::parse(std::ifstream(dir_ / "captures" / name))["layers"][0]["views"][eye];
   }
-  static RgbImage capture(int f, int eye) { return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>()); }
+  static RgbImage capture(int f, int eye) {
+    return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>());
+  }
   static render::View eye_view(int f, int eye) {
     const test::CapturedEye e = test::captured_eye(view_json(f, eye));
     return test::stage_eye_view(start_, e.pos_stage, e.rot_stage, e.fov);
   }
-  std::vector<std::uint8_t> offline(int f, int eye, const ptf::WifiLayers& layers, const ptf::PtfParams& params) {
+  std::vector<std::uint8_t> offline(int f, int eye, const ptf::WifiLayers& layers,
+                                    const ptf::PtfParams& params) {
     if (!offline_) offline_ = std::make_unique<test::OfflineEyes>(ctx(), *scene_, volume_->layers, kEye);
     return offline_->render(eye_view(f, eye), params, &layers);
   }
@@ -356,7 +382,8 @@ TEST_F(XrPlanner, RunEndsCleanlyWithNoValidationReports) {
 
 TEST_F(XrPlanner, TheEstimatedAccessPointIsNearTheSurveyedOne) {
   const auto& ap = session_->access_points().front();
-  std::printf("estimated AP %.1f m from the true one (± %.1f m)\n", glm::length(ap.position_m - a_), ap.uncertainty_m);
+  std::printf("estimated AP %.1f m from the true one (± %.1f m)\n", glm::length(ap.position_m - a_),
+              ap.uncertainty_m);
   EXPECT_LT(glm::length(ap.position_m - a_), 3.0);
 }
 
@@ -384,9 +411,11 @@ TEST_F(XrPlanner, AMarkerStandsAtTheEstimatedAccessPointAndGoesWhenSwitchedOff) 
     const glm::ivec2 c(glm::round(*top + glm::vec2(0.0f, 1.0f)));
     bool hit = false;
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) hit = hit || pixel_differs(on.px, plain, std::size_t(c.y + dy) * kEye + c.x + dx, 8);
+      for (int dx = -1; dx <= 1; ++dx)
+        hit = hit || pixel_differs(on.px, plain, std::size_t(c.y + dy) * kEye + c.x + dx, 8);
     EXPECT_TRUE(hit) << "eye " << eye;
-    EXPECT_LT(differing(capture(kMarkersOff, eye).px, offline(kMarkersOff, eye, volume_->layers, volume_->params), 2),
+    EXPECT_LT(differing(capture(kMarkersOff, eye).px,
+                        offline(kMarkersOff, eye, volume_->layers, volume_->params), 2),
               pixels / 500)
         << "eye " << eye << ": the marker is still drawn after switching it off";
   }
@@ -411,7 +440,8 @@ TEST_F(XrPlanner, AVirtualApAndADisabledNetworkChangeTheNextCapturesAsThePlanner
   const std::size_t pixels = std::size_t(kEye) * kEye;
   for (int eye = 0; eye < 2; ++eye) {
     const RgbImage after = capture(kAfter, eye);
-    EXPECT_LT(differing(after.px, offline(kAfter, eye, *after_layers, after_params), 2), pixels / 500) << "eye " << eye;
+    EXPECT_LT(differing(after.px, offline(kAfter, eye, *after_layers, after_params), 2), pixels / 500)
+        << "eye " << eye;
     EXPECT_GT(differing(after.px, offline(kAfter, eye, volume_->layers, volume_->params), 2), pixels / 50)
         << "eye " << eye << ": the capture still shows the base layers";
   }
@@ -439,7 +469,8 @@ TEST_F(XrPlanner, TheMetricsShownChangeAsTheFieldsSay) {
   EXPECT_NEAR(base->dead_zone_area_m2, region - (covered_a + covered_b) * cell, 0.5);
   EXPECT_NEAR(covered_a * cell, M_PI * kCoverR * kCoverR, 0.05 * M_PI * kCoverR * kCoverR);
 
-  const double dead_add = number_after(lines[0], "dead zones"), dead_dis = number_after(lines[1], "dead zones");
+  const double dead_add = number_after(lines[0], "dead zones"),
+               dead_dis = number_after(lines[1], "dead zones");
   const double co_add = number_after(lines[0], "co-channel"), co_dis = number_after(lines[1], "co-channel");
   // A virtual AP on alpha's channel, some 40–120 m from A: dead zones shrink, and where both are
   // audible (≥ −85 dBm) the two channel-6 networks contend.
@@ -481,7 +512,8 @@ TEST_F(XrPlanner, AWhatIfThatCannotBeDoneSaysWhyAndChangesNothing) {
   const std::string before = s.summary();
   EXPECT_FALSE(s.apply_text("disable nosuch/ch6"));
   EXPECT_NE(s.message().find("unknown network 'nosuch/ch6'"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("alpha/ch6"), std::string::npos) << "the message lists the known networks: " << s.message();
+  EXPECT_NE(s.message().find("alpha/ch6"), std::string::npos)
+      << "the message lists the known networks: " << s.message();
   EXPECT_FALSE(s.apply_text("channel alpha/ch6 40"));
   EXPECT_NE(s.message().find("not a 2.4GHz channel"), std::string::npos) << s.message();
   EXPECT_FALSE(s.apply_text("move 02:a1:b2:00:00:99 10,10"));

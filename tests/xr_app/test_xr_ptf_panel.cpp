@@ -6,21 +6,21 @@
 // drawn in red where the tab puts it. The run uses --ptf-in-frame, so a switch is drawn at a known
 // frame (in the background mode the frame it appears in depends on the machine's speed; the GPU
 // test PtfGpu.BackgroundReloadKeepsDrawingTheOldPtfUntilTheNewOneIsReady covers that mode).
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <string>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <sstream>
+#include <string>
 
 #include "../ptf/ptf_test_files.hpp"
 #include "panel/panel_ui.hpp"
@@ -29,8 +29,8 @@
 #include "ptf/ptf_library.hpp"
 #include "render/view.hpp"
 #include "render/volume_renderer.hpp"
-#include "xr/stage_frame.hpp"
 #include "walkthrough_views.hpp"
+#include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
@@ -48,7 +48,8 @@ constexpr int kC0 = 2, kC1 = 3;
 constexpr int kShowTab = 4, kPullTab = 6, kReleaseTab = 8;
 constexpr int kAimSlider = 9, kPullSlider = 10, kReleaseSlider = 12, kHide1 = 13;
 constexpr int kC2 = 15;
-constexpr int kShow2 = 16, kP0 = 17, kAimStrongest = 18, kPullStrongest = 19, kReleaseStrongest = 21, kHide2 = 22;
+constexpr int kShow2 = 16, kP0 = 17, kAimStrongest = 18, kPullStrongest = 19, kReleaseStrongest = 21,
+              kHide2 = 22;
 constexpr int kC3 = 24;
 constexpr int kShow3 = 25, kPullBroken = 26, kReleaseBroken = 28, kAimAway = 29;
 constexpr int kP1 = 31, kFrames = 32;
@@ -70,13 +71,16 @@ class XrPtfPanel : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "ptfs");
     const fs::path campus = dir_ / "campus";
-    ASSERT_EQ(std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                           campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                              .c_str()),
-              0);
+    ASSERT_EQ(
+        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
+                     campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
+                        .c_str()),
+        0);
     const fs::path ptfs = dir_ / "ptfs";
-    test::write_text(ptfs / "threshold.ptf.glsl", test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
-    test::write_text(ptfs / "strongest.ptf.glsl", test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
+    test::write_text(ptfs / "threshold.ptf.glsl",
+                     test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
+    test::write_text(ptfs / "strongest.ptf.glsl",
+                     test::read_text(test::examples_dir() / "strongest.ptf.glsl"));
     std::string broken = test::read_text(test::examples_dir() / "strongest.ptf.glsl");
     broken.replace(broken.find("int best = ptf_strongest(s);"), 28, "int best = ptf_strongest(s)");  // line 5
     test::write_text(ptfs / "broken.ptf.glsl", broken);
@@ -120,28 +124,39 @@ class XrPtfPanel : public ::testing::Test {
     EXPECT_NE(ui.widget_text("ptf_error").value_or("").find("broken.ptf.glsl:6:"), std::string::npos);
 
     panel_ = app::place_in_front(kHead, {0.0f, 0.0f, -1.0f});
-    const auto aim_at = [&](glm::vec2 px) { return test::quat_text(test::grip_aiming_at(kGrip, panel_.point_at_pixel(px, glm::vec2(app::kPanelPx)))); };
-    const std::string at_tab = aim_at(tab_px_), at_slider = aim_at(slider_px_), at_strongest = aim_at(strongest_px_),
-                      at_broken = aim_at(broken_px_);
+    const auto aim_at = [&](glm::vec2 px) {
+      return test::quat_text(
+          test::grip_aiming_at(kGrip, panel_.point_at_pixel(px, glm::vec2(app::kPanelPx))));
+    };
+    const std::string at_tab = aim_at(tab_px_), at_slider = aim_at(slider_px_),
+                      at_strongest = aim_at(strongest_px_), at_broken = aim_at(broken_px_);
     // Away: up and to the right, meeting neither the panel nor the ground (no beam over the panel).
-    const std::string away = test::quat_text(test::grip_aiming_at(kGrip, kGrip + glm::vec3(5.0f, 5.0f, 0.0f)));
+    const std::string away =
+        test::quat_text(test::grip_aiming_at(kGrip, kGrip + glm::vec3(5.0f, 5.0f, 0.0f)));
     std::ofstream path(dir_ / "path.txt");
     for (int f = 0; f < kFrames; ++f) {
-      const std::string& rot = f < kAimSlider           ? at_tab
-                               : f < kShow2             ? at_slider
-                               : f < kAimStrongest      ? away
-                               : f < kShow3             ? at_strongest
-                               : f < kAimAway           ? at_broken
-                                                        : away;
+      const std::string& rot = f < kAimSlider      ? at_tab
+                               : f < kShow2        ? at_slider
+                               : f < kAimStrongest ? away
+                               : f < kShow3        ? at_strongest
+                               : f < kAimAway      ? at_broken
+                                                   : away;
       const bool menu = f == kShowTab || f == kHide1 || f == kShow2 || f == kHide2 || f == kShow3;
       const bool trigger = (f >= kPullTab && f < kReleaseTab) || (f >= kPullSlider && f < kReleaseSlider) ||
-                           (f >= kPullStrongest && f < kReleaseStrongest) || (f >= kPullBroken && f < kReleaseBroken);
-      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot << " left.menu=" << menu
-           << " right.trigger=" << trigger << "\n";
+                           (f >= kPullStrongest && f < kReleaseStrongest) ||
+                           (f >= kPullBroken && f < kReleaseBroken);
+      path << f / 90.0 << " head.pos=0,1.65,0 right.pos=0.2,1.3,-0.3 right.rot=" << rot
+           << " left.menu=" << menu << " right.trigger=" << trigger << "\n";
     }
     path.close();
     const auto run = test::run_scripted_walkthrough(
-        {WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST, dir_, campus / "scene-ptf.json", dir_ / "path.txt", kEye, kFrames,
+        {WIFIXR_EXE,
+         WIFIXR_SIMULATOR_MANIFEST,
+         dir_,
+         campus / "scene-ptf.json",
+         dir_ / "path.txt",
+         kEye,
+         kFrames,
          {kC0, kC1, kC2, kC3, kP0, kP1},
          "WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() + " WIFIXR_PTF_VALUES=" + values_file().string(),
          "--ptf-in-frame"});
@@ -149,7 +164,8 @@ class XrPtfPanel : public ::testing::Test {
     log_ = run.log;
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() && !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
+        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
       fs::remove_all(dir_);
   }
 
@@ -168,7 +184,8 @@ class XrPtfPanel : public ::testing::Test {
     const app::StageFrame stage = test::traced_stage(dir_ / "trace.jsonl", f).value_or(app::StageFrame{});
     const render::View view = test::stage_eye_view(stage, e.pos_stage, e.rot_stage, e.fov);
     const glm::vec3 s = panel_.point_at_pixel(panel_px, glm::vec2(app::kPanelPx));
-    const glm::vec4 clip = view.proj * view.T_view_enu * glm::vec4(stage.to_enu(XrVector3f{s.x, s.y, s.z}), 1.0f);
+    const glm::vec4 clip =
+        view.proj * view.T_view_enu * glm::vec4(stage.to_enu(XrVector3f{s.x, s.y, s.z}), 1.0f);
     return {(clip.x / clip.w * 0.5f + 0.5f) * float(kEye), (clip.y / clip.w * 0.5f + 0.5f) * float(kEye)};
   }
   // Pixels of `img` inside the eye-space box of panel rectangle `r` that are distinctly red.

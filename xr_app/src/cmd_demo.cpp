@@ -27,8 +27,8 @@ constexpr int kDemoFrames = 121;  // captured every 30: the last capture is from
 std::string demo_walk() {
   std::string text = "# wifixr demo walk: t_s head.pos (STAGE, y up) head.yaw_deg, one line per frame\n";
   for (int f = 0; f < kDemoFrames; ++f) {
-    const double u = double(f) / (kDemoFrames - 1);            // 0 → 1 over the walk
-    const double z = -std::min(u / 0.5, 1.0) * 12.0;          // 12 m north in the first half
+    const double u = double(f) / (kDemoFrames - 1);                    // 0 → 1 over the walk
+    const double z = -std::min(u / 0.5, 1.0) * 12.0;                   // 12 m north in the first half
     const double yaw = std::clamp((u - 0.5) / 0.25, 0.0, 1.0) * 60.0;  // then turn 60° left
     const double y = 1.65 + std::max(0.0, u - 0.75) / 0.25 * 38.0;     // then rise to ~40 m
     char line[128];
@@ -42,15 +42,17 @@ int run_demo(const DemoArgs& a) {
   // Checked before anything is loaded or rendered: a file named as --out once failed only after
   // rendering, with no reason.
   if (a.out.empty()) return report_usage("demo", "--out: no output folder given (empty path)");
-  if (Status s = check_output_dir(a.out, "demo output folder (--out)"); !s.ok()) return report_failure(s.error().message());
-  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
+  if (Status s = check_output_dir(a.out, "demo output folder (--out)"); !s.ok())
+    return report_failure(s.error().message());
+  auto manifest =
+      scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
   if (!manifest.ok()) return report_failure(manifest.error().message());
   std::cout << "scene: " << manifest->string() << "\n";
   auto scene = assets::load_scene(*manifest);
   if (!scene.ok()) return report_failure(scene.error().message());
   std::cout << "campus '" << scene->manifest.name << "': " << scene->buildings.triangle_count()
-            << " building triangles, " << scene->trees.size() << " trees, map " << scene->map.image.width << "x"
-            << scene->map.image.height << "\n";
+            << " building triangles, " << scene->trees.size() << " trees, map " << scene->map.image.width
+            << "x" << scene->map.image.height << "\n";
 
   const std::filesystem::path out = a.out;
   const auto& v = scene->manifest.view;
@@ -63,7 +65,7 @@ int run_demo(const DemoArgs& a) {
   overview.height = 1000;
   overview.out_png = out / "campus_overview.png";
   shots.push_back(overview);
-  HeadlessShot walk = overview;  // a planner standing on the campus, eye height 1.7 m
+  HeadlessShot walk = overview;            // a planner standing on the campus, eye height 1.7 m
   walk.eye_enu_m = {8.0f, -300.0f, 1.7f};  // on the campus's north-south avenue
   walk.look_at_enu_m = {8.0f, 100.0f, 8.0f};
   walk.fov_y_deg = 70.0f;
@@ -116,13 +118,15 @@ int run_demo(const DemoArgs& a) {
   ::setenv("WIFIXR_SIM_EYE_WIDTH_PX", "480", 0);
   ::setenv("WIFIXR_SIM_EYE_HEIGHT_PX", "512", 0);
   ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "30", 0);
-  std::cout << "no display: headless scripted walk on the simulator, stereo captures in " << xr.capture << std::endl;
+  std::cout << "no display: headless scripted walk on the simulator, stereo captures in " << xr.capture
+            << std::endl;
   return run_walkthrough(xr);
 }
 
 const CommandRegistrar kDemo{CommandSpec{
     "demo",
-    "The main job: the default campus (or --scene) as three images, then the stereo walkthrough on the simulator",
+    "The main job: the default campus (or --scene) as three images, then the stereo walkthrough on the "
+    "simulator",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<DemoArgs>();
       sub.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");

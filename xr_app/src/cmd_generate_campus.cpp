@@ -40,8 +40,9 @@ std::function<int()> add_generate_campus(CLI::App& sub) {
   sub.add_option("--trees", opt->campus.tree_count, "Number of trees")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  sub.add_flag("--survey", opt->campus.survey,
-               "Also simulate a WiGLE survey (survey/) and name it in the manifest, so the layers bake on first use");
+  sub.add_flag(
+      "--survey", opt->campus.survey,
+      "Also simulate a WiGLE survey (survey/) and name it in the manifest, so the layers bake on first use");
   sub.add_option("--map-px", opt->campus.map_pixels, "Map image side, pixels")
       ->capture_default_str()
       ->check(CLI::Range(256, 8192));

@@ -1,4 +1,5 @@
-// @brief `wifixr ptf check FILE`: compiles a user PTF and prints its errors, or its doc, march and parameters.
+// @brief `wifixr ptf check FILE`: compiles a user PTF and prints its errors, or its doc, march and
+// parameters.
 #include <iostream>
 #include <memory>
 
@@ -30,10 +31,12 @@ int run_check(const PtfArgs& a) {
     std::cerr << compiled.error().message() << "\n";
     return kExitFailure;
   }
-  std::cout << a.file << ": ok (" << ptf::cache_hit_name(compiled->cache) << ", " << compiled->spirv->size() * 4
-            << " bytes SPIR-V, " << int(compiled->milliseconds + 0.5) << " ms)\n";
+  std::cout << a.file << ": ok (" << ptf::cache_hit_name(compiled->cache) << ", "
+            << compiled->spirv->size() * 4 << " bytes SPIR-V, " << int(compiled->milliseconds + 0.5)
+            << " ms)\n";
   if (!source->doc.empty()) std::cout << "  " << source->doc << "\n";
-  std::cout << "  march: " << (source->march == ptf::MarchHint::every_sample ? "every_sample" : "band") << "\n";
+  std::cout << "  march: " << (source->march == ptf::MarchHint::every_sample ? "every_sample" : "band")
+            << "\n";
   std::cout << "  parameters:" << (source->params.empty() ? " none" : "") << "\n";
   for (const auto& d : source->params) {
     std::cout << "    " << ptf::param_type_name(d.type) << " " << d.name << " = "
@@ -51,7 +54,8 @@ const CommandRegistrar kPtf{CommandSpec{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<PtfArgs>();
       sub.require_subcommand(1);
-      CLI::App* check = sub.add_subcommand("check", "Compile a PTF file; print its errors (user-file lines) or parameters");
+      CLI::App* check =
+          sub.add_subcommand("check", "Compile a PTF file; print its errors (user-file lines) or parameters");
       check->add_option("file", args->file, "PTF file (*.ptf.glsl)")->required();
       check->add_flag("--dump", args->dump, "Also print the spliced shader source");
       check->add_flag("--no-cache", args->no_cache, "Do not read or write the on-disk SPIR-V cache");

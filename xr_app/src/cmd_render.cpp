@@ -1,21 +1,20 @@
 // @brief `wifixr render`: one headless frame of a scene to PNG.
+#include <cmath>
 #include <filesystem>
-#include <vector>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 
-#include <cmath>
-#include <limits>
-
+#include "assets/bake/layers.hpp"
 #include "command.hpp"
 #include "common/parse.hpp"
 #include "headless_render.hpp"
-#include "user_ptf.hpp"
-#include "assets/bake/layers.hpp"
 #include "ptf/analytic_layers.hpp"
-#include "render/baked_layers_input.hpp"
 #include "ptf/ptf_settings.hpp"
+#include "render/baked_layers_input.hpp"
+#include "user_ptf.hpp"
 
 namespace wifixr::app {
 namespace {
@@ -25,7 +24,8 @@ std::optional<glm::vec3> parse_vec3(const std::string& text) {
   auto v = parse_number_list(text, 3, 3);
   if (!v) return std::nullopt;
   const glm::dvec3 d((*v)[0], (*v)[1], (*v)[2]);
-  if (!std::isfinite(float(d.x)) || !std::isfinite(float(d.y)) || !std::isfinite(float(d.z))) return std::nullopt;
+  if (!std::isfinite(float(d.x)) || !std::isfinite(float(d.y)) || !std::isfinite(float(d.z)))
+    return std::nullopt;
   return glm::vec3(d);
 }
 
@@ -44,12 +44,18 @@ Result<render::ScenePasses> parse_passes(const std::string& text) {
   std::stringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name == "sky") p.sky = true;
-    else if (name == "buildings") p.buildings = true;
-    else if (name == "map") p.map = true;
-    else if (name == "trees") p.trees = true;
-    else if (name == "all") p = {};
-    else return fail("--passes", "unknown pass '" + name + "' (expected sky, buildings, map, trees or all)");
+    if (name == "sky")
+      p.sky = true;
+    else if (name == "buildings")
+      p.buildings = true;
+    else if (name == "map")
+      p.map = true;
+    else if (name == "trees")
+      p.trees = true;
+    else if (name == "all")
+      p = {};
+    else
+      return fail("--passes", "unknown pass '" + name + "' (expected sky, buildings, map, trees or all)");
   }
   return p;
 }
@@ -61,8 +67,10 @@ struct VolumeArgs {
   std::string networks, ptf_list, analytic, difference;
   float iso = std::numeric_limits<float>::quiet_NaN(), width = std::numeric_limits<float>::quiet_NaN();
   float falloff = std::numeric_limits<float>::quiet_NaN(), step = std::numeric_limits<float>::quiet_NaN();
-  float box_top = std::numeric_limits<float>::quiet_NaN(), box_bottom = std::numeric_limits<float>::quiet_NaN();
-  float front_clip = std::numeric_limits<float>::quiet_NaN(), threshold = std::numeric_limits<float>::quiet_NaN();
+  float box_top = std::numeric_limits<float>::quiet_NaN(),
+        box_bottom = std::numeric_limits<float>::quiet_NaN();
+  float front_clip = std::numeric_limits<float>::quiet_NaN(),
+        threshold = std::numeric_limits<float>::quiet_NaN();
   bool same_channel = false;
   std::vector<std::string> ptf_params;  // --ptf-param NAME=VALUE for a user PTF
 };
@@ -106,7 +114,8 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
                            HeadlessShot& shot);
 
 // Builds the volume part of a shot: layers (baked file or analytic), then PTF settings.
-Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers, HeadlessShot& shot) {
+Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
+                    HeadlessShot& shot) {
   if (v.volume == "none") return Ok{};
   if (v.volume != "auto" && v.volume != "shells" && v.volume != "accelerated" && v.volume != "reference" &&
       v.volume != "floor")
@@ -135,23 +144,25 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
     if (v.volume == "auto") {
       // A volume option with no volume to apply it to was once ignored without a word (even
       // --ptf naming a missing file rendered and exited 0).
-      const char* given = !v.ptf_list.empty()       ? "--ptf"
-                          : !v.ptf_params.empty()   ? "--ptf-param"
-                          : !v.networks.empty()     ? "--networks"
-                          : !v.analytic.empty()     ? "--analytic"
-                          : !v.difference.empty()   ? "--difference"
-                          : !std::isnan(v.iso)      ? "--iso"
-                          : !std::isnan(v.width)    ? "--iso-width"
-                          : !std::isnan(v.falloff)  ? "--falloff"
-                          : !std::isnan(v.step)     ? "--step"
+      const char* given = !v.ptf_list.empty()        ? "--ptf"
+                          : !v.ptf_params.empty()    ? "--ptf-param"
+                          : !v.networks.empty()      ? "--networks"
+                          : !v.analytic.empty()      ? "--analytic"
+                          : !v.difference.empty()    ? "--difference"
+                          : !std::isnan(v.iso)       ? "--iso"
+                          : !std::isnan(v.width)     ? "--iso-width"
+                          : !std::isnan(v.falloff)   ? "--falloff"
+                          : !std::isnan(v.step)      ? "--step"
                           : !std::isnan(v.threshold) ? "--threshold"
-                                                    : nullptr;
+                                                     : nullptr;
       if (given)
-        return fail(given, "the scene names no baked layers, so there is no WiFi volume to apply it to; add "
-                           "--synthetic-networks for the analytic demo networks");
+        return fail(given,
+                    "the scene names no baked layers, so there is no WiFi volume to apply it to; add "
+                    "--synthetic-networks for the analytic demo networks");
       return Ok{};
     }
-    return fail("--volume", "the scene names no baked layers; use --synthetic-networks for the analytic demo networks");
+    return fail("--volume",
+                "the scene names no baked layers; use --synthetic-networks for the analytic demo networks");
   }
   return setup_volume_params(v, scene, layers, shot);
 }
@@ -160,7 +171,8 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
 Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
                            HeadlessShot& shot) {
   shot.ptf = ptf::default_params(layers);
-  if (auto s = ptf::apply_settings_json(shot.ptf, scene.manifest.ptf_json, scene.manifest.file.filename().string() + ": ptf");
+  if (auto s = ptf::apply_settings_json(shot.ptf, scene.manifest.ptf_json,
+                                        scene.manifest.file.filename().string() + ": ptf");
       !s.ok())
     return s;
   const auto set = [](float& field, float value) {
@@ -186,7 +198,8 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
   if (!v.ptf_params.empty() && !user_file)
     return fail("--ptf-param", "needs a user PTF (--ptf FILE, or a scene whose user_ptf names a file)");
   if (user_file) {
-    auto compiled = compile_for_render(*user_file, scene.manifest.user_ptf.params_json, v.ptf_params, shot.ptf);
+    auto compiled =
+        compile_for_render(*user_file, scene.manifest.user_ptf.params_json, v.ptf_params, shot.ptf);
     if (!compiled.ok()) {
       Error e = compiled.error();
       // The manifest's values are named by field only: say which manifest.
@@ -211,8 +224,8 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     shot.ptf.network_b = b;
   }
   WIFIXR_TRY(enable_networks(shot.ptf, layers, v.networks));
-  if (auto s = ptf::check_covers(layers, glm::vec2(scene.map.corners_enu_m[0]), glm::vec2(scene.map.corners_enu_m[2]),
-                                 layers.cell_m);
+  if (auto s = ptf::check_covers(layers, glm::vec2(scene.map.corners_enu_m[0]),
+                                 glm::vec2(scene.map.corners_enu_m[2]), layers.cell_m);
       !s.ok())
     return s;
   WIFIXR_TRY(ptf::validate_params(shot.ptf, layers));
@@ -250,7 +263,8 @@ int run_render(const RenderArgs& a) {
     return kExitUsage;
   }
 
-  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
+  auto manifest =
+      scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
   if (!manifest.ok()) return report_failure(manifest.error().message());
   auto scene = assets::load_scene(*manifest);
   if (!scene.ok()) return report_failure(scene.error().message());
@@ -277,9 +291,11 @@ const CommandRegistrar kRender{CommandSpec{
     "render", "Render one frame of a scene headless to a PNG (no window, no headset)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<RenderArgs>();
-      sub.add_option("--scene", args->scene, "Scene manifest (scene.json); default: the bundled default campus");
+      sub.add_option("--scene", args->scene,
+                     "Scene manifest (scene.json); default: the bundled default campus");
       sub.add_option("--eye-pos", args->eye, "Eye position x,y,z in ENU metres (default: the scene's view)");
-      sub.add_option("--look-at", args->look_at, "Point looked at, x,y,z in ENU metres (default: the scene's view)");
+      sub.add_option("--look-at", args->look_at,
+                     "Point looked at, x,y,z in ENU metres (default: the scene's view)");
       sub.add_option("--fov", args->fov_deg, "Vertical field of view in degrees (default: the scene's)")
           ->check(CLI::Range(1.0f, 170.0f));
       sub.add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
@@ -294,11 +310,13 @@ const CommandRegistrar kRender{CommandSpec{
           ->capture_default_str();
       sub.add_flag("--synthetic-networks", v.synthetic,
                    "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");
-      sub.add_option("--networks", v.networks,
-                     "Networks to show: comma list of indices or names/keys (default all; at most 8 at once)");
-      sub.add_option("--ptf", v.ptf_list,
-                     "PTF mix: comma list of base, specular, silhouette, intersection, all; or a user PTF file "
-                     "(*.ptf.glsl, docs/PTF_GUIDE.md)");
+      sub.add_option(
+          "--networks", v.networks,
+          "Networks to show: comma list of indices or names/keys (default all; at most 8 at once)");
+      sub.add_option(
+          "--ptf", v.ptf_list,
+          "PTF mix: comma list of base, specular, silhouette, intersection, all; or a user PTF file "
+          "(*.ptf.glsl, docs/PTF_GUIDE.md)");
       sub.add_option("--ptf-param", v.ptf_params, "User PTF parameter NAME=VALUE (repeatable)");
       sub.add_option("--iso", v.iso, "Isosurface value, dBm");
       sub.add_option("--iso-width", v.width, "Band half-width, dB");
@@ -308,7 +326,8 @@ const CommandRegistrar kRender{CommandSpec{
       sub.add_option("--box-bottom", v.box_bottom, "Volume box bottom, metres (ENU z)");
       sub.add_option("--front-clip", v.front_clip, "Front clip distance from the eye, metres");
       sub.add_flag("--same-channel", v.same_channel, "Intersection counts only networks on the same channel");
-      sub.add_option("--analytic", v.analytic, "Analytic PTF: none, threshold, strongest, not-strongest, difference");
+      sub.add_option("--analytic", v.analytic,
+                     "Analytic PTF: none, threshold, strongest, not-strongest, difference");
       sub.add_option("--threshold", v.threshold, "Threshold highlight level, dBm");
       sub.add_option("--difference", v.difference, "Difference of two networks A,B (indices)");
       return [args] { return run_render(*args); };

@@ -64,13 +64,16 @@ std::string metrics_table(const assets::Metrics& m, const assets::Metrics* after
 }
 
 std::string channel_table(const assets::Metrics& m) {
-  std::string h = "<table><tr><th>channel</th><th>networks</th><th>overlap m²</th><th>worst count</th><th>over target m²</th></tr>\n";
+  std::string h =
+      "<table><tr><th>channel</th><th>networks</th><th>overlap m²</th><th>worst count</th><th>over target "
+      "m²</th></tr>\n";
   for (const auto& c : m.channels) {
     std::string nets;
     for (const auto& n : c.networks) nets += (nets.empty() ? "" : ", ") + n;
-    h += "<tr><td>" + std::string(assets::band_name(c.band)) + " ch" + std::to_string(c.channel) + "</td><td>" +
-         assets::html_escape(nets) + "</td><td>" + fmt("%.0f", c.overlap_area_m2) + "</td><td>" +
-         std::to_string(c.worst_count) + "</td><td>" + fmt("%.0f", c.over_target_area_m2) + "</td></tr>\n";
+    h += "<tr><td>" + std::string(assets::band_name(c.band)) + " ch" + std::to_string(c.channel) +
+         "</td><td>" + assets::html_escape(nets) + "</td><td>" + fmt("%.0f", c.overlap_area_m2) +
+         "</td><td>" + std::to_string(c.worst_count) + "</td><td>" + fmt("%.0f", c.over_target_area_m2) +
+         "</td></tr>\n";
   }
   return h + "</table>\n";
 }
@@ -419,15 +422,21 @@ int run(const Args& a) {
 }
 
 const CommandRegistrar kRegistrar{CommandSpec{
-    "report", "Planner report: coverage, dead zones, co-channel overlap, AP estimates, what-if; JSON, CSV, PNG maps, HTML",
+    "report",
+    "Planner report: coverage, dead zones, co-channel overlap, AP estimates, what-if; JSON, CSV, PNG maps, "
+    "HTML",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
-      sub.add_option("--out", args->out, "Folder for report.html, metrics.json/.csv, maps and snapshots")->required();
-      sub.add_option("--requirements", args->requirements, "Requirements JSON (docs/PLANNER.md); default: -67 dBm, SNR 25 dB");
+      sub.add_option("--out", args->out, "Folder for report.html, metrics.json/.csv, maps and snapshots")
+          ->required();
+      sub.add_option("--requirements", args->requirements,
+                     "Requirements JSON (docs/PLANNER.md); default: -67 dBm, SNR 25 dB");
       sub.add_option("--what-if", args->what_if,
-                     "A change to try (repeatable): 'channel KEY N', 'disable KEY', 'move BSSID E,N', 'add SSID CH E,N [DBM]'");
-      sub.add_flag("--no-suggestion", args->no_suggestion, "Without --what-if, do not try the suggested channel change");
+                     "A change to try (repeatable): 'channel KEY N', 'disable KEY', 'move BSSID E,N', 'add "
+                     "SSID CH E,N [DBM]'");
+      sub.add_flag("--no-suggestion", args->no_suggestion,
+                   "Without --what-if, do not try the suggested channel change");
       sub.add_flag("--no-snapshots", args->no_snapshots, "Skip the volume snapshots (no Vulkan needed)");
       sub.add_option("--snapshot-width", args->snapshot_width, "Snapshot width, pixels (1 to 8192)")
           ->capture_default_str()

@@ -31,21 +31,28 @@ struct Args {
 int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s_given) {
   // Each option is range-checked on its own and named: 1e10 s once overflowed to 0 rows (exit 0),
   // a 1e7 m campus ran out of memory with only "std::bad_alloc".
-  const auto bad = [](const char* option, const std::string& why) { return report_usage("simulate-survey", std::string(option) + ": " + why); };
-  if (a.sessions < 1 || a.sessions > 100) return bad("--sessions", "must be 1..100, got " + std::to_string(a.sessions));
-  if (a.receivers < 1 || a.receivers > 16) return bad("--receivers", "must be 1..16, got " + std::to_string(a.receivers));
+  const auto bad = [](const char* option, const std::string& why) {
+    return report_usage("simulate-survey", std::string(option) + ": " + why);
+  };
+  if (a.sessions < 1 || a.sessions > 100)
+    return bad("--sessions", "must be 1..100, got " + std::to_string(a.sessions));
+  if (a.receivers < 1 || a.receivers > 16)
+    return bad("--receivers", "must be 1..16, got " + std::to_string(a.receivers));
   if (!(a.session_s >= 1.0 && a.session_s <= 86400.0))
     return bad("--session-s", "must be 1..86400 s (a day), got " + std::to_string(a.session_s));
   if (a.size_m != 0.0 && !(a.size_m > 10.0 && a.size_m <= 5000.0))
     return bad("--size", "must be above 10 and at most 5000 m, got " + std::to_string(a.size_m));
   if (a.blocks < 1 || a.blocks > 50) return bad("--blocks", "must be 1..50, got " + std::to_string(a.blocks));
-  if (Status s = check_output_dir(a.out, "survey folder"); !s.ok()) return report_failure(s.error().message());
+  if (Status s = check_output_dir(a.out, "survey folder"); !s.ok())
+    return report_failure(s.error().message());
   if (!a.bake_out.empty()) {
-    if (Status s = check_output_file(a.bake_out, "layers file"); !s.ok()) return report_failure(s.error().message());
+    if (Status s = check_output_file(a.bake_out, "layers file"); !s.ok())
+      return report_failure(s.error().message());
   }
   if (!a.geotiff.empty()) {
     if (a.bake_out.empty()) return bad("--geotiff", "needs --bake");
-    if (Status s = check_output_dir(a.geotiff, "GeoTIFF folder"); !s.ok()) return report_failure(s.error().message());
+    if (Status s = check_output_dir(a.geotiff, "GeoTIFF folder"); !s.ok())
+      return report_failure(s.error().message());
   }
   if (a.campus != "generated" && a.campus != "blocks") {
     std::cerr << "wifixr simulate-survey: --campus expects generated or blocks, got '" << a.campus << "'\n";
@@ -76,7 +83,8 @@ int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s
   } else {
     campus = assets::default_survey_campus(origin, a.size_m != 0.0 ? a.size_m : 600.0, a.blocks);
   }
-  assets::SimulationOptions so = a.realistic ? assets::SimulationOptions::realistic() : assets::SimulationOptions{};
+  assets::SimulationOptions so =
+      a.realistic ? assets::SimulationOptions::realistic() : assets::SimulationOptions{};
   so.seed = a.seed;
   // The realistic preset has its own walk shape unless the options were given.
   if (!a.realistic || sessions_given) so.sessions = a.sessions;
@@ -84,8 +92,9 @@ int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s
   if (!a.realistic || session_s_given) so.session_s = a.session_s;
   auto sim = assets::simulate_survey(campus, so, a.out);
   if (!sim.ok()) return report_failure(sim.error().message());
-  std::printf("simulated %zu access points (BSSIDs), %llu WiFi rows in %zu files\n", sim->access_points.size(),
-              static_cast<unsigned long long>(sim->wifi_rows), sim->csv_files.size());
+  std::printf("simulated %zu access points (BSSIDs), %llu WiFi rows in %zu files\n",
+              sim->access_points.size(), static_cast<unsigned long long>(sim->wifi_rows),
+              sim->csv_files.size());
   for (const auto& f : sim->csv_files) std::printf("wrote %s\n", f.string().c_str());
   std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
   if (a.bake_out.empty()) return kExitOk;
@@ -109,18 +118,21 @@ const CommandRegistrar kRegistrar{CommandSpec{
       sub.add_option("--campus", args->campus,
                      "generated: the generate-campus campus (its buildings and paths); blocks: a simple grid")
           ->capture_default_str();
-      sub.add_option("--campus-seed", args->campus_seed, "Seed of the generated campus")->capture_default_str();
+      sub.add_option("--campus-seed", args->campus_seed, "Seed of the generated campus")
+          ->capture_default_str();
       sub.add_option("--size", args->size_m, "Campus side, metres (default: 1000 generated, 600 blocks)");
-      sub.add_option("--blocks", args->blocks, "--campus blocks: building blocks per side")->capture_default_str();
+      sub.add_option("--blocks", args->blocks, "--campus blocks: building blocks per side")
+          ->capture_default_str();
       sub.add_option("--origin", args->origin, "Campus origin LAT,LON (degrees)")
           ->delimiter(',')
           ->expected(2);
       sub.add_option("--bake", args->bake_out, "Also bake the simulated files into this layers file");
       sub.add_option("--geotiff", args->geotiff, "With --bake: also write GeoTIFFs into this folder");
-      sub.add_flag("--realistic", args->realistic,
-                   "Scanners like a real walk: a campus deployment (hundreds of APs, 3 radios each), two phones "
-                   "a few dB apart walking together (4 routes x 8 min, 8 files), scans every 3 s that miss weak "
-                   "APs");
+      sub.add_flag(
+          "--realistic", args->realistic,
+          "Scanners like a real walk: a campus deployment (hundreds of APs, 3 radios each), two phones "
+          "a few dB apart walking together (4 routes x 8 min, 8 files), scans every 3 s that miss weak "
+          "APs");
       add_bake_options(sub, args->bake);
       return [args, &sub] {
         auto given = [&](const char* name) { return sub.get_option(name)->count() > 0; };

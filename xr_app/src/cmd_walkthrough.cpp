@@ -54,7 +54,8 @@ int run_walkthrough(const WalkArgs& a) {
   if (a.simulator) {
     const auto manifest = simulator_manifest();
     if (!std::filesystem::exists(manifest))
-      return report_failure(manifest.string() + ": simulator runtime manifest not found (build the simulator target)");
+      return report_failure(manifest.string() +
+                            ": simulator runtime manifest not found (build the simulator target)");
     // The loader reads XR_RUNTIME_JSON when the instance is created; the simulator reads its
     // WIFIXR_SIM_* settings then too. An explicit environment setting of the user's wins.
     ::setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
@@ -68,21 +69,25 @@ int run_walkthrough(const WalkArgs& a) {
       std::vector<std::filesystem::path> created;
       if (Status s = check_output_dir(a.capture, "capture folder (--capture)"); !s.ok())
         return report_failure(s.error().message());
-      if (Status s = create_output_dirs(a.capture, created); !s.ok()) return report_failure(s.error().message());
+      if (Status s = create_output_dirs(a.capture, created); !s.ok())
+        return report_failure(s.error().message());
       if (::access(a.capture.c_str(), W_OK) != 0)
         return report_failure(a.capture + ": capture folder (--capture) is not writable");
       ::setenv("WIFIXR_SIM_CAPTURE_DIR", std::filesystem::absolute(a.capture).c_str(), 1);
       ::setenv("WIFIXR_SIM_CAPTURE_EVERY", "1", 0);
     }
   }
-  auto manifest = scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
+  auto manifest =
+      scene_or_default(a.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scene));
   if (!manifest.ok()) return report_failure(manifest.error().message());
   auto scene = assets::load_scene(*manifest);
   if (!scene.ok()) return report_failure(scene.error().message());
 
   XrRunOptions options;
-  if (a.stereo == "multiview") options.stereo = StereoPath::multiview;
-  else if (a.stereo == "per-view") options.stereo = StereoPath::per_view;
+  if (a.stereo == "multiview")
+    options.stereo = StereoPath::multiview;
+  else if (a.stereo == "per-view")
+    options.stereo = StereoPath::per_view;
   else if (a.stereo != "auto") {
     std::cerr << "wifixr: --stereo must be auto, multiview or per-view, got '" << a.stereo << "'\n";
     return kExitUsage;
@@ -99,20 +104,21 @@ int run_walkthrough(const WalkArgs& a) {
   options.max_frames = a.frames;
   auto report = run_xr_walkthrough(*scene, options);
   if (!report.ok()) return report_failure(report.error().message());
-  std::cout << "session ended after " << report->frames_rendered << " rendered frames (" << report->frames_total
-            << " in all) on " << report->runtime_name << " (" << report->stereo_path << " stereo)\nsession states:";
+  std::cout << "session ended after " << report->frames_rendered << " rendered frames ("
+            << report->frames_total << " in all) on " << report->runtime_name << " (" << report->stereo_path
+            << " stereo)\nsession states:";
   for (XrSessionState s : report->states) std::cout << " " << xr_session_state_name(s);
   std::cout << "\n";
   if (report->validation_errors > 0)
-    return report_failure(std::to_string(report->validation_errors) + " Vulkan validation errors (see above)");
+    return report_failure(std::to_string(report->validation_errors) +
+                          " Vulkan validation errors (see above)");
   return kExitOk;
 }
 
 namespace {
 
 CommandSpec kWalkthrough{
-    "", "",
-    [](CLI::App& app) -> std::function<int()> {
+    "", "", [](CLI::App& app) -> std::function<int()> {
       auto args = std::make_shared<WalkArgs>();
       app.add_option("--scene", args->scene, "Scene manifest; default: the bundled default campus");
       app.add_flag("--simulator", args->simulator,
@@ -124,7 +130,8 @@ CommandSpec kWalkthrough{
                      "End the session after N frames (N >= 1); without it the session runs until the user or "
                      "the runtime ends it")
           ->check(CLI::PositiveNumber);
-      app.add_option("--capture", args->capture, "Simulator: write each eye's image and a JSON record per frame here");
+      app.add_option("--capture", args->capture,
+                     "Simulator: write each eye's image and a JSON record per frame here");
       app.add_flag("--validation", args->validation, "Vulkan validation on; any error fails the run");
       app.add_flag("--ptf-in-frame", args->ptf_in_frame,
                    "User PTFs: compile and build pipelines inside the frame instead of in the background "
@@ -132,10 +139,12 @@ CommandSpec kWalkthrough{
       app.add_flag("--planner-in-frame", args->planner_in_frame,
                    "Planner tab: fit access points and compute what-ifs inside the frame instead of in the "
                    "background (frames wait; scripted runs then see a what-if at a known frame)");
-      app.add_option("--trace", args->trace, "Write one JSON line per frame (user position on the campus) here");
-      app.add_option("--stereo", args->stereo,
-                     "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "
-                     "per-view (one pass per eye)");
+      app.add_option("--trace", args->trace,
+                     "Write one JSON line per frame (user position on the campus) here");
+      app.add_option(
+          "--stereo", args->stereo,
+          "auto (multiview when both eyes share a size), multiview (one pass, VK_KHR_multiview) or "
+          "per-view (one pass per eye)");
       app.add_option(
              "--render-scale", args->render_scale,
              "Render this share (per axis, in (0, 1]) of the runtime's recommended per-eye size, or 'auto': "
@@ -150,7 +159,8 @@ CommandSpec kWalkthrough{
       app.add_flag("--no-volume", args->no_volume,
                    "Draw the scene passes only, without the WiFi volume (benchmarks)");
       app.footer(
-          "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a headset's), or\n"
+          "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a "
+          "headset's), or\n"
           "with --simulator on the bundled simulator. Subcommands render images and prepare data.");
       return [args] { return run_walkthrough(*args); };
     }};

@@ -83,7 +83,8 @@ std::optional<double> parse_finite_number(std::string_view text) {
   return *v;
 }
 
-std::optional<std::vector<double>> parse_number_list(std::string_view text, std::size_t min_n, std::size_t max_n) {
+std::optional<std::vector<double>> parse_number_list(std::string_view text, std::size_t min_n,
+                                                     std::size_t max_n) {
   std::vector<double> out;
   for (;;) {
     const auto comma = text.find(',');
@@ -104,7 +105,8 @@ void require_sane_numbers(CLI::App& app) {
     if (type.starts_with("FLOAT")) {
       opt->check(CLI::Validator(
           [](std::string& v) -> std::string {
-            return parse_finite_number(v) ? std::string() : "expected a finite number, got '" + printable(v) + "'";
+            return parse_finite_number(v) ? std::string()
+                                          : "expected a finite number, got '" + printable(v) + "'";
           },
           ""));
     } else if (type.starts_with("UINT")) {

@@ -1,13 +1,12 @@
 // @brief Subcommand registry: each cmd_*.cpp registers itself, main.cpp stays untouched.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace wifixr::app {
 
@@ -54,7 +53,8 @@ void filter_control_characters();
 std::optional<double> parse_finite_number(std::string_view text);
 
 /// "a,b,c": between `min_n` and `max_n` numbers separated by commas, each parse_finite_number().
-std::optional<std::vector<double>> parse_number_list(std::string_view text, std::size_t min_n, std::size_t max_n);
+std::optional<std::vector<double>> parse_number_list(std::string_view text, std::size_t min_n,
+                                                     std::size_t max_n);
 
 /// Walks `app` and its subcommands and adds, to every option CLI11 reads as a number, a check
 /// that names the option: floating-point options must be parse_finite_number(); unsigned ones

@@ -82,7 +82,8 @@ Result<std::filesystem::path> scene_or_default(const std::optional<std::filesyst
     const bool first_run = !std::filesystem::is_regular_file(dir / "scene.json");
     const auto start = std::chrono::steady_clock::now();
     if (first_run)
-      std::cout << "generating the default campus into " << dir.string() << " (first run; cached after)" << std::endl;
+      std::cout << "generating the default campus into " << dir.string() << " (first run; cached after)"
+                << std::endl;
     auto manifest = assets::ensure_default_campus();
     if (!manifest.ok()) return manifest.error();
     if (first_run) std::cout << "  generated in " << seconds_since(start) << " s" << std::endl;

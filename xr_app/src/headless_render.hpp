@@ -2,9 +2,8 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
-
 #include <glm/vec3.hpp>
+#include <optional>
 
 #include "assets/scene/scene.hpp"
 #include "common/result.hpp"

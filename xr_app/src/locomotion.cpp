@@ -3,15 +3,18 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 namespace wifixr::app {
 
-Locomotion::Locomotion(const StageFrame& start, const assets::HeightField* buildings, glm::vec3 campus_centre_enu,
-                       LocomotionSettings settings)
-    : start_(start), stage_(start), buildings_(buildings), campus_centre_enu_(campus_centre_enu), settings_(settings) {}
+Locomotion::Locomotion(const StageFrame& start, const assets::HeightField* buildings,
+                       glm::vec3 campus_centre_enu, LocomotionSettings settings)
+    : start_(start),
+      stage_(start),
+      buildings_(buildings),
+      campus_centre_enu_(campus_centre_enu),
+      settings_(settings) {}
 
 void Locomotion::turn_about_head(float delta_rad, const glm::vec3& head_stage) {
   // Keep the head where it is on the campus while the world turns around it.
@@ -24,7 +27,8 @@ void Locomotion::trace_arc(const LocomotionInput& in) {
   arc_.clear();
   target_.reset();
   const glm::quat R = stage_.R_enu_stage();
-  glm::vec3 p = stage_.to_enu(XrVector3f{in.aim_origin_stage.x, in.aim_origin_stage.y, in.aim_origin_stage.z});
+  glm::vec3 p =
+      stage_.to_enu(XrVector3f{in.aim_origin_stage.x, in.aim_origin_stage.y, in.aim_origin_stage.z});
   glm::vec3 v = R * glm::normalize(in.aim_direction_stage) * settings_.teleport_launch_mps;
   constexpr float kStep = 0.02f, kGravity = 9.81f;
   for (int i = 0; i < 400; ++i) {
@@ -73,23 +77,25 @@ void Locomotion::update(const LocomotionInput& in) {
   // Smooth walk along the head's horizontal heading.
   const float c = std::cos(in.head_yaw_stage_rad), s = std::sin(in.head_yaw_stage_rad);
   const glm::vec3 forward_stage(-s, 0.0f, -c), right_stage(c, 0.0f, -s);
-  const glm::vec3 step_stage = (forward_stage * in.move.y + right_stage * in.move.x) * settings_.walk_speed_mps * in.dt_s;
+  const glm::vec3 step_stage =
+      (forward_stage * in.move.y + right_stage * in.move.x) * settings_.walk_speed_mps * in.dt_s;
   stage_.origin_enu_m += stage_.R_enu_stage() * step_stage;  // stage metres are campus metres here
 
   // Turning: snap on a deflection past 0.7 (re-armed below 0.3), or smooth.
   if (settings_.smooth_turn) {
     turn_about_head(-in.turn.x * glm::radians(settings_.smooth_turn_deg_per_s) * in.dt_s, in.head_stage);
   } else if (turn_armed_ && std::abs(in.turn.x) > 0.7f) {
-    turn_about_head(in.turn.x > 0 ? -glm::radians(settings_.snap_turn_deg) : glm::radians(settings_.snap_turn_deg),
-                    in.head_stage);
+    turn_about_head(
+        in.turn.x > 0 ? -glm::radians(settings_.snap_turn_deg) : glm::radians(settings_.snap_turn_deg),
+        in.head_stage);
     turn_armed_ = false;
   } else if (std::abs(in.turn.x) < 0.3f) {
     turn_armed_ = true;
   }
 
   // Fly up/down with the right stick's y; never below the ground.
-  stage_.origin_enu_m.z =
-      std::clamp(stage_.origin_enu_m.z + in.turn.y * settings_.fly_speed_mps * in.dt_s, 0.0f, settings_.max_altitude_m);
+  stage_.origin_enu_m.z = std::clamp(stage_.origin_enu_m.z + in.turn.y * settings_.fly_speed_mps * in.dt_s,
+                                     0.0f, settings_.max_altitude_m);
 
   // Teleport: aim while held, jump on release to a valid ground spot (feet there, floor on the ground).
   if (in.teleport_aiming) {

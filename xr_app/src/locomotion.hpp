@@ -4,11 +4,10 @@
 // inputs are in STAGE space (OpenXR y-up metres) as the runtime reports them; outputs in ENU.
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <vector>
 
 #include "assets/scene/height_field.hpp"
 #include "xr/stage_frame.hpp"
@@ -16,7 +15,7 @@
 namespace wifixr::app {
 
 struct LocomotionSettings {
-  float walk_speed_mps = 3.0f;       ///< at full thumbstick deflection
+  float walk_speed_mps = 3.0f;  ///< at full thumbstick deflection
   float fly_speed_mps = 4.0f;
   float snap_turn_deg = 30.0f;
   bool smooth_turn = false;
@@ -31,10 +30,10 @@ struct LocomotionSettings {
 /// One frame's controls. Sticks in [−1, 1]; `*_pressed` are true on the frame the button went down.
 struct LocomotionInput {
   float dt_s = 0.0f;
-  glm::vec2 move{0.0f};  ///< left stick: y forward, x right (head-yaw relative)
-  glm::vec2 turn{0.0f};  ///< right stick: x turns, y flies up/down
-  bool teleport_aiming = false;       ///< held: show the arc; on release, jump to its target
-  glm::vec3 aim_origin_stage{0.0f};   ///< the aiming controller's ray, STAGE space
+  glm::vec2 move{0.0f};              ///< left stick: y forward, x right (head-yaw relative)
+  glm::vec2 turn{0.0f};              ///< right stick: x turns, y flies up/down
+  bool teleport_aiming = false;      ///< held: show the arc; on release, jump to its target
+  glm::vec3 aim_origin_stage{0.0f};  ///< the aiming controller's ray, STAGE space
   glm::vec3 aim_direction_stage{0.0f, 0.0f, -1.0f};
   bool tabletop_pressed = false;
   bool reset_pressed = false;

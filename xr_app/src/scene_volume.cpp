@@ -14,7 +14,8 @@ Result<SceneVolume> default_scene_volume(const assets::Scene& scene) {
     const std::string where = scene.manifest.layers->string();
     auto baked = assets::read_layers(*scene.manifest.layers);
     if (!baked.ok()) return baked.error();
-    if (Status s = assets::check_layers_origin(*baked, scene.manifest.origin, where); !s.ok()) return s.error();
+    if (Status s = assets::check_layers_origin(*baked, scene.manifest.origin, where); !s.ok())
+      return s.error();
     std::vector<std::string> select;
     for (std::size_t i = 0; i < baked->layers.size() && i < std::size_t(ptf::kMaxNetworks); ++i)
       select.push_back(std::to_string(i));
@@ -29,8 +30,8 @@ Result<SceneVolume> default_scene_volume(const assets::Scene& scene) {
   v.params = ptf::default_params(v.layers);
   const std::string where = scene.manifest.file.filename().string() + ": ptf";
   if (auto s = ptf::apply_settings_json(v.params, scene.manifest.ptf_json, where); !s.ok()) return s.error();
-  if (auto s = ptf::check_covers(v.layers, glm::vec2(scene.map.corners_enu_m[0]), glm::vec2(scene.map.corners_enu_m[2]),
-                                 v.layers.cell_m);
+  if (auto s = ptf::check_covers(v.layers, glm::vec2(scene.map.corners_enu_m[0]),
+                                 glm::vec2(scene.map.corners_enu_m[2]), v.layers.cell_m);
       !s.ok())
     return s.error();
   if (auto s = ptf::validate_params(v.params, v.layers); !s.ok()) return s.error();

@@ -45,9 +45,10 @@ void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_option("--key", a.key, "Group samples into networks by: ssid, ssid+channel, bssid")
       ->capture_default_str();
   sub.add_option("--cell", a.cell, "Grid cell size, metres (e.g. 2m)")->capture_default_str();
-  sub.add_option("--method", a.method,
-                 "scan-kriging (per-scan values, device offsets, non-detections, local kriging), grid (per-AP "
-                 "thin-plate solver, max over APs) or exact (per-AP biharmonic 'v4', the paper's)")
+  sub.add_option(
+         "--method", a.method,
+         "scan-kriging (per-scan values, device offsets, non-detections, local kriging), grid (per-AP "
+         "thin-plate solver, max over APs) or exact (per-AP biharmonic 'v4', the paper's)")
       ->capture_default_str();
   sub.add_flag("--no-device-offsets", a.no_device_offsets, "scan-kriging: do not correct each phone's gain");
   sub.add_flag("--no-non-detections", a.no_non_detections,

@@ -3,7 +3,6 @@
 
 #include <cstdlib>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "render/volume_renderer.hpp"
@@ -12,8 +11,10 @@ namespace wifixr::app {
 
 std::filesystem::path default_ptf_values_file() {
   if (const char* e = std::getenv("WIFIXR_PTF_VALUES"); e && *e) return e;
-  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return std::filesystem::path(x) / "wifixr" / "ptf_values.json";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".config" / "wifixr" / "ptf_values.json";
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+    return std::filesystem::path(x) / "wifixr" / "ptf_values.json";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".config" / "wifixr" / "ptf_values.json";
   return {};
 }
 
@@ -47,13 +48,16 @@ ptf::PtfLibraryOptions library_options(bool background) {
 
 }  // namespace
 
-Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source, const std::string& params_json,
+Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source,
+                                                          const std::string& params_json,
                                                           const std::vector<std::string>& assignments) {
   std::vector<ptf::ParamValue> values;
   for (const auto& d : source.params) values.push_back(d.default_value);
   const auto set = [&](const std::string& name, const std::string& text, const std::string& where) -> Status {
     const ptf::ParamDecl* d = find_decl(source, name);
-    if (!d) return fail(where, "the PTF has no parameter `" + name + "` (it declares " + declared_names(source) + ")");
+    if (!d)
+      return fail(where,
+                  "the PTF has no parameter `" + name + "` (it declares " + declared_names(source) + ")");
     auto v = ptf::parse_param_value(*d, text);
     if (!v.ok()) return fail(where, v.error().reason);
     values[std::size_t(d - source.params.data())] = *v;
@@ -69,14 +73,16 @@ Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& 
   }
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) return fail("--ptf-param", "expected NAME=VALUE, got `" + a + "`");
+    if (eq == std::string::npos || eq == 0)
+      return fail("--ptf-param", "expected NAME=VALUE, got `" + a + "`");
     if (auto s = set(a.substr(0, eq), a.substr(eq + 1), "--ptf-param"); !s.ok()) return s.error();
   }
   return values;
 }
 
 Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, const std::string& params_json,
-                                            const std::vector<std::string>& assignments, ptf::PtfParams& params) {
+                                            const std::vector<std::string>& assignments,
+                                            ptf::PtfParams& params) {
   auto source = ptf::load_ptf_source(file.string());
   if (!source.ok()) return source.error();
   auto values = resolve_param_values(*source, params_json, assignments);
@@ -94,7 +100,8 @@ std::unique_ptr<SceneUserPtf> SceneUserPtf::create(const assets::UserPtfSettings
   return std::unique_ptr<SceneUserPtf>(new SceneUserPtf(settings, std::move(values_file), background));
 }
 
-SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file, bool background)
+SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesystem::path values_file,
+                           bool background)
     : compiler_(render::volume_ptf_host()),
       library_(compiler_, std::move(values_file), library_options(background)),
       live_(library_, 15, /*background_pipelines=*/background),
@@ -107,7 +114,8 @@ SceneUserPtf::SceneUserPtf(const assets::UserPtfSettings& settings, std::filesys
   library_.wait_for_compiles();
 }
 
-void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRenderer& volume, ptf::PtfParams& params) {
+void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRenderer& volume,
+                                ptf::PtfParams& params) {
   if (!started_) {  // the first frame draws the scene's PTF: wait for its pipeline once
     started_ = true;
     live_.before_frame(frames, volume, params);
@@ -126,7 +134,8 @@ void SceneUserPtf::before_frame(render::FrameRing& frames, render::VolumeRendere
     start_json_.clear();
     library_.write_params(params);
   }
-  for (; logged_ < library_.messages().size(); ++logged_) std::cout << "PTF " << library_.messages()[logged_] << "\n";
+  for (; logged_ < library_.messages().size(); ++logged_)
+    std::cout << "PTF " << library_.messages()[logged_] << "\n";
   if (live_.swap_error() != printed_swap_error_) {
     printed_swap_error_ = live_.swap_error();
     if (!printed_swap_error_.empty()) std::cerr << "wifixr: " << printed_swap_error_ << "\n";

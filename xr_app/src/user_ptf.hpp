@@ -21,12 +21,14 @@ std::filesystem::path default_ptf_values_file();
 
 /// Parses `name=value` assignments and a JSON object of values against `decls`; returns one
 /// value per decl (defaults where not given). Errors name the parameter and reason.
-Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source, const std::string& params_json,
+Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& source,
+                                                          const std::string& params_json,
                                                           const std::vector<std::string>& assignments);
 
 /// Compiles `file` for one headless render (disk cache on) and fills `params.user`.
 Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, const std::string& params_json,
-                                            const std::vector<std::string>& assignments, ptf::PtfParams& params);
+                                            const std::vector<std::string>& assignments,
+                                            ptf::PtfParams& params);
 
 /// The walkthrough's live user PTF: built from the manifest's `user_ptf` entry. Its library
 /// compiles in the background (PtfLibraryOptions::background) and its pipelines are built in the

@@ -15,10 +15,10 @@ struct WalkArgs {
   std::uint64_t frames = 0;  ///< end after N frames (0: when the user or runtime ends it)
   std::string capture;       ///< simulator capture folder
   bool validation = false;
-  std::string trace;         ///< per-frame JSON lines of the user's position
-  std::string stereo = "auto";  ///< "auto", "multiview" or "per-view" (see StereoPath)
-  bool ptf_in_frame = false;    ///< user PTFs compiled and built inside the frame (XrRunOptions)
-  bool planner_in_frame = false;  ///< the planner's fit and what-ifs inside the frame (XrRunOptions)
+  std::string trace;               ///< per-frame JSON lines of the user's position
+  std::string stereo = "auto";     ///< "auto", "multiview" or "per-view" (see StereoPath)
+  bool ptf_in_frame = false;       ///< user PTFs compiled and built inside the frame (XrRunOptions)
+  bool planner_in_frame = false;   ///< the planner's fit and what-ifs inside the frame (XrRunOptions)
   std::string render_scale = "1";  ///< "auto" or F in (0, 1] (parse_render_scale, XrRunOptions)
   std::string ptf;                 ///< PTF mix list replacing the scene's switches; empty: the scene's
   bool no_volume = false;          ///< scene passes only (benchmarks)

@@ -31,8 +31,8 @@ double median(std::vector<double> v) {
 
 class Problem {
  public:
-  Problem(const std::vector<glm::dvec2>& p, const std::vector<double>& r, double h, double prior_weight, double prior_n,
-          const PropagationModel* walls, int frequency_mhz)
+  Problem(const std::vector<glm::dvec2>& p, const std::vector<double>& r, double h, double prior_weight,
+          double prior_n, const PropagationModel* walls, int frequency_mhz)
       : p_(p), r_(r), h2_(h * h), prior_weight_(prior_weight), prior_n_(prior_n), walls_(walls) {
     w_.assign(p.size(), 1.0);
     if (walls) {
@@ -81,7 +81,8 @@ class Problem {
   // Huber weights from the residuals at `at`; returns the robust σ.
   double reweight(glm::dvec2 at, const Fit& f) {
     std::vector<double> abs_e(p_.size());
-    for (std::size_t k = 0; k < p_.size(); ++k) abs_e[k] = std::fabs(observed(k, at) - (f.p1 - 10.0 * f.n * log_d(k, at)));
+    for (std::size_t k = 0; k < p_.size(); ++k)
+      abs_e[k] = std::fabs(observed(k, at) - (f.p1 - 10.0 * f.n * log_d(k, at)));
     const double sigma = std::max(0.5, 1.4826 * median(abs_e));
     const double delta = 1.345 * sigma;
     for (std::size_t k = 0; k < p_.size(); ++k) w_[k] = abs_e[k] <= delta ? 1.0 : delta / abs_e[k];
@@ -135,7 +136,8 @@ Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& pts, const st
   for (std::size_t k = 0; k < top; ++k) lo = glm::min(lo, pts[order[k]]), hi = glm::max(hi, pts[order[k]]);
   lo -= o.search_margin_m;
   hi += o.search_margin_m;
-  const std::size_t stride = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.coarse_max_samples));
+  const std::size_t stride =
+      std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.coarse_max_samples));
   const std::size_t fine = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.max_samples));
   // Coarse grid (~40 × 40, at least 2 m apart), then a pattern search.
   const double step = std::max({(hi.x - lo.x) / 40.0, (hi.y - lo.y) / 40.0, 2.0});
@@ -239,7 +241,9 @@ std::string ap_estimates_json(const std::vector<ApEstimate>& aps, const EnuFrame
 }
 
 std::string ap_estimates_csv(const std::vector<ApEstimate>& aps, const EnuFrame& frame) {
-  std::string out = "bssid,ssid,band,channel,east_m,north_m,lat_deg,lon_deg,uncertainty_m,p1m_dbm,path_loss_exponent,residual_db,samples\n";
+  std::string out =
+      "bssid,ssid,band,channel,east_m,north_m,lat_deg,lon_deg,uncertainty_m,p1m_dbm,path_loss_exponent,"
+      "residual_db,samples\n";
   for (const auto& a : aps) {
     const GeoPoint g = frame.to_geo({a.position_m.x, a.position_m.y, 0.0});
     std::string ssid = a.ssid;
@@ -250,9 +254,9 @@ std::string ap_estimates_csv(const std::vector<ApEstimate>& aps, const EnuFrame&
     }
     char line[320];
     std::snprintf(line, sizeof line, "%s,%s,%s,%d,%.2f,%.2f,%.8f,%.8f,%.2f,%.2f,%.3f,%.2f,%zu\n",
-                  format_bssid(a.bssid).c_str(), ssid.c_str(), std::string(band_name(a.band)).c_str(), a.channel,
-                  a.position_m.x, a.position_m.y, g.lat_deg, g.lon_deg, a.uncertainty_m, a.p1m_dbm, a.exponent,
-                  a.residual_db, a.samples);
+                  format_bssid(a.bssid).c_str(), ssid.c_str(), std::string(band_name(a.band)).c_str(),
+                  a.channel, a.position_m.x, a.position_m.y, g.lat_deg, g.lon_deg, a.uncertainty_m, a.p1m_dbm,
+                  a.exponent, a.residual_db, a.samples);
     out += line;
   }
   return out;

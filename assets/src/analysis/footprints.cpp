@@ -16,7 +16,8 @@ MeshFootprints footprints_from_mesh(const Mesh& mesh) {
   std::map<Key, double> top;
   std::set<std::pair<Key, Key>> segments;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const glm::vec3 a = mesh.vertices[mesh.indices[t]].position, b = mesh.vertices[mesh.indices[t + 1]].position,
+    const glm::vec3 a = mesh.vertices[mesh.indices[t]].position,
+                    b = mesh.vertices[mesh.indices[t + 1]].position,
                     c = mesh.vertices[mesh.indices[t + 2]].position;
     const glm::vec3 nrm = glm::cross(b - a, c - a);
     const float len = glm::length(nrm);

@@ -26,7 +26,8 @@ const std::array<std::uint8_t, 7>* glyph(char c) {
 }
 
 void blend(Rgba8Image& im, int x, int y, Rgba c) {
-  if (x < 0 || y < 0 || x >= static_cast<int>(im.width) || y >= static_cast<int>(im.height) || c[3] == 0) return;
+  if (x < 0 || y < 0 || x >= static_cast<int>(im.width) || y >= static_cast<int>(im.height) || c[3] == 0)
+    return;
   std::uint8_t* p = &im.pixels[(static_cast<std::size_t>(y) * im.width + static_cast<std::size_t>(x)) * 4];
   const int a = c[3];
   for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((c[k] * a + p[k] * (255 - a) + 127) / 255);
@@ -49,7 +50,8 @@ void circle(Rgba8Image& im, double cx, double cy, double r, Rgba c) {
   const int steps = std::max(16, static_cast<int>(r * 6.3));
   for (int s = 0; s < steps; ++s) {
     const double a = 2.0 * M_PI * s / steps;
-    blend(im, static_cast<int>(std::lround(cx + r * std::cos(a))), static_cast<int>(std::lround(cy + r * std::sin(a))), c);
+    blend(im, static_cast<int>(std::lround(cx + r * std::cos(a))),
+          static_cast<int>(std::lround(cy + r * std::sin(a))), c);
   }
 }
 
@@ -70,7 +72,8 @@ int draw_text(Rgba8Image& im, int x, int y, const std::string& text, int scale, 
     if (g) {
       for (int r = 0; r < 7; ++r)
         for (int col = 0; col < 5; ++col)
-          if ((*g)[static_cast<std::size_t>(r)] & (0x10 >> col)) fill(im, x + col * scale, y + r * scale, x + (col + 1) * scale, y + (r + 1) * scale, colour);
+          if ((*g)[static_cast<std::size_t>(r)] & (0x10 >> col))
+            fill(im, x + col * scale, y + r * scale, x + (col + 1) * scale, y + (r + 1) * scale, colour);
     }
     x += 6 * scale;
   }
@@ -78,20 +81,22 @@ int draw_text(Rgba8Image& im, int x, int y, const std::string& text, int scale, 
 }
 
 Rgba scale_colour(double t, std::uint8_t alpha) {
-  static constexpr double kStops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static constexpr double kStops[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   t = std::clamp(t, 0.0, 1.0) * 4.0;
   const int k = std::min(3, static_cast<int>(t));
   const double f = t - k;
   Rgba c{0, 0, 0, alpha};
   for (int i = 0; i < 3; ++i)
-    c[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(kStops[k][i] + f * (kStops[k + 1][i] - kStops[k][i])));
+    c[static_cast<std::size_t>(i)] =
+        static_cast<std::uint8_t>(std::lround(kStops[k][i] + f * (kStops[k + 1][i] - kStops[k][i])));
   return c;
 }
 
 Rgba category_colour(std::size_t k, std::uint8_t alpha) {
-  static constexpr std::uint8_t kPalette[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {23, 60, 140},
-                                                    {188, 189, 34},  {23, 190, 207}};
+  static constexpr std::uint8_t kPalette[10][3] = {
+      {31, 119, 180}, {255, 127, 14},  {44, 160, 44}, {214, 39, 40},  {148, 103, 189},
+      {140, 86, 75},  {227, 119, 194}, {23, 60, 140}, {188, 189, 34}, {23, 190, 207}};
   const auto* p = kPalette[k % 10];
   return {p[0], p[1], p[2], alpha};
 }
@@ -132,14 +137,18 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
       if (bg.image && be > bw && bn > bs) {
         const double u = (x - bw) / (be - bw), v = (bn - y) / (bn - bs);
         if (u >= 0 && u < 1 && v >= 0 && v < 1) {
-          const std::size_t ix = static_cast<std::size_t>(u * bg.image->width), iy = static_cast<std::size_t>(v * bg.image->height);
+          const std::size_t ix = static_cast<std::size_t>(u * bg.image->width),
+                            iy = static_cast<std::size_t>(v * bg.image->height);
           const std::uint8_t* s = &bg.image->pixels[(iy * bg.image->width + ix) * 4];
-          for (int k = 0; k < 3; ++k) base[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(s[k] * 0.65 + 255 * 0.35);
+          for (int k = 0; k < 3; ++k)
+            base[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(s[k] * 0.65 + 255 * 0.35);
         }
       }
       blend(im, kMapX + px, kMapY + py, base);
-      const int i = static_cast<int>(std::floor((x - x_lo) / g.cell_m)), j = static_cast<int>(std::floor((y - y_lo) / g.cell_m));
-      if (i >= 0 && j >= 0 && i < g.nx && j < g.ny && !plot.cells.empty()) blend(im, kMapX + px, kMapY + py, plot.cells[g.index(i, j)]);
+      const int i = static_cast<int>(std::floor((x - x_lo) / g.cell_m)),
+                j = static_cast<int>(std::floor((y - y_lo) / g.cell_m));
+      if (i >= 0 && j >= 0 && i < g.nx && j < g.ny && !plot.cells.empty())
+        blend(im, kMapX + px, kMapY + py, plot.cells[g.index(i, j)]);
     }
   }
   auto to_px = [&](glm::dvec2 p) {
@@ -148,9 +157,12 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
   for (const auto& mk : plot.markers) {
     const glm::dvec2 c = to_px(mk.position_m);
     if (mk.radius_m > 0) circle(im, c.x, c.y, mk.radius_m * px_per_m, {20, 20, 20, 200});
-    fill(im, static_cast<int>(c.x) - 4, static_cast<int>(c.y) - 4, static_cast<int>(c.x) + 5, static_cast<int>(c.y) + 5, kInk);
-    fill(im, static_cast<int>(c.x) - 2, static_cast<int>(c.y) - 2, static_cast<int>(c.x) + 3, static_cast<int>(c.y) + 3, {255, 64, 64, 255});
-    if (!mk.label.empty()) draw_text(im, static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 3, mk.label, 1, kInk);
+    fill(im, static_cast<int>(c.x) - 4, static_cast<int>(c.y) - 4, static_cast<int>(c.x) + 5,
+         static_cast<int>(c.y) + 5, kInk);
+    fill(im, static_cast<int>(c.x) - 2, static_cast<int>(c.y) - 2, static_cast<int>(c.x) + 3,
+         static_cast<int>(c.y) + 3, {255, 64, 64, 255});
+    if (!mk.label.empty())
+      draw_text(im, static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 3, mk.label, 1, kInk);
   }
   frame_rect(im, kMapX - 1, kMapY - 1, kMapX + map_w + 1, kMapY + map_h + 1, kInk);
 
@@ -184,7 +196,8 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
     draw_text(im, lx, ly, cb.unit, 2, kInk);
     ly += 24;
     const int bar_h = 360, bar_w = 28;
-    for (int y = 0; y < bar_h; ++y) fill(im, lx, ly + y, lx + bar_w, ly + y + 1, scale_colour(1.0 - double(y) / (bar_h - 1)));
+    for (int y = 0; y < bar_h; ++y)
+      fill(im, lx, ly + y, lx + bar_w, ly + y + 1, scale_colour(1.0 - double(y) / (bar_h - 1)));
     frame_rect(im, lx - 1, ly - 1, lx + bar_w + 1, ly + bar_h + 1, kInk);
     for (int t = 0; t <= 4; ++t) {
       const double v = cb.hi - (cb.hi - cb.lo) * t / 4.0;

@@ -29,7 +29,8 @@ std::size_t largest_component(const GridSpec& g, Pick pick) {
       const std::size_t c = stack.back();
       stack.pop_back();
       ++size;
-      const int i = static_cast<int>(c % static_cast<std::size_t>(g.nx)), j = static_cast<int>(c / static_cast<std::size_t>(g.nx));
+      const int i = static_cast<int>(c % static_cast<std::size_t>(g.nx)),
+                j = static_cast<int>(c / static_cast<std::size_t>(g.nx));
       const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
       for (int k = 0; k < 4; ++k) {
         if (ni[k] < 0 || nj[k] < 0 || ni[k] >= g.nx || nj[k] >= g.ny) continue;
@@ -53,7 +54,8 @@ bool channels_contend(Band a, int ca, Band b, int cb) {
   return ca == cb;
 }
 
-Result<RegionMask> region_mask(const BakedLayers& layers, const Requirements& req, const PropagationModel& walls) {
+Result<RegionMask> region_mask(const BakedLayers& layers, const Requirements& req,
+                               const PropagationModel& walls) {
   const GridSpec& g = layers.grid;
   RegionMask m;
   m.inside.assign(g.count(), 1);
@@ -70,10 +72,17 @@ Result<RegionMask> region_mask(const BakedLayers& layers, const Requirements& re
       const glm::dvec2 p{g.x_m(i), g.y_m(j)};
       bool in = true;
       switch (req.region) {
-        case RegionKind::kAll: break;
-        case RegionKind::kIndoors: in = walls.indoors(p); break;
-        case RegionKind::kOutdoors: in = !walls.indoors(p); break;
-        case RegionKind::kPolygon: in = inside_polygon(poly, p); break;
+        case RegionKind::kAll:
+          break;
+        case RegionKind::kIndoors:
+          in = walls.indoors(p);
+          break;
+        case RegionKind::kOutdoors:
+          in = !walls.indoors(p);
+          break;
+        case RegionKind::kPolygon:
+          in = inside_polygon(poly, p);
+          break;
       }
       m.inside[g.index(i, j)] = in ? 1 : 0;
       m.cells += in ? 1 : 0;
@@ -83,14 +92,16 @@ Result<RegionMask> region_mask(const BakedLayers& layers, const Requirements& re
     if (req.region == RegionKind::kPolygon)
       return fail("requirements: region.polygon",
                   "covers no cell of the campus grid (the polygon lies outside the campus)");
-    return fail("requirements: region", req.region == RegionKind::kIndoors
-                                            ? "no grid cell lies indoors (the scene has no building footprints)"
-                                            : "the region holds no grid cell");
+    return fail("requirements: region",
+                req.region == RegionKind::kIndoors
+                    ? "no grid cell lies indoors (the scene has no building footprints)"
+                    : "the region holds no grid cell");
   }
   return m;
 }
 
-Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const RegionMask& region, int threads) {
+Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const RegionMask& region,
+                        int threads) {
   const GridSpec& g = L.grid;
   const std::size_t n = g.count(), nl = L.layers.size();
   Metrics m;
@@ -131,7 +142,7 @@ Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const Reg
     int worst = 0;
   };
   std::vector<std::vector<ChannelCount>> per_thread(static_cast<std::size_t>(std::max(1, threads)),
-                                                     std::vector<ChannelCount>(ch.size()));
+                                                    std::vector<ChannelCount>(ch.size()));
   std::vector<std::size_t> dead_cells(per_thread.size(), 0), untrusted(per_thread.size(), 0),
       dead_untrusted(per_thread.size(), 0);
   std::vector<std::vector<std::uint32_t>> cov(per_thread.size(), std::vector<std::uint32_t>(nl, 0));
@@ -195,7 +206,8 @@ Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const Reg
     }
   }
   m.dead_zone_area_m2 = static_cast<double>(dead_total) * a;
-  m.dead_zone_share = region.cells ? static_cast<double>(dead_total) / static_cast<double>(region.cells) : 0.0;
+  m.dead_zone_share =
+      region.cells ? static_cast<double>(dead_total) / static_cast<double>(region.cells) : 0.0;
   m.untrusted_area_m2 = static_cast<double>(untrusted_total) * a;
   m.dead_zone_untrusted_area_m2 = static_cast<double>(dead_untrusted_total) * a;
   m.largest_dead_zone_area_m2 =
@@ -212,8 +224,9 @@ Metrics compute_metrics(const BakedLayers& L, const Requirements& req, const Reg
     nm.covered_area_m2 = static_cast<double>(cells) * a;
     nm.covered_share = region.cells ? static_cast<double>(cells) / static_cast<double>(region.cells) : 0.0;
     const float* v = L.values(l);
-    nm.largest_hole_area_m2 =
-        static_cast<double>(largest_component(g, [&](std::size_t c) { return region.inside[c] && v[c] < covered; })) * a;
+    nm.largest_hole_area_m2 = static_cast<double>(largest_component(
+                                  g, [&](std::size_t c) { return region.inside[c] && v[c] < covered; })) *
+                              a;
     m.networks.push_back(std::move(nm));
   }
   m.channels = std::move(ch);

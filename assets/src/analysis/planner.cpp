@@ -8,8 +8,10 @@ namespace wifixr::assets {
 
 Result<Planner> Planner::create(const Scene& scene, BakedLayers layers, const Requirements& r,
                                 const std::vector<Sample>* samples, int threads) {
-  if (layers.layers.empty()) return fail(scene.manifest.file.string(), "the scene's layer set holds no network");
-  PropagationModel model(footprints_from_mesh(scene.buildings).rings, propagation_params(SimulationOptions{}));
+  if (layers.layers.empty())
+    return fail(scene.manifest.file.string(), "the scene's layer set holds no network");
+  PropagationModel model(footprints_from_mesh(scene.buildings).rings,
+                         propagation_params(SimulationOptions{}));
   Planner p(std::move(layers), r, std::move(model), threads);
   auto region = region_mask(p.layers_, r, p.model_);
   if (!region) return region.error();

@@ -34,7 +34,8 @@ MapPlot empty_plot(const BakedLayers& L, std::string title, std::string subtitle
 MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements& r, std::size_t l) {
   const auto& nm = m.networks[l];
   char sub[160];
-  std::snprintf(sub, sizeof sub, "covered (>= %.0f dBm): %.0f m2, %.1f %% of the region; largest hole %.0f m2",
+  std::snprintf(sub, sizeof sub,
+                "covered (>= %.0f dBm): %.0f m2, %.1f %% of the region; largest hole %.0f m2",
                 r.covered_dbm(), nm.covered_area_m2, 100.0 * nm.covered_share, nm.largest_hole_area_m2);
   MapPlot p = empty_plot(L, "Coverage: " + nm.key, sub);
   const float t = static_cast<float>(r.covered_dbm());
@@ -49,7 +50,8 @@ MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements
 
 MapPlot dead_zone_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
   char sub[160];
-  std::snprintf(sub, sizeof sub, "no network >= %.0f dBm: %.0f m2 (%.1f %%), largest %.0f m2; %.0f m2 of it untrusted",
+  std::snprintf(sub, sizeof sub,
+                "no network >= %.0f dBm: %.0f m2 (%.1f %%), largest %.0f m2; %.0f m2 of it untrusted",
                 r.covered_dbm(), m.dead_zone_area_m2, 100.0 * m.dead_zone_share, m.largest_dead_zone_area_m2,
                 m.dead_zone_untrusted_area_m2);
   MapPlot p = empty_plot(L, "Dead zones", sub);
@@ -58,7 +60,8 @@ MapPlot dead_zone_plot(const BakedLayers& L, const Metrics& m, const Requirement
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = g.index(i, j);
       if (!m.dead[c]) continue;
-      p.cells[c] = m.trusted[c] ? Rgba{200, 0, 0, 170} : ((i + j) % 4 < 2 ? Rgba{120, 120, 120, 170} : Rgba{200, 0, 0, 120});
+      p.cells[c] = m.trusted[c] ? Rgba{200, 0, 0, 170}
+                                : ((i + j) % 4 < 2 ? Rgba{120, 120, 120, 170} : Rgba{200, 0, 0, 120});
     }
   }
   p.legend = {{"dead zone", {200, 0, 0, 170}}, {"dead zone, far from samples", {120, 120, 120, 170}}};
@@ -70,7 +73,8 @@ MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements&
   int worst = 0;
   for (const auto& c : m.channels) area += c.overlap_area_m2, worst = std::max(worst, c.worst_count);
   char sub[160];
-  std::snprintf(sub, sizeof sub, "networks above %.0f dBm on contending channels: %.0f m2 (summed over channels); worst %d",
+  std::snprintf(sub, sizeof sub,
+                "networks above %.0f dBm on contending channels: %.0f m2 (summed over channels); worst %d",
                 r.contention_dbm, area, worst);
   MapPlot p = empty_plot(L, "Co-channel overlap", sub);
   const Rgba k[4] = {{255, 200, 0, 140}, {255, 120, 0, 160}, {220, 40, 0, 180}, {120, 0, 80, 200}};
@@ -82,11 +86,13 @@ MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements&
 }
 
 MapPlot strongest_plot(const BakedLayers& L, const Metrics& m, const std::vector<ApEstimate>& aps) {
-  MapPlot p = empty_plot(L, "Strongest network", aps.empty() ? "" : "markers: estimated access points (circle: 1 sigma)");
+  MapPlot p = empty_plot(L, "Strongest network",
+                         aps.empty() ? "" : "markers: estimated access points (circle: 1 sigma)");
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
     if (m.strongest[c] >= 0) p.cells[c] = category_colour(static_cast<std::size_t>(m.strongest[c]), 150);
   }
-  for (std::size_t l = 0; l < L.layers.size(); ++l) p.legend.push_back({L.layers[l].key, category_colour(l, 150)});
+  for (std::size_t l = 0; l < L.layers.size(); ++l)
+    p.legend.push_back({L.layers[l].key, category_colour(l, 150)});
   for (const auto& a : aps) {
     char label[32];
     std::snprintf(label, sizeof label, "%s ch%d", a.ssid.substr(0, 10).c_str(), a.channel);
@@ -107,15 +113,16 @@ MapPlot best_rssi_plot(const BakedLayers& L, const Metrics& m, const Requirement
 
 MapPlot confidence_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
   char sub[160];
-  std::snprintf(sub, sizeof sub, "distance to the nearest sample; %.0f m2 beyond %.0f m is untrusted", m.untrusted_area_m2,
-                r.max_confidence_distance_m);
+  std::snprintf(sub, sizeof sub, "distance to the nearest sample; %.0f m2 beyond %.0f m is untrusted",
+                m.untrusted_area_m2, r.max_confidence_distance_m);
   MapPlot p = empty_plot(L, "Confidence", sub);
   const double hi = std::max(10.0, 2.0 * r.max_confidence_distance_m);
   const std::size_t n = L.grid.count();
   for (std::size_t c = 0; c < n; ++c) {
     if (m.strongest[c] < 0) continue;
     float d = 1e30f;
-    for (std::size_t l = 0; l < L.layers.size(); ++l) d = std::min(d, L.distance_m.empty() ? 0.0f : L.distance_m[l * n + c]);
+    for (std::size_t l = 0; l < L.layers.size(); ++l)
+      d = std::min(d, L.distance_m.empty() ? 0.0f : L.distance_m[l * n + c]);
     p.cells[c] = scale_colour(1.0 - std::min<double>(d, hi) / hi, 160);
   }
   // The bar runs far (dark) → near (bright); label it by distance.
@@ -129,15 +136,16 @@ std::string base64(const std::string& in) {
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
     out += k[v >> 18], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += k[v & 63];
   }
   if (i + 1 == in.size()) {
     const unsigned v = static_cast<unsigned char>(in[i]) << 16;
     out += k[v >> 18], out += k[(v >> 12) & 63], out += "==";
   } else if (i + 2 == in.size()) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
+    const unsigned v =
+        (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
     out += k[v >> 18], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += '=';
   }
   return out;
@@ -147,12 +155,23 @@ std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

@@ -77,8 +77,10 @@ Result<Requirements> parse_requirements(const std::string& name, const std::stri
         } else if (s == "indoors") {
           r.region = RegionKind::kIndoors;
         } else {
-          return fail(where, "expected \"all\", \"outdoors\", \"indoors\" or {\"polygon\": [[lat, lon], ...]}, got \"" +
-                                 s + "\"");
+          return fail(
+              where,
+              "expected \"all\", \"outdoors\", \"indoors\" or {\"polygon\": [[lat, lon], ...]}, got \"" + s +
+                  "\"");
         }
       } else if (v.is_object() && v.size() == 1 && v.contains("polygon") && v["polygon"].is_array()) {
         const json& poly = v["polygon"];
@@ -95,12 +97,14 @@ Result<Requirements> parse_requirements(const std::string& name, const std::stri
         }
         r.region = RegionKind::kPolygon;
       } else {
-        return fail(where, "expected \"all\", \"outdoors\", \"indoors\" or {\"polygon\": [[lat, lon], ...]}, got " +
-                               shown(v));
+        return fail(where,
+                    "expected \"all\", \"outdoors\", \"indoors\" or {\"polygon\": [[lat, lon], ...]}, got " +
+                        shown(v));
       }
     } else {
-      return fail(where, "unknown requirement (known: coverage_dbm, noise_floor_dbm, min_snr_db, contention_dbm, "
-                         "max_aps_per_channel, max_confidence_distance_m, region)");
+      return fail(where,
+                  "unknown requirement (known: coverage_dbm, noise_floor_dbm, min_snr_db, contention_dbm, "
+                  "max_aps_per_channel, max_confidence_distance_m, region)");
     }
   }
   return r;

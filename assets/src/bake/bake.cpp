@@ -88,7 +88,8 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
   if (cells_est > 64.0 * 1024 * 1024) {
     // %.3g, not a cast: 1e-9 m cells once printed a negative count (the cast overflowed).
     char buf[200];
-    std::snprintf(buf, sizeof buf, "grid of %.4g m cells would have %.3g cells (more than 64 Mi): use a larger --cell",
+    std::snprintf(buf, sizeof buf,
+                  "grid of %.4g m cells would have %.3g cells (more than 64 Mi): use a larger --cell",
                   opt.cell_m, cells_est);
     return fail("bake", buf);
   }

@@ -314,9 +314,10 @@ Result<ParsedHeader> parse_header(const std::string& where, std::span<const std:
       ++layer_index;
     }
   } catch (const std::exception& e) {
-    const std::string why = dynamic_cast<const nlohmann::json::type_error*>(&e)     ? "has the wrong type"
-                            : dynamic_cast<const nlohmann::json::out_of_range*>(&e) ? "is missing or out of range"
-                                                                                    : excerpt(e.what());
+    const std::string why = dynamic_cast<const nlohmann::json::type_error*>(&e) ? "has the wrong type"
+                            : dynamic_cast<const nlohmann::json::out_of_range*>(&e)
+                                ? "is missing or out of range"
+                                : excerpt(e.what());
     return fail(where, "metadata: layer " + std::to_string(layer_index) + ": field '" + field + "' " + why);
   }
   ParsedHeader h;
@@ -407,10 +408,11 @@ Status check_layers_origin(const BakedLayers& L, const GeoPoint& scene_origin, c
   const double d = std::hypot(e.x, e.y);
   if (std::isfinite(d) && d <= 1.0) return Ok{};
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "layers baked for the origin %.6f, %.6f, %.1f km from the scene's origin %.6f, %.6f; re-bake them "
-                "for this scene (wifixr bake --scene)",
-                L.origin.lat_deg, L.origin.lon_deg, d / 1000.0, scene_origin.lat_deg, scene_origin.lon_deg);
+  std::snprintf(
+      buf, sizeof buf,
+      "layers baked for the origin %.6f, %.6f, %.1f km from the scene's origin %.6f, %.6f; re-bake them "
+      "for this scene (wifixr bake --scene)",
+      L.origin.lat_deg, L.origin.lon_deg, d / 1000.0, scene_origin.lat_deg, scene_origin.lon_deg);
   return fail(where, buf);
 }
 

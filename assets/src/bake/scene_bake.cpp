@@ -13,8 +13,10 @@ BakeArea scene_bake_area(const SceneManifest& m) {
   a.origin = m.origin;
   const EnuFrame frame(m.origin);
   const GeoBounds& b = m.map_bounds;
-  const auto sw = frame.to_enu({b.south_deg, b.west_deg, 0.0}), ne = frame.to_enu({b.north_deg, b.east_deg, 0.0});
-  const auto nw = frame.to_enu({b.north_deg, b.west_deg, 0.0}), se = frame.to_enu({b.south_deg, b.east_deg, 0.0});
+  const auto sw = frame.to_enu({b.south_deg, b.west_deg, 0.0}),
+             ne = frame.to_enu({b.north_deg, b.east_deg, 0.0});
+  const auto nw = frame.to_enu({b.north_deg, b.west_deg, 0.0}),
+             se = frame.to_enu({b.south_deg, b.east_deg, 0.0});
   a.min_x_m = std::min(sw.x, nw.x);
   a.max_x_m = std::max(ne.x, se.x);
   a.min_y_m = std::min(sw.y, se.y);
@@ -43,7 +45,8 @@ Result<SceneBakeSettings> read_scene_bake_settings(const fs::path& path) {
 Result<PipelineOptions> scene_pipeline_options(const SceneManifest& m) {
   const std::string where = m.file.string();
   if (!m.survey) return fail(where, "survey: the manifest names no survey files to bake");
-  if (!m.layers) return fail(where, "layers: required when the manifest has a survey block (the bake's output)");
+  if (!m.layers)
+    return fail(where, "layers: required when the manifest has a survey block (the bake's output)");
   PipelineOptions o;
   const SurveyBakeSettings& s = *m.survey;
   if (s.key) {

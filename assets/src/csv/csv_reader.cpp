@@ -132,7 +132,7 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
         }
       }
     }
-    if (stopped && d[i] == '"') break;  // a quote in this line: the general machine below
+    if (stopped && d[i] == '"') break;               // a quote in this line: the general machine below
     if (!stopped && (limit - pos > max || !eof_)) {  // else: the last line, without a line end
       commit(pos, blank);
       return limit - pos > max ? too_long(line_ + 1) : Scan::kNeedMore;
@@ -163,12 +163,13 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
   std::size_t lines = 0;
   std::size_t i = pos;
   bool ended = false;
-  bool quoted_newline = false;      // the current quoted field has crossed a line end
+  bool quoted_newline = false;                   // the current quoted field has crossed a line end
   std::size_t open_at = pos, lines_at_open = 0;  // where the current quoted field opened
   const std::size_t multiline_max = options_.max_multiline_field_bytes;
   auto field_begin = [&] { return cuts.empty() ? std::size_t{0} : cuts.back(); };
   auto over_multiline = [&] {
-    return multiline_max > 0 && state == State::kQuoted && quoted_newline && out.size() - field_begin() > multiline_max;
+    return multiline_max > 0 && state == State::kQuoted && quoted_newline &&
+           out.size() - field_begin() > multiline_max;
   };
   // An unclosed quote, not a field: reject this record, go on after the line the quote opened on.
   auto reject_open_quote = [&] {

@@ -100,8 +100,8 @@ Rgba8Image paint_map(const Layout& L, const GroundRaster& g) {
   };
   auto paint = [&](Rgb c) { return [&put, c](int i, int j) { put(i, j, c); }; };
 
-  const Rgb lawn = kMapLawn, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102},
-      pitch{88, 156, 72}, track{168, 84, 62}, building{120, 120, 120};
+  const Rgb lawn = kMapLawn, road{72, 73, 77}, path{208, 200, 182}, parking{98, 98, 102}, pitch{88, 156, 72},
+            track{168, 84, 62}, building{120, 120, 120};
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       switch (g.cells[std::size_t(j) * std::size_t(n) + std::size_t(i)]) {

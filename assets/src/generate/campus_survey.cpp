@@ -37,8 +37,7 @@ std::vector<std::vector<glm::dvec2>> walk_graph(const std::vector<campus::Strip>
         }
       }
       // end points lying on the other strip (T junctions, collinear touches)
-      for (const auto& [from, onto, fi, oi] :
-           {std::tuple{&s, &t, i, j}, std::tuple{&t, &s, j, i}}) {
+      for (const auto& [from, onto, fi, oi] : {std::tuple{&s, &t, i, j}, std::tuple{&t, &s, j, i}}) {
         for (glm::dvec2 end : {from->a, from->b}) {
           if (campus::segment_distance(end, onto->a, onto->b) < snap_m) {
             const glm::dvec2 p = onto->a + std::clamp(param(*onto, end), 0.0, 1.0) * (onto->b - onto->a);
@@ -52,7 +51,8 @@ std::vector<std::vector<glm::dvec2>> walk_graph(const std::vector<campus::Strip>
   std::vector<std::vector<glm::dvec2>> lines;
   for (std::size_t i = 0; i < n; ++i) {
     auto& c = cuts[i];
-    std::sort(c.begin(), c.end(), [&](glm::dvec2 p, glm::dvec2 q) { return param(strips[i], p) < param(strips[i], q); });
+    std::sort(c.begin(), c.end(),
+              [&](glm::dvec2 p, glm::dvec2 q) { return param(strips[i], p) < param(strips[i], q); });
     std::vector<glm::dvec2> line;
     for (const auto& p : c) {
       if (line.empty() || glm::length(p - line.back()) > 0.25) line.push_back(p);

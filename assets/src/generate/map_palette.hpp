@@ -23,6 +23,8 @@ inline std::uint8_t to_srgb8(float linear) {
 }
 
 /// Roof brightness on the map for a roof `height_m` tall: taller roofs read lighter.
-inline float roof_map_shade(double height_m) { return 1.1f + 0.4f * float(height_m / 40.0); }
+inline float roof_map_shade(double height_m) {
+  return 1.1f + 0.4f * float(height_m / 40.0);
+}
 
 }  // namespace wifixr::assets::campus

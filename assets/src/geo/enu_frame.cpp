@@ -11,9 +11,11 @@ struct EnuFrame::Impl {
 
 EnuFrame::EnuFrame(GeoPoint origin)
     : origin_(origin),
-      impl_(std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m)})) {}
+      impl_(std::make_unique<Impl>(
+          Impl{GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m)})) {}
 EnuFrame::~EnuFrame() = default;
-EnuFrame::EnuFrame(const EnuFrame& other) : origin_(other.origin_), impl_(std::make_unique<Impl>(*other.impl_)) {}
+EnuFrame::EnuFrame(const EnuFrame& other)
+    : origin_(other.origin_), impl_(std::make_unique<Impl>(*other.impl_)) {}
 EnuFrame& EnuFrame::operator=(const EnuFrame& other) {
   if (this != &other) {
     origin_ = other.origin_;

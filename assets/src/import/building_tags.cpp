@@ -1,8 +1,8 @@
 // @brief Building tag rules: role, lengths with units, base/top heights.
 #include "assets/import/building_tags.hpp"
 
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -44,14 +44,16 @@ std::optional<double> parse_length_m(std::string_view text) {
   for (char c : trim(n->rest)) {
     unit += char(std::tolower(static_cast<unsigned char>(c)));
   }
-  if (unit.empty() || unit == "m" || unit == "meter" || unit == "meters" || unit == "metre" || unit == "metres") {
+  if (unit.empty() || unit == "m" || unit == "meter" || unit == "meters" || unit == "metre" ||
+      unit == "metres") {
     return v;
   }
   if (unit == "ft" || unit == "feet" || unit == "foot" || unit == "'") return v * 0.3048;
   return std::nullopt;
 }
 
-Result<HeightRange> building_heights(const std::map<std::string, std::string>& tags, const HeightRules& rules) {
+Result<HeightRange> building_heights(const std::map<std::string, std::string>& tags,
+                                     const HeightRules& rules) {
   HeightRange r;
   auto note = [&r](const std::string& s) { r.note += (r.note.empty() ? "" : "; ") + s; };
   bool have_top = false;

@@ -68,15 +68,17 @@ Status check_import_options(const CampusImportOptions& o) {
     const GeoPoint& g = *o.origin;
     if (!(g.lat_deg >= -90.0 && g.lat_deg <= 90.0) || !(g.lon_deg >= -180.0 && g.lon_deg <= 180.0) ||
         !(std::abs(g.height_m) <= 10000.0)) {
-      std::snprintf(buf, sizeof buf, "latitude -90..90, longitude -180..180, height within 10 km; got %g, %g, %g",
-                    g.lat_deg, g.lon_deg, g.height_m);
+      std::snprintf(buf, sizeof buf,
+                    "latitude -90..90, longitude -180..180, height within 10 km; got %g, %g, %g", g.lat_deg,
+                    g.lon_deg, g.height_m);
       return fail("--origin", buf);
     }
   }
   return Ok{};
 }
 
-Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, const CampusImportOptions& o) {
+Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir,
+                                          const CampusImportOptions& o) {
   WIFIXR_TRY(check_import_options(o));
   CampusImportSummary sum;
   // 1. Read everything (a file that cannot be read at all stops the import).
@@ -109,12 +111,14 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
       map_bounds = placed.bounds;
       if (placed.corner_error_m > 1.0) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "map corners are up to %.1f m off the north-up lat/lon box (grid convergence of %s)",
+        std::snprintf(buf, sizeof buf,
+                      "map corners are up to %.1f m off the north-up lat/lon box (grid convergence of %s)",
                       placed.corner_error_m, o.world_file_crs.name().c_str());
         sum.notes.push_back(buf);
       }
     }
-    if (!map_bounds) return fail(o.map_image->string(), "a map image needs its bounds (lat/lon corners) or a world file");
+    if (!map_bounds)
+      return fail(o.map_image->string(), "a map image needs its bounds (lat/lon corners) or a world file");
     if (!(map_bounds->north_deg > map_bounds->south_deg) || !(map_bounds->east_deg > map_bounds->west_deg)) {
       return fail(o.map_image->string(), "map bounds must have north > south and east > west");
     }
@@ -203,7 +207,8 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
         }
         const std::string which = f.polygons.size() > 1 ? ": polygon " + std::to_string(k + 1) : "";
         auto clean = clean_polygon(std::move(poly));
-        Status st = clean ? extrude_polygon(mesh, *clean, heights->base_m, heights->top_m) : Status(clean.error());
+        Status st =
+            clean ? extrude_polygon(mesh, *clean, heights->base_m, heights->top_m) : Status(clean.error());
         if (!st) {
           sum.skipped.push_back({skip_category(st.error().reason), who + which + ": " + st.error().reason});
           continue;
@@ -225,9 +230,9 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
   }
   sum.triangles = mesh.triangle_count();
   if (mesh.indices.empty()) {
-    return fail("import-campus", "no building was imported (" + std::to_string(sum.skipped.size()) +
-                                     " features skipped" +
-                                     (sum.skipped.empty() ? std::string() : "; first: " + sum.skipped[0].message) + ")");
+    return fail("import-campus",
+                "no building was imported (" + std::to_string(sum.skipped.size()) + " features skipped" +
+                    (sum.skipped.empty() ? std::string() : "; first: " + sum.skipped[0].message) + ")");
   }
 
   // The scene's ENU frame is a tangent plane: kilometres away from its origin, lat/lon bounds
@@ -237,10 +242,11 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
                                    std::abs(mesh.bounds.max.x), std::abs(mesh.bounds.max.y)});
     if (!(reach <= kMaxImportReachM)) {
       char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "the buildings reach %.0f km from the origin %.6f, %.6f; a scene spans at most %.0f km from its "
-                    "origin (give an --origin on the campus, or none)",
-                    reach / 1000.0, sum.origin.lat_deg, sum.origin.lon_deg, kMaxImportReachM / 1000.0);
+      std::snprintf(
+          buf, sizeof buf,
+          "the buildings reach %.0f km from the origin %.6f, %.6f; a scene spans at most %.0f km from its "
+          "origin (give an --origin on the campus, or none)",
+          reach / 1000.0, sum.origin.lat_deg, sum.origin.lon_deg, kMaxImportReachM / 1000.0);
       return fail(o.origin ? "--origin" : "import-campus", buf);
     }
     // Footprint heights are checked per feature (building_heights); CityJSON solids bring their
@@ -248,7 +254,8 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
     const double top = std::max(std::abs(mesh.bounds.max.z), std::abs(mesh.bounds.min.z));
     if (!(top <= kMaxBuildingHeightM)) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "a building reaches %.4g m from the ground; the limit is %.0f m (a height or unit typo?)",
+      std::snprintf(buf, sizeof buf,
+                    "a building reaches %.4g m from the ground; the limit is %.0f m (a height or unit typo?)",
                     top, kMaxBuildingHeightM);
       return fail("import-campus", buf);
     }
@@ -273,7 +280,8 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
     char line[200];
     for (const auto& t : trees->trees) {
       const glm::dvec3 e = frame.to_enu(t.position);
-      if (e.x < sum.ground.min.x || e.x > sum.ground.max.x || e.y < sum.ground.min.y || e.y > sum.ground.max.y) {
+      if (e.x < sum.ground.min.x || e.x > sum.ground.max.x || e.y < sum.ground.min.y ||
+          e.y > sum.ground.max.y) {
         ++sum.trees_outside;
         continue;
       }
@@ -289,8 +297,9 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
 
   // 7. Write the folder, manifest last.
   SceneManifest m;
-  m.name = !o.name.empty() ? o.name
-                           : "Imported campus (" + std::to_string(sum.buildings + sum.city_buildings) + " buildings)";
+  m.name = !o.name.empty()
+               ? o.name
+               : "Imported campus (" + std::to_string(sum.buildings + sum.city_buildings) + " buildings)";
   m.origin = sum.origin;
   m.buildings_gltf = out_dir / "buildings.glb";
   m.trees_csv = out_dir / "trees.csv";
@@ -308,7 +317,8 @@ Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, 
   if (ec) return fail(out_dir.string(), "cannot create output folder: " + ec.message());
   if (map_image) {
     std::string ext = o.map_image->extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     m.map_image = out_dir / (ext == ".jpg" || ext == ".jpeg" ? "map.jpg" : "map.png");
     WIFIXR_TRY_ASSIGN(auto bytes, read_file(*o.map_image, "file", kMaxLargeFileBytes));
     if (ext == ".jpg" || ext == ".jpeg" || ext == ".png") {

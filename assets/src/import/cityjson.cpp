@@ -2,9 +2,8 @@
 #include "assets/import/cityjson.hpp"
 
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "assets/import/polygon.hpp"
 #include "common/parse.hpp"
@@ -27,7 +26,8 @@ double lod_value(const json& lod) {
 
 /// Reads rings of indices at `depth` levels of nesting above a surface (0: the boundaries are
 /// surfaces already). Fails with the reason when an index is not a valid vertex.
-Status collect_surfaces(const json& j, int depth, const std::vector<bool>& valid, std::vector<CitySurface>& out) {
+Status collect_surfaces(const json& j, int depth, const std::vector<bool>& valid,
+                        std::vector<CitySurface>& out) {
   if (!j.is_array()) return fail("", "boundaries are not nested arrays");
   if (depth > 0) {
     for (const json& sub : j) {
@@ -68,7 +68,8 @@ int surface_depth(const std::string& type) {
 
 }  // namespace
 
-Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string& text, std::optional<Crs> crs_override) {
+Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string& text,
+                                     std::optional<Crs> crs_override) {
   WIFIXR_TRY_ASSIGN(auto root, import_detail::parse_json(name, text));
   const json& j = root;
   if (!j.is_object() || j.value("type", json()) != "CityJSON") {
@@ -103,10 +104,12 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
       else if (auto it2 = meta->find("crs"); it2 != meta->end() && it2->is_object() && it2->contains("epsg"))
         rs = &(*it2)["epsg"];
     }
-    if (!rs) return fail(name, "metadata.referenceSystem is missing; give the CRS explicitly (--cityjson-crs EPSG:N)");
+    if (!rs)
+      return fail(name,
+                  "metadata.referenceSystem is missing; give the CRS explicitly (--cityjson-crs EPSG:N)");
     auto crs = rs->is_number_integer() ? Crs::parse("EPSG:" + std::to_string(rs->get<int>()))
-                                       : rs->is_string() ? Crs::parse(rs->get<std::string>())
-                                                         : Result<Crs>(fail("", "metadata.referenceSystem is not a string"));
+               : rs->is_string()       ? Crs::parse(rs->get<std::string>())
+                                       : Result<Crs>(fail("", "metadata.referenceSystem is not a string"));
     if (!crs) return fail(name + ": metadata.referenceSystem", crs.error().message());
     model.crs = *crs;
   }
@@ -114,8 +117,8 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
   if (auto t = j.find("transform"); t != j.end()) {
     auto vec3 = [&](const char* key, glm::dvec3& v) -> Status {
       const auto it = t->find(key);
-      if (it == t->end() || !it->is_array() || it->size() != 3 || !(*it)[0].is_number() || !(*it)[1].is_number() ||
-          !(*it)[2].is_number()) {
+      if (it == t->end() || !it->is_array() || it->size() != 3 || !(*it)[0].is_number() ||
+          !(*it)[1].is_number() || !(*it)[2].is_number()) {
         return fail(name + ": transform." + key, "expected an array of 3 numbers");
       }
       v = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
@@ -132,7 +135,8 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
   for (std::size_t i = 0; i < verts->size(); ++i) {
     const json& v = (*verts)[i];
     if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number()) {
-      model.vertices[i] = glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()) * scale + translate;
+      model.vertices[i] =
+          glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()) * scale + translate;
       valid[i] = true;
     }
   }
@@ -158,8 +162,10 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
     }
     if (!best) {
       // A Building whose shape is all in its BuildingParts is fine; anything else is empty.
-      const bool has_children = obj.contains("children") && obj["children"].is_array() && !obj["children"].empty();
-      if (!has_children) skip("no geometry", "no Solid/MultiSurface geometry (GeometryInstance is not supported)");
+      const bool has_children =
+          obj.contains("children") && obj["children"].is_array() && !obj["children"].empty();
+      if (!has_children)
+        skip("no geometry", "no Solid/MultiSurface geometry (GeometryInstance is not supported)");
       continue;
     }
     CityBuilding b{id, type == "BuildingPart", "", {}};
@@ -170,8 +176,11 @@ Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string&
       skip("invalid geometry", "geometry has no boundaries");
       continue;
     }
-    if (Status s = collect_surfaces(*bounds, surface_depth(best->value("type", std::string())), valid, b.surfaces); !s) {
-      skip(s.error().reason.rfind("missing vertex", 0) == 0 ? "missing vertices" : "invalid geometry", s.error().reason);
+    if (Status s =
+            collect_surfaces(*bounds, surface_depth(best->value("type", std::string())), valid, b.surfaces);
+        !s) {
+      skip(s.error().reason.rfind("missing vertex", 0) == 0 ? "missing vertices" : "invalid geometry",
+           s.error().reason);
       continue;
     }
     model.buildings.push_back(std::move(b));
@@ -236,8 +245,8 @@ CityMeshStats append_cityjson_mesh(const CityJsonModel& model, const EnuFrame& f
         s = append_planar_surface(mesh, rings, roof ? colors.roof : colors.wall);
       }
       if (!s) {
-        skipped.push_back({"invalid geometry", name + ": CityObject '" + b.id + "' surface " + std::to_string(k) + ": " +
-                                                   s.error().reason});
+        skipped.push_back({"invalid geometry", name + ": CityObject '" + b.id + "' surface " +
+                                                   std::to_string(k) + ": " + s.error().reason});
         continue;
       }
       ++stats.surfaces;

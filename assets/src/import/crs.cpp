@@ -1,10 +1,9 @@
 // @brief EPSG codes we support → GeographicLib UTMUPS (UTM) or identity (WGS84 degrees).
 #include "assets/import/crs.hpp"
 
+#include <GeographicLib/UTMUPS.hpp>
 #include <cmath>
 #include <exception>
-
-#include <GeographicLib/UTMUPS.hpp>
 
 #include "common/parse.hpp"
 
@@ -16,8 +15,8 @@ constexpr const char* kSupported =
     "north/south), EPSG:25828-25838 (ETRS89 / UTM north)";
 
 bool supported(int code) {
-  return code == 4326 || code == 4979 || (code >= 32601 && code <= 32660) || (code >= 32701 && code <= 32760) ||
-         (code >= 25828 && code <= 25838);
+  return code == 4326 || code == 4979 || (code >= 32601 && code <= 32660) ||
+         (code >= 32701 && code <= 32760) || (code >= 25828 && code <= 25838);
 }
 
 struct Utm {
@@ -47,7 +46,9 @@ Result<Crs> Crs::parse(std::string_view text) {
   const auto parsed = parse_number<int>(digits, {}, {.trim = false, .plus = false});
   if (!parsed) return fail("CRS '" + original + "'", std::string("cannot read the EPSG code; ") + kSupported);
   const int code = *parsed;
-  if (!supported(code)) return fail("CRS '" + original + "'", "EPSG:" + std::to_string(code) + " is not supported; " + kSupported);
+  if (!supported(code))
+    return fail("CRS '" + original + "'",
+                "EPSG:" + std::to_string(code) + " is not supported; " + kSupported);
   return Crs(code);
 }
 
@@ -61,7 +62,8 @@ std::string Crs::name() const {
 }
 
 Result<GeoPoint> Crs::to_geodetic(double x, double y, double z) const {
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return fail("", "coordinate is not finite");
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    return fail("", "coordinate is not finite");
   if (geographic()) {
     if (!(std::abs(x) <= 180.0) || !(std::abs(y) <= 90.0)) {
       return fail("", "longitude/latitude out of range in " + name());

@@ -9,8 +9,8 @@
 namespace wifixr::assets {
 namespace {
 
-using nlohmann::json;
 using import_detail::json_type;
+using nlohmann::json;
 
 /// Coordinates of one ring: an array of at least 4 [x, y(, z)] positions, converted from `crs`
 /// (WGS84 unless the file names an older-GeoJSON "crs") to (lon, lat) degrees.
@@ -20,16 +20,18 @@ Result<GeoRing> read_ring(const json& j, const Crs& crs) {
   for (std::size_t i = 0; i < j.size(); ++i) {
     const json& p = j[i];
     if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number()) {
-      return fail("", "position " + std::to_string(i) + " is not [longitude, latitude] numbers: " +
-                          p.dump().substr(0, 60));
+      return fail("", "position " + std::to_string(i) +
+                          " is not [longitude, latitude] numbers: " + p.dump().substr(0, 60));
     }
     auto g = crs.to_geodetic(p[0].get<double>(), p[1].get<double>(), 0.0);
     if (!g) {
-      return fail("", "position " + std::to_string(i) + " [" + p[0].dump() + ", " + p[1].dump() + "]: " + g.error().reason);
+      return fail("", "position " + std::to_string(i) + " [" + p[0].dump() + ", " + p[1].dump() +
+                          "]: " + g.error().reason);
     }
     ring.emplace_back(g->lon_deg, g->lat_deg);
   }
-  if (ring.size() < 4) return fail("", "degenerate: a ring has " + std::to_string(ring.size()) + " positions (at least 4)");
+  if (ring.size() < 4)
+    return fail("", "degenerate: a ring has " + std::to_string(ring.size()) + " positions (at least 4)");
   return ring;
 }
 
@@ -43,19 +45,23 @@ Result<GeoPolygon> read_polygon(const json& j, const Crs& crs) {
   return poly;
 }
 
-std::string tag_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string tag_text(const json& v) {
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
 
 std::string feature_id(const json& f, std::size_t ordinal) {
   if (auto it = f.find("id"); it != f.end() && (it->is_string() || it->is_number())) return tag_text(*it);
   if (auto p = f.find("properties"); p != f.end() && p->is_object()) {
     for (const char* key : {"@id", "id", "osm_id"}) {
-      if (auto it = p->find(key); it != p->end() && (it->is_string() || it->is_number())) return tag_text(*it);
+      if (auto it = p->find(key); it != p->end() && (it->is_string() || it->is_number()))
+        return tag_text(*it);
     }
   }
   return "#" + std::to_string(ordinal);
 }
 
-void read_feature(const std::string& name, const json& f, std::size_t ordinal, const Crs& crs, FootprintSource& out) {
+void read_feature(const std::string& name, const json& f, std::size_t ordinal, const Crs& crs,
+                  FootprintSource& out) {
   ++out.features_read;
   const std::string id = f.is_object() ? feature_id(f, ordinal) : "#" + std::to_string(ordinal);
   auto skip = [&](const std::string& category, const std::string& reason) {
@@ -92,7 +98,8 @@ void read_feature(const std::string& name, const json& f, std::size_t ordinal, c
     if (!poly) return skip("invalid geometry", poly.error().reason);
     feature.polygons.push_back(std::move(*poly));
   } else {
-    if (!coords->is_array() || coords->empty()) return skip("invalid geometry", "MultiPolygon coordinates must be a non-empty array");
+    if (!coords->is_array() || coords->empty())
+      return skip("invalid geometry", "MultiPolygon coordinates must be a non-empty array");
     for (std::size_t k = 0; k < coords->size(); ++k) {
       auto poly = read_polygon((*coords)[k], crs);
       if (!poly) return skip("invalid geometry", "polygon " + std::to_string(k) + ": " + poly.error().reason);
@@ -116,7 +123,8 @@ Result<FootprintSource> parse_geojson(const std::string& name, const std::string
     const json* n = c->is_object() && c->contains("properties") && (*c)["properties"].is_object()
                         ? &(*c)["properties"]
                         : nullptr;
-    const std::string crs_name = n && n->contains("name") && (*n)["name"].is_string() ? (*n)["name"].get<std::string>() : "";
+    const std::string crs_name =
+        n && n->contains("name") && (*n)["name"].is_string() ? (*n)["name"].get<std::string>() : "";
     if (crs_name.find("CRS84") == std::string::npos) {
       auto parsed = Crs::parse(crs_name);
       if (!parsed) return fail(name + ": crs", parsed.error().message());
@@ -133,9 +141,12 @@ Result<FootprintSource> parse_geojson(const std::string& name, const std::string
     read_feature(name, j, 1, crs, out);
   } else if (type == "Polygon" || type == "MultiPolygon") {
     // A bare geometry has no properties to say what it is; a footprint file of one is a building.
-    read_feature(name, json{{"type", "Feature"}, {"properties", {{"building", "yes"}}}, {"geometry", j}}, 1, crs, out);
+    read_feature(name, json{{"type", "Feature"}, {"properties", {{"building", "yes"}}}, {"geometry", j}}, 1,
+                 crs, out);
   } else {
-    return fail(name, "GeoJSON type '" + type + "' holds no polygons (expected FeatureCollection, Feature, Polygon or MultiPolygon)");
+    return fail(name,
+                "GeoJSON type '" + type +
+                    "' holds no polygons (expected FeatureCollection, Feature, Polygon or MultiPolygon)");
   }
   return out;
 }

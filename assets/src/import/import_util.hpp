@@ -26,6 +26,8 @@ inline Result<nlohmann::json> parse_json(const std::string& name, const std::str
 }
 
 /// A JSON value's type in words, for messages.
-inline std::string json_type(const nlohmann::json& j) { return j.type_name(); }
+inline std::string json_type(const nlohmann::json& j) {
+  return j.type_name();
+}
 
 }  // namespace wifixr::assets::import_detail

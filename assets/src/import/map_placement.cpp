@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <sstream>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "assets/import/polygon.hpp"
 #include "common/parse.hpp"
@@ -33,8 +32,10 @@ Result<WorldFilePlacement> read_world_file(const std::filesystem::path& path, st
   }
   if (n < 6) return fail(path.string(), "a world file has 6 numbers, found " + std::to_string(n));
   const double a = v[0], d = v[1], b = v[2], e = v[3], c = v[4], f = v[5];
-  if (d != 0.0 || b != 0.0) return fail(path.string(), "rotated world files are not supported (lines 2 and 3 must be 0)");
-  if (!(a > 0.0) || !(e < 0.0)) return fail(path.string(), "pixel sizes must be positive in x and negative in y");
+  if (d != 0.0 || b != 0.0)
+    return fail(path.string(), "rotated world files are not supported (lines 2 and 3 must be 0)");
+  if (!(a > 0.0) || !(e < 0.0))
+    return fail(path.string(), "pixel sizes must be positive in x and negative in y");
   const double west = c - a / 2, north = f - e / 2;
   const double east = west + a * width, south = north + e * height;
   glm::dvec2 corner_xy[4] = {{west, south}, {east, south}, {east, north}, {west, north}};
@@ -76,16 +77,21 @@ Rgba8Image render_roof_map(const Mesh& mesh, const EnuRect& rect, int long_side_
   const int w = std::max(1, int(std::lround(size.x / mpp))), h = std::max(1, int(std::lround(size.y / mpp)));
   std::vector<float> roof(std::size_t(w) * std::size_t(h), -1.0f);  // roof height per pixel, −1 = ground
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const glm::vec3 p0 = mesh.vertices[mesh.indices[t]].position, p1 = mesh.vertices[mesh.indices[t + 1]].position,
+    const glm::vec3 p0 = mesh.vertices[mesh.indices[t]].position,
+                    p1 = mesh.vertices[mesh.indices[t + 1]].position,
                     p2 = mesh.vertices[mesh.indices[t + 2]].position;
     const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
     const float len = glm::length(n);
     if (!(len > 0.0f) || n.z < 0.5f * len) continue;  // roofs only: facing up
     // Pixel (i, j) has its centre at x = min.x + (i + ½)·mpp, y = max.y − (j + ½)·mpp.
-    auto px = [&](glm::vec3 p) { return glm::dvec2((p.x - rect.min.x) / mpp - 0.5, (rect.max.y - p.y) / mpp - 0.5); };
+    auto px = [&](glm::vec3 p) {
+      return glm::dvec2((p.x - rect.min.x) / mpp - 0.5, (rect.max.y - p.y) / mpp - 0.5);
+    };
     const glm::dvec2 a = px(p0), b = px(p1), c = px(p2);
-    const int i0 = std::max(0, int(std::ceil(std::min({a.x, b.x, c.x})))), i1 = std::min(w - 1, int(std::floor(std::max({a.x, b.x, c.x}))));
-    const int j0 = std::max(0, int(std::ceil(std::min({a.y, b.y, c.y})))), j1 = std::min(h - 1, int(std::floor(std::max({a.y, b.y, c.y}))));
+    const int i0 = std::max(0, int(std::ceil(std::min({a.x, b.x, c.x})))),
+              i1 = std::min(w - 1, int(std::floor(std::max({a.x, b.x, c.x}))));
+    const int j0 = std::max(0, int(std::ceil(std::min({a.y, b.y, c.y})))),
+              j1 = std::min(h - 1, int(std::floor(std::max({a.y, b.y, c.y}))));
     const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (area == 0.0) continue;
     const float z = std::max({p0.z, p1.z, p2.z});
@@ -106,7 +112,8 @@ Rgba8Image render_roof_map(const Mesh& mesh, const EnuRect& rect, int long_side_
   img.pixels.resize(std::size_t(w) * std::size_t(h) * 4);
   const ExtrudeColors colors;
   auto at = [&](int i, int j) {
-    return (i < 0 || j < 0 || i >= w || j >= h) ? -1.0f : roof[std::size_t(j) * std::size_t(w) + std::size_t(i)];
+    return (i < 0 || j < 0 || i >= w || j >= h) ? -1.0f
+                                                : roof[std::size_t(j) * std::size_t(w) + std::size_t(i)];
   };
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {

@@ -1,9 +1,9 @@
 // @brief OpenStreetMap XML → polygon features: a small XML tokenizer plus way/relation assembly.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <optional>
-#include <cmath>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -20,8 +20,8 @@ namespace {
 struct XmlTag {
   std::string name;
   std::vector<std::pair<std::string, std::string>> attrs;
-  bool closing = false;      // </name>
-  bool self_closing = false; // <name ... />
+  bool closing = false;       // </name>
+  bool self_closing = false;  // <name ... />
   std::size_t line = 0;
   [[nodiscard]] const std::string* attr(std::string_view key) const {
     for (const auto& [k, v] : attrs) {
@@ -96,11 +96,16 @@ class XmlTokenizer {
       const std::size_t semi = raw.find(';', i);
       if (semi == std::string_view::npos) return error("unterminated entity in an attribute");
       const std::string_view ent = raw.substr(i + 1, semi - i - 1);
-      if (ent == "amp") out += '&';
-      else if (ent == "lt") out += '<';
-      else if (ent == "gt") out += '>';
-      else if (ent == "quot") out += '"';
-      else if (ent == "apos") out += '\'';
+      if (ent == "amp")
+        out += '&';
+      else if (ent == "lt")
+        out += '<';
+      else if (ent == "gt")
+        out += '>';
+      else if (ent == "quot")
+        out += '"';
+      else if (ent == "apos")
+        out += '\'';
       else if (!ent.empty() && ent[0] == '#') {
         const bool hex = ent.size() > 1 && (ent[1] == 'x' || ent[1] == 'X');
         const auto parsed = parse_number<unsigned>(ent.substr(hex ? 2 : 1), {},
@@ -201,8 +206,12 @@ std::optional<T> attribute_number(const std::string* s) {
   if (!v) return std::nullopt;
   return *v;
 }
-std::optional<long long> to_id(const std::string* s) { return attribute_number<long long>(s); }
-std::optional<double> to_double(const std::string* s) { return attribute_number<double>(s); }
+std::optional<long long> to_id(const std::string* s) {
+  return attribute_number<long long>(s);
+}
+std::optional<double> to_double(const std::string* s) {
+  return attribute_number<double>(s);
+}
 
 /// Joins member ways into closed rings of node ids (end to end, reversing where needed).
 Result<std::vector<std::vector<long long>>> join_rings(std::vector<std::vector<long long>> ways) {
@@ -304,7 +313,8 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
   };
   out.features_read += tagged_nodes;
   if (tagged_nodes > 0) {
-    out.skipped.push_back({"not a polygon", name + ": " + std::to_string(tagged_nodes) + " tagged node(s) (points, not polygons)"});
+    out.skipped.push_back({"not a polygon", name + ": " + std::to_string(tagged_nodes) +
+                                                " tagged node(s) (points, not polygons)"});
   }
   auto ring_of = [&](const std::vector<long long>& ids, GeoRing& ring) -> std::optional<long long> {
     for (long long n : ids) {
@@ -336,8 +346,9 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
     const std::string id = "relation/" + std::to_string(r.id);
     const auto type = r.tags.find("type");
     if (type == r.tags.end() || (type->second != "multipolygon" && type->second != "building")) {
-      skip(id, "not a polygon", "relation type '" + (type == r.tags.end() ? std::string() : type->second) +
-                                     "' is not multipolygon");
+      skip(id, "not a polygon",
+           "relation type '" + (type == r.tags.end() ? std::string() : type->second) +
+               "' is not multipolygon");
       continue;
     }
     if (type->second == "building") {
@@ -362,7 +373,8 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
     auto outer_rings = join_rings(std::move(outer));
     auto inner_rings = join_rings(std::move(inner));
     if (!outer_rings || !inner_rings || outer_rings->empty()) {
-      skip(id, "invalid geometry", outer_rings && inner_rings ? "no outer ring" : "member ways do not join into closed rings");
+      skip(id, "invalid geometry",
+           outer_rings && inner_rings ? "no outer ring" : "member ways do not join into closed rings");
       continue;
     }
     FootprintFeature f{id, {}, r.tags};
@@ -391,7 +403,8 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
         bool inside = false;
         const glm::dvec2 q = in_ring[0];
         for (std::size_t a = 0, b = o.size() - 1; a < o.size(); b = a++) {
-          if ((o[a].y > q.y) != (o[b].y > q.y) && q.x < (o[b].x - o[a].x) * (q.y - o[a].y) / (o[b].y - o[a].y) + o[a].x) {
+          if ((o[a].y > q.y) != (o[b].y > q.y) &&
+              q.x < (o[b].x - o[a].x) * (q.y - o[a].y) / (o[b].y - o[a].y) + o[a].x) {
             inside = !inside;
           }
         }

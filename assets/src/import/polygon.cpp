@@ -2,14 +2,13 @@
 #include "assets/import/polygon.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <cmath>
+#include <deque>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <map>
 #include <string>
 #include <utility>
-
-#include <glm/geometric.hpp>
 
 namespace wifixr::assets {
 namespace {
@@ -23,7 +22,7 @@ double turn(glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) {
 
 bool in_triangle(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 p) {
   const double d1 = turn(a, b, p), d2 = turn(b, c, p), d3 = turn(c, a, p);
-  const bool neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+  const bool neg = d1 < 0 || d2 < 0 || d3<0, pos = d1> 0 || d2 > 0 || d3 > 0;
   return !(neg && pos);
 }
 
@@ -32,7 +31,9 @@ bool on_segment(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
          p.y <= std::max(a.y, b.y);
 }
 
-int sign(double v) { return (v > 0) - (v < 0); }
+int sign(double v) {
+  return (v > 0) - (v < 0);
+}
 
 /// True when closed segments p1–p2 and q1–q2 share a point.
 bool segments_meet(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 q1, glm::dvec2 q2) {
@@ -72,7 +73,7 @@ double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
 /// These are exact degeneracies; nothing here can move the outline by more than kMergeM.
 void drop_degeneracies(Ring2& r) {
   auto bad = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
-    if (glm::length(c - a) < kMergeM) return true;                         // spike
+    if (glm::length(c - a) < kMergeM) return true;                          // spike
     return line_distance(b, a, c) < kMergeM && glm::dot(b - a, c - b) < 0;  // doubles back
   };
   std::deque<glm::dvec2> st;
@@ -140,8 +141,10 @@ void simplify_by_tolerance(Ring2& r, double tolerance_m) {
   // The two anchors were kept unconditionally: drop each if the outline holds without it.
   for (std::size_t anchor : {std::size_t{0}, far}) {
     std::size_t p = anchor, q = anchor;
-    do p = (p + n - 1) % n; while (!keep[p]);
-    do q = (q + 1) % n; while (!keep[q]);
+    do p = (p + n - 1) % n;
+    while (!keep[p]);
+    do q = (q + 1) % n;
+    while (!keep[q]);
     if (p == q || p == anchor) continue;
     const std::size_t a = p, b = q > p ? q : q + n;
     if (worst(a, b).first <= tolerance_m) keep[anchor] = 0;
@@ -159,7 +162,9 @@ void simplify_ring(Ring2& r) {
   drop_degeneracies(r);
 }
 
-std::string ring_name(std::size_t k) { return k == 0 ? "outer ring" : "hole " + std::to_string(k); }
+std::string ring_name(std::size_t k) {
+  return k == 0 ? "outer ring" : "hole " + std::to_string(k);
+}
 
 /// Every ring edge as (ring, edge index, a, b).
 struct Edge {
@@ -185,7 +190,8 @@ Status check_crossings(const std::vector<const Ring2*>& rings) {
       }
       bool meet;
       const std::size_t n = rings[e.ring]->size();
-      const bool adjacent = e.ring == f.ring && (f.index == e.index + 1 || (e.index == 0 && f.index == n - 1));
+      const bool adjacent =
+          e.ring == f.ring && (f.index == e.index + 1 || (e.index == 0 && f.index == n - 1));
       if (adjacent) {
         // Neighbours share a vertex; they only meet elsewhere when one doubles back on the other.
         const glm::dvec2 d1 = e.b - e.a, d2 = f.b - f.a;
@@ -336,7 +342,8 @@ class EarClipper {
       if (ph.x >= q.x && q.x >= pm.x && ph.x != q.x && in_triangle(t0, pm, t2, q)) {
         const double tan = std::abs(ph.y - q.y) / (ph.x - q.x);
         if (locally_inside(p, h) &&
-            (tan < tan_min || (tan == tan_min && (q.x > pt(m).x || (q.x == pt(m).x && sector_contains_sector(m, p)))))) {
+            (tan < tan_min ||
+             (tan == tan_min && (q.x > pt(m).x || (q.x == pt(m).x && sector_contains_sector(m, p)))))) {
           m = p;
           tan_min = tan;
         }
@@ -388,7 +395,8 @@ Result<Polygon2> clean_polygon(Polygon2 poly, double min_area_m2) {
   for (std::size_t k = 0; k < rings.size(); ++k) {
     Ring2& r = *rings[k];
     for (const glm::dvec2& p : r) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) return fail("", ring_name(k) + " has a non-finite coordinate");
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return fail("", ring_name(k) + " has a non-finite coordinate");
     }
     simplify_ring(r);
     if (r.size() < 3) return fail("", "degenerate: " + ring_name(k) + " has fewer than 3 distinct vertices");
@@ -436,7 +444,8 @@ Result<std::vector<std::uint32_t>> triangulate(const Polygon2& poly) {
   return clipper.clip(outer, poly.vertex_count() + 2 * poly.holes.size());
 }
 
-Status extrude_polygon(Mesh& mesh, const Polygon2& poly, double base_m, double top_m, const ExtrudeColors& colors) {
+Status extrude_polygon(Mesh& mesh, const Polygon2& poly, double base_m, double top_m,
+                       const ExtrudeColors& colors) {
   auto tris = triangulate(poly);
   if (!tris) return tris.error();
   std::vector<glm::dvec2> flat;
@@ -478,7 +487,8 @@ Status extrude_polygon(Mesh& mesh, const Polygon2& poly, double base_m, double t
 }
 
 Status append_planar_surface(Mesh& mesh, const std::vector<std::vector<glm::dvec3>>& rings, glm::vec3 color) {
-  if (rings.empty() || rings[0].size() < 3) return fail("", "degenerate: a surface with fewer than 3 vertices");
+  if (rings.empty() || rings[0].size() < 3)
+    return fail("", "degenerate: a surface with fewer than 3 vertices");
   glm::dvec3 n(0.0);
   const auto& outer = rings[0];
   for (std::size_t i = 0; i < outer.size(); ++i) {

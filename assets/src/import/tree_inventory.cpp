@@ -1,13 +1,12 @@
 // @brief Tree inventory CSV → WGS84 trees with heights (given or from DBH) and crowns.
 #include "assets/import/tree_inventory.hpp"
 
-#include "common/read_file.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 #include "assets/csv/csv_reader.hpp"
 #include "common/parse.hpp"
+#include "common/read_file.hpp"
 #include "import/import_util.hpp"
 
 namespace wifixr::assets {
@@ -20,11 +19,16 @@ Result<DbhUnit> parse_dbh_unit(const std::string& text) {
   return fail("DBH unit '" + text + "'", "expected cm, mm, m or in");
 }
 
-double height_from_dbh_m(double dbh_cm) { return 1.3 + 25.0 * std::pow(1.0 - std::exp(-0.04 * dbh_cm), 1.1); }
+double height_from_dbh_m(double dbh_cm) {
+  return 1.3 + 25.0 * std::pow(1.0 - std::exp(-0.04 * dbh_cm), 1.1);
+}
 
-double crown_from_dbh_m(double dbh_cm, double height_m) { return std::min(1.5 + 0.2 * dbh_cm, height_m); }
+double crown_from_dbh_m(double dbh_cm, double height_m) {
+  return std::min(1.5 + 0.2 * dbh_cm, height_m);
+}
 
-Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path, const TreeInventoryOptions& o) {
+Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path,
+                                                const TreeInventoryOptions& o) {
   // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
   WIFIXR_TRY_ASSIGN(auto text, read_file(path, "tree inventory", kMaxLargeFileBytes));
   Result<CsvReader> reader = CsvReader::from_memory(path.string(), text);
@@ -39,17 +43,23 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
   const bool geographic = have(0, o.lat) && have(1, o.lon);
   const bool projected = !geographic && have(2, o.x) && have(3, o.y);
   if (!geographic && !projected) {
-    return fail(where_head, "no coordinate columns: the header needs '" + o.lat + "' and '" + o.lon + "' (or '" + o.x +
-                                "' and '" + o.y + "' with a CRS)");
+    return fail(where_head, "no coordinate columns: the header needs '" + o.lat + "' and '" + o.lon +
+                                "' (or '" + o.x + "' and '" + o.y + "' with a CRS)");
   }
-  if (projected && !o.crs) return fail(where_head, "coordinates are in '" + o.x + "'/'" + o.y + "' columns but no CRS was given for them");
+  if (projected && !o.crs)
+    return fail(where_head,
+                "coordinates are in '" + o.x + "'/'" + o.y + "' columns but no CRS was given for them");
   const int c_a = geographic ? col[0] : col[2], c_b = geographic ? col[1] : col[3];
   const int c_h = have(4, o.height) ? col[4] : -1, c_crown = have(5, o.crown) ? col[5] : -1;
   const int c_dbh = have(6, o.dbh) ? col[6] : -1, c_sp = have(7, o.species) ? col[7] : -1;
   if (c_h < 0 && c_dbh < 0) {
-    return fail(where_head, "neither a height column ('" + o.height + "') nor a DBH column ('" + o.dbh + "')");
+    return fail(where_head,
+                "neither a height column ('" + o.height + "') nor a DBH column ('" + o.dbh + "')");
   }
-  const double dbh_to_cm = o.dbh_unit == DbhUnit::kMm ? 0.1 : o.dbh_unit == DbhUnit::kM ? 100.0 : o.dbh_unit == DbhUnit::kInch ? 2.54 : 1.0;
+  const double dbh_to_cm = o.dbh_unit == DbhUnit::kMm     ? 0.1
+                           : o.dbh_unit == DbhUnit::kM    ? 100.0
+                           : o.dbh_unit == DbhUnit::kInch ? 2.54
+                                                          : 1.0;
 
   TreeInventoryImport out;
   CsvRecord row;
@@ -59,7 +69,8 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
     ++out.rows_read;
     auto reject = [&](const std::string& why) { out.rejected.push_back({row.line, why}); };
     if (row.fields.size() != head.fields.size()) {
-      reject("has " + std::to_string(row.fields.size()) + " fields, the header has " + std::to_string(head.fields.size()));
+      reject("has " + std::to_string(row.fields.size()) + " fields, the header has " +
+             std::to_string(head.fields.size()));
       continue;
     }
     auto cell = [&](int c) -> const std::string& { return row.fields[std::size_t(c)]; };

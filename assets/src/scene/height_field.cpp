@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace wifixr::assets {
@@ -23,8 +22,10 @@ HeightField::HeightField(const Mesh& buildings, float cell_m) : cell_m_(cell_m) 
     if (len <= 0.0f || n.z / len < 0.5f) continue;  // walls and downward faces
     const float x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
     const float y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
-    const int i0 = std::max(0, int(std::floor((x0 - origin_.x) / cell_m))), i1 = std::min(nx_ - 1, int((x1 - origin_.x) / cell_m));
-    const int j0 = std::max(0, int(std::floor((y0 - origin_.y) / cell_m))), j1 = std::min(ny_ - 1, int((y1 - origin_.y) / cell_m));
+    const int i0 = std::max(0, int(std::floor((x0 - origin_.x) / cell_m))),
+              i1 = std::min(nx_ - 1, int((x1 - origin_.x) / cell_m));
+    const int j0 = std::max(0, int(std::floor((y0 - origin_.y) / cell_m))),
+              j1 = std::min(ny_ - 1, int((y1 - origin_.y) / cell_m));
     const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
@@ -41,7 +42,8 @@ HeightField::HeightField(const Mesh& buildings, float cell_m) : cell_m_(cell_m) 
 
 float HeightField::height_at(float x_m, float y_m) const {
   if (heights_.empty()) return 0.0f;
-  const int i = int(std::floor((x_m - origin_.x) / cell_m_)), j = int(std::floor((y_m - origin_.y) / cell_m_));
+  const int i = int(std::floor((x_m - origin_.x) / cell_m_)),
+            j = int(std::floor((y_m - origin_.y) / cell_m_));
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return 0.0f;
   return heights_[std::size_t(j) * nx_ + i];
 }

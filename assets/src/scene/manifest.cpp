@@ -174,7 +174,8 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {
-    // nlohmann says "[json.exception.parse_error.101] parse error at line L, column C: ..." (or out_of_range for 1e999).
+    // nlohmann says "[json.exception.parse_error.101] parse error at line L, column C: ..." (or out_of_range
+    // for 1e999).
     std::string what = e.what();
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
     return fail(path.string(), "not valid JSON: " + what);
@@ -182,10 +183,9 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   FieldReader r(path);
   if (!root.is_object())
     return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
-  r.check_keys(
-      root, "",
-      {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "survey", "view", "ptf",
-       "user_ptf"});
+  r.check_keys(root, "",
+               {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "survey",
+                "view", "ptf", "user_ptf"});
 
   SceneManifest m;
   m.file = path;
@@ -275,9 +275,9 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     }
   }
   if (auto f = r.file(root, "", "layers", false)) m.layers = *f;
-  if (const json* sv = r.object(root, "", "survey", false,
-                                {"files", "key", "cell_m", "smoothing_m2", "max_accuracy_m", "mask_distance_m",
-                                 "min_samples"})) {
+  if (const json* sv = r.object(
+          root, "", "survey", false,
+          {"files", "key", "cell_m", "smoothing_m2", "max_accuracy_m", "mask_distance_m", "min_samples"})) {
     SurveyBakeSettings s;
     const json* files = r.member(*sv, "survey", "files", true);
     if (files && (!files->is_array() || files->empty())) {
@@ -287,8 +287,8 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
       for (std::size_t i = 0; i < files->size() && !r.failed(); ++i) {
         const json& e = (*files)[i];
         if (!e.is_string() || e.get<std::string>().empty()) {
-          r.fail_at("survey.files[" + std::to_string(i) + "]", "expected a non-empty path string, got " +
-                                                                   type_name(e));
+          r.fail_at("survey.files[" + std::to_string(i) + "]",
+                    "expected a non-empty path string, got " + type_name(e));
         } else {
           s.files.push_back(r.resolve(e.get<std::string>()));
         }
@@ -332,10 +332,13 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     if (auto f = r.file(*u, "user_ptf", "file", false)) m.user_ptf.file = *f;
     if (auto f = r.file(*u, "user_ptf", "folder", false)) m.user_ptf.folder = *f;
     if (const json* p = r.member(*u, "user_ptf", "params", false)) {
-      if (!p->is_object()) r.fail_at("user_ptf.params", "expected an object of parameter values, got " + type_name(*p));
-      else m.user_ptf.params_json = p->dump();
+      if (!p->is_object())
+        r.fail_at("user_ptf.params", "expected an object of parameter values, got " + type_name(*p));
+      else
+        m.user_ptf.params_json = p->dump();
     }
-    if (!r.failed() && !m.user_ptf.file && !m.user_ptf.folder) r.fail_at("user_ptf", "needs a file or a folder");
+    if (!r.failed() && !m.user_ptf.file && !m.user_ptf.folder)
+      r.fail_at("user_ptf", "needs a file or a folder");
   }
   if (r.failed()) return r.error();
   return m;

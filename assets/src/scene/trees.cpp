@@ -1,8 +1,6 @@
 // @brief Tree inventory CSV → TreeInstance list; each bad row is rejected with its line and reason.
 #include "assets/scene/trees.hpp"
 
-#include "common/read_file.hpp"
-
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -11,6 +9,7 @@
 
 #include "assets/csv/csv_reader.hpp"
 #include "common/parse.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::assets {
 

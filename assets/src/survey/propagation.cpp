@@ -20,7 +20,8 @@ bool inside_polygon(const std::vector<glm::dvec2>& ring, glm::dvec2 p) {
 namespace {
 
 // Walls crossed by segment p→q and the length of the segment inside the polygon.
-void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls, double& inside_m) {
+void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls,
+                 double& inside_m) {
   std::vector<double> ts;
   const glm::dvec2 d = q - p;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
@@ -82,7 +83,8 @@ bool PropagationModel::indoors(glm::dvec2 p) const {
 }
 
 double PropagationModel::rssi_dbm(const Transmitter& tx, double x, double y) const {
-  const double dx = x - tx.position_m.x, dy = y - tx.position_m.y, dz = tx.position_m.z - params_.receiver_height_m;
+  const double dx = x - tx.position_m.x, dy = y - tx.position_m.y,
+               dz = tx.position_m.z - params_.receiver_height_m;
   const double d = std::max(1.0, std::sqrt(dx * dx + dy * dy + dz * dz));
   const double fspl_1m = 20.0 * std::log10(static_cast<double>(tx.frequency_mhz)) - 27.55;
   double rssi = tx.tx_power_dbm - fspl_1m - 10.0 * params_.path_loss_exponent * std::log10(d);

@@ -62,11 +62,15 @@ constexpr NetSpec kNetworks[] = {
 // The draws are defined here, not by <random>'s distributions, whose algorithms each standard
 // library chooses (std::mt19937_64 itself is specified bit for bit): a uniform double in [0, 1)
 // from the top 53 bits of one output, a normal one by Box–Muller (second value dropped).
-double unit_uniform(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+double unit_uniform(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
 double box_muller(double u1, double u2) {
   return std::sqrt(-2.0 * std::log(std::max(u1, 1e-300))) * std::cos(2.0 * std::numbers::pi * u2);
 }
-double uni(std::mt19937_64& rng) { return unit_uniform(rng()); }
+double uni(std::mt19937_64& rng) {
+  return unit_uniform(rng());
+}
 double gauss(std::mt19937_64& rng) {
   const double u1 = uni(rng);
   return box_muller(u1, uni(rng));

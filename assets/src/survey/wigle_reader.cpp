@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -175,12 +175,14 @@ Result<Layout> read_header(CsvReader& reader, const SurveyReadOptions& options) 
   }
   if (!missing.empty()) {
     if (!has_version_line) {
-      return fail(where + ":" + std::to_string(record.line),
-                  "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
-                  "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
-                      printable_excerpt(record.fields[0]) + "'");
+      return fail(
+          where + ":" + std::to_string(record.line),
+          "not a WiGLE survey CSV: expected a version line such as 'WigleWifi-1.6,appRelease=...' or a "
+          "column line with MAC,RSSI,CurrentLatitude,CurrentLongitude; found '" +
+              printable_excerpt(record.fields[0]) + "'");
     }
-    return fail(where + ":" + std::to_string(record.line), "WiGLE column line lacks required column(s): " + missing);
+    return fail(where + ":" + std::to_string(record.line),
+                "WiGLE column line lacks required column(s): " + missing);
   }
   layout.header_fields = record.fields.size();
   layout.has_frequency_col = layout.col[kFrequency] >= 0;
@@ -204,11 +206,15 @@ struct Chunk {
 class RowParser {
  public:
   RowParser(const Layout& layout, const SurveyReadOptions& options, std::uint32_t file_index, Chunk& chunk)
-      : layout_(layout), options_(options), file_index_(file_index), chunk_(chunk), stats_(chunk.part.stats) {}
+      : layout_(layout),
+        options_(options),
+        file_index_(file_index),
+        chunk_(chunk),
+        stats_(chunk.part.stats) {}
 
   void rows(CsvReader& reader, bool at_file_end) {
     CsvRowView record;
-    auto field = [&](int c) __attribute__((always_inline)) -> std::string_view {
+    auto field = [&](int c) __attribute__((always_inline))->std::string_view {
       const int i = layout_.col[static_cast<std::size_t>(c)];
       return i < 0 ? std::string_view() : record.fields[static_cast<std::size_t>(i)];
     };
@@ -362,7 +368,8 @@ class RowParser {
       }
       s.security = last_security_;
       s.file_index = file_index_;
-      s.line = static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      s.line =
+          static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
       samples.push_back(std::move(s));
       ++stats_.kept;
     }
@@ -472,8 +479,8 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     const std::size_t n = size - data_start;
     std::size_t count = 1;
     if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
-      count = static_cast<std::size_t>(std::max<std::uint64_t>(1, (n + options.chunk_bytes - 1) /
-                                                                      std::max<std::uint64_t>(1, options.chunk_bytes)));
+      count = static_cast<std::size_t>(std::max<std::uint64_t>(
+          1, (n + options.chunk_bytes - 1) / std::max<std::uint64_t>(1, options.chunk_bytes)));
     std::size_t begin = data_start;
     for (std::size_t k = 1; k < count; ++k) {
       // Split just after a line end found near the even split point (a split inside a quoted
@@ -492,8 +499,9 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     chunks.back().end = size;
   }
   auto parse = [&](Chunk& c) {
-    auto reader = CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
-                                  CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes}, false);
+    auto reader =
+        CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
+                        CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes}, false);
     c.part.samples.reserve((c.end - c.begin) / 100 + 16);
     RowParser(layout, options, index, c).rows(reader, c.end == size);
   };
@@ -577,9 +585,11 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     Chunk& c = chunks[k];
     await(k);
     if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
-      const double per_byte = static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
-      survey.samples.reserve(survey.samples.size() +
-                             static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
+      const double per_byte =
+          static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
+      survey.samples.reserve(
+          survey.samples.size() +
+          static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
     }
     merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
     line_offset += c.lines;
@@ -652,7 +662,8 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
                  Survey& survey) {
   const FileMap map(path);
   if (map.ok()) {
-    auto reader = CsvReader::over(path, map.bytes(), CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
+    auto reader = CsvReader::over(path, map.bytes(),
+                                  CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
     WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
     survey.files.push_back(layout.info);
     const std::size_t first = survey.samples.size();
@@ -660,7 +671,8 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
     classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
-  auto reader = CsvReader::open(path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
+  auto reader = CsvReader::open(
+      path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
   if (!reader.ok()) return reader.error();
   WIFIXR_TRY_ASSIGN(auto layout, read_header(reader.value(), options));
   survey.files.push_back(layout.info);
@@ -771,7 +783,8 @@ Result<Survey> read_surveys(const std::vector<std::filesystem::path>& paths,
 Result<Survey> read_survey_bytes(const std::string& name, std::string_view bytes,
                                  const SurveyReadOptions& options) {
   Survey survey;
-  auto reader = CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
+  auto reader =
+      CsvReader::over(name, bytes, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});
   WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
   survey.files.push_back(layout.info);
   read_rows(layout, bytes, reader.bytes_read(), reader.line(), 0, options, survey);

@@ -65,7 +65,8 @@ inline Result<std::filesystem::path> resolve_output_file(const std::filesystem::
   if (S_ISLNK(st.st_mode)) {
     std::error_code ec;
     target = fs::canonical(path, ec);
-    if (ec) return fail(where, "is a symlink to a missing file (refused; remove the link or its target's folder)");
+    if (ec)
+      return fail(where, "is a symlink to a missing file (refused; remove the link or its target's folder)");
     if (::stat(target.c_str(), &st) != 0)
       return fail(where, std::string("cannot inspect the symlink's target: ") + std::strerror(errno));
   }
@@ -106,7 +107,8 @@ inline Status check_output_dir(const std::filesystem::path& dir, const std::stri
 
 /// Creates `dir` and its missing parents; on success `created` lists the folders made, deepest
 /// last, so a failed write can remove them again with remove_created_dirs().
-inline Status create_output_dirs(const std::filesystem::path& dir, std::vector<std::filesystem::path>& created) {
+inline Status create_output_dirs(const std::filesystem::path& dir,
+                                 std::vector<std::filesystem::path>& created) {
   namespace fs = std::filesystem;
   if (dir.empty()) return Ok{};
   std::vector<fs::path> missing;

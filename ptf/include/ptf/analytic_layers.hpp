@@ -5,11 +5,10 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"

@@ -1,4 +1,5 @@
-/// @brief A text file compiled into the binary (cmake/EmbedText.cmake), e.g. the GLSL that user PTFs are spliced into.
+/// @brief A text file compiled into the binary (cmake/EmbedText.cmake), e.g. the GLSL that user PTFs are
+/// spliced into.
 #pragma once
 
 #include <cstddef>

@@ -170,8 +170,8 @@ class PtfLibrary {
   FileWatcher watcher_;
   std::vector<PtfEntry> entries_;
   int current_ = -1;
-  bool want_first_ = true;          ///< the first entry compiled becomes current
-  std::string first_name_;          ///< name of the first add_file, if any (it wins)
+  bool want_first_ = true;  ///< the first entry compiled becomes current
+  std::string first_name_;  ///< name of the first add_file, if any (it wins)
   std::uint64_t reported_generation_ = 0;
   std::filesystem::path reported_path_;  ///< current entry at the last poll (empty: built-in)
   std::vector<std::string> messages_;
@@ -183,7 +183,7 @@ class PtfLibrary {
   std::map<std::filesystem::path, std::uint64_t> latest_seq_;  ///< newest submission per file
 
   mutable std::mutex done_mutex_;
-  std::vector<Done> done_;  ///< finished background compiles, applied by update()
+  std::vector<Done> done_;                    ///< finished background compiles, applied by update()
   std::unique_ptr<BackgroundWorker> worker_;  ///< background only; last: stopped before the rest goes
 };
 

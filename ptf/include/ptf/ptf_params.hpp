@@ -1,4 +1,5 @@
-/// @brief The PTF parameter block: one std140 uniform block shared by C++ and GLSL (ptf/glsl/ptf_params.glsl).
+/// @brief The PTF parameter block: one std140 uniform block shared by C++ and GLSL
+/// (ptf/glsl/ptf_params.glsl).
 ///
 /// Everything the paper's Fig. 9 panel tunes lives here, named with units. The block is pushed
 /// into the frame's uniform arena every frame, so changing any field costs no pipeline rebuild
@@ -15,15 +16,14 @@
 
 #include <cstddef>
 #include <cstdint>
-
 #include <glm/vec4.hpp>
 
 namespace wifixr::ptf {
 
-inline constexpr int kMaxNetworks = 8;      ///< networks drawn at once (the paper showed up to 6)
-inline constexpr int kMaxChannels = 16;     ///< channel colours/enables indexed by channel number 0..15
-inline constexpr int kMaxMaskVertices = 16; ///< mask polygon vertices (ENU metres, two per vec4)
-inline constexpr int kUserVec4s = 16;       ///< user-PTF parameter slots (vec4s; see ptf_source.hpp)
+inline constexpr int kMaxNetworks = 8;       ///< networks drawn at once (the paper showed up to 6)
+inline constexpr int kMaxChannels = 16;      ///< channel colours/enables indexed by channel number 0..15
+inline constexpr int kMaxMaskVertices = 16;  ///< mask polygon vertices (ENU metres, two per vec4)
+inline constexpr int kUserVec4s = 16;        ///< user-PTF parameter slots (vec4s; see ptf_source.hpp)
 
 /// Section 5 analytic PTFs (one at a time, on top of base/silhouette/specular/intersection).
 enum class AnalyticMode : std::int32_t {
@@ -58,42 +58,42 @@ static_assert(offsetof(PtfNetwork, channel) == 20);
 /// the same order. Defaults are generic starting values (scenes override them).
 struct PtfParams {
   // Isosurface (Fig. 9 "iso value", "width", "opacity").
-  float iso_dbm = -70.0f;           ///< band centre
-  float iso_width_db = 1.0f;        ///< band half-width: |field − iso| < width is inside
-  float base_opacity = 0.6f;        ///< opacity per metre at the band centre (tent to 0 at the edges)
-  float falloff_db_per_m = 1.0f;    ///< k: field drop per metre of height, > 0
+  float iso_dbm = -70.0f;         ///< band centre
+  float iso_width_db = 1.0f;      ///< band half-width: |field − iso| < width is inside
+  float base_opacity = 0.6f;      ///< opacity per metre at the band centre (tent to 0 at the edges)
+  float falloff_db_per_m = 1.0f;  ///< k: field drop per metre of height, > 0
   // Silhouette (paper Alg. 1): mu = 1 − |dot(view, normal)|.
   std::int32_t silhouette_on = 0;
-  float silhouette_term = 0.6f;        ///< colour gain: colour += term · clamp(mu) · (1,1,1)
-  float silhouette_band_bottom = 0.3f; ///< mu clamped to [bottom, top] ...
+  float silhouette_term = 0.6f;         ///< colour gain: colour += term · clamp(mu) · (1,1,1)
+  float silhouette_band_bottom = 0.3f;  ///< mu clamped to [bottom, top] ...
   float silhouette_band_top = 0.95f;
-  float silhouette_alpha_min = 0.0f;   ///< ... and mapped linearly to [alpha_min, alpha_max] added to opacity
+  float silhouette_alpha_min = 0.0f;  ///< ... and mapped linearly to [alpha_min, alpha_max] added to opacity
   float silhouette_alpha_max = 0.9f;
   // Specular augmentation (paper Alg. 2): spec = max(dot(light, normal), 0)^shininess.
   std::int32_t specular_on = 0;
-  float specular_term = 0.8f;          ///< opacity += spec · term (and colour += spec · term)
+  float specular_term = 0.8f;  ///< opacity += spec · term (and colour += spec · term)
   float specular_shininess = 24.0f;
   // Intersection (paper Alg. 3).
   std::int32_t intersection_on = 0;
-  std::int32_t intersection_same_channel = 0;  ///< count only networks on the same channel
-  float intersection_opacity = 0.9f;           ///< per metre
+  std::int32_t intersection_same_channel = 0;              ///< count only networks on the same channel
+  float intersection_opacity = 0.9f;                       ///< per metre
   glm::vec4 intersection_color{1.0f, 0.05f, 0.05f, 1.0f};  ///< linear RGB
   // March.
-  float step_m = 1.0f;          ///< uniform step (the reference mode's and the accelerated mode's coarse step)
+  float step_m = 1.0f;  ///< uniform step (the reference mode's and the accelerated mode's coarse step)
   /// Accelerated march: spacing of the PTF samples across a located band crossing (an even
   /// count, 2 … 48 per crossing). Smaller is closer to the converged image and slower.
   float refine_step_m = 0.5f;
-  float opacity_stop = 0.98f;   ///< early termination when accumulated opacity reaches this
-  float front_clip_m = 0.0f;    ///< nothing nearer than this distance from the eye is drawn
-  float box_bottom_m = 0.0f;    ///< volume box heights (ENU z)
+  float opacity_stop = 0.98f;  ///< early termination when accumulated opacity reaches this
+  float front_clip_m = 0.0f;   ///< nothing nearer than this distance from the eye is drawn
+  float box_bottom_m = 0.0f;   ///< volume box heights (ENU z)
   float box_top_m = 60.0f;
-  float ground_z_m = 0.0f;      ///< z at which the field equals the layer value
-  float fov_y_deg = 60.0f;      ///< the panel's field of view (informational: the View carries the projection)
+  float ground_z_m = 0.0f;  ///< z at which the field equals the layer value
+  float fov_y_deg = 60.0f;  ///< the panel's field of view (informational: the View carries the projection)
   glm::vec4 light_dir_enu{0.0f, 0.0f, 1.0f, 0.35f};  ///< xyz: unit vector towards the light; w: ambient share
   // Analytic PTFs (Section 5).
   std::int32_t analytic_mode = 0;  ///< AnalyticMode
   float threshold_dbm = -60.0f;
-  std::int32_t network_a = 0;      ///< difference: F_a − F_b
+  std::int32_t network_a = 0;  ///< difference: F_a − F_b
   std::int32_t network_b = 1;
   glm::vec4 color_above{0.95f, 0.1f, 0.08f, 1.0f};
   glm::vec4 color_below{0.1f, 0.3f, 0.95f, 1.0f};
@@ -106,7 +106,7 @@ struct PtfParams {
   // Networks and channels.
   std::int32_t network_count = 0;           ///< slots in use (≤ kMaxNetworks)
   std::uint32_t channel_enable_mask = ~0u;  ///< bit c set: networks on channel c are shown
-  std::int32_t color_by_channel = 0;        ///< 1: colour from channel_color[channel] instead of the network's
+  std::int32_t color_by_channel = 0;  ///< 1: colour from channel_color[channel] instead of the network's
   glm::vec4 mask_polygon_enu_m[kMaxMaskVertices / 2]{};  ///< (x0, y0, x1, y1) per element, ENU metres
   glm::vec4 channel_color[kMaxChannels]{};
   PtfNetwork networks[kMaxNetworks]{};
@@ -149,8 +149,9 @@ static_assert(sizeof(PtfParams) == 1104);
 
 /// The paper's Table 1 columns.
 enum class PtfMix { base, specular, silhouette, specular_silhouette, intersection, all };
-inline constexpr PtfMix kAllMixes[] = {PtfMix::base,         PtfMix::specular,     PtfMix::silhouette,
-                                       PtfMix::specular_silhouette, PtfMix::intersection, PtfMix::all};
+inline constexpr PtfMix kAllMixes[] = {PtfMix::base,         PtfMix::specular,
+                                       PtfMix::silhouette,   PtfMix::specular_silhouette,
+                                       PtfMix::intersection, PtfMix::all};
 const char* mix_name(PtfMix mix);
 
 /// The built-in PTF's feature switches packed as the shader's PTF_FEATURES specialization

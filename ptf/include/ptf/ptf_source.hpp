@@ -26,10 +26,9 @@
 /// of the user's code ends at its next test. A PTF that needs more work is cut short, never hangs.
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "common/result.hpp"
 #include "ptf/ptf_params.hpp"
@@ -83,7 +82,8 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
 Status check_param_value(const ParamDecl& decl, const ParamValue& value);
 
 /// Writes `values` (one per decl, same order) into params.user.
-void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls, const std::vector<ParamValue>& values);
+void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls,
+                       const std::vector<ParamValue>& values);
 
 /// `text` (a source that passed parse_ptf_source) with every `for` condition `C` rewritten as
 /// `(C) && ptf_loop_tick_()`, on the same lines (no line breaks added, so compiler messages keep

@@ -8,11 +8,10 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 #include "common/result.hpp"
 #include "ptf/ptf_params.hpp"
@@ -20,11 +19,11 @@
 namespace wifixr::ptf {
 
 struct NetworkLayer {
-  std::string name;                  ///< SSID (or SSID/channel) as shown to the planner
-  std::int32_t channel = 0;          ///< WiFi channel, 0 when unknown
-  glm::vec3 color{1.0f};             ///< linear RGB
-  std::vector<float> values_dbm;     ///< nx · ny, row-major, every value finite
-  std::vector<float> confidence;     ///< empty (all 1) or nx · ny values in [0, 1]
+  std::string name;               ///< SSID (or SSID/channel) as shown to the planner
+  std::int32_t channel = 0;       ///< WiFi channel, 0 when unknown
+  glm::vec3 color{1.0f};          ///< linear RGB
+  std::vector<float> values_dbm;  ///< nx · ny, row-major, every value finite
+  std::vector<float> confidence;  ///< empty (all 1) or nx · ny values in [0, 1]
 };
 
 struct WifiLayers {

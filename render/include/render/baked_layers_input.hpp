@@ -18,7 +18,7 @@ namespace wifixr::render {
 /// Converts `baked`. `select`: layer keys or 0-based indices to keep, in that order (empty: all).
 /// Fails, naming the file (`where`) and the reason, when a selected layer does not exist or when
 /// more than ptf::kMaxNetworks would be drawn (the message lists the keys to choose from).
-Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked, const std::vector<std::string>& select,
-                                         const std::string& where);
+Result<ptf::WifiLayers> layers_from_bake(const assets::BakedLayers& baked,
+                                         const std::vector<std::string>& select, const std::string& where);
 
 }  // namespace wifixr::render

@@ -4,11 +4,11 @@
 /// Every function returns an owner (DeviceHandle) of what it created; VK_CHECK failures throw.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <array>
 #include <cstdint>
 #include <span>
-
-#include <vulkan/vulkan.h>
 
 #include "render/gpu_resources.hpp"
 

@@ -1,17 +1,17 @@
 /// @brief Frames in flight: per-frame command buffer, fence, transient uniforms and deletion queue.
 ///
 /// `begin()` waits until the slot's previous submission has finished, then runs the deletions
-/// deferred in that slot and rewinds its uniform arena and descriptor pool. Anything an in-flight frame may still
-/// read (a replaced pipeline, a resized target) goes to `defer()` rather than being destroyed.
+/// deferred in that slot and rewinds its uniform arena and descriptor pool. Anything an in-flight frame may
+/// still read (a replaced pipeline, a resized target) goes to `defer()` rather than being destroyed.
 #pragma once
+
+#include <vulkan/vulkan.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
-
-#include <vulkan/vulkan.h>
 
 #include "render/gpu_resources.hpp"
 #include "render/vk_context.hpp"
@@ -47,7 +47,8 @@ class FrameRing {
   [[nodiscard]] VkDescriptorSet allocate_descriptor_set(VkDescriptorSetLayout layout);
 
   /// Ends and submits the current frame's command buffer with its fence.
-  void submit(std::span<const VkSemaphoreSubmitInfo> waits = {}, std::span<const VkSemaphoreSubmitInfo> signals = {});
+  void submit(std::span<const VkSemaphoreSubmitInfo> waits = {},
+              std::span<const VkSemaphoreSubmitInfo> signals = {});
 
   /// Runs `destroy` once every frame submitted so far has completed.
   void defer(std::function<void()> destroy);

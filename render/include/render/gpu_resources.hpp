@@ -5,12 +5,12 @@
 /// to FrameRing::defer (frame_ring.hpp) instead of being dropped.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <utility>
-
-#include <vulkan/vulkan.h>
 
 #include "render/vk_context.hpp"
 
@@ -22,7 +22,8 @@ class DeviceHandle {
  public:
   using Destroy = void (*)(VkDevice, T, const VkAllocationCallbacks*);
   DeviceHandle() = default;
-  DeviceHandle(VkDevice device, T handle, Destroy destroy) : device_(device), handle_(handle), destroy_(destroy) {}
+  DeviceHandle(VkDevice device, T handle, Destroy destroy)
+      : device_(device), handle_(handle), destroy_(destroy) {}
   ~DeviceHandle() { reset(); }
   DeviceHandle(DeviceHandle&& o) noexcept { *this = std::move(o); }
   DeviceHandle& operator=(DeviceHandle&& o) noexcept {

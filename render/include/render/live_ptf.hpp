@@ -38,7 +38,8 @@ namespace wifixr::render {
 class LivePtf {
  public:
   /// `library` must outlive this object.
-  explicit LivePtf(ptf::PtfLibrary& library, std::uint32_t poll_every_frames = 15, bool background_pipelines = false);
+  explicit LivePtf(ptf::PtfLibrary& library, std::uint32_t poll_every_frames = 15,
+                   bool background_pipelines = false);
   ~LivePtf();
   LivePtf(const LivePtf&) = delete;
   LivePtf& operator=(const LivePtf&) = delete;
@@ -64,10 +65,10 @@ class LivePtf {
   std::uint32_t every_;
   std::uint64_t frames_ = 0;
   std::string swap_error_;
-  std::string failed_key_;                 ///< a module whose pipeline failed: not retried every frame
+  std::string failed_key_;                  ///< a module whose pipeline failed: not retried every frame
   std::optional<std::string> pending_key_;  ///< being built in the background
   mutable std::mutex built_mutex_;
-  std::optional<Built> built_;             ///< a finished background build
+  std::optional<Built> built_;                ///< a finished background build
   std::unique_ptr<BackgroundWorker> worker_;  ///< last: stopped before the rest goes
 };
 

@@ -21,14 +21,13 @@
 /// the shader decodes to linear before writing to the sRGB target. Coordinates: ENU metres.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstdint>
-#include <span>
-
 #include <glm/mat4x4.hpp>
-
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <vulkan/vulkan.h>
+#include <span>
 
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
@@ -80,7 +79,8 @@ class OverlayRenderer {
   /// Textured quads need a record_atlas() earlier in the same frame.
   void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
               std::span<const OverlayQuad> quads);
-  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, std::span<const OverlayQuad> quads) {
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target,
+              std::span<const OverlayQuad> quads) {
     record(frames, std::span(&view, 1), target, quads);
   }
 

@@ -5,11 +5,11 @@
 /// one colour attachment without blending.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include <vulkan/vulkan.h>
 
 #include "render/gpu_resources.hpp"
 
@@ -20,7 +20,10 @@ struct ShaderCode {
   const std::uint32_t* words = nullptr;
   std::size_t bytes = 0;
 };
-#define WIFIXR_SHADER(var) ::wifixr::render::ShaderCode{var, sizeof(var)}
+#define WIFIXR_SHADER(var)       \
+  ::wifixr::render::ShaderCode { \
+    var, sizeof(var)             \
+  }
 
 struct PipelineDesc {
   ShaderCode vertex;

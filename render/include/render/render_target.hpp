@@ -1,10 +1,10 @@
 /// @brief Where a view is drawn: colour + depth images (non-owning refs) and an owning offscreen target.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstdint>
 #include <vector>
-
-#include <vulkan/vulkan.h>
 
 #include "assets/scene/map_image.hpp"
 #include "render/gpu_resources.hpp"
@@ -17,7 +17,8 @@ namespace wifixr::render {
 /// COLOR_ATTACHMENT_OPTIMAL and depth DEPTH_ATTACHMENT_OPTIMAL.
 ///
 /// Both views are VK_IMAGE_VIEW_TYPE_2D_ARRAY views of all `layers` layers of their images: one
-/// layer for one view, two for both eyes drawn at once with multiview (layer i is view i). The volume pass samples the depth view as a sampler2DArray.
+/// layer for one view, two for both eyes drawn at once with multiview (layer i is view i). The volume pass
+/// samples the depth view as a sampler2DArray.
 ///
 /// The render area: every pass draws the views' full field of view into the rectangle
 /// [0, extent.width) × [0, extent.height) pixels of each layer (render area, viewport and

@@ -10,10 +10,10 @@
 /// gl_ViewIndex), so they give the same pixels.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <memory>
 #include <span>
-
-#include <vulkan/vulkan.h>
 
 #include "assets/scene/scene.hpp"
 #include "render/frame_ring.hpp"
@@ -43,14 +43,16 @@ class SceneRenderer {
  public:
   /// Uploads `scene` (blocking) and builds pipelines for the given attachment formats.
   /// `ctx` is observed and must outlive the renderer; `scene` is not referenced afterwards.
-  SceneRenderer(VulkanContext& ctx, const assets::Scene& scene, VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB,
+  SceneRenderer(VulkanContext& ctx, const assets::Scene& scene,
+                VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB,
                 VkFormat depth_format = VK_FORMAT_D32_SFLOAT);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   /// Records the passes into `frames.current().cmd` (between FrameRing::begin and submit).
-  void record(FrameRing& frames, const View& view, const RenderTargetRef& target, const ScenePasses& passes = {});
+  void record(FrameRing& frames, const View& view, const RenderTargetRef& target,
+              const ScenePasses& passes = {});
   /// Multiview: `views.size()` (1 or 2) views into a target with as many layers, in one pass.
   void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
               const ScenePasses& passes = {});

@@ -7,8 +7,8 @@
 /// kilometre-sized campus.
 #pragma once
 
-#include <glm/mat4x4.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace wifixr::render {
@@ -36,12 +36,16 @@ glm::mat4 projection_reversed_z(const Fov& fov, float near_m);
 Fov symmetric_fov(float fov_y_deg, float aspect);
 
 /// A view from a pose: `orientation` rotates view axes into ENU (T_enu_view's rotation).
-View make_view(const glm::vec3& eye_enu_m, const glm::quat& orientation_enu_view, const Fov& fov, float near_m = 0.1f);
+View make_view(const glm::vec3& eye_enu_m, const glm::quat& orientation_enu_view, const Fov& fov,
+               float near_m = 0.1f);
 
 /// A view at `eye` looking at `target`, with ENU +z as up (looking straight down is handled).
-View look_at_view(const glm::vec3& eye_enu_m, const glm::vec3& target_enu_m, const Fov& fov, float near_m = 0.1f);
+View look_at_view(const glm::vec3& eye_enu_m, const glm::vec3& target_enu_m, const Fov& fov,
+                  float near_m = 0.1f);
 
 /// Distance along the view's forward axis for a reversed-Z depth value (inverse of the mapping).
-inline float linear_depth_m(float depth, float near_m) { return depth > 0.0f ? near_m / depth : 0.0f; }
+inline float linear_depth_m(float depth, float near_m) {
+  return depth > 0.0f ? near_m / depth : 0.0f;
+}
 
 }  // namespace wifixr::render

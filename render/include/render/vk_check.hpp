@@ -4,10 +4,10 @@
 /// out of memory, missing feature); the caller at a module boundary turns them into a Result.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <vulkan/vulkan.h>
 
 namespace wifixr::render {
 
@@ -29,8 +29,8 @@ std::string vk_result_name(VkResult result);
 }  // namespace wifixr::render
 
 /// Evaluate a Vulkan call; on a negative VkResult throw VulkanError naming the call and location.
-#define VK_CHECK(call)                                                                   \
-  do {                                                                                   \
-    VkResult vk_check_result_ = (call);                                                  \
+#define VK_CHECK(call)                                                                                       \
+  do {                                                                                                       \
+    VkResult vk_check_result_ = (call);                                                                      \
     if (vk_check_result_ < 0) ::wifixr::render::throw_vk_error(vk_check_result_, #call, __FILE__, __LINE__); \
   } while (0)

@@ -10,13 +10,13 @@
 /// Thread rules: one thread records and submits; the context is not internally synchronised.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <vulkan/vulkan.h>
 
 #include "common/result.hpp"
 
@@ -70,7 +70,8 @@ struct AdoptedDevice {
 class VulkanContext {
  public:
   static Result<std::unique_ptr<VulkanContext>> create_standalone(const ContextOptions& options);
-  static Result<std::unique_ptr<VulkanContext>> adopt(const AdoptedDevice& handles, const ContextOptions& options);
+  static Result<std::unique_ptr<VulkanContext>> adopt(const AdoptedDevice& handles,
+                                                      const ContextOptions& options);
   ~VulkanContext();
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;

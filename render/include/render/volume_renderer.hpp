@@ -31,6 +31,8 @@
 /// The depth image must have SAMPLED usage.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <array>
 #include <atomic>
 #include <map>
@@ -38,11 +40,9 @@
 #include <mutex>
 #include <span>
 #include <string>
-#include <vector>
 #include <tuple>
 #include <utility>
-
-#include <vulkan/vulkan.h>
+#include <vector>
 
 #include "common/background_worker.hpp"
 #include "common/result.hpp"
@@ -52,8 +52,8 @@
 #include "render/frame_ring.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/pipeline_builder.hpp"
-#include "render/variant_cache.hpp"
 #include "render/render_target.hpp"
+#include "render/variant_cache.hpp"
 #include "render/view.hpp"
 #include "render/vk_context.hpp"
 
@@ -119,12 +119,12 @@ class PreparedPtf {
 struct PackedLayers {
   ptf::WifiLayers layers;
   std::uint32_t tile_cells = 0;
-  std::uint32_t packed_layers = 0;       ///< RGBA layers of values (as many of confidence)
+  std::uint32_t packed_layers = 0;  ///< RGBA layers of values (as many of confidence)
   std::uint32_t tiles_x = 0, tiles_y = 0;
-  std::vector<float> field;              ///< nx · ny · 4 texels per layer, 2 · packed_layers layers
-  std::vector<std::uint32_t> tiles;      ///< tiles_x · tiles_y · 4 texels per layer, 3 layers (RGBA32UI)
-  std::uint32_t gradient_layers = 0;     ///< RGBA16F layers of (dF/dx, dF/dy) pairs: networks 2L, 2L + 1
-  std::vector<std::uint16_t> gradient;   ///< (2 nx − 1) · (2 ny − 1) · 4 halves per layer (half-cell grid)
+  std::vector<float> field;             ///< nx · ny · 4 texels per layer, 2 · packed_layers layers
+  std::vector<std::uint32_t> tiles;     ///< tiles_x · tiles_y · 4 texels per layer, 3 layers (RGBA32UI)
+  std::uint32_t gradient_layers = 0;    ///< RGBA16F layers of (dF/dx, dF/dy) pairs: networks 2L, 2L + 1
+  std::vector<std::uint16_t> gradient;  ///< (2 nx − 1) · (2 ny − 1) · 4 halves per layer (half-cell grid)
 };
 
 class VolumeRenderer {
@@ -190,7 +190,8 @@ class VolumeRenderer {
 
   /// Whether the built-in PTF's feature variant for `params` in `mode` for `views` views is built
   /// (record() then draws with it).
-  [[nodiscard]] bool feature_variant_ready(const ptf::PtfParams& params, MarchMode mode, std::uint32_t views = 1);
+  [[nodiscard]] bool feature_variant_ready(const ptf::PtfParams& params, MarchMode mode,
+                                           std::uint32_t views = 1);
   /// Blocks until the variant builds started so far are done (tests, benchmarks).
   void wait_for_variants();
   /// Feature variants built and kept now (at most VolumeOptions::max_variants).
@@ -225,7 +226,8 @@ class VolumeRenderer {
                             VkExtent2D extent);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
-  VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views, const ptf::PtfParams& params);
+  VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
+                            const ptf::PtfParams& params);
   /// The built-in PTF's feature variant for (key, mode, views), or null while it is not built
   /// (starting its build: on the worker, or now with Variants::in_frame). Starting one when
   /// max_variants are kept hands the least recently drawn to `frames` to destroy.
@@ -238,7 +240,7 @@ class VolumeRenderer {
   VolumeOptions options_;
   std::uint32_t packed_layers_ = 1;
   std::uint32_t tiles_x_ = 1, tiles_y_ = 1;  ///< skip tiles
-  Image field_;   ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
+  Image field_;  ///< RGBA32F array: [0, packed) values, [packed, 2·packed) confidence
   /// RGBA32UI array, one texel per skip tile: per-network half (min, max) of F (layers 0–1) and
   /// the slope bound (layer 2); for all networks, so enabling or disabling one needs no upload.
   Image tiles_;
@@ -253,8 +255,9 @@ class VolumeRenderer {
   DeviceHandle<VkPipelineLayout> layout_;
   MarchPipelines march_;  ///< fragment march of the PTF in use (unused when options_.compute)
   /// Builds `desc` (and its multiview copy when multiview has been used) into a PreparedPtf.
-  Result<PreparedPtf> prepare(const PipelineDesc& desc, std::shared_ptr<const std::vector<std::uint32_t>> spirv,
-                              std::string key, bool every_sample, const std::string& where) const;
+  Result<PreparedPtf> prepare(const PipelineDesc& desc,
+                              std::shared_ptr<const std::vector<std::uint32_t>> spirv, std::string key,
+                              bool every_sample, const std::string& where) const;
   std::atomic<bool> multiview_used_{false};  ///< a multiview pass was recorded (prepare builds that copy too)
   std::shared_ptr<const std::vector<std::uint32_t>> user_spirv_;
   std::string user_key_;       ///< user PTF in march_ (empty: built-in)

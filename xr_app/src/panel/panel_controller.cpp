@@ -2,7 +2,6 @@
 #include "panel/panel_controller.hpp"
 
 #include <algorithm>
-
 #include <glm/geometric.hpp>
 
 namespace wifixr::app {
@@ -15,7 +14,9 @@ const glm::vec3 kMarkerColor{1.0f, 0.95f, 0.2f};
 // AP markers, per metre from the head: pillar width, head square size, least pillar height.
 constexpr float kMarkerWidth = 0.004f, kMarkerHead = 0.03f, kMarkerRise = 0.06f;
 
-glm::vec3 enu(const StageFrame& stage, glm::vec3 p) { return stage.to_enu(XrVector3f{p.x, p.y, p.z}); }
+glm::vec3 enu(const StageFrame& stage, glm::vec3 p) {
+  return stage.to_enu(XrVector3f{p.x, p.y, p.z});
+}
 }  // namespace
 
 PanelController::PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
@@ -27,8 +28,8 @@ PanelController::PanelController(render::VulkanContext& ctx, VkFormat color_form
       frame_(frame),
       planner_(planner),
       planner_tab_(planner),
-      overlay_(ctx, ui_.context(), {std::uint32_t(kAtlasPx.x), std::uint32_t(kAtlasPx.y)}, color_format, depth_format,
-               frames_in_flight) {
+      overlay_(ctx, ui_.context(), {std::uint32_t(kAtlasPx.x), std::uint32_t(kAtlasPx.y)}, color_format,
+               depth_format, frames_in_flight) {
   if (planner_) ui_.set_planner_tab(&planner_tab_);
 }
 
@@ -40,7 +41,8 @@ void PanelController::add_markers(glm::vec3 head_enu, float ground_z_m, const pt
     const glm::vec3 base(m.position_enu_m.x, m.position_enu_m.y, ground_z_m);
     const float distance = std::max(1.0f, glm::length(m.position_enu_m - head_enu));
     const glm::vec3 top(base.x, base.y, std::max(m.position_enu_m.z, ground_z_m + kMarkerRise * distance));
-    quads_.push_back(render::facing_ribbon(base, top, std::max(0.15f, kMarkerWidth * distance), head_enu, color));
+    quads_.push_back(
+        render::facing_ribbon(base, top, std::max(0.15f, kMarkerWidth * distance), head_enu, color));
     quads_.push_back(render::facing_square(top, std::max(0.5f, kMarkerHead * distance), head_enu, color));
     const float r = std::max(1.0f, m.uncertainty_m);
     render::OverlayQuad disc;
@@ -58,17 +60,20 @@ void PanelController::filter_input(InputFrame& in) const {
   if (shown_ && on_panel_) in.teleport = false;
 }
 
-void PanelController::update(const InputFrame& in, const StageFrame& stage, float dt_s, ptf::PtfParams& params) {
+void PanelController::update(const InputFrame& in, const StageFrame& stage, float dt_s,
+                             ptf::PtfParams& params) {
   if (in.panel_pressed) {
     shown_ = !shown_;
-    if (shown_) placement_ = place_in_front(in.head_position, in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f));
+    if (shown_)
+      placement_ = place_in_front(in.head_position, in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f));
   }
   quads_.clear();
   draw_ = nullptr;
   probe_.reset();
   on_panel_ = false;
   const glm::vec3 head_enu = enu(stage, in.head_position);
-  if (planner_ && planner_tab_.markers_shown() && planner_->ready()) add_markers(head_enu, params.ground_z_m, params);
+  if (planner_ && planner_tab_.markers_shown() && planner_->ready())
+    add_markers(head_enu, params.ground_z_m, params);
   if (!shown_) return;
 
   const bool aim = in.aim_valid[1];
@@ -86,7 +91,8 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
     const glm::vec3 d = glm::normalize(enu(stage, origin + dir) - o);
     if (auto ground = ray_hit_ground(o, d, buildings_, params.ground_z_m)) {
       end_enu = *ground;
-      probe_ = probe_at(*ground, layers_, params, frame_, buildings_.height_at(ground->x, ground->y) > params.ground_z_m);
+      probe_ = probe_at(*ground, layers_, params, frame_,
+                        buildings_.height_at(ground->x, ground->y) > params.ground_z_m);
     }
   }
   if (probe_) planner_tab_.set_probe_point(probe_->point_enu_m);

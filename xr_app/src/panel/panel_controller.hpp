@@ -19,10 +19,10 @@
 // (at least 1 m).
 #pragma once
 
-#include <vector>
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
@@ -44,8 +44,9 @@ class PanelController {
   /// Observes `layers`, `buildings`, `frame` and `planner` (they must outlive this; `planner`
   /// may be null: no Planner tab, no markers).
   PanelController(render::VulkanContext& ctx, VkFormat color_format, VkFormat depth_format,
-                  std::uint32_t frames_in_flight, const ptf::WifiLayers& layers, const assets::HeightField& buildings,
-                  const assets::EnuFrame& frame, PlannerSession* planner = nullptr);
+                  std::uint32_t frames_in_flight, const ptf::WifiLayers& layers,
+                  const assets::HeightField& buildings, const assets::EnuFrame& frame,
+                  PlannerSession* planner = nullptr);
 
   /// Drops the teleport button while last frame's ray was on the panel.
   void filter_input(InputFrame& in) const;
@@ -53,7 +54,8 @@ class PanelController {
   void update(const InputFrame& in, const StageFrame& stage, float dt_s, ptf::PtfParams& params);
   void record_atlas(render::FrameRing& frames);
   /// One pass: one view, or both eyes of a multiview target (views.size() == target.layers).
-  void record(render::FrameRing& frames, std::span<const render::View> views, const render::RenderTargetRef& target);
+  void record(render::FrameRing& frames, std::span<const render::View> views,
+              const render::RenderTargetRef& target);
 
   /// The scene's user PTF library for the panel's "PTF files" tab (observed; null: no tab).
   void set_ptf_library(ptf::PtfLibrary* library) { ui_.set_ptf_library(library); }

@@ -1,10 +1,10 @@
 // @brief Planner tab widgets: channel change, disable, move AP, virtual AP, metrics, markers.
 #include "panel/panel_planner_tab.hpp"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <string>
-
-#include <imgui.h>
 
 #include "assets/survey/wigle_reader.hpp"
 
@@ -116,8 +116,9 @@ void PlannerTab::draw(const std::function<void(const char*)>& track) {
       assets::WhatIf w;
       w.kind = assets::WhatIf::Kind::kAddAp;
       const auto& now = session_->changes();
-      const auto added = std::count_if(now.begin(), now.end(),
-                                       [](const assets::WhatIf& c) { return c.kind == assets::WhatIf::Kind::kAddAp; });
+      const auto added = std::count_if(now.begin(), now.end(), [](const assets::WhatIf& c) {
+        return c.kind == assets::WhatIf::Kind::kAddAp;
+      });
       w.ssid = "planned" + std::to_string(added + 1);
       w.channel = add_channel_;
       w.position_m = {probe_->x, probe_->y};

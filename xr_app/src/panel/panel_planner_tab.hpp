@@ -6,8 +6,8 @@
 // "planner_set_channel", "planner_disable", "planner_ap" (which estimated AP), "planner_move_ap"
 // (move it to the probe point), "planner_add_channel", "planner_add_power" (virtual AP's channel
 // and power, dBm), "planner_add_ap" (add one at the probe point), "planner_reset" (undo all),
-// "planner_message" (the last outcome), "planner_computing" (drawn while a job runs). The probe point is the last place the laser met the
-// ground or a roof before it came onto the panel (set_probe_point each frame).
+// "planner_message" (the last outcome), "planner_computing" (drawn while a job runs). The probe point is the
+// last place the laser met the ground or a roof before it came onto the panel (set_probe_point each frame).
 //
 // A click starts a job (PlannerSession::apply); in the walkthrough it runs on the session's
 // worker. While a job computes (the AP fit on first opening, or a what-if) the tab shows
@@ -18,9 +18,8 @@
 #pragma once
 
 #include <functional>
-#include <optional>
-
 #include <glm/vec3.hpp>
+#include <optional>
 
 #include "panel/planner_session.hpp"
 

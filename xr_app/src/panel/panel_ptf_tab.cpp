@@ -1,9 +1,9 @@
 // @brief PanelUi's "PTF files" tab: the scene's user PTF library as a list to switch by clicking,
 // the current PTF's @param declarations as widgets with their ranges, and its compile error.
+#include <imgui.h>
+
 #include <algorithm>
 #include <string>
-
-#include <imgui.h>
 
 #include "panel/panel_ui.hpp"
 #include "ptf/ptf_library.hpp"
@@ -14,7 +14,7 @@ namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.25f, 0.2f, 1.0f};
 const ImVec4 kNoteColor{0.65f, 0.65f, 0.65f, 1.0f};
-constexpr std::size_t kListRows = 8;      ///< file list rows shown at once (built-in included)
+constexpr std::size_t kListRows = 8;       ///< file list rows shown at once (built-in included)
 constexpr float kListScrollbarPx = 26.0f;  ///< wide enough to hit with the laser
 
 void wrapped(const ImVec4& color, const std::string& text) {
@@ -60,7 +60,8 @@ void PanelUi::ptf_files_tab() {
   const float row = ImGui::GetTextLineHeightWithSpacing();
   const float rows = float(std::min<std::size_t>(entries.size() + 1, kListRows));
   ImGui::PushStyleVar(ImGuiStyleVar_ScrollbarSize, kListScrollbarPx);
-  ImGui::BeginChild("ptf_file_list", ImVec2(0.0f, rows * row + 2.0f * ImGui::GetStyle().WindowPadding.y), true);
+  ImGui::BeginChild("ptf_file_list", ImVec2(0.0f, rows * row + 2.0f * ImGui::GetStyle().WindowPadding.y),
+                    true);
   // An entry's rectangle is cut to the box; scrolled out of it, it has none (a click at its
   // place would land on whatever is drawn there).
   const float box_top = ImGui::GetWindowPos().y, box_bottom = box_top + ImGui::GetWindowSize().y;

@@ -1,21 +1,21 @@
 // @brief PanelUi widgets: networks, surface, shading, analytic PTFs; the probe label.
 #include "panel/panel_ui.hpp"
 
-#include "panel/panel_planner_tab.hpp"
+#include <imgui.h>
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 
-#include <imgui.h>
+#include "panel/panel_planner_tab.hpp"
 
 namespace wifixr::app {
 
 namespace {
 
-constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                    ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
 
 ImVec4 display_color(const glm::vec4& linear) {
   auto enc = [](float c) { return std::pow(std::clamp(c, 0.0f, 1.0f), 1.0f / 2.2f); };
@@ -32,7 +32,9 @@ bool checkbox_int(const char* label, std::int32_t& value) {
 // Makes `ctx` current for a scope (several contexts may live in one process, e.g. tests).
 class CurrentContext {
  public:
-  explicit CurrentContext(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(ctx); }
+  explicit CurrentContext(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(ctx);
+  }
   ~CurrentContext() { ImGui::SetCurrentContext(previous_); }
   CurrentContext(const CurrentContext&) = delete;
   CurrentContext& operator=(const CurrentContext&) = delete;
@@ -61,7 +63,9 @@ PanelUi::PanelUi() {
   ImGui::SetCurrentContext(previous);
 }
 
-PanelUi::~PanelUi() { ImGui::DestroyContext(ctx_); }
+PanelUi::~PanelUi() {
+  ImGui::DestroyContext(ctx_);
+}
 
 void PanelUi::track(const char* id) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -119,7 +123,8 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
         ImGui::ColorEdit3("##color", &n.color.x, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_Float);
         track(("net_color_" + std::to_string(i)).c_str());
         ImGui::SameLine(120.0f);
-        const std::string name = std::size_t(i) < layers.networks.size() ? layers.networks[std::size_t(i)].name : "?";
+        const std::string name =
+            std::size_t(i) < layers.networks.size() ? layers.networks[std::size_t(i)].name : "?";
         if (n.channel > 0) {
           ImGui::Text("%s (ch %d)", name.c_str(), int(n.channel));
         } else {
@@ -160,9 +165,11 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
     if (shading) {
       checkbox_int("silhouette", p.silhouette_on);
       track("silhouette_on");
-      ImGui::DragFloatRange2("band (mu)", &p.silhouette_band_bottom, &p.silhouette_band_top, 0.005f, 0.0f, 1.0f);
+      ImGui::DragFloatRange2("band (mu)", &p.silhouette_band_bottom, &p.silhouette_band_top, 0.005f, 0.0f,
+                             1.0f);
       track("silhouette_band");
-      ImGui::DragFloatRange2("opacities", &p.silhouette_alpha_min, &p.silhouette_alpha_max, 0.005f, 0.0f, 1.0f);
+      ImGui::DragFloatRange2("opacities", &p.silhouette_alpha_min, &p.silhouette_alpha_max, 0.005f, 0.0f,
+                             1.0f);
       track("silhouette_alpha");
       ImGui::SliderFloat("silhouette term", &p.silhouette_term, 0.0f, 2.0f, "%.2f");
       track("silhouette_term");
@@ -223,7 +230,8 @@ void PanelUi::label(const ProbeReading& r, const ptf::PtfParams& p, const ptf::W
   ImGui::Begin("probe", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs);
   ImGui::Text("E %.1f m  N %.1f m  up %.1f m%s", r.point_enu_m.x, r.point_enu_m.y, r.point_enu_m.z,
               r.on_roof ? "  (roof)" : "");
-  ImGui::Text("lat %.6f  lon %.6f%s", r.lat_deg, r.lon_deg, r.inside_grid ? "" : "  (outside the survey grid)");
+  ImGui::Text("lat %.6f  lon %.6f%s", r.lat_deg, r.lon_deg,
+              r.inside_grid ? "" : "  (outside the survey grid)");
   if (r.count == 0) ImGui::TextUnformatted("no network shown");
   for (int k = 0; k < r.count; ++k) {
     const ProbeNetwork& n = r.networks[std::size_t(k)];

@@ -10,11 +10,10 @@
 // Owns its ImGuiContext (no ini file). Not thread-safe; one PanelUi per context.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <map>
 #include <optional>
 #include <string>
-
-#include <glm/vec2.hpp>
 
 #include "panel/pointer.hpp"
 #include "panel/probe.hpp"

@@ -79,12 +79,15 @@ struct PlannerSession::Outcome {
   double ms = 0.0;
 };
 
-PlannerSession::PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown, PlannerSessionOptions options)
+PlannerSession::PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown,
+                               PlannerSessionOptions options)
     : scene_(scene), shown_(shown), options_(std::move(options)) {
   if (options_.background) worker_ = std::make_unique<BackgroundWorker>();
 }
 
-PlannerSession::~PlannerSession() { worker_.reset(); }
+PlannerSession::~PlannerSession() {
+  worker_.reset();
+}
 
 void PlannerSession::start(std::string what, std::function<Outcome(std::stop_token)> job) {
   computing_ = true;
@@ -152,7 +155,9 @@ PlannerSession::Outcome PlannerSession::fit() const {
   if (scene_.manifest.layers) {
     auto read = assets::read_layers(*scene_.manifest.layers);
     if (!read.ok()) return fail(read.error().message());
-    if (Status s = assets::check_layers_origin(*read, scene_.manifest.origin, scene_.manifest.layers->string()); !s.ok())
+    if (Status s =
+            assets::check_layers_origin(*read, scene_.manifest.origin, scene_.manifest.layers->string());
+        !s.ok())
       return fail(s.error().message());
     base = std::move(read).value();
   } else {
@@ -164,12 +169,12 @@ PlannerSession::Outcome PlannerSession::fit() const {
     if (!s.ok()) return fail(s.error().message());
     survey = std::move(s).value();
   }
-  auto p = assets::Planner::create(scene_, std::move(base), assets::Requirements{}, survey ? &survey->samples : nullptr,
-                                   options_.threads);
+  auto p = assets::Planner::create(scene_, std::move(base), assets::Requirements{},
+                                   survey ? &survey->samples : nullptr, options_.threads);
   if (!p.ok()) return fail(p.error().message());
   o.metrics = p->metrics(p->layers());
-  o.message = std::to_string(p->layers().layers.size()) + " networks, " + std::to_string(p->access_points().size()) +
-              " estimated access points";
+  o.message = std::to_string(p->layers().layers.size()) + " networks, " +
+              std::to_string(p->access_points().size()) + " estimated access points";
   o.planner = std::move(p).value();
   o.ok = true;
   return o;
@@ -192,7 +197,8 @@ const std::vector<assets::ApEstimate>& PlannerSession::access_points() const {
   return planner_ ? planner_->access_points() : kNoAps;
 }
 
-PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> changes, const std::string& what) const {
+PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> changes,
+                                                const std::string& what) const {
   const auto t0 = std::chrono::steady_clock::now();
   Outcome o;
   o.what = what;
@@ -206,7 +212,8 @@ PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> chan
   // The volume draws kMaxNetworks networks: every virtual AP's, then the first others.
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < applied->layers.size(); ++i)
-    if (applied->layers[i].method == "what-if-predicted" && applied->layers[i].key.ends_with(" (virtual)")) keep.push_back(i);
+    if (applied->layers[i].method == "what-if-predicted" && applied->layers[i].key.ends_with(" (virtual)"))
+      keep.push_back(i);
   if (keep.size() > std::size_t(ptf::kMaxNetworks))
     return refuse("what-if (" + what + "): the volume draws at most " + std::to_string(ptf::kMaxNetworks) +
                   " networks, virtual ones included");
@@ -237,7 +244,8 @@ PlannerSession::Outcome PlannerSession::rebuild(std::vector<assets::WhatIf> chan
 
 bool PlannerSession::ask(std::vector<assets::WhatIf> changes, const std::string& what) {
   if (!ensure()) {
-    if (computing_) refuse("what-if (" + what + "): still " + computing_what_ + "; try again when it is done");
+    if (computing_)
+      refuse("what-if (" + what + "): still " + computing_what_ + "; try again when it is done");
     return false;
   }
   if (computing_) {
@@ -263,7 +271,9 @@ bool PlannerSession::apply_text(const std::string& text) {
   return apply(*w);
 }
 
-void PlannerSession::reset() { ask({}, "all changes undone"); }
+void PlannerSession::reset() {
+  ask({}, "all changes undone");
+}
 
 std::optional<VolumeUpdate> PlannerSession::take_volume_update() {
   std::optional<VolumeUpdate> out = std::move(pending_);
@@ -281,7 +291,8 @@ std::vector<ApMarker> PlannerSession::markers() const {
   std::vector<ApMarker> out;
   if (!planner_) return out;
   const assets::BakedLayers& L = *layers();
-  const double h = planner_->propagation().params().receiver_height_m + assets::ApFitOptions{}.ap_height_above_receiver_m;
+  const double h =
+      planner_->propagation().params().receiver_height_m + assets::ApFitOptions{}.ap_height_above_receiver_m;
   for (const auto& ap : planner_->access_points()) {
     ApMarker m;
     glm::dvec2 p = ap.position_m;
@@ -309,8 +320,8 @@ std::string PlannerSession::summary() const {
   if (!metrics_) return "no metrics yet";
   const assets::Metrics& m = *metrics_;
   return "covered " + fmt("%.1f", 100.0 * (1.0 - m.dead_zone_share)) + " % | dead zones " +
-         fmt("%.0f", m.dead_zone_area_m2) + " m2 (" + fmt("%.1f", 100.0 * m.dead_zone_share) + " %) | co-channel " +
-         fmt("%.0f", assets::total_overlap_area_m2(m)) + " m2";
+         fmt("%.0f", m.dead_zone_area_m2) + " m2 (" + fmt("%.1f", 100.0 * m.dead_zone_share) +
+         " %) | co-channel " + fmt("%.0f", assets::total_overlap_area_m2(m)) + " m2";
 }
 
 }  // namespace wifixr::app

@@ -33,15 +33,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <stop_token>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
 
 #include "assets/analysis/planner.hpp"
 #include "assets/scene/scene.hpp"
@@ -83,7 +82,8 @@ struct VolumeUpdate {
 class PlannerSession {
  public:
   /// Observes `scene` (must outlive this); copies `shown`, the volume's layers at start.
-  PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown, PlannerSessionOptions options = {});
+  PlannerSession(const assets::Scene& scene, const ptf::WifiLayers& shown,
+                 PlannerSessionOptions options = {});
   ~PlannerSession();
   PlannerSession(const PlannerSession&) = delete;
   PlannerSession& operator=(const PlannerSession&) = delete;

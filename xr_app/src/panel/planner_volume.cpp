@@ -5,8 +5,9 @@
 
 namespace wifixr::app {
 
-PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& frames, render::VolumeRenderer& volume,
-                                 ptf::WifiLayers& layers, ptf::PtfParams& params) {
+PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& frames,
+                                 render::VolumeRenderer& volume, ptf::WifiLayers& layers,
+                                 ptf::PtfParams& params) {
   PlannerFrame out;
   out.outcome = planner.poll();
   auto next = planner.take_volume_update();

@@ -22,7 +22,8 @@ struct PlannerFrame {
 /// this frame (VolumeRenderer::set_layers of the layers the job packed: copies only); `layers`
 /// and `params` become the new ones. A failure
 /// there is reported as the planner's last outcome (refuse()) and leaves all three as they were.
-PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& frames, render::VolumeRenderer& volume,
-                                 ptf::WifiLayers& layers, ptf::PtfParams& params);
+PlannerFrame apply_planner_frame(PlannerSession& planner, render::FrameRing& frames,
+                                 render::VolumeRenderer& volume, ptf::WifiLayers& layers,
+                                 ptf::PtfParams& params);
 
 }  // namespace wifixr::app

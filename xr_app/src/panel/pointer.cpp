@@ -2,12 +2,12 @@
 #include "panel/pointer.hpp"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace wifixr::app {
 
-PanelPlacement place_in_front(glm::vec3 head, glm::vec3 head_forward, float distance_m, float drop_m, glm::vec2 size_m) {
+PanelPlacement place_in_front(glm::vec3 head, glm::vec3 head_forward, float distance_m, float drop_m,
+                              glm::vec2 size_m) {
   glm::vec3 forward(head_forward.x, 0.0f, head_forward.z);
   forward = glm::length(forward) > 1e-4f ? glm::normalize(forward) : glm::vec3(0.0f, 0.0f, -1.0f);
   PanelPlacement p;
@@ -18,7 +18,8 @@ PanelPlacement place_in_front(glm::vec3 head, glm::vec3 head_forward, float dist
   return p;
 }
 
-std::optional<PanelHit> hit_panel(const PanelPlacement& panel, glm::vec2 pixels, glm::vec3 origin, glm::vec3 dir) {
+std::optional<PanelHit> hit_panel(const PanelPlacement& panel, glm::vec2 pixels, glm::vec3 origin,
+                                  glm::vec3 dir) {
   const glm::vec3 normal = glm::cross(panel.right, panel.up);
   const float denom = glm::dot(dir, normal);
   if (std::abs(denom) < 1e-6f) return std::nullopt;

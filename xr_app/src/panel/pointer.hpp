@@ -6,10 +6,9 @@
 // right, y down, (0, 0) at the panel's top-left corner, as ImGui counts them.
 #pragma once
 
-#include <optional>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 
 namespace wifixr::app {
 
@@ -20,7 +19,9 @@ struct PanelPlacement {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   glm::vec2 size_m{0.6f, 0.6f};
 
-  [[nodiscard]] glm::vec3 top_left() const { return centre_m - 0.5f * size_m.x * right + 0.5f * size_m.y * up; }
+  [[nodiscard]] glm::vec3 top_left() const {
+    return centre_m - 0.5f * size_m.x * right + 0.5f * size_m.y * up;
+  }
   /// The point of panel pixel `px` of a panel `pixels` wide/high (inverse of the hit mapping).
   [[nodiscard]] glm::vec3 point_at_pixel(glm::vec2 px, glm::vec2 pixels) const {
     return top_left() + (px.x / pixels.x) * size_m.x * right - (px.y / pixels.y) * size_m.y * up;

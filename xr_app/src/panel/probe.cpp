@@ -29,7 +29,8 @@ std::optional<glm::vec3> ray_hit_ground(glm::vec3 origin, glm::vec3 dir, const a
     }
     glm::vec3 p = origin + hi * dir;
     // On open ground the plane itself is the answer (exact z rather than bisection's).
-    if (buildings.height_at(p.x, p.y) <= ground_z && std::abs(dir.z) > 1e-6f) p = origin + ((ground_z - origin.z) / dir.z) * dir;
+    if (buildings.height_at(p.x, p.y) <= ground_z && std::abs(dir.z) > 1e-6f)
+      p = origin + ((ground_z - origin.z) / dir.z) * dir;
     return p;
   }
   return std::nullopt;

@@ -10,8 +10,7 @@ const char* xr_result_name(XrResult result) {
     return #name;
     XR_LIST_ENUM_XrResult(WIFIXR_XR_RESULT_CASE)
 #undef WIFIXR_XR_RESULT_CASE
-    default:
-      return "XR_UNKNOWN_RESULT";
+        default : return "XR_UNKNOWN_RESULT";
   }
 }
 
@@ -22,8 +21,7 @@ const char* xr_session_state_name(XrSessionState state) {
     return #name;
     XR_LIST_ENUM_XrSessionState(WIFIXR_XR_STATE_CASE)
 #undef WIFIXR_XR_STATE_CASE
-    default:
-      return "XR_SESSION_STATE_UNKNOWN";
+        default : return "XR_SESSION_STATE_UNKNOWN";
   }
 }
 

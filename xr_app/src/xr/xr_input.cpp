@@ -73,7 +73,8 @@ Status XrInput::suggest_bindings() {
     XR_TRY(xrSuggestInteractionProfileBindings(instance_, &sb));
     return Ok{};
   };
-  const Binding aims[] = {{aim_, "/user/hand/left/input/aim/pose"}, {aim_, "/user/hand/right/input/aim/pose"}};
+  const Binding aims[] = {{aim_, "/user/hand/left/input/aim/pose"},
+                          {aim_, "/user/hand/right/input/aim/pose"}};
   XR_PASS_ERROR(suggest("/interaction_profiles/khr/simple_controller",
                         {aims[0],
                          aims[1],
@@ -188,7 +189,8 @@ Result<InputFrame> XrInput::poll(XrSpace app_space, XrSpace view_space, XrTime t
             (loc.locationFlags & XR_SPACE_LOCATION_ORIENTATION_VALID_BIT);
     if (!valid) return Ok{};
     pos = {loc.pose.position.x, loc.pose.position.y, loc.pose.position.z};
-    rot = glm::quat(loc.pose.orientation.w, loc.pose.orientation.x, loc.pose.orientation.y, loc.pose.orientation.z);
+    rot = glm::quat(loc.pose.orientation.w, loc.pose.orientation.x, loc.pose.orientation.y,
+                    loc.pose.orientation.z);
     return Ok{};
   };
   for (int h = 0; h < 2; ++h)

@@ -62,8 +62,9 @@ class XrInput {
   XrInstance instance_;
   XrSession session_;
   ActionSetOwner set_;  ///< its actions die with it
-  XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE, tabletop_ = XR_NULL_HANDLE,
-           reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE, panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE;
+  XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE,
+           tabletop_ = XR_NULL_HANDLE, reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE,
+           panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE;
   XrPath hands_[2]{};
   SpaceOwner aim_space_[2];
   bool tabletop_was_ = false, reset_was_ = false, panel_was_ = false;

@@ -44,7 +44,7 @@ struct XrRunOptions {
   /// When set, a PTF mix list ("base", "specular", "silhouette", "intersection", "all",
   /// comma-separated) replaces the scene's PTF switches (ptf::apply_ptf_list).
   std::string ptf_mix;
-  bool validation = false;       ///< Vulkan validation layer in the app's instance; errors fail the run
+  bool validation = false;  ///< Vulkan validation layer in the app's instance; errors fail the run
   bool print_progress = true;
   /// When set, one JSON line per frame is written here at the end of the run, atomically: head,
   /// stage origin, yaw and stage scale in ENU (tests read them to check locomotion), `frame_ms`
@@ -70,11 +70,11 @@ struct XrRunReport {
   std::uint32_t validation_errors = 0;
   std::uint32_t sessions_recreated = 0;  ///< sessions rebuilt after LOSS_PENDING
   std::string runtime_name;
-  std::string stereo_path;  ///< "multiview" or "per-view": what the run used
-  double first_frame_ms = -1.0;  ///< process start → first frame recorded and submitted (ms)
-  float render_scale = 1.0f;     ///< the render scale of the last frame
+  std::string stereo_path;                 ///< "multiview" or "per-view": what the run used
+  double first_frame_ms = -1.0;            ///< process start → first frame recorded and submitted (ms)
+  float render_scale = 1.0f;               ///< the render scale of the last frame
   std::uint32_t render_scale_changes = 0;  ///< times `auto` changed the scale
-  std::vector<XrSessionState> states;  ///< every state change, in order
+  std::vector<XrSessionState> states;      ///< every state change, in order
 };
 
 /// Runs the walkthrough until the runtime ends the session. Errors (no runtime, no Vulkan

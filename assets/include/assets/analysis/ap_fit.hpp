@@ -30,7 +30,7 @@ namespace wifixr::assets {
 struct ApFitOptions {
   std::size_t min_samples = 30;             ///< BSSIDs with fewer samples are not fitted
   double ap_height_above_receiver_m = 2.0;  ///< h above
-  double search_margin_m = 50.0;  ///< the AP lies within this of the strongest 5 % of samples' box
+  double search_margin_m = 50.0;            ///< the AP lies within this of the strongest 5 % of samples' box
   std::size_t coarse_max_samples = 600;     ///< the coarse grid search uses a strided subset
   std::size_t max_samples = 5000;           ///< the refinement too, beyond this many
   /// Weight of the prior n ≈ prior_exponent, as a multiple of the data's own weight on n
@@ -48,11 +48,11 @@ struct ApEstimate {
   Band band = Band::kUnknown;
   int channel = 0;
   int frequency_mhz = 0;
-  glm::dvec2 position_m{0.0};   ///< ENU metres in the frame passed in
-  double uncertainty_m = 0.0;   ///< 1σ semi-major axis of the position, metres
-  double p1m_dbm = 0.0;         ///< fitted RSSI at 1 m
-  double exponent = 2.0;        ///< fitted path-loss exponent n
-  double residual_db = 0.0;     ///< robust σ of the residuals (1.4826 · MAD), dB
+  glm::dvec2 position_m{0.0};  ///< ENU metres in the frame passed in
+  double uncertainty_m = 0.0;  ///< 1σ semi-major axis of the position, metres
+  double p1m_dbm = 0.0;        ///< fitted RSSI at 1 m
+  double exponent = 2.0;       ///< fitted path-loss exponent n
+  double residual_db = 0.0;    ///< robust σ of the residuals (1.4826 · MAD), dB
   std::size_t samples = 0;
 };
 
@@ -63,8 +63,9 @@ std::vector<ApEstimate> estimate_access_points(const std::vector<Sample>& sample
 
 /// One BSSID's fit from ENU points (x, y) and RSSI (dBm); fails with fewer than 4 points.
 /// `frequency_mhz` picks the wall loss (2.4 vs 5 GHz) when options.walls is set.
-Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& points_m, const std::vector<double>& rssi_dbm,
-                                    const ApFitOptions& options = {}, int frequency_mhz = 2437);
+Result<ApEstimate> fit_access_point(const std::vector<glm::dvec2>& points_m,
+                                    const std::vector<double>& rssi_dbm, const ApFitOptions& options = {},
+                                    int frequency_mhz = 2437);
 
 /// Estimates as JSON (position also as lat/lon in `frame`; as a value, or its text indented by 2)
 /// and CSV.

@@ -8,11 +8,10 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "assets/bake/layers.hpp"
 #include "assets/scene/manifest.hpp"
@@ -30,8 +29,8 @@ struct LegendEntry {
 /// A continuous colour scale: value lo → colour_at(0), hi → colour_at(1).
 struct ColourBar {
   double lo = 0.0, hi = 1.0;
-  std::string unit;                   ///< "dBm", "m"
-  std::optional<double> mark;         ///< a value drawn as a line across the bar (a threshold)
+  std::string unit;            ///< "dBm", "m"
+  std::optional<double> mark;  ///< a value drawn as a line across the bar (a threshold)
   std::string mark_label;
 };
 

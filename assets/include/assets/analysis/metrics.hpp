@@ -43,8 +43,8 @@ struct NetworkMetrics {
   Band band = Band::kUnknown;
   int channel = 0;
   double covered_area_m2 = 0.0;
-  double covered_share = 0.0;          ///< of the region's area, in [0, 1]
-  double largest_hole_area_m2 = 0.0;   ///< largest 4-connected uncovered patch in the region
+  double covered_share = 0.0;         ///< of the region's area, in [0, 1]
+  double largest_hole_area_m2 = 0.0;  ///< largest 4-connected uncovered patch in the region
 };
 
 struct ChannelMetrics {

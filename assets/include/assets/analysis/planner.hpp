@@ -6,7 +6,8 @@
 /// auto planner = Planner::create(scene, std::move(layers), requirements, &survey.samples);
 /// for (const ApEstimate& ap : planner->access_points()) { /* marker at ap.position_m ± ap.uncertainty_m */ }
 /// auto changed = planner->apply({parse_what_if("channel eduroam/ch6 11").value()});
-/// Metrics after = planner->metrics(*changed);   // and render::layers_from_bake(*changed, ...) for the volume
+/// Metrics after = planner->metrics(*changed);   // and render::layers_from_bake(*changed, ...) for the
+/// volume
 /// ```
 /// Walls come from the scene's buildings mesh (analysis/footprints.hpp) with the survey
 /// simulator's propagation parameters. Everything is CPU only; thread-safe for const calls.
@@ -49,7 +50,10 @@ class Planner {
 
  private:
   Planner(BakedLayers layers, Requirements r, PropagationModel model, int threads)
-      : layers_(std::move(layers)), requirements_(std::move(r)), model_(std::move(model)), threads_(threads) {}
+      : layers_(std::move(layers)),
+        requirements_(std::move(r)),
+        model_(std::move(model)),
+        threads_(threads) {}
   BakedLayers layers_;
   Requirements requirements_;
   PropagationModel model_;

@@ -11,10 +11,9 @@
 /// "what-if-predicted". Channel changes keep the field and relabel the layer.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "assets/analysis/ap_fit.hpp"
 #include "assets/bake/layers.hpp"
@@ -26,13 +25,13 @@ namespace wifixr::assets {
 struct WhatIf {
   enum class Kind { kSetChannel, kDisable, kMoveAp, kAddAp };
   Kind kind = Kind::kSetChannel;
-  std::string network;            ///< kSetChannel, kDisable: layer key ("eduroam/ch6")
-  int channel = 0;                ///< kSetChannel, kAddAp: new channel (same band for kSetChannel)
-  Bssid bssid = 0;                ///< kMoveAp: which estimated AP
-  glm::dvec2 position_m{0.0};     ///< kMoveAp, kAddAp: ENU metres
-  std::string ssid;               ///< kAddAp
-  double tx_power_dbm = 20.0;     ///< kAddAp: effective radiated power
-  double height_m = 3.0;          ///< kAddAp: ENU z of the antenna
+  std::string network;         ///< kSetChannel, kDisable: layer key ("eduroam/ch6")
+  int channel = 0;             ///< kSetChannel, kAddAp: new channel (same band for kSetChannel)
+  Bssid bssid = 0;             ///< kMoveAp: which estimated AP
+  glm::dvec2 position_m{0.0};  ///< kMoveAp, kAddAp: ENU metres
+  std::string ssid;            ///< kAddAp
+  double tx_power_dbm = 20.0;  ///< kAddAp: effective radiated power
+  double height_m = 3.0;       ///< kAddAp: ENU z of the antenna
 };
 
 /// Parses one change as typed on the command line:

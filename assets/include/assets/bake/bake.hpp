@@ -38,7 +38,7 @@ namespace wifixr::assets {
 enum class BakeMethod {
   kScanKriging,  ///< per-scan network values, device offsets, non-detections, local kriging (default)
   kGrid,         ///< per-AP thin-plate grid solver, maximum over APs (any N)
-  kExact,  ///< per-AP biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
+  kExact,        ///< per-AP biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
 };
 
 /// "scan-kriging", "grid", "exact" → method; nullopt otherwise.

@@ -104,8 +104,8 @@ class CsvReader {
   };
   std::filesystem::path path_;
   std::unique_ptr<std::FILE, FileCloser> file_;
-  std::vector<char> buffer_;     // block-mode data, or the copied in-memory input
-  const char* data_ = nullptr;   // current bytes: buffer_ or the caller's view
+  std::vector<char> buffer_;    // block-mode data, or the copied in-memory input
+  const char* data_ = nullptr;  // current bytes: buffer_ or the caller's view
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   std::uint64_t consumed_ = 0;  // bytes before data_[0]

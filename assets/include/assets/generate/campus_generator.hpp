@@ -22,9 +22,9 @@ inline constexpr std::uint64_t kDefaultCampusFingerprint = 3637532242344132867ul
 struct CampusOptions {
   std::uint64_t seed = 1;
   GeoPoint origin{38.9869, -76.9426, 0.0};  ///< College Park, MD
-  double size_m = 1000.0;                    ///< square side, centred on the origin
-  int map_pixels = 2048;                     ///< map image side in pixels
-  int building_count = 60;                   ///< 40–80 is plausible
+  double size_m = 1000.0;                   ///< square side, centred on the origin
+  int map_pixels = 2048;                    ///< map image side in pixels
+  int building_count = 60;                  ///< 40–80 is plausible
   int tree_count = 2000;
   /// Also simulate a survey of the campus (survey/: six WiGLE 1.6 sessions, two receivers, seed
   /// `seed`, see survey/simulate.hpp) and name it in the manifest's `survey` block with

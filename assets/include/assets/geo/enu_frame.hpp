@@ -9,9 +9,8 @@
 ///    i.e. glTF +x is east, +y is up and +z is south; see scene/gltf_mesh.hpp.
 #pragma once
 
-#include <memory>
-
 #include <glm/vec3.hpp>
+#include <memory>
 
 namespace wifixr::assets {
 

@@ -41,6 +41,7 @@ struct HeightRange {
 /// top: `height`, else `building:height` (with units), else `building:levels` × storey_m, else
 /// default_height_m. base: `min_height`, else `building:min_level` × storey_m, else 0. Fails
 /// (reason only) when base ≥ top or either is above kMaxBuildingHeightM.
-Result<HeightRange> building_heights(const std::map<std::string, std::string>& tags, const HeightRules& rules);
+Result<HeightRange> building_heights(const std::map<std::string, std::string>& tags,
+                                     const HeightRules& rules);
 
 }  // namespace wifixr::assets

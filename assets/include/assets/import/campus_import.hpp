@@ -5,11 +5,10 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <glm/vec2.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/import/building_tags.hpp"
@@ -36,7 +35,7 @@ struct CampusImportOptions {
   std::optional<Crs> cityjson_crs;              ///< overrides metadata.referenceSystem
   /// CityJSON z (file units) that becomes the scene's ground; default: the lowest building vertex.
   std::optional<double> cityjson_ground_z;
-  std::optional<std::filesystem::path> trees;   ///< tree inventory CSV
+  std::optional<std::filesystem::path> trees;  ///< tree inventory CSV
   TreeInventoryOptions tree_options;
   std::optional<std::filesystem::path> map_image;  ///< PNG/JPEG; needs map_bounds or world_file
   std::optional<GeoBounds> map_bounds;
@@ -44,9 +43,9 @@ struct CampusImportOptions {
   Crs world_file_crs = Crs::wgs84();
   std::optional<GeoPoint> origin;  ///< default: centre of the buildings' lat/lon box, height 0
   HeightRules heights;
-  double margin_m = 50.0;   ///< ground (and tree bounds) beyond the buildings, without a map image
-  int map_pixels = 2048;    ///< longer side of a rendered map
-  std::string name;         ///< manifest name; default "Imported campus (N buildings)"
+  double margin_m = 50.0;  ///< ground (and tree bounds) beyond the buildings, without a map image
+  int map_pixels = 2048;   ///< longer side of a rendered map
+  std::string name;        ///< manifest name; default "Imported campus (N buildings)"
 };
 
 /// Ok, or the option ("--margin-m", "--origin", "--storey-m", "--default-height-m") and why:
@@ -60,15 +59,15 @@ struct CampusImportSummary {
   std::size_t parts = 0;      ///< footprint features tagged building:part
   std::size_t polygons = 0;   ///< footprint polygons extruded
   std::size_t city_buildings = 0, city_parts = 0;  ///< CityJSON objects with triangles
-  std::size_t triangles = 0;  ///< in buildings.glb
+  std::size_t triangles = 0;                       ///< in buildings.glb
   std::size_t trees = 0, trees_estimated = 0, trees_outside = 0;
   std::vector<RowError> tree_rows_rejected;
   std::filesystem::path trees_file;  ///< the inventory the rows are in
   std::vector<Skipped> skipped;      ///< everything left out, with reasons
   std::vector<std::string> notes;    ///< warnings: tags ignored, map placement error
   GeoPoint origin;
-  EnuRect ground;   ///< the map quad in ENU metres
-  GeoBounds bounds; ///< the same in lat/lon
+  EnuRect ground;          ///< the map quad in ENU metres
+  GeoBounds bounds;        ///< the same in lat/lon
   std::string map_source;  ///< "rendered from footprints" or the image path
   std::filesystem::path manifest;
 };
@@ -77,6 +76,7 @@ struct CampusImportSummary {
 /// (each atomically, the manifest last). Whole-file problems (unreadable file, not JSON/XML,
 /// unsupported CRS, CSV without coordinate columns, no building imported at all) are an Error;
 /// per-feature and per-row problems are skipped and listed in the summary.
-Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir, const CampusImportOptions& options);
+Result<CampusImportSummary> import_campus(const std::filesystem::path& out_dir,
+                                          const CampusImportOptions& options);
 
 }  // namespace wifixr::assets

@@ -9,11 +9,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/import/crs.hpp"
@@ -38,7 +37,7 @@ struct CityJsonModel {
   Crs crs = Crs::wgs84();
   std::vector<glm::dvec3> vertices;  ///< CRS units, transform applied
   std::vector<CityBuilding> buildings;
-  std::vector<Skipped> skipped;      ///< other object types, missing vertices, no geometry
+  std::vector<Skipped> skipped;  ///< other object types, missing vertices, no geometry
   std::size_t objects_read = 0;
 };
 
@@ -47,7 +46,8 @@ struct CityJsonModel {
 /// Per-object problems (an index past the end of `vertices`, a bad vertex, no usable geometry)
 /// skip that object with its id and the rest is kept.
 Result<CityJsonModel> read_cityjson(const std::filesystem::path& path, std::optional<Crs> crs_override = {});
-Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string& text, std::optional<Crs> crs_override = {});
+Result<CityJsonModel> parse_cityjson(const std::string& name, const std::string& text,
+                                     std::optional<Crs> crs_override = {});
 
 /// Lowest z (CRS units) over the vertices the buildings use; NaN when there are none.
 double lowest_building_z(const CityJsonModel& model);

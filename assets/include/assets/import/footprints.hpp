@@ -7,11 +7,10 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <glm/vec2.hpp>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "common/result.hpp"
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <filesystem>
-
 #include <glm/vec2.hpp>
 
 #include "assets/geo/enu_frame.hpp"

@@ -5,10 +5,9 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "assets/scene/mesh.hpp"
 #include "common/result.hpp"
@@ -34,8 +33,8 @@ inline constexpr double kSimplifyToleranceM = 1e-3;
 /// Makes a polygon ready for triangulate()/extrude_polygon(): drops a repeated closing vertex,
 /// vertices within 1 mm of their predecessor, needles and lines that double back, then
 /// simplifies each ring by kSimplifyToleranceM (every original vertex within that distance of
-/// the result; O(n log n) typical); orients the outer ring counter-clockwise and holes clockwise. Errors (reason only,
-/// the caller adds the feature id): a ring with fewer than 3 distinct vertices or under
+/// the result; O(n log n) typical); orients the outer ring counter-clockwise and holes clockwise. Errors
+/// (reason only, the caller adds the feature id): a ring with fewer than 3 distinct vertices or under
 /// `min_area_m2` ("degenerate"), edges that cross or touch ("self-intersecting", naming the
 /// rings and edges), a hole not inside the outer ring or inside another hole.
 Result<Polygon2> clean_polygon(Polygon2 polygon, double min_area_m2 = 0.5);

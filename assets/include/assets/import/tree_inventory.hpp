@@ -61,6 +61,7 @@ double crown_from_dbh_m(double dbh_cm, double height_m);
 /// (neither lat+lon nor x+y), x+y without a CRS, neither a height nor a DBH column. A row with a
 /// missing or non-numeric coordinate, a non-positive height or DBH, or neither height nor DBH is
 /// rejected with its line and reason; the rest are kept.
-Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path, const TreeInventoryOptions& options);
+Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path,
+                                                const TreeInventoryOptions& options);
 
 }  // namespace wifixr::assets

@@ -24,11 +24,10 @@
 
 #include <array>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "common/result.hpp"

@@ -2,11 +2,10 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
-#include <vector>
-
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
+#include <limits>
+#include <vector>
 
 namespace wifixr::assets {
 

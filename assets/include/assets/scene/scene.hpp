@@ -3,10 +3,9 @@
 
 #include <array>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/manifest.hpp"
@@ -28,9 +27,9 @@ struct MapQuad {
 struct Scene {
   SceneManifest manifest;
   EnuFrame frame{GeoPoint{}};
-  Mesh buildings;      ///< ENU metres
+  Mesh buildings;  ///< ENU metres
   MapQuad map;
-  Mesh tree_model;     ///< model space: base at origin, unit height, unit crown diameter
+  Mesh tree_model;  ///< model space: base at origin, unit height, unit crown diameter
   std::vector<TreeInstance> trees;
   std::optional<std::array<Rgba8Image, 6>> sky_cubemap;  ///< when the manifest names one
 };

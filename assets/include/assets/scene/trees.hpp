@@ -3,10 +3,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/manifest.hpp"
@@ -31,9 +30,9 @@ struct RowError {
 };
 
 struct TreeInventory {
-  std::vector<TreeInstance> trees;     ///< good rows, in file order
-  std::vector<RowError> rejected;      ///< bad rows, in file order
-  std::size_t rows_read = 0;           ///< data rows (excluding header and blank lines)
+  std::vector<TreeInstance> trees;  ///< good rows, in file order
+  std::vector<RowError> rejected;   ///< bad rows, in file order
+  std::size_t rows_read = 0;        ///< data rows (excluding header and blank lines)
 };
 
 /// Parses the CSV: the first line is the header; columns are found by `columns` names (quoted

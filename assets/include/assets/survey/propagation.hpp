@@ -22,11 +22,11 @@ struct CampusFootprint {
 };
 
 struct PropagationParams {
-  double path_loss_exponent = 2.5;   ///< n
-  double wall_loss_2g4_db = 5.0;     ///< per wall at 2.4 GHz
-  double wall_loss_5g_db = 8.0;      ///< per wall at 5 and 6 GHz
+  double path_loss_exponent = 2.5;  ///< n
+  double wall_loss_2g4_db = 5.0;    ///< per wall at 2.4 GHz
+  double wall_loss_5g_db = 8.0;     ///< per wall at 5 and 6 GHz
   double indoor_loss_db_per_m = 0.15;
-  double receiver_height_m = 1.2;    ///< ENU z of the receiver
+  double receiver_height_m = 1.2;  ///< ENU z of the receiver
 };
 
 /// A transmitter as the model sees it.

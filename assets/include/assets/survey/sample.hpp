@@ -63,7 +63,7 @@ struct Sample {
   std::uint32_t line = 0;        ///< 1-based line in that file
   Security security = Security::kUnknown;
   Band band = Band::kUnknown;
-  bool time_known = false;       ///< false for empty or pre-2000 (e.g. 1970) timestamps
+  bool time_known = false;  ///< false for empty or pre-2000 (e.g. 1970) timestamps
 };
 
 }  // namespace wifixr::assets

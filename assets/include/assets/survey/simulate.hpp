@@ -19,9 +19,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/common.hpp>
-#include <random>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
