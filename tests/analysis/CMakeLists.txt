@@ -1,9 +1,15 @@
 # @brief Planner analysis: metrics on analytic layers, AP fit, what-if, maps, report page, bad input.
 file(GLOB ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(FILTER ANALYSIS_TEST_SOURCES EXCLUDE REGEX "/test_ap_fit_accuracy\\.cpp$")
 wifixr_test(analysis_tests
   SOURCES ${ANALYSIS_TEST_SOURCES}
   LIBS wifixr_assets
   LABELS unit)
+# The AP fit's accuracy on simulated surveys: optimised builds only (label eval).
+wifixr_test(analysis_eval_tests
+  SOURCES test_ap_fit_accuracy.cpp
+  LIBS wifixr_assets
+  LABELS eval)
 
 # The report as a user runs it, opened in headless Chromium (Debian `chromium`, in
 # scripts/packages.txt; the test fails with a clear message when it is missing).
