@@ -75,11 +75,13 @@ ScanModel fit_scan_model(const std::vector<Sample>& samples, const std::vector<s
     m.device_sensitivity_dbm[d] =
         (logged[d].size() >= 20 ? percentile1(logged[d]) : global) - m.device_offset_db[d];
   }
-  m.detection_p_max = opt.scan.estimate_p_max ? estimate_detection_rate(m) : opt.scan.detection.p_max;
-  // The logging rate is measured on the scans as logged; the values then take the held rows.
+  // The logging rate is measured once, on the scans as logged; the values then take the held rows.
+  const bool measure = opt.scan.estimate_p_max || !opt.scan.hold;
+  const double logging_rate = measure ? estimate_detection_rate(m) : 0.0;
+  m.detection_p_max = opt.scan.estimate_p_max ? logging_rate : opt.scan.detection.p_max;
   if (opt.scan.hold) {
     m.hold = *opt.scan.hold;
-  } else if (estimate_detection_rate(m) < kChangesOnlyLoggingRate) {
+  } else if (logging_rate < kChangesOnlyLoggingRate) {
     m.hold = kAutoReadingHold;
   }
   if (m.hold.on()) m.table = build_scans(samples, enu, networks, opt.file_devices, m.hold);
