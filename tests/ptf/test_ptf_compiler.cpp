@@ -1,6 +1,7 @@
 // @brief Run-time PTF compiles with the glslang library: examples, user-file error lines, caches.
 #include <gtest/gtest.h>
 
+#include "guard_bypass_sources.hpp"
 #include "ptf/ptf_compiler.hpp"
 #include "ptf_test_files.hpp"
 #include "render/volume_renderer.hpp"
@@ -143,22 +144,7 @@ TEST(PtfCompiler, CorruptDiskCacheEntryIsRecompiled) {
 // Issue 22, item 15: the guard's known bypasses compile with the loop budget in place.
 TEST(PtfCompiler, GuardBypassesCompileWithTheLoopBudget) {
   ptf::PtfCompiler compiler(render::volume_ptf_host(), {});
-  const std::string nested =
-      "PtfOutput ptf_user(PtfSample s) {\n"
-      "  float a = 0.0;\n"
-      "  for (int i = 0; i < 1024; ++i)\n"
-      "    for (int j = 0; j < 1024; ++j)\n"
-      "      for (int k = 0; k < 1024; ++k) a += 1e-9;\n"
-      "  return PtfOutput(vec3(a), 0.5);\n"
-      "}\n";
-  const std::string inout =
-      "void reset(inout int k) { k = 0; }\n"
-      "PtfOutput ptf_user(PtfSample s) {\n"
-      "  float a = 0.0;\n"
-      "  for (int i = 0; i < 4; ++i) { a += 0.1; reset(i); }\n"
-      "  return PtfOutput(vec3(a), 0.5);\n"
-      "}\n";
-  for (const auto& text : {nested, inout}) {
+  for (const char* text : {ptf::test::kNested, ptf::test::kInoutReset}) {
     auto src = source("bypass.ptf.glsl", text);
     const std::string spliced = compiler.splice(src);
     EXPECT_NE(spliced.find("&& ptf_loop_tick_()"), std::string::npos);

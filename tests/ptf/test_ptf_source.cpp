@@ -1,6 +1,7 @@
 // @brief User PTF files: parameter declarations, slots and macros, @march, the termination guard.
 #include <gtest/gtest.h>
 
+#include "guard_bypass_sources.hpp"
 #include "ptf/ptf_source.hpp"
 
 using namespace wifixr;
@@ -171,24 +172,8 @@ TEST(PtfSource, ValuesParseAndRangeCheck) {
 
 namespace {
 
-// The two bypasses of the syntactic guard found in issue 22 (item 15): both pass the check, so
-// the compiled text must bound them.
-const char* kInoutReset =
-    "void reset(inout int k) { k = 0; }\n"
-    "PtfOutput ptf_user(PtfSample s) {\n"
-    "  float a = 0.0;\n"
-    "  for (int i = 0; i < 4; ++i) { a += 0.1; reset(i); }\n"
-    "  return PtfOutput(vec3(a), 0.5);\n"
-    "}\n";
-const char* kNested =
-    "PtfOutput ptf_user(PtfSample s) {\n"
-    "  float a = 0.0;\n"
-    "  for (int i = 0; i < 1024; ++i)\n"
-    "    for (int j = 0; j < 1024; j++) {\n"
-    "      for (int k = 0; k <= 1024; k += 1) a += 1e-9; // for (comment) is not a loop\n"
-    "    }\n"
-    "  return PtfOutput(vec3(a), 0.5);\n"
-    "}\n";
+using wifixr::ptf::test::kInoutReset;
+using wifixr::ptf::test::kNested;
 
 std::size_t count(const std::string& s, const std::string& what) {
   std::size_t n = 0;
