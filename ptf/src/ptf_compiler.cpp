@@ -124,11 +124,11 @@ std::shared_ptr<const std::vector<std::uint32_t>> read_spirv(const std::filesyst
 
 const char* cache_hit_name(CacheHit hit) {
   switch (hit) {
-    case CacheHit::none:
+    case CacheHit::kNone:
       return "compiled";
-    case CacheHit::memory:
+    case CacheHit::kMemory:
       return "memory cache";
-    case CacheHit::disk:
+    case CacheHit::kDisk:
       return "disk cache";
   }
   return "?";
@@ -157,7 +157,7 @@ std::string PtfCompiler::splice(const PtfSource& source) const {
   std::string s = version_line_;
   s += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
   s += "#define PTF_USER 1\n";
-  if (source.march == MarchHint::every_sample) s += "#define PTF_EVERY_SAMPLE true\n";
+  if (source.march == MarchHint::kEverySample) s += "#define PTF_EVERY_SAMPLE true\n";
   static const std::regex reads_confidence(R"(\.\s*confidence\b)");
   if (std::regex_search(source.text, reads_confidence)) s += "#define PTF_NEEDS_CONFIDENCE true\n";
   s += host_body_;
@@ -185,7 +185,7 @@ Result<CompiledPtf> PtfCompiler::compile(const PtfSource& source) {
   };
   if (auto it = memory_.find(out.key); it != memory_.end()) {
     out.spirv = it->second;
-    return done(CacheHit::memory);
+    return done(CacheHit::kMemory);
   }
   const std::filesystem::path disk =
       cache_dir_.empty() ? std::filesystem::path{} : cache_dir_ / (out.key + ".spv");
@@ -193,7 +193,7 @@ Result<CompiledPtf> PtfCompiler::compile(const PtfSource& source) {
     if (auto words = read_spirv(disk)) {
       memory_[out.key] = words;
       out.spirv = std::move(words);
-      return done(CacheHit::disk);
+      return done(CacheHit::kDisk);
     }
   }
 
@@ -225,7 +225,7 @@ Result<CompiledPtf> PtfCompiler::compile(const PtfSource& source) {
     (void)write_file_atomic(disk, std::as_bytes(std::span(words->data(), words->size())));
   }
   out.spirv = std::move(words);
-  return done(CacheHit::none);
+  return done(CacheHit::kNone);
 }
 
 }  // namespace wifixr::ptf

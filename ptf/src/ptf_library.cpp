@@ -123,14 +123,14 @@ void PtfLibrary::adopt_values(PtfEntry& e) {
       const auto& j = (*mine)[d.name];
       ParamValue s;
       bool shaped = false;
-      if (d.type == ParamType::color && j.is_array() && j.size() == 3 && j[0].is_number() &&
+      if (d.type == ParamType::kColor && j.is_array() && j.size() == 3 && j[0].is_number() &&
           j[1].is_number() && j[2].is_number()) {
         s.v = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
         shaped = true;
-      } else if (d.type == ParamType::bool_ && j.is_boolean()) {
+      } else if (d.type == ParamType::kBool && j.is_boolean()) {
         s.v.x = j.get<bool>() ? 1.0f : 0.0f;
         shaped = true;
-      } else if ((d.type == ParamType::float_ || d.type == ParamType::int_) && j.is_number()) {
+      } else if ((d.type == ParamType::kFloat || d.type == ParamType::kInt) && j.is_number()) {
         s.v.x = j.get<float>();
         shaped = true;
       }
@@ -157,16 +157,16 @@ void PtfLibrary::save() {
     for (std::size_t i = 0; i < decls.size() && i < e.values.size(); ++i) {
       const auto& v = e.values[i].v;
       switch (decls[i].type) {
-        case ParamType::bool_:
+        case ParamType::kBool:
           mine[decls[i].name] = v.x != 0.0f;
           break;
-        case ParamType::int_:
+        case ParamType::kInt:
           mine[decls[i].name] = int(v.x);
           break;
-        case ParamType::float_:
+        case ParamType::kFloat:
           mine[decls[i].name] = v.x;
           break;
-        case ParamType::color:
+        case ParamType::kColor:
           mine[decls[i].name] = {v.x, v.y, v.z};
           break;
       }

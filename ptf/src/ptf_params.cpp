@@ -8,26 +8,26 @@ namespace wifixr::ptf {
 
 const char* mix_name(PtfMix mix) {
   switch (mix) {
-    case PtfMix::base:
+    case PtfMix::kBase:
       return "base";
-    case PtfMix::specular:
+    case PtfMix::kSpecular:
       return "specular";
-    case PtfMix::silhouette:
+    case PtfMix::kSilhouette:
       return "silhouette";
-    case PtfMix::specular_silhouette:
+    case PtfMix::kSpecularSilhouette:
       return "specular+silhouette";
-    case PtfMix::intersection:
+    case PtfMix::kIntersection:
       return "intersection";
-    case PtfMix::all:
+    case PtfMix::kAll:
       return "all";
   }
   return "?";
 }
 
 void apply_mix(PtfParams& p, PtfMix mix) {
-  const bool spec = mix == PtfMix::specular || mix == PtfMix::specular_silhouette || mix == PtfMix::all;
-  const bool silh = mix == PtfMix::silhouette || mix == PtfMix::specular_silhouette || mix == PtfMix::all;
-  const bool inter = mix == PtfMix::intersection || mix == PtfMix::all;
+  const bool spec = mix == PtfMix::kSpecular || mix == PtfMix::kSpecularSilhouette || mix == PtfMix::kAll;
+  const bool silh = mix == PtfMix::kSilhouette || mix == PtfMix::kSpecularSilhouette || mix == PtfMix::kAll;
+  const bool inter = mix == PtfMix::kIntersection || mix == PtfMix::kAll;
   p.specular_on = spec ? 1 : 0;
   p.silhouette_on = silh ? 1 : 0;
   p.intersection_on = inter ? 1 : 0;

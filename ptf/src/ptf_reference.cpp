@@ -90,29 +90,29 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
   const float ambient = p.light_dir_enu.w;
   for (int i = 0; i < p.network_count; ++i) {
     if (!in_band(p, s, i)) continue;
-    if (p.analytic_mode == int(AnalyticMode::difference) && i != p.network_a) continue;
+    if (p.analytic_mode == int(AnalyticMode::kDifference) && i != p.network_a) continue;
     const float bw = band_weight(p, s.value_dbm[i]);
     const glm::vec3 n = facing_normal(s.gradient[i], s.view_dir);
     const float diffuse = ambient + (1.0f - ambient) * std::max(glm::dot(n, s.light_dir), 0.0f);
     glm::vec3 albedo = network_color(p, i);
     switch (AnalyticMode(p.analytic_mode)) {
-      case AnalyticMode::threshold:
+      case AnalyticMode::kThreshold:
         albedo = glm::vec3(s.ground_dbm[i] >= p.threshold_dbm ? p.color_above : p.color_below);
         break;
-      case AnalyticMode::strongest:
+      case AnalyticMode::kStrongest:
         albedo = network_color(p, best_i);
         break;
-      case AnalyticMode::not_strongest:
+      case AnalyticMode::kNotStrongest:
         if (s.ground_dbm[i] < best) albedo = glm::vec3(p.color_above);
         break;
-      case AnalyticMode::difference: {
+      case AnalyticMode::kDifference: {
         const int b = std::clamp(p.network_b, 0, kMaxNetworks - 1);
         const float d = std::clamp((s.ground_dbm[i] - s.ground_dbm[b]) / p.difference_range_db, -1.0f, 1.0f);
         albedo = d >= 0.0f ? glm::mix(glm::vec3(1.0f), glm::vec3(p.color_above), d)
                            : glm::mix(glm::vec3(1.0f), glm::vec3(p.color_below), -d);
         break;
       }
-      case AnalyticMode::none:
+      case AnalyticMode::kNone:
         break;
     }
     glm::vec3 c = albedo * diffuse;
@@ -128,12 +128,12 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
       c += glm::vec3(sp);
     }
     bool visible = true;
-    if (p.mask_mode == int(MaskMode::polygon))
+    if (p.mask_mode == int(MaskMode::kPolygon))
       visible = s.mask > 0.5f;
-    else if (p.mask_mode == int(MaskMode::confidence))
+    else if (p.mask_mode == int(MaskMode::kConfidence))
       visible = s.confidence[i] >= p.mask_confidence_min;
     if (!visible) {
-      if (p.mask_action == int(MaskAction::hide)) {
+      if (p.mask_action == int(MaskAction::kHide)) {
         a = 0.0f;
       } else {
         c = glm::vec3(glm::dot(c, glm::vec3(0.299f, 0.587f, 0.114f)) * 0.6f);
@@ -151,7 +151,7 @@ PtfOutput evaluate(const PtfParams& p, const PtfSample& s) {
   float w = 0.0f;
   if (p.intersection_on != 0 && intersection_hit(p, s, &w)) {
     const bool hidden =
-        p.mask_mode == int(MaskMode::polygon) && p.mask_action == int(MaskAction::hide) && s.mask <= 0.5f;
+        p.mask_mode == int(MaskMode::kPolygon) && p.mask_action == int(MaskAction::kHide) && s.mask <= 0.5f;
     o.color = glm::vec3(p.intersection_color);
     o.opacity = hidden ? 0.0f : std::clamp(p.intersection_opacity * w, 0.0f, 1.0f);
   }
@@ -180,7 +180,7 @@ PtfSample make_sample(const PtfParams& p, const WifiLayers& l, const glm::vec3& 
     s.confidence[i] = l.sample_confidence(std::size_t(i), xy);
   }
   s.mask =
-      p.mask_mode == int(MaskMode::polygon) ? (inside_mask_polygon(p, pos.x, pos.y) ? 1.0f : 0.0f) : 1.0f;
+      p.mask_mode == int(MaskMode::kPolygon) ? (inside_mask_polygon(p, pos.x, pos.y) ? 1.0f : 0.0f) : 1.0f;
   return s;
 }
 

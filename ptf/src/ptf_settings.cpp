@@ -11,11 +11,11 @@
 namespace wifixr::ptf {
 
 Result<AnalyticMode> parse_analytic_mode(const std::string& name) {
-  if (name == "none") return AnalyticMode::none;
-  if (name == "threshold") return AnalyticMode::threshold;
-  if (name == "strongest") return AnalyticMode::strongest;
-  if (name == "not-strongest") return AnalyticMode::not_strongest;
-  if (name == "difference") return AnalyticMode::difference;
+  if (name == "none") return AnalyticMode::kNone;
+  if (name == "threshold") return AnalyticMode::kThreshold;
+  if (name == "strongest") return AnalyticMode::kStrongest;
+  if (name == "not-strongest") return AnalyticMode::kNotStrongest;
+  if (name == "difference") return AnalyticMode::kDifference;
   return fail("analytic", "unknown analytic PTF '" + name +
                               "' (expected none, threshold, strongest, not-strongest, difference)");
 }

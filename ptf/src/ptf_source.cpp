@@ -161,13 +161,13 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
   d.name = m.str(2);
   const std::string type = m.str(1), value = m.str(3);
   if (type == "float")
-    d.type = ParamType::float_;
+    d.type = ParamType::kFloat;
   else if (type == "int")
-    d.type = ParamType::int_;
+    d.type = ParamType::kInt;
   else if (type == "bool")
-    d.type = ParamType::bool_;
+    d.type = ParamType::kBool;
   else if (type == "color" || type == "colour" || type == "vec3")
-    d.type = ParamType::color;
+    d.type = ParamType::kColor;
   else
     return fail(w, "unknown parameter type `" + type + "` (use float, int, bool or color)");
   static const std::regex ident(R"(^[A-Za-z][A-Za-z0-9_]*$)");
@@ -178,7 +178,7 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
         w,
         "`" + d.name +
             "` cannot name a parameter (use a GLSL identifier that is not a keyword, built-in or ptf_ name)");
-  if (d.type == ParamType::float_ || d.type == ParamType::int_) {
+  if (d.type == ParamType::kFloat || d.type == ParamType::kInt) {
     static const std::regex ranged(R"(^(\S+)\s*\[\s*([^,\]]+?)\s*,\s*([^\]]+?)\s*\]$)");
     std::smatch r;
     if (!std::regex_match(value, r, ranged))
@@ -186,7 +186,7 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
     if (!parse_float(r.str(2), d.min) || !parse_float(r.str(3), d.max))
       return fail(w, "`" + d.name + "`: range bounds must be numbers");
     if (!(d.min < d.max)) return fail(w, "`" + d.name + "`: range minimum must be below its maximum");
-    if (d.type == ParamType::int_ && (d.min != std::floor(d.min) || d.max != std::floor(d.max)))
+    if (d.type == ParamType::kInt && (d.min != std::floor(d.min) || d.max != std::floor(d.max)))
       return fail(w, "`" + d.name + "`: an int range needs whole numbers");
     auto v = parse_param_value(d, r.str(1));
     if (!v.ok()) return fail(w, v.error().reason);
@@ -205,13 +205,13 @@ Result<ParamDecl> parse_param_line(const std::string& file, int line, const std:
 
 const char* param_type_name(ParamType type) {
   switch (type) {
-    case ParamType::float_:
+    case ParamType::kFloat:
       return "float";
-    case ParamType::int_:
+    case ParamType::kInt:
       return "int";
-    case ParamType::bool_:
+    case ParamType::kBool:
       return "bool";
-    case ParamType::color:
+    case ParamType::kColor:
       return "color";
   }
   return "?";
@@ -222,7 +222,7 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
   ParamValue v;
   const std::string who = "`" + decl.name + "`";
   switch (decl.type) {
-    case ParamType::bool_:
+    case ParamType::kBool:
       if (text == "true" || text == "1")
         v.v.x = 1.0f;
       else if (text == "false" || text == "0")
@@ -230,7 +230,7 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
       else
         return fail(decl.name, who + ": expected true or false, got `" + text + "`");
       return v;
-    case ParamType::color: {
+    case ParamType::kColor: {
       static const std::regex rgb(R"(^\(?\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\)?$)");
       std::smatch m;
       if (!std::regex_match(text, m, rgb) || !parse_float(m.str(1), v.v.x) || !parse_float(m.str(2), v.v.y) ||
@@ -239,10 +239,10 @@ Result<ParamValue> parse_param_value(const ParamDecl& decl, const std::string& t
                     who + ": expected a colour `(r, g, b)` with components in [0, 1], got `" + text + "`");
       break;
     }
-    case ParamType::float_:
-    case ParamType::int_:
+    case ParamType::kFloat:
+    case ParamType::kInt:
       if (!parse_float(text, v.v.x)) return fail(decl.name, who + ": expected a number, got `" + text + "`");
-      if (decl.type == ParamType::int_ && v.v.x != std::floor(v.v.x))
+      if (decl.type == ParamType::kInt && v.v.x != std::floor(v.v.x))
         return fail(decl.name, who + ": expected a whole number, got `" + text + "`");
       break;
   }
@@ -255,18 +255,18 @@ Status check_param_value(const ParamDecl& decl, const ParamValue& value) {
   const std::string range = "[" + format_param_value(decl, {glm::vec3(decl.min)}) + ", " +
                             format_param_value(decl, {glm::vec3(decl.max)}) + "]";
   switch (decl.type) {
-    case ParamType::bool_:
+    case ParamType::kBool:
       if (value.v.x != 0.0f && value.v.x != 1.0f) return fail(decl.name, "`" + decl.name + "`: not a bool");
       return Ok{};
-    case ParamType::color:
+    case ParamType::kColor:
       if (bad(value.v.x) || bad(value.v.y) || bad(value.v.z))
         return fail(decl.name, "`" + decl.name + "`: colour components must lie in [0, 1]");
       return Ok{};
-    case ParamType::int_:
+    case ParamType::kInt:
       if (value.v.x != std::floor(value.v.x))
         return fail(decl.name, "`" + decl.name + "`: not a whole number");
       [[fallthrough]];
-    case ParamType::float_:
+    case ParamType::kFloat:
       if (bad(value.v.x))
         return fail(decl.name, "`" + decl.name + "`: " + format_param_value(decl, value) +
                                    " is outside its range " + range);
@@ -282,13 +282,13 @@ std::string format_param_value(const ParamDecl& decl, const ParamValue& value) {
     return o.str();
   };
   switch (decl.type) {
-    case ParamType::bool_:
+    case ParamType::kBool:
       return value.v.x != 0.0f ? "true" : "false";
-    case ParamType::int_:
+    case ParamType::kInt:
       return std::to_string(std::lround(value.v.x));
-    case ParamType::color:
+    case ParamType::kColor:
       return "(" + num(value.v.x) + ", " + num(value.v.y) + ", " + num(value.v.z) + ")";
-    case ParamType::float_:
+    case ParamType::kFloat:
       return num(value.v.x);
   }
   return {};
@@ -314,9 +314,9 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
       if (kind == "param") {
         WIFIXR_TRY_ASSIGN(auto d, parse_param_line(src.file_name, line, rest));
         if (!names.insert(d.name).second) return fail(w, "parameter `" + d.name + "` is declared twice");
-        if (d.type == ParamType::color) next_scalar = (next_scalar + 3) / 4 * 4;
+        if (d.type == ParamType::kColor) next_scalar = (next_scalar + 3) / 4 * 4;
         d.slot = next_scalar;
-        next_scalar += d.type == ParamType::color ? 4 : 1;
+        next_scalar += d.type == ParamType::kColor ? 4 : 1;
         if (next_scalar > kUserScalars)
           return fail(w, "too many parameters (" + std::to_string(kUserScalars) +
                              " slots: one per float/int/bool, four per colour)");
@@ -326,9 +326,9 @@ Result<PtfSource> parse_ptf_source(std::string file_name, std::string text) {
         if (saw_march) return fail(w, "`@march` is declared twice");
         saw_march = true;
         if (v == "band")
-          src.march = MarchHint::band;
+          src.march = MarchHint::kBand;
         else if (v == "every_sample")
-          src.march = MarchHint::every_sample;
+          src.march = MarchHint::kEverySample;
         else
           return fail(w, "`@march` takes `band` or `every_sample`, got `" + v + "`");
       } else {
@@ -372,7 +372,7 @@ void write_user_params(PtfParams& params, const std::vector<ParamDecl>& decls,
   for (std::size_t i = 0; i < decls.size() && i < values.size(); ++i) {
     const int slot = decls[i].slot;
     user[slot] = values[i].v.x;
-    if (decls[i].type == ParamType::color) {
+    if (decls[i].type == ParamType::kColor) {
       user[slot + 1] = values[i].v.y;
       user[slot + 2] = values[i].v.z;
     }
@@ -386,19 +386,19 @@ std::string param_prelude(const std::vector<ParamDecl>& decls) {
     const std::string at = "ptf.user[" + std::to_string(d.slot / 4) + "]";
     const std::string c = at + "." + std::string(1, comp[d.slot % 4]);
     switch (d.type) {
-      case ParamType::float_:
+      case ParamType::kFloat:
         globals += "float " + d.name + ";\n";
         loads += "  " + d.name + " = " + c + ";\n";
         break;
-      case ParamType::int_:
+      case ParamType::kInt:
         globals += "int " + d.name + ";\n";
         loads += "  " + d.name + " = int(" + c + ");\n";
         break;
-      case ParamType::bool_:
+      case ParamType::kBool:
         globals += "bool " + d.name + ";\n";
         loads += "  " + d.name + " = " + c + " != 0.0;\n";
         break;
-      case ParamType::color:
+      case ParamType::kColor:
         globals += "vec3 " + d.name + ";\n";
         loads += "  " + d.name + " = " + at + ".xyz;\n";
         break;

@@ -104,9 +104,9 @@ Status validate_params(const PtfParams& p, const WifiLayers& l) {
   if (p.mask_vertex_count < 0 || p.mask_vertex_count > kMaxMaskVertices)
     return fail("mask",
                 "polygon has " + num(p.mask_vertex_count) + " vertices, at most " + num(kMaxMaskVertices));
-  if (p.mask_mode == int(MaskMode::polygon) && p.mask_vertex_count < 3)
+  if (p.mask_mode == int(MaskMode::kPolygon) && p.mask_vertex_count < 3)
     return fail("mask", "polygon needs >= 3 vertices");
-  if (p.analytic_mode == int(AnalyticMode::difference) &&
+  if (p.analytic_mode == int(AnalyticMode::kDifference) &&
       (p.network_a < 0 || p.network_a >= p.network_count || p.network_b < 0 ||
        p.network_b >= p.network_count))
     return fail("difference", "networks a/b must be among the " + num(p.network_count) + " networks");

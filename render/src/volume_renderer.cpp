@@ -141,7 +141,8 @@ DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode 
                                      std::int32_t features = -1) {
   desc.fragment_constants = {std::int32_t(mode), features};
   desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
-  if (mode == MarchMode::shells) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
+  if (mode ==
+      MarchMode::kShells) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
     desc.depth_format = kShellCoverageFormat;
     desc.depth_test = true;
     desc.depth_write = false;
@@ -169,13 +170,13 @@ ptf::HostShader volume_ptf_host() {
 
 const char* march_mode_name(MarchMode mode) {
   switch (mode) {
-    case MarchMode::reference:
+    case MarchMode::kReference:
       return "reference";
-    case MarchMode::accelerated:
+    case MarchMode::kAccelerated:
       return "accelerated";
-    case MarchMode::floor:
+    case MarchMode::kFloor:
       return "floor";
-    case MarchMode::shells:
+    case MarchMode::kShells:
       return "shells";
   }
   return "?";
@@ -277,11 +278,11 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       shell.min_blend = true;
       shell_prepass_ = build_graphics_pipeline(dev, shell);
     }
-    const MarchMode first = shells_supported_ ? MarchMode::shells : MarchMode::accelerated;
+    const MarchMode first = shells_supported_ ? MarchMode::kShells : MarchMode::kAccelerated;
     march_[std::size_t(first)][0] = build_march(dev, pd, first, 1);
     return;
   }
-  compute_pipeline(MarchMode::accelerated);
+  compute_pipeline(MarchMode::kAccelerated);
 
   const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
@@ -506,7 +507,7 @@ VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, 
       report([&] { variants_.fail(id, e.what()); });
     }
   };
-  if (options_.variants == VolumeOptions::Variants::in_frame) {
+  if (options_.variants == VolumeOptions::Variants::kInFrame) {
     build(blend_pass_, [](auto&& record) { record(); });
     return variants_.use(id)->value.get();
   }
@@ -541,7 +542,7 @@ void VolumeRenderer::wait_for_variants() {
 VkPipeline VolumeRenderer::blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
                                           const ptf::PtfParams& params) {
   if (views > 1) multiview_used_.store(true);
-  if (!options_.compute && user_key_.empty() && options_.variants != VolumeOptions::Variants::off) {
+  if (!options_.compute && user_key_.empty() && options_.variants != VolumeOptions::Variants::kOff) {
     if (const std::int32_t key = ptf::feature_key(params); key >= 0)
       if (VkPipeline variant = feature_variant(frames, key, mode, views)) return variant;
   }
@@ -568,8 +569,8 @@ Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
                                             std::string key, bool every_sample,
                                             const std::string& where) const {
   PreparedPtf p;
-  const MarchMode mode =
-      every_sample ? MarchMode::reference : (shells_supported_ ? MarchMode::shells : MarchMode::accelerated);
+  const MarchMode mode = every_sample ? MarchMode::kReference
+                                      : (shells_supported_ ? MarchMode::kShells : MarchMode::kAccelerated);
   try {
     auto& slots = p.pipelines_[std::size_t(mode)];
     slots[0] = build_march(ctx_.device(), desc, mode, 1);
@@ -590,7 +591,7 @@ Result<PreparedPtf> VolumeRenderer::prepare_user_ptf(const ptf::CompiledPtf& com
   if (!compiled.spirv || compiled.spirv->empty()) return fail(compiled.source.file_name, "no SPIR-V");
   PipelineDesc pd = volume_pipeline_desc(layout_.get(), options_.color_format);
   pd.fragment = ShaderCode{compiled.spirv->data(), compiled.spirv->size() * sizeof(std::uint32_t)};
-  return prepare(pd, compiled.spirv, compiled.key, compiled.source.march == ptf::MarchHint::every_sample,
+  return prepare(pd, compiled.spirv, compiled.key, compiled.source.march == ptf::MarchHint::kEverySample,
                  compiled.source.file_name);
 }
 
@@ -820,14 +821,14 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   }
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
-  if (every_sample_ && mode != MarchMode::floor) mode = MarchMode::reference;  // `@march every_sample`
-  if (mode == MarchMode::shells && !shells_supported_) mode = MarchMode::accelerated;
+  if (every_sample_ && mode != MarchMode::kFloor) mode = MarchMode::kReference;  // `@march every_sample`
+  if (mode == MarchMode::kShells && !shells_supported_) mode = MarchMode::kAccelerated;
   v.mode = glm::ivec4(0, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   std::shared_ptr<ShellTargets> shells;
-  if (mode == MarchMode::shells) {
+  if (mode == MarchMode::kShells) {
     // Sized like the target's images, so a frame budget that changes the render area each few
     // frames (RenderTargetRef::extent) reuses them.
     shells =

@@ -23,10 +23,10 @@ bool split_binding(const std::string& path, int& hand, std::string& component) {
   return true;
 }
 
-enum class SourceKind { boolean, floating, vector2, pose, haptic };
+enum class SourceKind { kBoolean, kFloating, kVector2, kPose, kHaptic };
 
 struct SourceValue {
-  SourceKind kind = SourceKind::boolean;
+  SourceKind kind = SourceKind::kBoolean;
   bool b = false;
   float f = 0.0f;
   XrVector2f v{0, 0};
@@ -36,7 +36,7 @@ struct SourceValue {
 bool read_source(const HandInput& in, const std::string& component, XrActionType want, SourceValue& out) {
   std::string rest = component;
   if (rest.rfind("output/haptic", 0) == 0) {
-    out.kind = SourceKind::haptic;
+    out.kind = SourceKind::kHaptic;
     return true;
   }
   if (rest.rfind("input/", 0) != 0) return false;
@@ -55,17 +55,17 @@ bool read_source(const HandInput& in, const std::string& component, XrActionType
       feature = "click";
   }
   auto set_b = [&](bool v) {
-    out.kind = SourceKind::boolean;
+    out.kind = SourceKind::kBoolean;
     out.b = v;
     return true;
   };
   auto set_f = [&](float v) {
-    out.kind = SourceKind::floating;
+    out.kind = SourceKind::kFloating;
     out.f = v;
     return true;
   };
   if (feature == "pose") {
-    out.kind = SourceKind::pose;
+    out.kind = SourceKind::kPose;
     return name == "grip" || name == "aim";
   }
   if (name == "select") return set_b(in.select || in.trigger >= 0.5f);
@@ -80,7 +80,7 @@ bool read_source(const HandInput& in, const std::string& component, XrActionType
   }
   if (name == "thumbstick" || name == "trackpad") {
     if (feature.empty()) {
-      out.kind = SourceKind::vector2;
+      out.kind = SourceKind::kVector2;
       out.v = in.stick;
       return true;
     }
@@ -155,7 +155,7 @@ void for_each_bound(const Session& s, const Action& a, XrPath subaction, F&& f) 
 
 XrResult check_state_query(Session& s, const XrActionStateGetInfo* info, XrActionType expect, Action*& a) {
   if (bad_struct(info, XR_TYPE_ACTION_STATE_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
-  a = lookup<Action>(raw(info->action), ObjType::action);
+  a = lookup<Action>(raw(info->action), ObjType::kAction);
   if (!a) return XR_ERROR_HANDLE_INVALID;
   if (a->xr_type != expect) return XR_ERROR_ACTION_TYPE_MISMATCH;
   if (!set_attached_to(s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
@@ -271,30 +271,30 @@ void sync_session_actions(Session& s, const std::vector<XrActiveActionSet>& acti
             if (!read_source(s.tracked.hands[h], component, a->xr_type, v)) return;
             switch (a->xr_type) {
               case XR_ACTION_TYPE_BOOLEAN_INPUT:
-                if (v.kind == SourceKind::boolean)
+                if (v.kind == SourceKind::kBoolean)
                   b = b || v.b;
-                else if (v.kind == SourceKind::floating)
+                else if (v.kind == SourceKind::kFloating)
                   b = b || v.f > 0.5f;
                 else
                   return;
                 break;
               case XR_ACTION_TYPE_FLOAT_INPUT: {
-                float f = v.kind == SourceKind::floating  ? v.f
-                          : v.kind == SourceKind::boolean ? (v.b ? 1.0f : 0.0f)
-                                                          : NAN;
+                float f = v.kind == SourceKind::kFloating  ? v.f
+                          : v.kind == SourceKind::kBoolean ? (v.b ? 1.0f : 0.0f)
+                                                           : NAN;
                 if (std::isnan(f)) return;
                 if (!any || std::abs(f) > std::abs(best_f)) best_f = f;
                 break;
               }
               case XR_ACTION_TYPE_VECTOR2F_INPUT:
-                if (v.kind != SourceKind::vector2) return;
+                if (v.kind != SourceKind::kVector2) return;
                 if (!any || std::hypot(v.v.x, v.v.y) > std::hypot(best_v.x, best_v.y)) best_v = v.v;
                 break;
               case XR_ACTION_TYPE_POSE_INPUT:
-                if (v.kind != SourceKind::pose) return;
+                if (v.kind != SourceKind::kPose) return;
                 break;
               default:
-                if (v.kind != SourceKind::haptic) return;
+                if (v.kind != SourceKind::kHaptic) return;
                 break;
             }
             any = true;
@@ -339,7 +339,7 @@ bool action_pose(const Session& s, const Action& a, XrPath subaction, XrPosef& p
 XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info, XrActionSet* out) {
   return SIM_GUARD("xrCreateActionSet") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
+    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_names(info->actionSetName, info->localizedActionSetName); r != XR_SUCCESS)
@@ -361,13 +361,13 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
 }
 
 XrResult xrDestroyActionSet(XrActionSet action_set) {
-  return destroy_handle<ActionSet>("xrDestroyActionSet", action_set, ObjType::action_set, destroy_action_set);
+  return destroy_handle<ActionSet>("xrDestroyActionSet", action_set, ObjType::kActionSet, destroy_action_set);
 }
 
 XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* out) {
   return SIM_GUARD("xrCreateAction") {
     (void)lock;
-    ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::action_set);
+    ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::kActionSet);
     if (!set) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
     if (set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
@@ -409,14 +409,14 @@ XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, 
 }
 
 XrResult xrDestroyAction(XrAction action) {
-  return destroy_handle<Action>("xrDestroyAction", action, ObjType::action, destroy_action);
+  return destroy_handle<Action>("xrDestroyAction", action, ObjType::kAction, destroy_action);
 }
 
 XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
                                              const XrInteractionProfileSuggestedBinding* info) {
   return SIM_GUARD("xrSuggestInteractionProfileBindings") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
+    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) ||
         info->countSuggestedBindings == 0 || !info->suggestedBindings)
@@ -427,7 +427,7 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
     if (!prof) return XR_ERROR_PATH_UNSUPPORTED;
     for (uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
       const XrActionSuggestedBinding& b = info->suggestedBindings[i];
-      Action* a = lookup<Action>(raw(b.action), ObjType::action);
+      Action* a = lookup<Action>(raw(b.action), ObjType::kAction);
       if (!a || a->set->instance != inst) return XR_ERROR_HANDLE_INVALID;
       if (a->set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
       std::string path, user, component;
@@ -440,7 +440,9 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
       for (Action* a : set->actions) a->bindings.erase(info->interactionProfile);
     for (uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
       const XrActionSuggestedBinding& b = info->suggestedBindings[i];
-      lookup<Action>(raw(b.action), ObjType::action)->bindings[info->interactionProfile].push_back(b.binding);
+      lookup<Action>(raw(b.action), ObjType::kAction)
+          ->bindings[info->interactionProfile]
+          .push_back(b.binding);
     }
     return XR_SUCCESS;
   }
@@ -450,7 +452,7 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
 XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
   return SIM_GUARD("xrAttachSessionActionSets") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
         !info->actionSets)
@@ -458,7 +460,7 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
     if (!s->attached_sets.empty()) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
     std::vector<ActionSet*> sets;
     for (uint32_t i = 0; i < info->countActionSets; ++i) {
-      ActionSet* set = lookup<ActionSet>(raw(info->actionSets[i]), ObjType::action_set);
+      ActionSet* set = lookup<ActionSet>(raw(info->actionSets[i]), ObjType::kActionSet);
       if (!set) return XR_ERROR_HANDLE_INVALID;
       sets.push_back(set);
     }
@@ -474,7 +476,7 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
                                         XrInteractionProfileState* state) {
   return SIM_GUARD("xrGetCurrentInteractionProfile") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_INTERACTION_PROFILE_STATE)) return XR_ERROR_VALIDATION_FAILURE;
     std::string p;
@@ -492,7 +494,7 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
 XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
   return SIM_GUARD("xrSyncActions") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
         (info->countActiveActionSets > 0 && !info->activeActionSets))
@@ -501,7 +503,7 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
     std::vector<XrActiveActionSet> active;
     for (uint32_t i = 0; i < info->countActiveActionSets; ++i) {
       const XrActiveActionSet& as = info->activeActionSets[i];
-      ActionSet* set = lookup<ActionSet>(raw(as.actionSet), ObjType::action_set);
+      ActionSet* set = lookup<ActionSet>(raw(as.actionSet), ObjType::kActionSet);
       if (!set) return XR_ERROR_HANDLE_INVALID;
       if (!set_attached_to(*s, set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
       if (as.subactionPath != XR_NULL_PATH) {
@@ -528,7 +530,7 @@ XrResult get_action_state(const char* fn, XrSession session, const XrActionState
                           XrStructureType state_type, XrActionType action_type, Current current) {
   return SIM_GUARD(fn) {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, state_type)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = nullptr;
@@ -570,7 +572,7 @@ XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo*
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
   return SIM_GUARD("xrGetActionStatePose") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_ACTION_STATE_POSE)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = nullptr;
@@ -585,10 +587,10 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSource
                                           uint32_t capacity, uint32_t* count, XrPath* sources) {
   return SIM_GUARD("xrEnumerateBoundSourcesForAction") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO)) return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    Action* a = lookup<Action>(raw(info->action), ObjType::kAction);
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
     std::vector<XrPath> out;
@@ -607,7 +609,7 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
                                        uint32_t capacity, uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetInputSourceLocalizedName") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
     const XrInputSourceLocalizedNameFlags known = XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT |
@@ -651,11 +653,11 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
                                const XrHapticBaseHeader* haptic) {
   return SIM_GUARD("xrApplyHapticFeedback") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO) || bad_struct(haptic, XR_TYPE_HAPTIC_VIBRATION))
       return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    Action* a = lookup<Action>(raw(info->action), ObjType::kAction);
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;
@@ -668,10 +670,10 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
   return SIM_GUARD("xrStopHapticFeedback") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::session);
+    Session* s = lookup<Session>(raw(session), ObjType::kSession);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO)) return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    Action* a = lookup<Action>(raw(info->action), ObjType::kAction);
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_VIBRATION_OUTPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (!set_attached_to(*s, a->set)) return XR_ERROR_ACTIONSET_NOT_ATTACHED;

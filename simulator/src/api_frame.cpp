@@ -14,7 +14,7 @@ namespace wifixr::sim {
 namespace {
 
 Session* get_session(XrSession h) {
-  return lookup<Session>(raw(h), ObjType::session);
+  return lookup<Session>(raw(h), ObjType::kSession);
 }
 
 XrDuration period_ns(const Session& s) {
@@ -80,7 +80,7 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
     const XrDuration period = period_ns(*s);
     const XrTime now = now_ns();
     XrTime display = s->last_display_time ? s->last_display_time + period : now + period;
-    if (s->instance->config.pacing == Pacing::clock) {
+    if (s->instance->config.pacing == Pacing::kClock) {
       while (display <= now) display += period;  // skipped frames stay on the period grid
       XrTime wake = display - period;
       if (wake > now) {

@@ -15,7 +15,7 @@ constexpr const char* kVkInstanceExtsWindow[] = {"VK_KHR_surface", "VK_KHR_xlib_
 constexpr const char* kVkDeviceExtsWindow[] = {"VK_KHR_swapchain"};
 
 Instance* get_instance(XrInstance h) {
-  return lookup<Instance>(raw(h), ObjType::instance);
+  return lookup<Instance>(raw(h), ObjType::kInstance);
 }
 
 XrResult check_system(XrSystemId id) {
@@ -410,7 +410,7 @@ XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     // Only what the runtime itself uses: WSI for the desktop window, nothing headless.
     std::string list =
-        inst->config.mode == DriveMode::window ? join(kVkInstanceExtsWindow, 2) : std::string();
+        inst->config.mode == DriveMode::kWindow ? join(kVkInstanceExtsWindow, 2) : std::string();
     return two_call_string(capacity, count, buffer, list);
   }
   SIM_END;
@@ -422,7 +422,7 @@ XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, 
     (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
-    std::string list = inst->config.mode == DriveMode::window ? join(kVkDeviceExtsWindow, 1) : std::string();
+    std::string list = inst->config.mode == DriveMode::kWindow ? join(kVkDeviceExtsWindow, 1) : std::string();
     return two_call_string(capacity, count, buffer, list);
   }
   SIM_END;
@@ -465,7 +465,7 @@ XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCr
     VkInstanceCreateInfo ci = *info->vulkanCreateInfo;
     std::vector<const char*> exts(ci.ppEnabledExtensionNames,
                                   ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
-    if (inst->config.mode == DriveMode::window) {
+    if (inst->config.mode == DriveMode::kWindow) {
       for (const char* e : kVkInstanceExtsWindow) {
         bool present = false;
         for (const char* x : exts) present = present || std::strcmp(x, e) == 0;
@@ -522,7 +522,7 @@ XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreate
     VkDeviceCreateInfo ci = *info->vulkanCreateInfo;
     std::vector<const char*> exts(ci.ppEnabledExtensionNames,
                                   ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
-    if (inst->config.mode == DriveMode::window) {
+    if (inst->config.mode == DriveMode::kWindow) {
       bool present = false;
       for (const char* x : exts) present = present || std::strcmp(x, kVkDeviceExtsWindow[0]) == 0;
       if (!present) exts.push_back(kVkDeviceExtsWindow[0]);

@@ -13,13 +13,13 @@ namespace wifixr::sim {
 namespace {
 
 Session* get_session(XrSession h) {
-  return lookup<Session>(raw(h), ObjType::session);
+  return lookup<Session>(raw(h), ObjType::kSession);
 }
 Swapchain* get_swapchain(XrSwapchain h) {
-  return lookup<Swapchain>(raw(h), ObjType::swapchain);
+  return lookup<Swapchain>(raw(h), ObjType::kSwapchain);
 }
 Space* get_space(XrSpace h) {
-  return lookup<Space>(raw(h), ObjType::space);
+  return lookup<Space>(raw(h), ObjType::kSpace);
 }
 
 const VkFormat kColorFormats[] = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM,
@@ -103,7 +103,7 @@ bool submit_one_shot(Session& s, const std::function<void(VkCommandBuffer)>& rec
 XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, XrSession* out) {
   return SIM_GUARD("xrCreateSession") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::instance);
+    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_CREATE_INFO) || !out || info->createFlags != 0)
       return XR_ERROR_VALIDATION_FAILURE;
@@ -136,7 +136,7 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     s->gpu.vk.vkGetDeviceQueue(binding->device, binding->queueFamilyIndex, binding->queueIndex,
                                &s->gpu.queue);
     s->gpu.queue_family = binding->queueFamilyIndex;
-    const bool window = inst->config.mode == DriveMode::window;
+    const bool window = inst->config.mode == DriveMode::kWindow;
     s->gpu.formats = supported_formats(s->gpu.vk, window);
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -181,7 +181,7 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
 }
 
 XrResult xrDestroySession(XrSession session) {
-  return destroy_handle<Session>("xrDestroySession", session, ObjType::session, destroy_session);
+  return destroy_handle<Session>("xrDestroySession", session, ObjType::kSession, destroy_session);
 }
 
 XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
@@ -302,7 +302,7 @@ XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* i
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SPACE_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
-    Action* a = lookup<Action>(raw(info->action), ObjType::action);
+    Action* a = lookup<Action>(raw(info->action), ObjType::kAction);
     if (!a) return XR_ERROR_HANDLE_INVALID;
     if (a->xr_type != XR_ACTION_TYPE_POSE_INPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
     if (info->subactionPath != XR_NULL_PATH) {
@@ -363,7 +363,7 @@ XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation
 }
 
 XrResult xrDestroySpace(XrSpace space) {
-  return destroy_handle<Space>("xrDestroySpace", space, ObjType::space, destroy_space);
+  return destroy_handle<Space>("xrDestroySpace", space, ObjType::kSpace, destroy_space);
 }
 
 XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
@@ -523,7 +523,7 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
 }
 
 XrResult xrDestroySwapchain(XrSwapchain swapchain) {
-  return destroy_handle<Swapchain>("xrDestroySwapchain", swapchain, ObjType::swapchain, destroy_swapchain);
+  return destroy_handle<Swapchain>("xrDestroySwapchain", swapchain, ObjType::kSwapchain, destroy_swapchain);
 }
 
 XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,

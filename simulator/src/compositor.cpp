@@ -65,7 +65,7 @@ const char* space_name(const Space& sp) {
 }
 
 Swapchain& swapchain_of(const XrSwapchainSubImage& si) {
-  return *lookup<Swapchain>(raw(si.swapchain), ObjType::swapchain);  // validated before
+  return *lookup<Swapchain>(raw(si.swapchain), ObjType::kSwapchain);  // validated before
 }
 
 const XrCompositionLayerProjection* first_projection(const XrFrameEndInfo& info) {
@@ -168,7 +168,7 @@ class CaptureCompositor final : public Compositor {
 
   Json layer_json(const XrCompositionLayerBaseHeader& l, bool& first_projection, uint64_t frame,
                   std::vector<CaptureCopy>& copies) const {
-    const Space& sp = *lookup<Space>(raw(l.space), ObjType::space);
+    const Space& sp = *lookup<Space>(raw(l.space), ObjType::kSpace);
     Json j = {{"space", space_name(sp)}, {"layer_flags", l.layerFlags}};
     if (l.type == XR_TYPE_COMPOSITION_LAYER_PROJECTION) {
       auto& p = reinterpret_cast<const XrCompositionLayerProjection&>(l);

@@ -148,15 +148,15 @@ const std::vector<Option>& options() {
       {"stage_depth_m", double_opt(&SimConfig::stage_depth_m, 0.1, 1000.0)},
       {"interaction_profile", string_opt(&SimConfig::interaction_profile)},
       {"mode", enum_opt<DriveMode>(&SimConfig::mode,
-                                   {{"headless", DriveMode::headless}, {"window", DriveMode::window}})},
-      {"pacing", enum_opt<Pacing>(&SimConfig::pacing, {{"clock", Pacing::clock}, {"fast", Pacing::fast}})},
+                                   {{"headless", DriveMode::kHeadless}, {"window", DriveMode::kWindow}})},
+      {"pacing", enum_opt<Pacing>(&SimConfig::pacing, {{"clock", Pacing::kClock}, {"fast", Pacing::kFast}})},
       {"path_file", string_opt(&SimConfig::path_file)},
       {"script_timing",
        enum_opt<ScriptTiming>(&SimConfig::script_timing,
-                              {{"per_frame", ScriptTiming::per_frame}, {"by_time", ScriptTiming::by_time}})},
-      {"window_eyes", enum_opt<WindowEyes>(&SimConfig::window_eyes, {{"both", WindowEyes::both},
-                                                                     {"left", WindowEyes::left},
-                                                                     {"right", WindowEyes::right}})},
+                              {{"per_frame", ScriptTiming::kPerFrame}, {"by_time", ScriptTiming::kByTime}})},
+      {"window_eyes", enum_opt<WindowEyes>(&SimConfig::window_eyes, {{"both", WindowEyes::kBoth},
+                                                                     {"left", WindowEyes::kLeft},
+                                                                     {"right", WindowEyes::kRight}})},
       {"window_width_px", u32_opt(&SimConfig::window_width_px, 64, 8192)},
       {"window_height_px", u32_opt(&SimConfig::window_height_px, 64, 8192)},
       {"capture_dir", string_opt(&SimConfig::capture_dir)},
@@ -279,9 +279,9 @@ bool load_config(SimConfig& out, std::string& error) {
     }
     eye_size_set |= is_eye_size_key(o.key);
   }
-  if (out.mode == DriveMode::window && !eye_size_set) {
+  if (out.mode == DriveMode::kWindow && !eye_size_set) {
     // The window's per-eye size, within the limits the size options have.
-    const uint32_t w = out.window_eyes == WindowEyes::both ? out.window_width_px / 2 : out.window_width_px;
+    const uint32_t w = out.window_eyes == WindowEyes::kBoth ? out.window_width_px / 2 : out.window_width_px;
     out.eye_width_px = std::clamp<uint32_t>(w, 16, out.max_eye_width_px);
     out.eye_height_px = std::clamp<uint32_t>(out.window_height_px, 16, out.max_eye_height_px);
   }

@@ -18,10 +18,10 @@ struct FovDeg {
   double left_deg, right_deg, up_deg, down_deg;
 };
 
-enum class DriveMode { headless, window };
-enum class Pacing { clock, fast };               ///< clock: sleep to the refresh rate; fast: never sleep
-enum class ScriptTiming { per_frame, by_time };  ///< path file: sample i at frame i, or by seconds
-enum class WindowEyes { both, left, right };
+enum class DriveMode { kHeadless, kWindow };
+enum class Pacing { kClock, kFast };             ///< clock: sleep to the refresh rate; fast: never sleep
+enum class ScriptTiming { kPerFrame, kByTime };  ///< path file: sample i at frame i, or by seconds
+enum class WindowEyes { kBoth, kLeft, kRight };
 
 struct SimConfig {
   // Device model.
@@ -44,11 +44,11 @@ struct SimConfig {
   std::string interaction_profile = "/interaction_profiles/oculus/touch_controller";  ///< preferred
 
   // Driving.
-  DriveMode mode = DriveMode::headless;
-  Pacing pacing = Pacing::clock;
+  DriveMode mode = DriveMode::kHeadless;
+  Pacing pacing = Pacing::kClock;
   std::string path_file;  ///< scripted poses/inputs; empty: still head, still controllers
-  ScriptTiming script_timing = ScriptTiming::per_frame;
-  WindowEyes window_eyes = WindowEyes::both;
+  ScriptTiming script_timing = ScriptTiming::kPerFrame;
+  WindowEyes window_eyes = WindowEyes::kBoth;
   uint32_t window_width_px = 1280;  ///< window client size (both eyes side by side)
   uint32_t window_height_px = 680;
 

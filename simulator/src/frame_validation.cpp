@@ -7,7 +7,7 @@ namespace wifixr::sim {
 namespace {
 
 XrResult check_sub_image(const XrSwapchainSubImage& si, Swapchain*& sc) {
-  sc = lookup<Swapchain>(raw(si.swapchain), ObjType::swapchain);
+  sc = lookup<Swapchain>(raw(si.swapchain), ObjType::kSwapchain);
   if (!sc) return XR_ERROR_HANDLE_INVALID;
   if (sc->last_released < 0) return XR_ERROR_LAYER_INVALID;
   const XrRect2Di& r = si.imageRect;
@@ -60,7 +60,7 @@ XrResult validate_frame_layers(const Session& s, const XrFrameEndInfo& info) {
   for (uint32_t i = 0; i < info.layerCount; ++i) {
     const XrCompositionLayerBaseHeader* l = info.layers[i];
     if (!l) return XR_ERROR_LAYER_INVALID;
-    if (!lookup<Space>(raw(l->space), ObjType::space)) return XR_ERROR_HANDLE_INVALID;
+    if (!lookup<Space>(raw(l->space), ObjType::kSpace)) return XR_ERROR_HANDLE_INVALID;
     XrResult r = XR_ERROR_LAYER_INVALID;
     if (l->type == XR_TYPE_COMPOSITION_LAYER_PROJECTION)
       r = check_projection(*reinterpret_cast<const XrCompositionLayerProjection*>(l), depth_ext);

@@ -10,11 +10,11 @@ namespace wifixr::sim {
 namespace {
 
 ComponentType type_of(const std::string& s, const std::string& where) {
-  if (s == "boolean") return ComponentType::boolean;
-  if (s == "float") return ComponentType::floating;
-  if (s == "vector2f") return ComponentType::vector2f;
-  if (s == "pose") return ComponentType::pose;
-  if (s == "vibration") return ComponentType::vibration;
+  if (s == "boolean") return ComponentType::kBoolean;
+  if (s == "float") return ComponentType::kFloating;
+  if (s == "vector2f") return ComponentType::kVector2f;
+  if (s == "pose") return ComponentType::kPose;
+  if (s == "vibration") return ComponentType::kVibration;
   throw std::runtime_error(where + ": unknown component type '" + s + "'");
 }
 
@@ -153,13 +153,13 @@ bool type_compatible(XrActionType action, ComponentType source) {
   switch (action) {
     case XR_ACTION_TYPE_BOOLEAN_INPUT:
     case XR_ACTION_TYPE_FLOAT_INPUT:
-      return source == ComponentType::boolean || source == ComponentType::floating;
+      return source == ComponentType::kBoolean || source == ComponentType::kFloating;
     case XR_ACTION_TYPE_VECTOR2F_INPUT:
-      return source == ComponentType::vector2f;
+      return source == ComponentType::kVector2f;
     case XR_ACTION_TYPE_POSE_INPUT:
-      return source == ComponentType::pose;
+      return source == ComponentType::kPose;
     case XR_ACTION_TYPE_VIBRATION_OUTPUT:
-      return source == ComponentType::vibration;
+      return source == ComponentType::kVibration;
     default:
       return false;
   }

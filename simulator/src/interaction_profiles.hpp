@@ -16,11 +16,11 @@
 
 namespace wifixr::sim {
 
-enum class ComponentType { boolean, floating, vector2f, pose, vibration };
+enum class ComponentType { kBoolean, kFloating, kVector2f, kPose, kVibration };
 
 struct ProfileComponent {
   std::string path;  ///< "input/trigger/value", "output/haptic"
-  ComponentType type = ComponentType::boolean;
+  ComponentType type = ComponentType::kBoolean;
 };
 
 struct InteractionProfile {

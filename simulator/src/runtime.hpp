@@ -35,7 +35,7 @@
 
 namespace wifixr::sim {
 
-enum class ObjType { instance, session, space, swapchain, action_set, action };
+enum class ObjType { kInstance, kSession, kSpace, kSwapchain, kActionSet, kAction };
 
 struct Object {
   explicit Object(ObjType t) : type(t) {}
@@ -46,12 +46,12 @@ struct Object {
 struct Instance;
 struct Session;
 
-enum class ActionKind { boolean, floating, vector2, pose, vibration };
+enum class ActionKind { kBoolean, kFloating, kVector2, kPose, kVibration };
 
 struct ActionSet;
 
 struct Action : Object {
-  Action() : Object(ObjType::action) {}
+  Action() : Object(ObjType::kAction) {}
   ActionSet* set = nullptr;  ///< parent, observed
   std::string name, localized_name;
   XrActionType xr_type = XR_ACTION_TYPE_BOOLEAN_INPUT;
@@ -61,7 +61,7 @@ struct Action : Object {
 };
 
 struct ActionSet : Object {
-  ActionSet() : Object(ObjType::action_set) {}
+  ActionSet() : Object(ObjType::kActionSet) {}
   Instance* instance = nullptr;  ///< parent, observed
   std::string name, localized_name;
   uint32_t priority = 0;
@@ -80,7 +80,7 @@ struct ActionStateRecord {
 };
 
 struct Space : Object {
-  Space() : Object(ObjType::space) {}
+  Space() : Object(ObjType::kSpace) {}
   Session* session = nullptr;  ///< parent, observed
   bool is_action = false;
   XrReferenceSpaceType ref_type = XR_REFERENCE_SPACE_TYPE_STAGE;
@@ -96,7 +96,7 @@ struct SwapchainImage {
 };
 
 struct Swapchain : Object {
-  Swapchain() : Object(ObjType::swapchain) {}
+  Swapchain() : Object(ObjType::kSwapchain) {}
   Session* session = nullptr;  ///< parent, observed
   XrSwapchainCreateInfo info{};
   VkFormat format = VK_FORMAT_UNDEFINED;
@@ -139,7 +139,7 @@ struct WindowInputState {
 };
 
 struct Session : Object {
-  Session() : Object(ObjType::session) {}
+  Session() : Object(ObjType::kSession) {}
   ~Session() override;           // defined where DesktopWindow is complete
   Instance* instance = nullptr;  ///< parent, observed
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
@@ -183,7 +183,7 @@ struct Session : Object {
 };
 
 struct Instance : Object {
-  Instance() : Object(ObjType::instance) {}
+  Instance() : Object(ObjType::kInstance) {}
   SimConfig config;
   std::vector<PathSample> script;
   std::set<std::string> extensions;

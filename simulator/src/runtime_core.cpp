@@ -155,7 +155,7 @@ XrPosef eye_pose_stage(const Session& s, int eye) {
 XrPosef space_in_stage(const Session& s, const Space& sp, bool& valid) {
   valid = true;
   if (sp.is_action) {
-    auto* a = lookup<Action>(raw(sp.action), ObjType::action);
+    auto* a = lookup<Action>(raw(sp.action), ObjType::kAction);
     XrPosef base{};
     if (!a || !action_pose(s, *a, sp.subaction, base)) {
       valid = false;
@@ -178,7 +178,7 @@ void update_tracking(Session& s, XrTime t) {
   if (inst.script.empty()) {
     s.tracked = s.rest;
   } else {
-    if (inst.config.script_timing == ScriptTiming::per_frame) {
+    if (inst.config.script_timing == ScriptTiming::kPerFrame) {
       size_t i = std::min<uint64_t>(s.frames_waited, inst.script.size() - 1);
       s.tracked = inst.script[i].state;
     } else {

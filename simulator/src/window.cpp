@@ -18,7 +18,7 @@ struct DesktopWindow::Impl {
   const VkFns* vk = nullptr;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
-  WindowEyes eyes_shown = WindowEyes::both;
+  WindowEyes eyes_shown = WindowEyes::kBoth;
   Display* display = nullptr;
   Window window = 0;
   Atom wm_delete = 0;
@@ -341,10 +341,10 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
     const EyeImage& eye = eyes[e];
     if (!eye.image) continue;
     int32_t x0 = 0, x1 = W;
-    if (w.eyes_shown == WindowEyes::both) {
+    if (w.eyes_shown == WindowEyes::kBoth) {
       x0 = e == 0 ? 0 : W / 2;
       x1 = e == 0 ? W / 2 : W;
-    } else if ((w.eyes_shown == WindowEyes::left) != (e == 0)) {
+    } else if ((w.eyes_shown == WindowEyes::kLeft) != (e == 0)) {
       continue;
     }
     VkImageMemoryBarrier src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};

@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     if (click) click();
     ring.begin();
     upload_ms = app::apply_planner_frame(*m.session, ring, *m.renderer, m.layers, m.params).upload_ms;
-    m.renderer->record(ring, view, target.ref(), m.params, render::MarchMode::accelerated);
+    m.renderer->record(ring, view, target.ref(), m.params, render::MarchMode::kAccelerated);
     ring.submit();
     ring.wait_all();
     return wall_ms_since(t0);

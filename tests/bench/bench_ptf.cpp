@@ -44,31 +44,31 @@ struct Example {
 };
 
 const Example kExamples[] = {
-    {"silhouette", "mix silhouette", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::silhouette); }},
-    {"specular", "mix specular", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::specular); }},
+    {"silhouette", "mix silhouette", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::kSilhouette); }},
+    {"specular", "mix specular", [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::kSpecular); }},
     {"intersection", "mix intersection",
-     [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::intersection); }},
+     [](ptf::PtfParams& p) { ptf::apply_mix(p, ptf::PtfMix::kIntersection); }},
     {"threshold", "analytic threshold",
      [](ptf::PtfParams& p) {
-       p.analytic_mode = int(ptf::AnalyticMode::threshold);
+       p.analytic_mode = int(ptf::AnalyticMode::kThreshold);
        p.threshold_dbm = -67.0f;
      }},
     {"strongest", "analytic strongest",
-     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::strongest); }},
+     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::kStrongest); }},
     {"not_strongest", "analytic not-strongest",
-     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::not_strongest); }},
+     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::kNotStrongest); }},
     {"cochannel", "intersection same-channel",
      [](ptf::PtfParams& p) {
-       ptf::apply_mix(p, ptf::PtfMix::intersection);
+       ptf::apply_mix(p, ptf::PtfMix::kIntersection);
        p.intersection_same_channel = 1;
      }},
     {"confidence", "mask confidence (grey)",
      [](ptf::PtfParams& p) {
-       p.mask_mode = int(ptf::MaskMode::confidence);
-       p.mask_action = int(ptf::MaskAction::grey);
+       p.mask_mode = int(ptf::MaskMode::kConfidence);
+       p.mask_action = int(ptf::MaskAction::kGrey);
      }},
     {"difference", "analytic difference",
-     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::difference); }},
+     [](ptf::PtfParams& p) { p.analytic_mode = int(ptf::AnalyticMode::kDifference); }},
     {"builtin_spliced", "mix base (control)", [](ptf::PtfParams&) {}},
 };
 constexpr std::size_t kShipped = std::size(kExamples) - 1;  // the control is not a file
@@ -114,8 +114,8 @@ int main(int argc, char** argv) {
     auto c = cold.compile(*src);
     ptf::PtfCompiler next_run(render::volume_ptf_host(), cache);
     auto b = next_run.compile(*src);
-    if (!a.ok() || !b.ok() || !c.ok() || a->cache != ptf::CacheHit::none || b->cache != ptf::CacheHit::disk ||
-        c->cache != ptf::CacheHit::memory) {
+    if (!a.ok() || !b.ok() || !c.ok() || a->cache != ptf::CacheHit::kNone ||
+        b->cache != ptf::CacheHit::kDisk || c->cache != ptf::CacheHit::kMemory) {
       std::fprintf(stderr, "%s: unexpected compile/cache outcome\n", kExamples[i].name);
       return 1;
     }
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   // timed frame includes a pipeline build (lavapipe compiles at the first draw). The built-in
   // keeps its generic pipeline (no feature variants), as user PTFs have no variants either.
   render::VolumeOptions generic;
-  generic.variants = render::VolumeOptions::Variants::off;
+  generic.variants = render::VolumeOptions::Variants::kOff;
   auto builtin_volume = render::VolumeRenderer::create(*ctx, layers, generic);
   auto user_volume = render::VolumeRenderer::create(*ctx, layers, generic);
   if (!builtin_volume.ok()) return std::fprintf(stderr, "%s\n", builtin_volume.error().message().c_str()), 1;
@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   ring.submit();
   ring.wait_all();
   const auto pass_ms = [&](render::VolumeRenderer& volume, const ptf::PtfParams& p) {
-    return bench::volume_pass_cpu_ms(ring, volume, view, target.ref(), p, render::MarchMode::accelerated);
+    return bench::volume_pass_cpu_ms(ring, volume, view, target.ref(), p, render::MarchMode::kAccelerated);
   };
   std::printf("\nvolume pass CPU ms, %ux%u, 5 networks, exterior\n%-14s %-26s %9s %9s %7s\n", size, size,
               "example", "built-in equivalent", "built-in", "user", "ratio");
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     const double mb = builtin[builtin.size() / 2], mu = user[user.size() / 2];
     std::printf(
         "%-14s %-26s %9.1f %9.1f %7.3f%s\n", kExamples[i].name, kExamples[i].builtin, mb, mu, mu / mb,
-        compiled[i].source.march == ptf::MarchHint::every_sample ? "  (every_sample: reference march)" : "");
+        compiled[i].source.march == ptf::MarchHint::kEverySample ? "  (every_sample: reference march)" : "");
     char row[300];
     std::snprintf(row, sizeof row,
                   "%s    {\"example\": \"%s\", \"builtin\": \"%s\", \"builtin_ms\": %.2f, \"user_ms\": %.2f, "

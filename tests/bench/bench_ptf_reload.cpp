@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     const auto t1 = std::chrono::steady_clock::now();
     const bool swapped = m.live->before_frame(ring, *m.volume, params);
     const double bf = wall_ms_since(t1);
-    m.volume->record(ring, view, target.ref(), params, render::MarchMode::accelerated);
+    m.volume->record(ring, view, target.ref(), params, render::MarchMode::kAccelerated);
     ring.submit();
     ring.wait_all();
     const double total = wall_ms_since(t0);

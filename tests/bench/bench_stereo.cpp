@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
   auto volume = render::VolumeRenderer::create(*ctx, volume_data->layers);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
   ptf::PtfParams params = volume_data->params;
-  ptf::apply_mix(params, ptf::PtfMix::all);
+  ptf::apply_mix(params, ptf::PtfMix::kAll);
   render::FrameRing ring(*ctx, 2, 256 * 1024);
 
   const auto& mv = scene->manifest.view;

@@ -170,14 +170,14 @@ int main(int argc, char** argv) {
   // Feature variants built in the frame that first needs them (the warm-up frames below), so no
   // timed frame builds one; `generic` (no variants) is the baseline of that specialisation.
   render::VolumeOptions vopt;
-  vopt.variants = render::VolumeOptions::Variants::in_frame;
+  vopt.variants = render::VolumeOptions::Variants::kInFrame;
   // Every (mix, shown set, mode) of a run stays built: a dropped variant would be rebuilt inside a
   // timed frame (a full run uses ~36, near the default cap of 48).
   vopt.max_variants = 1024;
   auto volume = render::VolumeRenderer::create(*ctx, layers, vopt);
   if (!volume.ok()) return std::fprintf(stderr, "%s\n", volume.error().message().c_str()), 1;
   render::VolumeOptions gopt;
-  gopt.variants = render::VolumeOptions::Variants::off;
+  gopt.variants = render::VolumeOptions::Variants::kOff;
   auto generic = render::VolumeRenderer::create(*ctx, layers, gopt);
   if (!generic.ok()) return std::fprintf(stderr, "%s\n", generic.error().message().c_str()), 1;
   render::FrameRing ring(*ctx, 2, 256 * 1024);
@@ -186,7 +186,8 @@ int main(int argc, char** argv) {
 
   {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
-    for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference, render::MarchMode::floor})
+    for (auto mode :
+         {render::MarchMode::kAccelerated, render::MarchMode::kReference, render::MarchMode::kFloor})
       (void)time_volume(b, kCameras[0], 64, p, mode, true);
   }
   if (compare) {
@@ -197,7 +198,7 @@ int main(int argc, char** argv) {
     if (!compute.ok()) return std::fprintf(stderr, "%s\n", compute.error().message().c_str()), 1;
     Bench bc{*ctx, scene_renderer, **compute, ring, {}};
     auto p = ptf::default_params(layers);
-    (void)time_volume(bc, kCameras[0], 64, p, render::MarchMode::accelerated, true);  // compile
+    (void)time_volume(bc, kCameras[0], 64, p, render::MarchMode::kAccelerated, true);  // compile
     std::printf("fragment vs compute pass on %s (process CPU ms per frame, 5 networks, base)\n",
                 ctx->properties().deviceName);
     std::printf("%-5s %-9s %-12s %12s %12s %8s\n", "size", "camera", "mode", "fragment ms", "compute ms",
@@ -208,9 +209,9 @@ int main(int argc, char** argv) {
     for (std::uint32_t size : sizes)
       for (const Camera& cam : kCameras)
         for (const auto mode :
-             {render::MarchMode::floor, render::MarchMode::accelerated, render::MarchMode::reference}) {
-          if (mode == render::MarchMode::reference && size > 512) continue;
-          const bool slow = mode == render::MarchMode::reference;
+             {render::MarchMode::kFloor, render::MarchMode::kAccelerated, render::MarchMode::kReference}) {
+          if (mode == render::MarchMode::kReference && size > 512) continue;
+          const bool slow = mode == render::MarchMode::kReference;
           const double f = time_volume(b, cam, size, p, mode, slow);
           const double c = time_volume(bc, cam, size, p, mode, slow);
           std::printf("%-5u %-9s %-12s %12.1f %12.1f %7.2fx\n", size, cam.name, render::march_mode_name(mode),
@@ -252,19 +253,19 @@ int main(int argc, char** argv) {
           auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
-          for (auto mode : {render::MarchMode::accelerated, render::MarchMode::reference,
-                            render::MarchMode::floor, render::MarchMode::shells})
+          for (auto mode : {render::MarchMode::kAccelerated, render::MarchMode::kReference,
+                            render::MarchMode::kFloor, render::MarchMode::kShells})
             (void)time_volume(b, cam, 64, p, mode, true);  // builds this mix's variants, compiles them
-          (void)time_volume(bg, cam, 64, p, render::MarchMode::accelerated, true);
-          const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::accelerated, false);
-          const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::floor, false);
-          const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::accelerated, false);
-          const double shells_ms = time_volume(b, cam, size, p, render::MarchMode::shells, false);
-          const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::reference, true);
+          (void)time_volume(bg, cam, 64, p, render::MarchMode::kAccelerated, true);
+          const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::kAccelerated, false);
+          const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::kFloor, false);
+          const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::kAccelerated, false);
+          const double shells_ms = time_volume(b, cam, size, p, render::MarchMode::kShells, false);
+          const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::kReference, true);
           auto alt = p;
           alt.refine_step_m = std::min(alt_refine, p.step_m);
           const double alt_ms = alt_refine > 0.0f
-                                    ? time_volume(b, cam, size, alt, render::MarchMode::accelerated, false)
+                                    ? time_volume(b, cam, size, alt, render::MarchMode::kAccelerated, false)
                                     : -1.0;
           double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1, shells_db = -1;
           if (size == sizes.back() && psnr_size > 0) {
@@ -272,13 +273,13 @@ int main(int argc, char** argv) {
             gt.step_m = p.step_m / 8.0f;
             gt.refine_step_m = std::min(p.refine_step_m, gt.step_m);
             const auto t0 = Clock::now();
-            const auto truth = image(b, cam, psnr_size, gt, render::MarchMode::reference);
+            const auto truth = image(b, cam, psnr_size, gt, render::MarchMode::kReference);
             gt_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::reference), truth);
-            acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::accelerated), truth);
-            shells_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::shells), truth);
+            ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kReference), truth);
+            acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kAccelerated), truth);
+            shells_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kShells), truth);
             if (alt_refine > 0.0f)
-              alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::accelerated), truth);
+              alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::kAccelerated), truth);
           }
           std::printf(
               "%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %9.1f %9.1f %7.2fx %8.0f %8.1f %8.1f "

@@ -43,7 +43,7 @@ TEST(PtfCompiler, EveryShippedExampleCompilesToSpirv) {
     ASSERT_TRUE(c.ok()) << name << ": " << c.error().message();
     ASSERT_GT(c->spirv->size(), 100u);
     EXPECT_EQ((*c->spirv)[0], 0x07230203u) << "SPIR-V magic";
-    EXPECT_EQ(c->cache, ptf::CacheHit::none);
+    EXPECT_EQ(c->cache, ptf::CacheHit::kNone);
   }
 }
 
@@ -103,23 +103,23 @@ TEST(PtfCompiler, MemoryCacheThenDiskCacheOnTheSecondRun) {
     ptf::PtfCompiler run1(render::volume_ptf_host(), cache.path);
     auto a = run1.compile(src);
     ASSERT_TRUE(a.ok()) << a.error().message();
-    EXPECT_EQ(a->cache, ptf::CacheHit::none);
+    EXPECT_EQ(a->cache, ptf::CacheHit::kNone);
     EXPECT_TRUE(std::filesystem::exists(cache.path / (a->key + ".spv")));
     auto b = run1.compile(src);
     ASSERT_TRUE(b.ok());
-    EXPECT_EQ(b->cache, ptf::CacheHit::memory);
+    EXPECT_EQ(b->cache, ptf::CacheHit::kMemory);
     first = a->spirv;
   }
   // A second run (a new compiler, as a new process would have) finds it on disk.
   ptf::PtfCompiler run2(render::volume_ptf_host(), cache.path);
   auto c = run2.compile(src);
   ASSERT_TRUE(c.ok()) << c.error().message();
-  EXPECT_EQ(c->cache, ptf::CacheHit::disk);
+  EXPECT_EQ(c->cache, ptf::CacheHit::kDisk);
   EXPECT_EQ(*c->spirv, *first);
   // Any change to the text is a different key.
   auto d = run2.compile(source("cached.ptf.glsl", with_line6("  o.opacity = gain * 0.25;")));
   ASSERT_TRUE(d.ok());
-  EXPECT_EQ(d->cache, ptf::CacheHit::none);
+  EXPECT_EQ(d->cache, ptf::CacheHit::kNone);
   EXPECT_NE(d->key, c->key);
 }
 
@@ -137,7 +137,7 @@ TEST(PtfCompiler, CorruptDiskCacheEntryIsRecompiled) {
   ptf::PtfCompiler run2(render::volume_ptf_host(), cache.path);
   auto b = run2.compile(src);
   ASSERT_TRUE(b.ok()) << b.error().message();
-  EXPECT_EQ(b->cache, ptf::CacheHit::none);
+  EXPECT_EQ(b->cache, ptf::CacheHit::kNone);
   EXPECT_EQ(test::read_text(cache.path / (key + ".spv")).substr(0, 4), std::string("\x03\x02\x23\x07", 4));
 }
 

@@ -67,7 +67,7 @@ class PtfGpu : public test::VulkanTest {
   }
 
   assets::Rgba8Image frame(const ptf::PtfParams& p, VkExtent2D size = kSize,
-                           render::MarchMode mode = render::MarchMode::accelerated) {
+                           render::MarchMode mode = render::MarchMode::kAccelerated) {
     const auto view = render::look_at_view(
         {-150, -210, 120}, {0, 0, 10}, render::symmetric_fov(50.0f, float(size.width) / float(size.height)));
     EXPECT_TRUE(volume_->check(p).ok());
@@ -136,8 +136,8 @@ TEST_F(PtfGpu, UserSilhouetteSpecularIntersectionMatchBuiltIn) {
     const char* example;
     ptf::PtfMix mix;
   };
-  for (const Case c : {Case{"silhouette", ptf::PtfMix::silhouette}, Case{"specular", ptf::PtfMix::specular},
-                       Case{"intersection", ptf::PtfMix::intersection}}) {
+  for (const Case c : {Case{"silhouette", ptf::PtfMix::kSilhouette}, Case{"specular", ptf::PtfMix::kSpecular},
+                       Case{"intersection", ptf::PtfMix::kIntersection}}) {
     ptf::PtfParams p = base_params(layers_);
     ptf::apply_mix(p, c.mix);
     volume_->use_builtin_ptf(*frames_);
@@ -340,7 +340,7 @@ TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   constexpr VkExtent2D kEye{96, 80};
   const render::ScenePasses kNoScene{false, false, false, false};
   ptf::PtfParams p = base_params(layers_);
-  ptf::apply_mix(p, ptf::PtfMix::silhouette);
+  ptf::apply_mix(p, ptf::PtfMix::kSilhouette);
   const auto fov = render::symmetric_fov(50.0f, 96.0f / 80.0f);
   const std::array<render::View, 2> views = {render::look_at_view({-150.032f, -210, 120}, {0, 0, 10}, fov),
                                              render::look_at_view({-149.968f, -210, 120}, {0, 0, 10}, fov)};
@@ -359,7 +359,7 @@ TEST_F(PtfGpu, UserPtfUnderMultiviewMatchesPerEyePasses) {
   for (int eye = 0; eye < 2; ++eye) {
     const auto per_eye =
         test::render_volume_frame(ctx(), *frames_, *scene_, volume_.get(), views[std::size_t(eye)], kEye, p,
-                                  render::MarchMode::accelerated, kNoScene);
+                                  render::MarchMode::kAccelerated, kNoScene);
     EXPECT_EQ(differing_pixels(user_stereo[std::size_t(eye)], per_eye, 0), 0) << "eye " << eye;
     EXPECT_LE(differing_pixels(user_stereo[std::size_t(eye)], builtin_stereo[std::size_t(eye)], 2),
               int(96 * 80 / 500))

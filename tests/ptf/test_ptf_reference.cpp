@@ -157,7 +157,7 @@ TEST(PtfIntersection, SameChannelOnlyCountsCoChannelNetworks) {
 TEST(PtfAnalytic, ThresholdHighlight) {
   PtfParams p = three_networks();
   p.network_count = 2;
-  p.analytic_mode = int(ptf::AnalyticMode::threshold);
+  p.analytic_mode = int(ptf::AnalyticMode::kThreshold);
   p.threshold_dbm = -60.0f;
   auto s = flat_sample(p, {-70.0f, -90.0f});
   s.ground_dbm[0] = -55.0f;  // strong beneath the surface
@@ -169,7 +169,7 @@ TEST(PtfAnalytic, ThresholdHighlight) {
 TEST(PtfAnalytic, StrongestNetworkColoursTheRegion) {
   PtfParams p = three_networks();
   p.network_count = 2;
-  p.analytic_mode = int(ptf::AnalyticMode::strongest);
+  p.analytic_mode = int(ptf::AnalyticMode::kStrongest);
   auto s = flat_sample(p, {-90.0f, -70.0f});  // only network 1's band here ...
   s.ground_dbm[0] = -50.0f;                   // ... but network 0 is stronger on the ground
   s.ground_dbm[1] = -60.0f;
@@ -181,7 +181,7 @@ TEST(PtfAnalytic, StrongestNetworkColoursTheRegion) {
 TEST(PtfAnalytic, NotTheStrongestIsShadedRed) {
   PtfParams p = three_networks();
   p.network_count = 2;
-  p.analytic_mode = int(ptf::AnalyticMode::not_strongest);
+  p.analytic_mode = int(ptf::AnalyticMode::kNotStrongest);
   p.color_above = {1, 0, 0, 1};
   auto s = flat_sample(p, {-90.0f, -70.0f});
   s.ground_dbm[0] = -50.0f;
@@ -194,7 +194,7 @@ TEST(PtfAnalytic, NotTheStrongestIsShadedRed) {
 TEST(PtfAnalytic, MaskByPolygonAndByConfidence) {
   PtfParams p = three_networks();
   p.network_count = 2;
-  p.mask_mode = int(ptf::MaskMode::polygon);
+  p.mask_mode = int(ptf::MaskMode::kPolygon);
   p.mask_vertex_count = 4;
   p.mask_polygon_enu_m[0] = {0, 0, 10, 0};
   p.mask_polygon_enu_m[1] = {10, 10, 0, 10};
@@ -205,14 +205,14 @@ TEST(PtfAnalytic, MaskByPolygonAndByConfidence) {
   EXPECT_NEAR(ptf::evaluate(p, s).opacity, 0.5f, 1e-5f);
   s.mask = 0.0f;
   EXPECT_EQ(ptf::evaluate(p, s).opacity, 0.0f);  // hidden outside
-  p.mask_action = int(ptf::MaskAction::grey);
+  p.mask_action = int(ptf::MaskAction::kGrey);
   const auto grey = ptf::evaluate(p, s);
   EXPECT_NEAR(grey.opacity, 0.25f, 1e-5f);
   EXPECT_NEAR(grey.color.r, grey.color.g, 1e-6f);
   EXPECT_NEAR(grey.color.g, grey.color.b, 1e-6f);
   // Confidence: network 0 at 0.2 is below the 0.5 threshold → hidden; network 1 at 0.9 shows.
-  p.mask_mode = int(ptf::MaskMode::confidence);
-  p.mask_action = int(ptf::MaskAction::hide);
+  p.mask_mode = int(ptf::MaskMode::kConfidence);
+  p.mask_action = int(ptf::MaskAction::kHide);
   s = flat_sample(p, {-70.0f, -70.0f});
   s.confidence[0] = 0.2f;
   s.confidence[1] = 0.9f;
@@ -224,7 +224,7 @@ TEST(PtfAnalytic, MaskByPolygonAndByConfidence) {
 TEST(PtfAnalytic, DifferenceOfTwoNetworks) {
   PtfParams p = three_networks();
   p.network_count = 2;
-  p.analytic_mode = int(ptf::AnalyticMode::difference);
+  p.analytic_mode = int(ptf::AnalyticMode::kDifference);
   p.network_a = 0;
   p.network_b = 1;
   p.difference_range_db = 20.0f;

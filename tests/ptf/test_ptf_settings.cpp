@@ -17,7 +17,7 @@ TEST(PtfSettings, JsonSettingsApply) {
   EXPECT_EQ(p.iso_width_db, 2.5f);
   EXPECT_EQ(p.silhouette_on, 1);
   EXPECT_EQ(p.intersection_same_channel, 1);
-  EXPECT_EQ(p.analytic_mode, int(ptf::AnalyticMode::strongest));
+  EXPECT_EQ(p.analytic_mode, int(ptf::AnalyticMode::kStrongest));
   EXPECT_EQ(p.network_b, 3);
   EXPECT_EQ(p.box_top_m, 90.0f);
   EXPECT_TRUE(ptf::apply_settings_json(p, "{}", "x").ok());

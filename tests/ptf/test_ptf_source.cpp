@@ -27,7 +27,7 @@ TEST(PtfSource, ParsesEveryParameterTypeWithSlotsAndDoc) {
       "// @param float gain = 0.5 [0, 1]\n");
   ASSERT_TRUE(src.ok()) << src.error().message();
   EXPECT_EQ(src->doc, "Highlights the design target. Second doc line.");
-  EXPECT_EQ(src->march, ptf::MarchHint::band);
+  EXPECT_EQ(src->march, ptf::MarchHint::kBand);
   ASSERT_EQ(src->params.size(), 5u);
   const auto& p = src->params;
   EXPECT_EQ(p[0].name, "threshold_dbm");
@@ -35,10 +35,10 @@ TEST(PtfSource, ParsesEveryParameterTypeWithSlotsAndDoc) {
   EXPECT_FLOAT_EQ(p[0].min, -100.0f);
   EXPECT_FLOAT_EQ(p[0].max, -30.0f);
   EXPECT_EQ(p[0].line, 3);
-  EXPECT_EQ(p[1].type, ptf::ParamType::int_);
-  EXPECT_EQ(p[2].type, ptf::ParamType::bool_);
+  EXPECT_EQ(p[1].type, ptf::ParamType::kInt);
+  EXPECT_EQ(p[2].type, ptf::ParamType::kBool);
   EXPECT_FLOAT_EQ(p[2].default_value.v.x, 1.0f);
-  EXPECT_EQ(p[3].type, ptf::ParamType::color);
+  EXPECT_EQ(p[3].type, ptf::ParamType::kColor);
   EXPECT_FLOAT_EQ(p[3].default_value.v.y, 0.2f);
   // Scalars pack; a colour takes a whole vec4; the next scalar follows it.
   EXPECT_EQ(p[0].slot, 0);
@@ -70,7 +70,7 @@ TEST(PtfSource, ParsesEveryParameterTypeWithSlotsAndDoc) {
 TEST(PtfSource, MarchDeclaration) {
   auto src = parse("// @march every_sample\n");
   ASSERT_TRUE(src.ok()) << src.error().message();
-  EXPECT_EQ(src->march, ptf::MarchHint::every_sample);
+  EXPECT_EQ(src->march, ptf::MarchHint::kEverySample);
   auto bad = parse("// @march sometimes\n");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().where, "t.ptf.glsl:1");

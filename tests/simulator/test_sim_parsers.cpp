@@ -82,7 +82,7 @@ TEST(SimConfig, DefaultsEnvironmentAndFile) {
   ::setenv("WIFIXR_SIM_REFRESH_HZ", "120", 1);
   ASSERT_TRUE(load_config(c, err)) << err;
   EXPECT_DOUBLE_EQ(c.ipd_m, 0.07);
-  EXPECT_EQ(c.mode, DriveMode::window);
+  EXPECT_EQ(c.mode, DriveMode::kWindow);
   EXPECT_DOUBLE_EQ(c.left_fov_deg.left_deg, -40.0);
   EXPECT_DOUBLE_EQ(c.refresh_hz, 120.0);  // the variable wins over the file
   ::unsetenv("WIFIXR_SIM_REFRESH_HZ");

@@ -77,7 +77,7 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
   params.iso_dbm = -60.0f;
   params.iso_width_db = 2.0f;
   params.box_top_m = 40.0f;
-  ptf::apply_mix(params, ptf::PtfMix::all);  // silhouette + specular: view-dependent terms per eye
+  ptf::apply_mix(params, ptf::PtfMix::kAll);  // silhouette + specular: view-dependent terms per eye
   const auto views = eye_views();
   render::FrameRing frames(ctx());
 

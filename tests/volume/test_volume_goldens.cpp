@@ -111,7 +111,7 @@ TEST_F(VolumeGoldens, Table1Mixes) {
       for (const auto mix : ptf::kAllMixes) {
         const std::string name =
             "volume_" + std::string(cam->name) + std::to_string(networks) + "_" + mix_id(mix);
-        EXPECT_TRUE(test::matches_golden(render(*cam, params(networks, mix), render::MarchMode::accelerated),
+        EXPECT_TRUE(test::matches_golden(render(*cam, params(networks, mix), render::MarchMode::kAccelerated),
                                          name, kTolerance));
       }
 }
@@ -124,10 +124,10 @@ TEST_F(VolumeGoldens, FigurePairs) {
     ptf::PtfMix with;
   };
   for (const Pair& pr :
-       {Pair{"fig5_silhouette", ptf::PtfMix::silhouette}, Pair{"fig6_specular", ptf::PtfMix::specular},
-        Pair{"fig7_intersection", ptf::PtfMix::intersection}}) {
-    const auto without = render(kClose, params(5, ptf::PtfMix::base), render::MarchMode::accelerated);
-    const auto with = render(kClose, params(5, pr.with), render::MarchMode::accelerated);
+       {Pair{"fig5_silhouette", ptf::PtfMix::kSilhouette}, Pair{"fig6_specular", ptf::PtfMix::kSpecular},
+        Pair{"fig7_intersection", ptf::PtfMix::kIntersection}}) {
+    const auto without = render(kClose, params(5, ptf::PtfMix::kBase), render::MarchMode::kAccelerated);
+    const auto with = render(kClose, params(5, pr.with), render::MarchMode::kAccelerated);
     EXPECT_TRUE(test::matches_golden(without, std::string("volume_") + pr.name + "_without", kTolerance));
     EXPECT_TRUE(test::matches_golden(with, std::string("volume_") + pr.name + "_with", kTolerance));
     EXPECT_LT(test::psnr_rgb(with.pixels, without.pixels), 40.0)
@@ -143,17 +143,17 @@ TEST_F(VolumeGoldens, FigurePairs) {
 TEST_F(VolumeGoldens, AcceleratedAndShellsMatchReferenceWithin40dB) {
   for (const Camera* cam : {&kExterior, &kInterior, &kGrazing, &kAbove})
     for (int networks : {5, 1})
-      for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+      for (const auto mix : {ptf::PtfMix::kBase, ptf::PtfMix::kAll}) {
         const bool golden_camera = cam == &kExterior || cam == &kInterior;
-        if (!golden_camera && (networks == 5) != (mix == ptf::PtfMix::all))
+        if (!golden_camera && (networks == 5) != (mix == ptf::PtfMix::kAll))
           continue;  // 2 cases per hard view
         auto p = params(networks, mix);
         const VkExtent2D half{kWidth / 2, kHeight / 2};
-        const auto walked = render(*cam, p, render::MarchMode::accelerated, half);
-        const auto shells = render(*cam, p, render::MarchMode::shells, half);
+        const auto walked = render(*cam, p, render::MarchMode::kAccelerated, half);
+        const auto shells = render(*cam, p, render::MarchMode::kShells, half);
         p.step_m /= 8.0f;
         p.refine_step_m = std::min(p.refine_step_m, p.step_m);
-        const auto fine = render(*cam, p, render::MarchMode::reference, half);
+        const auto fine = render(*cam, p, render::MarchMode::kReference, half);
         const double walked_db = test::psnr_rgb(walked.pixels, fine.pixels);
         const double shells_db = test::psnr_rgb(shells.pixels, fine.pixels);
         std::printf("%-5s %d networks %-20s accelerated %.1f dB, shells %.1f dB (vs 1/8 m reference)\n",

@@ -68,12 +68,12 @@ TEST_F(VolumeGpu, ReferenceModeMatchesCpuReferenceMarch) {
   render::FrameRing frames(ctx());
   constexpr std::uint32_t W = 64, H = 64;
   const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
-  for (const auto mix : {ptf::PtfMix::base, ptf::PtfMix::all}) {
+  for (const auto mix : {ptf::PtfMix::kBase, ptf::PtfMix::kAll}) {
     ptf::PtfParams p = dome_params(layers);
     ptf::apply_mix(p, mix);
     ASSERT_TRUE((*vol)->check(p).ok()) << (*vol)->check(p).error().message();
     const auto gpu = test::render_volume_frame(ctx(), frames, scene, vol->get(), view, {W, H}, p,
-                                               render::MarchMode::reference, {false, false, false, false});
+                                               render::MarchMode::kReference, {false, false, false, false});
     const auto cpu = ptf::cpu_reference_march(p, layers, test::cpu_view(view), W, H);
     write_debug(gpu, std::string("volume_vs_cpu_gpu_") + ptf::mix_name(mix));
     int worst = 0, beyond = 0, lit = 0;
@@ -114,15 +114,15 @@ TEST_F(VolumeGpu, BuildingsOccludeTheVolume) {
   const auto p = dome_params(layers);
   using render::MarchMode;
   const auto scene_a = test::render_volume_frame(ctx(), frames, with_building, nullptr, view, kSize, p,
-                                                 MarchMode::accelerated);
+                                                 MarchMode::kAccelerated);
   const auto vol_a = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p,
-                                               MarchMode::accelerated);
+                                               MarchMode::kAccelerated);
   const auto scene_b = test::render_volume_frame(ctx(), frames, without_building, nullptr, view, kSize, p,
-                                                 MarchMode::accelerated);
+                                                 MarchMode::kAccelerated);
   const auto vol_b = test::render_volume_frame(ctx(), frames, without_building, vol->get(), view, kSize, p,
-                                               MarchMode::accelerated);
+                                               MarchMode::kAccelerated);
   const auto vol_ref = test::render_volume_frame(ctx(), frames, with_building, vol->get(), view, kSize, p,
-                                                 MarchMode::reference);
+                                                 MarchMode::kReference);
   write_debug(vol_a, "volume_occlusion_with_building");
   write_debug(vol_b, "volume_occlusion_without_building");
   const auto diff = [](const assets::Rgba8Image& x, const assets::Rgba8Image& y, std::size_t i) {
@@ -157,8 +157,8 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
   render::FrameRing frames(ctx());
   const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
   auto p = dome_params(layers);
-  ptf::apply_mix(p, ptf::PtfMix::all);
-  for (const auto mode : {render::MarchMode::accelerated, render::MarchMode::reference}) {
+  ptf::apply_mix(p, ptf::PtfMix::kAll);
+  for (const auto mode : {render::MarchMode::kAccelerated, render::MarchMode::kReference}) {
     const auto a = test::render_volume_frame(ctx(), frames, scene, frag->get(), view, {96, 80}, p, mode);
     const auto b = test::render_volume_frame(ctx(), frames, scene, comp->get(), view, {96, 80}, p, mode);
     // RGBA16F keeps the volume colour to ~11 bits before the blend: allow one level.
@@ -174,9 +174,9 @@ TEST_F(VolumeGpu, ComputePassMatchesFragmentPass) {
 // variant appears without a frame waiting for it and then draws the same picture.
 TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   const auto layers = two_domes();
-  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
-  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
-  auto background = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::background);
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kOff);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kInFrame);
+  auto background = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kBackground);
   ASSERT_TRUE(generic.ok() && variant.ok() && background.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
@@ -187,8 +187,8 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
     ptf::apply_mix(p, mix);
     cases.emplace_back(ptf::mix_name(mix), p);
   }
-  for (const auto mode : {ptf::AnalyticMode::threshold, ptf::AnalyticMode::strongest,
-                          ptf::AnalyticMode::not_strongest, ptf::AnalyticMode::difference}) {
+  for (const auto mode : {ptf::AnalyticMode::kThreshold, ptf::AnalyticMode::kStrongest,
+                          ptf::AnalyticMode::kNotStrongest, ptf::AnalyticMode::kDifference}) {
     auto p = dome_params(layers);
     p.analytic_mode = std::int32_t(mode);
     p.threshold_dbm = -60.0f;
@@ -196,7 +196,7 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   }
   {
     auto p = dome_params(layers);
-    p.mask_mode = std::int32_t(ptf::MaskMode::polygon);
+    p.mask_mode = std::int32_t(ptf::MaskMode::kPolygon);
     p.mask_vertex_count = 3;
     p.mask_polygon_enu_m[0] = {-40.0f, -40.0f, 40.0f, -40.0f};
     p.mask_polygon_enu_m[1] = {0.0f, 40.0f, 0.0f, 0.0f};
@@ -213,28 +213,28 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
   for (const auto& [name, p] : cases) {
     ASSERT_TRUE((*generic)->check(p).ok()) << name;
     const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
-                                                render::MarchMode::accelerated);
+                                                render::MarchMode::kAccelerated);
     const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
-                                               render::MarchMode::accelerated);
-    EXPECT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+                                               render::MarchMode::kAccelerated);
+    EXPECT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::kAccelerated)) << name;
     EXPECT_EQ(differing_pixels(want, got), 0u) << name;
     if (name != "base" && name != "all")
       continue;  // the background path for two of them (builds cost ~0.5 s)
     const auto early = test::render_volume_frame(ctx(), frames, scene, background->get(), view, {96, 80}, p,
-                                                 render::MarchMode::accelerated);
+                                                 render::MarchMode::kAccelerated);
     (*background)->wait_for_variants();
-    EXPECT_TRUE((*background)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+    EXPECT_TRUE((*background)->feature_variant_ready(p, render::MarchMode::kAccelerated)) << name;
     const auto late = test::render_volume_frame(ctx(), frames, scene, background->get(), view, {96, 80}, p,
-                                                render::MarchMode::accelerated);
+                                                render::MarchMode::kAccelerated);
     EXPECT_EQ(differing_pixels(want, early), 0u) << name;
     EXPECT_EQ(differing_pixels(want, late), 0u) << name;
   }
   for (const auto& [name, p] : cases) {
     const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
-                                                render::MarchMode::accelerated);
+                                                render::MarchMode::kAccelerated);
     differing += differing_pixels(want, test::render_volume_frame(ctx(), frames, scene, generic->get(), view,
                                                                   {96, 80}, cases.front().second,
-                                                                  render::MarchMode::accelerated)) > 0;
+                                                                  render::MarchMode::kAccelerated)) > 0;
   }
   EXPECT_GE(differing, int(cases.size()) - 1) << "the cases must draw different pictures to test anything";
 }
@@ -244,26 +244,26 @@ TEST_F(VolumeGpu, FeatureVariantsDrawTheGenericPipelinesPixels) {
 // pipeline's pixels, and the two options draw different pictures.
 TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels) {
   const auto layers = three_domes();
-  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
-  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kOff);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kInFrame);
   ASSERT_TRUE(generic.ok() && variant.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
   const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
   std::vector<assets::Rgba8Image> intersections;
   for (const bool same_channel : {false, true}) {
-    for (const auto mix : {ptf::PtfMix::intersection, ptf::PtfMix::all}) {
+    for (const auto mix : {ptf::PtfMix::kIntersection, ptf::PtfMix::kAll}) {
       auto p = dome_params(layers);
       ptf::apply_mix(p, mix);
       p.intersection_same_channel = same_channel ? 1 : 0;
       const std::string name = std::string(ptf::mix_name(mix)) + (same_channel ? " same-channel" : "");
       const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
-                                                  render::MarchMode::accelerated);
+                                                  render::MarchMode::kAccelerated);
       const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
-                                                 render::MarchMode::accelerated);
-      ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << name;
+                                                 render::MarchMode::kAccelerated);
+      ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::kAccelerated)) << name;
       EXPECT_EQ(want.pixels, got.pixels) << name;
-      if (mix == ptf::PtfMix::intersection) intersections.push_back(got);
+      if (mix == ptf::PtfMix::kIntersection) intersections.push_back(got);
     }
   }
   EXPECT_NE(intersections[0].pixels, intersections[1].pixels) << "any pair vs same-channel pairs only";
@@ -275,8 +275,8 @@ TEST_F(VolumeGpu, FeatureVariantIntersectionsOfThreeNetworksDrawTheGenericPixels
 // and hiding a network changes the picture.
 TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
   const auto layers = three_domes();
-  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::off);
-  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::in_frame);
+  auto generic = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kOff);
+  auto variant = volume_with_variants(ctx(), layers, render::VolumeOptions::Variants::kInFrame);
   ASSERT_TRUE(generic.ok() && variant.ok());
   render::SceneRenderer scene(ctx(), test::make_test_scene({}, 60.0f));
   render::FrameRing frames(ctx());
@@ -294,14 +294,14 @@ TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
   std::vector<std::vector<std::uint8_t>> pictures;
   for (const Shown& set : sets) {
     auto p = dome_params(layers);
-    ptf::apply_mix(p, ptf::PtfMix::all);
+    ptf::apply_mix(p, ptf::PtfMix::kAll);
     for (int i = 0; i < 3; ++i) p.networks[i].enabled = set.enabled[i];
     p.channel_enable_mask = set.channel_mask;
     const auto want = test::render_volume_frame(ctx(), frames, scene, generic->get(), view, {96, 80}, p,
-                                                render::MarchMode::accelerated);
+                                                render::MarchMode::kAccelerated);
     const auto got = test::render_volume_frame(ctx(), frames, scene, variant->get(), view, {96, 80}, p,
-                                               render::MarchMode::accelerated);
-    ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::accelerated)) << set.name;
+                                               render::MarchMode::kAccelerated);
+    ASSERT_TRUE((*variant)->feature_variant_ready(p, render::MarchMode::kAccelerated)) << set.name;
     EXPECT_EQ(want.pixels, got.pixels) << set.name;
     pictures.push_back(got.pixels);
   }
@@ -314,7 +314,7 @@ TEST_F(VolumeGpu, FeatureVariantsOfEachShownSetDrawTheGenericPixels) {
 TEST_F(VolumeGpu, VariantCacheKeepsAtMostMaxVariantsAndRebuildsDroppedOnes) {
   const auto layers = two_domes();
   render::VolumeOptions opt;
-  opt.variants = render::VolumeOptions::Variants::in_frame;
+  opt.variants = render::VolumeOptions::Variants::kInFrame;
   opt.max_variants = 2;
   auto volume = render::VolumeRenderer::create(ctx(), layers, opt);
   ASSERT_TRUE(volume.ok());
@@ -328,24 +328,24 @@ TEST_F(VolumeGpu, VariantCacheKeepsAtMostMaxVariantsAndRebuildsDroppedOnes) {
   };
   const auto draw = [&](ptf::PtfMix mix) {
     return test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {64, 48}, params_for(mix),
-                                     render::MarchMode::accelerated);
+                                     render::MarchMode::kAccelerated);
   };
-  const auto base = draw(ptf::PtfMix::base);
-  draw(ptf::PtfMix::specular);
+  const auto base = draw(ptf::PtfMix::kBase);
+  draw(ptf::PtfMix::kSpecular);
   EXPECT_EQ((*volume)->variant_count(), 2u);
-  draw(ptf::PtfMix::base);  // most recent: specular goes next
-  draw(ptf::PtfMix::silhouette);
+  draw(ptf::PtfMix::kBase);  // most recent: specular goes next
+  draw(ptf::PtfMix::kSilhouette);
   EXPECT_EQ((*volume)->variant_count(), 2u);
   EXPECT_TRUE(
-      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::kBase), render::MarchMode::kAccelerated));
   EXPECT_FALSE(
-      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::specular), render::MarchMode::accelerated));
-  draw(ptf::PtfMix::intersection);
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::kSpecular), render::MarchMode::kAccelerated));
+  draw(ptf::PtfMix::kIntersection);
   EXPECT_FALSE(
-      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
-  const auto again = draw(ptf::PtfMix::base);
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::kBase), render::MarchMode::kAccelerated));
+  const auto again = draw(ptf::PtfMix::kBase);
   EXPECT_TRUE(
-      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::base), render::MarchMode::accelerated));
+      (*volume)->feature_variant_ready(params_for(ptf::PtfMix::kBase), render::MarchMode::kAccelerated));
   EXPECT_EQ((*volume)->variant_count(), 2u);
   EXPECT_EQ(base.pixels, again.pixels);
 }
@@ -361,19 +361,19 @@ TEST_F(VolumeGpu, FinerRefinementIsCloserToTheConvergedMarch) {
   const auto view = render::look_at_view({0, -90, 40}, {0, 0, 8}, render::symmetric_fov(50.0f, 1.0f));
   auto p = dome_params(layers);
   p.step_m = 2.0f;
-  ptf::apply_mix(p, ptf::PtfMix::all);
+  ptf::apply_mix(p, ptf::PtfMix::kAll);
   auto converged = p;
   converged.step_m = p.step_m / 8.0f;
   converged.refine_step_m = converged.step_m;
   const auto truth = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, converged,
-                                               render::MarchMode::reference);
+                                               render::MarchMode::kReference);
   auto coarse = p, fine = p;
   coarse.refine_step_m = 2.0f;
   fine.refine_step_m = 0.25f;
   const auto a = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, coarse,
-                                           render::MarchMode::accelerated);
+                                           render::MarchMode::kAccelerated);
   const auto b = test::render_volume_frame(ctx(), frames, scene, volume->get(), view, {96, 80}, fine,
-                                           render::MarchMode::accelerated);
+                                           render::MarchMode::kAccelerated);
   const double coarse_db = test::psnr_rgb(a.pixels, truth.pixels),
                fine_db = test::psnr_rgb(b.pixels, truth.pixels);
   std::printf("refine 2 m: %.1f dB, 0.25 m: %.1f dB against the converged march\n", coarse_db, fine_db);
@@ -396,7 +396,7 @@ TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
   auto fresh = render::VolumeRenderer::create(ctx(), next);
   ASSERT_TRUE(fresh.ok());
   const auto want = test::render_volume_frame(ctx(), frames, scene, fresh->get(), view, {96, 80}, p,
-                                              render::MarchMode::accelerated);
+                                              render::MarchMode::kAccelerated);
   for (std::uint32_t cells : {render::VolumeOptions{}.tile_cells, render::VolumeOptions{}.tile_cells + 3}) {
     auto swapped = render::VolumeRenderer::create(ctx(), first);
     ASSERT_TRUE(swapped.ok());
@@ -409,7 +409,7 @@ TEST_F(VolumeGpu, LayersPackedAheadDrawLikeARendererMadeWithThem) {
     frames.wait_all();
     EXPECT_EQ((*swapped)->layers().networks.at(0).name, "north");
     const auto got = test::render_volume_frame(ctx(), frames, scene, swapped->get(), view, {96, 80}, p,
-                                               render::MarchMode::accelerated);
+                                               render::MarchMode::kAccelerated);
     ASSERT_EQ(got.pixels.size(), want.pixels.size());
     std::size_t differing = 0;
     for (std::size_t i = 0; i < got.pixels.size(); ++i) differing += got.pixels[i] != want.pixels[i];

@@ -66,7 +66,7 @@ const glm::vec3 kGrip{0.2f, 1.3f, -0.3f};
 const char* kAlphaBssid = "02:a1:b2:00:00:01";
 
 // The script: what the right aim ray points at, and the buttons, per frame.
-enum class Aim { tab, add, markers, ground, disable };
+enum class Aim { kTab, kAdd, kMarkers, kGround, kDisable };
 struct Step {
   Aim aim;
   bool menu = false, trigger = false;
@@ -75,26 +75,26 @@ struct Step {
 constexpr int kBase = 2, kMarkersOn = 14, kMarkersOff = 19, kAfter = 29;
 
 std::vector<Step> script() {
-  std::vector<Step> s(30, Step{Aim::tab});
+  std::vector<Step> s(30, Step{Aim::kTab});
   auto click = [&](int first, Aim aim) {  // on the widget at `first`, pressed at +1, released at +2
     for (int f = first; f < first + 3; ++f) s[f].aim = aim;
     s[first + 1].trigger = true;
   };
   s[4].menu = true;  // show the UI
-  click(4, Aim::tab);
-  click(7, Aim::add);  // before any probe point: refused
-  click(10, Aim::markers);
-  for (int f = 13; f < 15; ++f) s[f].aim = Aim::markers;
+  click(4, Aim::kTab);
+  click(7, Aim::kAdd);  // before any probe point: refused
+  click(10, Aim::kMarkers);
+  for (int f = 13; f < 15; ++f) s[f].aim = Aim::kMarkers;
   s[13].menu = true;  // hide: markers alone
   s[15].menu = true;  // show again (same place: the head has not moved)
-  click(15, Aim::markers);
-  for (int f = 18; f < 20; ++f) s[f].aim = Aim::markers;
+  click(15, Aim::kMarkers);
+  for (int f = 18; f < 20; ++f) s[f].aim = Aim::kMarkers;
   s[18].menu = true;  // hide
   s[20].menu = true;  // show, and point at the ground
-  for (int f = 20; f < 22; ++f) s[f].aim = Aim::ground;
-  click(22, Aim::add);
-  click(25, Aim::disable);
-  for (int f = 28; f < 30; ++f) s[f].aim = Aim::disable;
+  for (int f = 20; f < 22; ++f) s[f].aim = Aim::kGround;
+  click(22, Aim::kAdd);
+  click(25, Aim::kDisable);
+  for (int f = 28; f < 30; ++f) s[f].aim = Aim::kDisable;
   s[28].menu = true;  // hide
   return s;
 }
@@ -257,14 +257,14 @@ class XrPlanner : public test::VulkanTest {
     const glm::vec3 ground_enu = start_.to_enu(XrVector3f{ground_stage.x, ground_stage.y, ground_stage.z});
     ASSERT_LE(heights.height_at(ground_enu.x, ground_enu.y), 0.0f) << "P lies in a building";
     std::map<Aim, glm::quat> grips = {
-        {Aim::tab, test::grip_aiming_at(kGrip, on_panel("tab_planner"))},
-        {Aim::add, test::grip_aiming_at(kGrip, on_panel("planner_add_ap"))},
-        {Aim::markers, test::grip_aiming_at(kGrip, on_panel("planner_markers"))},
-        {Aim::disable, test::grip_aiming_at(kGrip, on_panel("planner_disable"))},
-        {Aim::ground, test::grip_aiming_at(kGrip, ground_stage)}};
+        {Aim::kTab, test::grip_aiming_at(kGrip, on_panel("tab_planner"))},
+        {Aim::kAdd, test::grip_aiming_at(kGrip, on_panel("planner_add_ap"))},
+        {Aim::kMarkers, test::grip_aiming_at(kGrip, on_panel("planner_markers"))},
+        {Aim::kDisable, test::grip_aiming_at(kGrip, on_panel("planner_disable"))},
+        {Aim::kGround, test::grip_aiming_at(kGrip, ground_stage)}};
     {
       glm::vec3 o, d;
-      aim_ray(grips[Aim::ground], o, d);
+      aim_ray(grips[Aim::kGround], o, d);
       ASSERT_FALSE(app::hit_panel(panel, glm::vec2(app::kPanelPx), o, d))
           << "the ground ray passes the panel";
       const glm::vec3 oe = start_.to_enu(XrVector3f{o.x, o.y, o.z});
@@ -272,7 +272,7 @@ class XrPlanner : public test::VulkanTest {
       auto hit = app::ray_hit_ground(oe, de, heights, volume_->params.ground_z_m);
       ASSERT_TRUE(hit);
       probe_ = *hit;
-      for (Aim a : {Aim::tab, Aim::add, Aim::markers, Aim::disable}) {
+      for (Aim a : {Aim::kTab, Aim::kAdd, Aim::kMarkers, Aim::kDisable}) {
         aim_ray(grips[a], o, d);
         ASSERT_TRUE(app::hit_panel(panel, glm::vec2(app::kPanelPx), o, d));
       }

@@ -35,13 +35,13 @@ int run_check(const PtfArgs& a) {
             << compiled->spirv->size() * 4 << " bytes SPIR-V, " << int(compiled->milliseconds + 0.5)
             << " ms)\n";
   if (!source->doc.empty()) std::cout << "  " << source->doc << "\n";
-  std::cout << "  march: " << (source->march == ptf::MarchHint::every_sample ? "every_sample" : "band")
+  std::cout << "  march: " << (source->march == ptf::MarchHint::kEverySample ? "every_sample" : "band")
             << "\n";
   std::cout << "  parameters:" << (source->params.empty() ? " none" : "") << "\n";
   for (const auto& d : source->params) {
     std::cout << "    " << ptf::param_type_name(d.type) << " " << d.name << " = "
               << ptf::format_param_value(d, d.default_value);
-    if (d.type == ptf::ParamType::float_ || d.type == ptf::ParamType::int_)
+    if (d.type == ptf::ParamType::kFloat || d.type == ptf::ParamType::kInt)
       std::cout << " [" << ptf::format_param_value(d, {glm::vec3(d.min)}) << ", "
                 << ptf::format_param_value(d, {glm::vec3(d.max)}) << "]";
     std::cout << "\n";

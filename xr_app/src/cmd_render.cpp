@@ -219,7 +219,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     std::stringstream in(v.difference);
     if (!(in >> a >> comma >> b) || comma != ',' || !in.eof())
       return fail("--difference", "expected A,B (network indices), got '" + v.difference + "'");
-    shot.ptf.analytic_mode = std::int32_t(ptf::AnalyticMode::difference);
+    shot.ptf.analytic_mode = std::int32_t(ptf::AnalyticMode::kDifference);
     shot.ptf.network_a = a;
     shot.ptf.network_b = b;
   }
@@ -230,10 +230,10 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     return s;
   WIFIXR_TRY(ptf::validate_params(shot.ptf, layers));
   shot.layers = &layers;
-  shot.march = v.volume == "reference"     ? render::MarchMode::reference
-               : v.volume == "floor"       ? render::MarchMode::floor
-               : v.volume == "accelerated" ? render::MarchMode::accelerated
-                                           : render::MarchMode::shells;
+  shot.march = v.volume == "reference"     ? render::MarchMode::kReference
+               : v.volume == "floor"       ? render::MarchMode::kFloor
+               : v.volume == "accelerated" ? render::MarchMode::kAccelerated
+                                           : render::MarchMode::kShells;
   return Ok{};
 }
 

@@ -85,9 +85,9 @@ int run_walkthrough(const WalkArgs& a) {
 
   XrRunOptions options;
   if (a.stereo == "multiview")
-    options.stereo = StereoPath::multiview;
+    options.stereo = StereoPath::kMultiview;
   else if (a.stereo == "per-view")
-    options.stereo = StereoPath::per_view;
+    options.stereo = StereoPath::kPerView;
   else if (a.stereo != "auto") {
     std::cerr << "wifixr: --stereo must be auto, multiview or per-view, got '" << a.stereo << "'\n";
     return kExitUsage;

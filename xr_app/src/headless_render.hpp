@@ -25,7 +25,7 @@ struct HeadlessShot {
   /// WiFi volume drawn after the scene passes when set (observing; must outlive render_shots).
   const ptf::WifiLayers* layers = nullptr;
   ptf::PtfParams ptf;  ///< validated against `layers` by the caller
-  render::MarchMode march = render::MarchMode::shells;
+  render::MarchMode march = render::MarchMode::kShells;
   /// User PTF drawn instead of the built-in (its parameter values already in `ptf.user`).
   std::optional<ptf::CompiledPtf> user_ptf;
 };

@@ -34,14 +34,14 @@ struct HostShader {
   std::vector<EmbeddedText> includes;  ///< resolvable `#include "name"` targets
 };
 
-enum class CacheHit { none, memory, disk };
+enum class CacheHit { kNone, kMemory, kDisk };
 const char* cache_hit_name(CacheHit hit);
 
 struct CompiledPtf {
   PtfSource source;
   std::shared_ptr<const std::vector<std::uint32_t>> spirv;
   std::string key;  ///< content hash (hex), also the disk cache's file stem
-  CacheHit cache = CacheHit::none;
+  CacheHit cache = CacheHit::kNone;
   double milliseconds = 0.0;  ///< wall time of this compile() call
 };
 

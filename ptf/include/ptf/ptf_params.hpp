@@ -27,20 +27,20 @@ inline constexpr int kUserVec4s = 16;        ///< user-PTF parameter slots (vec4
 
 /// Section 5 analytic PTFs (one at a time, on top of base/silhouette/specular/intersection).
 enum class AnalyticMode : std::int32_t {
-  none = 0,
-  threshold = 1,      ///< ground value F_i ≥ threshold_dbm → color_above, else color_below
-  strongest = 2,      ///< coloured by the enabled network with the highest F there
-  not_strongest = 3,  ///< shaded color_above (red) only where the network is not the maximum
-  difference = 4,     ///< network_a's surface coloured by F_a − F_b (color_above: a stronger)
+  kNone = 0,
+  kThreshold = 1,     ///< ground value F_i ≥ threshold_dbm → color_above, else color_below
+  kStrongest = 2,     ///< coloured by the enabled network with the highest F there
+  kNotStrongest = 3,  ///< shaded color_above (red) only where the network is not the maximum
+  kDifference = 4,    ///< network_a's surface coloured by F_a − F_b (color_above: a stronger)
 };
 
 enum class MaskMode : std::int32_t {
-  none = 0,
-  polygon = 1,     ///< inside mask_polygon_enu_m is shown; outside gets mask_action
-  confidence = 2,  ///< a network's confidence ≥ mask_confidence_min is shown; below gets mask_action
+  kNone = 0,
+  kPolygon = 1,     ///< inside mask_polygon_enu_m is shown; outside gets mask_action
+  kConfidence = 2,  ///< a network's confidence ≥ mask_confidence_min is shown; below gets mask_action
 };
 
-enum class MaskAction : std::int32_t { hide = 0, grey = 1 };
+enum class MaskAction : std::int32_t { kHide = 0, kGrey = 1 };
 
 /// One network slot. `color` is linear RGB (a unused).
 struct PtfNetwork {
@@ -148,10 +148,10 @@ static_assert(offsetof(PtfParams, user) == 848);
 static_assert(sizeof(PtfParams) == 1104);
 
 /// The paper's Table 1 columns.
-enum class PtfMix { base, specular, silhouette, specular_silhouette, intersection, all };
-inline constexpr PtfMix kAllMixes[] = {PtfMix::base,         PtfMix::specular,
-                                       PtfMix::silhouette,   PtfMix::specular_silhouette,
-                                       PtfMix::intersection, PtfMix::all};
+enum class PtfMix { kBase, kSpecular, kSilhouette, kSpecularSilhouette, kIntersection, kAll };
+inline constexpr PtfMix kAllMixes[] = {PtfMix::kBase,         PtfMix::kSpecular,
+                                       PtfMix::kSilhouette,   PtfMix::kSpecularSilhouette,
+                                       PtfMix::kIntersection, PtfMix::kAll};
 const char* mix_name(PtfMix mix);
 
 /// The built-in PTF's feature switches packed as the shader's PTF_FEATURES specialization

@@ -40,7 +40,7 @@ inline constexpr int kMaxForBound = 1024;            ///< largest literal `for` 
 /// Loop iterations of user code per fragment (all samples of one ray together); see guard_loops().
 inline constexpr int kLoopBudget = 65536;
 
-enum class ParamType { float_, int_, bool_, color };
+enum class ParamType { kFloat, kInt, kBool, kColor };
 const char* param_type_name(ParamType type);
 
 /// A parameter value; `v.x` carries float/int/bool (int exact, bool 0/1), colours use xyz.
@@ -50,14 +50,14 @@ struct ParamValue {
 
 struct ParamDecl {
   std::string name;
-  ParamType type = ParamType::float_;
+  ParamType type = ParamType::kFloat;
   ParamValue default_value;
   float min = 0.0f, max = 1.0f;  ///< float/int range (inclusive); colours: components in [0, 1]
   int slot = 0;                  ///< first scalar in PtfParams::user (colours: a multiple of 4)
   int line = 0;                  ///< declaring line of the user's file (1-based)
 };
 
-enum class MarchHint { band, every_sample };
+enum class MarchHint { kBand, kEverySample };
 
 /// A parsed (not yet compiled) PTF file.
 struct PtfSource {
@@ -65,7 +65,7 @@ struct PtfSource {
   std::string text;       ///< the user's GLSL, unchanged
   std::string doc;        ///< leading comment, without the `//`
   std::vector<ParamDecl> params;
-  MarchHint march = MarchHint::band;
+  MarchHint march = MarchHint::kBand;
 };
 
 /// Parses declarations and applies the termination guard. Errors read "file:line: reason".

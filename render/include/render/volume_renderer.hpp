@@ -61,7 +61,7 @@ namespace wifixr::render {
 
 /// The shader's MARCH_MODE specialization constant: each mode is its own pipeline, so no mode
 /// pays for another's code (lavapipe executes both sides of every branch).
-enum class MarchMode : std::int32_t { reference = 0, accelerated = 1, floor = 2, shells = 3 };
+enum class MarchMode : std::int32_t { kReference = 0, kAccelerated = 1, kFloor = 2, kShells = 3 };
 inline constexpr std::size_t kMarchModes = 4;
 const char* march_mode_name(MarchMode mode);
 
@@ -81,11 +81,11 @@ struct VolumeOptions {
   /// from the uniforms, draws any setting, same pixels) draws until the variant for the current
   /// switches exists.
   enum class Variants {
-    off,         ///< the generic pipeline only
-    background,  ///< built on a worker thread when first needed (no frame waits)
-    in_frame,    ///< built inside the record() that first needs one (deterministic; benchmarks)
+    kOff,         ///< the generic pipeline only
+    kBackground,  ///< built on a worker thread when first needed (no frame waits)
+    kInFrame,     ///< built inside the record() that first needs one (deterministic; benchmarks)
   };
-  Variants variants = Variants::background;
+  Variants variants = Variants::kBackground;
   /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
   std::size_t max_variants = 48;
 };
@@ -144,11 +144,11 @@ class VolumeRenderer {
   /// copied into this frame's uniform arena (no upload, no rebuild). Params must have passed
   /// ptf::validate_params for these layers (a contract; checked by `check`).
   void record(FrameRing& frames, const View& view, const RenderTargetRef& target,
-              const ptf::PtfParams& params, MarchMode mode = MarchMode::shells);
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::kShells);
   /// Multiview: both eyes (`views.size()` = `target.layers`, 1 or 2) in one pass; view i reads
   /// depth layer i and takes its rays and view-dependent PTF terms from `views[i]`'s own eye.
   void record(FrameRing& frames, std::span<const View> views, const RenderTargetRef& target,
-              const ptf::PtfParams& params, MarchMode mode = MarchMode::shells);
+              const ptf::PtfParams& params, MarchMode mode = MarchMode::kShells);
 
   /// Swaps the march's PTF for a user PTF compiled against volume_ptf_host(), from the next
   /// record() on. Builds the pipeline now; the old pipeline is handed to `frames.defer`, so
@@ -229,7 +229,7 @@ class VolumeRenderer {
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
                             const ptf::PtfParams& params);
   /// The built-in PTF's feature variant for (key, mode, views), or null while it is not built
-  /// (starting its build: on the worker, or now with Variants::in_frame). Starting one when
+  /// (starting its build: on the worker, or now with Variants::kInFrame). Starting one when
   /// max_variants are kept hands the least recently drawn to `frames` to destroy.
   VkPipeline feature_variant(FrameRing& frames, std::int32_t key, MarchMode mode, std::uint32_t views);
   /// The compute variant's march in `mode` (built on first use).

@@ -26,21 +26,21 @@ void wrapped(const ImVec4& color, const std::string& text) {
 // One widget for one declaration; true (and `v` set) when the user changed it this frame.
 bool param_widget(const ptf::ParamDecl& d, ptf::ParamValue& v) {
   switch (d.type) {
-    case ptf::ParamType::float_:
+    case ptf::ParamType::kFloat:
       return ImGui::SliderFloat(d.name.c_str(), &v.v.x, d.min, d.max, "%.2f");
-    case ptf::ParamType::int_: {
+    case ptf::ParamType::kInt: {
       int i = int(v.v.x);
       if (!ImGui::SliderInt(d.name.c_str(), &i, int(d.min), int(d.max))) return false;
       v.v.x = float(i);
       return true;
     }
-    case ptf::ParamType::bool_: {
+    case ptf::ParamType::kBool: {
       bool b = v.v.x != 0.0f;
       if (!ImGui::Checkbox(d.name.c_str(), &b)) return false;
       v.v.x = b ? 1.0f : 0.0f;
       return true;
     }
-    case ptf::ParamType::color:
+    case ptf::ParamType::kColor:
       return ImGui::ColorEdit3(d.name.c_str(), &v.v.x, ImGuiColorEditFlags_Float);
   }
   return false;
@@ -128,7 +128,7 @@ void PanelUi::ptf_files_tab() {
         ptf_value_error_ = s.ok() ? std::string() : s.error().message();
       }
       track(("ptf_param_" + d.name).c_str());
-      if (d.type == ptf::ParamType::float_ || d.type == ptf::ParamType::int_) {
+      if (d.type == ptf::ParamType::kFloat || d.type == ptf::ParamType::kInt) {
         WidgetRect& r = rects_["ptf_param_" + d.name];  // the slider's frame, without its label
         r.max.x = r.min.x + ImGui::CalcItemWidth();
       }

@@ -24,10 +24,10 @@ namespace wifixr::app {
 /// per scene/volume pipeline (VK_KHR_multiview); `per_view`: one swapchain and one pass per eye.
 /// `automatic` takes multiview when the runtime's views share one size, else per view. Both
 /// paths run the same shaders and give the same pixels.
-enum class StereoPath { automatic, multiview, per_view };
+enum class StereoPath { kAutomatic, kMultiview, kPerView };
 
 struct XrRunOptions {
-  StereoPath stereo = StereoPath::automatic;
+  StereoPath stereo = StereoPath::kAutomatic;
   /// Stop (xrRequestExitSession) after this many rendered frames, counted across sessions
   /// recreated after a loss; 0: never.
   std::uint64_t max_frames = 0;

@@ -68,11 +68,11 @@ Result<EyeSwapchains> EyeSwapchains::create(XrSession session, render::VulkanCon
   const bool same_size = views.size() == 2 &&
                          views[0].recommendedImageRectWidth == views[1].recommendedImageRectWidth &&
                          views[0].recommendedImageRectHeight == views[1].recommendedImageRectHeight;
-  if (stereo == StereoPath::multiview && !same_size)
+  if (stereo == StereoPath::kMultiview && !same_size)
     return xr_fail("multiview stereo needs two views of one size; this runtime's views differ");
   const bool reliable = render::multiview_reliable(ctx);
   eyes.multiview_ =
-      stereo == StereoPath::multiview || (stereo == StereoPath::automatic && same_size && reliable);
+      stereo == StereoPath::kMultiview || (stereo == StereoPath::kAutomatic && same_size && reliable);
   if (print_progress) {
     std::cout << "Stereo: " << (eyes.multiview_ ? "multiview" : "per-view");
     if (!reliable)
