@@ -2,8 +2,10 @@
 /// captured eye images, pixel differences, and aiming the simulated right controller.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <stb/stb_image.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include <fstream>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <sstream>
 #include <string>
@@ -50,6 +53,46 @@ inline std::size_t pixels_differing(std::span<const std::uint8_t> a, int a_chann
       }
   }
   return n;
+}
+
+/// A fresh, empty folder for one test suite's files: `root`/`name`-PID (so parallel ctest
+/// processes never share one).
+inline std::filesystem::path fresh_output_dir(const std::filesystem::path& root, const std::string& name) {
+  const std::filesystem::path dir = root / (name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Deletes a suite's folder when every test of the running suite passed and
+/// WIFIXR_KEEP_TEST_OUTPUT is unset; a failure keeps its files for a look.
+inline void remove_output_if_passed(const std::filesystem::path& dir) {
+  if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
+      !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
+    std::filesystem::remove_all(dir);
+}
+
+/// Runs `exe generate-campus ARGS --out out`, its output in `out`.log; true when it exited 0.
+inline bool generate_campus(const std::string& exe, const std::filesystem::path& out,
+                            const std::string& args) {
+  const std::string cmd =
+      exe + " generate-campus " + args + " --out " + out.string() + " > " + out.string() + ".log 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+/// The simulator's capture record of `frame` (captures/frame_NNNNNN.json); null when that frame
+/// was not captured.
+inline nlohmann::json capture_record(const std::filesystem::path& captures, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.json", frame);
+  std::ifstream in(captures / name);
+  return in ? nlohmann::json::parse(in) : nlohmann::json();
+}
+
+/// The PNG of view `eye` of the first layer of a capture record.
+inline std::filesystem::path capture_png(const std::filesystem::path& captures, const nlohmann::json& record,
+                                         int eye) {
+  return captures / record["layers"][0]["views"][eye]["png"].get<std::string>();
 }
 
 /// The simulator's aim pose is the grip's, 5 cm ahead and pitched 30° down. The grip orientation

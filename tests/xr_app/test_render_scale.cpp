@@ -82,13 +82,9 @@ std::vector<json> read_trace(const fs::path& file) {
 class RenderScale : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("render-scale-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    const std::string gen = std::string(WIFIXR_EXE) +
-                            " generate-campus --seed 5 --trees 300 --map-px 512 --out " +
-                            (dir_ / "campus").string() + " > " + (dir_ / "generate.log").string() + " 2>&1";
-    ASSERT_EQ(std::system(gen.c_str()), 0);
+    dir_ = wifixr::test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "render-scale");
+    ASSERT_TRUE(
+        wifixr::test::generate_campus(WIFIXR_EXE, dir_ / "campus", "--seed 5 --trees 300 --map-px 512"));
     // Standing on the campus looking north and a little down (buildings, trees, the volume,
     // sky), and 800 m above it looking down (nothing clipped, for lavapipe's multiview).
     std::ofstream walk(dir_ / "walk.txt");
@@ -108,9 +104,7 @@ class RenderScale : public ::testing::Test {
                 "WIFIXR_SIM_REFRESH_HZ=1000");
     floor_ = run("floor", "walk.txt", kAutoFrames, {kAutoFrames - 1}, "--render-scale 0.3");
   }
-  static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);
-  }
+  static void TearDownTestSuite() { wifixr::test::remove_output_if_passed(dir_); }
 
   static WalkRun run(const std::string& name, const std::string& path, int frames, std::vector<int> captures,
                      const std::string& args, const std::string& env = "") {
@@ -130,15 +124,12 @@ class RenderScale : public ::testing::Test {
   }
 
   static json frame_json(const WalkRun& r, int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06d.json", frame);
-    std::ifstream in(r.dir / "captures" / name);
-    return in ? json::parse(in) : json();
+    return wifixr::test::capture_record(r.dir / "captures", frame);
   }
   static Rgba8Image eye_png(const WalkRun& r, int frame, int eye) {
     const json j = frame_json(r, frame);
     if (j.is_null() || j["layers"].empty()) return {};
-    return load_rgba(r.dir / "captures" / j["layers"][0]["views"][eye]["png"].get<std::string>());
+    return load_rgba(wifixr::test::capture_png(r.dir / "captures", j, eye));
   }
   static void expect_clean(const WalkRun& r) {
     ASSERT_EQ(r.result.exit_code, 0) << r.result.log;

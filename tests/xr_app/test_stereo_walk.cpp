@@ -89,14 +89,9 @@ EyeView eye_view(const json& v) {
 class StereoWalk : public wifixr::test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("stereo-walk-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = wifixr::test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "stereo-walk");
     const fs::path campus = dir_ / "campus";
-    const std::string gen = std::string(WIFIXR_EXE) +
-                            " generate-campus --seed 5 --trees 400 --map-px 1024 --out " + campus.string() +
-                            " > " + (dir_ / "generate.log").string() + " 2>&1";
-    ASSERT_EQ(std::system(gen.c_str()), 0);
+    ASSERT_TRUE(wifixr::test::generate_campus(WIFIXR_EXE, campus, "--seed 5 --trees 400 --map-px 1024"));
     auto buildings = wifixr::assets::load_gltf_mesh(campus / "buildings.glb");
     ASSERT_TRUE(buildings.ok()) << buildings.error().message();
     wifixr::test::append_box(*buildings, {kPoleEast - kPoleHalf, kPoleNorth - kPoleHalf, 0.0f},
@@ -129,25 +124,15 @@ class StereoWalk : public wifixr::test::VulkanTest {
     log_ = log.str();
   }
 
-  static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed())
-      fs::remove_all(dir_);  // keep evidence of failures
-  }
+  static void TearDownTestSuite() { wifixr::test::remove_output_if_passed(dir_); }
 
   static std::vector<int> captured_frames() {
     std::vector<int> frames;
-    for (int f = 0; f < kFrames + 2; ++f) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06d.json", f);
-      if (fs::exists(dir_ / "captures" / name)) frames.push_back(f);
-    }
+    for (int f = 0; f < kFrames + 2; ++f)
+      if (!frame_json(f).is_null()) frames.push_back(f);
     return frames;
   }
-  static json frame_json(int f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06d.json", f);
-    return json::parse(std::ifstream(dir_ / "captures" / name));
-  }
+  static json frame_json(int f) { return wifixr::test::capture_record(dir_ / "captures", f); }
 
   static fs::path dir_;
   static int exit_code_;

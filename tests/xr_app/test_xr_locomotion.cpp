@@ -14,6 +14,7 @@
 
 #include "assets/scene/gltf_mesh.hpp"
 #include "assets/scene/height_field.hpp"
+#include "xr_script_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -28,15 +29,9 @@ struct TraceFrame {
 class XrLocomotion : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-locomotion-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = wifixr::test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "xr-locomotion");
     campus_ = dir_ / "campus";
-    ASSERT_EQ(
-        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                     campus_.string() + " > /dev/null")
-                        .c_str()),
-        0);
+    ASSERT_TRUE(wifixr::test::generate_campus(WIFIXR_EXE, campus_, "--seed 2 --trees 200 --map-px 512"));
     // One sample per frame (the simulator's per-frame timing): still, walk 45 frames, still,
     // tabletop on and off, then aim the right controller level (north) and press/release A.
     std::ofstream path(dir_ / "controls.txt");
@@ -69,9 +64,7 @@ class XrLocomotion : public ::testing::Test {
       frames_[j["frame"].get<int>()] = t;
     }
   }
-  static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir_);
-  }
+  static void TearDownTestSuite() { wifixr::test::remove_output_if_passed(dir_); }
   static std::string log() {
     std::stringstream s;
     s << std::ifstream(dir_ / "run.log").rdbuf();

@@ -64,15 +64,9 @@ render::Fov deg_fov(float l, float r, float u, float d) {
 class XrPanel : public test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-panel-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "xr-panel");
     const fs::path campus = dir_ / "campus";
-    ASSERT_EQ(
-        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                     campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                        .c_str()),
-        0);
+    ASSERT_TRUE(test::generate_campus(WIFIXR_EXE, campus, "--seed 2 --trees 200 --map-px 512"));
     auto scene = assets::load_scene(campus / "scene.json");
     ASSERT_TRUE(scene.ok()) << scene.error().message();
     scene_ = std::make_unique<assets::Scene>(std::move(scene).value());
@@ -137,21 +131,15 @@ class XrPanel : public test::VulkanTest {
     log_ = run.log;
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
-        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
-      fs::remove_all(dir_);
+    test::remove_output_if_passed(dir_);
     offline_.reset();
     scene_.reset();
     volume_.reset();
   }
 
-  static json frame_json(int f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06d.json", f);
-    return json::parse(std::ifstream(dir_ / "captures" / name));
-  }
+  static json frame_json(int f) { return test::capture_record(dir_ / "captures", f); }
   static RgbImage capture(int f, int eye) {
-    return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
+    return load_rgb(test::capture_png(dir_ / "captures", frame_json(f), eye));
   }
   // The offline render of frame f's eye with `params`.
   std::vector<std::uint8_t> offline(int f, int eye, const ptf::PtfParams& params) {

@@ -124,15 +124,9 @@ double field_dbm(glm::dvec2 p, glm::dvec2 centre) {
 class XrPlanner : public test::VulkanTest {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-planner-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "xr-planner");
     campus_ = dir_ / "campus";
-    ASSERT_EQ(
-        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                     campus_.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                        .c_str()),
-        0);
+    ASSERT_TRUE(test::generate_campus(WIFIXR_EXE, campus_, "--seed 2 --trees 200 --map-px 512"));
     auto plain = assets::load_scene(campus_ / "scene.json");
     ASSERT_TRUE(plain.ok()) << plain.error().message();
     const assets::HeightField heights(plain->buildings);
@@ -301,21 +295,17 @@ class XrPlanner : public test::VulkanTest {
     log_ = run.log;
   }
   static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
-        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
-      fs::remove_all(dir_);
+    test::remove_output_if_passed(dir_);
     session_.reset();
     volume_.reset();
     scene_.reset();
   }
 
   static json view_json(int f, int eye) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06d.json", f);
-    return json::parse(std::ifstream(dir_ / "captures" / name))["layers"][0]["views"][eye];
+    return test::capture_record(dir_ / "captures", f)["layers"][0]["views"][eye];
   }
   static RgbImage capture(int f, int eye) {
-    return load_rgb(dir_ / "captures" / view_json(f, eye)["png"].get<std::string>());
+    return load_rgb(test::capture_png(dir_ / "captures", test::capture_record(dir_ / "captures", f), eye));
   }
   static render::View eye_view(int f, int eye) {
     const test::CapturedEye e = test::captured_eye(view_json(f, eye));

@@ -67,15 +67,10 @@ std::size_t differing(const RgbImage& a, const RgbImage& b, int tolerance) {
 class XrPtfPanel : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(WIFIXR_TEST_OUTPUT_DIR) / ("xr-ptf-panel-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    dir_ = test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "xr-ptf-panel");
     fs::create_directories(dir_ / "ptfs");
     const fs::path campus = dir_ / "campus";
-    ASSERT_EQ(
-        std::system((std::string(WIFIXR_EXE) + " generate-campus --seed 2 --trees 200 --map-px 512 --out " +
-                     campus.string() + " > " + (dir_ / "generate.log").string() + " 2>&1")
-                        .c_str()),
-        0);
+    ASSERT_TRUE(test::generate_campus(WIFIXR_EXE, campus, "--seed 2 --trees 200 --map-px 512"));
     const fs::path ptfs = dir_ / "ptfs";
     test::write_text(ptfs / "threshold.ptf.glsl",
                      test::read_text(test::examples_dir() / "threshold.ptf.glsl"));
@@ -163,20 +158,12 @@ class XrPtfPanel : public ::testing::Test {
     exit_code_ = run.exit_code;
     log_ = run.log;
   }
-  static void TearDownTestSuite() {
-    if (::testing::UnitTest::GetInstance()->current_test_suite()->Passed() &&
-        !std::getenv("WIFIXR_KEEP_TEST_OUTPUT"))
-      fs::remove_all(dir_);
-  }
+  static void TearDownTestSuite() { test::remove_output_if_passed(dir_); }
 
   static fs::path values_file() { return dir_ / "values.json"; }
-  static json frame_json(int f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06d.json", f);
-    return json::parse(std::ifstream(dir_ / "captures" / name));
-  }
+  static json frame_json(int f) { return test::capture_record(dir_ / "captures", f); }
   static RgbImage capture(int f, int eye) {
-    return load_rgb(dir_ / "captures" / frame_json(f)["layers"][0]["views"][eye]["png"].get<std::string>());
+    return load_rgb(test::capture_png(dir_ / "captures", frame_json(f), eye));
   }
   // Eye pixel of a panel pixel in frame f's capture.
   static glm::vec2 eye_pixel(int f, int eye, glm::vec2 panel_px) {
