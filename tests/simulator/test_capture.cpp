@@ -172,8 +172,7 @@ TEST_F(SimTest, DepthLayersAreCapturedAs16BitPng) {
   ASSERT_EQ(xrWaitFrame(c->session, nullptr, &fs), XR_SUCCESS);
   ASSERT_EQ(xrBeginFrame(c->session, nullptr), XR_SUCCESS);
   const float depth_value[2] = {0.25f, 0.75f};
-  std::array<XrCompositionLayerProjectionView, 2> pv{
-      {{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}}};
+  StereoFrameEnd submit(*c, fs.predictedDisplayTime, {{0, 0}, {64, 48}});
   std::array<XrCompositionLayerDepthInfoKHR, 2> di{
       {{XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR}, {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR}}};
   for (int e = 0; e < 2; ++e) {
@@ -185,23 +184,9 @@ TEST_F(SimTest, DepthLayersAreCapturedAs16BitPng) {
     di[e].maxDepth = 1;
     di[e].nearZ = 0.05f;
     di[e].farZ = 100.0f;
-    pv[e].next = &di[e];
-    pv[e].pose.orientation.w = 1;
-    pv[e].fov = {-0.5f, 0.5f, 0.5f, -0.5f};
-    pv[e].subImage.swapchain = c->eyes[e].handle;
-    pv[e].subImage.imageRect = {{0, 0}, {64, 48}};
+    submit.views[e].next = &di[e];
   }
-  XrCompositionLayerProjection layer{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
-  layer.space = c->local_space;
-  layer.viewCount = 2;
-  layer.views = pv.data();
-  const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<XrCompositionLayerBaseHeader*>(&layer)};
-  XrFrameEndInfo ei{XR_TYPE_FRAME_END_INFO};
-  ei.displayTime = fs.predictedDisplayTime;
-  ei.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
-  ei.layerCount = 1;
-  ei.layers = layers;
-  ASSERT_EQ(xrEndFrame(c->session, &ei), XR_SUCCESS);
+  ASSERT_EQ(xrEndFrame(c->session, &submit.end), XR_SUCCESS);
   finish_session(*c);
   for (int e = 0; e < 2; ++e) {
     PngImage img;
@@ -233,20 +218,10 @@ TEST_F(SimTest, QuadLayersAreAcceptedAndRecorded) {
   XrFrameState fs{XR_TYPE_FRAME_STATE};
   ASSERT_EQ(xrWaitFrame(c->session, nullptr, &fs), XR_SUCCESS);
   ASSERT_EQ(xrBeginFrame(c->session, nullptr), XR_SUCCESS);
-  std::array<XrCompositionLayerProjectionView, 2> pv{
-      {{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}}};
-  for (int e = 0; e < 2; ++e) {
+  for (int e = 0; e < 2; ++e)
     ASSERT_EQ(c->render_clear(c->eyes[e], kEyeColours[e]), XR_SUCCESS) << c->failure;
-    pv[e].pose.orientation.w = 1;
-    pv[e].fov = {-0.5f, 0.5f, 0.5f, -0.5f};
-    pv[e].subImage.swapchain = c->eyes[e].handle;
-    pv[e].subImage.imageRect = {{0, 0}, {64, 48}};
-  }
   ASSERT_EQ(c->render_clear(panel, {1, 1, 1, 1}), XR_SUCCESS);
-  XrCompositionLayerProjection proj{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
-  proj.space = c->local_space;
-  proj.viewCount = 2;
-  proj.views = pv.data();
+  StereoFrameEnd submit(*c, fs.predictedDisplayTime, {{0, 0}, {64, 48}});
   XrCompositionLayerQuad quad{XR_TYPE_COMPOSITION_LAYER_QUAD};
   quad.space = c->local_space;
   quad.eyeVisibility = XR_EYE_VISIBILITY_BOTH;
@@ -255,14 +230,8 @@ TEST_F(SimTest, QuadLayersAreAcceptedAndRecorded) {
   quad.pose.orientation.w = 1;
   quad.pose.position = {0, 0, -1};
   quad.size = {0.4f, 0.2f};
-  const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<XrCompositionLayerBaseHeader*>(&proj),
-                                                  reinterpret_cast<XrCompositionLayerBaseHeader*>(&quad)};
-  XrFrameEndInfo ei{XR_TYPE_FRAME_END_INFO};
-  ei.displayTime = fs.predictedDisplayTime;
-  ei.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
-  ei.layerCount = 2;
-  ei.layers = layers;
-  ASSERT_EQ(xrEndFrame(c->session, &ei), XR_SUCCESS);
+  submit.add_layer(reinterpret_cast<const XrCompositionLayerBaseHeader*>(&quad));
+  ASSERT_EQ(xrEndFrame(c->session, &submit.end), XR_SUCCESS);
   finish_session(*c);
   nlohmann::json j = read_json(dir + "/frame_000001.json");
   ASSERT_EQ(j["layers"].size(), 2u);

@@ -173,24 +173,10 @@ TEST_F(SimTest, OutOfRangeRectsAndBadLayersAreRejected) {
   ASSERT_EQ(xrWaitFrame(c->session, nullptr, &fs), XR_SUCCESS);
   ASSERT_EQ(xrBeginFrame(c->session, nullptr), XR_SUCCESS);
   for (auto& e : c->eyes) ASSERT_EQ(c->render_clear(e, {1, 1, 1, 1}), XR_SUCCESS) << c->failure;
-  std::array<XrCompositionLayerProjectionView, 2> pv{
-      {{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}}};
-  for (int e = 0; e < 2; ++e) {
-    pv[e].pose.orientation.w = 1;
-    pv[e].fov = {-0.5f, 0.5f, 0.5f, -0.5f};
-    pv[e].subImage.swapchain = c->eyes[e].handle;
-    pv[e].subImage.imageRect = {{0, 0}, {64, 48}};
-  }
-  XrCompositionLayerProjection layer{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
-  layer.space = c->local_space;
-  layer.viewCount = 2;
-  layer.views = pv.data();
-  const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<XrCompositionLayerBaseHeader*>(&layer)};
-  XrFrameEndInfo ei{XR_TYPE_FRAME_END_INFO};
-  ei.displayTime = fs.predictedDisplayTime;
-  ei.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
-  ei.layerCount = 1;
-  ei.layers = layers;
+  StereoFrameEnd submit(*c, fs.predictedDisplayTime, {{0, 0}, {64, 48}});
+  auto& pv = submit.views;
+  auto& layer = submit.projection;
+  auto& ei = submit.end;
   auto with_rect = [&](XrRect2Di r) {
     pv[1].subImage.imageRect = r;
     XrResult res = xrEndFrame(c->session, &ei);

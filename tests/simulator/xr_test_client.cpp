@@ -127,6 +127,27 @@ void set_env(const char* name, const std::string& value) {
   ::setenv(name, value.c_str(), 1);
 }
 
+StereoFrameEnd::StereoFrameEnd(const XrClient& client, XrTime display_time, XrRect2Di rect) {
+  for (int e = 0; e < 2; ++e) {
+    views[e].pose.orientation.w = 1;
+    views[e].fov = {-0.5f, 0.5f, 0.5f, -0.5f};
+    views[e].subImage.swapchain = client.eyes[e].handle;
+    views[e].subImage.imageRect = rect;
+  }
+  projection.space = client.local_space;
+  projection.viewCount = 2;
+  projection.views = views.data();
+  end.displayTime = display_time;
+  end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+  add_layer(reinterpret_cast<const XrCompositionLayerBaseHeader*>(&projection));
+}
+
+void StereoFrameEnd::add_layer(const XrCompositionLayerBaseHeader* layer) {
+  layers.push_back(layer);
+  end.layerCount = uint32_t(layers.size());
+  end.layers = layers.data();
+}
+
 std::string fresh_output_dir(const std::string& name) {
   const char* layers = std::getenv("XR_ENABLE_API_LAYERS");
   std::string dir =

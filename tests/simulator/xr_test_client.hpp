@@ -133,6 +133,24 @@ class XrClient {
   XrDebugUtilsMessengerEXT xr_messenger_ = XR_NULL_HANDLE;
 };
 
+/// A frame end submitted by hand: one projection layer over both eye swapchains of `client`
+/// (identity poses, tangents ±0.5, `rect` of each eye) in its local space, opaque blending. Tests
+/// change fields (a view's rect or `next` chain, the blend mode, the view count) and add layers
+/// before `xrEndFrame(session, &end)`. It points into itself, so it is neither copied nor moved.
+struct StereoFrameEnd {
+  StereoFrameEnd(const XrClient& client, XrTime display_time, XrRect2Di rect);
+  StereoFrameEnd(const StereoFrameEnd&) = delete;
+  StereoFrameEnd& operator=(const StereoFrameEnd&) = delete;
+  /// Appends `layer` (owned by the caller, alive until the frame ends) after the projection.
+  void add_layer(const XrCompositionLayerBaseHeader* layer);
+
+  std::array<XrCompositionLayerProjectionView, 2> views{
+      {{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}}};
+  XrCompositionLayerProjection projection{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+  std::vector<const XrCompositionLayerBaseHeader*> layers;
+  XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+};
+
 /// Decoded PNG: 8-bit RGB or 16-bit grey (samples in host order).
 struct PngImage {
   uint32_t width = 0, height = 0;

@@ -117,10 +117,16 @@ inline std::string quat_text(const glm::quat& q) {
 }
 
 /// One headless walkthrough on the simulator (Oculus Touch profile, OpenXR core validation and
-/// the app's Vulkan validation on, fast pacing), driven by a path script.
+/// the app's Vulkan validation on, fast pacing), driven by a path script. `exe` and
+/// `simulator_manifest` default to the test build's (WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST).
 struct ScriptedRun {
-  std::string exe;                  ///< the wifixr executable
-  std::string simulator_manifest;   ///< the simulator runtime's JSON manifest
+#if defined(WIFIXR_EXE) && defined(WIFIXR_SIMULATOR_MANIFEST)
+  std::string exe = WIFIXR_EXE;
+  std::string simulator_manifest = WIFIXR_SIMULATOR_MANIFEST;
+#else
+  std::string exe;                 ///< the wifixr executable
+  std::string simulator_manifest;  ///< the simulator runtime's JSON manifest
+#endif
   std::filesystem::path dir;        ///< run.log, trace.jsonl, captures/, core_validation.txt go here
   std::filesystem::path scene;      ///< scene.json
   std::filesystem::path path_file;  ///< the simulator's path script

@@ -109,8 +109,6 @@ class RenderScale : public ::testing::Test {
   static WalkRun run(const std::string& name, const std::string& path, int frames, std::vector<int> captures,
                      const std::string& args, const std::string& env = "") {
     wifixr::test::ScriptedRun r;
-    r.exe = WIFIXR_EXE;
-    r.simulator_manifest = WIFIXR_SIMULATOR_MANIFEST;
     r.dir = dir_ / name;
     fs::create_directories(r.dir);
     r.scene = dir_ / "campus" / "scene.json";

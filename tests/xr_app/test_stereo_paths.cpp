@@ -27,8 +27,6 @@ using WalkRun = wifixr::test::ScriptedResult;
 
 WalkRun run_walk(const fs::path& dir, const std::string& stereo) {
   wifixr::test::ScriptedRun r;
-  r.exe = WIFIXR_EXE;
-  r.simulator_manifest = WIFIXR_SIMULATOR_MANIFEST;
   r.dir = dir / stereo;
   fs::create_directories(r.dir);
   r.scene = dir / "campus" / "scene.json";

@@ -117,16 +117,13 @@ class XrPanel : public test::VulkanTest {
            << " left.menu=" << (f == kShowFrame || f == kHideFrame ? 1 : 0)
            << " right.trigger=" << (f >= kPullFrame && f < kReleaseFrame ? 1 : 0) << "\n";
     path.close();
-    const auto run = test::run_scripted_walkthrough({WIFIXR_EXE,
-                                                     WIFIXR_SIMULATOR_MANIFEST,
-                                                     dir_,
-                                                     campus / "scene.json",
-                                                     dir_ / "panel.txt",
-                                                     kEye,
-                                                     kFrames,
-                                                     {kBefore, kPanelBefore, kPanelAfter, kAfter},
-                                                     "",
-                                                     ""});
+    const auto run =
+        test::run_scripted_walkthrough({.dir = dir_,
+                                        .scene = campus / "scene.json",
+                                        .path_file = dir_ / "panel.txt",
+                                        .eye_px = kEye,
+                                        .frames = kFrames,
+                                        .capture_frames = {kBefore, kPanelBefore, kPanelAfter, kAfter}});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }

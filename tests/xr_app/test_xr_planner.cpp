@@ -281,16 +281,14 @@ class XrPlanner : public test::VulkanTest {
            << "\n";
     }
     path.close();
-    const auto run = test::run_scripted_walkthrough({WIFIXR_EXE,
-                                                     WIFIXR_SIMULATOR_MANIFEST,
-                                                     dir_,
-                                                     campus_ / "scene.json",
-                                                     dir_ / "planner.txt",
-                                                     kEye,
-                                                     int(steps.size()),
-                                                     {kBase, kMarkersOn, kMarkersOff, kAfter},
-                                                     "",
-                                                     "--planner-in-frame"});
+    const auto run =
+        test::run_scripted_walkthrough({.dir = dir_,
+                                        .scene = campus_ / "scene.json",
+                                        .path_file = dir_ / "planner.txt",
+                                        .eye_px = kEye,
+                                        .frames = int(steps.size()),
+                                        .capture_frames = {kBase, kMarkersOn, kMarkersOff, kAfter},
+                                        .extra_args = "--planner-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }

@@ -144,17 +144,16 @@ class XrPtfPanel : public ::testing::Test {
            << " left.menu=" << menu << " right.trigger=" << trigger << "\n";
     }
     path.close();
-    const auto run = test::run_scripted_walkthrough(
-        {WIFIXR_EXE,
-         WIFIXR_SIMULATOR_MANIFEST,
-         dir_,
-         campus / "scene-ptf.json",
-         dir_ / "path.txt",
-         kEye,
-         kFrames,
-         {kC0, kC1, kC2, kC3, kP0, kP1},
-         "WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() + " WIFIXR_PTF_VALUES=" + values_file().string(),
-         "--ptf-in-frame"});
+    const auto run =
+        test::run_scripted_walkthrough({.dir = dir_,
+                                        .scene = campus / "scene-ptf.json",
+                                        .path_file = dir_ / "path.txt",
+                                        .eye_px = kEye,
+                                        .frames = kFrames,
+                                        .capture_frames = {kC0, kC1, kC2, kC3, kP0, kP1},
+                                        .extra_env = "WIFIXR_PTF_CACHE=" + (dir_ / "cache").string() +
+                                                     " WIFIXR_PTF_VALUES=" + values_file().string(),
+                                        .extra_args = "--ptf-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
   }
