@@ -34,6 +34,20 @@ function(wifixr_test name)
   endif()
 endfunction()
 
+# wifixr_app_test(NAME SOURCES ... [LIBS ...]): a test of the real `wifixr` on the simulator
+# runtime, in one process (label xr), built after both and told where they are (WIFIXR_EXE,
+# WIFIXR_SIMULATOR_MANIFEST). Nothing when the simulator is not built.
+function(wifixr_app_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT TARGET wifixr_simulator)
+    return()
+  endif()
+  wifixr_test(${name} ONE_PROCESS SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS xr)
+  add_dependencies(${name} wifixr wifixr_simulator)
+  target_compile_definitions(${name} PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
+    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+endfunction()
+
 # Configuring without Eigen stops at once, naming what needs it (it was found QUIET, and the build
 # failed later in biharmonic.cpp).
 add_test(NAME build.eigen_required

@@ -7,23 +7,13 @@ add_dependencies(cli_tests wifixr)
 target_compile_definitions(cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 
 # CI stereo frame checks: the walkthrough on the simulator, headless, scripted; captures checked.
-if(TARGET wifixr_simulator)
-  wifixr_test(stereo_walk_tests ONE_PROCESS
-    SOURCES test_stereo_walk.cpp
-    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(stereo_walk_tests wifixr wifixr_simulator)
-  target_compile_definitions(stereo_walk_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+wifixr_app_test(stereo_walk_tests
+  SOURCES test_stereo_walk.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
-  wifixr_test(stereo_path_tests ONE_PROCESS
-    SOURCES test_stereo_paths.cpp
-    LIBS PkgConfig::STB nlohmann_json::nlohmann_json
-    LABELS xr)
-  add_dependencies(stereo_path_tests wifixr wifixr_simulator)
-  target_compile_definitions(stereo_path_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
-endif()
+wifixr_app_test(stereo_path_tests
+  SOURCES test_stereo_paths.cpp
+  LIBS PkgConfig::STB nlohmann_json::nlohmann_json)
 
 # `--render-scale` and the automatic render scale's decisions, on synthetic frame times.
 wifixr_test(frame_budget_tests
@@ -32,30 +22,18 @@ wifixr_test(frame_budget_tests
   LABELS unit)
 
 # The frame budget on the simulator: fixed and automatic render scales, submitted rects, captures.
-if(TARGET wifixr_simulator)
-  wifixr_test(render_scale_tests ONE_PROCESS
-    SOURCES test_render_scale.cpp
-    LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(render_scale_tests wifixr wifixr_simulator)
-  target_compile_definitions(render_scale_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
-endif()
+wifixr_app_test(render_scale_tests
+  SOURCES test_render_scale.cpp
+  LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 wifixr_test(locomotion_tests
   SOURCES test_locomotion.cpp
   LIBS wifixr_app wifixr_test_support
   LABELS unit)
 
-if(TARGET wifixr_simulator)
-  wifixr_test(xr_locomotion_tests ONE_PROCESS
-    SOURCES test_xr_locomotion.cpp
-    LIBS wifixr_assets nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(xr_locomotion_tests wifixr wifixr_simulator)
-  target_compile_definitions(xr_locomotion_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
-endif()
+wifixr_app_test(xr_locomotion_tests
+  SOURCES test_xr_locomotion.cpp
+  LIBS wifixr_assets nlohmann_json::nlohmann_json glm::glm)
 
 # The in-VR panel: pointer geometry, PanelUi through synthetic ImGui input, probe values.
 wifixr_test(panel_tests
@@ -69,35 +47,19 @@ wifixr_test(panel_gpu_tests
   LABELS gpu)
 
 # Panel end to end on the simulator (core validation + Vulkan validation on).
-if(TARGET wifixr_simulator)
-  wifixr_test(xr_panel_tests ONE_PROCESS
-    SOURCES test_xr_panel.cpp
-    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(xr_panel_tests wifixr wifixr_simulator)
-  target_compile_definitions(xr_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
+wifixr_app_test(xr_panel_tests
+  SOURCES test_xr_panel.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
-  # The Planner tab on the simulator: AP markers, what-ifs into the volume, metrics, refusals.
-  wifixr_test(xr_planner_tests ONE_PROCESS
-    SOURCES test_xr_planner.cpp
-    LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(xr_planner_tests wifixr wifixr_simulator)
-  target_compile_definitions(xr_planner_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
-endif()
+# The Planner tab on the simulator: AP markers, what-ifs into the volume, metrics, refusals.
+wifixr_app_test(xr_planner_tests
+  SOURCES test_xr_planner.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 # The panel's "PTF files" tab end to end on the simulator: slider, PTF switch, error text.
-if(TARGET wifixr_simulator)
-  wifixr_test(xr_ptf_panel_tests ONE_PROCESS
-    SOURCES test_xr_ptf_panel.cpp
-    LIBS wifixr_app PkgConfig::STB nlohmann_json::nlohmann_json glm::glm
-    LABELS xr)
-  add_dependencies(xr_ptf_panel_tests wifixr wifixr_simulator)
-  target_compile_definitions(xr_ptf_panel_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
-    WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")
-endif()
+wifixr_app_test(xr_ptf_panel_tests
+  SOURCES test_xr_ptf_panel.cpp
+  LIBS wifixr_app PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 # Bad input (issue 22): special, oversized and deeply nested files, --frames 0, report snapshot
 # sizes; each run under a timeout so a hang fails instead of blocking.
