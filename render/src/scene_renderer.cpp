@@ -13,6 +13,7 @@
 #include "mesh_frag.spv.h"
 #include "mesh_vert.spv.h"
 #include "render/descriptors.hpp"
+#include "render/dynamic_rendering.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_frag.spv.h"
@@ -236,31 +237,13 @@ void SceneRenderer::record(FrameRing& frames, std::span<const View> views, const
       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
       target.layers);
 
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = target.color_view;
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = target.depth_view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  depth.clearValue.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, target.extent};
-  ri.layerCount = 1;  // with multiview the view mask picks the layers
-  ri.viewMask = multiview ? (1u << views.size()) - 1 : 0;
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachments = &color;
-  ri.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &ri);
-
-  const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, target.extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  VkClearValue black{}, far{};
+  black.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+  far.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
+  const auto color = cleared_attachment(target.color_view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, black);
+  const auto depth = cleared_attachment(target.depth_view, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
+  begin_rendering(cmd, target.extent, color, &depth, multiview ? (1u << views.size()) - 1 : 0);
+  set_viewport_and_scissor(cmd, target.extent);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 1,
                           &offset);
 

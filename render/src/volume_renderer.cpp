@@ -11,6 +11,7 @@
 #include "common/panic.hpp"
 #include "frame_uniforms.hpp"
 #include "render/descriptors.hpp"
+#include "render/dynamic_rendering.hpp"
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_vert.spv.h"
@@ -756,33 +757,19 @@ void VolumeRenderer::record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet s
       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   transition_image(cmd, shells.coverage.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, depth_rw, tests, depth_rw, 1, views);
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shell_layout_.get(), 0, 1, &set,
                           std::uint32_t(offsets.size()), offsets.data());
   for (std::uint32_t view = 0; view < views; ++view) {
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = shells.interval_layer[view].get();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{1e30f, 1e30f, 0.0f, 0.0f}};  // no entry, no exit
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shells.coverage_layer[view].get();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {0.0f, 0};  // not covered
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, extent};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color;
-    ri.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &ri);
+    VkClearValue no_interval{}, not_covered{};
+    no_interval.color = {{1e30f, 1e30f, 0.0f, 0.0f}};  // no entry, no exit
+    not_covered.depthStencil = {0.0f, 0};
+    const auto color = cleared_attachment(shells.interval_layer[view].get(),
+                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, no_interval);
+    const auto depth = cleared_attachment(shells.coverage_layer[view].get(),
+                                          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, not_covered);
+    begin_rendering(cmd, extent, color, &depth);
     if (boxes.count > 0) {
-      vkCmdSetViewport(cmd, 0, 1, &viewport);
-      vkCmdSetScissor(cmd, 0, 1, &scissor);
+      set_viewport_and_scissor(cmd, extent);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shell_prepass_.get());
       const std::int32_t view_index = std::int32_t(view);
       vkCmdPushConstants(cmd, shell_layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -903,30 +890,14 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
   }
 
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = target.color_view;
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, target.extent};
-  ri.layerCount = 1;
-  ri.viewMask = nviews > 1 ? (1u << nviews) - 1 : 0;
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachments = &color;
-  VkRenderingAttachmentInfo coverage{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  if (shells) {
-    coverage.imageView = shells->coverage.view();
-    coverage.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    coverage.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    coverage.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    ri.pDepthAttachment = &coverage;
-  }
-  vkCmdBeginRendering(cmd, &ri);
-  const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, target.extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  const auto color = loaded_attachment(target.color_view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo coverage{};
+  if (shells)
+    coverage = loaded_attachment(shells->coverage.view(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                 VK_ATTACHMENT_STORE_OP_DONT_CARE);
+  begin_rendering(cmd, target.extent, color, shells ? &coverage : nullptr,
+                  nviews > 1 ? (1u << nviews) - 1 : 0);
+  set_viewport_and_scissor(cmd, target.extent);
   if (options_.compute) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_layout_.get(), 0, 1,
                             &composite_set, 0, nullptr);
