@@ -2,7 +2,8 @@
 
 namespace wifixr::render {
 
-VkRenderingAttachmentInfo loaded_attachment(VkImageView view, VkImageLayout layout, VkAttachmentStoreOp store) {
+VkRenderingAttachmentInfo loaded_attachment(VkImageView view, VkImageLayout layout,
+                                            VkAttachmentStoreOp store) {
   VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   a.imageView = view;
   a.imageLayout = layout;

@@ -138,6 +138,18 @@ struct WrongType {
   const char* expected;  // substring of the message
 };
 
+// The valid manifest with one field set to each case's value is refused with its message.
+template <std::size_t N>
+void expect_each_rejected(const fs::path& dir, const WrongType (&cases)[N]) {
+  for (const auto& c : cases) {
+    json j = valid_manifest();
+    j[json::json_pointer(c.pointer)] = c.value;
+    auto m = load_manifest(write_manifest_json(dir, j));
+    ASSERT_FALSE(m.ok()) << c.pointer << " = " << c.value.dump() << " was accepted";
+    EXPECT_NE(m.error().message().find(c.expected), std::string::npos) << m.error().message();
+  }
+}
+
 TEST(Manifest, WrongTypeNamesTheFieldAndTheTypes) {
   const fs::path dir = test::scratch_dir();
   const WrongType cases[] = {
@@ -160,13 +172,7 @@ TEST(Manifest, WrongTypeNamesTheFieldAndTheTypes) {
       {"/layers", 5, "layers: expected a string, got number"},
       {"/ptf", json::array(), "ptf: expected an object, got array"},
   };
-  for (const auto& c : cases) {
-    json j = valid_manifest();
-    j[json::json_pointer(c.pointer)] = c.value;
-    auto m = load_manifest(write_manifest_json(dir, j));
-    ASSERT_FALSE(m.ok()) << c.pointer << " = " << c.value.dump() << " was accepted";
-    EXPECT_NE(m.error().message().find(c.expected), std::string::npos) << m.error().message();
-  }
+  expect_each_rejected(dir, cases);
 }
 
 TEST(Manifest, BadValuesAreRejectedWithTheField) {
@@ -184,13 +190,7 @@ TEST(Manifest, BadValuesAreRejectedWithTheField) {
       {"/buildings/glft", "typo.glb", "buildings.glft: unknown field"},
       {"/bulidings", json::object(), "bulidings: unknown field"},
   };
-  for (const auto& c : cases) {
-    json j = valid_manifest();
-    j[json::json_pointer(c.pointer)] = c.value;
-    auto m = load_manifest(write_manifest_json(dir, j));
-    ASSERT_FALSE(m.ok()) << c.pointer << " = " << c.value.dump() << " was accepted";
-    EXPECT_NE(m.error().message().find(c.expected), std::string::npos) << m.error().message();
-  }
+  expect_each_rejected(dir, cases);
 }
 
 TEST(Manifest, InvalidJsonGivesLineAndColumn) {

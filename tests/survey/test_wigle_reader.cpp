@@ -387,79 +387,6 @@ fs::path write_big(const char* name, const std::string& middle) {
   return p;
 }
 
-void expect_same(const Survey& a, const Survey& b) {
-  ASSERT_EQ(a.samples.size(), b.samples.size());
-  for (std::size_t i = 0; i < a.samples.size(); ++i) {
-    ASSERT_EQ(a.samples[i].bssid, b.samples[i].bssid) << i;
-    ASSERT_EQ(a.samples[i].line, b.samples[i].line) << i;
-    ASSERT_EQ(a.samples[i].ssid, b.samples[i].ssid) << i;
-    ASSERT_EQ(a.samples[i].rssi_dbm, b.samples[i].rssi_dbm) << i;
-    ASSERT_EQ(a.samples[i].lat_deg, b.samples[i].lat_deg) << i;
-    ASSERT_EQ(a.samples[i].time_unix_s, b.samples[i].time_unix_s) << i;
-  }
-  EXPECT_EQ(a.stats.rows, b.stats.rows);
-  EXPECT_EQ(a.stats.kept, b.stats.kept);
-  EXPECT_EQ(a.stats.rejected, b.stats.rejected);
-  EXPECT_EQ(a.stats.non_wifi_by_type, b.stats.non_wifi_by_type);
-  EXPECT_EQ(a.stats.bytes, b.stats.bytes);
-  ASSERT_EQ(a.stats.examples.size(), b.stats.examples.size());
-  for (std::size_t i = 0; i < a.stats.examples.size(); ++i) {
-    EXPECT_EQ(a.stats.examples[i].where, b.stats.examples[i].where);
-    EXPECT_EQ(a.stats.examples[i].reason, b.stats.examples[i].reason);
-  }
-}
-
-}  // namespace
-
-TEST(WigleReader, TwoThreadParseEqualsOneThread) {
-  const fs::path p = write_big("survey_big.csv", "");
-  SurveyReadOptions one, two;
-  one.threads = 1;
-  two.parallel_min_bytes = 1;
-  one.max_examples = two.max_examples = 100000;
-  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
-  auto a = read_surveys({p}, one);
-  auto b = read_surveys({p}, two);
-  ASSERT_TRUE(a.ok() && b.ok());
-  EXPECT_EQ(a->stats.rows, 60000u);
-  EXPECT_EQ(a->stats.kept, 60000u - 3 * 1200u);
-  EXPECT_EQ(a->stats.rejected.at("rssi_out_of_range"), 1200u);
-  EXPECT_EQ(a->samples.back().line, 60002u);
-  expect_same(a.value(), b.value());
-  fs::remove(p);
-}
-
-TEST(WigleReader, SplitInsideAQuotedFieldIsFinishedByTheNextChunk) {
-  std::string ssid = "\"";
-  for (int k = 0; k < 1000; ++k) ssid += "line " + std::to_string(k) + " of a long quoted SSID\n";
-  ssid += "\"";
-  const std::string middle =
-      "aa:bb:cc:dd:ee:ff," + ssid + ",[ESS],2022-03-14 15:00:00,6,2437,-50,38.98,-76.94,30,5,,,WIFI\n";
-  const fs::path p = write_big("survey_big_quote.csv", middle);
-  SurveyReadOptions one, two;
-  one.threads = 1;
-  two.parallel_min_bytes = 1;
-  one.max_examples = two.max_examples = 100000;
-  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
-  auto a = read_surveys({p}, one);
-  auto b = read_surveys({p}, two);
-  ASSERT_TRUE(a.ok() && b.ok());
-  EXPECT_EQ(a->stats.rows, 60001u);
-  EXPECT_EQ(a->stats.rejected.count("csv_error"), 0u);
-  bool found = false;
-  for (const auto& s : b->samples) found = found || (s.bssid == 0xaabbccddeeffull && s.ssid.size() > 30000);
-  EXPECT_TRUE(found);
-  expect_same(a.value(), b.value());
-  fs::remove(p);
-}
-
-namespace {
-
-std::string file_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Every field of every sample, every count and every example (with its file:line) equal.
 void expect_identical(const Survey& a, const Survey& b, const std::string& what) {
   SCOPED_TRACE(what);
@@ -488,6 +415,57 @@ void expect_identical(const Survey& a, const Survey& b, const std::string& what)
     EXPECT_EQ(a.stats.examples[i].reason, b.stats.examples[i].reason);
   }
   EXPECT_EQ(format_summary(a), format_summary(b));
+}
+
+}  // namespace
+
+TEST(WigleReader, TwoThreadParseEqualsOneThread) {
+  const fs::path p = write_big("survey_big.csv", "");
+  SurveyReadOptions one, two;
+  one.threads = 1;
+  two.parallel_min_bytes = 1;
+  one.max_examples = two.max_examples = 100000;
+  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
+  auto a = read_surveys({p}, one);
+  auto b = read_surveys({p}, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stats.rows, 60000u);
+  EXPECT_EQ(a->stats.kept, 60000u - 3 * 1200u);
+  EXPECT_EQ(a->stats.rejected.at("rssi_out_of_range"), 1200u);
+  EXPECT_EQ(a->samples.back().line, 60002u);
+  expect_identical(a.value(), b.value(), "");
+  fs::remove(p);
+}
+
+TEST(WigleReader, SplitInsideAQuotedFieldIsFinishedByTheNextChunk) {
+  std::string ssid = "\"";
+  for (int k = 0; k < 1000; ++k) ssid += "line " + std::to_string(k) + " of a long quoted SSID\n";
+  ssid += "\"";
+  const std::string middle =
+      "aa:bb:cc:dd:ee:ff," + ssid + ",[ESS],2022-03-14 15:00:00,6,2437,-50,38.98,-76.94,30,5,,,WIFI\n";
+  const fs::path p = write_big("survey_big_quote.csv", middle);
+  SurveyReadOptions one, two;
+  one.threads = 1;
+  two.parallel_min_bytes = 1;
+  one.max_examples = two.max_examples = 100000;
+  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
+  auto a = read_surveys({p}, one);
+  auto b = read_surveys({p}, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stats.rows, 60001u);
+  EXPECT_EQ(a->stats.rejected.count("csv_error"), 0u);
+  bool found = false;
+  for (const auto& s : b->samples) found = found || (s.bssid == 0xaabbccddeeffull && s.ssid.size() > 30000);
+  EXPECT_TRUE(found);
+  expect_identical(a.value(), b.value(), "");
+  fs::remove(p);
+}
+
+namespace {
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace
