@@ -335,6 +335,18 @@ class XrPlanner : public test::VulkanTest {
     return std::stod(m[1]);
   }
 
+  // The what-if the scripted walk adds: "planned1" on channel 6 (20 dBm) where the laser met the
+  // ground.
+  static assets::WhatIf scripted_virtual_ap() {
+    assets::WhatIf add;
+    add.kind = assets::WhatIf::Kind::kAddAp;
+    add.ssid = "planned1";
+    add.channel = 6;
+    add.tx_power_dbm = 20.0;
+    add.position_m = {probe_.x, probe_.y};
+    return add;
+  }
+
   static fs::path dir_, campus_;
   static int exit_code_;
   static std::string log_;
@@ -413,13 +425,7 @@ TEST_F(XrPlanner, AVirtualApAndADisabledNetworkChangeTheNextCapturesAsThePlanner
   ASSERT_EQ(exit_code_, 0) << log_;
   app::PlannerSession expected(*scene_, volume_->layers);
   ASSERT_TRUE(expected.ensure());
-  assets::WhatIf add;
-  add.kind = assets::WhatIf::Kind::kAddAp;
-  add.ssid = "planned1";
-  add.channel = 6;
-  add.tx_power_dbm = 20.0;
-  add.position_m = {probe_.x, probe_.y};
-  ASSERT_TRUE(expected.apply(add)) << expected.message();
+  ASSERT_TRUE(expected.apply(scripted_virtual_ap())) << expected.message();
   ASSERT_TRUE(expected.apply_text("disable alpha/ch6")) << expected.message();
   auto after_layers = expected.take_volume_layers();
   ASSERT_TRUE(after_layers);
@@ -470,12 +476,7 @@ TEST_F(XrPlanner, TheMetricsShownChangeAsTheFieldsSay) {
   EXPECT_EQ(co_dis, 0.0);
   app::PlannerSession expected(*scene_, volume_->layers);
   ASSERT_TRUE(expected.ensure());
-  assets::WhatIf add;
-  add.kind = assets::WhatIf::Kind::kAddAp;
-  add.ssid = "planned1";
-  add.channel = 6;
-  add.position_m = {probe_.x, probe_.y};
-  ASSERT_TRUE(expected.apply(add));
+  ASSERT_TRUE(expected.apply(scripted_virtual_ap())) << expected.message();
   const assets::BakedLayers& with_virtual = *expected.layers();
   const float* virt = with_virtual.values(2);
   double only_alpha = 0;
