@@ -339,7 +339,7 @@ bool action_pose(const Session& s, const Action& a, XrPath subaction, XrPosef& p
 XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info, XrActionSet* out) {
   return SIM_GUARD("xrCreateActionSet") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
+    Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = check_names(info->actionSetName, info->localizedActionSetName); r != XR_SUCCESS)
@@ -416,7 +416,7 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
                                              const XrInteractionProfileSuggestedBinding* info) {
   return SIM_GUARD("xrSuggestInteractionProfileBindings") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
+    Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) ||
         info->countSuggestedBindings == 0 || !info->suggestedBindings)
@@ -452,7 +452,7 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
 XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
   return SIM_GUARD("xrAttachSessionActionSets") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
         !info->actionSets)
@@ -476,7 +476,7 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
                                         XrInteractionProfileState* state) {
   return SIM_GUARD("xrGetCurrentInteractionProfile") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_INTERACTION_PROFILE_STATE)) return XR_ERROR_VALIDATION_FAILURE;
     std::string p;
@@ -494,7 +494,7 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
 XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
   return SIM_GUARD("xrSyncActions") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
         (info->countActiveActionSets > 0 && !info->activeActionSets))
@@ -530,7 +530,7 @@ XrResult get_action_state(const char* fn, XrSession session, const XrActionState
                           XrStructureType state_type, XrActionType action_type, Current current) {
   return SIM_GUARD(fn) {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, state_type)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = nullptr;
@@ -572,7 +572,7 @@ XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo*
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
   return SIM_GUARD("xrGetActionStatePose") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_ACTION_STATE_POSE)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = nullptr;
@@ -587,7 +587,7 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSource
                                           uint32_t capacity, uint32_t* count, XrPath* sources) {
   return SIM_GUARD("xrEnumerateBoundSourcesForAction") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = lookup<Action>(raw(info->action), ObjType::kAction);
@@ -609,7 +609,7 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
                                        uint32_t capacity, uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetInputSourceLocalizedName") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
     const XrInputSourceLocalizedNameFlags known = XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT |
@@ -653,7 +653,7 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
                                const XrHapticBaseHeader* haptic) {
   return SIM_GUARD("xrApplyHapticFeedback") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO) || bad_struct(haptic, XR_TYPE_HAPTIC_VIBRATION))
       return XR_ERROR_VALIDATION_FAILURE;
@@ -670,7 +670,7 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
   return SIM_GUARD("xrStopHapticFeedback") {
     (void)lock;
-    Session* s = lookup<Session>(raw(session), ObjType::kSession);
+    Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO)) return XR_ERROR_VALIDATION_FAILURE;
     Action* a = lookup<Action>(raw(info->action), ObjType::kAction);

@@ -13,10 +13,6 @@
 namespace wifixr::sim {
 namespace {
 
-Session* get_session(XrSession h) {
-  return lookup<Session>(raw(h), ObjType::kSession);
-}
-
 XrDuration period_ns(const Session& s) {
   return XrDuration(std::llround(1e9 / s.instance->config.refresh_hz));
 }
@@ -72,8 +68,7 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if ((info && info->type != XR_TYPE_FRAME_WAIT_INFO) || bad_struct(state, XR_TYPE_FRAME_STATE))
       return XR_ERROR_VALIDATION_FAILURE;
-    if (s->lost) return XR_ERROR_SESSION_LOST;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
     // A second wait blocks until the previous waited frame has begun (spec: xrWaitFrame).
     s->frame_cv.wait(lock, [&] { return s->waits_pending == 0 || !s->running; });
     if (!get_session(session) || !s->running) return XR_ERROR_SESSION_NOT_RUNNING;
@@ -115,8 +110,7 @@ XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (info && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
-    if (s->lost) return XR_ERROR_SESSION_LOST;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
     if (s->waits_pending == 0) return XR_ERROR_CALL_ORDER_INVALID;
     s->waits_pending = 0;
     s->frame_cv.notify_all();
@@ -133,8 +127,7 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_FRAME_END_INFO)) return XR_ERROR_VALIDATION_FAILURE;
-    if (s->lost) return XR_ERROR_SESSION_LOST;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
     if (!s->frame_begun) return XR_ERROR_CALL_ORDER_INVALID;
     if (info->displayTime <= 0) return XR_ERROR_TIME_INVALID;
     if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE)

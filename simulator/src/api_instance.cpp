@@ -14,10 +14,6 @@ constexpr XrSystemId kSystemId = 1;
 constexpr const char* kVkInstanceExtsWindow[] = {"VK_KHR_surface", "VK_KHR_xlib_surface"};
 constexpr const char* kVkDeviceExtsWindow[] = {"VK_KHR_swapchain"};
 
-Instance* get_instance(XrInstance h) {
-  return lookup<Instance>(raw(h), ObjType::kInstance);
-}
-
 XrResult check_system(XrSystemId id) {
   return id == kSystemId ? XR_SUCCESS : XR_ERROR_SYSTEM_INVALID;
 }

@@ -12,9 +12,6 @@
 namespace wifixr::sim {
 namespace {
 
-Session* get_session(XrSession h) {
-  return lookup<Session>(raw(h), ObjType::kSession);
-}
 Swapchain* get_swapchain(XrSwapchain h) {
   return lookup<Swapchain>(raw(h), ObjType::kSwapchain);
 }
@@ -103,7 +100,7 @@ bool submit_one_shot(Session& s, const std::function<void(VkCommandBuffer)>& rec
 XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, XrSession* out) {
   return SIM_GUARD("xrCreateSession") {
     (void)lock;
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
+    Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_CREATE_INFO) || !out || info->createFlags != 0)
       return XR_ERROR_VALIDATION_FAILURE;
@@ -211,8 +208,7 @@ XrResult xrEndSession(XrSession session) {
     (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (s->lost) return XR_ERROR_SESSION_LOST;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
     if (s->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
     if (s->capture) s->capture->drain();
     s->running = false;
@@ -235,8 +231,7 @@ XrResult xrRequestExitSession(XrSession session) {
     (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (s->lost) return XR_ERROR_SESSION_LOST;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
     begin_exit(*s);
     return XR_SUCCESS;
   }

@@ -42,7 +42,7 @@ XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoid
     std::string_view n(name);
     const bool pre_instance = n == "xrEnumerateInstanceExtensionProperties" ||
                               n == "xrEnumerateApiLayerProperties" || n == "xrCreateInstance";
-    Instance* inst = lookup<Instance>(raw(instance), ObjType::kInstance);
+    Instance* inst = get_instance(instance);
     if (instance == XR_NULL_HANDLE) {
       if (!pre_instance && n != "xrGetInstanceProcAddr") return XR_ERROR_HANDLE_INVALID;
     } else if (!inst) {

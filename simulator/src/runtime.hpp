@@ -214,6 +214,17 @@ template <class H>
 uint64_t raw(H h) {
   return reinterpret_cast<uint64_t>(h);
 }
+/// The live instance behind `h`; nullptr when it is none.
+inline Instance* get_instance(XrInstance h) {
+  return lookup<Instance>(raw(h), ObjType::kInstance);
+}
+/// The live session behind `h`; nullptr when it is none.
+inline Session* get_session(XrSession h) {
+  return lookup<Session>(raw(h), ObjType::kSession);
+}
+/// For calls that need a running session: XR_ERROR_SESSION_LOST, then
+/// XR_ERROR_SESSION_NOT_RUNNING, else XR_SUCCESS (the spec's order of the two).
+inline XrResult check_running(const Session& s);
 
 // Paths are process-wide (XrPath values stay valid for the instance's life; we never reuse them).
 XrPath intern_path(const std::string& s);
@@ -265,5 +276,10 @@ XrResult two_call(uint32_t capacity, uint32_t* count, T* out, const std::vector<
 
 /// Two-call idiom for a string (count includes the terminating NUL).
 XrResult two_call_string(uint32_t capacity, uint32_t* count, char* out, const std::string& s);
+
+inline XrResult check_running(const Session& s) {
+  if (s.lost) return XR_ERROR_SESSION_LOST;
+  return s.running ? XR_SUCCESS : XR_ERROR_SESSION_NOT_RUNNING;
+}
 
 }  // namespace wifixr::sim
