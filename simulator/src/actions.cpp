@@ -338,7 +338,6 @@ bool action_pose(const Session& s, const Action& a, XrPath subaction, XrPosef& p
 
 XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info, XrActionSet* out) {
   return SIM_GUARD("xrCreateActionSet") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SET_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
@@ -366,7 +365,6 @@ XrResult xrDestroyActionSet(XrActionSet action_set) {
 
 XrResult xrCreateAction(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* out) {
   return SIM_GUARD("xrCreateAction") {
-    (void)lock;
     ActionSet* set = lookup<ActionSet>(raw(action_set), ObjType::kActionSet);
     if (!set) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
@@ -415,7 +413,6 @@ XrResult xrDestroyAction(XrAction action) {
 XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
                                              const XrInteractionProfileSuggestedBinding* info) {
   return SIM_GUARD("xrSuggestInteractionProfileBindings") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING) ||
@@ -451,7 +448,6 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
 
 XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
   return SIM_GUARD("xrAttachSessionActionSets") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
@@ -475,7 +471,6 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
 XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
                                         XrInteractionProfileState* state) {
   return SIM_GUARD("xrGetCurrentInteractionProfile") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_INTERACTION_PROFILE_STATE)) return XR_ERROR_VALIDATION_FAILURE;
@@ -493,7 +488,6 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
 
 XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
   return SIM_GUARD("xrSyncActions") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
@@ -529,7 +523,6 @@ template <class State, class Current>
 XrResult get_action_state(const char* fn, XrSession session, const XrActionStateGetInfo* info, State* state,
                           XrStructureType state_type, XrActionType action_type, Current current) {
   return SIM_GUARD(fn) {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, state_type)) return XR_ERROR_VALIDATION_FAILURE;
@@ -571,7 +564,6 @@ XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo*
 
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
   return SIM_GUARD("xrGetActionStatePose") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(state, XR_TYPE_ACTION_STATE_POSE)) return XR_ERROR_VALIDATION_FAILURE;
@@ -586,7 +578,6 @@ XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* inf
 XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSourcesForActionEnumerateInfo* info,
                                           uint32_t capacity, uint32_t* count, XrPath* sources) {
   return SIM_GUARD("xrEnumerateBoundSourcesForAction") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO)) return XR_ERROR_VALIDATION_FAILURE;
@@ -608,7 +599,6 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSource
 XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
                                        uint32_t capacity, uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetInputSourceLocalizedName") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO)) return XR_ERROR_VALIDATION_FAILURE;
@@ -652,7 +642,6 @@ XrResult xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLoc
 XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
                                const XrHapticBaseHeader* haptic) {
   return SIM_GUARD("xrApplyHapticFeedback") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO) || bad_struct(haptic, XR_TYPE_HAPTIC_VIBRATION))
@@ -669,7 +658,6 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
 
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
   return SIM_GUARD("xrStopHapticFeedback") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_HAPTIC_ACTION_INFO)) return XR_ERROR_VALIDATION_FAILURE;

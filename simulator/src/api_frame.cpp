@@ -106,7 +106,6 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
 
 XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
   return SIM_GUARD("xrBeginFrame") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (info && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
@@ -123,7 +122,6 @@ XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
 
 XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
   return SIM_GUARD("xrEndFrame") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_FRAME_END_INFO)) return XR_ERROR_VALIDATION_FAILURE;

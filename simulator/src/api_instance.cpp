@@ -90,7 +90,6 @@ const std::vector<ExtensionInfo>& supported_extensions() {
 
 XrResult xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count, XrApiLayerProperties* props) {
   return SIM_GUARD("xrEnumerateApiLayerProperties") {
-    (void)lock;
     (void)props;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
     (void)capacity;
@@ -103,7 +102,6 @@ XrResult xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count, XrApi
 XrResult xrEnumerateInstanceExtensionProperties(const char* layer, uint32_t capacity, uint32_t* count,
                                                 XrExtensionProperties* props) {
   return SIM_GUARD("xrEnumerateInstanceExtensionProperties") {
-    (void)lock;
     if (layer && *layer) return XR_ERROR_API_LAYER_NOT_PRESENT;
     const auto& exts = supported_extensions();
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
@@ -125,7 +123,6 @@ XrResult xrEnumerateInstanceExtensionProperties(const char* layer, uint32_t capa
 
 XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
   return SIM_GUARD("xrCreateInstance") {
-    (void)lock;
     if (bad_struct(info, XR_TYPE_INSTANCE_CREATE_INFO) || !out || info->createFlags != 0)
       return XR_ERROR_VALIDATION_FAILURE;
     if (info->applicationInfo.applicationName[0] == '\0') return XR_ERROR_NAME_INVALID;
@@ -164,7 +161,6 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
 
 XrResult xrDestroyInstance(XrInstance instance) {
   return SIM_GUARD("xrDestroyInstance") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     while (!inst->sessions.empty()) destroy_session(*inst->sessions.begin());
@@ -178,7 +174,6 @@ XrResult xrDestroyInstance(XrInstance instance) {
 
 XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* props) {
   return SIM_GUARD("xrGetInstanceProperties") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(props, XR_TYPE_INSTANCE_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
     props->runtimeVersion = XR_MAKE_VERSION(0, 1, 0);
@@ -190,7 +185,6 @@ XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* prop
 
 XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
   return SIM_GUARD("xrPollEvent") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(event, XR_TYPE_EVENT_DATA_BUFFER)) return XR_ERROR_VALIDATION_FAILURE;
@@ -231,7 +225,6 @@ template <class Enum>
 XrResult enum_to_string(const char* call, XrInstance instance, Enum value, const char* (*name_of)(Enum),
                         const char* unknown_prefix, char* buffer, std::size_t size) {
   return SIM_GUARD(call) {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (!buffer) return XR_ERROR_VALIDATION_FAILURE;
     if (const char* name = name_of(value))
@@ -259,7 +252,6 @@ XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,
 
 XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemId* id) {
   return SIM_GUARD("xrGetSystem") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SYSTEM_GET_INFO) || !id) return XR_ERROR_VALIDATION_FAILURE;
     if (info->formFactor == XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY) {
@@ -274,7 +266,6 @@ XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemI
 
 XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemProperties* props) {
   return SIM_GUARD("xrGetSystemProperties") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (bad_struct(props, XR_TYPE_SYSTEM_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
@@ -294,7 +285,6 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemP
 XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, uint32_t capacity,
                                        uint32_t* count, XrViewConfigurationType* types) {
   return SIM_GUARD("xrEnumerateViewConfigurations") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     return two_call(capacity, count, types,
@@ -307,7 +297,6 @@ XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system
                                           XrViewConfigurationType type,
                                           XrViewConfigurationProperties* props) {
   return SIM_GUARD("xrGetViewConfigurationProperties") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     if (bad_struct(props, XR_TYPE_VIEW_CONFIGURATION_PROPERTIES)) return XR_ERROR_VALIDATION_FAILURE;
@@ -322,7 +311,6 @@ XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId syste
                                            XrViewConfigurationType type, uint32_t capacity, uint32_t* count,
                                            XrViewConfigurationView* views) {
   return SIM_GUARD("xrEnumerateViewConfigurationViews") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
@@ -350,7 +338,6 @@ XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system
                                           XrViewConfigurationType type, uint32_t capacity, uint32_t* count,
                                           XrEnvironmentBlendMode* modes) {
   return SIM_GUARD("xrEnumerateEnvironmentBlendModes") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_stereo_system(instance, system, type, inst); r != XR_SUCCESS) return r;
     return two_call(capacity, count, modes,
@@ -361,7 +348,6 @@ XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system
 
 XrResult xrStringToPath(XrInstance instance, const char* str, XrPath* path) {
   return SIM_GUARD("xrStringToPath") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (!str || !path) return XR_ERROR_VALIDATION_FAILURE;
     if (!path_syntax_ok(str)) return XR_ERROR_PATH_FORMAT_INVALID;
@@ -373,7 +359,6 @@ XrResult xrStringToPath(XrInstance instance, const char* str, XrPath* path) {
 
 XrResult xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uint32_t* count, char* buffer) {
   return SIM_GUARD("xrPathToString") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     std::string s;
     if (!path_string(path, s)) return XR_ERROR_PATH_INVALID;
@@ -387,7 +372,6 @@ XrResult xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uin
 XrResult xrGetVulkanGraphicsRequirementsKHR(XrInstance instance, XrSystemId system,
                                             XrGraphicsRequirementsVulkanKHR* req) {
   return SIM_GUARD("xrGetVulkanGraphicsRequirementsKHR") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (bad_struct(req, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR)) return XR_ERROR_VALIDATION_FAILURE;
@@ -401,7 +385,6 @@ XrResult xrGetVulkanGraphicsRequirementsKHR(XrInstance instance, XrSystemId syst
 XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity,
                                           uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanInstanceExtensionsKHR") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     // Only what the runtime itself uses: WSI for the desktop window, nothing headless.
@@ -415,7 +398,6 @@ XrResult xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId system
 XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, uint32_t capacity,
                                         uint32_t* count, char* buffer) {
   return SIM_GUARD("xrGetVulkanDeviceExtensionsKHR") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     std::string list = inst->config.mode == DriveMode::kWindow ? join(kVkDeviceExtsWindow, 1) : std::string();
@@ -427,7 +409,6 @@ XrResult xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId system, 
 XrResult xrGetVulkanGraphicsDeviceKHR(XrInstance instance, XrSystemId system, VkInstance vk_instance,
                                       VkPhysicalDevice* device) {
   return SIM_GUARD("xrGetVulkanGraphicsDeviceKHR") {
-    (void)lock;
     Instance* inst = nullptr;
     if (XrResult r = open_system(instance, system, inst); r != XR_SUCCESS) return r;
     if (vk_instance == VK_NULL_HANDLE || !device) return XR_ERROR_VALIDATION_FAILURE;
@@ -451,7 +432,6 @@ XrResult xrGetVulkanGraphicsRequirements2KHR(XrInstance instance, XrSystemId sys
 XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCreateInfoKHR* info,
                                    VkInstance* vk_instance, VkResult* vk_result) {
   return SIM_GUARD("xrCreateVulkanInstanceKHR") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR) || !vk_instance || !vk_result ||
@@ -483,7 +463,6 @@ XrResult xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCr
 XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphicsDeviceGetInfoKHR* info,
                                        VkPhysicalDevice* device) {
   return SIM_GUARD("xrGetVulkanGraphicsDevice2KHR") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR) || !device ||
@@ -504,7 +483,6 @@ XrResult xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphi
 XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info,
                                  VkDevice* vk_device, VkResult* vk_result) {
   return SIM_GUARD("xrCreateVulkanDeviceKHR") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR) || !vk_device || !vk_result ||
@@ -538,7 +516,6 @@ XrResult xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreate
 
 XrResult xrConvertTimespecTimeToTimeKHR(XrInstance instance, const struct timespec* ts, XrTime* time) {
   return SIM_GUARD("xrConvertTimespecTimeToTimeKHR") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (!ts || !time) return XR_ERROR_VALIDATION_FAILURE;
     *time = XrTime(ts->tv_sec) * 1000000000 + ts->tv_nsec;  // XrTime is CLOCK_MONOTONIC nanoseconds
@@ -549,7 +526,6 @@ XrResult xrConvertTimespecTimeToTimeKHR(XrInstance instance, const struct timesp
 
 XrResult xrConvertTimeToTimespecTimeKHR(XrInstance instance, XrTime time, struct timespec* ts) {
   return SIM_GUARD("xrConvertTimeToTimespecTimeKHR") {
-    (void)lock;
     if (!get_instance(instance)) return XR_ERROR_HANDLE_INVALID;
     if (!ts) return XR_ERROR_VALIDATION_FAILURE;
     if (time <= 0) return XR_ERROR_TIME_INVALID;

@@ -99,7 +99,6 @@ bool submit_one_shot(Session& s, const std::function<void(VkCommandBuffer)>& rec
 
 XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, XrSession* out) {
   return SIM_GUARD("xrCreateSession") {
-    (void)lock;
     Instance* inst = get_instance(instance);
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_CREATE_INFO) || !out || info->createFlags != 0)
@@ -183,7 +182,6 @@ XrResult xrDestroySession(XrSession session) {
 
 XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
   return SIM_GUARD("xrBeginSession") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SESSION_BEGIN_INFO)) return XR_ERROR_VALIDATION_FAILURE;
@@ -205,7 +203,6 @@ XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
 
 XrResult xrEndSession(XrSession session) {
   return SIM_GUARD("xrEndSession") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
@@ -228,7 +225,6 @@ XrResult xrEndSession(XrSession session) {
 
 XrResult xrRequestExitSession(XrSession session) {
   return SIM_GUARD("xrRequestExitSession") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (XrResult r = check_running(*s); r != XR_SUCCESS) return r;
@@ -243,7 +239,6 @@ XrResult xrRequestExitSession(XrSession session) {
 XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,
                                     XrReferenceSpaceType* out) {
   return SIM_GUARD("xrEnumerateReferenceSpaces") {
-    (void)lock;
     if (!get_session(session)) return XR_ERROR_HANDLE_INVALID;
     return two_call(
         capacity, count, out,
@@ -255,7 +250,6 @@ XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32
 
 XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateInfo* info, XrSpace* out) {
   return SIM_GUARD("xrCreateReferenceSpace") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_REFERENCE_SPACE_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
@@ -276,7 +270,6 @@ XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateI
 
 XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType type, XrExtent2Df* bounds) {
   return SIM_GUARD("xrGetReferenceSpaceBoundsRect") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (!bounds) return XR_ERROR_VALIDATION_FAILURE;
@@ -293,7 +286,6 @@ XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType t
 
 XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* out) {
   return SIM_GUARD("xrCreateActionSpace") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_ACTION_SPACE_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
@@ -325,7 +317,6 @@ XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* i
 
 XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation* location) {
   return SIM_GUARD("xrLocateSpace") {
-    (void)lock;
     Space* sp = get_space(space);
     Space* bs = get_space(base);
     if (!sp || !bs) return XR_ERROR_HANDLE_INVALID;
@@ -364,7 +355,6 @@ XrResult xrDestroySpace(XrSpace space) {
 XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
                        uint32_t* count, XrView* views) {
   return SIM_GUARD("xrLocateViews") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_VIEW_LOCATE_INFO) || bad_struct(state, XR_TYPE_VIEW_STATE) || !count)
@@ -403,7 +393,6 @@ XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewSt
 XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint32_t* count,
                                      int64_t* formats) {
   return SIM_GUARD("xrEnumerateSwapchainFormats") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     std::vector<int64_t> v;
@@ -415,7 +404,6 @@ XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint3
 
 XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info, XrSwapchain* out) {
   return SIM_GUARD("xrCreateSwapchain") {
-    (void)lock;
     Session* s = get_session(session);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SWAPCHAIN_CREATE_INFO) || !out) return XR_ERROR_VALIDATION_FAILURE;
@@ -524,7 +512,6 @@ XrResult xrDestroySwapchain(XrSwapchain swapchain) {
 XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,
                                     XrSwapchainImageBaseHeader* images) {
   return SIM_GUARD("xrEnumerateSwapchainImages") {
-    (void)lock;
     Swapchain* sc = get_swapchain(swapchain);
     if (!sc) return XR_ERROR_HANDLE_INVALID;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
@@ -544,7 +531,6 @@ XrResult xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, ui
 XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAcquireInfo* info,
                                  uint32_t* index) {
   return SIM_GUARD("xrAcquireSwapchainImage") {
-    (void)lock;
     Swapchain* sc = get_swapchain(swapchain);
     if (!sc) return XR_ERROR_HANDLE_INVALID;
     if ((info && info->type != XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO) || !index)
@@ -592,7 +578,6 @@ XrResult xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAc
 
 XrResult xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitInfo* info) {
   return SIM_GUARD("xrWaitSwapchainImage") {
-    (void)lock;
     Swapchain* sc = get_swapchain(swapchain);
     if (!sc) return XR_ERROR_HANDLE_INVALID;
     if (bad_struct(info, XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO)) return XR_ERROR_VALIDATION_FAILURE;
@@ -609,7 +594,6 @@ XrResult xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitI
 
 XrResult xrReleaseSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageReleaseInfo* info) {
   return SIM_GUARD("xrReleaseSwapchainImage") {
-    (void)lock;
     Swapchain* sc = get_swapchain(swapchain);
     if (!sc) return XR_ERROR_HANDLE_INVALID;
     if (info && info->type != XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO) return XR_ERROR_VALIDATION_FAILURE;

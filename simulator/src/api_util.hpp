@@ -26,7 +26,7 @@ XrResult guarded(const char* fn, F&& body) noexcept {
   }
 }
 
-#define SIM_GUARD(name) guarded(name, [&](std::unique_lock<std::recursive_mutex> & lock) -> XrResult
+#define SIM_GUARD(name) guarded(name, [&]([[maybe_unused]] std::unique_lock<std::recursive_mutex> & lock) -> XrResult
 #define SIM_END )
 
 /// Common check for `const T* info` structs: non-null and of the expected type.
@@ -42,7 +42,6 @@ void print_error(const char* fn, const std::string& what);
 template <class T, class Handle>
 XrResult destroy_handle(const char* fn, Handle handle, ObjType type, void (*destroy)(T*)) {
   return SIM_GUARD(fn) {
-    (void)lock;
     T* object = lookup<T>(raw(handle), type);
     if (!object) return XR_ERROR_HANDLE_INVALID;
     destroy(object);

@@ -36,7 +36,6 @@ const std::unordered_map<std::string_view, ProcEntry>& proc_table() {
 
 XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoidFunction* function) {
   return SIM_GUARD("xrGetInstanceProcAddr") {
-    (void)lock;
     if (!name || !function) return XR_ERROR_VALIDATION_FAILURE;
     *function = nullptr;
     std::string_view n(name);
