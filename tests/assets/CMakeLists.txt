@@ -8,7 +8,6 @@ wifixr_test(assets_unit_tests
     test_map_image.cpp
     test_scene.cpp
     test_campus_generator.cpp
-    test_atomic_file.cpp
   LIBS wifixr_assets nlohmann_json::nlohmann_json
   LABELS unit)
 

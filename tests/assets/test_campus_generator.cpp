@@ -101,13 +101,13 @@ TEST(CampusGenerator, SameSeedGivesByteIdenticalFiles) {
   ASSERT_TRUE(generate_campus(dir / "a", CampusOptions{}).ok());
   ASSERT_TRUE(generate_campus(dir / "b", CampusOptions{}).ok());
   for (const char* f : kFiles) {
-    const std::string a = test::read_file(dir / "a" / f), b = test::read_file(dir / "b" / f);
+    const std::string a = test::read_text(dir / "a" / f), b = test::read_text(dir / "b" / f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_TRUE(a == b) << f << " differs between two runs with the same seed";
   }
   // And the same as the campus generated earlier in this process.
-  EXPECT_TRUE(test::read_file(dir / "a" / "buildings.glb") ==
-              test::read_file(test::seed1_campus().parent_path() / "buildings.glb"));
+  EXPECT_TRUE(test::read_text(dir / "a" / "buildings.glb") ==
+              test::read_text(test::seed1_campus().parent_path() / "buildings.glb"));
 }
 
 TEST(CampusGenerator, DifferentSeedGivesDifferentCampus) {
@@ -116,10 +116,10 @@ TEST(CampusGenerator, DifferentSeedGivesDifferentCampus) {
   o.seed = 2;
   auto s = generate_campus(dir, o);
   ASSERT_TRUE(s.ok()) << s.error().message();
-  EXPECT_FALSE(test::read_file(dir / "buildings.glb") ==
-               test::read_file(test::seed1_campus().parent_path() / "buildings.glb"));
-  EXPECT_FALSE(test::read_file(dir / "trees.csv") ==
-               test::read_file(test::seed1_campus().parent_path() / "trees.csv"));
+  EXPECT_FALSE(test::read_text(dir / "buildings.glb") ==
+               test::read_text(test::seed1_campus().parent_path() / "buildings.glb"));
+  EXPECT_FALSE(test::read_text(dir / "trees.csv") ==
+               test::read_text(test::seed1_campus().parent_path() / "trees.csv"));
   EXPECT_TRUE(load_scene(s->manifest).ok());
 }
 
@@ -333,8 +333,8 @@ TEST(DefaultCampus, GeneratedOnceIntoTheConfiguredFolder) {
   ASSERT_TRUE(first.ok()) << first.error().message();
   EXPECT_EQ(*first, dir / "scene.json");
   EXPECT_TRUE(load_scene(*first).ok());
-  EXPECT_TRUE(test::read_file(dir / "buildings.glb") ==
-              test::read_file(test::seed1_campus().parent_path() / "buildings.glb"))
+  EXPECT_TRUE(test::read_text(dir / "buildings.glb") ==
+              test::read_text(test::seed1_campus().parent_path() / "buildings.glb"))
       << "the default campus is seed 1";
   // No temporary folder is left behind.
   int entries = 0;
@@ -351,13 +351,13 @@ TEST(DefaultCampus, GeneratedOnceIntoTheConfiguredFolder) {
 TEST(DefaultCampus, FolderWithOtherContentIsNotOverwritten) {
   const fs::path dir = test::scratch_dir() / "taken";
   fs::create_directories(dir);
-  test::write_file(dir / "notes.txt", "mine");
+  test::write_text(dir / "notes.txt", "mine");
   ASSERT_EQ(::setenv("WIFIXR_CAMPUS_DIR", dir.c_str(), 1), 0);
   auto r = ensure_default_campus();
   ::unsetenv("WIFIXR_CAMPUS_DIR");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("no scene.json"), std::string::npos);
-  EXPECT_EQ(test::read_file(dir / "notes.txt"), "mine");
+  EXPECT_EQ(test::read_text(dir / "notes.txt"), "mine");
 }
 
 TEST(DefaultCampus, DirectoryFollowsXdgCacheHome) {

@@ -82,7 +82,7 @@ TEST(Gltf, MissingFileIsAnError) {
 
 TEST(Gltf, GarbageFileIsAnError) {
   const fs::path p = test::scratch_dir() / "garbage.glb";
-  test::write_file(p, "this is not a model\x01\x02\x03");
+  test::write_text(p, "this is not a model\x01\x02\x03");
   auto mesh = load_gltf_mesh(p);
   ASSERT_FALSE(mesh.ok());
   EXPECT_EQ(mesh.error().where, p.string());
@@ -91,7 +91,7 @@ TEST(Gltf, GarbageFileIsAnError) {
 
 TEST(Gltf, EmptyFileIsAnError) {
   const fs::path p = test::scratch_dir() / "empty.glb";
-  test::write_file(p, "");
+  test::write_text(p, "");
   auto mesh = load_gltf_mesh(p);
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message().find("empty"), std::string::npos);
@@ -99,12 +99,12 @@ TEST(Gltf, EmptyFileIsAnError) {
 
 TEST(Gltf, TruncatedGlbIsAnErrorAtEveryLength) {
   const fs::path dir = test::scratch_dir();
-  const std::string full = test::read_file(kTwoBoxes);
+  const std::string full = test::read_text(kTwoBoxes);
   ASSERT_GT(full.size(), 100u);
   for (std::size_t len :
        {std::size_t(4), std::size_t(12), std::size_t(30), full.size() / 2, full.size() - 4}) {
     const fs::path p = dir / ("cut_" + std::to_string(len) + ".glb");
-    test::write_file(p, full.substr(0, len));
+    test::write_text(p, full.substr(0, len));
     auto mesh = load_gltf_mesh(p);
     ASSERT_FALSE(mesh.ok()) << "a .glb cut to " << len << " bytes was accepted";
     EXPECT_NE(mesh.error().message().find(p.string()), std::string::npos);
@@ -113,9 +113,9 @@ TEST(Gltf, TruncatedGlbIsAnErrorAtEveryLength) {
 
 TEST(Gltf, CorruptJsonChunkIsAnError) {
   const fs::path p = test::scratch_dir() / "corrupt.glb";
-  std::string bytes = test::read_file(kTwoBoxes);
+  std::string bytes = test::read_text(kTwoBoxes);
   bytes[20] = '#';  // the JSON chunk's opening brace
-  test::write_file(p, bytes);
+  test::write_text(p, bytes);
   auto mesh = load_gltf_mesh(p);
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message().find(p.string()), std::string::npos);
@@ -124,7 +124,7 @@ TEST(Gltf, CorruptJsonChunkIsAnError) {
 TEST(Gltf, FlippedBytesNeverCrash) {
   // Every outcome is fine except a crash (or, under the sanitizers, a bad read).
   const fs::path dir = test::scratch_dir();
-  const std::string full = test::read_file(kTwoBoxes);
+  const std::string full = test::read_text(kTwoBoxes);
   std::uint64_t state = 12345;
   int rejected = 0;
   for (int k = 0; k < 300; ++k) {
@@ -133,7 +133,7 @@ TEST(Gltf, FlippedBytesNeverCrash) {
     const std::size_t at = std::size_t(state >> 33) % bytes.size();
     bytes[at] = char(bytes[at] ^ char(1 + (state >> 20) % 255));
     const fs::path p = dir / "flipped.glb";
-    test::write_file(p, bytes);
+    test::write_text(p, bytes);
     auto mesh = load_gltf_mesh(p);
     if (!mesh.ok()) {
       ++rejected;
@@ -155,7 +155,7 @@ TEST(Gltf, OutOfRangeIndexIsNamed) {
 
 TEST(Gltf, JsonGltfWithoutTrianglesIsAnError) {
   const fs::path p = test::scratch_dir() / "empty_scene.gltf";
-  test::write_file(p, R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})");
+  test::write_text(p, R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})");
   auto mesh = load_gltf_mesh(p);
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message().find("no triangles"), std::string::npos) << mesh.error().message();

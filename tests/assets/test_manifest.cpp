@@ -31,7 +31,7 @@ json valid_manifest() {
 
 fs::path write_manifest_json(const fs::path& dir, const json& j, const std::string& name = "scene.json") {
   const fs::path p = dir / name;
-  test::write_file(p, j.dump(2));
+  test::write_text(p, j.dump(2));
   return p;
 }
 
@@ -196,7 +196,7 @@ TEST(Manifest, BadValuesAreRejectedWithTheField) {
 TEST(Manifest, InvalidJsonGivesLineAndColumn) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
-  test::write_file(p, "{\n  \"format\": \"wifixr-scene\",\n  \"version\": 1,,\n}\n");
+  test::write_text(p, "{\n  \"format\": \"wifixr-scene\",\n  \"version\": 1,,\n}\n");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos)
@@ -207,13 +207,13 @@ TEST(Manifest, InvalidJsonGivesLineAndColumn) {
 TEST(Manifest, DeepNestingAndSpecialFilesAreRefusedBeforeParsing) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
-  test::write_file(
+  test::write_text(
       p, "{\"format\": \"wifixr-scene\", \"x\": " + std::string(300, '[') + std::string(300, ']') + "}");
   auto deep = load_manifest(p);
   ASSERT_FALSE(deep.ok());
   EXPECT_EQ(deep.error().message(), p.string() + ": JSON nested deeper than 256 levels");
   // Brackets inside a string are text, not nesting: the parser then sees valid JSON.
-  test::write_file(p, "{\"format\": \"wifixr-scene\", \"x\": \"" + std::string(300, '[') + "\\\"\"}");
+  test::write_text(p, "{\"format\": \"wifixr-scene\", \"x\": \"" + std::string(300, '[') + "\\\"\"}");
   auto shallow = load_manifest(p);
   ASSERT_FALSE(shallow.ok());
   EXPECT_EQ(shallow.error().message().find("nested"), std::string::npos) << shallow.error().message();
@@ -230,7 +230,7 @@ TEST(Manifest, DeepNestingAndSpecialFilesAreRefusedBeforeParsing) {
 TEST(Manifest, NumberOutOfRangeIsAnErrorNamingTheFile) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
-  test::write_file(p, "{\"format\": \"wifixr-scene\", \"version\": 1e999}\n");
+  test::write_text(p, "{\"format\": \"wifixr-scene\", \"version\": 1e999}\n");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message().find(p.string() + ": not valid JSON"), std::string::npos)
@@ -240,7 +240,7 @@ TEST(Manifest, NumberOutOfRangeIsAnErrorNamingTheFile) {
 TEST(Manifest, TopLevelNotAnObject) {
   const fs::path dir = test::scratch_dir();
   const fs::path p = dir / "scene.json";
-  test::write_file(p, "[1, 2, 3]");
+  test::write_text(p, "[1, 2, 3]");
   auto m = load_manifest(p);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message().find("expected a JSON object at the top level, got array"),
@@ -261,7 +261,7 @@ TEST(Manifest, WriteThenLoadGivesTheSameManifest) {
   ASSERT_TRUE(a.ok()) << a.error().message();
   const fs::path out = dir / "out.json";
   ASSERT_TRUE(write_manifest(out, *a).ok());
-  const std::string text = test::read_file(out);
+  const std::string text = test::read_text(out);
   EXPECT_NE(text.find("\"models/buildings.glb\""), std::string::npos) << "paths must be written relative";
   auto b = load_manifest(out);
   ASSERT_TRUE(b.ok()) << b.error().message();

@@ -29,7 +29,7 @@ TEST(MapImage, PngRoundTripIsExact) {
 
 TEST(MapImage, FileThatDoesNotDecodeIsAnError) {
   const fs::path p = test::scratch_dir() / "map.png";
-  test::write_file(p, "<html>404 not found</html>");
+  test::write_text(p, "<html>404 not found</html>");
   auto img = load_image(p);
   ASSERT_FALSE(img.ok());
   EXPECT_EQ(img.error().where, p.string());
@@ -43,8 +43,8 @@ TEST(MapImage, TruncatedPngIsAnError) {
   big.pixels.resize(64 * 64 * 4);
   for (std::size_t i = 0; i < big.pixels.size(); ++i) big.pixels[i] = std::uint8_t(i * 7);
   ASSERT_TRUE(write_png(dir / "full.png", big).ok());
-  const std::string bytes = test::read_file(dir / "full.png");
-  test::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  const std::string bytes = test::read_text(dir / "full.png");
+  test::write_text(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
   auto img = load_image(dir / "cut.png");
   ASSERT_FALSE(img.ok());
   EXPECT_NE(img.error().message().find("cut.png"), std::string::npos);
@@ -55,7 +55,7 @@ TEST(MapImage, MissingAndEmptyFilesAreErrors) {
   auto missing = load_image(dir / "none.png");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().reason.find("does not exist"), std::string::npos);
-  test::write_file(dir / "empty.png", "");
+  test::write_text(dir / "empty.png", "");
   auto empty = load_image(dir / "empty.png");
   ASSERT_FALSE(empty.ok());
   EXPECT_NE(empty.error().reason.find("empty"), std::string::npos);

@@ -49,7 +49,7 @@ TEST(Scene, MapQuadCornersComeFromTheBounds) {
 
 TEST(Scene, CorruptBuildingsFailTheLoad) {
   const fs::path dir = copy_campus();
-  test::write_file(dir / "buildings.glb", "glTF\x02\x00\x00\x00garbage");
+  test::write_text(dir / "buildings.glb", "glTF\x02\x00\x00\x00garbage");
   auto scene = load_scene(dir / "scene.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_NE(scene.error().message().find("buildings.glb"), std::string::npos) << scene.error().message();
@@ -66,7 +66,7 @@ TEST(Scene, MissingTreeModelFailsTheLoad) {
 
 TEST(Scene, MapThatDoesNotDecodeFailsTheLoad) {
   const fs::path dir = copy_campus();
-  test::write_file(dir / "map.png", "\x89PNG\r\n\x1a\n but then nothing");
+  test::write_text(dir / "map.png", "\x89PNG\r\n\x1a\n but then nothing");
   auto scene = load_scene(dir / "scene.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_NE(scene.error().message().find("map.png"), std::string::npos);
@@ -75,11 +75,11 @@ TEST(Scene, MapThatDoesNotDecodeFailsTheLoad) {
 
 TEST(Scene, GarbageTreeRowsFailTheLoadListingTheirLines) {
   const fs::path dir = copy_campus();
-  std::string csv = test::read_file(dir / "trees.csv");
+  std::string csv = test::read_text(dir / "trees.csv");
   std::size_t lines = 0;
   for (char ch : csv) lines += ch == '\n';
   csv += "9001,oak,xx,-76.94,10,5,0\n9002,oak,38.98,-76.94,-1,5,0\n";
-  test::write_file(dir / "trees.csv", csv);
+  test::write_text(dir / "trees.csv", csv);
   auto scene = load_scene(dir / "scene.json");
   ASSERT_FALSE(scene.ok());
   const std::string msg = scene.error().message();
@@ -91,9 +91,9 @@ TEST(Scene, GarbageTreeRowsFailTheLoadListingTheirLines) {
 
 TEST(Scene, ManifestWithWrongTypeFailsTheLoad) {
   const fs::path dir = copy_campus();
-  auto j = nlohmann::json::parse(test::read_file(dir / "scene.json"));
+  auto j = nlohmann::json::parse(test::read_text(dir / "scene.json"));
   j["origin"]["lon_deg"] = "west";
-  test::write_file(dir / "scene.json", j.dump());
+  test::write_text(dir / "scene.json", j.dump());
   auto scene = load_scene(dir / "scene.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_NE(scene.error().message().find("origin.lon_deg: expected a number, got string"), std::string::npos)
@@ -105,14 +105,14 @@ TEST(Scene, CubemapFacesAreLoadedWhenNamed) {
   Rgba8Image face;
   face.width = face.height = 4;
   face.pixels.assign(4 * 4 * 4, 128);
-  auto j = nlohmann::json::parse(test::read_file(dir / "scene.json"));
+  auto j = nlohmann::json::parse(test::read_text(dir / "scene.json"));
   j["sky"]["cubemap"] = nlohmann::json::array();
   for (int i = 0; i < 6; ++i) {
     const std::string name = "face" + std::to_string(i) + ".png";
     ASSERT_TRUE(write_png(dir / name, face).ok());
     j["sky"]["cubemap"].push_back(name);
   }
-  test::write_file(dir / "scene.json", j.dump());
+  test::write_text(dir / "scene.json", j.dump());
   auto scene = load_scene(dir / "scene.json");
   ASSERT_TRUE(scene.ok()) << scene.error().message();
   ASSERT_TRUE(scene->sky_cubemap.has_value());

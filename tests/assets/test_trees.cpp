@@ -15,7 +15,7 @@ const GeoPoint kOrigin{38.9869, -76.9426, 10.0};
 
 TEST(Trees, GoodRowsKeptBadRowsRejectedWithLineNumbers) {
   const fs::path p = test::scratch_dir() / "trees.csv";
-  test::write_file(p,
+  test::write_text(p,
                    "id,species,lat,lon,height_m,crown_m,rotation_deg\r\n"  // 1
                    "1,red maple,38.9869,-76.9426,12.5,8,90\r\n"            // 2 good, at the origin
                    "2,oak,abc,-76.9426,10,6,0\r\n"                         // 3 lat not a number
@@ -62,7 +62,7 @@ TEST(Trees, GoodRowsKeptBadRowsRejectedWithLineNumbers) {
 
 TEST(Trees, ColumnMappingAndDefaults) {
   const fs::path p = test::scratch_dir() / "inventory.csv";
-  test::write_file(p, "Longitude,Height,Latitude,Notes\n-76.9426,20,38.9869,big one\n");
+  test::write_text(p, "Longitude,Height,Latitude,Notes\n-76.9426,20,38.9869,big one\n");
   TreeColumns cols;
   cols.lat = "Latitude";
   cols.lon = "Longitude";
@@ -80,7 +80,7 @@ TEST(Trees, ColumnMappingAndDefaults) {
 
 TEST(Trees, MissingRequiredColumnFailsTheFile) {
   const fs::path p = test::scratch_dir() / "trees.csv";
-  test::write_file(p, "lat,lon,crown_m\n38.9869,-76.9426,5\n");
+  test::write_text(p, "lat,lon,crown_m\n38.9869,-76.9426,5\n");
   auto inv = load_trees_csv(p, TreeColumns{}, EnuFrame(kOrigin));
   ASSERT_FALSE(inv.ok());
   EXPECT_EQ(inv.error().where, p.string() + ":1");
@@ -89,7 +89,7 @@ TEST(Trees, MissingRequiredColumnFailsTheFile) {
 
 TEST(Trees, EmptyFileAndMissingFileAreErrors) {
   const fs::path dir = test::scratch_dir();
-  test::write_file(dir / "empty.csv", "");
+  test::write_text(dir / "empty.csv", "");
   auto empty = load_trees_csv(dir / "empty.csv", TreeColumns{}, EnuFrame(kOrigin));
   ASSERT_FALSE(empty.ok());
   EXPECT_NE(empty.error().message().find("empty"), std::string::npos);
@@ -100,7 +100,7 @@ TEST(Trees, EmptyFileAndMissingFileAreErrors) {
 
 TEST(Trees, UnclosedQuoteIsAnErrorWithItsLine) {
   const fs::path p = test::scratch_dir() / "trees.csv";
-  test::write_file(p, "lat,lon,height_m\n38.9869,-76.9426,5\n\"38.98,-76.94,5\n");
+  test::write_text(p, "lat,lon,height_m\n38.9869,-76.9426,5\n\"38.98,-76.94,5\n");
   auto inv = load_trees_csv(p, TreeColumns{}, EnuFrame(kOrigin));
   ASSERT_FALSE(inv.ok());
   EXPECT_EQ(inv.error().where, p.string() + ":3");
@@ -108,7 +108,7 @@ TEST(Trees, UnclosedQuoteIsAnErrorWithItsLine) {
 
 TEST(Trees, HeaderOnlyGivesNoTrees) {
   const fs::path p = test::scratch_dir() / "trees.csv";
-  test::write_file(p, "lat,lon,height_m,crown_m,rotation_deg\n");
+  test::write_text(p, "lat,lon,height_m,crown_m,rotation_deg\n");
   auto inv = load_trees_csv(p, TreeColumns{}, EnuFrame(kOrigin));
   ASSERT_TRUE(inv.ok()) << inv.error().message();
   EXPECT_TRUE(inv->trees.empty());

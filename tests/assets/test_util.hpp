@@ -1,41 +1,21 @@
-// @brief Helpers for the assets tests: a fresh scratch folder per test, whole-file read/write.
+// @brief Helpers for the assets tests: a scratch folder per test, the default campus once per process.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
-namespace wifixr::test {
-
-/// An empty folder under the test output dir, named after the running test.
-inline std::filesystem::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "assets" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-}  // namespace wifixr::test
-
 #include "assets/generate/campus_generator.hpp"
+#include "test_files.hpp"
 
 namespace wifixr::test {
+
+/// An empty folder under the test output's assets/, named after the running test.
+inline std::filesystem::path scratch_dir() {
+  return scratch_dir("assets");
+}
 
 /// The default campus (seed 1), generated once per test process into the test output folder
 /// (one folder per process: ctest runs test cases as parallel processes).

@@ -11,23 +11,13 @@
 #include <vector>
 
 #include "assets/geo/enu_frame.hpp"
+#include "test_files.hpp"
 
 namespace wifixr::test {
 
-/// An empty folder under the test output dir, named after the running test.
+/// An empty folder under the test output's import/, named after the running test.
 inline std::filesystem::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "import" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::filesystem::path write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  return p;
+  return scratch_dir("import");
 }
 
 /// The test campus origin (College Park, MD).

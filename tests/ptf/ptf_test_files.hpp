@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "test_files.hpp"
+
 namespace wifixr::test {
 
 /// A folder under the test output, emptied on creation and removed on destruction.
@@ -23,16 +25,6 @@ struct TempFolder {
   }
   std::filesystem::path path;
 };
-
-inline void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 inline std::filesystem::path examples_dir() {
   return std::filesystem::path(WIFIXR_SOURCE_DIR) / "ptf" / "examples";
