@@ -73,6 +73,61 @@ bool CsvReader::refill() {
   return true;
 }
 
+void CsvReader::commit(std::size_t new_pos, std::size_t lines) {
+  pos_ = new_pos;
+  line_ += lines;
+}
+
+CsvReader::Scan CsvReader::too_long(Error& error, std::size_t line) const {
+  error = fail(path_.string() + ":" + std::to_string(line),
+               "record longer than " + std::to_string(options_.max_record_bytes) +
+                   " bytes (binary data, a missing line end or an unclosed quote?)");
+  return Scan::kError;
+}
+
+namespace {
+
+// Cuts d[pos, limit) at commas into `fields` up to the first line end or quote, and returns
+// where that stop is (`limit` when there is none). `start` becomes the start of the field the
+// stop is in.
+[[gnu::always_inline]] inline std::size_t split_at_commas(const char* d, std::size_t pos, std::size_t limit,
+                                                          std::vector<std::string_view>& fields,
+                                                          std::size_t& start) {
+  start = pos;
+  std::size_t i = pos;
+  auto emit = [&](std::size_t comma) __attribute__((always_inline)) {
+    fields.emplace_back(d + start, comma - start);
+    start = comma + 1;
+  };
+#if defined(__SSE2__)
+  const __m128i comma = _mm_set1_epi8(','), newline = _mm_set1_epi8('\n'), quote = _mm_set1_epi8('"');
+  for (; i + 16 <= limit; i += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i));
+    auto stops = static_cast<unsigned>(
+        _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, newline), _mm_cmpeq_epi8(v, quote))));
+    auto commas = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, comma)));
+    if (stops) {
+      const auto b = static_cast<unsigned>(__builtin_ctz(stops));
+      commas &= (1u << b) - 1u;
+      for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
+      return i + b;
+    }
+    for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
+  }
+#endif
+  for (; i < limit; ++i) {
+    const char c = d[i];
+    if (c == ',') {
+      emit(i);
+    } else if (c == '\n' || c == '"') {
+      return i;
+    }
+  }
+  return limit;
+}
+
+}  // namespace
+
 // One record starting at pos_ (blank lines before it are skipped). The record must end within
 // max_record_bytes of its start; kNeedMore means more input is needed to tell (block mode).
 CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
@@ -80,16 +135,6 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
   const std::size_t max = options_.max_record_bytes;
   std::size_t pos = pos_;
   std::size_t blank = 0;  // blank lines skipped
-  auto commit = [&](std::size_t new_pos, std::size_t lines) {
-    pos_ = new_pos;
-    line_ += lines;
-  };
-  auto too_long = [&](std::size_t line) {
-    error = fail(path_.string() + ":" + std::to_string(line),
-                 "record longer than " + std::to_string(max) +
-                     " bytes (binary data, a missing line end or an unclosed quote?)");
-    return Scan::kError;
-  };
   for (;;) {
     if (pos == end_) {
       commit(pos, blank);
@@ -97,45 +142,13 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
     }
     const std::size_t limit = pos + std::min(end_ - pos, max + 1);  // never look further
     row.fields.clear();
-    std::size_t start = pos, i = pos;
-    bool stopped = false;
-    auto emit = [&](std::size_t comma) __attribute__((always_inline)) {
-      row.fields.emplace_back(d + start, comma - start);
-      start = comma + 1;
-    };
-#if defined(__SSE2__)
-    const __m128i comma = _mm_set1_epi8(','), newline = _mm_set1_epi8('\n'), quote = _mm_set1_epi8('"');
-    for (; i + 16 <= limit; i += 16) {
-      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i));
-      auto stops = static_cast<unsigned>(
-          _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, newline), _mm_cmpeq_epi8(v, quote))));
-      auto commas = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, comma)));
-      if (stops) {
-        const auto b = static_cast<unsigned>(__builtin_ctz(stops));
-        commas &= (1u << b) - 1u;
-        for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
-        i += b;
-        stopped = true;
-        break;
-      }
-      for (; commas; commas &= commas - 1) emit(i + static_cast<std::size_t>(__builtin_ctz(commas)));
-    }
-#endif
-    if (!stopped) {
-      for (; i < limit; ++i) {
-        const char c = d[i];
-        if (c == ',') {
-          emit(i);
-        } else if (c == '\n' || c == '"') {
-          stopped = true;
-          break;
-        }
-      }
-    }
-    if (stopped && d[i] == '"') break;               // a quote in this line: the general machine below
+    std::size_t start = pos;
+    const std::size_t i = split_at_commas(d, pos, limit, row.fields, start);
+    const bool stopped = i < limit;
+    if (stopped && d[i] == '"') return scan_quoted(row, error, pos, blank);
     if (!stopped && (limit - pos > max || !eof_)) {  // else: the last line, without a line end
       commit(pos, blank);
-      return limit - pos > max ? too_long(line_ + 1) : Scan::kNeedMore;
+      return limit - pos > max ? too_long(error, line_ + 1) : Scan::kNeedMore;
     }
     std::size_t last_end = i;
     if (last_end > start && d[last_end - 1] == '\r') --last_end;
@@ -150,8 +163,35 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
     commit(next, blank + 1);
     return Scan::kRecord;
   }
+}
 
-  // A record with a quote: the RFC 4180 state machine, fields unquoted into row.unquoted.
+void CsvReader::views_at_cuts(CsvRowView& row) const {
+  row.fields.clear();
+  std::size_t from = 0;
+  for (std::size_t cut : cuts_) {
+    row.fields.emplace_back(row.unquoted.data() + from, cut - from);
+    from = cut;
+  }
+}
+
+// An unclosed quote, not a field: reject this record, go on after the line the quote opened on.
+CsvReader::Scan CsvReader::reject_open_quote(Error& error, std::size_t open_at, std::size_t line_at_open,
+                                             std::size_t lines_to_skip) {
+  const void* nl = std::memchr(data_ + open_at, '\n', end_ - open_at);
+  const std::size_t after = nl ? std::size_t(static_cast<const char*>(nl) - data_) + 1 : end_;
+  commit(after, lines_to_skip);
+  skipped_open_quote_ = true;
+  error = fail(path_.string() + ":" + std::to_string(line_at_open),
+               "unclosed quote? a quoted field runs over a line end for more than " +
+                   std::to_string(options_.max_multiline_field_bytes) + " bytes; the row is rejected");
+  return Scan::kError;
+}
+
+// A record with a quote from `pos` (after `blank` blank lines): the RFC 4180 state machine,
+// fields unquoted into row.unquoted.
+CsvReader::Scan CsvReader::scan_quoted(CsvRowView& row, Error& error, std::size_t pos, std::size_t blank) {
+  const char* d = data_;
+  const std::size_t max = options_.max_record_bytes;
   enum class State { kFieldStart, kUnquoted, kQuoted, kQuoteInQuoted };
   const std::size_t first_line = line_ + blank + 1;
   const std::size_t limit = pos + std::min(end_ - pos, max + 1);
@@ -171,16 +211,8 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
     return multiline_max > 0 && state == State::kQuoted && quoted_newline &&
            out.size() - field_begin() > multiline_max;
   };
-  // An unclosed quote, not a field: reject this record, go on after the line the quote opened on.
-  auto reject_open_quote = [&] {
-    const void* nl = std::memchr(d + open_at, '\n', end_ - open_at);
-    const std::size_t after = nl ? std::size_t(static_cast<const char*>(nl) - d) + 1 : end_;
-    commit(after, blank + lines_at_open + 1);
-    skipped_open_quote_ = true;
-    error = fail(path_.string() + ":" + std::to_string(first_line + lines_at_open),
-                 "unclosed quote? a quoted field runs over a line end for more than " +
-                     std::to_string(multiline_max) + " bytes; the row is rejected");
-    return Scan::kError;
+  auto reject = [&] {
+    return reject_open_quote(error, open_at, first_line + lines_at_open, blank + lines_at_open + 1);
   };
   auto run_until = [&](char x, char y) {  // append input up to the next x or y (or the limit)
     std::size_t j = i;
@@ -214,7 +246,7 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
         break;
       case State::kQuoted: {
         const bool found = run_until('"', '\n');
-        if (over_multiline()) return reject_open_quote();
+        if (over_multiline()) return reject();
         if (!found) break;
         if (d[i] == '"') {
           state = State::kQuoteInQuoted;
@@ -238,10 +270,10 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
         break;
     }
   }
-  if (!ended && over_multiline()) return reject_open_quote();
+  if (!ended && over_multiline()) return reject();
   if (!ended && (limit - pos > max || !eof_ || state == State::kQuoted)) {
     commit(pos, blank);
-    if (limit - pos > max) return too_long(first_line);
+    if (limit - pos > max) return too_long(error, first_line);
     if (!eof_) return Scan::kNeedMore;
     stopped_in_quotes_ = true;
     error = fail(path_.string() + ":" + std::to_string(first_line), "quoted field is never closed");
@@ -250,12 +282,7 @@ CsvReader::Scan CsvReader::scan(CsvRowView& row, Error& error) {
   ++lines;  // the record's last physical line
   if (out.size() > field_begin() && out.back() == '\r') out.pop_back();
   cuts.push_back(out.size());
-  row.fields.clear();
-  std::size_t from = 0;
-  for (std::size_t cut : cuts) {
-    row.fields.emplace_back(out.data() + from, cut - from);
-    from = cut;
-  }
+  views_at_cuts(row);
   row.line = first_line;
   commit(i, blank + lines);
   return Scan::kRecord;

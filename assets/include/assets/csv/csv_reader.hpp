@@ -97,6 +97,13 @@ class CsvReader {
   CsvReader() = default;
   enum class Scan { kRecord, kEnd, kNeedMore, kError };
   Scan scan(CsvRowView& row, Error& error);
+  // The rest of a record that has a quote in it, from `pos` after `blank` blank lines.
+  Scan scan_quoted(CsvRowView& row, Error& error, std::size_t pos, std::size_t blank);
+  Scan too_long(Error& error, std::size_t line) const;
+  Scan reject_open_quote(Error& error, std::size_t open_at, std::size_t line_at_open,
+                         std::size_t lines_to_skip);
+  void views_at_cuts(CsvRowView& row) const;            // row.fields: row.unquoted cut at cuts_
+  void commit(std::size_t new_pos, std::size_t lines);  // the scan consumed up to new_pos, `lines` lines
   bool refill();  // block mode: keep [pos_, end_), append the next block; false at end of file
 
   struct FileCloser {
