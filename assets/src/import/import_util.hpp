@@ -15,7 +15,7 @@ namespace wifixr::assets::import_detail {
 
 /// Parses JSON; a syntax error names the line and column (nlohmann's own wording).
 inline Result<nlohmann::json> parse_json(const std::string& name, const std::string& text) {
-  if (auto deep = json_nesting_ok(name, text); !deep.ok()) return deep.error();
+  WIFIXR_TRY(json_nesting_ok(name, text));
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999

@@ -13,6 +13,7 @@
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
 #include "common/read_file.hpp"
+#include "import/import_util.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -166,29 +167,9 @@ class FieldReader {
 
 }  // namespace
 
-Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
-  WIFIXR_TRY_ASSIGN(auto read, read_file(path, "scene manifest"));
-  const std::string& text = read;
-  WIFIXR_TRY(json_nesting_ok(path.string(), text));
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    // nlohmann says "[json.exception.parse_error.101] parse error at line L, column C: ..." (or out_of_range
-    // for 1e999).
-    std::string what = e.what();
-    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    return fail(path.string(), "not valid JSON: " + what);
-  }
-  FieldReader r(path);
-  if (!root.is_object())
-    return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
-  r.check_keys(root, "",
-               {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "survey",
-                "view", "ptf", "user_ptf"});
+namespace {
 
-  SceneManifest m;
-  m.file = path;
+void read_format_and_name(FieldReader& r, const json& root, const fs::path& path, SceneManifest& m) {
   if (auto f = r.string(root, "", "format", true); f && *f != kFormat) {
     r.fail_at("format", "expected \"" + std::string(kFormat) + "\", got \"" + *f + "\"");
   }
@@ -204,115 +185,132 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   } else {
     m.name = path.parent_path().filename().string();
   }
+}
 
+void read_origin(FieldReader& r, const json& root, SceneManifest& m) {
   if (const json* o = r.object(root, "", "origin", true, {"lat_deg", "lon_deg", "height_m"})) {
     if (auto v = r.number(*o, "origin", "lat_deg", true, -90.0, 90.0)) m.origin.lat_deg = *v;
     if (auto v = r.number(*o, "origin", "lon_deg", true, -180.0, 180.0)) m.origin.lon_deg = *v;
     if (auto v = r.number(*o, "origin", "height_m", true, -11000.0, 9000.0)) m.origin.height_m = *v;
   }
-  if (const json* b = r.object(root, "", "buildings", true, {"gltf"})) {
-    if (auto f = r.file(*b, "buildings", "gltf", true)) m.buildings_gltf = *f;
+}
+
+void read_map(FieldReader& r, const json& root, SceneManifest& m) {
+  const json* mp = r.object(root, "", "map", true, {"image", "bounds"});
+  if (!mp) return;
+  if (auto f = r.file(*mp, "map", "image", true)) m.map_image = *f;
+  const json* bd = r.object(*mp, "map", "bounds", true, {"south_deg", "west_deg", "north_deg", "east_deg"});
+  if (!bd) return;
+  const std::string p = "map.bounds";
+  if (auto v = r.number(*bd, p, "south_deg", true, -90.0, 90.0)) m.map_bounds.south_deg = *v;
+  if (auto v = r.number(*bd, p, "west_deg", true, -180.0, 180.0)) m.map_bounds.west_deg = *v;
+  if (auto v = r.number(*bd, p, "north_deg", true, -90.0, 90.0)) m.map_bounds.north_deg = *v;
+  if (auto v = r.number(*bd, p, "east_deg", true, -180.0, 180.0)) m.map_bounds.east_deg = *v;
+  if (!r.failed() && m.map_bounds.north_deg <= m.map_bounds.south_deg) {
+    r.fail_at("map.bounds.north_deg", "must be greater than south_deg");
   }
-  if (const json* mp = r.object(root, "", "map", true, {"image", "bounds"})) {
-    if (auto f = r.file(*mp, "map", "image", true)) m.map_image = *f;
-    if (const json* bd =
-            r.object(*mp, "map", "bounds", true, {"south_deg", "west_deg", "north_deg", "east_deg"})) {
-      const std::string p = "map.bounds";
-      if (auto v = r.number(*bd, p, "south_deg", true, -90.0, 90.0)) m.map_bounds.south_deg = *v;
-      if (auto v = r.number(*bd, p, "west_deg", true, -180.0, 180.0)) m.map_bounds.west_deg = *v;
-      if (auto v = r.number(*bd, p, "north_deg", true, -90.0, 90.0)) m.map_bounds.north_deg = *v;
-      if (auto v = r.number(*bd, p, "east_deg", true, -180.0, 180.0)) m.map_bounds.east_deg = *v;
-      if (!r.failed() && m.map_bounds.north_deg <= m.map_bounds.south_deg) {
-        r.fail_at("map.bounds.north_deg", "must be greater than south_deg");
-      }
-      if (!r.failed() && m.map_bounds.east_deg <= m.map_bounds.west_deg) {
-        r.fail_at("map.bounds.east_deg",
-                  "must be greater than west_deg (maps across the antimeridian are not supported)");
-      }
-    }
+  if (!r.failed() && m.map_bounds.east_deg <= m.map_bounds.west_deg) {
+    r.fail_at("map.bounds.east_deg",
+              "must be greater than west_deg (maps across the antimeridian are not supported)");
   }
-  if (const json* t = r.object(root, "", "trees", true, {"csv", "model", "columns"})) {
-    if (auto f = r.file(*t, "trees", "csv", true)) m.trees_csv = *f;
-    if (auto f = r.file(*t, "trees", "model", true)) m.tree_model = *f;
-    if (const json* c =
-            r.object(*t, "trees", "columns", false, {"lat", "lon", "height_m", "crown_m", "rotation_deg"})) {
-      const std::string p = "trees.columns";
-      if (auto s = r.string(*c, p, "lat", false)) m.tree_columns.lat = *s;
-      if (auto s = r.string(*c, p, "lon", false)) m.tree_columns.lon = *s;
-      if (auto s = r.string(*c, p, "height_m", false)) m.tree_columns.height_m = *s;
-      // Optional columns: null or "" means "not in this inventory".
-      for (auto [key, dst] : {std::pair{"crown_m", &m.tree_columns.crown_m},
-                              std::pair{"rotation_deg", &m.tree_columns.rotation_deg}}) {
-        if (c->contains(key) && (*c)[key].is_null()) {
-          dst->clear();
-        } else if (auto s = r.string(*c, p, key, false, true)) {
-          *dst = *s;
-        }
-      }
-    }
-  }
-  if (const json* s = r.object(root, "", "sky", false, {"sun_azimuth_deg", "sun_elevation_deg", "cubemap"})) {
-    if (auto v = r.number(*s, "sky", "sun_azimuth_deg", false, -360.0, 360.0)) m.sky.sun_azimuth_deg = *v;
-    if (auto v = r.number(*s, "sky", "sun_elevation_deg", false, -90.0, 90.0)) m.sky.sun_elevation_deg = *v;
-    if (const json* cm = r.member(*s, "sky", "cubemap", false)) {
-      if (!cm->is_array() || cm->size() != 6) {
-        r.fail_at("sky.cubemap",
-                  "expected null or an array of 6 image paths (+x, -x, +y, -y, +z, -z), got " +
-                      (cm->is_array() ? "an array of " + std::to_string(cm->size()) : type_name(*cm)));
-      } else {
-        std::array<fs::path, 6> faces;
-        for (std::size_t i = 0; i < 6; ++i) {
-          const json& e = (*cm)[i];
-          if (!e.is_string() || e.get<std::string>().empty()) {
-            r.fail_at("sky.cubemap[" + std::to_string(i) + "]",
-                      "expected a non-empty path string, got " + type_name(e));
-            break;
-          }
-          faces[i] = r.resolve(e.get<std::string>());
-        }
-        if (!r.failed()) m.sky.cubemap = faces;
-      }
+}
+
+void read_trees(FieldReader& r, const json& root, SceneManifest& m) {
+  const json* t = r.object(root, "", "trees", true, {"csv", "model", "columns"});
+  if (!t) return;
+  if (auto f = r.file(*t, "trees", "csv", true)) m.trees_csv = *f;
+  if (auto f = r.file(*t, "trees", "model", true)) m.tree_model = *f;
+  const json* c =
+      r.object(*t, "trees", "columns", false, {"lat", "lon", "height_m", "crown_m", "rotation_deg"});
+  if (!c) return;
+  const std::string p = "trees.columns";
+  if (auto s = r.string(*c, p, "lat", false)) m.tree_columns.lat = *s;
+  if (auto s = r.string(*c, p, "lon", false)) m.tree_columns.lon = *s;
+  if (auto s = r.string(*c, p, "height_m", false)) m.tree_columns.height_m = *s;
+  // Optional columns: null or "" means "not in this inventory".
+  for (auto [key, dst] : {std::pair{"crown_m", &m.tree_columns.crown_m},
+                          std::pair{"rotation_deg", &m.tree_columns.rotation_deg}}) {
+    if (c->contains(key) && (*c)[key].is_null()) {
+      dst->clear();
+    } else if (auto s = r.string(*c, p, key, false, true)) {
+      *dst = *s;
     }
   }
-  if (auto f = r.file(root, "", "layers", false)) m.layers = *f;
-  if (const json* sv = r.object(
-          root, "", "survey", false,
-          {"files", "key", "cell_m", "smoothing_m2", "max_accuracy_m", "mask_distance_m", "min_samples"})) {
-    SurveyBakeSettings s;
-    const json* files = r.member(*sv, "survey", "files", true);
-    if (files && (!files->is_array() || files->empty())) {
-      r.fail_at("survey.files", "expected a non-empty array of survey file paths, got " +
-                                    (files->is_array() ? std::string("an empty array") : type_name(*files)));
-    } else if (files) {
-      for (std::size_t i = 0; i < files->size() && !r.failed(); ++i) {
-        const json& e = (*files)[i];
-        if (!e.is_string() || e.get<std::string>().empty()) {
-          r.fail_at("survey.files[" + std::to_string(i) + "]",
-                    "expected a non-empty path string, got " + type_name(e));
-        } else {
-          s.files.push_back(r.resolve(e.get<std::string>()));
-        }
-      }
-    }
-    if (auto k = r.string(*sv, "survey", "key", false)) {
-      if (*k != "ssid" && *k != "ssid+channel" && *k != "bssid") {
-        r.fail_at("survey.key", "expected \"ssid\", \"ssid+channel\" or \"bssid\", got \"" + *k + "\"");
-      }
-      s.key = *k;
-    }
-    s.cell_m = r.number(*sv, "survey", "cell_m", false, 0.05, 100.0);
-    s.smoothing_m2 = r.number(*sv, "survey", "smoothing_m2", false, 0.0, 1e9);
-    s.max_accuracy_m = r.number(*sv, "survey", "max_accuracy_m", false, 0.0, 1e6);
-    s.mask_distance_m = r.number(*sv, "survey", "mask_distance_m", false, 0.0, 1e6);
-    if (const json* ms = r.member(*sv, "survey", "min_samples", false)) {
-      if (!ms->is_number_integer() || ms->get<long long>() < 1 || ms->get<long long>() > 1000000000) {
-        r.fail_at("survey.min_samples", "expected a positive integer, got " + ms->dump());
-      } else {
-        s.min_samples = static_cast<int>(ms->get<long long>());
-      }
-    }
-    if (!r.failed()) m.survey = std::move(s);
+}
+
+void read_sky(FieldReader& r, const json& root, SceneManifest& m) {
+  const json* s = r.object(root, "", "sky", false, {"sun_azimuth_deg", "sun_elevation_deg", "cubemap"});
+  if (!s) return;
+  if (auto v = r.number(*s, "sky", "sun_azimuth_deg", false, -360.0, 360.0)) m.sky.sun_azimuth_deg = *v;
+  if (auto v = r.number(*s, "sky", "sun_elevation_deg", false, -90.0, 90.0)) m.sky.sun_elevation_deg = *v;
+  const json* cm = r.member(*s, "sky", "cubemap", false);
+  if (!cm) return;
+  if (!cm->is_array() || cm->size() != 6) {
+    r.fail_at("sky.cubemap",
+              "expected null or an array of 6 image paths (+x, -x, +y, -y, +z, -z), got " +
+                  (cm->is_array() ? "an array of " + std::to_string(cm->size()) : type_name(*cm)));
+    return;
   }
+  std::array<fs::path, 6> faces;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const json& e = (*cm)[i];
+    if (!e.is_string() || e.get<std::string>().empty()) {
+      r.fail_at("sky.cubemap[" + std::to_string(i) + "]",
+                "expected a non-empty path string, got " + type_name(e));
+      break;
+    }
+    faces[i] = r.resolve(e.get<std::string>());
+  }
+  if (!r.failed()) m.sky.cubemap = faces;
+}
+
+void read_survey_files(FieldReader& r, const json& sv, SurveyBakeSettings& s) {
+  const json* files = r.member(sv, "survey", "files", true);
+  if (!files) return;
+  if (!files->is_array() || files->empty()) {
+    r.fail_at("survey.files", "expected a non-empty array of survey file paths, got " +
+                                  (files->is_array() ? std::string("an empty array") : type_name(*files)));
+    return;
+  }
+  for (std::size_t i = 0; i < files->size() && !r.failed(); ++i) {
+    const json& e = (*files)[i];
+    if (!e.is_string() || e.get<std::string>().empty()) {
+      r.fail_at("survey.files[" + std::to_string(i) + "]",
+                "expected a non-empty path string, got " + type_name(e));
+    } else {
+      s.files.push_back(r.resolve(e.get<std::string>()));
+    }
+  }
+}
+
+void read_survey(FieldReader& r, const json& root, SceneManifest& m) {
+  const json* sv = r.object(
+      root, "", "survey", false,
+      {"files", "key", "cell_m", "smoothing_m2", "max_accuracy_m", "mask_distance_m", "min_samples"});
+  if (!sv) return;
+  SurveyBakeSettings s;
+  read_survey_files(r, *sv, s);
+  if (auto k = r.string(*sv, "survey", "key", false)) {
+    if (*k != "ssid" && *k != "ssid+channel" && *k != "bssid") {
+      r.fail_at("survey.key", "expected \"ssid\", \"ssid+channel\" or \"bssid\", got \"" + *k + "\"");
+    }
+    s.key = *k;
+  }
+  s.cell_m = r.number(*sv, "survey", "cell_m", false, 0.05, 100.0);
+  s.smoothing_m2 = r.number(*sv, "survey", "smoothing_m2", false, 0.0, 1e9);
+  s.max_accuracy_m = r.number(*sv, "survey", "max_accuracy_m", false, 0.0, 1e6);
+  s.mask_distance_m = r.number(*sv, "survey", "mask_distance_m", false, 0.0, 1e6);
+  if (const json* ms = r.member(*sv, "survey", "min_samples", false)) {
+    if (!ms->is_number_integer() || ms->get<long long>() < 1 || ms->get<long long>() > 1000000000) {
+      r.fail_at("survey.min_samples", "expected a positive integer, got " + ms->dump());
+    } else {
+      s.min_samples = static_cast<int>(ms->get<long long>());
+    }
+  }
+  if (!r.failed()) m.survey = std::move(s);
+}
+
+void read_view(FieldReader& r, const json& root, SceneManifest& m) {
   if (const json* v = r.object(root, "", "view", false, {"eye_enu_m", "look_at_enu_m", "fov_y_deg"})) {
     if (auto e = r.vec3(*v, "view", "eye_enu_m", false)) m.view.eye_enu_m = *e;
     if (auto e = r.vec3(*v, "view", "look_at_enu_m", false)) m.view.look_at_enu_m = *e;
@@ -321,6 +319,9 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
       r.fail_at("view.look_at_enu_m", "must differ from eye_enu_m");
     }
   }
+}
+
+void read_ptf(FieldReader& r, const json& root, SceneManifest& m) {
   if (const json* p = r.member(root, "", "ptf", false)) {
     if (!p->is_object()) {
       r.fail_at("ptf", "expected an object, got " + type_name(*p));
@@ -340,6 +341,34 @@ Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
     if (!r.failed() && !m.user_ptf.file && !m.user_ptf.folder)
       r.fail_at("user_ptf", "needs a file or a folder");
   }
+}
+
+}  // namespace
+
+Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "scene manifest"));
+  WIFIXR_TRY_ASSIGN(const json root, import_detail::parse_json(path.string(), text));
+  FieldReader r(path);
+  if (!root.is_object())
+    return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
+  r.check_keys(root, "",
+               {"format", "version", "name", "origin", "buildings", "map", "trees", "sky", "layers", "survey",
+                "view", "ptf", "user_ptf"});
+
+  SceneManifest m;
+  m.file = path;
+  read_format_and_name(r, root, path, m);
+  read_origin(r, root, m);
+  if (const json* b = r.object(root, "", "buildings", true, {"gltf"})) {
+    if (auto f = r.file(*b, "buildings", "gltf", true)) m.buildings_gltf = *f;
+  }
+  read_map(r, root, m);
+  read_trees(r, root, m);
+  read_sky(r, root, m);
+  if (auto f = r.file(root, "", "layers", false)) m.layers = *f;
+  read_survey(r, root, m);
+  read_view(r, root, m);
+  read_ptf(r, root, m);
   if (r.failed()) return r.error();
   return m;
 }
