@@ -214,12 +214,7 @@ class RowParser {
 
   void rows(CsvReader& reader, bool at_file_end) {
     CsvRowView record;
-    auto field = [&](int c) __attribute__((always_inline))->std::string_view {
-      const int i = layout_.col[static_cast<std::size_t>(c)];
-      return i < 0 ? std::string_view() : record.fields[static_cast<std::size_t>(i)];
-    };
     std::vector<Sample>& samples = chunk_.part.samples;
-
     for (;;) {
       auto got = reader.next(record);
       if (!got.ok() && reader.skipped_open_quote()) {  // one row lost, not the rest of the file
@@ -228,148 +223,14 @@ class RowParser {
         continue;
       }
       if (!got.ok()) {
-        chunk_.lines = reader.line();
-        chunk_.bytes = reader.bytes_read();
-        if (!at_file_end && reader.stopped_in_quotes()) {  // the caller parses it again, longer
-          chunk_.cut = true;
-          return;
-        }
-        // The rest of the file cannot be framed into rows: count it and stop this file.
-        chunk_.failed = true;
-        ++stats_.rows;
-        reject(reader.line() + 1, "csv_error", got.error().reason);
+        stop_at_csv_error(reader, at_file_end, got.error());
         return;
       }
       if (!got.value()) break;
       ++stats_.rows;
-      const std::size_t line = record.line;
-      if (record.fields.size() != layout_.header_fields) {
-        reject(line, "field_count",
-               std::to_string(record.fields.size()) + " fields, column line has " +
-                   std::to_string(layout_.header_fields));
-        continue;
-      }
-      const std::string_view type = trim(field(kType));
-      if (!type.empty() && type != "WIFI" && !iequals(type, "WIFI")) {
-        ++stats_.skipped_non_wifi;
-        std::string t(type.substr(0, 16));
-        for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        ++stats_.non_wifi_by_type[t];
-        continue;
-      }
+      if (!wanted(record)) continue;
       Sample s;
-      auto bssid = parse_bssid(trim(field(kMac)));
-      if (!bssid) {
-        reject(line, "bad_bssid", field(kMac));
-        continue;
-      }
-      s.bssid = *bssid;
-      auto rssi = parse_double(field(kRssi));
-      if (!rssi || !std::isfinite(*rssi)) {
-        reject(line, "bad_rssi", field(kRssi));
-        continue;
-      }
-      if (*rssi < -130.0 || *rssi > 0.0) {
-        reject(line, "rssi_out_of_range", field(kRssi));
-        continue;
-      }
-      s.rssi_dbm = *rssi;
-      auto lat = parse_double(field(kLat));
-      auto lon = parse_double(field(kLon));
-      if (!lat || !lon || !std::isfinite(*lat) || !std::isfinite(*lon) || std::fabs(*lat) > 90.0 ||
-          std::fabs(*lon) > 180.0) {
-        reject(line, "bad_position", std::string(field(kLat)) + "," + std::string(field(kLon)));
-        continue;
-      }
-      if (*lat == 0.0 && *lon == 0.0) {
-        reject(line, "no_gps_fix", "0,0");
-        continue;
-      }
-      s.lat_deg = *lat;
-      s.lon_deg = *lon;
-      if (!trim(field(kAlt)).empty()) {
-        auto alt = parse_double(field(kAlt));
-        if (!alt || !std::isfinite(*alt)) {
-          reject(line, "bad_altitude", field(kAlt));
-          continue;
-        }
-        s.altitude_m = *alt;
-      }
-      if (!trim(field(kAcc)).empty()) {
-        auto acc = parse_double(field(kAcc));
-        if (!acc || !std::isfinite(*acc)) {
-          reject(line, "bad_accuracy", field(kAcc));
-          continue;
-        }
-        if (*acc > options_.max_accuracy_m) {
-          reject(line, "poor_accuracy", field(kAcc));
-          continue;
-        }
-        s.accuracy_m = *acc >= 0.0 ? *acc : -1.0;
-      }
-      const std::string_view when = trim(field(kFirstSeen));
-      if (!when.empty()) {
-        auto t = parse_utc_timestamp(when);
-        if (!t) {
-          reject(line, "bad_time", when);
-          continue;
-        }
-        if (*t >= kYear2000UnixS) {
-          s.time_unix_s = *t;
-          s.time_known = true;
-        }
-      }
-      if (!s.time_known) ++stats_.time_unknown;
-
-      // Channel and band: a valid frequency wins over the channel column.
-      const std::string_view chan_text = trim(field(kChannel));
-      bool chan_garbage = false;
-      int channel = 0;
-      if (!chan_text.empty()) {
-        auto c = parse_int(chan_text);
-        if (!c) {
-          chan_garbage = true;
-        } else if (*c > 0 && *c < 1000) {
-          channel = static_cast<int>(*c);
-        } else if (*c >= 1000 && !layout_.has_frequency_col && *c < 100000) {
-          s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
-        }
-      }
-      if (layout_.has_frequency_col) {
-        auto f = parse_int(field(kFrequency));
-        if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
-      }
-      std::optional<ChannelInfo> from_freq;
-      if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
-      if (from_freq) {
-        if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++stats_.channel_corrected;
-        s.channel = from_freq->channel;
-        s.band = from_freq->band;
-      } else if (chan_garbage) {
-        reject(line, "bad_channel", chan_text);
-        continue;
-      } else {
-        s.channel = channel;
-        s.band = band_from_channel(channel);
-        if (s.band == Band::k2g4) s.frequency_mhz = channel == 14 ? 2484 : 2407 + 5 * channel;
-        if (s.band == Band::k5g) s.frequency_mhz = 5000 + 5 * channel;
-      }
-
-      const std::string_view ssid = field(kSsid);
-      if (layout_.decode) {
-        s.ssid = decode_octal_escapes(ssid);
-      } else {
-        s.ssid.assign(ssid);
-      }
-      const std::string_view auth = trim(field(kAuth));
-      if (auth != last_auth_) {  // AuthMode repeats row after row: classify each text once
-        last_auth_.assign(auth);
-        last_security_ = security_from_authmode(auth);
-      }
-      s.security = last_security_;
-      s.file_index = file_index_;
-      s.line =
-          static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      if (!parse_sample(record, s)) continue;
       samples.push_back(std::move(s));
       ++stats_.kept;
     }
@@ -378,13 +239,167 @@ class RowParser {
   }
 
  private:
-  void reject(std::size_t line, const char* key, std::string_view detail) {
+  [[gnu::always_inline]] std::string_view field(const CsvRowView& row, int c) const {
+    const int i = layout_.col[static_cast<std::size_t>(c)];
+    return i < 0 ? std::string_view() : row.fields[static_cast<std::size_t>(i)];
+  }
+
+  // A framing error ends the chunk: cut (the caller parses it again, longer) when it stopped in
+  // a quoted field that may run on past the chunk, else the end of the file's rows.
+  void stop_at_csv_error(const CsvReader& reader, bool at_file_end, const Error& error) {
+    chunk_.lines = reader.line();
+    chunk_.bytes = reader.bytes_read();
+    if (!at_file_end && reader.stopped_in_quotes()) {
+      chunk_.cut = true;
+      return;
+    }
+    // The rest of the file cannot be framed into rows: count it and stop this file.
+    chunk_.failed = true;
+    ++stats_.rows;
+    reject(reader.line() + 1, "csv_error", error.reason);
+  }
+
+  // False for a row with the wrong field count (rejected) or of another type than WiFi (counted).
+  bool wanted(const CsvRowView& row) {
+    if (row.fields.size() != layout_.header_fields) {
+      return reject(row.line, "field_count",
+                    std::to_string(row.fields.size()) + " fields, column line has " +
+                        std::to_string(layout_.header_fields));
+    }
+    const std::string_view type = trim(field(row, kType));
+    if (!type.empty() && type != "WIFI" && !iequals(type, "WIFI")) {
+      ++stats_.skipped_non_wifi;
+      std::string t(type.substr(0, 16));
+      for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      ++stats_.non_wifi_by_type[t];
+      return false;
+    }
+    return true;
+  }
+
+  // One WiFi row into `s`; false when a cell rejects the row.
+  bool parse_sample(const CsvRowView& row, Sample& s) {
+    const std::size_t line = row.line;
+    auto bssid = parse_bssid(trim(field(row, kMac)));
+    if (!bssid) return reject(line, "bad_bssid", field(row, kMac));
+    s.bssid = *bssid;
+    auto rssi = parse_double(field(row, kRssi));
+    if (!rssi || !std::isfinite(*rssi)) return reject(line, "bad_rssi", field(row, kRssi));
+    if (*rssi < -130.0 || *rssi > 0.0) return reject(line, "rssi_out_of_range", field(row, kRssi));
+    s.rssi_dbm = *rssi;
+    if (!read_position(row, s) || !read_time(row, s) || !read_channel(row, s)) return false;
+    const std::string_view ssid = field(row, kSsid);
+    if (layout_.decode) {
+      s.ssid = decode_octal_escapes(ssid);
+    } else {
+      s.ssid.assign(ssid);
+    }
+    const std::string_view auth = trim(field(row, kAuth));
+    if (auth != last_auth_) {  // AuthMode repeats row after row: classify each text once
+      last_auth_.assign(auth);
+      last_security_ = security_from_authmode(auth);
+    }
+    s.security = last_security_;
+    s.file_index = file_index_;
+    s.line =
+        static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+    return true;
+  }
+
+  // The cell of column `c` as a finite number, or nullopt when it is blank; false (the row
+  // rejected as `bad_key`) when it is neither.
+  bool optional_number(const CsvRowView& row, int c, const char* bad_key, std::optional<double>& out) {
+    out.reset();
+    if (trim(field(row, c)).empty()) return true;
+    out = parse_double(field(row, c));
+    if (!out || !std::isfinite(*out)) return reject(row.line, bad_key, field(row, c));
+    return true;
+  }
+
+  // Latitude and longitude, altitude and accuracy.
+  bool read_position(const CsvRowView& row, Sample& s) {
+    const std::size_t line = row.line;
+    auto lat = parse_double(field(row, kLat));
+    auto lon = parse_double(field(row, kLon));
+    if (!lat || !lon || !std::isfinite(*lat) || !std::isfinite(*lon) || std::fabs(*lat) > 90.0 ||
+        std::fabs(*lon) > 180.0) {
+      return reject(line, "bad_position",
+                    std::string(field(row, kLat)) + "," + std::string(field(row, kLon)));
+    }
+    if (*lat == 0.0 && *lon == 0.0) return reject(line, "no_gps_fix", "0,0");
+    s.lat_deg = *lat;
+    s.lon_deg = *lon;
+    std::optional<double> alt, acc;
+    if (!optional_number(row, kAlt, "bad_altitude", alt)) return false;
+    if (alt) s.altitude_m = *alt;
+    if (!optional_number(row, kAcc, "bad_accuracy", acc)) return false;
+    if (acc) {
+      if (*acc > options_.max_accuracy_m) return reject(line, "poor_accuracy", field(row, kAcc));
+      s.accuracy_m = *acc >= 0.0 ? *acc : -1.0;
+    }
+    return true;
+  }
+
+  bool read_time(const CsvRowView& row, Sample& s) {
+    const std::string_view when = trim(field(row, kFirstSeen));
+    if (!when.empty()) {
+      auto t = parse_utc_timestamp(when);
+      if (!t) return reject(row.line, "bad_time", when);
+      if (*t >= kYear2000UnixS) {
+        s.time_unix_s = *t;
+        s.time_known = true;
+      }
+    }
+    if (!s.time_known) ++stats_.time_unknown;
+    return true;
+  }
+
+  // Channel and band: a valid frequency wins over the channel column.
+  bool read_channel(const CsvRowView& row, Sample& s) {
+    const std::string_view chan_text = trim(field(row, kChannel));
+    bool chan_garbage = false;
+    int channel = 0;
+    if (!chan_text.empty()) {
+      auto c = parse_int(chan_text);
+      if (!c) {
+        chan_garbage = true;
+      } else if (*c > 0 && *c < 1000) {
+        channel = static_cast<int>(*c);
+      } else if (*c >= 1000 && !layout_.has_frequency_col && *c < 100000) {
+        s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
+      }
+    }
+    if (layout_.has_frequency_col) {
+      auto f = parse_int(field(row, kFrequency));
+      if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
+    }
+    std::optional<ChannelInfo> from_freq;
+    if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
+    if (from_freq) {
+      if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++stats_.channel_corrected;
+      s.channel = from_freq->channel;
+      s.band = from_freq->band;
+    } else if (chan_garbage) {
+      return reject(row.line, "bad_channel", chan_text);
+    } else {
+      s.channel = channel;
+      s.band = band_from_channel(channel);
+      if (s.band == Band::k2g4) s.frequency_mhz = channel == 14 ? 2484 : 2407 + 5 * channel;
+      if (s.band == Band::k5g) s.frequency_mhz = 5000 + 5 * channel;
+    }
+    return true;
+  }
+
+  // Counts the row as rejected for `key` (with an example while there is room); false, so a
+  // parse step can `return reject(...)`.
+  bool reject(std::size_t line, const char* key, std::string_view detail) {
     ++stats_.rejected[key];
     if (stats_.examples.size() < options_.max_examples) {
       std::string reason = key;
       if (!detail.empty()) reason += ": " + printable_excerpt(detail);
       stats_.examples.push_back({layout_.file_name + ":" + std::to_string(line), line, std::move(reason)});
     }
+    return false;
   }
 
   const Layout& layout_;
