@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -484,36 +485,163 @@ class FileMap {
   bool regular_ = false;
 };
 
+// The data rows bytes[data_start, end) cut into chunks of about options.chunk_bytes (one chunk
+// below options.parallel_min_bytes or with one thread), each starting after a line end.
+std::vector<Chunk> split_into_chunks(std::string_view bytes, std::size_t data_start,
+                                     const SurveyReadOptions& options) {
+  const std::size_t size = bytes.size();
+  const std::size_t n = size - data_start;
+  std::size_t count = 1;
+  if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
+    count = static_cast<std::size_t>(std::max<std::uint64_t>(
+        1, (n + options.chunk_bytes - 1) / std::max<std::uint64_t>(1, options.chunk_bytes)));
+  std::vector<Chunk> chunks;
+  std::size_t begin = data_start;
+  for (std::size_t k = 1; k < count; ++k) {
+    // Split just after a line end found near the even split point (a split inside a quoted
+    // field is repaired by the merge). No line end within a record's length: no split there.
+    const std::size_t at = data_start + n / count * k + n % count * k / count;
+    if (at <= begin) continue;
+    const void* nl = std::memchr(bytes.data() + at, '\n', std::min(size - at, kMaxSurveyRecordBytes + 1));
+    if (!nl) continue;
+    const std::size_t split = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
+    if (split >= size) break;
+    chunks.emplace_back().begin = begin;
+    chunks.back().end = split;
+    begin = split;
+  }
+  chunks.emplace_back().begin = begin;
+  chunks.back().end = size;
+  return chunks;
+}
+
+// threads − 1 helpers parse chunks ahead (at most `window` beyond the merged ones, reusing the
+// merged chunks' sample buffers) while one thread merges them in order, so each sample is
+// copied once; the merging thread parses a chunk itself whenever the next one is not ready.
+class ChunkPool {
+ public:
+  ChunkPool(std::vector<Chunk>& chunks, int threads, std::function<void(Chunk&)> parse)
+      : chunks_(chunks),
+        parse_(std::move(parse)),
+        window_(2 * (std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(threads)) - 1) + 4),
+        done_(chunks.size(), 0) {
+    const std::size_t helpers = std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(threads)) - 1;
+    for (std::size_t t = 0; t < helpers; ++t) pool_.emplace_back([this] { work(); });
+  }
+  ~ChunkPool() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    for (auto& t : pool_) t.join();
+  }
+  ChunkPool(const ChunkPool&) = delete;
+  ChunkPool& operator=(const ChunkPool&) = delete;
+
+  // Until chunk k is parsed, helping meanwhile.
+  void await(std::size_t k) {
+    for (;;) {
+      {
+        std::lock_guard lock(mutex_);
+        if (done_[k]) return;
+      }
+      if (!help()) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return done_[k] != 0; });
+        return;
+      }
+    }
+  }
+
+  // Chunk k is merged: its sample buffer is free for reuse, and a failed chunk stops the rest.
+  void merged(std::size_t k) {
+    {
+      std::lock_guard lock(mutex_);
+      merged_ = k + 1;
+      spare_.push_back(std::move(chunks_[k].part.samples));
+      stop_ = chunks_[k].failed;
+    }
+    changed_.notify_all();
+  }
+
+ private:
+  void run(std::size_t k) {  // chunk k, claimed by this thread
+    {
+      std::lock_guard lock(mutex_);
+      if (!spare_.empty()) {
+        chunks_[k].part.samples = std::move(spare_.back());
+        spare_.pop_back();
+      }
+    }
+    parse_(chunks_[k]);
+    {
+      std::lock_guard lock(mutex_);
+      done_[k] = 1;
+    }
+    changed_.notify_all();
+  }
+
+  void work() {
+    for (std::size_t k; (k = next_.fetch_add(1)) < chunks_.size();) {
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return stop_ || k < merged_ + window_; });
+        if (stop_) return;
+      }
+      run(k);
+    }
+  }
+
+  // The merging thread claims the next unclaimed chunk if it lies within the window.
+  bool help() {
+    std::size_t k = next_.load();
+    while (k < chunks_.size()) {
+      {
+        std::lock_guard lock(mutex_);
+        if (stop_ || k >= merged_ + window_) return false;
+      }
+      if (next_.compare_exchange_weak(k, k + 1)) {
+        run(k);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  std::vector<Chunk>& chunks_;
+  std::function<void(Chunk&)> parse_;
+  const std::size_t window_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<char> done_;
+  std::size_t merged_ = 0;
+  bool stop_ = false;
+  std::vector<std::vector<Sample>> spare_;
+  std::atomic<std::size_t> next_{0};
+  std::vector<std::thread> pool_;  // last: the helpers start once the rest is set up
+};
+
+// Chunk d parsed again from `begin`, where the record cut at its start ended (its sample
+// buffer kept).
+void reparse_from(Chunk& d, std::size_t begin, const std::function<void(Chunk&)>& parse) {
+  std::vector<Sample> buffer = std::move(d.part.samples);
+  buffer.clear();
+  const std::size_t end = d.end;
+  d = Chunk{};
+  d.begin = begin;
+  d.end = end;
+  d.part.samples = std::move(buffer);
+  parse(d);
+}
+
 // One file's rows in `bytes` after the header, in chunks parsed by up to options.threads
 // threads and merged in file order; the same samples, counts and messages as one pass.
 void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_start, std::size_t header_lines,
                std::uint32_t index, const SurveyReadOptions& options, Survey& survey) {
   const std::size_t size = bytes.size();
-  std::vector<Chunk> chunks;
-  {
-    const std::size_t n = size - data_start;
-    std::size_t count = 1;
-    if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
-      count = static_cast<std::size_t>(std::max<std::uint64_t>(
-          1, (n + options.chunk_bytes - 1) / std::max<std::uint64_t>(1, options.chunk_bytes)));
-    std::size_t begin = data_start;
-    for (std::size_t k = 1; k < count; ++k) {
-      // Split just after a line end found near the even split point (a split inside a quoted
-      // field is repaired below). No line end within a record's length: no split there.
-      const std::size_t at = data_start + n / count * k + n % count * k / count;
-      if (at <= begin) continue;
-      const void* nl = std::memchr(bytes.data() + at, '\n', std::min(size - at, kMaxSurveyRecordBytes + 1));
-      if (!nl) continue;
-      const std::size_t split = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
-      if (split >= size) break;
-      chunks.emplace_back().begin = begin;
-      chunks.back().end = split;
-      begin = split;
-    }
-    chunks.emplace_back().begin = begin;
-    chunks.back().end = size;
-  }
-  auto parse = [&](Chunk& c) {
+  std::vector<Chunk> chunks = split_into_chunks(bytes, data_start, options);
+  const std::function<void(Chunk&)> parse = [&](Chunk& c) {
     auto reader =
         CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
                         CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes}, false);
@@ -527,115 +655,30 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     survey.stats.bytes += chunks[0].begin + chunks[0].bytes;
     return;
   }
-  // threads − 1 helpers parse chunks ahead (at most `window` beyond the merged ones, reusing
-  // the merged chunks' sample buffers); this thread merges them in order, so each sample is
-  // copied once, and parses a chunk itself whenever the next one to merge is not ready.
-  const std::size_t helpers =
-      std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(options.threads)) - 1;
-  const std::size_t window = 2 * helpers + 4;
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<char> done(chunks.size(), 0);
-  std::size_t merged = 0;
-  bool stop = false;
-  std::vector<std::vector<Sample>> spare;
-  std::atomic<std::size_t> next{0};
-  auto run = [&](std::size_t k) {  // chunk k, claimed by this thread
-    {
-      std::lock_guard lock(mutex);
-      if (!spare.empty()) {
-        chunks[k].part.samples = std::move(spare.back());
-        spare.pop_back();
-      }
-    }
-    parse(chunks[k]);
-    {
-      std::lock_guard lock(mutex);
-      done[k] = 1;
-    }
-    changed.notify_all();
-  };
-  auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) {
-      {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return stop || k < merged + window; });
-        if (stop) return;
-      }
-      run(k);
-    }
-  };
-  // This thread claims the next unclaimed chunk if it lies within the window.
-  auto help = [&] {
-    std::size_t k = next.load();
-    while (k < chunks.size()) {
-      {
-        std::lock_guard lock(mutex);
-        if (stop || k >= merged + window) return false;
-      }
-      if (next.compare_exchange_weak(k, k + 1)) {
-        run(k);
-        return true;
-      }
-    }
-    return false;
-  };
-  auto await = [&](std::size_t k) {  // until chunk k is parsed, helping meanwhile
-    for (;;) {
-      {
-        std::lock_guard lock(mutex);
-        if (done[k]) return;
-      }
-      if (!help()) {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return done[k] != 0; });
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < helpers; ++t) pool.emplace_back(work);
   std::size_t bytes_end = data_start;
-  for (std::size_t k = 0; k < chunks.size(); ++k) {
-    Chunk& c = chunks[k];
-    await(k);
-    if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
-      const double per_byte =
-          static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
-      survey.samples.reserve(
-          survey.samples.size() +
-          static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
-    }
-    merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
-    line_offset += c.lines;
-    bytes_end = c.begin + c.bytes;
-    {
-      std::lock_guard lock(mutex);
-      merged = k + 1;
-      spare.push_back(std::move(c.part.samples));
-      stop = c.failed;
-    }
-    changed.notify_all();
-    if (c.failed) break;
-    if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
-      await(k + 1);
-      Chunk& d = chunks[k + 1];
-      std::vector<Sample> buffer = std::move(d.part.samples);
-      buffer.clear();
-      const std::size_t end = d.end;
-      d = Chunk{};
-      d.begin = c.begin + c.bytes;
-      d.end = end;
-      d.part.samples = std::move(buffer);
-      parse(d);
-    }
-  }
   {
-    std::lock_guard lock(mutex);
-    stop = true;
+    ChunkPool pool(chunks, options.threads, parse);
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+      Chunk& c = chunks[k];
+      pool.await(k);
+      if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
+        const double per_byte =
+            static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
+        survey.samples.reserve(
+            survey.samples.size() +
+            static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
+      }
+      merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
+      line_offset += c.lines;
+      bytes_end = c.begin + c.bytes;
+      pool.merged(k);
+      if (c.failed) break;
+      if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
+        pool.await(k + 1);
+        reparse_from(chunks[k + 1], c.begin + c.bytes, parse);
+      }
+    }
   }
-  changed.notify_all();
-  for (auto& t : pool) t.join();
   survey.stats.bytes += bytes_end;
 }
 
