@@ -76,6 +76,25 @@ double gauss(std::mt19937_64& rng) {
   return box_muller(u1, uni(rng));
 }
 
+// A uniform index below n (> 0).
+std::size_t random_index(std::size_t n, std::mt19937_64& rng) {
+  return static_cast<std::size_t>(uni(rng) * static_cast<double>(n)) % n;
+}
+
+// A random point inside a footprint: up to 100 tries in its bounding box, else the box's centre.
+glm::dvec2 random_point_in(const CampusFootprint& bld, std::mt19937_64& rng) {
+  glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
+  for (const auto& p : bld.ring_m) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  for (int tries = 0; tries < 100; ++tries) {
+    const glm::dvec2 q{lo.x + uni(rng) * (hi.x - lo.x), lo.y + uni(rng) * (hi.y - lo.y)};
+    if (inside_polygon(bld.ring_m, q)) return q;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 GpsErrorModel::GpsErrorModel(std::uint64_t seed, double period_s) : rho_(std::exp(-period_s / 30.0)) {
@@ -199,23 +218,8 @@ RadioModel::RadioModel(const SurveyCampus& campus, const SimulationOptions& opti
         ap.position_m = {campus.min_x_m + uni(rng) * (campus.max_x_m - campus.min_x_m),
                          campus.min_y_m + uni(rng) * (campus.max_y_m - campus.min_y_m), 3.0};
       } else {
-        const auto& bld =
-            campus
-                .buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
-                           campus.buildings.size()];
-        glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
-        for (const auto& p : bld.ring_m) {
-          lo = glm::min(lo, p);
-          hi = glm::max(hi, p);
-        }
-        glm::dvec2 p = 0.5 * (lo + hi);
-        for (int tries = 0; tries < 100; ++tries) {
-          const glm::dvec2 q{lo.x + uni(rng) * (hi.x - lo.x), lo.y + uni(rng) * (hi.y - lo.y)};
-          if (inside_polygon(bld.ring_m, q)) {
-            p = q;
-            break;
-          }
-        }
+        const auto& bld = campus.buildings[random_index(campus.buildings.size(), rng)];
+        const glm::dvec2 p = random_point_in(bld, rng);
         const int floors = std::max(1, static_cast<int>(bld.height_m / 3.5));
         ap.position_m = {p.x, p.y, 2.5 + 3.5 * static_cast<int>(uni(rng) * floors)};
       }
@@ -242,18 +246,6 @@ void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOp
     };
     for (const auto& r : radios) aps_.push_back(r);
   };
-  auto point_in = [&](const CampusFootprint& bld) {
-    glm::dvec2 lo = bld.ring_m[0], hi = bld.ring_m[0];
-    for (const auto& p : bld.ring_m) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-    for (int tries = 0; tries < 100; ++tries) {
-      const glm::dvec2 q{lo.x + uni(rng) * (hi.x - lo.x), lo.y + uni(rng) * (hi.y - lo.y)};
-      if (inside_polygon(bld.ring_m, q)) return q;
-    }
-    return 0.5 * (lo + hi);
-  };
   std::size_t indoor = 0;
   for (const auto& bld : campus.buildings) {
     double area = 0;
@@ -264,7 +256,7 @@ void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOp
     const double floor_m2 = 0.5 * std::abs(area) * floors;
     const int count = std::max(1, static_cast<int>(std::lround(floor_m2 / options.indoor_ap_floor_m2)));
     for (int k = 0; k < count; ++k) {
-      const glm::dvec2 p = point_in(bld);
+      const glm::dvec2 p = random_point_in(bld, rng);
       add_radios({p.x, p.y, 2.5 + 3.5 * static_cast<int>(uni(rng) * floors)});
       ++indoor;
     }
@@ -275,16 +267,13 @@ void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOp
   const auto outdoor =
       static_cast<std::size_t>(std::lround(options.outdoor_ap_share * static_cast<double>(indoor)));
   for (std::size_t k = 0; k < outdoor && !spots.empty(); ++k) {
-    const glm::dvec2 p =
-        spots[static_cast<std::size_t>(uni(rng) * static_cast<double>(spots.size())) % spots.size()];
+    const glm::dvec2 p = spots[random_index(spots.size(), rng)];
     add_radios({p.x, p.y, 4.0});
   }
   // Two lab networks with one AP each (one SSID needs CSV quoting).
   if (!campus.buildings.empty()) {
-    const auto& b0 =
-        campus.buildings[static_cast<std::size_t>(uni(rng) * static_cast<double>(campus.buildings.size())) %
-                         campus.buildings.size()];
-    const glm::dvec2 p = point_in(b0);
+    const auto& b0 = campus.buildings[random_index(campus.buildings.size(), rng)];
+    const glm::dvec2 p = random_point_in(b0, rng);
     aps_.push_back({next_bssid++, "Lab, Net \"B\"", "[WPA2-PSK-CCMP][ESS]", 9, 2452, {p.x, p.y, 2.5}, 20.0});
     aps_.push_back({next_bssid++, "LabNet-5G", "[WPA3-SAE-CCMP][ESS]", 44, 5220, {p.x, p.y, 2.5}, 23.0});
   }
