@@ -363,8 +363,208 @@ BakedLayers ground_truth_layers(const SurveyCampus& campus, const RadioModel& mo
   return L;
 }
 
-Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const SimulationOptions& opt,
-                                        const std::filesystem::path& out_dir) {
+namespace {
+
+// The walkable path graph: vertices shared between polylines (within 0.5 m) are junctions.
+struct PathGraph {
+  std::vector<glm::dvec2> verts;
+  std::vector<std::set<std::size_t>> adj;
+  std::map<std::pair<std::size_t, std::size_t>, int> walked;  // times each segment was taken, all sessions
+
+  explicit PathGraph(const std::vector<std::vector<glm::dvec2>>& paths) {
+    for (const auto& line : paths) {
+      for (std::size_t k = 1; k < line.size(); ++k) {
+        const std::size_t a = vertex(line[k - 1]), b = vertex(line[k]);
+        if (a == b) continue;
+        adj[a].insert(b);
+        adj[b].insert(a);
+      }
+    }
+  }
+  int& walks(std::size_t a, std::size_t b) { return walked[std::pair{std::min(a, b), std::max(a, b)}]; }
+
+ private:
+  std::size_t vertex(glm::dvec2 p) {
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      if (std::hypot(verts[i].x - p.x, verts[i].y - p.y) < 0.5) return i;
+    }
+    verts.push_back(p);
+    adj.emplace_back();
+    return verts.size() - 1;
+  }
+};
+
+// Walks junction to junction like a surveyor covering the campus: at each junction it takes the
+// least-walked segment (counts shared by all sessions; ties at random), never straight back
+// unless at a dead end.
+class PathWalker {
+ public:
+  PathWalker(PathGraph& graph, std::mt19937_64& rng) : g_(graph) {
+    from_ = random_index(g_.verts.size(), rng);
+    if (g_.adj[from_].empty()) from_ = 0;
+    to_ = *g_.adj[from_].begin();
+    prev_ = from_;
+  }
+
+  // Moves `move` metres on and returns the position.
+  glm::dvec2 advance(double move, std::mt19937_64& rng) {
+    const auto& verts = g_.verts;
+    for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
+      const double seg = std::hypot(verts[to_].x - verts[from_].x, verts[to_].y - verts[from_].y);
+      if (along_ + move < seg) {
+        along_ += move;
+        move = 0.0;
+      } else {
+        move -= seg - along_;
+        along_ = 0.0;
+        if (!turn(rng)) break;
+      }
+    }
+    const double seg =
+        std::max(1e-9, std::hypot(verts[to_].x - verts[from_].x, verts[to_].y - verts[from_].y));
+    return {verts[from_].x + (verts[to_].x - verts[from_].x) * along_ / seg,
+            verts[from_].y + (verts[to_].y - verts[from_].y) * along_ / seg};
+  }
+
+ private:
+  // At the junction `to_`: the next segment; false at an isolated vertex.
+  bool turn(std::mt19937_64& rng) {
+    prev_ = from_;
+    from_ = to_;
+    std::vector<std::size_t> options(g_.adj[from_].begin(), g_.adj[from_].end());
+    if (options.size() > 1) options.erase(std::remove(options.begin(), options.end(), prev_), options.end());
+    if (g_.adj[from_].empty()) return false;
+    int fewest = std::numeric_limits<int>::max();
+    for (std::size_t o : options) fewest = std::min(fewest, g_.walks(from_, o));
+    std::erase_if(options, [&](std::size_t o) { return g_.walks(from_, o) != fewest; });
+    to_ = options[random_index(options.size(), rng)];
+    ++g_.walks(from_, to_);
+    return true;
+  }
+
+  PathGraph& g_;
+  std::size_t from_ = 0, to_ = 0, prev_ = 0;
+  double along_ = 0.0;
+};
+
+// One session's WiGLE file: receiver s % receivers on route s / receivers when walking
+// together (the first receiver of a route walks it and the others replay its true positions),
+// else each session walks its own.
+class Session {
+ public:
+  Session(int s, const SimulationOptions& opt, const RadioModel& model)
+      : opt_(opt),
+        model_(model),
+        s_(s),
+        receiver_(s % opt.receivers),
+        rname_(static_cast<char>('A' + receiver_ % 26)),
+        walk_(opt.walk_together ? s / opt.receivers : s),
+        replay_(opt.walk_together && receiver_ != 0),
+        rng_(opt.seed * 1000003ull + static_cast<std::uint64_t>(walk_) * 7919ull + 17),
+        // Radio draws come from the walk's generator on the ideal path (as before), else per session.
+        radio_rng_(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull + 3),
+        last_rows_(model.access_points().size()) {
+    gain_db_ = opt.receivers == 1 ? 0.0 : (receiver_ % 2 == 0 ? 1.0 : -1.0);
+    if (opt.receiver_gain_sigma_db > 0.0) {
+      std::mt19937_64 g(opt.seed * 0x94D049BB133111EBull + static_cast<std::uint64_t>(receiver_) + 11);
+      gain_db_ = opt.receiver_gain_sigma_db * gauss(g);
+    }
+  }
+
+  [[nodiscard]] std::string file_name() const {
+    return "session" + std::to_string(s_ + 1) + "_receiver" + rname_ + ".csv";
+  }
+
+  // The file's text; `route` holds the true positions of the walk (written by its first
+  // receiver, read by the others).
+  std::string run(PathGraph& graph, const EnuFrame& frame, std::vector<glm::dvec2>& route,
+                  std::uint64_t& wifi_rows) {
+    if (!replay_) route.clear();
+    std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
+    text += rname_;
+    text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
+    text +=
+        "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
+        "AccuracyMeters,RCOIs,MfgrId,Type\n";
+    PathWalker walker(graph, rng_);
+    GpsErrorModel gps(opt_.seed * 0x2545F4914F6CDD1Dull + static_cast<std::uint64_t>(s_) + 1,
+                      opt_.sample_period_s);
+    const std::int64_t t0 = opt_.start_unix_s + static_cast<std::int64_t>(walk_) * 86400 / 2;
+    const int steps = static_cast<int>(opt_.session_s / opt_.sample_period_s);
+    for (int step = 0; step < steps; ++step) {
+      glm::dvec2 at;
+      if (replay_) {
+        at = route[static_cast<std::size_t>(step)];
+      } else {
+        at = walker.advance(opt_.walk_speed_m_s * opt_.sample_period_s * (0.8 + 0.4 * uni(rng_)), rng_);
+        route.push_back(at);
+      }
+      const GpsErrorModel::Fix g = gps.next();
+      const double reported = g.accuracy_m;
+      const GeoPoint fix = frame.to_geo({at.x + g.east_m, at.y + g.north_m, 0.0});
+      const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt_.sample_period_s));
+      char pos[128];
+      std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg,
+                    12.0 + 0.5 * gauss(rng_), reported);
+      wifi_rows += log_access_points(at.x, at.y, when, pos, text);
+      if (opt_.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt_.ble_rows_per_minute) == 0) {
+        text += "f0:99:b6:" + std::string(receiver_ ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when +
+                ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(radio()))) + "," + pos + ",,,BLE\n";
+      }
+    }
+    return text;
+  }
+
+ private:
+  std::mt19937_64& radio() { return opt_.walk_together ? radio_rng_ : rng_; }
+
+  // A row for each AP heard at (x, y); how many.
+  std::size_t log_access_points(double x, double y, const std::string& when, const char* pos,
+                                std::string& text) {
+    const bool detect_all = opt_.detect_scale_db <= 0.0 && opt_.detect_p_max >= 1.0;
+    std::size_t rows = 0;
+    for (std::size_t a = 0; a < model_.access_points().size(); ++a) {
+      const SimulatedAp& ap = model_.access_points()[a];
+      const double rssi =
+          std::round(model_.rssi_dbm(a, x, y) + gain_db_ + opt_.fading_sigma_db * gauss(radio()));
+      if (rssi < opt_.sensitivity_dbm || rssi > 0.0) continue;
+      if (!detect_all) {
+        const double z = opt_.detect_scale_db > 0.0
+                             ? (rssi - opt_.sensitivity_dbm - opt_.detect_mid_db) / opt_.detect_scale_db
+                             : 50.0;
+        if (uni(radio()) >= opt_.detect_p_max / (1.0 + std::exp(-z))) continue;
+      }
+      if (opt_.log_changes_only) {
+        LastRow& last = last_rows_[a];
+        if (last.logged && std::abs(rssi - last.rssi_dbm) < opt_.log_change_db &&
+            std::hypot(x - last.x_m, y - last.y_m) < opt_.log_move_m)
+          continue;
+        last = {true, rssi, x, y};
+      }
+      text += format_bssid(ap.bssid) + "," + csv_quote(ap.ssid) + "," + ap.auth_mode + "," + when + "," +
+              std::to_string(ap.channel) + "," + std::to_string(ap.frequency_mhz) + "," +
+              std::to_string(static_cast<int>(rssi)) + "," + pos + ",,,WIFI\n";
+      ++rows;
+    }
+    return rows;
+  }
+
+  struct LastRow {
+    bool logged = false;
+    double rssi_dbm = 0, x_m = 0, y_m = 0;
+  };
+  const SimulationOptions& opt_;
+  const RadioModel& model_;
+  int s_, receiver_;
+  char rname_;
+  int walk_;
+  bool replay_;
+  std::mt19937_64 rng_, radio_rng_;
+  double gain_db_ = 0.0;
+  std::vector<LastRow> last_rows_;
+};
+
+Status check_simulation(const SurveyCampus& campus, const SimulationOptions& opt) {
   if (campus.paths.empty()) return fail("simulate-survey", "the campus has no paths to walk");
   if (opt.receivers < 1 || opt.sessions < 1 || !(opt.sample_period_s > 0) || !(opt.session_s > 0)) {
     return fail("simulate-survey", "receivers, sessions, session length and sample period must be positive");
@@ -372,150 +572,28 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
   // The walk's step count is an int: a session of 1e10 s once overflowed it to no rows at all.
   if (!(opt.session_s / opt.sample_period_s <= 1e7))
     return fail("simulate-survey", "session length / sample period exceeds 10 million steps per session");
+  return Ok{};
+}
+
+}  // namespace
+
+Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const SimulationOptions& opt,
+                                        const std::filesystem::path& out_dir) {
+  WIFIXR_TRY(check_simulation(campus, opt));
   const RadioModel model(campus, opt);
   const EnuFrame frame(campus.origin);
   SimulatedSurvey result;
   result.access_points = model.access_points();
+  PathGraph graph(campus.paths);
+  if (graph.verts.size() < 2) return fail("simulate-survey", "the campus paths have no segments");
 
-  // Path graph: vertices shared between polylines (within 0.5 m) are junctions.
-  std::vector<glm::dvec2> verts;
-  std::vector<std::set<std::size_t>> adj;
-  auto vid = [&](glm::dvec2 p) {
-    for (std::size_t i = 0; i < verts.size(); ++i) {
-      if (std::hypot(verts[i].x - p.x, verts[i].y - p.y) < 0.5) return i;
-    }
-    verts.push_back(p);
-    adj.emplace_back();
-    return verts.size() - 1;
-  };
-  for (const auto& line : campus.paths) {
-    for (std::size_t k = 1; k < line.size(); ++k) {
-      const std::size_t a = vid(line[k - 1]), b = vid(line[k]);
-      if (a == b) continue;
-      adj[a].insert(b);
-      adj[b].insert(a);
-    }
-  }
-  if (verts.size() < 2) return fail("simulate-survey", "the campus paths have no segments");
-
-  std::map<std::pair<std::size_t, std::size_t>, int> walked;  // times each segment was taken
-  auto edge = [](std::size_t a, std::size_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
   std::vector<std::string> files;
   std::vector<std::string> names;
-  // Walking together: session s is receiver s % receivers on route s / receivers; the first
-  // receiver of a route walks it and the others replay its true positions.
   std::vector<glm::dvec2> route;
-  const bool detect_all = opt.detect_scale_db <= 0.0 && opt.detect_p_max >= 1.0;
   for (int s = 0; s < opt.sessions; ++s) {
-    const int receiver = s % opt.receivers;
-    const char rname = static_cast<char>('A' + receiver % 26);
-    const int walk = opt.walk_together ? s / opt.receivers : s;
-    const bool replay = opt.walk_together && receiver != 0;
-    if (!replay) route.clear();
-    std::mt19937_64 rng(opt.seed * 1000003ull + static_cast<std::uint64_t>(walk) * 7919ull + 17);
-    // Radio draws come from the walk's generator on the ideal path (as before), else per session.
-    std::mt19937_64 radio_rng(opt.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(s) * 104729ull +
-                              3);
-    std::mt19937_64& rr = opt.walk_together ? radio_rng : rng;
-    double gain_db = opt.receivers == 1 ? 0.0 : (receiver % 2 == 0 ? 1.0 : -1.0);
-    if (opt.receiver_gain_sigma_db > 0.0) {
-      std::mt19937_64 g(opt.seed * 0x94D049BB133111EBull + static_cast<std::uint64_t>(receiver) + 11);
-      gain_db = opt.receiver_gain_sigma_db * gauss(g);
-    }
-    std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
-    text += rname;
-    text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
-    text +=
-        "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
-        "AccuracyMeters,RCOIs,MfgrId,Type\n";
-    // Walk junction to junction like a surveyor covering the campus: at each junction take the
-    // least-walked street segment (counts shared by all sessions; ties at random), never
-    // straight back unless at a dead end.
-    std::size_t from = static_cast<std::size_t>(uni(rng) * static_cast<double>(verts.size())) % verts.size();
-    if (adj[from].empty()) from = 0;
-    std::size_t to = *adj[from].begin(), prev = from;
-    double along = 0.0;
-    GpsErrorModel gps(opt.seed * 0x2545F4914F6CDD1Dull + static_cast<std::uint64_t>(s) + 1,
-                      opt.sample_period_s);
-    struct LastRow {
-      bool logged = false;
-      double rssi_dbm = 0, x_m = 0, y_m = 0;
-    };
-    std::vector<LastRow> last_rows(model.access_points().size());
-    const std::int64_t t0 = opt.start_unix_s + static_cast<std::int64_t>(walk) * 86400 / 2;
-    const int steps = static_cast<int>(opt.session_s / opt.sample_period_s);
-    for (int step = 0; step < steps; ++step) {
-      double x = 0, y = 0;
-      if (replay) {
-        x = route[static_cast<std::size_t>(step)].x;
-        y = route[static_cast<std::size_t>(step)].y;
-      } else {
-        // advance along the path graph
-        double move = opt.walk_speed_m_s * opt.sample_period_s * (0.8 + 0.4 * uni(rng));
-        for (int guard = 0; guard < 64 && move > 0.0; ++guard) {
-          const double seg = std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y);
-          if (along + move < seg) {
-            along += move;
-            move = 0.0;
-          } else {
-            move -= seg - along;
-            along = 0.0;
-            prev = from;
-            from = to;
-            std::vector<std::size_t> options(adj[from].begin(), adj[from].end());
-            if (options.size() > 1)
-              options.erase(std::remove(options.begin(), options.end(), prev), options.end());
-            if (adj[from].empty()) break;
-            int fewest = std::numeric_limits<int>::max();
-            for (std::size_t o : options) fewest = std::min(fewest, walked[edge(from, o)]);
-            std::erase_if(options, [&](std::size_t o) { return walked[edge(from, o)] != fewest; });
-            to = options[static_cast<std::size_t>(uni(rng) * static_cast<double>(options.size())) %
-                         options.size()];
-            ++walked[edge(from, to)];
-          }
-        }
-        const double seg =
-            std::max(1e-9, std::hypot(verts[to].x - verts[from].x, verts[to].y - verts[from].y));
-        x = verts[from].x + (verts[to].x - verts[from].x) * along / seg;
-        y = verts[from].y + (verts[to].y - verts[from].y) * along / seg;
-        route.push_back({x, y});
-      }
-      const GpsErrorModel::Fix g = gps.next();
-      const double reported = g.accuracy_m;
-      const GeoPoint fix = frame.to_geo({x + g.east_m, y + g.north_m, 0.0});
-      const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt.sample_period_s));
-      char pos[128];
-      std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg, 12.0 + 0.5 * gauss(rng),
-                    reported);
-      for (std::size_t a = 0; a < model.access_points().size(); ++a) {
-        const SimulatedAp& ap = model.access_points()[a];
-        const double rssi = std::round(model.rssi_dbm(a, x, y) + gain_db + opt.fading_sigma_db * gauss(rr));
-        if (rssi < opt.sensitivity_dbm || rssi > 0.0) continue;
-        if (!detect_all) {
-          const double z = opt.detect_scale_db > 0.0
-                               ? (rssi - opt.sensitivity_dbm - opt.detect_mid_db) / opt.detect_scale_db
-                               : 50.0;
-          if (uni(rr) >= opt.detect_p_max / (1.0 + std::exp(-z))) continue;
-        }
-        if (opt.log_changes_only) {
-          LastRow& last = last_rows[a];
-          if (last.logged && std::abs(rssi - last.rssi_dbm) < opt.log_change_db &&
-              std::hypot(x - last.x_m, y - last.y_m) < opt.log_move_m)
-            continue;
-          last = {true, rssi, x, y};
-        }
-        text += format_bssid(ap.bssid) + "," + csv_quote(ap.ssid) + "," + ap.auth_mode + "," + when + "," +
-                std::to_string(ap.channel) + "," + std::to_string(ap.frequency_mhz) + "," +
-                std::to_string(static_cast<int>(rssi)) + "," + pos + ",,,WIFI\n";
-        ++result.wifi_rows;
-      }
-      if (opt.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt.ble_rows_per_minute) == 0) {
-        text += "f0:99:b6:" + std::string(receiver ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when +
-                ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(rr))) + "," + pos + ",,,BLE\n";
-      }
-    }
-    files.push_back(std::move(text));
-    names.push_back("session" + std::to_string(s + 1) + "_receiver" + rname + ".csv");
+    Session session(s, opt, model);
+    files.push_back(session.run(graph, frame, route, result.wifi_rows));
+    names.push_back(session.file_name());
   }
   BakedLayers truth = ground_truth_layers(campus, model, opt.truth_cell_m, 2);
   // Write everything only once all of it exists, each file atomically.
