@@ -273,8 +273,16 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& uc, const GridSpec& fine) {
-  std::vector<double> uf(fine.count());
+// Fine node (i, j) on the coarse grid of half its resolution: the corners of the coarse cell it
+// lies in and their bilinear weights.
+struct CoarseStencil {
+  std::size_t c00, c10, c01, c11;
+  double w00, w10, w01, w11;
+};
+
+// f(fine index, stencil) for every fine node: prolong() and its transpose share the stencil.
+template <typename F>
+void for_each_fine_node(const GridSpec& coarse, const GridSpec& fine, F&& f) {
   for (int j = 0; j < fine.ny; ++j) {
     const double fy = std::min(0.5 * j, coarse.ny - 1.0);
     const int cj = std::min(static_cast<int>(fy), coarse.ny - 2);
@@ -283,32 +291,31 @@ std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& u
       const double fx = std::min(0.5 * i, coarse.nx - 1.0);
       const int ci = std::min(static_cast<int>(fx), coarse.nx - 2);
       const double tx = fx - ci;
-      uf[fine.index(i, j)] =
-          (1 - tx) * (1 - ty) * uc[coarse.index(ci, cj)] + tx * (1 - ty) * uc[coarse.index(ci + 1, cj)] +
-          (1 - tx) * ty * uc[coarse.index(ci, cj + 1)] + tx * ty * uc[coarse.index(ci + 1, cj + 1)];
+      f(fine.index(i, j), CoarseStencil{coarse.index(ci, cj), coarse.index(ci + 1, cj),
+                                        coarse.index(ci, cj + 1), coarse.index(ci + 1, cj + 1),
+                                        (1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty});
     }
   }
+}
+
+std::vector<double> prolong(const GridSpec& coarse, const std::vector<double>& uc, const GridSpec& fine) {
+  std::vector<double> uf(fine.count());
+  for_each_fine_node(coarse, fine, [&](std::size_t f, const CoarseStencil& s) {
+    uf[f] = s.w00 * uc[s.c00] + s.w10 * uc[s.c10] + s.w01 * uc[s.c01] + s.w11 * uc[s.c11];
+  });
   return uf;
 }
 
 // Transpose of prolong(): the restriction that keeps the V-cycle symmetric.
 std::vector<double> restrict_to(const GridSpec& coarse, const std::vector<double>& rf, const GridSpec& fine) {
   std::vector<double> rc(coarse.count(), 0.0);
-  for (int j = 0; j < fine.ny; ++j) {
-    const double fy = std::min(0.5 * j, coarse.ny - 1.0);
-    const int cj = std::min(static_cast<int>(fy), coarse.ny - 2);
-    const double ty = fy - cj;
-    for (int i = 0; i < fine.nx; ++i) {
-      const double fx = std::min(0.5 * i, coarse.nx - 1.0);
-      const int ci = std::min(static_cast<int>(fx), coarse.nx - 2);
-      const double tx = fx - ci;
-      const double v = rf[fine.index(i, j)];
-      rc[coarse.index(ci, cj)] += (1 - tx) * (1 - ty) * v;
-      rc[coarse.index(ci + 1, cj)] += tx * (1 - ty) * v;
-      rc[coarse.index(ci, cj + 1)] += (1 - tx) * ty * v;
-      rc[coarse.index(ci + 1, cj + 1)] += tx * ty * v;
-    }
-  }
+  for_each_fine_node(coarse, fine, [&](std::size_t f, const CoarseStencil& s) {
+    const double v = rf[f];
+    rc[s.c00] += s.w00 * v;
+    rc[s.c10] += s.w10 * v;
+    rc[s.c01] += s.w01 * v;
+    rc[s.c11] += s.w11 * v;
+  });
   return rc;
 }
 
