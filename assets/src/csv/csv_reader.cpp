@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "common/read_file.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -347,6 +349,15 @@ std::vector<int> find_columns(const CsvRecord& header, const std::vector<std::st
     }
   }
   return out;
+}
+
+Result<CsvWithHeader> read_csv_with_header(const std::filesystem::path& path, const std::string& what,
+                                           std::size_t max_bytes) {
+  WIFIXR_TRY_ASSIGN(auto text, read_file(path, what, max_bytes));
+  CsvReader reader = CsvReader::from_memory(path.string(), text);
+  WIFIXR_TRY_ASSIGN(auto header, reader.next());
+  if (!header) return fail(path.string(), "file is empty (expected a header line)");
+  return CsvWithHeader{std::move(reader), std::move(*header)};
 }
 
 }  // namespace wifixr::assets

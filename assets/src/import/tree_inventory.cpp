@@ -30,12 +30,9 @@ double crown_from_dbh_m(double dbh_cm, double height_m) {
 Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& path,
                                                 const TreeInventoryOptions& o) {
   // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
-  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "tree inventory", kMaxLargeFileBytes));
-  Result<CsvReader> reader = CsvReader::from_memory(path.string(), text);
-  auto header = reader->next();
-  if (!header) return header.error();
-  if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");
-  const CsvRecord head = **header;
+  WIFIXR_TRY_ASSIGN(auto csv, read_csv_with_header(path, "tree inventory", kMaxLargeFileBytes));
+  CsvReader& reader = csv.reader;
+  const CsvRecord& head = csv.header;
   const std::string where_head = path.string() + ":" + std::to_string(head.line);
   const std::vector<int> col =
       find_columns(head, {o.lat, o.lon, o.x, o.y, o.height, o.crown, o.dbh, o.species});
@@ -64,7 +61,7 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
   TreeInventoryImport out;
   CsvRecord row;
   for (;;) {
-    WIFIXR_TRY_ASSIGN(auto more, reader->next(row));
+    WIFIXR_TRY_ASSIGN(auto more, reader.next(row));
     if (!more) break;
     ++out.rows_read;
     auto reject = [&](const std::string& why) { out.rejected.push_back({row.line, why}); };
@@ -101,22 +98,25 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
       }
       t.position = *g;
     }
-    std::optional<double> dbh_cm;
-    if (!blank(c_dbh)) {
-      const auto d = parse_number<double>(cell(c_dbh));
-      if (!d || *d <= 0.0) {
-        reject(o.dbh + " " + (d ? std::string("must be positive") : d.error().reason));
-        continue;
+    // Column c as a positive number, nullopt when blank; a bad one rejects the row (`bad`).
+    bool bad = false;
+    auto positive = [&](int c, const std::string& name) -> std::optional<double> {
+      if (blank(c)) return std::nullopt;
+      const auto v = parse_number<double>(cell(c));
+      if (!v || *v <= 0.0) {
+        reject(name + " " + (v ? std::string("must be positive") : v.error().reason));
+        bad = true;
+        return std::nullopt;
       }
-      dbh_cm = *d * dbh_to_cm;
-    }
-    if (!blank(c_h)) {
-      const auto h = parse_number<double>(cell(c_h));
-      if (!h || *h <= 0.0) {
-        reject(o.height + " " + (h ? std::string("must be positive") : h.error().reason));
-        continue;
-      }
-      t.height_m = *h;
+      return *v;
+    };
+    std::optional<double> dbh_cm = positive(c_dbh, o.dbh);
+    if (bad) continue;
+    if (dbh_cm) *dbh_cm *= dbh_to_cm;
+    const std::optional<double> height = positive(c_h, o.height);
+    if (bad) continue;
+    if (height) {
+      t.height_m = *height;
     } else if (dbh_cm) {
       t.height_m = height_from_dbh_m(*dbh_cm);
       t.height_from_dbh = true;
@@ -124,16 +124,9 @@ Result<TreeInventoryImport> read_tree_inventory(const std::filesystem::path& pat
       reject("neither a height nor a DBH");
       continue;
     }
-    if (!blank(c_crown)) {
-      const auto c = parse_number<double>(cell(c_crown));
-      if (!c || *c <= 0.0) {
-        reject(o.crown + " " + (c ? std::string("must be positive") : c.error().reason));
-        continue;
-      }
-      t.crown_m = *c;
-    } else {
-      t.crown_m = dbh_cm ? crown_from_dbh_m(*dbh_cm, t.height_m) : 0.6 * t.height_m;
-    }
+    const std::optional<double> crown = positive(c_crown, o.crown);
+    if (bad) continue;
+    t.crown_m = crown ? *crown : dbh_cm ? crown_from_dbh_m(*dbh_cm, t.height_m) : 0.6 * t.height_m;
     if (c_sp >= 0) t.species = cell(c_sp);
     out.heights_estimated += t.height_from_dbh;
     out.trees.push_back(std::move(t));

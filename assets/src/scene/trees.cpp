@@ -16,12 +16,9 @@ namespace wifixr::assets {
 Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const TreeColumns& columns,
                                      const EnuFrame& frame) {
   // Regular files only, capped: a FIFO or /dev/zero as the trees file read forever.
-  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "trees CSV", kMaxLargeFileBytes));
-  Result<CsvReader> reader = CsvReader::from_memory(path.string(), text);
-  auto header = reader->next();
-  if (!header) return header.error();
-  if (!header.value()) return fail(path.string(), "file is empty (expected a header line)");
-  const CsvRecord& head = **header;
+  WIFIXR_TRY_ASSIGN(auto csv, read_csv_with_header(path, "trees CSV", kMaxLargeFileBytes));
+  CsvReader& reader = csv.reader;
+  const CsvRecord& head = csv.header;
 
   const std::vector<std::string_view> names = {columns.lat, columns.lon, columns.height_m, columns.crown_m,
                                                columns.rotation_deg};
@@ -40,10 +37,9 @@ Result<TreeInventory> load_trees_csv(const std::filesystem::path& path, const Tr
 
   TreeInventory inv;
   for (;;) {
-    auto rec = reader->next();
-    if (!rec) return rec.error();
-    if (!rec.value()) break;
-    const CsvRecord& row = **rec;
+    WIFIXR_TRY_ASSIGN(const auto rec, reader.next());
+    if (!rec) break;
+    const CsvRecord& row = *rec;
     ++inv.rows_read;
     if (row.fields.size() != head.fields.size()) {
       inv.rejected.push_back({row.line, "has " + std::to_string(row.fields.size()) +

@@ -131,4 +131,18 @@ class CsvReader {
 /// -1 where absent.
 std::vector<int> find_columns(const CsvRecord& header, const std::vector<std::string_view>& names);
 
+/// A CSV file held in memory and its first record, the header; `reader` stands at the first
+/// data record.
+struct CsvWithHeader {
+  CsvReader reader;
+  CsvRecord header;
+};
+
+/// Reads the small CSV file `path` whole through read_file() (regular files only, at most
+/// `max_bytes`; `what` names the file in its errors), then its header record. An empty file is
+/// the Error "<path>: file is empty (expected a header line)"; a header the reader refuses
+/// (an unclosed quote, too long) is the reader's Error.
+Result<CsvWithHeader> read_csv_with_header(const std::filesystem::path& path, const std::string& what,
+                                           std::size_t max_bytes);
+
 }  // namespace wifixr::assets
