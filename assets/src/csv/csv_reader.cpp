@@ -327,9 +327,8 @@ Result<bool> CsvReader::next(CsvRecord& record) {
 
 Result<std::optional<CsvRecord>> CsvReader::next() {
   CsvRecord record;
-  auto got = next(record);
-  if (!got.ok()) return got.error();
-  if (!got.value()) return std::optional<CsvRecord>();
+  WIFIXR_TRY_ASSIGN(const bool got, next(record));
+  if (!got) return std::optional<CsvRecord>();
   return std::optional<CsvRecord>(std::move(record));
 }
 

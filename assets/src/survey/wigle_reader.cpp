@@ -729,17 +729,17 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
     classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
-  auto reader = CsvReader::open(
-      path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
-  if (!reader.ok()) return reader.error();
-  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader.value(), options));
+  // A pipe, a device, ...: read in blocks.
+  const CsvOptions blocks{kMaxSurveyRecordBytes, options.max_multiline_field_bytes};
+  WIFIXR_TRY_ASSIGN(auto reader, CsvReader::open(path, blocks));
+  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
   survey.files.push_back(layout.info);
   const std::size_t first = survey.samples.size();
   Chunk all;
-  RowParser(layout, options, index, all).rows(reader.value(), true);
+  RowParser(layout, options, index, all).rows(reader, true);
   merge_part(survey, all.part, 0, layout.file_name, options.max_examples);
   classify_file(survey.files.back(), survey.samples, first);
-  survey.stats.bytes += reader->bytes_read();
+  survey.stats.bytes += reader.bytes_read();
   return Ok{};
 }
 
