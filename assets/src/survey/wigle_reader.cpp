@@ -309,7 +309,8 @@ class RowParser {
 
   // The cell of column `c` as a finite number, or nullopt when it is blank; false (the row
   // rejected as `bad_key`) when it is neither.
-  bool optional_number(const CsvRowView& row, int c, const char* bad_key, std::optional<double>& out) {
+  [[gnu::always_inline]] bool optional_number(const CsvRowView& row, int c, const char* bad_key,
+                                              std::optional<double>& out) {
     out.reset();
     if (trim(field(row, c)).empty()) return true;
     out = parse_double(field(row, c));
