@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -214,12 +215,7 @@ class RowParser {
 
   void rows(CsvReader& reader, bool at_file_end) {
     CsvRowView record;
-    auto field = [&](int c) __attribute__((always_inline))->std::string_view {
-      const int i = layout_.col[static_cast<std::size_t>(c)];
-      return i < 0 ? std::string_view() : record.fields[static_cast<std::size_t>(i)];
-    };
     std::vector<Sample>& samples = chunk_.part.samples;
-
     for (;;) {
       auto got = reader.next(record);
       if (!got.ok() && reader.skipped_open_quote()) {  // one row lost, not the rest of the file
@@ -228,148 +224,14 @@ class RowParser {
         continue;
       }
       if (!got.ok()) {
-        chunk_.lines = reader.line();
-        chunk_.bytes = reader.bytes_read();
-        if (!at_file_end && reader.stopped_in_quotes()) {  // the caller parses it again, longer
-          chunk_.cut = true;
-          return;
-        }
-        // The rest of the file cannot be framed into rows: count it and stop this file.
-        chunk_.failed = true;
-        ++stats_.rows;
-        reject(reader.line() + 1, "csv_error", got.error().reason);
+        stop_at_csv_error(reader, at_file_end, got.error());
         return;
       }
       if (!got.value()) break;
       ++stats_.rows;
-      const std::size_t line = record.line;
-      if (record.fields.size() != layout_.header_fields) {
-        reject(line, "field_count",
-               std::to_string(record.fields.size()) + " fields, column line has " +
-                   std::to_string(layout_.header_fields));
-        continue;
-      }
-      const std::string_view type = trim(field(kType));
-      if (!type.empty() && type != "WIFI" && !iequals(type, "WIFI")) {
-        ++stats_.skipped_non_wifi;
-        std::string t(type.substr(0, 16));
-        for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        ++stats_.non_wifi_by_type[t];
-        continue;
-      }
+      if (!wanted(record)) continue;
       Sample s;
-      auto bssid = parse_bssid(trim(field(kMac)));
-      if (!bssid) {
-        reject(line, "bad_bssid", field(kMac));
-        continue;
-      }
-      s.bssid = *bssid;
-      auto rssi = parse_double(field(kRssi));
-      if (!rssi || !std::isfinite(*rssi)) {
-        reject(line, "bad_rssi", field(kRssi));
-        continue;
-      }
-      if (*rssi < -130.0 || *rssi > 0.0) {
-        reject(line, "rssi_out_of_range", field(kRssi));
-        continue;
-      }
-      s.rssi_dbm = *rssi;
-      auto lat = parse_double(field(kLat));
-      auto lon = parse_double(field(kLon));
-      if (!lat || !lon || !std::isfinite(*lat) || !std::isfinite(*lon) || std::fabs(*lat) > 90.0 ||
-          std::fabs(*lon) > 180.0) {
-        reject(line, "bad_position", std::string(field(kLat)) + "," + std::string(field(kLon)));
-        continue;
-      }
-      if (*lat == 0.0 && *lon == 0.0) {
-        reject(line, "no_gps_fix", "0,0");
-        continue;
-      }
-      s.lat_deg = *lat;
-      s.lon_deg = *lon;
-      if (!trim(field(kAlt)).empty()) {
-        auto alt = parse_double(field(kAlt));
-        if (!alt || !std::isfinite(*alt)) {
-          reject(line, "bad_altitude", field(kAlt));
-          continue;
-        }
-        s.altitude_m = *alt;
-      }
-      if (!trim(field(kAcc)).empty()) {
-        auto acc = parse_double(field(kAcc));
-        if (!acc || !std::isfinite(*acc)) {
-          reject(line, "bad_accuracy", field(kAcc));
-          continue;
-        }
-        if (*acc > options_.max_accuracy_m) {
-          reject(line, "poor_accuracy", field(kAcc));
-          continue;
-        }
-        s.accuracy_m = *acc >= 0.0 ? *acc : -1.0;
-      }
-      const std::string_view when = trim(field(kFirstSeen));
-      if (!when.empty()) {
-        auto t = parse_utc_timestamp(when);
-        if (!t) {
-          reject(line, "bad_time", when);
-          continue;
-        }
-        if (*t >= kYear2000UnixS) {
-          s.time_unix_s = *t;
-          s.time_known = true;
-        }
-      }
-      if (!s.time_known) ++stats_.time_unknown;
-
-      // Channel and band: a valid frequency wins over the channel column.
-      const std::string_view chan_text = trim(field(kChannel));
-      bool chan_garbage = false;
-      int channel = 0;
-      if (!chan_text.empty()) {
-        auto c = parse_int(chan_text);
-        if (!c) {
-          chan_garbage = true;
-        } else if (*c > 0 && *c < 1000) {
-          channel = static_cast<int>(*c);
-        } else if (*c >= 1000 && !layout_.has_frequency_col && *c < 100000) {
-          s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
-        }
-      }
-      if (layout_.has_frequency_col) {
-        auto f = parse_int(field(kFrequency));
-        if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
-      }
-      std::optional<ChannelInfo> from_freq;
-      if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
-      if (from_freq) {
-        if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++stats_.channel_corrected;
-        s.channel = from_freq->channel;
-        s.band = from_freq->band;
-      } else if (chan_garbage) {
-        reject(line, "bad_channel", chan_text);
-        continue;
-      } else {
-        s.channel = channel;
-        s.band = band_from_channel(channel);
-        if (s.band == Band::k2g4) s.frequency_mhz = channel == 14 ? 2484 : 2407 + 5 * channel;
-        if (s.band == Band::k5g) s.frequency_mhz = 5000 + 5 * channel;
-      }
-
-      const std::string_view ssid = field(kSsid);
-      if (layout_.decode) {
-        s.ssid = decode_octal_escapes(ssid);
-      } else {
-        s.ssid.assign(ssid);
-      }
-      const std::string_view auth = trim(field(kAuth));
-      if (auth != last_auth_) {  // AuthMode repeats row after row: classify each text once
-        last_auth_.assign(auth);
-        last_security_ = security_from_authmode(auth);
-      }
-      s.security = last_security_;
-      s.file_index = file_index_;
-      s.line =
-          static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+      if (!parse_sample(record, s)) continue;
       samples.push_back(std::move(s));
       ++stats_.kept;
     }
@@ -378,13 +240,168 @@ class RowParser {
   }
 
  private:
-  void reject(std::size_t line, const char* key, std::string_view detail) {
+  [[gnu::always_inline]] std::string_view field(const CsvRowView& row, int c) const {
+    const int i = layout_.col[static_cast<std::size_t>(c)];
+    return i < 0 ? std::string_view() : row.fields[static_cast<std::size_t>(i)];
+  }
+
+  // A framing error ends the chunk: cut (the caller parses it again, longer) when it stopped in
+  // a quoted field that may run on past the chunk, else the end of the file's rows.
+  void stop_at_csv_error(const CsvReader& reader, bool at_file_end, const Error& error) {
+    chunk_.lines = reader.line();
+    chunk_.bytes = reader.bytes_read();
+    if (!at_file_end && reader.stopped_in_quotes()) {
+      chunk_.cut = true;
+      return;
+    }
+    // The rest of the file cannot be framed into rows: count it and stop this file.
+    chunk_.failed = true;
+    ++stats_.rows;
+    reject(reader.line() + 1, "csv_error", error.reason);
+  }
+
+  // False for a row with the wrong field count (rejected) or of another type than WiFi (counted).
+  bool wanted(const CsvRowView& row) {
+    if (row.fields.size() != layout_.header_fields) {
+      return reject(row.line, "field_count",
+                    std::to_string(row.fields.size()) + " fields, column line has " +
+                        std::to_string(layout_.header_fields));
+    }
+    const std::string_view type = trim(field(row, kType));
+    if (!type.empty() && type != "WIFI" && !iequals(type, "WIFI")) {
+      ++stats_.skipped_non_wifi;
+      std::string t(type.substr(0, 16));
+      for (auto& ch : t) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      ++stats_.non_wifi_by_type[t];
+      return false;
+    }
+    return true;
+  }
+
+  // One WiFi row into `s`; false when a cell rejects the row.
+  bool parse_sample(const CsvRowView& row, Sample& s) {
+    const std::size_t line = row.line;
+    auto bssid = parse_bssid(trim(field(row, kMac)));
+    if (!bssid) return reject(line, "bad_bssid", field(row, kMac));
+    s.bssid = *bssid;
+    auto rssi = parse_double(field(row, kRssi));
+    if (!rssi || !std::isfinite(*rssi)) return reject(line, "bad_rssi", field(row, kRssi));
+    if (*rssi < -130.0 || *rssi > 0.0) return reject(line, "rssi_out_of_range", field(row, kRssi));
+    s.rssi_dbm = *rssi;
+    if (!read_position(row, s) || !read_time(row, s) || !read_channel(row, s)) return false;
+    const std::string_view ssid = field(row, kSsid);
+    if (layout_.decode) {
+      s.ssid = decode_octal_escapes(ssid);
+    } else {
+      s.ssid.assign(ssid);
+    }
+    const std::string_view auth = trim(field(row, kAuth));
+    if (auth != last_auth_) {  // AuthMode repeats row after row: classify each text once
+      last_auth_.assign(auth);
+      last_security_ = security_from_authmode(auth);
+    }
+    s.security = last_security_;
+    s.file_index = file_index_;
+    s.line =
+        static_cast<std::uint32_t>(std::min<std::size_t>(line, std::numeric_limits<std::uint32_t>::max()));
+    return true;
+  }
+
+  // The cell of column `c` as a finite number, or nullopt when it is blank; false (the row
+  // rejected as `bad_key`) when it is neither.
+  [[gnu::always_inline]] bool optional_number(const CsvRowView& row, int c, const char* bad_key,
+                                              std::optional<double>& out) {
+    out.reset();
+    if (trim(field(row, c)).empty()) return true;
+    out = parse_double(field(row, c));
+    if (!out || !std::isfinite(*out)) return reject(row.line, bad_key, field(row, c));
+    return true;
+  }
+
+  // Latitude and longitude, altitude and accuracy.
+  bool read_position(const CsvRowView& row, Sample& s) {
+    const std::size_t line = row.line;
+    auto lat = parse_double(field(row, kLat));
+    auto lon = parse_double(field(row, kLon));
+    if (!lat || !lon || !std::isfinite(*lat) || !std::isfinite(*lon) || std::fabs(*lat) > 90.0 ||
+        std::fabs(*lon) > 180.0) {
+      return reject(line, "bad_position",
+                    std::string(field(row, kLat)) + "," + std::string(field(row, kLon)));
+    }
+    if (*lat == 0.0 && *lon == 0.0) return reject(line, "no_gps_fix", "0,0");
+    s.lat_deg = *lat;
+    s.lon_deg = *lon;
+    std::optional<double> alt, acc;
+    if (!optional_number(row, kAlt, "bad_altitude", alt)) return false;
+    if (alt) s.altitude_m = *alt;
+    if (!optional_number(row, kAcc, "bad_accuracy", acc)) return false;
+    if (acc) {
+      if (*acc > options_.max_accuracy_m) return reject(line, "poor_accuracy", field(row, kAcc));
+      s.accuracy_m = *acc >= 0.0 ? *acc : -1.0;
+    }
+    return true;
+  }
+
+  bool read_time(const CsvRowView& row, Sample& s) {
+    const std::string_view when = trim(field(row, kFirstSeen));
+    if (!when.empty()) {
+      auto t = parse_utc_timestamp(when);
+      if (!t) return reject(row.line, "bad_time", when);
+      if (*t >= kYear2000UnixS) {
+        s.time_unix_s = *t;
+        s.time_known = true;
+      }
+    }
+    if (!s.time_known) ++stats_.time_unknown;
+    return true;
+  }
+
+  // Channel and band: a valid frequency wins over the channel column.
+  bool read_channel(const CsvRowView& row, Sample& s) {
+    const std::string_view chan_text = trim(field(row, kChannel));
+    bool chan_garbage = false;
+    int channel = 0;
+    if (!chan_text.empty()) {
+      auto c = parse_int(chan_text);
+      if (!c) {
+        chan_garbage = true;
+      } else if (*c > 0 && *c < 1000) {
+        channel = static_cast<int>(*c);
+      } else if (*c >= 1000 && !layout_.has_frequency_col && *c < 100000) {
+        s.frequency_mhz = static_cast<int>(*c);  // Kismet-style frequency in the Channel column
+      }
+    }
+    if (layout_.has_frequency_col) {
+      auto f = parse_int(field(row, kFrequency));
+      if (f && *f > 0 && *f < 100000) s.frequency_mhz = static_cast<int>(*f);
+    }
+    std::optional<ChannelInfo> from_freq;
+    if (s.frequency_mhz > 0) from_freq = channel_from_frequency(s.frequency_mhz);
+    if (from_freq) {
+      if (chan_garbage || (channel != 0 && channel != from_freq->channel)) ++stats_.channel_corrected;
+      s.channel = from_freq->channel;
+      s.band = from_freq->band;
+    } else if (chan_garbage) {
+      return reject(row.line, "bad_channel", chan_text);
+    } else {
+      s.channel = channel;
+      s.band = band_from_channel(channel);
+      if (s.band == Band::k2g4) s.frequency_mhz = channel == 14 ? 2484 : 2407 + 5 * channel;
+      if (s.band == Band::k5g) s.frequency_mhz = 5000 + 5 * channel;
+    }
+    return true;
+  }
+
+  // Counts the row as rejected for `key` (with an example while there is room); false, so a
+  // parse step can `return reject(...)`.
+  bool reject(std::size_t line, const char* key, std::string_view detail) {
     ++stats_.rejected[key];
     if (stats_.examples.size() < options_.max_examples) {
       std::string reason = key;
       if (!detail.empty()) reason += ": " + printable_excerpt(detail);
       stats_.examples.push_back({layout_.file_name + ":" + std::to_string(line), line, std::move(reason)});
     }
+    return false;
   }
 
   const Layout& layout_;
@@ -469,36 +486,163 @@ class FileMap {
   bool regular_ = false;
 };
 
+// The data rows bytes[data_start, end) cut into chunks of about options.chunk_bytes (one chunk
+// below options.parallel_min_bytes or with one thread), each starting after a line end.
+std::vector<Chunk> split_into_chunks(std::string_view bytes, std::size_t data_start,
+                                     const SurveyReadOptions& options) {
+  const std::size_t size = bytes.size();
+  const std::size_t n = size - data_start;
+  std::size_t count = 1;
+  if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
+    count = static_cast<std::size_t>(std::max<std::uint64_t>(
+        1, (n + options.chunk_bytes - 1) / std::max<std::uint64_t>(1, options.chunk_bytes)));
+  std::vector<Chunk> chunks;
+  std::size_t begin = data_start;
+  for (std::size_t k = 1; k < count; ++k) {
+    // Split just after a line end found near the even split point (a split inside a quoted
+    // field is repaired by the merge). No line end within a record's length: no split there.
+    const std::size_t at = data_start + n / count * k + n % count * k / count;
+    if (at <= begin) continue;
+    const void* nl = std::memchr(bytes.data() + at, '\n', std::min(size - at, kMaxSurveyRecordBytes + 1));
+    if (!nl) continue;
+    const std::size_t split = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
+    if (split >= size) break;
+    chunks.emplace_back().begin = begin;
+    chunks.back().end = split;
+    begin = split;
+  }
+  chunks.emplace_back().begin = begin;
+  chunks.back().end = size;
+  return chunks;
+}
+
+// threads − 1 helpers parse chunks ahead (at most `window` beyond the merged ones, reusing the
+// merged chunks' sample buffers) while one thread merges them in order, so each sample is
+// copied once; the merging thread parses a chunk itself whenever the next one is not ready.
+class ChunkPool {
+ public:
+  ChunkPool(std::vector<Chunk>& chunks, int threads, std::function<void(Chunk&)> parse)
+      : chunks_(chunks),
+        parse_(std::move(parse)),
+        window_(2 * (std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(threads)) - 1) + 4),
+        done_(chunks.size(), 0) {
+    const std::size_t helpers = std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(threads)) - 1;
+    for (std::size_t t = 0; t < helpers; ++t) pool_.emplace_back([this] { work(); });
+  }
+  ~ChunkPool() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    for (auto& t : pool_) t.join();
+  }
+  ChunkPool(const ChunkPool&) = delete;
+  ChunkPool& operator=(const ChunkPool&) = delete;
+
+  // Until chunk k is parsed, helping meanwhile.
+  void await(std::size_t k) {
+    for (;;) {
+      {
+        std::lock_guard lock(mutex_);
+        if (done_[k]) return;
+      }
+      if (!help()) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return done_[k] != 0; });
+        return;
+      }
+    }
+  }
+
+  // Chunk k is merged: its sample buffer is free for reuse, and a failed chunk stops the rest.
+  void merged(std::size_t k) {
+    {
+      std::lock_guard lock(mutex_);
+      merged_ = k + 1;
+      spare_.push_back(std::move(chunks_[k].part.samples));
+      stop_ = chunks_[k].failed;
+    }
+    changed_.notify_all();
+  }
+
+ private:
+  void run(std::size_t k) {  // chunk k, claimed by this thread
+    {
+      std::lock_guard lock(mutex_);
+      if (!spare_.empty()) {
+        chunks_[k].part.samples = std::move(spare_.back());
+        spare_.pop_back();
+      }
+    }
+    parse_(chunks_[k]);
+    {
+      std::lock_guard lock(mutex_);
+      done_[k] = 1;
+    }
+    changed_.notify_all();
+  }
+
+  void work() {
+    for (std::size_t k; (k = next_.fetch_add(1)) < chunks_.size();) {
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return stop_ || k < merged_ + window_; });
+        if (stop_) return;
+      }
+      run(k);
+    }
+  }
+
+  // The merging thread claims the next unclaimed chunk if it lies within the window.
+  bool help() {
+    std::size_t k = next_.load();
+    while (k < chunks_.size()) {
+      {
+        std::lock_guard lock(mutex_);
+        if (stop_ || k >= merged_ + window_) return false;
+      }
+      if (next_.compare_exchange_weak(k, k + 1)) {
+        run(k);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  std::vector<Chunk>& chunks_;
+  std::function<void(Chunk&)> parse_;
+  const std::size_t window_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<char> done_;
+  std::size_t merged_ = 0;
+  bool stop_ = false;
+  std::vector<std::vector<Sample>> spare_;
+  std::atomic<std::size_t> next_{0};
+  std::vector<std::thread> pool_;  // last: the helpers start once the rest is set up
+};
+
+// Chunk d parsed again from `begin`, where the record cut at its start ended (its sample
+// buffer kept).
+void reparse_from(Chunk& d, std::size_t begin, const std::function<void(Chunk&)>& parse) {
+  std::vector<Sample> buffer = std::move(d.part.samples);
+  buffer.clear();
+  const std::size_t end = d.end;
+  d = Chunk{};
+  d.begin = begin;
+  d.end = end;
+  d.part.samples = std::move(buffer);
+  parse(d);
+}
+
 // One file's rows in `bytes` after the header, in chunks parsed by up to options.threads
 // threads and merged in file order; the same samples, counts and messages as one pass.
 void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_start, std::size_t header_lines,
                std::uint32_t index, const SurveyReadOptions& options, Survey& survey) {
   const std::size_t size = bytes.size();
-  std::vector<Chunk> chunks;
-  {
-    const std::size_t n = size - data_start;
-    std::size_t count = 1;
-    if (options.threads >= 2 && n >= options.parallel_min_bytes && n > 0)
-      count = static_cast<std::size_t>(std::max<std::uint64_t>(
-          1, (n + options.chunk_bytes - 1) / std::max<std::uint64_t>(1, options.chunk_bytes)));
-    std::size_t begin = data_start;
-    for (std::size_t k = 1; k < count; ++k) {
-      // Split just after a line end found near the even split point (a split inside a quoted
-      // field is repaired below). No line end within a record's length: no split there.
-      const std::size_t at = data_start + n / count * k + n % count * k / count;
-      if (at <= begin) continue;
-      const void* nl = std::memchr(bytes.data() + at, '\n', std::min(size - at, kMaxSurveyRecordBytes + 1));
-      if (!nl) continue;
-      const std::size_t split = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
-      if (split >= size) break;
-      chunks.emplace_back().begin = begin;
-      chunks.back().end = split;
-      begin = split;
-    }
-    chunks.emplace_back().begin = begin;
-    chunks.back().end = size;
-  }
-  auto parse = [&](Chunk& c) {
+  std::vector<Chunk> chunks = split_into_chunks(bytes, data_start, options);
+  const std::function<void(Chunk&)> parse = [&](Chunk& c) {
     auto reader =
         CsvReader::over(layout.info.path, bytes.substr(c.begin, c.end - c.begin),
                         CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes}, false);
@@ -512,115 +656,30 @@ void read_rows(const Layout& layout, std::string_view bytes, std::size_t data_st
     survey.stats.bytes += chunks[0].begin + chunks[0].bytes;
     return;
   }
-  // threads − 1 helpers parse chunks ahead (at most `window` beyond the merged ones, reusing
-  // the merged chunks' sample buffers); this thread merges them in order, so each sample is
-  // copied once, and parses a chunk itself whenever the next one to merge is not ready.
-  const std::size_t helpers =
-      std::min<std::size_t>(chunks.size(), static_cast<std::size_t>(options.threads)) - 1;
-  const std::size_t window = 2 * helpers + 4;
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<char> done(chunks.size(), 0);
-  std::size_t merged = 0;
-  bool stop = false;
-  std::vector<std::vector<Sample>> spare;
-  std::atomic<std::size_t> next{0};
-  auto run = [&](std::size_t k) {  // chunk k, claimed by this thread
-    {
-      std::lock_guard lock(mutex);
-      if (!spare.empty()) {
-        chunks[k].part.samples = std::move(spare.back());
-        spare.pop_back();
-      }
-    }
-    parse(chunks[k]);
-    {
-      std::lock_guard lock(mutex);
-      done[k] = 1;
-    }
-    changed.notify_all();
-  };
-  auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < chunks.size();) {
-      {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return stop || k < merged + window; });
-        if (stop) return;
-      }
-      run(k);
-    }
-  };
-  // This thread claims the next unclaimed chunk if it lies within the window.
-  auto help = [&] {
-    std::size_t k = next.load();
-    while (k < chunks.size()) {
-      {
-        std::lock_guard lock(mutex);
-        if (stop || k >= merged + window) return false;
-      }
-      if (next.compare_exchange_weak(k, k + 1)) {
-        run(k);
-        return true;
-      }
-    }
-    return false;
-  };
-  auto await = [&](std::size_t k) {  // until chunk k is parsed, helping meanwhile
-    for (;;) {
-      {
-        std::lock_guard lock(mutex);
-        if (done[k]) return;
-      }
-      if (!help()) {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return done[k] != 0; });
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < helpers; ++t) pool.emplace_back(work);
   std::size_t bytes_end = data_start;
-  for (std::size_t k = 0; k < chunks.size(); ++k) {
-    Chunk& c = chunks[k];
-    await(k);
-    if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
-      const double per_byte =
-          static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
-      survey.samples.reserve(
-          survey.samples.size() +
-          static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
-    }
-    merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
-    line_offset += c.lines;
-    bytes_end = c.begin + c.bytes;
-    {
-      std::lock_guard lock(mutex);
-      merged = k + 1;
-      spare.push_back(std::move(c.part.samples));
-      stop = c.failed;
-    }
-    changed.notify_all();
-    if (c.failed) break;
-    if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
-      await(k + 1);
-      Chunk& d = chunks[k + 1];
-      std::vector<Sample> buffer = std::move(d.part.samples);
-      buffer.clear();
-      const std::size_t end = d.end;
-      d = Chunk{};
-      d.begin = c.begin + c.bytes;
-      d.end = end;
-      d.part.samples = std::move(buffer);
-      parse(d);
-    }
-  }
   {
-    std::lock_guard lock(mutex);
-    stop = true;
+    ChunkPool pool(chunks, options.threads, parse);
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+      Chunk& c = chunks[k];
+      pool.await(k);
+      if (k == 0) {  // room for all, estimated from the first chunk (reserving touches no page)
+        const double per_byte =
+            static_cast<double>(c.part.samples.size() + 1) / static_cast<double>(c.end - c.begin);
+        survey.samples.reserve(
+            survey.samples.size() +
+            static_cast<std::size_t>(1.1 * per_byte * static_cast<double>(size - data_start)) + 1024);
+      }
+      merge_part(survey, c.part, line_offset, layout.file_name, options.max_examples);
+      line_offset += c.lines;
+      bytes_end = c.begin + c.bytes;
+      pool.merged(k);
+      if (c.failed) break;
+      if (c.cut) {  // its last record runs on into the next chunk: parse that again from there
+        pool.await(k + 1);
+        reparse_from(chunks[k + 1], c.begin + c.bytes, parse);
+      }
+    }
   }
-  changed.notify_all();
-  for (auto& t : pool) t.join();
   survey.stats.bytes += bytes_end;
 }
 
@@ -671,17 +730,17 @@ Status read_file(const std::filesystem::path& path, std::uint32_t index, const S
     classify_file(survey.files.back(), survey.samples, first);
     return Ok{};
   }
-  auto reader = CsvReader::open(
-      path, CsvOptions{kMaxSurveyRecordBytes, options.max_multiline_field_bytes});  // a pipe, a device, ...
-  if (!reader.ok()) return reader.error();
-  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader.value(), options));
+  // A pipe, a device, ...: read in blocks.
+  const CsvOptions blocks{kMaxSurveyRecordBytes, options.max_multiline_field_bytes};
+  WIFIXR_TRY_ASSIGN(auto reader, CsvReader::open(path, blocks));
+  WIFIXR_TRY_ASSIGN(auto layout, read_header(reader, options));
   survey.files.push_back(layout.info);
   const std::size_t first = survey.samples.size();
   Chunk all;
-  RowParser(layout, options, index, all).rows(reader.value(), true);
+  RowParser(layout, options, index, all).rows(reader, true);
   merge_part(survey, all.part, 0, layout.file_name, options.max_examples);
   classify_file(survey.files.back(), survey.samples, first);
-  survey.stats.bytes += reader->bytes_read();
+  survey.stats.bytes += reader.bytes_read();
   return Ok{};
 }
 

@@ -97,6 +97,13 @@ class CsvReader {
   CsvReader() = default;
   enum class Scan { kRecord, kEnd, kNeedMore, kError };
   Scan scan(CsvRowView& row, Error& error);
+  // The rest of a record that has a quote in it, from `pos` after `blank` blank lines.
+  Scan scan_quoted(CsvRowView& row, Error& error, std::size_t pos, std::size_t blank);
+  Scan too_long(Error& error, std::size_t line) const;
+  Scan reject_open_quote(Error& error, std::size_t open_at, std::size_t line_at_open,
+                         std::size_t lines_to_skip);
+  void views_at_cuts(CsvRowView& row) const;            // row.fields: row.unquoted cut at cuts_
+  void commit(std::size_t new_pos, std::size_t lines);  // the scan consumed up to new_pos, `lines` lines
   bool refill();  // block mode: keep [pos_, end_), append the next block; false at end of file
 
   struct FileCloser {
@@ -123,5 +130,19 @@ class CsvReader {
 /// Index of each wanted column name in a header record (exact match after trimming spaces);
 /// -1 where absent.
 std::vector<int> find_columns(const CsvRecord& header, const std::vector<std::string_view>& names);
+
+/// A CSV file held in memory and its first record, the header; `reader` stands at the first
+/// data record.
+struct CsvWithHeader {
+  CsvReader reader;
+  CsvRecord header;
+};
+
+/// Reads the small CSV file `path` whole through read_file() (regular files only, at most
+/// `max_bytes`; `what` names the file in its errors), then its header record. An empty file is
+/// the Error "<path>: file is empty (expected a header line)"; a header the reader refuses
+/// (an unclosed quote, too long) is the reader's Error.
+Result<CsvWithHeader> read_csv_with_header(const std::filesystem::path& path, const std::string& what,
+                                           std::size_t max_bytes);
 
 }  // namespace wifixr::assets
