@@ -29,6 +29,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(EXPAT REQUIRED)  # the .osm reader (assets/src/import/osm_xml.cpp)
 # The biharmonic bake (assets/src/bake/biharmonic.cpp) solves with Eigen: required, with a clear message.
 find_package(Eigen3 NO_MODULE)
 if(NOT TARGET Eigen3::Eigen)

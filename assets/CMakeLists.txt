@@ -5,7 +5,7 @@ wifixr_module(wifixr_assets)
 target_include_directories(wifixr_assets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(wifixr_assets
   PUBLIC wifixr_common glm::glm
-  PRIVATE PkgConfig::GEOGRAPHICLIB PkgConfig::STB TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::GEOGRAPHICLIB PkgConfig::STB TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json EXPAT::EXPAT)
 # GeoTIFF export (assets/export): libtiff + libgeotiff from Debian.
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 find_library(GEOTIFF_LIBRARY geotiff REQUIRED)

@@ -1,7 +1,7 @@
 # @brief Importer tests: footprints (GeoJSON, .osm), CityJSON, tree inventories, map placement
 # (unit); a golden image of an imported campus (gpu); the import-campus command (cli).
 wifixr_test(import_unit_tests
-  SOURCES test_polygon.cpp test_footprints.cpp test_cityjson.cpp test_trees.cpp test_map.cpp test_robustness.cpp
+  SOURCES test_polygon.cpp test_footprints.cpp test_cityjson.cpp test_trees.cpp test_map.cpp test_robustness.cpp test_osm_xml.cpp
   LIBS wifixr_assets
   LABELS unit)
 
