@@ -40,7 +40,7 @@ target_include_directories(wifixr_fuzz_parsers PUBLIC ${_src}/assets/include ${_
                                                       ${_src}/simulator/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(wifixr_fuzz_parsers SYSTEM PUBLIC ${OPENXR_INCLUDE_DIRS})
 target_link_libraries(wifixr_fuzz_parsers PUBLIC wifixr_options wifixr_common glm::glm nlohmann_json::nlohmann_json
-                                                 PkgConfig::GEOGRAPHICLIB)
+                                                 PkgConfig::GEOGRAPHICLIB EXPAT::EXPAT)
 target_compile_options(wifixr_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 
 set(WIFIXR_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz test runs")
