@@ -26,9 +26,10 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(OsmXml, CommentsCdataProcessingInstructionsAndReferences) {
-  const std::string text = osm(std::string("<!-- <way id=\"77\"> in a comment -->\n<?josm ignore?>\n") + kSquare +
-                               "<![CDATA[ <nd ref=\"5\"/> ]]>\n"
-                               R"(<tag k="building" v="yes"/><tag k="name" v="A &amp; B &lt;&#x263A;&#65;&gt;"/></way>)");
+  const std::string text =
+      osm(std::string("<!-- <way id=\"77\"> in a comment -->\n<?josm ignore?>\n") + kSquare +
+          "<![CDATA[ <nd ref=\"5\"/> ]]>\n"
+          R"(<tag k="building" v="yes"/><tag k="name" v="A &amp; B &lt;&#x263A;&#65;&gt;"/></way>)");
   auto r = parse_osm_xml("t.osm", text);
   ASSERT_TRUE(r.ok()) << r.error().message();
   ASSERT_EQ(r->features.size(), 1u);
@@ -47,8 +48,10 @@ TEST(OsmXml, ADeclaredLatin1FileIsReadAsUtf8) {
 }
 
 TEST(OsmXml, AnUnclosedQuoteIsPlacedAtItsTagAndWhereExpatNoticedIt) {
-  const std::string e = error_of("<?xml version='1.0'?>\n<osm>\n<way id=\"5>\n\n<nd ref=\"1\"/></way>\n</osm>\n");
-  EXPECT_NE(e.find("t.osm:3: malformed XML: not well-formed (invalid token) at line 5, column 1"), std::string::npos)
+  const std::string e =
+      error_of("<?xml version='1.0'?>\n<osm>\n<way id=\"5>\n\n<nd ref=\"1\"/></way>\n</osm>\n");
+  EXPECT_NE(e.find("t.osm:3: malformed XML: not well-formed (invalid token) at line 5, column 1"),
+            std::string::npos)
       << e;
 }
 
@@ -56,7 +59,8 @@ TEST(OsmXml, MismatchedAndUnclosedElementsAreErrors) {
   std::string e = error_of("<osm>\n<way id=\"1\">\n</node>\n</osm>");
   EXPECT_NE(e.find("t.osm:3: malformed XML: mismatched tag"), std::string::npos) << e;
   e = error_of("<osm>\n<way id=\"1\"><nd ref=\"2\"/>\n");  // a truncated download
-  EXPECT_NE(e.find("t.osm:3: malformed XML: the file ends inside an element (truncated?)"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.osm:3: malformed XML: the file ends inside an element (truncated?)"), std::string::npos)
+      << e;
   e = error_of("<osm/>\n<osm/>\n");
   EXPECT_NE(e.find("t.osm:2: malformed XML: junk after document element"), std::string::npos) << e;
 }
@@ -70,7 +74,8 @@ TEST(OsmXml, EntityErrorsNameTheLine) {
 
 TEST(OsmXml, ADtdIsRefusedSoNoEntityCanExpand) {
   const std::string lol =
-      "<?xml version=\"1.0\"?>\n<!DOCTYPE osm [\n<!ENTITY a \"aaaaaaaaaa\">\n<!ENTITY b \"&a;&a;&a;&a;&a;\">\n]>\n"
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE osm [\n<!ENTITY a \"aaaaaaaaaa\">\n<!ENTITY b "
+      "\"&a;&a;&a;&a;&a;\">\n]>\n"
       "<osm><node id=\"1\" lat=\"1\" lon=\"2\"><tag k=\"x\" v=\"&b;\"/></node></osm>";
   const std::string e = error_of(lol);
   EXPECT_NE(e.find("t.osm:2: a DOCTYPE with a DTD is not supported"), std::string::npos) << e;
