@@ -207,7 +207,8 @@ Status map_figures(const Computed& c, const fs::path& out, Figures& f) {
   auto plot = [&](const assets::MapPlot& p, const assets::BakedLayers& L, const std::string& file,
                   std::vector<assets::ReportImage>& into) -> Status {
     const fs::path path = out / file;
-    WIFIXR_TRY(assets::write_png(path, assets::render_map_plot(p, L, bg)));
+    WIFIXR_TRY_ASSIGN(const auto image, assets::render_map_plot(p, L, bg));
+    WIFIXR_TRY(assets::write_png(path, image));
     into.push_back({p.title, path});
     return Ok{};
   };

@@ -6,33 +6,13 @@
 #include <cstdio>
 #include <map>
 
+#include "analysis/blend.hpp"
+
 namespace wifixr::assets {
 
 namespace {
 
-struct Glyph {
-  char c;
-  std::array<std::uint8_t, 7> rows;  // bit 4 = leftmost column
-};
-
-constexpr Glyph kFont[] = {
-#include "analysis/font5x7.inc"
-};
-
-const std::array<std::uint8_t, 7>* glyph(char c) {
-  for (const Glyph& g : kFont)
-    if (g.c == c) return &g.rows;
-  return nullptr;
-}
-
-void blend(Rgba8Image& im, int x, int y, Rgba c) {
-  if (x < 0 || y < 0 || x >= static_cast<int>(im.width) || y >= static_cast<int>(im.height) || c[3] == 0)
-    return;
-  std::uint8_t* p = &im.pixels[(static_cast<std::size_t>(y) * im.width + static_cast<std::size_t>(x)) * 4];
-  const int a = c[3];
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((c[k] * a + p[k] * (255 - a) + 127) / 255);
-  p[3] = 255;
-}
+using analysis_detail::blend;
 
 void fill(Rgba8Image& im, int x0, int y0, int x1, int y1, Rgba c) {
   for (int y = y0; y < y1; ++y)
@@ -65,21 +45,6 @@ constexpr Rgba kInk{30, 30, 30, 255}, kWhite{255, 255, 255, 255}, kPaper{250, 25
 
 }  // namespace
 
-int draw_text(Rgba8Image& im, int x, int y, const std::string& text, int scale, Rgba colour) {
-  for (char c : text) {
-    const auto* g = glyph(c);
-    if (!g && c != ' ') g = glyph('?');
-    if (g) {
-      for (int r = 0; r < 7; ++r)
-        for (int col = 0; col < 5; ++col)
-          if ((*g)[static_cast<std::size_t>(r)] & (0x10 >> col))
-            fill(im, x + col * scale, y + r * scale, x + (col + 1) * scale, y + (r + 1) * scale, colour);
-    }
-    x += 6 * scale;
-  }
-  return x;
-}
-
 Rgba scale_colour(double t, std::uint8_t alpha) {
   static constexpr double kStops[5][3] = {
       {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
@@ -108,7 +73,8 @@ double nice_length_m(double about) {
   return p;
 }
 
-Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapBackground& bg) {
+Result<Rgba8Image> render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapBackground& bg) {
+  WIFIXR_TRY_ASSIGN(const MapFont font, map_font());
   constexpr int kW = 1000, kH = 740, kMapX = 20, kMapY = 50, kMapSide = 670;
   Rgba8Image im;
   im.width = kW;
@@ -162,7 +128,7 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
     fill(im, static_cast<int>(c.x) - 2, static_cast<int>(c.y) - 2, static_cast<int>(c.x) + 3,
          static_cast<int>(c.y) + 3, {255, 64, 64, 255});
     if (!mk.label.empty())
-      draw_text(im, static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 3, mk.label, 1, kInk);
+      font.draw(im, static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 4, mk.label, 1, kInk, true);
   }
   frame_rect(im, kMapX - 1, kMapY - 1, kMapX + map_w + 1, kMapY + map_h + 1, kInk);
 
@@ -174,26 +140,26 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
   fill(im, sx, sy + 12, sx + bar_px, sy + 18, kInk);
   fill(im, sx, sy + 6, sx + 2, sy + 18, kInk);
   fill(im, sx + bar_px - 2, sy + 6, sx + bar_px, sy + 18, kInk);
-  draw_text(im, sx + bar_px + 8, sy + 8, fmt(bar_m) + " m", 1, kInk);
-  draw_text(im, sx, sy - 3, "0", 1, kInk);
+  font.draw(im, sx + bar_px + 8, sy + 8, fmt(bar_m) + " m", 1, kInk);
+  font.draw(im, sx, sy - 5, "0", 1, kInk);
 
   // North arrow (top right of the map).
   const int ax = kMapX + map_w - 34, ay = kMapY + 14;
   fill(im, ax - 16, ay - 6, ax + 16, ay + 52, {255, 255, 255, 220});
   for (int r = 0; r < 26; ++r) fill(im, ax - r / 2, ay + r, ax + r / 2 + 1, ay + r + 1, kInk);
   fill(im, ax - 1, ay + 26, ax + 2, ay + 34, kInk);
-  draw_text(im, ax - 6, ay + 36, "N", 2, kInk);
+  font.draw(im, ax - font.width("N", 2) / 2, ay + 36, "N", 2, kInk);
 
   // Title, subtitle.
-  draw_text(im, kMapX, 12, plot.title, 2, kInk);
-  draw_text(im, kMapX, 32, plot.subtitle, 1, {80, 80, 80, 255});
+  font.draw(im, kMapX, 12, plot.title, 2, kInk);
+  font.draw(im, kMapX, 32, plot.subtitle, 1, {80, 80, 80, 255});
 
   // Legend / colour bar on the right.
   const int lx = kMapX + kMapSide + 24;
   int ly = kMapY;
   if (plot.colour_bar) {
     const ColourBar& cb = *plot.colour_bar;
-    draw_text(im, lx, ly, cb.unit, 2, kInk);
+    font.draw(im, lx, ly, cb.unit, 2, kInk);
     ly += 24;
     const int bar_h = 360, bar_w = 28;
     for (int y = 0; y < bar_h; ++y)
@@ -203,28 +169,27 @@ Rgba8Image render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapB
       const double v = cb.hi - (cb.hi - cb.lo) * t / 4.0;
       const int y = ly + (bar_h - 1) * t / 4;
       fill(im, lx + bar_w, y, lx + bar_w + 6, y + 1, kInk);
-      draw_text(im, lx + bar_w + 10, y - 7, fmt(v), 2, kInk);
+      font.draw(im, lx + bar_w + 10, y - 7, fmt(v), 2, kInk);
     }
     if (cb.mark && cb.hi > cb.lo) {
       const double t = (cb.hi - *cb.mark) / (cb.hi - cb.lo);
       if (t >= 0 && t <= 1) {
         const int y = ly + static_cast<int>(t * (bar_h - 1));
         fill(im, lx - 6, y - 1, lx + bar_w + 6, y + 2, {220, 20, 60, 255});
-        draw_text(im, lx + bar_w + 64, y - 3, cb.mark_label, 1, {220, 20, 60, 255});
+        font.draw(im, lx + bar_w + 64, y - 3, cb.mark_label, 1, {220, 20, 60, 255});
       }
     }
     ly += bar_h + 24;
   }
   for (const auto& e : plot.legend) {
     if (ly > kH - 24) {
-      draw_text(im, lx, ly, "...", 1, kInk);
+      font.draw(im, lx, ly, "\u2026", 1, kInk);
       break;
     }
     fill(im, lx, ly, lx + 22, ly + 16, kWhite);
     fill(im, lx, ly, lx + 22, ly + 16, e.colour);
     frame_rect(im, lx, ly, lx + 22, ly + 16, kInk);
-    std::string label = e.label.size() > 38 ? e.label.substr(0, 37) + "." : e.label;
-    draw_text(im, lx + 30, ly + 4, label, 1, kInk);
+    font.draw(im, lx + 30, ly + 4, font.fit(e.label, 1, kW - 6 - (lx + 30)), 1, kInk);
     ly += 24;
   }
   return im;
