@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <optional>
@@ -14,7 +15,7 @@
 
 #include "assets/import/footprints.hpp"
 #include "common/parse.hpp"
-#include "import/import_util.hpp"
+#include "common/read_file.hpp"
 
 static_assert(sizeof(XML_Char) == 1, "expat must be built for UTF-8 (XML_Char = char)");
 
@@ -46,9 +47,9 @@ struct OsmData {
 };
 
 // An attribute's value from expat's name/value list, nullptr when absent.
-const char* attr(const XML_Char** atts, std::string_view key) {
+const char* attr(const XML_Char** atts, const char* key) {
   for (; *atts; atts += 2) {
-    if (key == atts[0]) return atts[1];
+    if (std::strcmp(atts[0], key) == 0) return atts[1];
   }
   return nullptr;
 }
@@ -68,6 +69,20 @@ std::optional<double> to_double(const char* s) {
   return attribute_number<double>(s);
 }
 
+/// The elements the reader acts on; everything else is kOther.
+enum class Element { kOsm, kNode, kWay, kRelation, kNd, kMember, kTag, kOther };
+
+Element element_kind(const char* name) {
+  static constexpr std::pair<const char*, Element> kNames[] = {
+      {"nd", Element::kNd},   {"node", Element::kNode},     {"tag", Element::kTag},
+      {"way", Element::kWay}, {"member", Element::kMember}, {"relation", Element::kRelation},
+      {"osm", Element::kOsm}};
+  for (const auto& [n, e] : kNames) {
+    if (std::strcmp(name, n) == 0) return e;
+  }
+  return Element::kOther;
+}
+
 // Line breaks in `s` the way expat counts them: "\n", "\r\n" and a lone "\r".
 std::size_t line_breaks(std::string_view s) {
   std::size_t n = 0;
@@ -83,22 +98,31 @@ class OsmXmlReader {
   explicit OsmXmlReader(std::string name)
       : name_(std::move(name)), parser_(XML_ParserCreate(nullptr), &XML_ParserFree) {}
 
+  /// The document in memory.
   Result<OsmData> read(std::string_view text) {
-    if (!parser_) return fail(name_, "cannot start the XML parser (out of memory)");
-    XML_Parser p = parser_.get();
-    XML_SetUserData(p, this);
-    XML_SetElementHandler(p, &on_start, &on_end);
-    XML_SetDefaultHandlerExpand(p, &on_other);
-    XML_SetStartDoctypeDeclHandler(p, &on_doctype);
+    WIFIXR_TRY(start_parser());
     constexpr std::size_t kChunk = std::size_t{1} << 24;  // XML_Parse takes an int length
     for (std::size_t off = 0;; off += kChunk) {
       const std::size_t n = std::min(kChunk, text.size() - off);
       const bool last = off + n == text.size();
-      if (XML_Parse(p, text.data() + off, static_cast<int>(n), last) != XML_STATUS_OK) {
-        if (error_) return *error_;
-        return syntax_error(text);
-      }
+      if (XML_Parse(parser_.get(), text.data() + off, static_cast<int>(n), last) != XML_STATUS_OK)
+        return failure();
       if (last) break;
+    }
+    return std::move(data_);
+  }
+
+  /// The document read from `file` a block at a time straight into expat's buffer (one copy,
+  /// and the file is never held whole).
+  Result<OsmData> read(InputFile& file) {
+    WIFIXR_TRY(start_parser());
+    constexpr int kBlock = 1 << 20;
+    for (;;) {
+      void* buf = XML_GetBuffer(parser_.get(), kBlock);
+      if (!buf) return fail(name_, "out of memory for the XML parser's buffer");
+      WIFIXR_TRY_ASSIGN(const std::size_t n, file.read(static_cast<char*>(buf), kBlock));
+      if (XML_ParseBuffer(parser_.get(), static_cast<int>(n), n == 0) != XML_STATUS_OK) return failure();
+      if (n == 0) break;
     }
     return std::move(data_);
   }
@@ -106,20 +130,37 @@ class OsmXmlReader {
  private:
   enum class In { kNone, kNode, kWay, kRelation };
 
+  Status start_parser() {
+    XML_Parser p = parser_.get();
+    if (!p) return fail(name_, "cannot start the XML parser (out of memory)");
+    XML_SetUserData(p, this);
+    XML_SetElementHandler(p, &on_start, &on_end);
+    // The other markup that may hold '<' moves the mark on (see syntax_error); text needs no
+    // handler, so expat skips it without a call.
+    XML_SetCommentHandler(p, [](void* self, const XML_Char*) { mark(self); });
+    XML_SetProcessingInstructionHandler(p, [](void* self, const XML_Char*, const XML_Char*) { mark(self); });
+    XML_SetCdataSectionHandler(p, nullptr, [](void* self) { mark(self); });
+    XML_SetXmlDeclHandler(p, [](void* self, const XML_Char*, const XML_Char*, int) { mark(self); });
+    XML_SetEndDoctypeDeclHandler(p, [](void* self) { mark(self); });
+    XML_SetStartDoctypeDeclHandler(p, &on_doctype);
+    return Ok{};
+  }
+  Error failure() const { return error_ ? *error_ : syntax_error(); }
+
   static void XMLCALL on_start(void* self, const XML_Char* name, const XML_Char** atts) {
     auto& r = *static_cast<OsmXmlReader*>(self);
     if (r.error_) return;
     r.mark();
     ++r.elements_;
-    if (auto why = r.start(name, atts)) r.stop(*why);
+    if (auto why = r.start(element_kind(name), atts)) r.stop(*why);
   }
   static void XMLCALL on_end(void* self, const XML_Char* name) {
     auto& r = *static_cast<OsmXmlReader*>(self);
     if (r.error_) return;
     r.mark();
-    r.end(name);
+    r.end(element_kind(name));
   }
-  static void XMLCALL on_other(void* self, const XML_Char*, int) { static_cast<OsmXmlReader*>(self)->mark(); }
+  static void mark(void* self) { static_cast<OsmXmlReader*>(self)->mark(); }
   static void XMLCALL on_doctype(void* self, const XML_Char*, const XML_Char* sysid, const XML_Char* pubid,
                                  int has_internal_subset) {
     auto& r = *static_cast<OsmXmlReader*>(self);
@@ -139,17 +180,23 @@ class OsmXmlReader {
 
   // An expat error, placed at the line where the markup holding it starts (an unclosed quote
   // is found lines later); expat's own line and column follow when they differ.
-  Error syntax_error(std::string_view text) const {
+  Error syntax_error() const {
     const XML_Parser p = parser_.get();
     const XML_Error code = XML_GetErrorCode(p);
     if (code == XML_ERROR_NO_ELEMENTS && elements_ == 0)
       return fail(name_, "not OpenStreetMap XML: no <osm> element");
     const auto line = static_cast<std::size_t>(XML_GetCurrentLineNumber(p));
     const auto column = static_cast<std::size_t>(XML_GetCurrentColumnNumber(p)) + 1;
-    const auto at = static_cast<std::size_t>(std::max<XML_Index>(XML_GetCurrentByteIndex(p), 0));
     std::size_t start_line = line;
-    if (const auto lt = text.find('<', static_cast<std::size_t>(last_end_)); lt < at && at <= text.size()) {
-      start_line = line - std::min(line - 1, line_breaks(text.substr(lt, at - lt)));
+    // expat keeps up to 1 kB before the error (XML_CONTEXT_BYTES): enough for one tag.
+    int offset = 0, size = 0;
+    const char* context = XML_GetInputContext(p, &offset, &size);
+    const XML_Index context_start = XML_GetCurrentByteIndex(p) - offset;
+    if (context && last_end_ >= context_start && offset <= size) {
+      const std::string_view before(context, static_cast<std::size_t>(offset));
+      const auto lt = before.find('<', static_cast<std::size_t>(last_end_ - context_start));
+      if (lt != std::string_view::npos)
+        start_line = line - std::min(line - 1, line_breaks(before.substr(lt)));
     }
     std::string why = code == XML_ERROR_NO_ELEMENTS ? "the file ends inside an element (truncated?)"
                                                     : XML_ErrorString(code);
@@ -158,44 +205,68 @@ class OsmXmlReader {
   }
 
   // The reason when the element breaks the OSM rules.
-  std::optional<std::string> start(std::string_view name, const XML_Char** atts) {
-    if (name == "osm") {
-      data_.saw_osm = true;
-    } else if (name == "node") {
-      return start_node(atts);
-    } else if (name == "way") {
-      const auto id = to_id(attr(atts, "id"));
-      if (!id) return "<way> has no numeric id";
-      data_.ways.push_back({*id, {}, {}});
-      in_ = In::kWay;
-    } else if (name == "relation") {
-      const auto id = to_id(attr(atts, "id"));
-      if (!id) return "<relation> has no numeric id";
-      data_.relations.push_back({*id, {}, {}});
-      in_ = In::kRelation;
-    } else if (name == "nd" && in_ == In::kWay) {
-      const auto ref = to_id(attr(atts, "ref"));
-      if (!ref) return "<nd> has no numeric ref";
-      data_.ways.back().nodes.push_back(*ref);
-    } else if (name == "member" && in_ == In::kRelation) {
-      const auto ref = to_id(attr(atts, "ref"));
-      const char* type = attr(atts, "type");
-      if (!ref || !type) return "<member> needs type and a numeric ref";
-      const char* role = attr(atts, "role");
-      data_.relations.back().members.push_back({type, role ? role : "", *ref});
-    } else if (name == "tag") {
-      return start_tag(atts);
+  std::optional<std::string> start(Element e, const XML_Char** atts) {
+    switch (e) {
+      case Element::kOsm:
+        data_.saw_osm = true;
+        return std::nullopt;
+      case Element::kNode:
+        return start_node(atts);
+      case Element::kWay:
+      case Element::kRelation:
+        return start_way_or_relation(e, atts);
+      case Element::kNd:
+        if (in_ != In::kWay) return std::nullopt;
+        if (const auto ref = to_id(attr(atts, "ref"))) {
+          data_.ways.back().nodes.push_back(*ref);
+          return std::nullopt;
+        }
+        return "<nd> has no numeric ref";
+      case Element::kMember:
+        return in_ == In::kRelation ? start_member(atts) : std::nullopt;
+      case Element::kTag:
+        return start_tag(atts);
+      case Element::kOther:
+        break;
     }
     return std::nullopt;
   }
   std::optional<std::string> start_node(const XML_Char** atts) {
-    const auto id = to_id(attr(atts, "id"));
-    const auto lat = to_double(attr(atts, "lat")), lon = to_double(attr(atts, "lon"));
+    const char *id_text = nullptr, *lat_text = nullptr, *lon_text = nullptr;
+    for (; *atts; atts += 2) {
+      const char* key = atts[0];
+      if (std::strcmp(key, "id") == 0) id_text = atts[1];
+      if (std::strcmp(key, "lat") == 0) lat_text = atts[1];
+      if (std::strcmp(key, "lon") == 0) lon_text = atts[1];
+    }
+    const auto id = to_id(id_text);
     if (!id) return "<node> has no numeric id";
+    const auto lat = to_double(lat_text), lon = to_double(lon_text);
     // Deleted or history nodes may lack coordinates; a way using them is then skipped.
     if (lat && lon && std::abs(*lat) <= 90.0 && std::abs(*lon) <= 180.0) data_.nodes[*id] = {*lon, *lat};
     in_ = In::kNode;
     node_tagged_ = false;
+    return std::nullopt;
+  }
+  std::optional<std::string> start_way_or_relation(Element e, const XML_Char** atts) {
+    const auto id = to_id(attr(atts, "id"));
+    if (e == Element::kWay) {
+      if (!id) return "<way> has no numeric id";
+      data_.ways.push_back({*id, {}, {}});
+      in_ = In::kWay;
+    } else {
+      if (!id) return "<relation> has no numeric id";
+      data_.relations.push_back({*id, {}, {}});
+      in_ = In::kRelation;
+    }
+    return std::nullopt;
+  }
+  std::optional<std::string> start_member(const XML_Char** atts) {
+    const auto ref = to_id(attr(atts, "ref"));
+    const char* type = attr(atts, "type");
+    if (!ref || !type) return "<member> needs type and a numeric ref";
+    const char* role = attr(atts, "role");
+    data_.relations.back().members.push_back({type, role ? role : "", *ref});
     return std::nullopt;
   }
   std::optional<std::string> start_tag(const XML_Char** atts) {
@@ -207,9 +278,9 @@ class OsmXmlReader {
     if (in_ == In::kNode) node_tagged_ = true;
     return std::nullopt;
   }
-  void end(std::string_view name) {
-    if ((name == "node" && in_ == In::kNode) || (name == "way" && in_ == In::kWay) ||
-        (name == "relation" && in_ == In::kRelation)) {
+  void end(Element e) {
+    if ((e == Element::kNode && in_ == In::kNode) || (e == Element::kWay && in_ == In::kWay) ||
+        (e == Element::kRelation && in_ == In::kRelation)) {
       if (in_ == In::kNode && node_tagged_) ++data_.tagged_nodes;
       in_ = In::kNone;
     }
@@ -404,8 +475,10 @@ Result<FootprintSource> parse_osm_xml(const std::string& name, const std::string
 }
 
 Result<FootprintSource> read_osm_xml(const std::filesystem::path& path) {
-  WIFIXR_TRY_ASSIGN(auto text, read_file(path, "file", kMaxLargeFileBytes));
-  return parse_osm_xml(path.string(), text);
+  WIFIXR_TRY_ASSIGN(auto file, InputFile::open(path, "file", kMaxLargeFileBytes));
+  WIFIXR_TRY_ASSIGN(const OsmData data, OsmXmlReader(path.string()).read(file));
+  if (!data.saw_osm) return fail(path.string(), "not OpenStreetMap XML: no <osm> element");
+  return assemble(path.string(), data);
 }
 
 }  // namespace wifixr::assets
