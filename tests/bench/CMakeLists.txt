@@ -6,6 +6,16 @@ add_executable(bench_volume bench_volume.cpp)
 target_link_libraries(bench_volume PRIVATE wifixr_options wifixr_render wifixr_assets wifixr_volume_support)
 add_executable(bench_import bench_import.cpp)
 target_link_libraries(bench_import PRIVATE wifixr_options wifixr_assets nlohmann_json::nlohmann_json)
+# The A/B of the .osm reader (scripts/bench-osm-ab.sh): bench_import linked with another
+# version's assets/src/import/osm_xml.cpp, whose read_osm_xml/parse_osm_xml take the place of the
+# library's (an executable's own objects come before the archive). Only built when asked for.
+set(WIFIXR_BENCH_OSM_XML_BASE "" CACHE FILEPATH "osm_xml.cpp of the version bench_import_osm_base measures")
+if(WIFIXR_BENCH_OSM_XML_BASE)
+  add_executable(bench_import_osm_base EXCLUDE_FROM_ALL bench_import.cpp ${WIFIXR_BENCH_OSM_XML_BASE})
+  target_include_directories(bench_import_osm_base PRIVATE ${PROJECT_SOURCE_DIR}/assets/src)
+  target_link_libraries(bench_import_osm_base PRIVATE wifixr_options wifixr_assets nlohmann_json::nlohmann_json
+                                                      EXPAT::EXPAT)
+endif()
 
 
 if(TARGET wifixr_sim_client)
