@@ -23,6 +23,13 @@ std::string error_of(const std::string& text) {
   return r.error().message();
 }
 
+// Whether the error `text` gives says `part` (both shown when it does not).
+::testing::AssertionResult error_says(const std::string& text, const std::string& part) {
+  const std::string e = error_of(text);
+  if (e.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "the error \"" << e << "\" does not say \"" << part << "\"";
+}
+
 }  // namespace
 
 TEST(OsmXml, CommentsCdataProcessingInstructionsAndReferences) {
@@ -48,28 +55,22 @@ TEST(OsmXml, ADeclaredLatin1FileIsReadAsUtf8) {
 }
 
 TEST(OsmXml, AnUnclosedQuoteIsPlacedAtItsTagAndWhereExpatNoticedIt) {
-  const std::string e =
-      error_of("<?xml version='1.0'?>\n<osm>\n<way id=\"5>\n\n<nd ref=\"1\"/></way>\n</osm>\n");
-  EXPECT_NE(e.find("t.osm:3: malformed XML: not well-formed (invalid token) at line 5, column 1"),
-            std::string::npos)
-      << e;
+  EXPECT_TRUE(error_says("<?xml version='1.0'?>\n<osm>\n<way id=\"5>\n\n<nd ref=\"1\"/></way>\n</osm>\n",
+                         "t.osm:3: malformed XML: not well-formed (invalid token) at line 5, column 1"));
 }
 
 TEST(OsmXml, MismatchedAndUnclosedElementsAreErrors) {
-  std::string e = error_of("<osm>\n<way id=\"1\">\n</node>\n</osm>");
-  EXPECT_NE(e.find("t.osm:3: malformed XML: mismatched tag"), std::string::npos) << e;
-  e = error_of("<osm>\n<way id=\"1\"><nd ref=\"2\"/>\n");  // a truncated download
-  EXPECT_NE(e.find("t.osm:3: malformed XML: the file ends inside an element (truncated?)"), std::string::npos)
-      << e;
-  e = error_of("<osm/>\n<osm/>\n");
-  EXPECT_NE(e.find("t.osm:2: malformed XML: junk after document element"), std::string::npos) << e;
+  EXPECT_TRUE(error_says("<osm>\n<way id=\"1\">\n</node>\n</osm>", "t.osm:3: malformed XML: mismatched tag"));
+  EXPECT_TRUE(error_says("<osm>\n<way id=\"1\"><nd ref=\"2\"/>\n",  // a truncated download
+                         "t.osm:3: malformed XML: the file ends inside an element (truncated?)"));
+  EXPECT_TRUE(error_says("<osm/>\n<osm/>\n", "t.osm:2: malformed XML: junk after document element"));
 }
 
 TEST(OsmXml, EntityErrorsNameTheLine) {
-  std::string e = error_of(osm("<node id=\"1\" lat=\"1\" lon=\"2\">\n<tag k=\"a\" v=\"&nbsp;\"/></node>"));
-  EXPECT_NE(e.find("t.osm:4: malformed XML: undefined entity"), std::string::npos) << e;
-  e = error_of(osm("<node id=\"1\" lat=\"1\" lon=\"2\">\n<tag k=\"a\" v=\"&#0;\"/></node>"));
-  EXPECT_NE(e.find("t.osm:4: malformed XML: reference to invalid character number"), std::string::npos) << e;
+  EXPECT_TRUE(error_says(osm("<node id=\"1\" lat=\"1\" lon=\"2\">\n<tag k=\"a\" v=\"&nbsp;\"/></node>"),
+                         "t.osm:4: malformed XML: undefined entity"));
+  EXPECT_TRUE(error_says(osm("<node id=\"1\" lat=\"1\" lon=\"2\">\n<tag k=\"a\" v=\"&#0;\"/></node>"),
+                         "t.osm:4: malformed XML: reference to invalid character number"));
 }
 
 TEST(OsmXml, ADtdIsRefusedSoNoEntityCanExpand) {
@@ -77,23 +78,21 @@ TEST(OsmXml, ADtdIsRefusedSoNoEntityCanExpand) {
       "<?xml version=\"1.0\"?>\n<!DOCTYPE osm [\n<!ENTITY a \"aaaaaaaaaa\">\n<!ENTITY b "
       "\"&a;&a;&a;&a;&a;\">\n]>\n"
       "<osm><node id=\"1\" lat=\"1\" lon=\"2\"><tag k=\"x\" v=\"&b;\"/></node></osm>";
-  const std::string e = error_of(lol);
-  EXPECT_NE(e.find("t.osm:2: a DOCTYPE with a DTD is not supported"), std::string::npos) << e;
+  EXPECT_TRUE(error_says(lol, "t.osm:2: a DOCTYPE with a DTD is not supported"));
   // A bare DOCTYPE (no DTD) is harmless and read as before.
   EXPECT_EQ(error_of("<!DOCTYPE osm>\n<osm/>"), "(no error)");
 }
 
 TEST(OsmXml, EmptyOrForeignFilesAreNotOsm) {
-  EXPECT_NE(error_of("").find("t.osm: not OpenStreetMap XML: no <osm> element"), std::string::npos);
-  EXPECT_NE(error_of("  \n ").find("t.osm: not OpenStreetMap XML: no <osm> element"), std::string::npos);
-  EXPECT_NE(error_of("<gpx><trk/></gpx>").find("no <osm> element"), std::string::npos);
-  const std::string e = error_of(std::string("\x00\x01 binary", 9));
-  EXPECT_NE(e.find("t.osm:1: malformed XML: not well-formed (invalid token)"), std::string::npos) << e;
+  EXPECT_TRUE(error_says("", "t.osm: not OpenStreetMap XML: no <osm> element"));
+  EXPECT_TRUE(error_says("  \n ", "t.osm: not OpenStreetMap XML: no <osm> element"));
+  EXPECT_TRUE(error_says("<gpx><trk/></gpx>", "no <osm> element"));
+  EXPECT_TRUE(error_says(std::string("\x00\x01 binary", 9),
+                         "t.osm:1: malformed XML: not well-formed (invalid token)"));
 }
 
 TEST(OsmXml, RuleErrorsNameTheLineOfTheirElement) {
-  std::string e = error_of(osm("<node id=\"1\" lat=\"1\" lon=\"2\"/>\n<way id=\"w\">\n</way>"));
-  EXPECT_NE(e.find("t.osm:4: <way> has no numeric id"), std::string::npos) << e;
-  e = error_of(osm("<way id=\"1\">\n<nd\n ref=\"x\"/></way>"));
-  EXPECT_NE(e.find("t.osm:4: <nd> has no numeric ref"), std::string::npos) << e;
+  EXPECT_TRUE(error_says(osm("<node id=\"1\" lat=\"1\" lon=\"2\"/>\n<way id=\"w\">\n</way>"),
+                         "t.osm:4: <way> has no numeric id"));
+  EXPECT_TRUE(error_says(osm("<way id=\"1\">\n<nd\n ref=\"x\"/></way>"), "t.osm:4: <nd> has no numeric ref"));
 }
