@@ -293,15 +293,9 @@ TEST_F(SimTest, LocateViewsGivesIpdApartEyesWithTheConfiguredFov) {
   XrSpace stage = XR_NULL_HANDLE;
   ASSERT_EQ(c->create_reference_space(XR_REFERENCE_SPACE_TYPE_STAGE, &stage), XR_SUCCESS);
   c->extra_spaces.push_back(stage);
-  XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
-  li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-  li.displayTime = 1000;
-  li.space = stage;
+  std::array<XrView, 2> v;
   XrViewState vs{XR_TYPE_VIEW_STATE};
-  XrView v[2] = {{XR_TYPE_VIEW}, {XR_TYPE_VIEW}};
-  uint32_t n = 0;
-  ASSERT_EQ(xrLocateViews(c->session, &li, &vs, 2, &n, v), XR_SUCCESS);
-  ASSERT_EQ(n, 2u);
+  ASSERT_EQ(c->locate_views(stage, 1000, v, &vs), XR_SUCCESS) << c->failure;
   EXPECT_EQ(vs.viewStateFlags & (XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT),
             XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT);
   XrVector3f d{v[1].pose.position.x - v[0].pose.position.x, v[1].pose.position.y - v[0].pose.position.y,
@@ -321,8 +315,7 @@ TEST_F(SimTest, LocateViewsGivesIpdApartEyesWithTheConfiguredFov) {
   XrSpace view = XR_NULL_HANDLE;
   ASSERT_EQ(c->create_reference_space(XR_REFERENCE_SPACE_TYPE_VIEW, &view), XR_SUCCESS);
   c->extra_spaces.push_back(view);
-  li.space = view;
-  ASSERT_EQ(xrLocateViews(c->session, &li, &vs, 2, &n, v), XR_SUCCESS);
+  ASSERT_EQ(c->locate_views(view, 1000, v), XR_SUCCESS) << c->failure;
   EXPECT_NEAR(v[0].pose.position.x, -0.035, 1e-6);
   EXPECT_NEAR(v[1].pose.position.x, 0.035, 1e-6);
   EXPECT_NEAR(v[0].pose.position.z, 0.0, 1e-6);
@@ -382,14 +375,8 @@ TEST_F(SimTest, ByTimeScriptsInterpolateAtThePredictedDisplayTime) {
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;  // frame 0 at t = 0 s
   for (int k = 1; k <= 3; ++k) {
     ASSERT_EQ(c->frame(kGrey), XR_SUCCESS) << c->failure;  // frame k at t = 0.1 k s
-    XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
-    li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-    li.displayTime = 1;
-    li.space = stage;
-    XrViewState vs{XR_TYPE_VIEW_STATE};
-    XrView v[2] = {{XR_TYPE_VIEW}, {XR_TYPE_VIEW}};
-    uint32_t n = 0;
-    ASSERT_EQ(xrLocateViews(c->session, &li, &vs, 2, &n, v), XR_SUCCESS);
+    std::array<XrView, 2> v;
+    ASSERT_EQ(c->locate_views(stage, 1, v), XR_SUCCESS) << c->failure;
     EXPECT_NEAR((v[0].pose.position.x + v[1].pose.position.x) / 2, 0.1 * k, 1e-4) << "frame " << k;
   }
 }

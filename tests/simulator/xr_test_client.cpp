@@ -600,19 +600,27 @@ XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w,
   return XR_SUCCESS;
 }
 
+XrResult XrClient::locate_views(XrSpace space, XrTime time, std::array<XrView, 2>& views,
+                                XrViewState* view_state) {
+  XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
+  li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+  li.displayTime = time;
+  li.space = space;
+  XrViewState vs{XR_TYPE_VIEW_STATE};
+  views = {{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}}};
+  uint32_t n = 0;
+  TRY(xrLocateViews(session, &li, &vs, 2, &n, views.data()));
+  if (view_state) *view_state = vs;
+  return n == 2 ? XR_SUCCESS : XR_ERROR_RUNTIME_FAILURE;
+}
+
 XrResult XrClient::frame(const std::array<std::array<float, 4>, 2>& colours, XrFrameState* state_out,
                          std::array<XrView, 2>* views_out) {
   XrFrameState fs{XR_TYPE_FRAME_STATE};
   TRY(xrWaitFrame(session, nullptr, &fs));
   TRY(xrBeginFrame(session, nullptr));
-  XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};
-  li.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-  li.displayTime = fs.predictedDisplayTime;
-  li.space = local_space;
-  XrViewState vs{XR_TYPE_VIEW_STATE};
-  std::array<XrView, 2> views{{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}}};
-  uint32_t n = 0;
-  TRY(xrLocateViews(session, &li, &vs, 2, &n, views.data()));
+  std::array<XrView, 2> views;
+  TRY(locate_views(local_space, fs.predictedDisplayTime, views));
   std::array<XrCompositionLayerProjectionView, 2> pv{
       {{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}, {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}}};
   XrCompositionLayerProjection layer{XR_TYPE_COMPOSITION_LAYER_PROJECTION};

@@ -75,6 +75,11 @@ class XrClient {
   /// (or `max_frames`). Returns XR_SUCCESS when FOCUSED was reached.
   XrResult run_until_focused(int max_frames = 20);
 
+  /// xrLocateViews of both stereo views in `space` at `time`; `view_state`, when given, gets the view
+  /// state (its validity flags).
+  XrResult locate_views(XrSpace space, XrTime time, std::array<XrView, 2>& views,
+                        XrViewState* view_state = nullptr);
+
   /// One frame: wait, begin, locate views in `space`, clear each eye, end with one projection layer
   /// (each view's whole image, or `submit_rect` when set).
   XrResult frame(const std::array<std::array<float, 4>, 2>& colours, XrFrameState* state_out = nullptr,

@@ -419,15 +419,20 @@ void expect_identical(const Survey& a, const Survey& b, const std::string& what)
 
 }  // namespace
 
-TEST(WigleReader, TwoThreadParseEqualsOneThread) {
-  const fs::path p = write_big("survey_big.csv", "");
+// `p` read in one thread and in parallel chunks however small the file; every example kept and
+// multi-line fields unbounded (the big files carry a 30 kB field on purpose).
+std::pair<wifixr::Result<Survey>, wifixr::Result<Survey>> read_serial_and_parallel(const fs::path& p) {
   SurveyReadOptions one, two;
   one.threads = 1;
   two.parallel_min_bytes = 1;
   one.max_examples = two.max_examples = 100000;
-  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
-  auto a = read_surveys({p}, one);
-  auto b = read_surveys({p}, two);
+  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;
+  return {read_surveys({p}, one), read_surveys({p}, two)};
+}
+
+TEST(WigleReader, TwoThreadParseEqualsOneThread) {
+  const fs::path p = write_big("survey_big.csv", "");
+  auto [a, b] = read_serial_and_parallel(p);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->stats.rows, 60000u);
   EXPECT_EQ(a->stats.kept, 60000u - 3 * 1200u);
@@ -444,13 +449,7 @@ TEST(WigleReader, SplitInsideAQuotedFieldIsFinishedByTheNextChunk) {
   const std::string middle =
       "aa:bb:cc:dd:ee:ff," + ssid + ",[ESS],2022-03-14 15:00:00,6,2437,-50,38.98,-76.94,30,5,,,WIFI\n";
   const fs::path p = write_big("survey_big_quote.csv", middle);
-  SurveyReadOptions one, two;
-  one.threads = 1;
-  two.parallel_min_bytes = 1;
-  one.max_examples = two.max_examples = 100000;
-  one.max_multiline_field_bytes = two.max_multiline_field_bytes = 0;  // a 30 kB field on purpose
-  auto a = read_surveys({p}, one);
-  auto b = read_surveys({p}, two);
+  auto [a, b] = read_serial_and_parallel(p);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->stats.rows, 60001u);
   EXPECT_EQ(a->stats.rejected.count("csv_error"), 0u);
