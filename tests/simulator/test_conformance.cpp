@@ -50,11 +50,7 @@ TEST_F(SimTest, ExitBeforeTheFirstFrameGoesThroughSynchronized) {
   c->poll_events();
   ASSERT_EQ(c->state, XR_SESSION_STATE_READY);
   ASSERT_EQ(begin(*c), XR_SUCCESS);
-  ASSERT_EQ(xrRequestExitSession(c->session), XR_SUCCESS);
-  c->poll_events();
-  ASSERT_EQ(c->state, XR_SESSION_STATE_STOPPING);
-  ASSERT_EQ(xrEndSession(c->session), XR_SUCCESS);
-  c->poll_events();
+  ASSERT_EQ(c->request_exit_and_end(), XR_SUCCESS) << c->failure;
   const std::vector<XrSessionState> expected = {XR_SESSION_STATE_IDLE,         XR_SESSION_STATE_READY,
                                                 XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING,
                                                 XR_SESSION_STATE_IDLE,         XR_SESSION_STATE_EXITING};

@@ -22,11 +22,7 @@ XrResult end_empty_frame(XrSession s, XrTime t) {
 TEST_F(SimTest, SessionStateSequenceIsTheSpecs) {
   make_session();
   ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
-  ASSERT_EQ(xrRequestExitSession(c->session), XR_SUCCESS);
-  c->poll_events();
-  ASSERT_EQ(c->state, XR_SESSION_STATE_STOPPING);
-  ASSERT_EQ(xrEndSession(c->session), XR_SUCCESS);
-  c->poll_events();
+  ASSERT_EQ(c->request_exit_and_end(), XR_SUCCESS) << c->failure;
   const std::vector<XrSessionState> expected = {XR_SESSION_STATE_IDLE,         XR_SESSION_STATE_READY,
                                                 XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_VISIBLE,
                                                 XR_SESSION_STATE_FOCUSED,      XR_SESSION_STATE_VISIBLE,
@@ -245,20 +241,26 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
   ASSERT_EQ(c->create_swapchain(VK_FORMAT_R8G8B8A8_UNORM, 32, 32, usage, sc), XR_SUCCESS) << c->failure;
   c->extra_swapchains.push_back(sc.handle);
   EXPECT_EQ(sc.images.size(), 3u);
-  for (VkImageUsageFlags u :
-       {VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_USAGE_STORAGE_BIT}) {
+  // A 2D view of `image` restricted to `view_usage`, made and destroyed at once.
+  const auto make_view = [&](VkImage image, VkImageUsageFlags view_usage, VkFormat format) {
     VkImageViewUsageCreateInfo uci{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
-    uci.usage = u;
+    uci.usage = view_usage;
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.pNext = &uci;
-    vci.image = sc.images[0];
+    vci.image = image;
     vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    // MUTABLE_FORMAT lets an sRGB view alias the UNORM image (not for storage: sRGB has no storage).
-    vci.format = u == VK_IMAGE_USAGE_STORAGE_BIT ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+    vci.format = format;
     vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateImageView(c->vk_device, &vci, nullptr, &view), VK_SUCCESS);
-    vkDestroyImageView(c->vk_device, view, nullptr);
+    const VkResult r = vkCreateImageView(c->vk_device, &vci, nullptr, &view);
+    if (r == VK_SUCCESS) vkDestroyImageView(c->vk_device, view, nullptr);
+    return r;
+  };
+  for (VkImageUsageFlags u :
+       {VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_USAGE_STORAGE_BIT}) {
+    // MUTABLE_FORMAT lets an sRGB view alias the UNORM image (not for storage: sRGB has no storage).
+    const VkFormat f = u == VK_IMAGE_USAGE_STORAGE_BIT ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+    ASSERT_EQ(make_view(sc.images[0], u, f), VK_SUCCESS);
   }
   EXPECT_TRUE(vk_validation_log().empty()) << vk_validation_log().front();
   // Control: a view usage the image was not asked for is reported, so the check above can fail.
@@ -267,17 +269,7 @@ TEST_F(SimTest, SwapchainFormatsCountsAndUsage) {
       c->create_swapchain(VK_FORMAT_R8G8B8A8_UNORM, 32, 32, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, plain),
       XR_SUCCESS);
   c->extra_swapchains.push_back(plain.handle);
-  VkImageViewUsageCreateInfo uci{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
-  uci.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-  VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vci.pNext = &uci;
-  vci.image = plain.images[0];
-  vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vci.format = VK_FORMAT_R8G8B8A8_UNORM;
-  vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkImageView view = VK_NULL_HANDLE;
-  if (vkCreateImageView(c->vk_device, &vci, nullptr, &view) == VK_SUCCESS)
-    vkDestroyImageView(c->vk_device, view, nullptr);
+  make_view(plain.images[0], VK_IMAGE_USAGE_STORAGE_BIT, VK_FORMAT_R8G8B8A8_UNORM);
   EXPECT_FALSE(vk_validation_log().empty());
   vk_validation_log().clear();
 }

@@ -600,6 +600,18 @@ XrResult XrClient::paint_outside(VkCommandBuffer cmd, VkImage image, uint32_t w,
   return XR_SUCCESS;
 }
 
+XrResult XrClient::request_exit_and_end() {
+  TRY(xrRequestExitSession(session));
+  poll_events();
+  if (state != XR_SESSION_STATE_STOPPING) {
+    failure = "xrRequestExitSession did not lead to STOPPING";
+    return XR_ERROR_RUNTIME_FAILURE;
+  }
+  TRY(xrEndSession(session));
+  poll_events();
+  return XR_SUCCESS;
+}
+
 XrResult XrClient::locate_views(XrSpace space, XrTime time, std::array<XrView, 2>& views,
                                 XrViewState* view_state) {
   XrViewLocateInfo li{XR_TYPE_VIEW_LOCATE_INFO};

@@ -75,6 +75,10 @@ class XrClient {
   /// (or `max_frames`). Returns XR_SUCCESS when FOCUSED was reached.
   XrResult run_until_focused(int max_frames = 20);
 
+  /// xrRequestExitSession, the events up to STOPPING (a failure unless that is the state reached),
+  /// then xrEndSession and the events after it: the app's side of a clean exit.
+  XrResult request_exit_and_end();
+
   /// xrLocateViews of both stereo views in `space` at `time`; `view_state`, when given, gets the view
   /// state (its validity flags).
   XrResult locate_views(XrSpace space, XrTime time, std::array<XrView, 2>& views,

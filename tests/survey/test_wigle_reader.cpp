@@ -30,6 +30,14 @@ const Sample* find(const Survey& s, const char* bssid) {
   return nullptr;
 }
 
+// The same reading: every field a row of any format gives (not where it came from).
+bool same_reading(const Sample& x, const Sample& y) {
+  return x.bssid == y.bssid && x.ssid == y.ssid && x.security == y.security &&
+         x.time_unix_s == y.time_unix_s && x.channel == y.channel && x.frequency_mhz == y.frequency_mhz &&
+         x.band == y.band && x.rssi_dbm == y.rssi_dbm && x.lat_deg == y.lat_deg && x.lon_deg == y.lon_deg &&
+         x.altitude_m == y.altitude_m && x.accuracy_m == y.accuracy_m;
+}
+
 std::uint64_t rejected(const Survey& s, const char* key) {
   auto it = s.stats.rejected.find(key);
   return it == s.stats.rejected.end() ? 0 : it->second;
@@ -160,22 +168,9 @@ TEST(WigleReader, Version14And16AndShuffledColumnsGiveTheSameSamples) {
   EXPECT_EQ(v14->stats.skipped_non_wifi, 1u);
   for (const Survey* other : {&v16.value(), &shuffled.value()}) {
     ASSERT_EQ(other->samples.size(), v14->samples.size());
-    for (std::size_t i = 0; i < v14->samples.size(); ++i) {
-      const Sample& x = v14->samples[i];
-      const Sample& y = other->samples[i];
-      EXPECT_EQ(x.bssid, y.bssid);
-      EXPECT_EQ(x.ssid, y.ssid);
-      EXPECT_EQ(x.security, y.security);
-      EXPECT_EQ(x.time_unix_s, y.time_unix_s);
-      EXPECT_EQ(x.channel, y.channel);
-      EXPECT_EQ(x.frequency_mhz, y.frequency_mhz);
-      EXPECT_EQ(x.band, y.band);
-      EXPECT_EQ(x.rssi_dbm, y.rssi_dbm);
-      EXPECT_EQ(x.lat_deg, y.lat_deg);
-      EXPECT_EQ(x.lon_deg, y.lon_deg);
-      EXPECT_EQ(x.altitude_m, y.altitude_m);
-      EXPECT_EQ(x.accuracy_m, y.accuracy_m);
-    }
+    for (std::size_t i = 0; i < v14->samples.size(); ++i)
+      EXPECT_TRUE(same_reading(v14->samples[i], other->samples[i]))
+          << "sample " << i << " (lines " << v14->samples[i].line << ", " << other->samples[i].line << ")";
   }
   EXPECT_EQ(v14->samples[2].ssid, "Lab, 2nd floor");
   EXPECT_EQ(v14->samples[3].band, Band::k5g);
@@ -394,11 +389,8 @@ void expect_identical(const Survey& a, const Survey& b, const std::string& what)
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     const Sample& x = a.samples[i];
     const Sample& y = b.samples[i];
-    ASSERT_TRUE(x.bssid == y.bssid && x.ssid == y.ssid && x.time_unix_s == y.time_unix_s &&
-                x.rssi_dbm == y.rssi_dbm && x.lat_deg == y.lat_deg && x.lon_deg == y.lon_deg &&
-                x.altitude_m == y.altitude_m && x.accuracy_m == y.accuracy_m && x.channel == y.channel &&
-                x.frequency_mhz == y.frequency_mhz && x.file_index == y.file_index && x.line == y.line &&
-                x.security == y.security && x.band == y.band && x.time_known == y.time_known)
+    ASSERT_TRUE(same_reading(x, y) && x.file_index == y.file_index && x.line == y.line &&
+                x.time_known == y.time_known)
         << "sample " << i << " (line " << x.line << " vs " << y.line << ")";
   }
   EXPECT_EQ(a.stats.rows, b.stats.rows);
