@@ -221,7 +221,7 @@ TEST(WhatIf, PowerAndPositionsAreDecimalNumbers) {
 // The page comes from assets/src/analysis/report_page.html (embedded at build time): each field
 // filled once, so a title that spells a field name is shown as it is, escaped.
 TEST(ReportPage, TemplateFieldsAreFilledOnceAndEscaped) {
-  auto page = report_html("A {{sections}} <b>", {{"S", "<p>x</p>", {}, false}});
+  auto page = report_html("A {{sections}} <b>", {{"S", {{{"x"}}}, {}, {}, false}});
   ASSERT_TRUE(page.ok()) << page.error().message();
   EXPECT_EQ(page->rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(page->find("<title>A {{sections}} &lt;b&gt;</title>"), std::string::npos);
@@ -231,6 +231,23 @@ TEST(ReportPage, TemplateFieldsAreFilledOnceAndEscaped) {
   EXPECT_NE(page->find("data-expected=\"0\""), std::string::npos);
   EXPECT_EQ(page->find("{{image_count}}"), std::string::npos);
   EXPECT_TRUE(page->ends_with("</body></html>\n"));
+}
+
+// Sections are data: text runs and table cells are escaped, so a network or scene name cannot add
+// markup; bold runs, the header row and short rows come out as written.
+TEST(ReportPage, SectionTextAndTablesAreEscapedData) {
+  ReportSection s{"Nets & <APs>", {{{"Scene "}, {"<script>x</script>", true}, {" ok"}}}, {}, {}, false};
+  s.tables.push_back({{"network", "covered m²"}, {{"eduroam/ch1", "12"}, {"a&b\"<i>"}}});
+  auto page = report_html("T", {s});
+  ASSERT_TRUE(page.ok()) << page.error().message();
+  EXPECT_NE(page->find("<h2>Nets &amp; &lt;APs&gt;</h2>\n"
+                       "<p>Scene <b>&lt;script&gt;x&lt;/script&gt;</b> ok</p>\n"
+                       "<table><tr><th>network</th><th>covered m²</th></tr>\n"
+                       "<tr><td>eduroam/ch1</td><td>12</td></tr>\n"
+                       "<tr><td>a&amp;b&quot;&lt;i&gt;</td></tr>\n</table>\n</section>"),
+            std::string::npos)
+      << *page;
+  EXPECT_EQ(page->find("<script>x"), std::string::npos);
 }
 
 TEST(Region, PolygonHalvesTheAreaAndAPolygonOutsideIsRefused) {

@@ -43,39 +43,59 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string metrics_table(const assets::Metrics& m, const assets::Metrics* after) {
-  using assets::html_escape;
-  std::string h = "<table><tr><th>network</th><th>covered m²</th><th>covered %</th><th>largest hole m²</th>";
-  if (after) h += "<th>after: covered %</th>";
-  h += "</tr>\n";
-  for (std::size_t i = 0; i < m.networks.size(); ++i) {
-    const auto& n = m.networks[i];
-    h += "<tr><td>" + html_escape(n.key) + "</td><td>" + fmt("%.0f", n.covered_area_m2) + "</td><td>" +
-         fmt("%.1f", 100 * n.covered_share) + "</td><td>" + fmt("%.0f", n.largest_hole_area_m2) + "</td>";
-    if (after) {
-      std::string v = "(removed)";
-      for (const auto& a : after->networks)
-        if (a.key == n.key) v = fmt("%.1f", 100 * a.covered_share);
-      h += "<td>" + v + "</td>";
-    }
-    h += "</tr>\n";
-  }
-  return h + "</table>\n";
+assets::ReportTable metrics_table(const assets::Metrics& m) {
+  assets::ReportTable t{{"network", "covered m²", "covered %", "largest hole m²"}, {}};
+  for (const auto& n : m.networks)
+    t.rows.push_back({n.key, fmt("%.0f", n.covered_area_m2), fmt("%.1f", 100 * n.covered_share),
+                      fmt("%.0f", n.largest_hole_area_m2)});
+  return t;
 }
 
-std::string channel_table(const assets::Metrics& m) {
-  std::string h =
-      "<table><tr><th>channel</th><th>networks</th><th>overlap m²</th><th>worst count</th><th>over target "
-      "m²</th></tr>\n";
+assets::ReportTable channel_table(const assets::Metrics& m) {
+  assets::ReportTable t{{"channel", "networks", "overlap m²", "worst count", "over target m²"}, {}};
   for (const auto& c : m.channels) {
     std::string nets;
     for (const auto& n : c.networks) nets += (nets.empty() ? "" : ", ") + n;
-    h += "<tr><td>" + std::string(assets::band_name(c.band)) + " ch" + std::to_string(c.channel) +
-         "</td><td>" + assets::html_escape(nets) + "</td><td>" + fmt("%.0f", c.overlap_area_m2) +
-         "</td><td>" + std::to_string(c.worst_count) + "</td><td>" + fmt("%.0f", c.over_target_area_m2) +
-         "</td></tr>\n";
+    t.rows.push_back({std::string(assets::band_name(c.band)) + " ch" + std::to_string(c.channel), nets,
+                      fmt("%.0f", c.overlap_area_m2), std::to_string(c.worst_count),
+                      fmt("%.0f", c.over_target_area_m2)});
   }
-  return h + "</table>\n";
+  return t;
+}
+
+assets::ReportTable access_point_table(const std::vector<assets::ApEstimate>& aps) {
+  assets::ReportTable t{
+      {"BSSID", "SSID", "channel", "east m", "north m", "± m", "P(1 m) dBm", "exponent", "samples"}, {}};
+  for (const auto& ap : aps)
+    t.rows.push_back({assets::format_bssid(ap.bssid), ap.ssid, std::to_string(ap.channel),
+                      fmt("%.1f", ap.position_m.x), fmt("%.1f", ap.position_m.y),
+                      fmt("%.1f", ap.uncertainty_m), fmt("%.1f", ap.p1m_dbm), fmt("%.2f", ap.exponent),
+                      std::to_string(ap.samples)});
+  return t;
+}
+
+// The summary's paragraphs: the scene and grid, the requirements, dead zones and overlap.
+std::vector<assets::ReportParagraph> summary_paragraphs(const assets::Scene& scene,
+                                                        const assets::BakedLayers& L,
+                                                        const assets::Requirements& req,
+                                                        const assets::Metrics& before) {
+  return {
+      {{"Scene "},
+       {scene.manifest.name, true},
+       {"; " + std::to_string(L.layers.size()) + " networks on a " + std::to_string(L.grid.nx) + " × " +
+        std::to_string(L.grid.ny) + " grid of " + fmt("%.1f", L.grid.cell_m) + " m cells."}},
+      {{"Requirements: covered at ≥ " + fmt("%.0f", req.covered_dbm()) + " dBm (coverage " +
+        fmt("%.0f", req.coverage_dbm) + " dBm, SNR ≥ " + fmt("%.0f", req.min_snr_db) + " dB over a " +
+        fmt("%.0f", req.noise_floor_dbm) + " dBm noise floor); contention above " +
+        fmt("%.0f", req.contention_dbm) + " dBm, at most " + std::to_string(req.max_aps_per_channel) +
+        " access points per channel; region area " + fmt("%.0f", before.region_area_m2) + " m²."}},
+      {{"Dead zones:", true},
+       {" " + fmt("%.0f", before.dead_zone_area_m2) + " m² (" + fmt("%.1f", 100 * before.dead_zone_share) +
+        " %), largest " + fmt("%.0f", before.largest_dead_zone_area_m2) + " m²; " +
+        fmt("%.0f", before.dead_zone_untrusted_area_m2) + " m² of it is far from any sample. "},
+       {"Co-channel overlap:", true},
+       {" " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m²."}},
+  };
 }
 
 // The overlap map as one volume layer: −100 dBm where fewer than two contending networks are
@@ -303,58 +323,35 @@ Status snapshot_figures(const Args& a, const Computed& c, const fs::path& out, F
   return Ok{};
 }
 
-// Stage 3, page: the sections' HTML and report.html (assets::report_html fills the page template).
+// Stage 3, page: the sections as data, filled into the page template by assets::report_html.
 Status write_page(const Computed& c, Figures f, const fs::path& out) {
-  using assets::html_escape;
   const assets::Scene& scene = *c.scene;
   const assets::Metrics& before = *c.before;
-  const assets::Requirements& req = c.req;
-  const auto& L = c.planner->layers();
   std::vector<assets::ReportSection> sections;
-  std::string summary =
-      "<p>Scene <b>" + html_escape(scene.manifest.name) + "</b>; " + std::to_string(L.layers.size()) +
-      " networks on a " + std::to_string(L.grid.nx) + " × " + std::to_string(L.grid.ny) + " grid of " +
-      fmt("%.1f", L.grid.cell_m) +
-      " m cells.</p>\n"
-      "<p>Requirements: covered at ≥ " +
-      fmt("%.0f", req.covered_dbm()) + " dBm (coverage " + fmt("%.0f", req.coverage_dbm) + " dBm, SNR ≥ " +
-      fmt("%.0f", req.min_snr_db) + " dB over a " + fmt("%.0f", req.noise_floor_dbm) +
-      " dBm noise floor); contention above " + fmt("%.0f", req.contention_dbm) + " dBm, at most " +
-      std::to_string(req.max_aps_per_channel) + " access points per channel; region area " +
-      fmt("%.0f", before.region_area_m2) +
-      " m².</p>\n"
-      "<p><b>Dead zones:</b> " +
-      fmt("%.0f", before.dead_zone_area_m2) + " m² (" + fmt("%.1f", 100 * before.dead_zone_share) +
-      " %), largest " + fmt("%.0f", before.largest_dead_zone_area_m2) + " m²; " +
-      fmt("%.0f", before.dead_zone_untrusted_area_m2) +
-      " m² of it is far from any sample. "
-      "<b>Co-channel overlap:</b> " +
-      fmt("%.0f", assets::total_overlap_area_m2(before)) + " m².</p>\n";
-  sections.push_back({"Summary", summary + metrics_table(before, nullptr) + channel_table(before),
-                      std::move(f.maps), false});
-  sections.push_back({"Coverage per network", "", std::move(f.coverage), false});
-  std::string ap_html =
-      "<p>" + std::to_string(c.planner->access_points().size()) +
-      " access points estimated from the survey (robust log-distance fit; ± is "
-      "1σ).</p><table><tr><th>BSSID</th><th>SSID</th><th>channel</th><th>east m</th><th>north m</th><th>± "
-      "m</th><th>P(1 m) dBm</th><th>exponent</th><th>samples</th></tr>\n";
-  for (const auto& ap : c.planner->access_points())
-    ap_html += "<tr><td>" + assets::format_bssid(ap.bssid) + "</td><td>" + html_escape(ap.ssid) +
-               "</td><td>" + std::to_string(ap.channel) + "</td><td>" + fmt("%.1f", ap.position_m.x) +
-               "</td><td>" + fmt("%.1f", ap.position_m.y) + "</td><td>" + fmt("%.1f", ap.uncertainty_m) +
-               "</td><td>" + fmt("%.1f", ap.p1m_dbm) + "</td><td>" + fmt("%.2f", ap.exponent) + "</td><td>" +
-               std::to_string(ap.samples) + "</td></tr>\n";
-  sections.push_back({"Access-point estimates", ap_html + "</table>\n", {}, false});
+  sections.push_back({"Summary",
+                      summary_paragraphs(scene, c.planner->layers(), c.req, before),
+                      {metrics_table(before), channel_table(before)},
+                      std::move(f.maps)});
+  sections.push_back({"Coverage per network", {}, {}, std::move(f.coverage)});
+  sections.push_back({"Access-point estimates",
+                      {{{std::to_string(c.planner->access_points().size()) +
+                         " access points estimated from the survey (robust log-distance fit; ± is 1σ)."}}},
+                      {access_point_table(c.planner->access_points())},
+                      {}});
   if (c.after) {
-    std::string w = "<p>Changes: ";
-    for (const auto& change : c.changes) w += html_escape(assets::describe(change)) + "; ";
-    w += "</p><p>Co-channel overlap " + fmt("%.0f", assets::total_overlap_area_m2(before)) + " m² → " +
-         fmt("%.0f", assets::total_overlap_area_m2(*c.after)) + " m²; dead zones " +
-         fmt("%.0f", before.dead_zone_area_m2) + " m² → " + fmt("%.0f", c.after->dead_zone_area_m2) +
-         " m².</p>\n" + channel_table(*c.after);
-    sections.push_back({"What-if: before and after", w, std::move(f.compare), true});
+    std::string changes = "Changes: ";
+    for (const auto& change : c.changes) changes += assets::describe(change) + "; ";
+    const std::string effect = "Co-channel overlap " + fmt("%.0f", assets::total_overlap_area_m2(before)) +
+                               " m² → " + fmt("%.0f", assets::total_overlap_area_m2(*c.after)) +
+                               " m²; dead zones " + fmt("%.0f", before.dead_zone_area_m2) + " m² → " +
+                               fmt("%.0f", c.after->dead_zone_area_m2) + " m².";
+    sections.push_back({"What-if: before and after",
+                        {{{changes}}, {{effect}}},
+                        {channel_table(*c.after)},
+                        std::move(f.compare),
+                        true});
   }
-  if (!f.snaps.empty()) sections.push_back({"Volume snapshots", "", std::move(f.snaps), false});
+  if (!f.snaps.empty()) sections.push_back({"Volume snapshots", {}, {}, std::move(f.snaps)});
   WIFIXR_TRY_ASSIGN(auto page, assets::report_html("WiFi planning report: " + scene.manifest.name, sections));
   return write_file_atomic(out / "report.html", page);
 }

@@ -193,11 +193,36 @@ std::string fill_template(std::string_view page, Fill&& fill) {
   }
 }
 
+namespace {
+
+std::string paragraph_html(const ReportParagraph& p) {
+  std::string h = "<p>";
+  for (const ReportText& run : p)
+    h += run.bold ? "<b>" + html_escape(run.text) + "</b>" : html_escape(run.text);
+  return h + "</p>\n";
+}
+
+std::string table_html(const ReportTable& t) {
+  std::string h = "<table><tr>";
+  for (const auto& c : t.columns) h += "<th>" + html_escape(c) + "</th>";
+  h += "</tr>\n";
+  for (const auto& row : t.rows) {
+    h += "<tr>";
+    for (const auto& cell : row) h += "<td>" + html_escape(cell) + "</td>";
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace
+
 Result<std::string> report_html(const std::string& title, const std::vector<ReportSection>& sections) {
   std::string body;
   std::size_t images = 0;
   for (const auto& s : sections) {
-    body += "<section><h2>" + html_escape(s.heading) + "</h2>\n" + s.html + "\n";
+    body += "<section><h2>" + html_escape(s.heading) + "</h2>\n";
+    for (const auto& p : s.paragraphs) body += paragraph_html(p);
+    for (const auto& t : s.tables) body += table_html(t);
     if (!s.images.empty()) body += s.side_by_side ? "<div class=\"pair\">\n" : "<div class=\"grid\">\n";
     for (const auto& im : s.images) {
       const auto read = read_file(im.png, "report image", kMaxLargeFileBytes);

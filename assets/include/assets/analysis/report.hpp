@@ -36,11 +36,28 @@ struct ReportImage {
   std::filesystem::path png;  ///< read and inlined as a data: URI
 };
 
+/// A run of plain text in a paragraph; `bold` runs are set in <b>.
+struct ReportText {
+  std::string text;
+  bool bold = false;
+};
+using ReportParagraph = std::vector<ReportText>;
+
+/// A table of plain-text cells under a header row (rows may be shorter than the header).
+struct ReportTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// One section of the page, as data: every string is plain text, escaped when the page is made,
+/// so nothing a scene, survey or what-if names can add markup. Shown in this order: paragraphs,
+/// tables, images.
 struct ReportSection {
   std::string heading;
-  std::string html;                 ///< trusted body HTML (build it with html_escape)
+  std::vector<ReportParagraph> paragraphs;
+  std::vector<ReportTable> tables;
   std::vector<ReportImage> images;  ///< shown in a grid
-  bool side_by_side = false;        ///< two columns (before/after)
+  bool side_by_side = false;        ///< images in two columns (before/after)
 };
 
 /// One page; fails naming an image that cannot be read. The page checks on load that every image
