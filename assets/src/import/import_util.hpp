@@ -1,4 +1,4 @@
-// @brief Private helpers of the importers: whole-file reads and JSON parsing with line numbers.
+// @brief Private helpers of the importers: the JSON parse of assets (json_text.hpp) in their namespace.
 #pragma once
 
 #include <filesystem>
@@ -10,24 +10,11 @@
 #include "common/json_guard.hpp"
 #include "common/read_file.hpp"
 #include "common/result.hpp"
+#include "json_text.hpp"
 
 namespace wifixr::assets::import_detail {
 
-/// Parses JSON; a syntax error names the line and column (nlohmann's own wording).
-inline Result<nlohmann::json> parse_json(const std::string& name, const std::string& text) {
-  WIFIXR_TRY(json_nesting_ok(name, text));
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-    std::string what = e.what();
-    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    return fail(name, "not valid JSON: " + what);
-  }
-}
-
-/// A JSON value's type in words, for messages.
-inline std::string json_type(const nlohmann::json& j) {
-  return j.type_name();
-}
+using json_detail::json_type;
+using json_detail::parse_json;
 
 }  // namespace wifixr::assets::import_detail

@@ -13,7 +13,7 @@
 #include "common/atomic_file.hpp"
 #include "common/json_guard.hpp"
 #include "common/read_file.hpp"
-#include "import/import_util.hpp"
+#include "json_text.hpp"
 
 namespace wifixr::assets {
 namespace {
@@ -347,7 +347,7 @@ void read_ptf(FieldReader& r, const json& root, SceneManifest& m) {
 
 Result<SceneManifest> load_manifest(const std::filesystem::path& path) {
   WIFIXR_TRY_ASSIGN(auto text, read_file(path, "scene manifest"));
-  WIFIXR_TRY_ASSIGN(const json root, import_detail::parse_json(path.string(), text));
+  WIFIXR_TRY_ASSIGN(const json root, json_detail::parse_json(path.string(), text));
   FieldReader r(path);
   if (!root.is_object())
     return fail(path.string(), "expected a JSON object at the top level, got " + type_name(root));
