@@ -35,7 +35,7 @@ MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements
   const auto& nm = m.networks[l];
   char sub[160];
   std::snprintf(sub, sizeof sub,
-                "covered (>= %.0f dBm): %.0f m2, %.1f %% of the region; largest hole %.0f m2",
+                "covered (≥ %.0f dBm): %.0f m², %.1f %% of the region; largest hole %.0f m²",
                 r.covered_dbm(), nm.covered_area_m2, 100.0 * nm.covered_share, nm.largest_hole_area_m2);
   MapPlot p = empty_plot(L, "Coverage: " + nm.key, sub);
   const float t = static_cast<float>(r.covered_dbm());
@@ -44,14 +44,14 @@ MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements
     if (m.strongest[c] < 0) continue;  // outside the region
     p.cells[c] = v[c] >= t ? Rgba{40, 170, 70, 150} : Rgba{220, 60, 60, 90};
   }
-  p.legend = {{"covered >= " + dbm(t), {40, 170, 70, 150}}, {"not covered", {220, 60, 60, 90}}};
+  p.legend = {{"covered ≥ " + dbm(t), {40, 170, 70, 150}}, {"not covered", {220, 60, 60, 90}}};
   return p;
 }
 
 MapPlot dead_zone_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
   char sub[160];
   std::snprintf(sub, sizeof sub,
-                "no network >= %.0f dBm: %.0f m2 (%.1f %%), largest %.0f m2; %.0f m2 of it untrusted",
+                "no network ≥ %.0f dBm: %.0f m² (%.1f %%), largest %.0f m²; %.0f m² of it untrusted",
                 r.covered_dbm(), m.dead_zone_area_m2, 100.0 * m.dead_zone_share, m.largest_dead_zone_area_m2,
                 m.dead_zone_untrusted_area_m2);
   MapPlot p = empty_plot(L, "Dead zones", sub);
@@ -74,7 +74,7 @@ MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements&
   for (const auto& c : m.channels) area += c.overlap_area_m2, worst = std::max(worst, c.worst_count);
   char sub[160];
   std::snprintf(sub, sizeof sub,
-                "networks above %.0f dBm on contending channels: %.0f m2 (summed over channels); worst %d",
+                "networks above %.0f dBm on contending channels: %.0f m² (summed over channels); worst %d",
                 r.contention_dbm, area, worst);
   MapPlot p = empty_plot(L, "Co-channel overlap", sub);
   const Rgba k[4] = {{255, 200, 0, 140}, {255, 120, 0, 160}, {220, 40, 0, 180}, {120, 0, 80, 200}};
@@ -113,7 +113,7 @@ MapPlot best_rssi_plot(const BakedLayers& L, const Metrics& m, const Requirement
 
 MapPlot confidence_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
   char sub[160];
-  std::snprintf(sub, sizeof sub, "distance to the nearest sample; %.0f m2 beyond %.0f m is untrusted",
+  std::snprintf(sub, sizeof sub, "distance to the nearest sample; %.0f m² beyond %.0f m is untrusted",
                 m.untrusted_area_m2, r.max_confidence_distance_m);
   MapPlot p = empty_plot(L, "Confidence", sub);
   const double hi = std::max(10.0, 2.0 * r.max_confidence_distance_m);
