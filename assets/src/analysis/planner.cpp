@@ -13,9 +13,7 @@ Result<Planner> Planner::create(const Scene& scene, BakedLayers layers, const Re
   PropagationModel model(footprints_from_mesh(scene.buildings).rings,
                          propagation_params(SimulationOptions{}));
   Planner p(std::move(layers), r, std::move(model), threads);
-  auto region = region_mask(p.layers_, r, p.model_);
-  if (!region) return region.error();
-  p.region_ = std::move(region.value());
+  WIFIXR_TRY_ASSIGN(p.region_, region_mask(p.layers_, r, p.model_));
   if (samples) {
     ApFitOptions o;
     o.threads = threads;

@@ -296,24 +296,20 @@ Result<std::optional<BakedLayers>> check_predictors(const EvalOptions& opt) {
                 "truth.wfl)");
   }
   if (!opt.truth) return std::optional<BakedLayers>{};
-  auto t = read_layers(*opt.truth);
-  if (!t.ok()) return t.error();
-  return std::optional<BakedLayers>{std::move(t.value())};
+  WIFIXR_TRY_ASSIGN(auto t, read_layers(*opt.truth));
+  return std::optional<BakedLayers>{std::move(t)};
 }
 
 }  // namespace
 
 Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files, const EvalOptions& opt) {
-  auto truth = check_predictors(opt);
-  if (!truth.ok()) return truth.error();
+  WIFIXR_TRY_ASSIGN(const auto truth, check_predictors(opt));
   if (files.empty()) return fail("eval-bake", "no survey files given");
-  auto survey = read_surveys(files, opt.pipeline.read);
-  if (!survey.ok()) return survey.error();
-  std::vector<Sample> samples = survey->samples;
+  WIFIXR_TRY_ASSIGN(const auto survey, read_surveys(files, opt.pipeline.read));
+  std::vector<Sample> samples = survey.samples;
   merge_duplicate_samples(samples);
   if (samples.empty()) return fail("eval-bake", "no usable WiFi samples in the survey files");
-  auto folds = make_folds(survey.value(), samples, opt);
-  if (!folds.ok()) return folds.error();
+  WIFIXR_TRY_ASSIGN(const auto folds, make_folds(survey, samples, opt));
 
   const BakeArea area =
       opt.pipeline.area ? *opt.pipeline.area : area_around_samples(samples, opt.pipeline.margin_m);
@@ -321,14 +317,14 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
   const auto enu = samples_to_enu(samples, frame, opt.pipeline.bake.threads);
   BakeOptions bake = opt.pipeline.bake;
   bake.progress = nullptr;
-  if (bake.file_devices.empty()) bake.file_devices = survey_devices(survey.value());
-  FoldScorer scorer(opt, area, frame, truth.value(), bake);
+  if (bake.file_devices.empty()) bake.file_devices = survey_devices(survey);
+  FoldScorer scorer(opt, area, frame, truth, bake);
 
   EvalReport report;
   report.folds = opt.folds == FoldKind::kFile       ? "file"
                  : opt.folds == FoldKind::kInSample ? "in-sample"
                                                     : "time:" + std::to_string(opt.time_blocks);
-  for (const Fold& fold : folds.value()) {
+  for (const Fold& fold : folds) {
     Split train, test;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (opt.folds == FoldKind::kInSample || !fold.held_out[i]) {
@@ -349,14 +345,13 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
     const NetworkSet test_nets = group_networks(test.samples, opt.pipeline.key, NetworkFilter{});
     const ScanTable test_scans = build_scans(test.samples, test.enu, test_nets, bake.file_devices);
     fs.held_out_scans = test_scans.scans.size();
-    auto trained = scorer.train(fold.name, train);
-    if (!trained.ok()) return trained.error();
-    if (trained->nets.networks.empty()) {
+    WIFIXR_TRY_ASSIGN(const auto trained, scorer.train(fold.name, train));
+    if (trained.nets.networks.empty()) {
       report.notes.push_back(fold.name + ": no network left in the training files after the filters");
       report.fold_summaries.push_back(fs);
       continue;
     }
-    fs.scored = scorer.score(trained.value(), test_nets, test_scans);
+    fs.scored = scorer.score(trained, test_nets, test_scans);
     report.fold_summaries.push_back(fs);
   }
   if (scorer.scored_total() == 0) {
@@ -366,7 +361,7 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
         "least " +
             std::to_string(bake.min_samples) + " training scans); the files share no network?");
   }
-  if (truth.value() && !scorer.truth_shares_a_network()) {
+  if (truth && !scorer.truth_shares_a_network()) {
     return fail("eval-bake",
                 opt.truth->string() +
                     ": no layer of the truth file has the key of a network the survey heard (keys "

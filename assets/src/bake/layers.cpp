@@ -388,11 +388,11 @@ Result<MappedLayers> map_layers(const std::filesystem::path& path) {
   MappedLayers m;
   m.base_ = base;
   m.size_ = size;
-  auto h = parse_header(where, std::span(static_cast<const std::byte*>(base), size));
-  if (!h.ok()) return h.error();  // m unmaps
-  m.info_ = std::move(h->layers);
-  m.values_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h->values_off);
-  m.distances_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h->dist_off);
+  // On an error `m` unmaps.
+  WIFIXR_TRY_ASSIGN(auto h, parse_header(where, std::span(static_cast<const std::byte*>(base), size)));
+  m.info_ = std::move(h.layers);
+  m.values_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h.values_off);
+  m.distances_ = reinterpret_cast<const float*>(static_cast<const std::byte*>(base) + h.dist_off);
   return m;
 }
 

@@ -23,14 +23,12 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
   if (files.empty()) return fail("bake", "no survey files given");
   // Every output is checked before any is written (a bad --geotiff must not leave a new .wfl).
   if (!opt.out.empty()) {
-    if (Status s = check_output_file(opt.out, "layers file"); !s.ok()) return s.error();
+    WIFIXR_TRY(check_output_file(opt.out, "layers file"));
   }
   if (opt.geotiff_dir) {
-    if (Status s = check_output_dir(*opt.geotiff_dir, "GeoTIFF folder"); !s.ok()) return s.error();
+    WIFIXR_TRY(check_output_dir(*opt.geotiff_dir, "GeoTIFF folder"));
   }
-  auto survey = read_surveys(files, opt.read);
-  if (!survey.ok()) return survey.error();
-  rep.survey = std::move(survey.value());
+  WIFIXR_TRY_ASSIGN(rep.survey, read_surveys(files, opt.read));
   if (rep.survey.samples.empty()) {
     return fail("bake", "no usable WiFi samples in " + std::to_string(files.size()) + " file(s): " +
                             std::to_string(rep.survey.stats.rows) + " rows read, all skipped or rejected");
@@ -45,18 +43,14 @@ Result<BakedLayers> run_bake_pipeline(const std::vector<std::filesystem::path>& 
   const BakeArea area = opt.area ? *opt.area : area_around_samples(rep.survey.samples, opt.margin_m);
   BakeOptions bake = opt.bake;
   if (bake.file_devices.empty()) bake.file_devices = survey_devices(rep.survey);
-  auto baked = bake_layers(rep.survey.samples, nets, area, bake, &rep.notes);
-  if (!baked.ok()) return baked.error();
-  rep.networks_baked = baked->layers.size();
+  WIFIXR_TRY_ASSIGN(auto baked, bake_layers(rep.survey.samples, nets, area, bake, &rep.notes));
+  rep.networks_baked = baked.layers.size();
   // GeoTIFFs first: the layers file, the main output, is written only when they all were.
   if (opt.geotiff_dir) {
-    auto tifs = write_geotiffs(*opt.geotiff_dir, baked.value());
-    if (!tifs.ok()) return tifs.error();
-    rep.geotiffs = std::move(tifs.value());
+    WIFIXR_TRY_ASSIGN(rep.geotiffs, write_geotiffs(*opt.geotiff_dir, baked));
   }
   if (!opt.out.empty()) {
-    auto st = write_layers(opt.out, baked.value());
-    if (!st.ok()) return st.error();
+    WIFIXR_TRY(write_layers(opt.out, baked));
   }
   return baked;
 }

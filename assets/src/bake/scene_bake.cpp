@@ -25,19 +25,18 @@ BakeArea scene_bake_area(const SceneManifest& m) {
 }
 
 Result<SceneBakeSettings> read_scene_bake_settings(const fs::path& path) {
-  auto m = load_manifest(path);
-  if (!m) return m.error();
+  WIFIXR_TRY_ASSIGN(const auto m, load_manifest(path));
   SceneBakeSettings s;
-  s.area = scene_bake_area(*m);
-  s.layers = m->layers;
-  if (m->survey) {
-    s.survey_files = m->survey->files;
-    s.key = m->survey->key;
-    s.cell_m = m->survey->cell_m;
-    s.smoothing_m2 = m->survey->smoothing_m2;
-    s.max_accuracy_m = m->survey->max_accuracy_m;
-    s.mask_distance_m = m->survey->mask_distance_m;
-    if (m->survey->min_samples) s.min_samples = static_cast<std::size_t>(*m->survey->min_samples);
+  s.area = scene_bake_area(m);
+  s.layers = m.layers;
+  if (m.survey) {
+    s.survey_files = m.survey->files;
+    s.key = m.survey->key;
+    s.cell_m = m.survey->cell_m;
+    s.smoothing_m2 = m.survey->smoothing_m2;
+    s.max_accuracy_m = m.survey->max_accuracy_m;
+    s.mask_distance_m = m.survey->mask_distance_m;
+    if (m.survey->min_samples) s.min_samples = static_cast<std::size_t>(*m.survey->min_samples);
   }
   return s;
 }
@@ -66,10 +65,9 @@ Result<PipelineOptions> scene_pipeline_options(const SceneManifest& m) {
 
 Result<SceneLayersState> ensure_scene_layers(const SceneManifest& m, PipelineReport* report) {
   if (!m.survey) return SceneLayersState::kNoSurvey;
-  auto options = scene_pipeline_options(m);
-  if (!options) return options.error();
+  WIFIXR_TRY_ASSIGN(const auto options, scene_pipeline_options(m));
   std::error_code ec;
-  const fs::path& out = options->out;
+  const fs::path& out = options.out;
   if (fs::is_regular_file(out, ec)) {
     const auto baked_at = fs::last_write_time(out, ec);
     bool fresh = !ec;
@@ -82,8 +80,7 @@ Result<SceneLayersState> ensure_scene_layers(const SceneManifest& m, PipelineRep
     }
     if (fresh) return SceneLayersState::kCached;
   }
-  auto baked = run_bake_pipeline(m.survey->files, *options, report);
-  if (!baked) return baked.error();
+  WIFIXR_TRY(run_bake_pipeline(m.survey->files, options, report));
   return SceneLayersState::kBaked;
 }
 

@@ -46,9 +46,7 @@ Status write_layer_geotiff(const std::filesystem::path& path, const BakedLayers&
   const float* dist = L.distances(layer);
 
   // The same target rules as every other output (common/atomic_file.hpp).
-  auto resolved = resolve_output_file(path, "GeoTIFF");
-  if (!resolved.ok()) return resolved.error();
-  const std::filesystem::path target = resolved.value();
+  WIFIXR_TRY_ASSIGN(const std::filesystem::path target, resolve_output_file(path, "GeoTIFF"));
   std::vector<std::filesystem::path> created;
   if (target.has_parent_path()) {
     if (Status s = create_output_dirs(target.parent_path(), created); !s.ok()) return s;
@@ -137,8 +135,7 @@ Result<std::vector<std::filesystem::path>> write_geotiffs(const std::filesystem:
     char prefix[32];
     std::snprintf(prefix, sizeof prefix, "%02zu_", l);
     const auto p = dir / (prefix + sanitise_file_name(L.layers[l].key) + ".tif");
-    auto st = write_layer_geotiff(p, L, l, opt);
-    if (!st.ok()) return st.error();
+    WIFIXR_TRY(write_layer_geotiff(p, L, l, opt));
     out.push_back(p);
   }
   return out;

@@ -52,14 +52,13 @@ CampusOptions default_campus_options() {
 }
 
 Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, const CampusOptions& options) {
-  if (Status s = check_options(options); !s) return s.error();
-  auto layout = campus::plan_campus(options.seed, options.size_m, options.building_count);
-  if (!layout) return layout.error();
-  if (Status s = campus::plant_trees(options.seed, *layout, options.tree_count); !s) return s.error();
-  const campus::GroundRaster ground = campus::rasterize(*layout, options.map_pixels);
+  WIFIXR_TRY(check_options(options));
+  WIFIXR_TRY_ASSIGN(auto layout, campus::plan_campus(options.seed, options.size_m, options.building_count));
+  WIFIXR_TRY(campus::plant_trees(options.seed, layout, options.tree_count));
+  const campus::GroundRaster ground = campus::rasterize(layout, options.map_pixels);
 
   const EnuFrame frame(options.origin);
-  const double half = layout->half_m;
+  const double half = layout.half_m;
   SceneManifest m;
   const CampusOptions defaults;
   if (options.origin.lat_deg == defaults.origin.lat_deg &&
@@ -90,28 +89,26 @@ Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, cons
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return fail(out_dir.string(), "cannot create output folder: " + ec.message());
-  if (Status s = write_glb(m.buildings_gltf, campus::building_mesh(*layout)); !s) return s.error();
-  if (Status s = write_glb(m.tree_model, campus::tree_model_mesh()); !s) return s.error();
-  if (Status s = write_png(m.map_image, campus::paint_map(*layout, ground)); !s) return s.error();
-  if (Status s = write_file_atomic(m.trees_csv, trees_csv(*layout, frame)); !s) return s.error();
+  WIFIXR_TRY(write_glb(m.buildings_gltf, campus::building_mesh(layout)));
+  WIFIXR_TRY(write_glb(m.tree_model, campus::tree_model_mesh()));
+  WIFIXR_TRY(write_png(m.map_image, campus::paint_map(layout, ground)));
+  WIFIXR_TRY(write_file_atomic(m.trees_csv, trees_csv(layout, frame)));
   if (options.survey) {
-    auto geometry = generated_survey_campus(options);
-    if (!geometry) return geometry.error();
+    WIFIXR_TRY_ASSIGN(const auto geometry, generated_survey_campus(options));
     SimulationOptions so;
     so.seed = options.seed;
-    auto sim = simulate_survey(*geometry, so, out_dir / "survey");
-    if (!sim) return sim.error();
+    WIFIXR_TRY_ASSIGN(const auto sim, simulate_survey(geometry, so, out_dir / "survey"));
     SurveyBakeSettings survey;
-    survey.files = sim->csv_files;
+    survey.files = sim.csv_files;
     m.survey = survey;
     m.layers = out_dir / "wifi.layers";
   }
   const auto manifest_path = out_dir / "scene.json";
-  if (Status s = write_manifest(manifest_path, m); !s) return s.error();
+  WIFIXR_TRY(write_manifest(manifest_path, m));
 
   CampusSummary summary;
-  summary.buildings = int(layout->buildings.size());
-  summary.trees = int(layout->trees.size());
+  summary.buildings = int(layout.buildings.size());
+  summary.trees = int(layout.trees.size());
   summary.manifest = manifest_path;
   return summary;
 }

@@ -408,7 +408,7 @@ Result<Layout> plan_campus(std::uint64_t seed, double size_m, int building_count
   plan_mall_and_field(rng, blocks, L);
   plan_parking(rng, blocks, L);
   plan_footpaths(rng, blocks, L);
-  if (Status s = place_buildings(rng, blocks, building_count, L); !s) return s.error();
+  WIFIXR_TRY(place_buildings(rng, blocks, building_count, L));
   plan_entrance_walks(blocks, L);
   return L;
 }

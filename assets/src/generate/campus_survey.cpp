@@ -65,22 +65,22 @@ std::vector<std::vector<glm::dvec2>> walk_graph(const std::vector<campus::Strip>
 }  // namespace
 
 Result<SurveyCampus> generated_survey_campus(const CampusOptions& options) {
-  auto layout = campus::plan_campus(options.seed, options.size_m, options.building_count);
-  if (!layout) return layout.error();
+  WIFIXR_TRY_ASSIGN(const auto layout,
+                    campus::plan_campus(options.seed, options.size_m, options.building_count));
   SurveyCampus c;
   c.origin = options.origin;
-  c.min_x_m = c.min_y_m = -layout->half_m;
-  c.max_x_m = c.max_y_m = layout->half_m;
-  for (const auto& b : layout->buildings) {
+  c.min_x_m = c.min_y_m = -layout.half_m;
+  c.max_x_m = c.max_y_m = layout.half_m;
+  for (const auto& b : layout.buildings) {
     for (const auto& part : b.parts) {
       const campus::Rect& r = part.rect;
       c.buildings.push_back({{{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}}, part.height_m});
     }
   }
-  std::vector<campus::Strip> strips = layout->roads;
-  strips.insert(strips.end(), layout->paths.begin(), layout->paths.end());
+  std::vector<campus::Strip> strips = layout.roads;
+  strips.insert(strips.end(), layout.paths.begin(), layout.paths.end());
   // Keep walkers a step inside the campus edge.
-  const double edge = layout->half_m - 2.0;
+  const double edge = layout.half_m - 2.0;
   for (auto& s : strips) {
     s.a = glm::clamp(s.a, glm::dvec2(-edge), glm::dvec2(edge));
     s.b = glm::clamp(s.b, glm::dvec2(-edge), glm::dvec2(edge));

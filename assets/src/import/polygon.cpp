@@ -403,7 +403,7 @@ Result<Polygon2> clean_polygon(Polygon2 poly, double min_area_m2) {
   }
   // Crossings first: a bow tie has no net area but is self-intersecting, not degenerate.
   std::vector<const Ring2*> all(rings.begin(), rings.end());
-  if (Status s = check_crossings(all); !s) return s.error();
+  WIFIXR_TRY(check_crossings(all));
   for (std::size_t k = 0; k < rings.size(); ++k) {
     Ring2& r = *rings[k];
     const double area = signed_area(r);
@@ -446,8 +446,7 @@ Result<std::vector<std::uint32_t>> triangulate(const Polygon2& poly) {
 
 Status extrude_polygon(Mesh& mesh, const Polygon2& poly, double base_m, double top_m,
                        const ExtrudeColors& colors) {
-  auto tris = triangulate(poly);
-  if (!tris) return tris.error();
+  WIFIXR_TRY_ASSIGN(const auto tris, triangulate(poly));
   std::vector<glm::dvec2> flat;
   flat.reserve(poly.vertex_count());
   flat.insert(flat.end(), poly.outer.begin(), poly.outer.end());
@@ -464,7 +463,7 @@ Status extrude_polygon(Mesh& mesh, const Polygon2& poly, double base_m, double t
   for (const glm::dvec2& p : flat) vertex(p, z1, {0, 0, 1}, colors.roof);
   const auto floor = std::uint32_t(mesh.vertices.size());
   for (const glm::dvec2& p : flat) vertex(p, z0, {0, 0, -1}, colors.wall);
-  const auto& t = *tris;
+  const auto& t = tris;
   for (std::size_t i = 0; i < t.size(); i += 3) {
     mesh.indices.insert(mesh.indices.end(), {roof + t[i], roof + t[i + 1], roof + t[i + 2]});
     mesh.indices.insert(mesh.indices.end(), {floor + t[i], floor + t[i + 2], floor + t[i + 1]});
@@ -512,10 +511,8 @@ Status append_planar_surface(Mesh& mesh, const std::vector<std::vector<glm::dvec
     }
     (k == 0 ? poly.outer : poly.holes.emplace_back()) = std::move(r);
   }
-  auto clean = clean_polygon(std::move(poly), 1e-4);
-  if (!clean) return clean.error();
-  auto tris = triangulate(*clean);
-  if (!tris) return tris.error();
+  WIFIXR_TRY_ASSIGN(const auto clean, clean_polygon(std::move(poly), 1e-4));
+  WIFIXR_TRY_ASSIGN(const auto tris, triangulate(clean));
   const auto first = std::uint32_t(mesh.vertices.size());
   const glm::vec3 nf(n);
   auto emit = [&](const Ring2& r) {
@@ -525,9 +522,9 @@ Status append_planar_surface(Mesh& mesh, const std::vector<std::vector<glm::dvec
       mesh.bounds.extend(p);
     }
   };
-  emit(clean->outer);
-  for (const auto& h : clean->holes) emit(h);
-  for (std::uint32_t i : *tris) mesh.indices.push_back(first + i);
+  emit(clean.outer);
+  for (const auto& h : clean.holes) emit(h);
+  for (std::uint32_t i : tris) mesh.indices.push_back(first + i);
   return Ok{};
 }
 

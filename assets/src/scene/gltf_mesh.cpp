@@ -282,14 +282,13 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   }
   std::optional<AccessorView> col;
   if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
-    auto v = view(it->second, where + ".COLOR_0",
-                  {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                  {3, 4});
-    if (!v) return v.error();
-    if (v->count != n) return err(where + ".COLOR_0", "count differs from POSITION");
-    if (v->component_type != TINYGLTF_COMPONENT_TYPE_FLOAT) v->normalized = true;
-    col = *v;
+    WIFIXR_TRY_ASSIGN(auto v, view(it->second, where + ".COLOR_0",
+                                   {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                   {3, 4}));
+    if (v.count != n) return err(where + ".COLOR_0", "count differs from POSITION");
+    if (v.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT) v.normalized = true;
+    col = v;
   }
   glm::vec3 base_color(0.8f);
   if (prim.material >= 0) {
@@ -302,14 +301,14 @@ Status Flattener::add_primitive(const tinygltf::Primitive& prim, const glm::dmat
   // Corner indices of the primitive's triangles (strips and fans unrolled).
   std::vector<std::uint64_t> seq;
   if (prim.indices >= 0) {
-    auto iv = view(prim.indices, where + ".indices",
-                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                   {1});
-    if (!iv) return iv.error();
-    seq.resize(iv->count);
-    for (std::size_t i = 0; i < iv->count; ++i) {
-      seq[i] = iv->index(i);
+    WIFIXR_TRY_ASSIGN(const auto iv,
+                      view(prim.indices, where + ".indices",
+                           {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                           {1}));
+    seq.resize(iv.count);
+    for (std::size_t i = 0; i < iv.count; ++i) {
+      seq[i] = iv.index(i);
       if (seq[i] >= n) {
         return err(where + ".indices", "index " + std::to_string(seq[i]) + " at position " +
                                            std::to_string(i) + " exceeds vertex count " + std::to_string(n));
