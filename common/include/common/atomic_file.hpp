@@ -79,8 +79,7 @@ inline Result<std::filesystem::path> resolve_output_file(const std::filesystem::
 /// Ok when `path` could be written by write_file_atomic(); checks only, writes nothing. Commands
 /// that write several files call this for each before writing the first.
 inline Status check_output_file(const std::filesystem::path& path, const std::string& what = "output") {
-  auto r = resolve_output_file(path, what);
-  if (!r.ok()) return r.error();
+  WIFIXR_TRY(resolve_output_file(path, what));
   return Ok{};
 }
 
@@ -137,9 +136,7 @@ inline void remove_created_dirs(const std::vector<std::filesystem::path>& create
 /// check_output_file() refuses; follows a symlink to its regular file. No fsync.
 inline Status write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes) {
   namespace fs = std::filesystem;
-  auto resolved = resolve_output_file(path);
-  if (!resolved.ok()) return resolved.error();
-  const fs::path target = resolved.value();
+  WIFIXR_TRY_ASSIGN(const fs::path target, resolve_output_file(path));
   const std::string where = path.string();
   std::vector<fs::path> created;
   if (target.has_parent_path()) {
