@@ -22,7 +22,7 @@ Result<AnalyticMode> parse_analytic_mode(const std::string& name) {
 
 Status apply_settings_json(PtfParams& out, const std::string& text, const std::string& where) {
   PtfParams p = out;  // all or nothing: a refused setting leaves `out` untouched
-  if (auto deep = json_nesting_ok(where, text); !deep.ok()) return deep.error();
+  WIFIXR_TRY(json_nesting_ok(where, text));
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return fail(where, "not valid JSON");
   if (!j.is_object()) return fail(where, "expected an object of PTF settings");
