@@ -20,10 +20,8 @@ struct Args {
 };
 
 Result<assets::EvalOptions> to_eval_options(const Args& a) {
-  auto pipeline = to_pipeline_options(a.bake);
-  if (!pipeline.ok()) return pipeline.error();
   assets::EvalOptions o;
-  o.pipeline = std::move(pipeline.value());
+  WIFIXR_TRY_ASSIGN(o.pipeline, to_pipeline_options(a.bake));
   if (a.folds == "file") {
     o.folds = assets::FoldKind::kFile;
   } else if (a.folds == "in-sample") {

@@ -25,27 +25,24 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
   try {
     render::ContextOptions options;
     options.validation = validation;
-    auto ctx = render::VulkanContext::create_standalone(options);
-    if (!ctx.ok()) return ctx.error();
-    render::SceneRenderer renderer(**ctx, scene);
-    render::FrameRing frames(**ctx);
+    WIFIXR_TRY_ASSIGN(auto ctx, render::VulkanContext::create_standalone(options));
+    render::SceneRenderer renderer(*ctx, scene);
+    render::FrameRing frames(*ctx);
     std::unique_ptr<render::VolumeRenderer> volume;
     const ptf::WifiLayers* volume_layers = nullptr;
     for (const auto& shot : shots) {
       if (shot.layers && shot.layers != volume_layers) {
         volume.reset();
-        auto created = render::VolumeRenderer::create(**ctx, *shot.layers);
-        if (!created.ok()) return created.error();
-        volume = std::move(created).value();
+        WIFIXR_TRY_ASSIGN(volume, render::VolumeRenderer::create(*ctx, *shot.layers));
         volume_layers = shot.layers;
       }
-      render::OffscreenTarget target(**ctx, {shot.width, shot.height});
+      render::OffscreenTarget target(*ctx, {shot.width, shot.height});
       const float aspect = float(shot.width) / float(shot.height);
       const auto view = render::look_at_view(shot.eye_enu_m, shot.look_at_enu_m,
                                              render::symmetric_fov(shot.fov_y_deg, aspect));
       frames.begin();
       if (shot.layers && shot.user_ptf) {
-        if (auto s = volume->set_user_ptf(frames, *shot.user_ptf); !s.ok()) return s.error();
+        WIFIXR_TRY(volume->set_user_ptf(frames, *shot.user_ptf));
       } else if (shot.layers) {
         volume->use_builtin_ptf(frames);
       }
@@ -53,11 +50,10 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
       if (shot.layers) volume->record(frames, view, target.ref(), shot.ptf, shot.march);
       frames.submit();
       frames.wait_all();
-      auto written = assets::write_png(shot.out_png, target.read_color());
-      if (!written.ok()) return written.error();
+      WIFIXR_TRY(assets::write_png(shot.out_png, target.read_color()));
     }
-    if (validation && (*ctx)->validation().errors > 0)
-      return fail("vulkan", std::to_string((*ctx)->validation().errors) + " validation errors (see above)");
+    if (validation && ctx->validation().errors > 0)
+      return fail("vulkan", std::to_string(ctx->validation().errors) + " validation errors (see above)");
   } catch (const render::VulkanError& e) {
     return fail("vulkan", e.what());
   }
@@ -84,10 +80,8 @@ Result<std::filesystem::path> scene_or_default(const std::optional<std::filesyst
     if (first_run)
       std::cout << "generating the default campus into " << dir.string() << " (first run; cached after)"
                 << std::endl;
-    auto manifest = assets::ensure_default_campus();
-    if (!manifest.ok()) return manifest.error();
+    WIFIXR_TRY_ASSIGN(path, assets::ensure_default_campus());
     if (first_run) std::cout << "  generated in " << seconds_since(start) << " s" << std::endl;
-    path = manifest.value();
   }
   // A manifest with a survey block gets its layers baked once, by the user pipeline, and cached.
   auto m = assets::load_manifest(path);
@@ -98,8 +92,7 @@ Result<std::filesystem::path> scene_or_default(const std::optional<std::filesyst
     std::cout << "baking " << options->out.string() << " from the scene's survey (first run; cached after)"
               << std::endl;
   const auto start = std::chrono::steady_clock::now();
-  auto state = assets::ensure_scene_layers(*m);
-  if (!state.ok()) return state.error();
+  WIFIXR_TRY(assets::ensure_scene_layers(*m));
   if (bake) std::cout << "  baked in " << seconds_since(start) << " s" << std::endl;
   return path;
 }

@@ -91,9 +91,7 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
   o.bake.method = *method;
   o.bake.scan.device_offsets = !a.no_device_offsets;
   o.bake.scan.non_detections = !a.no_non_detections;
-  auto hold = parse_hold(a.hold);
-  if (!hold.ok()) return hold.error();
-  o.bake.scan.hold = hold.value();
+  WIFIXR_TRY_ASSIGN(o.bake.scan.hold, parse_hold(a.hold));
   if (!(a.smoothing_m2 >= 0) || !std::isfinite(a.smoothing_m2)) return fail("--smoothing", "must be ≥ 0");
   o.bake.smoothing_m2 = a.smoothing_m2;
   o.bake.exact_linear_trend = a.trend;

@@ -69,13 +69,13 @@ Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& 
     const ptf::ParamDecl* d = find_decl(source, it.key());
     auto text = d ? json_value_text(*d, *it) : Result<std::string>(std::string());
     if (!text.ok()) return fail("user_ptf.params." + it.key(), text.error().reason);
-    if (auto s = set(it.key(), *text, "user_ptf.params." + it.key()); !s.ok()) return s.error();
+    WIFIXR_TRY(set(it.key(), *text, "user_ptf.params." + it.key()));
   }
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0)
       return fail("--ptf-param", "expected NAME=VALUE, got `" + a + "`");
-    if (auto s = set(a.substr(0, eq), a.substr(eq + 1), "--ptf-param"); !s.ok()) return s.error();
+    WIFIXR_TRY(set(a.substr(0, eq), a.substr(eq + 1), "--ptf-param"));
   }
   return values;
 }
@@ -83,14 +83,11 @@ Result<std::vector<ptf::ParamValue>> resolve_param_values(const ptf::PtfSource& 
 Result<ptf::CompiledPtf> compile_for_render(const std::filesystem::path& file, const std::string& params_json,
                                             const std::vector<std::string>& assignments,
                                             ptf::PtfParams& params) {
-  auto source = ptf::load_ptf_source(file.string());
-  if (!source.ok()) return source.error();
-  auto values = resolve_param_values(*source, params_json, assignments);
-  if (!values.ok()) return values.error();
+  WIFIXR_TRY_ASSIGN(const auto source, ptf::load_ptf_source(file.string()));
+  WIFIXR_TRY_ASSIGN(const auto values, resolve_param_values(source, params_json, assignments));
   ptf::PtfCompiler compiler(render::volume_ptf_host());
-  auto compiled = compiler.compile(*source);
-  if (!compiled.ok()) return compiled.error();
-  ptf::write_user_params(params, compiled->source.params, *values);
+  WIFIXR_TRY_ASSIGN(auto compiled, compiler.compile(source));
+  ptf::write_user_params(params, compiled.source.params, values);
   return compiled;
 }
 
