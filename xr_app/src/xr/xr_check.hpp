@@ -35,9 +35,3 @@ inline Error xr_fail(std::string reason) {
     if (XR_FAILED(xr_try_result_))                                                    \
       return ::wifixr::app::xr_call_error(xr_try_result_, #call, __FILE__, __LINE__); \
   } while (0)
-
-/// Pass a failed Result or Status up unchanged from a function that returns Result<T> or Status.
-#define XR_PASS_ERROR(expr)                                                                     \
-  do {                                                                                          \
-    if (auto&& xr_pass_result_ = (expr); !xr_pass_result_.ok()) return xr_pass_result_.error(); \
-  } while (0)

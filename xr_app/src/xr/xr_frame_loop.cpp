@@ -56,7 +56,7 @@ Status Walkthrough::frame_loop() {
   bool exit_requested = false;
   for (;;) {
     auto go_on = poll_events();
-    XR_PASS_ERROR(go_on);
+    WIFIXR_TRY(go_on);
     if (!*go_on) return Ok{};
     if (!running_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -66,7 +66,7 @@ Status Walkthrough::frame_loop() {
       XR_TRY(xrRequestExitSession(live_->session.get()));
       exit_requested = true;
     }
-    XR_PASS_ERROR(render_frame());
+    WIFIXR_TRY(render_frame());
   }
 }
 
@@ -79,7 +79,7 @@ Status Walkthrough::render_frame() {
   XrFrameBeginInfo bi{XR_TYPE_FRAME_BEGIN_INFO};
   XR_TRY(xrBeginFrame(session, &bi));
   ++report_.frames_total;
-  XR_PASS_ERROR(move_user(fs));
+  WIFIXR_TRY(move_user(fs));
 
   std::vector<XrCompositionLayerProjectionView> proj_views;
   std::vector<XrCompositionLayerDepthInfoKHR> depth_infos;
@@ -97,7 +97,7 @@ Status Walkthrough::render_frame() {
     const bool tracked = (vs.viewStateFlags & XR_VIEW_STATE_POSITION_VALID_BIT) &&
                          (vs.viewStateFlags & XR_VIEW_STATE_ORIENTATION_VALID_BIT);
     if (tracked) {
-      XR_PASS_ERROR(render_views(views, proj_views, depth_infos));
+      WIFIXR_TRY(render_views(views, proj_views, depth_infos));
       layer.space = live_->app_space.get();
       layer.viewCount = static_cast<std::uint32_t>(proj_views.size());
       layer.views = proj_views.data();
@@ -124,7 +124,7 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
                                  std::vector<XrCompositionLayerDepthInfoKHR>& depth_infos) {
   LiveSession& live = *live_;
   EyeSwapchains& eyes = *live.swapchains;
-  XR_PASS_ERROR(eyes.acquire());
+  WIFIXR_TRY(eyes.acquire());
   std::vector<render::View> eye_views;
   for (const auto& v : views) {
     const render::Fov fov{v.fov.angleLeft, v.fov.angleRight, v.fov.angleUp, v.fov.angleDown};
@@ -150,7 +150,7 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
     eyes.hand_back_depth(frame.cmd, target);
   }
   live.frames->submit();
-  XR_PASS_ERROR(eyes.release());
+  WIFIXR_TRY(eyes.release());
   eyes.projection_views(views, render_scale_, runtime_->depth_layer, kNearM * stage_.scale, proj_views,
                         depth_infos);
   return Ok{};

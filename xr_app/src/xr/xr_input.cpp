@@ -30,9 +30,9 @@ Status XrInput::path(const char* p, XrPath& out) const {
 
 Result<std::unique_ptr<XrInput>> XrInput::create(XrInstance instance, XrSession session) {
   std::unique_ptr<XrInput> input(new XrInput(instance, session));
-  XR_PASS_ERROR(input->create_actions());
-  XR_PASS_ERROR(input->suggest_bindings());
-  XR_PASS_ERROR(input->attach());
+  WIFIXR_TRY(input->create_actions());
+  WIFIXR_TRY(input->suggest_bindings());
+  WIFIXR_TRY(input->attach());
   return input;
 }
 
@@ -41,17 +41,17 @@ Status XrInput::create_actions() {
   std::strncpy(si.actionSetName, "walkthrough", XR_MAX_ACTION_SET_NAME_SIZE - 1);
   std::strncpy(si.localizedActionSetName, "Campus walkthrough", XR_MAX_LOCALIZED_ACTION_SET_NAME_SIZE - 1);
   XR_TRY(xrCreateActionSet(instance_, &si, set_.receive()));
-  XR_PASS_ERROR(path("/user/hand/left", hands_[0]));
-  XR_PASS_ERROR(path("/user/hand/right", hands_[1]));
+  WIFIXR_TRY(path("/user/hand/left", hands_[0]));
+  WIFIXR_TRY(path("/user/hand/right", hands_[1]));
   const XrActionSet set = set_.get();
-  XR_PASS_ERROR(make_action(set, "move", "Walk", XR_ACTION_TYPE_VECTOR2F_INPUT, move_));
-  XR_PASS_ERROR(make_action(set, "turn", "Turn and fly", XR_ACTION_TYPE_VECTOR2F_INPUT, turn_));
-  XR_PASS_ERROR(make_action(set, "teleport", "Teleport", XR_ACTION_TYPE_BOOLEAN_INPUT, teleport_));
-  XR_PASS_ERROR(make_action(set, "tabletop", "Tabletop view", XR_ACTION_TYPE_BOOLEAN_INPUT, tabletop_));
-  XR_PASS_ERROR(make_action(set, "reset", "Reset view", XR_ACTION_TYPE_BOOLEAN_INPUT, reset_));
-  XR_PASS_ERROR(make_action(set, "panel", "Show or hide the panel", XR_ACTION_TYPE_BOOLEAN_INPUT, panel_));
-  XR_PASS_ERROR(make_action(set, "point", "Pointer click", XR_ACTION_TYPE_BOOLEAN_INPUT, point_));
-  XR_PASS_ERROR(make_action(set, "aim", "Aim", XR_ACTION_TYPE_POSE_INPUT, aim_, hands_, 2));
+  WIFIXR_TRY(make_action(set, "move", "Walk", XR_ACTION_TYPE_VECTOR2F_INPUT, move_));
+  WIFIXR_TRY(make_action(set, "turn", "Turn and fly", XR_ACTION_TYPE_VECTOR2F_INPUT, turn_));
+  WIFIXR_TRY(make_action(set, "teleport", "Teleport", XR_ACTION_TYPE_BOOLEAN_INPUT, teleport_));
+  WIFIXR_TRY(make_action(set, "tabletop", "Tabletop view", XR_ACTION_TYPE_BOOLEAN_INPUT, tabletop_));
+  WIFIXR_TRY(make_action(set, "reset", "Reset view", XR_ACTION_TYPE_BOOLEAN_INPUT, reset_));
+  WIFIXR_TRY(make_action(set, "panel", "Show or hide the panel", XR_ACTION_TYPE_BOOLEAN_INPUT, panel_));
+  WIFIXR_TRY(make_action(set, "point", "Pointer click", XR_ACTION_TYPE_BOOLEAN_INPUT, point_));
+  WIFIXR_TRY(make_action(set, "aim", "Aim", XR_ACTION_TYPE_POSE_INPUT, aim_, hands_, 2));
   return Ok{};
 }
 
@@ -64,10 +64,10 @@ Status XrInput::suggest_bindings() {
     std::vector<XrActionSuggestedBinding> b(bindings.size());
     for (std::size_t i = 0; i < bindings.size(); ++i) {
       b[i].action = bindings[i].action;
-      XR_PASS_ERROR(path(bindings[i].path, b[i].binding));
+      WIFIXR_TRY(path(bindings[i].path, b[i].binding));
     }
     XrInteractionProfileSuggestedBinding sb{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
-    XR_PASS_ERROR(path(profile, sb.interactionProfile));
+    WIFIXR_TRY(path(profile, sb.interactionProfile));
     sb.suggestedBindings = b.data();
     sb.countSuggestedBindings = static_cast<std::uint32_t>(b.size());
     XR_TRY(xrSuggestInteractionProfileBindings(instance_, &sb));
@@ -75,51 +75,51 @@ Status XrInput::suggest_bindings() {
   };
   const Binding aims[] = {{aim_, "/user/hand/left/input/aim/pose"},
                           {aim_, "/user/hand/right/input/aim/pose"}};
-  XR_PASS_ERROR(suggest("/interaction_profiles/khr/simple_controller",
-                        {aims[0],
-                         aims[1],
-                         {teleport_, "/user/hand/right/input/select/click"},
-                         {tabletop_, "/user/hand/left/input/menu/click"},
-                         {panel_, "/user/hand/left/input/select/click"},
-                         {point_, "/user/hand/right/input/select/click"}}));
-  XR_PASS_ERROR(suggest("/interaction_profiles/oculus/touch_controller",
-                        {aims[0],
-                         aims[1],
-                         {move_, "/user/hand/left/input/thumbstick"},
-                         {turn_, "/user/hand/right/input/thumbstick"},
-                         {teleport_, "/user/hand/right/input/a/click"},
-                         {tabletop_, "/user/hand/left/input/x/click"},
-                         {reset_, "/user/hand/left/input/y/click"},
-                         {panel_, "/user/hand/left/input/menu/click"},
-                         {point_, "/user/hand/right/input/trigger/value"}}));
-  XR_PASS_ERROR(suggest("/interaction_profiles/valve/index_controller",
-                        {aims[0],
-                         aims[1],
-                         {move_, "/user/hand/left/input/thumbstick"},
-                         {turn_, "/user/hand/right/input/thumbstick"},
-                         {teleport_, "/user/hand/right/input/a/click"},
-                         {tabletop_, "/user/hand/left/input/a/click"},
-                         {reset_, "/user/hand/left/input/b/click"},
-                         {panel_, "/user/hand/left/input/thumbstick/click"},
-                         {point_, "/user/hand/right/input/trigger/click"}}));
-  XR_PASS_ERROR(suggest("/interaction_profiles/htc/vive_controller",
-                        {aims[0],
-                         aims[1],
-                         {move_, "/user/hand/left/input/trackpad"},
-                         {turn_, "/user/hand/right/input/trackpad"},
-                         {teleport_, "/user/hand/right/input/trackpad/click"},
-                         {tabletop_, "/user/hand/left/input/menu/click"},
-                         {panel_, "/user/hand/left/input/squeeze/click"},
-                         {point_, "/user/hand/right/input/trigger/click"}}));
-  XR_PASS_ERROR(suggest("/interaction_profiles/microsoft/motion_controller",
-                        {aims[0],
-                         aims[1],
-                         {move_, "/user/hand/left/input/thumbstick"},
-                         {turn_, "/user/hand/right/input/thumbstick"},
-                         {teleport_, "/user/hand/right/input/trackpad/click"},
-                         {tabletop_, "/user/hand/left/input/menu/click"},
-                         {panel_, "/user/hand/left/input/squeeze/click"},
-                         {point_, "/user/hand/right/input/trigger/value"}}));
+  WIFIXR_TRY(suggest("/interaction_profiles/khr/simple_controller",
+                     {aims[0],
+                      aims[1],
+                      {teleport_, "/user/hand/right/input/select/click"},
+                      {tabletop_, "/user/hand/left/input/menu/click"},
+                      {panel_, "/user/hand/left/input/select/click"},
+                      {point_, "/user/hand/right/input/select/click"}}));
+  WIFIXR_TRY(suggest("/interaction_profiles/oculus/touch_controller",
+                     {aims[0],
+                      aims[1],
+                      {move_, "/user/hand/left/input/thumbstick"},
+                      {turn_, "/user/hand/right/input/thumbstick"},
+                      {teleport_, "/user/hand/right/input/a/click"},
+                      {tabletop_, "/user/hand/left/input/x/click"},
+                      {reset_, "/user/hand/left/input/y/click"},
+                      {panel_, "/user/hand/left/input/menu/click"},
+                      {point_, "/user/hand/right/input/trigger/value"}}));
+  WIFIXR_TRY(suggest("/interaction_profiles/valve/index_controller",
+                     {aims[0],
+                      aims[1],
+                      {move_, "/user/hand/left/input/thumbstick"},
+                      {turn_, "/user/hand/right/input/thumbstick"},
+                      {teleport_, "/user/hand/right/input/a/click"},
+                      {tabletop_, "/user/hand/left/input/a/click"},
+                      {reset_, "/user/hand/left/input/b/click"},
+                      {panel_, "/user/hand/left/input/thumbstick/click"},
+                      {point_, "/user/hand/right/input/trigger/click"}}));
+  WIFIXR_TRY(suggest("/interaction_profiles/htc/vive_controller",
+                     {aims[0],
+                      aims[1],
+                      {move_, "/user/hand/left/input/trackpad"},
+                      {turn_, "/user/hand/right/input/trackpad"},
+                      {teleport_, "/user/hand/right/input/trackpad/click"},
+                      {tabletop_, "/user/hand/left/input/menu/click"},
+                      {panel_, "/user/hand/left/input/squeeze/click"},
+                      {point_, "/user/hand/right/input/trigger/click"}}));
+  WIFIXR_TRY(suggest("/interaction_profiles/microsoft/motion_controller",
+                     {aims[0],
+                      aims[1],
+                      {move_, "/user/hand/left/input/thumbstick"},
+                      {turn_, "/user/hand/right/input/thumbstick"},
+                      {teleport_, "/user/hand/right/input/trackpad/click"},
+                      {tabletop_, "/user/hand/left/input/menu/click"},
+                      {panel_, "/user/hand/left/input/squeeze/click"},
+                      {point_, "/user/hand/right/input/trigger/value"}}));
   return Ok{};
 }
 
@@ -157,13 +157,13 @@ Status XrInput::read_buttons(InputFrame& f) {
     return Ok{};
   };
   bool tabletop = false, reset = false, panel = false;
-  XR_PASS_ERROR(vec2(move_, f.move));
-  XR_PASS_ERROR(vec2(turn_, f.turn));
-  XR_PASS_ERROR(boolean(teleport_, f.teleport));
-  XR_PASS_ERROR(boolean(tabletop_, tabletop));
-  XR_PASS_ERROR(boolean(reset_, reset));
-  XR_PASS_ERROR(boolean(panel_, panel));
-  XR_PASS_ERROR(boolean(point_, f.point));
+  WIFIXR_TRY(vec2(move_, f.move));
+  WIFIXR_TRY(vec2(turn_, f.turn));
+  WIFIXR_TRY(boolean(teleport_, f.teleport));
+  WIFIXR_TRY(boolean(tabletop_, tabletop));
+  WIFIXR_TRY(boolean(reset_, reset));
+  WIFIXR_TRY(boolean(panel_, panel));
+  WIFIXR_TRY(boolean(point_, f.point));
   f.tabletop_pressed = tabletop && !tabletop_was_;
   f.reset_pressed = reset && !reset_was_;
   f.panel_pressed = panel && !panel_was_;
@@ -180,7 +180,7 @@ Result<InputFrame> XrInput::poll(XrSpace app_space, XrSpace view_space, XrTime t
   sync.countActiveActionSets = 1;
   sync.activeActionSets = &active;
   XR_TRY(xrSyncActions(session_, &sync));  // XR_SESSION_NOT_FOCUSED is a success code
-  XR_PASS_ERROR(read_buttons(f));
+  WIFIXR_TRY(read_buttons(f));
 
   auto locate = [&](XrSpace space, bool& valid, glm::vec3& pos, glm::quat& rot) -> Status {
     XrSpaceLocation loc{XR_TYPE_SPACE_LOCATION};
@@ -194,8 +194,8 @@ Result<InputFrame> XrInput::poll(XrSpace app_space, XrSpace view_space, XrTime t
     return Ok{};
   };
   for (int h = 0; h < 2; ++h)
-    XR_PASS_ERROR(locate(aim_space_[h].get(), f.aim_valid[h], f.aim_position[h], f.aim_orientation[h]));
-  XR_PASS_ERROR(locate(view_space, f.head_valid, f.head_position, f.head_orientation));
+    WIFIXR_TRY(locate(aim_space_[h].get(), f.aim_valid[h], f.aim_position[h], f.aim_orientation[h]));
+  WIFIXR_TRY(locate(view_space, f.head_valid, f.head_position, f.head_orientation));
   return f;
 }
 

@@ -62,14 +62,14 @@ Status find_system(XrRuntime& rt) {
 
 Result<XrRuntime> create_xr_runtime(bool print_progress) {
   auto offered = offered_extensions();
-  XR_PASS_ERROR(offered);
+  WIFIXR_TRY(offered);
   if (!offered->vulkan_enable2 && !offered->vulkan_enable)
     return xr_fail("the OpenXR runtime supports neither XR_KHR_vulkan_enable2 nor XR_KHR_vulkan_enable");
   XrRuntime rt;
   rt.vulkan_enable2 = offered->vulkan_enable2;
   rt.depth_layer = offered->depth_layer;
-  XR_PASS_ERROR(create_instance(rt));
-  XR_PASS_ERROR(find_system(rt));
+  WIFIXR_TRY(create_instance(rt));
+  WIFIXR_TRY(find_system(rt));
   if (print_progress)
     std::cout << "OpenXR runtime: " << rt.name << ", " << rt.views.size() << " views of "
               << rt.views[0].recommendedImageRectWidth << "x" << rt.views[0].recommendedImageRectHeight

@@ -25,16 +25,16 @@ Walkthrough::~Walkthrough() {
 }
 
 Result<XrRunReport> Walkthrough::run() {
-  XR_PASS_ERROR(prepare_volume());
+  WIFIXR_TRY(prepare_volume());
   auto runtime = create_xr_runtime(options_.print_progress);
-  XR_PASS_ERROR(runtime);
+  WIFIXR_TRY(runtime);
   runtime_.emplace(std::move(runtime).value());
   report_.runtime_name = runtime_->name;
   auto vulkan = create_vulkan_through_runtime(*runtime_, options_.validation, options_.print_progress);
-  XR_PASS_ERROR(vulkan);
+  WIFIXR_TRY(vulkan);
   vulkan_.emplace(std::move(vulkan).value());
-  XR_PASS_ERROR(create_session());
-  XR_PASS_ERROR(frame_loop());
+  WIFIXR_TRY(create_session());
+  WIFIXR_TRY(frame_loop());
   report_.validation_errors = vulkan_->context->validation().errors;
   report_.render_scale = render_scale_;
   if (auto written = trace_.write(); !written.ok()) return xr_fail(written.error().message());
@@ -65,7 +65,7 @@ Status Walkthrough::create_session() {
   sci.systemId = runtime_->system;
   XR_TRY(xrCreateSession(runtime_->instance.get(), &sci, live.session.receive()));
   XrReferenceSpaceType type = XR_REFERENCE_SPACE_TYPE_LOCAL;
-  XR_PASS_ERROR(create_spaces(live, type));
+  WIFIXR_TRY(create_spaces(live, type));
   if (!locomotion_) {
     // LOCAL's origin is at the head, STAGE's on the floor: lift LOCAL to a standing eye height.
     StageFrame start;
@@ -76,12 +76,12 @@ Status Walkthrough::create_session() {
   }
   stage_ = locomotion_->stage();
   auto input = XrInput::create(runtime_->instance.get(), live.session.get());
-  XR_PASS_ERROR(input);
+  WIFIXR_TRY(input);
   live.input = std::move(input).value();
 
   auto swapchains = EyeSwapchains::create(live.session.get(), *vulkan_->context, runtime_->views,
                                           options_.stereo, options_.print_progress);
-  XR_PASS_ERROR(swapchains);
+  WIFIXR_TRY(swapchains);
   live.swapchains.emplace(std::move(swapchains).value());
   report_.stereo_path = live.swapchains->multiview() ? "multiview" : "per-view";
   if (options_.print_progress) {
@@ -198,7 +198,7 @@ Result<bool> Walkthrough::on_session_lost() {
   ++report_.sessions_recreated;
   if (options_.print_progress) std::cout << "OpenXR session lost; recreating it\n";
   destroy_session();
-  XR_PASS_ERROR(create_session());
+  WIFIXR_TRY(create_session());
   return true;
 }
 

@@ -80,7 +80,7 @@ Result<EyeSwapchains> EyeSwapchains::create(XrSession session, render::VulkanCon
                                     : " (this driver's multiview is unreliable)");
     std::cout << "\n";
   }
-  XR_PASS_ERROR(eyes.create_all(session, ctx, views, offered(VK_FORMAT_D32_SFLOAT)));
+  WIFIXR_TRY(eyes.create_all(session, ctx, views, offered(VK_FORMAT_D32_SFLOAT)));
   return eyes;
 }
 
@@ -95,11 +95,11 @@ Status EyeSwapchains::create_all(XrSession session, render::VulkanContext& ctx,
   for (std::size_t i = 0; i < swapchains; ++i) {
     const VkExtent2D extent{views[i].recommendedImageRectWidth, views[i].recommendedImageRectHeight};
     auto color = make_swapchain(session, ctx, color_format_, extent, color_usage, layers);
-    XR_PASS_ERROR(color);
+    WIFIXR_TRY(color);
     color_.push_back(std::move(color).value());
     if (depth_swapchain) {
       auto depth = make_swapchain(session, ctx, VK_FORMAT_D32_SFLOAT, extent, depth_usage, layers);
-      XR_PASS_ERROR(depth);
+      WIFIXR_TRY(depth);
       depth_.push_back(std::move(depth).value());
     } else {
       render::ImageDesc d;

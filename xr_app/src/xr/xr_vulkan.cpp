@@ -125,16 +125,15 @@ Result<RuntimeVulkanFunctions> load_runtime_vulkan_functions(const XrRuntime& rt
   RuntimeVulkanFunctions fn;
   const XrInstance xr = rt.instance.get();
   if (rt.vulkan_enable2)
-    XR_PASS_ERROR(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirements2KHR", fn.requirements2),
-                                         xr_function("xrCreateVulkanInstanceKHR", fn.create_instance),
-                                         xr_function("xrGetVulkanGraphicsDevice2KHR", fn.graphics_device2),
-                                         xr_function("xrCreateVulkanDeviceKHR", fn.create_device)}));
+    WIFIXR_TRY(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirements2KHR", fn.requirements2),
+                                      xr_function("xrCreateVulkanInstanceKHR", fn.create_instance),
+                                      xr_function("xrGetVulkanGraphicsDevice2KHR", fn.graphics_device2),
+                                      xr_function("xrCreateVulkanDeviceKHR", fn.create_device)}));
   else
-    XR_PASS_ERROR(
-        load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirementsKHR", fn.requirements),
-                               xr_function("xrGetVulkanInstanceExtensionsKHR", fn.instance_extensions),
-                               xr_function("xrGetVulkanDeviceExtensionsKHR", fn.device_extensions),
-                               xr_function("xrGetVulkanGraphicsDeviceKHR", fn.graphics_device)}));
+    WIFIXR_TRY(load_xr_functions(xr, {xr_function("xrGetVulkanGraphicsRequirementsKHR", fn.requirements),
+                                      xr_function("xrGetVulkanInstanceExtensionsKHR", fn.instance_extensions),
+                                      xr_function("xrGetVulkanDeviceExtensionsKHR", fn.device_extensions),
+                                      xr_function("xrGetVulkanGraphicsDeviceKHR", fn.graphics_device)}));
   return fn;
 }
 
@@ -142,7 +141,7 @@ Result<RuntimeVulkanFunctions> load_runtime_vulkan_functions(const XrRuntime& rt
 Status create_with_enable2(const XrRuntime& rt, const RuntimeVulkanFunctions& fn, VulkanCreateInfos& info,
                            VulkanHandles& vk) {
   const XrInstance xr = rt.instance.get();
-  XR_PASS_ERROR(check_requirements(rt, fn.requirements2, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR));
+  WIFIXR_TRY(check_requirements(rt, fn.requirements2, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR));
   info.use_instance_extensions();
   XrVulkanInstanceCreateInfoKHR xci{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
   xci.systemId = rt.system;
@@ -156,7 +155,7 @@ Status create_with_enable2(const XrRuntime& rt, const RuntimeVulkanFunctions& fn
   gi.vulkanInstance = vk.instance;
   XR_TRY(fn.graphics_device2(xr, &gi, &vk.physical));
   auto family = graphics_queue_family(vk.physical);
-  XR_PASS_ERROR(family);
+  WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
   XrVulkanDeviceCreateInfoKHR xdi{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
   xdi.systemId = rt.system;
@@ -185,21 +184,21 @@ Result<std::vector<std::string>> runtime_extension_list(const XrRuntime& rt, Get
 Status create_with_enable1(const XrRuntime& rt, const RuntimeVulkanFunctions& fn, VulkanCreateInfos& info,
                            VulkanHandles& vk) {
   const XrInstance xr = rt.instance.get();
-  XR_PASS_ERROR(check_requirements(rt, fn.requirements, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR));
+  WIFIXR_TRY(check_requirements(rt, fn.requirements, XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR));
   auto instance_exts = runtime_extension_list(rt, fn.instance_extensions);
-  XR_PASS_ERROR(instance_exts);
+  WIFIXR_TRY(instance_exts);
   for (auto& e : *instance_exts) info.instance_extensions.push_back(e.c_str());
   info.use_instance_extensions();
   XR_VK_TRY(vkCreateInstance(&info.instance, nullptr, &vk.instance));
   XR_TRY(fn.graphics_device(xr, rt.system, vk.instance, &vk.physical));
   auto device_exts = runtime_extension_list(rt, fn.device_extensions);
-  XR_PASS_ERROR(device_exts);
+  WIFIXR_TRY(device_exts);
   std::vector<const char*> device_names;
   for (auto& e : *device_exts) device_names.push_back(e.c_str());
   info.device.enabledExtensionCount = static_cast<std::uint32_t>(device_names.size());
   info.device.ppEnabledExtensionNames = device_names.data();
   auto family = graphics_queue_family(vk.physical);
-  XR_PASS_ERROR(family);
+  WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
   XR_VK_TRY(vkCreateDevice(vk.physical, &info.device, nullptr, &vk.device));
   return Ok{};
@@ -236,9 +235,9 @@ Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool va
   VulkanHandles& vk = *vulkan.handles;
   VulkanCreateInfos info(validation);
   auto fn = load_runtime_vulkan_functions(runtime);
-  XR_PASS_ERROR(fn);
-  XR_PASS_ERROR(runtime.vulkan_enable2 ? create_with_enable2(runtime, *fn, info, vk)
-                                       : create_with_enable1(runtime, *fn, info, vk));
+  WIFIXR_TRY(fn);
+  WIFIXR_TRY(runtime.vulkan_enable2 ? create_with_enable2(runtime, *fn, info, vk)
+                                    : create_with_enable1(runtime, *fn, info, vk));
   render::ContextOptions co;
   co.validation = validation;
   auto adopted = render::VulkanContext::adopt(

@@ -17,7 +17,7 @@ glm::vec3 Walkthrough::start_position_enu() const {
 
 Status Walkthrough::move_user(const XrFrameState& fs) {
   auto polled = live_->input->poll(live_->app_space.get(), live_->view_space.get(), fs.predictedDisplayTime);
-  XR_PASS_ERROR(polled);
+  WIFIXR_TRY(polled);
   InputFrame& in = *polled;
   live_->panel->filter_input(in);
   LocomotionInput li;
