@@ -2,8 +2,8 @@
 # @brief Builds the libFuzzer targets with clang + ASan/UBSan and runs them for a bounded time.
 # usage: scripts/fuzz.sh [TARGET|all] [SECONDS]
 #   TARGET   one of: wigle_reader layers manifest geojson osm cityjson trees requirements what_if
-#            ptf_source sim_path sim_config (tests/fuzz/CMakeLists.txt); default all
-#   SECONDS  per target (default 10: all twelve in about two minutes)
+#            pins ptf_source sim_path sim_config (tests/fuzz/CMakeLists.txt); default all
+#   SECONDS  per target (default 10: all thirteen in about two minutes)
 # Exits non-zero on any crash, leak, timeout or sanitizer report. New inputs found are kept in
 # build-fuzz/fuzz-corpus/TARGET; the seed corpus is tests/fuzz/corpus/TARGET (tests/data/survey
 # for the survey reader).

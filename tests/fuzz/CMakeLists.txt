@@ -30,6 +30,7 @@ add_library(wifixr_fuzz_parsers STATIC
   ${_src}/assets/src/survey/networks.cpp
   ${_src}/assets/src/survey/sample.cpp
   ${_src}/assets/src/survey/propagation.cpp
+  ${_src}/assets/src/analysis/pins.cpp
   ${_src}/assets/src/analysis/requirements.cpp
   ${_src}/assets/src/analysis/what_if.cpp
   ${_src}/ptf/src/ptf_source.cpp
@@ -47,7 +48,7 @@ set(WIFIXR_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz test runs")
 # Seeds kept elsewhere in the tree (not copied into corpus/): the shipped example PTFs.
 set(_more_seeds_ptf_source ${_src}/ptf/examples)
 add_custom_target(wifixr_fuzz_targets)
-foreach(name layers manifest geojson osm cityjson trees requirements what_if ptf_source sim_path sim_config)
+foreach(name layers manifest geojson osm cityjson trees requirements what_if pins ptf_source sim_path sim_config)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE wifixr_fuzz_parsers)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
