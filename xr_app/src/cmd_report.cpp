@@ -31,6 +31,7 @@ struct Args {
   std::string scene;
   std::string out;
   std::string requirements;
+  std::string pins;
   std::vector<std::string> what_if;
   bool no_suggestion = false;
   bool no_snapshots = false;
@@ -165,13 +166,29 @@ struct Computed {
   std::optional<assets::Metrics> before;
   std::optional<assets::BakedLayers> after_layers;
   std::optional<assets::Metrics> after;
+  std::optional<fs::path> pins_file;  ///< the pins read (none: the scene folder has no pins.geojson)
+  std::vector<assets::Pin> pins;
 };
+
+// The pins: --pins FILE (which must exist), else the scene folder's pins.geojson when there is
+// one. A broken file fails the report (before anything is written), naming file, line or feature.
+Status read_report_pins(const Args& a, Computed& c) {
+  const bool given = !a.pins.empty();
+  const fs::path file = given ? fs::path(a.pins) : assets::pins_path(c.scene->manifest);
+  auto pins = assets::read_pins(file, c.scene->frame);
+  if (!pins.ok() && !given && pins.error().kind == ErrorKind::kNotFound) return Ok{};
+  if (!pins.ok()) return pins.error();
+  c.pins_file = file;
+  c.pins = std::move(pins).value();
+  return Ok{};
+}
 
 Status compute(const Args& a, Computed& c) {
   WIFIXR_TRY_ASSIGN(c.manifest,
                     scene_or_default(a.scene.empty() ? std::nullopt : std::optional<fs::path>(a.scene)));
   WIFIXR_TRY_ASSIGN(c.scene, assets::load_scene(c.manifest));
   const assets::Scene& scene = *c.scene;
+  WIFIXR_TRY(read_report_pins(a, c));
   if (!scene.manifest.layers)
     return fail(c.manifest.string(),
                 "layers: the scene names no baked layers (add a survey block or run wifixr bake --scene)");
@@ -217,7 +234,7 @@ Status write_data(const Computed& c, const fs::path& out) {
 
 // Stage 2, figures: the PNG maps and the volume snapshots, written into `out`.
 struct Figures {
-  std::vector<assets::ReportImage> maps, coverage, compare, snaps;
+  std::vector<assets::ReportImage> maps, coverage, compare, snaps, pins;
 };
 
 Status map_figures(const Computed& c, const fs::path& out, Figures& f) {
@@ -240,6 +257,7 @@ Status map_figures(const Computed& c, const fs::path& out, Figures& f) {
       {assets::overlap_plot(L, before, c.req), "map_cochannel_overlap.png"},
       {assets::confidence_plot(L, before, c.req), "map_confidence.png"}};
   for (const auto& [p, file] : main_maps) WIFIXR_TRY(plot(p, L, file, f.maps));
+  if (c.pins_file) WIFIXR_TRY(plot(assets::pins_plot(L, before, c.req, c.pins), L, "map_pins.png", f.pins));
   for (std::size_t l = 0; l < L.layers.size(); ++l) {
     WIFIXR_TRY(plot(assets::coverage_plot(L, before, c.req, l), L,
                     "map_coverage_" + std::to_string(l + 1) + ".png", f.coverage));
@@ -338,6 +356,16 @@ Status write_page(const Computed& c, Figures f, const fs::path& out) {
                          " access points estimated from the survey (robust log-distance fit; ± is 1σ)."}}},
                       {access_point_table(c.planner->access_points())},
                       {}});
+  if (c.pins_file) {
+    sections.push_back(
+        {"Pins",
+         {{{std::to_string(c.pins.size()) + (c.pins.size() == 1 ? " pin" : " pins") + " from "},
+           {c.pins_file->string(), true},
+           {" (dropped in the walkthrough or edited by hand; dBm as shown there, what-if in force "
+            "then)."}}},
+         {assets::pins_table(c.pins)},
+         std::move(f.pins)});
+  }
   if (c.after) {
     std::string changes = "Changes: ";
     for (const auto& change : c.changes) changes += assets::describe(change) + "; ";
@@ -430,6 +458,8 @@ const CommandRegistrar kRegistrar{CommandSpec{
           ->required();
       sub.add_option("--requirements", args->requirements,
                      "Requirements JSON (docs/PLANNER.md); default: -67 dBm, SNR 25 dB");
+      sub.add_option("--pins", args->pins,
+                     "Pins file (GeoJSON, docs/PLANNER.md); default: the scene folder's pins.geojson if any");
       sub.add_option("--what-if", args->what_if,
                      "A change to try (repeatable): 'channel KEY N', 'disable KEY', 'move BSSID E,N', 'add "
                      "SSID CH E,N [DBM]'");

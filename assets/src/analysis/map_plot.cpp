@@ -42,6 +42,17 @@ std::string fmt(double v) {
 }
 
 constexpr Rgba kInk{30, 30, 30, 255}, kWhite{255, 255, 255, 255}, kPaper{250, 250, 248, 255};
+constexpr int kW = 1000, kH = 740, kMapX = 20, kMapY = 50, kMapSide = 670;
+
+// The map's placement in the figure: the grid's south-west corner and extent (m), pixels per metre.
+struct Placement {
+  double x_lo, y_lo, w_m, h_m, px_per_m;
+};
+Placement placement(const GridSpec& g) {
+  const double w_m = g.cell_m * g.nx, h_m = g.cell_m * g.ny;
+  return {g.x0_m - 0.5 * g.cell_m, g.y0_m - 0.5 * g.cell_m, w_m, h_m,
+          std::min(kMapSide / w_m, kMapSide / h_m)};
+}
 
 }  // namespace
 
@@ -66,6 +77,11 @@ Rgba category_colour(std::size_t k, std::uint8_t alpha) {
   return {p[0], p[1], p[2], alpha};
 }
 
+glm::dvec2 map_plot_pixel(const BakedLayers& grid, glm::dvec2 p) {
+  const Placement m = placement(grid.grid);
+  return {kMapX + (p.x - m.x_lo) * m.px_per_m, kMapY + (m.y_lo + m.h_m - p.y) * m.px_per_m};
+}
+
 double nice_length_m(double about) {
   const double p = std::pow(10.0, std::floor(std::log10(std::max(about, 1e-3))));
   for (double m : {5.0, 2.0, 1.0})
@@ -75,16 +91,13 @@ double nice_length_m(double about) {
 
 Result<Rgba8Image> render_map_plot(const MapPlot& plot, const BakedLayers& L, const MapBackground& bg) {
   WIFIXR_TRY_ASSIGN(const MapFont font, map_font());
-  constexpr int kW = 1000, kH = 740, kMapX = 20, kMapY = 50, kMapSide = 670;
   Rgba8Image im;
   im.width = kW;
   im.height = kH;
   im.pixels.assign(static_cast<std::size_t>(kW) * kH * 4, 0);
   fill(im, 0, 0, kW, kH, kPaper);
   const GridSpec& g = L.grid;
-  const double x_lo = g.x0_m - 0.5 * g.cell_m, y_lo = g.y0_m - 0.5 * g.cell_m;
-  const double w_m = g.cell_m * g.nx, h_m = g.cell_m * g.ny;
-  const double px_per_m = std::min(kMapSide / w_m, kMapSide / h_m);
+  const auto [x_lo, y_lo, w_m, h_m, px_per_m] = placement(g);
   const int map_w = static_cast<int>(w_m * px_per_m), map_h = static_cast<int>(h_m * px_per_m);
 
   // Background placement: ENU of the image's west/east and south/north edges.
@@ -117,16 +130,13 @@ Result<Rgba8Image> render_map_plot(const MapPlot& plot, const BakedLayers& L, co
         blend(im, kMapX + px, kMapY + py, plot.cells[g.index(i, j)]);
     }
   }
-  auto to_px = [&](glm::dvec2 p) {
-    return glm::dvec2(kMapX + (p.x - x_lo) * px_per_m, kMapY + (y_lo + h_m - p.y) * px_per_m);
-  };
   for (const auto& mk : plot.markers) {
-    const glm::dvec2 c = to_px(mk.position_m);
+    const glm::dvec2 c = map_plot_pixel(L, mk.position_m);
     if (mk.radius_m > 0) circle(im, c.x, c.y, mk.radius_m * px_per_m, {20, 20, 20, 200});
     fill(im, static_cast<int>(c.x) - 4, static_cast<int>(c.y) - 4, static_cast<int>(c.x) + 5,
          static_cast<int>(c.y) + 5, kInk);
     fill(im, static_cast<int>(c.x) - 2, static_cast<int>(c.y) - 2, static_cast<int>(c.x) + 3,
-         static_cast<int>(c.y) + 3, {255, 64, 64, 255});
+         static_cast<int>(c.y) + 3, mk.colour);
     if (!mk.label.empty())
       font.draw(im, static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 4, mk.label, 1, kInk, true);
   }

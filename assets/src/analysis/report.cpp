@@ -85,6 +85,85 @@ MapPlot overlap_plot(const BakedLayers& L, const Metrics& m, const Requirements&
   return p;
 }
 
+Rgba pin_colour(PinCategory c) {
+  switch (c) {
+    case PinCategory::kDeadZone:
+      return {230, 0, 230, 255};
+    case PinCategory::kInterference:
+      return {255, 150, 0, 255};
+    case PinCategory::kApCandidate:
+      return {0, 150, 255, 255};
+    case PinCategory::kOther:
+      return {255, 255, 255, 255};
+  }
+  return {255, 255, 255, 255};
+}
+
+MapPlot pins_plot(const BakedLayers& L, const Metrics& m, const Requirements& r,
+                  const std::vector<Pin>& pins) {
+  MapPlot p = dead_zone_plot(L, m, r);
+  p.title = "Pins";
+  const GridSpec& g = L.grid;
+  std::size_t outside = 0;
+  for (const Pin& pin : pins) {
+    const double i = (pin.position_enu_m.x - g.x0_m) / g.cell_m + 0.5,
+                 j = (pin.position_enu_m.y - g.y0_m) / g.cell_m + 0.5;
+    if (!(i >= 0 && j >= 0 && i <= g.nx && j <= g.ny)) ++outside;
+  }
+  p.subtitle = std::to_string(pins.size()) + (pins.size() == 1 ? " pin" : " pins") +
+               " over the dead zones; numbers as in the Pins table" +
+               (outside ? "; " + std::to_string(outside) + " outside this map" : "");
+  std::vector<LegendEntry> legend;
+  for (PinCategory c : kPinCategories)
+    legend.push_back({"pin: " + std::string(pin_category_label(c)), pin_colour(c)});
+  legend.insert(legend.end(), p.legend.begin(), p.legend.end());
+  p.legend = std::move(legend);
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    MapMarker mk;
+    mk.position_m = {pins[i].position_enu_m.x, pins[i].position_enu_m.y};
+    mk.label = std::to_string(i + 1);
+    mk.colour = pin_colour(pins[i].category);
+    p.markers.push_back(std::move(mk));
+  }
+  return p;
+}
+
+ReportTable pins_table(const std::vector<Pin>& pins) {
+  auto num = [](const char* f, double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  std::vector<std::string> networks;
+  for (const Pin& pin : pins)
+    for (const auto& [key, v] : pin.dbm)
+      if (std::find(networks.begin(), networks.end(), key) == networks.end()) networks.push_back(key);
+  std::sort(networks.begin(), networks.end());
+  ReportTable t{{"#", "category", "note", "created (UTC)", "lat °", "lon °", "height m", "east m", "north m"},
+                {}};
+  for (const auto& n : networks) t.columns.push_back(n + " dBm");
+  t.columns.push_back("what-if");
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    const Pin& pin = pins[i];
+    std::vector<std::string> row = {std::to_string(i + 1),
+                                    std::string(pin_category_label(pin.category)),
+                                    pin.note,
+                                    pin.created_utc,
+                                    num("%.6f", pin.position_geo.lat_deg),
+                                    num("%.6f", pin.position_geo.lon_deg),
+                                    num("%.1f", pin.position_geo.height_m),
+                                    num("%.1f", pin.position_enu_m.x),
+                                    num("%.1f", pin.position_enu_m.y)};
+    for (const auto& n : networks) {
+      const auto it = pin.dbm.find(n);
+      row.push_back(it == pin.dbm.end() ? "" : num("%.1f", it->second));
+    }
+    row.push_back(pin.what_if.empty() ? "none" : pin.what_if);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 MapPlot strongest_plot(const BakedLayers& L, const Metrics& m, const std::vector<ApEstimate>& aps) {
   MapPlot p = empty_plot(L, "Strongest network",
                          aps.empty() ? "" : "markers: estimated access points (circle: 1 sigma)");

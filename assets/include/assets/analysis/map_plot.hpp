@@ -43,6 +43,7 @@ struct MapMarker {
   glm::dvec2 position_m{0.0};  ///< ENU
   double radius_m = 0.0;       ///< drawn as a circle when > 0 (an uncertainty)
   std::string label;
+  Rgba colour{255, 64, 64, 255};  ///< the marker's 5 × 5 px centre (inside a 9 × 9 px dark square)
 };
 
 struct MapPlot {
@@ -102,6 +103,10 @@ Result<MapFont> map_font();
 /// Draws the figure (1000 × 740 pixels) with map_font(); an Error only when that cannot load.
 Result<Rgba8Image> render_map_plot(const MapPlot& plot, const BakedLayers& grid,
                                    const MapBackground& background);
+
+/// Where ENU position `enu_m` falls in render_map_plot's figure of `grid` (pixels from the
+/// image's top-left corner; a marker is centred on this pixel).
+glm::dvec2 map_plot_pixel(const BakedLayers& grid, glm::dvec2 enu_m);
 
 /// Nice scale-bar length (1, 2 or 5 × 10^k metres) near `about_m`.
 double nice_length_m(double about_m);

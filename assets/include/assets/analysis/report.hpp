@@ -9,6 +9,7 @@
 #include "assets/analysis/ap_fit.hpp"
 #include "assets/analysis/map_plot.hpp"
 #include "assets/analysis/metrics.hpp"
+#include "assets/analysis/pins.hpp"
 #include "assets/bake/layers.hpp"
 
 namespace wifixr::assets {
@@ -25,6 +26,14 @@ MapPlot strongest_plot(const BakedLayers& layers, const Metrics& m, const std::v
 MapPlot best_rssi_plot(const BakedLayers& layers, const Metrics& m, const Requirements& r);
 /// Distance to the nearest sample (m, min over layers) with the confidence limit marked.
 MapPlot confidence_plot(const BakedLayers& layers, const Metrics& m, const Requirements& r);
+
+/// A pin category's marker colour on the maps (dead zone magenta, interference orange, AP
+/// candidate blue, other white).
+Rgba pin_colour(PinCategory c);
+/// The pins over the dead zones, each a marker in its category's colour labelled with its
+/// number in pins_table (from 1); the legend lists the categories and the dead-zone colours.
+MapPlot pins_plot(const BakedLayers& layers, const Metrics& m, const Requirements& r,
+                  const std::vector<Pin>& pins);
 
 /// Standard base64 (RFC 4648) of `bytes`.
 std::string base64(const std::string& bytes);
@@ -48,6 +57,11 @@ struct ReportTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
 };
+
+/// The pins as a table: number (from 1), category, note, created (UTC), latitude, longitude,
+/// height, east and north (m, ENU), then one column per network any pin holds a dBm for
+/// (sorted by key; empty where a pin has none) and the what-if ("none" when empty).
+ReportTable pins_table(const std::vector<Pin>& pins);
 
 /// One section of the page, as data: every string is plain text, escaped when the page is made,
 /// so nothing a scene, survey or what-if names can add markup. Shown in this order: paragraphs,
