@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "assets/analysis/pins.hpp"
 #include "assets/scene/scene.hpp"
 #include "command.hpp"
 #include "common/atomic_file.hpp"
@@ -82,6 +83,12 @@ int run_walkthrough(const WalkArgs& a) {
   if (!manifest.ok()) return report_failure(manifest.error().message());
   auto scene = assets::load_scene(*manifest);
   if (!scene.ok()) return report_failure(scene.error().message());
+  // The scene's pins (docs/PLANNER.md, "Pins"): a broken pins.geojson never stops the walkthrough;
+  // it is named here, and a PinStore that failed to load refuses to overwrite it.
+  if (const auto pins = assets::PinStore::open(assets::pins_path(scene->manifest), scene->frame);
+      pins.load_error())
+    std::cerr << "wifixr: warning: " << pins.load_error()->message()
+              << " (the pins file is left as it is; no pin is saved until it is fixed)\n";
 
   XrRunOptions options;
   if (a.stereo == "multiview")
