@@ -194,6 +194,7 @@ check 1 "feature(s) skipped; " -- import-campus --geojson in/bad_features.geojso
 check 1 "grid of 1e-09 m cells would have" -- bake "$survey" --out scratch/n.wfl --cell 1e-9
 check 1 "expected the demo output folder (--out)" -- demo --no-walk --out guard/file
 check 1 "in/dir: not a regular file (a directory)" -- report --requirements in/dir --out scratch/rep
+check 1 "in/fifo: not a regular file (a FIFO); expected a pins file" -- report --scene "$scene" --pins in/fifo --no-snapshots --out scratch/rep
 check 2 "" -- render --scene "$scene" --size 16x16 --out scratch/c.png --passes "$(cat in/ctrl.txt)"
 if grep -q "$(printf '\033')" scratch/stderr; then
   echo "FAIL: a control character from the input reached the terminal"; wrong=$((wrong + 1))
@@ -206,6 +207,7 @@ for f in /dev/zero in/fifo in/dir in/missing in/empty in/garbage in/nul in/deep.
   any -- render --scene "$scene" --size 16x16 --out scratch/g.png --ptf "$f"
   any -- report --scene "$f" --no-snapshots --out scratch/g_report
   any -- report --scene "$scene" --requirements "$f" --no-snapshots --out scratch/g_report
+  any -- report --scene "$scene" --pins "$f" --no-snapshots --out scratch/g_report
   any -- import-campus --geojson "$f" --out scratch/g_imp
   any -- import-campus --osm "$f" --out scratch/g_imp
   any -- import-campus --cityjson "$f" --out scratch/g_imp
