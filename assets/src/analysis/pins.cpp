@@ -20,6 +20,22 @@ namespace {
 using nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
+// Indexed by PinCategory: the file's word and the table's.
+struct CategoryNames {
+  PinCategory category;
+  std::string_view file, label;
+};
+constexpr CategoryNames kCategoryNames[] = {{PinCategory::kDeadZone, "dead_zone", "dead zone"},
+                                            {PinCategory::kInterference, "interference", "interference"},
+                                            {PinCategory::kApCandidate, "ap_candidate", "AP candidate"},
+                                            {PinCategory::kOther, "other", "other"}};
+static_assert(std::size(kCategoryNames) == kPinCategories.size());
+static_assert([] {
+  for (std::size_t i = 0; i < kPinCategories.size(); ++i)
+    if (kCategoryNames[i].category != kPinCategories[i] || static_cast<std::size_t>(kPinCategories[i]) != i)
+      return false;
+  return true;
+}());
 constexpr const char* kCategoryList = "dead_zone, interference, ap_candidate, other";
 
 std::string shown(const json& j) {
@@ -167,31 +183,11 @@ Result<Pin> parse_feature(const json& f, const std::string& where, const EnuFram
 }  // namespace
 
 std::string_view pin_category_name(PinCategory c) {
-  switch (c) {
-    case PinCategory::kDeadZone:
-      return "dead_zone";
-    case PinCategory::kInterference:
-      return "interference";
-    case PinCategory::kApCandidate:
-      return "ap_candidate";
-    case PinCategory::kOther:
-      return "other";
-  }
-  return "other";
+  return kCategoryNames[static_cast<std::size_t>(c)].file;
 }
 
 std::string_view pin_category_label(PinCategory c) {
-  switch (c) {
-    case PinCategory::kDeadZone:
-      return "dead zone";
-    case PinCategory::kInterference:
-      return "interference";
-    case PinCategory::kApCandidate:
-      return "AP candidate";
-    case PinCategory::kOther:
-      return "other";
-  }
-  return "other";
+  return kCategoryNames[static_cast<std::size_t>(c)].label;
 }
 
 std::optional<PinCategory> parse_pin_category(std::string_view name) {
