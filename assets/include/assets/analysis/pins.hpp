@@ -50,7 +50,9 @@ struct Pin {
   PinCategory category = PinCategory::kOther;
   std::string note;                   ///< free UTF-8 text, may be empty
   std::map<std::string, double> dbm;  ///< network key ("SSID/chN") → RSSI in dBm there; may be empty
-  std::string what_if;  ///< the what-if in force when dropped ("" = none), as describe() writes it
+  /// The what-if in force when the pin was dropped ("" = none): each accepted change as
+  /// assets::describe() writes it (what_if.hpp), several joined by "; ".
+  std::string what_if;
 
   bool operator==(const Pin& o) const;
 };
