@@ -34,8 +34,7 @@ MapPlot empty_plot(const BakedLayers& L, std::string title, std::string subtitle
 MapPlot coverage_plot(const BakedLayers& L, const Metrics& m, const Requirements& r, std::size_t l) {
   const auto& nm = m.networks[l];
   char sub[160];
-  std::snprintf(sub, sizeof sub,
-                "covered (≥ %.0f dBm): %.0f m², %.1f %% of the region; largest hole %.0f m²",
+  std::snprintf(sub, sizeof sub, "covered (≥ %.0f dBm): %.0f m², %.1f %% of the region; largest hole %.0f m²",
                 r.covered_dbm(), nm.covered_area_m2, 100.0 * nm.covered_share, nm.largest_hole_area_m2);
   MapPlot p = empty_plot(L, "Coverage: " + nm.key, sub);
   const float t = static_cast<float>(r.covered_dbm());
