@@ -1,6 +1,7 @@
 # @brief Survey ingest, networks, bake, layers file, GeoTIFF export and survey simulator tests.
 file(GLOB SURVEY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(FILTER SURVEY_TEST_SOURCES EXCLUDE REGEX "/test_bake_evaluation\\.cpp$")
+list(FILTER SURVEY_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")
 wifixr_test(survey_tests
   SOURCES ${SURVEY_TEST_SOURCES}
   LIBS wifixr_assets nlohmann_json::nlohmann_json
@@ -37,6 +38,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   set_tests_properties(fuzz_wigle_reader PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
-# CLI tests run the real `wifixr` executable.
-target_compile_definitions(survey_tests PRIVATE WIFIXR_CLI="$<TARGET_FILE:wifixr>")
-add_dependencies(survey_tests wifixr)
+# The survey commands through the real `wifixr` executable (label cli: the optimised suite; the
+# sanitizer build compiles only unit tests, and would otherwise have to build every command file
+# for these alone — about a minute of CI).
+wifixr_test(survey_cli_tests
+  SOURCES test_cli.cpp
+  LIBS wifixr_assets nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(survey_cli_tests PRIVATE WIFIXR_CLI="$<TARGET_FILE:wifixr>")
+add_dependencies(survey_cli_tests wifixr)
