@@ -2,73 +2,16 @@
 // gtest before Xlib: Xlib's macros (None, Bool, ...) break gtest's headers.
 // clang-format off
 #include "sim_test_support.hpp"
+#include "xvfb.hpp"
 
-#include <X11/Xlib.h>
-#include <X11/Xutil.h>
+#include "x11_windows.hpp"
 #include <X11/keysym.h>
 // clang-format on
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstring>
 #include <functional>
 
-extern char** environ;
-
 namespace wifixr::test {
 namespace {
-
-// Starts `Xvfb -displayfd` (it picks a free display) for each test process and stops it after.
-class XvfbEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override {
-    int fds[2];
-    ASSERT_EQ(pipe(fds), 0);
-    std::string fd = std::to_string(fds[1]);
-    const char* argv[] = {"Xvfb",        "-displayfd", fd.c_str(), "-screen", "0",
-                          "1024x768x24", "-nolisten",  "tcp",      nullptr};
-    ASSERT_EQ(posix_spawnp(&pid_, "Xvfb", nullptr, nullptr, const_cast<char**>(argv), environ), 0)
-        << "Xvfb not found (package xvfb)";
-    close(fds[1]);
-    std::string number;
-    char ch = 0;
-    while (read(fds[0], &ch, 1) == 1 && ch != '\n') number += ch;
-    close(fds[0]);
-    ASSERT_FALSE(number.empty()) << "Xvfb did not report a display";
-    set_env("DISPLAY", ":" + number);
-  }
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
-};
-
-[[maybe_unused]] ::testing::Environment* const xvfb =
-    ::testing::AddGlobalTestEnvironment(new XvfbEnvironment);
-
-Window find_window(Display* d, Window w, const char* title) {
-  char* name = nullptr;
-  if (XFetchName(d, w, &name) && name) {
-    bool match = std::strcmp(name, title) == 0;
-    XFree(name);
-    if (match) return w;
-  }
-  Window root = 0, parent = 0, *children = nullptr;
-  unsigned n = 0;
-  Window found = 0;
-  if (XQueryTree(d, w, &root, &parent, &children, &n)) {
-    for (unsigned i = 0; i < n && !found; ++i) found = find_window(d, children[i], title);
-    if (children) XFree(children);
-  }
-  return found;
-}
 
 class WindowTest : public SimTest {
  protected:
@@ -101,18 +44,11 @@ class WindowTest : public SimTest {
 
   /// Mean RGB of a window region from an X screenshot.
   std::array<double, 3> mean_rgb(Window w, int x0, int x1, int h) {
-    XImage* img = XGetImage(display_, w, x0, 0, unsigned(x1 - x0), unsigned(h), AllPlanes, ZPixmap);
+    const auto rgb = window_rgb(display_, w, x0, 0, unsigned(x1 - x0), unsigned(h));
     std::array<double, 3> m{0, 0, 0};
-    if (!img) return {-1, -1, -1};
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < x1 - x0; ++x) {
-        unsigned long p = XGetPixel(img, x, y);
-        m[0] += double((p >> 16) & 0xff);
-        m[1] += double((p >> 8) & 0xff);
-        m[2] += double(p & 0xff);
-      }
-    XDestroyImage(img);
-    for (double& v : m) v /= double((x1 - x0) * h);
+    if (rgb.empty()) return {-1, -1, -1};
+    for (std::size_t i = 0; i < rgb.size(); ++i) m[i % 3] += rgb[i];
+    for (double& v : m) v /= double(rgb.size() / 3);
     return m;
   }
 

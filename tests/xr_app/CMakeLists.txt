@@ -71,3 +71,9 @@ add_test(NAME cli.bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/cli_bad_input
           ${_bad_input_sim})
 set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# The spectator window (a desktop mirror of the left eye) under a private Xvfb.
+find_package(X11 REQUIRED)
+wifixr_app_test(xr_spectator_tests
+  SOURCES test_xr_spectator.cpp
+  LIBS wifixr_app X11::X11 PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)

@@ -99,6 +99,14 @@ int run_walkthrough(const WalkArgs& a) {
     std::cerr << "wifixr: --stereo must be auto, multiview or per-view, got '" << a.stereo << "'\n";
     return kExitUsage;
   }
+  if (a.spectator == "mirror")
+    options.spectator = SpectatorMode::kMirror;
+  else if (a.spectator == "auto")
+    options.spectator = SpectatorMode::kAuto;
+  else if (a.spectator != "off") {
+    std::cerr << "wifixr: --spectator must be auto, mirror or off, got '" << a.spectator << "'\n";
+    return kExitUsage;
+  }
   options.validation = a.validation;
   options.ptf_in_frame = a.ptf_in_frame;
   options.planner_in_frame = a.planner_in_frame;
@@ -116,6 +124,8 @@ int run_walkthrough(const WalkArgs& a) {
             << " stereo)\nsession states:";
   for (XrSessionState s : report->states) std::cout << " " << xr_session_state_name(s);
   std::cout << "\n";
+  if (report->spectator_frames)
+    std::cout << "spectator window: " << report->spectator_frames << " frames mirrored\n";
   if (report->validation_errors > 0)
     return report_failure(std::to_string(report->validation_errors) +
                           " Vulkan validation errors (see above)");
@@ -163,6 +173,12 @@ CommandSpec kWalkthrough{
           "--ptf", args->ptf,
           "Built-in PTF switches instead of the scene's: comma-separated base, specular, silhouette, "
           "intersection, all");
+      app.add_option(
+             "--spectator", args->spectator,
+             "A desktop window mirroring the left eye: auto (when DISPLAY is set and the runtime is a "
+             "headset's, not the simulator, which has its own window), mirror (whenever a window can "
+             "be opened) or off")
+          ->default_str("auto");
       app.add_flag("--no-volume", args->no_volume,
                    "Draw the scene passes only, without the WiFi volume (benchmarks)");
       app.footer(

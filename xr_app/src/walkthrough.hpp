@@ -17,6 +17,7 @@ struct WalkArgs {
   bool validation = false;
   std::string trace;               ///< per-frame JSON lines of the user's position
   std::string stereo = "auto";     ///< "auto", "multiview" or "per-view" (see StereoPath)
+  std::string spectator = "auto";  ///< --spectator: auto, mirror or off
   bool ptf_in_frame = false;       ///< user PTFs compiled and built inside the frame (XrRunOptions)
   bool planner_in_frame = false;   ///< the planner's fit and what-ifs inside the frame (XrRunOptions)
   std::string render_scale = "1";  ///< "auto" or F in (0, 1] (parse_render_scale, XrRunOptions)

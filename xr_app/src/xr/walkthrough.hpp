@@ -25,6 +25,7 @@
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
+#include "spectator_window.hpp"
 #include "stage_frame.hpp"
 #include "user_ptf.hpp"
 #include "xr_handles.hpp"
@@ -81,6 +82,12 @@ class Walkthrough {
   void finish_frame_record(double frame_ms, double period_ms, bool submitted);
   void after_frame_progress(bool should_render);
   [[nodiscard]] std::string render_size_text() const;
+  void open_spectator();
+  /// The spectator's part of this frame's submission: its blit recorded into `cmd`, and the
+  /// semaphores the submit waits for and signals (both empty when no window draws this frame).
+  bool record_spectator(VkCommandBuffer cmd, std::uint32_t slot, const render::RenderTargetRef& left_eye,
+                        std::vector<VkSemaphoreSubmitInfo>& waits,
+                        std::vector<VkSemaphoreSubmitInfo>& signals);
 
   // xr_walk_input.cpp: input and the panel hooks.
   Status move_user(const XrFrameState& fs);
@@ -93,7 +100,9 @@ class Walkthrough {
   std::optional<XrRuntime> runtime_;
   std::optional<XrVulkan> vulkan_;
   std::unique_ptr<LiveSession> live_;
-  bool running_ = false;  ///< between xrBeginSession and xrEndSession
+  bool spectator_wanted_ = false;               ///< options_.spectator decided for this runtime
+  std::unique_ptr<SpectatorWindow> spectator_;  ///< lives across sessions (the device does)
+  bool running_ = false;                        ///< between xrBeginSession and xrEndSession
 
   assets::HeightField buildings_;
   std::unique_ptr<Locomotion> locomotion_;  ///< lives across session re-creation

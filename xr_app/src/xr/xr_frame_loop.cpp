@@ -149,7 +149,11 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
     live.panel->record(*live.frames, pass_views, target);  // panel, pointer beam, probe label
     eyes.hand_back_depth(frame.cmd, target);
   }
-  live.frames->submit();
+  std::vector<VkSemaphoreSubmitInfo> waits, signals;
+  const bool mirrored =
+      record_spectator(frame.cmd, frame.slot, eyes.target(0, render_scale_), waits, signals);
+  live.frames->submit(waits, signals);
+  if (mirrored) spectator_->present();
   WIFIXR_TRY(eyes.release());
   eyes.projection_views(views, render_scale_, runtime_->depth_layer, kNearM * stage_.scale, proj_views,
                         depth_infos);
@@ -190,6 +194,40 @@ void Walkthrough::after_frame_progress(bool should_render) {
   if (options_.print_progress && report_.frames_rendered && report_.frames_rendered % 100 == 0 &&
       should_render)
     std::cout << "frame " << report_.frames_rendered << " rss_kib " << resident_kib() << std::endl;
+}
+
+// The spectator window opens once, with the first session: it outlives session re-creation.
+void Walkthrough::open_spectator() {
+  if (!spectator_wanted_ || spectator_) return;
+  const VkExtent2D eye = live_->swapchains->full_extent();
+  auto window =
+      SpectatorWindow::open(*vulkan_->context, eye.width, eye.height, live_->frames->frames_in_flight());
+  spectator_wanted_ = window.ok();  // one try: a display that refused once is not asked every frame
+  if (!window.ok()) {
+    std::cerr << "warning: " << window.error().message() << " (the session runs without it)\n";
+    return;
+  }
+  spectator_ = std::move(window).value();
+  if (options_.print_progress) std::cout << "spectator window: mirroring the left eye" << std::endl;
+}
+
+bool Walkthrough::record_spectator(VkCommandBuffer cmd, std::uint32_t slot,
+                                   const render::RenderTargetRef& left_eye,
+                                   std::vector<VkSemaphoreSubmitInfo>& waits,
+                                   std::vector<VkSemaphoreSubmitInfo>& signals) {
+  if (!spectator_ || !spectator_->begin_frame(slot)) {
+    if (spectator_ && !spectator_->is_open()) {
+      if (options_.print_progress) std::cout << "spectator window: " << spectator_->message() << std::endl;
+      report_.spectator_frames = spectator_->frames_presented();
+      spectator_.reset();
+      spectator_wanted_ = false;  // closed by the user: not reopened with a recreated session
+    }
+    return false;
+  }
+  spectator_->record_mirror(cmd, left_eye.color, 0, left_eye.extent.width, left_eye.extent.height);
+  waits.push_back(spectator_->wait_info());
+  signals.push_back(spectator_->signal_info());
+  return true;
 }
 
 // "2x640x720 of 2x640x720": the rendered part of each view and its swapchain image.

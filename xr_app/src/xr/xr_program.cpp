@@ -2,6 +2,7 @@
 // around the walkthrough's frame loop (xr_frame_loop.cpp) and input (xr_walk_input.cpp).
 #include "xr_program.hpp"
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -20,6 +21,7 @@ Walkthrough::Walkthrough(const assets::Scene& scene, const XrRunOptions& options
 
 Walkthrough::~Walkthrough() {
   destroy_session();
+  spectator_.reset();
   vulkan_.reset();  // the context, then the device and instance
   runtime_.reset();
 }
@@ -30,13 +32,21 @@ Result<XrRunReport> Walkthrough::run() {
   WIFIXR_TRY(runtime);
   runtime_.emplace(std::move(runtime).value());
   report_.runtime_name = runtime_->name;
-  auto vulkan = create_vulkan_through_runtime(*runtime_, options_.validation, options_.print_progress);
+  spectator_wanted_ = spectator_wanted(options_.spectator, std::getenv("DISPLAY"), runtime_->name);
+  auto vulkan = create_vulkan_through_runtime(*runtime_, options_.validation, options_.print_progress,
+                                              spectator_wanted_);
   WIFIXR_TRY(vulkan);
   vulkan_.emplace(std::move(vulkan).value());
+  if (spectator_wanted_ && !vulkan_->window_system) {
+    std::cerr << "warning: no spectator window: this Vulkan driver or device has no X11 window-system "
+                 "extensions\n";
+    spectator_wanted_ = false;
+  }
   WIFIXR_TRY(create_session());
   WIFIXR_TRY(frame_loop());
   report_.validation_errors = vulkan_->context->validation().errors;
   report_.render_scale = render_scale_;
+  if (spectator_) report_.spectator_frames = spectator_->frames_presented();
   if (auto written = trace_.write(); !written.ok()) return xr_fail(written.error().message());
   return report_;
 }
@@ -80,7 +90,7 @@ Status Walkthrough::create_session() {
   live.input = std::move(input).value();
 
   auto swapchains = EyeSwapchains::create(live.session.get(), *vulkan_->context, runtime_->views,
-                                          options_.stereo, options_.print_progress);
+                                          options_.stereo, options_.print_progress, spectator_wanted_);
   WIFIXR_TRY(swapchains);
   live.swapchains.emplace(std::move(swapchains).value());
   report_.stereo_path = live.swapchains->multiview() ? "multiview" : "per-view";
@@ -130,6 +140,7 @@ Status Walkthrough::create_renderers(LiveSession& live) {
       SceneUserPtf::create(scene_.manifest.user_ptf, default_ptf_values_file(),  // user PTF hook (issue 7)
                            !options_.ptf_in_frame);
   if (live.user_ptf) live.panel->set_ptf_library(&live.user_ptf->library());  // its "PTF files" tab
+  open_spectator();
   return Ok{};
 }
 

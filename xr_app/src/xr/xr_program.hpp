@@ -26,6 +26,11 @@ namespace wifixr::app {
 /// paths run the same shaders and give the same pixels.
 enum class StereoPath { kAutomatic, kMultiview, kPerView };
 
+/// Whether a desktop window mirrors the left eye (spectator_window.hpp). `kAuto`: when $DISPLAY is
+/// set and the runtime is not the wifixr simulator (whose own window shows the eyes); `kMirror`:
+/// whenever a window can be opened; a window that cannot be opened is a warning, never an error.
+enum class SpectatorMode { kOff, kAuto, kMirror };
+
 struct XrRunOptions {
   StereoPath stereo = StereoPath::kAutomatic;
   /// Stop (xrRequestExitSession) after this many rendered frames, counted across sessions
@@ -61,6 +66,7 @@ struct XrRunOptions {
   /// on the planner's worker thread: frames wait (seconds for the fit), but a scripted run sees
   /// a what-if's result at a known frame.
   bool planner_in_frame = false;
+  SpectatorMode spectator = SpectatorMode::kOff;
 };
 
 /// What a finished run did (for tests and the CLI's summary).
@@ -75,6 +81,7 @@ struct XrRunReport {
   float render_scale = 1.0f;               ///< the render scale of the last frame
   std::uint32_t render_scale_changes = 0;  ///< times `auto` changed the scale
   std::vector<XrSessionState> states;      ///< every state change, in order
+  std::uint64_t spectator_frames = 0;      ///< frames the spectator window presented
 };
 
 /// Runs the walkthrough until the runtime ends the session. Errors (no runtime, no Vulkan

@@ -53,7 +53,7 @@ Result<Swapchain> make_swapchain(XrSession session, render::VulkanContext& ctx, 
 
 Result<EyeSwapchains> EyeSwapchains::create(XrSession session, render::VulkanContext& ctx,
                                             const std::vector<XrViewConfigurationView>& views,
-                                            StereoPath stereo, bool print_progress) {
+                                            StereoPath stereo, bool print_progress, bool transfer_src) {
   std::uint32_t n = 0;
   XR_TRY(xrEnumerateSwapchainFormats(session, 0, &n, nullptr));
   std::vector<std::int64_t> formats(n);
@@ -80,16 +80,18 @@ Result<EyeSwapchains> EyeSwapchains::create(XrSession session, render::VulkanCon
                                     : " (this driver's multiview is unreliable)");
     std::cout << "\n";
   }
-  WIFIXR_TRY(eyes.create_all(session, ctx, views, offered(VK_FORMAT_D32_SFLOAT)));
+  WIFIXR_TRY(eyes.create_all(session, ctx, views, offered(VK_FORMAT_D32_SFLOAT), transfer_src));
   return eyes;
 }
 
 Status EyeSwapchains::create_all(XrSession session, render::VulkanContext& ctx,
-                                 const std::vector<XrViewConfigurationView>& views, bool depth_swapchain) {
+                                 const std::vector<XrViewConfigurationView>& views, bool depth_swapchain,
+                                 bool transfer_src) {
   const std::size_t swapchains = multiview_ ? 1 : views.size();
   const std::uint32_t layers = multiview_ ? 2 : 1;
-  constexpr XrSwapchainUsageFlags color_usage =
-      XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
+  const XrSwapchainUsageFlags color_usage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT |
+                                            XR_SWAPCHAIN_USAGE_SAMPLED_BIT |
+                                            (transfer_src ? XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT : 0);
   constexpr XrSwapchainUsageFlags depth_usage =
       XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
   for (std::size_t i = 0; i < swapchains; ++i) {

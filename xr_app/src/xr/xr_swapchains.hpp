@@ -33,10 +33,11 @@ class EyeSwapchains {
  public:
   /// Picks an sRGB RGBA/BGRA colour format and the stereo path (`automatic`: multiview when the
   /// views share one size and the driver's multiview is reliable), prints the "Stereo:" line,
-  /// and creates the swapchains. Errors: no sRGB format, multiview asked for views that differ.
+  /// and creates the swapchains. `transfer_src`: colour images may also be blit sources (the
+  /// spectator window's mirror). Errors: no sRGB format, multiview asked for views that differ.
   static Result<EyeSwapchains> create(XrSession session, render::VulkanContext& ctx,
                                       const std::vector<XrViewConfigurationView>& views, StereoPath stereo,
-                                      bool print_progress);
+                                      bool print_progress, bool transfer_src = false);
 
   [[nodiscard]] bool multiview() const { return multiview_; }
   [[nodiscard]] VkFormat color_format() const { return color_format_; }
@@ -66,7 +67,8 @@ class EyeSwapchains {
  private:
   EyeSwapchains() = default;
   Status create_all(XrSession session, render::VulkanContext& ctx,
-                    const std::vector<XrViewConfigurationView>& views, bool depth_swapchain);
+                    const std::vector<XrViewConfigurationView>& views, bool depth_swapchain,
+                    bool transfer_src);
 
   bool multiview_ = false;
   VkFormat color_format_ = VK_FORMAT_UNDEFINED;

@@ -1,6 +1,7 @@
 // @brief create_vulkan_through_runtime: XR_KHR_vulkan_enable2 and XR_KHR_vulkan_enable paths.
 #include "xr_vulkan.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
@@ -84,10 +85,19 @@ struct VulkanCreateInfos {
   VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   VkDeviceCreateInfo device{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
 
-  explicit VulkanCreateInfos(bool validation) {
+  std::vector<const char*> device_extensions;
+  bool window_system = false;  ///< the WSI extensions are in both lists
+
+  VulkanCreateInfos(bool validation, bool want_window_system) {
     if (validation) {
       layers.push_back("VK_LAYER_KHRONOS_validation");
       instance_extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    window_system = want_window_system && instance_extension_available(VK_KHR_SURFACE_EXTENSION_NAME) &&
+                    instance_extension_available("VK_KHR_xlib_surface");
+    if (window_system) {
+      instance_extensions.push_back(VK_KHR_SURFACE_EXTENSION_NAME);
+      instance_extensions.push_back("VK_KHR_xlib_surface");
     }
     app.pApplicationName = "wifixr";
     app.apiVersion = render::kRendererApiVersion;
@@ -106,6 +116,35 @@ struct VulkanCreateInfos {
   void use_instance_extensions() {
     instance.enabledExtensionCount = static_cast<std::uint32_t>(instance_extensions.size());
     instance.ppEnabledExtensionNames = instance_extensions.data();
+  }
+  /// Adds VK_KHR_swapchain when the instance has the WSI extensions and `physical` offers it
+  /// (else the window system is off), then points the device create info at the list.
+  void use_device_extensions(VkPhysicalDevice physical) {
+    if (window_system && !device_extension_available(physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+      window_system = false;
+    if (window_system && std::none_of(device_extensions.begin(), device_extensions.end(), [](const char* e) {
+          return std::strcmp(e, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
+        }))
+      device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    device.enabledExtensionCount = static_cast<std::uint32_t>(device_extensions.size());
+    device.ppEnabledExtensionNames = device_extensions.data();
+  }
+
+  static bool instance_extension_available(const char* name) {
+    std::uint32_t n = 0;
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> all(n);
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, all.data());
+    return std::any_of(all.begin(), all.end(),
+                       [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+  }
+  static bool device_extension_available(VkPhysicalDevice physical, const char* name) {
+    std::uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> all(n);
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, all.data());
+    return std::any_of(all.begin(), all.end(),
+                       [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
   }
 };
 
@@ -157,6 +196,7 @@ Status create_with_enable2(const XrRuntime& rt, const RuntimeVulkanFunctions& fn
   auto family = graphics_queue_family(vk.physical);
   WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
+  info.use_device_extensions(vk.physical);
   XrVulkanDeviceCreateInfoKHR xdi{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
   xdi.systemId = rt.system;
   xdi.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
@@ -193,10 +233,8 @@ Status create_with_enable1(const XrRuntime& rt, const RuntimeVulkanFunctions& fn
   XR_TRY(fn.graphics_device(xr, rt.system, vk.instance, &vk.physical));
   auto device_exts = runtime_extension_list(rt, fn.device_extensions);
   WIFIXR_TRY(device_exts);
-  std::vector<const char*> device_names;
-  for (auto& e : *device_exts) device_names.push_back(e.c_str());
-  info.device.enabledExtensionCount = static_cast<std::uint32_t>(device_names.size());
-  info.device.ppEnabledExtensionNames = device_names.data();
+  for (auto& e : *device_exts) info.device_extensions.push_back(e.c_str());
+  info.use_device_extensions(vk.physical);
   auto family = graphics_queue_family(vk.physical);
   WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
@@ -226,14 +264,14 @@ XrGraphicsBindingVulkan2KHR XrVulkan::session_binding() const {
   return binding;
 }
 
-Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation,
-                                               bool print_progress) {
+Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation, bool print_progress,
+                                               bool window_system) {
   if (validation && !render::instance_layer_available("VK_LAYER_KHRONOS_validation"))
     return xr_fail("Vulkan validation requested but VK_LAYER_KHRONOS_validation is not installed");
   XrVulkan vulkan;
   vulkan.handles = std::make_unique<VulkanHandles>();
   VulkanHandles& vk = *vulkan.handles;
-  VulkanCreateInfos info(validation);
+  VulkanCreateInfos info(validation, window_system);
   auto fn = load_runtime_vulkan_functions(runtime);
   WIFIXR_TRY(fn);
   WIFIXR_TRY(runtime.vulkan_enable2 ? create_with_enable2(runtime, *fn, info, vk)
@@ -244,6 +282,7 @@ Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool va
       {vk.instance, vk.physical, vk.device, vk.queue_family, 0, render::kRendererApiVersion}, co);
   if (!adopted.ok()) return xr_fail(adopted.error().message());
   vulkan.context = std::move(adopted).value();
+  vulkan.window_system = info.window_system;
   if (print_progress) std::cout << "Vulkan device: " << vulkan.context->properties().deviceName << "\n";
   return vulkan;
 }

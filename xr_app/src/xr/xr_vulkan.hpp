@@ -25,6 +25,9 @@ struct XrVulkan {
 
   std::unique_ptr<VulkanHandles> handles;
   std::unique_ptr<render::VulkanContext> context;
+  /// VK_KHR_surface, VK_KHR_xlib_surface and VK_KHR_swapchain are enabled (a spectator window
+  /// can present on this device).
+  bool window_system = false;
 
   /// What xrCreateSession's `next` chain takes (the enable2 struct; enable v1's has its layout).
   [[nodiscard]] XrGraphicsBindingVulkan2KHR session_binding() const;
@@ -32,9 +35,11 @@ struct XrVulkan {
 
 /// Makes Vulkan 1.3 through the runtime. `validation`: VK_LAYER_KHRONOS_validation and
 /// VK_EXT_debug_utils in the instance, errors counted by the context (an Error when the layer is
-/// missing). Errors: the runtime needs a newer Vulkan, no graphics queue, a failed create.
-Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation,
-                                               bool print_progress);
+/// missing). `window_system`: also the X11 WSI extensions, where the loader, driver and device
+/// offer them (XrVulkan::window_system says whether they are on). Errors: the runtime needs a
+/// newer Vulkan, no graphics queue, a failed create.
+Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation, bool print_progress,
+                                               bool window_system = false);
 
 /// The Error of a failed Vulkan call: where "vulkan", reason "CALL failed: VK_ERROR_X at FILE:LINE"
 /// (the text render::VulkanError carries).
