@@ -31,7 +31,8 @@ inline Window find_window(Display* d, Window w, const char* title) {
 
 /// The pixels of window `w`'s region (`x`, `y`, `width`×`height`) as 8-bit RGB, row-major; empty
 /// when the server refused (the window is gone or the region is outside it).
-inline std::vector<std::uint8_t> window_rgb(Display* d, Window w, int x, int y, unsigned width, unsigned height) {
+inline std::vector<std::uint8_t> window_rgb(Display* d, Window w, int x, int y, unsigned width,
+                                            unsigned height) {
   XImage* img = XGetImage(d, w, x, y, width, height, AllPlanes, ZPixmap);
   std::vector<std::uint8_t> rgb;
   if (!img) return rgb;

@@ -156,8 +156,10 @@ TEST_F(XrSpectator, TheWindowShowsTheLeftEyeAsSubmitted) {
 
 TEST_F(XrSpectator, ClosingTheWindowEndsTheMirrorNotTheSession) {
   ASSERT_TRUE(closed_at_.has_value()) << log_;
-  EXPECT_NE(log_.find("spectator window: closed by the user; the session goes on"), std::string::npos) << log_;
-  EXPECT_NE(log_.find("session ended after " + std::to_string(kFrames - 1) + " rendered frames"), std::string::npos)
+  EXPECT_NE(log_.find("spectator window: closed by the user; the session goes on"), std::string::npos)
+      << log_;
+  EXPECT_NE(log_.find("session ended after " + std::to_string(kFrames - 1) + " rendered frames"),
+            std::string::npos)
       << log_;
   // "spectator window: N frames mirrored": fewer than the session's, since it closed early.
   const auto at = log_.find(" frames mirrored");

@@ -122,10 +122,11 @@ class Image {
 Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t height,
                          std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb = true);
 
-/// Whole-image layout transition barrier (synchronization2), all mips and layers.
+/// Layout transition barrier (synchronization2) of mips [0, `mips`) and array layers
+/// [`base_layer`, `base_layer` + `layers`).
 void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                       VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                       VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access, std::uint32_t mips = 1,
-                      std::uint32_t layers = 1);
+                      std::uint32_t layers = 1, std::uint32_t base_layer = 0);
 
 }  // namespace wifixr::render

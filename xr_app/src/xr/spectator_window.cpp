@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "render/gpu_resources.hpp"
 #include "render/vk_check.hpp"
 #include "xr_vulkan.hpp"
 
@@ -46,7 +47,8 @@ PixelRect letterbox(std::uint32_t source_width, std::uint32_t source_height, std
 }
 
 PixelRect spectator_window_size(std::uint32_t eye_width, std::uint32_t eye_height) {
-  const PixelRect fit = letterbox(eye_width, eye_height, std::min(eye_width, 1280u), std::min(eye_height, 960u));
+  const PixelRect fit =
+      letterbox(eye_width, eye_height, std::min(eye_width, 1280u), std::min(eye_height, 960u));
   return {0, 0, fit.width, fit.height};
 }
 
@@ -58,7 +60,6 @@ struct SpectatorWindow::Impl {
   Atom wm_delete = 0;
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   VkSwapchainKHR swapchain = VK_NULL_HANDLE;
-  VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
   std::vector<VkImage> images;
   std::vector<VkSemaphore> ready;     ///< per swapchain image: the frame's blit is done
@@ -107,23 +108,12 @@ VkSemaphore make_semaphore(VkDevice device) {
   return s;
 }
 
-void image_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t layer, VkImageLayout from, VkImageLayout to,
-                   VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                   VkAccessFlags2 dst_access) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = src_stage;
-  b.srcAccessMask = src_access;
-  b.dstStageMask = dst_stage;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, layer, 1};
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
+// One colour layer's transition (the eye's layer in a multiview image, or the window's image).
+void image_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t layer, VkImageLayout from,
+                   VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+  render::transition_image(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, from, to, src_stage, src_access, dst_stage,
+                           dst_access, 1, 1, layer);
 }
 
 }  // namespace
@@ -188,9 +178,10 @@ bool SpectatorWindow::Impl::create_swapchain() {
   ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
-  ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
-                          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
-                          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+  ci.compositeAlpha =
+      (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
   ci.presentMode = choose_present_mode(ctx->physical_device(), surface);
   ci.clipped = VK_TRUE;
   ci.oldSwapchain = swapchain;
@@ -203,7 +194,6 @@ bool SpectatorWindow::Impl::create_swapchain() {
     return false;
   }
   swapchain = made;
-  format = chosen.format;
   std::uint32_t n = 0;
   vkGetSwapchainImagesKHR(device, swapchain, &n, nullptr);
   images.resize(n);
@@ -219,9 +209,8 @@ void SpectatorWindow::Impl::drain_events() {
     XNextEvent(display, &ev);
     if (ev.type == ClientMessage && Atom(ev.xclient.data.l[0]) == wm_delete)
       close("closed by the user; the session goes on");
-    else if (ev.type == ConfigureNotify &&
-             (std::uint32_t(ev.xconfigure.width) != extent.width ||
-              std::uint32_t(ev.xconfigure.height) != extent.height))
+    else if (ev.type == ConfigureNotify && (std::uint32_t(ev.xconfigure.width) != extent.width ||
+                                            std::uint32_t(ev.xconfigure.height) != extent.height))
       rebuild = true;
   }
 }
@@ -229,7 +218,8 @@ void SpectatorWindow::Impl::drain_events() {
 SpectatorWindow::SpectatorWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 SpectatorWindow::~SpectatorWindow() = default;
 
-Result<std::unique_ptr<SpectatorWindow>> SpectatorWindow::open(render::VulkanContext& ctx, std::uint32_t eye_width,
+Result<std::unique_ptr<SpectatorWindow>> SpectatorWindow::open(render::VulkanContext& ctx,
+                                                               std::uint32_t eye_width,
                                                                std::uint32_t eye_height,
                                                                std::uint32_t frames_in_flight) {
   auto impl = std::make_unique<Impl>();
@@ -239,27 +229,31 @@ Result<std::unique_ptr<SpectatorWindow>> SpectatorWindow::open(render::VulkanCon
   Display* d = impl->display;
   const int screen = DefaultScreen(d);
   const PixelRect size = spectator_window_size(eye_width, eye_height);
-  impl->window = XCreateSimpleWindow(d, RootWindow(d, screen), 0, 0, std::max(1u, size.width),
-                                     std::max(1u, size.height), 0, BlackPixel(d, screen), BlackPixel(d, screen));
+  impl->window =
+      XCreateSimpleWindow(d, RootWindow(d, screen), 0, 0, std::max(1u, size.width), std::max(1u, size.height),
+                          0, BlackPixel(d, screen), BlackPixel(d, screen));
   XStoreName(d, impl->window, "wifixr spectator");
   XSelectInput(d, impl->window, StructureNotifyMask);
   impl->wm_delete = XInternAtom(d, "WM_DELETE_WINDOW", 0);
   XSetWMProtocols(d, impl->window, &impl->wm_delete, 1);
   XMapWindow(d, impl->window);
   XEvent ev;
-  XIfEvent(d, &ev, [](Display*, XEvent* e, XPointer) -> int { return e->type == MapNotify; }, nullptr);
+  XIfEvent(
+      d, &ev, [](Display*, XEvent* e, XPointer) -> int { return e->type == MapNotify; }, nullptr);
 
   VkXlibSurfaceCreateInfoKHR sci{VK_STRUCTURE_TYPE_XLIB_SURFACE_CREATE_INFO_KHR};
   sci.dpy = d;
   sci.window = impl->window;
-  if (const VkResult r = vkCreateXlibSurfaceKHR(ctx.instance(), &sci, nullptr, &impl->surface); r != VK_SUCCESS)
+  if (const VkResult r = vkCreateXlibSurfaceKHR(ctx.instance(), &sci, nullptr, &impl->surface);
+      r != VK_SUCCESS)
     return fail("spectator window", "vkCreateXlibSurfaceKHR failed: " + render::vk_result_name(r));
   impl->device = ctx.device();  // from here on the destructor releases Vulkan objects
   VkBool32 supported = VK_FALSE;
   vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical_device(), ctx.queue_family(), impl->surface, &supported);
   if (!supported) return fail("spectator window", "the session's queue family cannot present to the window");
   for (std::uint32_t i = 0; i < frames_in_flight; ++i) impl->acquired.push_back(make_semaphore(impl->device));
-  if (!impl->create_swapchain()) return fail("spectator window", impl->message.empty() ? "no swapchain" : impl->message);
+  if (!impl->create_swapchain())
+    return fail("spectator window", impl->message.empty() ? "no swapchain" : impl->message);
   return std::unique_ptr<SpectatorWindow>(new SpectatorWindow(std::move(impl)));
 }
 
@@ -284,16 +278,17 @@ bool SpectatorWindow::begin_frame(std::uint32_t slot) {
   return true;
 }
 
-void SpectatorWindow::record_mirror(VkCommandBuffer cmd, VkImage eye, std::uint32_t layer, std::uint32_t width,
-                                    std::uint32_t height) {
+void SpectatorWindow::record_mirror(VkCommandBuffer cmd, VkImage eye, std::uint32_t layer,
+                                    std::uint32_t width, std::uint32_t height) {
   Impl& w = *impl_;
   const VkImage dst = w.images[w.image];
   image_barrier(cmd, dst, 0, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  image_barrier(cmd, eye, layer, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  image_barrier(cmd, eye, layer, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT);
   const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
   const VkImageSubresourceRange whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   vkCmdClearColorImage(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &whole);
@@ -308,11 +303,12 @@ void SpectatorWindow::record_mirror(VkCommandBuffer cmd, VkImage eye, std::uint3
   blit.dstOffsets[0] = {to.x, to.y, 0};
   blit.dstOffsets[1] = {to.x + std::int32_t(to.width), to.y + std::int32_t(to.height), 1};
   const bool same_size = to.width == width && to.height == height;
-  vkCmdBlitImage(cmd, eye, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
-                 same_size ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
-  image_barrier(cmd, eye, layer, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  vkCmdBlitImage(cmd, eye, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &blit, same_size ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+  image_barrier(cmd, eye, layer, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   image_barrier(cmd, dst, 0, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                 VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
                 VK_ACCESS_2_NONE);
@@ -348,9 +344,17 @@ void SpectatorWindow::present() {
     w.close("vkQueuePresentKHR failed: " + render::vk_result_name(r));
 }
 
-bool SpectatorWindow::is_open() const { return impl_->is_open; }
-const std::string& SpectatorWindow::message() const { return impl_->message; }
-std::uint64_t SpectatorWindow::frames_presented() const { return impl_->presented; }
-std::uint64_t SpectatorWindow::native_window() const { return std::uint64_t(impl_->window); }
+bool SpectatorWindow::is_open() const {
+  return impl_->is_open;
+}
+const std::string& SpectatorWindow::message() const {
+  return impl_->message;
+}
+std::uint64_t SpectatorWindow::frames_presented() const {
+  return impl_->presented;
+}
+std::uint64_t SpectatorWindow::native_window() const {
+  return std::uint64_t(impl_->window);
+}
 
 }  // namespace wifixr::app

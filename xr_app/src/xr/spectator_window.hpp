@@ -51,7 +51,8 @@ class SpectatorWindow {
   /// queue; `frames_in_flight` is the FrameRing's. Errors: no X display, no surface support on the
   /// queue family, no swapchain.
   static Result<std::unique_ptr<SpectatorWindow>> open(render::VulkanContext& ctx, std::uint32_t eye_width,
-                                                       std::uint32_t eye_height, std::uint32_t frames_in_flight);
+                                                       std::uint32_t eye_height,
+                                                       std::uint32_t frames_in_flight);
   ~SpectatorWindow();
   SpectatorWindow(const SpectatorWindow&) = delete;
   SpectatorWindow& operator=(const SpectatorWindow&) = delete;
