@@ -71,6 +71,7 @@ layout(set = PTF_SET, binding = PTF_BINDING, std140) uniform PtfBlock {
   vec4 channel_color[PTF_MAX_CHANNELS];
   PtfNetwork networks[PTF_MAX_NETWORKS];
   vec4 user[PTF_USER_VEC4S];  // user PTF parameters (macros named after them, see ptf_source.hpp)
+  vec4 clip_plane_enu;        // kept where dot(xyz, p) >= w; all zero keeps everything
 } ptf;
 
 #endif

@@ -184,6 +184,18 @@ PtfSample make_sample(const PtfParams& p, const WifiLayers& l, const glm::vec3& 
   return s;
 }
 
+namespace {
+// The ray parameters on the kept side of the clip plane (volume_march.glsl clip_plane_interval).
+glm::vec2 clip_interval(glm::vec4 plane, glm::vec3 eye, glm::vec3 dir) {
+  const glm::vec3 n(plane);
+  const float side = glm::dot(n, eye) - plane.w;
+  const float rate = glm::dot(n, dir);
+  if (std::abs(rate) < 1e-9f) return side >= 0.0f ? glm::vec2(0.0f, 1e30f) : glm::vec2(1e30f, 0.0f);
+  const float t = -side / rate;
+  return rate > 0.0f ? glm::vec2(std::max(t, 0.0f), 1e30f) : glm::vec2(0.0f, t);
+}
+}  // namespace
+
 std::vector<glm::vec4> cpu_reference_march(const PtfParams& p, const WifiLayers& l, const CpuView& v,
                                            std::uint32_t width, std::uint32_t height,
                                            const std::vector<float>& scene_depth) {
@@ -211,6 +223,9 @@ std::vector<glm::vec4> cpu_reference_march(const PtfParams& p, const WifiLayers&
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);
       }
+      const glm::vec2 kept = clip_interval(p.clip_plane_enu, v.eye_enu_m, dir);
+      t0 = std::max(t0, kept.x);
+      t1 = std::min(t1, kept.y);
       if (!(t0 < t1)) continue;
       glm::vec4 acc(0.0f);
       const int n = int(std::ceil((t1 - t0) / p.step_m));

@@ -98,6 +98,8 @@ Status validate_params(const PtfParams& p, const WifiLayers& l) {
   if (p.specular_on != 0 && !(p.specular_shininess > 0.0f))
     return fail("specular_shininess", "must be > 0, got " + num(p.specular_shininess));
   if (!finite(p.front_clip_m) || p.front_clip_m < 0.0f) return fail("front_clip_m", "must be >= 0 m");
+  for (int c = 0; c < 4; ++c)
+    if (!finite(p.clip_plane_enu[c])) return fail("clip_plane_enu", "must be finite");
   if (p.network_count > kMaxNetworks || std::size_t(p.network_count) > l.networks.size())
     return fail("networks", num(p.network_count) + " networks requested, " + num(double(l.networks.size())) +
                                 " in the layers, at most " + num(kMaxNetworks) + " supported");

@@ -23,6 +23,7 @@
 #include "render/frame_ring.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/slice_renderer.hpp"
 #include "render/view.hpp"
 #include "render/volume_renderer.hpp"
 #include "xr/stage_frame.hpp"
@@ -73,8 +74,8 @@ inline render::View stage_eye_view(const app::StageFrame& stage, glm::vec3 pos_s
                            fov, 0.05f * stage.scale);
 }
 
-/// Square eyes of `eye_px` rendered offline with the app's passes (scene, then volume; no
-/// overlay). One volume renderer, whose layers are swapped as the app swaps them
+/// Square eyes of `eye_px` rendered offline with the app's passes (scene, then the height slice
+/// when given, then volume; no overlay). One volume renderer, whose layers are swapped as the app swaps them
 /// (VolumeRenderer::set_layers). Holds `ctx`; the scene and layers must outlive it.
 class OfflineEyes {
  public:
@@ -82,6 +83,7 @@ class OfflineEyes {
               int eye_px)
       : scene_pass_(ctx, scene),
         volume_(render::VolumeRenderer::create(ctx, layers)),
+        slice_(ctx),
         target_(ctx, {std::uint32_t(eye_px), std::uint32_t(eye_px)}),
         frames_(ctx),
         shown_(&layers) {}
@@ -89,7 +91,8 @@ class OfflineEyes {
   /// RGBA8 pixels of `view` with `params`, drawing `layers` (default: those shown last); empty
   /// (and a test failure) when the volume renderer could not be made.
   std::vector<std::uint8_t> render(const render::View& view, const ptf::PtfParams& params,
-                                   const ptf::WifiLayers* layers = nullptr) {
+                                   const ptf::WifiLayers* layers = nullptr,
+                                   const render::SliceSettings* slice = nullptr) {
     EXPECT_TRUE(volume_.ok()) << (volume_.ok() ? "" : volume_.error().message());
     if (!volume_.ok()) return {};
     frames_.begin();
@@ -98,6 +101,7 @@ class OfflineEyes {
       shown_ = layers;
     }
     scene_pass_.record(frames_, view, target_.ref());
+    if (slice) slice_.record(frames_, view, target_.ref(), **volume_, params, *slice);  // as the app's
     (*volume_)->record(frames_, view, target_.ref(), params);
     frames_.submit();
     frames_.wait_all();
@@ -107,6 +111,7 @@ class OfflineEyes {
  private:
   render::SceneRenderer scene_pass_;
   Result<std::unique_ptr<render::VolumeRenderer>> volume_;
+  render::SliceRenderer slice_;
   render::OffscreenTarget target_;
   render::FrameRing frames_;
   const ptf::WifiLayers* shown_;

@@ -29,3 +29,9 @@ wifixr_test(volume_cli_tests
   LABELS e2e)
 add_dependencies(volume_cli_tests wifixr)
 target_compile_definitions(volume_cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
+
+# The height slice and the clip plane (issue 19): report-scale pixels, height, golden, every mode.
+wifixr_test(slice_clip_tests
+  SOURCES test_slice_clip.cpp
+  LIBS wifixr_volume_support wifixr_test_support
+  LABELS gpu)

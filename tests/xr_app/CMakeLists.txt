@@ -37,7 +37,7 @@ wifixr_app_test(xr_locomotion_tests
 
 # The in-VR panel: pointer geometry, PanelUi through synthetic ImGui input, probe values.
 wifixr_test(panel_tests
-  SOURCES test_panel.cpp test_panel_ptf.cpp test_planner_session.cpp
+  SOURCES test_panel.cpp test_panel_ptf.cpp test_planner_session.cpp test_slice_tab.cpp
   LIBS wifixr_app wifixr_test_support nlohmann_json::nlohmann_json
   LABELS unit)
 
@@ -71,3 +71,8 @@ add_test(NAME cli.bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/cli_bad_input
           ${_bad_input_sim})
 set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# The Slice tab on the simulator (issue 19): the clip plane and the height slice ticked by the laser.
+wifixr_app_test(xr_slice_tests
+  SOURCES test_xr_slice.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)

@@ -1,6 +1,7 @@
 // @brief `wifixr render`: one headless frame of a scene to PNG.
 #include <cmath>
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -72,7 +73,9 @@ struct VolumeArgs {
   float front_clip = std::numeric_limits<float>::quiet_NaN(),
         threshold = std::numeric_limits<float>::quiet_NaN();
   bool same_channel = false;
-  std::vector<std::string> ptf_params;  // --ptf-param NAME=VALUE for a user PTF
+  std::vector<std::string> ptf_params;                           // --ptf-param NAME=VALUE for a user PTF
+  float slice_height = std::numeric_limits<float>::quiet_NaN();  // --slice-height (issue 19)
+  std::string clip;                                              // --clip E,N,DX,DY
 };
 
 // `--ptf` names a user PTF file (docs/PTF_GUIDE.md) when it looks like a path; otherwise it is the mix list.
@@ -113,6 +116,26 @@ Status enable_networks(ptf::PtfParams& p, const ptf::WifiLayers& layers, const s
 Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
                            HeadlessShot& shot);
 
+// --slice-height: the Slice tab's height slice (strongest shown network); --clip E,N,DX,DY: the
+// vertical clip plane through (E, N) keeping the side (DX, DY) points to.
+Status setup_slice_and_clip(const VolumeArgs& v, HeadlessShot& shot) {
+  if (!std::isnan(v.slice_height)) {
+    shot.slice.on = true;
+    shot.slice.height_m = v.slice_height;
+  }
+  if (v.clip.empty()) return Ok{};
+  const auto n = parse_number_list(v.clip, 4, 4);
+  const char* expected =
+      "expected E,N,DX,DY (ENU metres: a point on the plane, then the direction "
+      "of the side kept), got '";
+  if (!n) return fail("--clip", expected + v.clip + "'");
+  const glm::dvec2 d((*n)[2], (*n)[3]);
+  if (!(glm::length(d) > 1e-9)) return fail("--clip", "the direction DX,DY must not be zero");
+  const glm::dvec2 u = glm::normalize(d);
+  shot.ptf.clip_plane_enu = glm::vec4(float(u.x), float(u.y), 0.0f, float(u.x * (*n)[0] + u.y * (*n)[1]));
+  return Ok{};
+}
+
 // Builds the volume part of a shot: layers (baked file or analytic), then PTF settings.
 Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
                     HeadlessShot& shot) {
@@ -144,17 +167,19 @@ Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLa
     if (v.volume == "auto") {
       // A volume option with no volume to apply it to was once ignored without a word (even
       // --ptf naming a missing file rendered and exited 0).
-      const char* given = !v.ptf_list.empty()        ? "--ptf"
-                          : !v.ptf_params.empty()    ? "--ptf-param"
-                          : !v.networks.empty()      ? "--networks"
-                          : !v.analytic.empty()      ? "--analytic"
-                          : !v.difference.empty()    ? "--difference"
-                          : !std::isnan(v.iso)       ? "--iso"
-                          : !std::isnan(v.width)     ? "--iso-width"
-                          : !std::isnan(v.falloff)   ? "--falloff"
-                          : !std::isnan(v.step)      ? "--step"
-                          : !std::isnan(v.threshold) ? "--threshold"
-                                                     : nullptr;
+      const char* given = !v.ptf_list.empty()           ? "--ptf"
+                          : !v.ptf_params.empty()       ? "--ptf-param"
+                          : !v.networks.empty()         ? "--networks"
+                          : !v.analytic.empty()         ? "--analytic"
+                          : !v.difference.empty()       ? "--difference"
+                          : !std::isnan(v.iso)          ? "--iso"
+                          : !std::isnan(v.width)        ? "--iso-width"
+                          : !std::isnan(v.falloff)      ? "--falloff"
+                          : !std::isnan(v.step)         ? "--step"
+                          : !std::isnan(v.threshold)    ? "--threshold"
+                          : !std::isnan(v.slice_height) ? "--slice-height"
+                          : !v.clip.empty()             ? "--clip"
+                                                        : nullptr;
       if (given)
         return fail(given,
                     "the scene names no baked layers, so there is no WiFi volume to apply it to; add "
@@ -224,6 +249,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     shot.ptf.network_b = b;
   }
   WIFIXR_TRY(enable_networks(shot.ptf, layers, v.networks));
+  WIFIXR_TRY(setup_slice_and_clip(v, shot));
   if (auto s = ptf::check_covers(layers, glm::vec2(scene.map.corners_enu_m[0]),
                                  glm::vec2(scene.map.corners_enu_m[2]), layers.cell_m);
       !s.ok())
@@ -330,6 +356,13 @@ const CommandRegistrar kRender{CommandSpec{
                      "Analytic PTF: none, threshold, strongest, not-strongest, difference");
       sub.add_option("--threshold", v.threshold, "Threshold highlight level, dBm");
       sub.add_option("--difference", v.difference, "Difference of two networks A,B (indices)");
+      sub.add_option("--slice-height", v.slice_height,
+                     "Height slice this many metres above the ground, coloured by the strongest shown "
+                     "network's dBm on the report's scale")
+          ->check(CLI::Range(0.0f, render::kSliceMaxHeightM));
+      sub.add_option("--clip", v.clip,
+                     "Vertical clip plane E,N,DX,DY: hides the volume on the side of the plane through "
+                     "(E, N) that (DX, DY) points away from");
       return [args] { return run_render(*args); };
     }}};
 

@@ -29,6 +29,7 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
     render::SceneRenderer renderer(*ctx, scene);
     render::FrameRing frames(*ctx);
     std::unique_ptr<render::VolumeRenderer> volume;
+    std::unique_ptr<render::SliceRenderer> slice;
     const ptf::WifiLayers* volume_layers = nullptr;
     for (const auto& shot : shots) {
       if (shot.layers && shot.layers != volume_layers) {
@@ -47,6 +48,10 @@ Status render_shots(const assets::Scene& scene, const std::vector<HeadlessShot>&
         volume->use_builtin_ptf(frames);
       }
       renderer.record(frames, view, target.ref(), shot.passes);
+      if (shot.layers && shot.slice.on) {
+        if (!slice) slice = std::make_unique<render::SliceRenderer>(*ctx);
+        slice->record(frames, view, target.ref(), *volume, shot.ptf, shot.slice);
+      }
       if (shot.layers) volume->record(frames, view, target.ref(), shot.ptf, shot.march);
       frames.submit();
       frames.wait_all();

@@ -10,6 +10,7 @@
 #include "ptf/ptf_params.hpp"
 #include "ptf/wifi_layers.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/slice_renderer.hpp"
 #include "render/volume_renderer.hpp"
 
 namespace wifixr::app {
@@ -28,6 +29,8 @@ struct HeadlessShot {
   render::MarchMode march = render::MarchMode::kShells;
   /// User PTF drawn instead of the built-in (its parameter values already in `ptf.user`).
   std::optional<ptf::CompiledPtf> user_ptf;
+  /// Height slice over `layers` (drawn before the volume when `slice.on`).
+  render::SliceSettings slice;
 };
 
 /// Renders each shot of `scene` on a standalone (headless) Vulkan device and writes PNGs

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "assets/analysis/rssi_scale.hpp"
 #include "assets/report_page.hpp"  // generated from report_page.html
 #include "common/panic.hpp"
 #include "common/read_file.hpp"
@@ -181,11 +182,10 @@ MapPlot strongest_plot(const BakedLayers& L, const Metrics& m, const std::vector
 
 MapPlot best_rssi_plot(const BakedLayers& L, const Metrics& m, const Requirements& r) {
   MapPlot p = empty_plot(L, "Strongest signal", "RSSI of the strongest network per cell");
-  const double lo = -100.0, hi = -30.0;
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
-    if (m.strongest[c] >= 0) p.cells[c] = scale_colour((m.best_dbm[c] - lo) / (hi - lo), 170);
+    if (m.strongest[c] >= 0) p.cells[c] = rssi_colour(m.best_dbm[c], 170);
   }
-  p.colour_bar = ColourBar{lo, hi, "dBm", r.covered_dbm(), "coverage"};
+  p.colour_bar = ColourBar{kRssiScaleLoDbm, kRssiScaleHiDbm, "dBm", r.covered_dbm(), "coverage"};
   return p;
 }
 

@@ -111,6 +111,10 @@ struct PtfParams {
   glm::vec4 channel_color[kMaxChannels]{};
   PtfNetwork networks[kMaxNetworks]{};
   glm::vec4 user[kUserVec4s]{};  ///< user PTF parameters (ptf_source.hpp: slots, macros)
+  /// Clip plane (ENU metres): the volume is kept where dot(xyz, p) ≥ w and hidden elsewhere, in
+  /// every march mode. xyz is a unit normal pointing into the kept side (the slice tab's planes
+  /// are vertical: z = 0); all zero (the default) keeps everything.
+  glm::vec4 clip_plane_enu{0.0f};
 
   [[nodiscard]] bool network_shown(int i) const {
     if (i < 0 || i >= network_count || networks[i].enabled == 0) return false;
@@ -145,7 +149,8 @@ static_assert(offsetof(PtfParams, mask_polygon_enu_m) == 208);
 static_assert(offsetof(PtfParams, channel_color) == 336);
 static_assert(offsetof(PtfParams, networks) == 592);
 static_assert(offsetof(PtfParams, user) == 848);
-static_assert(sizeof(PtfParams) == 1104);
+static_assert(offsetof(PtfParams, clip_plane_enu) == 1104);
+static_assert(sizeof(PtfParams) == 1120);
 
 /// The paper's Table 1 columns.
 enum class PtfMix { kBase, kSpecular, kSilhouette, kSpecularSilhouette, kIntersection, kAll };

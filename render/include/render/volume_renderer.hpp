@@ -187,6 +187,11 @@ class VolumeRenderer {
   [[nodiscard]] Status check(const ptf::PtfParams& params) const;
 
   [[nodiscard]] const ptf::WifiLayers& layers() const { return layers_; }
+  /// The field image the march samples (RGBA32F array: packed_layers() layers of values, four
+  /// networks each, then as many of confidence; SHADER_READ_ONLY_OPTIMAL), for passes that show
+  /// the same field (SliceRenderer). Bind it per frame: set_layers replaces it.
+  [[nodiscard]] VkImageView field_view() const { return field_.view(); }
+  [[nodiscard]] std::uint32_t packed_layers() const { return packed_layers_; }
 
   /// Whether the built-in PTF's feature variant for `params` in `mode` for `views` views is built
   /// (record() then draws with it).

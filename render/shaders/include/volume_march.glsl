@@ -429,6 +429,19 @@ vec4 march_floor(float t0) {
   return vec4(c * 0.05, 0.05);
 }
 
+// The ray parameters [x, y] on the kept side of ptf.clip_plane_enu (dot(n, p) >= w; all of the
+// ray when the plane is unset). Applied in every mode before the march, so the shells' interval,
+// the floor's entry and the marches all start and stop at the plane. CPU mirror: clip_interval
+// in ptf_reference.cpp.
+vec2 clip_plane_interval(vec3 eye, vec3 dir) {
+  vec3 n = ptf.clip_plane_enu.xyz;
+  float side = dot(n, eye) - ptf.clip_plane_enu.w;  // >= 0: the eye is on the kept side
+  float rate = dot(n, dir);
+  if (abs(rate) < 1e-9) return side >= 0.0 ? vec2(0.0, 1e30) : vec2(1e30, 0.0);
+  float t = -side / rate;
+  return rate > 0.0 ? vec2(max(t, 0.0), 1e30) : vec2(0.0, t);
+}
+
 // Premultiplied volume colour for one pixel centre (pixel coordinates, row 0 at the top) of
 // view `view`: the ray, and with it every view-dependent PTF term, starts at that eye.
 vec4 march_pixel(vec2 frag, int view) {
@@ -452,6 +465,9 @@ vec4 march_pixel(vec2 frag, int view) {
     t0 = max(t0, min(ta, tb));
     t1 = min(t1, max(ta, tb));
   }
+  vec2 kept = clip_plane_interval(g_eye, g_dir);
+  t0 = max(t0, kept.x);
+  t1 = min(t1, kept.y);
   if (MARCH_MODE == 3) {  // only where the band shells' pre-pass saw the ray meet a shell
     vec2 shell = texelFetch(shell_interval, ivec3(frag, view), 0).xy;
     t0 = max(t0, shell.x);

@@ -31,6 +31,7 @@ PanelController::PanelController(render::VulkanContext& ctx, VkFormat color_form
       overlay_(ctx, ui_.context(), {std::uint32_t(kAtlasPx.x), std::uint32_t(kAtlasPx.y)}, color_format,
                depth_format, frames_in_flight) {
   if (planner_) ui_.set_planner_tab(&planner_tab_);
+  ui_.set_slice_tab(&slice_tab_);
 }
 
 void PanelController::add_markers(glm::vec3 head_enu, float ground_z_m, const ptf::PtfParams& params) {
@@ -72,6 +73,10 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
   probe_.reset();
   on_panel_ = false;
   const glm::vec3 head_enu = enu(stage, in.head_position);
+  const glm::vec3 view_enu =
+      enu(stage, in.head_position + in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f));
+  slice_tab_.set_head(head_enu, view_enu - head_enu, stage.scale);
+  params.clip_plane_enu = slice_tab_.clip_plane();
   if (planner_ && planner_tab_.markers_shown() && planner_->ready())
     add_markers(head_enu, params.ground_z_m, params);
   if (!shown_) return;
@@ -96,7 +101,9 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
     }
   }
   if (probe_) planner_tab_.set_probe_point(probe_->point_enu_m);
+  if (probe_) slice_tab_.set_probe_point(probe_->point_enu_m);
   draw_ = ui_.frame(dt_s, pointer, true, params, layers_, probe_ ? &*probe_ : nullptr);
+  params.clip_plane_enu = slice_tab_.clip_plane();  // a click this frame applies this frame
 
   // Panel quad (textured from the atlas's panel rectangle).
   const glm::vec3 tl = placement_.top_left();

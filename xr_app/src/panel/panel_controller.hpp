@@ -17,6 +17,9 @@
 // ground with a square head in the network's colour (at least the AP's height, and kept a few
 // degrees tall at any distance) and a translucent ground disc of the position's 1σ radius
 // (at least 1 m).
+//
+// The Slice tab (panel_slice_tab.hpp) is always there; its clip plane goes into the params in
+// update() every frame, so it stays in force while the UI is hidden.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +30,7 @@
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_slice_tab.hpp"
 #include "panel/panel_ui.hpp"
 #include "panel/planner_session.hpp"
 #include "panel/pointer.hpp"
@@ -63,6 +67,9 @@ class PanelController {
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
   [[nodiscard]] PlannerTab& planner_tab() { return planner_tab_; }
+  /// The Slice tab: the height slice's settings for the frame's passes, the clip plane that
+  /// update() writes into the params every frame (UI shown or not).
+  [[nodiscard]] SliceTab& slice_tab() { return slice_tab_; }
 
  private:
   const ptf::WifiLayers& layers_;
@@ -71,6 +78,7 @@ class PanelController {
   PanelUi ui_;
   PlannerSession* planner_;
   PlannerTab planner_tab_;
+  SliceTab slice_tab_;
   render::OverlayRenderer overlay_;
   bool shown_ = false;
   bool on_panel_ = false;

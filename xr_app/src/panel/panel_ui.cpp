@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_slice_tab.hpp"
 
 namespace wifixr::app {
 
@@ -216,6 +217,14 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       track("tab_planner");
       if (planner) {
         planner_tab_->draw([this](const char* id) { track(id); });
+        ImGui::EndTabItem();
+      }
+    }
+    if (slice_tab_) {  // after the Planner tab: the tabs before keep their places
+      const bool slice = ImGui::BeginTabItem("Slice");
+      track("tab_slice");
+      if (slice) {
+        slice_tab_->draw([this](const char* id) { track(id); }, p, layers);
         ImGui::EndTabItem();
       }
     }

@@ -23,6 +23,7 @@
 #include "panel/planner_session.hpp"
 #include "render/frame_ring.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/slice_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "stage_frame.hpp"
@@ -46,6 +47,7 @@ struct LiveSession {
   std::unique_ptr<XrInput> input;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::VolumeRenderer> volume_renderer;
+  std::unique_ptr<render::SliceRenderer> slice;  ///< the Slice tab's height slice (issue 19)
   std::unique_ptr<render::FrameRing> frames;
   std::unique_ptr<SceneUserPtf> user_ptf;  ///< user PTF hook (issue 7): null unless the scene names one
   std::unique_ptr<PanelController> panel;

@@ -122,6 +122,7 @@ Status Walkthrough::create_renderers(LiveSession& live) {
   auto volume_renderer = render::VolumeRenderer::create(ctx, volume_.layers, vo);
   if (!volume_renderer.ok()) return xr_fail(volume_renderer.error().message());
   live.volume_renderer = std::move(volume_renderer).value();
+  live.slice = std::make_unique<render::SliceRenderer>(ctx, color_format, VK_FORMAT_D32_SFLOAT);
   live.frames = std::make_unique<render::FrameRing>(ctx, 2);
   live.panel = std::make_unique<PanelController>(ctx, color_format, VK_FORMAT_D32_SFLOAT,
                                                  live.frames->frames_in_flight(), volume_.layers, buildings_,
