@@ -30,8 +30,9 @@ wifixr_test(volume_cli_tests
 add_dependencies(volume_cli_tests wifixr)
 target_compile_definitions(volume_cli_tests PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>")
 
-# The height slice and the clip plane (issue 19): report-scale pixels, height, golden, every mode.
-wifixr_test(slice_clip_tests
+# The height slice and the clip plane (issue 19): report-scale pixels, height, golden, every mode,
+# multiview. One process: each case alone paid ~2.5 s of device and pipeline set-up (CI time).
+wifixr_test(slice_clip_tests ONE_PROCESS
   SOURCES test_slice_clip.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)

@@ -5,11 +5,14 @@
 // as it was, and the clipped marches agree with the clipped reference march.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <limits>
+#include <span>
 
 #include "assets/analysis/rssi_scale.hpp"
 #include "golden_image.hpp"
@@ -256,4 +259,40 @@ TEST_F(SliceClip, ClippedMarchesMatchTheClippedReference) {
     (void)assets::write_png(dir / "clip_shells.actual.png", shells);
     (void)assets::write_png(dir / "clip_shells.reference.png", reference);
   }
+}
+
+// Both eyes in one multiview pass give the per-view pixels (views from high above so that the
+// slice's quad lies wholly inside both: lavapipe mis-renders clipped primitives under multiview,
+// see test_multiview.cpp), and the eyes differ.
+TEST_F(SliceClip, MultiviewSliceEqualsOnePassPerEye) {
+  const glm::vec3 centre(0.0f, -150.0f, 150.0f);
+  const auto look = render::look_at_view(centre, {0.0f, 0.0f, 0.0f}, render::symmetric_fov(60.0f, 1.25f));
+  const glm::mat3 R_view_enu(look.T_view_enu);
+  const glm::vec3 right = glm::transpose(R_view_enu) * glm::vec3(1, 0, 0);
+  const glm::quat q = glm::quat_cast(glm::transpose(R_view_enu));
+  const std::array<render::View, 2> views = {
+      render::make_view(centre - 0.032f * right, q, {-0.70f, 0.60f, 0.55f, -0.60f}),
+      render::make_view(centre + 0.032f * right, q, {-0.60f, 0.70f, 0.55f, -0.60f})};
+  render::SliceSettings s;
+  s.on = true;
+  std::array<assets::Rgba8Image, 2> per_view;
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    render::OffscreenTarget target(ctx(), kSize);
+    frames_->begin();
+    scene_->record(*frames_, views[eye], target.ref());
+    slice_->record(*frames_, views[eye], target.ref(), *volume_, params_, s);
+    frames_->submit();
+    frames_->wait_all();
+    per_view[eye] = target.read_color();
+  }
+  render::OffscreenTarget stereo(ctx(), kSize, 2);
+  frames_->begin();
+  scene_->record(*frames_, std::span<const render::View>(views), stereo.ref());
+  slice_->record(*frames_, std::span<const render::View>(views), stereo.ref(), *volume_, params_, s);
+  frames_->submit();
+  frames_->wait_all();
+  for (std::uint32_t eye = 0; eye < 2; ++eye)
+    EXPECT_EQ(pixels_differing(stereo.read_color(eye), per_view[eye], 0, int(kSize.width)), 0u)
+        << "eye " << eye;
+  EXPECT_GT(pixels_differing(per_view[0], per_view[1], 0, int(kSize.width)), std::size_t(kSize.width));
 }
