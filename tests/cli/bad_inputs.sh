@@ -163,9 +163,10 @@ check 2 "re-bake them for this scene" -- render --scene in/scene/aus_scene.json 
 check 1 "re-bake them for this scene" -- report --scene in/scene/aus_scene.json --no-snapshots --out scratch/aus_report
 # 11. Non-finite numbers in options fell back to defaults or rendered a blank sky.
 check 2 "--eye-pos must be x,y,z" -- render --scene "$scene" --size 16x16 --out scratch/n.png --eye-pos nan,0,10
-for opt in --fov --iso --iso-width --falloff --step --box-top --box-bottom --front-clip --threshold; do
+for opt in --fov --iso --iso-width --falloff --step --box-top --box-bottom --front-clip --threshold --slice-height; do
   check 2 "$opt: expected a finite number, got 'nan'" -- render --scene "$scene" --size 16x16 --out scratch/n.png $opt nan
 done
+check 2 "--clip: expected E,N,DX,DY" -- render --scene "$scene" --size 16x16 --synthetic-networks --out scratch/n.png --clip nan,0,1,0
 check 2 "--smoothing: expected a finite number, got 'inf'" -- bake "$survey" --out scratch/n.wfl --smoothing inf
 check 2 "--storey-m: expected a finite number, got '1e999'" -- import-campus --geojson in/b.geojson --out scratch/imp --storey-m 1e999
 check 2 "--cell: expected a positive length" -- bake "$survey" --out scratch/n.wfl --cell nan
@@ -245,9 +246,10 @@ done
 # --- Generated: bad numbers x number options ----------------------------------------------------
 # (Numbers that parse make render draw a frame, ~0.5 s each: those run for two options only.)
 for v in nan inf -inf 1e999 abc "" 0x10; do
-  for opt in --fov --iso --iso-width --falloff --step --box-top --box-bottom --front-clip --threshold; do
+  for opt in --fov --iso --iso-width --falloff --step --box-top --box-bottom --front-clip --threshold --slice-height; do
     any -- render --scene "$scene" --size 8x8 --volume none --out scratch/num.png $opt "$v"
   done
+  any -- render --scene "$scene" --size 8x8 --synthetic-networks --out scratch/num.png --clip "$v,0,1,0"
 done
 for v in -1 0 1e308 " 3"; do
   any -- render --scene "$scene" --size 8x8 --synthetic-networks --out scratch/num.png --step "$v"

@@ -166,3 +166,25 @@ TEST_F(CliRender, InputsAreNeverModified) {
   ASSERT_EQ(render().exit_code, 0);
   EXPECT_EQ(read_all(dir_ / "scene.json") + read_all(dir_ / "trees.csv"), before);
 }
+
+// `--slice-height` draws the Slice tab's height slice and `--clip` the clip plane (issue 19):
+// each changes the image; a bad plane or a slice without a volume is a usage error naming it.
+TEST_F(CliRender, SliceHeightAndClipChangeTheImage) {
+  const fs::path plain = dir_ / "plain.png", sliced = dir_ / "sliced.png";
+  ASSERT_EQ(render("--synthetic-networks").exit_code, 0);
+  fs::rename(out_, plain);
+  const CliRun s = render("--synthetic-networks --slice-height 2 --clip 0,0,1,0");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  fs::rename(out_, sliced);
+  auto a = wifixr::assets::load_image(plain), b = wifixr::assets::load_image(sliced);
+  ASSERT_TRUE(a.ok() && b.ok());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a->pixels.size(); ++i) differing += a->pixels[i] != b->pixels[i];
+  EXPECT_GT(differing, a->pixels.size() / 10);
+  const CliRun bad = render("--synthetic-networks --clip 0,0,0,0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--clip"), std::string::npos) << bad.output;
+  const CliRun no_volume = render("--slice-height 2");
+  EXPECT_EQ(no_volume.exit_code, 2);
+  EXPECT_NE(no_volume.output.find("--slice-height"), std::string::npos) << no_volume.output;
+}

@@ -299,7 +299,7 @@ TEST_F(XrSlice, TickingTheSliceDrawsTheReportColourAtTheFloorHeight) {
       const float lin = s.opacity * srgb_to_linear(ramp[std::size_t(ch)] / 255.0f) +
                         (1.0f - s.opacity) * srgb_to_linear(under[i * 4 + std::size_t(ch)] / 255.0f);
       const int want = to_srgb8(lin);
-      EXPECT_NEAR(int(cap.px[i * 3 + std::size_t(ch)]), want, 4)
+      EXPECT_NEAR(int(cap.px[i * 3 + std::size_t(ch)]), want, 2)
           << "eye " << eye << " pixel " << px.x << "," << px.y << " channel " << ch << ": " << dbm << " dBm";
     }
   }
