@@ -296,3 +296,45 @@ TEST_F(SliceClip, MultiviewSliceEqualsOnePassPerEye) {
         << "eye " << eye;
   EXPECT_GT(pixels_differing(per_view[0], per_view[1], 0, int(kSize.width)), std::size_t(kSize.width));
 }
+
+// With the volume's confidence mask (hide), the slice leaves out what the volume hides: the
+// western half has no confidence, so there the picture is the scene's; the east is the slice.
+TEST_F(SliceClip, SliceHidesWhatTheConfidenceMaskHides) {
+  ptf::WifiLayers masked = layers_;
+  for (auto& n : masked.networks) {
+    n.confidence.assign(n.values_dbm.size(), 1.0f);
+    for (std::uint32_t j = 0; j < masked.ny; ++j)
+      for (std::uint32_t i = 0; i < masked.nx; ++i)
+        if (masked.origin_enu_m.x + float(i) * masked.cell_m < 0.0f) n.confidence[j * masked.nx + i] = 0.0f;
+  }
+  ASSERT_TRUE(volume_->set_layers(*frames_, masked).ok());  // recorded into the next frame's copies
+  ptf::PtfParams p = params_;
+  p.mask_mode = std::int32_t(ptf::MaskMode::kConfidence);
+  p.mask_action = std::int32_t(ptf::MaskAction::kHide);
+  p.mask_confidence_min = 0.5f;
+  const render::View v = view({0.0f, -20.0f, 110.0f}, {0.0f, 0.0f, 0.0f});
+  const auto scene_only = render(v, p, render::SliceSettings{}, std::nullopt).color;
+  const auto sliced = render(v, p, opaque_slice(1.5f), std::nullopt).color;
+  int west = 0, east = 0;
+  for (int row = 4; row < int(kSize.height); row += 8)
+    for (int col = 4; col < int(kSize.width); col += 8) {
+      glm::vec3 dir;
+      pixel_ray(v, col, row, kSize, dir);
+      const glm::vec3 hit = v.eye_enu_m + (1.5f - v.eye_enu_m.z) / dir.z * dir;
+      if (std::abs(hit.y) > 45.0f || std::abs(hit.x) > 45.0f || std::abs(hit.x) < 4.0f || hit.x > 18.0f)
+        continue;
+      const std::size_t i = (std::size_t(row) * kSize.width + std::size_t(col)) * 4;
+      bool same = true;
+      for (int c = 0; c < 3; ++c)
+        same = same && sliced.pixels[i + std::size_t(c)] == scene_only.pixels[i + std::size_t(c)];
+      if (hit.x < 0.0f) {
+        EXPECT_TRUE(same) << "pixel " << col << "," << row << ": the slice shows where the mask hides";
+        ++west;
+      } else {
+        EXPECT_FALSE(same) << "pixel " << col << "," << row;
+        ++east;
+      }
+    }
+  EXPECT_GT(west, 20);
+  EXPECT_GT(east, 3);
+}
