@@ -33,6 +33,29 @@ RenderTargetRef OffscreenTarget::ref() const {
                          extent_,      layers_,       extent_};
 }
 
+void record_layer_readback(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, std::uint32_t layer,
+                           std::uint32_t layer_count, VkExtent2D extent, VkImageLayout layout,
+                           VkPipelineStageFlags2 stage, VkAccessFlags2 access, VkBuffer buffer) {
+  transition_image(cmd, image, aspect, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
+                   VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, 1, layer_count);
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {aspect, 0, layer, 1};
+  copy.imageExtent = {extent.width, extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &copy);
+  transition_image(cmd, image, aspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+                   VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access, 1,
+                   layer_count);
+  VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  host.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &host;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 namespace {
 
 // Copies one layer of a single-mip image in `layout` to a host buffer (the image goes back to `layout`).
@@ -43,24 +66,8 @@ Buffer read_image(VulkanContext& ctx, const Image& image, std::uint32_t layer, V
   Buffer buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    transition_image(cmd, image.get(), image.aspect(), layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage,
-                     access, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, 1, layers);
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {image.aspect(), 0, layer, 1};
-    copy.imageExtent = {image.desc().extent.width, image.desc().extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.get(), 1, &copy);
-    transition_image(cmd, image.get(), image.aspect(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
-                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access, 1,
-                     layers);
-    VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    host.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &host;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    record_layer_readback(cmd, image.get(), image.aspect(), layer, layers, image.desc().extent, layout, stage,
+                          access, buffer.get());
   });
   return buffer;
 }

@@ -27,7 +27,7 @@ wifixr_app_test(render_scale_tests
   LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 wifixr_test(locomotion_tests
-  SOURCES test_locomotion.cpp
+  SOURCES test_locomotion.cpp test_world_grab.cpp test_user_settings.cpp
   LIBS wifixr_app wifixr_test_support
   LABELS unit)
 
@@ -71,3 +71,8 @@ add_test(NAME cli.bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/cli_bad_input
           ${_bad_input_sim})
 set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# Comfort (vignette), world grab, user settings and the screenshot button on the simulator.
+wifixr_app_test(xr_comfort_tests
+  SOURCES test_xr_comfort.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)

@@ -49,6 +49,7 @@ void Locomotion::trace_arc(const LocomotionInput& in) {
 }
 
 void Locomotion::update(const LocomotionInput& in) {
+  motion_ = {};
   if (in.reset_pressed) {
     stage_ = start_;
     saved_.reset();
@@ -67,6 +68,12 @@ void Locomotion::update(const LocomotionInput& in) {
       stage_.origin_enu_m = campus_centre_enu_ - stage_.R_enu_stage() * (table * stage_.scale);
     }
   }
+  if (grab_.update(in.grab, stage_, 1.0f, settings_.tabletop_factor)) {
+    arc_.clear();
+    target_.reset();
+    was_aiming_ = false;  // a teleport aimed before the grab does not fire on release
+    return;
+  }
   if (tabletop()) {  // the model on the table does not walk
     arc_.clear();
     target_.reset();
@@ -79,11 +86,13 @@ void Locomotion::update(const LocomotionInput& in) {
   const glm::vec3 forward_stage(-s, 0.0f, -c), right_stage(c, 0.0f, -s);
   const glm::vec3 step_stage =
       (forward_stage * in.move.y + right_stage * in.move.x) * settings_.walk_speed_mps * in.dt_s;
-  stage_.origin_enu_m += stage_.R_enu_stage() * step_stage;  // stage metres are campus metres here
+  stage_.origin_enu_m += stage_.R_enu_stage() * (step_stage * stage_.scale);
+  motion_.linear_mps = glm::length(in.move) * settings_.walk_speed_mps;
 
   // Turning: snap on a deflection past 0.7 (re-armed below 0.3), or smooth.
   if (settings_.smooth_turn) {
     turn_about_head(-in.turn.x * glm::radians(settings_.smooth_turn_deg_per_s) * in.dt_s, in.head_stage);
+    motion_.angular_dps = std::abs(in.turn.x) * settings_.smooth_turn_deg_per_s;
   } else if (turn_armed_ && std::abs(in.turn.x) > 0.7f) {
     turn_about_head(
         in.turn.x > 0 ? -glm::radians(settings_.snap_turn_deg) : glm::radians(settings_.snap_turn_deg),
@@ -96,6 +105,7 @@ void Locomotion::update(const LocomotionInput& in) {
   // Fly up/down with the right stick's y; never below the ground.
   stage_.origin_enu_m.z = std::clamp(stage_.origin_enu_m.z + in.turn.y * settings_.fly_speed_mps * in.dt_s,
                                      0.0f, settings_.max_altitude_m);
+  motion_.linear_mps += std::abs(in.turn.y) * settings_.fly_speed_mps;
 
   // Teleport: aim while held, jump on release to a valid ground spot (feet there, floor on the ground).
   if (in.teleport_aiming) {
@@ -103,8 +113,10 @@ void Locomotion::update(const LocomotionInput& in) {
   } else if (was_aiming_) {
     if (target_) {
       const glm::vec3 head_offset = stage_.R_enu_stage() * glm::vec3(in.head_stage.x, 0.0f, in.head_stage.z);
+      stage_.scale = 1.0f;
       stage_.origin_enu_m = *target_ - head_offset;
       stage_.origin_enu_m.z = 0.0f;
+      motion_.teleported = true;
     }
     arc_.clear();
     target_.reset();

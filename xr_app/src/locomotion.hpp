@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "assets/scene/height_field.hpp"
+#include "world_grab.hpp"
 #include "xr/stage_frame.hpp"
 
 namespace wifixr::app {
@@ -39,8 +40,22 @@ struct LocomotionInput {
   bool reset_pressed = false;
   glm::vec3 head_stage{0.0f, 1.65f, 0.0f};  ///< head position, STAGE space
   float head_yaw_stage_rad = 0.0f;          ///< head yaw about STAGE +y
+  GrabHands grab;                           ///< the grips (world_grab.hpp)
 };
 
+/// What this frame's update did to the user's view, for the comfort vignette and fade.
+struct LocomotionMotion {
+  float linear_mps = 0.0f;   ///< smooth walk + fly speed, stage metres per second
+  float angular_dps = 0.0f;  ///< smooth turn rate, degrees per second (snap turns: 0)
+  bool teleported = false;   ///< a teleport landed this frame
+};
+
+/// Order within update(): reset, tabletop toggle, world grab (while a grip is held it owns the
+/// frame: no walk, turn, fly or teleport; it works at any scale, on the table too, between 1:1
+/// and `tabletop_factor`), then (walking mode only) walk, turn, fly and teleport. Walking and
+/// flying speeds are stage metres per second (campus metres × scale). A teleport lands at 1:1
+/// wherever a grab had scaled the world. Tabletop's toggle back returns to the frame saved when
+/// it was entered (a grab on the table is forgotten); reset returns to the start at 1:1.
 class Locomotion {
  public:
   /// `buildings` (observed, may be null) rejects teleports into buildings; `campus_centre_enu`
@@ -57,6 +72,13 @@ class Locomotion {
   /// The arc's sample points (ENU), while aiming; for drawing.
   [[nodiscard]] const std::vector<glm::vec3>& teleport_arc() const { return arc_; }
   [[nodiscard]] const LocomotionSettings& settings() const { return settings_; }
+  /// Snap vs smooth turn and the snap angle (the user's comfort settings) may change between frames.
+  void set_turning(bool smooth, float snap_deg) {
+    settings_.smooth_turn = smooth;
+    settings_.snap_turn_deg = snap_deg;
+  }
+  [[nodiscard]] const LocomotionMotion& motion() const { return motion_; }
+  [[nodiscard]] bool grabbing() const { return grab_.active(); }
 
  private:
   void turn_about_head(float delta_rad, const glm::vec3& head_stage);
@@ -71,6 +93,8 @@ class Locomotion {
   bool was_aiming_ = false;
   std::optional<glm::vec3> target_;
   std::vector<glm::vec3> arc_;
+  WorldGrab grab_;
+  LocomotionMotion motion_;
 };
 
 }  // namespace wifixr::app

@@ -46,6 +46,15 @@ struct RenderTargetRef {
   }
 };
 
+/// Records the copy of mip 0, array layer `layer` of `image` (of `layer_count` layers, in `layout`
+/// after work at `stage`/`access`) into `buffer` from texel (0, 0): `extent` texels, rows tightly
+/// packed, row 0 at top. The image goes back to `layout`; a host barrier makes the buffer
+/// readable once the command buffer has completed. OffscreenTarget's readback and the
+/// walkthrough's screenshots (an eye's swapchain image) share it.
+void record_layer_readback(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, std::uint32_t layer,
+                           std::uint32_t layer_count, VkExtent2D extent, VkImageLayout layout,
+                           VkPipelineStageFlags2 stage, VkAccessFlags2 access, VkBuffer buffer);
+
 /// An owned colour (RGBA8 sRGB) + depth (D32 float, reversed Z) pair of any size and layer count
 /// (2 layers: a stereo target for multiview), with readback of one layer.
 class OffscreenTarget {

@@ -59,6 +59,8 @@ class PanelController {
 
   /// The scene's user PTF library for the panel's "PTF files" tab (observed; null: no tab).
   void set_ptf_library(ptf::PtfLibrary* library) { ui_.set_ptf_library(library); }
+  /// The "Comfort" tab (panel_comfort_tab.hpp; observed; null: no tab).
+  void set_comfort_tab(ComfortTab* tab) { ui_.set_comfort_tab(tab); }
 
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "panel/panel_comfort_tab.hpp"
 #include "panel/panel_planner_tab.hpp"
 
 namespace wifixr::app {
@@ -216,6 +217,14 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       track("tab_planner");
       if (planner) {
         planner_tab_->draw([this](const char* id) { track(id); });
+        ImGui::EndTabItem();
+      }
+    }
+    if (comfort_tab_) {
+      const bool comfort = ImGui::BeginTabItem("Comfort");
+      track("tab_comfort");
+      if (comfort) {
+        comfort_tab_->draw([this](const char* id) { track(id); });
         ImGui::EndTabItem();
       }
     }

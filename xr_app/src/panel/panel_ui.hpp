@@ -30,6 +30,7 @@ class PtfLibrary;
 namespace wifixr::app {
 
 class PlannerTab;
+class ComfortTab;
 
 inline constexpr glm::ivec2 kPanelPx{512, 512};
 inline constexpr glm::ivec2 kLabelPx{512, 192};
@@ -54,6 +55,9 @@ class PanelUi {
   /// Adds the "Planner" tab (panel_planner_tab.hpp; its widget ids join widget_rect's); observed,
   /// must outlive this; null removes it.
   void set_planner_tab(PlannerTab* tab) { planner_tab_ = tab; }
+  /// Adds the "Comfort" tab (panel_comfort_tab.hpp; widget ids "tab_comfort" and "comfort_*");
+  /// observed, must outlive this; null removes it.
+  void set_comfort_tab(ComfortTab* tab) { comfort_tab_ = tab; }
 
   /// One ImGui frame. `show_panel`: draw the panel window; `probe`: draw its label (or not).
   /// Returns the frame's draw data (owned by ImGui, valid until the next frame()).
@@ -90,6 +94,7 @@ class PanelUi {
   void track(const char* id);
   ImGuiContext* ctx_ = nullptr;
   PlannerTab* planner_tab_ = nullptr;
+  ComfortTab* comfort_tab_ = nullptr;
   std::map<std::string, WidgetRect> rects_;
   ptf::PtfLibrary* ptf_library_ = nullptr;
   std::map<std::string, std::string> texts_;  ///< widget_text()

@@ -4,6 +4,7 @@
 //   xr_program.cpp     lifecycle: runtime, Vulkan, session creation/teardown, session states
 //   xr_frame_loop.cpp  the frame loop: wait/begin/end frame, views, render passes, frame records
 //   xr_walk_input.cpp  input, locomotion and the panel/planner/user-PTF hooks of a frame
+//   xr_comfort.cpp     comfort (vignette, teleport fade), user settings, screenshots
 // The pieces it composes own their handles: XrRuntime (xr_instance.hpp), XrVulkan
 // (xr_vulkan.hpp), EyeSwapchains (xr_swapchains.hpp), XrInput (xr_input.hpp), FrameTrace.
 // Every OpenXR and Vulkan call made here returns its failure as a Result; the renderers (render/)
@@ -16,17 +17,22 @@
 #include <vector>
 
 #include "assets/scene/scene.hpp"
+#include "comfort.hpp"
 #include "frame_budget.hpp"
 #include "frame_trace.hpp"
 #include "locomotion.hpp"
+#include "panel/panel_comfort_tab.hpp"
 #include "panel/panel_controller.hpp"
 #include "panel/planner_session.hpp"
+#include "render/comfort_renderer.hpp"
 #include "render/frame_ring.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
+#include "screenshot.hpp"
 #include "stage_frame.hpp"
 #include "user_ptf.hpp"
+#include "user_settings.hpp"
 #include "xr_handles.hpp"
 #include "xr_input.hpp"
 #include "xr_instance.hpp"
@@ -49,6 +55,7 @@ struct LiveSession {
   std::unique_ptr<render::FrameRing> frames;
   std::unique_ptr<SceneUserPtf> user_ptf;  ///< user PTF hook (issue 7): null unless the scene names one
   std::unique_ptr<PanelController> panel;
+  std::unique_ptr<render::ComfortRenderer> comfort;  ///< vignette and fade, last in each eye
 };
 
 class Walkthrough {
@@ -87,6 +94,13 @@ class Walkthrough {
   void take_planner_layers();
   [[nodiscard]] glm::vec3 start_position_enu() const;
 
+  // xr_comfort.cpp: comfort, user settings, screenshots.
+  void load_user_settings();
+  /// After the panel's frame: saves and applies changed settings, takes a screenshot request.
+  void after_panel_update();
+  /// After the frame's submission: waits for it and writes a pending screenshot.
+  void write_pending_screenshot();
+
   const assets::Scene& scene_;
   XrRunOptions options_;
   XrRunReport report_;
@@ -103,6 +117,14 @@ class Walkthrough {
   std::uint64_t planner_outcomes_ = 0;
 
   FrameTrace trace_;
+  std::filesystem::path settings_path_;
+  bool settings_may_save_ = true;
+  ComfortTab comfort_tab_;  ///< lives across session re-creation
+  TeleportFade fade_;
+  render::ComfortShade shade_;  ///< this frame's vignette and fade
+  bool screenshot_wanted_ = false;
+  EyeScreenshot screenshot_;
+  glm::vec3 head_enu_{0.0f};   ///< this frame's head (screenshot names)
   FrameBudget budget_;         ///< `--render-scale auto`
   float render_scale_ = 1.0f;  ///< the scale frames are drawn at now
   float printed_scale_ = 1.0f;

@@ -146,10 +146,13 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
                                                          : std::span<const render::View>(&eye_views[s], 1);
     live.renderer->record(*live.frames, pass_views, target);
     if (options_.volume) live.volume_renderer->record(*live.frames, pass_views, target, volume_.params);
-    live.panel->record(*live.frames, pass_views, target);  // panel, pointer beam, probe label
+    live.panel->record(*live.frames, pass_views, target);            // panel, pointer beam, probe label
+    live.comfort->record(*live.frames, pass_views, target, shade_);  // last: over the panel too
+    if (screenshot_wanted_ && s == 0) screenshot_.record(*vulkan_->context, frame.cmd, target, 0);
     eyes.hand_back_depth(frame.cmd, target);
   }
   live.frames->submit();
+  write_pending_screenshot();
   WIFIXR_TRY(eyes.release());
   eyes.projection_views(views, render_scale_, runtime_->depth_layer, kNearM * stage_.scale, proj_views,
                         depth_infos);

@@ -52,6 +52,7 @@ Status XrInput::create_actions() {
   WIFIXR_TRY(make_action(set, "panel", "Show or hide the panel", XR_ACTION_TYPE_BOOLEAN_INPUT, panel_));
   WIFIXR_TRY(make_action(set, "point", "Pointer click", XR_ACTION_TYPE_BOOLEAN_INPUT, point_));
   WIFIXR_TRY(make_action(set, "aim", "Aim", XR_ACTION_TYPE_POSE_INPUT, aim_, hands_, 2));
+  WIFIXR_TRY(make_action(set, "grab", "Grab the world", XR_ACTION_TYPE_FLOAT_INPUT, grab_, hands_, 2));
   return Ok{};
 }
 
@@ -91,7 +92,9 @@ Status XrInput::suggest_bindings() {
                       {tabletop_, "/user/hand/left/input/x/click"},
                       {reset_, "/user/hand/left/input/y/click"},
                       {panel_, "/user/hand/left/input/menu/click"},
-                      {point_, "/user/hand/right/input/trigger/value"}}));
+                      {point_, "/user/hand/right/input/trigger/value"},
+                      {grab_, "/user/hand/left/input/squeeze/value"},
+                      {grab_, "/user/hand/right/input/squeeze/value"}}));
   WIFIXR_TRY(suggest("/interaction_profiles/valve/index_controller",
                      {aims[0],
                       aims[1],
@@ -101,7 +104,9 @@ Status XrInput::suggest_bindings() {
                       {tabletop_, "/user/hand/left/input/a/click"},
                       {reset_, "/user/hand/left/input/b/click"},
                       {panel_, "/user/hand/left/input/thumbstick/click"},
-                      {point_, "/user/hand/right/input/trigger/click"}}));
+                      {point_, "/user/hand/right/input/trigger/click"},
+                      {grab_, "/user/hand/left/input/squeeze/value"},
+                      {grab_, "/user/hand/right/input/squeeze/value"}}));
   WIFIXR_TRY(suggest("/interaction_profiles/htc/vive_controller",
                      {aims[0],
                       aims[1],
@@ -110,7 +115,8 @@ Status XrInput::suggest_bindings() {
                       {teleport_, "/user/hand/right/input/trackpad/click"},
                       {tabletop_, "/user/hand/left/input/menu/click"},
                       {panel_, "/user/hand/left/input/squeeze/click"},
-                      {point_, "/user/hand/right/input/trigger/click"}}));
+                      {point_, "/user/hand/right/input/trigger/click"},
+                      {grab_, "/user/hand/right/input/squeeze/click"}}));
   WIFIXR_TRY(suggest("/interaction_profiles/microsoft/motion_controller",
                      {aims[0],
                       aims[1],
@@ -119,7 +125,8 @@ Status XrInput::suggest_bindings() {
                       {teleport_, "/user/hand/right/input/trackpad/click"},
                       {tabletop_, "/user/hand/left/input/menu/click"},
                       {panel_, "/user/hand/left/input/squeeze/click"},
-                      {point_, "/user/hand/right/input/trigger/value"}}));
+                      {point_, "/user/hand/right/input/trigger/value"},
+                      {grab_, "/user/hand/right/input/squeeze/click"}}));
   return Ok{};
 }
 
@@ -164,6 +171,14 @@ Status XrInput::read_buttons(InputFrame& f) {
   WIFIXR_TRY(boolean(reset_, reset));
   WIFIXR_TRY(boolean(panel_, panel));
   WIFIXR_TRY(boolean(point_, f.point));
+  for (int h = 0; h < 2; ++h) {
+    XrActionStateGetInfo gi{XR_TYPE_ACTION_STATE_GET_INFO};
+    gi.action = grab_;
+    gi.subactionPath = hands_[h];
+    XrActionStateFloat s{XR_TYPE_ACTION_STATE_FLOAT};
+    XR_TRY(xrGetActionStateFloat(session_, &gi, &s));
+    f.grab[h] = s.isActive && s.currentState >= 0.5f;
+  }
   f.tabletop_pressed = tabletop && !tabletop_was_;
   f.reset_pressed = reset && !reset_was_;
   f.panel_pressed = panel && !panel_was_;

@@ -7,7 +7,11 @@
 //   teleport  boolean   right A (Vive: right trackpad click; simple: right select)
 //   tabletop  boolean   left X (Index: left A; Vive/simple/WMR: left menu)
 //   reset     boolean   left Y (Index: left B)
-//   aim       pose      both hands' aim poses (teleport arc, the panel's laser pointer)
+//   aim       pose      both hands' aim poses (teleport arc, the panel's laser pointer, the
+//                       hands' positions for world grab)
+//   grab      float     world grab, per hand (held at ≥ 0.5): squeeze value (Touch, Index),
+//                       right squeeze click only (Vive, WMR: the left grip is the panel's
+//                       button there, so one-handed grab only); none on the simple controller
 //   panel     boolean   show/hide the panel, pointer and probe: left menu (Touch), left thumbstick
 //                       click (Index), left grip (Vive, WMR), left select (simple)
 //   point     boolean   the pointer's "click": right trigger (Touch, Index, Vive, WMR), right
@@ -31,8 +35,9 @@ namespace wifixr::app {
 struct InputFrame {
   glm::vec2 move{0.0f}, turn{0.0f};
   bool teleport = false, tabletop_pressed = false, reset_pressed = false;
-  bool panel_pressed = false;  ///< the panel button went down this frame
-  bool point = false;          ///< the pointer's click (trigger) is held
+  bool panel_pressed = false;     ///< the panel button went down this frame
+  bool point = false;             ///< the pointer's click (trigger) is held
+  bool grab[2] = {false, false};  ///< each hand's grip is held (world grab; 0 left, 1 right)
   bool aim_valid[2] = {false, false};
   glm::vec3 aim_position[2]{};
   glm::quat aim_orientation[2]{glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f)};
@@ -64,7 +69,7 @@ class XrInput {
   ActionSetOwner set_;  ///< its actions die with it
   XrAction move_ = XR_NULL_HANDLE, turn_ = XR_NULL_HANDLE, teleport_ = XR_NULL_HANDLE,
            tabletop_ = XR_NULL_HANDLE, reset_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE,
-           panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE;
+           panel_ = XR_NULL_HANDLE, point_ = XR_NULL_HANDLE, grab_ = XR_NULL_HANDLE;
   XrPath hands_[2]{};
   SpaceOwner aim_space_[2];
   bool tabletop_was_ = false, reset_was_ = false, panel_was_ = false;

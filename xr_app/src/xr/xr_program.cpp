@@ -16,6 +16,7 @@ Walkthrough::Walkthrough(const assets::Scene& scene, const XrRunOptions& options
     : scene_(scene), options_(options), buildings_(scene.buildings), trace_(options.trace_path) {
   render_scale_ = options_.render_scale.automatic ? budget_.scale() : options_.render_scale.fixed;
   printed_scale_ = render_scale_;
+  load_user_settings();
 }
 
 Walkthrough::~Walkthrough() {
@@ -130,6 +131,8 @@ Status Walkthrough::create_renderers(LiveSession& live) {
       SceneUserPtf::create(scene_.manifest.user_ptf, default_ptf_values_file(),  // user PTF hook (issue 7)
                            !options_.ptf_in_frame);
   if (live.user_ptf) live.panel->set_ptf_library(&live.user_ptf->library());  // its "PTF files" tab
+  live.panel->set_comfort_tab(&comfort_tab_);
+  live.comfort = std::make_unique<render::ComfortRenderer>(ctx, color_format);
   return Ok{};
 }
 

@@ -88,8 +88,9 @@ Status EyeSwapchains::create_all(XrSession session, render::VulkanContext& ctx,
                                  const std::vector<XrViewConfigurationView>& views, bool depth_swapchain) {
   const std::size_t swapchains = multiview_ ? 1 : views.size();
   const std::uint32_t layers = multiview_ ? 2 : 1;
-  constexpr XrSwapchainUsageFlags color_usage =
-      XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
+  constexpr XrSwapchainUsageFlags color_usage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT |
+                                                XR_SWAPCHAIN_USAGE_SAMPLED_BIT |
+                                                XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT;
   constexpr XrSwapchainUsageFlags depth_usage =
       XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
   for (std::size_t i = 0; i < swapchains; ++i) {

@@ -34,13 +34,22 @@ Status Walkthrough::move_user(const XrFrameState& fs) {
     const glm::vec3 fwd = in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
     li.head_yaw_stage_rad = std::atan2(-fwd.x, -fwd.z);
   }
+  for (int h = 0; h < 2; ++h) {
+    li.grab.held[h] = in.grab[h] && in.aim_valid[h];
+    li.grab.position_stage[h] = in.aim_position[h];
+  }
+  const ComfortSettings& comfort = comfort_tab_.settings();
+  locomotion_->set_turning(comfort.smooth_turn, comfort.snap_turn_deg);
+  fade_.filter(li, locomotion_->teleport_target().has_value(), comfort.teleport_fade);
   locomotion_->update(li);
+  fade_.after_update(locomotion_->motion());
   stage_ = locomotion_->stage();
   live_->panel->update(in, stage_, li.dt_s, volume_.params);
-  if (trace_.enabled()) {
-    const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
-    trace_.begin_frame(report_.frames_total - 1, head, stage_, locomotion_->tabletop());
-  }
+  after_panel_update();
+  shade_ = comfort_shade(locomotion_->motion(), comfort_tab_.settings(), fade_);
+  head_enu_ = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
+  if (trace_.enabled())
+    trace_.begin_frame(report_.frames_total - 1, head_enu_, stage_, locomotion_->tabletop());
   return Ok{};
 }
 
