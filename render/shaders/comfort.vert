@@ -1,8 +1,9 @@
 #version 450
-// One triangle covering the whole target; v_ndc is the pixel's NDC position (x right, y down).
+// Two triangles exactly covering the target (no clipped primitive: lavapipe mis-renders those in
+// multiview passes); v_ndc is the pixel's NDC position (x right, y down).
 layout(location = 0) out vec2 v_ndc;
+const vec2 kCorners[6] = vec2[](vec2(-1, -1), vec2(-1, 1), vec2(1, 1), vec2(-1, -1), vec2(1, 1), vec2(1, -1));
 void main() {
-  vec2 p = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2) * 2.0 - 1.0;
-  v_ndc = p;
-  gl_Position = vec4(p, 0.0, 1.0);
+  v_ndc = kCorners[gl_VertexIndex];
+  gl_Position = vec4(v_ndc, 0.0, 1.0);
 }

@@ -1,4 +1,4 @@
-// @brief ComfortRenderer: a full-screen black triangle with a radial alpha, last in each eye.
+// @brief ComfortRenderer: a full-target black quad with a radial alpha, last in each eye.
 #include "render/comfort_renderer.hpp"
 
 #include <algorithm>
@@ -77,7 +77,7 @@ void ComfortRenderer::record(FrameRing& frames, std::span<const View> views, con
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     multiview ? multiview_pipeline_.get() : pipeline_.get());
   vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof p, &p);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdDraw(cmd, 6, 1, 0, 0);
   vkCmdEndRendering(cmd);
 }
 

@@ -67,6 +67,15 @@ bool encode_png(std::vector<unsigned char>* out, png_bytep* rows, uint32_t w, ui
 
 }  // namespace
 
+bool write_rgb_png(const std::string& path, const std::vector<unsigned char>& rgb, uint32_t w, uint32_t h,
+                   bool srgb, int level) {
+  std::vector<png_bytep> rows(h);
+  for (uint32_t y = 0; y < h; ++y) rows[y] = const_cast<unsigned char*>(rgb.data()) + size_t(y) * w * 3;
+  std::vector<unsigned char> encoded;
+  if (!encode_png(&encoded, rows.data(), w, h, false, srgb, level)) return false;
+  return write_file_atomically(path, encoded.data(), encoded.size());
+}
+
 bool write_file_atomically(const std::string& path, const void* bytes, size_t size) {
   // common's writer: refuses a folder, FIFO or device at the target, follows symlinks on purpose.
   return wifixr::write_file_atomic(path, std::span(static_cast<const std::byte*>(bytes), size)).ok();

@@ -93,6 +93,11 @@ class CaptureWriter {
   std::thread worker_;
 };
 
+/// Encodes `rgb` (w × h, 3 bytes a pixel, row 0 at top) as an 8-bit RGB PNG (`srgb`: with the
+/// sRGB chunk) and writes it atomically. Returns false on failure.
+bool write_rgb_png(const std::string& path, const std::vector<unsigned char>& rgb, uint32_t w, uint32_t h,
+                   bool srgb, int level);
+
 /// Writes `bytes` to `path` through a temporary file and rename. Returns false on failure.
 bool write_file_atomically(const std::string& path, const void* bytes, size_t size);
 

@@ -231,7 +231,8 @@ class WindowCompositor final : public Compositor {
       }
     }
     std::string error;
-    if (!window_.present(eyes, error)) print_error("xrEndFrame", "window: " + error);
+    if (!window_.present(eyes, frame.poses->head_pose_stage(), error))
+      print_error("xrEndFrame", "window: " + error);
   }
 
  private:

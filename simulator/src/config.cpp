@@ -160,6 +160,7 @@ const std::vector<Option>& options() {
       {"window_width_px", u32_opt(&SimConfig::window_width_px, 64, 8192)},
       {"window_height_px", u32_opt(&SimConfig::window_height_px, 64, 8192)},
       {"capture_dir", string_opt(&SimConfig::capture_dir)},
+      {"screenshot_dir", string_opt(&SimConfig::screenshot_dir)},
       {"capture_every", u32_opt(&SimConfig::capture_every, 0, 1u << 30)},
       {"capture_frames",
        [](SimConfig& c, const std::string& v, std::string& err) {

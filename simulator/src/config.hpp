@@ -54,6 +54,7 @@ struct SimConfig {
 
   // Capture.
   std::string capture_dir;               ///< empty: capture off
+  std::string screenshot_dir;            ///< the window's F12 screenshots; empty: the working folder
   uint32_t capture_every = 0;            ///< capture frames with index % N == 0 (0: off)
   std::vector<uint64_t> capture_frames;  ///< and these frame indices (0-based xrEndFrame count)
   int png_compression = 1;               ///< zlib level 0..9 (1: fast)

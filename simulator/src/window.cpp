@@ -6,9 +6,13 @@
 #include <X11/keysym.h>
 
 #include "window.hpp"
+#include "window_screenshot.hpp"
 // clang-format on
 
 #include <algorithm>
+#include <ctime>
+#include <iostream>
+#include <memory>
 #include <set>
 #include <vector>
 
@@ -40,6 +44,10 @@ struct DesktopWindow::Impl {
   int last_x = 0, last_y = 0;
   float dx = 0, dy = 0;
   bool cycle = false, quit = false;
+  // F12 screenshots.
+  bool screenshot_wanted = false, can_screenshot = false;
+  std::string screenshot_dir;
+  std::unique_ptr<WindowScreenshot> screenshot;
 
   bool create_swapchain(std::string& error);
   void destroy_swapchain();
@@ -123,7 +131,8 @@ bool DesktopWindow::Impl::create_swapchain(std::string& error) {
   ci.imageColorSpace = chosen.colorSpace;
   ci.imageExtent = extent;
   ci.imageArrayLayers = 1;
-  ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  can_screenshot = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+  ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | (can_screenshot ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
   ci.compositeAlpha =
@@ -154,6 +163,8 @@ std::unique_ptr<DesktopWindow> DesktopWindow::create(const VkFns& vk, VkQueue qu
   impl->queue = queue;
   impl->queue_family = queue_family;
   impl->eyes_shown = config.window_eyes;
+  impl->screenshot_dir = config.screenshot_dir.empty() ? "." : config.screenshot_dir;
+  impl->screenshot = std::make_unique<WindowScreenshot>(vk);
   impl->display = XOpenDisplay(nullptr);
   if (!impl->display) {
     error = "cannot open the X display (is DISPLAY set?)";
@@ -227,6 +238,7 @@ WindowInput DesktopWindow::poll() {
           w.held.insert(k);
           if (k == XK_Tab) w.cycle = true;
           if (k == XK_Escape) w.quit = true;
+          if (k == XK_F12) w.screenshot_wanted = true;
         } else {
           w.held.erase(k);
         }
@@ -292,7 +304,8 @@ void DesktopWindow::wait_idle() {
   w.vk->vkWaitForFences(w.vk->device, Impl::kFrames, w.fence, VK_TRUE, UINT64_MAX);
 }
 
-bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& error) {
+bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, const XrPosef& head_stage,
+                            std::string& error) {
   Impl& w = *impl_;
   const VkFns& vk = *w.vk;
   const int f = w.frame;
@@ -381,9 +394,15 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
     vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0,
                             nullptr, 0, nullptr, 1, &back);
   }
+  bool shot = false;
+  if (w.screenshot_wanted && w.can_screenshot) {
+    shot = w.screenshot->record(cmd, dst, w.format, w.extent, error);
+    if (!shot) std::cerr << "wifixr simulator: screenshot: " << error << std::endl;
+  }
+  w.screenshot_wanted = false;
   b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   b.dstAccessMask = 0;
-  b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  b.oldLayout = shot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
   vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
                           nullptr, 0, nullptr, 1, &b);
@@ -400,6 +419,15 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, std::string& er
   if (vk.vkQueueSubmit(w.queue, 1, &si, w.fence[f]) != VK_SUCCESS) {
     error = "vkQueueSubmit failed";
     return false;
+  }
+  if (shot) {
+    vk.vkWaitForFences(vk.device, 1, &w.fence[f], VK_TRUE, UINT64_MAX);
+    const std::string path = w.screenshot_dir + "/" + window_screenshot_name(std::time(nullptr), head_stage);
+    std::string shot_error;
+    if (w.screenshot->write(path, shot_error))
+      std::cerr << "wifixr simulator: screenshot " << path << std::endl;
+    else
+      std::cerr << "wifixr simulator: screenshot: " << shot_error << std::endl;
   }
   VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   pi.waitSemaphoreCount = 1;

@@ -7,6 +7,10 @@
 ///   Tab: cycle the mouse between head, left controller, right controller;
 ///   left controller: F trigger, G squeeze, R menu, X/C x/y buttons, I/J/K/L thumbstick;
 ///   right controller: Space trigger, H squeeze, B/N a/b buttons, arrow keys thumbstick;
+///   F12: screenshot of the window's image (both eyes side by side, as shown) to
+///        <screenshot_dir>/wifixr-sim-YYYYMMDD-HHMMSS-x<x>y<y>z<z>-yaw<deg>.png (the head's STAGE
+///        position in metres and yaw in degrees; screenshot_dir defaults to the working folder),
+///        an 8-bit RGB PNG written atomically, the path printed to stderr;
 ///   Escape or closing the window: quit (the session goes to STOPPING, then EXITING).
 /// Thread rules: called only from the runtime under its lock (frame calls of the application).
 #pragma once
@@ -51,8 +55,9 @@ class DesktopWindow {
   /// Drains pending X events into the key state; returns the state to apply this frame.
   WindowInput poll();
 
-  /// Blits the eye images side by side (or one eye) into the window and presents it.
-  bool present(const std::array<EyeImage, 2>& eyes, std::string& error);
+  /// Blits the eye images side by side (or one eye) into the window and presents it; after an
+  /// F12 press, also writes that image as a screenshot named with `head_stage` (see above).
+  bool present(const std::array<EyeImage, 2>& eyes, const XrPosef& head_stage, std::string& error);
 
   /// Waits until the window's blits of earlier frames have finished (before their source
   /// swapchain images may be destroyed).

@@ -9,7 +9,7 @@ target_compile_definitions(wifixr_test_support PRIVATE
   WIFIXR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
 
 wifixr_test(render_core_tests
-  SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp test_scene_goldens.cpp
+  SOURCES test_vk_context.cpp test_view.cpp test_depth.cpp test_scene_goldens.cpp test_comfort_gpu.cpp
   LIBS wifixr_test_support
   LABELS gpu)
 

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <filesystem>
 #include <functional>
 
 extern char** environ;
@@ -172,6 +173,40 @@ TEST_F(WindowTest, ShowsBothEyesKeysMoveTheHeadAndEscapeQuits) {
       EXPECT_NEAR(shown[e][k], sum / double(size_t(img.width) * img.height), 2.0)
           << "eye " << e << " channel " << k;
     }
+  }
+}
+
+TEST_F(WindowTest, F12WritesTheWindowsImageWithTheHeadPoseInItsName) {
+  const std::string dir = fresh_output_dir("window-screenshot");
+  set_env("WIFIXR_SIM_SCREENSHOT_DIR", dir);
+  make_session();
+  ASSERT_EQ(c->run_until_focused(), XR_SUCCESS) << c->failure;
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+  Window w = find_window(display_, DefaultRootWindow(display_), "wifixr simulator");
+  ASSERT_NE(w, 0u);
+  send_key(w, XK_F12, true);
+  send_key(w, XK_F12, false);
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(c->frame(kColours), XR_SUCCESS) << c->failure;
+  std::vector<std::string> shots;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) shots.push_back(e.path().string());
+  ASSERT_EQ(shots.size(), 1u) << "one F12 press, one screenshot";
+  const std::string name = std::filesystem::path(shots[0]).filename().string();
+  EXPECT_EQ(name.rfind("wifixr-sim-", 0), 0u) << name;
+  EXPECT_NE(name.find("-yaw0.png"), std::string::npos) << name << ": the head faces forward";
+  PngImage img;
+  std::string err;
+  ASSERT_TRUE(read_png(shots[0], img, err)) << err;
+  EXPECT_EQ(img.width, 320u);
+  EXPECT_EQ(img.height, 120u);
+  // The window's two halves: the left eye's colour, then the right eye's.
+  for (int e = 0; e < 2; ++e) {
+    std::array<double, 3> sum{};
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = e * img.width / 2; x < (e + 1) * img.width / 2; ++x)
+        for (int k = 0; k < 3; ++k) sum[k] += img.data8[(size_t(y) * img.width + x) * 3 + size_t(k)];
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(sum[k] / double(img.width / 2 * img.height), srgb8(kColours[e][k]), 2.0)
+          << "eye " << e << " channel " << k;
   }
 }
 

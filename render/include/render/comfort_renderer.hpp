@@ -1,6 +1,6 @@
 /// @brief Comfort pass: the locomotion vignette and the teleport fade, drawn last in every eye.
 ///
-/// One full-screen triangle per pass, premultiplied black over whatever the earlier passes drew
+/// One full-target quad per pass, premultiplied black over whatever the earlier passes drew
 /// (scene, volume, panel): alpha = max(fade, vignette · smoothstep(inner, outer, r)), where r is
 /// the distance in NDC from the pixel to the view's centre (where the eye's forward axis meets
 /// the image; off the image centre for asymmetric fields of view), the x distance scaled by the
