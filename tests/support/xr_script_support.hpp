@@ -117,7 +117,8 @@ inline std::string quat_text(const glm::quat& q) {
 }
 
 /// One headless walkthrough on the simulator (Oculus Touch profile, OpenXR core validation and
-/// the app's Vulkan validation on, fast pacing), driven by a path script. `exe` and
+/// the app's Vulkan validation on, fast pacing), driven by a path script. XDG_CONFIG_HOME is
+/// `dir`/config (the user's settings.json is never read or written; `extra_env` may override). `exe` and
 /// `simulator_manifest` default to the test build's (WIFIXR_EXE, WIFIXR_SIMULATOR_MANIFEST).
 struct ScriptedRun {
 #if defined(WIFIXR_EXE) && defined(WIFIXR_SIMULATOR_MANIFEST)
@@ -149,7 +150,8 @@ inline ScriptedResult run_scripted_walkthrough(const ScriptedRun& r) {
       " WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(r.eye_px) +
       " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(r.eye_px) +
       " WIFIXR_SIM_PACING=fast WIFIXR_SIM_CAPTURE_EVERY=0 WIFIXR_SIM_CAPTURE_FRAMES=" + captures +
-      " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " + r.extra_env +
+      " WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller XDG_CONFIG_HOME=" +
+      (r.dir / "config").string() + " " + r.extra_env +
       " XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text"
       " XR_CORE_VALIDATION_FILE_NAME=" +
       (r.dir / "core_validation.txt").string();

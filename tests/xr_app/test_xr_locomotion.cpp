@@ -47,10 +47,10 @@ class XrLocomotion : public ::testing::Test {
     const std::string cmd =
         "WIFIXR_SIMULATOR_MANIFEST=" + std::string(WIFIXR_SIMULATOR_MANIFEST) +
         " WIFIXR_SIM_EYE_WIDTH_PX=64 WIFIXR_SIM_EYE_HEIGHT_PX=64 WIFIXR_SIM_PACING=fast " +
-        "WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller " + WIFIXR_EXE +
-        " --scene " + (campus_ / "scene.json").string() + " --simulator --headless --frames 100 --path " +
-        (dir_ / "controls.txt").string() + " --trace " + (dir_ / "trace.jsonl").string() + " > " +
-        (dir_ / "run.log").string() + " 2>&1";
+        "WIFIXR_SIM_INTERACTION_PROFILE=/interaction_profiles/oculus/touch_controller XDG_CONFIG_HOME=" +
+        (dir_ / "config").string() + " " + WIFIXR_EXE + " --scene " + (campus_ / "scene.json").string() +
+        " --simulator --headless --frames 100 --path " + (dir_ / "controls.txt").string() + " --trace " +
+        (dir_ / "trace.jsonl").string() + " > " + (dir_ / "run.log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::ifstream trace(dir_ / "trace.jsonl");
@@ -106,7 +106,10 @@ TEST_F(XrLocomotion, TabletopScalesTheWorldAndComesBack) {
 
 TEST_F(XrLocomotion, TeleportLandsOnTheGroundOutsideBuildings) {
   ASSERT_EQ(exit_code_, 0) << log();
-  const glm::vec3 before = frames_[74].head, after = frames_[90].head;
+  // Released at frame 80: the comfort fade (on by default) holds the jump back 150 ms (~14
+  // frames at 90 Hz) while the view fades out; it lands by frame 94.
+  const glm::vec3 before = frames_[74].head, held = frames_[88].head, after = frames_[99].head;
+  EXPECT_LT(glm::length(held - before), 1e-3f) << "the jump waits for the fade to black";
   const float jump = glm::length(glm::vec2(after - before));
   EXPECT_GT(jump, 4.0f)
       << "the user teleported forward (a level 12 m/s arc from 1.3 m lands about 6 m ahead)";

@@ -29,8 +29,6 @@ void TeleportFade::filter(LocomotionInput& in, bool target_valid, bool enabled) 
   in.aim_origin_stage = aim_origin_;
   in.aim_direction_stage = aim_direction_;
   in.teleport_aiming = t_s_ < kFadeS;  // still aiming (frozen) until black: then Locomotion lands
-  if (in.teleport_aiming) return;
-  was_aiming_ = false;
 }
 
 void TeleportFade::after_update(const LocomotionMotion& motion) {

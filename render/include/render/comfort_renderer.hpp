@@ -3,9 +3,10 @@
 /// One full-target quad per pass, premultiplied black over whatever the earlier passes drew
 /// (scene, volume, panel): alpha = max(fade, vignette · smoothstep(inner, outer, r)), where r is
 /// the distance in NDC from the pixel to the view's centre (where the eye's forward axis meets
-/// the image; off the image centre for asymmetric fields of view), the x distance scaled by the
-/// pass's aspect so the ring is round. Inside `inner` (0.45) the vignette leaves pixels exactly
-/// as they were; from `outer` (1.1, the corners) on it is at full strength.
+/// the image; off the image centre for asymmetric fields of view), measured round in pixels and
+/// in units of the longer half-side (NDC x scaled by the aspect, then divided by max(aspect, 1)).
+/// Inside kVignetteInner (0.45) the vignette leaves pixels exactly as they were; from
+/// kVignetteOuter (1.1, near the corners) on it is at full strength.
 ///
 /// Drawn after the panel pass on purpose: the vignette and fade are about the user's view, not
 /// the world, so the panel (world-locked, and in view while walking with it open) is darkened
