@@ -2,6 +2,7 @@
 #include "user_settings.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -115,15 +116,22 @@ Result<UserSettings> parse_user_settings(const std::string& name, const std::str
   return out;
 }
 
+namespace {
+// A float as the JSON number a person would write (0.7, not 0.699999988079071).
+double tidy(float v) {
+  return std::round(double(v) * 1000.0) / 1000.0;
+}
+}  // namespace
+
 std::string user_settings_json(const UserSettings& s) {
   const ComfortSettings& c = s.comfort;
   json j = {{"version", 1},
             {"comfort",
              {{"vignette", c.vignette},
-              {"vignette_strength", c.vignette_strength},
+              {"vignette_strength", tidy(c.vignette_strength)},
               {"teleport_fade", c.teleport_fade},
               {"turn", c.smooth_turn ? "smooth" : "snap"},
-              {"snap_turn_deg", c.snap_turn_deg}}}};
+              {"snap_turn_deg", tidy(c.snap_turn_deg)}}}};
   return j.dump(2) + "\n";
 }
 
