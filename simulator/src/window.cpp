@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace wifixr::sim {
@@ -50,6 +51,25 @@ struct DesktopWindow::Impl {
   std::unique_ptr<WindowScreenshot> screenshot;
 
   bool create_swapchain(std::string& error);
+  /// After an F12 press: records the copy of `dst` (left TRANSFER_SRC_OPTIMAL); true if recorded.
+  bool record_screenshot(VkCommandBuffer c, VkImage dst) {
+    const bool wanted = std::exchange(screenshot_wanted, false);
+    if (!wanted || !can_screenshot) return false;
+    std::string error;
+    if (screenshot->record(c, dst, format, extent, error)) return true;
+    std::cerr << "wifixr simulator: screenshot: " << error << std::endl;
+    return false;
+  }
+  /// Waits for frame slot `f`'s commands, then writes the recorded screenshot.
+  void write_screenshot(int f, const XrPosef& head_stage) {
+    vk->vkWaitForFences(vk->device, 1, &fence[f], VK_TRUE, UINT64_MAX);
+    const std::string path = screenshot_dir + "/" + window_screenshot_name(std::time(nullptr), head_stage);
+    std::string error;
+    if (screenshot->write(path, error))
+      std::cerr << "wifixr simulator: screenshot " << path << std::endl;
+    else
+      std::cerr << "wifixr simulator: screenshot: " << error << std::endl;
+  }
   void destroy_swapchain();
   ~Impl();
 };
@@ -394,12 +414,7 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, const XrPosef& 
     vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0,
                             nullptr, 0, nullptr, 1, &back);
   }
-  bool shot = false;
-  if (w.screenshot_wanted && w.can_screenshot) {
-    shot = w.screenshot->record(cmd, dst, w.format, w.extent, error);
-    if (!shot) std::cerr << "wifixr simulator: screenshot: " << error << std::endl;
-  }
-  w.screenshot_wanted = false;
+  const bool shot = w.record_screenshot(cmd, dst);
   b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   b.dstAccessMask = 0;
   b.oldLayout = shot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
@@ -420,15 +435,7 @@ bool DesktopWindow::present(const std::array<EyeImage, 2>& eyes, const XrPosef& 
     error = "vkQueueSubmit failed";
     return false;
   }
-  if (shot) {
-    vk.vkWaitForFences(vk.device, 1, &w.fence[f], VK_TRUE, UINT64_MAX);
-    const std::string path = w.screenshot_dir + "/" + window_screenshot_name(std::time(nullptr), head_stage);
-    std::string shot_error;
-    if (w.screenshot->write(path, shot_error))
-      std::cerr << "wifixr simulator: screenshot " << path << std::endl;
-    else
-      std::cerr << "wifixr simulator: screenshot: " << shot_error << std::endl;
-  }
+  if (shot) w.write_screenshot(f, head_stage);
   VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   pi.waitSemaphoreCount = 1;
   pi.pWaitSemaphores = &w.present_ready[index];
