@@ -7,8 +7,7 @@ set(XR_APP_LOGIC ${XR_APP_ALL})
 list(FILTER XR_APP_LOGIC EXCLUDE REGEX "/(main|cmd_[^/]*)\\.cpp$")
 
 add_library(wifixr_app STATIC ${XR_APP_LOGIC})
-find_package(X11 REQUIRED)  # the spectator window (xr/spectator_window.cpp)
-target_link_libraries(wifixr_app PUBLIC wifixr_render wifixr_assets wifixr_ptf PkgConfig::OPENXR CLI11::CLI11 PRIVATE wifixr_options nlohmann_json::nlohmann_json X11::X11)
+target_link_libraries(wifixr_app PUBLIC wifixr_render wifixr_assets wifixr_ptf PkgConfig::OPENXR CLI11::CLI11 PRIVATE wifixr_options nlohmann_json::nlohmann_json)
 target_include_directories(wifixr_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_executable(wifixr ${XR_APP_COMMANDS})

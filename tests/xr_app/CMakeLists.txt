@@ -76,9 +76,3 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
 wifixr_app_test(xr_comfort_tests
   SOURCES test_xr_comfort.cpp
   LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
-
-# The spectator window (--spectator) under a private Xvfb: it shows the left eye.
-find_package(X11 REQUIRED)
-wifixr_app_test(xr_spectator_tests
-  SOURCES test_xr_spectator.cpp
-  LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm X11::X11)

@@ -106,7 +106,6 @@ int run_walkthrough(const WalkArgs& a) {
   options.render_scale = *render_scale;
   options.ptf_mix = a.ptf;
   options.volume = !a.no_volume;
-  options.spectator = a.spectator;
   // The simulator also ends each session after --frames; the app's own count spans sessions
   // recreated after a loss, so --frames holds then too.
   options.max_frames = a.frames;
@@ -166,8 +165,6 @@ CommandSpec kWalkthrough{
           "intersection, all");
       app.add_flag("--no-volume", args->no_volume,
                    "Draw the scene passes only, without the WiFi volume (benchmarks)");
-      app.add_flag("--spectator", args->spectator,
-                   "Mirror the left eye in a desktop window ($DISPLAY) next to the headset session");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a "
           "headset's), or\n"

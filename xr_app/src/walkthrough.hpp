@@ -22,7 +22,6 @@ struct WalkArgs {
   std::string render_scale = "1";  ///< "auto" or F in (0, 1] (parse_render_scale, XrRunOptions)
   std::string ptf;                 ///< PTF mix list replacing the scene's switches; empty: the scene's
   bool no_volume = false;          ///< scene passes only (benchmarks)
-  bool spectator = false;          ///< a desktop window mirroring the left eye (XrRunOptions)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

@@ -30,7 +30,6 @@
 #include "render/volume_renderer.hpp"
 #include "scene_volume.hpp"
 #include "screenshot.hpp"
-#include "spectator_window.hpp"
 #include "stage_frame.hpp"
 #include "user_ptf.hpp"
 #include "user_settings.hpp"
@@ -57,7 +56,6 @@ struct LiveSession {
   std::unique_ptr<SceneUserPtf> user_ptf;  ///< user PTF hook (issue 7): null unless the scene names one
   std::unique_ptr<PanelController> panel;
   std::unique_ptr<render::ComfortRenderer> comfort;  ///< vignette and fade, last in each eye
-  std::unique_ptr<SpectatorWindow> spectator;        ///< --spectator: the left eye on the desktop
 };
 
 class Walkthrough {
@@ -127,7 +125,6 @@ class Walkthrough {
   bool screenshot_wanted_ = false;
   EyeScreenshot screenshot_;
   glm::vec3 head_enu_{0.0f};   ///< this frame's head (screenshot names)
-  bool spectator_ = false;     ///< --spectator with a display: window extensions were enabled
   FrameBudget budget_;         ///< `--render-scale auto`
   float render_scale_ = 1.0f;  ///< the scale frames are drawn at now
   float printed_scale_ = 1.0f;

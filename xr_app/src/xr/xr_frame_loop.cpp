@@ -153,11 +153,6 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
   }
   live.frames->submit();
   write_pending_screenshot();
-  if (live.spectator) {
-    const render::RenderTargetRef left = eyes.target(0, render_scale_);
-    if (auto shown = live.spectator->present(left.color, 0, left.extent); !shown.ok())
-      std::cerr << "warning: spectator window closed: " << shown.error().message() << std::endl;
-  }
   WIFIXR_TRY(eyes.release());
   eyes.projection_views(views, render_scale_, runtime_->depth_layer, kNearM * stage_.scale, proj_views,
                         depth_infos);

@@ -2,8 +2,6 @@
 // around the walkthrough's frame loop (xr_frame_loop.cpp) and input (xr_walk_input.cpp).
 #include "xr_program.hpp"
 
-#include <algorithm>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -33,12 +31,7 @@ Result<XrRunReport> Walkthrough::run() {
   WIFIXR_TRY(runtime);
   runtime_.emplace(std::move(runtime).value());
   report_.runtime_name = runtime_->name;
-  const char* display = std::getenv("DISPLAY");
-  spectator_ = options_.spectator && display && *display;
-  if (options_.spectator && !spectator_)
-    std::cerr << "warning: --spectator: DISPLAY is not set; no mirror window\n";
-  auto vulkan =
-      create_vulkan_through_runtime(*runtime_, options_.validation, options_.print_progress, spectator_);
+  auto vulkan = create_vulkan_through_runtime(*runtime_, options_.validation, options_.print_progress);
   WIFIXR_TRY(vulkan);
   vulkan_.emplace(std::move(vulkan).value());
   WIFIXR_TRY(create_session());
@@ -140,19 +133,6 @@ Status Walkthrough::create_renderers(LiveSession& live) {
   if (live.user_ptf) live.panel->set_ptf_library(&live.user_ptf->library());  // its "PTF files" tab
   live.panel->set_comfort_tab(&comfort_tab_);
   live.comfort = std::make_unique<render::ComfortRenderer>(ctx, color_format);
-  if (spectator_) {
-    const VkExtent2D eye = live.swapchains->full_extent();
-    const std::uint32_t w = std::min(eye.width, 960u),
-                        h = std::max(1u, eye.height * w / std::max(1u, eye.width));
-    auto window = SpectatorWindow::create(ctx, w, h);
-    if (window.ok()) {
-      live.spectator = std::move(window).value();
-      if (options_.print_progress)
-        std::cout << "spectator: the left eye in a " << w << "x" << h << " window\n";
-    } else {
-      std::cerr << "warning: no spectator window: " << window.error().message() << "\n";
-    }
-  }
   return Ok{};
 }
 

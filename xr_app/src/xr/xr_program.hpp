@@ -61,10 +61,6 @@ struct XrRunOptions {
   /// on the planner's worker thread: frames wait (seconds for the fit), but a scripted run sees
   /// a what-if's result at a known frame.
   bool planner_in_frame = false;
-  /// A desktop window mirroring the left eye (xr/spectator_window.hpp), when $DISPLAY is set:
-  /// the Vulkan instance and device then also get the window extensions. Without a display, or
-  /// when the window cannot be made, a warning is printed and the walkthrough runs without it.
-  bool spectator = false;
 };
 
 /// What a finished run did (for tests and the CLI's summary).

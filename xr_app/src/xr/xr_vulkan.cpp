@@ -77,7 +77,6 @@ Result<std::uint32_t> graphics_queue_family(VkPhysicalDevice physical) {
 struct VulkanCreateInfos {
   std::vector<const char*> layers;
   std::vector<const char*> instance_extensions;
-  std::vector<const char*> device_extensions;  ///< ours (enable v1 adds the runtime's)
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   VkInstanceCreateInfo instance{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   render::RendererDeviceFeatures features;
@@ -107,10 +106,6 @@ struct VulkanCreateInfos {
   void use_instance_extensions() {
     instance.enabledExtensionCount = static_cast<std::uint32_t>(instance_extensions.size());
     instance.ppEnabledExtensionNames = instance_extensions.data();
-  }
-  void use_device_extensions() {
-    device.enabledExtensionCount = static_cast<std::uint32_t>(device_extensions.size());
-    device.ppEnabledExtensionNames = device_extensions.data();
   }
 };
 
@@ -162,7 +157,6 @@ Status create_with_enable2(const XrRuntime& rt, const RuntimeVulkanFunctions& fn
   auto family = graphics_queue_family(vk.physical);
   WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
-  info.use_device_extensions();
   XrVulkanDeviceCreateInfoKHR xdi{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
   xdi.systemId = rt.system;
   xdi.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
@@ -199,8 +193,10 @@ Status create_with_enable1(const XrRuntime& rt, const RuntimeVulkanFunctions& fn
   XR_TRY(fn.graphics_device(xr, rt.system, vk.instance, &vk.physical));
   auto device_exts = runtime_extension_list(rt, fn.device_extensions);
   WIFIXR_TRY(device_exts);
-  for (auto& e : *device_exts) info.device_extensions.push_back(e.c_str());
-  info.use_device_extensions();
+  std::vector<const char*> device_names;
+  for (auto& e : *device_exts) device_names.push_back(e.c_str());
+  info.device.enabledExtensionCount = static_cast<std::uint32_t>(device_names.size());
+  info.device.ppEnabledExtensionNames = device_names.data();
   auto family = graphics_queue_family(vk.physical);
   WIFIXR_TRY(family);
   vk.queue_family = info.queue.queueFamilyIndex = *family;
@@ -230,19 +226,14 @@ XrGraphicsBindingVulkan2KHR XrVulkan::session_binding() const {
   return binding;
 }
 
-Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation, bool print_progress,
-                                               bool window_extensions) {
+Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation,
+                                               bool print_progress) {
   if (validation && !render::instance_layer_available("VK_LAYER_KHRONOS_validation"))
     return xr_fail("Vulkan validation requested but VK_LAYER_KHRONOS_validation is not installed");
   XrVulkan vulkan;
   vulkan.handles = std::make_unique<VulkanHandles>();
   VulkanHandles& vk = *vulkan.handles;
   VulkanCreateInfos info(validation);
-  if (window_extensions) {
-    info.instance_extensions.push_back(VK_KHR_SURFACE_EXTENSION_NAME);
-    info.instance_extensions.push_back("VK_KHR_xlib_surface");
-    info.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  }
   auto fn = load_runtime_vulkan_functions(runtime);
   WIFIXR_TRY(fn);
   WIFIXR_TRY(runtime.vulkan_enable2 ? create_with_enable2(runtime, *fn, info, vk)

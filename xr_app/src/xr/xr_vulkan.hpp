@@ -32,11 +32,9 @@ struct XrVulkan {
 
 /// Makes Vulkan 1.3 through the runtime. `validation`: VK_LAYER_KHRONOS_validation and
 /// VK_EXT_debug_utils in the instance, errors counted by the context (an Error when the layer is
-/// missing). `window_extensions`: also VK_KHR_surface + VK_KHR_xlib_surface (instance) and
-/// VK_KHR_swapchain (device), for the spectator window. Errors: the runtime needs a newer
-/// Vulkan, no graphics queue, a failed create.
-Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation, bool print_progress,
-                                               bool window_extensions = false);
+/// missing). Errors: the runtime needs a newer Vulkan, no graphics queue, a failed create.
+Result<XrVulkan> create_vulkan_through_runtime(const XrRuntime& runtime, bool validation,
+                                               bool print_progress);
 
 /// The Error of a failed Vulkan call: where "vulkan", reason "CALL failed: VK_ERROR_X at FILE:LINE"
 /// (the text render::VulkanError carries).
