@@ -27,7 +27,7 @@ wifixr_app_test(render_scale_tests
   LIBS wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 wifixr_test(locomotion_tests
-  SOURCES test_locomotion.cpp
+  SOURCES test_locomotion.cpp test_world_grab.cpp test_user_settings.cpp
   LIBS wifixr_app wifixr_test_support
   LABELS unit)
 
@@ -77,6 +77,11 @@ find_package(X11 REQUIRED)
 wifixr_app_test(xr_spectator_tests
   SOURCES test_xr_spectator.cpp
   LIBS wifixr_app X11::X11 PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
+
+# Comfort (vignette), world grab, user settings and the screenshot button on the simulator.
+wifixr_app_test(xr_comfort_tests
+  SOURCES test_xr_comfort.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 # The Slice tab on the simulator (issue 19): the clip plane and the height slice ticked by the laser.
 wifixr_app_test(xr_slice_tests

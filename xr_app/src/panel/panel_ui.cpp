@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "panel/panel_comfort_tab.hpp"
 #include "panel/panel_planner_tab.hpp"
 #include "panel/panel_slice_tab.hpp"
 
@@ -225,6 +226,14 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       track("tab_slice");
       if (slice) {
         slice_tab_->draw([this](const char* id) { track(id); }, p, layers);
+        ImGui::EndTabItem();
+      }
+    }
+    if (comfort_tab_) {
+      const bool comfort = ImGui::BeginTabItem("Comfort");
+      track("tab_comfort");
+      if (comfort) {
+        comfort_tab_->draw([this](const char* id) { track(id); });
         ImGui::EndTabItem();
       }
     }

@@ -31,6 +31,7 @@ namespace wifixr::app {
 
 class PlannerTab;
 class SliceTab;
+class ComfortTab;
 
 inline constexpr glm::ivec2 kPanelPx{512, 512};
 inline constexpr glm::ivec2 kLabelPx{512, 192};
@@ -58,6 +59,9 @@ class PanelUi {
   /// Adds the "Slice" tab (panel_slice_tab.hpp; ids "tab_slice" and "slice_*" join
   /// widget_rect's), after the Planner tab; observed, must outlive this; null removes it.
   void set_slice_tab(SliceTab* tab) { slice_tab_ = tab; }
+  /// Adds the "Comfort" tab (panel_comfort_tab.hpp; widget ids "tab_comfort" and "comfort_*");
+  /// observed, must outlive this; null removes it.
+  void set_comfort_tab(ComfortTab* tab) { comfort_tab_ = tab; }
 
   /// One ImGui frame. `show_panel`: draw the panel window; `probe`: draw its label (or not).
   /// Returns the frame's draw data (owned by ImGui, valid until the next frame()).
@@ -95,6 +99,7 @@ class PanelUi {
   ImGuiContext* ctx_ = nullptr;
   PlannerTab* planner_tab_ = nullptr;
   SliceTab* slice_tab_ = nullptr;
+  ComfortTab* comfort_tab_ = nullptr;
   std::map<std::string, WidgetRect> rects_;
   ptf::PtfLibrary* ptf_library_ = nullptr;
   std::map<std::string, std::string> texts_;  ///< widget_text()

@@ -149,7 +149,9 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
       live.slice->record(*live.frames, pass_views, target, *live.volume_renderer, volume_.params,
                          live.panel->slice_tab().slice());
     if (options_.volume) live.volume_renderer->record(*live.frames, pass_views, target, volume_.params);
-    live.panel->record(*live.frames, pass_views, target);  // panel, pointer beam, probe label
+    live.panel->record(*live.frames, pass_views, target);            // panel, pointer beam, probe label
+    live.comfort->record(*live.frames, pass_views, target, shade_);  // last: over the panel too
+    if (screenshot_wanted_ && s == 0) screenshot_.record(*vulkan_->context, frame.cmd, target, 0);
     eyes.hand_back_depth(frame.cmd, target);
   }
   std::vector<VkSemaphoreSubmitInfo> waits, signals;
@@ -157,6 +159,7 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
       record_spectator(frame.cmd, frame.slot, eyes.target(0, render_scale_), waits, signals);
   live.frames->submit(waits, signals);
   if (mirrored) spectator_->present();
+  write_pending_screenshot();
   WIFIXR_TRY(eyes.release());
   eyes.projection_views(views, render_scale_, runtime_->depth_layer, kNearM * stage_.scale, proj_views,
                         depth_infos);

@@ -17,6 +17,7 @@ Walkthrough::Walkthrough(const assets::Scene& scene, const XrRunOptions& options
     : scene_(scene), options_(options), buildings_(scene.buildings), trace_(options.trace_path) {
   render_scale_ = options_.render_scale.automatic ? budget_.scale() : options_.render_scale.fixed;
   printed_scale_ = render_scale_;
+  load_user_settings();
 }
 
 Walkthrough::~Walkthrough() {
@@ -90,7 +91,7 @@ Status Walkthrough::create_session() {
   live.input = std::move(input).value();
 
   auto swapchains = EyeSwapchains::create(live.session.get(), *vulkan_->context, runtime_->views,
-                                          options_.stereo, options_.print_progress, spectator_wanted_);
+                                          options_.stereo, options_.print_progress);
   WIFIXR_TRY(swapchains);
   live.swapchains.emplace(std::move(swapchains).value());
   report_.stereo_path = live.swapchains->multiview() ? "multiview" : "per-view";
@@ -141,6 +142,8 @@ Status Walkthrough::create_renderers(LiveSession& live) {
       SceneUserPtf::create(scene_.manifest.user_ptf, default_ptf_values_file(),  // user PTF hook (issue 7)
                            !options_.ptf_in_frame);
   if (live.user_ptf) live.panel->set_ptf_library(&live.user_ptf->library());  // its "PTF files" tab
+  live.panel->set_comfort_tab(&comfort_tab_);
+  live.comfort = std::make_unique<render::ComfortRenderer>(ctx, color_format);
   open_spectator();
   return Ok{};
 }
