@@ -41,6 +41,13 @@ wifixr_test(panel_tests
   LIBS wifixr_app wifixr_test_support nlohmann_json::nlohmann_json
   LABELS unit)
 
+# The Review tab (issue 19) without a GPU: tape measure, viewpoints, jumps, A/B state, markers,
+# and the tab over a good and a broken pins file.
+wifixr_test(review_tests
+  SOURCES test_review.cpp
+  LIBS wifixr_app wifixr_test_support nlohmann_json::nlohmann_json
+  LABELS unit)
+
 wifixr_test(panel_gpu_tests
   SOURCES test_panel_gpu.cpp test_planner_background_gpu.cpp
   LIBS wifixr_app wifixr_test_support
@@ -54,6 +61,11 @@ wifixr_app_test(xr_panel_tests
 # The Planner tab on the simulator: AP markers, what-ifs into the volume, metrics, refusals.
 wifixr_app_test(xr_planner_tests
   SOURCES test_xr_planner.cpp
+  LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
+
+# The Review tab on the simulator: pins, tape measure, viewpoints, A/B after a what-if.
+wifixr_app_test(xr_review_tests
+  SOURCES test_xr_review.cpp
   LIBS wifixr_app wifixr_test_support PkgConfig::STB nlohmann_json::nlohmann_json glm::glm)
 
 # The panel's "PTF files" tab end to end on the simulator: slider, PTF switch, error text.

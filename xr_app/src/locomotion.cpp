@@ -16,6 +16,27 @@ Locomotion::Locomotion(const StageFrame& start, const assets::HeightField* build
       campus_centre_enu_(campus_centre_enu),
       settings_(settings) {}
 
+StageFrame stage_facing(const StageFrame& current, glm::vec3 target, glm::vec3 head_stage, float head_yaw,
+                        float distance_m) {
+  StageFrame out = current;
+  out.scale = 1.0f;
+  const glm::quat R = out.R_enu_stage();
+  glm::vec3 forward = R * glm::vec3(-std::sin(head_yaw), 0.0f, -std::cos(head_yaw));
+  forward.z = 0.0f;
+  forward = glm::length(forward) > 1e-6f ? glm::normalize(forward) : glm::vec3(0.0f, 1.0f, 0.0f);
+  const glm::vec3 head_offset = R * glm::vec3(head_stage.x, 0.0f, head_stage.z);
+  const glm::vec3 head_ground = glm::vec3(target.x, target.y, 0.0f) - distance_m * forward;
+  out.origin_enu_m = glm::vec3(head_ground.x - head_offset.x, head_ground.y - head_offset.y, target.z);
+  return out;
+}
+
+void Locomotion::jump_to(const StageFrame& stage, const std::optional<StageFrame>& walking) {
+  stage_ = stage;
+  saved_ = walking;
+  arc_.clear();
+  target_.reset();
+}
+
 void Locomotion::turn_about_head(float delta_rad, const glm::vec3& head_stage) {
   // Keep the head where it is on the campus while the world turns around it.
   const glm::vec3 head_enu = stage_.to_enu(XrVector3f{head_stage.x, head_stage.y, head_stage.z});

@@ -41,6 +41,13 @@ struct LocomotionInput {
   float head_yaw_stage_rad = 0.0f;          ///< head yaw about STAGE +y
 };
 
+/// A walking stage (scale 1, `current`'s yaw) that puts a head standing at `head_stage` (STAGE
+/// space, yaw `head_yaw_stage_rad` about +y) `distance_m` from `target_enu_m` horizontally,
+/// looking at it along its present compass heading, with the floor at the target's height: "go
+/// to" a pin. From tabletop mode the heading is the one the head has in the model.
+StageFrame stage_facing(const StageFrame& current, glm::vec3 target_enu_m, glm::vec3 head_stage,
+                        float head_yaw_stage_rad, float distance_m = 3.0f);
+
 class Locomotion {
  public:
   /// `buildings` (observed, may be null) rejects teleports into buildings; `campus_centre_enu`
@@ -57,6 +64,13 @@ class Locomotion {
   /// The arc's sample points (ENU), while aiming; for drawing.
   [[nodiscard]] const std::vector<glm::vec3>& teleport_arc() const { return arc_; }
   [[nodiscard]] const LocomotionSettings& settings() const { return settings_; }
+  /// The walking frame tabletop mode returns to (set only while in tabletop mode).
+  [[nodiscard]] const std::optional<StageFrame>& walking_frame() const { return saved_; }
+
+  /// Puts the stage at `stage` at once (Review tab: go to a pin, jump back to a viewpoint); with
+  /// `walking`, in tabletop mode returning to that walking frame, else walking. Any teleport aim
+  /// is dropped.
+  void jump_to(const StageFrame& stage, const std::optional<StageFrame>& walking = std::nullopt);
 
  private:
   void turn_about_head(float delta_rad, const glm::vec3& head_stage);

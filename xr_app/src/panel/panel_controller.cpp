@@ -74,12 +74,14 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
   const glm::vec3 head_enu = enu(stage, in.head_position);
   if (planner_ && planner_tab_.markers_shown() && planner_->ready())
     add_markers(head_enu, params.ground_z_m, params);
+  review_tab_.add_markers(quads_, head_enu);
   if (!shown_) return;
 
   const bool aim = in.aim_valid[1];
   const glm::vec3 origin = in.aim_position[1];
   const glm::vec3 dir = glm::normalize(in.aim_orientation[1] * glm::vec3(0.0f, 0.0f, -1.0f));
   const auto hit = aim ? hit_panel(placement_, glm::vec2(kPanelPx), origin, dir) : std::nullopt;
+  const bool pulled_off_panel = aim && in.point && !pointer_memory_.trigger && !hit;  // a Review tool's click
   const PointerState pointer = pointer_state(hit, aim && in.point, pointer_memory_);
   on_panel_ = pointer.on_panel;
 
@@ -96,6 +98,7 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
     }
   }
   if (probe_) planner_tab_.set_probe_point(probe_->point_enu_m);
+  if (probe_ && pulled_off_panel) review_tab_.surface_click(*probe_, layers_);
   draw_ = ui_.frame(dt_s, pointer, true, params, layers_, probe_ ? &*probe_ : nullptr);
 
   // Panel quad (textured from the atlas's panel rectangle).

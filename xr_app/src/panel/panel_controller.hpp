@@ -17,6 +17,10 @@
 // ground with a square head in the network's colour (at least the AP's height, and kept a few
 // degrees tall at any distance) and a translucent ground disc of the position's 1σ radius
 // (at least 1 m).
+//
+// With a Review tab (set_review), its pins and tape measure are drawn the same way, UI shown or
+// not, and a trigger pulled while the ray is off the panel and meets the ground or a roof is the
+// tab's tool's (a pin, a measure point) rather than nothing.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +31,7 @@
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_review_tab.hpp"
 #include "panel/panel_ui.hpp"
 #include "panel/planner_session.hpp"
 #include "panel/pointer.hpp"
@@ -63,6 +68,14 @@ class PanelController {
   [[nodiscard]] bool shown() const { return shown_; }
   [[nodiscard]] const std::optional<ProbeReading>& probe() const { return probe_; }
   [[nodiscard]] PlannerTab& planner_tab() { return planner_tab_; }
+  /// Adds the "Review" tab over `context` (panel_review_tab.hpp); its pin and tape markers are
+  /// drawn from then on, UI shown or not, and a trigger pulled off the panel on a surface goes
+  /// to its tool.
+  void set_review(const ReviewContext& context) {
+    review_tab_.set_context(context);
+    ui_.set_review_tab(&review_tab_);
+  }
+  [[nodiscard]] ReviewTab& review_tab() { return review_tab_; }
 
  private:
   const ptf::WifiLayers& layers_;
@@ -71,6 +84,7 @@ class PanelController {
   PanelUi ui_;
   PlannerSession* planner_;
   PlannerTab planner_tab_;
+  ReviewTab review_tab_;
   render::OverlayRenderer overlay_;
   bool shown_ = false;
   bool on_panel_ = false;

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_review_tab.hpp"
 
 namespace wifixr::app {
 
@@ -216,6 +217,15 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
       track("tab_planner");
       if (planner) {
         planner_tab_->draw([this](const char* id) { track(id); });
+        ImGui::EndTabItem();
+      }
+    }
+    if (review_tab_) {
+      const bool review = ImGui::BeginTabItem("Review");
+      track("tab_review");
+      if (review) {
+        review_tab_->draw([this](const char* id) { track(id); },
+                          [this](const char* id, const std::string& s) { texts_[id] = s; });
         ImGui::EndTabItem();
       }
     }

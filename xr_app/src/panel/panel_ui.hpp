@@ -30,6 +30,7 @@ class PtfLibrary;
 namespace wifixr::app {
 
 class PlannerTab;
+class ReviewTab;
 
 inline constexpr glm::ivec2 kPanelPx{512, 512};
 inline constexpr glm::ivec2 kLabelPx{512, 192};
@@ -54,6 +55,9 @@ class PanelUi {
   /// Adds the "Planner" tab (panel_planner_tab.hpp; its widget ids join widget_rect's); observed,
   /// must outlive this; null removes it.
   void set_planner_tab(PlannerTab* tab) { planner_tab_ = tab; }
+  /// Adds the "Review" tab after it (panel_review_tab.hpp: pins, tape measure, viewpoints, A/B;
+  /// its ids "review_*" join widget_rect's and widget_text's); observed; null removes it.
+  void set_review_tab(ReviewTab* tab) { review_tab_ = tab; }
 
   /// One ImGui frame. `show_panel`: draw the panel window; `probe`: draw its label (or not).
   /// Returns the frame's draw data (owned by ImGui, valid until the next frame()).
@@ -66,7 +70,8 @@ class PanelUi {
   /// "silhouette_band", "silhouette_alpha", "silhouette_term", "specular_on", "specular_term",
   /// "specular_shininess", "intersection_on", "intersection_same_channel", "intersection_opacity",
   /// "intersection_color", "analytic_mode", "threshold_dbm", "network_a", "network_b"), and with a
-  /// Planner tab "tab_planner" and its widgets ("planner_*", panel_planner_tab.hpp).
+  /// Planner tab "tab_planner" and its widgets ("planner_*", panel_planner_tab.hpp), with a Review
+  /// tab "tab_review" and its widgets ("review_*", panel_review_tab.hpp).
   [[nodiscard]] std::optional<WidgetRect> widget_rect(const std::string& id) const;
 
   /// Whether the pointer is over an ImGui window this frame (the panel consumes the trigger).
@@ -80,7 +85,8 @@ class PanelUi {
   /// "ptf_param_<name>" (the current PTF's parameters; a slider's rectangle is its
   /// frame, from minimum to maximum, without the label), "ptf_reset", "ptf_current", "ptf_error".
   void set_ptf_library(ptf::PtfLibrary* library) { ptf_library_ = library; }
-  /// The text the last frame drew for "ptf_current" or "ptf_error" (nullopt: not drawn).
+  /// The text the last frame drew for "ptf_current" or "ptf_error", or a Review tab text
+  /// ("review_measure", "review_pin_<i>", ...: panel_review_tab.hpp) (nullopt: not drawn).
   [[nodiscard]] std::optional<std::string> widget_text(const std::string& id) const;
 
  private:
@@ -90,6 +96,7 @@ class PanelUi {
   void track(const char* id);
   ImGuiContext* ctx_ = nullptr;
   PlannerTab* planner_tab_ = nullptr;
+  ReviewTab* review_tab_ = nullptr;
   std::map<std::string, WidgetRect> rects_;
   ptf::PtfLibrary* ptf_library_ = nullptr;
   std::map<std::string, std::string> texts_;  ///< widget_text()

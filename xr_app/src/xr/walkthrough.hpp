@@ -4,6 +4,7 @@
 //   xr_program.cpp     lifecycle: runtime, Vulkan, session creation/teardown, session states
 //   xr_frame_loop.cpp  the frame loop: wait/begin/end frame, views, render passes, frame records
 //   xr_walk_input.cpp  input, locomotion and the panel/planner/user-PTF hooks of a frame
+//   xr_review.cpp      the Review tab's hooks: its requests (go to a pin, viewpoints), A/B swaps
 // The pieces it composes own their handles: XrRuntime (xr_instance.hpp), XrVulkan
 // (xr_vulkan.hpp), EyeSwapchains (xr_swapchains.hpp), XrInput (xr_input.hpp), FrameTrace.
 // Every OpenXR and Vulkan call made here returns its failure as a Result; the renderers (render/)
@@ -15,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "assets/analysis/pins.hpp"
 #include "assets/scene/scene.hpp"
 #include "frame_budget.hpp"
 #include "frame_trace.hpp"
@@ -24,6 +26,8 @@
 #include "render/frame_ring.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/volume_renderer.hpp"
+#include "review/ab_switch.hpp"
+#include "review/viewpoints.hpp"
 #include "scene_volume.hpp"
 #include "stage_frame.hpp"
 #include "user_ptf.hpp"
@@ -87,6 +91,13 @@ class Walkthrough {
   void take_planner_layers();
   [[nodiscard]] glm::vec3 start_position_enu() const;
 
+  // xr_review.cpp: the Review tab's hooks.
+  void open_review();
+  ReviewContext review_context();
+  void apply_review_requests(const InputFrame& in);
+  void take_ab_layers(bool planner_swapped);
+  void print_review_log();
+
   const assets::Scene& scene_;
   XrRunOptions options_;
   XrRunReport report_;
@@ -101,6 +112,9 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<PlannerSession> planner_;  ///< lives across session re-creation
   std::uint64_t planner_outcomes_ = 0;
+  std::optional<assets::PinStore> pins_;  ///< the scene's pins.geojson (Review tab); across sessions
+  Viewpoints viewpoints_;
+  std::unique_ptr<AbSwitch> ab_;
 
   FrameTrace trace_;
   FrameBudget budget_;         ///< `--render-scale auto`

@@ -51,6 +51,7 @@ Status Walkthrough::prepare_volume() {
   PlannerSessionOptions po;
   po.background = !options_.planner_in_frame;
   planner_ = std::make_unique<PlannerSession>(scene_, volume_.layers, std::move(po));
+  open_review();
   if (options_.print_progress)
     std::cout << "WiFi volume: " << volume_.layers.networks.size() << " networks, " << volume_.source << "\n";
   return Ok{};
@@ -130,6 +131,7 @@ Status Walkthrough::create_renderers(LiveSession& live) {
       SceneUserPtf::create(scene_.manifest.user_ptf, default_ptf_values_file(),  // user PTF hook (issue 7)
                            !options_.ptf_in_frame);
   if (live.user_ptf) live.panel->set_ptf_library(&live.user_ptf->library());  // its "PTF files" tab
+  live.panel->set_review(review_context());                                   // the Review tab
   return Ok{};
 }
 

@@ -37,6 +37,7 @@ Status Walkthrough::move_user(const XrFrameState& fs) {
   locomotion_->update(li);
   stage_ = locomotion_->stage();
   live_->panel->update(in, stage_, li.dt_s, volume_.params);
+  apply_review_requests(in);
   if (trace_.enabled()) {
     const glm::vec3 head = stage_.to_enu(XrVector3f{li.head_stage.x, li.head_stage.y, li.head_stage.z});
     trace_.begin_frame(report_.frames_total - 1, head, stage_, locomotion_->tabletop());
@@ -47,9 +48,10 @@ Status Walkthrough::move_user(const XrFrameState& fs) {
 // The planner's frame boundary (after FrameRing::begin): a finished job's outcome is applied,
 // and an accepted what-if's layers are drawn from this frame's passes on.
 void Walkthrough::take_planner_layers() {
-  const double upload_ms =
-      apply_planner_frame(*planner_, *live_->frames, *live_->volume_renderer, volume_.layers, volume_.params)
-          .upload_ms;
+  const PlannerFrame pf =
+      apply_planner_frame(*planner_, *live_->frames, *live_->volume_renderer, volume_.layers, volume_.params);
+  const double upload_ms = pf.upload_ms;
+  take_ab_layers(pf.swapped);  // the Review tab's A/B
   if (planner_->outcomes() == planner_outcomes_) return;
   planner_outcomes_ = planner_->outcomes();
   if (!options_.print_progress) return;
