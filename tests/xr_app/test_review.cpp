@@ -264,7 +264,7 @@ TEST_F(ReviewTabTest, MeasureToolReadsOutTheDistance) {
   tab_.surface_click(probe_here({6, 8, 0}), layers_);
   frame({});
   ASSERT_TRUE(ui_.widget_text("review_measure"));
-  EXPECT_NE(ui_.widget_text("review_measure")->find("10.00 m"), std::string::npos)
+  EXPECT_EQ(ui_.widget_text("review_measure")->rfind("A-B 10.00 m (height +0.00 m", 0), 0u)
       << *ui_.widget_text("review_measure");
   EXPECT_NE(ui_.widget_text("review_measure")->find("no estimate"), std::string::npos);
   EXPECT_TRUE(store_->pins().empty()) << "measuring drops no pin";
