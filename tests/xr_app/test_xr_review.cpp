@@ -90,7 +90,9 @@ struct Script {
 
 Script review_script() {
   Script s;
-  s.idle(2, "tab_planner");
+  s.idle(1, "tab_planner");
+  s.mark("base");  // as surveyed, no UI, no markers
+  s.idle(1, "tab_planner");
   s.menu("tab_planner");  // show the UI
   s.click("tab_planner");
   s.idle(2, "P0");  // the probe point
@@ -181,7 +183,8 @@ class XrReview : public ::testing::Test {
          .path_file = dir_ / "review.txt",
          .eye_px = kEye,
          .frames = int(script_.steps.size()),
-         .capture_frames = {script_.marks["no_pins"], script_.marks["pins"], script_.marks["a"]},
+         .capture_frames = {script_.marks["base"], script_.marks["no_pins"], script_.marks["pins"],
+                            script_.marks["a"]},
          .extra_args = "--planner-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
@@ -504,15 +507,31 @@ TEST_F(XrReview, TheAbToggleShowsTheSurveyedLayersWhereTheWhatIfChangedThem) {
   ASSERT_EQ(exit_code_, 0) << log_;
   EXPECT_EQ(log_lines(log_, "review: A/B shows A: as surveyed").size(), 1u) << log_;
   const std::size_t pixels = std::size_t(kEye) * kEye;
+  const int base = script_.marks["base"], no_pins = script_.marks["no_pins"], b = script_.marks["pins"],
+            a = script_.marks["a"];
   for (int eye = 0; eye < 2; ++eye) {
-    // B (the "pins" capture) is inside the virtual AP's haze, which A (the same place, the same
-    // markers) does not have: they differ across the view, and not on the markers.
-    const auto p1 = project(script_.marks["a"], eye, hits_["P1"] + glm::vec3(0.0f, 0.0f, 1.0f));
-    ASSERT_TRUE(p1);
-    const auto [on_marker, elsewhere] = differing(script_.marks["pins"], script_.marks["a"], eye,
-                                                  *p1 - glm::vec2(1.0f), *p1 + glm::vec2(1.0f));
-    EXPECT_GT(elsewhere, pixels / 50) << "eye " << eye << ": A looks like B";
-    EXPECT_EQ(on_marker, 0u) << "eye " << eye << ": the markers changed with the layers";
+    // The markers' pixels: where B with them differs from B without them.
+    const test::RgbImage cb = capture(b, eye), cn = capture(no_pins, eye), c0 = capture(base, eye),
+                         ca = capture(a, eye);
+    auto differs = [](const test::RgbImage& x, const test::RgbImage& y, std::size_t i) {
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(x.px[i * 3 + c]) - int(y.px[i * 3 + c])) > 8) return true;
+      return false;
+    };
+    std::size_t a_vs_base = 0, b_vs_base = 0, a_vs_b = 0, unmarked = 0;
+    for (std::size_t i = 0; i < pixels; ++i) {
+      if (differs(cb, cn, i)) continue;  // a marker
+      ++unmarked;
+      a_vs_base += differs(ca, c0, i);
+      b_vs_base += differs(cb, c0, i);
+      a_vs_b += differs(ca, cb, i);
+    }
+    ASSERT_GT(unmarked, pixels / 2);
+    // Off the markers A is the walk's first frame again (the surveyed layers, before the what-if)
+    // and B is not: the toggle swapped what the volume draws, at the same place.
+    EXPECT_LT(a_vs_base, pixels / 500) << "eye " << eye << ": A is not the surveyed layers";
+    EXPECT_GT(b_vs_base, pixels / 50) << "eye " << eye << ": the what-if changed nothing in view";
+    EXPECT_GT(a_vs_b, pixels / 50) << "eye " << eye << ": A looks like B";
   }
 }
 
