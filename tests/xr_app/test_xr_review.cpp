@@ -1,11 +1,11 @@
 // @brief The panel's Review tab end to end on the simulator (issue 19; core + Vulkan validation on).
 //
 // The scene: a generated campus with two analytic networks written as its baked layers
-// ("alpha/ch6" around A, 30 m ahead of the start; "beta/ch1" far off), F = −40 − 0.45·d dBm, no
+// ("alpha/ch6" around A, 110 m ahead of the start; "beta/ch1" far off), F = −40 − 0.45·d dBm, no
 // survey (so the planner has no AP estimates). One scripted walk (--planner-in-frame: the
 // what-if finishes inside the frame that asks, so captures by frame number are deterministic):
-//   1. Planner tab: the laser meets the ground at P0, "add virtual access point" (planned1, ch 6);
-//      the UI is hidden for one capture (kNoPins) and shown again;
+//   1. Planner tab: the laser meets the ground at P0, "add virtual access point" (planned1, ch 6),
+//      "disable network" (alpha); the UI is hidden for one capture and shown again;
 //   2. Review tab: pin tool, category "dead zone", trigger on the ground at P1; category
 //      "interference", trigger at P2; measure tool, trigger at P1 then P2; hide: capture kPins;
 //   3. show, "save viewpoint", "go to" pin 1 (the user moves next to it), "jump" to the viewpoint;
@@ -97,7 +97,8 @@ Script review_script() {
   s.click("tab_planner");
   s.idle(2, "P0");  // the probe point
   s.click("planner_add_ap");
-  s.menu("planner_add_ap");  // hide: the what-if's layers, no pins yet
+  s.click("planner_disable");  // alpha (the tab's first network)
+  s.menu("planner_add_ap");    // hide: the what-if's layers, no pins yet
   s.mark("no_pins");
   s.idle(1, "planner_add_ap");
   s.menu("tab_review");  // show again (same place: the head has not moved)
@@ -177,15 +178,15 @@ class XrReview : public ::testing::Test {
 
     script_ = review_script();
     write_path(dir_ / "review.txt", script_);
-    const auto run = test::run_scripted_walkthrough(
-        {.dir = dir_,
-         .scene = campus_ / "scene.json",
-         .path_file = dir_ / "review.txt",
-         .eye_px = kEye,
-         .frames = int(script_.steps.size()),
-         .capture_frames = {script_.marks["base"], script_.marks["no_pins"], script_.marks["pins"],
-                            script_.marks["a"]},
-         .extra_args = "--planner-in-frame"});
+    const auto run =
+        test::run_scripted_walkthrough({.dir = dir_,
+                                        .scene = campus_ / "scene.json",
+                                        .path_file = dir_ / "review.txt",
+                                        .eye_px = kEye,
+                                        .frames = int(script_.steps.size()),
+                                        .capture_frames = {script_.marks["base"], script_.marks["no_pins"],
+                                                           script_.marks["pins"], script_.marks["a"]},
+                                        .extra_args = "--planner-in-frame"});
     exit_code_ = run.exit_code;
     log_ = run.log;
 
@@ -217,11 +218,11 @@ class XrReview : public ::testing::Test {
     heights_.reset();
   }
 
-  // Alpha around A (30 m ahead, north of the start), beta far to the south-east; 5 m cells over
-  // the map. Written last and dated ahead, so the walkthrough does not re-bake them.
+  // Alpha around A (110 m ahead, north of the start: its dome stands in view), beta far to the south-east; 5
+  // m cells over the map. Written last and dated ahead, so the walkthrough does not re-bake them.
   static void write_baked_layers(const assets::Scene& plain) {
-    a_ = glm::dvec2(start_.to_enu(XrVector3f{0.0f, 0.0f, -30.0f}));
-    const glm::dvec2 b = glm::dvec2(start_.origin_enu_m) + glm::dvec2(300.0, -300.0);
+    a_ = glm::dvec2(start_.to_enu(XrVector3f{0.0f, 0.0f, -110.0f}));
+    b_ = glm::dvec2(start_.origin_enu_m) + glm::dvec2(300.0, -300.0);
     assets::BakedLayers L;
     L.origin = plain.manifest.origin;
     const auto lo = plain.map.corners_enu_m[0], hi = plain.map.corners_enu_m[2];
@@ -246,7 +247,7 @@ class XrReview : public ::testing::Test {
           L.values_dbm.push_back(float(field_dbm({L.grid.x_m(i), L.grid.y_m(j)}, centre)));
     };
     add_layer("alpha", 6, a_);
-    add_layer("beta", 1, b);
+    add_layer("beta", 1, b_);
     L.distance_m.assign(L.values_dbm.size(), 0.0f);
     json manifest = json::parse(std::ifstream(campus_ / "scene.json"));
     manifest["layers"] = "wifi.layers";
@@ -284,7 +285,7 @@ class XrReview : public ::testing::Test {
         ui.frame(1.0f / 90.0f, {true, r->centre(), down != 0}, true, params, volume_->layers, nullptr);
     };
     ASSERT_NO_FATAL_FAILURE(open_tab("tab_planner"));
-    for (const char* id : {"planner_add_ap"}) {
+    for (const char* id : {"planner_add_ap", "planner_disable"}) {
       const auto r = ui.widget_rect(id);
       ASSERT_TRUE(r) << id << ": " << session.message();
       rects_[id] = *r;
@@ -382,7 +383,7 @@ class XrReview : public ::testing::Test {
   static std::string log_, broken_log_, broken_text_;
   static Script script_;
   static app::StageFrame start_;
-  static glm::dvec2 a_;
+  static glm::dvec2 a_, b_;
   static std::map<std::string, app::WidgetRect> rects_;
   static std::map<std::string, glm::quat> grips_;
   static std::map<std::string, glm::vec3> hits_;
@@ -395,7 +396,7 @@ int XrReview::exit_code_ = -1, XrReview::broken_exit_ = -1;
 std::string XrReview::log_, XrReview::broken_log_, XrReview::broken_text_;
 Script XrReview::script_;
 app::StageFrame XrReview::start_;
-glm::dvec2 XrReview::a_;
+glm::dvec2 XrReview::a_, XrReview::b_;
 std::map<std::string, app::WidgetRect> XrReview::rects_;
 std::map<std::string, glm::quat> XrReview::grips_;
 std::map<std::string, glm::vec3> XrReview::hits_;
@@ -424,11 +425,14 @@ TEST_F(XrReview, ThePinsFileHoldsBothPinsWhereThePointerHit) {
     const glm::vec3 hit = hits_[want[i].first];
     EXPECT_LT(glm::length(glm::vec3(p.position_enu_m) - hit), 0.5f) << "pin " << i + 1;
     EXPECT_EQ(p.category, want[i].second) << "pin " << i + 1;
-    // Every network the volume shows after the what-if: the virtual AP's, alpha, beta.
-    EXPECT_EQ(p.dbm.size(), 3u) << "pin " << i + 1;
-    ASSERT_TRUE(p.dbm.count("alpha/ch6")) << "pin " << i + 1;
-    EXPECT_NEAR(p.dbm.at("alpha/ch6"), field_dbm(glm::dvec2(hit), a_), 1.0) << "pin " << i + 1;
+    // Every network the volume shows after the what-if: the virtual AP's and beta (alpha is off).
+    EXPECT_EQ(p.dbm.size(), 2u) << "pin " << i + 1;
+    EXPECT_FALSE(p.dbm.count("alpha/ch6")) << "pin " << i + 1;
+    ASSERT_TRUE(p.dbm.count("beta/ch1")) << "pin " << i + 1;
+    EXPECT_NEAR(p.dbm.at("beta/ch1"), field_dbm(glm::dvec2(hit), b_), 1.0) << "pin " << i + 1;
     EXPECT_NE(p.what_if.find("virtual AP 'planned1' on channel 6"), std::string::npos) << p.what_if;
+    EXPECT_NE(p.what_if.find("; "), std::string::npos) << "both changes: " << p.what_if;
+    EXPECT_NE(p.what_if.find("alpha/ch6"), std::string::npos) << p.what_if;
     EXPECT_NE(p.note.find("strongest"), std::string::npos) << p.note;
   }
 }
