@@ -215,6 +215,9 @@ class ReviewTabTest : public test::PanelUiDriver, public ::testing::Test {
         std::string("review-tab-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     ui_.set_review_tab(&tab_);
   }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
   void open(const std::string* text) {
     if (text) std::ofstream(dir_ / "pins.geojson", std::ios::binary) << *text;
     store_.emplace(assets::PinStore::open(dir_ / "pins.geojson", frame_));
