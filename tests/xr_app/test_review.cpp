@@ -303,3 +303,19 @@ TEST_F(ReviewTabTest, TheAbToggleIsDisabledWithoutAWhatIf) {
   EXPECT_TRUE(ab_.toggle_pending());
   EXPECT_EQ(*ui_.widget_text("review_ab_label"), "B: what-if disable x/ch1");
 }
+
+TEST_F(ReviewTabTest, SetAsideKeepsTheBrokenFileBesideAndStartsAnEmptyList) {
+  const std::string broken = "not json at all\n";
+  open(&broken);
+  click(rect("review_set_aside").centre());
+  EXPECT_TRUE(store_->writable()) << tab_.message();
+  EXPECT_FALSE(fs::exists(dir_ / "pins.geojson"));
+  std::vector<fs::path> aside;
+  for (const auto& e : fs::directory_iterator(dir_))
+    if (e.path().filename().string().rfind("pins.geojson.broken-", 0) == 0) aside.push_back(e.path());
+  ASSERT_EQ(aside.size(), 1u) << tab_.message();
+  EXPECT_EQ(slurp(aside[0]), broken) << "renamed, not rewritten";
+  EXPECT_NE(tab_.message().find("set aside"), std::string::npos) << tab_.message();
+  click(rect("review_tool_pin").centre());
+  EXPECT_EQ(tab_.tool(), ReviewTool::kPin) << "the pin tool works again";
+}
