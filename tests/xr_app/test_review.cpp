@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -318,4 +319,67 @@ TEST_F(ReviewTabTest, SetAsideKeepsTheBrokenFileBesideAndStartsAnEmptyList) {
   EXPECT_NE(tab_.message().find("set aside"), std::string::npos) << tab_.message();
   click(rect("review_tool_pin").centre());
   EXPECT_EQ(tab_.tool(), ReviewTool::kPin) << "the pin tool works again";
+}
+
+// --- viewpoints.json --------------------------------------------------------------------------
+
+TEST(ViewpointsFile, SavedAfterEachChangeAndLoadedBackExactly) {
+  const fs::path dir = test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "review-viewpoints");
+  const fs::path file = dir / kViewpointsFileName;
+  const ptf::WifiLayers layers = ptf::default_campus_networks();
+  ptf::PtfParams p = ptf::default_params(layers);
+  p.iso_dbm = -61.25f;
+  p.networks[0].enabled = 0;
+  StageFrame walk;
+  walk.origin_enu_m = {12.5f, -30.25f, 0.0f};
+  walk.yaw_rad = 0.3f;
+  StageFrame table = walk;
+  table.scale = 500.0f;
+  {
+    Viewpoints v = Viewpoints::open(file);
+    EXPECT_FALSE(v.load_error());
+    EXPECT_TRUE(v.list().empty());
+    v.add(make_viewpoint(walk, std::nullopt, p, layers));
+    v.add(make_viewpoint(table, walk, p, layers));
+    EXPECT_FALSE(v.save_error());
+  }
+  Viewpoints back = Viewpoints::open(file);
+  ASSERT_FALSE(back.load_error()) << back.load_error()->message();
+  ASSERT_EQ(back.list().size(), 2u);
+  const Viewpoint& a = back.list()[0];
+  EXPECT_EQ(a.stage.origin_enu_m, walk.origin_enu_m);
+  EXPECT_EQ(a.stage.yaw_rad, walk.yaw_rad);
+  EXPECT_FALSE(a.walking);
+  EXPECT_EQ(std::memcmp(&a.params, &p, sizeof p), 0) << "every PTF parameter comes back";
+  EXPECT_EQ(a.networks.size(), layers.networks.size());
+  ASSERT_TRUE(back.list()[1].walking);
+  EXPECT_EQ(back.list()[1].stage.scale, 500.0f);
+  EXPECT_EQ(back.list()[1].walking->origin_enu_m, walk.origin_enu_m);
+  EXPECT_TRUE(back.remove(0));
+  EXPECT_EQ(Viewpoints::open(file).list().size(), 1u) << "written after a delete";
+  fs::remove_all(dir);
+}
+
+TEST(ViewpointsFile, ABrokenFileIsReportedAndNeverOverwritten) {
+  const fs::path dir = test::fresh_output_dir(WIFIXR_TEST_OUTPUT_DIR, "review-viewpoints-broken");
+  const fs::path file = dir / kViewpointsFileName;
+  const std::string broken = "{\"format\": \"wifixr-viewpoints\", \"version\": 1, \"viewpoints\": [{]}";
+  std::ofstream(file, std::ios::binary) << broken;
+  Viewpoints v = Viewpoints::open(file);
+  ASSERT_TRUE(v.load_error());
+  EXPECT_NE(v.load_error()->message().find("viewpoints.json"), std::string::npos)
+      << v.load_error()->message();
+  const ptf::WifiLayers layers = ptf::default_campus_networks();
+  v.add(make_viewpoint({}, std::nullopt, ptf::default_params(layers), layers));
+  EXPECT_EQ(v.list().size(), 1u) << "kept for the session";
+  EXPECT_EQ(slurp(file), broken);
+  // Another build's PtfParams: refused with the sizes.
+  auto other = parse_viewpoints("v.json",
+                                R"({"format": "wifixr-viewpoints", "version": 1, "viewpoints": [
+      {"origin_enu_m": [0, 0, 0], "yaw_rad": 0, "scale": 1, "walking": null, "networks": [],
+       "params_hex": "00ff"}]})");
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error().message().find("viewpoint 1"), std::string::npos) << other.error().message();
+  EXPECT_NE(other.error().message().find("holds 2 bytes"), std::string::npos) << other.error().message();
+  fs::remove_all(dir);
 }

@@ -34,6 +34,7 @@
 #include "assets/bake/layers.hpp"
 #include "assets/scene/height_field.hpp"
 #include "assets/scene/scene.hpp"
+#include "common/read_file.hpp"
 #include "panel/panel_planner_tab.hpp"
 #include "panel/panel_review_tab.hpp"
 #include "panel/panel_ui.hpp"
@@ -505,6 +506,16 @@ TEST_F(XrReview, AfterTheJumpBackTheHeadIsWhereTheViewpointWasSaved) {
   EXPECT_LT(glm::length(back - saved), 1e-3f) << "jump back restores the head's pose";
   EXPECT_EQ(log_lines(log_, "review: viewpoint 1 saved").size(), 1u) << log_;
   EXPECT_EQ(log_lines(log_, "review: jumped to viewpoint 1").size(), 1u) << log_;
+  // The viewpoint is in the scene folder's viewpoints.json too, with the stage it was saved at.
+  auto file = read_file(campus_ / app::kViewpointsFileName);
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  auto saved_list = app::parse_viewpoints("viewpoints.json", *file);
+  ASSERT_TRUE(saved_list.ok()) << saved_list.error().message();
+  ASSERT_EQ(saved_list->size(), 1u);
+  const auto traced = test::traced_stage(dir_ / "trace.jsonl", script_.marks["saved"]);
+  ASSERT_TRUE(traced);
+  EXPECT_LT(glm::length((*saved_list)[0].stage.origin_enu_m - traced->origin_enu_m), 1e-3f);
+  EXPECT_FALSE((*saved_list)[0].walking);
 }
 
 TEST_F(XrReview, TheAbToggleShowsTheSurveyedLayersWhereTheWhatIfChangedThem) {

@@ -224,6 +224,12 @@ void ReviewTab::viewpoint_list(const std::function<void(const char*)>& track,
   if (!ctx_.viewpoints) return;
   if (ImGui::Button("save viewpoint")) request_ = ReviewRequest{ReviewRequest::Kind::kSaveViewpoint, 0, {}};
   track("review_save_viewpoint");
+  if (const auto& e = ctx_.viewpoints->load_error()) {
+    ImGui::SameLine();
+    const std::string why = e->message() + " (left as it is; viewpoints are kept for this session only)";
+    ImGui::TextColored(kError, "%s", "viewpoints file not loaded");
+    text("review_viewpoints_error", why);
+  }
   std::optional<std::size_t> remove;
   ImGui::BeginChild("viewpoints", ImVec2(0.0f, list_height()), true);
   const auto& list = ctx_.viewpoints->list();

@@ -16,7 +16,9 @@
 //   "review_pin_goto_<i>"   stand 3 m from it, facing it; "review_pin_delete_<i>" removes it
 //   "review_measure"        text: the readout (tape_text) or what the next click sets
 //   "review_measure_clear"  forgets A and B
-//   "review_save_viewpoint" saves the current viewpoint (viewpoints.hpp)
+//   "review_save_viewpoint" saves the current viewpoint (viewpoints.hpp; written to the list's
+//                           file, viewpoints.json in the walkthrough); "review_viewpoints_error"
+//                           (text only) why that file did not load
 //   "review_viewpoint_<i>", "review_viewpoint_goto_<i>", "review_viewpoint_delete_<i>"
 //   "review_ab"             the A/B toggle (disabled with "review_ab_reason" without a what-if)
 //   "review_ab_label"       text: "A: as surveyed" or "B: what-if ..."

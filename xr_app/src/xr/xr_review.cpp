@@ -12,6 +12,10 @@ void Walkthrough::open_review() {
   // (cmd_walkthrough also warns about it at start).
   pins_.emplace(assets::PinStore::open(assets::pins_path(scene_.manifest), scene_.frame));
   ab_ = std::make_unique<AbSwitch>(volume_.layers);
+  viewpoints_ = Viewpoints::open(assets::pins_path(scene_.manifest).parent_path() / kViewpointsFileName);
+  if (viewpoints_.load_error())
+    std::cerr << "wifixr: warning: " << viewpoints_.load_error()->message()
+              << " (the viewpoints file is left as it is; no viewpoint is saved to it)\n";
 }
 
 ReviewContext Walkthrough::review_context() {
