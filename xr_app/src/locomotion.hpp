@@ -43,6 +43,13 @@ struct LocomotionInput {
   GrabHands grab;                           ///< the grips (world_grab.hpp)
 };
 
+/// A walking stage (scale 1, `current`'s yaw) that puts a head standing at `head_stage` (STAGE
+/// space, yaw `head_yaw_stage_rad` about +y) `distance_m` from `target_enu_m` horizontally,
+/// looking at it along its present compass heading, with the floor at the target's height: "go
+/// to" a pin. From tabletop mode the heading is the one the head has in the model.
+StageFrame stage_facing(const StageFrame& current, glm::vec3 target_enu_m, glm::vec3 head_stage,
+                        float head_yaw_stage_rad, float distance_m = 3.0f);
+
 /// What this frame's update did to the user's view, for the comfort vignette and fade.
 struct LocomotionMotion {
   float linear_mps = 0.0f;   ///< smooth walk + fly speed, stage metres per second
@@ -79,6 +86,14 @@ class Locomotion {
   }
   [[nodiscard]] const LocomotionMotion& motion() const { return motion_; }
   [[nodiscard]] bool grabbing() const { return grab_.active(); }
+
+  /// The walking frame tabletop mode returns to (set only while in tabletop mode).
+  [[nodiscard]] const std::optional<StageFrame>& walking_frame() const { return saved_; }
+
+  /// Puts the stage at `stage` at once (Review tab: go to a pin, jump back to a viewpoint); with
+  /// `walking`, in tabletop mode returning to that walking frame, else walking. Any teleport aim
+  /// is dropped.
+  void jump_to(const StageFrame& stage, const std::optional<StageFrame>& walking = std::nullopt);
 
  private:
   void turn_about_head(float delta_rad, const glm::vec3& head_stage);

@@ -20,6 +20,9 @@
 //
 // The Slice tab (panel_slice_tab.hpp) is always there; its clip plane goes into the params in
 // update() every frame, so it stays in force while the UI is hidden.
+// With a Review tab (set_review), its pins and tape measure are drawn the same way, UI shown or
+// not, and a trigger pulled while the ray is off the panel and meets the ground or a roof is the
+// tab's tool's (a pin, a measure point) rather than nothing.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +33,7 @@
 #include "assets/geo/enu_frame.hpp"
 #include "assets/scene/height_field.hpp"
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_review_tab.hpp"
 #include "panel/panel_slice_tab.hpp"
 #include "panel/panel_ui.hpp"
 #include "panel/planner_session.hpp"
@@ -72,6 +76,14 @@ class PanelController {
   /// The Slice tab: the height slice's settings for the frame's passes, the clip plane that
   /// update() writes into the params every frame (UI shown or not).
   [[nodiscard]] SliceTab& slice_tab() { return slice_tab_; }
+  /// Adds the "Review" tab over `context` (panel_review_tab.hpp); its pin and tape markers are
+  /// drawn from then on, UI shown or not, and a trigger pulled off the panel on a surface goes
+  /// to its tool.
+  void set_review(const ReviewContext& context) {
+    review_tab_.set_context(context);
+    ui_.set_review_tab(&review_tab_);
+  }
+  [[nodiscard]] ReviewTab& review_tab() { return review_tab_; }
 
  private:
   const ptf::WifiLayers& layers_;
@@ -81,6 +93,7 @@ class PanelController {
   PlannerSession* planner_;
   PlannerTab planner_tab_;
   SliceTab slice_tab_;
+  ReviewTab review_tab_;
   render::OverlayRenderer overlay_;
   bool shown_ = false;
   bool on_panel_ = false;

@@ -10,6 +10,7 @@
 
 #include "panel/panel_comfort_tab.hpp"
 #include "panel/panel_planner_tab.hpp"
+#include "panel/panel_review_tab.hpp"
 #include "panel/panel_slice_tab.hpp"
 
 namespace wifixr::app {
@@ -221,7 +222,16 @@ void PanelUi::panel(ptf::PtfParams& p, const ptf::WifiLayers& layers) {
         ImGui::EndTabItem();
       }
     }
-    if (slice_tab_) {  // after the Planner tab: the tabs before keep their places
+    if (review_tab_) {
+      const bool review = ImGui::BeginTabItem("Review");
+      track("tab_review");
+      if (review) {
+        review_tab_->draw([this](const char* id) { track(id); },
+                          [this](const char* id, const std::string& s) { texts_[id] = s; });
+        ImGui::EndTabItem();
+      }
+    }
+    if (slice_tab_) {  // the review tools after the Planner tab: the tabs before keep their places
       const bool slice = ImGui::BeginTabItem("Slice");
       track("tab_slice");
       if (slice) {

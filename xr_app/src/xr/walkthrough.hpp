@@ -5,6 +5,7 @@
 //   xr_frame_loop.cpp  the frame loop: wait/begin/end frame, views, render passes, frame records
 //   xr_walk_input.cpp  input, locomotion and the panel/planner/user-PTF hooks of a frame
 //   xr_comfort.cpp     comfort (vignette, teleport fade), user settings, screenshots
+//   xr_review.cpp      the Review tab's hooks: its requests (go to a pin, viewpoints), A/B swaps
 // The pieces it composes own their handles: XrRuntime (xr_instance.hpp), XrVulkan
 // (xr_vulkan.hpp), EyeSwapchains (xr_swapchains.hpp), XrInput (xr_input.hpp), FrameTrace.
 // Every OpenXR and Vulkan call made here returns its failure as a Result; the renderers (render/)
@@ -16,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "assets/analysis/pins.hpp"
 #include "assets/scene/scene.hpp"
 #include "comfort.hpp"
 #include "frame_budget.hpp"
@@ -29,6 +31,8 @@
 #include "render/scene_renderer.hpp"
 #include "render/slice_renderer.hpp"
 #include "render/volume_renderer.hpp"
+#include "review/ab_switch.hpp"
+#include "review/viewpoints.hpp"
 #include "scene_volume.hpp"
 #include "screenshot.hpp"
 #include "spectator_window.hpp"
@@ -110,6 +114,13 @@ class Walkthrough {
   /// After the frame's submission: waits for it and writes a pending screenshot.
   void write_pending_screenshot();
 
+  // xr_review.cpp: the Review tab's hooks.
+  void open_review();
+  ReviewContext review_context();
+  void apply_review_requests(const InputFrame& in);
+  void take_ab_layers(bool planner_swapped);
+  void print_review_log();
+
   const assets::Scene& scene_;
   XrRunOptions options_;
   XrRunReport report_;
@@ -126,6 +137,9 @@ class Walkthrough {
   SceneVolume volume_;
   std::unique_ptr<PlannerSession> planner_;  ///< lives across session re-creation
   std::uint64_t planner_outcomes_ = 0;
+  std::optional<assets::PinStore> pins_;  ///< the scene's pins.geojson (Review tab); across sessions
+  Viewpoints viewpoints_;
+  std::unique_ptr<AbSwitch> ab_;
 
   FrameTrace trace_;
   std::filesystem::path settings_path_;
