@@ -26,6 +26,7 @@
 #include "panel/panel_ui.hpp"
 #include "panel/pointer.hpp"
 #include "ptf/ptf_params.hpp"
+#include "walkthrough_panel.hpp"
 #include "world_grab.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -71,10 +72,8 @@ class XrComfort : public ::testing::Test {
 
     // Where the app draws the Comfort tab's widgets (same tabs: the walkthrough always has a Planner).
     app::PanelUi ui;
-    app::PlannerTab planner(nullptr);
-    app::ComfortTab comfort;
-    ui.set_planner_tab(&planner);
-    ui.set_comfort_tab(&comfort);
+    test::WalkthroughTabs tabs;
+    tabs.attach(ui);
     ptf::PtfParams params;
     ptf::WifiLayers layers;
     for (int i = 0; i < 2; ++i) ui.frame(1.0f / 90.0f, {}, true, params, layers, nullptr);

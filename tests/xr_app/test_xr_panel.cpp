@@ -23,6 +23,7 @@
 #include "panel/pointer.hpp"
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_panel.hpp"
 #include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -94,6 +95,8 @@ class XrPanel : public test::VulkanTest {
 
     // Where the app's panel will stand and where network_'s checkbox is on it (same layout code).
     app::PanelUi ui;
+    test::WalkthroughTabs tabs;
+    tabs.attach(ui);
     ptf::PtfParams params = volume_->params;
     for (int i = 0; i < 2; ++i) ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);
     const auto rect = ui.widget_rect("net_enable_" + std::to_string(network_));

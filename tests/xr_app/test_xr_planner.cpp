@@ -46,6 +46,7 @@
 #include "panel/probe.hpp"
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_panel.hpp"
 #include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -222,8 +223,8 @@ class XrPlanner : public test::VulkanTest {
 
     // The panel's widgets where the app will draw them (same code, same session state).
     app::PanelUi ui;
-    app::PlannerTab tab(session_.get());
-    ui.set_planner_tab(&tab);
+    test::WalkthroughTabs tabs(session_.get());
+    tabs.attach(ui);
     ptf::PtfParams params = volume_->params;
     for (int i = 0; i < 2; ++i)
       ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);  // tab bars settle a frame late

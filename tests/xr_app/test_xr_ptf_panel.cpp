@@ -29,6 +29,7 @@
 #include "ptf/ptf_library.hpp"
 #include "render/view.hpp"
 #include "render/volume_renderer.hpp"
+#include "walkthrough_panel.hpp"
 #include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -94,6 +95,8 @@ class XrPtfPanel : public ::testing::Test {
     ptf::PtfParams params = ptf::default_params(layers);
     app::PanelUi ui;
     ui.set_ptf_library(&lib);
+    test::WalkthroughTabs tabs;
+    tabs.attach(ui);
     const auto frame = [&](app::PointerState p) { ui.frame(1.0f / 90.0f, p, true, params, layers, nullptr); };
     const auto rect = [&](const std::string& id) {
       frame({});

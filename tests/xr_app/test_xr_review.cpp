@@ -46,6 +46,7 @@
 #include "review/viewpoints.hpp"
 #include "run_command.hpp"
 #include "scene_volume.hpp"
+#include "walkthrough_panel.hpp"
 #include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -271,11 +272,8 @@ class XrReview : public ::testing::Test {
     app::AbSwitch ab(volume_->layers);
     ab.planner_swapped(volume_->layers, "a what-if");
     app::PanelUi ui;
-    app::PlannerTab planner_tab(&session);
-    app::ReviewTab review_tab;
-    review_tab.set_context({&store, &viewpoints, &ab, &session, &scene_->frame});
-    ui.set_planner_tab(&planner_tab);
-    ui.set_review_tab(&review_tab);
+    test::WalkthroughTabs tabs(&session, {&store, &viewpoints, &ab, &session, &scene_->frame});
+    tabs.attach(ui);
     ptf::PtfParams params = volume_->params;
     auto open_tab = [&](const char* tab) {
       for (int i = 0; i < 2; ++i) ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);

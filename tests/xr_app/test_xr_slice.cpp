@@ -33,6 +33,7 @@
 #include "panel/pointer.hpp"
 #include "scene_volume.hpp"
 #include "vulkan_fixture.hpp"
+#include "walkthrough_panel.hpp"
 #include "walkthrough_views.hpp"
 #include "xr/stage_frame.hpp"
 #include "xr_script_support.hpp"
@@ -145,10 +146,8 @@ class XrSlice : public test::VulkanTest {
     // The widgets where the app draws them: the same tabs (the walkthrough always has a Planner
     // tab), the Slice tab opened.
     app::PanelUi ui;
-    app::PlannerTab planner(nullptr);
-    app::SliceTab slice;
-    ui.set_planner_tab(&planner);
-    ui.set_slice_tab(&slice);
+    test::WalkthroughTabs tabs;
+    tabs.attach(ui);
     ptf::PtfParams params = volume_->params;
     for (int i = 0; i < 2; ++i) ui.frame(1.0f / 90.0f, {}, true, params, volume_->layers, nullptr);
     const auto tab = ui.widget_rect("tab_slice");
