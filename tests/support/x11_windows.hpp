@@ -11,6 +11,13 @@
 
 namespace wifixr::test {
 
+/// Makes X protocol errors of this process harmless (Xlib's default handler exits the process): a
+/// window of another process may go away between finding it and reading or messaging it. Call
+/// once before talking to the server.
+inline void tolerate_x_errors() {
+  XSetErrorHandler([](Display*, XErrorEvent*) -> int { return 0; });
+}
+
 /// The first window below `w` (depth first, `w` included) titled `title`; 0 when there is none.
 inline Window find_window(Display* d, Window w, const char* title) {
   char* name = nullptr;

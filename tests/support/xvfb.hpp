@@ -3,6 +3,7 @@
 /// from one translation unit of a test binary (it registers itself as a gtest environment).
 #pragma once
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -24,8 +25,15 @@ class XvfbEnvironment : public ::testing::Environment {
     const std::string fd = std::to_string(fds[1]);
     const char* argv[] = {"Xvfb",        "-displayfd", fd.c_str(), "-screen", "0",
                           "1024x768x24", "-nolisten",  "tcp",      nullptr};
-    ASSERT_EQ(posix_spawnp(&pid_, "Xvfb", nullptr, nullptr, const_cast<char**>(argv), environ), 0)
-        << "Xvfb not found (package xvfb)";
+    // The server's own output goes nowhere: holding the test's stdout open would keep ctest (or
+    // a pipe) waiting for it after the test process ended.
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
+    const int spawned = posix_spawnp(&pid_, "Xvfb", &io, nullptr, const_cast<char**>(argv), environ);
+    posix_spawn_file_actions_destroy(&io);
+    ASSERT_EQ(spawned, 0) << "Xvfb not found (package xvfb)";
     close(fds[1]);
     std::string number;
     char ch = 0;

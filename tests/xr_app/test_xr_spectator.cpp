@@ -2,7 +2,8 @@
 // with `--spectator mirror` under a private Xvfb. While it runs, this test finds the window by its
 // title, reads its pixels from the X server and compares them with the simulator's capture of the
 // left eye (the head holds still, so every frame is the same picture); then it closes the window
-// the way a window manager does and checks that the session went on to its last frame.
+// the way a window manager does and checks that the session went on to its last frame. F12
+// pressed in the window writes the left eye's screenshot.
 // Plus the pure rules: when a window opens, its size, the letterbox.
 // clang-format off
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include "xr_script_support.hpp"
 #include "xvfb.hpp"
 #include "x11_windows.hpp"
+#include <X11/keysym.h>
 // clang-format on
 
 using namespace wifixr;
@@ -86,6 +88,7 @@ class XrSpectator : public ::testing::Test {
 
   // Finds the window, reads it once its picture holds still, then asks it to close.
   static void watch_window(const std::atomic<bool>& done) {
+    test::tolerate_x_errors();  // the app's window goes away when its run ends
     Display* d = XOpenDisplay(nullptr);
     ASSERT_NE(d, nullptr);
     Window w = 0;
@@ -106,6 +109,10 @@ class XrSpectator : public ::testing::Test {
       last = std::move(now);
     }
     if (w && !shown_.empty()) {
+      press_f12(d, w);
+      const auto shots = dir_ / "campus" / "screenshots";
+      while (!done && !(fs::exists(shots) && !fs::is_empty(shots)))
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
       XEvent ev{};
       ev.xclient.type = ClientMessage;
       ev.xclient.window = w;
@@ -117,6 +124,20 @@ class XrSpectator : public ::testing::Test {
       closed_at_ = std::chrono::steady_clock::now();
     }
     XCloseDisplay(d);
+  }
+
+  static void press_f12(Display* d, Window w) {
+    for (const bool press : {true, false}) {
+      XEvent ev{};
+      ev.xkey.type = press ? KeyPress : KeyRelease;
+      ev.xkey.display = d;
+      ev.xkey.window = w;
+      ev.xkey.root = DefaultRootWindow(d);
+      ev.xkey.keycode = XKeysymToKeycode(d, XK_F12);
+      ev.xkey.same_screen = 1;
+      XSendEvent(d, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
+    }
+    XFlush(d);
   }
 
   static fs::path dir_;
@@ -152,6 +173,24 @@ TEST_F(XrSpectator, TheWindowShowsTheLeftEyeAsSubmitted) {
   const test::RgbImage right = test::load_rgb(test::capture_png(dir_ / "captures", record, 1));
   EXPECT_GT(test::pixels_differing(shown_, 3, right.px, 3, std::size_t(kEye) * kEye, 2), 100u)
       << "the window should show the left eye, which differs from the right";
+}
+
+TEST_F(XrSpectator, F12InTheWindowWritesTheLeftEyesScreenshot) {
+  std::vector<fs::path> shots;
+  if (fs::exists(dir_ / "campus" / "screenshots"))
+    for (const auto& e : fs::directory_iterator(dir_ / "campus" / "screenshots")) shots.push_back(e.path());
+  ASSERT_EQ(shots.size(), 1u) << "one F12 press, one screenshot\n" << log_;
+  const std::string name = shots[0].filename().string();
+  EXPECT_EQ(name.rfind("wifixr-", 0), 0u) << name;
+  EXPECT_NE(name.find("-yaw"), std::string::npos) << name << ": the pose is in the name";
+  const test::RgbImage shot = test::load_rgb(shots[0]);
+  const auto record = test::capture_record(dir_ / "captures", kCaptured);
+  ASSERT_FALSE(record.is_null()) << log_;
+  const test::RgbImage left = test::load_rgb(test::capture_png(dir_ / "captures", record, 0));
+  ASSERT_EQ(shot.w, left.w);
+  ASSERT_EQ(shot.h, left.h);
+  EXPECT_EQ(test::pixels_differing(shot.px, 3, left.px, 3, std::size_t(kEye) * kEye, 2), 0u)
+      << "the screenshot is the (still) left eye";
 }
 
 TEST_F(XrSpectator, ClosingTheWindowEndsTheMirrorNotTheSession) {

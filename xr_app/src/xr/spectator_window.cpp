@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "render/gpu_resources.hpp"
 #include "render/vk_check.hpp"
@@ -11,6 +12,7 @@
 
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
+#include <X11/keysym.h>
 #include <vulkan/vulkan_xlib.h>
 // clang-format on
 // Xlib's macros that collide with wifixr's names.
@@ -65,7 +67,7 @@ struct SpectatorWindow::Impl {
   std::vector<VkSemaphore> ready;     ///< per swapchain image: the frame's blit is done
   std::vector<VkSemaphore> acquired;  ///< per frame slot: the image may be written
   std::uint32_t image = 0, slot = 0;
-  bool rebuild = false, is_open = true;
+  bool rebuild = false, is_open = true, screenshot = false;
   std::uint64_t presented = 0;
   std::string message;
 
@@ -209,6 +211,8 @@ void SpectatorWindow::Impl::drain_events() {
     XNextEvent(display, &ev);
     if (ev.type == ClientMessage && Atom(ev.xclient.data.l[0]) == wm_delete)
       close("closed by the user; the session goes on");
+    else if (ev.type == KeyPress && XLookupKeysym(&ev.xkey, 0) == XK_F12)
+      screenshot = true;
     else if (ev.type == ConfigureNotify && (std::uint32_t(ev.xconfigure.width) != extent.width ||
                                             std::uint32_t(ev.xconfigure.height) != extent.height))
       rebuild = true;
@@ -233,7 +237,7 @@ Result<std::unique_ptr<SpectatorWindow>> SpectatorWindow::open(render::VulkanCon
       XCreateSimpleWindow(d, RootWindow(d, screen), 0, 0, std::max(1u, size.width), std::max(1u, size.height),
                           0, BlackPixel(d, screen), BlackPixel(d, screen));
   XStoreName(d, impl->window, "wifixr spectator");
-  XSelectInput(d, impl->window, StructureNotifyMask);
+  XSelectInput(d, impl->window, StructureNotifyMask | KeyPressMask);
   impl->wm_delete = XInternAtom(d, "WM_DELETE_WINDOW", 0);
   XSetWMProtocols(d, impl->window, &impl->wm_delete, 1);
   XMapWindow(d, impl->window);
@@ -346,6 +350,9 @@ void SpectatorWindow::present() {
 
 bool SpectatorWindow::is_open() const {
   return impl_->is_open;
+}
+bool SpectatorWindow::take_screenshot_request() {
+  return std::exchange(impl_->screenshot, false);
 }
 const std::string& SpectatorWindow::message() const {
   return impl_->message;

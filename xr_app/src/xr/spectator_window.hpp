@@ -6,7 +6,8 @@
 // window's next image, letterboxed to keep the eye's aspect (bars black), inside the frame's own
 // command buffer and submission, then presents it. The window never paces the headset: it presents
 // with MAILBOX or IMMEDIATE when the surface offers one (FIFO, the fallback, may wait for the
-// desktop's refresh). Closing the window ends the mirror, not the session. A resize rebuilds the
+// desktop's refresh). F12 in the window asks for a screenshot. Closing the window ends the mirror,
+// not the session. A resize rebuilds the
 // swapchain. Every failure after opening (lost surface, out-of-date swapchain that cannot be
 // rebuilt) closes the mirror with a message; the session goes on.
 //
@@ -73,6 +74,9 @@ class SpectatorWindow {
 
   /// False once the user closed the window or it failed; `message()` then says why.
   [[nodiscard]] bool is_open() const;
+  /// True once after F12 was pressed in the window (the walkthrough then takes a screenshot of
+  /// the left eye, as the Comfort tab's button does).
+  bool take_screenshot_request();
   [[nodiscard]] const std::string& message() const;
   [[nodiscard]] std::uint64_t frames_presented() const;
   [[nodiscard]] std::uint64_t native_window() const;  ///< the X11 Window id (tests find it)

@@ -231,6 +231,7 @@ bool Walkthrough::record_spectator(VkCommandBuffer cmd, std::uint32_t slot,
     return false;
   }
   spectator_->record_mirror(cmd, left_eye.color, 0, left_eye.extent.width, left_eye.extent.height);
+  if (spectator_->take_screenshot_request()) screenshot_wanted_ = true;  // F12: the next frame's left eye
   waits.push_back(spectator_->wait_info());
   signals.push_back(spectator_->signal_info());
   return true;
