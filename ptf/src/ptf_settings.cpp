@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/float_text.hpp"
 #include "common/json_guard.hpp"
 
 namespace wifixr::ptf {
@@ -20,40 +21,81 @@ Result<AnalyticMode> parse_analytic_mode(const std::string& name) {
                               "' (expected none, threshold, strongest, not-strongest, difference)");
 }
 
+namespace {
+
+// The settings by JSON key, pointing into `p`: one table for reading and writing.
+struct SettingFields {
+  std::map<std::string, float*> floats;
+  std::map<std::string, std::int32_t*> flags;  ///< JSON booleans
+  std::map<std::string, std::int32_t*> ints;
+};
+
+SettingFields setting_fields(PtfParams& p) {
+  return {{{"iso_dbm", &p.iso_dbm},
+           {"iso_width_db", &p.iso_width_db},
+           {"base_opacity", &p.base_opacity},
+           {"falloff_db_per_m", &p.falloff_db_per_m},
+           {"step_m", &p.step_m},
+           {"refine_step_m", &p.refine_step_m},
+           {"opacity_stop", &p.opacity_stop},
+           {"front_clip_m", &p.front_clip_m},
+           {"box_bottom_m", &p.box_bottom_m},
+           {"box_top_m", &p.box_top_m},
+           {"ground_z_m", &p.ground_z_m},
+           {"fov_y_deg", &p.fov_y_deg},
+           {"silhouette_term", &p.silhouette_term},
+           {"silhouette_band_bottom", &p.silhouette_band_bottom},
+           {"silhouette_band_top", &p.silhouette_band_top},
+           {"silhouette_alpha_min", &p.silhouette_alpha_min},
+           {"silhouette_alpha_max", &p.silhouette_alpha_max},
+           {"specular_term", &p.specular_term},
+           {"specular_shininess", &p.specular_shininess},
+           {"intersection_opacity", &p.intersection_opacity},
+           {"threshold_dbm", &p.threshold_dbm},
+           {"difference_range_db", &p.difference_range_db}},
+          {{"silhouette", &p.silhouette_on},
+           {"specular", &p.specular_on},
+           {"intersection", &p.intersection_on},
+           {"same_channel", &p.intersection_same_channel}},
+          {{"network_a", &p.network_a}, {"network_b", &p.network_b}}};
+}
+
+}  // namespace
+
+const char* analytic_mode_name(AnalyticMode mode) {
+  switch (mode) {
+    case AnalyticMode::kThreshold:
+      return "threshold";
+    case AnalyticMode::kStrongest:
+      return "strongest";
+    case AnalyticMode::kNotStrongest:
+      return "not-strongest";
+    case AnalyticMode::kDifference:
+      return "difference";
+    case AnalyticMode::kNone:
+      break;
+  }
+  return "none";
+}
+
+std::string settings_json(const PtfParams& params) {
+  PtfParams p = params;
+  const SettingFields fields = setting_fields(p);
+  nlohmann::ordered_json j;
+  for (const auto& [key, value] : fields.floats) j[key] = shortest_decimal(*value);
+  for (const auto& [key, value] : fields.flags) j[key] = *value != 0;
+  for (const auto& [key, value] : fields.ints) j[key] = *value;
+  j["analytic"] = analytic_mode_name(AnalyticMode(p.analytic_mode));
+  return j.dump();
+}
+
 Status apply_settings_json(PtfParams& out, const std::string& text, const std::string& where) {
   PtfParams p = out;  // all or nothing: a refused setting leaves `out` untouched
   WIFIXR_TRY(json_nesting_ok(where, text));
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return fail(where, "not valid JSON");
   if (!j.is_object()) return fail(where, "expected an object of PTF settings");
-  const std::map<std::string, float*> floats = {{"iso_dbm", &p.iso_dbm},
-                                                {"iso_width_db", &p.iso_width_db},
-                                                {"base_opacity", &p.base_opacity},
-                                                {"falloff_db_per_m", &p.falloff_db_per_m},
-                                                {"step_m", &p.step_m},
-                                                {"refine_step_m", &p.refine_step_m},
-                                                {"opacity_stop", &p.opacity_stop},
-                                                {"front_clip_m", &p.front_clip_m},
-                                                {"box_bottom_m", &p.box_bottom_m},
-                                                {"box_top_m", &p.box_top_m},
-                                                {"ground_z_m", &p.ground_z_m},
-                                                {"fov_y_deg", &p.fov_y_deg},
-                                                {"silhouette_term", &p.silhouette_term},
-                                                {"silhouette_band_bottom", &p.silhouette_band_bottom},
-                                                {"silhouette_band_top", &p.silhouette_band_top},
-                                                {"silhouette_alpha_min", &p.silhouette_alpha_min},
-                                                {"silhouette_alpha_max", &p.silhouette_alpha_max},
-                                                {"specular_term", &p.specular_term},
-                                                {"specular_shininess", &p.specular_shininess},
-                                                {"intersection_opacity", &p.intersection_opacity},
-                                                {"threshold_dbm", &p.threshold_dbm},
-                                                {"difference_range_db", &p.difference_range_db}};
-  const std::map<std::string, std::int32_t*> flags = {{"silhouette", &p.silhouette_on},
-                                                      {"specular", &p.specular_on},
-                                                      {"intersection", &p.intersection_on},
-                                                      {"same_channel", &p.intersection_same_channel}};
-  const std::map<std::string, std::int32_t*> ints = {{"network_a", &p.network_a},
-                                                     {"network_b", &p.network_b}};
+  const auto [floats, flags, ints] = setting_fields(p);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string key = it.key();
     const std::string at = where + "." + key;

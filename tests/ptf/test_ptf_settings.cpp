@@ -53,3 +53,26 @@ TEST(PtfSettings, PtfList) {
   EXPECT_EQ(p.specular_on + p.silhouette_on + p.intersection_on, 3);
   EXPECT_FALSE(ptf::apply_ptf_list(p, "base,glow").ok());
 }
+
+TEST(PtfSettings, WrittenSettingsApplyBackExactly) {
+  ptf::PtfParams p;
+  p.iso_dbm = -61.3f;
+  p.base_opacity = 0.7f;
+  p.silhouette_on = 1;
+  p.network_b = 3;
+  p.analytic_mode = std::int32_t(ptf::AnalyticMode::kNotStrongest);
+  const std::string text = ptf::settings_json(p);
+  EXPECT_NE(text.find("\"base_opacity\":0.7,"), std::string::npos) << "shortest exact decimals: " << text;
+  EXPECT_NE(text.find("\"analytic\":\"not-strongest\""), std::string::npos) << text;
+  ptf::PtfParams back;  // other values everywhere the text has a key
+  back.iso_dbm = 0.0f;
+  back.base_opacity = 0.1f;
+  back.network_b = 0;
+  ASSERT_TRUE(ptf::apply_settings_json(back, text, "test").ok());
+  EXPECT_EQ(back.iso_dbm, -61.3f);
+  EXPECT_EQ(back.base_opacity, 0.7f);
+  EXPECT_EQ(back.silhouette_on, 1);
+  EXPECT_EQ(back.network_b, 3);
+  EXPECT_EQ(back.analytic_mode, std::int32_t(ptf::AnalyticMode::kNotStrongest));
+  EXPECT_EQ(ptf::settings_json(back), text);
+}

@@ -140,17 +140,22 @@ TEST(Viewpoints, SaveRestoreAndDelete) {
   EXPECT_NE(viewpoint_summary(vp).find("E 12.0 N -30.5"), std::string::npos) << viewpoint_summary(vp);
 
   ptf::PtfParams later = ptf::default_params(layers);
-  const ptf::PtfParams back = restored_params(vp, later, layers);
-  EXPECT_EQ(back.iso_dbm, -61.0f);
-  EXPECT_EQ(back.networks[1].enabled, 0) << "the shown networks come back";
+  const auto back = restored_params(vp, later, layers);
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  EXPECT_EQ(back->iso_dbm, -61.0f);
+  EXPECT_EQ(back->networks[1].enabled, 0) << "the shown networks come back";
 
-  // Other layers now (A/B or a what-if): per-network params stay the current ones.
+  // Other layers now (A/B or a what-if): a network the viewpoint names gets its saved look, one it
+  // does not name keeps the current one.
   ptf::WifiLayers other = layers;
   other.networks[0].name = "planned1";
+  later.networks[0].enabled = 0;
   later.networks[1].enabled = 1;
-  const ptf::PtfParams kept = restored_params(vp, later, other);
-  EXPECT_EQ(kept.iso_dbm, -61.0f);
-  EXPECT_EQ(kept.networks[1].enabled, 1);
+  const auto kept = restored_params(vp, later, other);
+  ASSERT_TRUE(kept.ok()) << kept.error().message();
+  EXPECT_EQ(kept->iso_dbm, -61.0f);
+  EXPECT_EQ(kept->networks[0].enabled, 0) << "planned1 was not in the viewpoint: as it is now";
+  EXPECT_EQ(kept->networks[1].enabled, 0) << "found by name: as it was saved";
 
   EXPECT_FALSE(list.remove(3));
   EXPECT_TRUE(list.remove(0));
@@ -350,7 +355,10 @@ TEST(ViewpointsFile, SavedAfterEachChangeAndLoadedBackExactly) {
   EXPECT_EQ(a.stage.origin_enu_m, walk.origin_enu_m);
   EXPECT_EQ(a.stage.yaw_rad, walk.yaw_rad);
   EXPECT_FALSE(a.walking);
-  EXPECT_EQ(std::memcmp(&a.params, &p, sizeof p), 0) << "every PTF parameter comes back";
+  const auto restored = restored_params(a, ptf::default_params(layers), layers);
+  ASSERT_TRUE(restored.ok()) << restored.error().message();
+  EXPECT_EQ(std::memcmp(&*restored, &p, sizeof p), 0) << "every saved setting comes back exactly";
+  EXPECT_NE(slurp(file).find("\"iso_dbm\": -61.25"), std::string::npos) << "settings by name, as written";
   EXPECT_EQ(a.networks.size(), layers.networks.size());
   ASSERT_TRUE(back.list()[1].walking);
   EXPECT_EQ(back.list()[1].stage.scale, 500.0f);
@@ -373,13 +381,14 @@ TEST(ViewpointsFile, ABrokenFileIsReportedAndNeverOverwritten) {
   v.add(make_viewpoint({}, std::nullopt, ptf::default_params(layers), layers));
   EXPECT_EQ(v.list().size(), 1u) << "kept for the session";
   EXPECT_EQ(slurp(file), broken);
-  // Another build's PtfParams: refused with the sizes.
+  // A hand-edited setting of the wrong type: refused naming the viewpoint and the key.
   auto other = parse_viewpoints("v.json",
                                 R"({"format": "wifixr-viewpoints", "version": 1, "viewpoints": [
-      {"origin_enu_m": [0, 0, 0], "yaw_rad": 0, "scale": 1, "walking": null, "networks": [],
-       "params_hex": "00ff"}]})");
+      {"origin_enu_m": [0, 0, 0], "yaw_rad": 0, "scale": 1, "walking": null, "ptf": {"iso_dbm": "loud"},
+       "networks": [], "channels_shown": 4294967295, "colour_by_channel": false,
+       "clip_plane_enu": [0, 0, 0, 0]}]})");
   ASSERT_FALSE(other.ok());
   EXPECT_NE(other.error().message().find("viewpoint 1"), std::string::npos) << other.error().message();
-  EXPECT_NE(other.error().message().find("holds 2 bytes"), std::string::npos) << other.error().message();
+  EXPECT_NE(other.error().message().find("iso_dbm"), std::string::npos) << other.error().message();
   fs::remove_all(dir);
 }

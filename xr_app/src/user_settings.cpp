@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "common/atomic_file.hpp"
+#include "common/float_text.hpp"
 #include "common/json_guard.hpp"
 
 namespace wifixr::app {
@@ -116,22 +117,15 @@ Result<UserSettings> parse_user_settings(const std::string& name, const std::str
   return out;
 }
 
-namespace {
-// A float as the JSON number a person would write (0.7, not 0.699999988079071).
-double tidy(float v) {
-  return std::round(double(v) * 1000.0) / 1000.0;
-}
-}  // namespace
-
 std::string user_settings_json(const UserSettings& s) {
   const ComfortSettings& c = s.comfort;
   json j = {{"version", 1},
             {"comfort",
              {{"vignette", c.vignette},
-              {"vignette_strength", tidy(c.vignette_strength)},
+              {"vignette_strength", shortest_decimal(c.vignette_strength)},
               {"teleport_fade", c.teleport_fade},
               {"turn", c.smooth_turn ? "smooth" : "snap"},
-              {"snap_turn_deg", tidy(c.snap_turn_deg)}}}};
+              {"snap_turn_deg", shortest_decimal(c.snap_turn_deg)}}}};
   return j.dump(2) + "\n";
 }
 

@@ -22,6 +22,15 @@ namespace wifixr::ptf {
 /// errors (e.g. "scene.json: ptf").
 Status apply_settings_json(PtfParams& params, const std::string& json_text, const std::string& where);
 
+/// Every setting above as one JSON object (keys in alphabetical order within floats, booleans,
+/// integers, then "analytic"; floats as their shortest exact decimals): apply_settings_json of it
+/// over any params gives back those settings exactly. The rest of PtfParams (colours, networks,
+/// masks, user PTF slots) is not in it.
+std::string settings_json(const PtfParams& params);
+
+/// The name apply_settings_json takes for `mode` ("none", "threshold", ...).
+const char* analytic_mode_name(AnalyticMode mode);
+
 /// Sets the PTF toggles from a comma list: base, specular, silhouette, intersection, all
 /// (base alone turns the three off; the others add to base).
 Status apply_ptf_list(PtfParams& params, const std::string& list);

@@ -4,49 +4,59 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <glm/trigonometric.hpp>
-#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
+#include "common/float_text.hpp"
 #include "common/json_guard.hpp"
 #include "common/read_file.hpp"
+#include "ptf/ptf_settings.hpp"
 
 namespace wifixr::app {
 
 Viewpoint make_viewpoint(const StageFrame& stage, const std::optional<StageFrame>& walking,
                          const ptf::PtfParams& params, const ptf::WifiLayers& layers) {
-  Viewpoint vp{stage, walking, params, {}};
-  for (const auto& n : layers.networks) vp.networks.push_back(n.name);
+  Viewpoint vp{stage,
+               walking,
+               ptf::settings_json(params),
+               {},
+               params.channel_enable_mask,
+               params.color_by_channel != 0,
+               params.clip_plane_enu};
+  for (std::size_t i = 0; i < layers.networks.size() && int(i) < params.network_count; ++i)
+    vp.networks.push_back(
+        {layers.networks[i].name, params.networks[i].enabled != 0, glm::vec3(params.networks[i].color)});
   return vp;
 }
 
-ptf::PtfParams restored_params(const Viewpoint& vp, const ptf::PtfParams& current,
-                               const ptf::WifiLayers& layers) {
-  bool same =
-      vp.networks.size() == layers.networks.size() && vp.params.network_count == current.network_count;
-  for (std::size_t i = 0; same && i < vp.networks.size(); ++i)
-    same = vp.networks[i] == layers.networks[i].name;
-  if (same) return vp.params;
-  ptf::PtfParams out = vp.params;
-  out.network_count = current.network_count;
-  std::copy(std::begin(current.networks), std::end(current.networks), std::begin(out.networks));
-  out.channel_enable_mask = current.channel_enable_mask;
-  out.network_a = current.network_a;
-  out.network_b = current.network_b;
+Result<ptf::PtfParams> restored_params(const Viewpoint& vp, const ptf::PtfParams& current,
+                                       const ptf::WifiLayers& layers) {
+  ptf::PtfParams out = current;
+  WIFIXR_TRY(ptf::apply_settings_json(out, vp.ptf_settings, "viewpoint: ptf"));
+  out.channel_enable_mask = vp.channels_shown;
+  out.color_by_channel = vp.colour_by_channel ? 1 : 0;
+  out.clip_plane_enu = vp.clip_plane_enu;
+  for (std::size_t i = 0; i < layers.networks.size() && int(i) < out.network_count; ++i) {
+    const auto saved = std::find_if(vp.networks.begin(), vp.networks.end(), [&](const ViewpointNetwork& n) {
+      return n.name == layers.networks[i].name;
+    });
+    if (saved == vp.networks.end()) continue;
+    out.networks[i].enabled = saved->shown ? 1 : 0;
+    out.networks[i].color = glm::vec4(saved->colour, out.networks[i].color.a);
+  }
   return out;
 }
 
 std::string viewpoint_summary(const Viewpoint& vp) {
-  int shown = 0;
-  for (int i = 0; i < vp.params.network_count; ++i) shown += vp.params.network_shown(i) ? 1 : 0;
+  const auto shown =
+      std::count_if(vp.networks.begin(), vp.networks.end(), [](const auto& n) { return n.shown; });
   // Yaw turns the stage counter-clockwise about +z; its forward (north at 0) gives the heading.
   const double heading = std::fmod(360.0 - glm::degrees(double(vp.stage.yaw_rad)) + 720.0, 360.0);
   char text[160];
   std::snprintf(text, sizeof text, "E %.1f N %.1f, heading %.0f deg, %s1:%.0f, %d of %d networks",
                 vp.stage.origin_enu_m.x, vp.stage.origin_enu_m.y, heading, vp.walking ? "tabletop " : "",
-                double(vp.stage.scale), shown, vp.params.network_count);
+                double(vp.stage.scale), int(shown), int(vp.networks.size()));
   return text;
 }
 
@@ -77,33 +87,51 @@ Result<StageFrame> parse_stage(const json& j, const std::string& where) {
   return s;
 }
 
-std::string to_hex(const ptf::PtfParams& p) {
-  unsigned char bytes[sizeof(ptf::PtfParams)];
-  std::memcpy(bytes, &p, sizeof p);
-  static const char* digits = "0123456789abcdef";
-  std::string out;
-  for (unsigned char b : bytes) out += {digits[b >> 4], digits[b & 15]};
-  return out;
+// Numbers from JSON into `out`, all finite; false when `j` is not an array of exactly that many.
+template <std::size_t N>
+bool finite_numbers(const json& j, float (&out)[N]) {
+  if (!j.is_array() || j.size() != N) return false;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!j[i].is_number()) return false;
+    out[i] = j[i].get<float>();
+    if (!std::isfinite(out[i])) return false;
+  }
+  return true;
 }
 
-Result<ptf::PtfParams> from_hex(const std::string& hex, const std::string& where) {
-  if (hex.size() != 2 * sizeof(ptf::PtfParams))
-    return fail(where, "params_hex holds " + std::to_string(hex.size() / 2) +
-                           " bytes, this build's PtfParams " + std::to_string(sizeof(ptf::PtfParams)));
-  unsigned char bytes[sizeof(ptf::PtfParams)];
-  for (std::size_t i = 0; i < sizeof bytes; ++i) {
-    auto nibble = [](char c) {
-      return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
-    };
-    const int hi = nibble(hex[2 * i]), lo = nibble(hex[2 * i + 1]);
-    if (hi < 0 || lo < 0) return fail(where, "params_hex: not lower-case hex at byte " + std::to_string(i));
-    bytes[i] = static_cast<unsigned char>(hi * 16 + lo);
+Result<ViewpointNetwork> parse_network(const json& j, const std::string& where) {
+  float rgb[3];
+  if (!j.is_object() || !j.contains("name") || !j["name"].is_string() || !j.contains("shown") ||
+      !j["shown"].is_boolean() || !j.contains("colour") || !finite_numbers(j["colour"], rgb))
+    return fail(where, "expected {\"name\": text, \"shown\": true|false, \"colour\": [r, g, b]}");
+  return ViewpointNetwork{j["name"].get<std::string>(), j["shown"].get<bool>(), {rgb[0], rgb[1], rgb[2]}};
+}
+
+// The PTF part of a viewpoint: its settings must apply (apply_settings_json's own checks).
+Status parse_ptf_part(const json& j, const std::string& where, Viewpoint& vp) {
+  if (!j.contains("ptf") || !j["ptf"].is_object())
+    return fail(where, "ptf: expected an object of PTF settings");
+  vp.ptf_settings = j["ptf"].dump();
+  ptf::PtfParams probe;
+  WIFIXR_TRY(ptf::apply_settings_json(probe, vp.ptf_settings, where + ": ptf"));
+  if (!j.contains("networks") || !j["networks"].is_array()) return fail(where, "networks: expected an array");
+  for (std::size_t i = 0; i < j["networks"].size(); ++i) {
+    WIFIXR_TRY_ASSIGN(ViewpointNetwork n,
+                      parse_network(j["networks"][i], where + ": networks: " + std::to_string(i + 1)));
+    vp.networks.push_back(std::move(n));
   }
-  ptf::PtfParams p;
-  std::memcpy(&p, bytes, sizeof p);
-  if (p.network_count < 0 || p.network_count > ptf::kMaxNetworks)
-    return fail(where, "params: bad network_count");
-  return p;
+  if (!j.contains("channels_shown") || !j["channels_shown"].is_number_unsigned() ||
+      j["channels_shown"].get<std::uint64_t>() > 0xffffffffu)
+    return fail(where, "channels_shown: expected a 32-bit channel mask");
+  vp.channels_shown = j["channels_shown"].get<std::uint32_t>();
+  if (!j.contains("colour_by_channel") || !j["colour_by_channel"].is_boolean())
+    return fail(where, "colour_by_channel: expected true or false");
+  vp.colour_by_channel = j["colour_by_channel"].get<bool>();
+  float plane[4];
+  if (!j.contains("clip_plane_enu") || !finite_numbers(j["clip_plane_enu"], plane))
+    return fail(where, "clip_plane_enu: expected 4 finite numbers");
+  vp.clip_plane_enu = {plane[0], plane[1], plane[2], plane[3]};
+  return Ok{};
 }
 
 Result<Viewpoint> parse_viewpoint(const json& j, const std::string& where) {
@@ -113,14 +141,7 @@ Result<Viewpoint> parse_viewpoint(const json& j, const std::string& where) {
   if (j.contains("walking") && !j["walking"].is_null()) {
     WIFIXR_TRY_ASSIGN(vp.walking, parse_stage(j["walking"], where + ": walking"));
   }
-  if (!j.contains("networks") || !j["networks"].is_array()) return fail(where, "networks: expected an array");
-  for (const json& n : j["networks"]) {
-    if (!n.is_string()) return fail(where, "networks: expected strings");
-    vp.networks.push_back(n.get<std::string>());
-  }
-  if (!j.contains("params_hex") || !j["params_hex"].is_string())
-    return fail(where, "params_hex: expected a string");
-  WIFIXR_TRY_ASSIGN(vp.params, from_hex(j["params_hex"].get<std::string>(), where));
+  WIFIXR_TRY(parse_ptf_part(j, where, vp));
   return vp;
 }
 }  // namespace
@@ -130,14 +151,22 @@ std::string viewpoints_json(const std::vector<Viewpoint>& list) {
   for (const Viewpoint& vp : list) {
     ojson v = stage_json(vp.stage);
     v["walking"] = vp.walking ? stage_json(*vp.walking) : ojson(nullptr);
-    v["networks"] = vp.networks;
-    v["params_hex"] = to_hex(vp.params);
+    v["ptf"] = ojson::parse(vp.ptf_settings);
+    ojson networks = ojson::array();
+    for (const ViewpointNetwork& n : vp.networks)
+      networks.push_back(
+          {{"name", n.name},
+           {"shown", n.shown},
+           {"colour",
+            {shortest_decimal(n.colour.r), shortest_decimal(n.colour.g), shortest_decimal(n.colour.b)}}});
+    v["networks"] = std::move(networks);
+    v["channels_shown"] = vp.channels_shown;
+    v["colour_by_channel"] = vp.colour_by_channel;
+    v["clip_plane_enu"] = {shortest_decimal(vp.clip_plane_enu.x), shortest_decimal(vp.clip_plane_enu.y),
+                           shortest_decimal(vp.clip_plane_enu.z), shortest_decimal(vp.clip_plane_enu.w)};
     vps.push_back(std::move(v));
   }
-  const ojson doc{{"format", "wifixr-viewpoints"},
-                  {"version", 1},
-                  {"params_bytes", sizeof(ptf::PtfParams)},
-                  {"viewpoints", std::move(vps)}};
+  const ojson doc{{"format", "wifixr-viewpoints"}, {"version", 1}, {"viewpoints", std::move(vps)}};
   return doc.dump(2) + "\n";
 }
 

@@ -1,16 +1,19 @@
 // @brief Saved viewpoints of the Review tab: where the user stood (the stage's pose on the
-// campus, its scale and tabletop state), which networks were shown and every PTF parameter, so
-// that "jump back" puts the review exactly where it was. Pure logic, no Vulkan (unit-tested).
+// campus, its scale and tabletop state), which networks were shown in which colours, and the PTF
+// settings, so that "jump back" puts the review where it was. Pure logic, no Vulkan (unit-tested).
 //
 // Persistence: a list opened on a file (the walkthrough: `viewpoints.json` in the scene folder)
 // loads it and rewrites it atomically after every add or remove. The file:
-//   {"format": "wifixr-viewpoints", "version": 1, "params_bytes": N, "viewpoints": [
+//   {"format": "wifixr-viewpoints", "version": 1, "viewpoints": [
 //     {"origin_enu_m": [x, y, z], "yaw_rad": r, "scale": s,
 //      "walking": null | {"origin_enu_m": [...], "yaw_rad": r, "scale": s},
-//      "networks": ["alpha/ch6", ...], "params_hex": "..."}]}
-// `params_hex` is the PtfParams std140 block as hex bytes (N of them): exact, but only for the
-// build that wrote it; a file from a build with another PtfParams size, or one that does not
-// parse, is reported (load_error) and never overwritten (nothing is saved to it this session).
+//      "ptf": {"iso_dbm": -70, ...},            (ptf::settings_json: the scene manifest's keys)
+//      "networks": [{"name": "alpha/ch6", "shown": true, "colour": [r, g, b]}, ...],
+//      "channels_shown": mask, "colour_by_channel": false, "clip_plane_enu": [a, b, c, d]}]}
+// Everything is by name and key, so a file outlives builds whose PtfParams differ. A file that
+// does not parse is reported (load_error) and never overwritten (nothing is saved to it this
+// session). What is not saved (the scene's mask, light, channel colours, user PTF values) stays as
+// it is on a jump.
 //
 // Frames: StageFrame (T_enu_stage: ENU metres, yaw about ENU +z, world units per stage metre).
 // The head's own pose comes from tracking and is not saved: restoring the stage frame puts a head
@@ -18,7 +21,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,22 +36,33 @@
 
 namespace wifixr::app {
 
+/// A network's look at saving, found again by its layer name.
+struct ViewpointNetwork {
+  std::string name;
+  bool shown = true;
+  glm::vec3 colour{1.0f};  ///< linear RGB (PtfNetwork::color)
+};
+
 struct Viewpoint {
-  StageFrame stage;                   ///< the stage's pose and scale at saving
-  std::optional<StageFrame> walking;  ///< set in tabletop mode: the walking frame it returns to
-  ptf::PtfParams params;              ///< every PTF parameter, shown networks included
-  std::vector<std::string> networks;  ///< names of the layers `params` was bound to, in order
+  StageFrame stage;                        ///< the stage's pose and scale at saving
+  std::optional<StageFrame> walking;       ///< set in tabletop mode: the walking frame it returns to
+  std::string ptf_settings;                ///< ptf::settings_json of the params at saving
+  std::vector<ViewpointNetwork> networks;  ///< every layer's network, in layer order
+  std::uint32_t channels_shown = ~0u;      ///< PtfParams::channel_enable_mask
+  bool colour_by_channel = false;
+  glm::vec4 clip_plane_enu{0.0f};  ///< PtfParams::clip_plane_enu (all zero: no clip)
 };
 
 /// The viewpoint of the current state (`walking`: Locomotion's walking frame while in tabletop mode).
 Viewpoint make_viewpoint(const StageFrame& stage, const std::optional<StageFrame>& walking,
                          const ptf::PtfParams& params, const ptf::WifiLayers& layers);
 
-/// The params to restore from `vp` over the `layers` drawn now: all of `vp.params` when the layers
-/// are the same networks (by name, in order); otherwise (an A/B toggle or a what-if since) every
-/// parameter but the per-network ones, which stay `current`'s (they belong to other layers).
-ptf::PtfParams restored_params(const Viewpoint& vp, const ptf::PtfParams& current,
-                               const ptf::WifiLayers& layers);
+/// `current` with `vp`'s settings over it: the PTF settings, the channels and clip plane, and per
+/// network of the `layers` drawn now the shown state and colour saved under its name (a network
+/// the viewpoint does not name, after an A/B toggle or a what-if, keeps its current look).
+/// Errors: a hand-edited `ptf` object that apply_settings_json refuses.
+Result<ptf::PtfParams> restored_params(const Viewpoint& vp, const ptf::PtfParams& current,
+                                       const ptf::WifiLayers& layers);
 
 /// "E 12.0 N -30.5, heading 45°, 1:1, 2 of 3 networks" (heading: the stage's yaw, clockwise from
 /// north; "tabletop 1:500" in tabletop mode).
@@ -53,7 +70,7 @@ std::string viewpoint_summary(const Viewpoint& vp);
 
 /// The file's text for `list` (see the file comment).
 std::string viewpoints_json(const std::vector<Viewpoint>& list);
-/// Parses it; `name` names the file in messages ("NAME: viewpoint 2: params_hex: ...").
+/// Parses it; `name` names the file in messages ("NAME: viewpoint 2: networks: ...").
 Result<std::vector<Viewpoint>> parse_viewpoints(const std::string& name, const std::string& text);
 
 /// The file's name in a scene folder.

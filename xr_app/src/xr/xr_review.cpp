@@ -43,10 +43,11 @@ void Walkthrough::apply_review_requests(const InputFrame& in) {
         if (r->index < viewpoints_.list().size()) {
           const Viewpoint& vp = viewpoints_.list()[r->index];
           locomotion_->jump_to(vp.stage, vp.walking);
-          const ptf::PtfParams restored = restored_params(vp, volume_.params, volume_.layers);
-          // A hand-edited file may hold parameters the volume refuses: then only the place is restored.
-          const Status valid = ptf::validate_params(restored, volume_.layers);
-          if (valid.ok()) volume_.params = restored;
+          const auto restored = restored_params(vp, volume_.params, volume_.layers);
+          // A hand-edited file may hold settings the volume refuses: then only the place is restored.
+          const Status valid =
+              restored.ok() ? ptf::validate_params(*restored, volume_.layers) : restored.error();
+          if (valid.ok()) volume_.params = *restored;
           tab.report("jumped to viewpoint " + std::to_string(r->index + 1) + ": " + viewpoint_summary(vp) +
                      (valid.ok() ? "" : " (PTF settings not restored: " + valid.error().message() + ")"));
         }
