@@ -57,15 +57,7 @@ void ComfortRenderer::record(FrameRing& frames, std::span<const View> views, con
   VkCommandBuffer cmd = frames.current().cmd;
 
   // The earlier passes' colour writes land before we blend over them.
-  VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  mb.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  mb.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  mb.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &mb;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  wait_for_earlier_passes(cmd, false);
 
   const glm::vec2 c0 = view_centre_ndc(views[0]), c1 = view_centre_ndc(views[views.size() - 1]);
   const ComfortPush p{glm::vec4(c0, c1),

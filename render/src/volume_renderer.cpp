@@ -835,15 +835,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
   // The scene passes' colour writes must land before we blend over them.
-  VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  mb.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  mb.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  mb.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  mb.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &mb;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  wait_for_earlier_passes(cmd, false);
   const std::uint32_t offsets[] = {view_offset, ptf_offset};
   if (shells) {
     const ShellBoxes& boxes = shell_boxes(frames, params);

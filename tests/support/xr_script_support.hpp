@@ -109,6 +109,23 @@ inline glm::quat grip_aiming_at(glm::vec3 grip_pos, glm::vec3 target) {
   return grip;
 }
 
+/// The aim ray (stage metres) of a grip at `grip_pos` with orientation `grip`: the simulator's
+/// aim pose, 5 cm ahead of the grip and pitched 30° down.
+inline void aim_ray(glm::vec3 grip_pos, const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
+  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
+  origin = grip_pos + grip * glm::vec3(0.0f, 0.0f, -0.05f);
+  dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
+}
+
+/// The lines of `log` that start with `prefix`.
+inline std::vector<std::string> log_lines(const std::string& log, const std::string& prefix) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) out.push_back(line);
+  return out;
+}
+
 /// "x,y,z,w" as the simulator's script files take an orientation.
 inline std::string quat_text(const glm::quat& q) {
   char s[128];

@@ -113,9 +113,7 @@ std::size_t differing(const std::vector<std::uint8_t>& rgb, const std::vector<st
 }
 
 void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
-  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
-  origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-  dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
+  test::aim_ray(kGrip, grip, origin, dir);
 }
 
 double field_dbm(glm::dvec2 p, glm::dvec2 centre) {
@@ -324,11 +322,7 @@ class XrPlanner : public test::VulkanTest {
     return glm::vec2((ndc.x * 0.5f + 0.5f) * kEye, (ndc.y * 0.5f + 0.5f) * kEye);
   }
   static std::vector<std::string> log_lines(const std::string& prefix) {
-    std::vector<std::string> out;
-    std::istringstream in(log_);
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind(prefix, 0) == 0) out.push_back(line);
-    return out;
+    return test::log_lines(log_, prefix);
   }
   static double number_after(const std::string& line, const std::string& what) {
     std::smatch m;

@@ -142,9 +142,7 @@ Script broken_script() {
 }
 
 void aim_ray(const glm::quat& grip, glm::vec3& origin, glm::vec3& dir) {
-  const glm::quat aim_in_grip = glm::angleAxis(glm::radians(-30.0f), glm::vec3(1, 0, 0));
-  origin = kGrip + grip * glm::vec3(0.0f, 0.0f, -0.05f);
-  dir = glm::normalize(grip * aim_in_grip * glm::vec3(0, 0, -1));
+  test::aim_ray(kGrip, grip, origin, dir);
 }
 
 double field_dbm(glm::dvec2 p, glm::dvec2 centre) {
@@ -358,13 +356,6 @@ class XrReview : public ::testing::Test {
       }
     return {in, out};
   }
-  static std::vector<std::string> log_lines(const std::string& log, const std::string& prefix) {
-    std::vector<std::string> out;
-    std::istringstream in(log);
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind(prefix, 0) == 0) out.push_back(line);
-    return out;
-  }
   static glm::vec3 traced_head(int frame) {
     std::ifstream trace(dir_ / "trace.jsonl");
     for (std::string line; std::getline(trace, line);) {
@@ -409,7 +400,7 @@ TEST_F(XrReview, RunEndsCleanlyWithNoValidationReports) {
   ASSERT_EQ(exit_code_, 0) << log_;
   EXPECT_NE(log_.find("WiFi volume: 2 networks, baked layers"), std::string::npos) << log_;
   EXPECT_EQ(test::validation_reports(dir_, log_), "");
-  EXPECT_EQ(log_lines(log_, "review refused").size(), 0u) << log_;
+  EXPECT_EQ(test::log_lines(log_, "review refused").size(), 0u) << log_;
 }
 
 TEST_F(XrReview, ThePinsFileHoldsBothPinsWhereThePointerHit) {
@@ -467,7 +458,7 @@ TEST_F(XrReview, TheCapturesShowTheMarkersWhereThePinsStand) {
 
 TEST_F(XrReview, TheMeasureReadsTheDistanceBetweenTheHitsAndTheVirtualAp) {
   ASSERT_EQ(exit_code_, 0) << log_;
-  const auto lines = log_lines(log_, "review: measure ");
+  const auto lines = test::log_lines(log_, "review: measure ");
   ASSERT_EQ(lines.size(), 2u) << log_;  // A, then the reading
   std::smatch m;
   ASSERT_TRUE(
@@ -502,8 +493,8 @@ TEST_F(XrReview, AfterTheJumpBackTheHeadIsWhereTheViewpointWasSaved) {
       << "go to: 3 m from pin 1";
   EXPECT_GT(glm::length(at_pin - saved), 0.5f) << "go to moved the user";
   EXPECT_LT(glm::length(back - saved), 1e-3f) << "jump back restores the head's pose";
-  EXPECT_EQ(log_lines(log_, "review: viewpoint 1 saved").size(), 1u) << log_;
-  EXPECT_EQ(log_lines(log_, "review: jumped to viewpoint 1").size(), 1u) << log_;
+  EXPECT_EQ(test::log_lines(log_, "review: viewpoint 1 saved").size(), 1u) << log_;
+  EXPECT_EQ(test::log_lines(log_, "review: jumped to viewpoint 1").size(), 1u) << log_;
   // The viewpoint is in the scene folder's viewpoints.json too, with the stage it was saved at.
   auto file = read_file(campus_ / app::kViewpointsFileName);
   ASSERT_TRUE(file.ok()) << file.error().message();
@@ -518,7 +509,7 @@ TEST_F(XrReview, AfterTheJumpBackTheHeadIsWhereTheViewpointWasSaved) {
 
 TEST_F(XrReview, TheAbToggleShowsTheSurveyedLayersWhereTheWhatIfChangedThem) {
   ASSERT_EQ(exit_code_, 0) << log_;
-  EXPECT_EQ(log_lines(log_, "review: A/B shows A: as surveyed").size(), 1u) << log_;
+  EXPECT_EQ(test::log_lines(log_, "review: A/B shows A: as surveyed").size(), 1u) << log_;
   const std::size_t pixels = std::size_t(kEye) * kEye;
   const int base = script_.marks["base"], no_pins = script_.marks["no_pins"], b = script_.marks["pins"],
             a = script_.marks["a"];
@@ -552,6 +543,6 @@ TEST_F(XrReview, ABrokenPinsFileIsNamedWithItsReasonAndLeftByteIdentical) {
   ASSERT_EQ(broken_exit_, 0) << broken_log_;
   EXPECT_NE(broken_log_.find("pins.geojson"), std::string::npos) << broken_log_;
   EXPECT_NE(broken_log_.find("not valid JSON"), std::string::npos) << broken_log_;
-  EXPECT_EQ(log_lines(broken_log_, "review: pin ").size(), 0u) << broken_log_;
+  EXPECT_EQ(test::log_lines(broken_log_, "review: pin ").size(), 0u) << broken_log_;
   EXPECT_EQ(slurp(broken_dir_ / "campus" / "pins.geojson"), broken_text_);
 }

@@ -26,6 +26,11 @@ VkRenderingAttachmentInfo cleared_attachment(VkImageView view, VkImageLayout lay
 void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo& color,
                      const VkRenderingAttachmentInfo* depth, std::uint32_t view_mask = 0);
 
+/// The barrier before a pass that draws over earlier passes into the same target: their colour
+/// writes land before this pass blends and writes colour; with `depth`, their depth writes land
+/// before its depth tests (and its own depth writes, with `depth_writes`).
+void wait_for_earlier_passes(VkCommandBuffer cmd, bool depth, bool depth_writes = false);
+
 /// Dynamic viewport (depth range 0..1) and scissor, both exactly [0, extent).
 void set_viewport_and_scissor(VkCommandBuffer cmd, VkExtent2D extent);
 
