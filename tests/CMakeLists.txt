@@ -9,11 +9,17 @@ file(MAKE_DIRECTORY ${WIFIXR_TEST_OUTPUT_DIR})
 # Every test executable labelled `unit`: the sanitizer build compiles only these.
 add_custom_target(wifixr_unit_tests)
 
-# wifixr_test(NAME [ONE_PROCESS] SOURCES ... LIBS ... LABELS ...)
+# wifixr_test(NAME [ONE_PROCESS] [COST N] SOURCES ... LIBS ... LABELS ...)
 # Each gtest case becomes its own ctest entry (its own process), except with ONE_PROCESS: for
 # suites whose SetUpTestSuite does expensive shared work (a whole simulator run) once.
+# COST (default 0): `ctest -j` starts the highest cost first. A fresh clone (CI) has no timing
+# history yet and would start long tests in the order they are defined, leaving one core idle
+# while the last long one runs alone; give tests that take many seconds a cost.
 function(wifixr_test name)
-  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "COST" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE wifixr_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
@@ -23,10 +29,11 @@ function(wifixr_test name)
     WIFIXR_TEST_OUTPUT_DIR="${WIFIXR_TEST_OUTPUT_DIR}")
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}")
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
+      COST ${ARG_COST})
   else()
     gtest_discover_tests(${name}
-      PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}"
+      PROPERTIES LABELS "${ARG_LABELS}" COST ${ARG_COST} ENVIRONMENT "${ARG_ENVIRONMENT}"
       DISCOVERY_TIMEOUT 60)
   endif()
   if("unit" IN_LIST ARG_LABELS)
@@ -42,7 +49,7 @@ function(wifixr_app_test name)
   if(NOT TARGET wifixr_simulator)
     return()
   endif()
-  wifixr_test(${name} ONE_PROCESS SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS xr)
+  wifixr_test(${name} ONE_PROCESS COST 30 SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS xr)  # whole simulator runs
   add_dependencies(${name} wifixr wifixr_simulator)
   target_compile_definitions(${name} PRIVATE WIFIXR_EXE="$<TARGET_FILE:wifixr>"
     WIFIXR_SIMULATOR_MANIFEST="${WIFIXR_SIMULATOR_MANIFEST}")

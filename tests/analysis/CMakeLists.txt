@@ -29,4 +29,4 @@ endif()
 add_test(NAME cli.report_in_chromium
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_chromium_test.sh $<TARGET_FILE:wifixr> ${CHROMIUM_EXE}
           ${CMAKE_BINARY_DIR}/test-output/report)
-set_tests_properties(cli.report_in_chromium PROPERTIES LABELS "e2e" TIMEOUT 900)
+set_tests_properties(cli.report_in_chromium PROPERTIES LABELS "e2e" TIMEOUT 900 COST 90)  # generates the default campus

@@ -7,4 +7,4 @@ endif()
 add_test(NAME cli.bad_inputs_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/bad_inputs_sweep
           ${_sweep_sim})
-set_tests_properties(cli.bad_inputs_sweep PROPERTIES LABELS "cli" TIMEOUT 900)
+set_tests_properties(cli.bad_inputs_sweep PROPERTIES LABELS "cli" TIMEOUT 900 COST 100)  # the longest: first

@@ -14,7 +14,7 @@ wifixr_test(multiview_tests
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
 
-wifixr_test(volume_golden_tests
+wifixr_test(volume_golden_tests COST 60  # the 40 dB case against the 1/8 m reference: ~25 s
   SOURCES test_volume_goldens.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)

@@ -82,7 +82,7 @@ endif()
 add_test(NAME cli.bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:wifixr> ${WIFIXR_TEST_OUTPUT_DIR}/cli_bad_input
           ${_bad_input_sim})
-set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
+set_tests_properties(cli.bad_input PROPERTIES LABELS "cli" TIMEOUT 600 COST 40)
 
 # The spectator window (a desktop mirror of the left eye) under a private Xvfb.
 find_package(X11 REQUIRED)
