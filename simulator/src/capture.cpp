@@ -107,7 +107,7 @@ CaptureWriter::~CaptureWriter() {
   cv_.notify_all();
   worker_.join();
   for (auto& s : slots_) {
-    for (auto& b : s.buffers) destroy_buffer(b);
+    for (auto& b : s.buffers) destroy_host_buffer(vk_, b);
     if (s.fence) vk_.vkDestroyFence(vk_.device, s.fence, nullptr);
   }
   if (pool_) vk_.vkDestroyCommandPool(vk_.device, pool_, nullptr);  // frees the command buffers
@@ -118,45 +118,9 @@ unsigned CaptureWriter::failures() const {
   return failures_;
 }
 
-void CaptureWriter::destroy_buffer(Buffer& b) {
-  if (b.mapped) vk_.vkUnmapMemory(vk_.device, b.memory);
-  if (b.buffer) vk_.vkDestroyBuffer(vk_.device, b.buffer, nullptr);
-  if (b.memory) vk_.vkFreeMemory(vk_.device, b.memory, nullptr);
-  b = Buffer{};
-}
-
-bool CaptureWriter::ensure_buffer(Buffer& b, VkDeviceSize size, std::string& error) {
+bool CaptureWriter::ensure_buffer(HostBuffer& b, VkDeviceSize size, std::string& error) {
   if (b.buffer && b.size >= size) return true;
-  destroy_buffer(b);
-  VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  bi.size = size;
-  bi.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  if (vk_.vkCreateBuffer(vk_.device, &bi, nullptr, &b.buffer) != VK_SUCCESS) {
-    error = "vkCreateBuffer failed for a capture buffer";
-    return false;
-  }
-  VkMemoryRequirements req{};
-  vk_.vkGetBufferMemoryRequirements(vk_.device, b.buffer, &req);
-  const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
-  uint32_t type = find_memory_type(vk_, req.memoryTypeBits, want);
-  if (type == UINT32_MAX)
-    type = find_memory_type(vk_, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-  VkPhysicalDeviceMemoryProperties mp{};
-  vk_.vkGetPhysicalDeviceMemoryProperties(vk_.physical_device, &mp);
-  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  ai.allocationSize = req.size;
-  ai.memoryTypeIndex = type;
-  if (type == UINT32_MAX || vk_.vkAllocateMemory(vk_.device, &ai, nullptr, &b.memory) != VK_SUCCESS ||
-      vk_.vkBindBufferMemory(vk_.device, b.buffer, b.memory, 0) != VK_SUCCESS ||
-      vk_.vkMapMemory(vk_.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped) != VK_SUCCESS) {
-    destroy_buffer(b);
-    error = "cannot allocate host-visible memory for a capture buffer";
-    return false;
-  }
-  b.coherent = (mp.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
-  b.size = size;
-  return true;
+  return create_host_buffer(vk_, size, "a capture buffer", b, error);
 }
 
 bool CaptureWriter::submit(std::vector<CaptureCopy> copies, std::string json_path, std::string json_text,
@@ -349,26 +313,17 @@ void CaptureWriter::write_slot(Slot& s) {
 
 void CaptureWriter::write_image(const Slot& s, size_t i) const {
   const CaptureCopy& c = s.copies[i];
-  const Buffer& b = s.buffers[i];
-  if (!b.coherent) {
-    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-    range.memory = b.memory;
-    range.size = VK_WHOLE_SIZE;
-    vk_.vkInvalidateMappedMemoryRanges(vk_.device, 1, &range);
-  }
+  const HostBuffer& b = s.buffers[i];
+  invalidate_host_buffer(vk_, b);
   const uint32_t w = uint32_t(c.rect.extent.width), h = uint32_t(c.rect.extent.height);
   const bool depth = is_depth(c.format);
   const auto* src = static_cast<const unsigned char*>(b.mapped);
-  std::vector<unsigned char> pixels(size_t(w) * h * (depth ? 2 : 3));
   const size_t n = size_t(w) * h;
+  std::vector<unsigned char> pixels;
   if (!depth) {
-    const bool bgra = c.format == VK_FORMAT_B8G8R8A8_SRGB || c.format == VK_FORMAT_B8G8R8A8_UNORM;
-    for (size_t p = 0; p < n; ++p) {
-      pixels[p * 3 + 0] = src[p * 4 + (bgra ? 2 : 0)];
-      pixels[p * 3 + 1] = src[p * 4 + 1];
-      pixels[p * 3 + 2] = src[p * 4 + (bgra ? 0 : 2)];
-    }
+    pixels = rgb_from_texels(src, n, c.format);
   } else {
+    pixels.resize(n * 2);
     auto* out16 = reinterpret_cast<uint16_t*>(pixels.data());
     for (size_t p = 0; p < n; ++p) {
       double d = 0.0;

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "host_buffer.hpp"
 #include "vk_fns.hpp"
 
 namespace wifixr::sim {
@@ -55,24 +56,16 @@ class CaptureWriter {
   static bool supports(VkFormat format);
 
  private:
-  struct Buffer {
-    VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    void* mapped = nullptr;
-    VkDeviceSize size = 0;
-    bool coherent = false;
-  };
   struct Slot {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkFence fence = VK_NULL_HANDLE;
-    std::vector<Buffer> buffers;
+    std::vector<HostBuffer> buffers;
     std::vector<CaptureCopy> copies;
     std::string json_path, json_text;
     bool busy = false;
   };
 
-  bool ensure_buffer(Buffer& b, VkDeviceSize size, std::string& error);
-  void destroy_buffer(Buffer& b);
+  bool ensure_buffer(HostBuffer& b, VkDeviceSize size, std::string& error);
   void worker_main();
   void write_slot(Slot& s);
   /// Converts, encodes and writes image `i` of `s`; throws std::runtime_error on failure.

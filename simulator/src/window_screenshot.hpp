@@ -10,6 +10,7 @@
 #include <ctime>
 #include <string>
 
+#include "host_buffer.hpp"
 #include "vk_fns.hpp"
 
 namespace wifixr::sim {
@@ -32,12 +33,8 @@ class WindowScreenshot {
   bool write(const std::string& path, std::string& error);
 
  private:
-  void release();
   const VkFns& vk_;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  void* mapped_ = nullptr;
-  bool coherent_ = true;
+  HostBuffer buffer_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{};
 };
