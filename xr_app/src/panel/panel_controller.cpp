@@ -102,9 +102,11 @@ void PanelController::update(const InputFrame& in, const StageFrame& stage, floa
                         buildings_.height_at(ground->x, ground->y) > params.ground_z_m);
     }
   }
-  if (probe_) planner_tab_.set_probe_point(probe_->point_enu_m);
-  if (probe_) slice_tab_.set_probe_point(probe_->point_enu_m);
-  if (probe_ && pulled_off_panel) review_tab_.surface_click(*probe_, layers_);
+  if (probe_) {
+    planner_tab_.set_probe_point(probe_->point_enu_m);
+    slice_tab_.set_probe_point(probe_->point_enu_m);
+    if (pulled_off_panel) review_tab_.surface_click(*probe_, layers_);
+  }
   draw_ = ui_.frame(dt_s, pointer, true, params, layers_, probe_ ? &*probe_ : nullptr);
   params.clip_plane_enu = slice_tab_.clip_plane();  // a click this frame applies this frame
 

@@ -145,10 +145,11 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
                                                          ? std::span<const render::View>(eye_views)
                                                          : std::span<const render::View>(&eye_views[s], 1);
     live.renderer->record(*live.frames, pass_views, target);
-    if (options_.volume)  // the Slice tab's height slice: before the volume, which stops at it
+    if (options_.volume) {  // the Slice tab's height slice first: the volume stops at it
       live.slice->record(*live.frames, pass_views, target, *live.volume_renderer, volume_.params,
                          live.panel->slice_tab().slice());
-    if (options_.volume) live.volume_renderer->record(*live.frames, pass_views, target, volume_.params);
+      live.volume_renderer->record(*live.frames, pass_views, target, volume_.params);
+    }
     live.panel->record(*live.frames, pass_views, target);            // panel, pointer beam, probe label
     live.comfort->record(*live.frames, pass_views, target, shade_);  // last: over the panel too
     if (screenshot_wanted_ && s == 0) screenshot_.record(*vulkan_->context, frame.cmd, target, 0);

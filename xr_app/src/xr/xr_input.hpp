@@ -20,6 +20,7 @@
 // docs/PANEL.md lists the panel's controls per profile.
 #pragma once
 
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -44,6 +45,12 @@ struct InputFrame {
   bool head_valid = false;
   glm::vec3 head_position{0.0f, 1.65f, 0.0f};
   glm::quat head_orientation{1.0f, 0.0f, 0.0f, 0.0f};
+
+  /// The head's yaw about STAGE +y (radians, 0 facing −z, counter-clockwise positive).
+  [[nodiscard]] float head_yaw_rad() const {
+    const glm::vec3 forward = head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
+    return std::atan2(-forward.x, -forward.z);
+  }
 };
 
 /// Owns the action set, actions and action spaces of one session (destroyed with it).

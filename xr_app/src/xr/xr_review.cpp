@@ -1,6 +1,5 @@
 // @brief The walkthrough's Review tab hooks (issue 19): the scene's pin store, the tab's requests
 // (go to a pin, save / jump back to a viewpoint) on Locomotion, and the A/B toggle's layer swaps.
-#include <cmath>
 #include <iostream>
 
 #include "walkthrough.hpp"
@@ -26,11 +25,10 @@ ReviewContext Walkthrough::review_context() {
 void Walkthrough::apply_review_requests(const InputFrame& in) {
   ReviewTab& tab = live_->panel->review_tab();
   if (const auto r = tab.take_request()) {
-    const glm::vec3 fwd = in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
-    const float head_yaw = std::atan2(-fwd.x, -fwd.z);
     switch (r->kind) {
       case ReviewRequest::Kind::kGoToPin:
-        locomotion_->jump_to(stage_facing(locomotion_->stage(), r->target_enu_m, in.head_position, head_yaw));
+        locomotion_->jump_to(
+            stage_facing(locomotion_->stage(), r->target_enu_m, in.head_position, in.head_yaw_rad()));
         tab.report("went to pin " + std::to_string(r->index + 1));
         break;
       case ReviewRequest::Kind::kSaveViewpoint:

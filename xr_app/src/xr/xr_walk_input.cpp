@@ -31,8 +31,7 @@ Status Walkthrough::move_user(const XrFrameState& fs) {
   li.reset_pressed = in.reset_pressed;
   if (in.head_valid) {
     li.head_stage = in.head_position;
-    const glm::vec3 fwd = in.head_orientation * glm::vec3(0.0f, 0.0f, -1.0f);
-    li.head_yaw_stage_rad = std::atan2(-fwd.x, -fwd.z);
+    li.head_yaw_stage_rad = in.head_yaw_rad();
   }
   for (int h = 0; h < 2; ++h) {
     li.grab.held[h] = in.grab[h] && in.aim_valid[h];
