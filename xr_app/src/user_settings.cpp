@@ -5,14 +5,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <system_error>
 
 #include "common/atomic_file.hpp"
 #include "common/float_text.hpp"
 #include "common/json_guard.hpp"
+#include "common/read_file.hpp"
 
 namespace wifixr::app {
 
@@ -132,36 +130,26 @@ std::string user_settings_json(const UserSettings& s) {
 LoadedSettings load_user_settings(const fs::path& path) {
   LoadedSettings out;
   if (path.empty()) return out;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return out;  // first start: defaults
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) {
+  const auto text = read_file(path, "settings file");
+  if (!text.ok() && text.error().kind == ErrorKind::kNotFound) return out;  // first start: defaults
+  if (!text.ok()) {
     out.may_save = false;
-    out.warning = path.string() + ": cannot be read; using default settings (not saving over it)";
+    out.warning = text.error().message() + "; using default settings (not saving over it)";
     return out;
   }
-  auto parsed = parse_user_settings(path.string(), text.str());
+  auto parsed = parse_user_settings(path.string(), *text);
   if (parsed.ok()) {
     out.settings = *parsed;
     return out;
   }
   out.warning = parsed.error().message() + "; using default settings";
-  fs::path aside = path;
-  aside += ".broken-" + timestamp();
-  for (int n = 2; fs::exists(aside, ec); ++n) {
-    aside = path;
-    aside += ".broken-" + timestamp() + "-" + std::to_string(n);
-  }
-  fs::rename(path, aside, ec);
-  if (ec) {
+  const auto aside = set_aside_broken_file(path, timestamp());
+  if (!aside.ok()) {
     out.may_save = false;
-    out.warning +=
-        " (the broken file could not be set aside: " + ec.message() + "; settings will not be saved over it)";
+    out.warning += " (" + aside.error().reason + "; settings will not be saved over it)";
   } else {
-    out.set_aside = aside;
-    out.warning += "; the broken file was kept as " + aside.string();
+    out.set_aside = *aside;
+    out.warning += "; the broken file was kept as " + aside->string();
   }
   return out;
 }

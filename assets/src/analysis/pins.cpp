@@ -392,14 +392,7 @@ Result<std::filesystem::path> PinStore::set_aside_broken_file() {
   std::string stamp = format_utc_iso8601(std::chrono::system_clock::now());
   std::erase(stamp, '-');
   std::erase(stamp, ':');
-  std::filesystem::path aside = file_;
-  aside += ".broken-" + stamp;
-  std::error_code ec;
-  if (std::filesystem::exists(std::filesystem::symlink_status(aside, ec)))
-    return fail(aside.string(), "already exists; not replaced");
-  std::filesystem::rename(file_, aside, ec);
-  if (ec)
-    return fail(file_.string(), "cannot set the broken pins file aside: " + ec.message(), ErrorKind::kIo);
+  WIFIXR_TRY_ASSIGN(std::filesystem::path aside, wifixr::set_aside_broken_file(file_, stamp));
   pins_.clear();
   on_disk_.reset();
   load_error_.reset();

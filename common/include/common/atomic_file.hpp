@@ -193,4 +193,21 @@ inline Status write_file_atomic(const std::filesystem::path& path, const std::st
   return write_file_atomic(path, std::as_bytes(std::span(text.data(), text.size())));
 }
 
+/// Keeps a file that did not load as it is, out of the way of a fresh one: renames `file` to
+/// `file.broken-STAMP` (a caller's time stamp), or `...-2`, `-3`, ... when that name is taken; the
+/// new path. Errors (kIo): the rename failed (the file is then where it was).
+inline Result<std::filesystem::path> set_aside_broken_file(const std::filesystem::path& file,
+                                                           const std::string& stamp) {
+  std::error_code ec;
+  std::filesystem::path aside = file;
+  aside += ".broken-" + stamp;
+  for (int n = 2; std::filesystem::exists(std::filesystem::symlink_status(aside, ec)); ++n) {
+    aside = file;
+    aside += ".broken-" + stamp + "-" + std::to_string(n);
+  }
+  std::filesystem::rename(file, aside, ec);
+  if (ec) return fail(file.string(), "cannot set the broken file aside: " + ec.message(), ErrorKind::kIo);
+  return aside;
+}
+
 }  // namespace wifixr
