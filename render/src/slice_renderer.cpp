@@ -42,7 +42,6 @@ SliceRenderer::SliceRenderer(VulkanContext& ctx, VkFormat color_format, VkFormat
       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   set_layout_ = make_set_layout(dev, b);
   layout_ = make_pipeline_layout(dev, set_layout_.get());
-  pipeline_ = build_pipeline(0);
 }
 
 SliceRenderer::~SliceRenderer() = default;
@@ -66,7 +65,8 @@ void SliceRenderer::record(FrameRing& frames, std::span<const View> views, const
   WIFIXR_ASSERT(!views.empty() && views.size() <= 2 && views.size() == target.layers);
   if (!settings.on) return;
   const bool multiview = views.size() > 1;
-  if (multiview && !multiview_pipeline_) multiview_pipeline_ = build_pipeline(0b11u);
+  DeviceHandle<VkPipeline>& pipeline = multiview ? multiview_pipeline_ : pipeline_;
+  if (!pipeline) pipeline = build_pipeline(multiview ? 0b11u : 0u);  // first use: nothing at start-up
   VkCommandBuffer cmd = frames.current().cmd;
 
   const ptf::WifiLayers& l = volume.layers();
@@ -96,8 +96,7 @@ void SliceRenderer::record(FrameRing& frames, std::span<const View> views, const
   const auto depth = loaded_attachment(target.depth_view, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   begin_rendering(cmd, target.extent, color, &depth, multiview ? 0b11u : 0u);
   set_viewport_and_scissor(cmd, target.extent);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    multiview ? multiview_pipeline_.get() : pipeline_.get());
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 2, offsets);
   vkCmdDraw(cmd, 6, 1, 0, 0);
   vkCmdEndRendering(cmd);

@@ -72,8 +72,8 @@ class SliceRenderer {
   DeviceHandle<VkSampler> linear_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
   DeviceHandle<VkPipelineLayout> layout_;
-  DeviceHandle<VkPipeline> pipeline_;            ///< single view
-  DeviceHandle<VkPipeline> multiview_pipeline_;  ///< built on first use
+  DeviceHandle<VkPipeline> pipeline_;  ///< single view; both built on first use
+  DeviceHandle<VkPipeline> multiview_pipeline_;
 };
 
 }  // namespace wifixr::render
