@@ -377,6 +377,8 @@ TEST(ViewpointsFile, ABrokenFileIsReportedAndNeverOverwritten) {
   ASSERT_TRUE(v.load_error());
   EXPECT_NE(v.load_error()->message().find("viewpoints.json"), std::string::npos)
       << v.load_error()->message();
+  EXPECT_NE(v.load_error()->message().find("at line 1, column"), std::string::npos)
+      << "a syntax error names its place: " << v.load_error()->message();
   const ptf::WifiLayers layers = ptf::default_campus_networks();
   v.add(make_viewpoint({}, std::nullopt, ptf::default_params(layers), layers));
   EXPECT_EQ(v.list().size(), 1u) << "kept for the session";

@@ -9,7 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/float_text.hpp"
-#include "common/json_guard.hpp"
+#include "common/json_parse.hpp"
 #include "common/read_file.hpp"
 #include "ptf/ptf_settings.hpp"
 
@@ -171,9 +171,7 @@ std::string viewpoints_json(const std::vector<Viewpoint>& list) {
 }
 
 Result<std::vector<Viewpoint>> parse_viewpoints(const std::string& name, const std::string& text) {
-  WIFIXR_TRY(json_nesting_ok(name, text));
-  const json doc = json::parse(text, nullptr, false);
-  if (doc.is_discarded()) return fail(name, "not valid JSON");
+  WIFIXR_TRY_ASSIGN(const json doc, parse_json(name, text));
   if (!doc.is_object() || !doc.contains("format") || doc["format"] != "wifixr-viewpoints" ||
       !doc.contains("version") || doc["version"] != 1)
     return fail(name, "not a wifixr-viewpoints file of version 1");
