@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "assets/scene/scene.hpp"
@@ -118,4 +121,161 @@ TEST_F(SceneGoldens, TreesOutsideTheViewAreCulledWithoutChangingAPixel) {
   render::SceneStats up{};
   (void)render({false, false, false, true}, high, high + glm::vec3(0.01f, 0.0f, 100.0f), true, &up);
   EXPECT_EQ(up.tree_instances, 0u);
+}
+
+namespace {
+
+// How two renders of one tree differ: over the pixels either covers (not the black clear colour),
+// the share whose worst channel differs by more than `channel`, and the mean absolute difference.
+// The card-against-mesh tolerance: at most 7% of the tree's pixels (the silhouette's steps)
+// differ by more than 32 levels in a channel, and the mean difference over the tree stays under 7
+// levels of 255.
+constexpr int kTreeCardChannel = 32;
+constexpr double kTreeCardShare = 0.07, kTreeCardMean = 7.0;
+
+struct TreeDifference {
+  std::size_t covered = 0, beyond = 0;
+  double mean_abs = 0.0;
+};
+TreeDifference tree_difference(const assets::Rgba8Image& a, const assets::Rgba8Image& b, int channel) {
+  TreeDifference d;
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4) {
+    const bool in_a = a.pixels[i] | a.pixels[i + 1] | a.pixels[i + 2];
+    const bool in_b = b.pixels[i] | b.pixels[i + 1] | b.pixels[i + 2];
+    if (!in_a && !in_b) continue;
+    ++d.covered;
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int diff = std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c]));
+      worst = std::max(worst, diff);
+      sum += diff / 3.0;
+    }
+    d.beyond += worst > channel ? 1 : 0;
+  }
+  d.mean_abs = d.covered ? sum / double(d.covered) : 0.0;
+  return d;
+}
+
+}  // namespace
+
+// No popping: one tree rendered as the mesh and as its card at the switch (just nearer and just
+// farther), from eye level to nearly overhead and between two captures' elevations, differs only
+// at a few silhouette pixels. Two focal lengths: 277 px (this suite's 55° over 288 rows, the
+// shortest of the project's views at a real size: the walkthrough's eyes have ~316 px), where the
+// size on screen decides (the tree is TreeLod::switch_px tall there), and 84 px (the stereo walk
+// test's 192² eyes), where the distance in heights does (the tree is ~14 px tall there).
+TEST_F(SceneGoldens, TreeCardMatchesTheMeshAtTheSwitch) {
+  constexpr std::uint32_t kSize = 96;
+  assets::Scene one = *scene_;
+  const render::TreeLod lod;
+  int compared = 0;
+  for (const float focal_px : {277.0f, 84.0f})
+    for (const float elevation_deg : {1.0f, 11.25f, 26.0f, 48.75f, 75.0f}) {
+      for (const std::size_t index : {std::size_t{0}, scene_->trees.size() / 2}) {
+        const float fov_deg = glm::degrees(2.0f * std::atan(0.5f * float(kSize) / focal_px));
+        const assets::TreeInstance tree = scene_->trees[index];
+        one.trees = {tree};
+        const glm::vec3 centre = tree.base_enu_m + glm::vec3(0.0f, 0.0f, 0.5f * tree.height_m);
+        // The switch: where the size on screen reaches switch_px or the distance min_distance_heights.
+        const float dist = tree.height_m * std::max(focal_px / lod.switch_px, lod.min_distance_heights);
+        const float el = glm::radians(elevation_deg), az = glm::radians(35.0f);
+        const glm::vec3 eye =
+            centre + dist * glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        render::SceneRenderer renderer(ctx(), one);
+        render::OffscreenTarget target(ctx(), {kSize, kSize});
+        render::FrameRing frames(ctx());
+        const auto view = render::look_at_view(eye, centre, render::symmetric_fov(fov_deg, 1.0f));
+        auto draw = [&](float scale) {  // scale < 1: the mesh, > 1: the card, at the same distance
+          renderer.set_tree_lod({true, scale * lod.switch_px, lod.min_distance_heights / scale});
+          render::render_once(frames, renderer, view, target.ref(), {false, false, false, true});
+          return target.read_color();
+        };
+        // Just nearer and just farther than the switch: the tree's size on screen hardly changes.
+        const auto mesh = draw(0.99f);
+        ASSERT_EQ(renderer.last_stats().tree_meshes, 1u);
+        const auto card = draw(1.01f);
+        ASSERT_EQ(renderer.last_stats().tree_cards, 1u);
+        const auto d = tree_difference(card, mesh, kTreeCardChannel);
+        const double share = double(d.beyond) / double(std::max<std::size_t>(d.covered, 1));
+        char name[64];
+        std::snprintf(name, sizeof name, "tree_card_f%d_el%02d_tree%zu", int(focal_px), int(elevation_deg),
+                      index);
+        EXPECT_GT(d.covered, 50u) << name << ": the tree should be in view";
+        EXPECT_LE(share, kTreeCardShare) << name << ": " << d.beyond << " of " << d.covered
+                                         << " pixels differ by more than " << kTreeCardChannel;
+        EXPECT_LE(d.mean_abs, kTreeCardMean) << name;
+        if (share > kTreeCardShare || d.mean_abs > kTreeCardMean)
+          (void)test::matches_image(card, mesh, name, {});
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 20);
+}
+
+// On the avenue, the trees nearer than the switch are meshes and the rest cards; with the LOD off
+// every drawn tree is the mesh. Each tree is drawn once in this one view.
+TEST_F(SceneGoldens, DistantTreesAreCardsAndNearOnesMeshes) {
+  const glm::vec3 eye(8, -200, 1.7f), ahead(-30, -87, 12);
+  render::SceneRenderer renderer(ctx(), *scene_);
+  render::OffscreenTarget target(ctx(), {kWidth, kHeight});
+  render::FrameRing frames(ctx());
+  const auto view =
+      render::look_at_view(eye, ahead, render::symmetric_fov(55.0f, float(kWidth) / float(kHeight)));
+  render::render_once(frames, renderer, view, target.ref(), {false, false, false, true});
+  const render::SceneStats with_lod = renderer.last_stats();
+  EXPECT_GT(with_lod.tree_meshes, 0u);
+  EXPECT_GT(with_lod.tree_cards, 4 * with_lod.tree_meshes);
+  EXPECT_EQ(with_lod.tree_meshes + with_lod.tree_cards, with_lod.tree_instances);
+  renderer.set_tree_lod({false, render::TreeLod{}.switch_px});
+  render::render_once(frames, renderer, view, target.ref(), {false, false, false, true});
+  const render::SceneStats without = renderer.last_stats();
+  EXPECT_EQ(without.tree_cards, 0u);
+  EXPECT_EQ(without.tree_meshes, with_lod.tree_instances);
+}
+
+// Each view chooses mesh or card for itself, and a multiview pass gives the pixels of one pass per
+// view. The two views look north along one line, 40 m apart (farther than any eye separation, so
+// that trees are a mesh in the nearer view and a card in the farther one), at 48 of the campus's
+// trees set out in a grid in front of them, every one wholly inside both views (lavapipe
+// mis-renders clipped primitives under multiview: docs/STEREO.md).
+TEST_F(SceneGoldens, EachViewChoosesItsTreesLevelOfDetailAndMultiviewMatchesPerView) {
+  assets::Scene grid = *scene_;
+  grid.trees.clear();
+  for (int row = 0; row < 8; ++row)
+    for (int col = -3; col < 3; ++col) {
+      assets::TreeInstance t = scene_->trees[grid.trees.size() * 37 % scene_->trees.size()];
+      const float y = 40.0f + 22.0f * float(row);
+      t.base_enu_m = {(float(col) + 0.5f) * 0.12f * y, y, 0.0f};
+      grid.trees.push_back(t);
+    }
+  const auto fov = render::symmetric_fov(55.0f, float(kWidth) / float(kHeight));
+  const std::array<render::View, 2> views = {render::look_at_view({0, 0, 5}, {0, 100, 5}, fov),
+                                             render::look_at_view({0, -40, 5}, {0, 100, 5}, fov)};
+  render::SceneRenderer renderer(ctx(), grid);
+  render::FrameRing frames(ctx());
+  std::array<assets::Rgba8Image, 2> per_view;
+  std::array<render::SceneStats, 2> per_view_stats;
+  for (int v = 0; v < 2; ++v) {
+    render::OffscreenTarget target(ctx(), {kWidth, kHeight});
+    render::render_once(frames, renderer, views[v], target.ref(), {false, false, false, true});
+    per_view[v] = target.read_color();
+    per_view_stats[v] = renderer.last_stats();
+    EXPECT_EQ(per_view_stats[v].tree_instances, grid.trees.size()) << "view " << v << ": a tree out of view";
+  }
+  render::OffscreenTarget stereo(ctx(), {kWidth, kHeight}, 2);
+  frames.begin();
+  renderer.record(frames, std::span<const render::View>(views), stereo.ref(), {false, false, false, true});
+  frames.submit();
+  frames.wait_all();
+  const render::SceneStats both = renderer.last_stats();
+  // Trees drawn as a mesh in one view and as a card in the other are in both lists.
+  EXPECT_GT(per_view_stats[0].tree_meshes, per_view_stats[1].tree_meshes + 4);
+  EXPECT_EQ(both.tree_meshes, per_view_stats[0].tree_meshes);
+  EXPECT_EQ(both.tree_cards, per_view_stats[1].tree_cards);
+  EXPECT_GT(both.tree_meshes + both.tree_cards, both.tree_instances + 4);
+  for (std::uint32_t v = 0; v < 2; ++v)
+    EXPECT_TRUE(test::matches_image(stereo.read_color(v), per_view[v],
+                                    "tree_lod_multiview_view" + std::to_string(v), {0, 0.0}))
+        << "view " << v;
 }

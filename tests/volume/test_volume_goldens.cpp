@@ -54,6 +54,9 @@ class VolumeGoldens : public test::VulkanTest {
     test::VulkanTest::SetUp();
     ASSERT_NE(scene_, nullptr) << "the default campus did not generate or load";
     scene_renderer_ = std::make_unique<render::SceneRenderer>(ctx(), *scene_);
+    // These goldens are the volume's: the trees behind it stay meshes, so that they do not move
+    // with the trees' level of detail (which test_scene_goldens.cpp covers).
+    scene_renderer_->set_tree_lod({.enabled = false});
     frames_ = std::make_unique<render::FrameRing>(ctx());
     auto v = render::VolumeRenderer::create(ctx(), *layers5_);
     ASSERT_TRUE(v.ok()) << v.error().message();
