@@ -19,7 +19,7 @@
 #include "render/pipeline_builder.hpp"
 #include "render/vk_check.hpp"
 #include "sky_frag.spv.h"
-#include "sky_vert.spv.h"
+#include "sky_ray_vert.spv.h"
 #include "tree_capture_frag.spv.h"
 #include "tree_capture_vert.spv.h"
 #include "tree_impostor_frag.spv.h"
@@ -163,7 +163,7 @@ std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::ui
   VkDevice dev = ctx_.device();
   auto p = std::make_unique<Pipelines>();
   PipelineDesc sky;
-  sky.vertex = WIFIXR_SHADER(spv_sky_vert);
+  sky.vertex = WIFIXR_SHADER(spv_sky_ray_vert);
   sky.fragment = WIFIXR_SHADER(spv_sky_frag);
   sky.layout = pipeline_layout_.get();
   sky.color_format = color_format_;
@@ -176,7 +176,9 @@ std::unique_ptr<SceneRenderer::Pipelines> SceneRenderer::build_pipelines(std::ui
   sky.depth_test = true;
   sky.depth_write = false;
   sky.depth_compare = VK_COMPARE_OP_EQUAL;
+  sky.fragment_constants = {has_cubemap_ ? 1 : 0};
   p->sky = build_graphics_pipeline(dev, sky);
+  sky.fragment_constants.clear();
 
   PipelineDesc mesh = sky;
   mesh.vertex = WIFIXR_SHADER(spv_mesh_vert);
