@@ -5,7 +5,11 @@
 // submission and GPU completion), each pass alone and all four together; the stereo/mono ratio
 // is the cost of the second eye. Wall time includes the driver: on lavapipe that is CPU work.
 // Two cameras (the manifest's overview and a planner's eye on the avenue); the passes with trees
-// also run with tree culling off (`*_unculled`), its baseline.
+// also run right after with every tree as the mesh (`*_nolod`, the baseline of the tree cards)
+// and with tree culling off (`*_unculled`, its baseline). Columns: process CPU time, and the
+// trees drawn as meshes / cards in the first view. Then per target the ratios LOD on / off and
+// all passes / (buildings + map), issue 17's target. --filter keeps the cases whose
+// "target/passes" contains SUBSTRING.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -127,7 +127,8 @@ class SceneRenderer {
   std::vector<TreeInstanceCpu> trees_;  ///< every instance with its bounding sphere (ENU m)
   bool cull_trees_ = true;
   TreeLod tree_lod_;
-  Image tree_albedo_, tree_normal_;  ///< kTreeCaptureLevels layers, mipmapped; coverage in alpha
+  Image tree_albedo_;  ///< kTreeCaptureLevels layers (sRGB albedo), coverage in alpha
+  Image tree_normal_;  ///< kTreeCaptureLevels layers (UNORM: 0.5 + 0.5 normal.xy, depth), coverage in alpha
   glm::vec4 tree_capture_centre_radius_{0.0f, 0.0f, 0.5f, 0.5f};  ///< model units: bounding cylinder
   float tree_capture_half_z_ = 0.5f;                              ///< its half-height (model units)
   DeviceHandle<VkSampler> card_sampler_;
