@@ -177,12 +177,13 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
 }
 
 Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t height,
-                         std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb) {
+                         std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb,
+                         bool mipmapped) {
   const auto layer_count = static_cast<std::uint32_t>(layers.size());
   WIFIXR_ASSERT(layer_count >= 1 && (!cube || layer_count == 6));
   const VkDeviceSize layer_bytes = VkDeviceSize{width} * height * 4;
   std::uint32_t mips = 1;
-  while ((std::max(width, height) >> mips) > 0) ++mips;
+  while (mipmapped && (std::max(width, height) >> mips) > 0) ++mips;
 
   ImageDesc desc;
   desc.extent = {width, height};

@@ -459,7 +459,8 @@ void SceneRenderer::capture_tree_model(const assets::Mesh& model) {
     images[mode] = target.read_color().pixels;
   }
   // One layer per capture. Texels hold coverage-weighted values (the clear is 0): a bilinear read
-  // at the outline, divided by its coverage, mixes covered texels only. (The mips go unused.)
+  // at the outline, divided by its coverage, mixes covered texels only. No mips (the cards read
+  // level 0 only).
   std::array<std::vector<std::vector<std::uint8_t>>, 2> layers;
   std::array<std::vector<std::span<const std::uint8_t>>, 2> spans;
   for (int mode = 0; mode < 2; ++mode) {
@@ -471,8 +472,8 @@ void SceneRenderer::capture_tree_model(const assets::Mesh& model) {
     }
     for (const auto& layer : layers[mode]) spans[mode].emplace_back(layer);
   }
-  tree_albedo_ = make_texture_rgba8(ctx_, n, n, spans[0], false, /*srgb=*/true);
-  tree_normal_ = make_texture_rgba8(ctx_, n, n, spans[1], false, /*srgb=*/false);
+  tree_albedo_ = make_texture_rgba8(ctx_, n, n, spans[0], false, /*srgb=*/true, /*mipmapped=*/false);
+  tree_normal_ = make_texture_rgba8(ctx_, n, n, spans[1], false, /*srgb=*/false, /*mipmapped=*/false);
 }
 
 void render_once(FrameRing& frames, SceneRenderer& renderer, const View& view, const RenderTargetRef& target,

@@ -117,10 +117,12 @@ class Image {
   VkImageView view_ = VK_NULL_HANDLE;
 };
 
-/// Uploads tightly packed RGBA8 layers into a sampled image and builds its mip chain by blits.
-/// `layers` is 1 (2D) or 6 (cube, Vulkan face order). Leaves it SHADER_READ_ONLY_OPTIMAL.
+/// Uploads tightly packed RGBA8 layers into a sampled image and builds its mip chain by blits
+/// (`mipmapped`; otherwise level 0 only: lavapipe's blits cost ~3.5 ms a layer at 128²).
+/// `layers` is 1 (2D), 6 (cube, Vulkan face order) or more (array). Leaves it SHADER_READ_ONLY_OPTIMAL.
 Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t height,
-                         std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb = true);
+                         std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb = true,
+                         bool mipmapped = true);
 
 /// Layout transition barrier (synchronization2) of mips [0, `mips`) and array layers
 /// [`base_layer`, `base_layer` + `layers`).
