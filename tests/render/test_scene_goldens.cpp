@@ -279,3 +279,26 @@ TEST_F(SceneGoldens, EachViewChoosesItsTreesLevelOfDetailAndMultiviewMatchesPerV
                                     "tree_lod_multiview_view" + std::to_string(v), {0, 0.0}))
         << "view " << v;
 }
+
+// A scene that names a sky cubemap draws it (the sky pipeline's specialization constant), not the
+// gradient: six faces of one colour give that colour on every pixel of the sky.
+TEST_F(SceneGoldens, SkyCubemapReplacesTheGradient) {
+  assets::Scene cubed = *scene_;
+  const std::array<std::uint8_t, 4> rgba = {200, 40, 90, 255};
+  std::array<assets::Rgba8Image, 6> faces;
+  for (auto& f : faces) {
+    f.width = f.height = 4;
+    for (int i = 0; i < 16; ++i) f.pixels.insert(f.pixels.end(), rgba.begin(), rgba.end());
+  }
+  cubed.sky_cubemap = faces;
+  render::SceneRenderer renderer(ctx(), cubed);
+  render::OffscreenTarget target(ctx(), {kWidth, kHeight});
+  render::FrameRing frames(ctx());
+  const auto view = render::look_at_view({0, 0, 2}, {100, 40, 30}, render::symmetric_fov(55.0f, 4.0f / 3.0f));
+  render::render_once(frames, renderer, view, target.ref(), {true, false, false, false});
+  const auto image = target.read_color();
+  std::size_t off = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+    for (int c = 0; c < 3; ++c) off += std::abs(int(image.pixels[i + c]) - int(rgba[c])) > 2 ? 1 : 0;
+  EXPECT_EQ(off, 0u) << "sky pixels not the cubemap's colour";
+}
