@@ -2,9 +2,11 @@
 // plan, and the radio model's distance, wall and shadowing behaviour.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <random>
 #include <set>
 
@@ -186,4 +188,54 @@ TEST(SimulateSurvey, CampusDrawsAreDefinedByTheSimulatorNotTheLibrary) {
     EXPECT_EQ(b.ring_m[2].y, y0 + d) << k;
     EXPECT_EQ(b.height_m, h) << k;
   }
+}
+
+// Entrance APs come after the indoor and outdoor ones (the same draws as without them), stand
+// just outside a footprint's wall, 3 m up, and add three radios each.
+TEST(SurveySimulator, EntranceApsStandJustOutsideAWall) {
+  const SurveyCampus campus = default_survey_campus();
+  SimulationOptions o;
+  o.deployment = ApDeployment::kCampus;
+  const RadioModel base(campus, o);
+  o.entrance_ap_share = 0.5;
+  const RadioModel with(campus, o);
+  const auto& a = base.access_points();
+  const auto& b = with.access_points();
+  const std::size_t entrances = std::size_t(std::lround(0.5 * double(campus.buildings.size())));
+  ASSERT_EQ(b.size(), a.size() + 3 * entrances);
+  const std::size_t first = a.size() - 2;  // before the two lab APs
+  for (std::size_t k = 0; k < first; ++k) EXPECT_EQ(b[k].position_m, a[k].position_m) << k;
+  const PropagationModel walls(campus.buildings, propagation_params(o));
+  for (std::size_t k = first; k < first + 3 * entrances; ++k) {
+    const glm::dvec2 p{b[k].position_m.x, b[k].position_m.y};
+    EXPECT_EQ(b[k].position_m.z, 3.0) << k;
+    EXPECT_FALSE(walls.indoors(p)) << k;
+    double nearest = 1e9;
+    for (const auto& f : campus.buildings) {
+      for (std::size_t i = 0, j = f.ring_m.size() - 1; i < f.ring_m.size(); j = i++) {
+        const glm::dvec2 e = f.ring_m[i] - f.ring_m[j];
+        const double t = std::clamp(glm::dot(p - f.ring_m[j], e) / glm::dot(e, e), 0.0, 1.0);
+        nearest = std::min(nearest, glm::length(p - (f.ring_m[j] + t * e)));
+      }
+    }
+    EXPECT_NEAR(nearest, 1.5, 1e-6) << k;
+  }
+}
+
+TEST(SurveySimulator, WithoutTruthTheSameFilesAndNoTruthFile) {
+  const SurveyCampus campus = default_survey_campus();
+  SimulationOptions o = quick();
+  o.session_s = 60.0;
+  const fs::path with = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_truth";
+  const fs::path without = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "sim_no_truth";
+  fs::remove_all(without);
+  auto a = simulate_survey(campus, o, with);
+  o.write_truth = false;
+  auto b = simulate_survey(campus, o, without);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_TRUE(b->truth_file.empty());
+  EXPECT_FALSE(fs::exists(without / "truth.wfl"));
+  ASSERT_EQ(a->csv_files.size(), b->csv_files.size());
+  for (std::size_t k = 0; k < a->csv_files.size(); ++k)
+    EXPECT_EQ(slurp(a->csv_files[k]), slurp(b->csv_files[k])) << k;
 }

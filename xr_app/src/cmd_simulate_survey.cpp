@@ -96,7 +96,7 @@ int run(const Args& a, bool sessions_given, bool receivers_given, bool session_s
               sim->access_points.size(), static_cast<unsigned long long>(sim->wifi_rows),
               sim->csv_files.size());
   for (const auto& f : sim->csv_files) std::printf("wrote %s\n", f.string().c_str());
-  std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
+  if (!sim->truth_file.empty()) std::printf("wrote %s (ground truth)\n", sim->truth_file.string().c_str());
   if (a.bake_out.empty()) return kExitOk;
   bake_opt->out = a.bake_out;
   bake_opt->area =

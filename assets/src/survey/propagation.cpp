@@ -2,6 +2,7 @@
 #include "assets/survey/propagation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/common.hpp>
 
@@ -22,7 +23,19 @@ namespace {
 // Walls crossed by segment p→q and the length of the segment inside the polygon.
 void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q, int& walls,
                  double& inside_m) {
-  std::vector<double> ts;
+  // The crossings, on the stack unless a ring has very many (an imported campus's footprint).
+  std::array<double, 32> small;
+  std::vector<double> many;
+  std::size_t count = 0;
+  auto push = [&](double t) {
+    if (count < small.size()) {
+      small[count] = t;
+    } else {
+      if (many.empty()) many.assign(small.begin(), small.end());
+      many.push_back(t);
+    }
+    ++count;
+  };
   const glm::dvec2 d = q - p;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
     const glm::dvec2 a = ring[j], e = ring[i] - ring[j];
@@ -31,18 +44,20 @@ void ray_through(const std::vector<glm::dvec2>& ring, glm::dvec2 p, glm::dvec2 q
     const glm::dvec2 ap = a - p;
     const double t = (ap.x * e.y - ap.y * e.x) / den;
     const double u = (ap.x * d.y - ap.y * d.x) / den;
-    if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0) ts.push_back(t);
+    if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0) push(t);
   }
   const double len = std::hypot(d.x, d.y);
-  if (ts.empty()) {
+  if (count == 0) {
     if (inside_polygon(ring, p)) inside_m += len;
     return;
   }
-  std::sort(ts.begin(), ts.end());
-  walls += static_cast<int>(ts.size());
+  double* ts = many.empty() ? small.data() : many.data();
+  std::sort(ts, ts + count);
+  walls += static_cast<int>(count);
   bool in = inside_polygon(ring, p);
   double last = 0.0;
-  for (double t : ts) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = ts[k];
     if (in) inside_m += (t - last) * len;
     in = !in;
     last = t;

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -270,6 +272,26 @@ void RadioModel::place_campus_aps(const SurveyCampus& campus, const SimulationOp
     const glm::dvec2 p = spots[random_index(spots.size(), rng)];
     add_radios({p.x, p.y, 4.0});
   }
+  // APs over entrances: on the wall nearest a path vertex, just outside it.
+  const auto entrances = static_cast<std::size_t>(
+      std::lround(options.entrance_ap_share * static_cast<double>(campus.buildings.size())));
+  for (std::size_t k = 0; k < entrances && !spots.empty(); ++k) {
+    const auto& ring = campus.buildings[random_index(campus.buildings.size(), rng)].ring_m;
+    glm::dvec2 best_wall{0.0}, best_out{0.0};
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const glm::dvec2 a = ring[j], e = ring[i] - ring[j];
+      const double len2 = std::max(glm::dot(e, e), 1e-12);
+      for (const glm::dvec2& v : spots) {
+        const glm::dvec2 w = a + std::clamp(glm::dot(v - a, e) / len2, 0.0, 1.0) * e;
+        const double d = glm::length(v - w);
+        if (d < best_d) best_d = d, best_wall = w, best_out = v;
+      }
+    }
+    const glm::dvec2 out = best_out - best_wall;
+    const glm::dvec2 p = best_wall + (glm::length(out) > 1e-6 ? 1.5 * glm::normalize(out) : glm::dvec2(0.0));
+    add_radios({p.x, p.y, 3.0});
+  }
   // Two lab networks with one AP each (one SSID needs CSV quoting).
   if (!campus.buildings.empty()) {
     const auto& b0 = campus.buildings[random_index(campus.buildings.size(), rng)];
@@ -447,6 +469,13 @@ class PathWalker {
   double along_ = 0.0;
 };
 
+// A walk's true positions and, when computed once for all its receivers, the noise-free RSSI of
+// every AP at each (step-major).
+struct Route {
+  std::vector<glm::dvec2> at;
+  std::vector<double> rssi_dbm;
+};
+
 // One session's WiGLE file: receiver s % receivers on route s / receivers when walking
 // together (the first receiver of a route walks it and the others replay its true positions),
 // else each session walks its own.
@@ -477,27 +506,47 @@ class Session {
 
   // The file's text; `route` holds the true positions of the walk (written by its first
   // receiver, read by the others).
-  std::string run(PathGraph& graph, const EnuFrame& frame, std::vector<glm::dvec2>& route,
-                  std::uint64_t& wifi_rows) {
-    if (!replay_) route.clear();
+  std::string run(PathGraph& graph, const EnuFrame& frame, Route& route, std::uint64_t& wifi_rows) {
+    const int steps = static_cast<int>(opt_.session_s / opt_.sample_period_s);
+    const std::size_t n_ap = model_.access_points().size();
+    PathWalker walker(graph, rng_);
+    // Walking together, the route's noise-free RSSI is computed once, on two threads, for all
+    // its receivers: its walk and altitude draws come first (they use rng_ alone there).
+    std::vector<double> altitude;
+    if (!replay_) {
+      route.at.clear();
+      route.rssi_dbm.clear();
+      if (opt_.walk_together && static_cast<double>(steps) * static_cast<double>(n_ap) <= 1 << 24) {
+        for (int step = 0; step < steps; ++step) {
+          route.at.push_back(walker.advance(walk_step_m(), rng_));
+          altitude.push_back(12.0 + 0.5 * gauss(rng_));
+        }
+        route.rssi_dbm.resize(static_cast<std::size_t>(steps) * n_ap);
+        parallel_for(static_cast<std::size_t>(steps), 2, [&](std::size_t s0, std::size_t s1) {
+          for (std::size_t st = s0; st < s1; ++st)
+            for (std::size_t a = 0; a < n_ap; ++a)
+              route.rssi_dbm[st * n_ap + a] = model_.rssi_dbm(a, route.at[st].x, route.at[st].y);
+        });
+      }
+    }
+    const bool cached = !route.rssi_dbm.empty();
     std::string text = "WigleWifi-1.6,appRelease=wifixr-sim-1,model=SimReceiver";
     text += rname_;
     text += ",release=1,device=sim,display=sim,board=sim,brand=wifixr,star=Sol,body=3,subBody=0\n";
     text +=
         "MAC,SSID,AuthMode,FirstSeen,Channel,Frequency,RSSI,CurrentLatitude,CurrentLongitude,AltitudeMeters,"
         "AccuracyMeters,RCOIs,MfgrId,Type\n";
-    PathWalker walker(graph, rng_);
     GpsErrorModel gps(opt_.seed * 0x2545F4914F6CDD1Dull + static_cast<std::uint64_t>(s_) + 1,
                       opt_.sample_period_s);
     const std::int64_t t0 = opt_.start_unix_s + static_cast<std::int64_t>(walk_) * 86400 / 2;
-    const int steps = static_cast<int>(opt_.session_s / opt_.sample_period_s);
     for (int step = 0; step < steps; ++step) {
+      const auto st = static_cast<std::size_t>(step);
       glm::dvec2 at;
-      if (replay_) {
-        at = route[static_cast<std::size_t>(step)];
+      if (replay_ || !altitude.empty()) {
+        at = route.at[st];
       } else {
-        at = walker.advance(opt_.walk_speed_m_s * opt_.sample_period_s * (0.8 + 0.4 * uni(rng_)), rng_);
-        route.push_back(at);
+        at = walker.advance(walk_step_m(), rng_);
+        route.at.push_back(at);
       }
       const GpsErrorModel::Fix g = gps.next();
       const double reported = g.accuracy_m;
@@ -505,8 +554,9 @@ class Session {
       const std::string when = format_time(t0 + static_cast<std::int64_t>(step * opt_.sample_period_s));
       char pos[128];
       std::snprintf(pos, sizeof pos, "%.7f,%.7f,%.1f,%.1f", fix.lat_deg, fix.lon_deg,
-                    12.0 + 0.5 * gauss(rng_), reported);
-      wifi_rows += log_access_points(at.x, at.y, when, pos, text);
+                    altitude.empty() ? 12.0 + 0.5 * gauss(rng_) : altitude[st], reported);
+      wifi_rows +=
+          log_access_points(at.x, at.y, cached ? &route.rssi_dbm[st * n_ap] : nullptr, when, pos, text);
       if (opt_.ble_rows_per_minute > 0 && step % std::max(1, 60 / opt_.ble_rows_per_minute) == 0) {
         text += "f0:99:b6:" + std::string(receiver_ ? "11" : "22") + ":00:01,Fitness band,Misc [LE]," + when +
                 ",0,0," + std::to_string(-70 - static_cast<int>(20 * uni(radio()))) + "," + pos + ",,,BLE\n";
@@ -518,15 +568,17 @@ class Session {
  private:
   std::mt19937_64& radio() { return opt_.walk_together ? radio_rng_ : rng_; }
 
-  // A row for each AP heard at (x, y); how many.
-  std::size_t log_access_points(double x, double y, const std::string& when, const char* pos,
-                                std::string& text) {
+  double walk_step_m() { return opt_.walk_speed_m_s * opt_.sample_period_s * (0.8 + 0.4 * uni(rng_)); }
+
+  // A row for each AP heard at (x, y); how many. `noise_free`: the APs' model RSSI there, if known.
+  std::size_t log_access_points(double x, double y, const double* noise_free, const std::string& when,
+                                const char* pos, std::string& text) {
     const bool detect_all = opt_.detect_scale_db <= 0.0 && opt_.detect_p_max >= 1.0;
     std::size_t rows = 0;
     for (std::size_t a = 0; a < model_.access_points().size(); ++a) {
       const SimulatedAp& ap = model_.access_points()[a];
-      const double rssi =
-          std::round(model_.rssi_dbm(a, x, y) + gain_db_ + opt_.fading_sigma_db * gauss(radio()));
+      const double model_dbm = noise_free ? noise_free[a] : model_.rssi_dbm(a, x, y);
+      const double rssi = std::round(model_dbm + gain_db_ + opt_.fading_sigma_db * gauss(radio()));
       if (rssi < opt_.sensitivity_dbm || rssi > 0.0) continue;
       if (!detect_all) {
         const double z = opt_.detect_scale_db > 0.0
@@ -589,21 +641,24 @@ Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const Simula
 
   std::vector<std::string> files;
   std::vector<std::string> names;
-  std::vector<glm::dvec2> route;
+  Route route;
   for (int s = 0; s < opt.sessions; ++s) {
     Session session(s, opt, model);
     files.push_back(session.run(graph, frame, route, result.wifi_rows));
     names.push_back(session.file_name());
   }
-  BakedLayers truth = ground_truth_layers(campus, model, opt.truth_cell_m, 2);
+  std::optional<BakedLayers> truth;
+  if (opt.write_truth) truth = ground_truth_layers(campus, model, opt.truth_cell_m, 2);
   // Write everything only once all of it exists, each file atomically.
   for (std::size_t k = 0; k < files.size(); ++k) {
     const auto path = out_dir / names[k];
     WIFIXR_TRY(write_file_atomic(path, files[k]));
     result.csv_files.push_back(path);
   }
-  result.truth_file = out_dir / "truth.wfl";
-  WIFIXR_TRY(write_layers(result.truth_file, truth));
+  if (truth) {
+    result.truth_file = out_dir / "truth.wfl";
+    WIFIXR_TRY(write_layers(result.truth_file, *truth));
+  }
   return result;
 }
 

@@ -71,6 +71,9 @@ struct SimulationOptions {
   ApDeployment deployment = ApDeployment::kFixed;
   double indoor_ap_floor_m2 = 3000.0;  ///< kCampus: one AP per this much floor (3.5 m a floor)
   double outdoor_ap_share = 0.1;       ///< kCampus: outdoor APs, as a share of the indoor ones
+  /// kCampus: APs over building entrances, as a share of the footprints: outside the wall nearest
+  /// a path vertex, 1.5 m out and 3 m up, so the path in front of a building hears it unwalled.
+  double entrance_ap_share = 0.0;
   /// Receivers' gain offsets, dB, drawn N(0, σ) per receiver; 0 keeps the ideal ±1 dB.
   double receiver_gain_sigma_db = 0.0;
   /// Chance a scan logs an AP of RSSI y: p_max / (1 + exp(−(y − sensitivity − mid) / scale));
@@ -107,6 +110,8 @@ struct SimulationOptions {
   double receiver_height_m = 1.2;
   double sensitivity_dbm = -95.0;
   double truth_cell_m = 2.0;
+  /// Also write truth.wfl (its cost is cells × APs propagations: a minute at 2 m for 600 APs).
+  bool write_truth = true;
   std::int64_t start_unix_s = 1776160800;  ///< 2026-04-14 10:00:00 UTC
   int ble_rows_per_minute = 2;             ///< non-WiFi rows mixed in, as in real WiGLE files
 };
@@ -164,12 +169,12 @@ class RadioModel {
 struct SimulatedSurvey {
   std::vector<SimulatedAp> access_points;
   std::vector<std::filesystem::path> csv_files;  ///< one per session
-  std::filesystem::path truth_file;              ///< truth.wfl: one ground-truth layer per network
+  std::filesystem::path truth_file;  ///< truth.wfl: one layer per network; empty without write_truth
   std::uint64_t wifi_rows = 0;
 };
 
-/// Writes `out_dir/session<k>_receiver<A|B>.csv` (WiGLE 1.6) and `out_dir/truth.wfl`, all
-/// atomically. The same campus, options and seed give byte-identical files.
+/// Writes `out_dir/session<k>_receiver<A|B>.csv` (WiGLE 1.6) and (write_truth) `out_dir/truth.wfl`,
+/// all atomically. The same campus, options and seed give byte-identical files.
 Result<SimulatedSurvey> simulate_survey(const SurveyCampus& campus, const SimulationOptions& options,
                                         const std::filesystem::path& out_dir);
 
