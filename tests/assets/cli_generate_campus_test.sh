@@ -11,6 +11,8 @@ grep -q -- "--seed" "$out/stdout" || { echo "FAIL: --help does not mention --see
 expect 2 "missing --out" -- "$exe" generate-campus --seed 3
 expect 2 "bad number" -- "$exe" generate-campus --seed x --out "$out/x"
 expect 2 "out-of-range building count" -- "$exe" generate-campus --buildings 0 --out "$out/x"
+expect 2 "--realistic-survey without --survey" -- "$exe" generate-campus --realistic-survey --out "$out/x"
+grep -q -- "needs --survey" "$out/stderr" || { echo "FAIL: --realistic-survey alone does not say it needs --survey"; fails=$((fails + 1)); }
 expect 0 "generate seed 5" -- "$exe" generate-campus --seed 5 --out "$out/a"
 grep -q "buildings" "$out/stdout" || { echo "FAIL: no summary printed"; fails=$((fails + 1)); }
 for f in scene.json buildings.glb tree.glb map.png trees.csv; do

@@ -43,10 +43,15 @@ std::function<int()> add_generate_campus(CLI::App& sub) {
   sub.add_flag(
       "--survey", opt->campus.survey,
       "Also simulate a WiGLE survey (survey/) and name it in the manifest, so the layers bake on first use");
+  sub.add_flag("--realistic-survey", opt->campus.realistic_survey,
+               "With --survey: a campus's density of APs (719 BSSIDs), phones like a real walk (WiGLE-like "
+               "logging), 16 files; baked at 4 m");
   sub.add_option("--map-px", opt->campus.map_pixels, "Map image side, pixels")
       ->capture_default_str()
       ->check(CLI::Range(256, 8192));
   return [opt]() -> int {
+    if (opt->campus.realistic_survey && !opt->campus.survey)
+      return report_usage("generate-campus", "--realistic-survey needs --survey");
     const auto t0 = std::chrono::steady_clock::now();
     auto result = assets::generate_campus(opt->out, opt->campus);
     if (!result) return report_failure(result.error().message());

@@ -45,6 +45,16 @@ std::string trees_csv(const campus::Layout& layout, const EnuFrame& frame) {
 
 }  // namespace
 
+SimulationOptions realistic_campus_survey(std::uint64_t seed) {
+  SimulationOptions o = SimulationOptions::realistic();
+  o.seed = seed;
+  o.outdoor_ap_share = 0.4;
+  o.entrance_ap_share = 0.3;
+  o.sessions = 16;  // eight routes of 15 min, each walked by both phones
+  o.session_s = 900.0;
+  return o;
+}
+
 CampusOptions default_campus_options() {
   CampusOptions o;
   o.survey = true;
@@ -97,9 +107,11 @@ Result<CampusSummary> generate_campus(const std::filesystem::path& out_dir, cons
     WIFIXR_TRY_ASSIGN(const auto geometry, generated_survey_campus(options));
     SimulationOptions so;
     so.seed = options.seed;
+    if (options.realistic_survey) so = realistic_campus_survey(options.seed);
     WIFIXR_TRY_ASSIGN(const auto sim, simulate_survey(geometry, so, out_dir / "survey"));
     SurveyBakeSettings survey;
     survey.files = sim.csv_files;
+    if (options.realistic_survey) survey.cell_m = kRealisticSurveyCellM;
     m.survey = survey;
     m.layers = out_dir / "wifi.layers";
   }

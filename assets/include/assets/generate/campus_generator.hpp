@@ -30,10 +30,29 @@ struct CampusOptions {
   /// `seed`, see survey/simulate.hpp) and name it in the manifest's `survey` block with
   /// `layers: wifi.layers`, so the app bakes the layers with the user pipeline on first run.
   bool survey = false;
+  /// With `survey`: simulate realistic_campus_survey(seed) instead, and bake it at
+  /// kRealisticSurveyCellM (the manifest's survey block says so).
+  bool realistic_survey = false;
 };
 
 /// The options of the bundled default campus: defaults, with the simulated survey.
 CampusOptions default_campus_options();
+
+/// A survey like a real campus's, for `generate-campus --survey --realistic-survey`:
+/// SimulationOptions::realistic()'s phones (two, a few dB apart, walking together; a scan every
+/// 3 s that misses weak APs; WiGLE-like logging, so the bake's automatic held readings apply) on
+/// a denser deployment: an indoor AP per 3 000 m² of floor, outdoor APs (40 % of the indoor
+/// count) at path vertices and entrance APs over 30 % of the footprints, three radios each
+/// (eduroam 2.4 + 5 GHz, UMD-Guest 2.4 GHz): 719 BSSIDs on the seed-1 campus. Eight routes of
+/// 15 min, each walked by both phones (16 files, about 26 000 rows), and truth.wfl at 8 m (most
+/// of the ~30 s it takes; write_truth = false drops it).
+/// Not the default campus's survey yet: its layers lie near or above the volume's iso level over
+/// most of the campus, and the walkthrough's first frame then takes ~10× longer (docs/SURVEY.md).
+SimulationOptions realistic_campus_survey(std::uint64_t seed);
+
+/// The bake cell of a realistic survey's scene block, metres: a 251² grid over 1 km², so its 16
+/// networks bake in seconds (2 m cells would be 501², about 3× longer).
+inline constexpr double kRealisticSurveyCellM = 4.0;
 
 /// Summary of what was generated (for the CLI and tests).
 struct CampusSummary {

@@ -59,8 +59,9 @@ struct SimulatedAp {
 /// Where the simulated access points stand.
 enum class ApDeployment {
   kFixed,   ///< the 16 BSSIDs of a fixed table (8 networks), each in a random building
-  kCampus,  ///< like a real campus: indoor APs by floor area, outdoor APs at path junctions, each
-            ///< radio serving "eduroam" on 2.4 (ch 1/6/11) and 5 GHz and "UMD-Guest" on 2.4 GHz
+  kCampus,  ///< like a real campus: indoor APs by floor area, outdoor APs at path vertices (and,
+            ///< with entrance_ap_share, over entrances), each AP's radios serving "eduroam" on
+            ///< 2.4 (ch 1/6/11) and 5 GHz and "UMD-Guest" on 2.4 GHz
 };
 
 /// The defaults are an ideal scanner (hears every AP above the sensitivity, phones within ±1 dB,
