@@ -46,8 +46,8 @@ CampusOptions default_campus_options();
 /// (eduroam 2.4 + 5 GHz, UMD-Guest 2.4 GHz): 719 BSSIDs on the seed-1 campus. Eight routes of
 /// 15 min, each walked by both phones (16 files, about 26 000 rows), and truth.wfl at 8 m (most
 /// of the ~30 s it takes; write_truth = false drops it).
-/// Not the default campus's survey yet: its layers lie near or above the volume's iso level over
-/// most of the campus, and the walkthrough's first frame then takes ~10× longer (docs/SURVEY.md).
+/// Not the default campus's survey yet: on its layers the walkthrough's first frame takes ~10×
+/// longer than on today's default ones, for a reason still open (measured in docs/SURVEY.md).
 SimulationOptions realistic_campus_survey(std::uint64_t seed);
 
 /// The bake cell of a realistic survey's scene block, metres: a 251² grid over 1 km², so its 16
