@@ -180,9 +180,15 @@ int main(int argc, char** argv) {
   gopt.variants = render::VolumeOptions::Variants::kOff;
   auto generic = render::VolumeRenderer::create(*ctx, layers, gopt);
   if (!generic.ok()) return std::fprintf(stderr, "%s\n", generic.error().message().c_str()), 1;
+  // The shells march at half resolution, upsampled along the scene depth (the walkthrough's default).
+  render::VolumeOptions hopt = vopt;
+  hopt.resolution = render::VolumeOptions::Resolution::kHalf;
+  auto half = render::VolumeRenderer::create(*ctx, layers, hopt);
+  if (!half.ok()) return std::fprintf(stderr, "%s\n", half.error().message().c_str()), 1;
   render::FrameRing ring(*ctx, 2, 256 * 1024);
   Bench b{*ctx, scene_renderer, **volume, ring, {}};
   Bench bg{*ctx, scene_renderer, **generic, ring, {}};
+  Bench bh{*ctx, scene_renderer, **half, ring, {}};
 
   {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
@@ -236,7 +242,7 @@ int main(int argc, char** argv) {
   std::printf("%-5s %-3s %-9s %-20s %9s %9s %9s %7s %7s %9s %9s %8s %8s %8s %8s", "size", "net", "camera",
               "mix", "floor ms", "ref ms", "accel ms", "ref/acc", "acc/flr", "generic", "shells ms",
               "shl/flr", "gt ms", "ref dB", "acc dB");
-  std::printf(" %8s", "shl dB");
+  std::printf(" %8s %9s %8s %8s", "shl dB", "half ms", "hlf/flr", "half dB");
   if (alt_refine > 0.0f) std::printf("  refine %.3g m: %9s %8s", double(alt_refine), "accel ms", "acc dB");
   std::printf("\n");
   std::string json = "{\n  \"device\": \"" + std::string(ctx->properties().deviceName) +
@@ -257,17 +263,19 @@ int main(int argc, char** argv) {
                             render::MarchMode::kFloor, render::MarchMode::kShells})
             (void)time_volume(b, cam, 64, p, mode, true);  // builds this mix's variants, compiles them
           (void)time_volume(bg, cam, 64, p, render::MarchMode::kAccelerated, true);
+          (void)time_volume(bh, cam, 64, p, render::MarchMode::kShells, true);
           const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::kAccelerated, false);
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::kFloor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::kAccelerated, false);
           const double shells_ms = time_volume(b, cam, size, p, render::MarchMode::kShells, false);
+          const double half_ms = time_volume(bh, cam, size, p, render::MarchMode::kShells, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::kReference, true);
           auto alt = p;
           alt.refine_step_m = std::min(alt_refine, p.step_m);
           const double alt_ms = alt_refine > 0.0f
                                     ? time_volume(b, cam, size, alt, render::MarchMode::kAccelerated, false)
                                     : -1.0;
-          double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1, shells_db = -1;
+          double gt_ms = -1, ref_db = -1, acc_db = -1, alt_db = -1, shells_db = -1, half_db = -1;
           if (size == sizes.back() && psnr_size > 0) {
             auto gt = p;
             gt.step_m = p.step_m / 8.0f;
@@ -278,15 +286,16 @@ int main(int argc, char** argv) {
             ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kReference), truth);
             acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kAccelerated), truth);
             shells_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kShells), truth);
+            half_db = test::psnr_rgb(image(bh, cam, psnr_size, p, render::MarchMode::kShells), truth);
             if (alt_refine > 0.0f)
               alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::kAccelerated), truth);
           }
           std::printf(
               "%-5u %-3d %-9s %-20s %9.1f %9.1f %9.1f %6.1fx %6.1fx %9.1f %9.1f %7.2fx %8.0f %8.1f %8.1f "
-              "%8.1f",
+              "%8.1f %9.1f %7.2fx %8.1f",
               size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms, ref_ms / acc_ms,
               acc_ms / floor_ms, generic_ms, shells_ms, shells_ms / floor_ms, gt_ms, ref_db, acc_db,
-              shells_db);
+              shells_db, half_ms, half_ms / floor_ms, half_db);
           if (alt_refine > 0.0f) std::printf("  %*s %9.1f %8.1f", 15, "", alt_ms, alt_db);
           std::printf("\n");
           std::fflush(stdout);
@@ -299,11 +308,11 @@ int main(int argc, char** argv) {
               "\"ground_truth_ms\": %.1f, "
               "\"reference_psnr_db\": %.2f, \"accelerated_psnr_db\": %.2f, \"refine_step_m\": %.3f, "
               "\"alt_refine_step_m\": %.3f, \"alt_accelerated_ms\": %.2f, \"alt_accelerated_psnr_db\": %.2f, "
-              "\"shells_ms\": %.2f, \"shells_psnr_db\": %.2f}",
+              "\"shells_ms\": %.2f, \"shells_psnr_db\": %.2f, \"half_ms\": %.2f, \"half_psnr_db\": %.2f}",
               first ? "" : ",\n", size, networks, cam.name, ptf::mix_name(mix), floor_ms, ref_ms, acc_ms,
               generic_ms, gt_ms, finite_db(ref_db), finite_db(acc_db), double(p.refine_step_m),
               double(alt_refine > 0.0f ? alt.refine_step_m : 0.0f), alt_ms, finite_db(alt_db), shells_ms,
-              finite_db(shells_db));
+              finite_db(shells_db), half_ms, finite_db(half_db));
           json += line;
           first = false;
         }

@@ -10,7 +10,7 @@ wifixr_test(volume_gpu_tests
   LABELS gpu)
 
 wifixr_test(multiview_tests
-  SOURCES test_multiview.cpp
+  SOURCES test_multiview.cpp test_half_resolution.cpp
   LIBS wifixr_volume_support wifixr_test_support
   LABELS gpu)
 

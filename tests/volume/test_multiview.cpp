@@ -57,20 +57,23 @@ void write_on_failure(const assets::Rgba8Image& img, const std::string& name) {
   (void)assets::write_png(std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / (name + ".png"), img);
 }
 
-class Multiview : public test::VulkanTest, public ::testing::WithParamInterface<bool> {};
+// The variant of the volume pass: "fragment", "compute" or "half" (fragment, half resolution).
+class Multiview : public test::VulkanTest, public ::testing::WithParamInterface<const char*> {};
 
 }  // namespace
 
-// Both variants of the volume pass (fragment and compute) under multiview and per view.
+// Each variant of the volume pass (fragment, compute, fragment at half resolution) under
+// multiview and per view.
 TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
-  const bool compute = GetParam();
+  const std::string variant = GetParam();
   assets::Mesh buildings;
   test::append_box(buildings, {-8.0f, -30.0f, 0.0f}, {8.0f, -22.0f, 14.0f}, {0.8f, 0.7f, 0.6f});
   test::append_box(buildings, {20.0f, 10.0f, 0.0f}, {35.0f, 30.0f, 25.0f}, {0.7f, 0.3f, 0.3f});
   render::SceneRenderer scene(ctx(), test::make_test_scene(buildings, 60.0f));
   const auto layers = two_domes();
   render::VolumeOptions vo;
-  vo.compute = compute;
+  vo.compute = variant == "compute";
+  if (variant == "half") vo.resolution = render::VolumeOptions::Resolution::kHalf;
   auto volume = render::VolumeRenderer::create(ctx(), layers, vo);
   ASSERT_TRUE(volume.ok()) << volume.error().message();
   ptf::PtfParams params = ptf::default_params(layers);
@@ -99,7 +102,6 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
   frames.submit();
   frames.wait_all();
 
-  const std::string variant = compute ? "compute" : "fragment";
   for (std::uint32_t eye = 0; eye < 2; ++eye) {
     const auto multi = stereo.read_color(eye);
     const auto d = compare(multi, per_view[eye]);
@@ -114,5 +116,5 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
   EXPECT_GT(compare(per_view[0], per_view[1]).differing, kEye.width * kEye.height / 20);
 }
 
-INSTANTIATE_TEST_SUITE_P(VolumeVariants, Multiview, ::testing::Values(false, true),
-                         [](const auto& p) { return p.param ? "compute" : "fragment"; });
+INSTANTIATE_TEST_SUITE_P(VolumeVariants, Multiview, ::testing::Values("fragment", "compute", "half"),
+                         [](const auto& p) { return std::string(p.param); });

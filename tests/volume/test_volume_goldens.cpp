@@ -74,12 +74,14 @@ class VolumeGoldens : public test::VulkanTest {
     return p;
   }
 
+  // `volume`: another renderer than the fixture's (null: the fixture's).
   assets::Rgba8Image render(const Camera& cam, const ptf::PtfParams& p, render::MarchMode mode,
-                            VkExtent2D size = {kWidth, kHeight}) {
-    EXPECT_TRUE(volume_->check(p).ok());
+                            VkExtent2D size = {kWidth, kHeight}, render::VolumeRenderer* volume = nullptr) {
+    if (!volume) volume = volume_.get();
+    EXPECT_TRUE(volume->check(p).ok());
     const auto view = render::look_at_view(
         cam.eye, cam.target, render::symmetric_fov(55.0f, float(size.width) / float(size.height)));
-    return test::render_volume_frame(ctx(), *frames_, *scene_renderer_, volume_.get(), view, size, p, mode);
+    return test::render_volume_frame(ctx(), *frames_, *scene_renderer_, volume, view, size, p, mode);
   }
 
   static test::GeneratedCampus* campus_;
@@ -135,12 +137,17 @@ TEST_F(VolumeGoldens, FigurePairs) {
   }
 }
 
-// The accelerated march (tile walk) and the band shells against the reference (uniform) march at
-// 1/8 of the step, which is the converged image; the 1 m reference's own figure is bench_volume's.
+// The accelerated march (tile walk), the band shells and the shells at half resolution
+// (upsampled, edges marched at full resolution) against the reference (uniform) march at 1/8 of
+// the step, which is the converged image; the 1 m reference's own figure is bench_volume's.
 // The golden cameras and the hard views (inside the slabs, grazing, nested domes from above, rays
 // stopped by buildings in the interior view) at half the goldens' size: the fine reference costs
 // ~8 uniform marches.
 TEST_F(VolumeGoldens, AcceleratedAndShellsMatchReferenceWithin40dB) {
+  render::VolumeOptions half_resolution;
+  half_resolution.resolution = render::VolumeOptions::Resolution::kHalf;
+  auto halved = render::VolumeRenderer::create(ctx(), *layers5_, half_resolution);
+  ASSERT_TRUE(halved.ok()) << halved.error().message();
   for (const Camera* cam : {&kExterior, &kInterior, &kGrazing, &kAbove})
     for (int networks : {5, 1})
       for (const auto mix : {ptf::PtfMix::kBase, ptf::PtfMix::kAll}) {
@@ -151,16 +158,30 @@ TEST_F(VolumeGoldens, AcceleratedAndShellsMatchReferenceWithin40dB) {
         const VkExtent2D half{kWidth / 2, kHeight / 2};
         const auto walked = render(*cam, p, render::MarchMode::kAccelerated, half);
         const auto shells = render(*cam, p, render::MarchMode::kShells, half);
+        const auto upsampled = render(*cam, p, render::MarchMode::kShells, half, halved->get());
         p.step_m /= 8.0f;
         p.refine_step_m = std::min(p.refine_step_m, p.step_m);
         const auto fine = render(*cam, p, render::MarchMode::kReference, half);
         const double walked_db = test::psnr_rgb(walked.pixels, fine.pixels);
         const double shells_db = test::psnr_rgb(shells.pixels, fine.pixels);
-        std::printf("%-5s %d networks %-20s accelerated %.1f dB, shells %.1f dB (vs 1/8 m reference)\n",
-                    cam->name, networks, ptf::mix_name(mix), walked_db, shells_db);
+        const double upsampled_db = test::psnr_rgb(upsampled.pixels, fine.pixels);
+        std::printf(
+            "%-5s %d networks %-20s accelerated %.1f dB, shells %.1f dB, half resolution %.1f dB (vs 1/8 m "
+            "reference)\n",
+            cam->name, networks, ptf::mix_name(mix), walked_db, shells_db, upsampled_db);
         EXPECT_GE(walked_db, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix);
         EXPECT_GE(shells_db, 40.0) << cam->name << " " << networks << " " << ptf::mix_name(mix)
                                    << " (shells)";
+        EXPECT_GE(upsampled_db, 40.0)
+            << cam->name << " " << networks << " " << ptf::mix_name(mix) << " (half resolution)";
+        if (upsampled_db < 40.0) {
+          const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "images";
+          std::filesystem::create_directories(dir);
+          const std::string stem =
+              std::string("half_") + cam->name + std::to_string(networks) + "_" + mix_id(mix);
+          (void)assets::write_png(dir / (stem + ".actual.png"), upsampled);
+          (void)assets::write_png(dir / (stem + ".reference.png"), fine);
+        }
         if (shells_db < 40.0) {  // both images, for a look at where they differ
           const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "images";
           std::filesystem::create_directories(dir);

@@ -114,6 +114,11 @@ int run_walkthrough(const WalkArgs& a) {
   options.render_scale = *render_scale;
   options.ptf_mix = a.ptf;
   options.volume = !a.no_volume;
+  if (a.volume_resolution != "half" && a.volume_resolution != "full") {
+    std::cerr << "wifixr: --volume-resolution must be half or full, got '" << a.volume_resolution << "'\n";
+    return kExitUsage;
+  }
+  options.volume_half_resolution = a.volume_resolution == "half";
   // The simulator also ends each session after --frames; the app's own count spans sessions
   // recreated after a loss, so --frames holds then too.
   options.max_frames = a.frames;
@@ -181,6 +186,11 @@ CommandSpec kWalkthrough{
           ->default_str("auto");
       app.add_flag("--no-volume", args->no_volume,
                    "Draw the scene passes only, without the WiFi volume (benchmarks)");
+      app.add_option("--volume-resolution", args->volume_resolution,
+                     "half: the volume's rays are cast for every second pixel per axis and spread over the "
+                     "others along the scene depth, marching a pixel itself where that cannot hold (edges); "
+                     "full: one ray per pixel")
+          ->default_str("half");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a "
           "headset's), or\n"

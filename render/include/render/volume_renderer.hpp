@@ -88,6 +88,23 @@ struct VolumeOptions {
   Variants variants = Variants::kBackground;
   /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
   std::size_t max_variants = 48;
+  /// How many rays the band shells' march casts (MarchMode::kShells only; the other modes always
+  /// march every pixel).
+  enum class Resolution {
+    kFull,  ///< one ray per pixel
+    /// One ray per 2×2 pixels (pixel (2i, 2j)'s own ray, depth and shell interval) into an
+    /// offscreen RGBA16F image; the other pixels take the mean of the two or four rays around
+    /// them that meet the same scene surface, and where that cannot hold (a depth edge with no
+    /// such ray, rays that differ by more than `upsample_max_step`, the area's last row or
+    /// column) their own ray is marched at full resolution (docs/VOLUME.md, "Half resolution").
+    kHalf,
+  };
+  Resolution resolution = Resolution::kFull;
+  /// kHalf: the largest difference (any premultiplied channel, 0..1) between the rays a pixel
+  /// is interpolated from; beyond it the pixel is marched itself.
+  float upsample_max_step = 0.02f;
+  /// kHalf: rays whose scene depths differ relatively by at most this meet the same surface.
+  float upsample_max_depth = 0.02f;
 };
 
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
@@ -212,7 +229,9 @@ class VolumeRenderer {
   /// The band shells' per-view images of `extent` (the target's image size) × `views` layers (made
   /// again when either changes).
   struct ShellTargets;
-  std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views);
+  /// `slot` 0: the target's resolution, 1: the half-resolution march's.
+  std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views,
+                                              std::size_t slot = 0);
   /// The shell boxes for `params` (one per skip tile where a shown network's band can lie: ENU
   /// min and max corners, vec4 each), rebuilt on the CPU from the tile bounds when the band, the
   /// fall-off, the box or the shown set changed; the old buffer goes to `frames.defer`.
@@ -226,9 +245,24 @@ class VolumeRenderer {
   const ShellBoxes& shell_boxes(FrameRing& frames, const ptf::PtfParams& params);
   /// Records the shell pre-pass of every view into the shell targets' [0, extent) pixels (left
   /// sampled / tested).
+  /// sampled / tested), with `viewport` instead of the extent's when given (the half-resolution
+  /// path's, shifted so that texel (i, j) samples the ray of pixel (2i, 2j)).
   void record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::uint32_t> offsets,
                             const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views,
-                            VkExtent2D extent);
+                            VkExtent2D extent, const VkViewport* viewport = nullptr);
+  /// Records the half-resolution shells march of `views` into `target` (Resolution::kHalf):
+  /// pre-pass and march at half size, the refinement mask, the full-size march of the marked
+  /// pixels, and the upsampling blend over the scene. The scene depth must be sampled already.
+  /// Uniform offsets: the view block with pixel pitch 2 and 1, and the PTF block.
+  struct HalfTargets;
+  void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
+                              std::uint32_t views, std::uint32_t low_view_offset,
+                              std::uint32_t full_view_offset, std::uint32_t ptf_offset);
+  /// A descriptor set of the march for this frame (freed once it completes).
+  VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
+  /// The refinement mask's and the upsampling blend's pipelines for 1 or 2 views (built on first use).
+  VkPipeline refine_mask_pipeline(std::uint32_t views);
+  VkPipeline upsample_pipeline(std::uint32_t views);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
@@ -279,7 +313,14 @@ class VolumeRenderer {
   std::vector<glm::vec2> tile_bounds_;
   std::uint32_t tile_networks_ = 0;
   ShellBoxes shell_boxes_;
-  std::shared_ptr<ShellTargets> shells_;
+  std::array<std::shared_ptr<ShellTargets>, 2> shells_;  ///< by shell_targets' slot
+  // Resolution::kHalf (half_ set): the march's pipelines for kShells draw into an RGBA16F image;
+  // the mask and upsampling passes (by view count − 1, built on first use) read it.
+  bool half_ = false;
+  DeviceHandle<VkDescriptorSetLayout> upsample_set_layout_;
+  DeviceHandle<VkPipelineLayout> upsample_layout_;
+  std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, upsample_;
+  std::shared_ptr<HalfTargets> half_targets_;
   Image shell_placeholder_;
   // Compute variant only: the blend of its image over the scene, and that image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;

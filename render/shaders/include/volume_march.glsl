@@ -18,7 +18,7 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   VolumeEye eyes[2];
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: skip tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
-  ivec4 mode;          // x: unused; y: packed layers; z: iteration cap
+  ivec4 mode;          // x: pixel pitch (1, or 2 for the half-resolution march); y: packed layers; z: iteration cap
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
@@ -442,8 +442,9 @@ vec2 clip_plane_interval(vec3 eye, vec3 dir) {
   return rate > 0.0 ? vec2(max(t, 0.0), 1e30) : vec2(0.0, t);
 }
 
-// Premultiplied volume colour for one pixel centre (pixel coordinates, row 0 at the top) of
-// view `view`: the ray, and with it every view-dependent PTF term, starts at that eye.
+// Premultiplied volume colour for one pixel centre (pixel coordinates of the render area, row 0
+// at the top) of view `view`: the ray, and with it every view-dependent PTF term, starts at that
+// eye. The shell interval image has one texel per vv.mode.x pixels on each axis.
 vec4 march_pixel(vec2 frag, int view) {
   VolumeEye eye = vv.eyes[view];
   vec2 ndc = frag / vv.extent.xy * 2.0 - 1.0;
@@ -469,7 +470,7 @@ vec4 march_pixel(vec2 frag, int view) {
   t0 = max(t0, kept.x);
   t1 = min(t1, kept.y);
   if (MARCH_MODE == 3) {  // only where the band shells' pre-pass saw the ray meet a shell
-    vec2 shell = texelFetch(shell_interval, ivec3(frag, view), 0).xy;
+    vec2 shell = texelFetch(shell_interval, ivec3(ivec2(frag) / vv.mode.x, view), 0).xy;
     t0 = max(t0, shell.x);
     t1 = min(t1, -shell.y);
   }

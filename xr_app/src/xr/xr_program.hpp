@@ -46,6 +46,9 @@ struct XrRunOptions {
   RenderScaleChoice render_scale;
   /// False: the scene passes (and panel) only, no WiFi volume pass (benchmarks compare the two).
   bool volume = true;
+  /// The volume's band-shell march at half resolution per axis, upsampled along the scene depth
+  /// (render::VolumeOptions::Resolution::kHalf), or one ray per pixel.
+  bool volume_half_resolution = true;
   /// When set, a PTF mix list ("base", "specular", "silhouette", "intersection", "all",
   /// comma-separated) replaces the scene's PTF switches (ptf::apply_ptf_list).
   std::string ptf_mix;
