@@ -65,7 +65,8 @@ constexpr VkFormat kVolumeImageFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 struct UpsamplePush {
   glm::ivec2 extent;
   float max_step;
-  float max_depth;
+  float max_depth_m;
+  float near_m;
 };
 // A shell box's corners c = x + 2y + 4z (volume_shell.vert), faces counter-clockwise seen from
 // outside, as every mesh here: front-facing is an entry.
@@ -156,15 +157,16 @@ PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format
 }
 
 // `desc` specialised to `mode` and the PTF feature switches `features` (ptf::feature_key; −1:
-// read from the uniforms) for `views` views (1: no multiview). `half`: the shells march draws
-// into the half-resolution path's RGBA16F images instead of the target.
+// read from the uniforms) for `views` views (1: no multiview). kShellsHalf is the shader's shells
+// march drawing into the half-resolution path's RGBA16F images instead of the target.
 DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views,
-                                     bool half, std::int32_t features = -1) {
-  desc.fragment_constants = {std::int32_t(mode), features};
-  if (half && mode == MarchMode::kShells) desc.color_format = kVolumeImageFormat;
+                                     std::int32_t features = -1) {
+  const bool half = mode == MarchMode::kShellsHalf;
+  desc.fragment_constants = {std::int32_t(half ? MarchMode::kShells : mode), features};
+  if (half) desc.color_format = kVolumeImageFormat;
   desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
-  if (mode ==
-      MarchMode::kShells) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
+  if (mode == MarchMode::kShells ||
+      half) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
     desc.depth_format = kShellCoverageFormat;
     desc.depth_test = true;
     desc.depth_write = false;
@@ -200,8 +202,17 @@ const char* march_mode_name(MarchMode mode) {
       return "floor";
     case MarchMode::kShells:
       return "shells";
+    case MarchMode::kShellsHalf:
+      return "shells-half";
   }
   return "?";
+}
+
+bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, const ptf::PtfParams& params) {
+  const glm::vec2 lo = layers.origin_enu_m;
+  const glm::vec2 hi = lo + glm::vec2(float(layers.nx - 1), float(layers.ny - 1)) * layers.cell_m;
+  return eye_enu.x >= lo.x && eye_enu.x <= hi.x && eye_enu.y >= lo.y && eye_enu.y <= hi.y &&
+         eye_enu.z >= params.box_bottom_m && eye_enu.z <= params.box_top_m;
 }
 
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx,
@@ -300,8 +311,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       shell.min_blend = true;
       shell_prepass_ = build_graphics_pipeline(dev, shell);
     }
-    half_ = shells_supported_ && options.resolution == VolumeOptions::Resolution::kHalf;
-    if (half_) {
+    if (shells_supported_) {
       std::vector<VkDescriptorSetLayoutBinding> images;
       for (std::uint32_t b = 0; b < 4; ++b)
         images.push_back(
@@ -311,7 +321,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       upsample_layout_ = make_pipeline_layout(dev, upsample_set_layout_.get(), std::span(&push, 1));
     }
     const MarchMode first = shells_supported_ ? MarchMode::kShells : MarchMode::kAccelerated;
-    march_[std::size_t(first)][0] = build_march(dev, pd, first, 1, half_);
+    march_[std::size_t(first)][0] = build_march(dev, pd, first, 1);
     return;
   }
   compute_pipeline(MarchMode::kAccelerated);
@@ -533,7 +543,7 @@ VkPipeline VolumeRenderer::feature_variant(FrameRing& frames, std::int32_t key, 
   // Builds `id` and reports to the cache; in the frame (lock held) or on the worker (takes it).
   auto build = [this, id, mode, views, key](const PipelineDesc& desc, auto&& report) {
     try {
-      DeviceHandle<VkPipeline> built = build_march(ctx_.device(), desc, mode, views, half_, key);
+      DeviceHandle<VkPipeline> built = build_march(ctx_.device(), desc, mode, views, key);
       report([&] { variants_.finish(id, std::move(built)); });
     } catch (const VulkanError& e) {
       report([&] { variants_.fail(id, e.what()); });
@@ -588,7 +598,7 @@ VkPipeline VolumeRenderer::blend_pipeline(FrameRing& frames, MarchMode mode, std
     return slot.get();
   }
   auto& slot = march_[std::size_t(mode)][views - 1];
-  if (!slot) slot = build_march(ctx_.device(), blend_pass_, mode, views, half_);
+  if (!slot) slot = build_march(ctx_.device(), blend_pass_, mode, views);
   return slot.get();
 }
 
@@ -605,8 +615,8 @@ Result<PreparedPtf> VolumeRenderer::prepare(const PipelineDesc& desc,
                                       : (shells_supported_ ? MarchMode::kShells : MarchMode::kAccelerated);
   try {
     auto& slots = p.pipelines_[std::size_t(mode)];
-    slots[0] = build_march(ctx_.device(), desc, mode, 1, half_);
-    if (multiview_used_.load()) slots[1] = build_march(ctx_.device(), desc, mode, 2, half_);
+    slots[0] = build_march(ctx_.device(), desc, mode, 1);
+    if (multiview_used_.load()) slots[1] = build_march(ctx_.device(), desc, mode, 2);
   } catch (const VulkanError& e) {
     return fail(where, std::string("pipeline creation failed: ") + e.what());
   }
@@ -854,14 +864,15 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   if (every_sample_ && mode != MarchMode::kFloor) mode = MarchMode::kReference;  // `@march every_sample`
-  if (mode == MarchMode::kShells && !shells_supported_) mode = MarchMode::kAccelerated;
+  if ((mode == MarchMode::kShells || mode == MarchMode::kShellsHalf) && !shells_supported_)
+    mode = MarchMode::kAccelerated;
   v.mode = glm::ivec4(1, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
-  const bool half = half_ && mode == MarchMode::kShells;
+  const bool half = mode == MarchMode::kShellsHalf;
   std::shared_ptr<ShellTargets> shells;
-  if (mode == MarchMode::kShells && !half) {
+  if (mode == MarchMode::kShells) {
     // Sized like the target's images, so a frame budget that changes the render area each few
     // frames (RenderTargetRef::extent) reuses them.
     shells = shell_targets(frames, allocated_extent(target), nviews);
@@ -892,7 +903,8 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
     VolumeViewGpu low = v;
     low.mode.x = 2;
     const std::uint32_t low_offset = frames.push_uniforms(std::as_bytes(std::span(&low, 1)));
-    record_half_resolution(frames, target, params, nviews, low_offset, view_offset, ptf_offset);
+    record_half_resolution(frames, target, params, nviews, views[0].near_m, low_offset, view_offset,
+                           ptf_offset);
     restore_depth();
     return;
   }
@@ -1004,7 +1016,7 @@ VkPipeline VolumeRenderer::upsample_pipeline(std::uint32_t views) {
 }
 
 void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTargetRef& target,
-                                            const ptf::PtfParams& params, std::uint32_t views,
+                                            const ptf::PtfParams& params, std::uint32_t views, float near_m,
                                             std::uint32_t low_view_offset, std::uint32_t full_view_offset,
                                             std::uint32_t ptf_offset) {
   VkCommandBuffer cmd = frames.current().cmd;
@@ -1037,7 +1049,7 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
   const std::uint32_t offsets_low[] = {low_view_offset, ptf_offset},
                       offsets_full[] = {full_view_offset, ptf_offset};
   const std::uint32_t view_mask = views > 1 ? (1u << views) - 1 : 0;
-  const VkPipeline march = blend_pipeline(frames, MarchMode::kShells, views, params);
+  const VkPipeline march = blend_pipeline(frames, MarchMode::kShellsHalf, views, params);
 
   // Mask and blend read the half-size image, the scene depth and (the blend) the refined pixels.
   VkDescriptorSet upsample_set[2];
@@ -1062,7 +1074,7 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
       .image(3, sampled, {nearest_.get(), full_shells->interval.view(), read})
       .update(ctx_.device());
   const UpsamplePush push{glm::ivec2(int(extent.width), int(extent.height)), options_.upsample_max_step,
-                          options_.upsample_max_depth};
+                          options_.upsample_max_depth_m, near_m};
 
   const VkPipelineStageFlags2 tests =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;

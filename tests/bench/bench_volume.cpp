@@ -180,15 +180,9 @@ int main(int argc, char** argv) {
   gopt.variants = render::VolumeOptions::Variants::kOff;
   auto generic = render::VolumeRenderer::create(*ctx, layers, gopt);
   if (!generic.ok()) return std::fprintf(stderr, "%s\n", generic.error().message().c_str()), 1;
-  // The shells march at half resolution, upsampled along the scene depth (the walkthrough's default).
-  render::VolumeOptions hopt = vopt;
-  hopt.resolution = render::VolumeOptions::Resolution::kHalf;
-  auto half = render::VolumeRenderer::create(*ctx, layers, hopt);
-  if (!half.ok()) return std::fprintf(stderr, "%s\n", half.error().message().c_str()), 1;
   render::FrameRing ring(*ctx, 2, 256 * 1024);
   Bench b{*ctx, scene_renderer, **volume, ring, {}};
   Bench bg{*ctx, scene_renderer, **generic, ring, {}};
-  Bench bh{*ctx, scene_renderer, **half, ring, {}};
 
   {  // warm-up: each mode's pipeline is built, and its shader compiled, at its first draw
     auto p = ptf::default_params(layers);
@@ -259,16 +253,16 @@ int main(int argc, char** argv) {
           auto p = ptf::default_params(layers);
           for (int i = networks; i < p.network_count; ++i) p.networks[i].enabled = 0;
           ptf::apply_mix(p, mix);
-          for (auto mode : {render::MarchMode::kAccelerated, render::MarchMode::kReference,
-                            render::MarchMode::kFloor, render::MarchMode::kShells})
+          for (auto mode :
+               {render::MarchMode::kAccelerated, render::MarchMode::kReference, render::MarchMode::kFloor,
+                render::MarchMode::kShells, render::MarchMode::kShellsHalf})
             (void)time_volume(b, cam, 64, p, mode, true);  // builds this mix's variants, compiles them
           (void)time_volume(bg, cam, 64, p, render::MarchMode::kAccelerated, true);
-          (void)time_volume(bh, cam, 64, p, render::MarchMode::kShells, true);
           const double generic_ms = time_volume(bg, cam, size, p, render::MarchMode::kAccelerated, false);
           const double floor_ms = time_volume(b, cam, size, p, render::MarchMode::kFloor, false);
           const double acc_ms = time_volume(b, cam, size, p, render::MarchMode::kAccelerated, false);
           const double shells_ms = time_volume(b, cam, size, p, render::MarchMode::kShells, false);
-          const double half_ms = time_volume(bh, cam, size, p, render::MarchMode::kShells, false);
+          const double half_ms = time_volume(b, cam, size, p, render::MarchMode::kShellsHalf, false);
           const double ref_ms = time_volume(b, cam, size, p, render::MarchMode::kReference, true);
           auto alt = p;
           alt.refine_step_m = std::min(alt_refine, p.step_m);
@@ -286,7 +280,7 @@ int main(int argc, char** argv) {
             ref_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kReference), truth);
             acc_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kAccelerated), truth);
             shells_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kShells), truth);
-            half_db = test::psnr_rgb(image(bh, cam, psnr_size, p, render::MarchMode::kShells), truth);
+            half_db = test::psnr_rgb(image(b, cam, psnr_size, p, render::MarchMode::kShellsHalf), truth);
             if (alt_refine > 0.0f)
               alt_db = test::psnr_rgb(image(b, cam, psnr_size, alt, render::MarchMode::kAccelerated), truth);
           }

@@ -1,4 +1,4 @@
-// @brief The volume at half resolution (VolumeOptions::Resolution::kHalf) against one ray per pixel:
+// @brief The volume at half resolution (MarchMode::kShellsHalf) against one ray per pixel:
 // pixel (2i, 2j) is its own ray, edges are marched at full resolution, the rest interpolated; and
 // a render area smaller than the images (the frame budget's) gives the same pixels.
 #include <gtest/gtest.h>
@@ -35,23 +35,16 @@ class HalfResolution : public test::VulkanTest {
     params_.iso_width_db = 2.0f;
     params_.box_top_m = 40.0f;
     ptf::apply_mix(params_, ptf::PtfMix::kAll);
-    full_ = make(render::VolumeOptions::Resolution::kFull);
-    half_ = make(render::VolumeOptions::Resolution::kHalf);
+    auto v = render::VolumeRenderer::create(ctx(), layers_);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    volume_ = std::move(v).value();
     frames_ = std::make_unique<render::FrameRing>(ctx());
   }
   void TearDown() override {
     frames_.reset();
-    full_.reset();
-    half_.reset();
+    volume_.reset();
     scene_.reset();
     test::VulkanTest::TearDown();
-  }
-  std::unique_ptr<render::VolumeRenderer> make(render::VolumeOptions::Resolution resolution) {
-    render::VolumeOptions vo;
-    vo.resolution = resolution;
-    auto v = render::VolumeRenderer::create(ctx(), layers_, vo);
-    EXPECT_TRUE(v.ok()) << v.error().message();
-    return v.ok() ? std::move(v).value() : nullptr;
   }
   // A low oblique view across both domes, the buildings in front of them.
   render::View view(VkExtent2D size) const {
@@ -59,23 +52,23 @@ class HalfResolution : public test::VulkanTest {
                                 render::symmetric_fov(60.0f, float(size.width) / float(size.height)));
   }
   // Scene + volume into `ref` (its render area may be smaller than its images).
-  void draw(render::VolumeRenderer& volume, const render::RenderTargetRef& ref) {
+  void draw(render::MarchMode mode, const render::RenderTargetRef& ref) {
     frames_->begin();
     scene_->record(*frames_, view(ref.extent), ref);
-    volume.record(*frames_, view(ref.extent), ref, params_);
+    volume_->record(*frames_, view(ref.extent), ref, params_, mode);
     frames_->submit();
     frames_->wait_all();
   }
-  assets::Rgba8Image render(render::VolumeRenderer& volume, VkExtent2D size) {
+  assets::Rgba8Image render(render::MarchMode mode, VkExtent2D size) {
     render::OffscreenTarget target(ctx(), size);
-    draw(volume, target.ref());
+    draw(mode, target.ref());
     return target.read_color();
   }
 
   std::unique_ptr<render::SceneRenderer> scene_;
   ptf::WifiLayers layers_;
   ptf::PtfParams params_;
-  std::unique_ptr<render::VolumeRenderer> full_, half_;
+  std::unique_ptr<render::VolumeRenderer> volume_;
   std::unique_ptr<render::FrameRing> frames_;
 };
 
@@ -86,7 +79,8 @@ int channel_difference(const assets::Rgba8Image& a, const assets::Rgba8Image& b,
   return worst;
 }
 
-void write_pair(const assets::Rgba8Image& actual, const assets::Rgba8Image& expected, const std::string& stem) {
+void write_pair(const assets::Rgba8Image& actual, const assets::Rgba8Image& expected,
+                const std::string& stem) {
   const auto dir = std::filesystem::path(WIFIXR_TEST_OUTPUT_DIR) / "images";
   std::filesystem::create_directories(dir);
   (void)assets::write_png(dir / (stem + ".actual.png"), actual);
@@ -98,8 +92,8 @@ void write_pair(const assets::Rgba8Image& actual, const assets::Rgba8Image& expe
 // Odd sizes: the last column and row have no texel beyond them and are marched themselves.
 TEST_F(HalfResolution, EvenPixelsAreTheirOwnRaysAndTheImageStaysWithin40dB) {
   const VkExtent2D size{181, 135};
-  const auto full = render(*full_, size);
-  const auto half = render(*half_, size);
+  const auto full = render(render::MarchMode::kShells, size);
+  const auto half = render(render::MarchMode::kShellsHalf, size);
   int worst_even = 0;
   std::size_t volume_pixels = 0;
   const auto scene_only = [&] {
@@ -116,8 +110,9 @@ TEST_F(HalfResolution, EvenPixelsAreTheirOwnRaysAndTheImageStaysWithin40dB) {
   for (std::size_t i = 0; i < std::size_t(size.width) * size.height; ++i)
     volume_pixels += channel_difference(full, scene_only, i) > 8;
   const double db = test::psnr_rgb(half.pixels, full.pixels);
-  std::printf("half resolution vs one ray per pixel: %.1f dB, even pixels within %d levels, %zu volume pixels\n",
-              db, worst_even, volume_pixels);
+  std::printf(
+      "half resolution vs one ray per pixel: %.1f dB, even pixels within %d levels, %zu volume pixels\n", db,
+      worst_even, volume_pixels);
   const bool enough_volume = volume_pixels > std::size_t(size.width) * size.height / 5;
   if (worst_even > 1 || db < 40.0 || !enough_volume) write_pair(half, full, "half_resolution");
   // The view must show a good deal of volume, or the comparison proves little.
@@ -131,12 +126,12 @@ TEST_F(HalfResolution, EvenPixelsAreTheirOwnRaysAndTheImageStaysWithin40dB) {
 // image_extent): the half-resolution images are allocated for the whole, addressed by the area.
 TEST_F(HalfResolution, ARenderAreaInsideLargerImagesGivesTheAreasPixels) {
   const VkExtent2D area{121, 95}, images{200, 160};
-  const auto exact = render(*half_, area);
+  const auto exact = render(render::MarchMode::kShellsHalf, area);
   render::OffscreenTarget big(ctx(), images);
   auto ref = big.ref();
   ref.extent = area;
   ref.image_extent = images;
-  draw(*half_, ref);
+  draw(render::MarchMode::kShellsHalf, ref);
   const auto drawn = big.read_color();
   int worst = 0;
   assets::Rgba8Image crop{area.width, area.height, {}};
@@ -145,7 +140,8 @@ TEST_F(HalfResolution, ARenderAreaInsideLargerImagesGivesTheAreasPixels) {
       for (std::uint32_t c = 0; c < 4; ++c) {
         const auto v = drawn.pixels[4 * (std::size_t(y) * images.width + x) + c];
         crop.pixels.push_back(v);
-        worst = std::max(worst, std::abs(int(v) - int(exact.pixels[4 * (std::size_t(y) * area.width + x) + c])));
+        worst =
+            std::max(worst, std::abs(int(v) - int(exact.pixels[4 * (std::size_t(y) * area.width + x) + c])));
       }
   if (worst > 0) write_pair(crop, exact, "half_resolution_area");
   EXPECT_EQ(worst, 0);

@@ -73,7 +73,8 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
   const auto layers = two_domes();
   render::VolumeOptions vo;
   vo.compute = variant == "compute";
-  if (variant == "half") vo.resolution = render::VolumeOptions::Resolution::kHalf;
+  const render::MarchMode mode =
+      variant == "half" ? render::MarchMode::kShellsHalf : render::MarchMode::kShells;
   auto volume = render::VolumeRenderer::create(ctx(), layers, vo);
   ASSERT_TRUE(volume.ok()) << volume.error().message();
   ptf::PtfParams params = ptf::default_params(layers);
@@ -89,7 +90,7 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
     render::OffscreenTarget target(ctx(), kEye);
     frames.begin();
     scene.record(frames, views[eye], target.ref());
-    (*volume)->record(frames, views[eye], target.ref(), params);
+    (*volume)->record(frames, views[eye], target.ref(), params, mode);
     frames.submit();
     frames.wait_all();
     per_view[eye] = target.read_color();
@@ -98,7 +99,7 @@ TEST_P(Multiview, SamePixelsAsOnePassPerEye) {
   render::OffscreenTarget stereo(ctx(), kEye, 2);
   frames.begin();
   scene.record(frames, std::span<const render::View>(views), stereo.ref());
-  (*volume)->record(frames, std::span<const render::View>(views), stereo.ref(), params);
+  (*volume)->record(frames, std::span<const render::View>(views), stereo.ref(), params, mode);
   frames.submit();
   frames.wait_all();
 

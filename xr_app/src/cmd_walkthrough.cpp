@@ -114,11 +114,15 @@ int run_walkthrough(const WalkArgs& a) {
   options.render_scale = *render_scale;
   options.ptf_mix = a.ptf;
   options.volume = !a.no_volume;
-  if (a.volume_resolution != "half" && a.volume_resolution != "full") {
-    std::cerr << "wifixr: --volume-resolution must be half or full, got '" << a.volume_resolution << "'\n";
+  if (a.volume_resolution == "half")
+    options.volume_resolution = XrRunOptions::VolumeResolution::kHalf;
+  else if (a.volume_resolution == "full")
+    options.volume_resolution = XrRunOptions::VolumeResolution::kFull;
+  else if (a.volume_resolution != "auto") {
+    std::cerr << "wifixr: --volume-resolution must be auto, half or full, got '" << a.volume_resolution
+              << "'\n";
     return kExitUsage;
   }
-  options.volume_half_resolution = a.volume_resolution == "half";
   // The simulator also ends each session after --frames; the app's own count spans sessions
   // recreated after a loss, so --frames holds then too.
   options.max_frames = a.frames;
@@ -189,8 +193,9 @@ CommandSpec kWalkthrough{
       app.add_option("--volume-resolution", args->volume_resolution,
                      "half: the volume's rays are cast for every second pixel per axis and spread over the "
                      "others along the scene depth, marching a pixel itself where that cannot hold (edges); "
-                     "full: one ray per pixel")
-          ->default_str("half");
+                     "full: one ray per pixel; auto: half while an eye is inside the volume's box (walking), "
+                     "full above it")
+          ->default_str("auto");
       app.footer(
           "Without a subcommand wifixr runs the stereo walkthrough on the active OpenXR runtime (a "
           "headset's), or\n"

@@ -23,7 +23,7 @@ struct WalkArgs {
   std::string render_scale = "1";  ///< "auto" or F in (0, 1] (parse_render_scale, XrRunOptions)
   std::string ptf;                 ///< PTF mix list replacing the scene's switches; empty: the scene's
   bool no_volume = false;          ///< scene passes only (benchmarks)
-  std::string volume_resolution = "half";  ///< --volume-resolution: half or full (XrRunOptions)
+  std::string volume_resolution = "auto";  ///< --volume-resolution: auto, half or full (XrRunOptions)
 };
 
 /// Runs the stereo walkthrough; prints its own messages; returns an ExitCode.

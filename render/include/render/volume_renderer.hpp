@@ -61,9 +61,26 @@ namespace wifixr::render {
 
 /// The shader's MARCH_MODE specialization constant: each mode is its own pipeline, so no mode
 /// pays for another's code (lavapipe executes both sides of every branch).
-enum class MarchMode : std::int32_t { kReference = 0, kAccelerated = 1, kFloor = 2, kShells = 3 };
-inline constexpr std::size_t kMarchModes = 4;
+/// kShellsHalf is kShells with one ray per 2×2 pixels (pixel (2i, 2j)'s own ray, depth and shell
+/// interval) into an offscreen RGBA16F image; the other pixels take the mean of the two or four
+/// rays around them that stop where theirs does, and where that cannot hold (a depth edge with no
+/// such ray, rays that differ by more than VolumeOptions::upsample_max_step, the area's last row
+/// or column) their own ray is marched at full resolution (docs/VOLUME.md, "Half resolution").
+enum class MarchMode : std::int32_t {
+  kReference = 0,
+  kAccelerated = 1,
+  kFloor = 2,
+  kShells = 3,
+  kShellsHalf = 4,
+};
+inline constexpr std::size_t kMarchModes = 5;
 const char* march_mode_name(MarchMode mode);
+
+/// Whether `eye_enu` (ENU m) lies inside the volume box of `layers` and `params` (the grid's
+/// rectangle × [box_bottom_m, box_top_m]): the walking case, where rays start among the bands
+/// and march far through them, so kShellsHalf pays; from above the box the view holds more
+/// small detail (trees, thin shells) and kShells costs no more.
+bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, const ptf::PtfParams& params);
 
 /// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
 using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, 2>, kMarchModes>;
@@ -88,23 +105,13 @@ struct VolumeOptions {
   Variants variants = Variants::kBackground;
   /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
   std::size_t max_variants = 48;
-  /// How many rays the band shells' march casts (MarchMode::kShells only; the other modes always
-  /// march every pixel).
-  enum class Resolution {
-    kFull,  ///< one ray per pixel
-    /// One ray per 2×2 pixels (pixel (2i, 2j)'s own ray, depth and shell interval) into an
-    /// offscreen RGBA16F image; the other pixels take the mean of the two or four rays around
-    /// them that meet the same scene surface, and where that cannot hold (a depth edge with no
-    /// such ray, rays that differ by more than `upsample_max_step`, the area's last row or
-    /// column) their own ray is marched at full resolution (docs/VOLUME.md, "Half resolution").
-    kHalf,
-  };
-  Resolution resolution = Resolution::kFull;
-  /// kHalf: the largest difference (any premultiplied channel, 0..1) between the rays a pixel
-  /// is interpolated from; beyond it the pixel is marched itself.
+  /// MarchMode::kShellsHalf: the largest difference (any premultiplied channel, 0..1) between the
+  /// rays a pixel is interpolated from; beyond it the pixel is marched itself.
   float upsample_max_step = 0.02f;
-  /// kHalf: rays whose scene depths differ relatively by at most this meet the same surface.
-  float upsample_max_depth = 0.02f;
+  /// MarchMode::kShellsHalf: rays interpolated must stop (at the scene depth) at most this far
+  /// from the pixel's own (m): rays a metre apart integrate different lengths of a band near the
+  /// ground (0.3 m measured 35 dB on the exterior golden view at 192×144, 0.05 m 38 dB).
+  float upsample_max_depth_m = 0.05f;
 };
 
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
@@ -250,13 +257,14 @@ class VolumeRenderer {
   void record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::uint32_t> offsets,
                             const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views,
                             VkExtent2D extent, const VkViewport* viewport = nullptr);
-  /// Records the half-resolution shells march of `views` into `target` (Resolution::kHalf):
+  /// Records the half-resolution shells march of `views` into `target` (MarchMode::kShellsHalf):
   /// pre-pass and march at half size, the refinement mask, the full-size march of the marked
   /// pixels, and the upsampling blend over the scene. The scene depth must be sampled already.
-  /// Uniform offsets: the view block with pixel pitch 2 and 1, and the PTF block.
+  /// `near_m`: the views' near plane (reversed Z). Uniform offsets: the view block with pixel
+  /// pitch 2 and 1, and the PTF block.
   struct HalfTargets;
   void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
-                              std::uint32_t views, std::uint32_t low_view_offset,
+                              std::uint32_t views, float near_m, std::uint32_t low_view_offset,
                               std::uint32_t full_view_offset, std::uint32_t ptf_offset);
   /// A descriptor set of the march for this frame (freed once it completes).
   VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
@@ -314,9 +322,8 @@ class VolumeRenderer {
   std::uint32_t tile_networks_ = 0;
   ShellBoxes shell_boxes_;
   std::array<std::shared_ptr<ShellTargets>, 2> shells_;  ///< by shell_targets' slot
-  // Resolution::kHalf (half_ set): the march's pipelines for kShells draw into an RGBA16F image;
-  // the mask and upsampling passes (by view count − 1, built on first use) read it.
-  bool half_ = false;
+  // MarchMode::kShellsHalf: the refinement mask and the upsampling blend (by view count − 1, built
+  // on first use) and the images between the passes.
   DeviceHandle<VkDescriptorSetLayout> upsample_set_layout_;
   DeviceHandle<VkPipelineLayout> upsample_layout_;
   std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, upsample_;

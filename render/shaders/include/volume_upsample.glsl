@@ -9,19 +9,22 @@
 layout(set = 0, binding = 0) uniform sampler2DArray low_volume;   // premultiplied RGBA, layer = view
 layout(set = 0, binding = 1) uniform sampler2DArray scene_depth;  // reversed-Z, full resolution
 layout(push_constant) uniform Upsample {
-  ivec2 extent;     // the render area (full-resolution pixels)
-  float max_step;   // largest difference between the texels interpolated (any channel, 0..1)
-  float max_depth;  // largest relative depth difference counted as the same surface
+  ivec2 extent;       // the render area (full-resolution pixels)
+  float max_step;     // largest difference between the texels interpolated (any channel, 0..1)
+  float max_depth_m;  // largest difference of scene depth (m) counted as the same surface
+  float near_m;       // the views' near plane (reversed Z: depth d is near_m / d metres away)
 } up;
 
+// Whether reversed-Z depths d and reference lie within max_depth_m of each other (both 0: sky).
 bool same_surface(float d, float reference) {
-  return abs(d - reference) <= up.max_depth * max(d, reference);
+  if (d == 0.0 || reference == 0.0) return d == reference;
+  return abs(up.near_m / d - up.near_m / reference) <= up.max_depth_m;
 }
 
-// The volume at full-resolution pixel p of `view`, interpolated from the texels whose rays meet
-// the same surface of the scene as p's (reversed-Z depth is affine in screen space on a plane,
-// so on one surface p's depth is the mean of the texels'; across an edge only the texels on p's
-// side are used). `refine` is set, and nothing returned, where no texel shares p's surface,
+// The volume at full-resolution pixel p of `view`, interpolated from the texels whose rays stop
+// where p's does: all of them where p's depth is their mean (reversed-Z depth is affine in screen
+// space on a plane, so this holds across a tilted ground), else those within max_depth_m of p's.
+// Rays that stop a metre apart integrate different lengths of a band near the ground. `refine` is set, and nothing returned, where no texel shares p's surface,
 // where the texels differ by more than max_step (an edge of the volume itself), and at the right
 // and bottom edges that have no texel beyond them.
 vec4 upsample_volume(ivec2 p, int view, out bool refine) {

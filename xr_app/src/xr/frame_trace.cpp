@@ -23,13 +23,13 @@ void FrameTrace::begin_frame(std::uint64_t frame, const glm::vec3& head, const S
 }
 
 void FrameTrace::end_frame(bool submitted, double frame_ms, double period_ms, float render_scale,
-                           std::uint32_t width_px, std::uint32_t height_px) {
+                           std::uint32_t width_px, std::uint32_t height_px, const char* volume) {
   if (!open_) return;
-  char tail[160];
-  std::snprintf(
-      tail, sizeof tail,
-      ",\"rendered\":%s,\"frame_ms\":%.3f,\"period_ms\":%.3f,\"render_scale\":%.3f,\"render_px\":[%u,%u]}\n",
-      submitted ? "true" : "false", frame_ms, period_ms, render_scale, width_px, height_px);
+  char tail[200];
+  std::snprintf(tail, sizeof tail,
+                ",\"rendered\":%s,\"frame_ms\":%.3f,\"period_ms\":%.3f,\"render_scale\":%.3f,\"render_px\":[%"
+                "u,%u],\"volume\":\"%s\"}\n",
+                submitted ? "true" : "false", frame_ms, period_ms, render_scale, width_px, height_px, volume);
   text_ += tail;
   open_ = false;
 }

@@ -21,10 +21,11 @@ class FrameTrace {
   /// metres, yaw in degrees, stage scale, tabletop mode.
   void begin_frame(std::uint64_t frame, const glm::vec3& head_enu_m, const StageFrame& stage, bool tabletop);
   /// Closes the open line (if any) after xrEndFrame: whether a projection layer was submitted,
-  /// the frame's wall time and the predicted display period (ms), the render scale and the
-  /// submitted imageRect's size in pixels.
+  /// the frame's wall time and the predicted display period (ms), the render scale, the
+  /// submitted imageRect's size in pixels and the volume's march ("shells", "shells-half", or
+  /// "off" without the volume pass).
   void end_frame(bool submitted, double frame_ms, double period_ms, float render_scale,
-                 std::uint32_t width_px, std::uint32_t height_px);
+                 std::uint32_t width_px, std::uint32_t height_px, const char* volume);
   /// Writes every line to the path, atomically; Ok when disabled.
   [[nodiscard]] Status write() const;
 

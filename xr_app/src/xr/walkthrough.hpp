@@ -15,6 +15,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "assets/analysis/pins.hpp"
@@ -93,6 +94,7 @@ class Walkthrough {
                       std::vector<XrCompositionLayerProjectionView>& proj_views,
                       std::vector<XrCompositionLayerDepthInfoKHR>& depth_infos);
   void finish_frame_record(double frame_ms, double period_ms, bool submitted);
+  render::MarchMode volume_mode(std::span<const render::View> views);
   void after_frame_progress(bool should_render);
   [[nodiscard]] std::string render_size_text() const;
   void open_spectator();
@@ -149,9 +151,10 @@ class Walkthrough {
   render::ComfortShade shade_;  ///< this frame's vignette and fade
   bool screenshot_wanted_ = false;
   EyeScreenshot screenshot_;
-  glm::vec3 head_enu_{0.0f};   ///< this frame's head (screenshot names)
-  FrameBudget budget_;         ///< `--render-scale auto`
-  float render_scale_ = 1.0f;  ///< the scale frames are drawn at now
+  glm::vec3 head_enu_{0.0f};                                    ///< this frame's head (screenshot names)
+  FrameBudget budget_;                                          ///< `--render-scale auto`
+  float render_scale_ = 1.0f;                                   ///< the scale frames are drawn at now
+  render::MarchMode volume_mode_ = render::MarchMode::kShells;  ///< the last frame's volume march
   float printed_scale_ = 1.0f;
   std::chrono::steady_clock::time_point last_scale_print_{};
 };

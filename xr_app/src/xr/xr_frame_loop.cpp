@@ -119,6 +119,17 @@ Status Walkthrough::render_frame() {
 }
 
 // Records every pass of one frame into the acquired swapchain images and submits them.
+// The volume's march for these views (XrRunOptions::volume_resolution), kept for the trace.
+render::MarchMode Walkthrough::volume_mode(std::span<const render::View> views) {
+  using R = XrRunOptions::VolumeResolution;
+  bool half = options_.volume_resolution == R::kHalf;
+  if (options_.volume_resolution == R::kAuto)
+    for (const render::View& v : views)
+      half = half || render::eye_inside_volume_box(v.eye_enu_m, volume_.layers, volume_.params);
+  volume_mode_ = half ? render::MarchMode::kShellsHalf : render::MarchMode::kShells;
+  return volume_mode_;
+}
+
 Status Walkthrough::render_views(const std::vector<XrView>& views,
                                  std::vector<XrCompositionLayerProjectionView>& proj_views,
                                  std::vector<XrCompositionLayerDepthInfoKHR>& depth_infos) {
@@ -148,7 +159,7 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
     if (options_.volume) {  // the Slice tab's height slice first: the volume stops at it
       live.slice->record(*live.frames, pass_views, target, *live.volume_renderer, volume_.params,
                          live.panel->slice_tab().slice());
-      live.volume_renderer->record(*live.frames, pass_views, target, volume_.params);
+      live.volume_renderer->record(*live.frames, pass_views, target, volume_.params, volume_mode(pass_views));
     }
     live.panel->record(*live.frames, pass_views, target);            // panel, pointer beam, probe label
     live.comfort->record(*live.frames, pass_views, target, shade_);  // last: over the panel too
@@ -171,7 +182,8 @@ Status Walkthrough::render_views(const std::vector<XrView>& views,
 // budget, whose new scale applies from the next frame.
 void Walkthrough::finish_frame_record(double frame_ms, double period_ms, bool submitted) {
   const VkExtent2D px = scaled_extent(live_->swapchains->full_extent(), render_scale_);
-  trace_.end_frame(submitted, frame_ms, period_ms, render_scale_, px.width, px.height);
+  trace_.end_frame(submitted, frame_ms, period_ms, render_scale_, px.width, px.height,
+                   options_.volume ? render::march_mode_name(volume_mode_) : "off");
   if (!options_.render_scale.automatic || !submitted) return;
   if (budget_.add_frame(frame_ms, period_ms)) {
     render_scale_ = budget_.scale();

@@ -131,7 +131,6 @@ Status Walkthrough::create_renderers(LiveSession& live) {
   live.renderer = std::make_unique<render::SceneRenderer>(ctx, scene_, color_format, VK_FORMAT_D32_SFLOAT);
   render::VolumeOptions vo;
   vo.color_format = color_format;
-  if (options_.volume_half_resolution) vo.resolution = render::VolumeOptions::Resolution::kHalf;
   auto volume_renderer = render::VolumeRenderer::create(ctx, volume_.layers, vo);
   if (!volume_renderer.ok()) return xr_fail(volume_renderer.error().message());
   live.volume_renderer = std::move(volume_renderer).value();

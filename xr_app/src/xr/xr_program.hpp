@@ -46,9 +46,11 @@ struct XrRunOptions {
   RenderScaleChoice render_scale;
   /// False: the scene passes (and panel) only, no WiFi volume pass (benchmarks compare the two).
   bool volume = true;
-  /// The volume's band-shell march at half resolution per axis, upsampled along the scene depth
-  /// (render::VolumeOptions::Resolution::kHalf), or one ray per pixel.
-  bool volume_half_resolution = true;
+  /// The volume's band-shell march: kHalf casts a ray per 2×2 pixels and upsamples along the scene
+  /// depth (render::MarchMode::kShellsHalf), kFull one per pixel, kAuto half while an eye is
+  /// inside the volume box (render::eye_inside_volume_box), else full.
+  enum class VolumeResolution { kAuto, kHalf, kFull };
+  VolumeResolution volume_resolution = VolumeResolution::kAuto;
   /// When set, a PTF mix list ("base", "specular", "silhouette", "intersection", "all",
   /// comma-separated) replaces the scene's PTF switches (ptf::apply_ptf_list).
   std::string ptf_mix;
