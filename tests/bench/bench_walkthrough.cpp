@@ -1,10 +1,12 @@
 // @brief Benchmark: the real walkthrough on the simulator — ms per stereo frame as the app
-// measures it, along two scripted paths, with the WiFi volume and without it.
+// measures it, along two scripted paths, with the WiFi volume (the app's default resolution, and
+// one ray per pixel) and without it.
 //
 // Usage: bench_walkthrough [--frames N] [--warmup N] [--eyes WxH] [--json OUT.json] [--exe WIFIXR]
 //                          [--paths DIR] [--scene scene.json] [--keep DIR] [--dome-map]
 // Each run is `wifixr --simulator --headless --frames N --path DIR/<path>.txt --ptf all
-// --render-scale 1 --trace T [--no-volume]` with the simulator's eyes at WxH (default 640x720),
+// --render-scale 1 --trace T [--volume-resolution auto|full | --no-volume]` with the simulator's
+// eyes at WxH (default 640x720),
 // fast pacing (the simulator never sleeps), no capture, no validation, on the default campus (its
 // baked networks, 8) unless --scene. Paths (tests/bench/paths/, one sample per frame): `exterior`,
 // a flight over the campus; `interior`, a walk at eye height through several networks' domes
@@ -135,26 +137,30 @@ void print_dome_map(const app::SceneVolume& v, const assets::HeightField& buildi
 struct RunResult {
   std::string path;
   bool volume = true;
+  std::string resolution;  ///< --volume-resolution of a run with the volume ("auto", "full")
+  int half_frames = 0;     ///< counted frames whose volume was marched at half resolution
   Stats stats;
   std::string device;
   bool ok = false;
 };
 
 RunResult run_walk(const std::string& exe, const std::string& scene, const fs::path& path_file,
-                   const std::string& name, bool volume, int frames, int warmup, unsigned eye_w,
-                   unsigned eye_h, const fs::path& out_dir) {
+                   const std::string& name, const std::string& resolution, int frames, int warmup,
+                   unsigned eye_w, unsigned eye_h, const fs::path& out_dir) {
   RunResult r;
   r.path = name;
-  r.volume = volume;
-  const fs::path dir = out_dir / (name + (volume ? "-volume" : "-no-volume"));
+  r.volume = !resolution.empty();
+  r.resolution = resolution;
+  const bool volume = r.volume;
+  const fs::path dir = out_dir / (name + (volume ? "-volume-" + resolution : "-no-volume"));
   fs::create_directories(dir);
   const std::string cmd = "WIFIXR_SIM_EYE_WIDTH_PX=" + std::to_string(eye_w) +
                           " WIFIXR_SIM_EYE_HEIGHT_PX=" + std::to_string(eye_h) + " WIFIXR_SIM_PACING=fast " +
                           exe + (scene.empty() ? "" : " --scene " + scene) +
                           " --simulator --headless --frames " + std::to_string(frames) + " --path " +
                           path_file.string() + " --ptf all --render-scale 1" +
-                          (volume ? "" : " --no-volume") + " --trace " + (dir / "trace.jsonl").string() +
-                          " > " + (dir / "run.log").string() + " 2>&1";
+                          (volume ? " --volume-resolution " + resolution : " --no-volume") + " --trace " +
+                          (dir / "trace.jsonl").string() + " > " + (dir / "run.log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   const std::string log = read_all(dir / "run.log");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -170,7 +176,9 @@ RunResult run_walk(const std::string& exe, const std::string& scene, const fs::p
     if (line.empty()) continue;
     const auto j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded() || !j.value("rendered", false)) continue;
-    if (rendered++ >= warmup) ms.push_back(j.at("frame_ms").get<double>());
+    if (rendered++ < warmup) continue;
+    ms.push_back(j.at("frame_ms").get<double>());
+    r.half_frames += j.value("volume", "") == "shells-half";
   }
   r.stats = stats_of(ms);
   r.ok = r.stats.frames > 0;
@@ -263,14 +271,17 @@ int main(int argc, char** argv) {
   const fs::path out_dir =
       keep.empty() ? fs::temp_directory_path() / ("bench-walkthrough-" + std::to_string(::getpid())) : keep;
   std::vector<RunResult> results;
+  // Per path: the app's default volume (auto: half resolution while an eye is inside the volume
+  // box), the volume at one ray per pixel (the baseline of the half resolution), no volume.
+  const char* kRuns[] = {"auto", "full", ""};
   for (const char* name : kPaths)
-    for (bool with_volume : {true, false}) {
-      results.push_back(run_walk(exe, scene, paths_dir / (std::string(name) + ".txt"), name, with_volume,
+    for (const char* resolution : kRuns) {
+      results.push_back(run_walk(exe, scene, paths_dir / (std::string(name) + ".txt"), name, resolution,
                                  frames, warmup, eye_w, eye_h, out_dir));
       if (!results.back().ok) return 1;
       const auto& s = results.back().stats;
-      std::fprintf(stderr, "  %s %s: median %.1f ms\n", name, with_volume ? "volume" : "no volume",
-                   s.median_ms);
+      std::fprintf(stderr, "  %s %s: median %.1f ms\n", name,
+                   *resolution ? (std::string("volume ") + resolution).c_str() : "no volume", s.median_ms);
     }
   if (keep.empty()) fs::remove_all(out_dir);
 
@@ -280,7 +291,8 @@ int main(int argc, char** argv) {
       device.c_str(), eyes.c_str(), volume->layers.networks.size(), frames, warmup);
   std::printf("started %s, 1-minute load average %.2f on %ld cores\n", date, load[0],
               sysconf(_SC_NPROCESSORS_ONLN));
-  std::printf("%-9s %-7s %10s %10s %8s %7s\n", "path", "volume", "median ms", "p95 ms", "fps", "frames");
+  std::printf("%-9s %-7s %10s %10s %8s %7s %6s\n", "path", "volume", "median ms", "p95 ms", "fps", "frames",
+              "half");
   std::ostringstream json;
   json << "{\n  \"device\": \"" << device << "\",\n  \"date_utc\": \"" << date
        << "\",\n  \"load_average_1m\": " << load[0] << ",\n  \"cores\": " << sysconf(_SC_NPROCESSORS_ONLN)
@@ -289,17 +301,28 @@ int main(int argc, char** argv) {
        << ",\n  \"results\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    std::printf("%-9s %-7s %10.1f %10.1f %8.2f %7d\n", r.path.c_str(), r.volume ? "on" : "off",
-                r.stats.median_ms, r.stats.p95_ms, 1000.0 / r.stats.median_ms, r.stats.frames);
+    std::printf("%-9s %-7s %10.1f %10.1f %8.2f %7d %6d\n", r.path.c_str(),
+                r.volume ? r.resolution.c_str() : "off", r.stats.median_ms, r.stats.p95_ms,
+                1000.0 / r.stats.median_ms, r.stats.frames, r.half_frames);
     json << "    {\"path\": \"" << r.path << "\", \"eyes\": \"" << eyes
-         << "\", \"volume\": " << (r.volume ? "true" : "false") << ", \"median_ms\": " << r.stats.median_ms
-         << ", \"p95_ms\": " << r.stats.p95_ms << ", \"fps\": " << 1000.0 / r.stats.median_ms
-         << ", \"frames\": " << r.stats.frames << "}" << (i + 1 < results.size() ? ",\n" : "\n");
+         << "\", \"volume\": " << (r.volume ? "true" : "false");
+    if (r.volume)
+      json << ", \"volume_resolution\": \"" << r.resolution << "\", \"half_frames\": " << r.half_frames;
+    json << ", \"median_ms\": " << r.stats.median_ms << ", \"p95_ms\": " << r.stats.p95_ms
+         << ", \"fps\": " << 1000.0 / r.stats.median_ms << ", \"frames\": " << r.stats.frames << "}"
+         << (i + 1 < results.size() ? ",\n" : "\n");
   }
+  const std::size_t runs = std::size(kRuns);
   json << "  ],\n  \"volume_over_no_volume\": {";
   for (std::size_t p = 0; p < 2; ++p) {
-    const double ratio = results[2 * p].stats.median_ms / results[2 * p + 1].stats.median_ms;
+    const double ratio = results[runs * p].stats.median_ms / results[runs * p + 2].stats.median_ms;
     std::printf("%s: median with the volume / without = %.2f\n", kPaths[p], ratio);
+    json << (p ? ", " : "") << "\"" << kPaths[p] << "\": " << ratio;
+  }
+  json << "},\n  \"full_over_auto\": {";
+  for (std::size_t p = 0; p < 2; ++p) {
+    const double ratio = results[runs * p + 1].stats.median_ms / results[runs * p].stats.median_ms;
+    std::printf("%s: median at one ray per pixel / the default (auto) = %.2f\n", kPaths[p], ratio);
     json << (p ? ", " : "") << "\"" << kPaths[p] << "\": " << ratio;
   }
   json << "}\n}\n";
