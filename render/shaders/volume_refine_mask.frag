@@ -1,16 +1,15 @@
 #version 450
-// Half-resolution volume, step 2: marks the full-resolution pixels the upsampling cannot
-// interpolate (volume_upsample.glsl). A marked pixel gets the whole ray as its shell interval and
-// coverage depth 1, so the shells march, drawn next at full resolution, runs there and only there.
+// Half-resolution volume, step 2: the full-resolution volume image, interpolated
+// (volume_upsample.glsl) where it can be, else 0 with coverage depth 1, so the march drawn next at
+// full resolution over the same image runs there and only there.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_multiview : require
 #include "volume_upsample.glsl"
 layout(location = 0) in vec2 v_ndc;
-layout(location = 0) out vec2 out_interval;
+layout(location = 0) out vec4 out_color;
 void main() {
   bool refine;
-  upsample_volume(ivec2(gl_FragCoord.xy), gl_ViewIndex, refine);
-  if (!refine) discard;
-  out_interval = vec2(0.0, -1e30);
-  gl_FragDepth = 1.0;
+  vec4 c = upsample_volume(ivec2(gl_FragCoord.xy), gl_ViewIndex, refine);
+  out_color = refine ? vec4(0.0) : c;
+  gl_FragDepth = refine ? 1.0 : 0.0;
 }

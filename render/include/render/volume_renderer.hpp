@@ -106,8 +106,9 @@ struct VolumeOptions {
   /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
   std::size_t max_variants = 48;
   /// MarchMode::kShellsHalf: the largest difference (any premultiplied channel, 0..1) between the
-  /// rays a pixel is interpolated from; beyond it the pixel is marched itself.
-  float upsample_max_step = 0.02f;
+  /// rays a pixel is interpolated from; beyond it the pixel is marched itself. (0.02 marked most
+  /// pixels of a shaded dome for 0.3 dB more on the goldens' views than 0.1, at 1.2x the time.)
+  float upsample_max_step = 0.1f;
   /// MarchMode::kShellsHalf: rays interpolated must stop (at the scene depth) at most this far
   /// from the pixel's own (m): rays a metre apart integrate different lengths of a band near the
   /// ground (0.3 m measured 35 dB on the exterior golden view at 192×144, 0.05 m 38 dB).
@@ -261,16 +262,17 @@ class VolumeRenderer {
   /// pre-pass and march at half size, the refinement mask, the full-size march of the marked
   /// pixels, and the upsampling blend over the scene. The scene depth must be sampled already.
   /// `near_m`: the views' near plane (reversed Z). Uniform offsets: the view block with pixel
-  /// pitch 2 and 1, and the PTF block.
+  /// pitch 2, the one with pitch 1 and no interval image (mode.w = 1), and the PTF block.
   struct HalfTargets;
   void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
                               std::uint32_t views, float near_m, std::uint32_t low_view_offset,
-                              std::uint32_t full_view_offset, std::uint32_t ptf_offset);
+                              std::uint32_t marked_view_offset, std::uint32_t ptf_offset);
   /// A descriptor set of the march for this frame (freed once it completes).
   VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
-  /// The refinement mask's and the upsampling blend's pipelines for 1 or 2 views (built on first use).
+  /// kShellsHalf's upsampling (with the refinement mask) and its blend over the scene, for 1 or 2
+  /// views (built on first use).
   VkPipeline refine_mask_pipeline(std::uint32_t views);
-  VkPipeline upsample_pipeline(std::uint32_t views);
+  VkPipeline half_composite_pipeline(std::uint32_t views);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
@@ -322,14 +324,15 @@ class VolumeRenderer {
   std::uint32_t tile_networks_ = 0;
   ShellBoxes shell_boxes_;
   std::array<std::shared_ptr<ShellTargets>, 2> shells_;  ///< by shell_targets' slot
-  // MarchMode::kShellsHalf: the refinement mask and the upsampling blend (by view count − 1, built
-  // on first use) and the images between the passes.
+  // MarchMode::kShellsHalf: the upsampling with its refinement mask and the blend of the result
+  // (by view count − 1, built on first use), and the images between the passes.
   DeviceHandle<VkDescriptorSetLayout> upsample_set_layout_;
   DeviceHandle<VkPipelineLayout> upsample_layout_;
-  std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, upsample_;
+  std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, half_composite_;
   std::shared_ptr<HalfTargets> half_targets_;
   Image shell_placeholder_;
-  // Compute variant only: the blend of its image over the scene, and that image.
+  // The blend of an RGBA16F volume image over the scene (the compute variant's, kShellsHalf's);
+  // the compute variant's image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;
   std::array<DeviceHandle<VkPipeline>, kMarchModes> compute_march_;

@@ -18,7 +18,8 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   VolumeEye eyes[2];
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: skip tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
-  ivec4 mode;          // x: pixel pitch (1, or 2 for the half-resolution march); y: packed layers; z: iteration cap
+  ivec4 mode;          // x: pixel pitch (1, or 2 for the half-resolution march); y: packed layers; z: iteration
+                       // cap; w: 1 = shells mode without an interval image (the whole ray: the marked pixels)
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
@@ -469,7 +470,7 @@ vec4 march_pixel(vec2 frag, int view) {
   vec2 kept = clip_plane_interval(g_eye, g_dir);
   t0 = max(t0, kept.x);
   t1 = min(t1, kept.y);
-  if (MARCH_MODE == 3) {  // only where the band shells' pre-pass saw the ray meet a shell
+  if (MARCH_MODE == 3 && vv.mode.w == 0) {  // only where the band shells' pre-pass saw the ray meet a shell
     vec2 shell = texelFetch(shell_interval, ivec3(ivec2(frag) / vv.mode.x, view), 0).xy;
     t0 = max(t0, shell.x);
     t1 = min(t1, -shell.y);

@@ -1,9 +1,10 @@
 // @brief The half-resolution volume spread over the full-resolution render area.
 // Texel (i, j) of `low_volume` holds the premultiplied march of full-resolution pixel (2i, 2j)
 // (volume.frag with vv.mode.x = 2), so even pixels copy their texel and the others lie midway
-// between two or four. VolumeRenderer's half-resolution path: volume_refine_mask.frag marks the
-// pixels this cannot interpolate, the march redoes those at full resolution, and
-// volume_upsample.frag blends the result over the scene.
+// between two or four. VolumeRenderer's half-resolution path (MarchMode::kShellsHalf):
+// volume_refine_mask.frag writes the full-resolution image where this can interpolate and marks
+// the other pixels, the march fills those at full resolution, and volume_composite.frag blends
+// the image over the scene.
 #ifndef VOLUME_UPSAMPLE_GLSL
 #define VOLUME_UPSAMPLE_GLSL
 layout(set = 0, binding = 0) uniform sampler2DArray low_volume;   // premultiplied RGBA, layer = view
