@@ -140,10 +140,11 @@ Status setup_slice_and_clip(const VolumeArgs& v, HeadlessShot& shot) {
 Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
                     HeadlessShot& shot) {
   if (v.volume == "none") return Ok{};
-  if (v.volume != "auto" && v.volume != "shells" && v.volume != "accelerated" && v.volume != "reference" &&
-      v.volume != "floor")
-    return fail("--volume", "unknown mode '" + v.volume +
-                                "' (expected auto, none, shells, accelerated, reference, floor)");
+  if (v.volume != "auto" && v.volume != "shells" && v.volume != "shells-half" && v.volume != "accelerated" &&
+      v.volume != "reference" && v.volume != "floor")
+    return fail("--volume",
+                "unknown mode '" + v.volume +
+                    "' (expected auto, none, shells, shells-half, accelerated, reference, floor)");
   if (v.synthetic) {
     layers = ptf::default_campus_networks();
   } else if (scene.manifest.layers) {
@@ -259,6 +260,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
   shot.march = v.volume == "reference"     ? render::MarchMode::kReference
                : v.volume == "floor"       ? render::MarchMode::kFloor
                : v.volume == "accelerated" ? render::MarchMode::kAccelerated
+               : v.volume == "shells-half" ? render::MarchMode::kShellsHalf
                                            : render::MarchMode::kShells;
   return Ok{};
 }
@@ -330,9 +332,11 @@ const CommandRegistrar kRender{CommandSpec{
       sub.add_option("--out", args->out, "Output PNG path (written atomically)")->required();
       sub.add_flag("--validation", args->validation, "Enable Vulkan validation; any error fails the command");
       auto& v = args->vol;
-      sub.add_option("--volume", v.volume,
-                     "WiFi volume: auto (shells, when the scene has layers), none, shells, accelerated (tile "
-                     "walk only), reference, floor")
+      sub.add_option(
+             "--volume", v.volume,
+             "WiFi volume: auto (shells, when the scene has layers), none, shells, shells-half (a ray "
+             "per 2x2 pixels, upsampled along the scene depth), accelerated (tile walk only), "
+             "reference, floor")
           ->capture_default_str();
       sub.add_flag("--synthetic-networks", v.synthetic,
                    "Draw five analytic 2.4 GHz networks (channels 1, 4, 6, 9, 11) instead of baked layers");
