@@ -18,6 +18,7 @@
 #include "volume_comp.spv.h"
 #include "volume_composite_frag.spv.h"
 #include "volume_frag.spv.h"
+#include "volume_refine_mask_frag.spv.h"
 #include "volume_shell_frag.spv.h"
 #include "volume_shell_vert.spv.h"
 
@@ -57,6 +58,15 @@ constexpr std::uint32_t kBlockTiles = 4;  // tiles per block side: the walk's bl
 // Band shells: per-pixel (first entry, −last exit) in metres, blended by MIN; the coverage mask.
 constexpr VkFormat kShellIntervalFormat = VK_FORMAT_R32G32_SFLOAT;
 constexpr VkFormat kShellCoverageFormat = VK_FORMAT_D16_UNORM;
+// Resolution::kHalf: the premultiplied volume marched offscreen (half size, and the refined pixels).
+constexpr VkFormat kVolumeImageFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// Mirrors `Upsample` in shaders/include/volume_upsample.glsl (push constants).
+struct UpsamplePush {
+  glm::ivec2 extent;
+  float max_step;
+  float max_depth_m;
+  float near_m;
+};
 // A shell box's corners c = x + 2y + 4z (volume_shell.vert), faces counter-clockwise seen from
 // outside, as every mesh here: front-facing is an entry.
 constexpr std::uint16_t kBoxIndices[36] = {0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5, 0, 1, 5, 0, 5, 4,
@@ -64,6 +74,15 @@ constexpr std::uint16_t kBoxIndices[36] = {0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5, 0
 struct ShellBoxGpu {
   glm::vec4 min_enu, max_enu;
 };
+
+// The size a target's images are allocated at (RenderTargetRef::image_extent, or the render area).
+VkExtent2D allocated_extent(const RenderTargetRef& target) {
+  return target.image_extent.width > 0 ? target.image_extent : target.extent;
+}
+// Texels of the half-resolution path for `e` pixels: one per pixel (2i, 2j).
+VkExtent2D halved(VkExtent2D e) {
+  return {(e.width + 1) / 2, (e.height + 1) / 2};
+}
 
 // IEEE half bits of `v` rounded toward −∞ (`up` false) or +∞ (`up` true), for conservative bounds.
 std::uint32_t half_bits_rounded(float v, bool up) {
@@ -137,13 +156,16 @@ PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format
 }
 
 // `desc` specialised to `mode` and the PTF feature switches `features` (ptf::feature_key; −1:
-// read from the uniforms) for `views` views (1: no multiview).
+// read from the uniforms) for `views` views (1: no multiview). kShellsHalf is the shader's shells
+// march drawing into the half-resolution path's RGBA16F images instead of the target.
 DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views,
                                      std::int32_t features = -1) {
-  desc.fragment_constants = {std::int32_t(mode), features};
+  const bool half = mode == MarchMode::kShellsHalf;
+  desc.fragment_constants = {std::int32_t(half ? MarchMode::kShells : mode), features};
+  if (half) desc.color_format = kVolumeImageFormat;
   desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
-  if (mode ==
-      MarchMode::kShells) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
+  if (mode == MarchMode::kShells ||
+      half) {  // shades only where the pre-pass left coverage 1 (the quad is at depth 0)
     desc.depth_format = kShellCoverageFormat;
     desc.depth_test = true;
     desc.depth_write = false;
@@ -179,8 +201,17 @@ const char* march_mode_name(MarchMode mode) {
       return "floor";
     case MarchMode::kShells:
       return "shells";
+    case MarchMode::kShellsHalf:
+      return "shells-half";
   }
   return "?";
+}
+
+bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, const ptf::PtfParams& params) {
+  const glm::vec2 lo = layers.origin_enu_m;
+  const glm::vec2 hi = lo + glm::vec2(float(layers.nx - 1), float(layers.ny - 1)) * layers.cell_m;
+  return eye_enu.x >= lo.x && eye_enu.x <= hi.x && eye_enu.y >= lo.y && eye_enu.y <= hi.y &&
+         eye_enu.z >= params.box_bottom_m && eye_enu.z <= params.box_top_m;
 }
 
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx,
@@ -255,6 +286,10 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
                       (interval_props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT) &&
                       (coverage_props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT);
 
+  const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  composite_set_layout_ = make_set_layout(dev, std::span(&cb, 1));
+  composite_layout_ = make_pipeline_layout(dev, composite_set_layout_.get());
   PipelineDesc pd = volume_pipeline_desc(layout_.get(), options.color_format);
   if (!options.compute) {
     blend_pass_ = pd;
@@ -279,16 +314,20 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       shell.min_blend = true;
       shell_prepass_ = build_graphics_pipeline(dev, shell);
     }
+    if (shells_supported_) {
+      std::vector<VkDescriptorSetLayoutBinding> images;
+      for (std::uint32_t b = 0; b < 2; ++b)
+        images.push_back(
+            {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+      upsample_set_layout_ = make_set_layout(dev, images);
+      const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(UpsamplePush)};
+      upsample_layout_ = make_pipeline_layout(dev, upsample_set_layout_.get(), std::span(&push, 1));
+    }
     const MarchMode first = shells_supported_ ? MarchMode::kShells : MarchMode::kAccelerated;
     march_[std::size_t(first)][0] = build_march(dev, pd, first, 1);
     return;
   }
   compute_pipeline(MarchMode::kAccelerated);
-
-  const VkDescriptorSetLayoutBinding cb{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  composite_set_layout_ = make_set_layout(dev, std::span(&cb, 1));
-  composite_layout_ = make_pipeline_layout(dev, composite_set_layout_.get());
   pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
   pd.layout = composite_layout_.get();
   blend_pass_ = pd;
@@ -650,6 +689,16 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
   return set;
 }
 
+VkDescriptorSet VolumeRenderer::frame_descriptor_set(FrameRing& frames, VkImageView depth_view,
+                                                     VkImageView shell_view) {
+  VkDescriptorSet set =
+      descriptor_set_for(frames.uniform_buffer(frames.current().slot), depth_view, shell_view);
+  frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
+    vkFreeDescriptorSets(dev, pool->get(), 1, &set);
+  });
+  return set;
+}
+
 void VolumeRenderer::record(FrameRing& frames, const View& view, const RenderTargetRef& target,
                             const ptf::PtfParams& params, MarchMode mode) {
   record(frames, std::span(&view, 1), target, params, mode);
@@ -664,11 +713,13 @@ struct VolumeRenderer::ShellTargets {
 
 std::shared_ptr<VolumeRenderer::ShellTargets> VolumeRenderer::shell_targets(FrameRing& frames,
                                                                             VkExtent2D extent,
-                                                                            std::uint32_t views) {
-  if (shells_ && shells_->interval.desc().extent.width == extent.width &&
-      shells_->interval.desc().extent.height == extent.height && shells_->interval.desc().layers == views)
-    return shells_;
-  frames.defer([old = std::move(shells_)] {});  // an in-flight frame may still use them
+                                                                            std::uint32_t views,
+                                                                            std::size_t slot) {
+  auto& cached = shells_[slot];
+  if (cached && cached->interval.desc().extent.width == extent.width &&
+      cached->interval.desc().extent.height == extent.height && cached->interval.desc().layers == views)
+    return cached;
+  frames.defer([old = std::move(cached)] {});  // an in-flight frame may still use them
   auto t = std::make_shared<ShellTargets>();
   ImageDesc d;
   d.extent = extent;
@@ -693,7 +744,7 @@ std::shared_ptr<VolumeRenderer::ShellTargets> VolumeRenderer::shell_targets(Fram
           .emplace_back(ctx_.device(), view, vkDestroyImageView);
     }
   }
-  shells_ = t;
+  cached = t;
   return t;
 }
 
@@ -746,7 +797,8 @@ const VolumeRenderer::ShellBoxes& VolumeRenderer::shell_boxes(FrameRing& frames,
 
 void VolumeRenderer::record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set,
                                           std::span<const std::uint32_t> offsets, const ShellTargets& shells,
-                                          const ShellBoxes& boxes, std::uint32_t views, VkExtent2D extent) {
+                                          const ShellBoxes& boxes, std::uint32_t views, VkExtent2D extent,
+                                          const VkViewport* viewport) {
   transition_image(cmd, shells.interval.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -770,6 +822,7 @@ void VolumeRenderer::record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet s
     begin_rendering(cmd, extent, color, &depth);
     if (boxes.count > 0) {
       set_viewport_and_scissor(cmd, extent);
+      if (viewport) vkCmdSetViewport(cmd, 0, 1, viewport);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shell_prepass_.get());
       const std::int32_t view_index = std::int32_t(view);
       vkCmdPushConstants(cmd, shell_layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -809,24 +862,24 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.grid = glm::vec4(layers_.origin_enu_m, layers_.cell_m, layers_.cell_m * float(options_.tile_cells));
   v.grid_size = glm::ivec4(int(layers_.nx), int(layers_.ny), int(tiles_x_), int(tiles_y_));
   if (every_sample_ && mode != MarchMode::kFloor) mode = MarchMode::kReference;  // `@march every_sample`
-  if (mode == MarchMode::kShells && !shells_supported_) mode = MarchMode::kAccelerated;
-  v.mode = glm::ivec4(0, int(packed_layers_), 400000, 0);
+  if ((mode == MarchMode::kShells || mode == MarchMode::kShellsHalf) && !shells_supported_)
+    mode = MarchMode::kAccelerated;
+  v.mode = glm::ivec4(1, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
+  const bool half = mode == MarchMode::kShellsHalf;
   std::shared_ptr<ShellTargets> shells;
   if (mode == MarchMode::kShells) {
     // Sized like the target's images, so a frame budget that changes the render area each few
     // frames (RenderTargetRef::extent) reuses them.
-    shells =
-        shell_targets(frames, target.image_extent.width > 0 ? target.image_extent : target.extent, nviews);
+    shells = shell_targets(frames, allocated_extent(target), nviews);
     frames.defer([keep = shells] {});
   }
-  VkDescriptorSet set = descriptor_set_for(frames.uniform_buffer(frames.current().slot), target.depth_view,
-                                           shells ? shells->interval.view() : shell_placeholder_.view());
-  frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
-    vkFreeDescriptorSets(dev, pool->get(), 1, &set);
-  });
+  VkDescriptorSet set =
+      half ? VK_NULL_HANDLE
+           : frame_descriptor_set(frames, target.depth_view,
+                                  shells ? shells->interval.view() : shell_placeholder_.view());
 
   const VkPipelineStageFlags2 march_stage =
       options_.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
@@ -834,8 +887,27 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, march_stage,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, nviews);
+  const auto restore_depth = [&] {
+    transition_image(
+        cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+        VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
+        nviews);
+  };
   // The scene passes' colour writes must land before we blend over them.
   wait_for_earlier_passes(cmd, false);
+  if (half) {
+    VolumeViewGpu low = v, marked = v;
+    low.mode.x = 2;
+    marked.mode.w = 1;
+    const std::uint32_t low_offset = frames.push_uniforms(std::as_bytes(std::span(&low, 1)));
+    const std::uint32_t marked_offset = frames.push_uniforms(std::as_bytes(std::span(&marked, 1)));
+    record_half_resolution(frames, target, params, nviews, views[0].near_m, low_offset, marked_offset,
+                           ptf_offset);
+    restore_depth();
+    return;
+  }
   const std::uint32_t offsets[] = {view_offset, ptf_offset};
   if (shells) {
     const ShellBoxes& boxes = shell_boxes(frames, params);
@@ -899,13 +971,172 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend_pipeline(frames, mode, nviews, params));
   vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
   vkCmdEndRendering(cmd);
+  restore_depth();
+}
 
-  transition_image(
-      cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, march_stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, 1,
-      nviews);
+struct VolumeRenderer::HalfTargets {
+  Image low;       ///< kVolumeImageFormat, the half-size march, one layer per view
+  Image full;      ///< kVolumeImageFormat, full size: upsampled, and the marked pixels' own march
+  Image coverage;  ///< kShellCoverageFormat, full size: 1 on the marked pixels
+};
+
+VkPipeline VolumeRenderer::refine_mask_pipeline(std::uint32_t views) {
+  auto& slot = refine_mask_[views - 1];
+  if (slot) return slot.get();
+  PipelineDesc pd;
+  pd.vertex = WIFIXR_SHADER(spv_sky_vert);
+  pd.fragment = WIFIXR_SHADER(spv_volume_refine_mask_frag);
+  pd.layout = upsample_layout_.get();
+  pd.color_format = kVolumeImageFormat;
+  pd.depth_format = kShellCoverageFormat;
+  pd.cull = VK_CULL_MODE_NONE;
+  pd.depth_test = true;
+  pd.depth_write = true;
+  pd.depth_compare = VK_COMPARE_OP_ALWAYS;
+  pd.view_mask = views > 1 ? (1u << views) - 1 : 0;
+  slot = build_graphics_pipeline(ctx_.device(), pd);
+  return slot.get();
+}
+
+VkPipeline VolumeRenderer::half_composite_pipeline(std::uint32_t views) {
+  auto& slot = half_composite_[views - 1];
+  if (slot) return slot.get();
+  PipelineDesc pd = volume_pipeline_desc(composite_layout_.get(), options_.color_format);
+  pd.fragment = WIFIXR_SHADER(spv_volume_composite_frag);
+  pd.view_mask = views > 1 ? (1u << views) - 1 : 0;
+  slot = build_graphics_pipeline(ctx_.device(), pd);
+  return slot.get();
+}
+
+void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTargetRef& target,
+                                            const ptf::PtfParams& params, std::uint32_t views, float near_m,
+                                            std::uint32_t low_view_offset, std::uint32_t marked_view_offset,
+                                            std::uint32_t ptf_offset) {
+  VkCommandBuffer cmd = frames.current().cmd;
+  const VkExtent2D alloc = allocated_extent(target), extent = target.extent, low_extent = halved(extent);
+  if (!half_targets_ || half_targets_->full.desc().extent.width != alloc.width ||
+      half_targets_->full.desc().extent.height != alloc.height ||
+      half_targets_->full.desc().layers != views) {
+    frames.defer([old = std::move(half_targets_)] {});  // an in-flight frame may still use them
+    auto t = std::make_shared<HalfTargets>();
+    ImageDesc d;
+    d.layers = views;
+    d.array_view = true;
+    d.format = kVolumeImageFormat;
+    d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    d.extent = halved(alloc);
+    t->low = Image(ctx_, d);
+    d.extent = alloc;
+    t->full = Image(ctx_, d);
+    d.format = kShellCoverageFormat;
+    d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    t->coverage = Image(ctx_, d);
+    half_targets_ = std::move(t);
+  }
+  const auto images = half_targets_;
+  const auto shells = shell_targets(frames, halved(alloc), views, 1);
+  const ShellBoxes& boxes = shell_boxes(frames, params);
+  frames.defer([images, shells, keep = boxes.buffer] {});
+  const VkDescriptorSet set_low = frame_descriptor_set(frames, target.depth_view, shells->interval.view());
+  // The marked pixels march the whole ray (VolumeView mode.w = 1): no interval image is read.
+  const VkDescriptorSet set_full = frame_descriptor_set(frames, target.depth_view, shell_placeholder_.view());
+  const std::uint32_t offsets_low[] = {low_view_offset, ptf_offset},
+                      offsets_full[] = {marked_view_offset, ptf_offset};
+  const std::uint32_t view_mask = views > 1 ? (1u << views) - 1 : 0;
+  const VkPipeline march = blend_pipeline(frames, MarchMode::kShellsHalf, views, params);
+
+  const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  const auto frame_set = [&](VkDescriptorSetLayout layout) {
+    VkDescriptorSet set = allocate_descriptor_set(ctx_.device(), pool_->get(), layout);
+    frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
+      vkFreeDescriptorSets(dev, pool->get(), 1, &set);
+    });
+    return set;
+  };
+  const VkDescriptorSet upsample_set = frame_set(upsample_set_layout_.get());
+  DescriptorWrites(upsample_set)
+      .image(0, sampled, {nearest_.get(), images->low.view(), read})
+      .image(1, sampled, {nearest_.get(), target.depth_view, read})
+      .update(ctx_.device());
+  const VkDescriptorSet composite_set = frame_set(composite_set_layout_.get());
+  DescriptorWrites(composite_set)
+      .image(0, sampled, {nearest_.get(), images->full.view(), read})
+      .update(ctx_.device());
+  const UpsamplePush push{glm::ivec2(int(extent.width), int(extent.height)), options_.upsample_max_step,
+                          options_.upsample_max_depth_m, near_m};
+
+  const VkPipelineStageFlags2 tests =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  const VkAccessFlags2 depth_rw =
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  const VkAccessFlags2 color_rw =
+      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  const auto to_attachment = [&](const Image& image) {
+    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw, 1, views);
+  };
+  const auto to_sampled = [&](const Image& image) {
+    transition_image(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 1, views);
+  };
+  const auto draw_quad = [&](VkExtent2D e, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+                             std::span<const std::uint32_t> offsets) {
+    set_viewport_and_scissor(cmd, e);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set,
+                            std::uint32_t(offsets.size()), offsets.data());
+    if (layout == upsample_layout_.get())
+      vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(cmd, 6, 1, 0, 0);  // full-screen quad
+    vkCmdEndRendering(cmd);
+  };
+  const auto depth_attachment = [](VkImageView view) {
+    return loaded_attachment(view, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                             VK_ATTACHMENT_STORE_OP_DONT_CARE);
+  };
+
+  // 1. Pre-pass and march at half size: texel (i, j) is pixel (2i, 2j)'s ray.
+  const VkViewport shifted{0.25f, 0.25f, 0.5f * float(extent.width), 0.5f * float(extent.height), 0.0f, 1.0f};
+  record_shell_prepass(cmd, set_low, offsets_low, *shells, boxes, views, low_extent, &shifted);
+  to_attachment(images->low);
+  VkClearValue zero{};
+  const auto low_coverage = depth_attachment(shells->coverage.view());
+  begin_rendering(cmd, low_extent,
+                  cleared_attachment(images->low.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, zero),
+                  &low_coverage, view_mask);
+  draw_quad(low_extent, march, layout_.get(), set_low, offsets_low);
+  to_sampled(images->low);
+
+  // 2. The full-size image where it can be interpolated; 0 and coverage 1 on the other pixels
+  // (every pixel of the area is written: nothing to clear).
+  to_attachment(images->full);
+  transition_image(cmd, images->coverage.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, depth_rw, tests, depth_rw, 1, views);
+  auto mask = depth_attachment(images->coverage.view());
+  mask.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  mask.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  auto upsampled = loaded_attachment(images->full.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  upsampled.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  begin_rendering(cmd, extent, upsampled, &mask, view_mask);
+  draw_quad(extent, refine_mask_pipeline(views), upsample_layout_.get(), upsample_set, {});
+  wait_for_earlier_passes(cmd, true);
+
+  // 3. The marked pixels' own rays, at full size, over the same image (the same pipeline; pitch 1).
+  const auto full_coverage = depth_attachment(images->coverage.view());
+  begin_rendering(cmd, extent,
+                  loaded_attachment(images->full.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+                  &full_coverage, view_mask);
+  draw_quad(extent, march, layout_.get(), set_full, offsets_full);
+  to_sampled(images->full);
+
+  // 4. Blend it over the scene.
+  begin_rendering(cmd, extent, loaded_attachment(target.color_view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+                  nullptr, view_mask);
+  draw_quad(extent, half_composite_pipeline(views), composite_layout_.get(), composite_set, {});
 }
 
 }  // namespace wifixr::render

@@ -61,9 +61,26 @@ namespace wifixr::render {
 
 /// The shader's MARCH_MODE specialization constant: each mode is its own pipeline, so no mode
 /// pays for another's code (lavapipe executes both sides of every branch).
-enum class MarchMode : std::int32_t { kReference = 0, kAccelerated = 1, kFloor = 2, kShells = 3 };
-inline constexpr std::size_t kMarchModes = 4;
+/// kShellsHalf is kShells with one ray per 2×2 pixels (pixel (2i, 2j)'s own ray, depth and shell
+/// interval) into an offscreen RGBA16F image; the other pixels take the mean of the two or four
+/// rays around them that stop where theirs does, and where that cannot hold (a depth edge with no
+/// such ray, rays that differ by more than VolumeOptions::upsample_max_step, the area's last row
+/// or column) their own ray is marched at full resolution (docs/VOLUME.md, "Half resolution").
+enum class MarchMode : std::int32_t {
+  kReference = 0,
+  kAccelerated = 1,
+  kFloor = 2,
+  kShells = 3,
+  kShellsHalf = 4,
+};
+inline constexpr std::size_t kMarchModes = 5;
 const char* march_mode_name(MarchMode mode);
+
+/// Whether `eye_enu` (ENU m) lies inside the volume box of `layers` and `params` (the grid's
+/// rectangle × [box_bottom_m, box_top_m]): the walking case, where rays start among the bands
+/// and march far through them, so kShellsHalf pays; from above the box the view holds more
+/// small detail (trees, thin shells) and kShells costs no more.
+bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, const ptf::PtfParams& params);
 
 /// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
 using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, 2>, kMarchModes>;
@@ -88,6 +105,14 @@ struct VolumeOptions {
   Variants variants = Variants::kBackground;
   /// Built variants kept at most; the least recently drawn goes first (once its frames are done).
   std::size_t max_variants = 48;
+  /// MarchMode::kShellsHalf: the largest difference (any premultiplied channel, 0..1) between the
+  /// rays a pixel is interpolated from; beyond it the pixel is marched itself. (0.02 marked most
+  /// pixels of a shaded dome for 0.3 dB more on the goldens' views than 0.1, at 1.2x the time.)
+  float upsample_max_step = 0.1f;
+  /// MarchMode::kShellsHalf: rays interpolated must stop (at the scene depth) at most this far
+  /// from the pixel's own (m): rays a metre apart integrate different lengths of a band near the
+  /// ground (0.3 m measured 35 dB on the exterior golden view at 192×144, 0.05 m 38 dB).
+  float upsample_max_depth_m = 0.05f;
 };
 
 /// The volume fragment shader as user PTFs are spliced into (volume.frag + volume_march.glsl +
@@ -212,7 +237,9 @@ class VolumeRenderer {
   /// The band shells' per-view images of `extent` (the target's image size) × `views` layers (made
   /// again when either changes).
   struct ShellTargets;
-  std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views);
+  /// `slot` 0: the target's resolution, 1: the half-resolution march's.
+  std::shared_ptr<ShellTargets> shell_targets(FrameRing& frames, VkExtent2D extent, std::uint32_t views,
+                                              std::size_t slot = 0);
   /// The shell boxes for `params` (one per skip tile where a shown network's band can lie: ENU
   /// min and max corners, vec4 each), rebuilt on the CPU from the tile bounds when the band, the
   /// fall-off, the box or the shown set changed; the old buffer goes to `frames.defer`.
@@ -226,9 +253,26 @@ class VolumeRenderer {
   const ShellBoxes& shell_boxes(FrameRing& frames, const ptf::PtfParams& params);
   /// Records the shell pre-pass of every view into the shell targets' [0, extent) pixels (left
   /// sampled / tested).
+  /// sampled / tested), with `viewport` instead of the extent's when given (the half-resolution
+  /// path's, shifted so that texel (i, j) samples the ray of pixel (2i, 2j)).
   void record_shell_prepass(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::uint32_t> offsets,
                             const ShellTargets& shells, const ShellBoxes& boxes, std::uint32_t views,
-                            VkExtent2D extent);
+                            VkExtent2D extent, const VkViewport* viewport = nullptr);
+  /// Records the half-resolution shells march of `views` into `target` (MarchMode::kShellsHalf):
+  /// pre-pass and march at half size, the refinement mask, the full-size march of the marked
+  /// pixels, and the upsampling blend over the scene. The scene depth must be sampled already.
+  /// `near_m`: the views' near plane (reversed Z). Uniform offsets: the view block with pixel
+  /// pitch 2, the one with pitch 1 and no interval image (mode.w = 1), and the PTF block.
+  struct HalfTargets;
+  void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
+                              std::uint32_t views, float near_m, std::uint32_t low_view_offset,
+                              std::uint32_t marked_view_offset, std::uint32_t ptf_offset);
+  /// A descriptor set of the march for this frame (freed once it completes).
+  VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
+  /// kShellsHalf's upsampling (with the refinement mask) and its blend over the scene, for 1 or 2
+  /// views (built on first use).
+  VkPipeline refine_mask_pipeline(std::uint32_t views);
+  VkPipeline half_composite_pipeline(std::uint32_t views);
   /// The full-screen blending pipeline for 1 or 2 views: the march in `mode` (built on first use;
   /// the feature variant for `params` when there is one), or the compute variant's composite.
   VkPipeline blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
@@ -279,9 +323,16 @@ class VolumeRenderer {
   std::vector<glm::vec2> tile_bounds_;
   std::uint32_t tile_networks_ = 0;
   ShellBoxes shell_boxes_;
-  std::shared_ptr<ShellTargets> shells_;
+  std::array<std::shared_ptr<ShellTargets>, 2> shells_;  ///< by shell_targets' slot
+  // MarchMode::kShellsHalf: the upsampling with its refinement mask and the blend of the result
+  // (by view count − 1, built on first use), and the images between the passes.
+  DeviceHandle<VkDescriptorSetLayout> upsample_set_layout_;
+  DeviceHandle<VkPipelineLayout> upsample_layout_;
+  std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, half_composite_;
+  std::shared_ptr<HalfTargets> half_targets_;
   Image shell_placeholder_;
-  // Compute variant only: the blend of its image over the scene, and that image.
+  // The blend of an RGBA16F volume image over the scene (the compute variant's, kShellsHalf's);
+  // the compute variant's image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
   DeviceHandle<VkPipelineLayout> composite_layout_;
   std::array<DeviceHandle<VkPipeline>, kMarchModes> compute_march_;
