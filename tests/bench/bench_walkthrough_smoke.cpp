@@ -34,15 +34,21 @@ TEST(BenchWalkthroughSmoke, RunsAndWritesTheResultsJson) {
   ASSERT_FALSE(j.is_discarded()) << "not JSON:\n" << log.str();
   EXPECT_TRUE(j["device"].is_string());
   ASSERT_TRUE(j["results"].is_array());
-  ASSERT_EQ(j["results"].size(), 4u) << j.dump(2);
-  std::set<std::pair<std::string, bool>> runs;
+  ASSERT_EQ(j["results"].size(), 6u) << j.dump(2);
+  std::set<std::pair<std::string, std::string>> runs;  // (path, volume resolution or "off")
   for (const auto& r : j["results"]) {
-    runs.insert({r["path"].get<std::string>(), r["volume"].get<bool>()});
+    runs.insert({r["path"].get<std::string>(),
+                 r["volume"].get<bool>() ? r["volume_resolution"].get<std::string>() : "off"});
     EXPECT_EQ(r["eyes"], "2x48x54");
     EXPECT_TRUE(r["median_ms"].is_number() && r["p95_ms"].is_number()) << r.dump();
     EXPECT_GT(r["frames"].get<int>(), 0) << r.dump();
   }
-  EXPECT_EQ(runs, (std::set<std::pair<std::string, bool>>{
-                      {"exterior", true}, {"exterior", false}, {"interior", true}, {"interior", false}}));
+  EXPECT_EQ(runs, (std::set<std::pair<std::string, std::string>>{{"exterior", "auto"},
+                                                                 {"exterior", "full"},
+                                                                 {"exterior", "off"},
+                                                                 {"interior", "auto"},
+                                                                 {"interior", "full"},
+                                                                 {"interior", "off"}}));
+  EXPECT_TRUE(j["full_over_auto"]["interior"].is_number()) << j.dump(2);
   if (!HasFailure()) fs::remove_all(dir);
 }

@@ -75,8 +75,10 @@ inline render::View stage_eye_view(const app::StageFrame& stage, glm::vec3 pos_s
 }
 
 /// Square eyes of `eye_px` rendered offline with the app's passes (scene, then the height slice
-/// when given, then volume; no overlay). One volume renderer, whose layers are swapped as the app swaps them
-/// (VolumeRenderer::set_layers). Holds `ctx`; the scene and layers must outlive it.
+/// when given, then volume in the march the app's default `--volume-resolution auto` picks: half
+/// resolution while the eye is inside the volume box; no overlay). One volume renderer, whose layers are
+/// swapped as the app swaps them (VolumeRenderer::set_layers). Holds `ctx`; the scene and layers must outlive
+/// it.
 class OfflineEyes {
  public:
   OfflineEyes(render::VulkanContext& ctx, const assets::Scene& scene, const ptf::WifiLayers& layers,
@@ -102,7 +104,11 @@ class OfflineEyes {
     }
     scene_pass_.record(frames_, view, target_.ref());
     if (slice) slice_.record(frames_, view, target_.ref(), **volume_, params, *slice);  // as the app's
-    (*volume_)->record(frames_, view, target_.ref(), params);
+    const ptf::WifiLayers& drawn = layers ? *layers : *shown_;
+    (*volume_)->record(frames_, view, target_.ref(), params,
+                       render::eye_inside_volume_box(view.eye_enu_m, drawn, params)
+                           ? render::MarchMode::kShellsHalf
+                           : render::MarchMode::kShells);
     frames_.submit();
     frames_.wait_all();
     return target_.read_color().pixels;
