@@ -79,6 +79,11 @@ struct ShellBoxGpu {
 VkExtent2D allocated_extent(const RenderTargetRef& target) {
   return target.image_extent.width > 0 ? target.image_extent : target.extent;
 }
+// Whether `image` was made at `extent` × `layers` (per-target images are made again when not).
+bool sized_for(const Image& image, VkExtent2D extent, std::uint32_t layers) {
+  return image.desc().extent.width == extent.width && image.desc().extent.height == extent.height &&
+         image.desc().layers == layers;
+}
 // Texels of the half-resolution path for `e` pixels: one per pixel (2i, 2j).
 VkExtent2D halved(VkExtent2D e) {
   return {(e.width + 1) / 2, (e.height + 1) / 2};
@@ -716,9 +721,7 @@ std::shared_ptr<VolumeRenderer::ShellTargets> VolumeRenderer::shell_targets(Fram
                                                                             std::uint32_t views,
                                                                             std::size_t slot) {
   auto& cached = shells_[slot];
-  if (cached && cached->interval.desc().extent.width == extent.width &&
-      cached->interval.desc().extent.height == extent.height && cached->interval.desc().layers == views)
-    return cached;
+  if (cached && sized_for(cached->interval, extent, views)) return cached;
   frames.defer([old = std::move(cached)] {});  // an in-flight frame may still use them
   auto t = std::make_shared<ShellTargets>();
   ImageDesc d;
@@ -917,8 +920,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
 
   VkDescriptorSet composite_set = VK_NULL_HANDLE;
   if (options_.compute) {
-    if (!scratch_ || scratch_->desc().extent.width != target.extent.width ||
-        scratch_->desc().extent.height != target.extent.height || scratch_->desc().layers != nviews) {
+    if (!scratch_ || !sized_for(*scratch_, target.extent, nviews)) {
       frames.defer([old = std::move(scratch_)] {});  // an in-flight frame may still write it
       ImageDesc d;
       d.extent = target.extent;
@@ -1014,9 +1016,7 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
                                             std::uint32_t ptf_offset) {
   VkCommandBuffer cmd = frames.current().cmd;
   const VkExtent2D alloc = allocated_extent(target), extent = target.extent, low_extent = halved(extent);
-  if (!half_targets_ || half_targets_->full.desc().extent.width != alloc.width ||
-      half_targets_->full.desc().extent.height != alloc.height ||
-      half_targets_->full.desc().layers != views) {
+  if (!half_targets_ || !sized_for(half_targets_->full, alloc, views)) {
     frames.defer([old = std::move(half_targets_)] {});  // an in-flight frame may still use them
     auto t = std::make_shared<HalfTargets>();
     ImageDesc d;
