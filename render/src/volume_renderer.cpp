@@ -58,7 +58,7 @@ constexpr std::uint32_t kBlockTiles = 4;  // tiles per block side: the walk's bl
 // Band shells: per-pixel (first entry, −last exit) in metres, blended by MIN; the coverage mask.
 constexpr VkFormat kShellIntervalFormat = VK_FORMAT_R32G32_SFLOAT;
 constexpr VkFormat kShellCoverageFormat = VK_FORMAT_D16_UNORM;
-// Resolution::kHalf: the premultiplied volume marched offscreen (half size, and the refined pixels).
+// MarchMode::kShellsHalf: the premultiplied volume marched offscreen (half size, then full size).
 constexpr VkFormat kVolumeImageFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 // Mirrors `Upsample` in shaders/include/volume_upsample.glsl (push constants).
 struct UpsamplePush {
