@@ -25,9 +25,10 @@ bool same_surface(float d, float reference) {
 // The volume at full-resolution pixel p of `view`, interpolated from the texels whose rays stop
 // where p's does: all of them where p's depth is their mean (reversed-Z depth is affine in screen
 // space on a plane, so this holds across a tilted ground), else those within max_depth_m of p's.
-// Rays that stop a metre apart integrate different lengths of a band near the ground. `refine` is set, and nothing returned, where no texel shares p's surface,
-// where the texels differ by more than max_step (an edge of the volume itself), and at the right
-// and bottom edges that have no texel beyond them.
+// Rays that stop a metre apart integrate different lengths of a band near the ground. `refine`
+// is set, and nothing returned, where no texel shares p's surface, where the texels differ by
+// more than max_step (an edge of the volume itself), and at the right and bottom edges that have
+// no texel beyond them.
 vec4 upsample_volume(ivec2 p, int view, out bool refine) {
   refine = false;
   ivec2 lo = p >> 1, odd = p & 1;
