@@ -219,6 +219,13 @@ bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, con
          eye_enu.z >= params.box_bottom_m && eye_enu.z <= params.box_top_m;
 }
 
+MarchMode walking_shells_mode(std::span<const View> views, const ptf::WifiLayers& layers,
+                              const ptf::PtfParams& params) {
+  for (const View& v : views)
+    if (eye_inside_volume_box(v.eye_enu_m, layers, params)) return MarchMode::kShellsHalf;
+  return MarchMode::kShells;
+}
+
 Result<std::unique_ptr<VolumeRenderer>> VolumeRenderer::create(VulkanContext& ctx,
                                                                const ptf::WifiLayers& layers,
                                                                const VolumeOptions& options) {
@@ -675,11 +682,20 @@ Status VolumeRenderer::check(const ptf::PtfParams& params) const {
   return ptf::validate_params(params, layers_);
 }
 
-VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageView depth_view,
-                                                   VkImageView shell_view) {
+VkDescriptorSet VolumeRenderer::frame_set(FrameRing& frames, VkDescriptorSetLayout layout) {
   // A fresh set per record, freed once its frame completes: caching by handle is unsafe because a
   // destroyed target's (or ring's) handle value can be reused by the next one.
-  VkDescriptorSet set = allocate_descriptor_set(ctx_.device(), pool_->get(), set_layout_.get());
+  VkDescriptorSet set = allocate_descriptor_set(ctx_.device(), pool_->get(), layout);
+  frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
+    vkFreeDescriptorSets(dev, pool->get(), 1, &set);
+  });
+  return set;
+}
+
+VkDescriptorSet VolumeRenderer::frame_descriptor_set(FrameRing& frames, VkImageView depth_view,
+                                                     VkImageView shell_view) {
+  const VkDescriptorSet set = frame_set(frames, set_layout_.get());
+  const VkBuffer uniforms = frames.uniform_buffer(frames.current().slot);
   const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   DescriptorWrites(set)
@@ -691,16 +707,6 @@ VkDescriptorSet VolumeRenderer::descriptor_set_for(VkBuffer uniforms, VkImageVie
       .image(5, sampled, {linear_.get(), gradient_.view(), read})
       .image(7, sampled, {nearest_.get(), shell_view, read})
       .update(ctx_.device());
-  return set;
-}
-
-VkDescriptorSet VolumeRenderer::frame_descriptor_set(FrameRing& frames, VkImageView depth_view,
-                                                     VkImageView shell_view) {
-  VkDescriptorSet set =
-      descriptor_set_for(frames.uniform_buffer(frames.current().slot), depth_view, shell_view);
-  frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
-    vkFreeDescriptorSets(dev, pool->get(), 1, &set);
-  });
   return set;
 }
 
@@ -869,9 +875,11 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
     mode = MarchMode::kAccelerated;
   v.mode = glm::ivec4(1, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
+  const bool half = mode == MarchMode::kShellsHalf;
+  // kShellsHalf: this block serves the marked pixels' march (the whole ray, no interval image).
+  if (half) v.mode.w = 1;
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
-  const bool half = mode == MarchMode::kShellsHalf;
   std::shared_ptr<ShellTargets> shells;
   if (mode == MarchMode::kShells) {
     // Sized like the target's images, so a frame budget that changes the render area each few
@@ -901,12 +909,11 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   // The scene passes' colour writes must land before we blend over them.
   wait_for_earlier_passes(cmd, false);
   if (half) {
-    VolumeViewGpu low = v, marked = v;
+    VolumeViewGpu low = v;
     low.mode.x = 2;
-    marked.mode.w = 1;
+    low.mode.w = 0;
     const std::uint32_t low_offset = frames.push_uniforms(std::as_bytes(std::span(&low, 1)));
-    const std::uint32_t marked_offset = frames.push_uniforms(std::as_bytes(std::span(&marked, 1)));
-    record_half_resolution(frames, target, params, nviews, views[0].near_m, low_offset, marked_offset,
+    record_half_resolution(frames, target, params, nviews, views[0].near_m, low_offset, view_offset,
                            ptf_offset);
     restore_depth();
     return;
@@ -935,10 +942,7 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
         .image(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                {VK_NULL_HANDLE, scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
         .update(ctx_.device());
-    composite_set = allocate_descriptor_set(ctx_.device(), pool_->get(), composite_set_layout_.get());
-    frames.defer([pool = pool_, dev = ctx_.device(), composite_set]() mutable {
-      vkFreeDescriptorSets(dev, pool->get(), 1, &composite_set);
-    });
+    composite_set = frame_set(frames, composite_set_layout_.get());
     DescriptorWrites(composite_set)
         .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                {nearest_.get(), scratch_->view(), VK_IMAGE_LAYOUT_GENERAL})
@@ -1047,19 +1051,12 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
 
   const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  const auto frame_set = [&](VkDescriptorSetLayout layout) {
-    VkDescriptorSet set = allocate_descriptor_set(ctx_.device(), pool_->get(), layout);
-    frames.defer([pool = pool_, dev = ctx_.device(), set]() mutable {
-      vkFreeDescriptorSets(dev, pool->get(), 1, &set);
-    });
-    return set;
-  };
-  const VkDescriptorSet upsample_set = frame_set(upsample_set_layout_.get());
+  const VkDescriptorSet upsample_set = frame_set(frames, upsample_set_layout_.get());
   DescriptorWrites(upsample_set)
       .image(0, sampled, {nearest_.get(), images->low.view(), read})
       .image(1, sampled, {nearest_.get(), target.depth_view, read})
       .update(ctx_.device());
-  const VkDescriptorSet composite_set = frame_set(composite_set_layout_.get());
+  const VkDescriptorSet composite_set = frame_set(frames, composite_set_layout_.get());
   DescriptorWrites(composite_set)
       .image(0, sampled, {nearest_.get(), images->full.view(), read})
       .update(ctx_.device());

@@ -104,11 +104,8 @@ class OfflineEyes {
     }
     scene_pass_.record(frames_, view, target_.ref());
     if (slice) slice_.record(frames_, view, target_.ref(), **volume_, params, *slice);  // as the app's
-    const ptf::WifiLayers& drawn = layers ? *layers : *shown_;
     (*volume_)->record(frames_, view, target_.ref(), params,
-                       render::eye_inside_volume_box(view.eye_enu_m, drawn, params)
-                           ? render::MarchMode::kShellsHalf
-                           : render::MarchMode::kShells);
+                       render::walking_shells_mode(std::span(&view, 1), *shown_, params));
     frames_.submit();
     frames_.wait_all();
     return target_.read_color().pixels;

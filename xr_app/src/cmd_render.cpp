@@ -136,12 +136,20 @@ Status setup_slice_and_clip(const VolumeArgs& v, HeadlessShot& shot) {
   return Ok{};
 }
 
+// The march a --volume name draws ("auto": the shells; the others by render::march_mode_name);
+// none for "none" and unknown names.
+std::optional<render::MarchMode> march_named(const std::string& name) {
+  if (name == "auto") return render::MarchMode::kShells;
+  for (std::size_t m = 0; m < render::kMarchModes; ++m)
+    if (name == render::march_mode_name(render::MarchMode(m))) return render::MarchMode(m);
+  return std::nullopt;
+}
+
 // Builds the volume part of a shot: layers (baked file or analytic), then PTF settings.
 Status setup_volume(const VolumeArgs& v, const assets::Scene& scene, ptf::WifiLayers& layers,
                     HeadlessShot& shot) {
   if (v.volume == "none") return Ok{};
-  if (v.volume != "auto" && v.volume != "shells" && v.volume != "shells-half" && v.volume != "accelerated" &&
-      v.volume != "reference" && v.volume != "floor")
+  if (!march_named(v.volume))
     return fail("--volume",
                 "unknown mode '" + v.volume +
                     "' (expected auto, none, shells, shells-half, accelerated, reference, floor)");
@@ -257,11 +265,7 @@ Status setup_volume_params(const VolumeArgs& v, const assets::Scene& scene, ptf:
     return s;
   WIFIXR_TRY(ptf::validate_params(shot.ptf, layers));
   shot.layers = &layers;
-  shot.march = v.volume == "reference"     ? render::MarchMode::kReference
-               : v.volume == "floor"       ? render::MarchMode::kFloor
-               : v.volume == "accelerated" ? render::MarchMode::kAccelerated
-               : v.volume == "shells-half" ? render::MarchMode::kShellsHalf
-                                           : render::MarchMode::kShells;
+  shot.march = *march_named(v.volume);
   return Ok{};
 }
 

@@ -81,6 +81,10 @@ const char* march_mode_name(MarchMode mode);
 /// and march far through them, so kShellsHalf pays; from above the box the view holds more
 /// small detail (trees, thin shells) and kShells costs no more.
 bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, const ptf::PtfParams& params);
+/// The shells march for `views` by that rule (the walkthrough's `--volume-resolution auto`):
+/// kShellsHalf while any of their eyes is inside the volume box, else kShells.
+MarchMode walking_shells_mode(std::span<const View> views, const ptf::WifiLayers& layers,
+                              const ptf::PtfParams& params);
 
 /// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
 using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, 2>, kMarchModes>;
@@ -233,7 +237,8 @@ class VolumeRenderer {
   /// `cmd` is null, else recorded into `cmd` with the staging buffers appended to `staging`.
   void upload(const PackedLayers& packed, VkCommandBuffer cmd = VK_NULL_HANDLE,
               std::vector<std::shared_ptr<Buffer>>* staging = nullptr);
-  VkDescriptorSet descriptor_set_for(VkBuffer uniforms, VkImageView depth_view, VkImageView shell_view);
+  /// A descriptor set of `layout` for this frame, from pool_, freed once the frame completes.
+  VkDescriptorSet frame_set(FrameRing& frames, VkDescriptorSetLayout layout);
   /// The band shells' per-view images of `extent` (the target's image size) × `views` layers (made
   /// again when either changes).
   struct ShellTargets;
@@ -267,7 +272,7 @@ class VolumeRenderer {
   void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
                               std::uint32_t views, float near_m, std::uint32_t low_view_offset,
                               std::uint32_t marked_view_offset, std::uint32_t ptf_offset);
-  /// A descriptor set of the march for this frame (freed once it completes).
+  /// The march's descriptor set for this frame (frame_set), with this frame's uniform buffer.
   VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
   /// kShellsHalf's upsampling (with the refinement mask) and its blend over the scene, for 1 or 2
   /// views (built on first use).

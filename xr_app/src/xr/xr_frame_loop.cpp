@@ -122,11 +122,17 @@ Status Walkthrough::render_frame() {
 // The volume's march for these views (XrRunOptions::volume_resolution), kept for the trace.
 render::MarchMode Walkthrough::volume_mode(std::span<const render::View> views) {
   using R = XrRunOptions::VolumeResolution;
-  bool half = options_.volume_resolution == R::kHalf;
-  if (options_.volume_resolution == R::kAuto)
-    for (const render::View& v : views)
-      half = half || render::eye_inside_volume_box(v.eye_enu_m, volume_.layers, volume_.params);
-  volume_mode_ = half ? render::MarchMode::kShellsHalf : render::MarchMode::kShells;
+  switch (options_.volume_resolution) {
+    case R::kHalf:
+      volume_mode_ = render::MarchMode::kShellsHalf;
+      break;
+    case R::kFull:
+      volume_mode_ = render::MarchMode::kShells;
+      break;
+    case R::kAuto:
+      volume_mode_ = render::walking_shells_mode(views, volume_.layers, volume_.params);
+      break;
+  }
   return volume_mode_;
 }
 
