@@ -32,14 +32,7 @@ class WindowTest : public SimTest {
   }
 
   void send_key(Window w, KeySym sym, bool press) {
-    XEvent ev{};
-    ev.xkey.type = press ? KeyPress : KeyRelease;
-    ev.xkey.display = display_;
-    ev.xkey.window = w;
-    ev.xkey.root = DefaultRootWindow(display_);
-    ev.xkey.keycode = XKeysymToKeycode(display_, sym);
-    ev.xkey.same_screen = 1;
-    XSendEvent(display_, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
+    wifixr::test::send_key_event(display_, w, sym, press);
     XSync(display_, 0);  // processed by the server before the next frame's poll
   }
 

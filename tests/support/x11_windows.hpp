@@ -18,6 +18,19 @@ inline void tolerate_x_errors() {
   XSetErrorHandler([](Display*, XErrorEvent*) -> int { return 0; });
 }
 
+/// Sends window `w` a key press or release of `sym`, as the user's keyboard would (queued: the
+/// caller flushes or syncs).
+inline void send_key_event(Display* d, Window w, KeySym sym, bool press) {
+  XEvent ev{};
+  ev.xkey.type = press ? KeyPress : KeyRelease;
+  ev.xkey.display = d;
+  ev.xkey.window = w;
+  ev.xkey.root = DefaultRootWindow(d);
+  ev.xkey.keycode = XKeysymToKeycode(d, sym);
+  ev.xkey.same_screen = 1;
+  XSendEvent(d, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
+}
+
 /// The first window below `w` (depth first, `w` included) titled `title`; 0 when there is none.
 inline Window find_window(Display* d, Window w, const char* title) {
   char* name = nullptr;

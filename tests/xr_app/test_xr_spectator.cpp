@@ -127,16 +127,7 @@ class XrSpectator : public ::testing::Test {
   }
 
   static void press_f12(Display* d, Window w) {
-    for (const bool press : {true, false}) {
-      XEvent ev{};
-      ev.xkey.type = press ? KeyPress : KeyRelease;
-      ev.xkey.display = d;
-      ev.xkey.window = w;
-      ev.xkey.root = DefaultRootWindow(d);
-      ev.xkey.keycode = XKeysymToKeycode(d, XK_F12);
-      ev.xkey.same_screen = 1;
-      XSendEvent(d, w, 1, press ? KeyPressMask : KeyReleaseMask, &ev);
-    }
+    for (const bool press : {true, false}) wifixr::test::send_key_event(d, w, XK_F12, press);
     XFlush(d);
   }
 
