@@ -1041,9 +1041,8 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
   const auto shells = shell_targets(frames, halved(alloc), views, 1);
   const ShellBoxes& boxes = shell_boxes(frames, params);
   frames.defer([images, shells, keep = boxes.buffer] {});
-  const VkDescriptorSet set_low = frame_descriptor_set(frames, target.depth_view, shells->interval.view());
-  // The marked pixels march the whole ray (VolumeView mode.w = 1): no interval image is read.
-  const VkDescriptorSet set_full = frame_descriptor_set(frames, target.depth_view, shell_placeholder_.view());
+  // Both marches read the half-size interval image (the marked pixels: VolumeView mode.w = 1).
+  const VkDescriptorSet march_set = frame_descriptor_set(frames, target.depth_view, shells->interval.view());
   const std::uint32_t offsets_low[] = {low_view_offset, ptf_offset},
                       offsets_full[] = {marked_view_offset, ptf_offset};
   const std::uint32_t view_mask = views > 1 ? (1u << views) - 1 : 0;
@@ -1098,14 +1097,14 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
 
   // 1. Pre-pass and march at half size: texel (i, j) is pixel (2i, 2j)'s ray.
   const VkViewport shifted{0.25f, 0.25f, 0.5f * float(extent.width), 0.5f * float(extent.height), 0.0f, 1.0f};
-  record_shell_prepass(cmd, set_low, offsets_low, *shells, boxes, views, low_extent, &shifted);
+  record_shell_prepass(cmd, march_set, offsets_low, *shells, boxes, views, low_extent, &shifted);
   to_attachment(images->low);
   VkClearValue zero{};
   const auto low_coverage = depth_attachment(shells->coverage.view());
   begin_rendering(cmd, low_extent,
                   cleared_attachment(images->low.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, zero),
                   &low_coverage, view_mask);
-  draw_quad(low_extent, march, layout_.get(), set_low, offsets_low);
+  draw_quad(low_extent, march, layout_.get(), march_set, offsets_low);
   to_sampled(images->low);
 
   // 2. The full-size image where it can be interpolated; 0 and coverage 1 on the other pixels
@@ -1127,7 +1126,7 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
   begin_rendering(cmd, extent,
                   loaded_attachment(images->full.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
                   &full_coverage, view_mask);
-  draw_quad(extent, march, layout_.get(), set_full, offsets_full);
+  draw_quad(extent, march, layout_.get(), march_set, offsets_full);
   to_sampled(images->full);
 
   // 4. Blend it over the scene.

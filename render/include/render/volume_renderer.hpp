@@ -267,7 +267,7 @@ class VolumeRenderer {
   /// pre-pass and march at half size, the refinement mask, the full-size march of the marked
   /// pixels, and the upsampling blend over the scene. The scene depth must be sampled already.
   /// `near_m`: the views' near plane (reversed Z). Uniform offsets: the view block with pixel
-  /// pitch 2, the one with pitch 1 and no interval image (mode.w = 1), and the PTF block.
+  /// pitch 2, the one with pitch 1 over the half-size intervals (mode.w = 1), and the PTF block.
   struct HalfTargets;
   void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
                               std::uint32_t views, float near_m, std::uint32_t low_view_offset,

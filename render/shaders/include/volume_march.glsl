@@ -19,7 +19,8 @@ layout(set = 0, binding = 0, std140) uniform VolumeView {
   vec4 grid;           // xy: ENU of node (0,0), z: cell (m), w: skip tile side (m)
   ivec4 grid_size;     // nodes x, y; fine tiles x, y
   ivec4 mode;          // x: pixel pitch (1, or 2 for the half-resolution march); y: packed layers; z: iteration
-                       // cap; w: 1 = shells mode without an interval image (the whole ray: the marked pixels)
+                       // cap; w: 1 = full-resolution pixels over the half-size interval image (the marked
+                       // pixels of the half-resolution path: the union of the 2x2 texels around the pixel)
   vec4 extent;         // target width, height (pixels)
 } vv;
 layout(set = 0, binding = 2) uniform sampler2DArray field_tex;  // linear: values, then confidence
@@ -470,8 +471,14 @@ vec4 march_pixel(vec2 frag, int view) {
   vec2 kept = clip_plane_interval(g_eye, g_dir);
   t0 = max(t0, kept.x);
   t1 = min(t1, kept.y);
-  if (MARCH_MODE == 3 && vv.mode.w == 0) {  // only where the band shells' pre-pass saw the ray meet a shell
-    vec2 shell = texelFetch(shell_interval, ivec3(ivec2(frag) / vv.mode.x, view), 0).xy;
+  if (MARCH_MODE == 3) {  // only where the band shells' pre-pass saw the ray meet a shell
+    // A marked pixel lies between the rays of texels lo .. lo + 1 (volume_upsample.glsl); its shells
+    // are those of the union of their intervals (boxes are several texels wide on screen).
+    ivec2 lo = ivec2(frag) / (vv.mode.w == 1 ? 2 : vv.mode.x);
+    ivec2 reach = vv.mode.w * clamp(((ivec2(vv.extent.xy) + 1) >> 1) - 1 - lo, 0, 1);
+    vec2 shell = vec2(1e30);
+    for (int k = 0; k < 4; ++k)
+      shell = min(shell, texelFetch(shell_interval, ivec3(lo + ivec2(k & 1, k >> 1) * reach, view), 0).xy);
     t0 = max(t0, shell.x);
     t1 = min(t1, -shell.y);
   }
