@@ -10,4 +10,5 @@ wifixr_add_shaders(TARGET wifixr_render NAMESPACE spv SOURCES ${RENDER_SHADERS}
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/include ${WIFIXR_PTF_GLSL_DIR})
 # The volume fragment shader as text, for splicing user PTFs at run time (render::volume_ptf_host).
 wifixr_embed_text(TARGET wifixr_render SYMBOL volume_glsl
-  FILES ${CMAKE_CURRENT_SOURCE_DIR}/shaders/volume.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/include/volume_march.glsl)
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/shaders/volume.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/include/volume_march.glsl
+        ${CMAKE_CURRENT_SOURCE_DIR}/shaders/include/volume_marked.glsl)

@@ -31,6 +31,13 @@ void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAt
   vkCmdBeginRendering(cmd, &ri);
 }
 
+void begin_rendering_without_attachments(VkCommandBuffer cmd, VkExtent2D extent) {
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, extent};
+  ri.layerCount = 1;
+  vkCmdBeginRendering(cmd, &ri);
+}
+
 void set_viewport_and_scissor(VkCommandBuffer cmd, VkExtent2D extent) {
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};

@@ -176,6 +176,19 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+  VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 Image make_texture_rgba8(VulkanContext& ctx, std::uint32_t width, std::uint32_t height,
                          std::span<const std::span<const std::uint8_t>> layers, bool cube, bool srgb,
                          bool mipmapped) {

@@ -90,7 +90,8 @@ DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const Pipeline
     blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_MIN;
   }
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
+  const bool has_color = desc.color_format != VK_FORMAT_UNDEFINED;  // none: the shader only stores
+  cb.attachmentCount = has_color ? 1 : 0;
   cb.pAttachments = &blend;
   const VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -98,7 +99,7 @@ DeviceHandle<VkPipeline> build_graphics_pipeline(VkDevice device, const Pipeline
   dy.pDynamicStates = dyn;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.viewMask = desc.view_mask;
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = has_color ? 1 : 0;
   rendering.pColorAttachmentFormats = &desc.color_format;
   rendering.depthAttachmentFormat = desc.depth_format;
 

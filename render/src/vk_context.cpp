@@ -57,6 +57,7 @@ constexpr VkDebugUtilsMessageTypeFlagsEXT kTypes = VK_DEBUG_UTILS_MESSAGE_TYPE_G
 }  // namespace
 
 RendererDeviceFeatures::RendererDeviceFeatures() {
+  features2.features.fragmentStoresAndAtomics = VK_TRUE;  // the half-resolution volume's marked-pixel list
   vulkan13.dynamicRendering = VK_TRUE;
   vulkan13.synchronization2 = VK_TRUE;
   vulkan11.multiview = VK_TRUE;

@@ -18,6 +18,7 @@
 #include "volume_comp.spv.h"
 #include "volume_composite_frag.spv.h"
 #include "volume_frag.spv.h"
+#include "volume_marked_vert.spv.h"
 #include "volume_refine_mask_frag.spv.h"
 #include "volume_shell_frag.spv.h"
 #include "volume_shell_vert.spv.h"
@@ -60,6 +61,20 @@ constexpr VkFormat kShellIntervalFormat = VK_FORMAT_R32G32_SFLOAT;
 constexpr VkFormat kShellCoverageFormat = VK_FORMAT_D16_UNORM;
 // MarchMode::kShellsHalf: the premultiplied volume marched offscreen (half size, then full size).
 constexpr VkFormat kVolumeImageFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// The marked pixels' list (volume_marked.glsl): a 32-byte header (the indirect draw, count,
+// capacity), then one uint per entry, drawn as an area kMarkedAreaWidth wide, 4 rows per strip.
+constexpr VkDeviceSize kMarkedHeaderBytes = 32;
+constexpr std::uint32_t kMarkedAreaWidth = 1024, kMarkedPerStrip = 4 * kMarkedAreaWidth;
+constexpr std::uint32_t kMarkedAreaMaxHeight = 16384;  // within every device's framebuffer limit
+
+// Entries for every pixel of `views` layers of `extent`, up to what the area's height allows.
+std::uint32_t marked_capacity(VkExtent2D extent, std::uint32_t views) {
+  return std::uint32_t(std::min<std::uint64_t>(std::uint64_t(extent.width) * extent.height * views,
+                                               std::uint64_t(kMarkedAreaWidth) * kMarkedAreaMaxHeight));
+}
+VkExtent2D marked_area(std::uint32_t capacity) {
+  return {kMarkedAreaWidth, 4 * ((capacity + kMarkedPerStrip - 1) / kMarkedPerStrip)};
+}
 // Mirrors `Upsample` in shaders/include/volume_upsample.glsl (push constants).
 struct UpsamplePush {
   glm::ivec2 extent;
@@ -166,6 +181,13 @@ PipelineDesc volume_pipeline_desc(VkPipelineLayout layout, VkFormat color_format
 DeviceHandle<VkPipeline> build_march(VkDevice dev, PipelineDesc desc, MarchMode mode, std::uint32_t views,
                                      std::int32_t features = -1) {
   const bool half = mode == MarchMode::kShellsHalf;
+  if (half && views == kMarkedListViews) {  // the marked pixels' list: stores, no attachments
+    desc.vertex = WIFIXR_SHADER(spv_volume_marked_vert);
+    desc.fragment_constants = {std::int32_t(MarchMode::kShells), features, 1};
+    desc.color_format = VK_FORMAT_UNDEFINED;
+    desc.alpha_blend = false;
+    return build_graphics_pipeline(dev, desc);
+  }
   desc.fragment_constants = {std::int32_t(half ? MarchMode::kShells : mode), features};
   if (half) desc.color_format = kVolumeImageFormat;
   desc.view_mask = views > 1 ? (1u << views) - 1 : 0;
@@ -259,19 +281,21 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, any, nullptr},
       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, any, nullptr},
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, any, nullptr},
-      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, any, nullptr}};
-  if (options.compute)
-    bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+      {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT,
+       nullptr},
+      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, any, nullptr},
+      {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   set_layout_ = make_set_layout(dev, bindings);
 
   constexpr std::uint32_t kMaxSets = 256;  // sets alive at once: views × frames in flight
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * kMaxSets},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * kMaxSets},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSets}};
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSets},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kMaxSets}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   pci.maxSets = 2 * kMaxSets;
-  pci.poolSizeCount = 3;
+  pci.poolSizeCount = 4;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
@@ -284,12 +308,21 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
     d.format = kShellIntervalFormat;
     d.array_view = true;
     shell_placeholder_ = Image(ctx, d);
+    d.format = kVolumeImageFormat;
+    d.usage = VK_IMAGE_USAGE_STORAGE_BIT;
+    storage_placeholder_ = Image(ctx, d);
     ctx.submit_and_wait([&](VkCommandBuffer c) {
       transition_image(c, shell_placeholder_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+      transition_image(c, storage_placeholder_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                       VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     });
+    list_placeholder_ = Buffer(ctx, kMarkedHeaderBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                               VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   }
   VkFormatProperties interval_props{}, coverage_props{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kShellIntervalFormat, &interval_props);
@@ -331,6 +364,7 @@ VolumeRenderer::VolumeRenderer(VulkanContext& ctx, const PackedLayers& packed, c
       for (std::uint32_t b = 0; b < 2; ++b)
         images.push_back(
             {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+      images.push_back({2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
       upsample_set_layout_ = make_set_layout(dev, images);
       const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(UpsamplePush)};
       upsample_layout_ = make_pipeline_layout(dev, upsample_set_layout_.get(), std::span(&push, 1));
@@ -593,7 +627,7 @@ void VolumeRenderer::wait_for_variants() {
 
 VkPipeline VolumeRenderer::blend_pipeline(FrameRing& frames, MarchMode mode, std::uint32_t views,
                                           const ptf::PtfParams& params) {
-  if (views > 1) multiview_used_.store(true);
+  if (views == 2) multiview_used_.store(true);
   if (!options_.compute && user_key_.empty() && options_.variants != VolumeOptions::Variants::kOff) {
     if (const std::int32_t key = ptf::feature_key(params); key >= 0)
       if (VkPipeline variant = feature_variant(frames, key, mode, views)) return variant;
@@ -693,7 +727,8 @@ VkDescriptorSet VolumeRenderer::frame_set(FrameRing& frames, VkDescriptorSetLayo
 }
 
 VkDescriptorSet VolumeRenderer::frame_descriptor_set(FrameRing& frames, VkImageView depth_view,
-                                                     VkImageView shell_view) {
+                                                     VkImageView shell_view, VkImageView marked_image,
+                                                     VkBuffer marked_list) {
   const VkDescriptorSet set = frame_set(frames, set_layout_.get());
   const VkBuffer uniforms = frames.uniform_buffer(frames.current().slot);
   const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -706,6 +741,11 @@ VkDescriptorSet VolumeRenderer::frame_descriptor_set(FrameRing& frames, VkImageV
       .image(4, sampled, {nearest_.get(), depth_view, read})
       .image(5, sampled, {linear_.get(), gradient_.view(), read})
       .image(7, sampled, {nearest_.get(), shell_view, read})
+      .image(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+             {VK_NULL_HANDLE, marked_image ? marked_image : storage_placeholder_.view(),
+              VK_IMAGE_LAYOUT_GENERAL})
+      .buffer(8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+              {marked_list ? marked_list : list_placeholder_.get(), 0, VK_WHOLE_SIZE})
       .update(ctx_.device());
   return set;
 }
@@ -876,8 +916,13 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
   v.mode = glm::ivec4(1, int(packed_layers_), 400000, 0);
   v.extent = glm::vec4(float(target.extent.width), float(target.extent.height), 0.0f, 0.0f);
   const bool half = mode == MarchMode::kShellsHalf;
-  // kShellsHalf: this block serves the marked pixels' march (the whole ray, no interval image).
-  if (half) v.mode.w = 1;
+  // kShellsHalf: this block serves the marked pixels' list march (volume_marked.vert: the area).
+  if (half) {
+    v.mode.w = 1;
+    const VkExtent2D area = marked_area(marked_capacity(allocated_extent(target), nviews));
+    v.extent.z = float(area.width);
+    v.extent.w = float(area.height);
+  }
   const std::uint32_t view_offset = frames.push_uniforms(std::as_bytes(std::span(&v, 1)));
   const std::uint32_t ptf_offset = frames.push_uniforms(std::as_bytes(std::span(&params, 1)));
   std::shared_ptr<ShellTargets> shells;
@@ -981,9 +1026,10 @@ void VolumeRenderer::record(FrameRing& frames, std::span<const View> views, cons
 }
 
 struct VolumeRenderer::HalfTargets {
-  Image low;       ///< kVolumeImageFormat, the half-size march, one layer per view
-  Image full;      ///< kVolumeImageFormat, full size: upsampled, and the marked pixels' own march
-  Image coverage;  ///< kShellCoverageFormat, full size: 1 on the marked pixels
+  Image low;      ///< kVolumeImageFormat, the half-size march, one layer per view
+  Image full;     ///< kVolumeImageFormat, full size: upsampled, and the marked pixels' own march
+  Buffer marked;  ///< the marked pixels' list (kMarkedHeaderBytes, then marked_capacity entries)
+  std::uint32_t capacity = 0;
 };
 
 VkPipeline VolumeRenderer::refine_mask_pipeline(std::uint32_t views) {
@@ -994,11 +1040,10 @@ VkPipeline VolumeRenderer::refine_mask_pipeline(std::uint32_t views) {
   pd.fragment = WIFIXR_SHADER(spv_volume_refine_mask_frag);
   pd.layout = upsample_layout_.get();
   pd.color_format = kVolumeImageFormat;
-  pd.depth_format = kShellCoverageFormat;
+  pd.depth_format = VK_FORMAT_UNDEFINED;
   pd.cull = VK_CULL_MODE_NONE;
-  pd.depth_test = true;
-  pd.depth_write = true;
-  pd.depth_compare = VK_COMPARE_OP_ALWAYS;
+  pd.depth_test = false;
+  pd.depth_write = false;
   pd.view_mask = views > 1 ? (1u << views) - 1 : 0;
   slot = build_graphics_pipeline(ctx_.device(), pd);
   return slot.get();
@@ -1031,18 +1076,24 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
     d.extent = halved(alloc);
     t->low = Image(ctx_, d);
     d.extent = alloc;
+    d.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
     t->full = Image(ctx_, d);
-    d.format = kShellCoverageFormat;
-    d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-    t->coverage = Image(ctx_, d);
+    t->capacity = marked_capacity(alloc, views);
+    t->marked = Buffer(ctx_, kMarkedHeaderBytes + VkDeviceSize(t->capacity) * 4,
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     half_targets_ = std::move(t);
   }
   const auto images = half_targets_;
   const auto shells = shell_targets(frames, halved(alloc), views, 1);
   const ShellBoxes& boxes = shell_boxes(frames, params);
   frames.defer([images, shells, keep = boxes.buffer] {});
-  // Both marches read the half-size interval image (the marked pixels: VolumeView mode.w = 1).
+  // Both marches read the half-size interval image (the marked pixels: VolumeView mode.w = 1);
+  // the list march stores into the full-size image.
   const VkDescriptorSet march_set = frame_descriptor_set(frames, target.depth_view, shells->interval.view());
+  const VkDescriptorSet list_set = frame_descriptor_set(frames, target.depth_view, shells->interval.view(),
+                                                        images->full.view(), images->marked.get());
   const std::uint32_t offsets_low[] = {low_view_offset, ptf_offset},
                       offsets_full[] = {marked_view_offset, ptf_offset};
   const std::uint32_t view_mask = views > 1 ? (1u << views) - 1 : 0;
@@ -1054,18 +1105,15 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
   DescriptorWrites(upsample_set)
       .image(0, sampled, {nearest_.get(), images->low.view(), read})
       .image(1, sampled, {nearest_.get(), target.depth_view, read})
+      .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {images->marked.get(), 0, VK_WHOLE_SIZE})
       .update(ctx_.device());
   const VkDescriptorSet composite_set = frame_set(frames, composite_set_layout_.get());
   DescriptorWrites(composite_set)
-      .image(0, sampled, {nearest_.get(), images->full.view(), read})
+      .image(0, sampled, {nearest_.get(), images->full.view(), VK_IMAGE_LAYOUT_GENERAL})
       .update(ctx_.device());
   const UpsamplePush push{glm::ivec2(int(extent.width), int(extent.height)), options_.upsample_max_step,
                           options_.upsample_max_depth_m, near_m};
 
-  const VkPipelineStageFlags2 tests =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  const VkAccessFlags2 depth_rw =
-      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   const VkAccessFlags2 color_rw =
       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
   const auto to_attachment = [&](const Image& image) {
@@ -1107,27 +1155,41 @@ void VolumeRenderer::record_half_resolution(FrameRing& frames, const RenderTarge
   draw_quad(low_extent, march, layout_.get(), march_set, offsets_low);
   to_sampled(images->low);
 
-  // 2. The full-size image where it can be interpolated; 0 and coverage 1 on the other pixels
-  // (every pixel of the area is written: nothing to clear).
+  // 2. The full-size image where it can be interpolated, 0 on the other pixels, which the mask
+  // appends to the list (every pixel of the area is written: nothing to clear).
+  const std::uint32_t header[8] = {6, 0, 0, 0, 0, images->capacity, 0, 0};  // 6 vertices, 0 strips, 0 entries
+  memory_barrier(cmd, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                 VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0);  // the last frame's list is read
+  vkCmdUpdateBuffer(cmd, images->marked.get(), 0, sizeof header, header);
+  memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   to_attachment(images->full);
-  transition_image(cmd, images->coverage.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, depth_rw, tests, depth_rw, 1, views);
-  auto mask = depth_attachment(images->coverage.view());
-  mask.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  mask.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   auto upsampled = loaded_attachment(images->full.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   upsampled.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  begin_rendering(cmd, extent, upsampled, &mask, view_mask);
+  begin_rendering(cmd, extent, upsampled, nullptr, view_mask);
   draw_quad(extent, refine_mask_pipeline(views), upsample_layout_.get(), upsample_set, {});
-  wait_for_earlier_passes(cmd, true);
 
-  // 3. The marked pixels' own rays, at full size, over the same image (the same pipeline; pitch 1).
-  const auto full_coverage = depth_attachment(images->coverage.view());
-  begin_rendering(cmd, extent,
-                  loaded_attachment(images->full.view(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
-                  &full_coverage, view_mask);
-  draw_quad(extent, march, layout_.get(), march_set, offsets_full);
-  to_sampled(images->full);
+  // 3. The marked pixels' own rays at full size, drawn as the list's compact area (one instance a
+  // strip the mask began), each stored into the image.
+  memory_barrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  transition_image(cmd, images->full.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, 1, views);
+  const VkExtent2D area = marked_area(images->capacity);
+  begin_rendering_without_attachments(cmd, area);
+  set_viewport_and_scissor(cmd, area);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &list_set,
+                          std::uint32_t(std::size(offsets_full)), offsets_full);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    blend_pipeline(frames, MarchMode::kShellsHalf, kMarkedListViews, params));
+  vkCmdDrawIndirect(cmd, images->marked.get(), 0, 1, sizeof(VkDrawIndirectCommand));
+  vkCmdEndRendering(cmd);
+  memory_barrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 
   // 4. Blend it over the scene.
   begin_rendering(cmd, extent, loaded_attachment(target.color_view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),

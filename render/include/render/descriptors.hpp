@@ -33,7 +33,7 @@ VkDescriptorSet allocate_descriptor_set(VkDevice device, VkDescriptorPool pool, 
 /// The infos are copied in, so temporaries may be passed; at most kMaxWrites writes.
 class DescriptorWrites {
  public:
-  static constexpr std::size_t kMaxWrites = 8;
+  static constexpr std::size_t kMaxWrites = 10;
   explicit DescriptorWrites(VkDescriptorSet set) : set_(set) {}
   DescriptorWrites& buffer(std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo& info);
   DescriptorWrites& image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info);

@@ -25,6 +25,8 @@ VkRenderingAttachmentInfo cleared_attachment(VkImageView view, VkImageLayout lay
 /// view, or the multiview mask (bit i: layer i); the layer count is then 1, as Vulkan requires.
 void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo& color,
                      const VkRenderingAttachmentInfo* depth, std::uint32_t view_mask = 0);
+/// A pass of `extent` with no attachments at all (its fragments only store to images or buffers).
+void begin_rendering_without_attachments(VkCommandBuffer cmd, VkExtent2D extent);
 
 /// The barrier before a pass that draws over earlier passes into the same target: their colour
 /// writes land before this pass blends and writes colour; with `depth`, their depth writes land

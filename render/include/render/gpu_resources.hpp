@@ -131,4 +131,9 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
                       VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access, std::uint32_t mips = 1,
                       std::uint32_t layers = 1, std::uint32_t base_layer = 0);
 
+/// Global memory barrier (synchronization2): what `src_stage` wrote with `src_access` is visible
+/// to `dst_stage`'s `dst_access`, and those wait for it.
+void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
+
 }  // namespace wifixr::render

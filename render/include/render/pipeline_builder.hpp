@@ -31,7 +31,7 @@ struct PipelineDesc {
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
+  VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;  ///< VK_FORMAT_UNDEFINED: no colour attachment
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   bool depth_test = true;

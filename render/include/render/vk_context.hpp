@@ -41,8 +41,8 @@ struct ContextOptions {
 };
 
 /// The device features every wifixr renderer relies on (Vulkan 1.3 dynamic rendering and
-/// synchronization2, 1.1 multiview), as a pNext chain for VkDeviceCreateInfo. Whoever creates
-/// the device (us standalone, or an OpenXR runtime through XR_KHR_vulkan_enable2) must enable
+/// synchronization2, 1.1 multiview, fragment stores and atomics), as a pNext chain for VkDeviceCreateInfo.
+/// Whoever creates the device (us standalone, or an OpenXR runtime through XR_KHR_vulkan_enable2) must enable
 /// them. Not copyable: the chain points into itself.
 struct RendererDeviceFeatures {
   RendererDeviceFeatures();

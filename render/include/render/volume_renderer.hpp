@@ -86,8 +86,12 @@ bool eye_inside_volume_box(glm::vec3 eye_enu, const ptf::WifiLayers& layers, con
 MarchMode walking_shells_mode(std::span<const View> views, const ptf::WifiLayers& layers,
                               const ptf::PtfParams& params);
 
-/// One PTF's march pipelines by [mode][view count − 1]; an empty one is built on first use.
-using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, 2>, kMarchModes>;
+/// The "view count" that names kShellsHalf's march of the marked pixels' list (one view per entry,
+/// no colour attachment; see VolumeRenderer::record_half_resolution) among the march pipelines.
+inline constexpr std::uint32_t kMarkedListViews = 3;
+/// One PTF's march pipelines by [mode][view count − 1] (view counts 1, 2 and kMarkedListViews); an
+/// empty one is built on first use.
+using MarchPipelines = std::array<std::array<DeviceHandle<VkPipeline>, kMarkedListViews>, kMarchModes>;
 
 struct VolumeOptions {
   std::uint32_t tile_cells = 2;  ///< grid cells per skip tile side
@@ -272,8 +276,11 @@ class VolumeRenderer {
   void record_half_resolution(FrameRing& frames, const RenderTargetRef& target, const ptf::PtfParams& params,
                               std::uint32_t views, float near_m, std::uint32_t low_view_offset,
                               std::uint32_t marked_view_offset, std::uint32_t ptf_offset);
-  /// The march's descriptor set for this frame (frame_set), with this frame's uniform buffer.
-  VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view);
+  /// The march's descriptor set for this frame (frame_set), with this frame's uniform buffer;
+  /// `marked_image` (GENERAL layout) and `marked_list`: kShellsHalf's list march (else placeholders).
+  VkDescriptorSet frame_descriptor_set(FrameRing& frames, VkImageView depth_view, VkImageView shell_view,
+                                       VkImageView marked_image = VK_NULL_HANDLE,
+                                       VkBuffer marked_list = VK_NULL_HANDLE);
   /// kShellsHalf's upsampling (with the refinement mask) and its blend over the scene, for 1 or 2
   /// views (built on first use).
   VkPipeline refine_mask_pipeline(std::uint32_t views);
@@ -336,6 +343,10 @@ class VolumeRenderer {
   std::array<DeviceHandle<VkPipeline>, 2> refine_mask_, half_composite_;
   std::shared_ptr<HalfTargets> half_targets_;
   Image shell_placeholder_;
+  // Keep bindings 6 (storage image) and 8 (the marked pixels' list) of the march's set complete
+  // where the pass writes no list.
+  Image storage_placeholder_;
+  Buffer list_placeholder_;
   // The blend of an RGBA16F volume image over the scene (the compute variant's, kShellsHalf's);
   // the compute variant's image.
   DeviceHandle<VkDescriptorSetLayout> composite_set_layout_;
