@@ -157,6 +157,10 @@ if [ -n "$sim_manifest" ] && [ -f "$sim_manifest" ]; then
   export WIFIXR_SIMULATOR_MANIFEST="$sim_manifest"
   check 1 "guard/file: exists and is not a folder (a file); expected the capture folder (--capture)" -- \
     --simulator --headless --frames 2 --capture guard/file
+  # The walkthrough's enumerated options name what they accept.
+  check 2 "--volume-resolution must be auto, half or full, got 'quarter'" -- \
+    --simulator --headless --frames 1 --volume-resolution quarter
+  check 2 "--stereo must be auto, multiview or per-view, got 'both'" -- --simulator --headless --frames 1 --stereo both
 fi
 # 10. Layers stamped for another origin rendered over this campus byte for byte.
 check 2 "re-bake them for this scene" -- render --scene in/scene/aus_scene.json --size 16x16 --out scratch/aus.png

@@ -20,7 +20,7 @@ wifixr_test(volume_golden_tests COST 60  # the 40 dB case against the 1/8 m refe
   LABELS gpu)
 
 wifixr_test(volume_input_tests
-  SOURCES test_baked_layers_input.cpp test_tile_table.cpp
+  SOURCES test_baked_layers_input.cpp test_tile_table.cpp test_walking_mode.cpp
   LIBS wifixr_render wifixr_assets
   LABELS unit)
 
