@@ -804,15 +804,12 @@ const VolumeRenderer::ShellBoxes& VolumeRenderer::shell_boxes(FrameRing& frames,
   std::uint32_t shown = 0;
   for (std::uint32_t i = 0; i < tile_networks_; ++i) shown |= params.network_shown(int(i)) ? 1u << i : 0u;
   if (shell_boxes_.valid && shell_boxes_.band == band && shell_boxes_.shown == shown) return shell_boxes_;
-  // The walk's tile window (volume_march.glsl band_height_window over tile_range) as a box, and
-  // runs of such boxes along a row merged.
+  // The walk's tile window (volume_march.glsl band_height_window over tile_range) as a box.
   const float k = params.falloff_db_per_m, cell = layers_.cell_m, tile_m = cell * float(options_.tile_cells);
   const glm::vec2 origin = layers_.origin_enu_m;
   const glm::vec2 grid_max = origin + glm::vec2(float(layers_.nx - 1), float(layers_.ny - 1)) * cell;
-  constexpr float kShellMergeSlackM = 2.0f;
   std::vector<ShellBoxGpu> boxes;
-  for (std::uint32_t ty = 0; ty < tiles_y_; ++ty) {
-    bool run_open = false;  // boxes.back() is this row's and ends where tile tx begins
+  for (std::uint32_t ty = 0; ty < tiles_y_; ++ty)
     for (std::uint32_t tx = 0; tx < tiles_x_; ++tx) {
       // The walk clamps positions beyond the last tile into it: that tile reaches the grid's edge.
       const glm::vec2 lo = origin + glm::vec2(float(tx), float(ty)) * tile_m;
@@ -829,25 +826,8 @@ const VolumeRenderer::ShellBoxes& VolumeRenderer::shell_boxes(FrameRing& frames,
           std::max(params.ground_z_m + (r.x - params.iso_dbm - params.iso_width_db) / k, params.box_bottom_m);
       const float zhi =
           std::min(params.ground_z_m + (r.y - params.iso_dbm + params.iso_width_db) / k, params.box_top_m);
-      if (!(r.x <= r.y && zlo < zhi)) {
-        run_open = false;
-        continue;
-      }
-      ShellBoxGpu* last = run_open ? &boxes.back() : nullptr;
-      // A tile continues the row's last box when the union is at most kShellMergeSlackM taller
-      // than the taller of the two (most boxes reach the ground: they nest). 11 486 boxes of the
-      // default campus became 182; the pre-pass at 512² went from 34 to 15 ms.
-      if (last && std::max(last->max_enu.z, zhi) - std::min(last->min_enu.z, zlo) <=
-                      std::max(last->max_enu.z - last->min_enu.z, zhi - zlo) + kShellMergeSlackM) {
-        last->max_enu.x = hi.x;
-        last->min_enu.z = std::min(last->min_enu.z, zlo);
-        last->max_enu.z = std::max(last->max_enu.z, zhi);
-      } else {
-        boxes.push_back({glm::vec4(lo, zlo, 0.0f), glm::vec4(hi, zhi, 0.0f)});
-        run_open = true;
-      }
+      if (r.x <= r.y && zlo < zhi) boxes.push_back({glm::vec4(lo, zlo, 0.0f), glm::vec4(hi, zhi, 0.0f)});
     }
-  }
   frames.defer([old = std::move(shell_boxes_.buffer)] {});  // an in-flight frame may still draw it
   shell_boxes_ = {};
   if (!boxes.empty()) {
