@@ -44,18 +44,19 @@ for ((r = 1; r <= rounds; r++)); do
   done
 done
 
-# One result per line in the JSON: pull "path volume median_ms" out of each file.
-medians() {
-  sed -n 's/.*"path": "\([a-z]*\)".*"volume": \([a-z]*\), "median_ms": \([0-9.e+-]*\).*/\1 \2 \3/p' "$@"
-}
-middle() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-
-printf '%-9s %-7s %12s %12s %8s\n' path volume "A median ms" "B median ms" "B/A"
-for path in exterior interior; do
-  for volume in true false; do
-    ma=$(medians "$out"/a-*.json | awk -v p="$path" -v v="$volume" '$1 == p && $2 == v {print $3}' | middle)
-    mb=$(medians "$out"/b-*.json | awk -v p="$path" -v v="$volume" '$1 == p && $2 == v {print $3}' | middle)
-    awk -v p="$path" -v v="$volume" -v a="$ma" -v b="$mb" \
-      'BEGIN {printf "%-9s %-7s %12.1f %12.1f %8.2f\n", p, (v == "true" ? "on" : "off"), a, b, b / a}'
-  done
-done
+# Per run (path and volume: auto, full or off), the median over the rounds of each build's median.
+python3 - "$out" <<'PY'
+import glob, json, os, statistics, sys
+out = sys.argv[1]
+runs = {}
+for f in sorted(glob.glob(os.path.join(out, "[ab]-*.json"))):
+    side = os.path.basename(f)[0]
+    for r in json.load(open(f))["results"]:
+        vol = r.get("volume_resolution", "on") if r["volume"] else "off"
+        runs.setdefault((r["path"], vol), {}).setdefault(side, []).append(r["median_ms"])
+print(f'{"path":9} {"volume":7} {"A median ms":>12} {"B median ms":>12} {"B/A":>8}')
+for (path, vol), v in sorted(runs.items()):
+    if "a" in v and "b" in v:
+        a, b = statistics.median(v["a"]), statistics.median(v["b"])
+        print(f"{path:9} {vol:7} {a:12.1f} {b:12.1f} {b / a:8.2f}")
+PY
