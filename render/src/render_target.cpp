@@ -45,15 +45,8 @@ void record_layer_readback(VkCommandBuffer cmd, VkImage image, VkImageAspectFlag
   transition_image(cmd, image, aspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
                    VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, stage, access, 1,
                    layer_count);
-  VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  host.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &host;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 namespace {
