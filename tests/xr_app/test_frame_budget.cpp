@@ -43,6 +43,13 @@ TEST(RenderScaleParse, ScaledExtentRoundsEachSideAndKeepsAPixel) {
   EXPECT_EQ(scaled_extent({3, 3}, 0.01f).width, 1u);
 }
 
+// The controller's tests start from full size (the walkthrough's default start is lower).
+FrameBudgetOptions from_full_size() {
+  FrameBudgetOptions o;
+  o.start = 1.0f;
+  return o;
+}
+
 // Feeds `frames` frames whose time is cost_at_full × scale² + fixed (a frame whose cost follows
 // its pixels), returns the scale after them.
 float run(FrameBudget& b, int frames, double cost_at_full_ms, double period_ms, double fixed_ms = 0.0) {
@@ -54,7 +61,7 @@ float run(FrameBudget& b, int frames, double cost_at_full_ms, double period_ms, 
 }
 
 TEST(FrameBudget, AnImpossibleBudgetTakesTheScaleToTheFloorAndHoldsIt) {
-  FrameBudget b;
+  FrameBudget b(from_full_size());
   EXPECT_FLOAT_EQ(b.scale(), 1.0f);
   // 500 ms at full size against an 11.1 ms period (90 Hz): even the floor is over budget.
   const float s = run(b, 40, 500.0, 1000.0 / 90.0);
@@ -63,7 +70,7 @@ TEST(FrameBudget, AnImpossibleBudgetTakesTheScaleToTheFloorAndHoldsIt) {
 }
 
 TEST(FrameBudget, ClearlyOverFramesDecideEarlyAndSettleFramesAreIgnored) {
-  FrameBudgetOptions o;
+  FrameBudgetOptions o = from_full_size();
   FrameBudget b(o);
   int changed_at = -1;
   for (int i = 0; i < 20 && changed_at < 0; ++i)
@@ -82,7 +89,7 @@ TEST(FrameBudget, ClearlyOverFramesDecideEarlyAndSettleFramesAreIgnored) {
 }
 
 TEST(FrameBudget, SettlesInsideTheHysteresisBand) {
-  FrameBudget b;
+  FrameBudget b(from_full_size());
   // 40 ms at full size, 20 ms period: the scale should land where the frame is 12–18 ms.
   const float s = run(b, 200, 40.0, 20.0);
   const double t = 40.0 * s * s;
@@ -97,7 +104,7 @@ TEST(FrameBudget, SettlesInsideTheHysteresisBand) {
 }
 
 TEST(FrameBudget, RaisesBackWhenTheLoadDropsButNotAboveOne) {
-  FrameBudget b;
+  FrameBudget b(from_full_size());
   run(b, 60, 500.0, 10.0);
   ASSERT_FLOAT_EQ(b.scale(), 0.3f);
   // The load drops: full size now takes 2 ms of a 10 ms period.
@@ -106,7 +113,7 @@ TEST(FrameBudget, RaisesBackWhenTheLoadDropsButNotAboveOne) {
 }
 
 TEST(FrameBudget, RaisesAreBoundedAndScalesAreQuantized) {
-  FrameBudgetOptions o;
+  FrameBudgetOptions o = from_full_size();
   FrameBudget b(o);
   run(b, 60, 500.0, 10.0);
   ASSERT_FLOAT_EQ(b.scale(), 0.3f);
@@ -123,7 +130,7 @@ TEST(FrameBudget, RaisesAreBoundedAndScalesAreQuantized) {
 }
 
 TEST(FrameBudget, TimesInsideTheBandNeverChangeTheScale) {
-  FrameBudget b;
+  FrameBudget b(from_full_size());
   int changes = 0;
   for (int i = 0; i < 500; ++i) changes += b.add_frame(i % 2 ? 7.0 : 8.5, 10.0);  // 70–85 % of the period
   EXPECT_EQ(changes, 0);
@@ -139,8 +146,15 @@ TEST(FrameBudget, TimesInsideTheBandNeverChangeTheScale) {
   EXPECT_FLOAT_EQ(b.scale(), 0.5f);
 }
 
-TEST(FrameBudget, IgnoresNonsensePeriodsAndTimes) {
+TEST(FrameBudget, StartsAtHalfSizeAndRisesToFullWhereTheDeviceHasRoom) {
   FrameBudget b;
+  EXPECT_FLOAT_EQ(b.scale(), 0.5f);
+  // A device that renders full size in 2 ms of an 11.1 ms period: full size within 120 frames.
+  EXPECT_FLOAT_EQ(run(b, 120, 2.0, 1000.0 / 90.0), 1.0f);
+}
+
+TEST(FrameBudget, IgnoresNonsensePeriodsAndTimes) {
+  FrameBudget b(from_full_size());
   for (int i = 0; i < 50; ++i) {
     EXPECT_FALSE(b.add_frame(100.0, 0.0));
     EXPECT_FALSE(b.add_frame(std::numeric_limits<double>::quiet_NaN(), 10.0));

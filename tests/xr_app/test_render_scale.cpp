@@ -196,7 +196,7 @@ TEST_F(RenderScale, StartUpPrintsTheRenderSize) {
       << full_.result.log;
   EXPECT_NE(half_.result.log.find("Render size: 2x64x64 of 2x128x128 (render scale 0.5)"), std::string::npos)
       << half_.result.log;
-  EXPECT_NE(auto_.result.log.find("Render size: 2x128x128 of 2x128x128 (render scale auto"),
+  EXPECT_NE(auto_.result.log.find("Render size: 2x64x64 of 2x128x128 (render scale auto: from 0.5"),
             std::string::npos)
       << auto_.result.log;
 }
@@ -231,7 +231,7 @@ TEST_F(RenderScale, AutoUnderAnImpossibleBudgetLowersTheScaleToItsFloor) {
   expect_clean(auto_);
   const auto trace = read_trace(auto_.dir / "trace.jsonl");
   ASSERT_EQ(trace.size(), std::size_t(kAutoFrames)) << auto_.result.log;
-  EXPECT_FLOAT_EQ(trace[1]["render_scale"].get<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(trace[1]["render_scale"].get<float>(), 0.5f);  // FrameBudgetOptions::start
   EXPECT_FLOAT_EQ(trace.back()["render_scale"].get<float>(), kFloor);
   EXPECT_EQ(trace.back()["render_px"], json::array({kFloorPx, kFloorPx}));
   float previous = 1.0f;
@@ -241,8 +241,8 @@ TEST_F(RenderScale, AutoUnderAnImpossibleBudgetLowersTheScaleToItsFloor) {
         << "the scale rose under an impossible budget: " << t.dump();
     previous = t["render_scale"].get<float>();
   }
-  // The submitted rects shrink with it: full size at the first rendered frame, the floor's at the end.
-  expect_rects(auto_, 1, kEye);
+  // The submitted rects shrink with it: half size at the first rendered frame, the floor's at the end.
+  expect_rects(auto_, 1, kEye / 2);
   expect_rects(auto_, kAutoFrames - 1, kFloorPx);
   EXPECT_NE(auto_.result.log.find("render scale 0.3: 2x38x38 of 2x128x128"), std::string::npos)
       << auto_.result.log;

@@ -174,8 +174,9 @@ CommandSpec kWalkthrough{
       app.add_option(
              "--render-scale", args->render_scale,
              "Render this share (per axis, in (0, 1]) of the runtime's recommended per-eye size, or 'auto': "
-             "dynamic resolution holding the frame time under the runtime's display period (from 1 down "
-             "to 0.3). Swapchains keep the recommended size; the rendered part is submitted as each "
+             "dynamic resolution holding the frame time under the runtime's display period (starts at 0.5, "
+             "between 0.3 and 1). Swapchains keep the recommended size; the rendered part is submitted as "
+             "each "
              "view's image rect. Default 1 (the simulator's window mode recommends the window's eye size)")
           ->default_str("1");
       app.add_option(

@@ -36,7 +36,10 @@ VkExtent2D scaled_extent(VkExtent2D full, float scale);
 /// Tuning of the automatic scale; the defaults are what the walkthrough uses.
 struct FrameBudgetOptions {
   float floor = 0.3f;  ///< smallest scale `auto` goes down to
-  float start = 1.0f;  ///< scale of the first frames
+  /// Scale of the first frames: half size per axis, raised within about a second where the
+  /// device has room. A first frame at full size cost seconds on lavapipe (the realistic campus
+  /// at 2×2064×2208: 7.3 s to the first frame at 1, 3.7 s at 0.5).
+  float start = 0.5f;
   /// Hysteresis band, as shares of the predicted display period: the scale goes down when the
   /// measured frame time is above `high_share` of the period, up when below `low_share`, and
   /// stays between. New scales aim at `target_share` (frame cost taken as ∝ scale², i.e. pixels).
