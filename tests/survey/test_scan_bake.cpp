@@ -242,6 +242,68 @@ TEST(ScanBake, ScansThatHeardNothingHoldTheLayerDown) {
   EXPECT_NEAR(sample_grid(a->grid, a->values(west), -60.0, 0.0), -50.0, 4.0);  // data kept in the west
 }
 
+// Two BSSIDs of one network with the same mean field, both heard in every scan with independent
+// 4 dB fading: a scan's maximum runs σ/√π ≈ 2.3 dB above the mean, so kriging scan maxima is
+// biased high; smoothing each BSSID before the maximum is not.
+TEST(ScanBake, PerBssidFieldsTakeTheMaximumAfterTheFadingIsSmoothed) {
+  const EnuFrame f(kOrigin);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> fade(0.0, 4.0);
+  std::vector<Sample> v;
+  std::int64_t t = 1000;
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j, ++t) {
+      const double x = -50.0 + i * 5.0, y = -50.0 + j * 5.0;
+      v.push_back(row(f, x, y, 1, "net", std::round(-70.0 + fade(rng)), 0, t));
+      v.push_back(row(f, x, y, 2, "net", std::round(-70.0 + fade(rng)), 0, t));
+    }
+  }
+  const auto nets = group_networks(v, NetworkKey::kSsid, {});
+  const BakeArea area{kOrigin, -50, -50, 50, 50};
+  BakeOptions per_bssid;
+  per_bssid.cell_m = 5.0;
+  ASSERT_EQ(per_bssid.method, BakeMethod::kBssidKriging);  // the default
+  BakeOptions scan_max = per_bssid;
+  scan_max.method = BakeMethod::kScanKriging;
+  auto a = bake_layers(v, nets, area, per_bssid);
+  auto b = bake_layers(v, nets, area, scan_max);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->layers[0].method, "bssid-kriging");
+  auto mean_of = [](const BakedLayers& l) {
+    double sum = 0;
+    for (std::size_t c = 0; c < l.grid.count(); ++c) sum += l.values(0)[c];
+    return sum / static_cast<double>(l.grid.count());
+  };
+  std::printf("mean layer: per-BSSID %.2f dBm, scan maxima %.2f dBm (the mean field: -70)\n", mean_of(*a),
+              mean_of(*b));
+  EXPECT_NEAR(mean_of(*a), -70.0, 1.0);
+  EXPECT_GT(mean_of(*b), -69.0);
+}
+
+// A BSSID's field counts only within its reach; where two reach, the stronger wins.
+TEST(ScanBake, TheBssidMaximumUsesOnlyFieldsThatReachTheNode) {
+  const CovarianceModel cov{40.0, 20.0, 4.0};
+  std::vector<BssidField> fields(2);
+  fields[0].field = LocalKriging({{0, 0, -60.0, 4.0}}, cov, -60.0);
+  fields[1].field = LocalKriging({{30, 0, -80.0, 4.0}}, cov, -80.0);
+  fields[1].x0_m = fields[1].x1_m = 30.0;
+  GridSpec lat;
+  lat.x0_m = -100;
+  lat.y0_m = 0;
+  lat.cell_m = 10;
+  lat.nx = 21;
+  lat.ny = 1;
+  const auto m = bssid_maximum(fields, lat, 25.0, 1);
+  auto at = [&](double x) {
+    return m[static_cast<std::size_t>(lat.index(static_cast<int>((x + 100) / 10), 0))];
+  };
+  EXPECT_NEAR(at(0), -60.0, 0.5);    // both reach; the stronger
+  EXPECT_NEAR(at(50), -80.0, 0.5);   // 50 m from the first: only the second reaches
+  EXPECT_TRUE(std::isnan(at(-50)));  // neither
+  EXPECT_TRUE(std::isnan(at(100)));
+  EXPECT_EQ(parse_bake_method("bssid-kriging"), BakeMethod::kBssidKriging);
+}
+
 TEST(EvalBake, NeedsTwoFilesForFileFoldsAndSharedNetworks) {
   const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "eval_errors";
   fs::create_directories(dir);

@@ -47,7 +47,8 @@ void add_bake_options(CLI::App& sub, BakeArgs& a) {
   sub.add_option("--cell", a.cell, "Grid cell size, metres (e.g. 2m)")->capture_default_str();
   sub.add_option(
          "--method", a.method,
-         "scan-kriging (per-scan values, device offsets, non-detections, local kriging), grid (per-AP "
+         "scan-kriging (per-scan values, device offsets, non-detections, local kriging), bssid-kriging "
+         "(per-BSSID path-loss trend + kriged residuals, max over BSSIDs near their data), grid (per-AP "
          "thin-plate solver, max over APs) or exact (per-AP biharmonic 'v4', the paper's)")
       ->capture_default_str();
   sub.add_flag("--no-device-offsets", a.no_device_offsets, "scan-kriging: do not correct each phone's gain");
@@ -57,6 +58,9 @@ void add_bake_options(CLI::App& sub, BakeArgs& a) {
                  "scan-kriging: let a BSSID's last row count in its file's next scans for SECONDS,METRES "
                  "(WiGLE logs a BSSID only when its reading changed); auto = 60,50 for files logged that "
                  "way, off otherwise; off = the scans as logged")
+      ->capture_default_str();
+  sub.add_option("--bssid-reach", a.bssid_reach_m,
+                 "bssid-kriging: metres (equivalent distance) a BSSID's field reaches from its own rows")
       ->capture_default_str();
   sub.add_option("--smoothing", a.smoothing_m2, "Smoothing lambda, m^2 (0 = interpolate exactly)")
       ->capture_default_str();
@@ -87,13 +91,16 @@ Result<assets::PipelineOptions> to_pipeline_options(const BakeArgs& a) {
   if (!cell) return fail("--cell", "expected a positive length in metres such as 2m, got '" + a.cell + "'");
   o.bake.cell_m = *cell;
   auto method = assets::parse_bake_method(a.method);
-  if (!method) return fail("--method", "expected scan-kriging, grid or exact, got '" + a.method + "'");
+  if (!method)
+    return fail("--method", "expected scan-kriging, bssid-kriging, grid or exact, got '" + a.method + "'");
   o.bake.method = *method;
   o.bake.scan.device_offsets = !a.no_device_offsets;
   o.bake.scan.non_detections = !a.no_non_detections;
   WIFIXR_TRY_ASSIGN(o.bake.scan.hold, parse_hold(a.hold));
   if (!(a.smoothing_m2 >= 0) || !std::isfinite(a.smoothing_m2)) return fail("--smoothing", "must be ≥ 0");
   o.bake.smoothing_m2 = a.smoothing_m2;
+  if (!(a.bssid_reach_m > 0) || !std::isfinite(a.bssid_reach_m)) return fail("--bssid-reach", "must be > 0");
+  o.bake.scan.bssid_reach_m = a.bssid_reach_m;
   o.bake.exact_linear_trend = a.trend;
   o.filter.ssid_globs = a.ssid_globs;
   if (!a.band.empty()) {

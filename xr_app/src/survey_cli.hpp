@@ -19,11 +19,12 @@ std::optional<double> parse_length_m(const std::string& text);
 struct BakeArgs {
   std::string key = "ssid+channel";
   std::string cell = "2m";
-  std::string method = "scan-kriging";
+  std::string method = "bssid-kriging";
   bool no_device_offsets = false;
   bool no_non_detections = false;
   std::string hold = "auto";
   double smoothing_m2 = assets::BakeOptions{}.smoothing_m2;
+  double bssid_reach_m = assets::ScanKrigingOptions{}.bssid_reach_m;
   bool trend = false;
   std::vector<std::string> ssid_globs;
   std::string band;

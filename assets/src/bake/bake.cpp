@@ -15,6 +15,7 @@ namespace wifixr::assets {
 
 std::optional<BakeMethod> parse_bake_method(std::string_view t) {
   if (t == "scan-kriging") return BakeMethod::kScanKriging;
+  if (t == "bssid-kriging") return BakeMethod::kBssidKriging;
   if (t == "grid") return BakeMethod::kGrid;
   if (t == "exact") return BakeMethod::kExact;
   return std::nullopt;
@@ -106,7 +107,7 @@ Result<BakedLayers> bake_layers(const std::vector<Sample>& samples, const Networ
   const EnuFrame frame(area.origin);
   const auto enu = samples_to_enu(samples, frame, opt.threads);
   const double x1 = g.x_m(g.nx - 1), y1 = g.y_m(g.ny - 1);
-  if (opt.method == BakeMethod::kScanKriging) {
+  if (opt.method == BakeMethod::kScanKriging || opt.method == BakeMethod::kBssidKriging) {
     bake_scan_kriging(samples, enu, networks, opt, out, notes);
     if (out.layers.empty()) {
       return fail("bake", "no network could be baked (" + std::to_string(networks.networks.size()) +

@@ -137,7 +137,10 @@ class FoldScorer {
         pooled_(np_),
         banded_(np_),
         per_net_(np_),
-        against_truth_(np_) {
+        against_truth_(np_),
+        truth_banded_(np_),
+        truth_per_net_(np_),
+        truth_by_level_(np_) {
     if (truth_) truth_frame_.emplace(truth_->origin);
     plain_ = bake_;
     plain_.scan.device_offsets = false;
@@ -192,6 +195,9 @@ class FoldScorer {
       s.vs_truth = against_truth_[p].stats();
       for (std::size_t b = 0; b < 3; ++b) s.by_distance[b] = banded_[p][b].stats();
       for (const auto& [k, a] : per_net_[p]) s.by_network[k] = a.stats();
+      for (std::size_t b = 0; b < 3; ++b) s.vs_truth_by_distance[b] = truth_banded_[p][b].stats();
+      for (const auto& [k, a] : truth_per_net_[p]) s.vs_truth_by_network[k] = a.stats();
+      for (std::size_t b = 0; b < 4; ++b) s.vs_truth_by_level[b] = truth_by_level_[p][b].stats();
       out.push_back(std::move(s));
     }
     return out;
@@ -256,7 +262,15 @@ class FoldScorer {
         } else {
           pred = kr->at(sc.x_m, sc.y_m).mean_dbm;
         }
-        if (truth_) against_truth_[p].add(pred - held_out_gain - truth_dbm);
+        if (truth_) {
+          const double e = pred - held_out_gain - truth_dbm;
+          against_truth_[p].add(e);
+          truth_banded_[p][band].add(e);
+          truth_per_net_[p][key].add(e);
+          std::size_t level = 0;
+          while (truth_dbm >= kEvalTruthLevelUpper_dbm[level]) ++level;
+          truth_by_level_[p][level].add(e);
+        }
         const double err = pred - v.dbm;
         pooled_[p].add(err);
         banded_[p][band].add(err);
@@ -277,6 +291,9 @@ class FoldScorer {
   std::vector<std::array<Accumulator, 3>> banded_;
   std::vector<std::map<std::string, Accumulator>> per_net_;
   std::vector<Accumulator> against_truth_;
+  std::vector<std::array<Accumulator, 3>> truth_banded_;
+  std::vector<std::map<std::string, Accumulator>> truth_per_net_;
+  std::vector<std::array<Accumulator, 4>> truth_by_level_;
   bool truth_shared_ = false;
 };
 
@@ -419,6 +436,41 @@ std::string format_eval(const EvalReport& r) {
       out += "\n";
     }
   }
+  if (with_truth) {
+    out += "against the truth by distance to training data (0-10 m, 10-30 m, >30 m): RMSE / bias dB\n";
+    for (const auto& s : r.scores) {
+      std::snprintf(buf, sizeof buf, "  %-10s", s.name.c_str());
+      out += buf;
+      for (const auto& b : s.vs_truth_by_distance) {
+        std::snprintf(buf, sizeof buf, "  %6.2f / %+6.2f (%zu)", b.rmse_db, b.bias_db, b.n);
+        out += buf;
+      }
+      out += "\n";
+    }
+    out += "against the truth by the truth's level (< -85, -85..-75, -75..-65, >= -65 dBm): RMSE / bias dB\n";
+    for (const auto& s : r.scores) {
+      std::snprintf(buf, sizeof buf, "  %-10s", s.name.c_str());
+      out += buf;
+      for (const auto& b : s.vs_truth_by_level) {
+        std::snprintf(buf, sizeof buf, "  %6.2f / %+6.2f (%zu)", b.rmse_db, b.bias_db, b.n);
+        out += buf;
+      }
+      out += "\n";
+    }
+    out += "against the truth per network: n; RMSE / bias dB per predictor (";
+    for (std::size_t p = 0; p < r.scores.size(); ++p) out += (p ? ", " : "") + r.scores[p].name;
+    out += ")\n";
+    for (const auto& [key, st] : r.scores[0].vs_truth_by_network) {
+      std::snprintf(buf, sizeof buf, "  %-32s %6zu", key.c_str(), st.n);
+      out += buf;
+      for (const auto& s : r.scores) {
+        const auto& t = s.vs_truth_by_network.at(key);
+        std::snprintf(buf, sizeof buf, "  %5.2f / %+5.2f", t.rmse_db, t.bias_db);
+        out += buf;
+      }
+      out += "\n";
+    }
+  }
   return out;
 }
 
@@ -443,7 +495,18 @@ std::string eval_json(const EvalReport& r) {
                         {">30m", stats(s.by_distance[2])}};
     p["by_network"] = nlohmann::json::object();
     for (const auto& [k, st] : s.by_network) p["by_network"][k] = stats(st);
-    if (s.vs_truth.n > 0) p["vs_truth"] = stats(s.vs_truth);
+    if (s.vs_truth.n > 0) {
+      p["vs_truth"] = stats(s.vs_truth);
+      p["vs_truth_by_distance"] = {{"0-10m", stats(s.vs_truth_by_distance[0])},
+                                   {"10-30m", stats(s.vs_truth_by_distance[1])},
+                                   {">30m", stats(s.vs_truth_by_distance[2])}};
+      p["vs_truth_by_network"] = nlohmann::json::object();
+      for (const auto& [k, st] : s.vs_truth_by_network) p["vs_truth_by_network"][k] = stats(st);
+      p["vs_truth_by_level"] = {{"<-85dBm", stats(s.vs_truth_by_level[0])},
+                                {"-85..-75dBm", stats(s.vs_truth_by_level[1])},
+                                {"-75..-65dBm", stats(s.vs_truth_by_level[2])},
+                                {">=-65dBm", stats(s.vs_truth_by_level[3])}};
+    }
     j["predictors"].push_back(std::move(p));
   }
   j["notes"] = r.notes;

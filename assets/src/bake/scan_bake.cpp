@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 
 #include "common/parallel_for.hpp"
@@ -132,6 +133,127 @@ LocalKriging network_field(const ScanModel& model, std::size_t n, const BakeOpti
   return LocalKriging(std::move(pts), model.covariance, mean, opt.scan.neighbours);
 }
 
+BssidModel fit_bssid_model(const std::vector<Sample>& samples, const std::vector<std::array<double, 2>>& enu,
+                           const NetworkSet& networks, const ScanModel& model, const BakeOptions& opt) {
+  BssidModel out;
+  struct Job {
+    std::size_t net, ap;
+  };
+  std::vector<Job> jobs;
+  out.networks.resize(networks.networks.size());
+  NetworkSet single;  // one network per BSSID: build_scans then gives each BSSID's scan values
+  for (std::size_t n = 0; n < networks.networks.size(); ++n) {
+    const auto& aps = networks.networks[n].access_points;
+    out.networks[n].resize(aps.size());
+    for (std::size_t a = 0; a < aps.size(); ++a) {
+      jobs.push_back({n, a});
+      single.networks.emplace_back().access_points.push_back(aps[a]);
+    }
+  }
+  const ScanTable held = build_scans(samples, enu, single, opt.file_devices, model.hold);
+  // The covariance from the rows alone: a held copy repeats its row, so pairs of copies would
+  // make the readings look noiseless at short lags.
+  const ScanTable rows = model.hold.on() ? build_scans(samples, enu, single, opt.file_devices) : ScanTable{};
+  const ScanTable& own = model.hold.on() ? rows : held;
+  std::vector<std::vector<KrigingPoint>> obs(jobs.size()), own_obs(jobs.size());
+  auto points = [&](const ScanTable& t, std::size_t j) {
+    std::vector<KrigingPoint> v;
+    for (const ScanValue& h : t.heard[j]) {
+      const Scan& sc = t.scans[h.scan];
+      v.push_back({sc.x_m, sc.y_m, h.dbm - model.device_offset_db[sc.device], 0.0});
+    }
+    return v;
+  };
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    obs[j] = points(held, j);
+    own_obs[j] = points(own, j);
+  }
+  out.covariance = fit_covariance(own_obs);
+  const CovarianceModel& cov = out.covariance;
+  const double reach = opt.scan.bssid_reach_m;
+  const auto& scans = model.table.scans;  // the same scans as `held`'s (one set of samples)
+  parallel_for(jobs.size(), opt.threads, [&](std::size_t j0, std::size_t j1) {
+    std::vector<char> heard(scans.size(), 0);
+    for (std::size_t j = j0; j < j1; ++j) {
+      BssidField& f = out.networks[jobs[j].net][jobs[j].ap];
+      f.bssid = networks.networks[jobs[j].net].access_points[jobs[j].ap].bssid;
+      std::vector<KrigingPoint>& pts = obs[j];
+      if (pts.empty()) continue;
+      f.x0_m = f.x1_m = pts[0].x_m;
+      f.y0_m = f.y1_m = pts[0].y_m;
+      for (auto& p : pts) {
+        f.x0_m = std::min(f.x0_m, p.x_m);
+        f.x1_m = std::max(f.x1_m, p.x_m);
+        f.y0_m = std::min(f.y0_m, p.y_m);
+        f.y1_m = std::max(f.y1_m, p.y_m);
+        p.noise_db2 = cov.nugget_db2;
+      }
+      f.mean_dbm = mean_value_dbm(pts);
+      if (opt.scan.non_detections) {
+        // The scans near its data that neither heard nor held it: censored sites placed by a
+        // first fit of its detections, one per cell of a quarter range (as network_field), cells
+        // widened so that there are at most as many sites as detections (a bounded cost).
+        const LocalKriging first(pts, cov, f.mean_dbm, opt.scan.neighbours);
+        const std::size_t n_det = pts.size();
+        const double area = (f.x1_m - f.x0_m + 2 * reach) * (f.y1_m - f.y0_m + 2 * reach);
+        const double thin_m =
+            std::max({2.0, 0.25 * cov.range_m, std::sqrt(area / static_cast<double>(n_det))});
+        for (const ScanValue& h : held.heard[j]) heard[h.scan] = 1;
+        std::unordered_set<std::uint64_t> used;
+        for (std::size_t k = 0; k < scans.size(); ++k) {
+          const Scan& sc = scans[k];
+          if (heard[k] || sc.x_m < f.x0_m - reach || sc.x_m > f.x1_m + reach || sc.y_m < f.y0_m - reach ||
+              sc.y_m > f.y1_m + reach)
+            continue;
+          const auto cx = static_cast<std::int64_t>(std::floor(sc.x_m / thin_m));
+          const auto cy = static_cast<std::int64_t>(std::floor(sc.y_m / thin_m));
+          if (!used.insert(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^
+                           static_cast<std::uint64_t>(cy))
+                   .second)
+            continue;
+          const auto e = first.at(sc.x_m, sc.y_m);
+          if (first.equivalent_distance_m(e.var_db2) > reach) continue;
+          DetectionModel d = opt.scan.detection;
+          d.p_max = model.detection_p_max;
+          d.sensitivity_dbm = model.device_sensitivity_dbm[sc.device];
+          auto site = censored_site(sc.x_m, sc.y_m, e.mean_dbm, e.var_db2 + cov.nugget_db2, d);
+          if (!site) continue;
+          site->noise_db2 += cov.nugget_db2;
+          pts.push_back(*site);
+        }
+        for (const ScanValue& h : held.heard[j]) heard[h.scan] = 0;
+      }
+      f.field = LocalKriging(std::move(pts), cov, f.mean_dbm, opt.scan.neighbours);
+    }
+  });
+  return out;
+}
+
+std::vector<float> bssid_maximum(const std::vector<BssidField>& fields, const GridSpec& lat, double reach_m,
+                                 int threads) {
+  std::vector<float> out(lat.count(), std::numeric_limits<float>::quiet_NaN());
+  // By rows of the lattice; each BSSID over the nodes of a row near its box, one after another
+  // (so that its kriging factorisation is reused along the row).
+  parallel_for(static_cast<std::size_t>(lat.ny), threads, [&](std::size_t j0, std::size_t j1) {
+    for (std::size_t j = j0; j < j1; ++j) {
+      const double y = lat.y_m(static_cast<int>(j));
+      for (const BssidField& f : fields) {
+        if (f.field.size() == 0 || y < f.y0_m - reach_m || y > f.y1_m + reach_m) continue;
+        const int i0 = std::max(0, static_cast<int>(std::floor((f.x0_m - reach_m - lat.x0_m) / lat.cell_m)));
+        const int i1 =
+            std::min(lat.nx - 1, static_cast<int>(std::ceil((f.x1_m + reach_m - lat.x0_m) / lat.cell_m)));
+        for (int i = i0; i <= i1; ++i) {
+          const auto e = f.field.at(lat.x_m(i), y);
+          if (f.field.equivalent_distance_m(e.var_db2) > reach_m) continue;
+          float& v = out[static_cast<std::size_t>(lat.index(i, static_cast<int>(j)))];
+          if (std::isnan(v) || e.mean_dbm > v) v = static_cast<float>(e.mean_dbm);
+        }
+      }
+    }
+  });
+  return out;
+}
+
 void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std::array<double, 2>>& enu,
                        const NetworkSet& networks, const BakeOptions& opt, BakedLayers& out,
                        std::vector<std::string>* notes) {
@@ -139,7 +261,28 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
     if (notes) notes->push_back(std::move(s));
   };
   const ScanModel model = fit_scan_model(samples, enu, networks, opt);
+  const bool per_bssid = opt.method == BakeMethod::kBssidKriging;
+  const BssidModel bssids = per_bssid ? fit_bssid_model(samples, enu, networks, model, opt) : BssidModel{};
   const GridSpec& g = out.grid;
+  // The BSSID fields are evaluated on a lattice of bssid_step_m (a multiple of the cell),
+  // coarser where their boxes are so large that it would take more than kBssidLatticeBudget
+  // evaluations, then interpolated to the grid.
+  GridSpec lat = g;
+  if (per_bssid) {
+    double area = 0;
+    for (const auto& list : bssids.networks) {
+      for (const BssidField& f : list) {
+        const double r = opt.scan.bssid_reach_m;
+        area += std::min(f.x1_m - f.x0_m + 2 * r, g.cell_m * g.nx) *
+                std::min(f.y1_m - f.y0_m + 2 * r, g.cell_m * g.ny);
+      }
+    }
+    const double step = std::max(opt.scan.bssid_step_m, std::sqrt(area / kBssidLatticeBudget));
+    const int stride = std::max(1, static_cast<int>(std::round(step / g.cell_m)));
+    lat.cell_m = g.cell_m * stride;
+    lat.nx = (g.nx - 1) / stride + 2;
+    lat.ny = (g.ny - 1) / stride + 2;
+  }
   {
     char buf[256];
     std::snprintf(
@@ -156,6 +299,15 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
           "it (%s)",
           model.hold.seconds, model.hold.metres,
           opt.scan.hold ? "as asked" : "the files log a BSSID only when its reading changes");
+      note(buf);
+    }
+    if (per_bssid) {
+      std::snprintf(
+          buf, sizeof buf,
+          "per-BSSID fields: covariance sill %.1f dB², range %.0f m, nugget %.1f dB²; reach %.0f m, "
+          "lattice %.0f m",
+          bssids.covariance.sill_db2, bssids.covariance.range_m, bssids.covariance.nugget_db2,
+          opt.scan.bssid_reach_m, lat.cell_m);
       note(buf);
     }
     for (std::size_t d = 0; d < model.table.devices.size() && model.table.devices.size() > 1; ++d) {
@@ -185,18 +337,40 @@ void bake_scan_kriging(const std::vector<Sample>& samples, const std::vector<std
     const std::size_t base = out.values_dbm.size();
     out.values_dbm.resize(base + g.count());
     out.distance_m.resize(base + g.count());
+    std::vector<float> lattice;  // per_bssid: the maximum over BSSID fields, NaN where none reaches
+    if (per_bssid) lattice = bssid_maximum(bssids.networks[n], lat, opt.scan.bssid_reach_m, opt.threads);
     parallel_for(static_cast<std::size_t>(g.ny), opt.threads, [&](std::size_t j0, std::size_t j1) {
       for (std::size_t j = j0; j < j1; ++j) {
+        const double y = g.y_m(static_cast<int>(j));
         for (int i = 0; i < g.nx; ++i) {
-          const auto e = field.at(g.x_m(i), g.y_m(static_cast<int>(j)));
+          const auto e = field.at(g.x_m(i), y);
           const std::size_t c = base + g.index(i, static_cast<int>(j));
-          out.values_dbm[c] =
-              std::clamp(static_cast<float>(e.mean_dbm), opt.clamp_min_dbm, opt.clamp_max_dbm);
+          double v = e.mean_dbm;
+          if (per_bssid) {
+            // Bilinear from the lattice nodes around, over those that some BSSID reaches.
+            const double fx = (g.x_m(i) - lat.x0_m) / lat.cell_m, fy = (y - lat.y0_m) / lat.cell_m;
+            const int li = std::min(std::max(static_cast<int>(fx), 0), lat.nx - 2);
+            const int lj = std::min(std::max(static_cast<int>(fy), 0), lat.ny - 2);
+            const double tx = std::clamp(fx - li, 0.0, 1.0), ty = std::clamp(fy - lj, 0.0, 1.0);
+            double sw = 0, sv = 0;
+            for (int q = 0; q < 4; ++q) {
+              const int a = li + (q & 1), b = lj + (q >> 1);
+              if (a >= lat.nx || b >= lat.ny) continue;
+              const float lv = lattice[static_cast<std::size_t>(lat.index(a, b))];
+              const double w = ((q & 1) ? tx : 1 - tx) * ((q >> 1) ? ty : 1 - ty);
+              if (!std::isnan(lv) && w > 0) {
+                sw += w;
+                sv += w * lv;
+              }
+            }
+            if (sw > 0) v = sv / sw;
+          }
+          out.values_dbm[c] = std::clamp(static_cast<float>(v), opt.clamp_min_dbm, opt.clamp_max_dbm);
           out.distance_m[c] = static_cast<float>(field.equivalent_distance_m(e.var_db2));
         }
       }
     });
-    LayerInfo info = layer_info_of(net, "scan-kriging");
+    LayerInfo info = layer_info_of(net, per_bssid ? "bssid-kriging" : "scan-kriging");
     for (const auto& ap : net.access_points) info.bssids.push_back(ap.bssid);
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (std::size_t c = 0; c < g.count(); ++c) {

@@ -36,12 +36,16 @@
 namespace wifixr::assets {
 
 enum class BakeMethod {
-  kScanKriging,  ///< per-scan network values, device offsets, non-detections, local kriging (default)
-  kGrid,         ///< per-AP thin-plate grid solver, maximum over APs (any N)
-  kExact,        ///< per-AP biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
+  kScanKriging,  ///< per-scan network values, device offsets, non-detections, local kriging
+  /// per-BSSID fields (each BSSID's held scan values kriged on their own, with its misses as
+  /// censored sites), the network the per-node maximum of those near their data; scan kriging
+  /// elsewhere (default)
+  kBssidKriging,
+  kGrid,   ///< per-AP thin-plate grid solver, maximum over APs (any N)
+  kExact,  ///< per-AP biharmonic spline (MATLAB 'v4'), dense O(N³): N ≤ exact_max_samples per AP
 };
 
-/// "scan-kriging", "grid", "exact" → method; nullopt otherwise.
+/// "scan-kriging", "bssid-kriging", "grid", "exact" → method; nullopt otherwise.
 std::optional<BakeMethod> parse_bake_method(std::string_view text);
 
 /// Settings of the scan-kriging bake (ignored by the per-AP methods).
@@ -62,6 +66,13 @@ struct ScanKrigingOptions {
   /// measured rate at which scans log a strong network, ScanModel::detection_p_max, is below
   /// kChangesOnlyLoggingRate), none for a scanner that logs what it hears.
   std::optional<ReadingHold> hold;
+  /// BakeMethod::kBssidKriging: a BSSID's field counts at a node only while the node is within
+  /// this equivalent distance (LocalKriging::equivalent_distance_m, metres) of its own rows;
+  /// where no BSSID does, the node takes the network's scan-kriging value.
+  double bssid_reach_m = 50.0;
+  /// kBssidKriging: spacing (metres) of the lattice the BSSID fields are evaluated on before
+  /// they are interpolated to the grid (at least one cell; coarser beyond kBssidLatticeBudget).
+  double bssid_step_m = 8.0;
 };
 
 /// The automatic hold: 60 s and 50 m. Chosen against the simulator's ground truth on
@@ -71,7 +82,7 @@ constexpr ReadingHold kAutoReadingHold{60.0, 50.0};
 constexpr double kChangesOnlyLoggingRate = 0.7;
 
 struct BakeOptions {
-  BakeMethod method = BakeMethod::kScanKriging;
+  BakeMethod method = BakeMethod::kBssidKriging;
   double cell_m = 2.0;  ///< grid spacing, metres
   /// λ in m² (see bake/biharmonic.hpp). Default chosen by k-fold hold-out RMSE on the simulated
   /// campus survey (tests/bench/bench_survey.cpp; figures in docs/LAYERS_FORMAT.md).

@@ -55,6 +55,10 @@ struct EvalOptions {
 /// Distance from a held-out scan to the nearest training scan of the same network.
 constexpr std::array<double, 3> kEvalBandUpper_m = {10.0, 30.0, 1e300};  // 0–10, 10–30, > 30 m
 
+/// Truth levels at the held-out scan (dBm) for EvalOptions::truth: < −85, −85 to −75, −75 to −65,
+/// ≥ −65: where the signal is weak, a scan hears it only on a strong fade.
+constexpr std::array<double, 4> kEvalTruthLevelUpper_dbm = {-85.0, -75.0, -65.0, 1e300};
+
 struct ErrorStats {
   std::size_t n = 0;
   double rmse_db = 0.0, mae_db = 0.0, bias_db = 0.0;
@@ -67,6 +71,9 @@ struct PredictorScore {
   std::map<std::string, ErrorStats> by_network;  ///< network key → stats
   /// Prediction − truth at the same held-out scans (EvalOptions::truth only; n = 0 otherwise).
   ErrorStats vs_truth;
+  std::array<ErrorStats, 3> vs_truth_by_distance;         ///< the same, by kEvalBandUpper_m band
+  std::map<std::string, ErrorStats> vs_truth_by_network;  ///< the same, per network
+  std::array<ErrorStats, 4> vs_truth_by_level;            ///< the same, by kEvalTruthLevelUpper_dbm
 };
 
 struct FoldSummary {
@@ -91,7 +98,9 @@ Result<EvalReport> evaluate_bake(const std::vector<std::filesystem::path>& files
 std::string format_eval(const EvalReport& report);
 /// The report as JSON: {"folds", "fold_summaries": [..], "predictors": [{"name", "pooled":
 /// {n, rmse_db, mae_db, bias_db}, "by_distance": {"0-10m": .., "10-30m": .., ">30m": ..},
-/// "by_network": {key: ..}, "vs_truth": {..} with a truth file}]}.
+/// "by_network": {key: ..}, and with a truth file "vs_truth": {..}, "vs_truth_by_distance": {..},
+/// "vs_truth_by_network": {key: ..}, "vs_truth_by_level": {"<-85dBm", "-85..-75dBm", "-75..-65dBm",
+/// ">=-65dBm"}}]}.
 std::string eval_json(const EvalReport& report);
 
 }  // namespace wifixr::assets

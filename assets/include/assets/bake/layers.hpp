@@ -32,7 +32,8 @@ struct LayerInfo {
   std::uint64_t sample_count = 0;
   float min_dbm = 0.0f;  ///< smallest value over nodes within mask_distance_m of data
   float max_dbm = 0.0f;  ///< largest value over those nodes
-  std::string method;    ///< "scan-kriging", "grid-thin-plate", "exact-v4", "exact-v4-trend", "ground-truth"
+  std::string method;  ///< "bssid-kriging", "scan-kriging", "grid-thin-plate", "exact-v4", "exact-v4-trend",
+                       ///< "ground-truth"
   double smoothing_m2 = 0.0;  ///< λ used (m²)
 };
 
