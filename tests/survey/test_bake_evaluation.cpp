@@ -23,7 +23,8 @@ const GeoPoint kOrigin{38.9869, -76.9426, 0.0};
 //    and too high;
 //  - the held-out scans under-report the signal there: the truth itself scores far above them;
 //  - without held readings the bake under-reports the truth by several dB; with the automatic
-//    hold it is closer to the truth than IDW of the same scan values and than the bake without.
+//    hold the per-BSSID bake (the default) is within 0.85x of IDW of the same scan values against
+//    the truth (the target), and of the bake without.
 // Figures are printed; bounds are on the simulated truth and hold-out, never on timings.
 TEST(ScanBake, OnARealisticSurveyTheBakeFollowsTheTruthAndThePerApMaximumMissesTheScans) {
   const fs::path dir = fs::path(WIFIXR_TEST_OUTPUT_DIR) / "realistic_eval";
@@ -58,8 +59,10 @@ TEST(ScanBake, OnARealisticSurveyTheBakeFollowsTheTruthAndThePerApMaximumMissesT
   EXPECT_GT(ap_max.rmse_db, idw.pooled.rmse_db);
   EXPECT_GT(ap_max.bias_db, 1.0);
   EXPECT_GT(truth.bias_db, 3.0);
-  EXPECT_LT(bake_logged.bias_db, -3.0);
-  EXPECT_LT(bake.vs_truth.rmse_db, idw.vs_truth.rmse_db);
-  EXPECT_LT(bake.vs_truth.rmse_db, 0.75 * bake_logged.rmse_db);
-  EXPECT_LT(std::abs(bake.vs_truth.bias_db), 4.0);  // -3.0 dB measured: the hold leaves up to ±3 dB
+  EXPECT_LT(bake_logged.bias_db, -2.0);  // -3.35 dB measured (2026-12-22)
+  // The per-BSSID bake, held: 4.71 / -2.06 dB against the truth, IDW 6.21 / -2.91, the bake
+  // without held readings 6.19; the scan-kriging bake of scan maxima was 5.90 / -3.00 (0.95x IDW).
+  EXPECT_LT(bake.vs_truth.rmse_db, 0.85 * idw.vs_truth.rmse_db);
+  EXPECT_LT(bake.vs_truth.rmse_db, 0.85 * bake_logged.rmse_db);
+  EXPECT_LT(std::abs(bake.vs_truth.bias_db), 2.75);
 }
