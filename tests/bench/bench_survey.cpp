@@ -613,7 +613,8 @@ double per_ap_grid_seconds(const std::vector<Sample>& samples, const NetworkSet&
 
 void bench_campus_bake(const Config& cfg) {
   std::printf(
-      "\n== scan-kriging bake at campus scale (2 threads) vs the per-AP grid bake's cost per AP ==\n");
+      "\n== the bake at campus scale (2 threads): bssid-kriging, scan-kriging, and the per-AP grid bake's "
+      "cost per AP ==\n");
   const fs::path dir = cfg.tmp / ("wifixr_bench_campus_" + std::to_string(::getpid()));
   auto generated = generated_survey_campus(CampusOptions{});
   if (!generated.ok()) return;
@@ -631,7 +632,12 @@ void bench_campus_bake(const Config& cfg) {
   po.area = BakeArea{campus.origin, campus.min_x_m, campus.min_y_m, campus.max_x_m, campus.max_y_m};
   PipelineReport rep;
   auto t0 = Clock::now();
-  auto baked = run_bake_pipeline(sim->csv_files, po, &rep);
+  auto baked = run_bake_pipeline(sim->csv_files, po, &rep);  // the default: per-BSSID fields
+  const double bssid_s = seconds_since(t0);
+  PipelineOptions scan_po = po;
+  scan_po.bake.method = BakeMethod::kScanKriging;
+  t0 = Clock::now();
+  auto scan_baked = run_bake_pipeline(sim->csv_files, scan_po, nullptr);
   const double scan_s = seconds_since(t0);
   fs::remove_all(dir);
   if (!baked.ok()) {
@@ -646,11 +652,11 @@ void bench_campus_bake(const Config& cfg) {
   const double per_ap = per_ap_grid_seconds(rep.survey.samples, nets, *po.area, 8);
   std::printf(
       "generated campus, realistic survey: %zu BSSIDs heard, %zu rows, %zu networks, %d x %d nodes: "
-      "scan-kriging %.2f s; "
+      "bssid-kriging (default) %.2f s, scan-kriging %.2f s%s; "
       "per-AP grid %.2f s per AP -> %.0f s for all (estimate), ratio %.3f\n",
-      heard.size(), rep.survey.samples.size(), baked->layers.size(), baked->grid.nx, baked->grid.ny, scan_s,
-      per_ap, per_ap * static_cast<double>(heard.size()),
-      scan_s / (per_ap * static_cast<double>(heard.size())));
+      heard.size(), rep.survey.samples.size(), baked->layers.size(), baked->grid.nx, baked->grid.ny, bssid_s,
+      scan_s, scan_baked.ok() ? "" : " (failed)", per_ap, per_ap * static_cast<double>(heard.size()),
+      bssid_s / (per_ap * static_cast<double>(heard.size())));
 
   // 1M synthetic samples: 100k scans of 10 rows each over the campus, 400 BSSIDs in 16 networks.
   std::mt19937_64 rng(7);
@@ -686,13 +692,21 @@ void bench_campus_bake(const Config& cfg) {
   BakeOptions bo;
   t0 = Clock::now();
   auto big_baked = bake_layers(big, big_nets, *po.area, bo);
+  const double big_bssid_s = seconds_since(t0);
+  bo.method = BakeMethod::kScanKriging;
+  t0 = Clock::now();
+  auto big_scan = bake_layers(big, big_nets, *po.area, bo);
   const double big_s = seconds_since(t0);
-  std::printf("1M synthetic samples (100k scans, 400 BSSIDs, 16 networks): scan-kriging %.2f s%s\n", big_s,
-              big_baked.ok() ? "" : " (failed)");
+  std::printf(
+      "1M synthetic samples (100k scans, 400 BSSIDs, 16 networks): bssid-kriging (default) %.2f s%s, "
+      "scan-kriging %.2f s%s\n",
+      big_bssid_s, big_baked.ok() ? "" : " (failed)", big_s, big_scan.ok() ? "" : " (failed)");
   json_out << "\"campus_bake\": {\"bssids_heard\": " << heard.size()
            << ", \"rows\": " << rep.survey.samples.size() << ", \"networks\": " << baked->layers.size()
-           << ", \"scan_kriging_s\": " << scan_s << ", \"per_ap_grid_s_per_ap\": " << per_ap
+           << ", \"bssid_kriging_s\": " << bssid_s << ", \"scan_kriging_s\": " << scan_s
+           << ", \"per_ap_grid_s_per_ap\": " << per_ap
            << ", \"per_ap_grid_estimate_s\": " << per_ap * static_cast<double>(heard.size())
+           << ", \"one_million_samples_bssid_kriging_s\": " << big_bssid_s
            << ", \"one_million_samples_scan_kriging_s\": " << big_s << "},\n";
 }
 

@@ -164,9 +164,16 @@ BssidModel fit_bssid_model(const std::vector<Sample>& samples, const std::vector
     }
     return v;
   };
+  constexpr std::size_t kMaxCovariancePoints = 300;  // per BSSID: the fit's pairs grow as the square
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     obs[j] = points(held, j);
     own_obs[j] = points(own, j);
+    auto& o = own_obs[j];
+    if (o.size() > kMaxCovariancePoints) {  // an even subset, in scan order
+      const std::size_t n = o.size();
+      for (std::size_t k = 0; k < kMaxCovariancePoints; ++k) o[k] = o[k * n / kMaxCovariancePoints];
+      o.resize(kMaxCovariancePoints);
+    }
   }
   out.covariance = fit_covariance(own_obs);
   const CovarianceModel& cov = out.covariance;
@@ -192,12 +199,13 @@ BssidModel fit_bssid_model(const std::vector<Sample>& samples, const std::vector
       if (opt.scan.non_detections) {
         // The scans near its data that neither heard nor held it: censored sites placed by a
         // first fit of its detections, one per cell of a quarter range (as network_field), cells
-        // widened so that there are at most as many sites as detections (a bounded cost).
+        // widened so that there are at most as many sites as detections, and 500 (a bounded cost).
         const LocalKriging first(pts, cov, f.mean_dbm, opt.scan.neighbours);
         const std::size_t n_det = pts.size();
         const double area = (f.x1_m - f.x0_m + 2 * reach) * (f.y1_m - f.y0_m + 2 * reach);
         const double thin_m =
-            std::max({2.0, 0.25 * cov.range_m, std::sqrt(area / static_cast<double>(n_det))});
+            std::max({2.0, 0.25 * cov.range_m,
+                      std::sqrt(area / static_cast<double>(std::min<std::size_t>(n_det, 500)))});
         for (const ScanValue& h : held.heard[j]) heard[h.scan] = 1;
         std::unordered_set<std::uint64_t> used;
         for (std::size_t k = 0; k < scans.size(); ++k) {

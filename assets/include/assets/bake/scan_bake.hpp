@@ -70,7 +70,7 @@ BssidModel fit_bssid_model(const std::vector<Sample>& samples, const std::vector
 
 /// Evaluations of BSSID fields a bake may spend (kBssidKriging): beyond it the lattice the fields
 /// are evaluated on gets coarser than ScanKrigingOptions::bssid_step_m.
-constexpr double kBssidLatticeBudget = 4.0e6;
+constexpr double kBssidLatticeBudget = 0.5e6;
 
 /// The per-node maximum over `fields` on the grid `lat`, over the fields whose equivalent
 /// distance (LocalKriging::equivalent_distance_m) at the node is within `reach_m`; NaN where none.
