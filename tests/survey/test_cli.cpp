@@ -136,7 +136,7 @@ TEST(SurveyCli, SimulateAndBakeProduceReadableLayers) {
                  "survey": {"files": ["session1_receiverA.csv", "session2_receiverB.csv"],
                             "cell_m": 5.0, "smoothing_m2": 100.0}})";
   }
-  // (smoothing is the per-AP thin-plate bake's setting; the scan-kriging default has none)
+  // (smoothing is the per-AP thin-plate bake's setting; the per-BSSID kriging default has none)
   auto from_scene = run_cli("bake --method grid --scene " + (dir / "scene.json").string());
   ASSERT_EQ(from_scene.rc, 0) << from_scene.out;
   auto scene_layers = wifixr::assets::read_layers(dir / "wifi.layers");

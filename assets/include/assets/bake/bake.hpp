@@ -1,8 +1,14 @@
 /// @brief The bake: survey samples → per-network dBm grids (BakedLayers) in the local ENU frame.
 ///
 /// A network's value at a place is that of its strongest access point there (design decision:
-/// a client hears its best AP). Two ways to estimate it:
-///  - **scan kriging** (default, bake/scan_bake.hpp): the per-scan strongest value of the
+/// a client hears its best AP). Three ways to estimate it:
+///  - **per-BSSID kriging** (default, `kBssidKriging`, bake/scan_bake.hpp): each BSSID's own
+///    scan values (held, offset-corrected) kriged on their own, its misses as censored sites,
+///    and the network per node the maximum over the BSSID fields that reach the node (scan
+///    kriging where none does): the fading is smoothed before the maximum, and a BSSID counts
+///    between its rows whether or not a scan logged it. Chosen against the simulator's ground
+///    truth (`wifixr eval-bake --truth`, docs/SURVEY.md); distance layer as scan kriging's.
+///  - **scan kriging** (`kScanKriging`, bake/scan_bake.hpp): the per-scan strongest value of the
 ///    network (bake/scans.hpp; with held readings on files that log a BSSID only when it
 ///    changed), corrected for each phone's gain offset, interpolated by local
 ///    kriging whose covariance is fitted to the survey, with the scans that did not hear the
