@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <optional>
 #include <unordered_set>
 
 #include "common/parallel_for.hpp"

@@ -73,7 +73,7 @@ struct ScanKrigingOptions {
   /// kChangesOnlyLoggingRate), none for a scanner that logs what it hears.
   std::optional<ReadingHold> hold;
   /// BakeMethod::kBssidKriging: a BSSID's field counts at a node only while the node is within
-  /// this equivalent distance (LocalKriging::equivalent_distance_m, metres) of its own rows;
+  /// this equivalent distance (LocalKriging::equivalent_distance_m, metres) of its own data;
   /// where no BSSID does, the node takes the network's scan-kriging value.
   double bssid_reach_m = 50.0;
   /// kBssidKriging: spacing (metres) of the lattice the BSSID fields are evaluated on before
