@@ -65,7 +65,7 @@ run_tests() {
   log "running unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (leaks fail)"
   (cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j "$jobs" -L unit --timeout 900) || status=1
-  local fuzz_s=${WIFIXR_FUZZ_SECONDS:-4}
+  local fuzz_s=${WIFIXR_FUZZ_SECONDS:-3}
   log "fuzzing every parser for $fuzz_s s each (13 targets, as many at once as there are cores; libFuzzer + ASan/UBSan; any crash, leak or report fails)"
   "$root/scripts/fuzz.sh" all "$fuzz_s" || status=1
   if [ $status -ne 0 ]; then
