@@ -437,26 +437,25 @@ std::string format_eval(const EvalReport& r) {
     }
   }
   if (with_truth) {
-    out += "against the truth by distance to training data (0-10 m, 10-30 m, >30 m): RMSE / bias dB\n";
-    for (const auto& s : r.scores) {
-      std::snprintf(buf, sizeof buf, "  %-10s", s.name.c_str());
-      out += buf;
-      for (const auto& b : s.vs_truth_by_distance) {
-        std::snprintf(buf, sizeof buf, "  %6.2f / %+6.2f (%zu)", b.rmse_db, b.bias_db, b.n);
+    // One line per predictor: its RMSE / bias (n) in each band of `bands`.
+    const auto band_table = [&](const char* title, auto bands) {
+      out += title;
+      for (const auto& s : r.scores) {
+        std::snprintf(buf, sizeof buf, "  %-10s", s.name.c_str());
         out += buf;
+        for (const auto& b : bands(s)) {
+          std::snprintf(buf, sizeof buf, "  %6.2f / %+6.2f (%zu)", b.rmse_db, b.bias_db, b.n);
+          out += buf;
+        }
+        out += "\n";
       }
-      out += "\n";
-    }
-    out += "against the truth by the truth's level (< -85, -85..-75, -75..-65, >= -65 dBm): RMSE / bias dB\n";
-    for (const auto& s : r.scores) {
-      std::snprintf(buf, sizeof buf, "  %-10s", s.name.c_str());
-      out += buf;
-      for (const auto& b : s.vs_truth_by_level) {
-        std::snprintf(buf, sizeof buf, "  %6.2f / %+6.2f (%zu)", b.rmse_db, b.bias_db, b.n);
-        out += buf;
-      }
-      out += "\n";
-    }
+    };
+    band_table(
+        "against the truth by distance to training data (0-10 m, 10-30 m, >30 m): RMSE / bias dB\n",
+        [](const auto& s) -> const auto& { return s.vs_truth_by_distance; });
+    band_table(
+        "against the truth by the truth's level (< -85, -85..-75, -75..-65, >= -65 dBm): RMSE / bias dB\n",
+        [](const auto& s) -> const auto& { return s.vs_truth_by_level; });
     out += "against the truth per network: n; RMSE / bias dB per predictor (";
     for (std::size_t p = 0; p < r.scores.size(); ++p) out += (p ? ", " : "") + r.scores[p].name;
     out += ")\n";
