@@ -19,10 +19,8 @@ void main() {
   if (MARKED_LIST) {
     uint i = marked_area_index(ivec2(gl_FragCoord.xy));
     if (i >= min(marked.count, marked.capacity)) return;
-    uint e = marked.pixel[i];
-    ivec2 p = ivec2(e & 0x7fffu, (e >> 15u) & 0x7fffu);
-    int view = int(e >> 30u);
-    imageStore(marked_out, ivec3(p, view), march_pixel(vec2(p) + 0.5, view));
+    ivec3 p = marked_pixel(marked.pixel[i]);
+    imageStore(marked_out, p, march_pixel(vec2(p.xy) + 0.5, p.z));
     return;
   }
   out_color = march_pixel(floor(gl_FragCoord.xy) * float(vv.mode.x) + 0.5, gl_ViewIndex);

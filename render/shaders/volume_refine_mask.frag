@@ -18,7 +18,7 @@ void main() {
   if (refine) {
     uint i = atomicAdd(marked.count, 1u);
     if (i < marked.capacity) {
-      marked.pixel[i] = uint(p.x) | (uint(p.y) << 15u) | (uint(gl_ViewIndex) << 30u);
+      marked.pixel[i] = marked_entry(p, gl_ViewIndex);
       if (i % MARKED_PER_STRIP == 0u) atomicAdd(marked.draw[1], 1u);
     }
   }

@@ -16,12 +16,11 @@ layout(set = MARKED_SET, binding = MARKED_BINDING, std430) buffer MarkedPixels {
   uint pixel[];   // x | y << 15 | view << 30 (pixel coordinates of the render area)
 } marked;
 
-ivec2 marked_area_position(uint i) {
-  uint block = i >> 4u, j = i & 15u;
-  uint per_row = MARKED_AREA_WIDTH / 4u;
-  return ivec2((block % per_row) * 4u + (j & 3u), (block / per_row) * 4u + (j >> 2u));
-}
+// An entry: pixel p (of the render area) of view `view`, and back.
+uint marked_entry(ivec2 p, int view) { return uint(p.x) | (uint(p.y) << 15u) | (uint(view) << 30u); }
+ivec3 marked_pixel(uint e) { return ivec3(e & 0x7fffu, (e >> 15u) & 0x7fffu, e >> 30u); }
 
+// The list entry drawn at pixel p of the area (entry i at pixel i % 16 of the i / 16-th block).
 uint marked_area_index(ivec2 p) {
   uint per_row = MARKED_AREA_WIDTH / 4u;
   uint block = (uint(p.y) >> 2u) * per_row + (uint(p.x) >> 2u);
